@@ -378,7 +378,8 @@ static int failures = 0;
 static void fail(const function_t *f, const char *what, size_t k)
 {
     ++failures;
-    printf("FAIL %s case %zu: %s\n", f->name, k, what);
+    /* %lu, not %zu: newlib as shipped for arm-none-eabi has no C99 length modifiers in printf */
+    printf("FAIL %s case %lu: %s\n", f->name, (unsigned long)k, what);
 }
 
 static int within(const double *got, const double *ref, size_t n, double rtol, double floor_frac, double scale)
@@ -534,6 +535,6 @@ int main(void)
         run(&FUNCTIONS[i]);
         cases += FUNCTIONS[i].cases;
     }
-    printf("%s: %zu functions, %zu cases, double and float: %d failure(s)\n", OPEN_FRAME_UUV_VESSEL, n, cases, failures);
+    printf("%s: %lu functions, %lu cases, double and float: %d failure(s)\n", OPEN_FRAME_UUV_VESSEL, (unsigned long)n, (unsigned long)cases, failures);
     return failures == 0 ? 0 : 1;
 }
