@@ -150,7 +150,14 @@ def _check(vessel: Vessel) -> int:
     print("D(nu) =")
     for row in vessel.D.evalf(6).tolist():
         print("  [" + ", ".join(str(e) for e in row) + "]")
-    print(f"D(0) =\n{np.array(vessel.D.xreplace(zero).tolist(), dtype=float)}")
+    D0 = np.array(vessel.D.xreplace(zero).tolist(), dtype=float)
+    print(f"D(0) =\n{D0}")
+    if not vessel.dissipative:
+        low = float(np.linalg.eigvalsh((D0 + D0.T) / 2)[0])
+        print(
+            f"damping: NOT dissipative, as the file states (smallest eigenvalue of sym D(0) = {low:.4g}); "
+            "the certificates rely on sym(D(nu)) + Kd > 0 over the operating envelope"
+        )
     if vessel.restoring is None:
         print("restoring: none (g = 0)")
     else:

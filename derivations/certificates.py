@@ -31,12 +31,14 @@ from .controllers import ControllerSymbols, controller_symbols
 from .kinematics import ANGLE_MASK
 from .kinetics import gradient
 from .model import Model
-from .vessel import DAMPING_SAMPLES, velocity_samples
+from .vessel import DAMPING_SAMPLES, envelope_corners, velocity_samples
 
 T = TypeVar("T")
 
 #: Attitudes sampled for the inertial-frame rate, which depends on eta through J.
 RATE_ATTITUDE_SAMPLES = 4000
+#: Safety factor on the sampled lower bound of sym D(nu) of a craft with ``dissipative: false``.
+DAMPING_MARGIN = 1.5
 #: Pitch range over which the 6-DOF inertial-frame rate is certified.
 RATE_THETA_MAX = np.deg2rad(80.0)
 
@@ -183,7 +185,8 @@ class Rates:
     (J^-T sym(D_lb) J^-1 + Kd, M_eta(eta)) over sampled attitudes in the inertial frame.
     ``printed_*``: the conservative bound as printed, lambda_min(D_lb + Kd) lambda_min(M^-1).
     ``damping_bound``: how D(nu) enters: "D(0)" when sym(D(nu)) >= sym(D(0)) at every
-    validation sample of nu, otherwise "0" (only sym(D) >= 0 is used).
+    validation sample of nu, otherwise "0" (only sym(D) >= 0 is used); for a craft whose file
+    states ``dissipative: false``, sym D(0) - c I with c from the samples (times DAMPING_MARGIN).
     """
 
     beta_eta: float
@@ -211,10 +214,18 @@ def _compute_rates(m: Model) -> Rates:
     D = f_D(nus)
     D0 = sym(D[0])
     excess = np.linalg.eigvalsh(sym(D[1:]) - D0)[:, 0]
-    if np.all(excess >= -1e-9 * np.abs(D0).max()):
+    floor = -1e-9 * np.abs(D0).max()
+    if np.all(excess >= floor):
         D_lb, how = D0, "D(0)"
-    else:
+    elif m.vessel.dissipative:
         D_lb, how = np.zeros((n, n)), "0"
+    else:
+        # sym D(nu) >= sym D(0) - c I over the envelope; c from the samples and the corners of the
+        # envelope box, with a margin of DAMPING_MARGIN because the bound is sampled, not proven.
+        corners = envelope_corners(n, m.vessel.envelope)
+        worst = min(float(excess.min()), float(np.linalg.eigvalsh(sym(f_D(corners)) - D0)[:, 0].min()))
+        c = -worst * DAMPING_MARGIN
+        D_lb, how = D0 - c * np.eye(n), f"sym D(0) - {c:.4g} I (not dissipative: sampled lower bound)"
     beta_eta = metric_rate(g.Lambda, g.Pi)
     beta_p_body = float(_gen_min(D_lb + g.Kd, M))
     # inertial frame: J depends on the attitude

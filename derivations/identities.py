@@ -183,11 +183,18 @@ def _c_workless(m: Model, s: Samples) -> tuple[float, str]:
     return _symbolic_zero(m.kin.nu.T * m.C * m.kin.nu)
 
 
-@identity("eq:FossenmodelLagrange/D", "sym(D(nu)) > 0 at nu = 0 and sampled nu", f"eigenvalues, {SAMPLES + 1} points")
+@identity("eq:FossenmodelLagrange/D", "sym(D(nu)) > 0 at nu = 0 and sampled nu (sym(D) + Kd > 0 for a file with dissipative: false)", f"eigenvalues, {SAMPLES + 1} points")
 def _d_pd(m: Model, s: Samples) -> tuple[float, str]:
     nus = np.vstack([np.zeros((1, m.dof)), s.nu])
     D = s.eval("damping", nus)
     eig = np.linalg.eigvalsh((D + np.transpose(D, (0, 2, 1))) / 2)[:, 0]
+    if not m.vessel.dissipative:  # the file states that sym D is indefinite somewhere: Kd must dominate it
+        Kd = m.vessel.gains.Kd
+        eig_kd = np.linalg.eigvalsh((D + np.transpose(D, (0, 2, 1))) / 2 + (Kd + Kd.T) / 2)[:, 0]
+        ok = eig_kd.min() > 0 and eig.min() <= 0
+        return (0.0 if ok else float("inf")), (
+            f"not dissipative, as stated: min lambda_min(sym D) = {eig.min():.4g}; min lambda_min(sym D + Kd) = {eig_kd.min():.6g}"
+        )
     if m.vessel.semidefinite_at_rest:  # the file states that D(0) is only semi-definite
         ok = eig[0] >= -1e-12 * np.abs(D[0]).max() and eig[1:].min() > 0
         return (0.0 if ok else float("inf")), f"lambda_min(sym D(0)) = {eig[0]:.3g} (semi-definite at rest, as stated); min over nu != 0: {eig[1:].min():.6g}"

@@ -16,7 +16,7 @@ from __future__ import annotations
 import difflib
 import math
 import re
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -56,7 +56,14 @@ DEFAULT_INITIAL_ERROR = {3: (2.0, -2.0, 1.0), 6: (2.0, -2.0, 1.0, 0.2, -0.1, 1.0
 SOURCE_KEYS = {"reference": True, "notes": False}
 INERTIA_KEYS = {"mass_matrix": False, "rigid_body": False, "added_mass": False}
 RIGID_BODY_KEYS = {"mass": True, "inertia": True, "r_g": True}
-DAMPING_KEYS = {"linear": False, "quadratic": False, "cubic": False, "expressions": False, "semidefinite_at_rest": False}
+DAMPING_KEYS = {
+    "linear": False,
+    "quadratic": False,
+    "cubic": False,
+    "expressions": False,
+    "semidefinite_at_rest": False,
+    "dissipative": False,
+}
 RESTORING_KEYS = {"W": True, "B": True, "r_g": False, "r_b": True}
 CONTROLLER_KEYS = {"Lambda": True, "Pi": True, "Kd": True}
 
@@ -127,6 +134,7 @@ class Vessel:
     simulation: SimulationSpec
     envelope: tuple[float, float]  # (m/s, rad/s): the velocities over which D(nu) is validated
     semidefinite_at_rest: bool = False  # sym D(0) only positive semi-definite (no linear damping in some DOF)
+    dissipative: bool = True  # False: sym D(nu) is indefinite somewhere in the envelope; Kd must dominate it
 
 
 # ---------------------------------------------------------------- YAML loading
@@ -395,10 +403,17 @@ def _load_damping(chk: _Checker, data: Any, dof: int, nu: sp.Matrix, envelope: t
             return chk.number(value, key)
 
         D += chk.matrix(damping["expressions"], "damping.expressions", dof, entry)
-    semidefinite = damping.get("semidefinite_at_rest", False)
-    if not isinstance(semidefinite, bool):
-        raise chk.fail("damping.semidefinite_at_rest", f"must be true or false, got {_kind(semidefinite)}")
-    _check_damping(chk, D, nu, envelope, semidefinite)
+    flags = {}
+    for key in ("semidefinite_at_rest", "dissipative"):
+        flags[key] = damping.get(key, key == "dissipative")
+        if not isinstance(flags[key], bool):
+            raise chk.fail(f"damping.{key}", f"must be true or false, got {_kind(flags[key])}")
+    if flags["semidefinite_at_rest"] and not flags["dissipative"]:
+        raise chk.fail("damping.semidefinite_at_rest", "cannot be combined with dissipative: false, which already covers it")
+    if flags["dissipative"]:
+        _check_damping(chk, D, nu, envelope, flags["semidefinite_at_rest"])
+    else:
+        _check_non_dissipative(chk, D, nu, envelope)
     return D
 
 
@@ -410,31 +425,92 @@ def velocity_samples(dof: int, count: int, envelope: tuple[float, float]) -> np.
     return np.vstack([np.zeros(dof), rng.uniform(-1.0, 1.0, size=(count, dof)) * scale])
 
 
+def envelope_corners(dof: int, envelope: tuple[float, float]) -> np.ndarray:
+    """The 2^dof corners of the operating-envelope box of nu."""
+    half = dof // 2 if dof == 6 else 2
+    scale = np.array([envelope[0]] * half + [envelope[1]] * (dof - half))
+    signs = np.array(np.meshgrid(*[[-1.0, 1.0]] * dof, indexing="ij")).reshape(dof, -1).T
+    return signs * scale
+
+
 def _check_damping(chk: _Checker, D: sp.Matrix, nu: sp.Matrix, envelope: tuple[float, float], semidefinite_at_rest: bool) -> None:
     """sym(D(nu)) > 0 at nu = 0 and at seeded samples of nu within the operating envelope.
 
     With ``semidefinite_at_rest`` (a source that gives no linear damping in some DOF), sym(D(0)) need
     only be positive semi-definite; it must still be positive definite at every sampled nu != 0.
     """
+    for where, Dn in _damping_samples(chk, D, nu, envelope):
+        eig = np.linalg.eigvalsh((Dn + Dn.T) / 2)
+        floor = 1e-12 * max(1.0, float(np.max(np.abs(eig))))
+        at_rest = where == "nu = 0"
+        if semidefinite_at_rest and at_rest:
+            if eig[0] < -floor:
+                raise chk.fail("damping", f"symmetric part of D(0) is not positive semi-definite (smallest eigenvalue {eig[0]:.6g})")
+            continue
+        if eig[0] <= floor:
+            if at_rest and eig[0] >= -floor:
+                hint = "; if the source gives no linear damping in some DOF, set damping.semidefinite_at_rest: true"
+            else:
+                hint = (
+                    "; check the signs of the off-diagonal derivatives; if the published model really is not dissipative"
+                    " here, set damping.dissipative: false (Kd must then outweigh it)"
+                    if np.all(np.diag(Dn) > 0)
+                    else ""
+                )
+            raise chk.fail(
+                "damping",
+                f"symmetric part of D(nu) is not positive definite at {where} (smallest eigenvalue {eig[0]:.6g}){hint}",
+            )
+
+
+def _damping_samples(
+    chk: _Checker, D: sp.Matrix, nu: sp.Matrix, envelope: tuple[float, float], corners: bool = False
+) -> Iterator[tuple[str, np.ndarray]]:
+    """(where, D(nu)) at nu = 0 and the seeded envelope samples (and the envelope's corners); fails on a non-finite D."""
     f = sp.lambdify([list(nu)], D, modules="numpy")
-    for sample in velocity_samples(len(nu), DAMPING_SAMPLES, envelope):
+    points = velocity_samples(len(nu), DAMPING_SAMPLES, envelope)
+    if corners:
+        points = np.vstack([points, envelope_corners(len(nu), envelope)])
+    for sample in points:
         with np.errstate(all="ignore"):
             Dn = np.asarray(f(sample), dtype=float)
         where = "nu = 0" if not sample.any() else "nu = [" + ", ".join(f"{x:.3g}" for x in sample) + "]"
         if not np.all(np.isfinite(Dn)):
             raise chk.fail("damping", f"D(nu) is not finite at {where}")
-        eig = np.linalg.eigvalsh((Dn + Dn.T) / 2)
-        floor = 1e-12 * max(1.0, float(np.max(np.abs(eig))))
-        if semidefinite_at_rest and not sample.any():
-            if eig[0] < -floor:
-                raise chk.fail("damping", f"symmetric part of D(0) is not positive semi-definite (smallest eigenvalue {eig[0]:.6g})")
-            continue
-        if eig[0] <= floor:
-            singular_at_rest = not sample.any() and eig[0] >= -floor
-            hint = "; if the source gives no linear damping in some DOF, set damping.semidefinite_at_rest: true" if singular_at_rest else ""
+        yield where, Dn
+
+
+def _check_non_dissipative(chk: _Checker, D: sp.Matrix, nu: sp.Matrix, envelope: tuple[float, float]) -> None:
+    """``dissipative: false``: a fitted model whose sym(D(nu)) is indefinite somewhere in the envelope.
+
+    The diagonal of D(nu) must still be positive (a flipped sign is an error, not a model), and the flag must
+    be needed: if sym(D(nu)) is positive definite at every sample, the file is asked to drop it. That Kd
+    dominates the indefinite part is checked with the gains (:func:`_check_damping_injection`).
+    """
+    indefinite = False
+    for where, Dn in _damping_samples(chk, D, nu, envelope):
+        diag = np.diag(Dn)
+        if np.any(diag <= 0):
+            i = int(np.argmax(diag <= 0))
             raise chk.fail(
                 "damping",
-                f"symmetric part of D(nu) is not positive definite at {where} (smallest eigenvalue {eig[0]:.6g}){hint}",
+                f"D(nu)[{i}][{i}] = {diag[i]:.6g} is not positive at {where}: the diagonal must damp even with "
+                "dissipative: false (sign of the hydrodynamic derivative flipped?)",
+            )
+        indefinite = indefinite or np.linalg.eigvalsh((Dn + Dn.T) / 2)[0] <= 0
+    if not indefinite:
+        raise chk.fail("damping.dissipative", "is false, but sym(D(nu)) is positive definite at every sample: remove the key")
+
+
+def _check_damping_injection(chk: _Checker, D: sp.Matrix, nu: sp.Matrix, envelope: tuple[float, float], Kd: np.ndarray) -> None:
+    """With ``dissipative: false``: sym(D(nu)) + sym(Kd) > 0 at nu = 0, every envelope sample and corner."""
+    for where, Dn in _damping_samples(chk, D, nu, envelope, corners=True):
+        eig = np.linalg.eigvalsh((Dn + Dn.T) / 2 + (Kd + Kd.T) / 2)
+        if eig[0] <= 1e-9 * max(1.0, float(np.max(np.abs(eig)))):
+            raise chk.fail(
+                "controller.Kd",
+                f"sym(D(nu)) + Kd is not positive definite at {where} (smallest eigenvalue {eig[0]:.6g}); "
+                "with damping.dissipative: false, Kd must outweigh the non-dissipative part of D",
             )
 
 
@@ -543,6 +619,9 @@ def load_vessel(path: str | Path) -> Vessel:
     D = _load_damping(chk, top["damping"], dof, nu, envelope)
     restoring = _load_restoring(chk, top.get("restoring"), dof, rigid.get("r_g") if isinstance(rigid, dict) else None)
     gains = _load_gains(chk, top["controller"], dof)
+    dissipative = bool(top["damping"].get("dissipative", True))
+    if not dissipative:
+        _check_damping_injection(chk, D, nu, envelope, gains.Kd)
     simulation = _load_simulation(chk, top.get("simulation"), dof)
     return Vessel(
         name=name,
@@ -558,4 +637,5 @@ def load_vessel(path: str | Path) -> Vessel:
         simulation=simulation,
         envelope=envelope,
         semidefinite_at_rest=bool(top["damping"].get("semidefinite_at_rest", False)),
+        dissipative=dissipative,
     )

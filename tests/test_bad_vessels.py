@@ -33,6 +33,18 @@ restoring: {W: 98.1, B: 100, r_b: [0, 0, -0.01]}
 controller: {Lambda: [1, 1, 1, 1, 1, 1], Pi: [1, 1, 1, 1, 1, 1], Kd: [10, 10, 10, 1, 1, 1]}
 """
 
+#: A fitted model that is not dissipative at rest (sway-yaw coupling as in CyberShip II), stated with the flag.
+NON_DISSIPATIVE = """\
+dof: 3
+source: {reference: "test fixture"}
+inertia:
+  mass_matrix: [[290, 0, 0], [0, 404, 50], [0, 50, 132]]
+damping:
+  dissipative: false
+  expressions: [["95 + 268*abs(v)", 0, 0], [0, "20 + 164*abs(u)", 30], [0, 0, "1 + abs(r)"]]
+controller: {Lambda: [0.6, 0.8, 0.2], Pi: [0.6, 0.8, 0.2], Kd: [300, 100, 200]}
+"""
+
 CANARY = "/tmp/marine_ph_canary_must_not_exist"
 
 # (case id, file text, key expected in the message, words expected in the message)
@@ -76,6 +88,22 @@ CASES = [
         "not positive semi-definite",
     ),
     ("python_name_tag", GOOD.replace('"test fixture"', "!!python/name:os.system ''"), "<yaml", "tags"),
+    ("indefinite_damping_hint", NON_DISSIPATIVE.replace("  dissipative: false\n", ""), "damping", "dissipative: false"),
+    ("dissipative_flag_not_needed", GOOD.replace("damping:\n", "damping:\n  dissipative: false\n"), "damping.dissipative", "remove the key"),
+    ("dissipative_flag_kd_too_small", NON_DISSIPATIVE.replace("Kd: [300, 100, 200]", "Kd: [300, 100, 0.5]"), "controller.Kd", "outweigh"),
+    (
+        "dissipative_flag_does_not_allow_flipped_diagonal",
+        NON_DISSIPATIVE.replace('[0, 0, "1 + abs(r)"]', '[0, 0, "-1 - abs(r)"]'),
+        "damping",
+        "sign of the hydrodynamic derivative flipped",
+    ),
+    ("dissipative_flag_not_boolean", NON_DISSIPATIVE.replace("dissipative: false", "dissipative: maybe"), "damping.dissipative", "true or false"),
+    (
+        "both_damping_flags",
+        NON_DISSIPATIVE.replace("dissipative: false", "dissipative: false\n  semidefinite_at_rest: true"),
+        "damping.semidefinite_at_rest",
+        "cannot be combined",
+    ),
 ]
 
 
@@ -173,8 +201,21 @@ def test_semidefinite_at_rest_accepts_quadratic_only_dofs(tmp_path: Path) -> Non
     assert proc.returncode == 0, proc.stderr
 
 
-def test_cybership2_as_published_is_refused() -> None:
-    """CyberShip II's published damping is not dissipative near rest (README, 'Craft the toolchain refuses')."""
-    proc = run_cli("check", str(ROOT / "examples" / "cybership2.yaml"), cwd=ROOT)
+def test_non_dissipative_fixture_is_valid(tmp_path: Path) -> None:
+    f = tmp_path / "craft.yaml"
+    f.write_text(NON_DISSIPATIVE)
+    proc = run_cli("check", str(f), cwd=tmp_path)
+    assert proc.returncode == 0, proc.stderr
+    assert "NOT dissipative" in proc.stdout
+
+
+def test_cybership2_without_the_flag_is_refused_with_a_hint(tmp_path: Path) -> None:
+    """CyberShip II's published damping is not dissipative near rest: without saying so, the file is refused."""
+    text = (ROOT / "vessels" / "cybership2.yaml").read_text()
+    assert "  dissipative: false\n" in text
+    f = tmp_path / "cybership2.yaml"
+    f.write_text(text.replace("  dissipative: false\n", ""))
+    proc = run_cli("check", str(f), cwd=tmp_path)
     assert proc.returncode == 2
     assert "damping: symmetric part of D(nu) is not positive definite at nu = 0" in proc.stderr
+    assert "dissipative: false" in proc.stderr

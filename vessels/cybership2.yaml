@@ -40,8 +40,14 @@ source:
     definite. r_g = [0.046, 0, 0]. Total M = [[25.8, 0, 0], [0, 33.8, 1.0948], [0, 1.0948, 2.76]]. VALIDATION: the
     symmetric part of D(0) = [[0.72253, 0, 0], [0, 0.88965, 7.25], [0, -0.0313, 1.9]] is INDEFINITE (det of the sway-yaw
     block of sym D(0) = 0.88965*1.9 - ((7.25 - 0.0313)/2)^2 = -11.34), because Y_r = -7.25 is large while N_v is almost
-    zero; D(0) itself has eigenvalues with positive real parts. The published numbers are kept unchanged; the validator
-    rejects this file (see report). CONTROLLER gains and the simulation scenario are our choice, not published values.
+    zero; D(0) itself has eigenvalues with positive real parts. The open-loop model is therefore not dissipative at low
+    sway speed (dH/dt = -nu^T D nu can be positive), which the paper's assumption D + D^T > 0 excludes. The published
+    numbers are kept unchanged and the file says so with damping.dissipative: false: the toolchain then requires
+    sym(D(nu)) + Kd > 0 over the operating envelope (checked at 200 seeded samples and the 8 corners of the box) and
+    certifies the closed loops with sym D(nu) >= sym D(0) - c I, c = 1.5 times the worst sampled deficit (docs/vessel-format.md).
+    OPERATING ENVELOPE |u|, |v| <= 1 m/s, |r| <= 1 rad/s: our choice, covering the published experiments (below
+    0.5 m/s) with margin; the fit says nothing about faster motion. CONTROLLER gains and the simulation scenario are our
+    choice, not published values.
 inertia:
   rigid_body:
     mass: 23.8                     # kg, m (table; [T1] m = 23.8)
@@ -62,14 +68,19 @@ damping:
   #   d23 = -Y_r - Y_|v|r |v| - Y_|r|r |r|     (Y_r = -7.250, Y_|v|r = -0.845, Y_|r|r = -3.450)
   #   d32 = -N_v - N_|v|v |v| - N_|r|v |r|     (N_v = 0.03130, N_|v|v = 3.95645, N_|r|v = 0.130)
   #   d33 = -N_r - N_|v|r |v| - N_|r|r |r|     (N_r = -1.900, N_|v|r = 0.080, N_|r|r = -0.750)
+  # sym D(0) is indefinite (eigenvalues -2.25, 0.723, 5.04): not dissipative at low sway speed, as published.
+  dissipative: false
   expressions:
     - ["0.72253 + 1.32742*abs(u) + 5.86643*u**2", 0, 0]
     - [0, "0.88965 + 36.47287*abs(v) + 0.805*abs(r)", "7.25 + 0.845*abs(v) + 3.45*abs(r)"]
     - [0, "-0.0313 - 3.95645*abs(v) - 0.13*abs(r)", "1.9 + 0.08*abs(v) + 0.75*abs(r)"]
+operating_envelope:  # our choice (see source.notes): the velocities over which D(nu) and sym(D) + Kd are checked
+  speed: 1.0         # m/s
+  rate: 1.0          # rad/s
 controller:          # our own choice, not published values
   Lambda: [0.5, 0.5, 0.5]          # 1/s
   Pi: [0.5, 0.5, 0.5]              # metric, diagonal
-  # ~1.0 s^-1 * diag(M) = [25.8, 33.8, 2.76], rounded
+  # ~1.0 s^-1 * diag(M) = [25.8, 33.8, 2.76], rounded; sym(D(nu)) + Kd >= 0.8 M over the envelope
   Kd: [26.0, 34.0, 2.8]            # N s/m, N s/m, N m s/rad
 simulation:          # model-basin circle: radius 2.5 m at 0.35 m/s, heading along the path
   trajectory: circle

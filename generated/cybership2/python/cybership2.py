@@ -1,0 +1,1247 @@
+"""cybership2: port-Hamiltonian model and v-dPBC tracking controllers, 3 DOF (NumPy).
+
+GENERATED FILE, DO NOT EDIT. Regenerate with `make generate` (python -m codegen generate).
+
+Vessel: cybership2 - CyberShip II model ship (m = 23.8 kg, L = 1.255 m), Skjetne, Fossen & Kokotovic 2004, nonlinear damping
+Generator: marine-ph codegen 0.1.0 (sympy 1.14.0, mpmath 1.3.0, casadi 3.8.2)
+Method: Reyes-Baez, Donaire, van der Schaft, Jayawardhana, Perez, "Tracking Control of Marine Craft
+in the port-Hamiltonian Framework: A Virtual Differential Passivity Approach" (deviations from the
+print: docs/errata.md). Source of the vessel data:
+    R. Skjetne, T. I. Fossen, P. V. Kokotovic (2004), Adaptive maneuvering, with experiments,
+    for a model ship in a marine control laboratory, Automatica 40(3):373-383, parameter table;
+    same values as R. Skjetne, O. N. Smogeli, T. I. Fossen (2004), Modeling, Identification and
+    Control 25(1):3-27, Tables 1, 2, 4. Numbers taken from the transcription MarWaltz/TUD_RL
+    tud_rl/envs/FossenCS2.py @ b6282f96e31d978e06eb29a69a9f96b04f16a8ad, cross-checked with two
+    other independent transcriptions; the papers themselves could not be read. SIGNS. The table
+    gives SNAME derivatives (negative for damping and added mass): X_udot = -2.0, Y_vdot =
+    -10.0, Y_rdot = 0.0, N_vdot = 0.0, N_rdot = -1.0; X_u = -0.72253, X_|u|u = -1.32742, X_uuu =
+    -5.86643; Y_v = -0.88965, Y_|v|v = -36.47287, Y_|r|v = -0.805, Y_r = -7.250, Y_|v|r =
+    -0.845, Y_|r|r = -3.450; N_v = 0.03130, N_|v|v = 3.95645, N_|r|v = 0.130, N_r = -1.900,
+    N_|v|r = 0.080, N_|r|r = -0.750. M_A = -[X_udot 0 0; 0 Y_vdot Y_rdot; 0 N_vdot N_rdot] =
+    diag(2.0, 10.0, 1.0); Y_rdot = N_vdot = 0, so M_A and M are symmetric as published (no
+    change). D(nu) is the paper's matrix form [[d11, 0, 0], [0, d22, d23], [0, d32, d33]] with
+    the d_ij above (force -D(nu) nu), written out with the signs flipped; no cubic terms other
+    than X_uuu appear in the table (the sway/yaw damping has no v^3 or r^3 terms). D is not
+    symmetric (d23 = 7.25 + ..., d32 = -0.0313 - ...). RIGID BODY. The paper's M_RB is [[m, 0,
+    0], [0, m, m x_g], [0, m x_g, I_z]] with m = 23.8 kg, x_g = 0.046 m, I_z = 1.760 kg m^2, so
+    I_z is the yaw inertia about the body origin CO. This format takes the inertia about the CG
+    and adds m x_g^2, so I_zz(CG) = 1.760 - 23.8*0.046^2 = 1.709639 kg m^2 is entered; the
+    resulting M_RB[3][3] is 1.760 exactly. I_xx, I_yy are not given (3-DOF model) and do not
+    enter M; they are set equal to I_zz(CG) only so that the tensor is positive definite. r_g =
+    [0.046, 0, 0]. Total M = [[25.8, 0, 0], [0, 33.8, 1.0948], [0, 1.0948, 2.76]]. VALIDATION:
+    the symmetric part of D(0) = [[0.72253, 0, 0], [0, 0.88965, 7.25], [0, -0.0313, 1.9]] is
+    INDEFINITE (det of the sway-yaw block of sym D(0) = 0.88965*1.9 - ((7.25 - 0.0313)/2)^2 =
+    -11.34), because Y_r = -7.25 is large while N_v is almost zero; D(0) itself has eigenvalues
+    with positive real parts. The open-loop model is therefore not dissipative at low sway speed
+    (dH/dt = -nu^T D nu can be positive), which the paper's assumption D + D^T > 0 excludes. The
+    published numbers are kept unchanged and the file says so with damping.dissipative: false:
+    the toolchain then requires sym(D(nu)) + Kd > 0 over the operating envelope (checked at 200
+    seeded samples and the 8 corners of the box) and certifies the closed loops with sym D(nu)
+    >= sym D(0) - c I, c = 1.5 times the worst sampled deficit (docs/vessel-format.md).
+    OPERATING ENVELOPE |u|, |v| <= 1 m/s, |r| <= 1 rad/s: our choice, covering the published
+    experiments (below 0.5 m/s) with margin; the fit says nothing about faster motion.
+    CONTROLLER gains and the simulation scenario are our choice, not published values.
+
+Conventions: SNAME notation, SI units; {n} North-East-Down, {b} x forward, y starboard, z down.
+eta = [x, y, psi], nu = [u, v, r].
+
+Every function takes one point (vectors of shape (3,), gains (3, 3)) or a
+batch (vectors (N, 3), gains (3, 3) shared or (N, 3, 3)); arguments given as one
+point are shared by the whole batch. The result has the batch axis first when any argument is a
+batch. Vectorised over the batch (no Python loop per point). Raises ValueError for a wrong shape,
+a NaN or infinite input.
+Depends on numpy only.
+"""
+
+import numpy as np
+
+VESSEL = "cybership2"
+DOF = 3
+GENERATOR = "marine-ph codegen 0.1.0 (sympy 1.14.0, mpmath 1.3.0, casadi 3.8.2)"
+SINGULAR_COS_THRESHOLD = 1e-06
+#: Default gains of the vessel file (row-major 3 x 3).
+DEFAULT_GAINS = {
+    "Lambda": np.array([0.5, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.5]).reshape(3, 3),
+    "Pi": np.array([0.5, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.5]).reshape(3, 3),
+    "Kd": np.array([26.0, 0.0, 0.0, 0.0, 34.0, 0.0, 0.0, 0.0, 2.8]).reshape(3, 3),
+}
+
+__all__ = [
+    "J",
+    "J_inv",
+    "mass_matrix",
+    "coriolis",
+    "damping",
+    "restoring",
+    "potential",
+    "M_eta",
+    "M_eta_dot",
+    "C_eta",
+    "D_eta",
+    "g_eta",
+    "S_L_christoffel",
+    "S_L_alt",
+    "L",
+    "E",
+    "S_H",
+    "D_H",
+    "H_body",
+    "H_inertial",
+    "f_body",
+    "f_inertial",
+    "tau_body",
+    "tau_inertial",
+]
+
+
+def _prepare(fn, vectors, gains):
+    """Arrays (rows, size) with rows 1 or N, the batch size N and whether the result is batched."""
+    arrays = []
+    sizes = set()
+    for name, value, size in vectors:
+        a = np.asarray(value, dtype=np.float64)
+        if a.ndim == 1 and a.shape[0] == size:
+            a = a[np.newaxis, :]
+        elif a.ndim == 2 and a.shape[1] == size:
+            sizes.add(a.shape[0])
+        else:
+            raise ValueError(f"{fn}: {name} must have shape ({size},) or (N, {size}), not {a.shape}")
+        arrays.append((name, a))
+    for name, value in gains:
+        a = np.asarray(value, dtype=np.float64)
+        if a.shape == (DOF, DOF):
+            a = a.reshape(1, DOF * DOF)
+        elif a.ndim == 3 and a.shape[1:] == (DOF, DOF):
+            sizes.add(a.shape[0])
+            a = a.reshape(a.shape[0], DOF * DOF)
+        else:
+            raise ValueError(f"{fn}: {name} must have shape ({DOF}, {DOF}) or (N, {DOF}, {DOF}), not {a.shape}")
+        arrays.append((name, a))
+    if len(sizes) > 1:
+        raise ValueError(f"{fn}: batched arguments have different lengths {sorted(sizes)}")
+    for name, a in arrays:
+        if not np.all(np.isfinite(a)):
+            raise ValueError(f"{fn}: {name} has NaN or infinite elements")
+    batched = bool(sizes)
+    return [a for _, a in arrays], (sizes.pop() if sizes else 1), batched
+
+
+def _check_pitch(fn, cth):
+    if not np.all(np.abs(cth) >= SINGULAR_COS_THRESHOLD):
+        raise ValueError(f"{fn}: singular pitch, |cos theta| < {SINGULAR_COS_THRESHOLD}")
+
+
+def J(eta):
+    """kinematic transformation J(eta), eta_dot = J nu.
+
+    Paper: eq:FossenmodelLagrange. Kinematic transformation, eta_dot = J(eta) nu.
+
+    Args:
+        eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
+
+    Returns:
+        array of shape (3, 3) (batch axis first for a batch); maps {b} velocities to {n} rates; dimensionless.
+
+    Cost after CSE: 0 add/sub, 0 mul, 0 div, 2 calls.
+    """
+    (eta,), n, batched = _prepare(
+        "J",
+        [("eta", eta, 3)],
+        [],
+    )
+    psi = eta[:, 2]
+    t0 = np.cos(psi)
+    t1 = np.sin(psi)
+    out = np.zeros((n, 3, 3))
+    out[:, 0, 0] = t0
+    out[:, 0, 1] = -t1
+    out[:, 1, 0] = t1
+    out[:, 1, 1] = t0
+    out[:, 2, 2] = 1.0
+    return out if batched else out[0]
+
+
+def J_inv(eta):
+    """closed-form inverse J^-1(eta), nu = J^-1 eta_dot.
+
+    Paper: eq:FossenmodelLagrange. Closed-form inverse of J(eta).
+
+    Args:
+        eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
+
+    Returns:
+        array of shape (3, 3) (batch axis first for a batch); maps {n} rates to {b} velocities; dimensionless.
+
+    Cost after CSE: 0 add/sub, 0 mul, 0 div, 2 calls.
+    """
+    (eta,), n, batched = _prepare(
+        "J_inv",
+        [("eta", eta, 3)],
+        [],
+    )
+    psi = eta[:, 2]
+    t0 = np.cos(psi)
+    t1 = np.sin(psi)
+    out = np.zeros((n, 3, 3))
+    out[:, 0, 0] = t0
+    out[:, 0, 1] = t1
+    out[:, 1, 0] = -t1
+    out[:, 1, 1] = t0
+    out[:, 2, 2] = 1.0
+    return out if batched else out[0]
+
+
+def mass_matrix():
+    """total inertia M = M_RB + M_A (a constant).
+
+    Paper: eq:FossenmodelLagrange. Total inertia M = M_RB + M_A, body frame.
+
+    Returns:
+        array of shape (3, 3); {b}; kg, kg m, kg m^2.
+
+    Cost after CSE: 0 add/sub, 0 mul, 0 div, 0 calls.
+    """
+    return np.array([25.8, 0.0, 0.0, 0.0, 33.8, 1.0948, 0.0, 1.0948, 2.7599998]).reshape(3, 3)
+
+
+def coriolis(nu):
+    """Coriolis-centripetal matrix C(nu), skew-symmetric.
+
+    Paper: eq:Coriolis-centripetal-Body. Coriolis-centripetal matrix C(nu), skew.
+
+    Args:
+        nu: body velocity nu in {b} [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
+
+    Returns:
+        array of shape (3, 3) (batch axis first for a batch); {b}; C nu is in N and N m.
+
+    Cost after CSE: 1 add/sub, 3 mul, 0 div, 0 calls.
+    """
+    (nu,), n, batched = _prepare(
+        "coriolis",
+        [("nu", nu, 3)],
+        [],
+    )
+    u = nu[:, 0]
+    v = nu[:, 1]
+    r = nu[:, 2]
+    t0 = 33.8*v + 1.0948*r
+    t1 = 25.8*u
+    out = np.zeros((n, 3, 3))
+    out[:, 0, 2] = -t0
+    out[:, 1, 2] = t1
+    out[:, 2, 0] = t0
+    out[:, 2, 1] = -t1
+    return out if batched else out[0]
+
+
+def damping(nu):
+    """hydrodynamic damping matrix D(nu).
+
+    Paper: eq:FossenmodelLagrange. Hydrodynamic damping matrix D(nu).
+
+    Args:
+        nu: body velocity nu in {b} [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
+
+    Returns:
+        array of shape (3, 3) (batch axis first for a batch); {b}; D nu is in N and N m.
+
+    Cost after CSE: 10 add/sub, 11 mul, 0 div, 3 calls.
+    """
+    (nu,), n, batched = _prepare(
+        "damping",
+        [("nu", nu, 3)],
+        [],
+    )
+    u = nu[:, 0]
+    v = nu[:, 1]
+    r = nu[:, 2]
+    t0 = np.abs(r)
+    t1 = np.abs(v)
+    out = np.zeros((n, 3, 3))
+    out[:, 0, 0] = 1.32742*np.abs(u) + 5.86643*u*u + 0.72253
+    out[:, 1, 1] = 0.805*t0 + 36.47287*t1 + 0.88965
+    out[:, 1, 2] = 3.45*t0 + 0.845*t1 + 7.25
+    out[:, 2, 1] = -3.95645*t1 - 0.13*t0 - 0.0313
+    out[:, 2, 2] = 0.08*t1 + 0.75*t0 + 1.9
+    return out if batched else out[0]
+
+
+def restoring(eta):
+    """restoring forces and moments g(eta).
+
+    Paper: eq:FossenmodelLagrange. Restoring forces and moments g(eta), body frame.
+
+    Args:
+        eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
+
+    Returns:
+        array of shape (3,) (batch axis first for a batch); {b}; N and N m.
+
+    Cost after CSE: 0 add/sub, 0 mul, 0 div, 0 calls.
+    """
+    (eta,), n, batched = _prepare(
+        "restoring",
+        [("eta", eta, 3)],
+        [],
+    )
+    out = np.zeros((n, 3))
+    return out if batched else out[0]
+
+
+def potential(eta):
+    """potential energy P(eta) of gravity and buoyancy.
+
+    Paper: assumptionDonaire. Potential energy P(eta), J^T dP/deta = g.
+
+    Args:
+        eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
+
+    Returns:
+        float (batch axis first for a batch); J (joule).
+
+    Cost after CSE: 0 add/sub, 0 mul, 0 div, 0 calls.
+    """
+    (eta,), n, batched = _prepare(
+        "potential",
+        [("eta", eta, 3)],
+        [],
+    )
+    out = np.zeros((n))
+    return out if batched else out[0]
+
+
+def M_eta(eta):
+    """inertial-frame inertia M_eta = J^-T M J^-1.
+
+    Paper: eq:matricesequations-inertial. Inertial-frame inertia J^-T M J^-1.
+
+    Args:
+        eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
+
+    Returns:
+        array of shape (3, 3) (batch axis first for a batch); {n} coordinates eta.
+
+    Cost after CSE: 2 add/sub, 10 mul, 0 div, 2 calls.
+    """
+    (eta,), n, batched = _prepare(
+        "M_eta",
+        [("eta", eta, 3)],
+        [],
+    )
+    psi = eta[:, 2]
+    t0 = np.sin(psi)
+    t1 = t0*t0
+    t2 = np.cos(psi)
+    t3 = t2*t2
+    t4 = -8.0*t0*t2
+    t5 = -1.0948*t0
+    t6 = 1.0948*t2
+    out = np.zeros((n, 3, 3))
+    out[:, 0, 0] = 25.8*t3 + 33.8*t1
+    out[:, 0, 1] = t4
+    out[:, 0, 2] = t5
+    out[:, 1, 0] = t4
+    out[:, 1, 1] = 25.8*t1 + 33.8*t3
+    out[:, 1, 2] = t6
+    out[:, 2, 0] = t5
+    out[:, 2, 1] = t6
+    out[:, 2, 2] = 2.7599998
+    return out if batched else out[0]
+
+
+def M_eta_dot(eta, eta_dot):
+    """time derivative of M_eta along eta_dot.
+
+    Paper: eq:CoriolisInertial. Time derivative of M_eta along eta_dot.
+
+    Args:
+        eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
+        eta_dot: inertial velocity eta_dot = d eta/dt [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
+
+    Returns:
+        array of shape (3, 3) (batch axis first for a batch); {n} coordinates eta.
+
+    Cost after CSE: 1 add/sub, 11 mul, 0 div, 2 calls.
+    """
+    (eta, eta_dot,), n, batched = _prepare(
+        "M_eta_dot",
+        [("eta", eta, 3), ("eta_dot", eta_dot, 3)],
+        [],
+    )
+    psi = eta[:, 2]
+    psi_dot = eta_dot[:, 2]
+    t0 = np.sin(psi)
+    t1 = np.cos(psi)
+    t2 = 16.0*psi_dot*t0*t1
+    t3 = 8.0*psi_dot
+    t4 = t3*t0*t0 - t3*t1*t1
+    t5 = 1.0948*psi_dot
+    t6 = -t1*t5
+    t7 = -t0*t5
+    out = np.zeros((n, 3, 3))
+    out[:, 0, 0] = t2
+    out[:, 0, 1] = t4
+    out[:, 0, 2] = t6
+    out[:, 1, 0] = t4
+    out[:, 1, 1] = -t2
+    out[:, 1, 2] = t7
+    out[:, 2, 0] = t6
+    out[:, 2, 1] = t7
+    return out if batched else out[0]
+
+
+def C_eta(eta, eta_dot):
+    """Fossen's inertial Coriolis matrix C_eta(eta, eta_dot).
+
+    Paper: eq:matricesequations-inertial. Fossen's inertial Coriolis matrix.
+
+    Args:
+        eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
+        eta_dot: inertial velocity eta_dot = d eta/dt [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
+
+    Returns:
+        array of shape (3, 3) (batch axis first for a batch); {n} coordinates eta.
+
+    Cost after CSE: 15 add/sub, 31 mul, 0 div, 2 calls.
+    """
+    (eta, eta_dot,), n, batched = _prepare(
+        "C_eta",
+        [("eta", eta, 3), ("eta_dot", eta_dot, 3)],
+        [],
+    )
+    psi = eta[:, 2]
+    x_dot = eta_dot[:, 0]
+    y_dot = eta_dot[:, 1]
+    psi_dot = eta_dot[:, 2]
+    t0 = np.cos(psi)
+    t1 = np.sin(psi)
+    u = t0*x_dot + t1*y_dot
+    v = t0*y_dot - t1*x_dot
+    t2 = t1*t1
+    t3 = 33.8*psi_dot
+    t4 = t0*t0
+    t5 = -t2*t3 - t3*t4
+    t6 = t0*t1
+    t7 = 25.8*psi_dot
+    t8 = t2*t7 + t4*t7
+    t9 = t5*t6 + t6*t8
+    t10 = 25.8*u
+    t11 = t1*t10
+    t12 = 1.0948*psi_dot
+    t13 = 33.8*v
+    t14 = -t12 - t13
+    t15 = t0*t10
+    t16 = 1.0948*psi_dot
+    t17 = t12 + t13 - t16*t2 - t16*t4
+    out = np.zeros((n, 3, 3))
+    out[:, 0, 0] = -t9
+    out[:, 0, 1] = t4*t8 - t2*t5
+    out[:, 0, 2] = -t11 + t0*t14
+    out[:, 1, 0] = t4*t5 - t2*t8
+    out[:, 1, 1] = t9
+    out[:, 1, 2] = t15 + t1*t14
+    out[:, 2, 0] = t11 + t0*t17
+    out[:, 2, 1] = -t15 + t1*t17
+    return out if batched else out[0]
+
+
+def D_eta(eta, eta_dot):
+    """inertial damping D_eta = J^-T D(J^-1 eta_dot) J^-1.
+
+    Paper: eq:matricesequations-inertial. Inertial damping J^-T D J^-1.
+
+    Args:
+        eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
+        eta_dot: inertial velocity eta_dot = d eta/dt [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
+
+    Returns:
+        array of shape (3, 3) (batch axis first for a batch); {n} coordinates eta.
+
+    Cost after CSE: 15 add/sub, 28 mul, 0 div, 5 calls.
+    """
+    (eta, eta_dot,), n, batched = _prepare(
+        "D_eta",
+        [("eta", eta, 3), ("eta_dot", eta_dot, 3)],
+        [],
+    )
+    psi = eta[:, 2]
+    x_dot = eta_dot[:, 0]
+    y_dot = eta_dot[:, 1]
+    psi_dot = eta_dot[:, 2]
+    t0 = np.cos(psi)
+    t1 = np.sin(psi)
+    u = t0*x_dot + t1*y_dot
+    v = t0*y_dot - t1*x_dot
+    t2 = t1*t1
+    t3 = np.abs(psi_dot)
+    t4 = np.abs(v)
+    t5 = 0.805*t3 + 36.47287*t4 + 0.88965
+    t6 = t0*t0
+    t7 = 1.32742*np.abs(u) + 5.86643*u*u + 0.72253
+    t8 = t0*t1
+    t9 = t7*t8 - t5*t8
+    t10 = 3.45*t3 + 0.845*t4 + 7.25
+    t11 = -3.95645*t4 - 0.13*t3 - 0.0313
+    out = np.zeros((n, 3, 3))
+    out[:, 0, 0] = t2*t5 + t6*t7
+    out[:, 0, 1] = t9
+    out[:, 0, 2] = -t1*t10
+    out[:, 1, 0] = t9
+    out[:, 1, 1] = t2*t7 + t5*t6
+    out[:, 1, 2] = t0*t10
+    out[:, 2, 0] = -t1*t11
+    out[:, 2, 1] = t0*t11
+    out[:, 2, 2] = 0.08*t4 + 0.75*t3 + 1.9
+    return out if batched else out[0]
+
+
+def g_eta(eta):
+    """inertial restoring vector J^-T g = dP/deta.
+
+    Paper: eq:matricesequations-inertial. Inertial restoring J^-T g = dP/deta.
+
+    Args:
+        eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
+
+    Returns:
+        array of shape (3,) (batch axis first for a batch); {n} coordinates eta; N and N m per rad.
+
+    Cost after CSE: 0 add/sub, 0 mul, 0 div, 0 calls.
+    """
+    (eta,), n, batched = _prepare(
+        "g_eta",
+        [("eta", eta, 3)],
+        [],
+    )
+    out = np.zeros((n, 3))
+    return out if batched else out[0]
+
+
+def S_L_christoffel(eta, eta_dot):
+    """skew matrix from the Christoffel symbols of M_eta.
+
+    Paper: eq:SlLagrangian. Skew matrix from the Christoffel symbols of M_eta.
+
+    Args:
+        eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
+        eta_dot: inertial velocity eta_dot = d eta/dt [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
+
+    Returns:
+        array of shape (3, 3) (batch axis first for a batch); {n} coordinates eta.
+
+    Cost after CSE: 8 add/sub, 18 mul, 0 div, 2 calls.
+    """
+    (eta, eta_dot,), n, batched = _prepare(
+        "S_L_christoffel",
+        [("eta", eta, 3), ("eta_dot", eta_dot, 3)],
+        [],
+    )
+    psi = eta[:, 2]
+    x_dot = eta_dot[:, 0]
+    y_dot = eta_dot[:, 1]
+    psi_dot = eta_dot[:, 2]
+    t0 = np.cos(psi)
+    t1 = 0.5474*psi_dot
+    t2 = t0*t1
+    t3 = np.sin(psi)
+    t4 = 8.0*t0*t3
+    t5 = t4*x_dot
+    t6 = -8.0*t0*t0 + 8.0*t3*t3
+    t7 = t1*t3 + t4*y_dot
+    t8 = -0.5*t6
+    out = np.zeros((n, 3, 3))
+    out[:, 0, 2] = t5 - t2 + 0.5*t6*y_dot
+    out[:, 1, 2] = -t7 + 0.5*t6*x_dot
+    out[:, 2, 0] = t2 - t5 + t8*y_dot
+    out[:, 2, 1] = t7 + t8*x_dot
+    return out if batched else out[0]
+
+
+def S_L_alt(eta, eta_dot):
+    """alternative skew matrix printed after eq:SlLagrangian.
+
+    Paper: eq:SlLagrangian. Alternative skew matrix printed after eq:SlLagrangian.
+
+    Args:
+        eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
+        eta_dot: inertial velocity eta_dot = d eta/dt [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
+
+    Returns:
+        array of shape (3, 3) (batch axis first for a batch); {n} coordinates eta.
+
+    Cost after CSE: 11 add/sub, 21 mul, 0 div, 2 calls.
+    """
+    (eta, eta_dot,), n, batched = _prepare(
+        "S_L_alt",
+        [("eta", eta, 3), ("eta_dot", eta_dot, 3)],
+        [],
+    )
+    psi = eta[:, 2]
+    x_dot = eta_dot[:, 0]
+    y_dot = eta_dot[:, 1]
+    psi_dot = eta_dot[:, 2]
+    t0 = np.cos(psi)
+    t1 = np.sin(psi)
+    u = t0*x_dot + t1*y_dot
+    v = t0*y_dot - t1*x_dot
+    t2 = 29.8*psi_dot
+    t3 = t2*t0*t0 + t2*t1*t1
+    t4 = 0.5474*psi_dot
+    t5 = t0*t4
+    t6 = 25.8*u
+    t7 = t1*t6
+    t8 = 33.8*v + 1.0948*psi_dot
+    t9 = -t8
+    t10 = t0*t6 + t1*t4
+    out = np.zeros((n, 3, 3))
+    out[:, 0, 1] = t3
+    out[:, 0, 2] = t5 - t7 + t0*t9
+    out[:, 1, 0] = -t3
+    out[:, 1, 2] = t10 + t1*t9
+    out[:, 2, 0] = t7 - t5 + t0*t8
+    out[:, 2, 1] = -t10 + t1*t8
+    return out if batched else out[0]
+
+
+def L(eta, p):
+    """interconnection-dissipation block L(eta, p) of the inertial pH model.
+
+    Paper: eq:pH-inertial. Interconnection-dissipation block L(eta, p).
+
+    Args:
+        eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
+        p: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]; shape (3,) or with a batch axis first.
+
+    Returns:
+        array of shape (3, 3) (batch axis first for a batch); {n} coordinates eta.
+
+    Cost after CSE: 34 add/sub, 49 mul, 0 div, 5 calls.
+    """
+    (eta, p,), n, batched = _prepare(
+        "L",
+        [("eta", eta, 3), ("p", p, 3)],
+        [],
+    )
+    psi = eta[:, 2]
+    p_n1 = p[:, 0]
+    p_n2 = p[:, 1]
+    p_n3 = p[:, 2]
+    t0 = np.cos(psi)
+    t1 = p_n1*t0
+    t2 = np.sin(psi)
+    t3 = p_n2*t2
+    u = 0.03875968992248062*t1 + 0.03875968992248062*t3
+    t4 = p_n1*t2
+    v = -0.029970871937276104*t4 - 0.011888446729934502*p_n3 + 0.029970871937276104*p_n2*t0
+    r = 0.011888446729934502*t4 + 0.3670346177126289*p_n3 - 0.011888446729934502*p_n2*t0
+    t5 = t2*t2
+    t6 = np.abs(r)
+    t7 = np.abs(v)
+    t8 = 0.805*t6 + 36.47287*t7 + 0.88965
+    t9 = t0*t0
+    t10 = 1.32742*np.abs(u) + 5.86643*u*u + 0.72253
+    t11 = t0*t2
+    t12 = t10*t11 - t11*t8
+    t13 = 33.8*v + 1.0948*r
+    t14 = -t13
+    t15 = 25.8*u
+    t16 = t15 + 3.45*t6 + 0.845*t7 + 7.25
+    t17 = t1 + t3
+    t18 = -t4 + p_n2*t0
+    t19 = t0*t18 + t17*t2
+    t20 = t18*t2
+    t21 = t0*t17
+    t22 = -t15 - 3.95645*t7 - 0.13*t6 - 0.0313
+    out = np.zeros((n, 3, 3))
+    out[:, 0, 0] = t10*t9 + t5*t8
+    out[:, 0, 1] = t12
+    out[:, 0, 2] = t19 + t0*t14 - t16*t2
+    out[:, 1, 0] = t12
+    out[:, 1, 1] = t10*t5 + t8*t9
+    out[:, 1, 2] = t20 - t21 + t0*t16 + t14*t2
+    out[:, 2, 0] = -t19 + t0*t13 - t2*t22
+    out[:, 2, 1] = t21 - t20 + t0*t22 + t13*t2
+    out[:, 2, 2] = 0.08*t7 + 0.75*t6 + 1.9
+    return out if batched else out[0]
+
+
+def E(eta, p):
+    """E = C_eta - M_eta_dot at eta_dot = M_eta^-1 p (docs/errata.md E1).
+
+    Paper: eq:pH-inertial-alternative. E = C_eta - M_eta_dot at eta_dot = M_eta^-1 p (errata E1).
+
+    Args:
+        eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
+        p: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]; shape (3,) or with a batch axis first.
+
+    Returns:
+        array of shape (3, 3) (batch axis first for a batch); {n} coordinates eta.
+
+    Cost after CSE: 26 add/sub, 49 mul, 0 div, 2 calls.
+    """
+    (eta, p,), n, batched = _prepare(
+        "E",
+        [("eta", eta, 3), ("p", p, 3)],
+        [],
+    )
+    psi = eta[:, 2]
+    p_n1 = p[:, 0]
+    p_n2 = p[:, 1]
+    p_n3 = p[:, 2]
+    t0 = np.cos(psi)
+    t1 = np.sin(psi)
+    u = 0.03875968992248062*p_n1*t0 + 0.03875968992248062*p_n2*t1
+    t2 = p_n1*t1
+    v = -0.029970871937276104*t2 - 0.011888446729934502*p_n3 + 0.029970871937276104*p_n2*t0
+    r = 0.011888446729934502*t2 + 0.3670346177126289*p_n3 - 0.011888446729934502*p_n2*t0
+    t3 = t0*u
+    t4 = t1*u
+    t5 = t0*t1
+    t6 = t1*t1
+    t7 = 33.8*r
+    t8 = t0*t0
+    t9 = -t6*t7 - t7*t8
+    t10 = 25.8*r
+    t11 = t10*t6 + t10*t8
+    t12 = t11*t5 + t5*t9 + 16.0*r*t5
+    t13 = -8.0*r*t8 + 8.0*r*t6
+    t14 = 1.0948*r
+    t15 = t0*t14
+    t16 = 25.8*t4
+    t17 = 1.0948*r
+    t18 = 33.8*v
+    t19 = -t17 - t18
+    t20 = t1*t14
+    t21 = 25.8*t3
+    t22 = t17 + t18 - t14*t6 - t14*t8
+    out = np.zeros((n, 3, 3))
+    out[:, 0, 0] = -t12
+    out[:, 0, 1] = -t13 + t11*t8 - t6*t9
+    out[:, 0, 2] = t15 - t16 + t0*t19
+    out[:, 1, 0] = -t13 + t8*t9 - t11*t6
+    out[:, 1, 1] = t12
+    out[:, 1, 2] = t20 + t21 + t1*t19
+    out[:, 2, 0] = t15 + t16 + t0*t22
+    out[:, 2, 1] = t20 - t21 + t1*t22
+    return out if batched else out[0]
+
+
+def S_H(eta, p):
+    """skew matrix S^H = E + M_eta_dot/2 (docs/errata.md E1).
+
+    Paper: eq:pH-inertial-alternative. S^H = E + M_eta_dot/2, skew (errata E1).
+
+    Args:
+        eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
+        p: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]; shape (3,) or with a batch axis first.
+
+    Returns:
+        array of shape (3, 3) (batch axis first for a batch); {n} coordinates eta.
+
+    Cost after CSE: 26 add/sub, 50 mul, 0 div, 2 calls.
+    """
+    (eta, p,), n, batched = _prepare(
+        "S_H",
+        [("eta", eta, 3), ("p", p, 3)],
+        [],
+    )
+    psi = eta[:, 2]
+    p_n1 = p[:, 0]
+    p_n2 = p[:, 1]
+    p_n3 = p[:, 2]
+    t0 = np.cos(psi)
+    t1 = np.sin(psi)
+    u = 0.03875968992248062*p_n1*t0 + 0.03875968992248062*p_n2*t1
+    t2 = p_n1*t1
+    v = -0.029970871937276104*t2 - 0.011888446729934502*p_n3 + 0.029970871937276104*p_n2*t0
+    r = 0.011888446729934502*t2 + 0.3670346177126289*p_n3 - 0.011888446729934502*p_n2*t0
+    t3 = t0*u
+    t4 = t1*u
+    t5 = t0*t1
+    t6 = t1*t1
+    t7 = 33.8*r
+    t8 = t0*t0
+    t9 = -t6*t7 - t7*t8
+    t10 = 25.8*r
+    t11 = t10*t6 + t10*t8
+    t12 = t11*t5 + t5*t9 + 8.0*r*t5
+    t13 = -4.0*r*t8 + 4.0*r*t6
+    t14 = 0.5474*r
+    t15 = t0*t14
+    t16 = 25.8*t4
+    t17 = 1.0948*r
+    t18 = 33.8*v
+    t19 = -t17 - t18
+    t20 = t1*t14
+    t21 = 25.8*t3
+    t22 = 1.0948*r
+    t23 = t17 + t18 - t22*t6 - t22*t8
+    out = np.zeros((n, 3, 3))
+    out[:, 0, 0] = -t12
+    out[:, 0, 1] = -t13 + t11*t8 - t6*t9
+    out[:, 0, 2] = t15 - t16 + t0*t19
+    out[:, 1, 0] = -t13 + t8*t9 - t11*t6
+    out[:, 1, 1] = t12
+    out[:, 1, 2] = t20 + t21 + t1*t19
+    out[:, 2, 0] = t15 + t16 + t0*t23
+    out[:, 2, 1] = t20 - t21 + t1*t23
+    return out if batched else out[0]
+
+
+def D_H(eta, p):
+    """D^H = D_eta(eta, M_eta^-1 p).
+
+    Paper: eq:pH-inertial-alternative. D^H = D_eta(eta, M_eta^-1 p).
+
+    Args:
+        eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
+        p: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]; shape (3,) or with a batch axis first.
+
+    Returns:
+        array of shape (3, 3) (batch axis first for a batch); {n} coordinates eta.
+
+    Cost after CSE: 18 add/sub, 37 mul, 0 div, 5 calls.
+    """
+    (eta, p,), n, batched = _prepare(
+        "D_H",
+        [("eta", eta, 3), ("p", p, 3)],
+        [],
+    )
+    psi = eta[:, 2]
+    p_n1 = p[:, 0]
+    p_n2 = p[:, 1]
+    p_n3 = p[:, 2]
+    t0 = np.cos(psi)
+    t1 = np.sin(psi)
+    u = 0.03875968992248062*p_n1*t0 + 0.03875968992248062*p_n2*t1
+    t2 = p_n1*t1
+    v = -0.029970871937276104*t2 - 0.011888446729934502*p_n3 + 0.029970871937276104*p_n2*t0
+    r = 0.011888446729934502*t2 + 0.3670346177126289*p_n3 - 0.011888446729934502*p_n2*t0
+    t3 = t1*t1
+    t4 = np.abs(r)
+    t5 = np.abs(v)
+    t6 = 0.805*t4 + 36.47287*t5 + 0.88965
+    t7 = t0*t0
+    t8 = 1.32742*np.abs(u) + 5.86643*u*u + 0.72253
+    t9 = t0*t1
+    t10 = t8*t9 - t6*t9
+    t11 = 3.45*t4 + 0.845*t5 + 7.25
+    t12 = -3.95645*t5 - 0.13*t4 - 0.0313
+    out = np.zeros((n, 3, 3))
+    out[:, 0, 0] = t3*t6 + t7*t8
+    out[:, 0, 1] = t10
+    out[:, 0, 2] = -t1*t11
+    out[:, 1, 0] = t10
+    out[:, 1, 1] = t3*t8 + t6*t7
+    out[:, 1, 2] = t0*t11
+    out[:, 2, 0] = -t1*t12
+    out[:, 2, 1] = t0*t12
+    out[:, 2, 2] = 0.08*t5 + 0.75*t4 + 1.9
+    return out if batched else out[0]
+
+
+def H_body(eta, p_b):
+    """Hamiltonian H = p_b^T M^-1 p_b / 2 + P(eta).
+
+    Paper: eq:pH-body-Hamiltonian. Hamiltonian in (eta, p_b).
+
+    Args:
+        eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
+        p_b: body quasi-momentum p_b = M nu (eq:momentum-body-frame) [kg m/s, kg m/s, kg m^2/s]; shape (3,) or with a batch axis first.
+
+    Returns:
+        float (batch axis first for a batch); J (joule).
+
+    Cost after CSE: 4 add/sub, 10 mul, 0 div, 0 calls.
+    """
+    (eta, p_b,), n, batched = _prepare(
+        "H_body",
+        [("eta", eta, 3), ("p_b", p_b, 3)],
+        [],
+    )
+    p_b1 = p_b[:, 0]
+    p_b2 = p_b[:, 1]
+    p_b3 = p_b[:, 2]
+    out = np.zeros((n))
+    out[:] = 0.01937984496124031*p_b1*p_b1 + 0.5*p_b2*(-0.011888446729934502*p_b3 + 0.029970871937276104*p_b2) + 0.5*p_b3*(-0.011888446729934502*p_b2 + 0.3670346177126289*p_b3)
+    return out if batched else out[0]
+
+
+def H_inertial(eta, p):
+    """Hamiltonian H = p^T M_eta^-1 p / 2 + P(eta).
+
+    Paper: eq:pH-inertial-Hamiltonian. Hamiltonian in (eta, p).
+
+    Args:
+        eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
+        p: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]; shape (3,) or with a batch axis first.
+
+    Returns:
+        float (batch axis first for a batch); J (joule).
+
+    Cost after CSE: 6 add/sub, 14 mul, 0 div, 2 calls.
+    """
+    (eta, p,), n, batched = _prepare(
+        "H_inertial",
+        [("eta", eta, 3), ("p", p, 3)],
+        [],
+    )
+    psi = eta[:, 2]
+    p_n1 = p[:, 0]
+    p_n2 = p[:, 1]
+    p_n3 = p[:, 2]
+    t0 = np.cos(psi)
+    t1 = np.sin(psi)
+    p_b1 = p_n1*t0 + p_n2*t1
+    p_b2 = p_n2*t0 - p_n1*t1
+    out = np.zeros((n))
+    out[:] = 0.01937984496124031*p_b1*p_b1 + 0.5*p_b2*(-0.011888446729934502*p_n3 + 0.029970871937276104*p_b2) + 0.5*p_n3*(-0.011888446729934502*p_b2 + 0.3670346177126289*p_n3)
+    return out if batched else out[0]
+
+
+def f_body(eta, p_b, tau):
+    """vector field [eta_dot; p_b_dot] of the body pH model.
+
+    Paper: eq:pH-body. [eta_dot; p_b_dot] of the body pH model.
+
+    Args:
+        eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
+        p_b: body quasi-momentum p_b = M nu (eq:momentum-body-frame) [kg m/s, kg m/s, kg m^2/s]; shape (3,) or with a batch axis first.
+        tau: body-frame force and moment tau [N, N, N m]; shape (3,) or with a batch axis first.
+
+    Returns:
+        array of shape (6,) (batch axis first for a batch); eta_dot in {n} (m/s, rad/s), p_b_dot in {b} (N, N m).
+
+    Cost after CSE: 24 add/sub, 30 mul, 0 div, 5 calls.
+    """
+    (eta, p_b, tau,), n, batched = _prepare(
+        "f_body",
+        [("eta", eta, 3), ("p_b", p_b, 3), ("tau", tau, 3)],
+        [],
+    )
+    psi = eta[:, 2]
+    p_b1 = p_b[:, 0]
+    p_b2 = p_b[:, 1]
+    p_b3 = p_b[:, 2]
+    tau1 = tau[:, 0]
+    tau2 = tau[:, 1]
+    tau3 = tau[:, 2]
+    t0 = 0.03875968992248062*p_b1
+    t1 = -0.011888446729934502*p_b3 + 0.029970871937276104*p_b2
+    t2 = -0.011888446729934502*p_b2 + 0.3670346177126289*p_b3
+    t3 = np.cos(psi)
+    t4 = np.sin(psi)
+    t5 = 33.8*t1 + 1.0948*t2
+    t6 = np.abs(t2)
+    t7 = np.abs(t1)
+    t8 = 25.8*t0
+    out = np.zeros((n, 6))
+    out[:, 0] = t0*t3 - t1*t4
+    out[:, 1] = t0*t4 + t1*t3
+    out[:, 2] = t2
+    out[:, 3] = tau1 + t2*t5 - t0*(1.32742*np.abs(t0) + 5.86643*t0*t0 + 0.72253)
+    out[:, 4] = tau2 - t1*(0.805*t6 + 36.47287*t7 + 0.88965) - t2*(t8 + 3.45*t6 + 0.845*t7 + 7.25)
+    out[:, 5] = tau3 - t0*t5 - t1*(-t8 - 3.95645*t7 - 0.13*t6 - 0.0313) - t2*(0.08*t7 + 0.75*t6 + 1.9)
+    return out if batched else out[0]
+
+
+def f_inertial(eta, p, tau):
+    """vector field [eta_dot; p_dot] of the inertial pH model.
+
+    Paper: eq:pH-inertial. [eta_dot; p_dot] of the inertial pH model.
+
+    Args:
+        eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
+        p: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]; shape (3,) or with a batch axis first.
+        tau: body-frame force and moment tau [N, N, N m]; shape (3,) or with a batch axis first.
+
+    Returns:
+        array of shape (6,) (batch axis first for a batch); eta_dot and p_dot in {n} coordinates.
+
+    Cost after CSE: 49 add/sub, 68 mul, 0 div, 5 calls.
+    """
+    (eta, p, tau,), n, batched = _prepare(
+        "f_inertial",
+        [("eta", eta, 3), ("p", p, 3), ("tau", tau, 3)],
+        [],
+    )
+    psi = eta[:, 2]
+    p_n1 = p[:, 0]
+    p_n2 = p[:, 1]
+    p_n3 = p[:, 2]
+    tau1 = tau[:, 0]
+    tau2 = tau[:, 1]
+    tau3 = tau[:, 2]
+    t0 = np.cos(psi)
+    t1 = p_n1*t0
+    t2 = np.sin(psi)
+    t3 = p_n2*t2
+    u = 0.03875968992248062*t1 + 0.03875968992248062*t3
+    t4 = p_n1*t2
+    v = -0.029970871937276104*t4 - 0.011888446729934502*p_n3 + 0.029970871937276104*p_n2*t0
+    r = 0.011888446729934502*t4 + 0.3670346177126289*p_n3 - 0.011888446729934502*p_n2*t0
+    x_dot = t0*u - t2*v
+    y_dot = t0*v + t2*u
+    t5 = t2*t2
+    t6 = np.abs(r)
+    t7 = np.abs(v)
+    t8 = 0.805*t6 + 36.47287*t7 + 0.88965
+    t9 = t0*t0
+    t10 = 1.32742*np.abs(u) + 5.86643*u*u + 0.72253
+    t11 = t0*t2
+    t12 = t10*t11 - t11*t8
+    t13 = 33.8*v + 1.0948*r
+    t14 = -t13
+    t15 = 25.8*u
+    t16 = t15 + 3.45*t6 + 0.845*t7 + 7.25
+    t17 = t1 + t3
+    t18 = -t4 + p_n2*t0
+    t19 = t0*t18 + t17*t2
+    t20 = t18*t2
+    t21 = t0*t17
+    t22 = -t15 - 3.95645*t7 - 0.13*t6 - 0.0313
+    out = np.zeros((n, 6))
+    out[:, 0] = x_dot
+    out[:, 1] = y_dot
+    out[:, 2] = r
+    out[:, 3] = t0*tau1 - r*(t19 + t0*t14 - t16*t2) - t12*y_dot - t2*tau2 - x_dot*(t10*t9 + t5*t8)
+    out[:, 4] = t0*tau2 + t2*tau1 - r*(t20 - t21 + t0*t16 + t14*t2) - t12*x_dot - y_dot*(t10*t5 + t8*t9)
+    out[:, 5] = tau3 + t17*v - r*(0.08*t7 + 0.75*t6 + 1.9) - t18*u - x_dot*(-t19 + t0*t13 - t2*t22) - y_dot*(t21 - t20 + t0*t22 + t13*t2)
+    return out if batched else out[0]
+
+
+def tau_body(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda, Pi, Kd):
+    """body-frame tracking law (Proposition 3, corrected: docs/errata.md E2).
+
+    Paper: eq:controlaw1. Body-frame v-dPBC tracking law (Proposition 3, Corollary 1), corrected: body-frame force tau.
+
+    Args:
+        eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
+        nu: body velocity nu in {b} [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
+        eta_d: desired pose, same units and frame as eta (angles need not be wrapped); shape (3,) or with a batch axis first.
+        eta_d_dot: desired velocity d eta_d/dt [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
+        eta_d_ddot: desired acceleration d^2 eta_d/dt^2 [m/s^2, rad/s^2]; shape (3,) or with a batch axis first.
+        Lambda: gain Lambda of phi(eta~) = Lambda eta~ [1/s], n x n row-major; shape (3, 3) or with a batch axis first.
+        Pi: metric Pi (symmetric positive definite), n x n row-major; shape (3, 3) or with a batch axis first.
+        Kd: damping injection Kd (symmetric positive definite) [N s/m, N m s/rad], n x n row-major; shape (3, 3) or with a batch axis first.
+
+    Returns:
+        array of shape (3,) (batch axis first for a batch); body-frame force and moment tau in {b}; N and N m.
+
+    Cost after CSE: 86 add/sub, 93 mul, 0 div, 6 calls.
+    """
+    (eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda, Pi, Kd,), n, batched = _prepare(
+        "tau_body",
+        [("eta", eta, 3), ("nu", nu, 3), ("eta_d", eta_d, 3), ("eta_d_dot", eta_d_dot, 3), ("eta_d_ddot", eta_d_ddot, 3)],
+        [("Lambda", Lambda), ("Pi", Pi), ("Kd", Kd)],
+    )
+    x = eta[:, 0]
+    y = eta[:, 1]
+    psi = eta[:, 2]
+    u = nu[:, 0]
+    v = nu[:, 1]
+    r = nu[:, 2]
+    eta_d1 = eta_d[:, 0]
+    eta_d2 = eta_d[:, 1]
+    eta_d3 = eta_d[:, 2]
+    eta_d_dot1 = eta_d_dot[:, 0]
+    eta_d_dot2 = eta_d_dot[:, 1]
+    eta_d_dot3 = eta_d_dot[:, 2]
+    eta_d_ddot1 = eta_d_ddot[:, 0]
+    eta_d_ddot2 = eta_d_ddot[:, 1]
+    eta_d_ddot3 = eta_d_ddot[:, 2]
+    Lambda_11 = Lambda[:, 0]
+    Lambda_12 = Lambda[:, 1]
+    Lambda_13 = Lambda[:, 2]
+    Lambda_21 = Lambda[:, 3]
+    Lambda_22 = Lambda[:, 4]
+    Lambda_23 = Lambda[:, 5]
+    Lambda_31 = Lambda[:, 6]
+    Lambda_32 = Lambda[:, 7]
+    Lambda_33 = Lambda[:, 8]
+    Pi_11 = Pi[:, 0]
+    Pi_12 = Pi[:, 1]
+    Pi_13 = Pi[:, 2]
+    Pi_21 = Pi[:, 3]
+    Pi_22 = Pi[:, 4]
+    Pi_23 = Pi[:, 5]
+    Pi_31 = Pi[:, 6]
+    Pi_32 = Pi[:, 7]
+    Pi_33 = Pi[:, 8]
+    Kd_11 = Kd[:, 0]
+    Kd_12 = Kd[:, 1]
+    Kd_13 = Kd[:, 2]
+    Kd_21 = Kd[:, 3]
+    Kd_22 = Kd[:, 4]
+    Kd_23 = Kd[:, 5]
+    Kd_31 = Kd[:, 6]
+    Kd_32 = Kd[:, 7]
+    Kd_33 = Kd[:, 8]
+    e1 = x - eta_d1
+    e2 = y - eta_d2
+    e3 = psi - eta_d3 - 6.283185307179586*np.floor(0.15915494309189535*(psi - eta_d3 + 3.141592653589793))
+    v_ref1 = eta_d_dot1 - Lambda_11*e1 - Lambda_12*e2 - Lambda_13*e3
+    v_ref2 = eta_d_dot2 - Lambda_21*e1 - Lambda_22*e2 - Lambda_23*e3
+    v_ref3 = eta_d_dot3 - Lambda_31*e1 - Lambda_32*e2 - Lambda_33*e3
+    t0 = np.cos(psi)
+    t1 = t0*v_ref1
+    t2 = np.sin(psi)
+    t3 = t2*v_ref2
+    nu_r1 = t1 + t3
+    t4 = t2*v_ref1
+    nu_r2 = -t4 + t0*v_ref2
+    eta_dot_m1 = t0*u - t2*v
+    eta_dot_m2 = t0*v + t2*u
+    e_dot1 = eta_dot_m1 - eta_d_dot1
+    e_dot2 = eta_dot_m2 - eta_d_dot2
+    e_dot3 = r - eta_d_dot3
+    t5 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3
+    t6 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3
+    nu_r_dot1 = t0*t5 + t2*t6 - r*t4 + r*t0*v_ref2
+    nu_r_dot2 = t0*t6 - r*t1 - r*t3 - t2*t5
+    nu_r_dot3 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3
+    t7 = u - nu_r1
+    t8 = v - nu_r2
+    t9 = r - v_ref3
+    t10 = 33.8*v + 1.0948*r
+    t11 = np.abs(r)
+    t12 = np.abs(v)
+    t13 = 25.8*u
+    out = np.zeros((n, 3))
+    out[:, 0] = 25.8*nu_r_dot1 + e1*(-Pi_11*t0 - Pi_21*t2) + e2*(-Pi_12*t0 - Pi_22*t2) + e3*(-Pi_13*t0 - Pi_23*t2) + nu_r1*(1.32742*np.abs(u) + 5.86643*u*u + 0.72253) - Kd_11*t7 - Kd_12*t8 - Kd_13*t9 - t10*v_ref3
+    out[:, 1] = 33.8*nu_r_dot2 + 1.0948*nu_r_dot3 + e1*(Pi_11*t2 - Pi_21*t0) + e2*(Pi_12*t2 - Pi_22*t0) + e3*(Pi_13*t2 - Pi_23*t0) + nu_r2*(0.805*t11 + 36.47287*t12 + 0.88965) + v_ref3*(t13 + 3.45*t11 + 0.845*t12 + 7.25) - Kd_21*t7 - Kd_22*t8 - Kd_23*t9
+    out[:, 2] = 1.0948*nu_r_dot2 + 2.7599998*nu_r_dot3 + nu_r1*t10 + nu_r2*(-t13 - 3.95645*t12 - 0.13*t11 - 0.0313) + v_ref3*(0.08*t12 + 0.75*t11 + 1.9) - Kd_31*t7 - Kd_32*t8 - Kd_33*t9 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3
+    return out if batched else out[0]
+
+
+def tau_inertial(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda, Pi, Kd):
+    """inertial-frame tracking law (Proposition 4, corrected: docs/errata.md E3), returned as tau = J^T tau_eta.
+
+    Paper: eq:controlaw1-inertial. Inertial-frame v-dPBC tracking law (Proposition 4, Corollary 2), corrected: body-frame force tau = J^T tau_eta.
+
+    Args:
+        eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
+        nu: body velocity nu in {b} [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
+        eta_d: desired pose, same units and frame as eta (angles need not be wrapped); shape (3,) or with a batch axis first.
+        eta_d_dot: desired velocity d eta_d/dt [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
+        eta_d_ddot: desired acceleration d^2 eta_d/dt^2 [m/s^2, rad/s^2]; shape (3,) or with a batch axis first.
+        Lambda: gain Lambda of phi(eta~) = Lambda eta~ [1/s], n x n row-major; shape (3, 3) or with a batch axis first.
+        Pi: metric Pi (symmetric positive definite), n x n row-major; shape (3, 3) or with a batch axis first.
+        Kd: damping injection Kd (symmetric positive definite) [N s/m, N m s/rad], n x n row-major; shape (3, 3) or with a batch axis first.
+
+    Returns:
+        array of shape (3,) (batch axis first for a batch); body-frame force and moment tau in {b}; N and N m.
+
+    Cost after CSE: 121 add/sub, 140 mul, 0 div, 6 calls.
+    """
+    (eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda, Pi, Kd,), n, batched = _prepare(
+        "tau_inertial",
+        [("eta", eta, 3), ("nu", nu, 3), ("eta_d", eta_d, 3), ("eta_d_dot", eta_d_dot, 3), ("eta_d_ddot", eta_d_ddot, 3)],
+        [("Lambda", Lambda), ("Pi", Pi), ("Kd", Kd)],
+    )
+    x = eta[:, 0]
+    y = eta[:, 1]
+    psi = eta[:, 2]
+    u = nu[:, 0]
+    v = nu[:, 1]
+    r = nu[:, 2]
+    eta_d1 = eta_d[:, 0]
+    eta_d2 = eta_d[:, 1]
+    eta_d3 = eta_d[:, 2]
+    eta_d_dot1 = eta_d_dot[:, 0]
+    eta_d_dot2 = eta_d_dot[:, 1]
+    eta_d_dot3 = eta_d_dot[:, 2]
+    eta_d_ddot1 = eta_d_ddot[:, 0]
+    eta_d_ddot2 = eta_d_ddot[:, 1]
+    eta_d_ddot3 = eta_d_ddot[:, 2]
+    Lambda_11 = Lambda[:, 0]
+    Lambda_12 = Lambda[:, 1]
+    Lambda_13 = Lambda[:, 2]
+    Lambda_21 = Lambda[:, 3]
+    Lambda_22 = Lambda[:, 4]
+    Lambda_23 = Lambda[:, 5]
+    Lambda_31 = Lambda[:, 6]
+    Lambda_32 = Lambda[:, 7]
+    Lambda_33 = Lambda[:, 8]
+    Pi_11 = Pi[:, 0]
+    Pi_12 = Pi[:, 1]
+    Pi_13 = Pi[:, 2]
+    Pi_21 = Pi[:, 3]
+    Pi_22 = Pi[:, 4]
+    Pi_23 = Pi[:, 5]
+    Pi_31 = Pi[:, 6]
+    Pi_32 = Pi[:, 7]
+    Pi_33 = Pi[:, 8]
+    Kd_11 = Kd[:, 0]
+    Kd_12 = Kd[:, 1]
+    Kd_13 = Kd[:, 2]
+    Kd_21 = Kd[:, 3]
+    Kd_22 = Kd[:, 4]
+    Kd_23 = Kd[:, 5]
+    Kd_31 = Kd[:, 6]
+    Kd_32 = Kd[:, 7]
+    Kd_33 = Kd[:, 8]
+    e1 = x - eta_d1
+    e2 = y - eta_d2
+    e3 = psi - eta_d3 - 6.283185307179586*np.floor(0.15915494309189535*(psi - eta_d3 + 3.141592653589793))
+    v_ref1 = eta_d_dot1 - Lambda_11*e1 - Lambda_12*e2 - Lambda_13*e3
+    v_ref2 = eta_d_dot2 - Lambda_21*e1 - Lambda_22*e2 - Lambda_23*e3
+    v_ref3 = eta_d_dot3 - Lambda_31*e1 - Lambda_32*e2 - Lambda_33*e3
+    t0 = np.cos(psi)
+    t1 = t0*u
+    t2 = np.sin(psi)
+    x_dot = t1 - t2*v
+    t3 = t2*u
+    y_dot = t3 + t0*v
+    t4 = -x_dot
+    e_dot1 = -eta_d_dot1 - t4
+    t5 = -y_dot
+    e_dot2 = -eta_d_dot2 - t5
+    e_dot3 = r - eta_d_dot3
+    t6 = 1.0948*r
+    t7 = t2*t6
+    t8 = -t4 - v_ref1
+    t9 = -t5 - v_ref2
+    t10 = r - v_ref3
+    t11 = t0*t2
+    t12 = 16.0*r*t11
+    t13 = t2*t2
+    t14 = 8.0*r
+    t15 = t0*t0
+    t16 = t13*t14 - t14*t15
+    t17 = Lambda_31*e_dot1
+    t18 = Lambda_32*e_dot2
+    t19 = Lambda_33*e_dot3
+    t20 = eta_d_ddot3 - t17 - t18 - t19
+    t21 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3
+    t22 = 8.0*t11
+    t23 = 25.8*t13
+    t24 = 33.8*t15
+    t25 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3
+    t26 = 25.8*t1
+    t27 = 1.0948*r
+    t28 = 33.8*v
+    t29 = -t27 - t28
+    t30 = np.abs(r)
+    t31 = np.abs(v)
+    t32 = 3.45*t30 + 0.845*t31 + 7.25
+    t33 = 0.805*t30 + 36.47287*t31 + 0.88965
+    t34 = 1.32742*np.abs(u) + 5.86643*u*u + 0.72253
+    t35 = 33.8*t13
+    t36 = -r*t24 - r*t35
+    t37 = 25.8*t15
+    t38 = r*t23 + r*t37
+    t39 = t12 + t11*t36 + t11*t38
+    t40 = t16 + t11*t33 - t0*t2*t34
+    t41 = t16*v_ref1 + t25*(t23 + t24) + v_ref1*(-t40 + t15*t36 - t13*t38) + v_ref2*(t39 + t13*t34 + t15*t33) + v_ref3*(t26 + t7 + t0*t32 + t2*t29) - Kd_21*t8 - Kd_22*t9 - Kd_23*t10 - Pi_21*e1 - Pi_22*e2 - Pi_23*e3 - t12*v_ref2 - t21*t22 - t7*v_ref3 + 1.0948*t0*t20
+    t42 = t0*t6
+    t43 = 25.8*t3
+    t44 = t16*v_ref2 + t21*(t35 + t37) + v_ref1*(-t39 + t13*t33 + t15*t34) + v_ref2*(-t40 + t15*t38 - t13*t36) + v_ref3*(t42 - t43 + t0*t29 - t2*t32) - Kd_11*t8 - Kd_12*t9 - Kd_13*t10 - Pi_11*e1 - Pi_12*e2 - Pi_13*e3 - t22*t25 - t42*v_ref3 - 1.0948*t2*t20 + 16.0*r*t0*t2*v_ref1
+    t45 = -3.95645*t31 - 0.13*t30 - 0.0313
+    t46 = t27 + t28 - t13*t6 - t15*t6
+    out = np.zeros((n, 3))
+    out[:, 0] = t0*t44 + t2*t41
+    out[:, 1] = t0*t41 - t2*t44
+    out[:, 2] = -2.7599998*t17 - 2.7599998*t18 - 2.7599998*t19 + 2.7599998*eta_d_ddot3 + v_ref1*(t42 + t43 + t0*t46 - t2*t45) + v_ref2*(t7 - t26 + t0*t45 + t2*t46) + v_ref3*(0.08*t31 + 0.75*t30 + 1.9) - Kd_31*t8 - Kd_32*t9 - Kd_33*t10 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - t42*v_ref1 - t7*v_ref2 - 1.0948*t2*t21 + 1.0948*t0*t25
+    return out if batched else out[0]

@@ -1,0 +1,62 @@
+"""A craft whose published damping is not dissipative (CyberShip II): the certificates rest on Kd, and on a sound bound."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from derivations import certificates, derive, load_vessel
+from derivations.identities import CATALOG, Samples
+
+from .conftest import ROOT
+
+DPBC = ["eq:dPBCinequality/body", "eq:differentialpassivityinequality/body"]
+
+
+def _fast_metric_cybership2(tmp_path: Path) -> Path:
+    """CyberShip II with Lambda = Pi = 5 I: beta_eta = 5 1/s, so the momentum part (sym D + Kd vs M) sets the rate."""
+    text = (ROOT / "vessels" / "cybership2.yaml").read_text()
+    text = text.replace("Lambda: [0.5, 0.5, 0.5]", "Lambda: [5, 5, 5]").replace("Pi: [0.5, 0.5, 0.5]", "Pi: [5, 5, 5]")
+    f = tmp_path / "cybership2.yaml"
+    f.write_text(text)
+    return f
+
+
+def _run(path: Path, ids: list[str]) -> dict[str, float]:
+    m = derive(load_vessel(path))
+    s = Samples(m)
+    out = {}
+    for ident in CATALOG:
+        if ident.id in ids:
+            out[ident.id] = ident.check(m, s)[0]
+    return out
+
+
+def test_the_published_model_is_not_dissipative_and_kd_outweighs_it() -> None:
+    m = derive(load_vessel(ROOT / "vessels" / "cybership2.yaml"))
+    assert not m.vessel.dissipative
+    D0 = np.array(m.D.subs({x: 0 for x in m.kin.nu}).tolist(), dtype=float)
+    assert np.linalg.eigvalsh((D0 + D0.T) / 2)[0] == pytest.approx(-2.2497, abs=1e-3)
+    r = certificates.rates(m)
+    assert "not dissipative" in r.damping_bound
+    assert r.body == pytest.approx(0.5) and r.inertial == pytest.approx(0.5)
+
+
+def test_momentum_limited_rate_holds_with_the_sampled_bound(tmp_path: Path) -> None:
+    f = _fast_metric_cybership2(tmp_path)
+    m = derive(load_vessel(f))
+    r = certificates.rates(m)
+    assert r.beta_eta == pytest.approx(5.0)
+    assert 0.3 < r.body < 1.0, r  # the momentum part sets it
+    errors = _run(f, DPBC)
+    assert all(e <= 1e-9 for e in errors.values()), errors
+
+
+def test_without_the_margin_the_bound_is_not_sound_and_lemma_1_fails(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """Taking sym D(0) itself as the lower bound (no deficit c) claims a rate the sampled inequality refutes."""
+    monkeypatch.setattr(certificates, "DAMPING_MARGIN", 0.0)
+    f = _fast_metric_cybership2(tmp_path)
+    errors = _run(f, ["eq:dPBCinequality/body"])
+    assert errors["eq:dPBCinequality/body"] > 1e-6, errors
