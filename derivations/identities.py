@@ -183,7 +183,11 @@ def _c_workless(m: Model, s: Samples) -> tuple[float, str]:
     return _symbolic_zero(m.kin.nu.T * m.C * m.kin.nu)
 
 
-@identity("eq:FossenmodelLagrange/D", "sym(D(nu)) > 0 at nu = 0 and sampled nu (sym(D) + Kd > 0 for a file with dissipative: false)", f"eigenvalues, {SAMPLES + 1} points")
+@identity(
+    "eq:FossenmodelLagrange/D",
+    "sym(D(nu)) > 0 at nu = 0 and sampled nu (sym(D) + Kd > 0 for a file with dissipative: false)",
+    f"eigenvalues, {SAMPLES + 1} points",
+)
 def _d_pd(m: Model, s: Samples) -> tuple[float, str]:
     nus = np.vstack([np.zeros((1, m.dof)), s.nu])
     D = s.eval("damping", nus)
