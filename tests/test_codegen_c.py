@@ -66,11 +66,11 @@ def test_c_matches_reference(libraries, vessel, fn, precision):
 @pytest.mark.parametrize("precision", PRECISIONS)
 def test_c_error_codes(libraries, vessel, precision):
     lib = libraries[vessel, precision]
-    ERR_NULL, ERR_NONFINITE, ERR_SINGULAR = -1, -2, -3
+    ERR_NULL, ERR_NONFINITE, ERR_SINGULAR, ERR_RANGE = -1, -2, -3, -4
     header = (GENERATED / vessel / "c" / f"{_stem(vessel, precision)}.h").read_text()
     up = vessel.upper()
     if precision == "double":
-        for name, value in (("OK", 0), ("ERR_NULL", ERR_NULL), ("ERR_NONFINITE", ERR_NONFINITE), ("ERR_SINGULAR", ERR_SINGULAR)):
+        for name, value in (("OK", 0), ("ERR_NULL", ERR_NULL), ("ERR_NONFINITE", ERR_NONFINITE), ("ERR_SINGULAR", ERR_SINGULAR), ("ERR_RANGE", ERR_RANGE)):
             assert re.search(rf"#define {up}_{name} \(?{value}\)?\n", header), name
     for spec in specs(vessel):
         points, _ = all_cases(vessel, spec.name)[0][1:]
@@ -209,7 +209,7 @@ def test_c_clang_clean_and_test_program_passes(vessel, tmp_path):
 def test_c_cppcheck_clean():
     cppcheck = require_tool("cppcheck")
     sources = [str(GENERATED / v / "c" / f) for v in VESSELS for f in (f"{v}.c", f"{v}_f32.c", f"test_{v}.c")]
-    run([cppcheck, "--enable=warning,style,performance,portability", "--std=c99", "--error-exitcode=1", "-q", "-j", "2", *sources])
+    run([cppcheck, "--enable=warning,style,performance,portability", "--inconclusive", "--std=c99", "--error-exitcode=1", "-q", "-j", "2", *sources])
 
 
 @pytest.mark.parametrize("vessel", VESSELS)

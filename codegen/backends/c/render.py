@@ -4,6 +4,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import sympy as sp
+
 from ...context import Context
 from ...program import Program
 from ...spec import FunctionSpec
@@ -86,20 +88,33 @@ def c_function(ctx: Context, prog: Program, cfg: CConfig) -> CFunction:
         seen.add(ident)
         names[sym] = ident
     printer = C99Printer(names, cfg)
-    loads = []
+    # Each input element is loaded just before the first statement that reads it, not all up front: a
+    # 6-DOF law reads 3 n^2 gains, and loading them early only makes the compiler spill them to the
+    # stack and read them back (x86-64 has 16 vector registers). Every load still precedes the first
+    # store, so an output may alias an input.
+    load_of: dict[sp.Symbol, str] = {}
     for inp in spec.inputs:
         src = f"gains->{inp.name}" if inp.is_gain else inp.name
         for k, sym in enumerate(inp.symbols):
             if sym in prog.used_inputs:
-                loads.append(f"const {cfg.scalar} {names[sym]} = {src}[{k}];")
-    body = []
+                load_of[sym] = f"const {cfg.scalar} {names[sym]} = {src}[{k}];"
+    order = {sym: k for k, sym in enumerate(load_of)}
+    body: list[str] = []
+
+    def load(expr: sp.Expr) -> None:
+        for sym in sorted((s for s in expr.free_symbols if s in load_of), key=order.__getitem__):
+            body.append(load_of.pop(sym))
+
     for sym, expr in prog.body:
+        load(expr)
         body.append(f"const {cfg.scalar} {names[sym]} = {printer.doprint(expr)};")
         if prog.cth is not None and sym == prog.cth:
             body.append(f"if (!({cfg.fabs}({names[sym]}) >= {ctx.c_upper}{cfg.file_suffix.upper()}_SINGULAR_COS_THRESHOLD)) {{")
             body.append(f"    {prefix}_zero_({out_name}, {spec.size}u);")
             body.append(f"    return {ctx.c_upper}_ERR_SINGULAR;")
             body.append("}")
+    for e in prog.outputs:
+        load(e)
     stores = [f"{out_name}[{k}] = {printer.doprint(e)};" for k, e in enumerate(prog.outputs)]
     return CFunction(
         spec=spec,
@@ -109,7 +124,7 @@ def c_function(ctx: Context, prog: Program, cfg: CConfig) -> CFunction:
         null_checked=tuple(nulls),
         out=out_name,
         out_size=spec.size,
-        loads=tuple(loads),
+        loads=(),
         body=tuple(body),
         stores=tuple(stores),
         chart=prog.cth is not None,
@@ -159,11 +174,27 @@ def files(ctx: Context) -> dict[str, str]:
                 "outputs": [", ".join(case.output) for case in vec],
                 "in_total": sum(i.size for i in spec.inputs),
                 "theta_offset": _theta_offset(spec) if prog.cth is not None else -1,
+                "range": _range_input(spec),
             }
         )
     out[f"c/test_{ctx.name}_vectors.h"] = render("c", "vectors.h.j2", ctx=ctx, cases=cases, upper=ctx.c_upper)
     out[f"c/test_{ctx.name}.c"] = render("c", "test.c.j2", ctx=ctx, cases=cases, upper=ctx.c_upper, tol=ctx.tolerances)
     return out
+
+
+#: The input that the test program makes huge (1e308, 3e38f) to require ERR_RANGE: the desired acceleration
+#: enters the controllers' force through M, the momentum the vector fields' damping and Coriolis terms quadratically.
+RANGE_INPUT = {"tau_body": "eta_d_ddot", "tau_inertial": "eta_d_ddot", "f_body": "p_b", "f_inertial": "p"}
+
+
+def _range_input(spec: FunctionSpec) -> tuple[int, int]:
+    """Offset and size, in the concatenated inputs, of the input set huge in the ERR_RANGE case; (-1, 0) if none."""
+    offset = 0
+    for inp in spec.inputs:
+        if inp.name == RANGE_INPUT.get(spec.name):
+            return offset, inp.size
+        offset += inp.size
+    return -1, 0
 
 
 def _theta_offset(spec: FunctionSpec) -> int:

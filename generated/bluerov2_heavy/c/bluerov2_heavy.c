@@ -44,16 +44,16 @@ int bluerov2_heavy_J(const double eta[6], double out[36])
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
     {
-        const double phi = eta[3];
         const double theta = eta[4];
-        const double psi = eta[5];
         const double cth = cos(theta);
         if (!(fabs(cth) >= BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_zero_(out, 36u);
             return BLUEROV2_HEAVY_ERR_SINGULAR;
         }
+        const double psi = eta[5];
         const double t0 = cos(psi);
         const double t1 = sin(psi);
+        const double phi = eta[3];
         const double t2 = cos(phi);
         const double t3 = sin(theta);
         const double t4 = sin(phi);
@@ -100,6 +100,10 @@ int bluerov2_heavy_J(const double eta[6], double out[36])
         out[34] = t9;
         out[35] = t10;
     }
+    if (!bluerov2_heavy_finite_(out, 36u)) {
+        bluerov2_heavy_zero_(out, 36u);
+        return BLUEROV2_HEAVY_ERR_RANGE;
+    }
     return BLUEROV2_HEAVY_OK;
 }
 
@@ -117,18 +121,18 @@ int bluerov2_heavy_J_inv(const double eta[6], double out[36])
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
     {
-        const double phi = eta[3];
         const double theta = eta[4];
-        const double psi = eta[5];
         const double cth = cos(theta);
         if (!(fabs(cth) >= BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_zero_(out, 36u);
             return BLUEROV2_HEAVY_ERR_SINGULAR;
         }
+        const double psi = eta[5];
         const double t0 = cos(psi);
         const double t1 = sin(psi);
         const double t2 = sin(theta);
         const double t3 = -t2;
+        const double phi = eta[3];
         const double t4 = cos(phi);
         const double t5 = sin(phi);
         const double t6 = t0*t5;
@@ -172,6 +176,10 @@ int bluerov2_heavy_J_inv(const double eta[6], double out[36])
         out[33] = 0.0;
         out[34] = -t5;
         out[35] = t10;
+    }
+    if (!bluerov2_heavy_finite_(out, 36u)) {
+        bluerov2_heavy_zero_(out, 36u);
+        return BLUEROV2_HEAVY_ERR_RANGE;
     }
     return BLUEROV2_HEAVY_OK;
 }
@@ -236,20 +244,20 @@ int bluerov2_heavy_coriolis(const double nu[6], double out[36])
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
     {
-        const double u = nu[0];
-        const double v = nu[1];
         const double w = nu[2];
-        const double p = nu[3];
-        const double q = nu[4];
-        const double r = nu[5];
         const double t0 = 32.18*w;
+        const double v = nu[1];
         const double t1 = 20.62*v;
         const double t2 = -t1;
         const double t3 = -t0;
+        const double u = nu[0];
         const double t4 = 19.86*u;
         const double t5 = -t4;
+        const double r = nu[5];
         const double t6 = 0.592*r;
+        const double q = nu[4];
         const double t7 = 0.365*q;
+        const double p = nu[3];
         const double t8 = 0.449*p;
         out[0] = 0.0;
         out[1] = 0.0;
@@ -287,6 +295,10 @@ int bluerov2_heavy_coriolis(const double nu[6], double out[36])
         out[33] = t7;
         out[34] = -t8;
         out[35] = 0.0;
+    }
+    if (!bluerov2_heavy_finite_(out, 36u)) {
+        bluerov2_heavy_zero_(out, 36u);
+        return BLUEROV2_HEAVY_ERR_RANGE;
     }
     return BLUEROV2_HEAVY_OK;
 }
@@ -348,6 +360,10 @@ int bluerov2_heavy_damping(const double nu[6], double out[36])
         out[34] = 0.0;
         out[35] = 1.5*fabs(r);
     }
+    if (!bluerov2_heavy_finite_(out, 36u)) {
+        bluerov2_heavy_zero_(out, 36u);
+        return BLUEROV2_HEAVY_ERR_RANGE;
+    }
     return BLUEROV2_HEAVY_OK;
 }
 
@@ -365,9 +381,9 @@ int bluerov2_heavy_restoring(const double eta[6], double out[6])
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
     {
-        const double phi = eta[3];
         const double theta = eta[4];
         const double t0 = sin(theta);
+        const double phi = eta[3];
         const double t1 = sin(phi);
         const double t2 = cos(theta);
         const double t3 = 0.982*t2;
@@ -377,6 +393,10 @@ int bluerov2_heavy_restoring(const double eta[6], double out[6])
         out[3] = 1.31588*t1*t2;
         out[4] = 1.31588*t0;
         out[5] = 0.0;
+    }
+    if (!bluerov2_heavy_finite_(out, 6u)) {
+        bluerov2_heavy_zero_(out, 6u);
+        return BLUEROV2_HEAVY_ERR_RANGE;
     }
     return BLUEROV2_HEAVY_OK;
 }
@@ -400,6 +420,10 @@ int bluerov2_heavy_potential(const double eta[6], double out[1])
         const double theta = eta[4];
         out[0] = -0.982*z - 1.31588*cos(phi)*cos(theta);
     }
+    if (!bluerov2_heavy_finite_(out, 1u)) {
+        bluerov2_heavy_zero_(out, 1u);
+        return BLUEROV2_HEAVY_ERR_RANGE;
+    }
     return BLUEROV2_HEAVY_OK;
 }
 
@@ -417,17 +441,17 @@ int bluerov2_heavy_M_eta(const double eta[6], double out[36])
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
     {
-        const double phi = eta[3];
         const double theta = eta[4];
-        const double psi = eta[5];
         const double cth = cos(theta);
         if (!(fabs(cth) >= BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_zero_(out, 36u);
             return BLUEROV2_HEAVY_ERR_SINGULAR;
         }
+        const double psi = eta[5];
         const double t0 = cos(psi);
         const double t1 = cth*cth;
         const double t2 = 19.86*t1;
+        const double phi = eta[3];
         const double t3 = sin(phi);
         const double t4 = sin(psi);
         const double t5 = t3*t4;
@@ -499,6 +523,10 @@ int bluerov2_heavy_M_eta(const double eta[6], double out[36])
         out[34] = t36;
         out[35] = 0.365*t32 + 0.592*t34 + 0.449*t30;
     }
+    if (!bluerov2_heavy_finite_(out, 36u)) {
+        bluerov2_heavy_zero_(out, 36u);
+        return BLUEROV2_HEAVY_ERR_RANGE;
+    }
     return BLUEROV2_HEAVY_OK;
 }
 
@@ -516,24 +544,23 @@ int bluerov2_heavy_M_eta_dot(const double eta[6], const double eta_dot[6], doubl
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
     {
-        const double phi = eta[3];
         const double theta = eta[4];
-        const double psi = eta[5];
-        const double phi_dot = eta_dot[3];
-        const double theta_dot = eta_dot[4];
-        const double psi_dot = eta_dot[5];
         const double cth = cos(theta);
         if (!(fabs(cth) >= BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_zero_(out, 36u);
             return BLUEROV2_HEAVY_ERR_SINGULAR;
         }
+        const double psi = eta[5];
         const double t0 = sin(psi);
+        const double psi_dot = eta_dot[5];
         const double t1 = cth*psi_dot;
         const double t2 = cos(psi);
         const double t3 = sin(theta);
+        const double theta_dot = eta_dot[4];
         const double t4 = t3*theta_dot;
         const double t5 = -t0*t1 - t2*t4;
         const double t6 = cth*t2;
+        const double phi = eta[3];
         const double t7 = sin(phi);
         const double t8 = t0*t7;
         const double t9 = cos(phi);
@@ -546,6 +573,7 @@ int bluerov2_heavy_M_eta_dot(const double eta[6], const double eta_dot[6], doubl
         const double t16 = t15 - t0*t9;
         const double t17 = t0*t9;
         const double t18 = t14 - t17*t3;
+        const double phi_dot = eta_dot[3];
         const double t19 = psi_dot*t18 + t10*t13 - phi_dot*t16;
         const double t20 = -20.62*t17 + 20.62*t15;
         const double t21 = t11 + t8;
@@ -612,6 +640,10 @@ int bluerov2_heavy_M_eta_dot(const double eta[6], const double eta_dot[6], doubl
         out[34] = t47;
         out[35] = 0.73*t44 + 1.184*t45 + 0.898*t43;
     }
+    if (!bluerov2_heavy_finite_(out, 36u)) {
+        bluerov2_heavy_zero_(out, 36u);
+        return BLUEROV2_HEAVY_ERR_RANGE;
+    }
     return BLUEROV2_HEAVY_OK;
 }
 
@@ -629,26 +661,23 @@ int bluerov2_heavy_C_eta(const double eta[6], const double eta_dot[6], double ou
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
     {
-        const double phi = eta[3];
         const double theta = eta[4];
-        const double psi = eta[5];
-        const double x_dot = eta_dot[0];
-        const double y_dot = eta_dot[1];
-        const double z_dot = eta_dot[2];
-        const double phi_dot = eta_dot[3];
-        const double theta_dot = eta_dot[4];
-        const double psi_dot = eta_dot[5];
         const double cth = cos(theta);
         if (!(fabs(cth) >= BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_zero_(out, 36u);
             return BLUEROV2_HEAVY_ERR_SINGULAR;
         }
         const double t0 = sin(theta);
+        const double psi = eta[5];
         const double t1 = cos(psi);
         const double t2 = cth*t1;
         const double t3 = sin(psi);
         const double t4 = cth*t3;
+        const double x_dot = eta_dot[0];
+        const double y_dot = eta_dot[1];
+        const double z_dot = eta_dot[2];
         const double u = t2*x_dot + t4*y_dot - t0*z_dot;
+        const double phi = eta[3];
         const double t5 = sin(phi);
         const double t6 = cth*z_dot;
         const double t7 = cos(phi);
@@ -666,7 +695,10 @@ int bluerov2_heavy_C_eta(const double eta[6], const double eta_dot[6], double ou
         const double t18 = t13 - t0*t3*t7;
         const double t19 = -t18;
         const double w = t17*x_dot + t19*y_dot + t6*t7;
+        const double phi_dot = eta_dot[3];
+        const double psi_dot = eta_dot[5];
         const double p = phi_dot - psi_dot*t0;
+        const double theta_dot = eta_dot[4];
         const double t20 = t7*theta_dot;
         const double t21 = cth*psi_dot;
         const double q = t20 + t21*t5;
@@ -796,6 +828,10 @@ int bluerov2_heavy_C_eta(const double eta[6], const double eta_dot[6], double ou
         out[34] = t108*t7 - t109*t5;
         out[35] = t108*t48 + t109*t45 - t0*t107;
     }
+    if (!bluerov2_heavy_finite_(out, 36u)) {
+        bluerov2_heavy_zero_(out, 36u);
+        return BLUEROV2_HEAVY_ERR_RANGE;
+    }
     return BLUEROV2_HEAVY_OK;
 }
 
@@ -813,26 +849,23 @@ int bluerov2_heavy_D_eta(const double eta[6], const double eta_dot[6], double ou
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
     {
-        const double phi = eta[3];
         const double theta = eta[4];
-        const double psi = eta[5];
-        const double x_dot = eta_dot[0];
-        const double y_dot = eta_dot[1];
-        const double z_dot = eta_dot[2];
-        const double phi_dot = eta_dot[3];
-        const double theta_dot = eta_dot[4];
-        const double psi_dot = eta_dot[5];
         const double cth = cos(theta);
         if (!(fabs(cth) >= BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_zero_(out, 36u);
             return BLUEROV2_HEAVY_ERR_SINGULAR;
         }
         const double t0 = sin(theta);
+        const double psi = eta[5];
         const double t1 = cos(psi);
         const double t2 = cth*t1;
         const double t3 = sin(psi);
         const double t4 = cth*t3;
+        const double x_dot = eta_dot[0];
+        const double y_dot = eta_dot[1];
+        const double z_dot = eta_dot[2];
         const double u = t2*x_dot + t4*y_dot - t0*z_dot;
+        const double phi = eta[3];
         const double t5 = sin(phi);
         const double t6 = cth*z_dot;
         const double t7 = cos(phi);
@@ -845,8 +878,11 @@ int bluerov2_heavy_D_eta(const double eta[6], const double eta_dot[6], double ou
         const double t13 = t9 + t0*t8;
         const double t14 = -t11 + t0*t3*t7;
         const double w = t13*x_dot + t14*y_dot + t6*t7;
+        const double phi_dot = eta_dot[3];
+        const double psi_dot = eta_dot[5];
         const double p = phi_dot - psi_dot*t0;
         const double t15 = cth*psi_dot;
+        const double theta_dot = eta_dot[4];
         const double q = t15*t5 + t7*theta_dot;
         const double r = t15*t7 - t5*theta_dot;
         const double t16 = 141.0*fabs(u) + 13.7;
@@ -910,6 +946,10 @@ int bluerov2_heavy_D_eta(const double eta[6], const double eta_dot[6], double ou
         out[34] = t39;
         out[35] = t29*t34 + t31*t37 + t33*t36;
     }
+    if (!bluerov2_heavy_finite_(out, 36u)) {
+        bluerov2_heavy_zero_(out, 36u);
+        return BLUEROV2_HEAVY_ERR_RANGE;
+    }
     return BLUEROV2_HEAVY_OK;
 }
 
@@ -927,16 +967,16 @@ int bluerov2_heavy_g_eta(const double eta[6], double out[6])
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
     {
-        const double phi = eta[3];
         const double theta = eta[4];
-        const double psi = eta[5];
         const double cth = cos(theta);
         if (!(fabs(cth) >= BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_zero_(out, 6u);
             return BLUEROV2_HEAVY_ERR_SINGULAR;
         }
         const double t0 = sin(theta);
+        const double psi = eta[5];
         const double t1 = cos(psi);
+        const double phi = eta[3];
         const double t2 = sin(phi);
         const double t3 = sin(psi);
         const double t4 = t2*t3;
@@ -953,6 +993,10 @@ int bluerov2_heavy_g_eta(const double eta[6], double out[6])
         out[3] = 1.31588*t9;
         out[4] = 1.31588*t0*t5;
         out[5] = 0.0;
+    }
+    if (!bluerov2_heavy_finite_(out, 6u)) {
+        bluerov2_heavy_zero_(out, 6u);
+        return BLUEROV2_HEAVY_ERR_RANGE;
     }
     return BLUEROV2_HEAVY_OK;
 }
@@ -971,21 +1015,15 @@ int bluerov2_heavy_S_L_christoffel(const double eta[6], const double eta_dot[6],
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
     {
-        const double phi = eta[3];
         const double theta = eta[4];
-        const double psi = eta[5];
-        const double x_dot = eta_dot[0];
-        const double y_dot = eta_dot[1];
-        const double z_dot = eta_dot[2];
-        const double phi_dot = eta_dot[3];
-        const double theta_dot = eta_dot[4];
-        const double psi_dot = eta_dot[5];
         const double cth = cos(theta);
         if (!(fabs(cth) >= BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_zero_(out, 36u);
             return BLUEROV2_HEAVY_ERR_SINGULAR;
         }
+        const double phi = eta[3];
         const double t0 = sin(phi);
+        const double psi = eta[5];
         const double t1 = sin(psi);
         const double t2 = t0*t1;
         const double t3 = 20.62*t2;
@@ -1005,17 +1043,20 @@ int bluerov2_heavy_S_L_christoffel(const double eta[6], const double eta_dot[6],
         const double t17 = 32.18*t2;
         const double t18 = t17 + 32.18*t8;
         const double t19 = t10*t9 + t13*t14 + t14*t16 - t10*t18;
+        const double z_dot = eta_dot[2];
         const double t20 = 0.5*z_dot;
         const double t21 = t2 + t8;
         const double t22 = t12 - t1*t5;
         const double t23 = -t22;
         const double t24 = t13*t21 + t16*t21 + t18*t23 + t22*t9;
+        const double x_dot = eta_dot[0];
         const double t25 = 0.5*x_dot;
         const double t26 = t7 + t2*t4;
         const double t27 = t11 - t1*t4*t5;
         const double t28 = -t27;
         const double t29 = -t26;
         const double t30 = t13*t28 + t16*t28 + t18*t29 + t26*t9;
+        const double y_dot = eta_dot[1];
         const double t31 = 0.5*y_dot;
         const double t32 = t0*t4;
         const double t33 = t4*t5;
@@ -1091,11 +1132,14 @@ int bluerov2_heavy_S_L_christoffel(const double eta[6], const double eta_dot[6],
         const double t103 = t84 + t102*t22 + t21*t91;
         const double t104 = t57 + t102*t29 + t27*t91;
         const double t105 = 0.227*t88;
+        const double theta_dot = eta_dot[4];
         const double t106 = t105*theta_dot;
         const double t107 = -0.227*cth*t40 + 0.227*cth*t38;
         const double t108 = t107 + 0.449*cth;
+        const double psi_dot = eta_dot[5];
         const double t109 = 0.5*psi_dot;
         const double t110 = psi_dot*t105*t34;
+        const double phi_dot = eta_dot[3];
         const double t111 = 0.2245*cth*phi_dot;
         const double t112 = 0.1135*t32*t5*theta_dot;
         const double t113 = -0.898*t45 + 0.73*t95 + 1.184*t96;
@@ -1136,6 +1180,10 @@ int bluerov2_heavy_S_L_christoffel(const double eta[6], const double eta_dot[6],
         out[34] = t112 - t111 - t109*t113;
         out[35] = 0.0;
     }
+    if (!bluerov2_heavy_finite_(out, 36u)) {
+        bluerov2_heavy_zero_(out, 36u);
+        return BLUEROV2_HEAVY_ERR_RANGE;
+    }
     return BLUEROV2_HEAVY_OK;
 }
 
@@ -1153,26 +1201,23 @@ int bluerov2_heavy_S_L_alt(const double eta[6], const double eta_dot[6], double 
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
     {
-        const double phi = eta[3];
         const double theta = eta[4];
-        const double psi = eta[5];
-        const double x_dot = eta_dot[0];
-        const double y_dot = eta_dot[1];
-        const double z_dot = eta_dot[2];
-        const double phi_dot = eta_dot[3];
-        const double theta_dot = eta_dot[4];
-        const double psi_dot = eta_dot[5];
         const double cth = cos(theta);
         if (!(fabs(cth) >= BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_zero_(out, 36u);
             return BLUEROV2_HEAVY_ERR_SINGULAR;
         }
         const double t0 = sin(theta);
+        const double psi = eta[5];
         const double t1 = cos(psi);
         const double t2 = cth*t1;
         const double t3 = sin(psi);
         const double t4 = cth*t3;
+        const double x_dot = eta_dot[0];
+        const double y_dot = eta_dot[1];
+        const double z_dot = eta_dot[2];
         const double u = t2*x_dot + t4*y_dot - t0*z_dot;
+        const double phi = eta[3];
         const double t5 = sin(phi);
         const double t6 = cth*z_dot;
         const double t7 = cos(phi);
@@ -1190,7 +1235,10 @@ int bluerov2_heavy_S_L_alt(const double eta[6], const double eta_dot[6], double 
         const double t18 = t13 - t0*t3*t7;
         const double t19 = -t18;
         const double w = t17*x_dot + t19*y_dot + t6*t7;
+        const double phi_dot = eta_dot[3];
+        const double psi_dot = eta_dot[5];
         const double p = phi_dot - psi_dot*t0;
+        const double theta_dot = eta_dot[4];
         const double t20 = t7*theta_dot;
         const double t21 = cth*psi_dot;
         const double q = t20 + t21*t5;
@@ -1287,6 +1335,10 @@ int bluerov2_heavy_S_L_alt(const double eta[6], const double eta_dot[6], double 
         out[34] = -t74 + t7*t76 - t5*t75;
         out[35] = t41*t76 + t43*t75 - t0*t65;
     }
+    if (!bluerov2_heavy_finite_(out, 36u)) {
+        bluerov2_heavy_zero_(out, 36u);
+        return BLUEROV2_HEAVY_ERR_RANGE;
+    }
     return BLUEROV2_HEAVY_OK;
 }
 
@@ -1304,29 +1356,26 @@ int bluerov2_heavy_L(const double eta[6], const double p[6], double out[36])
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
     {
-        const double phi = eta[3];
         const double theta = eta[4];
-        const double psi = eta[5];
-        const double p_n1 = p[0];
-        const double p_n2 = p[1];
-        const double p_n3 = p[2];
-        const double p_n4 = p[3];
-        const double p_n5 = p[4];
-        const double p_n6 = p[5];
         const double cth = cos(theta);
         if (!(fabs(cth) >= BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_zero_(out, 36u);
             return BLUEROV2_HEAVY_ERR_SINGULAR;
         }
         const double t0 = sin(theta);
+        const double p_n3 = p[2];
         const double t1 = p_n3*t0;
+        const double psi = eta[5];
         const double t2 = cos(psi);
         const double t3 = cth*t2;
+        const double p_n1 = p[0];
         const double t4 = p_n1*t3;
         const double t5 = sin(psi);
         const double t6 = cth*t5;
+        const double p_n2 = p[1];
         const double t7 = p_n2*t6;
         const double u = -0.050352467270896276*t1 + 0.050352467270896276*t4 + 0.050352467270896276*t7;
+        const double phi = eta[3];
         const double t8 = sin(phi);
         const double t9 = cth*t8;
         const double t10 = p_n3*t9;
@@ -1348,10 +1397,13 @@ int bluerov2_heavy_L(const double eta[6], const double p[6], double out[36])
         const double t25 = -t24;
         const double t26 = p_n2*t25;
         const double w = 0.031075201988812928*t21 + 0.031075201988812928*t23 + 0.031075201988812928*t26;
+        const double p_n4 = p[3];
         const double p_ = 2.2271714922048997*p_n4;
+        const double p_n5 = p[4];
         const double t27 = p_n5*t11;
         const double t28 = 1.0/cth;
         const double t29 = t28*t8;
+        const double p_n6 = p[5];
         const double t30 = p_n6*t29;
         const double t31 = p_n4*t0;
         const double t32 = t29*t31;
@@ -1472,6 +1524,10 @@ int bluerov2_heavy_L(const double eta[6], const double p[6], double out[36])
         out[34] = t107 + t109*t11 - t110*t8;
         out[35] = t0*t108 + t109*t9 + t110*t20;
     }
+    if (!bluerov2_heavy_finite_(out, 36u)) {
+        bluerov2_heavy_zero_(out, 36u);
+        return BLUEROV2_HEAVY_ERR_RANGE;
+    }
     return BLUEROV2_HEAVY_OK;
 }
 
@@ -1489,26 +1545,23 @@ int bluerov2_heavy_E(const double eta[6], const double p[6], double out[36])
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
     {
-        const double phi = eta[3];
         const double theta = eta[4];
-        const double psi = eta[5];
-        const double p_n1 = p[0];
-        const double p_n2 = p[1];
-        const double p_n3 = p[2];
-        const double p_n4 = p[3];
-        const double p_n5 = p[4];
-        const double p_n6 = p[5];
         const double cth = cos(theta);
         if (!(fabs(cth) >= BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_zero_(out, 36u);
             return BLUEROV2_HEAVY_ERR_SINGULAR;
         }
         const double t0 = sin(theta);
+        const double psi = eta[5];
         const double t1 = cos(psi);
         const double t2 = cth*t1;
         const double t3 = sin(psi);
         const double t4 = cth*t3;
+        const double p_n1 = p[0];
+        const double p_n2 = p[1];
+        const double p_n3 = p[2];
         const double u = -0.050352467270896276*p_n3*t0 + 0.050352467270896276*p_n1*t2 + 0.050352467270896276*p_n2*t4;
+        const double phi = eta[3];
         const double t5 = sin(phi);
         const double t6 = cth*t5;
         const double t7 = cos(phi);
@@ -1527,11 +1580,14 @@ int bluerov2_heavy_E(const double eta[6], const double p[6], double out[36])
         const double t19 = t13 - t0*t3*t7;
         const double t20 = -t19;
         const double w = 0.031075201988812928*p_n1*t18 + 0.031075201988812928*p_n2*t20 + 0.031075201988812928*p_n3*t16;
+        const double p_n4 = p[3];
         const double p_ = 2.2271714922048997*p_n4;
         const double t21 = 1.0/cth;
         const double t22 = t21*t5;
         const double t23 = 2.73972602739726*t22;
         const double t24 = p_n4*t0;
+        const double p_n5 = p[4];
+        const double p_n6 = p[5];
         const double q = p_n6*t23 + t23*t24 + 2.73972602739726*p_n5*t7;
         const double t25 = t21*t7;
         const double t26 = 1.6891891891891893*t25;
@@ -1685,6 +1741,10 @@ int bluerov2_heavy_E(const double eta[6], const double p[6], double out[36])
         out[34] = t132 + t134*t7 - t135*t5;
         out[35] = -0.898*t42 - 1.184*t99 - 0.73*t98 - t0*t133 + cth*t134*t5 + cth*t135*t7;
     }
+    if (!bluerov2_heavy_finite_(out, 36u)) {
+        bluerov2_heavy_zero_(out, 36u);
+        return BLUEROV2_HEAVY_ERR_RANGE;
+    }
     return BLUEROV2_HEAVY_OK;
 }
 
@@ -1702,26 +1762,23 @@ int bluerov2_heavy_S_H(const double eta[6], const double p[6], double out[36])
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
     {
-        const double phi = eta[3];
         const double theta = eta[4];
-        const double psi = eta[5];
-        const double p_n1 = p[0];
-        const double p_n2 = p[1];
-        const double p_n3 = p[2];
-        const double p_n4 = p[3];
-        const double p_n5 = p[4];
-        const double p_n6 = p[5];
         const double cth = cos(theta);
         if (!(fabs(cth) >= BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_zero_(out, 36u);
             return BLUEROV2_HEAVY_ERR_SINGULAR;
         }
         const double t0 = sin(theta);
+        const double psi = eta[5];
         const double t1 = cos(psi);
         const double t2 = cth*t1;
         const double t3 = sin(psi);
         const double t4 = cth*t3;
+        const double p_n1 = p[0];
+        const double p_n2 = p[1];
+        const double p_n3 = p[2];
         const double u = -0.050352467270896276*p_n3*t0 + 0.050352467270896276*p_n1*t2 + 0.050352467270896276*p_n2*t4;
+        const double phi = eta[3];
         const double t5 = sin(phi);
         const double t6 = cth*t5;
         const double t7 = cos(phi);
@@ -1740,11 +1797,14 @@ int bluerov2_heavy_S_H(const double eta[6], const double p[6], double out[36])
         const double t19 = t13 - t0*t3*t7;
         const double t20 = -t19;
         const double w = 0.031075201988812928*p_n1*t18 + 0.031075201988812928*p_n2*t20 + 0.031075201988812928*p_n3*t16;
+        const double p_n4 = p[3];
         const double p_ = 2.2271714922048997*p_n4;
         const double t21 = 1.0/cth;
         const double t22 = t21*t5;
         const double t23 = 2.73972602739726*t22;
         const double t24 = p_n4*t0;
+        const double p_n5 = p[4];
+        const double p_n6 = p[5];
         const double q = p_n6*t23 + t23*t24 + 2.73972602739726*p_n5*t7;
         const double t25 = t21*t7;
         const double t26 = 1.6891891891891893*t25;
@@ -1907,6 +1967,10 @@ int bluerov2_heavy_S_H(const double eta[6], const double p[6], double out[36])
         out[34] = t141 + t143*t7 - t144*t5;
         out[35] = -0.449*t44 - t0*t142 - t130*t57 - t134*t67 + cth*t143*t5 + cth*t144*t7;
     }
+    if (!bluerov2_heavy_finite_(out, 36u)) {
+        bluerov2_heavy_zero_(out, 36u);
+        return BLUEROV2_HEAVY_ERR_RANGE;
+    }
     return BLUEROV2_HEAVY_OK;
 }
 
@@ -1924,25 +1988,22 @@ int bluerov2_heavy_D_H(const double eta[6], const double p[6], double out[36])
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
     {
-        const double phi = eta[3];
         const double theta = eta[4];
-        const double psi = eta[5];
-        const double p_n1 = p[0];
-        const double p_n2 = p[1];
-        const double p_n3 = p[2];
-        const double p_n4 = p[3];
-        const double p_n5 = p[4];
-        const double p_n6 = p[5];
         const double cth = cos(theta);
         if (!(fabs(cth) >= BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_zero_(out, 36u);
             return BLUEROV2_HEAVY_ERR_SINGULAR;
         }
         const double t0 = sin(theta);
+        const double psi = eta[5];
         const double t1 = cos(psi);
         const double t2 = 0.050352467270896276*cth;
         const double t3 = sin(psi);
+        const double p_n1 = p[0];
+        const double p_n2 = p[1];
+        const double p_n3 = p[2];
         const double u = -0.050352467270896276*p_n3*t0 + p_n1*t1*t2 + p_n2*t2*t3;
+        const double phi = eta[3];
         const double t4 = sin(phi);
         const double t5 = cth*t4;
         const double t6 = cos(phi);
@@ -1956,11 +2017,14 @@ int bluerov2_heavy_D_H(const double eta[6], const double p[6], double out[36])
         const double t13 = t8 + t0*t7;
         const double t14 = -t10 + t0*t3*t6;
         const double w = 0.031075201988812928*p_n1*t13 + 0.031075201988812928*p_n2*t14 + 0.031075201988812928*p_n3*t12;
+        const double p_n4 = p[3];
         const double p_ = 2.2271714922048997*p_n4;
         const double t15 = 1.0/cth;
         const double t16 = t15*t4;
         const double t17 = 2.73972602739726*t16;
         const double t18 = p_n4*t0;
+        const double p_n5 = p[4];
+        const double p_n6 = p[5];
         const double q = p_n6*t17 + t17*t18 + 2.73972602739726*p_n5*t6;
         const double t19 = t15*t6;
         const double t20 = 1.6891891891891893*t19;
@@ -2024,6 +2088,10 @@ int bluerov2_heavy_D_H(const double eta[6], const double p[6], double out[36])
         out[34] = t42;
         out[35] = t32*t37 + t34*t40 + t36*t39;
     }
+    if (!bluerov2_heavy_finite_(out, 36u)) {
+        bluerov2_heavy_zero_(out, 36u);
+        return BLUEROV2_HEAVY_ERR_RANGE;
+    }
     return BLUEROV2_HEAVY_OK;
 }
 
@@ -2052,6 +2120,10 @@ int bluerov2_heavy_H_body(const double eta[6], const double p_b[6], double out[1
         const double p_b6 = p_b[5];
         out[0] = -0.982*z + 0.025176233635448138*p_b1*p_b1 + 0.02424830261881668*p_b2*p_b2 + 0.015537600994406464*p_b3*p_b3 + 1.36986301369863*p_b5*p_b5 + 0.8445945945945946*p_b6*p_b6 + 1.1135857461024499*p_b4*p_b4 - 1.31588*cos(phi)*cos(theta);
     }
+    if (!bluerov2_heavy_finite_(out, 1u)) {
+        bluerov2_heavy_zero_(out, 1u);
+        return BLUEROV2_HEAVY_ERR_RANGE;
+    }
     return BLUEROV2_HEAVY_OK;
 }
 
@@ -2069,25 +2141,21 @@ int bluerov2_heavy_H_inertial(const double eta[6], const double p[6], double out
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
     {
-        const double z = eta[2];
-        const double phi = eta[3];
         const double theta = eta[4];
-        const double psi = eta[5];
-        const double p_n1 = p[0];
-        const double p_n2 = p[1];
-        const double p_n3 = p[2];
-        const double p_n4 = p[3];
-        const double p_n5 = p[4];
-        const double p_n6 = p[5];
         const double cth = cos(theta);
         if (!(fabs(cth) >= BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_zero_(out, 1u);
             return BLUEROV2_HEAVY_ERR_SINGULAR;
         }
         const double t0 = sin(theta);
+        const double psi = eta[5];
         const double t1 = cos(psi);
         const double t2 = sin(psi);
+        const double p_n1 = p[0];
+        const double p_n2 = p[1];
+        const double p_n3 = p[2];
         const double p_b1 = -p_n3*t0 + cth*p_n1*t1 + cth*p_n2*t2;
+        const double phi = eta[3];
         const double t3 = sin(phi);
         const double t4 = cth*p_n3;
         const double t5 = cos(phi);
@@ -2097,11 +2165,19 @@ int bluerov2_heavy_H_inertial(const double eta[6], const double p[6], double out
         const double p_b2 = p_n1*(t0*t8 - t2*t5) + p_n2*(t6 + t0*t7) + t3*t4;
         const double p_b3 = p_n1*(t7 + t0*t6) + p_n2*(-t8 + t0*t2*t5) + t4*t5;
         const double t9 = 1.0/cth;
+        const double p_n6 = p[5];
         const double t10 = p_n6*t9;
+        const double p_n4 = p[3];
         const double t11 = p_n4*t0*t9;
+        const double p_n5 = p[4];
         const double p_b5 = p_n5*t5 + t10*t3 + t11*t3;
         const double p_b6 = t10*t5 + t11*t5 - p_n5*t3;
+        const double z = eta[2];
         out[0] = -0.982*z + 0.025176233635448138*p_b1*p_b1 + 0.02424830261881668*p_b2*p_b2 + 0.015537600994406464*p_b3*p_b3 + 1.36986301369863*p_b5*p_b5 + 0.8445945945945946*p_b6*p_b6 + 1.1135857461024499*p_n4*p_n4 - 1.31588*cth*t5;
+    }
+    if (!bluerov2_heavy_finite_(out, 1u)) {
+        bluerov2_heavy_zero_(out, 1u);
+        return BLUEROV2_HEAVY_ERR_RANGE;
     }
     return BLUEROV2_HEAVY_OK;
 }
@@ -2120,34 +2196,28 @@ int bluerov2_heavy_f_body(const double eta[6], const double p_b[6], const double
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
     {
-        const double phi = eta[3];
         const double theta = eta[4];
-        const double psi = eta[5];
-        const double p_b1 = p_b[0];
-        const double p_b2 = p_b[1];
-        const double p_b3 = p_b[2];
-        const double p_b4 = p_b[3];
-        const double p_b5 = p_b[4];
-        const double p_b6 = p_b[5];
-        const double tau1 = tau[0];
-        const double tau2 = tau[1];
-        const double tau3 = tau[2];
-        const double tau4 = tau[3];
-        const double tau5 = tau[4];
-        const double tau6 = tau[5];
         const double cth = cos(theta);
         if (!(fabs(cth) >= BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_zero_(out, 12u);
             return BLUEROV2_HEAVY_ERR_SINGULAR;
         }
+        const double p_b1 = p_b[0];
         const double t0 = 0.050352467270896276*p_b1;
+        const double p_b2 = p_b[1];
         const double t1 = 0.04849660523763336*p_b2;
+        const double p_b3 = p_b[2];
         const double t2 = 0.031075201988812928*p_b3;
+        const double p_b4 = p_b[3];
         const double t3 = 2.2271714922048997*p_b4;
+        const double p_b5 = p_b[4];
         const double t4 = 2.73972602739726*p_b5;
+        const double p_b6 = p_b[5];
         const double t5 = 1.6891891891891893*p_b6;
+        const double psi = eta[5];
         const double t6 = cos(psi);
         const double t7 = cth*t0;
+        const double phi = eta[3];
         const double t8 = sin(phi);
         const double t9 = sin(psi);
         const double t10 = t8*t9;
@@ -2161,6 +2231,12 @@ int bluerov2_heavy_f_body(const double eta[6], const double p_b[6], const double
         const double t18 = t12*t16*t5;
         const double t19 = 0.982*cth;
         const double t20 = 1.31588*t11;
+        const double tau1 = tau[0];
+        const double tau2 = tau[1];
+        const double tau3 = tau[2];
+        const double tau4 = tau[3];
+        const double tau5 = tau[4];
+        const double tau6 = tau[5];
         out[0] = t1*(t11*t14 - t12*t9) + t2*(t10 + t11*t13) + t6*t7;
         out[1] = t1*(t13 + t10*t11) + t2*(-t14 + t11*t12*t9) + t7*t9;
         out[2] = t1*t15 - t0*t11 + cth*t12*t2;
@@ -2173,6 +2249,10 @@ int bluerov2_heavy_f_body(const double eta[6], const double p_b[6], const double
         out[9] = tau4 - 1.31588*t15 - 1.5606207565470418*p_b2*t2 - 2.6503340757238307*p_b4*fabs(t3) - 1.621917808219178*p_b5*t5 + 0.6165540540540541*p_b6*t4 + 0.6407706650093226*p_b3*t1;
         out[10] = tau5 - t20*t12*t12 - t20*t8*t8 - t4*(0.47*fabs(t4) + 0.8) - 0.6171535114978247*p_b3*t0 - 0.7584459459459459*p_b6*t3 + 1.3184855233853006*p_b4*t5 + 1.6203423967774422*p_b1*t2;
         out[11] = tau6 - 1.0382678751258811*p_b1*t1 - 2.5337837837837838*p_b6*fabs(t5) - 0.8129175946547884*p_b4*t4 + 1.2301369863013698*p_b5*t3 + 0.9631425800193987*p_b2*t0;
+    }
+    if (!bluerov2_heavy_finite_(out, 12u)) {
+        bluerov2_heavy_zero_(out, 12u);
+        return BLUEROV2_HEAVY_ERR_RANGE;
     }
     return BLUEROV2_HEAVY_OK;
 }
@@ -2191,35 +2271,26 @@ int bluerov2_heavy_f_inertial(const double eta[6], const double p[6], const doub
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
     {
-        const double phi = eta[3];
         const double theta = eta[4];
-        const double psi = eta[5];
-        const double p_n1 = p[0];
-        const double p_n2 = p[1];
-        const double p_n3 = p[2];
-        const double p_n4 = p[3];
-        const double p_n5 = p[4];
-        const double p_n6 = p[5];
-        const double tau1 = tau[0];
-        const double tau2 = tau[1];
-        const double tau3 = tau[2];
-        const double tau4 = tau[3];
-        const double tau5 = tau[4];
-        const double tau6 = tau[5];
         const double cth = cos(theta);
         if (!(fabs(cth) >= BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_zero_(out, 12u);
             return BLUEROV2_HEAVY_ERR_SINGULAR;
         }
         const double t0 = sin(theta);
+        const double p_n3 = p[2];
         const double t1 = p_n3*t0;
+        const double psi = eta[5];
         const double t2 = cos(psi);
         const double t3 = cth*t2;
+        const double p_n1 = p[0];
         const double t4 = p_n1*t3;
         const double t5 = sin(psi);
         const double t6 = cth*t5;
+        const double p_n2 = p[1];
         const double t7 = p_n2*t6;
         const double u = -0.050352467270896276*t1 + 0.050352467270896276*t4 + 0.050352467270896276*t7;
+        const double phi = eta[3];
         const double t8 = sin(phi);
         const double t9 = cth*p_n3;
         const double t10 = t8*t9;
@@ -2240,10 +2311,13 @@ int bluerov2_heavy_f_inertial(const double eta[6], const double p[6], const doub
         const double t24 = -t23;
         const double t25 = p_n2*t24;
         const double w = 0.031075201988812928*t20 + 0.031075201988812928*t22 + 0.031075201988812928*t25;
+        const double p_n4 = p[3];
         const double p_ = 2.2271714922048997*p_n4;
+        const double p_n5 = p[4];
         const double t26 = p_n5*t11;
         const double t27 = 1.0/cth;
         const double t28 = t27*t8;
+        const double p_n6 = p[5];
         const double t29 = p_n6*t28;
         const double t30 = p_n4*t0;
         const double t31 = t28*t30;
@@ -2346,6 +2420,12 @@ int bluerov2_heavy_f_inertial(const double eta[6], const double p[6], const doub
         const double t120 = t103 + t105 - t104;
         const double t121 = t0*t99 + t113*t37 + t114*t38;
         const double t122 = -t0*t100 - t113*t38 + cth*t116*t8;
+        const double tau1 = tau[0];
+        const double tau2 = tau[1];
+        const double tau3 = tau[2];
+        const double tau4 = tau[3];
+        const double tau5 = tau[4];
+        const double tau6 = tau[5];
         out[0] = x_dot;
         out[1] = y_dot;
         out[2] = z_dot;
@@ -2358,6 +2438,10 @@ int bluerov2_heavy_f_inertial(const double eta[6], const double p[6], const doub
         out[9] = tau4 - 1.31588*t37 + r*t96 + t90*z_dot - phi_dot*t94 - psi_dot*(t105 + t107 - t103 - t104 - t106) - q*t95 - t102*theta_dot - t57*v - t58*x_dot - t76*y_dot - w*(-t10 + p_n1*t56 + p_n2*t72);
         out[10] = -1.31588*t91 + phi_dot*t102 + t11*tau5 - psi_dot*(-t118 + t0*t101 + cth*t11*t115 + cth*t117*t8) - q*(t111*t92 + t112*t8) - r*(t11*t112 + t111*t91) - t8*tau6 - theta_dot*(t11*t117 - t115*t8) - u*(-t9 - p_n1*t0*t2 - p_n2*t0*t5) - v*(t108*t17 + t109*t13 - t1*t8) - w*(t108*t12 + t109*t16 - t1*t11) - x_dot*(t68 + t11*t62 + t119*t3 + t18*t61*t8) - y_dot*(t80 + t11*t78 + t119*t6 + t14*t61*t8) - z_dot*(-t93 - t0*t119 + 19.86*cth*t83*u + 19.86*cth*t84*u);
         out[11] = -phi_dot*(t106 - t107 - t120) - psi_dot*(t0*t120 + t121*t38 + t122*t37) - t0*tau4 - t89*z_dot - theta_dot*(t118 + t11*t122 - t121*t8) - u*(-p_n1*t6 + cth*p_n2*t2) - v*(p_n1*t72 + p_n2*t18) - w*(p_n1*t23 + p_n2*t21) - x_dot*(t71 + t73 - t70 + t18*t87 + t21*t86 + t3*t88) - y_dot*(t81 + t14*t87 + t24*t86 + t6*t88) + cth*t11*tau6 + cth*t8*tau5;
+    }
+    if (!bluerov2_heavy_finite_(out, 12u)) {
+        bluerov2_heavy_zero_(out, 12u);
+        return BLUEROV2_HEAVY_ERR_RANGE;
     }
     return BLUEROV2_HEAVY_OK;
 }
@@ -2376,162 +2460,78 @@ int bluerov2_heavy_tau_body(const double eta[6], const double nu[6], const doubl
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
     {
-        const double x = eta[0];
-        const double y = eta[1];
-        const double z = eta[2];
-        const double phi = eta[3];
         const double theta = eta[4];
-        const double psi = eta[5];
-        const double u = nu[0];
-        const double v = nu[1];
-        const double w = nu[2];
-        const double p = nu[3];
-        const double q = nu[4];
-        const double r = nu[5];
+        const double cth = cos(theta);
+        if (!(fabs(cth) >= BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD)) {
+            bluerov2_heavy_zero_(tau, 6u);
+            return BLUEROV2_HEAVY_ERR_SINGULAR;
+        }
+        const double x = eta[0];
         const double eta_d1 = eta_d[0];
+        const double e1 = x - eta_d1;
+        const double y = eta[1];
         const double eta_d2 = eta_d[1];
+        const double e2 = y - eta_d2;
+        const double z = eta[2];
         const double eta_d3 = eta_d[2];
+        const double e3 = z - eta_d3;
+        const double t0 = 0.15915494309189535;
+        const double t1 = 6.283185307179586;
+        const double phi = eta[3];
         const double eta_d4 = eta_d[3];
+        const double e4 = phi - eta_d4 - t1*floor(t0*(phi - eta_d4 + 3.141592653589793));
         const double eta_d5 = eta_d[4];
+        const double e5 = theta - eta_d5 - t1*floor(t0*(theta - eta_d5 + 3.141592653589793));
+        const double psi = eta[5];
         const double eta_d6 = eta_d[5];
+        const double e6 = psi - eta_d6 - t1*floor(t0*(psi - eta_d6 + 3.141592653589793));
         const double eta_d_dot1 = eta_d_dot[0];
-        const double eta_d_dot2 = eta_d_dot[1];
-        const double eta_d_dot3 = eta_d_dot[2];
-        const double eta_d_dot4 = eta_d_dot[3];
-        const double eta_d_dot5 = eta_d_dot[4];
-        const double eta_d_dot6 = eta_d_dot[5];
-        const double eta_d_ddot1 = eta_d_ddot[0];
-        const double eta_d_ddot2 = eta_d_ddot[1];
-        const double eta_d_ddot3 = eta_d_ddot[2];
-        const double eta_d_ddot4 = eta_d_ddot[3];
-        const double eta_d_ddot5 = eta_d_ddot[4];
-        const double eta_d_ddot6 = eta_d_ddot[5];
         const double Lambda_11 = gains->Lambda[0];
         const double Lambda_12 = gains->Lambda[1];
         const double Lambda_13 = gains->Lambda[2];
         const double Lambda_14 = gains->Lambda[3];
         const double Lambda_15 = gains->Lambda[4];
         const double Lambda_16 = gains->Lambda[5];
+        const double v_ref1 = eta_d_dot1 - Lambda_11*e1 - Lambda_12*e2 - Lambda_13*e3 - Lambda_14*e4 - Lambda_15*e5 - Lambda_16*e6;
+        const double eta_d_dot2 = eta_d_dot[1];
         const double Lambda_21 = gains->Lambda[6];
         const double Lambda_22 = gains->Lambda[7];
         const double Lambda_23 = gains->Lambda[8];
         const double Lambda_24 = gains->Lambda[9];
         const double Lambda_25 = gains->Lambda[10];
         const double Lambda_26 = gains->Lambda[11];
+        const double v_ref2 = eta_d_dot2 - Lambda_21*e1 - Lambda_22*e2 - Lambda_23*e3 - Lambda_24*e4 - Lambda_25*e5 - Lambda_26*e6;
+        const double eta_d_dot3 = eta_d_dot[2];
         const double Lambda_31 = gains->Lambda[12];
         const double Lambda_32 = gains->Lambda[13];
         const double Lambda_33 = gains->Lambda[14];
         const double Lambda_34 = gains->Lambda[15];
         const double Lambda_35 = gains->Lambda[16];
         const double Lambda_36 = gains->Lambda[17];
+        const double v_ref3 = eta_d_dot3 - Lambda_31*e1 - Lambda_32*e2 - Lambda_33*e3 - Lambda_34*e4 - Lambda_35*e5 - Lambda_36*e6;
+        const double eta_d_dot4 = eta_d_dot[3];
         const double Lambda_41 = gains->Lambda[18];
         const double Lambda_42 = gains->Lambda[19];
         const double Lambda_43 = gains->Lambda[20];
         const double Lambda_44 = gains->Lambda[21];
         const double Lambda_45 = gains->Lambda[22];
         const double Lambda_46 = gains->Lambda[23];
+        const double v_ref4 = eta_d_dot4 - Lambda_41*e1 - Lambda_42*e2 - Lambda_43*e3 - Lambda_44*e4 - Lambda_45*e5 - Lambda_46*e6;
+        const double eta_d_dot5 = eta_d_dot[4];
         const double Lambda_51 = gains->Lambda[24];
         const double Lambda_52 = gains->Lambda[25];
         const double Lambda_53 = gains->Lambda[26];
         const double Lambda_54 = gains->Lambda[27];
         const double Lambda_55 = gains->Lambda[28];
         const double Lambda_56 = gains->Lambda[29];
+        const double v_ref5 = eta_d_dot5 - Lambda_51*e1 - Lambda_52*e2 - Lambda_53*e3 - Lambda_54*e4 - Lambda_55*e5 - Lambda_56*e6;
+        const double eta_d_dot6 = eta_d_dot[5];
         const double Lambda_61 = gains->Lambda[30];
         const double Lambda_62 = gains->Lambda[31];
         const double Lambda_63 = gains->Lambda[32];
         const double Lambda_64 = gains->Lambda[33];
         const double Lambda_65 = gains->Lambda[34];
         const double Lambda_66 = gains->Lambda[35];
-        const double Pi_11 = gains->Pi[0];
-        const double Pi_12 = gains->Pi[1];
-        const double Pi_13 = gains->Pi[2];
-        const double Pi_14 = gains->Pi[3];
-        const double Pi_15 = gains->Pi[4];
-        const double Pi_16 = gains->Pi[5];
-        const double Pi_21 = gains->Pi[6];
-        const double Pi_22 = gains->Pi[7];
-        const double Pi_23 = gains->Pi[8];
-        const double Pi_24 = gains->Pi[9];
-        const double Pi_25 = gains->Pi[10];
-        const double Pi_26 = gains->Pi[11];
-        const double Pi_31 = gains->Pi[12];
-        const double Pi_32 = gains->Pi[13];
-        const double Pi_33 = gains->Pi[14];
-        const double Pi_34 = gains->Pi[15];
-        const double Pi_35 = gains->Pi[16];
-        const double Pi_36 = gains->Pi[17];
-        const double Pi_41 = gains->Pi[18];
-        const double Pi_42 = gains->Pi[19];
-        const double Pi_43 = gains->Pi[20];
-        const double Pi_44 = gains->Pi[21];
-        const double Pi_45 = gains->Pi[22];
-        const double Pi_46 = gains->Pi[23];
-        const double Pi_51 = gains->Pi[24];
-        const double Pi_52 = gains->Pi[25];
-        const double Pi_53 = gains->Pi[26];
-        const double Pi_54 = gains->Pi[27];
-        const double Pi_55 = gains->Pi[28];
-        const double Pi_56 = gains->Pi[29];
-        const double Pi_61 = gains->Pi[30];
-        const double Pi_62 = gains->Pi[31];
-        const double Pi_63 = gains->Pi[32];
-        const double Pi_64 = gains->Pi[33];
-        const double Pi_65 = gains->Pi[34];
-        const double Pi_66 = gains->Pi[35];
-        const double Kd_11 = gains->Kd[0];
-        const double Kd_12 = gains->Kd[1];
-        const double Kd_13 = gains->Kd[2];
-        const double Kd_14 = gains->Kd[3];
-        const double Kd_15 = gains->Kd[4];
-        const double Kd_16 = gains->Kd[5];
-        const double Kd_21 = gains->Kd[6];
-        const double Kd_22 = gains->Kd[7];
-        const double Kd_23 = gains->Kd[8];
-        const double Kd_24 = gains->Kd[9];
-        const double Kd_25 = gains->Kd[10];
-        const double Kd_26 = gains->Kd[11];
-        const double Kd_31 = gains->Kd[12];
-        const double Kd_32 = gains->Kd[13];
-        const double Kd_33 = gains->Kd[14];
-        const double Kd_34 = gains->Kd[15];
-        const double Kd_35 = gains->Kd[16];
-        const double Kd_36 = gains->Kd[17];
-        const double Kd_41 = gains->Kd[18];
-        const double Kd_42 = gains->Kd[19];
-        const double Kd_43 = gains->Kd[20];
-        const double Kd_44 = gains->Kd[21];
-        const double Kd_45 = gains->Kd[22];
-        const double Kd_46 = gains->Kd[23];
-        const double Kd_51 = gains->Kd[24];
-        const double Kd_52 = gains->Kd[25];
-        const double Kd_53 = gains->Kd[26];
-        const double Kd_54 = gains->Kd[27];
-        const double Kd_55 = gains->Kd[28];
-        const double Kd_56 = gains->Kd[29];
-        const double Kd_61 = gains->Kd[30];
-        const double Kd_62 = gains->Kd[31];
-        const double Kd_63 = gains->Kd[32];
-        const double Kd_64 = gains->Kd[33];
-        const double Kd_65 = gains->Kd[34];
-        const double Kd_66 = gains->Kd[35];
-        const double cth = cos(theta);
-        if (!(fabs(cth) >= BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD)) {
-            bluerov2_heavy_zero_(tau, 6u);
-            return BLUEROV2_HEAVY_ERR_SINGULAR;
-        }
-        const double e1 = x - eta_d1;
-        const double e2 = y - eta_d2;
-        const double e3 = z - eta_d3;
-        const double t0 = 0.15915494309189535;
-        const double t1 = 6.283185307179586;
-        const double e4 = phi - eta_d4 - t1*floor(t0*(phi - eta_d4 + 3.141592653589793));
-        const double e5 = theta - eta_d5 - t1*floor(t0*(theta - eta_d5 + 3.141592653589793));
-        const double e6 = psi - eta_d6 - t1*floor(t0*(psi - eta_d6 + 3.141592653589793));
-        const double v_ref1 = eta_d_dot1 - Lambda_11*e1 - Lambda_12*e2 - Lambda_13*e3 - Lambda_14*e4 - Lambda_15*e5 - Lambda_16*e6;
-        const double v_ref2 = eta_d_dot2 - Lambda_21*e1 - Lambda_22*e2 - Lambda_23*e3 - Lambda_24*e4 - Lambda_25*e5 - Lambda_26*e6;
-        const double v_ref3 = eta_d_dot3 - Lambda_31*e1 - Lambda_32*e2 - Lambda_33*e3 - Lambda_34*e4 - Lambda_35*e5 - Lambda_36*e6;
-        const double v_ref4 = eta_d_dot4 - Lambda_41*e1 - Lambda_42*e2 - Lambda_43*e3 - Lambda_44*e4 - Lambda_45*e5 - Lambda_46*e6;
-        const double v_ref5 = eta_d_dot5 - Lambda_51*e1 - Lambda_52*e2 - Lambda_53*e3 - Lambda_54*e4 - Lambda_55*e5 - Lambda_56*e6;
         const double v_ref6 = eta_d_dot6 - Lambda_61*e1 - Lambda_62*e2 - Lambda_63*e3 - Lambda_64*e4 - Lambda_65*e5 - Lambda_66*e6;
         const double t2 = sin(theta);
         const double t3 = cos(psi);
@@ -2559,6 +2559,9 @@ int bluerov2_heavy_tau_body(const double eta[6], const double nu[6], const doubl
         const double nu_r5 = t19 + t20*t7;
         const double t21 = t7*v_ref5;
         const double nu_r6 = -t21 + t20*t9;
+        const double u = nu[0];
+        const double v = nu[1];
+        const double w = nu[2];
         const double eta_dot_m1 = t15*v + t16*w + t4*u;
         const double eta_dot_m2 = t12*v + t18*w + t6*u;
         const double t22 = cth*t7;
@@ -2566,9 +2569,12 @@ int bluerov2_heavy_tau_body(const double eta[6], const double nu[6], const doubl
         const double eta_dot_m3 = t22*v + t23*w - t2*u;
         const double t24 = 1.0/cth;
         const double t25 = t24*t7;
+        const double q = nu[4];
         const double t26 = q*t25;
         const double t27 = t24*t9;
+        const double r = nu[5];
         const double t28 = r*t27;
+        const double p = nu[3];
         const double eta_dot_m4 = p + t2*t26 + t2*t28;
         const double eta_dot_m5 = q*t9 - r*t7;
         const double eta_dot_m6 = t26 + t28;
@@ -2579,8 +2585,11 @@ int bluerov2_heavy_tau_body(const double eta[6], const double nu[6], const doubl
         const double e_dot5 = eta_dot_m5 - eta_d_dot5;
         const double e_dot6 = eta_dot_m6 - eta_d_dot6;
         const double t29 = eta_dot_m5*t2;
+        const double eta_d_ddot3 = eta_d_ddot[2];
         const double t30 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3 - Lambda_34*e_dot4 - Lambda_35*e_dot5 - Lambda_36*e_dot6;
+        const double eta_d_ddot1 = eta_d_ddot[0];
         const double t31 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3 - Lambda_14*e_dot4 - Lambda_15*e_dot5 - Lambda_16*e_dot6;
+        const double eta_d_ddot2 = eta_d_ddot[1];
         const double t32 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3 - Lambda_24*e_dot4 - Lambda_25*e_dot5 - Lambda_26*e_dot6;
         const double nu_r_dot1 = t31*t4 + t32*t6 + v_ref1*(-eta_dot_m6*t6 - t29*t3) + v_ref2*(eta_dot_m6*t4 - t29*t5) - eta_dot_m5*t8 - t2*t30;
         const double t33 = eta_dot_m4*t23 - t29*t7;
@@ -2590,8 +2599,11 @@ int bluerov2_heavy_tau_body(const double eta[6], const double nu[6], const doubl
         const double t36 = -eta_dot_m4*t22 - t29*t9;
         const double t37 = -t15;
         const double nu_r_dot3 = t16*t31 + t18*t32 + t23*t30 + t36*v_ref3 + v_ref1*(eta_dot_m4*t37 + eta_dot_m6*t17 + t10*t34) + v_ref2*(eta_dot_m4*t35 + eta_dot_m6*t16 + t13*t34);
+        const double eta_d_ddot6 = eta_d_ddot[5];
         const double t38 = eta_d_ddot6 - Lambda_61*e_dot1 - Lambda_62*e_dot2 - Lambda_63*e_dot3 - Lambda_64*e_dot4 - Lambda_65*e_dot5 - Lambda_66*e_dot6;
+        const double eta_d_ddot4 = eta_d_ddot[3];
         const double nu_r_dot4 = eta_d_ddot4 - Lambda_41*e_dot1 - Lambda_42*e_dot2 - Lambda_43*e_dot3 - Lambda_44*e_dot4 - Lambda_45*e_dot5 - Lambda_46*e_dot6 - eta_dot_m5*t20 - t2*t38;
+        const double eta_d_ddot5 = eta_d_ddot[4];
         const double t39 = eta_d_ddot5 - Lambda_51*e_dot1 - Lambda_52*e_dot2 - Lambda_53*e_dot3 - Lambda_54*e_dot4 - Lambda_55*e_dot5 - Lambda_56*e_dot6;
         const double nu_r_dot5 = t22*t38 + t33*v_ref6 + t39*t9 - eta_dot_m4*t21;
         const double nu_r_dot6 = t23*t38 + t36*v_ref6 - eta_dot_m4*t19 - t39*t7;
@@ -2610,96 +2622,6 @@ int bluerov2_heavy_tau_body(const double eta[6], const double nu[6], const doubl
         const double t52 = 1.31588*t2;
         const double t53 = t2*t25;
         const double t54 = t2*t27;
-        tau[0] = 0.982*t2 + 19.86*nu_r_dot1 + e1*(Pi_31*t2 - Pi_11*t4 - Pi_21*t6) + e2*(Pi_32*t2 - Pi_12*t4 - Pi_22*t6) + e3*(Pi_33*t2 - Pi_13*t4 - Pi_23*t6) + e4*(Pi_34*t2 - Pi_14*t4 - Pi_24*t6) + e5*(Pi_35*t2 - Pi_15*t4 - Pi_25*t6) + e6*(Pi_36*t2 - Pi_16*t4 - Pi_26*t6) + nu_r1*(141.0*fabs(u) + 13.7) + nu_r5*t40 - Kd_11*t42 - Kd_12*t43 - Kd_13*t44 - Kd_14*t45 - Kd_15*t46 - Kd_16*t47 - nu_r6*t41;
-        tau[1] = -0.982*t22 + 20.62*nu_r_dot2 + e1*(Pi_11*t37 + Pi_21*t35 - Pi_31*t22) + e2*(Pi_12*t37 + Pi_22*t35 - Pi_32*t22) + e3*(Pi_13*t37 + Pi_23*t35 - Pi_33*t22) + e4*(Pi_14*t37 + Pi_24*t35 - Pi_34*t22) + e5*(Pi_15*t37 + Pi_25*t35 - Pi_35*t22) + e6*(Pi_16*t37 + Pi_26*t35 - Pi_36*t22) + nu_r6*t48 - Kd_21*t42 - Kd_22*t43 - Kd_23*t44 - Kd_24*t45 - Kd_25*t46 - Kd_26*t47 - nu_r4*t40 + 217.0*nu_r2*fabs(v);
-        tau[2] = -0.982*t23 + 32.18*nu_r_dot3 + e1*(Pi_11*t49 + Pi_21*t17 - Pi_31*t23) + e2*(Pi_12*t49 + Pi_22*t17 - Pi_32*t23) + e3*(Pi_13*t49 + Pi_23*t17 - Pi_33*t23) + e4*(Pi_14*t49 + Pi_24*t17 - Pi_34*t23) + e5*(Pi_15*t49 + Pi_25*t17 - Pi_35*t23) + e6*(Pi_16*t49 + Pi_26*t17 - Pi_36*t23) + nu_r3*(190.0*fabs(w) + 33.0) + nu_r4*t41 - Kd_31*t42 - Kd_32*t43 - Kd_33*t44 - Kd_34*t45 - Kd_35*t46 - Kd_36*t47 - nu_r5*t48;
-        tau[3] = 0.449*nu_r_dot4 - Kd_41*t42 - Kd_42*t43 - Kd_43*t44 - Kd_44*t45 - Kd_45*t46 - Kd_46*t47 - Pi_41*e1 - Pi_42*e2 - Pi_43*e3 - Pi_44*e4 - Pi_45*e5 - Pi_46*e6 - nu_r3*t41 - nu_r6*t50 + 0.592*nu_r5*r + 1.19*nu_r4*fabs(p) + 32.18*nu_r2*w + 1.31588*cth*t7;
-        tau[4] = 0.365*nu_r_dot5 + e1*(-Pi_41*t53 - Pi_51*t9 - Pi_61*t25) + e2*(-Pi_42*t53 - Pi_52*t9 - Pi_62*t25) + e3*(-Pi_43*t53 - Pi_53*t9 - Pi_63*t25) + e4*(-Pi_44*t53 - Pi_54*t9 - Pi_64*t25) + e5*(-Pi_45*t53 - Pi_55*t9 - Pi_65*t25) + e6*(-Pi_46*t53 - Pi_56*t9 - Pi_66*t25) + nu_r3*t48 + nu_r5*(0.47*fabs(q) + 0.8) + nu_r6*t51 + t52*t7*t7 + t52*t9*t9 - Kd_51*t42 - Kd_52*t43 - Kd_53*t44 - Kd_54*t45 - Kd_55*t46 - Kd_56*t47 - nu_r1*t40 - 0.592*nu_r4*r;
-        tau[5] = 0.592*nu_r_dot6 + e1*(Pi_51*t7 - Pi_41*t54 - Pi_61*t27) + e2*(Pi_52*t7 - Pi_42*t54 - Pi_62*t27) + e3*(Pi_53*t7 - Pi_43*t54 - Pi_63*t27) + e4*(Pi_54*t7 - Pi_44*t54 - Pi_64*t27) + e5*(Pi_55*t7 - Pi_45*t54 - Pi_65*t27) + e6*(Pi_56*t7 - Pi_46*t54 - Pi_66*t27) + nu_r1*t41 + nu_r4*t50 - Kd_61*t42 - Kd_62*t43 - Kd_63*t44 - Kd_64*t45 - Kd_65*t46 - Kd_66*t47 - nu_r2*t48 - nu_r5*t51 + 1.5*nu_r6*fabs(r);
-    }
-    return BLUEROV2_HEAVY_OK;
-}
-
-int bluerov2_heavy_tau_inertial(const double eta[6], const double nu[6], const double eta_d[6], const double eta_d_dot[6], const double eta_d_ddot[6], const bluerov2_heavy_gains_t *gains, double tau[6])
-{
-    if (tau == NULL) {
-        return BLUEROV2_HEAVY_ERR_NULL;
-    }
-    if (eta == NULL || nu == NULL || eta_d == NULL || eta_d_dot == NULL || eta_d_ddot == NULL || gains == NULL) {
-        bluerov2_heavy_zero_(tau, 6u);
-        return BLUEROV2_HEAVY_ERR_NULL;
-    }
-    if (!bluerov2_heavy_finite_(eta, 6u) || !bluerov2_heavy_finite_(nu, 6u) || !bluerov2_heavy_finite_(eta_d, 6u) || !bluerov2_heavy_finite_(eta_d_dot, 6u) || !bluerov2_heavy_finite_(eta_d_ddot, 6u) || !bluerov2_heavy_finite_(gains->Lambda, 36u) || !bluerov2_heavy_finite_(gains->Pi, 36u) || !bluerov2_heavy_finite_(gains->Kd, 36u)) {
-        bluerov2_heavy_zero_(tau, 6u);
-        return BLUEROV2_HEAVY_ERR_NONFINITE;
-    }
-    {
-        const double x = eta[0];
-        const double y = eta[1];
-        const double z = eta[2];
-        const double phi = eta[3];
-        const double theta = eta[4];
-        const double psi = eta[5];
-        const double u = nu[0];
-        const double v = nu[1];
-        const double w = nu[2];
-        const double p = nu[3];
-        const double q = nu[4];
-        const double r = nu[5];
-        const double eta_d1 = eta_d[0];
-        const double eta_d2 = eta_d[1];
-        const double eta_d3 = eta_d[2];
-        const double eta_d4 = eta_d[3];
-        const double eta_d5 = eta_d[4];
-        const double eta_d6 = eta_d[5];
-        const double eta_d_dot1 = eta_d_dot[0];
-        const double eta_d_dot2 = eta_d_dot[1];
-        const double eta_d_dot3 = eta_d_dot[2];
-        const double eta_d_dot4 = eta_d_dot[3];
-        const double eta_d_dot5 = eta_d_dot[4];
-        const double eta_d_dot6 = eta_d_dot[5];
-        const double eta_d_ddot1 = eta_d_ddot[0];
-        const double eta_d_ddot2 = eta_d_ddot[1];
-        const double eta_d_ddot3 = eta_d_ddot[2];
-        const double eta_d_ddot4 = eta_d_ddot[3];
-        const double eta_d_ddot5 = eta_d_ddot[4];
-        const double eta_d_ddot6 = eta_d_ddot[5];
-        const double Lambda_11 = gains->Lambda[0];
-        const double Lambda_12 = gains->Lambda[1];
-        const double Lambda_13 = gains->Lambda[2];
-        const double Lambda_14 = gains->Lambda[3];
-        const double Lambda_15 = gains->Lambda[4];
-        const double Lambda_16 = gains->Lambda[5];
-        const double Lambda_21 = gains->Lambda[6];
-        const double Lambda_22 = gains->Lambda[7];
-        const double Lambda_23 = gains->Lambda[8];
-        const double Lambda_24 = gains->Lambda[9];
-        const double Lambda_25 = gains->Lambda[10];
-        const double Lambda_26 = gains->Lambda[11];
-        const double Lambda_31 = gains->Lambda[12];
-        const double Lambda_32 = gains->Lambda[13];
-        const double Lambda_33 = gains->Lambda[14];
-        const double Lambda_34 = gains->Lambda[15];
-        const double Lambda_35 = gains->Lambda[16];
-        const double Lambda_36 = gains->Lambda[17];
-        const double Lambda_41 = gains->Lambda[18];
-        const double Lambda_42 = gains->Lambda[19];
-        const double Lambda_43 = gains->Lambda[20];
-        const double Lambda_44 = gains->Lambda[21];
-        const double Lambda_45 = gains->Lambda[22];
-        const double Lambda_46 = gains->Lambda[23];
-        const double Lambda_51 = gains->Lambda[24];
-        const double Lambda_52 = gains->Lambda[25];
-        const double Lambda_53 = gains->Lambda[26];
-        const double Lambda_54 = gains->Lambda[27];
-        const double Lambda_55 = gains->Lambda[28];
-        const double Lambda_56 = gains->Lambda[29];
-        const double Lambda_61 = gains->Lambda[30];
-        const double Lambda_62 = gains->Lambda[31];
-        const double Lambda_63 = gains->Lambda[32];
-        const double Lambda_64 = gains->Lambda[33];
-        const double Lambda_65 = gains->Lambda[34];
-        const double Lambda_66 = gains->Lambda[35];
         const double Pi_11 = gains->Pi[0];
         const double Pi_12 = gains->Pi[1];
         const double Pi_13 = gains->Pi[2];
@@ -2718,24 +2640,6 @@ int bluerov2_heavy_tau_inertial(const double eta[6], const double nu[6], const d
         const double Pi_34 = gains->Pi[15];
         const double Pi_35 = gains->Pi[16];
         const double Pi_36 = gains->Pi[17];
-        const double Pi_41 = gains->Pi[18];
-        const double Pi_42 = gains->Pi[19];
-        const double Pi_43 = gains->Pi[20];
-        const double Pi_44 = gains->Pi[21];
-        const double Pi_45 = gains->Pi[22];
-        const double Pi_46 = gains->Pi[23];
-        const double Pi_51 = gains->Pi[24];
-        const double Pi_52 = gains->Pi[25];
-        const double Pi_53 = gains->Pi[26];
-        const double Pi_54 = gains->Pi[27];
-        const double Pi_55 = gains->Pi[28];
-        const double Pi_56 = gains->Pi[29];
-        const double Pi_61 = gains->Pi[30];
-        const double Pi_62 = gains->Pi[31];
-        const double Pi_63 = gains->Pi[32];
-        const double Pi_64 = gains->Pi[33];
-        const double Pi_65 = gains->Pi[34];
-        const double Pi_66 = gains->Pi[35];
         const double Kd_11 = gains->Kd[0];
         const double Kd_12 = gains->Kd[1];
         const double Kd_13 = gains->Kd[2];
@@ -2754,12 +2658,30 @@ int bluerov2_heavy_tau_inertial(const double eta[6], const double nu[6], const d
         const double Kd_34 = gains->Kd[15];
         const double Kd_35 = gains->Kd[16];
         const double Kd_36 = gains->Kd[17];
+        const double Pi_41 = gains->Pi[18];
+        const double Pi_42 = gains->Pi[19];
+        const double Pi_43 = gains->Pi[20];
+        const double Pi_44 = gains->Pi[21];
+        const double Pi_45 = gains->Pi[22];
+        const double Pi_46 = gains->Pi[23];
         const double Kd_41 = gains->Kd[18];
         const double Kd_42 = gains->Kd[19];
         const double Kd_43 = gains->Kd[20];
         const double Kd_44 = gains->Kd[21];
         const double Kd_45 = gains->Kd[22];
         const double Kd_46 = gains->Kd[23];
+        const double Pi_51 = gains->Pi[24];
+        const double Pi_52 = gains->Pi[25];
+        const double Pi_53 = gains->Pi[26];
+        const double Pi_54 = gains->Pi[27];
+        const double Pi_55 = gains->Pi[28];
+        const double Pi_56 = gains->Pi[29];
+        const double Pi_61 = gains->Pi[30];
+        const double Pi_62 = gains->Pi[31];
+        const double Pi_63 = gains->Pi[32];
+        const double Pi_64 = gains->Pi[33];
+        const double Pi_65 = gains->Pi[34];
+        const double Pi_66 = gains->Pi[35];
         const double Kd_51 = gains->Kd[24];
         const double Kd_52 = gains->Kd[25];
         const double Kd_53 = gains->Kd[26];
@@ -2772,26 +2694,109 @@ int bluerov2_heavy_tau_inertial(const double eta[6], const double nu[6], const d
         const double Kd_64 = gains->Kd[33];
         const double Kd_65 = gains->Kd[34];
         const double Kd_66 = gains->Kd[35];
+        tau[0] = 0.982*t2 + 19.86*nu_r_dot1 + e1*(Pi_31*t2 - Pi_11*t4 - Pi_21*t6) + e2*(Pi_32*t2 - Pi_12*t4 - Pi_22*t6) + e3*(Pi_33*t2 - Pi_13*t4 - Pi_23*t6) + e4*(Pi_34*t2 - Pi_14*t4 - Pi_24*t6) + e5*(Pi_35*t2 - Pi_15*t4 - Pi_25*t6) + e6*(Pi_36*t2 - Pi_16*t4 - Pi_26*t6) + nu_r1*(141.0*fabs(u) + 13.7) + nu_r5*t40 - Kd_11*t42 - Kd_12*t43 - Kd_13*t44 - Kd_14*t45 - Kd_15*t46 - Kd_16*t47 - nu_r6*t41;
+        tau[1] = -0.982*t22 + 20.62*nu_r_dot2 + e1*(Pi_11*t37 + Pi_21*t35 - Pi_31*t22) + e2*(Pi_12*t37 + Pi_22*t35 - Pi_32*t22) + e3*(Pi_13*t37 + Pi_23*t35 - Pi_33*t22) + e4*(Pi_14*t37 + Pi_24*t35 - Pi_34*t22) + e5*(Pi_15*t37 + Pi_25*t35 - Pi_35*t22) + e6*(Pi_16*t37 + Pi_26*t35 - Pi_36*t22) + nu_r6*t48 - Kd_21*t42 - Kd_22*t43 - Kd_23*t44 - Kd_24*t45 - Kd_25*t46 - Kd_26*t47 - nu_r4*t40 + 217.0*nu_r2*fabs(v);
+        tau[2] = -0.982*t23 + 32.18*nu_r_dot3 + e1*(Pi_11*t49 + Pi_21*t17 - Pi_31*t23) + e2*(Pi_12*t49 + Pi_22*t17 - Pi_32*t23) + e3*(Pi_13*t49 + Pi_23*t17 - Pi_33*t23) + e4*(Pi_14*t49 + Pi_24*t17 - Pi_34*t23) + e5*(Pi_15*t49 + Pi_25*t17 - Pi_35*t23) + e6*(Pi_16*t49 + Pi_26*t17 - Pi_36*t23) + nu_r3*(190.0*fabs(w) + 33.0) + nu_r4*t41 - Kd_31*t42 - Kd_32*t43 - Kd_33*t44 - Kd_34*t45 - Kd_35*t46 - Kd_36*t47 - nu_r5*t48;
+        tau[3] = 0.449*nu_r_dot4 - Kd_41*t42 - Kd_42*t43 - Kd_43*t44 - Kd_44*t45 - Kd_45*t46 - Kd_46*t47 - Pi_41*e1 - Pi_42*e2 - Pi_43*e3 - Pi_44*e4 - Pi_45*e5 - Pi_46*e6 - nu_r3*t41 - nu_r6*t50 + 0.592*nu_r5*r + 1.19*nu_r4*fabs(p) + 32.18*nu_r2*w + 1.31588*cth*t7;
+        tau[4] = 0.365*nu_r_dot5 + e1*(-Pi_41*t53 - Pi_51*t9 - Pi_61*t25) + e2*(-Pi_42*t53 - Pi_52*t9 - Pi_62*t25) + e3*(-Pi_43*t53 - Pi_53*t9 - Pi_63*t25) + e4*(-Pi_44*t53 - Pi_54*t9 - Pi_64*t25) + e5*(-Pi_45*t53 - Pi_55*t9 - Pi_65*t25) + e6*(-Pi_46*t53 - Pi_56*t9 - Pi_66*t25) + nu_r3*t48 + nu_r5*(0.47*fabs(q) + 0.8) + nu_r6*t51 + t52*t7*t7 + t52*t9*t9 - Kd_51*t42 - Kd_52*t43 - Kd_53*t44 - Kd_54*t45 - Kd_55*t46 - Kd_56*t47 - nu_r1*t40 - 0.592*nu_r4*r;
+        tau[5] = 0.592*nu_r_dot6 + e1*(Pi_51*t7 - Pi_41*t54 - Pi_61*t27) + e2*(Pi_52*t7 - Pi_42*t54 - Pi_62*t27) + e3*(Pi_53*t7 - Pi_43*t54 - Pi_63*t27) + e4*(Pi_54*t7 - Pi_44*t54 - Pi_64*t27) + e5*(Pi_55*t7 - Pi_45*t54 - Pi_65*t27) + e6*(Pi_56*t7 - Pi_46*t54 - Pi_66*t27) + nu_r1*t41 + nu_r4*t50 - Kd_61*t42 - Kd_62*t43 - Kd_63*t44 - Kd_64*t45 - Kd_65*t46 - Kd_66*t47 - nu_r2*t48 - nu_r5*t51 + 1.5*nu_r6*fabs(r);
+    }
+    if (!bluerov2_heavy_finite_(tau, 6u)) {
+        bluerov2_heavy_zero_(tau, 6u);
+        return BLUEROV2_HEAVY_ERR_RANGE;
+    }
+    return BLUEROV2_HEAVY_OK;
+}
+
+int bluerov2_heavy_tau_inertial(const double eta[6], const double nu[6], const double eta_d[6], const double eta_d_dot[6], const double eta_d_ddot[6], const bluerov2_heavy_gains_t *gains, double tau[6])
+{
+    if (tau == NULL) {
+        return BLUEROV2_HEAVY_ERR_NULL;
+    }
+    if (eta == NULL || nu == NULL || eta_d == NULL || eta_d_dot == NULL || eta_d_ddot == NULL || gains == NULL) {
+        bluerov2_heavy_zero_(tau, 6u);
+        return BLUEROV2_HEAVY_ERR_NULL;
+    }
+    if (!bluerov2_heavy_finite_(eta, 6u) || !bluerov2_heavy_finite_(nu, 6u) || !bluerov2_heavy_finite_(eta_d, 6u) || !bluerov2_heavy_finite_(eta_d_dot, 6u) || !bluerov2_heavy_finite_(eta_d_ddot, 6u) || !bluerov2_heavy_finite_(gains->Lambda, 36u) || !bluerov2_heavy_finite_(gains->Pi, 36u) || !bluerov2_heavy_finite_(gains->Kd, 36u)) {
+        bluerov2_heavy_zero_(tau, 6u);
+        return BLUEROV2_HEAVY_ERR_NONFINITE;
+    }
+    {
+        const double theta = eta[4];
         const double cth = cos(theta);
         if (!(fabs(cth) >= BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_zero_(tau, 6u);
             return BLUEROV2_HEAVY_ERR_SINGULAR;
         }
+        const double x = eta[0];
+        const double eta_d1 = eta_d[0];
         const double e1 = x - eta_d1;
+        const double y = eta[1];
+        const double eta_d2 = eta_d[1];
         const double e2 = y - eta_d2;
+        const double z = eta[2];
+        const double eta_d3 = eta_d[2];
         const double e3 = z - eta_d3;
         const double t0 = 0.15915494309189535;
         const double t1 = 6.283185307179586;
+        const double phi = eta[3];
+        const double eta_d4 = eta_d[3];
         const double e4 = phi - eta_d4 - t1*floor(t0*(phi - eta_d4 + 3.141592653589793));
+        const double eta_d5 = eta_d[4];
         const double e5 = theta - eta_d5 - t1*floor(t0*(theta - eta_d5 + 3.141592653589793));
+        const double psi = eta[5];
+        const double eta_d6 = eta_d[5];
         const double e6 = psi - eta_d6 - t1*floor(t0*(psi - eta_d6 + 3.141592653589793));
+        const double eta_d_dot1 = eta_d_dot[0];
+        const double Lambda_11 = gains->Lambda[0];
+        const double Lambda_12 = gains->Lambda[1];
+        const double Lambda_13 = gains->Lambda[2];
+        const double Lambda_14 = gains->Lambda[3];
+        const double Lambda_15 = gains->Lambda[4];
+        const double Lambda_16 = gains->Lambda[5];
         const double v_ref1 = eta_d_dot1 - Lambda_11*e1 - Lambda_12*e2 - Lambda_13*e3 - Lambda_14*e4 - Lambda_15*e5 - Lambda_16*e6;
+        const double eta_d_dot2 = eta_d_dot[1];
+        const double Lambda_21 = gains->Lambda[6];
+        const double Lambda_22 = gains->Lambda[7];
+        const double Lambda_23 = gains->Lambda[8];
+        const double Lambda_24 = gains->Lambda[9];
+        const double Lambda_25 = gains->Lambda[10];
+        const double Lambda_26 = gains->Lambda[11];
         const double v_ref2 = eta_d_dot2 - Lambda_21*e1 - Lambda_22*e2 - Lambda_23*e3 - Lambda_24*e4 - Lambda_25*e5 - Lambda_26*e6;
+        const double eta_d_dot3 = eta_d_dot[2];
+        const double Lambda_31 = gains->Lambda[12];
+        const double Lambda_32 = gains->Lambda[13];
+        const double Lambda_33 = gains->Lambda[14];
+        const double Lambda_34 = gains->Lambda[15];
+        const double Lambda_35 = gains->Lambda[16];
+        const double Lambda_36 = gains->Lambda[17];
         const double v_ref3 = eta_d_dot3 - Lambda_31*e1 - Lambda_32*e2 - Lambda_33*e3 - Lambda_34*e4 - Lambda_35*e5 - Lambda_36*e6;
+        const double eta_d_dot4 = eta_d_dot[3];
+        const double Lambda_41 = gains->Lambda[18];
+        const double Lambda_42 = gains->Lambda[19];
+        const double Lambda_43 = gains->Lambda[20];
+        const double Lambda_44 = gains->Lambda[21];
+        const double Lambda_45 = gains->Lambda[22];
+        const double Lambda_46 = gains->Lambda[23];
         const double v_ref4 = eta_d_dot4 - Lambda_41*e1 - Lambda_42*e2 - Lambda_43*e3 - Lambda_44*e4 - Lambda_45*e5 - Lambda_46*e6;
+        const double eta_d_dot5 = eta_d_dot[4];
+        const double Lambda_51 = gains->Lambda[24];
+        const double Lambda_52 = gains->Lambda[25];
+        const double Lambda_53 = gains->Lambda[26];
+        const double Lambda_54 = gains->Lambda[27];
+        const double Lambda_55 = gains->Lambda[28];
+        const double Lambda_56 = gains->Lambda[29];
         const double v_ref5 = eta_d_dot5 - Lambda_51*e1 - Lambda_52*e2 - Lambda_53*e3 - Lambda_54*e4 - Lambda_55*e5 - Lambda_56*e6;
+        const double eta_d_dot6 = eta_d_dot[5];
+        const double Lambda_61 = gains->Lambda[30];
+        const double Lambda_62 = gains->Lambda[31];
+        const double Lambda_63 = gains->Lambda[32];
+        const double Lambda_64 = gains->Lambda[33];
+        const double Lambda_65 = gains->Lambda[34];
+        const double Lambda_66 = gains->Lambda[35];
         const double v_ref6 = eta_d_dot6 - Lambda_61*e1 - Lambda_62*e2 - Lambda_63*e3 - Lambda_64*e4 - Lambda_65*e5 - Lambda_66*e6;
         const double t2 = cos(psi);
+        const double u = nu[0];
         const double t3 = cth*u;
         const double t4 = sin(phi);
         const double t5 = sin(psi);
@@ -2805,6 +2810,8 @@ int bluerov2_heavy_tau_inertial(const double eta[6], const double nu[6], const d
         const double t13 = t2*t4;
         const double t14 = t13*t7;
         const double t15 = t14 - t12;
+        const double v = nu[1];
+        const double w = nu[2];
         const double x_dot = t11*w + t15*v + t2*t3;
         const double t16 = t6*t7;
         const double t17 = t16 + t9;
@@ -2816,9 +2823,12 @@ int bluerov2_heavy_tau_inertial(const double eta[6], const double nu[6], const d
         const double z_dot = t20*v + t21*w - t7*u;
         const double t22 = 1.0/cth;
         const double t23 = t22*t4;
+        const double q = nu[4];
         const double t24 = q*t23;
         const double t25 = t22*t8;
+        const double r = nu[5];
         const double t26 = r*t25;
+        const double p = nu[3];
         const double phi_dot = p + t24*t7 + t26*t7;
         const double t27 = q*t8;
         const double t28 = r*t4;
@@ -2862,13 +2872,16 @@ int bluerov2_heavy_tau_inertial(const double eta[6], const double nu[6], const d
         const double t58 = t56*t57;
         const double t59 = t8*t8;
         const double t60 = t57*t59;
+        const double eta_d_ddot3 = eta_d_ddot[2];
         const double t61 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3 - Lambda_34*e_dot4 - Lambda_35*e_dot5 - Lambda_36*e_dot6;
+        const double eta_d_ddot1 = eta_d_ddot[0];
         const double t62 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3 - Lambda_14*e_dot4 - Lambda_15*e_dot5 - Lambda_16*e_dot6;
         const double t63 = 19.86*t7;
         const double t64 = cth*t2;
         const double t65 = -t63*t64;
         const double t66 = 32.18*t21;
         const double t67 = 20.62*t20;
+        const double eta_d_ddot2 = eta_d_ddot[1];
         const double t68 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3 - Lambda_24*e_dot4 - Lambda_25*e_dot5 - Lambda_26*e_dot6;
         const double t69 = cth*t5;
         const double t70 = -t63*t69;
@@ -2927,6 +2940,18 @@ int bluerov2_heavy_tau_inertial(const double eta[6], const double nu[6], const d
         const double t123 = t101*t11;
         const double t124 = t100*t15;
         const double t125 = t87 + t89 - t91 - t93 - t95 - t97 + t123*t21 + t124*t20 - t121*t64;
+        const double Pi_31 = gains->Pi[12];
+        const double Pi_32 = gains->Pi[13];
+        const double Pi_33 = gains->Pi[14];
+        const double Pi_34 = gains->Pi[15];
+        const double Pi_35 = gains->Pi[16];
+        const double Pi_36 = gains->Pi[17];
+        const double Kd_31 = gains->Kd[12];
+        const double Kd_32 = gains->Kd[13];
+        const double Kd_33 = gains->Kd[14];
+        const double Kd_34 = gains->Kd[15];
+        const double Kd_35 = gains->Kd[16];
+        const double Kd_36 = gains->Kd[17];
         const double t126 = t40*v_ref4 + t54*v_ref6 + t61*(19.86*t55 + 20.62*t58 + 32.18*t60) + t62*(t65 + t11*t66 + t15*t67) + t68*(t70 + t17*t67 + t19*t66) + t86*v_ref2 + t98*v_ref1 + v_ref1*(t125 + t11*t119 + t113*t15 + t120*t2) + v_ref2*(t122 + t113*t17 + t119*t19 + t120*t5) + v_ref3*(t46 + t50 + t53) + v_ref3*(-t46 - t50 - t53 + t100*t58 + t101*t60 + t113*t20 + t119*t21 + t55*t99 - t107*t7) + v_ref5*(t43*t8 - t4*t42) - Kd_31*t32 - Kd_32*t33 - Kd_33*t34 - Kd_34*t35 - Kd_35*t36 - Kd_36*t37 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - Pi_34*e4 - Pi_35*e5 - Pi_36*e6 - 0.982;
         const double t127 = t19*t38 - t17*t39;
         const double t128 = -t38*t69 + 19.86*t17*u;
@@ -2950,6 +2975,18 @@ int bluerov2_heavy_tau_inertial(const double eta[6], const double nu[6], const d
         const double t146 = t108*t69 + t111*t17 + t112*t19;
         const double t147 = t114*t69 + t115*t17 + t118*t19;
         const double t148 = -t138 - t139 - t140 - t141 - t142 - t143 + t123*t19 + t124*t17 + t133*t99;
+        const double Pi_21 = gains->Pi[6];
+        const double Pi_22 = gains->Pi[7];
+        const double Pi_23 = gains->Pi[8];
+        const double Pi_24 = gains->Pi[9];
+        const double Pi_25 = gains->Pi[10];
+        const double Pi_26 = gains->Pi[11];
+        const double Kd_21 = gains->Kd[6];
+        const double Kd_22 = gains->Kd[7];
+        const double Kd_23 = gains->Kd[8];
+        const double Kd_24 = gains->Kd[9];
+        const double Kd_25 = gains->Kd[10];
+        const double Kd_26 = gains->Kd[11];
         const double t149 = t127*v_ref4 + t144*v_ref1 + t61*(t70 + t20*t76 + t21*t78) + t62*(t134 + t11*t78 + t15*t76) + t68*(19.86*t132 + t17*t76 + t19*t78) + t86*v_ref3 + v_ref1*(t148 + t11*t147 + t145*t64 + t146*t15) + v_ref2*(t135 + t136 + t137) + v_ref2*(-t135 - t136 - t137 + t100*t17*t17 + t101*t19*t19 + t132*t99 + t145*t69 + t146*t17 + t147*t19) + v_ref3*(t122 + t146*t20 + t147*t21 - t145*t7) + v_ref5*(t131*t8 - t128*t4) + v_ref6*(t128*t21 + t131*t20 - t127*t7) - Kd_21*t32 - Kd_22*t33 - Kd_23*t34 - Kd_24*t35 - Kd_25*t36 - Kd_26*t37 - Pi_21*e1 - Pi_22*e2 - Pi_23*e3 - Pi_24*e4 - Pi_25*e5 - Pi_26*e6;
         const double t150 = t11*t38 - t15*t39;
         const double t151 = -t38*t64 + 19.86*t15*u;
@@ -2962,6 +2999,18 @@ int bluerov2_heavy_tau_inertial(const double eta[6], const double nu[6], const d
         const double t158 = t104*t64 + t105*t15 + t106*t11;
         const double t159 = t108*t64 + t11*t112 + t111*t15;
         const double t160 = t11*t118 + t114*t64 + t115*t15;
+        const double Pi_11 = gains->Pi[0];
+        const double Pi_12 = gains->Pi[1];
+        const double Pi_13 = gains->Pi[2];
+        const double Pi_14 = gains->Pi[3];
+        const double Pi_15 = gains->Pi[4];
+        const double Pi_16 = gains->Pi[5];
+        const double Kd_11 = gains->Kd[0];
+        const double Kd_12 = gains->Kd[1];
+        const double Kd_13 = gains->Kd[2];
+        const double Kd_14 = gains->Kd[3];
+        const double Kd_15 = gains->Kd[4];
+        const double Kd_16 = gains->Kd[5];
         const double t161 = t144*v_ref2 + t150*v_ref4 + t61*(t65 + t20*t90 + t21*t92) + t62*(19.86*t154 + t11*t92 + t15*t90) + t68*(t134 + t17*t90 + t19*t92) + t98*v_ref3 + v_ref1*(t155 + t156 + t157) + v_ref1*(-t155 - t156 - t157 + t100*t15*t15 + t101*t11*t11 + t11*t160 + t15*t159 + t154*t99 + t158*t64) + v_ref2*(t148 + t158*t69 + t159*t17 + t160*t19) + v_ref3*(t125 + t159*t20 + t160*t21 - t158*t7) + v_ref5*(t153*t8 - t151*t4) + v_ref6*(t151*t21 + t153*t20 - t150*t7) - Kd_11*t32 - Kd_12*t33 - Kd_13*t34 - Kd_14*t35 - Kd_15*t36 - Kd_16*t37 - Pi_11*e1 - Pi_12*e2 - Pi_13*e3 - Pi_14*e4 - Pi_15*e5 - Pi_16*e6;
         const double t162 = Lambda_41*e_dot1;
         const double t163 = Lambda_42*e_dot2;
@@ -2971,6 +3020,7 @@ int bluerov2_heavy_tau_inertial(const double eta[6], const double nu[6], const d
         const double t167 = Lambda_46*e_dot6;
         const double t168 = fabs(p);
         const double t169 = 0.449*t80;
+        const double eta_d_ddot6 = eta_d_ddot[5];
         const double t170 = eta_d_ddot6 - Lambda_61*e_dot1 - Lambda_62*e_dot2 - Lambda_63*e_dot3 - Lambda_64*e_dot4 - Lambda_65*e_dot5 - Lambda_66*e_dot6;
         const double t171 = 0.449*t7;
         const double t172 = 0.365*q;
@@ -2984,6 +3034,19 @@ int bluerov2_heavy_tau_inertial(const double eta[6], const double nu[6], const d
         const double t180 = t177 + t171*t179 - t171*t178 - t174*t4;
         const double t181 = 1.19*t168;
         const double t182 = t169 - t181*t7;
+        const double eta_d_ddot4 = eta_d_ddot[3];
+        const double Pi_41 = gains->Pi[18];
+        const double Pi_42 = gains->Pi[19];
+        const double Pi_43 = gains->Pi[20];
+        const double Pi_44 = gains->Pi[21];
+        const double Pi_45 = gains->Pi[22];
+        const double Pi_46 = gains->Pi[23];
+        const double Kd_41 = gains->Kd[18];
+        const double Kd_42 = gains->Kd[19];
+        const double Kd_43 = gains->Kd[20];
+        const double Kd_44 = gains->Kd[21];
+        const double Kd_45 = gains->Kd[22];
+        const double Kd_46 = gains->Kd[23];
         const double t183 = -0.449*t162 - 0.449*t163 - 0.449*t164 - 0.449*t165 - 0.449*t166 - 0.449*t167 + 0.449*eta_d_ddot4 + v_ref5*(t180*t8 - t176*t4) + v_ref6*(t182 + t176*t21 + t180*t20) - Kd_41*t32 - Kd_42*t33 - Kd_43*t34 - Kd_44*t35 - Kd_45*t36 - Kd_46*t37 - Pi_41*e1 - Pi_42*e2 - Pi_43*e3 - Pi_44*e4 - Pi_45*e5 - Pi_46*e6 - t127*v_ref2 - t150*v_ref1 - t169*v_ref6 - t170*t171 - t40*v_ref3 + 1.19*t168*v_ref4 + 1.31588*cth*t4;
         const double t184 = t183*t7;
         const double t185 = -t172*t4 - t177*t8;
@@ -2992,6 +3055,7 @@ int bluerov2_heavy_tau_inertial(const double eta[6], const double nu[6], const d
         const double t188 = -t38*t4 - t39*t8;
         const double t189 = 0.592*t56;
         const double t190 = 0.365*t59;
+        const double eta_d_ddot5 = eta_d_ddot[4];
         const double t191 = eta_d_ddot5 - Lambda_51*e_dot1 - Lambda_52*e_dot2 - Lambda_53*e_dot3 - Lambda_54*e_dot4 - Lambda_55*e_dot5 - Lambda_56*e_dot6;
         const double t192 = cth*phi_dot;
         const double t193 = 0.592*t4;
@@ -3009,6 +3073,18 @@ int bluerov2_heavy_tau_inertial(const double eta[6], const double nu[6], const d
         const double t205 = t200 + phi_dot*t190 - t175*t198;
         const double t206 = t205*t8 - t204*t4;
         const double t207 = t194 + t186*t197 - t186*t196;
+        const double Pi_51 = gains->Pi[24];
+        const double Pi_52 = gains->Pi[25];
+        const double Pi_53 = gains->Pi[26];
+        const double Pi_54 = gains->Pi[27];
+        const double Pi_55 = gains->Pi[28];
+        const double Pi_56 = gains->Pi[29];
+        const double Kd_51 = gains->Kd[24];
+        const double Kd_52 = gains->Kd[25];
+        const double Kd_53 = gains->Kd[26];
+        const double Kd_54 = gains->Kd[27];
+        const double Kd_55 = gains->Kd[28];
+        const double Kd_56 = gains->Kd[29];
         const double t208 = t185*v_ref4 + t191*(t189 + t190) + t195*v_ref6 + v_ref1*(t152*t8 + t188*t64 + t129*t15*t4) + v_ref2*(t130*t8 + t188*t69 + t129*t17*t4) + v_ref3*(t41*t56 + t41*t59 - t188*t7) + v_ref5*(t196*t56 + t197*t59 + t203*t8 - t206*t4 - 0.454*phi_dot*t4*t8) + v_ref6*(t207 + t20*t203 + t206*t21 - t185*t7) - Kd_51*t32 - Kd_52*t33 - Kd_53*t34 - Kd_54*t35 - Kd_55*t36 - Kd_56*t37 - Pi_51*e1 - Pi_52*e2 - Pi_53*e3 - Pi_54*e4 - Pi_55*e5 - Pi_56*e6 - t170*t187 + 1.31588*t7*t8 + 0.454*phi_dot*t4*t8*v_ref5;
         const double t209 = -0.592*cth*t28 + 0.365*cth*t27;
         const double t210 = 0.898*t45;
@@ -3016,6 +3092,18 @@ int bluerov2_heavy_tau_inertial(const double eta[6], const double nu[6], const d
         const double t212 = 1.184*t52;
         const double t213 = t199*t20 + t202*t21 - t180*t7;
         const double t214 = t20*t205 + t204*t21 - t176*t7;
+        const double Pi_61 = gains->Pi[30];
+        const double Pi_62 = gains->Pi[31];
+        const double Pi_63 = gains->Pi[32];
+        const double Pi_64 = gains->Pi[33];
+        const double Pi_65 = gains->Pi[34];
+        const double Pi_66 = gains->Pi[35];
+        const double Kd_61 = gains->Kd[30];
+        const double Kd_62 = gains->Kd[31];
+        const double Kd_63 = gains->Kd[32];
+        const double Kd_64 = gains->Kd[33];
+        const double Kd_65 = gains->Kd[34];
+        const double Kd_66 = gains->Kd[35];
         const double t215 = t170*(0.365*t58 + 0.592*t60 + 0.449*t55) + t195*v_ref5 + t54*v_ref3 + v_ref1*(t11*t42 + t15*t43 + t40*t64) + v_ref2*(t17*t43 + t19*t42 + t40*t69) + v_ref4*(t182 + t209) + v_ref5*(t207 + t213*t8 - t214*t4) + v_ref6*(t210 + t211 + t212) + v_ref6*(-t210 - t211 - t212 + t181*t55 + t196*t60 + t197*t58 + t20*t213 + t21*t214 - t209*t7) - Kd_61*t32 - Kd_62*t33 - Kd_63*t34 - Kd_64*t35 - Kd_65*t36 - Kd_66*t37 - Pi_61*e1 - Pi_62*e2 - Pi_63*e3 - Pi_64*e4 - Pi_65*e5 - Pi_66*e6 - t169*v_ref4 - t171*(eta_d_ddot4 - t162 - t163 - t164 - t165 - t166 - t167) - t187*t191;
         tau[0] = t149*t69 + t161*t64 - t126*t7;
         tau[1] = t126*t20 + t149*t17 + t15*t161;
@@ -3023,6 +3111,10 @@ int bluerov2_heavy_tau_inertial(const double eta[6], const double nu[6], const d
         tau[3] = t183;
         tau[4] = t184*t23 + t208*t8 + t215*t23;
         tau[5] = t184*t25 + t215*t25 - t208*t4;
+    }
+    if (!bluerov2_heavy_finite_(tau, 6u)) {
+        bluerov2_heavy_zero_(tau, 6u);
+        return BLUEROV2_HEAVY_ERR_RANGE;
     }
     return BLUEROV2_HEAVY_OK;
 }

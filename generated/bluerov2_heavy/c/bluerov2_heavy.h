@@ -63,7 +63,8 @@
  * Calling convention (every function):
  *   - the caller owns all memory; inputs first, in the documented order, the output last;
  *   - returns BLUEROV2_HEAVY_OK (0), or a negative BLUEROV2_HEAVY_ERR_* code; on failure every output
- *     element is set to 0 (unless the output pointer itself is NULL);
+ *     element is set to 0 (unless the output pointer itself is NULL); on success every output element
+ *     is finite (BLUEROV2_HEAVY_ERR_RANGE otherwise);
  *   - all inputs are read before the first output element is written, so an output may alias an input;
  *   - reentrant and thread-safe: no global or static mutable state, no allocation, no recursion,
  *     fixed stack use (every frame static; sizes in docs/benchmarks.md);
@@ -89,6 +90,9 @@ extern "C" {
 #define BLUEROV2_HEAVY_ERR_NONFINITE (-2)
 /* Singular pitch: |cos(theta)| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD (6 DOF, functions that use J, J^-1 or T). */
 #define BLUEROV2_HEAVY_ERR_SINGULAR (-3)
+/* Every input is finite but a result element is not (overflow of the working precision, e.g. for huge
+ * inputs): the outputs are zeroed rather than returned as infinities or NaN. */
+#define BLUEROV2_HEAVY_ERR_RANGE (-4)
 #endif
 
 /* |cos(theta)| below which the chart functions fail with BLUEROV2_HEAVY_ERR_SINGULAR. */
@@ -117,7 +121,7 @@ typedef struct {
  *   eta[6]: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg)
  *   out[36] (output): 6x6 matrix, row-major; maps {b} velocities to {n} rates; dimensionless
  *
- * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD).
+ * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
  * Cost after CSE: 4 add/sub, 17 mul, 1 div, 6 libm calls.
  */
 int bluerov2_heavy_J(const double eta[6], double out[36]);
@@ -129,7 +133,7 @@ int bluerov2_heavy_J(const double eta[6], double out[36]);
  *   eta[6]: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg)
  *   out[36] (output): 6x6 matrix, row-major; maps {n} rates to {b} velocities; dimensionless
  *
- * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD).
+ * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
  * Cost after CSE: 4 add/sub, 13 mul, 0 div, 6 libm calls.
  */
 int bluerov2_heavy_J_inv(const double eta[6], double out[36]);
@@ -152,7 +156,7 @@ int bluerov2_heavy_mass_matrix(double out[36]);
  *   nu[6]: body velocity nu in {b} [m/s x3, rad/s x3]
  *   out[36] (output): 6x6 matrix, row-major; {b}; C nu is in N and N m
  *
- * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE.
+ * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_RANGE.
  * Cost after CSE: 0 add/sub, 6 mul, 0 div, 0 libm calls.
  */
 int bluerov2_heavy_coriolis(const double nu[6], double out[36]);
@@ -164,7 +168,7 @@ int bluerov2_heavy_coriolis(const double nu[6], double out[36]);
  *   nu[6]: body velocity nu in {b} [m/s x3, rad/s x3]
  *   out[36] (output): 6x6 matrix, row-major; {b}; D nu is in N and N m
  *
- * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE.
+ * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_RANGE.
  * Cost after CSE: 3 add/sub, 6 mul, 0 div, 6 libm calls.
  */
 int bluerov2_heavy_damping(const double nu[6], double out[36]);
@@ -176,7 +180,7 @@ int bluerov2_heavy_damping(const double nu[6], double out[36]);
  *   eta[6]: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg)
  *   out[6] (output): vector of 6; {b}; N and N m
  *
- * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE.
+ * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_RANGE.
  * Cost after CSE: 0 add/sub, 7 mul, 0 div, 4 libm calls.
  */
 int bluerov2_heavy_restoring(const double eta[6], double out[6]);
@@ -188,7 +192,7 @@ int bluerov2_heavy_restoring(const double eta[6], double out[6]);
  *   eta[6]: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg)
  *   out[1] (output): scalar; J (joule)
  *
- * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE.
+ * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_RANGE.
  * Cost after CSE: 1 add/sub, 3 mul, 0 div, 2 libm calls.
  */
 int bluerov2_heavy_potential(const double eta[6], double out[1]);
@@ -200,7 +204,7 @@ int bluerov2_heavy_potential(const double eta[6], double out[1]);
  *   eta[6]: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg)
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
- * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD).
+ * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
  * Cost after CSE: 29 add/sub, 67 mul, 0 div, 6 libm calls.
  */
 int bluerov2_heavy_M_eta(const double eta[6], double out[36]);
@@ -213,7 +217,7 @@ int bluerov2_heavy_M_eta(const double eta[6], double out[36]);
  *   eta_dot[6]: inertial velocity eta_dot = d eta/dt [m/s x3, rad/s x3]
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
- * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD).
+ * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
  * Cost after CSE: 46 add/sub, 108 mul, 0 div, 6 libm calls.
  */
 int bluerov2_heavy_M_eta_dot(const double eta[6], const double eta_dot[6], double out[36]);
@@ -226,7 +230,7 @@ int bluerov2_heavy_M_eta_dot(const double eta[6], const double eta_dot[6], doubl
  *   eta_dot[6]: inertial velocity eta_dot = d eta/dt [m/s x3, rad/s x3]
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
- * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD).
+ * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
  * Cost after CSE: 143 add/sub, 282 mul, 2 div, 6 libm calls.
  */
 int bluerov2_heavy_C_eta(const double eta[6], const double eta_dot[6], double out[36]);
@@ -239,7 +243,7 @@ int bluerov2_heavy_C_eta(const double eta[6], const double eta_dot[6], double ou
  *   eta_dot[6]: inertial velocity eta_dot = d eta/dt [m/s x3, rad/s x3]
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
- * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD).
+ * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
  * Cost after CSE: 32 add/sub, 81 mul, 0 div, 12 libm calls.
  */
 int bluerov2_heavy_D_eta(const double eta[6], const double eta_dot[6], double out[36]);
@@ -251,7 +255,7 @@ int bluerov2_heavy_D_eta(const double eta[6], const double eta_dot[6], double ou
  *   eta[6]: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg)
  *   out[6] (output): vector of 6; {n} coordinates eta; N and N m per rad
  *
- * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD).
+ * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
  * Cost after CSE: 10 add/sub, 34 mul, 0 div, 6 libm calls.
  */
 int bluerov2_heavy_g_eta(const double eta[6], double out[6]);
@@ -264,7 +268,7 @@ int bluerov2_heavy_g_eta(const double eta[6], double out[6]);
  *   eta_dot[6]: inertial velocity eta_dot = d eta/dt [m/s x3, rad/s x3]
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
- * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD).
+ * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
  * Cost after CSE: 135 add/sub, 246 mul, 0 div, 6 libm calls.
  */
 int bluerov2_heavy_S_L_christoffel(const double eta[6], const double eta_dot[6], double out[36]);
@@ -277,7 +281,7 @@ int bluerov2_heavy_S_L_christoffel(const double eta[6], const double eta_dot[6],
  *   eta_dot[6]: inertial velocity eta_dot = d eta/dt [m/s x3, rad/s x3]
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
- * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD).
+ * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
  * Cost after CSE: 88 add/sub, 187 mul, 0 div, 6 libm calls.
  */
 int bluerov2_heavy_S_L_alt(const double eta[6], const double eta_dot[6], double out[36]);
@@ -290,7 +294,7 @@ int bluerov2_heavy_S_L_alt(const double eta[6], const double eta_dot[6], double 
  *   p[6]: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
- * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD).
+ * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
  * Cost after CSE: 125 add/sub, 227 mul, 1 div, 12 libm calls.
  */
 int bluerov2_heavy_L(const double eta[6], const double p[6], double out[36]);
@@ -303,7 +307,7 @@ int bluerov2_heavy_L(const double eta[6], const double p[6], double out[36]);
  *   p[6]: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
- * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD).
+ * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
  * Cost after CSE: 199 add/sub, 376 mul, 2 div, 6 libm calls.
  */
 int bluerov2_heavy_E(const double eta[6], const double p[6], double out[36]);
@@ -316,7 +320,7 @@ int bluerov2_heavy_E(const double eta[6], const double p[6], double out[36]);
  *   p[6]: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
- * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD).
+ * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
  * Cost after CSE: 199 add/sub, 372 mul, 2 div, 6 libm calls.
  */
 int bluerov2_heavy_S_H(const double eta[6], const double p[6], double out[36]);
@@ -329,7 +333,7 @@ int bluerov2_heavy_S_H(const double eta[6], const double p[6], double out[36]);
  *   p[6]: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
- * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD).
+ * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
  * Cost after CSE: 33 add/sub, 97 mul, 1 div, 12 libm calls.
  */
 int bluerov2_heavy_D_H(const double eta[6], const double p[6], double out[36]);
@@ -342,7 +346,7 @@ int bluerov2_heavy_D_H(const double eta[6], const double p[6], double out[36]);
  *   p_b[6]: body quasi-momentum p_b = M nu (eq:momentum-body-frame) [kg m/s x3, kg m^2/s x3]
  *   out[1] (output): scalar; J (joule)
  *
- * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE.
+ * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_RANGE.
  * Cost after CSE: 7 add/sub, 15 mul, 0 div, 2 libm calls.
  */
 int bluerov2_heavy_H_body(const double eta[6], const double p_b[6], double out[1]);
@@ -355,7 +359,7 @@ int bluerov2_heavy_H_body(const double eta[6], const double p_b[6], double out[1
  *   p[6]: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]
  *   out[1] (output): scalar; J (joule)
  *
- * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD).
+ * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
  * Cost after CSE: 21 add/sub, 45 mul, 1 div, 6 libm calls.
  */
 int bluerov2_heavy_H_inertial(const double eta[6], const double p[6], double out[1]);
@@ -369,7 +373,7 @@ int bluerov2_heavy_H_inertial(const double eta[6], const double p[6], double out
  *   tau[6]: body-frame force and moment tau [N x3, N m x3]
  *   out[12] (output): vector of 12; eta_dot in {n} (m/s, rad/s), p_b_dot in {b} (N, N m)
  *
- * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD).
+ * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
  * Cost after CSE: 47 add/sub, 93 mul, 1 div, 12 libm calls.
  */
 int bluerov2_heavy_f_body(const double eta[6], const double p_b[6], const double tau[6], double out[12]);
@@ -383,7 +387,7 @@ int bluerov2_heavy_f_body(const double eta[6], const double p_b[6], const double
  *   tau[6]: body-frame force and moment tau [N x3, N m x3]
  *   out[12] (output): vector of 12; eta_dot and p_dot in {n} coordinates
  *
- * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD).
+ * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
  * Cost after CSE: 209 add/sub, 339 mul, 2 div, 12 libm calls.
  */
 int bluerov2_heavy_f_inertial(const double eta[6], const double p[6], const double tau[6], double out[12]);
@@ -402,7 +406,7 @@ int bluerov2_heavy_f_inertial(const double eta[6], const double p[6], const doub
  *   gains->Kd[36]: damping injection Kd (symmetric positive definite) [N s/m, N m s/rad], n x n row-major
  *   tau[6] (output): vector of 6; body-frame force and moment tau in {b}; N and N m
  *
- * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD).
+ * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
  * Cost after CSE: 322 add/sub, 392 mul, 1 div, 15 libm calls.
  */
 int bluerov2_heavy_tau_body(const double eta[6], const double nu[6], const double eta_d[6], const double eta_d_dot[6], const double eta_d_ddot[6], const bluerov2_heavy_gains_t *gains, double tau[6]);
@@ -421,7 +425,7 @@ int bluerov2_heavy_tau_body(const double eta[6], const double nu[6], const doubl
  *   gains->Kd[36]: damping injection Kd (symmetric positive definite) [N s/m, N m s/rad], n x n row-major
  *   tau[6] (output): vector of 6; body-frame force and moment tau in {b}; N and N m
  *
- * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD).
+ * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
  * Cost after CSE: 509 add/sub, 662 mul, 2 div, 15 libm calls.
  */
 int bluerov2_heavy_tau_inertial(const double eta[6], const double nu[6], const double eta_d[6], const double eta_d_dot[6], const double eta_d_ddot[6], const bluerov2_heavy_gains_t *gains, double tau[6]);

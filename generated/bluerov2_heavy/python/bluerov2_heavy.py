@@ -61,7 +61,8 @@ Every function takes one point (vectors of shape (6,), gains (6, 6)) or a
 batch (vectors (N, 6), gains (6, 6) shared or (N, 6, 6)); arguments given as one
 point are shared by the whole batch. The result has the batch axis first when any argument is a
 batch. Vectorised over the batch (no Python loop per point). Raises ValueError for a wrong shape,
-a NaN or infinite input, or |cos theta| < SINGULAR_COS_THRESHOLD (functions that use J, J^-1 or T).
+a NaN or infinite input, |cos theta| < SINGULAR_COS_THRESHOLD (functions that use J, J^-1 or T),
+or a result element that is not finite (overflow for huge finite inputs; the C code's ERR_RANGE).
 Depends on numpy only.
 """
 
@@ -143,6 +144,11 @@ def _check_pitch(fn, cth):
         raise ValueError(f"{fn}: singular pitch, |cos theta| < {SINGULAR_COS_THRESHOLD}")
 
 
+def _check_result(fn, out):
+    if not np.all(np.isfinite(out)):
+        raise ValueError(f"{fn}: a result element is not finite (overflow for huge finite inputs)")
+
+
 def J(eta):
     """kinematic transformation J(eta), eta_dot = J nu.
 
@@ -194,6 +200,7 @@ def J(eta):
     out[:, 4, 5] = -t4
     out[:, 5, 4] = t9
     out[:, 5, 5] = t10
+    _check_result("J", out)
     return out if batched else out[0]
 
 
@@ -247,6 +254,7 @@ def J_inv(eta):
     out[:, 4, 5] = t9
     out[:, 5, 4] = -t5
     out[:, 5, 5] = t10
+    _check_result("J_inv", out)
     return out if batched else out[0]
 
 
@@ -315,6 +323,7 @@ def coriolis(nu):
     out[:, 5, 1] = t5
     out[:, 5, 3] = t7
     out[:, 5, 4] = -t8
+    _check_result("coriolis", out)
     return out if batched else out[0]
 
 
@@ -349,6 +358,7 @@ def damping(nu):
     out[:, 3, 3] = 1.19*np.abs(p)
     out[:, 4, 4] = 0.47*np.abs(q) + 0.8
     out[:, 5, 5] = 1.5*np.abs(r)
+    _check_result("damping", out)
     return out if batched else out[0]
 
 
@@ -382,6 +392,7 @@ def restoring(eta):
     out[:, 2] = -t3*np.cos(phi)
     out[:, 3] = 1.31588*t1*t2
     out[:, 4] = 1.31588*t0
+    _check_result("restoring", out)
     return out if batched else out[0]
 
 
@@ -408,6 +419,7 @@ def potential(eta):
     theta = eta[:, 4]
     out = np.zeros((n))
     out[:] = -0.982*z - 1.31588*np.cos(phi)*np.cos(theta)
+    _check_result("potential", out)
     return out if batched else out[0]
 
 
@@ -488,6 +500,7 @@ def M_eta(eta):
     out[:, 5, 3] = t35
     out[:, 5, 4] = t36
     out[:, 5, 5] = 0.365*t32 + 0.592*t34 + 0.449*t30
+    _check_result("M_eta", out)
     return out if batched else out[0]
 
 
@@ -582,6 +595,7 @@ def M_eta_dot(eta, eta_dot):
     out[:, 5, 3] = t46
     out[:, 5, 4] = t47
     out[:, 5, 5] = 0.73*t44 + 1.184*t45 + 0.898*t43
+    _check_result("M_eta_dot", out)
     return out if batched else out[0]
 
 
@@ -767,6 +781,7 @@ def C_eta(eta, eta_dot):
     out[:, 5, 3] = t107
     out[:, 5, 4] = t108*t7 - t109*t5
     out[:, 5, 5] = t108*t48 + t109*t45 - t0*t107
+    _check_result("C_eta", out)
     return out if batched else out[0]
 
 
@@ -863,6 +878,7 @@ def D_eta(eta, eta_dot):
     out[:, 5, 3] = t35
     out[:, 5, 4] = t39
     out[:, 5, 5] = t29*t34 + t31*t37 + t33*t36
+    _check_result("D_eta", out)
     return out if batched else out[0]
 
 
@@ -907,6 +923,7 @@ def g_eta(eta):
     out[:, 2] = -0.982*t0*t0 - t11*t2*t2 - t11*t5*t5
     out[:, 3] = 1.31588*t9
     out[:, 4] = 1.31588*t0*t5
+    _check_result("g_eta", out)
     return out if batched else out[0]
 
 
@@ -1079,6 +1096,7 @@ def S_L_christoffel(eta, eta_dot):
     out[:, 5, 2] = -t25*t62 - t31*t85
     out[:, 5, 3] = -t110 + 0.5*t107*theta_dot
     out[:, 5, 4] = t112 - t111 - t109*t113
+    _check_result("S_L_christoffel", out)
     return out if batched else out[0]
 
 
@@ -1227,6 +1245,7 @@ def S_L_alt(eta, eta_dot):
     out[:, 5, 3] = t66
     out[:, 5, 4] = -t74 + t7*t76 - t5*t75
     out[:, 5, 5] = t41*t76 + t43*t75 - t0*t65
+    _check_result("S_L_alt", out)
     return out if batched else out[0]
 
 
@@ -1414,6 +1433,7 @@ def L(eta, p):
     out[:, 5, 3] = t99 - t100 - t108
     out[:, 5, 4] = t107 + t109*t11 - t110*t8
     out[:, 5, 5] = t0*t108 + t109*t9 + t110*t20
+    _check_result("L", out)
     return out if batched else out[0]
 
 
@@ -1628,6 +1648,7 @@ def E(eta, p):
     out[:, 5, 3] = t115 + t133
     out[:, 5, 4] = t132 + t134*t7 - t135*t5
     out[:, 5, 5] = -0.898*t42 - 1.184*t99 - 0.73*t98 - t0*t133 + cth*t134*t5 + cth*t135*t7
+    _check_result("E", out)
     return out if batched else out[0]
 
 
@@ -1851,6 +1872,7 @@ def S_H(eta, p):
     out[:, 5, 3] = t124 + t142
     out[:, 5, 4] = t141 + t143*t7 - t144*t5
     out[:, 5, 5] = -0.449*t44 - t0*t142 - t130*t57 - t134*t67 + cth*t143*t5 + cth*t144*t7
+    _check_result("S_H", out)
     return out if batched else out[0]
 
 
@@ -1950,6 +1972,7 @@ def D_H(eta, p):
     out[:, 5, 3] = t38
     out[:, 5, 4] = t42
     out[:, 5, 5] = t32*t37 + t34*t40 + t36*t39
+    _check_result("D_H", out)
     return out if batched else out[0]
 
 
@@ -1983,6 +2006,7 @@ def H_body(eta, p_b):
     p_b6 = p_b[:, 5]
     out = np.zeros((n))
     out[:] = -0.982*z + 0.025176233635448138*p_b1*p_b1 + 0.02424830261881668*p_b2*p_b2 + 0.015537600994406464*p_b3*p_b3 + 1.36986301369863*p_b5*p_b5 + 0.8445945945945946*p_b6*p_b6 + 1.1135857461024499*p_b4*p_b4 - 1.31588*np.cos(phi)*np.cos(theta)
+    _check_result("H_body", out)
     return out if batched else out[0]
 
 
@@ -2036,6 +2060,7 @@ def H_inertial(eta, p):
     p_b6 = t10*t5 + t11*t5 - p_n5*t3
     out = np.zeros((n))
     out[:] = -0.982*z + 0.025176233635448138*p_b1*p_b1 + 0.02424830261881668*p_b2*p_b2 + 0.015537600994406464*p_b3*p_b3 + 1.36986301369863*p_b5*p_b5 + 0.8445945945945946*p_b6*p_b6 + 1.1135857461024499*p_n4*p_n4 - 1.31588*cth*t5
+    _check_result("H_inertial", out)
     return out if batched else out[0]
 
 
@@ -2110,6 +2135,7 @@ def f_body(eta, p_b, tau):
     out[:, 9] = tau4 - 1.31588*t15 - 1.5606207565470418*p_b2*t2 - 2.6503340757238307*p_b4*np.abs(t3) - 1.621917808219178*p_b5*t5 + 0.6165540540540541*p_b6*t4 + 0.6407706650093226*p_b3*t1
     out[:, 10] = tau5 - t20*t12*t12 - t20*t8*t8 - t4*(0.47*np.abs(t4) + 0.8) - 0.6171535114978247*p_b3*t0 - 0.7584459459459459*p_b6*t3 + 1.3184855233853006*p_b4*t5 + 1.6203423967774422*p_b1*t2
     out[:, 11] = tau6 - 1.0382678751258811*p_b1*t1 - 2.5337837837837838*p_b6*np.abs(t5) - 0.8129175946547884*p_b4*t4 + 1.2301369863013698*p_b5*t3 + 0.9631425800193987*p_b2*t0
+    _check_result("f_body", out)
     return out if batched else out[0]
 
 
@@ -2298,6 +2324,7 @@ def f_inertial(eta, p, tau):
     out[:, 9] = tau4 - 1.31588*t37 + r*t96 + t90*z_dot - phi_dot*t94 - psi_dot*(t105 + t107 - t103 - t104 - t106) - q*t95 - t102*theta_dot - t57*v - t58*x_dot - t76*y_dot - w*(-t10 + p_n1*t56 + p_n2*t72)
     out[:, 10] = -1.31588*t91 + phi_dot*t102 + t11*tau5 - psi_dot*(-t118 + t0*t101 + cth*t11*t115 + cth*t117*t8) - q*(t111*t92 + t112*t8) - r*(t11*t112 + t111*t91) - t8*tau6 - theta_dot*(t11*t117 - t115*t8) - u*(-t9 - p_n1*t0*t2 - p_n2*t0*t5) - v*(t108*t17 + t109*t13 - t1*t8) - w*(t108*t12 + t109*t16 - t1*t11) - x_dot*(t68 + t11*t62 + t119*t3 + t18*t61*t8) - y_dot*(t80 + t11*t78 + t119*t6 + t14*t61*t8) - z_dot*(-t93 - t0*t119 + 19.86*cth*t83*u + 19.86*cth*t84*u)
     out[:, 11] = -phi_dot*(t106 - t107 - t120) - psi_dot*(t0*t120 + t121*t38 + t122*t37) - t0*tau4 - t89*z_dot - theta_dot*(t118 + t11*t122 - t121*t8) - u*(-p_n1*t6 + cth*p_n2*t2) - v*(p_n1*t72 + p_n2*t18) - w*(p_n1*t23 + p_n2*t21) - x_dot*(t71 + t73 - t70 + t18*t87 + t21*t86 + t3*t88) - y_dot*(t81 + t14*t87 + t24*t86 + t6*t88) + cth*t11*tau6 + cth*t8*tau5
+    _check_result("f_inertial", out)
     return out if batched else out[0]
 
 
@@ -2564,6 +2591,7 @@ def tau_body(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda, Pi, Kd):
     out[:, 3] = 0.449*nu_r_dot4 - Kd_41*t42 - Kd_42*t43 - Kd_43*t44 - Kd_44*t45 - Kd_45*t46 - Kd_46*t47 - Pi_41*e1 - Pi_42*e2 - Pi_43*e3 - Pi_44*e4 - Pi_45*e5 - Pi_46*e6 - nu_r3*t41 - nu_r6*t50 + 0.592*nu_r5*r + 1.19*nu_r4*np.abs(p) + 32.18*nu_r2*w + 1.31588*cth*t7
     out[:, 4] = 0.365*nu_r_dot5 + e1*(-Pi_41*t53 - Pi_51*t9 - Pi_61*t25) + e2*(-Pi_42*t53 - Pi_52*t9 - Pi_62*t25) + e3*(-Pi_43*t53 - Pi_53*t9 - Pi_63*t25) + e4*(-Pi_44*t53 - Pi_54*t9 - Pi_64*t25) + e5*(-Pi_45*t53 - Pi_55*t9 - Pi_65*t25) + e6*(-Pi_46*t53 - Pi_56*t9 - Pi_66*t25) + nu_r3*t48 + nu_r5*(0.47*np.abs(q) + 0.8) + nu_r6*t51 + t52*t7*t7 + t52*t9*t9 - Kd_51*t42 - Kd_52*t43 - Kd_53*t44 - Kd_54*t45 - Kd_55*t46 - Kd_56*t47 - nu_r1*t40 - 0.592*nu_r4*r
     out[:, 5] = 0.592*nu_r_dot6 + e1*(Pi_51*t7 - Pi_41*t54 - Pi_61*t27) + e2*(Pi_52*t7 - Pi_42*t54 - Pi_62*t27) + e3*(Pi_53*t7 - Pi_43*t54 - Pi_63*t27) + e4*(Pi_54*t7 - Pi_44*t54 - Pi_64*t27) + e5*(Pi_55*t7 - Pi_45*t54 - Pi_65*t27) + e6*(Pi_56*t7 - Pi_46*t54 - Pi_66*t27) + nu_r1*t41 + nu_r4*t50 - Kd_61*t42 - Kd_62*t43 - Kd_63*t44 - Kd_64*t45 - Kd_65*t46 - Kd_66*t47 - nu_r2*t48 - nu_r5*t51 + 1.5*nu_r6*np.abs(r)
+    _check_result("tau_body", out)
     return out if batched else out[0]
 
 
@@ -2979,4 +3007,5 @@ def tau_inertial(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda, Pi, Kd):
     out[:, 3] = t183
     out[:, 4] = t184*t23 + t208*t8 + t215*t23
     out[:, 5] = t184*t25 + t215*t25 - t208*t4
+    _check_result("tau_inertial", out)
     return out if batched else out[0]

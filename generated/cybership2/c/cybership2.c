@@ -57,6 +57,10 @@ int cybership2_J(const double eta[3], double out[9])
         out[7] = 0.0;
         out[8] = 1.0;
     }
+    if (!cybership2_finite_(out, 9u)) {
+        cybership2_zero_(out, 9u);
+        return CYBERSHIP2_ERR_RANGE;
+    }
     return CYBERSHIP2_OK;
 }
 
@@ -86,6 +90,10 @@ int cybership2_J_inv(const double eta[3], double out[9])
         out[6] = 0.0;
         out[7] = 0.0;
         out[8] = 1.0;
+    }
+    if (!cybership2_finite_(out, 9u)) {
+        cybership2_zero_(out, 9u);
+        return CYBERSHIP2_ERR_RANGE;
     }
     return CYBERSHIP2_OK;
 }
@@ -123,10 +131,10 @@ int cybership2_coriolis(const double nu[3], double out[9])
         return CYBERSHIP2_ERR_NONFINITE;
     }
     {
-        const double u = nu[0];
         const double v = nu[1];
         const double r = nu[2];
         const double t0 = 33.8*v + 1.0948*r;
+        const double u = nu[0];
         const double t1 = 25.8*u;
         out[0] = 0.0;
         out[1] = 0.0;
@@ -137,6 +145,10 @@ int cybership2_coriolis(const double nu[3], double out[9])
         out[6] = t0;
         out[7] = -t1;
         out[8] = 0.0;
+    }
+    if (!cybership2_finite_(out, 9u)) {
+        cybership2_zero_(out, 9u);
+        return CYBERSHIP2_ERR_RANGE;
     }
     return CYBERSHIP2_OK;
 }
@@ -155,11 +167,11 @@ int cybership2_damping(const double nu[3], double out[9])
         return CYBERSHIP2_ERR_NONFINITE;
     }
     {
-        const double u = nu[0];
-        const double v = nu[1];
         const double r = nu[2];
         const double t0 = fabs(r);
+        const double v = nu[1];
         const double t1 = fabs(v);
+        const double u = nu[0];
         out[0] = 1.32742*fabs(u) + 5.86643*u*u + 0.72253;
         out[1] = 0.0;
         out[2] = 0.0;
@@ -169,6 +181,10 @@ int cybership2_damping(const double nu[3], double out[9])
         out[6] = 0.0;
         out[7] = -3.95645*t1 - 0.13*t0 - 0.0313;
         out[8] = 0.08*t1 + 0.75*t0 + 1.9;
+    }
+    if (!cybership2_finite_(out, 9u)) {
+        cybership2_zero_(out, 9u);
+        return CYBERSHIP2_ERR_RANGE;
     }
     return CYBERSHIP2_OK;
 }
@@ -191,6 +207,10 @@ int cybership2_restoring(const double eta[3], double out[3])
         out[1] = 0.0;
         out[2] = 0.0;
     }
+    if (!cybership2_finite_(out, 3u)) {
+        cybership2_zero_(out, 3u);
+        return CYBERSHIP2_ERR_RANGE;
+    }
     return CYBERSHIP2_OK;
 }
 
@@ -209,6 +229,10 @@ int cybership2_potential(const double eta[3], double out[1])
     }
     {
         out[0] = 0.0;
+    }
+    if (!cybership2_finite_(out, 1u)) {
+        cybership2_zero_(out, 1u);
+        return CYBERSHIP2_ERR_RANGE;
     }
     return CYBERSHIP2_OK;
 }
@@ -245,6 +269,10 @@ int cybership2_M_eta(const double eta[3], double out[9])
         out[7] = t6;
         out[8] = 2.7599998;
     }
+    if (!cybership2_finite_(out, 9u)) {
+        cybership2_zero_(out, 9u);
+        return CYBERSHIP2_ERR_RANGE;
+    }
     return CYBERSHIP2_OK;
 }
 
@@ -263,9 +291,9 @@ int cybership2_M_eta_dot(const double eta[3], const double eta_dot[3], double ou
     }
     {
         const double psi = eta[2];
-        const double psi_dot = eta_dot[2];
         const double t0 = sin(psi);
         const double t1 = cos(psi);
+        const double psi_dot = eta_dot[2];
         const double t2 = 16.0*psi_dot*t0*t1;
         const double t3 = 8.0*psi_dot;
         const double t4 = t3*t0*t0 - t3*t1*t1;
@@ -281,6 +309,10 @@ int cybership2_M_eta_dot(const double eta[3], const double eta_dot[3], double ou
         out[6] = t6;
         out[7] = t7;
         out[8] = 0.0;
+    }
+    if (!cybership2_finite_(out, 9u)) {
+        cybership2_zero_(out, 9u);
+        return CYBERSHIP2_ERR_RANGE;
     }
     return CYBERSHIP2_OK;
 }
@@ -300,14 +332,14 @@ int cybership2_C_eta(const double eta[3], const double eta_dot[3], double out[9]
     }
     {
         const double psi = eta[2];
-        const double x_dot = eta_dot[0];
-        const double y_dot = eta_dot[1];
-        const double psi_dot = eta_dot[2];
         const double t0 = cos(psi);
         const double t1 = sin(psi);
+        const double x_dot = eta_dot[0];
+        const double y_dot = eta_dot[1];
         const double u = t0*x_dot + t1*y_dot;
         const double v = t0*y_dot - t1*x_dot;
         const double t2 = t1*t1;
+        const double psi_dot = eta_dot[2];
         const double t3 = 33.8*psi_dot;
         const double t4 = t0*t0;
         const double t5 = -t2*t3 - t3*t4;
@@ -333,6 +365,10 @@ int cybership2_C_eta(const double eta[3], const double eta_dot[3], double out[9]
         out[7] = -t15 + t1*t17;
         out[8] = 0.0;
     }
+    if (!cybership2_finite_(out, 9u)) {
+        cybership2_zero_(out, 9u);
+        return CYBERSHIP2_ERR_RANGE;
+    }
     return CYBERSHIP2_OK;
 }
 
@@ -351,14 +387,14 @@ int cybership2_D_eta(const double eta[3], const double eta_dot[3], double out[9]
     }
     {
         const double psi = eta[2];
-        const double x_dot = eta_dot[0];
-        const double y_dot = eta_dot[1];
-        const double psi_dot = eta_dot[2];
         const double t0 = cos(psi);
         const double t1 = sin(psi);
+        const double x_dot = eta_dot[0];
+        const double y_dot = eta_dot[1];
         const double u = t0*x_dot + t1*y_dot;
         const double v = t0*y_dot - t1*x_dot;
         const double t2 = t1*t1;
+        const double psi_dot = eta_dot[2];
         const double t3 = fabs(psi_dot);
         const double t4 = fabs(v);
         const double t5 = 0.805*t3 + 36.47287*t4 + 0.88965;
@@ -377,6 +413,10 @@ int cybership2_D_eta(const double eta[3], const double eta_dot[3], double out[9]
         out[6] = -t1*t11;
         out[7] = t0*t11;
         out[8] = 0.08*t4 + 0.75*t3 + 1.9;
+    }
+    if (!cybership2_finite_(out, 9u)) {
+        cybership2_zero_(out, 9u);
+        return CYBERSHIP2_ERR_RANGE;
     }
     return CYBERSHIP2_OK;
 }
@@ -399,6 +439,10 @@ int cybership2_g_eta(const double eta[3], double out[3])
         out[1] = 0.0;
         out[2] = 0.0;
     }
+    if (!cybership2_finite_(out, 3u)) {
+        cybership2_zero_(out, 3u);
+        return CYBERSHIP2_ERR_RANGE;
+    }
     return CYBERSHIP2_OK;
 }
 
@@ -417,16 +461,16 @@ int cybership2_S_L_christoffel(const double eta[3], const double eta_dot[3], dou
     }
     {
         const double psi = eta[2];
-        const double x_dot = eta_dot[0];
-        const double y_dot = eta_dot[1];
-        const double psi_dot = eta_dot[2];
         const double t0 = cos(psi);
+        const double psi_dot = eta_dot[2];
         const double t1 = 0.5474*psi_dot;
         const double t2 = t0*t1;
         const double t3 = sin(psi);
         const double t4 = 8.0*t0*t3;
+        const double x_dot = eta_dot[0];
         const double t5 = t4*x_dot;
         const double t6 = -8.0*t0*t0 + 8.0*t3*t3;
+        const double y_dot = eta_dot[1];
         const double t7 = t1*t3 + t4*y_dot;
         const double t8 = -0.5*t6;
         out[0] = 0.0;
@@ -438,6 +482,10 @@ int cybership2_S_L_christoffel(const double eta[3], const double eta_dot[3], dou
         out[6] = t2 - t5 + t8*y_dot;
         out[7] = t7 + t8*x_dot;
         out[8] = 0.0;
+    }
+    if (!cybership2_finite_(out, 9u)) {
+        cybership2_zero_(out, 9u);
+        return CYBERSHIP2_ERR_RANGE;
     }
     return CYBERSHIP2_OK;
 }
@@ -457,13 +505,13 @@ int cybership2_S_L_alt(const double eta[3], const double eta_dot[3], double out[
     }
     {
         const double psi = eta[2];
-        const double x_dot = eta_dot[0];
-        const double y_dot = eta_dot[1];
-        const double psi_dot = eta_dot[2];
         const double t0 = cos(psi);
         const double t1 = sin(psi);
+        const double x_dot = eta_dot[0];
+        const double y_dot = eta_dot[1];
         const double u = t0*x_dot + t1*y_dot;
         const double v = t0*y_dot - t1*x_dot;
+        const double psi_dot = eta_dot[2];
         const double t2 = 29.8*psi_dot;
         const double t3 = t2*t0*t0 + t2*t1*t1;
         const double t4 = 0.5474*psi_dot;
@@ -483,6 +531,10 @@ int cybership2_S_L_alt(const double eta[3], const double eta_dot[3], double out[
         out[7] = -t10 + t1*t8;
         out[8] = 0.0;
     }
+    if (!cybership2_finite_(out, 9u)) {
+        cybership2_zero_(out, 9u);
+        return CYBERSHIP2_ERR_RANGE;
+    }
     return CYBERSHIP2_OK;
 }
 
@@ -501,15 +553,15 @@ int cybership2_L(const double eta[3], const double p[3], double out[9])
     }
     {
         const double psi = eta[2];
-        const double p_n1 = p[0];
-        const double p_n2 = p[1];
-        const double p_n3 = p[2];
         const double t0 = cos(psi);
+        const double p_n1 = p[0];
         const double t1 = p_n1*t0;
         const double t2 = sin(psi);
+        const double p_n2 = p[1];
         const double t3 = p_n2*t2;
         const double u = 0.03875968992248062*t1 + 0.03875968992248062*t3;
         const double t4 = p_n1*t2;
+        const double p_n3 = p[2];
         const double v = -0.029970871937276104*t4 - 0.011888446729934502*p_n3 + 0.029970871937276104*p_n2*t0;
         const double r = 0.011888446729934502*t4 + 0.3670346177126289*p_n3 - 0.011888446729934502*p_n2*t0;
         const double t5 = t2*t2;
@@ -540,6 +592,10 @@ int cybership2_L(const double eta[3], const double p[3], double out[9])
         out[7] = t21 - t20 + t0*t22 + t13*t2;
         out[8] = 0.08*t7 + 0.75*t6 + 1.9;
     }
+    if (!cybership2_finite_(out, 9u)) {
+        cybership2_zero_(out, 9u);
+        return CYBERSHIP2_ERR_RANGE;
+    }
     return CYBERSHIP2_OK;
 }
 
@@ -558,13 +614,13 @@ int cybership2_E(const double eta[3], const double p[3], double out[9])
     }
     {
         const double psi = eta[2];
-        const double p_n1 = p[0];
-        const double p_n2 = p[1];
-        const double p_n3 = p[2];
         const double t0 = cos(psi);
         const double t1 = sin(psi);
+        const double p_n1 = p[0];
+        const double p_n2 = p[1];
         const double u = 0.03875968992248062*p_n1*t0 + 0.03875968992248062*p_n2*t1;
         const double t2 = p_n1*t1;
+        const double p_n3 = p[2];
         const double v = -0.029970871937276104*t2 - 0.011888446729934502*p_n3 + 0.029970871937276104*p_n2*t0;
         const double r = 0.011888446729934502*t2 + 0.3670346177126289*p_n3 - 0.011888446729934502*p_n2*t0;
         const double t3 = t0*u;
@@ -597,6 +653,10 @@ int cybership2_E(const double eta[3], const double p[3], double out[9])
         out[7] = t20 - t21 + t1*t22;
         out[8] = 0.0;
     }
+    if (!cybership2_finite_(out, 9u)) {
+        cybership2_zero_(out, 9u);
+        return CYBERSHIP2_ERR_RANGE;
+    }
     return CYBERSHIP2_OK;
 }
 
@@ -615,13 +675,13 @@ int cybership2_S_H(const double eta[3], const double p[3], double out[9])
     }
     {
         const double psi = eta[2];
-        const double p_n1 = p[0];
-        const double p_n2 = p[1];
-        const double p_n3 = p[2];
         const double t0 = cos(psi);
         const double t1 = sin(psi);
+        const double p_n1 = p[0];
+        const double p_n2 = p[1];
         const double u = 0.03875968992248062*p_n1*t0 + 0.03875968992248062*p_n2*t1;
         const double t2 = p_n1*t1;
+        const double p_n3 = p[2];
         const double v = -0.029970871937276104*t2 - 0.011888446729934502*p_n3 + 0.029970871937276104*p_n2*t0;
         const double r = 0.011888446729934502*t2 + 0.3670346177126289*p_n3 - 0.011888446729934502*p_n2*t0;
         const double t3 = t0*u;
@@ -655,6 +715,10 @@ int cybership2_S_H(const double eta[3], const double p[3], double out[9])
         out[7] = t20 - t21 + t1*t23;
         out[8] = 0.0;
     }
+    if (!cybership2_finite_(out, 9u)) {
+        cybership2_zero_(out, 9u);
+        return CYBERSHIP2_ERR_RANGE;
+    }
     return CYBERSHIP2_OK;
 }
 
@@ -673,13 +737,13 @@ int cybership2_D_H(const double eta[3], const double p[3], double out[9])
     }
     {
         const double psi = eta[2];
-        const double p_n1 = p[0];
-        const double p_n2 = p[1];
-        const double p_n3 = p[2];
         const double t0 = cos(psi);
         const double t1 = sin(psi);
+        const double p_n1 = p[0];
+        const double p_n2 = p[1];
         const double u = 0.03875968992248062*p_n1*t0 + 0.03875968992248062*p_n2*t1;
         const double t2 = p_n1*t1;
+        const double p_n3 = p[2];
         const double v = -0.029970871937276104*t2 - 0.011888446729934502*p_n3 + 0.029970871937276104*p_n2*t0;
         const double r = 0.011888446729934502*t2 + 0.3670346177126289*p_n3 - 0.011888446729934502*p_n2*t0;
         const double t3 = t1*t1;
@@ -701,6 +765,10 @@ int cybership2_D_H(const double eta[3], const double p[3], double out[9])
         out[6] = -t1*t12;
         out[7] = t0*t12;
         out[8] = 0.08*t5 + 0.75*t4 + 1.9;
+    }
+    if (!cybership2_finite_(out, 9u)) {
+        cybership2_zero_(out, 9u);
+        return CYBERSHIP2_ERR_RANGE;
     }
     return CYBERSHIP2_OK;
 }
@@ -724,6 +792,10 @@ int cybership2_H_body(const double eta[3], const double p_b[3], double out[1])
         const double p_b3 = p_b[2];
         out[0] = 0.01937984496124031*p_b1*p_b1 + 0.5*p_b2*(-0.011888446729934502*p_b3 + 0.029970871937276104*p_b2) + 0.5*p_b3*(-0.011888446729934502*p_b2 + 0.3670346177126289*p_b3);
     }
+    if (!cybership2_finite_(out, 1u)) {
+        cybership2_zero_(out, 1u);
+        return CYBERSHIP2_ERR_RANGE;
+    }
     return CYBERSHIP2_OK;
 }
 
@@ -742,14 +814,18 @@ int cybership2_H_inertial(const double eta[3], const double p[3], double out[1])
     }
     {
         const double psi = eta[2];
-        const double p_n1 = p[0];
-        const double p_n2 = p[1];
-        const double p_n3 = p[2];
         const double t0 = cos(psi);
         const double t1 = sin(psi);
+        const double p_n1 = p[0];
+        const double p_n2 = p[1];
         const double p_b1 = p_n1*t0 + p_n2*t1;
         const double p_b2 = p_n2*t0 - p_n1*t1;
+        const double p_n3 = p[2];
         out[0] = 0.01937984496124031*p_b1*p_b1 + 0.5*p_b2*(-0.011888446729934502*p_n3 + 0.029970871937276104*p_b2) + 0.5*p_n3*(-0.011888446729934502*p_b2 + 0.3670346177126289*p_n3);
+    }
+    if (!cybership2_finite_(out, 1u)) {
+        cybership2_zero_(out, 1u);
+        return CYBERSHIP2_ERR_RANGE;
     }
     return CYBERSHIP2_OK;
 }
@@ -768,28 +844,32 @@ int cybership2_f_body(const double eta[3], const double p_b[3], const double tau
         return CYBERSHIP2_ERR_NONFINITE;
     }
     {
-        const double psi = eta[2];
         const double p_b1 = p_b[0];
+        const double t0 = 0.03875968992248062*p_b1;
         const double p_b2 = p_b[1];
         const double p_b3 = p_b[2];
-        const double tau1 = tau[0];
-        const double tau2 = tau[1];
-        const double tau3 = tau[2];
-        const double t0 = 0.03875968992248062*p_b1;
         const double t1 = -0.011888446729934502*p_b3 + 0.029970871937276104*p_b2;
         const double t2 = -0.011888446729934502*p_b2 + 0.3670346177126289*p_b3;
+        const double psi = eta[2];
         const double t3 = cos(psi);
         const double t4 = sin(psi);
         const double t5 = 33.8*t1 + 1.0948*t2;
         const double t6 = fabs(t2);
         const double t7 = fabs(t1);
         const double t8 = 25.8*t0;
+        const double tau1 = tau[0];
+        const double tau2 = tau[1];
+        const double tau3 = tau[2];
         out[0] = t0*t3 - t1*t4;
         out[1] = t0*t4 + t1*t3;
         out[2] = t2;
         out[3] = tau1 + t2*t5 - t0*(1.32742*fabs(t0) + 5.86643*t0*t0 + 0.72253);
         out[4] = tau2 - t1*(0.805*t6 + 36.47287*t7 + 0.88965) - t2*(t8 + 3.45*t6 + 0.845*t7 + 7.25);
         out[5] = tau3 - t0*t5 - t1*(-t8 - 3.95645*t7 - 0.13*t6 - 0.0313) - t2*(0.08*t7 + 0.75*t6 + 1.9);
+    }
+    if (!cybership2_finite_(out, 6u)) {
+        cybership2_zero_(out, 6u);
+        return CYBERSHIP2_ERR_RANGE;
     }
     return CYBERSHIP2_OK;
 }
@@ -809,18 +889,15 @@ int cybership2_f_inertial(const double eta[3], const double p[3], const double t
     }
     {
         const double psi = eta[2];
-        const double p_n1 = p[0];
-        const double p_n2 = p[1];
-        const double p_n3 = p[2];
-        const double tau1 = tau[0];
-        const double tau2 = tau[1];
-        const double tau3 = tau[2];
         const double t0 = cos(psi);
+        const double p_n1 = p[0];
         const double t1 = p_n1*t0;
         const double t2 = sin(psi);
+        const double p_n2 = p[1];
         const double t3 = p_n2*t2;
         const double u = 0.03875968992248062*t1 + 0.03875968992248062*t3;
         const double t4 = p_n1*t2;
+        const double p_n3 = p[2];
         const double v = -0.029970871937276104*t4 - 0.011888446729934502*p_n3 + 0.029970871937276104*p_n2*t0;
         const double r = 0.011888446729934502*t4 + 0.3670346177126289*p_n3 - 0.011888446729934502*p_n2*t0;
         const double x_dot = t0*u - t2*v;
@@ -843,12 +920,19 @@ int cybership2_f_inertial(const double eta[3], const double p[3], const double t
         const double t20 = t18*t2;
         const double t21 = t0*t17;
         const double t22 = -t15 - 3.95645*t7 - 0.13*t6 - 0.0313;
+        const double tau1 = tau[0];
+        const double tau2 = tau[1];
+        const double tau3 = tau[2];
         out[0] = x_dot;
         out[1] = y_dot;
         out[2] = r;
         out[3] = t0*tau1 - r*(t19 + t0*t14 - t16*t2) - t12*y_dot - t2*tau2 - x_dot*(t10*t9 + t5*t8);
         out[4] = t0*tau2 + t2*tau1 - r*(t20 - t21 + t0*t16 + t14*t2) - t12*x_dot - y_dot*(t10*t5 + t8*t9);
         out[5] = tau3 + t17*v - r*(0.08*t7 + 0.75*t6 + 1.9) - t18*u - x_dot*(-t19 + t0*t13 - t2*t22) - y_dot*(t21 - t20 + t0*t22 + t13*t2);
+    }
+    if (!cybership2_finite_(out, 6u)) {
+        cybership2_zero_(out, 6u);
+        return CYBERSHIP2_ERR_RANGE;
     }
     return CYBERSHIP2_OK;
 }
@@ -868,52 +952,28 @@ int cybership2_tau_body(const double eta[3], const double nu[3], const double et
     }
     {
         const double x = eta[0];
-        const double y = eta[1];
-        const double psi = eta[2];
-        const double u = nu[0];
-        const double v = nu[1];
-        const double r = nu[2];
         const double eta_d1 = eta_d[0];
+        const double e1 = x - eta_d1;
+        const double y = eta[1];
         const double eta_d2 = eta_d[1];
+        const double e2 = y - eta_d2;
+        const double psi = eta[2];
         const double eta_d3 = eta_d[2];
+        const double e3 = psi - eta_d3 - 6.283185307179586*floor(0.15915494309189535*(psi - eta_d3 + 3.141592653589793));
         const double eta_d_dot1 = eta_d_dot[0];
-        const double eta_d_dot2 = eta_d_dot[1];
-        const double eta_d_dot3 = eta_d_dot[2];
-        const double eta_d_ddot1 = eta_d_ddot[0];
-        const double eta_d_ddot2 = eta_d_ddot[1];
-        const double eta_d_ddot3 = eta_d_ddot[2];
         const double Lambda_11 = gains->Lambda[0];
         const double Lambda_12 = gains->Lambda[1];
         const double Lambda_13 = gains->Lambda[2];
+        const double v_ref1 = eta_d_dot1 - Lambda_11*e1 - Lambda_12*e2 - Lambda_13*e3;
+        const double eta_d_dot2 = eta_d_dot[1];
         const double Lambda_21 = gains->Lambda[3];
         const double Lambda_22 = gains->Lambda[4];
         const double Lambda_23 = gains->Lambda[5];
+        const double v_ref2 = eta_d_dot2 - Lambda_21*e1 - Lambda_22*e2 - Lambda_23*e3;
+        const double eta_d_dot3 = eta_d_dot[2];
         const double Lambda_31 = gains->Lambda[6];
         const double Lambda_32 = gains->Lambda[7];
         const double Lambda_33 = gains->Lambda[8];
-        const double Pi_11 = gains->Pi[0];
-        const double Pi_12 = gains->Pi[1];
-        const double Pi_13 = gains->Pi[2];
-        const double Pi_21 = gains->Pi[3];
-        const double Pi_22 = gains->Pi[4];
-        const double Pi_23 = gains->Pi[5];
-        const double Pi_31 = gains->Pi[6];
-        const double Pi_32 = gains->Pi[7];
-        const double Pi_33 = gains->Pi[8];
-        const double Kd_11 = gains->Kd[0];
-        const double Kd_12 = gains->Kd[1];
-        const double Kd_13 = gains->Kd[2];
-        const double Kd_21 = gains->Kd[3];
-        const double Kd_22 = gains->Kd[4];
-        const double Kd_23 = gains->Kd[5];
-        const double Kd_31 = gains->Kd[6];
-        const double Kd_32 = gains->Kd[7];
-        const double Kd_33 = gains->Kd[8];
-        const double e1 = x - eta_d1;
-        const double e2 = y - eta_d2;
-        const double e3 = psi - eta_d3 - 6.283185307179586*floor(0.15915494309189535*(psi - eta_d3 + 3.141592653589793));
-        const double v_ref1 = eta_d_dot1 - Lambda_11*e1 - Lambda_12*e2 - Lambda_13*e3;
-        const double v_ref2 = eta_d_dot2 - Lambda_21*e1 - Lambda_22*e2 - Lambda_23*e3;
         const double v_ref3 = eta_d_dot3 - Lambda_31*e1 - Lambda_32*e2 - Lambda_33*e3;
         const double t0 = cos(psi);
         const double t1 = t0*v_ref1;
@@ -922,15 +982,21 @@ int cybership2_tau_body(const double eta[3], const double nu[3], const double et
         const double nu_r1 = t1 + t3;
         const double t4 = t2*v_ref1;
         const double nu_r2 = -t4 + t0*v_ref2;
+        const double u = nu[0];
+        const double v = nu[1];
         const double eta_dot_m1 = t0*u - t2*v;
         const double eta_dot_m2 = t0*v + t2*u;
         const double e_dot1 = eta_dot_m1 - eta_d_dot1;
         const double e_dot2 = eta_dot_m2 - eta_d_dot2;
+        const double r = nu[2];
         const double e_dot3 = r - eta_d_dot3;
+        const double eta_d_ddot1 = eta_d_ddot[0];
         const double t5 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3;
+        const double eta_d_ddot2 = eta_d_ddot[1];
         const double t6 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3;
         const double nu_r_dot1 = t0*t5 + t2*t6 - r*t4 + r*t0*v_ref2;
         const double nu_r_dot2 = t0*t6 - r*t1 - r*t3 - t2*t5;
+        const double eta_d_ddot3 = eta_d_ddot[2];
         const double nu_r_dot3 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3;
         const double t7 = u - nu_r1;
         const double t8 = v - nu_r2;
@@ -939,9 +1005,31 @@ int cybership2_tau_body(const double eta[3], const double nu[3], const double et
         const double t11 = fabs(r);
         const double t12 = fabs(v);
         const double t13 = 25.8*u;
+        const double Pi_11 = gains->Pi[0];
+        const double Pi_12 = gains->Pi[1];
+        const double Pi_13 = gains->Pi[2];
+        const double Pi_21 = gains->Pi[3];
+        const double Pi_22 = gains->Pi[4];
+        const double Pi_23 = gains->Pi[5];
+        const double Kd_11 = gains->Kd[0];
+        const double Kd_12 = gains->Kd[1];
+        const double Kd_13 = gains->Kd[2];
+        const double Kd_21 = gains->Kd[3];
+        const double Kd_22 = gains->Kd[4];
+        const double Kd_23 = gains->Kd[5];
+        const double Pi_31 = gains->Pi[6];
+        const double Pi_32 = gains->Pi[7];
+        const double Pi_33 = gains->Pi[8];
+        const double Kd_31 = gains->Kd[6];
+        const double Kd_32 = gains->Kd[7];
+        const double Kd_33 = gains->Kd[8];
         tau[0] = 25.8*nu_r_dot1 + e1*(-Pi_11*t0 - Pi_21*t2) + e2*(-Pi_12*t0 - Pi_22*t2) + e3*(-Pi_13*t0 - Pi_23*t2) + nu_r1*(1.32742*fabs(u) + 5.86643*u*u + 0.72253) - Kd_11*t7 - Kd_12*t8 - Kd_13*t9 - t10*v_ref3;
         tau[1] = 33.8*nu_r_dot2 + 1.0948*nu_r_dot3 + e1*(Pi_11*t2 - Pi_21*t0) + e2*(Pi_12*t2 - Pi_22*t0) + e3*(Pi_13*t2 - Pi_23*t0) + nu_r2*(0.805*t11 + 36.47287*t12 + 0.88965) + v_ref3*(t13 + 3.45*t11 + 0.845*t12 + 7.25) - Kd_21*t7 - Kd_22*t8 - Kd_23*t9;
         tau[2] = 1.0948*nu_r_dot2 + 2.7599998*nu_r_dot3 + nu_r1*t10 + nu_r2*(-t13 - 3.95645*t12 - 0.13*t11 - 0.0313) + v_ref3*(0.08*t12 + 0.75*t11 + 1.9) - Kd_31*t7 - Kd_32*t8 - Kd_33*t9 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3;
+    }
+    if (!cybership2_finite_(tau, 3u)) {
+        cybership2_zero_(tau, 3u);
+        return CYBERSHIP2_ERR_RANGE;
     }
     return CYBERSHIP2_OK;
 }
@@ -961,56 +1049,34 @@ int cybership2_tau_inertial(const double eta[3], const double nu[3], const doubl
     }
     {
         const double x = eta[0];
-        const double y = eta[1];
-        const double psi = eta[2];
-        const double u = nu[0];
-        const double v = nu[1];
-        const double r = nu[2];
         const double eta_d1 = eta_d[0];
+        const double e1 = x - eta_d1;
+        const double y = eta[1];
         const double eta_d2 = eta_d[1];
+        const double e2 = y - eta_d2;
+        const double psi = eta[2];
         const double eta_d3 = eta_d[2];
+        const double e3 = psi - eta_d3 - 6.283185307179586*floor(0.15915494309189535*(psi - eta_d3 + 3.141592653589793));
         const double eta_d_dot1 = eta_d_dot[0];
-        const double eta_d_dot2 = eta_d_dot[1];
-        const double eta_d_dot3 = eta_d_dot[2];
-        const double eta_d_ddot1 = eta_d_ddot[0];
-        const double eta_d_ddot2 = eta_d_ddot[1];
-        const double eta_d_ddot3 = eta_d_ddot[2];
         const double Lambda_11 = gains->Lambda[0];
         const double Lambda_12 = gains->Lambda[1];
         const double Lambda_13 = gains->Lambda[2];
+        const double v_ref1 = eta_d_dot1 - Lambda_11*e1 - Lambda_12*e2 - Lambda_13*e3;
+        const double eta_d_dot2 = eta_d_dot[1];
         const double Lambda_21 = gains->Lambda[3];
         const double Lambda_22 = gains->Lambda[4];
         const double Lambda_23 = gains->Lambda[5];
+        const double v_ref2 = eta_d_dot2 - Lambda_21*e1 - Lambda_22*e2 - Lambda_23*e3;
+        const double eta_d_dot3 = eta_d_dot[2];
         const double Lambda_31 = gains->Lambda[6];
         const double Lambda_32 = gains->Lambda[7];
         const double Lambda_33 = gains->Lambda[8];
-        const double Pi_11 = gains->Pi[0];
-        const double Pi_12 = gains->Pi[1];
-        const double Pi_13 = gains->Pi[2];
-        const double Pi_21 = gains->Pi[3];
-        const double Pi_22 = gains->Pi[4];
-        const double Pi_23 = gains->Pi[5];
-        const double Pi_31 = gains->Pi[6];
-        const double Pi_32 = gains->Pi[7];
-        const double Pi_33 = gains->Pi[8];
-        const double Kd_11 = gains->Kd[0];
-        const double Kd_12 = gains->Kd[1];
-        const double Kd_13 = gains->Kd[2];
-        const double Kd_21 = gains->Kd[3];
-        const double Kd_22 = gains->Kd[4];
-        const double Kd_23 = gains->Kd[5];
-        const double Kd_31 = gains->Kd[6];
-        const double Kd_32 = gains->Kd[7];
-        const double Kd_33 = gains->Kd[8];
-        const double e1 = x - eta_d1;
-        const double e2 = y - eta_d2;
-        const double e3 = psi - eta_d3 - 6.283185307179586*floor(0.15915494309189535*(psi - eta_d3 + 3.141592653589793));
-        const double v_ref1 = eta_d_dot1 - Lambda_11*e1 - Lambda_12*e2 - Lambda_13*e3;
-        const double v_ref2 = eta_d_dot2 - Lambda_21*e1 - Lambda_22*e2 - Lambda_23*e3;
         const double v_ref3 = eta_d_dot3 - Lambda_31*e1 - Lambda_32*e2 - Lambda_33*e3;
         const double t0 = cos(psi);
+        const double u = nu[0];
         const double t1 = t0*u;
         const double t2 = sin(psi);
+        const double v = nu[1];
         const double x_dot = t1 - t2*v;
         const double t3 = t2*u;
         const double y_dot = t3 + t0*v;
@@ -1018,6 +1084,7 @@ int cybership2_tau_inertial(const double eta[3], const double nu[3], const doubl
         const double e_dot1 = -eta_d_dot1 - t4;
         const double t5 = -y_dot;
         const double e_dot2 = -eta_d_dot2 - t5;
+        const double r = nu[2];
         const double e_dot3 = r - eta_d_dot3;
         const double t6 = 1.0948*r;
         const double t7 = t2*t6;
@@ -1033,11 +1100,14 @@ int cybership2_tau_inertial(const double eta[3], const double nu[3], const doubl
         const double t17 = Lambda_31*e_dot1;
         const double t18 = Lambda_32*e_dot2;
         const double t19 = Lambda_33*e_dot3;
+        const double eta_d_ddot3 = eta_d_ddot[2];
         const double t20 = eta_d_ddot3 - t17 - t18 - t19;
+        const double eta_d_ddot1 = eta_d_ddot[0];
         const double t21 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3;
         const double t22 = 8.0*t11;
         const double t23 = 25.8*t13;
         const double t24 = 33.8*t15;
+        const double eta_d_ddot2 = eta_d_ddot[1];
         const double t25 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3;
         const double t26 = 25.8*t1;
         const double t27 = 1.0948*r;
@@ -1054,15 +1124,37 @@ int cybership2_tau_inertial(const double eta[3], const double nu[3], const doubl
         const double t38 = r*t23 + r*t37;
         const double t39 = t12 + t11*t36 + t11*t38;
         const double t40 = t16 + t11*t33 - t0*t2*t34;
+        const double Pi_21 = gains->Pi[3];
+        const double Pi_22 = gains->Pi[4];
+        const double Pi_23 = gains->Pi[5];
+        const double Kd_21 = gains->Kd[3];
+        const double Kd_22 = gains->Kd[4];
+        const double Kd_23 = gains->Kd[5];
         const double t41 = t16*v_ref1 + t25*(t23 + t24) + v_ref1*(-t40 + t15*t36 - t13*t38) + v_ref2*(t39 + t13*t34 + t15*t33) + v_ref3*(t26 + t7 + t0*t32 + t2*t29) - Kd_21*t8 - Kd_22*t9 - Kd_23*t10 - Pi_21*e1 - Pi_22*e2 - Pi_23*e3 - t12*v_ref2 - t21*t22 - t7*v_ref3 + 1.0948*t0*t20;
         const double t42 = t0*t6;
         const double t43 = 25.8*t3;
+        const double Pi_11 = gains->Pi[0];
+        const double Pi_12 = gains->Pi[1];
+        const double Pi_13 = gains->Pi[2];
+        const double Kd_11 = gains->Kd[0];
+        const double Kd_12 = gains->Kd[1];
+        const double Kd_13 = gains->Kd[2];
         const double t44 = t16*v_ref2 + t21*(t35 + t37) + v_ref1*(-t39 + t13*t33 + t15*t34) + v_ref2*(-t40 + t15*t38 - t13*t36) + v_ref3*(t42 - t43 + t0*t29 - t2*t32) - Kd_11*t8 - Kd_12*t9 - Kd_13*t10 - Pi_11*e1 - Pi_12*e2 - Pi_13*e3 - t22*t25 - t42*v_ref3 - 1.0948*t2*t20 + 16.0*r*t0*t2*v_ref1;
         const double t45 = -3.95645*t31 - 0.13*t30 - 0.0313;
         const double t46 = t27 + t28 - t13*t6 - t15*t6;
+        const double Pi_31 = gains->Pi[6];
+        const double Pi_32 = gains->Pi[7];
+        const double Pi_33 = gains->Pi[8];
+        const double Kd_31 = gains->Kd[6];
+        const double Kd_32 = gains->Kd[7];
+        const double Kd_33 = gains->Kd[8];
         tau[0] = t0*t44 + t2*t41;
         tau[1] = t0*t41 - t2*t44;
         tau[2] = -2.7599998*t17 - 2.7599998*t18 - 2.7599998*t19 + 2.7599998*eta_d_ddot3 + v_ref1*(t42 + t43 + t0*t46 - t2*t45) + v_ref2*(t7 - t26 + t0*t45 + t2*t46) + v_ref3*(0.08*t31 + 0.75*t30 + 1.9) - Kd_31*t8 - Kd_32*t9 - Kd_33*t10 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - t42*v_ref1 - t7*v_ref2 - 1.0948*t2*t21 + 1.0948*t0*t25;
+    }
+    if (!cybership2_finite_(tau, 3u)) {
+        cybership2_zero_(tau, 3u);
+        return CYBERSHIP2_ERR_RANGE;
     }
     return CYBERSHIP2_OK;
 }

@@ -52,7 +52,8 @@
  * Calling convention (every function):
  *   - the caller owns all memory; inputs first, in the documented order, the output last;
  *   - returns CYBERSHIP2_OK (0), or a negative CYBERSHIP2_ERR_* code; on failure every output
- *     element is set to 0 (unless the output pointer itself is NULL);
+ *     element is set to 0 (unless the output pointer itself is NULL); on success every output element
+ *     is finite (CYBERSHIP2_ERR_RANGE otherwise);
  *   - all inputs are read before the first output element is written, so an output may alias an input;
  *   - reentrant and thread-safe: no global or static mutable state, no allocation, no recursion,
  *     fixed stack use (every frame static; sizes in docs/benchmarks.md);
@@ -78,6 +79,9 @@ extern "C" {
 #define CYBERSHIP2_ERR_NONFINITE (-2)
 /* Singular pitch: |cos(theta)| < CYBERSHIP2_SINGULAR_COS_THRESHOLD (6 DOF, functions that use J, J^-1 or T). */
 #define CYBERSHIP2_ERR_SINGULAR (-3)
+/* Every input is finite but a result element is not (overflow of the working precision, e.g. for huge
+ * inputs): the outputs are zeroed rather than returned as infinities or NaN. */
+#define CYBERSHIP2_ERR_RANGE (-4)
 #endif
 
 /* |cos(theta)| below which the chart functions fail with CYBERSHIP2_ERR_SINGULAR (unused: 3 DOF has no singularity). */
@@ -106,7 +110,7 @@ typedef struct {
  *   eta[3]: pose in {n}: x, y [m] (North, East), psi [rad] (heading)
  *   out[9] (output): 3x3 matrix, row-major; maps {b} velocities to {n} rates; dimensionless
  *
- * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE.
+ * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
  * Cost after CSE: 0 add/sub, 0 mul, 0 div, 2 libm calls.
  */
 int cybership2_J(const double eta[3], double out[9]);
@@ -118,7 +122,7 @@ int cybership2_J(const double eta[3], double out[9]);
  *   eta[3]: pose in {n}: x, y [m] (North, East), psi [rad] (heading)
  *   out[9] (output): 3x3 matrix, row-major; maps {n} rates to {b} velocities; dimensionless
  *
- * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE.
+ * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
  * Cost after CSE: 0 add/sub, 0 mul, 0 div, 2 libm calls.
  */
 int cybership2_J_inv(const double eta[3], double out[9]);
@@ -141,7 +145,7 @@ int cybership2_mass_matrix(double out[9]);
  *   nu[3]: body velocity nu in {b} [m/s, m/s, rad/s]
  *   out[9] (output): 3x3 matrix, row-major; {b}; C nu is in N and N m
  *
- * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE.
+ * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
  * Cost after CSE: 1 add/sub, 3 mul, 0 div, 0 libm calls.
  */
 int cybership2_coriolis(const double nu[3], double out[9]);
@@ -153,7 +157,7 @@ int cybership2_coriolis(const double nu[3], double out[9]);
  *   nu[3]: body velocity nu in {b} [m/s, m/s, rad/s]
  *   out[9] (output): 3x3 matrix, row-major; {b}; D nu is in N and N m
  *
- * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE.
+ * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
  * Cost after CSE: 10 add/sub, 11 mul, 0 div, 3 libm calls.
  */
 int cybership2_damping(const double nu[3], double out[9]);
@@ -165,7 +169,7 @@ int cybership2_damping(const double nu[3], double out[9]);
  *   eta[3]: pose in {n}: x, y [m] (North, East), psi [rad] (heading)
  *   out[3] (output): vector of 3; {b}; N and N m
  *
- * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE.
+ * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
  * Cost after CSE: 0 add/sub, 0 mul, 0 div, 0 libm calls.
  */
 int cybership2_restoring(const double eta[3], double out[3]);
@@ -177,7 +181,7 @@ int cybership2_restoring(const double eta[3], double out[3]);
  *   eta[3]: pose in {n}: x, y [m] (North, East), psi [rad] (heading)
  *   out[1] (output): scalar; J (joule)
  *
- * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE.
+ * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
  * Cost after CSE: 0 add/sub, 0 mul, 0 div, 0 libm calls.
  */
 int cybership2_potential(const double eta[3], double out[1]);
@@ -189,7 +193,7 @@ int cybership2_potential(const double eta[3], double out[1]);
  *   eta[3]: pose in {n}: x, y [m] (North, East), psi [rad] (heading)
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
- * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE.
+ * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
  * Cost after CSE: 2 add/sub, 10 mul, 0 div, 2 libm calls.
  */
 int cybership2_M_eta(const double eta[3], double out[9]);
@@ -202,7 +206,7 @@ int cybership2_M_eta(const double eta[3], double out[9]);
  *   eta_dot[3]: inertial velocity eta_dot = d eta/dt [m/s, m/s, rad/s]
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
- * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE.
+ * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
  * Cost after CSE: 1 add/sub, 11 mul, 0 div, 2 libm calls.
  */
 int cybership2_M_eta_dot(const double eta[3], const double eta_dot[3], double out[9]);
@@ -215,7 +219,7 @@ int cybership2_M_eta_dot(const double eta[3], const double eta_dot[3], double ou
  *   eta_dot[3]: inertial velocity eta_dot = d eta/dt [m/s, m/s, rad/s]
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
- * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE.
+ * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
  * Cost after CSE: 15 add/sub, 31 mul, 0 div, 2 libm calls.
  */
 int cybership2_C_eta(const double eta[3], const double eta_dot[3], double out[9]);
@@ -228,7 +232,7 @@ int cybership2_C_eta(const double eta[3], const double eta_dot[3], double out[9]
  *   eta_dot[3]: inertial velocity eta_dot = d eta/dt [m/s, m/s, rad/s]
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
- * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE.
+ * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
  * Cost after CSE: 15 add/sub, 28 mul, 0 div, 5 libm calls.
  */
 int cybership2_D_eta(const double eta[3], const double eta_dot[3], double out[9]);
@@ -240,7 +244,7 @@ int cybership2_D_eta(const double eta[3], const double eta_dot[3], double out[9]
  *   eta[3]: pose in {n}: x, y [m] (North, East), psi [rad] (heading)
  *   out[3] (output): vector of 3; {n} coordinates eta; N and N m per rad
  *
- * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE.
+ * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
  * Cost after CSE: 0 add/sub, 0 mul, 0 div, 0 libm calls.
  */
 int cybership2_g_eta(const double eta[3], double out[3]);
@@ -253,7 +257,7 @@ int cybership2_g_eta(const double eta[3], double out[3]);
  *   eta_dot[3]: inertial velocity eta_dot = d eta/dt [m/s, m/s, rad/s]
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
- * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE.
+ * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
  * Cost after CSE: 8 add/sub, 18 mul, 0 div, 2 libm calls.
  */
 int cybership2_S_L_christoffel(const double eta[3], const double eta_dot[3], double out[9]);
@@ -266,7 +270,7 @@ int cybership2_S_L_christoffel(const double eta[3], const double eta_dot[3], dou
  *   eta_dot[3]: inertial velocity eta_dot = d eta/dt [m/s, m/s, rad/s]
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
- * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE.
+ * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
  * Cost after CSE: 11 add/sub, 21 mul, 0 div, 2 libm calls.
  */
 int cybership2_S_L_alt(const double eta[3], const double eta_dot[3], double out[9]);
@@ -279,7 +283,7 @@ int cybership2_S_L_alt(const double eta[3], const double eta_dot[3], double out[
  *   p[3]: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
- * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE.
+ * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
  * Cost after CSE: 34 add/sub, 49 mul, 0 div, 5 libm calls.
  */
 int cybership2_L(const double eta[3], const double p[3], double out[9]);
@@ -292,7 +296,7 @@ int cybership2_L(const double eta[3], const double p[3], double out[9]);
  *   p[3]: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
- * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE.
+ * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
  * Cost after CSE: 26 add/sub, 49 mul, 0 div, 2 libm calls.
  */
 int cybership2_E(const double eta[3], const double p[3], double out[9]);
@@ -305,7 +309,7 @@ int cybership2_E(const double eta[3], const double p[3], double out[9]);
  *   p[3]: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
- * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE.
+ * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
  * Cost after CSE: 26 add/sub, 50 mul, 0 div, 2 libm calls.
  */
 int cybership2_S_H(const double eta[3], const double p[3], double out[9]);
@@ -318,7 +322,7 @@ int cybership2_S_H(const double eta[3], const double p[3], double out[9]);
  *   p[3]: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
- * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE.
+ * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
  * Cost after CSE: 18 add/sub, 37 mul, 0 div, 5 libm calls.
  */
 int cybership2_D_H(const double eta[3], const double p[3], double out[9]);
@@ -331,7 +335,7 @@ int cybership2_D_H(const double eta[3], const double p[3], double out[9]);
  *   p_b[3]: body quasi-momentum p_b = M nu (eq:momentum-body-frame) [kg m/s, kg m/s, kg m^2/s]
  *   out[1] (output): scalar; J (joule)
  *
- * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE.
+ * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
  * Cost after CSE: 4 add/sub, 10 mul, 0 div, 0 libm calls.
  */
 int cybership2_H_body(const double eta[3], const double p_b[3], double out[1]);
@@ -344,7 +348,7 @@ int cybership2_H_body(const double eta[3], const double p_b[3], double out[1]);
  *   p[3]: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]
  *   out[1] (output): scalar; J (joule)
  *
- * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE.
+ * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
  * Cost after CSE: 6 add/sub, 14 mul, 0 div, 2 libm calls.
  */
 int cybership2_H_inertial(const double eta[3], const double p[3], double out[1]);
@@ -358,7 +362,7 @@ int cybership2_H_inertial(const double eta[3], const double p[3], double out[1])
  *   tau[3]: body-frame force and moment tau [N, N, N m]
  *   out[6] (output): vector of 6; eta_dot in {n} (m/s, rad/s), p_b_dot in {b} (N, N m)
  *
- * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE.
+ * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
  * Cost after CSE: 24 add/sub, 30 mul, 0 div, 5 libm calls.
  */
 int cybership2_f_body(const double eta[3], const double p_b[3], const double tau[3], double out[6]);
@@ -372,7 +376,7 @@ int cybership2_f_body(const double eta[3], const double p_b[3], const double tau
  *   tau[3]: body-frame force and moment tau [N, N, N m]
  *   out[6] (output): vector of 6; eta_dot and p_dot in {n} coordinates
  *
- * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE.
+ * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
  * Cost after CSE: 49 add/sub, 68 mul, 0 div, 5 libm calls.
  */
 int cybership2_f_inertial(const double eta[3], const double p[3], const double tau[3], double out[6]);
@@ -391,7 +395,7 @@ int cybership2_f_inertial(const double eta[3], const double p[3], const double t
  *   gains->Kd[9]: damping injection Kd (symmetric positive definite) [N s/m, N m s/rad], n x n row-major
  *   tau[3] (output): vector of 3; body-frame force and moment tau in {b}; N and N m
  *
- * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE.
+ * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
  * Cost after CSE: 86 add/sub, 93 mul, 0 div, 6 libm calls.
  */
 int cybership2_tau_body(const double eta[3], const double nu[3], const double eta_d[3], const double eta_d_dot[3], const double eta_d_ddot[3], const cybership2_gains_t *gains, double tau[3]);
@@ -410,7 +414,7 @@ int cybership2_tau_body(const double eta[3], const double nu[3], const double et
  *   gains->Kd[9]: damping injection Kd (symmetric positive definite) [N s/m, N m s/rad], n x n row-major
  *   tau[3] (output): vector of 3; body-frame force and moment tau in {b}; N and N m
  *
- * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE.
+ * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
  * Cost after CSE: 121 add/sub, 140 mul, 0 div, 6 libm calls.
  */
 int cybership2_tau_inertial(const double eta[3], const double nu[3], const double eta_d[3], const double eta_d_dot[3], const double eta_d_ddot[3], const cybership2_gains_t *gains, double tau[3]);

@@ -49,7 +49,8 @@ Every function takes one point (vectors of shape (3,), gains (3, 3)) or a
 batch (vectors (N, 3), gains (3, 3) shared or (N, 3, 3)); arguments given as one
 point are shared by the whole batch. The result has the batch axis first when any argument is a
 batch. Vectorised over the batch (no Python loop per point). Raises ValueError for a wrong shape,
-a NaN or infinite input.
+a NaN or infinite input,
+or a result element that is not finite (overflow for huge finite inputs; the C code's ERR_RANGE).
 Depends on numpy only.
 """
 
@@ -131,6 +132,11 @@ def _check_pitch(fn, cth):
         raise ValueError(f"{fn}: singular pitch, |cos theta| < {SINGULAR_COS_THRESHOLD}")
 
 
+def _check_result(fn, out):
+    if not np.all(np.isfinite(out)):
+        raise ValueError(f"{fn}: a result element is not finite (overflow for huge finite inputs)")
+
+
 def J(eta):
     """kinematic transformation J(eta), eta_dot = J nu.
 
@@ -158,6 +164,7 @@ def J(eta):
     out[:, 1, 0] = t1
     out[:, 1, 1] = t0
     out[:, 2, 2] = 1.0
+    _check_result("J", out)
     return out if batched else out[0]
 
 
@@ -188,6 +195,7 @@ def J_inv(eta):
     out[:, 1, 0] = -t1
     out[:, 1, 1] = t0
     out[:, 2, 2] = 1.0
+    _check_result("J_inv", out)
     return out if batched else out[0]
 
 
@@ -232,6 +240,7 @@ def coriolis(nu):
     out[:, 1, 2] = t1
     out[:, 2, 0] = t0
     out[:, 2, 1] = -t1
+    _check_result("coriolis", out)
     return out if batched else out[0]
 
 
@@ -264,6 +273,7 @@ def damping(nu):
     out[:, 1, 2] = 3.45*t0 + 0.845*t1 + 7.25
     out[:, 2, 1] = -3.95645*t1 - 0.13*t0 - 0.0313
     out[:, 2, 2] = 0.08*t1 + 0.75*t0 + 1.9
+    _check_result("damping", out)
     return out if batched else out[0]
 
 
@@ -286,6 +296,7 @@ def restoring(eta):
         [],
     )
     out = np.zeros((n, 3))
+    _check_result("restoring", out)
     return out if batched else out[0]
 
 
@@ -308,6 +319,7 @@ def potential(eta):
         [],
     )
     out = np.zeros((n))
+    _check_result("potential", out)
     return out if batched else out[0]
 
 
@@ -347,6 +359,7 @@ def M_eta(eta):
     out[:, 2, 0] = t5
     out[:, 2, 1] = t6
     out[:, 2, 2] = 2.7599998
+    _check_result("M_eta", out)
     return out if batched else out[0]
 
 
@@ -388,6 +401,7 @@ def M_eta_dot(eta, eta_dot):
     out[:, 1, 2] = t7
     out[:, 2, 0] = t6
     out[:, 2, 1] = t7
+    _check_result("M_eta_dot", out)
     return out if batched else out[0]
 
 
@@ -443,6 +457,7 @@ def C_eta(eta, eta_dot):
     out[:, 1, 2] = t15 + t1*t14
     out[:, 2, 0] = t11 + t0*t17
     out[:, 2, 1] = -t15 + t1*t17
+    _check_result("C_eta", out)
     return out if batched else out[0]
 
 
@@ -493,6 +508,7 @@ def D_eta(eta, eta_dot):
     out[:, 2, 0] = -t1*t11
     out[:, 2, 1] = t0*t11
     out[:, 2, 2] = 0.08*t4 + 0.75*t3 + 1.9
+    _check_result("D_eta", out)
     return out if batched else out[0]
 
 
@@ -515,6 +531,7 @@ def g_eta(eta):
         [],
     )
     out = np.zeros((n, 3))
+    _check_result("g_eta", out)
     return out if batched else out[0]
 
 
@@ -555,6 +572,7 @@ def S_L_christoffel(eta, eta_dot):
     out[:, 1, 2] = -t7 + 0.5*t6*x_dot
     out[:, 2, 0] = t2 - t5 + t8*y_dot
     out[:, 2, 1] = t7 + t8*x_dot
+    _check_result("S_L_christoffel", out)
     return out if batched else out[0]
 
 
@@ -601,6 +619,7 @@ def S_L_alt(eta, eta_dot):
     out[:, 1, 2] = t10 + t1*t9
     out[:, 2, 0] = t7 - t5 + t0*t8
     out[:, 2, 1] = -t10 + t1*t8
+    _check_result("S_L_alt", out)
     return out if batched else out[0]
 
 
@@ -663,6 +682,7 @@ def L(eta, p):
     out[:, 2, 0] = -t19 + t0*t13 - t2*t22
     out[:, 2, 1] = t21 - t20 + t0*t22 + t13*t2
     out[:, 2, 2] = 0.08*t7 + 0.75*t6 + 1.9
+    _check_result("L", out)
     return out if batched else out[0]
 
 
@@ -724,6 +744,7 @@ def E(eta, p):
     out[:, 1, 2] = t20 + t21 + t1*t19
     out[:, 2, 0] = t15 + t16 + t0*t22
     out[:, 2, 1] = t20 - t21 + t1*t22
+    _check_result("E", out)
     return out if batched else out[0]
 
 
@@ -786,6 +807,7 @@ def S_H(eta, p):
     out[:, 1, 2] = t20 + t21 + t1*t19
     out[:, 2, 0] = t15 + t16 + t0*t23
     out[:, 2, 1] = t20 - t21 + t1*t23
+    _check_result("S_H", out)
     return out if batched else out[0]
 
 
@@ -838,6 +860,7 @@ def D_H(eta, p):
     out[:, 2, 0] = -t1*t12
     out[:, 2, 1] = t0*t12
     out[:, 2, 2] = 0.08*t5 + 0.75*t4 + 1.9
+    _check_result("D_H", out)
     return out if batched else out[0]
 
 
@@ -865,6 +888,7 @@ def H_body(eta, p_b):
     p_b3 = p_b[:, 2]
     out = np.zeros((n))
     out[:] = 0.01937984496124031*p_b1*p_b1 + 0.5*p_b2*(-0.011888446729934502*p_b3 + 0.029970871937276104*p_b2) + 0.5*p_b3*(-0.011888446729934502*p_b2 + 0.3670346177126289*p_b3)
+    _check_result("H_body", out)
     return out if batched else out[0]
 
 
@@ -897,6 +921,7 @@ def H_inertial(eta, p):
     p_b2 = p_n2*t0 - p_n1*t1
     out = np.zeros((n))
     out[:] = 0.01937984496124031*p_b1*p_b1 + 0.5*p_b2*(-0.011888446729934502*p_n3 + 0.029970871937276104*p_b2) + 0.5*p_n3*(-0.011888446729934502*p_b2 + 0.3670346177126289*p_n3)
+    _check_result("H_inertial", out)
     return out if batched else out[0]
 
 
@@ -943,6 +968,7 @@ def f_body(eta, p_b, tau):
     out[:, 3] = tau1 + t2*t5 - t0*(1.32742*np.abs(t0) + 5.86643*t0*t0 + 0.72253)
     out[:, 4] = tau2 - t1*(0.805*t6 + 36.47287*t7 + 0.88965) - t2*(t8 + 3.45*t6 + 0.845*t7 + 7.25)
     out[:, 5] = tau3 - t0*t5 - t1*(-t8 - 3.95645*t7 - 0.13*t6 - 0.0313) - t2*(0.08*t7 + 0.75*t6 + 1.9)
+    _check_result("f_body", out)
     return out if batched else out[0]
 
 
@@ -1008,6 +1034,7 @@ def f_inertial(eta, p, tau):
     out[:, 3] = t0*tau1 - r*(t19 + t0*t14 - t16*t2) - t12*y_dot - t2*tau2 - x_dot*(t10*t9 + t5*t8)
     out[:, 4] = t0*tau2 + t2*tau1 - r*(t20 - t21 + t0*t16 + t14*t2) - t12*x_dot - y_dot*(t10*t5 + t8*t9)
     out[:, 5] = tau3 + t17*v - r*(0.08*t7 + 0.75*t6 + 1.9) - t18*u - x_dot*(-t19 + t0*t13 - t2*t22) - y_dot*(t21 - t20 + t0*t22 + t13*t2)
+    _check_result("f_inertial", out)
     return out if batched else out[0]
 
 
@@ -1112,6 +1139,7 @@ def tau_body(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda, Pi, Kd):
     out[:, 0] = 25.8*nu_r_dot1 + e1*(-Pi_11*t0 - Pi_21*t2) + e2*(-Pi_12*t0 - Pi_22*t2) + e3*(-Pi_13*t0 - Pi_23*t2) + nu_r1*(1.32742*np.abs(u) + 5.86643*u*u + 0.72253) - Kd_11*t7 - Kd_12*t8 - Kd_13*t9 - t10*v_ref3
     out[:, 1] = 33.8*nu_r_dot2 + 1.0948*nu_r_dot3 + e1*(Pi_11*t2 - Pi_21*t0) + e2*(Pi_12*t2 - Pi_22*t0) + e3*(Pi_13*t2 - Pi_23*t0) + nu_r2*(0.805*t11 + 36.47287*t12 + 0.88965) + v_ref3*(t13 + 3.45*t11 + 0.845*t12 + 7.25) - Kd_21*t7 - Kd_22*t8 - Kd_23*t9
     out[:, 2] = 1.0948*nu_r_dot2 + 2.7599998*nu_r_dot3 + nu_r1*t10 + nu_r2*(-t13 - 3.95645*t12 - 0.13*t11 - 0.0313) + v_ref3*(0.08*t12 + 0.75*t11 + 1.9) - Kd_31*t7 - Kd_32*t8 - Kd_33*t9 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3
+    _check_result("tau_body", out)
     return out if batched else out[0]
 
 
@@ -1244,4 +1272,5 @@ def tau_inertial(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda, Pi, Kd):
     out[:, 0] = t0*t44 + t2*t41
     out[:, 1] = t0*t41 - t2*t44
     out[:, 2] = -2.7599998*t17 - 2.7599998*t18 - 2.7599998*t19 + 2.7599998*eta_d_ddot3 + v_ref1*(t42 + t43 + t0*t46 - t2*t45) + v_ref2*(t7 - t26 + t0*t45 + t2*t46) + v_ref3*(0.08*t31 + 0.75*t30 + 1.9) - Kd_31*t8 - Kd_32*t9 - Kd_33*t10 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - t42*v_ref1 - t7*v_ref2 - 1.0948*t2*t21 + 1.0948*t0*t25
+    _check_result("tau_inertial", out)
     return out if batched else out[0]

@@ -57,6 +57,10 @@ int open_frame_uuv_J(const double eta[3], double out[9])
         out[7] = 0.0;
         out[8] = 1.0;
     }
+    if (!open_frame_uuv_finite_(out, 9u)) {
+        open_frame_uuv_zero_(out, 9u);
+        return OPEN_FRAME_UUV_ERR_RANGE;
+    }
     return OPEN_FRAME_UUV_OK;
 }
 
@@ -86,6 +90,10 @@ int open_frame_uuv_J_inv(const double eta[3], double out[9])
         out[6] = 0.0;
         out[7] = 0.0;
         out[8] = 1.0;
+    }
+    if (!open_frame_uuv_finite_(out, 9u)) {
+        open_frame_uuv_zero_(out, 9u);
+        return OPEN_FRAME_UUV_ERR_RANGE;
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -123,10 +131,10 @@ int open_frame_uuv_coriolis(const double nu[3], double out[9])
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
     {
-        const double u = nu[0];
         const double v = nu[1];
         const double r = nu[2];
         const double t0 = 50.0*r + 404.0*v;
+        const double u = nu[0];
         const double t1 = 290.0*u;
         out[0] = 0.0;
         out[1] = 0.0;
@@ -137,6 +145,10 @@ int open_frame_uuv_coriolis(const double nu[3], double out[9])
         out[6] = t0;
         out[7] = -t1;
         out[8] = 0.0;
+    }
+    if (!open_frame_uuv_finite_(out, 9u)) {
+        open_frame_uuv_zero_(out, 9u);
+        return OPEN_FRAME_UUV_ERR_RANGE;
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -155,8 +167,8 @@ int open_frame_uuv_damping(const double nu[3], double out[9])
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
     {
-        const double u = nu[0];
         const double v = nu[1];
+        const double u = nu[0];
         out[0] = 268.0*fabs(v) + 95.0;
         out[1] = 0.0;
         out[2] = 0.0;
@@ -166,6 +178,10 @@ int open_frame_uuv_damping(const double nu[3], double out[9])
         out[6] = 0.0;
         out[7] = 0.0;
         out[8] = 105.0;
+    }
+    if (!open_frame_uuv_finite_(out, 9u)) {
+        open_frame_uuv_zero_(out, 9u);
+        return OPEN_FRAME_UUV_ERR_RANGE;
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -188,6 +204,10 @@ int open_frame_uuv_restoring(const double eta[3], double out[3])
         out[1] = 0.0;
         out[2] = 0.0;
     }
+    if (!open_frame_uuv_finite_(out, 3u)) {
+        open_frame_uuv_zero_(out, 3u);
+        return OPEN_FRAME_UUV_ERR_RANGE;
+    }
     return OPEN_FRAME_UUV_OK;
 }
 
@@ -206,6 +226,10 @@ int open_frame_uuv_potential(const double eta[3], double out[1])
     }
     {
         out[0] = 0.0;
+    }
+    if (!open_frame_uuv_finite_(out, 1u)) {
+        open_frame_uuv_zero_(out, 1u);
+        return OPEN_FRAME_UUV_ERR_RANGE;
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -242,6 +266,10 @@ int open_frame_uuv_M_eta(const double eta[3], double out[9])
         out[7] = t6;
         out[8] = 132.0;
     }
+    if (!open_frame_uuv_finite_(out, 9u)) {
+        open_frame_uuv_zero_(out, 9u);
+        return OPEN_FRAME_UUV_ERR_RANGE;
+    }
     return OPEN_FRAME_UUV_OK;
 }
 
@@ -260,9 +288,9 @@ int open_frame_uuv_M_eta_dot(const double eta[3], const double eta_dot[3], doubl
     }
     {
         const double psi = eta[2];
-        const double psi_dot = eta_dot[2];
         const double t0 = sin(psi);
         const double t1 = cos(psi);
+        const double psi_dot = eta_dot[2];
         const double t2 = 228.0*psi_dot*t0*t1;
         const double t3 = 114.0*psi_dot;
         const double t4 = t3*t0*t0 - t3*t1*t1;
@@ -278,6 +306,10 @@ int open_frame_uuv_M_eta_dot(const double eta[3], const double eta_dot[3], doubl
         out[6] = t6;
         out[7] = t7;
         out[8] = 0.0;
+    }
+    if (!open_frame_uuv_finite_(out, 9u)) {
+        open_frame_uuv_zero_(out, 9u);
+        return OPEN_FRAME_UUV_ERR_RANGE;
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -297,14 +329,14 @@ int open_frame_uuv_C_eta(const double eta[3], const double eta_dot[3], double ou
     }
     {
         const double psi = eta[2];
-        const double x_dot = eta_dot[0];
-        const double y_dot = eta_dot[1];
-        const double psi_dot = eta_dot[2];
         const double t0 = cos(psi);
         const double t1 = sin(psi);
+        const double x_dot = eta_dot[0];
+        const double y_dot = eta_dot[1];
         const double u = t0*x_dot + t1*y_dot;
         const double v = t0*y_dot - t1*x_dot;
         const double t2 = t1*t1;
+        const double psi_dot = eta_dot[2];
         const double t3 = 404.0*psi_dot;
         const double t4 = t0*t0;
         const double t5 = -t2*t3 - t3*t4;
@@ -330,6 +362,10 @@ int open_frame_uuv_C_eta(const double eta[3], const double eta_dot[3], double ou
         out[7] = -t15 + t1*t17;
         out[8] = 0.0;
     }
+    if (!open_frame_uuv_finite_(out, 9u)) {
+        open_frame_uuv_zero_(out, 9u);
+        return OPEN_FRAME_UUV_ERR_RANGE;
+    }
     return OPEN_FRAME_UUV_OK;
 }
 
@@ -348,10 +384,10 @@ int open_frame_uuv_D_eta(const double eta[3], const double eta_dot[3], double ou
     }
     {
         const double psi = eta[2];
-        const double x_dot = eta_dot[0];
-        const double y_dot = eta_dot[1];
         const double t0 = cos(psi);
         const double t1 = sin(psi);
+        const double x_dot = eta_dot[0];
+        const double y_dot = eta_dot[1];
         const double u = t0*x_dot + t1*y_dot;
         const double v = t0*y_dot - t1*x_dot;
         const double t2 = t1*t1;
@@ -368,6 +404,10 @@ int open_frame_uuv_D_eta(const double eta[3], const double eta_dot[3], double ou
         out[6] = 0.0;
         out[7] = 0.0;
         out[8] = 105.0;
+    }
+    if (!open_frame_uuv_finite_(out, 9u)) {
+        open_frame_uuv_zero_(out, 9u);
+        return OPEN_FRAME_UUV_ERR_RANGE;
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -390,6 +430,10 @@ int open_frame_uuv_g_eta(const double eta[3], double out[3])
         out[1] = 0.0;
         out[2] = 0.0;
     }
+    if (!open_frame_uuv_finite_(out, 3u)) {
+        open_frame_uuv_zero_(out, 3u);
+        return OPEN_FRAME_UUV_ERR_RANGE;
+    }
     return OPEN_FRAME_UUV_OK;
 }
 
@@ -408,16 +452,16 @@ int open_frame_uuv_S_L_christoffel(const double eta[3], const double eta_dot[3],
     }
     {
         const double psi = eta[2];
-        const double x_dot = eta_dot[0];
-        const double y_dot = eta_dot[1];
-        const double psi_dot = eta_dot[2];
         const double t0 = cos(psi);
+        const double psi_dot = eta_dot[2];
         const double t1 = 25.0*psi_dot;
         const double t2 = t0*t1;
         const double t3 = sin(psi);
         const double t4 = 114.0*t0*t3;
+        const double x_dot = eta_dot[0];
         const double t5 = t4*x_dot;
         const double t6 = -114.0*t0*t0 + 114.0*t3*t3;
+        const double y_dot = eta_dot[1];
         const double t7 = t1*t3 + t4*y_dot;
         const double t8 = -0.5*t6;
         out[0] = 0.0;
@@ -429,6 +473,10 @@ int open_frame_uuv_S_L_christoffel(const double eta[3], const double eta_dot[3],
         out[6] = t2 - t5 + t8*y_dot;
         out[7] = t7 + t8*x_dot;
         out[8] = 0.0;
+    }
+    if (!open_frame_uuv_finite_(out, 9u)) {
+        open_frame_uuv_zero_(out, 9u);
+        return OPEN_FRAME_UUV_ERR_RANGE;
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -448,13 +496,13 @@ int open_frame_uuv_S_L_alt(const double eta[3], const double eta_dot[3], double 
     }
     {
         const double psi = eta[2];
-        const double x_dot = eta_dot[0];
-        const double y_dot = eta_dot[1];
-        const double psi_dot = eta_dot[2];
         const double t0 = cos(psi);
         const double t1 = sin(psi);
+        const double x_dot = eta_dot[0];
+        const double y_dot = eta_dot[1];
         const double u = t0*x_dot + t1*y_dot;
         const double v = t0*y_dot - t1*x_dot;
+        const double psi_dot = eta_dot[2];
         const double t2 = 347.0*psi_dot;
         const double t3 = t2*t0*t0 + t2*t1*t1;
         const double t4 = 25.0*psi_dot;
@@ -474,6 +522,10 @@ int open_frame_uuv_S_L_alt(const double eta[3], const double eta_dot[3], double 
         out[7] = -t10 + t1*t8;
         out[8] = 0.0;
     }
+    if (!open_frame_uuv_finite_(out, 9u)) {
+        open_frame_uuv_zero_(out, 9u);
+        return OPEN_FRAME_UUV_ERR_RANGE;
+    }
     return OPEN_FRAME_UUV_OK;
 }
 
@@ -492,15 +544,15 @@ int open_frame_uuv_L(const double eta[3], const double p[3], double out[9])
     }
     {
         const double psi = eta[2];
-        const double p_n1 = p[0];
-        const double p_n2 = p[1];
-        const double p_n3 = p[2];
         const double t0 = cos(psi);
+        const double p_n1 = p[0];
         const double t1 = p_n1*t0;
         const double t2 = sin(psi);
+        const double p_n2 = p[1];
         const double t3 = p_n2*t2;
         const double u = 0.0034482758620689655*t1 + 0.0034482758620689655*t3;
         const double t4 = p_n1*t2;
+        const double p_n3 = p[2];
         const double v = -0.002596993782954277*t4 - 0.0009837097662705595*p_n3 + 0.002596993782954277*p_n2*t0;
         const double r = 0.0009837097662705595*t4 + 0.00794837491146612*p_n3 - 0.0009837097662705595*p_n2*t0;
         const double t5 = t0*u;
@@ -528,6 +580,10 @@ int open_frame_uuv_L(const double eta[3], const double p[3], double out[9])
         out[7] = -t19 + t13*t2;
         out[8] = 105.0;
     }
+    if (!open_frame_uuv_finite_(out, 9u)) {
+        open_frame_uuv_zero_(out, 9u);
+        return OPEN_FRAME_UUV_ERR_RANGE;
+    }
     return OPEN_FRAME_UUV_OK;
 }
 
@@ -546,13 +602,13 @@ int open_frame_uuv_E(const double eta[3], const double p[3], double out[9])
     }
     {
         const double psi = eta[2];
-        const double p_n1 = p[0];
-        const double p_n2 = p[1];
-        const double p_n3 = p[2];
         const double t0 = cos(psi);
         const double t1 = sin(psi);
+        const double p_n1 = p[0];
+        const double p_n2 = p[1];
         const double u = 0.0034482758620689655*p_n1*t0 + 0.0034482758620689655*p_n2*t1;
         const double t2 = p_n1*t1;
+        const double p_n3 = p[2];
         const double v = -0.002596993782954277*t2 - 0.0009837097662705595*p_n3 + 0.002596993782954277*p_n2*t0;
         const double r = 0.0009837097662705595*t2 + 0.00794837491146612*p_n3 - 0.0009837097662705595*p_n2*t0;
         const double t3 = t0*u;
@@ -585,6 +641,10 @@ int open_frame_uuv_E(const double eta[3], const double p[3], double out[9])
         out[7] = t20 - t21 + t1*t22;
         out[8] = 0.0;
     }
+    if (!open_frame_uuv_finite_(out, 9u)) {
+        open_frame_uuv_zero_(out, 9u);
+        return OPEN_FRAME_UUV_ERR_RANGE;
+    }
     return OPEN_FRAME_UUV_OK;
 }
 
@@ -603,13 +663,13 @@ int open_frame_uuv_S_H(const double eta[3], const double p[3], double out[9])
     }
     {
         const double psi = eta[2];
-        const double p_n1 = p[0];
-        const double p_n2 = p[1];
-        const double p_n3 = p[2];
         const double t0 = cos(psi);
         const double t1 = sin(psi);
+        const double p_n1 = p[0];
+        const double p_n2 = p[1];
         const double u = 0.0034482758620689655*p_n1*t0 + 0.0034482758620689655*p_n2*t1;
         const double t2 = p_n1*t1;
+        const double p_n3 = p[2];
         const double v = -0.002596993782954277*t2 - 0.0009837097662705595*p_n3 + 0.002596993782954277*p_n2*t0;
         const double r = 0.0009837097662705595*t2 + 0.00794837491146612*p_n3 - 0.0009837097662705595*p_n2*t0;
         const double t3 = t0*u;
@@ -643,6 +703,10 @@ int open_frame_uuv_S_H(const double eta[3], const double p[3], double out[9])
         out[7] = t20 - t21 + t1*t23;
         out[8] = 0.0;
     }
+    if (!open_frame_uuv_finite_(out, 9u)) {
+        open_frame_uuv_zero_(out, 9u);
+        return OPEN_FRAME_UUV_ERR_RANGE;
+    }
     return OPEN_FRAME_UUV_OK;
 }
 
@@ -661,13 +725,13 @@ int open_frame_uuv_D_H(const double eta[3], const double p[3], double out[9])
     }
     {
         const double psi = eta[2];
-        const double p_n1 = p[0];
-        const double p_n2 = p[1];
-        const double p_n3 = p[2];
         const double t0 = cos(psi);
         const double t1 = sin(psi);
+        const double p_n1 = p[0];
+        const double p_n2 = p[1];
         const double u = 0.0034482758620689655*p_n1*t0 + 0.0034482758620689655*p_n2*t1;
         const double t2 = p_n1*t1;
+        const double p_n3 = p[2];
         const double v = -0.002596993782954277*t2 - 0.0009837097662705595*p_n3 + 0.002596993782954277*p_n2*t0;
         const double t3 = t1*t1;
         const double t4 = 164.0*fabs(u) + 613.0;
@@ -683,6 +747,10 @@ int open_frame_uuv_D_H(const double eta[3], const double p[3], double out[9])
         out[6] = 0.0;
         out[7] = 0.0;
         out[8] = 105.0;
+    }
+    if (!open_frame_uuv_finite_(out, 9u)) {
+        open_frame_uuv_zero_(out, 9u);
+        return OPEN_FRAME_UUV_ERR_RANGE;
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -706,6 +774,10 @@ int open_frame_uuv_H_body(const double eta[3], const double p_b[3], double out[1
         const double p_b3 = p_b[2];
         out[0] = 0.0017241379310344827*p_b1*p_b1 + 0.5*p_b2*(-0.0009837097662705595*p_b3 + 0.002596993782954277*p_b2) + 0.5*p_b3*(-0.0009837097662705595*p_b2 + 0.00794837491146612*p_b3);
     }
+    if (!open_frame_uuv_finite_(out, 1u)) {
+        open_frame_uuv_zero_(out, 1u);
+        return OPEN_FRAME_UUV_ERR_RANGE;
+    }
     return OPEN_FRAME_UUV_OK;
 }
 
@@ -724,14 +796,18 @@ int open_frame_uuv_H_inertial(const double eta[3], const double p[3], double out
     }
     {
         const double psi = eta[2];
-        const double p_n1 = p[0];
-        const double p_n2 = p[1];
-        const double p_n3 = p[2];
         const double t0 = cos(psi);
         const double t1 = sin(psi);
+        const double p_n1 = p[0];
+        const double p_n2 = p[1];
         const double p_b1 = p_n1*t0 + p_n2*t1;
         const double p_b2 = p_n2*t0 - p_n1*t1;
+        const double p_n3 = p[2];
         out[0] = 0.0017241379310344827*p_b1*p_b1 + 0.5*p_b2*(-0.0009837097662705595*p_n3 + 0.002596993782954277*p_b2) + 0.5*p_n3*(-0.0009837097662705595*p_b2 + 0.00794837491146612*p_n3);
+    }
+    if (!open_frame_uuv_finite_(out, 1u)) {
+        open_frame_uuv_zero_(out, 1u);
+        return OPEN_FRAME_UUV_ERR_RANGE;
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -750,26 +826,30 @@ int open_frame_uuv_f_body(const double eta[3], const double p_b[3], const double
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
     {
-        const double psi = eta[2];
         const double p_b1 = p_b[0];
+        const double t0 = 0.0034482758620689655*p_b1;
         const double p_b2 = p_b[1];
         const double p_b3 = p_b[2];
-        const double tau1 = tau[0];
-        const double tau2 = tau[1];
-        const double tau3 = tau[2];
-        const double t0 = 0.0034482758620689655*p_b1;
         const double t1 = -0.0009837097662705595*p_b3 + 0.002596993782954277*p_b2;
         const double t2 = -0.0009837097662705595*p_b2 + 0.00794837491146612*p_b3;
+        const double psi = eta[2];
         const double t3 = cos(psi);
         const double t4 = sin(psi);
         const double t5 = 50.0*t2 + 404.0*t1;
         const double t6 = 290.0*t0;
+        const double tau1 = tau[0];
+        const double tau2 = tau[1];
+        const double tau3 = tau[2];
         out[0] = t0*t3 - t1*t4;
         out[1] = t0*t4 + t1*t3;
         out[2] = t2;
         out[3] = tau1 + t2*t5 - t0*(268.0*fabs(t1) + 95.0);
         out[4] = tau2 - t1*(164.0*fabs(t0) + 613.0) - t2*t6;
         out[5] = tau3 - 0.8345793657039428*p_b3 + 0.10328952545840875*p_b2 + t1*t6 - t0*t5;
+    }
+    if (!open_frame_uuv_finite_(out, 6u)) {
+        open_frame_uuv_zero_(out, 6u);
+        return OPEN_FRAME_UUV_ERR_RANGE;
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -789,18 +869,15 @@ int open_frame_uuv_f_inertial(const double eta[3], const double p[3], const doub
     }
     {
         const double psi = eta[2];
-        const double p_n1 = p[0];
-        const double p_n2 = p[1];
-        const double p_n3 = p[2];
-        const double tau1 = tau[0];
-        const double tau2 = tau[1];
-        const double tau3 = tau[2];
         const double t0 = cos(psi);
+        const double p_n1 = p[0];
         const double t1 = p_n1*t0;
         const double t2 = sin(psi);
+        const double p_n2 = p[1];
         const double t3 = p_n2*t2;
         const double u = 0.0034482758620689655*t1 + 0.0034482758620689655*t3;
         const double t4 = p_n1*t2;
+        const double p_n3 = p[2];
         const double v = -0.002596993782954277*t4 - 0.0009837097662705595*p_n3 + 0.002596993782954277*p_n2*t0;
         const double r = 0.0009837097662705595*t4 + 0.00794837491146612*p_n3 - 0.0009837097662705595*p_n2*t0;
         const double t5 = t0*u;
@@ -820,12 +897,19 @@ int open_frame_uuv_f_inertial(const double eta[3], const double p[3], const doub
         const double t17 = -t4 + p_n2*t0;
         const double t18 = t0*t17;
         const double t19 = 290.0*t5 + t17*t2 - t0*t15;
+        const double tau1 = tau[0];
+        const double tau2 = tau[1];
+        const double tau3 = tau[2];
         out[0] = x_dot;
         out[1] = y_dot;
         out[2] = r;
         out[3] = t0*tau1 - r*(t16 + t18 - t12 + t0*t14) - t11*y_dot - t2*tau2 - x_dot*(t10*t9 + t7*t8);
         out[4] = t0*tau2 + t2*tau1 - r*(t19 + t14*t2) - t11*x_dot - y_dot*(t10*t7 + t8*t9);
         out[5] = tau3 - 105.0*r + t15*v - t17*u - x_dot*(t12 - t16 - t18 + t0*t13) - y_dot*(-t19 + t13*t2);
+    }
+    if (!open_frame_uuv_finite_(out, 6u)) {
+        open_frame_uuv_zero_(out, 6u);
+        return OPEN_FRAME_UUV_ERR_RANGE;
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -845,52 +929,28 @@ int open_frame_uuv_tau_body(const double eta[3], const double nu[3], const doubl
     }
     {
         const double x = eta[0];
-        const double y = eta[1];
-        const double psi = eta[2];
-        const double u = nu[0];
-        const double v = nu[1];
-        const double r = nu[2];
         const double eta_d1 = eta_d[0];
+        const double e1 = x - eta_d1;
+        const double y = eta[1];
         const double eta_d2 = eta_d[1];
+        const double e2 = y - eta_d2;
+        const double psi = eta[2];
         const double eta_d3 = eta_d[2];
+        const double e3 = psi - eta_d3 - 6.283185307179586*floor(0.15915494309189535*(psi - eta_d3 + 3.141592653589793));
         const double eta_d_dot1 = eta_d_dot[0];
-        const double eta_d_dot2 = eta_d_dot[1];
-        const double eta_d_dot3 = eta_d_dot[2];
-        const double eta_d_ddot1 = eta_d_ddot[0];
-        const double eta_d_ddot2 = eta_d_ddot[1];
-        const double eta_d_ddot3 = eta_d_ddot[2];
         const double Lambda_11 = gains->Lambda[0];
         const double Lambda_12 = gains->Lambda[1];
         const double Lambda_13 = gains->Lambda[2];
+        const double v_ref1 = eta_d_dot1 - Lambda_11*e1 - Lambda_12*e2 - Lambda_13*e3;
+        const double eta_d_dot2 = eta_d_dot[1];
         const double Lambda_21 = gains->Lambda[3];
         const double Lambda_22 = gains->Lambda[4];
         const double Lambda_23 = gains->Lambda[5];
+        const double v_ref2 = eta_d_dot2 - Lambda_21*e1 - Lambda_22*e2 - Lambda_23*e3;
+        const double eta_d_dot3 = eta_d_dot[2];
         const double Lambda_31 = gains->Lambda[6];
         const double Lambda_32 = gains->Lambda[7];
         const double Lambda_33 = gains->Lambda[8];
-        const double Pi_11 = gains->Pi[0];
-        const double Pi_12 = gains->Pi[1];
-        const double Pi_13 = gains->Pi[2];
-        const double Pi_21 = gains->Pi[3];
-        const double Pi_22 = gains->Pi[4];
-        const double Pi_23 = gains->Pi[5];
-        const double Pi_31 = gains->Pi[6];
-        const double Pi_32 = gains->Pi[7];
-        const double Pi_33 = gains->Pi[8];
-        const double Kd_11 = gains->Kd[0];
-        const double Kd_12 = gains->Kd[1];
-        const double Kd_13 = gains->Kd[2];
-        const double Kd_21 = gains->Kd[3];
-        const double Kd_22 = gains->Kd[4];
-        const double Kd_23 = gains->Kd[5];
-        const double Kd_31 = gains->Kd[6];
-        const double Kd_32 = gains->Kd[7];
-        const double Kd_33 = gains->Kd[8];
-        const double e1 = x - eta_d1;
-        const double e2 = y - eta_d2;
-        const double e3 = psi - eta_d3 - 6.283185307179586*floor(0.15915494309189535*(psi - eta_d3 + 3.141592653589793));
-        const double v_ref1 = eta_d_dot1 - Lambda_11*e1 - Lambda_12*e2 - Lambda_13*e3;
-        const double v_ref2 = eta_d_dot2 - Lambda_21*e1 - Lambda_22*e2 - Lambda_23*e3;
         const double v_ref3 = eta_d_dot3 - Lambda_31*e1 - Lambda_32*e2 - Lambda_33*e3;
         const double t0 = cos(psi);
         const double t1 = t0*v_ref1;
@@ -899,24 +959,52 @@ int open_frame_uuv_tau_body(const double eta[3], const double nu[3], const doubl
         const double nu_r1 = t1 + t3;
         const double t4 = t2*v_ref1;
         const double nu_r2 = -t4 + t0*v_ref2;
+        const double u = nu[0];
+        const double v = nu[1];
         const double eta_dot_m1 = t0*u - t2*v;
         const double eta_dot_m2 = t0*v + t2*u;
         const double e_dot1 = eta_dot_m1 - eta_d_dot1;
         const double e_dot2 = eta_dot_m2 - eta_d_dot2;
+        const double r = nu[2];
         const double e_dot3 = r - eta_d_dot3;
+        const double eta_d_ddot1 = eta_d_ddot[0];
         const double t5 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3;
+        const double eta_d_ddot2 = eta_d_ddot[1];
         const double t6 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3;
         const double nu_r_dot1 = t0*t5 + t2*t6 - r*t4 + r*t0*v_ref2;
         const double nu_r_dot2 = t0*t6 - r*t1 - r*t3 - t2*t5;
+        const double eta_d_ddot3 = eta_d_ddot[2];
         const double nu_r_dot3 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3;
         const double t7 = u - nu_r1;
         const double t8 = v - nu_r2;
         const double t9 = r - v_ref3;
         const double t10 = 50.0*r + 404.0*v;
         const double t11 = 290.0*u;
+        const double Pi_11 = gains->Pi[0];
+        const double Pi_12 = gains->Pi[1];
+        const double Pi_13 = gains->Pi[2];
+        const double Pi_21 = gains->Pi[3];
+        const double Pi_22 = gains->Pi[4];
+        const double Pi_23 = gains->Pi[5];
+        const double Kd_11 = gains->Kd[0];
+        const double Kd_12 = gains->Kd[1];
+        const double Kd_13 = gains->Kd[2];
+        const double Kd_21 = gains->Kd[3];
+        const double Kd_22 = gains->Kd[4];
+        const double Kd_23 = gains->Kd[5];
+        const double Pi_31 = gains->Pi[6];
+        const double Pi_32 = gains->Pi[7];
+        const double Pi_33 = gains->Pi[8];
+        const double Kd_31 = gains->Kd[6];
+        const double Kd_32 = gains->Kd[7];
+        const double Kd_33 = gains->Kd[8];
         tau[0] = 290.0*nu_r_dot1 + e1*(-Pi_11*t0 - Pi_21*t2) + e2*(-Pi_12*t0 - Pi_22*t2) + e3*(-Pi_13*t0 - Pi_23*t2) + nu_r1*(268.0*fabs(v) + 95.0) - Kd_11*t7 - Kd_12*t8 - Kd_13*t9 - t10*v_ref3;
         tau[1] = 50.0*nu_r_dot3 + 404.0*nu_r_dot2 + e1*(Pi_11*t2 - Pi_21*t0) + e2*(Pi_12*t2 - Pi_22*t0) + e3*(Pi_13*t2 - Pi_23*t0) + nu_r2*(164.0*fabs(u) + 613.0) + t11*v_ref3 - Kd_21*t7 - Kd_22*t8 - Kd_23*t9;
         tau[2] = 50.0*nu_r_dot2 + 105.0*v_ref3 + 132.0*nu_r_dot3 + nu_r1*t10 - Kd_31*t7 - Kd_32*t8 - Kd_33*t9 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - nu_r2*t11;
+    }
+    if (!open_frame_uuv_finite_(tau, 3u)) {
+        open_frame_uuv_zero_(tau, 3u);
+        return OPEN_FRAME_UUV_ERR_RANGE;
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -936,56 +1024,34 @@ int open_frame_uuv_tau_inertial(const double eta[3], const double nu[3], const d
     }
     {
         const double x = eta[0];
-        const double y = eta[1];
-        const double psi = eta[2];
-        const double u = nu[0];
-        const double v = nu[1];
-        const double r = nu[2];
         const double eta_d1 = eta_d[0];
+        const double e1 = x - eta_d1;
+        const double y = eta[1];
         const double eta_d2 = eta_d[1];
+        const double e2 = y - eta_d2;
+        const double psi = eta[2];
         const double eta_d3 = eta_d[2];
+        const double e3 = psi - eta_d3 - 6.283185307179586*floor(0.15915494309189535*(psi - eta_d3 + 3.141592653589793));
         const double eta_d_dot1 = eta_d_dot[0];
-        const double eta_d_dot2 = eta_d_dot[1];
-        const double eta_d_dot3 = eta_d_dot[2];
-        const double eta_d_ddot1 = eta_d_ddot[0];
-        const double eta_d_ddot2 = eta_d_ddot[1];
-        const double eta_d_ddot3 = eta_d_ddot[2];
         const double Lambda_11 = gains->Lambda[0];
         const double Lambda_12 = gains->Lambda[1];
         const double Lambda_13 = gains->Lambda[2];
+        const double v_ref1 = eta_d_dot1 - Lambda_11*e1 - Lambda_12*e2 - Lambda_13*e3;
+        const double eta_d_dot2 = eta_d_dot[1];
         const double Lambda_21 = gains->Lambda[3];
         const double Lambda_22 = gains->Lambda[4];
         const double Lambda_23 = gains->Lambda[5];
+        const double v_ref2 = eta_d_dot2 - Lambda_21*e1 - Lambda_22*e2 - Lambda_23*e3;
+        const double eta_d_dot3 = eta_d_dot[2];
         const double Lambda_31 = gains->Lambda[6];
         const double Lambda_32 = gains->Lambda[7];
         const double Lambda_33 = gains->Lambda[8];
-        const double Pi_11 = gains->Pi[0];
-        const double Pi_12 = gains->Pi[1];
-        const double Pi_13 = gains->Pi[2];
-        const double Pi_21 = gains->Pi[3];
-        const double Pi_22 = gains->Pi[4];
-        const double Pi_23 = gains->Pi[5];
-        const double Pi_31 = gains->Pi[6];
-        const double Pi_32 = gains->Pi[7];
-        const double Pi_33 = gains->Pi[8];
-        const double Kd_11 = gains->Kd[0];
-        const double Kd_12 = gains->Kd[1];
-        const double Kd_13 = gains->Kd[2];
-        const double Kd_21 = gains->Kd[3];
-        const double Kd_22 = gains->Kd[4];
-        const double Kd_23 = gains->Kd[5];
-        const double Kd_31 = gains->Kd[6];
-        const double Kd_32 = gains->Kd[7];
-        const double Kd_33 = gains->Kd[8];
-        const double e1 = x - eta_d1;
-        const double e2 = y - eta_d2;
-        const double e3 = psi - eta_d3 - 6.283185307179586*floor(0.15915494309189535*(psi - eta_d3 + 3.141592653589793));
-        const double v_ref1 = eta_d_dot1 - Lambda_11*e1 - Lambda_12*e2 - Lambda_13*e3;
-        const double v_ref2 = eta_d_dot2 - Lambda_21*e1 - Lambda_22*e2 - Lambda_23*e3;
         const double v_ref3 = eta_d_dot3 - Lambda_31*e1 - Lambda_32*e2 - Lambda_33*e3;
         const double t0 = cos(psi);
+        const double u = nu[0];
         const double t1 = t0*u;
         const double t2 = sin(psi);
+        const double v = nu[1];
         const double x_dot = t1 - t2*v;
         const double t3 = t2*u;
         const double y_dot = t3 + t0*v;
@@ -993,6 +1059,7 @@ int open_frame_uuv_tau_inertial(const double eta[3], const double nu[3], const d
         const double e_dot1 = -eta_d_dot1 - t4;
         const double t5 = -y_dot;
         const double e_dot2 = -eta_d_dot2 - t5;
+        const double r = nu[2];
         const double e_dot3 = r - eta_d_dot3;
         const double t6 = 50.0*r;
         const double t7 = t2*t6;
@@ -1008,7 +1075,9 @@ int open_frame_uuv_tau_inertial(const double eta[3], const double nu[3], const d
         const double t17 = Lambda_31*e_dot1;
         const double t18 = Lambda_32*e_dot2;
         const double t19 = Lambda_33*e_dot3;
+        const double eta_d_ddot3 = eta_d_ddot[2];
         const double t20 = eta_d_ddot3 - t17 - t18 - t19;
+        const double eta_d_ddot1 = eta_d_ddot[0];
         const double t21 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3;
         const double t22 = 114.0*t11;
         const double t23 = 290.0*t1;
@@ -1017,6 +1086,7 @@ int open_frame_uuv_tau_inertial(const double eta[3], const double nu[3], const d
         const double t26 = -t24 - t25;
         const double t27 = 290.0*t13;
         const double t28 = 404.0*t15;
+        const double eta_d_ddot2 = eta_d_ddot[1];
         const double t29 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3;
         const double t30 = 164.0*fabs(u) + 613.0;
         const double t31 = 268.0*fabs(v) + 95.0;
@@ -1026,14 +1096,36 @@ int open_frame_uuv_tau_inertial(const double eta[3], const double nu[3], const d
         const double t35 = r*t27 + r*t34;
         const double t36 = t12 + t11*t33 + t11*t35;
         const double t37 = t16 + t11*t30 - t0*t2*t31;
+        const double Pi_21 = gains->Pi[3];
+        const double Pi_22 = gains->Pi[4];
+        const double Pi_23 = gains->Pi[5];
+        const double Kd_21 = gains->Kd[3];
+        const double Kd_22 = gains->Kd[4];
+        const double Kd_23 = gains->Kd[5];
         const double t38 = t16*v_ref1 + t29*(t27 + t28) + v_ref1*(-t37 + t15*t33 - t13*t35) + v_ref2*(t36 + t13*t31 + t15*t30) + v_ref3*(t23 + t7 + t2*t26) - Kd_21*t8 - Kd_22*t9 - Kd_23*t10 - Pi_21*e1 - Pi_22*e2 - Pi_23*e3 - t12*v_ref2 - t21*t22 - t7*v_ref3 + 50.0*t0*t20;
         const double t39 = t0*t6;
         const double t40 = 290.0*t3;
+        const double Pi_11 = gains->Pi[0];
+        const double Pi_12 = gains->Pi[1];
+        const double Pi_13 = gains->Pi[2];
+        const double Kd_11 = gains->Kd[0];
+        const double Kd_12 = gains->Kd[1];
+        const double Kd_13 = gains->Kd[2];
         const double t41 = t16*v_ref2 + t21*(t32 + t34) + v_ref1*(-t36 + t13*t30 + t15*t31) + v_ref2*(-t37 + t15*t35 - t13*t33) + v_ref3*(t39 - t40 + t0*t26) - Kd_11*t8 - Kd_12*t9 - Kd_13*t10 - Pi_11*e1 - Pi_12*e2 - Pi_13*e3 - t22*t29 - t39*v_ref3 - 50.0*t2*t20 + 228.0*r*t0*t2*v_ref1;
         const double t42 = t24 + t25 - t13*t6 - t15*t6;
+        const double Pi_31 = gains->Pi[6];
+        const double Pi_32 = gains->Pi[7];
+        const double Pi_33 = gains->Pi[8];
+        const double Kd_31 = gains->Kd[6];
+        const double Kd_32 = gains->Kd[7];
+        const double Kd_33 = gains->Kd[8];
         tau[0] = t0*t41 + t2*t38;
         tau[1] = t0*t38 - t2*t41;
         tau[2] = -132.0*t17 - 132.0*t18 - 132.0*t19 + 105.0*v_ref3 + 132.0*eta_d_ddot3 + v_ref1*(t39 + t40 + t0*t42) + v_ref2*(t7 - t23 + t2*t42) - Kd_31*t8 - Kd_32*t9 - Kd_33*t10 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - t39*v_ref1 - t7*v_ref2 - 50.0*t2*t21 + 50.0*t0*t29;
+    }
+    if (!open_frame_uuv_finite_(tau, 3u)) {
+        open_frame_uuv_zero_(tau, 3u);
+        return OPEN_FRAME_UUV_ERR_RANGE;
     }
     return OPEN_FRAME_UUV_OK;
 }

@@ -28,7 +28,8 @@
  * Calling convention (every function):
  *   - the caller owns all memory; inputs first, in the documented order, the output last;
  *   - returns OPEN_FRAME_UUV_OK (0), or a negative OPEN_FRAME_UUV_ERR_* code; on failure every output
- *     element is set to 0 (unless the output pointer itself is NULL);
+ *     element is set to 0 (unless the output pointer itself is NULL); on success every output element
+ *     is finite (OPEN_FRAME_UUV_ERR_RANGE otherwise);
  *   - all inputs are read before the first output element is written, so an output may alias an input;
  *   - reentrant and thread-safe: no global or static mutable state, no allocation, no recursion,
  *     fixed stack use (every frame static; sizes in docs/benchmarks.md);
@@ -54,6 +55,9 @@ extern "C" {
 #define OPEN_FRAME_UUV_ERR_NONFINITE (-2)
 /* Singular pitch: |cos(theta)| < OPEN_FRAME_UUV_SINGULAR_COS_THRESHOLD (6 DOF, functions that use J, J^-1 or T). */
 #define OPEN_FRAME_UUV_ERR_SINGULAR (-3)
+/* Every input is finite but a result element is not (overflow of the working precision, e.g. for huge
+ * inputs): the outputs are zeroed rather than returned as infinities or NaN. */
+#define OPEN_FRAME_UUV_ERR_RANGE (-4)
 #endif
 
 /* |cos(theta)| below which the chart functions fail with OPEN_FRAME_UUV_ERR_SINGULAR (unused: 3 DOF has no singularity). */
@@ -82,7 +86,7 @@ typedef struct {
  *   eta[3]: pose in {n}: x, y [m] (North, East), psi [rad] (heading)
  *   out[9] (output): 3x3 matrix, row-major; maps {b} velocities to {n} rates; dimensionless
  *
- * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE.
+ * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
  * Cost after CSE: 0 add/sub, 0 mul, 0 div, 2 libm calls.
  */
 int open_frame_uuv_J(const double eta[3], double out[9]);
@@ -94,7 +98,7 @@ int open_frame_uuv_J(const double eta[3], double out[9]);
  *   eta[3]: pose in {n}: x, y [m] (North, East), psi [rad] (heading)
  *   out[9] (output): 3x3 matrix, row-major; maps {n} rates to {b} velocities; dimensionless
  *
- * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE.
+ * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
  * Cost after CSE: 0 add/sub, 0 mul, 0 div, 2 libm calls.
  */
 int open_frame_uuv_J_inv(const double eta[3], double out[9]);
@@ -117,7 +121,7 @@ int open_frame_uuv_mass_matrix(double out[9]);
  *   nu[3]: body velocity nu in {b} [m/s, m/s, rad/s]
  *   out[9] (output): 3x3 matrix, row-major; {b}; C nu is in N and N m
  *
- * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE.
+ * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
  * Cost after CSE: 1 add/sub, 3 mul, 0 div, 0 libm calls.
  */
 int open_frame_uuv_coriolis(const double nu[3], double out[9]);
@@ -129,7 +133,7 @@ int open_frame_uuv_coriolis(const double nu[3], double out[9]);
  *   nu[3]: body velocity nu in {b} [m/s, m/s, rad/s]
  *   out[9] (output): 3x3 matrix, row-major; {b}; D nu is in N and N m
  *
- * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE.
+ * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
  * Cost after CSE: 2 add/sub, 2 mul, 0 div, 2 libm calls.
  */
 int open_frame_uuv_damping(const double nu[3], double out[9]);
@@ -141,7 +145,7 @@ int open_frame_uuv_damping(const double nu[3], double out[9]);
  *   eta[3]: pose in {n}: x, y [m] (North, East), psi [rad] (heading)
  *   out[3] (output): vector of 3; {b}; N and N m
  *
- * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE.
+ * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
  * Cost after CSE: 0 add/sub, 0 mul, 0 div, 0 libm calls.
  */
 int open_frame_uuv_restoring(const double eta[3], double out[3]);
@@ -153,7 +157,7 @@ int open_frame_uuv_restoring(const double eta[3], double out[3]);
  *   eta[3]: pose in {n}: x, y [m] (North, East), psi [rad] (heading)
  *   out[1] (output): scalar; J (joule)
  *
- * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE.
+ * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
  * Cost after CSE: 0 add/sub, 0 mul, 0 div, 0 libm calls.
  */
 int open_frame_uuv_potential(const double eta[3], double out[1]);
@@ -165,7 +169,7 @@ int open_frame_uuv_potential(const double eta[3], double out[1]);
  *   eta[3]: pose in {n}: x, y [m] (North, East), psi [rad] (heading)
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
- * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE.
+ * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
  * Cost after CSE: 2 add/sub, 10 mul, 0 div, 2 libm calls.
  */
 int open_frame_uuv_M_eta(const double eta[3], double out[9]);
@@ -178,7 +182,7 @@ int open_frame_uuv_M_eta(const double eta[3], double out[9]);
  *   eta_dot[3]: inertial velocity eta_dot = d eta/dt [m/s, m/s, rad/s]
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
- * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE.
+ * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
  * Cost after CSE: 1 add/sub, 11 mul, 0 div, 2 libm calls.
  */
 int open_frame_uuv_M_eta_dot(const double eta[3], const double eta_dot[3], double out[9]);
@@ -191,7 +195,7 @@ int open_frame_uuv_M_eta_dot(const double eta[3], const double eta_dot[3], doubl
  *   eta_dot[3]: inertial velocity eta_dot = d eta/dt [m/s, m/s, rad/s]
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
- * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE.
+ * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
  * Cost after CSE: 15 add/sub, 31 mul, 0 div, 2 libm calls.
  */
 int open_frame_uuv_C_eta(const double eta[3], const double eta_dot[3], double out[9]);
@@ -204,7 +208,7 @@ int open_frame_uuv_C_eta(const double eta[3], const double eta_dot[3], double ou
  *   eta_dot[3]: inertial velocity eta_dot = d eta/dt [m/s, m/s, rad/s]
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
- * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE.
+ * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
  * Cost after CSE: 7 add/sub, 16 mul, 0 div, 4 libm calls.
  */
 int open_frame_uuv_D_eta(const double eta[3], const double eta_dot[3], double out[9]);
@@ -216,7 +220,7 @@ int open_frame_uuv_D_eta(const double eta[3], const double eta_dot[3], double ou
  *   eta[3]: pose in {n}: x, y [m] (North, East), psi [rad] (heading)
  *   out[3] (output): vector of 3; {n} coordinates eta; N and N m per rad
  *
- * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE.
+ * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
  * Cost after CSE: 0 add/sub, 0 mul, 0 div, 0 libm calls.
  */
 int open_frame_uuv_g_eta(const double eta[3], double out[3]);
@@ -229,7 +233,7 @@ int open_frame_uuv_g_eta(const double eta[3], double out[3]);
  *   eta_dot[3]: inertial velocity eta_dot = d eta/dt [m/s, m/s, rad/s]
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
- * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE.
+ * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
  * Cost after CSE: 8 add/sub, 18 mul, 0 div, 2 libm calls.
  */
 int open_frame_uuv_S_L_christoffel(const double eta[3], const double eta_dot[3], double out[9]);
@@ -242,7 +246,7 @@ int open_frame_uuv_S_L_christoffel(const double eta[3], const double eta_dot[3],
  *   eta_dot[3]: inertial velocity eta_dot = d eta/dt [m/s, m/s, rad/s]
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
- * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE.
+ * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
  * Cost after CSE: 11 add/sub, 21 mul, 0 div, 2 libm calls.
  */
 int open_frame_uuv_S_L_alt(const double eta[3], const double eta_dot[3], double out[9]);
@@ -255,7 +259,7 @@ int open_frame_uuv_S_L_alt(const double eta[3], const double eta_dot[3], double 
  *   p[3]: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
- * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE.
+ * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
  * Cost after CSE: 23 add/sub, 40 mul, 0 div, 4 libm calls.
  */
 int open_frame_uuv_L(const double eta[3], const double p[3], double out[9]);
@@ -268,7 +272,7 @@ int open_frame_uuv_L(const double eta[3], const double p[3], double out[9]);
  *   p[3]: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
- * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE.
+ * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
  * Cost after CSE: 26 add/sub, 49 mul, 0 div, 2 libm calls.
  */
 int open_frame_uuv_E(const double eta[3], const double p[3], double out[9]);
@@ -281,7 +285,7 @@ int open_frame_uuv_E(const double eta[3], const double p[3], double out[9]);
  *   p[3]: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
- * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE.
+ * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
  * Cost after CSE: 26 add/sub, 50 mul, 0 div, 2 libm calls.
  */
 int open_frame_uuv_S_H(const double eta[3], const double p[3], double out[9]);
@@ -294,7 +298,7 @@ int open_frame_uuv_S_H(const double eta[3], const double p[3], double out[9]);
  *   p[3]: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
- * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE.
+ * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
  * Cost after CSE: 8 add/sub, 21 mul, 0 div, 4 libm calls.
  */
 int open_frame_uuv_D_H(const double eta[3], const double p[3], double out[9]);
@@ -307,7 +311,7 @@ int open_frame_uuv_D_H(const double eta[3], const double p[3], double out[9]);
  *   p_b[3]: body quasi-momentum p_b = M nu (eq:momentum-body-frame) [kg m/s, kg m/s, kg m^2/s]
  *   out[1] (output): scalar; J (joule)
  *
- * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE.
+ * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
  * Cost after CSE: 4 add/sub, 10 mul, 0 div, 0 libm calls.
  */
 int open_frame_uuv_H_body(const double eta[3], const double p_b[3], double out[1]);
@@ -320,7 +324,7 @@ int open_frame_uuv_H_body(const double eta[3], const double p_b[3], double out[1
  *   p[3]: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]
  *   out[1] (output): scalar; J (joule)
  *
- * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE.
+ * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
  * Cost after CSE: 6 add/sub, 14 mul, 0 div, 2 libm calls.
  */
 int open_frame_uuv_H_inertial(const double eta[3], const double p[3], double out[1]);
@@ -334,7 +338,7 @@ int open_frame_uuv_H_inertial(const double eta[3], const double p[3], double out
  *   tau[3]: body-frame force and moment tau [N, N, N m]
  *   out[6] (output): vector of 6; eta_dot in {n} (m/s, rad/s), p_b_dot in {b} (N, N m)
  *
- * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE.
+ * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
  * Cost after CSE: 15 add/sub, 22 mul, 0 div, 4 libm calls.
  */
 int open_frame_uuv_f_body(const double eta[3], const double p_b[3], const double tau[3], double out[6]);
@@ -348,7 +352,7 @@ int open_frame_uuv_f_body(const double eta[3], const double p_b[3], const double
  *   tau[3]: body-frame force and moment tau [N, N, N m]
  *   out[6] (output): vector of 6; eta_dot and p_dot in {n} coordinates
  *
- * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE.
+ * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
  * Cost after CSE: 38 add/sub, 57 mul, 0 div, 4 libm calls.
  */
 int open_frame_uuv_f_inertial(const double eta[3], const double p[3], const double tau[3], double out[6]);
@@ -367,7 +371,7 @@ int open_frame_uuv_f_inertial(const double eta[3], const double p[3], const doub
  *   gains->Kd[9]: damping injection Kd (symmetric positive definite) [N s/m, N m s/rad], n x n row-major
  *   tau[3] (output): vector of 3; body-frame force and moment tau in {b}; N and N m
  *
- * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE.
+ * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
  * Cost after CSE: 76 add/sub, 84 mul, 0 div, 5 libm calls.
  */
 int open_frame_uuv_tau_body(const double eta[3], const double nu[3], const double eta_d[3], const double eta_d_dot[3], const double eta_d_ddot[3], const open_frame_uuv_gains_t *gains, double tau[3]);
@@ -386,7 +390,7 @@ int open_frame_uuv_tau_body(const double eta[3], const double nu[3], const doubl
  *   gains->Kd[9]: damping injection Kd (symmetric positive definite) [N s/m, N m s/rad], n x n row-major
  *   tau[3] (output): vector of 3; body-frame force and moment tau in {b}; N and N m
  *
- * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE.
+ * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
  * Cost after CSE: 109 add/sub, 127 mul, 0 div, 5 libm calls.
  */
 int open_frame_uuv_tau_inertial(const double eta[3], const double nu[3], const double eta_d[3], const double eta_d_dot[3], const double eta_d_ddot[3], const open_frame_uuv_gains_t *gains, double tau[3]);

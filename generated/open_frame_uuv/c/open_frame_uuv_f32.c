@@ -57,6 +57,10 @@ int open_frame_uuv_f32_J(const float eta[3], float out[9])
         out[7] = 0.0f;
         out[8] = 1.0f;
     }
+    if (!open_frame_uuv_f32_finite_(out, 9u)) {
+        open_frame_uuv_f32_zero_(out, 9u);
+        return OPEN_FRAME_UUV_ERR_RANGE;
+    }
     return OPEN_FRAME_UUV_OK;
 }
 
@@ -86,6 +90,10 @@ int open_frame_uuv_f32_J_inv(const float eta[3], float out[9])
         out[6] = 0.0f;
         out[7] = 0.0f;
         out[8] = 1.0f;
+    }
+    if (!open_frame_uuv_f32_finite_(out, 9u)) {
+        open_frame_uuv_f32_zero_(out, 9u);
+        return OPEN_FRAME_UUV_ERR_RANGE;
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -123,10 +131,10 @@ int open_frame_uuv_f32_coriolis(const float nu[3], float out[9])
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
     {
-        const float u = nu[0];
         const float v = nu[1];
         const float r = nu[2];
         const float t0 = 50.0f*r + 404.0f*v;
+        const float u = nu[0];
         const float t1 = 290.0f*u;
         out[0] = 0.0f;
         out[1] = 0.0f;
@@ -137,6 +145,10 @@ int open_frame_uuv_f32_coriolis(const float nu[3], float out[9])
         out[6] = t0;
         out[7] = -t1;
         out[8] = 0.0f;
+    }
+    if (!open_frame_uuv_f32_finite_(out, 9u)) {
+        open_frame_uuv_f32_zero_(out, 9u);
+        return OPEN_FRAME_UUV_ERR_RANGE;
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -155,8 +167,8 @@ int open_frame_uuv_f32_damping(const float nu[3], float out[9])
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
     {
-        const float u = nu[0];
         const float v = nu[1];
+        const float u = nu[0];
         out[0] = 268.0f*fabsf(v) + 95.0f;
         out[1] = 0.0f;
         out[2] = 0.0f;
@@ -166,6 +178,10 @@ int open_frame_uuv_f32_damping(const float nu[3], float out[9])
         out[6] = 0.0f;
         out[7] = 0.0f;
         out[8] = 105.0f;
+    }
+    if (!open_frame_uuv_f32_finite_(out, 9u)) {
+        open_frame_uuv_f32_zero_(out, 9u);
+        return OPEN_FRAME_UUV_ERR_RANGE;
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -188,6 +204,10 @@ int open_frame_uuv_f32_restoring(const float eta[3], float out[3])
         out[1] = 0.0f;
         out[2] = 0.0f;
     }
+    if (!open_frame_uuv_f32_finite_(out, 3u)) {
+        open_frame_uuv_f32_zero_(out, 3u);
+        return OPEN_FRAME_UUV_ERR_RANGE;
+    }
     return OPEN_FRAME_UUV_OK;
 }
 
@@ -206,6 +226,10 @@ int open_frame_uuv_f32_potential(const float eta[3], float out[1])
     }
     {
         out[0] = 0.0f;
+    }
+    if (!open_frame_uuv_f32_finite_(out, 1u)) {
+        open_frame_uuv_f32_zero_(out, 1u);
+        return OPEN_FRAME_UUV_ERR_RANGE;
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -242,6 +266,10 @@ int open_frame_uuv_f32_M_eta(const float eta[3], float out[9])
         out[7] = t6;
         out[8] = 132.0f;
     }
+    if (!open_frame_uuv_f32_finite_(out, 9u)) {
+        open_frame_uuv_f32_zero_(out, 9u);
+        return OPEN_FRAME_UUV_ERR_RANGE;
+    }
     return OPEN_FRAME_UUV_OK;
 }
 
@@ -260,9 +288,9 @@ int open_frame_uuv_f32_M_eta_dot(const float eta[3], const float eta_dot[3], flo
     }
     {
         const float psi = eta[2];
-        const float psi_dot = eta_dot[2];
         const float t0 = sinf(psi);
         const float t1 = cosf(psi);
+        const float psi_dot = eta_dot[2];
         const float t2 = 228.0f*psi_dot*t0*t1;
         const float t3 = 114.0f*psi_dot;
         const float t4 = t3*t0*t0 - t3*t1*t1;
@@ -278,6 +306,10 @@ int open_frame_uuv_f32_M_eta_dot(const float eta[3], const float eta_dot[3], flo
         out[6] = t6;
         out[7] = t7;
         out[8] = 0.0f;
+    }
+    if (!open_frame_uuv_f32_finite_(out, 9u)) {
+        open_frame_uuv_f32_zero_(out, 9u);
+        return OPEN_FRAME_UUV_ERR_RANGE;
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -297,14 +329,14 @@ int open_frame_uuv_f32_C_eta(const float eta[3], const float eta_dot[3], float o
     }
     {
         const float psi = eta[2];
-        const float x_dot = eta_dot[0];
-        const float y_dot = eta_dot[1];
-        const float psi_dot = eta_dot[2];
         const float t0 = cosf(psi);
         const float t1 = sinf(psi);
+        const float x_dot = eta_dot[0];
+        const float y_dot = eta_dot[1];
         const float u = t0*x_dot + t1*y_dot;
         const float v = t0*y_dot - t1*x_dot;
         const float t2 = t1*t1;
+        const float psi_dot = eta_dot[2];
         const float t3 = 404.0f*psi_dot;
         const float t4 = t0*t0;
         const float t5 = -t2*t3 - t3*t4;
@@ -330,6 +362,10 @@ int open_frame_uuv_f32_C_eta(const float eta[3], const float eta_dot[3], float o
         out[7] = -t15 + t1*t17;
         out[8] = 0.0f;
     }
+    if (!open_frame_uuv_f32_finite_(out, 9u)) {
+        open_frame_uuv_f32_zero_(out, 9u);
+        return OPEN_FRAME_UUV_ERR_RANGE;
+    }
     return OPEN_FRAME_UUV_OK;
 }
 
@@ -348,10 +384,10 @@ int open_frame_uuv_f32_D_eta(const float eta[3], const float eta_dot[3], float o
     }
     {
         const float psi = eta[2];
-        const float x_dot = eta_dot[0];
-        const float y_dot = eta_dot[1];
         const float t0 = cosf(psi);
         const float t1 = sinf(psi);
+        const float x_dot = eta_dot[0];
+        const float y_dot = eta_dot[1];
         const float u = t0*x_dot + t1*y_dot;
         const float v = t0*y_dot - t1*x_dot;
         const float t2 = t1*t1;
@@ -368,6 +404,10 @@ int open_frame_uuv_f32_D_eta(const float eta[3], const float eta_dot[3], float o
         out[6] = 0.0f;
         out[7] = 0.0f;
         out[8] = 105.0f;
+    }
+    if (!open_frame_uuv_f32_finite_(out, 9u)) {
+        open_frame_uuv_f32_zero_(out, 9u);
+        return OPEN_FRAME_UUV_ERR_RANGE;
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -390,6 +430,10 @@ int open_frame_uuv_f32_g_eta(const float eta[3], float out[3])
         out[1] = 0.0f;
         out[2] = 0.0f;
     }
+    if (!open_frame_uuv_f32_finite_(out, 3u)) {
+        open_frame_uuv_f32_zero_(out, 3u);
+        return OPEN_FRAME_UUV_ERR_RANGE;
+    }
     return OPEN_FRAME_UUV_OK;
 }
 
@@ -408,16 +452,16 @@ int open_frame_uuv_f32_S_L_christoffel(const float eta[3], const float eta_dot[3
     }
     {
         const float psi = eta[2];
-        const float x_dot = eta_dot[0];
-        const float y_dot = eta_dot[1];
-        const float psi_dot = eta_dot[2];
         const float t0 = cosf(psi);
+        const float psi_dot = eta_dot[2];
         const float t1 = 25.0f*psi_dot;
         const float t2 = t0*t1;
         const float t3 = sinf(psi);
         const float t4 = 114.0f*t0*t3;
+        const float x_dot = eta_dot[0];
         const float t5 = t4*x_dot;
         const float t6 = -114.0f*t0*t0 + 114.0f*t3*t3;
+        const float y_dot = eta_dot[1];
         const float t7 = t1*t3 + t4*y_dot;
         const float t8 = -0.5f*t6;
         out[0] = 0.0f;
@@ -429,6 +473,10 @@ int open_frame_uuv_f32_S_L_christoffel(const float eta[3], const float eta_dot[3
         out[6] = t2 - t5 + t8*y_dot;
         out[7] = t7 + t8*x_dot;
         out[8] = 0.0f;
+    }
+    if (!open_frame_uuv_f32_finite_(out, 9u)) {
+        open_frame_uuv_f32_zero_(out, 9u);
+        return OPEN_FRAME_UUV_ERR_RANGE;
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -448,13 +496,13 @@ int open_frame_uuv_f32_S_L_alt(const float eta[3], const float eta_dot[3], float
     }
     {
         const float psi = eta[2];
-        const float x_dot = eta_dot[0];
-        const float y_dot = eta_dot[1];
-        const float psi_dot = eta_dot[2];
         const float t0 = cosf(psi);
         const float t1 = sinf(psi);
+        const float x_dot = eta_dot[0];
+        const float y_dot = eta_dot[1];
         const float u = t0*x_dot + t1*y_dot;
         const float v = t0*y_dot - t1*x_dot;
+        const float psi_dot = eta_dot[2];
         const float t2 = 347.0f*psi_dot;
         const float t3 = t2*t0*t0 + t2*t1*t1;
         const float t4 = 25.0f*psi_dot;
@@ -474,6 +522,10 @@ int open_frame_uuv_f32_S_L_alt(const float eta[3], const float eta_dot[3], float
         out[7] = -t10 + t1*t8;
         out[8] = 0.0f;
     }
+    if (!open_frame_uuv_f32_finite_(out, 9u)) {
+        open_frame_uuv_f32_zero_(out, 9u);
+        return OPEN_FRAME_UUV_ERR_RANGE;
+    }
     return OPEN_FRAME_UUV_OK;
 }
 
@@ -492,15 +544,15 @@ int open_frame_uuv_f32_L(const float eta[3], const float p[3], float out[9])
     }
     {
         const float psi = eta[2];
-        const float p_n1 = p[0];
-        const float p_n2 = p[1];
-        const float p_n3 = p[2];
         const float t0 = cosf(psi);
+        const float p_n1 = p[0];
         const float t1 = p_n1*t0;
         const float t2 = sinf(psi);
+        const float p_n2 = p[1];
         const float t3 = p_n2*t2;
         const float u = 0.0034482758f*t1 + 0.0034482758f*t3;
         const float t4 = p_n1*t2;
+        const float p_n3 = p[2];
         const float v = -0.0025969937f*t4 - 0.0009837098f*p_n3 + 0.0025969937f*p_n2*t0;
         const float r = 0.0009837098f*t4 + 0.007948375f*p_n3 - 0.0009837098f*p_n2*t0;
         const float t5 = t0*u;
@@ -528,6 +580,10 @@ int open_frame_uuv_f32_L(const float eta[3], const float p[3], float out[9])
         out[7] = -t19 + t13*t2;
         out[8] = 105.0f;
     }
+    if (!open_frame_uuv_f32_finite_(out, 9u)) {
+        open_frame_uuv_f32_zero_(out, 9u);
+        return OPEN_FRAME_UUV_ERR_RANGE;
+    }
     return OPEN_FRAME_UUV_OK;
 }
 
@@ -546,13 +602,13 @@ int open_frame_uuv_f32_E(const float eta[3], const float p[3], float out[9])
     }
     {
         const float psi = eta[2];
-        const float p_n1 = p[0];
-        const float p_n2 = p[1];
-        const float p_n3 = p[2];
         const float t0 = cosf(psi);
         const float t1 = sinf(psi);
+        const float p_n1 = p[0];
+        const float p_n2 = p[1];
         const float u = 0.0034482758f*p_n1*t0 + 0.0034482758f*p_n2*t1;
         const float t2 = p_n1*t1;
+        const float p_n3 = p[2];
         const float v = -0.0025969937f*t2 - 0.0009837098f*p_n3 + 0.0025969937f*p_n2*t0;
         const float r = 0.0009837098f*t2 + 0.007948375f*p_n3 - 0.0009837098f*p_n2*t0;
         const float t3 = t0*u;
@@ -585,6 +641,10 @@ int open_frame_uuv_f32_E(const float eta[3], const float p[3], float out[9])
         out[7] = t20 - t21 + t1*t22;
         out[8] = 0.0f;
     }
+    if (!open_frame_uuv_f32_finite_(out, 9u)) {
+        open_frame_uuv_f32_zero_(out, 9u);
+        return OPEN_FRAME_UUV_ERR_RANGE;
+    }
     return OPEN_FRAME_UUV_OK;
 }
 
@@ -603,13 +663,13 @@ int open_frame_uuv_f32_S_H(const float eta[3], const float p[3], float out[9])
     }
     {
         const float psi = eta[2];
-        const float p_n1 = p[0];
-        const float p_n2 = p[1];
-        const float p_n3 = p[2];
         const float t0 = cosf(psi);
         const float t1 = sinf(psi);
+        const float p_n1 = p[0];
+        const float p_n2 = p[1];
         const float u = 0.0034482758f*p_n1*t0 + 0.0034482758f*p_n2*t1;
         const float t2 = p_n1*t1;
+        const float p_n3 = p[2];
         const float v = -0.0025969937f*t2 - 0.0009837098f*p_n3 + 0.0025969937f*p_n2*t0;
         const float r = 0.0009837098f*t2 + 0.007948375f*p_n3 - 0.0009837098f*p_n2*t0;
         const float t3 = t0*u;
@@ -643,6 +703,10 @@ int open_frame_uuv_f32_S_H(const float eta[3], const float p[3], float out[9])
         out[7] = t20 - t21 + t1*t23;
         out[8] = 0.0f;
     }
+    if (!open_frame_uuv_f32_finite_(out, 9u)) {
+        open_frame_uuv_f32_zero_(out, 9u);
+        return OPEN_FRAME_UUV_ERR_RANGE;
+    }
     return OPEN_FRAME_UUV_OK;
 }
 
@@ -661,13 +725,13 @@ int open_frame_uuv_f32_D_H(const float eta[3], const float p[3], float out[9])
     }
     {
         const float psi = eta[2];
-        const float p_n1 = p[0];
-        const float p_n2 = p[1];
-        const float p_n3 = p[2];
         const float t0 = cosf(psi);
         const float t1 = sinf(psi);
+        const float p_n1 = p[0];
+        const float p_n2 = p[1];
         const float u = 0.0034482758f*p_n1*t0 + 0.0034482758f*p_n2*t1;
         const float t2 = p_n1*t1;
+        const float p_n3 = p[2];
         const float v = -0.0025969937f*t2 - 0.0009837098f*p_n3 + 0.0025969937f*p_n2*t0;
         const float t3 = t1*t1;
         const float t4 = 164.0f*fabsf(u) + 613.0f;
@@ -683,6 +747,10 @@ int open_frame_uuv_f32_D_H(const float eta[3], const float p[3], float out[9])
         out[6] = 0.0f;
         out[7] = 0.0f;
         out[8] = 105.0f;
+    }
+    if (!open_frame_uuv_f32_finite_(out, 9u)) {
+        open_frame_uuv_f32_zero_(out, 9u);
+        return OPEN_FRAME_UUV_ERR_RANGE;
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -706,6 +774,10 @@ int open_frame_uuv_f32_H_body(const float eta[3], const float p_b[3], float out[
         const float p_b3 = p_b[2];
         out[0] = 0.0017241379f*p_b1*p_b1 + 0.5f*p_b2*(-0.0009837098f*p_b3 + 0.0025969937f*p_b2) + 0.5f*p_b3*(-0.0009837098f*p_b2 + 0.007948375f*p_b3);
     }
+    if (!open_frame_uuv_f32_finite_(out, 1u)) {
+        open_frame_uuv_f32_zero_(out, 1u);
+        return OPEN_FRAME_UUV_ERR_RANGE;
+    }
     return OPEN_FRAME_UUV_OK;
 }
 
@@ -724,14 +796,18 @@ int open_frame_uuv_f32_H_inertial(const float eta[3], const float p[3], float ou
     }
     {
         const float psi = eta[2];
-        const float p_n1 = p[0];
-        const float p_n2 = p[1];
-        const float p_n3 = p[2];
         const float t0 = cosf(psi);
         const float t1 = sinf(psi);
+        const float p_n1 = p[0];
+        const float p_n2 = p[1];
         const float p_b1 = p_n1*t0 + p_n2*t1;
         const float p_b2 = p_n2*t0 - p_n1*t1;
+        const float p_n3 = p[2];
         out[0] = 0.0017241379f*p_b1*p_b1 + 0.5f*p_b2*(-0.0009837098f*p_n3 + 0.0025969937f*p_b2) + 0.5f*p_n3*(-0.0009837098f*p_b2 + 0.007948375f*p_n3);
+    }
+    if (!open_frame_uuv_f32_finite_(out, 1u)) {
+        open_frame_uuv_f32_zero_(out, 1u);
+        return OPEN_FRAME_UUV_ERR_RANGE;
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -750,26 +826,30 @@ int open_frame_uuv_f32_f_body(const float eta[3], const float p_b[3], const floa
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
     {
-        const float psi = eta[2];
         const float p_b1 = p_b[0];
+        const float t0 = 0.0034482758f*p_b1;
         const float p_b2 = p_b[1];
         const float p_b3 = p_b[2];
-        const float tau1 = tau[0];
-        const float tau2 = tau[1];
-        const float tau3 = tau[2];
-        const float t0 = 0.0034482758f*p_b1;
         const float t1 = -0.0009837098f*p_b3 + 0.0025969937f*p_b2;
         const float t2 = -0.0009837098f*p_b2 + 0.007948375f*p_b3;
+        const float psi = eta[2];
         const float t3 = cosf(psi);
         const float t4 = sinf(psi);
         const float t5 = 50.0f*t2 + 404.0f*t1;
         const float t6 = 290.0f*t0;
+        const float tau1 = tau[0];
+        const float tau2 = tau[1];
+        const float tau3 = tau[2];
         out[0] = t0*t3 - t1*t4;
         out[1] = t0*t4 + t1*t3;
         out[2] = t2;
         out[3] = tau1 + t2*t5 - t0*(268.0f*fabsf(t1) + 95.0f);
         out[4] = tau2 - t1*(164.0f*fabsf(t0) + 613.0f) - t2*t6;
         out[5] = tau3 - 0.83457935f*p_b3 + 0.10328952f*p_b2 + t1*t6 - t0*t5;
+    }
+    if (!open_frame_uuv_f32_finite_(out, 6u)) {
+        open_frame_uuv_f32_zero_(out, 6u);
+        return OPEN_FRAME_UUV_ERR_RANGE;
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -789,18 +869,15 @@ int open_frame_uuv_f32_f_inertial(const float eta[3], const float p[3], const fl
     }
     {
         const float psi = eta[2];
-        const float p_n1 = p[0];
-        const float p_n2 = p[1];
-        const float p_n3 = p[2];
-        const float tau1 = tau[0];
-        const float tau2 = tau[1];
-        const float tau3 = tau[2];
         const float t0 = cosf(psi);
+        const float p_n1 = p[0];
         const float t1 = p_n1*t0;
         const float t2 = sinf(psi);
+        const float p_n2 = p[1];
         const float t3 = p_n2*t2;
         const float u = 0.0034482758f*t1 + 0.0034482758f*t3;
         const float t4 = p_n1*t2;
+        const float p_n3 = p[2];
         const float v = -0.0025969937f*t4 - 0.0009837098f*p_n3 + 0.0025969937f*p_n2*t0;
         const float r = 0.0009837098f*t4 + 0.007948375f*p_n3 - 0.0009837098f*p_n2*t0;
         const float t5 = t0*u;
@@ -820,12 +897,19 @@ int open_frame_uuv_f32_f_inertial(const float eta[3], const float p[3], const fl
         const float t17 = -t4 + p_n2*t0;
         const float t18 = t0*t17;
         const float t19 = 290.0f*t5 + t17*t2 - t0*t15;
+        const float tau1 = tau[0];
+        const float tau2 = tau[1];
+        const float tau3 = tau[2];
         out[0] = x_dot;
         out[1] = y_dot;
         out[2] = r;
         out[3] = t0*tau1 - r*(t16 + t18 - t12 + t0*t14) - t11*y_dot - t2*tau2 - x_dot*(t10*t9 + t7*t8);
         out[4] = t0*tau2 + t2*tau1 - r*(t19 + t14*t2) - t11*x_dot - y_dot*(t10*t7 + t8*t9);
         out[5] = tau3 - 105.0f*r + t15*v - t17*u - x_dot*(t12 - t16 - t18 + t0*t13) - y_dot*(-t19 + t13*t2);
+    }
+    if (!open_frame_uuv_f32_finite_(out, 6u)) {
+        open_frame_uuv_f32_zero_(out, 6u);
+        return OPEN_FRAME_UUV_ERR_RANGE;
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -845,52 +929,28 @@ int open_frame_uuv_f32_tau_body(const float eta[3], const float nu[3], const flo
     }
     {
         const float x = eta[0];
-        const float y = eta[1];
-        const float psi = eta[2];
-        const float u = nu[0];
-        const float v = nu[1];
-        const float r = nu[2];
         const float eta_d1 = eta_d[0];
+        const float e1 = x - eta_d1;
+        const float y = eta[1];
         const float eta_d2 = eta_d[1];
+        const float e2 = y - eta_d2;
+        const float psi = eta[2];
         const float eta_d3 = eta_d[2];
+        const float e3 = psi - eta_d3 - 6.2831855f*floorf(0.15915494f*(psi - eta_d3 + 3.1415927f));
         const float eta_d_dot1 = eta_d_dot[0];
-        const float eta_d_dot2 = eta_d_dot[1];
-        const float eta_d_dot3 = eta_d_dot[2];
-        const float eta_d_ddot1 = eta_d_ddot[0];
-        const float eta_d_ddot2 = eta_d_ddot[1];
-        const float eta_d_ddot3 = eta_d_ddot[2];
         const float Lambda_11 = gains->Lambda[0];
         const float Lambda_12 = gains->Lambda[1];
         const float Lambda_13 = gains->Lambda[2];
+        const float v_ref1 = eta_d_dot1 - Lambda_11*e1 - Lambda_12*e2 - Lambda_13*e3;
+        const float eta_d_dot2 = eta_d_dot[1];
         const float Lambda_21 = gains->Lambda[3];
         const float Lambda_22 = gains->Lambda[4];
         const float Lambda_23 = gains->Lambda[5];
+        const float v_ref2 = eta_d_dot2 - Lambda_21*e1 - Lambda_22*e2 - Lambda_23*e3;
+        const float eta_d_dot3 = eta_d_dot[2];
         const float Lambda_31 = gains->Lambda[6];
         const float Lambda_32 = gains->Lambda[7];
         const float Lambda_33 = gains->Lambda[8];
-        const float Pi_11 = gains->Pi[0];
-        const float Pi_12 = gains->Pi[1];
-        const float Pi_13 = gains->Pi[2];
-        const float Pi_21 = gains->Pi[3];
-        const float Pi_22 = gains->Pi[4];
-        const float Pi_23 = gains->Pi[5];
-        const float Pi_31 = gains->Pi[6];
-        const float Pi_32 = gains->Pi[7];
-        const float Pi_33 = gains->Pi[8];
-        const float Kd_11 = gains->Kd[0];
-        const float Kd_12 = gains->Kd[1];
-        const float Kd_13 = gains->Kd[2];
-        const float Kd_21 = gains->Kd[3];
-        const float Kd_22 = gains->Kd[4];
-        const float Kd_23 = gains->Kd[5];
-        const float Kd_31 = gains->Kd[6];
-        const float Kd_32 = gains->Kd[7];
-        const float Kd_33 = gains->Kd[8];
-        const float e1 = x - eta_d1;
-        const float e2 = y - eta_d2;
-        const float e3 = psi - eta_d3 - 6.2831855f*floorf(0.15915494f*(psi - eta_d3 + 3.1415927f));
-        const float v_ref1 = eta_d_dot1 - Lambda_11*e1 - Lambda_12*e2 - Lambda_13*e3;
-        const float v_ref2 = eta_d_dot2 - Lambda_21*e1 - Lambda_22*e2 - Lambda_23*e3;
         const float v_ref3 = eta_d_dot3 - Lambda_31*e1 - Lambda_32*e2 - Lambda_33*e3;
         const float t0 = cosf(psi);
         const float t1 = t0*v_ref1;
@@ -899,24 +959,52 @@ int open_frame_uuv_f32_tau_body(const float eta[3], const float nu[3], const flo
         const float nu_r1 = t1 + t3;
         const float t4 = t2*v_ref1;
         const float nu_r2 = -t4 + t0*v_ref2;
+        const float u = nu[0];
+        const float v = nu[1];
         const float eta_dot_m1 = t0*u - t2*v;
         const float eta_dot_m2 = t0*v + t2*u;
         const float e_dot1 = eta_dot_m1 - eta_d_dot1;
         const float e_dot2 = eta_dot_m2 - eta_d_dot2;
+        const float r = nu[2];
         const float e_dot3 = r - eta_d_dot3;
+        const float eta_d_ddot1 = eta_d_ddot[0];
         const float t5 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3;
+        const float eta_d_ddot2 = eta_d_ddot[1];
         const float t6 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3;
         const float nu_r_dot1 = t0*t5 + t2*t6 - r*t4 + r*t0*v_ref2;
         const float nu_r_dot2 = t0*t6 - r*t1 - r*t3 - t2*t5;
+        const float eta_d_ddot3 = eta_d_ddot[2];
         const float nu_r_dot3 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3;
         const float t7 = u - nu_r1;
         const float t8 = v - nu_r2;
         const float t9 = r - v_ref3;
         const float t10 = 50.0f*r + 404.0f*v;
         const float t11 = 290.0f*u;
+        const float Pi_11 = gains->Pi[0];
+        const float Pi_12 = gains->Pi[1];
+        const float Pi_13 = gains->Pi[2];
+        const float Pi_21 = gains->Pi[3];
+        const float Pi_22 = gains->Pi[4];
+        const float Pi_23 = gains->Pi[5];
+        const float Kd_11 = gains->Kd[0];
+        const float Kd_12 = gains->Kd[1];
+        const float Kd_13 = gains->Kd[2];
+        const float Kd_21 = gains->Kd[3];
+        const float Kd_22 = gains->Kd[4];
+        const float Kd_23 = gains->Kd[5];
+        const float Pi_31 = gains->Pi[6];
+        const float Pi_32 = gains->Pi[7];
+        const float Pi_33 = gains->Pi[8];
+        const float Kd_31 = gains->Kd[6];
+        const float Kd_32 = gains->Kd[7];
+        const float Kd_33 = gains->Kd[8];
         tau[0] = 290.0f*nu_r_dot1 + e1*(-Pi_11*t0 - Pi_21*t2) + e2*(-Pi_12*t0 - Pi_22*t2) + e3*(-Pi_13*t0 - Pi_23*t2) + nu_r1*(268.0f*fabsf(v) + 95.0f) - Kd_11*t7 - Kd_12*t8 - Kd_13*t9 - t10*v_ref3;
         tau[1] = 50.0f*nu_r_dot3 + 404.0f*nu_r_dot2 + e1*(Pi_11*t2 - Pi_21*t0) + e2*(Pi_12*t2 - Pi_22*t0) + e3*(Pi_13*t2 - Pi_23*t0) + nu_r2*(164.0f*fabsf(u) + 613.0f) + t11*v_ref3 - Kd_21*t7 - Kd_22*t8 - Kd_23*t9;
         tau[2] = 50.0f*nu_r_dot2 + 105.0f*v_ref3 + 132.0f*nu_r_dot3 + nu_r1*t10 - Kd_31*t7 - Kd_32*t8 - Kd_33*t9 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - nu_r2*t11;
+    }
+    if (!open_frame_uuv_f32_finite_(tau, 3u)) {
+        open_frame_uuv_f32_zero_(tau, 3u);
+        return OPEN_FRAME_UUV_ERR_RANGE;
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -936,56 +1024,34 @@ int open_frame_uuv_f32_tau_inertial(const float eta[3], const float nu[3], const
     }
     {
         const float x = eta[0];
-        const float y = eta[1];
-        const float psi = eta[2];
-        const float u = nu[0];
-        const float v = nu[1];
-        const float r = nu[2];
         const float eta_d1 = eta_d[0];
+        const float e1 = x - eta_d1;
+        const float y = eta[1];
         const float eta_d2 = eta_d[1];
+        const float e2 = y - eta_d2;
+        const float psi = eta[2];
         const float eta_d3 = eta_d[2];
+        const float e3 = psi - eta_d3 - 6.2831855f*floorf(0.15915494f*(psi - eta_d3 + 3.1415927f));
         const float eta_d_dot1 = eta_d_dot[0];
-        const float eta_d_dot2 = eta_d_dot[1];
-        const float eta_d_dot3 = eta_d_dot[2];
-        const float eta_d_ddot1 = eta_d_ddot[0];
-        const float eta_d_ddot2 = eta_d_ddot[1];
-        const float eta_d_ddot3 = eta_d_ddot[2];
         const float Lambda_11 = gains->Lambda[0];
         const float Lambda_12 = gains->Lambda[1];
         const float Lambda_13 = gains->Lambda[2];
+        const float v_ref1 = eta_d_dot1 - Lambda_11*e1 - Lambda_12*e2 - Lambda_13*e3;
+        const float eta_d_dot2 = eta_d_dot[1];
         const float Lambda_21 = gains->Lambda[3];
         const float Lambda_22 = gains->Lambda[4];
         const float Lambda_23 = gains->Lambda[5];
+        const float v_ref2 = eta_d_dot2 - Lambda_21*e1 - Lambda_22*e2 - Lambda_23*e3;
+        const float eta_d_dot3 = eta_d_dot[2];
         const float Lambda_31 = gains->Lambda[6];
         const float Lambda_32 = gains->Lambda[7];
         const float Lambda_33 = gains->Lambda[8];
-        const float Pi_11 = gains->Pi[0];
-        const float Pi_12 = gains->Pi[1];
-        const float Pi_13 = gains->Pi[2];
-        const float Pi_21 = gains->Pi[3];
-        const float Pi_22 = gains->Pi[4];
-        const float Pi_23 = gains->Pi[5];
-        const float Pi_31 = gains->Pi[6];
-        const float Pi_32 = gains->Pi[7];
-        const float Pi_33 = gains->Pi[8];
-        const float Kd_11 = gains->Kd[0];
-        const float Kd_12 = gains->Kd[1];
-        const float Kd_13 = gains->Kd[2];
-        const float Kd_21 = gains->Kd[3];
-        const float Kd_22 = gains->Kd[4];
-        const float Kd_23 = gains->Kd[5];
-        const float Kd_31 = gains->Kd[6];
-        const float Kd_32 = gains->Kd[7];
-        const float Kd_33 = gains->Kd[8];
-        const float e1 = x - eta_d1;
-        const float e2 = y - eta_d2;
-        const float e3 = psi - eta_d3 - 6.2831855f*floorf(0.15915494f*(psi - eta_d3 + 3.1415927f));
-        const float v_ref1 = eta_d_dot1 - Lambda_11*e1 - Lambda_12*e2 - Lambda_13*e3;
-        const float v_ref2 = eta_d_dot2 - Lambda_21*e1 - Lambda_22*e2 - Lambda_23*e3;
         const float v_ref3 = eta_d_dot3 - Lambda_31*e1 - Lambda_32*e2 - Lambda_33*e3;
         const float t0 = cosf(psi);
+        const float u = nu[0];
         const float t1 = t0*u;
         const float t2 = sinf(psi);
+        const float v = nu[1];
         const float x_dot = t1 - t2*v;
         const float t3 = t2*u;
         const float y_dot = t3 + t0*v;
@@ -993,6 +1059,7 @@ int open_frame_uuv_f32_tau_inertial(const float eta[3], const float nu[3], const
         const float e_dot1 = -eta_d_dot1 - t4;
         const float t5 = -y_dot;
         const float e_dot2 = -eta_d_dot2 - t5;
+        const float r = nu[2];
         const float e_dot3 = r - eta_d_dot3;
         const float t6 = 50.0f*r;
         const float t7 = t2*t6;
@@ -1008,7 +1075,9 @@ int open_frame_uuv_f32_tau_inertial(const float eta[3], const float nu[3], const
         const float t17 = Lambda_31*e_dot1;
         const float t18 = Lambda_32*e_dot2;
         const float t19 = Lambda_33*e_dot3;
+        const float eta_d_ddot3 = eta_d_ddot[2];
         const float t20 = eta_d_ddot3 - t17 - t18 - t19;
+        const float eta_d_ddot1 = eta_d_ddot[0];
         const float t21 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3;
         const float t22 = 114.0f*t11;
         const float t23 = 290.0f*t1;
@@ -1017,6 +1086,7 @@ int open_frame_uuv_f32_tau_inertial(const float eta[3], const float nu[3], const
         const float t26 = -t24 - t25;
         const float t27 = 290.0f*t13;
         const float t28 = 404.0f*t15;
+        const float eta_d_ddot2 = eta_d_ddot[1];
         const float t29 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3;
         const float t30 = 164.0f*fabsf(u) + 613.0f;
         const float t31 = 268.0f*fabsf(v) + 95.0f;
@@ -1026,14 +1096,36 @@ int open_frame_uuv_f32_tau_inertial(const float eta[3], const float nu[3], const
         const float t35 = r*t27 + r*t34;
         const float t36 = t12 + t11*t33 + t11*t35;
         const float t37 = t16 + t11*t30 - t0*t2*t31;
+        const float Pi_21 = gains->Pi[3];
+        const float Pi_22 = gains->Pi[4];
+        const float Pi_23 = gains->Pi[5];
+        const float Kd_21 = gains->Kd[3];
+        const float Kd_22 = gains->Kd[4];
+        const float Kd_23 = gains->Kd[5];
         const float t38 = t16*v_ref1 + t29*(t27 + t28) + v_ref1*(-t37 + t15*t33 - t13*t35) + v_ref2*(t36 + t13*t31 + t15*t30) + v_ref3*(t23 + t7 + t2*t26) - Kd_21*t8 - Kd_22*t9 - Kd_23*t10 - Pi_21*e1 - Pi_22*e2 - Pi_23*e3 - t12*v_ref2 - t21*t22 - t7*v_ref3 + 50.0f*t0*t20;
         const float t39 = t0*t6;
         const float t40 = 290.0f*t3;
+        const float Pi_11 = gains->Pi[0];
+        const float Pi_12 = gains->Pi[1];
+        const float Pi_13 = gains->Pi[2];
+        const float Kd_11 = gains->Kd[0];
+        const float Kd_12 = gains->Kd[1];
+        const float Kd_13 = gains->Kd[2];
         const float t41 = t16*v_ref2 + t21*(t32 + t34) + v_ref1*(-t36 + t13*t30 + t15*t31) + v_ref2*(-t37 + t15*t35 - t13*t33) + v_ref3*(t39 - t40 + t0*t26) - Kd_11*t8 - Kd_12*t9 - Kd_13*t10 - Pi_11*e1 - Pi_12*e2 - Pi_13*e3 - t22*t29 - t39*v_ref3 - 50.0f*t2*t20 + 228.0f*r*t0*t2*v_ref1;
         const float t42 = t24 + t25 - t13*t6 - t15*t6;
+        const float Pi_31 = gains->Pi[6];
+        const float Pi_32 = gains->Pi[7];
+        const float Pi_33 = gains->Pi[8];
+        const float Kd_31 = gains->Kd[6];
+        const float Kd_32 = gains->Kd[7];
+        const float Kd_33 = gains->Kd[8];
         tau[0] = t0*t41 + t2*t38;
         tau[1] = t0*t38 - t2*t41;
         tau[2] = -132.0f*t17 - 132.0f*t18 - 132.0f*t19 + 105.0f*v_ref3 + 132.0f*eta_d_ddot3 + v_ref1*(t39 + t40 + t0*t42) + v_ref2*(t7 - t23 + t2*t42) - Kd_31*t8 - Kd_32*t9 - Kd_33*t10 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - t39*v_ref1 - t7*v_ref2 - 50.0f*t2*t21 + 50.0f*t0*t29;
+    }
+    if (!open_frame_uuv_f32_finite_(tau, 3u)) {
+        open_frame_uuv_f32_zero_(tau, 3u);
+        return OPEN_FRAME_UUV_ERR_RANGE;
     }
     return OPEN_FRAME_UUV_OK;
 }

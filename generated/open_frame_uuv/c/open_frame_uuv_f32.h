@@ -28,7 +28,8 @@
  * Calling convention (every function):
  *   - the caller owns all memory; inputs first, in the documented order, the output last;
  *   - returns OPEN_FRAME_UUV_OK (0), or a negative OPEN_FRAME_UUV_ERR_* code; on failure every output
- *     element is set to 0 (unless the output pointer itself is NULL);
+ *     element is set to 0 (unless the output pointer itself is NULL); on success every output element
+ *     is finite (OPEN_FRAME_UUV_ERR_RANGE otherwise);
  *   - all inputs are read before the first output element is written, so an output may alias an input;
  *   - reentrant and thread-safe: no global or static mutable state, no allocation, no recursion,
  *     fixed stack use (every frame static; sizes in docs/benchmarks.md);
@@ -55,6 +56,9 @@ extern "C" {
 #define OPEN_FRAME_UUV_ERR_NONFINITE (-2)
 /* Singular pitch: |cos(theta)| < OPEN_FRAME_UUV_F32_SINGULAR_COS_THRESHOLD (6 DOF, functions that use J, J^-1 or T). */
 #define OPEN_FRAME_UUV_ERR_SINGULAR (-3)
+/* Every input is finite but a result element is not (overflow of the working precision, e.g. for huge
+ * inputs): the outputs are zeroed rather than returned as infinities or NaN. */
+#define OPEN_FRAME_UUV_ERR_RANGE (-4)
 #endif
 
 /* |cos(theta)| below which the chart functions fail with OPEN_FRAME_UUV_ERR_SINGULAR (unused: 3 DOF has no singularity). */
@@ -83,7 +87,7 @@ typedef struct {
  *   eta[3]: pose in {n}: x, y [m] (North, East), psi [rad] (heading)
  *   out[9] (output): 3x3 matrix, row-major; maps {b} velocities to {n} rates; dimensionless
  *
- * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE.
+ * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
  * Cost after CSE: 0 add/sub, 0 mul, 0 div, 2 libm calls.
  */
 int open_frame_uuv_f32_J(const float eta[3], float out[9]);
@@ -95,7 +99,7 @@ int open_frame_uuv_f32_J(const float eta[3], float out[9]);
  *   eta[3]: pose in {n}: x, y [m] (North, East), psi [rad] (heading)
  *   out[9] (output): 3x3 matrix, row-major; maps {n} rates to {b} velocities; dimensionless
  *
- * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE.
+ * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
  * Cost after CSE: 0 add/sub, 0 mul, 0 div, 2 libm calls.
  */
 int open_frame_uuv_f32_J_inv(const float eta[3], float out[9]);
@@ -118,7 +122,7 @@ int open_frame_uuv_f32_mass_matrix(float out[9]);
  *   nu[3]: body velocity nu in {b} [m/s, m/s, rad/s]
  *   out[9] (output): 3x3 matrix, row-major; {b}; C nu is in N and N m
  *
- * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE.
+ * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
  * Cost after CSE: 1 add/sub, 3 mul, 0 div, 0 libm calls.
  */
 int open_frame_uuv_f32_coriolis(const float nu[3], float out[9]);
@@ -130,7 +134,7 @@ int open_frame_uuv_f32_coriolis(const float nu[3], float out[9]);
  *   nu[3]: body velocity nu in {b} [m/s, m/s, rad/s]
  *   out[9] (output): 3x3 matrix, row-major; {b}; D nu is in N and N m
  *
- * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE.
+ * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
  * Cost after CSE: 2 add/sub, 2 mul, 0 div, 2 libm calls.
  */
 int open_frame_uuv_f32_damping(const float nu[3], float out[9]);
@@ -142,7 +146,7 @@ int open_frame_uuv_f32_damping(const float nu[3], float out[9]);
  *   eta[3]: pose in {n}: x, y [m] (North, East), psi [rad] (heading)
  *   out[3] (output): vector of 3; {b}; N and N m
  *
- * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE.
+ * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
  * Cost after CSE: 0 add/sub, 0 mul, 0 div, 0 libm calls.
  */
 int open_frame_uuv_f32_restoring(const float eta[3], float out[3]);
@@ -154,7 +158,7 @@ int open_frame_uuv_f32_restoring(const float eta[3], float out[3]);
  *   eta[3]: pose in {n}: x, y [m] (North, East), psi [rad] (heading)
  *   out[1] (output): scalar; J (joule)
  *
- * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE.
+ * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
  * Cost after CSE: 0 add/sub, 0 mul, 0 div, 0 libm calls.
  */
 int open_frame_uuv_f32_potential(const float eta[3], float out[1]);
@@ -166,7 +170,7 @@ int open_frame_uuv_f32_potential(const float eta[3], float out[1]);
  *   eta[3]: pose in {n}: x, y [m] (North, East), psi [rad] (heading)
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
- * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE.
+ * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
  * Cost after CSE: 2 add/sub, 10 mul, 0 div, 2 libm calls.
  */
 int open_frame_uuv_f32_M_eta(const float eta[3], float out[9]);
@@ -179,7 +183,7 @@ int open_frame_uuv_f32_M_eta(const float eta[3], float out[9]);
  *   eta_dot[3]: inertial velocity eta_dot = d eta/dt [m/s, m/s, rad/s]
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
- * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE.
+ * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
  * Cost after CSE: 1 add/sub, 11 mul, 0 div, 2 libm calls.
  */
 int open_frame_uuv_f32_M_eta_dot(const float eta[3], const float eta_dot[3], float out[9]);
@@ -192,7 +196,7 @@ int open_frame_uuv_f32_M_eta_dot(const float eta[3], const float eta_dot[3], flo
  *   eta_dot[3]: inertial velocity eta_dot = d eta/dt [m/s, m/s, rad/s]
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
- * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE.
+ * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
  * Cost after CSE: 15 add/sub, 31 mul, 0 div, 2 libm calls.
  */
 int open_frame_uuv_f32_C_eta(const float eta[3], const float eta_dot[3], float out[9]);
@@ -205,7 +209,7 @@ int open_frame_uuv_f32_C_eta(const float eta[3], const float eta_dot[3], float o
  *   eta_dot[3]: inertial velocity eta_dot = d eta/dt [m/s, m/s, rad/s]
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
- * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE.
+ * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
  * Cost after CSE: 7 add/sub, 16 mul, 0 div, 4 libm calls.
  */
 int open_frame_uuv_f32_D_eta(const float eta[3], const float eta_dot[3], float out[9]);
@@ -217,7 +221,7 @@ int open_frame_uuv_f32_D_eta(const float eta[3], const float eta_dot[3], float o
  *   eta[3]: pose in {n}: x, y [m] (North, East), psi [rad] (heading)
  *   out[3] (output): vector of 3; {n} coordinates eta; N and N m per rad
  *
- * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE.
+ * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
  * Cost after CSE: 0 add/sub, 0 mul, 0 div, 0 libm calls.
  */
 int open_frame_uuv_f32_g_eta(const float eta[3], float out[3]);
@@ -230,7 +234,7 @@ int open_frame_uuv_f32_g_eta(const float eta[3], float out[3]);
  *   eta_dot[3]: inertial velocity eta_dot = d eta/dt [m/s, m/s, rad/s]
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
- * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE.
+ * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
  * Cost after CSE: 8 add/sub, 18 mul, 0 div, 2 libm calls.
  */
 int open_frame_uuv_f32_S_L_christoffel(const float eta[3], const float eta_dot[3], float out[9]);
@@ -243,7 +247,7 @@ int open_frame_uuv_f32_S_L_christoffel(const float eta[3], const float eta_dot[3
  *   eta_dot[3]: inertial velocity eta_dot = d eta/dt [m/s, m/s, rad/s]
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
- * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE.
+ * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
  * Cost after CSE: 11 add/sub, 21 mul, 0 div, 2 libm calls.
  */
 int open_frame_uuv_f32_S_L_alt(const float eta[3], const float eta_dot[3], float out[9]);
@@ -256,7 +260,7 @@ int open_frame_uuv_f32_S_L_alt(const float eta[3], const float eta_dot[3], float
  *   p[3]: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
- * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE.
+ * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
  * Cost after CSE: 23 add/sub, 40 mul, 0 div, 4 libm calls.
  */
 int open_frame_uuv_f32_L(const float eta[3], const float p[3], float out[9]);
@@ -269,7 +273,7 @@ int open_frame_uuv_f32_L(const float eta[3], const float p[3], float out[9]);
  *   p[3]: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
- * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE.
+ * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
  * Cost after CSE: 26 add/sub, 49 mul, 0 div, 2 libm calls.
  */
 int open_frame_uuv_f32_E(const float eta[3], const float p[3], float out[9]);
@@ -282,7 +286,7 @@ int open_frame_uuv_f32_E(const float eta[3], const float p[3], float out[9]);
  *   p[3]: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
- * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE.
+ * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
  * Cost after CSE: 26 add/sub, 50 mul, 0 div, 2 libm calls.
  */
 int open_frame_uuv_f32_S_H(const float eta[3], const float p[3], float out[9]);
@@ -295,7 +299,7 @@ int open_frame_uuv_f32_S_H(const float eta[3], const float p[3], float out[9]);
  *   p[3]: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
- * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE.
+ * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
  * Cost after CSE: 8 add/sub, 21 mul, 0 div, 4 libm calls.
  */
 int open_frame_uuv_f32_D_H(const float eta[3], const float p[3], float out[9]);
@@ -308,7 +312,7 @@ int open_frame_uuv_f32_D_H(const float eta[3], const float p[3], float out[9]);
  *   p_b[3]: body quasi-momentum p_b = M nu (eq:momentum-body-frame) [kg m/s, kg m/s, kg m^2/s]
  *   out[1] (output): scalar; J (joule)
  *
- * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE.
+ * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
  * Cost after CSE: 4 add/sub, 10 mul, 0 div, 0 libm calls.
  */
 int open_frame_uuv_f32_H_body(const float eta[3], const float p_b[3], float out[1]);
@@ -321,7 +325,7 @@ int open_frame_uuv_f32_H_body(const float eta[3], const float p_b[3], float out[
  *   p[3]: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]
  *   out[1] (output): scalar; J (joule)
  *
- * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE.
+ * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
  * Cost after CSE: 6 add/sub, 14 mul, 0 div, 2 libm calls.
  */
 int open_frame_uuv_f32_H_inertial(const float eta[3], const float p[3], float out[1]);
@@ -335,7 +339,7 @@ int open_frame_uuv_f32_H_inertial(const float eta[3], const float p[3], float ou
  *   tau[3]: body-frame force and moment tau [N, N, N m]
  *   out[6] (output): vector of 6; eta_dot in {n} (m/s, rad/s), p_b_dot in {b} (N, N m)
  *
- * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE.
+ * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
  * Cost after CSE: 15 add/sub, 22 mul, 0 div, 4 libm calls.
  */
 int open_frame_uuv_f32_f_body(const float eta[3], const float p_b[3], const float tau[3], float out[6]);
@@ -349,7 +353,7 @@ int open_frame_uuv_f32_f_body(const float eta[3], const float p_b[3], const floa
  *   tau[3]: body-frame force and moment tau [N, N, N m]
  *   out[6] (output): vector of 6; eta_dot and p_dot in {n} coordinates
  *
- * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE.
+ * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
  * Cost after CSE: 38 add/sub, 57 mul, 0 div, 4 libm calls.
  */
 int open_frame_uuv_f32_f_inertial(const float eta[3], const float p[3], const float tau[3], float out[6]);
@@ -368,7 +372,7 @@ int open_frame_uuv_f32_f_inertial(const float eta[3], const float p[3], const fl
  *   gains->Kd[9]: damping injection Kd (symmetric positive definite) [N s/m, N m s/rad], n x n row-major
  *   tau[3] (output): vector of 3; body-frame force and moment tau in {b}; N and N m
  *
- * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE.
+ * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
  * Cost after CSE: 76 add/sub, 84 mul, 0 div, 5 libm calls.
  */
 int open_frame_uuv_f32_tau_body(const float eta[3], const float nu[3], const float eta_d[3], const float eta_d_dot[3], const float eta_d_ddot[3], const open_frame_uuv_f32_gains_t *gains, float tau[3]);
@@ -387,7 +391,7 @@ int open_frame_uuv_f32_tau_body(const float eta[3], const float nu[3], const flo
  *   gains->Kd[9]: damping injection Kd (symmetric positive definite) [N s/m, N m s/rad], n x n row-major
  *   tau[3] (output): vector of 3; body-frame force and moment tau in {b}; N and N m
  *
- * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE.
+ * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
  * Cost after CSE: 109 add/sub, 127 mul, 0 div, 5 libm calls.
  */
 int open_frame_uuv_f32_tau_inertial(const float eta[3], const float nu[3], const float eta_d[3], const float eta_d_dot[3], const float eta_d_ddot[3], const open_frame_uuv_f32_gains_t *gains, float tau[3]);

@@ -26,7 +26,8 @@ Every function takes one point (vectors of shape (3,), gains (3, 3)) or a
 batch (vectors (N, 3), gains (3, 3) shared or (N, 3, 3)); arguments given as one
 point are shared by the whole batch. The result has the batch axis first when any argument is a
 batch. Vectorised over the batch (no Python loop per point). Raises ValueError for a wrong shape,
-a NaN or infinite input.
+a NaN or infinite input,
+or a result element that is not finite (overflow for huge finite inputs; the C code's ERR_RANGE).
 Depends on numpy only.
 """
 
@@ -108,6 +109,11 @@ def _check_pitch(fn, cth):
         raise ValueError(f"{fn}: singular pitch, |cos theta| < {SINGULAR_COS_THRESHOLD}")
 
 
+def _check_result(fn, out):
+    if not np.all(np.isfinite(out)):
+        raise ValueError(f"{fn}: a result element is not finite (overflow for huge finite inputs)")
+
+
 def J(eta):
     """kinematic transformation J(eta), eta_dot = J nu.
 
@@ -135,6 +141,7 @@ def J(eta):
     out[:, 1, 0] = t1
     out[:, 1, 1] = t0
     out[:, 2, 2] = 1.0
+    _check_result("J", out)
     return out if batched else out[0]
 
 
@@ -165,6 +172,7 @@ def J_inv(eta):
     out[:, 1, 0] = -t1
     out[:, 1, 1] = t0
     out[:, 2, 2] = 1.0
+    _check_result("J_inv", out)
     return out if batched else out[0]
 
 
@@ -209,6 +217,7 @@ def coriolis(nu):
     out[:, 1, 2] = t1
     out[:, 2, 0] = t0
     out[:, 2, 1] = -t1
+    _check_result("coriolis", out)
     return out if batched else out[0]
 
 
@@ -236,6 +245,7 @@ def damping(nu):
     out[:, 0, 0] = 268.0*np.abs(v) + 95.0
     out[:, 1, 1] = 164.0*np.abs(u) + 613.0
     out[:, 2, 2] = 105.0
+    _check_result("damping", out)
     return out if batched else out[0]
 
 
@@ -258,6 +268,7 @@ def restoring(eta):
         [],
     )
     out = np.zeros((n, 3))
+    _check_result("restoring", out)
     return out if batched else out[0]
 
 
@@ -280,6 +291,7 @@ def potential(eta):
         [],
     )
     out = np.zeros((n))
+    _check_result("potential", out)
     return out if batched else out[0]
 
 
@@ -319,6 +331,7 @@ def M_eta(eta):
     out[:, 2, 0] = t5
     out[:, 2, 1] = t6
     out[:, 2, 2] = 132.0
+    _check_result("M_eta", out)
     return out if batched else out[0]
 
 
@@ -360,6 +373,7 @@ def M_eta_dot(eta, eta_dot):
     out[:, 1, 2] = t7
     out[:, 2, 0] = t6
     out[:, 2, 1] = t7
+    _check_result("M_eta_dot", out)
     return out if batched else out[0]
 
 
@@ -415,6 +429,7 @@ def C_eta(eta, eta_dot):
     out[:, 1, 2] = t15 + t1*t14
     out[:, 2, 0] = t11 + t0*t17
     out[:, 2, 1] = -t15 + t1*t17
+    _check_result("C_eta", out)
     return out if batched else out[0]
 
 
@@ -455,6 +470,7 @@ def D_eta(eta, eta_dot):
     out[:, 1, 0] = t6
     out[:, 1, 1] = t2*t5 + t3*t4
     out[:, 2, 2] = 105.0
+    _check_result("D_eta", out)
     return out if batched else out[0]
 
 
@@ -477,6 +493,7 @@ def g_eta(eta):
         [],
     )
     out = np.zeros((n, 3))
+    _check_result("g_eta", out)
     return out if batched else out[0]
 
 
@@ -517,6 +534,7 @@ def S_L_christoffel(eta, eta_dot):
     out[:, 1, 2] = -t7 + 0.5*t6*x_dot
     out[:, 2, 0] = t2 - t5 + t8*y_dot
     out[:, 2, 1] = t7 + t8*x_dot
+    _check_result("S_L_christoffel", out)
     return out if batched else out[0]
 
 
@@ -563,6 +581,7 @@ def S_L_alt(eta, eta_dot):
     out[:, 1, 2] = t10 + t1*t9
     out[:, 2, 0] = t7 - t5 + t0*t8
     out[:, 2, 1] = -t10 + t1*t8
+    _check_result("S_L_alt", out)
     return out if batched else out[0]
 
 
@@ -622,6 +641,7 @@ def L(eta, p):
     out[:, 2, 0] = t12 - t16 - t18 + t0*t13
     out[:, 2, 1] = -t19 + t13*t2
     out[:, 2, 2] = 105.0
+    _check_result("L", out)
     return out if batched else out[0]
 
 
@@ -683,6 +703,7 @@ def E(eta, p):
     out[:, 1, 2] = t20 + t21 + t1*t19
     out[:, 2, 0] = t15 + t16 + t0*t22
     out[:, 2, 1] = t20 - t21 + t1*t22
+    _check_result("E", out)
     return out if batched else out[0]
 
 
@@ -745,6 +766,7 @@ def S_H(eta, p):
     out[:, 1, 2] = t20 + t21 + t1*t19
     out[:, 2, 0] = t15 + t16 + t0*t23
     out[:, 2, 1] = t20 - t21 + t1*t23
+    _check_result("S_H", out)
     return out if batched else out[0]
 
 
@@ -787,6 +809,7 @@ def D_H(eta, p):
     out[:, 1, 0] = t7
     out[:, 1, 1] = t3*t6 + t4*t5
     out[:, 2, 2] = 105.0
+    _check_result("D_H", out)
     return out if batched else out[0]
 
 
@@ -814,6 +837,7 @@ def H_body(eta, p_b):
     p_b3 = p_b[:, 2]
     out = np.zeros((n))
     out[:] = 0.0017241379310344827*p_b1*p_b1 + 0.5*p_b2*(-0.0009837097662705595*p_b3 + 0.002596993782954277*p_b2) + 0.5*p_b3*(-0.0009837097662705595*p_b2 + 0.00794837491146612*p_b3)
+    _check_result("H_body", out)
     return out if batched else out[0]
 
 
@@ -846,6 +870,7 @@ def H_inertial(eta, p):
     p_b2 = p_n2*t0 - p_n1*t1
     out = np.zeros((n))
     out[:] = 0.0017241379310344827*p_b1*p_b1 + 0.5*p_b2*(-0.0009837097662705595*p_n3 + 0.002596993782954277*p_b2) + 0.5*p_n3*(-0.0009837097662705595*p_b2 + 0.00794837491146612*p_n3)
+    _check_result("H_inertial", out)
     return out if batched else out[0]
 
 
@@ -890,6 +915,7 @@ def f_body(eta, p_b, tau):
     out[:, 3] = tau1 + t2*t5 - t0*(268.0*np.abs(t1) + 95.0)
     out[:, 4] = tau2 - t1*(164.0*np.abs(t0) + 613.0) - t2*t6
     out[:, 5] = tau3 - 0.8345793657039428*p_b3 + 0.10328952545840875*p_b2 + t1*t6 - t0*t5
+    _check_result("f_body", out)
     return out if batched else out[0]
 
 
@@ -952,6 +978,7 @@ def f_inertial(eta, p, tau):
     out[:, 3] = t0*tau1 - r*(t16 + t18 - t12 + t0*t14) - t11*y_dot - t2*tau2 - x_dot*(t10*t9 + t7*t8)
     out[:, 4] = t0*tau2 + t2*tau1 - r*(t19 + t14*t2) - t11*x_dot - y_dot*(t10*t7 + t8*t9)
     out[:, 5] = tau3 - 105.0*r + t15*v - t17*u - x_dot*(t12 - t16 - t18 + t0*t13) - y_dot*(-t19 + t13*t2)
+    _check_result("f_inertial", out)
     return out if batched else out[0]
 
 
@@ -1054,6 +1081,7 @@ def tau_body(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda, Pi, Kd):
     out[:, 0] = 290.0*nu_r_dot1 + e1*(-Pi_11*t0 - Pi_21*t2) + e2*(-Pi_12*t0 - Pi_22*t2) + e3*(-Pi_13*t0 - Pi_23*t2) + nu_r1*(268.0*np.abs(v) + 95.0) - Kd_11*t7 - Kd_12*t8 - Kd_13*t9 - t10*v_ref3
     out[:, 1] = 50.0*nu_r_dot3 + 404.0*nu_r_dot2 + e1*(Pi_11*t2 - Pi_21*t0) + e2*(Pi_12*t2 - Pi_22*t0) + e3*(Pi_13*t2 - Pi_23*t0) + nu_r2*(164.0*np.abs(u) + 613.0) + t11*v_ref3 - Kd_21*t7 - Kd_22*t8 - Kd_23*t9
     out[:, 2] = 50.0*nu_r_dot2 + 105.0*v_ref3 + 132.0*nu_r_dot3 + nu_r1*t10 - Kd_31*t7 - Kd_32*t8 - Kd_33*t9 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - nu_r2*t11
+    _check_result("tau_body", out)
     return out if batched else out[0]
 
 
@@ -1182,4 +1210,5 @@ def tau_inertial(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda, Pi, Kd):
     out[:, 0] = t0*t41 + t2*t38
     out[:, 1] = t0*t38 - t2*t41
     out[:, 2] = -132.0*t17 - 132.0*t18 - 132.0*t19 + 105.0*v_ref3 + 132.0*eta_d_ddot3 + v_ref1*(t39 + t40 + t0*t42) + v_ref2*(t7 - t23 + t2*t42) - Kd_31*t8 - Kd_32*t9 - Kd_33*t10 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - t39*v_ref1 - t7*v_ref2 - 50.0*t2*t21 + 50.0*t0*t29
+    _check_result("tau_inertial", out)
     return out if batched else out[0]

@@ -44,16 +44,16 @@ int remus100_f32_J(const float eta[6], float out[36])
         return REMUS100_ERR_NONFINITE;
     }
     {
-        const float phi = eta[3];
         const float theta = eta[4];
-        const float psi = eta[5];
         const float cth = cosf(theta);
         if (!(fabsf(cth) >= REMUS100_F32_SINGULAR_COS_THRESHOLD)) {
             remus100_f32_zero_(out, 36u);
             return REMUS100_ERR_SINGULAR;
         }
+        const float psi = eta[5];
         const float t0 = cosf(psi);
         const float t1 = sinf(psi);
+        const float phi = eta[3];
         const float t2 = cosf(phi);
         const float t3 = sinf(theta);
         const float t4 = sinf(phi);
@@ -100,6 +100,10 @@ int remus100_f32_J(const float eta[6], float out[36])
         out[34] = t9;
         out[35] = t10;
     }
+    if (!remus100_f32_finite_(out, 36u)) {
+        remus100_f32_zero_(out, 36u);
+        return REMUS100_ERR_RANGE;
+    }
     return REMUS100_OK;
 }
 
@@ -117,18 +121,18 @@ int remus100_f32_J_inv(const float eta[6], float out[36])
         return REMUS100_ERR_NONFINITE;
     }
     {
-        const float phi = eta[3];
         const float theta = eta[4];
-        const float psi = eta[5];
         const float cth = cosf(theta);
         if (!(fabsf(cth) >= REMUS100_F32_SINGULAR_COS_THRESHOLD)) {
             remus100_f32_zero_(out, 36u);
             return REMUS100_ERR_SINGULAR;
         }
+        const float psi = eta[5];
         const float t0 = cosf(psi);
         const float t1 = sinf(psi);
         const float t2 = sinf(theta);
         const float t3 = -t2;
+        const float phi = eta[3];
         const float t4 = cosf(phi);
         const float t5 = sinf(phi);
         const float t6 = t0*t5;
@@ -172,6 +176,10 @@ int remus100_f32_J_inv(const float eta[6], float out[36])
         out[33] = 0.0f;
         out[34] = -t5;
         out[35] = t10;
+    }
+    if (!remus100_f32_finite_(out, 36u)) {
+        remus100_f32_zero_(out, 36u);
+        return REMUS100_ERR_RANGE;
     }
     return REMUS100_OK;
 }
@@ -236,18 +244,18 @@ int remus100_f32_coriolis(const float nu[6], float out[36])
         return REMUS100_ERR_NONFINITE;
     }
     {
-        const float u = nu[0];
-        const float v = nu[1];
         const float w = nu[2];
-        const float p = nu[3];
-        const float q = nu[4];
-        const float r = nu[5];
         const float t0 = 62.1941f*w;
+        const float v = nu[1];
+        const float p = nu[3];
         const float t1 = -62.1941f*v + 0.63801f*p;
         const float t2 = -t0;
+        const float u = nu[0];
+        const float q = nu[4];
         const float t3 = 0.63801f*q + 32.7638f*u;
         const float t4 = -t1;
         const float t5 = -t3;
+        const float r = nu[5];
         const float t6 = 7.81459f*r;
         const float t7 = 0.63801f*u + 7.82735f*q;
         const float t8 = -0.63801f*v + 0.1653923f*p;
@@ -287,6 +295,10 @@ int remus100_f32_coriolis(const float nu[6], float out[36])
         out[33] = t7;
         out[34] = -t8;
         out[35] = 0.0f;
+    }
+    if (!remus100_f32_finite_(out, 36u)) {
+        remus100_f32_zero_(out, 36u);
+        return REMUS100_ERR_RANGE;
     }
     return REMUS100_OK;
 }
@@ -347,6 +359,10 @@ int remus100_f32_damping(const float nu[6], float out[36])
         out[34] = 0.0f;
         out[35] = 19.3012f*fabsf(r) + 7.81459f;
     }
+    if (!remus100_f32_finite_(out, 36u)) {
+        remus100_f32_zero_(out, 36u);
+        return REMUS100_ERR_RANGE;
+    }
     return REMUS100_OK;
 }
 
@@ -373,6 +389,10 @@ int remus100_f32_restoring(const float eta[6], float out[6])
         out[4] = 6.2664f*sinf(theta);
         out[5] = 0.0f;
     }
+    if (!remus100_f32_finite_(out, 6u)) {
+        remus100_f32_zero_(out, 6u);
+        return REMUS100_ERR_RANGE;
+    }
     return REMUS100_OK;
 }
 
@@ -394,6 +414,10 @@ int remus100_f32_potential(const float eta[6], float out[1])
         const float theta = eta[4];
         out[0] = -6.2664f*cosf(phi)*cosf(theta);
     }
+    if (!remus100_f32_finite_(out, 1u)) {
+        remus100_f32_zero_(out, 1u);
+        return REMUS100_ERR_RANGE;
+    }
     return REMUS100_OK;
 }
 
@@ -411,17 +435,17 @@ int remus100_f32_M_eta(const float eta[6], float out[36])
         return REMUS100_ERR_NONFINITE;
     }
     {
-        const float phi = eta[3];
         const float theta = eta[4];
-        const float psi = eta[5];
         const float cth = cosf(theta);
         if (!(fabsf(cth) >= REMUS100_F32_SINGULAR_COS_THRESHOLD)) {
             remus100_f32_zero_(out, 36u);
             return REMUS100_ERR_SINGULAR;
         }
+        const float psi = eta[5];
         const float t0 = cosf(psi);
         const float t1 = cth*cth;
         const float t2 = 32.7638f*t1;
+        const float phi = eta[3];
         const float t3 = sinf(phi);
         const float t4 = sinf(psi);
         const float t5 = t3*t4;
@@ -504,6 +528,10 @@ int remus100_f32_M_eta(const float eta[6], float out[36])
         out[34] = t47;
         out[35] = 0.1653923f*t39 + 7.81459f*t1*t42 + 7.82735f*t1*t40;
     }
+    if (!remus100_f32_finite_(out, 36u)) {
+        remus100_f32_zero_(out, 36u);
+        return REMUS100_ERR_RANGE;
+    }
     return REMUS100_OK;
 }
 
@@ -521,24 +549,23 @@ int remus100_f32_M_eta_dot(const float eta[6], const float eta_dot[6], float out
         return REMUS100_ERR_NONFINITE;
     }
     {
-        const float phi = eta[3];
         const float theta = eta[4];
-        const float psi = eta[5];
-        const float phi_dot = eta_dot[3];
-        const float theta_dot = eta_dot[4];
-        const float psi_dot = eta_dot[5];
         const float cth = cosf(theta);
         if (!(fabsf(cth) >= REMUS100_F32_SINGULAR_COS_THRESHOLD)) {
             remus100_f32_zero_(out, 36u);
             return REMUS100_ERR_SINGULAR;
         }
+        const float psi = eta[5];
         const float t0 = sinf(psi);
+        const float psi_dot = eta_dot[5];
         const float t1 = cth*psi_dot;
         const float t2 = cosf(psi);
         const float t3 = sinf(theta);
+        const float theta_dot = eta_dot[4];
         const float t4 = t3*theta_dot;
         const float t5 = -t0*t1 - t2*t4;
         const float t6 = cth*t2;
+        const float phi = eta[3];
         const float t7 = sinf(phi);
         const float t8 = t0*t7;
         const float t9 = cosf(phi);
@@ -551,6 +578,7 @@ int remus100_f32_M_eta_dot(const float eta[6], const float eta_dot[6], float out
         const float t16 = t15 - t0*t9;
         const float t17 = t0*t9;
         const float t18 = t14 - t17*t3;
+        const float phi_dot = eta_dot[3];
         const float t19 = psi_dot*t18 + t10*t13 - phi_dot*t16;
         const float t20 = -62.1941f*t17 + 62.1941f*t15;
         const float t21 = t13*t14;
@@ -638,6 +666,10 @@ int remus100_f32_M_eta_dot(const float eta[6], const float eta_dot[6], float out
         out[34] = t68;
         out[35] = 0.3307846f*t61 + 15.62918f*cth*t64 + 15.6547f*cth*t63;
     }
+    if (!remus100_f32_finite_(out, 36u)) {
+        remus100_f32_zero_(out, 36u);
+        return REMUS100_ERR_RANGE;
+    }
     return REMUS100_OK;
 }
 
@@ -655,26 +687,23 @@ int remus100_f32_C_eta(const float eta[6], const float eta_dot[6], float out[36]
         return REMUS100_ERR_NONFINITE;
     }
     {
-        const float phi = eta[3];
         const float theta = eta[4];
-        const float psi = eta[5];
-        const float x_dot = eta_dot[0];
-        const float y_dot = eta_dot[1];
-        const float z_dot = eta_dot[2];
-        const float phi_dot = eta_dot[3];
-        const float theta_dot = eta_dot[4];
-        const float psi_dot = eta_dot[5];
         const float cth = cosf(theta);
         if (!(fabsf(cth) >= REMUS100_F32_SINGULAR_COS_THRESHOLD)) {
             remus100_f32_zero_(out, 36u);
             return REMUS100_ERR_SINGULAR;
         }
         const float t0 = sinf(theta);
+        const float psi = eta[5];
         const float t1 = cosf(psi);
         const float t2 = cth*t1;
         const float t3 = sinf(psi);
         const float t4 = cth*t3;
+        const float x_dot = eta_dot[0];
+        const float y_dot = eta_dot[1];
+        const float z_dot = eta_dot[2];
         const float u = t2*x_dot + t4*y_dot - t0*z_dot;
+        const float phi = eta[3];
         const float t5 = sinf(phi);
         const float t6 = cth*z_dot;
         const float t7 = cosf(phi);
@@ -692,7 +721,10 @@ int remus100_f32_C_eta(const float eta[6], const float eta_dot[6], float out[36]
         const float t18 = t13 - t0*t3*t7;
         const float t19 = -t18;
         const float w = t17*x_dot + t19*y_dot + t6*t7;
+        const float phi_dot = eta_dot[3];
+        const float psi_dot = eta_dot[5];
         const float p = phi_dot - psi_dot*t0;
+        const float theta_dot = eta_dot[4];
         const float t20 = t7*theta_dot;
         const float t21 = cth*psi_dot;
         const float q = t20 + t21*t5;
@@ -849,6 +881,10 @@ int remus100_f32_C_eta(const float eta[6], const float eta_dot[6], float out[36]
         out[34] = t135*t7 - t136*t5;
         out[35] = t135*t48 + t136*t45 - t0*t134;
     }
+    if (!remus100_f32_finite_(out, 36u)) {
+        remus100_f32_zero_(out, 36u);
+        return REMUS100_ERR_RANGE;
+    }
     return REMUS100_OK;
 }
 
@@ -866,25 +902,23 @@ int remus100_f32_D_eta(const float eta[6], const float eta_dot[6], float out[36]
         return REMUS100_ERR_NONFINITE;
     }
     {
-        const float phi = eta[3];
         const float theta = eta[4];
-        const float psi = eta[5];
-        const float x_dot = eta_dot[0];
-        const float y_dot = eta_dot[1];
-        const float z_dot = eta_dot[2];
-        const float theta_dot = eta_dot[4];
-        const float psi_dot = eta_dot[5];
         const float cth = cosf(theta);
         if (!(fabsf(cth) >= REMUS100_F32_SINGULAR_COS_THRESHOLD)) {
             remus100_f32_zero_(out, 36u);
             return REMUS100_ERR_SINGULAR;
         }
         const float t0 = sinf(theta);
+        const float psi = eta[5];
         const float t1 = cosf(psi);
         const float t2 = cth*t1;
         const float t3 = sinf(psi);
         const float t4 = cth*t3;
+        const float x_dot = eta_dot[0];
+        const float y_dot = eta_dot[1];
+        const float z_dot = eta_dot[2];
         const float u = t2*x_dot + t4*y_dot - t0*z_dot;
+        const float phi = eta[3];
         const float t5 = sinf(phi);
         const float t6 = cth*z_dot;
         const float t7 = cosf(phi);
@@ -897,7 +931,9 @@ int remus100_f32_D_eta(const float eta[6], const float eta_dot[6], float out[36]
         const float t13 = t9 + t0*t8;
         const float t14 = -t11 + t0*t3*t7;
         const float w = t13*x_dot + t14*y_dot + t6*t7;
+        const float psi_dot = eta_dot[5];
         const float t15 = cth*psi_dot;
+        const float theta_dot = eta_dot[4];
         const float q = t15*t5 + t7*theta_dot;
         const float r = t15*t7 - t5*theta_dot;
         const float t16 = 6.22676f*fabsf(u) + 1.63819f;
@@ -960,6 +996,10 @@ int remus100_f32_D_eta(const float eta[6], const float eta_dot[6], float out[36]
         out[34] = t38;
         out[35] = 0.610826f*t29 + t31*t35 + t33*t36;
     }
+    if (!remus100_f32_finite_(out, 36u)) {
+        remus100_f32_zero_(out, 36u);
+        return REMUS100_ERR_RANGE;
+    }
     return REMUS100_OK;
 }
 
@@ -977,19 +1017,23 @@ int remus100_f32_g_eta(const float eta[6], float out[6])
         return REMUS100_ERR_NONFINITE;
     }
     {
-        const float phi = eta[3];
         const float theta = eta[4];
         const float cth = cosf(theta);
         if (!(fabsf(cth) >= REMUS100_F32_SINGULAR_COS_THRESHOLD)) {
             remus100_f32_zero_(out, 6u);
             return REMUS100_ERR_SINGULAR;
         }
+        const float phi = eta[3];
         out[0] = 0.0f;
         out[1] = 0.0f;
         out[2] = 0.0f;
         out[3] = 6.2664f*cth*sinf(phi);
         out[4] = 6.2664f*cosf(phi)*sinf(theta);
         out[5] = 0.0f;
+    }
+    if (!remus100_f32_finite_(out, 6u)) {
+        remus100_f32_zero_(out, 6u);
+        return REMUS100_ERR_RANGE;
     }
     return REMUS100_OK;
 }
@@ -1008,24 +1052,19 @@ int remus100_f32_S_L_christoffel(const float eta[6], const float eta_dot[6], flo
         return REMUS100_ERR_NONFINITE;
     }
     {
-        const float phi = eta[3];
         const float theta = eta[4];
-        const float psi = eta[5];
-        const float x_dot = eta_dot[0];
-        const float y_dot = eta_dot[1];
-        const float z_dot = eta_dot[2];
-        const float phi_dot = eta_dot[3];
-        const float theta_dot = eta_dot[4];
-        const float psi_dot = eta_dot[5];
         const float cth = cosf(theta);
         if (!(fabsf(cth) >= REMUS100_F32_SINGULAR_COS_THRESHOLD)) {
             remus100_f32_zero_(out, 36u);
             return REMUS100_ERR_SINGULAR;
         }
+        const float phi = eta[3];
         const float t0 = sinf(phi);
+        const float psi = eta[5];
         const float t1 = cosf(psi);
         const float t2 = t0*t1;
         const float t3 = 0.319005f*t2;
+        const float theta_dot = eta_dot[4];
         const float t4 = cth*theta_dot;
         const float t5 = t3*t4;
         const float t6 = sinf(psi);
@@ -1037,11 +1076,13 @@ int remus100_f32_S_L_christoffel(const float eta[6], const float eta_dot[6], flo
         const float t12 = t11*t9;
         const float t13 = t8 + 0.63801f*t12;
         const float t14 = -t13;
+        const float phi_dot = eta_dot[3];
         const float t15 = 0.5f*phi_dot;
         const float t16 = cth*cth;
         const float t17 = 0.63801f*t11;
         const float t18 = t16*t17;
         const float t19 = t14*t9;
+        const float psi_dot = eta_dot[5];
         const float t20 = 0.5f*psi_dot;
         const float t21 = t10*t6;
         const float t22 = 62.1941f*t21;
@@ -1050,6 +1091,7 @@ int remus100_f32_S_L_christoffel(const float eta[6], const float eta_dot[6], flo
         const float t25 = -t24;
         const float t26 = cth*t10;
         const float t27 = t24*t26 + t25*t26;
+        const float z_dot = eta_dot[2];
         const float t28 = 0.5f*z_dot;
         const float t29 = t12 + t7;
         const float t30 = t23 - t10*t6;
@@ -1057,12 +1099,14 @@ int remus100_f32_S_L_christoffel(const float eta[6], const float eta_dot[6], flo
         const float t32 = 62.1941f*t7;
         const float t33 = t32 + 62.1941f*t12;
         const float t34 = t24*t29 + t25*t29 + t30*t33 + t31*t33;
+        const float x_dot = eta_dot[0];
         const float t35 = 0.5f*x_dot;
         const float t36 = t11 + t7*t9;
         const float t37 = t2 - t10*t6*t9;
         const float t38 = -t37;
         const float t39 = -t36;
         const float t40 = t24*t38 + t25*t38 + t33*t36 + t33*t39;
+        const float y_dot = eta_dot[1];
         const float t41 = 0.5f*y_dot;
         const float t42 = cth*phi_dot;
         const float t43 = t3*t42;
@@ -1219,6 +1263,10 @@ int remus100_f32_S_L_christoffel(const float eta[6], const float eta_dot[6], flo
         out[34] = -t155 - t156 + t35*(t153 + t158) + t41*(t154 - t104 - t159) - t157*t20;
         out[35] = 0.0f;
     }
+    if (!remus100_f32_finite_(out, 36u)) {
+        remus100_f32_zero_(out, 36u);
+        return REMUS100_ERR_RANGE;
+    }
     return REMUS100_OK;
 }
 
@@ -1236,26 +1284,23 @@ int remus100_f32_S_L_alt(const float eta[6], const float eta_dot[6], float out[3
         return REMUS100_ERR_NONFINITE;
     }
     {
-        const float phi = eta[3];
         const float theta = eta[4];
-        const float psi = eta[5];
-        const float x_dot = eta_dot[0];
-        const float y_dot = eta_dot[1];
-        const float z_dot = eta_dot[2];
-        const float phi_dot = eta_dot[3];
-        const float theta_dot = eta_dot[4];
-        const float psi_dot = eta_dot[5];
         const float cth = cosf(theta);
         if (!(fabsf(cth) >= REMUS100_F32_SINGULAR_COS_THRESHOLD)) {
             remus100_f32_zero_(out, 36u);
             return REMUS100_ERR_SINGULAR;
         }
         const float t0 = sinf(theta);
+        const float psi = eta[5];
         const float t1 = cosf(psi);
         const float t2 = cth*t1;
         const float t3 = sinf(psi);
         const float t4 = cth*t3;
+        const float x_dot = eta_dot[0];
+        const float y_dot = eta_dot[1];
+        const float z_dot = eta_dot[2];
         const float u = t2*x_dot + t4*y_dot - t0*z_dot;
+        const float phi = eta[3];
         const float t5 = sinf(phi);
         const float t6 = cth*z_dot;
         const float t7 = cosf(phi);
@@ -1273,7 +1318,10 @@ int remus100_f32_S_L_alt(const float eta[6], const float eta_dot[6], float out[3
         const float t18 = t13 - t0*t3*t7;
         const float t19 = -t18;
         const float w = t17*x_dot + t19*y_dot + t6*t7;
+        const float phi_dot = eta_dot[3];
+        const float psi_dot = eta_dot[5];
         const float p = phi_dot - psi_dot*t0;
+        const float theta_dot = eta_dot[4];
         const float t20 = t7*theta_dot;
         const float t21 = cth*psi_dot;
         const float q = t20 + t21*t5;
@@ -1401,6 +1449,10 @@ int remus100_f32_S_L_alt(const float eta[6], const float eta_dot[6], float out[3
         out[34] = -t105 + t107*t7 - t106*t5;
         out[35] = t106*t52 + t107*t50 - t0*(-t94 + cth*t7*t91);
     }
+    if (!remus100_f32_finite_(out, 36u)) {
+        remus100_f32_zero_(out, 36u);
+        return REMUS100_ERR_RANGE;
+    }
     return REMUS100_OK;
 }
 
@@ -1418,32 +1470,32 @@ int remus100_f32_L(const float eta[6], const float p[6], float out[36])
         return REMUS100_ERR_NONFINITE;
     }
     {
-        const float phi = eta[3];
         const float theta = eta[4];
-        const float psi = eta[5];
-        const float p_n1 = p[0];
-        const float p_n2 = p[1];
-        const float p_n3 = p[2];
-        const float p_n4 = p[3];
-        const float p_n5 = p[4];
-        const float p_n6 = p[5];
         const float cth = cosf(theta);
         if (!(fabsf(cth) >= REMUS100_F32_SINGULAR_COS_THRESHOLD)) {
             remus100_f32_zero_(out, 36u);
             return REMUS100_ERR_SINGULAR;
         }
         const float t0 = sinf(theta);
+        const float p_n3 = p[2];
         const float t1 = p_n3*t0;
+        const float phi = eta[3];
         const float t2 = cosf(phi);
+        const float p_n5 = p[4];
         const float t3 = p_n5*t2;
+        const float psi = eta[5];
         const float t4 = cosf(psi);
         const float t5 = sinf(psi);
         const float t6 = sinf(phi);
         const float t7 = 1.0f/cth;
         const float t8 = t6*t7;
+        const float p_n6 = p[5];
         const float t9 = p_n6*t8;
+        const float p_n4 = p[3];
         const float t10 = p_n4*t0;
         const float t11 = t10*t8;
+        const float p_n1 = p[0];
+        const float p_n2 = p[1];
         const float u = -0.03057001f*t1 - 0.002491772f*t11 - 0.002491772f*t3 - 0.002491772f*t9 + 0.03057001f*cth*p_n1*t4 + 0.03057001f*cth*p_n2*t5;
         const float t12 = cth*t6;
         const float t13 = p_n3*t12;
@@ -1588,6 +1640,10 @@ int remus100_f32_L(const float eta[6], const float p[6], float out[36])
         out[34] = t109 + t111*t2 - t112*t6;
         out[35] = t0*t110 + t111*t12 + t112*t22;
     }
+    if (!remus100_f32_finite_(out, 36u)) {
+        remus100_f32_zero_(out, 36u);
+        return REMUS100_ERR_RANGE;
+    }
     return REMUS100_OK;
 }
 
@@ -1605,32 +1661,32 @@ int remus100_f32_E(const float eta[6], const float p[6], float out[36])
         return REMUS100_ERR_NONFINITE;
     }
     {
-        const float phi = eta[3];
         const float theta = eta[4];
-        const float psi = eta[5];
-        const float p_n1 = p[0];
-        const float p_n2 = p[1];
-        const float p_n3 = p[2];
-        const float p_n4 = p[3];
-        const float p_n5 = p[4];
-        const float p_n6 = p[5];
         const float cth = cosf(theta);
         if (!(fabsf(cth) >= REMUS100_F32_SINGULAR_COS_THRESHOLD)) {
             remus100_f32_zero_(out, 36u);
             return REMUS100_ERR_SINGULAR;
         }
         const float t0 = sinf(theta);
+        const float p_n3 = p[2];
         const float t1 = p_n3*t0;
+        const float phi = eta[3];
         const float t2 = cosf(phi);
+        const float p_n5 = p[4];
         const float t3 = p_n5*t2;
+        const float psi = eta[5];
         const float t4 = cosf(psi);
         const float t5 = sinf(psi);
         const float t6 = sinf(phi);
         const float t7 = 1.0f/cth;
         const float t8 = t6*t7;
+        const float p_n6 = p[5];
         const float t9 = p_n6*t8;
+        const float p_n4 = p[3];
         const float t10 = p_n4*t0;
         const float t11 = t10*t8;
+        const float p_n1 = p[0];
+        const float p_n2 = p[1];
         const float u = -0.03057001f*t1 - 0.002491772f*t11 - 0.002491772f*t3 - 0.002491772f*t9 + 0.03057001f*cth*p_n1*t4 + 0.03057001f*cth*p_n2*t5;
         const float t12 = cth*t6;
         const float t13 = p_n3*t12;
@@ -1861,6 +1917,10 @@ int remus100_f32_E(const float eta[6], const float p[6], float out[36])
         out[34] = t189 + t194*t2 - t195*t6;
         out[35] = -15.6547f*t147 - 0.3307846f*t50 - 15.62918f*t148 - t0*(-t193 + cth*t164*t2) + cth*t194*t6 + cth*t195*t2;
     }
+    if (!remus100_f32_finite_(out, 36u)) {
+        remus100_f32_zero_(out, 36u);
+        return REMUS100_ERR_RANGE;
+    }
     return REMUS100_OK;
 }
 
@@ -1878,32 +1938,32 @@ int remus100_f32_S_H(const float eta[6], const float p[6], float out[36])
         return REMUS100_ERR_NONFINITE;
     }
     {
-        const float phi = eta[3];
         const float theta = eta[4];
-        const float psi = eta[5];
-        const float p_n1 = p[0];
-        const float p_n2 = p[1];
-        const float p_n3 = p[2];
-        const float p_n4 = p[3];
-        const float p_n5 = p[4];
-        const float p_n6 = p[5];
         const float cth = cosf(theta);
         if (!(fabsf(cth) >= REMUS100_F32_SINGULAR_COS_THRESHOLD)) {
             remus100_f32_zero_(out, 36u);
             return REMUS100_ERR_SINGULAR;
         }
         const float t0 = sinf(theta);
+        const float p_n3 = p[2];
         const float t1 = p_n3*t0;
+        const float phi = eta[3];
         const float t2 = cosf(phi);
+        const float p_n5 = p[4];
         const float t3 = p_n5*t2;
+        const float psi = eta[5];
         const float t4 = cosf(psi);
         const float t5 = sinf(psi);
         const float t6 = sinf(phi);
         const float t7 = 1.0f/cth;
         const float t8 = t6*t7;
+        const float p_n6 = p[5];
         const float t9 = p_n6*t8;
+        const float p_n4 = p[3];
         const float t10 = p_n4*t0;
         const float t11 = t10*t8;
+        const float p_n1 = p[0];
+        const float p_n2 = p[1];
         const float u = -0.03057001f*t1 - 0.002491772f*t11 - 0.002491772f*t3 - 0.002491772f*t9 + 0.03057001f*cth*p_n1*t4 + 0.03057001f*cth*p_n2*t5;
         const float t12 = cth*t6;
         const float t13 = p_n3*t12;
@@ -2141,6 +2201,10 @@ int remus100_f32_S_H(const float eta[6], const float p[6], float out[36])
         out[34] = t195 + t2*t201 - t202*t6;
         out[35] = -0.1653923f*t51 - t0*(-t200 + cth*t171*t2) - t183*t65 - t189*t77 + cth*t2*t202 + cth*t201*t6;
     }
+    if (!remus100_f32_finite_(out, 36u)) {
+        remus100_f32_zero_(out, 36u);
+        return REMUS100_ERR_RANGE;
+    }
     return REMUS100_OK;
 }
 
@@ -2158,32 +2222,32 @@ int remus100_f32_D_H(const float eta[6], const float p[6], float out[36])
         return REMUS100_ERR_NONFINITE;
     }
     {
-        const float phi = eta[3];
         const float theta = eta[4];
-        const float psi = eta[5];
-        const float p_n1 = p[0];
-        const float p_n2 = p[1];
-        const float p_n3 = p[2];
-        const float p_n4 = p[3];
-        const float p_n5 = p[4];
-        const float p_n6 = p[5];
         const float cth = cosf(theta);
         if (!(fabsf(cth) >= REMUS100_F32_SINGULAR_COS_THRESHOLD)) {
             remus100_f32_zero_(out, 36u);
             return REMUS100_ERR_SINGULAR;
         }
         const float t0 = sinf(theta);
+        const float p_n3 = p[2];
         const float t1 = p_n3*t0;
+        const float phi = eta[3];
         const float t2 = cosf(phi);
+        const float p_n5 = p[4];
         const float t3 = p_n5*t2;
+        const float psi = eta[5];
         const float t4 = cosf(psi);
         const float t5 = sinf(psi);
         const float t6 = sinf(phi);
         const float t7 = 1.0f/cth;
         const float t8 = t6*t7;
+        const float p_n6 = p[5];
         const float t9 = p_n6*t8;
+        const float p_n4 = p[3];
         const float t10 = p_n4*t0;
         const float t11 = t10*t8;
+        const float p_n1 = p[0];
+        const float p_n2 = p[1];
         const float u = -0.03057001f*t1 - 0.002491772f*t11 - 0.002491772f*t3 - 0.002491772f*t9 + 0.03057001f*cth*p_n1*t4 + 0.03057001f*cth*p_n2*t5;
         const float t12 = cth*t6;
         const float t13 = p_n3*t12;
@@ -2262,6 +2326,10 @@ int remus100_f32_D_H(const float eta[6], const float p[6], float out[36])
         out[34] = t47;
         out[35] = 0.610826f*t38 + t40*t44 + t42*t45;
     }
+    if (!remus100_f32_finite_(out, 36u)) {
+        remus100_f32_zero_(out, 36u);
+        return REMUS100_ERR_RANGE;
+    }
     return REMUS100_OK;
 }
 
@@ -2289,6 +2357,10 @@ int remus100_f32_H_body(const float eta[6], const float p_b[6], float out[1])
         const float p_b6 = p_b[5];
         out[0] = 0.008039348f*p_b3*p_b3 + 0.06398288f*p_b6*p_b6 + 0.5f*p_b1*(-0.002491772f*p_b5 + 0.03057001f*p_b1) + 0.5f*p_b2*(0.01674118f*p_b2 + 0.06458004f*p_b4) + 0.5f*p_b4*(0.06458004f*p_b2 + 6.295352f*p_b4) + 0.5f*p_b5*(-0.002491772f*p_b1 + 0.12796026f*p_b5) - 6.2664f*cosf(phi)*cosf(theta);
     }
+    if (!remus100_f32_finite_(out, 1u)) {
+        remus100_f32_zero_(out, 1u);
+        return REMUS100_ERR_RANGE;
+    }
     return REMUS100_OK;
 }
 
@@ -2306,24 +2378,21 @@ int remus100_f32_H_inertial(const float eta[6], const float p[6], float out[1])
         return REMUS100_ERR_NONFINITE;
     }
     {
-        const float phi = eta[3];
         const float theta = eta[4];
-        const float psi = eta[5];
-        const float p_n1 = p[0];
-        const float p_n2 = p[1];
-        const float p_n3 = p[2];
-        const float p_n4 = p[3];
-        const float p_n5 = p[4];
-        const float p_n6 = p[5];
         const float cth = cosf(theta);
         if (!(fabsf(cth) >= REMUS100_F32_SINGULAR_COS_THRESHOLD)) {
             remus100_f32_zero_(out, 1u);
             return REMUS100_ERR_SINGULAR;
         }
         const float t0 = sinf(theta);
+        const float psi = eta[5];
         const float t1 = cosf(psi);
         const float t2 = sinf(psi);
+        const float p_n1 = p[0];
+        const float p_n2 = p[1];
+        const float p_n3 = p[2];
         const float p_b1 = -p_n3*t0 + cth*p_n1*t1 + cth*p_n2*t2;
+        const float phi = eta[3];
         const float t3 = sinf(phi);
         const float t4 = cth*p_n3;
         const float t5 = cosf(phi);
@@ -2333,11 +2402,18 @@ int remus100_f32_H_inertial(const float eta[6], const float p[6], float out[1])
         const float p_b2 = p_n1*(t0*t8 - t2*t5) + p_n2*(t6 + t0*t7) + t3*t4;
         const float p_b3 = p_n1*(t7 + t0*t6) + p_n2*(-t8 + t0*t2*t5) + t4*t5;
         const float t9 = 1.0f/cth;
+        const float p_n6 = p[5];
         const float t10 = p_n6*t9;
+        const float p_n4 = p[3];
         const float t11 = p_n4*t0*t9;
+        const float p_n5 = p[4];
         const float p_b5 = p_n5*t5 + t10*t3 + t11*t3;
         const float p_b6 = t10*t5 + t11*t5 - p_n5*t3;
         out[0] = 0.008039348f*p_b3*p_b3 + 0.06398288f*p_b6*p_b6 + 0.5f*p_b1*(-0.002491772f*p_b5 + 0.03057001f*p_b1) + 0.5f*p_b2*(0.01674118f*p_b2 + 0.06458004f*p_n4) + 0.5f*p_b5*(-0.002491772f*p_b1 + 0.12796026f*p_b5) + 0.5f*p_n4*(0.06458004f*p_b2 + 6.295352f*p_n4) - 6.2664f*cth*t5;
+    }
+    if (!remus100_f32_finite_(out, 1u)) {
+        remus100_f32_zero_(out, 1u);
+        return REMUS100_ERR_RANGE;
     }
     return REMUS100_OK;
 }
@@ -2356,34 +2432,28 @@ int remus100_f32_f_body(const float eta[6], const float p_b[6], const float tau[
         return REMUS100_ERR_NONFINITE;
     }
     {
-        const float phi = eta[3];
         const float theta = eta[4];
-        const float psi = eta[5];
-        const float p_b1 = p_b[0];
-        const float p_b2 = p_b[1];
-        const float p_b3 = p_b[2];
-        const float p_b4 = p_b[3];
-        const float p_b5 = p_b[4];
-        const float p_b6 = p_b[5];
-        const float tau1 = tau[0];
-        const float tau2 = tau[1];
-        const float tau3 = tau[2];
-        const float tau4 = tau[3];
-        const float tau5 = tau[4];
-        const float tau6 = tau[5];
         const float cth = cosf(theta);
         if (!(fabsf(cth) >= REMUS100_F32_SINGULAR_COS_THRESHOLD)) {
             remus100_f32_zero_(out, 12u);
             return REMUS100_ERR_SINGULAR;
         }
+        const float p_b1 = p_b[0];
+        const float p_b5 = p_b[4];
         const float t0 = -0.002491772f*p_b5 + 0.03057001f*p_b1;
+        const float p_b2 = p_b[1];
+        const float p_b4 = p_b[3];
         const float t1 = 0.01674118f*p_b2 + 0.06458004f*p_b4;
+        const float p_b3 = p_b[2];
         const float t2 = 0.016078696f*p_b3;
         const float t3 = 0.06458004f*p_b2 + 6.295352f*p_b4;
         const float t4 = -0.002491772f*p_b1 + 0.12796026f*p_b5;
+        const float p_b6 = p_b[5];
         const float t5 = 0.12796576f*p_b6;
+        const float psi = eta[5];
         const float t6 = cosf(psi);
         const float t7 = cth*t0;
+        const float phi = eta[3];
         const float t8 = sinf(phi);
         const float t9 = sinf(psi);
         const float t10 = t8*t9;
@@ -2403,6 +2473,12 @@ int remus100_f32_f_body(const float eta[6], const float p_b[6], const float tau[
         const float t24 = 0.63801f*t0 + 7.82735f*t4;
         const float t25 = 6.2664f*t11;
         const float t26 = -0.63801f*t1 + 0.1653923f*t3;
+        const float tau1 = tau[0];
+        const float tau2 = tau[1];
+        const float tau3 = tau[2];
+        const float tau4 = tau[3];
+        const float tau5 = tau[4];
+        const float tau6 = tau[5];
         out[0] = t1*(t11*t14 - t12*t9) + t2*(t10 + t11*t13) + t6*t7;
         out[1] = t1*(t13 + t10*t11) + t2*(-t14 + t11*t12*t9) + t7*t9;
         out[2] = t1*t15 - t0*t11 + cth*t12*t2;
@@ -2415,6 +2491,10 @@ int remus100_f32_f_body(const float eta[6], const float p_b[6], const float tau[
         out[9] = tau4 - 3.8453646f*p_b4 - 0.039447166f*p_b2 - 6.2664f*t15 + t24*t5 - t1*t20 - t19*t2 - 7.81459f*t4*t5;
         out[10] = tau5 - t2*t21 - t25*t12*t12 - t25*t8*t8 - t26*t5 - t4*(19.3012f*fabsf(t4) + 11.2056f) + 62.1941f*t0*t2 + 7.81459f*t3*t5;
         out[11] = tau6 + t26*t4 - t0*t22 - t1*t23 - t24*t3 - t5*(19.3012f*fabsf(t5) + 7.81459f);
+    }
+    if (!remus100_f32_finite_(out, 12u)) {
+        remus100_f32_zero_(out, 12u);
+        return REMUS100_ERR_RANGE;
     }
     return REMUS100_OK;
 }
@@ -2433,38 +2513,32 @@ int remus100_f32_f_inertial(const float eta[6], const float p[6], const float ta
         return REMUS100_ERR_NONFINITE;
     }
     {
-        const float phi = eta[3];
         const float theta = eta[4];
-        const float psi = eta[5];
-        const float p_n1 = p[0];
-        const float p_n2 = p[1];
-        const float p_n3 = p[2];
-        const float p_n4 = p[3];
-        const float p_n5 = p[4];
-        const float p_n6 = p[5];
-        const float tau1 = tau[0];
-        const float tau2 = tau[1];
-        const float tau3 = tau[2];
-        const float tau4 = tau[3];
-        const float tau5 = tau[4];
-        const float tau6 = tau[5];
         const float cth = cosf(theta);
         if (!(fabsf(cth) >= REMUS100_F32_SINGULAR_COS_THRESHOLD)) {
             remus100_f32_zero_(out, 12u);
             return REMUS100_ERR_SINGULAR;
         }
         const float t0 = sinf(theta);
+        const float p_n3 = p[2];
         const float t1 = p_n3*t0;
+        const float phi = eta[3];
         const float t2 = cosf(phi);
+        const float p_n5 = p[4];
         const float t3 = p_n5*t2;
+        const float psi = eta[5];
         const float t4 = cosf(psi);
         const float t5 = sinf(psi);
         const float t6 = sinf(phi);
         const float t7 = 1.0f/cth;
         const float t8 = t6*t7;
+        const float p_n6 = p[5];
         const float t9 = p_n6*t8;
+        const float p_n4 = p[3];
         const float t10 = p_n4*t0;
         const float t11 = t10*t8;
+        const float p_n1 = p[0];
+        const float p_n2 = p[1];
         const float u = -0.03057001f*t1 - 0.002491772f*t11 - 0.002491772f*t3 - 0.002491772f*t9 + 0.03057001f*cth*p_n1*t4 + 0.03057001f*cth*p_n2*t5;
         const float t12 = cth*p_n3;
         const float t13 = t12*t6;
@@ -2591,6 +2665,12 @@ int remus100_f32_f_inertial(const float eta[6], const float p[6], const float ta
         const float t123 = t104 + t105 - cth*t100*t2;
         const float t124 = t113*t38 + t114*t37 - t0*t98;
         const float t125 = t112*t37 + t116*t38 - t0*t101;
+        const float tau1 = tau[0];
+        const float tau2 = tau[1];
+        const float tau3 = tau[2];
+        const float tau4 = tau[3];
+        const float tau5 = tau[4];
+        const float tau6 = tau[5];
         out[0] = x_dot;
         out[1] = y_dot;
         out[2] = z_dot;
@@ -2603,6 +2683,10 @@ int remus100_f32_f_inertial(const float eta[6], const float p[6], const float ta
         out[9] = tau4 - 0.610826f*phi_dot - 6.2664f*t37 + r*t97 - psi_dot*(t104 + t106 - t105 + t101*t38) - q*t96 - t58*v - theta_dot*(t99 - t102 - t103 - t101*t6) - w*(-t13 + p_n1*t57 + p_n2*t73) - x_dot*(t53 + t60 + t23*t54) - y_dot*(t76 + t78 + t26*t54) - z_dot*(t87 + t92 + t38*t54);
         out[10] = -6.2664f*t93 + t2*tau5 - phi_dot*(t102 + t103 - t118) - psi_dot*(-t119 + t0*t118 + cth*t115*t6 + cth*t117*t2) - q*(t110*t94 + t111*t6) - r*(t110*t93 + t111*t2) - t6*tau6 - theta_dot*(t115*t2 - t117*t6) - u*(-t12 - p_n1*t0*t4 - p_n2*t0*t5) - v*(t107*t19 + t108*t15 - t1*t6) - w*(t107*t14 + t108*t18 - t1*t2) - x_dot*(t69 + t120*t28 + t121*t23 - t122*t20) - y_dot*(t81 + t120*t30 + t121*t26 - t122*t16) - z_dot*(-t95 - t0*t120 + cth*t61*t85 - cth*t63*t84);
         out[11] = -phi_dot*(-t106 - t123) - psi_dot*(t0*t123 + t124*t37 + t125*t38) - t0*tau4 - t91*z_dot - theta_dot*(t119 + t124*t2 - t125*t6) - u*(-p_n1*t30 + cth*p_n2*t4) - v*(p_n1*t73 + p_n2*t20) - w*(p_n1*t25 + p_n2*t23) - x_dot*(t72 + t74 - t71 + t20*t86 + t23*t90 + t28*t89) - y_dot*(t82 + t16*t86 + t26*t90 + t30*t89) + cth*t2*tau6 + cth*t6*tau5;
+    }
+    if (!remus100_f32_finite_(out, 12u)) {
+        remus100_f32_zero_(out, 12u);
+        return REMUS100_ERR_RANGE;
     }
     return REMUS100_OK;
 }
@@ -2621,162 +2705,78 @@ int remus100_f32_tau_body(const float eta[6], const float nu[6], const float eta
         return REMUS100_ERR_NONFINITE;
     }
     {
-        const float x = eta[0];
-        const float y = eta[1];
-        const float z = eta[2];
-        const float phi = eta[3];
         const float theta = eta[4];
-        const float psi = eta[5];
-        const float u = nu[0];
-        const float v = nu[1];
-        const float w = nu[2];
-        const float p = nu[3];
-        const float q = nu[4];
-        const float r = nu[5];
+        const float cth = cosf(theta);
+        if (!(fabsf(cth) >= REMUS100_F32_SINGULAR_COS_THRESHOLD)) {
+            remus100_f32_zero_(tau, 6u);
+            return REMUS100_ERR_SINGULAR;
+        }
+        const float x = eta[0];
         const float eta_d1 = eta_d[0];
+        const float e1 = x - eta_d1;
+        const float y = eta[1];
         const float eta_d2 = eta_d[1];
+        const float e2 = y - eta_d2;
+        const float z = eta[2];
         const float eta_d3 = eta_d[2];
+        const float e3 = z - eta_d3;
+        const float t0 = 0.15915494f;
+        const float t1 = 6.2831855f;
+        const float phi = eta[3];
         const float eta_d4 = eta_d[3];
+        const float e4 = phi - eta_d4 - t1*floorf(t0*(phi - eta_d4 + 3.1415927f));
         const float eta_d5 = eta_d[4];
+        const float e5 = theta - eta_d5 - t1*floorf(t0*(theta - eta_d5 + 3.1415927f));
+        const float psi = eta[5];
         const float eta_d6 = eta_d[5];
+        const float e6 = psi - eta_d6 - t1*floorf(t0*(psi - eta_d6 + 3.1415927f));
         const float eta_d_dot1 = eta_d_dot[0];
-        const float eta_d_dot2 = eta_d_dot[1];
-        const float eta_d_dot3 = eta_d_dot[2];
-        const float eta_d_dot4 = eta_d_dot[3];
-        const float eta_d_dot5 = eta_d_dot[4];
-        const float eta_d_dot6 = eta_d_dot[5];
-        const float eta_d_ddot1 = eta_d_ddot[0];
-        const float eta_d_ddot2 = eta_d_ddot[1];
-        const float eta_d_ddot3 = eta_d_ddot[2];
-        const float eta_d_ddot4 = eta_d_ddot[3];
-        const float eta_d_ddot5 = eta_d_ddot[4];
-        const float eta_d_ddot6 = eta_d_ddot[5];
         const float Lambda_11 = gains->Lambda[0];
         const float Lambda_12 = gains->Lambda[1];
         const float Lambda_13 = gains->Lambda[2];
         const float Lambda_14 = gains->Lambda[3];
         const float Lambda_15 = gains->Lambda[4];
         const float Lambda_16 = gains->Lambda[5];
+        const float v_ref1 = eta_d_dot1 - Lambda_11*e1 - Lambda_12*e2 - Lambda_13*e3 - Lambda_14*e4 - Lambda_15*e5 - Lambda_16*e6;
+        const float eta_d_dot2 = eta_d_dot[1];
         const float Lambda_21 = gains->Lambda[6];
         const float Lambda_22 = gains->Lambda[7];
         const float Lambda_23 = gains->Lambda[8];
         const float Lambda_24 = gains->Lambda[9];
         const float Lambda_25 = gains->Lambda[10];
         const float Lambda_26 = gains->Lambda[11];
+        const float v_ref2 = eta_d_dot2 - Lambda_21*e1 - Lambda_22*e2 - Lambda_23*e3 - Lambda_24*e4 - Lambda_25*e5 - Lambda_26*e6;
+        const float eta_d_dot3 = eta_d_dot[2];
         const float Lambda_31 = gains->Lambda[12];
         const float Lambda_32 = gains->Lambda[13];
         const float Lambda_33 = gains->Lambda[14];
         const float Lambda_34 = gains->Lambda[15];
         const float Lambda_35 = gains->Lambda[16];
         const float Lambda_36 = gains->Lambda[17];
+        const float v_ref3 = eta_d_dot3 - Lambda_31*e1 - Lambda_32*e2 - Lambda_33*e3 - Lambda_34*e4 - Lambda_35*e5 - Lambda_36*e6;
+        const float eta_d_dot4 = eta_d_dot[3];
         const float Lambda_41 = gains->Lambda[18];
         const float Lambda_42 = gains->Lambda[19];
         const float Lambda_43 = gains->Lambda[20];
         const float Lambda_44 = gains->Lambda[21];
         const float Lambda_45 = gains->Lambda[22];
         const float Lambda_46 = gains->Lambda[23];
+        const float v_ref4 = eta_d_dot4 - Lambda_41*e1 - Lambda_42*e2 - Lambda_43*e3 - Lambda_44*e4 - Lambda_45*e5 - Lambda_46*e6;
+        const float eta_d_dot5 = eta_d_dot[4];
         const float Lambda_51 = gains->Lambda[24];
         const float Lambda_52 = gains->Lambda[25];
         const float Lambda_53 = gains->Lambda[26];
         const float Lambda_54 = gains->Lambda[27];
         const float Lambda_55 = gains->Lambda[28];
         const float Lambda_56 = gains->Lambda[29];
+        const float v_ref5 = eta_d_dot5 - Lambda_51*e1 - Lambda_52*e2 - Lambda_53*e3 - Lambda_54*e4 - Lambda_55*e5 - Lambda_56*e6;
+        const float eta_d_dot6 = eta_d_dot[5];
         const float Lambda_61 = gains->Lambda[30];
         const float Lambda_62 = gains->Lambda[31];
         const float Lambda_63 = gains->Lambda[32];
         const float Lambda_64 = gains->Lambda[33];
         const float Lambda_65 = gains->Lambda[34];
         const float Lambda_66 = gains->Lambda[35];
-        const float Pi_11 = gains->Pi[0];
-        const float Pi_12 = gains->Pi[1];
-        const float Pi_13 = gains->Pi[2];
-        const float Pi_14 = gains->Pi[3];
-        const float Pi_15 = gains->Pi[4];
-        const float Pi_16 = gains->Pi[5];
-        const float Pi_21 = gains->Pi[6];
-        const float Pi_22 = gains->Pi[7];
-        const float Pi_23 = gains->Pi[8];
-        const float Pi_24 = gains->Pi[9];
-        const float Pi_25 = gains->Pi[10];
-        const float Pi_26 = gains->Pi[11];
-        const float Pi_31 = gains->Pi[12];
-        const float Pi_32 = gains->Pi[13];
-        const float Pi_33 = gains->Pi[14];
-        const float Pi_34 = gains->Pi[15];
-        const float Pi_35 = gains->Pi[16];
-        const float Pi_36 = gains->Pi[17];
-        const float Pi_41 = gains->Pi[18];
-        const float Pi_42 = gains->Pi[19];
-        const float Pi_43 = gains->Pi[20];
-        const float Pi_44 = gains->Pi[21];
-        const float Pi_45 = gains->Pi[22];
-        const float Pi_46 = gains->Pi[23];
-        const float Pi_51 = gains->Pi[24];
-        const float Pi_52 = gains->Pi[25];
-        const float Pi_53 = gains->Pi[26];
-        const float Pi_54 = gains->Pi[27];
-        const float Pi_55 = gains->Pi[28];
-        const float Pi_56 = gains->Pi[29];
-        const float Pi_61 = gains->Pi[30];
-        const float Pi_62 = gains->Pi[31];
-        const float Pi_63 = gains->Pi[32];
-        const float Pi_64 = gains->Pi[33];
-        const float Pi_65 = gains->Pi[34];
-        const float Pi_66 = gains->Pi[35];
-        const float Kd_11 = gains->Kd[0];
-        const float Kd_12 = gains->Kd[1];
-        const float Kd_13 = gains->Kd[2];
-        const float Kd_14 = gains->Kd[3];
-        const float Kd_15 = gains->Kd[4];
-        const float Kd_16 = gains->Kd[5];
-        const float Kd_21 = gains->Kd[6];
-        const float Kd_22 = gains->Kd[7];
-        const float Kd_23 = gains->Kd[8];
-        const float Kd_24 = gains->Kd[9];
-        const float Kd_25 = gains->Kd[10];
-        const float Kd_26 = gains->Kd[11];
-        const float Kd_31 = gains->Kd[12];
-        const float Kd_32 = gains->Kd[13];
-        const float Kd_33 = gains->Kd[14];
-        const float Kd_34 = gains->Kd[15];
-        const float Kd_35 = gains->Kd[16];
-        const float Kd_36 = gains->Kd[17];
-        const float Kd_41 = gains->Kd[18];
-        const float Kd_42 = gains->Kd[19];
-        const float Kd_43 = gains->Kd[20];
-        const float Kd_44 = gains->Kd[21];
-        const float Kd_45 = gains->Kd[22];
-        const float Kd_46 = gains->Kd[23];
-        const float Kd_51 = gains->Kd[24];
-        const float Kd_52 = gains->Kd[25];
-        const float Kd_53 = gains->Kd[26];
-        const float Kd_54 = gains->Kd[27];
-        const float Kd_55 = gains->Kd[28];
-        const float Kd_56 = gains->Kd[29];
-        const float Kd_61 = gains->Kd[30];
-        const float Kd_62 = gains->Kd[31];
-        const float Kd_63 = gains->Kd[32];
-        const float Kd_64 = gains->Kd[33];
-        const float Kd_65 = gains->Kd[34];
-        const float Kd_66 = gains->Kd[35];
-        const float cth = cosf(theta);
-        if (!(fabsf(cth) >= REMUS100_F32_SINGULAR_COS_THRESHOLD)) {
-            remus100_f32_zero_(tau, 6u);
-            return REMUS100_ERR_SINGULAR;
-        }
-        const float e1 = x - eta_d1;
-        const float e2 = y - eta_d2;
-        const float e3 = z - eta_d3;
-        const float t0 = 0.15915494f;
-        const float t1 = 6.2831855f;
-        const float e4 = phi - eta_d4 - t1*floorf(t0*(phi - eta_d4 + 3.1415927f));
-        const float e5 = theta - eta_d5 - t1*floorf(t0*(theta - eta_d5 + 3.1415927f));
-        const float e6 = psi - eta_d6 - t1*floorf(t0*(psi - eta_d6 + 3.1415927f));
-        const float v_ref1 = eta_d_dot1 - Lambda_11*e1 - Lambda_12*e2 - Lambda_13*e3 - Lambda_14*e4 - Lambda_15*e5 - Lambda_16*e6;
-        const float v_ref2 = eta_d_dot2 - Lambda_21*e1 - Lambda_22*e2 - Lambda_23*e3 - Lambda_24*e4 - Lambda_25*e5 - Lambda_26*e6;
-        const float v_ref3 = eta_d_dot3 - Lambda_31*e1 - Lambda_32*e2 - Lambda_33*e3 - Lambda_34*e4 - Lambda_35*e5 - Lambda_36*e6;
-        const float v_ref4 = eta_d_dot4 - Lambda_41*e1 - Lambda_42*e2 - Lambda_43*e3 - Lambda_44*e4 - Lambda_45*e5 - Lambda_46*e6;
-        const float v_ref5 = eta_d_dot5 - Lambda_51*e1 - Lambda_52*e2 - Lambda_53*e3 - Lambda_54*e4 - Lambda_55*e5 - Lambda_56*e6;
         const float v_ref6 = eta_d_dot6 - Lambda_61*e1 - Lambda_62*e2 - Lambda_63*e3 - Lambda_64*e4 - Lambda_65*e5 - Lambda_66*e6;
         const float t2 = sinf(theta);
         const float t3 = cosf(psi);
@@ -2804,6 +2804,9 @@ int remus100_f32_tau_body(const float eta[6], const float nu[6], const float eta
         const float nu_r5 = t19 + t20*t7;
         const float t21 = t7*v_ref5;
         const float nu_r6 = -t21 + t20*t9;
+        const float u = nu[0];
+        const float v = nu[1];
+        const float w = nu[2];
         const float eta_dot_m1 = t15*v + t16*w + t4*u;
         const float eta_dot_m2 = t12*v + t18*w + t6*u;
         const float t22 = cth*t7;
@@ -2811,9 +2814,12 @@ int remus100_f32_tau_body(const float eta[6], const float nu[6], const float eta
         const float eta_dot_m3 = t22*v + t23*w - t2*u;
         const float t24 = 1.0f/cth;
         const float t25 = t24*t7;
+        const float q = nu[4];
         const float t26 = q*t25;
         const float t27 = t24*t9;
+        const float r = nu[5];
         const float t28 = r*t27;
+        const float p = nu[3];
         const float eta_dot_m4 = p + t2*t26 + t2*t28;
         const float eta_dot_m5 = q*t9 - r*t7;
         const float eta_dot_m6 = t26 + t28;
@@ -2824,8 +2830,11 @@ int remus100_f32_tau_body(const float eta[6], const float nu[6], const float eta
         const float e_dot5 = eta_dot_m5 - eta_d_dot5;
         const float e_dot6 = eta_dot_m6 - eta_d_dot6;
         const float t29 = eta_dot_m5*t2;
+        const float eta_d_ddot3 = eta_d_ddot[2];
         const float t30 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3 - Lambda_34*e_dot4 - Lambda_35*e_dot5 - Lambda_36*e_dot6;
+        const float eta_d_ddot1 = eta_d_ddot[0];
         const float t31 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3 - Lambda_14*e_dot4 - Lambda_15*e_dot5 - Lambda_16*e_dot6;
+        const float eta_d_ddot2 = eta_d_ddot[1];
         const float t32 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3 - Lambda_24*e_dot4 - Lambda_25*e_dot5 - Lambda_26*e_dot6;
         const float nu_r_dot1 = t31*t4 + t32*t6 + v_ref1*(-eta_dot_m6*t6 - t29*t3) + v_ref2*(eta_dot_m6*t4 - t29*t5) - eta_dot_m5*t8 - t2*t30;
         const float t33 = eta_dot_m4*t23 - t29*t7;
@@ -2835,8 +2844,11 @@ int remus100_f32_tau_body(const float eta[6], const float nu[6], const float eta
         const float t36 = -eta_dot_m4*t22 - t29*t9;
         const float t37 = -t15;
         const float nu_r_dot3 = t16*t31 + t18*t32 + t23*t30 + t36*v_ref3 + v_ref1*(eta_dot_m4*t37 + eta_dot_m6*t17 + t10*t34) + v_ref2*(eta_dot_m4*t35 + eta_dot_m6*t16 + t13*t34);
+        const float eta_d_ddot6 = eta_d_ddot[5];
         const float t38 = eta_d_ddot6 - Lambda_61*e_dot1 - Lambda_62*e_dot2 - Lambda_63*e_dot3 - Lambda_64*e_dot4 - Lambda_65*e_dot5 - Lambda_66*e_dot6;
+        const float eta_d_ddot4 = eta_d_ddot[3];
         const float nu_r_dot4 = eta_d_ddot4 - Lambda_41*e_dot1 - Lambda_42*e_dot2 - Lambda_43*e_dot3 - Lambda_44*e_dot4 - Lambda_45*e_dot5 - Lambda_46*e_dot6 - eta_dot_m5*t20 - t2*t38;
+        const float eta_d_ddot5 = eta_d_ddot[4];
         const float t39 = eta_d_ddot5 - Lambda_51*e_dot1 - Lambda_52*e_dot2 - Lambda_53*e_dot3 - Lambda_54*e_dot4 - Lambda_55*e_dot5 - Lambda_56*e_dot6;
         const float nu_r_dot5 = t22*t38 + t33*v_ref6 + t39*t9 - eta_dot_m4*t21;
         const float nu_r_dot6 = t23*t38 + t36*v_ref6 - eta_dot_m4*t19 - t39*t7;
@@ -2857,96 +2869,6 @@ int remus100_f32_tau_body(const float eta[6], const float nu[6], const float eta
         const float t54 = -0.63801f*v + 0.1653923f*p;
         const float t55 = t2*t25;
         const float t56 = t2*t27;
-        tau[0] = 0.63801f*nu_r_dot5 + 32.7638f*nu_r_dot1 + e1*(Pi_31*t2 - Pi_11*t4 - Pi_21*t6) + e2*(Pi_32*t2 - Pi_12*t4 - Pi_22*t6) + e3*(Pi_33*t2 - Pi_13*t4 - Pi_23*t6) + e4*(Pi_34*t2 - Pi_14*t4 - Pi_24*t6) + e5*(Pi_35*t2 - Pi_15*t4 - Pi_25*t6) + e6*(Pi_36*t2 - Pi_16*t4 - Pi_26*t6) + nu_r1*(6.22676f*fabsf(u) + 1.63819f) + nu_r5*t40 + nu_r6*t47 - Kd_11*t41 - Kd_12*t42 - Kd_13*t43 - Kd_14*t44 - Kd_15*t45 - Kd_16*t46;
-        tau[1] = -0.63801f*nu_r_dot4 + 62.1941f*nu_r_dot2 + e1*(Pi_11*t37 + Pi_21*t35 - Pi_31*t22) + e2*(Pi_12*t37 + Pi_22*t35 - Pi_32*t22) + e3*(Pi_13*t37 + Pi_23*t35 - Pi_33*t22) + e4*(Pi_14*t37 + Pi_24*t35 - Pi_34*t22) + e5*(Pi_15*t37 + Pi_25*t35 - Pi_35*t22) + e6*(Pi_16*t37 + Pi_26*t35 - Pi_36*t22) + nu_r2*(130.851f*fabsf(v) + 3.10971f) + nu_r6*t48 - Kd_21*t41 - Kd_22*t42 - Kd_23*t43 - Kd_24*t44 - Kd_25*t45 - Kd_26*t46 - nu_r4*t40;
-        tau[2] = 62.1941f*nu_r_dot3 + e1*(Pi_11*t51 + Pi_21*t17 - Pi_31*t23) + e2*(Pi_12*t51 + Pi_22*t17 - Pi_32*t23) + e3*(Pi_13*t51 + Pi_23*t17 - Pi_33*t23) + e4*(Pi_14*t51 + Pi_24*t17 - Pi_34*t23) + e5*(Pi_15*t51 + Pi_25*t17 - Pi_35*t23) + e6*(Pi_16*t51 + Pi_26*t17 - Pi_36*t23) + nu_r3*(130.851f*fabsf(w) + 3.10971f) + nu_r4*t49 + nu_r5*t50 - Kd_31*t41 - Kd_32*t42 - Kd_33*t43 - Kd_34*t44 - Kd_35*t45 - Kd_36*t46;
-        tau[3] = -0.63801f*nu_r_dot2 + 0.610826f*nu_r4 + 0.1653923f*nu_r_dot4 + nu_r3*t47 - Kd_41*t41 - Kd_42*t42 - Kd_43*t43 - Kd_44*t44 - Kd_45*t45 - Kd_46*t46 - Pi_41*e1 - Pi_42*e2 - Pi_43*e3 - Pi_44*e4 - Pi_45*e5 - Pi_46*e6 - nu_r6*t52 + 6.2664f*cth*t7 + 62.1941f*nu_r2*w + 7.81459f*nu_r5*r;
-        tau[4] = 0.63801f*nu_r_dot1 + 7.82735f*nu_r_dot5 + e1*(-Pi_41*t55 - Pi_51*t9 - Pi_61*t25) + e2*(-Pi_42*t55 - Pi_52*t9 - Pi_62*t25) + e3*(-Pi_43*t55 - Pi_53*t9 - Pi_63*t25) + e4*(-Pi_44*t55 - Pi_54*t9 - Pi_64*t25) + e5*(-Pi_45*t55 - Pi_55*t9 - Pi_65*t25) + e6*(-Pi_46*t55 - Pi_56*t9 - Pi_66*t25) + nu_r3*t48 + nu_r5*(19.3012f*fabsf(q) + 11.2056f) + nu_r6*t54 + t53*t7*t7 + t53*t9*t9 - Kd_51*t41 - Kd_52*t42 - Kd_53*t43 - Kd_54*t44 - Kd_55*t45 - Kd_56*t46 - nu_r1*t40 - 7.81459f*nu_r4*r;
-        tau[5] = 7.81459f*nu_r_dot6 + e1*(Pi_51*t7 - Pi_41*t56 - Pi_61*t27) + e2*(Pi_52*t7 - Pi_42*t56 - Pi_62*t27) + e3*(Pi_53*t7 - Pi_43*t56 - Pi_63*t27) + e4*(Pi_54*t7 - Pi_44*t56 - Pi_64*t27) + e5*(Pi_55*t7 - Pi_45*t56 - Pi_65*t27) + e6*(Pi_56*t7 - Pi_46*t56 - Pi_66*t27) + nu_r1*t49 + nu_r2*t50 + nu_r4*t52 + nu_r6*(19.3012f*fabsf(r) + 7.81459f) - Kd_61*t41 - Kd_62*t42 - Kd_63*t43 - Kd_64*t44 - Kd_65*t45 - Kd_66*t46 - nu_r5*t54;
-    }
-    return REMUS100_OK;
-}
-
-int remus100_f32_tau_inertial(const float eta[6], const float nu[6], const float eta_d[6], const float eta_d_dot[6], const float eta_d_ddot[6], const remus100_f32_gains_t *gains, float tau[6])
-{
-    if (tau == NULL) {
-        return REMUS100_ERR_NULL;
-    }
-    if (eta == NULL || nu == NULL || eta_d == NULL || eta_d_dot == NULL || eta_d_ddot == NULL || gains == NULL) {
-        remus100_f32_zero_(tau, 6u);
-        return REMUS100_ERR_NULL;
-    }
-    if (!remus100_f32_finite_(eta, 6u) || !remus100_f32_finite_(nu, 6u) || !remus100_f32_finite_(eta_d, 6u) || !remus100_f32_finite_(eta_d_dot, 6u) || !remus100_f32_finite_(eta_d_ddot, 6u) || !remus100_f32_finite_(gains->Lambda, 36u) || !remus100_f32_finite_(gains->Pi, 36u) || !remus100_f32_finite_(gains->Kd, 36u)) {
-        remus100_f32_zero_(tau, 6u);
-        return REMUS100_ERR_NONFINITE;
-    }
-    {
-        const float x = eta[0];
-        const float y = eta[1];
-        const float z = eta[2];
-        const float phi = eta[3];
-        const float theta = eta[4];
-        const float psi = eta[5];
-        const float u = nu[0];
-        const float v = nu[1];
-        const float w = nu[2];
-        const float p = nu[3];
-        const float q = nu[4];
-        const float r = nu[5];
-        const float eta_d1 = eta_d[0];
-        const float eta_d2 = eta_d[1];
-        const float eta_d3 = eta_d[2];
-        const float eta_d4 = eta_d[3];
-        const float eta_d5 = eta_d[4];
-        const float eta_d6 = eta_d[5];
-        const float eta_d_dot1 = eta_d_dot[0];
-        const float eta_d_dot2 = eta_d_dot[1];
-        const float eta_d_dot3 = eta_d_dot[2];
-        const float eta_d_dot4 = eta_d_dot[3];
-        const float eta_d_dot5 = eta_d_dot[4];
-        const float eta_d_dot6 = eta_d_dot[5];
-        const float eta_d_ddot1 = eta_d_ddot[0];
-        const float eta_d_ddot2 = eta_d_ddot[1];
-        const float eta_d_ddot3 = eta_d_ddot[2];
-        const float eta_d_ddot4 = eta_d_ddot[3];
-        const float eta_d_ddot5 = eta_d_ddot[4];
-        const float eta_d_ddot6 = eta_d_ddot[5];
-        const float Lambda_11 = gains->Lambda[0];
-        const float Lambda_12 = gains->Lambda[1];
-        const float Lambda_13 = gains->Lambda[2];
-        const float Lambda_14 = gains->Lambda[3];
-        const float Lambda_15 = gains->Lambda[4];
-        const float Lambda_16 = gains->Lambda[5];
-        const float Lambda_21 = gains->Lambda[6];
-        const float Lambda_22 = gains->Lambda[7];
-        const float Lambda_23 = gains->Lambda[8];
-        const float Lambda_24 = gains->Lambda[9];
-        const float Lambda_25 = gains->Lambda[10];
-        const float Lambda_26 = gains->Lambda[11];
-        const float Lambda_31 = gains->Lambda[12];
-        const float Lambda_32 = gains->Lambda[13];
-        const float Lambda_33 = gains->Lambda[14];
-        const float Lambda_34 = gains->Lambda[15];
-        const float Lambda_35 = gains->Lambda[16];
-        const float Lambda_36 = gains->Lambda[17];
-        const float Lambda_41 = gains->Lambda[18];
-        const float Lambda_42 = gains->Lambda[19];
-        const float Lambda_43 = gains->Lambda[20];
-        const float Lambda_44 = gains->Lambda[21];
-        const float Lambda_45 = gains->Lambda[22];
-        const float Lambda_46 = gains->Lambda[23];
-        const float Lambda_51 = gains->Lambda[24];
-        const float Lambda_52 = gains->Lambda[25];
-        const float Lambda_53 = gains->Lambda[26];
-        const float Lambda_54 = gains->Lambda[27];
-        const float Lambda_55 = gains->Lambda[28];
-        const float Lambda_56 = gains->Lambda[29];
-        const float Lambda_61 = gains->Lambda[30];
-        const float Lambda_62 = gains->Lambda[31];
-        const float Lambda_63 = gains->Lambda[32];
-        const float Lambda_64 = gains->Lambda[33];
-        const float Lambda_65 = gains->Lambda[34];
-        const float Lambda_66 = gains->Lambda[35];
         const float Pi_11 = gains->Pi[0];
         const float Pi_12 = gains->Pi[1];
         const float Pi_13 = gains->Pi[2];
@@ -2965,24 +2887,6 @@ int remus100_f32_tau_inertial(const float eta[6], const float nu[6], const float
         const float Pi_34 = gains->Pi[15];
         const float Pi_35 = gains->Pi[16];
         const float Pi_36 = gains->Pi[17];
-        const float Pi_41 = gains->Pi[18];
-        const float Pi_42 = gains->Pi[19];
-        const float Pi_43 = gains->Pi[20];
-        const float Pi_44 = gains->Pi[21];
-        const float Pi_45 = gains->Pi[22];
-        const float Pi_46 = gains->Pi[23];
-        const float Pi_51 = gains->Pi[24];
-        const float Pi_52 = gains->Pi[25];
-        const float Pi_53 = gains->Pi[26];
-        const float Pi_54 = gains->Pi[27];
-        const float Pi_55 = gains->Pi[28];
-        const float Pi_56 = gains->Pi[29];
-        const float Pi_61 = gains->Pi[30];
-        const float Pi_62 = gains->Pi[31];
-        const float Pi_63 = gains->Pi[32];
-        const float Pi_64 = gains->Pi[33];
-        const float Pi_65 = gains->Pi[34];
-        const float Pi_66 = gains->Pi[35];
         const float Kd_11 = gains->Kd[0];
         const float Kd_12 = gains->Kd[1];
         const float Kd_13 = gains->Kd[2];
@@ -3001,12 +2905,30 @@ int remus100_f32_tau_inertial(const float eta[6], const float nu[6], const float
         const float Kd_34 = gains->Kd[15];
         const float Kd_35 = gains->Kd[16];
         const float Kd_36 = gains->Kd[17];
+        const float Pi_41 = gains->Pi[18];
+        const float Pi_42 = gains->Pi[19];
+        const float Pi_43 = gains->Pi[20];
+        const float Pi_44 = gains->Pi[21];
+        const float Pi_45 = gains->Pi[22];
+        const float Pi_46 = gains->Pi[23];
         const float Kd_41 = gains->Kd[18];
         const float Kd_42 = gains->Kd[19];
         const float Kd_43 = gains->Kd[20];
         const float Kd_44 = gains->Kd[21];
         const float Kd_45 = gains->Kd[22];
         const float Kd_46 = gains->Kd[23];
+        const float Pi_51 = gains->Pi[24];
+        const float Pi_52 = gains->Pi[25];
+        const float Pi_53 = gains->Pi[26];
+        const float Pi_54 = gains->Pi[27];
+        const float Pi_55 = gains->Pi[28];
+        const float Pi_56 = gains->Pi[29];
+        const float Pi_61 = gains->Pi[30];
+        const float Pi_62 = gains->Pi[31];
+        const float Pi_63 = gains->Pi[32];
+        const float Pi_64 = gains->Pi[33];
+        const float Pi_65 = gains->Pi[34];
+        const float Pi_66 = gains->Pi[35];
         const float Kd_51 = gains->Kd[24];
         const float Kd_52 = gains->Kd[25];
         const float Kd_53 = gains->Kd[26];
@@ -3019,26 +2941,109 @@ int remus100_f32_tau_inertial(const float eta[6], const float nu[6], const float
         const float Kd_64 = gains->Kd[33];
         const float Kd_65 = gains->Kd[34];
         const float Kd_66 = gains->Kd[35];
+        tau[0] = 0.63801f*nu_r_dot5 + 32.7638f*nu_r_dot1 + e1*(Pi_31*t2 - Pi_11*t4 - Pi_21*t6) + e2*(Pi_32*t2 - Pi_12*t4 - Pi_22*t6) + e3*(Pi_33*t2 - Pi_13*t4 - Pi_23*t6) + e4*(Pi_34*t2 - Pi_14*t4 - Pi_24*t6) + e5*(Pi_35*t2 - Pi_15*t4 - Pi_25*t6) + e6*(Pi_36*t2 - Pi_16*t4 - Pi_26*t6) + nu_r1*(6.22676f*fabsf(u) + 1.63819f) + nu_r5*t40 + nu_r6*t47 - Kd_11*t41 - Kd_12*t42 - Kd_13*t43 - Kd_14*t44 - Kd_15*t45 - Kd_16*t46;
+        tau[1] = -0.63801f*nu_r_dot4 + 62.1941f*nu_r_dot2 + e1*(Pi_11*t37 + Pi_21*t35 - Pi_31*t22) + e2*(Pi_12*t37 + Pi_22*t35 - Pi_32*t22) + e3*(Pi_13*t37 + Pi_23*t35 - Pi_33*t22) + e4*(Pi_14*t37 + Pi_24*t35 - Pi_34*t22) + e5*(Pi_15*t37 + Pi_25*t35 - Pi_35*t22) + e6*(Pi_16*t37 + Pi_26*t35 - Pi_36*t22) + nu_r2*(130.851f*fabsf(v) + 3.10971f) + nu_r6*t48 - Kd_21*t41 - Kd_22*t42 - Kd_23*t43 - Kd_24*t44 - Kd_25*t45 - Kd_26*t46 - nu_r4*t40;
+        tau[2] = 62.1941f*nu_r_dot3 + e1*(Pi_11*t51 + Pi_21*t17 - Pi_31*t23) + e2*(Pi_12*t51 + Pi_22*t17 - Pi_32*t23) + e3*(Pi_13*t51 + Pi_23*t17 - Pi_33*t23) + e4*(Pi_14*t51 + Pi_24*t17 - Pi_34*t23) + e5*(Pi_15*t51 + Pi_25*t17 - Pi_35*t23) + e6*(Pi_16*t51 + Pi_26*t17 - Pi_36*t23) + nu_r3*(130.851f*fabsf(w) + 3.10971f) + nu_r4*t49 + nu_r5*t50 - Kd_31*t41 - Kd_32*t42 - Kd_33*t43 - Kd_34*t44 - Kd_35*t45 - Kd_36*t46;
+        tau[3] = -0.63801f*nu_r_dot2 + 0.610826f*nu_r4 + 0.1653923f*nu_r_dot4 + nu_r3*t47 - Kd_41*t41 - Kd_42*t42 - Kd_43*t43 - Kd_44*t44 - Kd_45*t45 - Kd_46*t46 - Pi_41*e1 - Pi_42*e2 - Pi_43*e3 - Pi_44*e4 - Pi_45*e5 - Pi_46*e6 - nu_r6*t52 + 6.2664f*cth*t7 + 62.1941f*nu_r2*w + 7.81459f*nu_r5*r;
+        tau[4] = 0.63801f*nu_r_dot1 + 7.82735f*nu_r_dot5 + e1*(-Pi_41*t55 - Pi_51*t9 - Pi_61*t25) + e2*(-Pi_42*t55 - Pi_52*t9 - Pi_62*t25) + e3*(-Pi_43*t55 - Pi_53*t9 - Pi_63*t25) + e4*(-Pi_44*t55 - Pi_54*t9 - Pi_64*t25) + e5*(-Pi_45*t55 - Pi_55*t9 - Pi_65*t25) + e6*(-Pi_46*t55 - Pi_56*t9 - Pi_66*t25) + nu_r3*t48 + nu_r5*(19.3012f*fabsf(q) + 11.2056f) + nu_r6*t54 + t53*t7*t7 + t53*t9*t9 - Kd_51*t41 - Kd_52*t42 - Kd_53*t43 - Kd_54*t44 - Kd_55*t45 - Kd_56*t46 - nu_r1*t40 - 7.81459f*nu_r4*r;
+        tau[5] = 7.81459f*nu_r_dot6 + e1*(Pi_51*t7 - Pi_41*t56 - Pi_61*t27) + e2*(Pi_52*t7 - Pi_42*t56 - Pi_62*t27) + e3*(Pi_53*t7 - Pi_43*t56 - Pi_63*t27) + e4*(Pi_54*t7 - Pi_44*t56 - Pi_64*t27) + e5*(Pi_55*t7 - Pi_45*t56 - Pi_65*t27) + e6*(Pi_56*t7 - Pi_46*t56 - Pi_66*t27) + nu_r1*t49 + nu_r2*t50 + nu_r4*t52 + nu_r6*(19.3012f*fabsf(r) + 7.81459f) - Kd_61*t41 - Kd_62*t42 - Kd_63*t43 - Kd_64*t44 - Kd_65*t45 - Kd_66*t46 - nu_r5*t54;
+    }
+    if (!remus100_f32_finite_(tau, 6u)) {
+        remus100_f32_zero_(tau, 6u);
+        return REMUS100_ERR_RANGE;
+    }
+    return REMUS100_OK;
+}
+
+int remus100_f32_tau_inertial(const float eta[6], const float nu[6], const float eta_d[6], const float eta_d_dot[6], const float eta_d_ddot[6], const remus100_f32_gains_t *gains, float tau[6])
+{
+    if (tau == NULL) {
+        return REMUS100_ERR_NULL;
+    }
+    if (eta == NULL || nu == NULL || eta_d == NULL || eta_d_dot == NULL || eta_d_ddot == NULL || gains == NULL) {
+        remus100_f32_zero_(tau, 6u);
+        return REMUS100_ERR_NULL;
+    }
+    if (!remus100_f32_finite_(eta, 6u) || !remus100_f32_finite_(nu, 6u) || !remus100_f32_finite_(eta_d, 6u) || !remus100_f32_finite_(eta_d_dot, 6u) || !remus100_f32_finite_(eta_d_ddot, 6u) || !remus100_f32_finite_(gains->Lambda, 36u) || !remus100_f32_finite_(gains->Pi, 36u) || !remus100_f32_finite_(gains->Kd, 36u)) {
+        remus100_f32_zero_(tau, 6u);
+        return REMUS100_ERR_NONFINITE;
+    }
+    {
+        const float theta = eta[4];
         const float cth = cosf(theta);
         if (!(fabsf(cth) >= REMUS100_F32_SINGULAR_COS_THRESHOLD)) {
             remus100_f32_zero_(tau, 6u);
             return REMUS100_ERR_SINGULAR;
         }
+        const float x = eta[0];
+        const float eta_d1 = eta_d[0];
         const float e1 = x - eta_d1;
+        const float y = eta[1];
+        const float eta_d2 = eta_d[1];
         const float e2 = y - eta_d2;
+        const float z = eta[2];
+        const float eta_d3 = eta_d[2];
         const float e3 = z - eta_d3;
         const float t0 = 0.15915494f;
         const float t1 = 6.2831855f;
+        const float phi = eta[3];
+        const float eta_d4 = eta_d[3];
         const float e4 = phi - eta_d4 - t1*floorf(t0*(phi - eta_d4 + 3.1415927f));
+        const float eta_d5 = eta_d[4];
         const float e5 = theta - eta_d5 - t1*floorf(t0*(theta - eta_d5 + 3.1415927f));
+        const float psi = eta[5];
+        const float eta_d6 = eta_d[5];
         const float e6 = psi - eta_d6 - t1*floorf(t0*(psi - eta_d6 + 3.1415927f));
+        const float eta_d_dot1 = eta_d_dot[0];
+        const float Lambda_11 = gains->Lambda[0];
+        const float Lambda_12 = gains->Lambda[1];
+        const float Lambda_13 = gains->Lambda[2];
+        const float Lambda_14 = gains->Lambda[3];
+        const float Lambda_15 = gains->Lambda[4];
+        const float Lambda_16 = gains->Lambda[5];
         const float v_ref1 = eta_d_dot1 - Lambda_11*e1 - Lambda_12*e2 - Lambda_13*e3 - Lambda_14*e4 - Lambda_15*e5 - Lambda_16*e6;
+        const float eta_d_dot2 = eta_d_dot[1];
+        const float Lambda_21 = gains->Lambda[6];
+        const float Lambda_22 = gains->Lambda[7];
+        const float Lambda_23 = gains->Lambda[8];
+        const float Lambda_24 = gains->Lambda[9];
+        const float Lambda_25 = gains->Lambda[10];
+        const float Lambda_26 = gains->Lambda[11];
         const float v_ref2 = eta_d_dot2 - Lambda_21*e1 - Lambda_22*e2 - Lambda_23*e3 - Lambda_24*e4 - Lambda_25*e5 - Lambda_26*e6;
+        const float eta_d_dot3 = eta_d_dot[2];
+        const float Lambda_31 = gains->Lambda[12];
+        const float Lambda_32 = gains->Lambda[13];
+        const float Lambda_33 = gains->Lambda[14];
+        const float Lambda_34 = gains->Lambda[15];
+        const float Lambda_35 = gains->Lambda[16];
+        const float Lambda_36 = gains->Lambda[17];
         const float v_ref3 = eta_d_dot3 - Lambda_31*e1 - Lambda_32*e2 - Lambda_33*e3 - Lambda_34*e4 - Lambda_35*e5 - Lambda_36*e6;
+        const float eta_d_dot4 = eta_d_dot[3];
+        const float Lambda_41 = gains->Lambda[18];
+        const float Lambda_42 = gains->Lambda[19];
+        const float Lambda_43 = gains->Lambda[20];
+        const float Lambda_44 = gains->Lambda[21];
+        const float Lambda_45 = gains->Lambda[22];
+        const float Lambda_46 = gains->Lambda[23];
         const float v_ref4 = eta_d_dot4 - Lambda_41*e1 - Lambda_42*e2 - Lambda_43*e3 - Lambda_44*e4 - Lambda_45*e5 - Lambda_46*e6;
+        const float eta_d_dot5 = eta_d_dot[4];
+        const float Lambda_51 = gains->Lambda[24];
+        const float Lambda_52 = gains->Lambda[25];
+        const float Lambda_53 = gains->Lambda[26];
+        const float Lambda_54 = gains->Lambda[27];
+        const float Lambda_55 = gains->Lambda[28];
+        const float Lambda_56 = gains->Lambda[29];
         const float v_ref5 = eta_d_dot5 - Lambda_51*e1 - Lambda_52*e2 - Lambda_53*e3 - Lambda_54*e4 - Lambda_55*e5 - Lambda_56*e6;
+        const float eta_d_dot6 = eta_d_dot[5];
+        const float Lambda_61 = gains->Lambda[30];
+        const float Lambda_62 = gains->Lambda[31];
+        const float Lambda_63 = gains->Lambda[32];
+        const float Lambda_64 = gains->Lambda[33];
+        const float Lambda_65 = gains->Lambda[34];
+        const float Lambda_66 = gains->Lambda[35];
         const float v_ref6 = eta_d_dot6 - Lambda_61*e1 - Lambda_62*e2 - Lambda_63*e3 - Lambda_64*e4 - Lambda_65*e5 - Lambda_66*e6;
         const float t2 = cosf(psi);
+        const float u = nu[0];
         const float t3 = cth*u;
         const float t4 = sinf(phi);
         const float t5 = sinf(psi);
@@ -3052,6 +3057,8 @@ int remus100_f32_tau_inertial(const float eta[6], const float nu[6], const float
         const float t13 = t2*t4;
         const float t14 = t13*t7;
         const float t15 = t14 - t12;
+        const float v = nu[1];
+        const float w = nu[2];
         const float x_dot = t11*w + t15*v + t2*t3;
         const float t16 = t6*t7;
         const float t17 = t16 + t9;
@@ -3063,9 +3070,12 @@ int remus100_f32_tau_inertial(const float eta[6], const float nu[6], const float
         const float z_dot = t20*v + t21*w - t7*u;
         const float t22 = 1.0f/cth;
         const float t23 = t22*t4;
+        const float q = nu[4];
         const float t24 = q*t23;
         const float t25 = t22*t8;
+        const float r = nu[5];
         const float t26 = r*t25;
+        const float p = nu[3];
         const float phi_dot = p + t24*t7 + t26*t7;
         const float t27 = r*t4;
         const float theta_dot = -t27 + q*t8;
@@ -3101,8 +3111,10 @@ int remus100_f32_tau_inertial(const float eta[6], const float nu[6], const float
         const float t50 = Lambda_44*e_dot4;
         const float t51 = Lambda_45*e_dot5;
         const float t52 = Lambda_46*e_dot6;
+        const float eta_d_ddot4 = eta_d_ddot[3];
         const float t53 = eta_d_ddot4 - t47 - t48 - t49 - t50 - t51 - t52;
         const float t54 = 0.63801f*t20;
+        const float eta_d_ddot5 = eta_d_ddot[4];
         const float t55 = eta_d_ddot5 - Lambda_51*e_dot1 - Lambda_52*e_dot2 - Lambda_53*e_dot3 - Lambda_54*e_dot4 - Lambda_55*e_dot5 - Lambda_56*e_dot6;
         const float t56 = t43*t8;
         const float t57 = 0.63801f*p;
@@ -3125,13 +3137,16 @@ int remus100_f32_tau_inertial(const float eta[6], const float nu[6], const float
         const float t74 = t72*t73;
         const float t75 = t8*t8;
         const float t76 = t73*t75;
+        const float eta_d_ddot3 = eta_d_ddot[2];
         const float t77 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3 - Lambda_34*e_dot4 - Lambda_35*e_dot5 - Lambda_36*e_dot6;
+        const float eta_d_ddot1 = eta_d_ddot[0];
         const float t78 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3 - Lambda_14*e_dot4 - Lambda_15*e_dot5 - Lambda_16*e_dot6;
         const float t79 = 32.7638f*t7;
         const float t80 = cth*t2;
         const float t81 = -t79*t80;
         const float t82 = 62.1941f*t21;
         const float t83 = 62.1941f*t20;
+        const float eta_d_ddot2 = eta_d_ddot[1];
         const float t84 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3 - Lambda_24*e_dot4 - Lambda_25*e_dot5 - Lambda_26*e_dot6;
         const float t85 = cth*t5;
         const float t86 = -t79*t85;
@@ -3217,6 +3232,18 @@ int remus100_f32_tau_inertial(const float eta[6], const float nu[6], const float
         const float t166 = t143*t15;
         const float t167 = t11*t144;
         const float t168 = t107 + t109 - t111 - t113 - t118 - t120 + t166*t20 + t167*t21 - t164*t80;
+        const float Pi_31 = gains->Pi[12];
+        const float Pi_32 = gains->Pi[13];
+        const float Pi_33 = gains->Pi[14];
+        const float Pi_34 = gains->Pi[15];
+        const float Pi_35 = gains->Pi[16];
+        const float Pi_36 = gains->Pi[17];
+        const float Kd_31 = gains->Kd[12];
+        const float Kd_32 = gains->Kd[13];
+        const float Kd_33 = gains->Kd[14];
+        const float Kd_34 = gains->Kd[15];
+        const float Kd_35 = gains->Kd[16];
+        const float Kd_36 = gains->Kd[17];
         const float t169 = t106*v_ref2 + t121*v_ref1 + t41*v_ref4 + t46*v_ref5 + t77*(62.1941f*t74 + 62.1941f*t76 + 32.7638f*t71) + t78*(t81 + t11*t82 + t15*t83) + t84*(t86 + t17*t83 + t19*t82) + v_ref1*(t168 + t11*t162 + t15*t156 + t163*t2) + v_ref2*(t165 + t156*t17 + t162*t19 + t163*t5) + v_ref3*(t64 + t67 + t70) + v_ref3*(-t64 - t67 - t70 + t142*t71 + t143*t74 + t144*t76 + t156*t20 + t162*t21 - t150*t7) + v_ref4*(t40 + t60 - t62) + v_ref5*(t45 + t133*t8 - t141*t4) + v_ref6*(t133*t20 + t141*t21 - t7*(-t62 + cth*t59*t8)) - Kd_31*t31 - Kd_32*t32 - Kd_33*t33 - Kd_34*t34 - Kd_35*t35 - Kd_36*t36 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - Pi_34*e4 - Pi_35*e5 - Pi_36*e6 - t53*t54 - t55*t56;
         const float t170 = cth*t125;
         const float t171 = t170*t6 - t138*t91;
@@ -3227,6 +3254,7 @@ int remus100_f32_tau_inertial(const float eta[6], const float nu[6], const float
         const float t176 = -t175 - 0.63801f*t16;
         const float t177 = 0.63801f*t100 + 0.63801f*t98 + 0.63801f*t99;
         const float t178 = -t177;
+        const float eta_d_ddot6 = eta_d_ddot[5];
         const float t179 = eta_d_ddot6 - Lambda_61*e_dot1 - Lambda_62*e_dot2 - Lambda_63*e_dot3 - Lambda_64*e_dot4 - Lambda_65*e_dot5 - Lambda_66*e_dot6;
         const float t180 = 0.63801f*t73;
         const float t181 = t180*t6;
@@ -3257,6 +3285,18 @@ int remus100_f32_tau_inertial(const float eta[6], const float nu[6], const float
         const float t206 = t151*t85 + t154*t17 + t155*t19;
         const float t207 = t157*t85 + t158*t17 + t161*t19;
         const float t208 = -t196 - t197 - t198 - t199 - t200 - t201 + t142*t184 + t166*t17 + t167*t19;
+        const float Pi_21 = gains->Pi[6];
+        const float Pi_22 = gains->Pi[7];
+        const float Pi_23 = gains->Pi[8];
+        const float Pi_24 = gains->Pi[9];
+        const float Pi_25 = gains->Pi[10];
+        const float Pi_26 = gains->Pi[11];
+        const float Kd_21 = gains->Kd[6];
+        const float Kd_22 = gains->Kd[7];
+        const float Kd_23 = gains->Kd[8];
+        const float Kd_24 = gains->Kd[9];
+        const float Kd_25 = gains->Kd[10];
+        const float Kd_26 = gains->Kd[11];
         const float t209 = t106*v_ref3 + t172*v_ref5 + t173*t174 + t176*t53 + t178*v_ref4 + t179*(t181 - t176*t7) + t191*v_ref6 + t202*v_ref1 + t77*(t86 + t20*t93 + t21*t95) + t78*(t185 + t11*t95 + t15*t93) + t84*(32.7638f*t183 + t17*t93 + t19*t95) + v_ref1*(t208 + t11*t207 + t15*t206 + t205*t80) + v_ref2*(t193 + t194 + t195) + v_ref2*(-t193 - t194 - t195 + t142*t183 + t143*t17*t17 + t144*t19*t19 + t17*t206 + t19*t207 + t205*t85) + v_ref3*(t165 + t20*t206 + t207*t21 - t205*t7) + v_ref4*(t177 - t182 + t19*t59) + v_ref5*(t171 + t203*t8 - t204*t4) + v_ref6*(-t191 - t7*(-t182 + t19*t59) + cth*t203*t4 + cth*t204*t8) - Kd_21*t31 - Kd_22*t32 - Kd_23*t33 - Kd_24*t34 - Kd_25*t35 - Kd_26*t36 - Pi_21*e1 - Pi_22*e2 - Pi_23*e3 - Pi_24*e4 - Pi_25*e5 - Pi_26*e6;
         const float t210 = t13*t170 - t108*t138;
         const float t211 = -t210;
@@ -3280,6 +3320,18 @@ int remus100_f32_tau_inertial(const float eta[6], const float nu[6], const float
         const float t229 = t11*t149 + t147*t80 + t148*t15;
         const float t230 = t11*t155 + t15*t154 + t151*t80;
         const float t231 = t11*t161 + t15*t158 + t157*t80;
+        const float Pi_11 = gains->Pi[0];
+        const float Pi_12 = gains->Pi[1];
+        const float Pi_13 = gains->Pi[2];
+        const float Pi_14 = gains->Pi[3];
+        const float Pi_15 = gains->Pi[4];
+        const float Pi_16 = gains->Pi[5];
+        const float Kd_11 = gains->Kd[0];
+        const float Kd_12 = gains->Kd[1];
+        const float Kd_13 = gains->Kd[2];
+        const float Kd_14 = gains->Kd[3];
+        const float Kd_15 = gains->Kd[4];
+        const float Kd_16 = gains->Kd[5];
         const float t232 = t121*v_ref3 + t174*t175 + t179*(t215 - t212*t7) + t202*v_ref2 + t211*v_ref5 + t212*t53 + t214*v_ref4 + t222*v_ref6 + t77*(t81 + t110*t20 + t112*t21) + t78*(32.7638f*t217 + t11*t112 + t110*t15) + t84*(t185 + t110*t17 + t112*t19) + v_ref1*(t224 + t225 + t226) + v_ref1*(-t224 - t225 - t226 + t11*t231 + t142*t217 + t143*t15*t15 + t144*t11*t11 + t15*t230 + t229*t80) + v_ref2*(t208 + t17*t230 + t19*t231 + t229*t85) + v_ref3*(t168 + t20*t230 + t21*t231 - t229*t7) + v_ref4*(t213 - t216 + t11*t59) + v_ref5*(t210 + t227*t8 - t228*t4) + v_ref6*(-t222 - t7*(-t216 + t11*t59) + cth*t227*t4 + cth*t228*t8) - Kd_11*t31 - Kd_12*t32 - Kd_13*t33 - Kd_14*t34 - Kd_15*t35 - Kd_16*t36 - Pi_11*e1 - Pi_12*e2 - Pi_13*e3 - Pi_14*e4 - Pi_15*e5 - Pi_16*e6;
         const float t233 = 0.1653923f*t97;
         const float t234 = 0.1653923f*t7;
@@ -3292,6 +3344,18 @@ int remus100_f32_tau_inertial(const float eta[6], const float nu[6], const float
         const float t241 = -t240*t7;
         const float t242 = t61 + 0.63801f*t66 - t101*t176 - t117*t212;
         const float t243 = -t136 - t104*t176 - t119*t212 + 0.63801f*cth*t4*t68;
+        const float Pi_41 = gains->Pi[18];
+        const float Pi_42 = gains->Pi[19];
+        const float Pi_43 = gains->Pi[20];
+        const float Pi_44 = gains->Pi[21];
+        const float Pi_45 = gains->Pi[22];
+        const float Pi_46 = gains->Pi[23];
+        const float Kd_41 = gains->Kd[18];
+        const float Kd_42 = gains->Kd[19];
+        const float Kd_43 = gains->Kd[20];
+        const float Kd_44 = gains->Kd[21];
+        const float Kd_45 = gains->Kd[22];
+        const float Kd_46 = gains->Kd[23];
         const float t244 = -0.1653923f*t47 - 0.1653923f*t48 - 0.1653923f*t49 - 0.1653923f*t50 - 0.1653923f*t51 - 0.1653923f*t52 + 0.610826f*v_ref4 + 0.1653923f*eta_d_ddot4 + t176*t84 + t178*v_ref2 + t212*t78 + t214*v_ref1 + t41*v_ref3 + v_ref1*(t213 + t11*t243 + t15*t242 + t240*t80) + v_ref2*(t177 + t17*t242 + t19*t243 + t240*t85) + v_ref3*(t241 + t40 + t20*t242 + t21*t243) + v_ref5*(t236*t8 - t238*t4) + v_ref6*(t233 - t239 + t20*t236 + t21*t238) - Kd_41*t31 - Kd_42*t32 - Kd_43*t33 - Kd_44*t34 - Kd_45*t35 - Kd_46*t36 - Pi_41*e1 - Pi_42*e2 - Pi_43*e3 - Pi_44*e4 - Pi_45*e5 - Pi_46*e6 - t179*t234 - t233*v_ref6 - t54*t77 + 6.2664f*cth*t4;
         const float t245 = t244*t7;
         const float t246 = 0.0255204f*t44*t8;
@@ -3323,6 +3387,18 @@ int remus100_f32_tau_inertial(const float eta[6], const float nu[6], const float
         const float t272 = -t101*t270 - t117*t269 + 0.63801f*t65*t7;
         const float t273 = t272*t8 - t123*t4;
         const float t274 = t271*t8;
+        const float Pi_51 = gains->Pi[24];
+        const float Pi_52 = gains->Pi[25];
+        const float Pi_53 = gains->Pi[26];
+        const float Pi_54 = gains->Pi[27];
+        const float Pi_55 = gains->Pi[28];
+        const float Pi_56 = gains->Pi[29];
+        const float Kd_51 = gains->Kd[24];
+        const float Kd_52 = gains->Kd[25];
+        const float Kd_53 = gains->Kd[26];
+        const float Kd_54 = gains->Kd[27];
+        const float Kd_55 = gains->Kd[28];
+        const float Kd_56 = gains->Kd[29];
         const float t275 = t172*v_ref2 + t211*v_ref1 + t247*v_ref4 + t253*v_ref6 + t46*v_ref3 + t55*(t249 + 7.82735f*t75) + v_ref1*(t210 + t11*t274 + t15*t273 + t268*t80) + v_ref2*(t171 + t17*t273 + t19*t274 + t268*t85) + v_ref3*(t45 + t20*t273 + t250*t271 - t268*t7) + v_ref5*(t246 + t254*t75 + t255*t72 + t262*t8 - t265*t4) + v_ref6*(t266 + t20*t262 + t21*t265 - t247*t7) - Kd_51*t31 - Kd_52*t32 - Kd_53*t33 - Kd_54*t34 - Kd_55*t35 - Kd_56*t36 - Pi_51*e1 - Pi_52*e2 - Pi_53*e3 - Pi_54*e4 - Pi_55*e5 - Pi_56*e6 - t246*v_ref5 - t56*t77 + 6.2664f*t7*t8 + 0.0127602f*t179*t248 + cth*t173*t84 + cth*t175*t78;
         const float t276 = 7.81459f*cth*t27 - cth*t237*t8;
         const float t277 = 0.3307846f*t63;
@@ -3333,6 +3409,18 @@ int remus100_f32_tau_inertial(const float eta[6], const float nu[6], const float
         const float t282 = t241 + t60 + t20*t267;
         const float t283 = t20*t271 - t243*t7;
         const float t284 = t124 + t20*t272 - t242*t7;
+        const float Pi_61 = gains->Pi[30];
+        const float Pi_62 = gains->Pi[31];
+        const float Pi_63 = gains->Pi[32];
+        const float Pi_64 = gains->Pi[33];
+        const float Pi_65 = gains->Pi[34];
+        const float Pi_66 = gains->Pi[35];
+        const float Kd_61 = gains->Kd[30];
+        const float Kd_62 = gains->Kd[31];
+        const float Kd_63 = gains->Kd[32];
+        const float Kd_64 = gains->Kd[33];
+        const float Kd_65 = gains->Kd[34];
+        const float Kd_66 = gains->Kd[35];
         const float t285 = t179*(7.81459f*t76 + 0.1653923f*t71 + 7.82735f*t74) + t191*v_ref2 + t222*v_ref1 + t253*v_ref5 + t78*(t215 + t15*t43) + t84*(t181 + t17*t43) + v_ref1*(t219 - t218 - t220 - t221 + t11*t283 + t15*t284 + t282*t80) + v_ref2*(t189 - t187 - t188 - t190 + t17*t284 + t19*t283 + t282*t85) + v_ref3*(t20*t284 + t21*t283 - t282*t7) + v_ref4*(-t239 - t276 + 0.1653923f*cth*theta_dot) + v_ref5*(t266 + t280*t8 - t281*t4) + v_ref6*(t277 + t278 + t279) + v_ref6*(-t277 - t278 - t279 + 0.610826f*t71 + t20*t280 + t21*t281 + t254*t74 + t255*t76 + t276*t7) - Kd_61*t31 - Kd_62*t32 - Kd_63*t33 - Kd_64*t34 - Kd_65*t35 - Kd_66*t36 - Pi_61*e1 - Pi_62*e2 - Pi_63*e3 - Pi_64*e4 - Pi_65*e5 - Pi_66*e6 - t233*v_ref4 - t234*t53 + 0.0127602f*cth*t4*t55*t8;
         tau[0] = t209*t85 + t232*t80 - t169*t7;
         tau[1] = t15*t232 + t169*t20 + t17*t209;
@@ -3340,6 +3428,10 @@ int remus100_f32_tau_inertial(const float eta[6], const float nu[6], const float
         tau[3] = t244;
         tau[4] = t23*t245 + t23*t285 + t275*t8;
         tau[5] = t245*t25 + t25*t285 - t275*t4;
+    }
+    if (!remus100_f32_finite_(tau, 6u)) {
+        remus100_f32_zero_(tau, 6u);
+        return REMUS100_ERR_RANGE;
     }
     return REMUS100_OK;
 }

@@ -73,7 +73,8 @@
  * Calling convention (every function):
  *   - the caller owns all memory; inputs first, in the documented order, the output last;
  *   - returns REMUS100_OK (0), or a negative REMUS100_ERR_* code; on failure every output
- *     element is set to 0 (unless the output pointer itself is NULL);
+ *     element is set to 0 (unless the output pointer itself is NULL); on success every output element
+ *     is finite (REMUS100_ERR_RANGE otherwise);
  *   - all inputs are read before the first output element is written, so an output may alias an input;
  *   - reentrant and thread-safe: no global or static mutable state, no allocation, no recursion,
  *     fixed stack use (every frame static; sizes in docs/benchmarks.md);
@@ -100,6 +101,9 @@ extern "C" {
 #define REMUS100_ERR_NONFINITE (-2)
 /* Singular pitch: |cos(theta)| < REMUS100_F32_SINGULAR_COS_THRESHOLD (6 DOF, functions that use J, J^-1 or T). */
 #define REMUS100_ERR_SINGULAR (-3)
+/* Every input is finite but a result element is not (overflow of the working precision, e.g. for huge
+ * inputs): the outputs are zeroed rather than returned as infinities or NaN. */
+#define REMUS100_ERR_RANGE (-4)
 #endif
 
 /* |cos(theta)| below which the chart functions fail with REMUS100_ERR_SINGULAR. */
@@ -128,7 +132,7 @@ typedef struct {
  *   eta[6]: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg)
  *   out[36] (output): 6x6 matrix, row-major; maps {b} velocities to {n} rates; dimensionless
  *
- * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE, REMUS100_ERR_SINGULAR (|cos theta| < REMUS100_F32_SINGULAR_COS_THRESHOLD).
+ * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE, REMUS100_ERR_SINGULAR (|cos theta| < REMUS100_F32_SINGULAR_COS_THRESHOLD), REMUS100_ERR_RANGE.
  * Cost after CSE: 4 add/sub, 17 mul, 1 div, 6 libm calls.
  */
 int remus100_f32_J(const float eta[6], float out[36]);
@@ -140,7 +144,7 @@ int remus100_f32_J(const float eta[6], float out[36]);
  *   eta[6]: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg)
  *   out[36] (output): 6x6 matrix, row-major; maps {n} rates to {b} velocities; dimensionless
  *
- * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE, REMUS100_ERR_SINGULAR (|cos theta| < REMUS100_F32_SINGULAR_COS_THRESHOLD).
+ * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE, REMUS100_ERR_SINGULAR (|cos theta| < REMUS100_F32_SINGULAR_COS_THRESHOLD), REMUS100_ERR_RANGE.
  * Cost after CSE: 4 add/sub, 13 mul, 0 div, 6 libm calls.
  */
 int remus100_f32_J_inv(const float eta[6], float out[36]);
@@ -163,7 +167,7 @@ int remus100_f32_mass_matrix(float out[36]);
  *   nu[6]: body velocity nu in {b} [m/s x3, rad/s x3]
  *   out[36] (output): 6x6 matrix, row-major; {b}; C nu is in N and N m
  *
- * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE.
+ * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE, REMUS100_ERR_RANGE.
  * Cost after CSE: 4 add/sub, 10 mul, 0 div, 0 libm calls.
  */
 int remus100_f32_coriolis(const float nu[6], float out[36]);
@@ -175,7 +179,7 @@ int remus100_f32_coriolis(const float nu[6], float out[36]);
  *   nu[6]: body velocity nu in {b} [m/s x3, rad/s x3]
  *   out[36] (output): 6x6 matrix, row-major; {b}; D nu is in N and N m
  *
- * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE.
+ * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE, REMUS100_ERR_RANGE.
  * Cost after CSE: 5 add/sub, 5 mul, 0 div, 5 libm calls.
  */
 int remus100_f32_damping(const float nu[6], float out[36]);
@@ -187,7 +191,7 @@ int remus100_f32_damping(const float nu[6], float out[36]);
  *   eta[6]: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg)
  *   out[6] (output): vector of 6; {b}; N and N m
  *
- * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE.
+ * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE, REMUS100_ERR_RANGE.
  * Cost after CSE: 0 add/sub, 3 mul, 0 div, 3 libm calls.
  */
 int remus100_f32_restoring(const float eta[6], float out[6]);
@@ -199,7 +203,7 @@ int remus100_f32_restoring(const float eta[6], float out[6]);
  *   eta[6]: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg)
  *   out[1] (output): scalar; J (joule)
  *
- * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE.
+ * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE, REMUS100_ERR_RANGE.
  * Cost after CSE: 0 add/sub, 2 mul, 0 div, 2 libm calls.
  */
 int remus100_f32_potential(const float eta[6], float out[1]);
@@ -211,7 +215,7 @@ int remus100_f32_potential(const float eta[6], float out[1]);
  *   eta[6]: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg)
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
- * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE, REMUS100_ERR_SINGULAR (|cos theta| < REMUS100_F32_SINGULAR_COS_THRESHOLD).
+ * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE, REMUS100_ERR_SINGULAR (|cos theta| < REMUS100_F32_SINGULAR_COS_THRESHOLD), REMUS100_ERR_RANGE.
  * Cost after CSE: 35 add/sub, 86 mul, 0 div, 6 libm calls.
  */
 int remus100_f32_M_eta(const float eta[6], float out[36]);
@@ -224,7 +228,7 @@ int remus100_f32_M_eta(const float eta[6], float out[36]);
  *   eta_dot[6]: inertial velocity eta_dot = d eta/dt [m/s x3, rad/s x3]
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
- * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE, REMUS100_ERR_SINGULAR (|cos theta| < REMUS100_F32_SINGULAR_COS_THRESHOLD).
+ * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE, REMUS100_ERR_SINGULAR (|cos theta| < REMUS100_F32_SINGULAR_COS_THRESHOLD), REMUS100_ERR_RANGE.
  * Cost after CSE: 62 add/sub, 150 mul, 0 div, 6 libm calls.
  */
 int remus100_f32_M_eta_dot(const float eta[6], const float eta_dot[6], float out[36]);
@@ -237,7 +241,7 @@ int remus100_f32_M_eta_dot(const float eta[6], const float eta_dot[6], float out
  *   eta_dot[6]: inertial velocity eta_dot = d eta/dt [m/s x3, rad/s x3]
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
- * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE, REMUS100_ERR_SINGULAR (|cos theta| < REMUS100_F32_SINGULAR_COS_THRESHOLD).
+ * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE, REMUS100_ERR_SINGULAR (|cos theta| < REMUS100_F32_SINGULAR_COS_THRESHOLD), REMUS100_ERR_RANGE.
  * Cost after CSE: 193 add/sub, 353 mul, 2 div, 6 libm calls.
  */
 int remus100_f32_C_eta(const float eta[6], const float eta_dot[6], float out[36]);
@@ -250,7 +254,7 @@ int remus100_f32_C_eta(const float eta[6], const float eta_dot[6], float out[36]
  *   eta_dot[6]: inertial velocity eta_dot = d eta/dt [m/s x3, rad/s x3]
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
- * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE, REMUS100_ERR_SINGULAR (|cos theta| < REMUS100_F32_SINGULAR_COS_THRESHOLD).
+ * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE, REMUS100_ERR_SINGULAR (|cos theta| < REMUS100_F32_SINGULAR_COS_THRESHOLD), REMUS100_ERR_RANGE.
  * Cost after CSE: 33 add/sub, 79 mul, 0 div, 11 libm calls.
  */
 int remus100_f32_D_eta(const float eta[6], const float eta_dot[6], float out[36]);
@@ -262,7 +266,7 @@ int remus100_f32_D_eta(const float eta[6], const float eta_dot[6], float out[36]
  *   eta[6]: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg)
  *   out[6] (output): vector of 6; {n} coordinates eta; N and N m per rad
  *
- * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE, REMUS100_ERR_SINGULAR (|cos theta| < REMUS100_F32_SINGULAR_COS_THRESHOLD).
+ * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE, REMUS100_ERR_SINGULAR (|cos theta| < REMUS100_F32_SINGULAR_COS_THRESHOLD), REMUS100_ERR_RANGE.
  * Cost after CSE: 0 add/sub, 4 mul, 0 div, 4 libm calls.
  */
 int remus100_f32_g_eta(const float eta[6], float out[6]);
@@ -275,7 +279,7 @@ int remus100_f32_g_eta(const float eta[6], float out[6]);
  *   eta_dot[6]: inertial velocity eta_dot = d eta/dt [m/s x3, rad/s x3]
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
- * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE, REMUS100_ERR_SINGULAR (|cos theta| < REMUS100_F32_SINGULAR_COS_THRESHOLD).
+ * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE, REMUS100_ERR_SINGULAR (|cos theta| < REMUS100_F32_SINGULAR_COS_THRESHOLD), REMUS100_ERR_RANGE.
  * Cost after CSE: 203 add/sub, 301 mul, 0 div, 6 libm calls.
  */
 int remus100_f32_S_L_christoffel(const float eta[6], const float eta_dot[6], float out[36]);
@@ -288,7 +292,7 @@ int remus100_f32_S_L_christoffel(const float eta[6], const float eta_dot[6], flo
  *   eta_dot[6]: inertial velocity eta_dot = d eta/dt [m/s x3, rad/s x3]
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
- * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE, REMUS100_ERR_SINGULAR (|cos theta| < REMUS100_F32_SINGULAR_COS_THRESHOLD).
+ * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE, REMUS100_ERR_SINGULAR (|cos theta| < REMUS100_F32_SINGULAR_COS_THRESHOLD), REMUS100_ERR_RANGE.
  * Cost after CSE: 138 add/sub, 247 mul, 0 div, 6 libm calls.
  */
 int remus100_f32_S_L_alt(const float eta[6], const float eta_dot[6], float out[36]);
@@ -301,7 +305,7 @@ int remus100_f32_S_L_alt(const float eta[6], const float eta_dot[6], float out[3
  *   p[6]: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
- * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE, REMUS100_ERR_SINGULAR (|cos theta| < REMUS100_F32_SINGULAR_COS_THRESHOLD).
+ * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE, REMUS100_ERR_SINGULAR (|cos theta| < REMUS100_F32_SINGULAR_COS_THRESHOLD), REMUS100_ERR_RANGE.
  * Cost after CSE: 147 add/sub, 238 mul, 1 div, 11 libm calls.
  */
 int remus100_f32_L(const float eta[6], const float p[6], float out[36]);
@@ -314,7 +318,7 @@ int remus100_f32_L(const float eta[6], const float p[6], float out[36]);
  *   p[6]: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
- * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE, REMUS100_ERR_SINGULAR (|cos theta| < REMUS100_F32_SINGULAR_COS_THRESHOLD).
+ * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE, REMUS100_ERR_SINGULAR (|cos theta| < REMUS100_F32_SINGULAR_COS_THRESHOLD), REMUS100_ERR_RANGE.
  * Cost after CSE: 299 add/sub, 498 mul, 2 div, 6 libm calls.
  */
 int remus100_f32_E(const float eta[6], const float p[6], float out[36]);
@@ -327,7 +331,7 @@ int remus100_f32_E(const float eta[6], const float p[6], float out[36]);
  *   p[6]: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
- * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE, REMUS100_ERR_SINGULAR (|cos theta| < REMUS100_F32_SINGULAR_COS_THRESHOLD).
+ * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE, REMUS100_ERR_SINGULAR (|cos theta| < REMUS100_F32_SINGULAR_COS_THRESHOLD), REMUS100_ERR_RANGE.
  * Cost after CSE: 299 add/sub, 499 mul, 2 div, 6 libm calls.
  */
 int remus100_f32_S_H(const float eta[6], const float p[6], float out[36]);
@@ -340,7 +344,7 @@ int remus100_f32_S_H(const float eta[6], const float p[6], float out[36]);
  *   p[6]: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
- * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE, REMUS100_ERR_SINGULAR (|cos theta| < REMUS100_F32_SINGULAR_COS_THRESHOLD).
+ * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE, REMUS100_ERR_SINGULAR (|cos theta| < REMUS100_F32_SINGULAR_COS_THRESHOLD), REMUS100_ERR_RANGE.
  * Cost after CSE: 42 add/sub, 107 mul, 1 div, 11 libm calls.
  */
 int remus100_f32_D_H(const float eta[6], const float p[6], float out[36]);
@@ -353,7 +357,7 @@ int remus100_f32_D_H(const float eta[6], const float p[6], float out[36]);
  *   p_b[6]: body quasi-momentum p_b = M nu (eq:momentum-body-frame) [kg m/s x3, kg m^2/s x3]
  *   out[1] (output): scalar; J (joule)
  *
- * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE.
+ * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE, REMUS100_ERR_RANGE.
  * Cost after CSE: 10 add/sub, 22 mul, 0 div, 2 libm calls.
  */
 int remus100_f32_H_body(const float eta[6], const float p_b[6], float out[1]);
@@ -366,7 +370,7 @@ int remus100_f32_H_body(const float eta[6], const float p_b[6], float out[1]);
  *   p[6]: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]
  *   out[1] (output): scalar; J (joule)
  *
- * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE, REMUS100_ERR_SINGULAR (|cos theta| < REMUS100_F32_SINGULAR_COS_THRESHOLD).
+ * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE, REMUS100_ERR_SINGULAR (|cos theta| < REMUS100_F32_SINGULAR_COS_THRESHOLD), REMUS100_ERR_RANGE.
  * Cost after CSE: 24 add/sub, 52 mul, 1 div, 6 libm calls.
  */
 int remus100_f32_H_inertial(const float eta[6], const float p[6], float out[1]);
@@ -380,7 +384,7 @@ int remus100_f32_H_inertial(const float eta[6], const float p[6], float out[1]);
  *   tau[6]: body-frame force and moment tau [N x3, N m x3]
  *   out[12] (output): vector of 12; eta_dot in {n} (m/s, rad/s), p_b_dot in {b} (N, N m)
  *
- * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE, REMUS100_ERR_SINGULAR (|cos theta| < REMUS100_F32_SINGULAR_COS_THRESHOLD).
+ * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE, REMUS100_ERR_SINGULAR (|cos theta| < REMUS100_F32_SINGULAR_COS_THRESHOLD), REMUS100_ERR_RANGE.
  * Cost after CSE: 55 add/sub, 88 mul, 1 div, 11 libm calls.
  */
 int remus100_f32_f_body(const float eta[6], const float p_b[6], const float tau[6], float out[12]);
@@ -394,7 +398,7 @@ int remus100_f32_f_body(const float eta[6], const float p_b[6], const float tau[
  *   tau[6]: body-frame force and moment tau [N x3, N m x3]
  *   out[12] (output): vector of 12; eta_dot and p_dot in {n} coordinates
  *
- * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE, REMUS100_ERR_SINGULAR (|cos theta| < REMUS100_F32_SINGULAR_COS_THRESHOLD).
+ * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE, REMUS100_ERR_SINGULAR (|cos theta| < REMUS100_F32_SINGULAR_COS_THRESHOLD), REMUS100_ERR_RANGE.
  * Cost after CSE: 230 add/sub, 352 mul, 2 div, 11 libm calls.
  */
 int remus100_f32_f_inertial(const float eta[6], const float p[6], const float tau[6], float out[12]);
@@ -413,7 +417,7 @@ int remus100_f32_f_inertial(const float eta[6], const float p[6], const float ta
  *   gains->Kd[36]: damping injection Kd (symmetric positive definite) [N s/m, N m s/rad], n x n row-major
  *   tau[6] (output): vector of 6; body-frame force and moment tau in {b}; N and N m
  *
- * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE, REMUS100_ERR_SINGULAR (|cos theta| < REMUS100_F32_SINGULAR_COS_THRESHOLD).
+ * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE, REMUS100_ERR_SINGULAR (|cos theta| < REMUS100_F32_SINGULAR_COS_THRESHOLD), REMUS100_ERR_RANGE.
  * Cost after CSE: 329 add/sub, 396 mul, 1 div, 14 libm calls.
  */
 int remus100_f32_tau_body(const float eta[6], const float nu[6], const float eta_d[6], const float eta_d_dot[6], const float eta_d_ddot[6], const remus100_f32_gains_t *gains, float tau[6]);
@@ -432,7 +436,7 @@ int remus100_f32_tau_body(const float eta[6], const float nu[6], const float eta
  *   gains->Kd[36]: damping injection Kd (symmetric positive definite) [N s/m, N m s/rad], n x n row-major
  *   tau[6] (output): vector of 6; body-frame force and moment tau in {b}; N and N m
  *
- * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE, REMUS100_ERR_SINGULAR (|cos theta| < REMUS100_F32_SINGULAR_COS_THRESHOLD).
+ * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE, REMUS100_ERR_SINGULAR (|cos theta| < REMUS100_F32_SINGULAR_COS_THRESHOLD), REMUS100_ERR_RANGE.
  * Cost after CSE: 636 add/sub, 810 mul, 2 div, 14 libm calls.
  */
 int remus100_f32_tau_inertial(const float eta[6], const float nu[6], const float eta_d[6], const float eta_d_dot[6], const float eta_d_ddot[6], const remus100_f32_gains_t *gains, float tau[6]);

@@ -70,7 +70,8 @@ Every function takes one point (vectors of shape (6,), gains (6, 6)) or a
 batch (vectors (N, 6), gains (6, 6) shared or (N, 6, 6)); arguments given as one
 point are shared by the whole batch. The result has the batch axis first when any argument is a
 batch. Vectorised over the batch (no Python loop per point). Raises ValueError for a wrong shape,
-a NaN or infinite input, or |cos theta| < SINGULAR_COS_THRESHOLD (functions that use J, J^-1 or T).
+a NaN or infinite input, |cos theta| < SINGULAR_COS_THRESHOLD (functions that use J, J^-1 or T),
+or a result element that is not finite (overflow for huge finite inputs; the C code's ERR_RANGE).
 Depends on numpy only.
 """
 
@@ -152,6 +153,11 @@ def _check_pitch(fn, cth):
         raise ValueError(f"{fn}: singular pitch, |cos theta| < {SINGULAR_COS_THRESHOLD}")
 
 
+def _check_result(fn, out):
+    if not np.all(np.isfinite(out)):
+        raise ValueError(f"{fn}: a result element is not finite (overflow for huge finite inputs)")
+
+
 def J(eta):
     """kinematic transformation J(eta), eta_dot = J nu.
 
@@ -203,6 +209,7 @@ def J(eta):
     out[:, 4, 5] = -t4
     out[:, 5, 4] = t9
     out[:, 5, 5] = t10
+    _check_result("J", out)
     return out if batched else out[0]
 
 
@@ -256,6 +263,7 @@ def J_inv(eta):
     out[:, 4, 5] = t9
     out[:, 5, 4] = -t5
     out[:, 5, 5] = t10
+    _check_result("J_inv", out)
     return out if batched else out[0]
 
 
@@ -324,6 +332,7 @@ def coriolis(nu):
     out[:, 5, 1] = t5
     out[:, 5, 3] = t7
     out[:, 5, 4] = -t8
+    _check_result("coriolis", out)
     return out if batched else out[0]
 
 
@@ -357,6 +366,7 @@ def damping(nu):
     out[:, 3, 3] = 0.610826
     out[:, 4, 4] = 19.3012*np.abs(q) + 11.2056
     out[:, 5, 5] = 19.3012*np.abs(r) + 7.81459
+    _check_result("damping", out)
     return out if batched else out[0]
 
 
@@ -383,6 +393,7 @@ def restoring(eta):
     out = np.zeros((n, 6))
     out[:, 3] = 6.2664*np.cos(theta)*np.sin(phi)
     out[:, 4] = 6.2664*np.sin(theta)
+    _check_result("restoring", out)
     return out if batched else out[0]
 
 
@@ -408,6 +419,7 @@ def potential(eta):
     theta = eta[:, 4]
     out = np.zeros((n))
     out[:] = -6.2664*np.cos(phi)*np.cos(theta)
+    _check_result("potential", out)
     return out if batched else out[0]
 
 
@@ -515,6 +527,7 @@ def M_eta(eta):
     out[:, 5, 3] = t46
     out[:, 5, 4] = t47
     out[:, 5, 5] = 0.1653923*t39 + 7.81459*t1*t42 + 7.8273502*t1*t40
+    _check_result("M_eta", out)
     return out if batched else out[0]
 
 
@@ -646,6 +659,7 @@ def M_eta_dot(eta, eta_dot):
     out[:, 5, 3] = t67
     out[:, 5, 4] = t68
     out[:, 5, 5] = 0.3307846*t61 + 15.62918*cth*t64 + 15.6547004*cth*t63
+    _check_result("M_eta_dot", out)
     return out if batched else out[0]
 
 
@@ -858,6 +872,7 @@ def C_eta(eta, eta_dot):
     out[:, 5, 3] = t134
     out[:, 5, 4] = t135*t7 - t136*t5
     out[:, 5, 5] = t135*t48 + t136*t45 - t0*t134
+    _check_result("C_eta", out)
     return out if batched else out[0]
 
 
@@ -951,6 +966,7 @@ def D_eta(eta, eta_dot):
     out[:, 5, 3] = t34
     out[:, 5, 4] = t38
     out[:, 5, 5] = 0.610826*t29 + t31*t35 + t33*t36
+    _check_result("D_eta", out)
     return out if batched else out[0]
 
 
@@ -979,6 +995,7 @@ def g_eta(eta):
     out = np.zeros((n, 6))
     out[:, 3] = 6.2664*cth*np.sin(phi)
     out[:, 4] = 6.2664*np.cos(phi)*np.sin(theta)
+    _check_result("g_eta", out)
     return out if batched else out[0]
 
 
@@ -1197,6 +1214,7 @@ def S_L_christoffel(eta, eta_dot):
     out[:, 5, 2] = -t119*t41 - t35*t85
     out[:, 5, 3] = t150 + t35*(t141 - t17 - t76) + t41*(t142 + t49) - t151*t152
     out[:, 5, 4] = -t155 - t156 + t35*(t153 + t158) + t41*(t154 - t104 - t159) - t157*t20
+    _check_result("S_L_christoffel", out)
     return out if batched else out[0]
 
 
@@ -1377,6 +1395,7 @@ def S_L_alt(eta, eta_dot):
     out[:, 5, 3] = t93 - t94 + t52*t91
     out[:, 5, 4] = -t105 + t107*t7 - t106*t5
     out[:, 5, 5] = t106*t52 + t107*t50 - t0*(-t94 + cth*t7*t91)
+    _check_result("S_L_alt", out)
     return out if batched else out[0]
 
 
@@ -1566,6 +1585,7 @@ def L(eta, p):
     out[:, 5, 3] = -t110 - t98
     out[:, 5, 4] = t109 + t111*t2 - t112*t6
     out[:, 5, 5] = t0*t110 + t111*t12 + t112*t22
+    _check_result("L", out)
     return out if batched else out[0]
 
 
@@ -1840,6 +1860,7 @@ def E(eta, p):
     out[:, 5, 3] = t166 - t193 + t164*t24
     out[:, 5, 4] = t189 + t194*t2 - t195*t6
     out[:, 5, 5] = -15.6547004*t147 - 0.3307846*t50 - 15.62918*t148 - t0*(-t193 + cth*t164*t2) + cth*t194*t6 + cth*t195*t2
+    _check_result("E", out)
     return out if batched else out[0]
 
 
@@ -2121,6 +2142,7 @@ def S_H(eta, p):
     out[:, 5, 3] = t173 - t200 + t171*t24
     out[:, 5, 4] = t195 + t2*t201 - t202*t6
     out[:, 5, 5] = -0.1653923*t51 - t0*(-t200 + cth*t171*t2) - t183*t65 - t189*t77 + cth*t2*t202 + cth*t201*t6
+    _check_result("S_H", out)
     return out if batched else out[0]
 
 
@@ -2224,6 +2246,7 @@ def D_H(eta, p):
     out[:, 5, 3] = t43
     out[:, 5, 4] = t47
     out[:, 5, 5] = 0.610826*t38 + t40*t44 + t42*t45
+    _check_result("D_H", out)
     return out if batched else out[0]
 
 
@@ -2256,6 +2279,7 @@ def H_body(eta, p_b):
     p_b6 = p_b[:, 5]
     out = np.zeros((n))
     out[:] = 0.008039347783792996*p_b3*p_b3 + 0.06398288329905984*p_b6*p_b6 + 0.5*p_b1*(-0.002491772053764271*p_b5 + 0.03057001063210009*p_b1) + 0.5*p_b2*(0.016741181407049766*p_b2 + 0.06458003878966445*p_b4) + 0.5*p_b4*(0.06458003878966445*p_b2 + 6.295351782085344*p_b4) + 0.5*p_b5*(-0.002491772053764271*p_b1 + 0.1279602611223428*p_b5) - 6.2664*np.cos(phi)*np.cos(theta)
+    _check_result("H_body", out)
     return out if batched else out[0]
 
 
@@ -2308,6 +2332,7 @@ def H_inertial(eta, p):
     p_b6 = t10*t5 + t11*t5 - p_n5*t3
     out = np.zeros((n))
     out[:] = 0.008039347783792996*p_b3*p_b3 + 0.06398288329905984*p_b6*p_b6 + 0.5*p_b1*(-0.002491772053764271*p_b5 + 0.03057001063210009*p_b1) + 0.5*p_b2*(0.016741181407049766*p_b2 + 0.06458003878966445*p_n4) + 0.5*p_b5*(-0.002491772053764271*p_b1 + 0.1279602611223428*p_b5) + 0.5*p_n4*(0.06458003878966445*p_b2 + 6.295351782085344*p_n4) - 6.2664*cth*t5
+    _check_result("H_inertial", out)
     return out if batched else out[0]
 
 
@@ -2388,6 +2413,7 @@ def f_body(eta, p_b, tau):
     out[:, 9] = tau4 - 3.845364547644062*p_b4 - 0.03944716677373558*p_b2 - 6.2664*t15 + t24*t5 - t1*t20 - t19*t2 - 7.81459*t4*t5
     out[:, 10] = tau5 - t2*t21 - t25*t12*t12 - t25*t8*t8 - t26*t5 - t4*(19.3012*np.abs(t4) + 11.2056) + 62.1941*t0*t2 + 7.81459*t3*t5
     out[:, 11] = tau6 + t26*t4 - t0*t22 - t1*t23 - t24*t3 - t5*(19.3012*np.abs(t5) + 7.81459)
+    _check_result("f_body", out)
     return out if batched else out[0]
 
 
@@ -2579,6 +2605,7 @@ def f_inertial(eta, p, tau):
     out[:, 9] = tau4 - 0.610826*phi_dot - 6.2664*t37 + r*t97 - psi_dot*(t104 + t106 - t105 + t101*t38) - q*t96 - t58*v - theta_dot*(t99 - t102 - t103 - t101*t6) - w*(-t13 + p_n1*t57 + p_n2*t73) - x_dot*(t53 + t60 + t23*t54) - y_dot*(t76 + t78 + t26*t54) - z_dot*(t87 + t92 + t38*t54)
     out[:, 10] = -6.2664*t93 + t2*tau5 - phi_dot*(t102 + t103 - t118) - psi_dot*(-t119 + t0*t118 + cth*t115*t6 + cth*t117*t2) - q*(t110*t94 + t111*t6) - r*(t110*t93 + t111*t2) - t6*tau6 - theta_dot*(t115*t2 - t117*t6) - u*(-t12 - p_n1*t0*t4 - p_n2*t0*t5) - v*(t107*t19 + t108*t15 - t1*t6) - w*(t107*t14 + t108*t18 - t1*t2) - x_dot*(t69 + t120*t28 + t121*t23 - t122*t20) - y_dot*(t81 + t120*t30 + t121*t26 - t122*t16) - z_dot*(-t95 - t0*t120 + cth*t61*t85 - cth*t63*t84)
     out[:, 11] = -phi_dot*(-t106 - t123) - psi_dot*(t0*t123 + t124*t37 + t125*t38) - t0*tau4 - t91*z_dot - theta_dot*(t119 + t124*t2 - t125*t6) - u*(-p_n1*t30 + cth*p_n2*t4) - v*(p_n1*t73 + p_n2*t20) - w*(p_n1*t25 + p_n2*t23) - x_dot*(t72 + t74 - t71 + t20*t86 + t23*t90 + t28*t89) - y_dot*(t82 + t16*t86 + t26*t90 + t30*t89) + cth*t2*tau6 + cth*t6*tau5
+    _check_result("f_inertial", out)
     return out if batched else out[0]
 
 
@@ -2847,6 +2874,7 @@ def tau_body(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda, Pi, Kd):
     out[:, 3] = -0.63801*nu_r_dot2 + 0.610826*nu_r4 + 0.1653923*nu_r_dot4 + nu_r3*t47 - Kd_41*t41 - Kd_42*t42 - Kd_43*t43 - Kd_44*t44 - Kd_45*t45 - Kd_46*t46 - Pi_41*e1 - Pi_42*e2 - Pi_43*e3 - Pi_44*e4 - Pi_45*e5 - Pi_46*e6 - nu_r6*t52 + 6.2664*cth*t7 + 62.1941*nu_r2*w + 7.81459*nu_r5*r
     out[:, 4] = 0.63801*nu_r_dot1 + 7.8273502*nu_r_dot5 + e1*(-Pi_41*t55 - Pi_51*t9 - Pi_61*t25) + e2*(-Pi_42*t55 - Pi_52*t9 - Pi_62*t25) + e3*(-Pi_43*t55 - Pi_53*t9 - Pi_63*t25) + e4*(-Pi_44*t55 - Pi_54*t9 - Pi_64*t25) + e5*(-Pi_45*t55 - Pi_55*t9 - Pi_65*t25) + e6*(-Pi_46*t55 - Pi_56*t9 - Pi_66*t25) + nu_r3*t48 + nu_r5*(19.3012*np.abs(q) + 11.2056) + nu_r6*t54 + t53*t7*t7 + t53*t9*t9 - Kd_51*t41 - Kd_52*t42 - Kd_53*t43 - Kd_54*t44 - Kd_55*t45 - Kd_56*t46 - nu_r1*t40 - 7.81459*nu_r4*r
     out[:, 5] = 7.81459*nu_r_dot6 + e1*(Pi_51*t7 - Pi_41*t56 - Pi_61*t27) + e2*(Pi_52*t7 - Pi_42*t56 - Pi_62*t27) + e3*(Pi_53*t7 - Pi_43*t56 - Pi_63*t27) + e4*(Pi_54*t7 - Pi_44*t56 - Pi_64*t27) + e5*(Pi_55*t7 - Pi_45*t56 - Pi_65*t27) + e6*(Pi_56*t7 - Pi_46*t56 - Pi_66*t27) + nu_r1*t49 + nu_r2*t50 + nu_r4*t52 + nu_r6*(19.3012*np.abs(r) + 7.81459) - Kd_61*t41 - Kd_62*t42 - Kd_63*t43 - Kd_64*t44 - Kd_65*t45 - Kd_66*t46 - nu_r5*t54
+    _check_result("tau_body", out)
     return out if batched else out[0]
 
 
@@ -3332,4 +3360,5 @@ def tau_inertial(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda, Pi, Kd):
     out[:, 3] = t244
     out[:, 4] = t23*t245 + t23*t285 + t275*t8
     out[:, 5] = t245*t25 + t25*t285 - t275*t4
+    _check_result("tau_inertial", out)
     return out if batched else out[0]

@@ -44,16 +44,16 @@ int rexrov_J(const double eta[6], double out[36])
         return REXROV_ERR_NONFINITE;
     }
     {
-        const double phi = eta[3];
         const double theta = eta[4];
-        const double psi = eta[5];
         const double cth = cos(theta);
         if (!(fabs(cth) >= REXROV_SINGULAR_COS_THRESHOLD)) {
             rexrov_zero_(out, 36u);
             return REXROV_ERR_SINGULAR;
         }
+        const double psi = eta[5];
         const double t0 = cos(psi);
         const double t1 = sin(psi);
+        const double phi = eta[3];
         const double t2 = cos(phi);
         const double t3 = sin(theta);
         const double t4 = sin(phi);
@@ -100,6 +100,10 @@ int rexrov_J(const double eta[6], double out[36])
         out[34] = t9;
         out[35] = t10;
     }
+    if (!rexrov_finite_(out, 36u)) {
+        rexrov_zero_(out, 36u);
+        return REXROV_ERR_RANGE;
+    }
     return REXROV_OK;
 }
 
@@ -117,18 +121,18 @@ int rexrov_J_inv(const double eta[6], double out[36])
         return REXROV_ERR_NONFINITE;
     }
     {
-        const double phi = eta[3];
         const double theta = eta[4];
-        const double psi = eta[5];
         const double cth = cos(theta);
         if (!(fabs(cth) >= REXROV_SINGULAR_COS_THRESHOLD)) {
             rexrov_zero_(out, 36u);
             return REXROV_ERR_SINGULAR;
         }
+        const double psi = eta[5];
         const double t0 = cos(psi);
         const double t1 = sin(psi);
         const double t2 = sin(theta);
         const double t3 = -t2;
+        const double phi = eta[3];
         const double t4 = cos(phi);
         const double t5 = sin(phi);
         const double t6 = t0*t5;
@@ -172,6 +176,10 @@ int rexrov_J_inv(const double eta[6], double out[36])
         out[33] = 0.0;
         out[34] = -t5;
         out[35] = t10;
+    }
+    if (!rexrov_finite_(out, 36u)) {
+        rexrov_zero_(out, 36u);
+        return REXROV_ERR_RANGE;
     }
     return REXROV_OK;
 }
@@ -288,6 +296,10 @@ int rexrov_coriolis(const double nu[6], double out[36])
         out[34] = -t8;
         out[35] = 0.0;
     }
+    if (!rexrov_finite_(out, 36u)) {
+        rexrov_zero_(out, 36u);
+        return REXROV_ERR_RANGE;
+    }
     return REXROV_OK;
 }
 
@@ -348,6 +360,10 @@ int rexrov_damping(const double nu[6], double out[36])
         out[34] = 0.0;
         out[35] = 523.27*fabs(r) + 105.0;
     }
+    if (!rexrov_finite_(out, 36u)) {
+        rexrov_zero_(out, 36u);
+        return REXROV_ERR_RANGE;
+    }
     return REXROV_OK;
 }
 
@@ -365,9 +381,9 @@ int rexrov_restoring(const double eta[6], double out[6])
         return REXROV_ERR_NONFINITE;
     }
     {
-        const double phi = eta[3];
         const double theta = eta[4];
         const double t0 = sin(theta);
+        const double phi = eta[3];
         const double t1 = sin(phi);
         const double t2 = cos(theta);
         const double t3 = 263.51*t2;
@@ -377,6 +393,10 @@ int rexrov_restoring(const double eta[6], double out[6])
         out[3] = 5561.478*t1*t2;
         out[4] = 5561.478*t0;
         out[5] = 0.0;
+    }
+    if (!rexrov_finite_(out, 6u)) {
+        rexrov_zero_(out, 6u);
+        return REXROV_ERR_RANGE;
     }
     return REXROV_OK;
 }
@@ -400,6 +420,10 @@ int rexrov_potential(const double eta[6], double out[1])
         const double theta = eta[4];
         out[0] = 263.51*z - 5561.478*cos(phi)*cos(theta);
     }
+    if (!rexrov_finite_(out, 1u)) {
+        rexrov_zero_(out, 1u);
+        return REXROV_ERR_RANGE;
+    }
     return REXROV_OK;
 }
 
@@ -417,15 +441,15 @@ int rexrov_M_eta(const double eta[6], double out[36])
         return REXROV_ERR_NONFINITE;
     }
     {
-        const double phi = eta[3];
         const double theta = eta[4];
-        const double psi = eta[5];
         const double cth = cos(theta);
         if (!(fabs(cth) >= REXROV_SINGULAR_COS_THRESHOLD)) {
             rexrov_zero_(out, 36u);
             return REXROV_ERR_SINGULAR;
         }
+        const double psi = eta[5];
         const double t0 = cos(psi);
+        const double phi = eta[3];
         const double t1 = sin(phi);
         const double t2 = sin(psi);
         const double t3 = t1*t2;
@@ -524,6 +548,10 @@ int rexrov_M_eta(const double eta[6], double out[36])
         out[34] = t4*t61 - t1*t60;
         out[35] = t25*t60 + t26*t61 - t50*t6;
     }
+    if (!rexrov_finite_(out, 36u)) {
+        rexrov_zero_(out, 36u);
+        return REXROV_ERR_RANGE;
+    }
     return REXROV_OK;
 }
 
@@ -541,24 +569,23 @@ int rexrov_M_eta_dot(const double eta[6], const double eta_dot[6], double out[36
         return REXROV_ERR_NONFINITE;
     }
     {
-        const double phi = eta[3];
         const double theta = eta[4];
-        const double psi = eta[5];
-        const double phi_dot = eta_dot[3];
-        const double theta_dot = eta_dot[4];
-        const double psi_dot = eta_dot[5];
         const double cth = cos(theta);
         if (!(fabs(cth) >= REXROV_SINGULAR_COS_THRESHOLD)) {
             rexrov_zero_(out, 36u);
             return REXROV_ERR_SINGULAR;
         }
+        const double psi = eta[5];
         const double t0 = sin(psi);
+        const double psi_dot = eta_dot[5];
         const double t1 = cth*psi_dot;
         const double t2 = t0*t1;
         const double t3 = cos(psi);
         const double t4 = sin(theta);
+        const double theta_dot = eta_dot[4];
         const double t5 = t4*theta_dot;
         const double t6 = -t2 - t3*t5;
+        const double phi = eta[3];
         const double t7 = sin(phi);
         const double t8 = t0*t7;
         const double t9 = cos(phi);
@@ -575,6 +602,7 @@ int rexrov_M_eta_dot(const double eta[6], const double eta_dot[6], double out[36
         const double t20 = cth*theta_dot;
         const double t21 = t10*t20;
         const double t22 = t18 + t8;
+        const double phi_dot = eta_dot[3];
         const double t23 = phi_dot*t22;
         const double t24 = t4*t8;
         const double t25 = -t12 - t24;
@@ -698,6 +726,10 @@ int rexrov_M_eta_dot(const double eta[6], const double eta_dot[6], double out[36
         out[34] = t108;
         out[35] = t106*t89 + t107*t88 - t87*(-1060.29*t4 - 12.391*t52 - 11.467*t51);
     }
+    if (!rexrov_finite_(out, 36u)) {
+        rexrov_zero_(out, 36u);
+        return REXROV_ERR_RANGE;
+    }
     return REXROV_OK;
 }
 
@@ -715,26 +747,23 @@ int rexrov_C_eta(const double eta[6], const double eta_dot[6], double out[36])
         return REXROV_ERR_NONFINITE;
     }
     {
-        const double phi = eta[3];
         const double theta = eta[4];
-        const double psi = eta[5];
-        const double x_dot = eta_dot[0];
-        const double y_dot = eta_dot[1];
-        const double z_dot = eta_dot[2];
-        const double phi_dot = eta_dot[3];
-        const double theta_dot = eta_dot[4];
-        const double psi_dot = eta_dot[5];
         const double cth = cos(theta);
         if (!(fabs(cth) >= REXROV_SINGULAR_COS_THRESHOLD)) {
             rexrov_zero_(out, 36u);
             return REXROV_ERR_SINGULAR;
         }
         const double t0 = sin(theta);
+        const double psi = eta[5];
         const double t1 = cos(psi);
         const double t2 = cth*t1;
         const double t3 = sin(psi);
         const double t4 = cth*t3;
+        const double x_dot = eta_dot[0];
+        const double y_dot = eta_dot[1];
+        const double z_dot = eta_dot[2];
         const double u = t2*x_dot + t4*y_dot - t0*z_dot;
+        const double phi = eta[3];
         const double t5 = sin(phi);
         const double t6 = cth*z_dot;
         const double t7 = cos(phi);
@@ -752,7 +781,10 @@ int rexrov_C_eta(const double eta[6], const double eta_dot[6], double out[36])
         const double t18 = t13 - t0*t3*t7;
         const double t19 = -t18;
         const double w = t17*x_dot + t19*y_dot + t6*t7;
+        const double phi_dot = eta_dot[3];
+        const double psi_dot = eta_dot[5];
         const double p = phi_dot - psi_dot*t0;
+        const double theta_dot = eta_dot[4];
         const double t20 = t7*theta_dot;
         const double t21 = cth*psi_dot;
         const double q = t20 + t21*t5;
@@ -954,6 +986,10 @@ int rexrov_C_eta(const double eta[6], const double eta_dot[6], double out[36])
         out[34] = t180*t7 - t181*t5;
         out[35] = t180*t23 + t181*t24 - t0*t179;
     }
+    if (!rexrov_finite_(out, 36u)) {
+        rexrov_zero_(out, 36u);
+        return REXROV_ERR_RANGE;
+    }
     return REXROV_OK;
 }
 
@@ -971,26 +1007,23 @@ int rexrov_D_eta(const double eta[6], const double eta_dot[6], double out[36])
         return REXROV_ERR_NONFINITE;
     }
     {
-        const double phi = eta[3];
         const double theta = eta[4];
-        const double psi = eta[5];
-        const double x_dot = eta_dot[0];
-        const double y_dot = eta_dot[1];
-        const double z_dot = eta_dot[2];
-        const double phi_dot = eta_dot[3];
-        const double theta_dot = eta_dot[4];
-        const double psi_dot = eta_dot[5];
         const double cth = cos(theta);
         if (!(fabs(cth) >= REXROV_SINGULAR_COS_THRESHOLD)) {
             rexrov_zero_(out, 36u);
             return REXROV_ERR_SINGULAR;
         }
         const double t0 = sin(theta);
+        const double psi = eta[5];
         const double t1 = cos(psi);
         const double t2 = cth*t1;
         const double t3 = sin(psi);
         const double t4 = cth*t3;
+        const double x_dot = eta_dot[0];
+        const double y_dot = eta_dot[1];
+        const double z_dot = eta_dot[2];
         const double u = t2*x_dot + t4*y_dot - t0*z_dot;
+        const double phi = eta[3];
         const double t5 = sin(phi);
         const double t6 = cth*z_dot;
         const double t7 = cos(phi);
@@ -1003,8 +1036,11 @@ int rexrov_D_eta(const double eta[6], const double eta_dot[6], double out[36])
         const double t13 = t9 + t0*t8;
         const double t14 = -t11 + t0*t3*t7;
         const double w = t13*x_dot + t14*y_dot + t6*t7;
+        const double phi_dot = eta_dot[3];
+        const double psi_dot = eta_dot[5];
         const double p = phi_dot - psi_dot*t0;
         const double t15 = cth*psi_dot;
+        const double theta_dot = eta_dot[4];
         const double q = t15*t5 + t7*theta_dot;
         const double r = t15*t7 - t5*theta_dot;
         const double t16 = 748.22*fabs(u) + 74.82;
@@ -1068,6 +1104,10 @@ int rexrov_D_eta(const double eta[6], const double eta_dot[6], double out[36])
         out[34] = t39;
         out[35] = t29*t34 + t31*t36 + t33*t37;
     }
+    if (!rexrov_finite_(out, 36u)) {
+        rexrov_zero_(out, 36u);
+        return REXROV_ERR_RANGE;
+    }
     return REXROV_OK;
 }
 
@@ -1085,18 +1125,18 @@ int rexrov_g_eta(const double eta[6], double out[6])
         return REXROV_ERR_NONFINITE;
     }
     {
-        const double phi = eta[3];
         const double theta = eta[4];
-        const double psi = eta[5];
         const double cth = cos(theta);
         if (!(fabs(cth) >= REXROV_SINGULAR_COS_THRESHOLD)) {
             rexrov_zero_(out, 6u);
             return REXROV_ERR_SINGULAR;
         }
+        const double psi = eta[5];
         const double t0 = cos(psi);
         const double t1 = sin(theta);
         const double t2 = 263.51*cth;
         const double t3 = t1*t2;
+        const double phi = eta[3];
         const double t4 = sin(phi);
         const double t5 = sin(psi);
         const double t6 = t4*t5;
@@ -1113,6 +1153,10 @@ int rexrov_g_eta(const double eta[6], double out[6])
         out[3] = 5561.478*t11;
         out[4] = 5561.478*t1*t7;
         out[5] = 0.0;
+    }
+    if (!rexrov_finite_(out, 6u)) {
+        rexrov_zero_(out, 6u);
+        return REXROV_ERR_RANGE;
     }
     return REXROV_OK;
 }
@@ -1131,21 +1175,15 @@ int rexrov_S_L_christoffel(const double eta[6], const double eta_dot[6], double 
         return REXROV_ERR_NONFINITE;
     }
     {
-        const double phi = eta[3];
         const double theta = eta[4];
-        const double psi = eta[5];
-        const double x_dot = eta_dot[0];
-        const double y_dot = eta_dot[1];
-        const double z_dot = eta_dot[2];
-        const double phi_dot = eta_dot[3];
-        const double theta_dot = eta_dot[4];
-        const double psi_dot = eta_dot[5];
         const double cth = cos(theta);
         if (!(fabs(cth) >= REXROV_SINGULAR_COS_THRESHOLD)) {
             rexrov_zero_(out, 36u);
             return REXROV_ERR_SINGULAR;
         }
+        const double phi = eta[3];
         const double t0 = sin(phi);
+        const double psi = eta[5];
         const double t1 = sin(psi);
         const double t2 = t0*t1;
         const double t3 = cos(phi);
@@ -1157,6 +1195,7 @@ int rexrov_S_L_christoffel(const double eta[6], const double eta_dot[6], double 
         const double t9 = t3*t5;
         const double t10 = 409.44*t7;
         const double t11 = 6.1112*t4 + 409.44*t2 + t10*t9 - t6*t8;
+        const double phi_dot = eta_dot[3];
         const double t12 = 0.5*phi_dot;
         const double t13 = 62.726*t2;
         const double t14 = 10.7745*t4;
@@ -1175,12 +1214,14 @@ int rexrov_S_L_christoffel(const double eta[6], const double eta_dot[6], double 
         const double t27 = t26 - 62.726*t4 + 10.7745*t16 + 62.726*t15 - t25*t5;
         const double t28 = t27*t3;
         const double t29 = t24 + t28 + t0*t17 - t20*t3;
+        const double theta_dot = eta_dot[4];
         const double t30 = 0.5*theta_dot;
         const double t31 = cth*t0;
         const double t32 = cth*t3;
         const double t33 = t23*t3;
         const double t34 = t0*t27;
         const double t35 = cth*t33 + t17*t32 + t20*t31 - cth*t34 - t11*t7;
+        const double psi_dot = eta_dot[5];
         const double t36 = 0.5*psi_dot;
         const double t37 = 6.8773*t7;
         const double t38 = -6.8773*t2 - 103.32*t4 - t37*t9 + 103.32*t0*t5*t7;
@@ -1198,18 +1239,21 @@ int rexrov_S_L_christoffel(const double eta[6], const double eta_dot[6], double 
         const double t50 = 5522.77*t2;
         const double t51 = t45 + t50 - t44 + 5522.77*t16 - t49*t5;
         const double t52 = t31*t46 + t32*t42 + t32*t48 - t31*t51 - t38*t7;
+        const double z_dot = eta_dot[2];
         const double t53 = 0.5*z_dot;
         const double t54 = cth*t38;
         const double t55 = t16 + t2;
         const double t56 = t15 - t1*t3;
         const double t57 = -t56;
         const double t58 = t42*t55 + t46*t56 + t48*t55 + t5*t54 + t51*t57;
+        const double x_dot = eta_dot[0];
         const double t59 = 0.5*x_dot;
         const double t60 = t9 + t2*t7;
         const double t61 = t6 - t1*t3*t7;
         const double t62 = -t61;
         const double t63 = -t60;
         const double t64 = t1*t54 + t42*t62 + t46*t60 + t48*t62 + t51*t63;
+        const double y_dot = eta_dot[1];
         const double t65 = 0.5*y_dot;
         const double t66 = 8.5426*t7;
         const double t67 = t5*t66;
@@ -1475,6 +1519,10 @@ int rexrov_S_L_christoffel(const double eta[6], const double eta_dot[6], double 
         out[34] = t12*t262 + t30*(t288*t3 - t0*t289) + t59*(t113 + t281) + t65*(t284 + t34 - t33) - t287*t53 - t290*t36;
         out[35] = 0.0;
     }
+    if (!rexrov_finite_(out, 36u)) {
+        rexrov_zero_(out, 36u);
+        return REXROV_ERR_RANGE;
+    }
     return REXROV_OK;
 }
 
@@ -1492,26 +1540,23 @@ int rexrov_S_L_alt(const double eta[6], const double eta_dot[6], double out[36])
         return REXROV_ERR_NONFINITE;
     }
     {
-        const double phi = eta[3];
         const double theta = eta[4];
-        const double psi = eta[5];
-        const double x_dot = eta_dot[0];
-        const double y_dot = eta_dot[1];
-        const double z_dot = eta_dot[2];
-        const double phi_dot = eta_dot[3];
-        const double theta_dot = eta_dot[4];
-        const double psi_dot = eta_dot[5];
         const double cth = cos(theta);
         if (!(fabs(cth) >= REXROV_SINGULAR_COS_THRESHOLD)) {
             rexrov_zero_(out, 36u);
             return REXROV_ERR_SINGULAR;
         }
         const double t0 = sin(theta);
+        const double psi = eta[5];
         const double t1 = cos(psi);
         const double t2 = cth*t1;
         const double t3 = sin(psi);
         const double t4 = cth*t3;
+        const double x_dot = eta_dot[0];
+        const double y_dot = eta_dot[1];
+        const double z_dot = eta_dot[2];
         const double u = t2*x_dot + t4*y_dot - t0*z_dot;
+        const double phi = eta[3];
         const double t5 = sin(phi);
         const double t6 = cth*z_dot;
         const double t7 = cos(phi);
@@ -1529,7 +1574,10 @@ int rexrov_S_L_alt(const double eta[6], const double eta_dot[6], double out[36])
         const double t18 = t13 - t0*t3*t7;
         const double t19 = -t18;
         const double w = t17*x_dot + t19*y_dot + t6*t7;
+        const double phi_dot = eta_dot[3];
+        const double psi_dot = eta_dot[5];
         const double p = phi_dot - psi_dot*t0;
+        const double theta_dot = eta_dot[4];
         const double t20 = t7*theta_dot;
         const double t21 = cth*psi_dot;
         const double q = t20 + t21*t5;
@@ -1701,6 +1749,10 @@ int rexrov_S_L_alt(const double eta[6], const double eta_dot[6], double out[36])
         out[34] = -t148 + t151*t7 - t150*t5;
         out[35] = t150*t59 + t151*t58 - t0*t149;
     }
+    if (!rexrov_finite_(out, 36u)) {
+        rexrov_zero_(out, 36u);
+        return REXROV_ERR_RANGE;
+    }
     return REXROV_OK;
 }
 
@@ -1718,31 +1770,29 @@ int rexrov_L(const double eta[6], const double p[6], double out[36])
         return REXROV_ERR_NONFINITE;
     }
     {
-        const double phi = eta[3];
         const double theta = eta[4];
-        const double psi = eta[5];
-        const double p_n1 = p[0];
-        const double p_n2 = p[1];
-        const double p_n3 = p[2];
-        const double p_n4 = p[3];
-        const double p_n5 = p[4];
-        const double p_n6 = p[5];
         const double cth = cos(theta);
         if (!(fabs(cth) >= REXROV_SINGULAR_COS_THRESHOLD)) {
             rexrov_zero_(out, 36u);
             return REXROV_ERR_SINGULAR;
         }
         const double t0 = sin(theta);
+        const double p_n3 = p[2];
         const double t1 = p_n3*t0;
+        const double phi = eta[3];
         const double t2 = sin(phi);
+        const double p_n5 = p[4];
         const double t3 = p_n5*t2;
         const double t4 = cos(phi);
         const double t5 = p_n5*t4;
+        const double psi = eta[5];
         const double t6 = cos(psi);
         const double t7 = cth*t6;
+        const double p_n1 = p[0];
         const double t8 = p_n1*t7;
         const double t9 = sin(psi);
         const double t10 = cth*t9;
+        const double p_n2 = p[1];
         const double t11 = p_n2*t10;
         const double t12 = cth*t2;
         const double t13 = p_n3*t12;
@@ -1750,9 +1800,11 @@ int rexrov_L(const double eta[6], const double p[6], double out[36])
         const double t15 = p_n3*t14;
         const double t16 = 1.0/cth;
         const double t17 = t16*t2;
+        const double p_n6 = p[5];
         const double t18 = p_n6*t17;
         const double t19 = t16*t4;
         const double t20 = p_n6*t19;
+        const double p_n4 = p[3];
         const double t21 = p_n4*t0;
         const double t22 = t17*t21;
         const double t23 = t19*t21;
@@ -1886,6 +1938,10 @@ int rexrov_L(const double eta[6], const double p[6], double out[36])
         out[34] = t107 + t109*t4 - t110*t2;
         out[35] = t109*t12 + t110*t14 - t0*t108;
     }
+    if (!rexrov_finite_(out, 36u)) {
+        rexrov_zero_(out, 36u);
+        return REXROV_ERR_RANGE;
+    }
     return REXROV_OK;
 }
 
@@ -1903,31 +1959,29 @@ int rexrov_E(const double eta[6], const double p[6], double out[36])
         return REXROV_ERR_NONFINITE;
     }
     {
-        const double phi = eta[3];
         const double theta = eta[4];
-        const double psi = eta[5];
-        const double p_n1 = p[0];
-        const double p_n2 = p[1];
-        const double p_n3 = p[2];
-        const double p_n4 = p[3];
-        const double p_n5 = p[4];
-        const double p_n6 = p[5];
         const double cth = cos(theta);
         if (!(fabs(cth) >= REXROV_SINGULAR_COS_THRESHOLD)) {
             rexrov_zero_(out, 36u);
             return REXROV_ERR_SINGULAR;
         }
         const double t0 = sin(theta);
+        const double p_n3 = p[2];
         const double t1 = p_n3*t0;
+        const double phi = eta[3];
         const double t2 = sin(phi);
+        const double p_n5 = p[4];
         const double t3 = p_n5*t2;
         const double t4 = cos(phi);
         const double t5 = p_n5*t4;
+        const double psi = eta[5];
         const double t6 = cos(psi);
         const double t7 = cth*t6;
+        const double p_n1 = p[0];
         const double t8 = p_n1*t7;
         const double t9 = sin(psi);
         const double t10 = cth*t9;
+        const double p_n2 = p[1];
         const double t11 = p_n2*t10;
         const double t12 = cth*t2;
         const double t13 = p_n3*t12;
@@ -1935,9 +1989,11 @@ int rexrov_E(const double eta[6], const double p[6], double out[36])
         const double t15 = p_n3*t14;
         const double t16 = 1.0/cth;
         const double t17 = t16*t2;
+        const double p_n6 = p[5];
         const double t18 = p_n6*t17;
         const double t19 = t16*t4;
         const double t20 = p_n6*t19;
+        const double p_n4 = p[3];
         const double t21 = p_n4*t0;
         const double t22 = t17*t21;
         const double t23 = t19*t21;
@@ -2213,6 +2269,10 @@ int rexrov_E(const double eta[6], const double p[6], double out[36])
         out[34] = t243 + t248*t4 - t2*t249;
         out[35] = t12*t248 + t14*t249 - t0*t247 - 2.0*t234*t81 - 2.0*t236*t93 + 2.0*t198*t51;
     }
+    if (!rexrov_finite_(out, 36u)) {
+        rexrov_zero_(out, 36u);
+        return REXROV_ERR_RANGE;
+    }
     return REXROV_OK;
 }
 
@@ -2230,31 +2290,29 @@ int rexrov_S_H(const double eta[6], const double p[6], double out[36])
         return REXROV_ERR_NONFINITE;
     }
     {
-        const double phi = eta[3];
         const double theta = eta[4];
-        const double psi = eta[5];
-        const double p_n1 = p[0];
-        const double p_n2 = p[1];
-        const double p_n3 = p[2];
-        const double p_n4 = p[3];
-        const double p_n5 = p[4];
-        const double p_n6 = p[5];
         const double cth = cos(theta);
         if (!(fabs(cth) >= REXROV_SINGULAR_COS_THRESHOLD)) {
             rexrov_zero_(out, 36u);
             return REXROV_ERR_SINGULAR;
         }
         const double t0 = sin(theta);
+        const double p_n3 = p[2];
         const double t1 = p_n3*t0;
+        const double phi = eta[3];
         const double t2 = sin(phi);
+        const double p_n5 = p[4];
         const double t3 = p_n5*t2;
         const double t4 = cos(phi);
         const double t5 = p_n5*t4;
+        const double psi = eta[5];
         const double t6 = cos(psi);
         const double t7 = cth*t6;
+        const double p_n1 = p[0];
         const double t8 = p_n1*t7;
         const double t9 = sin(psi);
         const double t10 = cth*t9;
+        const double p_n2 = p[1];
         const double t11 = p_n2*t10;
         const double t12 = cth*t2;
         const double t13 = p_n3*t12;
@@ -2262,9 +2320,11 @@ int rexrov_S_H(const double eta[6], const double p[6], double out[36])
         const double t15 = p_n3*t14;
         const double t16 = 1.0/cth;
         const double t17 = t16*t2;
+        const double p_n6 = p[5];
         const double t18 = p_n6*t17;
         const double t19 = t16*t4;
         const double t20 = p_n6*t19;
+        const double p_n4 = p[3];
         const double t21 = p_n4*t0;
         const double t22 = t17*t21;
         const double t23 = t19*t21;
@@ -2549,6 +2609,10 @@ int rexrov_S_H(const double eta[6], const double p[6], double out[36])
         out[34] = t252 + t257*t4 - t2*t258;
         out[35] = t12*t257 + t14*t258 + t209*t51 - t0*t256 - t243*t81 - t245*t94;
     }
+    if (!rexrov_finite_(out, 36u)) {
+        rexrov_zero_(out, 36u);
+        return REXROV_ERR_RANGE;
+    }
     return REXROV_OK;
 }
 
@@ -2566,30 +2630,28 @@ int rexrov_D_H(const double eta[6], const double p[6], double out[36])
         return REXROV_ERR_NONFINITE;
     }
     {
-        const double phi = eta[3];
         const double theta = eta[4];
-        const double psi = eta[5];
-        const double p_n1 = p[0];
-        const double p_n2 = p[1];
-        const double p_n3 = p[2];
-        const double p_n4 = p[3];
-        const double p_n5 = p[4];
-        const double p_n6 = p[5];
         const double cth = cos(theta);
         if (!(fabs(cth) >= REXROV_SINGULAR_COS_THRESHOLD)) {
             rexrov_zero_(out, 36u);
             return REXROV_ERR_SINGULAR;
         }
         const double t0 = sin(theta);
+        const double p_n3 = p[2];
         const double t1 = p_n3*t0;
+        const double phi = eta[3];
         const double t2 = sin(phi);
+        const double p_n5 = p[4];
         const double t3 = p_n5*t2;
         const double t4 = cos(phi);
         const double t5 = p_n5*t4;
         const double t6 = 0.0003813809407711281*cth;
+        const double psi = eta[5];
         const double t7 = cos(psi);
+        const double p_n1 = p[0];
         const double t8 = p_n1*t7;
         const double t9 = sin(psi);
+        const double p_n2 = p[1];
         const double t10 = p_n2*t9;
         const double t11 = cth*t2;
         const double t12 = p_n3*t11;
@@ -2597,9 +2659,11 @@ int rexrov_D_H(const double eta[6], const double p[6], double out[36])
         const double t14 = p_n3*t13;
         const double t15 = 1.0/cth;
         const double t16 = t15*t2;
+        const double p_n6 = p[5];
         const double t17 = p_n6*t16;
         const double t18 = t15*t4;
         const double t19 = p_n6*t18;
+        const double p_n4 = p[3];
         const double t20 = p_n4*t0;
         const double t21 = t16*t20;
         const double t22 = t18*t20;
@@ -2683,6 +2747,10 @@ int rexrov_D_H(const double eta[6], const double p[6], double out[36])
         out[34] = t59;
         out[35] = t49*t54 + t51*t56 + t53*t57;
     }
+    if (!rexrov_finite_(out, 36u)) {
+        rexrov_zero_(out, 36u);
+        return REXROV_ERR_RANGE;
+    }
     return REXROV_OK;
 }
 
@@ -2711,6 +2779,10 @@ int rexrov_H_body(const double eta[6], const double p_b[6], double out[1])
         const double p_b6 = p_b[5];
         out[0] = 263.51*z + 0.5*p_b1*(-3.0824171487332555e-06*p_b4 + 9.984352921151252e-06*p_b3 + 1.1109435435468927e-06*p_b2 + 2.9489135361595253e-06*p_b6 + 4.0906066139014734e-05*p_b5 + 0.0003813809407711281*p_b1) + 0.5*p_b2*(-2.520015294790868e-05*p_b6 - 0.00013247493644276057*p_b4 - 2.981637029445151e-06*p_b3 - 2.7360242589095586e-07*p_b5 + 1.1109435435468927e-06*p_b1 + 0.00034230946878809743*p_b2) + 0.5*p_b3*(-2.981637029445151e-06*p_b2 - 1.9465923471345707e-06*p_b6 + 4.670063564861676e-07*p_b4 + 9.984352921151252e-06*p_b1 + 4.453591920465397e-05*p_b5 + 0.00018440242867186473*p_b3) + 0.5*p_b4*(-0.00013247493644276057*p_b2 - 3.0824171487332555e-06*p_b1 + 4.670063564861676e-07*p_b3 + 6.2726392610508295e-06*p_b5 + 2.2495665583750435e-05*p_b6 + 0.0009946473964776313*p_b4) + 0.5*p_b5*(-1.085732418421124e-06*p_b6 - 2.7360242589095586e-07*p_b2 + 6.2726392610508295e-06*p_b4 + 4.453591920465397e-05*p_b3 + 4.0906066139014734e-05*p_b1 + 0.0006256089897342003*p_b5) + 0.5*p_b6*(-2.520015294790868e-05*p_b2 - 1.085732418421124e-06*p_b5 - 1.9465923471345707e-06*p_b3 + 2.2495665583750435e-05*p_b4 + 2.9489135361595253e-06*p_b1 + 0.0010943204023942572*p_b6) - 5561.478*cos(phi)*cos(theta);
     }
+    if (!rexrov_finite_(out, 1u)) {
+        rexrov_zero_(out, 1u);
+        return REXROV_ERR_RANGE;
+    }
     return REXROV_OK;
 }
 
@@ -2728,25 +2800,21 @@ int rexrov_H_inertial(const double eta[6], const double p[6], double out[1])
         return REXROV_ERR_NONFINITE;
     }
     {
-        const double z = eta[2];
-        const double phi = eta[3];
         const double theta = eta[4];
-        const double psi = eta[5];
-        const double p_n1 = p[0];
-        const double p_n2 = p[1];
-        const double p_n3 = p[2];
-        const double p_n4 = p[3];
-        const double p_n5 = p[4];
-        const double p_n6 = p[5];
         const double cth = cos(theta);
         if (!(fabs(cth) >= REXROV_SINGULAR_COS_THRESHOLD)) {
             rexrov_zero_(out, 1u);
             return REXROV_ERR_SINGULAR;
         }
         const double t0 = sin(theta);
+        const double psi = eta[5];
         const double t1 = cos(psi);
         const double t2 = sin(psi);
+        const double p_n1 = p[0];
+        const double p_n2 = p[1];
+        const double p_n3 = p[2];
         const double p_b1 = -p_n3*t0 + cth*p_n1*t1 + cth*p_n2*t2;
+        const double phi = eta[3];
         const double t3 = sin(phi);
         const double t4 = cth*p_n3;
         const double t5 = cos(phi);
@@ -2756,11 +2824,19 @@ int rexrov_H_inertial(const double eta[6], const double p[6], double out[1])
         const double p_b2 = p_n1*(t0*t8 - t2*t5) + p_n2*(t6 + t0*t7) + t3*t4;
         const double p_b3 = p_n1*(t7 + t0*t6) + p_n2*(-t8 + t0*t2*t5) + t4*t5;
         const double t9 = 1.0/cth;
+        const double p_n6 = p[5];
         const double t10 = p_n6*t9;
+        const double p_n4 = p[3];
         const double t11 = p_n4*t0*t9;
+        const double p_n5 = p[4];
         const double p_b5 = p_n5*t5 + t10*t3 + t11*t3;
         const double p_b6 = t10*t5 + t11*t5 - p_n5*t3;
+        const double z = eta[2];
         out[0] = 263.51*z + 0.5*p_b1*(-3.0824171487332555e-06*p_n4 + 9.984352921151252e-06*p_b3 + 1.1109435435468927e-06*p_b2 + 2.9489135361595253e-06*p_b6 + 4.0906066139014734e-05*p_b5 + 0.0003813809407711281*p_b1) + 0.5*p_b2*(-2.520015294790868e-05*p_b6 - 0.00013247493644276057*p_n4 - 2.981637029445151e-06*p_b3 - 2.7360242589095586e-07*p_b5 + 1.1109435435468927e-06*p_b1 + 0.00034230946878809743*p_b2) + 0.5*p_b3*(-2.981637029445151e-06*p_b2 - 1.9465923471345707e-06*p_b6 + 4.670063564861676e-07*p_n4 + 9.984352921151252e-06*p_b1 + 4.453591920465397e-05*p_b5 + 0.00018440242867186473*p_b3) + 0.5*p_b5*(-1.085732418421124e-06*p_b6 - 2.7360242589095586e-07*p_b2 + 6.2726392610508295e-06*p_n4 + 4.453591920465397e-05*p_b3 + 4.0906066139014734e-05*p_b1 + 0.0006256089897342003*p_b5) + 0.5*p_b6*(-2.520015294790868e-05*p_b2 - 1.085732418421124e-06*p_b5 - 1.9465923471345707e-06*p_b3 + 2.2495665583750435e-05*p_n4 + 2.9489135361595253e-06*p_b1 + 0.0010943204023942572*p_b6) + 0.5*p_n4*(-0.00013247493644276057*p_b2 - 3.0824171487332555e-06*p_b1 + 4.670063564861676e-07*p_b3 + 6.2726392610508295e-06*p_b5 + 2.2495665583750435e-05*p_b6 + 0.0009946473964776313*p_n4) - 5561.478*cth*t5;
+    }
+    if (!rexrov_finite_(out, 1u)) {
+        rexrov_zero_(out, 1u);
+        return REXROV_ERR_RANGE;
     }
     return REXROV_OK;
 }
@@ -2779,34 +2855,28 @@ int rexrov_f_body(const double eta[6], const double p_b[6], const double tau[6],
         return REXROV_ERR_NONFINITE;
     }
     {
-        const double phi = eta[3];
         const double theta = eta[4];
-        const double psi = eta[5];
+        const double cth = cos(theta);
+        if (!(fabs(cth) >= REXROV_SINGULAR_COS_THRESHOLD)) {
+            rexrov_zero_(out, 12u);
+            return REXROV_ERR_SINGULAR;
+        }
         const double p_b1 = p_b[0];
         const double p_b2 = p_b[1];
         const double p_b3 = p_b[2];
         const double p_b4 = p_b[3];
         const double p_b5 = p_b[4];
         const double p_b6 = p_b[5];
-        const double tau1 = tau[0];
-        const double tau2 = tau[1];
-        const double tau3 = tau[2];
-        const double tau4 = tau[3];
-        const double tau5 = tau[4];
-        const double tau6 = tau[5];
-        const double cth = cos(theta);
-        if (!(fabs(cth) >= REXROV_SINGULAR_COS_THRESHOLD)) {
-            rexrov_zero_(out, 12u);
-            return REXROV_ERR_SINGULAR;
-        }
         const double t0 = -3.0824171487332555e-06*p_b4 + 9.984352921151252e-06*p_b3 + 1.1109435435468927e-06*p_b2 + 2.9489135361595253e-06*p_b6 + 4.0906066139014734e-05*p_b5 + 0.0003813809407711281*p_b1;
         const double t1 = -2.520015294790868e-05*p_b6 - 0.00013247493644276057*p_b4 - 2.981637029445151e-06*p_b3 - 2.7360242589095586e-07*p_b5 + 1.1109435435468927e-06*p_b1 + 0.00034230946878809743*p_b2;
         const double t2 = -2.981637029445151e-06*p_b2 - 1.9465923471345707e-06*p_b6 + 4.670063564861676e-07*p_b4 + 9.984352921151252e-06*p_b1 + 4.453591920465397e-05*p_b5 + 0.00018440242867186473*p_b3;
         const double t3 = -0.00013247493644276057*p_b2 - 3.0824171487332555e-06*p_b1 + 4.670063564861676e-07*p_b3 + 6.2726392610508295e-06*p_b5 + 2.2495665583750435e-05*p_b6 + 0.0009946473964776313*p_b4;
         const double t4 = -1.085732418421124e-06*p_b6 - 2.7360242589095586e-07*p_b2 + 6.2726392610508295e-06*p_b4 + 4.453591920465397e-05*p_b3 + 4.0906066139014734e-05*p_b1 + 0.0006256089897342003*p_b5;
         const double t5 = -2.520015294790868e-05*p_b2 - 1.085732418421124e-06*p_b5 - 1.9465923471345707e-06*p_b3 + 2.2495665583750435e-05*p_b4 + 2.9489135361595253e-06*p_b1 + 0.0010943204023942572*p_b6;
+        const double psi = eta[5];
         const double t6 = cos(psi);
         const double t7 = cth*t0;
+        const double phi = eta[3];
         const double t8 = sin(phi);
         const double t9 = sin(psi);
         const double t10 = t8*t9;
@@ -2829,6 +2899,12 @@ int rexrov_f_body(const double eta[6], const double p_b[6], const double tau[6],
         const double t27 = -1636.89*t4 - 1.4838*t5 + 5.8488*t1 + 165.54*t0 + 11.467*t3 + 386.42*t2;
         const double t28 = 5561.478*t11;
         const double t29 = -12.391*t5 - 11.467*t4 + 6.1112*t2 + 409.44*t1 + 8.5426*t0 + 1060.29*t3;
+        const double tau1 = tau[0];
+        const double tau2 = tau[1];
+        const double tau3 = tau[2];
+        const double tau4 = tau[3];
+        const double tau5 = tau[4];
+        const double tau6 = tau[5];
         out[0] = t1*(t11*t14 - t12*t9) + t2*(t10 + t11*t13) + t6*t7;
         out[1] = t1*(t13 + t10*t11) + t2*(-t14 + t11*t12*t9) + t7*t9;
         out[2] = t1*t15 + t16*t2 - t0*t11;
@@ -2841,6 +2917,10 @@ int rexrov_f_body(const double eta[6], const double p_b[6], const double tau[6],
         out[9] = tau4 - 5561.478*t15 - t1*t22 - t2*t21 - t26*t4 - t27*t5 - t3*(672.0*fabs(t3) + 268.8);
         out[10] = tau5 + t26*t3 - t0*t23 - t2*t25 - t28*t12*t12 - t28*t8*t8 - t29*t5 - t4*(774.44*fabs(t4) + 309.77);
         out[11] = tau6 + t27*t3 + t29*t4 - t0*t20 - t1*t24 - t5*(523.27*fabs(t5) + 105.0);
+    }
+    if (!rexrov_finite_(out, 12u)) {
+        rexrov_zero_(out, 12u);
+        return REXROV_ERR_RANGE;
     }
     return REXROV_OK;
 }
@@ -2859,46 +2939,40 @@ int rexrov_f_inertial(const double eta[6], const double p[6], const double tau[6
         return REXROV_ERR_NONFINITE;
     }
     {
-        const double phi = eta[3];
         const double theta = eta[4];
-        const double psi = eta[5];
-        const double p_n1 = p[0];
-        const double p_n2 = p[1];
-        const double p_n3 = p[2];
-        const double p_n4 = p[3];
-        const double p_n5 = p[4];
-        const double p_n6 = p[5];
-        const double tau1 = tau[0];
-        const double tau2 = tau[1];
-        const double tau3 = tau[2];
-        const double tau4 = tau[3];
-        const double tau5 = tau[4];
-        const double tau6 = tau[5];
         const double cth = cos(theta);
         if (!(fabs(cth) >= REXROV_SINGULAR_COS_THRESHOLD)) {
             rexrov_zero_(out, 12u);
             return REXROV_ERR_SINGULAR;
         }
         const double t0 = sin(theta);
+        const double p_n3 = p[2];
         const double t1 = p_n3*t0;
+        const double phi = eta[3];
         const double t2 = sin(phi);
+        const double p_n5 = p[4];
         const double t3 = p_n5*t2;
         const double t4 = cos(phi);
         const double t5 = p_n5*t4;
+        const double psi = eta[5];
         const double t6 = cos(psi);
         const double t7 = cth*t6;
+        const double p_n1 = p[0];
         const double t8 = p_n1*t7;
         const double t9 = sin(psi);
         const double t10 = cth*t9;
+        const double p_n2 = p[1];
         const double t11 = p_n2*t10;
         const double t12 = cth*p_n3;
         const double t13 = t12*t2;
         const double t14 = t12*t4;
         const double t15 = 1.0/cth;
         const double t16 = t15*t2;
+        const double p_n6 = p[5];
         const double t17 = p_n6*t16;
         const double t18 = t15*t4;
         const double t19 = p_n6*t18;
+        const double p_n4 = p[3];
         const double t20 = p_n4*t0;
         const double t21 = t16*t20;
         const double t22 = t18*t20;
@@ -3015,6 +3089,12 @@ int rexrov_f_inertial(const double eta[6], const double p[6], const double tau[6
         const double t121 = t100 + t114*t38 + t115*t39;
         const double t122 = t108*t38 + t110*t39 - t0*t96;
         const double t123 = t109*t38 + t112*t39 - t0*t95;
+        const double tau1 = tau[0];
+        const double tau2 = tau[1];
+        const double tau3 = tau[2];
+        const double tau4 = tau[3];
+        const double tau5 = tau[4];
+        const double tau6 = tau[5];
         out[0] = x_dot;
         out[1] = y_dot;
         out[2] = z_dot;
@@ -3027,6 +3107,10 @@ int rexrov_f_inertial(const double eta[6], const double p[6], const double tau[6
         out[9] = tau4 - 5561.478*t38 + r*t94 - phi_dot*t92 - psi_dot*(t100 + t101 - t102 + t38*t96 + t39*t95) - q*t93 - t56*v - theta_dot*(-t99 + t4*t96 - t2*t95) - w*(-t13 + p_n1*t55 + p_n2*t72) - x_dot*(t58 + t25*t59 + t31*t53) - y_dot*(t75 + t27*t53 + t34*t59) - z_dot*(t84 - t83 + t38*t53 + t39*t59);
         out[10] = -5561.478*t89 + t4*tau5 - phi_dot*(t99 - t116 + t114*t4) - psi_dot*(-t117 - t0*(-t116 + t114*t4) + cth*t111*t2 + cth*t113*t4) - q*(t106*t90 + t107*t2) - r*(t106*t89 + t107*t4) - t2*tau6 - theta_dot*(t111*t4 - t113*t2) - u*(-t12 - p_n1*t0*t6 - p_n2*t0*t9) - v*(t103*t30 + t104*t23 - t1*t2) - w*(t103*t24 + t104*t29 - t1*t4) - x_dot*(t68 + t118*t7 + t119*t25 - t120*t31) - y_dot*(t78 + t10*t118 + t119*t34 - t120*t27) - z_dot*(-t91 - t0*t118 + cth*t61*t82 - cth*t60*t81);
         out[11] = -phi_dot*(t102 + t121 - t101) - psi_dot*(t122*t38 + t123*t39 - t0*t121) - t0*tau4 - t88*z_dot - theta_dot*(t117 + t122*t4 - t123*t2) - u*(-p_n1*t10 + cth*p_n2*t6) - v*(p_n1*t72 + p_n2*t31) - w*(p_n1*t33 + p_n2*t25) - x_dot*(t71 + t73 - t70 + t25*t87 + t31*t86 + t7*t85) - y_dot*(t79 + t10*t85 + t27*t86 + t34*t87) + cth*t2*tau5 + cth*t4*tau6;
+    }
+    if (!rexrov_finite_(out, 12u)) {
+        rexrov_zero_(out, 12u);
+        return REXROV_ERR_RANGE;
     }
     return REXROV_OK;
 }
@@ -3045,162 +3129,78 @@ int rexrov_tau_body(const double eta[6], const double nu[6], const double eta_d[
         return REXROV_ERR_NONFINITE;
     }
     {
-        const double x = eta[0];
-        const double y = eta[1];
-        const double z = eta[2];
-        const double phi = eta[3];
         const double theta = eta[4];
-        const double psi = eta[5];
-        const double u = nu[0];
-        const double v = nu[1];
-        const double w = nu[2];
-        const double p = nu[3];
-        const double q = nu[4];
-        const double r = nu[5];
+        const double cth = cos(theta);
+        if (!(fabs(cth) >= REXROV_SINGULAR_COS_THRESHOLD)) {
+            rexrov_zero_(tau, 6u);
+            return REXROV_ERR_SINGULAR;
+        }
+        const double x = eta[0];
         const double eta_d1 = eta_d[0];
+        const double e1 = x - eta_d1;
+        const double y = eta[1];
         const double eta_d2 = eta_d[1];
+        const double e2 = y - eta_d2;
+        const double z = eta[2];
         const double eta_d3 = eta_d[2];
+        const double e3 = z - eta_d3;
+        const double t0 = 0.15915494309189535;
+        const double t1 = 6.283185307179586;
+        const double phi = eta[3];
         const double eta_d4 = eta_d[3];
+        const double e4 = phi - eta_d4 - t1*floor(t0*(phi - eta_d4 + 3.141592653589793));
         const double eta_d5 = eta_d[4];
+        const double e5 = theta - eta_d5 - t1*floor(t0*(theta - eta_d5 + 3.141592653589793));
+        const double psi = eta[5];
         const double eta_d6 = eta_d[5];
+        const double e6 = psi - eta_d6 - t1*floor(t0*(psi - eta_d6 + 3.141592653589793));
         const double eta_d_dot1 = eta_d_dot[0];
-        const double eta_d_dot2 = eta_d_dot[1];
-        const double eta_d_dot3 = eta_d_dot[2];
-        const double eta_d_dot4 = eta_d_dot[3];
-        const double eta_d_dot5 = eta_d_dot[4];
-        const double eta_d_dot6 = eta_d_dot[5];
-        const double eta_d_ddot1 = eta_d_ddot[0];
-        const double eta_d_ddot2 = eta_d_ddot[1];
-        const double eta_d_ddot3 = eta_d_ddot[2];
-        const double eta_d_ddot4 = eta_d_ddot[3];
-        const double eta_d_ddot5 = eta_d_ddot[4];
-        const double eta_d_ddot6 = eta_d_ddot[5];
         const double Lambda_11 = gains->Lambda[0];
         const double Lambda_12 = gains->Lambda[1];
         const double Lambda_13 = gains->Lambda[2];
         const double Lambda_14 = gains->Lambda[3];
         const double Lambda_15 = gains->Lambda[4];
         const double Lambda_16 = gains->Lambda[5];
+        const double v_ref1 = eta_d_dot1 - Lambda_11*e1 - Lambda_12*e2 - Lambda_13*e3 - Lambda_14*e4 - Lambda_15*e5 - Lambda_16*e6;
+        const double eta_d_dot2 = eta_d_dot[1];
         const double Lambda_21 = gains->Lambda[6];
         const double Lambda_22 = gains->Lambda[7];
         const double Lambda_23 = gains->Lambda[8];
         const double Lambda_24 = gains->Lambda[9];
         const double Lambda_25 = gains->Lambda[10];
         const double Lambda_26 = gains->Lambda[11];
+        const double v_ref2 = eta_d_dot2 - Lambda_21*e1 - Lambda_22*e2 - Lambda_23*e3 - Lambda_24*e4 - Lambda_25*e5 - Lambda_26*e6;
+        const double eta_d_dot3 = eta_d_dot[2];
         const double Lambda_31 = gains->Lambda[12];
         const double Lambda_32 = gains->Lambda[13];
         const double Lambda_33 = gains->Lambda[14];
         const double Lambda_34 = gains->Lambda[15];
         const double Lambda_35 = gains->Lambda[16];
         const double Lambda_36 = gains->Lambda[17];
+        const double v_ref3 = eta_d_dot3 - Lambda_31*e1 - Lambda_32*e2 - Lambda_33*e3 - Lambda_34*e4 - Lambda_35*e5 - Lambda_36*e6;
+        const double eta_d_dot4 = eta_d_dot[3];
         const double Lambda_41 = gains->Lambda[18];
         const double Lambda_42 = gains->Lambda[19];
         const double Lambda_43 = gains->Lambda[20];
         const double Lambda_44 = gains->Lambda[21];
         const double Lambda_45 = gains->Lambda[22];
         const double Lambda_46 = gains->Lambda[23];
+        const double v_ref4 = eta_d_dot4 - Lambda_41*e1 - Lambda_42*e2 - Lambda_43*e3 - Lambda_44*e4 - Lambda_45*e5 - Lambda_46*e6;
+        const double eta_d_dot5 = eta_d_dot[4];
         const double Lambda_51 = gains->Lambda[24];
         const double Lambda_52 = gains->Lambda[25];
         const double Lambda_53 = gains->Lambda[26];
         const double Lambda_54 = gains->Lambda[27];
         const double Lambda_55 = gains->Lambda[28];
         const double Lambda_56 = gains->Lambda[29];
+        const double v_ref5 = eta_d_dot5 - Lambda_51*e1 - Lambda_52*e2 - Lambda_53*e3 - Lambda_54*e4 - Lambda_55*e5 - Lambda_56*e6;
+        const double eta_d_dot6 = eta_d_dot[5];
         const double Lambda_61 = gains->Lambda[30];
         const double Lambda_62 = gains->Lambda[31];
         const double Lambda_63 = gains->Lambda[32];
         const double Lambda_64 = gains->Lambda[33];
         const double Lambda_65 = gains->Lambda[34];
         const double Lambda_66 = gains->Lambda[35];
-        const double Pi_11 = gains->Pi[0];
-        const double Pi_12 = gains->Pi[1];
-        const double Pi_13 = gains->Pi[2];
-        const double Pi_14 = gains->Pi[3];
-        const double Pi_15 = gains->Pi[4];
-        const double Pi_16 = gains->Pi[5];
-        const double Pi_21 = gains->Pi[6];
-        const double Pi_22 = gains->Pi[7];
-        const double Pi_23 = gains->Pi[8];
-        const double Pi_24 = gains->Pi[9];
-        const double Pi_25 = gains->Pi[10];
-        const double Pi_26 = gains->Pi[11];
-        const double Pi_31 = gains->Pi[12];
-        const double Pi_32 = gains->Pi[13];
-        const double Pi_33 = gains->Pi[14];
-        const double Pi_34 = gains->Pi[15];
-        const double Pi_35 = gains->Pi[16];
-        const double Pi_36 = gains->Pi[17];
-        const double Pi_41 = gains->Pi[18];
-        const double Pi_42 = gains->Pi[19];
-        const double Pi_43 = gains->Pi[20];
-        const double Pi_44 = gains->Pi[21];
-        const double Pi_45 = gains->Pi[22];
-        const double Pi_46 = gains->Pi[23];
-        const double Pi_51 = gains->Pi[24];
-        const double Pi_52 = gains->Pi[25];
-        const double Pi_53 = gains->Pi[26];
-        const double Pi_54 = gains->Pi[27];
-        const double Pi_55 = gains->Pi[28];
-        const double Pi_56 = gains->Pi[29];
-        const double Pi_61 = gains->Pi[30];
-        const double Pi_62 = gains->Pi[31];
-        const double Pi_63 = gains->Pi[32];
-        const double Pi_64 = gains->Pi[33];
-        const double Pi_65 = gains->Pi[34];
-        const double Pi_66 = gains->Pi[35];
-        const double Kd_11 = gains->Kd[0];
-        const double Kd_12 = gains->Kd[1];
-        const double Kd_13 = gains->Kd[2];
-        const double Kd_14 = gains->Kd[3];
-        const double Kd_15 = gains->Kd[4];
-        const double Kd_16 = gains->Kd[5];
-        const double Kd_21 = gains->Kd[6];
-        const double Kd_22 = gains->Kd[7];
-        const double Kd_23 = gains->Kd[8];
-        const double Kd_24 = gains->Kd[9];
-        const double Kd_25 = gains->Kd[10];
-        const double Kd_26 = gains->Kd[11];
-        const double Kd_31 = gains->Kd[12];
-        const double Kd_32 = gains->Kd[13];
-        const double Kd_33 = gains->Kd[14];
-        const double Kd_34 = gains->Kd[15];
-        const double Kd_35 = gains->Kd[16];
-        const double Kd_36 = gains->Kd[17];
-        const double Kd_41 = gains->Kd[18];
-        const double Kd_42 = gains->Kd[19];
-        const double Kd_43 = gains->Kd[20];
-        const double Kd_44 = gains->Kd[21];
-        const double Kd_45 = gains->Kd[22];
-        const double Kd_46 = gains->Kd[23];
-        const double Kd_51 = gains->Kd[24];
-        const double Kd_52 = gains->Kd[25];
-        const double Kd_53 = gains->Kd[26];
-        const double Kd_54 = gains->Kd[27];
-        const double Kd_55 = gains->Kd[28];
-        const double Kd_56 = gains->Kd[29];
-        const double Kd_61 = gains->Kd[30];
-        const double Kd_62 = gains->Kd[31];
-        const double Kd_63 = gains->Kd[32];
-        const double Kd_64 = gains->Kd[33];
-        const double Kd_65 = gains->Kd[34];
-        const double Kd_66 = gains->Kd[35];
-        const double cth = cos(theta);
-        if (!(fabs(cth) >= REXROV_SINGULAR_COS_THRESHOLD)) {
-            rexrov_zero_(tau, 6u);
-            return REXROV_ERR_SINGULAR;
-        }
-        const double e1 = x - eta_d1;
-        const double e2 = y - eta_d2;
-        const double e3 = z - eta_d3;
-        const double t0 = 0.15915494309189535;
-        const double t1 = 6.283185307179586;
-        const double e4 = phi - eta_d4 - t1*floor(t0*(phi - eta_d4 + 3.141592653589793));
-        const double e5 = theta - eta_d5 - t1*floor(t0*(theta - eta_d5 + 3.141592653589793));
-        const double e6 = psi - eta_d6 - t1*floor(t0*(psi - eta_d6 + 3.141592653589793));
-        const double v_ref1 = eta_d_dot1 - Lambda_11*e1 - Lambda_12*e2 - Lambda_13*e3 - Lambda_14*e4 - Lambda_15*e5 - Lambda_16*e6;
-        const double v_ref2 = eta_d_dot2 - Lambda_21*e1 - Lambda_22*e2 - Lambda_23*e3 - Lambda_24*e4 - Lambda_25*e5 - Lambda_26*e6;
-        const double v_ref3 = eta_d_dot3 - Lambda_31*e1 - Lambda_32*e2 - Lambda_33*e3 - Lambda_34*e4 - Lambda_35*e5 - Lambda_36*e6;
-        const double v_ref4 = eta_d_dot4 - Lambda_41*e1 - Lambda_42*e2 - Lambda_43*e3 - Lambda_44*e4 - Lambda_45*e5 - Lambda_46*e6;
-        const double v_ref5 = eta_d_dot5 - Lambda_51*e1 - Lambda_52*e2 - Lambda_53*e3 - Lambda_54*e4 - Lambda_55*e5 - Lambda_56*e6;
         const double v_ref6 = eta_d_dot6 - Lambda_61*e1 - Lambda_62*e2 - Lambda_63*e3 - Lambda_64*e4 - Lambda_65*e5 - Lambda_66*e6;
         const double t2 = sin(theta);
         const double t3 = cos(psi);
@@ -3228,6 +3228,9 @@ int rexrov_tau_body(const double eta[6], const double nu[6], const double eta_d[
         const double nu_r5 = t19 + t20*t7;
         const double t21 = t7*v_ref5;
         const double nu_r6 = -t21 + t20*t9;
+        const double u = nu[0];
+        const double v = nu[1];
+        const double w = nu[2];
         const double eta_dot_m1 = t15*v + t16*w + t4*u;
         const double eta_dot_m2 = t12*v + t18*w + t6*u;
         const double t22 = cth*t7;
@@ -3235,9 +3238,12 @@ int rexrov_tau_body(const double eta[6], const double nu[6], const double eta_d[
         const double eta_dot_m3 = t22*v + t23*w - t2*u;
         const double t24 = 1.0/cth;
         const double t25 = t24*t7;
+        const double q = nu[4];
         const double t26 = q*t25;
         const double t27 = t24*t9;
+        const double r = nu[5];
         const double t28 = r*t27;
+        const double p = nu[3];
         const double eta_dot_m4 = p + t2*t26 + t2*t28;
         const double eta_dot_m5 = q*t9 - r*t7;
         const double eta_dot_m6 = t26 + t28;
@@ -3248,8 +3254,11 @@ int rexrov_tau_body(const double eta[6], const double nu[6], const double eta_d[
         const double e_dot5 = eta_dot_m5 - eta_d_dot5;
         const double e_dot6 = eta_dot_m6 - eta_d_dot6;
         const double t29 = eta_dot_m5*t2;
+        const double eta_d_ddot3 = eta_d_ddot[2];
         const double t30 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3 - Lambda_34*e_dot4 - Lambda_35*e_dot5 - Lambda_36*e_dot6;
+        const double eta_d_ddot1 = eta_d_ddot[0];
         const double t31 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3 - Lambda_14*e_dot4 - Lambda_15*e_dot5 - Lambda_16*e_dot6;
+        const double eta_d_ddot2 = eta_d_ddot[1];
         const double t32 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3 - Lambda_24*e_dot4 - Lambda_25*e_dot5 - Lambda_26*e_dot6;
         const double nu_r_dot1 = t31*t4 + t32*t6 + v_ref1*(-eta_dot_m6*t6 - t29*t3) + v_ref2*(eta_dot_m6*t4 - t29*t5) - eta_dot_m5*t8 - t2*t30;
         const double t33 = eta_dot_m4*t23 - t29*t7;
@@ -3259,8 +3268,11 @@ int rexrov_tau_body(const double eta[6], const double nu[6], const double eta_d[
         const double t36 = -eta_dot_m4*t22 - t29*t9;
         const double t37 = -t15;
         const double nu_r_dot3 = t16*t31 + t18*t32 + t23*t30 + t36*v_ref3 + v_ref1*(eta_dot_m4*t37 + eta_dot_m6*t17 + t10*t34) + v_ref2*(eta_dot_m4*t35 + eta_dot_m6*t16 + t13*t34);
+        const double eta_d_ddot6 = eta_d_ddot[5];
         const double t38 = eta_d_ddot6 - Lambda_61*e_dot1 - Lambda_62*e_dot2 - Lambda_63*e_dot3 - Lambda_64*e_dot4 - Lambda_65*e_dot5 - Lambda_66*e_dot6;
+        const double eta_d_ddot4 = eta_d_ddot[3];
         const double nu_r_dot4 = eta_d_ddot4 - Lambda_41*e_dot1 - Lambda_42*e_dot2 - Lambda_43*e_dot3 - Lambda_44*e_dot4 - Lambda_45*e_dot5 - Lambda_46*e_dot6 - eta_dot_m5*t20 - t2*t38;
+        const double eta_d_ddot5 = eta_d_ddot[4];
         const double t39 = eta_d_ddot5 - Lambda_51*e_dot1 - Lambda_52*e_dot2 - Lambda_53*e_dot3 - Lambda_54*e_dot4 - Lambda_55*e_dot5 - Lambda_56*e_dot6;
         const double nu_r_dot5 = t22*t38 + t33*v_ref6 + t39*t9 - eta_dot_m4*t21;
         const double nu_r_dot6 = t23*t38 + t36*v_ref6 - eta_dot_m4*t19 - t39*t7;
@@ -3283,96 +3295,6 @@ int rexrov_tau_body(const double eta[6], const double nu[6], const double eta_d[
         const double t56 = -12.391*r - 11.467*q + 6.1112*w + 409.44*v + 8.5426*u + 1060.29*p;
         const double t57 = t2*t25;
         const double t58 = t2*t27;
-        tau[0] = -7.8033*nu_r_dot6 - 6.8773*nu_r_dot2 - 263.51*t2 - 165.54*nu_r_dot5 - 103.32*nu_r_dot3 + 8.5426*nu_r_dot4 + 2642.66*nu_r_dot1 + e1*(Pi_31*t2 - Pi_11*t4 - Pi_21*t6) + e2*(Pi_32*t2 - Pi_12*t4 - Pi_22*t6) + e3*(Pi_33*t2 - Pi_13*t4 - Pi_23*t6) + e4*(Pi_34*t2 - Pi_14*t4 - Pi_24*t6) + e5*(Pi_35*t2 - Pi_15*t4 - Pi_25*t6) + e6*(Pi_36*t2 - Pi_16*t4 - Pi_26*t6) + nu_r1*(748.22*fabs(u) + 74.82) + nu_r5*t46 + nu_r6*t48 - Kd_11*t40 - Kd_12*t41 - Kd_13*t42 - Kd_14*t43 - Kd_15*t44 - Kd_16*t45;
-        tau[1] = -6.8773*nu_r_dot1 - 5.8488*nu_r_dot5 + 51.29*nu_r_dot3 + 409.44*nu_r_dot4 + 263.51*t22 + 62.726*nu_r_dot6 + 3084.87*nu_r_dot2 + e1*(Pi_11*t37 + Pi_21*t35 - Pi_31*t22) + e2*(Pi_12*t37 + Pi_22*t35 - Pi_32*t22) + e3*(Pi_13*t37 + Pi_23*t35 - Pi_33*t22) + e4*(Pi_14*t37 + Pi_24*t35 - Pi_34*t22) + e5*(Pi_15*t37 + Pi_25*t35 - Pi_35*t22) + e6*(Pi_16*t37 + Pi_26*t35 - Pi_36*t22) + nu_r2*(992.53*fabs(v) + 69.48) + nu_r4*t49 + nu_r6*t51 - Kd_21*t40 - Kd_22*t41 - Kd_23*t42 - Kd_24*t43 - Kd_25*t44 - Kd_26*t45;
-        tau[2] = -386.42*nu_r_dot5 - 103.32*nu_r_dot1 + 51.29*nu_r_dot2 + 6.1112*nu_r_dot4 + 10.7745*nu_r_dot6 + 263.51*t23 + 5522.77*nu_r_dot3 + e1*(Pi_11*t52 + Pi_21*t17 - Pi_31*t23) + e2*(Pi_12*t52 + Pi_22*t17 - Pi_32*t23) + e3*(Pi_13*t52 + Pi_23*t17 - Pi_33*t23) + e4*(Pi_14*t52 + Pi_24*t17 - Pi_34*t23) + e5*(Pi_15*t52 + Pi_25*t17 - Pi_35*t23) + e6*(Pi_16*t52 + Pi_26*t17 - Pi_36*t23) + nu_r3*(1821.01*fabs(w) + 728.4) + nu_r4*t47 + nu_r5*t50 - Kd_31*t40 - Kd_32*t41 - Kd_33*t42 - Kd_34*t43 - Kd_35*t44 - Kd_36*t45;
-        tau[3] = -12.391*nu_r_dot6 - 11.467*nu_r_dot5 + 6.1112*nu_r_dot3 + 409.44*nu_r_dot2 + 8.5426*nu_r_dot1 + 1060.29*nu_r_dot4 + nu_r2*t46 + nu_r3*t48 + nu_r4*(672.0*fabs(p) + 268.8) + nu_r5*t53 + nu_r6*t54 - Kd_41*t40 - Kd_42*t41 - Kd_43*t42 - Kd_44*t43 - Kd_45*t44 - Kd_46*t45 - Pi_41*e1 - Pi_42*e2 - Pi_43*e3 - Pi_44*e4 - Pi_45*e5 - Pi_46*e6 + 5561.478*cth*t7;
-        tau[4] = -386.42*nu_r_dot3 - 11.467*nu_r_dot4 - 165.54*nu_r_dot1 - 5.8488*nu_r_dot2 + 1.4838*nu_r_dot6 + 1636.89*nu_r_dot5 + e1*(-Pi_41*t57 - Pi_51*t9 - Pi_61*t25) + e2*(-Pi_42*t57 - Pi_52*t9 - Pi_62*t25) + e3*(-Pi_43*t57 - Pi_53*t9 - Pi_63*t25) + e4*(-Pi_44*t57 - Pi_54*t9 - Pi_64*t25) + e5*(-Pi_45*t57 - Pi_55*t9 - Pi_65*t25) + e6*(-Pi_46*t57 - Pi_56*t9 - Pi_66*t25) + nu_r1*t49 + nu_r3*t51 + nu_r5*(774.44*fabs(q) + 309.77) + nu_r6*t56 + t55*t7*t7 + t55*t9*t9 - Kd_51*t40 - Kd_52*t41 - Kd_53*t42 - Kd_54*t43 - Kd_55*t44 - Kd_56*t45 - nu_r4*t53;
-        tau[5] = -7.8033*nu_r_dot1 - 12.391*nu_r_dot4 + 1.4838*nu_r_dot5 + 915.55*nu_r_dot6 + 10.7745*nu_r_dot3 + 62.726*nu_r_dot2 + e1*(Pi_51*t7 - Pi_41*t58 - Pi_61*t27) + e2*(Pi_52*t7 - Pi_42*t58 - Pi_62*t27) + e3*(Pi_53*t7 - Pi_43*t58 - Pi_63*t27) + e4*(Pi_54*t7 - Pi_44*t58 - Pi_64*t27) + e5*(Pi_55*t7 - Pi_45*t58 - Pi_65*t27) + e6*(Pi_56*t7 - Pi_46*t58 - Pi_66*t27) + nu_r1*t47 + nu_r2*t50 + nu_r6*(523.27*fabs(r) + 105.0) - Kd_61*t40 - Kd_62*t41 - Kd_63*t42 - Kd_64*t43 - Kd_65*t44 - Kd_66*t45 - nu_r4*t54 - nu_r5*t56;
-    }
-    return REXROV_OK;
-}
-
-int rexrov_tau_inertial(const double eta[6], const double nu[6], const double eta_d[6], const double eta_d_dot[6], const double eta_d_ddot[6], const rexrov_gains_t *gains, double tau[6])
-{
-    if (tau == NULL) {
-        return REXROV_ERR_NULL;
-    }
-    if (eta == NULL || nu == NULL || eta_d == NULL || eta_d_dot == NULL || eta_d_ddot == NULL || gains == NULL) {
-        rexrov_zero_(tau, 6u);
-        return REXROV_ERR_NULL;
-    }
-    if (!rexrov_finite_(eta, 6u) || !rexrov_finite_(nu, 6u) || !rexrov_finite_(eta_d, 6u) || !rexrov_finite_(eta_d_dot, 6u) || !rexrov_finite_(eta_d_ddot, 6u) || !rexrov_finite_(gains->Lambda, 36u) || !rexrov_finite_(gains->Pi, 36u) || !rexrov_finite_(gains->Kd, 36u)) {
-        rexrov_zero_(tau, 6u);
-        return REXROV_ERR_NONFINITE;
-    }
-    {
-        const double x = eta[0];
-        const double y = eta[1];
-        const double z = eta[2];
-        const double phi = eta[3];
-        const double theta = eta[4];
-        const double psi = eta[5];
-        const double u = nu[0];
-        const double v = nu[1];
-        const double w = nu[2];
-        const double p = nu[3];
-        const double q = nu[4];
-        const double r = nu[5];
-        const double eta_d1 = eta_d[0];
-        const double eta_d2 = eta_d[1];
-        const double eta_d3 = eta_d[2];
-        const double eta_d4 = eta_d[3];
-        const double eta_d5 = eta_d[4];
-        const double eta_d6 = eta_d[5];
-        const double eta_d_dot1 = eta_d_dot[0];
-        const double eta_d_dot2 = eta_d_dot[1];
-        const double eta_d_dot3 = eta_d_dot[2];
-        const double eta_d_dot4 = eta_d_dot[3];
-        const double eta_d_dot5 = eta_d_dot[4];
-        const double eta_d_dot6 = eta_d_dot[5];
-        const double eta_d_ddot1 = eta_d_ddot[0];
-        const double eta_d_ddot2 = eta_d_ddot[1];
-        const double eta_d_ddot3 = eta_d_ddot[2];
-        const double eta_d_ddot4 = eta_d_ddot[3];
-        const double eta_d_ddot5 = eta_d_ddot[4];
-        const double eta_d_ddot6 = eta_d_ddot[5];
-        const double Lambda_11 = gains->Lambda[0];
-        const double Lambda_12 = gains->Lambda[1];
-        const double Lambda_13 = gains->Lambda[2];
-        const double Lambda_14 = gains->Lambda[3];
-        const double Lambda_15 = gains->Lambda[4];
-        const double Lambda_16 = gains->Lambda[5];
-        const double Lambda_21 = gains->Lambda[6];
-        const double Lambda_22 = gains->Lambda[7];
-        const double Lambda_23 = gains->Lambda[8];
-        const double Lambda_24 = gains->Lambda[9];
-        const double Lambda_25 = gains->Lambda[10];
-        const double Lambda_26 = gains->Lambda[11];
-        const double Lambda_31 = gains->Lambda[12];
-        const double Lambda_32 = gains->Lambda[13];
-        const double Lambda_33 = gains->Lambda[14];
-        const double Lambda_34 = gains->Lambda[15];
-        const double Lambda_35 = gains->Lambda[16];
-        const double Lambda_36 = gains->Lambda[17];
-        const double Lambda_41 = gains->Lambda[18];
-        const double Lambda_42 = gains->Lambda[19];
-        const double Lambda_43 = gains->Lambda[20];
-        const double Lambda_44 = gains->Lambda[21];
-        const double Lambda_45 = gains->Lambda[22];
-        const double Lambda_46 = gains->Lambda[23];
-        const double Lambda_51 = gains->Lambda[24];
-        const double Lambda_52 = gains->Lambda[25];
-        const double Lambda_53 = gains->Lambda[26];
-        const double Lambda_54 = gains->Lambda[27];
-        const double Lambda_55 = gains->Lambda[28];
-        const double Lambda_56 = gains->Lambda[29];
-        const double Lambda_61 = gains->Lambda[30];
-        const double Lambda_62 = gains->Lambda[31];
-        const double Lambda_63 = gains->Lambda[32];
-        const double Lambda_64 = gains->Lambda[33];
-        const double Lambda_65 = gains->Lambda[34];
-        const double Lambda_66 = gains->Lambda[35];
         const double Pi_11 = gains->Pi[0];
         const double Pi_12 = gains->Pi[1];
         const double Pi_13 = gains->Pi[2];
@@ -3391,24 +3313,6 @@ int rexrov_tau_inertial(const double eta[6], const double nu[6], const double et
         const double Pi_34 = gains->Pi[15];
         const double Pi_35 = gains->Pi[16];
         const double Pi_36 = gains->Pi[17];
-        const double Pi_41 = gains->Pi[18];
-        const double Pi_42 = gains->Pi[19];
-        const double Pi_43 = gains->Pi[20];
-        const double Pi_44 = gains->Pi[21];
-        const double Pi_45 = gains->Pi[22];
-        const double Pi_46 = gains->Pi[23];
-        const double Pi_51 = gains->Pi[24];
-        const double Pi_52 = gains->Pi[25];
-        const double Pi_53 = gains->Pi[26];
-        const double Pi_54 = gains->Pi[27];
-        const double Pi_55 = gains->Pi[28];
-        const double Pi_56 = gains->Pi[29];
-        const double Pi_61 = gains->Pi[30];
-        const double Pi_62 = gains->Pi[31];
-        const double Pi_63 = gains->Pi[32];
-        const double Pi_64 = gains->Pi[33];
-        const double Pi_65 = gains->Pi[34];
-        const double Pi_66 = gains->Pi[35];
         const double Kd_11 = gains->Kd[0];
         const double Kd_12 = gains->Kd[1];
         const double Kd_13 = gains->Kd[2];
@@ -3427,12 +3331,30 @@ int rexrov_tau_inertial(const double eta[6], const double nu[6], const double et
         const double Kd_34 = gains->Kd[15];
         const double Kd_35 = gains->Kd[16];
         const double Kd_36 = gains->Kd[17];
+        const double Pi_41 = gains->Pi[18];
+        const double Pi_42 = gains->Pi[19];
+        const double Pi_43 = gains->Pi[20];
+        const double Pi_44 = gains->Pi[21];
+        const double Pi_45 = gains->Pi[22];
+        const double Pi_46 = gains->Pi[23];
         const double Kd_41 = gains->Kd[18];
         const double Kd_42 = gains->Kd[19];
         const double Kd_43 = gains->Kd[20];
         const double Kd_44 = gains->Kd[21];
         const double Kd_45 = gains->Kd[22];
         const double Kd_46 = gains->Kd[23];
+        const double Pi_51 = gains->Pi[24];
+        const double Pi_52 = gains->Pi[25];
+        const double Pi_53 = gains->Pi[26];
+        const double Pi_54 = gains->Pi[27];
+        const double Pi_55 = gains->Pi[28];
+        const double Pi_56 = gains->Pi[29];
+        const double Pi_61 = gains->Pi[30];
+        const double Pi_62 = gains->Pi[31];
+        const double Pi_63 = gains->Pi[32];
+        const double Pi_64 = gains->Pi[33];
+        const double Pi_65 = gains->Pi[34];
+        const double Pi_66 = gains->Pi[35];
         const double Kd_51 = gains->Kd[24];
         const double Kd_52 = gains->Kd[25];
         const double Kd_53 = gains->Kd[26];
@@ -3445,26 +3367,109 @@ int rexrov_tau_inertial(const double eta[6], const double nu[6], const double et
         const double Kd_64 = gains->Kd[33];
         const double Kd_65 = gains->Kd[34];
         const double Kd_66 = gains->Kd[35];
+        tau[0] = -7.8033*nu_r_dot6 - 6.8773*nu_r_dot2 - 263.51*t2 - 165.54*nu_r_dot5 - 103.32*nu_r_dot3 + 8.5426*nu_r_dot4 + 2642.66*nu_r_dot1 + e1*(Pi_31*t2 - Pi_11*t4 - Pi_21*t6) + e2*(Pi_32*t2 - Pi_12*t4 - Pi_22*t6) + e3*(Pi_33*t2 - Pi_13*t4 - Pi_23*t6) + e4*(Pi_34*t2 - Pi_14*t4 - Pi_24*t6) + e5*(Pi_35*t2 - Pi_15*t4 - Pi_25*t6) + e6*(Pi_36*t2 - Pi_16*t4 - Pi_26*t6) + nu_r1*(748.22*fabs(u) + 74.82) + nu_r5*t46 + nu_r6*t48 - Kd_11*t40 - Kd_12*t41 - Kd_13*t42 - Kd_14*t43 - Kd_15*t44 - Kd_16*t45;
+        tau[1] = -6.8773*nu_r_dot1 - 5.8488*nu_r_dot5 + 51.29*nu_r_dot3 + 409.44*nu_r_dot4 + 263.51*t22 + 62.726*nu_r_dot6 + 3084.87*nu_r_dot2 + e1*(Pi_11*t37 + Pi_21*t35 - Pi_31*t22) + e2*(Pi_12*t37 + Pi_22*t35 - Pi_32*t22) + e3*(Pi_13*t37 + Pi_23*t35 - Pi_33*t22) + e4*(Pi_14*t37 + Pi_24*t35 - Pi_34*t22) + e5*(Pi_15*t37 + Pi_25*t35 - Pi_35*t22) + e6*(Pi_16*t37 + Pi_26*t35 - Pi_36*t22) + nu_r2*(992.53*fabs(v) + 69.48) + nu_r4*t49 + nu_r6*t51 - Kd_21*t40 - Kd_22*t41 - Kd_23*t42 - Kd_24*t43 - Kd_25*t44 - Kd_26*t45;
+        tau[2] = -386.42*nu_r_dot5 - 103.32*nu_r_dot1 + 51.29*nu_r_dot2 + 6.1112*nu_r_dot4 + 10.7745*nu_r_dot6 + 263.51*t23 + 5522.77*nu_r_dot3 + e1*(Pi_11*t52 + Pi_21*t17 - Pi_31*t23) + e2*(Pi_12*t52 + Pi_22*t17 - Pi_32*t23) + e3*(Pi_13*t52 + Pi_23*t17 - Pi_33*t23) + e4*(Pi_14*t52 + Pi_24*t17 - Pi_34*t23) + e5*(Pi_15*t52 + Pi_25*t17 - Pi_35*t23) + e6*(Pi_16*t52 + Pi_26*t17 - Pi_36*t23) + nu_r3*(1821.01*fabs(w) + 728.4) + nu_r4*t47 + nu_r5*t50 - Kd_31*t40 - Kd_32*t41 - Kd_33*t42 - Kd_34*t43 - Kd_35*t44 - Kd_36*t45;
+        tau[3] = -12.391*nu_r_dot6 - 11.467*nu_r_dot5 + 6.1112*nu_r_dot3 + 409.44*nu_r_dot2 + 8.5426*nu_r_dot1 + 1060.29*nu_r_dot4 + nu_r2*t46 + nu_r3*t48 + nu_r4*(672.0*fabs(p) + 268.8) + nu_r5*t53 + nu_r6*t54 - Kd_41*t40 - Kd_42*t41 - Kd_43*t42 - Kd_44*t43 - Kd_45*t44 - Kd_46*t45 - Pi_41*e1 - Pi_42*e2 - Pi_43*e3 - Pi_44*e4 - Pi_45*e5 - Pi_46*e6 + 5561.478*cth*t7;
+        tau[4] = -386.42*nu_r_dot3 - 11.467*nu_r_dot4 - 165.54*nu_r_dot1 - 5.8488*nu_r_dot2 + 1.4838*nu_r_dot6 + 1636.89*nu_r_dot5 + e1*(-Pi_41*t57 - Pi_51*t9 - Pi_61*t25) + e2*(-Pi_42*t57 - Pi_52*t9 - Pi_62*t25) + e3*(-Pi_43*t57 - Pi_53*t9 - Pi_63*t25) + e4*(-Pi_44*t57 - Pi_54*t9 - Pi_64*t25) + e5*(-Pi_45*t57 - Pi_55*t9 - Pi_65*t25) + e6*(-Pi_46*t57 - Pi_56*t9 - Pi_66*t25) + nu_r1*t49 + nu_r3*t51 + nu_r5*(774.44*fabs(q) + 309.77) + nu_r6*t56 + t55*t7*t7 + t55*t9*t9 - Kd_51*t40 - Kd_52*t41 - Kd_53*t42 - Kd_54*t43 - Kd_55*t44 - Kd_56*t45 - nu_r4*t53;
+        tau[5] = -7.8033*nu_r_dot1 - 12.391*nu_r_dot4 + 1.4838*nu_r_dot5 + 915.55*nu_r_dot6 + 10.7745*nu_r_dot3 + 62.726*nu_r_dot2 + e1*(Pi_51*t7 - Pi_41*t58 - Pi_61*t27) + e2*(Pi_52*t7 - Pi_42*t58 - Pi_62*t27) + e3*(Pi_53*t7 - Pi_43*t58 - Pi_63*t27) + e4*(Pi_54*t7 - Pi_44*t58 - Pi_64*t27) + e5*(Pi_55*t7 - Pi_45*t58 - Pi_65*t27) + e6*(Pi_56*t7 - Pi_46*t58 - Pi_66*t27) + nu_r1*t47 + nu_r2*t50 + nu_r6*(523.27*fabs(r) + 105.0) - Kd_61*t40 - Kd_62*t41 - Kd_63*t42 - Kd_64*t43 - Kd_65*t44 - Kd_66*t45 - nu_r4*t54 - nu_r5*t56;
+    }
+    if (!rexrov_finite_(tau, 6u)) {
+        rexrov_zero_(tau, 6u);
+        return REXROV_ERR_RANGE;
+    }
+    return REXROV_OK;
+}
+
+int rexrov_tau_inertial(const double eta[6], const double nu[6], const double eta_d[6], const double eta_d_dot[6], const double eta_d_ddot[6], const rexrov_gains_t *gains, double tau[6])
+{
+    if (tau == NULL) {
+        return REXROV_ERR_NULL;
+    }
+    if (eta == NULL || nu == NULL || eta_d == NULL || eta_d_dot == NULL || eta_d_ddot == NULL || gains == NULL) {
+        rexrov_zero_(tau, 6u);
+        return REXROV_ERR_NULL;
+    }
+    if (!rexrov_finite_(eta, 6u) || !rexrov_finite_(nu, 6u) || !rexrov_finite_(eta_d, 6u) || !rexrov_finite_(eta_d_dot, 6u) || !rexrov_finite_(eta_d_ddot, 6u) || !rexrov_finite_(gains->Lambda, 36u) || !rexrov_finite_(gains->Pi, 36u) || !rexrov_finite_(gains->Kd, 36u)) {
+        rexrov_zero_(tau, 6u);
+        return REXROV_ERR_NONFINITE;
+    }
+    {
+        const double theta = eta[4];
         const double cth = cos(theta);
         if (!(fabs(cth) >= REXROV_SINGULAR_COS_THRESHOLD)) {
             rexrov_zero_(tau, 6u);
             return REXROV_ERR_SINGULAR;
         }
+        const double x = eta[0];
+        const double eta_d1 = eta_d[0];
         const double e1 = x - eta_d1;
+        const double y = eta[1];
+        const double eta_d2 = eta_d[1];
         const double e2 = y - eta_d2;
+        const double z = eta[2];
+        const double eta_d3 = eta_d[2];
         const double e3 = z - eta_d3;
         const double t0 = 0.15915494309189535;
         const double t1 = 6.283185307179586;
+        const double phi = eta[3];
+        const double eta_d4 = eta_d[3];
         const double e4 = phi - eta_d4 - t1*floor(t0*(phi - eta_d4 + 3.141592653589793));
+        const double eta_d5 = eta_d[4];
         const double e5 = theta - eta_d5 - t1*floor(t0*(theta - eta_d5 + 3.141592653589793));
+        const double psi = eta[5];
+        const double eta_d6 = eta_d[5];
         const double e6 = psi - eta_d6 - t1*floor(t0*(psi - eta_d6 + 3.141592653589793));
+        const double eta_d_dot1 = eta_d_dot[0];
+        const double Lambda_11 = gains->Lambda[0];
+        const double Lambda_12 = gains->Lambda[1];
+        const double Lambda_13 = gains->Lambda[2];
+        const double Lambda_14 = gains->Lambda[3];
+        const double Lambda_15 = gains->Lambda[4];
+        const double Lambda_16 = gains->Lambda[5];
         const double v_ref1 = eta_d_dot1 - Lambda_11*e1 - Lambda_12*e2 - Lambda_13*e3 - Lambda_14*e4 - Lambda_15*e5 - Lambda_16*e6;
+        const double eta_d_dot2 = eta_d_dot[1];
+        const double Lambda_21 = gains->Lambda[6];
+        const double Lambda_22 = gains->Lambda[7];
+        const double Lambda_23 = gains->Lambda[8];
+        const double Lambda_24 = gains->Lambda[9];
+        const double Lambda_25 = gains->Lambda[10];
+        const double Lambda_26 = gains->Lambda[11];
         const double v_ref2 = eta_d_dot2 - Lambda_21*e1 - Lambda_22*e2 - Lambda_23*e3 - Lambda_24*e4 - Lambda_25*e5 - Lambda_26*e6;
+        const double eta_d_dot3 = eta_d_dot[2];
+        const double Lambda_31 = gains->Lambda[12];
+        const double Lambda_32 = gains->Lambda[13];
+        const double Lambda_33 = gains->Lambda[14];
+        const double Lambda_34 = gains->Lambda[15];
+        const double Lambda_35 = gains->Lambda[16];
+        const double Lambda_36 = gains->Lambda[17];
         const double v_ref3 = eta_d_dot3 - Lambda_31*e1 - Lambda_32*e2 - Lambda_33*e3 - Lambda_34*e4 - Lambda_35*e5 - Lambda_36*e6;
+        const double eta_d_dot4 = eta_d_dot[3];
+        const double Lambda_41 = gains->Lambda[18];
+        const double Lambda_42 = gains->Lambda[19];
+        const double Lambda_43 = gains->Lambda[20];
+        const double Lambda_44 = gains->Lambda[21];
+        const double Lambda_45 = gains->Lambda[22];
+        const double Lambda_46 = gains->Lambda[23];
         const double v_ref4 = eta_d_dot4 - Lambda_41*e1 - Lambda_42*e2 - Lambda_43*e3 - Lambda_44*e4 - Lambda_45*e5 - Lambda_46*e6;
+        const double eta_d_dot5 = eta_d_dot[4];
+        const double Lambda_51 = gains->Lambda[24];
+        const double Lambda_52 = gains->Lambda[25];
+        const double Lambda_53 = gains->Lambda[26];
+        const double Lambda_54 = gains->Lambda[27];
+        const double Lambda_55 = gains->Lambda[28];
+        const double Lambda_56 = gains->Lambda[29];
         const double v_ref5 = eta_d_dot5 - Lambda_51*e1 - Lambda_52*e2 - Lambda_53*e3 - Lambda_54*e4 - Lambda_55*e5 - Lambda_56*e6;
+        const double eta_d_dot6 = eta_d_dot[5];
+        const double Lambda_61 = gains->Lambda[30];
+        const double Lambda_62 = gains->Lambda[31];
+        const double Lambda_63 = gains->Lambda[32];
+        const double Lambda_64 = gains->Lambda[33];
+        const double Lambda_65 = gains->Lambda[34];
+        const double Lambda_66 = gains->Lambda[35];
         const double v_ref6 = eta_d_dot6 - Lambda_61*e1 - Lambda_62*e2 - Lambda_63*e3 - Lambda_64*e4 - Lambda_65*e5 - Lambda_66*e6;
         const double t2 = cos(psi);
+        const double u = nu[0];
         const double t3 = cth*u;
         const double t4 = sin(phi);
         const double t5 = sin(psi);
@@ -3478,6 +3483,8 @@ int rexrov_tau_inertial(const double eta[6], const double nu[6], const double et
         const double t13 = t2*t4;
         const double t14 = t13*t7;
         const double t15 = t14 - t12;
+        const double v = nu[1];
+        const double w = nu[2];
         const double x_dot = t11*w + t15*v + t2*t3;
         const double t16 = t6*t7;
         const double t17 = t16 + t9;
@@ -3489,9 +3496,12 @@ int rexrov_tau_inertial(const double eta[6], const double nu[6], const double et
         const double z_dot = t20*v + t21*w - t7*u;
         const double t22 = 1.0/cth;
         const double t23 = t22*t4;
+        const double q = nu[4];
         const double t24 = q*t23;
         const double t25 = t22*t8;
+        const double r = nu[5];
         const double t26 = r*t25;
+        const double p = nu[3];
         const double phi_dot = p + t24*t7 + t26*t7;
         const double theta_dot = q*t8 - r*t4;
         const double psi_dot = t24 + t26;
@@ -3527,7 +3537,9 @@ int rexrov_tau_inertial(const double eta[6], const double nu[6], const double et
         const double t50 = Lambda_44*e_dot4;
         const double t51 = Lambda_45*e_dot5;
         const double t52 = Lambda_46*e_dot6;
+        const double eta_d_ddot4 = eta_d_ddot[3];
         const double t53 = eta_d_ddot4 - t47 - t48 - t49 - t50 - t51 - t52;
+        const double eta_d_ddot5 = eta_d_ddot[4];
         const double t54 = eta_d_ddot5 - Lambda_51*e_dot1 - Lambda_52*e_dot2 - Lambda_53*e_dot3 - Lambda_54*e_dot4 - Lambda_55*e_dot5 - Lambda_56*e_dot6;
         const double t55 = 5.8488*t20;
         const double t56 = 386.42*t8;
@@ -3558,7 +3570,9 @@ int rexrov_tau_inertial(const double eta[6], const double nu[6], const double et
         const double t81 = t80 + 51.29*t20 + 5522.77*t21;
         const double t82 = t79*t81;
         const double t83 = 2.0*t82;
+        const double eta_d_ddot6 = eta_d_ddot[5];
         const double t84 = eta_d_ddot6 - Lambda_61*e_dot1 - Lambda_62*e_dot2 - Lambda_63*e_dot3 - Lambda_64*e_dot4 - Lambda_65*e_dot5 - Lambda_66*e_dot6;
+        const double eta_d_ddot3 = eta_d_ddot[2];
         const double t85 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3 - Lambda_34*e_dot4 - Lambda_35*e_dot5 - Lambda_36*e_dot6;
         const double t86 = -165.54*t8 + 7.8033*t4;
         const double t87 = phi_dot*t4;
@@ -3567,8 +3581,10 @@ int rexrov_tau_inertial(const double eta[6], const double nu[6], const double et
         const double t90 = -t56 - 10.7745*t4;
         const double t91 = t36*t86 + t57*t87 + t59*t88 - t74*t89 - t79*t90;
         const double t92 = -t91;
+        const double eta_d_ddot2 = eta_d_ddot[1];
         const double t93 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3 - Lambda_24*e_dot4 - Lambda_25*e_dot5 - Lambda_26*e_dot6;
         const double t94 = cth*t5;
+        const double eta_d_ddot1 = eta_d_ddot[0];
         const double t95 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3 - Lambda_14*e_dot4 - Lambda_15*e_dot5 - Lambda_16*e_dot6;
         const double t96 = cth*t2;
         const double t97 = -t45 - 7.8033*t21 - 165.54*t20;
@@ -3676,6 +3692,18 @@ int rexrov_tau_inertial(const double eta[6], const double nu[6], const double et
         const double t199 = t197*t96;
         const double t200 = t11*t176;
         const double t201 = t15*t173;
+        const double Pi_31 = gains->Pi[12];
+        const double Pi_32 = gains->Pi[13];
+        const double Pi_33 = gains->Pi[14];
+        const double Pi_34 = gains->Pi[15];
+        const double Pi_35 = gains->Pi[16];
+        const double Pi_36 = gains->Pi[17];
+        const double Kd_31 = gains->Kd[12];
+        const double Kd_32 = gains->Kd[13];
+        const double Kd_33 = gains->Kd[14];
+        const double Kd_34 = gains->Kd[15];
+        const double Kd_35 = gains->Kd[16];
+        const double Kd_36 = gains->Kd[17];
         const double t202 = t103*v_ref6 + t125*v_ref2 + t145*v_ref1 + t44*v_ref4 + t46*t53 + t54*(t57*t8 - t4*t59) + t84*(t20*t57 + t21*t59 - t46*t7) + t85*(t20*t76 + t21*t81 - t7*t70) + t92*v_ref5 + t93*(t17*t76 + t19*t81 + t70*t94) + t95*(t11*t81 + t15*t76 + t70*t96) + v_ref1*(t130 - t128 - t132 - t134 - t139 - t144 - t199 + t11*t196 + t15*t190 + t184*t96 + t20*t201 + t200*t21) + v_ref2*(t108 - t106 - t111 - t113 - t119 - t124 - t198 + t17*t190 + t184*t94 + t19*t196 + t17*t173*t20 + t176*t19*t21) + v_ref3*(t78 + t83 - t71) + v_ref3*(t71 - t78 - t83 + t149*t172 + t173*t175 + t176*t178 + t190*t20 + t196*t21 - t184*t7) + v_ref4*(t43 + t69) + v_ref5*(t91 + t163*t8 - t171*t4) + v_ref6*(-t103 - t69*t7 + cth*t163*t4 + cth*t171*t8) - Kd_31*t30 - Kd_32*t31 - Kd_33*t32 - Kd_34*t33 - Kd_35*t34 - Kd_36*t35 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - Pi_34*e4 - Pi_35*e5 - Pi_36*e6 + 263.51;
         const double t203 = -6.1112*t13 + 409.44*t9 + 8.5426*t94 + t12*t41 + t39*t6;
         const double t204 = t45*theta_dot;
@@ -3706,6 +3734,18 @@ int rexrov_tau_inertial(const double eta[6], const double nu[6], const double et
         const double t229 = t17*t189 + t185*t94 + t186*t19;
         const double t230 = t17*t195 + t19*t194 + t191*t94;
         const double t231 = -t218 - t219 - t220 - t221 - t222 - t223 + t17*t201 + t19*t200 + t2*t227*t5;
+        const double Pi_21 = gains->Pi[6];
+        const double Pi_22 = gains->Pi[7];
+        const double Pi_23 = gains->Pi[8];
+        const double Pi_24 = gains->Pi[9];
+        const double Pi_25 = gains->Pi[10];
+        const double Pi_26 = gains->Pi[11];
+        const double Kd_21 = gains->Kd[6];
+        const double Kd_22 = gains->Kd[7];
+        const double Kd_23 = gains->Kd[8];
+        const double Kd_24 = gains->Kd[9];
+        const double Kd_25 = gains->Kd[10];
+        const double Kd_26 = gains->Kd[11];
         const double t232 = t125*v_ref3 + t203*t53 + t205*v_ref4 + t216*v_ref5 + t217*v_ref6 + t224*v_ref1 + t54*(t206*t8 - t207*t4) + t84*(t20*t206 + t207*t21 - t203*t7) + t85*(t110*t20 + t112*t21 - t107*t7) + t93*(t107*t94 + t110*t17 + t112*t19) + t95*(t107*t96 + t11*t112 + t110*t15) + v_ref1*(t231 + t11*t230 + t15*t229 + t228*t96) + v_ref2*(t208 + t209 + t210) + v_ref2*(-t208 - t209 - t210 + t17*t229 + t173*t17*t17 + t176*t19*t19 + t19*t230 + t227*t5*t5 + t228*t94) + v_ref3*(-t125 - t198 - t228*t7 + cth*t229*t4 + cth*t230*t8 + cth*t17*t173*t4 + cth*t176*t19*t8) + v_ref4*(-t205 + t17*t67 + t19*t68) + v_ref5*(-t216 + t226*t8 - t225*t4) + v_ref6*(-t217 - t7*(t17*t67 + t19*t68) + cth*t225*t8 + cth*t226*t4) - Kd_21*t30 - Kd_22*t31 - Kd_23*t32 - Kd_24*t33 - Kd_25*t34 - Kd_26*t35 - Pi_21*e1 - Pi_22*e2 - Pi_23*e3 - Pi_24*e4 - Pi_25*e5 - Pi_26*e6;
         const double t233 = -409.44*t12 + 6.1112*t6 + 8.5426*t96 + t13*t39 + t41*t9;
         const double t234 = -8.5426*t126 + 6.1112*t135 + 6.1112*t136 + 6.1112*t137 + 409.44*t140 + 409.44*t141 + 409.44*t142 - t2*t204;
@@ -3726,6 +3766,18 @@ int rexrov_tau_inertial(const double eta[6], const double nu[6], const double et
         const double t249 = t11*t182 + t15*t183 + t181*t96;
         const double t250 = t11*t186 + t15*t189 + t185*t96;
         const double t251 = t11*t194 + t15*t195 + t191*t96;
+        const double Pi_11 = gains->Pi[0];
+        const double Pi_12 = gains->Pi[1];
+        const double Pi_13 = gains->Pi[2];
+        const double Pi_14 = gains->Pi[3];
+        const double Pi_15 = gains->Pi[4];
+        const double Pi_16 = gains->Pi[5];
+        const double Kd_11 = gains->Kd[0];
+        const double Kd_12 = gains->Kd[1];
+        const double Kd_13 = gains->Kd[2];
+        const double Kd_14 = gains->Kd[3];
+        const double Kd_15 = gains->Kd[4];
+        const double Kd_16 = gains->Kd[5];
         const double t252 = t145*v_ref3 + t224*v_ref2 + t233*t53 + t234*v_ref4 + t245*v_ref5 + t246*v_ref6 + t54*(t235*t8 - t236*t4) + t84*(t20*t235 + t21*t236 - t233*t7) + t85*(t131*t20 + t133*t21 - t129*t7) + t93*(t129*t94 + t131*t17 + t133*t19) + t95*(t11*t133 + t129*t96 + t131*t15) + v_ref1*(t237 + t238 + t239) + v_ref1*(-t237 - t238 - t239 + t11*t251 + t15*t250 + t173*t15*t15 + t176*t11*t11 + t227*t2*t2 + t249*t96) + v_ref2*(t231 + t17*t250 + t19*t251 + t249*t94) + v_ref3*(-t145 - t199 - t249*t7 + cth*t250*t4 + cth*t251*t8 + cth*t11*t176*t8 + cth*t15*t173*t4) + v_ref4*(-t234 + t11*t68 + t15*t67) + v_ref5*(-t245 + t248*t8 - t247*t4) + v_ref6*(-t246 - t7*(t11*t68 + t15*t67) + cth*t247*t8 + cth*t248*t4) - Kd_11*t30 - Kd_12*t31 - Kd_13*t32 - Kd_14*t33 - Kd_15*t34 - Kd_16*t35 - Pi_11*e1 - Pi_12*e2 - Pi_13*e3 - Pi_14*e4 - Pi_15*e5 - Pi_16*e6;
         const double t253 = 672.0*fabs(p) + 268.8;
         const double t254 = 11.467*t87 + 12.391*t88;
@@ -3752,6 +3804,18 @@ int rexrov_tau_inertial(const double eta[6], const double nu[6], const double et
         const double t275 = -t274*t7;
         const double t276 = -t68 - t118*t203 - t138*t233 - t46*t79;
         const double t277 = t60 + t62 + t64 + t65 - t61 - t63 - t123*t203 - t143*t233 - t46*t74;
+        const double Pi_41 = gains->Pi[18];
+        const double Pi_42 = gains->Pi[19];
+        const double Pi_43 = gains->Pi[20];
+        const double Pi_44 = gains->Pi[21];
+        const double Pi_45 = gains->Pi[22];
+        const double Pi_46 = gains->Pi[23];
+        const double Kd_41 = gains->Kd[18];
+        const double Kd_42 = gains->Kd[19];
+        const double Kd_43 = gains->Kd[20];
+        const double Kd_44 = gains->Kd[21];
+        const double Kd_45 = gains->Kd[22];
+        const double Kd_46 = gains->Kd[23];
         const double t278 = -1060.29*t47 - 1060.29*t48 - 1060.29*t49 - 1060.29*t50 - 1060.29*t51 - 1060.29*t52 + 1060.29*eta_d_ddot4 + t203*t93 + t205*v_ref2 + t233*t95 + t234*v_ref1 + t253*v_ref4 + t254*v_ref5 + t260*v_ref6 + t261*t54 + t263*t84 + t44*v_ref3 + t46*t85 + v_ref1*(-t234 + t11*t276 + t15*t277 + cth*t2*t274) + v_ref2*(-t205 + t17*t277 + t19*t276 + cth*t274*t5) + v_ref3*(t275 + t43 + t20*t277 + t21*t276) + v_ref5*(-t254 + t272*t8 - t265*t4) + v_ref6*(-t273 + cth*t265*t8 + cth*t272*t4) - Kd_41*t30 - Kd_42*t31 - Kd_43*t32 - Kd_44*t33 - Kd_45*t34 - Kd_46*t35 - Pi_41*e1 - Pi_42*e2 - Pi_43*e3 - Pi_44*e4 - Pi_45*e5 - Pi_46*e6 + 5561.478*cth*t4;
         const double t279 = t278*t7;
         const double t280 = -915.55*t4 + 1.4838*t8;
@@ -3788,6 +3852,18 @@ int rexrov_tau_inertial(const double eta[6], const double nu[6], const double et
         const double t311 = -t102 - t118*t207 - t138*t236;
         const double t312 = -t169 - t118*t206 - t138*t235 - t57*t79;
         const double t313 = t312*t8 - t311*t4;
+        const double Pi_51 = gains->Pi[24];
+        const double Pi_52 = gains->Pi[25];
+        const double Pi_53 = gains->Pi[26];
+        const double Pi_54 = gains->Pi[27];
+        const double Pi_55 = gains->Pi[28];
+        const double Pi_56 = gains->Pi[29];
+        const double Kd_51 = gains->Kd[24];
+        const double Kd_52 = gains->Kd[25];
+        const double Kd_53 = gains->Kd[26];
+        const double Kd_54 = gains->Kd[27];
+        const double Kd_55 = gains->Kd[28];
+        const double Kd_56 = gains->Kd[29];
         const double t314 = t216*v_ref2 + t245*v_ref1 + t254*v_ref4 + t261*t53 + t292*v_ref6 + t54*(t283*t8 - t280*t4) + t84*(t20*t283 + t21*t280 - t261*t7) + t85*(t20*t89 + t21*t90 - t7*t86) + t92*v_ref3 + t93*(t17*t89 + t19*t90 + t86*t94) + t95*(t11*t90 + t15*t89 + t86*t96) + v_ref1*(t241 + t242 - t240 - t243 - t244 + t11*t313 + t15*t310 + t307*t96) + v_ref2*(t212 + t213 - t211 - t214 - t215 + t17*t310 + t19*t313 + t307*t94) + v_ref3*(t91 + t20*t310 + t21*t313 - t307*t7) + v_ref4*(-t254 - t288) + v_ref5*(t285 + t174*t294 + t177*t293 + t299*t8 - t302*t4) + v_ref6*(t304 + t20*t299 + t21*t302 + t288*t7) - Kd_51*t30 - Kd_52*t31 - Kd_53*t32 - Kd_54*t33 - Kd_55*t34 - Kd_56*t35 - Pi_51*e1 - Pi_52*e2 - Pi_53*e3 - Pi_54*e4 - Pi_55*e5 - Pi_56*e6 - t285*v_ref5 + 5561.478*t7*t8;
         const double t315 = 2.0*t263*t36;
         const double t316 = 2.0*t290*t74;
@@ -3797,6 +3873,18 @@ int rexrov_tau_inertial(const double eta[6], const double nu[6], const double et
         const double t320 = t275 + t20*t305 + t21*t306;
         const double t321 = t20*t312 + t21*t311 - t276*t7;
         const double t322 = t20*t308 + t21*t309 - t277*t7;
+        const double Pi_61 = gains->Pi[30];
+        const double Pi_62 = gains->Pi[31];
+        const double Pi_63 = gains->Pi[32];
+        const double Pi_64 = gains->Pi[33];
+        const double Pi_65 = gains->Pi[34];
+        const double Pi_66 = gains->Pi[35];
+        const double Kd_61 = gains->Kd[30];
+        const double Kd_62 = gains->Kd[31];
+        const double Kd_63 = gains->Kd[32];
+        const double Kd_64 = gains->Kd[33];
+        const double Kd_65 = gains->Kd[34];
+        const double Kd_66 = gains->Kd[35];
         const double t323 = t103*v_ref3 + t217*v_ref2 + t246*v_ref1 + t260*v_ref4 + t263*t53 + t292*v_ref5 + t54*(t290*t8 - t289*t4) + t84*(t20*t290 + t21*t289 - t263*t7) + t85*(t100*t20 + t101*t21 - t7*t97) + t93*(t100*t17 + t101*t19 + t94*t97) + t95*(t100*t15 + t101*t11 + t96*t97) + v_ref1*(-t246 + t11*t321 + t15*t322 + cth*t2*t320) + v_ref2*(-t217 + t17*t322 + t19*t321 + cth*t320*t5) + v_ref3*(-t103 - t320*t7 + cth*t321*t8 + cth*t322*t4) + v_ref4*(-t273 + cth*t286*t8 + cth*t287*t4) + v_ref5*(t304 + t318*t8 - t319*t4) + v_ref6*(t316 + t317 - t315) + v_ref6*(t315 - t316 - t317 + t149*t253 + t175*t293 + t178*t294 + t20*t318 + t21*t319 - t7*(t20*t287 + t21*t286)) - Kd_61*t30 - Kd_62*t31 - Kd_63*t32 - Kd_64*t33 - Kd_65*t34 - Kd_66*t35 - Pi_61*e1 - Pi_62*e2 - Pi_63*e3 - Pi_64*e4 - Pi_65*e5 - Pi_66*e6;
         tau[0] = t232*t94 + t252*t96 - t202*t7;
         tau[1] = t15*t252 + t17*t232 + t20*t202;
@@ -3804,6 +3892,10 @@ int rexrov_tau_inertial(const double eta[6], const double nu[6], const double et
         tau[3] = t278;
         tau[4] = t23*t279 + t23*t323 + t314*t8;
         tau[5] = t25*t279 + t25*t323 - t314*t4;
+    }
+    if (!rexrov_finite_(tau, 6u)) {
+        rexrov_zero_(tau, 6u);
+        return REXROV_ERR_RANGE;
     }
     return REXROV_OK;
 }

@@ -67,7 +67,8 @@
  * Calling convention (every function):
  *   - the caller owns all memory; inputs first, in the documented order, the output last;
  *   - returns REXROV_OK (0), or a negative REXROV_ERR_* code; on failure every output
- *     element is set to 0 (unless the output pointer itself is NULL);
+ *     element is set to 0 (unless the output pointer itself is NULL); on success every output element
+ *     is finite (REXROV_ERR_RANGE otherwise);
  *   - all inputs are read before the first output element is written, so an output may alias an input;
  *   - reentrant and thread-safe: no global or static mutable state, no allocation, no recursion,
  *     fixed stack use (every frame static; sizes in docs/benchmarks.md);
@@ -93,6 +94,9 @@ extern "C" {
 #define REXROV_ERR_NONFINITE (-2)
 /* Singular pitch: |cos(theta)| < REXROV_SINGULAR_COS_THRESHOLD (6 DOF, functions that use J, J^-1 or T). */
 #define REXROV_ERR_SINGULAR (-3)
+/* Every input is finite but a result element is not (overflow of the working precision, e.g. for huge
+ * inputs): the outputs are zeroed rather than returned as infinities or NaN. */
+#define REXROV_ERR_RANGE (-4)
 #endif
 
 /* |cos(theta)| below which the chart functions fail with REXROV_ERR_SINGULAR. */
@@ -121,7 +125,7 @@ typedef struct {
  *   eta[6]: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg)
  *   out[36] (output): 6x6 matrix, row-major; maps {b} velocities to {n} rates; dimensionless
  *
- * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD).
+ * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
  * Cost after CSE: 4 add/sub, 17 mul, 1 div, 6 libm calls.
  */
 int rexrov_J(const double eta[6], double out[36]);
@@ -133,7 +137,7 @@ int rexrov_J(const double eta[6], double out[36]);
  *   eta[6]: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg)
  *   out[36] (output): 6x6 matrix, row-major; maps {n} rates to {b} velocities; dimensionless
  *
- * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD).
+ * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
  * Cost after CSE: 4 add/sub, 13 mul, 0 div, 6 libm calls.
  */
 int rexrov_J_inv(const double eta[6], double out[36]);
@@ -156,7 +160,7 @@ int rexrov_mass_matrix(double out[36]);
  *   nu[6]: body velocity nu in {b} [m/s x3, rad/s x3]
  *   out[36] (output): 6x6 matrix, row-major; {b}; C nu is in N and N m
  *
- * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE.
+ * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_RANGE.
  * Cost after CSE: 30 add/sub, 36 mul, 0 div, 0 libm calls.
  */
 int rexrov_coriolis(const double nu[6], double out[36]);
@@ -168,7 +172,7 @@ int rexrov_coriolis(const double nu[6], double out[36]);
  *   nu[6]: body velocity nu in {b} [m/s x3, rad/s x3]
  *   out[36] (output): 6x6 matrix, row-major; {b}; D nu is in N and N m
  *
- * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE.
+ * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_RANGE.
  * Cost after CSE: 6 add/sub, 6 mul, 0 div, 6 libm calls.
  */
 int rexrov_damping(const double nu[6], double out[36]);
@@ -180,7 +184,7 @@ int rexrov_damping(const double nu[6], double out[36]);
  *   eta[6]: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg)
  *   out[6] (output): vector of 6; {b}; N and N m
  *
- * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE.
+ * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_RANGE.
  * Cost after CSE: 0 add/sub, 7 mul, 0 div, 4 libm calls.
  */
 int rexrov_restoring(const double eta[6], double out[6]);
@@ -192,7 +196,7 @@ int rexrov_restoring(const double eta[6], double out[6]);
  *   eta[6]: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg)
  *   out[1] (output): scalar; J (joule)
  *
- * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE.
+ * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_RANGE.
  * Cost after CSE: 1 add/sub, 3 mul, 0 div, 2 libm calls.
  */
 int rexrov_potential(const double eta[6], double out[1]);
@@ -204,7 +208,7 @@ int rexrov_potential(const double eta[6], double out[1]);
  *   eta[6]: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg)
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
- * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD).
+ * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
  * Cost after CSE: 127 add/sub, 199 mul, 0 div, 6 libm calls.
  */
 int rexrov_M_eta(const double eta[6], double out[36]);
@@ -217,7 +221,7 @@ int rexrov_M_eta(const double eta[6], double out[36]);
  *   eta_dot[6]: inertial velocity eta_dot = d eta/dt [m/s x3, rad/s x3]
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
- * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD).
+ * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
  * Cost after CSE: 172 add/sub, 268 mul, 0 div, 6 libm calls.
  */
 int rexrov_M_eta_dot(const double eta[6], const double eta_dot[6], double out[36]);
@@ -230,7 +234,7 @@ int rexrov_M_eta_dot(const double eta[6], const double eta_dot[6], double out[36
  *   eta_dot[6]: inertial velocity eta_dot = d eta/dt [m/s x3, rad/s x3]
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
- * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD).
+ * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
  * Cost after CSE: 340 add/sub, 504 mul, 2 div, 6 libm calls.
  */
 int rexrov_C_eta(const double eta[6], const double eta_dot[6], double out[36]);
@@ -243,7 +247,7 @@ int rexrov_C_eta(const double eta[6], const double eta_dot[6], double out[36]);
  *   eta_dot[6]: inertial velocity eta_dot = d eta/dt [m/s x3, rad/s x3]
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
- * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD).
+ * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
  * Cost after CSE: 35 add/sub, 81 mul, 0 div, 12 libm calls.
  */
 int rexrov_D_eta(const double eta[6], const double eta_dot[6], double out[36]);
@@ -255,7 +259,7 @@ int rexrov_D_eta(const double eta[6], const double eta_dot[6], double out[36]);
  *   eta[6]: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg)
  *   out[6] (output): vector of 6; {n} coordinates eta; N and N m per rad
  *
- * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD).
+ * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
  * Cost after CSE: 10 add/sub, 31 mul, 0 div, 6 libm calls.
  */
 int rexrov_g_eta(const double eta[6], double out[6]);
@@ -268,7 +272,7 @@ int rexrov_g_eta(const double eta[6], double out[6]);
  *   eta_dot[6]: inertial velocity eta_dot = d eta/dt [m/s x3, rad/s x3]
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
- * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD).
+ * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
  * Cost after CSE: 555 add/sub, 760 mul, 0 div, 6 libm calls.
  */
 int rexrov_S_L_christoffel(const double eta[6], const double eta_dot[6], double out[36]);
@@ -281,7 +285,7 @@ int rexrov_S_L_christoffel(const double eta[6], const double eta_dot[6], double 
  *   eta_dot[6]: inertial velocity eta_dot = d eta/dt [m/s x3, rad/s x3]
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
- * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD).
+ * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
  * Cost after CSE: 279 add/sub, 405 mul, 0 div, 6 libm calls.
  */
 int rexrov_S_L_alt(const double eta[6], const double eta_dot[6], double out[36]);
@@ -294,7 +298,7 @@ int rexrov_S_L_alt(const double eta[6], const double eta_dot[6], double out[36])
  *   p[6]: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
- * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD).
+ * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
  * Cost after CSE: 248 add/sub, 358 mul, 1 div, 12 libm calls.
  */
 int rexrov_L(const double eta[6], const double p[6], double out[36]);
@@ -307,7 +311,7 @@ int rexrov_L(const double eta[6], const double p[6], double out[36]);
  *   p[6]: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
- * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD).
+ * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
  * Cost after CSE: 548 add/sub, 777 mul, 2 div, 6 libm calls.
  */
 int rexrov_E(const double eta[6], const double p[6], double out[36]);
@@ -320,7 +324,7 @@ int rexrov_E(const double eta[6], const double p[6], double out[36]);
  *   p[6]: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
- * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD).
+ * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
  * Cost after CSE: 548 add/sub, 787 mul, 2 div, 6 libm calls.
  */
 int rexrov_S_H(const double eta[6], const double p[6], double out[36]);
@@ -333,7 +337,7 @@ int rexrov_S_H(const double eta[6], const double p[6], double out[36]);
  *   p[6]: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
- * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD).
+ * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
  * Cost after CSE: 116 add/sub, 203 mul, 1 div, 12 libm calls.
  */
 int rexrov_D_H(const double eta[6], const double p[6], double out[36]);
@@ -346,7 +350,7 @@ int rexrov_D_H(const double eta[6], const double p[6], double out[36]);
  *   p_b[6]: body quasi-momentum p_b = M nu (eq:momentum-body-frame) [kg m/s x3, kg m^2/s x3]
  *   out[1] (output): scalar; J (joule)
  *
- * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE.
+ * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_RANGE.
  * Cost after CSE: 37 add/sub, 51 mul, 0 div, 2 libm calls.
  */
 int rexrov_H_body(const double eta[6], const double p_b[6], double out[1]);
@@ -359,7 +363,7 @@ int rexrov_H_body(const double eta[6], const double p_b[6], double out[1]);
  *   p[6]: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]
  *   out[1] (output): scalar; J (joule)
  *
- * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD).
+ * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
  * Cost after CSE: 51 add/sub, 81 mul, 1 div, 6 libm calls.
  */
 int rexrov_H_inertial(const double eta[6], const double p[6], double out[1]);
@@ -373,7 +377,7 @@ int rexrov_H_inertial(const double eta[6], const double p[6], double out[1]);
  *   tau[6]: body-frame force and moment tau [N x3, N m x3]
  *   out[12] (output): vector of 12; eta_dot in {n} (m/s, rad/s), p_b_dot in {b} (N, N m)
  *
- * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD).
+ * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
  * Cost after CSE: 110 add/sub, 140 mul, 1 div, 12 libm calls.
  */
 int rexrov_f_body(const double eta[6], const double p_b[6], const double tau[6], double out[12]);
@@ -387,7 +391,7 @@ int rexrov_f_body(const double eta[6], const double p_b[6], const double tau[6],
  *   tau[6]: body-frame force and moment tau [N x3, N m x3]
  *   out[12] (output): vector of 12; eta_dot and p_dot in {n} coordinates
  *
- * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD).
+ * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
  * Cost after CSE: 332 add/sub, 473 mul, 2 div, 12 libm calls.
  */
 int rexrov_f_inertial(const double eta[6], const double p[6], const double tau[6], double out[12]);
@@ -406,7 +410,7 @@ int rexrov_f_inertial(const double eta[6], const double p[6], const double tau[6
  *   gains->Kd[36]: damping injection Kd (symmetric positive definite) [N s/m, N m s/rad], n x n row-major
  *   tau[6] (output): vector of 6; body-frame force and moment tau in {b}; N and N m
  *
- * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD).
+ * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
  * Cost after CSE: 385 add/sub, 450 mul, 1 div, 15 libm calls.
  */
 int rexrov_tau_body(const double eta[6], const double nu[6], const double eta_d[6], const double eta_d_dot[6], const double eta_d_ddot[6], const rexrov_gains_t *gains, double tau[6]);
@@ -425,7 +429,7 @@ int rexrov_tau_body(const double eta[6], const double nu[6], const double eta_d[
  *   gains->Kd[36]: damping injection Kd (symmetric positive definite) [N s/m, N m s/rad], n x n row-major
  *   tau[6] (output): vector of 6; body-frame force and moment tau in {b}; N and N m
  *
- * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD).
+ * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
  * Cost after CSE: 862 add/sub, 1051 mul, 2 div, 15 libm calls.
  */
 int rexrov_tau_inertial(const double eta[6], const double nu[6], const double eta_d[6], const double eta_d_dot[6], const double eta_d_ddot[6], const rexrov_gains_t *gains, double tau[6]);

@@ -67,7 +67,8 @@
  * Calling convention (every function):
  *   - the caller owns all memory; inputs first, in the documented order, the output last;
  *   - returns REXROV_OK (0), or a negative REXROV_ERR_* code; on failure every output
- *     element is set to 0 (unless the output pointer itself is NULL);
+ *     element is set to 0 (unless the output pointer itself is NULL); on success every output element
+ *     is finite (REXROV_ERR_RANGE otherwise);
  *   - all inputs are read before the first output element is written, so an output may alias an input;
  *   - reentrant and thread-safe: no global or static mutable state, no allocation, no recursion,
  *     fixed stack use (every frame static; sizes in docs/benchmarks.md);
@@ -94,6 +95,9 @@ extern "C" {
 #define REXROV_ERR_NONFINITE (-2)
 /* Singular pitch: |cos(theta)| < REXROV_F32_SINGULAR_COS_THRESHOLD (6 DOF, functions that use J, J^-1 or T). */
 #define REXROV_ERR_SINGULAR (-3)
+/* Every input is finite but a result element is not (overflow of the working precision, e.g. for huge
+ * inputs): the outputs are zeroed rather than returned as infinities or NaN. */
+#define REXROV_ERR_RANGE (-4)
 #endif
 
 /* |cos(theta)| below which the chart functions fail with REXROV_ERR_SINGULAR. */
@@ -122,7 +126,7 @@ typedef struct {
  *   eta[6]: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg)
  *   out[36] (output): 6x6 matrix, row-major; maps {b} velocities to {n} rates; dimensionless
  *
- * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_F32_SINGULAR_COS_THRESHOLD).
+ * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_F32_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
  * Cost after CSE: 4 add/sub, 17 mul, 1 div, 6 libm calls.
  */
 int rexrov_f32_J(const float eta[6], float out[36]);
@@ -134,7 +138,7 @@ int rexrov_f32_J(const float eta[6], float out[36]);
  *   eta[6]: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg)
  *   out[36] (output): 6x6 matrix, row-major; maps {n} rates to {b} velocities; dimensionless
  *
- * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_F32_SINGULAR_COS_THRESHOLD).
+ * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_F32_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
  * Cost after CSE: 4 add/sub, 13 mul, 0 div, 6 libm calls.
  */
 int rexrov_f32_J_inv(const float eta[6], float out[36]);
@@ -157,7 +161,7 @@ int rexrov_f32_mass_matrix(float out[36]);
  *   nu[6]: body velocity nu in {b} [m/s x3, rad/s x3]
  *   out[36] (output): 6x6 matrix, row-major; {b}; C nu is in N and N m
  *
- * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE.
+ * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_RANGE.
  * Cost after CSE: 30 add/sub, 36 mul, 0 div, 0 libm calls.
  */
 int rexrov_f32_coriolis(const float nu[6], float out[36]);
@@ -169,7 +173,7 @@ int rexrov_f32_coriolis(const float nu[6], float out[36]);
  *   nu[6]: body velocity nu in {b} [m/s x3, rad/s x3]
  *   out[36] (output): 6x6 matrix, row-major; {b}; D nu is in N and N m
  *
- * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE.
+ * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_RANGE.
  * Cost after CSE: 6 add/sub, 6 mul, 0 div, 6 libm calls.
  */
 int rexrov_f32_damping(const float nu[6], float out[36]);
@@ -181,7 +185,7 @@ int rexrov_f32_damping(const float nu[6], float out[36]);
  *   eta[6]: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg)
  *   out[6] (output): vector of 6; {b}; N and N m
  *
- * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE.
+ * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_RANGE.
  * Cost after CSE: 0 add/sub, 7 mul, 0 div, 4 libm calls.
  */
 int rexrov_f32_restoring(const float eta[6], float out[6]);
@@ -193,7 +197,7 @@ int rexrov_f32_restoring(const float eta[6], float out[6]);
  *   eta[6]: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg)
  *   out[1] (output): scalar; J (joule)
  *
- * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE.
+ * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_RANGE.
  * Cost after CSE: 1 add/sub, 3 mul, 0 div, 2 libm calls.
  */
 int rexrov_f32_potential(const float eta[6], float out[1]);
@@ -205,7 +209,7 @@ int rexrov_f32_potential(const float eta[6], float out[1]);
  *   eta[6]: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg)
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
- * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_F32_SINGULAR_COS_THRESHOLD).
+ * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_F32_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
  * Cost after CSE: 127 add/sub, 199 mul, 0 div, 6 libm calls.
  */
 int rexrov_f32_M_eta(const float eta[6], float out[36]);
@@ -218,7 +222,7 @@ int rexrov_f32_M_eta(const float eta[6], float out[36]);
  *   eta_dot[6]: inertial velocity eta_dot = d eta/dt [m/s x3, rad/s x3]
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
- * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_F32_SINGULAR_COS_THRESHOLD).
+ * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_F32_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
  * Cost after CSE: 172 add/sub, 268 mul, 0 div, 6 libm calls.
  */
 int rexrov_f32_M_eta_dot(const float eta[6], const float eta_dot[6], float out[36]);
@@ -231,7 +235,7 @@ int rexrov_f32_M_eta_dot(const float eta[6], const float eta_dot[6], float out[3
  *   eta_dot[6]: inertial velocity eta_dot = d eta/dt [m/s x3, rad/s x3]
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
- * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_F32_SINGULAR_COS_THRESHOLD).
+ * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_F32_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
  * Cost after CSE: 340 add/sub, 504 mul, 2 div, 6 libm calls.
  */
 int rexrov_f32_C_eta(const float eta[6], const float eta_dot[6], float out[36]);
@@ -244,7 +248,7 @@ int rexrov_f32_C_eta(const float eta[6], const float eta_dot[6], float out[36]);
  *   eta_dot[6]: inertial velocity eta_dot = d eta/dt [m/s x3, rad/s x3]
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
- * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_F32_SINGULAR_COS_THRESHOLD).
+ * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_F32_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
  * Cost after CSE: 35 add/sub, 81 mul, 0 div, 12 libm calls.
  */
 int rexrov_f32_D_eta(const float eta[6], const float eta_dot[6], float out[36]);
@@ -256,7 +260,7 @@ int rexrov_f32_D_eta(const float eta[6], const float eta_dot[6], float out[36]);
  *   eta[6]: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg)
  *   out[6] (output): vector of 6; {n} coordinates eta; N and N m per rad
  *
- * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_F32_SINGULAR_COS_THRESHOLD).
+ * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_F32_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
  * Cost after CSE: 10 add/sub, 31 mul, 0 div, 6 libm calls.
  */
 int rexrov_f32_g_eta(const float eta[6], float out[6]);
@@ -269,7 +273,7 @@ int rexrov_f32_g_eta(const float eta[6], float out[6]);
  *   eta_dot[6]: inertial velocity eta_dot = d eta/dt [m/s x3, rad/s x3]
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
- * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_F32_SINGULAR_COS_THRESHOLD).
+ * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_F32_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
  * Cost after CSE: 555 add/sub, 760 mul, 0 div, 6 libm calls.
  */
 int rexrov_f32_S_L_christoffel(const float eta[6], const float eta_dot[6], float out[36]);
@@ -282,7 +286,7 @@ int rexrov_f32_S_L_christoffel(const float eta[6], const float eta_dot[6], float
  *   eta_dot[6]: inertial velocity eta_dot = d eta/dt [m/s x3, rad/s x3]
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
- * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_F32_SINGULAR_COS_THRESHOLD).
+ * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_F32_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
  * Cost after CSE: 279 add/sub, 405 mul, 0 div, 6 libm calls.
  */
 int rexrov_f32_S_L_alt(const float eta[6], const float eta_dot[6], float out[36]);
@@ -295,7 +299,7 @@ int rexrov_f32_S_L_alt(const float eta[6], const float eta_dot[6], float out[36]
  *   p[6]: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
- * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_F32_SINGULAR_COS_THRESHOLD).
+ * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_F32_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
  * Cost after CSE: 248 add/sub, 358 mul, 1 div, 12 libm calls.
  */
 int rexrov_f32_L(const float eta[6], const float p[6], float out[36]);
@@ -308,7 +312,7 @@ int rexrov_f32_L(const float eta[6], const float p[6], float out[36]);
  *   p[6]: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
- * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_F32_SINGULAR_COS_THRESHOLD).
+ * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_F32_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
  * Cost after CSE: 548 add/sub, 777 mul, 2 div, 6 libm calls.
  */
 int rexrov_f32_E(const float eta[6], const float p[6], float out[36]);
@@ -321,7 +325,7 @@ int rexrov_f32_E(const float eta[6], const float p[6], float out[36]);
  *   p[6]: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
- * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_F32_SINGULAR_COS_THRESHOLD).
+ * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_F32_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
  * Cost after CSE: 548 add/sub, 787 mul, 2 div, 6 libm calls.
  */
 int rexrov_f32_S_H(const float eta[6], const float p[6], float out[36]);
@@ -334,7 +338,7 @@ int rexrov_f32_S_H(const float eta[6], const float p[6], float out[36]);
  *   p[6]: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
- * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_F32_SINGULAR_COS_THRESHOLD).
+ * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_F32_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
  * Cost after CSE: 116 add/sub, 203 mul, 1 div, 12 libm calls.
  */
 int rexrov_f32_D_H(const float eta[6], const float p[6], float out[36]);
@@ -347,7 +351,7 @@ int rexrov_f32_D_H(const float eta[6], const float p[6], float out[36]);
  *   p_b[6]: body quasi-momentum p_b = M nu (eq:momentum-body-frame) [kg m/s x3, kg m^2/s x3]
  *   out[1] (output): scalar; J (joule)
  *
- * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE.
+ * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_RANGE.
  * Cost after CSE: 37 add/sub, 51 mul, 0 div, 2 libm calls.
  */
 int rexrov_f32_H_body(const float eta[6], const float p_b[6], float out[1]);
@@ -360,7 +364,7 @@ int rexrov_f32_H_body(const float eta[6], const float p_b[6], float out[1]);
  *   p[6]: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]
  *   out[1] (output): scalar; J (joule)
  *
- * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_F32_SINGULAR_COS_THRESHOLD).
+ * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_F32_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
  * Cost after CSE: 51 add/sub, 81 mul, 1 div, 6 libm calls.
  */
 int rexrov_f32_H_inertial(const float eta[6], const float p[6], float out[1]);
@@ -374,7 +378,7 @@ int rexrov_f32_H_inertial(const float eta[6], const float p[6], float out[1]);
  *   tau[6]: body-frame force and moment tau [N x3, N m x3]
  *   out[12] (output): vector of 12; eta_dot in {n} (m/s, rad/s), p_b_dot in {b} (N, N m)
  *
- * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_F32_SINGULAR_COS_THRESHOLD).
+ * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_F32_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
  * Cost after CSE: 110 add/sub, 140 mul, 1 div, 12 libm calls.
  */
 int rexrov_f32_f_body(const float eta[6], const float p_b[6], const float tau[6], float out[12]);
@@ -388,7 +392,7 @@ int rexrov_f32_f_body(const float eta[6], const float p_b[6], const float tau[6]
  *   tau[6]: body-frame force and moment tau [N x3, N m x3]
  *   out[12] (output): vector of 12; eta_dot and p_dot in {n} coordinates
  *
- * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_F32_SINGULAR_COS_THRESHOLD).
+ * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_F32_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
  * Cost after CSE: 332 add/sub, 473 mul, 2 div, 12 libm calls.
  */
 int rexrov_f32_f_inertial(const float eta[6], const float p[6], const float tau[6], float out[12]);
@@ -407,7 +411,7 @@ int rexrov_f32_f_inertial(const float eta[6], const float p[6], const float tau[
  *   gains->Kd[36]: damping injection Kd (symmetric positive definite) [N s/m, N m s/rad], n x n row-major
  *   tau[6] (output): vector of 6; body-frame force and moment tau in {b}; N and N m
  *
- * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_F32_SINGULAR_COS_THRESHOLD).
+ * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_F32_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
  * Cost after CSE: 385 add/sub, 450 mul, 1 div, 15 libm calls.
  */
 int rexrov_f32_tau_body(const float eta[6], const float nu[6], const float eta_d[6], const float eta_d_dot[6], const float eta_d_ddot[6], const rexrov_f32_gains_t *gains, float tau[6]);
@@ -426,7 +430,7 @@ int rexrov_f32_tau_body(const float eta[6], const float nu[6], const float eta_d
  *   gains->Kd[36]: damping injection Kd (symmetric positive definite) [N s/m, N m s/rad], n x n row-major
  *   tau[6] (output): vector of 6; body-frame force and moment tau in {b}; N and N m
  *
- * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_F32_SINGULAR_COS_THRESHOLD).
+ * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_F32_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
  * Cost after CSE: 862 add/sub, 1051 mul, 2 div, 15 libm calls.
  */
 int rexrov_f32_tau_inertial(const float eta[6], const float nu[6], const float eta_d[6], const float eta_d_dot[6], const float eta_d_ddot[6], const rexrov_f32_gains_t *gains, float tau[6]);

@@ -65,7 +65,8 @@ Every function takes one point (vectors of shape (6,), gains (6, 6)) or a
 batch (vectors (N, 6), gains (6, 6) shared or (N, 6, 6)); arguments given as one
 point are shared by the whole batch. The result has the batch axis first when any argument is a
 batch. Vectorised over the batch (no Python loop per point). Raises ValueError for a wrong shape,
-a NaN or infinite input, or |cos theta| < SINGULAR_COS_THRESHOLD (functions that use J, J^-1 or T).
+a NaN or infinite input, |cos theta| < SINGULAR_COS_THRESHOLD (functions that use J, J^-1 or T),
+or a result element that is not finite (overflow for huge finite inputs; the C code's ERR_RANGE).
 Depends on numpy only.
 """
 
@@ -147,6 +148,11 @@ def _check_pitch(fn, cth):
         raise ValueError(f"{fn}: singular pitch, |cos theta| < {SINGULAR_COS_THRESHOLD}")
 
 
+def _check_result(fn, out):
+    if not np.all(np.isfinite(out)):
+        raise ValueError(f"{fn}: a result element is not finite (overflow for huge finite inputs)")
+
+
 def J(eta):
     """kinematic transformation J(eta), eta_dot = J nu.
 
@@ -198,6 +204,7 @@ def J(eta):
     out[:, 4, 5] = -t4
     out[:, 5, 4] = t9
     out[:, 5, 5] = t10
+    _check_result("J", out)
     return out if batched else out[0]
 
 
@@ -251,6 +258,7 @@ def J_inv(eta):
     out[:, 4, 5] = t9
     out[:, 5, 4] = -t5
     out[:, 5, 5] = t10
+    _check_result("J_inv", out)
     return out if batched else out[0]
 
 
@@ -319,6 +327,7 @@ def coriolis(nu):
     out[:, 5, 1] = t4
     out[:, 5, 3] = -t7
     out[:, 5, 4] = -t8
+    _check_result("coriolis", out)
     return out if batched else out[0]
 
 
@@ -353,6 +362,7 @@ def damping(nu):
     out[:, 3, 3] = 672.0*np.abs(p) + 268.8
     out[:, 4, 4] = 774.44*np.abs(q) + 309.77
     out[:, 5, 5] = 523.27*np.abs(r) + 105.0
+    _check_result("damping", out)
     return out if batched else out[0]
 
 
@@ -386,6 +396,7 @@ def restoring(eta):
     out[:, 2] = t3*np.cos(phi)
     out[:, 3] = 5561.478*t1*t2
     out[:, 4] = 5561.478*t0
+    _check_result("restoring", out)
     return out if batched else out[0]
 
 
@@ -412,6 +423,7 @@ def potential(eta):
     theta = eta[:, 4]
     out = np.zeros((n))
     out[:] = 263.51*z - 5561.478*np.cos(phi)*np.cos(theta)
+    _check_result("potential", out)
     return out if batched else out[0]
 
 
@@ -537,6 +549,7 @@ def M_eta(eta):
     out[:, 5, 3] = t50
     out[:, 5, 4] = t4*t61 - t1*t60
     out[:, 5, 5] = t25*t60 + t26*t61 - t50*t6
+    _check_result("M_eta", out)
     return out if batched else out[0]
 
 
@@ -712,6 +725,7 @@ def M_eta_dot(eta, eta_dot):
     out[:, 5, 3] = t102
     out[:, 5, 4] = t108
     out[:, 5, 5] = t106*t89 + t107*t88 - t87*(-1060.29*t4 - 12.391*t52 - 11.467*t51)
+    _check_result("M_eta_dot", out)
     return out if batched else out[0]
 
 
@@ -969,6 +983,7 @@ def C_eta(eta, eta_dot):
     out[:, 5, 3] = t179
     out[:, 5, 4] = t180*t7 - t181*t5
     out[:, 5, 5] = t180*t23 + t181*t24 - t0*t179
+    _check_result("C_eta", out)
     return out if batched else out[0]
 
 
@@ -1065,6 +1080,7 @@ def D_eta(eta, eta_dot):
     out[:, 5, 3] = t35
     out[:, 5, 4] = t39
     out[:, 5, 5] = t29*t34 + t31*t36 + t33*t37
+    _check_result("D_eta", out)
     return out if batched else out[0]
 
 
@@ -1111,6 +1127,7 @@ def g_eta(eta):
     out[:, 2] = 263.51*t1*t1 + t13*t4*t4 + t13*t7*t7
     out[:, 3] = 5561.478*t11
     out[:, 4] = 5561.478*t1*t7
+    _check_result("g_eta", out)
     return out if batched else out[0]
 
 
@@ -1462,6 +1479,7 @@ def S_L_christoffel(eta, eta_dot):
     out[:, 5, 2] = -t122*t59 - t167*t65
     out[:, 5, 3] = t12*t271 + t243*t53 + t273*t36 + t59*(t108 + t238) + t65*(t241 + t83 - t81 - t82 - t84 - t85) - t270*t30
     out[:, 5, 4] = t12*t262 + t30*(t288*t3 - t0*t289) + t59*(t113 + t281) + t65*(t284 + t34 - t33) - t287*t53 - t290*t36
+    _check_result("S_L_christoffel", out)
     return out if batched else out[0]
 
 
@@ -1686,6 +1704,7 @@ def S_L_alt(eta, eta_dot):
     out[:, 5, 3] = t131 + t133 + t149 - t132 - t134 - t135
     out[:, 5, 4] = -t148 + t151*t7 - t150*t5
     out[:, 5, 5] = t150*t59 + t151*t58 - t0*t149
+    _check_result("S_L_alt", out)
     return out if batched else out[0]
 
 
@@ -1873,6 +1892,7 @@ def L(eta, p):
     out[:, 5, 3] = t108 + t94 - t93
     out[:, 5, 4] = t107 + t109*t4 - t110*t2
     out[:, 5, 5] = t109*t12 + t110*t14 - t0*t108
+    _check_result("L", out)
     return out if batched else out[0]
 
 
@@ -2201,6 +2221,7 @@ def E(eta, p):
     out[:, 5, 3] = t215 + t247
     out[:, 5, 4] = t243 + t248*t4 - t2*t249
     out[:, 5, 5] = t12*t248 + t14*t249 - t0*t247 - 2.0*t234*t81 - 2.0*t236*t93 + 2.0*t198*t51
+    _check_result("E", out)
     return out if batched else out[0]
 
 
@@ -2538,6 +2559,7 @@ def S_H(eta, p):
     out[:, 5, 3] = t223 + t256
     out[:, 5, 4] = t252 + t257*t4 - t2*t258
     out[:, 5, 5] = t12*t257 + t14*t258 + t209*t51 - t0*t256 - t243*t81 - t245*t94
+    _check_result("S_H", out)
     return out if batched else out[0]
 
 
@@ -2654,6 +2676,7 @@ def D_H(eta, p):
     out[:, 5, 3] = t55
     out[:, 5, 4] = t59
     out[:, 5, 5] = t49*t54 + t51*t56 + t53*t57
+    _check_result("D_H", out)
     return out if batched else out[0]
 
 
@@ -2687,6 +2710,7 @@ def H_body(eta, p_b):
     p_b6 = p_b[:, 5]
     out = np.zeros((n))
     out[:] = 263.51*z + 0.5*p_b1*(-3.0824171487332555e-06*p_b4 + 9.984352921151252e-06*p_b3 + 1.1109435435468927e-06*p_b2 + 2.9489135361595253e-06*p_b6 + 4.0906066139014734e-05*p_b5 + 0.0003813809407711281*p_b1) + 0.5*p_b2*(-2.520015294790868e-05*p_b6 - 0.00013247493644276057*p_b4 - 2.981637029445151e-06*p_b3 - 2.7360242589095586e-07*p_b5 + 1.1109435435468927e-06*p_b1 + 0.00034230946878809743*p_b2) + 0.5*p_b3*(-2.981637029445151e-06*p_b2 - 1.9465923471345707e-06*p_b6 + 4.670063564861676e-07*p_b4 + 9.984352921151252e-06*p_b1 + 4.453591920465397e-05*p_b5 + 0.00018440242867186473*p_b3) + 0.5*p_b4*(-0.00013247493644276057*p_b2 - 3.0824171487332555e-06*p_b1 + 4.670063564861676e-07*p_b3 + 6.2726392610508295e-06*p_b5 + 2.2495665583750435e-05*p_b6 + 0.0009946473964776313*p_b4) + 0.5*p_b5*(-1.085732418421124e-06*p_b6 - 2.7360242589095586e-07*p_b2 + 6.2726392610508295e-06*p_b4 + 4.453591920465397e-05*p_b3 + 4.0906066139014734e-05*p_b1 + 0.0006256089897342003*p_b5) + 0.5*p_b6*(-2.520015294790868e-05*p_b2 - 1.085732418421124e-06*p_b5 - 1.9465923471345707e-06*p_b3 + 2.2495665583750435e-05*p_b4 + 2.9489135361595253e-06*p_b1 + 0.0010943204023942572*p_b6) - 5561.478*np.cos(phi)*np.cos(theta)
+    _check_result("H_body", out)
     return out if batched else out[0]
 
 
@@ -2740,6 +2764,7 @@ def H_inertial(eta, p):
     p_b6 = t10*t5 + t11*t5 - p_n5*t3
     out = np.zeros((n))
     out[:] = 263.51*z + 0.5*p_b1*(-3.0824171487332555e-06*p_n4 + 9.984352921151252e-06*p_b3 + 1.1109435435468927e-06*p_b2 + 2.9489135361595253e-06*p_b6 + 4.0906066139014734e-05*p_b5 + 0.0003813809407711281*p_b1) + 0.5*p_b2*(-2.520015294790868e-05*p_b6 - 0.00013247493644276057*p_n4 - 2.981637029445151e-06*p_b3 - 2.7360242589095586e-07*p_b5 + 1.1109435435468927e-06*p_b1 + 0.00034230946878809743*p_b2) + 0.5*p_b3*(-2.981637029445151e-06*p_b2 - 1.9465923471345707e-06*p_b6 + 4.670063564861676e-07*p_n4 + 9.984352921151252e-06*p_b1 + 4.453591920465397e-05*p_b5 + 0.00018440242867186473*p_b3) + 0.5*p_b5*(-1.085732418421124e-06*p_b6 - 2.7360242589095586e-07*p_b2 + 6.2726392610508295e-06*p_n4 + 4.453591920465397e-05*p_b3 + 4.0906066139014734e-05*p_b1 + 0.0006256089897342003*p_b5) + 0.5*p_b6*(-2.520015294790868e-05*p_b2 - 1.085732418421124e-06*p_b5 - 1.9465923471345707e-06*p_b3 + 2.2495665583750435e-05*p_n4 + 2.9489135361595253e-06*p_b1 + 0.0010943204023942572*p_b6) + 0.5*p_n4*(-0.00013247493644276057*p_b2 - 3.0824171487332555e-06*p_b1 + 4.670063564861676e-07*p_b3 + 6.2726392610508295e-06*p_b5 + 2.2495665583750435e-05*p_b6 + 0.0009946473964776313*p_n4) - 5561.478*cth*t5
+    _check_result("H_inertial", out)
     return out if batched else out[0]
 
 
@@ -2823,6 +2848,7 @@ def f_body(eta, p_b, tau):
     out[:, 9] = tau4 - 5561.478*t15 - t1*t22 - t2*t21 - t26*t4 - t27*t5 - t3*(672.0*np.abs(t3) + 268.8)
     out[:, 10] = tau5 + t26*t3 - t0*t23 - t2*t25 - t28*t12*t12 - t28*t8*t8 - t29*t5 - t4*(774.44*np.abs(t4) + 309.77)
     out[:, 11] = tau6 + t27*t3 + t29*t4 - t0*t20 - t1*t24 - t5*(523.27*np.abs(t5) + 105.0)
+    _check_result("f_body", out)
     return out if batched else out[0]
 
 
@@ -3012,6 +3038,7 @@ def f_inertial(eta, p, tau):
     out[:, 9] = tau4 - 5561.478*t38 + r*t94 - phi_dot*t92 - psi_dot*(t100 + t101 - t102 + t38*t96 + t39*t95) - q*t93 - t56*v - theta_dot*(-t99 + t4*t96 - t2*t95) - w*(-t13 + p_n1*t55 + p_n2*t72) - x_dot*(t58 + t25*t59 + t31*t53) - y_dot*(t75 + t27*t53 + t34*t59) - z_dot*(t84 - t83 + t38*t53 + t39*t59)
     out[:, 10] = -5561.478*t89 + t4*tau5 - phi_dot*(t99 - t116 + t114*t4) - psi_dot*(-t117 - t0*(-t116 + t114*t4) + cth*t111*t2 + cth*t113*t4) - q*(t106*t90 + t107*t2) - r*(t106*t89 + t107*t4) - t2*tau6 - theta_dot*(t111*t4 - t113*t2) - u*(-t12 - p_n1*t0*t6 - p_n2*t0*t9) - v*(t103*t30 + t104*t23 - t1*t2) - w*(t103*t24 + t104*t29 - t1*t4) - x_dot*(t68 + t118*t7 + t119*t25 - t120*t31) - y_dot*(t78 + t10*t118 + t119*t34 - t120*t27) - z_dot*(-t91 - t0*t118 + cth*t61*t82 - cth*t60*t81)
     out[:, 11] = -phi_dot*(t102 + t121 - t101) - psi_dot*(t122*t38 + t123*t39 - t0*t121) - t0*tau4 - t88*z_dot - theta_dot*(t117 + t122*t4 - t123*t2) - u*(-p_n1*t10 + cth*p_n2*t6) - v*(p_n1*t72 + p_n2*t31) - w*(p_n1*t33 + p_n2*t25) - x_dot*(t71 + t73 - t70 + t25*t87 + t31*t86 + t7*t85) - y_dot*(t79 + t10*t85 + t27*t86 + t34*t87) + cth*t2*tau5 + cth*t4*tau6
+    _check_result("f_inertial", out)
     return out if batched else out[0]
 
 
@@ -3282,6 +3309,7 @@ def tau_body(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda, Pi, Kd):
     out[:, 3] = -12.391*nu_r_dot6 - 11.467*nu_r_dot5 + 6.1112*nu_r_dot3 + 409.44*nu_r_dot2 + 8.5426*nu_r_dot1 + 1060.29*nu_r_dot4 + nu_r2*t46 + nu_r3*t48 + nu_r4*(672.0*np.abs(p) + 268.8) + nu_r5*t53 + nu_r6*t54 - Kd_41*t40 - Kd_42*t41 - Kd_43*t42 - Kd_44*t43 - Kd_45*t44 - Kd_46*t45 - Pi_41*e1 - Pi_42*e2 - Pi_43*e3 - Pi_44*e4 - Pi_45*e5 - Pi_46*e6 + 5561.478*cth*t7
     out[:, 4] = -386.42*nu_r_dot3 - 11.467*nu_r_dot4 - 165.54*nu_r_dot1 - 5.8488*nu_r_dot2 + 1.4838*nu_r_dot6 + 1636.89*nu_r_dot5 + e1*(-Pi_41*t57 - Pi_51*t9 - Pi_61*t25) + e2*(-Pi_42*t57 - Pi_52*t9 - Pi_62*t25) + e3*(-Pi_43*t57 - Pi_53*t9 - Pi_63*t25) + e4*(-Pi_44*t57 - Pi_54*t9 - Pi_64*t25) + e5*(-Pi_45*t57 - Pi_55*t9 - Pi_65*t25) + e6*(-Pi_46*t57 - Pi_56*t9 - Pi_66*t25) + nu_r1*t49 + nu_r3*t51 + nu_r5*(774.44*np.abs(q) + 309.77) + nu_r6*t56 + t55*t7*t7 + t55*t9*t9 - Kd_51*t40 - Kd_52*t41 - Kd_53*t42 - Kd_54*t43 - Kd_55*t44 - Kd_56*t45 - nu_r4*t53
     out[:, 5] = -7.8033*nu_r_dot1 - 12.391*nu_r_dot4 + 1.4838*nu_r_dot5 + 915.55*nu_r_dot6 + 10.7745*nu_r_dot3 + 62.726*nu_r_dot2 + e1*(Pi_51*t7 - Pi_41*t58 - Pi_61*t27) + e2*(Pi_52*t7 - Pi_42*t58 - Pi_62*t27) + e3*(Pi_53*t7 - Pi_43*t58 - Pi_63*t27) + e4*(Pi_54*t7 - Pi_44*t58 - Pi_64*t27) + e5*(Pi_55*t7 - Pi_45*t58 - Pi_65*t27) + e6*(Pi_56*t7 - Pi_46*t58 - Pi_66*t27) + nu_r1*t47 + nu_r2*t50 + nu_r6*(523.27*np.abs(r) + 105.0) - Kd_61*t40 - Kd_62*t41 - Kd_63*t42 - Kd_64*t43 - Kd_65*t44 - Kd_66*t45 - nu_r4*t54 - nu_r5*t56
+    _check_result("tau_body", out)
     return out if batched else out[0]
 
 
@@ -3805,4 +3833,5 @@ def tau_inertial(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda, Pi, Kd):
     out[:, 3] = t278
     out[:, 4] = t23*t279 + t23*t323 + t314*t8
     out[:, 5] = t25*t279 + t25*t323 - t314*t4
+    _check_result("tau_inertial", out)
     return out if batched else out[0]

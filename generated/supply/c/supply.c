@@ -57,6 +57,10 @@ int supply_J(const double eta[3], double out[9])
         out[7] = 0.0;
         out[8] = 1.0;
     }
+    if (!supply_finite_(out, 9u)) {
+        supply_zero_(out, 9u);
+        return SUPPLY_ERR_RANGE;
+    }
     return SUPPLY_OK;
 }
 
@@ -86,6 +90,10 @@ int supply_J_inv(const double eta[3], double out[9])
         out[6] = 0.0;
         out[7] = 0.0;
         out[8] = 1.0;
+    }
+    if (!supply_finite_(out, 9u)) {
+        supply_zero_(out, 9u);
+        return SUPPLY_ERR_RANGE;
     }
     return SUPPLY_OK;
 }
@@ -123,10 +131,10 @@ int supply_coriolis(const double nu[3], double out[9])
         return SUPPLY_ERR_NONFINITE;
     }
     {
-        const double u = nu[0];
         const double v = nu[1];
         const double r = nu[2];
         const double t0 = -11341200.0*v + 34015680.0*r;
+        const double u = nu[0];
         const double t1 = 6764400.0*u;
         out[0] = 0.0;
         out[1] = 0.0;
@@ -137,6 +145,10 @@ int supply_coriolis(const double nu[3], double out[9])
         out[6] = -t0;
         out[7] = -t1;
         out[8] = 0.0;
+    }
+    if (!supply_finite_(out, 9u)) {
+        supply_zero_(out, 9u);
+        return SUPPLY_ERR_RANGE;
     }
     return SUPPLY_OK;
 }
@@ -165,6 +177,10 @@ int supply_damping(const double nu[3], double out[9])
         out[7] = -672584.87;
         out[8] = 385007267.62;
     }
+    if (!supply_finite_(out, 9u)) {
+        supply_zero_(out, 9u);
+        return SUPPLY_ERR_RANGE;
+    }
     return SUPPLY_OK;
 }
 
@@ -186,6 +202,10 @@ int supply_restoring(const double eta[3], double out[3])
         out[1] = 0.0;
         out[2] = 0.0;
     }
+    if (!supply_finite_(out, 3u)) {
+        supply_zero_(out, 3u);
+        return SUPPLY_ERR_RANGE;
+    }
     return SUPPLY_OK;
 }
 
@@ -204,6 +224,10 @@ int supply_potential(const double eta[3], double out[1])
     }
     {
         out[0] = 0.0;
+    }
+    if (!supply_finite_(out, 1u)) {
+        supply_zero_(out, 1u);
+        return SUPPLY_ERR_RANGE;
     }
     return SUPPLY_OK;
 }
@@ -240,6 +264,10 @@ int supply_M_eta(const double eta[3], double out[9])
         out[7] = t6;
         out[8] = 4452378192.0;
     }
+    if (!supply_finite_(out, 9u)) {
+        supply_zero_(out, 9u);
+        return SUPPLY_ERR_RANGE;
+    }
     return SUPPLY_OK;
 }
 
@@ -258,9 +286,9 @@ int supply_M_eta_dot(const double eta[3], const double eta_dot[3], double out[9]
     }
     {
         const double psi = eta[2];
-        const double psi_dot = eta_dot[2];
         const double t0 = sin(psi);
         const double t1 = cos(psi);
+        const double psi_dot = eta_dot[2];
         const double t2 = 9153600.0*psi_dot*t0*t1;
         const double t3 = 4576800.0*psi_dot;
         const double t4 = t3*t0*t0 - t3*t1*t1;
@@ -276,6 +304,10 @@ int supply_M_eta_dot(const double eta[3], const double eta_dot[3], double out[9]
         out[6] = t6;
         out[7] = t7;
         out[8] = 0.0;
+    }
+    if (!supply_finite_(out, 9u)) {
+        supply_zero_(out, 9u);
+        return SUPPLY_ERR_RANGE;
     }
     return SUPPLY_OK;
 }
@@ -295,14 +327,14 @@ int supply_C_eta(const double eta[3], const double eta_dot[3], double out[9])
     }
     {
         const double psi = eta[2];
-        const double x_dot = eta_dot[0];
-        const double y_dot = eta_dot[1];
-        const double psi_dot = eta_dot[2];
         const double t0 = cos(psi);
         const double t1 = sin(psi);
+        const double x_dot = eta_dot[0];
+        const double y_dot = eta_dot[1];
         const double u = t0*x_dot + t1*y_dot;
         const double v = t0*y_dot - t1*x_dot;
         const double t2 = t1*t1;
+        const double psi_dot = eta_dot[2];
         const double t3 = 11341200.0*psi_dot;
         const double t4 = t0*t0;
         const double t5 = -t2*t3 - t3*t4;
@@ -327,6 +359,10 @@ int supply_C_eta(const double eta[3], const double eta_dot[3], double out[9])
         out[6] = t11 + t0*t17;
         out[7] = -t15 + t1*t17;
         out[8] = 0.0;
+    }
+    if (!supply_finite_(out, 9u)) {
+        supply_zero_(out, 9u);
+        return SUPPLY_ERR_RANGE;
     }
     return SUPPLY_OK;
 }
@@ -361,6 +397,10 @@ int supply_D_eta(const double eta[3], const double eta_dot[3], double out[9])
         out[7] = -672584.87*t0;
         out[8] = 385007267.62;
     }
+    if (!supply_finite_(out, 9u)) {
+        supply_zero_(out, 9u);
+        return SUPPLY_ERR_RANGE;
+    }
     return SUPPLY_OK;
 }
 
@@ -382,6 +422,10 @@ int supply_g_eta(const double eta[3], double out[3])
         out[1] = 0.0;
         out[2] = 0.0;
     }
+    if (!supply_finite_(out, 3u)) {
+        supply_zero_(out, 3u);
+        return SUPPLY_ERR_RANGE;
+    }
     return SUPPLY_OK;
 }
 
@@ -400,17 +444,17 @@ int supply_S_L_christoffel(const double eta[3], const double eta_dot[3], double 
     }
     {
         const double psi = eta[2];
-        const double x_dot = eta_dot[0];
-        const double y_dot = eta_dot[1];
-        const double psi_dot = eta_dot[2];
         const double t0 = sin(psi);
         const double t1 = cos(psi);
         const double t2 = -4576800.0*t1*t1 + 4576800.0*t0*t0;
         const double t3 = 0.5*t2;
+        const double psi_dot = eta_dot[2];
         const double t4 = 17007840.0*psi_dot;
         const double t5 = 4576800.0*t0*t1;
+        const double x_dot = eta_dot[0];
         const double t6 = t1*t4 + t5*x_dot;
         const double t7 = t0*t4;
+        const double y_dot = eta_dot[1];
         const double t8 = t5*y_dot;
         const double t9 = -t2;
         out[0] = 0.0;
@@ -422,6 +466,10 @@ int supply_S_L_christoffel(const double eta[3], const double eta_dot[3], double 
         out[6] = -t6 + 0.5*t9*y_dot;
         out[7] = t8 - t7 + 0.5*t9*x_dot;
         out[8] = 0.0;
+    }
+    if (!supply_finite_(out, 9u)) {
+        supply_zero_(out, 9u);
+        return SUPPLY_ERR_RANGE;
     }
     return SUPPLY_OK;
 }
@@ -441,13 +489,13 @@ int supply_S_L_alt(const double eta[3], const double eta_dot[3], double out[9])
     }
     {
         const double psi = eta[2];
-        const double x_dot = eta_dot[0];
-        const double y_dot = eta_dot[1];
-        const double psi_dot = eta_dot[2];
         const double t0 = cos(psi);
         const double t1 = sin(psi);
+        const double x_dot = eta_dot[0];
+        const double y_dot = eta_dot[1];
         const double u = t0*x_dot + t1*y_dot;
         const double v = t0*y_dot - t1*x_dot;
+        const double psi_dot = eta_dot[2];
         const double t2 = 9052800.0*psi_dot;
         const double t3 = t2*t0*t0 + t2*t1*t1;
         const double t4 = -11341200.0*v + 34015680.0*psi_dot;
@@ -467,6 +515,10 @@ int supply_S_L_alt(const double eta[3], const double eta_dot[3], double out[9])
         out[7] = t8 - t9 + t1*t10;
         out[8] = 0.0;
     }
+    if (!supply_finite_(out, 9u)) {
+        supply_zero_(out, 9u);
+        return SUPPLY_ERR_RANGE;
+    }
     return SUPPLY_OK;
 }
 
@@ -485,16 +537,16 @@ int supply_L(const double eta[3], const double p[3], double out[9])
     }
     {
         const double psi = eta[2];
-        const double p_n1 = p[0];
-        const double p_n2 = p[1];
-        const double p_n3 = p[2];
         const double t0 = cos(psi);
+        const double p_n1 = p[0];
         const double t1 = p_n1*t0;
         const double t2 = sin(psi);
+        const double p_n2 = p[1];
         const double t3 = p_n2*t2;
         const double u = 1.4783277156880138e-07*t1 + 1.4783277156880138e-07*t3;
         const double t4 = p_n1*t2;
         const double t5 = p_n2*t0;
+        const double p_n3 = p[2];
         const double v = -9.024192461875964e-08*t4 + 6.894383850705578e-10*p_n3 + 9.024192461875964e-08*t5;
         const double r = -6.894383850705578e-10*t4 + 6.894383850705578e-10*t5 + 2.2986630320964362e-10*p_n3;
         const double t6 = t2*t2;
@@ -520,6 +572,10 @@ int supply_L(const double eta[3], const double p[3], double out[9])
         out[7] = t16 - t15 + t0*t17 + t18*t2;
         out[8] = 385007267.62;
     }
+    if (!supply_finite_(out, 9u)) {
+        supply_zero_(out, 9u);
+        return SUPPLY_ERR_RANGE;
+    }
     return SUPPLY_OK;
 }
 
@@ -538,14 +594,14 @@ int supply_E(const double eta[3], const double p[3], double out[9])
     }
     {
         const double psi = eta[2];
-        const double p_n1 = p[0];
-        const double p_n2 = p[1];
-        const double p_n3 = p[2];
         const double t0 = cos(psi);
         const double t1 = sin(psi);
+        const double p_n1 = p[0];
+        const double p_n2 = p[1];
         const double u = 1.4783277156880138e-07*p_n1*t0 + 1.4783277156880138e-07*p_n2*t1;
         const double t2 = p_n1*t1;
         const double t3 = p_n2*t0;
+        const double p_n3 = p[2];
         const double v = -9.024192461875964e-08*t2 + 6.894383850705578e-10*p_n3 + 9.024192461875964e-08*t3;
         const double r = -6.894383850705578e-10*t2 + 6.894383850705578e-10*t3 + 2.2986630320964362e-10*p_n3;
         const double t4 = t0*u;
@@ -578,6 +634,10 @@ int supply_E(const double eta[3], const double p[3], double out[9])
         out[7] = -t21 - t22 + t1*t23;
         out[8] = 0.0;
     }
+    if (!supply_finite_(out, 9u)) {
+        supply_zero_(out, 9u);
+        return SUPPLY_ERR_RANGE;
+    }
     return SUPPLY_OK;
 }
 
@@ -596,14 +656,14 @@ int supply_S_H(const double eta[3], const double p[3], double out[9])
     }
     {
         const double psi = eta[2];
-        const double p_n1 = p[0];
-        const double p_n2 = p[1];
-        const double p_n3 = p[2];
         const double t0 = cos(psi);
         const double t1 = sin(psi);
+        const double p_n1 = p[0];
+        const double p_n2 = p[1];
         const double u = 1.4783277156880138e-07*p_n1*t0 + 1.4783277156880138e-07*p_n2*t1;
         const double t2 = p_n1*t1;
         const double t3 = p_n2*t0;
+        const double p_n3 = p[2];
         const double v = -9.024192461875964e-08*t2 + 6.894383850705578e-10*p_n3 + 9.024192461875964e-08*t3;
         const double r = -6.894383850705578e-10*t2 + 6.894383850705578e-10*t3 + 2.2986630320964362e-10*p_n3;
         const double t4 = t0*u;
@@ -636,6 +696,10 @@ int supply_S_H(const double eta[3], const double p[3], double out[9])
         out[6] = t17 - t16 + t0*t24;
         out[7] = -t21 - t22 + t1*t24;
         out[8] = 0.0;
+    }
+    if (!supply_finite_(out, 9u)) {
+        supply_zero_(out, 9u);
+        return SUPPLY_ERR_RANGE;
     }
     return SUPPLY_OK;
 }
@@ -670,6 +734,10 @@ int supply_D_H(const double eta[3], const double p[3], double out[9])
         out[7] = -672584.87*t0;
         out[8] = 385007267.62;
     }
+    if (!supply_finite_(out, 9u)) {
+        supply_zero_(out, 9u);
+        return SUPPLY_ERR_RANGE;
+    }
     return SUPPLY_OK;
 }
 
@@ -692,6 +760,10 @@ int supply_H_body(const double eta[3], const double p_b[3], double out[1])
         const double p_b3 = p_b[2];
         out[0] = 7.391638578440069e-08*p_b1*p_b1 + 0.5*p_b2*(6.894383850705578e-10*p_b3 + 9.024192461875964e-08*p_b2) + 0.5*p_b3*(6.894383850705578e-10*p_b2 + 2.2986630320964362e-10*p_b3);
     }
+    if (!supply_finite_(out, 1u)) {
+        supply_zero_(out, 1u);
+        return SUPPLY_ERR_RANGE;
+    }
     return SUPPLY_OK;
 }
 
@@ -710,14 +782,18 @@ int supply_H_inertial(const double eta[3], const double p[3], double out[1])
     }
     {
         const double psi = eta[2];
-        const double p_n1 = p[0];
-        const double p_n2 = p[1];
-        const double p_n3 = p[2];
         const double t0 = cos(psi);
         const double t1 = sin(psi);
+        const double p_n1 = p[0];
+        const double p_n2 = p[1];
         const double p_b1 = p_n1*t0 + p_n2*t1;
         const double p_b2 = p_n2*t0 - p_n1*t1;
+        const double p_n3 = p[2];
         out[0] = 7.391638578440069e-08*p_b1*p_b1 + 0.5*p_b2*(6.894383850705578e-10*p_n3 + 9.024192461875964e-08*p_b2) + 0.5*p_n3*(6.894383850705578e-10*p_b2 + 2.2986630320964362e-10*p_n3);
+    }
+    if (!supply_finite_(out, 1u)) {
+        supply_zero_(out, 1u);
+        return SUPPLY_ERR_RANGE;
     }
     return SUPPLY_OK;
 }
@@ -736,26 +812,30 @@ int supply_f_body(const double eta[3], const double p_b[3], const double tau[3],
         return SUPPLY_ERR_NONFINITE;
     }
     {
-        const double psi = eta[2];
         const double p_b1 = p_b[0];
+        const double t0 = 1.4783277156880138e-07*p_b1;
         const double p_b2 = p_b[1];
         const double p_b3 = p_b[2];
-        const double tau1 = tau[0];
-        const double tau2 = tau[1];
-        const double tau3 = tau[2];
-        const double t0 = 1.4783277156880138e-07*p_b1;
         const double t1 = 6.894383850705578e-10*p_b3 + 9.024192461875964e-08*p_b2;
         const double t2 = 6.894383850705578e-10*p_b2 + 2.2986630320964362e-10*p_b3;
+        const double psi = eta[2];
         const double t3 = cos(psi);
         const double t4 = sin(psi);
         const double t5 = -11341200.0*t1 + 34015680.0*t2;
         const double t6 = 6764400.0*t0;
+        const double tau1 = tau[0];
+        const double tau2 = tau[1];
+        const double tau3 = tau[2];
         out[0] = t0*t3 - t1*t4;
         out[1] = t0*t4 + t1*t3;
         out[2] = t2;
         out[3] = tau1 - 0.011393626929217669*p_b1 - t2*t5;
         out[4] = tau2 - 0.022982716803046362*p_b2 - 0.00017558543021069765*p_b3 - t2*(t6 - 2034159.13);
         out[5] = tau3 - 0.08850019731665533*p_b3 - 0.26543878882836086*p_b2 + t0*t5 - t1*(-t6 - 672584.87);
+    }
+    if (!supply_finite_(out, 6u)) {
+        supply_zero_(out, 6u);
+        return SUPPLY_ERR_RANGE;
     }
     return SUPPLY_OK;
 }
@@ -775,19 +855,16 @@ int supply_f_inertial(const double eta[3], const double p[3], const double tau[3
     }
     {
         const double psi = eta[2];
-        const double p_n1 = p[0];
-        const double p_n2 = p[1];
-        const double p_n3 = p[2];
-        const double tau1 = tau[0];
-        const double tau2 = tau[1];
-        const double tau3 = tau[2];
         const double t0 = cos(psi);
+        const double p_n1 = p[0];
         const double t1 = p_n1*t0;
         const double t2 = sin(psi);
+        const double p_n2 = p[1];
         const double t3 = p_n2*t2;
         const double u = 1.4783277156880138e-07*t1 + 1.4783277156880138e-07*t3;
         const double t4 = p_n1*t2;
         const double t5 = p_n2*t0;
+        const double p_n3 = p[2];
         const double v = -9.024192461875964e-08*t4 + 6.894383850705578e-10*p_n3 + 9.024192461875964e-08*t5;
         const double r = -6.894383850705578e-10*t4 + 6.894383850705578e-10*t5 + 2.2986630320964362e-10*p_n3;
         const double x_dot = t0*u - t2*v;
@@ -804,12 +881,19 @@ int supply_f_inertial(const double eta[3], const double p[3], const double tau[3
         const double t15 = t0*t11;
         const double t16 = -t9 - 672584.87;
         const double t17 = -t8;
+        const double tau1 = tau[0];
+        const double tau2 = tau[1];
+        const double tau3 = tau[2];
         out[0] = x_dot;
         out[1] = y_dot;
         out[2] = r;
         out[3] = t0*tau1 - r*(t13 + t0*t8 - t10*t2) - t2*tau2 - x_dot*(77071.05*t7 + 254678.93*t6) + 177607.88*t0*t2*y_dot;
         out[4] = t0*tau2 + t2*tau1 - r*(t14 - t15 + t0*t10 + t2*t8) - y_dot*(77071.05*t6 + 254678.93*t7) + 177607.88*t0*t2*x_dot;
         out[5] = tau3 - 385007267.62*r + t11*v - t12*u - x_dot*(-t13 + t0*t17 - t16*t2) - y_dot*(t15 - t14 + t0*t16 + t17*t2);
+    }
+    if (!supply_finite_(out, 6u)) {
+        supply_zero_(out, 6u);
+        return SUPPLY_ERR_RANGE;
     }
     return SUPPLY_OK;
 }
@@ -829,52 +913,28 @@ int supply_tau_body(const double eta[3], const double nu[3], const double eta_d[
     }
     {
         const double x = eta[0];
-        const double y = eta[1];
-        const double psi = eta[2];
-        const double u = nu[0];
-        const double v = nu[1];
-        const double r = nu[2];
         const double eta_d1 = eta_d[0];
+        const double e1 = x - eta_d1;
+        const double y = eta[1];
         const double eta_d2 = eta_d[1];
+        const double e2 = y - eta_d2;
+        const double psi = eta[2];
         const double eta_d3 = eta_d[2];
+        const double e3 = psi - eta_d3 - 6.283185307179586*floor(0.15915494309189535*(psi - eta_d3 + 3.141592653589793));
         const double eta_d_dot1 = eta_d_dot[0];
-        const double eta_d_dot2 = eta_d_dot[1];
-        const double eta_d_dot3 = eta_d_dot[2];
-        const double eta_d_ddot1 = eta_d_ddot[0];
-        const double eta_d_ddot2 = eta_d_ddot[1];
-        const double eta_d_ddot3 = eta_d_ddot[2];
         const double Lambda_11 = gains->Lambda[0];
         const double Lambda_12 = gains->Lambda[1];
         const double Lambda_13 = gains->Lambda[2];
+        const double v_ref1 = eta_d_dot1 - Lambda_11*e1 - Lambda_12*e2 - Lambda_13*e3;
+        const double eta_d_dot2 = eta_d_dot[1];
         const double Lambda_21 = gains->Lambda[3];
         const double Lambda_22 = gains->Lambda[4];
         const double Lambda_23 = gains->Lambda[5];
+        const double v_ref2 = eta_d_dot2 - Lambda_21*e1 - Lambda_22*e2 - Lambda_23*e3;
+        const double eta_d_dot3 = eta_d_dot[2];
         const double Lambda_31 = gains->Lambda[6];
         const double Lambda_32 = gains->Lambda[7];
         const double Lambda_33 = gains->Lambda[8];
-        const double Pi_11 = gains->Pi[0];
-        const double Pi_12 = gains->Pi[1];
-        const double Pi_13 = gains->Pi[2];
-        const double Pi_21 = gains->Pi[3];
-        const double Pi_22 = gains->Pi[4];
-        const double Pi_23 = gains->Pi[5];
-        const double Pi_31 = gains->Pi[6];
-        const double Pi_32 = gains->Pi[7];
-        const double Pi_33 = gains->Pi[8];
-        const double Kd_11 = gains->Kd[0];
-        const double Kd_12 = gains->Kd[1];
-        const double Kd_13 = gains->Kd[2];
-        const double Kd_21 = gains->Kd[3];
-        const double Kd_22 = gains->Kd[4];
-        const double Kd_23 = gains->Kd[5];
-        const double Kd_31 = gains->Kd[6];
-        const double Kd_32 = gains->Kd[7];
-        const double Kd_33 = gains->Kd[8];
-        const double e1 = x - eta_d1;
-        const double e2 = y - eta_d2;
-        const double e3 = psi - eta_d3 - 6.283185307179586*floor(0.15915494309189535*(psi - eta_d3 + 3.141592653589793));
-        const double v_ref1 = eta_d_dot1 - Lambda_11*e1 - Lambda_12*e2 - Lambda_13*e3;
-        const double v_ref2 = eta_d_dot2 - Lambda_21*e1 - Lambda_22*e2 - Lambda_23*e3;
         const double v_ref3 = eta_d_dot3 - Lambda_31*e1 - Lambda_32*e2 - Lambda_33*e3;
         const double t0 = cos(psi);
         const double t1 = t0*v_ref1;
@@ -883,24 +943,52 @@ int supply_tau_body(const double eta[3], const double nu[3], const double eta_d[
         const double nu_r1 = t1 + t3;
         const double t4 = t2*v_ref1;
         const double nu_r2 = -t4 + t0*v_ref2;
+        const double u = nu[0];
+        const double v = nu[1];
         const double eta_dot_m1 = t0*u - t2*v;
         const double eta_dot_m2 = t0*v + t2*u;
         const double e_dot1 = eta_dot_m1 - eta_d_dot1;
         const double e_dot2 = eta_dot_m2 - eta_d_dot2;
+        const double r = nu[2];
         const double e_dot3 = r - eta_d_dot3;
+        const double eta_d_ddot1 = eta_d_ddot[0];
         const double t5 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3;
+        const double eta_d_ddot2 = eta_d_ddot[1];
         const double t6 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3;
         const double nu_r_dot1 = t0*t5 + t2*t6 - r*t4 + r*t0*v_ref2;
         const double nu_r_dot2 = t0*t6 - r*t1 - r*t3 - t2*t5;
+        const double eta_d_ddot3 = eta_d_ddot[2];
         const double nu_r_dot3 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3;
         const double t7 = u - nu_r1;
         const double t8 = v - nu_r2;
         const double t9 = r - v_ref3;
         const double t10 = -11341200.0*v + 34015680.0*r;
         const double t11 = 6764400.0*u;
+        const double Pi_11 = gains->Pi[0];
+        const double Pi_12 = gains->Pi[1];
+        const double Pi_13 = gains->Pi[2];
+        const double Pi_21 = gains->Pi[3];
+        const double Pi_22 = gains->Pi[4];
+        const double Pi_23 = gains->Pi[5];
+        const double Kd_11 = gains->Kd[0];
+        const double Kd_12 = gains->Kd[1];
+        const double Kd_13 = gains->Kd[2];
+        const double Kd_21 = gains->Kd[3];
+        const double Kd_22 = gains->Kd[4];
+        const double Kd_23 = gains->Kd[5];
+        const double Pi_31 = gains->Pi[6];
+        const double Pi_32 = gains->Pi[7];
+        const double Pi_33 = gains->Pi[8];
+        const double Kd_31 = gains->Kd[6];
+        const double Kd_32 = gains->Kd[7];
+        const double Kd_33 = gains->Kd[8];
         tau[0] = 6764400.0*nu_r_dot1 + 77071.05*nu_r1 + e1*(-Pi_11*t0 - Pi_21*t2) + e2*(-Pi_12*t0 - Pi_22*t2) + e3*(-Pi_13*t0 - Pi_23*t2) + t10*v_ref3 - Kd_11*t7 - Kd_12*t8 - Kd_13*t9;
         tau[1] = -34015680.0*nu_r_dot3 + 11341200.0*nu_r_dot2 + 254678.93*nu_r2 + e1*(Pi_11*t2 - Pi_21*t0) + e2*(Pi_12*t2 - Pi_22*t0) + e3*(Pi_13*t2 - Pi_23*t0) + v_ref3*(t11 - 2034159.13) - Kd_21*t7 - Kd_22*t8 - Kd_23*t9;
         tau[2] = -34015680.0*nu_r_dot2 + 4452378192.0*nu_r_dot3 + 385007267.62*v_ref3 + nu_r2*(-t11 - 672584.87) - Kd_31*t7 - Kd_32*t8 - Kd_33*t9 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - nu_r1*t10;
+    }
+    if (!supply_finite_(tau, 3u)) {
+        supply_zero_(tau, 3u);
+        return SUPPLY_ERR_RANGE;
     }
     return SUPPLY_OK;
 }
@@ -920,56 +1008,34 @@ int supply_tau_inertial(const double eta[3], const double nu[3], const double et
     }
     {
         const double x = eta[0];
-        const double y = eta[1];
-        const double psi = eta[2];
-        const double u = nu[0];
-        const double v = nu[1];
-        const double r = nu[2];
         const double eta_d1 = eta_d[0];
+        const double e1 = x - eta_d1;
+        const double y = eta[1];
         const double eta_d2 = eta_d[1];
+        const double e2 = y - eta_d2;
+        const double psi = eta[2];
         const double eta_d3 = eta_d[2];
+        const double e3 = psi - eta_d3 - 6.283185307179586*floor(0.15915494309189535*(psi - eta_d3 + 3.141592653589793));
         const double eta_d_dot1 = eta_d_dot[0];
-        const double eta_d_dot2 = eta_d_dot[1];
-        const double eta_d_dot3 = eta_d_dot[2];
-        const double eta_d_ddot1 = eta_d_ddot[0];
-        const double eta_d_ddot2 = eta_d_ddot[1];
-        const double eta_d_ddot3 = eta_d_ddot[2];
         const double Lambda_11 = gains->Lambda[0];
         const double Lambda_12 = gains->Lambda[1];
         const double Lambda_13 = gains->Lambda[2];
+        const double v_ref1 = eta_d_dot1 - Lambda_11*e1 - Lambda_12*e2 - Lambda_13*e3;
+        const double eta_d_dot2 = eta_d_dot[1];
         const double Lambda_21 = gains->Lambda[3];
         const double Lambda_22 = gains->Lambda[4];
         const double Lambda_23 = gains->Lambda[5];
+        const double v_ref2 = eta_d_dot2 - Lambda_21*e1 - Lambda_22*e2 - Lambda_23*e3;
+        const double eta_d_dot3 = eta_d_dot[2];
         const double Lambda_31 = gains->Lambda[6];
         const double Lambda_32 = gains->Lambda[7];
         const double Lambda_33 = gains->Lambda[8];
-        const double Pi_11 = gains->Pi[0];
-        const double Pi_12 = gains->Pi[1];
-        const double Pi_13 = gains->Pi[2];
-        const double Pi_21 = gains->Pi[3];
-        const double Pi_22 = gains->Pi[4];
-        const double Pi_23 = gains->Pi[5];
-        const double Pi_31 = gains->Pi[6];
-        const double Pi_32 = gains->Pi[7];
-        const double Pi_33 = gains->Pi[8];
-        const double Kd_11 = gains->Kd[0];
-        const double Kd_12 = gains->Kd[1];
-        const double Kd_13 = gains->Kd[2];
-        const double Kd_21 = gains->Kd[3];
-        const double Kd_22 = gains->Kd[4];
-        const double Kd_23 = gains->Kd[5];
-        const double Kd_31 = gains->Kd[6];
-        const double Kd_32 = gains->Kd[7];
-        const double Kd_33 = gains->Kd[8];
-        const double e1 = x - eta_d1;
-        const double e2 = y - eta_d2;
-        const double e3 = psi - eta_d3 - 6.283185307179586*floor(0.15915494309189535*(psi - eta_d3 + 3.141592653589793));
-        const double v_ref1 = eta_d_dot1 - Lambda_11*e1 - Lambda_12*e2 - Lambda_13*e3;
-        const double v_ref2 = eta_d_dot2 - Lambda_21*e1 - Lambda_22*e2 - Lambda_23*e3;
         const double v_ref3 = eta_d_dot3 - Lambda_31*e1 - Lambda_32*e2 - Lambda_33*e3;
         const double t0 = cos(psi);
+        const double u = nu[0];
         const double t1 = t0*u;
         const double t2 = sin(psi);
+        const double v = nu[1];
         const double x_dot = t1 - t2*v;
         const double t3 = t2*u;
         const double y_dot = t3 + t0*v;
@@ -977,6 +1043,7 @@ int supply_tau_inertial(const double eta[3], const double nu[3], const double et
         const double e_dot1 = -eta_d_dot1 - t4;
         const double t5 = -y_dot;
         const double e_dot2 = -eta_d_dot2 - t5;
+        const double r = nu[2];
         const double e_dot3 = r - eta_d_dot3;
         const double t6 = -t4 - v_ref1;
         const double t7 = -t5 - v_ref2;
@@ -990,7 +1057,9 @@ int supply_tau_inertial(const double eta[3], const double nu[3], const double et
         const double t15 = Lambda_31*e_dot1;
         const double t16 = Lambda_32*e_dot2;
         const double t17 = Lambda_33*e_dot3;
+        const double eta_d_ddot3 = eta_d_ddot[2];
         const double t18 = -34015680.0*t15 - 34015680.0*t16 - 34015680.0*t17 + 34015680.0*eta_d_ddot3;
+        const double eta_d_ddot1 = eta_d_ddot[0];
         const double t19 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3;
         const double t20 = 4576800.0*t9;
         const double t21 = 34015680.0*r;
@@ -1001,6 +1070,7 @@ int supply_tau_inertial(const double eta[3], const double nu[3], const double et
         const double t26 = t24 - t25;
         const double t27 = 6764400.0*t11;
         const double t28 = 11341200.0*t13;
+        const double eta_d_ddot2 = eta_d_ddot[1];
         const double t29 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3;
         const double t30 = 11341200.0*t11;
         const double t31 = -r*t28 - r*t30;
@@ -1008,14 +1078,36 @@ int supply_tau_inertial(const double eta[3], const double nu[3], const double et
         const double t33 = r*t27 + r*t32;
         const double t34 = t10 + t31*t9 + t33*t9;
         const double t35 = t14 + 177607.88*t9;
+        const double Pi_21 = gains->Pi[3];
+        const double Pi_22 = gains->Pi[4];
+        const double Pi_23 = gains->Pi[5];
+        const double Kd_21 = gains->Kd[3];
+        const double Kd_22 = gains->Kd[4];
+        const double Kd_23 = gains->Kd[5];
         const double t36 = t14*v_ref1 + t29*(t27 + t28) + v_ref1*(-t35 + t13*t31 - t11*t33) + v_ref2*(t34 + 77071.05*t11 + 254678.93*t13) + v_ref3*(t23 - t22 - 2034159.13*t0 + t2*t26) - Kd_21*t6 - Kd_22*t7 - Kd_23*t8 - Pi_21*e1 - Pi_22*e2 - Pi_23*e3 - t0*t18 - t10*v_ref2 - t19*t20 + 34015680.0*r*t2*v_ref3;
         const double t37 = t0*t21;
         const double t38 = 6764400.0*t3;
+        const double Pi_11 = gains->Pi[0];
+        const double Pi_12 = gains->Pi[1];
+        const double Pi_13 = gains->Pi[2];
+        const double Kd_11 = gains->Kd[0];
+        const double Kd_12 = gains->Kd[1];
+        const double Kd_13 = gains->Kd[2];
         const double t39 = t10*v_ref1 + t14*v_ref2 + t18*t2 + t19*(t30 + t32) + t37*v_ref3 + v_ref1*(-t34 + 77071.05*t13 + 254678.93*t11) + v_ref2*(-t35 + t13*t33 - t11*t31) + v_ref3*(-t37 - t38 + 2034159.13*t2 + t0*t26) - Kd_11*t6 - Kd_12*t7 - Kd_13*t8 - Pi_11*e1 - Pi_12*e2 - Pi_13*e3 - t20*t29;
         const double t40 = t25 - t24 + t11*t21 + t13*t21;
+        const double Pi_31 = gains->Pi[6];
+        const double Pi_32 = gains->Pi[7];
+        const double Pi_33 = gains->Pi[8];
+        const double Kd_31 = gains->Kd[6];
+        const double Kd_32 = gains->Kd[7];
+        const double Kd_33 = gains->Kd[8];
         tau[0] = t0*t39 + t2*t36;
         tau[1] = t0*t36 - t2*t39;
         tau[2] = -4452378192.0*t15 - 4452378192.0*t16 - 4452378192.0*t17 + 4452378192.0*eta_d_ddot3 + 385007267.62*v_ref3 + v_ref1*(t38 - t37 + 672584.87*t2 + t0*t40) + v_ref2*(-t22 - t23 - 672584.87*t0 + t2*t40) - Kd_31*t6 - Kd_32*t7 - Kd_33*t8 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - 34015680.0*t0*t29 + 34015680.0*t19*t2 + 34015680.0*r*t0*v_ref1 + 34015680.0*r*t2*v_ref2;
+    }
+    if (!supply_finite_(tau, 3u)) {
+        supply_zero_(tau, 3u);
+        return SUPPLY_ERR_RANGE;
     }
     return SUPPLY_OK;
 }

@@ -57,6 +57,10 @@ int supply_f32_J(const float eta[3], float out[9])
         out[7] = 0.0f;
         out[8] = 1.0f;
     }
+    if (!supply_f32_finite_(out, 9u)) {
+        supply_f32_zero_(out, 9u);
+        return SUPPLY_ERR_RANGE;
+    }
     return SUPPLY_OK;
 }
 
@@ -86,6 +90,10 @@ int supply_f32_J_inv(const float eta[3], float out[9])
         out[6] = 0.0f;
         out[7] = 0.0f;
         out[8] = 1.0f;
+    }
+    if (!supply_f32_finite_(out, 9u)) {
+        supply_f32_zero_(out, 9u);
+        return SUPPLY_ERR_RANGE;
     }
     return SUPPLY_OK;
 }
@@ -123,10 +131,10 @@ int supply_f32_coriolis(const float nu[3], float out[9])
         return SUPPLY_ERR_NONFINITE;
     }
     {
-        const float u = nu[0];
         const float v = nu[1];
         const float r = nu[2];
         const float t0 = -1.13412e+07f*v + 3.401568e+07f*r;
+        const float u = nu[0];
         const float t1 = 6.7644e+06f*u;
         out[0] = 0.0f;
         out[1] = 0.0f;
@@ -137,6 +145,10 @@ int supply_f32_coriolis(const float nu[3], float out[9])
         out[6] = -t0;
         out[7] = -t1;
         out[8] = 0.0f;
+    }
+    if (!supply_f32_finite_(out, 9u)) {
+        supply_f32_zero_(out, 9u);
+        return SUPPLY_ERR_RANGE;
     }
     return SUPPLY_OK;
 }
@@ -165,6 +177,10 @@ int supply_f32_damping(const float nu[3], float out[9])
         out[7] = -672584.9f;
         out[8] = 3.8500726e+08f;
     }
+    if (!supply_f32_finite_(out, 9u)) {
+        supply_f32_zero_(out, 9u);
+        return SUPPLY_ERR_RANGE;
+    }
     return SUPPLY_OK;
 }
 
@@ -186,6 +202,10 @@ int supply_f32_restoring(const float eta[3], float out[3])
         out[1] = 0.0f;
         out[2] = 0.0f;
     }
+    if (!supply_f32_finite_(out, 3u)) {
+        supply_f32_zero_(out, 3u);
+        return SUPPLY_ERR_RANGE;
+    }
     return SUPPLY_OK;
 }
 
@@ -204,6 +224,10 @@ int supply_f32_potential(const float eta[3], float out[1])
     }
     {
         out[0] = 0.0f;
+    }
+    if (!supply_f32_finite_(out, 1u)) {
+        supply_f32_zero_(out, 1u);
+        return SUPPLY_ERR_RANGE;
     }
     return SUPPLY_OK;
 }
@@ -240,6 +264,10 @@ int supply_f32_M_eta(const float eta[3], float out[9])
         out[7] = t6;
         out[8] = 4.452378e+09f;
     }
+    if (!supply_f32_finite_(out, 9u)) {
+        supply_f32_zero_(out, 9u);
+        return SUPPLY_ERR_RANGE;
+    }
     return SUPPLY_OK;
 }
 
@@ -258,9 +286,9 @@ int supply_f32_M_eta_dot(const float eta[3], const float eta_dot[3], float out[9
     }
     {
         const float psi = eta[2];
-        const float psi_dot = eta_dot[2];
         const float t0 = sinf(psi);
         const float t1 = cosf(psi);
+        const float psi_dot = eta_dot[2];
         const float t2 = 9.1536e+06f*psi_dot*t0*t1;
         const float t3 = 4.5768e+06f*psi_dot;
         const float t4 = t3*t0*t0 - t3*t1*t1;
@@ -276,6 +304,10 @@ int supply_f32_M_eta_dot(const float eta[3], const float eta_dot[3], float out[9
         out[6] = t6;
         out[7] = t7;
         out[8] = 0.0f;
+    }
+    if (!supply_f32_finite_(out, 9u)) {
+        supply_f32_zero_(out, 9u);
+        return SUPPLY_ERR_RANGE;
     }
     return SUPPLY_OK;
 }
@@ -295,14 +327,14 @@ int supply_f32_C_eta(const float eta[3], const float eta_dot[3], float out[9])
     }
     {
         const float psi = eta[2];
-        const float x_dot = eta_dot[0];
-        const float y_dot = eta_dot[1];
-        const float psi_dot = eta_dot[2];
         const float t0 = cosf(psi);
         const float t1 = sinf(psi);
+        const float x_dot = eta_dot[0];
+        const float y_dot = eta_dot[1];
         const float u = t0*x_dot + t1*y_dot;
         const float v = t0*y_dot - t1*x_dot;
         const float t2 = t1*t1;
+        const float psi_dot = eta_dot[2];
         const float t3 = 1.13412e+07f*psi_dot;
         const float t4 = t0*t0;
         const float t5 = -t2*t3 - t3*t4;
@@ -327,6 +359,10 @@ int supply_f32_C_eta(const float eta[3], const float eta_dot[3], float out[9])
         out[6] = t11 + t0*t17;
         out[7] = -t15 + t1*t17;
         out[8] = 0.0f;
+    }
+    if (!supply_f32_finite_(out, 9u)) {
+        supply_f32_zero_(out, 9u);
+        return SUPPLY_ERR_RANGE;
     }
     return SUPPLY_OK;
 }
@@ -361,6 +397,10 @@ int supply_f32_D_eta(const float eta[3], const float eta_dot[3], float out[9])
         out[7] = -672584.9f*t0;
         out[8] = 3.8500726e+08f;
     }
+    if (!supply_f32_finite_(out, 9u)) {
+        supply_f32_zero_(out, 9u);
+        return SUPPLY_ERR_RANGE;
+    }
     return SUPPLY_OK;
 }
 
@@ -382,6 +422,10 @@ int supply_f32_g_eta(const float eta[3], float out[3])
         out[1] = 0.0f;
         out[2] = 0.0f;
     }
+    if (!supply_f32_finite_(out, 3u)) {
+        supply_f32_zero_(out, 3u);
+        return SUPPLY_ERR_RANGE;
+    }
     return SUPPLY_OK;
 }
 
@@ -400,17 +444,17 @@ int supply_f32_S_L_christoffel(const float eta[3], const float eta_dot[3], float
     }
     {
         const float psi = eta[2];
-        const float x_dot = eta_dot[0];
-        const float y_dot = eta_dot[1];
-        const float psi_dot = eta_dot[2];
         const float t0 = sinf(psi);
         const float t1 = cosf(psi);
         const float t2 = -4.5768e+06f*t1*t1 + 4.5768e+06f*t0*t0;
         const float t3 = 0.5f*t2;
+        const float psi_dot = eta_dot[2];
         const float t4 = 1.700784e+07f*psi_dot;
         const float t5 = 4.5768e+06f*t0*t1;
+        const float x_dot = eta_dot[0];
         const float t6 = t1*t4 + t5*x_dot;
         const float t7 = t0*t4;
+        const float y_dot = eta_dot[1];
         const float t8 = t5*y_dot;
         const float t9 = -t2;
         out[0] = 0.0f;
@@ -422,6 +466,10 @@ int supply_f32_S_L_christoffel(const float eta[3], const float eta_dot[3], float
         out[6] = -t6 + 0.5f*t9*y_dot;
         out[7] = t8 - t7 + 0.5f*t9*x_dot;
         out[8] = 0.0f;
+    }
+    if (!supply_f32_finite_(out, 9u)) {
+        supply_f32_zero_(out, 9u);
+        return SUPPLY_ERR_RANGE;
     }
     return SUPPLY_OK;
 }
@@ -441,13 +489,13 @@ int supply_f32_S_L_alt(const float eta[3], const float eta_dot[3], float out[9])
     }
     {
         const float psi = eta[2];
-        const float x_dot = eta_dot[0];
-        const float y_dot = eta_dot[1];
-        const float psi_dot = eta_dot[2];
         const float t0 = cosf(psi);
         const float t1 = sinf(psi);
+        const float x_dot = eta_dot[0];
+        const float y_dot = eta_dot[1];
         const float u = t0*x_dot + t1*y_dot;
         const float v = t0*y_dot - t1*x_dot;
+        const float psi_dot = eta_dot[2];
         const float t2 = 9.0528e+06f*psi_dot;
         const float t3 = t2*t0*t0 + t2*t1*t1;
         const float t4 = -1.13412e+07f*v + 3.401568e+07f*psi_dot;
@@ -467,6 +515,10 @@ int supply_f32_S_L_alt(const float eta[3], const float eta_dot[3], float out[9])
         out[7] = t8 - t9 + t1*t10;
         out[8] = 0.0f;
     }
+    if (!supply_f32_finite_(out, 9u)) {
+        supply_f32_zero_(out, 9u);
+        return SUPPLY_ERR_RANGE;
+    }
     return SUPPLY_OK;
 }
 
@@ -485,16 +537,16 @@ int supply_f32_L(const float eta[3], const float p[3], float out[9])
     }
     {
         const float psi = eta[2];
-        const float p_n1 = p[0];
-        const float p_n2 = p[1];
-        const float p_n3 = p[2];
         const float t0 = cosf(psi);
+        const float p_n1 = p[0];
         const float t1 = p_n1*t0;
         const float t2 = sinf(psi);
+        const float p_n2 = p[1];
         const float t3 = p_n2*t2;
         const float u = 1.4783276e-07f*t1 + 1.4783276e-07f*t3;
         const float t4 = p_n1*t2;
         const float t5 = p_n2*t0;
+        const float p_n3 = p[2];
         const float v = -9.0241926e-08f*t4 + 6.894384e-10f*p_n3 + 9.0241926e-08f*t5;
         const float r = -6.894384e-10f*t4 + 6.894384e-10f*t5 + 2.298663e-10f*p_n3;
         const float t6 = t2*t2;
@@ -520,6 +572,10 @@ int supply_f32_L(const float eta[3], const float p[3], float out[9])
         out[7] = t16 - t15 + t0*t17 + t18*t2;
         out[8] = 3.8500726e+08f;
     }
+    if (!supply_f32_finite_(out, 9u)) {
+        supply_f32_zero_(out, 9u);
+        return SUPPLY_ERR_RANGE;
+    }
     return SUPPLY_OK;
 }
 
@@ -538,14 +594,14 @@ int supply_f32_E(const float eta[3], const float p[3], float out[9])
     }
     {
         const float psi = eta[2];
-        const float p_n1 = p[0];
-        const float p_n2 = p[1];
-        const float p_n3 = p[2];
         const float t0 = cosf(psi);
         const float t1 = sinf(psi);
+        const float p_n1 = p[0];
+        const float p_n2 = p[1];
         const float u = 1.4783276e-07f*p_n1*t0 + 1.4783276e-07f*p_n2*t1;
         const float t2 = p_n1*t1;
         const float t3 = p_n2*t0;
+        const float p_n3 = p[2];
         const float v = -9.0241926e-08f*t2 + 6.894384e-10f*p_n3 + 9.0241926e-08f*t3;
         const float r = -6.894384e-10f*t2 + 6.894384e-10f*t3 + 2.298663e-10f*p_n3;
         const float t4 = t0*u;
@@ -578,6 +634,10 @@ int supply_f32_E(const float eta[3], const float p[3], float out[9])
         out[7] = -t21 - t22 + t1*t23;
         out[8] = 0.0f;
     }
+    if (!supply_f32_finite_(out, 9u)) {
+        supply_f32_zero_(out, 9u);
+        return SUPPLY_ERR_RANGE;
+    }
     return SUPPLY_OK;
 }
 
@@ -596,14 +656,14 @@ int supply_f32_S_H(const float eta[3], const float p[3], float out[9])
     }
     {
         const float psi = eta[2];
-        const float p_n1 = p[0];
-        const float p_n2 = p[1];
-        const float p_n3 = p[2];
         const float t0 = cosf(psi);
         const float t1 = sinf(psi);
+        const float p_n1 = p[0];
+        const float p_n2 = p[1];
         const float u = 1.4783276e-07f*p_n1*t0 + 1.4783276e-07f*p_n2*t1;
         const float t2 = p_n1*t1;
         const float t3 = p_n2*t0;
+        const float p_n3 = p[2];
         const float v = -9.0241926e-08f*t2 + 6.894384e-10f*p_n3 + 9.0241926e-08f*t3;
         const float r = -6.894384e-10f*t2 + 6.894384e-10f*t3 + 2.298663e-10f*p_n3;
         const float t4 = t0*u;
@@ -636,6 +696,10 @@ int supply_f32_S_H(const float eta[3], const float p[3], float out[9])
         out[6] = t17 - t16 + t0*t24;
         out[7] = -t21 - t22 + t1*t24;
         out[8] = 0.0f;
+    }
+    if (!supply_f32_finite_(out, 9u)) {
+        supply_f32_zero_(out, 9u);
+        return SUPPLY_ERR_RANGE;
     }
     return SUPPLY_OK;
 }
@@ -670,6 +734,10 @@ int supply_f32_D_H(const float eta[3], const float p[3], float out[9])
         out[7] = -672584.9f*t0;
         out[8] = 3.8500726e+08f;
     }
+    if (!supply_f32_finite_(out, 9u)) {
+        supply_f32_zero_(out, 9u);
+        return SUPPLY_ERR_RANGE;
+    }
     return SUPPLY_OK;
 }
 
@@ -692,6 +760,10 @@ int supply_f32_H_body(const float eta[3], const float p_b[3], float out[1])
         const float p_b3 = p_b[2];
         out[0] = 7.391638e-08f*p_b1*p_b1 + 0.5f*p_b2*(6.894384e-10f*p_b3 + 9.0241926e-08f*p_b2) + 0.5f*p_b3*(6.894384e-10f*p_b2 + 2.298663e-10f*p_b3);
     }
+    if (!supply_f32_finite_(out, 1u)) {
+        supply_f32_zero_(out, 1u);
+        return SUPPLY_ERR_RANGE;
+    }
     return SUPPLY_OK;
 }
 
@@ -710,14 +782,18 @@ int supply_f32_H_inertial(const float eta[3], const float p[3], float out[1])
     }
     {
         const float psi = eta[2];
-        const float p_n1 = p[0];
-        const float p_n2 = p[1];
-        const float p_n3 = p[2];
         const float t0 = cosf(psi);
         const float t1 = sinf(psi);
+        const float p_n1 = p[0];
+        const float p_n2 = p[1];
         const float p_b1 = p_n1*t0 + p_n2*t1;
         const float p_b2 = p_n2*t0 - p_n1*t1;
+        const float p_n3 = p[2];
         out[0] = 7.391638e-08f*p_b1*p_b1 + 0.5f*p_b2*(6.894384e-10f*p_n3 + 9.0241926e-08f*p_b2) + 0.5f*p_n3*(6.894384e-10f*p_b2 + 2.298663e-10f*p_n3);
+    }
+    if (!supply_f32_finite_(out, 1u)) {
+        supply_f32_zero_(out, 1u);
+        return SUPPLY_ERR_RANGE;
     }
     return SUPPLY_OK;
 }
@@ -736,26 +812,30 @@ int supply_f32_f_body(const float eta[3], const float p_b[3], const float tau[3]
         return SUPPLY_ERR_NONFINITE;
     }
     {
-        const float psi = eta[2];
         const float p_b1 = p_b[0];
+        const float t0 = 1.4783276e-07f*p_b1;
         const float p_b2 = p_b[1];
         const float p_b3 = p_b[2];
-        const float tau1 = tau[0];
-        const float tau2 = tau[1];
-        const float tau3 = tau[2];
-        const float t0 = 1.4783276e-07f*p_b1;
         const float t1 = 6.894384e-10f*p_b3 + 9.0241926e-08f*p_b2;
         const float t2 = 6.894384e-10f*p_b2 + 2.298663e-10f*p_b3;
+        const float psi = eta[2];
         const float t3 = cosf(psi);
         const float t4 = sinf(psi);
         const float t5 = -1.13412e+07f*t1 + 3.401568e+07f*t2;
         const float t6 = 6.7644e+06f*t0;
+        const float tau1 = tau[0];
+        const float tau2 = tau[1];
+        const float tau3 = tau[2];
         out[0] = t0*t3 - t1*t4;
         out[1] = t0*t4 + t1*t3;
         out[2] = t2;
         out[3] = tau1 - 0.011393627f*p_b1 - t2*t5;
         out[4] = tau2 - 0.022982717f*p_b2 - 0.00017558543f*p_b3 - t2*(t6 - 2.0341591e+06f);
         out[5] = tau3 - 0.088500194f*p_b3 - 0.2654388f*p_b2 + t0*t5 - t1*(-t6 - 672584.9f);
+    }
+    if (!supply_f32_finite_(out, 6u)) {
+        supply_f32_zero_(out, 6u);
+        return SUPPLY_ERR_RANGE;
     }
     return SUPPLY_OK;
 }
@@ -775,19 +855,16 @@ int supply_f32_f_inertial(const float eta[3], const float p[3], const float tau[
     }
     {
         const float psi = eta[2];
-        const float p_n1 = p[0];
-        const float p_n2 = p[1];
-        const float p_n3 = p[2];
-        const float tau1 = tau[0];
-        const float tau2 = tau[1];
-        const float tau3 = tau[2];
         const float t0 = cosf(psi);
+        const float p_n1 = p[0];
         const float t1 = p_n1*t0;
         const float t2 = sinf(psi);
+        const float p_n2 = p[1];
         const float t3 = p_n2*t2;
         const float u = 1.4783276e-07f*t1 + 1.4783276e-07f*t3;
         const float t4 = p_n1*t2;
         const float t5 = p_n2*t0;
+        const float p_n3 = p[2];
         const float v = -9.0241926e-08f*t4 + 6.894384e-10f*p_n3 + 9.0241926e-08f*t5;
         const float r = -6.894384e-10f*t4 + 6.894384e-10f*t5 + 2.298663e-10f*p_n3;
         const float x_dot = t0*u - t2*v;
@@ -804,12 +881,19 @@ int supply_f32_f_inertial(const float eta[3], const float p[3], const float tau[
         const float t15 = t0*t11;
         const float t16 = -t9 - 672584.9f;
         const float t17 = -t8;
+        const float tau1 = tau[0];
+        const float tau2 = tau[1];
+        const float tau3 = tau[2];
         out[0] = x_dot;
         out[1] = y_dot;
         out[2] = r;
         out[3] = t0*tau1 - r*(t13 + t0*t8 - t10*t2) - t2*tau2 - x_dot*(77071.05f*t7 + 254678.94f*t6) + 177607.88f*t0*t2*y_dot;
         out[4] = t0*tau2 + t2*tau1 - r*(t14 - t15 + t0*t10 + t2*t8) - y_dot*(77071.05f*t6 + 254678.94f*t7) + 177607.88f*t0*t2*x_dot;
         out[5] = tau3 - 3.8500726e+08f*r + t11*v - t12*u - x_dot*(-t13 + t0*t17 - t16*t2) - y_dot*(t15 - t14 + t0*t16 + t17*t2);
+    }
+    if (!supply_f32_finite_(out, 6u)) {
+        supply_f32_zero_(out, 6u);
+        return SUPPLY_ERR_RANGE;
     }
     return SUPPLY_OK;
 }
@@ -829,52 +913,28 @@ int supply_f32_tau_body(const float eta[3], const float nu[3], const float eta_d
     }
     {
         const float x = eta[0];
-        const float y = eta[1];
-        const float psi = eta[2];
-        const float u = nu[0];
-        const float v = nu[1];
-        const float r = nu[2];
         const float eta_d1 = eta_d[0];
+        const float e1 = x - eta_d1;
+        const float y = eta[1];
         const float eta_d2 = eta_d[1];
+        const float e2 = y - eta_d2;
+        const float psi = eta[2];
         const float eta_d3 = eta_d[2];
+        const float e3 = psi - eta_d3 - 6.2831855f*floorf(0.15915494f*(psi - eta_d3 + 3.1415927f));
         const float eta_d_dot1 = eta_d_dot[0];
-        const float eta_d_dot2 = eta_d_dot[1];
-        const float eta_d_dot3 = eta_d_dot[2];
-        const float eta_d_ddot1 = eta_d_ddot[0];
-        const float eta_d_ddot2 = eta_d_ddot[1];
-        const float eta_d_ddot3 = eta_d_ddot[2];
         const float Lambda_11 = gains->Lambda[0];
         const float Lambda_12 = gains->Lambda[1];
         const float Lambda_13 = gains->Lambda[2];
+        const float v_ref1 = eta_d_dot1 - Lambda_11*e1 - Lambda_12*e2 - Lambda_13*e3;
+        const float eta_d_dot2 = eta_d_dot[1];
         const float Lambda_21 = gains->Lambda[3];
         const float Lambda_22 = gains->Lambda[4];
         const float Lambda_23 = gains->Lambda[5];
+        const float v_ref2 = eta_d_dot2 - Lambda_21*e1 - Lambda_22*e2 - Lambda_23*e3;
+        const float eta_d_dot3 = eta_d_dot[2];
         const float Lambda_31 = gains->Lambda[6];
         const float Lambda_32 = gains->Lambda[7];
         const float Lambda_33 = gains->Lambda[8];
-        const float Pi_11 = gains->Pi[0];
-        const float Pi_12 = gains->Pi[1];
-        const float Pi_13 = gains->Pi[2];
-        const float Pi_21 = gains->Pi[3];
-        const float Pi_22 = gains->Pi[4];
-        const float Pi_23 = gains->Pi[5];
-        const float Pi_31 = gains->Pi[6];
-        const float Pi_32 = gains->Pi[7];
-        const float Pi_33 = gains->Pi[8];
-        const float Kd_11 = gains->Kd[0];
-        const float Kd_12 = gains->Kd[1];
-        const float Kd_13 = gains->Kd[2];
-        const float Kd_21 = gains->Kd[3];
-        const float Kd_22 = gains->Kd[4];
-        const float Kd_23 = gains->Kd[5];
-        const float Kd_31 = gains->Kd[6];
-        const float Kd_32 = gains->Kd[7];
-        const float Kd_33 = gains->Kd[8];
-        const float e1 = x - eta_d1;
-        const float e2 = y - eta_d2;
-        const float e3 = psi - eta_d3 - 6.2831855f*floorf(0.15915494f*(psi - eta_d3 + 3.1415927f));
-        const float v_ref1 = eta_d_dot1 - Lambda_11*e1 - Lambda_12*e2 - Lambda_13*e3;
-        const float v_ref2 = eta_d_dot2 - Lambda_21*e1 - Lambda_22*e2 - Lambda_23*e3;
         const float v_ref3 = eta_d_dot3 - Lambda_31*e1 - Lambda_32*e2 - Lambda_33*e3;
         const float t0 = cosf(psi);
         const float t1 = t0*v_ref1;
@@ -883,24 +943,52 @@ int supply_f32_tau_body(const float eta[3], const float nu[3], const float eta_d
         const float nu_r1 = t1 + t3;
         const float t4 = t2*v_ref1;
         const float nu_r2 = -t4 + t0*v_ref2;
+        const float u = nu[0];
+        const float v = nu[1];
         const float eta_dot_m1 = t0*u - t2*v;
         const float eta_dot_m2 = t0*v + t2*u;
         const float e_dot1 = eta_dot_m1 - eta_d_dot1;
         const float e_dot2 = eta_dot_m2 - eta_d_dot2;
+        const float r = nu[2];
         const float e_dot3 = r - eta_d_dot3;
+        const float eta_d_ddot1 = eta_d_ddot[0];
         const float t5 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3;
+        const float eta_d_ddot2 = eta_d_ddot[1];
         const float t6 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3;
         const float nu_r_dot1 = t0*t5 + t2*t6 - r*t4 + r*t0*v_ref2;
         const float nu_r_dot2 = t0*t6 - r*t1 - r*t3 - t2*t5;
+        const float eta_d_ddot3 = eta_d_ddot[2];
         const float nu_r_dot3 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3;
         const float t7 = u - nu_r1;
         const float t8 = v - nu_r2;
         const float t9 = r - v_ref3;
         const float t10 = -1.13412e+07f*v + 3.401568e+07f*r;
         const float t11 = 6.7644e+06f*u;
+        const float Pi_11 = gains->Pi[0];
+        const float Pi_12 = gains->Pi[1];
+        const float Pi_13 = gains->Pi[2];
+        const float Pi_21 = gains->Pi[3];
+        const float Pi_22 = gains->Pi[4];
+        const float Pi_23 = gains->Pi[5];
+        const float Kd_11 = gains->Kd[0];
+        const float Kd_12 = gains->Kd[1];
+        const float Kd_13 = gains->Kd[2];
+        const float Kd_21 = gains->Kd[3];
+        const float Kd_22 = gains->Kd[4];
+        const float Kd_23 = gains->Kd[5];
+        const float Pi_31 = gains->Pi[6];
+        const float Pi_32 = gains->Pi[7];
+        const float Pi_33 = gains->Pi[8];
+        const float Kd_31 = gains->Kd[6];
+        const float Kd_32 = gains->Kd[7];
+        const float Kd_33 = gains->Kd[8];
         tau[0] = 6.7644e+06f*nu_r_dot1 + 77071.05f*nu_r1 + e1*(-Pi_11*t0 - Pi_21*t2) + e2*(-Pi_12*t0 - Pi_22*t2) + e3*(-Pi_13*t0 - Pi_23*t2) + t10*v_ref3 - Kd_11*t7 - Kd_12*t8 - Kd_13*t9;
         tau[1] = -3.401568e+07f*nu_r_dot3 + 1.13412e+07f*nu_r_dot2 + 254678.94f*nu_r2 + e1*(Pi_11*t2 - Pi_21*t0) + e2*(Pi_12*t2 - Pi_22*t0) + e3*(Pi_13*t2 - Pi_23*t0) + v_ref3*(t11 - 2.0341591e+06f) - Kd_21*t7 - Kd_22*t8 - Kd_23*t9;
         tau[2] = -3.401568e+07f*nu_r_dot2 + 4.452378e+09f*nu_r_dot3 + 3.8500726e+08f*v_ref3 + nu_r2*(-t11 - 672584.9f) - Kd_31*t7 - Kd_32*t8 - Kd_33*t9 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - nu_r1*t10;
+    }
+    if (!supply_f32_finite_(tau, 3u)) {
+        supply_f32_zero_(tau, 3u);
+        return SUPPLY_ERR_RANGE;
     }
     return SUPPLY_OK;
 }
@@ -920,56 +1008,34 @@ int supply_f32_tau_inertial(const float eta[3], const float nu[3], const float e
     }
     {
         const float x = eta[0];
-        const float y = eta[1];
-        const float psi = eta[2];
-        const float u = nu[0];
-        const float v = nu[1];
-        const float r = nu[2];
         const float eta_d1 = eta_d[0];
+        const float e1 = x - eta_d1;
+        const float y = eta[1];
         const float eta_d2 = eta_d[1];
+        const float e2 = y - eta_d2;
+        const float psi = eta[2];
         const float eta_d3 = eta_d[2];
+        const float e3 = psi - eta_d3 - 6.2831855f*floorf(0.15915494f*(psi - eta_d3 + 3.1415927f));
         const float eta_d_dot1 = eta_d_dot[0];
-        const float eta_d_dot2 = eta_d_dot[1];
-        const float eta_d_dot3 = eta_d_dot[2];
-        const float eta_d_ddot1 = eta_d_ddot[0];
-        const float eta_d_ddot2 = eta_d_ddot[1];
-        const float eta_d_ddot3 = eta_d_ddot[2];
         const float Lambda_11 = gains->Lambda[0];
         const float Lambda_12 = gains->Lambda[1];
         const float Lambda_13 = gains->Lambda[2];
+        const float v_ref1 = eta_d_dot1 - Lambda_11*e1 - Lambda_12*e2 - Lambda_13*e3;
+        const float eta_d_dot2 = eta_d_dot[1];
         const float Lambda_21 = gains->Lambda[3];
         const float Lambda_22 = gains->Lambda[4];
         const float Lambda_23 = gains->Lambda[5];
+        const float v_ref2 = eta_d_dot2 - Lambda_21*e1 - Lambda_22*e2 - Lambda_23*e3;
+        const float eta_d_dot3 = eta_d_dot[2];
         const float Lambda_31 = gains->Lambda[6];
         const float Lambda_32 = gains->Lambda[7];
         const float Lambda_33 = gains->Lambda[8];
-        const float Pi_11 = gains->Pi[0];
-        const float Pi_12 = gains->Pi[1];
-        const float Pi_13 = gains->Pi[2];
-        const float Pi_21 = gains->Pi[3];
-        const float Pi_22 = gains->Pi[4];
-        const float Pi_23 = gains->Pi[5];
-        const float Pi_31 = gains->Pi[6];
-        const float Pi_32 = gains->Pi[7];
-        const float Pi_33 = gains->Pi[8];
-        const float Kd_11 = gains->Kd[0];
-        const float Kd_12 = gains->Kd[1];
-        const float Kd_13 = gains->Kd[2];
-        const float Kd_21 = gains->Kd[3];
-        const float Kd_22 = gains->Kd[4];
-        const float Kd_23 = gains->Kd[5];
-        const float Kd_31 = gains->Kd[6];
-        const float Kd_32 = gains->Kd[7];
-        const float Kd_33 = gains->Kd[8];
-        const float e1 = x - eta_d1;
-        const float e2 = y - eta_d2;
-        const float e3 = psi - eta_d3 - 6.2831855f*floorf(0.15915494f*(psi - eta_d3 + 3.1415927f));
-        const float v_ref1 = eta_d_dot1 - Lambda_11*e1 - Lambda_12*e2 - Lambda_13*e3;
-        const float v_ref2 = eta_d_dot2 - Lambda_21*e1 - Lambda_22*e2 - Lambda_23*e3;
         const float v_ref3 = eta_d_dot3 - Lambda_31*e1 - Lambda_32*e2 - Lambda_33*e3;
         const float t0 = cosf(psi);
+        const float u = nu[0];
         const float t1 = t0*u;
         const float t2 = sinf(psi);
+        const float v = nu[1];
         const float x_dot = t1 - t2*v;
         const float t3 = t2*u;
         const float y_dot = t3 + t0*v;
@@ -977,6 +1043,7 @@ int supply_f32_tau_inertial(const float eta[3], const float nu[3], const float e
         const float e_dot1 = -eta_d_dot1 - t4;
         const float t5 = -y_dot;
         const float e_dot2 = -eta_d_dot2 - t5;
+        const float r = nu[2];
         const float e_dot3 = r - eta_d_dot3;
         const float t6 = -t4 - v_ref1;
         const float t7 = -t5 - v_ref2;
@@ -990,7 +1057,9 @@ int supply_f32_tau_inertial(const float eta[3], const float nu[3], const float e
         const float t15 = Lambda_31*e_dot1;
         const float t16 = Lambda_32*e_dot2;
         const float t17 = Lambda_33*e_dot3;
+        const float eta_d_ddot3 = eta_d_ddot[2];
         const float t18 = -3.401568e+07f*t15 - 3.401568e+07f*t16 - 3.401568e+07f*t17 + 3.401568e+07f*eta_d_ddot3;
+        const float eta_d_ddot1 = eta_d_ddot[0];
         const float t19 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3;
         const float t20 = 4.5768e+06f*t9;
         const float t21 = 3.401568e+07f*r;
@@ -1001,6 +1070,7 @@ int supply_f32_tau_inertial(const float eta[3], const float nu[3], const float e
         const float t26 = t24 - t25;
         const float t27 = 6.7644e+06f*t11;
         const float t28 = 1.13412e+07f*t13;
+        const float eta_d_ddot2 = eta_d_ddot[1];
         const float t29 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3;
         const float t30 = 1.13412e+07f*t11;
         const float t31 = -r*t28 - r*t30;
@@ -1008,14 +1078,36 @@ int supply_f32_tau_inertial(const float eta[3], const float nu[3], const float e
         const float t33 = r*t27 + r*t32;
         const float t34 = t10 + t31*t9 + t33*t9;
         const float t35 = t14 + 177607.88f*t9;
+        const float Pi_21 = gains->Pi[3];
+        const float Pi_22 = gains->Pi[4];
+        const float Pi_23 = gains->Pi[5];
+        const float Kd_21 = gains->Kd[3];
+        const float Kd_22 = gains->Kd[4];
+        const float Kd_23 = gains->Kd[5];
         const float t36 = t14*v_ref1 + t29*(t27 + t28) + v_ref1*(-t35 + t13*t31 - t11*t33) + v_ref2*(t34 + 77071.05f*t11 + 254678.94f*t13) + v_ref3*(t23 - t22 - 2.0341591e+06f*t0 + t2*t26) - Kd_21*t6 - Kd_22*t7 - Kd_23*t8 - Pi_21*e1 - Pi_22*e2 - Pi_23*e3 - t0*t18 - t10*v_ref2 - t19*t20 + 3.401568e+07f*r*t2*v_ref3;
         const float t37 = t0*t21;
         const float t38 = 6.7644e+06f*t3;
+        const float Pi_11 = gains->Pi[0];
+        const float Pi_12 = gains->Pi[1];
+        const float Pi_13 = gains->Pi[2];
+        const float Kd_11 = gains->Kd[0];
+        const float Kd_12 = gains->Kd[1];
+        const float Kd_13 = gains->Kd[2];
         const float t39 = t10*v_ref1 + t14*v_ref2 + t18*t2 + t19*(t30 + t32) + t37*v_ref3 + v_ref1*(-t34 + 77071.05f*t13 + 254678.94f*t11) + v_ref2*(-t35 + t13*t33 - t11*t31) + v_ref3*(-t37 - t38 + 2.0341591e+06f*t2 + t0*t26) - Kd_11*t6 - Kd_12*t7 - Kd_13*t8 - Pi_11*e1 - Pi_12*e2 - Pi_13*e3 - t20*t29;
         const float t40 = t25 - t24 + t11*t21 + t13*t21;
+        const float Pi_31 = gains->Pi[6];
+        const float Pi_32 = gains->Pi[7];
+        const float Pi_33 = gains->Pi[8];
+        const float Kd_31 = gains->Kd[6];
+        const float Kd_32 = gains->Kd[7];
+        const float Kd_33 = gains->Kd[8];
         tau[0] = t0*t39 + t2*t36;
         tau[1] = t0*t36 - t2*t39;
         tau[2] = -4.452378e+09f*t15 - 4.452378e+09f*t16 - 4.452378e+09f*t17 + 4.452378e+09f*eta_d_ddot3 + 3.8500726e+08f*v_ref3 + v_ref1*(t38 - t37 + 672584.9f*t2 + t0*t40) + v_ref2*(-t22 - t23 - 672584.9f*t0 + t2*t40) - Kd_31*t6 - Kd_32*t7 - Kd_33*t8 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - 3.401568e+07f*t0*t29 + 3.401568e+07f*t19*t2 + 3.401568e+07f*r*t0*v_ref1 + 3.401568e+07f*r*t2*v_ref2;
+    }
+    if (!supply_f32_finite_(tau, 3u)) {
+        supply_f32_zero_(tau, 3u);
+        return SUPPLY_ERR_RANGE;
     }
     return SUPPLY_OK;
 }

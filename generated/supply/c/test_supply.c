@@ -33,6 +33,8 @@ typedef struct {
     size_t in_size[MAX_IN];
     size_t out_size;
     int theta; /* offset of theta in the concatenated inputs, or -1 when there is no pitch check */
+    int range_at; /* inputs [range_at, range_at + range_n) made huge must give ERR_RANGE, or -1 */
+    size_t range_n;
     size_t cases;
     const double *in;
     const double *out;
@@ -323,53 +325,53 @@ static int call_float_tau_inertial(const float *const *in, float *out)
 }
 
 static const function_t FUNCTIONS[] = {
-    {"J", 1u, {3u}, 9u, -1, 8u,
+    {"J", 1u, {3u}, 9u, -1, -1, 0u, 8u,
      tv_J_in, tv_J_out, call_double_J, call_float_J},
-    {"J_inv", 1u, {3u}, 9u, -1, 8u,
+    {"J_inv", 1u, {3u}, 9u, -1, -1, 0u, 8u,
      tv_J_inv_in, tv_J_inv_out, call_double_J_inv, call_float_J_inv},
-    {"mass_matrix", 0u, {0u}, 9u, -1, 8u,
+    {"mass_matrix", 0u, {0u}, 9u, -1, -1, 0u, 8u,
      tv_mass_matrix_in, tv_mass_matrix_out, call_double_mass_matrix, call_float_mass_matrix},
-    {"coriolis", 1u, {3u}, 9u, -1, 8u,
+    {"coriolis", 1u, {3u}, 9u, -1, -1, 0u, 8u,
      tv_coriolis_in, tv_coriolis_out, call_double_coriolis, call_float_coriolis},
-    {"damping", 1u, {3u}, 9u, -1, 8u,
+    {"damping", 1u, {3u}, 9u, -1, -1, 0u, 8u,
      tv_damping_in, tv_damping_out, call_double_damping, call_float_damping},
-    {"restoring", 1u, {3u}, 3u, -1, 8u,
+    {"restoring", 1u, {3u}, 3u, -1, -1, 0u, 8u,
      tv_restoring_in, tv_restoring_out, call_double_restoring, call_float_restoring},
-    {"potential", 1u, {3u}, 1u, -1, 8u,
+    {"potential", 1u, {3u}, 1u, -1, -1, 0u, 8u,
      tv_potential_in, tv_potential_out, call_double_potential, call_float_potential},
-    {"M_eta", 1u, {3u}, 9u, -1, 8u,
+    {"M_eta", 1u, {3u}, 9u, -1, -1, 0u, 8u,
      tv_M_eta_in, tv_M_eta_out, call_double_M_eta, call_float_M_eta},
-    {"M_eta_dot", 2u, {3u, 3u}, 9u, -1, 8u,
+    {"M_eta_dot", 2u, {3u, 3u}, 9u, -1, -1, 0u, 8u,
      tv_M_eta_dot_in, tv_M_eta_dot_out, call_double_M_eta_dot, call_float_M_eta_dot},
-    {"C_eta", 2u, {3u, 3u}, 9u, -1, 8u,
+    {"C_eta", 2u, {3u, 3u}, 9u, -1, -1, 0u, 8u,
      tv_C_eta_in, tv_C_eta_out, call_double_C_eta, call_float_C_eta},
-    {"D_eta", 2u, {3u, 3u}, 9u, -1, 8u,
+    {"D_eta", 2u, {3u, 3u}, 9u, -1, -1, 0u, 8u,
      tv_D_eta_in, tv_D_eta_out, call_double_D_eta, call_float_D_eta},
-    {"g_eta", 1u, {3u}, 3u, -1, 8u,
+    {"g_eta", 1u, {3u}, 3u, -1, -1, 0u, 8u,
      tv_g_eta_in, tv_g_eta_out, call_double_g_eta, call_float_g_eta},
-    {"S_L_christoffel", 2u, {3u, 3u}, 9u, -1, 8u,
+    {"S_L_christoffel", 2u, {3u, 3u}, 9u, -1, -1, 0u, 8u,
      tv_S_L_christoffel_in, tv_S_L_christoffel_out, call_double_S_L_christoffel, call_float_S_L_christoffel},
-    {"S_L_alt", 2u, {3u, 3u}, 9u, -1, 8u,
+    {"S_L_alt", 2u, {3u, 3u}, 9u, -1, -1, 0u, 8u,
      tv_S_L_alt_in, tv_S_L_alt_out, call_double_S_L_alt, call_float_S_L_alt},
-    {"L", 2u, {3u, 3u}, 9u, -1, 8u,
+    {"L", 2u, {3u, 3u}, 9u, -1, -1, 0u, 8u,
      tv_L_in, tv_L_out, call_double_L, call_float_L},
-    {"E", 2u, {3u, 3u}, 9u, -1, 8u,
+    {"E", 2u, {3u, 3u}, 9u, -1, -1, 0u, 8u,
      tv_E_in, tv_E_out, call_double_E, call_float_E},
-    {"S_H", 2u, {3u, 3u}, 9u, -1, 8u,
+    {"S_H", 2u, {3u, 3u}, 9u, -1, -1, 0u, 8u,
      tv_S_H_in, tv_S_H_out, call_double_S_H, call_float_S_H},
-    {"D_H", 2u, {3u, 3u}, 9u, -1, 8u,
+    {"D_H", 2u, {3u, 3u}, 9u, -1, -1, 0u, 8u,
      tv_D_H_in, tv_D_H_out, call_double_D_H, call_float_D_H},
-    {"H_body", 2u, {3u, 3u}, 1u, -1, 8u,
+    {"H_body", 2u, {3u, 3u}, 1u, -1, -1, 0u, 8u,
      tv_H_body_in, tv_H_body_out, call_double_H_body, call_float_H_body},
-    {"H_inertial", 2u, {3u, 3u}, 1u, -1, 8u,
+    {"H_inertial", 2u, {3u, 3u}, 1u, -1, -1, 0u, 8u,
      tv_H_inertial_in, tv_H_inertial_out, call_double_H_inertial, call_float_H_inertial},
-    {"f_body", 3u, {3u, 3u, 3u}, 6u, -1, 8u,
+    {"f_body", 3u, {3u, 3u, 3u}, 6u, -1, 3, 3u, 8u,
      tv_f_body_in, tv_f_body_out, call_double_f_body, call_float_f_body},
-    {"f_inertial", 3u, {3u, 3u, 3u}, 6u, -1, 8u,
+    {"f_inertial", 3u, {3u, 3u, 3u}, 6u, -1, 3, 3u, 8u,
      tv_f_inertial_in, tv_f_inertial_out, call_double_f_inertial, call_float_f_inertial},
-    {"tau_body", 8u, {3u, 3u, 3u, 3u, 3u, 9u, 9u, 9u}, 3u, -1, 8u,
+    {"tau_body", 8u, {3u, 3u, 3u, 3u, 3u, 9u, 9u, 9u}, 3u, -1, 12, 3u, 8u,
      tv_tau_body_in, tv_tau_body_out, call_double_tau_body, call_float_tau_body},
-    {"tau_inertial", 8u, {3u, 3u, 3u, 3u, 3u, 9u, 9u, 9u}, 3u, -1, 8u,
+    {"tau_inertial", 8u, {3u, 3u, 3u, 3u, 3u, 9u, 9u, 9u}, 3u, -1, 12, 3u, 8u,
      tv_tau_inertial_in, tv_tau_inertial_out, call_double_tau_inertial, call_float_tau_inertial},
 };
 
@@ -414,6 +416,72 @@ static int all_zero_f(const float *x, size_t n)
         }
     }
     return 1;
+}
+
+static int all_finite_d(const double *x, size_t n)
+{
+    size_t i;
+    for (i = 0; i < n; ++i) {
+        if (!isfinite(x[i])) {
+            return 0;
+        }
+    }
+    return 1;
+}
+
+static int all_finite_f(const float *x, size_t n)
+{
+    size_t i;
+    for (i = 0; i < n; ++i) {
+        if (!isfinite(x[i])) {
+            return 0;
+        }
+    }
+    return 1;
+}
+
+/*
+ * Both precisions at in_d with the elements [at, at + n) set to a huge finite value of each precision
+ * (1e308, 3e38f; theta, if any, kept). strict: ERR_RANGE with zeroed outputs is required; otherwise
+ * either OK with finite outputs or ERR_RANGE with zeroed outputs.
+ */
+static void expect_range(const function_t *f, const double *in_d, size_t at, size_t n, int strict, const char *what)
+{
+    double big_d[MAX_TOTAL];
+    float big_f[MAX_TOTAL];
+    const double *pd[MAX_IN];
+    const float *pf[MAX_IN];
+    double out_d[MAX_OUT];
+    float out_f[MAX_OUT];
+    size_t i, j, off = 0;
+    int rc;
+    for (i = 0; i < MAX_TOTAL; ++i) {
+        big_d[i] = in_d[i];
+        big_f[i] = (float)in_d[i];
+    }
+    for (i = at; i < at + n; ++i) {
+        if ((int)i != f->theta) {
+            big_d[i] = 1.0e308;
+            big_f[i] = 3.0e38f;
+        }
+    }
+    for (j = 0; j < f->n_in; ++j) {
+        pd[j] = big_d + off;
+        pf[j] = big_f + off;
+        off += f->in_size[j];
+    }
+    for (i = 0; i < f->out_size; ++i) {
+        out_d[i] = 1.0;
+        out_f[i] = 1.0f;
+    }
+    rc = f->fd(pd, out_d);
+    if (!(rc == SUPPLY_ERR_RANGE ? all_zero_d(out_d, f->out_size) : !strict && rc == SUPPLY_OK && all_finite_d(out_d, f->out_size))) {
+        fail(f, what, 0);
+    }
+    rc = f->ff(pf, out_f);
+    if (!(rc == SUPPLY_ERR_RANGE ? all_zero_f(out_f, f->out_size) : !strict && rc == SUPPLY_OK && all_finite_f(out_f, f->out_size))) {
+        fail(f, what, 0);
+    }
 }
 
 /* Expect code rc from both precisions at inputs in_d (with pointer j set to NULL when j >= 0); outputs zeroed. */
@@ -525,6 +593,12 @@ static void run(const function_t *f)
         expect(f, in_d, -1, SUPPLY_ERR_SINGULAR, "theta = -pi/2");
         in_d[t] = acos(10.0 * (double)SUPPLY_F32_SINGULAR_COS_THRESHOLD);
         expect(f, in_d, -1, SUPPLY_OK, "|cos theta| just above the thresholds");
+        in_d[t] = f->in[t];
+    }
+    /* overflow: huge finite inputs never give OK with an infinite or NaN output */
+    expect_range(f, in_d, 0u, total, 0, "every input huge: neither OK with finite outputs nor ERR_RANGE with zeros");
+    if (f->range_at >= 0) {
+        expect_range(f, in_d, (size_t)f->range_at, f->range_n, 1, "huge input: not ERR_RANGE with zeroed outputs");
     }
 }
 

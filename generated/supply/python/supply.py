@@ -39,7 +39,8 @@ Every function takes one point (vectors of shape (3,), gains (3, 3)) or a
 batch (vectors (N, 3), gains (3, 3) shared or (N, 3, 3)); arguments given as one
 point are shared by the whole batch. The result has the batch axis first when any argument is a
 batch. Vectorised over the batch (no Python loop per point). Raises ValueError for a wrong shape,
-a NaN or infinite input.
+a NaN or infinite input,
+or a result element that is not finite (overflow for huge finite inputs; the C code's ERR_RANGE).
 Depends on numpy only.
 """
 
@@ -121,6 +122,11 @@ def _check_pitch(fn, cth):
         raise ValueError(f"{fn}: singular pitch, |cos theta| < {SINGULAR_COS_THRESHOLD}")
 
 
+def _check_result(fn, out):
+    if not np.all(np.isfinite(out)):
+        raise ValueError(f"{fn}: a result element is not finite (overflow for huge finite inputs)")
+
+
 def J(eta):
     """kinematic transformation J(eta), eta_dot = J nu.
 
@@ -148,6 +154,7 @@ def J(eta):
     out[:, 1, 0] = t1
     out[:, 1, 1] = t0
     out[:, 2, 2] = 1.0
+    _check_result("J", out)
     return out if batched else out[0]
 
 
@@ -178,6 +185,7 @@ def J_inv(eta):
     out[:, 1, 0] = -t1
     out[:, 1, 1] = t0
     out[:, 2, 2] = 1.0
+    _check_result("J_inv", out)
     return out if batched else out[0]
 
 
@@ -222,6 +230,7 @@ def coriolis(nu):
     out[:, 1, 2] = t1
     out[:, 2, 0] = -t0
     out[:, 2, 1] = -t1
+    _check_result("coriolis", out)
     return out if batched else out[0]
 
 
@@ -249,6 +258,7 @@ def damping(nu):
     out[:, 1, 2] = -2034159.13
     out[:, 2, 1] = -672584.87
     out[:, 2, 2] = 385007267.62
+    _check_result("damping", out)
     return out if batched else out[0]
 
 
@@ -271,6 +281,7 @@ def restoring(eta):
         [],
     )
     out = np.zeros((n, 3))
+    _check_result("restoring", out)
     return out if batched else out[0]
 
 
@@ -293,6 +304,7 @@ def potential(eta):
         [],
     )
     out = np.zeros((n))
+    _check_result("potential", out)
     return out if batched else out[0]
 
 
@@ -332,6 +344,7 @@ def M_eta(eta):
     out[:, 2, 0] = t5
     out[:, 2, 1] = t6
     out[:, 2, 2] = 4452378192.0
+    _check_result("M_eta", out)
     return out if batched else out[0]
 
 
@@ -373,6 +386,7 @@ def M_eta_dot(eta, eta_dot):
     out[:, 1, 2] = t7
     out[:, 2, 0] = t6
     out[:, 2, 1] = t7
+    _check_result("M_eta_dot", out)
     return out if batched else out[0]
 
 
@@ -428,6 +442,7 @@ def C_eta(eta, eta_dot):
     out[:, 1, 2] = t15 + t1*t14
     out[:, 2, 0] = t11 + t0*t17
     out[:, 2, 1] = -t15 + t1*t17
+    _check_result("C_eta", out)
     return out if batched else out[0]
 
 
@@ -466,6 +481,7 @@ def D_eta(eta, eta_dot):
     out[:, 2, 0] = 672584.87*t1
     out[:, 2, 1] = -672584.87*t0
     out[:, 2, 2] = 385007267.62
+    _check_result("D_eta", out)
     return out if batched else out[0]
 
 
@@ -488,6 +504,7 @@ def g_eta(eta):
         [],
     )
     out = np.zeros((n, 3))
+    _check_result("g_eta", out)
     return out if batched else out[0]
 
 
@@ -529,6 +546,7 @@ def S_L_christoffel(eta, eta_dot):
     out[:, 1, 2] = t7 - t8 + t3*x_dot
     out[:, 2, 0] = -t6 + 0.5*t9*y_dot
     out[:, 2, 1] = t8 - t7 + 0.5*t9*x_dot
+    _check_result("S_L_christoffel", out)
     return out if batched else out[0]
 
 
@@ -575,6 +593,7 @@ def S_L_alt(eta, eta_dot):
     out[:, 1, 2] = t9 - t8 + t1*t4
     out[:, 2, 0] = t7 + t0*t10
     out[:, 2, 1] = t8 - t9 + t1*t10
+    _check_result("S_L_alt", out)
     return out if batched else out[0]
 
 
@@ -633,6 +652,7 @@ def L(eta, p):
     out[:, 2, 0] = -t14 + t0*t18 - t17*t2
     out[:, 2, 1] = t16 - t15 + t0*t17 + t18*t2
     out[:, 2, 2] = 385007267.62
+    _check_result("L", out)
     return out if batched else out[0]
 
 
@@ -695,6 +715,7 @@ def E(eta, p):
     out[:, 1, 2] = t22 - t21 + t1*t20
     out[:, 2, 0] = t17 - t16 + t0*t23
     out[:, 2, 1] = -t21 - t22 + t1*t23
+    _check_result("E", out)
     return out if batched else out[0]
 
 
@@ -758,6 +779,7 @@ def S_H(eta, p):
     out[:, 1, 2] = t22 - t21 + t1*t20
     out[:, 2, 0] = t17 - t16 + t0*t24
     out[:, 2, 1] = -t21 - t22 + t1*t24
+    _check_result("S_H", out)
     return out if batched else out[0]
 
 
@@ -796,6 +818,7 @@ def D_H(eta, p):
     out[:, 2, 0] = 672584.87*t1
     out[:, 2, 1] = -672584.87*t0
     out[:, 2, 2] = 385007267.62
+    _check_result("D_H", out)
     return out if batched else out[0]
 
 
@@ -823,6 +846,7 @@ def H_body(eta, p_b):
     p_b3 = p_b[:, 2]
     out = np.zeros((n))
     out[:] = 7.391638578440069e-08*p_b1*p_b1 + 0.5*p_b2*(6.894383850705578e-10*p_b3 + 9.024192461875964e-08*p_b2) + 0.5*p_b3*(6.894383850705578e-10*p_b2 + 2.2986630320964362e-10*p_b3)
+    _check_result("H_body", out)
     return out if batched else out[0]
 
 
@@ -855,6 +879,7 @@ def H_inertial(eta, p):
     p_b2 = p_n2*t0 - p_n1*t1
     out = np.zeros((n))
     out[:] = 7.391638578440069e-08*p_b1*p_b1 + 0.5*p_b2*(6.894383850705578e-10*p_n3 + 9.024192461875964e-08*p_b2) + 0.5*p_n3*(6.894383850705578e-10*p_b2 + 2.2986630320964362e-10*p_n3)
+    _check_result("H_inertial", out)
     return out if batched else out[0]
 
 
@@ -899,6 +924,7 @@ def f_body(eta, p_b, tau):
     out[:, 3] = tau1 - 0.011393626929217669*p_b1 - t2*t5
     out[:, 4] = tau2 - 0.022982716803046362*p_b2 - 0.00017558543021069765*p_b3 - t2*(t6 - 2034159.13)
     out[:, 5] = tau3 - 0.08850019731665533*p_b3 - 0.26543878882836086*p_b2 + t0*t5 - t1*(-t6 - 672584.87)
+    _check_result("f_body", out)
     return out if batched else out[0]
 
 
@@ -959,6 +985,7 @@ def f_inertial(eta, p, tau):
     out[:, 3] = t0*tau1 - r*(t13 + t0*t8 - t10*t2) - t2*tau2 - x_dot*(77071.05*t7 + 254678.93*t6) + 177607.88*t0*t2*y_dot
     out[:, 4] = t0*tau2 + t2*tau1 - r*(t14 - t15 + t0*t10 + t2*t8) - y_dot*(77071.05*t6 + 254678.93*t7) + 177607.88*t0*t2*x_dot
     out[:, 5] = tau3 - 385007267.62*r + t11*v - t12*u - x_dot*(-t13 + t0*t17 - t16*t2) - y_dot*(t15 - t14 + t0*t16 + t17*t2)
+    _check_result("f_inertial", out)
     return out if batched else out[0]
 
 
@@ -1061,6 +1088,7 @@ def tau_body(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda, Pi, Kd):
     out[:, 0] = 6764400.0*nu_r_dot1 + 77071.05*nu_r1 + e1*(-Pi_11*t0 - Pi_21*t2) + e2*(-Pi_12*t0 - Pi_22*t2) + e3*(-Pi_13*t0 - Pi_23*t2) + t10*v_ref3 - Kd_11*t7 - Kd_12*t8 - Kd_13*t9
     out[:, 1] = -34015680.0*nu_r_dot3 + 11341200.0*nu_r_dot2 + 254678.93*nu_r2 + e1*(Pi_11*t2 - Pi_21*t0) + e2*(Pi_12*t2 - Pi_22*t0) + e3*(Pi_13*t2 - Pi_23*t0) + v_ref3*(t11 - 2034159.13) - Kd_21*t7 - Kd_22*t8 - Kd_23*t9
     out[:, 2] = -34015680.0*nu_r_dot2 + 4452378192.0*nu_r_dot3 + 385007267.62*v_ref3 + nu_r2*(-t11 - 672584.87) - Kd_31*t7 - Kd_32*t8 - Kd_33*t9 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - nu_r1*t10
+    _check_result("tau_body", out)
     return out if batched else out[0]
 
 
@@ -1187,4 +1215,5 @@ def tau_inertial(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda, Pi, Kd):
     out[:, 0] = t0*t39 + t2*t36
     out[:, 1] = t0*t36 - t2*t39
     out[:, 2] = -4452378192.0*t15 - 4452378192.0*t16 - 4452378192.0*t17 + 4452378192.0*eta_d_ddot3 + 385007267.62*v_ref3 + v_ref1*(t38 - t37 + 672584.87*t2 + t0*t40) + v_ref2*(-t22 - t23 - 672584.87*t0 + t2*t40) - Kd_31*t6 - Kd_32*t7 - Kd_33*t8 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - 34015680.0*t0*t29 + 34015680.0*t19*t2 + 34015680.0*r*t0*v_ref1 + 34015680.0*r*t2*v_ref2
+    _check_result("tau_inertial", out)
     return out if batched else out[0]
