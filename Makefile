@@ -5,7 +5,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 VESSEL ?=
 
-.PHONY: generate identities check simulate test lint bench clean-venv
+.PHONY: generate identities check simulate test lint bench firmware-test clean-venv
 
 $(VENV)/.installed: requirements.lock
 	rm -rf $(VENV)
@@ -27,13 +27,18 @@ check: $(VENV)/.installed
 	$(PY) -m codegen check $(VESSEL)
 
 lint: $(VENV)/.installed
-	$(PY) -m ruff check derivations codegen tests bench
+	$(PY) -m ruff check derivations codegen tests bench firmware
 
 test: $(VENV)/.installed lint
 	$(PY) -m pytest
 
 bench: $(VENV)/.installed
 	$(PY) bench/derive.py
+
+# The generated C test program of every vessel on a Cortex-M4F (QEMU mps2-an386); docs/firmware.md.
+# (make test runs it too, through tests/test_firmware.py.)
+firmware-test: $(VENV)/.installed
+	$(PY) -m firmware
 
 clean-venv:
 	rm -rf $(VENV)
