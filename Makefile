@@ -5,7 +5,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 VESSEL ?=
 
-.PHONY: generate identities check simulate test lint bench firmware-test clean-venv
+.PHONY: generate identities check simulate test lint bench firmware-test fuzz clean-venv
 
 $(VENV)/.installed: requirements.lock
 	rm -rf $(VENV)
@@ -27,7 +27,7 @@ check: $(VENV)/.installed
 	$(PY) -m codegen check $(VESSEL)
 
 lint: $(VENV)/.installed
-	$(PY) -m ruff check derivations codegen tests bench firmware
+	$(PY) -m ruff check derivations codegen tests bench firmware fuzz
 
 test: $(VENV)/.installed lint
 	$(PY) -m pytest
@@ -39,6 +39,14 @@ bench: $(VENV)/.installed
 # (make test runs it too, through tests/test_firmware.py.)
 firmware-test: $(VENV)/.installed
 	$(PY) -m firmware
+
+# libFuzzer (clang, ASan + UBSan) on tau_body, tau_inertial and f_body of every generated craft, double and
+# float, FUZZ_SECONDS (default 60) s per target, FUZZ_JOBS targets at once; corpus and crashes in build/fuzz/.
+# (make test runs a short smoke run, through tests/test_hardening.py.) docs/firmware.md.
+FUZZ_SECONDS ?= 60
+FUZZ_JOBS ?= 1
+fuzz: $(VENV)/.installed
+	$(PY) fuzz/run.py --seconds $(FUZZ_SECONDS) --jobs $(FUZZ_JOBS)
 
 clean-venv:
 	rm -rf $(VENV)
