@@ -5,7 +5,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 VESSEL ?=
 
-.PHONY: generate identities check simulate test lint bench firmware-test fuzz clean-venv
+.PHONY: generate identities check simulate test deep-test lint bench firmware-test fuzz clean-venv
 
 $(VENV)/.installed: requirements.lock
 	rm -rf $(VENV)
@@ -34,6 +34,12 @@ test: $(VENV)/.installed lint
 
 bench: $(VENV)/.installed
 	$(PY) bench/derive.py
+
+# The property-based tests of tests/test_random_craft.py (random craft, derived, checked, code-generated) with the
+# hypothesis profile "deep": many random examples instead of make test's few derandomized ones (~15-20 min);
+# a failure is shrunk and kept in .hypothesis/ so that the next run replays it first.
+deep-test: $(VENV)/.installed
+	HYPOTHESIS_PROFILE=deep $(PY) -m pytest tests/test_random_craft.py --hypothesis-show-statistics
 
 # The generated C test program of every vessel on a Cortex-M4F (QEMU mps2-an386); docs/firmware.md.
 # (make test runs it too, through tests/test_firmware.py.)

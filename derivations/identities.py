@@ -285,8 +285,12 @@ def _coriolis_inertial(m: Model, s: Samples) -> tuple[float, str]:
     C_eta = s.eval("C_eta", s.eta, s.eta_dot)
     M_dot = s.eval("M_eta_dot", s.eta, s.eta_dot)
     lhs = _matvec(C_eta, s.eta_dot)
-    rhs = _matvec(M_dot, s.eta_dot) - _kinetic_gradient(m, s)
-    return _rel(lhs, rhs), ""
+    grad = _kinetic_gradient(m, s)
+    rhs = _matvec(M_dot, s.eta_dot) - grad
+    # the size of the terms, not of the result: for a craft with equal surge and sway mass both sides vanish
+    # identically and max(|lhs|, |rhs|) would compare rounding noise with itself
+    scale = (_norm(C_eta) + _norm(M_dot)) * _norm(s.eta_dot) * m.dof + _norm(grad)
+    return _rel(lhs, rhs, scale), ""
 
 
 @identity("eq:CoriolisInertial/workless", "eta_dot^T F_gr = 0, F_gr = M_eta_dot eta_dot / 2 - d/deta (eta_dot^T M_eta eta_dot / 2)")
@@ -324,9 +328,11 @@ identity("eq:SlLagrangian/alt-skew", "the alternative S^L_eta printed after eq. 
 
 @identity("eq:Cortiolis-Smatrix/christoffel", "C_eta eta_dot = (M_eta_dot / 2 + S^L_eta) eta_dot with the Christoffel S^L")
 def _cs_christoffel(m: Model, s: Samples) -> tuple[float, str]:
-    lhs = _matvec(s.eval("C_eta", s.eta, s.eta_dot), s.eta_dot)
+    C_eta = s.eval("C_eta", s.eta, s.eta_dot)
+    lhs = _matvec(C_eta, s.eta_dot)
     A = s.eval("M_eta_dot", s.eta, s.eta_dot) / 2 + s.eval("S_L_christoffel", s.eta, s.eta_dot)
-    return _rel(lhs, _matvec(A, s.eta_dot)), ""
+    scale = (_norm(C_eta) + _norm(A)) * _norm(s.eta_dot) * m.dof  # the terms' size (both sides vanish for equal surge and sway mass)
+    return _rel(lhs, _matvec(A, s.eta_dot), scale), ""
 
 
 @identity("eq:Cortiolis-Smatrix/alt", "C_eta = M_eta_dot / 2 + S^L_eta with the alternative S^L (as matrices)")
