@@ -86,7 +86,12 @@ def _pipeline(vessels: list[Vessel], docs: Path, print_tables: bool, generated: 
         for r in results:
             if not r.passed:
                 print(f"[{v.name}] FAIL {r.id}: {r.statement} (error {r.error:.3g} > {r.tolerance:.0e})", file=sys.stderr)
-        failed = passed < len(results) or confirmed < len(errata)
+        for r in errata:
+            if not r.error > r.tolerance:
+                # the corrected form is what is generated; a printed form that happens to hold for this
+                # craft (e.g. E3 for equal surge and sway mass) is worth a note, not a reason to refuse
+                print(f"[{v.name}] note: erratum {r.id} does not show for this craft (printed form off by {r.error:.3g})")
+        failed = passed < len(results)
         failures += failed
         if generated is None:
             continue

@@ -46,3 +46,15 @@ def test_generate_writes_code_when_everything_passes(tmp_path: Path, capsys: pyt
     committed = ROOT / "generated" / "open_frame_uuv"
     for f in ("c/open_frame_uuv.c", "python/open_frame_uuv.py", "test_vectors.json"):
         assert (tmp_path / "gen" / "open_frame_uuv" / f).read_bytes() == (committed / f).read_bytes()
+
+
+def test_an_erratum_that_does_not_show_is_a_note_not_a_refusal(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """For some craft a printed form happens to hold (E3 with equal surge and sway mass); the corrected code is still right."""
+    agrees = identities.Erratum("E-test", "a printed form that holds for this craft", lambda m, s: (0.0, ""))
+    identities.ERRATA.append(agrees)
+    try:
+        assert main(["generate", VESSEL, "--docs", str(tmp_path / "docs"), "--out", str(tmp_path / "gen")]) == 0
+    finally:
+        identities.ERRATA.remove(agrees)
+    assert "note: erratum E-test does not show for this craft" in capsys.readouterr().out
+    assert (tmp_path / "gen" / "open_frame_uuv" / "c" / "open_frame_uuv.c").exists()
