@@ -5,7 +5,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 VESSEL ?=
 
-.PHONY: generate identities check simulate test deep-test lint bench firmware-test fuzz clean-venv
+.PHONY: generate identities check simulate test deep-test lint bench bench-quick firmware-test fuzz clean-venv
 
 $(VENV)/.installed: requirements.lock
 	rm -rf $(VENV)
@@ -32,9 +32,6 @@ lint: $(VENV)/.installed
 test: $(VENV)/.installed lint
 	$(PY) -m pytest
 
-bench: $(VENV)/.installed
-	$(PY) bench/derive.py
-
 # The property-based tests of tests/test_random_craft.py (random craft, derived, checked, code-generated) with the
 # hypothesis profile "deep": many random examples instead of make test's few derandomized ones (~15-20 min);
 # a failure is shrunk and kept in .hypothesis/ so that the next run replays it first.
@@ -53,6 +50,22 @@ FUZZ_SECONDS ?= 60
 FUZZ_JOBS ?= 1
 fuzz: $(VENV)/.installed
 	$(PY) fuzz/run.py --seconds $(FUZZ_SECONDS) --jobs $(FUZZ_JOBS)
+
+# Benchmarks against CasADi, SymForce and sympy.lambdify: writes docs/benchmarks.md and docs/figures/bench.png.
+# SymForce lives in its own venv, from bench/requirements-symforce.lock, created here on demand.
+SF_VENV := .venv-symforce
+$(SF_VENV)/.installed: bench/requirements-symforce.lock
+	rm -rf $(SF_VENV)
+	$(PYTHON) -m venv $(SF_VENV)
+	$(SF_VENV)/bin/pip install --quiet --disable-pip-version-check --no-input --no-deps -r bench/requirements-symforce.lock
+	touch $@
+
+bench: $(VENV)/.installed $(SF_VENV)/.installed
+	$(PY) bench/run.py $(VESSEL)
+
+# Every part with tiny counts on open_frame_uuv, into a temp folder (or BENCH_OUT): tests/test_bench.py runs it.
+bench-quick: $(VENV)/.installed $(SF_VENV)/.installed
+	$(PY) bench/run.py --quick $(if $(BENCH_OUT),--out $(BENCH_OUT))
 
 clean-venv:
 	rm -rf $(VENV)

@@ -1,7 +1,7 @@
 """Cost of the generated code, per function: operations after CSE, instructions per call of the C
 (valgrind --tool=callgrind, exact and repeatable), and NumPy batch throughput (N = 10000).
 
-    .venv/bin/python bench/codegen_callgrind.py [VESSEL ...]   (default: every vessel with generated/ output)
+    .venv/bin/python bench/codegen_callgrind.py [--quick] [VESSEL ...]   (default: every vessel with generated/ output)
 
 Prints one Markdown table per vessel (the figures of docs/benchmarks.md). The C is compiled with
 gcc -O2 from generated/<vessel>/c; each function is called CALLS times on its test vectors, and the
@@ -110,6 +110,10 @@ def python_throughput(name: str, specs: list, model) -> dict[str, float]:
 
 
 def main(argv: list[str]) -> int:
+    global CALLS, BATCH, REPEATS
+    if "--quick" in argv:  # tiny counts, for tests/test_bench.py
+        argv = [a for a in argv if a != "--quick"]
+        CALLS, BATCH, REPEATS = 16, 100, 1
     names = argv or sorted(p.name for p in (ROOT / "generated").iterdir() if p.is_dir())
     for name in names:
         model = derive(load_vessel(ROOT / "vessels" / f"{name}.yaml"))
@@ -120,7 +124,7 @@ def main(argv: list[str]) -> int:
             ir_f = callgrind(name, specs, "float", Path(tmp))
         rates = python_throughput(name, specs, model)
         print(f"\n### {name} ({model.dof} DOF)\n")
-        print("| function | ops after CSE (add/mul/div/call) | C double instr/call | C float instr/call | NumPy calls/s (N=10000) |")
+        print(f"| function | ops after CSE (add/mul/div/call) | C double instr/call | C float instr/call | NumPy calls/s (N={BATCH}) |")
         print("|---|---|---|---|---|")
         for s in specs:
             o = ops[s.name]

@@ -1,6 +1,6 @@
 """Benchmark: wall time of the derivation (load, validate, derive) and of the identity catalog, per vessel.
 
-Run with `make bench`. Each figure is the minimum of REPEATS fresh runs, each in
+Run with `make bench` (bench/run.py runs it); `bench/derive.py [--repeats N] [VESSEL.yaml ...]`. Each figure is the minimum of REPEATS fresh runs, each in
 its own subprocess so that SymPy's cache starts empty, as it does for `make generate`.
 The machine is shared and noisy: read the minimum, and compare ratios from one run.
 """
@@ -33,11 +33,17 @@ print(json.dumps({"import": t1 - t0, "load": t2 - t1, "derive": t3 - t2, "catalo
 
 
 def main() -> None:
-    files = sys.argv[1:] or sorted(str(p) for p in (ROOT / "vessels").glob("*.yaml"))
-    print(f"{'vessel':<20} {'import':>7} {'load':>7} {'derive':>7} {'load+derive':>12} {'catalog':>8}   (s, min of {REPEATS})")
+    args = sys.argv[1:]
+    repeats = REPEATS
+    if "--repeats" in args:
+        k = args.index("--repeats")
+        repeats = int(args[k + 1])
+        del args[k : k + 2]
+    files = args or sorted(str(p) for p in (ROOT / "vessels").glob("*.yaml"))
+    print(f"{'vessel':<20} {'import':>7} {'load':>7} {'derive':>7} {'load+derive':>12} {'catalog':>8}   (s, min of {repeats})")
     for f in files:
         runs = []
-        for _ in range(REPEATS):
+        for _ in range(repeats):
             out = subprocess.run([sys.executable, "-c", CHILD, f], cwd=ROOT, capture_output=True, text=True, check=True)
             runs.append(json.loads(out.stdout))
         best = {k: min(r[k] for r in runs) for k in runs[0]}
