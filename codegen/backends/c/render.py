@@ -40,7 +40,6 @@ class CFunction:
     null_checked: tuple[str, ...]
     out: str
     out_size: int
-    loads: tuple[str, ...]
     body: tuple[str, ...]
     stores: tuple[str, ...]
     chart: bool
@@ -124,7 +123,6 @@ def c_function(ctx: Context, prog: Program, cfg: CConfig) -> CFunction:
         null_checked=tuple(nulls),
         out=out_name,
         out_size=spec.size,
-        loads=(),
         body=tuple(body),
         stores=tuple(stores),
         chart=prog.cth is not None,
