@@ -31,7 +31,7 @@ from .controllers import ControllerSymbols, controller_symbols
 from .kinematics import ANGLE_MASK
 from .kinetics import gradient
 from .model import Model
-from .vessel import DAMPING_SAMPLES, envelope_corners, velocity_samples
+from .vessel import DAMPING_SAMPLES, envelope_grid, velocity_samples
 
 T = TypeVar("T")
 
@@ -186,7 +186,7 @@ class Rates:
     ``printed_*``: the conservative bound as printed, lambda_min(D_lb + Kd) lambda_min(M^-1).
     ``damping_bound``: how D(nu) enters: "D(0)" when sym(D(nu)) >= sym(D(0)) at every
     validation sample of nu, otherwise "0" (only sym(D) >= 0 is used); for a craft whose file
-    states ``dissipative: false``, sym D(0) - c I with c from the samples (times DAMPING_MARGIN).
+    states ``dissipative: false``, sym D(0) - c I with c from the samples and the envelope grid (times DAMPING_MARGIN).
     """
 
     beta_eta: float
@@ -220,10 +220,10 @@ def _compute_rates(m: Model) -> Rates:
     elif m.vessel.dissipative:
         D_lb, how = np.zeros((n, n)), "0"
     else:
-        # sym D(nu) >= sym D(0) - c I over the envelope; c from the samples and the corners of the
+        # sym D(nu) >= sym D(0) - c I over the envelope; c from the samples and a grid over the
         # envelope box, with a margin of DAMPING_MARGIN because the bound is sampled, not proven.
-        corners = envelope_corners(n, m.vessel.envelope)
-        worst = min(float(excess.min()), float(np.linalg.eigvalsh(sym(f_D(corners)) - D0)[:, 0].min()))
+        grid = envelope_grid(n, m.vessel.envelope)
+        worst = min(float(excess.min()), float(np.linalg.eigvalsh(sym(f_D(grid)) - D0)[:, 0].min()))
         c = -worst * DAMPING_MARGIN
         D_lb, how = D0 - c * np.eye(n), f"sym D(0) - {c:.4g} I (not dissipative: sampled lower bound)"
     beta_eta = metric_rate(g.Lambda, g.Pi)

@@ -425,12 +425,20 @@ def velocity_samples(dof: int, count: int, envelope: tuple[float, float]) -> np.
     return np.vstack([np.zeros(dof), rng.uniform(-1.0, 1.0, size=(count, dof)) * scale])
 
 
-def envelope_corners(dof: int, envelope: tuple[float, float]) -> np.ndarray:
-    """The 2^dof corners of the operating-envelope box of nu."""
+#: Levels per axis of the grid over the operating envelope (fractions of its half-widths).
+ENVELOPE_GRID_LEVELS = (-1.0, -0.5, 0.0, 0.5, 1.0)
+
+
+def envelope_grid(dof: int, envelope: tuple[float, float]) -> np.ndarray:
+    """The 5^dof points of a grid over the operating-envelope box of nu: corners, edges and faces included.
+
+    Damping entries grow with |nu_j|, so the worst deficit of sym D(nu) tends to sit where some
+    velocities are zero and others extreme (CyberShip II: v = 0, |r| = max), which random samples miss.
+    """
     half = dof // 2 if dof == 6 else 2
     scale = np.array([envelope[0]] * half + [envelope[1]] * (dof - half))
-    signs = np.array(np.meshgrid(*[[-1.0, 1.0]] * dof, indexing="ij")).reshape(dof, -1).T
-    return signs * scale
+    levels = np.array(np.meshgrid(*[ENVELOPE_GRID_LEVELS] * dof, indexing="ij")).reshape(dof, -1).T
+    return levels * scale
 
 
 def _check_damping(chk: _Checker, D: sp.Matrix, nu: sp.Matrix, envelope: tuple[float, float], semidefinite_at_rest: bool) -> None:
@@ -464,13 +472,13 @@ def _check_damping(chk: _Checker, D: sp.Matrix, nu: sp.Matrix, envelope: tuple[f
 
 
 def _damping_samples(
-    chk: _Checker, D: sp.Matrix, nu: sp.Matrix, envelope: tuple[float, float], corners: bool = False
+    chk: _Checker, D: sp.Matrix, nu: sp.Matrix, envelope: tuple[float, float], grid: bool = False
 ) -> Iterator[tuple[str, np.ndarray]]:
-    """(where, D(nu)) at nu = 0 and the seeded envelope samples (and the envelope's corners); fails on a non-finite D."""
+    """(where, D(nu)) at nu = 0 and the seeded envelope samples (and the envelope grid); fails on a non-finite D."""
     f = sp.lambdify([list(nu)], D, modules="numpy")
     points = velocity_samples(len(nu), DAMPING_SAMPLES, envelope)
-    if corners:
-        points = np.vstack([points, envelope_corners(len(nu), envelope)])
+    if grid:
+        points = np.vstack([points, envelope_grid(len(nu), envelope)])
     for sample in points:
         with np.errstate(all="ignore"):
             Dn = np.asarray(f(sample), dtype=float)
@@ -503,8 +511,8 @@ def _check_non_dissipative(chk: _Checker, D: sp.Matrix, nu: sp.Matrix, envelope:
 
 
 def _check_damping_injection(chk: _Checker, D: sp.Matrix, nu: sp.Matrix, envelope: tuple[float, float], Kd: np.ndarray) -> None:
-    """With ``dissipative: false``: sym(D(nu)) + sym(Kd) > 0 at nu = 0, every envelope sample and corner."""
-    for where, Dn in _damping_samples(chk, D, nu, envelope, corners=True):
+    """With ``dissipative: false``: sym(D(nu)) + sym(Kd) > 0 at nu = 0, every envelope sample and grid point."""
+    for where, Dn in _damping_samples(chk, D, nu, envelope, grid=True):
         eig = np.linalg.eigvalsh((Dn + Dn.T) / 2 + (Kd + Kd.T) / 2)
         if eig[0] <= 1e-9 * max(1.0, float(np.max(np.abs(eig)))):
             raise chk.fail(

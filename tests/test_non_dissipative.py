@@ -60,3 +60,19 @@ def test_without_the_margin_the_bound_is_not_sound_and_lemma_1_fails(tmp_path: P
     f = _fast_metric_cybership2(tmp_path)
     errors = _run(f, ["eq:dPBCinequality/body"])
     assert errors["eq:dPBCinequality/body"] > 1e-6, errors
+
+
+def test_the_lower_bound_holds_over_the_envelope_not_only_at_the_samples() -> None:
+    """sym D(nu) >= D_lb at 20000 fresh points of the envelope. The worst deficit of CyberShip II sits at v = 0 with
+    |r| at its limit, which 200 random samples miss (they gave c = 0.73 < 0.88); the envelope grid contains it."""
+    m = derive(load_vessel(ROOT / "vessels" / "cybership2.yaml"))
+    r = certificates.rates(m)
+    c = float(r.damping_bound.split(" - ")[1].split(" I")[0])
+    speed, rate = m.vessel.envelope
+    rng = np.random.default_rng(7)
+    nus = rng.uniform(-1.0, 1.0, size=(20000, 3)) * np.array([speed, speed, rate])
+    nus[:200, 1] = 0.0  # on the face v = 0, where the deficit is worst
+    D = m.functions["damping"].numeric()(nus)
+    D0 = np.array(m.D.subs({x: 0 for x in m.kin.nu}).tolist(), dtype=float)
+    deficit = -np.linalg.eigvalsh(certificates.sym(D) - (D0 + D0.T) / 2)[:, 0].min()
+    assert 0.8 < deficit <= c / certificates.DAMPING_MARGIN * (1 + 1e-9), (deficit, c)

@@ -38,7 +38,7 @@
  *   speed (dH/dt = -nu^T D nu can be positive), which the paper's assumption D + D^T > 0
  *   excludes. The published numbers are kept unchanged and the file says so with
  *   damping.dissipative: false: the toolchain then requires sym(D(nu)) + Kd > 0 over the
- *   operating envelope (checked at 200 seeded samples and the 8 corners of the box) and
+ *   operating envelope (checked at 200 seeded samples and a 5-level grid over the box) and
  *   certifies the closed loops with sym D(nu) >= sym D(0) - c I, c = 1.5 times the worst
  *   sampled deficit (docs/vessel-format.md). OPERATING ENVELOPE |u|, |v| <= 1 m/s, |r| <= 1
  *   rad/s: our choice, covering the published experiments (below 0.5 m/s) with margin; the fit
