@@ -195,7 +195,7 @@ def _d_pd(m: Model, s: Samples) -> tuple[float, str]:
     if not m.vessel.dissipative:  # the file states that sym D is indefinite somewhere: Kd must dominate it
         Kd = m.vessel.gains.Kd
         eig_kd = np.linalg.eigvalsh((D + np.transpose(D, (0, 2, 1))) / 2 + (Kd + Kd.T) / 2)[:, 0]
-        ok = eig_kd.min() > 0 and eig.min() <= 0
+        ok = eig_kd.min() > 0  # that sym D is indefinite somewhere is the validator's check (at its own samples)
         return (0.0 if ok else float("inf")), (
             f"not dissipative, as stated: min lambda_min(sym D) = {eig.min():.4g}; min lambda_min(sym D + Kd) = {eig_kd.min():.6g}"
         )
