@@ -29,7 +29,7 @@ CC = "arm-none-eabi-gcc"
 QEMU = "qemu-system-arm"
 #: The core: Cortex-M4 with the single-precision FPU, hard-float calling convention.
 CPU_FLAGS = ("-mcpu=cortex-m4", "-mthumb", "-mfloat-abi=hard", "-mfpu=fpv4-sp-d16")
-#: The firmware warning set every generated C file must compile cleanly with (as in tests/test_codegen_support.py).
+#: The firmware warning set every generated C file must compile cleanly with (the host tests use it too).
 WARN_FLAGS = tuple(
     "-std=c99 -Wall -Wextra -Wpedantic -Wconversion -Wdouble-promotion -Wshadow -Wvla -Wcast-qual "
     "-Wstrict-prototypes -Wmissing-prototypes -Wfloat-equal -Werror".split()

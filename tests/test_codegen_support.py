@@ -14,17 +14,15 @@ import numpy as np
 
 from codegen.reference import reference, sample_points, seed_for
 from codegen.spec import FunctionSpec, function_specs
+from firmware.m4f import WARN_FLAGS
 from tests.conftest import REQUIRED, ROOT, VESSEL_NAMES, model
 
 GENERATED = ROOT / "generated"
 VESSELS = VESSEL_NAMES
 assert set(REQUIRED) <= set(VESSELS)
 
-#: The firmware warning set of the brief; every generated C file must compile cleanly with it.
-C_FLAGS = (
-    "-std=c99 -Wall -Wextra -Wpedantic -Wconversion -Wdouble-promotion -Wshadow -Wvla -Wcast-qual "
-    "-Wstrict-prototypes -Wmissing-prototypes -Wfloat-equal -Werror"
-).split()
+#: The firmware warning set of the brief (one definition, in firmware/m4f.py); every generated C file must compile cleanly with it.
+C_FLAGS = list(WARN_FLAGS)
 #: Fresh seeded points per vessel (not the ones in test_vectors.json).
 FRESH_POINTS = 6
 

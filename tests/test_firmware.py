@@ -16,7 +16,7 @@ from pathlib import Path
 import pytest
 
 from firmware import m4f, sizes
-from tests.conftest import ROOT, require_tool
+from tests.conftest import ROOT, require_installed, require_tool
 from tests.test_codegen_support import C_FLAGS, GENERATED, run
 
 VESSELS = m4f.vessels(GENERATED)
@@ -32,10 +32,7 @@ def _require_m4f() -> None:
     for tool in (m4f.CC, m4f.QEMU, "arm-none-eabi-size", "arm-none-eabi-nm", "arm-none-eabi-readelf"):
         require_tool(tool)
     missing = m4f.missing_tools()
-    if missing:
-        if os.environ.get("CI") == "true":
-            pytest.fail(f"{missing} required under CI but not installed (see .ci/run)")
-        pytest.skip(f"{missing} not installed")
+    require_installed(", ".join(missing), not missing)
 
 
 def _symbols(elf: Path) -> dict[str, str]:
@@ -52,8 +49,7 @@ def results(tmp_path_factory) -> dict[str, m4f.Result]:
     return {r.vessel: r for r in m4f.check_all(VESSELS, GENERATED, work, m4f.default_jobs())}
 
 
-def test_firmware_uses_the_host_warning_set():
-    assert list(m4f.WARN_FLAGS) == C_FLAGS
+def test_firmware_targets_the_cortex_m4f_with_hard_float():
     assert set(m4f.CPU_FLAGS) == {"-mcpu=cortex-m4", "-mthumb", "-mfloat-abi=hard", "-mfpu=fpv4-sp-d16"}
 
 
