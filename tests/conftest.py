@@ -29,14 +29,19 @@ def samples(name: str) -> Samples:
     return Samples(model(name))
 
 
+def require_installed(what: str, present: bool) -> None:
+    """Skip the test when ``what`` is missing; under CI (CI=true) fail it instead (.ci/run installs everything)."""
+    if not present:
+        if os.environ.get("CI") == "true":
+            pytest.fail(f"{what} is required under CI but is not installed (see .ci/run)")
+        pytest.skip(f"{what} not installed")
+
+
 def require_tool(name: str) -> str:
     """Path of an external tool; under CI (CI=true) a missing tool fails the test instead of skipping it."""
     path = shutil.which(name)
-    if path is None:
-        if os.environ.get("CI") == "true":
-            pytest.fail(f"{name} is required under CI but is not installed (see .ci/run)")
-        pytest.skip(f"{name} not installed")
-    return path
+    require_installed(name, path is not None)
+    return path  # type: ignore[return-value]
 
 
 def pytest_collection_modifyitems(session: pytest.Session, config: pytest.Config, items: list[pytest.Item]) -> None:

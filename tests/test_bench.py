@@ -8,14 +8,11 @@ and needs the Eigen headers; valgrind counts the instructions.
 
 from __future__ import annotations
 
-import os
 import re
 import subprocess
 from pathlib import Path
 
-import pytest
-
-from tests.conftest import ROOT, require_tool
+from tests.conftest import ROOT, require_installed, require_tool
 
 FUNCTIONS = ("M_eta", "f_body", "tau_body", "tau_inertial")
 
@@ -23,10 +20,7 @@ FUNCTIONS = ("M_eta", "f_body", "tau_body", "tau_inertial")
 def test_bench_quick_writes_the_report_with_every_peer(tmp_path: Path) -> None:
     for tool in ("gcc", "g++", "valgrind", "callgrind_annotate", "make"):
         require_tool(tool)
-    if not Path("/usr/include/eigen3/Eigen/Core").exists():
-        if os.environ.get("CI") == "true":
-            pytest.fail("Eigen 3 headers (Debian libeigen3-dev) are required under CI for the SymForce peer")
-        pytest.skip("Eigen 3 headers (libeigen3-dev) not installed")
+    require_installed("Eigen 3 headers (Debian libeigen3-dev, for the SymForce peer)", Path("/usr/include/eigen3/Eigen/Core").exists())
     proc = subprocess.run(["make", "bench-quick", f"BENCH_OUT={tmp_path}"], cwd=ROOT, capture_output=True, text=True, timeout=600)
     assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
     report = (tmp_path / "benchmarks.md").read_text()

@@ -182,8 +182,6 @@ def test_fuzz_oracle_catches_a_broken_function(clang_fuzzer, renamed_library, mo
 def test_fuzz_decoder_makes_the_functions_compute(clang_fuzzer, vessel, function, precision, tmp_path):
     """Random bytes through the decoder: most calls pass the input checks and compute (OK), the rest are
     NaN/inf inputs (ERR_NONFINITE) and overflows (ERR_RANGE); no other code. Measured with fuzz/decode_stats.c."""
-    if vessel not in VESSELS:
-        pytest.skip(f"{vessel} is not shipped")
     target = fuzz_run.Target(vessel, function, precision)
     lib = fuzz_run.compile_library(clang_fuzzer, vessel, precision, tmp_path / "lib.o", "-O0")
     exe = tmp_path / "stats"
