@@ -26,36 +26,16 @@ import casadi as ca
 import numpy as np
 import sympy as sp
 
+from bench.peer_expr import ANGLES, translate
 from derivations.vessel import Vessel
 
 #: The functions every peer implements, in this order.
 FUNCTIONS = ("M_eta", "f_body", "tau_body", "tau_inertial")
-#: Which entries of eta are angles (wrapped to [-pi, pi) in the tracking error).
-ANGLES = {3: (2,), 6: (3, 4, 5)}
 
 
 def to_casadi(expr: sp.Expr, symbols: dict[sp.Symbol, ca.SX]) -> ca.SX:
     """A damping entry of the vessel file (numbers, velocities, + * ** and abs) as a CasADi SX expression."""
-    if expr.is_Number:
-        return ca.SX(float(expr))
-    if expr.is_Symbol:
-        return symbols[expr]
-    args = [to_casadi(a, symbols) for a in expr.args]
-    if expr.is_Add:
-        out = args[0]
-        for a in args[1:]:
-            out = out + a
-        return out
-    if expr.is_Mul:
-        out = args[0]
-        for a in args[1:]:
-            out = out * a
-        return out
-    if expr.is_Pow:
-        return args[0] ** args[1]
-    if isinstance(expr, sp.Abs):
-        return ca.fabs(args[0])
-    raise ValueError(f"damping entry not supported by the CasADi peer: {expr}")
+    return translate(expr, symbols.__getitem__, ca.SX, ca.fabs, "CasADi")
 
 
 def _skew(a: ca.SX) -> ca.SX:

@@ -24,32 +24,16 @@ import sympy
 
 symforce.set_log_level("error")
 import symforce.symbolic as sf  # noqa: E402
+from peer_expr import ANGLES, translate  # noqa: E402 (bench/, this script's folder, is first on sys.path)
 from symforce import codegen  # noqa: E402
 from symforce.values import Values  # noqa: E402
 
-ANGLES = {3: (2,), 6: (3, 4, 5)}
 NAMES = {"M_eta": "peer_m_eta", "f_body": "peer_f_body", "tau_body": "peer_tau_body", "tau_inertial": "peer_tau_inertial"}
 
 
 def to_sf(expr: sympy.Expr, symbols: dict[str, sf.Scalar]) -> sf.Scalar:
     """A damping entry (numbers, velocities, + * ** abs) as a SymForce expression."""
-    if expr.is_Number:
-        return sf.S(float(expr))
-    if expr.is_Symbol:
-        return symbols[str(expr)]
-    args = [to_sf(a, symbols) for a in expr.args]
-    if expr.is_Add:
-        return sum(args[1:], args[0])
-    if expr.is_Mul:
-        out = args[0]
-        for a in args[1:]:
-            out = out * a
-        return out
-    if expr.is_Pow:
-        return args[0] ** args[1]
-    if isinstance(expr, sympy.Abs):
-        return sf.Abs(args[0])
-    raise ValueError(f"damping entry not supported by the SymForce peer: {expr}")
+    return translate(expr, lambda s: symbols[str(s)], sf.S, sf.Abs, "SymForce")
 
 
 def vec(name: str, n: int) -> sf.Matrix:
