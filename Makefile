@@ -7,24 +7,25 @@ VESSEL ?=
 
 .PHONY: generate identities check simulate test deep-test lint bench bench-quick firmware-test fuzz clean-venv
 
-$(VENV)/.installed: requirements.lock
+$(VENV)/.installed: requirements.lock pyproject.toml
 	rm -rf $(VENV)
 	$(PYTHON) -m venv $(VENV)
 	$(VENV)/bin/pip install --quiet --disable-pip-version-check --no-input --no-deps -r requirements.lock
+	$(VENV)/bin/pip install --quiet --disable-pip-version-check --no-input --no-deps --no-build-isolation -e .
 	touch $@
 
 # Every vessel in vessels/, or one with VESSEL=path/to/file.yaml
 generate: $(VENV)/.installed
-	$(PY) -m codegen generate $(VESSEL)
+	$(VENV)/bin/marine-ph generate $(VESSEL) --out generated --docs docs
 
 identities: $(VENV)/.installed
-	$(PY) -m codegen identities $(VESSEL)
+	$(VENV)/bin/marine-ph identities $(VESSEL) --docs docs
 
 simulate: $(VENV)/.installed
-	$(PY) -m codegen simulate $(VESSEL)
+	$(VENV)/bin/marine-ph simulate $(VESSEL) --docs docs
 
 check: $(VENV)/.installed
-	$(PY) -m codegen check $(VESSEL)
+	$(VENV)/bin/marine-ph check $(VESSEL)
 
 lint: $(VENV)/.installed
 	$(PY) -m ruff check derivations codegen tests bench firmware fuzz

@@ -25,9 +25,9 @@ from collections.abc import Callable
 import casadi as ca
 import numpy as np
 import sympy as sp
+from marine_ph.derivations.vessel import Vessel
 
 from bench.peer_expr import ANGLES, translate
-from derivations.vessel import Vessel
 
 #: The functions every peer implements, in this order.
 FUNCTIONS = ("M_eta", "f_body", "tau_body", "tau_inertial")

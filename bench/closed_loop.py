@@ -16,9 +16,9 @@ from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
+from marine_ph.codegen.verify import compile_shared
 
 from bench.python_bench import generated_module
-from codegen.verify import compile_shared
 
 ROOT = Path(__file__).resolve().parent.parent
 DT = 1e-3

@@ -24,9 +24,9 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from codegen.generate import summary  # noqa: E402
-from codegen.spec import function_specs  # noqa: E402
-from derivations import derive, load_vessel  # noqa: E402
+from marine_ph.codegen.generate import summary  # noqa: E402
+from marine_ph.codegen.spec import function_specs  # noqa: E402
+from marine_ph.derivations import derive, load_vessel  # noqa: E402
 
 CALLS = 1000
 BATCH = 10000
@@ -87,7 +87,7 @@ def python_throughput(name: str, specs: list, model) -> dict[str, float]:
     spec = importlib.util.spec_from_file_location(f"bench_{name}", path)
     mod = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(mod)
-    from codegen.reference import sample_points
+    from marine_ph.codegen.reference import sample_points
 
     rng = np.random.default_rng(1)
     base = sample_points(model, 16, 7)

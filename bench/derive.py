@@ -18,8 +18,8 @@ REPEATS = 3
 CHILD = """
 import json, sys, time
 t0 = time.perf_counter()
-from derivations import derive, load_vessel
-from derivations.identities import Samples, run_catalog
+from marine_ph.derivations import derive, load_vessel
+from marine_ph.derivations.identities import Samples, run_catalog
 t1 = time.perf_counter()
 v = load_vessel(sys.argv[1])
 t2 = time.perf_counter()

@@ -19,10 +19,10 @@ from types import ModuleType
 import casadi as ca
 import numpy as np
 import sympy as sp
+from marine_ph.codegen.reference import sample_points
+from marine_ph.derivations import Model
 
 from bench.casadi_peer import FUNCTIONS
-from codegen.reference import sample_points
-from derivations import Model
 
 ROOT = Path(__file__).resolve().parent.parent
 LAW_INPUTS = ("eta", "nu", "eta_d", "eta_d_dot", "eta_d_ddot", "Lambda", "Pi", "Kd")

@@ -28,8 +28,9 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
+from marine_ph.derivations import derive, load_vessel  # noqa: E402
+
 from bench import c_bench, casadi_peer, closed_loop, python_bench  # noqa: E402
-from derivations import derive, load_vessel  # noqa: E402
 
 GOAL = 0.7
 RTOL = 1e-10
@@ -88,10 +89,10 @@ def stack_frames(name: str, tmp: Path) -> dict[str, str]:
 
 
 def generation_time(name: str, tmp: Path) -> float:
-    """Wall time of `python -m codegen generate vessels/<name>.yaml` (what `make generate VESSEL=...` runs), into a temp folder."""
+    """Wall time of `marine-ph generate vessels/<name>.yaml` (what `make generate VESSEL=...` runs), into a temp folder."""
     t0 = time.perf_counter()
     subprocess.run(
-        [sys.executable, "-m", "codegen", "generate", f"vessels/{name}.yaml", "--out", str(tmp / "gen"), "--docs", str(tmp / "docs")],
+        [sys.executable, "-m", "marine_ph.codegen", "generate", f"vessels/{name}.yaml", "--out", str(tmp / "gen"), "--docs", str(tmp / "docs")],
         cwd=ROOT,
         check=True,
         capture_output=True,
@@ -250,7 +251,7 @@ def report(results: list[dict], loop: dict, derive_txt: str, per_fn_txt: str, qu
             )
     add("")
     add("## Generation time\n")
-    add("Wall time of `python -m codegen generate vessels/<v>.yaml` (what `make generate VESSEL=...` runs: load, derive, identity catalog, "
+    add("Wall time of `marine-ph generate vessels/<v>.yaml` (what `make generate VESSEL=...` runs: load, derive, identity catalog, "
         "every backend, 40-digit test vectors), written to a temporary folder; CasADi peer: building its four SX Functions.\n")
     add("| vessel | dof | make generate (s) | CasADi peer build (s) |\n|---|---|---|---|")
     for r in results:

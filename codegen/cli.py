@@ -1,12 +1,17 @@
-"""``python -m codegen``: the toolchain's command line.
+"""``marine-ph``: the toolchain's command line (also ``python -m marine_ph.codegen``).
 
-    python -m codegen generate [VESSEL.yaml ...]    load, validate, derive, check, write outputs
-    python -m codegen identities [VESSEL.yaml ...]  the same, and print each identity table
-    python -m codegen check VESSEL.yaml             validate one file and print what was understood
-    python -m codegen simulate [VESSEL.yaml ...]    simulate both controllers, write docs/figures/<name>/
-    python -m codegen new-vessel NAME --dof 3|6     write a commented template to vessels/NAME.yaml
-    python -m codegen import-uuv PARAMS.yaml --name NAME           from uuv_simulator vehicle parameters
-    python -m codegen import-coefficients COEFS.yaml --name NAME   from a list of SNAME coefficients
+    marine-ph generate [VESSEL.yaml ...] --out OUT [--docs DOCS]
+                                             load, validate, derive, check, write OUT/<name>/ and
+                                             the identity reports DOCS/identities/<name>.md
+    marine-ph identities [VESSEL.yaml ...] [--docs DOCS]   the same without code, printing each table
+    marine-ph check VESSEL.yaml              validate one file and print what was understood
+    marine-ph simulate [VESSEL.yaml ...]     simulate both controllers, write DOCS/figures/<name>/
+    marine-ph new-vessel NAME --dof 3|6      write a commented template to vessels/NAME.yaml
+    marine-ph import-uuv PARAMS.yaml --name NAME           from uuv_simulator vehicle parameters
+    marine-ph import-coefficients COEFS.yaml --name NAME   from a list of SNAME coefficients
+
+Without vessel files, the commands take every vessels/*.yaml of the current folder. DOCS
+defaults to the folder ``docs`` beside OUT (for ``--out generated``: ``docs``).
 
 Exit status: 0 on success, 1 when an identity fails, 2 for bad input (one line
 on stderr naming the file, the key and the problem; nothing is written).
@@ -21,10 +26,9 @@ import time
 from pathlib import Path
 
 import numpy as np
-
-from derivations import Vessel, VesselError, derive, load_vessel
-from derivations.identities import Samples, run_catalog, run_errata
-from derivations.vessel import NAME_PATTERN
+from marine_ph.derivations import Vessel, VesselError, derive, load_vessel
+from marine_ph.derivations.identities import Samples, run_catalog, run_errata
+from marine_ph.derivations.vessel import NAME_PATTERN
 
 from . import report
 from .output import replace_tree, write_atomic
@@ -124,7 +128,7 @@ def _new_vessel(name: str, dof: int, folder: Path) -> int:
 
     target = _target(name, folder, force=False)
     write_atomic(target, template(name, dof))
-    print(f"wrote {target}: replace every REPLACE-ME, then run: python -m codegen check {target}")
+    print(f"wrote {target}: replace every REPLACE-ME, then run: marine-ph check {target}")
     return 0
 
 
@@ -170,7 +174,7 @@ def _check(vessel: Vessel) -> int:
         print(f"restoring: W = {float(r.W):g} N, B = {float(r.B):g} N, r_g = {[float(x) for x in r.r_g]}, r_b = {[float(x) for x in r.r_b]}")
     for key in ("Lambda", "Pi", "Kd"):
         print(f"{key} =\n{getattr(vessel.gains, key)}")
-    from derivations.certificates import rates
+    from marine_ph.derivations.certificates import rates
 
     r = rates(derive(vessel))
     print(
@@ -181,7 +185,7 @@ def _check(vessel: Vessel) -> int:
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m codegen", description=__doc__.split("\n\n")[0])
+    parser = argparse.ArgumentParser(prog="marine-ph", description=__doc__.split("\n\n")[0])
     sub = parser.add_subparsers(dest="command", required=True)
     for name, help_text in (
         ("generate", "load, validate, derive and write the outputs of each vessel"),
@@ -189,9 +193,11 @@ def main(argv: list[str] | None = None) -> int:
     ):
         cmd = sub.add_parser(name, help=help_text)
         cmd.add_argument("vessels", nargs="*", help=f"vessel files (default: {DEFAULT_VESSELS}/*.yaml)")
-        cmd.add_argument("--docs", default="docs", help="documentation folder for the identity reports (default: docs)")
         if name == "generate":
-            cmd.add_argument("--out", default="generated", help="folder of the generated code (default: generated)")
+            cmd.add_argument("--out", required=True, help="folder of the generated code; each craft is written to OUT/<name>/")
+            cmd.add_argument("--docs", help="folder of the identity reports DOCS/identities/<name>.md (default: docs beside OUT)")
+        else:
+            cmd.add_argument("--docs", default="docs", help="folder of the identity reports DOCS/identities/<name>.md (default: docs)")
     sim = sub.add_parser("simulate", help="simulate both tracking controllers and write docs/figures/<name>/")
     sim.add_argument("vessels", nargs="*", help=f"vessel files (default: {DEFAULT_VESSELS}/*.yaml)")
     sim.add_argument("--docs", default="docs", help="documentation folder for the figures (default: docs)")
@@ -224,7 +230,8 @@ def main(argv: list[str] | None = None) -> int:
     if args.command == "simulate":
         return _simulate(vessels, Path(args.docs))
     out = Path(args.out) if args.command == "generate" else None
-    return _pipeline(vessels, Path(args.docs), print_tables=args.command == "identities", generated=out)
+    docs = Path(args.docs) if args.docs is not None else out.parent / "docs"
+    return _pipeline(vessels, docs, print_tables=args.command == "identities", generated=out)
 
 
 def _simulate(vessels: list[Vessel], docs: Path) -> int:

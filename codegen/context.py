@@ -8,8 +8,7 @@ import casadi
 import mpmath
 import numpy as np
 import sympy
-
-from derivations import Model
+from marine_ph.derivations import Model
 
 from .printing import count_ops, round_to_bits
 from .program import Program, build_program, theta_symbol

@@ -21,11 +21,10 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-
-from derivations.certificates import rates  # noqa: E402
-from derivations.kinematics import ANGLE_MASK, ETA_NAMES, NU_NAMES  # noqa: E402
-from derivations.model import Model  # noqa: E402
-from derivations.simulation import ClosedLoop, Run, duration_for, scenario, simulate  # noqa: E402
+from marine_ph.derivations.certificates import rates  # noqa: E402
+from marine_ph.derivations.kinematics import ANGLE_MASK, ETA_NAMES, NU_NAMES  # noqa: E402
+from marine_ph.derivations.model import Model  # noqa: E402
+from marine_ph.derivations.simulation import ClosedLoop, Run, duration_for, scenario, simulate  # noqa: E402
 
 from .output import replace_tree  # noqa: E402
 

@@ -23,7 +23,7 @@ Files, for vessel <name>:
 
 from __future__ import annotations
 
-from derivations import Model
+from marine_ph.derivations import Model
 
 from .backends.c import render as c_backend
 from .backends.casadi import render as casadi_backend

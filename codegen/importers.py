@@ -4,7 +4,7 @@
   (mass, inertial, cog, cob, volume, density, Ma, linear_damping, quad_damping).
 - :func:`from_coefficients`: a flat list of SNAME coefficients in the style of Fossen's MSS
   scripts (m, Iz, xg, X_udot, Y_v, X_uu for X_|u|u, X_uuu, Y_rv for Y_|r|v, ...).
-- :func:`template`: the commented file of ``python -m codegen new-vessel``.
+- :func:`template`: the commented file of ``marine-ph new-vessel``.
 
 Each importer returns the text of a vessel file and the list of assumptions it made; the
 command line validates the text with :func:`derivations.vessel.load_vessel` before anything
@@ -20,9 +20,8 @@ from typing import Any
 
 import numpy as np
 import yaml
-
-from derivations.kinematics import NU_NAMES
-from derivations.vessel import Vessel, VesselError, read_yaml
+from marine_ph.derivations.kinematics import NU_NAMES
+from marine_ph.derivations.vessel import Vessel, VesselError, read_yaml
 
 GRAVITY = 9.81
 #: uuv_simulator's base_link is x forward, y left, z up (FLU); Fossen's {b} is FRD.
@@ -125,7 +124,7 @@ def from_uuv_params(path: str) -> tuple[str, list[str]]:
     notes.append("controller gains: not in the source; Lambda = Pi = 0.5 I, Kd = diag(M) / 1 s")
     name = data.get("model", Path(path).stem)
     text = (
-        f"# Imported from {Path(path).name} by `python -m codegen import-uuv`.\n"
+        f"# Imported from {Path(path).name} by `marine-ph import-uuv`.\n"
         "dof: 6\n"
         f'description: "{name} (imported from uuv_simulator vehicle parameters)"\n'
         "source:\n"
@@ -261,7 +260,7 @@ def from_coefficients(path: str) -> tuple[str, list[str]]:
     has_expr = any(e != "0" for row in expressions for e in row)
     reference = yaml.safe_dump(src.strip(), default_style='"', width=1000).strip()
     lines = [
-        f"# Imported from {Path(path).name} by `python -m codegen import-coefficients`.",
+        f"# Imported from {Path(path).name} by `marine-ph import-coefficients`.",
         f"dof: {dof}",
         "source:",
         f"  reference: {reference}",
@@ -299,7 +298,7 @@ def from_coefficients(path: str) -> tuple[str, list[str]]:
 
 
 def template(name: str, dof: int) -> str:
-    """The commented vessel file written by ``python -m codegen new-vessel NAME --dof 3|6``."""
+    """The commented vessel file written by ``marine-ph new-vessel NAME --dof 3|6``."""
     n = dof
     eta = ", ".join(("x", "y", "psi") if dof == 3 else ("x", "y", "z", "phi", "theta", "psi"))
     nu = ", ".join(NU_NAMES[dof])
@@ -308,7 +307,7 @@ def template(name: str, dof: int) -> str:
     return f"""# {name}: a {dof}-DOF craft. Replace every REPLACE-ME number with a published value and cite it.
 # Format: docs/vessel-format.md. SNAME notation, SI units, Fossen's conventions:
 #   eta = [{eta}] in North-East-Down, nu = [{nu}] in the body frame (x forward, y starboard, z down).
-# Check it with: python -m codegen check vessels/{name}.yaml
+# Check it with: marine-ph check vessels/{name}.yaml
 dof: {dof}
 description: "REPLACE-ME one line about the craft"
 source:

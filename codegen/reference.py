@@ -16,9 +16,8 @@ from collections.abc import Callable, Mapping, Sequence
 import mpmath
 import numpy as np
 import sympy as sp
-
-from derivations import Model
-from derivations.function import Function
+from marine_ph.derivations import Model
+from marine_ph.derivations.function import Function
 
 #: Working precision of the reference, in decimal digits.
 DPS = 40

@@ -3,9 +3,8 @@
 from __future__ import annotations
 
 import numpy as np
-
-from derivations.identities import SAMPLES, SEED, THETA_MAX, Result
-from derivations.model import Model
+from marine_ph.derivations.identities import SAMPLES, SEED, THETA_MAX, Result
+from marine_ph.derivations.model import Model
 
 
 def _fmt(err: float) -> str:

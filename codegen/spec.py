@@ -14,9 +14,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import sympy as sp
-
-from derivations import Model
-from derivations.function import Function
+from marine_ph.derivations import Model
+from marine_ph.derivations.function import Function
 
 #: The generated functions, in the order of the API (and of every generated file).
 API: tuple[str, ...] = (

@@ -12,8 +12,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import mpmath
-
-from derivations import Model
+from marine_ph.derivations import Model
 
 from .reference import DPS, MAX_PITCH_DEG, reference, sample_points, seed_for
 from .spec import FunctionSpec

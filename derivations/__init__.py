@@ -1,5 +1,5 @@
 """Symbolic derivations of the marine-craft port-Hamiltonian models (paper section III)
-and, later, of the v-dPBC tracking controllers (section IV).
+and of the v-dPBC tracking controllers (section IV), imported as ``marine_ph.derivations``.
 
 This package knows nothing of code generation: it turns a vessel file into SymPy
 expressions and checks the paper's identities on them.

@@ -8,9 +8,8 @@ from functools import cache
 from pathlib import Path
 
 import pytest
-
-from derivations import Model, derive, load_vessel
-from derivations.identities import Samples
+from marine_ph.derivations import Model, derive, load_vessel
+from marine_ph.derivations.identities import Samples
 
 ROOT = Path(__file__).resolve().parent.parent
 VESSEL_FILES = sorted((ROOT / "vessels").glob("*.yaml"))

@@ -109,7 +109,7 @@ CASES = [
 
 def run_cli(*args: str, cwd: Path) -> subprocess.CompletedProcess:
     return subprocess.run(
-        [sys.executable, "-m", "codegen", *args],
+        [sys.executable, "-m", "marine_ph.codegen", *args],
         cwd=cwd,
         capture_output=True,
         text=True,
@@ -143,7 +143,7 @@ def test_bad_file(tmp_path: Path, case: str, text: str, key: str, words: str) ->
     f = tmp_path / "craft.yaml"
     f.write_text(text)
     docs = tmp_path / "docs"
-    proc = run_cli("generate", str(f), "--docs", str(docs), cwd=tmp_path)
+    proc = run_cli("generate", str(f), "--out", str(tmp_path / "generated"), "--docs", str(docs), cwd=tmp_path)
     assert proc.returncode == 2, proc.stdout + proc.stderr
     lines = proc.stderr.strip().splitlines()
     assert len(lines) == 1, proc.stderr
@@ -169,10 +169,10 @@ def test_bad_paths(tmp_path: Path, target: str) -> None:
     work.mkdir()
     if target == "Bad-Name.yaml":
         (work / target).write_text(GOOD)
-    proc = run_cli("generate", target if target != "folder.yaml" else str(tmp_path / target), "--docs", "docs", cwd=work)
+    proc = run_cli("generate", target if target != "folder.yaml" else str(tmp_path / target), "--out", "generated", "--docs", "docs", cwd=work)
     assert proc.returncode == 2
     assert len(proc.stderr.strip().splitlines()) == 1 and "Traceback" not in proc.stderr
-    assert not (work / "docs").exists()
+    assert sorted(p.name for p in work.iterdir()) == (["Bad-Name.yaml"] if target == "Bad-Name.yaml" else [])
 
 
 def test_one_bad_file_among_good_ones_writes_nothing(tmp_path: Path) -> None:
@@ -180,9 +180,9 @@ def test_one_bad_file_among_good_ones_writes_nothing(tmp_path: Path) -> None:
     good.write_text(GOOD)
     bad = tmp_path / "zbad.yaml"
     bad.write_text(GOOD.replace("dof: 3", "dof: 5"))
-    proc = run_cli("generate", str(good), str(bad), "--docs", str(tmp_path / "docs"), cwd=tmp_path)
+    proc = run_cli("generate", str(good), str(bad), "--out", str(tmp_path / "generated"), "--docs", str(tmp_path / "docs"), cwd=tmp_path)
     assert proc.returncode == 2 and str(bad) in proc.stderr
-    assert not (tmp_path / "docs").exists()
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["good.yaml", "zbad.yaml"]
 
 
 def test_exponent_notation_is_a_number(tmp_path: Path) -> None:

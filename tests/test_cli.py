@@ -5,9 +5,8 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
-
-from codegen.cli import main
-from derivations import identities
+from marine_ph.codegen.cli import main
+from marine_ph.derivations import identities
 
 from .conftest import ROOT
 

@@ -13,9 +13,9 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from marine_ph.codegen.backends.c.config import FLOAT_LIBM
+from marine_ph.codegen.verify import CLibrary, compile_shared, error_ratio
 
-from codegen.backends.c.config import FLOAT_LIBM
-from codegen.verify import CLibrary, compile_shared, error_ratio
 from tests.conftest import require_tool
 from tests.test_codegen_support import C_FLAGS, GENERATED, VESSELS, all_cases, model, run, specs
 

@@ -5,8 +5,8 @@ from __future__ import annotations
 import casadi
 import numpy as np
 import pytest
+from marine_ph.codegen.verify import error_ratio
 
-from codegen.verify import error_ratio
 from tests.test_codegen_support import GENERATED, VESSELS, all_cases, args_for, python_module, specs
 
 FUNCTION_IDS = [(v, s.name) for v in VESSELS for s in specs(v)]

@@ -10,16 +10,16 @@ import subprocess
 import sys
 
 import pytest
+from marine_ph.codegen.generate import generate_files, summary
+from marine_ph.codegen.spec import API
 
-from codegen.generate import generate_files, summary
-from codegen.spec import API
 from tests.conftest import ROOT, model
 from tests.test_codegen_support import GENERATED, VESSELS
 
 SCRIPT = """
 import hashlib, json, sys
-from derivations import derive, load_vessel
-from codegen.generate import generate_files
+from marine_ph.derivations import derive, load_vessel
+from marine_ph.codegen.generate import generate_files
 out = {}
 for name in sys.argv[1:]:
     files = generate_files(derive(load_vessel(f"vessels/{name}.yaml")))

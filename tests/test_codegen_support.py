@@ -11,9 +11,9 @@ from pathlib import Path
 from types import ModuleType
 
 import numpy as np
+from marine_ph.codegen.reference import reference, sample_points, seed_for
+from marine_ph.codegen.spec import FunctionSpec, function_specs
 
-from codegen.reference import reference, sample_points, seed_for
-from codegen.spec import FunctionSpec, function_specs
 from firmware.m4f import WARN_FLAGS
 from tests.conftest import REQUIRED, ROOT, VESSEL_NAMES, model
 

@@ -43,13 +43,13 @@ def test_E1_holds_at_zero_momentum_only() -> None:
 
 
 def _row(name: str, erratum: str):  # noqa: ANN202
-    from derivations.identities import run_errata
+    from marine_ph.derivations.identities import run_errata
 
     return next(r for r in run_errata(model(name), samples(name)) if r.id == erratum)
 
 
 def _identity(name: str, ident: str):  # noqa: ANN202
-    from derivations.identities import CATALOG
+    from marine_ph.derivations.identities import CATALOG
 
     entry = next(i for i in CATALOG if i.id == ident)
     err, _ = entry.check(model(name), samples(name))
@@ -76,7 +76,7 @@ def test_printed_form_fails_and_corrected_form_holds(name: str, erratum: str, co
 
 def test_E5_metric_derivative_cancels_the_indefinite_term() -> None:
     """E5: Upsilon's momentum block has -M_eta_dot/2, yet Lemma 1's inequality holds (eq:dPBCinequality/inertial)."""
-    from derivations.identities import _blocks
+    from marine_ph.derivations.identities import _blocks
 
     m, s = model("rexrov"), samples("rexrov")
     _, _, Ups, _ = _blocks(m, s, "inertial")

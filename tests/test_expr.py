@@ -4,8 +4,7 @@ from __future__ import annotations
 
 import pytest
 import sympy as sp
-
-from derivations.expr import ExpressionError, parse_expression
+from marine_ph.derivations.expr import ExpressionError, parse_expression
 
 u, v, r = sp.symbols("u v r", real=True)
 NAMES = {"u": u, "v": v, "r": r}

@@ -7,9 +7,8 @@ import dataclasses
 import numpy as np
 import pytest
 import sympy as sp
-
-from derivations.function import function
-from derivations.identities import CATALOG, SAMPLES, Samples, run_catalog, run_errata
+from marine_ph.derivations.function import function
+from marine_ph.derivations.identities import CATALOG, SAMPLES, Samples, run_catalog, run_errata
 
 from .conftest import REQUIRED, VESSEL_NAMES, model, samples
 
@@ -85,7 +84,7 @@ def test_catalog_catches_a_wrong_coriolis(name: str) -> None:
 @pytest.mark.parametrize("name", REQUIRED)
 def test_catalog_catches_a_wrong_sign_in_L(name: str) -> None:
     """Flipping the sign of the Q^T - Q part of L must fail eq:pH-inertial."""
-    from derivations.inertial import momentum_jacobian
+    from marine_ph.derivations.inertial import momentum_jacobian
 
     m = model(name)
     Q = momentum_jacobian(m.kin, m.p)
@@ -101,7 +100,7 @@ def test_catalog_catches_a_wrong_sign_in_L(name: str) -> None:
 
 def test_catalog_catches_a_wrong_restoring_sign() -> None:
     """A potential with the buoyancy sign flipped must fail Assumption 1."""
-    from derivations.kinetics import potential
+    from marine_ph.derivations.kinetics import potential
 
     m = model("rexrov")
     flipped = dataclasses.replace(m.vessel.restoring, B=-m.vessel.restoring.B)

@@ -6,9 +6,8 @@ from pathlib import Path
 
 import numpy as np
 import sympy as sp
-
-from codegen.importers import from_coefficients, from_uuv_params, template, to_uuv_params
-from derivations import load_vessel
+from marine_ph.codegen.importers import from_coefficients, from_uuv_params, template, to_uuv_params
+from marine_ph.derivations import load_vessel
 
 from .conftest import ROOT
 from .test_bad_vessels import run_cli

@@ -5,9 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import sympy as sp
-
-from derivations.kinematics import Rzyx, Tzyx, Tzyx_inv, kinematics
-from derivations.numeric import vectorize
+from marine_ph.derivations.kinematics import Rzyx, Tzyx, Tzyx_inv, kinematics
+from marine_ph.derivations.numeric import vectorize
 
 RNG = np.random.default_rng(7)
 

@@ -6,9 +6,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-
-from derivations import certificates, derive, load_vessel
-from derivations.identities import CATALOG, Samples
+from marine_ph.derivations import certificates, derive, load_vessel
+from marine_ph.derivations.identities import CATALOG, Samples
 
 from .conftest import ROOT
 

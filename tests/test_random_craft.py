@@ -52,16 +52,16 @@ import sympy as sp
 from hypothesis import HealthCheck, Phase, assume, event, given, settings
 from hypothesis import strategies as st
 from hypothesis.database import DirectoryBasedExampleDatabase
+from marine_ph.codegen.generate import generate_files
+from marine_ph.codegen.output import replace_tree
+from marine_ph.codegen.reference import reference, sample_points
+from marine_ph.codegen.spec import API, FunctionSpec, function_specs
+from marine_ph.codegen.verify import CLibrary, error_ratio
+from marine_ph.derivations import Model, VesselError, derive, load_vessel
+from marine_ph.derivations.certificates import rates
+from marine_ph.derivations.identities import Samples, run_catalog, run_errata
+from marine_ph.derivations.kinematics import ANGLE_MASK, NU_NAMES
 
-from codegen.generate import generate_files
-from codegen.output import replace_tree
-from codegen.reference import reference, sample_points
-from codegen.spec import API, FunctionSpec, function_specs
-from codegen.verify import CLibrary, error_ratio
-from derivations import Model, VesselError, derive, load_vessel
-from derivations.certificates import rates
-from derivations.identities import Samples, run_catalog, run_errata
-from derivations.kinematics import ANGLE_MASK, NU_NAMES
 from tests.conftest import ROOT, require_tool
 from tests.test_codegen_support import C_FLAGS, run
 

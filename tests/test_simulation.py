@@ -4,8 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
-from derivations.simulation import ClosedLoop, circle, lemniscate, simulate, straight_line
+from marine_ph.derivations.simulation import ClosedLoop, circle, lemniscate, simulate, straight_line
 
 from .conftest import model
 

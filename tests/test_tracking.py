@@ -9,9 +9,8 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
-from derivations.certificates import rates
-from derivations.simulation import ClosedLoop, circle, duration_for, simulate
+from marine_ph.derivations.certificates import rates
+from marine_ph.derivations.simulation import ClosedLoop, circle, duration_for, simulate
 
 from .conftest import REQUIRED, model
 

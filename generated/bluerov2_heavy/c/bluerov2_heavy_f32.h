@@ -1,7 +1,7 @@
 /*
  * bluerov2_heavy_f32.h: port-Hamiltonian model and v-dPBC tracking controllers of bluerov2_heavy (float).
  *
- * GENERATED FILE, DO NOT EDIT. Regenerate with `make generate` (python -m codegen generate).
+ * GENERATED FILE, DO NOT EDIT. Regenerate with `make generate` (marine-ph generate).
  *
  * Vessel:     bluerov2_heavy (6 DOF) - BlueROV2 Heavy (8 thrusters), von Benzon et al. 2022 benchmark model, Fossen 6-DOF, NED/FRD body frame
  * Generator:  marine-ph codegen 0.1.0 (sympy 1.14.0, mpmath 1.3.0, casadi 3.8.2)

@@ -1,6 +1,6 @@
 """bluerov2_heavy: port-Hamiltonian model and v-dPBC tracking controllers, 6 DOF (NumPy).
 
-GENERATED FILE, DO NOT EDIT. Regenerate with `make generate` (python -m codegen generate).
+GENERATED FILE, DO NOT EDIT. Regenerate with `make generate` (marine-ph generate).
 
 Vessel: bluerov2_heavy - BlueROV2 Heavy (8 thrusters), von Benzon et al. 2022 benchmark model, Fossen 6-DOF, NED/FRD body frame
 Generator: marine-ph codegen 0.1.0 (sympy 1.14.0, mpmath 1.3.0, casadi 3.8.2)

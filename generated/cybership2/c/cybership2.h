@@ -1,7 +1,7 @@
 /*
  * cybership2.h: port-Hamiltonian model and v-dPBC tracking controllers of cybership2 (double).
  *
- * GENERATED FILE, DO NOT EDIT. Regenerate with `make generate` (python -m codegen generate).
+ * GENERATED FILE, DO NOT EDIT. Regenerate with `make generate` (marine-ph generate).
  *
  * Vessel:     cybership2 (3 DOF) - CyberShip II model ship (m = 23.8 kg, L = 1.255 m), Skjetne, Fossen & Kokotovic 2004, nonlinear damping
  * Generator:  marine-ph codegen 0.1.0 (sympy 1.14.0, mpmath 1.3.0, casadi 3.8.2)

@@ -1,6 +1,6 @@
 """cybership2: port-Hamiltonian model and v-dPBC tracking controllers, 3 DOF (NumPy).
 
-GENERATED FILE, DO NOT EDIT. Regenerate with `make generate` (python -m codegen generate).
+GENERATED FILE, DO NOT EDIT. Regenerate with `make generate` (marine-ph generate).
 
 Vessel: cybership2 - CyberShip II model ship (m = 23.8 kg, L = 1.255 m), Skjetne, Fossen & Kokotovic 2004, nonlinear damping
 Generator: marine-ph codegen 0.1.0 (sympy 1.14.0, mpmath 1.3.0, casadi 3.8.2)

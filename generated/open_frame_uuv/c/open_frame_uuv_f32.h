@@ -1,7 +1,7 @@
 /*
  * open_frame_uuv_f32.h: port-Hamiltonian model and v-dPBC tracking controllers of open_frame_uuv (float).
  *
- * GENERATED FILE, DO NOT EDIT. Regenerate with `make generate` (python -m codegen generate).
+ * GENERATED FILE, DO NOT EDIT. Regenerate with `make generate` (marine-ph generate).
  *
  * Vessel:     open_frame_uuv (3 DOF) - Open-frame underwater vehicle, 140 kg dry mass, surge-sway-yaw (the paper's example)
  * Generator:  marine-ph codegen 0.1.0 (sympy 1.14.0, mpmath 1.3.0, casadi 3.8.2)

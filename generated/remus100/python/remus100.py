@@ -1,6 +1,6 @@
 """remus100: port-Hamiltonian model and v-dPBC tracking controllers, 6 DOF (NumPy).
 
-GENERATED FILE, DO NOT EDIT. Regenerate with `make generate` (python -m codegen generate).
+GENERATED FILE, DO NOT EDIT. Regenerate with `make generate` (marine-ph generate).
 
 Vessel: remus100 - REMUS 100 AUV, Fossen's semi-empirical MSS model (spheroid M_RB, Imlay added mass, linear + drag damping)
 Generator: marine-ph codegen 0.1.0 (sympy 1.14.0, mpmath 1.3.0, casadi 3.8.2)

@@ -1,6 +1,6 @@
 """rexrov: port-Hamiltonian model and v-dPBC tracking controllers, 6 DOF (NumPy).
 
-GENERATED FILE, DO NOT EDIT. Regenerate with `make generate` (python -m codegen generate).
+GENERATED FILE, DO NOT EDIT. Regenerate with `make generate` (marine-ph generate).
 
 Vessel: rexrov - RexROV work-class ROV (SF 30k based) from uuv_simulator, Fossen 6-DOF model, NED/FRD body frame
 Generator: marine-ph codegen 0.1.0 (sympy 1.14.0, mpmath 1.3.0, casadi 3.8.2)

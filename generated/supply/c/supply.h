@@ -1,7 +1,7 @@
 /*
  * supply.h: port-Hamiltonian model and v-dPBC tracking controllers of supply (double).
  *
- * GENERATED FILE, DO NOT EDIT. Regenerate with `make generate` (python -m codegen generate).
+ * GENERATED FILE, DO NOT EDIT. Regenerate with `make generate` (marine-ph generate).
  *
  * Vessel:     supply (3 DOF) - Offshore supply vessel (L = 76.2 m, m = 6000 t), 3-DOF DP model, Fossen, Sagatun & Sorensen 1996, dimensional
  * Generator:  marine-ph codegen 0.1.0 (sympy 1.14.0, mpmath 1.3.0, casadi 3.8.2)
