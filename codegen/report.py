@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 from marine_ph.derivations.identities import SAMPLES, SEED, THETA_MAX, Result
 from marine_ph.derivations.model import Model
@@ -19,7 +21,8 @@ def markdown(model: Model, results: list[Result], errata: list[Result]) -> str:
     lines = [
         f"# Identity report: {v.name}",
         "",
-        f"Vessel file `{v.path}`, {v.dof} DOF. {v.description}",
+        # the file's name only: the report must not depend on where the vessel file lies
+        f"Vessel file `{Path(v.path).name}`, {v.dof} DOF. {v.description}",
         "",
         "Written by `make identities` (and `make generate`) from derivations/identities.py. Numerical checks use "
         f"{SAMPLES} seeded random points (seed {SEED}), |theta| < {np.rad2deg(THETA_MAX):.0f} deg; the error is relative "
