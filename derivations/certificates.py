@@ -27,6 +27,7 @@ from typing import TypeVar
 import numpy as np
 import sympy as sp
 
+from .bounds import Proof, constant_psd_margin, exact_matrix, inertial_rate_candidate, largest_proved, prove_damping_bound, prove_inertial_rate
 from .controllers import ControllerSymbols, controller_symbols
 from .kinematics import ANGLE_MASK
 from .kinetics import gradient
@@ -37,7 +38,7 @@ T = TypeVar("T")
 
 #: Attitudes sampled for the inertial-frame rate, which depends on eta through J.
 RATE_ATTITUDE_SAMPLES = 4000
-#: Safety factor on the sampled lower bound of sym D(nu) of a craft with ``dissipative: false``.
+#: Factor on the worst sampled deficit of sym D(nu) of a craft with ``dissipative: false``: the candidate c that is then proved.
 DAMPING_MARGIN = 1.5
 #: Pitch range over which the 6-DOF inertial-frame rate is certified.
 RATE_THETA_MAX = np.deg2rad(80.0)
@@ -176,17 +177,23 @@ def _gen_min(A: np.ndarray, B: np.ndarray) -> np.ndarray:
     return np.linalg.eigvalsh(sym(Li @ sym(A) @ np.swapaxes(Li, -1, -2)))[..., 0]
 
 
+#: Relative reduction of a computed rate before it is proved: the proof needs a strict margin.
+PROOF_SHRINK = 1e-9
+
+
 @dataclass(frozen=True)
 class Rates:
-    """Certified exponential rates (1/s) of Corollaries 1 (body) and 2 (inertial).
+    """Certified exponential rates (1/s) of Corollaries 1 (body) and 2 (inertial), proved (:mod:`derivations.bounds`).
 
     ``beta_eta``: eq. controllaw-positionmetricinquality. ``beta_p_*``: the momentum part, the
-    smallest generalised eigenvalue of (sym(D_lb) + Kd, M) in the body frame and of
-    (J^-T sym(D_lb) J^-1 + Kd, M_eta(eta)) over sampled attitudes in the inertial frame.
-    ``printed_*``: the conservative bound as printed, lambda_min(D_lb + Kd) lambda_min(M^-1).
-    ``damping_bound``: how D(nu) enters: "D(0)" when sym(D(nu)) >= sym(D(0)) at every
-    validation sample of nu, otherwise "0" (only sym(D) >= 0 is used); for a craft whose file
-    states ``dissipative: false``, sym D(0) - c I with c from the samples and the envelope grid (times DAMPING_MARGIN).
+    smallest generalised eigenvalue of (sym(D_lb) + Kd, M) in the body frame and a proved lower
+    bound of that of (J^-T sym(D_lb) J^-1 + Kd, M_eta(eta)) over the attitude box in the inertial
+    frame. Each is reduced by PROOF_SHRINK and then proved by a rigorous eigenvalue bound, so
+    ``body`` and ``inertial`` are proved rates. ``sampled_p_inertial``: the minimum of the
+    inertial-frame eigenvalue over sampled attitudes (an upper estimate of the true minimum,
+    reported, not certified). ``printed_*``: the conservative bound as printed,
+    lambda_min(D_lb + Kd) lambda_min(M^-1). ``damping_bound``: how D(nu) enters (sym D(nu) >= D_lb),
+    with ``damping_proof`` its proof; ``inertial_proof`` proves the inertial momentum part.
     """
 
     beta_eta: float
@@ -195,6 +202,9 @@ class Rates:
     printed_body: float
     printed_inertial: float
     damping_bound: str
+    sampled_p_inertial: float
+    damping_proof: Proof
+    inertial_proof: Proof
 
     @property
     def body(self) -> float:
@@ -204,31 +214,60 @@ class Rates:
     def inertial(self) -> float:
         return min(self.beta_eta, self.beta_p_inertial)
 
+    @property
+    def sampled_inertial(self) -> float:
+        return min(self.beta_eta, self.sampled_p_inertial)
+
+
+def _proved_gen_min(A: np.ndarray, M: np.ndarray) -> float:
+    """The smallest generalised eigenvalue of (sym A, M), reduced by PROOF_SHRINK, proved by A - beta M >= 0 (0 when it fails)."""
+    beta = float(_gen_min(A, M)) * (1 - PROOF_SHRINK)
+    return beta if constant_psd_margin(exact_matrix(sym(A)) - sp.Rational(beta) * exact_matrix(M)) >= 0 else 0.0
+
+
+def _damping_lower_bound(m: Model, D: np.ndarray) -> tuple[np.ndarray, str, Proof]:
+    """D_lb with sym D(nu) >= D_lb over the envelope, its description and its proof (bounds.prove_damping_bound).
+
+    The candidate comes from the validation samples (sym D(0) when no sample lies below it, else
+    0; for a craft with ``dissipative: false`` sym D(0) - c I with c = DAMPING_MARGIN times the worst
+    deficit over the samples and the envelope grid). When the proof of the candidate fails,
+    sym D(0) - c I is tried with growing c.
+    """
+    n = m.dof
+    v = m.vessel
+    D0 = sym(D[0])
+    excess = np.linalg.eigvalsh(sym(D[1:]) - D0)[:, 0]
+    floor = -1e-9 * np.abs(D0).max()
+    if np.all(excess >= floor):
+        candidates = [(D0, "D(0)")]
+    elif v.dissipative:
+        candidates = [(np.zeros((n, n)), "0")]
+    else:
+        grid = envelope_grid(n, v.envelope)
+        worst = min(float(excess.min()), float(np.linalg.eigvalsh(sym(m.functions["damping"].numeric()(grid)) - D0)[:, 0].min()))
+        c = -worst * DAMPING_MARGIN
+        candidates = [(D0 - c * np.eye(n), f"sym D(0) - {c:.4g} I (not dissipative)")]
+    scale = float(np.abs(D0).max()) or 1.0
+    candidates += [(D0 - c * np.eye(n), f"sym D(0) - {c:.4g} I") for c in (1e-3 * scale, 1e-2 * scale, 0.1 * scale)]
+    proof = Proof(False, "none", "")
+    for D_lb, how in candidates:
+        proof = prove_damping_bound(v.D, list(v.nu), D_lb, v.envelope)
+        if proof.proved:
+            return D_lb, how, proof
+    return candidates[0][0], candidates[0][1], proof
+
 
 def _compute_rates(m: Model) -> Rates:
     n = m.dof
     g = m.vessel.gains
     M = np.array(m.M.tolist(), dtype=float)
     f_D = m.functions["damping"].numeric()
-    nus = velocity_samples(n, DAMPING_SAMPLES, m.vessel.envelope)
-    D = f_D(nus)
-    D0 = sym(D[0])
-    excess = np.linalg.eigvalsh(sym(D[1:]) - D0)[:, 0]
-    floor = -1e-9 * np.abs(D0).max()
-    if np.all(excess >= floor):
-        D_lb, how = D0, "D(0)"
-    elif m.vessel.dissipative:
-        D_lb, how = np.zeros((n, n)), "0"
-    else:
-        # sym D(nu) >= sym D(0) - c I over the envelope; c from the samples and a grid over the
-        # envelope box, with a margin of DAMPING_MARGIN because the bound is sampled, not proven.
-        grid = envelope_grid(n, m.vessel.envelope)
-        worst = min(float(excess.min()), float(np.linalg.eigvalsh(sym(f_D(grid)) - D0)[:, 0].min()))
-        c = -worst * DAMPING_MARGIN
-        D_lb, how = D0 - c * np.eye(n), f"sym D(0) - {c:.4g} I (not dissipative: sampled lower bound)"
-    beta_eta = metric_rate(g.Lambda, g.Pi)
-    beta_p_body = float(_gen_min(D_lb + g.Kd, M))
-    # inertial frame: J depends on the attitude
+    D_lb, how, damping_proof = _damping_lower_bound(m, f_D(velocity_samples(n, DAMPING_SAMPLES, m.vessel.envelope)))
+    beta_eta = metric_rate(g.Lambda, g.Pi) * (1 - PROOF_SHRINK)
+    if constant_psd_margin(exact_matrix(sym(g.Pi @ g.Lambda)) - sp.Rational(beta_eta) * exact_matrix(g.Pi)) < 0:
+        beta_eta = 0.0
+    beta_p_body = _proved_gen_min(D_lb + g.Kd, M) if damping_proof.proved else 0.0
+    # inertial frame: J depends on the attitude; the sampled minimum is reported beside the proved bound
     rng = np.random.default_rng(11)
     count = RATE_ATTITUDE_SAMPLES
     eta = np.zeros((count, n))
@@ -239,12 +278,22 @@ def _compute_rates(m: Model) -> Rates:
     J_inv = m.functions["J_inv"].numeric()(eta)
     M_eta = m.functions["M_eta"].numeric()(eta)
     D_eta = np.swapaxes(J_inv, 1, 2) @ D_lb @ J_inv
-    beta_p_inertial = float(np.min(_gen_min(D_eta + g.Kd, M_eta)))
+    sampled_p_inertial = float(np.min(_gen_min(D_eta + g.Kd, M_eta)))
+    angles = [m.kin.eta[i] for i in range(n) if ANGLE_MASK[n][i]]
+    if n == 6:
+        candidate = inertial_rate_candidate(M, D_lb, g.Kd, RATE_THETA_MAX)
+    else:
+        candidate = sampled_p_inertial
+    # only what the certified rate needs: the momentum part need not be proved beyond beta_eta
+    target = min(candidate * (1 - PROOF_SHRINK), beta_eta) if beta_eta > 0 else candidate * (1 - PROOF_SHRINK)
+    beta_p_inertial, inertial_proof = largest_proved(lambda b: prove_inertial_rate(m.kin.J, angles, M, D_lb, g.Kd, b, RATE_THETA_MAX), target)
+    if not damping_proof.proved:
+        beta_p_inertial = 0.0
     lam_min_M_inv = 1 / np.linalg.eigvalsh(M)[-1]
     printed_body = min(beta_eta, float(np.linalg.eigvalsh(sym(D_lb + g.Kd))[0]) * lam_min_M_inv)
     M_eta_inv_min = 1 / np.linalg.eigvalsh(M_eta)[:, -1]
     printed_inertial = min(beta_eta, float(np.min(np.linalg.eigvalsh(sym(D_eta + g.Kd))[:, 0] * M_eta_inv_min)))
-    return Rates(beta_eta, beta_p_body, beta_p_inertial, printed_body, printed_inertial, how)
+    return Rates(beta_eta, beta_p_body, beta_p_inertial, printed_body, printed_inertial, how, sampled_p_inertial, damping_proof, inertial_proof)
 
 
 def rates(m: Model) -> Rates:

@@ -591,26 +591,31 @@ identity(
 
 
 def _rate(frame: str) -> Check:
+    """The rate is proved: the damping lower bound and (inertial frame) the attitude bound (derivations/bounds.py) hold."""
+
     def check(m: Model, s: Samples) -> tuple[float, str]:
         r = rates(m)
         beta = r.body if frame == "body" else r.inertial
         printed = r.printed_body if frame == "body" else r.printed_inertial
-        ok = beta > 0 and beta >= printed * (1 - 1e-12)
+        proofs = [r.damping_proof] + ([r.inertial_proof] if frame == "inertial" else [])
+        ok = beta > 0 and all(p.proved for p in proofs)
+        how = "; ".join(f"{p.method} over {p.domain}" for p in proofs)
         detail = (
             f"beta = {beta:.4g} 1/s = min(beta_eta {r.beta_eta:.4g}, momentum part "
-            f"{(r.beta_p_body if frame == 'body' else r.beta_p_inertial):.4g}); printed formula gives {printed:.4g}; "
-            f"D(nu) enters as {r.damping_bound}"
+            f"{(r.beta_p_body if frame == 'body' else r.beta_p_inertial):.4g}), proved ({how}); "
+            + (f"sampled attitudes give {r.sampled_inertial:.4g}; " if frame == "inertial" else "")
+            + f"printed formula gives {printed:.4g} (report only); D(nu) enters as {r.damping_bound}"
         )
         return (0.0 if ok else float("inf")), detail
 
     return check
 
 
-identity("eq:trackingrate", "Corollary 1: certified rate beta^b > 0 (and no smaller than the printed bound)", "eigenvalues")(_rate("body"))
+identity("eq:trackingrate", "Corollary 1: certified rate beta^b > 0, proved", "proof")(_rate("body"))
 identity(
     "eq:trackingrate-inertial",
-    "Corollary 2: certified rate beta > 0 over |theta| <= 80 deg (and no smaller than the printed bound)",
-    "eigenvalues",
+    "Corollary 2: certified rate beta > 0 over |theta| <= 80 deg, proved",
+    "proof",
 )(_rate("inertial"))
 
 

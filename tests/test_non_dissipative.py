@@ -6,7 +6,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from marine_ph.derivations import certificates, derive, load_vessel
+from marine_ph.derivations import bounds, certificates, derive, load_vessel
 from marine_ph.derivations.identities import CATALOG, Samples
 
 from .conftest import ROOT
@@ -53,9 +53,15 @@ def test_momentum_limited_rate_holds_with_the_sampled_bound(tmp_path: Path) -> N
     assert all(e <= 1e-9 for e in errors.values()), errors
 
 
-def test_without_the_margin_the_bound_is_not_sound_and_lemma_1_fails(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
-    """Taking sym D(0) itself as the lower bound (no deficit c) claims a rate the sampled inequality refutes."""
+def test_without_the_deficit_the_bound_is_not_sound_the_proof_refuses_it_and_lemma_1_fails(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """Taking sym D(0) itself as the lower bound (no deficit c): the interval proof finds a counterexample, and a rate
+    that trusted it anyway is refuted by the sampled Lemma 1 inequality."""
+    m = derive(load_vessel(ROOT / "vessels" / "cybership2.yaml"))
+    D0 = np.array(m.D.subs({x: 0 for x in m.kin.nu}).tolist(), dtype=float)
+    refused = bounds.prove_damping_bound(m.vessel.D, list(m.vessel.nu), (D0 + D0.T) / 2, m.vessel.envelope)
+    assert not refused.proved and refused.counterexample is not None
     monkeypatch.setattr(certificates, "DAMPING_MARGIN", 0.0)
+    monkeypatch.setattr(certificates, "prove_damping_bound", lambda *a: bounds.Proof(True, "trusted", "planted"))
     f = _fast_metric_cybership2(tmp_path)
     errors = _run(f, ["eq:dPBCinequality/body"])
     assert errors["eq:dPBCinequality/body"] > 1e-6, errors
@@ -75,3 +81,4 @@ def test_the_lower_bound_holds_over_the_envelope_not_only_at_the_samples() -> No
     D0 = np.array(m.D.subs({x: 0 for x in m.kin.nu}).tolist(), dtype=float)
     deficit = -np.linalg.eigvalsh(certificates.sym(D) - (D0 + D0.T) / 2)[:, 0].min()
     assert 0.8 < deficit <= c / certificates.DAMPING_MARGIN * (1 + 1e-9), (deficit, c)
+    assert r.damping_proof.proved and r.damping_proof.method == "interval branch and bound"

@@ -1,0 +1,352 @@
+"""Proofs of the matrix inequalities behind the certified rates of Corollaries 1 and 2.
+
+The rates of :mod:`derivations.certificates` rest on two inequalities between symmetric
+matrices that depend on the state:
+
+- the damping lower bound, sym D(nu) >= D_lb for every nu of the operating envelope
+  (eq. controlaw, through Upsilon of eq. feedbackinterconnectionsystemsvariational-flexible);
+- the inertial-frame momentum rate, J^-T(eta) D_lb J^-1(eta) + Kd >= beta M_eta(eta) over the
+  attitude box, which by the congruence with J (M_eta = J^-T M J^-1, eq. matricesequations-inertial)
+  is D_lb - beta M + J^T(eta) Kd J(eta) >= 0.
+
+Lemma 1's inequality (eq. dPBCinequality) reduces to these and to the constant metric inequality
+(eq. controllaw-positionmetricinquality): in the body frame Pi_x = diag(Pi, M^-1) is constant,
+and in the inertial frame d/dt M_eta^-1 cancels the -M_eta_dot/2 of Upsilon's momentum block.
+
+A matrix inequality A(x) >= 0 over a box is proved in one of two ways.
+
+- Symbolically, where the structure allows it: sym D(nu) - sym D(0) is diagonal and every entry
+  is a sum of non-negative multiples of |nu_i|^k and nu_i^(2k) (quadratic and cubic diagonal
+  damping). That holds for every nu, not only in the envelope.
+- By interval arithmetic with branch and bound: each entry is enclosed over a sub-box by
+  interval evaluation of its expression, with every floating-point result widened outward by
+  four units in the last place (a bound on the rounding of one IEEE operation and of glibc's
+  sin and cos); the enclosure [A_c - R, A_c + R] of the matrix has smallest eigenvalue at least
+  lambda_min(A_c) - ||R||_inf - 8 n eps ||A_c||_F (Weyl's inequality, with a bound on the error
+  of the symmetric eigensolver). A sub-box whose bound is negative is halved along its widest
+  side, until every sub-box is proved, a point is found where the inequality fails, or a budget
+  of sub-boxes is spent.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+import sympy as sp
+
+EPS = np.finfo(float).eps
+#: Outward widening of every interval operation, in units of the result's magnitude.
+WIDEN = 4 * EPS
+#: Sub-boxes evaluated at most per proof.
+BOX_BUDGET = 400_000
+
+Interval = tuple[np.ndarray, np.ndarray]
+
+
+def _widen(lo: np.ndarray, hi: np.ndarray) -> Interval:
+    tiny = np.finfo(float).tiny
+    return lo - WIDEN * np.abs(lo) - tiny, hi + WIDEN * np.abs(hi) + tiny
+
+
+def _const(x: sp.Expr, n: int) -> Interval:
+    f = float(x)
+    if sp.Rational(f) == x:
+        lo = hi = f
+    else:
+        lo, hi = np.nextafter(f, -np.inf), np.nextafter(f, np.inf)
+    return np.full(n, lo), np.full(n, hi)
+
+
+def _mul(a: Interval, b: Interval) -> Interval:
+    p = np.stack([a[0] * b[0], a[0] * b[1], a[1] * b[0], a[1] * b[1]])
+    return _widen(p.min(axis=0), p.max(axis=0))
+
+
+def _abs(a: Interval) -> Interval:
+    lo, hi = a
+    mag_lo = np.where((lo <= 0) & (hi >= 0), 0.0, np.minimum(np.abs(lo), np.abs(hi)))
+    return mag_lo, np.maximum(np.abs(lo), np.abs(hi))
+
+
+def _ipow(a: Interval, k: int) -> Interval:
+    if k == 0:
+        return np.ones_like(a[0]), np.ones_like(a[0])
+    if k < 0:
+        lo, hi = _ipow(a, -k)
+        if np.any((lo <= 0) & (hi >= 0)):
+            raise ZeroDivisionError("interval division by an interval that contains 0")
+        return _widen(1 / hi, 1 / lo)
+    if k % 2 == 0:
+        m_lo, m_hi = _abs(a)
+        lo, hi = m_lo**k, m_hi**k
+    else:
+        lo, hi = a[0] ** k, a[1] ** k
+    # k - 1 multiplications, each within half an ulp
+    rel = k * EPS
+    return lo - rel * np.abs(lo), hi + rel * np.abs(hi) + np.finfo(float).tiny
+
+
+def _trig(a: Interval, phase: float) -> Interval:
+    """Enclosure of sin(x + phase) over [lo, hi]."""
+    lo, hi = a
+    s_lo, s_hi = np.sin(lo + phase), np.sin(hi + phase)
+    out_lo, out_hi = np.minimum(s_lo, s_hi), np.maximum(s_lo, s_hi)
+    # sin(x + phase) reaches +1 at x = pi/2 - phase + 2 k pi and -1 at x = -pi/2 - phase + 2 k pi
+    k_max = np.ceil((lo + phase - np.pi / 2) / (2 * np.pi))
+    has_max = np.pi / 2 - phase + 2 * np.pi * k_max <= hi
+    k_min = np.ceil((lo + phase + np.pi / 2) / (2 * np.pi))
+    has_min = -np.pi / 2 - phase + 2 * np.pi * k_min <= hi
+    out_hi = np.where(has_max | (hi - lo >= 2 * np.pi), 1.0, out_hi)
+    out_lo = np.where(has_min | (hi - lo >= 2 * np.pi), -1.0, out_lo)
+    lo_w, hi_w = _widen(out_lo, out_hi)
+    return np.maximum(lo_w, -1.0), np.minimum(hi_w, 1.0)
+
+
+def interval_eval(expr: sp.Expr, box: dict[sp.Symbol, Interval], n: int) -> Interval:
+    """An enclosure of ``expr`` over each of ``n`` boxes (Add, Mul, integer Pow, Abs, sin, cos, tan, numbers)."""
+    if expr.is_Number:
+        return _const(expr, n)
+    if expr.is_Symbol:
+        return box[expr]
+    if expr.is_Add:
+        terms = [interval_eval(t, box, n) for t in expr.args]
+        return _widen(np.sum([t[0] for t in terms], axis=0), np.sum([t[1] for t in terms], axis=0))
+    if expr.is_Mul:
+        acc = interval_eval(expr.args[0], box, n)
+        for t in expr.args[1:]:
+            acc = _mul(acc, interval_eval(t, box, n))
+        return acc
+    if expr.is_Pow and expr.exp.is_Integer:
+        return _ipow(interval_eval(expr.base, box, n), int(expr.exp))
+    if isinstance(expr, sp.Abs):
+        return _abs(interval_eval(expr.args[0], box, n))
+    if isinstance(expr, sp.sin):
+        return _trig(interval_eval(expr.args[0], box, n), 0.0)
+    if isinstance(expr, sp.cos):
+        return _trig(interval_eval(expr.args[0], box, n), np.pi / 2)
+    if isinstance(expr, sp.tan):
+        return interval_eval(sp.sin(expr.args[0]) * sp.cos(expr.args[0]) ** -1, box, n)
+    raise ValueError(f"no interval enclosure for {type(expr).__name__}: {expr}")
+
+
+@dataclass(frozen=True)
+class Proof:
+    """The outcome of a proof of A(x) >= 0 over a box.
+
+    ``proved``: True when every point of the box satisfies it. ``method``: "symbolic" or
+    "interval branch and bound". ``boxes``: sub-boxes evaluated. ``margin``: the smallest
+    proved lower bound of lambda_min over the final sub-boxes (interval method).
+    ``counterexample``: a point where lambda_min(A) < 0, if one was met.
+    """
+
+    proved: bool
+    method: str
+    domain: str
+    boxes: int = 0
+    margin: float = float("nan")
+    counterexample: tuple[float, ...] | None = None
+
+
+def _lambda_min_lower(lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+    """Rigorous lower bound of lambda_min over the symmetric interval matrices [lo, hi] (batched)."""
+    n = lo.shape[-1]
+    center = (lo + hi) / 2
+    center = (center + np.swapaxes(center, -1, -2)) / 2
+    radius = np.maximum(hi - center, center - lo)
+    radius = np.maximum(radius, np.swapaxes(radius, -1, -2)) * (1 + WIDEN)
+    lam = np.linalg.eigvalsh(center)[..., 0]
+    frob = np.sqrt(np.sum(center**2, axis=(-1, -2)))
+    return lam - radius.sum(axis=-1).max(axis=-1) * (1 + WIDEN) - 8 * n * EPS * frob
+
+
+def prove_psd(
+    A: sp.Matrix,
+    variables: Sequence[sp.Symbol],
+    lower: Sequence[float],
+    upper: Sequence[float],
+    domain: str,
+    budget: int = BOX_BUDGET,
+) -> Proof:
+    """Prove that the symmetric part of ``A`` (entries in ``variables``) is positive semidefinite over the box."""
+    A = (A + A.T) / 2
+    n = A.shape[0]
+    entries = [(i, j, sp.expand(A[i, j])) for i in range(n) for j in range(i, n)]
+    point = sp.lambdify(list(variables), A, "numpy")
+    lo = np.array([lower], dtype=float)
+    hi = np.array([upper], dtype=float)
+    scale = np.maximum(hi[0] - lo[0], 1e-300)
+    count = 0
+    margin = np.inf
+    while len(lo):
+        count += len(lo)
+        if count > budget:
+            return Proof(False, "interval branch and bound", domain, count, margin)
+        box = {v: (lo[:, k], hi[:, k]) for k, v in enumerate(variables)}
+        M_lo = np.zeros((len(lo), n, n))
+        M_hi = np.zeros((len(lo), n, n))
+        for i, j, e in entries:
+            e_lo, e_hi = interval_eval(e, box, len(lo))
+            M_lo[:, i, j] = M_lo[:, j, i] = e_lo
+            M_hi[:, i, j] = M_hi[:, j, i] = e_hi
+        bound = _lambda_min_lower(M_lo, M_hi)
+        done = bound >= 0
+        if np.any(done):
+            margin = min(margin, float(bound[done].min()))
+        lo, hi = lo[~done], hi[~done]
+        if not len(lo):
+            break
+        mid = (lo + hi) / 2
+        at_mid = np.array([np.linalg.eigvalsh(np.array(point(*c), dtype=float))[0] for c in mid[:64]])
+        if np.any(at_mid < 0):
+            k = int(np.argmax(at_mid < 0))
+            return Proof(False, "interval branch and bound", domain, count, margin, tuple(float(x) for x in mid[k]))
+        axis = np.argmax((hi - lo) / scale, axis=1)
+        rows = np.arange(len(lo))
+        left_hi = hi.copy()
+        left_hi[rows, axis] = mid[rows, axis]
+        right_lo = lo.copy()
+        right_lo[rows, axis] = mid[rows, axis]
+        lo, hi = np.concatenate([lo, right_lo]), np.concatenate([left_hi, hi])
+    return Proof(True, "interval branch and bound", domain, count, margin)
+
+
+def _nonnegative_even(term: sp.Expr, variables: Sequence[sp.Symbol]) -> bool:
+    """True when ``term`` is c * prod(|v|^k or v^(2k)) with a number c >= 0."""
+    coeff, factors = term.as_coeff_mul()
+    if not (coeff.is_Number and coeff >= 0):
+        return False
+    for f in factors:
+        base, exp = f.as_base_exp()
+        if not (exp.is_Integer and exp > 0):
+            return False
+        if isinstance(base, sp.Abs) and base.args[0] in variables:
+            continue
+        if base in variables and int(exp) % 2 == 0:
+            continue
+        return False
+    return True
+
+
+def diagonal_nonnegative(excess: sp.Matrix, variables: Sequence[sp.Symbol]) -> bool:
+    """Symbolic proof that ``excess`` >= 0 for every value of ``variables``: diagonal, each entry a sum of even non-negative terms."""
+    n = excess.shape[0]
+    for i in range(n):
+        for j in range(n):
+            e = sp.expand(excess[i, j])
+            if i != j:
+                if e != 0:
+                    return False
+                continue
+            if e != 0 and not all(_nonnegative_even(t, variables) for t in sp.Add.make_args(e)):
+                return False
+    return True
+
+
+def envelope_box(dof: int, envelope: tuple[float, float]) -> tuple[list[float], list[float]]:
+    """The operating-envelope box of nu: |linear| <= envelope[0] m/s, |angular| <= envelope[1] rad/s (3 DOF: u, v linear, r angular)."""
+    half = 2 if dof == 3 else 3
+    scale = [envelope[0]] * half + [envelope[1]] * (dof - half)
+    return [-s for s in scale], list(scale)
+
+
+def prove_damping_bound(D: sp.Matrix, nu: Sequence[sp.Symbol], D_lb: np.ndarray, envelope: tuple[float, float]) -> Proof:
+    """Prove sym D(nu) >= D_lb (eq. controlaw's damping term): symbolically for all nu when the structure allows, else over the envelope box."""
+    n = D.shape[0]
+    D0 = np.array(D.xreplace({s: 0 for s in nu}).tolist(), dtype=float)
+    if np.array_equal(D_lb, (D0 + D0.T) / 2):
+        excess = (D + D.T) / 2 - (D + D.T).xreplace({s: 0 for s in nu}) / 2
+        if diagonal_nonnegative(excess, nu):
+            return Proof(True, "symbolic", "every nu (diagonal non-negative quadratic and cubic terms)")
+    lb = sp.Matrix(n, n, lambda i, j: sp.Rational(float(D_lb[i, j])))
+    lower, upper = envelope_box(n, envelope)
+    domain = f"|linear velocity| <= {envelope[0]:g} m/s, |angular rate| <= {envelope[1]:g} rad/s"
+    # D_lb enters as the exact rational of each double; a bound proved for it holds for the double itself
+    return prove_psd((D + D.T) / 2 - lb, nu, lower, upper, domain)
+
+
+def attitude_box(dof: int, theta_max: float) -> tuple[list[float], list[float]]:
+    """psi in [-pi, pi] (3 DOF); phi, psi in [-pi, pi] and |theta| <= theta_max (6 DOF)."""
+    if dof == 3:
+        return [-np.pi], [np.pi]
+    return [-np.pi, -theta_max, -np.pi], [np.pi, theta_max, np.pi]
+
+
+def constant_psd_margin(A: sp.Matrix) -> float:
+    """A rigorous lower bound of lambda_min(sym A) for a matrix of numbers."""
+    n = A.shape[0]
+    lo = np.zeros((1, n, n))
+    hi = np.zeros((1, n, n))
+    for i in range(n):
+        for j in range(n):
+            e_lo, e_hi = _const((A[i, j] + A[j, i]) / 2, 1)
+            lo[0, i, j], hi[0, i, j] = e_lo[0], e_hi[0]
+    return float(_lambda_min_lower(lo, hi)[0])
+
+
+def exact_matrix(A: np.ndarray) -> sp.Matrix:
+    """The exact rational value of each double of ``A``."""
+    return sp.Matrix(A.shape[0], A.shape[1], lambda i, j: sp.Rational(float(A[i, j])))
+
+
+def kd_attitude_floor(Kd: np.ndarray, theta_max: float) -> np.ndarray:
+    """A constant lower bound B of J^T(eta) Kd J(eta) over every roll and heading and |theta| <= theta_max (6 DOF).
+
+    J = diag(R, T) with R orthogonal, so R^T K11 R >= lambda_min(K11) I; the columns of T^-1 are unit
+    vectors with T^-T T^-1 = [[1, 0, -s], [0, 1, 0], [-s, 0, 1]] (s = sin theta), so
+    T^T K22 T >= lambda_min(K22) / (1 + |sin theta|) I. When Kd couples the two blocks,
+    J^T Kd J >= lambda_min(Kd) sigma_min(J)^2 I with sigma_min(J)^2 = 1 / (1 + sin theta_max).
+    Every value is rounded down, so that B is a lower bound of the exact one.
+    """
+    Ks = (Kd + Kd.T) / 2
+    shrink = 1 / (1 + np.sin(theta_max))
+    down = 1 - 1e-12
+    if np.any(Ks[:3, 3:] != 0):
+        return np.eye(6) * np.linalg.eigvalsh(Ks)[0] * shrink * down
+    k1 = np.linalg.eigvalsh(Ks[:3, :3])[0] * down
+    k2 = np.linalg.eigvalsh(Ks[3:, 3:])[0] * shrink * down
+    return np.diag([k1] * 3 + [k2] * 3)
+
+
+def prove_inertial_rate(
+    J: sp.Matrix, angles: Sequence[sp.Symbol], M: np.ndarray, D_lb: np.ndarray, Kd: np.ndarray, beta: float, theta_max: float
+) -> Proof:
+    """Prove J^-T D_lb J^-1 + Kd >= beta M_eta(eta) over the attitude box, as D_lb - beta M + J^T Kd J >= 0 (eq. trackingrate-inertial).
+
+    3 DOF: interval branch and bound over the heading. 6 DOF: J^T Kd J >= :func:`kd_attitude_floor`,
+    and the constant matrix D_lb - beta M + floor >= 0 by the rigorous eigenvalue bound.
+    """
+    n = J.shape[0]
+    Dl = (D_lb + D_lb.T) / 2
+    if n == 3:
+        A = exact_matrix(Dl) - sp.Rational(float(beta)) * exact_matrix(M) + J.T * exact_matrix((Kd + Kd.T) / 2) * J
+        lower, upper = attitude_box(n, theta_max)
+        return prove_psd(A, angles, lower, upper, "every heading")
+    floor = kd_attitude_floor(Kd, theta_max)
+    A = exact_matrix(Dl) - sp.Rational(float(beta)) * exact_matrix(M) + exact_matrix(floor)
+    margin = constant_psd_margin(A)
+    domain = f"every roll and heading, |theta| <= {np.rad2deg(theta_max):.0f} deg"
+    return Proof(margin >= 0, "attitude-free bound of J^T Kd J", domain, 1, margin)
+
+
+def inertial_rate_candidate(M: np.ndarray, D_lb: np.ndarray, Kd: np.ndarray, theta_max: float) -> float:
+    """The largest beta with D_lb + floor >= beta M (6 DOF): the smallest generalised eigenvalue, slightly reduced for the proof."""
+    A = (D_lb + D_lb.T) / 2 + kd_attitude_floor(Kd, theta_max)
+    L = np.linalg.cholesky(M)
+    Li = np.linalg.inv(L)
+    G = Li @ A @ Li.T
+    return float(np.linalg.eigvalsh((G + G.T) / 2)[0]) * (1 - 1e-9)
+
+
+def largest_proved(prove: Callable[[float], Proof], target: float, floor: float = 0.0) -> tuple[float, Proof]:
+    """The largest rate in a decreasing ladder from ``target`` for which ``prove(rate)`` succeeds, with its proof."""
+    last = None
+    for factor in (1.0, 1 - 1e-3, 1 - 1e-2, 0.95, 0.9, 0.8, 0.5, 0.25):
+        rate = target * factor
+        if rate <= floor:
+            break
+        last = prove(rate)
+        if last.proved:
+            return rate, last
+    return 0.0, last if last is not None else Proof(False, "none", "")

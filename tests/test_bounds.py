@@ -1,0 +1,144 @@
+"""The proofs behind the certified rates (derivations/bounds.py): enclosures that enclose, and proofs that fail when they should."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import sympy as sp
+from marine_ph.derivations import bounds, certificates
+from marine_ph.derivations.kinematics import ANGLE_MASK
+
+from .conftest import VESSEL_NAMES, model
+
+x, y, z = sp.symbols("x y z", real=True)
+
+EXPRESSIONS = [
+    x * y - 3 * z**2 + sp.Rational(1, 3),
+    sp.sin(x) * sp.cos(y) + sp.Abs(z) * x,
+    sp.cos(x) ** 2 * sp.sin(y) ** 3 - sp.tan(z) / 7,
+    (x - y) ** 4 * sp.cos(z) ** -1 + sp.Abs(x * y),
+]
+
+
+@pytest.mark.parametrize("expr", EXPRESSIONS, ids=range(len(EXPRESSIONS)))
+def test_interval_enclosure_contains_every_sampled_value(expr: sp.Expr) -> None:
+    rng = np.random.default_rng(3)
+    n = 400
+    centers = rng.uniform(-3, 3, size=(n, 3))
+    centers[:, 2] = rng.uniform(-1.2, 1.2, n)  # keep cos(z) away from 0 for the reciprocal
+    widths = rng.uniform(0, 0.3, size=(n, 3))
+    lo, hi = centers - widths, centers + widths
+    box = {s: (lo[:, k], hi[:, k]) for k, s in enumerate((x, y, z))}
+    e_lo, e_hi = bounds.interval_eval(expr, box, n)
+    f = sp.lambdify((x, y, z), expr, "numpy")
+    for t in np.linspace(0, 1, 7):
+        for u in np.linspace(0, 1, 3):
+            pts = lo + (hi - lo) * np.array([t, u, 1 - t])
+            vals = f(pts[:, 0], pts[:, 1], pts[:, 2])
+            assert np.all(vals >= e_lo) and np.all(vals <= e_hi)
+
+
+def test_trig_enclosure_reaches_the_extrema_inside_the_box() -> None:
+    lo, hi = bounds.interval_eval(sp.sin(x), {x: (np.array([1.0]), np.array([2.0]))}, 1)
+    assert hi[0] == 1.0 and lo[0] <= np.sin(1.0)
+    lo, hi = bounds.interval_eval(sp.cos(x), {x: (np.array([3.0]), np.array([3.5]))}, 1)
+    assert lo[0] == -1.0
+
+
+def test_psd_proof_and_its_failure_just_below_zero() -> None:
+    """[[1 + x^2, x], [x, 1]] has lambda_min > 0 over |x| <= 1; subtracting more than its true minimum must fail."""
+    A = sp.Matrix([[1 + x**2, x], [x, 1]])
+    f = sp.lambdify(x, A)
+    true_min = min(np.linalg.eigvalsh(np.array(f(t), dtype=float))[0] for t in np.linspace(-1, 1, 20001))
+    ok = bounds.prove_psd(A - sp.Rational(true_min * 0.99) * sp.eye(2), [x], [-1.0], [1.0], "|x| <= 1")
+    assert ok.proved and ok.method == "interval branch and bound"
+    bad = bounds.prove_psd(A - sp.Rational(true_min * 1.001) * sp.eye(2), [x], [-1.0], [1.0], "|x| <= 1")
+    assert not bad.proved and bad.counterexample is not None
+
+
+def test_symbolic_damping_proof_needs_nonnegative_diagonal_terms() -> None:
+    u, v, r = sp.symbols("u v r", real=True)
+    D = sp.diag(2 + 3 * sp.Abs(u) + u**2, 1 + sp.Abs(v) ** 3, 1 + r**2)
+    assert bounds.prove_damping_bound(D, [u, v, r], np.diag([2.0, 1.0, 1.0]), (1.0, 1.0)).method == "symbolic"
+    assert not bounds.diagonal_nonnegative(sp.Matrix([[-sp.Abs(u), 0], [0, 0]]), [u, v])
+    assert not bounds.diagonal_nonnegative(sp.Matrix([[u**3, 0], [0, 0]]), [u, v])
+    assert not bounds.diagonal_nonnegative(sp.Matrix([[0, sp.Abs(u)], [sp.Abs(u), 0]]), [u, v])
+    # coupled terms: the symbolic route is refused and the interval proof decides over the envelope
+    # coupled: sym D(nu) - D(0) + c I = [[c + |u|, 0, 0], [0, c + |v|, |v|/4], [0, |v|/4, c + |r|]] is PSD over the unit
+    # box for c = 0.2 (determinant of the lower block >= 1.2 * 0.2 - 1/16 > 0) and not for c = 0.05 (at |v| = 1, r = 0)
+    coupled = sp.Matrix([[2 + sp.Abs(u), 0, 0], [0, 1 + sp.Abs(v), sp.Abs(v) / 4], [0, sp.Abs(v) / 4, 1 + sp.Abs(r)]])
+    D0 = np.diag([2.0, 1.0, 1.0])
+    p = bounds.prove_damping_bound(coupled, [u, v, r], D0 - 0.2 * np.eye(3), (1.0, 1.0))
+    assert p.proved and p.method == "interval branch and bound"
+    bad = bounds.prove_damping_bound(coupled, [u, v, r], D0 - 0.05 * np.eye(3), (1.0, 1.0))
+    assert not bad.proved and bad.counterexample is not None and abs(abs(bad.counterexample[1]) - 1) < 0.1
+
+
+@pytest.mark.parametrize("name", VESSEL_NAMES)
+def test_every_certified_rate_of_a_shipped_craft_is_proved(name: str) -> None:
+    m = model(name)
+    r = certificates.rates(m)
+    assert r.damping_proof.proved and r.inertial_proof.proved, r
+    assert r.body > 0 and r.inertial > 0
+    # the proved inertial rate lies below the sampled minimum (a sampled minimum overestimates)
+    assert r.inertial <= r.sampled_inertial * (1 + 1e-12)
+
+
+def test_damping_bound_just_above_the_true_deficit_fails() -> None:
+    """CyberShip II: sym D(nu) >= sym D(0) - c I is proved for the certified c and fails below the true worst deficit."""
+    m = model("cybership2")
+    v = m.vessel
+    r = certificates.rates(m)
+    c = float(r.damping_bound.split(" - ")[1].split(" I")[0])
+    D0 = np.array(v.D.xreplace({s: 0 for s in v.nu}).tolist(), dtype=float)
+    D0 = (D0 + D0.T) / 2
+    grid = np.stack(np.meshgrid(*[np.linspace(-e, e, 41) for e in (v.envelope[0], v.envelope[0], v.envelope[1])], indexing="ij"), -1).reshape(-1, 3)
+    D = m.functions["damping"].numeric()(grid)
+    worst = -float(np.min(np.linalg.eigvalsh((D + np.swapaxes(D, 1, 2)) / 2 - D0)[:, 0]))
+    assert 0 < worst < c
+    bad = bounds.prove_damping_bound(v.D, list(v.nu), D0 - 0.99 * worst * np.eye(3), v.envelope)
+    assert not bad.proved
+
+
+@pytest.mark.parametrize("name", ["open_frame_uuv", "supply", "rexrov"])
+def test_inertial_rate_above_the_true_minimum_fails(name: str) -> None:
+    """A claimed momentum rate above the attitude minimum (found by dense sampling) is not proved."""
+    m = model(name)
+    n = m.dof
+    g = m.vessel.gains
+    M = np.array(m.M.tolist(), dtype=float)
+    D0 = np.array(m.vessel.D.xreplace({s: 0 for s in m.vessel.nu}).tolist(), dtype=float)
+    D0 = (D0 + D0.T) / 2
+    angles = [m.kin.eta[i] for i in range(n) if ANGLE_MASK[n][i]]
+    rng = np.random.default_rng(5)
+    eta = np.zeros((20000, n))
+    eta[:, np.array(ANGLE_MASK[n])] = rng.uniform(-np.pi, np.pi, size=(20000, len(angles)))
+    if n == 6:
+        eta[:, 4] = rng.uniform(-certificates.RATE_THETA_MAX, certificates.RATE_THETA_MAX, 20000)
+    J_inv = m.functions["J_inv"].numeric()(eta)
+    M_eta = m.functions["M_eta"].numeric()(eta)
+    A = np.swapaxes(J_inv, 1, 2) @ D0 @ J_inv + g.Kd
+    L = np.linalg.cholesky(M_eta)
+    Li = np.linalg.inv(L)
+    true_min = float(np.min(np.linalg.eigvalsh(Li @ ((A + np.swapaxes(A, 1, 2)) / 2) @ np.swapaxes(Li, 1, 2))[:, 0]))
+    claim = true_min * 1.001
+    assert not bounds.prove_inertial_rate(m.kin.J, angles, M, D0, g.Kd, claim, certificates.RATE_THETA_MAX).proved
+    if n == 3:
+        assert bounds.prove_inertial_rate(m.kin.J, angles, M, D0, g.Kd, true_min * 0.99, certificates.RATE_THETA_MAX).proved
+
+
+@pytest.mark.parametrize("row", ["eq:trackingrate", "eq:trackingrate-inertial"])
+def test_rate_row_fails_when_a_proof_fails(row: str, monkeypatch: pytest.MonkeyPatch) -> None:
+    """Planted defect: the catalog's rate rows pass only while the proofs behind them hold."""
+    from dataclasses import replace
+
+    from marine_ph.derivations import identities
+
+    m = model("open_frame_uuv")
+    check = next(i for i in identities.CATALOG if i.id == row).check
+    assert check(m, None)[0] == 0.0
+    good = certificates.rates(m)
+    failed = bounds.Proof(False, "interval branch and bound", "planted")
+    field = "damping_proof" if row == "eq:trackingrate" else "inertial_proof"
+    monkeypatch.setattr(identities, "rates", lambda _m: replace(good, **{field: failed}))
+    assert check(m, None)[0] == float("inf")
