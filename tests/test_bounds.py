@@ -142,3 +142,13 @@ def test_rate_row_fails_when_a_proof_fails(row: str, monkeypatch: pytest.MonkeyP
     field = "damping_proof" if row == "eq:trackingrate" else "inertial_proof"
     monkeypatch.setattr(identities, "rates", lambda _m: replace(good, **{field: failed}))
     assert check(m, None)[0] == float("inf")
+
+
+def test_readme_rate_column_shows_the_proved_rates() -> None:
+    from .conftest import ROOT
+
+    text = (ROOT / "README.md").read_text()
+    for name in VESSEL_NAMES:
+        r = certificates.rates(model(name))
+        row = next(line for line in text.splitlines() if f"(vessels/{name}.yaml)" in line)
+        assert f"| {r.body:.2g} / {r.inertial:.2g} 1/s |" in row, (name, row, r.body, r.inertial)
