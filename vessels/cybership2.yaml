@@ -3,17 +3,18 @@
 # model ship in a marine control laboratory", Automatica 40(3):373-383, which is the same identified set as
 # R. Skjetne, O. N. Smogeli, T. I. Fossen (2004), "A nonlinear ship manoeuvering model: identification and adaptive
 # control with experiments for a model ship", Modeling, Identification and Control 25(1):3-27 (Tables 1, 2 and 4).
-# I could NOT read either paper. The numbers come from public transcriptions, cross-checked against each other:
-#   [T1] MarWaltz/TUD_RL, tud_rl/envs/FossenCS2.py @ b6282f96e31d978e06eb29a69a9f96b04f16a8ad
+# The values are those of the following public transcriptions, which agree with each other; they have not been
+# compared with the printed tables themselves:
+#   [T1] MarWaltz/TUD_RL, tud_rl/envs/FossenCS2.py
 #        ("CS2 parameters (from Skjetne et al. (2004) in CAMS)"): all 23 numbers below, and its _D_of_nu() gives
 #        d11 = -X_u - X_|u|u |u| - X_uuu u^2, d22 = -Y_v - Y_|v|v |v| - Y_|r|v |r|, d23 = -Y_r - Y_|v|r |v| - Y_|r|r |r|,
 #        d32 = -N_v - N_|v|v |v| - N_|r|v |r|, d33 = -N_r - N_|v|r |v| - N_|r|r |r|.
-#   [T2] an indexed MATLAB file "Mass-related parameters (Table 1) / Surge and sway damping (Table 2) / Yaw-related damping
-#        (Table 4)" (find_string id 71619060286; repository not shown): identical numbers, and Yrdot = Nvdot = -0.0.
-#   [T3] an indexed Python script (id 1463491174) and a later version of [T1] (MarWaltz/TUD_RL, another file, id 4655075230,
-#        citing "Skjetne et al. (2004) in Modeling, Identification and Control"): identical numbers.
-#   Copies that were NOT used because they modify the table: one MATLAB file (id 3476622842) with Nv = 0.1052, Yr = 0.1079,
-#   Nvv = 5.0437 and X_uuu*u^3; the AirSim "Cybership2Params" C++ file (id 23189823769) with X_u = -2.0, Y_v = -7.0,
+#   [T2] a public MATLAB transcription headed "Mass-related parameters (Table 1) / Surge and sway damping (Table 2) /
+#        Yaw-related damping (Table 4)": identical numbers, and Yrdot = Nvdot = -0.0.
+#   [T3] a public Python transcription, and a second file of MarWaltz/TUD_RL citing "Skjetne et al. (2004) in
+#        Modeling, Identification and Control": identical numbers.
+#   Copies not used because they modify the table: a public MATLAB file with Nv = 0.1052, Yr = 0.1079,
+#   Nvv = 5.0437 and X_uuu*u^3; the AirSim "Cybership2Params" C++ file with X_u = -2.0, Y_v = -7.0,
 #   Y_r = -0.1, N_r = -0.5.
 dof: 3
 description: "CyberShip II model ship (m = 23.8 kg, L = 1.255 m), Skjetne, Fossen & Kokotovic 2004, nonlinear damping"
@@ -21,9 +22,9 @@ source:
   reference: >-
     R. Skjetne, T. I. Fossen, P. V. Kokotovic (2004), Adaptive maneuvering, with experiments, for a model ship in a marine
     control laboratory, Automatica 40(3):373-383, parameter table; same values as R. Skjetne, O. N. Smogeli, T. I. Fossen
-    (2004), Modeling, Identification and Control 25(1):3-27, Tables 1, 2, 4. Numbers taken from the transcription
-    MarWaltz/TUD_RL tud_rl/envs/FossenCS2.py @ b6282f96e31d978e06eb29a69a9f96b04f16a8ad, cross-checked with two other
-    independent transcriptions; the papers themselves could not be read.
+    (2004), Modeling, Identification and Control 25(1):3-27, Tables 1, 2, 4. Values as transcribed in
+    MarWaltz/TUD_RL, tud_rl/envs/FossenCS2.py, cross-checked with two other independent transcriptions; they have
+    not been compared with the printed tables themselves.
   notes: >-
     SIGNS. The table gives SNAME derivatives (negative for damping and added mass): X_udot = -2.0, Y_vdot = -10.0,
     Y_rdot = 0.0, N_vdot = 0.0, N_rdot = -1.0; X_u = -0.72253, X_|u|u = -1.32742, X_uuu = -5.86643; Y_v = -0.88965,
@@ -45,9 +46,9 @@ source:
     numbers are kept unchanged and the file says so with damping.dissipative: false: the toolchain then requires
     sym(D(nu)) + Kd > 0 over the operating envelope (checked at 200 seeded samples and a 5-level grid over the box) and
     certifies the closed loops with sym D(nu) >= sym D(0) - c I, c = 1.5 times the worst sampled deficit (docs/vessel-format.md).
-    OPERATING ENVELOPE |u|, |v| <= 1 m/s, |r| <= 1 rad/s: our choice, covering the published experiments (below
-    0.5 m/s) with margin; the fit says nothing about faster motion. CONTROLLER gains and the simulation scenario are our
-    choice, not published values.
+    OPERATING ENVELOPE |u|, |v| <= 1 m/s, |r| <= 1 rad/s: a choice of this file, covering the published experiments
+    (below 0.5 m/s) with margin; the fit says nothing about faster motion. The controller gains and the simulation
+    scenario are defaults of this library, not published values: Kd = 1.0 1/s * diag(M), rounded.
 inertia:
   rigid_body:
     mass: 23.8                     # kg, m (table; [T1] m = 23.8)
@@ -74,10 +75,10 @@ damping:
     - ["0.72253 + 1.32742*abs(u) + 5.86643*u**2", 0, 0]
     - [0, "0.88965 + 36.47287*abs(v) + 0.805*abs(r)", "7.25 + 0.845*abs(v) + 3.45*abs(r)"]
     - [0, "-0.0313 - 3.95645*abs(v) - 0.13*abs(r)", "1.9 + 0.08*abs(v) + 0.75*abs(r)"]
-operating_envelope:  # our choice (see source.notes): the velocities over which D(nu) and sym(D) + Kd are checked
+operating_envelope:  # a choice of this file (see source.notes): the velocities over which D(nu) and sym(D) + Kd are checked
   speed: 1.0         # m/s
   rate: 1.0          # rad/s
-controller:          # our own choice, not published values
+controller:          # defaults of this library, not published values
   Lambda: [0.5, 0.5, 0.5]          # 1/s
   Pi: [0.5, 0.5, 0.5]              # metric, diagonal
   # ~1.0 s^-1 * diag(M) = [25.8, 33.8, 2.76], rounded; sym(D(nu)) + Kd >= 0.8 M over the envelope

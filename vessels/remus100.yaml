@@ -1,20 +1,19 @@
 # REMUS 100 AUV (L = 1.6 m, D = 0.19 m, m = 31.9 kg), 6 DOF, Fossen's semi-empirical model.
-# Source [R1]: cybergalactic/MSS, CRAFT/AUV/models/remus100.m, repository HEAD 736a3d128ccd5ecb3736eba231bbf046de7bdafa
-#   (file last changed in 6d4b5534fe5c6b4afed5843324d82e6dbee67b83, 2026-07-24), with the MSS library functions it calls
-#   at the same commit: LIBRARY/modeling/spheroid.m (M_RB), LIBRARY/modeling/imlay61.m (M_A), LIBRARY/modeling/Dmtrx.m
+# Source [R1]: cybergalactic/MSS, CRAFT/AUV/models/remus100.m (version of 2026-07-24), with the MSS library
+#   functions it calls in the same version: LIBRARY/modeling/spheroid.m (M_RB), LIBRARY/modeling/imlay61.m (M_A), LIBRARY/modeling/Dmtrx.m
 #   (linear damping), LIBRARY/modeling/forceLiftDrag.m + coeffLiftDrag.m (hull drag), LIBRARY/modeling/crossFlowDrag.m
 #   + HYDRO/cylinderDrag.m (cross-flow drag), INS/functions/gravity.m (g at latitude 63.446827 deg), LIBRARY/modeling/gRvect.m.
 #   [R1] cites Fossen, Handbook of Marine Craft Hydrodynamics and Motion Control (Chapter 8) and Allen, Vorus & Prestero (2000),
 #   "Propulsion system performance enhancements on REMUS AUVs", OCEANS 2000.
-# Every number below was COMPUTED here from the parameters and formulas of [R1] (the model has no coefficient table);
+# Every number below is COMPUTED from the parameters and formulas of [R1] (the model has no coefficient table);
 # the formulas are stated in source.notes. Rounded to 6 significant digits.
 dof: 6
 description: "REMUS 100 AUV, Fossen's semi-empirical MSS model (spheroid M_RB, Imlay added mass, linear + drag damping)"
 source:
   reference: >-
-    cybergalactic/MSS, CRAFT/AUV/models/remus100.m at commit 736a3d128ccd5ecb3736eba231bbf046de7bdafa, with
-    spheroid.m, imlay61.m, Dmtrx.m, forceLiftDrag.m, coeffLiftDrag.m, crossFlowDrag.m, cylinderDrag.m, gravity.m at the
-    same commit (T. I. Fossen, Handbook of Marine Craft Hydrodynamics and Motion Control, Ch. 8; Allen, Vorus & Prestero,
+    cybergalactic/MSS, CRAFT/AUV/models/remus100.m (version of 2026-07-24), with
+    spheroid.m, imlay61.m, Dmtrx.m, forceLiftDrag.m, coeffLiftDrag.m, crossFlowDrag.m, cylinderDrag.m, gravity.m in the
+    same version (T. I. Fossen, Handbook of Marine Craft Hydrodynamics and Motion Control, Ch. 8; Allen, Vorus & Prestero,
     OCEANS 2000). Chosen over Prestero (2001) because Prestero's tables have no linear damping (D(0) = 0) and over
     PythonVehicleSimulator remus100.py because that copy computes m = 31.03 kg (a = L/2) while stating 31.9 kg.
   notes: |
@@ -40,7 +39,7 @@ source:
     DROPPED: the lift force (CL_alpha = pi AR/(1 + sqrt(1 + (AR/2)^2)) = 0.265997, AR = D^2/S, so about 0.5 rho S CL_alpha
     = 29.04 kg/m times u w) is perpendicular to the flow and does no work, so it is not damping; also the induced drag
     CL^2/(pi e AR) and the heave component of the drag at nonzero angle of attack. (The lift could be written as a
-    skew-symmetric pair D13 = -29.04 w, D31 = +29.04 w, valid for u > 0 and small alpha; not done here.)
+    skew-symmetric pair D13 = -29.04 w, D31 = +29.04 w, valid for u > 0 and small alpha; not included in this file.)
     CROSS-FLOW DRAG (crossFlowDrag.m, 'cylinder' model, rho = 1025, 21 strips x = -L/2:L/20:L/2, dx = L/20):
     Y = -0.5 rho D Cd_2D sum |v + x r| (v + x r) dx, likewise Z, M, N. Cd_2D = Cd(Re) kappa(L/D) (cylinderDrag.m, DNV-RP-C205):
     for cross-flow speeds below about 0.13 m/s (Re = U_cf L 1e6 < 2.1e5, sub-critical) Cd = 1.21 and kappa(8.42) = 0.661053,
@@ -55,9 +54,10 @@ source:
     rudder and stern-plane forces are actuator models and not part of this file.
     YVV CHECK (Prestero 2001 copies: -1.31e3 vs -131 kg/m): the cross-flow integral above, with this model's own numbers,
     gives 130.85 kg/m for sway; Prestero's copies that print Y_vv = -1.31e3 give Z_ww = -1.31e2 in the same table, and the
-    body is axisymmetric, so -131 kg/m is the physically consistent value and -1.31e3 is most likely a typo. Prestero's
-    thesis itself could not be read.
-    CONTROLLER gains and the scenario are our choice, not published values: Kd ~ 1.0 s^-1 * diag(M_RB + M_A).
+    body is axisymmetric, so -131 kg/m is the physically consistent value and -1.31e3 is most likely a typo (the printed
+    thesis itself has not been consulted).
+    The controller gains and the simulation scenario are defaults of this library, not published values:
+    Kd = 1.0 1/s * diag(M_RB + M_A), rounded.
 inertia:
   rigid_body:
     mass: 31.9005              # kg, 4/3*pi*1025*0.80768*0.095912^2 (spheroid.m)
@@ -80,7 +80,7 @@ restoring:
   B: 313.320       # N, B = W in remus100.m (neutrally buoyant)
   r_g: [0.0, 0.0, 0.02]   # m, r_bG
   r_b: [0.0, 0.0, 0.0]    # m, r_bB
-controller:          # our own choice, not published values
+controller:          # defaults of this library, not published values
   Lambda: [0.5, 0.5, 0.5, 0.5, 0.5, 0.5]   # 1/s
   Pi: [0.5, 0.5, 0.5, 0.5, 0.5, 0.5]       # metric, diagonal
   # ~1.0 s^-1 * diag(M_RB + M_A) = [32.76, 62.19, 62.19, 0.1654, 7.827, 7.815], rounded

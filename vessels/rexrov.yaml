@@ -1,7 +1,6 @@
 # RexROV work-class ROV, 6 DOF, with full 6x6 added mass and restoring forces.
-# Every number below is taken from uuvsimulator/uuv_simulator at commit
-# bfb40cb153684a0703173117b6bbf4258e8e71c5 (HEAD of master, 2020-06-15). The two parameter files
-# were last changed in commit 30413ef406bd6979bd5e3f6ad27ac7a6595ade20 (2018-12-09):
+# Every number below is taken from uuvsimulator/uuv_simulator, master branch of 2020-06-15 (the two parameter
+# files unchanged since 2018-12-09):
 #   [X1] uuv_descriptions/urdf/rexrov_base.xacro     (mass, inertia tensor, inertial origin)
 #   [X2] uuv_descriptions/urdf/rexrov.gazebo.xacro   (volume, center_of_buoyancy, added_mass,
 #                                                     linear_damping, quadratic_damping)
@@ -10,12 +9,12 @@
 #   [R1] uuv_descriptions/robots/rexrov_default.xacro (<fluid_density>1028.0</fluid_density>)
 # According to [X1] and [X2], the values come from Berg, V. (2012), MSc thesis, NTNU, "Development and Commissioning of a DP
 # system for ROV SF 30k" (mass p.28, added mass p.28, quadratic damping p.30, linear damping and volume p.31).
-# I could not read the thesis itself, so the numbers are checked against the uuv_simulator transcription only.
+# The numbers are those of the uuv_simulator transcription; they have not been compared with the thesis itself.
 dof: 6
 description: "RexROV work-class ROV (SF 30k based) from uuv_simulator, Fossen 6-DOF model, NED/FRD body frame"
 source:
   reference: >
-    uuvsimulator/uuv_simulator, commit bfb40cb153684a0703173117b6bbf4258e8e71c5,
+    uuvsimulator/uuv_simulator (master branch of 2020-06-15),
     files uuv_descriptions/urdf/rexrov_base.xacro and uuv_descriptions/urdf/rexrov.gazebo.xacro
     (sign and frame conventions from uuv_gazebo_plugins/uuv_gazebo_plugins/src/HydrodynamicModel.cc, class HMFossen,
     and BuoyantObject.cc). Those files cite: Berg, V. (2012) Development and Commissioning of a DP system
@@ -35,7 +34,7 @@ source:
     mean 10.7745, because M must be symmetric (a change of 5e-4 kg m, far below the precision of the data).
     DAMPING. In [P1] ComputeDampingMatrix: D = -DLin - sum_i DNonLin(i,i)*|nu_i| (diagonal only), and the
     force is tau_damp = -D*nu. In [X2] linear_damping = [-74.82 ...] and quadratic_damping = [-748.22 ...] are negative
-    SNAME derivatives (X_u, X_u|u|, ...). Our positive convention is D_L = -diag(X_u, Y_v, Z_w, K_p, M_q, N_r)
+    SNAME derivatives (X_u, X_u|u|, ...). The positive convention of this format is D_L = -diag(X_u, Y_v, Z_w, K_p, M_q, N_r)
     = -linear_damping and D_q = -quadratic_damping, so D(nu)_ii = D_L_ii + D_q_ii*|nu_i|. This is identical to uuv_simulator.
     linear_damping_forward_speed is not set for RexROV, so it defaults to 0.
     RIGID BODY. mass 1862.87 kg [X1]. The <inertial><origin> in [X1] is xyz="0 0 0", so CG = CO = base_link origin, r_g = 0,
@@ -44,21 +43,22 @@ source:
     [[525.39, 1.44, 33.41], [1.44, 794.20, 2.6], [33.41, 2.6, 691.23]]. Converted to FRD with T3 this gives
     ixy -> -1.44, ixz -> -33.41, iyz -> +2.6 (below). CAVEAT: if the uuv_simulator authors pasted Berg's (probably
     NED) values straight into the URDF, then Berg's own tensor would be the FLU matrix above, read as FRD. The eigenvalues
-    of the 3x3 block are the same either way; only the sign of the small ixy/ixz coupling differs. I follow what the Gazebo
-    model actually simulates.
+    of the 3x3 block are the same either way; only the sign of the small ixy/ixz coupling differs. This file follows what the
+    Gazebo model simulates.
     RESTORING. [X2]: volume = 1.83826 m^3 (Berg p.31), center_of_buoyancy = "0.0 0.0 0.3" in the FLU link frame,
     which is 0.3 m ABOVE the CG, so r_b(FRD) = [0, 0, -0.3]. Comment in [X2]: Berg eq. (3.1) gives CB [0.0822, -0.00773, 0.3872],
-    "which seem to assume NWU"; uuv_simulator replaced it with [0,0,0.3]. We use the uuv_simulator value.
+    "which seem to assume NWU"; uuv_simulator replaced it with [0,0,0.3]. The uuv_simulator value is used.
     neutrally_buoyant = 0, so buoyancy is NOT forced equal to weight.
     Density rho = 1028 kg/m^3 ([R1] <fluid_density>1028.0</fluid_density>; also the default in [P2]).
     g = 9.81 m/s^2 is the BuoyantObject default [P2]. NOTE: at runtime UnderwaterObjectPlugin overwrites g with
     |world gravity|. The uuv_gazebo_worlds .world files do not set <gravity>, so the SDF default 9.8 applies there.
     W = m*g = 1862.87*9.81 = 18274.75 N; B = rho*g*V = 1028*9.81*1.83826 = 18538.26 N (B - W = +263.5 N, net upward).
     With g = 9.8: W = 18256.13 N, B = 18519.37 N. These are the real values: W != B, the vehicle is positively buoyant.
-    NOT USED: uuv_control/uuv_trajectory_control/config/models/rexrov/params.yaml (same commit) holds a rounded,
+    NOT USED: uuv_control/uuv_trajectory_control/config/models/rexrov/params.yaml (same version) holds a rounded,
     diagonal "controller model" (Ma diag [700,1200,3500,500,800,200], linear [-70,-70,-700,-200,-300,-100],
     quad [-700,-900,-1800,-600,-700,-500], cob [0,0,0.3], volume 1.83826, density 1028). It is not the simulated plant.
-    CONTROLLER gains are our own choice and are not published values: Kd ~ 1.0 s^-1 * diag(M_RB + M_A).
+    The controller gains and the simulation scenario are defaults of this library, not published values:
+    Kd = 1.0 1/s * diag(M_RB + M_A), rounded.
 inertia:
   rigid_body:
     mass: 1862.87            # kg  [X1] <xacro:property name="mass" value="1862.87"/> (Berg 2012 p.28)
@@ -87,7 +87,7 @@ restoring:
   B: 18538.26    # N, rho*g*V = 1028 * 9.81 * 1.83826 (rho: rexrov_default.xacro; V: [X2] volume, Berg p.31)
   r_g: [0.0, 0.0, 0.0]     # m, [X1] inertial origin
   r_b: [0.0, 0.0, -0.3]    # m, [X2] center_of_buoyancy "0.0 0.0 0.3" (FLU, up) -> FRD z = -0.3 (0.3 m above CO)
-controller:          # our own choice, not published values
+controller:          # defaults of this library, not published values
   Lambda: [0.5, 0.5, 0.5, 0.5, 0.5, 0.5]   # 1/s
   Pi: [0.5, 0.5, 0.5, 0.5, 0.5, 0.5]       # metric, diagonal
   # ~1.0 s^-1 * diag(M_RB + M_A) = [2642.66, 3084.87, 5522.77, 1060.29, 1636.89, 915.55], rounded

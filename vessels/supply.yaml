@@ -1,11 +1,10 @@
 # Offshore supply vessel, L = 76.2 m, 3-DOF DP (low-speed) model of Fossen, Sagatun & Sorensen (1996).
-# Sources (numbers read from both; they agree digit for digit):
-#   [S1] cybergalactic/MSS, CRAFT/SHIP/models/supply.m, repository HEAD 736a3d128ccd5ecb3736eba231bbf046de7bdafa
-#        (file last changed in 6bca7942a7f8bc6180cbc031b1e602a05e35b5a7, 2026-06-11, "New catalogue CRAFT").
+# Sources (the two agree digit for digit):
+#   [S1] cybergalactic/MSS, CRAFT/SHIP/models/supply.m (version of 2026-06-11, "New catalogue CRAFT").
 #        L = 76.2 m, g = 9.81 m/s^2, mass = 6000e3 kg, Mbis, Dbis (3x3, non-dimensional "bis" system),
 #        T = diag(1,1,1/L), Tinv = diag(1,1,L); M = mass*Tinv^2*(T*Mbis*Tinv), D = mass*Tinv^2*(sqrt(g/L)*T*Dbis*Tinv).
-#   [S2] cybergalactic/PythonVehicleSimulator, src/python_vehicle_simulator/vehicles/supply.py, repository HEAD
-#        c717e073d7a839dcb5956cf20c595132f1fa249a (file last changed in 7a138c62e1f5bcedc9e4e3951bf3596ebe55a58f, 2024-03-28).
+#   [S2] cybergalactic/PythonVehicleSimulator, src/python_vehicle_simulator/vehicles/supply.py (version of
+#        2024-03-28).
 #        m = 6000.0e3, L = 76.2, g = 9.81, same Mbis/Dbis; M3 = m*Tbis_inv@Mbis@Tbis_inv, D3 = m*sqrt(g/L)*Tbis_inv@Dbis@Tbis_inv
 #        ("bis scaling (Fossen 2021, App. D)").
 #   Both cite T. I. Fossen, S. I. Sagatun, A. J. Sorensen (1996), "Identification of dynamically positioned ships",
@@ -16,9 +15,9 @@ source:
   reference: >-
     T. I. Fossen, S. I. Sagatun, A. J. Sorensen (1996), Identification of dynamically positioned ships,
     Control Engineering Practice 4(3):369-376; non-dimensional matrices Mbis, Dbis and L, m, g as transcribed in
-    cybergalactic/MSS CRAFT/SHIP/models/supply.m (HEAD 736a3d128ccd5ecb3736eba231bbf046de7bdafa) and
+    cybergalactic/MSS CRAFT/SHIP/models/supply.m (version of 2026-06-11) and
     cybergalactic/PythonVehicleSimulator src/python_vehicle_simulator/vehicles/supply.py
-    (HEAD c717e073d7a839dcb5956cf20c595132f1fa249a). The 1996 paper itself was not read.
+    (version of 2024-03-28). The values have not been compared with the 1996 paper itself.
   notes: >-
     BIS SCALING (Fossen's "bis" system: mass unit m, length unit L, time unit sqrt(L/g); hence linear velocity
     sqrt(gL), angular velocity sqrt(g/L), force m g, moment m g L). With L = 76.2 m, m = 6.0e6 kg, g = 9.81 m/s^2,
@@ -33,8 +32,8 @@ source:
     symmetric (D23 = -m sqrt(gL) 0.0124, D32 = -m sqrt(gL) 0.0041) and is kept as a full matrix. The sources' model has no
     Coriolis term (a linear DP model); here C is derived from M by Kirchhoff's equations as for every craft, which adds
     the rigid-body/added-mass Coriolis forces that the linear DP model neglects (they are small at DP speeds).
-    The model is stated to be valid only for station keeping and low speed (U < 3 m/s, S1). CONTROLLER gains and the
-    simulation scenario are our choice, not published values.
+    The model is stated to be valid only for station keeping and low speed (U < 3 m/s, S1). The controller gains and the
+    simulation scenario are defaults of this library, not published values: Kd = diag(M) / 20 s, rounded.
 inertia:
   # M = m * Tinv * Mbis * Tinv, Tinv = diag(1, 1, 76.2), m = 6.0e6 kg (S1, S2)
   mass_matrix:
@@ -47,7 +46,7 @@ damping:
     - [77071.05, 0.0, 0.0]                # 2152822.72*0.0358 N s/m
     - [0.0, 254678.93, -2034159.13]       # 2152822.72*0.1183 N s/m;  2152822.72*(-0.0124)*76.2 N s/rad
     - [0.0, -672584.87, 385007267.62]     # 2152822.72*(-0.0041)*76.2 N s;  2152822.72*0.0308*76.2^2 N m s/rad
-controller:          # our own choice, not published values: closed-loop time constants of tens of seconds
+controller:          # defaults of this library, not published values: closed-loop time constants of tens of seconds
   Lambda: [0.05, 0.05, 0.05]              # 1/s (position error time constant 20 s)
   Pi: [0.05, 0.05, 0.05]                  # metric, diagonal
   # Kd ~ diag(M) / 20 s = [338220, 567060, 2.2262e8], rounded

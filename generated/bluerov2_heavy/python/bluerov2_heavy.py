@@ -9,50 +9,49 @@ in the port-Hamiltonian Framework: A Virtual Differential Passivity Approach" (d
 print: docs/errata.md). Source of the vessel data:
     von Benzon M., Sorensen F.F., Uth E., Jouffroy J., Liniger J., Pedersen S. (2022), An
     Open-Source Benchmark Simulator: Control of a BlueROV2 Underwater Robot, J. Mar. Sci. Eng.
-    10(12):1898, doi:10.3390/jmse10121898, Appendix Table A1. Values taken from the
-    transcriptions ViktorNfa/bluerov2_dynamics fossen/BlueROV2.py
-    @aafc093b891fe5c5ac703a04602147885b90cb27 and AndreasKing-Goks/0_THESIS
-    RESULTS/Util/BlueROV2_param.m @a3a33472f6738c7eba6dfb169d2132fdb6561698; the paper table
-    text itself could not be read. FRAME: Fossen body frame (x fwd, y stbd, z down), origin CO =
-    CG (r_g = 0 in all transcriptions). SIGNS. Table A1 apparently lists all hydrodynamic
-    coefficients as POSITIVE magnitudes ([V1] comments "paper forgets to add a minus sign"; [M2]
-    and [A1] also list positive values). In SNAME notation they are negative derivatives: X_udot
-    = -6.36, ..., X_u = -13.7, ..., X_u|u| = -141, ... ([V1] and [M1] store them like this). Our
-    positive convention is M_A = -diag(X_udot, Y_vdot, Z_wdot, K_pdot, M_qdot, N_rdot) =
-    diag(table magnitudes), D_L = -diag(X_u, Y_v, Z_w, K_p, M_q, N_r) = diag(table magnitudes),
-    D_q = -diag(X_u|u|, ...) = diag(table magnitudes), and D(nu) = D_L + D_q*diag(|nu|). This
-    matches [V1] _damping(): D_ii = -X_u - X_u|u|*|u|. WRONG-SIGN TRANSCRIPTIONS (not used):
-    [W1] stores the positive magnitudes as the SNAME derivatives (Xu = 13.7, Mq = 0.8, Xabs_u =
-    141, ...) and then forms D = -diag(Xu..) - diag(Xabs_u*|u|..). This gives NEGATIVE damping
-    (an anti-damped model, e.g. effective M_q term +0.8 instead of -0.8). It also sets MA =
+    10(12):1898, doi:10.3390/jmse10121898, Appendix Table A1. Values as transcribed in
+    ViktorNfa/bluerov2_dynamics, fossen/BlueROV2.py, and in AndreasKing-Goks/0_THESIS,
+    RESULTS/Util/BlueROV2_param.m, which agree with each other; they have not been compared with
+    the printed table itself. FRAME: Fossen body frame (x fwd, y stbd, z down), origin CO = CG
+    (r_g = 0 in all transcriptions). SIGNS. Table A1 lists the hydrodynamic coefficients as
+    positive magnitudes ([V1] comments "paper forgets to add a minus sign"; [M2] and [A1] also
+    list positive values). The SNAME derivatives are their negatives: X_udot = -6.36, ..., X_u =
+    -13.7, ..., X_u|u| = -141, ... ([V1] and [M1] store them like this). The positive convention
+    of this format is M_A = -diag(X_udot, Y_vdot, Z_wdot, K_pdot, M_qdot, N_rdot) = diag(table
+    magnitudes), D_L = -diag(X_u, Y_v, Z_w, K_p, M_q, N_r) = diag(table magnitudes), D_q =
+    -diag(X_u|u|, ...) = diag(table magnitudes), and D(nu) = D_L + D_q*diag(|nu|). This matches
+    [V1] _damping(): D_ii = -X_u - X_u|u|*|u|. WRONG-SIGN TRANSCRIPTIONS (not used): [W1] stores
+    the positive magnitudes as the SNAME derivatives (Xu = 13.7, Mq = 0.8, Xabs_u = 141, ...)
+    and then forms D = -diag(Xu..) - diag(Xabs_u*|u|..). This gives NEGATIVE damping (an
+    anti-damped model, e.g. effective M_q term +0.8 instead of -0.8). It also sets MA =
     -diag(6.36, ...) and M = MRB + MA, which LOWERS the inertia (M_11 = 7.14 kg instead of 19.86
-    kg). It has a typo M_q|q| = 0.4 (everyone else has 0.47). Another indexed variant (ids
-    49623822741 / 49005859850) changes K_p to -0.9 (and in one copy Y_v to -6.0), sets B = W and
-    r_b = [0,0,-0.02]. Those are user tuning, not Table A1. VALIDATION: without a flag the
-    toolchain rejects this file ("symmetric part of D(nu) is not positive definite at nu = 0
-    (smallest eigenvalue 0)"), because D(0) = D_L is singular in sway, roll and yaw. No linear
-    damping was invented; damping.semidefinite_at_rest: true (the format's rule for a source
-    with no linear damping in some DOF) is set. LINEAR DAMPING HAS ZERO ENTRIES: Y_v = 0, K_p =
-    0, N_r = 0 in every transcription ([V1], [A1], [M1], [M2]). Sway, roll and yaw are damped
-    only quadratically, so D_L is positive SEMI-definite (three zero eigenvalues), not positive
-    definite. None of the table linear coefficients has the "wrong" sign once the table
-    magnitudes are read as -(SNAME derivative). M_q = -0.8 (SNAME) -> D_L[4][4] = +0.8. If the
-    table's +0.8 is used directly as the SNAME M_q, the pitch linear damping becomes -0.8
-    (anti-damped). That is the [W1] bug. DISAGREEMENTS. Added mass: [V1]/[M2]/[W1] (and two
-    Unity C# copies, "Added from OSBS") give 6.36, 7.12, 18.68, 0.189, 0.135, 0.222. [A1]/[M1]
-    give 6.3567, 7.1206, 18.6863 (M1: 18.69), 0.1858, 0.1348, 0.2215. All agree after rounding
-    EXCEPT K_pdot: 0.1858 rounds to 0.186, not 0.189. I chose 0.189 because it is in the
-    majority of the independent transcriptions and is what most copies of Table A1 show. The
-    difference is 0.003 kg m^2 (about 0.7% of M_44), so it hardly matters. K_p|p|: 1.19
-    ([V1],[M2]) vs 1.192 ([A1],[M1]). I use 1.19 (same value after rounding). DENSITY/GRAVITY.
-    rho = 1000 kg/m^3 (fresh water) and g = 9.82 m/s^2 as in [V1] (rho=1000.0, g=9.82) and [M2].
-    [A1] uses g = 9.81 and rho = 999.7. W = m*g = 13.5*9.82 = 132.57 N. B = rho*g*V =
-    1000*9.82*0.0134 = 131.588 N. W - B = +0.98 N, so the vehicle is slightly heavy. The real
-    values are kept (W != B). With g = 9.81: W = 132.435 N, B = 131.454 N. r_b = [0, 0, -0.01]
-    m: CB 1 cm above CG ([V1] zb=-0.01, [A1] rb=[0;0;-0.01], [M1] zB=-0.01, [M2] b_center).
-    Inertia: diagonal Ix=0.26, Iy=0.23, Iz=0.37 kg m^2 about CG (= CO), with no products of
-    inertia (all sources). CONTROLLER gains are our own choice and are not published values: Kd
-    ~ 1.0 s^-1 * diag(M_RB + M_A).
+    kg). It has a typo M_q|q| = 0.4 (all other transcriptions have 0.47). A further public
+    variant changes K_p to -0.9 (and in one copy Y_v to -6.0), sets B = W and r_b = [0,0,-0.02].
+    Those are user tuning, not Table A1. VALIDATION: without a flag the toolchain rejects this
+    file ("symmetric part of D(nu) is not positive definite at nu = 0 (smallest eigenvalue 0)"),
+    because D(0) = D_L is singular in sway, roll and yaw. No linear damping is added;
+    damping.semidefinite_at_rest: true (the format's rule for a source with no linear damping in
+    some DOF) is set. LINEAR DAMPING HAS ZERO ENTRIES: Y_v = 0, K_p = 0, N_r = 0 in every
+    transcription ([V1], [A1], [M1], [M2]). Sway, roll and yaw are damped only quadratically, so
+    D_L is positive SEMI-definite (three zero eigenvalues), not positive definite. None of the
+    table linear coefficients has the "wrong" sign once the table magnitudes are read as -(SNAME
+    derivative). M_q = -0.8 (SNAME) -> D_L[4][4] = +0.8. If the table's +0.8 is used directly as
+    the SNAME M_q, the pitch linear damping becomes -0.8 (anti-damped). That is the [W1] error.
+    DISAGREEMENTS. Added mass: [V1]/[M2]/[W1] (and two public Unity C# copies, "Added from
+    OSBS") give 6.36, 7.12, 18.68, 0.189, 0.135, 0.222. [A1]/[M1] give 6.3567, 7.1206, 18.6863
+    (M1: 18.69), 0.1858, 0.1348, 0.2215. All agree after rounding EXCEPT K_pdot: 0.1858 rounds
+    to 0.186, not 0.189. The added mass K_pdot = 0.189 follows the majority of the independent
+    transcriptions; [A1] and [M1] give 0.1858, a difference of 0.003 kg m^2 (about 0.7 % of
+    M_44). K_p|p|: 1.19 ([V1],[M2]) vs 1.192 ([A1],[M1]); 1.19 is used (the same value after
+    rounding). DENSITY/GRAVITY. rho = 1000 kg/m^3 (fresh water) and g = 9.82 m/s^2 as in [V1]
+    (rho=1000.0, g=9.82) and [M2]. [A1] uses g = 9.81 and rho = 999.7. W = m*g = 13.5*9.82 =
+    132.57 N. B = rho*g*V = 1000*9.82*0.0134 = 131.588 N. W - B = +0.98 N, so the vehicle is
+    slightly heavy. The real values are kept (W != B). With g = 9.81: W = 132.435 N, B = 131.454
+    N. r_b = [0, 0, -0.01] m: CB 1 cm above CG ([V1] zb=-0.01, [A1] rb=[0;0;-0.01], [M1]
+    zB=-0.01, [M2] b_center). Inertia: diagonal Ix=0.26, Iy=0.23, Iz=0.37 kg m^2 about CG (=
+    CO), with no products of inertia (all sources). The controller gains and the simulation
+    scenario are defaults of this library, not published values: Kd = 1.0 1/s * diag(M_RB +
+    M_A), rounded.
 
 Conventions: SNAME notation, SI units; {n} North-East-Down, {b} x forward, y starboard, z down.
 eta = [x, y, z, phi, theta, psi] (zyx Euler angles), nu = [u, v, w, p, q, r].

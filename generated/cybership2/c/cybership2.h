@@ -12,26 +12,26 @@
  *   R. Skjetne, T. I. Fossen, P. V. Kokotovic (2004), Adaptive maneuvering, with experiments,
  *   for a model ship in a marine control laboratory, Automatica 40(3):373-383, parameter table;
  *   same values as R. Skjetne, O. N. Smogeli, T. I. Fossen (2004), Modeling, Identification and
- *   Control 25(1):3-27, Tables 1, 2, 4. Numbers taken from the transcription MarWaltz/TUD_RL
- *   tud_rl/envs/FossenCS2.py @ b6282f96e31d978e06eb29a69a9f96b04f16a8ad, cross-checked with two
- *   other independent transcriptions; the papers themselves could not be read. SIGNS. The table
- *   gives SNAME derivatives (negative for damping and added mass): X_udot = -2.0, Y_vdot =
- *   -10.0, Y_rdot = 0.0, N_vdot = 0.0, N_rdot = -1.0; X_u = -0.72253, X_|u|u = -1.32742, X_uuu
- *   = -5.86643; Y_v = -0.88965, Y_|v|v = -36.47287, Y_|r|v = -0.805, Y_r = -7.250, Y_|v|r =
- *   -0.845, Y_|r|r = -3.450; N_v = 0.03130, N_|v|v = 3.95645, N_|r|v = 0.130, N_r = -1.900,
- *   N_|v|r = 0.080, N_|r|r = -0.750. M_A = -[X_udot 0 0; 0 Y_vdot Y_rdot; 0 N_vdot N_rdot] =
- *   diag(2.0, 10.0, 1.0); Y_rdot = N_vdot = 0, so M_A and M are symmetric as published (no
- *   change). D(nu) is the paper's matrix form [[d11, 0, 0], [0, d22, d23], [0, d32, d33]] with
- *   the d_ij above (force -D(nu) nu), written out with the signs flipped; no cubic terms other
- *   than X_uuu appear in the table (the sway/yaw damping has no v^3 or r^3 terms). D is not
- *   symmetric (d23 = 7.25 + ..., d32 = -0.0313 - ...). RIGID BODY. The paper's M_RB is [[m, 0,
- *   0], [0, m, m x_g], [0, m x_g, I_z]] with m = 23.8 kg, x_g = 0.046 m, I_z = 1.760 kg m^2, so
- *   I_z is the yaw inertia about the body origin CO. This format takes the inertia about the CG
- *   and adds m x_g^2, so I_zz(CG) = 1.760 - 23.8*0.046^2 = 1.709639 kg m^2 is entered; the
- *   resulting M_RB[3][3] is 1.760 exactly. I_xx, I_yy are not given (3-DOF model) and do not
- *   enter M; they are set equal to I_zz(CG) only so that the tensor is positive definite. r_g =
- *   [0.046, 0, 0]. Total M = [[25.8, 0, 0], [0, 33.8, 1.0948], [0, 1.0948, 2.76]]. VALIDATION:
- *   the symmetric part of D(0) = [[0.72253, 0, 0], [0, 0.88965, 7.25], [0, -0.0313, 1.9]] is
+ *   Control 25(1):3-27, Tables 1, 2, 4. Values as transcribed in MarWaltz/TUD_RL,
+ *   tud_rl/envs/FossenCS2.py, cross-checked with two other independent transcriptions; they
+ *   have not been compared with the printed tables themselves. SIGNS. The table gives SNAME
+ *   derivatives (negative for damping and added mass): X_udot = -2.0, Y_vdot = -10.0, Y_rdot =
+ *   0.0, N_vdot = 0.0, N_rdot = -1.0; X_u = -0.72253, X_|u|u = -1.32742, X_uuu = -5.86643; Y_v
+ *   = -0.88965, Y_|v|v = -36.47287, Y_|r|v = -0.805, Y_r = -7.250, Y_|v|r = -0.845, Y_|r|r =
+ *   -3.450; N_v = 0.03130, N_|v|v = 3.95645, N_|r|v = 0.130, N_r = -1.900, N_|v|r = 0.080,
+ *   N_|r|r = -0.750. M_A = -[X_udot 0 0; 0 Y_vdot Y_rdot; 0 N_vdot N_rdot] = diag(2.0, 10.0,
+ *   1.0); Y_rdot = N_vdot = 0, so M_A and M are symmetric as published (no change). D(nu) is
+ *   the paper's matrix form [[d11, 0, 0], [0, d22, d23], [0, d32, d33]] with the d_ij above
+ *   (force -D(nu) nu), written out with the signs flipped; no cubic terms other than X_uuu
+ *   appear in the table (the sway/yaw damping has no v^3 or r^3 terms). D is not symmetric (d23
+ *   = 7.25 + ..., d32 = -0.0313 - ...). RIGID BODY. The paper's M_RB is [[m, 0, 0], [0, m, m
+ *   x_g], [0, m x_g, I_z]] with m = 23.8 kg, x_g = 0.046 m, I_z = 1.760 kg m^2, so I_z is the
+ *   yaw inertia about the body origin CO. This format takes the inertia about the CG and adds m
+ *   x_g^2, so I_zz(CG) = 1.760 - 23.8*0.046^2 = 1.709639 kg m^2 is entered; the resulting
+ *   M_RB[3][3] is 1.760 exactly. I_xx, I_yy are not given (3-DOF model) and do not enter M;
+ *   they are set equal to I_zz(CG) only so that the tensor is positive definite. r_g = [0.046,
+ *   0, 0]. Total M = [[25.8, 0, 0], [0, 33.8, 1.0948], [0, 1.0948, 2.76]]. VALIDATION: the
+ *   symmetric part of D(0) = [[0.72253, 0, 0], [0, 0.88965, 7.25], [0, -0.0313, 1.9]] is
  *   INDEFINITE (det of the sway-yaw block of sym D(0) = 0.88965*1.9 - ((7.25 - 0.0313)/2)^2 =
  *   -11.34), because Y_r = -7.25 is large while N_v is almost zero; D(0) itself has eigenvalues
  *   with positive real parts. The open-loop model is therefore not dissipative at low sway
@@ -41,9 +41,10 @@
  *   operating envelope (checked at 200 seeded samples and a 5-level grid over the box) and
  *   certifies the closed loops with sym D(nu) >= sym D(0) - c I, c = 1.5 times the worst
  *   sampled deficit (docs/vessel-format.md). OPERATING ENVELOPE |u|, |v| <= 1 m/s, |r| <= 1
- *   rad/s: our choice, covering the published experiments (below 0.5 m/s) with margin; the fit
- *   says nothing about faster motion. CONTROLLER gains and the simulation scenario are our
- *   choice, not published values.
+ *   rad/s: a choice of this file, covering the published experiments (below 0.5 m/s) with
+ *   margin; the fit says nothing about faster motion. The controller gains and the simulation
+ *   scenario are defaults of this library, not published values: Kd = 1.0 1/s * diag(M),
+ *   rounded.
  *
  * Conventions: SNAME notation, SI units, Fossen's frames: {n} North-East-Down, {b} x forward,
  * y starboard, z down. eta = [x, y, psi], nu = [u, v, r].

@@ -9,7 +9,7 @@
  *             of Marine Craft in the port-Hamiltonian Framework: A Virtual Differential Passivity
  *             Approach"; deviations from the print in docs/errata.md. Equation labels below are the paper's.
  * Source of the vessel data:
- *   uuvsimulator/uuv_simulator, commit bfb40cb153684a0703173117b6bbf4258e8e71c5, files
+ *   uuvsimulator/uuv_simulator (master branch of 2020-06-15), files
  *   uuv_descriptions/urdf/rexrov_base.xacro and uuv_descriptions/urdf/rexrov.gazebo.xacro (sign
  *   and frame conventions from uuv_gazebo_plugins/uuv_gazebo_plugins/src/HydrodynamicModel.cc,
  *   class HMFossen, and BuoyantObject.cc). Those files cite: Berg, V. (2012) Development and
@@ -31,34 +31,36 @@
  *   data). DAMPING. In [P1] ComputeDampingMatrix: D = -DLin - sum_i DNonLin(i,i)*|nu_i|
  *   (diagonal only), and the force is tau_damp = -D*nu. In [X2] linear_damping = [-74.82 ...]
  *   and quadratic_damping = [-748.22 ...] are negative SNAME derivatives (X_u, X_u|u|, ...).
- *   Our positive convention is D_L = -diag(X_u, Y_v, Z_w, K_p, M_q, N_r) = -linear_damping and
- *   D_q = -quadratic_damping, so D(nu)_ii = D_L_ii + D_q_ii*|nu_i|. This is identical to
- *   uuv_simulator. linear_damping_forward_speed is not set for RexROV, so it defaults to 0.
- *   RIGID BODY. mass 1862.87 kg [X1]. The <inertial><origin> in [X1] is xyz="0 0 0", so CG = CO
- *   = base_link origin, r_g = 0, and the inertia is about CG (= CO). URDF ixx..izz are the
- *   entries of the inertia TENSOR (the off-diagonal entries are the matrix entries themselves,
- *   not products of inertia with a minus sign in front). In FLU: [[525.39, 1.44, 33.41], [1.44,
- *   794.20, 2.6], [33.41, 2.6, 691.23]]. Converted to FRD with T3 this gives ixy -> -1.44, ixz
- *   -> -33.41, iyz -> +2.6 (below). CAVEAT: if the uuv_simulator authors pasted Berg's
- *   (probably NED) values straight into the URDF, then Berg's own tensor would be the FLU
- *   matrix above, read as FRD. The eigenvalues of the 3x3 block are the same either way; only
- *   the sign of the small ixy/ixz coupling differs. I follow what the Gazebo model actually
- *   simulates. RESTORING. [X2]: volume = 1.83826 m^3 (Berg p.31), center_of_buoyancy = "0.0 0.0
- *   0.3" in the FLU link frame, which is 0.3 m ABOVE the CG, so r_b(FRD) = [0, 0, -0.3].
- *   Comment in [X2]: Berg eq. (3.1) gives CB [0.0822, -0.00773, 0.3872], "which seem to assume
- *   NWU"; uuv_simulator replaced it with [0,0,0.3]. We use the uuv_simulator value.
- *   neutrally_buoyant = 0, so buoyancy is NOT forced equal to weight. Density rho = 1028 kg/m^3
- *   ([R1] <fluid_density>1028.0</fluid_density>; also the default in [P2]). g = 9.81 m/s^2 is
- *   the BuoyantObject default [P2]. NOTE: at runtime UnderwaterObjectPlugin overwrites g with
- *   |world gravity|. The uuv_gazebo_worlds .world files do not set <gravity>, so the SDF
- *   default 9.8 applies there. W = m*g = 1862.87*9.81 = 18274.75 N; B = rho*g*V =
- *   1028*9.81*1.83826 = 18538.26 N (B - W = +263.5 N, net upward). With g = 9.8: W = 18256.13
- *   N, B = 18519.37 N. These are the real values: W != B, the vehicle is positively buoyant.
- *   NOT USED: uuv_control/uuv_trajectory_control/config/models/rexrov/params.yaml (same commit)
- *   holds a rounded, diagonal "controller model" (Ma diag [700,1200,3500,500,800,200], linear
+ *   The positive convention of this format is D_L = -diag(X_u, Y_v, Z_w, K_p, M_q, N_r) =
+ *   -linear_damping and D_q = -quadratic_damping, so D(nu)_ii = D_L_ii + D_q_ii*|nu_i|. This is
+ *   identical to uuv_simulator. linear_damping_forward_speed is not set for RexROV, so it
+ *   defaults to 0. RIGID BODY. mass 1862.87 kg [X1]. The <inertial><origin> in [X1] is xyz="0 0
+ *   0", so CG = CO = base_link origin, r_g = 0, and the inertia is about CG (= CO). URDF
+ *   ixx..izz are the entries of the inertia TENSOR (the off-diagonal entries are the matrix
+ *   entries themselves, not products of inertia with a minus sign in front). In FLU: [[525.39,
+ *   1.44, 33.41], [1.44, 794.20, 2.6], [33.41, 2.6, 691.23]]. Converted to FRD with T3 this
+ *   gives ixy -> -1.44, ixz -> -33.41, iyz -> +2.6 (below). CAVEAT: if the uuv_simulator
+ *   authors pasted Berg's (probably NED) values straight into the URDF, then Berg's own tensor
+ *   would be the FLU matrix above, read as FRD. The eigenvalues of the 3x3 block are the same
+ *   either way; only the sign of the small ixy/ixz coupling differs. This file follows what the
+ *   Gazebo model simulates. RESTORING. [X2]: volume = 1.83826 m^3 (Berg p.31),
+ *   center_of_buoyancy = "0.0 0.0 0.3" in the FLU link frame, which is 0.3 m ABOVE the CG, so
+ *   r_b(FRD) = [0, 0, -0.3]. Comment in [X2]: Berg eq. (3.1) gives CB [0.0822, -0.00773,
+ *   0.3872], "which seem to assume NWU"; uuv_simulator replaced it with [0,0,0.3]. The
+ *   uuv_simulator value is used. neutrally_buoyant = 0, so buoyancy is NOT forced equal to
+ *   weight. Density rho = 1028 kg/m^3 ([R1] <fluid_density>1028.0</fluid_density>; also the
+ *   default in [P2]). g = 9.81 m/s^2 is the BuoyantObject default [P2]. NOTE: at runtime
+ *   UnderwaterObjectPlugin overwrites g with |world gravity|. The uuv_gazebo_worlds .world
+ *   files do not set <gravity>, so the SDF default 9.8 applies there. W = m*g = 1862.87*9.81 =
+ *   18274.75 N; B = rho*g*V = 1028*9.81*1.83826 = 18538.26 N (B - W = +263.5 N, net upward).
+ *   With g = 9.8: W = 18256.13 N, B = 18519.37 N. These are the real values: W != B, the
+ *   vehicle is positively buoyant. NOT USED:
+ *   uuv_control/uuv_trajectory_control/config/models/rexrov/params.yaml (same version) holds a
+ *   rounded, diagonal "controller model" (Ma diag [700,1200,3500,500,800,200], linear
  *   [-70,-70,-700,-200,-300,-100], quad [-700,-900,-1800,-600,-700,-500], cob [0,0,0.3], volume
- *   1.83826, density 1028). It is not the simulated plant. CONTROLLER gains are our own choice
- *   and are not published values: Kd ~ 1.0 s^-1 * diag(M_RB + M_A).
+ *   1.83826, density 1028). It is not the simulated plant. The controller gains and the
+ *   simulation scenario are defaults of this library, not published values: Kd = 1.0 1/s *
+ *   diag(M_RB + M_A), rounded.
  *
  * Conventions: SNAME notation, SI units, Fossen's frames: {n} North-East-Down, {b} x forward,
  * y starboard, z down. eta = [x, y, z, phi, theta, psi] (zyx Euler angles), nu = [u, v, w, p, q, r].

@@ -11,28 +11,28 @@
  * Source of the vessel data:
  *   T. I. Fossen, S. I. Sagatun, A. J. Sorensen (1996), Identification of dynamically
  *   positioned ships, Control Engineering Practice 4(3):369-376; non-dimensional matrices Mbis,
- *   Dbis and L, m, g as transcribed in cybergalactic/MSS CRAFT/SHIP/models/supply.m (HEAD
- *   736a3d128ccd5ecb3736eba231bbf046de7bdafa) and cybergalactic/PythonVehicleSimulator
- *   src/python_vehicle_simulator/vehicles/supply.py (HEAD
- *   c717e073d7a839dcb5956cf20c595132f1fa249a). The 1996 paper itself was not read. BIS SCALING
- *   (Fossen's "bis" system: mass unit m, length unit L, time unit sqrt(L/g); hence linear
- *   velocity sqrt(gL), angular velocity sqrt(g/L), force m g, moment m g L). With L = 76.2 m, m
- *   = 6.0e6 kg, g = 9.81 m/s^2, Tinv = diag(1, 1, L): M = m Tinv Mbis Tinv, i.e. M_ij = m
- *   Mbis_ij l_i l_j with l = (1, 1, L), and D = m sqrt(g/L) Tinv Dbis Tinv, i.e. D_ij = m
- *   sqrt(g/L) Dbis_ij l_i l_j. MSS writes the same thing as M = mass Tinv^2 (T Mbis Tinv) with
- *   T = Tinv^-1, which is identical because Tinv^2 T = Tinv. sqrt(g/L) = 0.358804 1/s, m
- *   sqrt(g/L) = 2152822.72 kg/s. Mbis = [[1.1274, 0, 0], [0, 1.8902, -0.0744], [0, -0.0744,
- *   0.1278]], Dbis = [[0.0358, 0, 0], [0, 0.1183, -0.0124], [0, -0.0041, 0.0308]] (S1, S2). The
- *   dimensional numbers below were recomputed from these and round to the same values as S2's
- *   M3 and D3. M is the TOTAL inertia (rigid body plus added mass): the sources use it as the
- *   only inertia matrix in nu_dot = M^-1 (tau - D nu), so inertia.mass_matrix is used. D is the
- *   sources' linear damping matrix exactly (already in the positive convention, tau - D nu); it
- *   is NOT symmetric (D23 = -m sqrt(gL) 0.0124, D32 = -m sqrt(gL) 0.0041) and is kept as a full
- *   matrix. The sources' model has no Coriolis term (a linear DP model); here C is derived from
- *   M by Kirchhoff's equations as for every craft, which adds the rigid-body/added-mass
- *   Coriolis forces that the linear DP model neglects (they are small at DP speeds). The model
- *   is stated to be valid only for station keeping and low speed (U < 3 m/s, S1). CONTROLLER
- *   gains and the simulation scenario are our choice, not published values.
+ *   Dbis and L, m, g as transcribed in cybergalactic/MSS CRAFT/SHIP/models/supply.m (version of
+ *   2026-06-11) and cybergalactic/PythonVehicleSimulator
+ *   src/python_vehicle_simulator/vehicles/supply.py (version of 2024-03-28). The values have
+ *   not been compared with the 1996 paper itself. BIS SCALING (Fossen's "bis" system: mass unit
+ *   m, length unit L, time unit sqrt(L/g); hence linear velocity sqrt(gL), angular velocity
+ *   sqrt(g/L), force m g, moment m g L). With L = 76.2 m, m = 6.0e6 kg, g = 9.81 m/s^2, Tinv =
+ *   diag(1, 1, L): M = m Tinv Mbis Tinv, i.e. M_ij = m Mbis_ij l_i l_j with l = (1, 1, L), and
+ *   D = m sqrt(g/L) Tinv Dbis Tinv, i.e. D_ij = m sqrt(g/L) Dbis_ij l_i l_j. MSS writes the
+ *   same thing as M = mass Tinv^2 (T Mbis Tinv) with T = Tinv^-1, which is identical because
+ *   Tinv^2 T = Tinv. sqrt(g/L) = 0.358804 1/s, m sqrt(g/L) = 2152822.72 kg/s. Mbis = [[1.1274,
+ *   0, 0], [0, 1.8902, -0.0744], [0, -0.0744, 0.1278]], Dbis = [[0.0358, 0, 0], [0, 0.1183,
+ *   -0.0124], [0, -0.0041, 0.0308]] (S1, S2). The dimensional numbers below were recomputed
+ *   from these and round to the same values as S2's M3 and D3. M is the TOTAL inertia (rigid
+ *   body plus added mass): the sources use it as the only inertia matrix in nu_dot = M^-1 (tau
+ *   - D nu), so inertia.mass_matrix is used. D is the sources' linear damping matrix exactly
+ *   (already in the positive convention, tau - D nu); it is NOT symmetric (D23 = -m sqrt(gL)
+ *   0.0124, D32 = -m sqrt(gL) 0.0041) and is kept as a full matrix. The sources' model has no
+ *   Coriolis term (a linear DP model); here C is derived from M by Kirchhoff's equations as for
+ *   every craft, which adds the rigid-body/added-mass Coriolis forces that the linear DP model
+ *   neglects (they are small at DP speeds). The model is stated to be valid only for station
+ *   keeping and low speed (U < 3 m/s, S1). The controller gains and the simulation scenario are
+ *   defaults of this library, not published values: Kd = diag(M) / 20 s, rounded.
  *
  * Conventions: SNAME notation, SI units, Fossen's frames: {n} North-East-Down, {b} x forward,
  * y starboard, z down. eta = [x, y, psi], nu = [u, v, r].
