@@ -1,4 +1,4 @@
-"""C side by side: our generated C, CasADi's generated C and SymForce's generated C++, in one program.
+"""C side by side: the generated C of this toolchain, CasADi's generated C and SymForce's generated C++, in one program.
 
 For one vessel and the functions of bench.casadi_peer.FUNCTIONS, :func:`build` writes into a work
 folder the CasADi C (double and ``casadi_real`` float), takes SymForce's headers (if given) and
@@ -13,7 +13,7 @@ writes a C++ harness that links all of them. Compilation: gcc 12 ``-std=c99 -O2`
     time    REPS rounds; in each round every (implementation, function) runs BATCH calls, timed with
             clock_gettime(CLOCK_MONOTONIC): ns per call, median over the rounds, all sides in one run
 
-Our functions are called through their public API, so their figures include the argument checks
+The generated functions are called through their public API, so their figures include the argument checks
 (NULL, NaN/inf, pitch) that CasADi's and SymForce's code do not do. CasADi's inputs are prepared
 column-major (its matrix layout) and SymForce's as Eigen objects, outside the measured calls.
 """

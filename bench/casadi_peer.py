@@ -2,7 +2,7 @@
 
 Written from the vessel data only (the numeric M, the damping entries D(nu), the restoring data
 W, B, r_g, r_b, and J(eta) in zyx Euler angles), and from the paper's control laws as corrected in
-docs/errata.md (E2, E3): it does not use the SymPy derivation, our printer or our generated
+docs/errata.md (E2, E3): it does not use the SymPy derivation, the toolchain's printer or its generated
 .casadi files. Derivatives are CasADi's: f_body by ``ca.gradient`` of the Hamiltonian, the time
 derivatives of the laws (p_r_dot, J_dot, M_eta_dot) by ``ca.jtimes`` along the measured motion.
 Every Function is built in SX with ``cse=True``.

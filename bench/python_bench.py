@@ -1,4 +1,4 @@
-"""Python side by side: our generated NumPy module, sympy.lambdify (cse=True) and CasADi Function calls.
+"""Python side by side: the generated NumPy module, sympy.lambdify (cse=True) and CasADi Function calls.
 
 Per-point call time: one call on one point (vectors (n,), gains (n, n)), cycling over 16 seeded
 points, median over rounds. Batch throughput: one call on N points at once (ours and lambdify on

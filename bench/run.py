@@ -34,7 +34,7 @@ from bench import c_bench, casadi_peer, closed_loop, python_bench  # noqa: E402
 
 GOAL = 0.7
 RTOL = 1e-10
-FLOAT_RTOL = 1e-4  # float peers against our double output: a sanity bound (our own float accuracy is tested in tests/)
+FLOAT_RTOL = 1e-4  # float peers against the generated double output: a sanity bound (the float accuracy of the generated code is tested in tests/)
 LOOP_VESSEL = "open_frame_uuv"
 
 
@@ -180,15 +180,15 @@ def report(results: list[dict], loop: dict, derive_txt: str, per_fn_txt: str, qu
         "- **CasADi** (bench/casadi_peer.py): written as a CasADi user would, from the vessel data (numeric M, the damping "
         "entries D(nu), the restoring data, J in zyx Euler angles) and the laws as corrected in docs/errata.md (E2, E3); "
         "SX with `cse=True`; derivatives by `ca.gradient` (f_body) and `ca.jtimes` (p_r_dot, J_dot, M_eta_dot along the measured "
-        "motion); CasADi's `CodeGenerator`, double and `casadi_real=float`. It does not use our derivation or our .casadi files. "
+        "motion); CasADi's `CodeGenerator`, double and `casadi_real=float`. It does not use the toolchain's derivation or its .casadi files. "
         "Python: `Function` calls per point, `Function.map(N)` (serial) for batches.\n"
         "- **SymForce** (bench/symforce_peer.py): the same model and laws in `symforce.symbolic`, derivatives by `jacobian`, "
         "C++ by `codegen.CppConfig()` (its CSE), templated on the scalar, Eigen arguments; installed from PyPI into a "
         "bench-only venv (`.venv-symforce`, bench/requirements-symforce.lock), never into the main lock.\n"
-        "- **sympy.lambdify**: our SymPy expressions, steps substituted, `lambdify(modules=\"numpy\", cse=True)` (Python only).\n\n"
+        "- **sympy.lambdify**: the toolchain's SymPy expressions, steps substituted, `lambdify(modules=\"numpy\", cse=True)` (Python only).\n\n"
         f"C: every C file (ours, CasADi's) `gcc {' '.join(c_bench.C_FLAGS)}`, the harness and SymForce's header-only C++ "
-        f"`g++ {' '.join(c_bench.CXX_FLAGS[:2])}` (Eigen 3.4), x86-64. Our functions check their arguments (NULL, NaN/inf, "
-        "pitch; see docs/codegen.md); CasADi's and SymForce's code checks nothing, so the comparison charges ours for the checks.\n"
+        f"`g++ {' '.join(c_bench.CXX_FLAGS[:2])}` (Eigen 3.4), x86-64. The generated functions check their arguments (NULL, NaN/inf, "
+        "pitch; see docs/codegen.md); CasADi's and SymForce's code checks nothing, so the comparison charges the generated code for the checks.\n"
     )
     for r in results:
         if r["symforce_missing"]:
@@ -196,8 +196,8 @@ def report(results: list[dict], loop: dict, derive_txt: str, per_fn_txt: str, qu
     add("## Equal work: the peers compute the same outputs\n")
     add(
         "Checked in this run before any timing (and in `make bench --quick`, tests/test_bench.py): the largest difference "
-        "relative to the largest entry of our output, C at the 8 test vectors of generated/<v>/c/test_<v>_vectors.h, Python at "
-        f"4 seeded points. Double must agree within {RTOL:g} or the run stops; the float builds are compared with our double "
+        "relative to the largest entry of the generated output, C at the 8 test vectors of generated/<v>/c/test_<v>_vectors.h, Python at "
+        f"4 seeded points. Double must agree within {RTOL:g} or the run stops; the float builds are compared with the generated double "
         f"output within {FLOAT_RTOL:g}.\n"
     )
     add("| vessel | check | largest relative difference |\n|---|---|---|")
@@ -208,7 +208,7 @@ def report(results: list[dict], loop: dict, derive_txt: str, per_fn_txt: str, qu
     add("## C: instructions per call (valgrind --tool=callgrind)\n")
     add(
         "Inclusive cost of each entry point (libm included) / calls, cycling the 8 test vectors. Ratio = ours / peer; "
-        f"the goal is ours <= {GOAL} x CasADi. \"of which checks\" is the cost of one of our calls rejected at the last "
+        f"the goal is ours <= {GOAL} x CasADi. \"of which checks\" is the cost of one call of the generated code rejected at the last "
         "element of its last input (every argument check runs, then the output is zeroed): what the public API's "
         "validation costs.\n"
     )
@@ -238,7 +238,7 @@ def report(results: list[dict], loop: dict, derive_txt: str, per_fn_txt: str, qu
     size = results[0]["batch_size"]
     add(
         f"Per point: microseconds per call on one point (median). Batch: points per second for one call on N = {size} points "
-        "(best of the rounds); our batch is our NumPy module on (N, n) arrays, CasADi's is `Function.map(N)`.\n"
+        "(best of the rounds); the generated batch is the generated NumPy module on (N, n) arrays, CasADi's is `Function.map(N)`.\n"
     )
     add("| vessel | function | ours us/point | lambdify us/point | CasADi us/point | ours batch | lambdify batch | CasADi map batch | ours/CasADi map |")
     add("|---|---|---|---|---|---|---|---|---|")
@@ -282,22 +282,22 @@ def report(results: list[dict], loop: dict, derive_txt: str, per_fn_txt: str, qu
         f"- **Goal ours <= {GOAL} x CasADi's instructions: {'met' if len(met) == len(ratios) else 'missed'}** "
         f"({len(met)} of {len(ratios)} double cases). For the laws, ours/CasADi is "
         f"{min(x[2] for x in laws):.2f} to {max(x[2] for x in laws):.2f} in double. "
-        "Where the instructions go (callgrind_annotate on our tau_body): the argument checks are the column \"of which checks\" "
+        "Where the instructions go (callgrind_annotate on the generated tau_body): the argument checks are the column \"of which checks\" "
         "(a law checks 5n + 3n^2 inputs for NaN/inf, 39 for 3 DOF and 138 for 6 DOF, about 7 instructions each, "
         "then its n results); "
-        "sincos (gcc already fuses sin and cos of one angle into one glibc sincos call, in our code and in CasADi's alike) "
-        "costs about 120 to 136 instructions per angle; the rest is arithmetic. After the checks our arithmetic is within a few percent of CasADi's "
+        "sincos (gcc already fuses sin and cos of one angle into one glibc sincos call, in the generated code and in CasADi's alike) "
+        "costs about 120 to 136 instructions per angle; the rest is arithmetic. After the checks the generated arithmetic is within a few percent of CasADi's "
         "(the same count of add/mul after CSE: e.g. rexrov tau_body 385 add, 450 mul against CasADi's 388 add/sub, 456 mul). So "
-        "0.7 x CasADi is out of reach while the public API validates every input: it would need our arithmetic to be 30 % "
+        "0.7 x CasADi is out of reach while the public API validates every input: it would need the generated arithmetic to be 30 % "
         "below a peer that already has the same operation count, plus the checks for free.\n"
-        "- Generator change made for this issue: each input element is loaded just before the first statement that reads it "
+        "- Input loading in the C generator: each input element is loaded just before the first statement that reads it "
         "(codegen/backends/c/render.py), not all at the top: loading the 3n^2 gains first made gcc spill them to the stack "
-        "and read them back. Measured when it was made (2026-12-13, same harness, "
-        "same templates, before and after): about 5 % fewer instructions for the 6-DOF laws (rexrov tau_body 3316 -> 3167, "
+        "and read them back. Measured on 2026-12-13 (same harness, "
+        "same templates, before and after the change): about 5 % fewer instructions for the 6-DOF laws (rexrov tau_body 3316 -> 3167, "
         "tau_inertial 5553 -> 5250 in double). CSE across the whole law, constant folding, sincos sharing and "
         "the zeros of M and J were already exploited (SymPy's cse over all steps and outputs; M^-1 folded; gcc's sincos; "
         "structural zeros never printed).\n"
-        "- Tried and not adopted: the finiteness checks of the inputs and of the results as one NaN probe, "
+        "- Evaluated and not adopted: the finiteness checks of the inputs and of the results as one NaN probe, "
         "isnan(0 * x_1 + 0 * x_2 + ...), instead of a call to a loop that tests isfinite() per element and branches (0 * x is "
         "+-0 for a finite x and NaN otherwise, so the sum is NaN iff an element is not finite, and it cannot overflow). "
         "Measured on 2026-12-13 (callgrind, the same inputs, generated code before and after): open_frame_uuv tau_body "
@@ -305,12 +305,12 @@ def report(results: list[dict], loop: dict, derive_txt: str, per_fn_txt: str, qu
         "5206 -> 4720 (double, gcc -O2), still 1.1 to 1.3 x CasADi. But cppcheck 2.10's value flow then took 2 min 15 s on "
         "rexrov.c instead of 24 s (also with one short statement per term), which would add minutes to make test's "
         "analysis; the probe waits for a form the analyser handles.\n"
-        "- In float, CasADi's `casadi_real=float` code still calls the double libm (sin, cos, floor) and converts, so our "
+        "- In float, CasADi's `casadi_real=float` code still calls the double libm (sin, cos, floor) and converts, so the generated "
         "float code (sinf, cosf) wins there; SymForce's float C++ uses the float overloads.\n"
-        "- Python: our batch path beats CasADi's `Function.map` by "
+        "- Python: the generated batch path beats CasADi's `Function.map` by "
         f"{min(r['batch'][fn]['ours'] / r['batch'][fn]['casadi'] for r in results for fn in casadi_peer.FUNCTIONS):.1f} to "
         f"{max(r['batch'][fn]['ours'] / r['batch'][fn]['casadi'] for r in results for fn in casadi_peer.FUNCTIONS):.1f} x "
-        "(goal: at least as fast: met). Per point our module is the slowest of the three: it takes "
+        "(goal: at least as fast: met). Per point the generated module is the slowest of the three: it takes "
         f"{min(r['per_point'][fn]['ours'] / r['per_point'][fn]['casadi'] for r in results for fn in casadi_peer.FUNCTIONS):.1f} to "
         f"{max(r['per_point'][fn]['ours'] / r['per_point'][fn]['casadi'] for r in results for fn in casadi_peer.FUNCTIONS):.1f} x "
         "CasADi's call time and far longer than lambdify on floats, because every call validates shapes and finiteness and runs "
@@ -323,7 +323,7 @@ def report(results: list[dict], loop: dict, derive_txt: str, per_fn_txt: str, qu
         "derive (both port-Hamiltonian models and both controllers), catalog (the identity catalog, 200 points per numerical identity).\n")
     add("```\n" + derive_txt.strip() + "\n```\n")
     add("## Generated code, every function (bench/codegen_callgrind.py)\n")
-    add("Per function: arithmetic after CSE as printed (`summary(model)`), instructions per call of our C (gcc 12 -O2, callgrind, "
+    add("Per function: arithmetic after CSE as printed (`summary(model)`), instructions per call of the generated C (gcc 12 -O2, callgrind, "
         "inclusive of libm, mean over the calls on the 8 test vectors), and NumPy throughput of one batch.\n")
     add(per_fn_txt.strip() + "\n")
     add("## Stack frames\n")
@@ -355,7 +355,7 @@ def figure(results: list[dict], path: Path) -> None:
             vals = [r["instr"].get(f"{key}|{fn}|double", 0.0) for fn in casadi_peer.FUNCTIONS]
             ax.bar(x + (k - 1) * 0.27, vals, 0.27, label=label, color=color)
         checks = [r["checks_instr"].get(f"ours|{fn}|double", 0.0) for fn in casadi_peer.FUNCTIONS]
-        ax.bar(x - 0.27, checks, 0.27, color="none", edgecolor="black", hatch="//", label="of which our argument checks")
+        ax.bar(x - 0.27, checks, 0.27, color="none", edgecolor="black", hatch="//", label="of which the argument checks")
         ax.set_xticks(x, casadi_peer.FUNCTIONS, rotation=20)
         ax.set_title(f"{r['name']} ({r['dof']} DOF), double")
         ax.set_ylabel("instructions per call (callgrind)")

@@ -33,7 +33,7 @@ FUZZ = ROOT / "fuzz"
 GENERATED = ROOT / "generated"
 FUNCTIONS = ("tau_body", "tau_inertial", "f_body")
 PRECISIONS = ("double", "float")
-#: The sanitizers of the brief; the fuzzer itself is added for the link of each target.
+#: The sanitizers (ASan, UBSan with the float checks); the fuzzer itself is added for the link of each target.
 SANITIZERS = "address,undefined,float-divide-by-zero,float-cast-overflow"
 SAN_FLAGS = (f"-fsanitize={SANITIZERS}", "-fno-sanitize-recover=all", "-fno-omit-frame-pointer", "-g")
 LIBRARY_FLAGS = ("-std=c99", "-fsanitize=fuzzer-no-link", *SAN_FLAGS)

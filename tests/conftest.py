@@ -14,7 +14,7 @@ from marine_ph.derivations.identities import Samples
 ROOT = Path(__file__).resolve().parent.parent
 VESSEL_FILES = sorted((ROOT / "vessels").glob("*.yaml"))
 VESSEL_NAMES = [p.stem for p in VESSEL_FILES]
-#: The vessels the derivation-core issue requires: the paper's example and a 6-DOF craft.
+#: The vessels every test run needs: the paper's example and a 6-DOF craft.
 REQUIRED = ["open_frame_uuv", "rexrov"]
 
 

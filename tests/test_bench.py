@@ -1,7 +1,7 @@
 """`make bench-quick`: every benchmark part and every peer runs, with tiny counts, into a temp folder.
 
 Not a timed test: it checks that the report is produced, that each peer has its rows, and (inside
-bench/run.py, which stops otherwise) that every peer computes the same outputs as our generated code.
+bench/run.py, which stops otherwise) that every peer computes the same outputs as the generated code.
 SymForce comes from its own venv (.venv-symforce, created by make from bench/requirements-symforce.lock)
 and needs the Eigen headers; valgrind counts the instructions.
 """

@@ -21,7 +21,7 @@ GENERATED = ROOT / "generated"
 VESSELS = VESSEL_NAMES
 assert set(REQUIRED) <= set(VESSELS)
 
-#: The firmware warning set of the brief (one definition, in firmware/m4f.py); every generated C file must compile cleanly with it.
+#: The firmware warning set (one definition, in firmware/m4f.py); every generated C file must compile cleanly with it.
 C_FLAGS = list(WARN_FLAGS)
 #: Fresh seeded points per vessel (not the ones in test_vectors.json).
 FRESH_POINTS = 6

@@ -21,7 +21,7 @@ from tests.test_codegen_support import C_FLAGS, GENERATED, run
 
 VESSELS = m4f.vessels(GENERATED)
 EXAMPLE = ROOT / "examples" / "firmware_loop"
-#: Goals of the issue for open_frame_uuv's float library at -Os (bytes of .text).
+#: Size goals for open_frame_uuv's float library at -Os (bytes of .text).
 TEXT_GOAL = {"tau_body": 2048, "tau_inertial": 3072}
 #: Symbols of libgcc's software double precision (Arm RTABI names and the GCC ones).
 SOFT_DOUBLE = re.compile(r"^(__aeabi_d\w+|__aeabi_[fil]2d|__aeabi_d2\w+|__\w+df[23]|__\w+dfsi|__\w+sfdf2|__\w+dfsf2)$")

@@ -22,7 +22,7 @@ from fuzz import run as fuzz_run
 from tests.conftest import ROOT, require_tool
 from tests.test_codegen_support import GENERATED, VESSELS, args_for, python_module, run, specs, vector_cases
 
-#: The sanitizer flags of the brief, for the test program and (with the fuzzer) for the harnesses.
+#: The sanitizer flags (ASan, UBSan with the float checks), for the test program and (with the fuzzer) for the harnesses.
 SAN_FLAGS = ["-fsanitize=address,undefined,float-divide-by-zero,float-cast-overflow", "-fno-sanitize-recover=all", "-g", "-fno-omit-frame-pointer"]
 #: Sanitizer runtimes: stop at the first report, and make a leak a report too.
 SAN_ENV = {"ASAN_OPTIONS": "detect_leaks=1:abort_on_error=0:halt_on_error=1", "UBSAN_OPTIONS": "print_stacktrace=1:halt_on_error=1"}

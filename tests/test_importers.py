@@ -12,7 +12,7 @@ from marine_ph.derivations import load_vessel
 from .conftest import ROOT
 from .test_bad_vessels import run_cli
 
-# uuv_simulator, uuv_control/uuv_trajectory_control/config/models/rexrov/params.yaml (commit bfb40cb1):
+# uuv_simulator, uuv_control/uuv_trajectory_control/config/models/rexrov/params.yaml (master branch of 2020-06-15):
 # the controllers' rounded diagonal RexROV model, in the importer's input format.
 UUV_PARAMS = """\
 mass: 1862.87
