@@ -14,7 +14,8 @@ source:
     cybergalactic/MSS, CRAFT/AUV/models/remus100.m (version of 2026-07-24), with
     spheroid.m, imlay61.m, Dmtrx.m, forceLiftDrag.m, coeffLiftDrag.m, crossFlowDrag.m, cylinderDrag.m, gravity.m in the
     same version (T. I. Fossen, Handbook of Marine Craft Hydrodynamics and Motion Control, Ch. 8; Allen, Vorus & Prestero,
-    OCEANS 2000). Chosen over Prestero (2001) because Prestero's tables have no linear damping (D(0) = 0) and over
+    OCEANS 2000). Chosen over T. Prestero (2001), Verification of a Six-Degree of Freedom Simulation Model for the
+    REMUS Autonomous Underwater Vehicle, MSc thesis, MIT/WHOI, because Prestero's tables have no linear damping (D(0) = 0) and over
     PythonVehicleSimulator remus100.py because that copy computes m = 31.03 kg (a = L/2) while stating 31.9 kg.
   notes: |
     GEOMETRY [R1]: L = 1.6, D = 0.19, a = 1.0096 L/2 = 0.80768 m, b = 1.0096 D/2 = 0.095912 m (prolate spheroid scaled
@@ -52,10 +53,10 @@ source:
     CA(6,2), CA(2,6) to zero ("can destabilize the model", the Munk moment); this toolchain always derives C from M by
     Kirchhoff's equations, so the Munk moment (about (M_A22 - M_A11) u v = 29.4 u v in yaw) is present here. Propeller,
     rudder and stern-plane forces are actuator models and not part of this file.
-    YVV CHECK (Prestero 2001 copies: -1.31e3 vs -131 kg/m): the cross-flow integral above, with this model's own numbers,
-    gives 130.85 kg/m for sway; Prestero's copies that print Y_vv = -1.31e3 give Z_ww = -1.31e2 in the same table, and the
-    body is axisymmetric, so -131 kg/m is the physically consistent value and -1.31e3 is most likely a typo (the printed
-    thesis itself has not been consulted).
+    YVV CHECK (public transcriptions of Prestero 2001 give Y_vv = -1.31e3 or -131 kg/m): the cross-flow integral above,
+    with this model's own numbers, gives 130.85 kg/m for sway; the transcriptions that print Y_vv = -1.31e3 give
+    Z_ww = -1.31e2 in the same table, and the body is axisymmetric, so -131 kg/m is the physically consistent value and
+    -1.31e3 is most likely a typo (not compared with the printed thesis itself).
     The controller gains and the simulation scenario are defaults of this library, not published values:
     Kd = 1.0 1/s * diag(M_RB + M_A), rounded.
 inertia:

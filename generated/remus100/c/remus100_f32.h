@@ -12,59 +12,60 @@
  *   cybergalactic/MSS, CRAFT/AUV/models/remus100.m (version of 2026-07-24), with spheroid.m,
  *   imlay61.m, Dmtrx.m, forceLiftDrag.m, coeffLiftDrag.m, crossFlowDrag.m, cylinderDrag.m,
  *   gravity.m in the same version (T. I. Fossen, Handbook of Marine Craft Hydrodynamics and
- *   Motion Control, Ch. 8; Allen, Vorus & Prestero, OCEANS 2000). Chosen over Prestero (2001)
- *   because Prestero's tables have no linear damping (D(0) = 0) and over PythonVehicleSimulator
- *   remus100.py because that copy computes m = 31.03 kg (a = L/2) while stating 31.9 kg.
- *   GEOMETRY [R1]: L = 1.6, D = 0.19, a = 1.0096 L/2 = 0.80768 m, b = 1.0096 D/2 = 0.095912 m
- *   (prolate spheroid scaled to m = 31.9 kg), r_bG = [0, 0, 0.02] m (CG below CO), r_bB = [0,
- *   0, 0] (CB at CO), r44 = 0.3. RIGID BODY (spheroid.m, rho = 1025): m = 4/3 pi rho a b^2 =
- *   31.9005 kg, Ix = 2/5 m b^2 = 0.117383, Iy = Iz = 1/5 m (a^2 + b^2) = 4.22073 kg m^2 about
- *   the CG; spheroid.m forms M_RB = H(r_bG)^T diag(m,m,m,Ix,Iy,Iz) H(r_bG), which is what this
- *   format builds from mass, inertia about the CG and r_g (checked: M_RB[1][5] = m z_g =
- *   0.638010). ADDED MASS (imlay61.m, rho = 1026, so its m' = 31.9316 kg, Ix' = 0.117497, Iy' =
- *   4.22485 differ slightly from spheroid.m's rho = 1025; kept as in the source): e = sqrt(1 -
- *   (b/a)^2) = 0.992924, Lamb's k-factors k1 = 0.0270359, k2 = 0.948702, k' = 0.850647; M_A =
- *   diag(m' k1, m' k2, m' k2, r44 Ix', k' Iy', k' Iy') (diagonal, positive, at CO). RESTORING:
- *   g = gravity(63.446827 deg) = 9.82178 m/s^2 (WGS-84 formula in gravity.m); W = B = m g =
- *   313.320 N ("B = W" in [R1]); r_g = [0, 0, 0.02], r_b = [0, 0, 0]. LINEAR DAMPING (Dmtrx.m
- *   with T1 = T2 = 20 s, T3 = T2, T6 = 1 s, zeta4 = 0.3, zeta5 = 0.8, M = M_RB + M_A): D_L =
- *   diag(M11/T1, M22/T2, M33/T2, 2 zeta4 w4 M44, 2 zeta5 w5 M55, M66/T6) with w4 = sqrt(W z_g /
- *   M44) = 6.15534 rad/s, w5 = sqrt(W z_g / M55) = 0.894750 rad/s. DROPPED: [R1] multiplies
- *   D_L[1][1] by exp(-3 U_g) so that the linear surge damping vanishes at speed; the expression
- *   language has no exp, so the zero-speed value is kept. At 1.5 m/s this overestimates surge
- *   drag by about 2.4 N (1.638*1.5*(1 - exp(-4.5))) against the hull drag of 14.0 N. (Note:
- *   [R1] writes U_g = sqrt(nu(1)^1 + nu(2)^2), apparently a typo for nu(1)^2;
- *   PythonVehicleSimulator fades both surge and sway with exp(-3 U_r).) HULL DRAG
- *   (forceLiftDrag.m, rho = 1026): S = 0.7 L D = 0.2128 m^2, CD_0 = 0.42 pi b^2 / S = 0.0570392
- *   (Cd = 0.42 from Allen et al. 2000); at zero angle of attack X = -0.5 rho S CD_0 |u| u, i.e.
- *   X_|u|u = -6.22676 kg/m, so D_q[1][1] = 6.22676. DROPPED: the lift force (CL_alpha = pi
- *   AR/(1 + sqrt(1 + (AR/2)^2)) = 0.265997, AR = D^2/S, so about 0.5 rho S CL_alpha = 29.04
- *   kg/m times u w) is perpendicular to the flow and does no work, so it is not damping; also
- *   the induced drag CL^2/(pi e AR) and the heave component of the drag at nonzero angle of
- *   attack. (The lift could be written as a skew-symmetric pair D13 = -29.04 w, D31 = +29.04 w,
- *   valid for u > 0 and small alpha; not included in this file.) CROSS-FLOW DRAG
- *   (crossFlowDrag.m, 'cylinder' model, rho = 1025, 21 strips x = -L/2:L/20:L/2, dx = L/20): Y
- *   = -0.5 rho D Cd_2D sum |v + x r| (v + x r) dx, likewise Z, M, N. Cd_2D = Cd(Re) kappa(L/D)
- *   (cylinderDrag.m, DNV-RP-C205): for cross-flow speeds below about 0.13 m/s (Re = U_cf L 1e6
- *   < 2.1e5, sub-critical) Cd = 1.21 and kappa(8.42) = 0.661053, Cd_2D = 0.799874 (constant
- *   value used here). Diagonal terms: D_q[2][2] = D_q[3][3] = 0.5 rho D Cd_2D (21 dx) = 130.851
- *   kg/m, D_q[5][5] = D_q[6][6] = 0.5 rho D Cd_2D sum |x|^3 dx = 19.3012 kg m^2 (sum |x|^3 dx =
- *   0.247808 m^4). DROPPED: the Reynolds-number dependence (drag crisis: Cd_2D falls to
- *   0.23-0.55 for cross-flow speeds of 0.2-3 m/s, so the constant overestimates cross-flow drag
- *   there) and the v-r and w-q mixing of the strip integral (the pure-v, pure-r, pure-w and
- *   pure-q values are exact; odd cross terms vanish by fore-aft symmetry of the strips). Roll
- *   has no quadratic damping in [R1]. NOT REPRESENTABLE: [R1] sets the added-mass Coriolis
+ *   Motion Control, Ch. 8; Allen, Vorus & Prestero, OCEANS 2000). Chosen over T. Prestero
+ *   (2001), Verification of a Six-Degree of Freedom Simulation Model for the REMUS Autonomous
+ *   Underwater Vehicle, MSc thesis, MIT/WHOI, because Prestero's tables have no linear damping
+ *   (D(0) = 0) and over PythonVehicleSimulator remus100.py because that copy computes m = 31.03
+ *   kg (a = L/2) while stating 31.9 kg. GEOMETRY [R1]: L = 1.6, D = 0.19, a = 1.0096 L/2 =
+ *   0.80768 m, b = 1.0096 D/2 = 0.095912 m (prolate spheroid scaled to m = 31.9 kg), r_bG = [0,
+ *   0, 0.02] m (CG below CO), r_bB = [0, 0, 0] (CB at CO), r44 = 0.3. RIGID BODY (spheroid.m,
+ *   rho = 1025): m = 4/3 pi rho a b^2 = 31.9005 kg, Ix = 2/5 m b^2 = 0.117383, Iy = Iz = 1/5 m
+ *   (a^2 + b^2) = 4.22073 kg m^2 about the CG; spheroid.m forms M_RB = H(r_bG)^T
+ *   diag(m,m,m,Ix,Iy,Iz) H(r_bG), which is what this format builds from mass, inertia about the
+ *   CG and r_g (checked: M_RB[1][5] = m z_g = 0.638010). ADDED MASS (imlay61.m, rho = 1026, so
+ *   its m' = 31.9316 kg, Ix' = 0.117497, Iy' = 4.22485 differ slightly from spheroid.m's rho =
+ *   1025; kept as in the source): e = sqrt(1 - (b/a)^2) = 0.992924, Lamb's k-factors k1 =
+ *   0.0270359, k2 = 0.948702, k' = 0.850647; M_A = diag(m' k1, m' k2, m' k2, r44 Ix', k' Iy',
+ *   k' Iy') (diagonal, positive, at CO). RESTORING: g = gravity(63.446827 deg) = 9.82178 m/s^2
+ *   (WGS-84 formula in gravity.m); W = B = m g = 313.320 N ("B = W" in [R1]); r_g = [0, 0,
+ *   0.02], r_b = [0, 0, 0]. LINEAR DAMPING (Dmtrx.m with T1 = T2 = 20 s, T3 = T2, T6 = 1 s,
+ *   zeta4 = 0.3, zeta5 = 0.8, M = M_RB + M_A): D_L = diag(M11/T1, M22/T2, M33/T2, 2 zeta4 w4
+ *   M44, 2 zeta5 w5 M55, M66/T6) with w4 = sqrt(W z_g / M44) = 6.15534 rad/s, w5 = sqrt(W z_g /
+ *   M55) = 0.894750 rad/s. DROPPED: [R1] multiplies D_L[1][1] by exp(-3 U_g) so that the linear
+ *   surge damping vanishes at speed; the expression language has no exp, so the zero-speed
+ *   value is kept. At 1.5 m/s this overestimates surge drag by about 2.4 N (1.638*1.5*(1 -
+ *   exp(-4.5))) against the hull drag of 14.0 N. (Note: [R1] writes U_g = sqrt(nu(1)^1 +
+ *   nu(2)^2), apparently a typo for nu(1)^2; PythonVehicleSimulator fades both surge and sway
+ *   with exp(-3 U_r).) HULL DRAG (forceLiftDrag.m, rho = 1026): S = 0.7 L D = 0.2128 m^2, CD_0
+ *   = 0.42 pi b^2 / S = 0.0570392 (Cd = 0.42 from Allen et al. 2000); at zero angle of attack X
+ *   = -0.5 rho S CD_0 |u| u, i.e. X_|u|u = -6.22676 kg/m, so D_q[1][1] = 6.22676. DROPPED: the
+ *   lift force (CL_alpha = pi AR/(1 + sqrt(1 + (AR/2)^2)) = 0.265997, AR = D^2/S, so about 0.5
+ *   rho S CL_alpha = 29.04 kg/m times u w) is perpendicular to the flow and does no work, so it
+ *   is not damping; also the induced drag CL^2/(pi e AR) and the heave component of the drag at
+ *   nonzero angle of attack. (The lift could be written as a skew-symmetric pair D13 = -29.04
+ *   w, D31 = +29.04 w, valid for u > 0 and small alpha; not included in this file.) CROSS-FLOW
+ *   DRAG (crossFlowDrag.m, 'cylinder' model, rho = 1025, 21 strips x = -L/2:L/20:L/2, dx =
+ *   L/20): Y = -0.5 rho D Cd_2D sum |v + x r| (v + x r) dx, likewise Z, M, N. Cd_2D = Cd(Re)
+ *   kappa(L/D) (cylinderDrag.m, DNV-RP-C205): for cross-flow speeds below about 0.13 m/s (Re =
+ *   U_cf L 1e6 < 2.1e5, sub-critical) Cd = 1.21 and kappa(8.42) = 0.661053, Cd_2D = 0.799874
+ *   (constant value used here). Diagonal terms: D_q[2][2] = D_q[3][3] = 0.5 rho D Cd_2D (21 dx)
+ *   = 130.851 kg/m, D_q[5][5] = D_q[6][6] = 0.5 rho D Cd_2D sum |x|^3 dx = 19.3012 kg m^2 (sum
+ *   |x|^3 dx = 0.247808 m^4). DROPPED: the Reynolds-number dependence (drag crisis: Cd_2D falls
+ *   to 0.23-0.55 for cross-flow speeds of 0.2-3 m/s, so the constant overestimates cross-flow
+ *   drag there) and the v-r and w-q mixing of the strip integral (the pure-v, pure-r, pure-w
+ *   and pure-q values are exact; odd cross terms vanish by fore-aft symmetry of the strips).
+ *   Roll has no quadratic damping in [R1]. NOT REPRESENTABLE: [R1] sets the added-mass Coriolis
  *   terms CA(5,3), CA(3,5), CA(5,1), CA(1,5), CA(6,1), CA(1,6), CA(6,2), CA(2,6) to zero ("can
  *   destabilize the model", the Munk moment); this toolchain always derives C from M by
  *   Kirchhoff's equations, so the Munk moment (about (M_A22 - M_A11) u v = 29.4 u v in yaw) is
  *   present here. Propeller, rudder and stern-plane forces are actuator models and not part of
- *   this file. YVV CHECK (Prestero 2001 copies: -1.31e3 vs -131 kg/m): the cross-flow integral
- *   above, with this model's own numbers, gives 130.85 kg/m for sway; Prestero's copies that
- *   print Y_vv = -1.31e3 give Z_ww = -1.31e2 in the same table, and the body is axisymmetric,
- *   so -131 kg/m is the physically consistent value and -1.31e3 is most likely a typo (the
- *   printed thesis itself has not been consulted). The controller gains and the simulation
- *   scenario are defaults of this library, not published values: Kd = 1.0 1/s * diag(M_RB +
- *   M_A), rounded.
+ *   this file. YVV CHECK (public transcriptions of Prestero 2001 give Y_vv = -1.31e3 or -131
+ *   kg/m): the cross-flow integral above, with this model's own numbers, gives 130.85 kg/m for
+ *   sway; the transcriptions that print Y_vv = -1.31e3 give Z_ww = -1.31e2 in the same table,
+ *   and the body is axisymmetric, so -131 kg/m is the physically consistent value and -1.31e3
+ *   is most likely a typo (not compared with the printed thesis itself). The controller gains
+ *   and the simulation scenario are defaults of this library, not published values: Kd = 1.0
+ *   1/s * diag(M_RB + M_A), rounded.
  *
  * Conventions: SNAME notation, SI units, Fossen's frames: {n} North-East-Down, {b} x forward,
  * y starboard, z down. eta = [x, y, z, phi, theta, psi] (zyx Euler angles), nu = [u, v, w, p, q, r].
