@@ -45,7 +45,7 @@ def script(ctx: Context) -> str:
 def files(ctx: Context) -> dict[str, str | bytes]:
     text = script(ctx)
     module = types.ModuleType(f"{ctx.name}_casadi")
-    exec(compile(text, f"{ctx.name}_casadi.py", "exec"), module.__dict__)  # our own generated script
+    exec(compile(text, f"{ctx.name}_casadi.py", "exec"), module.__dict__)  # the script rendered above, not user input
     out: dict[str, str | bytes] = {f"casadi/{ctx.name}_casadi.py": text}
     with tempfile.TemporaryDirectory() as tmp:
         for name, fn in module.build().items():
