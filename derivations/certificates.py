@@ -31,7 +31,7 @@ from .controllers import ControllerSymbols, controller_symbols
 from .kinematics import ANGLE_MASK
 from .kinetics import gradient
 from .model import Model
-from .vessel import DAMPING_SAMPLES, envelope_grid, velocity_samples
+from .vessel_physics import DAMPING_SAMPLES, envelope_grid, velocity_samples
 
 T = TypeVar("T")
 

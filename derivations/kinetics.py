@@ -8,7 +8,7 @@ from __future__ import annotations
 import sympy as sp
 
 from .kinematics import PLANAR_INDEX, Rzyx, Smtrx
-from .vessel import Restoring
+from .vessel_types import Restoring
 
 
 def _embed6(mat: sp.Matrix) -> sp.Matrix:
@@ -25,6 +25,18 @@ def _embed6_vec(vec: sp.Matrix) -> sp.Matrix:
     for a, i in enumerate(PLANAR_INDEX):
         out[i] = vec[a]
     return out
+
+
+def rigid_body_mass_matrix(mass: sp.Expr, inertia_cg: sp.Matrix, r_g: sp.Matrix) -> sp.Matrix:
+    """Fossen's M_RB about the body origin CO, from the inertia tensor about the CG.
+
+    M_RB = [[m I, -m S(r_g)], [m S(r_g), I_g - m S(r_g)^2]] (parallel-axis theorem),
+    the rigid-body part of M in eq. FossenmodelLagrange.
+    """
+    S = Smtrx(r_g)
+    top = sp.Matrix.hstack(mass * sp.eye(3), -mass * S)
+    bottom = sp.Matrix.hstack(mass * S, inertia_cg - mass * S * S)
+    return sp.Matrix.vstack(top, bottom)
 
 
 def m2c(M: sp.Matrix, nu: sp.Matrix) -> sp.Matrix:

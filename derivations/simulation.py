@@ -21,7 +21,7 @@ from scipy.integrate import solve_ivp
 from .function import Function
 from .kinematics import ANGLE_MASK
 from .model import Model
-from .vessel import Gains, SimulationSpec
+from .vessel_types import Gains, SimulationSpec
 
 t_sym = sp.Symbol("t", real=True)
 

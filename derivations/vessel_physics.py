@@ -1,0 +1,161 @@
+"""Physics validation of a vessel file: positive definiteness, damping and the operating envelope.
+
+The checks raise :class:`~derivations.vessel_schema.VesselError` through the file's
+:class:`~derivations.vessel_schema.Checker`, naming the key at fault. sym(D(nu)) is
+checked at nu = 0 and at seeded velocities within the operating envelope (and, for a
+file with ``dissipative: false``, on a grid over it as well).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+
+import numpy as np
+import sympy as sp
+
+from .vessel_schema import Checker
+
+#: Velocity ranges (m/s, rad/s) over which sym(D(nu)) is required to be positive definite.
+#: (defaults; a vessel file may narrow them with operating_envelope: {speed, rate}).
+LINEAR_SPEED_RANGE = 5.0
+ANGULAR_RATE_RANGE = 2.0
+DAMPING_SAMPLES = 200
+SYMMETRY_RTOL = 1e-9
+
+
+def to_numpy(m: sp.Matrix) -> np.ndarray:
+    """A numeric SymPy matrix as a float array."""
+    return np.array(m.tolist(), dtype=float)
+
+
+def require_symmetric(chk: Checker, m: np.ndarray, key: str) -> None:
+    """``m`` equals its transpose to within a relative ``SYMMETRY_RTOL``."""
+    scale = max(float(np.max(np.abs(m))), 1e-300)
+    asym = np.abs(m - m.T)
+    if np.max(asym) > SYMMETRY_RTOL * scale:
+        i, j = np.unravel_index(int(np.argmax(asym)), m.shape)
+        raise chk.fail(key, f"not symmetric: [{i}][{j}] = {m[i, j]:g} but [{j}][{i}] = {m[j, i]:g}")
+
+
+def require_spd(chk: Checker, m: np.ndarray, key: str, what: str = "") -> None:
+    """``m`` is symmetric and positive definite (its smallest eigenvalue clear of zero)."""
+    require_symmetric(chk, m, key)
+    eig = np.linalg.eigvalsh((m + m.T) / 2)
+    scale = max(float(np.max(np.abs(eig))), 1e-300)
+    if eig[0] <= 1e-12 * scale:
+        kind = "singular" if abs(eig[0]) <= 1e-12 * scale else "indefinite"
+        raise chk.fail(key, f"{what}not positive definite ({kind}: smallest eigenvalue {eig[0]:.6g})")
+
+
+def velocity_samples(dof: int, count: int, envelope: tuple[float, float]) -> np.ndarray:
+    """nu = 0 followed by ``count`` seeded velocities with |linear| <= envelope[0] m/s, |angular| <= envelope[1] rad/s."""
+    rng = np.random.default_rng(20240611)
+    half = dof // 2 if dof == 6 else 2
+    scale = np.array([envelope[0]] * half + [envelope[1]] * (dof - half))
+    return np.vstack([np.zeros(dof), rng.uniform(-1.0, 1.0, size=(count, dof)) * scale])
+
+
+#: Levels per axis of the grid over the operating envelope (fractions of its half-widths).
+ENVELOPE_GRID_LEVELS = (-1.0, -0.5, 0.0, 0.5, 1.0)
+
+
+def envelope_grid(dof: int, envelope: tuple[float, float]) -> np.ndarray:
+    """The 5^dof points of a grid over the operating-envelope box of nu: corners, edges and faces included.
+
+    Damping entries grow with |nu_j|, so the worst deficit of sym D(nu) tends to sit where some
+    velocities are zero and others extreme (CyberShip II: v = 0, |r| = max), which random samples miss.
+    """
+    half = dof // 2 if dof == 6 else 2
+    scale = np.array([envelope[0]] * half + [envelope[1]] * (dof - half))
+    levels = np.array(np.meshgrid(*[ENVELOPE_GRID_LEVELS] * dof, indexing="ij")).reshape(dof, -1).T
+    return levels * scale
+
+
+def check_damping(chk: Checker, D: sp.Matrix, nu: sp.Matrix, envelope: tuple[float, float], semidefinite_at_rest: bool) -> None:
+    """sym(D(nu)) > 0 at nu = 0 and at seeded samples of nu within the operating envelope.
+
+    With ``semidefinite_at_rest`` (a source that gives no linear damping in some DOF), sym(D(0)) need
+    only be positive semi-definite; it must still be positive definite at every sampled nu != 0.
+    """
+    for where, Dn in damping_samples(chk, D, nu, envelope):
+        eig = np.linalg.eigvalsh((Dn + Dn.T) / 2)
+        floor = 1e-12 * max(1.0, float(np.max(np.abs(eig))))
+        at_rest = where == "nu = 0"
+        if semidefinite_at_rest and at_rest:
+            if eig[0] < -floor:
+                raise chk.fail("damping", f"symmetric part of D(0) is not positive semi-definite (smallest eigenvalue {eig[0]:.6g})")
+            continue
+        if eig[0] <= floor:
+            if at_rest and eig[0] >= -floor:
+                hint = "; if the source gives no linear damping in some DOF, set damping.semidefinite_at_rest: true"
+            else:
+                hint = (
+                    "; check the signs of the off-diagonal derivatives; if the published model really is not dissipative"
+                    " here, set damping.dissipative: false (Kd must then outweigh it)"
+                    if np.all(np.diag(Dn) > 0)
+                    else ""
+                )
+            raise chk.fail(
+                "damping",
+                f"symmetric part of D(nu) is not positive definite at {where} (smallest eigenvalue {eig[0]:.6g}){hint}",
+            )
+
+
+def damping_samples(
+    chk: Checker, D: sp.Matrix, nu: sp.Matrix, envelope: tuple[float, float], grid: bool = False
+) -> Iterator[tuple[str, np.ndarray]]:
+    """(where, D(nu)) at nu = 0 and the seeded envelope samples (and the envelope grid); fails on a non-finite D."""
+    f = sp.lambdify([list(nu)], D, modules="numpy")
+    points = velocity_samples(len(nu), DAMPING_SAMPLES, envelope)
+    if grid:
+        points = np.vstack([points, envelope_grid(len(nu), envelope)])
+    for sample in points:
+        with np.errstate(all="ignore"):
+            Dn = np.asarray(f(sample), dtype=float)
+        where = "nu = 0" if not sample.any() else "nu = [" + ", ".join(f"{x:.3g}" for x in sample) + "]"
+        if not np.all(np.isfinite(Dn)):
+            raise chk.fail("damping", f"D(nu) is not finite at {where}")
+        yield where, Dn
+
+
+def check_non_dissipative(chk: Checker, D: sp.Matrix, nu: sp.Matrix, envelope: tuple[float, float]) -> None:
+    """``dissipative: false``: a fitted model whose sym(D(nu)) is indefinite somewhere in the envelope.
+
+    The diagonal of D(nu) must still be positive (a flipped sign is an error, not a model), and the flag must
+    be needed: if sym(D(nu)) is positive definite at every sample, the file is asked to drop it. That Kd
+    dominates the indefinite part is checked with the gains (:func:`check_damping_injection`).
+    """
+    indefinite = False
+    for where, Dn in damping_samples(chk, D, nu, envelope):
+        diag = np.diag(Dn)
+        if np.any(diag <= 0):
+            i = int(np.argmax(diag <= 0))
+            raise chk.fail(
+                "damping",
+                f"D(nu)[{i}][{i}] = {diag[i]:.6g} is not positive at {where}: the diagonal must damp even with "
+                "dissipative: false (sign of the hydrodynamic derivative flipped?)",
+            )
+        indefinite = indefinite or np.linalg.eigvalsh((Dn + Dn.T) / 2)[0] <= 0
+    if not indefinite:
+        raise chk.fail("damping.dissipative", "is false, but sym(D(nu)) is positive definite at every sample: remove the key")
+
+
+def check_damping_injection(chk: Checker, D: sp.Matrix, nu: sp.Matrix, envelope: tuple[float, float], Kd: np.ndarray) -> None:
+    """With ``dissipative: false``: sym(D(nu)) + sym(Kd) > 0 at nu = 0, every envelope sample and grid point."""
+    for where, Dn in damping_samples(chk, D, nu, envelope, grid=True):
+        eig = np.linalg.eigvalsh((Dn + Dn.T) / 2 + (Kd + Kd.T) / 2)
+        if eig[0] <= 1e-9 * max(1.0, float(np.max(np.abs(eig)))):
+            raise chk.fail(
+                "controller.Kd",
+                f"sym(D(nu)) + Kd is not positive definite at {where} (smallest eigenvalue {eig[0]:.6g}); "
+                "with damping.dissipative: false, Kd must outweigh the non-dissipative part of D",
+            )
+
+
+def check_gains(chk: Checker, Lambda: np.ndarray, Pi: np.ndarray, Kd: np.ndarray) -> None:
+    """Pi > 0, Kd > 0 and Pi Lambda + Lambda^T Pi > 0: the metric and gains of eq. controllaw-positionmetricinquality."""
+    require_spd(chk, Pi, "controller.Pi")
+    require_spd(chk, Kd, "controller.Kd")
+    eig = np.linalg.eigvalsh(Pi @ Lambda + Lambda.T @ Pi)
+    if eig[0] <= 0:
+        raise chk.fail("controller.Lambda", f"Pi Lambda + Lambda^T Pi must be positive definite (smallest eigenvalue {eig[0]:.6g})")

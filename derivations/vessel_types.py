@@ -1,0 +1,68 @@
+"""The data of a validated craft: the :class:`Vessel` and its parts.
+
+:func:`derivations.vessel.load_vessel` builds them from a vessel file; the
+derivations read them.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import sympy as sp
+
+
+@dataclass(frozen=True)
+class Gains:
+    """Controller gains phi(eta~) = Lambda eta~, metric Pi, damping injection Kd (n x n)."""
+
+    Lambda: np.ndarray
+    Pi: np.ndarray
+    Kd: np.ndarray
+
+
+@dataclass(frozen=True)
+class Restoring:
+    """Weight W and buoyancy B (N), centres of gravity and buoyancy r_g, r_b (m, {b})."""
+
+    W: sp.Rational
+    B: sp.Rational
+    r_g: tuple[sp.Rational, sp.Rational, sp.Rational]
+    r_b: tuple[sp.Rational, sp.Rational, sp.Rational]
+
+
+@dataclass(frozen=True)
+class SimulationSpec:
+    """The tracking scenario of ``make simulate`` and of the tracking tests for this craft.
+
+    ``trajectory``: line (constant heading, ``speed`` m/s), circle (radius ``size`` m, heading along
+    the tangent, one turn per ``period`` s) or lemniscate (Gerono, half-width ``size`` m);
+    ``depth`` (m, 6 DOF); ``initial_error``: eta(0) - eta_d(0) (m, rad), the craft starting at rest.
+    """
+
+    trajectory: str = "circle"
+    size: float = 10.0
+    period: float = 60.0
+    speed: float = 0.5
+    depth: float = 0.0
+    initial_error: tuple[float, ...] = ()
+
+
+@dataclass(frozen=True)
+class Vessel:
+    """A validated craft: numeric M, symbolic D(nu) and restoring data."""
+
+    name: str
+    path: str
+    dof: int
+    description: str
+    source: str
+    nu: sp.Matrix
+    M: sp.Matrix
+    D: sp.Matrix
+    restoring: Restoring | None
+    gains: Gains
+    simulation: SimulationSpec
+    envelope: tuple[float, float]  # (m/s, rad/s): the velocities over which D(nu) is validated
+    semidefinite_at_rest: bool = False  # sym D(0) only positive semi-definite (no linear damping in some DOF)
+    dissipative: bool = True  # False: sym D(nu) is indefinite somewhere in the envelope; Kd must dominate it
