@@ -5,7 +5,8 @@ This package knows nothing of code generation: it turns a vessel file into SymPy
 expressions and checks the paper's identities on them.
 """
 
-from .model import Model, derive
+from .model import Model
+from .pipeline import derive
 from .vessel import Vessel, VesselError, load_vessel
 
 __all__ = ["Model", "Vessel", "VesselError", "derive", "load_vessel"]

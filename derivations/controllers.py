@@ -185,3 +185,9 @@ def printed_inertial_controller(m: Model, s: ControllerSymbols) -> Function:
     return function(
         "tau_inertial_printed", _inputs(m, s), kin.J.T * tau_eta, "eq:controlaw1-inertial", "Proposition 4 as printed (wrong, errata E3).", steps
     )
+
+
+def derive_controllers(m: Model) -> list[Function]:
+    """Both tracking laws (eq. controlaw1, eq. controlaw1-inertial), corrected, and their printed forms (errata E2, E3)."""
+    s = controller_symbols(m.dof)
+    return [build(m, s) for build in (body_controller, inertial_controller, printed_body_controller, printed_inertial_controller)]

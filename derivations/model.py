@@ -1,7 +1,8 @@
 """Everything section III of the paper derives for one craft, in one object.
 
-:func:`derive` goes from a validated :class:`~derivations.vessel.Vessel` to the
-body-frame and inertial-frame port-Hamiltonian models. The raw matrices are
+:func:`derive_model` goes from a validated :class:`~derivations.vessel.Vessel` to the
+body-frame and inertial-frame port-Hamiltonian models; the controllers of section IV
+build on the result (:mod:`derivations.pipeline`). The raw matrices are
 kept over the symbols eta, eta_dot and nu; the public functions (``functions``)
 name the step nu = J^-1 eta_dot, or nu = M^-1 J^T p and eta_dot = J nu, so no
 expression is ever substituted into another. Nothing is simplified; the identity
@@ -10,7 +11,9 @@ catalog (:mod:`derivations.identities`) checks the results.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass, field
+from types import MappingProxyType
 
 import sympy as sp
 
@@ -18,7 +21,7 @@ from . import body, inertial
 from .function import Function, function
 from .kinematics import Kinematics, kinematics
 from .kinetics import gradient, gvect, m2c, potential
-from .vessel import Vessel
+from .vessel_types import Vessel
 
 
 @dataclass(frozen=True)
@@ -28,6 +31,9 @@ class Model:
     Symbol columns: ``kin.eta``, ``kin.nu``, ``kin.eta_dot``, ``p_b`` (body
     quasi-momentum, eq. momentum-body-frame), ``p`` (inertial momentum, eq.
     Diffeo-body-inertial), ``tau`` (body-frame force and moment).
+
+    ``functions`` is read-only: the model is built with its complete mapping, and
+    assigning to it raises ``TypeError``.
     """
 
     vessel: Vessel
@@ -49,16 +55,22 @@ class Model:
     D_eta: sp.Matrix
     S_L_christoffel: sp.Matrix
     S_L_alt: sp.Matrix
-    functions: dict[str, Function] = field(default_factory=dict)
+    functions: Mapping[str, Function] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        # a read-only view of a private copy: neither the caller's dict nor the view can change the model
+        object.__setattr__(self, "functions", MappingProxyType(dict(self.functions)))
 
     @property
     def dof(self) -> int:
         return self.kin.dof
 
 
-def derive(vessel: Vessel) -> Model:
-    """Derive the body (eq. pH-body) and inertial (eq. pH-inertial, eq. pH-inertial-alternative) models,
-    and both tracking controllers (eq. controlaw1, eq. controlaw1-inertial; see derivations.controllers)."""
+def derive_model(vessel: Vessel) -> Model:
+    """Derive the body (eq. pH-body) and inertial (eq. pH-inertial, eq. pH-inertial-alternative) models.
+
+    The result holds the functions of section III only; :func:`derivations.pipeline.derive`
+    adds the tracking controllers of section IV."""
     n = vessel.dof
     kin = kinematics(n)
     eta, nu, eta_dot, J, J_inv = kin.eta, kin.nu, kin.eta_dot, kin.J, kin.J_inv
@@ -146,7 +158,7 @@ def derive(vessel: Vessel) -> Model:
             from_p,
         ),
     ]
-    model = Model(
+    return Model(
         vessel=vessel,
         kin=kin,
         p_b=p_b,
@@ -168,15 +180,3 @@ def derive(vessel: Vessel) -> Model:
         S_L_alt=S_alt,
         functions={f.name: f for f in fns},
     )
-    from . import controllers  # section IV builds on the model of section III
-
-    s = controllers.controller_symbols(n)
-    for build in (
-        controllers.body_controller,
-        controllers.inertial_controller,
-        controllers.printed_body_controller,
-        controllers.printed_inertial_controller,
-    ):
-        f = build(model, s)
-        model.functions[f.name] = f
-    return model
