@@ -76,7 +76,7 @@ def test_printed_form_fails_and_corrected_form_holds(name: str, erratum: str, co
 
 def test_E5_metric_derivative_cancels_the_indefinite_term() -> None:
     """E5: Upsilon's momentum block has -M_eta_dot/2, yet Lemma 1's inequality holds (eq:dPBCinequality/inertial)."""
-    from marine_ph.derivations.identities import _blocks
+    from marine_ph.derivations.identity_rows_control import blocks as _blocks
 
     m, s = model("rexrov"), samples("rexrov")
     _, _, Ups, _ = _blocks(m, s, "inertial")
