@@ -141,7 +141,7 @@ _CACHE: dict[tuple[str, int, str], tuple[Model, object]] = {}
 
 
 def _per_model(kind: str, m: Model, frame: str, build: Callable[[], T]) -> T:
-    """``build()``, computed once per (kind, model object, frame); Model holds a dict, so it is not hashable."""
+    """``build()``, computed once per (kind, model object, frame); a Model holds mutable SymPy matrices, so it is not hashable."""
     key = (kind, id(m), frame)
     hit = _CACHE.get(key)
     if hit is None or hit[0] is not m:
