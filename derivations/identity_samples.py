@@ -92,6 +92,7 @@ class ControlSamples:
 
 
 def control_samples(s: Samples) -> ControlSamples:
-    if not hasattr(s, "control_samples"):
+    """The :class:`ControlSamples` of ``s``, drawn once and kept with it."""
+    if not hasattr(s, "_control"):
         s._control = ControlSamples(s)  # type: ignore[attr-defined]
     return s._control  # type: ignore[attr-defined]
