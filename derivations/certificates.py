@@ -32,7 +32,7 @@ from .controllers import ControllerSymbols, controller_symbols
 from .kinematics import ANGLE_MASK
 from .kinetics import gradient
 from .model import Model
-from .vessel import DAMPING_SAMPLES, envelope_grid, velocity_samples
+from .vessel_physics import DAMPING_SAMPLES, envelope_grid, velocity_samples
 
 T = TypeVar("T")
 
@@ -142,7 +142,7 @@ _CACHE: dict[tuple[str, int, str], tuple[Model, object]] = {}
 
 
 def _per_model(kind: str, m: Model, frame: str, build: Callable[[], T]) -> T:
-    """``build()``, computed once per (kind, model object, frame); Model holds a dict, so it is not hashable."""
+    """``build()``, computed once per (kind, model object, frame); a Model holds mutable SymPy matrices, so it is not hashable."""
     key = (kind, id(m), frame)
     hit = _CACHE.get(key)
     if hit is None or hit[0] is not m:

@@ -132,7 +132,7 @@ def test_rate_row_fails_when_a_proof_fails(row: str, monkeypatch: pytest.MonkeyP
     """Planted defect: the catalog's rate rows pass only while the proofs behind them hold."""
     from dataclasses import replace
 
-    from marine_ph.derivations import identities
+    from marine_ph.derivations import identities, identity_rows_control
 
     m = model("open_frame_uuv")
     check = next(i for i in identities.CATALOG if i.id == row).check
@@ -140,7 +140,7 @@ def test_rate_row_fails_when_a_proof_fails(row: str, monkeypatch: pytest.MonkeyP
     good = certificates.rates(m)
     failed = bounds.Proof(False, "interval branch and bound", "planted")
     field = "damping_proof" if row == "eq:trackingrate" else "inertial_proof"
-    monkeypatch.setattr(identities, "rates", lambda _m: replace(good, **{field: failed}))
+    monkeypatch.setattr(identity_rows_control, "rates", lambda _m: replace(good, **{field: failed}))
     assert check(m, None)[0] == float("inf")
 
 
