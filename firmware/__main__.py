@@ -4,8 +4,9 @@ For each vessel in generated/ (or --vessel), cross-compiles the double and the f
 generated test program test_<v>.c (which checks both libraries against the vectors and every error
 path) at -Os, links them with firmware/startup.S and firmware/mps2_an386.ld, runs the ELF on
 qemu-system-arm -M mps2-an386 with semihosting, prints one line per build and the closing line
-``N passed, M failed``. Exit status 0 when all pass, 1 otherwise. Missing tools: one line, exit
-status 1 under CI=true, 0 (skipped) otherwise.
+``N passed, M failed``. Exit status 0 when all pass, 1 otherwise. A run that would check nothing (no
+such folder, no vessel with a C test program in it, a --vessel without one) fails with one line and
+exit status 1. Missing tools: one line, exit status 1 under CI=true, 0 (skipped) otherwise.
 """
 
 from __future__ import annotations
@@ -28,17 +29,25 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("-v", "--verbose", action="store_true", help="print each test program's output")
     args = parser.parse_args(argv)
 
+    if not args.generated.is_dir():
+        print(f"firmware-test: FAILED: {args.generated} is not a folder")
+        return 1
+    available = m4f.vessels(args.generated)
+    unknown = sorted(set(args.vessel or ()) - set(available))
+    if unknown:
+        print(f"firmware-test: FAILED: no C test program for {', '.join(unknown)} in {args.generated}")
+        return 1
+    names = args.vessel or available
+    if not names:
+        print(f"firmware-test: FAILED: no vessel with a C test program in {args.generated}")
+        return 1
+
     missing = m4f.missing_tools()
     if missing:
         ci = os.environ.get("CI") == "true"
         verdict = "FAILED (required under CI=true)" if ci else "SKIPPED"
         print(f"firmware-test: {verdict}: {', '.join(missing)} not installed (Debian: apt-get install {m4f.PACKAGES})")
         return 1 if ci else 0
-
-    names = args.vessel or m4f.vessels(args.generated)
-    if not names:
-        print(f"firmware-test: no vessel with a C test program in {args.generated}")
-        return 1
     with tempfile.TemporaryDirectory(prefix="firmware-") as tmp:
         work = args.work or Path(tmp)
         results = m4f.check_all(names, args.generated, work, args.jobs)
@@ -53,7 +62,7 @@ def main(argv: list[str] | None = None) -> int:
                     print(f"    ... ({len(lines) - 40} more lines)")
     passed = sum(r.passed for r in results)
     print(f"{passed} passed, {len(results) - passed} failed")
-    return 0 if passed == len(results) else 1
+    return 0 if results and passed == len(results) else 1
 
 
 if __name__ == "__main__":

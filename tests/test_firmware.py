@@ -185,6 +185,31 @@ def test_firmware_cli_without_the_tools(ci, tmp_path):
         assert proc.returncode == 0 and "SKIPPED" in lines[0]
 
 
+@pytest.mark.parametrize("case", ["missing folder", "empty folder", "unknown vessel", "one unknown among known"])
+@pytest.mark.parametrize("ci", ["true", ""])
+def test_firmware_cli_fails_when_it_would_check_nothing(case, ci, tmp_path):
+    """A run that checks no vessel is a failure, with one line naming the folder or the vessel, whether or not
+    the tools are installed (PATH is an empty folder here, so nothing can be built either)."""
+    empty = tmp_path / "empty"
+    empty.mkdir()
+    args = {
+        "missing folder": ["--generated", str(tmp_path / "absent")],
+        "empty folder": ["--generated", str(empty)],
+        "unknown vessel": ["--vessel", "no_such_craft"],
+        "one unknown among known": ["--generated", str(GENERATED), "--vessel", "open_frame_uuv", "--vessel", "no_such_craft"],
+    }[case]
+    env = {k: v for k, v in os.environ.items() if k != "CI"}
+    env["PATH"] = str(empty)
+    if ci:
+        env["CI"] = ci
+    proc = _firmware_cli(*args, env=env)
+    lines = proc.stdout.strip().splitlines()
+    assert proc.returncode == 1, proc.stdout + proc.stderr
+    assert len(lines) == 1 and lines[0].startswith("firmware-test: FAILED: ") and proc.stderr == "", proc.stdout + proc.stderr
+    named = "no_such_craft" if case in ("unknown vessel", "one unknown among known") else args[1]
+    assert named in lines[0], lines[0]
+
+
 STARTUP_PROGRAM = r"""
 /* Checks what startup.S must do before main: .data initialised, .bss zeroed, FPU on. */
 #include "semihost.h"
