@@ -140,10 +140,34 @@ class Vessel:
 # ---------------------------------------------------------------- YAML loading
 
 
+#: Deepest nesting of YAML nodes a vessel file may have (the shipped files need six levels).
+MAX_NESTING = 32
+
+
+class _TooDeep(yaml.YAMLError):
+    def __init__(self, key: str, mark: Any):
+        super().__init__(key)
+        self.key, self.mark = key, mark
+
+
 class _StrictLoader(yaml.SafeLoader):
-    """SafeLoader without anchors/aliases (no alias bombs) and without duplicate keys."""
+    """SafeLoader without anchors/aliases (no alias bombs), without duplicate keys, at most MAX_NESTING levels deep."""
+
+    def __init__(self, stream: Any):
+        super().__init__(stream)
+        self._keys: list[str | None] = []
 
     def compose_node(self, parent: Any, index: Any) -> Any:
+        if len(self._keys) >= MAX_NESTING:
+            keys = [k for k in self._keys if k is not None]
+            raise _TooDeep(".".join(keys) if keys else "<top>", self.peek_event().start_mark)
+        self._keys.append(str(index.value) if isinstance(index, yaml.ScalarNode) else None)
+        try:
+            return self._compose_checked(parent, index)
+        finally:
+            self._keys.pop()
+
+    def _compose_checked(self, parent: Any, index: Any) -> Any:
         if self.check_event(yaml.AliasEvent):
             event = self.peek_event()
             raise yaml.constructor.ConstructorError(
@@ -187,6 +211,9 @@ def read_yaml(path: Path) -> Any:
         raise VesselError(shown, "<file>", "file is empty")
     try:
         return yaml.load(text, Loader=_StrictLoader)  # noqa: S506 - _StrictLoader derives from SafeLoader
+    except _TooDeep as err:
+        where = f"line {err.mark.line + 1}, column {err.mark.column + 1}"
+        raise VesselError(shown, err.key, f"nested more than {MAX_NESTING} levels deep (at {where})") from None
     except yaml.MarkedYAMLError as err:
         mark = err.problem_mark or err.context_mark
         where = f"line {mark.line + 1}, column {mark.column + 1}" if mark else "?"
