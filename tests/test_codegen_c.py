@@ -206,10 +206,86 @@ def test_c_clang_clean_and_test_program_passes(vessel, tmp_path):
     assert "0 failure(s)" in run([str(exe)]).stdout
 
 
+CPPCHECK_ARGS = ("--enable=warning,style,performance,portability", "--inconclusive", "--std=c99", "--error-exitcode=1", "-q", "-j", "2")
+
+
 def test_c_cppcheck_clean():
     cppcheck = require_tool("cppcheck")
     sources = [str(GENERATED / v / "c" / f) for v in VESSELS for f in (f"{v}.c", f"{v}_f32.c", f"test_{v}.c")]
-    run([cppcheck, "--enable=warning,style,performance,portability", "--inconclusive", "--std=c99", "--error-exitcode=1", "-q", "-j", "2", *sources])
+    run([cppcheck, *CPPCHECK_ARGS, *sources])
+
+
+def _probe_source(vessel: str, body: str) -> str:
+    """A C file that includes every library header generated for ``vessel`` and then holds ``body``."""
+    headers = sorted(p.name for p in (GENERATED / vessel / "c").glob("*.h") if not p.name.startswith("test_"))
+    assert headers, "no generated header"
+    return "".join(f'#include "{h}"\n' for h in headers) + "\n" + body
+
+
+#: One function per defect, each with its own prototype; "clean" is the control that every check passes.
+CPPCHECK_PROBES = {
+    "clean": ("int probe(int k);\nint probe(int k)\n{\n    const int a[3] = {0, 1, 2};\n    return a[k > 0 ? 2 : 0];\n}\n", None),
+    "arrayIndexOutOfBounds": ("int probe(int k);\nint probe(int k)\n{\n    int a[3] = {0, 1, 2};\n    return a[3] + k;\n}\n", "arrayIndexOutOfBounds"),
+    "uninitvar": ("int probe(int k);\nint probe(int k)\n{\n    int v;\n    return v + k;\n}\n", "uninitvar"),
+}
+
+
+@pytest.mark.parametrize("probe", sorted(CPPCHECK_PROBES))
+def test_c_cppcheck_reports_a_planted_defect(probe, tmp_path):
+    """The cppcheck invocation of test_c_cppcheck_clean on a file with the generated headers and one defect fails."""
+    import subprocess
+
+    cppcheck = require_tool("cppcheck")
+    vessel = "open_frame_uuv"
+    body, report = CPPCHECK_PROBES[probe]
+    src = tmp_path / "probe.c"
+    src.write_text(_probe_source(vessel, body))
+    proc = subprocess.run([cppcheck, *CPPCHECK_ARGS, f"-I{GENERATED / vessel / 'c'}", str(src)], capture_output=True, text=True, timeout=600)
+    if report is None:
+        assert proc.returncode == 0 and proc.stderr.strip() == "", proc.stderr
+    else:
+        assert proc.returncode == 1 and report in proc.stderr, (proc.returncode, proc.stderr)
+
+
+#: Defects that the warning flags (C_FLAGS, the firmware's WARN_FLAGS with -Werror) must turn into errors.
+WERROR_PROBES = {
+    "clean": ("float probe(float x, int k);\nfloat probe(float x, int k)\n{\n    return x * (float)k;\n}\n", None),
+    "conversion": ("float probe(double x);\nfloat probe(double x)\n{\n    return x;\n}\n", "conversion"),
+    "unused-variable": ("int probe(int k);\nint probe(int k)\n{\n    int unused = k;\n    return k;\n}\n", "unused-variable"),
+    "missing-prototypes": ("int probe(int k)\n{\n    return k;\n}\n", "missing-prototypes"),
+    "double-promotion": ("double probe(float x);\ndouble probe(float x)\n{\n    return 3.14159 * x;\n}\n", "double-promotion"),
+    "shadow": ("int probe(int k);\nint probe(int k)\n{\n    int s = k;\n    {\n        int s = 2;\n        k += s;\n    }\n    return k + s;\n}\n", "shadow"),
+    "float-equal": ("int probe(float x, float y);\nint probe(float x, float y)\n{\n    return x == y;\n}\n", "float-equal"),
+}
+
+
+@pytest.mark.parametrize("probe", sorted(WERROR_PROBES))
+@pytest.mark.parametrize("cc", ["gcc", "clang", "arm-none-eabi-gcc"])
+def test_c_warning_flags_fail_a_planted_defect(cc, probe, tmp_path):
+    """The flags that build the generated C (gcc and clang above; the firmware build, firmware.m4f.compile_c) reject
+    a file with the generated headers and one defect, naming the warning; the control compiles."""
+    import subprocess
+
+    from firmware import m4f
+
+    require_tool(cc)
+    vessel = "open_frame_uuv"
+    body, warning = WERROR_PROBES[probe]
+    src = tmp_path / "probe.c"
+    src.write_text(_probe_source(vessel, body))
+    include = GENERATED / vessel / "c"
+    if cc == "arm-none-eabi-gcc":
+        try:
+            m4f.compile_c(src, tmp_path / "probe.o", include=[include])
+            proc = subprocess.CompletedProcess([], 0, "", "")
+        except m4f.BuildError as exc:
+            proc = subprocess.CompletedProcess([], 1, "", str(exc))
+    else:
+        proc = subprocess.run([cc, *C_FLAGS, "-O2", f"-I{include}", "-c", str(src), "-o", str(tmp_path / "probe.o")], capture_output=True, text=True, timeout=600)
+    if warning is None:
+        assert proc.returncode == 0, proc.stderr
+    else:
+        assert proc.returncode != 0 and "error" in proc.stderr and warning in proc.stderr, proc.stderr
 
 
 @pytest.mark.parametrize("vessel", VESSELS)
