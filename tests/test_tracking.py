@@ -2,7 +2,9 @@
 
 The plant is the body-frame model; the reference is a circle whose heading turns through more
 than 2 pi; the initial errors include a heading error near pi. V is the norm of the differential
-storage function (eq. design-dLCF-sigma), for which the certificates give V(t) <= V(0) e^(-beta t).
+storage function (eq. design-dLCF-sigma), the error in the metric Pi_x = diag(Pi, M^-1) (body) or
+diag(Pi, M_eta^-1) (inertial), for which the certificates give V(t) <= V(0) e^(-beta t) with beta
+from :func:`rates` (equivalently V^2 <= V(0)^2 e^(-2 beta t)). The envelope is checked at beta itself.
 """
 
 from __future__ import annotations
@@ -12,7 +14,7 @@ import pytest
 from marine_ph.derivations.certificates import rates
 from marine_ph.derivations.simulation import ClosedLoop, circle, duration_for, simulate
 
-from .conftest import REQUIRED, model
+from .conftest import REQUIRED, VESSEL_NAMES, model
 
 #: Initial errors eta(0) - eta_d(0), the craft at rest: positions in m, angles in rad.
 OFFSETS = {
@@ -21,9 +23,14 @@ OFFSETS = {
 }
 PERIOD = 30.0  # s, one turn of the heading
 DT = 0.02
+#: Short runs with the adaptive integrator: the horizon in units of 1/beta, and the number of output intervals.
+SHORT_HORIZON = 1.0
+SHORT_SAMPLES = 20
+#: Relative slack on the envelope for the integration error (DOP853 runs at rtol 1e-10), not a factor on the rate.
+INTEGRATION_SLACK = 1e-8
 
 
-def _run(name: str, frame: str, controller: str | None = None):  # noqa: ANN202
+def _run(name: str, frame: str, controller: str | None = None, short: bool = False):  # noqa: ANN202
     m = model(name)
     n = m.dof
     beta = rates(m).body if frame == "body" else rates(m).inertial
@@ -31,8 +38,22 @@ def _run(name: str, frame: str, controller: str | None = None):  # noqa: ANN202
     eta_d0, _, _ = traj.evaluator()(np.array([0.0]))
     eta0 = eta_d0 + np.array(OFFSETS[n])
     loop = ClosedLoop(m, m.functions[controller or f"tau_{frame}"], frame, m.vessel.gains)
+    if short:
+        t_end = SHORT_HORIZON / beta
+        return simulate(loop, traj, eta0, np.zeros_like(eta0), t_end=t_end, dt=t_end / SHORT_SAMPLES, every=1, method="dop853"), beta
     t_end = max(duration_for(beta), 2.2 * PERIOD)
     return simulate(loop, traj, eta0, np.zeros_like(eta0), t_end=t_end, dt=DT, every=5), beta
+
+
+def _above_envelope(run, beta: float, floor: float = 0.0) -> np.ndarray:  # noqa: ANN001
+    """Where V/V0 exceeds e^(-beta t) (beyond the integration slack), over the samples with V/V0 above ``floor``.
+
+    Non-finite V counts as above the envelope.
+    """
+    with np.errstate(invalid="ignore", over="ignore"):
+        ratio = run.V / run.V[:, :1]
+        envelope = np.exp(-beta * run.t)[None, :] * (1 + INTEGRATION_SLACK)
+        return ~np.isfinite(ratio) | ((ratio > floor) & (ratio > envelope))
 
 
 @pytest.mark.parametrize("frame", ["body", "inertial"])
@@ -42,33 +63,41 @@ def test_tracking_at_the_certified_rate(name: str, frame: str) -> None:
     psi = 2 if model(name).dof == 3 else 5
     assert np.ptp(run.eta_d[0, :, psi]) > 2 * np.pi, "the reference heading must turn through more than 2 pi"
     assert np.all(np.isfinite(run.V))
-    V0 = run.V[:, :1]
-    ratio = run.V / V0
-    # over the transient (until the error is at the integration floor) the decay is at least 0.9 beta
-    transient = ratio > 1e-7
-    envelope = np.exp(-0.9 * beta * run.t)[None, :]
-    assert np.all(ratio[transient] <= envelope.repeat(len(ratio), 0)[transient] * (1 + 1e-9)), "slower than 0.9 beta"
+    ratio = run.V / run.V[:, :1]
+    # over the transient (until the error is at the fixed-step integration floor) the decay is at least beta
+    assert not np.any(_above_envelope(run, beta, floor=1e-7)), f"slower than beta = {beta:.6g}"
     assert np.all(ratio[:, -1] < 1e-6), f"final V/V0 = {ratio[:, -1]}"
     # and the pose error itself has gone: below 1e-6 of where it started
     e0 = np.abs(run.error[:, 0]).max(axis=1)
     assert np.all(np.abs(run.error[:, -1]).max(axis=1) < 1e-6 * e0)
 
 
+@pytest.mark.parametrize("frame", ["body", "inertial"])
+@pytest.mark.parametrize("name", VESSEL_NAMES)
+def test_every_craft_decays_at_the_certified_rate(name: str, frame: str) -> None:
+    """Every shipped craft, both controllers: V(t) <= V(0) e^(-beta t) at every sample of a 1/beta transient (DOP853)."""
+    run, beta = _run(name, frame, short=True)
+    assert np.all(np.isfinite(run.V)) and np.all(run.V[:, 0] > 0)
+    above = _above_envelope(run, beta)
+    worst = np.max(np.log(run.V / run.V[:, :1]) + beta * run.t)
+    assert not np.any(above), f"slower than beta = {beta:.6g}: max log(V/V0) + beta t = {worst:.3g}"
+
+
 def test_printed_body_law_does_not_track() -> None:
     """Errata E2: Proposition 3 as printed loses the turning trajectory (diverges or stalls)."""
     with np.errstate(all="ignore"):
-        run, _ = _run("open_frame_uuv", "body", "tau_body_printed")
+        run, beta = _run("open_frame_uuv", "body", "tau_body_printed")
     final = run.V[:, -1] / run.V[:, 0]
     assert np.all(~np.isfinite(final) | (final > 1e-2))
+    # and the envelope check of the certified-rate tests flags it
+    assert np.any(_above_envelope(run, beta))
 
 
 def test_printed_inertial_law_does_not_track_a_6dof_craft() -> None:
     """Errata E3: p_r = M (eta_d_dot - phi) with the body M does not give the certified decay."""
     with np.errstate(all="ignore"):
         run, beta = _run("rexrov", "inertial", "tau_inertial_printed")
-    ratio = run.V / run.V[:, :1]
-    envelope = np.exp(-0.9 * beta * run.t)[None, :]
-    assert np.any(~np.isfinite(ratio) | (ratio > envelope * 1.01))
+    assert np.any(_above_envelope(run, beta)), "the printed law must break the certified envelope"
 
 
 @pytest.mark.parametrize("frame", ["body", "inertial"])
