@@ -187,14 +187,76 @@ def test_c_sources_include_only_the_allowed_headers_and_no_forbidden_constructs(
                 code = re.sub(r"/\*.*?\*/", "", text, flags=re.S)
                 for word in ("malloc", "calloc", "realloc", "free(", "alloca"):
                     assert word not in code, f"{path.name}: {word}"
-                assert not re.search(r"^\s*static\s+(?!void|int|const)", code, flags=re.M), "mutable static state"
-                assert not re.search(r"^(?!static)[a-z_]+\s+[a-z_]+\s*(\[|=)", code, flags=re.M), "global variable"
             if precision == "float":
                 code = re.sub(r"/\*.*?\*/", "", (GENERATED / vessel / "c" / f"{stem}.c").read_text(), flags=re.S)
                 assert "double" not in code
                 assert not re.search(r"\b(sin|cos|tan|fabs|floor|sqrt|pow)\(", code)
                 literals = re.findall(r"(?<![\w.])(\d+\.\d*(?:e[-+]?\d+)?)(f?)", code)
                 assert literals and all(suffix == "f" for _, suffix in literals), "float literal without the f suffix"
+
+
+#: nm symbol types a library object may define: code (global or static) and read-only data with internal
+#: linkage (static const tables). Anything else is state (.data, .bss, common) or a global constant.
+ALLOWED_SYMBOL_TYPES = frozenset("Ttr")
+
+
+def _state_symbols(nm: str, obj: Path) -> dict[str, str]:
+    """Defined symbols of obj whose nm type is not in ALLOWED_SYMBOL_TYPES: name -> type."""
+    out = {}
+    for line in run([nm, str(obj)]).stdout.splitlines():
+        parts = line.split()
+        if len(parts) >= 2 and parts[-2] != "U" and parts[-2] not in ALLOWED_SYMBOL_TYPES:
+            out[parts[-1]] = parts[-2]
+    return out
+
+
+@pytest.mark.parametrize("vessel", VESSELS)
+def test_c_library_objects_hold_no_state_and_no_global_constant(built, vessel):
+    """nm of each library object (gcc -O2, the firmware flags): functions and static const tables only."""
+    nm = require_tool("nm")
+    for precision in PRECISIONS:
+        obj = built[vessel] / f"{_stem(vessel, precision)}.o"
+        state = _state_symbols(nm, obj)
+        assert not state, f"{obj.name}: symbols in .data, .bss, common or global .rodata: {state}"
+        assert {line.split()[-2] for line in run([nm, str(obj)]).stdout.splitlines()} >= {"T"}
+
+
+#: File-scope and function-scope forms of state, each with a digit in its name, and one allowed table.
+STATE_PROBE = """
+const double probe_gain1 = 1.0;
+double probe_state2[3];
+int probe_n3 = 4;
+double probe_tentative4;
+static double probe_s5;
+static int probe_k6 = 1;
+static const double probe_table7[2] = {1.0, 2.0};
+double probe_use(double x, int i);
+double probe_use(double x, int i)
+{
+    static double acc8;
+    acc8 += x;
+    probe_s5 += x;
+    probe_k6 += 1;
+    probe_state2[0] = x;
+    probe_tentative4 = acc8;
+    return probe_s5 + (double)probe_k6 + probe_gain1 + (double)probe_n3 + probe_table7[i & 1];
+}
+"""
+
+
+def test_c_state_scan_catches_every_form(built, tmp_path):
+    """The same scan on a generated library with STATE_PROBE appended: every global or static variable is reported
+    (const without static, names with digits, with and without an initializer, at file and function scope)."""
+    nm = require_tool("nm")
+    vessel = "open_frame_uuv"
+    for path in built[vessel].glob("*.h"):
+        shutil.copy(path, tmp_path / path.name)
+    src = tmp_path / f"{vessel}.c"
+    src.write_text((GENERATED / vessel / "c" / f"{vessel}.c").read_text() + STATE_PROBE)
+    run(["gcc", *C_FLAGS, "-O2", "-c", src.name, "-o", "probe.o"], cwd=tmp_path)
+    state = _state_symbols(nm, tmp_path / "probe.o")
+    names = {re.sub(r"\.\d+$", "", k) for k in state}
+    assert names == {"probe_gain1", "probe_state2", "probe_n3", "probe_tentative4", "probe_s5", "probe_k6", "acc8"}, state
 
 
 @pytest.mark.parametrize("vessel", VESSELS)
