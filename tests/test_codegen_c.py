@@ -17,7 +17,7 @@ from marine_ph.codegen.backends.c.config import FLOAT_LIBM
 from marine_ph.codegen.verify import CLibrary, compile_shared, error_ratio
 
 from tests.conftest import require_tool
-from tests.test_codegen_support import C_FLAGS, GENERATED, VESSELS, all_cases, model, run, specs
+from tests.test_codegen_support import C_FLAGS, GENERATED, VESSELS, all_cases, model, run, specs, vector_cases
 
 FUNCTION_IDS = [(v, s.name) for v in VESSELS for s in specs(v)]
 PRECISIONS = ("double", "float")
@@ -103,6 +103,96 @@ def test_c_error_codes(libraries, vessel, precision):
             eta[4] = math.pi / 2  # chart-free functions are defined at any pitch
             rc, out = lib.call(spec.name, [("eta", eta), *good[1:]], spec.size)
             assert rc == 0 and np.all(np.isfinite(out))
+
+
+GAIN_NAMES = ("Lambda", "Pi", "Kd")
+
+
+def _call_aliased(lib: CLibrary, spec, point: dict, alias: str | None) -> tuple[int, np.ndarray]:
+    """Call lib's ``spec.name`` at ``point``; with ``alias``, the output pointer is that input's own buffer
+    (a gain: its array inside the gains struct). Returns (code, the output's first spec.size elements)."""
+    import ctypes as ct
+
+    fn = getattr(lib.lib, f"{lib.prefix}_{spec.name}")
+    fn.restype = ct.c_int
+    ptr = ct.POINTER(lib.scalar)
+    buffers: dict[str, tuple[object, np.ndarray]] = {}
+    args: list[object] = []
+    gains = None
+    for inp in spec.inputs:
+        if inp.name in GAIN_NAMES:
+            if gains is None:
+                gains = lib.Gains()
+                args.append(ct.byref(gains))
+            field = getattr(gains, inp.name)
+            field[:] = [lib.dtype(x) for x in np.asarray(point[inp.name]).reshape(-1)]
+            buffers[inp.name] = (ct.cast(field, ptr), np.ctypeslib.as_array(field))
+        else:
+            a = np.ascontiguousarray(np.asarray(point[inp.name]).reshape(-1), dtype=lib.dtype)
+            buffers[inp.name] = (a.ctypes.data_as(ptr), a)
+            args.append(buffers[inp.name][0])
+    if alias is None:
+        out = np.full(spec.size, 7.0, dtype=lib.dtype)
+        rc = fn(*args, out.ctypes.data_as(ptr))
+        return int(rc), out.copy()
+    pointer, view = buffers[alias]
+    assert view.size >= spec.size
+    rc = fn(*args, pointer)
+    return int(rc), view[: spec.size].copy()
+
+
+def _aliasing_mismatches(lib: CLibrary, fn_specs, points_of) -> tuple[int, list[str]]:
+    """Every (function, input) pair whose input is at least as large as the output, at every point:
+    the aliased call must return the same code and the same bits as the separate-buffer call."""
+    checked, bad = 0, []
+    for spec in fn_specs:
+        for point in points_of(spec):
+            rc0, out0 = _call_aliased(lib, spec, point, None)
+            assert rc0 == 0, f"{spec.name}: {rc0}"
+            for inp in spec.inputs:
+                if inp.size < spec.size:
+                    continue
+                checked += 1
+                rc, out = _call_aliased(lib, spec, point, inp.name)
+                if rc != rc0 or not np.array_equal(out, out0):
+                    bad.append(f"{spec.name} with the output on {inp.name}: code {rc}, max difference {np.max(np.abs(out - out0)):.3g}")
+    return checked, bad
+
+
+@pytest.mark.parametrize("vessel", ["open_frame_uuv", "rexrov"])
+@pytest.mark.parametrize("precision", PRECISIONS)
+def test_c_output_may_alias_an_input(libraries, vessel, precision):
+    """The header's promise: with the output buffer on any input at least as large, every function gives the
+    result of the separate-buffer call (same code, same bits) at the emitted points."""
+    fn_specs = specs(vessel)
+    checked, bad = _aliasing_mismatches(libraries[vessel, precision], fn_specs, lambda spec: vector_cases(vessel, spec.name)[0][:3])
+    assert not bad, "\n".join(bad)
+    # the controllers (output n, 8 inputs of n or n^2 entries), the restoring force, potential and energies at least
+    assert checked >= 3 * (2 * 8 + 5), checked
+
+
+FAKE_ALIAS_UNSAFE = """
+int fake_restoring(const double *eta, double *out);
+int fake_restoring(const double *eta, double *out)
+{
+    out[0] = eta[1];
+    out[1] = eta[0];
+    out[2] = eta[2];
+    return 0;
+}
+"""
+
+
+def test_c_aliasing_check_catches_a_function_that_writes_before_it_reads(tmp_path):
+    """A function that stores out[0] before it loads eta[0] (a swap): the aliasing check reports it."""
+    require_tool("gcc")
+    (tmp_path / "fake.c").write_text(FAKE_ALIAS_UNSAFE)
+    so = compile_shared([str(tmp_path / "fake.c")], str(tmp_path / "libfake.so"), flags=("-O1",))
+    lib = CLibrary(so, "fake", 3, "double")
+    spec = next(s for s in specs("open_frame_uuv") if s.name == "restoring")
+    assert [(i.name, i.size) for i in spec.inputs] == [("eta", 3)] and spec.size == 3
+    checked, bad = _aliasing_mismatches(lib, [spec], lambda _: [{"eta": [1.0, 2.0, 3.0]}])
+    assert checked == 1 and len(bad) == 1 and "restoring with the output on eta" in bad[0], bad
 
 
 @pytest.fixture(scope="module")
