@@ -17,7 +17,7 @@ from marine_ph.codegen.backends.c.config import FLOAT_LIBM
 from marine_ph.codegen.verify import CLibrary, compile_shared, error_ratio
 
 from tests.conftest import require_tool
-from tests.test_codegen_support import C_FLAGS, GENERATED, VESSELS, all_cases, model, run, specs
+from tests.test_codegen_support import C_FLAGS, GENERATED, VESSELS, all_cases, model, run, specs, vector_cases
 
 FUNCTION_IDS = [(v, s.name) for v in VESSELS for s in specs(v)]
 PRECISIONS = ("double", "float")
@@ -105,6 +105,96 @@ def test_c_error_codes(libraries, vessel, precision):
             assert rc == 0 and np.all(np.isfinite(out))
 
 
+GAIN_NAMES = ("Lambda", "Pi", "Kd")
+
+
+def _call_aliased(lib: CLibrary, spec, point: dict, alias: str | None) -> tuple[int, np.ndarray]:
+    """Call lib's ``spec.name`` at ``point``; with ``alias``, the output pointer is that input's own buffer
+    (a gain: its array inside the gains struct). Returns (code, the output's first spec.size elements)."""
+    import ctypes as ct
+
+    fn = getattr(lib.lib, f"{lib.prefix}_{spec.name}")
+    fn.restype = ct.c_int
+    ptr = ct.POINTER(lib.scalar)
+    buffers: dict[str, tuple[object, np.ndarray]] = {}
+    args: list[object] = []
+    gains = None
+    for inp in spec.inputs:
+        if inp.name in GAIN_NAMES:
+            if gains is None:
+                gains = lib.Gains()
+                args.append(ct.byref(gains))
+            field = getattr(gains, inp.name)
+            field[:] = [lib.dtype(x) for x in np.asarray(point[inp.name]).reshape(-1)]
+            buffers[inp.name] = (ct.cast(field, ptr), np.ctypeslib.as_array(field))
+        else:
+            a = np.ascontiguousarray(np.asarray(point[inp.name]).reshape(-1), dtype=lib.dtype)
+            buffers[inp.name] = (a.ctypes.data_as(ptr), a)
+            args.append(buffers[inp.name][0])
+    if alias is None:
+        out = np.full(spec.size, 7.0, dtype=lib.dtype)
+        rc = fn(*args, out.ctypes.data_as(ptr))
+        return int(rc), out.copy()
+    pointer, view = buffers[alias]
+    assert view.size >= spec.size
+    rc = fn(*args, pointer)
+    return int(rc), view[: spec.size].copy()
+
+
+def _aliasing_mismatches(lib: CLibrary, fn_specs, points_of) -> tuple[int, list[str]]:
+    """Every (function, input) pair whose input is at least as large as the output, at every point:
+    the aliased call must return the same code and the same bits as the separate-buffer call."""
+    checked, bad = 0, []
+    for spec in fn_specs:
+        for point in points_of(spec):
+            rc0, out0 = _call_aliased(lib, spec, point, None)
+            assert rc0 == 0, f"{spec.name}: {rc0}"
+            for inp in spec.inputs:
+                if inp.size < spec.size:
+                    continue
+                checked += 1
+                rc, out = _call_aliased(lib, spec, point, inp.name)
+                if rc != rc0 or not np.array_equal(out, out0):
+                    bad.append(f"{spec.name} with the output on {inp.name}: code {rc}, max difference {np.max(np.abs(out - out0)):.3g}")
+    return checked, bad
+
+
+@pytest.mark.parametrize("vessel", ["open_frame_uuv", "rexrov"])
+@pytest.mark.parametrize("precision", PRECISIONS)
+def test_c_output_may_alias_an_input(libraries, vessel, precision):
+    """The header's promise: with the output buffer on any input at least as large, every function gives the
+    result of the separate-buffer call (same code, same bits) at the emitted points."""
+    fn_specs = specs(vessel)
+    checked, bad = _aliasing_mismatches(libraries[vessel, precision], fn_specs, lambda spec: vector_cases(vessel, spec.name)[0][:3])
+    assert not bad, "\n".join(bad)
+    # the controllers (output n, 8 inputs of n or n^2 entries), the restoring force, potential and energies at least
+    assert checked >= 3 * (2 * 8 + 5), checked
+
+
+FAKE_ALIAS_UNSAFE = """
+int fake_restoring(const double *eta, double *out);
+int fake_restoring(const double *eta, double *out)
+{
+    out[0] = eta[1];
+    out[1] = eta[0];
+    out[2] = eta[2];
+    return 0;
+}
+"""
+
+
+def test_c_aliasing_check_catches_a_function_that_writes_before_it_reads(tmp_path):
+    """A function that stores out[0] before it loads eta[0] (a swap): the aliasing check reports it."""
+    require_tool("gcc")
+    (tmp_path / "fake.c").write_text(FAKE_ALIAS_UNSAFE)
+    so = compile_shared([str(tmp_path / "fake.c")], str(tmp_path / "libfake.so"), flags=("-O1",))
+    lib = CLibrary(so, "fake", 3, "double")
+    spec = next(s for s in specs("open_frame_uuv") if s.name == "restoring")
+    assert [(i.name, i.size) for i in spec.inputs] == [("eta", 3)] and spec.size == 3
+    checked, bad = _aliasing_mismatches(lib, [spec], lambda _: [{"eta": [1.0, 2.0, 3.0]}])
+    assert checked == 1 and len(bad) == 1 and "restoring with the output on eta" in bad[0], bad
+
+
 @pytest.fixture(scope="module")
 def built(tmp_path_factory):
     """Each vessel's C compiled with the firmware flags (-O2, -fstack-usage) into a temporary folder."""
@@ -187,14 +277,76 @@ def test_c_sources_include_only_the_allowed_headers_and_no_forbidden_constructs(
                 code = re.sub(r"/\*.*?\*/", "", text, flags=re.S)
                 for word in ("malloc", "calloc", "realloc", "free(", "alloca"):
                     assert word not in code, f"{path.name}: {word}"
-                assert not re.search(r"^\s*static\s+(?!void|int|const)", code, flags=re.M), "mutable static state"
-                assert not re.search(r"^(?!static)[a-z_]+\s+[a-z_]+\s*(\[|=)", code, flags=re.M), "global variable"
             if precision == "float":
                 code = re.sub(r"/\*.*?\*/", "", (GENERATED / vessel / "c" / f"{stem}.c").read_text(), flags=re.S)
                 assert "double" not in code
                 assert not re.search(r"\b(sin|cos|tan|fabs|floor|sqrt|pow)\(", code)
                 literals = re.findall(r"(?<![\w.])(\d+\.\d*(?:e[-+]?\d+)?)(f?)", code)
                 assert literals and all(suffix == "f" for _, suffix in literals), "float literal without the f suffix"
+
+
+#: nm symbol types a library object may define: code (global or static) and read-only data with internal
+#: linkage (static const tables). Anything else is state (.data, .bss, common) or a global constant.
+ALLOWED_SYMBOL_TYPES = frozenset("Ttr")
+
+
+def _state_symbols(nm: str, obj: Path) -> dict[str, str]:
+    """Defined symbols of obj whose nm type is not in ALLOWED_SYMBOL_TYPES: name -> type."""
+    out = {}
+    for line in run([nm, str(obj)]).stdout.splitlines():
+        parts = line.split()
+        if len(parts) >= 2 and parts[-2] != "U" and parts[-2] not in ALLOWED_SYMBOL_TYPES:
+            out[parts[-1]] = parts[-2]
+    return out
+
+
+@pytest.mark.parametrize("vessel", VESSELS)
+def test_c_library_objects_hold_no_state_and_no_global_constant(built, vessel):
+    """nm of each library object (gcc -O2, the firmware flags): functions and static const tables only."""
+    nm = require_tool("nm")
+    for precision in PRECISIONS:
+        obj = built[vessel] / f"{_stem(vessel, precision)}.o"
+        state = _state_symbols(nm, obj)
+        assert not state, f"{obj.name}: symbols in .data, .bss, common or global .rodata: {state}"
+        assert {line.split()[-2] for line in run([nm, str(obj)]).stdout.splitlines()} >= {"T"}
+
+
+#: File-scope and function-scope forms of state, each with a digit in its name, and one allowed table.
+STATE_PROBE = """
+const double probe_gain1 = 1.0;
+double probe_state2[3];
+int probe_n3 = 4;
+double probe_tentative4;
+static double probe_s5;
+static int probe_k6 = 1;
+static const double probe_table7[2] = {1.0, 2.0};
+double probe_use(double x, int i);
+double probe_use(double x, int i)
+{
+    static double acc8;
+    acc8 += x;
+    probe_s5 += x;
+    probe_k6 += 1;
+    probe_state2[0] = x;
+    probe_tentative4 = acc8;
+    return probe_s5 + (double)probe_k6 + probe_gain1 + (double)probe_n3 + probe_table7[i & 1];
+}
+"""
+
+
+def test_c_state_scan_catches_every_form(built, tmp_path):
+    """The same scan on a generated library with STATE_PROBE appended: every global or static variable is reported
+    (const without static, names with digits, with and without an initializer, at file and function scope)."""
+    nm = require_tool("nm")
+    vessel = "open_frame_uuv"
+    for path in built[vessel].glob("*.h"):
+        shutil.copy(path, tmp_path / path.name)
+    src = tmp_path / f"{vessel}.c"
+    src.write_text((GENERATED / vessel / "c" / f"{vessel}.c").read_text() + STATE_PROBE)
+    run(["gcc", *C_FLAGS, "-O2", "-c", src.name, "-o", "probe.o"], cwd=tmp_path)
+    state = _state_symbols(nm, tmp_path / "probe.o")
+    names = {re.sub(r"\.\d+$", "", k) for k in state}
+    assert names == {"probe_gain1", "probe_state2", "probe_n3", "probe_tentative4", "probe_s5", "probe_k6", "acc8"}, state
 
 
 @pytest.mark.parametrize("vessel", VESSELS)
@@ -206,10 +358,86 @@ def test_c_clang_clean_and_test_program_passes(vessel, tmp_path):
     assert "0 failure(s)" in run([str(exe)]).stdout
 
 
+CPPCHECK_ARGS = ("--enable=warning,style,performance,portability", "--inconclusive", "--std=c99", "--error-exitcode=1", "-q", "-j", "2")
+
+
 def test_c_cppcheck_clean():
     cppcheck = require_tool("cppcheck")
     sources = [str(GENERATED / v / "c" / f) for v in VESSELS for f in (f"{v}.c", f"{v}_f32.c", f"test_{v}.c")]
-    run([cppcheck, "--enable=warning,style,performance,portability", "--inconclusive", "--std=c99", "--error-exitcode=1", "-q", "-j", "2", *sources])
+    run([cppcheck, *CPPCHECK_ARGS, *sources])
+
+
+def _probe_source(vessel: str, body: str) -> str:
+    """A C file that includes every library header generated for ``vessel`` and then holds ``body``."""
+    headers = sorted(p.name for p in (GENERATED / vessel / "c").glob("*.h") if not p.name.startswith("test_"))
+    assert headers, "no generated header"
+    return "".join(f'#include "{h}"\n' for h in headers) + "\n" + body
+
+
+#: One function per defect, each with its own prototype; "clean" is the control that every check passes.
+CPPCHECK_PROBES = {
+    "clean": ("int probe(int k);\nint probe(int k)\n{\n    const int a[3] = {0, 1, 2};\n    return a[k > 0 ? 2 : 0];\n}\n", None),
+    "arrayIndexOutOfBounds": ("int probe(int k);\nint probe(int k)\n{\n    int a[3] = {0, 1, 2};\n    return a[3] + k;\n}\n", "arrayIndexOutOfBounds"),
+    "uninitvar": ("int probe(int k);\nint probe(int k)\n{\n    int v;\n    return v + k;\n}\n", "uninitvar"),
+}
+
+
+@pytest.mark.parametrize("probe", sorted(CPPCHECK_PROBES))
+def test_c_cppcheck_reports_a_planted_defect(probe, tmp_path):
+    """The cppcheck invocation of test_c_cppcheck_clean on a file with the generated headers and one defect fails."""
+    import subprocess
+
+    cppcheck = require_tool("cppcheck")
+    vessel = "open_frame_uuv"
+    body, report = CPPCHECK_PROBES[probe]
+    src = tmp_path / "probe.c"
+    src.write_text(_probe_source(vessel, body))
+    proc = subprocess.run([cppcheck, *CPPCHECK_ARGS, f"-I{GENERATED / vessel / 'c'}", str(src)], capture_output=True, text=True, timeout=600)
+    if report is None:
+        assert proc.returncode == 0 and proc.stderr.strip() == "", proc.stderr
+    else:
+        assert proc.returncode == 1 and report in proc.stderr, (proc.returncode, proc.stderr)
+
+
+#: Defects that the warning flags (C_FLAGS, the firmware's WARN_FLAGS with -Werror) must turn into errors.
+WERROR_PROBES = {
+    "clean": ("float probe(float x, int k);\nfloat probe(float x, int k)\n{\n    return x * (float)k;\n}\n", None),
+    "conversion": ("float probe(double x);\nfloat probe(double x)\n{\n    return x;\n}\n", "conversion"),
+    "unused-variable": ("int probe(int k);\nint probe(int k)\n{\n    int unused = k;\n    return k;\n}\n", "unused-variable"),
+    "missing-prototypes": ("int probe(int k)\n{\n    return k;\n}\n", "missing-prototypes"),
+    "double-promotion": ("double probe(float x);\ndouble probe(float x)\n{\n    return 3.14159 * x;\n}\n", "double-promotion"),
+    "shadow": ("int probe(int k);\nint probe(int k)\n{\n    int s = k;\n    {\n        int s = 2;\n        k += s;\n    }\n    return k + s;\n}\n", "shadow"),
+    "float-equal": ("int probe(float x, float y);\nint probe(float x, float y)\n{\n    return x == y;\n}\n", "float-equal"),
+}
+
+
+@pytest.mark.parametrize("probe", sorted(WERROR_PROBES))
+@pytest.mark.parametrize("cc", ["gcc", "clang", "arm-none-eabi-gcc"])
+def test_c_warning_flags_fail_a_planted_defect(cc, probe, tmp_path):
+    """The flags that build the generated C (gcc and clang above; the firmware build, firmware.m4f.compile_c) reject
+    a file with the generated headers and one defect, naming the warning; the control compiles."""
+    import subprocess
+
+    from firmware import m4f
+
+    require_tool(cc)
+    vessel = "open_frame_uuv"
+    body, warning = WERROR_PROBES[probe]
+    src = tmp_path / "probe.c"
+    src.write_text(_probe_source(vessel, body))
+    include = GENERATED / vessel / "c"
+    if cc == "arm-none-eabi-gcc":
+        try:
+            m4f.compile_c(src, tmp_path / "probe.o", include=[include])
+            proc = subprocess.CompletedProcess([], 0, "", "")
+        except m4f.BuildError as exc:
+            proc = subprocess.CompletedProcess([], 1, "", str(exc))
+    else:
+        proc = subprocess.run([cc, *C_FLAGS, "-O2", f"-I{include}", "-c", str(src), "-o", str(tmp_path / "probe.o")], capture_output=True, text=True, timeout=600)
+    if warning is None:
+        assert proc.returncode == 0, proc.stderr
+    else:
+        assert proc.returncode != 0 and "error" in proc.stderr and warning in proc.stderr, proc.stderr
 
 
 @pytest.mark.parametrize("vessel", VESSELS)
