@@ -10,7 +10,8 @@ backend (codegen/backends/<backend>/printer.py, config.py) -> Jinja2 templates
 bytes on every run and for every PYTHONHASHSEED.
 
 Files, for vessel <name>:
-    python/<name>.py                      NumPy, vectorised over batches
+    python/<name>.py                      NumPy, vectorised over batches, a scalar path for one point
+    python/pyproject.toml                 makes python/ a pip-installable package (module <name>)
     c/<name>.h, c/<name>.c                C99, double
     c/<name>_f32.h, c/<name>_f32.c        C99, float only
     c/CMakeLists.txt                      static libraries <name> and <name>_f32, test program

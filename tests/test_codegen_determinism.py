@@ -67,6 +67,7 @@ def test_generate_files_layout_and_summary():
         files = generate_files(model(vessel))
         expected = {
             f"python/{vessel}.py",
+            "python/pyproject.toml",
             f"c/{vessel}.h",
             f"c/{vessel}.c",
             f"c/{vessel}_f32.h",

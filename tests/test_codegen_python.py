@@ -1,12 +1,20 @@
-"""The generated NumPy modules against the high-precision reference, batching and errors."""
+"""The generated NumPy modules against the high-precision reference on both paths (one point, a batch),
+batching, default gains, errors, and the pip-installable package."""
 
 from __future__ import annotations
 
+import inspect
+import json
+import shutil
+import subprocess
+import sys
+
 import numpy as np
 import pytest
+from marine_ph.codegen.context import GENERATOR_VERSION
 from marine_ph.codegen.verify import error_ratio
 
-from tests.test_codegen_support import VESSELS, all_cases, args_for, python_module, specs
+from tests.test_codegen_support import GENERATED, VESSELS, all_cases, args_for, python_module, run, specs, vector_cases
 
 FUNCTION_IDS = [(v, s.name) for v in VESSELS for s in specs(v)]
 
@@ -15,32 +23,123 @@ def _spec(vessel: str, fn: str):
     return next(s for s in specs(vessel) if s.name == fn)
 
 
+def _batch(spec, points: list[dict[str, list[float]]]) -> list[np.ndarray]:
+    """The points as one batch: every argument with a batch axis first (gains too)."""
+    per_point = [args_for(spec, p) for p in points]
+    return [np.stack([a[k] for a in per_point]) for k in range(len(spec.inputs))]
+
+
+@pytest.mark.parametrize("path", ["point", "batch"])
 @pytest.mark.parametrize(("vessel", "fn"), FUNCTION_IDS)
-def test_python_matches_reference(vessel, fn):
+def test_python_matches_reference(vessel, fn, path):
+    """Each point called alone (the scalar path) and all points as one batch (the NumPy path)."""
     py, spec = python_module(vessel), _spec(vessel, fn)
+    f = getattr(py, fn)
     for label, points, ref in all_cases(vessel, fn):
-        got = np.array([np.asarray(getattr(py, fn)(*args_for(spec, p)), dtype=float).reshape(-1) for p in points])
+        if path == "point" or not spec.inputs:
+            got = np.array([np.asarray(f(*args_for(spec, p)), dtype=float).reshape(-1) for p in points])
+        else:
+            got = np.asarray(f(*_batch(spec, points)), dtype=float).reshape(len(points), -1)
         ratio = error_ratio(got, ref, "double")
-        assert ratio <= 1.0, f"{vessel}.{fn} at the {label} points: error {ratio:.3g} x tolerance"
+        assert ratio <= 1.0, f"{vessel}.{fn} ({path}) at the {label} points: error {ratio:.3g} x tolerance"
 
 
 @pytest.mark.parametrize(("vessel", "fn"), FUNCTION_IDS)
-def test_python_batch_equals_stacked_single_calls(vessel, fn):
+def test_python_batch_agrees_with_single_calls(vessel, fn):
+    """A batch (NumPy path) and the same points called one by one (scalar path): the same shapes and types, values
+    within the accuracy criterion of each other (both are printed from one program; libm and NumPy may differ in
+    the last bit of sin and cos)."""
     py, spec = python_module(vessel), _spec(vessel, fn)
     if not spec.inputs:
         assert py.mass_matrix().shape == spec.shape
         return
+    f = getattr(py, fn)
     points, _ = all_cases(vessel, fn)[0][1:]
-    singles = np.array([getattr(py, fn)(*args_for(spec, p)) for p in points])
-    batch_args = [np.stack([a[k] for a in [args_for(spec, p) for p in points]]) for k in range(len(spec.inputs))]
-    batch = getattr(py, fn)(*batch_args)
+    singles = [f(*args_for(spec, p)) for p in points]
+    assert all(type(x) is np.float64 if spec.shape == () else (type(x) is np.ndarray and x.dtype == np.float64 and x.shape == spec.shape) for x in singles)
+    singles = np.array(singles)
+    batch_args = _batch(spec, points)
+    batch = f(*batch_args)
     assert batch.shape == (len(points), *spec.shape)
-    assert singles.shape == batch.shape
-    np.testing.assert_array_equal(batch, singles)
+    assert error_ratio(batch.reshape(len(points), -1), singles.reshape(len(points), -1), "double") <= 1.0
     if spec.has_gains:  # one gain set shared by the batch
         shared = batch_args[:5] + [batch_args[k][0] for k in range(5, 8)]
-        expect = np.array([getattr(py, fn)(*[a[i] for a in batch_args[:5]], *[batch_args[k][0] for k in range(5, 8)]) for i in range(len(points))])
-        np.testing.assert_array_equal(getattr(py, fn)(*shared), expect)
+        expect = np.array([f(*[a[i] for a in batch_args[:5]], *[batch_args[k][0] for k in range(5, 8)]) for i in range(len(points))])
+        assert error_ratio(f(*shared).reshape(len(points), -1), expect.reshape(len(points), -1), "double") <= 1.0
+
+
+@pytest.mark.parametrize("vessel", VESSELS)
+def test_single_points_take_the_scalar_path(vessel, monkeypatch):
+    """With the NumPy path's argument preparation disabled, one point still computes and a batch fails: the
+    single-point call never builds the (1, n) arrays."""
+    py = python_module(vessel)
+    spec = _spec(vessel, "tau_inertial")
+    point = vector_cases(vessel, "tau_inertial")[0][0]
+    expect = py.tau_inertial(*args_for(spec, point))
+
+    def disabled(*args):
+        raise AssertionError("the batch path ran")
+
+    monkeypatch.setattr(py, "_prepare", disabled)
+    np.testing.assert_array_equal(py.tau_inertial(*args_for(spec, point)), expect)
+    np.testing.assert_array_equal(py.tau_inertial(*[a.tolist() for a in args_for(spec, point)]), expect)  # lists are points too
+    with pytest.raises(AssertionError, match="batch path ran"):
+        py.tau_inertial(*_batch(spec, [point]))
+
+
+@pytest.mark.parametrize("vessel", VESSELS)
+def test_gains_default_to_the_vessel_file(vessel):
+    """Lambda, Pi, Kd are optional keyword arguments (None: DEFAULT_GAINS); positional gains work as before."""
+    py = python_module(vessel)
+    defaults = [py.DEFAULT_GAINS[k] for k in ("Lambda", "Pi", "Kd")]
+    for fn in ("tau_body", "tau_inertial"):
+        f, spec = getattr(py, fn), _spec(vessel, fn)
+        params = inspect.signature(f).parameters
+        assert list(params) == [i.name for i in spec.inputs]
+        assert [params[k].default for k in ("Lambda", "Pi", "Kd")] == [None, None, None]
+        assert all(params[i.name].default is inspect.Parameter.empty for i in spec.vector_inputs)
+        points = vector_cases(vessel, fn)[0]
+        for point in points:
+            args = args_for(spec, point)
+            vec, gains = args[:5], args[5:]
+            assert not all(np.array_equal(g, d) for g, d in zip(gains, defaults)), "the case's gains are the defaults: nothing is tested"
+            with_defaults = f(*vec, *defaults)
+            np.testing.assert_array_equal(f(*vec), with_defaults)
+            np.testing.assert_array_equal(f(*vec, None, None, None), with_defaults)
+            np.testing.assert_array_equal(f(*vec, Lambda=gains[0], Pi=gains[1], Kd=gains[2]), f(*vec, *gains))
+            np.testing.assert_array_equal(f(*vec, Kd=gains[2]), f(*vec, defaults[0], defaults[1], gains[2]))
+            np.testing.assert_array_equal(f(*vec, Pi=gains[1]), f(*vec, defaults[0], gains[1], defaults[2]))
+            np.testing.assert_array_equal(f(*vec, gains[0]), f(*vec, gains[0], defaults[1], defaults[2]))
+        batch = _batch(spec, points)[:5]
+        np.testing.assert_array_equal(f(*batch), f(*batch, *defaults))
+
+
+@pytest.mark.parametrize("vessel", VESSELS)
+def test_single_point_and_batch_fail_alike(vessel):
+    """Huge finite inputs (1e300 in every vector element, the gains as emitted) for every function: one point
+    raises exactly the ValueError that the same point as a batch of one raises, or both return the same values.
+    Where math raises (overflow, domain) and NumPy gives inf or NaN, the scalar path must not leak math's error."""
+    py = python_module(vessel)
+    for spec in specs(vessel):
+        if not spec.inputs:
+            continue
+        f = getattr(py, spec.name)
+        point = vector_cases(vessel, spec.name)[0][0]
+        for scale in (1e300, -1e300, 1e154):
+            args = [a if i.is_gain else np.full(i.shape, scale) for i, a in zip(spec.inputs, args_for(spec, point))]
+            outcomes = []
+            for call in (args, [a[np.newaxis] for a in args]):
+                with np.errstate(all="ignore"):
+                    try:
+                        outcomes.append(("ok", np.asarray(f(*call)).reshape(-1)))
+                    except ValueError as exc:
+                        outcomes.append(("raised", str(exc)))
+            (kind_point, point_out), (kind_batch, batch_out) = outcomes
+            assert kind_point == kind_batch, f"{spec.name} at {scale:g}: one point {kind_point} ({point_out}), a batch {kind_batch} ({batch_out})"
+            if kind_point == "raised":
+                assert point_out == batch_out
+            else:
+                assert error_ratio(point_out, batch_out, "double") <= 1.0
 
 
 @pytest.mark.parametrize("vessel", VESSELS)
@@ -82,15 +181,51 @@ def test_python_errors(vessel):
 
 
 def test_python_module_depends_on_numpy_only():
+    """Imports: numpy and the standard library's math; no public function loops in Python."""
     import ast
 
     for vessel in VESSELS:
         tree = ast.parse((python_module(vessel).__file__ and open(python_module(vessel).__file__).read()) or "")
         imported = {a.name.split(".")[0] for node in ast.walk(tree) if isinstance(node, ast.Import) for a in node.names}
         imported |= {node.module.split(".")[0] for node in ast.walk(tree) if isinstance(node, ast.ImportFrom) and node.module}
-        assert imported == {"numpy"}, imported
+        assert imported == {"math", "numpy"}, imported
         loops = [node for node in ast.walk(tree) if isinstance(node, ast.For | ast.While) and _in_public_function(tree, node)]
         assert not loops, "a public function loops in Python"
+
+
+INSTALLED = """
+import importlib.metadata, json, sys
+sys.path.insert(0, sys.argv[1])
+import numpy as np
+import open_frame_uuv as m
+args = [np.array(a) for a in json.loads(sys.argv[2])]
+dist = importlib.metadata.distribution("marine-ph-open-frame-uuv")
+print(json.dumps({"file": m.__file__, "version": dist.version, "requires": dist.requires, "tau": m.tau_body(*args).tolist(),
+                  "tau_default_gains": m.tau_body(*args[:5]).tolist()}))
+"""
+
+
+def test_generated_package_installs_and_imports(tmp_path):
+    """pip installs generated/open_frame_uuv/python (a copy: pip builds in place) into a target folder; a fresh
+    interpreter imports ``open_frame_uuv`` from there, and its tau_body equals the module loaded by path."""
+    vessel = "open_frame_uuv"
+    source, target = tmp_path / "source", tmp_path / "target"
+    shutil.copytree(GENERATED / vessel / "python", source)
+    assert sorted(p.name for p in source.iterdir()) == ["open_frame_uuv.py", "pyproject.toml"]
+    run([sys.executable, "-m", "pip", "install", "--no-deps", "--no-build-isolation", "--no-index", "--quiet", "--target", str(target), str(source)])
+    spec = _spec(vessel, "tau_body")
+    point = vector_cases(vessel, "tau_body")[0][0]
+    args = args_for(spec, point)
+    proc = subprocess.run(
+        [sys.executable, "-I", "-c", INSTALLED, str(target), json.dumps([a.tolist() for a in args])], cwd=tmp_path, capture_output=True, text=True, timeout=120
+    )
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    got = json.loads(proc.stdout)
+    assert got["file"] == str(target / "open_frame_uuv.py")
+    assert got["version"] == GENERATOR_VERSION and got["requires"] == ["numpy"]
+    by_path = python_module(vessel)
+    np.testing.assert_array_equal(np.array(got["tau"]), by_path.tau_body(*args))
+    np.testing.assert_array_equal(np.array(got["tau_default_gains"]), by_path.tau_body(*args[:5]))
 
 
 def _in_public_function(tree, target) -> bool:

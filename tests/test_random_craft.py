@@ -385,7 +385,8 @@ def fresh_references(model: Model, specs: list[FunctionSpec], seed: int) -> tupl
 
 
 def check_python_reference(py: ModuleType, specs: list[FunctionSpec], out: Path, points: list[dict[str, list[float]]], refs: dict[str, np.ndarray]) -> None:
-    """The generated NumPy module against the reference: at the emitted test vectors and at the fresh points."""
+    """The generated NumPy module against the reference, point by point and as one batch: at the emitted test
+    vectors and at the fresh points."""
     vectors = json.loads((out / "test_vectors.json").read_text())["functions"]
     bad = []
     for spec in specs:
@@ -395,10 +396,17 @@ def check_python_reference(py: ModuleType, specs: list[FunctionSpec], out: Path,
             ("fresh", points, refs[spec.name]),
         ]
         for label, pts, ref in sets:
-            got = np.array([np.asarray(getattr(py, spec.name)(*_args(spec, p)), dtype=float).reshape(-1) for p in pts])
+            f = getattr(py, spec.name)
+            got = np.array([np.asarray(f(*_args(spec, p)), dtype=float).reshape(-1) for p in pts])  # one point each: the scalar path
             ratio = error_ratio(got, ref, "double")
             if not ratio <= 1.0:
                 bad.append(f"{spec.name} at the {label} points: error {ratio:.3g} x tolerance")
+            if spec.inputs:  # all points as one batch: the NumPy path
+                per_point = [_args(spec, p) for p in pts]
+                batch = np.asarray(f(*[np.stack([a[k] for a in per_point]) for k in range(len(spec.inputs))]), dtype=float).reshape(len(pts), -1)
+                ratio = error_ratio(batch, ref, "double")
+                if not ratio <= 1.0:
+                    bad.append(f"{spec.name} at the {label} points, as a batch: error {ratio:.3g} x tolerance")
     assert not bad, bad
 
 

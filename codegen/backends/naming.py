@@ -8,7 +8,8 @@ import sympy as sp
 
 from ..program import Program
 
-RESERVED = frozenset(set(keyword.kwlist) | {"np", "ca", "out", "n", "batched", "math"})
+#: Names the generated code uses itself: modules, locals and the builtins and helpers the single-point path calls.
+RESERVED = frozenset(set(keyword.kwlist) | {"np", "ca", "out", "n", "batched", "math", "point", "values", "abs", "float", "_floor", "_"})
 
 
 def python_names(prog: Program, extra: set[str]) -> dict[sp.Symbol, str]:

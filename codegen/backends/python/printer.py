@@ -1,4 +1,4 @@
-"""NumPy expression printer: element-wise over batches, float64 literals."""
+"""NumPy module printers: element-wise over batches (NumPy), or on one point (Python floats, ``math``); float64 literals."""
 
 from __future__ import annotations
 
@@ -9,7 +9,7 @@ import mpmath
 import sympy as sp
 
 from ...printing import ExprPrinter, round_to_bits
-from . import config
+from . import config, point_config
 
 
 def py_literal(value: float) -> str:
@@ -36,3 +36,9 @@ class PythonSyntaxPrinter(ExprPrinter):
 
 class NumPyPrinter(PythonSyntaxPrinter):
     config = config
+
+
+class PointPrinter(PythonSyntaxPrinter):
+    """The single-point path: the same expressions on Python floats with ``math`` functions."""
+
+    config = point_config

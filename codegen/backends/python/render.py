@@ -1,42 +1,59 @@
-"""Render the NumPy module of one craft."""
+"""Render the NumPy module of one craft and its package metadata."""
 
 from __future__ import annotations
 
-from ...context import Context
+from ...context import GENERATOR_VERSION, Context
 from ...printing import exact_value, round_to_bits
 from ...program import Program
 from ...spec import SINGULAR_COS_THRESHOLD
 from ...templating import render
 from ..naming import index_text, python_names
 from . import config
-from .printer import NumPyPrinter, py_literal
+from .printer import NumPyPrinter, PointPrinter, py_literal
 
 
 def _constant(prog: Program) -> list[str]:
     return [py_literal(round_to_bits(exact_value(e), config.MANTISSA_BITS)) for e in prog.outputs]
 
 
+def distribution_name(name: str) -> str:
+    """The pip distribution of a craft's module: ``marine-ph-<name>`` with ``_`` as ``-``."""
+    return "marine-ph-" + name.replace("_", "-")
+
+
+def _function(prog: Program, ops: dict[str, int]) -> dict:
+    spec = prog.spec
+    gains = [i for i in spec.inputs if i.is_gain]
+    if gains and any(not i.is_gain for i in spec.inputs[len(spec.inputs) - len(gains) :]):
+        raise ValueError(f"{spec.name}: the gains must be the last arguments (they default to DEFAULT_GAINS)")
+    names = python_names(prog, set())
+    batch = NumPyPrinter(names)
+    point = PointPrinter(names)
+    # The batch path: columns of (rows, size) arrays, NumPy element-wise.
+    loads = [f"{names[sym]} = {inp.name}[:, {k}]" for inp in spec.inputs for k, sym in enumerate(inp.symbols) if sym in prog.used_inputs]
+    body = [f"{names[sym]} = {batch.doprint(e)}" for sym, e in prog.body]
+    stores = [f"out[:{index_text(spec.shape, k)}] = {batch.doprint(e)}" for k, e in enumerate(prog.outputs) if e != 0]
+    # The single-point path: the same program on Python floats.
+    targets = [names[sym] if sym in prog.used_inputs else "_" for inp in spec.inputs for sym in inp.symbols]
+    point_body = [f"{names[sym]} = {point.doprint(e)}" for sym, e in prog.body]
+    point_outputs = [point.doprint(e) if e != 0 else py_literal(0.0) for e in prog.outputs]
+    return {
+        "spec": spec,
+        "gains": gains,
+        "loads": loads,
+        "body": body,
+        "check_after": names[prog.cth] if prog.cth is not None else None,
+        "stores": stores,
+        "point_targets": targets,
+        "point_body": point_body,
+        "point_outputs": point_outputs,
+        "ops": ops,
+        "constant": _constant(prog) if not spec.inputs else None,
+    }
+
+
 def files(ctx: Context) -> dict[str, str]:
-    fns = []
-    for prog in ctx.programs:
-        spec = prog.spec
-        names = python_names(prog, set())
-        printer = NumPyPrinter(names)
-        loads = [
-            f"{names[sym]} = {inp.name}[:, {k}]" for inp in spec.inputs for k, sym in enumerate(inp.symbols) if sym in prog.used_inputs
-        ]
-        body = [f"{names[sym]} = {printer.doprint(e)}" for sym, e in prog.body]
-        stores = [f"out[:{index_text(spec.shape, k)}] = {printer.doprint(e)}" for k, e in enumerate(prog.outputs) if e != 0]
-        fns.append(
-            {
-                "spec": spec,
-                "loads": loads,
-                "body": body,
-                "check_after": names[prog.cth] if prog.cth is not None else None,
-                "stores": stores,
-                "ops": ctx.ops[spec.name],
-                "constant": _constant(prog) if not spec.inputs else None,
-            }
-        )
+    fns = [_function(prog, ctx.ops[prog.spec.name]) for prog in ctx.programs]
     text = render("python", "module.py.j2", ctx=ctx, fns=fns, threshold=py_literal(SINGULAR_COS_THRESHOLD["double"]))
-    return {f"python/{ctx.name}.py": text}
+    meta = render("python", "pyproject.toml.j2", ctx=ctx, distribution=distribution_name(ctx.name), version=GENERATOR_VERSION)
+    return {f"python/{ctx.name}.py": text, "python/pyproject.toml": meta}

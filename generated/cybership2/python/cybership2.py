@@ -48,11 +48,17 @@ eta = [x, y, psi], nu = [u, v, r].
 Every function takes one point (vectors of shape (3,), gains (3, 3)) or a
 batch (vectors (N, 3), gains (3, 3) shared or (N, 3, 3)); arguments given as one
 point are shared by the whole batch. The result has the batch axis first when any argument is a
-batch. Vectorised over the batch (no Python loop per point). Raises ValueError for a wrong shape,
+batch. A batch runs vectorised over the batch (no Python loop per point). When every argument is
+one point, the function runs a scalar path instead: the same expressions on Python floats with
+the math module, the result built by one np.array call; both paths meet the same accuracy
+criterion (docs/codegen.md). The gains Lambda, Pi, Kd may be omitted or None: DEFAULT_GAINS.
+Raises ValueError for a wrong shape,
 a NaN or infinite input,
-or a result element that is not finite (overflow for huge finite inputs; the C code's ERR_RANGE).
-Depends on numpy only.
+or a result element that is not finite (overflow for huge finite inputs; the C code's ERR_RANGE),
+the same on both paths. Depends on numpy only.
 """
+
+import math
 
 import numpy as np
 
@@ -127,6 +133,36 @@ def _prepare(fn, vectors, gains):
     return [a for _, a in arrays], (sizes.pop() if sizes else 1), batched
 
 
+def _point(vectors, gains):
+    """Every argument as one flat list of floats when each is one point with finite elements, else None."""
+    values = []
+    for value, size in vectors:
+        a = np.asarray(value, dtype=np.float64)
+        if a.shape != (size,):
+            return None
+        values += a.tolist()
+    for value in gains:
+        a = np.asarray(value, dtype=np.float64)
+        if a.shape != (DOF, DOF):
+            return None
+        values += a.ravel().tolist()
+    return values if _finite(values) else None
+
+
+def _finite(values):
+    """Whether every float of ``values`` is finite (a finite sum proves it; an overflowing one asks each)."""
+    return math.isfinite(sum(values)) or all(map(math.isfinite, values))
+
+
+def _floor(x):
+    return float(math.floor(x))
+
+
+def _check_pitch_point(fn, cth):
+    if not abs(cth) >= SINGULAR_COS_THRESHOLD:
+        raise ValueError(f"{fn}: singular pitch, |cos theta| < {SINGULAR_COS_THRESHOLD}")
+
+
 def _check_pitch(fn, cth):
     if not np.all(np.abs(cth) >= SINGULAR_COS_THRESHOLD):
         raise ValueError(f"{fn}: singular pitch, |cos theta| < {SINGULAR_COS_THRESHOLD}")
@@ -150,6 +186,32 @@ def J(eta):
 
     Cost after CSE: 0 add/sub, 0 mul, 0 div, 2 calls.
     """
+    point = _point(
+        [(eta, 3)],
+        [],
+    )
+    if point is not None:
+        try:
+            (_, _, psi,) = point
+            t0 = math.cos(psi)
+            t1 = math.sin(psi)
+            values = [
+                t0,
+                -t1,
+                0.0,
+                t1,
+                t0,
+                0.0,
+                0.0,
+                0.0,
+                1.0,
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("J", np.array(values))
+            return np.array(values).reshape(3, 3)
     (eta,), n, batched = _prepare(
         "J",
         [("eta", eta, 3)],
@@ -181,6 +243,32 @@ def J_inv(eta):
 
     Cost after CSE: 0 add/sub, 0 mul, 0 div, 2 calls.
     """
+    point = _point(
+        [(eta, 3)],
+        [],
+    )
+    if point is not None:
+        try:
+            (_, _, psi,) = point
+            t0 = math.cos(psi)
+            t1 = math.sin(psi)
+            values = [
+                t0,
+                t1,
+                0.0,
+                -t1,
+                t0,
+                0.0,
+                0.0,
+                0.0,
+                1.0,
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("J_inv", np.array(values))
+            return np.array(values).reshape(3, 3)
     (eta,), n, batched = _prepare(
         "J_inv",
         [("eta", eta, 3)],
@@ -225,6 +313,32 @@ def coriolis(nu):
 
     Cost after CSE: 1 add/sub, 3 mul, 0 div, 0 calls.
     """
+    point = _point(
+        [(nu, 3)],
+        [],
+    )
+    if point is not None:
+        try:
+            (u, v, r,) = point
+            t0 = 33.8*v + 1.0948*r
+            t1 = 25.8*u
+            values = [
+                0.0,
+                0.0,
+                -t0,
+                0.0,
+                0.0,
+                t1,
+                t0,
+                -t1,
+                0.0,
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("coriolis", np.array(values))
+            return np.array(values).reshape(3, 3)
     (nu,), n, batched = _prepare(
         "coriolis",
         [("nu", nu, 3)],
@@ -257,6 +371,32 @@ def damping(nu):
 
     Cost after CSE: 10 add/sub, 11 mul, 0 div, 3 calls.
     """
+    point = _point(
+        [(nu, 3)],
+        [],
+    )
+    if point is not None:
+        try:
+            (u, v, r,) = point
+            t0 = abs(r)
+            t1 = abs(v)
+            values = [
+                1.32742*abs(u) + 5.86643*u*u + 0.72253,
+                0.0,
+                0.0,
+                0.0,
+                0.805*t0 + 36.47287*t1 + 0.88965,
+                3.45*t0 + 0.845*t1 + 7.25,
+                0.0,
+                -3.95645*t1 - 0.13*t0 - 0.0313,
+                0.08*t1 + 0.75*t0 + 1.9,
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("damping", np.array(values))
+            return np.array(values).reshape(3, 3)
     (nu,), n, batched = _prepare(
         "damping",
         [("nu", nu, 3)],
@@ -290,6 +430,24 @@ def restoring(eta):
 
     Cost after CSE: 0 add/sub, 0 mul, 0 div, 0 calls.
     """
+    point = _point(
+        [(eta, 3)],
+        [],
+    )
+    if point is not None:
+        try:
+            (_, _, _,) = point
+            values = [
+                0.0,
+                0.0,
+                0.0,
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("restoring", np.array(values))
+            return np.array(values)
     (eta,), n, batched = _prepare(
         "restoring",
         [("eta", eta, 3)],
@@ -313,6 +471,22 @@ def potential(eta):
 
     Cost after CSE: 0 add/sub, 0 mul, 0 div, 0 calls.
     """
+    point = _point(
+        [(eta, 3)],
+        [],
+    )
+    if point is not None:
+        try:
+            (_, _, _,) = point
+            values = [
+                0.0,
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("potential", np.array(values))
+            return np.float64(values[0])
     (eta,), n, batched = _prepare(
         "potential",
         [("eta", eta, 3)],
@@ -336,6 +510,37 @@ def M_eta(eta):
 
     Cost after CSE: 2 add/sub, 10 mul, 0 div, 2 calls.
     """
+    point = _point(
+        [(eta, 3)],
+        [],
+    )
+    if point is not None:
+        try:
+            (_, _, psi,) = point
+            t0 = math.sin(psi)
+            t1 = t0*t0
+            t2 = math.cos(psi)
+            t3 = t2*t2
+            t4 = -8.0*t0*t2
+            t5 = -1.0948*t0
+            t6 = 1.0948*t2
+            values = [
+                25.8*t3 + 33.8*t1,
+                t4,
+                t5,
+                t4,
+                25.8*t1 + 33.8*t3,
+                t6,
+                t5,
+                t6,
+                2.7599998,
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("M_eta", np.array(values))
+            return np.array(values).reshape(3, 3)
     (eta,), n, batched = _prepare(
         "M_eta",
         [("eta", eta, 3)],
@@ -377,6 +582,38 @@ def M_eta_dot(eta, eta_dot):
 
     Cost after CSE: 1 add/sub, 11 mul, 0 div, 2 calls.
     """
+    point = _point(
+        [(eta, 3), (eta_dot, 3)],
+        [],
+    )
+    if point is not None:
+        try:
+            (_, _, psi, _, _, psi_dot,) = point
+            t0 = math.sin(psi)
+            t1 = math.cos(psi)
+            t2 = 16.0*psi_dot*t0*t1
+            t3 = 8.0*psi_dot
+            t4 = t3*t0*t0 - t3*t1*t1
+            t5 = 1.0948*psi_dot
+            t6 = -t1*t5
+            t7 = -t0*t5
+            values = [
+                t2,
+                t4,
+                t6,
+                t4,
+                -t2,
+                t7,
+                t6,
+                t7,
+                0.0,
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("M_eta_dot", np.array(values))
+            return np.array(values).reshape(3, 3)
     (eta, eta_dot,), n, batched = _prepare(
         "M_eta_dot",
         [("eta", eta, 3), ("eta_dot", eta_dot, 3)],
@@ -419,6 +656,50 @@ def C_eta(eta, eta_dot):
 
     Cost after CSE: 15 add/sub, 31 mul, 0 div, 2 calls.
     """
+    point = _point(
+        [(eta, 3), (eta_dot, 3)],
+        [],
+    )
+    if point is not None:
+        try:
+            (_, _, psi, x_dot, y_dot, psi_dot,) = point
+            t0 = math.cos(psi)
+            t1 = math.sin(psi)
+            u = t0*x_dot + t1*y_dot
+            v = t0*y_dot - t1*x_dot
+            t2 = t1*t1
+            t3 = 33.8*psi_dot
+            t4 = t0*t0
+            t5 = -t2*t3 - t3*t4
+            t6 = t0*t1
+            t7 = 25.8*psi_dot
+            t8 = t2*t7 + t4*t7
+            t9 = t5*t6 + t6*t8
+            t10 = 25.8*u
+            t11 = t1*t10
+            t12 = 1.0948*psi_dot
+            t13 = 33.8*v
+            t14 = -t12 - t13
+            t15 = t0*t10
+            t16 = 1.0948*psi_dot
+            t17 = t12 + t13 - t16*t2 - t16*t4
+            values = [
+                -t9,
+                t4*t8 - t2*t5,
+                -t11 + t0*t14,
+                t4*t5 - t2*t8,
+                t9,
+                t15 + t1*t14,
+                t11 + t0*t17,
+                -t15 + t1*t17,
+                0.0,
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("C_eta", np.array(values))
+            return np.array(values).reshape(3, 3)
     (eta, eta_dot,), n, batched = _prepare(
         "C_eta",
         [("eta", eta, 3), ("eta_dot", eta_dot, 3)],
@@ -475,6 +756,44 @@ def D_eta(eta, eta_dot):
 
     Cost after CSE: 15 add/sub, 28 mul, 0 div, 5 calls.
     """
+    point = _point(
+        [(eta, 3), (eta_dot, 3)],
+        [],
+    )
+    if point is not None:
+        try:
+            (_, _, psi, x_dot, y_dot, psi_dot,) = point
+            t0 = math.cos(psi)
+            t1 = math.sin(psi)
+            u = t0*x_dot + t1*y_dot
+            v = t0*y_dot - t1*x_dot
+            t2 = t1*t1
+            t3 = abs(psi_dot)
+            t4 = abs(v)
+            t5 = 0.805*t3 + 36.47287*t4 + 0.88965
+            t6 = t0*t0
+            t7 = 1.32742*abs(u) + 5.86643*u*u + 0.72253
+            t8 = t0*t1
+            t9 = t7*t8 - t5*t8
+            t10 = 3.45*t3 + 0.845*t4 + 7.25
+            t11 = -3.95645*t4 - 0.13*t3 - 0.0313
+            values = [
+                t2*t5 + t6*t7,
+                t9,
+                -t1*t10,
+                t9,
+                t2*t7 + t5*t6,
+                t0*t10,
+                -t1*t11,
+                t0*t11,
+                0.08*t4 + 0.75*t3 + 1.9,
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("D_eta", np.array(values))
+            return np.array(values).reshape(3, 3)
     (eta, eta_dot,), n, batched = _prepare(
         "D_eta",
         [("eta", eta, 3), ("eta_dot", eta_dot, 3)],
@@ -525,6 +844,24 @@ def g_eta(eta):
 
     Cost after CSE: 0 add/sub, 0 mul, 0 div, 0 calls.
     """
+    point = _point(
+        [(eta, 3)],
+        [],
+    )
+    if point is not None:
+        try:
+            (_, _, _,) = point
+            values = [
+                0.0,
+                0.0,
+                0.0,
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("g_eta", np.array(values))
+            return np.array(values)
     (eta,), n, batched = _prepare(
         "g_eta",
         [("eta", eta, 3)],
@@ -549,6 +886,39 @@ def S_L_christoffel(eta, eta_dot):
 
     Cost after CSE: 8 add/sub, 18 mul, 0 div, 2 calls.
     """
+    point = _point(
+        [(eta, 3), (eta_dot, 3)],
+        [],
+    )
+    if point is not None:
+        try:
+            (_, _, psi, x_dot, y_dot, psi_dot,) = point
+            t0 = math.cos(psi)
+            t1 = 0.5474*psi_dot
+            t2 = t0*t1
+            t3 = math.sin(psi)
+            t4 = 8.0*t0*t3
+            t5 = t4*x_dot
+            t6 = -8.0*t0*t0 + 8.0*t3*t3
+            t7 = t1*t3 + t4*y_dot
+            t8 = -0.5*t6
+            values = [
+                0.0,
+                0.0,
+                t5 - t2 + 0.5*t6*y_dot,
+                0.0,
+                0.0,
+                -t7 + 0.5*t6*x_dot,
+                t2 - t5 + t8*y_dot,
+                t7 + t8*x_dot,
+                0.0,
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("S_L_christoffel", np.array(values))
+            return np.array(values).reshape(3, 3)
     (eta, eta_dot,), n, batched = _prepare(
         "S_L_christoffel",
         [("eta", eta, 3), ("eta_dot", eta_dot, 3)],
@@ -590,6 +960,43 @@ def S_L_alt(eta, eta_dot):
 
     Cost after CSE: 11 add/sub, 21 mul, 0 div, 2 calls.
     """
+    point = _point(
+        [(eta, 3), (eta_dot, 3)],
+        [],
+    )
+    if point is not None:
+        try:
+            (_, _, psi, x_dot, y_dot, psi_dot,) = point
+            t0 = math.cos(psi)
+            t1 = math.sin(psi)
+            u = t0*x_dot + t1*y_dot
+            v = t0*y_dot - t1*x_dot
+            t2 = 29.8*psi_dot
+            t3 = t2*t0*t0 + t2*t1*t1
+            t4 = 0.5474*psi_dot
+            t5 = t0*t4
+            t6 = 25.8*u
+            t7 = t1*t6
+            t8 = 33.8*v + 1.0948*psi_dot
+            t9 = -t8
+            t10 = t0*t6 + t1*t4
+            values = [
+                0.0,
+                t3,
+                t5 - t7 + t0*t9,
+                -t3,
+                0.0,
+                t10 + t1*t9,
+                t7 - t5 + t0*t8,
+                -t10 + t1*t8,
+                0.0,
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("S_L_alt", np.array(values))
+            return np.array(values).reshape(3, 3)
     (eta, eta_dot,), n, batched = _prepare(
         "S_L_alt",
         [("eta", eta, 3), ("eta_dot", eta_dot, 3)],
@@ -637,6 +1044,56 @@ def L(eta, p):
 
     Cost after CSE: 34 add/sub, 49 mul, 0 div, 5 calls.
     """
+    point = _point(
+        [(eta, 3), (p, 3)],
+        [],
+    )
+    if point is not None:
+        try:
+            (_, _, psi, p_n1, p_n2, p_n3,) = point
+            t0 = math.cos(psi)
+            t1 = p_n1*t0
+            t2 = math.sin(psi)
+            t3 = p_n2*t2
+            u = 0.03875968992248062*t1 + 0.03875968992248062*t3
+            t4 = p_n1*t2
+            v = -0.029970871937276104*t4 - 0.011888446729934502*p_n3 + 0.029970871937276104*p_n2*t0
+            r = 0.011888446729934502*t4 + 0.3670346177126289*p_n3 - 0.011888446729934502*p_n2*t0
+            t5 = t2*t2
+            t6 = abs(r)
+            t7 = abs(v)
+            t8 = 0.805*t6 + 36.47287*t7 + 0.88965
+            t9 = t0*t0
+            t10 = 1.32742*abs(u) + 5.86643*u*u + 0.72253
+            t11 = t0*t2
+            t12 = t10*t11 - t11*t8
+            t13 = 33.8*v + 1.0948*r
+            t14 = -t13
+            t15 = 25.8*u
+            t16 = t15 + 3.45*t6 + 0.845*t7 + 7.25
+            t17 = t1 + t3
+            t18 = -t4 + p_n2*t0
+            t19 = t0*t18 + t17*t2
+            t20 = t18*t2
+            t21 = t0*t17
+            t22 = -t15 - 3.95645*t7 - 0.13*t6 - 0.0313
+            values = [
+                t10*t9 + t5*t8,
+                t12,
+                t19 + t0*t14 - t16*t2,
+                t12,
+                t10*t5 + t8*t9,
+                t20 - t21 + t0*t16 + t14*t2,
+                -t19 + t0*t13 - t2*t22,
+                t21 - t20 + t0*t22 + t13*t2,
+                0.08*t7 + 0.75*t6 + 1.9,
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("L", np.array(values))
+            return np.array(values).reshape(3, 3)
     (eta, p,), n, batched = _prepare(
         "L",
         [("eta", eta, 3), ("p", p, 3)],
@@ -700,6 +1157,56 @@ def E(eta, p):
 
     Cost after CSE: 26 add/sub, 49 mul, 0 div, 2 calls.
     """
+    point = _point(
+        [(eta, 3), (p, 3)],
+        [],
+    )
+    if point is not None:
+        try:
+            (_, _, psi, p_n1, p_n2, p_n3,) = point
+            t0 = math.cos(psi)
+            t1 = math.sin(psi)
+            u = 0.03875968992248062*p_n1*t0 + 0.03875968992248062*p_n2*t1
+            t2 = p_n1*t1
+            v = -0.029970871937276104*t2 - 0.011888446729934502*p_n3 + 0.029970871937276104*p_n2*t0
+            r = 0.011888446729934502*t2 + 0.3670346177126289*p_n3 - 0.011888446729934502*p_n2*t0
+            t3 = t0*u
+            t4 = t1*u
+            t5 = t0*t1
+            t6 = t1*t1
+            t7 = 33.8*r
+            t8 = t0*t0
+            t9 = -t6*t7 - t7*t8
+            t10 = 25.8*r
+            t11 = t10*t6 + t10*t8
+            t12 = t11*t5 + t5*t9 + 16.0*r*t5
+            t13 = -8.0*r*t8 + 8.0*r*t6
+            t14 = 1.0948*r
+            t15 = t0*t14
+            t16 = 25.8*t4
+            t17 = 1.0948*r
+            t18 = 33.8*v
+            t19 = -t17 - t18
+            t20 = t1*t14
+            t21 = 25.8*t3
+            t22 = t17 + t18 - t14*t6 - t14*t8
+            values = [
+                -t12,
+                -t13 + t11*t8 - t6*t9,
+                t15 - t16 + t0*t19,
+                -t13 + t8*t9 - t11*t6,
+                t12,
+                t20 + t21 + t1*t19,
+                t15 + t16 + t0*t22,
+                t20 - t21 + t1*t22,
+                0.0,
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("E", np.array(values))
+            return np.array(values).reshape(3, 3)
     (eta, p,), n, batched = _prepare(
         "E",
         [("eta", eta, 3), ("p", p, 3)],
@@ -762,6 +1269,57 @@ def S_H(eta, p):
 
     Cost after CSE: 26 add/sub, 50 mul, 0 div, 2 calls.
     """
+    point = _point(
+        [(eta, 3), (p, 3)],
+        [],
+    )
+    if point is not None:
+        try:
+            (_, _, psi, p_n1, p_n2, p_n3,) = point
+            t0 = math.cos(psi)
+            t1 = math.sin(psi)
+            u = 0.03875968992248062*p_n1*t0 + 0.03875968992248062*p_n2*t1
+            t2 = p_n1*t1
+            v = -0.029970871937276104*t2 - 0.011888446729934502*p_n3 + 0.029970871937276104*p_n2*t0
+            r = 0.011888446729934502*t2 + 0.3670346177126289*p_n3 - 0.011888446729934502*p_n2*t0
+            t3 = t0*u
+            t4 = t1*u
+            t5 = t0*t1
+            t6 = t1*t1
+            t7 = 33.8*r
+            t8 = t0*t0
+            t9 = -t6*t7 - t7*t8
+            t10 = 25.8*r
+            t11 = t10*t6 + t10*t8
+            t12 = t11*t5 + t5*t9 + 8.0*r*t5
+            t13 = -4.0*r*t8 + 4.0*r*t6
+            t14 = 0.5474*r
+            t15 = t0*t14
+            t16 = 25.8*t4
+            t17 = 1.0948*r
+            t18 = 33.8*v
+            t19 = -t17 - t18
+            t20 = t1*t14
+            t21 = 25.8*t3
+            t22 = 1.0948*r
+            t23 = t17 + t18 - t22*t6 - t22*t8
+            values = [
+                -t12,
+                -t13 + t11*t8 - t6*t9,
+                t15 - t16 + t0*t19,
+                -t13 + t8*t9 - t11*t6,
+                t12,
+                t20 + t21 + t1*t19,
+                t15 + t16 + t0*t23,
+                t20 - t21 + t1*t23,
+                0.0,
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("S_H", np.array(values))
+            return np.array(values).reshape(3, 3)
     (eta, p,), n, batched = _prepare(
         "S_H",
         [("eta", eta, 3), ("p", p, 3)],
@@ -825,6 +1383,46 @@ def D_H(eta, p):
 
     Cost after CSE: 18 add/sub, 37 mul, 0 div, 5 calls.
     """
+    point = _point(
+        [(eta, 3), (p, 3)],
+        [],
+    )
+    if point is not None:
+        try:
+            (_, _, psi, p_n1, p_n2, p_n3,) = point
+            t0 = math.cos(psi)
+            t1 = math.sin(psi)
+            u = 0.03875968992248062*p_n1*t0 + 0.03875968992248062*p_n2*t1
+            t2 = p_n1*t1
+            v = -0.029970871937276104*t2 - 0.011888446729934502*p_n3 + 0.029970871937276104*p_n2*t0
+            r = 0.011888446729934502*t2 + 0.3670346177126289*p_n3 - 0.011888446729934502*p_n2*t0
+            t3 = t1*t1
+            t4 = abs(r)
+            t5 = abs(v)
+            t6 = 0.805*t4 + 36.47287*t5 + 0.88965
+            t7 = t0*t0
+            t8 = 1.32742*abs(u) + 5.86643*u*u + 0.72253
+            t9 = t0*t1
+            t10 = t8*t9 - t6*t9
+            t11 = 3.45*t4 + 0.845*t5 + 7.25
+            t12 = -3.95645*t5 - 0.13*t4 - 0.0313
+            values = [
+                t3*t6 + t7*t8,
+                t10,
+                -t1*t11,
+                t10,
+                t3*t8 + t6*t7,
+                t0*t11,
+                -t1*t12,
+                t0*t12,
+                0.08*t5 + 0.75*t4 + 1.9,
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("D_H", np.array(values))
+            return np.array(values).reshape(3, 3)
     (eta, p,), n, batched = _prepare(
         "D_H",
         [("eta", eta, 3), ("p", p, 3)],
@@ -878,6 +1476,22 @@ def H_body(eta, p_b):
 
     Cost after CSE: 4 add/sub, 10 mul, 0 div, 0 calls.
     """
+    point = _point(
+        [(eta, 3), (p_b, 3)],
+        [],
+    )
+    if point is not None:
+        try:
+            (_, _, _, p_b1, p_b2, p_b3,) = point
+            values = [
+                0.01937984496124031*p_b1*p_b1 + 0.5*p_b2*(-0.011888446729934502*p_b3 + 0.029970871937276104*p_b2) + 0.5*p_b3*(-0.011888446729934502*p_b2 + 0.3670346177126289*p_b3),
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("H_body", np.array(values))
+            return np.float64(values[0])
     (eta, p_b,), n, batched = _prepare(
         "H_body",
         [("eta", eta, 3), ("p_b", p_b, 3)],
@@ -906,6 +1520,26 @@ def H_inertial(eta, p):
 
     Cost after CSE: 6 add/sub, 14 mul, 0 div, 2 calls.
     """
+    point = _point(
+        [(eta, 3), (p, 3)],
+        [],
+    )
+    if point is not None:
+        try:
+            (_, _, psi, p_n1, p_n2, p_n3,) = point
+            t0 = math.cos(psi)
+            t1 = math.sin(psi)
+            p_b1 = p_n1*t0 + p_n2*t1
+            p_b2 = p_n2*t0 - p_n1*t1
+            values = [
+                0.01937984496124031*p_b1*p_b1 + 0.5*p_b2*(-0.011888446729934502*p_n3 + 0.029970871937276104*p_b2) + 0.5*p_n3*(-0.011888446729934502*p_b2 + 0.3670346177126289*p_n3),
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("H_inertial", np.array(values))
+            return np.float64(values[0])
     (eta, p,), n, batched = _prepare(
         "H_inertial",
         [("eta", eta, 3), ("p", p, 3)],
@@ -940,6 +1574,36 @@ def f_body(eta, p_b, tau):
 
     Cost after CSE: 24 add/sub, 30 mul, 0 div, 5 calls.
     """
+    point = _point(
+        [(eta, 3), (p_b, 3), (tau, 3)],
+        [],
+    )
+    if point is not None:
+        try:
+            (_, _, psi, p_b1, p_b2, p_b3, tau1, tau2, tau3,) = point
+            t0 = 0.03875968992248062*p_b1
+            t1 = -0.011888446729934502*p_b3 + 0.029970871937276104*p_b2
+            t2 = -0.011888446729934502*p_b2 + 0.3670346177126289*p_b3
+            t3 = math.cos(psi)
+            t4 = math.sin(psi)
+            t5 = 33.8*t1 + 1.0948*t2
+            t6 = abs(t2)
+            t7 = abs(t1)
+            t8 = 25.8*t0
+            values = [
+                t0*t3 - t1*t4,
+                t0*t4 + t1*t3,
+                t2,
+                tau1 + t2*t5 - t0*(1.32742*abs(t0) + 5.86643*t0*t0 + 0.72253),
+                tau2 - t1*(0.805*t6 + 36.47287*t7 + 0.88965) - t2*(t8 + 3.45*t6 + 0.845*t7 + 7.25),
+                tau3 - t0*t5 - t1*(-t8 - 3.95645*t7 - 0.13*t6 - 0.0313) - t2*(0.08*t7 + 0.75*t6 + 1.9),
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("f_body", np.array(values))
+            return np.array(values)
     (eta, p_b, tau,), n, batched = _prepare(
         "f_body",
         [("eta", eta, 3), ("p_b", p_b, 3), ("tau", tau, 3)],
@@ -987,6 +1651,55 @@ def f_inertial(eta, p, tau):
 
     Cost after CSE: 49 add/sub, 68 mul, 0 div, 5 calls.
     """
+    point = _point(
+        [(eta, 3), (p, 3), (tau, 3)],
+        [],
+    )
+    if point is not None:
+        try:
+            (_, _, psi, p_n1, p_n2, p_n3, tau1, tau2, tau3,) = point
+            t0 = math.cos(psi)
+            t1 = p_n1*t0
+            t2 = math.sin(psi)
+            t3 = p_n2*t2
+            u = 0.03875968992248062*t1 + 0.03875968992248062*t3
+            t4 = p_n1*t2
+            v = -0.029970871937276104*t4 - 0.011888446729934502*p_n3 + 0.029970871937276104*p_n2*t0
+            r = 0.011888446729934502*t4 + 0.3670346177126289*p_n3 - 0.011888446729934502*p_n2*t0
+            x_dot = t0*u - t2*v
+            y_dot = t0*v + t2*u
+            t5 = t2*t2
+            t6 = abs(r)
+            t7 = abs(v)
+            t8 = 0.805*t6 + 36.47287*t7 + 0.88965
+            t9 = t0*t0
+            t10 = 1.32742*abs(u) + 5.86643*u*u + 0.72253
+            t11 = t0*t2
+            t12 = t10*t11 - t11*t8
+            t13 = 33.8*v + 1.0948*r
+            t14 = -t13
+            t15 = 25.8*u
+            t16 = t15 + 3.45*t6 + 0.845*t7 + 7.25
+            t17 = t1 + t3
+            t18 = -t4 + p_n2*t0
+            t19 = t0*t18 + t17*t2
+            t20 = t18*t2
+            t21 = t0*t17
+            t22 = -t15 - 3.95645*t7 - 0.13*t6 - 0.0313
+            values = [
+                x_dot,
+                y_dot,
+                r,
+                t0*tau1 - r*(t19 + t0*t14 - t16*t2) - t12*y_dot - t2*tau2 - x_dot*(t10*t9 + t5*t8),
+                t0*tau2 + t2*tau1 - r*(t20 - t21 + t0*t16 + t14*t2) - t12*x_dot - y_dot*(t10*t5 + t8*t9),
+                tau3 + t17*v - r*(0.08*t7 + 0.75*t6 + 1.9) - t18*u - x_dot*(-t19 + t0*t13 - t2*t22) - y_dot*(t21 - t20 + t0*t22 + t13*t2),
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("f_inertial", np.array(values))
+            return np.array(values)
     (eta, p, tau,), n, batched = _prepare(
         "f_inertial",
         [("eta", eta, 3), ("p", p, 3), ("tau", tau, 3)],
@@ -1038,7 +1751,7 @@ def f_inertial(eta, p, tau):
     return out if batched else out[0]
 
 
-def tau_body(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda, Pi, Kd):
+def tau_body(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda=None, Pi=None, Kd=None):
     """body-frame tracking law (Proposition 3, corrected: docs/errata.md E2).
 
     Paper: eq:controlaw1. Body-frame v-dPBC tracking law (Proposition 3, Corollary 1), corrected: body-frame force tau.
@@ -1049,15 +1762,69 @@ def tau_body(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda, Pi, Kd):
         eta_d: desired pose, same units and frame as eta (angles need not be wrapped); shape (3,) or with a batch axis first.
         eta_d_dot: desired velocity d eta_d/dt [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
         eta_d_ddot: desired acceleration d^2 eta_d/dt^2 [m/s^2, rad/s^2]; shape (3,) or with a batch axis first.
-        Lambda: gain Lambda of phi(eta~) = Lambda eta~ [1/s], n x n row-major; shape (3, 3) or with a batch axis first.
-        Pi: metric Pi (symmetric positive definite), n x n row-major; shape (3, 3) or with a batch axis first.
-        Kd: damping injection Kd (symmetric positive definite) [N s/m, N m s/rad], n x n row-major; shape (3, 3) or with a batch axis first.
+        Lambda: gain Lambda of phi(eta~) = Lambda eta~ [1/s], n x n row-major; shape (3, 3) or with a batch axis first; None: DEFAULT_GAINS["Lambda"].
+        Pi: metric Pi (symmetric positive definite), n x n row-major; shape (3, 3) or with a batch axis first; None: DEFAULT_GAINS["Pi"].
+        Kd: damping injection Kd (symmetric positive definite) [N s/m, N m s/rad], n x n row-major; shape (3, 3) or with a batch axis first; None: DEFAULT_GAINS["Kd"].
 
     Returns:
         array of shape (3,) (batch axis first for a batch); body-frame force and moment tau in {b}; N and N m.
 
     Cost after CSE: 86 add/sub, 93 mul, 0 div, 6 calls.
     """
+    if Lambda is None:
+        Lambda = DEFAULT_GAINS["Lambda"]
+    if Pi is None:
+        Pi = DEFAULT_GAINS["Pi"]
+    if Kd is None:
+        Kd = DEFAULT_GAINS["Kd"]
+    point = _point(
+        [(eta, 3), (nu, 3), (eta_d, 3), (eta_d_dot, 3), (eta_d_ddot, 3)],
+        [Lambda, Pi, Kd],
+    )
+    if point is not None:
+        try:
+            (x, y, psi, u, v, r, eta_d1, eta_d2, eta_d3, eta_d_dot1, eta_d_dot2, eta_d_dot3, eta_d_ddot1, eta_d_ddot2, eta_d_ddot3, Lambda_11, Lambda_12, Lambda_13, Lambda_21, Lambda_22, Lambda_23, Lambda_31, Lambda_32, Lambda_33, Pi_11, Pi_12, Pi_13, Pi_21, Pi_22, Pi_23, Pi_31, Pi_32, Pi_33, Kd_11, Kd_12, Kd_13, Kd_21, Kd_22, Kd_23, Kd_31, Kd_32, Kd_33,) = point
+            e1 = x - eta_d1
+            e2 = y - eta_d2
+            e3 = psi - eta_d3 - 6.283185307179586*_floor(0.15915494309189535*(psi - eta_d3 + 3.141592653589793))
+            v_ref1 = eta_d_dot1 - Lambda_11*e1 - Lambda_12*e2 - Lambda_13*e3
+            v_ref2 = eta_d_dot2 - Lambda_21*e1 - Lambda_22*e2 - Lambda_23*e3
+            v_ref3 = eta_d_dot3 - Lambda_31*e1 - Lambda_32*e2 - Lambda_33*e3
+            t0 = math.cos(psi)
+            t1 = t0*v_ref1
+            t2 = math.sin(psi)
+            t3 = t2*v_ref2
+            nu_r1 = t1 + t3
+            t4 = t2*v_ref1
+            nu_r2 = -t4 + t0*v_ref2
+            eta_dot_m1 = t0*u - t2*v
+            eta_dot_m2 = t0*v + t2*u
+            e_dot1 = eta_dot_m1 - eta_d_dot1
+            e_dot2 = eta_dot_m2 - eta_d_dot2
+            e_dot3 = r - eta_d_dot3
+            t5 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3
+            t6 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3
+            nu_r_dot1 = t0*t5 + t2*t6 - r*t4 + r*t0*v_ref2
+            nu_r_dot2 = t0*t6 - r*t1 - r*t3 - t2*t5
+            nu_r_dot3 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3
+            t7 = u - nu_r1
+            t8 = v - nu_r2
+            t9 = r - v_ref3
+            t10 = 33.8*v + 1.0948*r
+            t11 = abs(r)
+            t12 = abs(v)
+            t13 = 25.8*u
+            values = [
+                25.8*nu_r_dot1 + e1*(-Pi_11*t0 - Pi_21*t2) + e2*(-Pi_12*t0 - Pi_22*t2) + e3*(-Pi_13*t0 - Pi_23*t2) + nu_r1*(1.32742*abs(u) + 5.86643*u*u + 0.72253) - Kd_11*t7 - Kd_12*t8 - Kd_13*t9 - t10*v_ref3,
+                33.8*nu_r_dot2 + 1.0948*nu_r_dot3 + e1*(Pi_11*t2 - Pi_21*t0) + e2*(Pi_12*t2 - Pi_22*t0) + e3*(Pi_13*t2 - Pi_23*t0) + nu_r2*(0.805*t11 + 36.47287*t12 + 0.88965) + v_ref3*(t13 + 3.45*t11 + 0.845*t12 + 7.25) - Kd_21*t7 - Kd_22*t8 - Kd_23*t9,
+                1.0948*nu_r_dot2 + 2.7599998*nu_r_dot3 + nu_r1*t10 + nu_r2*(-t13 - 3.95645*t12 - 0.13*t11 - 0.0313) + v_ref3*(0.08*t12 + 0.75*t11 + 1.9) - Kd_31*t7 - Kd_32*t8 - Kd_33*t9 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3,
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("tau_body", np.array(values))
+            return np.array(values)
     (eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda, Pi, Kd,), n, batched = _prepare(
         "tau_body",
         [("eta", eta, 3), ("nu", nu, 3), ("eta_d", eta_d, 3), ("eta_d_dot", eta_d_dot, 3), ("eta_d_ddot", eta_d_ddot, 3)],
@@ -1143,7 +1910,7 @@ def tau_body(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda, Pi, Kd):
     return out if batched else out[0]
 
 
-def tau_inertial(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda, Pi, Kd):
+def tau_inertial(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda=None, Pi=None, Kd=None):
     """inertial-frame tracking law (Proposition 4, corrected: docs/errata.md E3), returned as tau = J^T tau_eta.
 
     Paper: eq:controlaw1-inertial. Inertial-frame v-dPBC tracking law (Proposition 4, Corollary 2), corrected: body-frame force tau = J^T tau_eta.
@@ -1154,15 +1921,97 @@ def tau_inertial(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda, Pi, Kd):
         eta_d: desired pose, same units and frame as eta (angles need not be wrapped); shape (3,) or with a batch axis first.
         eta_d_dot: desired velocity d eta_d/dt [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
         eta_d_ddot: desired acceleration d^2 eta_d/dt^2 [m/s^2, rad/s^2]; shape (3,) or with a batch axis first.
-        Lambda: gain Lambda of phi(eta~) = Lambda eta~ [1/s], n x n row-major; shape (3, 3) or with a batch axis first.
-        Pi: metric Pi (symmetric positive definite), n x n row-major; shape (3, 3) or with a batch axis first.
-        Kd: damping injection Kd (symmetric positive definite) [N s/m, N m s/rad], n x n row-major; shape (3, 3) or with a batch axis first.
+        Lambda: gain Lambda of phi(eta~) = Lambda eta~ [1/s], n x n row-major; shape (3, 3) or with a batch axis first; None: DEFAULT_GAINS["Lambda"].
+        Pi: metric Pi (symmetric positive definite), n x n row-major; shape (3, 3) or with a batch axis first; None: DEFAULT_GAINS["Pi"].
+        Kd: damping injection Kd (symmetric positive definite) [N s/m, N m s/rad], n x n row-major; shape (3, 3) or with a batch axis first; None: DEFAULT_GAINS["Kd"].
 
     Returns:
         array of shape (3,) (batch axis first for a batch); body-frame force and moment tau in {b}; N and N m.
 
     Cost after CSE: 121 add/sub, 140 mul, 0 div, 6 calls.
     """
+    if Lambda is None:
+        Lambda = DEFAULT_GAINS["Lambda"]
+    if Pi is None:
+        Pi = DEFAULT_GAINS["Pi"]
+    if Kd is None:
+        Kd = DEFAULT_GAINS["Kd"]
+    point = _point(
+        [(eta, 3), (nu, 3), (eta_d, 3), (eta_d_dot, 3), (eta_d_ddot, 3)],
+        [Lambda, Pi, Kd],
+    )
+    if point is not None:
+        try:
+            (x, y, psi, u, v, r, eta_d1, eta_d2, eta_d3, eta_d_dot1, eta_d_dot2, eta_d_dot3, eta_d_ddot1, eta_d_ddot2, eta_d_ddot3, Lambda_11, Lambda_12, Lambda_13, Lambda_21, Lambda_22, Lambda_23, Lambda_31, Lambda_32, Lambda_33, Pi_11, Pi_12, Pi_13, Pi_21, Pi_22, Pi_23, Pi_31, Pi_32, Pi_33, Kd_11, Kd_12, Kd_13, Kd_21, Kd_22, Kd_23, Kd_31, Kd_32, Kd_33,) = point
+            e1 = x - eta_d1
+            e2 = y - eta_d2
+            e3 = psi - eta_d3 - 6.283185307179586*_floor(0.15915494309189535*(psi - eta_d3 + 3.141592653589793))
+            v_ref1 = eta_d_dot1 - Lambda_11*e1 - Lambda_12*e2 - Lambda_13*e3
+            v_ref2 = eta_d_dot2 - Lambda_21*e1 - Lambda_22*e2 - Lambda_23*e3
+            v_ref3 = eta_d_dot3 - Lambda_31*e1 - Lambda_32*e2 - Lambda_33*e3
+            t0 = math.cos(psi)
+            t1 = t0*u
+            t2 = math.sin(psi)
+            x_dot = t1 - t2*v
+            t3 = t2*u
+            y_dot = t3 + t0*v
+            t4 = -x_dot
+            e_dot1 = -eta_d_dot1 - t4
+            t5 = -y_dot
+            e_dot2 = -eta_d_dot2 - t5
+            e_dot3 = r - eta_d_dot3
+            t6 = 1.0948*r
+            t7 = t2*t6
+            t8 = -t4 - v_ref1
+            t9 = -t5 - v_ref2
+            t10 = r - v_ref3
+            t11 = t0*t2
+            t12 = 16.0*r*t11
+            t13 = t2*t2
+            t14 = 8.0*r
+            t15 = t0*t0
+            t16 = t13*t14 - t14*t15
+            t17 = Lambda_31*e_dot1
+            t18 = Lambda_32*e_dot2
+            t19 = Lambda_33*e_dot3
+            t20 = eta_d_ddot3 - t17 - t18 - t19
+            t21 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3
+            t22 = 8.0*t11
+            t23 = 25.8*t13
+            t24 = 33.8*t15
+            t25 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3
+            t26 = 25.8*t1
+            t27 = 1.0948*r
+            t28 = 33.8*v
+            t29 = -t27 - t28
+            t30 = abs(r)
+            t31 = abs(v)
+            t32 = 3.45*t30 + 0.845*t31 + 7.25
+            t33 = 0.805*t30 + 36.47287*t31 + 0.88965
+            t34 = 1.32742*abs(u) + 5.86643*u*u + 0.72253
+            t35 = 33.8*t13
+            t36 = -r*t24 - r*t35
+            t37 = 25.8*t15
+            t38 = r*t23 + r*t37
+            t39 = t12 + t11*t36 + t11*t38
+            t40 = t16 + t11*t33 - t0*t2*t34
+            t41 = t16*v_ref1 + t25*(t23 + t24) + v_ref1*(-t40 + t15*t36 - t13*t38) + v_ref2*(t39 + t13*t34 + t15*t33) + v_ref3*(t26 + t7 + t0*t32 + t2*t29) - Kd_21*t8 - Kd_22*t9 - Kd_23*t10 - Pi_21*e1 - Pi_22*e2 - Pi_23*e3 - t12*v_ref2 - t21*t22 - t7*v_ref3 + 1.0948*t0*t20
+            t42 = t0*t6
+            t43 = 25.8*t3
+            t44 = t16*v_ref2 + t21*(t35 + t37) + v_ref1*(-t39 + t13*t33 + t15*t34) + v_ref2*(-t40 + t15*t38 - t13*t36) + v_ref3*(t42 - t43 + t0*t29 - t2*t32) - Kd_11*t8 - Kd_12*t9 - Kd_13*t10 - Pi_11*e1 - Pi_12*e2 - Pi_13*e3 - t22*t25 - t42*v_ref3 - 1.0948*t2*t20 + 16.0*r*t0*t2*v_ref1
+            t45 = -3.95645*t31 - 0.13*t30 - 0.0313
+            t46 = t27 + t28 - t13*t6 - t15*t6
+            values = [
+                t0*t44 + t2*t41,
+                t0*t41 - t2*t44,
+                -2.7599998*t17 - 2.7599998*t18 - 2.7599998*t19 + 2.7599998*eta_d_ddot3 + v_ref1*(t42 + t43 + t0*t46 - t2*t45) + v_ref2*(t7 - t26 + t0*t45 + t2*t46) + v_ref3*(0.08*t31 + 0.75*t30 + 1.9) - Kd_31*t8 - Kd_32*t9 - Kd_33*t10 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - t42*v_ref1 - t7*v_ref2 - 1.0948*t2*t21 + 1.0948*t0*t25,
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("tau_inertial", np.array(values))
+            return np.array(values)
     (eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda, Pi, Kd,), n, batched = _prepare(
         "tau_inertial",
         [("eta", eta, 3), ("nu", nu, 3), ("eta_d", eta_d, 3), ("eta_d_dot", eta_d_dot, 3), ("eta_d_ddot", eta_d_ddot, 3)],

@@ -25,11 +25,17 @@ eta = [x, y, psi], nu = [u, v, r].
 Every function takes one point (vectors of shape (3,), gains (3, 3)) or a
 batch (vectors (N, 3), gains (3, 3) shared or (N, 3, 3)); arguments given as one
 point are shared by the whole batch. The result has the batch axis first when any argument is a
-batch. Vectorised over the batch (no Python loop per point). Raises ValueError for a wrong shape,
+batch. A batch runs vectorised over the batch (no Python loop per point). When every argument is
+one point, the function runs a scalar path instead: the same expressions on Python floats with
+the math module, the result built by one np.array call; both paths meet the same accuracy
+criterion (docs/codegen.md). The gains Lambda, Pi, Kd may be omitted or None: DEFAULT_GAINS.
+Raises ValueError for a wrong shape,
 a NaN or infinite input,
-or a result element that is not finite (overflow for huge finite inputs; the C code's ERR_RANGE).
-Depends on numpy only.
+or a result element that is not finite (overflow for huge finite inputs; the C code's ERR_RANGE),
+the same on both paths. Depends on numpy only.
 """
+
+import math
 
 import numpy as np
 
@@ -104,6 +110,36 @@ def _prepare(fn, vectors, gains):
     return [a for _, a in arrays], (sizes.pop() if sizes else 1), batched
 
 
+def _point(vectors, gains):
+    """Every argument as one flat list of floats when each is one point with finite elements, else None."""
+    values = []
+    for value, size in vectors:
+        a = np.asarray(value, dtype=np.float64)
+        if a.shape != (size,):
+            return None
+        values += a.tolist()
+    for value in gains:
+        a = np.asarray(value, dtype=np.float64)
+        if a.shape != (DOF, DOF):
+            return None
+        values += a.ravel().tolist()
+    return values if _finite(values) else None
+
+
+def _finite(values):
+    """Whether every float of ``values`` is finite (a finite sum proves it; an overflowing one asks each)."""
+    return math.isfinite(sum(values)) or all(map(math.isfinite, values))
+
+
+def _floor(x):
+    return float(math.floor(x))
+
+
+def _check_pitch_point(fn, cth):
+    if not abs(cth) >= SINGULAR_COS_THRESHOLD:
+        raise ValueError(f"{fn}: singular pitch, |cos theta| < {SINGULAR_COS_THRESHOLD}")
+
+
 def _check_pitch(fn, cth):
     if not np.all(np.abs(cth) >= SINGULAR_COS_THRESHOLD):
         raise ValueError(f"{fn}: singular pitch, |cos theta| < {SINGULAR_COS_THRESHOLD}")
@@ -127,6 +163,32 @@ def J(eta):
 
     Cost after CSE: 0 add/sub, 0 mul, 0 div, 2 calls.
     """
+    point = _point(
+        [(eta, 3)],
+        [],
+    )
+    if point is not None:
+        try:
+            (_, _, psi,) = point
+            t0 = math.cos(psi)
+            t1 = math.sin(psi)
+            values = [
+                t0,
+                -t1,
+                0.0,
+                t1,
+                t0,
+                0.0,
+                0.0,
+                0.0,
+                1.0,
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("J", np.array(values))
+            return np.array(values).reshape(3, 3)
     (eta,), n, batched = _prepare(
         "J",
         [("eta", eta, 3)],
@@ -158,6 +220,32 @@ def J_inv(eta):
 
     Cost after CSE: 0 add/sub, 0 mul, 0 div, 2 calls.
     """
+    point = _point(
+        [(eta, 3)],
+        [],
+    )
+    if point is not None:
+        try:
+            (_, _, psi,) = point
+            t0 = math.cos(psi)
+            t1 = math.sin(psi)
+            values = [
+                t0,
+                t1,
+                0.0,
+                -t1,
+                t0,
+                0.0,
+                0.0,
+                0.0,
+                1.0,
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("J_inv", np.array(values))
+            return np.array(values).reshape(3, 3)
     (eta,), n, batched = _prepare(
         "J_inv",
         [("eta", eta, 3)],
@@ -202,6 +290,32 @@ def coriolis(nu):
 
     Cost after CSE: 1 add/sub, 3 mul, 0 div, 0 calls.
     """
+    point = _point(
+        [(nu, 3)],
+        [],
+    )
+    if point is not None:
+        try:
+            (u, v, r,) = point
+            t0 = 50.0*r + 404.0*v
+            t1 = 290.0*u
+            values = [
+                0.0,
+                0.0,
+                -t0,
+                0.0,
+                0.0,
+                t1,
+                t0,
+                -t1,
+                0.0,
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("coriolis", np.array(values))
+            return np.array(values).reshape(3, 3)
     (nu,), n, batched = _prepare(
         "coriolis",
         [("nu", nu, 3)],
@@ -234,6 +348,30 @@ def damping(nu):
 
     Cost after CSE: 2 add/sub, 2 mul, 0 div, 2 calls.
     """
+    point = _point(
+        [(nu, 3)],
+        [],
+    )
+    if point is not None:
+        try:
+            (u, v, _,) = point
+            values = [
+                268.0*abs(v) + 95.0,
+                0.0,
+                0.0,
+                0.0,
+                164.0*abs(u) + 613.0,
+                0.0,
+                0.0,
+                0.0,
+                105.0,
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("damping", np.array(values))
+            return np.array(values).reshape(3, 3)
     (nu,), n, batched = _prepare(
         "damping",
         [("nu", nu, 3)],
@@ -262,6 +400,24 @@ def restoring(eta):
 
     Cost after CSE: 0 add/sub, 0 mul, 0 div, 0 calls.
     """
+    point = _point(
+        [(eta, 3)],
+        [],
+    )
+    if point is not None:
+        try:
+            (_, _, _,) = point
+            values = [
+                0.0,
+                0.0,
+                0.0,
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("restoring", np.array(values))
+            return np.array(values)
     (eta,), n, batched = _prepare(
         "restoring",
         [("eta", eta, 3)],
@@ -285,6 +441,22 @@ def potential(eta):
 
     Cost after CSE: 0 add/sub, 0 mul, 0 div, 0 calls.
     """
+    point = _point(
+        [(eta, 3)],
+        [],
+    )
+    if point is not None:
+        try:
+            (_, _, _,) = point
+            values = [
+                0.0,
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("potential", np.array(values))
+            return np.float64(values[0])
     (eta,), n, batched = _prepare(
         "potential",
         [("eta", eta, 3)],
@@ -308,6 +480,37 @@ def M_eta(eta):
 
     Cost after CSE: 2 add/sub, 10 mul, 0 div, 2 calls.
     """
+    point = _point(
+        [(eta, 3)],
+        [],
+    )
+    if point is not None:
+        try:
+            (_, _, psi,) = point
+            t0 = math.sin(psi)
+            t1 = t0*t0
+            t2 = math.cos(psi)
+            t3 = t2*t2
+            t4 = -114.0*t0*t2
+            t5 = -50.0*t0
+            t6 = 50.0*t2
+            values = [
+                290.0*t3 + 404.0*t1,
+                t4,
+                t5,
+                t4,
+                290.0*t1 + 404.0*t3,
+                t6,
+                t5,
+                t6,
+                132.0,
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("M_eta", np.array(values))
+            return np.array(values).reshape(3, 3)
     (eta,), n, batched = _prepare(
         "M_eta",
         [("eta", eta, 3)],
@@ -349,6 +552,38 @@ def M_eta_dot(eta, eta_dot):
 
     Cost after CSE: 1 add/sub, 11 mul, 0 div, 2 calls.
     """
+    point = _point(
+        [(eta, 3), (eta_dot, 3)],
+        [],
+    )
+    if point is not None:
+        try:
+            (_, _, psi, _, _, psi_dot,) = point
+            t0 = math.sin(psi)
+            t1 = math.cos(psi)
+            t2 = 228.0*psi_dot*t0*t1
+            t3 = 114.0*psi_dot
+            t4 = t3*t0*t0 - t3*t1*t1
+            t5 = 50.0*psi_dot
+            t6 = -t1*t5
+            t7 = -t0*t5
+            values = [
+                t2,
+                t4,
+                t6,
+                t4,
+                -t2,
+                t7,
+                t6,
+                t7,
+                0.0,
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("M_eta_dot", np.array(values))
+            return np.array(values).reshape(3, 3)
     (eta, eta_dot,), n, batched = _prepare(
         "M_eta_dot",
         [("eta", eta, 3), ("eta_dot", eta_dot, 3)],
@@ -391,6 +626,50 @@ def C_eta(eta, eta_dot):
 
     Cost after CSE: 15 add/sub, 31 mul, 0 div, 2 calls.
     """
+    point = _point(
+        [(eta, 3), (eta_dot, 3)],
+        [],
+    )
+    if point is not None:
+        try:
+            (_, _, psi, x_dot, y_dot, psi_dot,) = point
+            t0 = math.cos(psi)
+            t1 = math.sin(psi)
+            u = t0*x_dot + t1*y_dot
+            v = t0*y_dot - t1*x_dot
+            t2 = t1*t1
+            t3 = 404.0*psi_dot
+            t4 = t0*t0
+            t5 = -t2*t3 - t3*t4
+            t6 = t0*t1
+            t7 = 290.0*psi_dot
+            t8 = t2*t7 + t4*t7
+            t9 = t5*t6 + t6*t8
+            t10 = 290.0*u
+            t11 = t1*t10
+            t12 = 50.0*psi_dot
+            t13 = 404.0*v
+            t14 = -t12 - t13
+            t15 = t0*t10
+            t16 = 50.0*psi_dot
+            t17 = t12 + t13 - t16*t2 - t16*t4
+            values = [
+                -t9,
+                t4*t8 - t2*t5,
+                -t11 + t0*t14,
+                t4*t5 - t2*t8,
+                t9,
+                t15 + t1*t14,
+                t11 + t0*t17,
+                -t15 + t1*t17,
+                0.0,
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("C_eta", np.array(values))
+            return np.array(values).reshape(3, 3)
     (eta, eta_dot,), n, batched = _prepare(
         "C_eta",
         [("eta", eta, 3), ("eta_dot", eta_dot, 3)],
@@ -447,6 +726,39 @@ def D_eta(eta, eta_dot):
 
     Cost after CSE: 7 add/sub, 16 mul, 0 div, 4 calls.
     """
+    point = _point(
+        [(eta, 3), (eta_dot, 3)],
+        [],
+    )
+    if point is not None:
+        try:
+            (_, _, psi, x_dot, y_dot, _,) = point
+            t0 = math.cos(psi)
+            t1 = math.sin(psi)
+            u = t0*x_dot + t1*y_dot
+            v = t0*y_dot - t1*x_dot
+            t2 = t1*t1
+            t3 = 164.0*abs(u) + 613.0
+            t4 = t0*t0
+            t5 = 268.0*abs(v) + 95.0
+            t6 = t0*t1*t5 - t0*t1*t3
+            values = [
+                t2*t3 + t4*t5,
+                t6,
+                0.0,
+                t6,
+                t2*t5 + t3*t4,
+                0.0,
+                0.0,
+                0.0,
+                105.0,
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("D_eta", np.array(values))
+            return np.array(values).reshape(3, 3)
     (eta, eta_dot,), n, batched = _prepare(
         "D_eta",
         [("eta", eta, 3), ("eta_dot", eta_dot, 3)],
@@ -487,6 +799,24 @@ def g_eta(eta):
 
     Cost after CSE: 0 add/sub, 0 mul, 0 div, 0 calls.
     """
+    point = _point(
+        [(eta, 3)],
+        [],
+    )
+    if point is not None:
+        try:
+            (_, _, _,) = point
+            values = [
+                0.0,
+                0.0,
+                0.0,
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("g_eta", np.array(values))
+            return np.array(values)
     (eta,), n, batched = _prepare(
         "g_eta",
         [("eta", eta, 3)],
@@ -511,6 +841,39 @@ def S_L_christoffel(eta, eta_dot):
 
     Cost after CSE: 8 add/sub, 18 mul, 0 div, 2 calls.
     """
+    point = _point(
+        [(eta, 3), (eta_dot, 3)],
+        [],
+    )
+    if point is not None:
+        try:
+            (_, _, psi, x_dot, y_dot, psi_dot,) = point
+            t0 = math.cos(psi)
+            t1 = 25.0*psi_dot
+            t2 = t0*t1
+            t3 = math.sin(psi)
+            t4 = 114.0*t0*t3
+            t5 = t4*x_dot
+            t6 = -114.0*t0*t0 + 114.0*t3*t3
+            t7 = t1*t3 + t4*y_dot
+            t8 = -0.5*t6
+            values = [
+                0.0,
+                0.0,
+                t5 - t2 + 0.5*t6*y_dot,
+                0.0,
+                0.0,
+                -t7 + 0.5*t6*x_dot,
+                t2 - t5 + t8*y_dot,
+                t7 + t8*x_dot,
+                0.0,
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("S_L_christoffel", np.array(values))
+            return np.array(values).reshape(3, 3)
     (eta, eta_dot,), n, batched = _prepare(
         "S_L_christoffel",
         [("eta", eta, 3), ("eta_dot", eta_dot, 3)],
@@ -552,6 +915,43 @@ def S_L_alt(eta, eta_dot):
 
     Cost after CSE: 11 add/sub, 21 mul, 0 div, 2 calls.
     """
+    point = _point(
+        [(eta, 3), (eta_dot, 3)],
+        [],
+    )
+    if point is not None:
+        try:
+            (_, _, psi, x_dot, y_dot, psi_dot,) = point
+            t0 = math.cos(psi)
+            t1 = math.sin(psi)
+            u = t0*x_dot + t1*y_dot
+            v = t0*y_dot - t1*x_dot
+            t2 = 347.0*psi_dot
+            t3 = t2*t0*t0 + t2*t1*t1
+            t4 = 25.0*psi_dot
+            t5 = t0*t4
+            t6 = 290.0*u
+            t7 = t1*t6
+            t8 = 50.0*psi_dot + 404.0*v
+            t9 = -t8
+            t10 = t0*t6 + t1*t4
+            values = [
+                0.0,
+                t3,
+                t5 - t7 + t0*t9,
+                -t3,
+                0.0,
+                t10 + t1*t9,
+                t7 - t5 + t0*t8,
+                -t10 + t1*t8,
+                0.0,
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("S_L_alt", np.array(values))
+            return np.array(values).reshape(3, 3)
     (eta, eta_dot,), n, batched = _prepare(
         "S_L_alt",
         [("eta", eta, 3), ("eta_dot", eta_dot, 3)],
@@ -599,6 +999,53 @@ def L(eta, p):
 
     Cost after CSE: 23 add/sub, 40 mul, 0 div, 4 calls.
     """
+    point = _point(
+        [(eta, 3), (p, 3)],
+        [],
+    )
+    if point is not None:
+        try:
+            (_, _, psi, p_n1, p_n2, p_n3,) = point
+            t0 = math.cos(psi)
+            t1 = p_n1*t0
+            t2 = math.sin(psi)
+            t3 = p_n2*t2
+            u = 0.0034482758620689655*t1 + 0.0034482758620689655*t3
+            t4 = p_n1*t2
+            v = -0.002596993782954277*t4 - 0.0009837097662705595*p_n3 + 0.002596993782954277*p_n2*t0
+            r = 0.0009837097662705595*t4 + 0.00794837491146612*p_n3 - 0.0009837097662705595*p_n2*t0
+            t5 = t0*u
+            t6 = t2*u
+            t7 = t2*t2
+            t8 = 164.0*abs(u) + 613.0
+            t9 = t0*t0
+            t10 = 268.0*abs(v) + 95.0
+            t11 = t0*t10*t2 - t0*t2*t8
+            t12 = 290.0*t6
+            t13 = 50.0*r + 404.0*v
+            t14 = -t13
+            t15 = t1 + t3
+            t16 = t15*t2
+            t17 = -t4 + p_n2*t0
+            t18 = t0*t17
+            t19 = 290.0*t5 + t17*t2 - t0*t15
+            values = [
+                t10*t9 + t7*t8,
+                t11,
+                t16 + t18 - t12 + t0*t14,
+                t11,
+                t10*t7 + t8*t9,
+                t19 + t14*t2,
+                t12 - t16 - t18 + t0*t13,
+                -t19 + t13*t2,
+                105.0,
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("L", np.array(values))
+            return np.array(values).reshape(3, 3)
     (eta, p,), n, batched = _prepare(
         "L",
         [("eta", eta, 3), ("p", p, 3)],
@@ -659,6 +1106,56 @@ def E(eta, p):
 
     Cost after CSE: 26 add/sub, 49 mul, 0 div, 2 calls.
     """
+    point = _point(
+        [(eta, 3), (p, 3)],
+        [],
+    )
+    if point is not None:
+        try:
+            (_, _, psi, p_n1, p_n2, p_n3,) = point
+            t0 = math.cos(psi)
+            t1 = math.sin(psi)
+            u = 0.0034482758620689655*p_n1*t0 + 0.0034482758620689655*p_n2*t1
+            t2 = p_n1*t1
+            v = -0.002596993782954277*t2 - 0.0009837097662705595*p_n3 + 0.002596993782954277*p_n2*t0
+            r = 0.0009837097662705595*t2 + 0.00794837491146612*p_n3 - 0.0009837097662705595*p_n2*t0
+            t3 = t0*u
+            t4 = t1*u
+            t5 = t0*t1
+            t6 = t1*t1
+            t7 = 404.0*r
+            t8 = t0*t0
+            t9 = -t6*t7 - t7*t8
+            t10 = 290.0*r
+            t11 = t10*t6 + t10*t8
+            t12 = t11*t5 + t5*t9 + 228.0*r*t5
+            t13 = -114.0*r*t8 + 114.0*r*t6
+            t14 = 50.0*r
+            t15 = t0*t14
+            t16 = 290.0*t4
+            t17 = 50.0*r
+            t18 = 404.0*v
+            t19 = -t17 - t18
+            t20 = t1*t14
+            t21 = 290.0*t3
+            t22 = t17 + t18 - t14*t6 - t14*t8
+            values = [
+                -t12,
+                -t13 + t11*t8 - t6*t9,
+                t15 - t16 + t0*t19,
+                -t13 + t8*t9 - t11*t6,
+                t12,
+                t20 + t21 + t1*t19,
+                t15 + t16 + t0*t22,
+                t20 - t21 + t1*t22,
+                0.0,
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("E", np.array(values))
+            return np.array(values).reshape(3, 3)
     (eta, p,), n, batched = _prepare(
         "E",
         [("eta", eta, 3), ("p", p, 3)],
@@ -721,6 +1218,57 @@ def S_H(eta, p):
 
     Cost after CSE: 26 add/sub, 50 mul, 0 div, 2 calls.
     """
+    point = _point(
+        [(eta, 3), (p, 3)],
+        [],
+    )
+    if point is not None:
+        try:
+            (_, _, psi, p_n1, p_n2, p_n3,) = point
+            t0 = math.cos(psi)
+            t1 = math.sin(psi)
+            u = 0.0034482758620689655*p_n1*t0 + 0.0034482758620689655*p_n2*t1
+            t2 = p_n1*t1
+            v = -0.002596993782954277*t2 - 0.0009837097662705595*p_n3 + 0.002596993782954277*p_n2*t0
+            r = 0.0009837097662705595*t2 + 0.00794837491146612*p_n3 - 0.0009837097662705595*p_n2*t0
+            t3 = t0*u
+            t4 = t1*u
+            t5 = t0*t1
+            t6 = t1*t1
+            t7 = 404.0*r
+            t8 = t0*t0
+            t9 = -t6*t7 - t7*t8
+            t10 = 290.0*r
+            t11 = t10*t6 + t10*t8
+            t12 = t11*t5 + t5*t9 + 114.0*r*t5
+            t13 = -57.0*r*t8 + 57.0*r*t6
+            t14 = 25.0*r
+            t15 = t0*t14
+            t16 = 290.0*t4
+            t17 = 50.0*r
+            t18 = 404.0*v
+            t19 = -t17 - t18
+            t20 = t1*t14
+            t21 = 290.0*t3
+            t22 = 50.0*r
+            t23 = t17 + t18 - t22*t6 - t22*t8
+            values = [
+                -t12,
+                -t13 + t11*t8 - t6*t9,
+                t15 - t16 + t0*t19,
+                -t13 + t8*t9 - t11*t6,
+                t12,
+                t20 + t21 + t1*t19,
+                t15 + t16 + t0*t23,
+                t20 - t21 + t1*t23,
+                0.0,
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("S_H", np.array(values))
+            return np.array(values).reshape(3, 3)
     (eta, p,), n, batched = _prepare(
         "S_H",
         [("eta", eta, 3), ("p", p, 3)],
@@ -784,6 +1332,40 @@ def D_H(eta, p):
 
     Cost after CSE: 8 add/sub, 21 mul, 0 div, 4 calls.
     """
+    point = _point(
+        [(eta, 3), (p, 3)],
+        [],
+    )
+    if point is not None:
+        try:
+            (_, _, psi, p_n1, p_n2, p_n3,) = point
+            t0 = math.cos(psi)
+            t1 = math.sin(psi)
+            u = 0.0034482758620689655*p_n1*t0 + 0.0034482758620689655*p_n2*t1
+            t2 = p_n1*t1
+            v = -0.002596993782954277*t2 - 0.0009837097662705595*p_n3 + 0.002596993782954277*p_n2*t0
+            t3 = t1*t1
+            t4 = 164.0*abs(u) + 613.0
+            t5 = t0*t0
+            t6 = 268.0*abs(v) + 95.0
+            t7 = t0*t1*t6 - t0*t1*t4
+            values = [
+                t3*t4 + t5*t6,
+                t7,
+                0.0,
+                t7,
+                t3*t6 + t4*t5,
+                0.0,
+                0.0,
+                0.0,
+                105.0,
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("D_H", np.array(values))
+            return np.array(values).reshape(3, 3)
     (eta, p,), n, batched = _prepare(
         "D_H",
         [("eta", eta, 3), ("p", p, 3)],
@@ -827,6 +1409,22 @@ def H_body(eta, p_b):
 
     Cost after CSE: 4 add/sub, 10 mul, 0 div, 0 calls.
     """
+    point = _point(
+        [(eta, 3), (p_b, 3)],
+        [],
+    )
+    if point is not None:
+        try:
+            (_, _, _, p_b1, p_b2, p_b3,) = point
+            values = [
+                0.0017241379310344827*p_b1*p_b1 + 0.5*p_b2*(-0.0009837097662705595*p_b3 + 0.002596993782954277*p_b2) + 0.5*p_b3*(-0.0009837097662705595*p_b2 + 0.00794837491146612*p_b3),
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("H_body", np.array(values))
+            return np.float64(values[0])
     (eta, p_b,), n, batched = _prepare(
         "H_body",
         [("eta", eta, 3), ("p_b", p_b, 3)],
@@ -855,6 +1453,26 @@ def H_inertial(eta, p):
 
     Cost after CSE: 6 add/sub, 14 mul, 0 div, 2 calls.
     """
+    point = _point(
+        [(eta, 3), (p, 3)],
+        [],
+    )
+    if point is not None:
+        try:
+            (_, _, psi, p_n1, p_n2, p_n3,) = point
+            t0 = math.cos(psi)
+            t1 = math.sin(psi)
+            p_b1 = p_n1*t0 + p_n2*t1
+            p_b2 = p_n2*t0 - p_n1*t1
+            values = [
+                0.0017241379310344827*p_b1*p_b1 + 0.5*p_b2*(-0.0009837097662705595*p_n3 + 0.002596993782954277*p_b2) + 0.5*p_n3*(-0.0009837097662705595*p_b2 + 0.00794837491146612*p_n3),
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("H_inertial", np.array(values))
+            return np.float64(values[0])
     (eta, p,), n, batched = _prepare(
         "H_inertial",
         [("eta", eta, 3), ("p", p, 3)],
@@ -889,6 +1507,34 @@ def f_body(eta, p_b, tau):
 
     Cost after CSE: 15 add/sub, 22 mul, 0 div, 4 calls.
     """
+    point = _point(
+        [(eta, 3), (p_b, 3), (tau, 3)],
+        [],
+    )
+    if point is not None:
+        try:
+            (_, _, psi, p_b1, p_b2, p_b3, tau1, tau2, tau3,) = point
+            t0 = 0.0034482758620689655*p_b1
+            t1 = -0.0009837097662705595*p_b3 + 0.002596993782954277*p_b2
+            t2 = -0.0009837097662705595*p_b2 + 0.00794837491146612*p_b3
+            t3 = math.cos(psi)
+            t4 = math.sin(psi)
+            t5 = 50.0*t2 + 404.0*t1
+            t6 = 290.0*t0
+            values = [
+                t0*t3 - t1*t4,
+                t0*t4 + t1*t3,
+                t2,
+                tau1 + t2*t5 - t0*(268.0*abs(t1) + 95.0),
+                tau2 - t1*(164.0*abs(t0) + 613.0) - t2*t6,
+                tau3 - 0.8345793657039428*p_b3 + 0.10328952545840875*p_b2 + t1*t6 - t0*t5,
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("f_body", np.array(values))
+            return np.array(values)
     (eta, p_b, tau,), n, batched = _prepare(
         "f_body",
         [("eta", eta, 3), ("p_b", p_b, 3), ("tau", tau, 3)],
@@ -934,6 +1580,52 @@ def f_inertial(eta, p, tau):
 
     Cost after CSE: 38 add/sub, 57 mul, 0 div, 4 calls.
     """
+    point = _point(
+        [(eta, 3), (p, 3), (tau, 3)],
+        [],
+    )
+    if point is not None:
+        try:
+            (_, _, psi, p_n1, p_n2, p_n3, tau1, tau2, tau3,) = point
+            t0 = math.cos(psi)
+            t1 = p_n1*t0
+            t2 = math.sin(psi)
+            t3 = p_n2*t2
+            u = 0.0034482758620689655*t1 + 0.0034482758620689655*t3
+            t4 = p_n1*t2
+            v = -0.002596993782954277*t4 - 0.0009837097662705595*p_n3 + 0.002596993782954277*p_n2*t0
+            r = 0.0009837097662705595*t4 + 0.00794837491146612*p_n3 - 0.0009837097662705595*p_n2*t0
+            t5 = t0*u
+            x_dot = t5 - t2*v
+            t6 = t2*u
+            y_dot = t6 + t0*v
+            t7 = t2*t2
+            t8 = 164.0*abs(u) + 613.0
+            t9 = t0*t0
+            t10 = 268.0*abs(v) + 95.0
+            t11 = t0*t10*t2 - t0*t2*t8
+            t12 = 290.0*t6
+            t13 = 50.0*r + 404.0*v
+            t14 = -t13
+            t15 = t1 + t3
+            t16 = t15*t2
+            t17 = -t4 + p_n2*t0
+            t18 = t0*t17
+            t19 = 290.0*t5 + t17*t2 - t0*t15
+            values = [
+                x_dot,
+                y_dot,
+                r,
+                t0*tau1 - r*(t16 + t18 - t12 + t0*t14) - t11*y_dot - t2*tau2 - x_dot*(t10*t9 + t7*t8),
+                t0*tau2 + t2*tau1 - r*(t19 + t14*t2) - t11*x_dot - y_dot*(t10*t7 + t8*t9),
+                tau3 - 105.0*r + t15*v - t17*u - x_dot*(t12 - t16 - t18 + t0*t13) - y_dot*(-t19 + t13*t2),
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("f_inertial", np.array(values))
+            return np.array(values)
     (eta, p, tau,), n, batched = _prepare(
         "f_inertial",
         [("eta", eta, 3), ("p", p, 3), ("tau", tau, 3)],
@@ -982,7 +1674,7 @@ def f_inertial(eta, p, tau):
     return out if batched else out[0]
 
 
-def tau_body(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda, Pi, Kd):
+def tau_body(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda=None, Pi=None, Kd=None):
     """body-frame tracking law (Proposition 3, corrected: docs/errata.md E2).
 
     Paper: eq:controlaw1. Body-frame v-dPBC tracking law (Proposition 3, Corollary 1), corrected: body-frame force tau.
@@ -993,15 +1685,67 @@ def tau_body(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda, Pi, Kd):
         eta_d: desired pose, same units and frame as eta (angles need not be wrapped); shape (3,) or with a batch axis first.
         eta_d_dot: desired velocity d eta_d/dt [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
         eta_d_ddot: desired acceleration d^2 eta_d/dt^2 [m/s^2, rad/s^2]; shape (3,) or with a batch axis first.
-        Lambda: gain Lambda of phi(eta~) = Lambda eta~ [1/s], n x n row-major; shape (3, 3) or with a batch axis first.
-        Pi: metric Pi (symmetric positive definite), n x n row-major; shape (3, 3) or with a batch axis first.
-        Kd: damping injection Kd (symmetric positive definite) [N s/m, N m s/rad], n x n row-major; shape (3, 3) or with a batch axis first.
+        Lambda: gain Lambda of phi(eta~) = Lambda eta~ [1/s], n x n row-major; shape (3, 3) or with a batch axis first; None: DEFAULT_GAINS["Lambda"].
+        Pi: metric Pi (symmetric positive definite), n x n row-major; shape (3, 3) or with a batch axis first; None: DEFAULT_GAINS["Pi"].
+        Kd: damping injection Kd (symmetric positive definite) [N s/m, N m s/rad], n x n row-major; shape (3, 3) or with a batch axis first; None: DEFAULT_GAINS["Kd"].
 
     Returns:
         array of shape (3,) (batch axis first for a batch); body-frame force and moment tau in {b}; N and N m.
 
     Cost after CSE: 76 add/sub, 84 mul, 0 div, 5 calls.
     """
+    if Lambda is None:
+        Lambda = DEFAULT_GAINS["Lambda"]
+    if Pi is None:
+        Pi = DEFAULT_GAINS["Pi"]
+    if Kd is None:
+        Kd = DEFAULT_GAINS["Kd"]
+    point = _point(
+        [(eta, 3), (nu, 3), (eta_d, 3), (eta_d_dot, 3), (eta_d_ddot, 3)],
+        [Lambda, Pi, Kd],
+    )
+    if point is not None:
+        try:
+            (x, y, psi, u, v, r, eta_d1, eta_d2, eta_d3, eta_d_dot1, eta_d_dot2, eta_d_dot3, eta_d_ddot1, eta_d_ddot2, eta_d_ddot3, Lambda_11, Lambda_12, Lambda_13, Lambda_21, Lambda_22, Lambda_23, Lambda_31, Lambda_32, Lambda_33, Pi_11, Pi_12, Pi_13, Pi_21, Pi_22, Pi_23, Pi_31, Pi_32, Pi_33, Kd_11, Kd_12, Kd_13, Kd_21, Kd_22, Kd_23, Kd_31, Kd_32, Kd_33,) = point
+            e1 = x - eta_d1
+            e2 = y - eta_d2
+            e3 = psi - eta_d3 - 6.283185307179586*_floor(0.15915494309189535*(psi - eta_d3 + 3.141592653589793))
+            v_ref1 = eta_d_dot1 - Lambda_11*e1 - Lambda_12*e2 - Lambda_13*e3
+            v_ref2 = eta_d_dot2 - Lambda_21*e1 - Lambda_22*e2 - Lambda_23*e3
+            v_ref3 = eta_d_dot3 - Lambda_31*e1 - Lambda_32*e2 - Lambda_33*e3
+            t0 = math.cos(psi)
+            t1 = t0*v_ref1
+            t2 = math.sin(psi)
+            t3 = t2*v_ref2
+            nu_r1 = t1 + t3
+            t4 = t2*v_ref1
+            nu_r2 = -t4 + t0*v_ref2
+            eta_dot_m1 = t0*u - t2*v
+            eta_dot_m2 = t0*v + t2*u
+            e_dot1 = eta_dot_m1 - eta_d_dot1
+            e_dot2 = eta_dot_m2 - eta_d_dot2
+            e_dot3 = r - eta_d_dot3
+            t5 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3
+            t6 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3
+            nu_r_dot1 = t0*t5 + t2*t6 - r*t4 + r*t0*v_ref2
+            nu_r_dot2 = t0*t6 - r*t1 - r*t3 - t2*t5
+            nu_r_dot3 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3
+            t7 = u - nu_r1
+            t8 = v - nu_r2
+            t9 = r - v_ref3
+            t10 = 50.0*r + 404.0*v
+            t11 = 290.0*u
+            values = [
+                290.0*nu_r_dot1 + e1*(-Pi_11*t0 - Pi_21*t2) + e2*(-Pi_12*t0 - Pi_22*t2) + e3*(-Pi_13*t0 - Pi_23*t2) + nu_r1*(268.0*abs(v) + 95.0) - Kd_11*t7 - Kd_12*t8 - Kd_13*t9 - t10*v_ref3,
+                50.0*nu_r_dot3 + 404.0*nu_r_dot2 + e1*(Pi_11*t2 - Pi_21*t0) + e2*(Pi_12*t2 - Pi_22*t0) + e3*(Pi_13*t2 - Pi_23*t0) + nu_r2*(164.0*abs(u) + 613.0) + t11*v_ref3 - Kd_21*t7 - Kd_22*t8 - Kd_23*t9,
+                50.0*nu_r_dot2 + 105.0*v_ref3 + 132.0*nu_r_dot3 + nu_r1*t10 - Kd_31*t7 - Kd_32*t8 - Kd_33*t9 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - nu_r2*t11,
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("tau_body", np.array(values))
+            return np.array(values)
     (eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda, Pi, Kd,), n, batched = _prepare(
         "tau_body",
         [("eta", eta, 3), ("nu", nu, 3), ("eta_d", eta_d, 3), ("eta_d_dot", eta_d_dot, 3), ("eta_d_ddot", eta_d_ddot, 3)],
@@ -1085,7 +1829,7 @@ def tau_body(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda, Pi, Kd):
     return out if batched else out[0]
 
 
-def tau_inertial(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda, Pi, Kd):
+def tau_inertial(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda=None, Pi=None, Kd=None):
     """inertial-frame tracking law (Proposition 4, corrected: docs/errata.md E3), returned as tau = J^T tau_eta.
 
     Paper: eq:controlaw1-inertial. Inertial-frame v-dPBC tracking law (Proposition 4, Corollary 2), corrected: body-frame force tau = J^T tau_eta.
@@ -1096,15 +1840,93 @@ def tau_inertial(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda, Pi, Kd):
         eta_d: desired pose, same units and frame as eta (angles need not be wrapped); shape (3,) or with a batch axis first.
         eta_d_dot: desired velocity d eta_d/dt [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
         eta_d_ddot: desired acceleration d^2 eta_d/dt^2 [m/s^2, rad/s^2]; shape (3,) or with a batch axis first.
-        Lambda: gain Lambda of phi(eta~) = Lambda eta~ [1/s], n x n row-major; shape (3, 3) or with a batch axis first.
-        Pi: metric Pi (symmetric positive definite), n x n row-major; shape (3, 3) or with a batch axis first.
-        Kd: damping injection Kd (symmetric positive definite) [N s/m, N m s/rad], n x n row-major; shape (3, 3) or with a batch axis first.
+        Lambda: gain Lambda of phi(eta~) = Lambda eta~ [1/s], n x n row-major; shape (3, 3) or with a batch axis first; None: DEFAULT_GAINS["Lambda"].
+        Pi: metric Pi (symmetric positive definite), n x n row-major; shape (3, 3) or with a batch axis first; None: DEFAULT_GAINS["Pi"].
+        Kd: damping injection Kd (symmetric positive definite) [N s/m, N m s/rad], n x n row-major; shape (3, 3) or with a batch axis first; None: DEFAULT_GAINS["Kd"].
 
     Returns:
         array of shape (3,) (batch axis first for a batch); body-frame force and moment tau in {b}; N and N m.
 
     Cost after CSE: 109 add/sub, 127 mul, 0 div, 5 calls.
     """
+    if Lambda is None:
+        Lambda = DEFAULT_GAINS["Lambda"]
+    if Pi is None:
+        Pi = DEFAULT_GAINS["Pi"]
+    if Kd is None:
+        Kd = DEFAULT_GAINS["Kd"]
+    point = _point(
+        [(eta, 3), (nu, 3), (eta_d, 3), (eta_d_dot, 3), (eta_d_ddot, 3)],
+        [Lambda, Pi, Kd],
+    )
+    if point is not None:
+        try:
+            (x, y, psi, u, v, r, eta_d1, eta_d2, eta_d3, eta_d_dot1, eta_d_dot2, eta_d_dot3, eta_d_ddot1, eta_d_ddot2, eta_d_ddot3, Lambda_11, Lambda_12, Lambda_13, Lambda_21, Lambda_22, Lambda_23, Lambda_31, Lambda_32, Lambda_33, Pi_11, Pi_12, Pi_13, Pi_21, Pi_22, Pi_23, Pi_31, Pi_32, Pi_33, Kd_11, Kd_12, Kd_13, Kd_21, Kd_22, Kd_23, Kd_31, Kd_32, Kd_33,) = point
+            e1 = x - eta_d1
+            e2 = y - eta_d2
+            e3 = psi - eta_d3 - 6.283185307179586*_floor(0.15915494309189535*(psi - eta_d3 + 3.141592653589793))
+            v_ref1 = eta_d_dot1 - Lambda_11*e1 - Lambda_12*e2 - Lambda_13*e3
+            v_ref2 = eta_d_dot2 - Lambda_21*e1 - Lambda_22*e2 - Lambda_23*e3
+            v_ref3 = eta_d_dot3 - Lambda_31*e1 - Lambda_32*e2 - Lambda_33*e3
+            t0 = math.cos(psi)
+            t1 = t0*u
+            t2 = math.sin(psi)
+            x_dot = t1 - t2*v
+            t3 = t2*u
+            y_dot = t3 + t0*v
+            t4 = -x_dot
+            e_dot1 = -eta_d_dot1 - t4
+            t5 = -y_dot
+            e_dot2 = -eta_d_dot2 - t5
+            e_dot3 = r - eta_d_dot3
+            t6 = 50.0*r
+            t7 = t2*t6
+            t8 = -t4 - v_ref1
+            t9 = -t5 - v_ref2
+            t10 = r - v_ref3
+            t11 = t0*t2
+            t12 = 228.0*r*t11
+            t13 = t2*t2
+            t14 = 114.0*r
+            t15 = t0*t0
+            t16 = t13*t14 - t14*t15
+            t17 = Lambda_31*e_dot1
+            t18 = Lambda_32*e_dot2
+            t19 = Lambda_33*e_dot3
+            t20 = eta_d_ddot3 - t17 - t18 - t19
+            t21 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3
+            t22 = 114.0*t11
+            t23 = 290.0*t1
+            t24 = 50.0*r
+            t25 = 404.0*v
+            t26 = -t24 - t25
+            t27 = 290.0*t13
+            t28 = 404.0*t15
+            t29 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3
+            t30 = 164.0*abs(u) + 613.0
+            t31 = 268.0*abs(v) + 95.0
+            t32 = 404.0*t13
+            t33 = -r*t28 - r*t32
+            t34 = 290.0*t15
+            t35 = r*t27 + r*t34
+            t36 = t12 + t11*t33 + t11*t35
+            t37 = t16 + t11*t30 - t0*t2*t31
+            t38 = t16*v_ref1 + t29*(t27 + t28) + v_ref1*(-t37 + t15*t33 - t13*t35) + v_ref2*(t36 + t13*t31 + t15*t30) + v_ref3*(t23 + t7 + t2*t26) - Kd_21*t8 - Kd_22*t9 - Kd_23*t10 - Pi_21*e1 - Pi_22*e2 - Pi_23*e3 - t12*v_ref2 - t21*t22 - t7*v_ref3 + 50.0*t0*t20
+            t39 = t0*t6
+            t40 = 290.0*t3
+            t41 = t16*v_ref2 + t21*(t32 + t34) + v_ref1*(-t36 + t13*t30 + t15*t31) + v_ref2*(-t37 + t15*t35 - t13*t33) + v_ref3*(t39 - t40 + t0*t26) - Kd_11*t8 - Kd_12*t9 - Kd_13*t10 - Pi_11*e1 - Pi_12*e2 - Pi_13*e3 - t22*t29 - t39*v_ref3 - 50.0*t2*t20 + 228.0*r*t0*t2*v_ref1
+            t42 = t24 + t25 - t13*t6 - t15*t6
+            values = [
+                t0*t41 + t2*t38,
+                t0*t38 - t2*t41,
+                -132.0*t17 - 132.0*t18 - 132.0*t19 + 105.0*v_ref3 + 132.0*eta_d_ddot3 + v_ref1*(t39 + t40 + t0*t42) + v_ref2*(t7 - t23 + t2*t42) - Kd_31*t8 - Kd_32*t9 - Kd_33*t10 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - t39*v_ref1 - t7*v_ref2 - 50.0*t2*t21 + 50.0*t0*t29,
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("tau_inertial", np.array(values))
+            return np.array(values)
     (eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda, Pi, Kd,), n, batched = _prepare(
         "tau_inertial",
         [("eta", eta, 3), ("nu", nu, 3), ("eta_d", eta_d, 3), ("eta_d_dot", eta_d_dot, 3), ("eta_d_ddot", eta_d_ddot, 3)],

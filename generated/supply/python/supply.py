@@ -38,11 +38,17 @@ eta = [x, y, psi], nu = [u, v, r].
 Every function takes one point (vectors of shape (3,), gains (3, 3)) or a
 batch (vectors (N, 3), gains (3, 3) shared or (N, 3, 3)); arguments given as one
 point are shared by the whole batch. The result has the batch axis first when any argument is a
-batch. Vectorised over the batch (no Python loop per point). Raises ValueError for a wrong shape,
+batch. A batch runs vectorised over the batch (no Python loop per point). When every argument is
+one point, the function runs a scalar path instead: the same expressions on Python floats with
+the math module, the result built by one np.array call; both paths meet the same accuracy
+criterion (docs/codegen.md). The gains Lambda, Pi, Kd may be omitted or None: DEFAULT_GAINS.
+Raises ValueError for a wrong shape,
 a NaN or infinite input,
-or a result element that is not finite (overflow for huge finite inputs; the C code's ERR_RANGE).
-Depends on numpy only.
+or a result element that is not finite (overflow for huge finite inputs; the C code's ERR_RANGE),
+the same on both paths. Depends on numpy only.
 """
+
+import math
 
 import numpy as np
 
@@ -117,6 +123,36 @@ def _prepare(fn, vectors, gains):
     return [a for _, a in arrays], (sizes.pop() if sizes else 1), batched
 
 
+def _point(vectors, gains):
+    """Every argument as one flat list of floats when each is one point with finite elements, else None."""
+    values = []
+    for value, size in vectors:
+        a = np.asarray(value, dtype=np.float64)
+        if a.shape != (size,):
+            return None
+        values += a.tolist()
+    for value in gains:
+        a = np.asarray(value, dtype=np.float64)
+        if a.shape != (DOF, DOF):
+            return None
+        values += a.ravel().tolist()
+    return values if _finite(values) else None
+
+
+def _finite(values):
+    """Whether every float of ``values`` is finite (a finite sum proves it; an overflowing one asks each)."""
+    return math.isfinite(sum(values)) or all(map(math.isfinite, values))
+
+
+def _floor(x):
+    return float(math.floor(x))
+
+
+def _check_pitch_point(fn, cth):
+    if not abs(cth) >= SINGULAR_COS_THRESHOLD:
+        raise ValueError(f"{fn}: singular pitch, |cos theta| < {SINGULAR_COS_THRESHOLD}")
+
+
 def _check_pitch(fn, cth):
     if not np.all(np.abs(cth) >= SINGULAR_COS_THRESHOLD):
         raise ValueError(f"{fn}: singular pitch, |cos theta| < {SINGULAR_COS_THRESHOLD}")
@@ -140,6 +176,32 @@ def J(eta):
 
     Cost after CSE: 0 add/sub, 0 mul, 0 div, 2 calls.
     """
+    point = _point(
+        [(eta, 3)],
+        [],
+    )
+    if point is not None:
+        try:
+            (_, _, psi,) = point
+            t0 = math.cos(psi)
+            t1 = math.sin(psi)
+            values = [
+                t0,
+                -t1,
+                0.0,
+                t1,
+                t0,
+                0.0,
+                0.0,
+                0.0,
+                1.0,
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("J", np.array(values))
+            return np.array(values).reshape(3, 3)
     (eta,), n, batched = _prepare(
         "J",
         [("eta", eta, 3)],
@@ -171,6 +233,32 @@ def J_inv(eta):
 
     Cost after CSE: 0 add/sub, 0 mul, 0 div, 2 calls.
     """
+    point = _point(
+        [(eta, 3)],
+        [],
+    )
+    if point is not None:
+        try:
+            (_, _, psi,) = point
+            t0 = math.cos(psi)
+            t1 = math.sin(psi)
+            values = [
+                t0,
+                t1,
+                0.0,
+                -t1,
+                t0,
+                0.0,
+                0.0,
+                0.0,
+                1.0,
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("J_inv", np.array(values))
+            return np.array(values).reshape(3, 3)
     (eta,), n, batched = _prepare(
         "J_inv",
         [("eta", eta, 3)],
@@ -215,6 +303,32 @@ def coriolis(nu):
 
     Cost after CSE: 1 add/sub, 3 mul, 0 div, 0 calls.
     """
+    point = _point(
+        [(nu, 3)],
+        [],
+    )
+    if point is not None:
+        try:
+            (u, v, r,) = point
+            t0 = -11341200.0*v + 34015680.0*r
+            t1 = 6764400.0*u
+            values = [
+                0.0,
+                0.0,
+                t0,
+                0.0,
+                0.0,
+                t1,
+                -t0,
+                -t1,
+                0.0,
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("coriolis", np.array(values))
+            return np.array(values).reshape(3, 3)
     (nu,), n, batched = _prepare(
         "coriolis",
         [("nu", nu, 3)],
@@ -247,6 +361,30 @@ def damping(nu):
 
     Cost after CSE: 0 add/sub, 0 mul, 0 div, 0 calls.
     """
+    point = _point(
+        [(nu, 3)],
+        [],
+    )
+    if point is not None:
+        try:
+            (_, _, _,) = point
+            values = [
+                77071.05,
+                0.0,
+                0.0,
+                0.0,
+                254678.93,
+                -2034159.13,
+                0.0,
+                -672584.87,
+                385007267.62,
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("damping", np.array(values))
+            return np.array(values).reshape(3, 3)
     (nu,), n, batched = _prepare(
         "damping",
         [("nu", nu, 3)],
@@ -275,6 +413,24 @@ def restoring(eta):
 
     Cost after CSE: 0 add/sub, 0 mul, 0 div, 0 calls.
     """
+    point = _point(
+        [(eta, 3)],
+        [],
+    )
+    if point is not None:
+        try:
+            (_, _, _,) = point
+            values = [
+                0.0,
+                0.0,
+                0.0,
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("restoring", np.array(values))
+            return np.array(values)
     (eta,), n, batched = _prepare(
         "restoring",
         [("eta", eta, 3)],
@@ -298,6 +454,22 @@ def potential(eta):
 
     Cost after CSE: 0 add/sub, 0 mul, 0 div, 0 calls.
     """
+    point = _point(
+        [(eta, 3)],
+        [],
+    )
+    if point is not None:
+        try:
+            (_, _, _,) = point
+            values = [
+                0.0,
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("potential", np.array(values))
+            return np.float64(values[0])
     (eta,), n, batched = _prepare(
         "potential",
         [("eta", eta, 3)],
@@ -321,6 +493,37 @@ def M_eta(eta):
 
     Cost after CSE: 2 add/sub, 10 mul, 0 div, 2 calls.
     """
+    point = _point(
+        [(eta, 3)],
+        [],
+    )
+    if point is not None:
+        try:
+            (_, _, psi,) = point
+            t0 = math.sin(psi)
+            t1 = t0*t0
+            t2 = math.cos(psi)
+            t3 = t2*t2
+            t4 = -4576800.0*t0*t2
+            t5 = 34015680.0*t0
+            t6 = -34015680.0*t2
+            values = [
+                6764400.0*t3 + 11341200.0*t1,
+                t4,
+                t5,
+                t4,
+                6764400.0*t1 + 11341200.0*t3,
+                t6,
+                t5,
+                t6,
+                4452378192.0,
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("M_eta", np.array(values))
+            return np.array(values).reshape(3, 3)
     (eta,), n, batched = _prepare(
         "M_eta",
         [("eta", eta, 3)],
@@ -362,6 +565,38 @@ def M_eta_dot(eta, eta_dot):
 
     Cost after CSE: 1 add/sub, 11 mul, 0 div, 2 calls.
     """
+    point = _point(
+        [(eta, 3), (eta_dot, 3)],
+        [],
+    )
+    if point is not None:
+        try:
+            (_, _, psi, _, _, psi_dot,) = point
+            t0 = math.sin(psi)
+            t1 = math.cos(psi)
+            t2 = 9153600.0*psi_dot*t0*t1
+            t3 = 4576800.0*psi_dot
+            t4 = t3*t0*t0 - t3*t1*t1
+            t5 = 34015680.0*psi_dot
+            t6 = t1*t5
+            t7 = t0*t5
+            values = [
+                t2,
+                t4,
+                t6,
+                t4,
+                -t2,
+                t7,
+                t6,
+                t7,
+                0.0,
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("M_eta_dot", np.array(values))
+            return np.array(values).reshape(3, 3)
     (eta, eta_dot,), n, batched = _prepare(
         "M_eta_dot",
         [("eta", eta, 3), ("eta_dot", eta_dot, 3)],
@@ -404,6 +639,50 @@ def C_eta(eta, eta_dot):
 
     Cost after CSE: 15 add/sub, 31 mul, 0 div, 2 calls.
     """
+    point = _point(
+        [(eta, 3), (eta_dot, 3)],
+        [],
+    )
+    if point is not None:
+        try:
+            (_, _, psi, x_dot, y_dot, psi_dot,) = point
+            t0 = math.cos(psi)
+            t1 = math.sin(psi)
+            u = t0*x_dot + t1*y_dot
+            v = t0*y_dot - t1*x_dot
+            t2 = t1*t1
+            t3 = 11341200.0*psi_dot
+            t4 = t0*t0
+            t5 = -t2*t3 - t3*t4
+            t6 = t0*t1
+            t7 = 6764400.0*psi_dot
+            t8 = t2*t7 + t4*t7
+            t9 = t5*t6 + t6*t8
+            t10 = 6764400.0*u
+            t11 = t1*t10
+            t12 = 34015680.0*psi_dot
+            t13 = 11341200.0*v
+            t14 = t12 - t13
+            t15 = t0*t10
+            t16 = 34015680.0*psi_dot
+            t17 = t13 - t12 + t16*t2 + t16*t4
+            values = [
+                -t9,
+                t4*t8 - t2*t5,
+                -t11 + t0*t14,
+                t4*t5 - t2*t8,
+                t9,
+                t15 + t1*t14,
+                t11 + t0*t17,
+                -t15 + t1*t17,
+                0.0,
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("C_eta", np.array(values))
+            return np.array(values).reshape(3, 3)
     (eta, eta_dot,), n, batched = _prepare(
         "C_eta",
         [("eta", eta, 3), ("eta_dot", eta_dot, 3)],
@@ -460,6 +739,35 @@ def D_eta(eta, eta_dot):
 
     Cost after CSE: 2 add/sub, 12 mul, 0 div, 2 calls.
     """
+    point = _point(
+        [(eta, 3), (eta_dot, 3)],
+        [],
+    )
+    if point is not None:
+        try:
+            (_, _, psi, _, _, _,) = point
+            t0 = math.cos(psi)
+            t1 = math.sin(psi)
+            t2 = t1*t1
+            t3 = t0*t0
+            t4 = -177607.88*t0*t1
+            values = [
+                77071.05*t3 + 254678.93*t2,
+                t4,
+                2034159.13*t1,
+                t4,
+                77071.05*t2 + 254678.93*t3,
+                -2034159.13*t0,
+                672584.87*t1,
+                -672584.87*t0,
+                385007267.62,
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("D_eta", np.array(values))
+            return np.array(values).reshape(3, 3)
     (eta, eta_dot,), n, batched = _prepare(
         "D_eta",
         [("eta", eta, 3), ("eta_dot", eta_dot, 3)],
@@ -498,6 +806,24 @@ def g_eta(eta):
 
     Cost after CSE: 0 add/sub, 0 mul, 0 div, 0 calls.
     """
+    point = _point(
+        [(eta, 3)],
+        [],
+    )
+    if point is not None:
+        try:
+            (_, _, _,) = point
+            values = [
+                0.0,
+                0.0,
+                0.0,
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("g_eta", np.array(values))
+            return np.array(values)
     (eta,), n, batched = _prepare(
         "g_eta",
         [("eta", eta, 3)],
@@ -522,6 +848,40 @@ def S_L_christoffel(eta, eta_dot):
 
     Cost after CSE: 8 add/sub, 18 mul, 0 div, 2 calls.
     """
+    point = _point(
+        [(eta, 3), (eta_dot, 3)],
+        [],
+    )
+    if point is not None:
+        try:
+            (_, _, psi, x_dot, y_dot, psi_dot,) = point
+            t0 = math.sin(psi)
+            t1 = math.cos(psi)
+            t2 = -4576800.0*t1*t1 + 4576800.0*t0*t0
+            t3 = 0.5*t2
+            t4 = 17007840.0*psi_dot
+            t5 = 4576800.0*t0*t1
+            t6 = t1*t4 + t5*x_dot
+            t7 = t0*t4
+            t8 = t5*y_dot
+            t9 = -t2
+            values = [
+                0.0,
+                0.0,
+                t6 + t3*y_dot,
+                0.0,
+                0.0,
+                t7 - t8 + t3*x_dot,
+                -t6 + 0.5*t9*y_dot,
+                t8 - t7 + 0.5*t9*x_dot,
+                0.0,
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("S_L_christoffel", np.array(values))
+            return np.array(values).reshape(3, 3)
     (eta, eta_dot,), n, batched = _prepare(
         "S_L_christoffel",
         [("eta", eta, 3), ("eta_dot", eta_dot, 3)],
@@ -564,6 +924,43 @@ def S_L_alt(eta, eta_dot):
 
     Cost after CSE: 11 add/sub, 21 mul, 0 div, 2 calls.
     """
+    point = _point(
+        [(eta, 3), (eta_dot, 3)],
+        [],
+    )
+    if point is not None:
+        try:
+            (_, _, psi, x_dot, y_dot, psi_dot,) = point
+            t0 = math.cos(psi)
+            t1 = math.sin(psi)
+            u = t0*x_dot + t1*y_dot
+            v = t0*y_dot - t1*x_dot
+            t2 = 9052800.0*psi_dot
+            t3 = t2*t0*t0 + t2*t1*t1
+            t4 = -11341200.0*v + 34015680.0*psi_dot
+            t5 = 6764400.0*u
+            t6 = 17007840.0*psi_dot
+            t7 = t0*t6 + t1*t5
+            t8 = t1*t6
+            t9 = t0*t5
+            t10 = -t4
+            values = [
+                0.0,
+                t3,
+                -t7 + t0*t4,
+                -t3,
+                0.0,
+                t9 - t8 + t1*t4,
+                t7 + t0*t10,
+                t8 - t9 + t1*t10,
+                0.0,
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("S_L_alt", np.array(values))
+            return np.array(values).reshape(3, 3)
     (eta, eta_dot,), n, batched = _prepare(
         "S_L_alt",
         [("eta", eta, 3), ("eta_dot", eta_dot, 3)],
@@ -611,6 +1008,52 @@ def L(eta, p):
 
     Cost after CSE: 23 add/sub, 36 mul, 0 div, 2 calls.
     """
+    point = _point(
+        [(eta, 3), (p, 3)],
+        [],
+    )
+    if point is not None:
+        try:
+            (_, _, psi, p_n1, p_n2, p_n3,) = point
+            t0 = math.cos(psi)
+            t1 = p_n1*t0
+            t2 = math.sin(psi)
+            t3 = p_n2*t2
+            u = 1.4783277156880138e-07*t1 + 1.4783277156880138e-07*t3
+            t4 = p_n1*t2
+            t5 = p_n2*t0
+            v = -9.024192461875964e-08*t4 + 6.894383850705578e-10*p_n3 + 9.024192461875964e-08*t5
+            r = -6.894383850705578e-10*t4 + 6.894383850705578e-10*t5 + 2.2986630320964362e-10*p_n3
+            t6 = t2*t2
+            t7 = t0*t0
+            t8 = -177607.88*t0*t2
+            t9 = -11341200.0*v + 34015680.0*r
+            t10 = 6764400.0*u
+            t11 = t10 - 2034159.13
+            t12 = t1 + t3
+            t13 = -t4 + p_n2*t0
+            t14 = t0*t13 + t12*t2
+            t15 = t13*t2
+            t16 = t0*t12
+            t17 = -t10 - 672584.87
+            t18 = -t9
+            values = [
+                77071.05*t7 + 254678.93*t6,
+                t8,
+                t14 + t0*t9 - t11*t2,
+                t8,
+                77071.05*t6 + 254678.93*t7,
+                t15 - t16 + t0*t11 + t2*t9,
+                -t14 + t0*t18 - t17*t2,
+                t16 - t15 + t0*t17 + t18*t2,
+                385007267.62,
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("L", np.array(values))
+            return np.array(values).reshape(3, 3)
     (eta, p,), n, batched = _prepare(
         "L",
         [("eta", eta, 3), ("p", p, 3)],
@@ -670,6 +1113,57 @@ def E(eta, p):
 
     Cost after CSE: 26 add/sub, 48 mul, 0 div, 2 calls.
     """
+    point = _point(
+        [(eta, 3), (p, 3)],
+        [],
+    )
+    if point is not None:
+        try:
+            (_, _, psi, p_n1, p_n2, p_n3,) = point
+            t0 = math.cos(psi)
+            t1 = math.sin(psi)
+            u = 1.4783277156880138e-07*p_n1*t0 + 1.4783277156880138e-07*p_n2*t1
+            t2 = p_n1*t1
+            t3 = p_n2*t0
+            v = -9.024192461875964e-08*t2 + 6.894383850705578e-10*p_n3 + 9.024192461875964e-08*t3
+            r = -6.894383850705578e-10*t2 + 6.894383850705578e-10*t3 + 2.2986630320964362e-10*p_n3
+            t4 = t0*u
+            t5 = t1*u
+            t6 = t0*t1
+            t7 = t1*t1
+            t8 = 11341200.0*r
+            t9 = t0*t0
+            t10 = -t7*t8 - t8*t9
+            t11 = 6764400.0*r
+            t12 = t11*t7 + t11*t9
+            t13 = t10*t6 + t12*t6 + 9153600.0*r*t6
+            t14 = -4576800.0*r*t9 + 4576800.0*r*t7
+            t15 = 34015680.0*r
+            t16 = t0*t15
+            t17 = 6764400.0*t5
+            t18 = 34015680.0*r
+            t19 = 11341200.0*v
+            t20 = t18 - t19
+            t21 = t1*t15
+            t22 = 6764400.0*t4
+            t23 = t19 - t18 + t15*t7 + t15*t9
+            values = [
+                -t13,
+                -t14 + t12*t9 - t10*t7,
+                -t16 - t17 + t0*t20,
+                -t14 + t10*t9 - t12*t7,
+                t13,
+                t22 - t21 + t1*t20,
+                t17 - t16 + t0*t23,
+                -t21 - t22 + t1*t23,
+                0.0,
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("E", np.array(values))
+            return np.array(values).reshape(3, 3)
     (eta, p,), n, batched = _prepare(
         "E",
         [("eta", eta, 3), ("p", p, 3)],
@@ -733,6 +1227,58 @@ def S_H(eta, p):
 
     Cost after CSE: 26 add/sub, 49 mul, 0 div, 2 calls.
     """
+    point = _point(
+        [(eta, 3), (p, 3)],
+        [],
+    )
+    if point is not None:
+        try:
+            (_, _, psi, p_n1, p_n2, p_n3,) = point
+            t0 = math.cos(psi)
+            t1 = math.sin(psi)
+            u = 1.4783277156880138e-07*p_n1*t0 + 1.4783277156880138e-07*p_n2*t1
+            t2 = p_n1*t1
+            t3 = p_n2*t0
+            v = -9.024192461875964e-08*t2 + 6.894383850705578e-10*p_n3 + 9.024192461875964e-08*t3
+            r = -6.894383850705578e-10*t2 + 6.894383850705578e-10*t3 + 2.2986630320964362e-10*p_n3
+            t4 = t0*u
+            t5 = t1*u
+            t6 = t0*t1
+            t7 = t1*t1
+            t8 = 11341200.0*r
+            t9 = t0*t0
+            t10 = -t7*t8 - t8*t9
+            t11 = 6764400.0*r
+            t12 = t11*t7 + t11*t9
+            t13 = t10*t6 + t12*t6 + 4576800.0*r*t6
+            t14 = -2288400.0*r*t9 + 2288400.0*r*t7
+            t15 = 17007840.0*r
+            t16 = t0*t15
+            t17 = 6764400.0*t5
+            t18 = 34015680.0*r
+            t19 = 11341200.0*v
+            t20 = t18 - t19
+            t21 = t1*t15
+            t22 = 6764400.0*t4
+            t23 = 34015680.0*r
+            t24 = t19 - t18 + t23*t7 + t23*t9
+            values = [
+                -t13,
+                -t14 + t12*t9 - t10*t7,
+                -t16 - t17 + t0*t20,
+                -t14 + t10*t9 - t12*t7,
+                t13,
+                t22 - t21 + t1*t20,
+                t17 - t16 + t0*t24,
+                -t21 - t22 + t1*t24,
+                0.0,
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("S_H", np.array(values))
+            return np.array(values).reshape(3, 3)
     (eta, p,), n, batched = _prepare(
         "S_H",
         [("eta", eta, 3), ("p", p, 3)],
@@ -797,6 +1343,35 @@ def D_H(eta, p):
 
     Cost after CSE: 2 add/sub, 12 mul, 0 div, 2 calls.
     """
+    point = _point(
+        [(eta, 3), (p, 3)],
+        [],
+    )
+    if point is not None:
+        try:
+            (_, _, psi, _, _, _,) = point
+            t0 = math.cos(psi)
+            t1 = math.sin(psi)
+            t2 = t1*t1
+            t3 = t0*t0
+            t4 = -177607.88*t0*t1
+            values = [
+                77071.05*t3 + 254678.93*t2,
+                t4,
+                2034159.13*t1,
+                t4,
+                77071.05*t2 + 254678.93*t3,
+                -2034159.13*t0,
+                672584.87*t1,
+                -672584.87*t0,
+                385007267.62,
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("D_H", np.array(values))
+            return np.array(values).reshape(3, 3)
     (eta, p,), n, batched = _prepare(
         "D_H",
         [("eta", eta, 3), ("p", p, 3)],
@@ -836,6 +1411,22 @@ def H_body(eta, p_b):
 
     Cost after CSE: 4 add/sub, 10 mul, 0 div, 0 calls.
     """
+    point = _point(
+        [(eta, 3), (p_b, 3)],
+        [],
+    )
+    if point is not None:
+        try:
+            (_, _, _, p_b1, p_b2, p_b3,) = point
+            values = [
+                7.391638578440069e-08*p_b1*p_b1 + 0.5*p_b2*(6.894383850705578e-10*p_b3 + 9.024192461875964e-08*p_b2) + 0.5*p_b3*(6.894383850705578e-10*p_b2 + 2.2986630320964362e-10*p_b3),
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("H_body", np.array(values))
+            return np.float64(values[0])
     (eta, p_b,), n, batched = _prepare(
         "H_body",
         [("eta", eta, 3), ("p_b", p_b, 3)],
@@ -864,6 +1455,26 @@ def H_inertial(eta, p):
 
     Cost after CSE: 6 add/sub, 14 mul, 0 div, 2 calls.
     """
+    point = _point(
+        [(eta, 3), (p, 3)],
+        [],
+    )
+    if point is not None:
+        try:
+            (_, _, psi, p_n1, p_n2, p_n3,) = point
+            t0 = math.cos(psi)
+            t1 = math.sin(psi)
+            p_b1 = p_n1*t0 + p_n2*t1
+            p_b2 = p_n2*t0 - p_n1*t1
+            values = [
+                7.391638578440069e-08*p_b1*p_b1 + 0.5*p_b2*(6.894383850705578e-10*p_n3 + 9.024192461875964e-08*p_b2) + 0.5*p_n3*(6.894383850705578e-10*p_b2 + 2.2986630320964362e-10*p_n3),
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("H_inertial", np.array(values))
+            return np.float64(values[0])
     (eta, p,), n, batched = _prepare(
         "H_inertial",
         [("eta", eta, 3), ("p", p, 3)],
@@ -898,6 +1509,34 @@ def f_body(eta, p_b, tau):
 
     Cost after CSE: 16 add/sub, 21 mul, 0 div, 2 calls.
     """
+    point = _point(
+        [(eta, 3), (p_b, 3), (tau, 3)],
+        [],
+    )
+    if point is not None:
+        try:
+            (_, _, psi, p_b1, p_b2, p_b3, tau1, tau2, tau3,) = point
+            t0 = 1.4783277156880138e-07*p_b1
+            t1 = 6.894383850705578e-10*p_b3 + 9.024192461875964e-08*p_b2
+            t2 = 6.894383850705578e-10*p_b2 + 2.2986630320964362e-10*p_b3
+            t3 = math.cos(psi)
+            t4 = math.sin(psi)
+            t5 = -11341200.0*t1 + 34015680.0*t2
+            t6 = 6764400.0*t0
+            values = [
+                t0*t3 - t1*t4,
+                t0*t4 + t1*t3,
+                t2,
+                tau1 - 0.011393626929217669*p_b1 - t2*t5,
+                tau2 - 0.022982716803046362*p_b2 - 0.00017558543021069765*p_b3 - t2*(t6 - 2034159.13),
+                tau3 - 0.08850019731665533*p_b3 - 0.26543878882836086*p_b2 + t0*t5 - t1*(-t6 - 672584.87),
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("f_body", np.array(values))
+            return np.array(values)
     (eta, p_b, tau,), n, batched = _prepare(
         "f_body",
         [("eta", eta, 3), ("p_b", p_b, 3), ("tau", tau, 3)],
@@ -943,6 +1582,50 @@ def f_inertial(eta, p, tau):
 
     Cost after CSE: 38 add/sub, 57 mul, 0 div, 2 calls.
     """
+    point = _point(
+        [(eta, 3), (p, 3), (tau, 3)],
+        [],
+    )
+    if point is not None:
+        try:
+            (_, _, psi, p_n1, p_n2, p_n3, tau1, tau2, tau3,) = point
+            t0 = math.cos(psi)
+            t1 = p_n1*t0
+            t2 = math.sin(psi)
+            t3 = p_n2*t2
+            u = 1.4783277156880138e-07*t1 + 1.4783277156880138e-07*t3
+            t4 = p_n1*t2
+            t5 = p_n2*t0
+            v = -9.024192461875964e-08*t4 + 6.894383850705578e-10*p_n3 + 9.024192461875964e-08*t5
+            r = -6.894383850705578e-10*t4 + 6.894383850705578e-10*t5 + 2.2986630320964362e-10*p_n3
+            x_dot = t0*u - t2*v
+            y_dot = t0*v + t2*u
+            t6 = t2*t2
+            t7 = t0*t0
+            t8 = -11341200.0*v + 34015680.0*r
+            t9 = 6764400.0*u
+            t10 = t9 - 2034159.13
+            t11 = t1 + t3
+            t12 = -t4 + p_n2*t0
+            t13 = t0*t12 + t11*t2
+            t14 = t12*t2
+            t15 = t0*t11
+            t16 = -t9 - 672584.87
+            t17 = -t8
+            values = [
+                x_dot,
+                y_dot,
+                r,
+                t0*tau1 - r*(t13 + t0*t8 - t10*t2) - t2*tau2 - x_dot*(77071.05*t7 + 254678.93*t6) + 177607.88*t0*t2*y_dot,
+                t0*tau2 + t2*tau1 - r*(t14 - t15 + t0*t10 + t2*t8) - y_dot*(77071.05*t6 + 254678.93*t7) + 177607.88*t0*t2*x_dot,
+                tau3 - 385007267.62*r + t11*v - t12*u - x_dot*(-t13 + t0*t17 - t16*t2) - y_dot*(t15 - t14 + t0*t16 + t17*t2),
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("f_inertial", np.array(values))
+            return np.array(values)
     (eta, p, tau,), n, batched = _prepare(
         "f_inertial",
         [("eta", eta, 3), ("p", p, 3), ("tau", tau, 3)],
@@ -989,7 +1672,7 @@ def f_inertial(eta, p, tau):
     return out if batched else out[0]
 
 
-def tau_body(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda, Pi, Kd):
+def tau_body(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda=None, Pi=None, Kd=None):
     """body-frame tracking law (Proposition 3, corrected: docs/errata.md E2).
 
     Paper: eq:controlaw1. Body-frame v-dPBC tracking law (Proposition 3, Corollary 1), corrected: body-frame force tau.
@@ -1000,15 +1683,67 @@ def tau_body(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda, Pi, Kd):
         eta_d: desired pose, same units and frame as eta (angles need not be wrapped); shape (3,) or with a batch axis first.
         eta_d_dot: desired velocity d eta_d/dt [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
         eta_d_ddot: desired acceleration d^2 eta_d/dt^2 [m/s^2, rad/s^2]; shape (3,) or with a batch axis first.
-        Lambda: gain Lambda of phi(eta~) = Lambda eta~ [1/s], n x n row-major; shape (3, 3) or with a batch axis first.
-        Pi: metric Pi (symmetric positive definite), n x n row-major; shape (3, 3) or with a batch axis first.
-        Kd: damping injection Kd (symmetric positive definite) [N s/m, N m s/rad], n x n row-major; shape (3, 3) or with a batch axis first.
+        Lambda: gain Lambda of phi(eta~) = Lambda eta~ [1/s], n x n row-major; shape (3, 3) or with a batch axis first; None: DEFAULT_GAINS["Lambda"].
+        Pi: metric Pi (symmetric positive definite), n x n row-major; shape (3, 3) or with a batch axis first; None: DEFAULT_GAINS["Pi"].
+        Kd: damping injection Kd (symmetric positive definite) [N s/m, N m s/rad], n x n row-major; shape (3, 3) or with a batch axis first; None: DEFAULT_GAINS["Kd"].
 
     Returns:
         array of shape (3,) (batch axis first for a batch); body-frame force and moment tau in {b}; N and N m.
 
     Cost after CSE: 76 add/sub, 82 mul, 0 div, 3 calls.
     """
+    if Lambda is None:
+        Lambda = DEFAULT_GAINS["Lambda"]
+    if Pi is None:
+        Pi = DEFAULT_GAINS["Pi"]
+    if Kd is None:
+        Kd = DEFAULT_GAINS["Kd"]
+    point = _point(
+        [(eta, 3), (nu, 3), (eta_d, 3), (eta_d_dot, 3), (eta_d_ddot, 3)],
+        [Lambda, Pi, Kd],
+    )
+    if point is not None:
+        try:
+            (x, y, psi, u, v, r, eta_d1, eta_d2, eta_d3, eta_d_dot1, eta_d_dot2, eta_d_dot3, eta_d_ddot1, eta_d_ddot2, eta_d_ddot3, Lambda_11, Lambda_12, Lambda_13, Lambda_21, Lambda_22, Lambda_23, Lambda_31, Lambda_32, Lambda_33, Pi_11, Pi_12, Pi_13, Pi_21, Pi_22, Pi_23, Pi_31, Pi_32, Pi_33, Kd_11, Kd_12, Kd_13, Kd_21, Kd_22, Kd_23, Kd_31, Kd_32, Kd_33,) = point
+            e1 = x - eta_d1
+            e2 = y - eta_d2
+            e3 = psi - eta_d3 - 6.283185307179586*_floor(0.15915494309189535*(psi - eta_d3 + 3.141592653589793))
+            v_ref1 = eta_d_dot1 - Lambda_11*e1 - Lambda_12*e2 - Lambda_13*e3
+            v_ref2 = eta_d_dot2 - Lambda_21*e1 - Lambda_22*e2 - Lambda_23*e3
+            v_ref3 = eta_d_dot3 - Lambda_31*e1 - Lambda_32*e2 - Lambda_33*e3
+            t0 = math.cos(psi)
+            t1 = t0*v_ref1
+            t2 = math.sin(psi)
+            t3 = t2*v_ref2
+            nu_r1 = t1 + t3
+            t4 = t2*v_ref1
+            nu_r2 = -t4 + t0*v_ref2
+            eta_dot_m1 = t0*u - t2*v
+            eta_dot_m2 = t0*v + t2*u
+            e_dot1 = eta_dot_m1 - eta_d_dot1
+            e_dot2 = eta_dot_m2 - eta_d_dot2
+            e_dot3 = r - eta_d_dot3
+            t5 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3
+            t6 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3
+            nu_r_dot1 = t0*t5 + t2*t6 - r*t4 + r*t0*v_ref2
+            nu_r_dot2 = t0*t6 - r*t1 - r*t3 - t2*t5
+            nu_r_dot3 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3
+            t7 = u - nu_r1
+            t8 = v - nu_r2
+            t9 = r - v_ref3
+            t10 = -11341200.0*v + 34015680.0*r
+            t11 = 6764400.0*u
+            values = [
+                6764400.0*nu_r_dot1 + 77071.05*nu_r1 + e1*(-Pi_11*t0 - Pi_21*t2) + e2*(-Pi_12*t0 - Pi_22*t2) + e3*(-Pi_13*t0 - Pi_23*t2) + t10*v_ref3 - Kd_11*t7 - Kd_12*t8 - Kd_13*t9,
+                -34015680.0*nu_r_dot3 + 11341200.0*nu_r_dot2 + 254678.93*nu_r2 + e1*(Pi_11*t2 - Pi_21*t0) + e2*(Pi_12*t2 - Pi_22*t0) + e3*(Pi_13*t2 - Pi_23*t0) + v_ref3*(t11 - 2034159.13) - Kd_21*t7 - Kd_22*t8 - Kd_23*t9,
+                -34015680.0*nu_r_dot2 + 4452378192.0*nu_r_dot3 + 385007267.62*v_ref3 + nu_r2*(-t11 - 672584.87) - Kd_31*t7 - Kd_32*t8 - Kd_33*t9 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - nu_r1*t10,
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("tau_body", np.array(values))
+            return np.array(values)
     (eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda, Pi, Kd,), n, batched = _prepare(
         "tau_body",
         [("eta", eta, 3), ("nu", nu, 3), ("eta_d", eta_d, 3), ("eta_d_dot", eta_d_dot, 3), ("eta_d_ddot", eta_d_ddot, 3)],
@@ -1092,7 +1827,7 @@ def tau_body(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda, Pi, Kd):
     return out if batched else out[0]
 
 
-def tau_inertial(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda, Pi, Kd):
+def tau_inertial(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda=None, Pi=None, Kd=None):
     """inertial-frame tracking law (Proposition 4, corrected: docs/errata.md E3), returned as tau = J^T tau_eta.
 
     Paper: eq:controlaw1-inertial. Inertial-frame v-dPBC tracking law (Proposition 4, Corollary 2), corrected: body-frame force tau = J^T tau_eta.
@@ -1103,15 +1838,91 @@ def tau_inertial(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda, Pi, Kd):
         eta_d: desired pose, same units and frame as eta (angles need not be wrapped); shape (3,) or with a batch axis first.
         eta_d_dot: desired velocity d eta_d/dt [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
         eta_d_ddot: desired acceleration d^2 eta_d/dt^2 [m/s^2, rad/s^2]; shape (3,) or with a batch axis first.
-        Lambda: gain Lambda of phi(eta~) = Lambda eta~ [1/s], n x n row-major; shape (3, 3) or with a batch axis first.
-        Pi: metric Pi (symmetric positive definite), n x n row-major; shape (3, 3) or with a batch axis first.
-        Kd: damping injection Kd (symmetric positive definite) [N s/m, N m s/rad], n x n row-major; shape (3, 3) or with a batch axis first.
+        Lambda: gain Lambda of phi(eta~) = Lambda eta~ [1/s], n x n row-major; shape (3, 3) or with a batch axis first; None: DEFAULT_GAINS["Lambda"].
+        Pi: metric Pi (symmetric positive definite), n x n row-major; shape (3, 3) or with a batch axis first; None: DEFAULT_GAINS["Pi"].
+        Kd: damping injection Kd (symmetric positive definite) [N s/m, N m s/rad], n x n row-major; shape (3, 3) or with a batch axis first; None: DEFAULT_GAINS["Kd"].
 
     Returns:
         array of shape (3,) (batch axis first for a batch); body-frame force and moment tau in {b}; N and N m.
 
     Cost after CSE: 110 add/sub, 132 mul, 0 div, 3 calls.
     """
+    if Lambda is None:
+        Lambda = DEFAULT_GAINS["Lambda"]
+    if Pi is None:
+        Pi = DEFAULT_GAINS["Pi"]
+    if Kd is None:
+        Kd = DEFAULT_GAINS["Kd"]
+    point = _point(
+        [(eta, 3), (nu, 3), (eta_d, 3), (eta_d_dot, 3), (eta_d_ddot, 3)],
+        [Lambda, Pi, Kd],
+    )
+    if point is not None:
+        try:
+            (x, y, psi, u, v, r, eta_d1, eta_d2, eta_d3, eta_d_dot1, eta_d_dot2, eta_d_dot3, eta_d_ddot1, eta_d_ddot2, eta_d_ddot3, Lambda_11, Lambda_12, Lambda_13, Lambda_21, Lambda_22, Lambda_23, Lambda_31, Lambda_32, Lambda_33, Pi_11, Pi_12, Pi_13, Pi_21, Pi_22, Pi_23, Pi_31, Pi_32, Pi_33, Kd_11, Kd_12, Kd_13, Kd_21, Kd_22, Kd_23, Kd_31, Kd_32, Kd_33,) = point
+            e1 = x - eta_d1
+            e2 = y - eta_d2
+            e3 = psi - eta_d3 - 6.283185307179586*_floor(0.15915494309189535*(psi - eta_d3 + 3.141592653589793))
+            v_ref1 = eta_d_dot1 - Lambda_11*e1 - Lambda_12*e2 - Lambda_13*e3
+            v_ref2 = eta_d_dot2 - Lambda_21*e1 - Lambda_22*e2 - Lambda_23*e3
+            v_ref3 = eta_d_dot3 - Lambda_31*e1 - Lambda_32*e2 - Lambda_33*e3
+            t0 = math.cos(psi)
+            t1 = t0*u
+            t2 = math.sin(psi)
+            x_dot = t1 - t2*v
+            t3 = t2*u
+            y_dot = t3 + t0*v
+            t4 = -x_dot
+            e_dot1 = -eta_d_dot1 - t4
+            t5 = -y_dot
+            e_dot2 = -eta_d_dot2 - t5
+            e_dot3 = r - eta_d_dot3
+            t6 = -t4 - v_ref1
+            t7 = -t5 - v_ref2
+            t8 = r - v_ref3
+            t9 = t0*t2
+            t10 = 9153600.0*r*t9
+            t11 = t2*t2
+            t12 = 4576800.0*r
+            t13 = t0*t0
+            t14 = t11*t12 - t12*t13
+            t15 = Lambda_31*e_dot1
+            t16 = Lambda_32*e_dot2
+            t17 = Lambda_33*e_dot3
+            t18 = -34015680.0*t15 - 34015680.0*t16 - 34015680.0*t17 + 34015680.0*eta_d_ddot3
+            t19 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3
+            t20 = 4576800.0*t9
+            t21 = 34015680.0*r
+            t22 = t2*t21
+            t23 = 6764400.0*t1
+            t24 = 34015680.0*r
+            t25 = 11341200.0*v
+            t26 = t24 - t25
+            t27 = 6764400.0*t11
+            t28 = 11341200.0*t13
+            t29 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3
+            t30 = 11341200.0*t11
+            t31 = -r*t28 - r*t30
+            t32 = 6764400.0*t13
+            t33 = r*t27 + r*t32
+            t34 = t10 + t31*t9 + t33*t9
+            t35 = t14 + 177607.88*t9
+            t36 = t14*v_ref1 + t29*(t27 + t28) + v_ref1*(-t35 + t13*t31 - t11*t33) + v_ref2*(t34 + 77071.05*t11 + 254678.93*t13) + v_ref3*(t23 - t22 - 2034159.13*t0 + t2*t26) - Kd_21*t6 - Kd_22*t7 - Kd_23*t8 - Pi_21*e1 - Pi_22*e2 - Pi_23*e3 - t0*t18 - t10*v_ref2 - t19*t20 + 34015680.0*r*t2*v_ref3
+            t37 = t0*t21
+            t38 = 6764400.0*t3
+            t39 = t10*v_ref1 + t14*v_ref2 + t18*t2 + t19*(t30 + t32) + t37*v_ref3 + v_ref1*(-t34 + 77071.05*t13 + 254678.93*t11) + v_ref2*(-t35 + t13*t33 - t11*t31) + v_ref3*(-t37 - t38 + 2034159.13*t2 + t0*t26) - Kd_11*t6 - Kd_12*t7 - Kd_13*t8 - Pi_11*e1 - Pi_12*e2 - Pi_13*e3 - t20*t29
+            t40 = t25 - t24 + t11*t21 + t13*t21
+            values = [
+                t0*t39 + t2*t36,
+                t0*t36 - t2*t39,
+                -4452378192.0*t15 - 4452378192.0*t16 - 4452378192.0*t17 + 4452378192.0*eta_d_ddot3 + 385007267.62*v_ref3 + v_ref1*(t38 - t37 + 672584.87*t2 + t0*t40) + v_ref2*(-t22 - t23 - 672584.87*t0 + t2*t40) - Kd_31*t6 - Kd_32*t7 - Kd_33*t8 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - 34015680.0*t0*t29 + 34015680.0*t19*t2 + 34015680.0*r*t0*v_ref1 + 34015680.0*r*t2*v_ref2,
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("tau_inertial", np.array(values))
+            return np.array(values)
     (eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda, Pi, Kd,), n, batched = _prepare(
         "tau_inertial",
         [("eta", eta, 3), ("nu", nu, 3), ("eta_d", eta_d, 3), ("eta_d_dot", eta_d_dot, 3), ("eta_d_ddot", eta_d_ddot, 3)],
