@@ -87,6 +87,31 @@ def test_single_points_take_the_scalar_path(vessel, monkeypatch):
         py.tau_inertial(*_batch(spec, [point]))
 
 
+@pytest.mark.parametrize("error", [OverflowError, ZeroDivisionError, ValueError])
+@pytest.mark.parametrize("vessel", ["open_frame_uuv", "rexrov"])
+def test_math_errors_on_one_point_fall_back_to_the_batch_path(vessel, error, monkeypatch):
+    """math raises where NumPy returns inf or NaN (overflow in exp or pow, division by zero, a domain error): the
+    scalar path then hands the point to the batch path. With a math module whose cos raises, one point still gives
+    the batch path's result (the shipped craft never make math raise: no exp, sqrt or pow, the pitch checked first)."""
+    import math
+
+    py = python_module(vessel)
+    spec = _spec(vessel, "tau_inertial")
+    args = args_for(spec, vector_cases(vessel, "tau_inertial")[0][0])
+    expect = py.tau_inertial(*[a[np.newaxis] for a in args])[0]
+
+    class RaisingMath:
+        def __getattr__(self, name):
+            return getattr(math, name)
+
+        @staticmethod
+        def cos(x):
+            raise error("math error")
+
+    monkeypatch.setattr(py, "math", RaisingMath())
+    np.testing.assert_array_equal(py.tau_inertial(*args), expect)
+
+
 @pytest.mark.parametrize("vessel", VESSELS)
 def test_gains_default_to_the_vessel_file(vessel):
     """Lambda, Pi, Kd are optional keyword arguments (None: DEFAULT_GAINS); positional gains work as before."""
