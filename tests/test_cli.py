@@ -41,9 +41,9 @@ def test_a_failing_identity_fails_the_run_and_generates_no_code(tmp_path: Path, 
 def test_generate_writes_code_when_everything_passes(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["generate", VESSEL, "--docs", str(tmp_path / "docs"), "--out", str(tmp_path / "gen")]) == 0
     out = capsys.readouterr().out
-    assert "operations after CSE" in out and "35 generated files written" in out
+    assert "operations after CSE" in out and "36 generated files written" in out
     committed = ROOT / "generated" / "open_frame_uuv"
-    for f in ("c/open_frame_uuv.c", "python/open_frame_uuv.py", "test_vectors.json"):
+    for f in ("c/open_frame_uuv.c", "python/open_frame_uuv.py", "python/pyproject.toml", "test_vectors.json"):
         assert (tmp_path / "gen" / "open_frame_uuv" / f).read_bytes() == (committed / f).read_bytes()
 
 
