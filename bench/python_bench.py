@@ -1,10 +1,11 @@
 """Python side by side: our generated NumPy module, sympy.lambdify (cse=True) and CasADi Function calls.
 
 Per-point call time: one call on one point (vectors (n,), gains (n, n)), cycling over 16 seeded
-points, median over rounds. Batch throughput: one call on N points at once (ours and lambdify on
-(N, n) arrays, gains shared; CasADi through ``Function.map(N)``, serial, on (n, N) columns, its DM
-result converted to NumPy). The lambdify peer is SymPy's own route from the same expressions: each
-function with its steps substituted (``Function.flat``), ``lambdify(modules="numpy", cse=True)``.
+points, median over rounds; ours also on the same points as batches of one (the vectorised path).
+Batch throughput: one call on N points at once (ours and lambdify on (N, n) arrays, gains shared;
+CasADi through ``Function.map(N)``, serial, on (n, N) columns, its DM result converted to NumPy).
+The lambdify peer is SymPy's own route from the same expressions: each function with its steps
+substituted (``Function.flat``), ``lambdify(modules="numpy", cse=True)``.
 """
 
 from __future__ import annotations
@@ -80,14 +81,17 @@ class PythonPeers:
         }
 
     def per_point(self, fn: str, count: int, rounds: int) -> dict[str, float]:
-        """Seconds per single-point call, median over ``rounds`` of ``count`` calls."""
+        """Seconds per single-point call, median over ``rounds`` of ``count`` calls; ``ours_batch1``: our module on the
+        same points given as batches of one (every argument with a batch axis of length 1: the vectorised path)."""
         args = [point_args(fn, p, self.n) for p in self.points]
         flats = [[float(x) for a in a_ for x in np.asarray(a).reshape(-1)] for a_ in args]
+        batch1 = [[a[np.newaxis] for a in a_] for a_ in args]
         ours, lam, cas, m = getattr(self.mod, fn), self.lam[fn], self.cas[fn], len(args)
         return {
             "ours": _median_time(lambda k: ours(*args[k % m]), count, rounds),
             "lambdify": _median_time(lambda k: lam(*flats[k % m]), count, rounds),
             "casadi": _median_time(lambda k: cas(*args[k % m]), count, rounds),
+            "ours_batch1": _median_time(lambda k: ours(*batch1[k % m]), count, rounds),
         }
 
     def batch(self, fn: str, size: int, rounds: int) -> dict[str, float]:

@@ -132,9 +132,19 @@ def bench_vessel(name: str, quick: bool, sf_python: str | None, tmp: Path) -> di
     res["checks_instr"] = {"|".join(k): v for k, v in c_bench.count(b, calls, reject=True).items() if k[0] == "ours"}
     res["ns"] = {"|".join(k): v for k, v in c_bench.timing(b, 20 if quick else 2000, 3 if quick else 21).items()}
 
-    # Python
+    py = bench_python(name, model, peers["peer"], quick)
+    res["check"].update(py.pop("check"))
+    res.update(py)
+    res["generate_s"] = None if quick else generation_time(name, tmp)  # 10 s even for 3 DOF: skipped by the quick run
+    res["stack"] = stack_frames(name, tmp)
+    return res
+
+
+def bench_python(name: str, model, casadi_fns: dict, quick: bool) -> dict:
+    """The Python part of one vessel's run: the peers agree at 4 seeded points, then per-point call times and batch rates."""
     mod = python_bench.generated_module(name)
-    py = python_bench.PythonPeers(model, mod, peers["peer"])
+    py = python_bench.PythonPeers(model, mod, casadi_fns)
+    res: dict = {"check": {}}
     for fn in casadi_peer.FUNCTIONS:
         for p in py.points[:4]:
             o = py.outputs(fn, p)
@@ -148,9 +158,71 @@ def bench_vessel(name: str, quick: bool, sf_python: str | None, tmp: Path) -> di
     res["batch_size"] = size
     res["per_point"] = {fn: py.per_point(fn, 20 if quick else 2000, 3 if quick else 7) for fn in casadi_peer.FUNCTIONS}
     res["batch"] = {fn: py.batch(fn, size, 1 if quick else 5) for fn in casadi_peer.FUNCTIONS}
-    res["generate_s"] = None if quick else generation_time(name, tmp)  # 10 s even for 3 DOF: skipped by the quick run
-    res["stack"] = stack_frames(name, tmp)
     return res
+
+
+def python_section(results: list[dict]) -> list[str]:
+    """The report's section "Python: per-point call time and batch throughput" (markdown lines)."""
+    size = results[0]["batch_size"]
+    lines = [
+        "## Python: per-point call time and batch throughput\n",
+        "Per point: microseconds per call on one point (median), which runs the generated module's scalar path (Python floats, "
+        "`math`); the last column is the same call with every argument given as a batch of one (the vectorised path). "
+        f"Batch: points per second for one call on N = {size} points (best of the rounds); our batch is our NumPy module "
+        "on (N, n) arrays (the vectorised path), CasADi's is `Function.map(N)`.\n",
+        "| vessel | function | ours us/point | lambdify us/point | CasADi us/point | ours batch | lambdify batch | CasADi map batch "
+        "| ours/CasADi map | ours/CasADi per point | ours as a batch of one us/point |",
+        "|---|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    for r in results:
+        for fn in casadi_peer.FUNCTIONS:
+            pp, bt = r["per_point"][fn], r["batch"][fn]
+            lines.append(
+                f"| {r['name']} | {fn} | {pp['ours'] * 1e6:.1f} | {pp['lambdify'] * 1e6:.1f} | {pp['casadi'] * 1e6:.1f} | "
+                f"{fmt_rate(bt['ours'])} | {fmt_rate(bt['lambdify'])} | {fmt_rate(bt['casadi'])} | {bt['ours'] / bt['casadi']:.1f} x | "
+                f"{pp['ours'] / pp['casadi']:.2f} | {pp['ours_batch1'] * 1e6:.1f} |"
+            )
+    lines.append("")
+    return lines
+
+
+def python_finding(results: list[dict]) -> str:
+    """The report's finding on the Python module: batch against Function.map, one point against a Function call."""
+    fns = casadi_peer.FUNCTIONS
+    batch = [r["batch"][fn]["ours"] / r["batch"][fn]["casadi"] for r in results for fn in fns]
+    point = {(r["name"], fn): r["per_point"][fn]["ours"] / r["per_point"][fn]["casadi"] for r in results for fn in fns}
+    laws = [v for (_, fn), v in point.items() if fn.startswith("tau")]
+    scalar = [r["per_point"][fn]["ours_batch1"] / r["per_point"][fn]["ours"] for r in results for fn in fns]
+    return (
+        f"- Python: our batch path beats CasADi's `Function.map` by {min(batch):.1f} to {max(batch):.1f} x "
+        f"(goal: at least as fast: {'met' if min(batch) >= 1 else 'missed'}). One point runs the scalar path (the same "
+        "program printed for Python floats and `math`, the inputs read by one `tolist` each, the result built by one `np.array` "
+        f"call), {min(scalar):.0f} to {max(scalar):.0f} x faster than the vectorised path on a batch of one (its argument "
+        "preparation and NumPy calls on arrays of one row): tau_body and tau_inertial take "
+        f"{min(laws):.2f} to {max(laws):.2f} x CasADi's call time per point "
+        f"(goal: at most 1: {'met' if max(laws) <= 1 else 'missed'}), all four functions {min(point.values()):.2f} to "
+        f"{max(point.values()):.2f} x. Both paths check inputs and results alike; the C library is still the fastest "
+        "route for a control loop (see the closed loop).\n"
+    )
+
+
+def closed_loop_section(loop: dict) -> list[str]:
+    """The report's section "Closed loop" (markdown lines); empty text without a loop run."""
+    lines = ["## Closed loop\n"]
+    if loop:
+        lines.append(
+            f"{LOOP_VESSEL}, {loop['seconds']:g} s at 1 kHz ({loop['steps']} steps): tau_body every step, f_body integrated by RK4 "
+            "(bench/closed_loop.py; the same Python integrator for both, only the calls differ). The C library is the generated "
+            "double one, compiled with gcc -O2 into a shared object, called through ctypes.\n"
+        )
+        lines.append("| loop | wall time (s) | per step (us) |\n|---|---|---|")
+        lines.append(f"| generated C via ctypes | {loop['wall_c']:.2f} | {loop['step_us_c']:.1f} |")
+        lines.append(f"| generated Python | {loop['wall_python']:.2f} | {loop['step_us_python']:.1f} |")
+        lines.append(
+            f"\nThe C loop is {loop['wall_python'] / loop['wall_c']:.1f} x faster; the two runs end in the same state to "
+            f"{loop['state_difference']:.1e} (relative); position error at the end {loop['final_position_error']:.3g} m.\n"
+        )
+    return lines
 
 
 def run_script(script: str, args: list[str]) -> str:
@@ -234,22 +306,7 @@ def report(results: list[dict], loop: dict, derive_txt: str, per_fn_txt: str, qu
                 s = r["ns"].get(f"symforce|{fn}|{p}")
                 add(f"| {r['name']} | {fn} | {p} | {o:.1f} | {c:.1f} | {f'{s:.1f}' if s else '-'} | {o / c:.2f} |")
     add("")
-    add("## Python: per-point call time and batch throughput\n")
-    size = results[0]["batch_size"]
-    add(
-        f"Per point: microseconds per call on one point (median). Batch: points per second for one call on N = {size} points "
-        "(best of the rounds); our batch is our NumPy module on (N, n) arrays, CasADi's is `Function.map(N)`.\n"
-    )
-    add("| vessel | function | ours us/point | lambdify us/point | CasADi us/point | ours batch | lambdify batch | CasADi map batch | ours/CasADi map |")
-    add("|---|---|---|---|---|---|---|---|---|")
-    for r in results:
-        for fn in casadi_peer.FUNCTIONS:
-            pp, bt = r["per_point"][fn], r["batch"][fn]
-            add(
-                f"| {r['name']} | {fn} | {pp['ours'] * 1e6:.1f} | {pp['lambdify'] * 1e6:.1f} | {pp['casadi'] * 1e6:.1f} | "
-                f"{fmt_rate(bt['ours'])} | {fmt_rate(bt['lambdify'])} | {fmt_rate(bt['casadi'])} | {bt['ours'] / bt['casadi']:.1f} x |"
-            )
-    add("")
+    L.extend(python_section(results))
     add("## Generation time\n")
     add("Wall time of `marine-ph generate vessels/<v>.yaml` (what `make generate VESSEL=...` runs: load, derive, identity catalog, "
         "every backend, 40-digit test vectors), written to a temporary folder; CasADi peer: building its four SX Functions.\n")
@@ -258,20 +315,7 @@ def report(results: list[dict], loop: dict, derive_txt: str, per_fn_txt: str, qu
         gen = "not measured (quick run)" if r["generate_s"] is None else f"{r['generate_s']:.1f}"
         add(f"| {r['name']} | {r['dof']} | {gen} | {r['casadi_build_s']:.2f} |")
     add("")
-    add("## Closed loop\n")
-    if loop:
-        add(
-            f"{LOOP_VESSEL}, {loop['seconds']:g} s at 1 kHz ({loop['steps']} steps): tau_body every step, f_body integrated by RK4 "
-            "(bench/closed_loop.py; the same Python integrator for both, only the calls differ). The C library is the generated "
-            "double one, compiled with gcc -O2 into a shared object, called through ctypes.\n"
-        )
-        add("| loop | wall time (s) | per step (us) |\n|---|---|---|")
-        add(f"| generated C via ctypes | {loop['wall_c']:.2f} | {loop['step_us_c']:.1f} |")
-        add(f"| generated Python | {loop['wall_python']:.2f} | {loop['step_us_python']:.1f} |")
-        add(
-            f"\nThe C loop is {loop['wall_python'] / loop['wall_c']:.1f} x faster; the two runs end in the same state to "
-            f"{loop['state_difference']:.1e} (relative); position error at the end {loop['final_position_error']:.3g} m.\n"
-        )
+    L.extend(closed_loop_section(loop))
     add("## Findings\n")
     ratios = [
         (r["name"], fn, r["instr"][f"ours|{fn}|double"] / r["instr"][f"casadi|{fn}|double"]) for r in results for fn in casadi_peer.FUNCTIONS
@@ -307,16 +351,8 @@ def report(results: list[dict], loop: dict, derive_txt: str, per_fn_txt: str, qu
         "analysis; the probe waits for a form the analyser handles.\n"
         "- In float, CasADi's `casadi_real=float` code still calls the double libm (sin, cos, floor) and converts, so our "
         "float code (sinf, cosf) wins there; SymForce's float C++ uses the float overloads.\n"
-        "- Python: our batch path beats CasADi's `Function.map` by "
-        f"{min(r['batch'][fn]['ours'] / r['batch'][fn]['casadi'] for r in results for fn in casadi_peer.FUNCTIONS):.1f} to "
-        f"{max(r['batch'][fn]['ours'] / r['batch'][fn]['casadi'] for r in results for fn in casadi_peer.FUNCTIONS):.1f} x "
-        "(goal: at least as fast: met). Per point our module is the slowest of the three: it takes "
-        f"{min(r['per_point'][fn]['ours'] / r['per_point'][fn]['casadi'] for r in results for fn in casadi_peer.FUNCTIONS):.1f} to "
-        f"{max(r['per_point'][fn]['ours'] / r['per_point'][fn]['casadi'] for r in results for fn in casadi_peer.FUNCTIONS):.1f} x "
-        "CasADi's call time and far longer than lambdify on floats, because every call validates shapes and finiteness and runs "
-        "the batch code (NumPy on arrays of one row); it is made for batches, and a control loop in Python should use the C "
-        "library (see the closed loop).\n"
     )
+    add(python_finding(results))
     add("![instructions per call](figures/bench.png)\n")
     add("## Derivation time (bench/derive.py)\n")
     add("Wall time in seconds, minimum of 3 runs, each a fresh Python process (empty SymPy cache): import, load (validate the file), "
