@@ -81,7 +81,7 @@ class PythonPeers:
         }
 
     def per_point(self, fn: str, count: int, rounds: int) -> dict[str, float]:
-        """Seconds per single-point call, median over ``rounds`` of ``count`` calls; ``ours_batch1``: our module on the
+        """Seconds per single-point call, median over ``rounds`` of ``count`` calls; ``ours_batch1``: the generated module on the
         same points given as batches of one (every argument with a batch axis of length 1: the vectorised path)."""
         args = [point_args(fn, p, self.n) for p in self.points]
         flats = [[float(x) for a in a_ for x in np.asarray(a).reshape(-1)] for a_ in args]

@@ -15,6 +15,17 @@ def _fmt(err: float) -> str:
     return "0" if err == 0 else f"{err:.1e}"
 
 
+def evidence(method: str) -> str:
+    """What a passing row shows, from its method: proved (symbolic or by a proof over a stated domain), or sampled."""
+    if method.startswith("symbolic"):
+        return "proved (symbolic, every state)"
+    if method == "proof":
+        return "proved over the domain stated"
+    if method.startswith("numeric,") or "points" in method:
+        return f"sampled ({method.split(',')[-1].strip()})"
+    return "checked (constant matrices, floating point)"
+
+
 def markdown(model: Model, results: list[Result], errata: list[Result]) -> str:
     v = model.vessel
     passed = sum(r.passed for r in results)
@@ -36,7 +47,7 @@ def markdown(model: Model, results: list[Result], errata: list[Result]) -> str:
     for r in results:
         detail = f" ({r.detail})" if r.detail else ""
         lines.append(
-            f"| `{r.id}` | {r.statement}{detail} | {r.method} | {_fmt(r.error)} | {r.tolerance:.0e} | {'pass' if r.passed else '**FAIL**'} |"
+            f"| `{r.id}` | {r.statement}{detail} | {r.method} | {_fmt(r.error)} | {r.tolerance:.0e} | {('pass, ' + evidence(r.method)) if r.passed else '**FAIL**'} |"
         )
     lines += [
         "",

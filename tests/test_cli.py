@@ -25,7 +25,11 @@ def test_identities_exit_status(tmp_path: Path, capsys: pytest.CaptureFixture[st
     assert main(["identities", VESSEL, "--docs", str(tmp_path)]) == 0
     out = capsys.readouterr().out
     assert "eq:pH-inertial-alternative" in out and "all identities pass" in out
-    assert (tmp_path / "identities" / "open_frame_uuv.md").read_text().count("| pass |") == len(identities.CATALOG)
+    report = (tmp_path / "identities" / "open_frame_uuv.md").read_text()
+    assert report.count("| pass, ") == len(identities.CATALOG) and "| pass |" not in report
+    # every passing row says what it shows: proved (and how) or sampled
+    for label in ("pass, proved (symbolic, every state)", "pass, sampled (200 points)", "pass, proved over the domain stated"):
+        assert label in report, label
 
 
 def test_a_failing_identity_fails_the_run_and_generates_no_code(tmp_path: Path, failing_identity, capsys: pytest.CaptureFixture[str]) -> None:  # noqa: ANN001
