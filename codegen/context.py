@@ -12,6 +12,7 @@ from marine_ph.derivations import Model
 
 from .printing import count_ops, round_to_bits
 from .program import Program, build_program, theta_symbol
+from .provenance import citation, vessel_file
 from .spec import function_specs
 from .vectors import Case, compute_vectors
 from .verify import FLOOR, RTOL
@@ -34,6 +35,16 @@ class Context:
     @property
     def c_upper(self) -> str:
         return self.name.upper()
+
+    @property
+    def citation(self) -> str:
+        """The vessel's reference, one short line (codegen.provenance)."""
+        return citation(self.source)
+
+    @property
+    def vessel_file(self) -> str:
+        """``vessels/<name>.yaml``: the vessel file by its place in the repository, never the path it was read from."""
+        return vessel_file(self.name)
 
     @property
     def generator(self) -> str:

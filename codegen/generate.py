@@ -11,9 +11,12 @@ bytes on every run and for every PYTHONHASHSEED.
 
 Files, for vessel <name>:
     python/<name>.py                      NumPy, vectorised over batches
-    c/<name>.h, c/<name>.c                C99, double
-    c/<name>_f32.h, c/<name>_f32.c        C99, float only
-    c/CMakeLists.txt                      static libraries <name> and <name>_f32, test program
+    c/<name>.h, c/<name>.c                C99, double: the lean API (model and tracking laws, spec.LEAN)
+    c/<name>_f32.h, c/<name>_f32.c        C99, float only: the lean API
+    c/<name>_analysis.h, .c               C99, double: every other function (includes <name>.h)
+    c/<name>_analysis_f32.h, .c           C99, float only: every other function (includes <name>_f32.h)
+    c/CMakeLists.txt                      static libraries <name>, <name>_f32, <name>_analysis,
+                                          <name>_analysis_f32, test program
     c/test_<name>.c, c/test_<name>_vectors.h
     casadi/<name>_casadi.py               builds the CasADi Functions
     casadi/<fn>.casadi                    each saved with casadi.Function.save

@@ -45,6 +45,12 @@ API: tuple[str, ...] = (
     "tau_inertial",
 )
 
+#: The functions of the lean firmware header <name>.h (<name>_f32.h): the body-frame model (Fossen's J, M, C(nu),
+#: D(nu), g(eta)), the body vector field and the two tracking laws. Every other function of :data:`API` is an
+#: analysis function (the inertial-frame quantities of the paper and the identities behind its proofs), emitted
+#: into <name>_analysis.h (<name>_analysis_f32.h).
+LEAN: frozenset[str] = frozenset({"J", "mass_matrix", "coriolis", "damping", "restoring", "f_body", "tau_body", "tau_inertial"})
+
 #: Input groups that form the gain struct of the controllers (n x n each, row-major).
 GAIN_NAMES: tuple[str, ...] = ("Lambda", "Pi", "Kd")
 
@@ -67,13 +73,13 @@ _FORCE = {3: "[N, N, N m]", 6: "[N x3, N m x3]"}
 _INPUT_DOCS: dict[str, str] = {
     "eta": "{eta}",
     "nu": "body velocity nu in {{b}} {vel}",
-    "eta_dot": "inertial velocity eta_dot = d eta/dt {vel}",
-    "p": "inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) {mom}",
-    "p_b": "body quasi-momentum p_b = M nu (eq:momentum-body-frame) {mom}",
-    "tau": "body-frame force and moment tau {force}",
+    "eta_dot": "inertial velocity eta_dot = d eta/dt in {{n}} {vel}",
+    "p": "inertial momentum p = M_eta(eta) eta_dot in {{n}} coordinates (eq:Diffeo-body-inertial) {mom}",
+    "p_b": "body quasi-momentum p_b = M nu in {{b}} (eq:momentum-body-frame) {mom}",
+    "tau": "force and moment tau in {{b}} {force}",
     "eta_d": "desired pose, same units and frame as eta (angles need not be wrapped)",
-    "eta_d_dot": "desired velocity d eta_d/dt {vel}",
-    "eta_d_ddot": "desired acceleration d^2 eta_d/dt^2 [m/s^2, rad/s^2]",
+    "eta_d_dot": "desired velocity d eta_d/dt in {{n}} {vel}",
+    "eta_d_ddot": "desired acceleration d^2 eta_d/dt^2 in {{n}} [m/s^2, rad/s^2]",
     "Lambda": "gain Lambda of phi(eta~) = Lambda eta~ [1/s], n x n row-major",
     "Pi": "metric Pi (symmetric positive definite), n x n row-major",
     "Kd": "damping injection Kd (symmetric positive definite) [N s/m, N m s/rad], n x n row-major",
@@ -142,6 +148,7 @@ class FunctionSpec:
     what: str
     units: str
     chart: bool  # uses the Euler-angle chart: singular-pitch check (6 DOF only)
+    lean: bool  # part of the lean firmware API (:data:`LEAN`), else an analysis function
 
     @property
     def size(self) -> int:
@@ -184,6 +191,8 @@ def function_specs(model: Model) -> list[FunctionSpec]:
     """The specs of :data:`API` for ``model``, in API order."""
     n = model.dof
     fmt = {"eta": _ETA[n], "vel": _VEL[n], "mom": _MOM[n], "force": _FORCE[n]}
+    if not LEAN <= set(API):
+        raise ValueError(f"LEAN names functions outside the API: {sorted(LEAN - set(API))}")
     specs = []
     for name in API:
         fn = model.functions[name]
@@ -198,5 +207,5 @@ def function_specs(model: Model) -> list[FunctionSpec]:
         if n == 6 and not chart and _uses_chart_singularity(fn):
             raise ValueError(f"{name} is singular at cos(theta) = 0 but is listed as chart-free")
         what, units = _OUTPUT_DOCS[name]
-        specs.append(FunctionSpec(name, fn, tuple(inputs), _shape(fn.output), fn.equation, fn.doc, what, units, chart))
+        specs.append(FunctionSpec(name, fn, tuple(inputs), _shape(fn.output), fn.equation, fn.doc, what, units, chart, name in LEAN))
     return specs

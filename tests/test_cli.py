@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import shutil
 from pathlib import Path
 
 import pytest
@@ -39,12 +40,22 @@ def test_a_failing_identity_fails_the_run_and_generates_no_code(tmp_path: Path, 
 
 
 def test_generate_writes_code_when_everything_passes(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    assert main(["generate", VESSEL, "--docs", str(tmp_path / "docs"), "--out", str(tmp_path / "gen")]) == 0
+    """From a copy of the vessel file in another folder: the same bytes as the committed generated/, every file."""
+    elsewhere = tmp_path / "some" / "other" / "place"
+    elsewhere.mkdir(parents=True)
+    vessel = elsewhere / Path(VESSEL).name
+    shutil.copy(VESSEL, vessel)
+    assert main(["generate", str(vessel), "--docs", str(tmp_path / "docs"), "--out", str(tmp_path / "gen")]) == 0
     out = capsys.readouterr().out
-    assert "operations after CSE" in out and "35 generated files written" in out
+    assert "operations after CSE" in out and "39 generated files written" in out
     committed = ROOT / "generated" / "open_frame_uuv"
-    for f in ("c/open_frame_uuv.c", "python/open_frame_uuv.py", "test_vectors.json"):
-        assert (tmp_path / "gen" / "open_frame_uuv" / f).read_bytes() == (committed / f).read_bytes()
+    fresh = tmp_path / "gen" / "open_frame_uuv"
+    files = sorted(p.relative_to(committed).as_posix() for p in committed.rglob("*") if p.is_file())
+    assert files == sorted(p.relative_to(fresh).as_posix() for p in fresh.rglob("*") if p.is_file())
+    for f in files:
+        assert (fresh / f).read_bytes() == (committed / f).read_bytes(), f
+        if not f.endswith(".casadi"):
+            assert str(tmp_path) not in (fresh / f).read_text(), f
 
 
 def test_an_erratum_that_does_not_show_is_a_note_not_a_refusal(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:

@@ -9,11 +9,12 @@ from __future__ import annotations
 import math
 import re
 import shutil
+import subprocess
 from pathlib import Path
 
 import numpy as np
 import pytest
-from marine_ph.codegen.backends.c.config import FLOAT_LIBM
+from marine_ph.codegen.backends.c.config import FLOAT_LIBM, stems
 from marine_ph.codegen.verify import CLibrary, compile_shared, error_ratio
 
 from tests.conftest import require_tool
@@ -27,7 +28,16 @@ ALLOWED_LIBC = frozenset({"memset", "memcpy"})
 
 
 def _stem(vessel: str, precision: str) -> str:
-    return vessel if precision == "double" else f"{vessel}_f32"
+    return stems(vessel, precision)[0]
+
+
+def _analysis(vessel: str, precision: str) -> str:
+    return stems(vessel, precision)[1]
+
+
+def _all_sources(vessel: str) -> list[str]:
+    """The four library sources of a craft: lean and analysis, double and float."""
+    return [f"{stem}.c" for precision in PRECISIONS for stem in stems(vessel, precision)]
 
 
 @pytest.fixture(scope="module")
@@ -38,7 +48,8 @@ def libraries(tmp_path_factory):
     for vessel in VESSELS:
         for precision in PRECISIONS:
             stem = _stem(vessel, precision)
-            so = compile_shared([str(GENERATED / vessel / "c" / f"{stem}.c")], str(tmp / f"lib{stem}.so"), flags=("-O1",))
+            sources = [str(GENERATED / vessel / "c" / f"{s}.c") for s in stems(vessel, precision)]
+            so = compile_shared(sources, str(tmp / f"lib{stem}.so"), flags=("-O1",))
             libs[vessel, precision] = CLibrary(so, stem, model(vessel).dof, precision)
     return libs
 
@@ -115,8 +126,8 @@ def built(tmp_path_factory):
         d = tmp / vessel
         shutil.copytree(GENERATED / vessel / "c", d)
         for precision in PRECISIONS:
-            stem = _stem(vessel, precision)
-            run(["gcc", *C_FLAGS, "-O2", "-fstack-usage", "-c", f"{stem}.c", "-o", f"{stem}.o"], cwd=d)
+            for stem in stems(vessel, precision):
+                run(["gcc", *C_FLAGS, "-O2", "-fstack-usage", "-c", f"{stem}.c", "-o", f"{stem}.o"], cwd=d)
         out[vessel] = d
     return out
 
@@ -124,26 +135,28 @@ def built(tmp_path_factory):
 @pytest.mark.parametrize("vessel", VESSELS)
 def test_c_test_program_passes(built, vessel):
     d = built[vessel]
-    run(["gcc", *C_FLAGS, "-O2", "-o", "test_prog", f"test_{vessel}.c", f"{vessel}.o", f"{vessel}_f32.o", "-lm"], cwd=d)
+    objs = [f"{stem}.o" for precision in PRECISIONS for stem in stems(vessel, precision)]
+    run(["gcc", *C_FLAGS, "-O2", "-o", "test_prog", f"test_{vessel}.c", *objs, "-lm"], cwd=d)
     proc = run([str(d / "test_prog")], cwd=d)
     assert re.search(r"24 functions, \d+ cases, double and float: 0 failure\(s\)", proc.stdout), proc.stdout
 
 
 @pytest.mark.parametrize("vessel", VESSELS)
 def test_c_test_program_catches_a_wrong_constant(built, vessel, tmp_path):
-    """Change one literal (from M_eta on) of the double library by 3e-11, relatively: the test program must fail."""
-    src = (built[vessel] / f"{vessel}.c").read_text()
+    """Change one literal (from M_eta on) of the double analysis library by 3e-11, relatively: the test program must fail."""
+    target = f"{_analysis(vessel, 'double')}.c"
+    src = (built[vessel] / target).read_text()
     start = src.index(f"int {vessel}_M_eta(")
     m = re.compile(r"(\d+\.\d{6,})").search(src, start)
     assert m, "no long literal"
     fn = re.findall(rf"^int {vessel}_(\w+)\(", src[: m.start()], flags=re.M)[-1]
     value = float(m.group(1))
     wrong = src[: m.start()] + repr(value * (1 + 3e-11)) + src[m.end() :]
-    for name in (f"{vessel}.h", f"{vessel}_f32.h", f"{vessel}_f32.c", f"test_{vessel}.c", f"test_{vessel}_vectors.h"):
-        shutil.copy(built[vessel] / name, tmp_path / name)
-    (tmp_path / f"{vessel}.c").write_text(wrong)
-    run(["gcc", "-std=c99", "-O1", "-o", "t", f"test_{vessel}.c", f"{vessel}.c", f"{vessel}_f32.c", "-lm"], cwd=tmp_path)
-    import subprocess
+    for path in built[vessel].iterdir():
+        if path.suffix in (".c", ".h"):
+            shutil.copy(path, tmp_path / path.name)
+    (tmp_path / target).write_text(wrong)
+    run(["gcc", "-std=c99", "-O1", "-o", "t", f"test_{vessel}.c", *_all_sources(vessel), "-lm"], cwd=tmp_path)
 
     proc = subprocess.run([str(tmp_path / "t")], capture_output=True, text=True)
     assert proc.returncode == 1 and f"FAIL {fn} case" in proc.stdout and "double result" in proc.stdout, proc.stdout
@@ -152,7 +165,9 @@ def test_c_test_program_catches_a_wrong_constant(built, vessel, tmp_path):
 @pytest.mark.parametrize("vessel", VESSELS)
 def test_c_stack_usage_static_and_small(built, vessel):
     for precision in PRECISIONS:
-        su = (built[vessel] / f"{_stem(vessel, precision)}.su").read_text().strip().splitlines()
+        su = []
+        for stem in stems(vessel, precision):
+            su += (built[vessel] / f"{stem}.su").read_text().strip().splitlines()
         assert len(su) >= 24
         for line in su:
             fn, size, kind = line.split("\t")
@@ -168,33 +183,40 @@ def _undefined(nm: str, obj: Path) -> set[str]:
 @pytest.mark.parametrize("vessel", VESSELS)
 def test_c_float_object_calls_no_double_function(built, vessel):
     nm = require_tool("nm")
-    undefined = _undefined(nm, built[vessel] / f"{vessel}_f32.o")
-    assert undefined, "expected calls to sinf/cosf"
     allowed = FLOAT_LIBM | {"sincosf"} | ALLOWED_LIBC
-    assert undefined <= allowed, f"double-precision or unexpected symbols: {sorted(undefined - allowed)}"
-    # and the double object does use the double functions (so the check above can fail)
-    assert {"cos", "sincos"} & _undefined(nm, built[vessel] / f"{vessel}.o")
+    for stem in stems(vessel, "float"):
+        undefined = _undefined(nm, built[vessel] / f"{stem}.o")
+        assert undefined, "expected calls to sinf/cosf"
+        assert undefined <= allowed, f"{stem}: double-precision or unexpected symbols: {sorted(undefined - allowed)}"
+    # and the double objects do use the double functions (so the check above can fail)
+    for stem in stems(vessel, "double"):
+        assert {"cos", "sincos"} & _undefined(nm, built[vessel] / f"{stem}.o"), stem
 
 
 def test_c_sources_include_only_the_allowed_headers_and_no_forbidden_constructs():
     for vessel in VESSELS:
         for precision in PRECISIONS:
-            stem = _stem(vessel, precision)
-            for path in (GENERATED / vessel / "c" / f"{stem}.c", GENERATED / vessel / "c" / f"{stem}.h"):
-                text = path.read_text()
-                includes = set(re.findall(r"#include\s+[<\"]([^>\"]+)[>\"]", text))
-                assert includes <= {"math.h", "stddef.h", "stdint.h", f"{stem}.h"}, includes
-                code = re.sub(r"/\*.*?\*/", "", text, flags=re.S)
-                for word in ("malloc", "calloc", "realloc", "free(", "alloca"):
-                    assert word not in code, f"{path.name}: {word}"
-                assert not re.search(r"^\s*static\s+(?!void|int|const)", code, flags=re.M), "mutable static state"
-                assert not re.search(r"^(?!static)[a-z_]+\s+[a-z_]+\s*(\[|=)", code, flags=re.M), "global variable"
-            if precision == "float":
-                code = re.sub(r"/\*.*?\*/", "", (GENERATED / vessel / "c" / f"{stem}.c").read_text(), flags=re.S)
-                assert "double" not in code
-                assert not re.search(r"\b(sin|cos|tan|fabs|floor|sqrt|pow)\(", code)
-                literals = re.findall(r"(?<![\w.])(\d+\.\d*(?:e[-+]?\d+)?)(f?)", code)
-                assert literals and all(suffix == "f" for _, suffix in literals), "float literal without the f suffix"
+            lean = _stem(vessel, precision)
+            for stem in stems(vessel, precision):
+                _check_file_pair(GENERATED / vessel / "c", stem, {"math.h", "stddef.h", "stdint.h", f"{stem}.h", f"{lean}.h"}, precision)
+
+
+def _check_file_pair(d: Path, stem: str, allowed_includes: set[str], precision: str) -> None:
+    for path in (d / f"{stem}.c", d / f"{stem}.h"):
+        text = path.read_text()
+        includes = set(re.findall(r"#include\s+[<\"]([^>\"]+)[>\"]", text))
+        assert includes <= allowed_includes, includes
+        code = re.sub(r"/\*.*?\*/", "", text, flags=re.S)
+        for word in ("malloc", "calloc", "realloc", "free(", "alloca"):
+            assert word not in code, f"{path.name}: {word}"
+        assert not re.search(r"^\s*static\s+(?!void|int|const)", code, flags=re.M), "mutable static state"
+        assert not re.search(r"^(?!static)[a-z_]+\s+[a-z_]+\s*(\[|=)", code, flags=re.M), "global variable"
+    if precision == "float":
+        code = re.sub(r"/\*.*?\*/", "", (d / f"{stem}.c").read_text(), flags=re.S)
+        assert "double" not in code
+        assert not re.search(r"\b(sin|cos|tan|fabs|floor|sqrt|pow)\(", code)
+        literals = re.findall(r"(?<![\w.])(\d+\.\d*(?:e[-+]?\d+)?)(f?)", code)
+        assert literals and all(suffix == "f" for _, suffix in literals), "float literal without the f suffix"
 
 
 @pytest.mark.parametrize("vessel", VESSELS)
@@ -202,13 +224,13 @@ def test_c_clang_clean_and_test_program_passes(vessel, tmp_path):
     clang = require_tool("clang")
     d = GENERATED / vessel / "c"
     exe = tmp_path / "t"
-    run([clang, *C_FLAGS, "-O2", "-o", str(exe), f"test_{vessel}.c", f"{vessel}.c", f"{vessel}_f32.c", "-lm"], cwd=d)
+    run([clang, *C_FLAGS, "-O2", "-o", str(exe), f"test_{vessel}.c", *_all_sources(vessel), "-lm"], cwd=d)
     assert "0 failure(s)" in run([str(exe)]).stdout
 
 
 def test_c_cppcheck_clean():
     cppcheck = require_tool("cppcheck")
-    sources = [str(GENERATED / v / "c" / f) for v in VESSELS for f in (f"{v}.c", f"{v}_f32.c", f"test_{v}.c")]
+    sources = [str(GENERATED / v / "c" / f) for v in VESSELS for f in (*_all_sources(v), f"test_{v}.c")]
     run([cppcheck, "--enable=warning,style,performance,portability", "--inconclusive", "--std=c99", "--error-exitcode=1", "-q", "-j", "2", *sources])
 
 
@@ -217,12 +239,13 @@ def test_c_cortex_m4_float_object_uses_no_double_helpers(vessel, tmp_path):
     cc = require_tool("arm-none-eabi-gcc")
     nm = require_tool("arm-none-eabi-nm")
     d = GENERATED / vessel / "c"
-    obj = tmp_path / "f32.o"
     flags = ["-mcpu=cortex-m4", "-mthumb", "-mfloat-abi=hard", "-mfpu=fpv4-sp-d16", "-O2"]
-    run([cc, *C_FLAGS, *flags, "-c", str(d / f"{vessel}_f32.c"), "-o", str(obj)])
-    undefined = _undefined(nm, obj)
-    assert not {s for s in undefined if s.startswith("__aeabi_d")}, undefined
-    assert undefined <= FLOAT_LIBM | ALLOWED_LIBC, undefined
+    for stem in stems(vessel, "float"):
+        obj = tmp_path / f"{stem}.o"
+        run([cc, *C_FLAGS, *flags, "-c", str(d / f"{stem}.c"), "-o", str(obj)])
+        undefined = _undefined(nm, obj)
+        assert not {s for s in undefined if s.startswith("__aeabi_d")}, (stem, undefined)
+        assert undefined <= FLOAT_LIBM | ALLOWED_LIBC, (stem, undefined)
     # the double library on the same core needs the soft-double helpers: the check can fail
     obj_d = tmp_path / "d.o"
     run([cc, *C_FLAGS, *flags, "-c", str(d / f"{vessel}.c"), "-o", str(obj_d)])
@@ -235,7 +258,7 @@ def test_c_test_program_passes_on_arm_under_qemu(vessel, tmp_path):
     qemu = require_tool("qemu-arm")
     d = GENERATED / vessel / "c"
     exe = tmp_path / "t_arm"
-    run([cc, *C_FLAGS, "-O1", "-static", "-o", str(exe), f"test_{vessel}.c", f"{vessel}.c", f"{vessel}_f32.c", "-lm"], cwd=d)
+    run([cc, *C_FLAGS, "-O1", "-static", "-o", str(exe), f"test_{vessel}.c", *_all_sources(vessel), "-lm"], cwd=d)
     assert "0 failure(s)" in run([qemu, str(exe)]).stdout
 
 
@@ -246,5 +269,46 @@ def test_c_cmake_project_builds_and_its_test_passes(tmp_path):
     build = tmp_path / "build"
     run([cmake, "-S", str(GENERATED / vessel / "c"), "-B", str(build), "-DCMAKE_BUILD_TYPE=Release"])
     run([cmake, "--build", str(build)])
-    assert (build / f"lib{vessel}.a").exists() and (build / f"lib{vessel}_f32.a").exists()
+    for precision in PRECISIONS:
+        for stem in stems(vessel, precision):
+            assert (build / f"lib{stem}.a").exists(), stem
     run(["ctest", "--test-dir", str(build), "--output-on-failure"])
+
+
+FAST_MATH_MESSAGE = "-ffast-math removes the finiteness checks behind the error codes"
+
+
+def _compile_units(cc: str, d: Path, vessel: str, flags: list[str]) -> list[tuple[str, int, str]]:
+    """Compile every library source of ``vessel`` in ``d`` with ``flags``: (file, return code, stderr)."""
+    out = []
+    for src in _all_sources(vessel):
+        proc = subprocess.run([cc, "-std=c99", "-c", *flags, src, "-o", "/dev/null"], cwd=d, capture_output=True, text=True)
+        out.append((src, proc.returncode, proc.stderr))
+    return out
+
+
+def _refuses_fast_math(cc: str, d: Path, vessel: str) -> bool:
+    """True when every library source of ``vessel`` builds without -ffast-math and fails with the header's message under it."""
+    if any(rc for _, rc, _ in _compile_units(cc, d, vessel, ["-Wall", "-Wextra", "-Werror"])):
+        return False
+    return all(rc != 0 and FAST_MATH_MESSAGE in err for _, rc, err in _compile_units(cc, d, vessel, ["-ffast-math"]))
+
+
+@pytest.mark.parametrize("vessel", VESSELS)
+def test_c_headers_refuse_fast_math(vessel):
+    cc = require_tool("gcc")
+    assert _refuses_fast_math(cc, GENERATED / vessel / "c", vessel)
+
+
+def test_c_fast_math_check_fails_without_the_guard(tmp_path):
+    """Planted defect: the lean headers without the #error line; the check above must then report a build that accepts -ffast-math."""
+    cc = require_tool("gcc")
+    vessel = "open_frame_uuv"
+    shutil.copytree(GENERATED / vessel / "c", tmp_path / "c")
+    for precision in PRECISIONS:
+        header = tmp_path / "c" / f"{_stem(vessel, precision)}.h"
+        text = header.read_text()
+        stripped = re.sub(r"#if defined\(__FAST_MATH__\)\n#error [^\n]*\n#endif\n", "", text)
+        assert stripped != text
+        header.write_text(stripped)
+    assert not _refuses_fast_math(cc, tmp_path / "c", vessel)

@@ -17,6 +17,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from marine_ph.codegen.backends.c.config import stems
 
 from fuzz import run as fuzz_run
 from tests.conftest import ROOT, require_tool
@@ -33,7 +34,12 @@ FUZZ_DIR = ROOT / "fuzz"
 
 def _sources(vessel: str) -> list[str]:
     d = GENERATED / vessel / "c"
-    return [str(d / f"test_{vessel}.c"), str(d / f"{vessel}.c"), str(d / f"{vessel}_f32.c")]
+    return [str(d / f"test_{vessel}.c"), *(str(d / f"{stem}.c") for stem in _library_stems(vessel))]
+
+
+def _library_stems(vessel: str) -> list[str]:
+    """The four libraries of a craft: lean and analysis, double and float."""
+    return [stem for precision in ("double", "float") for stem in stems(vessel, precision)]
 
 
 def _run_env(cmd: list[str], cwd: Path | None = None) -> subprocess.CompletedProcess:
@@ -102,7 +108,7 @@ def test_gcc_analyzer_clean():
     jobs = []
     for vessel in VESSELS:
         d = GENERATED / vessel / "c"
-        jobs += [(d / f"{vessel}.c", ("-Wanalyzer-too-complex",)), (d / f"{vessel}_f32.c", ("-Wanalyzer-too-complex",)), (d / f"test_{vessel}.c", ())]
+        jobs += [(d / f"{stem}.c", ("-Wanalyzer-too-complex",)) for stem in _library_stems(vessel)] + [(d / f"test_{vessel}.c", ())]
     with ThreadPoolExecutor(max_workers=JOBS) as pool:
         procs = list(pool.map(lambda j: _analyze(gcc, *j), jobs))
     bad = [f"{path.name}: {p.returncode}\n{p.stderr[-3000:]}" for (path, _), p in zip(jobs, procs) if p.returncode != 0 or p.stderr.strip()]

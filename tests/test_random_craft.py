@@ -442,16 +442,19 @@ def program_failures(cdir: Path) -> list[str]:
 
 
 def build_c(cdir: Path, dof: int, allowed: tuple[str, ...] = ()) -> dict[str, CLibrary]:
-    """Compile both libraries with the firmware warning flags, run the generated test program, load both through ctypes.
+    """Compile both precisions (lean and analysis libraries) with the firmware warning flags, run the generated test program, load both through ctypes.
 
     The test program must report 0 failures, except lines ``FAIL <fn> case <k>: <what>`` with ``what`` in
     ``allowed`` ("float result", "double result"; see ACCURACY_MIN_ANISOTROPY); error paths must always pass.
     """
     require_tool("gcc")
-    for stem in (NAME, f"{NAME}_f32"):
-        run(["gcc", *C_FLAGS, "-O1", "-fPIC", "-c", f"{stem}.c", "-o", f"{stem}.o"], cwd=cdir)
-        run(["gcc", "-shared", "-o", f"lib{stem}.so", f"{stem}.o", "-lm"], cwd=cdir)
-    run(["gcc", *C_FLAGS, "-O1", "-o", "test_prog", f"test_{NAME}.c", f"{NAME}.o", f"{NAME}_f32.o", "-lm"], cwd=cdir)
+    objs = []
+    for stem, analysis in ((NAME, f"{NAME}_analysis"), (f"{NAME}_f32", f"{NAME}_analysis_f32")):
+        for src in (stem, analysis):
+            run(["gcc", *C_FLAGS, "-O1", "-fPIC", "-c", f"{src}.c", "-o", f"{src}.o"], cwd=cdir)
+            objs.append(f"{src}.o")
+        run(["gcc", "-shared", "-o", f"lib{stem}.so", f"{stem}.o", f"{analysis}.o", "-lm"], cwd=cdir)
+    run(["gcc", *C_FLAGS, "-O1", "-o", "test_prog", f"test_{NAME}.c", *objs, "-lm"], cwd=cdir)
     other = [line for line in program_failures(cdir) if line.rpartition(": ")[2] not in allowed]
     assert not other, other
     return {

@@ -55,3 +55,13 @@ FLOAT = CConfig(
 
 #: The libm functions a float object may call (anything else is a double-precision leak).
 FLOAT_LIBM = frozenset({"sinf", "cosf", "tanf", "fabsf", "floorf", "expf", "sqrtf", "powf"})
+
+
+def stems(name: str, precision: str) -> tuple[str, str]:
+    """File stems of craft ``name``'s C in one precision ("double" or "float"): (lean, analysis).
+
+    ``<name>`` and ``<name>_analysis`` (double), ``<name>_f32`` and ``<name>_analysis_f32`` (float); each stem
+    has a ``.h`` and a ``.c``. The analysis header includes the lean one.
+    """
+    suffix = {DOUBLE.key: DOUBLE.file_suffix, FLOAT.key: FLOAT.file_suffix}[precision]
+    return f"{name}{suffix}", f"{name}_analysis{suffix}"

@@ -1,4 +1,5 @@
-"""Render the C99 files of one craft: header and source per precision, CMake project, test program."""
+"""Render the C99 files of one craft: per precision a lean header and source (the model and the laws) and an
+analysis header and source (every other function), the CMake project and the test program."""
 
 from __future__ import annotations
 
@@ -10,7 +11,7 @@ from ...context import Context
 from ...program import Program
 from ...spec import FunctionSpec
 from ...templating import render
-from .config import DOUBLE, FLOAT, CConfig
+from .config import DOUBLE, FLOAT, CConfig, stems
 from .printer import C99Printer, c_literal
 
 C_KEYWORDS = frozenset(
@@ -45,6 +46,7 @@ class CFunction:
     chart: bool
     ops: dict[str, int]
     scalar: str
+    helper: str  # prefix of the static helpers (zero_, finite_) of the file that defines the function
 
     @property
     def signature(self) -> str:
@@ -61,6 +63,7 @@ def _identifier(name: str, reserved: set[str]) -> str:
 def c_function(ctx: Context, prog: Program, cfg: CConfig) -> CFunction:
     spec = prog.spec
     prefix = ctx.name + cfg.file_suffix
+    helper = prefix if spec.lean else analysis_stem(ctx.name, cfg)
     out_name = "tau" if spec.name.startswith("tau_") else "out"
     params: list[CParam] = []
     checked: list[tuple[str, int]] = []
@@ -109,7 +112,7 @@ def c_function(ctx: Context, prog: Program, cfg: CConfig) -> CFunction:
         body.append(f"const {cfg.scalar} {names[sym]} = {printer.doprint(expr)};")
         if prog.cth is not None and sym == prog.cth:
             body.append(f"if (!({cfg.fabs}({names[sym]}) >= {ctx.c_upper}{cfg.file_suffix.upper()}_SINGULAR_COS_THRESHOLD)) {{")
-            body.append(f"    {prefix}_zero_({out_name}, {spec.size}u);")
+            body.append(f"    {helper}_zero_({out_name}, {spec.size}u);")
             body.append(f"    return {ctx.c_upper}_ERR_SINGULAR;")
             body.append("}")
     for e in prog.outputs:
@@ -128,7 +131,13 @@ def c_function(ctx: Context, prog: Program, cfg: CConfig) -> CFunction:
         chart=prog.cth is not None,
         ops=ctx.ops[spec.name],
         scalar=cfg.scalar,
+        helper=helper,
     )
+
+
+def analysis_stem(name: str, cfg: CConfig) -> str:
+    """File stem of the analysis library: <name>_analysis (double), <name>_analysis_f32 (float)."""
+    return stems(name, cfg.key)[1]
 
 
 def _shape_text(spec: FunctionSpec) -> str:
@@ -155,8 +164,13 @@ def files(ctx: Context) -> dict[str, str]:
             "gain_init": {k: ", ".join(c_literal(v, cfg) for v in vals) for k, vals in ctx.default_gains(cfg.mantissa_bits).items()},
         }
         stem = ctx.name + cfg.file_suffix
-        out[f"c/{stem}.h"] = render("c", "header.h.j2", **common)
-        out[f"c/{stem}.c"] = render("c", "source.c.j2", **common)
+        astem = analysis_stem(ctx.name, cfg)
+        lean = [f for f in fns if f.spec.lean]
+        analysis = [f for f in fns if not f.spec.lean]
+        out[f"c/{stem}.h"] = render("c", "header.h.j2", lean=lean, analysis=analysis, astem=astem, **common)
+        out[f"c/{stem}.c"] = render("c", "source.c.j2", stem=stem, helper=stem, part=lean, **common)
+        out[f"c/{astem}.h"] = render("c", "analysis.h.j2", stem=stem, astem=astem, analysis=analysis, **common)
+        out[f"c/{astem}.c"] = render("c", "source.c.j2", stem=astem, helper=astem, part=analysis, **common)
     out["c/CMakeLists.txt"] = render("c", "CMakeLists.txt.j2", ctx=ctx, upper=ctx.c_upper)
     cases = []
     for k, prog in enumerate(ctx.programs):

@@ -1,7 +1,9 @@
 /*
- * test_bluerov2_heavy.c: checks the double and the float library of bluerov2_heavy against the
- * test vectors, and every error path. GENERATED FILE, DO NOT EDIT.
- * Build: see CMakeLists.txt, or cc -std=c99 test_bluerov2_heavy.c bluerov2_heavy.c bluerov2_heavy_f32.c -lm
+ * test_bluerov2_heavy.c: checks the double and the float libraries of bluerov2_heavy, lean (bluerov2_heavy.h)
+ * and analysis (bluerov2_heavy_analysis.h), against the test vectors, and every error path.
+ * GENERATED FILE, DO NOT EDIT.
+ * Build: see CMakeLists.txt, or cc -std=c99 test_bluerov2_heavy.c bluerov2_heavy.c bluerov2_heavy_f32.c
+ *        bluerov2_heavy_analysis.c bluerov2_heavy_analysis_f32.c -lm
  * Exit status 0 when every check passes.
  *
  * Criterion (codegen/verify.py, docs/codegen.md): |got - ref| <= rtol * max(|ref|, floor * scale),
@@ -9,6 +11,8 @@
  */
 #include "bluerov2_heavy.h"
 #include "bluerov2_heavy_f32.h"
+#include "bluerov2_heavy_analysis.h"
+#include "bluerov2_heavy_analysis_f32.h"
 #include "test_bluerov2_heavy_vectors.h"
 
 #include <math.h>

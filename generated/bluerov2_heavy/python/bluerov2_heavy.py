@@ -6,53 +6,12 @@ Vessel: bluerov2_heavy - BlueROV2 Heavy (8 thrusters), von Benzon et al. 2022 be
 Generator: marine-ph codegen 0.1.0 (sympy 1.14.0, mpmath 1.3.0, casadi 3.8.2)
 Method: Reyes-Baez, Donaire, van der Schaft, Jayawardhana, Perez, "Tracking Control of Marine Craft
 in the port-Hamiltonian Framework: A Virtual Differential Passivity Approach" (deviations from the
-print: docs/errata.md). Source of the vessel data:
+print: docs/errata.md).
+Reference:
     von Benzon M., Sorensen F.F., Uth E., Jouffroy J., Liniger J., Pedersen S. (2022), An
     Open-Source Benchmark Simulator: Control of a BlueROV2 Underwater Robot, J. Mar. Sci. Eng.
-    10(12):1898, doi:10.3390/jmse10121898, Appendix Table A1. Values taken from the
-    transcriptions ViktorNfa/bluerov2_dynamics fossen/BlueROV2.py
-    @aafc093b891fe5c5ac703a04602147885b90cb27 and AndreasKing-Goks/0_THESIS
-    RESULTS/Util/BlueROV2_param.m @a3a33472f6738c7eba6dfb169d2132fdb6561698; the paper table
-    text itself could not be read. FRAME: Fossen body frame (x fwd, y stbd, z down), origin CO =
-    CG (r_g = 0 in all transcriptions). SIGNS. Table A1 apparently lists all hydrodynamic
-    coefficients as POSITIVE magnitudes ([V1] comments "paper forgets to add a minus sign"; [M2]
-    and [A1] also list positive values). In SNAME notation they are negative derivatives: X_udot
-    = -6.36, ..., X_u = -13.7, ..., X_u|u| = -141, ... ([V1] and [M1] store them like this). Our
-    positive convention is M_A = -diag(X_udot, Y_vdot, Z_wdot, K_pdot, M_qdot, N_rdot) =
-    diag(table magnitudes), D_L = -diag(X_u, Y_v, Z_w, K_p, M_q, N_r) = diag(table magnitudes),
-    D_q = -diag(X_u|u|, ...) = diag(table magnitudes), and D(nu) = D_L + D_q*diag(|nu|). This
-    matches [V1] _damping(): D_ii = -X_u - X_u|u|*|u|. WRONG-SIGN TRANSCRIPTIONS (not used):
-    [W1] stores the positive magnitudes as the SNAME derivatives (Xu = 13.7, Mq = 0.8, Xabs_u =
-    141, ...) and then forms D = -diag(Xu..) - diag(Xabs_u*|u|..). This gives NEGATIVE damping
-    (an anti-damped model, e.g. effective M_q term +0.8 instead of -0.8). It also sets MA =
-    -diag(6.36, ...) and M = MRB + MA, which LOWERS the inertia (M_11 = 7.14 kg instead of 19.86
-    kg). It has a typo M_q|q| = 0.4 (everyone else has 0.47). Another indexed variant (ids
-    49623822741 / 49005859850) changes K_p to -0.9 (and in one copy Y_v to -6.0), sets B = W and
-    r_b = [0,0,-0.02]. Those are user tuning, not Table A1. VALIDATION: without a flag the
-    toolchain rejects this file ("symmetric part of D(nu) is not positive definite at nu = 0
-    (smallest eigenvalue 0)"), because D(0) = D_L is singular in sway, roll and yaw. No linear
-    damping was invented; damping.semidefinite_at_rest: true (the format's rule for a source
-    with no linear damping in some DOF) is set. LINEAR DAMPING HAS ZERO ENTRIES: Y_v = 0, K_p =
-    0, N_r = 0 in every transcription ([V1], [A1], [M1], [M2]). Sway, roll and yaw are damped
-    only quadratically, so D_L is positive SEMI-definite (three zero eigenvalues), not positive
-    definite. None of the table linear coefficients has the "wrong" sign once the table
-    magnitudes are read as -(SNAME derivative). M_q = -0.8 (SNAME) -> D_L[4][4] = +0.8. If the
-    table's +0.8 is used directly as the SNAME M_q, the pitch linear damping becomes -0.8
-    (anti-damped). That is the [W1] bug. DISAGREEMENTS. Added mass: [V1]/[M2]/[W1] (and two
-    Unity C# copies, "Added from OSBS") give 6.36, 7.12, 18.68, 0.189, 0.135, 0.222. [A1]/[M1]
-    give 6.3567, 7.1206, 18.6863 (M1: 18.69), 0.1858, 0.1348, 0.2215. All agree after rounding
-    EXCEPT K_pdot: 0.1858 rounds to 0.186, not 0.189. I chose 0.189 because it is in the
-    majority of the independent transcriptions and is what most copies of Table A1 show. The
-    difference is 0.003 kg m^2 (about 0.7% of M_44), so it hardly matters. K_p|p|: 1.19
-    ([V1],[M2]) vs 1.192 ([A1],[M1]). I use 1.19 (same value after rounding). DENSITY/GRAVITY.
-    rho = 1000 kg/m^3 (fresh water) and g = 9.82 m/s^2 as in [V1] (rho=1000.0, g=9.82) and [M2].
-    [A1] uses g = 9.81 and rho = 999.7. W = m*g = 13.5*9.82 = 132.57 N. B = rho*g*V =
-    1000*9.82*0.0134 = 131.588 N. W - B = +0.98 N, so the vehicle is slightly heavy. The real
-    values are kept (W != B). With g = 9.81: W = 132.435 N, B = 131.454 N. r_b = [0, 0, -0.01]
-    m: CB 1 cm above CG ([V1] zb=-0.01, [A1] rb=[0;0;-0.01], [M1] zB=-0.01, [M2] b_center).
-    Inertia: diagonal Ix=0.26, Iy=0.23, Iz=0.37 kg m^2 about CG (= CO), with no products of
-    inertia (all sources). CONTROLLER gains are our own choice and are not published values: Kd
-    ~ 1.0 s^-1 * diag(M_RB + M_A).
+    10(12):1898, doi:10.3390/jmse10121898, Appendix Table A1.
+Vessel file: vessels/bluerov2_heavy.yaml (the full source notes: conversions, cross-checks).
 
 Conventions: SNAME notation, SI units; {n} North-East-Down, {b} x forward, y starboard, z down.
 eta = [x, y, z, phi, theta, psi] (zyx Euler angles), nu = [u, v, w, p, q, r].
@@ -511,7 +470,7 @@ def M_eta_dot(eta, eta_dot):
 
     Args:
         eta: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg); shape (6,) or with a batch axis first.
-        eta_dot: inertial velocity eta_dot = d eta/dt [m/s x3, rad/s x3]; shape (6,) or with a batch axis first.
+        eta_dot: inertial velocity eta_dot = d eta/dt in {n} [m/s x3, rad/s x3]; shape (6,) or with a batch axis first.
 
     Returns:
         array of shape (6, 6) (batch axis first for a batch); {n} coordinates eta.
@@ -606,7 +565,7 @@ def C_eta(eta, eta_dot):
 
     Args:
         eta: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg); shape (6,) or with a batch axis first.
-        eta_dot: inertial velocity eta_dot = d eta/dt [m/s x3, rad/s x3]; shape (6,) or with a batch axis first.
+        eta_dot: inertial velocity eta_dot = d eta/dt in {n} [m/s x3, rad/s x3]; shape (6,) or with a batch axis first.
 
     Returns:
         array of shape (6, 6) (batch axis first for a batch); {n} coordinates eta.
@@ -792,7 +751,7 @@ def D_eta(eta, eta_dot):
 
     Args:
         eta: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg); shape (6,) or with a batch axis first.
-        eta_dot: inertial velocity eta_dot = d eta/dt [m/s x3, rad/s x3]; shape (6,) or with a batch axis first.
+        eta_dot: inertial velocity eta_dot = d eta/dt in {n} [m/s x3, rad/s x3]; shape (6,) or with a batch axis first.
 
     Returns:
         array of shape (6, 6) (batch axis first for a batch); {n} coordinates eta.
@@ -934,7 +893,7 @@ def S_L_christoffel(eta, eta_dot):
 
     Args:
         eta: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg); shape (6,) or with a batch axis first.
-        eta_dot: inertial velocity eta_dot = d eta/dt [m/s x3, rad/s x3]; shape (6,) or with a batch axis first.
+        eta_dot: inertial velocity eta_dot = d eta/dt in {n} [m/s x3, rad/s x3]; shape (6,) or with a batch axis first.
 
     Returns:
         array of shape (6, 6) (batch axis first for a batch); {n} coordinates eta.
@@ -1107,7 +1066,7 @@ def S_L_alt(eta, eta_dot):
 
     Args:
         eta: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg); shape (6,) or with a batch axis first.
-        eta_dot: inertial velocity eta_dot = d eta/dt [m/s x3, rad/s x3]; shape (6,) or with a batch axis first.
+        eta_dot: inertial velocity eta_dot = d eta/dt in {n} [m/s x3, rad/s x3]; shape (6,) or with a batch axis first.
 
     Returns:
         array of shape (6, 6) (batch axis first for a batch); {n} coordinates eta.
@@ -1256,7 +1215,7 @@ def L(eta, p):
 
     Args:
         eta: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg); shape (6,) or with a batch axis first.
-        p: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]; shape (6,) or with a batch axis first.
+        p: inertial momentum p = M_eta(eta) eta_dot in {n} coordinates (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]; shape (6,) or with a batch axis first.
 
     Returns:
         array of shape (6, 6) (batch axis first for a batch); {n} coordinates eta.
@@ -1444,7 +1403,7 @@ def E(eta, p):
 
     Args:
         eta: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg); shape (6,) or with a batch axis first.
-        p: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]; shape (6,) or with a batch axis first.
+        p: inertial momentum p = M_eta(eta) eta_dot in {n} coordinates (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]; shape (6,) or with a batch axis first.
 
     Returns:
         array of shape (6, 6) (batch axis first for a batch); {n} coordinates eta.
@@ -1659,7 +1618,7 @@ def S_H(eta, p):
 
     Args:
         eta: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg); shape (6,) or with a batch axis first.
-        p: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]; shape (6,) or with a batch axis first.
+        p: inertial momentum p = M_eta(eta) eta_dot in {n} coordinates (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]; shape (6,) or with a batch axis first.
 
     Returns:
         array of shape (6, 6) (batch axis first for a batch); {n} coordinates eta.
@@ -1883,7 +1842,7 @@ def D_H(eta, p):
 
     Args:
         eta: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg); shape (6,) or with a batch axis first.
-        p: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]; shape (6,) or with a batch axis first.
+        p: inertial momentum p = M_eta(eta) eta_dot in {n} coordinates (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]; shape (6,) or with a batch axis first.
 
     Returns:
         array of shape (6, 6) (batch axis first for a batch); {n} coordinates eta.
@@ -1983,7 +1942,7 @@ def H_body(eta, p_b):
 
     Args:
         eta: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg); shape (6,) or with a batch axis first.
-        p_b: body quasi-momentum p_b = M nu (eq:momentum-body-frame) [kg m/s x3, kg m^2/s x3]; shape (6,) or with a batch axis first.
+        p_b: body quasi-momentum p_b = M nu in {b} (eq:momentum-body-frame) [kg m/s x3, kg m^2/s x3]; shape (6,) or with a batch axis first.
 
     Returns:
         float (batch axis first for a batch); J (joule).
@@ -2017,7 +1976,7 @@ def H_inertial(eta, p):
 
     Args:
         eta: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg); shape (6,) or with a batch axis first.
-        p: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]; shape (6,) or with a batch axis first.
+        p: inertial momentum p = M_eta(eta) eta_dot in {n} coordinates (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]; shape (6,) or with a batch axis first.
 
     Returns:
         float (batch axis first for a batch); J (joule).
@@ -2071,8 +2030,8 @@ def f_body(eta, p_b, tau):
 
     Args:
         eta: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg); shape (6,) or with a batch axis first.
-        p_b: body quasi-momentum p_b = M nu (eq:momentum-body-frame) [kg m/s x3, kg m^2/s x3]; shape (6,) or with a batch axis first.
-        tau: body-frame force and moment tau [N x3, N m x3]; shape (6,) or with a batch axis first.
+        p_b: body quasi-momentum p_b = M nu in {b} (eq:momentum-body-frame) [kg m/s x3, kg m^2/s x3]; shape (6,) or with a batch axis first.
+        tau: force and moment tau in {b} [N x3, N m x3]; shape (6,) or with a batch axis first.
 
     Returns:
         array of shape (12,) (batch axis first for a batch); eta_dot in {n} (m/s, rad/s), p_b_dot in {b} (N, N m).
@@ -2146,8 +2105,8 @@ def f_inertial(eta, p, tau):
 
     Args:
         eta: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg); shape (6,) or with a batch axis first.
-        p: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]; shape (6,) or with a batch axis first.
-        tau: body-frame force and moment tau [N x3, N m x3]; shape (6,) or with a batch axis first.
+        p: inertial momentum p = M_eta(eta) eta_dot in {n} coordinates (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]; shape (6,) or with a batch axis first.
+        tau: force and moment tau in {b} [N x3, N m x3]; shape (6,) or with a batch axis first.
 
     Returns:
         array of shape (12,) (batch axis first for a batch); eta_dot and p_dot in {n} coordinates.
@@ -2337,8 +2296,8 @@ def tau_body(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda, Pi, Kd):
         eta: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg); shape (6,) or with a batch axis first.
         nu: body velocity nu in {b} [m/s x3, rad/s x3]; shape (6,) or with a batch axis first.
         eta_d: desired pose, same units and frame as eta (angles need not be wrapped); shape (6,) or with a batch axis first.
-        eta_d_dot: desired velocity d eta_d/dt [m/s x3, rad/s x3]; shape (6,) or with a batch axis first.
-        eta_d_ddot: desired acceleration d^2 eta_d/dt^2 [m/s^2, rad/s^2]; shape (6,) or with a batch axis first.
+        eta_d_dot: desired velocity d eta_d/dt in {n} [m/s x3, rad/s x3]; shape (6,) or with a batch axis first.
+        eta_d_ddot: desired acceleration d^2 eta_d/dt^2 in {n} [m/s^2, rad/s^2]; shape (6,) or with a batch axis first.
         Lambda: gain Lambda of phi(eta~) = Lambda eta~ [1/s], n x n row-major; shape (6, 6) or with a batch axis first.
         Pi: metric Pi (symmetric positive definite), n x n row-major; shape (6, 6) or with a batch axis first.
         Kd: damping injection Kd (symmetric positive definite) [N s/m, N m s/rad], n x n row-major; shape (6, 6) or with a batch axis first.
@@ -2604,8 +2563,8 @@ def tau_inertial(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda, Pi, Kd):
         eta: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg); shape (6,) or with a batch axis first.
         nu: body velocity nu in {b} [m/s x3, rad/s x3]; shape (6,) or with a batch axis first.
         eta_d: desired pose, same units and frame as eta (angles need not be wrapped); shape (6,) or with a batch axis first.
-        eta_d_dot: desired velocity d eta_d/dt [m/s x3, rad/s x3]; shape (6,) or with a batch axis first.
-        eta_d_ddot: desired acceleration d^2 eta_d/dt^2 [m/s^2, rad/s^2]; shape (6,) or with a batch axis first.
+        eta_d_dot: desired velocity d eta_d/dt in {n} [m/s x3, rad/s x3]; shape (6,) or with a batch axis first.
+        eta_d_ddot: desired acceleration d^2 eta_d/dt^2 in {n} [m/s^2, rad/s^2]; shape (6,) or with a batch axis first.
         Lambda: gain Lambda of phi(eta~) = Lambda eta~ [1/s], n x n row-major; shape (6, 6) or with a batch axis first.
         Pi: metric Pi (symmetric positive definite), n x n row-major; shape (6, 6) or with a batch axis first.
         Kd: damping injection Kd (symmetric positive definite) [N s/m, N m s/rad], n x n row-major; shape (6, 6) or with a batch axis first.

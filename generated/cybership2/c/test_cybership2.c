@@ -1,7 +1,9 @@
 /*
- * test_cybership2.c: checks the double and the float library of cybership2 against the
- * test vectors, and every error path. GENERATED FILE, DO NOT EDIT.
- * Build: see CMakeLists.txt, or cc -std=c99 test_cybership2.c cybership2.c cybership2_f32.c -lm
+ * test_cybership2.c: checks the double and the float libraries of cybership2, lean (cybership2.h)
+ * and analysis (cybership2_analysis.h), against the test vectors, and every error path.
+ * GENERATED FILE, DO NOT EDIT.
+ * Build: see CMakeLists.txt, or cc -std=c99 test_cybership2.c cybership2.c cybership2_f32.c
+ *        cybership2_analysis.c cybership2_analysis_f32.c -lm
  * Exit status 0 when every check passes.
  *
  * Criterion (codegen/verify.py, docs/codegen.md): |got - ref| <= rtol * max(|ref|, floor * scale),
@@ -9,6 +11,8 @@
  */
 #include "cybership2.h"
 #include "cybership2_f32.h"
+#include "cybership2_analysis.h"
+#include "cybership2_analysis_f32.h"
 #include "test_cybership2_vectors.h"
 
 #include <math.h>

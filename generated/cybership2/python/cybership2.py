@@ -6,41 +6,11 @@ Vessel: cybership2 - CyberShip II model ship (m = 23.8 kg, L = 1.255 m), Skjetne
 Generator: marine-ph codegen 0.1.0 (sympy 1.14.0, mpmath 1.3.0, casadi 3.8.2)
 Method: Reyes-Baez, Donaire, van der Schaft, Jayawardhana, Perez, "Tracking Control of Marine Craft
 in the port-Hamiltonian Framework: A Virtual Differential Passivity Approach" (deviations from the
-print: docs/errata.md). Source of the vessel data:
+print: docs/errata.md).
+Reference:
     R. Skjetne, T. I. Fossen, P. V. Kokotovic (2004), Adaptive maneuvering, with experiments,
-    for a model ship in a marine control laboratory, Automatica 40(3):373-383, parameter table;
-    same values as R. Skjetne, O. N. Smogeli, T. I. Fossen (2004), Modeling, Identification and
-    Control 25(1):3-27, Tables 1, 2, 4. Numbers taken from the transcription MarWaltz/TUD_RL
-    tud_rl/envs/FossenCS2.py @ b6282f96e31d978e06eb29a69a9f96b04f16a8ad, cross-checked with two
-    other independent transcriptions; the papers themselves could not be read. SIGNS. The table
-    gives SNAME derivatives (negative for damping and added mass): X_udot = -2.0, Y_vdot =
-    -10.0, Y_rdot = 0.0, N_vdot = 0.0, N_rdot = -1.0; X_u = -0.72253, X_|u|u = -1.32742, X_uuu =
-    -5.86643; Y_v = -0.88965, Y_|v|v = -36.47287, Y_|r|v = -0.805, Y_r = -7.250, Y_|v|r =
-    -0.845, Y_|r|r = -3.450; N_v = 0.03130, N_|v|v = 3.95645, N_|r|v = 0.130, N_r = -1.900,
-    N_|v|r = 0.080, N_|r|r = -0.750. M_A = -[X_udot 0 0; 0 Y_vdot Y_rdot; 0 N_vdot N_rdot] =
-    diag(2.0, 10.0, 1.0); Y_rdot = N_vdot = 0, so M_A and M are symmetric as published (no
-    change). D(nu) is the paper's matrix form [[d11, 0, 0], [0, d22, d23], [0, d32, d33]] with
-    the d_ij above (force -D(nu) nu), written out with the signs flipped; no cubic terms other
-    than X_uuu appear in the table (the sway/yaw damping has no v^3 or r^3 terms). D is not
-    symmetric (d23 = 7.25 + ..., d32 = -0.0313 - ...). RIGID BODY. The paper's M_RB is [[m, 0,
-    0], [0, m, m x_g], [0, m x_g, I_z]] with m = 23.8 kg, x_g = 0.046 m, I_z = 1.760 kg m^2, so
-    I_z is the yaw inertia about the body origin CO. This format takes the inertia about the CG
-    and adds m x_g^2, so I_zz(CG) = 1.760 - 23.8*0.046^2 = 1.709639 kg m^2 is entered; the
-    resulting M_RB[3][3] is 1.760 exactly. I_xx, I_yy are not given (3-DOF model) and do not
-    enter M; they are set equal to I_zz(CG) only so that the tensor is positive definite. r_g =
-    [0.046, 0, 0]. Total M = [[25.8, 0, 0], [0, 33.8, 1.0948], [0, 1.0948, 2.76]]. VALIDATION:
-    the symmetric part of D(0) = [[0.72253, 0, 0], [0, 0.88965, 7.25], [0, -0.0313, 1.9]] is
-    INDEFINITE (det of the sway-yaw block of sym D(0) = 0.88965*1.9 - ((7.25 - 0.0313)/2)^2 =
-    -11.34), because Y_r = -7.25 is large while N_v is almost zero; D(0) itself has eigenvalues
-    with positive real parts. The open-loop model is therefore not dissipative at low sway speed
-    (dH/dt = -nu^T D nu can be positive), which the paper's assumption D + D^T > 0 excludes. The
-    published numbers are kept unchanged and the file says so with damping.dissipative: false:
-    the toolchain then requires sym(D(nu)) + Kd > 0 over the operating envelope (checked at 200
-    seeded samples and a 5-level grid over the box) and certifies the closed loops with sym
-    D(nu) >= sym D(0) - c I, c = 1.5 times the worst sampled deficit (docs/vessel-format.md).
-    OPERATING ENVELOPE |u|, |v| <= 1 m/s, |r| <= 1 rad/s: our choice, covering the published
-    experiments (below 0.5 m/s) with margin; the fit says nothing about faster motion.
-    CONTROLLER gains and the simulation scenario are our choice, not published values.
+    for a model ship in a marine control laboratory, Automatica 40(3):373-383, parameter table
+Vessel file: vessels/cybership2.yaml (the full source notes: conversions, cross-checks).
 
 Conventions: SNAME notation, SI units; {n} North-East-Down, {b} x forward, y starboard, z down.
 eta = [x, y, psi], nu = [u, v, r].
@@ -370,7 +340,7 @@ def M_eta_dot(eta, eta_dot):
 
     Args:
         eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
-        eta_dot: inertial velocity eta_dot = d eta/dt [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
+        eta_dot: inertial velocity eta_dot = d eta/dt in {n} [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
 
     Returns:
         array of shape (3, 3) (batch axis first for a batch); {n} coordinates eta.
@@ -412,7 +382,7 @@ def C_eta(eta, eta_dot):
 
     Args:
         eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
-        eta_dot: inertial velocity eta_dot = d eta/dt [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
+        eta_dot: inertial velocity eta_dot = d eta/dt in {n} [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
 
     Returns:
         array of shape (3, 3) (batch axis first for a batch); {n} coordinates eta.
@@ -468,7 +438,7 @@ def D_eta(eta, eta_dot):
 
     Args:
         eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
-        eta_dot: inertial velocity eta_dot = d eta/dt [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
+        eta_dot: inertial velocity eta_dot = d eta/dt in {n} [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
 
     Returns:
         array of shape (3, 3) (batch axis first for a batch); {n} coordinates eta.
@@ -542,7 +512,7 @@ def S_L_christoffel(eta, eta_dot):
 
     Args:
         eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
-        eta_dot: inertial velocity eta_dot = d eta/dt [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
+        eta_dot: inertial velocity eta_dot = d eta/dt in {n} [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
 
     Returns:
         array of shape (3, 3) (batch axis first for a batch); {n} coordinates eta.
@@ -583,7 +553,7 @@ def S_L_alt(eta, eta_dot):
 
     Args:
         eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
-        eta_dot: inertial velocity eta_dot = d eta/dt [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
+        eta_dot: inertial velocity eta_dot = d eta/dt in {n} [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
 
     Returns:
         array of shape (3, 3) (batch axis first for a batch); {n} coordinates eta.
@@ -630,7 +600,7 @@ def L(eta, p):
 
     Args:
         eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
-        p: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]; shape (3,) or with a batch axis first.
+        p: inertial momentum p = M_eta(eta) eta_dot in {n} coordinates (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]; shape (3,) or with a batch axis first.
 
     Returns:
         array of shape (3, 3) (batch axis first for a batch); {n} coordinates eta.
@@ -693,7 +663,7 @@ def E(eta, p):
 
     Args:
         eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
-        p: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]; shape (3,) or with a batch axis first.
+        p: inertial momentum p = M_eta(eta) eta_dot in {n} coordinates (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]; shape (3,) or with a batch axis first.
 
     Returns:
         array of shape (3, 3) (batch axis first for a batch); {n} coordinates eta.
@@ -755,7 +725,7 @@ def S_H(eta, p):
 
     Args:
         eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
-        p: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]; shape (3,) or with a batch axis first.
+        p: inertial momentum p = M_eta(eta) eta_dot in {n} coordinates (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]; shape (3,) or with a batch axis first.
 
     Returns:
         array of shape (3, 3) (batch axis first for a batch); {n} coordinates eta.
@@ -818,7 +788,7 @@ def D_H(eta, p):
 
     Args:
         eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
-        p: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]; shape (3,) or with a batch axis first.
+        p: inertial momentum p = M_eta(eta) eta_dot in {n} coordinates (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]; shape (3,) or with a batch axis first.
 
     Returns:
         array of shape (3, 3) (batch axis first for a batch); {n} coordinates eta.
@@ -871,7 +841,7 @@ def H_body(eta, p_b):
 
     Args:
         eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
-        p_b: body quasi-momentum p_b = M nu (eq:momentum-body-frame) [kg m/s, kg m/s, kg m^2/s]; shape (3,) or with a batch axis first.
+        p_b: body quasi-momentum p_b = M nu in {b} (eq:momentum-body-frame) [kg m/s, kg m/s, kg m^2/s]; shape (3,) or with a batch axis first.
 
     Returns:
         float (batch axis first for a batch); J (joule).
@@ -899,7 +869,7 @@ def H_inertial(eta, p):
 
     Args:
         eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
-        p: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]; shape (3,) or with a batch axis first.
+        p: inertial momentum p = M_eta(eta) eta_dot in {n} coordinates (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]; shape (3,) or with a batch axis first.
 
     Returns:
         float (batch axis first for a batch); J (joule).
@@ -932,8 +902,8 @@ def f_body(eta, p_b, tau):
 
     Args:
         eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
-        p_b: body quasi-momentum p_b = M nu (eq:momentum-body-frame) [kg m/s, kg m/s, kg m^2/s]; shape (3,) or with a batch axis first.
-        tau: body-frame force and moment tau [N, N, N m]; shape (3,) or with a batch axis first.
+        p_b: body quasi-momentum p_b = M nu in {b} (eq:momentum-body-frame) [kg m/s, kg m/s, kg m^2/s]; shape (3,) or with a batch axis first.
+        tau: force and moment tau in {b} [N, N, N m]; shape (3,) or with a batch axis first.
 
     Returns:
         array of shape (6,) (batch axis first for a batch); eta_dot in {n} (m/s, rad/s), p_b_dot in {b} (N, N m).
@@ -979,8 +949,8 @@ def f_inertial(eta, p, tau):
 
     Args:
         eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
-        p: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]; shape (3,) or with a batch axis first.
-        tau: body-frame force and moment tau [N, N, N m]; shape (3,) or with a batch axis first.
+        p: inertial momentum p = M_eta(eta) eta_dot in {n} coordinates (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]; shape (3,) or with a batch axis first.
+        tau: force and moment tau in {b} [N, N, N m]; shape (3,) or with a batch axis first.
 
     Returns:
         array of shape (6,) (batch axis first for a batch); eta_dot and p_dot in {n} coordinates.
@@ -1047,8 +1017,8 @@ def tau_body(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda, Pi, Kd):
         eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
         nu: body velocity nu in {b} [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
         eta_d: desired pose, same units and frame as eta (angles need not be wrapped); shape (3,) or with a batch axis first.
-        eta_d_dot: desired velocity d eta_d/dt [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
-        eta_d_ddot: desired acceleration d^2 eta_d/dt^2 [m/s^2, rad/s^2]; shape (3,) or with a batch axis first.
+        eta_d_dot: desired velocity d eta_d/dt in {n} [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
+        eta_d_ddot: desired acceleration d^2 eta_d/dt^2 in {n} [m/s^2, rad/s^2]; shape (3,) or with a batch axis first.
         Lambda: gain Lambda of phi(eta~) = Lambda eta~ [1/s], n x n row-major; shape (3, 3) or with a batch axis first.
         Pi: metric Pi (symmetric positive definite), n x n row-major; shape (3, 3) or with a batch axis first.
         Kd: damping injection Kd (symmetric positive definite) [N s/m, N m s/rad], n x n row-major; shape (3, 3) or with a batch axis first.
@@ -1152,8 +1122,8 @@ def tau_inertial(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda, Pi, Kd):
         eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
         nu: body velocity nu in {b} [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
         eta_d: desired pose, same units and frame as eta (angles need not be wrapped); shape (3,) or with a batch axis first.
-        eta_d_dot: desired velocity d eta_d/dt [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
-        eta_d_ddot: desired acceleration d^2 eta_d/dt^2 [m/s^2, rad/s^2]; shape (3,) or with a batch axis first.
+        eta_d_dot: desired velocity d eta_d/dt in {n} [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
+        eta_d_ddot: desired acceleration d^2 eta_d/dt^2 in {n} [m/s^2, rad/s^2]; shape (3,) or with a batch axis first.
         Lambda: gain Lambda of phi(eta~) = Lambda eta~ [1/s], n x n row-major; shape (3, 3) or with a batch axis first.
         Pi: metric Pi (symmetric positive definite), n x n row-major; shape (3, 3) or with a batch axis first.
         Kd: damping injection Kd (symmetric positive definite) [N s/m, N m s/rad], n x n row-major; shape (3, 3) or with a batch axis first.

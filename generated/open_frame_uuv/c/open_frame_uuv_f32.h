@@ -1,31 +1,28 @@
 /*
  * open_frame_uuv_f32.h: port-Hamiltonian model and v-dPBC tracking controllers of open_frame_uuv (float).
  *
+ * The lean firmware API: the body-frame model (J, M, C(nu), D(nu), g(eta)), the vector field of the
+ * body port-Hamiltonian model and the two tracking laws. The paper's inertial-frame quantities and the
+ * quantities behind its proofs are in open_frame_uuv_analysis_f32.h, which includes this header.
+ *
  * GENERATED FILE, DO NOT EDIT. Regenerate with `make generate` (marine-ph generate).
  *
- * Vessel:     open_frame_uuv (3 DOF) - Open-frame underwater vehicle, 140 kg dry mass, surge-sway-yaw (the paper's example)
- * Generator:  marine-ph codegen 0.1.0 (sympy 1.14.0, mpmath 1.3.0, casadi 3.8.2)
- * Method:     R. Reyes-Baez, A. Donaire, A. van der Schaft, B. Jayawardhana, T. Perez, "Tracking Control
- *             of Marine Craft in the port-Hamiltonian Framework: A Virtual Differential Passivity
- *             Approach"; deviations from the print in docs/errata.md. Equation labels below are the paper's.
- * Source of the vessel data:
- *   R. Reyes-Baez, A. Donaire, A. van der Schaft, B. Jayawardhana, T. Perez, "Tracking Control
- *   of Marine Craft in the port-Hamiltonian Framework: A Virtual Differential Passivity
- *   Approach", section V (M, C, D as printed, and the controller gains of the simulation). The
- *   model goes back to A. Donaire, J. G. Romero, T. Perez, "Trajectory tracking passivity-based
- *   control for marine vehicles subject to disturbances", J. Franklin Institute
- *   354(5):2167-2182, 2017. M is the total inertia (rigid body plus added mass) exactly as
- *   printed. D is kept exactly as printed, diag(95 + 268|v|, 613 + 164|u|, 105): no public
- *   source confirms which velocity each |.| belongs to, so it is not "corrected". C is not
- *   entered: it is derived from M by Kirchhoff's equations and must equal the printed C.
- *   Controller defaults: Lambda = Pi = diag(0.6, 0.8, 0.2), Kd = diag(300, 100, 200) as in
- *   section V.
+ * Vessel:      open_frame_uuv (3 DOF) - Open-frame underwater vehicle, 140 kg dry mass,
+ *              surge-sway-yaw (the paper's example)
+ * Reference:   R. Reyes-Baez, A. Donaire, A. van der Schaft, B. Jayawardhana, T. Perez, "Tracking
+ *              Control of Marine Craft in the port-Hamiltonian Framework: A Virtual Differential
+ *              Passivity Approach", section V [...]
+ * Vessel file: vessels/open_frame_uuv.yaml (the full source notes: conversions, cross-checks)
+ * Generator:   marine-ph codegen 0.1.0 (sympy 1.14.0, mpmath 1.3.0, casadi 3.8.2)
+ * Method:      R. Reyes-Baez, A. Donaire, A. van der Schaft, B. Jayawardhana, T. Perez, "Tracking Control
+ *              of Marine Craft in the port-Hamiltonian Framework: A Virtual Differential Passivity
+ *              Approach"; deviations from the print in docs/errata.md. Equation labels are the paper's.
  *
  * Conventions: SNAME notation, SI units, Fossen's frames: {n} North-East-Down, {b} x forward,
  * y starboard, z down. eta = [x, y, psi], nu = [u, v, r].
  * Matrices are row-major arrays: element (i, j) of an n x n matrix is at index i*n + j.
  *
- * Calling convention (every function):
+ * Calling convention (every function, here and in open_frame_uuv_analysis_f32.h):
  *   - the caller owns all memory; inputs first, in the documented order, the output last;
  *   - returns OPEN_FRAME_UUV_OK (0), or a negative OPEN_FRAME_UUV_ERR_* code; on failure every output
  *     element is set to 0 (unless the output pointer itself is NULL); on success every output element
@@ -35,9 +32,15 @@
  *     fixed stack use (every frame static; sizes in docs/benchmarks.md);
  *   - C99; includes only <math.h> and <stddef.h>; float arithmetic only (sinf, cosf, tanf, fabsf, floorf): no double
  *     is used anywhere, for single-precision FPUs (Cortex-M4F and the like).
+ *   - not to be compiled with -ffast-math (refused below): it lets the compiler assume every value is
+ *     finite and so delete the checks behind OPEN_FRAME_UUV_ERR_NONFINITE and OPEN_FRAME_UUV_ERR_RANGE.
  */
 #ifndef OPEN_FRAME_UUV_F32_H
 #define OPEN_FRAME_UUV_F32_H
+
+#if defined(__FAST_MATH__)
+#error "open_frame_uuv_f32.h: -ffast-math removes the finiteness checks behind the error codes; compile without it"
+#endif
 
 #ifdef __cplusplus
 extern "C" {
@@ -93,18 +96,6 @@ typedef struct {
 int open_frame_uuv_f32_J(const float eta[3], float out[9]);
 
 /*
- * open_frame_uuv_f32_J_inv: closed-form inverse J^-1(eta), nu = J^-1 eta_dot.
- * Paper: eq:FossenmodelLagrange. Closed-form inverse of J(eta).
- *
- *   eta[3]: pose in {n}: x, y [m] (North, East), psi [rad] (heading)
- *   out[9] (output): 3x3 matrix, row-major; maps {n} rates to {b} velocities; dimensionless
- *
- * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
- * Cost after CSE: 0 add/sub, 0 mul, 0 div, 2 libm calls.
- */
-int open_frame_uuv_f32_J_inv(const float eta[3], float out[9]);
-
-/*
  * open_frame_uuv_f32_mass_matrix: total inertia M = M_RB + M_A (a constant).
  * Paper: eq:FossenmodelLagrange. Total inertia M = M_RB + M_A, body frame.
  *
@@ -152,191 +143,12 @@ int open_frame_uuv_f32_damping(const float nu[3], float out[9]);
 int open_frame_uuv_f32_restoring(const float eta[3], float out[3]);
 
 /*
- * open_frame_uuv_f32_potential: potential energy P(eta) of gravity and buoyancy.
- * Paper: assumptionDonaire. Potential energy P(eta), J^T dP/deta = g.
- *
- *   eta[3]: pose in {n}: x, y [m] (North, East), psi [rad] (heading)
- *   out[1] (output): scalar; J (joule)
- *
- * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
- * Cost after CSE: 0 add/sub, 0 mul, 0 div, 0 libm calls.
- */
-int open_frame_uuv_f32_potential(const float eta[3], float out[1]);
-
-/*
- * open_frame_uuv_f32_M_eta: inertial-frame inertia M_eta = J^-T M J^-1.
- * Paper: eq:matricesequations-inertial. Inertial-frame inertia J^-T M J^-1.
- *
- *   eta[3]: pose in {n}: x, y [m] (North, East), psi [rad] (heading)
- *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
- *
- * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
- * Cost after CSE: 2 add/sub, 10 mul, 0 div, 2 libm calls.
- */
-int open_frame_uuv_f32_M_eta(const float eta[3], float out[9]);
-
-/*
- * open_frame_uuv_f32_M_eta_dot: time derivative of M_eta along eta_dot.
- * Paper: eq:CoriolisInertial. Time derivative of M_eta along eta_dot.
- *
- *   eta[3]: pose in {n}: x, y [m] (North, East), psi [rad] (heading)
- *   eta_dot[3]: inertial velocity eta_dot = d eta/dt [m/s, m/s, rad/s]
- *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
- *
- * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
- * Cost after CSE: 1 add/sub, 11 mul, 0 div, 2 libm calls.
- */
-int open_frame_uuv_f32_M_eta_dot(const float eta[3], const float eta_dot[3], float out[9]);
-
-/*
- * open_frame_uuv_f32_C_eta: Fossen's inertial Coriolis matrix C_eta(eta, eta_dot).
- * Paper: eq:matricesequations-inertial. Fossen's inertial Coriolis matrix.
- *
- *   eta[3]: pose in {n}: x, y [m] (North, East), psi [rad] (heading)
- *   eta_dot[3]: inertial velocity eta_dot = d eta/dt [m/s, m/s, rad/s]
- *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
- *
- * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
- * Cost after CSE: 15 add/sub, 31 mul, 0 div, 2 libm calls.
- */
-int open_frame_uuv_f32_C_eta(const float eta[3], const float eta_dot[3], float out[9]);
-
-/*
- * open_frame_uuv_f32_D_eta: inertial damping D_eta = J^-T D(J^-1 eta_dot) J^-1.
- * Paper: eq:matricesequations-inertial. Inertial damping J^-T D J^-1.
- *
- *   eta[3]: pose in {n}: x, y [m] (North, East), psi [rad] (heading)
- *   eta_dot[3]: inertial velocity eta_dot = d eta/dt [m/s, m/s, rad/s]
- *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
- *
- * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
- * Cost after CSE: 7 add/sub, 16 mul, 0 div, 4 libm calls.
- */
-int open_frame_uuv_f32_D_eta(const float eta[3], const float eta_dot[3], float out[9]);
-
-/*
- * open_frame_uuv_f32_g_eta: inertial restoring vector J^-T g = dP/deta.
- * Paper: eq:matricesequations-inertial. Inertial restoring J^-T g = dP/deta.
- *
- *   eta[3]: pose in {n}: x, y [m] (North, East), psi [rad] (heading)
- *   out[3] (output): vector of 3; {n} coordinates eta; N and N m per rad
- *
- * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
- * Cost after CSE: 0 add/sub, 0 mul, 0 div, 0 libm calls.
- */
-int open_frame_uuv_f32_g_eta(const float eta[3], float out[3]);
-
-/*
- * open_frame_uuv_f32_S_L_christoffel: skew matrix from the Christoffel symbols of M_eta.
- * Paper: eq:SlLagrangian. Skew matrix from the Christoffel symbols of M_eta.
- *
- *   eta[3]: pose in {n}: x, y [m] (North, East), psi [rad] (heading)
- *   eta_dot[3]: inertial velocity eta_dot = d eta/dt [m/s, m/s, rad/s]
- *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
- *
- * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
- * Cost after CSE: 8 add/sub, 18 mul, 0 div, 2 libm calls.
- */
-int open_frame_uuv_f32_S_L_christoffel(const float eta[3], const float eta_dot[3], float out[9]);
-
-/*
- * open_frame_uuv_f32_S_L_alt: alternative skew matrix printed after eq:SlLagrangian.
- * Paper: eq:SlLagrangian. Alternative skew matrix printed after eq:SlLagrangian.
- *
- *   eta[3]: pose in {n}: x, y [m] (North, East), psi [rad] (heading)
- *   eta_dot[3]: inertial velocity eta_dot = d eta/dt [m/s, m/s, rad/s]
- *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
- *
- * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
- * Cost after CSE: 11 add/sub, 21 mul, 0 div, 2 libm calls.
- */
-int open_frame_uuv_f32_S_L_alt(const float eta[3], const float eta_dot[3], float out[9]);
-
-/*
- * open_frame_uuv_f32_L: interconnection-dissipation block L(eta, p) of the inertial pH model.
- * Paper: eq:pH-inertial. Interconnection-dissipation block L(eta, p).
- *
- *   eta[3]: pose in {n}: x, y [m] (North, East), psi [rad] (heading)
- *   p[3]: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]
- *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
- *
- * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
- * Cost after CSE: 23 add/sub, 40 mul, 0 div, 4 libm calls.
- */
-int open_frame_uuv_f32_L(const float eta[3], const float p[3], float out[9]);
-
-/*
- * open_frame_uuv_f32_E: E = C_eta - M_eta_dot at eta_dot = M_eta^-1 p (docs/errata.md E1).
- * Paper: eq:pH-inertial-alternative. E = C_eta - M_eta_dot at eta_dot = M_eta^-1 p (errata E1).
- *
- *   eta[3]: pose in {n}: x, y [m] (North, East), psi [rad] (heading)
- *   p[3]: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]
- *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
- *
- * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
- * Cost after CSE: 26 add/sub, 49 mul, 0 div, 2 libm calls.
- */
-int open_frame_uuv_f32_E(const float eta[3], const float p[3], float out[9]);
-
-/*
- * open_frame_uuv_f32_S_H: skew matrix S^H = E + M_eta_dot/2 (docs/errata.md E1).
- * Paper: eq:pH-inertial-alternative. S^H = E + M_eta_dot/2, skew (errata E1).
- *
- *   eta[3]: pose in {n}: x, y [m] (North, East), psi [rad] (heading)
- *   p[3]: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]
- *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
- *
- * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
- * Cost after CSE: 26 add/sub, 50 mul, 0 div, 2 libm calls.
- */
-int open_frame_uuv_f32_S_H(const float eta[3], const float p[3], float out[9]);
-
-/*
- * open_frame_uuv_f32_D_H: D^H = D_eta(eta, M_eta^-1 p).
- * Paper: eq:pH-inertial-alternative. D^H = D_eta(eta, M_eta^-1 p).
- *
- *   eta[3]: pose in {n}: x, y [m] (North, East), psi [rad] (heading)
- *   p[3]: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]
- *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
- *
- * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
- * Cost after CSE: 8 add/sub, 21 mul, 0 div, 4 libm calls.
- */
-int open_frame_uuv_f32_D_H(const float eta[3], const float p[3], float out[9]);
-
-/*
- * open_frame_uuv_f32_H_body: Hamiltonian H = p_b^T M^-1 p_b / 2 + P(eta).
- * Paper: eq:pH-body-Hamiltonian. Hamiltonian in (eta, p_b).
- *
- *   eta[3]: pose in {n}: x, y [m] (North, East), psi [rad] (heading)
- *   p_b[3]: body quasi-momentum p_b = M nu (eq:momentum-body-frame) [kg m/s, kg m/s, kg m^2/s]
- *   out[1] (output): scalar; J (joule)
- *
- * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
- * Cost after CSE: 4 add/sub, 10 mul, 0 div, 0 libm calls.
- */
-int open_frame_uuv_f32_H_body(const float eta[3], const float p_b[3], float out[1]);
-
-/*
- * open_frame_uuv_f32_H_inertial: Hamiltonian H = p^T M_eta^-1 p / 2 + P(eta).
- * Paper: eq:pH-inertial-Hamiltonian. Hamiltonian in (eta, p).
- *
- *   eta[3]: pose in {n}: x, y [m] (North, East), psi [rad] (heading)
- *   p[3]: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]
- *   out[1] (output): scalar; J (joule)
- *
- * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
- * Cost after CSE: 6 add/sub, 14 mul, 0 div, 2 libm calls.
- */
-int open_frame_uuv_f32_H_inertial(const float eta[3], const float p[3], float out[1]);
-
-/*
  * open_frame_uuv_f32_f_body: vector field [eta_dot; p_b_dot] of the body pH model.
  * Paper: eq:pH-body. [eta_dot; p_b_dot] of the body pH model.
  *
  *   eta[3]: pose in {n}: x, y [m] (North, East), psi [rad] (heading)
- *   p_b[3]: body quasi-momentum p_b = M nu (eq:momentum-body-frame) [kg m/s, kg m/s, kg m^2/s]
- *   tau[3]: body-frame force and moment tau [N, N, N m]
+ *   p_b[3]: body quasi-momentum p_b = M nu in {b} (eq:momentum-body-frame) [kg m/s, kg m/s, kg m^2/s]
+ *   tau[3]: force and moment tau in {b} [N, N, N m]
  *   out[6] (output): vector of 6; eta_dot in {n} (m/s, rad/s), p_b_dot in {b} (N, N m)
  *
  * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
@@ -345,28 +157,14 @@ int open_frame_uuv_f32_H_inertial(const float eta[3], const float p[3], float ou
 int open_frame_uuv_f32_f_body(const float eta[3], const float p_b[3], const float tau[3], float out[6]);
 
 /*
- * open_frame_uuv_f32_f_inertial: vector field [eta_dot; p_dot] of the inertial pH model.
- * Paper: eq:pH-inertial. [eta_dot; p_dot] of the inertial pH model.
- *
- *   eta[3]: pose in {n}: x, y [m] (North, East), psi [rad] (heading)
- *   p[3]: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]
- *   tau[3]: body-frame force and moment tau [N, N, N m]
- *   out[6] (output): vector of 6; eta_dot and p_dot in {n} coordinates
- *
- * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
- * Cost after CSE: 38 add/sub, 57 mul, 0 div, 4 libm calls.
- */
-int open_frame_uuv_f32_f_inertial(const float eta[3], const float p[3], const float tau[3], float out[6]);
-
-/*
  * open_frame_uuv_f32_tau_body: body-frame tracking law (Proposition 3, corrected: docs/errata.md E2).
  * Paper: eq:controlaw1. Body-frame v-dPBC tracking law (Proposition 3, Corollary 1), corrected: body-frame force tau.
  *
  *   eta[3]: pose in {n}: x, y [m] (North, East), psi [rad] (heading)
  *   nu[3]: body velocity nu in {b} [m/s, m/s, rad/s]
  *   eta_d[3]: desired pose, same units and frame as eta (angles need not be wrapped)
- *   eta_d_dot[3]: desired velocity d eta_d/dt [m/s, m/s, rad/s]
- *   eta_d_ddot[3]: desired acceleration d^2 eta_d/dt^2 [m/s^2, rad/s^2]
+ *   eta_d_dot[3]: desired velocity d eta_d/dt in {n} [m/s, m/s, rad/s]
+ *   eta_d_ddot[3]: desired acceleration d^2 eta_d/dt^2 in {n} [m/s^2, rad/s^2]
  *   gains->Lambda[9]: gain Lambda of phi(eta~) = Lambda eta~ [1/s], n x n row-major
  *   gains->Pi[9]: metric Pi (symmetric positive definite), n x n row-major
  *   gains->Kd[9]: damping injection Kd (symmetric positive definite) [N s/m, N m s/rad], n x n row-major
@@ -384,8 +182,8 @@ int open_frame_uuv_f32_tau_body(const float eta[3], const float nu[3], const flo
  *   eta[3]: pose in {n}: x, y [m] (North, East), psi [rad] (heading)
  *   nu[3]: body velocity nu in {b} [m/s, m/s, rad/s]
  *   eta_d[3]: desired pose, same units and frame as eta (angles need not be wrapped)
- *   eta_d_dot[3]: desired velocity d eta_d/dt [m/s, m/s, rad/s]
- *   eta_d_ddot[3]: desired acceleration d^2 eta_d/dt^2 [m/s^2, rad/s^2]
+ *   eta_d_dot[3]: desired velocity d eta_d/dt in {n} [m/s, m/s, rad/s]
+ *   eta_d_ddot[3]: desired acceleration d^2 eta_d/dt^2 in {n} [m/s^2, rad/s^2]
  *   gains->Lambda[9]: gain Lambda of phi(eta~) = Lambda eta~ [1/s], n x n row-major
  *   gains->Pi[9]: metric Pi (symmetric positive definite), n x n row-major
  *   gains->Kd[9]: damping injection Kd (symmetric positive definite) [N s/m, N m s/rad], n x n row-major

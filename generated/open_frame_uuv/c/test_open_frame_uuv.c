@@ -1,7 +1,9 @@
 /*
- * test_open_frame_uuv.c: checks the double and the float library of open_frame_uuv against the
- * test vectors, and every error path. GENERATED FILE, DO NOT EDIT.
- * Build: see CMakeLists.txt, or cc -std=c99 test_open_frame_uuv.c open_frame_uuv.c open_frame_uuv_f32.c -lm
+ * test_open_frame_uuv.c: checks the double and the float libraries of open_frame_uuv, lean (open_frame_uuv.h)
+ * and analysis (open_frame_uuv_analysis.h), against the test vectors, and every error path.
+ * GENERATED FILE, DO NOT EDIT.
+ * Build: see CMakeLists.txt, or cc -std=c99 test_open_frame_uuv.c open_frame_uuv.c open_frame_uuv_f32.c
+ *        open_frame_uuv_analysis.c open_frame_uuv_analysis_f32.c -lm
  * Exit status 0 when every check passes.
  *
  * Criterion (codegen/verify.py, docs/codegen.md): |got - ref| <= rtol * max(|ref|, floor * scale),
@@ -9,6 +11,8 @@
  */
 #include "open_frame_uuv.h"
 #include "open_frame_uuv_f32.h"
+#include "open_frame_uuv_analysis.h"
+#include "open_frame_uuv_analysis_f32.h"
 #include "test_open_frame_uuv_vectors.h"
 
 #include <math.h>

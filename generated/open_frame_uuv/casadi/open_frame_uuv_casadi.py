@@ -8,7 +8,7 @@ GENERATED FILE, DO NOT EDIT. Generator: marine-ph codegen 0.1.0 (sympy 1.14.0, m
 
 Each Function is named open_frame_uuv_<name>; inputs are column vectors (3, 1) and the gains
 Lambda, Pi, Kd are (3, 3) matrices; the output is dense. Units, frames and the paper's
-equations: see ../c/open_frame_uuv.h. The singular-pitch and non-finite checks of the C and Python
+equations: see ../c/open_frame_uuv.h and ../c/open_frame_uuv_analysis.h. The singular-pitch and non-finite checks of the C and Python
 code are not part of a CasADi graph: keep |theta| < 90 deg.
 
     python open_frame_uuv_casadi.py [DIR]    saves every function to DIR/<name>.casadi (default: this folder)

@@ -6,18 +6,12 @@ Vessel: open_frame_uuv - Open-frame underwater vehicle, 140 kg dry mass, surge-s
 Generator: marine-ph codegen 0.1.0 (sympy 1.14.0, mpmath 1.3.0, casadi 3.8.2)
 Method: Reyes-Baez, Donaire, van der Schaft, Jayawardhana, Perez, "Tracking Control of Marine Craft
 in the port-Hamiltonian Framework: A Virtual Differential Passivity Approach" (deviations from the
-print: docs/errata.md). Source of the vessel data:
+print: docs/errata.md).
+Reference:
     R. Reyes-Baez, A. Donaire, A. van der Schaft, B. Jayawardhana, T. Perez, "Tracking Control
     of Marine Craft in the port-Hamiltonian Framework: A Virtual Differential Passivity
-    Approach", section V (M, C, D as printed, and the controller gains of the simulation). The
-    model goes back to A. Donaire, J. G. Romero, T. Perez, "Trajectory tracking passivity-based
-    control for marine vehicles subject to disturbances", J. Franklin Institute
-    354(5):2167-2182, 2017. M is the total inertia (rigid body plus added mass) exactly as
-    printed. D is kept exactly as printed, diag(95 + 268|v|, 613 + 164|u|, 105): no public
-    source confirms which velocity each |.| belongs to, so it is not "corrected". C is not
-    entered: it is derived from M by Kirchhoff's equations and must equal the printed C.
-    Controller defaults: Lambda = Pi = diag(0.6, 0.8, 0.2), Kd = diag(300, 100, 200) as in
-    section V.
+    Approach", section V [...]
+Vessel file: vessels/open_frame_uuv.yaml (the full source notes: conversions, cross-checks).
 
 Conventions: SNAME notation, SI units; {n} North-East-Down, {b} x forward, y starboard, z down.
 eta = [x, y, psi], nu = [u, v, r].
@@ -342,7 +336,7 @@ def M_eta_dot(eta, eta_dot):
 
     Args:
         eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
-        eta_dot: inertial velocity eta_dot = d eta/dt [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
+        eta_dot: inertial velocity eta_dot = d eta/dt in {n} [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
 
     Returns:
         array of shape (3, 3) (batch axis first for a batch); {n} coordinates eta.
@@ -384,7 +378,7 @@ def C_eta(eta, eta_dot):
 
     Args:
         eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
-        eta_dot: inertial velocity eta_dot = d eta/dt [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
+        eta_dot: inertial velocity eta_dot = d eta/dt in {n} [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
 
     Returns:
         array of shape (3, 3) (batch axis first for a batch); {n} coordinates eta.
@@ -440,7 +434,7 @@ def D_eta(eta, eta_dot):
 
     Args:
         eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
-        eta_dot: inertial velocity eta_dot = d eta/dt [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
+        eta_dot: inertial velocity eta_dot = d eta/dt in {n} [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
 
     Returns:
         array of shape (3, 3) (batch axis first for a batch); {n} coordinates eta.
@@ -504,7 +498,7 @@ def S_L_christoffel(eta, eta_dot):
 
     Args:
         eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
-        eta_dot: inertial velocity eta_dot = d eta/dt [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
+        eta_dot: inertial velocity eta_dot = d eta/dt in {n} [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
 
     Returns:
         array of shape (3, 3) (batch axis first for a batch); {n} coordinates eta.
@@ -545,7 +539,7 @@ def S_L_alt(eta, eta_dot):
 
     Args:
         eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
-        eta_dot: inertial velocity eta_dot = d eta/dt [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
+        eta_dot: inertial velocity eta_dot = d eta/dt in {n} [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
 
     Returns:
         array of shape (3, 3) (batch axis first for a batch); {n} coordinates eta.
@@ -592,7 +586,7 @@ def L(eta, p):
 
     Args:
         eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
-        p: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]; shape (3,) or with a batch axis first.
+        p: inertial momentum p = M_eta(eta) eta_dot in {n} coordinates (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]; shape (3,) or with a batch axis first.
 
     Returns:
         array of shape (3, 3) (batch axis first for a batch); {n} coordinates eta.
@@ -652,7 +646,7 @@ def E(eta, p):
 
     Args:
         eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
-        p: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]; shape (3,) or with a batch axis first.
+        p: inertial momentum p = M_eta(eta) eta_dot in {n} coordinates (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]; shape (3,) or with a batch axis first.
 
     Returns:
         array of shape (3, 3) (batch axis first for a batch); {n} coordinates eta.
@@ -714,7 +708,7 @@ def S_H(eta, p):
 
     Args:
         eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
-        p: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]; shape (3,) or with a batch axis first.
+        p: inertial momentum p = M_eta(eta) eta_dot in {n} coordinates (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]; shape (3,) or with a batch axis first.
 
     Returns:
         array of shape (3, 3) (batch axis first for a batch); {n} coordinates eta.
@@ -777,7 +771,7 @@ def D_H(eta, p):
 
     Args:
         eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
-        p: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]; shape (3,) or with a batch axis first.
+        p: inertial momentum p = M_eta(eta) eta_dot in {n} coordinates (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]; shape (3,) or with a batch axis first.
 
     Returns:
         array of shape (3, 3) (batch axis first for a batch); {n} coordinates eta.
@@ -820,7 +814,7 @@ def H_body(eta, p_b):
 
     Args:
         eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
-        p_b: body quasi-momentum p_b = M nu (eq:momentum-body-frame) [kg m/s, kg m/s, kg m^2/s]; shape (3,) or with a batch axis first.
+        p_b: body quasi-momentum p_b = M nu in {b} (eq:momentum-body-frame) [kg m/s, kg m/s, kg m^2/s]; shape (3,) or with a batch axis first.
 
     Returns:
         float (batch axis first for a batch); J (joule).
@@ -848,7 +842,7 @@ def H_inertial(eta, p):
 
     Args:
         eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
-        p: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]; shape (3,) or with a batch axis first.
+        p: inertial momentum p = M_eta(eta) eta_dot in {n} coordinates (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]; shape (3,) or with a batch axis first.
 
     Returns:
         float (batch axis first for a batch); J (joule).
@@ -881,8 +875,8 @@ def f_body(eta, p_b, tau):
 
     Args:
         eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
-        p_b: body quasi-momentum p_b = M nu (eq:momentum-body-frame) [kg m/s, kg m/s, kg m^2/s]; shape (3,) or with a batch axis first.
-        tau: body-frame force and moment tau [N, N, N m]; shape (3,) or with a batch axis first.
+        p_b: body quasi-momentum p_b = M nu in {b} (eq:momentum-body-frame) [kg m/s, kg m/s, kg m^2/s]; shape (3,) or with a batch axis first.
+        tau: force and moment tau in {b} [N, N, N m]; shape (3,) or with a batch axis first.
 
     Returns:
         array of shape (6,) (batch axis first for a batch); eta_dot in {n} (m/s, rad/s), p_b_dot in {b} (N, N m).
@@ -926,8 +920,8 @@ def f_inertial(eta, p, tau):
 
     Args:
         eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
-        p: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]; shape (3,) or with a batch axis first.
-        tau: body-frame force and moment tau [N, N, N m]; shape (3,) or with a batch axis first.
+        p: inertial momentum p = M_eta(eta) eta_dot in {n} coordinates (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]; shape (3,) or with a batch axis first.
+        tau: force and moment tau in {b} [N, N, N m]; shape (3,) or with a batch axis first.
 
     Returns:
         array of shape (6,) (batch axis first for a batch); eta_dot and p_dot in {n} coordinates.
@@ -991,8 +985,8 @@ def tau_body(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda, Pi, Kd):
         eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
         nu: body velocity nu in {b} [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
         eta_d: desired pose, same units and frame as eta (angles need not be wrapped); shape (3,) or with a batch axis first.
-        eta_d_dot: desired velocity d eta_d/dt [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
-        eta_d_ddot: desired acceleration d^2 eta_d/dt^2 [m/s^2, rad/s^2]; shape (3,) or with a batch axis first.
+        eta_d_dot: desired velocity d eta_d/dt in {n} [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
+        eta_d_ddot: desired acceleration d^2 eta_d/dt^2 in {n} [m/s^2, rad/s^2]; shape (3,) or with a batch axis first.
         Lambda: gain Lambda of phi(eta~) = Lambda eta~ [1/s], n x n row-major; shape (3, 3) or with a batch axis first.
         Pi: metric Pi (symmetric positive definite), n x n row-major; shape (3, 3) or with a batch axis first.
         Kd: damping injection Kd (symmetric positive definite) [N s/m, N m s/rad], n x n row-major; shape (3, 3) or with a batch axis first.
@@ -1094,8 +1088,8 @@ def tau_inertial(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda, Pi, Kd):
         eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
         nu: body velocity nu in {b} [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
         eta_d: desired pose, same units and frame as eta (angles need not be wrapped); shape (3,) or with a batch axis first.
-        eta_d_dot: desired velocity d eta_d/dt [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
-        eta_d_ddot: desired acceleration d^2 eta_d/dt^2 [m/s^2, rad/s^2]; shape (3,) or with a batch axis first.
+        eta_d_dot: desired velocity d eta_d/dt in {n} [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
+        eta_d_ddot: desired acceleration d^2 eta_d/dt^2 in {n} [m/s^2, rad/s^2]; shape (3,) or with a batch axis first.
         Lambda: gain Lambda of phi(eta~) = Lambda eta~ [1/s], n x n row-major; shape (3, 3) or with a batch axis first.
         Pi: metric Pi (symmetric positive definite), n x n row-major; shape (3, 3) or with a batch axis first.
         Kd: damping injection Kd (symmetric positive definite) [N s/m, N m s/rad], n x n row-major; shape (3, 3) or with a batch axis first.

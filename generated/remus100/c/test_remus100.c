@@ -1,7 +1,9 @@
 /*
- * test_remus100.c: checks the double and the float library of remus100 against the
- * test vectors, and every error path. GENERATED FILE, DO NOT EDIT.
- * Build: see CMakeLists.txt, or cc -std=c99 test_remus100.c remus100.c remus100_f32.c -lm
+ * test_remus100.c: checks the double and the float libraries of remus100, lean (remus100.h)
+ * and analysis (remus100_analysis.h), against the test vectors, and every error path.
+ * GENERATED FILE, DO NOT EDIT.
+ * Build: see CMakeLists.txt, or cc -std=c99 test_remus100.c remus100.c remus100_f32.c
+ *        remus100_analysis.c remus100_analysis_f32.c -lm
  * Exit status 0 when every check passes.
  *
  * Criterion (codegen/verify.py, docs/codegen.md): |got - ref| <= rtol * max(|ref|, floor * scale),
@@ -9,6 +11,8 @@
  */
 #include "remus100.h"
 #include "remus100_f32.h"
+#include "remus100_analysis.h"
+#include "remus100_analysis_f32.h"
 #include "test_remus100_vectors.h"
 
 #include <math.h>

@@ -8,7 +8,7 @@ GENERATED FILE, DO NOT EDIT. Generator: marine-ph codegen 0.1.0 (sympy 1.14.0, m
 
 Each Function is named remus100_<name>; inputs are column vectors (6, 1) and the gains
 Lambda, Pi, Kd are (6, 6) matrices; the output is dense. Units, frames and the paper's
-equations: see ../c/remus100.h. The singular-pitch and non-finite checks of the C and Python
+equations: see ../c/remus100.h and ../c/remus100_analysis.h. The singular-pitch and non-finite checks of the C and Python
 code are not part of a CasADi graph: keep |theta| < 90 deg.
 
     python remus100_casadi.py [DIR]    saves every function to DIR/<name>.casadi (default: this folder)

@@ -6,62 +6,13 @@ Vessel: remus100 - REMUS 100 AUV, Fossen's semi-empirical MSS model (spheroid M_
 Generator: marine-ph codegen 0.1.0 (sympy 1.14.0, mpmath 1.3.0, casadi 3.8.2)
 Method: Reyes-Baez, Donaire, van der Schaft, Jayawardhana, Perez, "Tracking Control of Marine Craft
 in the port-Hamiltonian Framework: A Virtual Differential Passivity Approach" (deviations from the
-print: docs/errata.md). Source of the vessel data:
+print: docs/errata.md).
+Reference:
     cybergalactic/MSS, CRAFT/AUV/models/remus100.m at commit
     736a3d128ccd5ecb3736eba231bbf046de7bdafa, with spheroid.m, imlay61.m, Dmtrx.m,
     forceLiftDrag.m, coeffLiftDrag.m, crossFlowDrag.m, cylinderDrag.m, gravity.m at the same
-    commit (T. I. Fossen, Handbook of Marine Craft Hydrodynamics and Motion Control, Ch. 8;
-    Allen, Vorus & Prestero, OCEANS 2000). Chosen over Prestero (2001) because Prestero's tables
-    have no linear damping (D(0) = 0) and over PythonVehicleSimulator remus100.py because that
-    copy computes m = 31.03 kg (a = L/2) while stating 31.9 kg. GEOMETRY [R1]: L = 1.6, D =
-    0.19, a = 1.0096 L/2 = 0.80768 m, b = 1.0096 D/2 = 0.095912 m (prolate spheroid scaled to m
-    = 31.9 kg), r_bG = [0, 0, 0.02] m (CG below CO), r_bB = [0, 0, 0] (CB at CO), r44 = 0.3.
-    RIGID BODY (spheroid.m, rho = 1025): m = 4/3 pi rho a b^2 = 31.9005 kg, Ix = 2/5 m b^2 =
-    0.117383, Iy = Iz = 1/5 m (a^2 + b^2) = 4.22073 kg m^2 about the CG; spheroid.m forms M_RB =
-    H(r_bG)^T diag(m,m,m,Ix,Iy,Iz) H(r_bG), which is what this format builds from mass, inertia
-    about the CG and r_g (checked: M_RB[1][5] = m z_g = 0.638010). ADDED MASS (imlay61.m, rho =
-    1026, so its m' = 31.9316 kg, Ix' = 0.117497, Iy' = 4.22485 differ slightly from
-    spheroid.m's rho = 1025; kept as in the source): e = sqrt(1 - (b/a)^2) = 0.992924, Lamb's
-    k-factors k1 = 0.0270359, k2 = 0.948702, k' = 0.850647; M_A = diag(m' k1, m' k2, m' k2, r44
-    Ix', k' Iy', k' Iy') (diagonal, positive, at CO). RESTORING: g = gravity(63.446827 deg) =
-    9.82178 m/s^2 (WGS-84 formula in gravity.m); W = B = m g = 313.320 N ("B = W" in [R1]); r_g
-    = [0, 0, 0.02], r_b = [0, 0, 0]. LINEAR DAMPING (Dmtrx.m with T1 = T2 = 20 s, T3 = T2, T6 =
-    1 s, zeta4 = 0.3, zeta5 = 0.8, M = M_RB + M_A): D_L = diag(M11/T1, M22/T2, M33/T2, 2 zeta4
-    w4 M44, 2 zeta5 w5 M55, M66/T6) with w4 = sqrt(W z_g / M44) = 6.15534 rad/s, w5 = sqrt(W z_g
-    / M55) = 0.894750 rad/s. DROPPED: [R1] multiplies D_L[1][1] by exp(-3 U_g) so that the
-    linear surge damping vanishes at speed; the expression language has no exp, so the
-    zero-speed value is kept. At 1.5 m/s this overestimates surge drag by about 2.4 N
-    (1.638*1.5*(1 - exp(-4.5))) against the hull drag of 14.0 N. (Note: [R1] writes U_g =
-    sqrt(nu(1)^1 + nu(2)^2), apparently a typo for nu(1)^2; PythonVehicleSimulator fades both
-    surge and sway with exp(-3 U_r).) HULL DRAG (forceLiftDrag.m, rho = 1026): S = 0.7 L D =
-    0.2128 m^2, CD_0 = 0.42 pi b^2 / S = 0.0570392 (Cd = 0.42 from Allen et al. 2000); at zero
-    angle of attack X = -0.5 rho S CD_0 |u| u, i.e. X_|u|u = -6.22676 kg/m, so D_q[1][1] =
-    6.22676. DROPPED: the lift force (CL_alpha = pi AR/(1 + sqrt(1 + (AR/2)^2)) = 0.265997, AR =
-    D^2/S, so about 0.5 rho S CL_alpha = 29.04 kg/m times u w) is perpendicular to the flow and
-    does no work, so it is not damping; also the induced drag CL^2/(pi e AR) and the heave
-    component of the drag at nonzero angle of attack. (The lift could be written as a
-    skew-symmetric pair D13 = -29.04 w, D31 = +29.04 w, valid for u > 0 and small alpha; not
-    done here.) CROSS-FLOW DRAG (crossFlowDrag.m, 'cylinder' model, rho = 1025, 21 strips x =
-    -L/2:L/20:L/2, dx = L/20): Y = -0.5 rho D Cd_2D sum |v + x r| (v + x r) dx, likewise Z, M,
-    N. Cd_2D = Cd(Re) kappa(L/D) (cylinderDrag.m, DNV-RP-C205): for cross-flow speeds below
-    about 0.13 m/s (Re = U_cf L 1e6 < 2.1e5, sub-critical) Cd = 1.21 and kappa(8.42) = 0.661053,
-    Cd_2D = 0.799874 (constant value used here). Diagonal terms: D_q[2][2] = D_q[3][3] = 0.5 rho
-    D Cd_2D (21 dx) = 130.851 kg/m, D_q[5][5] = D_q[6][6] = 0.5 rho D Cd_2D sum |x|^3 dx =
-    19.3012 kg m^2 (sum |x|^3 dx = 0.247808 m^4). DROPPED: the Reynolds-number dependence (drag
-    crisis: Cd_2D falls to 0.23-0.55 for cross-flow speeds of 0.2-3 m/s, so the constant
-    overestimates cross-flow drag there) and the v-r and w-q mixing of the strip integral (the
-    pure-v, pure-r, pure-w and pure-q values are exact; odd cross terms vanish by fore-aft
-    symmetry of the strips). Roll has no quadratic damping in [R1]. NOT REPRESENTABLE: [R1] sets
-    the added-mass Coriolis terms CA(5,3), CA(3,5), CA(5,1), CA(1,5), CA(6,1), CA(1,6), CA(6,2),
-    CA(2,6) to zero ("can destabilize the model", the Munk moment); this toolchain always
-    derives C from M by Kirchhoff's equations, so the Munk moment (about (M_A22 - M_A11) u v =
-    29.4 u v in yaw) is present here. Propeller, rudder and stern-plane forces are actuator
-    models and not part of this file. YVV CHECK (Prestero 2001 copies: -1.31e3 vs -131 kg/m):
-    the cross-flow integral above, with this model's own numbers, gives 130.85 kg/m for sway;
-    Prestero's copies that print Y_vv = -1.31e3 give Z_ww = -1.31e2 in the same table, and the
-    body is axisymmetric, so -131 kg/m is the physically consistent value and -1.31e3 is most
-    likely a typo. Prestero's thesis itself could not be read. CONTROLLER gains and the scenario
-    are our choice, not published values: Kd ~ 1.0 s^-1 * diag(M_RB + M_A).
+    commit [...]
+Vessel file: vessels/remus100.yaml (the full source notes: conversions, cross-checks).
 
 Conventions: SNAME notation, SI units; {n} North-East-Down, {b} x forward, y starboard, z down.
 eta = [x, y, z, phi, theta, psi] (zyx Euler angles), nu = [u, v, w, p, q, r].
@@ -538,7 +489,7 @@ def M_eta_dot(eta, eta_dot):
 
     Args:
         eta: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg); shape (6,) or with a batch axis first.
-        eta_dot: inertial velocity eta_dot = d eta/dt [m/s x3, rad/s x3]; shape (6,) or with a batch axis first.
+        eta_dot: inertial velocity eta_dot = d eta/dt in {n} [m/s x3, rad/s x3]; shape (6,) or with a batch axis first.
 
     Returns:
         array of shape (6, 6) (batch axis first for a batch); {n} coordinates eta.
@@ -670,7 +621,7 @@ def C_eta(eta, eta_dot):
 
     Args:
         eta: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg); shape (6,) or with a batch axis first.
-        eta_dot: inertial velocity eta_dot = d eta/dt [m/s x3, rad/s x3]; shape (6,) or with a batch axis first.
+        eta_dot: inertial velocity eta_dot = d eta/dt in {n} [m/s x3, rad/s x3]; shape (6,) or with a batch axis first.
 
     Returns:
         array of shape (6, 6) (batch axis first for a batch); {n} coordinates eta.
@@ -883,7 +834,7 @@ def D_eta(eta, eta_dot):
 
     Args:
         eta: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg); shape (6,) or with a batch axis first.
-        eta_dot: inertial velocity eta_dot = d eta/dt [m/s x3, rad/s x3]; shape (6,) or with a batch axis first.
+        eta_dot: inertial velocity eta_dot = d eta/dt in {n} [m/s x3, rad/s x3]; shape (6,) or with a batch axis first.
 
     Returns:
         array of shape (6, 6) (batch axis first for a batch); {n} coordinates eta.
@@ -1006,7 +957,7 @@ def S_L_christoffel(eta, eta_dot):
 
     Args:
         eta: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg); shape (6,) or with a batch axis first.
-        eta_dot: inertial velocity eta_dot = d eta/dt [m/s x3, rad/s x3]; shape (6,) or with a batch axis first.
+        eta_dot: inertial velocity eta_dot = d eta/dt in {n} [m/s x3, rad/s x3]; shape (6,) or with a batch axis first.
 
     Returns:
         array of shape (6, 6) (batch axis first for a batch); {n} coordinates eta.
@@ -1225,7 +1176,7 @@ def S_L_alt(eta, eta_dot):
 
     Args:
         eta: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg); shape (6,) or with a batch axis first.
-        eta_dot: inertial velocity eta_dot = d eta/dt [m/s x3, rad/s x3]; shape (6,) or with a batch axis first.
+        eta_dot: inertial velocity eta_dot = d eta/dt in {n} [m/s x3, rad/s x3]; shape (6,) or with a batch axis first.
 
     Returns:
         array of shape (6, 6) (batch axis first for a batch); {n} coordinates eta.
@@ -1406,7 +1357,7 @@ def L(eta, p):
 
     Args:
         eta: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg); shape (6,) or with a batch axis first.
-        p: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]; shape (6,) or with a batch axis first.
+        p: inertial momentum p = M_eta(eta) eta_dot in {n} coordinates (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]; shape (6,) or with a batch axis first.
 
     Returns:
         array of shape (6, 6) (batch axis first for a batch); {n} coordinates eta.
@@ -1596,7 +1547,7 @@ def E(eta, p):
 
     Args:
         eta: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg); shape (6,) or with a batch axis first.
-        p: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]; shape (6,) or with a batch axis first.
+        p: inertial momentum p = M_eta(eta) eta_dot in {n} coordinates (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]; shape (6,) or with a batch axis first.
 
     Returns:
         array of shape (6, 6) (batch axis first for a batch); {n} coordinates eta.
@@ -1871,7 +1822,7 @@ def S_H(eta, p):
 
     Args:
         eta: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg); shape (6,) or with a batch axis first.
-        p: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]; shape (6,) or with a batch axis first.
+        p: inertial momentum p = M_eta(eta) eta_dot in {n} coordinates (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]; shape (6,) or with a batch axis first.
 
     Returns:
         array of shape (6, 6) (batch axis first for a batch); {n} coordinates eta.
@@ -2153,7 +2104,7 @@ def D_H(eta, p):
 
     Args:
         eta: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg); shape (6,) or with a batch axis first.
-        p: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]; shape (6,) or with a batch axis first.
+        p: inertial momentum p = M_eta(eta) eta_dot in {n} coordinates (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]; shape (6,) or with a batch axis first.
 
     Returns:
         array of shape (6, 6) (batch axis first for a batch); {n} coordinates eta.
@@ -2257,7 +2208,7 @@ def H_body(eta, p_b):
 
     Args:
         eta: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg); shape (6,) or with a batch axis first.
-        p_b: body quasi-momentum p_b = M nu (eq:momentum-body-frame) [kg m/s x3, kg m^2/s x3]; shape (6,) or with a batch axis first.
+        p_b: body quasi-momentum p_b = M nu in {b} (eq:momentum-body-frame) [kg m/s x3, kg m^2/s x3]; shape (6,) or with a batch axis first.
 
     Returns:
         float (batch axis first for a batch); J (joule).
@@ -2290,7 +2241,7 @@ def H_inertial(eta, p):
 
     Args:
         eta: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg); shape (6,) or with a batch axis first.
-        p: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]; shape (6,) or with a batch axis first.
+        p: inertial momentum p = M_eta(eta) eta_dot in {n} coordinates (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]; shape (6,) or with a batch axis first.
 
     Returns:
         float (batch axis first for a batch); J (joule).
@@ -2343,8 +2294,8 @@ def f_body(eta, p_b, tau):
 
     Args:
         eta: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg); shape (6,) or with a batch axis first.
-        p_b: body quasi-momentum p_b = M nu (eq:momentum-body-frame) [kg m/s x3, kg m^2/s x3]; shape (6,) or with a batch axis first.
-        tau: body-frame force and moment tau [N x3, N m x3]; shape (6,) or with a batch axis first.
+        p_b: body quasi-momentum p_b = M nu in {b} (eq:momentum-body-frame) [kg m/s x3, kg m^2/s x3]; shape (6,) or with a batch axis first.
+        tau: force and moment tau in {b} [N x3, N m x3]; shape (6,) or with a batch axis first.
 
     Returns:
         array of shape (12,) (batch axis first for a batch); eta_dot in {n} (m/s, rad/s), p_b_dot in {b} (N, N m).
@@ -2424,8 +2375,8 @@ def f_inertial(eta, p, tau):
 
     Args:
         eta: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg); shape (6,) or with a batch axis first.
-        p: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]; shape (6,) or with a batch axis first.
-        tau: body-frame force and moment tau [N x3, N m x3]; shape (6,) or with a batch axis first.
+        p: inertial momentum p = M_eta(eta) eta_dot in {n} coordinates (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]; shape (6,) or with a batch axis first.
+        tau: force and moment tau in {b} [N x3, N m x3]; shape (6,) or with a batch axis first.
 
     Returns:
         array of shape (12,) (batch axis first for a batch); eta_dot and p_dot in {n} coordinates.
@@ -2618,8 +2569,8 @@ def tau_body(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda, Pi, Kd):
         eta: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg); shape (6,) or with a batch axis first.
         nu: body velocity nu in {b} [m/s x3, rad/s x3]; shape (6,) or with a batch axis first.
         eta_d: desired pose, same units and frame as eta (angles need not be wrapped); shape (6,) or with a batch axis first.
-        eta_d_dot: desired velocity d eta_d/dt [m/s x3, rad/s x3]; shape (6,) or with a batch axis first.
-        eta_d_ddot: desired acceleration d^2 eta_d/dt^2 [m/s^2, rad/s^2]; shape (6,) or with a batch axis first.
+        eta_d_dot: desired velocity d eta_d/dt in {n} [m/s x3, rad/s x3]; shape (6,) or with a batch axis first.
+        eta_d_ddot: desired acceleration d^2 eta_d/dt^2 in {n} [m/s^2, rad/s^2]; shape (6,) or with a batch axis first.
         Lambda: gain Lambda of phi(eta~) = Lambda eta~ [1/s], n x n row-major; shape (6, 6) or with a batch axis first.
         Pi: metric Pi (symmetric positive definite), n x n row-major; shape (6, 6) or with a batch axis first.
         Kd: damping injection Kd (symmetric positive definite) [N s/m, N m s/rad], n x n row-major; shape (6, 6) or with a batch axis first.
@@ -2887,8 +2838,8 @@ def tau_inertial(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda, Pi, Kd):
         eta: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg); shape (6,) or with a batch axis first.
         nu: body velocity nu in {b} [m/s x3, rad/s x3]; shape (6,) or with a batch axis first.
         eta_d: desired pose, same units and frame as eta (angles need not be wrapped); shape (6,) or with a batch axis first.
-        eta_d_dot: desired velocity d eta_d/dt [m/s x3, rad/s x3]; shape (6,) or with a batch axis first.
-        eta_d_ddot: desired acceleration d^2 eta_d/dt^2 [m/s^2, rad/s^2]; shape (6,) or with a batch axis first.
+        eta_d_dot: desired velocity d eta_d/dt in {n} [m/s x3, rad/s x3]; shape (6,) or with a batch axis first.
+        eta_d_ddot: desired acceleration d^2 eta_d/dt^2 in {n} [m/s^2, rad/s^2]; shape (6,) or with a batch axis first.
         Lambda: gain Lambda of phi(eta~) = Lambda eta~ [1/s], n x n row-major; shape (6, 6) or with a batch axis first.
         Pi: metric Pi (symmetric positive definite), n x n row-major; shape (6, 6) or with a batch axis first.
         Kd: damping injection Kd (symmetric positive definite) [N s/m, N m s/rad], n x n row-major; shape (6, 6) or with a batch axis first.

@@ -1,7 +1,9 @@
 /*
- * test_rexrov.c: checks the double and the float library of rexrov against the
- * test vectors, and every error path. GENERATED FILE, DO NOT EDIT.
- * Build: see CMakeLists.txt, or cc -std=c99 test_rexrov.c rexrov.c rexrov_f32.c -lm
+ * test_rexrov.c: checks the double and the float libraries of rexrov, lean (rexrov.h)
+ * and analysis (rexrov_analysis.h), against the test vectors, and every error path.
+ * GENERATED FILE, DO NOT EDIT.
+ * Build: see CMakeLists.txt, or cc -std=c99 test_rexrov.c rexrov.c rexrov_f32.c
+ *        rexrov_analysis.c rexrov_analysis_f32.c -lm
  * Exit status 0 when every check passes.
  *
  * Criterion (codegen/verify.py, docs/codegen.md): |got - ref| <= rtol * max(|ref|, floor * scale),
@@ -9,6 +11,8 @@
  */
 #include "rexrov.h"
 #include "rexrov_f32.h"
+#include "rexrov_analysis.h"
+#include "rexrov_analysis_f32.h"
 #include "test_rexrov_vectors.h"
 
 #include <math.h>

@@ -6,57 +6,11 @@ Vessel: rexrov - RexROV work-class ROV (SF 30k based) from uuv_simulator, Fossen
 Generator: marine-ph codegen 0.1.0 (sympy 1.14.0, mpmath 1.3.0, casadi 3.8.2)
 Method: Reyes-Baez, Donaire, van der Schaft, Jayawardhana, Perez, "Tracking Control of Marine Craft
 in the port-Hamiltonian Framework: A Virtual Differential Passivity Approach" (deviations from the
-print: docs/errata.md). Source of the vessel data:
+print: docs/errata.md).
+Reference:
     uuvsimulator/uuv_simulator, commit bfb40cb153684a0703173117b6bbf4258e8e71c5, files
-    uuv_descriptions/urdf/rexrov_base.xacro and uuv_descriptions/urdf/rexrov.gazebo.xacro (sign
-    and frame conventions from uuv_gazebo_plugins/uuv_gazebo_plugins/src/HydrodynamicModel.cc,
-    class HMFossen, and BuoyantObject.cc). Those files cite: Berg, V. (2012) Development and
-    Commissioning of a DP system for ROV SF 30k, MSc thesis, NTNU; and Dukan, F. (2014) ROV
-    Motion Control Systems, PhD thesis, NTNU. FRAMES. The URDF/Gazebo link frame is ROS
-    base_link: x forward, y left (port), z up (FLU). In HMFossen::ApplyHydrodynamicForces [P1]
-    the body velocity is passed through ToNED(), which flips the signs of y and z for both the
-    linear and the angular part, giving nu_FRD = T*nu_FLU with T = diag(1,-1,-1,1,-1,-1).
-    Damping, added-mass and added-Coriolis forces are computed from nu_FRD, and the result is
-    mapped back with FromNED(). So the added_mass, linear_damping and quadratic_damping numbers
-    in [X2] are ALREADY in Fossen's x-forward / y-starboard / z-down body frame, and they are
-    used here unchanged. The inertia tensor and the center of buoyancy are Gazebo link-frame
-    (FLU) quantities. They are converted with T3 = diag(1,-1,-1): I_FRD = T3 * I_FLU * T3 and
-    r_FRD = T3 * r_FLU. ADDED MASS. In [P1], added = -Ma * nu_dot, and Ca is built from Ma*nu
-    (Fossen 2011 eq. 6.43). So the 6x6 matrix in [X2] is M_A in the positive convention (M_A =
-    -[X_udot X_vdot ...; ...]), used as is. It is slightly non-symmetric as published: M_A[2][5]
-    = 10.774 but M_A[5][2] = 10.775. CONVERSION: both entries are set to the mean 10.7745,
-    because M must be symmetric (a change of 5e-4 kg m, far below the precision of the data).
-    DAMPING. In [P1] ComputeDampingMatrix: D = -DLin - sum_i DNonLin(i,i)*|nu_i| (diagonal
-    only), and the force is tau_damp = -D*nu. In [X2] linear_damping = [-74.82 ...] and
-    quadratic_damping = [-748.22 ...] are negative SNAME derivatives (X_u, X_u|u|, ...). Our
-    positive convention is D_L = -diag(X_u, Y_v, Z_w, K_p, M_q, N_r) = -linear_damping and D_q =
-    -quadratic_damping, so D(nu)_ii = D_L_ii + D_q_ii*|nu_i|. This is identical to
-    uuv_simulator. linear_damping_forward_speed is not set for RexROV, so it defaults to 0.
-    RIGID BODY. mass 1862.87 kg [X1]. The <inertial><origin> in [X1] is xyz="0 0 0", so CG = CO
-    = base_link origin, r_g = 0, and the inertia is about CG (= CO). URDF ixx..izz are the
-    entries of the inertia TENSOR (the off-diagonal entries are the matrix entries themselves,
-    not products of inertia with a minus sign in front). In FLU: [[525.39, 1.44, 33.41], [1.44,
-    794.20, 2.6], [33.41, 2.6, 691.23]]. Converted to FRD with T3 this gives ixy -> -1.44, ixz
-    -> -33.41, iyz -> +2.6 (below). CAVEAT: if the uuv_simulator authors pasted Berg's (probably
-    NED) values straight into the URDF, then Berg's own tensor would be the FLU matrix above,
-    read as FRD. The eigenvalues of the 3x3 block are the same either way; only the sign of the
-    small ixy/ixz coupling differs. I follow what the Gazebo model actually simulates.
-    RESTORING. [X2]: volume = 1.83826 m^3 (Berg p.31), center_of_buoyancy = "0.0 0.0 0.3" in the
-    FLU link frame, which is 0.3 m ABOVE the CG, so r_b(FRD) = [0, 0, -0.3]. Comment in [X2]:
-    Berg eq. (3.1) gives CB [0.0822, -0.00773, 0.3872], "which seem to assume NWU";
-    uuv_simulator replaced it with [0,0,0.3]. We use the uuv_simulator value. neutrally_buoyant
-    = 0, so buoyancy is NOT forced equal to weight. Density rho = 1028 kg/m^3 ([R1]
-    <fluid_density>1028.0</fluid_density>; also the default in [P2]). g = 9.81 m/s^2 is the
-    BuoyantObject default [P2]. NOTE: at runtime UnderwaterObjectPlugin overwrites g with |world
-    gravity|. The uuv_gazebo_worlds .world files do not set <gravity>, so the SDF default 9.8
-    applies there. W = m*g = 1862.87*9.81 = 18274.75 N; B = rho*g*V = 1028*9.81*1.83826 =
-    18538.26 N (B - W = +263.5 N, net upward). With g = 9.8: W = 18256.13 N, B = 18519.37 N.
-    These are the real values: W != B, the vehicle is positively buoyant. NOT USED:
-    uuv_control/uuv_trajectory_control/config/models/rexrov/params.yaml (same commit) holds a
-    rounded, diagonal "controller model" (Ma diag [700,1200,3500,500,800,200], linear
-    [-70,-70,-700,-200,-300,-100], quad [-700,-900,-1800,-600,-700,-500], cob [0,0,0.3], volume
-    1.83826, density 1028). It is not the simulated plant. CONTROLLER gains are our own choice
-    and are not published values: Kd ~ 1.0 s^-1 * diag(M_RB + M_A).
+    uuv_descriptions/urdf/rexrov_base.xacro and uuv_descriptions/urdf/rexrov.gazebo.xacro [...]
+Vessel file: vessels/rexrov.yaml (the full source notes: conversions, cross-checks).
 
 Conventions: SNAME notation, SI units; {n} North-East-Down, {b} x forward, y starboard, z down.
 eta = [x, y, z, phi, theta, psi] (zyx Euler angles), nu = [u, v, w, p, q, r].
@@ -560,7 +514,7 @@ def M_eta_dot(eta, eta_dot):
 
     Args:
         eta: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg); shape (6,) or with a batch axis first.
-        eta_dot: inertial velocity eta_dot = d eta/dt [m/s x3, rad/s x3]; shape (6,) or with a batch axis first.
+        eta_dot: inertial velocity eta_dot = d eta/dt in {n} [m/s x3, rad/s x3]; shape (6,) or with a batch axis first.
 
     Returns:
         array of shape (6, 6) (batch axis first for a batch); {n} coordinates eta.
@@ -736,7 +690,7 @@ def C_eta(eta, eta_dot):
 
     Args:
         eta: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg); shape (6,) or with a batch axis first.
-        eta_dot: inertial velocity eta_dot = d eta/dt [m/s x3, rad/s x3]; shape (6,) or with a batch axis first.
+        eta_dot: inertial velocity eta_dot = d eta/dt in {n} [m/s x3, rad/s x3]; shape (6,) or with a batch axis first.
 
     Returns:
         array of shape (6, 6) (batch axis first for a batch); {n} coordinates eta.
@@ -994,7 +948,7 @@ def D_eta(eta, eta_dot):
 
     Args:
         eta: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg); shape (6,) or with a batch axis first.
-        eta_dot: inertial velocity eta_dot = d eta/dt [m/s x3, rad/s x3]; shape (6,) or with a batch axis first.
+        eta_dot: inertial velocity eta_dot = d eta/dt in {n} [m/s x3, rad/s x3]; shape (6,) or with a batch axis first.
 
     Returns:
         array of shape (6, 6) (batch axis first for a batch); {n} coordinates eta.
@@ -1138,7 +1092,7 @@ def S_L_christoffel(eta, eta_dot):
 
     Args:
         eta: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg); shape (6,) or with a batch axis first.
-        eta_dot: inertial velocity eta_dot = d eta/dt [m/s x3, rad/s x3]; shape (6,) or with a batch axis first.
+        eta_dot: inertial velocity eta_dot = d eta/dt in {n} [m/s x3, rad/s x3]; shape (6,) or with a batch axis first.
 
     Returns:
         array of shape (6, 6) (batch axis first for a batch); {n} coordinates eta.
@@ -1490,7 +1444,7 @@ def S_L_alt(eta, eta_dot):
 
     Args:
         eta: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg); shape (6,) or with a batch axis first.
-        eta_dot: inertial velocity eta_dot = d eta/dt [m/s x3, rad/s x3]; shape (6,) or with a batch axis first.
+        eta_dot: inertial velocity eta_dot = d eta/dt in {n} [m/s x3, rad/s x3]; shape (6,) or with a batch axis first.
 
     Returns:
         array of shape (6, 6) (batch axis first for a batch); {n} coordinates eta.
@@ -1715,7 +1669,7 @@ def L(eta, p):
 
     Args:
         eta: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg); shape (6,) or with a batch axis first.
-        p: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]; shape (6,) or with a batch axis first.
+        p: inertial momentum p = M_eta(eta) eta_dot in {n} coordinates (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]; shape (6,) or with a batch axis first.
 
     Returns:
         array of shape (6, 6) (batch axis first for a batch); {n} coordinates eta.
@@ -1903,7 +1857,7 @@ def E(eta, p):
 
     Args:
         eta: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg); shape (6,) or with a batch axis first.
-        p: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]; shape (6,) or with a batch axis first.
+        p: inertial momentum p = M_eta(eta) eta_dot in {n} coordinates (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]; shape (6,) or with a batch axis first.
 
     Returns:
         array of shape (6, 6) (batch axis first for a batch); {n} coordinates eta.
@@ -2232,7 +2186,7 @@ def S_H(eta, p):
 
     Args:
         eta: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg); shape (6,) or with a batch axis first.
-        p: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]; shape (6,) or with a batch axis first.
+        p: inertial momentum p = M_eta(eta) eta_dot in {n} coordinates (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]; shape (6,) or with a batch axis first.
 
     Returns:
         array of shape (6, 6) (batch axis first for a batch); {n} coordinates eta.
@@ -2570,7 +2524,7 @@ def D_H(eta, p):
 
     Args:
         eta: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg); shape (6,) or with a batch axis first.
-        p: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]; shape (6,) or with a batch axis first.
+        p: inertial momentum p = M_eta(eta) eta_dot in {n} coordinates (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]; shape (6,) or with a batch axis first.
 
     Returns:
         array of shape (6, 6) (batch axis first for a batch); {n} coordinates eta.
@@ -2687,7 +2641,7 @@ def H_body(eta, p_b):
 
     Args:
         eta: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg); shape (6,) or with a batch axis first.
-        p_b: body quasi-momentum p_b = M nu (eq:momentum-body-frame) [kg m/s x3, kg m^2/s x3]; shape (6,) or with a batch axis first.
+        p_b: body quasi-momentum p_b = M nu in {b} (eq:momentum-body-frame) [kg m/s x3, kg m^2/s x3]; shape (6,) or with a batch axis first.
 
     Returns:
         float (batch axis first for a batch); J (joule).
@@ -2721,7 +2675,7 @@ def H_inertial(eta, p):
 
     Args:
         eta: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg); shape (6,) or with a batch axis first.
-        p: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]; shape (6,) or with a batch axis first.
+        p: inertial momentum p = M_eta(eta) eta_dot in {n} coordinates (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]; shape (6,) or with a batch axis first.
 
     Returns:
         float (batch axis first for a batch); J (joule).
@@ -2775,8 +2729,8 @@ def f_body(eta, p_b, tau):
 
     Args:
         eta: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg); shape (6,) or with a batch axis first.
-        p_b: body quasi-momentum p_b = M nu (eq:momentum-body-frame) [kg m/s x3, kg m^2/s x3]; shape (6,) or with a batch axis first.
-        tau: body-frame force and moment tau [N x3, N m x3]; shape (6,) or with a batch axis first.
+        p_b: body quasi-momentum p_b = M nu in {b} (eq:momentum-body-frame) [kg m/s x3, kg m^2/s x3]; shape (6,) or with a batch axis first.
+        tau: force and moment tau in {b} [N x3, N m x3]; shape (6,) or with a batch axis first.
 
     Returns:
         array of shape (12,) (batch axis first for a batch); eta_dot in {n} (m/s, rad/s), p_b_dot in {b} (N, N m).
@@ -2859,8 +2813,8 @@ def f_inertial(eta, p, tau):
 
     Args:
         eta: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg); shape (6,) or with a batch axis first.
-        p: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]; shape (6,) or with a batch axis first.
-        tau: body-frame force and moment tau [N x3, N m x3]; shape (6,) or with a batch axis first.
+        p: inertial momentum p = M_eta(eta) eta_dot in {n} coordinates (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]; shape (6,) or with a batch axis first.
+        tau: force and moment tau in {b} [N x3, N m x3]; shape (6,) or with a batch axis first.
 
     Returns:
         array of shape (12,) (batch axis first for a batch); eta_dot and p_dot in {n} coordinates.
@@ -3051,8 +3005,8 @@ def tau_body(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda, Pi, Kd):
         eta: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg); shape (6,) or with a batch axis first.
         nu: body velocity nu in {b} [m/s x3, rad/s x3]; shape (6,) or with a batch axis first.
         eta_d: desired pose, same units and frame as eta (angles need not be wrapped); shape (6,) or with a batch axis first.
-        eta_d_dot: desired velocity d eta_d/dt [m/s x3, rad/s x3]; shape (6,) or with a batch axis first.
-        eta_d_ddot: desired acceleration d^2 eta_d/dt^2 [m/s^2, rad/s^2]; shape (6,) or with a batch axis first.
+        eta_d_dot: desired velocity d eta_d/dt in {n} [m/s x3, rad/s x3]; shape (6,) or with a batch axis first.
+        eta_d_ddot: desired acceleration d^2 eta_d/dt^2 in {n} [m/s^2, rad/s^2]; shape (6,) or with a batch axis first.
         Lambda: gain Lambda of phi(eta~) = Lambda eta~ [1/s], n x n row-major; shape (6, 6) or with a batch axis first.
         Pi: metric Pi (symmetric positive definite), n x n row-major; shape (6, 6) or with a batch axis first.
         Kd: damping injection Kd (symmetric positive definite) [N s/m, N m s/rad], n x n row-major; shape (6, 6) or with a batch axis first.
@@ -3322,8 +3276,8 @@ def tau_inertial(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda, Pi, Kd):
         eta: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg); shape (6,) or with a batch axis first.
         nu: body velocity nu in {b} [m/s x3, rad/s x3]; shape (6,) or with a batch axis first.
         eta_d: desired pose, same units and frame as eta (angles need not be wrapped); shape (6,) or with a batch axis first.
-        eta_d_dot: desired velocity d eta_d/dt [m/s x3, rad/s x3]; shape (6,) or with a batch axis first.
-        eta_d_ddot: desired acceleration d^2 eta_d/dt^2 [m/s^2, rad/s^2]; shape (6,) or with a batch axis first.
+        eta_d_dot: desired velocity d eta_d/dt in {n} [m/s x3, rad/s x3]; shape (6,) or with a batch axis first.
+        eta_d_ddot: desired acceleration d^2 eta_d/dt^2 in {n} [m/s^2, rad/s^2]; shape (6,) or with a batch axis first.
         Lambda: gain Lambda of phi(eta~) = Lambda eta~ [1/s], n x n row-major; shape (6, 6) or with a batch axis first.
         Pi: metric Pi (symmetric positive definite), n x n row-major; shape (6, 6) or with a batch axis first.
         Kd: damping injection Kd (symmetric positive definite) [N s/m, N m s/rad], n x n row-major; shape (6, 6) or with a batch axis first.

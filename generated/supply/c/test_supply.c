@@ -1,7 +1,9 @@
 /*
- * test_supply.c: checks the double and the float library of supply against the
- * test vectors, and every error path. GENERATED FILE, DO NOT EDIT.
- * Build: see CMakeLists.txt, or cc -std=c99 test_supply.c supply.c supply_f32.c -lm
+ * test_supply.c: checks the double and the float libraries of supply, lean (supply.h)
+ * and analysis (supply_analysis.h), against the test vectors, and every error path.
+ * GENERATED FILE, DO NOT EDIT.
+ * Build: see CMakeLists.txt, or cc -std=c99 test_supply.c supply.c supply_f32.c
+ *        supply_analysis.c supply_analysis_f32.c -lm
  * Exit status 0 when every check passes.
  *
  * Criterion (codegen/verify.py, docs/codegen.md): |got - ref| <= rtol * max(|ref|, floor * scale),
@@ -9,6 +11,8 @@
  */
 #include "supply.h"
 #include "supply_f32.h"
+#include "supply_analysis.h"
+#include "supply_analysis_f32.h"
 #include "test_supply_vectors.h"
 
 #include <math.h>

@@ -6,31 +6,11 @@ Vessel: supply - Offshore supply vessel (L = 76.2 m, m = 6000 t), 3-DOF DP model
 Generator: marine-ph codegen 0.1.0 (sympy 1.14.0, mpmath 1.3.0, casadi 3.8.2)
 Method: Reyes-Baez, Donaire, van der Schaft, Jayawardhana, Perez, "Tracking Control of Marine Craft
 in the port-Hamiltonian Framework: A Virtual Differential Passivity Approach" (deviations from the
-print: docs/errata.md). Source of the vessel data:
+print: docs/errata.md).
+Reference:
     T. I. Fossen, S. I. Sagatun, A. J. Sorensen (1996), Identification of dynamically positioned
-    ships, Control Engineering Practice 4(3):369-376; non-dimensional matrices Mbis, Dbis and L,
-    m, g as transcribed in cybergalactic/MSS CRAFT/SHIP/models/supply.m (HEAD
-    736a3d128ccd5ecb3736eba231bbf046de7bdafa) and cybergalactic/PythonVehicleSimulator
-    src/python_vehicle_simulator/vehicles/supply.py (HEAD
-    c717e073d7a839dcb5956cf20c595132f1fa249a). The 1996 paper itself was not read. BIS SCALING
-    (Fossen's "bis" system: mass unit m, length unit L, time unit sqrt(L/g); hence linear
-    velocity sqrt(gL), angular velocity sqrt(g/L), force m g, moment m g L). With L = 76.2 m, m
-    = 6.0e6 kg, g = 9.81 m/s^2, Tinv = diag(1, 1, L): M = m Tinv Mbis Tinv, i.e. M_ij = m
-    Mbis_ij l_i l_j with l = (1, 1, L), and D = m sqrt(g/L) Tinv Dbis Tinv, i.e. D_ij = m
-    sqrt(g/L) Dbis_ij l_i l_j. MSS writes the same thing as M = mass Tinv^2 (T Mbis Tinv) with T
-    = Tinv^-1, which is identical because Tinv^2 T = Tinv. sqrt(g/L) = 0.358804 1/s, m sqrt(g/L)
-    = 2152822.72 kg/s. Mbis = [[1.1274, 0, 0], [0, 1.8902, -0.0744], [0, -0.0744, 0.1278]], Dbis
-    = [[0.0358, 0, 0], [0, 0.1183, -0.0124], [0, -0.0041, 0.0308]] (S1, S2). The dimensional
-    numbers below were recomputed from these and round to the same values as S2's M3 and D3. M
-    is the TOTAL inertia (rigid body plus added mass): the sources use it as the only inertia
-    matrix in nu_dot = M^-1 (tau - D nu), so inertia.mass_matrix is used. D is the sources'
-    linear damping matrix exactly (already in the positive convention, tau - D nu); it is NOT
-    symmetric (D23 = -m sqrt(gL) 0.0124, D32 = -m sqrt(gL) 0.0041) and is kept as a full matrix.
-    The sources' model has no Coriolis term (a linear DP model); here C is derived from M by
-    Kirchhoff's equations as for every craft, which adds the rigid-body/added-mass Coriolis
-    forces that the linear DP model neglects (they are small at DP speeds). The model is stated
-    to be valid only for station keeping and low speed (U < 3 m/s, S1). CONTROLLER gains and the
-    simulation scenario are our choice, not published values.
+    ships, Control Engineering Practice 4(3):369-376
+Vessel file: vessels/supply.yaml (the full source notes: conversions, cross-checks).
 
 Conventions: SNAME notation, SI units; {n} North-East-Down, {b} x forward, y starboard, z down.
 eta = [x, y, psi], nu = [u, v, r].
@@ -355,7 +335,7 @@ def M_eta_dot(eta, eta_dot):
 
     Args:
         eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
-        eta_dot: inertial velocity eta_dot = d eta/dt [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
+        eta_dot: inertial velocity eta_dot = d eta/dt in {n} [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
 
     Returns:
         array of shape (3, 3) (batch axis first for a batch); {n} coordinates eta.
@@ -397,7 +377,7 @@ def C_eta(eta, eta_dot):
 
     Args:
         eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
-        eta_dot: inertial velocity eta_dot = d eta/dt [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
+        eta_dot: inertial velocity eta_dot = d eta/dt in {n} [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
 
     Returns:
         array of shape (3, 3) (batch axis first for a batch); {n} coordinates eta.
@@ -453,7 +433,7 @@ def D_eta(eta, eta_dot):
 
     Args:
         eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
-        eta_dot: inertial velocity eta_dot = d eta/dt [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
+        eta_dot: inertial velocity eta_dot = d eta/dt in {n} [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
 
     Returns:
         array of shape (3, 3) (batch axis first for a batch); {n} coordinates eta.
@@ -515,7 +495,7 @@ def S_L_christoffel(eta, eta_dot):
 
     Args:
         eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
-        eta_dot: inertial velocity eta_dot = d eta/dt [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
+        eta_dot: inertial velocity eta_dot = d eta/dt in {n} [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
 
     Returns:
         array of shape (3, 3) (batch axis first for a batch); {n} coordinates eta.
@@ -557,7 +537,7 @@ def S_L_alt(eta, eta_dot):
 
     Args:
         eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
-        eta_dot: inertial velocity eta_dot = d eta/dt [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
+        eta_dot: inertial velocity eta_dot = d eta/dt in {n} [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
 
     Returns:
         array of shape (3, 3) (batch axis first for a batch); {n} coordinates eta.
@@ -604,7 +584,7 @@ def L(eta, p):
 
     Args:
         eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
-        p: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]; shape (3,) or with a batch axis first.
+        p: inertial momentum p = M_eta(eta) eta_dot in {n} coordinates (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]; shape (3,) or with a batch axis first.
 
     Returns:
         array of shape (3, 3) (batch axis first for a batch); {n} coordinates eta.
@@ -663,7 +643,7 @@ def E(eta, p):
 
     Args:
         eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
-        p: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]; shape (3,) or with a batch axis first.
+        p: inertial momentum p = M_eta(eta) eta_dot in {n} coordinates (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]; shape (3,) or with a batch axis first.
 
     Returns:
         array of shape (3, 3) (batch axis first for a batch); {n} coordinates eta.
@@ -726,7 +706,7 @@ def S_H(eta, p):
 
     Args:
         eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
-        p: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]; shape (3,) or with a batch axis first.
+        p: inertial momentum p = M_eta(eta) eta_dot in {n} coordinates (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]; shape (3,) or with a batch axis first.
 
     Returns:
         array of shape (3, 3) (batch axis first for a batch); {n} coordinates eta.
@@ -790,7 +770,7 @@ def D_H(eta, p):
 
     Args:
         eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
-        p: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]; shape (3,) or with a batch axis first.
+        p: inertial momentum p = M_eta(eta) eta_dot in {n} coordinates (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]; shape (3,) or with a batch axis first.
 
     Returns:
         array of shape (3, 3) (batch axis first for a batch); {n} coordinates eta.
@@ -829,7 +809,7 @@ def H_body(eta, p_b):
 
     Args:
         eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
-        p_b: body quasi-momentum p_b = M nu (eq:momentum-body-frame) [kg m/s, kg m/s, kg m^2/s]; shape (3,) or with a batch axis first.
+        p_b: body quasi-momentum p_b = M nu in {b} (eq:momentum-body-frame) [kg m/s, kg m/s, kg m^2/s]; shape (3,) or with a batch axis first.
 
     Returns:
         float (batch axis first for a batch); J (joule).
@@ -857,7 +837,7 @@ def H_inertial(eta, p):
 
     Args:
         eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
-        p: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]; shape (3,) or with a batch axis first.
+        p: inertial momentum p = M_eta(eta) eta_dot in {n} coordinates (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]; shape (3,) or with a batch axis first.
 
     Returns:
         float (batch axis first for a batch); J (joule).
@@ -890,8 +870,8 @@ def f_body(eta, p_b, tau):
 
     Args:
         eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
-        p_b: body quasi-momentum p_b = M nu (eq:momentum-body-frame) [kg m/s, kg m/s, kg m^2/s]; shape (3,) or with a batch axis first.
-        tau: body-frame force and moment tau [N, N, N m]; shape (3,) or with a batch axis first.
+        p_b: body quasi-momentum p_b = M nu in {b} (eq:momentum-body-frame) [kg m/s, kg m/s, kg m^2/s]; shape (3,) or with a batch axis first.
+        tau: force and moment tau in {b} [N, N, N m]; shape (3,) or with a batch axis first.
 
     Returns:
         array of shape (6,) (batch axis first for a batch); eta_dot in {n} (m/s, rad/s), p_b_dot in {b} (N, N m).
@@ -935,8 +915,8 @@ def f_inertial(eta, p, tau):
 
     Args:
         eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
-        p: inertial momentum p = M_eta(eta) eta_dot (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]; shape (3,) or with a batch axis first.
-        tau: body-frame force and moment tau [N, N, N m]; shape (3,) or with a batch axis first.
+        p: inertial momentum p = M_eta(eta) eta_dot in {n} coordinates (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]; shape (3,) or with a batch axis first.
+        tau: force and moment tau in {b} [N, N, N m]; shape (3,) or with a batch axis first.
 
     Returns:
         array of shape (6,) (batch axis first for a batch); eta_dot and p_dot in {n} coordinates.
@@ -998,8 +978,8 @@ def tau_body(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda, Pi, Kd):
         eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
         nu: body velocity nu in {b} [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
         eta_d: desired pose, same units and frame as eta (angles need not be wrapped); shape (3,) or with a batch axis first.
-        eta_d_dot: desired velocity d eta_d/dt [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
-        eta_d_ddot: desired acceleration d^2 eta_d/dt^2 [m/s^2, rad/s^2]; shape (3,) or with a batch axis first.
+        eta_d_dot: desired velocity d eta_d/dt in {n} [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
+        eta_d_ddot: desired acceleration d^2 eta_d/dt^2 in {n} [m/s^2, rad/s^2]; shape (3,) or with a batch axis first.
         Lambda: gain Lambda of phi(eta~) = Lambda eta~ [1/s], n x n row-major; shape (3, 3) or with a batch axis first.
         Pi: metric Pi (symmetric positive definite), n x n row-major; shape (3, 3) or with a batch axis first.
         Kd: damping injection Kd (symmetric positive definite) [N s/m, N m s/rad], n x n row-major; shape (3, 3) or with a batch axis first.
@@ -1101,8 +1081,8 @@ def tau_inertial(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda, Pi, Kd):
         eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
         nu: body velocity nu in {b} [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
         eta_d: desired pose, same units and frame as eta (angles need not be wrapped); shape (3,) or with a batch axis first.
-        eta_d_dot: desired velocity d eta_d/dt [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
-        eta_d_ddot: desired acceleration d^2 eta_d/dt^2 [m/s^2, rad/s^2]; shape (3,) or with a batch axis first.
+        eta_d_dot: desired velocity d eta_d/dt in {n} [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
+        eta_d_ddot: desired acceleration d^2 eta_d/dt^2 in {n} [m/s^2, rad/s^2]; shape (3,) or with a batch axis first.
         Lambda: gain Lambda of phi(eta~) = Lambda eta~ [1/s], n x n row-major; shape (3, 3) or with a batch axis first.
         Pi: metric Pi (symmetric positive definite), n x n row-major; shape (3, 3) or with a batch axis first.
         Kd: damping injection Kd (symmetric positive definite) [N s/m, N m s/rad], n x n row-major; shape (3, 3) or with a batch axis first.

@@ -1,0 +1,240 @@
+/*
+ * bluerov2_heavy_analysis.h: analysis functions of bluerov2_heavy (double): the paper's inertial-frame
+ * quantities, the Hamiltonians, the inertial vector field and the matrices behind its proofs.
+ *
+ * Not needed to run the model or the controllers on a target: those are in bluerov2_heavy.h,
+ * which this header includes (return codes, bluerov2_heavy_gains_t and the calling convention are
+ * documented there and shared). The function names carry the same prefix bluerov2_heavy_.
+ *
+ * GENERATED FILE, DO NOT EDIT. Regenerate with `make generate` (marine-ph generate).
+ *
+ * Vessel:      bluerov2_heavy (6 DOF) - BlueROV2 Heavy (8 thrusters), von Benzon et al. 2022
+ *              benchmark model, Fossen 6-DOF, NED/FRD body frame
+ * Reference:   von Benzon M., Sorensen F.F., Uth E., Jouffroy J., Liniger J., Pedersen S. (2022),
+ *              An Open-Source Benchmark Simulator: Control of a BlueROV2 Underwater Robot, J. Mar.
+ *              Sci. Eng. 10(12):1898, doi:10.3390/jmse10121898, Appendix Table A1.
+ * Vessel file: vessels/bluerov2_heavy.yaml (the full source notes: conversions, cross-checks)
+ * Generator:   marine-ph codegen 0.1.0 (sympy 1.14.0, mpmath 1.3.0, casadi 3.8.2)
+ * Method:      R. Reyes-Baez, A. Donaire, A. van der Schaft, B. Jayawardhana, T. Perez, "Tracking Control
+ *              of Marine Craft in the port-Hamiltonian Framework: A Virtual Differential Passivity
+ *              Approach"; deviations from the print in docs/errata.md. Equation labels are the paper's.
+ */
+#ifndef BLUEROV2_HEAVY_ANALYSIS_H
+#define BLUEROV2_HEAVY_ANALYSIS_H
+
+#include "bluerov2_heavy.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/*
+ * bluerov2_heavy_J_inv: closed-form inverse J^-1(eta), nu = J^-1 eta_dot.
+ * Paper: eq:FossenmodelLagrange. Closed-form inverse of J(eta).
+ *
+ *   eta[6]: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg)
+ *   out[36] (output): 6x6 matrix, row-major; maps {n} rates to {b} velocities; dimensionless
+ *
+ * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
+ * Cost after CSE: 4 add/sub, 13 mul, 0 div, 6 libm calls.
+ */
+int bluerov2_heavy_J_inv(const double eta[6], double out[36]);
+
+/*
+ * bluerov2_heavy_potential: potential energy P(eta) of gravity and buoyancy.
+ * Paper: assumptionDonaire. Potential energy P(eta), J^T dP/deta = g.
+ *
+ *   eta[6]: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg)
+ *   out[1] (output): scalar; J (joule)
+ *
+ * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_RANGE.
+ * Cost after CSE: 1 add/sub, 3 mul, 0 div, 2 libm calls.
+ */
+int bluerov2_heavy_potential(const double eta[6], double out[1]);
+
+/*
+ * bluerov2_heavy_M_eta: inertial-frame inertia M_eta = J^-T M J^-1.
+ * Paper: eq:matricesequations-inertial. Inertial-frame inertia J^-T M J^-1.
+ *
+ *   eta[6]: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg)
+ *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
+ *
+ * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
+ * Cost after CSE: 29 add/sub, 67 mul, 0 div, 6 libm calls.
+ */
+int bluerov2_heavy_M_eta(const double eta[6], double out[36]);
+
+/*
+ * bluerov2_heavy_M_eta_dot: time derivative of M_eta along eta_dot.
+ * Paper: eq:CoriolisInertial. Time derivative of M_eta along eta_dot.
+ *
+ *   eta[6]: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg)
+ *   eta_dot[6]: inertial velocity eta_dot = d eta/dt in {n} [m/s x3, rad/s x3]
+ *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
+ *
+ * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
+ * Cost after CSE: 46 add/sub, 108 mul, 0 div, 6 libm calls.
+ */
+int bluerov2_heavy_M_eta_dot(const double eta[6], const double eta_dot[6], double out[36]);
+
+/*
+ * bluerov2_heavy_C_eta: Fossen's inertial Coriolis matrix C_eta(eta, eta_dot).
+ * Paper: eq:matricesequations-inertial. Fossen's inertial Coriolis matrix.
+ *
+ *   eta[6]: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg)
+ *   eta_dot[6]: inertial velocity eta_dot = d eta/dt in {n} [m/s x3, rad/s x3]
+ *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
+ *
+ * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
+ * Cost after CSE: 143 add/sub, 282 mul, 2 div, 6 libm calls.
+ */
+int bluerov2_heavy_C_eta(const double eta[6], const double eta_dot[6], double out[36]);
+
+/*
+ * bluerov2_heavy_D_eta: inertial damping D_eta = J^-T D(J^-1 eta_dot) J^-1.
+ * Paper: eq:matricesequations-inertial. Inertial damping J^-T D J^-1.
+ *
+ *   eta[6]: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg)
+ *   eta_dot[6]: inertial velocity eta_dot = d eta/dt in {n} [m/s x3, rad/s x3]
+ *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
+ *
+ * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
+ * Cost after CSE: 32 add/sub, 81 mul, 0 div, 12 libm calls.
+ */
+int bluerov2_heavy_D_eta(const double eta[6], const double eta_dot[6], double out[36]);
+
+/*
+ * bluerov2_heavy_g_eta: inertial restoring vector J^-T g = dP/deta.
+ * Paper: eq:matricesequations-inertial. Inertial restoring J^-T g = dP/deta.
+ *
+ *   eta[6]: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg)
+ *   out[6] (output): vector of 6; {n} coordinates eta; N and N m per rad
+ *
+ * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
+ * Cost after CSE: 10 add/sub, 34 mul, 0 div, 6 libm calls.
+ */
+int bluerov2_heavy_g_eta(const double eta[6], double out[6]);
+
+/*
+ * bluerov2_heavy_S_L_christoffel: skew matrix from the Christoffel symbols of M_eta.
+ * Paper: eq:SlLagrangian. Skew matrix from the Christoffel symbols of M_eta.
+ *
+ *   eta[6]: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg)
+ *   eta_dot[6]: inertial velocity eta_dot = d eta/dt in {n} [m/s x3, rad/s x3]
+ *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
+ *
+ * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
+ * Cost after CSE: 135 add/sub, 246 mul, 0 div, 6 libm calls.
+ */
+int bluerov2_heavy_S_L_christoffel(const double eta[6], const double eta_dot[6], double out[36]);
+
+/*
+ * bluerov2_heavy_S_L_alt: alternative skew matrix printed after eq:SlLagrangian.
+ * Paper: eq:SlLagrangian. Alternative skew matrix printed after eq:SlLagrangian.
+ *
+ *   eta[6]: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg)
+ *   eta_dot[6]: inertial velocity eta_dot = d eta/dt in {n} [m/s x3, rad/s x3]
+ *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
+ *
+ * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
+ * Cost after CSE: 88 add/sub, 187 mul, 0 div, 6 libm calls.
+ */
+int bluerov2_heavy_S_L_alt(const double eta[6], const double eta_dot[6], double out[36]);
+
+/*
+ * bluerov2_heavy_L: interconnection-dissipation block L(eta, p) of the inertial pH model.
+ * Paper: eq:pH-inertial. Interconnection-dissipation block L(eta, p).
+ *
+ *   eta[6]: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg)
+ *   p[6]: inertial momentum p = M_eta(eta) eta_dot in {n} coordinates (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]
+ *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
+ *
+ * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
+ * Cost after CSE: 125 add/sub, 227 mul, 1 div, 12 libm calls.
+ */
+int bluerov2_heavy_L(const double eta[6], const double p[6], double out[36]);
+
+/*
+ * bluerov2_heavy_E: E = C_eta - M_eta_dot at eta_dot = M_eta^-1 p (docs/errata.md E1).
+ * Paper: eq:pH-inertial-alternative. E = C_eta - M_eta_dot at eta_dot = M_eta^-1 p (errata E1).
+ *
+ *   eta[6]: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg)
+ *   p[6]: inertial momentum p = M_eta(eta) eta_dot in {n} coordinates (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]
+ *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
+ *
+ * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
+ * Cost after CSE: 199 add/sub, 376 mul, 2 div, 6 libm calls.
+ */
+int bluerov2_heavy_E(const double eta[6], const double p[6], double out[36]);
+
+/*
+ * bluerov2_heavy_S_H: skew matrix S^H = E + M_eta_dot/2 (docs/errata.md E1).
+ * Paper: eq:pH-inertial-alternative. S^H = E + M_eta_dot/2, skew (errata E1).
+ *
+ *   eta[6]: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg)
+ *   p[6]: inertial momentum p = M_eta(eta) eta_dot in {n} coordinates (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]
+ *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
+ *
+ * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
+ * Cost after CSE: 199 add/sub, 372 mul, 2 div, 6 libm calls.
+ */
+int bluerov2_heavy_S_H(const double eta[6], const double p[6], double out[36]);
+
+/*
+ * bluerov2_heavy_D_H: D^H = D_eta(eta, M_eta^-1 p).
+ * Paper: eq:pH-inertial-alternative. D^H = D_eta(eta, M_eta^-1 p).
+ *
+ *   eta[6]: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg)
+ *   p[6]: inertial momentum p = M_eta(eta) eta_dot in {n} coordinates (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]
+ *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
+ *
+ * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
+ * Cost after CSE: 33 add/sub, 97 mul, 1 div, 12 libm calls.
+ */
+int bluerov2_heavy_D_H(const double eta[6], const double p[6], double out[36]);
+
+/*
+ * bluerov2_heavy_H_body: Hamiltonian H = p_b^T M^-1 p_b / 2 + P(eta).
+ * Paper: eq:pH-body-Hamiltonian. Hamiltonian in (eta, p_b).
+ *
+ *   eta[6]: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg)
+ *   p_b[6]: body quasi-momentum p_b = M nu in {b} (eq:momentum-body-frame) [kg m/s x3, kg m^2/s x3]
+ *   out[1] (output): scalar; J (joule)
+ *
+ * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_RANGE.
+ * Cost after CSE: 7 add/sub, 15 mul, 0 div, 2 libm calls.
+ */
+int bluerov2_heavy_H_body(const double eta[6], const double p_b[6], double out[1]);
+
+/*
+ * bluerov2_heavy_H_inertial: Hamiltonian H = p^T M_eta^-1 p / 2 + P(eta).
+ * Paper: eq:pH-inertial-Hamiltonian. Hamiltonian in (eta, p).
+ *
+ *   eta[6]: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg)
+ *   p[6]: inertial momentum p = M_eta(eta) eta_dot in {n} coordinates (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]
+ *   out[1] (output): scalar; J (joule)
+ *
+ * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
+ * Cost after CSE: 21 add/sub, 45 mul, 1 div, 6 libm calls.
+ */
+int bluerov2_heavy_H_inertial(const double eta[6], const double p[6], double out[1]);
+
+/*
+ * bluerov2_heavy_f_inertial: vector field [eta_dot; p_dot] of the inertial pH model.
+ * Paper: eq:pH-inertial. [eta_dot; p_dot] of the inertial pH model.
+ *
+ *   eta[6]: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg)
+ *   p[6]: inertial momentum p = M_eta(eta) eta_dot in {n} coordinates (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]
+ *   tau[6]: force and moment tau in {b} [N x3, N m x3]
+ *   out[12] (output): vector of 12; eta_dot and p_dot in {n} coordinates
+ *
+ * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
+ * Cost after CSE: 209 add/sub, 339 mul, 2 div, 12 libm calls.
+ */
+int bluerov2_heavy_f_inertial(const double eta[6], const double p[6], const double tau[6], double out[12]);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* BLUEROV2_HEAVY_ANALYSIS_H */

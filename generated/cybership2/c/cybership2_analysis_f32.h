@@ -1,0 +1,240 @@
+/*
+ * cybership2_analysis_f32.h: analysis functions of cybership2 (float): the paper's inertial-frame
+ * quantities, the Hamiltonians, the inertial vector field and the matrices behind its proofs.
+ *
+ * Not needed to run the model or the controllers on a target: those are in cybership2_f32.h,
+ * which this header includes (return codes, cybership2_f32_gains_t and the calling convention are
+ * documented there and shared). The function names carry the same prefix cybership2_f32_.
+ *
+ * GENERATED FILE, DO NOT EDIT. Regenerate with `make generate` (marine-ph generate).
+ *
+ * Vessel:      cybership2 (3 DOF) - CyberShip II model ship (m = 23.8 kg, L = 1.255 m), Skjetne,
+ *              Fossen & Kokotovic 2004, nonlinear damping
+ * Reference:   R. Skjetne, T. I. Fossen, P. V. Kokotovic (2004), Adaptive maneuvering, with
+ *              experiments, for a model ship in a marine control laboratory, Automatica
+ *              40(3):373-383, parameter table
+ * Vessel file: vessels/cybership2.yaml (the full source notes: conversions, cross-checks)
+ * Generator:   marine-ph codegen 0.1.0 (sympy 1.14.0, mpmath 1.3.0, casadi 3.8.2)
+ * Method:      R. Reyes-Baez, A. Donaire, A. van der Schaft, B. Jayawardhana, T. Perez, "Tracking Control
+ *              of Marine Craft in the port-Hamiltonian Framework: A Virtual Differential Passivity
+ *              Approach"; deviations from the print in docs/errata.md. Equation labels are the paper's.
+ */
+#ifndef CYBERSHIP2_ANALYSIS_F32_H
+#define CYBERSHIP2_ANALYSIS_F32_H
+
+#include "cybership2_f32.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/*
+ * cybership2_f32_J_inv: closed-form inverse J^-1(eta), nu = J^-1 eta_dot.
+ * Paper: eq:FossenmodelLagrange. Closed-form inverse of J(eta).
+ *
+ *   eta[3]: pose in {n}: x, y [m] (North, East), psi [rad] (heading)
+ *   out[9] (output): 3x3 matrix, row-major; maps {n} rates to {b} velocities; dimensionless
+ *
+ * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
+ * Cost after CSE: 0 add/sub, 0 mul, 0 div, 2 libm calls.
+ */
+int cybership2_f32_J_inv(const float eta[3], float out[9]);
+
+/*
+ * cybership2_f32_potential: potential energy P(eta) of gravity and buoyancy.
+ * Paper: assumptionDonaire. Potential energy P(eta), J^T dP/deta = g.
+ *
+ *   eta[3]: pose in {n}: x, y [m] (North, East), psi [rad] (heading)
+ *   out[1] (output): scalar; J (joule)
+ *
+ * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
+ * Cost after CSE: 0 add/sub, 0 mul, 0 div, 0 libm calls.
+ */
+int cybership2_f32_potential(const float eta[3], float out[1]);
+
+/*
+ * cybership2_f32_M_eta: inertial-frame inertia M_eta = J^-T M J^-1.
+ * Paper: eq:matricesequations-inertial. Inertial-frame inertia J^-T M J^-1.
+ *
+ *   eta[3]: pose in {n}: x, y [m] (North, East), psi [rad] (heading)
+ *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
+ *
+ * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
+ * Cost after CSE: 2 add/sub, 10 mul, 0 div, 2 libm calls.
+ */
+int cybership2_f32_M_eta(const float eta[3], float out[9]);
+
+/*
+ * cybership2_f32_M_eta_dot: time derivative of M_eta along eta_dot.
+ * Paper: eq:CoriolisInertial. Time derivative of M_eta along eta_dot.
+ *
+ *   eta[3]: pose in {n}: x, y [m] (North, East), psi [rad] (heading)
+ *   eta_dot[3]: inertial velocity eta_dot = d eta/dt in {n} [m/s, m/s, rad/s]
+ *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
+ *
+ * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
+ * Cost after CSE: 1 add/sub, 11 mul, 0 div, 2 libm calls.
+ */
+int cybership2_f32_M_eta_dot(const float eta[3], const float eta_dot[3], float out[9]);
+
+/*
+ * cybership2_f32_C_eta: Fossen's inertial Coriolis matrix C_eta(eta, eta_dot).
+ * Paper: eq:matricesequations-inertial. Fossen's inertial Coriolis matrix.
+ *
+ *   eta[3]: pose in {n}: x, y [m] (North, East), psi [rad] (heading)
+ *   eta_dot[3]: inertial velocity eta_dot = d eta/dt in {n} [m/s, m/s, rad/s]
+ *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
+ *
+ * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
+ * Cost after CSE: 15 add/sub, 31 mul, 0 div, 2 libm calls.
+ */
+int cybership2_f32_C_eta(const float eta[3], const float eta_dot[3], float out[9]);
+
+/*
+ * cybership2_f32_D_eta: inertial damping D_eta = J^-T D(J^-1 eta_dot) J^-1.
+ * Paper: eq:matricesequations-inertial. Inertial damping J^-T D J^-1.
+ *
+ *   eta[3]: pose in {n}: x, y [m] (North, East), psi [rad] (heading)
+ *   eta_dot[3]: inertial velocity eta_dot = d eta/dt in {n} [m/s, m/s, rad/s]
+ *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
+ *
+ * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
+ * Cost after CSE: 15 add/sub, 28 mul, 0 div, 5 libm calls.
+ */
+int cybership2_f32_D_eta(const float eta[3], const float eta_dot[3], float out[9]);
+
+/*
+ * cybership2_f32_g_eta: inertial restoring vector J^-T g = dP/deta.
+ * Paper: eq:matricesequations-inertial. Inertial restoring J^-T g = dP/deta.
+ *
+ *   eta[3]: pose in {n}: x, y [m] (North, East), psi [rad] (heading)
+ *   out[3] (output): vector of 3; {n} coordinates eta; N and N m per rad
+ *
+ * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
+ * Cost after CSE: 0 add/sub, 0 mul, 0 div, 0 libm calls.
+ */
+int cybership2_f32_g_eta(const float eta[3], float out[3]);
+
+/*
+ * cybership2_f32_S_L_christoffel: skew matrix from the Christoffel symbols of M_eta.
+ * Paper: eq:SlLagrangian. Skew matrix from the Christoffel symbols of M_eta.
+ *
+ *   eta[3]: pose in {n}: x, y [m] (North, East), psi [rad] (heading)
+ *   eta_dot[3]: inertial velocity eta_dot = d eta/dt in {n} [m/s, m/s, rad/s]
+ *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
+ *
+ * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
+ * Cost after CSE: 8 add/sub, 18 mul, 0 div, 2 libm calls.
+ */
+int cybership2_f32_S_L_christoffel(const float eta[3], const float eta_dot[3], float out[9]);
+
+/*
+ * cybership2_f32_S_L_alt: alternative skew matrix printed after eq:SlLagrangian.
+ * Paper: eq:SlLagrangian. Alternative skew matrix printed after eq:SlLagrangian.
+ *
+ *   eta[3]: pose in {n}: x, y [m] (North, East), psi [rad] (heading)
+ *   eta_dot[3]: inertial velocity eta_dot = d eta/dt in {n} [m/s, m/s, rad/s]
+ *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
+ *
+ * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
+ * Cost after CSE: 11 add/sub, 21 mul, 0 div, 2 libm calls.
+ */
+int cybership2_f32_S_L_alt(const float eta[3], const float eta_dot[3], float out[9]);
+
+/*
+ * cybership2_f32_L: interconnection-dissipation block L(eta, p) of the inertial pH model.
+ * Paper: eq:pH-inertial. Interconnection-dissipation block L(eta, p).
+ *
+ *   eta[3]: pose in {n}: x, y [m] (North, East), psi [rad] (heading)
+ *   p[3]: inertial momentum p = M_eta(eta) eta_dot in {n} coordinates (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]
+ *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
+ *
+ * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
+ * Cost after CSE: 34 add/sub, 49 mul, 0 div, 5 libm calls.
+ */
+int cybership2_f32_L(const float eta[3], const float p[3], float out[9]);
+
+/*
+ * cybership2_f32_E: E = C_eta - M_eta_dot at eta_dot = M_eta^-1 p (docs/errata.md E1).
+ * Paper: eq:pH-inertial-alternative. E = C_eta - M_eta_dot at eta_dot = M_eta^-1 p (errata E1).
+ *
+ *   eta[3]: pose in {n}: x, y [m] (North, East), psi [rad] (heading)
+ *   p[3]: inertial momentum p = M_eta(eta) eta_dot in {n} coordinates (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]
+ *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
+ *
+ * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
+ * Cost after CSE: 26 add/sub, 49 mul, 0 div, 2 libm calls.
+ */
+int cybership2_f32_E(const float eta[3], const float p[3], float out[9]);
+
+/*
+ * cybership2_f32_S_H: skew matrix S^H = E + M_eta_dot/2 (docs/errata.md E1).
+ * Paper: eq:pH-inertial-alternative. S^H = E + M_eta_dot/2, skew (errata E1).
+ *
+ *   eta[3]: pose in {n}: x, y [m] (North, East), psi [rad] (heading)
+ *   p[3]: inertial momentum p = M_eta(eta) eta_dot in {n} coordinates (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]
+ *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
+ *
+ * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
+ * Cost after CSE: 26 add/sub, 50 mul, 0 div, 2 libm calls.
+ */
+int cybership2_f32_S_H(const float eta[3], const float p[3], float out[9]);
+
+/*
+ * cybership2_f32_D_H: D^H = D_eta(eta, M_eta^-1 p).
+ * Paper: eq:pH-inertial-alternative. D^H = D_eta(eta, M_eta^-1 p).
+ *
+ *   eta[3]: pose in {n}: x, y [m] (North, East), psi [rad] (heading)
+ *   p[3]: inertial momentum p = M_eta(eta) eta_dot in {n} coordinates (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]
+ *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
+ *
+ * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
+ * Cost after CSE: 18 add/sub, 37 mul, 0 div, 5 libm calls.
+ */
+int cybership2_f32_D_H(const float eta[3], const float p[3], float out[9]);
+
+/*
+ * cybership2_f32_H_body: Hamiltonian H = p_b^T M^-1 p_b / 2 + P(eta).
+ * Paper: eq:pH-body-Hamiltonian. Hamiltonian in (eta, p_b).
+ *
+ *   eta[3]: pose in {n}: x, y [m] (North, East), psi [rad] (heading)
+ *   p_b[3]: body quasi-momentum p_b = M nu in {b} (eq:momentum-body-frame) [kg m/s, kg m/s, kg m^2/s]
+ *   out[1] (output): scalar; J (joule)
+ *
+ * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
+ * Cost after CSE: 4 add/sub, 10 mul, 0 div, 0 libm calls.
+ */
+int cybership2_f32_H_body(const float eta[3], const float p_b[3], float out[1]);
+
+/*
+ * cybership2_f32_H_inertial: Hamiltonian H = p^T M_eta^-1 p / 2 + P(eta).
+ * Paper: eq:pH-inertial-Hamiltonian. Hamiltonian in (eta, p).
+ *
+ *   eta[3]: pose in {n}: x, y [m] (North, East), psi [rad] (heading)
+ *   p[3]: inertial momentum p = M_eta(eta) eta_dot in {n} coordinates (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]
+ *   out[1] (output): scalar; J (joule)
+ *
+ * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
+ * Cost after CSE: 6 add/sub, 14 mul, 0 div, 2 libm calls.
+ */
+int cybership2_f32_H_inertial(const float eta[3], const float p[3], float out[1]);
+
+/*
+ * cybership2_f32_f_inertial: vector field [eta_dot; p_dot] of the inertial pH model.
+ * Paper: eq:pH-inertial. [eta_dot; p_dot] of the inertial pH model.
+ *
+ *   eta[3]: pose in {n}: x, y [m] (North, East), psi [rad] (heading)
+ *   p[3]: inertial momentum p = M_eta(eta) eta_dot in {n} coordinates (eq:Diffeo-body-inertial) [kg m/s, kg m/s, kg m^2/s]
+ *   tau[3]: force and moment tau in {b} [N, N, N m]
+ *   out[6] (output): vector of 6; eta_dot and p_dot in {n} coordinates
+ *
+ * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
+ * Cost after CSE: 49 add/sub, 68 mul, 0 div, 5 libm calls.
+ */
+int cybership2_f32_f_inertial(const float eta[3], const float p[3], const float tau[3], float out[6]);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* CYBERSHIP2_ANALYSIS_F32_H */

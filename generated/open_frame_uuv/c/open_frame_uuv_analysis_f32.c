@@ -1,0 +1,726 @@
+/*
+ * open_frame_uuv_analysis_f32.c: open_frame_uuv (3 DOF), float precision. GENERATED FILE, DO NOT EDIT.
+ * Generator: marine-ph codegen 0.1.0 (sympy 1.14.0, mpmath 1.3.0, casadi 3.8.2)
+ * Documentation of every function: open_frame_uuv_analysis_f32.h.
+ *
+ * Straight-line code after common-subexpression elimination over all steps and outputs of each
+ * function; constants (M^-1 and the like) are folded into literals.
+ */
+#include "open_frame_uuv_analysis_f32.h"
+
+#include <math.h>
+#include <stddef.h>
+
+static void open_frame_uuv_analysis_f32_zero_(float *out, size_t n)
+{
+    size_t i;
+    for (i = 0; i < n; ++i) {
+        out[i] = 0.0f;
+    }
+}
+
+static int open_frame_uuv_analysis_f32_finite_(const float *x, size_t n)
+{
+    size_t i;
+    for (i = 0; i < n; ++i) {
+        if (!isfinite(x[i])) {
+            return 0;
+        }
+    }
+    return 1;
+}
+
+int open_frame_uuv_f32_J_inv(const float eta[3], float out[9])
+{
+    if (out == NULL) {
+        return OPEN_FRAME_UUV_ERR_NULL;
+    }
+    if (eta == NULL) {
+        open_frame_uuv_analysis_f32_zero_(out, 9u);
+        return OPEN_FRAME_UUV_ERR_NULL;
+    }
+    if (!open_frame_uuv_analysis_f32_finite_(eta, 3u)) {
+        open_frame_uuv_analysis_f32_zero_(out, 9u);
+        return OPEN_FRAME_UUV_ERR_NONFINITE;
+    }
+    {
+        const float psi = eta[2];
+        const float t0 = cosf(psi);
+        const float t1 = sinf(psi);
+        out[0] = t0;
+        out[1] = t1;
+        out[2] = 0.0f;
+        out[3] = -t1;
+        out[4] = t0;
+        out[5] = 0.0f;
+        out[6] = 0.0f;
+        out[7] = 0.0f;
+        out[8] = 1.0f;
+    }
+    if (!open_frame_uuv_analysis_f32_finite_(out, 9u)) {
+        open_frame_uuv_analysis_f32_zero_(out, 9u);
+        return OPEN_FRAME_UUV_ERR_RANGE;
+    }
+    return OPEN_FRAME_UUV_OK;
+}
+
+int open_frame_uuv_f32_potential(const float eta[3], float out[1])
+{
+    if (out == NULL) {
+        return OPEN_FRAME_UUV_ERR_NULL;
+    }
+    if (eta == NULL) {
+        open_frame_uuv_analysis_f32_zero_(out, 1u);
+        return OPEN_FRAME_UUV_ERR_NULL;
+    }
+    if (!open_frame_uuv_analysis_f32_finite_(eta, 3u)) {
+        open_frame_uuv_analysis_f32_zero_(out, 1u);
+        return OPEN_FRAME_UUV_ERR_NONFINITE;
+    }
+    {
+        out[0] = 0.0f;
+    }
+    if (!open_frame_uuv_analysis_f32_finite_(out, 1u)) {
+        open_frame_uuv_analysis_f32_zero_(out, 1u);
+        return OPEN_FRAME_UUV_ERR_RANGE;
+    }
+    return OPEN_FRAME_UUV_OK;
+}
+
+int open_frame_uuv_f32_M_eta(const float eta[3], float out[9])
+{
+    if (out == NULL) {
+        return OPEN_FRAME_UUV_ERR_NULL;
+    }
+    if (eta == NULL) {
+        open_frame_uuv_analysis_f32_zero_(out, 9u);
+        return OPEN_FRAME_UUV_ERR_NULL;
+    }
+    if (!open_frame_uuv_analysis_f32_finite_(eta, 3u)) {
+        open_frame_uuv_analysis_f32_zero_(out, 9u);
+        return OPEN_FRAME_UUV_ERR_NONFINITE;
+    }
+    {
+        const float psi = eta[2];
+        const float t0 = sinf(psi);
+        const float t1 = t0*t0;
+        const float t2 = cosf(psi);
+        const float t3 = t2*t2;
+        const float t4 = -114.0f*t0*t2;
+        const float t5 = -50.0f*t0;
+        const float t6 = 50.0f*t2;
+        out[0] = 290.0f*t3 + 404.0f*t1;
+        out[1] = t4;
+        out[2] = t5;
+        out[3] = t4;
+        out[4] = 290.0f*t1 + 404.0f*t3;
+        out[5] = t6;
+        out[6] = t5;
+        out[7] = t6;
+        out[8] = 132.0f;
+    }
+    if (!open_frame_uuv_analysis_f32_finite_(out, 9u)) {
+        open_frame_uuv_analysis_f32_zero_(out, 9u);
+        return OPEN_FRAME_UUV_ERR_RANGE;
+    }
+    return OPEN_FRAME_UUV_OK;
+}
+
+int open_frame_uuv_f32_M_eta_dot(const float eta[3], const float eta_dot[3], float out[9])
+{
+    if (out == NULL) {
+        return OPEN_FRAME_UUV_ERR_NULL;
+    }
+    if (eta == NULL || eta_dot == NULL) {
+        open_frame_uuv_analysis_f32_zero_(out, 9u);
+        return OPEN_FRAME_UUV_ERR_NULL;
+    }
+    if (!open_frame_uuv_analysis_f32_finite_(eta, 3u) || !open_frame_uuv_analysis_f32_finite_(eta_dot, 3u)) {
+        open_frame_uuv_analysis_f32_zero_(out, 9u);
+        return OPEN_FRAME_UUV_ERR_NONFINITE;
+    }
+    {
+        const float psi = eta[2];
+        const float t0 = sinf(psi);
+        const float t1 = cosf(psi);
+        const float psi_dot = eta_dot[2];
+        const float t2 = 228.0f*psi_dot*t0*t1;
+        const float t3 = 114.0f*psi_dot;
+        const float t4 = t3*t0*t0 - t3*t1*t1;
+        const float t5 = 50.0f*psi_dot;
+        const float t6 = -t1*t5;
+        const float t7 = -t0*t5;
+        out[0] = t2;
+        out[1] = t4;
+        out[2] = t6;
+        out[3] = t4;
+        out[4] = -t2;
+        out[5] = t7;
+        out[6] = t6;
+        out[7] = t7;
+        out[8] = 0.0f;
+    }
+    if (!open_frame_uuv_analysis_f32_finite_(out, 9u)) {
+        open_frame_uuv_analysis_f32_zero_(out, 9u);
+        return OPEN_FRAME_UUV_ERR_RANGE;
+    }
+    return OPEN_FRAME_UUV_OK;
+}
+
+int open_frame_uuv_f32_C_eta(const float eta[3], const float eta_dot[3], float out[9])
+{
+    if (out == NULL) {
+        return OPEN_FRAME_UUV_ERR_NULL;
+    }
+    if (eta == NULL || eta_dot == NULL) {
+        open_frame_uuv_analysis_f32_zero_(out, 9u);
+        return OPEN_FRAME_UUV_ERR_NULL;
+    }
+    if (!open_frame_uuv_analysis_f32_finite_(eta, 3u) || !open_frame_uuv_analysis_f32_finite_(eta_dot, 3u)) {
+        open_frame_uuv_analysis_f32_zero_(out, 9u);
+        return OPEN_FRAME_UUV_ERR_NONFINITE;
+    }
+    {
+        const float psi = eta[2];
+        const float t0 = cosf(psi);
+        const float t1 = sinf(psi);
+        const float x_dot = eta_dot[0];
+        const float y_dot = eta_dot[1];
+        const float u = t0*x_dot + t1*y_dot;
+        const float v = t0*y_dot - t1*x_dot;
+        const float t2 = t1*t1;
+        const float psi_dot = eta_dot[2];
+        const float t3 = 404.0f*psi_dot;
+        const float t4 = t0*t0;
+        const float t5 = -t2*t3 - t3*t4;
+        const float t6 = t0*t1;
+        const float t7 = 290.0f*psi_dot;
+        const float t8 = t2*t7 + t4*t7;
+        const float t9 = t5*t6 + t6*t8;
+        const float t10 = 290.0f*u;
+        const float t11 = t1*t10;
+        const float t12 = 50.0f*psi_dot;
+        const float t13 = 404.0f*v;
+        const float t14 = -t12 - t13;
+        const float t15 = t0*t10;
+        const float t16 = 50.0f*psi_dot;
+        const float t17 = t12 + t13 - t16*t2 - t16*t4;
+        out[0] = -t9;
+        out[1] = t4*t8 - t2*t5;
+        out[2] = -t11 + t0*t14;
+        out[3] = t4*t5 - t2*t8;
+        out[4] = t9;
+        out[5] = t15 + t1*t14;
+        out[6] = t11 + t0*t17;
+        out[7] = -t15 + t1*t17;
+        out[8] = 0.0f;
+    }
+    if (!open_frame_uuv_analysis_f32_finite_(out, 9u)) {
+        open_frame_uuv_analysis_f32_zero_(out, 9u);
+        return OPEN_FRAME_UUV_ERR_RANGE;
+    }
+    return OPEN_FRAME_UUV_OK;
+}
+
+int open_frame_uuv_f32_D_eta(const float eta[3], const float eta_dot[3], float out[9])
+{
+    if (out == NULL) {
+        return OPEN_FRAME_UUV_ERR_NULL;
+    }
+    if (eta == NULL || eta_dot == NULL) {
+        open_frame_uuv_analysis_f32_zero_(out, 9u);
+        return OPEN_FRAME_UUV_ERR_NULL;
+    }
+    if (!open_frame_uuv_analysis_f32_finite_(eta, 3u) || !open_frame_uuv_analysis_f32_finite_(eta_dot, 3u)) {
+        open_frame_uuv_analysis_f32_zero_(out, 9u);
+        return OPEN_FRAME_UUV_ERR_NONFINITE;
+    }
+    {
+        const float psi = eta[2];
+        const float t0 = cosf(psi);
+        const float t1 = sinf(psi);
+        const float x_dot = eta_dot[0];
+        const float y_dot = eta_dot[1];
+        const float u = t0*x_dot + t1*y_dot;
+        const float v = t0*y_dot - t1*x_dot;
+        const float t2 = t1*t1;
+        const float t3 = 164.0f*fabsf(u) + 613.0f;
+        const float t4 = t0*t0;
+        const float t5 = 268.0f*fabsf(v) + 95.0f;
+        const float t6 = t0*t1*t5 - t0*t1*t3;
+        out[0] = t2*t3 + t4*t5;
+        out[1] = t6;
+        out[2] = 0.0f;
+        out[3] = t6;
+        out[4] = t2*t5 + t3*t4;
+        out[5] = 0.0f;
+        out[6] = 0.0f;
+        out[7] = 0.0f;
+        out[8] = 105.0f;
+    }
+    if (!open_frame_uuv_analysis_f32_finite_(out, 9u)) {
+        open_frame_uuv_analysis_f32_zero_(out, 9u);
+        return OPEN_FRAME_UUV_ERR_RANGE;
+    }
+    return OPEN_FRAME_UUV_OK;
+}
+
+int open_frame_uuv_f32_g_eta(const float eta[3], float out[3])
+{
+    if (out == NULL) {
+        return OPEN_FRAME_UUV_ERR_NULL;
+    }
+    if (eta == NULL) {
+        open_frame_uuv_analysis_f32_zero_(out, 3u);
+        return OPEN_FRAME_UUV_ERR_NULL;
+    }
+    if (!open_frame_uuv_analysis_f32_finite_(eta, 3u)) {
+        open_frame_uuv_analysis_f32_zero_(out, 3u);
+        return OPEN_FRAME_UUV_ERR_NONFINITE;
+    }
+    {
+        out[0] = 0.0f;
+        out[1] = 0.0f;
+        out[2] = 0.0f;
+    }
+    if (!open_frame_uuv_analysis_f32_finite_(out, 3u)) {
+        open_frame_uuv_analysis_f32_zero_(out, 3u);
+        return OPEN_FRAME_UUV_ERR_RANGE;
+    }
+    return OPEN_FRAME_UUV_OK;
+}
+
+int open_frame_uuv_f32_S_L_christoffel(const float eta[3], const float eta_dot[3], float out[9])
+{
+    if (out == NULL) {
+        return OPEN_FRAME_UUV_ERR_NULL;
+    }
+    if (eta == NULL || eta_dot == NULL) {
+        open_frame_uuv_analysis_f32_zero_(out, 9u);
+        return OPEN_FRAME_UUV_ERR_NULL;
+    }
+    if (!open_frame_uuv_analysis_f32_finite_(eta, 3u) || !open_frame_uuv_analysis_f32_finite_(eta_dot, 3u)) {
+        open_frame_uuv_analysis_f32_zero_(out, 9u);
+        return OPEN_FRAME_UUV_ERR_NONFINITE;
+    }
+    {
+        const float psi = eta[2];
+        const float t0 = cosf(psi);
+        const float psi_dot = eta_dot[2];
+        const float t1 = 25.0f*psi_dot;
+        const float t2 = t0*t1;
+        const float t3 = sinf(psi);
+        const float t4 = 114.0f*t0*t3;
+        const float x_dot = eta_dot[0];
+        const float t5 = t4*x_dot;
+        const float t6 = -114.0f*t0*t0 + 114.0f*t3*t3;
+        const float y_dot = eta_dot[1];
+        const float t7 = t1*t3 + t4*y_dot;
+        const float t8 = -0.5f*t6;
+        out[0] = 0.0f;
+        out[1] = 0.0f;
+        out[2] = t5 - t2 + 0.5f*t6*y_dot;
+        out[3] = 0.0f;
+        out[4] = 0.0f;
+        out[5] = -t7 + 0.5f*t6*x_dot;
+        out[6] = t2 - t5 + t8*y_dot;
+        out[7] = t7 + t8*x_dot;
+        out[8] = 0.0f;
+    }
+    if (!open_frame_uuv_analysis_f32_finite_(out, 9u)) {
+        open_frame_uuv_analysis_f32_zero_(out, 9u);
+        return OPEN_FRAME_UUV_ERR_RANGE;
+    }
+    return OPEN_FRAME_UUV_OK;
+}
+
+int open_frame_uuv_f32_S_L_alt(const float eta[3], const float eta_dot[3], float out[9])
+{
+    if (out == NULL) {
+        return OPEN_FRAME_UUV_ERR_NULL;
+    }
+    if (eta == NULL || eta_dot == NULL) {
+        open_frame_uuv_analysis_f32_zero_(out, 9u);
+        return OPEN_FRAME_UUV_ERR_NULL;
+    }
+    if (!open_frame_uuv_analysis_f32_finite_(eta, 3u) || !open_frame_uuv_analysis_f32_finite_(eta_dot, 3u)) {
+        open_frame_uuv_analysis_f32_zero_(out, 9u);
+        return OPEN_FRAME_UUV_ERR_NONFINITE;
+    }
+    {
+        const float psi = eta[2];
+        const float t0 = cosf(psi);
+        const float t1 = sinf(psi);
+        const float x_dot = eta_dot[0];
+        const float y_dot = eta_dot[1];
+        const float u = t0*x_dot + t1*y_dot;
+        const float v = t0*y_dot - t1*x_dot;
+        const float psi_dot = eta_dot[2];
+        const float t2 = 347.0f*psi_dot;
+        const float t3 = t2*t0*t0 + t2*t1*t1;
+        const float t4 = 25.0f*psi_dot;
+        const float t5 = t0*t4;
+        const float t6 = 290.0f*u;
+        const float t7 = t1*t6;
+        const float t8 = 50.0f*psi_dot + 404.0f*v;
+        const float t9 = -t8;
+        const float t10 = t0*t6 + t1*t4;
+        out[0] = 0.0f;
+        out[1] = t3;
+        out[2] = t5 - t7 + t0*t9;
+        out[3] = -t3;
+        out[4] = 0.0f;
+        out[5] = t10 + t1*t9;
+        out[6] = t7 - t5 + t0*t8;
+        out[7] = -t10 + t1*t8;
+        out[8] = 0.0f;
+    }
+    if (!open_frame_uuv_analysis_f32_finite_(out, 9u)) {
+        open_frame_uuv_analysis_f32_zero_(out, 9u);
+        return OPEN_FRAME_UUV_ERR_RANGE;
+    }
+    return OPEN_FRAME_UUV_OK;
+}
+
+int open_frame_uuv_f32_L(const float eta[3], const float p[3], float out[9])
+{
+    if (out == NULL) {
+        return OPEN_FRAME_UUV_ERR_NULL;
+    }
+    if (eta == NULL || p == NULL) {
+        open_frame_uuv_analysis_f32_zero_(out, 9u);
+        return OPEN_FRAME_UUV_ERR_NULL;
+    }
+    if (!open_frame_uuv_analysis_f32_finite_(eta, 3u) || !open_frame_uuv_analysis_f32_finite_(p, 3u)) {
+        open_frame_uuv_analysis_f32_zero_(out, 9u);
+        return OPEN_FRAME_UUV_ERR_NONFINITE;
+    }
+    {
+        const float psi = eta[2];
+        const float t0 = cosf(psi);
+        const float p_n1 = p[0];
+        const float t1 = p_n1*t0;
+        const float t2 = sinf(psi);
+        const float p_n2 = p[1];
+        const float t3 = p_n2*t2;
+        const float u = 0.0034482758f*t1 + 0.0034482758f*t3;
+        const float t4 = p_n1*t2;
+        const float p_n3 = p[2];
+        const float v = -0.0025969937f*t4 - 0.0009837098f*p_n3 + 0.0025969937f*p_n2*t0;
+        const float r = 0.0009837098f*t4 + 0.007948375f*p_n3 - 0.0009837098f*p_n2*t0;
+        const float t5 = t0*u;
+        const float t6 = t2*u;
+        const float t7 = t2*t2;
+        const float t8 = 164.0f*fabsf(u) + 613.0f;
+        const float t9 = t0*t0;
+        const float t10 = 268.0f*fabsf(v) + 95.0f;
+        const float t11 = t0*t10*t2 - t0*t2*t8;
+        const float t12 = 290.0f*t6;
+        const float t13 = 50.0f*r + 404.0f*v;
+        const float t14 = -t13;
+        const float t15 = t1 + t3;
+        const float t16 = t15*t2;
+        const float t17 = -t4 + p_n2*t0;
+        const float t18 = t0*t17;
+        const float t19 = 290.0f*t5 + t17*t2 - t0*t15;
+        out[0] = t10*t9 + t7*t8;
+        out[1] = t11;
+        out[2] = t16 + t18 - t12 + t0*t14;
+        out[3] = t11;
+        out[4] = t10*t7 + t8*t9;
+        out[5] = t19 + t14*t2;
+        out[6] = t12 - t16 - t18 + t0*t13;
+        out[7] = -t19 + t13*t2;
+        out[8] = 105.0f;
+    }
+    if (!open_frame_uuv_analysis_f32_finite_(out, 9u)) {
+        open_frame_uuv_analysis_f32_zero_(out, 9u);
+        return OPEN_FRAME_UUV_ERR_RANGE;
+    }
+    return OPEN_FRAME_UUV_OK;
+}
+
+int open_frame_uuv_f32_E(const float eta[3], const float p[3], float out[9])
+{
+    if (out == NULL) {
+        return OPEN_FRAME_UUV_ERR_NULL;
+    }
+    if (eta == NULL || p == NULL) {
+        open_frame_uuv_analysis_f32_zero_(out, 9u);
+        return OPEN_FRAME_UUV_ERR_NULL;
+    }
+    if (!open_frame_uuv_analysis_f32_finite_(eta, 3u) || !open_frame_uuv_analysis_f32_finite_(p, 3u)) {
+        open_frame_uuv_analysis_f32_zero_(out, 9u);
+        return OPEN_FRAME_UUV_ERR_NONFINITE;
+    }
+    {
+        const float psi = eta[2];
+        const float t0 = cosf(psi);
+        const float t1 = sinf(psi);
+        const float p_n1 = p[0];
+        const float p_n2 = p[1];
+        const float u = 0.0034482758f*p_n1*t0 + 0.0034482758f*p_n2*t1;
+        const float t2 = p_n1*t1;
+        const float p_n3 = p[2];
+        const float v = -0.0025969937f*t2 - 0.0009837098f*p_n3 + 0.0025969937f*p_n2*t0;
+        const float r = 0.0009837098f*t2 + 0.007948375f*p_n3 - 0.0009837098f*p_n2*t0;
+        const float t3 = t0*u;
+        const float t4 = t1*u;
+        const float t5 = t0*t1;
+        const float t6 = t1*t1;
+        const float t7 = 404.0f*r;
+        const float t8 = t0*t0;
+        const float t9 = -t6*t7 - t7*t8;
+        const float t10 = 290.0f*r;
+        const float t11 = t10*t6 + t10*t8;
+        const float t12 = t11*t5 + t5*t9 + 228.0f*r*t5;
+        const float t13 = -114.0f*r*t8 + 114.0f*r*t6;
+        const float t14 = 50.0f*r;
+        const float t15 = t0*t14;
+        const float t16 = 290.0f*t4;
+        const float t17 = 50.0f*r;
+        const float t18 = 404.0f*v;
+        const float t19 = -t17 - t18;
+        const float t20 = t1*t14;
+        const float t21 = 290.0f*t3;
+        const float t22 = t17 + t18 - t14*t6 - t14*t8;
+        out[0] = -t12;
+        out[1] = -t13 + t11*t8 - t6*t9;
+        out[2] = t15 - t16 + t0*t19;
+        out[3] = -t13 + t8*t9 - t11*t6;
+        out[4] = t12;
+        out[5] = t20 + t21 + t1*t19;
+        out[6] = t15 + t16 + t0*t22;
+        out[7] = t20 - t21 + t1*t22;
+        out[8] = 0.0f;
+    }
+    if (!open_frame_uuv_analysis_f32_finite_(out, 9u)) {
+        open_frame_uuv_analysis_f32_zero_(out, 9u);
+        return OPEN_FRAME_UUV_ERR_RANGE;
+    }
+    return OPEN_FRAME_UUV_OK;
+}
+
+int open_frame_uuv_f32_S_H(const float eta[3], const float p[3], float out[9])
+{
+    if (out == NULL) {
+        return OPEN_FRAME_UUV_ERR_NULL;
+    }
+    if (eta == NULL || p == NULL) {
+        open_frame_uuv_analysis_f32_zero_(out, 9u);
+        return OPEN_FRAME_UUV_ERR_NULL;
+    }
+    if (!open_frame_uuv_analysis_f32_finite_(eta, 3u) || !open_frame_uuv_analysis_f32_finite_(p, 3u)) {
+        open_frame_uuv_analysis_f32_zero_(out, 9u);
+        return OPEN_FRAME_UUV_ERR_NONFINITE;
+    }
+    {
+        const float psi = eta[2];
+        const float t0 = cosf(psi);
+        const float t1 = sinf(psi);
+        const float p_n1 = p[0];
+        const float p_n2 = p[1];
+        const float u = 0.0034482758f*p_n1*t0 + 0.0034482758f*p_n2*t1;
+        const float t2 = p_n1*t1;
+        const float p_n3 = p[2];
+        const float v = -0.0025969937f*t2 - 0.0009837098f*p_n3 + 0.0025969937f*p_n2*t0;
+        const float r = 0.0009837098f*t2 + 0.007948375f*p_n3 - 0.0009837098f*p_n2*t0;
+        const float t3 = t0*u;
+        const float t4 = t1*u;
+        const float t5 = t0*t1;
+        const float t6 = t1*t1;
+        const float t7 = 404.0f*r;
+        const float t8 = t0*t0;
+        const float t9 = -t6*t7 - t7*t8;
+        const float t10 = 290.0f*r;
+        const float t11 = t10*t6 + t10*t8;
+        const float t12 = t11*t5 + t5*t9 + 114.0f*r*t5;
+        const float t13 = -57.0f*r*t8 + 57.0f*r*t6;
+        const float t14 = 25.0f*r;
+        const float t15 = t0*t14;
+        const float t16 = 290.0f*t4;
+        const float t17 = 50.0f*r;
+        const float t18 = 404.0f*v;
+        const float t19 = -t17 - t18;
+        const float t20 = t1*t14;
+        const float t21 = 290.0f*t3;
+        const float t22 = 50.0f*r;
+        const float t23 = t17 + t18 - t22*t6 - t22*t8;
+        out[0] = -t12;
+        out[1] = -t13 + t11*t8 - t6*t9;
+        out[2] = t15 - t16 + t0*t19;
+        out[3] = -t13 + t8*t9 - t11*t6;
+        out[4] = t12;
+        out[5] = t20 + t21 + t1*t19;
+        out[6] = t15 + t16 + t0*t23;
+        out[7] = t20 - t21 + t1*t23;
+        out[8] = 0.0f;
+    }
+    if (!open_frame_uuv_analysis_f32_finite_(out, 9u)) {
+        open_frame_uuv_analysis_f32_zero_(out, 9u);
+        return OPEN_FRAME_UUV_ERR_RANGE;
+    }
+    return OPEN_FRAME_UUV_OK;
+}
+
+int open_frame_uuv_f32_D_H(const float eta[3], const float p[3], float out[9])
+{
+    if (out == NULL) {
+        return OPEN_FRAME_UUV_ERR_NULL;
+    }
+    if (eta == NULL || p == NULL) {
+        open_frame_uuv_analysis_f32_zero_(out, 9u);
+        return OPEN_FRAME_UUV_ERR_NULL;
+    }
+    if (!open_frame_uuv_analysis_f32_finite_(eta, 3u) || !open_frame_uuv_analysis_f32_finite_(p, 3u)) {
+        open_frame_uuv_analysis_f32_zero_(out, 9u);
+        return OPEN_FRAME_UUV_ERR_NONFINITE;
+    }
+    {
+        const float psi = eta[2];
+        const float t0 = cosf(psi);
+        const float t1 = sinf(psi);
+        const float p_n1 = p[0];
+        const float p_n2 = p[1];
+        const float u = 0.0034482758f*p_n1*t0 + 0.0034482758f*p_n2*t1;
+        const float t2 = p_n1*t1;
+        const float p_n3 = p[2];
+        const float v = -0.0025969937f*t2 - 0.0009837098f*p_n3 + 0.0025969937f*p_n2*t0;
+        const float t3 = t1*t1;
+        const float t4 = 164.0f*fabsf(u) + 613.0f;
+        const float t5 = t0*t0;
+        const float t6 = 268.0f*fabsf(v) + 95.0f;
+        const float t7 = t0*t1*t6 - t0*t1*t4;
+        out[0] = t3*t4 + t5*t6;
+        out[1] = t7;
+        out[2] = 0.0f;
+        out[3] = t7;
+        out[4] = t3*t6 + t4*t5;
+        out[5] = 0.0f;
+        out[6] = 0.0f;
+        out[7] = 0.0f;
+        out[8] = 105.0f;
+    }
+    if (!open_frame_uuv_analysis_f32_finite_(out, 9u)) {
+        open_frame_uuv_analysis_f32_zero_(out, 9u);
+        return OPEN_FRAME_UUV_ERR_RANGE;
+    }
+    return OPEN_FRAME_UUV_OK;
+}
+
+int open_frame_uuv_f32_H_body(const float eta[3], const float p_b[3], float out[1])
+{
+    if (out == NULL) {
+        return OPEN_FRAME_UUV_ERR_NULL;
+    }
+    if (eta == NULL || p_b == NULL) {
+        open_frame_uuv_analysis_f32_zero_(out, 1u);
+        return OPEN_FRAME_UUV_ERR_NULL;
+    }
+    if (!open_frame_uuv_analysis_f32_finite_(eta, 3u) || !open_frame_uuv_analysis_f32_finite_(p_b, 3u)) {
+        open_frame_uuv_analysis_f32_zero_(out, 1u);
+        return OPEN_FRAME_UUV_ERR_NONFINITE;
+    }
+    {
+        const float p_b1 = p_b[0];
+        const float p_b2 = p_b[1];
+        const float p_b3 = p_b[2];
+        out[0] = 0.0017241379f*p_b1*p_b1 + 0.5f*p_b2*(-0.0009837098f*p_b3 + 0.0025969937f*p_b2) + 0.5f*p_b3*(-0.0009837098f*p_b2 + 0.007948375f*p_b3);
+    }
+    if (!open_frame_uuv_analysis_f32_finite_(out, 1u)) {
+        open_frame_uuv_analysis_f32_zero_(out, 1u);
+        return OPEN_FRAME_UUV_ERR_RANGE;
+    }
+    return OPEN_FRAME_UUV_OK;
+}
+
+int open_frame_uuv_f32_H_inertial(const float eta[3], const float p[3], float out[1])
+{
+    if (out == NULL) {
+        return OPEN_FRAME_UUV_ERR_NULL;
+    }
+    if (eta == NULL || p == NULL) {
+        open_frame_uuv_analysis_f32_zero_(out, 1u);
+        return OPEN_FRAME_UUV_ERR_NULL;
+    }
+    if (!open_frame_uuv_analysis_f32_finite_(eta, 3u) || !open_frame_uuv_analysis_f32_finite_(p, 3u)) {
+        open_frame_uuv_analysis_f32_zero_(out, 1u);
+        return OPEN_FRAME_UUV_ERR_NONFINITE;
+    }
+    {
+        const float psi = eta[2];
+        const float t0 = cosf(psi);
+        const float t1 = sinf(psi);
+        const float p_n1 = p[0];
+        const float p_n2 = p[1];
+        const float p_b1 = p_n1*t0 + p_n2*t1;
+        const float p_b2 = p_n2*t0 - p_n1*t1;
+        const float p_n3 = p[2];
+        out[0] = 0.0017241379f*p_b1*p_b1 + 0.5f*p_b2*(-0.0009837098f*p_n3 + 0.0025969937f*p_b2) + 0.5f*p_n3*(-0.0009837098f*p_b2 + 0.007948375f*p_n3);
+    }
+    if (!open_frame_uuv_analysis_f32_finite_(out, 1u)) {
+        open_frame_uuv_analysis_f32_zero_(out, 1u);
+        return OPEN_FRAME_UUV_ERR_RANGE;
+    }
+    return OPEN_FRAME_UUV_OK;
+}
+
+int open_frame_uuv_f32_f_inertial(const float eta[3], const float p[3], const float tau[3], float out[6])
+{
+    if (out == NULL) {
+        return OPEN_FRAME_UUV_ERR_NULL;
+    }
+    if (eta == NULL || p == NULL || tau == NULL) {
+        open_frame_uuv_analysis_f32_zero_(out, 6u);
+        return OPEN_FRAME_UUV_ERR_NULL;
+    }
+    if (!open_frame_uuv_analysis_f32_finite_(eta, 3u) || !open_frame_uuv_analysis_f32_finite_(p, 3u) || !open_frame_uuv_analysis_f32_finite_(tau, 3u)) {
+        open_frame_uuv_analysis_f32_zero_(out, 6u);
+        return OPEN_FRAME_UUV_ERR_NONFINITE;
+    }
+    {
+        const float psi = eta[2];
+        const float t0 = cosf(psi);
+        const float p_n1 = p[0];
+        const float t1 = p_n1*t0;
+        const float t2 = sinf(psi);
+        const float p_n2 = p[1];
+        const float t3 = p_n2*t2;
+        const float u = 0.0034482758f*t1 + 0.0034482758f*t3;
+        const float t4 = p_n1*t2;
+        const float p_n3 = p[2];
+        const float v = -0.0025969937f*t4 - 0.0009837098f*p_n3 + 0.0025969937f*p_n2*t0;
+        const float r = 0.0009837098f*t4 + 0.007948375f*p_n3 - 0.0009837098f*p_n2*t0;
+        const float t5 = t0*u;
+        const float x_dot = t5 - t2*v;
+        const float t6 = t2*u;
+        const float y_dot = t6 + t0*v;
+        const float t7 = t2*t2;
+        const float t8 = 164.0f*fabsf(u) + 613.0f;
+        const float t9 = t0*t0;
+        const float t10 = 268.0f*fabsf(v) + 95.0f;
+        const float t11 = t0*t10*t2 - t0*t2*t8;
+        const float t12 = 290.0f*t6;
+        const float t13 = 50.0f*r + 404.0f*v;
+        const float t14 = -t13;
+        const float t15 = t1 + t3;
+        const float t16 = t15*t2;
+        const float t17 = -t4 + p_n2*t0;
+        const float t18 = t0*t17;
+        const float t19 = 290.0f*t5 + t17*t2 - t0*t15;
+        const float tau1 = tau[0];
+        const float tau2 = tau[1];
+        const float tau3 = tau[2];
+        out[0] = x_dot;
+        out[1] = y_dot;
+        out[2] = r;
+        out[3] = t0*tau1 - r*(t16 + t18 - t12 + t0*t14) - t11*y_dot - t2*tau2 - x_dot*(t10*t9 + t7*t8);
+        out[4] = t0*tau2 + t2*tau1 - r*(t19 + t14*t2) - t11*x_dot - y_dot*(t10*t7 + t8*t9);
+        out[5] = tau3 - 105.0f*r + t15*v - t17*u - x_dot*(t12 - t16 - t18 + t0*t13) - y_dot*(-t19 + t13*t2);
+    }
+    if (!open_frame_uuv_analysis_f32_finite_(out, 6u)) {
+        open_frame_uuv_analysis_f32_zero_(out, 6u);
+        return OPEN_FRAME_UUV_ERR_RANGE;
+    }
+    return OPEN_FRAME_UUV_OK;
+}

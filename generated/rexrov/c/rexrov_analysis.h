@@ -1,0 +1,240 @@
+/*
+ * rexrov_analysis.h: analysis functions of rexrov (double): the paper's inertial-frame
+ * quantities, the Hamiltonians, the inertial vector field and the matrices behind its proofs.
+ *
+ * Not needed to run the model or the controllers on a target: those are in rexrov.h,
+ * which this header includes (return codes, rexrov_gains_t and the calling convention are
+ * documented there and shared). The function names carry the same prefix rexrov_.
+ *
+ * GENERATED FILE, DO NOT EDIT. Regenerate with `make generate` (marine-ph generate).
+ *
+ * Vessel:      rexrov (6 DOF) - RexROV work-class ROV (SF 30k based) from uuv_simulator, Fossen
+ *              6-DOF model, NED/FRD body frame
+ * Reference:   uuvsimulator/uuv_simulator, commit bfb40cb153684a0703173117b6bbf4258e8e71c5, files
+ *              uuv_descriptions/urdf/rexrov_base.xacro and
+ *              uuv_descriptions/urdf/rexrov.gazebo.xacro [...]
+ * Vessel file: vessels/rexrov.yaml (the full source notes: conversions, cross-checks)
+ * Generator:   marine-ph codegen 0.1.0 (sympy 1.14.0, mpmath 1.3.0, casadi 3.8.2)
+ * Method:      R. Reyes-Baez, A. Donaire, A. van der Schaft, B. Jayawardhana, T. Perez, "Tracking Control
+ *              of Marine Craft in the port-Hamiltonian Framework: A Virtual Differential Passivity
+ *              Approach"; deviations from the print in docs/errata.md. Equation labels are the paper's.
+ */
+#ifndef REXROV_ANALYSIS_H
+#define REXROV_ANALYSIS_H
+
+#include "rexrov.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/*
+ * rexrov_J_inv: closed-form inverse J^-1(eta), nu = J^-1 eta_dot.
+ * Paper: eq:FossenmodelLagrange. Closed-form inverse of J(eta).
+ *
+ *   eta[6]: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg)
+ *   out[36] (output): 6x6 matrix, row-major; maps {n} rates to {b} velocities; dimensionless
+ *
+ * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
+ * Cost after CSE: 4 add/sub, 13 mul, 0 div, 6 libm calls.
+ */
+int rexrov_J_inv(const double eta[6], double out[36]);
+
+/*
+ * rexrov_potential: potential energy P(eta) of gravity and buoyancy.
+ * Paper: assumptionDonaire. Potential energy P(eta), J^T dP/deta = g.
+ *
+ *   eta[6]: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg)
+ *   out[1] (output): scalar; J (joule)
+ *
+ * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_RANGE.
+ * Cost after CSE: 1 add/sub, 3 mul, 0 div, 2 libm calls.
+ */
+int rexrov_potential(const double eta[6], double out[1]);
+
+/*
+ * rexrov_M_eta: inertial-frame inertia M_eta = J^-T M J^-1.
+ * Paper: eq:matricesequations-inertial. Inertial-frame inertia J^-T M J^-1.
+ *
+ *   eta[6]: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg)
+ *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
+ *
+ * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
+ * Cost after CSE: 127 add/sub, 199 mul, 0 div, 6 libm calls.
+ */
+int rexrov_M_eta(const double eta[6], double out[36]);
+
+/*
+ * rexrov_M_eta_dot: time derivative of M_eta along eta_dot.
+ * Paper: eq:CoriolisInertial. Time derivative of M_eta along eta_dot.
+ *
+ *   eta[6]: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg)
+ *   eta_dot[6]: inertial velocity eta_dot = d eta/dt in {n} [m/s x3, rad/s x3]
+ *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
+ *
+ * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
+ * Cost after CSE: 172 add/sub, 268 mul, 0 div, 6 libm calls.
+ */
+int rexrov_M_eta_dot(const double eta[6], const double eta_dot[6], double out[36]);
+
+/*
+ * rexrov_C_eta: Fossen's inertial Coriolis matrix C_eta(eta, eta_dot).
+ * Paper: eq:matricesequations-inertial. Fossen's inertial Coriolis matrix.
+ *
+ *   eta[6]: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg)
+ *   eta_dot[6]: inertial velocity eta_dot = d eta/dt in {n} [m/s x3, rad/s x3]
+ *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
+ *
+ * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
+ * Cost after CSE: 340 add/sub, 504 mul, 2 div, 6 libm calls.
+ */
+int rexrov_C_eta(const double eta[6], const double eta_dot[6], double out[36]);
+
+/*
+ * rexrov_D_eta: inertial damping D_eta = J^-T D(J^-1 eta_dot) J^-1.
+ * Paper: eq:matricesequations-inertial. Inertial damping J^-T D J^-1.
+ *
+ *   eta[6]: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg)
+ *   eta_dot[6]: inertial velocity eta_dot = d eta/dt in {n} [m/s x3, rad/s x3]
+ *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
+ *
+ * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
+ * Cost after CSE: 35 add/sub, 81 mul, 0 div, 12 libm calls.
+ */
+int rexrov_D_eta(const double eta[6], const double eta_dot[6], double out[36]);
+
+/*
+ * rexrov_g_eta: inertial restoring vector J^-T g = dP/deta.
+ * Paper: eq:matricesequations-inertial. Inertial restoring J^-T g = dP/deta.
+ *
+ *   eta[6]: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg)
+ *   out[6] (output): vector of 6; {n} coordinates eta; N and N m per rad
+ *
+ * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
+ * Cost after CSE: 10 add/sub, 31 mul, 0 div, 6 libm calls.
+ */
+int rexrov_g_eta(const double eta[6], double out[6]);
+
+/*
+ * rexrov_S_L_christoffel: skew matrix from the Christoffel symbols of M_eta.
+ * Paper: eq:SlLagrangian. Skew matrix from the Christoffel symbols of M_eta.
+ *
+ *   eta[6]: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg)
+ *   eta_dot[6]: inertial velocity eta_dot = d eta/dt in {n} [m/s x3, rad/s x3]
+ *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
+ *
+ * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
+ * Cost after CSE: 555 add/sub, 760 mul, 0 div, 6 libm calls.
+ */
+int rexrov_S_L_christoffel(const double eta[6], const double eta_dot[6], double out[36]);
+
+/*
+ * rexrov_S_L_alt: alternative skew matrix printed after eq:SlLagrangian.
+ * Paper: eq:SlLagrangian. Alternative skew matrix printed after eq:SlLagrangian.
+ *
+ *   eta[6]: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg)
+ *   eta_dot[6]: inertial velocity eta_dot = d eta/dt in {n} [m/s x3, rad/s x3]
+ *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
+ *
+ * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
+ * Cost after CSE: 279 add/sub, 405 mul, 0 div, 6 libm calls.
+ */
+int rexrov_S_L_alt(const double eta[6], const double eta_dot[6], double out[36]);
+
+/*
+ * rexrov_L: interconnection-dissipation block L(eta, p) of the inertial pH model.
+ * Paper: eq:pH-inertial. Interconnection-dissipation block L(eta, p).
+ *
+ *   eta[6]: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg)
+ *   p[6]: inertial momentum p = M_eta(eta) eta_dot in {n} coordinates (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]
+ *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
+ *
+ * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
+ * Cost after CSE: 248 add/sub, 358 mul, 1 div, 12 libm calls.
+ */
+int rexrov_L(const double eta[6], const double p[6], double out[36]);
+
+/*
+ * rexrov_E: E = C_eta - M_eta_dot at eta_dot = M_eta^-1 p (docs/errata.md E1).
+ * Paper: eq:pH-inertial-alternative. E = C_eta - M_eta_dot at eta_dot = M_eta^-1 p (errata E1).
+ *
+ *   eta[6]: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg)
+ *   p[6]: inertial momentum p = M_eta(eta) eta_dot in {n} coordinates (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]
+ *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
+ *
+ * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
+ * Cost after CSE: 548 add/sub, 777 mul, 2 div, 6 libm calls.
+ */
+int rexrov_E(const double eta[6], const double p[6], double out[36]);
+
+/*
+ * rexrov_S_H: skew matrix S^H = E + M_eta_dot/2 (docs/errata.md E1).
+ * Paper: eq:pH-inertial-alternative. S^H = E + M_eta_dot/2, skew (errata E1).
+ *
+ *   eta[6]: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg)
+ *   p[6]: inertial momentum p = M_eta(eta) eta_dot in {n} coordinates (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]
+ *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
+ *
+ * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
+ * Cost after CSE: 548 add/sub, 787 mul, 2 div, 6 libm calls.
+ */
+int rexrov_S_H(const double eta[6], const double p[6], double out[36]);
+
+/*
+ * rexrov_D_H: D^H = D_eta(eta, M_eta^-1 p).
+ * Paper: eq:pH-inertial-alternative. D^H = D_eta(eta, M_eta^-1 p).
+ *
+ *   eta[6]: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg)
+ *   p[6]: inertial momentum p = M_eta(eta) eta_dot in {n} coordinates (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]
+ *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
+ *
+ * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
+ * Cost after CSE: 116 add/sub, 203 mul, 1 div, 12 libm calls.
+ */
+int rexrov_D_H(const double eta[6], const double p[6], double out[36]);
+
+/*
+ * rexrov_H_body: Hamiltonian H = p_b^T M^-1 p_b / 2 + P(eta).
+ * Paper: eq:pH-body-Hamiltonian. Hamiltonian in (eta, p_b).
+ *
+ *   eta[6]: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg)
+ *   p_b[6]: body quasi-momentum p_b = M nu in {b} (eq:momentum-body-frame) [kg m/s x3, kg m^2/s x3]
+ *   out[1] (output): scalar; J (joule)
+ *
+ * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_RANGE.
+ * Cost after CSE: 37 add/sub, 51 mul, 0 div, 2 libm calls.
+ */
+int rexrov_H_body(const double eta[6], const double p_b[6], double out[1]);
+
+/*
+ * rexrov_H_inertial: Hamiltonian H = p^T M_eta^-1 p / 2 + P(eta).
+ * Paper: eq:pH-inertial-Hamiltonian. Hamiltonian in (eta, p).
+ *
+ *   eta[6]: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg)
+ *   p[6]: inertial momentum p = M_eta(eta) eta_dot in {n} coordinates (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]
+ *   out[1] (output): scalar; J (joule)
+ *
+ * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
+ * Cost after CSE: 51 add/sub, 81 mul, 1 div, 6 libm calls.
+ */
+int rexrov_H_inertial(const double eta[6], const double p[6], double out[1]);
+
+/*
+ * rexrov_f_inertial: vector field [eta_dot; p_dot] of the inertial pH model.
+ * Paper: eq:pH-inertial. [eta_dot; p_dot] of the inertial pH model.
+ *
+ *   eta[6]: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg)
+ *   p[6]: inertial momentum p = M_eta(eta) eta_dot in {n} coordinates (eq:Diffeo-body-inertial) [kg m/s x3, kg m^2/s x3]
+ *   tau[6]: force and moment tau in {b} [N x3, N m x3]
+ *   out[12] (output): vector of 12; eta_dot and p_dot in {n} coordinates
+ *
+ * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
+ * Cost after CSE: 332 add/sub, 473 mul, 2 div, 12 libm calls.
+ */
+int rexrov_f_inertial(const double eta[6], const double p[6], const double tau[6], double out[12]);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* REXROV_ANALYSIS_H */

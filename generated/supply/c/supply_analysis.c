@@ -1,0 +1,712 @@
+/*
+ * supply_analysis.c: supply (3 DOF), double precision. GENERATED FILE, DO NOT EDIT.
+ * Generator: marine-ph codegen 0.1.0 (sympy 1.14.0, mpmath 1.3.0, casadi 3.8.2)
+ * Documentation of every function: supply_analysis.h.
+ *
+ * Straight-line code after common-subexpression elimination over all steps and outputs of each
+ * function; constants (M^-1 and the like) are folded into literals.
+ */
+#include "supply_analysis.h"
+
+#include <math.h>
+#include <stddef.h>
+
+static void supply_analysis_zero_(double *out, size_t n)
+{
+    size_t i;
+    for (i = 0; i < n; ++i) {
+        out[i] = 0.0;
+    }
+}
+
+static int supply_analysis_finite_(const double *x, size_t n)
+{
+    size_t i;
+    for (i = 0; i < n; ++i) {
+        if (!isfinite(x[i])) {
+            return 0;
+        }
+    }
+    return 1;
+}
+
+int supply_J_inv(const double eta[3], double out[9])
+{
+    if (out == NULL) {
+        return SUPPLY_ERR_NULL;
+    }
+    if (eta == NULL) {
+        supply_analysis_zero_(out, 9u);
+        return SUPPLY_ERR_NULL;
+    }
+    if (!supply_analysis_finite_(eta, 3u)) {
+        supply_analysis_zero_(out, 9u);
+        return SUPPLY_ERR_NONFINITE;
+    }
+    {
+        const double psi = eta[2];
+        const double t0 = cos(psi);
+        const double t1 = sin(psi);
+        out[0] = t0;
+        out[1] = t1;
+        out[2] = 0.0;
+        out[3] = -t1;
+        out[4] = t0;
+        out[5] = 0.0;
+        out[6] = 0.0;
+        out[7] = 0.0;
+        out[8] = 1.0;
+    }
+    if (!supply_analysis_finite_(out, 9u)) {
+        supply_analysis_zero_(out, 9u);
+        return SUPPLY_ERR_RANGE;
+    }
+    return SUPPLY_OK;
+}
+
+int supply_potential(const double eta[3], double out[1])
+{
+    if (out == NULL) {
+        return SUPPLY_ERR_NULL;
+    }
+    if (eta == NULL) {
+        supply_analysis_zero_(out, 1u);
+        return SUPPLY_ERR_NULL;
+    }
+    if (!supply_analysis_finite_(eta, 3u)) {
+        supply_analysis_zero_(out, 1u);
+        return SUPPLY_ERR_NONFINITE;
+    }
+    {
+        out[0] = 0.0;
+    }
+    if (!supply_analysis_finite_(out, 1u)) {
+        supply_analysis_zero_(out, 1u);
+        return SUPPLY_ERR_RANGE;
+    }
+    return SUPPLY_OK;
+}
+
+int supply_M_eta(const double eta[3], double out[9])
+{
+    if (out == NULL) {
+        return SUPPLY_ERR_NULL;
+    }
+    if (eta == NULL) {
+        supply_analysis_zero_(out, 9u);
+        return SUPPLY_ERR_NULL;
+    }
+    if (!supply_analysis_finite_(eta, 3u)) {
+        supply_analysis_zero_(out, 9u);
+        return SUPPLY_ERR_NONFINITE;
+    }
+    {
+        const double psi = eta[2];
+        const double t0 = sin(psi);
+        const double t1 = t0*t0;
+        const double t2 = cos(psi);
+        const double t3 = t2*t2;
+        const double t4 = -4576800.0*t0*t2;
+        const double t5 = 34015680.0*t0;
+        const double t6 = -34015680.0*t2;
+        out[0] = 6764400.0*t3 + 11341200.0*t1;
+        out[1] = t4;
+        out[2] = t5;
+        out[3] = t4;
+        out[4] = 6764400.0*t1 + 11341200.0*t3;
+        out[5] = t6;
+        out[6] = t5;
+        out[7] = t6;
+        out[8] = 4452378192.0;
+    }
+    if (!supply_analysis_finite_(out, 9u)) {
+        supply_analysis_zero_(out, 9u);
+        return SUPPLY_ERR_RANGE;
+    }
+    return SUPPLY_OK;
+}
+
+int supply_M_eta_dot(const double eta[3], const double eta_dot[3], double out[9])
+{
+    if (out == NULL) {
+        return SUPPLY_ERR_NULL;
+    }
+    if (eta == NULL || eta_dot == NULL) {
+        supply_analysis_zero_(out, 9u);
+        return SUPPLY_ERR_NULL;
+    }
+    if (!supply_analysis_finite_(eta, 3u) || !supply_analysis_finite_(eta_dot, 3u)) {
+        supply_analysis_zero_(out, 9u);
+        return SUPPLY_ERR_NONFINITE;
+    }
+    {
+        const double psi = eta[2];
+        const double t0 = sin(psi);
+        const double t1 = cos(psi);
+        const double psi_dot = eta_dot[2];
+        const double t2 = 9153600.0*psi_dot*t0*t1;
+        const double t3 = 4576800.0*psi_dot;
+        const double t4 = t3*t0*t0 - t3*t1*t1;
+        const double t5 = 34015680.0*psi_dot;
+        const double t6 = t1*t5;
+        const double t7 = t0*t5;
+        out[0] = t2;
+        out[1] = t4;
+        out[2] = t6;
+        out[3] = t4;
+        out[4] = -t2;
+        out[5] = t7;
+        out[6] = t6;
+        out[7] = t7;
+        out[8] = 0.0;
+    }
+    if (!supply_analysis_finite_(out, 9u)) {
+        supply_analysis_zero_(out, 9u);
+        return SUPPLY_ERR_RANGE;
+    }
+    return SUPPLY_OK;
+}
+
+int supply_C_eta(const double eta[3], const double eta_dot[3], double out[9])
+{
+    if (out == NULL) {
+        return SUPPLY_ERR_NULL;
+    }
+    if (eta == NULL || eta_dot == NULL) {
+        supply_analysis_zero_(out, 9u);
+        return SUPPLY_ERR_NULL;
+    }
+    if (!supply_analysis_finite_(eta, 3u) || !supply_analysis_finite_(eta_dot, 3u)) {
+        supply_analysis_zero_(out, 9u);
+        return SUPPLY_ERR_NONFINITE;
+    }
+    {
+        const double psi = eta[2];
+        const double t0 = cos(psi);
+        const double t1 = sin(psi);
+        const double x_dot = eta_dot[0];
+        const double y_dot = eta_dot[1];
+        const double u = t0*x_dot + t1*y_dot;
+        const double v = t0*y_dot - t1*x_dot;
+        const double t2 = t1*t1;
+        const double psi_dot = eta_dot[2];
+        const double t3 = 11341200.0*psi_dot;
+        const double t4 = t0*t0;
+        const double t5 = -t2*t3 - t3*t4;
+        const double t6 = t0*t1;
+        const double t7 = 6764400.0*psi_dot;
+        const double t8 = t2*t7 + t4*t7;
+        const double t9 = t5*t6 + t6*t8;
+        const double t10 = 6764400.0*u;
+        const double t11 = t1*t10;
+        const double t12 = 34015680.0*psi_dot;
+        const double t13 = 11341200.0*v;
+        const double t14 = t12 - t13;
+        const double t15 = t0*t10;
+        const double t16 = 34015680.0*psi_dot;
+        const double t17 = t13 - t12 + t16*t2 + t16*t4;
+        out[0] = -t9;
+        out[1] = t4*t8 - t2*t5;
+        out[2] = -t11 + t0*t14;
+        out[3] = t4*t5 - t2*t8;
+        out[4] = t9;
+        out[5] = t15 + t1*t14;
+        out[6] = t11 + t0*t17;
+        out[7] = -t15 + t1*t17;
+        out[8] = 0.0;
+    }
+    if (!supply_analysis_finite_(out, 9u)) {
+        supply_analysis_zero_(out, 9u);
+        return SUPPLY_ERR_RANGE;
+    }
+    return SUPPLY_OK;
+}
+
+int supply_D_eta(const double eta[3], const double eta_dot[3], double out[9])
+{
+    if (out == NULL) {
+        return SUPPLY_ERR_NULL;
+    }
+    if (eta == NULL || eta_dot == NULL) {
+        supply_analysis_zero_(out, 9u);
+        return SUPPLY_ERR_NULL;
+    }
+    if (!supply_analysis_finite_(eta, 3u) || !supply_analysis_finite_(eta_dot, 3u)) {
+        supply_analysis_zero_(out, 9u);
+        return SUPPLY_ERR_NONFINITE;
+    }
+    {
+        const double psi = eta[2];
+        const double t0 = cos(psi);
+        const double t1 = sin(psi);
+        const double t2 = t1*t1;
+        const double t3 = t0*t0;
+        const double t4 = -177607.88*t0*t1;
+        out[0] = 77071.05*t3 + 254678.93*t2;
+        out[1] = t4;
+        out[2] = 2034159.13*t1;
+        out[3] = t4;
+        out[4] = 77071.05*t2 + 254678.93*t3;
+        out[5] = -2034159.13*t0;
+        out[6] = 672584.87*t1;
+        out[7] = -672584.87*t0;
+        out[8] = 385007267.62;
+    }
+    if (!supply_analysis_finite_(out, 9u)) {
+        supply_analysis_zero_(out, 9u);
+        return SUPPLY_ERR_RANGE;
+    }
+    return SUPPLY_OK;
+}
+
+int supply_g_eta(const double eta[3], double out[3])
+{
+    if (out == NULL) {
+        return SUPPLY_ERR_NULL;
+    }
+    if (eta == NULL) {
+        supply_analysis_zero_(out, 3u);
+        return SUPPLY_ERR_NULL;
+    }
+    if (!supply_analysis_finite_(eta, 3u)) {
+        supply_analysis_zero_(out, 3u);
+        return SUPPLY_ERR_NONFINITE;
+    }
+    {
+        out[0] = 0.0;
+        out[1] = 0.0;
+        out[2] = 0.0;
+    }
+    if (!supply_analysis_finite_(out, 3u)) {
+        supply_analysis_zero_(out, 3u);
+        return SUPPLY_ERR_RANGE;
+    }
+    return SUPPLY_OK;
+}
+
+int supply_S_L_christoffel(const double eta[3], const double eta_dot[3], double out[9])
+{
+    if (out == NULL) {
+        return SUPPLY_ERR_NULL;
+    }
+    if (eta == NULL || eta_dot == NULL) {
+        supply_analysis_zero_(out, 9u);
+        return SUPPLY_ERR_NULL;
+    }
+    if (!supply_analysis_finite_(eta, 3u) || !supply_analysis_finite_(eta_dot, 3u)) {
+        supply_analysis_zero_(out, 9u);
+        return SUPPLY_ERR_NONFINITE;
+    }
+    {
+        const double psi = eta[2];
+        const double t0 = sin(psi);
+        const double t1 = cos(psi);
+        const double t2 = -4576800.0*t1*t1 + 4576800.0*t0*t0;
+        const double t3 = 0.5*t2;
+        const double psi_dot = eta_dot[2];
+        const double t4 = 17007840.0*psi_dot;
+        const double t5 = 4576800.0*t0*t1;
+        const double x_dot = eta_dot[0];
+        const double t6 = t1*t4 + t5*x_dot;
+        const double t7 = t0*t4;
+        const double y_dot = eta_dot[1];
+        const double t8 = t5*y_dot;
+        const double t9 = -t2;
+        out[0] = 0.0;
+        out[1] = 0.0;
+        out[2] = t6 + t3*y_dot;
+        out[3] = 0.0;
+        out[4] = 0.0;
+        out[5] = t7 - t8 + t3*x_dot;
+        out[6] = -t6 + 0.5*t9*y_dot;
+        out[7] = t8 - t7 + 0.5*t9*x_dot;
+        out[8] = 0.0;
+    }
+    if (!supply_analysis_finite_(out, 9u)) {
+        supply_analysis_zero_(out, 9u);
+        return SUPPLY_ERR_RANGE;
+    }
+    return SUPPLY_OK;
+}
+
+int supply_S_L_alt(const double eta[3], const double eta_dot[3], double out[9])
+{
+    if (out == NULL) {
+        return SUPPLY_ERR_NULL;
+    }
+    if (eta == NULL || eta_dot == NULL) {
+        supply_analysis_zero_(out, 9u);
+        return SUPPLY_ERR_NULL;
+    }
+    if (!supply_analysis_finite_(eta, 3u) || !supply_analysis_finite_(eta_dot, 3u)) {
+        supply_analysis_zero_(out, 9u);
+        return SUPPLY_ERR_NONFINITE;
+    }
+    {
+        const double psi = eta[2];
+        const double t0 = cos(psi);
+        const double t1 = sin(psi);
+        const double x_dot = eta_dot[0];
+        const double y_dot = eta_dot[1];
+        const double u = t0*x_dot + t1*y_dot;
+        const double v = t0*y_dot - t1*x_dot;
+        const double psi_dot = eta_dot[2];
+        const double t2 = 9052800.0*psi_dot;
+        const double t3 = t2*t0*t0 + t2*t1*t1;
+        const double t4 = -11341200.0*v + 34015680.0*psi_dot;
+        const double t5 = 6764400.0*u;
+        const double t6 = 17007840.0*psi_dot;
+        const double t7 = t0*t6 + t1*t5;
+        const double t8 = t1*t6;
+        const double t9 = t0*t5;
+        const double t10 = -t4;
+        out[0] = 0.0;
+        out[1] = t3;
+        out[2] = -t7 + t0*t4;
+        out[3] = -t3;
+        out[4] = 0.0;
+        out[5] = t9 - t8 + t1*t4;
+        out[6] = t7 + t0*t10;
+        out[7] = t8 - t9 + t1*t10;
+        out[8] = 0.0;
+    }
+    if (!supply_analysis_finite_(out, 9u)) {
+        supply_analysis_zero_(out, 9u);
+        return SUPPLY_ERR_RANGE;
+    }
+    return SUPPLY_OK;
+}
+
+int supply_L(const double eta[3], const double p[3], double out[9])
+{
+    if (out == NULL) {
+        return SUPPLY_ERR_NULL;
+    }
+    if (eta == NULL || p == NULL) {
+        supply_analysis_zero_(out, 9u);
+        return SUPPLY_ERR_NULL;
+    }
+    if (!supply_analysis_finite_(eta, 3u) || !supply_analysis_finite_(p, 3u)) {
+        supply_analysis_zero_(out, 9u);
+        return SUPPLY_ERR_NONFINITE;
+    }
+    {
+        const double psi = eta[2];
+        const double t0 = cos(psi);
+        const double p_n1 = p[0];
+        const double t1 = p_n1*t0;
+        const double t2 = sin(psi);
+        const double p_n2 = p[1];
+        const double t3 = p_n2*t2;
+        const double u = 1.4783277156880138e-07*t1 + 1.4783277156880138e-07*t3;
+        const double t4 = p_n1*t2;
+        const double t5 = p_n2*t0;
+        const double p_n3 = p[2];
+        const double v = -9.024192461875964e-08*t4 + 6.894383850705578e-10*p_n3 + 9.024192461875964e-08*t5;
+        const double r = -6.894383850705578e-10*t4 + 6.894383850705578e-10*t5 + 2.2986630320964362e-10*p_n3;
+        const double t6 = t2*t2;
+        const double t7 = t0*t0;
+        const double t8 = -177607.88*t0*t2;
+        const double t9 = -11341200.0*v + 34015680.0*r;
+        const double t10 = 6764400.0*u;
+        const double t11 = t10 - 2034159.13;
+        const double t12 = t1 + t3;
+        const double t13 = -t4 + p_n2*t0;
+        const double t14 = t0*t13 + t12*t2;
+        const double t15 = t13*t2;
+        const double t16 = t0*t12;
+        const double t17 = -t10 - 672584.87;
+        const double t18 = -t9;
+        out[0] = 77071.05*t7 + 254678.93*t6;
+        out[1] = t8;
+        out[2] = t14 + t0*t9 - t11*t2;
+        out[3] = t8;
+        out[4] = 77071.05*t6 + 254678.93*t7;
+        out[5] = t15 - t16 + t0*t11 + t2*t9;
+        out[6] = -t14 + t0*t18 - t17*t2;
+        out[7] = t16 - t15 + t0*t17 + t18*t2;
+        out[8] = 385007267.62;
+    }
+    if (!supply_analysis_finite_(out, 9u)) {
+        supply_analysis_zero_(out, 9u);
+        return SUPPLY_ERR_RANGE;
+    }
+    return SUPPLY_OK;
+}
+
+int supply_E(const double eta[3], const double p[3], double out[9])
+{
+    if (out == NULL) {
+        return SUPPLY_ERR_NULL;
+    }
+    if (eta == NULL || p == NULL) {
+        supply_analysis_zero_(out, 9u);
+        return SUPPLY_ERR_NULL;
+    }
+    if (!supply_analysis_finite_(eta, 3u) || !supply_analysis_finite_(p, 3u)) {
+        supply_analysis_zero_(out, 9u);
+        return SUPPLY_ERR_NONFINITE;
+    }
+    {
+        const double psi = eta[2];
+        const double t0 = cos(psi);
+        const double t1 = sin(psi);
+        const double p_n1 = p[0];
+        const double p_n2 = p[1];
+        const double u = 1.4783277156880138e-07*p_n1*t0 + 1.4783277156880138e-07*p_n2*t1;
+        const double t2 = p_n1*t1;
+        const double t3 = p_n2*t0;
+        const double p_n3 = p[2];
+        const double v = -9.024192461875964e-08*t2 + 6.894383850705578e-10*p_n3 + 9.024192461875964e-08*t3;
+        const double r = -6.894383850705578e-10*t2 + 6.894383850705578e-10*t3 + 2.2986630320964362e-10*p_n3;
+        const double t4 = t0*u;
+        const double t5 = t1*u;
+        const double t6 = t0*t1;
+        const double t7 = t1*t1;
+        const double t8 = 11341200.0*r;
+        const double t9 = t0*t0;
+        const double t10 = -t7*t8 - t8*t9;
+        const double t11 = 6764400.0*r;
+        const double t12 = t11*t7 + t11*t9;
+        const double t13 = t10*t6 + t12*t6 + 9153600.0*r*t6;
+        const double t14 = -4576800.0*r*t9 + 4576800.0*r*t7;
+        const double t15 = 34015680.0*r;
+        const double t16 = t0*t15;
+        const double t17 = 6764400.0*t5;
+        const double t18 = 34015680.0*r;
+        const double t19 = 11341200.0*v;
+        const double t20 = t18 - t19;
+        const double t21 = t1*t15;
+        const double t22 = 6764400.0*t4;
+        const double t23 = t19 - t18 + t15*t7 + t15*t9;
+        out[0] = -t13;
+        out[1] = -t14 + t12*t9 - t10*t7;
+        out[2] = -t16 - t17 + t0*t20;
+        out[3] = -t14 + t10*t9 - t12*t7;
+        out[4] = t13;
+        out[5] = t22 - t21 + t1*t20;
+        out[6] = t17 - t16 + t0*t23;
+        out[7] = -t21 - t22 + t1*t23;
+        out[8] = 0.0;
+    }
+    if (!supply_analysis_finite_(out, 9u)) {
+        supply_analysis_zero_(out, 9u);
+        return SUPPLY_ERR_RANGE;
+    }
+    return SUPPLY_OK;
+}
+
+int supply_S_H(const double eta[3], const double p[3], double out[9])
+{
+    if (out == NULL) {
+        return SUPPLY_ERR_NULL;
+    }
+    if (eta == NULL || p == NULL) {
+        supply_analysis_zero_(out, 9u);
+        return SUPPLY_ERR_NULL;
+    }
+    if (!supply_analysis_finite_(eta, 3u) || !supply_analysis_finite_(p, 3u)) {
+        supply_analysis_zero_(out, 9u);
+        return SUPPLY_ERR_NONFINITE;
+    }
+    {
+        const double psi = eta[2];
+        const double t0 = cos(psi);
+        const double t1 = sin(psi);
+        const double p_n1 = p[0];
+        const double p_n2 = p[1];
+        const double u = 1.4783277156880138e-07*p_n1*t0 + 1.4783277156880138e-07*p_n2*t1;
+        const double t2 = p_n1*t1;
+        const double t3 = p_n2*t0;
+        const double p_n3 = p[2];
+        const double v = -9.024192461875964e-08*t2 + 6.894383850705578e-10*p_n3 + 9.024192461875964e-08*t3;
+        const double r = -6.894383850705578e-10*t2 + 6.894383850705578e-10*t3 + 2.2986630320964362e-10*p_n3;
+        const double t4 = t0*u;
+        const double t5 = t1*u;
+        const double t6 = t0*t1;
+        const double t7 = t1*t1;
+        const double t8 = 11341200.0*r;
+        const double t9 = t0*t0;
+        const double t10 = -t7*t8 - t8*t9;
+        const double t11 = 6764400.0*r;
+        const double t12 = t11*t7 + t11*t9;
+        const double t13 = t10*t6 + t12*t6 + 4576800.0*r*t6;
+        const double t14 = -2288400.0*r*t9 + 2288400.0*r*t7;
+        const double t15 = 17007840.0*r;
+        const double t16 = t0*t15;
+        const double t17 = 6764400.0*t5;
+        const double t18 = 34015680.0*r;
+        const double t19 = 11341200.0*v;
+        const double t20 = t18 - t19;
+        const double t21 = t1*t15;
+        const double t22 = 6764400.0*t4;
+        const double t23 = 34015680.0*r;
+        const double t24 = t19 - t18 + t23*t7 + t23*t9;
+        out[0] = -t13;
+        out[1] = -t14 + t12*t9 - t10*t7;
+        out[2] = -t16 - t17 + t0*t20;
+        out[3] = -t14 + t10*t9 - t12*t7;
+        out[4] = t13;
+        out[5] = t22 - t21 + t1*t20;
+        out[6] = t17 - t16 + t0*t24;
+        out[7] = -t21 - t22 + t1*t24;
+        out[8] = 0.0;
+    }
+    if (!supply_analysis_finite_(out, 9u)) {
+        supply_analysis_zero_(out, 9u);
+        return SUPPLY_ERR_RANGE;
+    }
+    return SUPPLY_OK;
+}
+
+int supply_D_H(const double eta[3], const double p[3], double out[9])
+{
+    if (out == NULL) {
+        return SUPPLY_ERR_NULL;
+    }
+    if (eta == NULL || p == NULL) {
+        supply_analysis_zero_(out, 9u);
+        return SUPPLY_ERR_NULL;
+    }
+    if (!supply_analysis_finite_(eta, 3u) || !supply_analysis_finite_(p, 3u)) {
+        supply_analysis_zero_(out, 9u);
+        return SUPPLY_ERR_NONFINITE;
+    }
+    {
+        const double psi = eta[2];
+        const double t0 = cos(psi);
+        const double t1 = sin(psi);
+        const double t2 = t1*t1;
+        const double t3 = t0*t0;
+        const double t4 = -177607.88*t0*t1;
+        out[0] = 77071.05*t3 + 254678.93*t2;
+        out[1] = t4;
+        out[2] = 2034159.13*t1;
+        out[3] = t4;
+        out[4] = 77071.05*t2 + 254678.93*t3;
+        out[5] = -2034159.13*t0;
+        out[6] = 672584.87*t1;
+        out[7] = -672584.87*t0;
+        out[8] = 385007267.62;
+    }
+    if (!supply_analysis_finite_(out, 9u)) {
+        supply_analysis_zero_(out, 9u);
+        return SUPPLY_ERR_RANGE;
+    }
+    return SUPPLY_OK;
+}
+
+int supply_H_body(const double eta[3], const double p_b[3], double out[1])
+{
+    if (out == NULL) {
+        return SUPPLY_ERR_NULL;
+    }
+    if (eta == NULL || p_b == NULL) {
+        supply_analysis_zero_(out, 1u);
+        return SUPPLY_ERR_NULL;
+    }
+    if (!supply_analysis_finite_(eta, 3u) || !supply_analysis_finite_(p_b, 3u)) {
+        supply_analysis_zero_(out, 1u);
+        return SUPPLY_ERR_NONFINITE;
+    }
+    {
+        const double p_b1 = p_b[0];
+        const double p_b2 = p_b[1];
+        const double p_b3 = p_b[2];
+        out[0] = 7.391638578440069e-08*p_b1*p_b1 + 0.5*p_b2*(6.894383850705578e-10*p_b3 + 9.024192461875964e-08*p_b2) + 0.5*p_b3*(6.894383850705578e-10*p_b2 + 2.2986630320964362e-10*p_b3);
+    }
+    if (!supply_analysis_finite_(out, 1u)) {
+        supply_analysis_zero_(out, 1u);
+        return SUPPLY_ERR_RANGE;
+    }
+    return SUPPLY_OK;
+}
+
+int supply_H_inertial(const double eta[3], const double p[3], double out[1])
+{
+    if (out == NULL) {
+        return SUPPLY_ERR_NULL;
+    }
+    if (eta == NULL || p == NULL) {
+        supply_analysis_zero_(out, 1u);
+        return SUPPLY_ERR_NULL;
+    }
+    if (!supply_analysis_finite_(eta, 3u) || !supply_analysis_finite_(p, 3u)) {
+        supply_analysis_zero_(out, 1u);
+        return SUPPLY_ERR_NONFINITE;
+    }
+    {
+        const double psi = eta[2];
+        const double t0 = cos(psi);
+        const double t1 = sin(psi);
+        const double p_n1 = p[0];
+        const double p_n2 = p[1];
+        const double p_b1 = p_n1*t0 + p_n2*t1;
+        const double p_b2 = p_n2*t0 - p_n1*t1;
+        const double p_n3 = p[2];
+        out[0] = 7.391638578440069e-08*p_b1*p_b1 + 0.5*p_b2*(6.894383850705578e-10*p_n3 + 9.024192461875964e-08*p_b2) + 0.5*p_n3*(6.894383850705578e-10*p_b2 + 2.2986630320964362e-10*p_n3);
+    }
+    if (!supply_analysis_finite_(out, 1u)) {
+        supply_analysis_zero_(out, 1u);
+        return SUPPLY_ERR_RANGE;
+    }
+    return SUPPLY_OK;
+}
+
+int supply_f_inertial(const double eta[3], const double p[3], const double tau[3], double out[6])
+{
+    if (out == NULL) {
+        return SUPPLY_ERR_NULL;
+    }
+    if (eta == NULL || p == NULL || tau == NULL) {
+        supply_analysis_zero_(out, 6u);
+        return SUPPLY_ERR_NULL;
+    }
+    if (!supply_analysis_finite_(eta, 3u) || !supply_analysis_finite_(p, 3u) || !supply_analysis_finite_(tau, 3u)) {
+        supply_analysis_zero_(out, 6u);
+        return SUPPLY_ERR_NONFINITE;
+    }
+    {
+        const double psi = eta[2];
+        const double t0 = cos(psi);
+        const double p_n1 = p[0];
+        const double t1 = p_n1*t0;
+        const double t2 = sin(psi);
+        const double p_n2 = p[1];
+        const double t3 = p_n2*t2;
+        const double u = 1.4783277156880138e-07*t1 + 1.4783277156880138e-07*t3;
+        const double t4 = p_n1*t2;
+        const double t5 = p_n2*t0;
+        const double p_n3 = p[2];
+        const double v = -9.024192461875964e-08*t4 + 6.894383850705578e-10*p_n3 + 9.024192461875964e-08*t5;
+        const double r = -6.894383850705578e-10*t4 + 6.894383850705578e-10*t5 + 2.2986630320964362e-10*p_n3;
+        const double x_dot = t0*u - t2*v;
+        const double y_dot = t0*v + t2*u;
+        const double t6 = t2*t2;
+        const double t7 = t0*t0;
+        const double t8 = -11341200.0*v + 34015680.0*r;
+        const double t9 = 6764400.0*u;
+        const double t10 = t9 - 2034159.13;
+        const double t11 = t1 + t3;
+        const double t12 = -t4 + p_n2*t0;
+        const double t13 = t0*t12 + t11*t2;
+        const double t14 = t12*t2;
+        const double t15 = t0*t11;
+        const double t16 = -t9 - 672584.87;
+        const double t17 = -t8;
+        const double tau1 = tau[0];
+        const double tau2 = tau[1];
+        const double tau3 = tau[2];
+        out[0] = x_dot;
+        out[1] = y_dot;
+        out[2] = r;
+        out[3] = t0*tau1 - r*(t13 + t0*t8 - t10*t2) - t2*tau2 - x_dot*(77071.05*t7 + 254678.93*t6) + 177607.88*t0*t2*y_dot;
+        out[4] = t0*tau2 + t2*tau1 - r*(t14 - t15 + t0*t10 + t2*t8) - y_dot*(77071.05*t6 + 254678.93*t7) + 177607.88*t0*t2*x_dot;
+        out[5] = tau3 - 385007267.62*r + t11*v - t12*u - x_dot*(-t13 + t0*t17 - t16*t2) - y_dot*(t15 - t14 + t0*t16 + t17*t2);
+    }
+    if (!supply_analysis_finite_(out, 6u)) {
+        supply_analysis_zero_(out, 6u);
+        return SUPPLY_ERR_RANGE;
+    }
+    return SUPPLY_OK;
+}
