@@ -78,7 +78,7 @@ def harness(vessel: str, n: int, symforce: bool) -> str:
         add("#include <Eigen/Core>")
         for fn in FUNCTIONS:
             add(f'#include "sf/{SF_FILES[fn]}"')
-    add(f'extern "C" {{\n#include "{vessel}.h"\n#include "{vessel}_f32.h"\n}}')
+    add(f'extern "C" {{\n#include "{vessel}_analysis.h"\n#include "{vessel}_analysis_f32.h"\n}}')  # each includes its lean header
     add(f'#include "test_{vessel}_vectors.h"')
     add(f"static const int N = {n};\ntypedef long long int cint;")
     for fn in FUNCTIONS:
@@ -223,7 +223,8 @@ def build(
     work.mkdir(parents=True, exist_ok=True)
     for f in (generated / vessel / "c").iterdir():
         shutil.copy(f, work / f.name)
-    sources = [f"{vessel}.c", f"{vessel}_f32.c", *casadi_sources(functions, work)]
+    libraries = [f"{vessel}.c", f"{vessel}_f32.c", f"{vessel}_analysis.c", f"{vessel}_analysis_f32.c"]
+    sources = [*libraries, *casadi_sources(functions, work)]
     if sf_dir is not None:
         shutil.copytree(sf_dir, work / "sf", dirs_exist_ok=True)
     (work / "harness.cpp").write_text(harness(vessel, n, sf_dir is not None))

@@ -36,7 +36,8 @@ REPEATS = 5
 def harness(name: str, specs: list, precision: str) -> str:
     stem = name if precision == "double" else f"{name}_f32"
     scalar = "double" if precision == "double" else "float"
-    lines = [f'#include "{stem}.h"', f'#include "test_{name}_vectors.h"', "#include <stddef.h>", "", "int main(void)", "{"]
+    analysis = f"{name}_analysis" if precision == "double" else f"{name}_analysis_f32"
+    lines = [f'#include "{analysis}.h"', f'#include "test_{name}_vectors.h"', "#include <stddef.h>", "", "int main(void)", "{"]
     lines += [f"    {scalar} out[64];", f"    {scalar} in[256];", f"    {stem}_gains_t g;", "    size_t k, i;", "    int s = 0;"]
     for spec in specs:
         total = sum(i.size for i in spec.inputs)
@@ -68,7 +69,8 @@ def callgrind(name: str, specs: list, precision: str, tmp: Path) -> dict[str, fl
         shutil.copy(f, tmp / f.name)
     (tmp / f"bench_{stem}.c").write_text(harness(name, specs, precision))
     exe = tmp / f"bench_{stem}"
-    subprocess.run(["gcc", "-std=c99", "-O2", "-g", "-o", str(exe), f"bench_{stem}.c", f"{stem}.c", "-lm"], cwd=tmp, check=True)
+    analysis = f"{name}_analysis" if precision == "double" else f"{name}_analysis_f32"
+    subprocess.run(["gcc", "-std=c99", "-O2", "-g", "-o", str(exe), f"bench_{stem}.c", f"{stem}.c", f"{analysis}.c", "-lm"], cwd=tmp, check=True)
     out = tmp / f"callgrind.{stem}.out"
     subprocess.run(["valgrind", "--tool=callgrind", f"--callgrind-out-file={out}", str(exe)], cwd=tmp, check=True, capture_output=True)
     ann = subprocess.run(["callgrind_annotate", "--inclusive=yes", "--threshold=100", str(out)], capture_output=True, text=True, check=True).stdout

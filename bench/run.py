@@ -68,7 +68,7 @@ def relative(a: np.ndarray, b: np.ndarray) -> float:
 
 
 def stack_frames(name: str, tmp: Path) -> dict[str, str]:
-    """Largest stack frame (bytes, gcc -O2 -fstack-usage) of the double and float libraries, and on Cortex-M4F."""
+    """Largest stack frame (bytes, gcc -O2 -fstack-usage) of the double and float libraries (lean and analysis), and on Cortex-M4F."""
     src = ROOT / "generated" / name / "c"
     out = {}
     for label, cc, stem, extra in (
@@ -76,13 +76,18 @@ def stack_frames(name: str, tmp: Path) -> dict[str, str]:
         ("x86-64 float", "gcc", f"{name}_f32", []),
         ("Cortex-M4F float", "arm-none-eabi-gcc", f"{name}_f32", ["-mcpu=cortex-m4", "-mthumb", "-mfpu=fpv4-sp-d16", "-mfloat-abi=hard"]),
     ):
-        obj = tmp / f"{label.replace(' ', '_')}_{stem}.o"
-        proc = subprocess.run([cc, "-std=c99", "-O2", "-fstack-usage", *extra, "-c", str(src / f"{stem}.c"), "-o", str(obj)], capture_output=True)
-        su = obj.with_suffix(".su")
-        if proc.returncode != 0 or not su.exists():
+        frames = []
+        for lib in (stem, stem.replace(name, f"{name}_analysis", 1)):
+            obj = tmp / f"{label.replace(' ', '_')}_{lib}.o"
+            proc = subprocess.run([cc, "-std=c99", "-O2", "-fstack-usage", *extra, "-c", str(src / f"{lib}.c"), "-o", str(obj)], capture_output=True)
+            su = obj.with_suffix(".su")
+            if proc.returncode != 0 or not su.exists():
+                frames = []
+                break
+            frames += [(int(line.split("\t")[1]), line.split("\t")[0].split(":")[-1], line.split("\t")[2]) for line in su.read_text().splitlines()]
+        if not frames:
             out[label] = "n/a"
             continue
-        frames = [(int(line.split("\t")[1]), line.split("\t")[0].split(":")[-1], line.split("\t")[2]) for line in su.read_text().splitlines()]
         size, fn, kind = max(frames)
         out[label] = f"{size} ({fn.replace(stem + '_', '')}, {kind})"
     return out
@@ -176,7 +181,8 @@ def report(results: list[dict], loop: dict, derive_txt: str, per_fn_txt: str, qu
     add("## The peers\n")
     add(
         "For M_eta, f_body, tau_body and tau_inertial of each craft, with the inputs of generated/<v>/c/<v>.h:\n\n"
-        "- **ours**: the generated C (`<v>.c`, `<v>_f32.c`) through its public API, and the generated NumPy module.\n"
+        "- **ours**: the generated C (`<v>.c`, `<v>_f32.c`; `M_eta` from `<v>_analysis.c`, `<v>_analysis_f32.c`) through its public API, "
+        "and the generated NumPy module.\n"
         "- **CasADi** (bench/casadi_peer.py): written as a CasADi user would, from the vessel data (numeric M, the damping "
         "entries D(nu), the restoring data, J in zyx Euler angles) and the laws as corrected in docs/errata.md (E2, E3); "
         "SX with `cse=True`; derivatives by `ca.gradient` (f_body) and `ca.jtimes` (p_r_dot, J_dot, M_eta_dot along the measured "

@@ -150,9 +150,15 @@ def text_size(elf: Path) -> int:
     return int(out[0])
 
 
+def library_stems(vessel: str) -> tuple[str, ...]:
+    """The generated C libraries of a vessel: lean (<v>, <v>_f32) and analysis (<v>_analysis, <v>_analysis_f32)."""
+    return (vessel, f"{vessel}_f32", f"{vessel}_analysis", f"{vessel}_analysis_f32")
+
+
 def build_test_program(vessel: str, src: Path, work: Path) -> Path:
-    """Compile <v>.c, <v>_f32.c and test_<v>.c from src and link them into work/test_<v>.elf."""
-    objs = [compile_c(src / f"{stem}.c", work / f"{stem}.o", include=[src]) for stem in (vessel, f"{vessel}_f32", f"test_{vessel}")]
+    """Compile the four libraries (<v>.c, <v>_f32.c, <v>_analysis.c, <v>_analysis_f32.c) and test_<v>.c from src and
+    link them into work/test_<v>.elf."""
+    objs = [compile_c(src / f"{stem}.c", work / f"{stem}.o", include=[src]) for stem in (*library_stems(vessel), f"test_{vessel}")]
     return link(objs, work / f"test_{vessel}.elf")
 
 

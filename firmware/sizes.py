@@ -1,7 +1,7 @@
 """``python -m firmware.sizes``: per-function code and stack bytes of the generated C on a Cortex-M4F.
 
-For every vessel in generated/ and both libraries (double <v>.c, float <v>_f32.c), compiles the
-library with the firmware flags of firmware/m4f.py (arm-none-eabi-gcc -mcpu=cortex-m4 -mthumb
+For every vessel in generated/ and every library (lean: double <v>.c, float <v>_f32.c; analysis:
+<v>_analysis.c, <v>_analysis_f32.c), compiles the library with the firmware flags of firmware/m4f.py (arm-none-eabi-gcc -mcpu=cortex-m4 -mthumb
 -mfloat-abi=hard -mfpu=fpv4-sp-d16 -Os -ffunction-sections -fdata-sections -fstack-usage) and reads
 
 - .text bytes per function: the size of its own section .text.<function> in the object
@@ -31,8 +31,18 @@ END = "<!-- sizes:end -->"
 PRECISIONS = ("double", "float")
 
 
-def stem(vessel: str, precision: str) -> str:
-    return vessel if precision == "double" else f"{vessel}_f32"
+#: The two parts of a vessel's C: the lean firmware library and the analysis library (docs/codegen.md).
+PARTS = ("lean", "analysis")
+
+
+def stem(vessel: str, precision: str, part: str = "lean") -> str:
+    suffix = "" if precision == "double" else "_f32"
+    return f"{vessel}{suffix}" if part == "lean" else f"{vessel}_analysis{suffix}"
+
+
+def prefix(vessel: str, precision: str) -> str:
+    """The C prefix of the functions of both parts: <v> or <v>_f32."""
+    return stem(vessel, precision)
 
 
 def section_sizes(obj: Path) -> dict[str, int]:
@@ -62,24 +72,25 @@ def public_functions(header: Path, prefix: str) -> list[str]:
     return re.findall(rf"^int {prefix}_(\w+)\(", header.read_text(), flags=re.M)
 
 
-def measure_object(src: Path, name: str, work: Path) -> tuple[list[str], dict[str, int], dict[str, int]]:
-    """Compile src/<name>.c into work; its public functions, and .text and stack bytes by symbol."""
+def measure_object(src: Path, name: str, fn_prefix: str, work: Path) -> tuple[list[str], dict[str, int], dict[str, int]]:
+    """Compile src/<name>.c into work; the public functions of <name>.h (prefix fn_prefix), and .text and stack bytes by symbol."""
     obj = m4f.compile_c(src / f"{name}.c", work / f"{name}.o", include=[src])
-    return public_functions(src / f"{name}.h", name), section_sizes(obj), stack_sizes(obj.with_suffix(".su"))
+    return public_functions(src / f"{name}.h", fn_prefix), section_sizes(obj), stack_sizes(obj.with_suffix(".su"))
 
 
-def measure(vessel: str, generated: Path, work: Path) -> dict[str, dict[str, tuple[int, int]]]:
-    """precision -> function -> (.text bytes, stack bytes); helper functions under their own name."""
-    result = {}
-    for precision in PRECISIONS:
-        name = stem(vessel, precision)
-        functions, text, stack = measure_object(generated / vessel / "c", name, work / vessel)
-        table = {fn: (text.get(f"{name}_{fn}", 0), stack[f"{name}_{fn}"]) for fn in functions}
-        for sym, size in text.items():
-            fn = sym[len(name) + 1 :]
-            if fn not in table:
-                table[fn] = (size, stack.get(sym, 0))
-        result[precision] = table
+def measure(vessel: str, generated: Path, work: Path) -> dict[str, dict[str, dict[str, tuple[int, int]]]]:
+    """part -> precision -> function -> (.text bytes, stack bytes); helper functions under their own name."""
+    result: dict[str, dict[str, dict[str, tuple[int, int]]]] = {part: {} for part in PARTS}
+    for part in PARTS:
+        for precision in PRECISIONS:
+            name, fn_prefix = stem(vessel, precision, part), prefix(vessel, precision)
+            functions, text, stack = measure_object(generated / vessel / "c", name, fn_prefix, work / vessel)
+            table = {fn: (text.get(f"{fn_prefix}_{fn}", 0), stack[f"{fn_prefix}_{fn}"]) for fn in functions}
+            public = {f"{fn_prefix}_{fn}" for fn in functions}
+            for sym, size in text.items():
+                if sym not in public:  # a static helper of this file: <name>_zero_, <name>_finite_
+                    table[sym[len(name) + 1 :] if sym.startswith(f"{name}_") else sym] = (size, stack.get(sym, 0))
+            result[part][precision] = table
     return result
 
 
@@ -87,13 +98,17 @@ def tables(measurements: dict[str, dict[str, dict[str, tuple[int, int]]]]) -> st
     """The markdown of the size tables, one per vessel."""
     out = [BEGIN, ""]
     for vessel, m in measurements.items():
-        d, f = m["double"], m["float"]
-        out += [f"#### {vessel}", "", "| function | .text double [B] | .text float [B] | stack double [B] | stack float [B] |", "|---|--:|--:|--:|--:|"]
-        for fn in d:
-            out.append(f"| `{fn}` | {d[fn][0]} | {f[fn][0]} | {d[fn][1]} | {f[fn][1]} |")
-        total = (sum(v[0] for v in d.values()), sum(v[0] for v in f.values()))
-        peak = (max(v[1] for v in d.values()), max(v[1] for v in f.values()))
-        out += [f"| all functions (.text sum; largest frame) | {total[0]} | {total[1]} | {peak[0]} | {peak[1]} |", ""]
+        header = "| function | library | .text double [B] | .text float [B] | stack double [B] | stack float [B] |"
+        out += [f"#### {vessel}", "", header, "|---|---|--:|--:|--:|--:|"]
+        totals = []
+        for part in PARTS:
+            d, f = m[part]["double"], m[part]["float"]
+            for fn in d:
+                out.append(f"| `{fn}` | {part} | {d[fn][0]} | {f[fn][0]} | {d[fn][1]} | {f[fn][1]} |")
+            total = (sum(v[0] for v in d.values()), sum(v[0] for v in f.values()))
+            peak = (max(v[1] for v in d.values()), max(v[1] for v in f.values()))
+            totals.append(f"| {part} library (.text sum; largest frame) | {part} | {total[0]} | {total[1]} | {peak[0]} | {peak[1]} |")
+        out += [*totals, ""]
     out.append(END)
     return "\n".join(out)
 
@@ -120,7 +135,7 @@ def main(argv: list[str] | None = None) -> int:
     doc = args.doc.read_text()
     updated = replace_tables(doc, new)
     for vessel, m in measurements.items():
-        f, d = m["float"], m["double"]
+        f, d = m["lean"]["float"], m["lean"]["double"]
         body, inertial = f"{f['tau_body'][0]} / {d['tau_body'][0]}", f"{f['tau_inertial'][0]} / {d['tau_inertial'][0]}"
         print(f"{vessel:<16} .text float / double [B]: tau_body {body}, tau_inertial {inertial}")
     if args.check:
