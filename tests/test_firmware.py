@@ -61,7 +61,8 @@ def test_firmware_covers_every_generated_vessel():
 @pytest.mark.parametrize("vessel", VESSELS)
 def test_firmware_test_program_passes_on_cortex_m4f(results, vessel):
     r = results[vessel]
-    functions = sizes.public_functions(GENERATED / vessel / "c" / f"{vessel}.h", vessel)
+    c = GENERATED / vessel / "c"
+    functions = sizes.public_functions(c / f"{vessel}.h", vessel) + sizes.public_functions(c / f"{vessel}_analysis.h", vessel)
     assert r.passed, r.line() + "\n" + r.output
     assert r.returncode == 0 and r.failures == 0
     assert r.functions == len(functions) >= 24 and r.cases >= 8 * r.functions, r.output
@@ -71,29 +72,31 @@ def test_firmware_test_program_passes_on_cortex_m4f(results, vessel):
         assert tag in attrs, attrs
 
 
-def _float_only_firmware(obj: Path, work: Path) -> Path:
-    """A firmware ELF of one library object alone (no --gc-sections: every function stays in, with what it calls)."""
+def _float_only_firmware(objs: list[Path], work: Path) -> Path:
+    """A firmware ELF of library objects alone (no --gc-sections: every function stays in, with what it calls)."""
     main = work / "main.c"
     main.write_text("int main(void);\nint main(void)\n{\n    return 0;\n}\n")
     main_o = m4f.compile_c(main, work / "main.o")
     startup = m4f.compile_c(m4f.STARTUP, work / "startup.o")
-    elf = work / f"{obj.stem}.elf"
+    elf = work / f"{objs[0].stem}.elf"
     flags = [f for f in m4f.LINK_FLAGS if f != "-Wl,--gc-sections"]
-    run([m4f.CC, *m4f.CPU_FLAGS, *flags, str(startup), str(main_o), str(obj), "-lm", "-o", str(elf)])
+    run([m4f.CC, *m4f.CPU_FLAGS, *flags, str(startup), str(main_o), *map(str, objs), "-lm", "-o", str(elf)])
     return elf
 
 
 @pytest.mark.parametrize("vessel", VESSELS)
 def test_firmware_float_elf_has_no_soft_double_helper(results, vessel, tmp_path):
-    """The float library linked for the M4F at -Os, with newlib's libm: no double-precision helper anywhere."""
+    """The float libraries (lean and analysis) linked for the M4F at -Os, with newlib's libm: no double-precision helper anywhere."""
     objdir = results[vessel].elf.parent
-    elf = _float_only_firmware(objdir / f"{vessel}_f32.o", tmp_path)
+    elf = _float_only_firmware([objdir / f"{vessel}_f32.o", objdir / f"{vessel}_analysis_f32.o"], tmp_path)
     syms = _symbols(elf)
-    functions = sizes.public_functions(GENERATED / vessel / "c" / f"{vessel}_f32.h", f"{vessel}_f32")
+    c = GENERATED / vessel / "c"
+    functions = sizes.public_functions(c / f"{vessel}_f32.h", f"{vessel}_f32") + sizes.public_functions(c / f"{vessel}_analysis_f32.h", f"{vessel}_f32")
+    assert len(functions) >= 24
     assert all(syms.get(f"{vessel}_f32_{fn}") == "T" for fn in functions), "a function is missing from the ELF"
     assert not [s for s in syms if SOFT_DOUBLE.match(s)], sorted(s for s in syms if SOFT_DOUBLE.match(s))
     # the same check finds the helpers in the double library (so it can fail)
-    elf_d = _float_only_firmware(objdir / f"{vessel}.o", tmp_path)
+    elf_d = _float_only_firmware([objdir / f"{vessel}.o"], tmp_path)
     assert {"__aeabi_dadd", "__aeabi_dmul"} <= set(_symbols(elf_d))
 
 
@@ -101,7 +104,7 @@ def test_firmware_float_elf_has_no_soft_double_helper(results, vessel, tmp_path)
 def test_firmware_library_objects_hold_code_only(results, vessel):
     """No .rodata, .data or .bss in either library: the per-function .text of docs/firmware.md is the whole footprint."""
     objdir = results[vessel].elf.parent
-    for obj in (objdir / f"{vessel}.o", objdir / f"{vessel}_f32.o"):
+    for obj in (objdir / f"{stem}.o" for stem in m4f.library_stems(vessel)):
         out = run(["arm-none-eabi-size", "-A", str(obj)]).stdout
         other = [line for line in out.splitlines() if re.match(r"^\.(rodata|data|bss)\S*\s+[1-9]", line)]
         assert not other, other
