@@ -80,9 +80,12 @@ _INPUT_DOCS: dict[str, str] = {
     "eta_d": "desired pose, same units and frame as eta (angles need not be wrapped)",
     "eta_d_dot": "desired velocity d eta_d/dt in {{n}} {vel}",
     "eta_d_ddot": "desired acceleration d^2 eta_d/dt^2 in {{n}} [m/s^2, rad/s^2]",
-    "Lambda": "gain Lambda of phi(eta~) = Lambda eta~ [1/s], n x n row-major",
-    "Pi": "metric Pi (symmetric positive definite), n x n row-major",
-    "Kd": "damping injection Kd (symmetric positive definite) [N s/m, N m s/rad], n x n row-major",
+    "Lambda": "gain Lambda of phi(eta~) = Lambda eta~, eta~ = eta - eta_d in {{n}} [1/s], n x n row-major",
+    "Pi": "metric Pi (symmetric positive definite); Pi eta~ is a force in {{n}} coordinates [N/m, N m/rad], n x n row-major",
+    "Kd": (
+        "damping injection Kd (symmetric positive definite) on the velocity error ({{b}} in tau_body, {{n}} in tau_inertial) "
+        "[N s/m, N m s/rad], n x n row-major"
+    ),
 }
 
 _OUTPUT_DOCS: dict[str, tuple[str, str]] = {

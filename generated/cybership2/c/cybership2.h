@@ -67,7 +67,8 @@ extern "C" {
 #define CYBERSHIP2_SINGULAR_COS_THRESHOLD 1.0e-06
 
 /* Gains of the tracking controllers, each 3 x 3 row-major:
- * phi(eta~) = Lambda eta~ [1/s], metric Pi (symmetric positive definite), damping injection Kd (SPD). */
+ * phi(eta~) = Lambda eta~ [1/s], metric Pi [N/m, N m/rad] (symmetric positive definite), damping injection
+ * Kd [N s/m, N m s/rad] (SPD); units per diagonal entry, translation then rotation. */
 typedef struct {
     double Lambda[9];
     double Pi[9];
@@ -164,9 +165,9 @@ int cybership2_f_body(const double eta[3], const double p_b[3], const double tau
  *   eta_d[3]: desired pose, same units and frame as eta (angles need not be wrapped)
  *   eta_d_dot[3]: desired velocity d eta_d/dt in {n} [m/s, m/s, rad/s]
  *   eta_d_ddot[3]: desired acceleration d^2 eta_d/dt^2 in {n} [m/s^2, rad/s^2]
- *   gains->Lambda[9]: gain Lambda of phi(eta~) = Lambda eta~ [1/s], n x n row-major
- *   gains->Pi[9]: metric Pi (symmetric positive definite), n x n row-major
- *   gains->Kd[9]: damping injection Kd (symmetric positive definite) [N s/m, N m s/rad], n x n row-major
+ *   gains->Lambda[9]: gain Lambda of phi(eta~) = Lambda eta~, eta~ = eta - eta_d in {n} [1/s], n x n row-major
+ *   gains->Pi[9]: metric Pi (symmetric positive definite); Pi eta~ is a force in {n} coordinates [N/m, N m/rad], n x n row-major
+ *   gains->Kd[9]: damping injection Kd (symmetric positive definite) on the velocity error ({b} in tau_body, {n} in tau_inertial) [N s/m, N m s/rad], n x n row-major
  *   tau[3] (output): vector of 3; body-frame force and moment tau in {b}; N and N m
  *
  * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
@@ -183,9 +184,9 @@ int cybership2_tau_body(const double eta[3], const double nu[3], const double et
  *   eta_d[3]: desired pose, same units and frame as eta (angles need not be wrapped)
  *   eta_d_dot[3]: desired velocity d eta_d/dt in {n} [m/s, m/s, rad/s]
  *   eta_d_ddot[3]: desired acceleration d^2 eta_d/dt^2 in {n} [m/s^2, rad/s^2]
- *   gains->Lambda[9]: gain Lambda of phi(eta~) = Lambda eta~ [1/s], n x n row-major
- *   gains->Pi[9]: metric Pi (symmetric positive definite), n x n row-major
- *   gains->Kd[9]: damping injection Kd (symmetric positive definite) [N s/m, N m s/rad], n x n row-major
+ *   gains->Lambda[9]: gain Lambda of phi(eta~) = Lambda eta~, eta~ = eta - eta_d in {n} [1/s], n x n row-major
+ *   gains->Pi[9]: metric Pi (symmetric positive definite); Pi eta~ is a force in {n} coordinates [N/m, N m/rad], n x n row-major
+ *   gains->Kd[9]: damping injection Kd (symmetric positive definite) on the velocity error ({b} in tau_body, {n} in tau_inertial) [N s/m, N m s/rad], n x n row-major
  *   tau[3] (output): vector of 3; body-frame force and moment tau in {b}; N and N m
  *
  * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.

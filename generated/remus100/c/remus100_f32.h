@@ -69,7 +69,8 @@ extern "C" {
 #define REMUS100_F32_SINGULAR_COS_THRESHOLD 0.001f
 
 /* Gains of the tracking controllers, each 6 x 6 row-major:
- * phi(eta~) = Lambda eta~ [1/s], metric Pi (symmetric positive definite), damping injection Kd (SPD). */
+ * phi(eta~) = Lambda eta~ [1/s], metric Pi [N/m, N m/rad] (symmetric positive definite), damping injection
+ * Kd [N s/m, N m s/rad] (SPD); units per diagonal entry, translation then rotation. */
 typedef struct {
     float Lambda[36];
     float Pi[36];
@@ -166,9 +167,9 @@ int remus100_f32_f_body(const float eta[6], const float p_b[6], const float tau[
  *   eta_d[6]: desired pose, same units and frame as eta (angles need not be wrapped)
  *   eta_d_dot[6]: desired velocity d eta_d/dt in {n} [m/s x3, rad/s x3]
  *   eta_d_ddot[6]: desired acceleration d^2 eta_d/dt^2 in {n} [m/s^2, rad/s^2]
- *   gains->Lambda[36]: gain Lambda of phi(eta~) = Lambda eta~ [1/s], n x n row-major
- *   gains->Pi[36]: metric Pi (symmetric positive definite), n x n row-major
- *   gains->Kd[36]: damping injection Kd (symmetric positive definite) [N s/m, N m s/rad], n x n row-major
+ *   gains->Lambda[36]: gain Lambda of phi(eta~) = Lambda eta~, eta~ = eta - eta_d in {n} [1/s], n x n row-major
+ *   gains->Pi[36]: metric Pi (symmetric positive definite); Pi eta~ is a force in {n} coordinates [N/m, N m/rad], n x n row-major
+ *   gains->Kd[36]: damping injection Kd (symmetric positive definite) on the velocity error ({b} in tau_body, {n} in tau_inertial) [N s/m, N m s/rad], n x n row-major
  *   tau[6] (output): vector of 6; body-frame force and moment tau in {b}; N and N m
  *
  * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE, REMUS100_ERR_SINGULAR (|cos theta| < REMUS100_F32_SINGULAR_COS_THRESHOLD), REMUS100_ERR_RANGE.
@@ -185,9 +186,9 @@ int remus100_f32_tau_body(const float eta[6], const float nu[6], const float eta
  *   eta_d[6]: desired pose, same units and frame as eta (angles need not be wrapped)
  *   eta_d_dot[6]: desired velocity d eta_d/dt in {n} [m/s x3, rad/s x3]
  *   eta_d_ddot[6]: desired acceleration d^2 eta_d/dt^2 in {n} [m/s^2, rad/s^2]
- *   gains->Lambda[36]: gain Lambda of phi(eta~) = Lambda eta~ [1/s], n x n row-major
- *   gains->Pi[36]: metric Pi (symmetric positive definite), n x n row-major
- *   gains->Kd[36]: damping injection Kd (symmetric positive definite) [N s/m, N m s/rad], n x n row-major
+ *   gains->Lambda[36]: gain Lambda of phi(eta~) = Lambda eta~, eta~ = eta - eta_d in {n} [1/s], n x n row-major
+ *   gains->Pi[36]: metric Pi (symmetric positive definite); Pi eta~ is a force in {n} coordinates [N/m, N m/rad], n x n row-major
+ *   gains->Kd[36]: damping injection Kd (symmetric positive definite) on the velocity error ({b} in tau_body, {n} in tau_inertial) [N s/m, N m s/rad], n x n row-major
  *   tau[6] (output): vector of 6; body-frame force and moment tau in {b}; N and N m
  *
  * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE, REMUS100_ERR_SINGULAR (|cos theta| < REMUS100_F32_SINGULAR_COS_THRESHOLD), REMUS100_ERR_RANGE.

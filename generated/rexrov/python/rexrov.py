@@ -3007,9 +3007,9 @@ def tau_body(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda, Pi, Kd):
         eta_d: desired pose, same units and frame as eta (angles need not be wrapped); shape (6,) or with a batch axis first.
         eta_d_dot: desired velocity d eta_d/dt in {n} [m/s x3, rad/s x3]; shape (6,) or with a batch axis first.
         eta_d_ddot: desired acceleration d^2 eta_d/dt^2 in {n} [m/s^2, rad/s^2]; shape (6,) or with a batch axis first.
-        Lambda: gain Lambda of phi(eta~) = Lambda eta~ [1/s], n x n row-major; shape (6, 6) or with a batch axis first.
-        Pi: metric Pi (symmetric positive definite), n x n row-major; shape (6, 6) or with a batch axis first.
-        Kd: damping injection Kd (symmetric positive definite) [N s/m, N m s/rad], n x n row-major; shape (6, 6) or with a batch axis first.
+        Lambda: gain Lambda of phi(eta~) = Lambda eta~, eta~ = eta - eta_d in {n} [1/s], n x n row-major; shape (6, 6) or with a batch axis first.
+        Pi: metric Pi (symmetric positive definite); Pi eta~ is a force in {n} coordinates [N/m, N m/rad], n x n row-major; shape (6, 6) or with a batch axis first.
+        Kd: damping injection Kd (symmetric positive definite) on the velocity error ({b} in tau_body, {n} in tau_inertial) [N s/m, N m s/rad], n x n row-major; shape (6, 6) or with a batch axis first.
 
     Returns:
         array of shape (6,) (batch axis first for a batch); body-frame force and moment tau in {b}; N and N m.
@@ -3278,9 +3278,9 @@ def tau_inertial(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda, Pi, Kd):
         eta_d: desired pose, same units and frame as eta (angles need not be wrapped); shape (6,) or with a batch axis first.
         eta_d_dot: desired velocity d eta_d/dt in {n} [m/s x3, rad/s x3]; shape (6,) or with a batch axis first.
         eta_d_ddot: desired acceleration d^2 eta_d/dt^2 in {n} [m/s^2, rad/s^2]; shape (6,) or with a batch axis first.
-        Lambda: gain Lambda of phi(eta~) = Lambda eta~ [1/s], n x n row-major; shape (6, 6) or with a batch axis first.
-        Pi: metric Pi (symmetric positive definite), n x n row-major; shape (6, 6) or with a batch axis first.
-        Kd: damping injection Kd (symmetric positive definite) [N s/m, N m s/rad], n x n row-major; shape (6, 6) or with a batch axis first.
+        Lambda: gain Lambda of phi(eta~) = Lambda eta~, eta~ = eta - eta_d in {n} [1/s], n x n row-major; shape (6, 6) or with a batch axis first.
+        Pi: metric Pi (symmetric positive definite); Pi eta~ is a force in {n} coordinates [N/m, N m/rad], n x n row-major; shape (6, 6) or with a batch axis first.
+        Kd: damping injection Kd (symmetric positive definite) on the velocity error ({b} in tau_body, {n} in tau_inertial) [N s/m, N m s/rad], n x n row-major; shape (6, 6) or with a batch axis first.
 
     Returns:
         array of shape (6,) (batch axis first for a batch); body-frame force and moment tau in {b}; N and N m.
