@@ -46,9 +46,8 @@ def markdown(model: Model, results: list[Result], errata: list[Result]) -> str:
     ]
     for r in results:
         detail = f" ({r.detail})" if r.detail else ""
-        lines.append(
-            f"| `{r.id}` | {r.statement}{detail} | {r.method} | {_fmt(r.error)} | {r.tolerance:.0e} | {('pass, ' + evidence(r.method)) if r.passed else '**FAIL**'} |"
-        )
+        result = f"pass, {evidence(r.method)}" if r.passed else "**FAIL**"
+        lines.append(f"| `{r.id}` | {r.statement}{detail} | {r.method} | {_fmt(r.error)} | {r.tolerance:.0e} | {result} |")
     lines += [
         "",
         "## Printed forms that fail (see docs/errata.md)",
