@@ -37,7 +37,8 @@ def markdown(model: Model, results: list[Result], errata: list[Result]) -> str:
         "",
         "Written by `make identities` (and `make generate`) from derivations/identities.py. Numerical checks use "
         f"{SAMPLES} seeded random points (seed {SEED}), |theta| < {np.rad2deg(THETA_MAX):.0f} deg; the error is relative "
-        "(max over points of |lhs - rhs|_inf / scale).",
+        "(max over points of |lhs - rhs|_inf / scale). Every row has a planted defect (tests/test_catalog_defects.py: a "
+        "wrong function, matrix or claimed rate) that makes it fail.",
         "",
         f"**{passed} of {len(results)} identities pass.**",
         "",

@@ -7,6 +7,8 @@ v-dPBC controller tracks: the closed-loop virtual system, its structure
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import numpy as np
 
 from .certificates import (
@@ -117,19 +119,29 @@ def _frame_rate(m: Model, frame: str) -> float:
 
 
 def _dpbc(frame: str) -> Check:
+    """Lemma 1's inequality at the samples, and the differential passivity inequality it gives (one row: the two are the
+    same inequality once delta_y = Psi^T Pi delta_x)."""
+
     def check(m: Model, s: Samples) -> tuple[float, str]:
         _, _, Ups, Pm = blocks(m, s, frame)
         beta = _frame_rate(m, frame)
         Q = _metric_dot(m, s, frame) - 2 * Pm @ Ups @ Pm + 2 * beta * Pm
         worst = np.linalg.eigvalsh(sym(Q))[:, -1]
         scale = np.abs(Pm @ Ups @ Pm).reshape(len(Q), -1).max(axis=1)
-        return float(max(0.0, np.max(worst / scale))), f"Pi_dot - 2 Pi Upsilon Pi <= -2 beta Pi with beta = {beta:.4g} 1/s"
+        lemma = float(max(0.0, np.max(worst / scale)))
+        passivity = _passivity(frame)(m, s)
+        return max(lemma, passivity), (
+            f"Pi_dot - 2 Pi Upsilon Pi <= -2 beta Pi with beta = {beta:.4g} 1/s; at sampled variations "
+            f"dW/dt <= dy^T dw - 2 beta W (excess {passivity:.1e})"
+        )
 
     return check
 
 
-def _passivity(frame: str) -> Check:
-    def check(m: Model, s: Samples) -> tuple[float, str]:
+def _passivity(frame: str) -> Callable[[Model, Samples], float]:
+    """The differential passivity inequality dW/dt <= delta_y^T delta_omega - 2 beta W at sampled states and variations."""
+
+    def check(m: Model, s: Samples) -> float:
         n = m.dof
         c = control_samples(s)
         A, _, _, Pm = blocks(m, s, frame)
@@ -142,7 +154,7 @@ def _passivity(frame: str) -> Check:
         supply = np.sum(dy * dw, axis=1)
         excess = dW - supply + 2 * beta * W
         scale = np.abs(quad(dx, Pm @ A, dx)) + np.abs(supply) + 2 * beta * W
-        return float(max(0.0, np.max(excess / scale))), f"dW/dt <= dy^T dw - 2 beta W, beta = {beta:.4g} 1/s"
+        return float(max(0.0, np.max(excess / scale)))
 
     return check
 
@@ -165,8 +177,16 @@ identity(
     "eq:virtualvariationalsystem-inertial",
     "inertial frame: d(x~_v_dot)/d(x~_v) = (Xi - Upsilon) Pi, corrected blocks (errata E5)",
 )(_structure("inertial"))
-identity("eq:dPBCinequality/body", "body frame: Lemma 1's inequality Pi_dot - 2 Pi Upsilon Pi <= -2 beta^b Pi")(_dpbc("body"))
-identity("eq:dPBCinequality/inertial", "inertial frame: Lemma 1's inequality Pi_dot - 2 Pi Upsilon Pi <= -2 beta Pi")(_dpbc("inertial"))
+identity(
+    "eq:dPBCinequality/body",
+    "body frame: Lemma 1's inequality Pi_dot - 2 Pi Upsilon Pi <= -2 beta^b Pi, and with it "
+    "eq. differentialpassivityinequality, dW/dt <= delta_y^T delta_omega - 2 beta^b W",
+)(_dpbc("body"))
+identity(
+    "eq:dPBCinequality/inertial",
+    "inertial frame: Lemma 1's inequality Pi_dot - 2 Pi Upsilon Pi <= -2 beta Pi, and with it "
+    "eq. differentialpassivityinequality, dW/dt <= delta_y^T delta_omega - 2 beta W",
+)(_dpbc("inertial"))
 
 
 @identity(
@@ -182,16 +202,6 @@ def _metric_inequality(m: Model, s: Samples) -> tuple[float, str]:
     scale = np.abs(g.Pi @ g.Lambda).max()
     ok = b > 0 and slack >= -TOL * scale and beyond < 0
     return (abs(slack) / scale if ok else float("inf")), f"beta_eta = {b:.6g} 1/s"
-
-
-identity(
-    "eq:differentialpassivityinequality/body",
-    "body frame: dW/dt <= delta_y^T delta_omega (with margin -2 beta^b W) at sampled states and variations",
-)(_passivity("body"))
-identity(
-    "eq:differentialpassivityinequality/inertial",
-    "inertial frame: dW/dt <= delta_y^T delta_omega (with margin -2 beta W) at sampled states and variations",
-)(_passivity("inertial"))
 
 
 def _rate(frame: str) -> Check:

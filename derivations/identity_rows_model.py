@@ -178,12 +178,23 @@ def _fgr_workless(m: Model, s: Samples) -> tuple[float, str]:
     return rel(work[:, None], np.zeros_like(work)[:, None], scale), ""
 
 
-@identity("eq:Cortiolis-Smatrix/Mdot-2C", "eta_dot^T (M_eta_dot - 2 C_eta) eta_dot = 0")
+@identity(
+    "eq:Cortiolis-Smatrix/Mdot-2C",
+    "C_eta + C_eta^T = M_eta_dot, in the three forms the paper uses: eta_dot^T (M_eta_dot - 2 C_eta) eta_dot = 0; "
+    "E + E^T = -M_eta_dot with E = C_eta - M_eta_dot (at eta_dot = M_eta^-1 p); S^H_eta = E + M_eta_dot / 2 skew-symmetric",
+)
 def _mdot_2c(m: Model, s: Samples) -> tuple[float, str]:
-    A = s.eval("M_eta_dot", s.eta, s.eta_dot) - 2 * s.eval("C_eta", s.eta, s.eta_dot)
+    """One identity, checked on each generated function that carries it (C_eta, E, S_H): a restatement is one row."""
+    M_dot = s.eval("M_eta_dot", s.eta, s.eta_dot)
+    A = M_dot - 2 * s.eval("C_eta", s.eta, s.eta_dot)
     q = quad(s.eta_dot, A, s.eta_dot)
     scale = norm(s.eta_dot) ** 2 * norm(A) * m.dof**2
-    return rel(q[:, None], np.zeros_like(q)[:, None], scale), ""
+    quadratic = rel(q[:, None], np.zeros_like(q)[:, None], scale)
+    E = s.eval("E", s.eta, s.p)
+    e_sym = rel(E + np.transpose(E, (0, 2, 1)), -M_dot)
+    S = s.eval("S_H", s.eta, s.p)
+    s_skew = rel(S, -np.transpose(S, (0, 2, 1)))
+    return max(quadratic, e_sym, s_skew), f"quadratic form {quadratic:.1e}, E {e_sym:.1e}, S^H {s_skew:.1e}"
 
 
 def _skew_check(name: str, args: Callable[[Samples], tuple[np.ndarray, ...]]) -> Callable[[Model, Samples], tuple[float, str]]:
@@ -236,18 +247,6 @@ def _ph_inertial(m: Model, s: Samples) -> tuple[float, str]:
 def _ph_alt(m: Model, s: Samples) -> tuple[float, str]:
     f_alt = s.eval("f_alternative", s.eta, s.p, s.tau)[:, :, 0]
     return rel(f_alt, s.eval("f_inertial", s.eta, s.p, s.tau)[:, :, 0]), ""
-
-
-@identity("eq:pH-inertial-alternative/E", "E + E^T = -M_eta_dot at eta_dot = M_eta^-1 p")
-def _e_sym(m: Model, s: Samples) -> tuple[float, str]:
-    E = s.eval("E", s.eta, s.p)
-    M_dot = s.eval("M_eta_dot", s.eta, s.eta_dot)
-    return rel(E + np.transpose(E, (0, 2, 1)), -M_dot), ""
-
-
-identity("eq:pH-inertial-alternative/SH-skew", "S^H_eta = E + M_eta_dot / 2 is skew-symmetric")(
-    _skew_check("S_H", lambda s: (s.eta, s.p))
-)
 
 
 @identity("eq:pH-inertial-alternative/SH-SL", "S^H_eta(eta, p) = alternative S^L_eta(eta, M_eta^-1 p)")

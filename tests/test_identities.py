@@ -41,8 +41,6 @@ def test_catalog_covers_section_iii() -> None:
         "eq:Cortiolis-Smatrix/alt",
         "eq:pH-inertial",
         "eq:pH-inertial-alternative",
-        "eq:pH-inertial-alternative/E",
-        "eq:pH-inertial-alternative/SH-skew",
         "eq:pH-inertial-Hamiltonian",
     }
     assert required <= set(IDS)

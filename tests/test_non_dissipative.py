@@ -11,7 +11,7 @@ from marine_ph.derivations.identities import CATALOG, Samples
 
 from .conftest import ROOT
 
-DPBC = ["eq:dPBCinequality/body", "eq:differentialpassivityinequality/body"]
+DPBC = ["eq:dPBCinequality/body"]
 
 
 def _fast_metric_cybership2(tmp_path: Path) -> Path:
