@@ -1,13 +1,15 @@
 """`make bench`: every benchmark in one run, written to docs/benchmarks.md and docs/figures/bench.png.
 
-    .venv/bin/python bench/run.py [--quick] [--out DIR] [--symforce-python PATH] [VESSEL ...]
+    .venv/bin/python bench/run.py [--quick] [--m4f-only] [--out DIR] [--symforce-python PATH] [VESSEL ...]
 
 Peers, for M_eta, f_body, tau_body and tau_inertial: CasADi (bench/casadi_peer.py: SX, cse, its C code
 generation), SymForce (bench/symforce_peer.py, run in its own venv, C++), and sympy.lambdify (Python).
 Before anything is timed, every peer's output is compared with ours (relative 1e-10 in double): a
 difference stops the run. --quick runs every part with tiny counts on open_frame_uuv only and is what
 tests/test_bench.py runs; its figures mean nothing. Default vessels: every vessels/<v>.yaml with
-generated/<v>/ (full run); the closed loop is open_frame_uuv's.
+generated/<v>/ (full run); the closed loop is open_frame_uuv's. The Cortex-M4F part (bench/m4f_bench.py: float
+instructions per call under QEMU, docs/figures/bench_m4f.png, the summary table of docs/firmware.md) runs in
+both; --m4f-only runs only it and replaces its section of the existing benchmarks.md.
 """
 
 from __future__ import annotations
@@ -30,7 +32,7 @@ sys.path.insert(0, str(ROOT))
 
 from marine_ph.derivations import derive, load_vessel  # noqa: E402
 
-from bench import c_bench, casadi_peer, closed_loop, python_bench  # noqa: E402
+from bench import c_bench, casadi_peer, closed_loop, m4f_bench, python_bench  # noqa: E402
 
 GOAL = 0.7
 RTOL = 1e-10
@@ -238,7 +240,29 @@ def fmt_rate(x: float) -> str:
     return f"{x / 1e6:.2f} M" if x >= 1e6 else f"{x / 1e3:.0f} k"
 
 
-def report(results: list[dict], loop: dict, derive_txt: str, per_fn_txt: str, quick: bool, meta: dict) -> str:
+def m4f_part(names: list[str], sf_python: str | None, tmp: Path) -> list:
+    """The on-target counts of every vessel (bench/m4f_bench.py), with SymForce's headers when its venv works."""
+    missing = m4f_bench.missing_tools()
+    if missing:
+        raise RuntimeError("the Cortex-M4F part needs " + ", ".join(missing))
+    out = []
+    for name in names:
+        print(f"[bench] {name} on the Cortex-M4F", flush=True)
+        work = tmp / f"m4f-{name}"
+        work.mkdir(parents=True, exist_ok=True)
+        sf_dir, _ = symforce_headers(load_vessel(ROOT / "vessels" / f"{name}.yaml"), sf_python, work)
+        out.append(m4f_bench.measure_vessel(name, work / "build", sf_dir))
+    return out
+
+
+def write_m4f(m4f: list, out: Path, firmware_doc: Path | None) -> None:
+    """The figure of the on-target part, and the summary table of docs/firmware.md (when firmware_doc is given)."""
+    m4f_bench.figure(m4f, out / "figures" / "bench_m4f.png")
+    if firmware_doc is not None:
+        firmware_doc.write_text(m4f_bench.replace_between(firmware_doc.read_text(), m4f_bench.firmware_table(m4f)))
+
+
+def report(results: list[dict], loop: dict, derive_txt: str, per_fn_txt: str, quick: bool, meta: dict, m4f: list | None = None) -> str:
     L: list[str] = []
     add = L.append
     add("# Benchmarks\n")
@@ -376,6 +400,8 @@ def report(results: list[dict], loop: dict, derive_txt: str, per_fn_txt: str, qu
         s = r["stack"]
         add(f"| {r['name']} | {s['x86-64 double']} | {s['x86-64 float']} | {s['Cortex-M4F float']} |")
     add("")
+    L.extend(m4f_bench.section(m4f or []))
+    add("")
     return "\n".join(L) + "\n"
 
 
@@ -415,6 +441,7 @@ def main(argv: list[str]) -> int:
     ap.add_argument("vessels", nargs="*")
     ap.add_argument("--quick", action="store_true", default=os.environ.get("BENCH_QUICK") == "1")
     ap.add_argument("--out", default=None, help="folder for benchmarks.md and figures/bench.png (default: docs; --quick: a temp folder)")
+    ap.add_argument("--m4f-only", action="store_true", help="only the Cortex-M4F part: its section of OUT/benchmarks.md, its figure, docs/firmware.md's table")
     ap.add_argument("--symforce-python", default=str(ROOT / ".venv-symforce" / "bin" / "python"))
     args = ap.parse_args(argv)
     if args.out is None:
@@ -431,6 +458,15 @@ def main(argv: list[str]) -> int:
         "sympy": __import__("sympy").__version__,
         "symforce": None,
     }
+    firmware_doc = None if args.quick else ROOT / "docs" / "firmware.md"
+    if args.m4f_only:
+        with tempfile.TemporaryDirectory() as tmp:
+            m4f = m4f_part(names, args.symforce_python, Path(tmp))
+        doc = out / "benchmarks.md"
+        doc.write_text(m4f_bench.replace_between(doc.read_text() if doc.exists() else "# Benchmarks\n", m4f_bench.section(m4f, args.quick)))
+        write_m4f(m4f, out, firmware_doc)
+        print(f"[bench] wrote the Cortex-M4F section of {doc} and {out / 'figures' / 'bench_m4f.png'}")
+        return 0
     results = []
     with tempfile.TemporaryDirectory() as tmp:
         for name in names:
@@ -440,12 +476,14 @@ def main(argv: list[str]) -> int:
             results.append(r)
         print("[bench] closed loop", flush=True)
         loop = closed_loop.run(LOOP_VESSEL, 0.2 if args.quick else 100.0, Path(tmp))
+        m4f = m4f_part(names, args.symforce_python, Path(tmp))
     print("[bench] derive.py, codegen_callgrind.py", flush=True)
     derive_txt = run_script("derive.py", [str(ROOT / "vessels" / f"{n}.yaml") for n in names] + (["--repeats", "1"] if args.quick else []))
     per_fn_txt = run_script("codegen_callgrind.py", (["--quick"] if args.quick else []) + names)
     (out / "figures").mkdir(parents=True, exist_ok=True)
-    (out / "benchmarks.md").write_text(report(results, loop, derive_txt, per_fn_txt, args.quick, meta))
+    (out / "benchmarks.md").write_text(report(results, loop, derive_txt, per_fn_txt, args.quick, meta, m4f))
     figure(results, out / "figures" / "bench.png")
+    write_m4f(m4f, out, firmware_doc)
     print(f"[bench] wrote {out / 'benchmarks.md'} and {out / 'figures' / 'bench.png'}")
     return 0
 

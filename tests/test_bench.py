@@ -46,5 +46,9 @@ def test_bench_quick_writes_the_report_with_every_peer(tmp_path: Path) -> None:
             assert m and float(m.group(1)) <= 1e-10, f"equal-work check of Python {peer} {fn} missing or too large"
     assert re.search(r"^\| generated C via ctypes \| [\d.]+ \| [\d.]+ \|", report, re.M)
     assert re.search(r"^\| generated Python \| [\d.]+ \| [\d.]+ \|", report, re.M)
-    for section in ("## Derivation time", "## Generated code, every function", "## Stack frames", "## Findings"):
+    m4f_png = tmp_path / "figures" / "bench_m4f.png"
+    assert m4f_png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    for fn in FUNCTIONS:
+        assert re.search(rf"^\| open_frame_uuv \| {fn} \| \d+ \| \d+ \| \d+ \| [\d.]+ \| [\d.]+ \|", report, re.M), f"no Cortex-M4F row for {fn}"
+    for section in ("## Derivation time", "## Generated code, every function", "## Stack frames", "## Findings", "## Cortex-M4F"):
         assert section in report
