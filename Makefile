@@ -5,7 +5,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 VESSEL ?=
 
-.PHONY: generate identities check simulate test deep-test lint bench bench-quick firmware-test fuzz clean-venv
+.PHONY: generate identities check simulate test deep-test lint bench bench-quick firmware-test pil-test fuzz clean-venv
 
 $(VENV)/.installed: requirements.lock pyproject.toml
 	rm -rf $(VENV)
@@ -43,6 +43,12 @@ deep-test: $(VENV)/.installed
 # (make test runs it too, through tests/test_firmware.py.)
 firmware-test: $(VENV)/.installed
 	$(PY) -m firmware
+
+# The control step (reference filter, tau_body, tau_inertial) in float on a Cortex-M4F under QEMU, closed on the
+# double plant f_body integrated in the firmware, against the same loop in double on the host; docs/firmware.md.
+# (make test runs it too, through tests/test_pil.py.)
+pil-test: $(VENV)/.installed
+	$(PY) -m firmware.pil
 
 # libFuzzer (clang, ASan + UBSan) on tau_body, tau_inertial and f_body of every generated craft, double and
 # float, FUZZ_SECONDS (default 60) s per target, FUZZ_JOBS targets at once; corpus and crashes in build/fuzz/.

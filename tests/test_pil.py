@@ -1,0 +1,128 @@
+"""Processor in the loop (firmware/pil_loop.c, firmware/pil.py, make pil-test): the control step in float on a
+Cortex-M4F under QEMU, closed on the double plant f_body, against the same loop in double on the host.
+
+Each check that counts as passing has a planted defect here that makes it fail: a perturbed gain and a
+wrong sign in the plant on the target (trajectory comparison), a loop that stops before it converges
+(convergence), a run with no craft. Under CI (CI=true) a missing tool fails these tests.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from firmware import m4f, pil
+from tests.conftest import ROOT, require_installed, require_tool
+
+GENERATED = ROOT / "generated"
+ROW = r"^{craft}\s+{law}\s+{verdict}\s+deviation target-host"
+
+
+def _require_tools() -> None:
+    for tool in (m4f.CC, m4f.QEMU, pil.HOST_CC):
+        require_tool(tool)
+    missing = m4f.missing_tools()
+    require_installed(", ".join(missing), not missing)
+
+
+def _cli(*args: str, env: dict[str, str] | None = None) -> subprocess.CompletedProcess[str]:
+    return subprocess.run([sys.executable, "-m", "firmware.pil", *args], cwd=ROOT, capture_output=True, text=True, env=env, timeout=600)
+
+
+def _within(detail: str) -> bool:
+    """Whether a row's deviation target-host is within the tolerance."""
+    dev = [float(x) for x in re.search(r"deviation target-host (\S+) m, (\S+) rad", detail).groups()]
+    return dev[0] <= pil.TOLERANCE["position"] and dev[1] <= pil.TOLERANCE["angle"]
+
+
+def _mutated(tmp_path: Path, old: str, new: str) -> Path:
+    """A copy of pil_loop.c with one planted change (old must occur exactly once)."""
+    text = pil.PROGRAM.read_text()
+    assert text.count(old) == 1, old
+    out = tmp_path / "pil_loop.c"
+    out.write_text(text.replace(old, new))
+    return out
+
+
+def test_pil_cli_passes_for_a_3dof_and_a_6dof_craft():
+    _require_tools()
+    proc = _cli()
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    lines = proc.stdout.strip().splitlines()
+    assert lines[-1] == "4 passed, 0 failed", proc.stdout
+    for craft in pil.DEFAULT_CRAFTS:
+        for law in pil.LAWS:
+            assert re.search(ROW.format(craft=craft, law=law, verdict="PASS"), proc.stdout, re.M), proc.stdout
+    assert {pil.dof_of(c, GENERATED) for c in pil.DEFAULT_CRAFTS} == {3, 6}
+
+
+def test_pil_scenario_turns_the_heading_by_more_than_90_degrees():
+    for dof, setpoint in pil.SETPOINTS.items():
+        assert abs(setpoint[pil.ANGLES[dof][-1]]) > 0.5 * 3.141592653589793
+        assert max(abs(setpoint[i]) for i in range(dof) if i not in pil.ANGLES[dof]) > 1.0
+
+
+def test_pil_target_really_runs_float_and_the_host_double(tmp_path):
+    """The comparison compares something: the two runs differ (float rounding), by far less than the tolerance."""
+    _require_tools()
+    rows = pil.check_craft("open_frame_uuv", GENERATED, tmp_path)
+    assert all(r.passed for r in rows), [r.line() for r in rows]
+    for r in rows:
+        dev = [float(x) for x in re.search(r"deviation target-host (\S+) m, (\S+) rad", r.detail).groups()]
+        assert 0.0 < dev[0] < 0.5 * pil.TOLERANCE["position"] and 0.0 < dev[1] < 0.5 * pil.TOLERANCE["angle"], r.detail
+    nm = subprocess.run(["arm-none-eabi-nm", str(tmp_path / "open_frame_uuv" / "m4f" / "pil_open_frame_uuv.elf")], capture_output=True, text=True).stdout
+    assert "open_frame_uuv_f32_tau_body" in nm and "open_frame_uuv_f32_tau_inertial" in nm and "open_frame_uuv_f_body" in nm
+    assert "open_frame_uuv_tau_body" not in nm.split()
+
+
+@pytest.mark.parametrize(
+    "old, new",
+    [
+        # a gain 1 % off on the target
+        ("    c.gains = DEFAULT;\n", "    c.gains = DEFAULT;\n    c.gains.Kd[0] = c.gains.Kd[0] * (ctrl_real)1.01;\n"),
+        # the yaw thrust with the wrong sign in the plant on the target
+        ("rc = PLANT(f_body)(y, y + N, tau, k[s]);", "rc = PLANT(f_body)(y, y + N, tau, k[s]);\n        k[s][2 * N - 1] = -k[s][2 * N - 1];"),
+        # one RK4 weight wrong in the plant on the target
+        ("2.0 * k[2][i]", "2.0 * k[1][i]"),
+    ],
+    ids=["perturbed gain", "wrong sign in the plant", "wrong RK4 weight"],
+)
+def test_pil_detects_a_defect_on_the_target(old, new, tmp_path):
+    _require_tools()
+    rows = pil.check_craft("open_frame_uuv", GENERATED, tmp_path, program=_mutated(tmp_path, old, new), host_program=pil.PROGRAM)
+    assert rows and not any(r.passed for r in rows), [r.line() for r in rows]
+
+
+def test_pil_detects_a_loop_that_has_not_converged(tmp_path):
+    """Both runs stopped after 6 s (the same on host and target): the comparison holds, convergence does not."""
+    _require_tools()
+    short = _mutated(tmp_path, "#define PIL_STEPS 3000\n", "#define PIL_STEPS 300\n")
+    rows = pil.check_craft("open_frame_uuv", GENERATED, tmp_path, program=short, host_program=short)
+    assert rows and not any(r.passed for r in rows), [r.line() for r in rows]
+    assert all(_within(r.detail) and "final error host" in r.detail for r in rows), [r.line() for r in rows]
+
+
+@pytest.mark.parametrize("args", [["--craft", ""], ["--craft", "no_such_craft"], ["--generated", "absent_folder"]], ids=["no craft", "unknown craft", "no folder"])
+def test_pil_cli_fails_when_it_would_check_nothing(args, tmp_path):
+    env = {k: v for k, v in os.environ.items() if k != "CI"}
+    env["PATH"] = str(tmp_path)  # no tools either: the check of the crafts comes first
+    proc = _cli(*args, env=env)
+    lines = proc.stdout.strip().splitlines()
+    assert proc.returncode == 1 and len(lines) == 1 and lines[0].startswith("pil-test: FAILED: "), proc.stdout + proc.stderr
+
+
+@pytest.mark.parametrize("ci", ["true", ""])
+def test_pil_cli_without_the_tools(ci, tmp_path):
+    env = {k: v for k, v in os.environ.items() if k != "CI"}
+    env["PATH"] = str(tmp_path)
+    if ci:
+        env["CI"] = ci
+    proc = _cli(env=env)
+    lines = proc.stdout.strip().splitlines()
+    assert len(lines) == 1 and "not installed" in lines[0], proc.stdout
+    assert (proc.returncode, "FAILED" in lines[0]) == ((1, True) if ci else (0, False)), proc.stdout
