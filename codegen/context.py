@@ -9,6 +9,8 @@ import mpmath
 import numpy as np
 import sympy
 from marine_ph.derivations import Model
+from marine_ph.derivations.reference_model import dt_max
+from marine_ph.derivations.vessel_types import ReferenceParams
 
 from .printing import count_ops, round_to_bits
 from .program import Program, build_program, theta_symbol
@@ -16,6 +18,9 @@ from .provenance import citation, vessel_file
 from .spec import function_specs
 from .vectors import Case, compute_vectors
 from .verify import FLOOR, RTOL
+
+#: The per-DOF fields of the reference filter's parameters, in the order of the generated constants.
+REFERENCE_FIELDS: tuple[str, ...] = ("omega", "zeta", "velocity_limit", "acceleration_limit")
 
 GENERATOR = "marine-ph codegen"
 GENERATOR_VERSION = "0.1.0"
@@ -31,6 +36,12 @@ class Context:
     ops: dict[str, dict[str, int]]
     vectors: dict[str, list[Case]]
     gains: dict[str, tuple[float, ...]]
+    reference: ReferenceParams
+
+    @property
+    def reference_dt_max(self) -> float:
+        """The largest step the reference filter accepts (derivations.reference_model.dt_max)."""
+        return dt_max(self.reference)
 
     @property
     def c_upper(self) -> str:
@@ -89,4 +100,5 @@ def build_context(model: Model, with_vectors: bool = True) -> Context:
         ops={p.spec.name: program_ops(p) for p in progs},
         vectors=compute_vectors(model, [p.spec for p in progs]) if with_vectors else {},
         gains=gains,
+        reference=v.reference,
     )

@@ -66,6 +66,8 @@ _ETA = {
     3: "pose in {n}: x, y [m] (North, East), psi [rad] (heading)",
     6: "pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg)",
 }
+#: The documentation of a pose eta, per number of DOF.
+ETA_DOC = _ETA
 _VEL = {3: "[m/s, m/s, rad/s]", 6: "[m/s x3, rad/s x3]"}
 _MOM = {3: "[kg m/s, kg m/s, kg m^2/s]", 6: "[kg m/s x3, kg m^2/s x3]"}
 _FORCE = {3: "[N, N, N m]", 6: "[N x3, N m x3]"}

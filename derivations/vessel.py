@@ -27,10 +27,12 @@ from .kinetics import rigid_body_mass_matrix
 from .vessel_physics import (
     ANGULAR_RATE_RANGE,
     LINEAR_SPEED_RANGE,
+    REFERENCE_VALUE_MAX,
     check_damping,
     check_damping_injection,
     check_gains,
     check_non_dissipative,
+    default_reference,
     require_spd,
     require_symmetric,
     to_numpy,
@@ -42,6 +44,7 @@ from .vessel_schema import (
     ENVELOPE_KEYS,
     INERTIA_KEYS,
     NAME_PATTERN,
+    REFERENCE_KEYS,
     RESTORING_KEYS,
     RIGID_BODY_KEYS,
     SIMULATION_KEYS,
@@ -54,7 +57,7 @@ from .vessel_schema import (
     read_yaml,
     vessel_name,
 )
-from .vessel_types import Gains, Restoring, SimulationSpec, Vessel
+from .vessel_types import Gains, ReferenceParams, Restoring, SimulationSpec, Vessel
 
 __all__ = ["NAME_PATTERN", "Gains", "Restoring", "SimulationSpec", "Vessel", "VesselError", "load_vessel", "read_yaml", "vessel_name"]
 
@@ -214,6 +217,30 @@ def _load_simulation(chk: Checker, data: Any, dof: int) -> SimulationSpec:
     return SimulationSpec(**out)
 
 
+def _load_reference(chk: Checker, data: Any, dof: int, gains: Gains, envelope: tuple[float, float]) -> ReferenceParams:
+    defaults = default_reference([float(gains.Lambda[i, i]) for i in range(dof)], envelope, dof)
+    sec = {} if data is None else chk.mapping(data, "reference", REFERENCE_KEYS)
+    out: dict[str, tuple[float, ...]] = {}
+    for key in REFERENCE_KEYS:
+        where = f"reference.{key}"
+        if key not in sec:
+            values = defaults[key]
+            if key == "omega" and not all(v > 0 for v in values):
+                raise chk.fail(where, "required: the default Lambda_ii / 2 is not positive for every DOF")
+        elif isinstance(sec[key], list):
+            values = tuple(float(x) for x in chk.vector(sec[key], where, dof))
+        else:
+            values = (float(chk.number(sec[key], where)),) * dof
+        for i, value in enumerate(values):
+            if not 0 < value <= REFERENCE_VALUE_MAX:
+                name = f"{where}[{i}]" if key in sec and isinstance(sec[key], list) else where
+                raise chk.fail(name, f"must be positive and at most {REFERENCE_VALUE_MAX:g}, got {value:g}")
+        out[key] = values
+    if "acceleration_limit" not in sec:
+        out["acceleration_limit"] = tuple(w * v for w, v in zip(out["omega"], out["velocity_limit"]))
+    return ReferenceParams(**out)
+
+
 def _load_source(chk: Checker, data: Any) -> str:
     if isinstance(data, str):
         if not data.strip():
@@ -255,6 +282,7 @@ def load_vessel(path: str | Path) -> Vessel:
     if not dissipative:
         check_damping_injection(chk, D, nu, envelope, gains.Kd)
     simulation = _load_simulation(chk, top.get("simulation"), dof)
+    reference = _load_reference(chk, top.get("reference"), dof, gains, envelope)
     return Vessel(
         name=name,
         path=shown,
@@ -270,4 +298,5 @@ def load_vessel(path: str | Path) -> Vessel:
         envelope=envelope,
         semidefinite_at_rest=bool(top["damping"].get("semidefinite_at_rest", False)),
         dissipative=dissipative,
+        reference=reference,
     )

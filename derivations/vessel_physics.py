@@ -159,3 +159,29 @@ def check_gains(chk: Checker, Lambda: np.ndarray, Pi: np.ndarray, Kd: np.ndarray
     eig = np.linalg.eigvalsh(Pi @ Lambda + Lambda.T @ Pi)
     if eig[0] <= 0:
         raise chk.fail("controller.Lambda", f"Pi Lambda + Lambda^T Pi must be positive definite (smallest eigenvalue {eig[0]:.6g})")
+
+
+#: Largest value accepted for a reference-filter parameter (omega, zeta, limits): keeps every product of the
+#: filter far from the float range of the single-precision library.
+REFERENCE_VALUE_MAX = 1.0e6
+#: Default damping ratio of the reference filter: critical damping (Fossen 2021, ch. 12).
+REFERENCE_ZETA_DEFAULT = 1.0
+
+
+def default_reference(lambda_diag: list[float], envelope: tuple[float, float], dof: int) -> dict[str, tuple[float, ...]]:
+    """The defaults of the reference section, derived from the craft.
+
+    omega_i = Lambda_ii / 2: half the convergence rate of phi(eta~) = Lambda eta~, so the desired trajectory is
+    slower than the error dynamics of the controllers; zeta_i = 1 (critical damping); the velocity limit is the
+    operating envelope (speed for translations, rate for rotations), the velocities over which D(nu) is
+    validated; the acceleration limit is omega_i times the velocity limit (the limit speed is reached in 1/omega_i).
+    """
+    rotation = (False, False, True) if dof == 3 else (False, False, False, True, True, True)
+    omega = tuple(float(x) / 2 for x in lambda_diag)
+    vel = tuple(envelope[1] if r else envelope[0] for r in rotation)
+    return {
+        "omega": omega,
+        "zeta": tuple(REFERENCE_ZETA_DEFAULT for _ in range(dof)),
+        "velocity_limit": vel,
+        "acceleration_limit": tuple(w * v for w, v in zip(omega, vel)),
+    }

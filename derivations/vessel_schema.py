@@ -32,6 +32,7 @@ TOP_KEYS = {
     "controller": True,
     "simulation": False,
     "operating_envelope": False,
+    "reference": False,
 }
 ENVELOPE_KEYS = {"speed": False, "rate": False}
 SIMULATION_KEYS = {"trajectory": False, "size": False, "period": False, "speed": False, "depth": False, "initial_error": False}
@@ -50,6 +51,7 @@ DAMPING_KEYS = {
     "dissipative": False,
 }
 RESTORING_KEYS = {"W": True, "B": True, "r_g": False, "r_b": True}
+REFERENCE_KEYS = {"omega": False, "zeta": False, "velocity_limit": False, "acceleration_limit": False}
 CONTROLLER_KEYS = {"Lambda": True, "Pi": True, "Kd": True}
 
 

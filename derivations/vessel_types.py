@@ -49,6 +49,17 @@ class SimulationSpec:
 
 
 @dataclass(frozen=True)
+class ReferenceParams:
+    """Reference filter per DOF (derivations.reference_model): natural frequency omega [rad/s], damping ratio
+    zeta, velocity limit [m/s, rad/s] and acceleration limit [m/s^2, rad/s^2], all positive."""
+
+    omega: tuple[float, ...]
+    zeta: tuple[float, ...]
+    velocity_limit: tuple[float, ...]
+    acceleration_limit: tuple[float, ...]
+
+
+@dataclass(frozen=True)
 class Vessel:
     """A validated craft: numeric M, symbolic D(nu) and restoring data."""
 
@@ -66,3 +77,4 @@ class Vessel:
     envelope: tuple[float, float]  # (m/s, rad/s): the velocities over which D(nu) is validated
     semidefinite_at_rest: bool = False  # sym D(0) only positive semi-definite (no linear damping in some DOF)
     dissipative: bool = True  # False: sym D(nu) is indefinite somewhere in the envelope; Kd must dominate it
+    reference: ReferenceParams | None = None  # the reference filter; load_vessel always sets it (defaults or the file)

@@ -5,11 +5,14 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import mpmath
 import sympy as sp
+from marine_ph.derivations.reference_model import ANGLE_MASK
 
-from ...context import Context
+from ...context import REFERENCE_FIELDS, Context
+from ...printing import round_to_bits
 from ...program import Program
-from ...spec import FunctionSpec
+from ...spec import ETA_DOC, FunctionSpec
 from ...templating import render
 from .config import DOUBLE, FLOAT, CConfig, stems
 from .printer import C99Printer, c_literal
@@ -140,6 +143,19 @@ def analysis_stem(name: str, cfg: CConfig) -> str:
     return stems(name, cfg.key)[1]
 
 
+def _reference_literals(ctx: Context, cfg: CConfig) -> dict[str, str]:
+    """The reference filter's parameters and constants as C literals of one precision."""
+    ref = ctx.reference
+    pi = mpmath.mpf(mpmath.pi)
+    out = {k: ", ".join(c_literal(round_to_bits(mpmath.mpf(x), cfg.mantissa_bits), cfg) for x in getattr(ref, k)) for k in REFERENCE_FIELDS}
+    out["dt_max"] = c_literal(round_to_bits(mpmath.mpf(ctx.reference_dt_max), cfg.mantissa_bits), cfg)
+    out["pi"] = c_literal(round_to_bits(pi, cfg.mantissa_bits), cfg)
+    out["two_pi"] = c_literal(round_to_bits(2 * pi, cfg.mantissa_bits), cfg)
+    out["inv_two_pi"] = c_literal(round_to_bits(1 / (2 * pi), cfg.mantissa_bits), cfg)
+    out["angular"] = ", ".join("1" if m else "0" for m in ANGLE_MASK[ctx.dof])
+    return out
+
+
 def _shape_text(spec: FunctionSpec) -> str:
     if spec.shape == ():
         return "scalar"
@@ -163,14 +179,16 @@ def files(ctx: Context) -> dict[str, str]:
             "shape_text": _shape_text,
             "gain_init": {k: ", ".join(c_literal(v, cfg) for v in vals) for k, vals in ctx.default_gains(cfg.mantissa_bits).items()},
         }
+        common["ref"] = _reference_literals(ctx, cfg)
+        common["eta_doc"] = ETA_DOC[ctx.dof]
         stem = ctx.name + cfg.file_suffix
         astem = analysis_stem(ctx.name, cfg)
         lean = [f for f in fns if f.spec.lean]
         analysis = [f for f in fns if not f.spec.lean]
         out[f"c/{stem}.h"] = render("c", "header.h.j2", lean=lean, analysis=analysis, astem=astem, **common)
-        out[f"c/{stem}.c"] = render("c", "source.c.j2", stem=stem, helper=stem, part=lean, **common)
+        out[f"c/{stem}.c"] = render("c", "source.c.j2", stem=stem, helper=stem, part=lean, reference=True, **common)
         out[f"c/{astem}.h"] = render("c", "analysis.h.j2", stem=stem, astem=astem, analysis=analysis, **common)
-        out[f"c/{astem}.c"] = render("c", "source.c.j2", stem=astem, helper=astem, part=analysis, **common)
+        out[f"c/{astem}.c"] = render("c", "source.c.j2", stem=astem, helper=astem, part=analysis, reference=False, **common)
     out["c/CMakeLists.txt"] = render("c", "CMakeLists.txt.j2", ctx=ctx, upper=ctx.c_upper)
     cases = []
     for k, prog in enumerate(ctx.programs):

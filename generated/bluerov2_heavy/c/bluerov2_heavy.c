@@ -1071,3 +1071,114 @@ int bluerov2_heavy_tau_inertial(const double eta[6], const double nu[6], const d
     }
     return BLUEROV2_HEAVY_OK;
 }
+
+int bluerov2_heavy_reference_init(bluerov2_heavy_reference_t *state, const double eta[6])
+{
+    size_t i;
+    if (state == NULL) {
+        return BLUEROV2_HEAVY_ERR_NULL;
+    }
+    if (eta == NULL || !bluerov2_heavy_finite_(eta, 6u)) {
+        bluerov2_heavy_zero_(state->eta_d, 6u);
+        bluerov2_heavy_zero_(state->eta_d_dot, 6u);
+        bluerov2_heavy_zero_(state->eta_d_ddot, 6u);
+        return eta == NULL ? BLUEROV2_HEAVY_ERR_NULL : BLUEROV2_HEAVY_ERR_NONFINITE;
+    }
+    for (i = 0; i < 6u; ++i) {
+        state->eta_d[i] = eta[i];
+        state->eta_d_dot[i] = 0.0;
+        state->eta_d_ddot[i] = 0.0;
+    }
+    return BLUEROV2_HEAVY_OK;
+}
+
+static void bluerov2_heavy_zero3_(double *a, double *b, double *c)
+{
+    if (a != NULL) {
+        bluerov2_heavy_zero_(a, 6u);
+    }
+    if (b != NULL) {
+        bluerov2_heavy_zero_(b, 6u);
+    }
+    if (c != NULL) {
+        bluerov2_heavy_zero_(c, 6u);
+    }
+}
+
+int bluerov2_heavy_reference_step(bluerov2_heavy_reference_t *state, const double setpoint[6], double dt, double eta_d[6],
+    double eta_d_dot[6], double eta_d_ddot[6])
+{
+    static const double omega[6] = BLUEROV2_HEAVY_REFERENCE_OMEGA;
+    static const double zeta[6] = BLUEROV2_HEAVY_REFERENCE_ZETA;
+    static const double vmax[6] = BLUEROV2_HEAVY_REFERENCE_VELOCITY_LIMIT;
+    static const double amax[6] = BLUEROV2_HEAVY_REFERENCE_ACCELERATION_LIMIT;
+    static const int angular[6] = { 0, 0, 0, 1, 1, 1 };
+    double x[6];
+    double v[6];
+    double a[6];
+    size_t i;
+    if (state == NULL || setpoint == NULL || eta_d == NULL || eta_d_dot == NULL || eta_d_ddot == NULL) {
+        bluerov2_heavy_zero3_(eta_d, eta_d_dot, eta_d_ddot);
+        return BLUEROV2_HEAVY_ERR_NULL;
+    }
+    if (!isfinite(dt) || !bluerov2_heavy_finite_(setpoint, 6u) || !bluerov2_heavy_finite_(state->eta_d, 6u)
+        || !bluerov2_heavy_finite_(state->eta_d_dot, 6u) || !bluerov2_heavy_finite_(state->eta_d_ddot, 6u)) {
+        bluerov2_heavy_zero3_(eta_d, eta_d_dot, eta_d_ddot);
+        return BLUEROV2_HEAVY_ERR_NONFINITE;
+    }
+    if (!(dt > 0.0 && dt <= BLUEROV2_HEAVY_REFERENCE_DT_MAX)) {
+        bluerov2_heavy_zero3_(eta_d, eta_d_dot, eta_d_ddot);
+        return BLUEROV2_HEAVY_ERR_DOMAIN;
+    }
+    for (i = 0; i < 6u; ++i) {
+        const double w = omega[i];
+        const double k = 2.0 * zeta[i] + 1.0;
+        const double x0 = state->eta_d[i];
+        const double v0 = state->eta_d_dot[i];
+        const double a0 = state->eta_d_ddot[i];
+        double e = setpoint[i] - x0;
+        double jerk;
+        double a1;
+        double lo = -amax[i];
+        double hi = amax[i];
+        double bound;
+        if (angular[i]) {
+            /* ssa(e): e wrapped to [-pi, pi) */
+            e = e - 6.283185307179586 * floor((e + 3.141592653589793) * 0.15915494309189535);
+        }
+        jerk = w * w * w * e - k * w * w * v0 - k * w * a0;
+        a1 = a0 + jerk * dt;
+        /* |a1| <= amax and |v0 + (a0 + a1) dt / 2| <= vmax */
+        bound = -2.0 * (vmax[i] + v0) / dt - a0;
+        if (bound > lo) {
+            lo = bound;
+        }
+        bound = 2.0 * (vmax[i] - v0) / dt - a0;
+        if (bound < hi) {
+            hi = bound;
+        }
+        if (a1 < lo) {
+            a1 = lo;
+        }
+        if (a1 > hi) {
+            a1 = hi;
+        }
+        jerk = (a1 - a0) / dt;
+        x[i] = x0 + (v0 + (a0 / 2.0 + jerk * dt / 6.0) * dt) * dt;
+        v[i] = v0 + (a0 + jerk * dt / 2.0) * dt;
+        a[i] = a1;
+    }
+    if (!bluerov2_heavy_finite_(x, 6u) || !bluerov2_heavy_finite_(v, 6u) || !bluerov2_heavy_finite_(a, 6u)) {
+        bluerov2_heavy_zero3_(eta_d, eta_d_dot, eta_d_ddot);
+        return BLUEROV2_HEAVY_ERR_RANGE;
+    }
+    for (i = 0; i < 6u; ++i) {
+        state->eta_d[i] = x[i];
+        state->eta_d_dot[i] = v[i];
+        state->eta_d_ddot[i] = a[i];
+        eta_d[i] = x[i];
+        eta_d_dot[i] = v[i];
+        eta_d_ddot[i] = a[i];
+    }
+    return BLUEROV2_HEAVY_OK;
+}

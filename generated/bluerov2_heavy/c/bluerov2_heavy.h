@@ -2,7 +2,7 @@
  * bluerov2_heavy.h: port-Hamiltonian model and v-dPBC tracking controllers of bluerov2_heavy (double).
  *
  * The lean firmware API: the body-frame model (J, M, C(nu), D(nu), g(eta)), the vector field of the
- * body port-Hamiltonian model and the two tracking laws. The paper's inertial-frame quantities and the
+ * body port-Hamiltonian model, the two tracking laws and the reference filter that feeds them. The paper's inertial-frame quantities and the
  * quantities behind its proofs are in bluerov2_heavy_analysis.h, which includes this header.
  *
  * GENERATED FILE, DO NOT EDIT. Regenerate with `make generate` (marine-ph generate).
@@ -61,6 +61,8 @@ extern "C" {
 /* Every input is finite but a result element is not (overflow of the working precision, e.g. for huge
  * inputs): the outputs are zeroed rather than returned as infinities or NaN. */
 #define BLUEROV2_HEAVY_ERR_RANGE (-4)
+/* A finite argument is outside its domain (the reference filter's step dt <= 0 or above its maximum). */
+#define BLUEROV2_HEAVY_ERR_DOMAIN (-5)
 #endif
 
 /* |cos(theta)| below which the chart functions fail with BLUEROV2_HEAVY_ERR_SINGULAR. */
@@ -193,6 +195,66 @@ int bluerov2_heavy_tau_body(const double eta[6], const double nu[6], const doubl
  * Cost after CSE: 509 add/sub, 662 mul, 2 div, 15 libm calls.
  */
 int bluerov2_heavy_tau_inertial(const double eta[6], const double nu[6], const double eta_d[6], const double eta_d_dot[6], const double eta_d_ddot[6], const bluerov2_heavy_gains_t *gains, double tau[6]);
+
+/*
+ * Reference filter (guidance): setpoints to a smooth desired trajectory for the tracking laws.
+ * Fossen (2021), Handbook of Marine Craft Hydrodynamics and Motion Control, 2nd ed., ch. 12 (MSS refModel):
+ * per DOF a first-order low-pass filter in cascade with a mass-damper-spring system,
+ *   eta_d''' + (2 zeta + 1) omega eta_d'' + (2 zeta + 1) omega^2 eta_d' + omega^3 eta_d = omega^3 r,
+ * with the velocity and acceleration limits acting inside the dynamics, on the jerk: over each step the
+ * jerk is constant, clamped so that |eta_d_ddot| <= the acceleration limit and |eta_d_dot| <= the velocity
+ * limit at the end of the step, and the chain eta_d, eta_d_dot, eta_d_ddot is integrated exactly for that
+ * jerk. The outputs are therefore one C^1 piecewise-cubic trajectory whose derivatives are eta_d_dot and
+ * eta_d_ddot exactly, limits active or not (docs/codegen.md, "Reference filter"). The error of an angle
+ * (r - eta_d on phi, theta, psi) is wrapped with Fossen's ssa, so a heading setpoint takes the short way round;
+ * eta_d itself is not wrapped (continuous; the tracking laws wrap eta - eta_d).
+ *
+ * Parameters from vessels/bluerov2_heavy.yaml (section reference, or its defaults), per DOF in the order of eta:
+ */
+/* natural frequency omega [rad/s] */
+#define BLUEROV2_HEAVY_REFERENCE_OMEGA { 0.25, 0.25, 0.25, 0.25, 0.25, 0.25 }
+/* relative damping ratio zeta */
+#define BLUEROV2_HEAVY_REFERENCE_ZETA { 1.0, 1.0, 1.0, 1.0, 1.0, 1.0 }
+/* velocity limit on |eta_d_dot| [m/s, rad/s] */
+#define BLUEROV2_HEAVY_REFERENCE_VELOCITY_LIMIT { 5.0, 5.0, 5.0, 2.0, 2.0, 2.0 }
+/* acceleration limit on |eta_d_ddot| [m/s^2, rad/s^2] */
+#define BLUEROV2_HEAVY_REFERENCE_ACCELERATION_LIMIT { 1.25, 1.25, 1.25, 0.5, 0.5, 0.5 }
+/* Largest accepted step dt [s]: half the stability limit of the discrete model for the smallest omega/zeta pair. */
+#define BLUEROV2_HEAVY_REFERENCE_DT_MAX 1.3504358238633507
+
+/* State of the reference filter; every field in {n}, in the order of eta. */
+typedef struct {
+    double eta_d[6];      /* desired pose [m, rad]; angles continuous (not wrapped) */
+    double eta_d_dot[6];  /* d eta_d/dt [m/s, rad/s] */
+    double eta_d_ddot[6]; /* d^2 eta_d/dt^2 [m/s^2, rad/s^2] */
+} bluerov2_heavy_reference_t;
+
+/*
+ * bluerov2_heavy_reference_init: the state of a craft at rest at eta (eta_d = eta, eta_d_dot = eta_d_ddot = 0).
+ *
+ *   eta[6]: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg)
+ *   state (output): the filter state
+ *
+ * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE; on failure *state is zeroed (unless state is NULL).
+ */
+int bluerov2_heavy_reference_init(bluerov2_heavy_reference_t *state, const double eta[6]);
+
+/*
+ * bluerov2_heavy_reference_step: advance the filter by dt towards setpoint; write the new eta_d, eta_d_dot and
+ * eta_d_ddot (the new state) to the outputs, ready for bluerov2_heavy_tau_body / bluerov2_heavy_tau_inertial.
+ *
+ *   state (input and output): the filter state, from bluerov2_heavy_reference_init or the previous step
+ *   setpoint[6]: the commanded pose r in {n} [m, rad] (an angle in any turn: the filter takes the short way)
+ *   dt: the step [s], 0 < dt <= BLUEROV2_HEAVY_REFERENCE_DT_MAX
+ *   eta_d[6], eta_d_dot[6], eta_d_ddot[6] (outputs): the new state [m, rad], [m/s, rad/s], [m/s^2, rad/s^2]
+ *
+ * Returns BLUEROV2_HEAVY_OK; BLUEROV2_HEAVY_ERR_NULL (any pointer NULL); BLUEROV2_HEAVY_ERR_NONFINITE (a NaN or infinite
+ * element of setpoint, of *state, or dt); BLUEROV2_HEAVY_ERR_DOMAIN (dt <= 0 or dt > BLUEROV2_HEAVY_REFERENCE_DT_MAX);
+ * BLUEROV2_HEAVY_ERR_RANGE (a new state element overflows). On failure the three outputs are zeroed (those not
+ * NULL) and *state is unchanged. The outputs may alias the fields of *state or setpoint.
+ */
+int bluerov2_heavy_reference_step(bluerov2_heavy_reference_t *state, const double setpoint[6], double dt, double eta_d[6],
+    double eta_d_dot[6], double eta_d_ddot[6]);
 
 #ifdef __cplusplus
 }

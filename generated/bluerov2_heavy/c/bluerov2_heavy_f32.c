@@ -1071,3 +1071,114 @@ int bluerov2_heavy_f32_tau_inertial(const float eta[6], const float nu[6], const
     }
     return BLUEROV2_HEAVY_OK;
 }
+
+int bluerov2_heavy_f32_reference_init(bluerov2_heavy_f32_reference_t *state, const float eta[6])
+{
+    size_t i;
+    if (state == NULL) {
+        return BLUEROV2_HEAVY_ERR_NULL;
+    }
+    if (eta == NULL || !bluerov2_heavy_f32_finite_(eta, 6u)) {
+        bluerov2_heavy_f32_zero_(state->eta_d, 6u);
+        bluerov2_heavy_f32_zero_(state->eta_d_dot, 6u);
+        bluerov2_heavy_f32_zero_(state->eta_d_ddot, 6u);
+        return eta == NULL ? BLUEROV2_HEAVY_ERR_NULL : BLUEROV2_HEAVY_ERR_NONFINITE;
+    }
+    for (i = 0; i < 6u; ++i) {
+        state->eta_d[i] = eta[i];
+        state->eta_d_dot[i] = 0.0f;
+        state->eta_d_ddot[i] = 0.0f;
+    }
+    return BLUEROV2_HEAVY_OK;
+}
+
+static void bluerov2_heavy_f32_zero3_(float *a, float *b, float *c)
+{
+    if (a != NULL) {
+        bluerov2_heavy_f32_zero_(a, 6u);
+    }
+    if (b != NULL) {
+        bluerov2_heavy_f32_zero_(b, 6u);
+    }
+    if (c != NULL) {
+        bluerov2_heavy_f32_zero_(c, 6u);
+    }
+}
+
+int bluerov2_heavy_f32_reference_step(bluerov2_heavy_f32_reference_t *state, const float setpoint[6], float dt, float eta_d[6],
+    float eta_d_dot[6], float eta_d_ddot[6])
+{
+    static const float omega[6] = BLUEROV2_HEAVY_F32_REFERENCE_OMEGA;
+    static const float zeta[6] = BLUEROV2_HEAVY_F32_REFERENCE_ZETA;
+    static const float vmax[6] = BLUEROV2_HEAVY_F32_REFERENCE_VELOCITY_LIMIT;
+    static const float amax[6] = BLUEROV2_HEAVY_F32_REFERENCE_ACCELERATION_LIMIT;
+    static const int angular[6] = { 0, 0, 0, 1, 1, 1 };
+    float x[6];
+    float v[6];
+    float a[6];
+    size_t i;
+    if (state == NULL || setpoint == NULL || eta_d == NULL || eta_d_dot == NULL || eta_d_ddot == NULL) {
+        bluerov2_heavy_f32_zero3_(eta_d, eta_d_dot, eta_d_ddot);
+        return BLUEROV2_HEAVY_ERR_NULL;
+    }
+    if (!isfinite(dt) || !bluerov2_heavy_f32_finite_(setpoint, 6u) || !bluerov2_heavy_f32_finite_(state->eta_d, 6u)
+        || !bluerov2_heavy_f32_finite_(state->eta_d_dot, 6u) || !bluerov2_heavy_f32_finite_(state->eta_d_ddot, 6u)) {
+        bluerov2_heavy_f32_zero3_(eta_d, eta_d_dot, eta_d_ddot);
+        return BLUEROV2_HEAVY_ERR_NONFINITE;
+    }
+    if (!(dt > 0.0f && dt <= BLUEROV2_HEAVY_F32_REFERENCE_DT_MAX)) {
+        bluerov2_heavy_f32_zero3_(eta_d, eta_d_dot, eta_d_ddot);
+        return BLUEROV2_HEAVY_ERR_DOMAIN;
+    }
+    for (i = 0; i < 6u; ++i) {
+        const float w = omega[i];
+        const float k = 2.0f * zeta[i] + 1.0f;
+        const float x0 = state->eta_d[i];
+        const float v0 = state->eta_d_dot[i];
+        const float a0 = state->eta_d_ddot[i];
+        float e = setpoint[i] - x0;
+        float jerk;
+        float a1;
+        float lo = -amax[i];
+        float hi = amax[i];
+        float bound;
+        if (angular[i]) {
+            /* ssa(e): e wrapped to [-pi, pi) */
+            e = e - 6.2831855f * floorf((e + 3.1415927f) * 0.15915494f);
+        }
+        jerk = w * w * w * e - k * w * w * v0 - k * w * a0;
+        a1 = a0 + jerk * dt;
+        /* |a1| <= amax and |v0 + (a0 + a1) dt / 2| <= vmax */
+        bound = -2.0f * (vmax[i] + v0) / dt - a0;
+        if (bound > lo) {
+            lo = bound;
+        }
+        bound = 2.0f * (vmax[i] - v0) / dt - a0;
+        if (bound < hi) {
+            hi = bound;
+        }
+        if (a1 < lo) {
+            a1 = lo;
+        }
+        if (a1 > hi) {
+            a1 = hi;
+        }
+        jerk = (a1 - a0) / dt;
+        x[i] = x0 + (v0 + (a0 / 2.0f + jerk * dt / 6.0f) * dt) * dt;
+        v[i] = v0 + (a0 + jerk * dt / 2.0f) * dt;
+        a[i] = a1;
+    }
+    if (!bluerov2_heavy_f32_finite_(x, 6u) || !bluerov2_heavy_f32_finite_(v, 6u) || !bluerov2_heavy_f32_finite_(a, 6u)) {
+        bluerov2_heavy_f32_zero3_(eta_d, eta_d_dot, eta_d_ddot);
+        return BLUEROV2_HEAVY_ERR_RANGE;
+    }
+    for (i = 0; i < 6u; ++i) {
+        state->eta_d[i] = x[i];
+        state->eta_d_dot[i] = v[i];
+        state->eta_d_ddot[i] = a[i];
+        eta_d[i] = x[i];
+        eta_d_dot[i] = v[i];
+        eta_d_ddot[i] = a[i];
+    }
+    return BLUEROV2_HEAVY_OK;
+}

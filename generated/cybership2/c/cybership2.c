@@ -445,3 +445,114 @@ int cybership2_tau_inertial(const double eta[3], const double nu[3], const doubl
     }
     return CYBERSHIP2_OK;
 }
+
+int cybership2_reference_init(cybership2_reference_t *state, const double eta[3])
+{
+    size_t i;
+    if (state == NULL) {
+        return CYBERSHIP2_ERR_NULL;
+    }
+    if (eta == NULL || !cybership2_finite_(eta, 3u)) {
+        cybership2_zero_(state->eta_d, 3u);
+        cybership2_zero_(state->eta_d_dot, 3u);
+        cybership2_zero_(state->eta_d_ddot, 3u);
+        return eta == NULL ? CYBERSHIP2_ERR_NULL : CYBERSHIP2_ERR_NONFINITE;
+    }
+    for (i = 0; i < 3u; ++i) {
+        state->eta_d[i] = eta[i];
+        state->eta_d_dot[i] = 0.0;
+        state->eta_d_ddot[i] = 0.0;
+    }
+    return CYBERSHIP2_OK;
+}
+
+static void cybership2_zero3_(double *a, double *b, double *c)
+{
+    if (a != NULL) {
+        cybership2_zero_(a, 3u);
+    }
+    if (b != NULL) {
+        cybership2_zero_(b, 3u);
+    }
+    if (c != NULL) {
+        cybership2_zero_(c, 3u);
+    }
+}
+
+int cybership2_reference_step(cybership2_reference_t *state, const double setpoint[3], double dt, double eta_d[3],
+    double eta_d_dot[3], double eta_d_ddot[3])
+{
+    static const double omega[3] = CYBERSHIP2_REFERENCE_OMEGA;
+    static const double zeta[3] = CYBERSHIP2_REFERENCE_ZETA;
+    static const double vmax[3] = CYBERSHIP2_REFERENCE_VELOCITY_LIMIT;
+    static const double amax[3] = CYBERSHIP2_REFERENCE_ACCELERATION_LIMIT;
+    static const int angular[3] = { 0, 0, 1 };
+    double x[3];
+    double v[3];
+    double a[3];
+    size_t i;
+    if (state == NULL || setpoint == NULL || eta_d == NULL || eta_d_dot == NULL || eta_d_ddot == NULL) {
+        cybership2_zero3_(eta_d, eta_d_dot, eta_d_ddot);
+        return CYBERSHIP2_ERR_NULL;
+    }
+    if (!isfinite(dt) || !cybership2_finite_(setpoint, 3u) || !cybership2_finite_(state->eta_d, 3u)
+        || !cybership2_finite_(state->eta_d_dot, 3u) || !cybership2_finite_(state->eta_d_ddot, 3u)) {
+        cybership2_zero3_(eta_d, eta_d_dot, eta_d_ddot);
+        return CYBERSHIP2_ERR_NONFINITE;
+    }
+    if (!(dt > 0.0 && dt <= CYBERSHIP2_REFERENCE_DT_MAX)) {
+        cybership2_zero3_(eta_d, eta_d_dot, eta_d_ddot);
+        return CYBERSHIP2_ERR_DOMAIN;
+    }
+    for (i = 0; i < 3u; ++i) {
+        const double w = omega[i];
+        const double k = 2.0 * zeta[i] + 1.0;
+        const double x0 = state->eta_d[i];
+        const double v0 = state->eta_d_dot[i];
+        const double a0 = state->eta_d_ddot[i];
+        double e = setpoint[i] - x0;
+        double jerk;
+        double a1;
+        double lo = -amax[i];
+        double hi = amax[i];
+        double bound;
+        if (angular[i]) {
+            /* ssa(e): e wrapped to [-pi, pi) */
+            e = e - 6.283185307179586 * floor((e + 3.141592653589793) * 0.15915494309189535);
+        }
+        jerk = w * w * w * e - k * w * w * v0 - k * w * a0;
+        a1 = a0 + jerk * dt;
+        /* |a1| <= amax and |v0 + (a0 + a1) dt / 2| <= vmax */
+        bound = -2.0 * (vmax[i] + v0) / dt - a0;
+        if (bound > lo) {
+            lo = bound;
+        }
+        bound = 2.0 * (vmax[i] - v0) / dt - a0;
+        if (bound < hi) {
+            hi = bound;
+        }
+        if (a1 < lo) {
+            a1 = lo;
+        }
+        if (a1 > hi) {
+            a1 = hi;
+        }
+        jerk = (a1 - a0) / dt;
+        x[i] = x0 + (v0 + (a0 / 2.0 + jerk * dt / 6.0) * dt) * dt;
+        v[i] = v0 + (a0 + jerk * dt / 2.0) * dt;
+        a[i] = a1;
+    }
+    if (!cybership2_finite_(x, 3u) || !cybership2_finite_(v, 3u) || !cybership2_finite_(a, 3u)) {
+        cybership2_zero3_(eta_d, eta_d_dot, eta_d_ddot);
+        return CYBERSHIP2_ERR_RANGE;
+    }
+    for (i = 0; i < 3u; ++i) {
+        state->eta_d[i] = x[i];
+        state->eta_d_dot[i] = v[i];
+        state->eta_d_ddot[i] = a[i];
+        eta_d[i] = x[i];
+        eta_d_dot[i] = v[i];
+        eta_d_ddot[i] = a[i];
+    }
+    return CYBERSHIP2_OK;
+}

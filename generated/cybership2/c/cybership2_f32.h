@@ -2,7 +2,7 @@
  * cybership2_f32.h: port-Hamiltonian model and v-dPBC tracking controllers of cybership2 (float).
  *
  * The lean firmware API: the body-frame model (J, M, C(nu), D(nu), g(eta)), the vector field of the
- * body port-Hamiltonian model and the two tracking laws. The paper's inertial-frame quantities and the
+ * body port-Hamiltonian model, the two tracking laws and the reference filter that feeds them. The paper's inertial-frame quantities and the
  * quantities behind its proofs are in cybership2_analysis_f32.h, which includes this header.
  *
  * GENERATED FILE, DO NOT EDIT. Regenerate with `make generate` (marine-ph generate).
@@ -62,6 +62,8 @@ extern "C" {
 /* Every input is finite but a result element is not (overflow of the working precision, e.g. for huge
  * inputs): the outputs are zeroed rather than returned as infinities or NaN. */
 #define CYBERSHIP2_ERR_RANGE (-4)
+/* A finite argument is outside its domain (the reference filter's step dt <= 0 or above its maximum). */
+#define CYBERSHIP2_ERR_DOMAIN (-5)
 #endif
 
 /* |cos(theta)| below which the chart functions fail with CYBERSHIP2_ERR_SINGULAR (unused: 3 DOF has no singularity). */
@@ -194,6 +196,66 @@ int cybership2_f32_tau_body(const float eta[3], const float nu[3], const float e
  * Cost after CSE: 121 add/sub, 140 mul, 0 div, 6 libm calls.
  */
 int cybership2_f32_tau_inertial(const float eta[3], const float nu[3], const float eta_d[3], const float eta_d_dot[3], const float eta_d_ddot[3], const cybership2_f32_gains_t *gains, float tau[3]);
+
+/*
+ * Reference filter (guidance): setpoints to a smooth desired trajectory for the tracking laws.
+ * Fossen (2021), Handbook of Marine Craft Hydrodynamics and Motion Control, 2nd ed., ch. 12 (MSS refModel):
+ * per DOF a first-order low-pass filter in cascade with a mass-damper-spring system,
+ *   eta_d''' + (2 zeta + 1) omega eta_d'' + (2 zeta + 1) omega^2 eta_d' + omega^3 eta_d = omega^3 r,
+ * with the velocity and acceleration limits acting inside the dynamics, on the jerk: over each step the
+ * jerk is constant, clamped so that |eta_d_ddot| <= the acceleration limit and |eta_d_dot| <= the velocity
+ * limit at the end of the step, and the chain eta_d, eta_d_dot, eta_d_ddot is integrated exactly for that
+ * jerk. The outputs are therefore one C^1 piecewise-cubic trajectory whose derivatives are eta_d_dot and
+ * eta_d_ddot exactly, limits active or not (docs/codegen.md, "Reference filter"). The error of an angle
+ * (r - eta_d on psi) is wrapped with Fossen's ssa, so a heading setpoint takes the short way round;
+ * eta_d itself is not wrapped (continuous; the tracking laws wrap eta - eta_d).
+ *
+ * Parameters from vessels/cybership2.yaml (section reference, or its defaults), per DOF in the order of eta:
+ */
+/* natural frequency omega [rad/s] */
+#define CYBERSHIP2_F32_REFERENCE_OMEGA { 0.25f, 0.25f, 0.25f }
+/* relative damping ratio zeta */
+#define CYBERSHIP2_F32_REFERENCE_ZETA { 1.0f, 1.0f, 1.0f }
+/* velocity limit on |eta_d_dot| [m/s, rad/s] */
+#define CYBERSHIP2_F32_REFERENCE_VELOCITY_LIMIT { 1.0f, 1.0f, 1.0f }
+/* acceleration limit on |eta_d_ddot| [m/s^2, rad/s^2] */
+#define CYBERSHIP2_F32_REFERENCE_ACCELERATION_LIMIT { 0.25f, 0.25f, 0.25f }
+/* Largest accepted step dt [s]: half the stability limit of the discrete model for the smallest omega/zeta pair. */
+#define CYBERSHIP2_F32_REFERENCE_DT_MAX 1.3504359f
+
+/* State of the reference filter; every field in {n}, in the order of eta. */
+typedef struct {
+    float eta_d[3];      /* desired pose [m, rad]; angles continuous (not wrapped) */
+    float eta_d_dot[3];  /* d eta_d/dt [m/s, rad/s] */
+    float eta_d_ddot[3]; /* d^2 eta_d/dt^2 [m/s^2, rad/s^2] */
+} cybership2_f32_reference_t;
+
+/*
+ * cybership2_f32_reference_init: the state of a craft at rest at eta (eta_d = eta, eta_d_dot = eta_d_ddot = 0).
+ *
+ *   eta[3]: pose in {n}: x, y [m] (North, East), psi [rad] (heading)
+ *   state (output): the filter state
+ *
+ * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE; on failure *state is zeroed (unless state is NULL).
+ */
+int cybership2_f32_reference_init(cybership2_f32_reference_t *state, const float eta[3]);
+
+/*
+ * cybership2_f32_reference_step: advance the filter by dt towards setpoint; write the new eta_d, eta_d_dot and
+ * eta_d_ddot (the new state) to the outputs, ready for cybership2_f32_tau_body / cybership2_f32_tau_inertial.
+ *
+ *   state (input and output): the filter state, from cybership2_f32_reference_init or the previous step
+ *   setpoint[3]: the commanded pose r in {n} [m, rad] (an angle in any turn: the filter takes the short way)
+ *   dt: the step [s], 0 < dt <= CYBERSHIP2_F32_REFERENCE_DT_MAX
+ *   eta_d[3], eta_d_dot[3], eta_d_ddot[3] (outputs): the new state [m, rad], [m/s, rad/s], [m/s^2, rad/s^2]
+ *
+ * Returns CYBERSHIP2_OK; CYBERSHIP2_ERR_NULL (any pointer NULL); CYBERSHIP2_ERR_NONFINITE (a NaN or infinite
+ * element of setpoint, of *state, or dt); CYBERSHIP2_ERR_DOMAIN (dt <= 0 or dt > CYBERSHIP2_F32_REFERENCE_DT_MAX);
+ * CYBERSHIP2_ERR_RANGE (a new state element overflows). On failure the three outputs are zeroed (those not
+ * NULL) and *state is unchanged. The outputs may alias the fields of *state or setpoint.
+ */
+int cybership2_f32_reference_step(cybership2_f32_reference_t *state, const float setpoint[3], float dt, float eta_d[3],
+    float eta_d_dot[3], float eta_d_ddot[3]);
 
 #ifdef __cplusplus
 }

@@ -2,7 +2,7 @@
  * open_frame_uuv.h: port-Hamiltonian model and v-dPBC tracking controllers of open_frame_uuv (double).
  *
  * The lean firmware API: the body-frame model (J, M, C(nu), D(nu), g(eta)), the vector field of the
- * body port-Hamiltonian model and the two tracking laws. The paper's inertial-frame quantities and the
+ * body port-Hamiltonian model, the two tracking laws and the reference filter that feeds them. The paper's inertial-frame quantities and the
  * quantities behind its proofs are in open_frame_uuv_analysis.h, which includes this header.
  *
  * GENERATED FILE, DO NOT EDIT. Regenerate with `make generate` (marine-ph generate).
@@ -61,6 +61,8 @@ extern "C" {
 /* Every input is finite but a result element is not (overflow of the working precision, e.g. for huge
  * inputs): the outputs are zeroed rather than returned as infinities or NaN. */
 #define OPEN_FRAME_UUV_ERR_RANGE (-4)
+/* A finite argument is outside its domain (the reference filter's step dt <= 0 or above its maximum). */
+#define OPEN_FRAME_UUV_ERR_DOMAIN (-5)
 #endif
 
 /* |cos(theta)| below which the chart functions fail with OPEN_FRAME_UUV_ERR_SINGULAR (unused: 3 DOF has no singularity). */
@@ -193,6 +195,66 @@ int open_frame_uuv_tau_body(const double eta[3], const double nu[3], const doubl
  * Cost after CSE: 109 add/sub, 127 mul, 0 div, 5 libm calls.
  */
 int open_frame_uuv_tau_inertial(const double eta[3], const double nu[3], const double eta_d[3], const double eta_d_dot[3], const double eta_d_ddot[3], const open_frame_uuv_gains_t *gains, double tau[3]);
+
+/*
+ * Reference filter (guidance): setpoints to a smooth desired trajectory for the tracking laws.
+ * Fossen (2021), Handbook of Marine Craft Hydrodynamics and Motion Control, 2nd ed., ch. 12 (MSS refModel):
+ * per DOF a first-order low-pass filter in cascade with a mass-damper-spring system,
+ *   eta_d''' + (2 zeta + 1) omega eta_d'' + (2 zeta + 1) omega^2 eta_d' + omega^3 eta_d = omega^3 r,
+ * with the velocity and acceleration limits acting inside the dynamics, on the jerk: over each step the
+ * jerk is constant, clamped so that |eta_d_ddot| <= the acceleration limit and |eta_d_dot| <= the velocity
+ * limit at the end of the step, and the chain eta_d, eta_d_dot, eta_d_ddot is integrated exactly for that
+ * jerk. The outputs are therefore one C^1 piecewise-cubic trajectory whose derivatives are eta_d_dot and
+ * eta_d_ddot exactly, limits active or not (docs/codegen.md, "Reference filter"). The error of an angle
+ * (r - eta_d on psi) is wrapped with Fossen's ssa, so a heading setpoint takes the short way round;
+ * eta_d itself is not wrapped (continuous; the tracking laws wrap eta - eta_d).
+ *
+ * Parameters from vessels/open_frame_uuv.yaml (section reference, or its defaults), per DOF in the order of eta:
+ */
+/* natural frequency omega [rad/s] */
+#define OPEN_FRAME_UUV_REFERENCE_OMEGA { 0.3, 0.4, 0.1 }
+/* relative damping ratio zeta */
+#define OPEN_FRAME_UUV_REFERENCE_ZETA { 1.0, 1.0, 1.0 }
+/* velocity limit on |eta_d_dot| [m/s, rad/s] */
+#define OPEN_FRAME_UUV_REFERENCE_VELOCITY_LIMIT { 5.0, 5.0, 2.0 }
+/* acceleration limit on |eta_d_ddot| [m/s^2, rad/s^2] */
+#define OPEN_FRAME_UUV_REFERENCE_ACCELERATION_LIMIT { 1.5, 2.0, 0.2 }
+/* Largest accepted step dt [s]: half the stability limit of the discrete model for the smallest omega/zeta pair. */
+#define OPEN_FRAME_UUV_REFERENCE_DT_MAX 0.8440223899145941
+
+/* State of the reference filter; every field in {n}, in the order of eta. */
+typedef struct {
+    double eta_d[3];      /* desired pose [m, rad]; angles continuous (not wrapped) */
+    double eta_d_dot[3];  /* d eta_d/dt [m/s, rad/s] */
+    double eta_d_ddot[3]; /* d^2 eta_d/dt^2 [m/s^2, rad/s^2] */
+} open_frame_uuv_reference_t;
+
+/*
+ * open_frame_uuv_reference_init: the state of a craft at rest at eta (eta_d = eta, eta_d_dot = eta_d_ddot = 0).
+ *
+ *   eta[3]: pose in {n}: x, y [m] (North, East), psi [rad] (heading)
+ *   state (output): the filter state
+ *
+ * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE; on failure *state is zeroed (unless state is NULL).
+ */
+int open_frame_uuv_reference_init(open_frame_uuv_reference_t *state, const double eta[3]);
+
+/*
+ * open_frame_uuv_reference_step: advance the filter by dt towards setpoint; write the new eta_d, eta_d_dot and
+ * eta_d_ddot (the new state) to the outputs, ready for open_frame_uuv_tau_body / open_frame_uuv_tau_inertial.
+ *
+ *   state (input and output): the filter state, from open_frame_uuv_reference_init or the previous step
+ *   setpoint[3]: the commanded pose r in {n} [m, rad] (an angle in any turn: the filter takes the short way)
+ *   dt: the step [s], 0 < dt <= OPEN_FRAME_UUV_REFERENCE_DT_MAX
+ *   eta_d[3], eta_d_dot[3], eta_d_ddot[3] (outputs): the new state [m, rad], [m/s, rad/s], [m/s^2, rad/s^2]
+ *
+ * Returns OPEN_FRAME_UUV_OK; OPEN_FRAME_UUV_ERR_NULL (any pointer NULL); OPEN_FRAME_UUV_ERR_NONFINITE (a NaN or infinite
+ * element of setpoint, of *state, or dt); OPEN_FRAME_UUV_ERR_DOMAIN (dt <= 0 or dt > OPEN_FRAME_UUV_REFERENCE_DT_MAX);
+ * OPEN_FRAME_UUV_ERR_RANGE (a new state element overflows). On failure the three outputs are zeroed (those not
+ * NULL) and *state is unchanged. The outputs may alias the fields of *state or setpoint.
+ */
+int open_frame_uuv_reference_step(open_frame_uuv_reference_t *state, const double setpoint[3], double dt, double eta_d[3],
+    double eta_d_dot[3], double eta_d_ddot[3]);
 
 #ifdef __cplusplus
 }

@@ -430,3 +430,114 @@ int supply_f32_tau_inertial(const float eta[3], const float nu[3], const float e
     }
     return SUPPLY_OK;
 }
+
+int supply_f32_reference_init(supply_f32_reference_t *state, const float eta[3])
+{
+    size_t i;
+    if (state == NULL) {
+        return SUPPLY_ERR_NULL;
+    }
+    if (eta == NULL || !supply_f32_finite_(eta, 3u)) {
+        supply_f32_zero_(state->eta_d, 3u);
+        supply_f32_zero_(state->eta_d_dot, 3u);
+        supply_f32_zero_(state->eta_d_ddot, 3u);
+        return eta == NULL ? SUPPLY_ERR_NULL : SUPPLY_ERR_NONFINITE;
+    }
+    for (i = 0; i < 3u; ++i) {
+        state->eta_d[i] = eta[i];
+        state->eta_d_dot[i] = 0.0f;
+        state->eta_d_ddot[i] = 0.0f;
+    }
+    return SUPPLY_OK;
+}
+
+static void supply_f32_zero3_(float *a, float *b, float *c)
+{
+    if (a != NULL) {
+        supply_f32_zero_(a, 3u);
+    }
+    if (b != NULL) {
+        supply_f32_zero_(b, 3u);
+    }
+    if (c != NULL) {
+        supply_f32_zero_(c, 3u);
+    }
+}
+
+int supply_f32_reference_step(supply_f32_reference_t *state, const float setpoint[3], float dt, float eta_d[3],
+    float eta_d_dot[3], float eta_d_ddot[3])
+{
+    static const float omega[3] = SUPPLY_F32_REFERENCE_OMEGA;
+    static const float zeta[3] = SUPPLY_F32_REFERENCE_ZETA;
+    static const float vmax[3] = SUPPLY_F32_REFERENCE_VELOCITY_LIMIT;
+    static const float amax[3] = SUPPLY_F32_REFERENCE_ACCELERATION_LIMIT;
+    static const int angular[3] = { 0, 0, 1 };
+    float x[3];
+    float v[3];
+    float a[3];
+    size_t i;
+    if (state == NULL || setpoint == NULL || eta_d == NULL || eta_d_dot == NULL || eta_d_ddot == NULL) {
+        supply_f32_zero3_(eta_d, eta_d_dot, eta_d_ddot);
+        return SUPPLY_ERR_NULL;
+    }
+    if (!isfinite(dt) || !supply_f32_finite_(setpoint, 3u) || !supply_f32_finite_(state->eta_d, 3u)
+        || !supply_f32_finite_(state->eta_d_dot, 3u) || !supply_f32_finite_(state->eta_d_ddot, 3u)) {
+        supply_f32_zero3_(eta_d, eta_d_dot, eta_d_ddot);
+        return SUPPLY_ERR_NONFINITE;
+    }
+    if (!(dt > 0.0f && dt <= SUPPLY_F32_REFERENCE_DT_MAX)) {
+        supply_f32_zero3_(eta_d, eta_d_dot, eta_d_ddot);
+        return SUPPLY_ERR_DOMAIN;
+    }
+    for (i = 0; i < 3u; ++i) {
+        const float w = omega[i];
+        const float k = 2.0f * zeta[i] + 1.0f;
+        const float x0 = state->eta_d[i];
+        const float v0 = state->eta_d_dot[i];
+        const float a0 = state->eta_d_ddot[i];
+        float e = setpoint[i] - x0;
+        float jerk;
+        float a1;
+        float lo = -amax[i];
+        float hi = amax[i];
+        float bound;
+        if (angular[i]) {
+            /* ssa(e): e wrapped to [-pi, pi) */
+            e = e - 6.2831855f * floorf((e + 3.1415927f) * 0.15915494f);
+        }
+        jerk = w * w * w * e - k * w * w * v0 - k * w * a0;
+        a1 = a0 + jerk * dt;
+        /* |a1| <= amax and |v0 + (a0 + a1) dt / 2| <= vmax */
+        bound = -2.0f * (vmax[i] + v0) / dt - a0;
+        if (bound > lo) {
+            lo = bound;
+        }
+        bound = 2.0f * (vmax[i] - v0) / dt - a0;
+        if (bound < hi) {
+            hi = bound;
+        }
+        if (a1 < lo) {
+            a1 = lo;
+        }
+        if (a1 > hi) {
+            a1 = hi;
+        }
+        jerk = (a1 - a0) / dt;
+        x[i] = x0 + (v0 + (a0 / 2.0f + jerk * dt / 6.0f) * dt) * dt;
+        v[i] = v0 + (a0 + jerk * dt / 2.0f) * dt;
+        a[i] = a1;
+    }
+    if (!supply_f32_finite_(x, 3u) || !supply_f32_finite_(v, 3u) || !supply_f32_finite_(a, 3u)) {
+        supply_f32_zero3_(eta_d, eta_d_dot, eta_d_ddot);
+        return SUPPLY_ERR_RANGE;
+    }
+    for (i = 0; i < 3u; ++i) {
+        state->eta_d[i] = x[i];
+        state->eta_d_dot[i] = v[i];
+        state->eta_d_ddot[i] = a[i];
+        eta_d[i] = x[i];
+        eta_d_dot[i] = v[i];
+        eta_d_ddot[i] = a[i];
+    }
+    return SUPPLY_OK;
+}

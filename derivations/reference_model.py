@@ -1,0 +1,179 @@
+"""Reference filter (guidance): setpoints to a smooth desired trajectory eta_d, eta_d_dot, eta_d_ddot in {n}.
+
+Source: Fossen, Handbook of Marine Craft Hydrodynamics and Motion Control, 2nd ed. 2021, ch. 12 (reference
+models for guidance: a first-order low-pass filter in cascade with a mass-damper-spring system per DOF), and
+the MSS toolbox function refModel. Per DOF i, with natural frequency omega and relative damping ratio zeta,
+the continuous model is
+
+    eta_d''' + (2 zeta + 1) omega eta_d'' + (2 zeta + 1) omega^2 eta_d' + omega^3 eta_d = omega^3 r,
+
+whose characteristic polynomial (s + omega)(s^2 + 2 zeta omega s + omega^2) is expanded by
+:func:`characteristic_polynomial`. With the state (x, v, a) = (eta_d, eta_d', eta_d'') the model's jerk is
+
+    j = omega^3 e - (2 zeta + 1) omega^2 v - (2 zeta + 1) omega a,   e = r - x (ssa(r - x) on an angle).
+
+Limits inside the dynamics. Fossen's saturating element and MSS/PythonVehicleSimulator clip v (and a) after
+the update; the clipped values are then no longer the derivatives of the stored eta_d. Here the limits act on
+the jerk instead, so the three outputs stay one consistent trajectory. Over a step of length dt the jerk is
+held constant (zero-order hold), so the acceleration at the end of the step is a+ = a + j dt and the velocity
+v+ = v + (a + a+) dt / 2. The commanded end-of-step acceleration a + j dt is clamped to the interval
+
+    [max(-a_max, -2 (v_max + v) / dt - a), min(a_max, 2 (v_max - v) / dt - a)],
+
+the set of a+ with |a+| <= a_max and |v+| <= v_max. The interval is never empty while |v| <= v_max and
+|a| <= a_max (it contains -a), which holds from :func:`reference_init` on by induction. The jerk actually
+applied is j = (a+ - a) / dt, and the chain is integrated exactly for that constant jerk:
+
+    x+ = x + v dt + a dt^2 / 2 + j dt^3 / 6,   v+ = v + a dt + j dt^2 / 2,   a+ = a + j dt.
+
+What is exact: the samples lie on one C^1 piecewise-cubic trajectory (C^2 in x: a is continuous and
+piecewise linear) whose first and second derivatives are v and a exactly; so (x+ - x) / dt equals
+(v + v+) / 2 - (a+ - a) dt / 12, and (v+ - v) / dt equals (a + a+) / 2, both up to rounding. |a| <= a_max
+holds over the whole step (a is linear in time) and |v| <= v_max at every sample; between samples v can
+exceed v_max only where a changes sign within a step, by at most a_max dt / 4.
+
+What is approximate: the zero-order hold of the jerk relative to the continuous model, a first-order (O(dt))
+error; :func:`zoh_error` measures it (docs/codegen.md quotes the figure). The discrete model is stable only
+for omega dt below a limit that depends on zeta; :func:`stability_limit` computes it, and the generated step
+functions refuse a dt above :func:`dt_max`.
+
+Angles: the error of an angular DOF (3 DOF: psi; 6 DOF: phi, theta, psi) is wrapped with ssa (Fossen's
+smallest signed angle), so a heading setpoint takes the short way round. eta_d itself is left unwrapped: it is
+continuous, so its finite differences are its derivatives, and the controllers wrap eta - eta_d themselves.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Sequence
+from typing import Any
+
+import numpy as np
+import sympy as sp
+
+from .vessel_types import ReferenceParams
+
+__all__ = ["ANGLE_MASK", "ReferenceParams", "characteristic_polynomial", "dt_max", "reference_init", "reference_step", "ssa"]
+
+#: Angular DOFs per number of DOF (the same mask as the controllers' eta~).
+ANGLE_MASK: dict[int, tuple[bool, ...]] = {3: (False, False, True), 6: (False, False, False, True, True, True)}
+
+#: Fraction of the stability limit of omega dt that dt_max allows (a margin for the limits and for rounding).
+DT_MARGIN = 0.5
+
+
+def characteristic_polynomial(s: sp.Symbol, omega: sp.Symbol, zeta: sp.Symbol) -> sp.Expr:
+    """(s + omega)(s^2 + 2 zeta omega s + omega^2), expanded: Fossen (2021), ch. 12, low-pass cascade."""
+    return sp.expand((s + omega) * (s**2 + 2 * zeta * omega * s + omega**2))
+
+
+def ssa(x: Any, floor: Callable[[Any], Any] = math.floor, pi: Any = math.pi) -> Any:
+    """Smallest signed angle, x wrapped to [-pi, pi) (Fossen 2021, ch. 12; MSS ssa)."""
+    return x - 2 * pi * floor((x + pi) / (2 * pi))
+
+
+def reference_init(eta: Sequence[Any]) -> tuple[list[Any], list[Any], list[Any]]:
+    """The state (eta_d, eta_d_dot, eta_d_ddot) of a craft at rest at eta."""
+    zero = eta[0] * 0
+    return list(eta), [zero for _ in eta], [zero for _ in eta]
+
+
+def reference_step(
+    params: ReferenceParams,
+    state: tuple[Sequence[Any], Sequence[Any], Sequence[Any]],
+    setpoint: Sequence[Any],
+    dt: Any,
+    floor: Callable[[Any], Any] = math.floor,
+    pi: Any = math.pi,
+    clip_after: bool = False,
+) -> tuple[list[Any], list[Any], list[Any]]:
+    """One step of the limited third-order reference model; works on float, mpmath.mpf and NumPy float32.
+
+    ``state`` is (eta_d, eta_d_dot, eta_d_ddot); returns the new state (which is also the output). The rule is
+    that of the module docstring (Fossen 2021, ch. 12; MSS refModel with the limits moved inside the jerk).
+    ``clip_after`` is the MSS-style saturation after the update, kept only as the planted defect of the tests.
+    """
+    x, v, a = state
+    n = len(x)
+    mask = ANGLE_MASK[n]
+    xs, vs, as_ = [], [], []
+    for i in range(n):
+        w = params.omega[i]
+        k = 2 * params.zeta[i] + 1
+        vmax = params.velocity_limit[i]
+        amax = params.acceleration_limit[i]
+        e = setpoint[i] - x[i]
+        if mask[i]:
+            e = ssa(e, floor, pi)
+        j = w * w * w * e - k * w * w * v[i] - k * w * a[i]
+        a_new = a[i] + j * dt
+        if not clip_after:
+            lo = max(-amax, -2 * (vmax + v[i]) / dt - a[i])
+            hi = min(amax, 2 * (vmax - v[i]) / dt - a[i])
+            a_new = min(max(a_new, lo), hi)
+            j = (a_new - a[i]) / dt
+        x_new = x[i] + (v[i] + (a[i] / 2 + j * dt / 6) * dt) * dt
+        v_new = v[i] + (a[i] + j * dt / 2) * dt
+        if clip_after:
+            v_new = min(max(v_new, -vmax), vmax)
+            a_new = min(max(a_new, -amax), amax)
+        xs.append(x_new)
+        vs.append(v_new)
+        as_.append(a_new)
+    return xs, vs, as_
+
+
+def step_matrix(omega: float, zeta: float, dt: float) -> np.ndarray:
+    """The linear (limits inactive) one-step map of (x - r, v, a) for one DOF."""
+    k = 2 * zeta + 1
+    jrow = np.array([-(omega**3), -k * omega**2, -k * omega])
+    chain = np.array([[1.0, dt, dt * dt / 2], [0.0, 1.0, dt], [0.0, 0.0, 1.0]])
+    gain = np.array([dt**3 / 6, dt * dt / 2, dt])
+    return chain + np.outer(gain, jrow)
+
+
+def stability_limit(zeta: float) -> float:
+    """The largest omega dt for which :func:`step_matrix` has spectral radius below 1 (bisection)."""
+
+    def stable(h: float) -> bool:
+        return bool(max(abs(np.linalg.eigvals(step_matrix(1.0, zeta, h)))) < 1.0)
+
+    lo, hi = 1e-6, 1.0
+    while stable(hi):
+        lo, hi = hi, 2 * hi
+    for _ in range(60):
+        mid = (lo + hi) / 2
+        lo, hi = (mid, hi) if stable(mid) else (lo, mid)
+    return lo
+
+
+def dt_max(params: ReferenceParams) -> float:
+    """The largest dt the generated step functions accept: DT_MARGIN times the smallest per-DOF limit."""
+    return DT_MARGIN * min(stability_limit(z) / w for w, z in zip(params.omega, params.zeta))
+
+
+def zoh_error(omega: float, zeta: float, dt: float, duration_periods: float = 10.0) -> float:
+    """Largest |x_k - x(t_k)| over a unit step response (limits inactive), relative to the step: the ZOH error."""
+    k = 2 * zeta + 1
+    a_c = np.array([[0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [-(omega**3), -k * omega**2, -k * omega]])
+    steps = int(math.ceil(duration_periods * 2 * math.pi / omega / dt))
+    # exact continuous transition over dt (matrix exponential by scaling and squaring of a Taylor series)
+    h = a_c * dt
+    s = max(0, int(math.ceil(math.log2(max(np.abs(h).sum(axis=1).max(), 1e-300)))) + 4)
+    h = h / 2**s
+    phi = np.eye(3)
+    term = np.eye(3)
+    for m in range(1, 20):
+        term = term @ h / m
+        phi = phi + term
+    for _ in range(s):
+        phi = phi @ phi
+    disc = step_matrix(omega, zeta, dt)
+    xc = np.array([-1.0, 0.0, 0.0])
+    xd = xc.copy()
+    worst = 0.0
+    for _ in range(steps):
+        xc = phi @ xc
+        xd = disc @ xd
+        worst = max(worst, abs(xd[0] - xc[0]))
+    return worst
