@@ -17,7 +17,9 @@
  * by 120 degrees and moves the position. Every PIL_LOG_EVERY periods the program prints one
  * sample line, the state in the exact bits of its doubles (16 hex digits each):
  *
- *   S <law> <step> <eta[0..n-1]> <nu[0..n-1]> <tau[0..n-1]>
+ *   S <law> <step> <eta[0..n-1]> <nu[0..n-1]> <tau[0..n-1]> <eta_d[0..n-1]>
+ *
+ * (eta, nu: the plant before the period; tau, eta_d: what the control step gave for it)
  *
  * and per law a closing line "E <law> <steps> <status>". main returns 0 when every step returned
  * the generated library's OK status, 1 otherwise. C99, no heap, no printf (output through
@@ -74,16 +76,16 @@ static void write_text(const char *s)
 }
 #endif
 
-/* Control rate 50 Hz, PIL_RK4_SUBSTEPS RK4 steps of the plant per period, PIL_T_END s of simulated time. */
+/* Control rate 50 Hz, PIL_RK4_SUBSTEPS RK4 steps of the plant per period, PIL_STEPS periods (150 s). */
 #define CONTROL_DT 0.02
 #ifndef PIL_RK4_SUBSTEPS
 #define PIL_RK4_SUBSTEPS 2
 #endif
 #ifndef PIL_STEPS
-#define PIL_STEPS 3000
+#define PIL_STEPS 7500
 #endif
 #ifndef PIL_LOG_EVERY
-#define PIL_LOG_EVERY 25
+#define PIL_LOG_EVERY 50
 #endif
 
 /* The setpoint (from rest at eta = 0), an initializer of N doubles; firmware/pil.py passes the
@@ -95,25 +97,28 @@ static const double SETPOINT[N] = PIL_SETPOINT;
 
 enum law { LAW_BODY = 0, LAW_INERTIAL = 1 };
 
-/* What the control step keeps between periods. */
+/* What the control step keeps between periods: the reference filter's state, the law, its gains. */
 typedef struct {
+    CTRL(reference_t) ref;
     enum law law;
     CTRL_GAINS_T gains;
 } controller_t;
 
-/* One control period: reference filter, then the tracking law of c->law. Returns the status of the
- * generated library (OK = 0, negative on error). */
-int control_step(controller_t *c, const ctrl_real eta[N], const ctrl_real nu[N], const double setpoint[N], ctrl_real tau[N]);
+/* One control period of length CONTROL_DT: the reference filter advances towards the setpoint and gives
+ * eta_d, eta_d_dot, eta_d_ddot; the tracking law of c->law turns them and the measured eta, nu into tau.
+ * Returns the status of the generated library (OK = 0, negative on error; tau is zeroed on error). */
+int control_step(controller_t *c, const ctrl_real eta[N], const ctrl_real nu[N], const ctrl_real setpoint[N], ctrl_real tau[N]);
 
-int control_step(controller_t *c, const ctrl_real eta[N], const ctrl_real nu[N], const double setpoint[N], ctrl_real tau[N])
+int control_step(controller_t *c, const ctrl_real eta[N], const ctrl_real nu[N], const ctrl_real setpoint[N], ctrl_real tau[N])
 {
     ctrl_real eta_d[N], eta_d_dot[N], eta_d_ddot[N];
-    size_t i;
-    /* The setpoint straight through: eta_d = setpoint, zero derivatives. */
-    for (i = 0; i < N; ++i) {
-        eta_d[i] = (ctrl_real)setpoint[i];
-        eta_d_dot[i] = 0;
-        eta_d_ddot[i] = 0;
+    int rc = CTRL(reference_step)(&c->ref, setpoint, (ctrl_real)CONTROL_DT, eta_d, eta_d_dot, eta_d_ddot);
+    if (rc != OK) {
+        size_t i;
+        for (i = 0; i < N; ++i) {
+            tau[i] = 0;
+        }
+        return rc;
     }
     if (c->law == LAW_BODY) {
         return CTRL(tau_body)(eta, nu, eta_d, eta_d_dot, eta_d_ddot, &c->gains, tau);
@@ -273,7 +278,7 @@ static void put_hex(line_t *line, double v)
 
 static const char *const LAW_NAME[2] = {"body", "inertial"};
 
-static void sample(enum law law, unsigned long step, const plant_t *p, const double tau[N])
+static void sample(enum law law, unsigned long step, const plant_t *p, const double tau[N], const ctrl_real eta_d[N])
 {
     line_t line;
     double nu[N];
@@ -294,6 +299,9 @@ static void sample(enum law law, unsigned long step, const plant_t *p, const dou
     for (i = 0; i < N; ++i) {
         put_hex(&line, tau[i]);
     }
+    for (i = 0; i < N; ++i) {
+        put_hex(&line, (double)eta_d[i]);
+    }
     put_str(&line, "\n");
     write_text(line.text);
 }
@@ -310,14 +318,19 @@ static int closed_loop(enum law law)
     size_t i;
     line_t line;
 
-    c.law = law;
-    c.gains = DEFAULT;
+    ctrl_real setpoint[N], eta0[N];
+
     for (i = 0; i < 2 * N; ++i) {
         p.x[i] = 0.0;
     }
     for (i = 0; i < N; ++i) {
         tau_d[i] = 0.0;
+        eta0[i] = (ctrl_real)p.x[i];
+        setpoint[i] = (ctrl_real)SETPOINT[i];
     }
+    c.law = law;
+    c.gains = DEFAULT;
+    rc = CTRL(reference_init)(&c.ref, eta0);
     for (step = 0; step < PIL_STEPS && rc == OK; ++step) {
         ctrl_real eta[N], nu[N], tau[N];
         double nu_d[N];
@@ -327,7 +340,7 @@ static int closed_loop(enum law law)
             eta[i] = (ctrl_real)p.x[i];
             nu[i] = (ctrl_real)nu_d[i];
         }
-        rc = control_step(&c, eta, nu, SETPOINT, tau);
+        rc = control_step(&c, eta, nu, setpoint, tau);
         if (rc != OK) {
             break;
         }
@@ -335,14 +348,14 @@ static int closed_loop(enum law law)
             tau_d[i] = (double)tau[i];
         }
         if (step % PIL_LOG_EVERY == 0u) {
-            sample(law, step, &p, tau_d);
+            sample(law, step, &p, tau_d, c.ref.eta_d);
         }
         for (s = 0; s < PIL_RK4_SUBSTEPS && rc == OK; ++s) {
             rc = rk4(&p, tau_d, CONTROL_DT / PIL_RK4_SUBSTEPS);
         }
     }
     if (rc == OK) {
-        sample(law, step, &p, tau_d);
+        sample(law, step, &p, tau_d, c.ref.eta_d);
     }
     line.len = 0;
     line.text[0] = '\0';

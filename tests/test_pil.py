@@ -20,7 +20,7 @@ from firmware import m4f, pil
 from tests.conftest import ROOT, require_installed, require_tool
 
 GENERATED = ROOT / "generated"
-ROW = r"^{craft}\s+{law}\s+{verdict}\s+deviation target-host"
+ROW = r"^{craft}\s+{law}\s+{verdict}\s+target-host float: eta "
 
 
 def _require_tools() -> None:
@@ -34,10 +34,9 @@ def _cli(*args: str, env: dict[str, str] | None = None) -> subprocess.CompletedP
     return subprocess.run([sys.executable, "-m", "firmware.pil", *args], cwd=ROOT, capture_output=True, text=True, env=env, timeout=600)
 
 
-def _within(detail: str) -> bool:
-    """Whether a row's deviation target-host is within the tolerance."""
-    dev = [float(x) for x in re.search(r"deviation target-host (\S+) m, (\S+) rad", detail).groups()]
-    return dev[0] <= pil.TOLERANCE["position"] and dev[1] <= pil.TOLERANCE["angle"]
+def _deviations(detail: str) -> list[tuple[float, float]]:
+    """The (m, rad) pairs of a row: target-host float eta, target-host double eta, target-host double eta_d."""
+    return [(float(a), float(b)) for a, b in re.findall(r"eta(?:_d)? (\S+) m, (\S+) rad \(tolerance", detail)]
 
 
 def _mutated(tmp_path: Path, old: str, new: str) -> Path:
@@ -68,16 +67,27 @@ def test_pil_scenario_turns_the_heading_by_more_than_90_degrees():
 
 
 def test_pil_target_really_runs_float_and_the_host_double(tmp_path):
-    """The comparison compares something: the two runs differ (float rounding), by far less than the tolerance."""
+    """The comparisons compare something: target and host float differ (libm), by far less than TOLERANCE; target
+    and host double differ by more than that (float against double), within the reference filter's bound."""
     _require_tools()
     rows = pil.check_craft("open_frame_uuv", GENERATED, tmp_path)
     assert all(r.passed for r in rows), [r.line() for r in rows]
+    tol = pil.TOLERANCE["position"], pil.TOLERANCE["angle"]
     for r in rows:
-        dev = [float(x) for x in re.search(r"deviation target-host (\S+) m, (\S+) rad", r.detail).groups()]
-        assert 0.0 < dev[0] < 0.5 * pil.TOLERANCE["position"] and 0.0 < dev[1] < 0.5 * pil.TOLERANCE["angle"], r.detail
+        same, state, ref = _deviations(r.detail)
+        assert 0.0 < same[0] < 0.1 * tol[0] and 0.0 < same[1] < 0.1 * tol[1], r.detail
+        assert state[0] > 10 * tol[0] and ref[0] > 10 * tol[0], r.detail
     nm = subprocess.run(["arm-none-eabi-nm", str(tmp_path / "open_frame_uuv" / "m4f" / "pil_open_frame_uuv.elf")], capture_output=True, text=True).stdout
-    assert "open_frame_uuv_f32_tau_body" in nm and "open_frame_uuv_f32_tau_inertial" in nm and "open_frame_uuv_f_body" in nm
-    assert "open_frame_uuv_tau_body" not in nm.split()
+    for fn in ("open_frame_uuv_f32_reference_step", "open_frame_uuv_f32_tau_body", "open_frame_uuv_f32_tau_inertial", "open_frame_uuv_f_body"):
+        assert fn in nm.split(), fn
+    assert "open_frame_uuv_tau_body" not in nm.split() and "open_frame_uuv_reference_step" not in nm.split()
+
+
+def test_pil_reference_tolerance_is_where_the_float_filter_stops():
+    """ulp(r) / (omega dt): open_frame_uuv x (4 m, omega 0.3 rad/s) and psi (2.09 rad, omega 0.1 rad/s)."""
+    tol = pil.reference_tolerance(3, pil.reference_omega("open_frame_uuv", GENERATED))
+    assert tol["position"] == pytest.approx(2.0**-21 / (0.3 * 0.02)) and tol["angle"] == pytest.approx(2.0**-22 / (0.1 * 0.02))
+    assert pil.ulp32(4.0) == 2.0**-21 and pil.ulp32(3.9) == 2.0**-22
 
 
 @pytest.mark.parametrize(
@@ -99,12 +109,14 @@ def test_pil_detects_a_defect_on_the_target(old, new, tmp_path):
 
 
 def test_pil_detects_a_loop_that_has_not_converged(tmp_path):
-    """Both runs stopped after 6 s (the same on host and target): the comparison holds, convergence does not."""
+    """Both runs stopped after 12 s (the same on host and target): the comparison holds, convergence does not."""
     _require_tools()
-    short = _mutated(tmp_path, "#define PIL_STEPS 3000\n", "#define PIL_STEPS 300\n")
+    short = _mutated(tmp_path, "#define PIL_STEPS 7500\n", "#define PIL_STEPS 600\n")
     rows = pil.check_craft("open_frame_uuv", GENERATED, tmp_path, program=short, host_program=short)
     assert rows and not any(r.passed for r in rows), [r.line() for r in rows]
-    assert all(_within(r.detail) and "final error host" in r.detail for r in rows), [r.line() for r in rows]
+    for r in rows:
+        same = _deviations(r.detail)[0]
+        assert same[0] <= pil.TOLERANCE["position"] and same[1] <= pil.TOLERANCE["angle"] and "final error host double" in r.detail, r.line()
 
 
 @pytest.mark.parametrize("args", [["--craft", ""], ["--craft", "no_such_craft"], ["--generated", "absent_folder"]], ids=["no craft", "unknown craft", "no folder"])
