@@ -13,6 +13,8 @@ from dataclasses import dataclass
 
 import mpmath
 from marine_ph.derivations import Model
+from marine_ph.derivations.reference_model import ANGLE_MASK, reference_init, reference_step
+from marine_ph.derivations.vessel_types import ReferenceParams
 
 from .reference import DPS, MAX_PITCH_DEG, reference, sample_points, seed_for
 from .spec import FunctionSpec
@@ -79,3 +81,58 @@ def to_json(name: str, dof: int, generator: str, specs: Sequence[FunctionSpec], 
     lines.append("  }")
     lines.append("}")
     return "\n".join(lines) + "\n"
+
+
+#: The reference-filter run of the test programs: steps of REFERENCE_DT seconds, checked every REFERENCE_EVERY.
+REFERENCE_STEPS = 300
+REFERENCE_EVERY = 25
+REFERENCE_DT = 0.1
+
+
+@dataclass(frozen=True)
+class ReferenceRun:
+    """One run of the reference filter from rest at ``eta0`` towards ``setpoint``, evaluated in mpmath (40 digits).
+
+    ``checkpoints`` are the states (eta_d, eta_d_dot, eta_d_ddot concatenated) after every REFERENCE_EVERY steps,
+    printed with :data:`DIGITS` digits. The translations step by 10 v_max/omega (rounded to an integer number of
+    metres, so the velocity limit binds), the angles by 0.5 rad, and the heading by 350 deg (the short way: -10 deg).
+    """
+
+    eta0: list[str]
+    setpoint: list[str]
+    dt: str
+    steps: int
+    every: int
+    checkpoints: list[list[str]]
+
+
+def reference_run(dof: int, params: ReferenceParams) -> ReferenceRun:
+    """The run of :class:`ReferenceRun` for a craft of ``dof`` DOF with the filter ``params``."""
+
+    mask = ANGLE_MASK[dof]
+    eta0 = [1.5, -2.0, 0.5, 0.125, -0.0625, 0.25][:dof] if dof == 6 else [1.5, -2.0, 0.25]
+    setpoint = []
+    for i in range(dof):
+        if i == dof - 1:
+            setpoint.append(eta0[i] + float(mpmath.radians(350)))
+        elif mask[i]:
+            setpoint.append(eta0[i] + 0.5)
+        else:
+            setpoint.append(eta0[i] + float(round(10 * params.velocity_limit[i] / params.omega[i])))
+    with mpmath.workdps(DPS):
+        state = reference_init([mpmath.mpf(x) for x in eta0])
+        r = [mpmath.mpf(x) for x in setpoint]
+        dt = mpmath.mpf(REFERENCE_DT)
+        checkpoints = []
+        for k in range(1, REFERENCE_STEPS + 1):
+            state = reference_step(params, state, r, dt, floor=mpmath.floor, pi=mpmath.pi)
+            if k % REFERENCE_EVERY == 0:
+                checkpoints.append([number_text(x) for part in state for x in part])
+    return ReferenceRun(
+        eta0=[repr(x) for x in eta0],
+        setpoint=[repr(x) for x in setpoint],
+        dt=repr(REFERENCE_DT),
+        steps=REFERENCE_STEPS,
+        every=REFERENCE_EVERY,
+        checkpoints=checkpoints,
+    )

@@ -18,19 +18,24 @@ the jerk instead, so the three outputs stay one consistent trajectory. Over a st
 held constant (zero-order hold), so the acceleration at the end of the step is a+ = a + j dt and the velocity
 v+ = v + (a + a+) dt / 2. The commanded end-of-step acceleration a + j dt is clamped to the interval
 
-    [max(-a_max, -2 (v_max + v) / dt - a), min(a_max, 2 (v_max - v) / dt - a)],
+    [max(-a_max, -(v_max + v) / dt - a / 2), min(a_max, (v_max - v) / dt - a / 2)].
 
-the set of a+ with |a+| <= a_max and |v+| <= v_max. The interval is never empty while |v| <= v_max and
-|a| <= a_max (it contains -a), which holds from :func:`reference_init` on by induction. The jerk actually
-applied is j = (a+ - a) / dt, and the chain is integrated exactly for that constant jerk:
+Its upper end is the largest a+ with a+ <= 2 (v_max - v+) / dt: from (v+, a+) the next step can bring the
+acceleration to zero with v at most v_max (and the lower end likewise for -v_max). Clamping only
+|v+| <= v_max instead (a+ <= 2 (v_max - v) / dt - a) lets the acceleration chatter: once v sits on the limit
+with a != 0, that rule answers a+ = -a at every step. With the rule above the invariant
+-2 (v_max + v) / dt <= a <= 2 (v_max - v) / dt holds at every sample (from :func:`reference_init` on, by
+induction), which makes the interval non-empty and gives |v+| <= v_max; on the limit the acceleration
+settles to zero in two steps (the map of (v_max - v, a) under the upper clamp is nilpotent). The jerk
+actually applied is j = (a+ - a) / dt, and the chain is integrated exactly for that constant jerk:
 
     x+ = x + v dt + a dt^2 / 2 + j dt^3 / 6,   v+ = v + a dt + j dt^2 / 2,   a+ = a + j dt.
 
 What is exact: the samples lie on one C^1 piecewise-cubic trajectory (C^2 in x: a is continuous and
 piecewise linear) whose first and second derivatives are v and a exactly; so (x+ - x) / dt equals
 (v + v+) / 2 - (a+ - a) dt / 12, and (v+ - v) / dt equals (a + a+) / 2, both up to rounding. |a| <= a_max
-holds over the whole step (a is linear in time) and |v| <= v_max at every sample; between samples v can
-exceed v_max only where a changes sign within a step, by at most a_max dt / 4.
+holds over the whole step (a is linear in time), and so does |v| <= v_max: v peaks inside a step only where
+a changes sign, at most a dt / 2 above its start, which the invariant bounds by v_max.
 
 What is approximate: the zero-order hold of the jerk relative to the continuous model, a first-order (O(dt))
 error; :func:`zoh_error` measures it (docs/codegen.md quotes the figure). The discrete model is stable only
@@ -69,7 +74,7 @@ def characteristic_polynomial(s: sp.Symbol, omega: sp.Symbol, zeta: sp.Symbol) -
 
 def ssa(x: Any, floor: Callable[[Any], Any] = math.floor, pi: Any = math.pi) -> Any:
     """Smallest signed angle, x wrapped to [-pi, pi) (Fossen 2021, ch. 12; MSS ssa)."""
-    return x - 2 * pi * floor((x + pi) / (2 * pi))
+    return x - 2 * pi * floor((x + pi) * (1 / (2 * pi)))
 
 
 def reference_init(eta: Sequence[Any]) -> tuple[list[Any], list[Any], list[Any]]:
@@ -86,12 +91,14 @@ def reference_step(
     floor: Callable[[Any], Any] = math.floor,
     pi: Any = math.pi,
     clip_after: bool = False,
+    endpoint_clamp: bool = False,
 ) -> tuple[list[Any], list[Any], list[Any]]:
     """One step of the limited third-order reference model; works on float, mpmath.mpf and NumPy float32.
 
     ``state`` is (eta_d, eta_d_dot, eta_d_ddot); returns the new state (which is also the output). The rule is
     that of the module docstring (Fossen 2021, ch. 12; MSS refModel with the limits moved inside the jerk).
-    ``clip_after`` is the MSS-style saturation after the update, kept only as the planted defect of the tests.
+    ``clip_after`` (the MSS-style saturation after the update) and ``endpoint_clamp`` (the clamp of |v+| alone,
+    which chatters on the velocity limit) are the rejected rules, kept only as planted defects of the tests.
     """
     x, v, a = state
     n = len(x)
@@ -108,8 +115,12 @@ def reference_step(
         j = w * w * w * e - k * w * w * v[i] - k * w * a[i]
         a_new = a[i] + j * dt
         if not clip_after:
-            lo = max(-amax, -2 * (vmax + v[i]) / dt - a[i])
-            hi = min(amax, 2 * (vmax - v[i]) / dt - a[i])
+            if endpoint_clamp:
+                lo = max(-amax, -2 * (vmax + v[i]) / dt - a[i])
+                hi = min(amax, 2 * (vmax - v[i]) / dt - a[i])
+            else:
+                lo = max(-amax, -(vmax + v[i]) / dt - a[i] / 2)
+                hi = min(amax, (vmax - v[i]) / dt - a[i] / 2)
             a_new = min(max(a_new, lo), hi)
             j = (a_new - a[i]) / dt
         x_new = x[i] + (v[i] + (a[i] / 2 + j * dt / 6) * dt) * dt

@@ -105,6 +105,23 @@ CASES = [
         "damping.semidefinite_at_rest",
         "cannot be combined",
     ),
+    ("reference_unknown_key", GOOD + "reference: {omgea: 0.2}\n", "reference.omgea", "unknown key"),
+    ("reference_not_mapping", GOOD + "reference: [0.2]\n", "reference", "must be a mapping"),
+    ("reference_negative_omega", GOOD + "reference: {omega: -0.2}\n", "reference.omega", "must be positive"),
+    ("reference_zero_zeta", GOOD + "reference: {zeta: [1, 0, 1]}\n", "reference.zeta[1]", "must be positive"),
+    ("reference_wrong_length", GOOD + "reference: {velocity_limit: [1, 1]}\n", "reference.velocity_limit", "list of 3"),
+    ("reference_text_limit", GOOD + "reference: {acceleration_limit: fast}\n", "reference.acceleration_limit", "must be a number"),
+    ("reference_inf_limit", GOOD + "reference: {acceleration_limit: .inf}\n", "reference.acceleration_limit", "finite"),
+    ("reference_huge_omega", GOOD + "reference: {omega: 1e9}\n", "reference.omega", "at most 1e+06"),
+    (
+        "reference_default_omega_not_positive",
+        GOOD.replace(
+            "Lambda: [0.6, 0.8, 0.2], Pi: [0.6, 0.8, 0.2]",
+            "Lambda: [[0.7, 0.9, 0.6], [-0.1, 0.7, 0.5], [0, -0.6, 0]], Pi: [[1, 0, 0], [0, 1, 0.4], [0, 0.4, 1]]",
+        ),
+        "reference.omega",
+        "required",
+    ),
 ]
 
 

@@ -14,6 +14,7 @@ from ...printing import round_to_bits
 from ...program import Program
 from ...spec import ETA_DOC, FunctionSpec
 from ...templating import render
+from ...vectors import reference_run
 from .config import DOUBLE, FLOAT, CConfig, stems
 from .printer import C99Printer, c_literal
 
@@ -208,7 +209,9 @@ def files(ctx: Context) -> dict[str, str]:
             }
         )
     out[f"c/test_{ctx.name}_vectors.h"] = render("c", "vectors.h.j2", ctx=ctx, cases=cases, upper=ctx.c_upper)
-    out[f"c/test_{ctx.name}.c"] = render("c", "test.c.j2", ctx=ctx, cases=cases, upper=ctx.c_upper, tol=ctx.tolerances)
+    out[f"c/test_{ctx.name}.c"] = render(
+        "c", "test.c.j2", ctx=ctx, cases=cases, upper=ctx.c_upper, tol=ctx.tolerances, rr=reference_run(ctx.dof, ctx.reference)
+    )
     return out
 
 

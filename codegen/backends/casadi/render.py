@@ -15,6 +15,7 @@ from pathlib import Path
 from ...context import Context
 from ...templating import render
 from ..naming import python_names
+from ..python.render import reference_literals
 from . import config
 from .printer import CasadiPrinter
 
@@ -39,7 +40,7 @@ def script(ctx: Context) -> str:
                 stores.append(f"out[{k // cols}, {k % cols}] = {printer.doprint(e)}")
         out_name = "tau" if spec.name.startswith("tau_") else "out"
         fns.append({"spec": spec, "loads": loads, "body": body, "stores": stores, "rows": rows, "cols": cols, "out": out_name})
-    return render("casadi", "build.py.j2", ctx=ctx, fns=fns, extension=config.EXTENSION)
+    return render("casadi", "build.py.j2", ctx=ctx, fns=fns, extension=config.EXTENSION, ref=reference_literals(ctx))
 
 
 def files(ctx: Context) -> dict[str, str | bytes]:

@@ -2,10 +2,13 @@
 
 from __future__ import annotations
 
-from ...context import GENERATOR_VERSION, Context
+import mpmath
+from marine_ph.derivations.reference_model import ANGLE_MASK
+
+from ...context import GENERATOR_VERSION, REFERENCE_FIELDS, Context
 from ...printing import exact_value, round_to_bits
 from ...program import Program
-from ...spec import SINGULAR_COS_THRESHOLD
+from ...spec import ETA_DOC, SINGULAR_COS_THRESHOLD
 from ...templating import render
 from ..naming import index_text, python_names
 from . import config
@@ -14,6 +17,21 @@ from .printer import NumPyPrinter, PointPrinter, py_literal
 
 def _constant(prog: Program) -> list[str]:
     return [py_literal(round_to_bits(exact_value(e), config.MANTISSA_BITS)) for e in prog.outputs]
+
+
+def reference_literals(ctx: Context) -> dict[str, str]:
+    """The reference filter's parameters and constants as Python literals (tuple bodies "a, b, c")."""
+    ref = ctx.reference
+    pi = mpmath.mpf(mpmath.pi)
+
+    def lit(x: object) -> str:
+        return py_literal(round_to_bits(mpmath.mpf(x), config.MANTISSA_BITS))
+
+    out = {k: ", ".join(lit(x) for x in getattr(ref, k)) for k in REFERENCE_FIELDS}
+    out["dt_max"] = lit(ctx.reference_dt_max)
+    out["pi"], out["two_pi"], out["inv_two_pi"] = lit(pi), lit(2 * pi), lit(1 / (2 * pi))
+    out["angular"] = ", ".join("True" if m else "False" for m in ANGLE_MASK[ctx.dof])
+    return out
 
 
 def distribution_name(name: str) -> str:
@@ -54,6 +72,14 @@ def _function(prog: Program, ops: dict[str, int]) -> dict:
 
 def files(ctx: Context) -> dict[str, str]:
     fns = [_function(prog, ctx.ops[prog.spec.name]) for prog in ctx.programs]
-    text = render("python", "module.py.j2", ctx=ctx, fns=fns, threshold=py_literal(SINGULAR_COS_THRESHOLD["double"]))
+    text = render(
+        "python",
+        "module.py.j2",
+        ctx=ctx,
+        fns=fns,
+        threshold=py_literal(SINGULAR_COS_THRESHOLD["double"]),
+        ref=reference_literals(ctx),
+        eta_doc=ETA_DOC[ctx.dof],
+    )
     meta = render("python", "pyproject.toml.j2", ctx=ctx, distribution=distribution_name(ctx.name), version=GENERATOR_VERSION)
     return {f"python/{ctx.name}.py": text, "python/pyproject.toml": meta}

@@ -1,6 +1,7 @@
 /*
  * test_cybership2.c: checks the double and the float libraries of cybership2, lean (cybership2.h)
- * and analysis (cybership2_analysis.h), against the test vectors, and every error path.
+ * and analysis (cybership2_analysis.h), against the test vectors, and every error path; and the reference
+ * filter against its 40-digit run.
  * GENERATED FILE, DO NOT EDIT.
  * Build: see CMakeLists.txt, or cc -std=c99 test_cybership2.c cybership2.c cybership2_f32.c
  *        cybership2_analysis.c cybership2_analysis_f32.c -lm
@@ -18,6 +19,7 @@
 #include <math.h>
 #include <stddef.h>
 #include <stdio.h>
+#include <string.h>
 
 #define RTOL_DOUBLE 1.0e-12
 #define FLOOR_DOUBLE 1.0e-02
@@ -606,6 +608,126 @@ static void run(const function_t *f)
     }
 }
 
+/* Reference filter: a run from rest (translations step by 10 v_max/omega, the heading by 350 deg) against the
+ * derivation evaluated in mpmath (40 digits), checkpoints every 25 steps; the derivative identities
+ * of the piecewise-cubic update and the limits at every step; the error codes. */
+static const double ref_eta0[3] = { 1.5, -2.0, 0.25 };
+static const double ref_setpoint[3] = { 41.5, 38.0, 6.3586523819801535 };
+static const double ref_checkpoints[12][9] = {
+    { 2.152966834147213711328294, -1.347033165852786288671706, 0.2453998497229103578552978, 0.5703738369688356400264989, 0.5703738369688356400264989, -0.004669910769750238468101424, 0.25, 0.25, -0.002545664007052890927929155 },
+    { 4.283435690327567771001728, 0.7834356903275677710017283, 0.226603872295372181960534, 1.0, 1.0, -0.009887583176106789696613524, 1.121038771459853656738984e-44, 1.121038771459853656738984e-44, -0.00144428367369986841345822 },
+    { 6.783435690327567909779606, 3.283435690327567909779606, 0.1988134549509713856220086, 1.0, 1.0, -0.01180691154762618085737384, -3.340955887615244557675671e-52, -3.340955887615244557675671e-52, -1.623635444849148089037642e-4 },
+    { 9.283435690327568048557484, 5.783435690327568048557484, 0.1697105027882565450709881, 1.0, 1.0, -0.0111666211227023115956775, 9.956824444577826731430502e-60, 9.956824444577826731430502e-60, 5.808351349706114681932527e-4 },
+    { 11.78343569032756818733536, 8.283435690327568187335363, 0.1439876209243279950619252, 1.0, 1.0, -0.009301518570958744572554411, -2.967364920549937108585388e-67, -2.967364920549937108585388e-67, 8.487398890701432002961765e-4 },
+    { 14.28343569032756832611324, 10.78343569032756832611324, 0.1234259595082828903090079, 1.0, 1.0, -0.007152991527322951069955274, 8.843436600416711296395624e-75, 8.843436600416711296395624e-75, 8.388985239707506206227166e-4 },
+    { 16.78343569032756846489112, 13.28343569032756846489112, 0.1080456142827615703529912, 1.0, 1.0, -0.0052067740493929855027302, -2.635549485807630806087144e-82, -2.635549485807630806087144e-82, 7.0720040950535624814149e-4 },
+    { 19.283435690327568603669, 15.783435690327568603669, 0.09707069286367514656230792, 1.0, 1.0, -0.003640961341345891753562482, 7.854549544476362484953235e-90, 7.854549544476362484953235e-90, 5.451706271632882971000997e-4 },
+    { 21.78343569032756874244687, 18.28343569032756874244687, 0.08951077139386001235714977, 1.0, 1.0, -0.002469016988262456646390664, -2.340838177346099163577925e-97, -2.340838177346099163577925e-97, 3.965036394099249831486403e-4 },
+    { 24.28343569032756888122475, 20.78343569032756888122475, 0.084444410959928631426659, 1.0, 1.0, -0.001633986999889654517403101, 6.976241401869354139500632e-105, 6.976241401869354139500632e-105, 2.767151570444609811814218e-4 },
+    { 26.78343569032756902000263, 23.28343569032756902000263, 0.08112345767954293480654323, 1.0, 1.0, -0.001060035088814764307591489, -2.079081953128979843706081e-112, -2.079081953128979843706081e-112, 1.872127268547667977695731e-4 },
+    { 29.28343569032756915878051, 25.78343569032756915878051, 0.07898612605125929776919826, 1.0, 1.0, -6.762900368970367794443666e-4, 6.196147063758909236508849e-120, 6.196147063758909236508849e-120, 1.2360865870889551405297e-4 },
+};
+
+static void ref_fail(const char *what, int k)
+{
+    ++failures;
+    printf("FAIL reference filter: %s (step %d)\n", what, k);
+}
+
+static void run_reference(void)
+{
+    static const double vmax[3] = CYBERSHIP2_REFERENCE_VELOCITY_LIMIT;
+    static const double amax[3] = CYBERSHIP2_REFERENCE_ACCELERATION_LIMIT;
+    const double dt = 0.1;
+    const float dtf = (float)dt;
+    double scale[3] = { 0.0, 0.0, 0.0 };
+    cybership2_reference_t s, saved;
+    cybership2_f32_reference_t sf;
+    double x[3], v[3], a[3];
+    float xf[3], vf[3], af[3], rf[3], ef[3];
+    double bad[3];
+    size_t i, c;
+    int k;
+    for (c = 0; c < 12u; ++c) {
+        for (i = 0; i < 9u; ++i) {
+            if (fabs(ref_checkpoints[c][i]) > scale[i / 3u]) {
+                scale[i / 3u] = fabs(ref_checkpoints[c][i]);
+            }
+        }
+    }
+    for (i = 0; i < 3u; ++i) {
+        rf[i] = (float)ref_setpoint[i];
+        ef[i] = (float)ref_eta0[i];
+    }
+    if (cybership2_reference_init(&s, ref_eta0) != CYBERSHIP2_OK || cybership2_f32_reference_init(&sf, ef) != CYBERSHIP2_OK) {
+        ref_fail("init", 0);
+        return;
+    }
+    for (k = 1; k <= 300; ++k) {
+        saved = s;
+        if (cybership2_reference_step(&s, ref_setpoint, dt, x, v, a) != CYBERSHIP2_OK) {
+            ref_fail("double step", k);
+            return;
+        }
+        if (cybership2_f32_reference_step(&sf, rf, dtf, xf, vf, af) != CYBERSHIP2_OK) {
+            ref_fail("float step", k);
+            return;
+        }
+        for (i = 0; i < 3u; ++i) {
+            const double dx = (x[i] - saved.eta_d[i]) / dt - ((saved.eta_d_dot[i] + v[i]) / 2.0 - (a[i] - saved.eta_d_ddot[i]) * dt / 12.0);
+            const double dv = (v[i] - saved.eta_d_dot[i]) / dt - (saved.eta_d_ddot[i] + a[i]) / 2.0;
+            if (!(fabs(dx) <= 64.0 * 2.220446049250313e-16 * (scale[0] + scale[1] * dt) / dt)
+                || !(fabs(dv) <= 64.0 * 2.220446049250313e-16 * (scale[1] + scale[2] * dt) / dt)) {
+                ref_fail("eta_d_dot or eta_d_ddot is not the derivative of eta_d or eta_d_dot", k);
+            }
+            if (!(fabs(v[i]) <= vmax[i] * (1.0 + 1e-12)) || !(fabs(a[i]) <= amax[i] * (1.0 + 1e-12))) {
+                ref_fail("a limit does not hold", k);
+            }
+        }
+        if (k % 25 == 0) {
+            const double *want = ref_checkpoints[k / 25 - 1];
+            for (i = 0; i < 3u; ++i) {
+                const double got[3] = { x[i], v[i], a[i] };
+                const double gotf[3] = { (double)xf[i], (double)vf[i], (double)af[i] };
+                size_t part;
+                for (part = 0; part < 3u; ++part) {
+                    const double ref = want[part * 3u + i];
+                    if (!(fabs(got[part] - ref) <= RTOL_DOUBLE * scale[part])) {
+                        ref_fail("double against the 40-digit reference", k);
+                    }
+                    if (!(fabs(gotf[part] - ref) <= 10.0 * RTOL_FLOAT * scale[part])) {
+                        ref_fail("float against the 40-digit reference", k);
+                    }
+                }
+            }
+        }
+    }
+    /* error codes: outputs zeroed, state unchanged */
+    saved = s;
+    for (i = 0; i < 3u; ++i) {
+        bad[i] = ref_setpoint[i];
+    }
+    bad[0] = NAN;
+    if (cybership2_reference_step(&s, bad, dt, x, v, a) != CYBERSHIP2_ERR_NONFINITE || !all_zero_d(x, 3u) || !all_zero_d(a, 3u)) {
+        ref_fail("NaN setpoint: not ERR_NONFINITE with zeroed outputs", 0);
+    }
+    if (cybership2_reference_step(&s, ref_setpoint, 0.0, x, v, a) != CYBERSHIP2_ERR_DOMAIN || !all_zero_d(v, 3u)) {
+        ref_fail("dt = 0: not ERR_DOMAIN with zeroed outputs", 0);
+    }
+    if (cybership2_reference_step(&s, ref_setpoint, 2.0 * CYBERSHIP2_REFERENCE_DT_MAX, x, v, a) != CYBERSHIP2_ERR_DOMAIN) {
+        ref_fail("dt above the maximum: not ERR_DOMAIN", 0);
+    }
+    if (cybership2_reference_step(&s, NULL, dt, x, v, a) != CYBERSHIP2_ERR_NULL || cybership2_reference_init(NULL, ref_eta0) != CYBERSHIP2_ERR_NULL) {
+        ref_fail("NULL: not ERR_NULL", 0);
+    }
+    if (cybership2_f32_reference_step(&sf, rf, -1.0f, xf, vf, af) != CYBERSHIP2_ERR_DOMAIN || !all_zero_f(xf, 3u)) {
+        ref_fail("float dt < 0: not ERR_DOMAIN with zeroed outputs", 0);
+    }
+    if (memcmp(&s, &saved, sizeof s) != 0) {
+        ref_fail("a failed step changed the state", 0);
+    }
+}
+
 int main(void)
 {
     size_t i, n = sizeof FUNCTIONS / sizeof FUNCTIONS[0], cases = 0;
@@ -613,6 +735,8 @@ int main(void)
         run(&FUNCTIONS[i]);
         cases += FUNCTIONS[i].cases;
     }
-    printf("%s: %lu functions, %lu cases, double and float: %d failure(s)\n", CYBERSHIP2_VESSEL, (unsigned long)n, (unsigned long)cases, failures);
+    run_reference();
+    printf("%s: %lu functions, %lu cases, reference filter %d steps, double and float: %d failure(s)\n", CYBERSHIP2_VESSEL, (unsigned long)n,
+        (unsigned long)cases, 300, failures);
     return failures == 0 ? 0 : 1;
 }

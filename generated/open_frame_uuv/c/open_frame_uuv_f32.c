@@ -511,12 +511,13 @@ int open_frame_uuv_f32_reference_step(open_frame_uuv_f32_reference_t *state, con
         }
         jerk = w * w * w * e - k * w * w * v0 - k * w * a0;
         a1 = a0 + jerk * dt;
-        /* |a1| <= amax and |v0 + (a0 + a1) dt / 2| <= vmax */
-        bound = -2.0f * (vmax[i] + v0) / dt - a0;
+        /* |a1| <= amax, and v1 = v0 + (a0 + a1) dt / 2 can reach the velocity limit with zero acceleration
+         * within the next step: |a1| <= 2 (vmax -+ v1) / dt, that is a1 within these bounds */
+        bound = -(vmax[i] + v0) / dt - a0 / 2.0f;
         if (bound > lo) {
             lo = bound;
         }
-        bound = 2.0f * (vmax[i] - v0) / dt - a0;
+        bound = (vmax[i] - v0) / dt - a0 / 2.0f;
         if (bound < hi) {
             hi = bound;
         }

@@ -1,6 +1,7 @@
 /*
  * test_open_frame_uuv.c: checks the double and the float libraries of open_frame_uuv, lean (open_frame_uuv.h)
- * and analysis (open_frame_uuv_analysis.h), against the test vectors, and every error path.
+ * and analysis (open_frame_uuv_analysis.h), against the test vectors, and every error path; and the reference
+ * filter against its 40-digit run.
  * GENERATED FILE, DO NOT EDIT.
  * Build: see CMakeLists.txt, or cc -std=c99 test_open_frame_uuv.c open_frame_uuv.c open_frame_uuv_f32.c
  *        open_frame_uuv_analysis.c open_frame_uuv_analysis_f32.c -lm
@@ -18,6 +19,7 @@
 #include <math.h>
 #include <stddef.h>
 #include <stdio.h>
+#include <string.h>
 
 #define RTOL_DOUBLE 1.0e-12
 #define FLOOR_DOUBLE 1.0e-02
@@ -606,6 +608,126 @@ static void run(const function_t *f)
     }
 }
 
+/* Reference filter: a run from rest (translations step by 10 v_max/omega, the heading by 350 deg) against the
+ * derivation evaluated in mpmath (40 digits), checkpoints every 25 steps; the derivative identities
+ * of the piecewise-cubic update and the limits at every step; the error codes. */
+static const double ref_eta0[3] = { 1.5, -2.0, 0.25 };
+static const double ref_setpoint[3] = { 168.5, 123.0, 6.3586523819801535 };
+static const double ref_checkpoints[12][9] = {
+    { 5.544620706109499935564613, 3.600809770666667441422697, 0.2496177971005690334826317, 3.479316647068181777561224, 4.730207146666666994722384, -4.301254386118295365924995e-4, 1.5, 2.0, -3.007481527456588657511548e-4 },
+    { 17.27143735317768240558951, 16.08049715200000150069349, 0.2474597354444336376403355, 5.0, 5.0, -0.001337081944546402077765906, 2.802596928649634141847459e-44, 0.0, -4.000284849082240039098971e-4 },
+    { 29.7714373531776830994789, 28.58049715200000219458288, 0.2428587346076464317722356, 5.0, 5.0, -0.002338299827652903803416271, -8.352389719038111394189176e-52, 0.0, -3.879366225160403400552754e-4 },
+    { 42.2714373531776837933683, 41.08049715200000288847227, 0.2358612146191753781593268, 5.0, 5.0, -0.003231561433894368587761326, 2.489206111144456682857626e-59, 0.0, -3.209161717899630396434279e-4 },
+    { 54.77143735317768448725769, 53.58049715200000358236166, 0.2268684445504936619041863, 5.0, 5.0, -0.003925934622611915503522646, -7.418412301374842771463471e-67, 0.0, -2.331029608069373450186183e-4 },
+    { 67.27143735317768518114708, 66.08049715200000427625105, 0.2164191712979928303975345, 5.0, 5.0, -0.004396326209636976606736154, 2.210859150104177824098906e-74, 0.0, -1.440886699641862407814585e-4 },
+    { 79.77143735317768587503647, 78.58049715200000497014044, 0.2050644456133553523714522, 5.0, 5.0, -0.00465413099749749413976725, -6.588873714519077015217859e-82, 0.0, -6.418396089837028710728299e-5 },
+    { 92.27143735317768656892586, 91.06641148120130882257903, 0.1933013541974336455513971, 5.0, 4.950580075568932682463594, -0.004728736195452943599988903, 1.963637386119090621238309e-89, -0.124021068060161912105158, 2.054156266972095112700238e-6 },
+    { 104.7714373531776872628152, 102.5927995004169615750244, 0.1815433321662064704464181, 5.0, 4.111446866920016701558464, -0.004656255250394310965474287, -5.852095443365247908944812e-97, -0.496280965129054251524597, 5.349146514277008274191833e-5 },
+    { 117.2714373531776879567046, 111.2202844821144580655714, 0.1701122917754790796731057, 5.0, 2.783087216483980923285198, -0.004473000946586338270974768, 1.744060350467338534875158e-104, -0.5187042430396121590635393, 9.090370078256521734850949e-5 },
+    { 129.6780822068409887721771, 116.6882091091619875656991, 0.1592429751448387679218134, 4.847144769840970389081256, 1.651409100562588163089593, -0.00421200292261036496728753, -0.1739849328593161677395433, -0.3769286792194433288105556, 1.16017469569682573118881e-4 },
+    { 141.0093876975808069920557, 119.7995647326983224077001, 0.149093441687787419105332, 4.13613138806086979892254, 0.8988627830438839416410576, -0.003901428445031432839717677, -0.3685681904757781612003019, -0.2307343403083491910876136, 1.309215668851521760609011e-4 },
+};
+
+static void ref_fail(const char *what, int k)
+{
+    ++failures;
+    printf("FAIL reference filter: %s (step %d)\n", what, k);
+}
+
+static void run_reference(void)
+{
+    static const double vmax[3] = OPEN_FRAME_UUV_REFERENCE_VELOCITY_LIMIT;
+    static const double amax[3] = OPEN_FRAME_UUV_REFERENCE_ACCELERATION_LIMIT;
+    const double dt = 0.1;
+    const float dtf = (float)dt;
+    double scale[3] = { 0.0, 0.0, 0.0 };
+    open_frame_uuv_reference_t s, saved;
+    open_frame_uuv_f32_reference_t sf;
+    double x[3], v[3], a[3];
+    float xf[3], vf[3], af[3], rf[3], ef[3];
+    double bad[3];
+    size_t i, c;
+    int k;
+    for (c = 0; c < 12u; ++c) {
+        for (i = 0; i < 9u; ++i) {
+            if (fabs(ref_checkpoints[c][i]) > scale[i / 3u]) {
+                scale[i / 3u] = fabs(ref_checkpoints[c][i]);
+            }
+        }
+    }
+    for (i = 0; i < 3u; ++i) {
+        rf[i] = (float)ref_setpoint[i];
+        ef[i] = (float)ref_eta0[i];
+    }
+    if (open_frame_uuv_reference_init(&s, ref_eta0) != OPEN_FRAME_UUV_OK || open_frame_uuv_f32_reference_init(&sf, ef) != OPEN_FRAME_UUV_OK) {
+        ref_fail("init", 0);
+        return;
+    }
+    for (k = 1; k <= 300; ++k) {
+        saved = s;
+        if (open_frame_uuv_reference_step(&s, ref_setpoint, dt, x, v, a) != OPEN_FRAME_UUV_OK) {
+            ref_fail("double step", k);
+            return;
+        }
+        if (open_frame_uuv_f32_reference_step(&sf, rf, dtf, xf, vf, af) != OPEN_FRAME_UUV_OK) {
+            ref_fail("float step", k);
+            return;
+        }
+        for (i = 0; i < 3u; ++i) {
+            const double dx = (x[i] - saved.eta_d[i]) / dt - ((saved.eta_d_dot[i] + v[i]) / 2.0 - (a[i] - saved.eta_d_ddot[i]) * dt / 12.0);
+            const double dv = (v[i] - saved.eta_d_dot[i]) / dt - (saved.eta_d_ddot[i] + a[i]) / 2.0;
+            if (!(fabs(dx) <= 64.0 * 2.220446049250313e-16 * (scale[0] + scale[1] * dt) / dt)
+                || !(fabs(dv) <= 64.0 * 2.220446049250313e-16 * (scale[1] + scale[2] * dt) / dt)) {
+                ref_fail("eta_d_dot or eta_d_ddot is not the derivative of eta_d or eta_d_dot", k);
+            }
+            if (!(fabs(v[i]) <= vmax[i] * (1.0 + 1e-12)) || !(fabs(a[i]) <= amax[i] * (1.0 + 1e-12))) {
+                ref_fail("a limit does not hold", k);
+            }
+        }
+        if (k % 25 == 0) {
+            const double *want = ref_checkpoints[k / 25 - 1];
+            for (i = 0; i < 3u; ++i) {
+                const double got[3] = { x[i], v[i], a[i] };
+                const double gotf[3] = { (double)xf[i], (double)vf[i], (double)af[i] };
+                size_t part;
+                for (part = 0; part < 3u; ++part) {
+                    const double ref = want[part * 3u + i];
+                    if (!(fabs(got[part] - ref) <= RTOL_DOUBLE * scale[part])) {
+                        ref_fail("double against the 40-digit reference", k);
+                    }
+                    if (!(fabs(gotf[part] - ref) <= 10.0 * RTOL_FLOAT * scale[part])) {
+                        ref_fail("float against the 40-digit reference", k);
+                    }
+                }
+            }
+        }
+    }
+    /* error codes: outputs zeroed, state unchanged */
+    saved = s;
+    for (i = 0; i < 3u; ++i) {
+        bad[i] = ref_setpoint[i];
+    }
+    bad[0] = NAN;
+    if (open_frame_uuv_reference_step(&s, bad, dt, x, v, a) != OPEN_FRAME_UUV_ERR_NONFINITE || !all_zero_d(x, 3u) || !all_zero_d(a, 3u)) {
+        ref_fail("NaN setpoint: not ERR_NONFINITE with zeroed outputs", 0);
+    }
+    if (open_frame_uuv_reference_step(&s, ref_setpoint, 0.0, x, v, a) != OPEN_FRAME_UUV_ERR_DOMAIN || !all_zero_d(v, 3u)) {
+        ref_fail("dt = 0: not ERR_DOMAIN with zeroed outputs", 0);
+    }
+    if (open_frame_uuv_reference_step(&s, ref_setpoint, 2.0 * OPEN_FRAME_UUV_REFERENCE_DT_MAX, x, v, a) != OPEN_FRAME_UUV_ERR_DOMAIN) {
+        ref_fail("dt above the maximum: not ERR_DOMAIN", 0);
+    }
+    if (open_frame_uuv_reference_step(&s, NULL, dt, x, v, a) != OPEN_FRAME_UUV_ERR_NULL || open_frame_uuv_reference_init(NULL, ref_eta0) != OPEN_FRAME_UUV_ERR_NULL) {
+        ref_fail("NULL: not ERR_NULL", 0);
+    }
+    if (open_frame_uuv_f32_reference_step(&sf, rf, -1.0f, xf, vf, af) != OPEN_FRAME_UUV_ERR_DOMAIN || !all_zero_f(xf, 3u)) {
+        ref_fail("float dt < 0: not ERR_DOMAIN with zeroed outputs", 0);
+    }
+    if (memcmp(&s, &saved, sizeof s) != 0) {
+        ref_fail("a failed step changed the state", 0);
+    }
+}
+
 int main(void)
 {
     size_t i, n = sizeof FUNCTIONS / sizeof FUNCTIONS[0], cases = 0;
@@ -613,6 +735,8 @@ int main(void)
         run(&FUNCTIONS[i]);
         cases += FUNCTIONS[i].cases;
     }
-    printf("%s: %lu functions, %lu cases, double and float: %d failure(s)\n", OPEN_FRAME_UUV_VESSEL, (unsigned long)n, (unsigned long)cases, failures);
+    run_reference();
+    printf("%s: %lu functions, %lu cases, reference filter %d steps, double and float: %d failure(s)\n", OPEN_FRAME_UUV_VESSEL, (unsigned long)n,
+        (unsigned long)cases, 300, failures);
     return failures == 0 ? 0 : 1;
 }

@@ -1221,12 +1221,13 @@ int remus100_reference_step(remus100_reference_t *state, const double setpoint[6
         }
         jerk = w * w * w * e - k * w * w * v0 - k * w * a0;
         a1 = a0 + jerk * dt;
-        /* |a1| <= amax and |v0 + (a0 + a1) dt / 2| <= vmax */
-        bound = -2.0 * (vmax[i] + v0) / dt - a0;
+        /* |a1| <= amax, and v1 = v0 + (a0 + a1) dt / 2 can reach the velocity limit with zero acceleration
+         * within the next step: |a1| <= 2 (vmax -+ v1) / dt, that is a1 within these bounds */
+        bound = -(vmax[i] + v0) / dt - a0 / 2.0;
         if (bound > lo) {
             lo = bound;
         }
-        bound = 2.0 * (vmax[i] - v0) / dt - a0;
+        bound = (vmax[i] - v0) / dt - a0 / 2.0;
         if (bound < hi) {
             hi = bound;
         }

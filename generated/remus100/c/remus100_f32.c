@@ -1221,12 +1221,13 @@ int remus100_f32_reference_step(remus100_f32_reference_t *state, const float set
         }
         jerk = w * w * w * e - k * w * w * v0 - k * w * a0;
         a1 = a0 + jerk * dt;
-        /* |a1| <= amax and |v0 + (a0 + a1) dt / 2| <= vmax */
-        bound = -2.0f * (vmax[i] + v0) / dt - a0;
+        /* |a1| <= amax, and v1 = v0 + (a0 + a1) dt / 2 can reach the velocity limit with zero acceleration
+         * within the next step: |a1| <= 2 (vmax -+ v1) / dt, that is a1 within these bounds */
+        bound = -(vmax[i] + v0) / dt - a0 / 2.0f;
         if (bound > lo) {
             lo = bound;
         }
-        bound = 2.0f * (vmax[i] - v0) / dt - a0;
+        bound = (vmax[i] - v0) / dt - a0 / 2.0f;
         if (bound < hi) {
             hi = bound;
         }

@@ -1,6 +1,7 @@
 /*
  * test_remus100.c: checks the double and the float libraries of remus100, lean (remus100.h)
- * and analysis (remus100_analysis.h), against the test vectors, and every error path.
+ * and analysis (remus100_analysis.h), against the test vectors, and every error path; and the reference
+ * filter against its 40-digit run.
  * GENERATED FILE, DO NOT EDIT.
  * Build: see CMakeLists.txt, or cc -std=c99 test_remus100.c remus100.c remus100_f32.c
  *        remus100_analysis.c remus100_analysis_f32.c -lm
@@ -18,6 +19,7 @@
 #include <math.h>
 #include <stddef.h>
 #include <stdio.h>
+#include <string.h>
 
 #define RTOL_DOUBLE 1.0e-12
 #define FLOOR_DOUBLE 1.0e-02
@@ -606,6 +608,126 @@ static void run(const function_t *f)
     }
 }
 
+/* Reference filter: a run from rest (translations step by 10 v_max/omega, the heading by 350 deg) against the
+ * derivation evaluated in mpmath (40 digits), checkpoints every 25 steps; the derivative identities
+ * of the piecewise-cubic update and the limits at every step; the error codes. */
+static const double ref_eta0[6] = { 1.5, -2.0, 0.5, 0.125, -0.0625, 0.25 };
+static const double ref_setpoint[6] = { 201.5, 198.0, 200.5, 0.625, 0.4375, 6.3586523819801535 };
+static const double ref_checkpoints[12][18] = {
+    { 4.764834170736068556641471, 1.264834170736068556641471, 3.764834170736068556641471, 0.1381784598001586309260363, -0.04932154019984136907396373, 0.2453998497229103578552978, 2.851869184844178200132494, 2.851869184844178200132494, 2.851869184844178200132494, 0.01337830889046890710104723, 0.01337830889046890710104723, -0.004669910769750238468101424, 1.25, 1.25, 1.25, 0.007292790183124602138608854, 0.007292790183124602138608854, -0.002545664007052890927929155 },
+    { 15.41717845163783885500864, 11.91717845163783885500864, 14.41717845163783885500864, 0.1920249687212135964430136, 0.00452496872121359644301356, 0.226603872295372181960534, 5.0, 5.0, 5.0, 0.02832583927877383472181764, 0.02832583927877383472181764, -0.009887583176106789696613524, 0.0, 0.0, 0.0, 0.004137567946132608646542357, 0.004137567946132608646542357, -0.00144428367369986841345822 },
+    { 27.91717845163783954889803, 24.41717845163783954889803, 26.91717845163783954889803, 0.2716386499582799150353246, 0.0841386499582799150353246, 0.1988134549509713856220086, 5.0, 5.0, 5.0, 0.03382431003816275271521187, 0.03382431003816275271521187, -0.01180691154762618085737384, 0.0, 0.0, 0.0, 4.651372922885104891362173e-4, 4.651372922885104891362173e-4, -1.623635444849148089037642e-4 },
+    { 40.41717845163784024278742, 36.91717845163784024278742, 39.41717845163784024278742, 0.3550124664730144847800342, 0.1675124664730144847800342, 0.1697105027882565450709881, 5.0, 5.0, 5.0, 0.03199001308762396302860451, 0.03199001308762396302860451, -0.0111666211227023115956775, 0.0, 0.0, 0.0, -0.001663970091336377875168004, -0.001663970091336377875168004, 5.808351349706114681932527e-4 },
+    { 52.91717845163784093667681, 49.41717845163784093667681, 51.91717845163784093667681, 0.4287030948588501775482423, 0.2412030948588501775482423, 0.1439876209243279950619252, 5.0, 5.0, 5.0, 0.02664688785892463293868542, 0.02664688785892463293868542, -0.009301518570958744572554411, 0.0, 0.0, 0.0, -0.002431460677406043052630426, -0.002431460677406043052630426, 8.487398890701432002961765e-4 },
+    { 65.4171784516378416305662, 61.9171784516378416305662, 64.4171784516378416305662, 0.4876079158046687806133039, 0.3001079158046687806133039, 0.1234259595082828903090079, 5.0, 5.0, 5.0, 0.02049181127042208322438401, 0.02049181127042208322438401, -0.007152991527322951069955274, 0.0, 0.0, 0.0, -0.002403267243163916022963352, -0.002403267243163916022963352, 8.388985239707506206227166e-4 },
+    { 77.91717845163784232445559, 74.41717845163784232445559, 76.91717845163784232445559, 0.531669359248496666934376, 0.344169359248496666934376, 0.1080456142827615703529912, 5.0, 5.0, 5.0, 0.01491630889542296127001129, 0.01491630889542296127001129, -0.0052067740493929855027302, 0.0, 0.0, 0.0, -0.002025979936729020444131984, -0.002025979936729020444131984, 7.0720040950535624814149e-4 },
+    { 90.41717845163784301834498, 86.91717845163784301834498, 89.41717845163784301834498, 0.5631101931385656732208929, 0.3756101931385656732208929, 0.09707069286367514656230792, 5.0, 5.0, 5.0, 0.01043058591147053115002169, 0.01043058591147053115002169, -0.003640961341345891753562482, 0.0, 0.0, 0.0, -0.001561798802547828327462491, -0.001561798802547828327462491, 5.451706271632882971000997e-4 },
+    { 102.9171784516378437122344, 99.41717845163784371223437, 101.9171784516378437122344, 0.5847677728221029258465875, 0.3972677728221029258465875, 0.08951077139386001235714977, 5.0, 5.0, 5.0, 0.007073212648677012179962547, 0.007073212648677012179962547, -0.002469016988262456646390664, 0.0, 0.0, 0.0, -0.001135899254988287724052009, -0.001135899254988287724052009, 3.965036394099249831486403e-4 },
+    { 115.4171784516378444061238, 111.9171784516378444061238, 114.4171784516378444061238, 0.5992818263399197460975158, 0.4117818263399197460975158, 0.084444410959928631426659, 5.0, 5.0, 5.0, 0.004681027943646024497066517, 0.004681027943646024497066517, -0.001633986999889654517403101, 0.0, 0.0, 0.0, -7.927305312973690424030714e-4, -7.927305312973690424030714e-4, 2.767151570444609811814218e-4 },
+    { 127.9171784516378451000132, 124.4171784516378451000132, 126.9171784516378451000132, 0.6087956566862310601226175, 0.4212956566862310601226175, 0.08112345767954293480654323, 5.0, 5.0, 5.0, 0.003036776836243067855162589, 0.003036776836243067855162589, -0.001060035088814764307591489, 0.0, 0.0, 0.0, -5.363249559956810714631806e-4, -5.363249559956810714631806e-4, 1.872127268547667977695731e-4 },
+    { 140.4171784516378457939025, 136.9171784516378457939025, 139.4171784516378457939025, 0.6149186607722548831594733, 0.4274186607722548831594733, 0.07898612605125929776919826, 5.0, 5.0, 5.0, 0.001937428242047345886962925, 0.001937428242047345886962925, -6.762900368970367794443666e-4, 0.0, 0.0, 0.0, -3.541127227646359272209316e-4, -3.541127227646359272209316e-4, 1.2360865870889551405297e-4 },
+};
+
+static void ref_fail(const char *what, int k)
+{
+    ++failures;
+    printf("FAIL reference filter: %s (step %d)\n", what, k);
+}
+
+static void run_reference(void)
+{
+    static const double vmax[6] = REMUS100_REFERENCE_VELOCITY_LIMIT;
+    static const double amax[6] = REMUS100_REFERENCE_ACCELERATION_LIMIT;
+    const double dt = 0.1;
+    const float dtf = (float)dt;
+    double scale[3] = { 0.0, 0.0, 0.0 };
+    remus100_reference_t s, saved;
+    remus100_f32_reference_t sf;
+    double x[6], v[6], a[6];
+    float xf[6], vf[6], af[6], rf[6], ef[6];
+    double bad[6];
+    size_t i, c;
+    int k;
+    for (c = 0; c < 12u; ++c) {
+        for (i = 0; i < 18u; ++i) {
+            if (fabs(ref_checkpoints[c][i]) > scale[i / 6u]) {
+                scale[i / 6u] = fabs(ref_checkpoints[c][i]);
+            }
+        }
+    }
+    for (i = 0; i < 6u; ++i) {
+        rf[i] = (float)ref_setpoint[i];
+        ef[i] = (float)ref_eta0[i];
+    }
+    if (remus100_reference_init(&s, ref_eta0) != REMUS100_OK || remus100_f32_reference_init(&sf, ef) != REMUS100_OK) {
+        ref_fail("init", 0);
+        return;
+    }
+    for (k = 1; k <= 300; ++k) {
+        saved = s;
+        if (remus100_reference_step(&s, ref_setpoint, dt, x, v, a) != REMUS100_OK) {
+            ref_fail("double step", k);
+            return;
+        }
+        if (remus100_f32_reference_step(&sf, rf, dtf, xf, vf, af) != REMUS100_OK) {
+            ref_fail("float step", k);
+            return;
+        }
+        for (i = 0; i < 6u; ++i) {
+            const double dx = (x[i] - saved.eta_d[i]) / dt - ((saved.eta_d_dot[i] + v[i]) / 2.0 - (a[i] - saved.eta_d_ddot[i]) * dt / 12.0);
+            const double dv = (v[i] - saved.eta_d_dot[i]) / dt - (saved.eta_d_ddot[i] + a[i]) / 2.0;
+            if (!(fabs(dx) <= 64.0 * 2.220446049250313e-16 * (scale[0] + scale[1] * dt) / dt)
+                || !(fabs(dv) <= 64.0 * 2.220446049250313e-16 * (scale[1] + scale[2] * dt) / dt)) {
+                ref_fail("eta_d_dot or eta_d_ddot is not the derivative of eta_d or eta_d_dot", k);
+            }
+            if (!(fabs(v[i]) <= vmax[i] * (1.0 + 1e-12)) || !(fabs(a[i]) <= amax[i] * (1.0 + 1e-12))) {
+                ref_fail("a limit does not hold", k);
+            }
+        }
+        if (k % 25 == 0) {
+            const double *want = ref_checkpoints[k / 25 - 1];
+            for (i = 0; i < 6u; ++i) {
+                const double got[3] = { x[i], v[i], a[i] };
+                const double gotf[3] = { (double)xf[i], (double)vf[i], (double)af[i] };
+                size_t part;
+                for (part = 0; part < 3u; ++part) {
+                    const double ref = want[part * 6u + i];
+                    if (!(fabs(got[part] - ref) <= RTOL_DOUBLE * scale[part])) {
+                        ref_fail("double against the 40-digit reference", k);
+                    }
+                    if (!(fabs(gotf[part] - ref) <= 10.0 * RTOL_FLOAT * scale[part])) {
+                        ref_fail("float against the 40-digit reference", k);
+                    }
+                }
+            }
+        }
+    }
+    /* error codes: outputs zeroed, state unchanged */
+    saved = s;
+    for (i = 0; i < 6u; ++i) {
+        bad[i] = ref_setpoint[i];
+    }
+    bad[0] = NAN;
+    if (remus100_reference_step(&s, bad, dt, x, v, a) != REMUS100_ERR_NONFINITE || !all_zero_d(x, 6u) || !all_zero_d(a, 6u)) {
+        ref_fail("NaN setpoint: not ERR_NONFINITE with zeroed outputs", 0);
+    }
+    if (remus100_reference_step(&s, ref_setpoint, 0.0, x, v, a) != REMUS100_ERR_DOMAIN || !all_zero_d(v, 6u)) {
+        ref_fail("dt = 0: not ERR_DOMAIN with zeroed outputs", 0);
+    }
+    if (remus100_reference_step(&s, ref_setpoint, 2.0 * REMUS100_REFERENCE_DT_MAX, x, v, a) != REMUS100_ERR_DOMAIN) {
+        ref_fail("dt above the maximum: not ERR_DOMAIN", 0);
+    }
+    if (remus100_reference_step(&s, NULL, dt, x, v, a) != REMUS100_ERR_NULL || remus100_reference_init(NULL, ref_eta0) != REMUS100_ERR_NULL) {
+        ref_fail("NULL: not ERR_NULL", 0);
+    }
+    if (remus100_f32_reference_step(&sf, rf, -1.0f, xf, vf, af) != REMUS100_ERR_DOMAIN || !all_zero_f(xf, 6u)) {
+        ref_fail("float dt < 0: not ERR_DOMAIN with zeroed outputs", 0);
+    }
+    if (memcmp(&s, &saved, sizeof s) != 0) {
+        ref_fail("a failed step changed the state", 0);
+    }
+}
+
 int main(void)
 {
     size_t i, n = sizeof FUNCTIONS / sizeof FUNCTIONS[0], cases = 0;
@@ -613,6 +735,8 @@ int main(void)
         run(&FUNCTIONS[i]);
         cases += FUNCTIONS[i].cases;
     }
-    printf("%s: %lu functions, %lu cases, double and float: %d failure(s)\n", REMUS100_VESSEL, (unsigned long)n, (unsigned long)cases, failures);
+    run_reference();
+    printf("%s: %lu functions, %lu cases, reference filter %d steps, double and float: %d failure(s)\n", REMUS100_VESSEL, (unsigned long)n,
+        (unsigned long)cases, 300, failures);
     return failures == 0 ? 0 : 1;
 }

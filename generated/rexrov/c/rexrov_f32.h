@@ -204,8 +204,9 @@ int rexrov_f32_tau_inertial(const float eta[6], const float nu[6], const float e
  *   eta_d''' + (2 zeta + 1) omega eta_d'' + (2 zeta + 1) omega^2 eta_d' + omega^3 eta_d = omega^3 r,
  * with the velocity and acceleration limits acting inside the dynamics, on the jerk: over each step the
  * jerk is constant, clamped so that |eta_d_ddot| <= the acceleration limit and |eta_d_dot| <= the velocity
- * limit at the end of the step, and the chain eta_d, eta_d_dot, eta_d_ddot is integrated exactly for that
- * jerk. The outputs are therefore one C^1 piecewise-cubic trajectory whose derivatives are eta_d_dot and
+ * limit over the step, and the chain eta_d, eta_d_dot, eta_d_ddot is integrated exactly for that
+ * jerk (and the acceleration is kept small enough that the velocity limit is approached without
+ * chattering). The outputs are therefore one C^1 piecewise-cubic trajectory whose derivatives are eta_d_dot and
  * eta_d_ddot exactly, limits active or not (docs/codegen.md, "Reference filter"). The error of an angle
  * (r - eta_d on phi, theta, psi) is wrapped with Fossen's ssa, so a heading setpoint takes the short way round;
  * eta_d itself is not wrapped (continuous; the tracking laws wrap eta - eta_d).

@@ -6,6 +6,8 @@ GENERATED FILE, DO NOT EDIT. Generator: marine-ph codegen 0.1.0 (sympy 1.14.0, m
     f = ca.Function.load("rexrov/casadi/tau_body.casadi")   # saved next to this script
     # or: from rexrov_casadi import build; f = build()["tau_body"]
 
+reference_step is the reference filter's step (state and setpoint to the next state, see below).
+
 Each Function is named rexrov_<name>; inputs are column vectors (6, 1) and the gains
 Lambda, Pi, Kd are (6, 6) matrices; the output is dense. Units, frames and the paper's
 equations: see ../c/rexrov.h and ../c/rexrov_analysis.h. The singular-pitch and non-finite checks of the C and Python
@@ -3347,7 +3349,48 @@ def tau_inertial():
     return ca.Function("rexrov_tau_inertial", [eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda, Pi, Kd], [out], ["eta", "nu", "eta_d", "eta_d_dot", "eta_d_ddot", "Lambda", "Pi", "Kd"], ["tau"])
 
 
-FUNCTIONS = (J, J_inv, mass_matrix, coriolis, damping, restoring, potential, M_eta, M_eta_dot, C_eta, D_eta, g_eta, S_L_christoffel, S_L_alt, L, E, S_H, D_H, H_body, H_inertial, f_body, f_inertial, tau_body, tau_inertial, )
+def reference_step():
+    """One step of the reference filter (Fossen 2021, ch. 12; MSS refModel; docs/codegen.md, "Reference filter").
+
+    Inputs eta_d, eta_d_dot, eta_d_ddot (the state, (6, 1) each, {n}: m, rad and their rates), setpoint
+    (6, 1) and dt (s, 0 < dt <= 1.3504358238633507); outputs the new eta_d, eta_d_dot, eta_d_ddot. Same
+    arithmetic as ../c/rexrov.h rexrov_reference_step; the checks of dt are not part of the graph.
+    """
+    x = ca.SX.sym("eta_d", 6)
+    v = ca.SX.sym("eta_d_dot", 6)
+    a = ca.SX.sym("eta_d_ddot", 6)
+    r = ca.SX.sym("setpoint", 6)
+    dt = ca.SX.sym("dt")
+    omega = (0.25, 0.25, 0.25, 0.25, 0.25, 0.25)
+    zeta = (1.0, 1.0, 1.0, 1.0, 1.0, 1.0)
+    vmax = (5.0, 5.0, 5.0, 2.0, 2.0, 2.0)
+    amax = (1.25, 1.25, 1.25, 0.5, 0.5, 0.5)
+    angular = (False, False, False, True, True, True)
+    xs, vs, as_ = [], [], []
+    for i in range(6):
+        w = omega[i]
+        k = 2.0 * zeta[i] + 1.0
+        e = r[i] - x[i]
+        if angular[i]:
+            e = e - 6.283185307179586 * ca.floor((e + 3.141592653589793) * 0.15915494309189535)
+        jerk = w * w * w * e - k * w * w * v[i] - k * w * a[i]
+        lo = ca.fmax(-amax[i], -(vmax[i] + v[i]) / dt - a[i] / 2.0)
+        hi = ca.fmin(amax[i], (vmax[i] - v[i]) / dt - a[i] / 2.0)
+        a1 = ca.fmin(ca.fmax(a[i] + jerk * dt, lo), hi)
+        jerk = (a1 - a[i]) / dt
+        xs.append(x[i] + (v[i] + (a[i] / 2.0 + jerk * dt / 6.0) * dt) * dt)
+        vs.append(v[i] + (a[i] + jerk * dt / 2.0) * dt)
+        as_.append(a1)
+    return ca.Function(
+        "rexrov_reference_step",
+        [x, v, a, r, dt],
+        [ca.vertcat(*xs), ca.vertcat(*vs), ca.vertcat(*as_)],
+        ["eta_d", "eta_d_dot", "eta_d_ddot", "setpoint", "dt"],
+        ["eta_d_next", "eta_d_dot_next", "eta_d_ddot_next"],
+    )
+
+
+FUNCTIONS = (J, J_inv, mass_matrix, coriolis, damping, restoring, potential, M_eta, M_eta_dot, C_eta, D_eta, g_eta, S_L_christoffel, S_L_alt, L, E, S_H, D_H, H_body, H_inertial, f_body, f_inertial, tau_body, tau_inertial, reference_step)
 
 
 def build():

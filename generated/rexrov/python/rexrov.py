@@ -29,6 +29,7 @@ the same on both paths. Depends on numpy only.
 """
 
 import math
+from typing import NamedTuple
 
 import numpy as np
 
@@ -42,6 +43,16 @@ DEFAULT_GAINS = {
     "Pi": np.array([0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5]).reshape(6, 6),
     "Kd": np.array([2640.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3080.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 5520.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1060.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1640.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 920.0]).reshape(6, 6),
 }
+
+#: Reference filter parameters of the vessel file (section reference, or its defaults), per DOF in the
+#: order of eta: natural frequency [rad/s], damping ratio, velocity limit [m/s, rad/s], acceleration limit
+#: [m/s^2, rad/s^2]; the largest accepted step [s].
+REFERENCE_OMEGA = (0.25, 0.25, 0.25, 0.25, 0.25, 0.25)
+REFERENCE_ZETA = (1.0, 1.0, 1.0, 1.0, 1.0, 1.0)
+REFERENCE_VELOCITY_LIMIT = (5.0, 5.0, 5.0, 2.0, 2.0, 2.0)
+REFERENCE_ACCELERATION_LIMIT = (1.25, 1.25, 1.25, 0.5, 0.5, 0.5)
+REFERENCE_DT_MAX = 1.3504358238633507
+_REFERENCE_ANGULAR = (False, False, False, True, True, True)
 
 __all__ = [
     "J",
@@ -68,6 +79,9 @@ __all__ = [
     "f_inertial",
     "tau_body",
     "tau_inertial",
+    "ReferenceState",
+    "reference_init",
+    "reference_step",
 ]
 
 
@@ -7014,3 +7028,96 @@ def tau_inertial(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda=None, Pi=None, Kd
     out[:, 5] = t25*t279 + t25*t323 - t314*t4
     _check_result("tau_inertial", out)
     return out if batched else out[0]
+
+
+class ReferenceState(NamedTuple):
+    """State of the reference filter: three arrays of shape (6,) in {n}, in the order of eta.
+
+    eta_d: desired pose [m, rad], angles continuous (not wrapped); eta_d_dot: d eta_d/dt [m/s, rad/s];
+    eta_d_ddot: d^2 eta_d/dt^2 [m/s^2, rad/s^2].
+    """
+
+    eta_d: np.ndarray
+    eta_d_dot: np.ndarray
+    eta_d_ddot: np.ndarray
+
+
+def _reference_vector(fn, name, value):
+    a = np.asarray(value, dtype=np.float64)
+    if a.shape != (6,):
+        raise ValueError(f"{fn}: {name} must have shape (6,), not {a.shape}")
+    if not np.all(np.isfinite(a)):
+        raise ValueError(f"{fn}: {name} has NaN or infinite elements")
+    return a.tolist()
+
+
+def reference_init(eta):
+    """The reference filter state of a craft at rest at eta (eta_d = eta, eta_d_dot = eta_d_ddot = 0).
+
+    Args:
+        eta: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg); shape (6,).
+
+    Returns:
+        ReferenceState. Raises ValueError for a wrong shape or a NaN or infinite element.
+    """
+    x = _reference_vector("reference_init", "eta", eta)
+    return ReferenceState(np.array(x), np.zeros(6), np.zeros(6))
+
+
+def reference_step(state, setpoint, dt):
+    """Advance the reference filter by dt towards setpoint.
+
+    Fossen (2021), Handbook of Marine Craft Hydrodynamics and Motion Control, 2nd ed., ch. 12 (MSS
+    refModel): per DOF d^3 eta_d/dt^3 + (2 zeta + 1) omega d^2 eta_d/dt^2 + (2 zeta + 1) omega^2 d eta_d/dt
+    + omega^3 eta_d = omega^3 r, the jerk held over the step and clamped so that the acceleration and
+    velocity limits hold at its end, the chain integrated exactly for that jerk (docs/codegen.md,
+    "Reference filter"). The error of an angle is wrapped with ssa (the short way round); eta_d is not
+    wrapped. Same arithmetic, in the same order, as the C function rexrov_reference_step.
+
+    Args:
+        state: ReferenceState (from reference_init or the previous step); not modified.
+        setpoint: commanded pose r in {n} [m, rad]; shape (6,).
+        dt: step [s], 0 < dt <= REFERENCE_DT_MAX.
+
+    Returns:
+        (state, eta_d, eta_d_dot, eta_d_ddot): the new ReferenceState and its three arrays.
+        Raises ValueError for a wrong shape, a NaN or infinite element of state, setpoint or dt, dt
+        outside (0, REFERENCE_DT_MAX], or a new state element that is not finite (overflow).
+    """
+    fn = "reference_step"
+    if not isinstance(state, tuple) or len(state) != 3:
+        raise ValueError(f"{fn}: state must be a ReferenceState (eta_d, eta_d_dot, eta_d_ddot)")
+    x = _reference_vector(fn, "state.eta_d", state[0])
+    v = _reference_vector(fn, "state.eta_d_dot", state[1])
+    a = _reference_vector(fn, "state.eta_d_ddot", state[2])
+    r = _reference_vector(fn, "setpoint", setpoint)
+    dt = float(dt)
+    if not math.isfinite(dt):
+        raise ValueError(f"{fn}: dt is NaN or infinite")
+    if not (dt > 0.0 and dt <= REFERENCE_DT_MAX):
+        raise ValueError(f"{fn}: dt must be in (0, {REFERENCE_DT_MAX}], got {dt}")
+    xs, vs, as_ = [], [], []
+    try:
+        for i in range(6):
+            w = REFERENCE_OMEGA[i]
+            k = 2.0 * REFERENCE_ZETA[i] + 1.0
+            vmax = REFERENCE_VELOCITY_LIMIT[i]
+            amax = REFERENCE_ACCELERATION_LIMIT[i]
+            e = r[i] - x[i]
+            if _REFERENCE_ANGULAR[i]:
+                e = e - 6.283185307179586 * _floor((e + 3.141592653589793) * 0.15915494309189535)
+            jerk = w * w * w * e - k * w * w * v[i] - k * w * a[i]
+            a1 = a[i] + jerk * dt
+            lo = max(-amax, -(vmax + v[i]) / dt - a[i] / 2.0)
+            hi = min(amax, (vmax - v[i]) / dt - a[i] / 2.0)
+            a1 = min(max(a1, lo), hi)
+            jerk = (a1 - a[i]) / dt
+            xs.append(x[i] + (v[i] + (a[i] / 2.0 + jerk * dt / 6.0) * dt) * dt)
+            vs.append(v[i] + (a[i] + jerk * dt / 2.0) * dt)
+            as_.append(a1)
+    except (ArithmeticError, ValueError):
+        xs = [math.inf]
+    if not _finite(xs + vs + as_):
+        raise ValueError(f"{fn}: a new state element is not finite (overflow for huge finite inputs)")
+    new = ReferenceState(np.array(xs), np.array(vs), np.array(as_))
+    return new, new.eta_d.copy(), new.eta_d_dot.copy(), new.eta_d_ddot.copy()

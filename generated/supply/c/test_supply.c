@@ -1,6 +1,7 @@
 /*
  * test_supply.c: checks the double and the float libraries of supply, lean (supply.h)
- * and analysis (supply_analysis.h), against the test vectors, and every error path.
+ * and analysis (supply_analysis.h), against the test vectors, and every error path; and the reference
+ * filter against its 40-digit run.
  * GENERATED FILE, DO NOT EDIT.
  * Build: see CMakeLists.txt, or cc -std=c99 test_supply.c supply.c supply_f32.c
  *        supply_analysis.c supply_analysis_f32.c -lm
@@ -18,6 +19,7 @@
 #include <math.h>
 #include <stddef.h>
 #include <stdio.h>
+#include <string.h>
 
 #define RTOL_DOUBLE 1.0e-12
 #define FLOOR_DOUBLE 1.0e-02
@@ -606,6 +608,126 @@ static void run(const function_t *f)
     }
 }
 
+/* Reference filter: a run from rest (translations step by 10 v_max/omega, the heading by 350 deg) against the
+ * derivation evaluated in mpmath (40 digits), checkpoints every 25 steps; the derivative identities
+ * of the piecewise-cubic update and the limits at every step; the error codes. */
+static const double ref_eta0[3] = { 1.5, -2.0, 0.25 };
+static const double ref_setpoint[3] = { 2001.5, 1998.0, 6.3586523819801535 };
+static const double ref_checkpoints[12][9] = {
+    { 1.577936851971765362869498, -1.922063148028234637130502, 0.2499931987266222662968633, 0.09206625682834916585329522, 0.09206625682834916585329522, -8.034296558207026246292495e-6, 0.07134927004783552871696764, 0.07134927004783552871696764, -6.226398406146511804203337e-6 },
+    { 2.094986283133518307123528, -1.405013716866481692876472, 0.2499480738837870391266962, 0.3453677377731673356781185, 0.3453677377731673356781185, -3.018626123977642368052643e-5, 0.125, 0.125, -1.131831642799040489620274e-5 },
+    { 3.349030627566436737616313, -0.1509693724335632623836873, 0.2498327290807281852696219, 0.6578677377731673530253532, 0.6578677377731673530253532, -6.379512042016747282500902e-5, 0.125, 0.125, -1.54136571426489476691872e-5 },
+    { 5.384324971999355254845271, 1.884324971999355254845271, 0.249621503825235624546054, 0.970367737773167370372588, 0.970367737773167370372588, -1.065271042386527335711721e-4, 0.125, 0.125, -1.863634253086969656449679e-5 },
+    { 8.200869316432273858810404, 4.700869316432273858810404, 0.2492941983453811597916948, 1.282867737773167387719823, 1.282867737773167387719823, -1.563421136883774479798877e-4, 0.125, 0.125, -2.109759043204105613370893e-5 },
+    { 11.79866366086519254951171, 8.29866366086519254951171, 0.2488353778689559898931168, 1.595367737773167405067058, 1.595367737773167405067058, -2.114634419565421900038405e-4, 0.125, 0.125, -2.289708252575219218753713e-5 },
+    { 16.17770800529811132694919, 12.67770800529811132694919, 0.248233749056110813786442, 1.907867737773167422414292, 1.907867737773167422414292, -2.703502888161010400937691e-4, 0.125, 0.125, -2.412403220733028379012108e-5 },
+    { 21.33800234973103019112284, 17.83800234973103019112284, 0.2474816019067154088478424, 2.220367737773167439761527, 2.220367737773167439761527, -3.316728281565398968933192e-4, 0.125, 0.125, -2.48581605280814469561324e-5 },
+    { 27.27954669416394914203267, 23.77954669416394914203267, 0.2465743110388857100425384, 2.532867737773167457108762, 2.532867737773167457108762, -3.942896083531965702574106e-4, 0.125, 0.125, -2.517058772755315877465102e-5 },
+    { 34.00234103859686817967867, 30.50234103859686817967867, 0.2455098907629861115772889, 2.845367737773167474455997, 2.845367737773167474455997, -4.572270832403854494793186e-4, 0.125, 0.125, -2.512464729102868686112086e-5 },
+    { 41.50638538302978730406085, 38.00638538302978730406085, 0.2442885988599180599177861, 3.157867737773167491803231, 3.157867737773167491803231, -5.196610880918664829126744e-4, 0.125, 0.125, -2.477662891695996875789087e-5 },
+    { 49.7916797274627065151792, 46.2916797274627065151792, 0.2429125844170829425772413, 3.470367737773167509150466, 3.470367737773167509150466, -5.809000903326229588040155e-4, 0.125, 0.125, -2.417645627271935649474887e-5 },
+};
+
+static void ref_fail(const char *what, int k)
+{
+    ++failures;
+    printf("FAIL reference filter: %s (step %d)\n", what, k);
+}
+
+static void run_reference(void)
+{
+    static const double vmax[3] = SUPPLY_REFERENCE_VELOCITY_LIMIT;
+    static const double amax[3] = SUPPLY_REFERENCE_ACCELERATION_LIMIT;
+    const double dt = 0.1;
+    const float dtf = (float)dt;
+    double scale[3] = { 0.0, 0.0, 0.0 };
+    supply_reference_t s, saved;
+    supply_f32_reference_t sf;
+    double x[3], v[3], a[3];
+    float xf[3], vf[3], af[3], rf[3], ef[3];
+    double bad[3];
+    size_t i, c;
+    int k;
+    for (c = 0; c < 12u; ++c) {
+        for (i = 0; i < 9u; ++i) {
+            if (fabs(ref_checkpoints[c][i]) > scale[i / 3u]) {
+                scale[i / 3u] = fabs(ref_checkpoints[c][i]);
+            }
+        }
+    }
+    for (i = 0; i < 3u; ++i) {
+        rf[i] = (float)ref_setpoint[i];
+        ef[i] = (float)ref_eta0[i];
+    }
+    if (supply_reference_init(&s, ref_eta0) != SUPPLY_OK || supply_f32_reference_init(&sf, ef) != SUPPLY_OK) {
+        ref_fail("init", 0);
+        return;
+    }
+    for (k = 1; k <= 300; ++k) {
+        saved = s;
+        if (supply_reference_step(&s, ref_setpoint, dt, x, v, a) != SUPPLY_OK) {
+            ref_fail("double step", k);
+            return;
+        }
+        if (supply_f32_reference_step(&sf, rf, dtf, xf, vf, af) != SUPPLY_OK) {
+            ref_fail("float step", k);
+            return;
+        }
+        for (i = 0; i < 3u; ++i) {
+            const double dx = (x[i] - saved.eta_d[i]) / dt - ((saved.eta_d_dot[i] + v[i]) / 2.0 - (a[i] - saved.eta_d_ddot[i]) * dt / 12.0);
+            const double dv = (v[i] - saved.eta_d_dot[i]) / dt - (saved.eta_d_ddot[i] + a[i]) / 2.0;
+            if (!(fabs(dx) <= 64.0 * 2.220446049250313e-16 * (scale[0] + scale[1] * dt) / dt)
+                || !(fabs(dv) <= 64.0 * 2.220446049250313e-16 * (scale[1] + scale[2] * dt) / dt)) {
+                ref_fail("eta_d_dot or eta_d_ddot is not the derivative of eta_d or eta_d_dot", k);
+            }
+            if (!(fabs(v[i]) <= vmax[i] * (1.0 + 1e-12)) || !(fabs(a[i]) <= amax[i] * (1.0 + 1e-12))) {
+                ref_fail("a limit does not hold", k);
+            }
+        }
+        if (k % 25 == 0) {
+            const double *want = ref_checkpoints[k / 25 - 1];
+            for (i = 0; i < 3u; ++i) {
+                const double got[3] = { x[i], v[i], a[i] };
+                const double gotf[3] = { (double)xf[i], (double)vf[i], (double)af[i] };
+                size_t part;
+                for (part = 0; part < 3u; ++part) {
+                    const double ref = want[part * 3u + i];
+                    if (!(fabs(got[part] - ref) <= RTOL_DOUBLE * scale[part])) {
+                        ref_fail("double against the 40-digit reference", k);
+                    }
+                    if (!(fabs(gotf[part] - ref) <= 10.0 * RTOL_FLOAT * scale[part])) {
+                        ref_fail("float against the 40-digit reference", k);
+                    }
+                }
+            }
+        }
+    }
+    /* error codes: outputs zeroed, state unchanged */
+    saved = s;
+    for (i = 0; i < 3u; ++i) {
+        bad[i] = ref_setpoint[i];
+    }
+    bad[0] = NAN;
+    if (supply_reference_step(&s, bad, dt, x, v, a) != SUPPLY_ERR_NONFINITE || !all_zero_d(x, 3u) || !all_zero_d(a, 3u)) {
+        ref_fail("NaN setpoint: not ERR_NONFINITE with zeroed outputs", 0);
+    }
+    if (supply_reference_step(&s, ref_setpoint, 0.0, x, v, a) != SUPPLY_ERR_DOMAIN || !all_zero_d(v, 3u)) {
+        ref_fail("dt = 0: not ERR_DOMAIN with zeroed outputs", 0);
+    }
+    if (supply_reference_step(&s, ref_setpoint, 2.0 * SUPPLY_REFERENCE_DT_MAX, x, v, a) != SUPPLY_ERR_DOMAIN) {
+        ref_fail("dt above the maximum: not ERR_DOMAIN", 0);
+    }
+    if (supply_reference_step(&s, NULL, dt, x, v, a) != SUPPLY_ERR_NULL || supply_reference_init(NULL, ref_eta0) != SUPPLY_ERR_NULL) {
+        ref_fail("NULL: not ERR_NULL", 0);
+    }
+    if (supply_f32_reference_step(&sf, rf, -1.0f, xf, vf, af) != SUPPLY_ERR_DOMAIN || !all_zero_f(xf, 3u)) {
+        ref_fail("float dt < 0: not ERR_DOMAIN with zeroed outputs", 0);
+    }
+    if (memcmp(&s, &saved, sizeof s) != 0) {
+        ref_fail("a failed step changed the state", 0);
+    }
+}
+
 int main(void)
 {
     size_t i, n = sizeof FUNCTIONS / sizeof FUNCTIONS[0], cases = 0;
@@ -613,6 +735,8 @@ int main(void)
         run(&FUNCTIONS[i]);
         cases += FUNCTIONS[i].cases;
     }
-    printf("%s: %lu functions, %lu cases, double and float: %d failure(s)\n", SUPPLY_VESSEL, (unsigned long)n, (unsigned long)cases, failures);
+    run_reference();
+    printf("%s: %lu functions, %lu cases, reference filter %d steps, double and float: %d failure(s)\n", SUPPLY_VESSEL, (unsigned long)n,
+        (unsigned long)cases, 300, failures);
     return failures == 0 ? 0 : 1;
 }
