@@ -396,3 +396,20 @@ def test_python_errors():
             py.reference_step(*args)
     with pytest.raises(ValueError):
         py.reference_init([0.0, math.inf, 0.0])
+
+
+def test_c_test_program_catches_an_unclamped_filter(tmp_path):
+    """The generated test program's reference-filter check fails on a filter without the upper clamp."""
+    import subprocess
+
+    require_tool("gcc")
+    c = GENERATED / "remus100" / "c"
+    src = (c / "remus100.c").read_text()
+    clamp = "        if (a1 > hi) {\n            a1 = hi;\n        }\n"
+    assert clamp in src
+    (tmp_path / "remus100_bad.c").write_text(src.replace(clamp, ""))
+    sources = [str(c / "test_remus100.c"), str(tmp_path / "remus100_bad.c")] + [str(c / f"{s}.c") for s in ("remus100_f32", "remus100_analysis", "remus100_analysis_f32")]
+    exe = tmp_path / "test_prog"
+    subprocess.run(["gcc", "-O2", f"-I{c}", "-o", str(exe), *sources, "-lm"], check=True, capture_output=True, timeout=300)
+    proc = subprocess.run([str(exe)], capture_output=True, text=True, timeout=300)
+    assert proc.returncode != 0 and "FAIL reference filter" in proc.stdout

@@ -707,7 +707,7 @@ static void run_reference(void)
     for (i = 0; i < 6u; ++i) {
         bad[i] = ref_setpoint[i];
     }
-    bad[0] = NAN;
+    bad[0] = (double)NAN;
     if (rexrov_reference_step(&s, bad, dt, x, v, a) != REXROV_ERR_NONFINITE || !all_zero_d(x, 6u) || !all_zero_d(a, 6u)) {
         ref_fail("NaN setpoint: not ERR_NONFINITE with zeroed outputs", 0);
     }
@@ -736,7 +736,7 @@ int main(void)
         cases += FUNCTIONS[i].cases;
     }
     run_reference();
-    printf("%s: %lu functions, %lu cases, reference filter %d steps, double and float: %d failure(s)\n", REXROV_VESSEL, (unsigned long)n,
-        (unsigned long)cases, 300, failures);
+    printf("%s: reference filter, %d steps against the 40-digit run\n", REXROV_VESSEL, 300);
+    printf("%s: %lu functions, %lu cases, double and float: %d failure(s)\n", REXROV_VESSEL, (unsigned long)n, (unsigned long)cases, failures);
     return failures == 0 ? 0 : 1;
 }
