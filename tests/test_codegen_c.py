@@ -228,7 +228,7 @@ def test_c_test_program_passes(built, vessel):
     objs = [f"{stem}.o" for precision in PRECISIONS for stem in stems(vessel, precision)]
     run(["gcc", *C_FLAGS, "-O2", "-o", "test_prog", f"test_{vessel}.c", *objs, "-lm"], cwd=d)
     proc = run([str(d / "test_prog")], cwd=d)
-    assert re.search(r"24 functions, \d+ cases, double and float: 0 failure\(s\)", proc.stdout), proc.stdout
+    assert re.search(r"26 functions, \d+ cases, double and float: 0 failure\(s\)", proc.stdout), proc.stdout
 
 
 @pytest.mark.parametrize("vessel", VESSELS)

@@ -27,7 +27,7 @@ from tests.test_codegen_support import GENERATED, VESSELS, args_for, python_modu
 SAN_FLAGS = ["-fsanitize=address,undefined,float-divide-by-zero,float-cast-overflow", "-fno-sanitize-recover=all", "-g", "-fno-omit-frame-pointer"]
 #: Sanitizer runtimes: stop at the first report, and make a leak a report too.
 SAN_ENV = {"ASAN_OPTIONS": "detect_leaks=1:abort_on_error=0:halt_on_error=1", "UBSAN_OPTIONS": "print_stacktrace=1:halt_on_error=1"}
-PASS_LINE = re.compile(r"24 functions, \d+ cases, double and float: 0 failure\(s\)")
+PASS_LINE = re.compile(r"26 functions, \d+ cases, double and float: 0 failure\(s\)")
 JOBS = 2
 FUZZ_DIR = ROOT / "fuzz"
 

@@ -144,7 +144,7 @@ def analysis_stem(name: str, cfg: CConfig) -> str:
     return stems(name, cfg.key)[1]
 
 
-def _reference_literals(ctx: Context, cfg: CConfig) -> dict[str, str]:
+def _reference_literals(ctx: Context, cfg: CConfig) -> dict[str, object]:
     """The reference filter's parameters and constants as C literals of one precision."""
     ref = ctx.reference
     pi = mpmath.mpf(mpmath.pi)
@@ -154,6 +154,9 @@ def _reference_literals(ctx: Context, cfg: CConfig) -> dict[str, str]:
     out["two_pi"] = c_literal(round_to_bits(2 * pi, cfg.mantissa_bits), cfg)
     out["inv_two_pi"] = c_literal(round_to_bits(1 / (2 * pi), cfg.mantissa_bits), cfg)
     out["angular"] = ", ".join("1" if m else "0" for m in ANGLE_MASK[ctx.dof])
+    for key, field in (("omega_list", "omega"), ("zeta_list", "zeta"), ("vmax_list", "velocity_limit"), ("amax_list", "acceleration_limit")):
+        out[key] = [c_literal(round_to_bits(mpmath.mpf(x), cfg.mantissa_bits), cfg) for x in getattr(ref, field)]
+    out["angular_list"] = ["1" if m else "0" for m in ANGLE_MASK[ctx.dof]]
     return out
 
 

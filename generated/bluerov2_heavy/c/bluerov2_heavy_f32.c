@@ -1105,14 +1105,48 @@ static void bluerov2_heavy_f32_zero3_(float *a, float *b, float *c)
     }
 }
 
+/* One DOF of the step (literal parameters at each call, so the library holds no data tables). */
+static void bluerov2_heavy_f32_reference_dof_(float x0, float v0, float a0, float r, float dt, float w, float zeta, float vmax,
+    float amax, int angular, float *x, float *v, float *a)
+{
+    const float k = 2.0f * zeta + 1.0f;
+    float e = r - x0;
+    float jerk;
+    float a1;
+    float lo = -amax;
+    float hi = amax;
+    float bound;
+    if (angular) {
+        /* ssa(e): e wrapped to [-pi, pi) */
+        e = e - 6.2831855f * floorf((e + 3.1415927f) * 0.15915494f);
+    }
+    jerk = w * w * w * e - k * w * w * v0 - k * w * a0;
+    a1 = a0 + jerk * dt;
+    /* |a1| <= amax, and v1 = v0 + (a0 + a1) dt / 2 can reach the velocity limit with zero acceleration
+     * within the next step: |a1| <= 2 (vmax -+ v1) / dt, that is a1 within these bounds */
+    bound = -(vmax + v0) / dt - a0 / 2.0f;
+    if (bound > lo) {
+        lo = bound;
+    }
+    bound = (vmax - v0) / dt - a0 / 2.0f;
+    if (bound < hi) {
+        hi = bound;
+    }
+    if (a1 < lo) {
+        a1 = lo;
+    }
+    if (a1 > hi) {
+        a1 = hi;
+    }
+    jerk = (a1 - a0) / dt;
+    *x = x0 + (v0 + (a0 / 2.0f + jerk * dt / 6.0f) * dt) * dt;
+    *v = v0 + (a0 + jerk * dt / 2.0f) * dt;
+    *a = a1;
+}
+
 int bluerov2_heavy_f32_reference_step(bluerov2_heavy_f32_reference_t *state, const float setpoint[6], float dt, float eta_d[6],
     float eta_d_dot[6], float eta_d_ddot[6])
 {
-    static const float omega[6] = BLUEROV2_HEAVY_F32_REFERENCE_OMEGA;
-    static const float zeta[6] = BLUEROV2_HEAVY_F32_REFERENCE_ZETA;
-    static const float vmax[6] = BLUEROV2_HEAVY_F32_REFERENCE_VELOCITY_LIMIT;
-    static const float amax[6] = BLUEROV2_HEAVY_F32_REFERENCE_ACCELERATION_LIMIT;
-    static const int angular[6] = { 0, 0, 0, 1, 1, 1 };
     float x[6];
     float v[6];
     float a[6];
@@ -1130,45 +1164,18 @@ int bluerov2_heavy_f32_reference_step(bluerov2_heavy_f32_reference_t *state, con
         bluerov2_heavy_f32_zero3_(eta_d, eta_d_dot, eta_d_ddot);
         return BLUEROV2_HEAVY_ERR_DOMAIN;
     }
-    for (i = 0; i < 6u; ++i) {
-        const float w = omega[i];
-        const float k = 2.0f * zeta[i] + 1.0f;
-        const float x0 = state->eta_d[i];
-        const float v0 = state->eta_d_dot[i];
-        const float a0 = state->eta_d_ddot[i];
-        float e = setpoint[i] - x0;
-        float jerk;
-        float a1;
-        float lo = -amax[i];
-        float hi = amax[i];
-        float bound;
-        if (angular[i]) {
-            /* ssa(e): e wrapped to [-pi, pi) */
-            e = e - 6.2831855f * floorf((e + 3.1415927f) * 0.15915494f);
-        }
-        jerk = w * w * w * e - k * w * w * v0 - k * w * a0;
-        a1 = a0 + jerk * dt;
-        /* |a1| <= amax, and v1 = v0 + (a0 + a1) dt / 2 can reach the velocity limit with zero acceleration
-         * within the next step: |a1| <= 2 (vmax -+ v1) / dt, that is a1 within these bounds */
-        bound = -(vmax[i] + v0) / dt - a0 / 2.0f;
-        if (bound > lo) {
-            lo = bound;
-        }
-        bound = (vmax[i] - v0) / dt - a0 / 2.0f;
-        if (bound < hi) {
-            hi = bound;
-        }
-        if (a1 < lo) {
-            a1 = lo;
-        }
-        if (a1 > hi) {
-            a1 = hi;
-        }
-        jerk = (a1 - a0) / dt;
-        x[i] = x0 + (v0 + (a0 / 2.0f + jerk * dt / 6.0f) * dt) * dt;
-        v[i] = v0 + (a0 + jerk * dt / 2.0f) * dt;
-        a[i] = a1;
-    }
+    bluerov2_heavy_f32_reference_dof_(state->eta_d[0], state->eta_d_dot[0], state->eta_d_ddot[0], setpoint[0], dt, 0.25f, 1.0f,
+        5.0f, 1.25f, 0, &x[0], &v[0], &a[0]);
+    bluerov2_heavy_f32_reference_dof_(state->eta_d[1], state->eta_d_dot[1], state->eta_d_ddot[1], setpoint[1], dt, 0.25f, 1.0f,
+        5.0f, 1.25f, 0, &x[1], &v[1], &a[1]);
+    bluerov2_heavy_f32_reference_dof_(state->eta_d[2], state->eta_d_dot[2], state->eta_d_ddot[2], setpoint[2], dt, 0.25f, 1.0f,
+        5.0f, 1.25f, 0, &x[2], &v[2], &a[2]);
+    bluerov2_heavy_f32_reference_dof_(state->eta_d[3], state->eta_d_dot[3], state->eta_d_ddot[3], setpoint[3], dt, 0.25f, 1.0f,
+        2.0f, 0.5f, 1, &x[3], &v[3], &a[3]);
+    bluerov2_heavy_f32_reference_dof_(state->eta_d[4], state->eta_d_dot[4], state->eta_d_ddot[4], setpoint[4], dt, 0.25f, 1.0f,
+        2.0f, 0.5f, 1, &x[4], &v[4], &a[4]);
+    bluerov2_heavy_f32_reference_dof_(state->eta_d[5], state->eta_d_dot[5], state->eta_d_ddot[5], setpoint[5], dt, 0.25f, 1.0f,
+        2.0f, 0.5f, 1, &x[5], &v[5], &a[5]);
     if (!bluerov2_heavy_f32_finite_(x, 6u) || !bluerov2_heavy_f32_finite_(v, 6u) || !bluerov2_heavy_f32_finite_(a, 6u)) {
         bluerov2_heavy_f32_zero3_(eta_d, eta_d_dot, eta_d_ddot);
         return BLUEROV2_HEAVY_ERR_RANGE;

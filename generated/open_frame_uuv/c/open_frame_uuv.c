@@ -468,14 +468,48 @@ static void open_frame_uuv_zero3_(double *a, double *b, double *c)
     }
 }
 
+/* One DOF of the step (literal parameters at each call, so the library holds no data tables). */
+static void open_frame_uuv_reference_dof_(double x0, double v0, double a0, double r, double dt, double w, double zeta, double vmax,
+    double amax, int angular, double *x, double *v, double *a)
+{
+    const double k = 2.0 * zeta + 1.0;
+    double e = r - x0;
+    double jerk;
+    double a1;
+    double lo = -amax;
+    double hi = amax;
+    double bound;
+    if (angular) {
+        /* ssa(e): e wrapped to [-pi, pi) */
+        e = e - 6.283185307179586 * floor((e + 3.141592653589793) * 0.15915494309189535);
+    }
+    jerk = w * w * w * e - k * w * w * v0 - k * w * a0;
+    a1 = a0 + jerk * dt;
+    /* |a1| <= amax, and v1 = v0 + (a0 + a1) dt / 2 can reach the velocity limit with zero acceleration
+     * within the next step: |a1| <= 2 (vmax -+ v1) / dt, that is a1 within these bounds */
+    bound = -(vmax + v0) / dt - a0 / 2.0;
+    if (bound > lo) {
+        lo = bound;
+    }
+    bound = (vmax - v0) / dt - a0 / 2.0;
+    if (bound < hi) {
+        hi = bound;
+    }
+    if (a1 < lo) {
+        a1 = lo;
+    }
+    if (a1 > hi) {
+        a1 = hi;
+    }
+    jerk = (a1 - a0) / dt;
+    *x = x0 + (v0 + (a0 / 2.0 + jerk * dt / 6.0) * dt) * dt;
+    *v = v0 + (a0 + jerk * dt / 2.0) * dt;
+    *a = a1;
+}
+
 int open_frame_uuv_reference_step(open_frame_uuv_reference_t *state, const double setpoint[3], double dt, double eta_d[3],
     double eta_d_dot[3], double eta_d_ddot[3])
 {
-    static const double omega[3] = OPEN_FRAME_UUV_REFERENCE_OMEGA;
-    static const double zeta[3] = OPEN_FRAME_UUV_REFERENCE_ZETA;
-    static const double vmax[3] = OPEN_FRAME_UUV_REFERENCE_VELOCITY_LIMIT;
-    static const double amax[3] = OPEN_FRAME_UUV_REFERENCE_ACCELERATION_LIMIT;
-    static const int angular[3] = { 0, 0, 1 };
     double x[3];
     double v[3];
     double a[3];
@@ -493,45 +527,12 @@ int open_frame_uuv_reference_step(open_frame_uuv_reference_t *state, const doubl
         open_frame_uuv_zero3_(eta_d, eta_d_dot, eta_d_ddot);
         return OPEN_FRAME_UUV_ERR_DOMAIN;
     }
-    for (i = 0; i < 3u; ++i) {
-        const double w = omega[i];
-        const double k = 2.0 * zeta[i] + 1.0;
-        const double x0 = state->eta_d[i];
-        const double v0 = state->eta_d_dot[i];
-        const double a0 = state->eta_d_ddot[i];
-        double e = setpoint[i] - x0;
-        double jerk;
-        double a1;
-        double lo = -amax[i];
-        double hi = amax[i];
-        double bound;
-        if (angular[i]) {
-            /* ssa(e): e wrapped to [-pi, pi) */
-            e = e - 6.283185307179586 * floor((e + 3.141592653589793) * 0.15915494309189535);
-        }
-        jerk = w * w * w * e - k * w * w * v0 - k * w * a0;
-        a1 = a0 + jerk * dt;
-        /* |a1| <= amax, and v1 = v0 + (a0 + a1) dt / 2 can reach the velocity limit with zero acceleration
-         * within the next step: |a1| <= 2 (vmax -+ v1) / dt, that is a1 within these bounds */
-        bound = -(vmax[i] + v0) / dt - a0 / 2.0;
-        if (bound > lo) {
-            lo = bound;
-        }
-        bound = (vmax[i] - v0) / dt - a0 / 2.0;
-        if (bound < hi) {
-            hi = bound;
-        }
-        if (a1 < lo) {
-            a1 = lo;
-        }
-        if (a1 > hi) {
-            a1 = hi;
-        }
-        jerk = (a1 - a0) / dt;
-        x[i] = x0 + (v0 + (a0 / 2.0 + jerk * dt / 6.0) * dt) * dt;
-        v[i] = v0 + (a0 + jerk * dt / 2.0) * dt;
-        a[i] = a1;
-    }
+    open_frame_uuv_reference_dof_(state->eta_d[0], state->eta_d_dot[0], state->eta_d_ddot[0], setpoint[0], dt, 0.3, 1.0,
+        5.0, 1.5, 0, &x[0], &v[0], &a[0]);
+    open_frame_uuv_reference_dof_(state->eta_d[1], state->eta_d_dot[1], state->eta_d_ddot[1], setpoint[1], dt, 0.4, 1.0,
+        5.0, 2.0, 0, &x[1], &v[1], &a[1]);
+    open_frame_uuv_reference_dof_(state->eta_d[2], state->eta_d_dot[2], state->eta_d_ddot[2], setpoint[2], dt, 0.1, 1.0,
+        2.0, 0.2, 1, &x[2], &v[2], &a[2]);
     if (!open_frame_uuv_finite_(x, 3u) || !open_frame_uuv_finite_(v, 3u) || !open_frame_uuv_finite_(a, 3u)) {
         open_frame_uuv_zero3_(eta_d, eta_d_dot, eta_d_ddot);
         return OPEN_FRAME_UUV_ERR_RANGE;

@@ -468,14 +468,48 @@ static void open_frame_uuv_f32_zero3_(float *a, float *b, float *c)
     }
 }
 
+/* One DOF of the step (literal parameters at each call, so the library holds no data tables). */
+static void open_frame_uuv_f32_reference_dof_(float x0, float v0, float a0, float r, float dt, float w, float zeta, float vmax,
+    float amax, int angular, float *x, float *v, float *a)
+{
+    const float k = 2.0f * zeta + 1.0f;
+    float e = r - x0;
+    float jerk;
+    float a1;
+    float lo = -amax;
+    float hi = amax;
+    float bound;
+    if (angular) {
+        /* ssa(e): e wrapped to [-pi, pi) */
+        e = e - 6.2831855f * floorf((e + 3.1415927f) * 0.15915494f);
+    }
+    jerk = w * w * w * e - k * w * w * v0 - k * w * a0;
+    a1 = a0 + jerk * dt;
+    /* |a1| <= amax, and v1 = v0 + (a0 + a1) dt / 2 can reach the velocity limit with zero acceleration
+     * within the next step: |a1| <= 2 (vmax -+ v1) / dt, that is a1 within these bounds */
+    bound = -(vmax + v0) / dt - a0 / 2.0f;
+    if (bound > lo) {
+        lo = bound;
+    }
+    bound = (vmax - v0) / dt - a0 / 2.0f;
+    if (bound < hi) {
+        hi = bound;
+    }
+    if (a1 < lo) {
+        a1 = lo;
+    }
+    if (a1 > hi) {
+        a1 = hi;
+    }
+    jerk = (a1 - a0) / dt;
+    *x = x0 + (v0 + (a0 / 2.0f + jerk * dt / 6.0f) * dt) * dt;
+    *v = v0 + (a0 + jerk * dt / 2.0f) * dt;
+    *a = a1;
+}
+
 int open_frame_uuv_f32_reference_step(open_frame_uuv_f32_reference_t *state, const float setpoint[3], float dt, float eta_d[3],
     float eta_d_dot[3], float eta_d_ddot[3])
 {
-    static const float omega[3] = OPEN_FRAME_UUV_F32_REFERENCE_OMEGA;
-    static const float zeta[3] = OPEN_FRAME_UUV_F32_REFERENCE_ZETA;
-    static const float vmax[3] = OPEN_FRAME_UUV_F32_REFERENCE_VELOCITY_LIMIT;
-    static const float amax[3] = OPEN_FRAME_UUV_F32_REFERENCE_ACCELERATION_LIMIT;
-    static const int angular[3] = { 0, 0, 1 };
     float x[3];
     float v[3];
     float a[3];
@@ -493,45 +527,12 @@ int open_frame_uuv_f32_reference_step(open_frame_uuv_f32_reference_t *state, con
         open_frame_uuv_f32_zero3_(eta_d, eta_d_dot, eta_d_ddot);
         return OPEN_FRAME_UUV_ERR_DOMAIN;
     }
-    for (i = 0; i < 3u; ++i) {
-        const float w = omega[i];
-        const float k = 2.0f * zeta[i] + 1.0f;
-        const float x0 = state->eta_d[i];
-        const float v0 = state->eta_d_dot[i];
-        const float a0 = state->eta_d_ddot[i];
-        float e = setpoint[i] - x0;
-        float jerk;
-        float a1;
-        float lo = -amax[i];
-        float hi = amax[i];
-        float bound;
-        if (angular[i]) {
-            /* ssa(e): e wrapped to [-pi, pi) */
-            e = e - 6.2831855f * floorf((e + 3.1415927f) * 0.15915494f);
-        }
-        jerk = w * w * w * e - k * w * w * v0 - k * w * a0;
-        a1 = a0 + jerk * dt;
-        /* |a1| <= amax, and v1 = v0 + (a0 + a1) dt / 2 can reach the velocity limit with zero acceleration
-         * within the next step: |a1| <= 2 (vmax -+ v1) / dt, that is a1 within these bounds */
-        bound = -(vmax[i] + v0) / dt - a0 / 2.0f;
-        if (bound > lo) {
-            lo = bound;
-        }
-        bound = (vmax[i] - v0) / dt - a0 / 2.0f;
-        if (bound < hi) {
-            hi = bound;
-        }
-        if (a1 < lo) {
-            a1 = lo;
-        }
-        if (a1 > hi) {
-            a1 = hi;
-        }
-        jerk = (a1 - a0) / dt;
-        x[i] = x0 + (v0 + (a0 / 2.0f + jerk * dt / 6.0f) * dt) * dt;
-        v[i] = v0 + (a0 + jerk * dt / 2.0f) * dt;
-        a[i] = a1;
-    }
+    open_frame_uuv_f32_reference_dof_(state->eta_d[0], state->eta_d_dot[0], state->eta_d_ddot[0], setpoint[0], dt, 0.3f, 1.0f,
+        5.0f, 1.5f, 0, &x[0], &v[0], &a[0]);
+    open_frame_uuv_f32_reference_dof_(state->eta_d[1], state->eta_d_dot[1], state->eta_d_ddot[1], setpoint[1], dt, 0.4f, 1.0f,
+        5.0f, 2.0f, 0, &x[1], &v[1], &a[1]);
+    open_frame_uuv_f32_reference_dof_(state->eta_d[2], state->eta_d_dot[2], state->eta_d_ddot[2], setpoint[2], dt, 0.1f, 1.0f,
+        2.0f, 0.2f, 1, &x[2], &v[2], &a[2]);
     if (!open_frame_uuv_f32_finite_(x, 3u) || !open_frame_uuv_f32_finite_(v, 3u) || !open_frame_uuv_f32_finite_(a, 3u)) {
         open_frame_uuv_f32_zero3_(eta_d, eta_d_dot, eta_d_ddot);
         return OPEN_FRAME_UUV_ERR_RANGE;

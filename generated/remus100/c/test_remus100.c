@@ -736,7 +736,9 @@ int main(void)
         cases += FUNCTIONS[i].cases;
     }
     run_reference();
+    /* the reference filter: two functions (init, step), one case per checked step */
     printf("%s: reference filter, %d steps against the 40-digit run\n", REMUS100_VESSEL, 300);
-    printf("%s: %lu functions, %lu cases, double and float: %d failure(s)\n", REMUS100_VESSEL, (unsigned long)n, (unsigned long)cases, failures);
+    printf("%s: %lu functions, %lu cases, double and float: %d failure(s)\n", REMUS100_VESSEL, (unsigned long)(n + 2u),
+        (unsigned long)(cases + 300u), failures);
     return failures == 0 ? 0 : 1;
 }

@@ -1226,14 +1226,48 @@ static void rexrov_zero3_(double *a, double *b, double *c)
     }
 }
 
+/* One DOF of the step (literal parameters at each call, so the library holds no data tables). */
+static void rexrov_reference_dof_(double x0, double v0, double a0, double r, double dt, double w, double zeta, double vmax,
+    double amax, int angular, double *x, double *v, double *a)
+{
+    const double k = 2.0 * zeta + 1.0;
+    double e = r - x0;
+    double jerk;
+    double a1;
+    double lo = -amax;
+    double hi = amax;
+    double bound;
+    if (angular) {
+        /* ssa(e): e wrapped to [-pi, pi) */
+        e = e - 6.283185307179586 * floor((e + 3.141592653589793) * 0.15915494309189535);
+    }
+    jerk = w * w * w * e - k * w * w * v0 - k * w * a0;
+    a1 = a0 + jerk * dt;
+    /* |a1| <= amax, and v1 = v0 + (a0 + a1) dt / 2 can reach the velocity limit with zero acceleration
+     * within the next step: |a1| <= 2 (vmax -+ v1) / dt, that is a1 within these bounds */
+    bound = -(vmax + v0) / dt - a0 / 2.0;
+    if (bound > lo) {
+        lo = bound;
+    }
+    bound = (vmax - v0) / dt - a0 / 2.0;
+    if (bound < hi) {
+        hi = bound;
+    }
+    if (a1 < lo) {
+        a1 = lo;
+    }
+    if (a1 > hi) {
+        a1 = hi;
+    }
+    jerk = (a1 - a0) / dt;
+    *x = x0 + (v0 + (a0 / 2.0 + jerk * dt / 6.0) * dt) * dt;
+    *v = v0 + (a0 + jerk * dt / 2.0) * dt;
+    *a = a1;
+}
+
 int rexrov_reference_step(rexrov_reference_t *state, const double setpoint[6], double dt, double eta_d[6],
     double eta_d_dot[6], double eta_d_ddot[6])
 {
-    static const double omega[6] = REXROV_REFERENCE_OMEGA;
-    static const double zeta[6] = REXROV_REFERENCE_ZETA;
-    static const double vmax[6] = REXROV_REFERENCE_VELOCITY_LIMIT;
-    static const double amax[6] = REXROV_REFERENCE_ACCELERATION_LIMIT;
-    static const int angular[6] = { 0, 0, 0, 1, 1, 1 };
     double x[6];
     double v[6];
     double a[6];
@@ -1251,45 +1285,18 @@ int rexrov_reference_step(rexrov_reference_t *state, const double setpoint[6], d
         rexrov_zero3_(eta_d, eta_d_dot, eta_d_ddot);
         return REXROV_ERR_DOMAIN;
     }
-    for (i = 0; i < 6u; ++i) {
-        const double w = omega[i];
-        const double k = 2.0 * zeta[i] + 1.0;
-        const double x0 = state->eta_d[i];
-        const double v0 = state->eta_d_dot[i];
-        const double a0 = state->eta_d_ddot[i];
-        double e = setpoint[i] - x0;
-        double jerk;
-        double a1;
-        double lo = -amax[i];
-        double hi = amax[i];
-        double bound;
-        if (angular[i]) {
-            /* ssa(e): e wrapped to [-pi, pi) */
-            e = e - 6.283185307179586 * floor((e + 3.141592653589793) * 0.15915494309189535);
-        }
-        jerk = w * w * w * e - k * w * w * v0 - k * w * a0;
-        a1 = a0 + jerk * dt;
-        /* |a1| <= amax, and v1 = v0 + (a0 + a1) dt / 2 can reach the velocity limit with zero acceleration
-         * within the next step: |a1| <= 2 (vmax -+ v1) / dt, that is a1 within these bounds */
-        bound = -(vmax[i] + v0) / dt - a0 / 2.0;
-        if (bound > lo) {
-            lo = bound;
-        }
-        bound = (vmax[i] - v0) / dt - a0 / 2.0;
-        if (bound < hi) {
-            hi = bound;
-        }
-        if (a1 < lo) {
-            a1 = lo;
-        }
-        if (a1 > hi) {
-            a1 = hi;
-        }
-        jerk = (a1 - a0) / dt;
-        x[i] = x0 + (v0 + (a0 / 2.0 + jerk * dt / 6.0) * dt) * dt;
-        v[i] = v0 + (a0 + jerk * dt / 2.0) * dt;
-        a[i] = a1;
-    }
+    rexrov_reference_dof_(state->eta_d[0], state->eta_d_dot[0], state->eta_d_ddot[0], setpoint[0], dt, 0.25, 1.0,
+        5.0, 1.25, 0, &x[0], &v[0], &a[0]);
+    rexrov_reference_dof_(state->eta_d[1], state->eta_d_dot[1], state->eta_d_ddot[1], setpoint[1], dt, 0.25, 1.0,
+        5.0, 1.25, 0, &x[1], &v[1], &a[1]);
+    rexrov_reference_dof_(state->eta_d[2], state->eta_d_dot[2], state->eta_d_ddot[2], setpoint[2], dt, 0.25, 1.0,
+        5.0, 1.25, 0, &x[2], &v[2], &a[2]);
+    rexrov_reference_dof_(state->eta_d[3], state->eta_d_dot[3], state->eta_d_ddot[3], setpoint[3], dt, 0.25, 1.0,
+        2.0, 0.5, 1, &x[3], &v[3], &a[3]);
+    rexrov_reference_dof_(state->eta_d[4], state->eta_d_dot[4], state->eta_d_ddot[4], setpoint[4], dt, 0.25, 1.0,
+        2.0, 0.5, 1, &x[4], &v[4], &a[4]);
+    rexrov_reference_dof_(state->eta_d[5], state->eta_d_dot[5], state->eta_d_ddot[5], setpoint[5], dt, 0.25, 1.0,
+        2.0, 0.5, 1, &x[5], &v[5], &a[5]);
     if (!rexrov_finite_(x, 6u) || !rexrov_finite_(v, 6u) || !rexrov_finite_(a, 6u)) {
         rexrov_zero3_(eta_d, eta_d_dot, eta_d_ddot);
         return REXROV_ERR_RANGE;
