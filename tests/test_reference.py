@@ -268,7 +268,7 @@ def test_missing_ssa_goes_the_long_way(monkeypatch):
 def test_c_filter_without_the_upper_clamp_breaks_the_limits(tmp_path):
     require_tool("gcc")
     src = (GENERATED / "cybership2" / "c" / "cybership2.c").read_text()
-    clamp = "        if (a1 > hi) {\n            a1 = hi;\n        }\n"
+    clamp = "    if (a1 > hi) {\n        a1 = hi;\n    }\n"
     assert clamp in src
     bad = tmp_path / "cybership2_unclamped.c"
     bad.write_text(src.replace(clamp, ""))
@@ -405,7 +405,7 @@ def test_c_test_program_catches_an_unclamped_filter(tmp_path):
     require_tool("gcc")
     c = GENERATED / "remus100" / "c"
     src = (c / "remus100.c").read_text()
-    clamp = "        if (a1 > hi) {\n            a1 = hi;\n        }\n"
+    clamp = "    if (a1 > hi) {\n        a1 = hi;\n    }\n"
     assert clamp in src
     (tmp_path / "remus100_bad.c").write_text(src.replace(clamp, ""))
     sources = [str(c / "test_remus100.c"), str(tmp_path / "remus100_bad.c")] + [str(c / f"{s}.c") for s in ("remus100_f32", "remus100_analysis", "remus100_analysis_f32")]
