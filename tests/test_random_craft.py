@@ -442,7 +442,8 @@ def accuracy_domain(model: Model) -> bool:
 def program_failures(cdir: Path) -> list[str]:
     """Run the compiled generated test program; its ``FAIL <fn> case <k>: <what>`` lines (consistent with its summary)."""
     proc = subprocess.run([str(cdir / "test_prog")], cwd=cdir, capture_output=True, text=True, timeout=600)
-    summary = re.search(rf"{len(API)} functions, \d+ cases, double and float: (\d+) failure\(s\)", proc.stdout)
+    # the API's functions and the reference filter's two (init, step)
+    summary = re.search(rf"{len(API) + 2} functions, \d+ cases, double and float: (\d+) failure\(s\)", proc.stdout)
     assert summary, proc.stdout[-3000:] + proc.stderr[-3000:]
     failures = [line for line in proc.stdout.splitlines() if line.startswith("FAIL ")]
     assert len(failures) == int(summary.group(1)) and (proc.returncode == 0) == (not failures), proc.stdout[-3000:]
