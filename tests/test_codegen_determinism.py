@@ -82,7 +82,7 @@ def test_generate_files_layout_and_summary():
             f"casadi/{vessel}_casadi.py",
             "test_vectors.json",
             "README.md",
-        } | {f"casadi/{name}.casadi" for name in API}
+        } | {f"casadi/{name}.casadi" for name in (*API, "reference_step")}
         assert set(files) == expected
         assert all(isinstance(files[p], bytes) == p.endswith(".casadi") for p in files)
         ops = summary(model(vessel))
