@@ -33,6 +33,7 @@ from .vessel_physics import (
     check_gains,
     check_non_dissipative,
     default_reference,
+    metric_rate_of,
     require_spd,
     require_symmetric,
     to_numpy,
@@ -218,15 +219,14 @@ def _load_simulation(chk: Checker, data: Any, dof: int) -> SimulationSpec:
 
 
 def _load_reference(chk: Checker, data: Any, dof: int, gains: Gains, envelope: tuple[float, float]) -> ReferenceParams:
-    defaults = default_reference([float(gains.Lambda[i, i]) for i in range(dof)], envelope, dof)
+    lambda_diag = [float(gains.Lambda[i, i]) for i in range(dof)]
+    defaults = default_reference(lambda_diag, envelope, dof, metric_rate_of(gains.Lambda, gains.Pi))
     sec = {} if data is None else chk.mapping(data, "reference", REFERENCE_KEYS)
     out: dict[str, tuple[float, ...]] = {}
     for key in REFERENCE_KEYS:
         where = f"reference.{key}"
         if key not in sec:
             values = defaults[key]
-            if key == "omega" and not all(v > 0 for v in values):
-                raise chk.fail(where, "required: the default Lambda_ii / 2 is not positive for every DOF")
         elif isinstance(sec[key], list):
             values = tuple(float(x) for x in chk.vector(sec[key], where, dof))
         else:

@@ -168,16 +168,26 @@ REFERENCE_VALUE_MAX = 1.0e6
 REFERENCE_ZETA_DEFAULT = 1.0
 
 
-def default_reference(lambda_diag: list[float], envelope: tuple[float, float], dof: int) -> dict[str, tuple[float, ...]]:
+def metric_rate_of(Lambda: np.ndarray, Pi: np.ndarray) -> float:
+    """The smallest generalised eigenvalue of (sym(Pi Lambda), Pi): the rate of eq. controllaw-positionmetricinquality,
+    positive for gains that pass validation (Pi > 0, Pi Lambda + Lambda^T Pi > 0)."""
+    L = np.linalg.cholesky((Pi + Pi.T) / 2)
+    Li = np.linalg.inv(L)
+    A = Li @ ((Pi @ Lambda + Lambda.T @ Pi) / 2) @ Li.T
+    return float(np.linalg.eigvalsh((A + A.T) / 2)[0])
+
+
+def default_reference(lambda_diag: list[float], envelope: tuple[float, float], dof: int, metric_rate: float) -> dict[str, tuple[float, ...]]:
     """The defaults of the reference section, derived from the craft.
 
     omega_i = Lambda_ii / 2: half the convergence rate of phi(eta~) = Lambda eta~, so the desired trajectory is
-    slower than the error dynamics of the controllers; zeta_i = 1 (critical damping); the velocity limit is the
+    slower than the error dynamics of the controllers; where a coupled Lambda has Lambda_ii <= 0, half the rate
+    ``metric_rate`` of eq. controllaw-positionmetricinquality instead; zeta_i = 1 (critical damping); the velocity limit is the
     operating envelope (speed for translations, rate for rotations), the velocities over which D(nu) is
     validated; the acceleration limit is omega_i times the velocity limit (the limit speed is reached in 1/omega_i).
     """
     rotation = (False, False, True) if dof == 3 else (False, False, False, True, True, True)
-    omega = tuple(float(x) / 2 for x in lambda_diag)
+    omega = tuple(float(x) / 2 if x > 0 else metric_rate / 2 for x in lambda_diag)
     vel = tuple(envelope[1] if r else envelope[0] for r in rotation)
     return {
         "omega": omega,

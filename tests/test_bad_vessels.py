@@ -113,15 +113,6 @@ CASES = [
     ("reference_text_limit", GOOD + "reference: {acceleration_limit: fast}\n", "reference.acceleration_limit", "must be a number"),
     ("reference_inf_limit", GOOD + "reference: {acceleration_limit: .inf}\n", "reference.acceleration_limit", "finite"),
     ("reference_huge_omega", GOOD + "reference: {omega: 1e9}\n", "reference.omega", "at most 1e+06"),
-    (
-        "reference_default_omega_not_positive",
-        GOOD.replace(
-            "Lambda: [0.6, 0.8, 0.2], Pi: [0.6, 0.8, 0.2]",
-            "Lambda: [[0.7, 0.9, 0.6], [-0.1, 0.7, 0.5], [0, -0.6, 0]], Pi: [[1, 0, 0], [0, 1, 0.4], [0, 0.4, 1]]",
-        ),
-        "reference.omega",
-        "required",
-    ),
 ]
 
 

@@ -413,3 +413,25 @@ def test_c_test_program_catches_an_unclamped_filter(tmp_path):
     subprocess.run(["gcc", "-O2", f"-I{c}", "-o", str(exe), *sources, "-lm"], check=True, capture_output=True, timeout=300)
     proc = subprocess.run([str(exe)], capture_output=True, text=True, timeout=300)
     assert proc.returncode != 0 and "FAIL reference filter" in proc.stdout
+
+
+def test_default_omega_of_a_coupled_lambda_with_a_non_positive_diagonal(tmp_path) -> None:
+    """A valid coupled Lambda may have Lambda_ii <= 0 (Pi Lambda + Lambda^T Pi > 0 does not need a positive diagonal);
+    the default omega_i is then half the metric rate beta_eta, and the file still loads."""
+    from marine_ph.derivations import load_vessel
+    from marine_ph.derivations.certificates import metric_rate
+
+    Pi = np.array([[1.0, 0.0, 0.0], [0.0, 1.0, 0.9], [0.0, 0.9, 1.0]])
+    Lam = np.array([[0.5, 0.0, 0.0], [0.0, 6.263158, 2.368421], [0.0, -4.736842, -1.631579]])  # Pi^-1 S, S > 0
+    assert np.linalg.eigvalsh(Pi @ Lam + Lam.T @ Pi)[0] > 0 and Lam[2, 2] < 0
+    text = (
+        "dof: 3\nsource: \"a test craft\"\ninertia:\n  mass_matrix: [290, 290, 30]\ndamping:\n  linear: [95, 95, 10]\n"
+        f"controller:\n  Lambda: {Lam.tolist()}\n  Pi: {Pi.tolist()}\n  Kd: [290, 290, 30]\n"
+    )
+    f = tmp_path / "coupled.yaml"
+    f.write_text(text)
+    v = load_vessel(f)
+    beta = metric_rate(v.gains.Lambda, v.gains.Pi)
+    assert beta > 0
+    assert v.reference.omega[:2] == (0.25, 6.263158 / 2)
+    assert v.reference.omega[2] == pytest.approx(beta / 2, rel=1e-12)
