@@ -46,7 +46,7 @@ def _virtual_equals_actual(frame: str) -> Check:
         x = s.p_b if frame == "body" else s.p
         phi = _numeric(loop, loop.phi_v)(c.ref, s.eta, x, z, zero, zero, c.params[frame])[:, :, 0]
         Ki = np.broadcast_to(integral_gain(m.vessel.gains).reshape(1, -1), (len(z), n * n))
-        out = integral_controllers(m)[frame].numeric()(s.eta, s.nu, z, *c.ref, *c.gains, Ki)[:, :, 0]
+        out = integral_controllers(m)[frame].numeric()(s.eta, s.nu, *c.ref, z, *c.gains, Ki)[:, :, 0]
         tau, z_dot = out[:, :n], out[:, n:]
         plant = s.eval("f_body", s.eta, s.p_b, tau)[:, :, 0] if frame == "body" else s.eval("f_inertial", s.eta, s.p, tau)[:, :, 0]
         actual = np.hstack([plant, z_dot])

@@ -83,7 +83,10 @@ def _extend(base: Function, m: Model, s: ControllerSymbols, name: str, equation:
     v_ref = base.steps[1][0]  # eta_d_dot - Lambda eta~ (a named step of both laws)
     tau = base.output - kin.J.T * (Ki * z)
     z_dot = kin.J * kin.nu - v_ref
-    inputs = [*base.inputs[:2], ("z", z), *base.inputs[2:], ("Ki", sp.Matrix(Ki.reshape(n * n, 1)))]
+    # the plain law's vectors (eta, nu, eta_d, eta_d_dot, eta_d_ddot), then z, then its gains and Ki
+    vectors = [i for i in base.inputs if i[0] not in ("Lambda", "Pi", "Kd")]
+    gains = [i for i in base.inputs if i[0] in ("Lambda", "Pi", "Kd")]
+    inputs = [*vectors, ("z", z), *gains, ("Ki", sp.Matrix(Ki.reshape(n * n, 1)))]
     return function(name, inputs, sp.Matrix.vstack(tau, z_dot), equation, doc, base.steps)
 
 
@@ -92,8 +95,8 @@ def body_integral_controller(m: Model, s: ControllerSymbols | None = None) -> Fu
     with integral action; output [tau; z_dot] (2n rows).
 
     tau = tau_ff + tau_fb - J^T(eta) Ki z (eq. controlaw1 plus the integral term), z_dot = J nu - eta_d_dot + Lambda eta~:
-    the integral of the inertial passive output J M^-1 sigma_b. Inputs: eta, nu, z, eta_d, eta_d_dot, eta_d_ddot,
-    Lambda, Pi, Kd, Ki (row-major).
+    the integral of the inertial passive output J M^-1 sigma_b. Inputs: eta, nu, eta_d, eta_d_dot, eta_d_ddot, z,
+    Lambda, Pi, Kd, Ki (gains row-major).
     """
     s = s or controller_symbols(m.dof)
     doc = "Body-frame v-dPBC law with integral action (extends eq. controlaw1): [tau; z_dot]."
@@ -113,8 +116,17 @@ def inertial_integral_controller(m: Model, s: ControllerSymbols | None = None) -
     return _extend(inertial_controller(m, s), m, s, "tau_inertial_integral", "eq:controlaw1-inertial", doc)
 
 
+def derive_integral_controllers(m: Model) -> list[Function]:
+    """Both laws with integral action (tau_body_integral, tau_inertial_integral), as derivations.pipeline.derive adds them."""
+    s = controller_symbols(m.dof)
+    return [body_integral_controller(m, s), inertial_integral_controller(m, s)]
+
+
 def integral_controllers(m: Model) -> dict[str, Function]:
-    """Both laws with integral action, keyed by frame (cached per model)."""
+    """Both laws with integral action, keyed by frame: the model's own functions (derivations.pipeline.derive), or
+    built once per model for a model derived without them."""
+    if "tau_body_integral" in m.functions and "tau_inertial_integral" in m.functions:
+        return {"body": m.functions["tau_body_integral"], "inertial": m.functions["tau_inertial_integral"]}
     return _per_model("integral_laws", m, "", lambda: {"body": body_integral_controller(m), "inertial": inertial_integral_controller(m)})
 
 

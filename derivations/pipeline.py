@@ -11,13 +11,16 @@ from __future__ import annotations
 import dataclasses
 
 from .controllers import derive_controllers
+from .integral import derive_integral_controllers
 from .model import Model, derive_model
 from .vessel_types import Vessel
 
 
 def derive(vessel: Vessel) -> Model:
     """Derive the body (eq. pH-body) and inertial (eq. pH-inertial, eq. pH-inertial-alternative) models,
-    and both tracking controllers (eq. controlaw1, eq. controlaw1-inertial) built on them."""
+    and both tracking controllers (eq. controlaw1, eq. controlaw1-inertial) built on them, plain and with integral
+    action (derivations.integral)."""
     model = derive_model(vessel)
-    functions = {**model.functions, **{f.name: f for f in derive_controllers(model)}}
+    laws = [*derive_controllers(model), *derive_integral_controllers(model)]
+    functions = {**model.functions, **{f.name: f for f in laws}}
     return dataclasses.replace(model, functions=functions)

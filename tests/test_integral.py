@@ -8,6 +8,7 @@ transient in the stated metric, V(t) <= V(0) exp(-beta_I t) with V = sqrt(2 W) a
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import numpy as np
@@ -18,6 +19,7 @@ from marine_ph.derivations.disturbance import current_model, current_velocity, i
 from marine_ph.derivations.integral import integral_controllers, integral_gain, integral_rate, rotation_rate_matrix
 from marine_ph.derivations.numeric import vectorize
 from marine_ph.derivations.simulation import circle, scenario
+from marine_ph.derivations.vessel_physics import default_integral_gain
 
 from .conftest import ROOT, VESSEL_NAMES, model
 
@@ -122,9 +124,12 @@ def test_rotation_rate_matrix_is_J_inverse_J_dot(name: str) -> None:
 
 
 def test_default_Ki_is_beta_eta_Kd_and_an_explicit_Ki_is_validated(tmp_path: Path) -> None:
-    v = load_vessel(ROOT / "vessels" / "open_frame_uuv.yaml")
+    shipped = (ROOT / "vessels" / "open_frame_uuv.yaml").read_text()
+    text = re.sub(r"  # integral gain[^\n]*\n  Ki: [^\n]*\n", "", shipped)
+    assert text != shipped and "Ki:" not in text
+    (tmp_path / "no_ki.yaml").write_text(text)
+    v = load_vessel(tmp_path / "no_ki.yaml")
     np.testing.assert_allclose(v.gains.Ki, 0.2 * v.gains.Kd, rtol=1e-9)
-    text = (ROOT / "vessels" / "open_frame_uuv.yaml").read_text()
     good = tmp_path / "good_ki.yaml"
     good.write_text(text.replace("  Kd: [300, 100, 200]\n", "  Kd: [300, 100, 200]\n  Ki: [10, 20, 30]\n"))
     np.testing.assert_allclose(load_vessel(good).gains.Ki, np.diag([10.0, 20.0, 30.0]))
@@ -134,6 +139,19 @@ def test_default_Ki_is_beta_eta_Kd_and_an_explicit_Ki_is_validated(tmp_path: Pat
         with pytest.raises(VesselError) as err:
             load_vessel(path)
         assert "controller.Ki" in str(err.value) and what in str(err.value) and "\n" not in str(err.value)
+
+
+@pytest.mark.parametrize("name", VESSEL_NAMES)
+def test_every_shipped_vessel_file_sets_the_default_Ki(name: str, tmp_path: Path) -> None:
+    """The shipped files write controller.Ki out; it is the default beta_eta sym(Kd) (to roundoff), so the certified
+    rates and the tests are those of the default. The same file without Ki gives the default."""
+    shipped = (ROOT / "vessels" / f"{name}.yaml").read_text()
+    assert re.search(r"^  Ki: \[", shipped, re.M), "no controller.Ki"
+    (tmp_path / f"{name}.yaml").write_text(re.sub(r"  # integral gain[^\n]*\n  Ki: [^\n]*\n", "", shipped))
+    g, default = load_vessel(ROOT / "vessels" / f"{name}.yaml").gains, load_vessel(tmp_path / f"{name}.yaml").gains
+    assert not re.search(r"^\s*Ki:", (tmp_path / f"{name}.yaml").read_text(), re.M)
+    np.testing.assert_allclose(g.Ki, default.Ki, rtol=1e-14, atol=0)
+    np.testing.assert_allclose(g.Ki, default_integral_gain(g.Lambda, g.Pi, g.Kd), rtol=1e-14, atol=0)
 
 
 # ------------------------------------------------------------------ rejection in closed loop
@@ -183,7 +201,7 @@ def test_integral_action_rejects_a_constant_force_in_n(name: str, frame: str) ->
     ed, edd, eddd = ref_at(t)
     nu_d = np.linalg.solve(J_fn(ed), edd[:, :, None])[:, :, 0]
     G = [np.broadcast_to(getattr(g, k).reshape(1, -1), (len(t), n * n)) for k in ("Lambda", "Pi", "Kd")]
-    tau_d = law(ed, nu_d, np.zeros_like(ed), ed, edd, eddd, *G, np.zeros((len(t), n * n)))[:, :n, 0]
+    tau_d = law(ed, nu_d, ed, edd, eddd, np.zeros_like(ed), *G, np.zeros((len(t), n * n)))[:, :n, 0]
     lin = 2 if n == 3 else 3
     w = np.zeros(n)
     d = np.array([1.0, -1.0, 0.5][:lin])
@@ -197,7 +215,7 @@ def test_integral_action_rejects_a_constant_force_in_n(name: str, frame: str) ->
     def rhs(tt: float, x: np.ndarray) -> np.ndarray:
         eta, nu, z = x[:, :n], x[:, n : 2 * n], x[:, 2 * n :]
         r = [np.broadcast_to(a, (2, n)) for a in ref_at(np.array([tt]))]
-        out = law(eta, nu, z, *r, *Gb, K2)[:, :, 0]
+        out = law(eta, nu, *r, z, *Gb, K2)[:, :, 0]
         eta_dot, nu_dot = plant(tt, eta, nu, out[:, :n])
         return np.hstack([eta_dot, nu_dot, out[:, n:]])
 
@@ -259,7 +277,7 @@ def test_the_plain_law_is_the_integral_law_with_Ki_zero() -> None:
     G = [np.broadcast_to(getattr(g, k).reshape(1, -1), (len(eta), n * n)) for k in ("Lambda", "Pi", "Kd")]
     z = RNG.uniform(-1, 1, eta.shape)
     for frame in ("body", "inertial"):
-        out = integral_controllers(m)[frame].numeric()(eta, nu, z, *ref, *G, np.zeros((len(eta), n * n)))[:, :n, 0]
+        out = integral_controllers(m)[frame].numeric()(eta, nu, *ref, z, *G, np.zeros((len(eta), n * n)))[:, :n, 0]
         plain = m.functions[f"tau_{frame}"].numeric()(eta, nu, *ref, *G)[:, :, 0]
         np.testing.assert_allclose(out, plain, rtol=1e-12, atol=1e-9)
     assert sp.Symbol("Ki_11", real=True) in integral_controllers(m)["body"].output.free_symbols

@@ -90,6 +90,8 @@ controller:          # defaults of this library, not published values
   Pi: [0.5, 0.5, 0.5, 0.5, 0.5, 0.5]       # metric, diagonal
   # ~1.0 s^-1 * diag(M_RB + M_A) = [19.86, 20.62, 32.18, 0.449, 0.365, 0.592], rounded
   Kd: [20.0, 21.0, 32.0, 0.45, 0.37, 0.6]  # N s/m (1-3), N m s/rad (4-6)
+  # integral gain (docs/integral-action.md): the default beta_eta sym(Kd) = 0.5 Kd, beta_eta = 0.5 1/s
+  Ki: [10.0, 10.5, 16.0, 0.225, 0.185, 0.3]   # N/m (1-3), N m/rad (4-6)
 simulation:          # scenario of this library: slow inspection circle, radius 2 m at 0.21 m/s, 5 m depth, heading along the path
   trajectory: circle
   size: 2.0          # m, radius

@@ -83,6 +83,8 @@ controller:          # defaults of this library, not published values
   Pi: [0.5, 0.5, 0.5]              # metric, diagonal
   # ~1.0 s^-1 * diag(M) = [25.8, 33.8, 2.76], rounded; sym(D(nu)) + Kd >= 0.8 M over the envelope
   Kd: [26.0, 34.0, 2.8]            # N s/m, N s/m, N m s/rad
+  # integral gain (docs/integral-action.md): the default beta_eta sym(Kd) = 0.5 Kd, beta_eta = 0.5 1/s
+  Ki: [13.0, 17.0, 1.4]   # N/m, N/m, N m/rad
 simulation:          # model-basin circle: radius 2.5 m at 0.35 m/s, heading along the path
   trajectory: circle
   size: 2.5          # m, radius

@@ -28,6 +28,8 @@ controller:
   Lambda: [0.6, 0.8, 0.2]
   Pi: [0.6, 0.8, 0.2]
   Kd: [300, 100, 200]
+  # integral gain (docs/integral-action.md): the default beta_eta sym(Kd) = 0.2 Kd, beta_eta = 0.2 1/s
+  Ki: [60.0, 20.0, 40.0]   # N/m, N/m, N m/rad
 simulation:          # the tracking scenario of `make simulate` (the paper does not give its reference)
   trajectory: circle
   size: 10.0         # m, radius

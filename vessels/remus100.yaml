@@ -86,6 +86,8 @@ controller:          # defaults of this library, not published values
   Pi: [0.5, 0.5, 0.5, 0.5, 0.5, 0.5]       # metric, diagonal
   # ~1.0 s^-1 * diag(M_RB + M_A) = [32.76, 62.19, 62.19, 0.1654, 7.827, 7.815], rounded
   Kd: [33.0, 62.0, 62.0, 0.17, 7.8, 7.8]   # N s/m (1-3), N m s/rad (4-6)
+  # integral gain (docs/integral-action.md): the default beta_eta sym(Kd) = 0.5 Kd, beta_eta = 0.5 1/s
+  Ki: [16.5, 31.0, 31.0, 0.085, 3.9, 3.9]   # N/m (1-3), N m/rad (4-6)
 simulation:          # survey-type turn: radius 40 m at 1.5 m/s cruise, 8 m depth, heading along the path
   trajectory: circle
   size: 40.0         # m, radius

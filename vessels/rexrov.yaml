@@ -92,6 +92,8 @@ controller:          # defaults of this library, not published values
   Pi: [0.5, 0.5, 0.5, 0.5, 0.5, 0.5]       # metric, diagonal
   # ~1.0 s^-1 * diag(M_RB + M_A) = [2642.66, 3084.87, 5522.77, 1060.29, 1636.89, 915.55], rounded
   Kd: [2640.0, 3080.0, 5520.0, 1060.0, 1640.0, 920.0]   # N s/m (1-3), N m s/rad (4-6)
+  # integral gain (docs/integral-action.md): the default beta_eta sym(Kd) = 0.5 Kd, beta_eta = 0.5 1/s
+  Ki: [1320.0, 1540.0, 2760.0, 530.0, 820.0, 460.0]   # N/m (1-3), N m/rad (4-6)
 simulation:          # the tracking scenario of `make simulate`: a turning circle at 20 m depth
   trajectory: circle
   size: 10.0         # m, radius

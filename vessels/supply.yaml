@@ -51,6 +51,8 @@ controller:          # defaults of this library, not published values: closed-lo
   Pi: [0.05, 0.05, 0.05]                  # metric, diagonal
   # Kd ~ diag(M) / 20 s = [338220, 567060, 2.2262e8], rounded
   Kd: [340000.0, 570000.0, 220000000.0]         # N s/m, N s/m, N m s/rad
+  # integral gain (docs/integral-action.md): the default beta_eta sym(Kd) = 0.05 Kd, beta_eta = 0.05 1/s
+  Ki: [17000.0, 28500.0, 11000000.0]   # N/m, N/m, N m/rad
 simulation:          # a slow DP move: 0.2 m/s (0.4 kn) along North at constant heading, from a 5 m / 0.1 rad offset
   trajectory: line
   speed: 0.2         # m/s
