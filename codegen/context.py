@@ -10,6 +10,7 @@ import numpy as np
 import sympy
 from marine_ph.derivations import Model
 from marine_ph.derivations.actuation import Actuation, derive_actuation
+from marine_ph.derivations.integral import integral_gain
 from marine_ph.derivations.reference_model import dt_max
 from marine_ph.derivations.vessel_types import ReferenceParams
 
@@ -17,7 +18,7 @@ from .allocation import AllocationCase, allocation_cases
 from .printing import count_ops, round_to_bits
 from .program import Program, build_program, theta_symbol
 from .provenance import citation, vessel_file
-from .spec import function_specs
+from .spec import GAIN_NAMES, function_specs
 from .vectors import Case, compute_vectors
 from .verify import FLOOR, RTOL
 
@@ -95,7 +96,8 @@ def build_context(model: Model, with_vectors: bool = True) -> Context:
     v = model.vessel
     n = model.dof
     act = derive_actuation(v)
-    gains = {k: tuple(float(x) for x in np.asarray(getattr(v.gains, k), dtype=float).reshape(n * n)) for k in ("Lambda", "Pi", "Kd")}
+    values = {"Lambda": v.gains.Lambda, "Pi": v.gains.Pi, "Kd": v.gains.Kd, "Ki": integral_gain(v.gains)}
+    gains = {k: tuple(float(x) for x in np.asarray(values[k], dtype=float).reshape(n * n)) for k in GAIN_NAMES}
     return Context(
         name=v.name,
         dof=n,

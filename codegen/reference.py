@@ -20,6 +20,7 @@ import numpy as np
 import sympy as sp
 from marine_ph.derivations import Model
 from marine_ph.derivations.function import Function
+from marine_ph.derivations.integral import integral_gain
 from marine_ph.derivations.numeric import cse
 
 #: Working precision of the reference, in decimal digits.
@@ -69,11 +70,13 @@ def sample_points(model: Model, count: int, seed: int) -> list[dict[str, list[fl
 
     Angles are drawn wide (the heading beyond +-pi, so the controllers' ssa wraps), pitch
     within +-80 deg; momenta are M nu and J^-T M nu for a sampled nu, forces M a; gains are
-    the vessel's defaults plus a full (non-diagonal) perturbation. Every value is a float32
+    the vessel's defaults plus a full (non-diagonal) perturbation (Ki too: its default when the vessel file
+    has none); the integrator state z within +-3 m and +-1.5 rad. Every value is a float32
     number (exactly a double too), so one reference serves both precisions.
     """
     n = model.dof
     rng = np.random.default_rng(seed)
+    integral_rng = np.random.default_rng([seed, 1])
     M = np.array(model.M.tolist(), dtype=float)
     J_inv = model.functions["J_inv"].numeric()
     angle = [i for i in range(n) if (n == 3 and i == 2) or (n == 6 and i >= 3)]
@@ -110,6 +113,11 @@ def sample_points(model: Model, count: int, seed: int) -> list[dict[str, list[fl
             base = np.asarray(getattr(model.vessel.gains, key), dtype=float).reshape(n, n)
             scale = float(np.mean(np.abs(np.diag(base))))
             point[key] = (base + 0.1 * scale * rng.uniform(-1.0, 1.0, (n, n))).reshape(-1)
+        # the integral laws' z and Ki from a stream of their own, so the other inputs are those drawn without them
+        point["z"] = integral_rng.uniform(-3.0, 3.0, n) * np.where(np.isin(np.arange(n), angle), 0.5, 1.0)
+        base = integral_gain(model.vessel.gains).reshape(n, n)
+        scale = float(np.mean(np.abs(np.diag(base))))
+        point["Ki"] = (base + 0.1 * scale * integral_rng.uniform(-1.0, 1.0, (n, n))).reshape(-1)
         # float32-representable, so the double and the float code see the same inputs as the reference
         points.append({k: [float(np.float32(x)) for x in v] for k, v in point.items()})
     return points

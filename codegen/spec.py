@@ -43,16 +43,24 @@ API: tuple[str, ...] = (
     "f_inertial",
     "tau_body",
     "tau_inertial",
+    "tau_body_integral",
+    "tau_inertial_integral",
 )
 
 #: The functions of the lean firmware header <name>.h (<name>_f32.h): the body-frame model (Fossen's J, M, C(nu),
-#: D(nu), g(eta)), the body vector field and the two tracking laws. Every other function of :data:`API` is an
+#: D(nu), g(eta)), the body vector field and the two tracking laws, plain and with integral action. Every other function of :data:`API` is an
 #: analysis function (the inertial-frame quantities of the paper and the identities behind its proofs), emitted
 #: into <name>_analysis.h (<name>_analysis_f32.h).
-LEAN: frozenset[str] = frozenset({"J", "mass_matrix", "coriolis", "damping", "restoring", "f_body", "tau_body", "tau_inertial"})
+LEAN: frozenset[str] = frozenset(
+    {"J", "mass_matrix", "coriolis", "damping", "restoring", "f_body", "tau_body", "tau_inertial", "tau_body_integral", "tau_inertial_integral"}
+)
 
-#: Input groups that form the gain struct of the controllers (n x n each, row-major).
-GAIN_NAMES: tuple[str, ...] = ("Lambda", "Pi", "Kd")
+#: Input groups that form a gain struct of the controllers (n x n each, row-major).
+GAIN_NAMES: tuple[str, ...] = ("Lambda", "Pi", "Kd", "Ki")
+
+#: The gain structs, by their members in order: the plain laws' <prefix>_gains_t and the integral laws'
+#: <prefix>_integral_gains_t (the stem between the prefix and _t).
+GAIN_STRUCTS: dict[tuple[str, ...], str] = {("Lambda", "Pi", "Kd"): "gains", ("Lambda", "Pi", "Kd", "Ki"): "integral_gains"}
 
 #: Functions that are defined through the Euler-angle chart (J, J^-1 or T(Theta)): for 6 DOF
 #: they fail with the singular-pitch error when |cos theta| is below the threshold.
@@ -71,6 +79,7 @@ ETA_DOC = _ETA
 _VEL = {3: "[m/s, m/s, rad/s]", 6: "[m/s x3, rad/s x3]"}
 _MOM = {3: "[kg m/s, kg m/s, kg m^2/s]", 6: "[kg m/s x3, kg m^2/s x3]"}
 _FORCE = {3: "[N, N, N m]", 6: "[N x3, N m x3]"}
+_POSE = {3: "[m, m, rad]", 6: "[m x3, rad x3]"}
 
 _INPUT_DOCS: dict[str, str] = {
     "eta": "{eta}",
@@ -88,6 +97,10 @@ _INPUT_DOCS: dict[str, str] = {
         "damping injection Kd (symmetric positive definite) on the velocity error ({{b}} in tau_body, {{n}} in tau_inertial) "
         "[N s/m, N m s/rad], n x n row-major"
     ),
+    "z": (
+        "integrator state z in {{n}} {pose}, owned by the caller: z_(k+1) = z_k + dt z_dot_k from z_0 = 0 (docs/integral-action.md)"
+    ),
+    "Ki": "integral gain Ki (symmetric positive definite); Ki z is a force in {{n}} coordinates [N/m, N m/rad], n x n row-major",
 }
 
 _OUTPUT_DOCS: dict[str, tuple[str, str]] = {
@@ -119,6 +132,22 @@ _OUTPUT_DOCS: dict[str, tuple[str, str]] = {
         "inertial-frame tracking law (Proposition 4, corrected: docs/errata.md E3), returned as tau = J^T tau_eta",
         "body-frame force and moment tau in {b}; N and N m",
     ),
+    "tau_body_integral": (
+        "body-frame tracking law with integral action, tau = tau_body - J^T Ki z, and the integrator rate (docs/integral-action.md)",
+        "tau in {b} (N, N m); z_dot in {n} (m/s, rad/s)",
+    ),
+    "tau_inertial_integral": (
+        "inertial-frame tracking law with integral action, tau = J^T (tau_eta - Ki z), and the integrator rate (docs/integral-action.md)",
+        "tau in {b} (N, N m); z_dot in {n} (m/s, rad/s)",
+    ),
+}
+
+_TAU_UNITS = "body-frame force and moment tau in {b}; N and N m"
+_Z_DOT_UNITS = "integrator rate z_dot = J(eta) nu - eta_d_dot + Lambda eta~ in {n}; m/s and rad/s"
+#: Functions with more than one output: (name, rows, units) each, in the order of the stacked model output.
+_MULTI_OUTPUTS: dict[str, tuple[tuple[str, str], ...]] = {
+    "tau_body_integral": (("tau", _TAU_UNITS), ("z_dot", _Z_DOT_UNITS)),
+    "tau_inertial_integral": (("tau", _TAU_UNITS), ("z_dot", _Z_DOT_UNITS)),
 }
 
 
@@ -141,8 +170,30 @@ class InputSpec:
 
 
 @dataclass(frozen=True)
+class OutputSpec:
+    """One output array: its parameter name, ``shape`` (() scalar, (k,) vector, (k, k) matrix), the flat
+    ``offset`` of its first entry in the function's stacked output, and its units and frame."""
+
+    name: str
+    shape: tuple[int, ...]
+    offset: int
+    units: str
+
+    @property
+    def size(self) -> int:
+        out = 1
+        for d in self.shape:
+            out *= d
+        return out
+
+
+@dataclass(frozen=True)
 class FunctionSpec:
-    """A generated function: the model function plus everything the backends print about it."""
+    """A generated function: the model function plus everything the backends print about it.
+
+    ``shape`` is that of the model function's output; ``outputs`` splits it, row-major, into the arrays the
+    generated function returns (one for most functions, named ``out``, or ``tau`` for a tracking law).
+    """
 
     name: str
     function: Function
@@ -154,6 +205,7 @@ class FunctionSpec:
     units: str
     chart: bool  # uses the Euler-angle chart: singular-pitch check (6 DOF only)
     lean: bool  # part of the lean firmware API (:data:`LEAN`), else an analysis function
+    outputs: tuple[OutputSpec, ...] = ()
 
     @property
     def size(self) -> int:
@@ -163,12 +215,31 @@ class FunctionSpec:
         return out
 
     @property
+    def output_sizes(self) -> tuple[int, ...]:
+        """The size of each output array, in order (their sum is :attr:`size`)."""
+        return tuple(o.size for o in self.outputs)
+
+    @property
     def has_gains(self) -> bool:
         return any(i.is_gain for i in self.inputs)
 
     @property
     def vector_inputs(self) -> tuple[InputSpec, ...]:
         return tuple(i for i in self.inputs if not i.is_gain)
+
+    @property
+    def gain_inputs(self) -> tuple[InputSpec, ...]:
+        return tuple(i for i in self.inputs if i.is_gain)
+
+    @property
+    def gain_struct(self) -> str:
+        """The stem of the gain struct (:data:`GAIN_STRUCTS`): "gains" or "integral_gains"; "" without gains."""
+        if not self.has_gains:
+            return ""
+        members = tuple(i.name for i in self.gain_inputs)
+        if members not in GAIN_STRUCTS:
+            raise ValueError(f"{self.name}: no gain struct holds {members}")
+        return GAIN_STRUCTS[members]
 
 
 def _shape(out: sp.Matrix) -> tuple[int, ...]:
@@ -192,10 +263,21 @@ def _uses_chart_singularity(fn: Function) -> bool:
     return False
 
 
+def _outputs(name: str, shape: tuple[int, ...], units: str) -> tuple[OutputSpec, ...]:
+    """The output arrays of ``name``: the stacked output split into equal columns (:data:`_MULTI_OUTPUTS`), or one."""
+    if name not in _MULTI_OUTPUTS:
+        return (OutputSpec("tau" if name.startswith("tau_") else "out", shape, 0, units),)
+    parts = _MULTI_OUTPUTS[name]
+    if len(shape) != 1 or shape[0] % len(parts):
+        raise ValueError(f"{name}: output of shape {shape} does not split into {len(parts)} vectors")
+    rows = shape[0] // len(parts)
+    return tuple(OutputSpec(out, (rows,), k * rows, doc) for k, (out, doc) in enumerate(parts))
+
+
 def function_specs(model: Model) -> list[FunctionSpec]:
     """The specs of :data:`API` for ``model``, in API order."""
     n = model.dof
-    fmt = {"eta": _ETA[n], "vel": _VEL[n], "mom": _MOM[n], "force": _FORCE[n]}
+    fmt = {"eta": _ETA[n], "vel": _VEL[n], "mom": _MOM[n], "force": _FORCE[n], "pose": _POSE[n]}
     if not LEAN <= set(API):
         raise ValueError(f"LEAN names functions outside the API: {sorted(LEAN - set(API))}")
     specs = []
@@ -212,5 +294,6 @@ def function_specs(model: Model) -> list[FunctionSpec]:
         if n == 6 and not chart and _uses_chart_singularity(fn):
             raise ValueError(f"{name} is singular at cos(theta) = 0 but is listed as chart-free")
         what, units = _OUTPUT_DOCS[name]
-        specs.append(FunctionSpec(name, fn, tuple(inputs), _shape(fn.output), fn.equation, fn.doc, what, units, chart, name in LEAN))
+        shape = _shape(fn.output)
+        specs.append(FunctionSpec(name, fn, tuple(inputs), shape, fn.equation, fn.doc, what, units, chart, name in LEAN, _outputs(name, shape, units)))
     return specs

@@ -64,12 +64,15 @@ def to_json(name: str, dof: int, generator: str, specs: Sequence[FunctionSpec], 
     lines.append(f'  "generator": "{generator}",')
     lines.append(f'  "reference": "SymPy expressions evaluated step by step with mpmath at {DPS} digits; outputs to {DIGITS} significant digits",')
     lines.append(f'  "pitch_range_deg": {MAX_PITCH_DEG},')
-    lines.append('  "layout": "inputs by name (gains n x n row-major); output flattened row-major",')
+    lines.append('  "layout": "inputs by name (gains n x n row-major); output flattened row-major (several outputs: concatenated in the order of outputs)",')
     lines.append('  "functions": {')
     for k, spec in enumerate(specs):
         lines.append(f'    "{spec.name}": {{')
         lines.append(f'      "inputs": [{", ".join(chr(34) + i.name + chr(34) for i in spec.inputs)}],')
         lines.append(f'      "shape": [{", ".join(str(d) for d in spec.shape)}],')
+        if len(spec.outputs) > 1:  # the output is the outputs concatenated, in this order
+            parts = ", ".join(f'"{o.name}": [{", ".join(str(d) for d in o.shape)}]' for o in spec.outputs)
+            lines.append(f'      "outputs": {{{parts}}},')
         lines.append(f'      "equation": "{spec.equation}",')
         lines.append('      "cases": [')
         cases = vectors[spec.name]

@@ -18,6 +18,9 @@ from collections.abc import Sequence
 
 import numpy as np
 
+#: The gain inputs, members of the gain structs (codegen.spec.GAIN_NAMES).
+GAIN_NAMES = ("Lambda", "Pi", "Kd", "Ki")
+
 RTOL: dict[str, float] = {"double": 1e-12, "float": 1e-5}
 FLOOR: dict[str, float] = {"double": 1e-2, "float": 0.2}
 
@@ -68,19 +71,36 @@ class CLibrary:
         class Gains(ctypes.Structure):
             _fields_ = [("Lambda", self.scalar * nn), ("Pi", self.scalar * nn), ("Kd", self.scalar * nn)]
 
-        self.Gains = Gains
+        class IntegralGains(ctypes.Structure):
+            _fields_ = [("Lambda", self.scalar * nn), ("Pi", self.scalar * nn), ("Kd", self.scalar * nn), ("Ki", self.scalar * nn)]
 
-    def call(self, name: str, inputs: Sequence[tuple[str, np.ndarray | None]], out_size: int, out: bool = True) -> tuple[int, np.ndarray]:
-        """Call <prefix>_<name> with the inputs in API order (None: a NULL pointer); returns (code, output)."""
+        self.Gains = Gains
+        self.IntegralGains = IntegralGains
+
+    def gains_struct(self, names: Sequence[str]) -> type:
+        """The ctypes struct of the gain inputs ``names``: <prefix>_gains_t or <prefix>_integral_gains_t."""
+        return self.IntegralGains if "Ki" in names else self.Gains
+
+    def call(
+        self, name: str, inputs: Sequence[tuple[str, np.ndarray | None]], out_size: int | Sequence[int], out: bool | Sequence[bool] = True
+    ) -> tuple[int, np.ndarray]:
+        """Call <prefix>_<name> with the inputs in API order (None: a NULL pointer); returns (code, output).
+
+        ``out_size`` is the size of the output, or of each output of a function with several (the output
+        returned is then their concatenation); ``out`` False passes NULL for the output (per output: a sequence),
+        whose part of the returned output is then left at the prefill 7.0.
+        """
         ct = self._ct
         fn = getattr(self.lib, f"{self.prefix}_{name}")
         fn.restype = ct.c_int
         args: list[object] = []
         keep: list[object] = []
         gains: dict[str, np.ndarray | None] = {}
+        at = None
         for arg, value in inputs:
-            if arg in ("Lambda", "Pi", "Kd"):
+            if arg in GAIN_NAMES:
                 gains[arg] = value
+                at = len(args) if at is None else at
                 continue
             if value is None:
                 args.append(None)
@@ -92,16 +112,18 @@ class CLibrary:
             if any(v is None for v in gains.values()):
                 g_arg: object = None
             else:
-                g = self.Gains()
+                g = self.gains_struct(list(gains))()
                 for key, value in gains.items():
                     getattr(g, key)[:] = [self.dtype(x) for x in np.asarray(value).reshape(-1)]
                 keep.append(g)
                 g_arg = ct.byref(g)
-            args.insert(5, g_arg)
-        result = np.full(out_size, 7.0, dtype=self.dtype)
-        args.append(result.ctypes.data_as(ct.POINTER(self.scalar)) if out else None)
+            args.insert(at, g_arg)
+        sizes = [out_size] if isinstance(out_size, int) else list(out_size)
+        present = [out] * len(sizes) if isinstance(out, bool) else list(out)
+        results = [np.full(size, 7.0, dtype=self.dtype) for size in sizes]
+        args.extend(r.ctypes.data_as(ct.POINTER(self.scalar)) if p else None for r, p in zip(results, present))
         rc = fn(*args)
-        return int(rc), result.astype(np.float64)
+        return int(rc), np.concatenate(results).astype(np.float64)
 
 
 def compile_shared(sources: Sequence[str], target: str, compiler: str = "gcc", flags: Sequence[str] = ("-O2",)) -> str:

@@ -434,7 +434,7 @@ def test_generated_test_program_passes(crafts, name):
     sources = [f"{s}.c" for s in (name, f"{name}_f32", f"{name}_analysis", f"{name}_analysis_f32")]
     run([gcc, *C_FLAGS, "-O1", "-o", "t", f"test_{name}.c", *sources, "-lm"], cwd=d)
     out = run([str(d / "t")]).stdout
-    assert "allocate, 8 forces" in out and re.search(r"27 functions, \d+ cases, double and float: 0 failure\(s\)", out), out
+    assert "allocate, 8 forces" in out and re.search(r"29 functions, \d+ cases, double and float: 0 failure\(s\)", out), out
 
 
 def test_generated_test_program_passes_on_the_m4f(crafts):

@@ -51,7 +51,7 @@ def test_generate_writes_code_when_everything_passes(tmp_path: Path, capsys: pyt
     shutil.copy(VESSEL, vessel)
     assert main(["generate", str(vessel), "--docs", str(tmp_path / "docs"), "--out", str(tmp_path / "gen")]) == 0
     out = capsys.readouterr().out
-    assert "operations after CSE" in out and "41 generated files written" in out
+    assert "operations after CSE" in out and "43 generated files written" in out
     committed = ROOT / "generated" / "open_frame_uuv"
     fresh = tmp_path / "gen" / "open_frame_uuv"
     files = sorted(p.relative_to(committed).as_posix() for p in committed.rglob("*") if p.is_file())

@@ -69,7 +69,7 @@ def test_c_matches_reference(libraries, vessel, fn, precision):
     for label, points, ref in all_cases(vessel, fn):
         got = []
         for p in points:
-            rc, out = lib.call(fn, _inputs(spec, p), spec.size)
+            rc, out = lib.call(fn, _inputs(spec, p), spec.output_sizes)
             assert rc == 0, f"{fn} returned {rc} at a {label} point"
             got.append(out)
         ratio = error_ratio(np.array(got), ref, precision)
@@ -89,19 +89,24 @@ def test_c_error_codes(libraries, vessel, precision):
     for spec in specs(vessel):
         points, _ = all_cases(vessel, spec.name)[0][1:]
         good = _inputs(spec, points[0])
-        rc, out = lib.call(spec.name, good, spec.size, out=False)
+        rc, out = lib.call(spec.name, good, spec.output_sizes, out=False)
         assert rc == ERR_NULL
+        if len(spec.outputs) > 1:  # each output NULL in turn: ERR_NULL, the others zeroed
+            for j, o in enumerate(spec.outputs):
+                rc, out = lib.call(spec.name, good, spec.output_sizes, out=[k != j for k in range(len(spec.outputs))])
+                rest = np.delete(out, np.arange(o.offset, o.offset + o.size))
+                assert rc == ERR_NULL and not rest.any(), f"{spec.name}: NULL {o.name}"
         for k in range(len(good)):
             args = list(good)
             args[k] = (args[k][0], None)
-            rc, out = lib.call(spec.name, args, spec.size)
+            rc, out = lib.call(spec.name, args, spec.output_sizes)
             assert rc == ERR_NULL and not out.any(), f"{spec.name}: NULL {good[k][0]}"
             for bad in (math.nan, math.inf, -math.inf):
                 for pos in (0, -1):
                     value = good[k][1].copy()
                     value[pos] = bad
                     args[k] = (good[k][0], value)
-                    rc, out = lib.call(spec.name, args, spec.size)
+                    rc, out = lib.call(spec.name, args, spec.output_sizes)
                     assert rc == ERR_NONFINITE and not out.any(), f"{spec.name}: {bad} in {good[k][0]}"
             args[k] = good[k]
         if spec.chart:
@@ -109,22 +114,23 @@ def test_c_error_codes(libraries, vessel, precision):
             for theta, expect in ((math.pi / 2, ERR_SINGULAR), (-math.pi / 2, ERR_SINGULAR), (math.acos(threshold / 2), ERR_SINGULAR), (math.acos(threshold * 4), 0)):
                 eta = good[0][1].copy()
                 eta[4] = theta
-                rc, out = lib.call(spec.name, [("eta", eta), *good[1:]], spec.size)
+                rc, out = lib.call(spec.name, [("eta", eta), *good[1:]], spec.output_sizes)
                 assert rc == expect, f"{spec.name} theta={theta}: {rc}"
                 assert (not out.any()) if expect else np.all(np.isfinite(out))
         elif model(vessel).dof == 6 and spec.inputs and spec.inputs[0].name == "eta":
             eta = good[0][1].copy()
             eta[4] = math.pi / 2  # chart-free functions are defined at any pitch
-            rc, out = lib.call(spec.name, [("eta", eta), *good[1:]], spec.size)
+            rc, out = lib.call(spec.name, [("eta", eta), *good[1:]], spec.output_sizes)
             assert rc == 0 and np.all(np.isfinite(out))
 
 
-GAIN_NAMES = ("Lambda", "Pi", "Kd")
+GAIN_NAMES = ("Lambda", "Pi", "Kd", "Ki")
 
 
-def _call_aliased(lib: CLibrary, spec, point: dict, alias: str | None) -> tuple[int, np.ndarray]:
-    """Call lib's ``spec.name`` at ``point``; with ``alias``, the output pointer is that input's own buffer
-    (a gain: its array inside the gains struct). Returns (code, the output's first spec.size elements)."""
+def _call_aliased(lib: CLibrary, spec, point: dict, alias: str | None, output: int = 0) -> tuple[int, np.ndarray]:
+    """Call lib's ``spec.name`` at ``point``; with ``alias``, the pointer of output number ``output`` is that input's
+    own buffer (a gain: its array inside the gains struct), the other outputs separate buffers. Returns (code, the
+    outputs concatenated)."""
     import ctypes as ct
 
     fn = getattr(lib.lib, f"{lib.prefix}_{spec.name}")
@@ -136,7 +142,7 @@ def _call_aliased(lib: CLibrary, spec, point: dict, alias: str | None) -> tuple[
     for inp in spec.inputs:
         if inp.name in GAIN_NAMES:
             if gains is None:
-                gains = lib.Gains()
+                gains = lib.gains_struct([i.name for i in spec.gain_inputs])()
                 args.append(ct.byref(gains))
             field = getattr(gains, inp.name)
             field[:] = [lib.dtype(x) for x in np.asarray(point[inp.name]).reshape(-1)]
@@ -145,31 +151,34 @@ def _call_aliased(lib: CLibrary, spec, point: dict, alias: str | None) -> tuple[
             a = np.ascontiguousarray(np.asarray(point[inp.name]).reshape(-1), dtype=lib.dtype)
             buffers[inp.name] = (a.ctypes.data_as(ptr), a)
             args.append(buffers[inp.name][0])
-    if alias is None:
-        out = np.full(spec.size, 7.0, dtype=lib.dtype)
-        rc = fn(*args, out.ctypes.data_as(ptr))
-        return int(rc), out.copy()
-    pointer, view = buffers[alias]
-    assert view.size >= spec.size
-    rc = fn(*args, pointer)
-    return int(rc), view[: spec.size].copy()
+    outs = [np.full(o.size, 7.0, dtype=lib.dtype) for o in spec.outputs]
+    pointers = [o.ctypes.data_as(ptr) for o in outs]
+    if alias is not None:
+        pointer, view = buffers[alias]
+        assert view.size >= spec.outputs[output].size
+        pointers[output] = pointer
+    rc = fn(*args, *pointers)
+    if alias is not None:
+        outs[output] = view[: spec.outputs[output].size]
+    return int(rc), np.concatenate(outs).copy()
 
 
 def _aliasing_mismatches(lib: CLibrary, fn_specs, points_of) -> tuple[int, list[str]]:
-    """Every (function, input) pair whose input is at least as large as the output, at every point:
+    """Every (function, output, input) whose input is at least as large as the output, at every point:
     the aliased call must return the same code and the same bits as the separate-buffer call."""
     checked, bad = 0, []
     for spec in fn_specs:
         for point in points_of(spec):
             rc0, out0 = _call_aliased(lib, spec, point, None)
             assert rc0 == 0, f"{spec.name}: {rc0}"
-            for inp in spec.inputs:
-                if inp.size < spec.size:
-                    continue
-                checked += 1
-                rc, out = _call_aliased(lib, spec, point, inp.name)
-                if rc != rc0 or not np.array_equal(out, out0):
-                    bad.append(f"{spec.name} with the output on {inp.name}: code {rc}, max difference {np.max(np.abs(out - out0)):.3g}")
+            for k, o in enumerate(spec.outputs):
+                for inp in spec.inputs:
+                    if inp.size < o.size:
+                        continue
+                    checked += 1
+                    rc, out = _call_aliased(lib, spec, point, inp.name, k)
+                    if rc != rc0 or not np.array_equal(out, out0):
+                        bad.append(f"{spec.name} with the output {o.name} on {inp.name}: code {rc}, max difference {np.max(np.abs(out - out0)):.3g}")
     return checked, bad
 
 
@@ -181,8 +190,9 @@ def test_c_output_may_alias_an_input(libraries, vessel, precision):
     fn_specs = specs(vessel)
     checked, bad = _aliasing_mismatches(libraries[vessel, precision], fn_specs, lambda spec: vector_cases(vessel, spec.name)[0][:3])
     assert not bad, "\n".join(bad)
-    # the controllers (output n, 8 inputs of n or n^2 entries), the restoring force, potential and energies at least
-    assert checked >= 3 * (2 * 8 + 5), checked
+    # the controllers (output n, 8 inputs of n or n^2 entries), the laws with integral action (tau and z_dot, each
+    # on any of 10 inputs), the restoring force, potential and energies at least
+    assert checked >= 3 * (2 * 8 + 2 * 2 * 10 + 5), checked
 
 
 FAKE_ALIAS_UNSAFE = """
@@ -206,7 +216,7 @@ def test_c_aliasing_check_catches_a_function_that_writes_before_it_reads(tmp_pat
     spec = next(s for s in specs("open_frame_uuv") if s.name == "restoring")
     assert [(i.name, i.size) for i in spec.inputs] == [("eta", 3)] and spec.size == 3
     checked, bad = _aliasing_mismatches(lib, [spec], lambda _: [{"eta": [1.0, 2.0, 3.0]}])
-    assert checked == 1 and len(bad) == 1 and "restoring with the output on eta" in bad[0], bad
+    assert checked == 1 and len(bad) == 1 and "restoring with the output out on eta" in bad[0], bad
 
 
 @pytest.fixture(scope="module")

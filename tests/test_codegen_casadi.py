@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 from marine_ph.codegen.verify import error_ratio
 
-from tests.test_codegen_support import GENERATED, VESSELS, all_cases, args_for, python_module, specs
+from tests.test_codegen_support import GENERATED, VESSELS, all_cases, args_for, flat, python_module, specs
 
 FUNCTION_IDS = [(v, s.name) for v in VESSELS for s in specs(v)]
 
@@ -18,13 +18,14 @@ def test_casadi_matches_python_and_reference(vessel, fn):
     spec = next(s for s in specs(vessel) if s.name == fn)
     assert f.name() == f"{vessel}_{fn}"
     assert [f.name_in(k) for k in range(f.n_in())] == [i.name for i in spec.inputs]
+    assert [f.name_out(k) for k in range(f.n_out())] == [o.name for o in spec.outputs]
     py = python_module(vessel)
     for label, points, ref in all_cases(vessel, fn):
         got, py_out = [], []
         for p in points:
             args = args_for(spec, p)
-            got.append(np.array(f.call(args)[0]).reshape(-1))
-            py_out.append(np.asarray(getattr(py, fn)(*args)).reshape(-1))
+            got.append(np.concatenate([np.array(x).reshape(-1) for x in f.call(args)]))
+            py_out.append(flat(getattr(py, fn)(*args)))
         got = np.array(got)
         assert error_ratio(got, ref, "double") <= 1.0, f"{vessel}.{fn} at the {label} points"
         np.testing.assert_allclose(got, np.array(py_out), rtol=1e-13, atol=1e-13 * float(np.max(np.abs(ref)) or 1.0))

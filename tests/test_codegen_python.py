@@ -14,7 +14,7 @@ import pytest
 from marine_ph.codegen.context import GENERATOR_VERSION
 from marine_ph.codegen.verify import error_ratio
 
-from tests.test_codegen_support import GENERATED, VESSELS, all_cases, args_for, python_module, run, specs, vector_cases
+from tests.test_codegen_support import GENERATED, VESSELS, all_cases, args_for, flat, python_module, run, specs, vector_cases
 
 FUNCTION_IDS = [(v, s.name) for v in VESSELS for s in specs(v)]
 
@@ -37,9 +37,9 @@ def test_python_matches_reference(vessel, fn, path):
     f = getattr(py, fn)
     for label, points, ref in all_cases(vessel, fn):
         if path == "point" or not spec.inputs:
-            got = np.array([np.asarray(f(*args_for(spec, p)), dtype=float).reshape(-1) for p in points])
+            got = np.array([flat(f(*args_for(spec, p))) for p in points])
         else:
-            got = np.asarray(f(*_batch(spec, points)), dtype=float).reshape(len(points), -1)
+            got = flat(f(*_batch(spec, points)), len(points))
         ratio = error_ratio(got, ref, "double")
         assert ratio <= 1.0, f"{vessel}.{fn} ({path}) at the {label} points: error {ratio:.3g} x tolerance"
 
@@ -56,16 +56,23 @@ def test_python_batch_agrees_with_single_calls(vessel, fn):
     f = getattr(py, fn)
     points, _ = all_cases(vessel, fn)[0][1:]
     singles = [f(*args_for(spec, p)) for p in points]
-    assert all(type(x) is np.float64 if spec.shape == () else (type(x) is np.ndarray and x.dtype == np.float64 and x.shape == spec.shape) for x in singles)
-    singles = np.array(singles)
     batch_args = _batch(spec, points)
     batch = f(*batch_args)
-    assert batch.shape == (len(points), *spec.shape)
-    assert error_ratio(batch.reshape(len(points), -1), singles.reshape(len(points), -1), "double") <= 1.0
+    if len(spec.outputs) == 1:
+        assert all(type(x) is np.float64 if spec.shape == () else (type(x) is np.ndarray and x.dtype == np.float64 and x.shape == spec.shape) for x in singles)
+        assert batch.shape == (len(points), *spec.shape)
+    else:  # a tuple of arrays, one per output, each contiguous
+        for result, lead in [(x, ()) for x in singles] + [(batch, (len(points),))]:
+            assert type(result) is tuple and len(result) == len(spec.outputs)
+            for x, o in zip(result, spec.outputs):
+                assert type(x) is np.ndarray and x.dtype == np.float64 and x.shape == (*lead, *o.shape) and x.flags.c_contiguous
+    singles = np.array([flat(x) for x in singles])
+    assert error_ratio(flat(batch, len(points)), singles, "double") <= 1.0
     if spec.has_gains:  # one gain set shared by the batch
-        shared = batch_args[:5] + [batch_args[k][0] for k in range(5, 8)]
-        expect = np.array([f(*[a[i] for a in batch_args[:5]], *[batch_args[k][0] for k in range(5, 8)]) for i in range(len(points))])
-        assert error_ratio(f(*shared).reshape(len(points), -1), expect.reshape(len(points), -1), "double") <= 1.0
+        nv = len(spec.vector_inputs)
+        shared = batch_args[:nv] + [a[0] for a in batch_args[nv:]]
+        expect = np.array([flat(f(*[a[i] for a in batch_args[:nv]], *[a[0] for a in batch_args[nv:]])) for i in range(len(points))])
+        assert error_ratio(flat(f(*shared), len(points)), expect, "double") <= 1.0
 
 
 @pytest.mark.parametrize("vessel", VESSELS)
@@ -114,29 +121,34 @@ def test_math_errors_on_one_point_fall_back_to_the_batch_path(vessel, error, mon
 
 @pytest.mark.parametrize("vessel", VESSELS)
 def test_gains_default_to_the_vessel_file(vessel):
-    """Lambda, Pi, Kd are optional keyword arguments (None: DEFAULT_GAINS); positional gains work as before."""
+    """Lambda, Pi, Kd (and Ki of the laws with integral action) are optional keyword arguments (None: DEFAULT_GAINS);
+    positional gains work as before."""
     py = python_module(vessel)
-    defaults = [py.DEFAULT_GAINS[k] for k in ("Lambda", "Pi", "Kd")]
-    for fn in ("tau_body", "tau_inertial"):
+    assert list(py.DEFAULT_GAINS) == ["Lambda", "Pi", "Kd", "Ki"]
+    for fn in ("tau_body", "tau_inertial", "tau_body_integral", "tau_inertial_integral"):
         f, spec = getattr(py, fn), _spec(vessel, fn)
+        names = [i.name for i in spec.gain_inputs]
+        defaults = [py.DEFAULT_GAINS[k] for k in names]
+        nv = len(spec.vector_inputs)
         params = inspect.signature(f).parameters
         assert list(params) == [i.name for i in spec.inputs]
-        assert [params[k].default for k in ("Lambda", "Pi", "Kd")] == [None, None, None]
+        assert [params[k].default for k in names] == [None] * len(names)
         assert all(params[i.name].default is inspect.Parameter.empty for i in spec.vector_inputs)
         points = vector_cases(vessel, fn)[0]
         for point in points:
             args = args_for(spec, point)
-            vec, gains = args[:5], args[5:]
-            assert not all(np.array_equal(g, d) for g, d in zip(gains, defaults)), "the case's gains are the defaults: nothing is tested"
-            with_defaults = f(*vec, *defaults)
-            np.testing.assert_array_equal(f(*vec), with_defaults)
-            np.testing.assert_array_equal(f(*vec, None, None, None), with_defaults)
-            np.testing.assert_array_equal(f(*vec, Lambda=gains[0], Pi=gains[1], Kd=gains[2]), f(*vec, *gains))
-            np.testing.assert_array_equal(f(*vec, Kd=gains[2]), f(*vec, defaults[0], defaults[1], gains[2]))
-            np.testing.assert_array_equal(f(*vec, Pi=gains[1]), f(*vec, defaults[0], gains[1], defaults[2]))
-            np.testing.assert_array_equal(f(*vec, gains[0]), f(*vec, gains[0], defaults[1], defaults[2]))
-        batch = _batch(spec, points)[:5]
-        np.testing.assert_array_equal(f(*batch), f(*batch, *defaults))
+            vec, gains = args[:nv], args[nv:]
+            assert not any(np.array_equal(g, d) for g, d in zip(gains, defaults)), "a case's gain is the default: nothing is tested"
+            with_defaults = flat(f(*vec, *defaults))
+            np.testing.assert_array_equal(flat(f(*vec)), with_defaults)
+            np.testing.assert_array_equal(flat(f(*vec, *[None] * len(names))), with_defaults)
+            np.testing.assert_array_equal(flat(f(*vec, **dict(zip(names, gains)))), flat(f(*vec, *gains)))
+            for k, name in enumerate(names):  # one gain given by keyword, the others default
+                mixed = [gains[j] if j == k else defaults[j] for j in range(len(names))]
+                np.testing.assert_array_equal(flat(f(*vec, **{name: gains[k]})), flat(f(*vec, *mixed)))
+            np.testing.assert_array_equal(flat(f(*vec, gains[0])), flat(f(*vec, gains[0], *defaults[1:])))
+        batch = _batch(spec, points)[:nv]
+        np.testing.assert_array_equal(flat(f(*batch), len(points)), flat(f(*batch, *defaults), len(points)))
 
 
 @pytest.mark.parametrize("vessel", VESSELS)

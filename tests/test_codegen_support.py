@@ -76,6 +76,15 @@ def args_for(spec: FunctionSpec, point: dict[str, list[float]]) -> list[np.ndarr
     return [np.array(point[i.name], dtype=np.float64).reshape(i.shape) for i in spec.inputs]
 
 
+def flat(result: object, points: int | None = None) -> np.ndarray:
+    """A generated Python function's result as one row per point: its outputs concatenated (a tuple, as the laws with
+    integral action return, is (tau, z_dot)). ``points``: the batch size, None for one point (a flat vector)."""
+    parts = result if isinstance(result, tuple) else (result,)
+    if points is None:
+        return np.concatenate([np.asarray(p, dtype=float).reshape(-1) for p in parts])
+    return np.concatenate([np.asarray(p, dtype=float).reshape(points, -1) for p in parts], axis=1)
+
+
 def run(cmd: list[str], cwd: Path | None = None, timeout: float = 600) -> subprocess.CompletedProcess:
     proc = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=timeout)
     assert proc.returncode == 0, f"{' '.join(cmd)} failed ({proc.returncode}):\n{proc.stdout[-3000:]}\n{proc.stderr[-3000:]}"
@@ -83,6 +92,7 @@ def run(cmd: list[str], cwd: Path | None = None, timeout: float = 600) -> subpro
 
 
 def pass_line(vessel: str) -> re.Pattern[str]:
-    """The closing line of a passing generated test program: 26 functions, and allocate for a craft with thrusters."""
-    count = 26 + has_allocator(vessel, GENERATED)
+    """The closing line of a passing generated test program: the 26 functions of the API, the reference filter's two,
+    and allocate for a craft with thrusters."""
+    count = 28 + has_allocator(vessel, GENERATED)
     return re.compile(rf"{count} functions, \d+ cases, double and float: 0 failure\(s\)")

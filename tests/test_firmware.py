@@ -168,7 +168,7 @@ def test_firmware_test_detects_a_wrong_constant(precision, factor, tmp_path):
     proc = _firmware_cli("--generated", str(tmp_path / "generated"), "-j", "1")
     fn = fn[len(stem) + 1 :]
     assert proc.returncode == 1, proc.stdout
-    assert re.search(rf"^{vessel}\s+double\+float\s+-Os\s+FAIL\s+26 functions, 492 cases, [1-9]\d* failure\(s\), exit status 1", proc.stdout, re.M), proc.stdout
+    assert re.search(rf"^{vessel}\s+double\+float\s+-Os\s+FAIL\s+28 functions, 508 cases, [1-9]\d* failure\(s\), exit status 1", proc.stdout, re.M), proc.stdout
     assert f"FAIL {fn} case" in proc.stdout and f"{precision} result" in proc.stdout, proc.stdout
     assert proc.stdout.rstrip().endswith("0 passed, 1 failed"), proc.stdout
 
@@ -178,7 +178,7 @@ def test_firmware_cli_passes_and_prints_the_closing_line():
     proc = _firmware_cli("--vessel", "open_frame_uuv", "-j", "1")
     assert proc.returncode == 0, proc.stdout + proc.stderr
     lines = proc.stdout.strip().splitlines()
-    assert re.match(r"open_frame_uuv\s+double\+float\s+-Os\s+PASS\s+26 functions, 492 cases, 0 failure\(s\), exit status 0", lines[0]), lines
+    assert re.match(r"open_frame_uuv\s+double\+float\s+-Os\s+PASS\s+28 functions, 508 cases, 0 failure\(s\), exit status 0", lines[0]), lines
     assert lines[-1] == "1 passed, 0 failed"
 
 

@@ -483,7 +483,7 @@ def check_c_reference(
             for label, pts, ref in sets:
                 got = []
                 for p in pts:
-                    rc, value = lib.call(spec.name, [(i.name, np.array(p[i.name])) for i in spec.inputs], spec.size)
+                    rc, value = lib.call(spec.name, [(i.name, np.array(p[i.name])) for i in spec.inputs], spec.output_sizes)
                     assert rc == 0, f"{precision} {spec.name} returned {rc}"
                     got.append(value)
                 ratio = error_ratio(np.array(got), ref, precision)
@@ -505,7 +505,7 @@ class Api:
         if self.py is not None:
             return np.asarray(getattr(self.py, name)(*args), dtype=float).reshape(spec.shape)
         assert self.lib is not None
-        rc, out = self.lib.call(name, [(i.name, np.asarray(a, dtype=float).reshape(-1)) for i, a in zip(spec.inputs, args)], spec.size)
+        rc, out = self.lib.call(name, [(i.name, np.asarray(a, dtype=float).reshape(-1)) for i, a in zip(spec.inputs, args)], spec.output_sizes)
         assert rc == 0, f"{self.label} {name} returned {rc}"
         return out.reshape(spec.shape)
 

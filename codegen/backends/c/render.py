@@ -14,7 +14,7 @@ from ...allocation import AllocationConstants, constants
 from ...context import REFERENCE_FIELDS, Context
 from ...printing import round_to_bits
 from ...program import Program
-from ...spec import ETA_DOC, FunctionSpec
+from ...spec import ETA_DOC, FunctionSpec, OutputSpec
 from ...templating import render
 from ...vectors import reference_run
 from .config import DOUBLE, FLOAT, CConfig, stems
@@ -45,18 +45,28 @@ class CFunction:
     params: tuple[CParam, ...]  # inputs, in API order; the gains become one struct parameter
     checked: tuple[tuple[str, int], ...]  # (array expression, size) tested for NULL and finiteness
     null_checked: tuple[str, ...]
-    out: str
-    out_size: int
+    outputs: tuple[tuple[str, int], ...]  # (parameter, size) of each output array, in order
     body: tuple[str, ...]
     stores: tuple[str, ...]
     chart: bool
     ops: dict[str, int]
     scalar: str
     helper: str  # prefix of the static helpers (zero_, finite_) of the file that defines the function
+    gains_type: str  # the gain struct's C type, "" without gains
 
     @property
     def signature(self) -> str:
-        return ", ".join([p.decl for p in self.params] + [f"{self.scalar} {self.out}[{self.out_size}]"])
+        return ", ".join([p.decl for p in self.params] + [f"{self.scalar} {o}[{size}]" for o, size in self.outputs])
+
+    @property
+    def out(self) -> str:
+        """The first output's parameter."""
+        return self.outputs[0][0]
+
+    @property
+    def out_size(self) -> int:
+        """The number of output scalars, over every output array."""
+        return sum(size for _, size in self.outputs)
 
 
 def _identifier(name: str, reserved: set[str]) -> str:
@@ -70,7 +80,8 @@ def c_function(ctx: Context, prog: Program, cfg: CConfig) -> CFunction:
     spec = prog.spec
     prefix = ctx.name + cfg.file_suffix
     helper = prefix if spec.lean else analysis_stem(ctx.name, cfg)
-    out_name = "tau" if spec.name.startswith("tau_") else "out"
+    outputs = tuple((o.name, o.size) for o in spec.outputs)
+    gains_type = f"{prefix}_{spec.gain_struct}_t" if spec.has_gains else ""
     params: list[CParam] = []
     checked: list[tuple[str, int]] = []
     nulls: list[str] = []
@@ -78,7 +89,7 @@ def c_function(ctx: Context, prog: Program, cfg: CConfig) -> CFunction:
     for inp in spec.inputs:
         if inp.is_gain:
             if not gains_done:
-                params.append(CParam("gains", f"const {prefix}_gains_t *gains", 0, True))
+                params.append(CParam("gains", f"const {gains_type} *gains", 0, True))
                 nulls.append("gains")
                 gains_done = True
             checked.append((f"gains->{inp.name}", inp.size))
@@ -86,7 +97,7 @@ def c_function(ctx: Context, prog: Program, cfg: CConfig) -> CFunction:
             params.append(CParam(inp.name, f"const {cfg.scalar} {inp.name}[{inp.size}]", inp.size, False))
             nulls.append(inp.name)
             checked.append((inp.name, inp.size))
-    reserved = {p.name for p in params} | {out_name, "i", "gains"}
+    reserved = {p.name for p in params} | {o for o, _ in outputs} | {"i", "gains"}
     names = {}
     seen: set[str] = set()
     for sym, name in prog.names.items():
@@ -118,26 +129,26 @@ def c_function(ctx: Context, prog: Program, cfg: CConfig) -> CFunction:
         body.append(f"const {cfg.scalar} {names[sym]} = {printer.doprint(expr)};")
         if prog.cth is not None and sym == prog.cth:
             body.append(f"if (!({cfg.fabs}({names[sym]}) >= {ctx.c_upper}{cfg.file_suffix.upper()}_SINGULAR_COS_THRESHOLD)) {{")
-            body.append(f"    {helper}_zero_({out_name}, {spec.size}u);")
+            body.extend(f"    {helper}_zero_({o}, {size}u);" for o, size in outputs)
             body.append(f"    return {ctx.c_upper}_ERR_SINGULAR;")
             body.append("}")
     for e in prog.outputs:
         load(e)
-    stores = [f"{out_name}[{k}] = {printer.doprint(e)};" for k, e in enumerate(prog.outputs)]
+    stores = [f"{o.name}[{k}] = {printer.doprint(e)};" for o in spec.outputs for k, e in enumerate(prog.outputs[o.offset : o.offset + o.size])]
     return CFunction(
         spec=spec,
         cname=f"{prefix}_{spec.name}",
         params=tuple(params),
         checked=tuple(checked),
         null_checked=tuple(nulls),
-        out=out_name,
-        out_size=spec.size,
+        outputs=outputs,
         body=tuple(body),
         stores=tuple(stores),
         chart=prog.cth is not None,
         ops=ctx.ops[spec.name],
         scalar=cfg.scalar,
         helper=helper,
+        gains_type=gains_type,
     )
 
 
@@ -193,7 +204,7 @@ def _allocation_literals(a: AllocationConstants, cfg: CConfig) -> dict[str, obje
     }
 
 
-def _shape_text(spec: FunctionSpec) -> str:
+def _shape_text(spec: FunctionSpec | OutputSpec) -> str:
     if spec.shape == ():
         return "scalar"
     if len(spec.shape) == 1:
@@ -249,7 +260,14 @@ def files(ctx: Context) -> dict[str, str]:
         )
     out[f"c/test_{ctx.name}_vectors.h"] = render("c", "vectors.h.j2", ctx=ctx, cases=cases, upper=ctx.c_upper)
     out[f"c/test_{ctx.name}.c"] = render(
-        "c", "test.c.j2", ctx=ctx, cases=cases, upper=ctx.c_upper, tol=ctx.tolerances, rr=reference_run(ctx.dof, ctx.reference),
+        "c",
+        "test.c.j2",
+        ctx=ctx,
+        cases=cases,
+        multi=[c for c in cases if len(c["spec"].outputs) > 1],
+        upper=ctx.c_upper,
+        tol=ctx.tolerances,
+        rr=reference_run(ctx.dof, ctx.reference),
         alloc=constants(ctx.actuation, DOUBLE.mantissa_bits) if ctx.actuation is not None else None,
         acases=ctx.allocation_cases,
     )
@@ -258,7 +276,14 @@ def files(ctx: Context) -> dict[str, str]:
 
 #: The input that the test program makes huge (1e308, 3e38f) to require ERR_RANGE: the desired acceleration
 #: enters the controllers' force through M, the momentum the vector fields' damping and Coriolis terms quadratically.
-RANGE_INPUT = {"tau_body": "eta_d_ddot", "tau_inertial": "eta_d_ddot", "f_body": "p_b", "f_inertial": "p"}
+RANGE_INPUT = {
+    "tau_body": "eta_d_ddot",
+    "tau_inertial": "eta_d_ddot",
+    "tau_body_integral": "eta_d_ddot",
+    "tau_inertial_integral": "eta_d_ddot",
+    "f_body": "p_b",
+    "f_inertial": "p",
+}
 
 
 def _range_input(spec: FunctionSpec) -> tuple[int, int]:

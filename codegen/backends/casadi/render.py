@@ -24,7 +24,7 @@ def script(ctx: Context) -> str:
     fns = []
     for prog in ctx.programs:
         spec = prog.spec
-        names = python_names(prog, {"sym"})
+        names = python_names(prog, {"sym"} | ({o.name for o in spec.outputs} if len(spec.outputs) > 1 else set()))
         printer = CasadiPrinter(names)
         loads = []
         for inp in spec.inputs:
@@ -33,13 +33,17 @@ def script(ctx: Context) -> str:
                     index = f"{k // ctx.dof}, {k % ctx.dof}" if inp.is_gain else f"{k}"
                     loads.append(f"{names[sym]} = {inp.name}[{index}]")
         body = [f"{names[sym]} = {printer.doprint(e)}" for sym, e in prog.body]
-        rows, cols = {0: (1, 1), 1: (spec.size, 1)}.get(len(spec.shape), spec.shape)
+        # one output: the local ``out`` (named as the C parameter); several: a local per output, named as it
+        outs = []
         stores = []
-        for k, e in enumerate(prog.outputs):
-            if e != 0:
-                stores.append(f"out[{k // cols}, {k % cols}] = {printer.doprint(e)}")
-        out_name = "tau" if spec.name.startswith("tau_") else "out"
-        fns.append({"spec": spec, "loads": loads, "body": body, "stores": stores, "rows": rows, "cols": cols, "out": out_name})
+        for o in spec.outputs:
+            rows, cols = {0: (1, 1), 1: (o.size, 1)}.get(len(o.shape), o.shape)
+            var = "out" if len(spec.outputs) == 1 else o.name
+            outs.append({"var": var, "name": o.name, "rows": rows, "cols": cols})
+            for k, e in enumerate(prog.outputs[o.offset : o.offset + o.size]):
+                if e != 0:
+                    stores.append(f"{var}[{k // cols}, {k % cols}] = {printer.doprint(e)}")
+        fns.append({"spec": spec, "loads": loads, "body": body, "stores": stores, "outs": outs})
     return render("casadi", "build.py.j2", ctx=ctx, fns=fns, extension=config.EXTENSION, ref=reference_literals(ctx))
 
 

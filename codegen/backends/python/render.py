@@ -52,7 +52,17 @@ def _function(prog: Program, ops: dict[str, int]) -> dict:
     # The batch path: columns of (rows, size) arrays, NumPy element-wise.
     loads = [f"{names[sym]} = {inp.name}[:, {k}]" for inp in spec.inputs for k, sym in enumerate(inp.symbols) if sym in prog.used_inputs]
     body = [f"{names[sym]} = {batch.doprint(e)}" for sym, e in prog.body]
-    stores = [f"out[:{index_text(spec.shape, k)}] = {batch.doprint(e)}" for k, e in enumerate(prog.outputs) if e != 0]
+    if len(spec.outputs) == 1:
+        stores = [f"out[:{index_text(spec.shape, k)}] = {batch.doprint(e)}" for k, e in enumerate(prog.outputs) if e != 0]
+    else:  # out[j] is output j (every output a vector of the same length): the arrays returned are contiguous
+        if len({o.shape for o in spec.outputs}) != 1 or len(spec.outputs[0].shape) != 1:
+            raise ValueError(f"{spec.name}: several outputs must be vectors of one length")
+        stores = [
+            f"out[{j}, :{index_text(o.shape, k - o.offset)}] = {batch.doprint(e)}"
+            for j, o in enumerate(spec.outputs)
+            for k, e in enumerate(prog.outputs)
+            if o.offset <= k < o.offset + o.size and e != 0
+        ]
     # The single-point path: the same program on Python floats.
     targets = [names[sym] if sym in prog.used_inputs else "_" for inp in spec.inputs for sym in inp.symbols]
     point_body = [f"{names[sym]} = {point.doprint(e)}" for sym, e in prog.body]

@@ -2,7 +2,7 @@
  * bluerov2_heavy.h: port-Hamiltonian model and v-dPBC tracking controllers of bluerov2_heavy (double).
  *
  * The lean firmware API: the body-frame model (J, M, C(nu), D(nu), g(eta)), the vector field of the
- * body port-Hamiltonian model, the two tracking laws and the reference filter that feeds them. The paper's inertial-frame quantities and the
+ * body port-Hamiltonian model, the two tracking laws (plain and with integral action) and the reference filter that feeds them. The paper's inertial-frame quantities and the
  * quantities behind its proofs are in bluerov2_heavy_analysis.h, which includes this header.
  *
  * GENERATED FILE, DO NOT EDIT. Regenerate with `make generate` (marine-ph generate).
@@ -23,7 +23,7 @@
  * Matrices are row-major arrays: element (i, j) of an n x n matrix is at index i*n + j.
  *
  * Calling convention (every function, here and in bluerov2_heavy_analysis.h):
- *   - the caller owns all memory; inputs first, in the documented order, the output last;
+ *   - the caller owns all memory; inputs first, in the documented order, the output (or outputs) last;
  *   - returns BLUEROV2_HEAVY_OK (0) (or, from bluerov2_heavy_allocate, the non-error BLUEROV2_HEAVY_SATURATED (1)), or a negative BLUEROV2_HEAVY_ERR_* code; on failure every output
  *     element is set to 0 (unless the output pointer itself is NULL); on success every output element
  *     is finite (BLUEROV2_HEAVY_ERR_RANGE otherwise);
@@ -88,6 +88,27 @@ typedef struct {
         {0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5}, \
         {0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5}, \
         {20.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 21.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 32.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.45, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.37, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.6} \
+    }
+
+/* Gains of the tracking laws with integral action (bluerov2_heavy_tau_body_integral, bluerov2_heavy_tau_inertial_integral),
+ * each 6 x 6 row-major: Lambda, Pi, Kd as in bluerov2_heavy_gains_t, and the integral gain Ki
+ * [N/m, N m/rad] (symmetric positive definite) on the integrator state z in {n} (docs/integral-action.md). */
+typedef struct {
+    double Lambda[36];
+    double Pi[36];
+    double Kd[36];
+    double Ki[36];
+} bluerov2_heavy_integral_gains_t;
+
+/* Initializer of the vessel file's default gains with integral action (Ki: controller.Ki of the vessel file,
+ * or its default beta_eta sym(Kd)):
+ * bluerov2_heavy_integral_gains_t g = BLUEROV2_HEAVY_DEFAULT_INTEGRAL_GAINS; */
+#define BLUEROV2_HEAVY_DEFAULT_INTEGRAL_GAINS \
+    { \
+        {0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5}, \
+        {0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5}, \
+        {20.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 21.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 32.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.45, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.37, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.6}, \
+        {10.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 10.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 16.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.225, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.185, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.3} \
     }
 
 /*
@@ -200,6 +221,50 @@ int bluerov2_heavy_tau_body(const double eta[6], const double nu[6], const doubl
  * Cost after CSE: 259 add/sub, 302 mul, 1 div, 15 libm calls.
  */
 int bluerov2_heavy_tau_inertial(const double eta[6], const double nu[6], const double eta_d[6], const double eta_d_dot[6], const double eta_d_ddot[6], const bluerov2_heavy_gains_t *gains, double tau[6]);
+
+/*
+ * bluerov2_heavy_tau_body_integral: body-frame tracking law with integral action, tau = tau_body - J^T Ki z, and the integrator rate (docs/integral-action.md).
+ * Paper: eq:controlaw1. Body-frame v-dPBC law with integral action (extends eq. controlaw1): [tau; z_dot].
+ *
+ *   eta[6]: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg)
+ *   nu[6]: body velocity nu in {b} [m/s x3, rad/s x3]
+ *   eta_d[6]: desired pose, same units and frame as eta (angles need not be wrapped)
+ *   eta_d_dot[6]: desired velocity d eta_d/dt in {n} [m/s x3, rad/s x3]
+ *   eta_d_ddot[6]: desired acceleration d^2 eta_d/dt^2 in {n} [m/s^2, rad/s^2]
+ *   z[6]: integrator state z in {n} [m x3, rad x3], owned by the caller: z_(k+1) = z_k + dt z_dot_k from z_0 = 0 (docs/integral-action.md)
+ *   gains->Lambda[36]: gain Lambda of phi(eta~) = Lambda eta~, eta~ = eta - eta_d in {n} [1/s], n x n row-major
+ *   gains->Pi[36]: metric Pi (symmetric positive definite); Pi eta~ is a force in {n} coordinates [N/m, N m/rad], n x n row-major
+ *   gains->Kd[36]: damping injection Kd (symmetric positive definite) on the velocity error ({b} in tau_body, {n} in tau_inertial) [N s/m, N m s/rad], n x n row-major
+ *   gains->Ki[36]: integral gain Ki (symmetric positive definite); Ki z is a force in {n} coordinates [N/m, N m/rad], n x n row-major
+ *   tau[6] (output): vector of 6; body-frame force and moment tau in {b}; N and N m
+ *   z_dot[6] (output): vector of 6; integrator rate z_dot = J(eta) nu - eta_d_dot + Lambda eta~ in {n}; m/s and rad/s
+ *
+ * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
+ * Cost after CSE: 365 add/sub, 437 mul, 1 div, 15 libm calls.
+ */
+int bluerov2_heavy_tau_body_integral(const double eta[6], const double nu[6], const double eta_d[6], const double eta_d_dot[6], const double eta_d_ddot[6], const double z[6], const bluerov2_heavy_integral_gains_t *gains, double tau[6], double z_dot[6]);
+
+/*
+ * bluerov2_heavy_tau_inertial_integral: inertial-frame tracking law with integral action, tau = J^T (tau_eta - Ki z), and the integrator rate (docs/integral-action.md).
+ * Paper: eq:controlaw1-inertial. Inertial-frame v-dPBC law with integral action (extends eq. controlaw1-inertial): [tau; z_dot].
+ *
+ *   eta[6]: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg)
+ *   nu[6]: body velocity nu in {b} [m/s x3, rad/s x3]
+ *   eta_d[6]: desired pose, same units and frame as eta (angles need not be wrapped)
+ *   eta_d_dot[6]: desired velocity d eta_d/dt in {n} [m/s x3, rad/s x3]
+ *   eta_d_ddot[6]: desired acceleration d^2 eta_d/dt^2 in {n} [m/s^2, rad/s^2]
+ *   z[6]: integrator state z in {n} [m x3, rad x3], owned by the caller: z_(k+1) = z_k + dt z_dot_k from z_0 = 0 (docs/integral-action.md)
+ *   gains->Lambda[36]: gain Lambda of phi(eta~) = Lambda eta~, eta~ = eta - eta_d in {n} [1/s], n x n row-major
+ *   gains->Pi[36]: metric Pi (symmetric positive definite); Pi eta~ is a force in {n} coordinates [N/m, N m/rad], n x n row-major
+ *   gains->Kd[36]: damping injection Kd (symmetric positive definite) on the velocity error ({b} in tau_body, {n} in tau_inertial) [N s/m, N m s/rad], n x n row-major
+ *   gains->Ki[36]: integral gain Ki (symmetric positive definite); Ki z is a force in {n} coordinates [N/m, N m/rad], n x n row-major
+ *   tau[6] (output): vector of 6; body-frame force and moment tau in {b}; N and N m
+ *   z_dot[6] (output): vector of 6; integrator rate z_dot = J(eta) nu - eta_d_dot + Lambda eta~ in {n}; m/s and rad/s
+ *
+ * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
+ * Cost after CSE: 312 add/sub, 355 mul, 1 div, 15 libm calls.
+ */
+int bluerov2_heavy_tau_inertial_integral(const double eta[6], const double nu[6], const double eta_d[6], const double eta_d_dot[6], const double eta_d_ddot[6], const double z[6], const bluerov2_heavy_integral_gains_t *gains, double tau[6], double z_dot[6]);
 
 /*
  * Reference filter (guidance): setpoints to a smooth desired trajectory for the tracking laws.

@@ -22,7 +22,9 @@ point are shared by the whole batch. The result has the batch axis first when an
 batch. A batch runs vectorised over the batch (no Python loop per point). When every argument is
 one point, the function runs a scalar path instead: the same expressions on Python floats with
 the math module, the result built by one np.array call; both paths meet the same accuracy
-criterion (docs/codegen.md). The gains Lambda, Pi, Kd may be omitted or None: DEFAULT_GAINS.
+criterion (docs/codegen.md). The gains Lambda, Pi, Kd (and Ki of the laws with integral action) may be
+omitted or None: DEFAULT_GAINS. The laws with integral action return a tuple (tau, z_dot); the caller
+integrates z (z_(k+1) = z_k + dt z_dot_k from z_0 = 0; docs/integral-action.md).
 Raises ValueError for a wrong shape,
 a NaN or infinite input, |cos theta| < SINGULAR_COS_THRESHOLD (functions that use J, J^-1 or T),
 or a result element that is not finite (overflow for huge finite inputs; the C code's ERR_RANGE),
@@ -43,6 +45,7 @@ DEFAULT_GAINS = {
     "Lambda": np.array([0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5]).reshape(6, 6),
     "Pi": np.array([0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5]).reshape(6, 6),
     "Kd": np.array([20.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 21.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 32.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.45, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.37, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.6]).reshape(6, 6),
+    "Ki": np.array([10.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 10.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 16.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.225, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.185, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.3]).reshape(6, 6),
 }
 
 #: Reference filter parameters of the vessel file (section reference, or its defaults), per DOF in the
@@ -80,6 +83,8 @@ __all__ = [
     "f_inertial",
     "tau_body",
     "tau_inertial",
+    "tau_body_integral",
+    "tau_inertial_integral",
     "ReferenceState",
     "reference_init",
     "reference_step",
@@ -4681,6 +4686,940 @@ def tau_inertial(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda=None, Pi=None, Kd
     out[:, 5] = 0.592*nu_r_dot6 + nu_r1*t38 + nu_r4*t49 + t52*t8 + t54*t8 - nu_r2*t48 - nu_r5*t51 - t4*t53 + 1.5*nu_r6*np.abs(r)
     _check_result("tau_inertial", out)
     return out if batched else out[0]
+
+
+def tau_body_integral(eta, nu, eta_d, eta_d_dot, eta_d_ddot, z, Lambda=None, Pi=None, Kd=None, Ki=None):
+    """body-frame tracking law with integral action, tau = tau_body - J^T Ki z, and the integrator rate (docs/integral-action.md).
+
+    Paper: eq:controlaw1. Body-frame v-dPBC law with integral action (extends eq. controlaw1): [tau; z_dot].
+
+    Args:
+        eta: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg); shape (6,) or with a batch axis first.
+        nu: body velocity nu in {b} [m/s x3, rad/s x3]; shape (6,) or with a batch axis first.
+        eta_d: desired pose, same units and frame as eta (angles need not be wrapped); shape (6,) or with a batch axis first.
+        eta_d_dot: desired velocity d eta_d/dt in {n} [m/s x3, rad/s x3]; shape (6,) or with a batch axis first.
+        eta_d_ddot: desired acceleration d^2 eta_d/dt^2 in {n} [m/s^2, rad/s^2]; shape (6,) or with a batch axis first.
+        z: integrator state z in {n} [m x3, rad x3], owned by the caller: z_(k+1) = z_k + dt z_dot_k from z_0 = 0 (docs/integral-action.md); shape (6,) or with a batch axis first.
+        Lambda: gain Lambda of phi(eta~) = Lambda eta~, eta~ = eta - eta_d in {n} [1/s], n x n row-major; shape (6, 6) or with a batch axis first; None: DEFAULT_GAINS["Lambda"].
+        Pi: metric Pi (symmetric positive definite); Pi eta~ is a force in {n} coordinates [N/m, N m/rad], n x n row-major; shape (6, 6) or with a batch axis first; None: DEFAULT_GAINS["Pi"].
+        Kd: damping injection Kd (symmetric positive definite) on the velocity error ({b} in tau_body, {n} in tau_inertial) [N s/m, N m s/rad], n x n row-major; shape (6, 6) or with a batch axis first; None: DEFAULT_GAINS["Kd"].
+        Ki: integral gain Ki (symmetric positive definite); Ki z is a force in {n} coordinates [N/m, N m/rad], n x n row-major; shape (6, 6) or with a batch axis first; None: DEFAULT_GAINS["Ki"].
+
+    Returns:
+        (tau, z_dot), each an array of shape (6,) (batch axis first for a batch):
+        tau: body-frame force and moment tau in {b}; N and N m.
+        z_dot: integrator rate z_dot = J(eta) nu - eta_d_dot + Lambda eta~ in {n}; m/s and rad/s.
+
+    Cost after CSE: 365 add/sub, 437 mul, 1 div, 15 calls.
+    """
+    if Lambda is None:
+        Lambda = DEFAULT_GAINS["Lambda"]
+    if Pi is None:
+        Pi = DEFAULT_GAINS["Pi"]
+    if Kd is None:
+        Kd = DEFAULT_GAINS["Kd"]
+    if Ki is None:
+        Ki = DEFAULT_GAINS["Ki"]
+    point = _point(
+        [(eta, 6), (nu, 6), (eta_d, 6), (eta_d_dot, 6), (eta_d_ddot, 6), (z, 6)],
+        [Lambda, Pi, Kd, Ki],
+    )
+    if point is not None:
+        try:
+            (x, y, z_, phi, theta, psi, u, v, w, p, q, r, eta_d1, eta_d2, eta_d3, eta_d4, eta_d5, eta_d6, eta_d_dot1, eta_d_dot2, eta_d_dot3, eta_d_dot4, eta_d_dot5, eta_d_dot6, eta_d_ddot1, eta_d_ddot2, eta_d_ddot3, eta_d_ddot4, eta_d_ddot5, eta_d_ddot6, z1, z2, z3, z4, z5, z6, Lambda_11, Lambda_12, Lambda_13, Lambda_14, Lambda_15, Lambda_16, Lambda_21, Lambda_22, Lambda_23, Lambda_24, Lambda_25, Lambda_26, Lambda_31, Lambda_32, Lambda_33, Lambda_34, Lambda_35, Lambda_36, Lambda_41, Lambda_42, Lambda_43, Lambda_44, Lambda_45, Lambda_46, Lambda_51, Lambda_52, Lambda_53, Lambda_54, Lambda_55, Lambda_56, Lambda_61, Lambda_62, Lambda_63, Lambda_64, Lambda_65, Lambda_66, Pi_11, Pi_12, Pi_13, Pi_14, Pi_15, Pi_16, Pi_21, Pi_22, Pi_23, Pi_24, Pi_25, Pi_26, Pi_31, Pi_32, Pi_33, Pi_34, Pi_35, Pi_36, Pi_41, Pi_42, Pi_43, Pi_44, Pi_45, Pi_46, Pi_51, Pi_52, Pi_53, Pi_54, Pi_55, Pi_56, Pi_61, Pi_62, Pi_63, Pi_64, Pi_65, Pi_66, Kd_11, Kd_12, Kd_13, Kd_14, Kd_15, Kd_16, Kd_21, Kd_22, Kd_23, Kd_24, Kd_25, Kd_26, Kd_31, Kd_32, Kd_33, Kd_34, Kd_35, Kd_36, Kd_41, Kd_42, Kd_43, Kd_44, Kd_45, Kd_46, Kd_51, Kd_52, Kd_53, Kd_54, Kd_55, Kd_56, Kd_61, Kd_62, Kd_63, Kd_64, Kd_65, Kd_66, Ki_11, Ki_12, Ki_13, Ki_14, Ki_15, Ki_16, Ki_21, Ki_22, Ki_23, Ki_24, Ki_25, Ki_26, Ki_31, Ki_32, Ki_33, Ki_34, Ki_35, Ki_36, Ki_41, Ki_42, Ki_43, Ki_44, Ki_45, Ki_46, Ki_51, Ki_52, Ki_53, Ki_54, Ki_55, Ki_56, Ki_61, Ki_62, Ki_63, Ki_64, Ki_65, Ki_66,) = point
+            cth = math.cos(theta)
+            _check_pitch_point("tau_body_integral", cth)
+            e1 = x - eta_d1
+            e2 = y - eta_d2
+            e3 = z_ - eta_d3
+            t0 = 0.15915494309189535
+            t1 = 6.283185307179586
+            e4 = phi - eta_d4 - t1*_floor(t0*(phi - eta_d4 + 3.141592653589793))
+            e5 = theta - eta_d5 - t1*_floor(t0*(theta - eta_d5 + 3.141592653589793))
+            e6 = psi - eta_d6 - t1*_floor(t0*(psi - eta_d6 + 3.141592653589793))
+            v_ref1 = eta_d_dot1 - Lambda_11*e1 - Lambda_12*e2 - Lambda_13*e3 - Lambda_14*e4 - Lambda_15*e5 - Lambda_16*e6
+            v_ref2 = eta_d_dot2 - Lambda_21*e1 - Lambda_22*e2 - Lambda_23*e3 - Lambda_24*e4 - Lambda_25*e5 - Lambda_26*e6
+            v_ref3 = eta_d_dot3 - Lambda_31*e1 - Lambda_32*e2 - Lambda_33*e3 - Lambda_34*e4 - Lambda_35*e5 - Lambda_36*e6
+            v_ref4 = eta_d_dot4 - Lambda_41*e1 - Lambda_42*e2 - Lambda_43*e3 - Lambda_44*e4 - Lambda_45*e5 - Lambda_46*e6
+            v_ref5 = eta_d_dot5 - Lambda_51*e1 - Lambda_52*e2 - Lambda_53*e3 - Lambda_54*e4 - Lambda_55*e5 - Lambda_56*e6
+            v_ref6 = eta_d_dot6 - Lambda_61*e1 - Lambda_62*e2 - Lambda_63*e3 - Lambda_64*e4 - Lambda_65*e5 - Lambda_66*e6
+            t2 = math.sin(theta)
+            t3 = math.cos(psi)
+            t4 = cth*t3
+            t5 = math.sin(psi)
+            t6 = cth*t5
+            nu_r1 = t4*v_ref1 + t6*v_ref2 - t2*v_ref3
+            t7 = math.sin(phi)
+            t8 = cth*v_ref3
+            t9 = math.cos(phi)
+            t10 = t3*t9
+            t11 = t5*t7
+            t12 = t10 + t11*t2
+            t13 = t3*t7
+            t14 = t13*t2 - t5*t9
+            nu_r2 = t12*v_ref2 + t14*v_ref1 + t7*t8
+            t15 = t11 + t10*t2
+            t16 = t13 - t2*t5*t9
+            t17 = -t16
+            nu_r3 = t15*v_ref1 + t17*v_ref2 + t8*t9
+            nu_r4 = v_ref4 - t2*v_ref6
+            t18 = cth*v_ref6
+            nu_r5 = t18*t7 + t9*v_ref5
+            nu_r6 = t18*t9 - t7*v_ref5
+            t19 = t14*v + t15*w + t4*u
+            t20 = t12*v + t17*w + t6*u
+            t21 = cth*t7
+            t22 = cth*t9
+            t23 = t21*v + t22*w - t2*u
+            t24 = 1.0/cth
+            t25 = q*t7
+            t26 = t24*t25
+            t27 = r*t9
+            t28 = t24*t27
+            t29 = p + t2*t26 + t2*t28
+            t30 = r*t7
+            t31 = -t30 + q*t9
+            t32 = t26 + t28
+            e_dot1 = t19 - eta_d_dot1
+            e_dot2 = t20 - eta_d_dot2
+            e_dot3 = t23 - eta_d_dot3
+            e_dot4 = t29 - eta_d_dot4
+            e_dot5 = t31 - eta_d_dot5
+            e_dot6 = t32 - eta_d_dot6
+            t33 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3 - Lambda_34*e_dot4 - Lambda_35*e_dot5 - Lambda_36*e_dot6
+            t34 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3 - Lambda_14*e_dot4 - Lambda_15*e_dot5 - Lambda_16*e_dot6
+            t35 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3 - Lambda_24*e_dot4 - Lambda_25*e_dot5 - Lambda_26*e_dot6
+            nu_r_dot1 = nu_r2*r + t34*t4 + t35*t6 - nu_r3*q - t2*t33
+            nu_r_dot2 = nu_r3*p + t12*t35 + t14*t34 + t21*t33 - nu_r1*r
+            nu_r_dot3 = nu_r1*q + t15*t34 + t17*t35 + t22*t33 - nu_r2*p
+            t36 = t31*t7
+            t37 = nu_r6*t31
+            t38 = eta_d_ddot6 - Lambda_61*e_dot1 - Lambda_62*e_dot2 - Lambda_63*e_dot3 - Lambda_64*e_dot4 - Lambda_65*e_dot5 - Lambda_66*e_dot6
+            nu_r_dot4 = eta_d_ddot4 - Lambda_41*e_dot1 - Lambda_42*e_dot2 - Lambda_43*e_dot3 - Lambda_44*e_dot4 - Lambda_45*e_dot5 - Lambda_46*e_dot6 - nu_r5*t36 - t2*t38 - t37*t9
+            t39 = t7*t7
+            t40 = t2*t24
+            t41 = eta_d_ddot5 - Lambda_51*e_dot1 - Lambda_52*e_dot2 - Lambda_53*e_dot3 - Lambda_54*e_dot4 - Lambda_55*e_dot5 - Lambda_56*e_dot6
+            t42 = p + t40*(t25 + t27)
+            nu_r_dot5 = t21*t38 + t41*t9 - nu_r6*(-t42 + t2*t24*t31*t7*t9) - nu_r5*t31*t39*t40
+            t43 = t9*t9
+            t44 = t40*t9
+            nu_r_dot6 = -nu_r5*(t42 + t36*t44) - t41*t7 + cth*t38*t9 - t37*t40*t43
+            t45 = 32.18*w
+            t46 = 20.62*v
+            t47 = u - nu_r1
+            t48 = v - nu_r2
+            t49 = w - nu_r3
+            t50 = p - nu_r4
+            t51 = q - nu_r5
+            t52 = r - nu_r6
+            t53 = Ki_31*z1 + Ki_32*z2 + Ki_33*z3 + Ki_34*z4 + Ki_35*z5 + Ki_36*z6
+            t54 = Ki_11*z1 + Ki_12*z2 + Ki_13*z3 + Ki_14*z4 + Ki_15*z5 + Ki_16*z6
+            t55 = Ki_21*z1 + Ki_22*z2 + Ki_23*z3 + Ki_24*z4 + Ki_25*z5 + Ki_26*z6
+            t56 = -t14
+            t57 = -t12
+            t58 = 19.86*u
+            t59 = -t15
+            t60 = 0.365*q
+            t61 = Ki_41*z1 + Ki_42*z2 + Ki_43*z3 + Ki_44*z4 + Ki_45*z5 + Ki_46*z6
+            t62 = 0.449*p
+            t63 = 1.31588*t2
+            t64 = Ki_51*z1 + Ki_52*z2 + Ki_53*z3 + Ki_54*z4 + Ki_55*z5 + Ki_56*z6
+            t65 = t24*t7
+            t66 = t40*t7
+            t67 = Ki_61*z1 + Ki_62*z2 + Ki_63*z3 + Ki_64*z4 + Ki_65*z5 + Ki_66*z6
+            t68 = t24*t9
+            values = [
+                0.982*t2 + 19.86*nu_r_dot1 + e1*(Pi_31*t2 - Pi_11*t4 - Pi_21*t6) + e2*(Pi_32*t2 - Pi_12*t4 - Pi_22*t6) + e3*(Pi_33*t2 - Pi_13*t4 - Pi_23*t6) + e4*(Pi_34*t2 - Pi_14*t4 - Pi_24*t6) + e5*(Pi_35*t2 - Pi_15*t4 - Pi_25*t6) + e6*(Pi_36*t2 - Pi_16*t4 - Pi_26*t6) + nu_r1*(141.0*abs(u) + 13.7) + nu_r5*t45 + t2*t53 - Kd_11*t47 - Kd_12*t48 - Kd_13*t49 - Kd_14*t50 - Kd_15*t51 - Kd_16*t52 - nu_r6*t46 - t4*t54 - t55*t6,
+                -0.982*t21 + 20.62*nu_r_dot2 + e1*(Pi_11*t56 + Pi_21*t57 - Pi_31*t21) + e2*(Pi_12*t56 + Pi_22*t57 - Pi_32*t21) + e3*(Pi_13*t56 + Pi_23*t57 - Pi_33*t21) + e4*(Pi_14*t56 + Pi_24*t57 - Pi_34*t21) + e5*(Pi_15*t56 + Pi_25*t57 - Pi_35*t21) + e6*(Pi_16*t56 + Pi_26*t57 - Pi_36*t21) - Kd_21*t47 - Kd_22*t48 - Kd_23*t49 - Kd_24*t50 - Kd_25*t51 - Kd_26*t52 - nu_r4*t45 - t12*t55 - t14*t54 - t21*t53 + 217.0*nu_r2*abs(v) + 19.86*nu_r6*u,
+                -0.982*t22 + 32.18*nu_r_dot3 + e1*(Pi_11*t59 + Pi_21*t16 - Pi_31*t22) + e2*(Pi_12*t59 + Pi_22*t16 - Pi_32*t22) + e3*(Pi_13*t59 + Pi_23*t16 - Pi_33*t22) + e4*(Pi_14*t59 + Pi_24*t16 - Pi_34*t22) + e5*(Pi_15*t59 + Pi_25*t16 - Pi_35*t22) + e6*(Pi_16*t59 + Pi_26*t16 - Pi_36*t22) + nu_r3*(190.0*abs(w) + 33.0) - Kd_31*t47 - Kd_32*t48 - Kd_33*t49 - Kd_34*t50 - Kd_35*t51 - Kd_36*t52 - nu_r5*t58 - t15*t54 - t17*t55 - t22*t53 + 20.62*nu_r4*v,
+                -t61 + 0.449*nu_r_dot4 - Kd_41*t47 - Kd_42*t48 - Kd_43*t49 - Kd_44*t50 - Kd_45*t51 - Kd_46*t52 - Pi_41*e1 - Pi_42*e2 - Pi_43*e3 - Pi_44*e4 - Pi_45*e5 - Pi_46*e6 - nu_r3*t46 - nu_r6*t60 + 0.592*nu_r5*r + 1.19*nu_r4*abs(p) + 32.18*nu_r2*w + 1.31588*cth*t7,
+                0.365*nu_r_dot5 + e1*(-Pi_41*t66 - Pi_51*t9 - Pi_61*t65) + e2*(-Pi_42*t66 - Pi_52*t9 - Pi_62*t65) + e3*(-Pi_43*t66 - Pi_53*t9 - Pi_63*t65) + e4*(-Pi_44*t66 - Pi_54*t9 - Pi_64*t65) + e5*(-Pi_45*t66 - Pi_55*t9 - Pi_65*t65) + e6*(-Pi_46*t66 - Pi_56*t9 - Pi_66*t65) + nu_r3*t58 + nu_r5*(0.47*abs(q) + 0.8) + nu_r6*t62 + t39*t63 + t43*t63 - Kd_51*t47 - Kd_52*t48 - Kd_53*t49 - Kd_54*t50 - Kd_55*t51 - Kd_56*t52 - nu_r1*t45 - t61*t66 - t64*t9 - t65*t67 - 0.592*nu_r4*r,
+                0.592*nu_r_dot6 + e1*(Pi_51*t7 - Pi_41*t44 - Pi_61*t68) + e2*(Pi_52*t7 - Pi_42*t44 - Pi_62*t68) + e3*(Pi_53*t7 - Pi_43*t44 - Pi_63*t68) + e4*(Pi_54*t7 - Pi_44*t44 - Pi_64*t68) + e5*(Pi_55*t7 - Pi_45*t44 - Pi_65*t68) + e6*(Pi_56*t7 - Pi_46*t44 - Pi_66*t68) + nu_r1*t46 + nu_r4*t60 + t64*t7 - Kd_61*t47 - Kd_62*t48 - Kd_63*t49 - Kd_64*t50 - Kd_65*t51 - Kd_66*t52 - nu_r2*t58 - nu_r5*t62 - t44*t61 - t67*t68 + 1.5*nu_r6*abs(r),
+                t19 - v_ref1,
+                t20 - v_ref2,
+                t23 - v_ref3,
+                t29 - v_ref4,
+                -t30 - v_ref5 + q*t9,
+                t32 - v_ref6,
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("tau_body_integral", np.array(values))
+            return (np.array(values[0:6]), np.array(values[6:12]))
+    (eta, nu, eta_d, eta_d_dot, eta_d_ddot, z, Lambda, Pi, Kd, Ki,), n, batched = _prepare(
+        "tau_body_integral",
+        [("eta", eta, 6), ("nu", nu, 6), ("eta_d", eta_d, 6), ("eta_d_dot", eta_d_dot, 6), ("eta_d_ddot", eta_d_ddot, 6), ("z", z, 6)],
+        [("Lambda", Lambda), ("Pi", Pi), ("Kd", Kd), ("Ki", Ki)],
+    )
+    x = eta[:, 0]
+    y = eta[:, 1]
+    z_ = eta[:, 2]
+    phi = eta[:, 3]
+    theta = eta[:, 4]
+    psi = eta[:, 5]
+    u = nu[:, 0]
+    v = nu[:, 1]
+    w = nu[:, 2]
+    p = nu[:, 3]
+    q = nu[:, 4]
+    r = nu[:, 5]
+    eta_d1 = eta_d[:, 0]
+    eta_d2 = eta_d[:, 1]
+    eta_d3 = eta_d[:, 2]
+    eta_d4 = eta_d[:, 3]
+    eta_d5 = eta_d[:, 4]
+    eta_d6 = eta_d[:, 5]
+    eta_d_dot1 = eta_d_dot[:, 0]
+    eta_d_dot2 = eta_d_dot[:, 1]
+    eta_d_dot3 = eta_d_dot[:, 2]
+    eta_d_dot4 = eta_d_dot[:, 3]
+    eta_d_dot5 = eta_d_dot[:, 4]
+    eta_d_dot6 = eta_d_dot[:, 5]
+    eta_d_ddot1 = eta_d_ddot[:, 0]
+    eta_d_ddot2 = eta_d_ddot[:, 1]
+    eta_d_ddot3 = eta_d_ddot[:, 2]
+    eta_d_ddot4 = eta_d_ddot[:, 3]
+    eta_d_ddot5 = eta_d_ddot[:, 4]
+    eta_d_ddot6 = eta_d_ddot[:, 5]
+    z1 = z[:, 0]
+    z2 = z[:, 1]
+    z3 = z[:, 2]
+    z4 = z[:, 3]
+    z5 = z[:, 4]
+    z6 = z[:, 5]
+    Lambda_11 = Lambda[:, 0]
+    Lambda_12 = Lambda[:, 1]
+    Lambda_13 = Lambda[:, 2]
+    Lambda_14 = Lambda[:, 3]
+    Lambda_15 = Lambda[:, 4]
+    Lambda_16 = Lambda[:, 5]
+    Lambda_21 = Lambda[:, 6]
+    Lambda_22 = Lambda[:, 7]
+    Lambda_23 = Lambda[:, 8]
+    Lambda_24 = Lambda[:, 9]
+    Lambda_25 = Lambda[:, 10]
+    Lambda_26 = Lambda[:, 11]
+    Lambda_31 = Lambda[:, 12]
+    Lambda_32 = Lambda[:, 13]
+    Lambda_33 = Lambda[:, 14]
+    Lambda_34 = Lambda[:, 15]
+    Lambda_35 = Lambda[:, 16]
+    Lambda_36 = Lambda[:, 17]
+    Lambda_41 = Lambda[:, 18]
+    Lambda_42 = Lambda[:, 19]
+    Lambda_43 = Lambda[:, 20]
+    Lambda_44 = Lambda[:, 21]
+    Lambda_45 = Lambda[:, 22]
+    Lambda_46 = Lambda[:, 23]
+    Lambda_51 = Lambda[:, 24]
+    Lambda_52 = Lambda[:, 25]
+    Lambda_53 = Lambda[:, 26]
+    Lambda_54 = Lambda[:, 27]
+    Lambda_55 = Lambda[:, 28]
+    Lambda_56 = Lambda[:, 29]
+    Lambda_61 = Lambda[:, 30]
+    Lambda_62 = Lambda[:, 31]
+    Lambda_63 = Lambda[:, 32]
+    Lambda_64 = Lambda[:, 33]
+    Lambda_65 = Lambda[:, 34]
+    Lambda_66 = Lambda[:, 35]
+    Pi_11 = Pi[:, 0]
+    Pi_12 = Pi[:, 1]
+    Pi_13 = Pi[:, 2]
+    Pi_14 = Pi[:, 3]
+    Pi_15 = Pi[:, 4]
+    Pi_16 = Pi[:, 5]
+    Pi_21 = Pi[:, 6]
+    Pi_22 = Pi[:, 7]
+    Pi_23 = Pi[:, 8]
+    Pi_24 = Pi[:, 9]
+    Pi_25 = Pi[:, 10]
+    Pi_26 = Pi[:, 11]
+    Pi_31 = Pi[:, 12]
+    Pi_32 = Pi[:, 13]
+    Pi_33 = Pi[:, 14]
+    Pi_34 = Pi[:, 15]
+    Pi_35 = Pi[:, 16]
+    Pi_36 = Pi[:, 17]
+    Pi_41 = Pi[:, 18]
+    Pi_42 = Pi[:, 19]
+    Pi_43 = Pi[:, 20]
+    Pi_44 = Pi[:, 21]
+    Pi_45 = Pi[:, 22]
+    Pi_46 = Pi[:, 23]
+    Pi_51 = Pi[:, 24]
+    Pi_52 = Pi[:, 25]
+    Pi_53 = Pi[:, 26]
+    Pi_54 = Pi[:, 27]
+    Pi_55 = Pi[:, 28]
+    Pi_56 = Pi[:, 29]
+    Pi_61 = Pi[:, 30]
+    Pi_62 = Pi[:, 31]
+    Pi_63 = Pi[:, 32]
+    Pi_64 = Pi[:, 33]
+    Pi_65 = Pi[:, 34]
+    Pi_66 = Pi[:, 35]
+    Kd_11 = Kd[:, 0]
+    Kd_12 = Kd[:, 1]
+    Kd_13 = Kd[:, 2]
+    Kd_14 = Kd[:, 3]
+    Kd_15 = Kd[:, 4]
+    Kd_16 = Kd[:, 5]
+    Kd_21 = Kd[:, 6]
+    Kd_22 = Kd[:, 7]
+    Kd_23 = Kd[:, 8]
+    Kd_24 = Kd[:, 9]
+    Kd_25 = Kd[:, 10]
+    Kd_26 = Kd[:, 11]
+    Kd_31 = Kd[:, 12]
+    Kd_32 = Kd[:, 13]
+    Kd_33 = Kd[:, 14]
+    Kd_34 = Kd[:, 15]
+    Kd_35 = Kd[:, 16]
+    Kd_36 = Kd[:, 17]
+    Kd_41 = Kd[:, 18]
+    Kd_42 = Kd[:, 19]
+    Kd_43 = Kd[:, 20]
+    Kd_44 = Kd[:, 21]
+    Kd_45 = Kd[:, 22]
+    Kd_46 = Kd[:, 23]
+    Kd_51 = Kd[:, 24]
+    Kd_52 = Kd[:, 25]
+    Kd_53 = Kd[:, 26]
+    Kd_54 = Kd[:, 27]
+    Kd_55 = Kd[:, 28]
+    Kd_56 = Kd[:, 29]
+    Kd_61 = Kd[:, 30]
+    Kd_62 = Kd[:, 31]
+    Kd_63 = Kd[:, 32]
+    Kd_64 = Kd[:, 33]
+    Kd_65 = Kd[:, 34]
+    Kd_66 = Kd[:, 35]
+    Ki_11 = Ki[:, 0]
+    Ki_12 = Ki[:, 1]
+    Ki_13 = Ki[:, 2]
+    Ki_14 = Ki[:, 3]
+    Ki_15 = Ki[:, 4]
+    Ki_16 = Ki[:, 5]
+    Ki_21 = Ki[:, 6]
+    Ki_22 = Ki[:, 7]
+    Ki_23 = Ki[:, 8]
+    Ki_24 = Ki[:, 9]
+    Ki_25 = Ki[:, 10]
+    Ki_26 = Ki[:, 11]
+    Ki_31 = Ki[:, 12]
+    Ki_32 = Ki[:, 13]
+    Ki_33 = Ki[:, 14]
+    Ki_34 = Ki[:, 15]
+    Ki_35 = Ki[:, 16]
+    Ki_36 = Ki[:, 17]
+    Ki_41 = Ki[:, 18]
+    Ki_42 = Ki[:, 19]
+    Ki_43 = Ki[:, 20]
+    Ki_44 = Ki[:, 21]
+    Ki_45 = Ki[:, 22]
+    Ki_46 = Ki[:, 23]
+    Ki_51 = Ki[:, 24]
+    Ki_52 = Ki[:, 25]
+    Ki_53 = Ki[:, 26]
+    Ki_54 = Ki[:, 27]
+    Ki_55 = Ki[:, 28]
+    Ki_56 = Ki[:, 29]
+    Ki_61 = Ki[:, 30]
+    Ki_62 = Ki[:, 31]
+    Ki_63 = Ki[:, 32]
+    Ki_64 = Ki[:, 33]
+    Ki_65 = Ki[:, 34]
+    Ki_66 = Ki[:, 35]
+    cth = np.cos(theta)
+    _check_pitch("tau_body_integral", cth)
+    e1 = x - eta_d1
+    e2 = y - eta_d2
+    e3 = z_ - eta_d3
+    t0 = 0.15915494309189535
+    t1 = 6.283185307179586
+    e4 = phi - eta_d4 - t1*np.floor(t0*(phi - eta_d4 + 3.141592653589793))
+    e5 = theta - eta_d5 - t1*np.floor(t0*(theta - eta_d5 + 3.141592653589793))
+    e6 = psi - eta_d6 - t1*np.floor(t0*(psi - eta_d6 + 3.141592653589793))
+    v_ref1 = eta_d_dot1 - Lambda_11*e1 - Lambda_12*e2 - Lambda_13*e3 - Lambda_14*e4 - Lambda_15*e5 - Lambda_16*e6
+    v_ref2 = eta_d_dot2 - Lambda_21*e1 - Lambda_22*e2 - Lambda_23*e3 - Lambda_24*e4 - Lambda_25*e5 - Lambda_26*e6
+    v_ref3 = eta_d_dot3 - Lambda_31*e1 - Lambda_32*e2 - Lambda_33*e3 - Lambda_34*e4 - Lambda_35*e5 - Lambda_36*e6
+    v_ref4 = eta_d_dot4 - Lambda_41*e1 - Lambda_42*e2 - Lambda_43*e3 - Lambda_44*e4 - Lambda_45*e5 - Lambda_46*e6
+    v_ref5 = eta_d_dot5 - Lambda_51*e1 - Lambda_52*e2 - Lambda_53*e3 - Lambda_54*e4 - Lambda_55*e5 - Lambda_56*e6
+    v_ref6 = eta_d_dot6 - Lambda_61*e1 - Lambda_62*e2 - Lambda_63*e3 - Lambda_64*e4 - Lambda_65*e5 - Lambda_66*e6
+    t2 = np.sin(theta)
+    t3 = np.cos(psi)
+    t4 = cth*t3
+    t5 = np.sin(psi)
+    t6 = cth*t5
+    nu_r1 = t4*v_ref1 + t6*v_ref2 - t2*v_ref3
+    t7 = np.sin(phi)
+    t8 = cth*v_ref3
+    t9 = np.cos(phi)
+    t10 = t3*t9
+    t11 = t5*t7
+    t12 = t10 + t11*t2
+    t13 = t3*t7
+    t14 = t13*t2 - t5*t9
+    nu_r2 = t12*v_ref2 + t14*v_ref1 + t7*t8
+    t15 = t11 + t10*t2
+    t16 = t13 - t2*t5*t9
+    t17 = -t16
+    nu_r3 = t15*v_ref1 + t17*v_ref2 + t8*t9
+    nu_r4 = v_ref4 - t2*v_ref6
+    t18 = cth*v_ref6
+    nu_r5 = t18*t7 + t9*v_ref5
+    nu_r6 = t18*t9 - t7*v_ref5
+    t19 = t14*v + t15*w + t4*u
+    t20 = t12*v + t17*w + t6*u
+    t21 = cth*t7
+    t22 = cth*t9
+    t23 = t21*v + t22*w - t2*u
+    t24 = 1.0/cth
+    t25 = q*t7
+    t26 = t24*t25
+    t27 = r*t9
+    t28 = t24*t27
+    t29 = p + t2*t26 + t2*t28
+    t30 = r*t7
+    t31 = -t30 + q*t9
+    t32 = t26 + t28
+    e_dot1 = t19 - eta_d_dot1
+    e_dot2 = t20 - eta_d_dot2
+    e_dot3 = t23 - eta_d_dot3
+    e_dot4 = t29 - eta_d_dot4
+    e_dot5 = t31 - eta_d_dot5
+    e_dot6 = t32 - eta_d_dot6
+    t33 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3 - Lambda_34*e_dot4 - Lambda_35*e_dot5 - Lambda_36*e_dot6
+    t34 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3 - Lambda_14*e_dot4 - Lambda_15*e_dot5 - Lambda_16*e_dot6
+    t35 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3 - Lambda_24*e_dot4 - Lambda_25*e_dot5 - Lambda_26*e_dot6
+    nu_r_dot1 = nu_r2*r + t34*t4 + t35*t6 - nu_r3*q - t2*t33
+    nu_r_dot2 = nu_r3*p + t12*t35 + t14*t34 + t21*t33 - nu_r1*r
+    nu_r_dot3 = nu_r1*q + t15*t34 + t17*t35 + t22*t33 - nu_r2*p
+    t36 = t31*t7
+    t37 = nu_r6*t31
+    t38 = eta_d_ddot6 - Lambda_61*e_dot1 - Lambda_62*e_dot2 - Lambda_63*e_dot3 - Lambda_64*e_dot4 - Lambda_65*e_dot5 - Lambda_66*e_dot6
+    nu_r_dot4 = eta_d_ddot4 - Lambda_41*e_dot1 - Lambda_42*e_dot2 - Lambda_43*e_dot3 - Lambda_44*e_dot4 - Lambda_45*e_dot5 - Lambda_46*e_dot6 - nu_r5*t36 - t2*t38 - t37*t9
+    t39 = t7*t7
+    t40 = t2*t24
+    t41 = eta_d_ddot5 - Lambda_51*e_dot1 - Lambda_52*e_dot2 - Lambda_53*e_dot3 - Lambda_54*e_dot4 - Lambda_55*e_dot5 - Lambda_56*e_dot6
+    t42 = p + t40*(t25 + t27)
+    nu_r_dot5 = t21*t38 + t41*t9 - nu_r6*(-t42 + t2*t24*t31*t7*t9) - nu_r5*t31*t39*t40
+    t43 = t9*t9
+    t44 = t40*t9
+    nu_r_dot6 = -nu_r5*(t42 + t36*t44) - t41*t7 + cth*t38*t9 - t37*t40*t43
+    t45 = 32.18*w
+    t46 = 20.62*v
+    t47 = u - nu_r1
+    t48 = v - nu_r2
+    t49 = w - nu_r3
+    t50 = p - nu_r4
+    t51 = q - nu_r5
+    t52 = r - nu_r6
+    t53 = Ki_31*z1 + Ki_32*z2 + Ki_33*z3 + Ki_34*z4 + Ki_35*z5 + Ki_36*z6
+    t54 = Ki_11*z1 + Ki_12*z2 + Ki_13*z3 + Ki_14*z4 + Ki_15*z5 + Ki_16*z6
+    t55 = Ki_21*z1 + Ki_22*z2 + Ki_23*z3 + Ki_24*z4 + Ki_25*z5 + Ki_26*z6
+    t56 = -t14
+    t57 = -t12
+    t58 = 19.86*u
+    t59 = -t15
+    t60 = 0.365*q
+    t61 = Ki_41*z1 + Ki_42*z2 + Ki_43*z3 + Ki_44*z4 + Ki_45*z5 + Ki_46*z6
+    t62 = 0.449*p
+    t63 = 1.31588*t2
+    t64 = Ki_51*z1 + Ki_52*z2 + Ki_53*z3 + Ki_54*z4 + Ki_55*z5 + Ki_56*z6
+    t65 = t24*t7
+    t66 = t40*t7
+    t67 = Ki_61*z1 + Ki_62*z2 + Ki_63*z3 + Ki_64*z4 + Ki_65*z5 + Ki_66*z6
+    t68 = t24*t9
+    out = np.zeros((2, n, 6))
+    out[0, :, 0] = 0.982*t2 + 19.86*nu_r_dot1 + e1*(Pi_31*t2 - Pi_11*t4 - Pi_21*t6) + e2*(Pi_32*t2 - Pi_12*t4 - Pi_22*t6) + e3*(Pi_33*t2 - Pi_13*t4 - Pi_23*t6) + e4*(Pi_34*t2 - Pi_14*t4 - Pi_24*t6) + e5*(Pi_35*t2 - Pi_15*t4 - Pi_25*t6) + e6*(Pi_36*t2 - Pi_16*t4 - Pi_26*t6) + nu_r1*(141.0*np.abs(u) + 13.7) + nu_r5*t45 + t2*t53 - Kd_11*t47 - Kd_12*t48 - Kd_13*t49 - Kd_14*t50 - Kd_15*t51 - Kd_16*t52 - nu_r6*t46 - t4*t54 - t55*t6
+    out[0, :, 1] = -0.982*t21 + 20.62*nu_r_dot2 + e1*(Pi_11*t56 + Pi_21*t57 - Pi_31*t21) + e2*(Pi_12*t56 + Pi_22*t57 - Pi_32*t21) + e3*(Pi_13*t56 + Pi_23*t57 - Pi_33*t21) + e4*(Pi_14*t56 + Pi_24*t57 - Pi_34*t21) + e5*(Pi_15*t56 + Pi_25*t57 - Pi_35*t21) + e6*(Pi_16*t56 + Pi_26*t57 - Pi_36*t21) - Kd_21*t47 - Kd_22*t48 - Kd_23*t49 - Kd_24*t50 - Kd_25*t51 - Kd_26*t52 - nu_r4*t45 - t12*t55 - t14*t54 - t21*t53 + 217.0*nu_r2*np.abs(v) + 19.86*nu_r6*u
+    out[0, :, 2] = -0.982*t22 + 32.18*nu_r_dot3 + e1*(Pi_11*t59 + Pi_21*t16 - Pi_31*t22) + e2*(Pi_12*t59 + Pi_22*t16 - Pi_32*t22) + e3*(Pi_13*t59 + Pi_23*t16 - Pi_33*t22) + e4*(Pi_14*t59 + Pi_24*t16 - Pi_34*t22) + e5*(Pi_15*t59 + Pi_25*t16 - Pi_35*t22) + e6*(Pi_16*t59 + Pi_26*t16 - Pi_36*t22) + nu_r3*(190.0*np.abs(w) + 33.0) - Kd_31*t47 - Kd_32*t48 - Kd_33*t49 - Kd_34*t50 - Kd_35*t51 - Kd_36*t52 - nu_r5*t58 - t15*t54 - t17*t55 - t22*t53 + 20.62*nu_r4*v
+    out[0, :, 3] = -t61 + 0.449*nu_r_dot4 - Kd_41*t47 - Kd_42*t48 - Kd_43*t49 - Kd_44*t50 - Kd_45*t51 - Kd_46*t52 - Pi_41*e1 - Pi_42*e2 - Pi_43*e3 - Pi_44*e4 - Pi_45*e5 - Pi_46*e6 - nu_r3*t46 - nu_r6*t60 + 0.592*nu_r5*r + 1.19*nu_r4*np.abs(p) + 32.18*nu_r2*w + 1.31588*cth*t7
+    out[0, :, 4] = 0.365*nu_r_dot5 + e1*(-Pi_41*t66 - Pi_51*t9 - Pi_61*t65) + e2*(-Pi_42*t66 - Pi_52*t9 - Pi_62*t65) + e3*(-Pi_43*t66 - Pi_53*t9 - Pi_63*t65) + e4*(-Pi_44*t66 - Pi_54*t9 - Pi_64*t65) + e5*(-Pi_45*t66 - Pi_55*t9 - Pi_65*t65) + e6*(-Pi_46*t66 - Pi_56*t9 - Pi_66*t65) + nu_r3*t58 + nu_r5*(0.47*np.abs(q) + 0.8) + nu_r6*t62 + t39*t63 + t43*t63 - Kd_51*t47 - Kd_52*t48 - Kd_53*t49 - Kd_54*t50 - Kd_55*t51 - Kd_56*t52 - nu_r1*t45 - t61*t66 - t64*t9 - t65*t67 - 0.592*nu_r4*r
+    out[0, :, 5] = 0.592*nu_r_dot6 + e1*(Pi_51*t7 - Pi_41*t44 - Pi_61*t68) + e2*(Pi_52*t7 - Pi_42*t44 - Pi_62*t68) + e3*(Pi_53*t7 - Pi_43*t44 - Pi_63*t68) + e4*(Pi_54*t7 - Pi_44*t44 - Pi_64*t68) + e5*(Pi_55*t7 - Pi_45*t44 - Pi_65*t68) + e6*(Pi_56*t7 - Pi_46*t44 - Pi_66*t68) + nu_r1*t46 + nu_r4*t60 + t64*t7 - Kd_61*t47 - Kd_62*t48 - Kd_63*t49 - Kd_64*t50 - Kd_65*t51 - Kd_66*t52 - nu_r2*t58 - nu_r5*t62 - t44*t61 - t67*t68 + 1.5*nu_r6*np.abs(r)
+    out[1, :, 0] = t19 - v_ref1
+    out[1, :, 1] = t20 - v_ref2
+    out[1, :, 2] = t23 - v_ref3
+    out[1, :, 3] = t29 - v_ref4
+    out[1, :, 4] = -t30 - v_ref5 + q*t9
+    out[1, :, 5] = t32 - v_ref6
+    _check_result("tau_body_integral", out)
+    return (out[0], out[1]) if batched else (out[0, 0], out[1, 0])
+
+
+def tau_inertial_integral(eta, nu, eta_d, eta_d_dot, eta_d_ddot, z, Lambda=None, Pi=None, Kd=None, Ki=None):
+    """inertial-frame tracking law with integral action, tau = J^T (tau_eta - Ki z), and the integrator rate (docs/integral-action.md).
+
+    Paper: eq:controlaw1-inertial. Inertial-frame v-dPBC law with integral action (extends eq. controlaw1-inertial): [tau; z_dot].
+
+    Args:
+        eta: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg); shape (6,) or with a batch axis first.
+        nu: body velocity nu in {b} [m/s x3, rad/s x3]; shape (6,) or with a batch axis first.
+        eta_d: desired pose, same units and frame as eta (angles need not be wrapped); shape (6,) or with a batch axis first.
+        eta_d_dot: desired velocity d eta_d/dt in {n} [m/s x3, rad/s x3]; shape (6,) or with a batch axis first.
+        eta_d_ddot: desired acceleration d^2 eta_d/dt^2 in {n} [m/s^2, rad/s^2]; shape (6,) or with a batch axis first.
+        z: integrator state z in {n} [m x3, rad x3], owned by the caller: z_(k+1) = z_k + dt z_dot_k from z_0 = 0 (docs/integral-action.md); shape (6,) or with a batch axis first.
+        Lambda: gain Lambda of phi(eta~) = Lambda eta~, eta~ = eta - eta_d in {n} [1/s], n x n row-major; shape (6, 6) or with a batch axis first; None: DEFAULT_GAINS["Lambda"].
+        Pi: metric Pi (symmetric positive definite); Pi eta~ is a force in {n} coordinates [N/m, N m/rad], n x n row-major; shape (6, 6) or with a batch axis first; None: DEFAULT_GAINS["Pi"].
+        Kd: damping injection Kd (symmetric positive definite) on the velocity error ({b} in tau_body, {n} in tau_inertial) [N s/m, N m s/rad], n x n row-major; shape (6, 6) or with a batch axis first; None: DEFAULT_GAINS["Kd"].
+        Ki: integral gain Ki (symmetric positive definite); Ki z is a force in {n} coordinates [N/m, N m/rad], n x n row-major; shape (6, 6) or with a batch axis first; None: DEFAULT_GAINS["Ki"].
+
+    Returns:
+        (tau, z_dot), each an array of shape (6,) (batch axis first for a batch):
+        tau: body-frame force and moment tau in {b}; N and N m.
+        z_dot: integrator rate z_dot = J(eta) nu - eta_d_dot + Lambda eta~ in {n}; m/s and rad/s.
+
+    Cost after CSE: 312 add/sub, 355 mul, 1 div, 15 calls.
+    """
+    if Lambda is None:
+        Lambda = DEFAULT_GAINS["Lambda"]
+    if Pi is None:
+        Pi = DEFAULT_GAINS["Pi"]
+    if Kd is None:
+        Kd = DEFAULT_GAINS["Kd"]
+    if Ki is None:
+        Ki = DEFAULT_GAINS["Ki"]
+    point = _point(
+        [(eta, 6), (nu, 6), (eta_d, 6), (eta_d_dot, 6), (eta_d_ddot, 6), (z, 6)],
+        [Lambda, Pi, Kd, Ki],
+    )
+    if point is not None:
+        try:
+            (x, y, z_, phi, theta, psi, u, v, w, p, q, r, eta_d1, eta_d2, eta_d3, eta_d4, eta_d5, eta_d6, eta_d_dot1, eta_d_dot2, eta_d_dot3, eta_d_dot4, eta_d_dot5, eta_d_dot6, eta_d_ddot1, eta_d_ddot2, eta_d_ddot3, eta_d_ddot4, eta_d_ddot5, eta_d_ddot6, z1, z2, z3, z4, z5, z6, Lambda_11, Lambda_12, Lambda_13, Lambda_14, Lambda_15, Lambda_16, Lambda_21, Lambda_22, Lambda_23, Lambda_24, Lambda_25, Lambda_26, Lambda_31, Lambda_32, Lambda_33, Lambda_34, Lambda_35, Lambda_36, Lambda_41, Lambda_42, Lambda_43, Lambda_44, Lambda_45, Lambda_46, Lambda_51, Lambda_52, Lambda_53, Lambda_54, Lambda_55, Lambda_56, Lambda_61, Lambda_62, Lambda_63, Lambda_64, Lambda_65, Lambda_66, Pi_11, Pi_12, Pi_13, Pi_14, Pi_15, Pi_16, Pi_21, Pi_22, Pi_23, Pi_24, Pi_25, Pi_26, Pi_31, Pi_32, Pi_33, Pi_34, Pi_35, Pi_36, Pi_41, Pi_42, Pi_43, Pi_44, Pi_45, Pi_46, Pi_51, Pi_52, Pi_53, Pi_54, Pi_55, Pi_56, Pi_61, Pi_62, Pi_63, Pi_64, Pi_65, Pi_66, Kd_11, Kd_12, Kd_13, Kd_14, Kd_15, Kd_16, Kd_21, Kd_22, Kd_23, Kd_24, Kd_25, Kd_26, Kd_31, Kd_32, Kd_33, Kd_34, Kd_35, Kd_36, Kd_41, Kd_42, Kd_43, Kd_44, Kd_45, Kd_46, Kd_51, Kd_52, Kd_53, Kd_54, Kd_55, Kd_56, Kd_61, Kd_62, Kd_63, Kd_64, Kd_65, Kd_66, Ki_11, Ki_12, Ki_13, Ki_14, Ki_15, Ki_16, Ki_21, Ki_22, Ki_23, Ki_24, Ki_25, Ki_26, Ki_31, Ki_32, Ki_33, Ki_34, Ki_35, Ki_36, Ki_41, Ki_42, Ki_43, Ki_44, Ki_45, Ki_46, Ki_51, Ki_52, Ki_53, Ki_54, Ki_55, Ki_56, Ki_61, Ki_62, Ki_63, Ki_64, Ki_65, Ki_66,) = point
+            cth = math.cos(theta)
+            _check_pitch_point("tau_inertial_integral", cth)
+            e1 = x - eta_d1
+            e2 = y - eta_d2
+            e3 = z_ - eta_d3
+            t0 = 0.15915494309189535
+            t1 = 6.283185307179586
+            e4 = phi - eta_d4 - t1*_floor(t0*(phi - eta_d4 + 3.141592653589793))
+            e5 = theta - eta_d5 - t1*_floor(t0*(theta - eta_d5 + 3.141592653589793))
+            e6 = psi - eta_d6 - t1*_floor(t0*(psi - eta_d6 + 3.141592653589793))
+            v_ref1 = eta_d_dot1 - Lambda_11*e1 - Lambda_12*e2 - Lambda_13*e3 - Lambda_14*e4 - Lambda_15*e5 - Lambda_16*e6
+            v_ref2 = eta_d_dot2 - Lambda_21*e1 - Lambda_22*e2 - Lambda_23*e3 - Lambda_24*e4 - Lambda_25*e5 - Lambda_26*e6
+            v_ref3 = eta_d_dot3 - Lambda_31*e1 - Lambda_32*e2 - Lambda_33*e3 - Lambda_34*e4 - Lambda_35*e5 - Lambda_36*e6
+            v_ref4 = eta_d_dot4 - Lambda_41*e1 - Lambda_42*e2 - Lambda_43*e3 - Lambda_44*e4 - Lambda_45*e5 - Lambda_46*e6
+            v_ref5 = eta_d_dot5 - Lambda_51*e1 - Lambda_52*e2 - Lambda_53*e3 - Lambda_54*e4 - Lambda_55*e5 - Lambda_56*e6
+            v_ref6 = eta_d_dot6 - Lambda_61*e1 - Lambda_62*e2 - Lambda_63*e3 - Lambda_64*e4 - Lambda_65*e5 - Lambda_66*e6
+            t2 = math.cos(psi)
+            t3 = cth*u
+            t4 = math.sin(phi)
+            t5 = math.sin(psi)
+            t6 = t4*t5
+            t7 = math.sin(theta)
+            t8 = math.cos(phi)
+            t9 = t2*t8
+            t10 = t6 + t7*t9
+            t11 = t2*t4
+            t12 = t11*t7 - t5*t8
+            t13 = t10*w + t12*v + t2*t3
+            t14 = t9 + t6*t7
+            t15 = -t11 + t5*t7*t8
+            t16 = t14*v + t15*w + t3*t5
+            t17 = cth*t4
+            t18 = cth*t8
+            t19 = t17*v + t18*w - t7*u
+            t20 = 1.0/cth
+            t21 = q*t4
+            t22 = t20*t21
+            t23 = r*t8
+            t24 = t20*t23
+            t25 = p + t22*t7 + t24*t7
+            t26 = r*t4
+            t27 = -t26 + q*t8
+            t28 = t22 + t24
+            t29 = -t13
+            e_dot1 = -eta_d_dot1 - t29
+            t30 = -t16
+            e_dot2 = -eta_d_dot2 - t30
+            t31 = -t19
+            e_dot3 = -eta_d_dot3 - t31
+            e_dot4 = t25 - eta_d_dot4
+            e_dot5 = t27 - eta_d_dot5
+            e_dot6 = t28 - eta_d_dot6
+            t32 = cth*t2
+            t33 = cth*t5
+            nu_r1 = t32*v_ref1 + t33*v_ref2 - t7*v_ref3
+            nu_r2 = t12*v_ref1 + t14*v_ref2 + t17*v_ref3
+            nu_r3 = t10*v_ref1 + t15*v_ref2 + t18*v_ref3
+            nu_r4 = v_ref4 - t7*v_ref6
+            nu_r5 = t17*v_ref6 + t8*v_ref5
+            nu_r6 = t18*v_ref6 - t4*v_ref5
+            t34 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3 - Lambda_34*e_dot4 - Lambda_35*e_dot5 - Lambda_36*e_dot6
+            t35 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3 - Lambda_14*e_dot4 - Lambda_15*e_dot5 - Lambda_16*e_dot6
+            t36 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3 - Lambda_24*e_dot4 - Lambda_25*e_dot5 - Lambda_26*e_dot6
+            nu_r_dot1 = nu_r2*r + t32*t35 + t33*t36 - nu_r3*q - t34*t7
+            nu_r_dot2 = nu_r3*p + t12*t35 + t14*t36 + t17*t34 - nu_r1*r
+            nu_r_dot3 = nu_r1*q + t10*t35 + t15*t36 + t18*t34 - nu_r2*p
+            t37 = t27*t4
+            t38 = nu_r6*t27
+            t39 = eta_d_ddot6 - Lambda_61*e_dot1 - Lambda_62*e_dot2 - Lambda_63*e_dot3 - Lambda_64*e_dot4 - Lambda_65*e_dot5 - Lambda_66*e_dot6
+            nu_r_dot4 = eta_d_ddot4 - Lambda_41*e_dot1 - Lambda_42*e_dot2 - Lambda_43*e_dot3 - Lambda_44*e_dot4 - Lambda_45*e_dot5 - Lambda_46*e_dot6 - nu_r5*t37 - t38*t8 - t39*t7
+            t40 = t20*t7
+            t41 = eta_d_ddot5 - Lambda_51*e_dot1 - Lambda_52*e_dot2 - Lambda_53*e_dot3 - Lambda_54*e_dot4 - Lambda_55*e_dot5 - Lambda_56*e_dot6
+            t42 = p + t40*(t21 + t23)
+            nu_r_dot5 = t17*t39 + t41*t8 - nu_r6*(-t42 + t20*t27*t4*t7*t8) - nu_r5*t27*t40*t4*t4
+            t43 = t40*t8
+            nu_r_dot6 = -nu_r5*(t42 + t37*t43) - t4*t41 + cth*t39*t8 - t38*t40*t8*t8
+            t44 = 32.18*w
+            t45 = 20.62*v
+            t46 = Ki_31*z1 + Ki_32*z2 + Ki_33*z3 + Ki_34*z4 + Ki_35*z5 + Ki_36*z6
+            t47 = Ki_11*z1 + Ki_12*z2 + Ki_13*z3 + Ki_14*z4 + Ki_15*z5 + Ki_16*z6
+            t48 = Ki_21*z1 + Ki_22*z2 + Ki_23*z3 + Ki_24*z4 + Ki_25*z5 + Ki_26*z6
+            t49 = -t29 - v_ref1
+            t50 = -t30 - v_ref2
+            t51 = -t31 - v_ref3
+            t52 = -v_ref4
+            t53 = t25 + t52
+            t54 = t27 - v_ref5
+            t55 = -v_ref6
+            t56 = t28 + t55
+            t57 = -Kd_11*t49 - Kd_12*t50 - Kd_13*t51 - Kd_14*t53 - Kd_15*t54 - Kd_16*t56 - Pi_11*e1 - Pi_12*e2 - Pi_13*e3 - Pi_14*e4 - Pi_15*e5 - Pi_16*e6
+            t58 = -Kd_21*t49 - Kd_22*t50 - Kd_23*t51 - Kd_24*t53 - Kd_25*t54 - Kd_26*t56 - Pi_21*e1 - Pi_22*e2 - Pi_23*e3 - Pi_24*e4 - Pi_25*e5 - Pi_26*e6
+            t59 = -Kd_31*t49 - Kd_32*t50 - Kd_33*t51 - Kd_34*t53 - Kd_35*t54 - Kd_36*t56 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - Pi_34*e4 - Pi_35*e5 - Pi_36*e6 - 0.982
+            t60 = 19.86*u
+            t61 = 0.365*q
+            t62 = Ki_41*z1 + Ki_42*z2 + Ki_43*z3 + Ki_44*z4 + Ki_45*z5 + Ki_46*z6
+            t63 = Kd_41*t49 + Kd_42*t50 + Kd_43*t51 + Kd_44*t53 + Kd_45*t54 + Kd_46*t56 + Pi_41*e1 + Pi_42*e2 + Pi_43*e3 + Pi_44*e4 + Pi_45*e5 + Pi_46*e6 - 1.31588*cth*t4
+            t64 = 0.449*p
+            t65 = Ki_51*z1 + Ki_52*z2 + Ki_53*z3 + Ki_54*z4 + Ki_55*z5 + Ki_56*z6
+            t66 = Ki_61*z1 + Ki_62*z2 + Ki_63*z3 + Ki_64*z4 + Ki_65*z5 + Ki_66*z6
+            t67 = t20*t4
+            t68 = t4*t40
+            t69 = -Kd_61*t49 - Kd_62*t50 - Kd_63*t51 - Kd_64*t53 - Kd_65*t54 - Kd_66*t56 - Pi_61*e1 - Pi_62*e2 - Pi_63*e3 - Pi_64*e4 - Pi_65*e5 - Pi_66*e6
+            t70 = -Kd_51*t49 - Kd_52*t50 - Kd_53*t51 - Kd_54*t53 - Kd_55*t54 - Kd_56*t56 - Pi_51*e1 - Pi_52*e2 - Pi_53*e3 - Pi_54*e4 - Pi_55*e5 - Pi_56*e6 + 1.31588*t7*t8
+            t71 = -t63
+            t72 = t20*t8
+            values = [
+                19.86*nu_r_dot1 + nu_r1*(141.0*abs(u) + 13.7) + nu_r5*t44 + t32*t57 + t33*t58 + t46*t7 - nu_r6*t45 - t32*t47 - t33*t48 - t59*t7,
+                20.62*nu_r_dot2 + nu_r6*t60 + t12*t57 + t14*t58 + t17*t59 - nu_r4*t44 - t12*t47 - t14*t48 - t17*t46 + 217.0*nu_r2*abs(v),
+                32.18*nu_r_dot3 + nu_r3*(190.0*abs(w) + 33.0) + nu_r4*t45 + t10*t57 + t15*t58 + t18*t59 - nu_r5*t60 - t10*t47 - t15*t48 - t18*t46,
+                -t62 - t63 + 0.449*nu_r_dot4 - nu_r3*t45 - nu_r6*t61 + 0.592*nu_r5*r + 1.19*nu_r4*abs(p) + 32.18*nu_r2*w,
+                0.365*nu_r_dot5 + nu_r3*t60 + nu_r5*(0.47*abs(q) + 0.8) + nu_r6*t64 + t67*t69 + t68*t71 + t70*t8 - nu_r1*t44 - t62*t68 - t65*t8 - t66*t67 - 0.592*nu_r4*r,
+                0.592*nu_r_dot6 + nu_r1*t45 + nu_r4*t61 + t4*t65 + t43*t71 + t69*t72 - nu_r2*t60 - nu_r5*t64 - t4*t70 - t43*t62 - t66*t72 + 1.5*nu_r6*abs(r),
+                t13 - v_ref1,
+                t16 - v_ref2,
+                t19 - v_ref3,
+                t25 + t52,
+                -t26 - v_ref5 + q*t8,
+                t28 + t55,
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("tau_inertial_integral", np.array(values))
+            return (np.array(values[0:6]), np.array(values[6:12]))
+    (eta, nu, eta_d, eta_d_dot, eta_d_ddot, z, Lambda, Pi, Kd, Ki,), n, batched = _prepare(
+        "tau_inertial_integral",
+        [("eta", eta, 6), ("nu", nu, 6), ("eta_d", eta_d, 6), ("eta_d_dot", eta_d_dot, 6), ("eta_d_ddot", eta_d_ddot, 6), ("z", z, 6)],
+        [("Lambda", Lambda), ("Pi", Pi), ("Kd", Kd), ("Ki", Ki)],
+    )
+    x = eta[:, 0]
+    y = eta[:, 1]
+    z_ = eta[:, 2]
+    phi = eta[:, 3]
+    theta = eta[:, 4]
+    psi = eta[:, 5]
+    u = nu[:, 0]
+    v = nu[:, 1]
+    w = nu[:, 2]
+    p = nu[:, 3]
+    q = nu[:, 4]
+    r = nu[:, 5]
+    eta_d1 = eta_d[:, 0]
+    eta_d2 = eta_d[:, 1]
+    eta_d3 = eta_d[:, 2]
+    eta_d4 = eta_d[:, 3]
+    eta_d5 = eta_d[:, 4]
+    eta_d6 = eta_d[:, 5]
+    eta_d_dot1 = eta_d_dot[:, 0]
+    eta_d_dot2 = eta_d_dot[:, 1]
+    eta_d_dot3 = eta_d_dot[:, 2]
+    eta_d_dot4 = eta_d_dot[:, 3]
+    eta_d_dot5 = eta_d_dot[:, 4]
+    eta_d_dot6 = eta_d_dot[:, 5]
+    eta_d_ddot1 = eta_d_ddot[:, 0]
+    eta_d_ddot2 = eta_d_ddot[:, 1]
+    eta_d_ddot3 = eta_d_ddot[:, 2]
+    eta_d_ddot4 = eta_d_ddot[:, 3]
+    eta_d_ddot5 = eta_d_ddot[:, 4]
+    eta_d_ddot6 = eta_d_ddot[:, 5]
+    z1 = z[:, 0]
+    z2 = z[:, 1]
+    z3 = z[:, 2]
+    z4 = z[:, 3]
+    z5 = z[:, 4]
+    z6 = z[:, 5]
+    Lambda_11 = Lambda[:, 0]
+    Lambda_12 = Lambda[:, 1]
+    Lambda_13 = Lambda[:, 2]
+    Lambda_14 = Lambda[:, 3]
+    Lambda_15 = Lambda[:, 4]
+    Lambda_16 = Lambda[:, 5]
+    Lambda_21 = Lambda[:, 6]
+    Lambda_22 = Lambda[:, 7]
+    Lambda_23 = Lambda[:, 8]
+    Lambda_24 = Lambda[:, 9]
+    Lambda_25 = Lambda[:, 10]
+    Lambda_26 = Lambda[:, 11]
+    Lambda_31 = Lambda[:, 12]
+    Lambda_32 = Lambda[:, 13]
+    Lambda_33 = Lambda[:, 14]
+    Lambda_34 = Lambda[:, 15]
+    Lambda_35 = Lambda[:, 16]
+    Lambda_36 = Lambda[:, 17]
+    Lambda_41 = Lambda[:, 18]
+    Lambda_42 = Lambda[:, 19]
+    Lambda_43 = Lambda[:, 20]
+    Lambda_44 = Lambda[:, 21]
+    Lambda_45 = Lambda[:, 22]
+    Lambda_46 = Lambda[:, 23]
+    Lambda_51 = Lambda[:, 24]
+    Lambda_52 = Lambda[:, 25]
+    Lambda_53 = Lambda[:, 26]
+    Lambda_54 = Lambda[:, 27]
+    Lambda_55 = Lambda[:, 28]
+    Lambda_56 = Lambda[:, 29]
+    Lambda_61 = Lambda[:, 30]
+    Lambda_62 = Lambda[:, 31]
+    Lambda_63 = Lambda[:, 32]
+    Lambda_64 = Lambda[:, 33]
+    Lambda_65 = Lambda[:, 34]
+    Lambda_66 = Lambda[:, 35]
+    Pi_11 = Pi[:, 0]
+    Pi_12 = Pi[:, 1]
+    Pi_13 = Pi[:, 2]
+    Pi_14 = Pi[:, 3]
+    Pi_15 = Pi[:, 4]
+    Pi_16 = Pi[:, 5]
+    Pi_21 = Pi[:, 6]
+    Pi_22 = Pi[:, 7]
+    Pi_23 = Pi[:, 8]
+    Pi_24 = Pi[:, 9]
+    Pi_25 = Pi[:, 10]
+    Pi_26 = Pi[:, 11]
+    Pi_31 = Pi[:, 12]
+    Pi_32 = Pi[:, 13]
+    Pi_33 = Pi[:, 14]
+    Pi_34 = Pi[:, 15]
+    Pi_35 = Pi[:, 16]
+    Pi_36 = Pi[:, 17]
+    Pi_41 = Pi[:, 18]
+    Pi_42 = Pi[:, 19]
+    Pi_43 = Pi[:, 20]
+    Pi_44 = Pi[:, 21]
+    Pi_45 = Pi[:, 22]
+    Pi_46 = Pi[:, 23]
+    Pi_51 = Pi[:, 24]
+    Pi_52 = Pi[:, 25]
+    Pi_53 = Pi[:, 26]
+    Pi_54 = Pi[:, 27]
+    Pi_55 = Pi[:, 28]
+    Pi_56 = Pi[:, 29]
+    Pi_61 = Pi[:, 30]
+    Pi_62 = Pi[:, 31]
+    Pi_63 = Pi[:, 32]
+    Pi_64 = Pi[:, 33]
+    Pi_65 = Pi[:, 34]
+    Pi_66 = Pi[:, 35]
+    Kd_11 = Kd[:, 0]
+    Kd_12 = Kd[:, 1]
+    Kd_13 = Kd[:, 2]
+    Kd_14 = Kd[:, 3]
+    Kd_15 = Kd[:, 4]
+    Kd_16 = Kd[:, 5]
+    Kd_21 = Kd[:, 6]
+    Kd_22 = Kd[:, 7]
+    Kd_23 = Kd[:, 8]
+    Kd_24 = Kd[:, 9]
+    Kd_25 = Kd[:, 10]
+    Kd_26 = Kd[:, 11]
+    Kd_31 = Kd[:, 12]
+    Kd_32 = Kd[:, 13]
+    Kd_33 = Kd[:, 14]
+    Kd_34 = Kd[:, 15]
+    Kd_35 = Kd[:, 16]
+    Kd_36 = Kd[:, 17]
+    Kd_41 = Kd[:, 18]
+    Kd_42 = Kd[:, 19]
+    Kd_43 = Kd[:, 20]
+    Kd_44 = Kd[:, 21]
+    Kd_45 = Kd[:, 22]
+    Kd_46 = Kd[:, 23]
+    Kd_51 = Kd[:, 24]
+    Kd_52 = Kd[:, 25]
+    Kd_53 = Kd[:, 26]
+    Kd_54 = Kd[:, 27]
+    Kd_55 = Kd[:, 28]
+    Kd_56 = Kd[:, 29]
+    Kd_61 = Kd[:, 30]
+    Kd_62 = Kd[:, 31]
+    Kd_63 = Kd[:, 32]
+    Kd_64 = Kd[:, 33]
+    Kd_65 = Kd[:, 34]
+    Kd_66 = Kd[:, 35]
+    Ki_11 = Ki[:, 0]
+    Ki_12 = Ki[:, 1]
+    Ki_13 = Ki[:, 2]
+    Ki_14 = Ki[:, 3]
+    Ki_15 = Ki[:, 4]
+    Ki_16 = Ki[:, 5]
+    Ki_21 = Ki[:, 6]
+    Ki_22 = Ki[:, 7]
+    Ki_23 = Ki[:, 8]
+    Ki_24 = Ki[:, 9]
+    Ki_25 = Ki[:, 10]
+    Ki_26 = Ki[:, 11]
+    Ki_31 = Ki[:, 12]
+    Ki_32 = Ki[:, 13]
+    Ki_33 = Ki[:, 14]
+    Ki_34 = Ki[:, 15]
+    Ki_35 = Ki[:, 16]
+    Ki_36 = Ki[:, 17]
+    Ki_41 = Ki[:, 18]
+    Ki_42 = Ki[:, 19]
+    Ki_43 = Ki[:, 20]
+    Ki_44 = Ki[:, 21]
+    Ki_45 = Ki[:, 22]
+    Ki_46 = Ki[:, 23]
+    Ki_51 = Ki[:, 24]
+    Ki_52 = Ki[:, 25]
+    Ki_53 = Ki[:, 26]
+    Ki_54 = Ki[:, 27]
+    Ki_55 = Ki[:, 28]
+    Ki_56 = Ki[:, 29]
+    Ki_61 = Ki[:, 30]
+    Ki_62 = Ki[:, 31]
+    Ki_63 = Ki[:, 32]
+    Ki_64 = Ki[:, 33]
+    Ki_65 = Ki[:, 34]
+    Ki_66 = Ki[:, 35]
+    cth = np.cos(theta)
+    _check_pitch("tau_inertial_integral", cth)
+    e1 = x - eta_d1
+    e2 = y - eta_d2
+    e3 = z_ - eta_d3
+    t0 = 0.15915494309189535
+    t1 = 6.283185307179586
+    e4 = phi - eta_d4 - t1*np.floor(t0*(phi - eta_d4 + 3.141592653589793))
+    e5 = theta - eta_d5 - t1*np.floor(t0*(theta - eta_d5 + 3.141592653589793))
+    e6 = psi - eta_d6 - t1*np.floor(t0*(psi - eta_d6 + 3.141592653589793))
+    v_ref1 = eta_d_dot1 - Lambda_11*e1 - Lambda_12*e2 - Lambda_13*e3 - Lambda_14*e4 - Lambda_15*e5 - Lambda_16*e6
+    v_ref2 = eta_d_dot2 - Lambda_21*e1 - Lambda_22*e2 - Lambda_23*e3 - Lambda_24*e4 - Lambda_25*e5 - Lambda_26*e6
+    v_ref3 = eta_d_dot3 - Lambda_31*e1 - Lambda_32*e2 - Lambda_33*e3 - Lambda_34*e4 - Lambda_35*e5 - Lambda_36*e6
+    v_ref4 = eta_d_dot4 - Lambda_41*e1 - Lambda_42*e2 - Lambda_43*e3 - Lambda_44*e4 - Lambda_45*e5 - Lambda_46*e6
+    v_ref5 = eta_d_dot5 - Lambda_51*e1 - Lambda_52*e2 - Lambda_53*e3 - Lambda_54*e4 - Lambda_55*e5 - Lambda_56*e6
+    v_ref6 = eta_d_dot6 - Lambda_61*e1 - Lambda_62*e2 - Lambda_63*e3 - Lambda_64*e4 - Lambda_65*e5 - Lambda_66*e6
+    t2 = np.cos(psi)
+    t3 = cth*u
+    t4 = np.sin(phi)
+    t5 = np.sin(psi)
+    t6 = t4*t5
+    t7 = np.sin(theta)
+    t8 = np.cos(phi)
+    t9 = t2*t8
+    t10 = t6 + t7*t9
+    t11 = t2*t4
+    t12 = t11*t7 - t5*t8
+    t13 = t10*w + t12*v + t2*t3
+    t14 = t9 + t6*t7
+    t15 = -t11 + t5*t7*t8
+    t16 = t14*v + t15*w + t3*t5
+    t17 = cth*t4
+    t18 = cth*t8
+    t19 = t17*v + t18*w - t7*u
+    t20 = 1.0/cth
+    t21 = q*t4
+    t22 = t20*t21
+    t23 = r*t8
+    t24 = t20*t23
+    t25 = p + t22*t7 + t24*t7
+    t26 = r*t4
+    t27 = -t26 + q*t8
+    t28 = t22 + t24
+    t29 = -t13
+    e_dot1 = -eta_d_dot1 - t29
+    t30 = -t16
+    e_dot2 = -eta_d_dot2 - t30
+    t31 = -t19
+    e_dot3 = -eta_d_dot3 - t31
+    e_dot4 = t25 - eta_d_dot4
+    e_dot5 = t27 - eta_d_dot5
+    e_dot6 = t28 - eta_d_dot6
+    t32 = cth*t2
+    t33 = cth*t5
+    nu_r1 = t32*v_ref1 + t33*v_ref2 - t7*v_ref3
+    nu_r2 = t12*v_ref1 + t14*v_ref2 + t17*v_ref3
+    nu_r3 = t10*v_ref1 + t15*v_ref2 + t18*v_ref3
+    nu_r4 = v_ref4 - t7*v_ref6
+    nu_r5 = t17*v_ref6 + t8*v_ref5
+    nu_r6 = t18*v_ref6 - t4*v_ref5
+    t34 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3 - Lambda_34*e_dot4 - Lambda_35*e_dot5 - Lambda_36*e_dot6
+    t35 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3 - Lambda_14*e_dot4 - Lambda_15*e_dot5 - Lambda_16*e_dot6
+    t36 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3 - Lambda_24*e_dot4 - Lambda_25*e_dot5 - Lambda_26*e_dot6
+    nu_r_dot1 = nu_r2*r + t32*t35 + t33*t36 - nu_r3*q - t34*t7
+    nu_r_dot2 = nu_r3*p + t12*t35 + t14*t36 + t17*t34 - nu_r1*r
+    nu_r_dot3 = nu_r1*q + t10*t35 + t15*t36 + t18*t34 - nu_r2*p
+    t37 = t27*t4
+    t38 = nu_r6*t27
+    t39 = eta_d_ddot6 - Lambda_61*e_dot1 - Lambda_62*e_dot2 - Lambda_63*e_dot3 - Lambda_64*e_dot4 - Lambda_65*e_dot5 - Lambda_66*e_dot6
+    nu_r_dot4 = eta_d_ddot4 - Lambda_41*e_dot1 - Lambda_42*e_dot2 - Lambda_43*e_dot3 - Lambda_44*e_dot4 - Lambda_45*e_dot5 - Lambda_46*e_dot6 - nu_r5*t37 - t38*t8 - t39*t7
+    t40 = t20*t7
+    t41 = eta_d_ddot5 - Lambda_51*e_dot1 - Lambda_52*e_dot2 - Lambda_53*e_dot3 - Lambda_54*e_dot4 - Lambda_55*e_dot5 - Lambda_56*e_dot6
+    t42 = p + t40*(t21 + t23)
+    nu_r_dot5 = t17*t39 + t41*t8 - nu_r6*(-t42 + t20*t27*t4*t7*t8) - nu_r5*t27*t40*t4*t4
+    t43 = t40*t8
+    nu_r_dot6 = -nu_r5*(t42 + t37*t43) - t4*t41 + cth*t39*t8 - t38*t40*t8*t8
+    t44 = 32.18*w
+    t45 = 20.62*v
+    t46 = Ki_31*z1 + Ki_32*z2 + Ki_33*z3 + Ki_34*z4 + Ki_35*z5 + Ki_36*z6
+    t47 = Ki_11*z1 + Ki_12*z2 + Ki_13*z3 + Ki_14*z4 + Ki_15*z5 + Ki_16*z6
+    t48 = Ki_21*z1 + Ki_22*z2 + Ki_23*z3 + Ki_24*z4 + Ki_25*z5 + Ki_26*z6
+    t49 = -t29 - v_ref1
+    t50 = -t30 - v_ref2
+    t51 = -t31 - v_ref3
+    t52 = -v_ref4
+    t53 = t25 + t52
+    t54 = t27 - v_ref5
+    t55 = -v_ref6
+    t56 = t28 + t55
+    t57 = -Kd_11*t49 - Kd_12*t50 - Kd_13*t51 - Kd_14*t53 - Kd_15*t54 - Kd_16*t56 - Pi_11*e1 - Pi_12*e2 - Pi_13*e3 - Pi_14*e4 - Pi_15*e5 - Pi_16*e6
+    t58 = -Kd_21*t49 - Kd_22*t50 - Kd_23*t51 - Kd_24*t53 - Kd_25*t54 - Kd_26*t56 - Pi_21*e1 - Pi_22*e2 - Pi_23*e3 - Pi_24*e4 - Pi_25*e5 - Pi_26*e6
+    t59 = -Kd_31*t49 - Kd_32*t50 - Kd_33*t51 - Kd_34*t53 - Kd_35*t54 - Kd_36*t56 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - Pi_34*e4 - Pi_35*e5 - Pi_36*e6 - 0.982
+    t60 = 19.86*u
+    t61 = 0.365*q
+    t62 = Ki_41*z1 + Ki_42*z2 + Ki_43*z3 + Ki_44*z4 + Ki_45*z5 + Ki_46*z6
+    t63 = Kd_41*t49 + Kd_42*t50 + Kd_43*t51 + Kd_44*t53 + Kd_45*t54 + Kd_46*t56 + Pi_41*e1 + Pi_42*e2 + Pi_43*e3 + Pi_44*e4 + Pi_45*e5 + Pi_46*e6 - 1.31588*cth*t4
+    t64 = 0.449*p
+    t65 = Ki_51*z1 + Ki_52*z2 + Ki_53*z3 + Ki_54*z4 + Ki_55*z5 + Ki_56*z6
+    t66 = Ki_61*z1 + Ki_62*z2 + Ki_63*z3 + Ki_64*z4 + Ki_65*z5 + Ki_66*z6
+    t67 = t20*t4
+    t68 = t4*t40
+    t69 = -Kd_61*t49 - Kd_62*t50 - Kd_63*t51 - Kd_64*t53 - Kd_65*t54 - Kd_66*t56 - Pi_61*e1 - Pi_62*e2 - Pi_63*e3 - Pi_64*e4 - Pi_65*e5 - Pi_66*e6
+    t70 = -Kd_51*t49 - Kd_52*t50 - Kd_53*t51 - Kd_54*t53 - Kd_55*t54 - Kd_56*t56 - Pi_51*e1 - Pi_52*e2 - Pi_53*e3 - Pi_54*e4 - Pi_55*e5 - Pi_56*e6 + 1.31588*t7*t8
+    t71 = -t63
+    t72 = t20*t8
+    out = np.zeros((2, n, 6))
+    out[0, :, 0] = 19.86*nu_r_dot1 + nu_r1*(141.0*np.abs(u) + 13.7) + nu_r5*t44 + t32*t57 + t33*t58 + t46*t7 - nu_r6*t45 - t32*t47 - t33*t48 - t59*t7
+    out[0, :, 1] = 20.62*nu_r_dot2 + nu_r6*t60 + t12*t57 + t14*t58 + t17*t59 - nu_r4*t44 - t12*t47 - t14*t48 - t17*t46 + 217.0*nu_r2*np.abs(v)
+    out[0, :, 2] = 32.18*nu_r_dot3 + nu_r3*(190.0*np.abs(w) + 33.0) + nu_r4*t45 + t10*t57 + t15*t58 + t18*t59 - nu_r5*t60 - t10*t47 - t15*t48 - t18*t46
+    out[0, :, 3] = -t62 - t63 + 0.449*nu_r_dot4 - nu_r3*t45 - nu_r6*t61 + 0.592*nu_r5*r + 1.19*nu_r4*np.abs(p) + 32.18*nu_r2*w
+    out[0, :, 4] = 0.365*nu_r_dot5 + nu_r3*t60 + nu_r5*(0.47*np.abs(q) + 0.8) + nu_r6*t64 + t67*t69 + t68*t71 + t70*t8 - nu_r1*t44 - t62*t68 - t65*t8 - t66*t67 - 0.592*nu_r4*r
+    out[0, :, 5] = 0.592*nu_r_dot6 + nu_r1*t45 + nu_r4*t61 + t4*t65 + t43*t71 + t69*t72 - nu_r2*t60 - nu_r5*t64 - t4*t70 - t43*t62 - t66*t72 + 1.5*nu_r6*np.abs(r)
+    out[1, :, 0] = t13 - v_ref1
+    out[1, :, 1] = t16 - v_ref2
+    out[1, :, 2] = t19 - v_ref3
+    out[1, :, 3] = t25 + t52
+    out[1, :, 4] = -t26 - v_ref5 + q*t8
+    out[1, :, 5] = t28 + t55
+    _check_result("tau_inertial_integral", out)
+    return (out[0], out[1]) if batched else (out[0, 0], out[1, 0])
 
 
 class ReferenceState(NamedTuple):

@@ -414,6 +414,253 @@ int cybership2_tau_inertial(const double eta[3], const double nu[3], const doubl
     return CYBERSHIP2_OK;
 }
 
+int cybership2_tau_body_integral(const double eta[3], const double nu[3], const double eta_d[3], const double eta_d_dot[3], const double eta_d_ddot[3], const double z[3], const cybership2_integral_gains_t *gains, double tau[3], double z_dot[3])
+{
+    if (tau == NULL || z_dot == NULL) {
+        if (tau != NULL) {
+            cybership2_zero_(tau, 3u);
+        }
+        if (z_dot != NULL) {
+            cybership2_zero_(z_dot, 3u);
+        }
+        return CYBERSHIP2_ERR_NULL;
+    }
+    if (eta == NULL || nu == NULL || eta_d == NULL || eta_d_dot == NULL || eta_d_ddot == NULL || z == NULL || gains == NULL) {
+        cybership2_zero_(tau, 3u);
+        cybership2_zero_(z_dot, 3u);
+        return CYBERSHIP2_ERR_NULL;
+    }
+    if (!cybership2_finite_(eta, 3u) || !cybership2_finite_(nu, 3u) || !cybership2_finite_(eta_d, 3u) || !cybership2_finite_(eta_d_dot, 3u) || !cybership2_finite_(eta_d_ddot, 3u) || !cybership2_finite_(z, 3u) || !cybership2_finite_(gains->Lambda, 9u) || !cybership2_finite_(gains->Pi, 9u) || !cybership2_finite_(gains->Kd, 9u) || !cybership2_finite_(gains->Ki, 9u)) {
+        cybership2_zero_(tau, 3u);
+        cybership2_zero_(z_dot, 3u);
+        return CYBERSHIP2_ERR_NONFINITE;
+    }
+    {
+        const double x = eta[0];
+        const double eta_d1 = eta_d[0];
+        const double e1 = x - eta_d1;
+        const double y = eta[1];
+        const double eta_d2 = eta_d[1];
+        const double e2 = y - eta_d2;
+        const double psi = eta[2];
+        const double eta_d3 = eta_d[2];
+        const double e3 = psi - eta_d3 - 6.283185307179586*floor(0.15915494309189535*(psi - eta_d3 + 3.141592653589793));
+        const double eta_d_dot1 = eta_d_dot[0];
+        const double Lambda_11 = gains->Lambda[0];
+        const double Lambda_12 = gains->Lambda[1];
+        const double Lambda_13 = gains->Lambda[2];
+        const double v_ref1 = eta_d_dot1 - Lambda_11*e1 - Lambda_12*e2 - Lambda_13*e3;
+        const double eta_d_dot2 = eta_d_dot[1];
+        const double Lambda_21 = gains->Lambda[3];
+        const double Lambda_22 = gains->Lambda[4];
+        const double Lambda_23 = gains->Lambda[5];
+        const double v_ref2 = eta_d_dot2 - Lambda_21*e1 - Lambda_22*e2 - Lambda_23*e3;
+        const double eta_d_dot3 = eta_d_dot[2];
+        const double Lambda_31 = gains->Lambda[6];
+        const double Lambda_32 = gains->Lambda[7];
+        const double Lambda_33 = gains->Lambda[8];
+        const double v_ref3 = eta_d_dot3 - Lambda_31*e1 - Lambda_32*e2 - Lambda_33*e3;
+        const double t0 = cos(psi);
+        const double t1 = sin(psi);
+        const double nu_r1 = t0*v_ref1 + t1*v_ref2;
+        const double nu_r2 = t0*v_ref2 - t1*v_ref1;
+        const double v = nu[1];
+        const double t2 = t1*v;
+        const double u = nu[0];
+        const double eta_dot_m1 = -t2 + t0*u;
+        const double t3 = t0*v + t1*u;
+        const double e_dot1 = eta_dot_m1 - eta_d_dot1;
+        const double e_dot2 = t3 - eta_d_dot2;
+        const double r = nu[2];
+        const double e_dot3 = r - eta_d_dot3;
+        const double eta_d_ddot1 = eta_d_ddot[0];
+        const double t4 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3;
+        const double eta_d_ddot2 = eta_d_ddot[1];
+        const double t5 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3;
+        const double nu_r_dot1 = nu_r2*r + t0*t4 + t1*t5;
+        const double nu_r_dot2 = t0*t5 - nu_r1*r - t1*t4;
+        const double eta_d_ddot3 = eta_d_ddot[2];
+        const double nu_r_dot3 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3;
+        const double t6 = u - nu_r1;
+        const double t7 = v - nu_r2;
+        const double t8 = r - v_ref3;
+        const double t9 = 33.8*v + 1.0948*r;
+        const double z1 = z[0];
+        const double z2 = z[1];
+        const double z3 = z[2];
+        const double Ki_11 = gains->Ki[0];
+        const double Ki_12 = gains->Ki[1];
+        const double Ki_13 = gains->Ki[2];
+        const double t10 = Ki_11*z1 + Ki_12*z2 + Ki_13*z3;
+        const double Ki_21 = gains->Ki[3];
+        const double Ki_22 = gains->Ki[4];
+        const double Ki_23 = gains->Ki[5];
+        const double t11 = Ki_21*z1 + Ki_22*z2 + Ki_23*z3;
+        const double t12 = fabs(r);
+        const double t13 = fabs(v);
+        const double t14 = 25.8*u;
+        const double Pi_11 = gains->Pi[0];
+        const double Pi_12 = gains->Pi[1];
+        const double Pi_13 = gains->Pi[2];
+        const double Pi_21 = gains->Pi[3];
+        const double Pi_22 = gains->Pi[4];
+        const double Pi_23 = gains->Pi[5];
+        const double Kd_11 = gains->Kd[0];
+        const double Kd_12 = gains->Kd[1];
+        const double Kd_13 = gains->Kd[2];
+        const double Kd_21 = gains->Kd[3];
+        const double Kd_22 = gains->Kd[4];
+        const double Kd_23 = gains->Kd[5];
+        const double Pi_31 = gains->Pi[6];
+        const double Pi_32 = gains->Pi[7];
+        const double Pi_33 = gains->Pi[8];
+        const double Kd_31 = gains->Kd[6];
+        const double Kd_32 = gains->Kd[7];
+        const double Kd_33 = gains->Kd[8];
+        const double Ki_31 = gains->Ki[6];
+        const double Ki_32 = gains->Ki[7];
+        const double Ki_33 = gains->Ki[8];
+        tau[0] = 25.8*nu_r_dot1 + e1*(-Pi_11*t0 - Pi_21*t1) + e2*(-Pi_12*t0 - Pi_22*t1) + e3*(-Pi_13*t0 - Pi_23*t1) + nu_r1*(1.32742*fabs(u) + 5.86643*u*u + 0.72253) - Kd_11*t6 - Kd_12*t7 - Kd_13*t8 - t0*t10 - t1*t11 - t9*v_ref3;
+        tau[1] = 33.8*nu_r_dot2 + 1.0948*nu_r_dot3 + e1*(Pi_11*t1 - Pi_21*t0) + e2*(Pi_12*t1 - Pi_22*t0) + e3*(Pi_13*t1 - Pi_23*t0) + nu_r2*(0.805*t12 + 36.47287*t13 + 0.88965) + t1*t10 + v_ref3*(t14 + 3.45*t12 + 0.845*t13 + 7.25) - Kd_21*t6 - Kd_22*t7 - Kd_23*t8 - t0*t11;
+        tau[2] = 1.0948*nu_r_dot2 + 2.7599998*nu_r_dot3 + nu_r1*t9 + nu_r2*(-t14 - 3.95645*t13 - 0.13*t12 - 0.0313) + v_ref3*(0.08*t13 + 0.75*t12 + 1.9) - Kd_31*t6 - Kd_32*t7 - Kd_33*t8 - Ki_31*z1 - Ki_32*z2 - Ki_33*z3 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3;
+        z_dot[0] = -t2 - v_ref1 + t0*u;
+        z_dot[1] = t3 - v_ref2;
+        z_dot[2] = r - v_ref3;
+    }
+    if (!cybership2_finite_(tau, 3u) || !cybership2_finite_(z_dot, 3u)) {
+        cybership2_zero_(tau, 3u);
+        cybership2_zero_(z_dot, 3u);
+        return CYBERSHIP2_ERR_RANGE;
+    }
+    return CYBERSHIP2_OK;
+}
+
+int cybership2_tau_inertial_integral(const double eta[3], const double nu[3], const double eta_d[3], const double eta_d_dot[3], const double eta_d_ddot[3], const double z[3], const cybership2_integral_gains_t *gains, double tau[3], double z_dot[3])
+{
+    if (tau == NULL || z_dot == NULL) {
+        if (tau != NULL) {
+            cybership2_zero_(tau, 3u);
+        }
+        if (z_dot != NULL) {
+            cybership2_zero_(z_dot, 3u);
+        }
+        return CYBERSHIP2_ERR_NULL;
+    }
+    if (eta == NULL || nu == NULL || eta_d == NULL || eta_d_dot == NULL || eta_d_ddot == NULL || z == NULL || gains == NULL) {
+        cybership2_zero_(tau, 3u);
+        cybership2_zero_(z_dot, 3u);
+        return CYBERSHIP2_ERR_NULL;
+    }
+    if (!cybership2_finite_(eta, 3u) || !cybership2_finite_(nu, 3u) || !cybership2_finite_(eta_d, 3u) || !cybership2_finite_(eta_d_dot, 3u) || !cybership2_finite_(eta_d_ddot, 3u) || !cybership2_finite_(z, 3u) || !cybership2_finite_(gains->Lambda, 9u) || !cybership2_finite_(gains->Pi, 9u) || !cybership2_finite_(gains->Kd, 9u) || !cybership2_finite_(gains->Ki, 9u)) {
+        cybership2_zero_(tau, 3u);
+        cybership2_zero_(z_dot, 3u);
+        return CYBERSHIP2_ERR_NONFINITE;
+    }
+    {
+        const double x = eta[0];
+        const double eta_d1 = eta_d[0];
+        const double e1 = x - eta_d1;
+        const double y = eta[1];
+        const double eta_d2 = eta_d[1];
+        const double e2 = y - eta_d2;
+        const double psi = eta[2];
+        const double eta_d3 = eta_d[2];
+        const double e3 = psi - eta_d3 - 6.283185307179586*floor(0.15915494309189535*(psi - eta_d3 + 3.141592653589793));
+        const double eta_d_dot1 = eta_d_dot[0];
+        const double Lambda_11 = gains->Lambda[0];
+        const double Lambda_12 = gains->Lambda[1];
+        const double Lambda_13 = gains->Lambda[2];
+        const double v_ref1 = eta_d_dot1 - Lambda_11*e1 - Lambda_12*e2 - Lambda_13*e3;
+        const double eta_d_dot2 = eta_d_dot[1];
+        const double Lambda_21 = gains->Lambda[3];
+        const double Lambda_22 = gains->Lambda[4];
+        const double Lambda_23 = gains->Lambda[5];
+        const double v_ref2 = eta_d_dot2 - Lambda_21*e1 - Lambda_22*e2 - Lambda_23*e3;
+        const double eta_d_dot3 = eta_d_dot[2];
+        const double Lambda_31 = gains->Lambda[6];
+        const double Lambda_32 = gains->Lambda[7];
+        const double Lambda_33 = gains->Lambda[8];
+        const double v_ref3 = eta_d_dot3 - Lambda_31*e1 - Lambda_32*e2 - Lambda_33*e3;
+        const double t0 = cos(psi);
+        const double t1 = sin(psi);
+        const double v = nu[1];
+        const double t2 = t1*v;
+        const double u = nu[0];
+        const double x_dot = -t2 + t0*u;
+        const double t3 = t0*v + t1*u;
+        const double t4 = -x_dot;
+        const double e_dot1 = -eta_d_dot1 - t4;
+        const double t5 = -t3;
+        const double e_dot2 = -eta_d_dot2 - t5;
+        const double r = nu[2];
+        const double e_dot3 = r - eta_d_dot3;
+        const double nu_r1 = t0*v_ref1 + t1*v_ref2;
+        const double nu_r2 = t0*v_ref2 - t1*v_ref1;
+        const double eta_d_ddot1 = eta_d_ddot[0];
+        const double t6 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3;
+        const double eta_d_ddot2 = eta_d_ddot[1];
+        const double t7 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3;
+        const double nu_r_dot1 = nu_r2*r + t0*t6 + t1*t7;
+        const double nu_r_dot2 = t0*t7 - nu_r1*r - t1*t6;
+        const double eta_d_ddot3 = eta_d_ddot[2];
+        const double nu_r_dot3 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3;
+        const double t8 = 33.8*v + 1.0948*r;
+        const double z1 = z[0];
+        const double z2 = z[1];
+        const double z3 = z[2];
+        const double Ki_11 = gains->Ki[0];
+        const double Ki_12 = gains->Ki[1];
+        const double Ki_13 = gains->Ki[2];
+        const double t9 = Ki_11*z1 + Ki_12*z2 + Ki_13*z3;
+        const double Ki_21 = gains->Ki[3];
+        const double Ki_22 = gains->Ki[4];
+        const double Ki_23 = gains->Ki[5];
+        const double t10 = Ki_21*z1 + Ki_22*z2 + Ki_23*z3;
+        const double t11 = -t4 - v_ref1;
+        const double t12 = -t5 - v_ref2;
+        const double t13 = -v_ref3;
+        const double t14 = r + t13;
+        const double Pi_11 = gains->Pi[0];
+        const double Pi_12 = gains->Pi[1];
+        const double Pi_13 = gains->Pi[2];
+        const double Kd_11 = gains->Kd[0];
+        const double Kd_12 = gains->Kd[1];
+        const double Kd_13 = gains->Kd[2];
+        const double t15 = -Kd_11*t11 - Kd_12*t12 - Kd_13*t14 - Pi_11*e1 - Pi_12*e2 - Pi_13*e3;
+        const double Pi_21 = gains->Pi[3];
+        const double Pi_22 = gains->Pi[4];
+        const double Pi_23 = gains->Pi[5];
+        const double Kd_21 = gains->Kd[3];
+        const double Kd_22 = gains->Kd[4];
+        const double Kd_23 = gains->Kd[5];
+        const double t16 = -Kd_21*t11 - Kd_22*t12 - Kd_23*t14 - Pi_21*e1 - Pi_22*e2 - Pi_23*e3;
+        const double t17 = fabs(r);
+        const double t18 = fabs(v);
+        const double t19 = 25.8*u;
+        const double Pi_31 = gains->Pi[6];
+        const double Pi_32 = gains->Pi[7];
+        const double Pi_33 = gains->Pi[8];
+        const double Kd_31 = gains->Kd[6];
+        const double Kd_32 = gains->Kd[7];
+        const double Kd_33 = gains->Kd[8];
+        const double Ki_31 = gains->Ki[6];
+        const double Ki_32 = gains->Ki[7];
+        const double Ki_33 = gains->Ki[8];
+        tau[0] = 25.8*nu_r_dot1 + nu_r1*(1.32742*fabs(u) + 5.86643*u*u + 0.72253) + t0*t15 + t1*t16 - t0*t9 - t1*t10 - t8*v_ref3;
+        tau[1] = 33.8*nu_r_dot2 + 1.0948*nu_r_dot3 + nu_r2*(0.805*t17 + 36.47287*t18 + 0.88965) + t0*t16 + t1*t9 + v_ref3*(t19 + 3.45*t17 + 0.845*t18 + 7.25) - t0*t10 - t1*t15;
+        tau[2] = 1.0948*nu_r_dot2 + 2.7599998*nu_r_dot3 + nu_r1*t8 + nu_r2*(-t19 - 3.95645*t18 - 0.13*t17 - 0.0313) + v_ref3*(0.08*t18 + 0.75*t17 + 1.9) - Kd_31*t11 - Kd_32*t12 - Kd_33*t14 - Ki_31*z1 - Ki_32*z2 - Ki_33*z3 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3;
+        z_dot[0] = -t2 - v_ref1 + t0*u;
+        z_dot[1] = t3 - v_ref2;
+        z_dot[2] = r + t13;
+    }
+    if (!cybership2_finite_(tau, 3u) || !cybership2_finite_(z_dot, 3u)) {
+        cybership2_zero_(tau, 3u);
+        cybership2_zero_(z_dot, 3u);
+        return CYBERSHIP2_ERR_RANGE;
+    }
+    return CYBERSHIP2_OK;
+}
+
 int cybership2_reference_init(cybership2_reference_t *state, const double eta[3])
 {
     size_t i;

@@ -2,7 +2,7 @@
  * open_frame_uuv.h: port-Hamiltonian model and v-dPBC tracking controllers of open_frame_uuv (double).
  *
  * The lean firmware API: the body-frame model (J, M, C(nu), D(nu), g(eta)), the vector field of the
- * body port-Hamiltonian model, the two tracking laws and the reference filter that feeds them. The paper's inertial-frame quantities and the
+ * body port-Hamiltonian model, the two tracking laws (plain and with integral action) and the reference filter that feeds them. The paper's inertial-frame quantities and the
  * quantities behind its proofs are in open_frame_uuv_analysis.h, which includes this header.
  *
  * GENERATED FILE, DO NOT EDIT. Regenerate with `make generate` (marine-ph generate).
@@ -23,7 +23,7 @@
  * Matrices are row-major arrays: element (i, j) of an n x n matrix is at index i*n + j.
  *
  * Calling convention (every function, here and in open_frame_uuv_analysis.h):
- *   - the caller owns all memory; inputs first, in the documented order, the output last;
+ *   - the caller owns all memory; inputs first, in the documented order, the output (or outputs) last;
  *   - returns OPEN_FRAME_UUV_OK (0), or a negative OPEN_FRAME_UUV_ERR_* code; on failure every output
  *     element is set to 0 (unless the output pointer itself is NULL); on success every output element
  *     is finite (OPEN_FRAME_UUV_ERR_RANGE otherwise);
@@ -85,6 +85,27 @@ typedef struct {
         {0.6, 0.0, 0.0, 0.0, 0.8, 0.0, 0.0, 0.0, 0.2}, \
         {0.6, 0.0, 0.0, 0.0, 0.8, 0.0, 0.0, 0.0, 0.2}, \
         {300.0, 0.0, 0.0, 0.0, 100.0, 0.0, 0.0, 0.0, 200.0} \
+    }
+
+/* Gains of the tracking laws with integral action (open_frame_uuv_tau_body_integral, open_frame_uuv_tau_inertial_integral),
+ * each 3 x 3 row-major: Lambda, Pi, Kd as in open_frame_uuv_gains_t, and the integral gain Ki
+ * [N/m, N m/rad] (symmetric positive definite) on the integrator state z in {n} (docs/integral-action.md). */
+typedef struct {
+    double Lambda[9];
+    double Pi[9];
+    double Kd[9];
+    double Ki[9];
+} open_frame_uuv_integral_gains_t;
+
+/* Initializer of the vessel file's default gains with integral action (Ki: controller.Ki of the vessel file,
+ * or its default beta_eta sym(Kd)):
+ * open_frame_uuv_integral_gains_t g = OPEN_FRAME_UUV_DEFAULT_INTEGRAL_GAINS; */
+#define OPEN_FRAME_UUV_DEFAULT_INTEGRAL_GAINS \
+    { \
+        {0.6, 0.0, 0.0, 0.0, 0.8, 0.0, 0.0, 0.0, 0.2}, \
+        {0.6, 0.0, 0.0, 0.0, 0.8, 0.0, 0.0, 0.0, 0.2}, \
+        {300.0, 0.0, 0.0, 0.0, 100.0, 0.0, 0.0, 0.0, 200.0}, \
+        {60.0, 0.0, 0.0, 0.0, 20.0, 0.0, 0.0, 0.0, 40.0} \
     }
 
 /*
@@ -197,6 +218,50 @@ int open_frame_uuv_tau_body(const double eta[3], const double nu[3], const doubl
  * Cost after CSE: 70 add/sub, 73 mul, 0 div, 5 libm calls.
  */
 int open_frame_uuv_tau_inertial(const double eta[3], const double nu[3], const double eta_d[3], const double eta_d_dot[3], const double eta_d_ddot[3], const open_frame_uuv_gains_t *gains, double tau[3]);
+
+/*
+ * open_frame_uuv_tau_body_integral: body-frame tracking law with integral action, tau = tau_body - J^T Ki z, and the integrator rate (docs/integral-action.md).
+ * Paper: eq:controlaw1. Body-frame v-dPBC law with integral action (extends eq. controlaw1): [tau; z_dot].
+ *
+ *   eta[3]: pose in {n}: x, y [m] (North, East), psi [rad] (heading)
+ *   nu[3]: body velocity nu in {b} [m/s, m/s, rad/s]
+ *   eta_d[3]: desired pose, same units and frame as eta (angles need not be wrapped)
+ *   eta_d_dot[3]: desired velocity d eta_d/dt in {n} [m/s, m/s, rad/s]
+ *   eta_d_ddot[3]: desired acceleration d^2 eta_d/dt^2 in {n} [m/s^2, rad/s^2]
+ *   z[3]: integrator state z in {n} [m, m, rad], owned by the caller: z_(k+1) = z_k + dt z_dot_k from z_0 = 0 (docs/integral-action.md)
+ *   gains->Lambda[9]: gain Lambda of phi(eta~) = Lambda eta~, eta~ = eta - eta_d in {n} [1/s], n x n row-major
+ *   gains->Pi[9]: metric Pi (symmetric positive definite); Pi eta~ is a force in {n} coordinates [N/m, N m/rad], n x n row-major
+ *   gains->Kd[9]: damping injection Kd (symmetric positive definite) on the velocity error ({b} in tau_body, {n} in tau_inertial) [N s/m, N m s/rad], n x n row-major
+ *   gains->Ki[9]: integral gain Ki (symmetric positive definite); Ki z is a force in {n} coordinates [N/m, N m/rad], n x n row-major
+ *   tau[3] (output): vector of 3; body-frame force and moment tau in {b}; N and N m
+ *   z_dot[3] (output): vector of 3; integrator rate z_dot = J(eta) nu - eta_d_dot + Lambda eta~ in {n}; m/s and rad/s
+ *
+ * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
+ * Cost after CSE: 89 add/sub, 95 mul, 0 div, 5 libm calls.
+ */
+int open_frame_uuv_tau_body_integral(const double eta[3], const double nu[3], const double eta_d[3], const double eta_d_dot[3], const double eta_d_ddot[3], const double z[3], const open_frame_uuv_integral_gains_t *gains, double tau[3], double z_dot[3]);
+
+/*
+ * open_frame_uuv_tau_inertial_integral: inertial-frame tracking law with integral action, tau = J^T (tau_eta - Ki z), and the integrator rate (docs/integral-action.md).
+ * Paper: eq:controlaw1-inertial. Inertial-frame v-dPBC law with integral action (extends eq. controlaw1-inertial): [tau; z_dot].
+ *
+ *   eta[3]: pose in {n}: x, y [m] (North, East), psi [rad] (heading)
+ *   nu[3]: body velocity nu in {b} [m/s, m/s, rad/s]
+ *   eta_d[3]: desired pose, same units and frame as eta (angles need not be wrapped)
+ *   eta_d_dot[3]: desired velocity d eta_d/dt in {n} [m/s, m/s, rad/s]
+ *   eta_d_ddot[3]: desired acceleration d^2 eta_d/dt^2 in {n} [m/s^2, rad/s^2]
+ *   z[3]: integrator state z in {n} [m, m, rad], owned by the caller: z_(k+1) = z_k + dt z_dot_k from z_0 = 0 (docs/integral-action.md)
+ *   gains->Lambda[9]: gain Lambda of phi(eta~) = Lambda eta~, eta~ = eta - eta_d in {n} [1/s], n x n row-major
+ *   gains->Pi[9]: metric Pi (symmetric positive definite); Pi eta~ is a force in {n} coordinates [N/m, N m/rad], n x n row-major
+ *   gains->Kd[9]: damping injection Kd (symmetric positive definite) on the velocity error ({b} in tau_body, {n} in tau_inertial) [N s/m, N m s/rad], n x n row-major
+ *   gains->Ki[9]: integral gain Ki (symmetric positive definite); Ki z is a force in {n} coordinates [N/m, N m/rad], n x n row-major
+ *   tau[3] (output): vector of 3; body-frame force and moment tau in {b}; N and N m
+ *   z_dot[3] (output): vector of 3; integrator rate z_dot = J(eta) nu - eta_d_dot + Lambda eta~ in {n}; m/s and rad/s
+ *
+ * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
+ * Cost after CSE: 85 add/sub, 87 mul, 0 div, 5 libm calls.
+ */
+int open_frame_uuv_tau_inertial_integral(const double eta[3], const double nu[3], const double eta_d[3], const double eta_d_dot[3], const double eta_d_ddot[3], const double z[3], const open_frame_uuv_integral_gains_t *gains, double tau[3], double z_dot[3]);
 
 /*
  * Reference filter (guidance): setpoints to a smooth desired trajectory for the tracking laws.

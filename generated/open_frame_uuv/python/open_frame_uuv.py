@@ -22,7 +22,9 @@ point are shared by the whole batch. The result has the batch axis first when an
 batch. A batch runs vectorised over the batch (no Python loop per point). When every argument is
 one point, the function runs a scalar path instead: the same expressions on Python floats with
 the math module, the result built by one np.array call; both paths meet the same accuracy
-criterion (docs/codegen.md). The gains Lambda, Pi, Kd may be omitted or None: DEFAULT_GAINS.
+criterion (docs/codegen.md). The gains Lambda, Pi, Kd (and Ki of the laws with integral action) may be
+omitted or None: DEFAULT_GAINS. The laws with integral action return a tuple (tau, z_dot); the caller
+integrates z (z_(k+1) = z_k + dt z_dot_k from z_0 = 0; docs/integral-action.md).
 Raises ValueError for a wrong shape,
 a NaN or infinite input,
 or a result element that is not finite (overflow for huge finite inputs; the C code's ERR_RANGE),
@@ -43,6 +45,7 @@ DEFAULT_GAINS = {
     "Lambda": np.array([0.6, 0.0, 0.0, 0.0, 0.8, 0.0, 0.0, 0.0, 0.2]).reshape(3, 3),
     "Pi": np.array([0.6, 0.0, 0.0, 0.0, 0.8, 0.0, 0.0, 0.0, 0.2]).reshape(3, 3),
     "Kd": np.array([300.0, 0.0, 0.0, 0.0, 100.0, 0.0, 0.0, 0.0, 200.0]).reshape(3, 3),
+    "Ki": np.array([60.0, 0.0, 0.0, 0.0, 20.0, 0.0, 0.0, 0.0, 40.0]).reshape(3, 3),
 }
 
 #: Reference filter parameters of the vessel file (section reference, or its defaults), per DOF in the
@@ -80,6 +83,8 @@ __all__ = [
     "f_inertial",
     "tau_body",
     "tau_inertial",
+    "tau_body_integral",
+    "tau_inertial_integral",
     "ReferenceState",
     "reference_init",
     "reference_step",
@@ -1890,6 +1895,374 @@ def tau_inertial(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda=None, Pi=None, Kd
     out[:, 2] = 50.0*nu_r_dot2 + 105.0*v_ref3 + 132.0*nu_r_dot3 + nu_r1*t6 - Kd_31*t7 - Kd_32*t8 - Kd_33*t9 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - nu_r2*t12
     _check_result("tau_inertial", out)
     return out if batched else out[0]
+
+
+def tau_body_integral(eta, nu, eta_d, eta_d_dot, eta_d_ddot, z, Lambda=None, Pi=None, Kd=None, Ki=None):
+    """body-frame tracking law with integral action, tau = tau_body - J^T Ki z, and the integrator rate (docs/integral-action.md).
+
+    Paper: eq:controlaw1. Body-frame v-dPBC law with integral action (extends eq. controlaw1): [tau; z_dot].
+
+    Args:
+        eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
+        nu: body velocity nu in {b} [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
+        eta_d: desired pose, same units and frame as eta (angles need not be wrapped); shape (3,) or with a batch axis first.
+        eta_d_dot: desired velocity d eta_d/dt in {n} [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
+        eta_d_ddot: desired acceleration d^2 eta_d/dt^2 in {n} [m/s^2, rad/s^2]; shape (3,) or with a batch axis first.
+        z: integrator state z in {n} [m, m, rad], owned by the caller: z_(k+1) = z_k + dt z_dot_k from z_0 = 0 (docs/integral-action.md); shape (3,) or with a batch axis first.
+        Lambda: gain Lambda of phi(eta~) = Lambda eta~, eta~ = eta - eta_d in {n} [1/s], n x n row-major; shape (3, 3) or with a batch axis first; None: DEFAULT_GAINS["Lambda"].
+        Pi: metric Pi (symmetric positive definite); Pi eta~ is a force in {n} coordinates [N/m, N m/rad], n x n row-major; shape (3, 3) or with a batch axis first; None: DEFAULT_GAINS["Pi"].
+        Kd: damping injection Kd (symmetric positive definite) on the velocity error ({b} in tau_body, {n} in tau_inertial) [N s/m, N m s/rad], n x n row-major; shape (3, 3) or with a batch axis first; None: DEFAULT_GAINS["Kd"].
+        Ki: integral gain Ki (symmetric positive definite); Ki z is a force in {n} coordinates [N/m, N m/rad], n x n row-major; shape (3, 3) or with a batch axis first; None: DEFAULT_GAINS["Ki"].
+
+    Returns:
+        (tau, z_dot), each an array of shape (3,) (batch axis first for a batch):
+        tau: body-frame force and moment tau in {b}; N and N m.
+        z_dot: integrator rate z_dot = J(eta) nu - eta_d_dot + Lambda eta~ in {n}; m/s and rad/s.
+
+    Cost after CSE: 89 add/sub, 95 mul, 0 div, 5 calls.
+    """
+    if Lambda is None:
+        Lambda = DEFAULT_GAINS["Lambda"]
+    if Pi is None:
+        Pi = DEFAULT_GAINS["Pi"]
+    if Kd is None:
+        Kd = DEFAULT_GAINS["Kd"]
+    if Ki is None:
+        Ki = DEFAULT_GAINS["Ki"]
+    point = _point(
+        [(eta, 3), (nu, 3), (eta_d, 3), (eta_d_dot, 3), (eta_d_ddot, 3), (z, 3)],
+        [Lambda, Pi, Kd, Ki],
+    )
+    if point is not None:
+        try:
+            (x, y, psi, u, v, r, eta_d1, eta_d2, eta_d3, eta_d_dot1, eta_d_dot2, eta_d_dot3, eta_d_ddot1, eta_d_ddot2, eta_d_ddot3, z1, z2, z3, Lambda_11, Lambda_12, Lambda_13, Lambda_21, Lambda_22, Lambda_23, Lambda_31, Lambda_32, Lambda_33, Pi_11, Pi_12, Pi_13, Pi_21, Pi_22, Pi_23, Pi_31, Pi_32, Pi_33, Kd_11, Kd_12, Kd_13, Kd_21, Kd_22, Kd_23, Kd_31, Kd_32, Kd_33, Ki_11, Ki_12, Ki_13, Ki_21, Ki_22, Ki_23, Ki_31, Ki_32, Ki_33,) = point
+            e1 = x - eta_d1
+            e2 = y - eta_d2
+            e3 = psi - eta_d3 - 6.283185307179586*_floor(0.15915494309189535*(psi - eta_d3 + 3.141592653589793))
+            v_ref1 = eta_d_dot1 - Lambda_11*e1 - Lambda_12*e2 - Lambda_13*e3
+            v_ref2 = eta_d_dot2 - Lambda_21*e1 - Lambda_22*e2 - Lambda_23*e3
+            v_ref3 = eta_d_dot3 - Lambda_31*e1 - Lambda_32*e2 - Lambda_33*e3
+            t0 = math.cos(psi)
+            t1 = math.sin(psi)
+            nu_r1 = t0*v_ref1 + t1*v_ref2
+            nu_r2 = t0*v_ref2 - t1*v_ref1
+            t2 = t1*v
+            eta_dot_m1 = -t2 + t0*u
+            t3 = t0*v + t1*u
+            e_dot1 = eta_dot_m1 - eta_d_dot1
+            e_dot2 = t3 - eta_d_dot2
+            e_dot3 = r - eta_d_dot3
+            t4 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3
+            t5 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3
+            nu_r_dot1 = nu_r2*r + t0*t4 + t1*t5
+            nu_r_dot2 = t0*t5 - nu_r1*r - t1*t4
+            nu_r_dot3 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3
+            t6 = u - nu_r1
+            t7 = v - nu_r2
+            t8 = r - v_ref3
+            t9 = 50.0*r + 404.0*v
+            t10 = Ki_11*z1 + Ki_12*z2 + Ki_13*z3
+            t11 = Ki_21*z1 + Ki_22*z2 + Ki_23*z3
+            t12 = 290.0*u
+            values = [
+                290.0*nu_r_dot1 + e1*(-Pi_11*t0 - Pi_21*t1) + e2*(-Pi_12*t0 - Pi_22*t1) + e3*(-Pi_13*t0 - Pi_23*t1) + nu_r1*(268.0*abs(v) + 95.0) - Kd_11*t6 - Kd_12*t7 - Kd_13*t8 - t0*t10 - t1*t11 - t9*v_ref3,
+                50.0*nu_r_dot3 + 404.0*nu_r_dot2 + e1*(Pi_11*t1 - Pi_21*t0) + e2*(Pi_12*t1 - Pi_22*t0) + e3*(Pi_13*t1 - Pi_23*t0) + nu_r2*(164.0*abs(u) + 613.0) + t1*t10 + t12*v_ref3 - Kd_21*t6 - Kd_22*t7 - Kd_23*t8 - t0*t11,
+                50.0*nu_r_dot2 + 105.0*v_ref3 + 132.0*nu_r_dot3 + nu_r1*t9 - Kd_31*t6 - Kd_32*t7 - Kd_33*t8 - Ki_31*z1 - Ki_32*z2 - Ki_33*z3 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - nu_r2*t12,
+                -t2 - v_ref1 + t0*u,
+                t3 - v_ref2,
+                r - v_ref3,
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("tau_body_integral", np.array(values))
+            return (np.array(values[0:3]), np.array(values[3:6]))
+    (eta, nu, eta_d, eta_d_dot, eta_d_ddot, z, Lambda, Pi, Kd, Ki,), n, batched = _prepare(
+        "tau_body_integral",
+        [("eta", eta, 3), ("nu", nu, 3), ("eta_d", eta_d, 3), ("eta_d_dot", eta_d_dot, 3), ("eta_d_ddot", eta_d_ddot, 3), ("z", z, 3)],
+        [("Lambda", Lambda), ("Pi", Pi), ("Kd", Kd), ("Ki", Ki)],
+    )
+    x = eta[:, 0]
+    y = eta[:, 1]
+    psi = eta[:, 2]
+    u = nu[:, 0]
+    v = nu[:, 1]
+    r = nu[:, 2]
+    eta_d1 = eta_d[:, 0]
+    eta_d2 = eta_d[:, 1]
+    eta_d3 = eta_d[:, 2]
+    eta_d_dot1 = eta_d_dot[:, 0]
+    eta_d_dot2 = eta_d_dot[:, 1]
+    eta_d_dot3 = eta_d_dot[:, 2]
+    eta_d_ddot1 = eta_d_ddot[:, 0]
+    eta_d_ddot2 = eta_d_ddot[:, 1]
+    eta_d_ddot3 = eta_d_ddot[:, 2]
+    z1 = z[:, 0]
+    z2 = z[:, 1]
+    z3 = z[:, 2]
+    Lambda_11 = Lambda[:, 0]
+    Lambda_12 = Lambda[:, 1]
+    Lambda_13 = Lambda[:, 2]
+    Lambda_21 = Lambda[:, 3]
+    Lambda_22 = Lambda[:, 4]
+    Lambda_23 = Lambda[:, 5]
+    Lambda_31 = Lambda[:, 6]
+    Lambda_32 = Lambda[:, 7]
+    Lambda_33 = Lambda[:, 8]
+    Pi_11 = Pi[:, 0]
+    Pi_12 = Pi[:, 1]
+    Pi_13 = Pi[:, 2]
+    Pi_21 = Pi[:, 3]
+    Pi_22 = Pi[:, 4]
+    Pi_23 = Pi[:, 5]
+    Pi_31 = Pi[:, 6]
+    Pi_32 = Pi[:, 7]
+    Pi_33 = Pi[:, 8]
+    Kd_11 = Kd[:, 0]
+    Kd_12 = Kd[:, 1]
+    Kd_13 = Kd[:, 2]
+    Kd_21 = Kd[:, 3]
+    Kd_22 = Kd[:, 4]
+    Kd_23 = Kd[:, 5]
+    Kd_31 = Kd[:, 6]
+    Kd_32 = Kd[:, 7]
+    Kd_33 = Kd[:, 8]
+    Ki_11 = Ki[:, 0]
+    Ki_12 = Ki[:, 1]
+    Ki_13 = Ki[:, 2]
+    Ki_21 = Ki[:, 3]
+    Ki_22 = Ki[:, 4]
+    Ki_23 = Ki[:, 5]
+    Ki_31 = Ki[:, 6]
+    Ki_32 = Ki[:, 7]
+    Ki_33 = Ki[:, 8]
+    e1 = x - eta_d1
+    e2 = y - eta_d2
+    e3 = psi - eta_d3 - 6.283185307179586*np.floor(0.15915494309189535*(psi - eta_d3 + 3.141592653589793))
+    v_ref1 = eta_d_dot1 - Lambda_11*e1 - Lambda_12*e2 - Lambda_13*e3
+    v_ref2 = eta_d_dot2 - Lambda_21*e1 - Lambda_22*e2 - Lambda_23*e3
+    v_ref3 = eta_d_dot3 - Lambda_31*e1 - Lambda_32*e2 - Lambda_33*e3
+    t0 = np.cos(psi)
+    t1 = np.sin(psi)
+    nu_r1 = t0*v_ref1 + t1*v_ref2
+    nu_r2 = t0*v_ref2 - t1*v_ref1
+    t2 = t1*v
+    eta_dot_m1 = -t2 + t0*u
+    t3 = t0*v + t1*u
+    e_dot1 = eta_dot_m1 - eta_d_dot1
+    e_dot2 = t3 - eta_d_dot2
+    e_dot3 = r - eta_d_dot3
+    t4 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3
+    t5 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3
+    nu_r_dot1 = nu_r2*r + t0*t4 + t1*t5
+    nu_r_dot2 = t0*t5 - nu_r1*r - t1*t4
+    nu_r_dot3 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3
+    t6 = u - nu_r1
+    t7 = v - nu_r2
+    t8 = r - v_ref3
+    t9 = 50.0*r + 404.0*v
+    t10 = Ki_11*z1 + Ki_12*z2 + Ki_13*z3
+    t11 = Ki_21*z1 + Ki_22*z2 + Ki_23*z3
+    t12 = 290.0*u
+    out = np.zeros((2, n, 3))
+    out[0, :, 0] = 290.0*nu_r_dot1 + e1*(-Pi_11*t0 - Pi_21*t1) + e2*(-Pi_12*t0 - Pi_22*t1) + e3*(-Pi_13*t0 - Pi_23*t1) + nu_r1*(268.0*np.abs(v) + 95.0) - Kd_11*t6 - Kd_12*t7 - Kd_13*t8 - t0*t10 - t1*t11 - t9*v_ref3
+    out[0, :, 1] = 50.0*nu_r_dot3 + 404.0*nu_r_dot2 + e1*(Pi_11*t1 - Pi_21*t0) + e2*(Pi_12*t1 - Pi_22*t0) + e3*(Pi_13*t1 - Pi_23*t0) + nu_r2*(164.0*np.abs(u) + 613.0) + t1*t10 + t12*v_ref3 - Kd_21*t6 - Kd_22*t7 - Kd_23*t8 - t0*t11
+    out[0, :, 2] = 50.0*nu_r_dot2 + 105.0*v_ref3 + 132.0*nu_r_dot3 + nu_r1*t9 - Kd_31*t6 - Kd_32*t7 - Kd_33*t8 - Ki_31*z1 - Ki_32*z2 - Ki_33*z3 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - nu_r2*t12
+    out[1, :, 0] = -t2 - v_ref1 + t0*u
+    out[1, :, 1] = t3 - v_ref2
+    out[1, :, 2] = r - v_ref3
+    _check_result("tau_body_integral", out)
+    return (out[0], out[1]) if batched else (out[0, 0], out[1, 0])
+
+
+def tau_inertial_integral(eta, nu, eta_d, eta_d_dot, eta_d_ddot, z, Lambda=None, Pi=None, Kd=None, Ki=None):
+    """inertial-frame tracking law with integral action, tau = J^T (tau_eta - Ki z), and the integrator rate (docs/integral-action.md).
+
+    Paper: eq:controlaw1-inertial. Inertial-frame v-dPBC law with integral action (extends eq. controlaw1-inertial): [tau; z_dot].
+
+    Args:
+        eta: pose in {n}: x, y [m] (North, East), psi [rad] (heading); shape (3,) or with a batch axis first.
+        nu: body velocity nu in {b} [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
+        eta_d: desired pose, same units and frame as eta (angles need not be wrapped); shape (3,) or with a batch axis first.
+        eta_d_dot: desired velocity d eta_d/dt in {n} [m/s, m/s, rad/s]; shape (3,) or with a batch axis first.
+        eta_d_ddot: desired acceleration d^2 eta_d/dt^2 in {n} [m/s^2, rad/s^2]; shape (3,) or with a batch axis first.
+        z: integrator state z in {n} [m, m, rad], owned by the caller: z_(k+1) = z_k + dt z_dot_k from z_0 = 0 (docs/integral-action.md); shape (3,) or with a batch axis first.
+        Lambda: gain Lambda of phi(eta~) = Lambda eta~, eta~ = eta - eta_d in {n} [1/s], n x n row-major; shape (3, 3) or with a batch axis first; None: DEFAULT_GAINS["Lambda"].
+        Pi: metric Pi (symmetric positive definite); Pi eta~ is a force in {n} coordinates [N/m, N m/rad], n x n row-major; shape (3, 3) or with a batch axis first; None: DEFAULT_GAINS["Pi"].
+        Kd: damping injection Kd (symmetric positive definite) on the velocity error ({b} in tau_body, {n} in tau_inertial) [N s/m, N m s/rad], n x n row-major; shape (3, 3) or with a batch axis first; None: DEFAULT_GAINS["Kd"].
+        Ki: integral gain Ki (symmetric positive definite); Ki z is a force in {n} coordinates [N/m, N m/rad], n x n row-major; shape (3, 3) or with a batch axis first; None: DEFAULT_GAINS["Ki"].
+
+    Returns:
+        (tau, z_dot), each an array of shape (3,) (batch axis first for a batch):
+        tau: body-frame force and moment tau in {b}; N and N m.
+        z_dot: integrator rate z_dot = J(eta) nu - eta_d_dot + Lambda eta~ in {n}; m/s and rad/s.
+
+    Cost after CSE: 85 add/sub, 87 mul, 0 div, 5 calls.
+    """
+    if Lambda is None:
+        Lambda = DEFAULT_GAINS["Lambda"]
+    if Pi is None:
+        Pi = DEFAULT_GAINS["Pi"]
+    if Kd is None:
+        Kd = DEFAULT_GAINS["Kd"]
+    if Ki is None:
+        Ki = DEFAULT_GAINS["Ki"]
+    point = _point(
+        [(eta, 3), (nu, 3), (eta_d, 3), (eta_d_dot, 3), (eta_d_ddot, 3), (z, 3)],
+        [Lambda, Pi, Kd, Ki],
+    )
+    if point is not None:
+        try:
+            (x, y, psi, u, v, r, eta_d1, eta_d2, eta_d3, eta_d_dot1, eta_d_dot2, eta_d_dot3, eta_d_ddot1, eta_d_ddot2, eta_d_ddot3, z1, z2, z3, Lambda_11, Lambda_12, Lambda_13, Lambda_21, Lambda_22, Lambda_23, Lambda_31, Lambda_32, Lambda_33, Pi_11, Pi_12, Pi_13, Pi_21, Pi_22, Pi_23, Pi_31, Pi_32, Pi_33, Kd_11, Kd_12, Kd_13, Kd_21, Kd_22, Kd_23, Kd_31, Kd_32, Kd_33, Ki_11, Ki_12, Ki_13, Ki_21, Ki_22, Ki_23, Ki_31, Ki_32, Ki_33,) = point
+            e1 = x - eta_d1
+            e2 = y - eta_d2
+            e3 = psi - eta_d3 - 6.283185307179586*_floor(0.15915494309189535*(psi - eta_d3 + 3.141592653589793))
+            v_ref1 = eta_d_dot1 - Lambda_11*e1 - Lambda_12*e2 - Lambda_13*e3
+            v_ref2 = eta_d_dot2 - Lambda_21*e1 - Lambda_22*e2 - Lambda_23*e3
+            v_ref3 = eta_d_dot3 - Lambda_31*e1 - Lambda_32*e2 - Lambda_33*e3
+            t0 = math.cos(psi)
+            t1 = math.sin(psi)
+            t2 = t1*v
+            x_dot = -t2 + t0*u
+            t3 = t0*v + t1*u
+            t4 = -x_dot
+            e_dot1 = -eta_d_dot1 - t4
+            t5 = -t3
+            e_dot2 = -eta_d_dot2 - t5
+            e_dot3 = r - eta_d_dot3
+            nu_r1 = t0*v_ref1 + t1*v_ref2
+            nu_r2 = t0*v_ref2 - t1*v_ref1
+            t6 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3
+            t7 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3
+            nu_r_dot1 = nu_r2*r + t0*t6 + t1*t7
+            nu_r_dot2 = t0*t7 - nu_r1*r - t1*t6
+            nu_r_dot3 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3
+            t8 = 50.0*r + 404.0*v
+            t9 = Ki_11*z1 + Ki_12*z2 + Ki_13*z3
+            t10 = Ki_21*z1 + Ki_22*z2 + Ki_23*z3
+            t11 = -t4 - v_ref1
+            t12 = -t5 - v_ref2
+            t13 = -v_ref3
+            t14 = r + t13
+            t15 = -Kd_11*t11 - Kd_12*t12 - Kd_13*t14 - Pi_11*e1 - Pi_12*e2 - Pi_13*e3
+            t16 = -Kd_21*t11 - Kd_22*t12 - Kd_23*t14 - Pi_21*e1 - Pi_22*e2 - Pi_23*e3
+            t17 = 290.0*u
+            values = [
+                290.0*nu_r_dot1 + nu_r1*(268.0*abs(v) + 95.0) + t0*t15 + t1*t16 - t0*t9 - t1*t10 - t8*v_ref3,
+                50.0*nu_r_dot3 + 404.0*nu_r_dot2 + nu_r2*(164.0*abs(u) + 613.0) + t0*t16 + t1*t9 + t17*v_ref3 - t0*t10 - t1*t15,
+                50.0*nu_r_dot2 + 105.0*v_ref3 + 132.0*nu_r_dot3 + nu_r1*t8 - Kd_31*t11 - Kd_32*t12 - Kd_33*t14 - Ki_31*z1 - Ki_32*z2 - Ki_33*z3 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - nu_r2*t17,
+                -t2 - v_ref1 + t0*u,
+                t3 - v_ref2,
+                r + t13,
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("tau_inertial_integral", np.array(values))
+            return (np.array(values[0:3]), np.array(values[3:6]))
+    (eta, nu, eta_d, eta_d_dot, eta_d_ddot, z, Lambda, Pi, Kd, Ki,), n, batched = _prepare(
+        "tau_inertial_integral",
+        [("eta", eta, 3), ("nu", nu, 3), ("eta_d", eta_d, 3), ("eta_d_dot", eta_d_dot, 3), ("eta_d_ddot", eta_d_ddot, 3), ("z", z, 3)],
+        [("Lambda", Lambda), ("Pi", Pi), ("Kd", Kd), ("Ki", Ki)],
+    )
+    x = eta[:, 0]
+    y = eta[:, 1]
+    psi = eta[:, 2]
+    u = nu[:, 0]
+    v = nu[:, 1]
+    r = nu[:, 2]
+    eta_d1 = eta_d[:, 0]
+    eta_d2 = eta_d[:, 1]
+    eta_d3 = eta_d[:, 2]
+    eta_d_dot1 = eta_d_dot[:, 0]
+    eta_d_dot2 = eta_d_dot[:, 1]
+    eta_d_dot3 = eta_d_dot[:, 2]
+    eta_d_ddot1 = eta_d_ddot[:, 0]
+    eta_d_ddot2 = eta_d_ddot[:, 1]
+    eta_d_ddot3 = eta_d_ddot[:, 2]
+    z1 = z[:, 0]
+    z2 = z[:, 1]
+    z3 = z[:, 2]
+    Lambda_11 = Lambda[:, 0]
+    Lambda_12 = Lambda[:, 1]
+    Lambda_13 = Lambda[:, 2]
+    Lambda_21 = Lambda[:, 3]
+    Lambda_22 = Lambda[:, 4]
+    Lambda_23 = Lambda[:, 5]
+    Lambda_31 = Lambda[:, 6]
+    Lambda_32 = Lambda[:, 7]
+    Lambda_33 = Lambda[:, 8]
+    Pi_11 = Pi[:, 0]
+    Pi_12 = Pi[:, 1]
+    Pi_13 = Pi[:, 2]
+    Pi_21 = Pi[:, 3]
+    Pi_22 = Pi[:, 4]
+    Pi_23 = Pi[:, 5]
+    Pi_31 = Pi[:, 6]
+    Pi_32 = Pi[:, 7]
+    Pi_33 = Pi[:, 8]
+    Kd_11 = Kd[:, 0]
+    Kd_12 = Kd[:, 1]
+    Kd_13 = Kd[:, 2]
+    Kd_21 = Kd[:, 3]
+    Kd_22 = Kd[:, 4]
+    Kd_23 = Kd[:, 5]
+    Kd_31 = Kd[:, 6]
+    Kd_32 = Kd[:, 7]
+    Kd_33 = Kd[:, 8]
+    Ki_11 = Ki[:, 0]
+    Ki_12 = Ki[:, 1]
+    Ki_13 = Ki[:, 2]
+    Ki_21 = Ki[:, 3]
+    Ki_22 = Ki[:, 4]
+    Ki_23 = Ki[:, 5]
+    Ki_31 = Ki[:, 6]
+    Ki_32 = Ki[:, 7]
+    Ki_33 = Ki[:, 8]
+    e1 = x - eta_d1
+    e2 = y - eta_d2
+    e3 = psi - eta_d3 - 6.283185307179586*np.floor(0.15915494309189535*(psi - eta_d3 + 3.141592653589793))
+    v_ref1 = eta_d_dot1 - Lambda_11*e1 - Lambda_12*e2 - Lambda_13*e3
+    v_ref2 = eta_d_dot2 - Lambda_21*e1 - Lambda_22*e2 - Lambda_23*e3
+    v_ref3 = eta_d_dot3 - Lambda_31*e1 - Lambda_32*e2 - Lambda_33*e3
+    t0 = np.cos(psi)
+    t1 = np.sin(psi)
+    t2 = t1*v
+    x_dot = -t2 + t0*u
+    t3 = t0*v + t1*u
+    t4 = -x_dot
+    e_dot1 = -eta_d_dot1 - t4
+    t5 = -t3
+    e_dot2 = -eta_d_dot2 - t5
+    e_dot3 = r - eta_d_dot3
+    nu_r1 = t0*v_ref1 + t1*v_ref2
+    nu_r2 = t0*v_ref2 - t1*v_ref1
+    t6 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3
+    t7 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3
+    nu_r_dot1 = nu_r2*r + t0*t6 + t1*t7
+    nu_r_dot2 = t0*t7 - nu_r1*r - t1*t6
+    nu_r_dot3 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3
+    t8 = 50.0*r + 404.0*v
+    t9 = Ki_11*z1 + Ki_12*z2 + Ki_13*z3
+    t10 = Ki_21*z1 + Ki_22*z2 + Ki_23*z3
+    t11 = -t4 - v_ref1
+    t12 = -t5 - v_ref2
+    t13 = -v_ref3
+    t14 = r + t13
+    t15 = -Kd_11*t11 - Kd_12*t12 - Kd_13*t14 - Pi_11*e1 - Pi_12*e2 - Pi_13*e3
+    t16 = -Kd_21*t11 - Kd_22*t12 - Kd_23*t14 - Pi_21*e1 - Pi_22*e2 - Pi_23*e3
+    t17 = 290.0*u
+    out = np.zeros((2, n, 3))
+    out[0, :, 0] = 290.0*nu_r_dot1 + nu_r1*(268.0*np.abs(v) + 95.0) + t0*t15 + t1*t16 - t0*t9 - t1*t10 - t8*v_ref3
+    out[0, :, 1] = 50.0*nu_r_dot3 + 404.0*nu_r_dot2 + nu_r2*(164.0*np.abs(u) + 613.0) + t0*t16 + t1*t9 + t17*v_ref3 - t0*t10 - t1*t15
+    out[0, :, 2] = 50.0*nu_r_dot2 + 105.0*v_ref3 + 132.0*nu_r_dot3 + nu_r1*t8 - Kd_31*t11 - Kd_32*t12 - Kd_33*t14 - Ki_31*z1 - Ki_32*z2 - Ki_33*z3 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - nu_r2*t17
+    out[1, :, 0] = -t2 - v_ref1 + t0*u
+    out[1, :, 1] = t3 - v_ref2
+    out[1, :, 2] = r + t13
+    _check_result("tau_inertial_integral", out)
+    return (out[0], out[1]) if batched else (out[0, 0], out[1, 0])
 
 
 class ReferenceState(NamedTuple):

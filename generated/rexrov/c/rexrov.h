@@ -2,7 +2,7 @@
  * rexrov.h: port-Hamiltonian model and v-dPBC tracking controllers of rexrov (double).
  *
  * The lean firmware API: the body-frame model (J, M, C(nu), D(nu), g(eta)), the vector field of the
- * body port-Hamiltonian model, the two tracking laws and the reference filter that feeds them. The paper's inertial-frame quantities and the
+ * body port-Hamiltonian model, the two tracking laws (plain and with integral action) and the reference filter that feeds them. The paper's inertial-frame quantities and the
  * quantities behind its proofs are in rexrov_analysis.h, which includes this header.
  *
  * GENERATED FILE, DO NOT EDIT. Regenerate with `make generate` (marine-ph generate).
@@ -23,7 +23,7 @@
  * Matrices are row-major arrays: element (i, j) of an n x n matrix is at index i*n + j.
  *
  * Calling convention (every function, here and in rexrov_analysis.h):
- *   - the caller owns all memory; inputs first, in the documented order, the output last;
+ *   - the caller owns all memory; inputs first, in the documented order, the output (or outputs) last;
  *   - returns REXROV_OK (0) (or, from rexrov_allocate, the non-error REXROV_SATURATED (1)), or a negative REXROV_ERR_* code; on failure every output
  *     element is set to 0 (unless the output pointer itself is NULL); on success every output element
  *     is finite (REXROV_ERR_RANGE otherwise);
@@ -88,6 +88,27 @@ typedef struct {
         {0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5}, \
         {0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5}, \
         {2640.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3080.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 5520.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1060.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1640.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 920.0} \
+    }
+
+/* Gains of the tracking laws with integral action (rexrov_tau_body_integral, rexrov_tau_inertial_integral),
+ * each 6 x 6 row-major: Lambda, Pi, Kd as in rexrov_gains_t, and the integral gain Ki
+ * [N/m, N m/rad] (symmetric positive definite) on the integrator state z in {n} (docs/integral-action.md). */
+typedef struct {
+    double Lambda[36];
+    double Pi[36];
+    double Kd[36];
+    double Ki[36];
+} rexrov_integral_gains_t;
+
+/* Initializer of the vessel file's default gains with integral action (Ki: controller.Ki of the vessel file,
+ * or its default beta_eta sym(Kd)):
+ * rexrov_integral_gains_t g = REXROV_DEFAULT_INTEGRAL_GAINS; */
+#define REXROV_DEFAULT_INTEGRAL_GAINS \
+    { \
+        {0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5}, \
+        {0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5}, \
+        {2640.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3080.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 5520.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1060.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1640.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 920.0}, \
+        {1320.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1540.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 2760.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 530.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 820.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 460.0} \
     }
 
 /*
@@ -200,6 +221,50 @@ int rexrov_tau_body(const double eta[6], const double nu[6], const double eta_d[
  * Cost after CSE: 322 add/sub, 360 mul, 1 div, 15 libm calls.
  */
 int rexrov_tau_inertial(const double eta[6], const double nu[6], const double eta_d[6], const double eta_d_dot[6], const double eta_d_ddot[6], const rexrov_gains_t *gains, double tau[6]);
+
+/*
+ * rexrov_tau_body_integral: body-frame tracking law with integral action, tau = tau_body - J^T Ki z, and the integrator rate (docs/integral-action.md).
+ * Paper: eq:controlaw1. Body-frame v-dPBC law with integral action (extends eq. controlaw1): [tau; z_dot].
+ *
+ *   eta[6]: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg)
+ *   nu[6]: body velocity nu in {b} [m/s x3, rad/s x3]
+ *   eta_d[6]: desired pose, same units and frame as eta (angles need not be wrapped)
+ *   eta_d_dot[6]: desired velocity d eta_d/dt in {n} [m/s x3, rad/s x3]
+ *   eta_d_ddot[6]: desired acceleration d^2 eta_d/dt^2 in {n} [m/s^2, rad/s^2]
+ *   z[6]: integrator state z in {n} [m x3, rad x3], owned by the caller: z_(k+1) = z_k + dt z_dot_k from z_0 = 0 (docs/integral-action.md)
+ *   gains->Lambda[36]: gain Lambda of phi(eta~) = Lambda eta~, eta~ = eta - eta_d in {n} [1/s], n x n row-major
+ *   gains->Pi[36]: metric Pi (symmetric positive definite); Pi eta~ is a force in {n} coordinates [N/m, N m/rad], n x n row-major
+ *   gains->Kd[36]: damping injection Kd (symmetric positive definite) on the velocity error ({b} in tau_body, {n} in tau_inertial) [N s/m, N m s/rad], n x n row-major
+ *   gains->Ki[36]: integral gain Ki (symmetric positive definite); Ki z is a force in {n} coordinates [N/m, N m/rad], n x n row-major
+ *   tau[6] (output): vector of 6; body-frame force and moment tau in {b}; N and N m
+ *   z_dot[6] (output): vector of 6; integrator rate z_dot = J(eta) nu - eta_d_dot + Lambda eta~ in {n}; m/s and rad/s
+ *
+ * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
+ * Cost after CSE: 428 add/sub, 493 mul, 1 div, 15 libm calls.
+ */
+int rexrov_tau_body_integral(const double eta[6], const double nu[6], const double eta_d[6], const double eta_d_dot[6], const double eta_d_ddot[6], const double z[6], const rexrov_integral_gains_t *gains, double tau[6], double z_dot[6]);
+
+/*
+ * rexrov_tau_inertial_integral: inertial-frame tracking law with integral action, tau = J^T (tau_eta - Ki z), and the integrator rate (docs/integral-action.md).
+ * Paper: eq:controlaw1-inertial. Inertial-frame v-dPBC law with integral action (extends eq. controlaw1-inertial): [tau; z_dot].
+ *
+ *   eta[6]: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg)
+ *   nu[6]: body velocity nu in {b} [m/s x3, rad/s x3]
+ *   eta_d[6]: desired pose, same units and frame as eta (angles need not be wrapped)
+ *   eta_d_dot[6]: desired velocity d eta_d/dt in {n} [m/s x3, rad/s x3]
+ *   eta_d_ddot[6]: desired acceleration d^2 eta_d/dt^2 in {n} [m/s^2, rad/s^2]
+ *   z[6]: integrator state z in {n} [m x3, rad x3], owned by the caller: z_(k+1) = z_k + dt z_dot_k from z_0 = 0 (docs/integral-action.md)
+ *   gains->Lambda[36]: gain Lambda of phi(eta~) = Lambda eta~, eta~ = eta - eta_d in {n} [1/s], n x n row-major
+ *   gains->Pi[36]: metric Pi (symmetric positive definite); Pi eta~ is a force in {n} coordinates [N/m, N m/rad], n x n row-major
+ *   gains->Kd[36]: damping injection Kd (symmetric positive definite) on the velocity error ({b} in tau_body, {n} in tau_inertial) [N s/m, N m s/rad], n x n row-major
+ *   gains->Ki[36]: integral gain Ki (symmetric positive definite); Ki z is a force in {n} coordinates [N/m, N m/rad], n x n row-major
+ *   tau[6] (output): vector of 6; body-frame force and moment tau in {b}; N and N m
+ *   z_dot[6] (output): vector of 6; integrator rate z_dot = J(eta) nu - eta_d_dot + Lambda eta~ in {n}; m/s and rad/s
+ *
+ * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
+ * Cost after CSE: 375 add/sub, 413 mul, 1 div, 15 libm calls.
+ */
+int rexrov_tau_inertial_integral(const double eta[6], const double nu[6], const double eta_d[6], const double eta_d_dot[6], const double eta_d_ddot[6], const double z[6], const rexrov_integral_gains_t *gains, double tau[6], double z_dot[6]);
 
 /*
  * Reference filter (guidance): setpoints to a smooth desired trajectory for the tracking laws.

@@ -25,8 +25,8 @@
 #define FLOOR_DOUBLE 1.0e-02
 #define RTOL_FLOAT 1.0e-05
 #define FLOOR_FLOAT 2.0e-01
-#define MAX_IN 8
-#define MAX_TOTAL 138
+#define MAX_IN 10
+#define MAX_TOTAL 180
 #define MAX_OUT 36
 #define N_GAIN 36u
 
@@ -47,6 +47,10 @@ typedef struct {
     call_double fd;
     call_float ff;
 } function_t;
+
+/* Functions with more than one output array: their wrappers below pass out + offset for each (NULL for the one
+ * at index null_output, so that run_outputs can make each output pointer NULL in turn). */
+static int null_output = -1;
 
 static int call_double_J(const double *const *in, double *out)
 {
@@ -330,6 +334,70 @@ static int call_float_tau_inertial(const float *const *in, float *out)
     return rexrov_f32_tau_inertial(in[0], in[1], in[2], in[3], in[4], &g, out);
 }
 
+static int call_double_tau_body_integral(const double *const *in, double *out)
+{
+    rexrov_integral_gains_t g;
+    size_t i;
+    if (in[6] == NULL || in[7] == NULL || in[8] == NULL || in[9] == NULL) {
+        return rexrov_tau_body_integral(in[0], in[1], in[2], in[3], in[4], in[5], NULL, out == NULL || null_output == 0 ? NULL : out + 0, out == NULL || null_output == 1 ? NULL : out + 6);
+    }
+    for (i = 0; i < N_GAIN; ++i) {
+        g.Lambda[i] = in[6][i];
+        g.Pi[i] = in[7][i];
+        g.Kd[i] = in[8][i];
+        g.Ki[i] = in[9][i];
+    }
+    return rexrov_tau_body_integral(in[0], in[1], in[2], in[3], in[4], in[5], &g, out == NULL || null_output == 0 ? NULL : out + 0, out == NULL || null_output == 1 ? NULL : out + 6);
+}
+
+static int call_float_tau_body_integral(const float *const *in, float *out)
+{
+    rexrov_f32_integral_gains_t g;
+    size_t i;
+    if (in[6] == NULL || in[7] == NULL || in[8] == NULL || in[9] == NULL) {
+        return rexrov_f32_tau_body_integral(in[0], in[1], in[2], in[3], in[4], in[5], NULL, out == NULL || null_output == 0 ? NULL : out + 0, out == NULL || null_output == 1 ? NULL : out + 6);
+    }
+    for (i = 0; i < N_GAIN; ++i) {
+        g.Lambda[i] = in[6][i];
+        g.Pi[i] = in[7][i];
+        g.Kd[i] = in[8][i];
+        g.Ki[i] = in[9][i];
+    }
+    return rexrov_f32_tau_body_integral(in[0], in[1], in[2], in[3], in[4], in[5], &g, out == NULL || null_output == 0 ? NULL : out + 0, out == NULL || null_output == 1 ? NULL : out + 6);
+}
+
+static int call_double_tau_inertial_integral(const double *const *in, double *out)
+{
+    rexrov_integral_gains_t g;
+    size_t i;
+    if (in[6] == NULL || in[7] == NULL || in[8] == NULL || in[9] == NULL) {
+        return rexrov_tau_inertial_integral(in[0], in[1], in[2], in[3], in[4], in[5], NULL, out == NULL || null_output == 0 ? NULL : out + 0, out == NULL || null_output == 1 ? NULL : out + 6);
+    }
+    for (i = 0; i < N_GAIN; ++i) {
+        g.Lambda[i] = in[6][i];
+        g.Pi[i] = in[7][i];
+        g.Kd[i] = in[8][i];
+        g.Ki[i] = in[9][i];
+    }
+    return rexrov_tau_inertial_integral(in[0], in[1], in[2], in[3], in[4], in[5], &g, out == NULL || null_output == 0 ? NULL : out + 0, out == NULL || null_output == 1 ? NULL : out + 6);
+}
+
+static int call_float_tau_inertial_integral(const float *const *in, float *out)
+{
+    rexrov_f32_integral_gains_t g;
+    size_t i;
+    if (in[6] == NULL || in[7] == NULL || in[8] == NULL || in[9] == NULL) {
+        return rexrov_f32_tau_inertial_integral(in[0], in[1], in[2], in[3], in[4], in[5], NULL, out == NULL || null_output == 0 ? NULL : out + 0, out == NULL || null_output == 1 ? NULL : out + 6);
+    }
+    for (i = 0; i < N_GAIN; ++i) {
+        g.Lambda[i] = in[6][i];
+        g.Pi[i] = in[7][i];
+        g.Kd[i] = in[8][i];
+        g.Ki[i] = in[9][i];
+    }
+    return rexrov_f32_tau_inertial_integral(in[0], in[1], in[2], in[3], in[4], in[5], &g, out == NULL || null_output == 0 ? NULL : out + 0, out == NULL || null_output == 1 ? NULL : out + 6);
+}
+
 static const function_t FUNCTIONS[] = {
     {"J", 1u, {6u}, 36u, 4, -1, 0u, 8u,
      tv_J_in, tv_J_out, call_double_J, call_float_J},
@@ -379,6 +447,10 @@ static const function_t FUNCTIONS[] = {
      tv_tau_body_in, tv_tau_body_out, call_double_tau_body, call_float_tau_body},
     {"tau_inertial", 8u, {6u, 6u, 6u, 6u, 6u, 36u, 36u, 36u}, 6u, 4, 24, 6u, 8u,
      tv_tau_inertial_in, tv_tau_inertial_out, call_double_tau_inertial, call_float_tau_inertial},
+    {"tau_body_integral", 10u, {6u, 6u, 6u, 6u, 6u, 6u, 36u, 36u, 36u, 36u}, 12u, 4, 24, 6u, 8u,
+     tv_tau_body_integral_in, tv_tau_body_integral_out, call_double_tau_body_integral, call_float_tau_body_integral},
+    {"tau_inertial_integral", 10u, {6u, 6u, 6u, 6u, 6u, 6u, 36u, 36u, 36u, 36u}, 12u, 4, 24, 6u, 8u,
+     tv_tau_inertial_integral_in, tv_tau_inertial_integral_out, call_double_tau_inertial_integral, call_float_tau_inertial_integral},
 };
 
 static int failures = 0;
@@ -948,6 +1020,74 @@ static void run_allocation(void)
     }
 }
 
+/* The functions with more than one output array: each output pointer NULL in turn must give ERR_NULL with every
+ * other output zeroed and the NULL one not written (both precisions, at the first case). */
+typedef struct {
+    const char *name;
+    size_t n_out;
+    size_t offset[2];
+    size_t size[2];
+} outputs_t;
+
+static const outputs_t OUTPUTS[] = {
+    {"tau_body_integral", 2u, {0u, 6u}, {6u, 6u}},
+    {"tau_inertial_integral", 2u, {0u, 6u}, {6u, 6u}},
+};
+
+static void run_outputs(void)
+{
+    size_t m, i, j, k, total;
+    for (m = 0; m < sizeof OUTPUTS / sizeof OUTPUTS[0]; ++m) {
+        const outputs_t *o = &OUTPUTS[m];
+        const function_t *f = NULL;
+        double in_d[MAX_TOTAL];
+        float in_f[MAX_TOTAL];
+        double out_d[MAX_OUT];
+        float out_f[MAX_OUT];
+        const double *pd[MAX_IN];
+        const float *pf[MAX_IN];
+        for (i = 0; i < sizeof FUNCTIONS / sizeof FUNCTIONS[0]; ++i) {
+            if (strcmp(FUNCTIONS[i].name, o->name) == 0) {
+                f = &FUNCTIONS[i];
+            }
+        }
+        if (f == NULL) {
+            ++failures;
+            printf("FAIL %s: not in the function table\n", o->name);
+            continue;
+        }
+        total = 0;
+        for (j = 0; j < f->n_in; ++j) {
+            pd[j] = in_d + total;
+            pf[j] = in_f + total;
+            total += f->in_size[j];
+        }
+        for (i = 0; i < total; ++i) {
+            in_d[i] = f->in[i];
+            in_f[i] = (float)in_d[i];
+        }
+        for (k = 0; k < o->n_out; ++k) {
+            int ok_d, ok_f;
+            for (i = 0; i < f->out_size; ++i) {
+                out_d[i] = 1.0;
+                out_f[i] = 1.0f;
+            }
+            null_output = (int)k;
+            ok_d = f->fd(pd, out_d) == REXROV_ERR_NULL;
+            ok_f = f->ff(pf, out_f) == REXROV_ERR_NULL;
+            null_output = -1;
+            for (i = 0; i < f->out_size; ++i) {
+                const int is_null = i >= o->offset[k] && i < o->offset[k] + o->size[k];
+                ok_d = ok_d && (is_null ? out_d[i] >= 1.0 && out_d[i] <= 1.0 : fabs(out_d[i]) <= 0.0);
+                ok_f = ok_f && (is_null ? out_f[i] >= 1.0f && out_f[i] <= 1.0f : fabsf(out_f[i]) <= 0.0f);
+            }
+            if (!ok_d || !ok_f) {
+                fail(f, "one NULL output: not ERR_NULL with the others zeroed", k);
+            }
+        }
+    }
+}
+
 int main(void)
 {
     size_t i, n = sizeof FUNCTIONS / sizeof FUNCTIONS[0], cases = 0;
@@ -955,6 +1095,7 @@ int main(void)
         run(&FUNCTIONS[i]);
         cases += FUNCTIONS[i].cases;
     }
+    run_outputs();
     run_reference();
     run_allocation();
     printf("%s: allocate, %lu forces against the 40-digit two-stage allocation\n", REXROV_VESSEL, (unsigned long)ALLOC_CASES);

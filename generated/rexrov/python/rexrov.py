@@ -21,7 +21,9 @@ point are shared by the whole batch. The result has the batch axis first when an
 batch. A batch runs vectorised over the batch (no Python loop per point). When every argument is
 one point, the function runs a scalar path instead: the same expressions on Python floats with
 the math module, the result built by one np.array call; both paths meet the same accuracy
-criterion (docs/codegen.md). The gains Lambda, Pi, Kd may be omitted or None: DEFAULT_GAINS.
+criterion (docs/codegen.md). The gains Lambda, Pi, Kd (and Ki of the laws with integral action) may be
+omitted or None: DEFAULT_GAINS. The laws with integral action return a tuple (tau, z_dot); the caller
+integrates z (z_(k+1) = z_k + dt z_dot_k from z_0 = 0; docs/integral-action.md).
 Raises ValueError for a wrong shape,
 a NaN or infinite input, |cos theta| < SINGULAR_COS_THRESHOLD (functions that use J, J^-1 or T),
 or a result element that is not finite (overflow for huge finite inputs; the C code's ERR_RANGE),
@@ -42,6 +44,7 @@ DEFAULT_GAINS = {
     "Lambda": np.array([0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5]).reshape(6, 6),
     "Pi": np.array([0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5]).reshape(6, 6),
     "Kd": np.array([2640.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3080.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 5520.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1060.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1640.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 920.0]).reshape(6, 6),
+    "Ki": np.array([1320.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1540.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 2760.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 530.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 820.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 460.0]).reshape(6, 6),
 }
 
 #: Reference filter parameters of the vessel file (section reference, or its defaults), per DOF in the
@@ -79,6 +82,8 @@ __all__ = [
     "f_inertial",
     "tau_body",
     "tau_inertial",
+    "tau_body_integral",
+    "tau_inertial_integral",
     "ReferenceState",
     "reference_init",
     "reference_step",
@@ -5671,6 +5676,956 @@ def tau_inertial(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda=None, Pi=None, Kd
     out[:, 5] = -7.8033*nu_r_dot1 - 12.391*nu_r_dot4 + 1.4838*nu_r_dot5 + 915.55*nu_r_dot6 + 10.7745*nu_r_dot3 + 62.726*nu_r_dot2 + nu_r1*t38 + nu_r2*t50 + nu_r6*(523.27*np.abs(r) + 105.0) + t56*t8 + t58*t8 - nu_r4*t53 - nu_r5*t55 - t4*t57
     _check_result("tau_inertial", out)
     return out if batched else out[0]
+
+
+def tau_body_integral(eta, nu, eta_d, eta_d_dot, eta_d_ddot, z, Lambda=None, Pi=None, Kd=None, Ki=None):
+    """body-frame tracking law with integral action, tau = tau_body - J^T Ki z, and the integrator rate (docs/integral-action.md).
+
+    Paper: eq:controlaw1. Body-frame v-dPBC law with integral action (extends eq. controlaw1): [tau; z_dot].
+
+    Args:
+        eta: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg); shape (6,) or with a batch axis first.
+        nu: body velocity nu in {b} [m/s x3, rad/s x3]; shape (6,) or with a batch axis first.
+        eta_d: desired pose, same units and frame as eta (angles need not be wrapped); shape (6,) or with a batch axis first.
+        eta_d_dot: desired velocity d eta_d/dt in {n} [m/s x3, rad/s x3]; shape (6,) or with a batch axis first.
+        eta_d_ddot: desired acceleration d^2 eta_d/dt^2 in {n} [m/s^2, rad/s^2]; shape (6,) or with a batch axis first.
+        z: integrator state z in {n} [m x3, rad x3], owned by the caller: z_(k+1) = z_k + dt z_dot_k from z_0 = 0 (docs/integral-action.md); shape (6,) or with a batch axis first.
+        Lambda: gain Lambda of phi(eta~) = Lambda eta~, eta~ = eta - eta_d in {n} [1/s], n x n row-major; shape (6, 6) or with a batch axis first; None: DEFAULT_GAINS["Lambda"].
+        Pi: metric Pi (symmetric positive definite); Pi eta~ is a force in {n} coordinates [N/m, N m/rad], n x n row-major; shape (6, 6) or with a batch axis first; None: DEFAULT_GAINS["Pi"].
+        Kd: damping injection Kd (symmetric positive definite) on the velocity error ({b} in tau_body, {n} in tau_inertial) [N s/m, N m s/rad], n x n row-major; shape (6, 6) or with a batch axis first; None: DEFAULT_GAINS["Kd"].
+        Ki: integral gain Ki (symmetric positive definite); Ki z is a force in {n} coordinates [N/m, N m/rad], n x n row-major; shape (6, 6) or with a batch axis first; None: DEFAULT_GAINS["Ki"].
+
+    Returns:
+        (tau, z_dot), each an array of shape (6,) (batch axis first for a batch):
+        tau: body-frame force and moment tau in {b}; N and N m.
+        z_dot: integrator rate z_dot = J(eta) nu - eta_d_dot + Lambda eta~ in {n}; m/s and rad/s.
+
+    Cost after CSE: 428 add/sub, 493 mul, 1 div, 15 calls.
+    """
+    if Lambda is None:
+        Lambda = DEFAULT_GAINS["Lambda"]
+    if Pi is None:
+        Pi = DEFAULT_GAINS["Pi"]
+    if Kd is None:
+        Kd = DEFAULT_GAINS["Kd"]
+    if Ki is None:
+        Ki = DEFAULT_GAINS["Ki"]
+    point = _point(
+        [(eta, 6), (nu, 6), (eta_d, 6), (eta_d_dot, 6), (eta_d_ddot, 6), (z, 6)],
+        [Lambda, Pi, Kd, Ki],
+    )
+    if point is not None:
+        try:
+            (x, y, z_, phi, theta, psi, u, v, w, p, q, r, eta_d1, eta_d2, eta_d3, eta_d4, eta_d5, eta_d6, eta_d_dot1, eta_d_dot2, eta_d_dot3, eta_d_dot4, eta_d_dot5, eta_d_dot6, eta_d_ddot1, eta_d_ddot2, eta_d_ddot3, eta_d_ddot4, eta_d_ddot5, eta_d_ddot6, z1, z2, z3, z4, z5, z6, Lambda_11, Lambda_12, Lambda_13, Lambda_14, Lambda_15, Lambda_16, Lambda_21, Lambda_22, Lambda_23, Lambda_24, Lambda_25, Lambda_26, Lambda_31, Lambda_32, Lambda_33, Lambda_34, Lambda_35, Lambda_36, Lambda_41, Lambda_42, Lambda_43, Lambda_44, Lambda_45, Lambda_46, Lambda_51, Lambda_52, Lambda_53, Lambda_54, Lambda_55, Lambda_56, Lambda_61, Lambda_62, Lambda_63, Lambda_64, Lambda_65, Lambda_66, Pi_11, Pi_12, Pi_13, Pi_14, Pi_15, Pi_16, Pi_21, Pi_22, Pi_23, Pi_24, Pi_25, Pi_26, Pi_31, Pi_32, Pi_33, Pi_34, Pi_35, Pi_36, Pi_41, Pi_42, Pi_43, Pi_44, Pi_45, Pi_46, Pi_51, Pi_52, Pi_53, Pi_54, Pi_55, Pi_56, Pi_61, Pi_62, Pi_63, Pi_64, Pi_65, Pi_66, Kd_11, Kd_12, Kd_13, Kd_14, Kd_15, Kd_16, Kd_21, Kd_22, Kd_23, Kd_24, Kd_25, Kd_26, Kd_31, Kd_32, Kd_33, Kd_34, Kd_35, Kd_36, Kd_41, Kd_42, Kd_43, Kd_44, Kd_45, Kd_46, Kd_51, Kd_52, Kd_53, Kd_54, Kd_55, Kd_56, Kd_61, Kd_62, Kd_63, Kd_64, Kd_65, Kd_66, Ki_11, Ki_12, Ki_13, Ki_14, Ki_15, Ki_16, Ki_21, Ki_22, Ki_23, Ki_24, Ki_25, Ki_26, Ki_31, Ki_32, Ki_33, Ki_34, Ki_35, Ki_36, Ki_41, Ki_42, Ki_43, Ki_44, Ki_45, Ki_46, Ki_51, Ki_52, Ki_53, Ki_54, Ki_55, Ki_56, Ki_61, Ki_62, Ki_63, Ki_64, Ki_65, Ki_66,) = point
+            cth = math.cos(theta)
+            _check_pitch_point("tau_body_integral", cth)
+            e1 = x - eta_d1
+            e2 = y - eta_d2
+            e3 = z_ - eta_d3
+            t0 = 0.15915494309189535
+            t1 = 6.283185307179586
+            e4 = phi - eta_d4 - t1*_floor(t0*(phi - eta_d4 + 3.141592653589793))
+            e5 = theta - eta_d5 - t1*_floor(t0*(theta - eta_d5 + 3.141592653589793))
+            e6 = psi - eta_d6 - t1*_floor(t0*(psi - eta_d6 + 3.141592653589793))
+            v_ref1 = eta_d_dot1 - Lambda_11*e1 - Lambda_12*e2 - Lambda_13*e3 - Lambda_14*e4 - Lambda_15*e5 - Lambda_16*e6
+            v_ref2 = eta_d_dot2 - Lambda_21*e1 - Lambda_22*e2 - Lambda_23*e3 - Lambda_24*e4 - Lambda_25*e5 - Lambda_26*e6
+            v_ref3 = eta_d_dot3 - Lambda_31*e1 - Lambda_32*e2 - Lambda_33*e3 - Lambda_34*e4 - Lambda_35*e5 - Lambda_36*e6
+            v_ref4 = eta_d_dot4 - Lambda_41*e1 - Lambda_42*e2 - Lambda_43*e3 - Lambda_44*e4 - Lambda_45*e5 - Lambda_46*e6
+            v_ref5 = eta_d_dot5 - Lambda_51*e1 - Lambda_52*e2 - Lambda_53*e3 - Lambda_54*e4 - Lambda_55*e5 - Lambda_56*e6
+            v_ref6 = eta_d_dot6 - Lambda_61*e1 - Lambda_62*e2 - Lambda_63*e3 - Lambda_64*e4 - Lambda_65*e5 - Lambda_66*e6
+            t2 = math.sin(theta)
+            t3 = math.cos(psi)
+            t4 = cth*t3
+            t5 = math.sin(psi)
+            t6 = cth*t5
+            nu_r1 = t4*v_ref1 + t6*v_ref2 - t2*v_ref3
+            t7 = math.sin(phi)
+            t8 = cth*v_ref3
+            t9 = math.cos(phi)
+            t10 = t3*t9
+            t11 = t5*t7
+            t12 = t10 + t11*t2
+            t13 = t3*t7
+            t14 = t13*t2 - t5*t9
+            nu_r2 = t12*v_ref2 + t14*v_ref1 + t7*t8
+            t15 = t11 + t10*t2
+            t16 = t13 - t2*t5*t9
+            t17 = -t16
+            nu_r3 = t15*v_ref1 + t17*v_ref2 + t8*t9
+            nu_r4 = v_ref4 - t2*v_ref6
+            t18 = cth*v_ref6
+            nu_r5 = t18*t7 + t9*v_ref5
+            nu_r6 = t18*t9 - t7*v_ref5
+            t19 = t14*v + t15*w + t4*u
+            t20 = t12*v + t17*w + t6*u
+            t21 = cth*t7
+            t22 = cth*t9
+            t23 = t21*v + t22*w - t2*u
+            t24 = 1.0/cth
+            t25 = q*t7
+            t26 = t24*t25
+            t27 = r*t9
+            t28 = t24*t27
+            t29 = p + t2*t26 + t2*t28
+            t30 = r*t7
+            t31 = -t30 + q*t9
+            t32 = t26 + t28
+            e_dot1 = t19 - eta_d_dot1
+            e_dot2 = t20 - eta_d_dot2
+            e_dot3 = t23 - eta_d_dot3
+            e_dot4 = t29 - eta_d_dot4
+            e_dot5 = t31 - eta_d_dot5
+            e_dot6 = t32 - eta_d_dot6
+            t33 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3 - Lambda_34*e_dot4 - Lambda_35*e_dot5 - Lambda_36*e_dot6
+            t34 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3 - Lambda_14*e_dot4 - Lambda_15*e_dot5 - Lambda_16*e_dot6
+            t35 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3 - Lambda_24*e_dot4 - Lambda_25*e_dot5 - Lambda_26*e_dot6
+            nu_r_dot1 = nu_r2*r + t34*t4 + t35*t6 - nu_r3*q - t2*t33
+            nu_r_dot2 = nu_r3*p + t12*t35 + t14*t34 + t21*t33 - nu_r1*r
+            nu_r_dot3 = nu_r1*q + t15*t34 + t17*t35 + t22*t33 - nu_r2*p
+            t36 = t31*t7
+            t37 = nu_r6*t31
+            t38 = eta_d_ddot6 - Lambda_61*e_dot1 - Lambda_62*e_dot2 - Lambda_63*e_dot3 - Lambda_64*e_dot4 - Lambda_65*e_dot5 - Lambda_66*e_dot6
+            nu_r_dot4 = eta_d_ddot4 - Lambda_41*e_dot1 - Lambda_42*e_dot2 - Lambda_43*e_dot3 - Lambda_44*e_dot4 - Lambda_45*e_dot5 - Lambda_46*e_dot6 - nu_r5*t36 - t2*t38 - t37*t9
+            t39 = t7*t7
+            t40 = t2*t24
+            t41 = eta_d_ddot5 - Lambda_51*e_dot1 - Lambda_52*e_dot2 - Lambda_53*e_dot3 - Lambda_54*e_dot4 - Lambda_55*e_dot5 - Lambda_56*e_dot6
+            t42 = p + t40*(t25 + t27)
+            nu_r_dot5 = t21*t38 + t41*t9 - nu_r6*(-t42 + t2*t24*t31*t7*t9) - nu_r5*t31*t39*t40
+            t43 = t9*t9
+            t44 = t40*t9
+            nu_r_dot6 = -nu_r5*(t42 + t36*t44) - t41*t7 + cth*t38*t9 - t37*t40*t43
+            t45 = u - nu_r1
+            t46 = v - nu_r2
+            t47 = w - nu_r3
+            t48 = p - nu_r4
+            t49 = q - nu_r5
+            t50 = r - nu_r6
+            t51 = -386.42*q - 103.32*u + 51.29*v + 6.1112*p + 10.7745*r + 5522.77*w
+            t52 = -6.8773*u - 5.8488*q + 51.29*w + 409.44*p + 62.726*r + 3084.87*v
+            t53 = -t52
+            t54 = Ki_31*z1 + Ki_32*z2 + Ki_33*z3 + Ki_34*z4 + Ki_35*z5 + Ki_36*z6
+            t55 = Ki_11*z1 + Ki_12*z2 + Ki_13*z3 + Ki_14*z4 + Ki_15*z5 + Ki_16*z6
+            t56 = Ki_21*z1 + Ki_22*z2 + Ki_23*z3 + Ki_24*z4 + Ki_25*z5 + Ki_26*z6
+            t57 = -t51
+            t58 = -2642.66*u - 8.5426*p + 103.32*w + 165.54*q + 6.8773*v + 7.8033*r
+            t59 = -t58
+            t60 = -t14
+            t61 = -t12
+            t62 = -t15
+            t63 = -7.8033*u - 12.391*p + 1.4838*q + 915.55*r + 10.7745*w + 62.726*v
+            t64 = -1636.89*q - 1.4838*r + 5.8488*v + 165.54*u + 11.467*p + 386.42*w
+            t65 = Ki_41*z1 + Ki_42*z2 + Ki_43*z3 + Ki_44*z4 + Ki_45*z5 + Ki_46*z6
+            t66 = 5561.478*t2
+            t67 = -12.391*r - 11.467*q + 6.1112*w + 409.44*v + 8.5426*u + 1060.29*p
+            t68 = Ki_51*z1 + Ki_52*z2 + Ki_53*z3 + Ki_54*z4 + Ki_55*z5 + Ki_56*z6
+            t69 = t24*t7
+            t70 = t40*t7
+            t71 = Ki_61*z1 + Ki_62*z2 + Ki_63*z3 + Ki_64*z4 + Ki_65*z5 + Ki_66*z6
+            t72 = t24*t9
+            values = [
+                -7.8033*nu_r_dot6 - 6.8773*nu_r_dot2 - 263.51*t2 - 165.54*nu_r_dot5 - 103.32*nu_r_dot3 + 8.5426*nu_r_dot4 + 2642.66*nu_r_dot1 + e1*(Pi_31*t2 - Pi_11*t4 - Pi_21*t6) + e2*(Pi_32*t2 - Pi_12*t4 - Pi_22*t6) + e3*(Pi_33*t2 - Pi_13*t4 - Pi_23*t6) + e4*(Pi_34*t2 - Pi_14*t4 - Pi_24*t6) + e5*(Pi_35*t2 - Pi_15*t4 - Pi_25*t6) + e6*(Pi_36*t2 - Pi_16*t4 - Pi_26*t6) + nu_r1*(748.22*abs(u) + 74.82) + nu_r5*t51 + nu_r6*t53 + t2*t54 - Kd_11*t45 - Kd_12*t46 - Kd_13*t47 - Kd_14*t48 - Kd_15*t49 - Kd_16*t50 - t4*t55 - t56*t6,
+                -6.8773*nu_r_dot1 - 5.8488*nu_r_dot5 + 51.29*nu_r_dot3 + 409.44*nu_r_dot4 + 263.51*t21 + 62.726*nu_r_dot6 + 3084.87*nu_r_dot2 + e1*(Pi_11*t60 + Pi_21*t61 - Pi_31*t21) + e2*(Pi_12*t60 + Pi_22*t61 - Pi_32*t21) + e3*(Pi_13*t60 + Pi_23*t61 - Pi_33*t21) + e4*(Pi_14*t60 + Pi_24*t61 - Pi_34*t21) + e5*(Pi_15*t60 + Pi_25*t61 - Pi_35*t21) + e6*(Pi_16*t60 + Pi_26*t61 - Pi_36*t21) + nu_r2*(992.53*abs(v) + 69.48) + nu_r4*t57 + nu_r6*t59 - Kd_21*t45 - Kd_22*t46 - Kd_23*t47 - Kd_24*t48 - Kd_25*t49 - Kd_26*t50 - t12*t56 - t14*t55 - t21*t54,
+                -386.42*nu_r_dot5 - 103.32*nu_r_dot1 + 51.29*nu_r_dot2 + 6.1112*nu_r_dot4 + 10.7745*nu_r_dot6 + 263.51*t22 + 5522.77*nu_r_dot3 + e1*(Pi_11*t62 + Pi_21*t16 - Pi_31*t22) + e2*(Pi_12*t62 + Pi_22*t16 - Pi_32*t22) + e3*(Pi_13*t62 + Pi_23*t16 - Pi_33*t22) + e4*(Pi_14*t62 + Pi_24*t16 - Pi_34*t22) + e5*(Pi_15*t62 + Pi_25*t16 - Pi_35*t22) + e6*(Pi_16*t62 + Pi_26*t16 - Pi_36*t22) + nu_r3*(1821.01*abs(w) + 728.4) + nu_r4*t52 + nu_r5*t58 - Kd_31*t45 - Kd_32*t46 - Kd_33*t47 - Kd_34*t48 - Kd_35*t49 - Kd_36*t50 - t15*t55 - t17*t56 - t22*t54,
+                -t65 - 12.391*nu_r_dot6 - 11.467*nu_r_dot5 + 6.1112*nu_r_dot3 + 409.44*nu_r_dot2 + 8.5426*nu_r_dot1 + 1060.29*nu_r_dot4 + nu_r2*t51 + nu_r3*t53 + nu_r4*(672.0*abs(p) + 268.8) + nu_r5*t63 + nu_r6*t64 - Kd_41*t45 - Kd_42*t46 - Kd_43*t47 - Kd_44*t48 - Kd_45*t49 - Kd_46*t50 - Pi_41*e1 - Pi_42*e2 - Pi_43*e3 - Pi_44*e4 - Pi_45*e5 - Pi_46*e6 + 5561.478*cth*t7,
+                -386.42*nu_r_dot3 - 11.467*nu_r_dot4 - 165.54*nu_r_dot1 - 5.8488*nu_r_dot2 + 1.4838*nu_r_dot6 + 1636.89*nu_r_dot5 + e1*(-Pi_41*t70 - Pi_51*t9 - Pi_61*t69) + e2*(-Pi_42*t70 - Pi_52*t9 - Pi_62*t69) + e3*(-Pi_43*t70 - Pi_53*t9 - Pi_63*t69) + e4*(-Pi_44*t70 - Pi_54*t9 - Pi_64*t69) + e5*(-Pi_45*t70 - Pi_55*t9 - Pi_65*t69) + e6*(-Pi_46*t70 - Pi_56*t9 - Pi_66*t69) + nu_r1*t57 + nu_r3*t59 + nu_r5*(774.44*abs(q) + 309.77) + nu_r6*t67 + t39*t66 + t43*t66 - Kd_51*t45 - Kd_52*t46 - Kd_53*t47 - Kd_54*t48 - Kd_55*t49 - Kd_56*t50 - nu_r4*t63 - t65*t70 - t68*t9 - t69*t71,
+                -7.8033*nu_r_dot1 - 12.391*nu_r_dot4 + 1.4838*nu_r_dot5 + 915.55*nu_r_dot6 + 10.7745*nu_r_dot3 + 62.726*nu_r_dot2 + e1*(Pi_51*t7 - Pi_41*t44 - Pi_61*t72) + e2*(Pi_52*t7 - Pi_42*t44 - Pi_62*t72) + e3*(Pi_53*t7 - Pi_43*t44 - Pi_63*t72) + e4*(Pi_54*t7 - Pi_44*t44 - Pi_64*t72) + e5*(Pi_55*t7 - Pi_45*t44 - Pi_65*t72) + e6*(Pi_56*t7 - Pi_46*t44 - Pi_66*t72) + nu_r1*t52 + nu_r2*t58 + nu_r6*(523.27*abs(r) + 105.0) + t68*t7 - Kd_61*t45 - Kd_62*t46 - Kd_63*t47 - Kd_64*t48 - Kd_65*t49 - Kd_66*t50 - nu_r4*t64 - nu_r5*t67 - t44*t65 - t71*t72,
+                t19 - v_ref1,
+                t20 - v_ref2,
+                t23 - v_ref3,
+                t29 - v_ref4,
+                -t30 - v_ref5 + q*t9,
+                t32 - v_ref6,
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("tau_body_integral", np.array(values))
+            return (np.array(values[0:6]), np.array(values[6:12]))
+    (eta, nu, eta_d, eta_d_dot, eta_d_ddot, z, Lambda, Pi, Kd, Ki,), n, batched = _prepare(
+        "tau_body_integral",
+        [("eta", eta, 6), ("nu", nu, 6), ("eta_d", eta_d, 6), ("eta_d_dot", eta_d_dot, 6), ("eta_d_ddot", eta_d_ddot, 6), ("z", z, 6)],
+        [("Lambda", Lambda), ("Pi", Pi), ("Kd", Kd), ("Ki", Ki)],
+    )
+    x = eta[:, 0]
+    y = eta[:, 1]
+    z_ = eta[:, 2]
+    phi = eta[:, 3]
+    theta = eta[:, 4]
+    psi = eta[:, 5]
+    u = nu[:, 0]
+    v = nu[:, 1]
+    w = nu[:, 2]
+    p = nu[:, 3]
+    q = nu[:, 4]
+    r = nu[:, 5]
+    eta_d1 = eta_d[:, 0]
+    eta_d2 = eta_d[:, 1]
+    eta_d3 = eta_d[:, 2]
+    eta_d4 = eta_d[:, 3]
+    eta_d5 = eta_d[:, 4]
+    eta_d6 = eta_d[:, 5]
+    eta_d_dot1 = eta_d_dot[:, 0]
+    eta_d_dot2 = eta_d_dot[:, 1]
+    eta_d_dot3 = eta_d_dot[:, 2]
+    eta_d_dot4 = eta_d_dot[:, 3]
+    eta_d_dot5 = eta_d_dot[:, 4]
+    eta_d_dot6 = eta_d_dot[:, 5]
+    eta_d_ddot1 = eta_d_ddot[:, 0]
+    eta_d_ddot2 = eta_d_ddot[:, 1]
+    eta_d_ddot3 = eta_d_ddot[:, 2]
+    eta_d_ddot4 = eta_d_ddot[:, 3]
+    eta_d_ddot5 = eta_d_ddot[:, 4]
+    eta_d_ddot6 = eta_d_ddot[:, 5]
+    z1 = z[:, 0]
+    z2 = z[:, 1]
+    z3 = z[:, 2]
+    z4 = z[:, 3]
+    z5 = z[:, 4]
+    z6 = z[:, 5]
+    Lambda_11 = Lambda[:, 0]
+    Lambda_12 = Lambda[:, 1]
+    Lambda_13 = Lambda[:, 2]
+    Lambda_14 = Lambda[:, 3]
+    Lambda_15 = Lambda[:, 4]
+    Lambda_16 = Lambda[:, 5]
+    Lambda_21 = Lambda[:, 6]
+    Lambda_22 = Lambda[:, 7]
+    Lambda_23 = Lambda[:, 8]
+    Lambda_24 = Lambda[:, 9]
+    Lambda_25 = Lambda[:, 10]
+    Lambda_26 = Lambda[:, 11]
+    Lambda_31 = Lambda[:, 12]
+    Lambda_32 = Lambda[:, 13]
+    Lambda_33 = Lambda[:, 14]
+    Lambda_34 = Lambda[:, 15]
+    Lambda_35 = Lambda[:, 16]
+    Lambda_36 = Lambda[:, 17]
+    Lambda_41 = Lambda[:, 18]
+    Lambda_42 = Lambda[:, 19]
+    Lambda_43 = Lambda[:, 20]
+    Lambda_44 = Lambda[:, 21]
+    Lambda_45 = Lambda[:, 22]
+    Lambda_46 = Lambda[:, 23]
+    Lambda_51 = Lambda[:, 24]
+    Lambda_52 = Lambda[:, 25]
+    Lambda_53 = Lambda[:, 26]
+    Lambda_54 = Lambda[:, 27]
+    Lambda_55 = Lambda[:, 28]
+    Lambda_56 = Lambda[:, 29]
+    Lambda_61 = Lambda[:, 30]
+    Lambda_62 = Lambda[:, 31]
+    Lambda_63 = Lambda[:, 32]
+    Lambda_64 = Lambda[:, 33]
+    Lambda_65 = Lambda[:, 34]
+    Lambda_66 = Lambda[:, 35]
+    Pi_11 = Pi[:, 0]
+    Pi_12 = Pi[:, 1]
+    Pi_13 = Pi[:, 2]
+    Pi_14 = Pi[:, 3]
+    Pi_15 = Pi[:, 4]
+    Pi_16 = Pi[:, 5]
+    Pi_21 = Pi[:, 6]
+    Pi_22 = Pi[:, 7]
+    Pi_23 = Pi[:, 8]
+    Pi_24 = Pi[:, 9]
+    Pi_25 = Pi[:, 10]
+    Pi_26 = Pi[:, 11]
+    Pi_31 = Pi[:, 12]
+    Pi_32 = Pi[:, 13]
+    Pi_33 = Pi[:, 14]
+    Pi_34 = Pi[:, 15]
+    Pi_35 = Pi[:, 16]
+    Pi_36 = Pi[:, 17]
+    Pi_41 = Pi[:, 18]
+    Pi_42 = Pi[:, 19]
+    Pi_43 = Pi[:, 20]
+    Pi_44 = Pi[:, 21]
+    Pi_45 = Pi[:, 22]
+    Pi_46 = Pi[:, 23]
+    Pi_51 = Pi[:, 24]
+    Pi_52 = Pi[:, 25]
+    Pi_53 = Pi[:, 26]
+    Pi_54 = Pi[:, 27]
+    Pi_55 = Pi[:, 28]
+    Pi_56 = Pi[:, 29]
+    Pi_61 = Pi[:, 30]
+    Pi_62 = Pi[:, 31]
+    Pi_63 = Pi[:, 32]
+    Pi_64 = Pi[:, 33]
+    Pi_65 = Pi[:, 34]
+    Pi_66 = Pi[:, 35]
+    Kd_11 = Kd[:, 0]
+    Kd_12 = Kd[:, 1]
+    Kd_13 = Kd[:, 2]
+    Kd_14 = Kd[:, 3]
+    Kd_15 = Kd[:, 4]
+    Kd_16 = Kd[:, 5]
+    Kd_21 = Kd[:, 6]
+    Kd_22 = Kd[:, 7]
+    Kd_23 = Kd[:, 8]
+    Kd_24 = Kd[:, 9]
+    Kd_25 = Kd[:, 10]
+    Kd_26 = Kd[:, 11]
+    Kd_31 = Kd[:, 12]
+    Kd_32 = Kd[:, 13]
+    Kd_33 = Kd[:, 14]
+    Kd_34 = Kd[:, 15]
+    Kd_35 = Kd[:, 16]
+    Kd_36 = Kd[:, 17]
+    Kd_41 = Kd[:, 18]
+    Kd_42 = Kd[:, 19]
+    Kd_43 = Kd[:, 20]
+    Kd_44 = Kd[:, 21]
+    Kd_45 = Kd[:, 22]
+    Kd_46 = Kd[:, 23]
+    Kd_51 = Kd[:, 24]
+    Kd_52 = Kd[:, 25]
+    Kd_53 = Kd[:, 26]
+    Kd_54 = Kd[:, 27]
+    Kd_55 = Kd[:, 28]
+    Kd_56 = Kd[:, 29]
+    Kd_61 = Kd[:, 30]
+    Kd_62 = Kd[:, 31]
+    Kd_63 = Kd[:, 32]
+    Kd_64 = Kd[:, 33]
+    Kd_65 = Kd[:, 34]
+    Kd_66 = Kd[:, 35]
+    Ki_11 = Ki[:, 0]
+    Ki_12 = Ki[:, 1]
+    Ki_13 = Ki[:, 2]
+    Ki_14 = Ki[:, 3]
+    Ki_15 = Ki[:, 4]
+    Ki_16 = Ki[:, 5]
+    Ki_21 = Ki[:, 6]
+    Ki_22 = Ki[:, 7]
+    Ki_23 = Ki[:, 8]
+    Ki_24 = Ki[:, 9]
+    Ki_25 = Ki[:, 10]
+    Ki_26 = Ki[:, 11]
+    Ki_31 = Ki[:, 12]
+    Ki_32 = Ki[:, 13]
+    Ki_33 = Ki[:, 14]
+    Ki_34 = Ki[:, 15]
+    Ki_35 = Ki[:, 16]
+    Ki_36 = Ki[:, 17]
+    Ki_41 = Ki[:, 18]
+    Ki_42 = Ki[:, 19]
+    Ki_43 = Ki[:, 20]
+    Ki_44 = Ki[:, 21]
+    Ki_45 = Ki[:, 22]
+    Ki_46 = Ki[:, 23]
+    Ki_51 = Ki[:, 24]
+    Ki_52 = Ki[:, 25]
+    Ki_53 = Ki[:, 26]
+    Ki_54 = Ki[:, 27]
+    Ki_55 = Ki[:, 28]
+    Ki_56 = Ki[:, 29]
+    Ki_61 = Ki[:, 30]
+    Ki_62 = Ki[:, 31]
+    Ki_63 = Ki[:, 32]
+    Ki_64 = Ki[:, 33]
+    Ki_65 = Ki[:, 34]
+    Ki_66 = Ki[:, 35]
+    cth = np.cos(theta)
+    _check_pitch("tau_body_integral", cth)
+    e1 = x - eta_d1
+    e2 = y - eta_d2
+    e3 = z_ - eta_d3
+    t0 = 0.15915494309189535
+    t1 = 6.283185307179586
+    e4 = phi - eta_d4 - t1*np.floor(t0*(phi - eta_d4 + 3.141592653589793))
+    e5 = theta - eta_d5 - t1*np.floor(t0*(theta - eta_d5 + 3.141592653589793))
+    e6 = psi - eta_d6 - t1*np.floor(t0*(psi - eta_d6 + 3.141592653589793))
+    v_ref1 = eta_d_dot1 - Lambda_11*e1 - Lambda_12*e2 - Lambda_13*e3 - Lambda_14*e4 - Lambda_15*e5 - Lambda_16*e6
+    v_ref2 = eta_d_dot2 - Lambda_21*e1 - Lambda_22*e2 - Lambda_23*e3 - Lambda_24*e4 - Lambda_25*e5 - Lambda_26*e6
+    v_ref3 = eta_d_dot3 - Lambda_31*e1 - Lambda_32*e2 - Lambda_33*e3 - Lambda_34*e4 - Lambda_35*e5 - Lambda_36*e6
+    v_ref4 = eta_d_dot4 - Lambda_41*e1 - Lambda_42*e2 - Lambda_43*e3 - Lambda_44*e4 - Lambda_45*e5 - Lambda_46*e6
+    v_ref5 = eta_d_dot5 - Lambda_51*e1 - Lambda_52*e2 - Lambda_53*e3 - Lambda_54*e4 - Lambda_55*e5 - Lambda_56*e6
+    v_ref6 = eta_d_dot6 - Lambda_61*e1 - Lambda_62*e2 - Lambda_63*e3 - Lambda_64*e4 - Lambda_65*e5 - Lambda_66*e6
+    t2 = np.sin(theta)
+    t3 = np.cos(psi)
+    t4 = cth*t3
+    t5 = np.sin(psi)
+    t6 = cth*t5
+    nu_r1 = t4*v_ref1 + t6*v_ref2 - t2*v_ref3
+    t7 = np.sin(phi)
+    t8 = cth*v_ref3
+    t9 = np.cos(phi)
+    t10 = t3*t9
+    t11 = t5*t7
+    t12 = t10 + t11*t2
+    t13 = t3*t7
+    t14 = t13*t2 - t5*t9
+    nu_r2 = t12*v_ref2 + t14*v_ref1 + t7*t8
+    t15 = t11 + t10*t2
+    t16 = t13 - t2*t5*t9
+    t17 = -t16
+    nu_r3 = t15*v_ref1 + t17*v_ref2 + t8*t9
+    nu_r4 = v_ref4 - t2*v_ref6
+    t18 = cth*v_ref6
+    nu_r5 = t18*t7 + t9*v_ref5
+    nu_r6 = t18*t9 - t7*v_ref5
+    t19 = t14*v + t15*w + t4*u
+    t20 = t12*v + t17*w + t6*u
+    t21 = cth*t7
+    t22 = cth*t9
+    t23 = t21*v + t22*w - t2*u
+    t24 = 1.0/cth
+    t25 = q*t7
+    t26 = t24*t25
+    t27 = r*t9
+    t28 = t24*t27
+    t29 = p + t2*t26 + t2*t28
+    t30 = r*t7
+    t31 = -t30 + q*t9
+    t32 = t26 + t28
+    e_dot1 = t19 - eta_d_dot1
+    e_dot2 = t20 - eta_d_dot2
+    e_dot3 = t23 - eta_d_dot3
+    e_dot4 = t29 - eta_d_dot4
+    e_dot5 = t31 - eta_d_dot5
+    e_dot6 = t32 - eta_d_dot6
+    t33 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3 - Lambda_34*e_dot4 - Lambda_35*e_dot5 - Lambda_36*e_dot6
+    t34 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3 - Lambda_14*e_dot4 - Lambda_15*e_dot5 - Lambda_16*e_dot6
+    t35 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3 - Lambda_24*e_dot4 - Lambda_25*e_dot5 - Lambda_26*e_dot6
+    nu_r_dot1 = nu_r2*r + t34*t4 + t35*t6 - nu_r3*q - t2*t33
+    nu_r_dot2 = nu_r3*p + t12*t35 + t14*t34 + t21*t33 - nu_r1*r
+    nu_r_dot3 = nu_r1*q + t15*t34 + t17*t35 + t22*t33 - nu_r2*p
+    t36 = t31*t7
+    t37 = nu_r6*t31
+    t38 = eta_d_ddot6 - Lambda_61*e_dot1 - Lambda_62*e_dot2 - Lambda_63*e_dot3 - Lambda_64*e_dot4 - Lambda_65*e_dot5 - Lambda_66*e_dot6
+    nu_r_dot4 = eta_d_ddot4 - Lambda_41*e_dot1 - Lambda_42*e_dot2 - Lambda_43*e_dot3 - Lambda_44*e_dot4 - Lambda_45*e_dot5 - Lambda_46*e_dot6 - nu_r5*t36 - t2*t38 - t37*t9
+    t39 = t7*t7
+    t40 = t2*t24
+    t41 = eta_d_ddot5 - Lambda_51*e_dot1 - Lambda_52*e_dot2 - Lambda_53*e_dot3 - Lambda_54*e_dot4 - Lambda_55*e_dot5 - Lambda_56*e_dot6
+    t42 = p + t40*(t25 + t27)
+    nu_r_dot5 = t21*t38 + t41*t9 - nu_r6*(-t42 + t2*t24*t31*t7*t9) - nu_r5*t31*t39*t40
+    t43 = t9*t9
+    t44 = t40*t9
+    nu_r_dot6 = -nu_r5*(t42 + t36*t44) - t41*t7 + cth*t38*t9 - t37*t40*t43
+    t45 = u - nu_r1
+    t46 = v - nu_r2
+    t47 = w - nu_r3
+    t48 = p - nu_r4
+    t49 = q - nu_r5
+    t50 = r - nu_r6
+    t51 = -386.42*q - 103.32*u + 51.29*v + 6.1112*p + 10.7745*r + 5522.77*w
+    t52 = -6.8773*u - 5.8488*q + 51.29*w + 409.44*p + 62.726*r + 3084.87*v
+    t53 = -t52
+    t54 = Ki_31*z1 + Ki_32*z2 + Ki_33*z3 + Ki_34*z4 + Ki_35*z5 + Ki_36*z6
+    t55 = Ki_11*z1 + Ki_12*z2 + Ki_13*z3 + Ki_14*z4 + Ki_15*z5 + Ki_16*z6
+    t56 = Ki_21*z1 + Ki_22*z2 + Ki_23*z3 + Ki_24*z4 + Ki_25*z5 + Ki_26*z6
+    t57 = -t51
+    t58 = -2642.66*u - 8.5426*p + 103.32*w + 165.54*q + 6.8773*v + 7.8033*r
+    t59 = -t58
+    t60 = -t14
+    t61 = -t12
+    t62 = -t15
+    t63 = -7.8033*u - 12.391*p + 1.4838*q + 915.55*r + 10.7745*w + 62.726*v
+    t64 = -1636.89*q - 1.4838*r + 5.8488*v + 165.54*u + 11.467*p + 386.42*w
+    t65 = Ki_41*z1 + Ki_42*z2 + Ki_43*z3 + Ki_44*z4 + Ki_45*z5 + Ki_46*z6
+    t66 = 5561.478*t2
+    t67 = -12.391*r - 11.467*q + 6.1112*w + 409.44*v + 8.5426*u + 1060.29*p
+    t68 = Ki_51*z1 + Ki_52*z2 + Ki_53*z3 + Ki_54*z4 + Ki_55*z5 + Ki_56*z6
+    t69 = t24*t7
+    t70 = t40*t7
+    t71 = Ki_61*z1 + Ki_62*z2 + Ki_63*z3 + Ki_64*z4 + Ki_65*z5 + Ki_66*z6
+    t72 = t24*t9
+    out = np.zeros((2, n, 6))
+    out[0, :, 0] = -7.8033*nu_r_dot6 - 6.8773*nu_r_dot2 - 263.51*t2 - 165.54*nu_r_dot5 - 103.32*nu_r_dot3 + 8.5426*nu_r_dot4 + 2642.66*nu_r_dot1 + e1*(Pi_31*t2 - Pi_11*t4 - Pi_21*t6) + e2*(Pi_32*t2 - Pi_12*t4 - Pi_22*t6) + e3*(Pi_33*t2 - Pi_13*t4 - Pi_23*t6) + e4*(Pi_34*t2 - Pi_14*t4 - Pi_24*t6) + e5*(Pi_35*t2 - Pi_15*t4 - Pi_25*t6) + e6*(Pi_36*t2 - Pi_16*t4 - Pi_26*t6) + nu_r1*(748.22*np.abs(u) + 74.82) + nu_r5*t51 + nu_r6*t53 + t2*t54 - Kd_11*t45 - Kd_12*t46 - Kd_13*t47 - Kd_14*t48 - Kd_15*t49 - Kd_16*t50 - t4*t55 - t56*t6
+    out[0, :, 1] = -6.8773*nu_r_dot1 - 5.8488*nu_r_dot5 + 51.29*nu_r_dot3 + 409.44*nu_r_dot4 + 263.51*t21 + 62.726*nu_r_dot6 + 3084.87*nu_r_dot2 + e1*(Pi_11*t60 + Pi_21*t61 - Pi_31*t21) + e2*(Pi_12*t60 + Pi_22*t61 - Pi_32*t21) + e3*(Pi_13*t60 + Pi_23*t61 - Pi_33*t21) + e4*(Pi_14*t60 + Pi_24*t61 - Pi_34*t21) + e5*(Pi_15*t60 + Pi_25*t61 - Pi_35*t21) + e6*(Pi_16*t60 + Pi_26*t61 - Pi_36*t21) + nu_r2*(992.53*np.abs(v) + 69.48) + nu_r4*t57 + nu_r6*t59 - Kd_21*t45 - Kd_22*t46 - Kd_23*t47 - Kd_24*t48 - Kd_25*t49 - Kd_26*t50 - t12*t56 - t14*t55 - t21*t54
+    out[0, :, 2] = -386.42*nu_r_dot5 - 103.32*nu_r_dot1 + 51.29*nu_r_dot2 + 6.1112*nu_r_dot4 + 10.7745*nu_r_dot6 + 263.51*t22 + 5522.77*nu_r_dot3 + e1*(Pi_11*t62 + Pi_21*t16 - Pi_31*t22) + e2*(Pi_12*t62 + Pi_22*t16 - Pi_32*t22) + e3*(Pi_13*t62 + Pi_23*t16 - Pi_33*t22) + e4*(Pi_14*t62 + Pi_24*t16 - Pi_34*t22) + e5*(Pi_15*t62 + Pi_25*t16 - Pi_35*t22) + e6*(Pi_16*t62 + Pi_26*t16 - Pi_36*t22) + nu_r3*(1821.01*np.abs(w) + 728.4) + nu_r4*t52 + nu_r5*t58 - Kd_31*t45 - Kd_32*t46 - Kd_33*t47 - Kd_34*t48 - Kd_35*t49 - Kd_36*t50 - t15*t55 - t17*t56 - t22*t54
+    out[0, :, 3] = -t65 - 12.391*nu_r_dot6 - 11.467*nu_r_dot5 + 6.1112*nu_r_dot3 + 409.44*nu_r_dot2 + 8.5426*nu_r_dot1 + 1060.29*nu_r_dot4 + nu_r2*t51 + nu_r3*t53 + nu_r4*(672.0*np.abs(p) + 268.8) + nu_r5*t63 + nu_r6*t64 - Kd_41*t45 - Kd_42*t46 - Kd_43*t47 - Kd_44*t48 - Kd_45*t49 - Kd_46*t50 - Pi_41*e1 - Pi_42*e2 - Pi_43*e3 - Pi_44*e4 - Pi_45*e5 - Pi_46*e6 + 5561.478*cth*t7
+    out[0, :, 4] = -386.42*nu_r_dot3 - 11.467*nu_r_dot4 - 165.54*nu_r_dot1 - 5.8488*nu_r_dot2 + 1.4838*nu_r_dot6 + 1636.89*nu_r_dot5 + e1*(-Pi_41*t70 - Pi_51*t9 - Pi_61*t69) + e2*(-Pi_42*t70 - Pi_52*t9 - Pi_62*t69) + e3*(-Pi_43*t70 - Pi_53*t9 - Pi_63*t69) + e4*(-Pi_44*t70 - Pi_54*t9 - Pi_64*t69) + e5*(-Pi_45*t70 - Pi_55*t9 - Pi_65*t69) + e6*(-Pi_46*t70 - Pi_56*t9 - Pi_66*t69) + nu_r1*t57 + nu_r3*t59 + nu_r5*(774.44*np.abs(q) + 309.77) + nu_r6*t67 + t39*t66 + t43*t66 - Kd_51*t45 - Kd_52*t46 - Kd_53*t47 - Kd_54*t48 - Kd_55*t49 - Kd_56*t50 - nu_r4*t63 - t65*t70 - t68*t9 - t69*t71
+    out[0, :, 5] = -7.8033*nu_r_dot1 - 12.391*nu_r_dot4 + 1.4838*nu_r_dot5 + 915.55*nu_r_dot6 + 10.7745*nu_r_dot3 + 62.726*nu_r_dot2 + e1*(Pi_51*t7 - Pi_41*t44 - Pi_61*t72) + e2*(Pi_52*t7 - Pi_42*t44 - Pi_62*t72) + e3*(Pi_53*t7 - Pi_43*t44 - Pi_63*t72) + e4*(Pi_54*t7 - Pi_44*t44 - Pi_64*t72) + e5*(Pi_55*t7 - Pi_45*t44 - Pi_65*t72) + e6*(Pi_56*t7 - Pi_46*t44 - Pi_66*t72) + nu_r1*t52 + nu_r2*t58 + nu_r6*(523.27*np.abs(r) + 105.0) + t68*t7 - Kd_61*t45 - Kd_62*t46 - Kd_63*t47 - Kd_64*t48 - Kd_65*t49 - Kd_66*t50 - nu_r4*t64 - nu_r5*t67 - t44*t65 - t71*t72
+    out[1, :, 0] = t19 - v_ref1
+    out[1, :, 1] = t20 - v_ref2
+    out[1, :, 2] = t23 - v_ref3
+    out[1, :, 3] = t29 - v_ref4
+    out[1, :, 4] = -t30 - v_ref5 + q*t9
+    out[1, :, 5] = t32 - v_ref6
+    _check_result("tau_body_integral", out)
+    return (out[0], out[1]) if batched else (out[0, 0], out[1, 0])
+
+
+def tau_inertial_integral(eta, nu, eta_d, eta_d_dot, eta_d_ddot, z, Lambda=None, Pi=None, Kd=None, Ki=None):
+    """inertial-frame tracking law with integral action, tau = J^T (tau_eta - Ki z), and the integrator rate (docs/integral-action.md).
+
+    Paper: eq:controlaw1-inertial. Inertial-frame v-dPBC law with integral action (extends eq. controlaw1-inertial): [tau; z_dot].
+
+    Args:
+        eta: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg); shape (6,) or with a batch axis first.
+        nu: body velocity nu in {b} [m/s x3, rad/s x3]; shape (6,) or with a batch axis first.
+        eta_d: desired pose, same units and frame as eta (angles need not be wrapped); shape (6,) or with a batch axis first.
+        eta_d_dot: desired velocity d eta_d/dt in {n} [m/s x3, rad/s x3]; shape (6,) or with a batch axis first.
+        eta_d_ddot: desired acceleration d^2 eta_d/dt^2 in {n} [m/s^2, rad/s^2]; shape (6,) or with a batch axis first.
+        z: integrator state z in {n} [m x3, rad x3], owned by the caller: z_(k+1) = z_k + dt z_dot_k from z_0 = 0 (docs/integral-action.md); shape (6,) or with a batch axis first.
+        Lambda: gain Lambda of phi(eta~) = Lambda eta~, eta~ = eta - eta_d in {n} [1/s], n x n row-major; shape (6, 6) or with a batch axis first; None: DEFAULT_GAINS["Lambda"].
+        Pi: metric Pi (symmetric positive definite); Pi eta~ is a force in {n} coordinates [N/m, N m/rad], n x n row-major; shape (6, 6) or with a batch axis first; None: DEFAULT_GAINS["Pi"].
+        Kd: damping injection Kd (symmetric positive definite) on the velocity error ({b} in tau_body, {n} in tau_inertial) [N s/m, N m s/rad], n x n row-major; shape (6, 6) or with a batch axis first; None: DEFAULT_GAINS["Kd"].
+        Ki: integral gain Ki (symmetric positive definite); Ki z is a force in {n} coordinates [N/m, N m/rad], n x n row-major; shape (6, 6) or with a batch axis first; None: DEFAULT_GAINS["Ki"].
+
+    Returns:
+        (tau, z_dot), each an array of shape (6,) (batch axis first for a batch):
+        tau: body-frame force and moment tau in {b}; N and N m.
+        z_dot: integrator rate z_dot = J(eta) nu - eta_d_dot + Lambda eta~ in {n}; m/s and rad/s.
+
+    Cost after CSE: 375 add/sub, 413 mul, 1 div, 15 calls.
+    """
+    if Lambda is None:
+        Lambda = DEFAULT_GAINS["Lambda"]
+    if Pi is None:
+        Pi = DEFAULT_GAINS["Pi"]
+    if Kd is None:
+        Kd = DEFAULT_GAINS["Kd"]
+    if Ki is None:
+        Ki = DEFAULT_GAINS["Ki"]
+    point = _point(
+        [(eta, 6), (nu, 6), (eta_d, 6), (eta_d_dot, 6), (eta_d_ddot, 6), (z, 6)],
+        [Lambda, Pi, Kd, Ki],
+    )
+    if point is not None:
+        try:
+            (x, y, z_, phi, theta, psi, u, v, w, p, q, r, eta_d1, eta_d2, eta_d3, eta_d4, eta_d5, eta_d6, eta_d_dot1, eta_d_dot2, eta_d_dot3, eta_d_dot4, eta_d_dot5, eta_d_dot6, eta_d_ddot1, eta_d_ddot2, eta_d_ddot3, eta_d_ddot4, eta_d_ddot5, eta_d_ddot6, z1, z2, z3, z4, z5, z6, Lambda_11, Lambda_12, Lambda_13, Lambda_14, Lambda_15, Lambda_16, Lambda_21, Lambda_22, Lambda_23, Lambda_24, Lambda_25, Lambda_26, Lambda_31, Lambda_32, Lambda_33, Lambda_34, Lambda_35, Lambda_36, Lambda_41, Lambda_42, Lambda_43, Lambda_44, Lambda_45, Lambda_46, Lambda_51, Lambda_52, Lambda_53, Lambda_54, Lambda_55, Lambda_56, Lambda_61, Lambda_62, Lambda_63, Lambda_64, Lambda_65, Lambda_66, Pi_11, Pi_12, Pi_13, Pi_14, Pi_15, Pi_16, Pi_21, Pi_22, Pi_23, Pi_24, Pi_25, Pi_26, Pi_31, Pi_32, Pi_33, Pi_34, Pi_35, Pi_36, Pi_41, Pi_42, Pi_43, Pi_44, Pi_45, Pi_46, Pi_51, Pi_52, Pi_53, Pi_54, Pi_55, Pi_56, Pi_61, Pi_62, Pi_63, Pi_64, Pi_65, Pi_66, Kd_11, Kd_12, Kd_13, Kd_14, Kd_15, Kd_16, Kd_21, Kd_22, Kd_23, Kd_24, Kd_25, Kd_26, Kd_31, Kd_32, Kd_33, Kd_34, Kd_35, Kd_36, Kd_41, Kd_42, Kd_43, Kd_44, Kd_45, Kd_46, Kd_51, Kd_52, Kd_53, Kd_54, Kd_55, Kd_56, Kd_61, Kd_62, Kd_63, Kd_64, Kd_65, Kd_66, Ki_11, Ki_12, Ki_13, Ki_14, Ki_15, Ki_16, Ki_21, Ki_22, Ki_23, Ki_24, Ki_25, Ki_26, Ki_31, Ki_32, Ki_33, Ki_34, Ki_35, Ki_36, Ki_41, Ki_42, Ki_43, Ki_44, Ki_45, Ki_46, Ki_51, Ki_52, Ki_53, Ki_54, Ki_55, Ki_56, Ki_61, Ki_62, Ki_63, Ki_64, Ki_65, Ki_66,) = point
+            cth = math.cos(theta)
+            _check_pitch_point("tau_inertial_integral", cth)
+            e1 = x - eta_d1
+            e2 = y - eta_d2
+            e3 = z_ - eta_d3
+            t0 = 0.15915494309189535
+            t1 = 6.283185307179586
+            e4 = phi - eta_d4 - t1*_floor(t0*(phi - eta_d4 + 3.141592653589793))
+            e5 = theta - eta_d5 - t1*_floor(t0*(theta - eta_d5 + 3.141592653589793))
+            e6 = psi - eta_d6 - t1*_floor(t0*(psi - eta_d6 + 3.141592653589793))
+            v_ref1 = eta_d_dot1 - Lambda_11*e1 - Lambda_12*e2 - Lambda_13*e3 - Lambda_14*e4 - Lambda_15*e5 - Lambda_16*e6
+            v_ref2 = eta_d_dot2 - Lambda_21*e1 - Lambda_22*e2 - Lambda_23*e3 - Lambda_24*e4 - Lambda_25*e5 - Lambda_26*e6
+            v_ref3 = eta_d_dot3 - Lambda_31*e1 - Lambda_32*e2 - Lambda_33*e3 - Lambda_34*e4 - Lambda_35*e5 - Lambda_36*e6
+            v_ref4 = eta_d_dot4 - Lambda_41*e1 - Lambda_42*e2 - Lambda_43*e3 - Lambda_44*e4 - Lambda_45*e5 - Lambda_46*e6
+            v_ref5 = eta_d_dot5 - Lambda_51*e1 - Lambda_52*e2 - Lambda_53*e3 - Lambda_54*e4 - Lambda_55*e5 - Lambda_56*e6
+            v_ref6 = eta_d_dot6 - Lambda_61*e1 - Lambda_62*e2 - Lambda_63*e3 - Lambda_64*e4 - Lambda_65*e5 - Lambda_66*e6
+            t2 = math.cos(psi)
+            t3 = cth*u
+            t4 = math.sin(phi)
+            t5 = math.sin(psi)
+            t6 = t4*t5
+            t7 = math.sin(theta)
+            t8 = math.cos(phi)
+            t9 = t2*t8
+            t10 = t6 + t7*t9
+            t11 = t2*t4
+            t12 = t11*t7 - t5*t8
+            t13 = t10*w + t12*v + t2*t3
+            t14 = t9 + t6*t7
+            t15 = -t11 + t5*t7*t8
+            t16 = t14*v + t15*w + t3*t5
+            t17 = cth*t4
+            t18 = cth*t8
+            t19 = t17*v + t18*w - t7*u
+            t20 = 1.0/cth
+            t21 = q*t4
+            t22 = t20*t21
+            t23 = r*t8
+            t24 = t20*t23
+            t25 = p + t22*t7 + t24*t7
+            t26 = r*t4
+            t27 = -t26 + q*t8
+            t28 = t22 + t24
+            t29 = -t13
+            e_dot1 = -eta_d_dot1 - t29
+            t30 = -t16
+            e_dot2 = -eta_d_dot2 - t30
+            t31 = -t19
+            e_dot3 = -eta_d_dot3 - t31
+            e_dot4 = t25 - eta_d_dot4
+            e_dot5 = t27 - eta_d_dot5
+            e_dot6 = t28 - eta_d_dot6
+            t32 = cth*t2
+            t33 = cth*t5
+            nu_r1 = t32*v_ref1 + t33*v_ref2 - t7*v_ref3
+            nu_r2 = t12*v_ref1 + t14*v_ref2 + t17*v_ref3
+            nu_r3 = t10*v_ref1 + t15*v_ref2 + t18*v_ref3
+            nu_r4 = v_ref4 - t7*v_ref6
+            nu_r5 = t17*v_ref6 + t8*v_ref5
+            nu_r6 = t18*v_ref6 - t4*v_ref5
+            t34 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3 - Lambda_34*e_dot4 - Lambda_35*e_dot5 - Lambda_36*e_dot6
+            t35 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3 - Lambda_14*e_dot4 - Lambda_15*e_dot5 - Lambda_16*e_dot6
+            t36 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3 - Lambda_24*e_dot4 - Lambda_25*e_dot5 - Lambda_26*e_dot6
+            nu_r_dot1 = nu_r2*r + t32*t35 + t33*t36 - nu_r3*q - t34*t7
+            nu_r_dot2 = nu_r3*p + t12*t35 + t14*t36 + t17*t34 - nu_r1*r
+            nu_r_dot3 = nu_r1*q + t10*t35 + t15*t36 + t18*t34 - nu_r2*p
+            t37 = t27*t4
+            t38 = nu_r6*t27
+            t39 = eta_d_ddot6 - Lambda_61*e_dot1 - Lambda_62*e_dot2 - Lambda_63*e_dot3 - Lambda_64*e_dot4 - Lambda_65*e_dot5 - Lambda_66*e_dot6
+            nu_r_dot4 = eta_d_ddot4 - Lambda_41*e_dot1 - Lambda_42*e_dot2 - Lambda_43*e_dot3 - Lambda_44*e_dot4 - Lambda_45*e_dot5 - Lambda_46*e_dot6 - nu_r5*t37 - t38*t8 - t39*t7
+            t40 = t20*t7
+            t41 = eta_d_ddot5 - Lambda_51*e_dot1 - Lambda_52*e_dot2 - Lambda_53*e_dot3 - Lambda_54*e_dot4 - Lambda_55*e_dot5 - Lambda_56*e_dot6
+            t42 = p + t40*(t21 + t23)
+            nu_r_dot5 = t17*t39 + t41*t8 - nu_r6*(-t42 + t20*t27*t4*t7*t8) - nu_r5*t27*t40*t4*t4
+            t43 = t40*t8
+            nu_r_dot6 = -nu_r5*(t42 + t37*t43) - t4*t41 + cth*t39*t8 - t38*t40*t8*t8
+            t44 = -386.42*q - 103.32*u + 51.29*v + 6.1112*p + 10.7745*r + 5522.77*w
+            t45 = -6.8773*u - 5.8488*q + 51.29*w + 409.44*p + 62.726*r + 3084.87*v
+            t46 = -t45
+            t47 = Ki_31*z1 + Ki_32*z2 + Ki_33*z3 + Ki_34*z4 + Ki_35*z5 + Ki_36*z6
+            t48 = Ki_11*z1 + Ki_12*z2 + Ki_13*z3 + Ki_14*z4 + Ki_15*z5 + Ki_16*z6
+            t49 = Ki_21*z1 + Ki_22*z2 + Ki_23*z3 + Ki_24*z4 + Ki_25*z5 + Ki_26*z6
+            t50 = -t29 - v_ref1
+            t51 = -t30 - v_ref2
+            t52 = -t31 - v_ref3
+            t53 = -v_ref4
+            t54 = t25 + t53
+            t55 = t27 - v_ref5
+            t56 = -v_ref6
+            t57 = t28 + t56
+            t58 = -Kd_11*t50 - Kd_12*t51 - Kd_13*t52 - Kd_14*t54 - Kd_15*t55 - Kd_16*t57 - Pi_11*e1 - Pi_12*e2 - Pi_13*e3 - Pi_14*e4 - Pi_15*e5 - Pi_16*e6
+            t59 = -Kd_21*t50 - Kd_22*t51 - Kd_23*t52 - Kd_24*t54 - Kd_25*t55 - Kd_26*t57 - Pi_21*e1 - Pi_22*e2 - Pi_23*e3 - Pi_24*e4 - Pi_25*e5 - Pi_26*e6
+            t60 = -Kd_31*t50 - Kd_32*t51 - Kd_33*t52 - Kd_34*t54 - Kd_35*t55 - Kd_36*t57 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - Pi_34*e4 - Pi_35*e5 - Pi_36*e6 + 263.51
+            t61 = -t44
+            t62 = -2642.66*u - 8.5426*p + 103.32*w + 165.54*q + 6.8773*v + 7.8033*r
+            t63 = -t62
+            t64 = -7.8033*u - 12.391*p + 1.4838*q + 915.55*r + 10.7745*w + 62.726*v
+            t65 = -1636.89*q - 1.4838*r + 5.8488*v + 165.54*u + 11.467*p + 386.42*w
+            t66 = Ki_41*z1 + Ki_42*z2 + Ki_43*z3 + Ki_44*z4 + Ki_45*z5 + Ki_46*z6
+            t67 = Kd_41*t50 + Kd_42*t51 + Kd_43*t52 + Kd_44*t54 + Kd_45*t55 + Kd_46*t57 + Pi_41*e1 + Pi_42*e2 + Pi_43*e3 + Pi_44*e4 + Pi_45*e5 + Pi_46*e6 - 5561.478*cth*t4
+            t68 = -12.391*r - 11.467*q + 6.1112*w + 409.44*v + 8.5426*u + 1060.29*p
+            t69 = Ki_51*z1 + Ki_52*z2 + Ki_53*z3 + Ki_54*z4 + Ki_55*z5 + Ki_56*z6
+            t70 = Ki_61*z1 + Ki_62*z2 + Ki_63*z3 + Ki_64*z4 + Ki_65*z5 + Ki_66*z6
+            t71 = t20*t4
+            t72 = t4*t40
+            t73 = -Kd_61*t50 - Kd_62*t51 - Kd_63*t52 - Kd_64*t54 - Kd_65*t55 - Kd_66*t57 - Pi_61*e1 - Pi_62*e2 - Pi_63*e3 - Pi_64*e4 - Pi_65*e5 - Pi_66*e6
+            t74 = -Kd_51*t50 - Kd_52*t51 - Kd_53*t52 - Kd_54*t54 - Kd_55*t55 - Kd_56*t57 - Pi_51*e1 - Pi_52*e2 - Pi_53*e3 - Pi_54*e4 - Pi_55*e5 - Pi_56*e6 + 5561.478*t7*t8
+            t75 = -t67
+            t76 = t20*t8
+            values = [
+                -7.8033*nu_r_dot6 - 6.8773*nu_r_dot2 - 165.54*nu_r_dot5 - 103.32*nu_r_dot3 + 8.5426*nu_r_dot4 + 2642.66*nu_r_dot1 + nu_r1*(748.22*abs(u) + 74.82) + nu_r5*t44 + nu_r6*t46 + t32*t58 + t33*t59 + t47*t7 - t32*t48 - t33*t49 - t60*t7,
+                -6.8773*nu_r_dot1 - 5.8488*nu_r_dot5 + 51.29*nu_r_dot3 + 409.44*nu_r_dot4 + 62.726*nu_r_dot6 + 3084.87*nu_r_dot2 + nu_r2*(992.53*abs(v) + 69.48) + nu_r4*t61 + nu_r6*t63 + t12*t58 + t14*t59 + t17*t60 - t12*t48 - t14*t49 - t17*t47,
+                -386.42*nu_r_dot5 - 103.32*nu_r_dot1 + 51.29*nu_r_dot2 + 6.1112*nu_r_dot4 + 10.7745*nu_r_dot6 + 5522.77*nu_r_dot3 + nu_r3*(1821.01*abs(w) + 728.4) + nu_r4*t45 + nu_r5*t62 + t10*t58 + t15*t59 + t18*t60 - t10*t48 - t15*t49 - t18*t47,
+                -t66 - t67 - 12.391*nu_r_dot6 - 11.467*nu_r_dot5 + 6.1112*nu_r_dot3 + 409.44*nu_r_dot2 + 8.5426*nu_r_dot1 + 1060.29*nu_r_dot4 + nu_r2*t44 + nu_r3*t46 + nu_r4*(672.0*abs(p) + 268.8) + nu_r5*t64 + nu_r6*t65,
+                -386.42*nu_r_dot3 - 11.467*nu_r_dot4 - 165.54*nu_r_dot1 - 5.8488*nu_r_dot2 + 1.4838*nu_r_dot6 + 1636.89*nu_r_dot5 + nu_r1*t61 + nu_r3*t63 + nu_r5*(774.44*abs(q) + 309.77) + nu_r6*t68 + t71*t73 + t72*t75 + t74*t8 - nu_r4*t64 - t66*t72 - t69*t8 - t70*t71,
+                -7.8033*nu_r_dot1 - 12.391*nu_r_dot4 + 1.4838*nu_r_dot5 + 915.55*nu_r_dot6 + 10.7745*nu_r_dot3 + 62.726*nu_r_dot2 + nu_r1*t45 + nu_r2*t62 + nu_r6*(523.27*abs(r) + 105.0) + t4*t69 + t43*t75 + t73*t76 - nu_r4*t65 - nu_r5*t68 - t4*t74 - t43*t66 - t70*t76,
+                t13 - v_ref1,
+                t16 - v_ref2,
+                t19 - v_ref3,
+                t25 + t53,
+                -t26 - v_ref5 + q*t8,
+                t28 + t56,
+            ]
+        except (ArithmeticError, ValueError):
+            pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
+        else:
+            if not _finite(values):
+                _check_result("tau_inertial_integral", np.array(values))
+            return (np.array(values[0:6]), np.array(values[6:12]))
+    (eta, nu, eta_d, eta_d_dot, eta_d_ddot, z, Lambda, Pi, Kd, Ki,), n, batched = _prepare(
+        "tau_inertial_integral",
+        [("eta", eta, 6), ("nu", nu, 6), ("eta_d", eta_d, 6), ("eta_d_dot", eta_d_dot, 6), ("eta_d_ddot", eta_d_ddot, 6), ("z", z, 6)],
+        [("Lambda", Lambda), ("Pi", Pi), ("Kd", Kd), ("Ki", Ki)],
+    )
+    x = eta[:, 0]
+    y = eta[:, 1]
+    z_ = eta[:, 2]
+    phi = eta[:, 3]
+    theta = eta[:, 4]
+    psi = eta[:, 5]
+    u = nu[:, 0]
+    v = nu[:, 1]
+    w = nu[:, 2]
+    p = nu[:, 3]
+    q = nu[:, 4]
+    r = nu[:, 5]
+    eta_d1 = eta_d[:, 0]
+    eta_d2 = eta_d[:, 1]
+    eta_d3 = eta_d[:, 2]
+    eta_d4 = eta_d[:, 3]
+    eta_d5 = eta_d[:, 4]
+    eta_d6 = eta_d[:, 5]
+    eta_d_dot1 = eta_d_dot[:, 0]
+    eta_d_dot2 = eta_d_dot[:, 1]
+    eta_d_dot3 = eta_d_dot[:, 2]
+    eta_d_dot4 = eta_d_dot[:, 3]
+    eta_d_dot5 = eta_d_dot[:, 4]
+    eta_d_dot6 = eta_d_dot[:, 5]
+    eta_d_ddot1 = eta_d_ddot[:, 0]
+    eta_d_ddot2 = eta_d_ddot[:, 1]
+    eta_d_ddot3 = eta_d_ddot[:, 2]
+    eta_d_ddot4 = eta_d_ddot[:, 3]
+    eta_d_ddot5 = eta_d_ddot[:, 4]
+    eta_d_ddot6 = eta_d_ddot[:, 5]
+    z1 = z[:, 0]
+    z2 = z[:, 1]
+    z3 = z[:, 2]
+    z4 = z[:, 3]
+    z5 = z[:, 4]
+    z6 = z[:, 5]
+    Lambda_11 = Lambda[:, 0]
+    Lambda_12 = Lambda[:, 1]
+    Lambda_13 = Lambda[:, 2]
+    Lambda_14 = Lambda[:, 3]
+    Lambda_15 = Lambda[:, 4]
+    Lambda_16 = Lambda[:, 5]
+    Lambda_21 = Lambda[:, 6]
+    Lambda_22 = Lambda[:, 7]
+    Lambda_23 = Lambda[:, 8]
+    Lambda_24 = Lambda[:, 9]
+    Lambda_25 = Lambda[:, 10]
+    Lambda_26 = Lambda[:, 11]
+    Lambda_31 = Lambda[:, 12]
+    Lambda_32 = Lambda[:, 13]
+    Lambda_33 = Lambda[:, 14]
+    Lambda_34 = Lambda[:, 15]
+    Lambda_35 = Lambda[:, 16]
+    Lambda_36 = Lambda[:, 17]
+    Lambda_41 = Lambda[:, 18]
+    Lambda_42 = Lambda[:, 19]
+    Lambda_43 = Lambda[:, 20]
+    Lambda_44 = Lambda[:, 21]
+    Lambda_45 = Lambda[:, 22]
+    Lambda_46 = Lambda[:, 23]
+    Lambda_51 = Lambda[:, 24]
+    Lambda_52 = Lambda[:, 25]
+    Lambda_53 = Lambda[:, 26]
+    Lambda_54 = Lambda[:, 27]
+    Lambda_55 = Lambda[:, 28]
+    Lambda_56 = Lambda[:, 29]
+    Lambda_61 = Lambda[:, 30]
+    Lambda_62 = Lambda[:, 31]
+    Lambda_63 = Lambda[:, 32]
+    Lambda_64 = Lambda[:, 33]
+    Lambda_65 = Lambda[:, 34]
+    Lambda_66 = Lambda[:, 35]
+    Pi_11 = Pi[:, 0]
+    Pi_12 = Pi[:, 1]
+    Pi_13 = Pi[:, 2]
+    Pi_14 = Pi[:, 3]
+    Pi_15 = Pi[:, 4]
+    Pi_16 = Pi[:, 5]
+    Pi_21 = Pi[:, 6]
+    Pi_22 = Pi[:, 7]
+    Pi_23 = Pi[:, 8]
+    Pi_24 = Pi[:, 9]
+    Pi_25 = Pi[:, 10]
+    Pi_26 = Pi[:, 11]
+    Pi_31 = Pi[:, 12]
+    Pi_32 = Pi[:, 13]
+    Pi_33 = Pi[:, 14]
+    Pi_34 = Pi[:, 15]
+    Pi_35 = Pi[:, 16]
+    Pi_36 = Pi[:, 17]
+    Pi_41 = Pi[:, 18]
+    Pi_42 = Pi[:, 19]
+    Pi_43 = Pi[:, 20]
+    Pi_44 = Pi[:, 21]
+    Pi_45 = Pi[:, 22]
+    Pi_46 = Pi[:, 23]
+    Pi_51 = Pi[:, 24]
+    Pi_52 = Pi[:, 25]
+    Pi_53 = Pi[:, 26]
+    Pi_54 = Pi[:, 27]
+    Pi_55 = Pi[:, 28]
+    Pi_56 = Pi[:, 29]
+    Pi_61 = Pi[:, 30]
+    Pi_62 = Pi[:, 31]
+    Pi_63 = Pi[:, 32]
+    Pi_64 = Pi[:, 33]
+    Pi_65 = Pi[:, 34]
+    Pi_66 = Pi[:, 35]
+    Kd_11 = Kd[:, 0]
+    Kd_12 = Kd[:, 1]
+    Kd_13 = Kd[:, 2]
+    Kd_14 = Kd[:, 3]
+    Kd_15 = Kd[:, 4]
+    Kd_16 = Kd[:, 5]
+    Kd_21 = Kd[:, 6]
+    Kd_22 = Kd[:, 7]
+    Kd_23 = Kd[:, 8]
+    Kd_24 = Kd[:, 9]
+    Kd_25 = Kd[:, 10]
+    Kd_26 = Kd[:, 11]
+    Kd_31 = Kd[:, 12]
+    Kd_32 = Kd[:, 13]
+    Kd_33 = Kd[:, 14]
+    Kd_34 = Kd[:, 15]
+    Kd_35 = Kd[:, 16]
+    Kd_36 = Kd[:, 17]
+    Kd_41 = Kd[:, 18]
+    Kd_42 = Kd[:, 19]
+    Kd_43 = Kd[:, 20]
+    Kd_44 = Kd[:, 21]
+    Kd_45 = Kd[:, 22]
+    Kd_46 = Kd[:, 23]
+    Kd_51 = Kd[:, 24]
+    Kd_52 = Kd[:, 25]
+    Kd_53 = Kd[:, 26]
+    Kd_54 = Kd[:, 27]
+    Kd_55 = Kd[:, 28]
+    Kd_56 = Kd[:, 29]
+    Kd_61 = Kd[:, 30]
+    Kd_62 = Kd[:, 31]
+    Kd_63 = Kd[:, 32]
+    Kd_64 = Kd[:, 33]
+    Kd_65 = Kd[:, 34]
+    Kd_66 = Kd[:, 35]
+    Ki_11 = Ki[:, 0]
+    Ki_12 = Ki[:, 1]
+    Ki_13 = Ki[:, 2]
+    Ki_14 = Ki[:, 3]
+    Ki_15 = Ki[:, 4]
+    Ki_16 = Ki[:, 5]
+    Ki_21 = Ki[:, 6]
+    Ki_22 = Ki[:, 7]
+    Ki_23 = Ki[:, 8]
+    Ki_24 = Ki[:, 9]
+    Ki_25 = Ki[:, 10]
+    Ki_26 = Ki[:, 11]
+    Ki_31 = Ki[:, 12]
+    Ki_32 = Ki[:, 13]
+    Ki_33 = Ki[:, 14]
+    Ki_34 = Ki[:, 15]
+    Ki_35 = Ki[:, 16]
+    Ki_36 = Ki[:, 17]
+    Ki_41 = Ki[:, 18]
+    Ki_42 = Ki[:, 19]
+    Ki_43 = Ki[:, 20]
+    Ki_44 = Ki[:, 21]
+    Ki_45 = Ki[:, 22]
+    Ki_46 = Ki[:, 23]
+    Ki_51 = Ki[:, 24]
+    Ki_52 = Ki[:, 25]
+    Ki_53 = Ki[:, 26]
+    Ki_54 = Ki[:, 27]
+    Ki_55 = Ki[:, 28]
+    Ki_56 = Ki[:, 29]
+    Ki_61 = Ki[:, 30]
+    Ki_62 = Ki[:, 31]
+    Ki_63 = Ki[:, 32]
+    Ki_64 = Ki[:, 33]
+    Ki_65 = Ki[:, 34]
+    Ki_66 = Ki[:, 35]
+    cth = np.cos(theta)
+    _check_pitch("tau_inertial_integral", cth)
+    e1 = x - eta_d1
+    e2 = y - eta_d2
+    e3 = z_ - eta_d3
+    t0 = 0.15915494309189535
+    t1 = 6.283185307179586
+    e4 = phi - eta_d4 - t1*np.floor(t0*(phi - eta_d4 + 3.141592653589793))
+    e5 = theta - eta_d5 - t1*np.floor(t0*(theta - eta_d5 + 3.141592653589793))
+    e6 = psi - eta_d6 - t1*np.floor(t0*(psi - eta_d6 + 3.141592653589793))
+    v_ref1 = eta_d_dot1 - Lambda_11*e1 - Lambda_12*e2 - Lambda_13*e3 - Lambda_14*e4 - Lambda_15*e5 - Lambda_16*e6
+    v_ref2 = eta_d_dot2 - Lambda_21*e1 - Lambda_22*e2 - Lambda_23*e3 - Lambda_24*e4 - Lambda_25*e5 - Lambda_26*e6
+    v_ref3 = eta_d_dot3 - Lambda_31*e1 - Lambda_32*e2 - Lambda_33*e3 - Lambda_34*e4 - Lambda_35*e5 - Lambda_36*e6
+    v_ref4 = eta_d_dot4 - Lambda_41*e1 - Lambda_42*e2 - Lambda_43*e3 - Lambda_44*e4 - Lambda_45*e5 - Lambda_46*e6
+    v_ref5 = eta_d_dot5 - Lambda_51*e1 - Lambda_52*e2 - Lambda_53*e3 - Lambda_54*e4 - Lambda_55*e5 - Lambda_56*e6
+    v_ref6 = eta_d_dot6 - Lambda_61*e1 - Lambda_62*e2 - Lambda_63*e3 - Lambda_64*e4 - Lambda_65*e5 - Lambda_66*e6
+    t2 = np.cos(psi)
+    t3 = cth*u
+    t4 = np.sin(phi)
+    t5 = np.sin(psi)
+    t6 = t4*t5
+    t7 = np.sin(theta)
+    t8 = np.cos(phi)
+    t9 = t2*t8
+    t10 = t6 + t7*t9
+    t11 = t2*t4
+    t12 = t11*t7 - t5*t8
+    t13 = t10*w + t12*v + t2*t3
+    t14 = t9 + t6*t7
+    t15 = -t11 + t5*t7*t8
+    t16 = t14*v + t15*w + t3*t5
+    t17 = cth*t4
+    t18 = cth*t8
+    t19 = t17*v + t18*w - t7*u
+    t20 = 1.0/cth
+    t21 = q*t4
+    t22 = t20*t21
+    t23 = r*t8
+    t24 = t20*t23
+    t25 = p + t22*t7 + t24*t7
+    t26 = r*t4
+    t27 = -t26 + q*t8
+    t28 = t22 + t24
+    t29 = -t13
+    e_dot1 = -eta_d_dot1 - t29
+    t30 = -t16
+    e_dot2 = -eta_d_dot2 - t30
+    t31 = -t19
+    e_dot3 = -eta_d_dot3 - t31
+    e_dot4 = t25 - eta_d_dot4
+    e_dot5 = t27 - eta_d_dot5
+    e_dot6 = t28 - eta_d_dot6
+    t32 = cth*t2
+    t33 = cth*t5
+    nu_r1 = t32*v_ref1 + t33*v_ref2 - t7*v_ref3
+    nu_r2 = t12*v_ref1 + t14*v_ref2 + t17*v_ref3
+    nu_r3 = t10*v_ref1 + t15*v_ref2 + t18*v_ref3
+    nu_r4 = v_ref4 - t7*v_ref6
+    nu_r5 = t17*v_ref6 + t8*v_ref5
+    nu_r6 = t18*v_ref6 - t4*v_ref5
+    t34 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3 - Lambda_34*e_dot4 - Lambda_35*e_dot5 - Lambda_36*e_dot6
+    t35 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3 - Lambda_14*e_dot4 - Lambda_15*e_dot5 - Lambda_16*e_dot6
+    t36 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3 - Lambda_24*e_dot4 - Lambda_25*e_dot5 - Lambda_26*e_dot6
+    nu_r_dot1 = nu_r2*r + t32*t35 + t33*t36 - nu_r3*q - t34*t7
+    nu_r_dot2 = nu_r3*p + t12*t35 + t14*t36 + t17*t34 - nu_r1*r
+    nu_r_dot3 = nu_r1*q + t10*t35 + t15*t36 + t18*t34 - nu_r2*p
+    t37 = t27*t4
+    t38 = nu_r6*t27
+    t39 = eta_d_ddot6 - Lambda_61*e_dot1 - Lambda_62*e_dot2 - Lambda_63*e_dot3 - Lambda_64*e_dot4 - Lambda_65*e_dot5 - Lambda_66*e_dot6
+    nu_r_dot4 = eta_d_ddot4 - Lambda_41*e_dot1 - Lambda_42*e_dot2 - Lambda_43*e_dot3 - Lambda_44*e_dot4 - Lambda_45*e_dot5 - Lambda_46*e_dot6 - nu_r5*t37 - t38*t8 - t39*t7
+    t40 = t20*t7
+    t41 = eta_d_ddot5 - Lambda_51*e_dot1 - Lambda_52*e_dot2 - Lambda_53*e_dot3 - Lambda_54*e_dot4 - Lambda_55*e_dot5 - Lambda_56*e_dot6
+    t42 = p + t40*(t21 + t23)
+    nu_r_dot5 = t17*t39 + t41*t8 - nu_r6*(-t42 + t20*t27*t4*t7*t8) - nu_r5*t27*t40*t4*t4
+    t43 = t40*t8
+    nu_r_dot6 = -nu_r5*(t42 + t37*t43) - t4*t41 + cth*t39*t8 - t38*t40*t8*t8
+    t44 = -386.42*q - 103.32*u + 51.29*v + 6.1112*p + 10.7745*r + 5522.77*w
+    t45 = -6.8773*u - 5.8488*q + 51.29*w + 409.44*p + 62.726*r + 3084.87*v
+    t46 = -t45
+    t47 = Ki_31*z1 + Ki_32*z2 + Ki_33*z3 + Ki_34*z4 + Ki_35*z5 + Ki_36*z6
+    t48 = Ki_11*z1 + Ki_12*z2 + Ki_13*z3 + Ki_14*z4 + Ki_15*z5 + Ki_16*z6
+    t49 = Ki_21*z1 + Ki_22*z2 + Ki_23*z3 + Ki_24*z4 + Ki_25*z5 + Ki_26*z6
+    t50 = -t29 - v_ref1
+    t51 = -t30 - v_ref2
+    t52 = -t31 - v_ref3
+    t53 = -v_ref4
+    t54 = t25 + t53
+    t55 = t27 - v_ref5
+    t56 = -v_ref6
+    t57 = t28 + t56
+    t58 = -Kd_11*t50 - Kd_12*t51 - Kd_13*t52 - Kd_14*t54 - Kd_15*t55 - Kd_16*t57 - Pi_11*e1 - Pi_12*e2 - Pi_13*e3 - Pi_14*e4 - Pi_15*e5 - Pi_16*e6
+    t59 = -Kd_21*t50 - Kd_22*t51 - Kd_23*t52 - Kd_24*t54 - Kd_25*t55 - Kd_26*t57 - Pi_21*e1 - Pi_22*e2 - Pi_23*e3 - Pi_24*e4 - Pi_25*e5 - Pi_26*e6
+    t60 = -Kd_31*t50 - Kd_32*t51 - Kd_33*t52 - Kd_34*t54 - Kd_35*t55 - Kd_36*t57 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - Pi_34*e4 - Pi_35*e5 - Pi_36*e6 + 263.51
+    t61 = -t44
+    t62 = -2642.66*u - 8.5426*p + 103.32*w + 165.54*q + 6.8773*v + 7.8033*r
+    t63 = -t62
+    t64 = -7.8033*u - 12.391*p + 1.4838*q + 915.55*r + 10.7745*w + 62.726*v
+    t65 = -1636.89*q - 1.4838*r + 5.8488*v + 165.54*u + 11.467*p + 386.42*w
+    t66 = Ki_41*z1 + Ki_42*z2 + Ki_43*z3 + Ki_44*z4 + Ki_45*z5 + Ki_46*z6
+    t67 = Kd_41*t50 + Kd_42*t51 + Kd_43*t52 + Kd_44*t54 + Kd_45*t55 + Kd_46*t57 + Pi_41*e1 + Pi_42*e2 + Pi_43*e3 + Pi_44*e4 + Pi_45*e5 + Pi_46*e6 - 5561.478*cth*t4
+    t68 = -12.391*r - 11.467*q + 6.1112*w + 409.44*v + 8.5426*u + 1060.29*p
+    t69 = Ki_51*z1 + Ki_52*z2 + Ki_53*z3 + Ki_54*z4 + Ki_55*z5 + Ki_56*z6
+    t70 = Ki_61*z1 + Ki_62*z2 + Ki_63*z3 + Ki_64*z4 + Ki_65*z5 + Ki_66*z6
+    t71 = t20*t4
+    t72 = t4*t40
+    t73 = -Kd_61*t50 - Kd_62*t51 - Kd_63*t52 - Kd_64*t54 - Kd_65*t55 - Kd_66*t57 - Pi_61*e1 - Pi_62*e2 - Pi_63*e3 - Pi_64*e4 - Pi_65*e5 - Pi_66*e6
+    t74 = -Kd_51*t50 - Kd_52*t51 - Kd_53*t52 - Kd_54*t54 - Kd_55*t55 - Kd_56*t57 - Pi_51*e1 - Pi_52*e2 - Pi_53*e3 - Pi_54*e4 - Pi_55*e5 - Pi_56*e6 + 5561.478*t7*t8
+    t75 = -t67
+    t76 = t20*t8
+    out = np.zeros((2, n, 6))
+    out[0, :, 0] = -7.8033*nu_r_dot6 - 6.8773*nu_r_dot2 - 165.54*nu_r_dot5 - 103.32*nu_r_dot3 + 8.5426*nu_r_dot4 + 2642.66*nu_r_dot1 + nu_r1*(748.22*np.abs(u) + 74.82) + nu_r5*t44 + nu_r6*t46 + t32*t58 + t33*t59 + t47*t7 - t32*t48 - t33*t49 - t60*t7
+    out[0, :, 1] = -6.8773*nu_r_dot1 - 5.8488*nu_r_dot5 + 51.29*nu_r_dot3 + 409.44*nu_r_dot4 + 62.726*nu_r_dot6 + 3084.87*nu_r_dot2 + nu_r2*(992.53*np.abs(v) + 69.48) + nu_r4*t61 + nu_r6*t63 + t12*t58 + t14*t59 + t17*t60 - t12*t48 - t14*t49 - t17*t47
+    out[0, :, 2] = -386.42*nu_r_dot5 - 103.32*nu_r_dot1 + 51.29*nu_r_dot2 + 6.1112*nu_r_dot4 + 10.7745*nu_r_dot6 + 5522.77*nu_r_dot3 + nu_r3*(1821.01*np.abs(w) + 728.4) + nu_r4*t45 + nu_r5*t62 + t10*t58 + t15*t59 + t18*t60 - t10*t48 - t15*t49 - t18*t47
+    out[0, :, 3] = -t66 - t67 - 12.391*nu_r_dot6 - 11.467*nu_r_dot5 + 6.1112*nu_r_dot3 + 409.44*nu_r_dot2 + 8.5426*nu_r_dot1 + 1060.29*nu_r_dot4 + nu_r2*t44 + nu_r3*t46 + nu_r4*(672.0*np.abs(p) + 268.8) + nu_r5*t64 + nu_r6*t65
+    out[0, :, 4] = -386.42*nu_r_dot3 - 11.467*nu_r_dot4 - 165.54*nu_r_dot1 - 5.8488*nu_r_dot2 + 1.4838*nu_r_dot6 + 1636.89*nu_r_dot5 + nu_r1*t61 + nu_r3*t63 + nu_r5*(774.44*np.abs(q) + 309.77) + nu_r6*t68 + t71*t73 + t72*t75 + t74*t8 - nu_r4*t64 - t66*t72 - t69*t8 - t70*t71
+    out[0, :, 5] = -7.8033*nu_r_dot1 - 12.391*nu_r_dot4 + 1.4838*nu_r_dot5 + 915.55*nu_r_dot6 + 10.7745*nu_r_dot3 + 62.726*nu_r_dot2 + nu_r1*t45 + nu_r2*t62 + nu_r6*(523.27*np.abs(r) + 105.0) + t4*t69 + t43*t75 + t73*t76 - nu_r4*t65 - nu_r5*t68 - t4*t74 - t43*t66 - t70*t76
+    out[1, :, 0] = t13 - v_ref1
+    out[1, :, 1] = t16 - v_ref2
+    out[1, :, 2] = t19 - v_ref3
+    out[1, :, 3] = t25 + t53
+    out[1, :, 4] = -t26 - v_ref5 + q*t8
+    out[1, :, 5] = t28 + t56
+    _check_result("tau_inertial_integral", out)
+    return (out[0], out[1]) if batched else (out[0, 0], out[1, 0])
 
 
 class ReferenceState(NamedTuple):

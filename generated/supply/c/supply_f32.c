@@ -403,6 +403,249 @@ int supply_f32_tau_inertial(const float eta[3], const float nu[3], const float e
     return SUPPLY_OK;
 }
 
+int supply_f32_tau_body_integral(const float eta[3], const float nu[3], const float eta_d[3], const float eta_d_dot[3], const float eta_d_ddot[3], const float z[3], const supply_f32_integral_gains_t *gains, float tau[3], float z_dot[3])
+{
+    if (tau == NULL || z_dot == NULL) {
+        if (tau != NULL) {
+            supply_f32_zero_(tau, 3u);
+        }
+        if (z_dot != NULL) {
+            supply_f32_zero_(z_dot, 3u);
+        }
+        return SUPPLY_ERR_NULL;
+    }
+    if (eta == NULL || nu == NULL || eta_d == NULL || eta_d_dot == NULL || eta_d_ddot == NULL || z == NULL || gains == NULL) {
+        supply_f32_zero_(tau, 3u);
+        supply_f32_zero_(z_dot, 3u);
+        return SUPPLY_ERR_NULL;
+    }
+    if (!supply_f32_finite_(eta, 3u) || !supply_f32_finite_(nu, 3u) || !supply_f32_finite_(eta_d, 3u) || !supply_f32_finite_(eta_d_dot, 3u) || !supply_f32_finite_(eta_d_ddot, 3u) || !supply_f32_finite_(z, 3u) || !supply_f32_finite_(gains->Lambda, 9u) || !supply_f32_finite_(gains->Pi, 9u) || !supply_f32_finite_(gains->Kd, 9u) || !supply_f32_finite_(gains->Ki, 9u)) {
+        supply_f32_zero_(tau, 3u);
+        supply_f32_zero_(z_dot, 3u);
+        return SUPPLY_ERR_NONFINITE;
+    }
+    {
+        const float x = eta[0];
+        const float eta_d1 = eta_d[0];
+        const float e1 = x - eta_d1;
+        const float y = eta[1];
+        const float eta_d2 = eta_d[1];
+        const float e2 = y - eta_d2;
+        const float psi = eta[2];
+        const float eta_d3 = eta_d[2];
+        const float e3 = psi - eta_d3 - 6.2831855f*floorf(0.15915494f*(psi - eta_d3 + 3.1415927f));
+        const float eta_d_dot1 = eta_d_dot[0];
+        const float Lambda_11 = gains->Lambda[0];
+        const float Lambda_12 = gains->Lambda[1];
+        const float Lambda_13 = gains->Lambda[2];
+        const float v_ref1 = eta_d_dot1 - Lambda_11*e1 - Lambda_12*e2 - Lambda_13*e3;
+        const float eta_d_dot2 = eta_d_dot[1];
+        const float Lambda_21 = gains->Lambda[3];
+        const float Lambda_22 = gains->Lambda[4];
+        const float Lambda_23 = gains->Lambda[5];
+        const float v_ref2 = eta_d_dot2 - Lambda_21*e1 - Lambda_22*e2 - Lambda_23*e3;
+        const float eta_d_dot3 = eta_d_dot[2];
+        const float Lambda_31 = gains->Lambda[6];
+        const float Lambda_32 = gains->Lambda[7];
+        const float Lambda_33 = gains->Lambda[8];
+        const float v_ref3 = eta_d_dot3 - Lambda_31*e1 - Lambda_32*e2 - Lambda_33*e3;
+        const float t0 = cosf(psi);
+        const float t1 = sinf(psi);
+        const float nu_r1 = t0*v_ref1 + t1*v_ref2;
+        const float nu_r2 = t0*v_ref2 - t1*v_ref1;
+        const float v = nu[1];
+        const float t2 = t1*v;
+        const float u = nu[0];
+        const float eta_dot_m1 = -t2 + t0*u;
+        const float t3 = t0*v + t1*u;
+        const float e_dot1 = eta_dot_m1 - eta_d_dot1;
+        const float e_dot2 = t3 - eta_d_dot2;
+        const float r = nu[2];
+        const float e_dot3 = r - eta_d_dot3;
+        const float eta_d_ddot1 = eta_d_ddot[0];
+        const float t4 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3;
+        const float eta_d_ddot2 = eta_d_ddot[1];
+        const float t5 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3;
+        const float nu_r_dot1 = nu_r2*r + t0*t4 + t1*t5;
+        const float nu_r_dot2 = t0*t5 - nu_r1*r - t1*t4;
+        const float eta_d_ddot3 = eta_d_ddot[2];
+        const float nu_r_dot3 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3;
+        const float t6 = u - nu_r1;
+        const float t7 = v - nu_r2;
+        const float t8 = r - v_ref3;
+        const float t9 = -1.13412e+07f*v + 3.401568e+07f*r;
+        const float z1 = z[0];
+        const float z2 = z[1];
+        const float z3 = z[2];
+        const float Ki_11 = gains->Ki[0];
+        const float Ki_12 = gains->Ki[1];
+        const float Ki_13 = gains->Ki[2];
+        const float t10 = Ki_11*z1 + Ki_12*z2 + Ki_13*z3;
+        const float Ki_21 = gains->Ki[3];
+        const float Ki_22 = gains->Ki[4];
+        const float Ki_23 = gains->Ki[5];
+        const float t11 = Ki_21*z1 + Ki_22*z2 + Ki_23*z3;
+        const float t12 = 6.7644e+06f*u;
+        const float Pi_11 = gains->Pi[0];
+        const float Pi_12 = gains->Pi[1];
+        const float Pi_13 = gains->Pi[2];
+        const float Pi_21 = gains->Pi[3];
+        const float Pi_22 = gains->Pi[4];
+        const float Pi_23 = gains->Pi[5];
+        const float Kd_11 = gains->Kd[0];
+        const float Kd_12 = gains->Kd[1];
+        const float Kd_13 = gains->Kd[2];
+        const float Kd_21 = gains->Kd[3];
+        const float Kd_22 = gains->Kd[4];
+        const float Kd_23 = gains->Kd[5];
+        const float Pi_31 = gains->Pi[6];
+        const float Pi_32 = gains->Pi[7];
+        const float Pi_33 = gains->Pi[8];
+        const float Kd_31 = gains->Kd[6];
+        const float Kd_32 = gains->Kd[7];
+        const float Kd_33 = gains->Kd[8];
+        const float Ki_31 = gains->Ki[6];
+        const float Ki_32 = gains->Ki[7];
+        const float Ki_33 = gains->Ki[8];
+        tau[0] = 6.7644e+06f*nu_r_dot1 + 77071.05f*nu_r1 + e1*(-Pi_11*t0 - Pi_21*t1) + e2*(-Pi_12*t0 - Pi_22*t1) + e3*(-Pi_13*t0 - Pi_23*t1) + t9*v_ref3 - Kd_11*t6 - Kd_12*t7 - Kd_13*t8 - t0*t10 - t1*t11;
+        tau[1] = -3.401568e+07f*nu_r_dot3 + 1.13412e+07f*nu_r_dot2 + 254678.94f*nu_r2 + e1*(Pi_11*t1 - Pi_21*t0) + e2*(Pi_12*t1 - Pi_22*t0) + e3*(Pi_13*t1 - Pi_23*t0) + t1*t10 + v_ref3*(t12 - 2.0341591e+06f) - Kd_21*t6 - Kd_22*t7 - Kd_23*t8 - t0*t11;
+        tau[2] = -3.401568e+07f*nu_r_dot2 + 4.452378e+09f*nu_r_dot3 + 3.8500726e+08f*v_ref3 + nu_r2*(-t12 - 672584.9f) - Kd_31*t6 - Kd_32*t7 - Kd_33*t8 - Ki_31*z1 - Ki_32*z2 - Ki_33*z3 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - nu_r1*t9;
+        z_dot[0] = -t2 - v_ref1 + t0*u;
+        z_dot[1] = t3 - v_ref2;
+        z_dot[2] = r - v_ref3;
+    }
+    if (!supply_f32_finite_(tau, 3u) || !supply_f32_finite_(z_dot, 3u)) {
+        supply_f32_zero_(tau, 3u);
+        supply_f32_zero_(z_dot, 3u);
+        return SUPPLY_ERR_RANGE;
+    }
+    return SUPPLY_OK;
+}
+
+int supply_f32_tau_inertial_integral(const float eta[3], const float nu[3], const float eta_d[3], const float eta_d_dot[3], const float eta_d_ddot[3], const float z[3], const supply_f32_integral_gains_t *gains, float tau[3], float z_dot[3])
+{
+    if (tau == NULL || z_dot == NULL) {
+        if (tau != NULL) {
+            supply_f32_zero_(tau, 3u);
+        }
+        if (z_dot != NULL) {
+            supply_f32_zero_(z_dot, 3u);
+        }
+        return SUPPLY_ERR_NULL;
+    }
+    if (eta == NULL || nu == NULL || eta_d == NULL || eta_d_dot == NULL || eta_d_ddot == NULL || z == NULL || gains == NULL) {
+        supply_f32_zero_(tau, 3u);
+        supply_f32_zero_(z_dot, 3u);
+        return SUPPLY_ERR_NULL;
+    }
+    if (!supply_f32_finite_(eta, 3u) || !supply_f32_finite_(nu, 3u) || !supply_f32_finite_(eta_d, 3u) || !supply_f32_finite_(eta_d_dot, 3u) || !supply_f32_finite_(eta_d_ddot, 3u) || !supply_f32_finite_(z, 3u) || !supply_f32_finite_(gains->Lambda, 9u) || !supply_f32_finite_(gains->Pi, 9u) || !supply_f32_finite_(gains->Kd, 9u) || !supply_f32_finite_(gains->Ki, 9u)) {
+        supply_f32_zero_(tau, 3u);
+        supply_f32_zero_(z_dot, 3u);
+        return SUPPLY_ERR_NONFINITE;
+    }
+    {
+        const float x = eta[0];
+        const float eta_d1 = eta_d[0];
+        const float e1 = x - eta_d1;
+        const float y = eta[1];
+        const float eta_d2 = eta_d[1];
+        const float e2 = y - eta_d2;
+        const float psi = eta[2];
+        const float eta_d3 = eta_d[2];
+        const float e3 = psi - eta_d3 - 6.2831855f*floorf(0.15915494f*(psi - eta_d3 + 3.1415927f));
+        const float eta_d_dot1 = eta_d_dot[0];
+        const float Lambda_11 = gains->Lambda[0];
+        const float Lambda_12 = gains->Lambda[1];
+        const float Lambda_13 = gains->Lambda[2];
+        const float v_ref1 = eta_d_dot1 - Lambda_11*e1 - Lambda_12*e2 - Lambda_13*e3;
+        const float eta_d_dot2 = eta_d_dot[1];
+        const float Lambda_21 = gains->Lambda[3];
+        const float Lambda_22 = gains->Lambda[4];
+        const float Lambda_23 = gains->Lambda[5];
+        const float v_ref2 = eta_d_dot2 - Lambda_21*e1 - Lambda_22*e2 - Lambda_23*e3;
+        const float eta_d_dot3 = eta_d_dot[2];
+        const float Lambda_31 = gains->Lambda[6];
+        const float Lambda_32 = gains->Lambda[7];
+        const float Lambda_33 = gains->Lambda[8];
+        const float v_ref3 = eta_d_dot3 - Lambda_31*e1 - Lambda_32*e2 - Lambda_33*e3;
+        const float t0 = cosf(psi);
+        const float t1 = sinf(psi);
+        const float v = nu[1];
+        const float t2 = t1*v;
+        const float u = nu[0];
+        const float x_dot = -t2 + t0*u;
+        const float t3 = t0*v + t1*u;
+        const float t4 = -x_dot;
+        const float e_dot1 = -eta_d_dot1 - t4;
+        const float t5 = -t3;
+        const float e_dot2 = -eta_d_dot2 - t5;
+        const float r = nu[2];
+        const float e_dot3 = r - eta_d_dot3;
+        const float nu_r1 = t0*v_ref1 + t1*v_ref2;
+        const float nu_r2 = t0*v_ref2 - t1*v_ref1;
+        const float eta_d_ddot1 = eta_d_ddot[0];
+        const float t6 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3;
+        const float eta_d_ddot2 = eta_d_ddot[1];
+        const float t7 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3;
+        const float nu_r_dot1 = nu_r2*r + t0*t6 + t1*t7;
+        const float nu_r_dot2 = t0*t7 - nu_r1*r - t1*t6;
+        const float eta_d_ddot3 = eta_d_ddot[2];
+        const float nu_r_dot3 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3;
+        const float t8 = -1.13412e+07f*v + 3.401568e+07f*r;
+        const float z1 = z[0];
+        const float z2 = z[1];
+        const float z3 = z[2];
+        const float Ki_11 = gains->Ki[0];
+        const float Ki_12 = gains->Ki[1];
+        const float Ki_13 = gains->Ki[2];
+        const float t9 = Ki_11*z1 + Ki_12*z2 + Ki_13*z3;
+        const float Ki_21 = gains->Ki[3];
+        const float Ki_22 = gains->Ki[4];
+        const float Ki_23 = gains->Ki[5];
+        const float t10 = Ki_21*z1 + Ki_22*z2 + Ki_23*z3;
+        const float t11 = -t4 - v_ref1;
+        const float t12 = -t5 - v_ref2;
+        const float t13 = -v_ref3;
+        const float t14 = r + t13;
+        const float Pi_11 = gains->Pi[0];
+        const float Pi_12 = gains->Pi[1];
+        const float Pi_13 = gains->Pi[2];
+        const float Kd_11 = gains->Kd[0];
+        const float Kd_12 = gains->Kd[1];
+        const float Kd_13 = gains->Kd[2];
+        const float t15 = -Kd_11*t11 - Kd_12*t12 - Kd_13*t14 - Pi_11*e1 - Pi_12*e2 - Pi_13*e3;
+        const float Pi_21 = gains->Pi[3];
+        const float Pi_22 = gains->Pi[4];
+        const float Pi_23 = gains->Pi[5];
+        const float Kd_21 = gains->Kd[3];
+        const float Kd_22 = gains->Kd[4];
+        const float Kd_23 = gains->Kd[5];
+        const float t16 = -Kd_21*t11 - Kd_22*t12 - Kd_23*t14 - Pi_21*e1 - Pi_22*e2 - Pi_23*e3;
+        const float t17 = 6.7644e+06f*u;
+        const float Pi_31 = gains->Pi[6];
+        const float Pi_32 = gains->Pi[7];
+        const float Pi_33 = gains->Pi[8];
+        const float Kd_31 = gains->Kd[6];
+        const float Kd_32 = gains->Kd[7];
+        const float Kd_33 = gains->Kd[8];
+        const float Ki_31 = gains->Ki[6];
+        const float Ki_32 = gains->Ki[7];
+        const float Ki_33 = gains->Ki[8];
+        tau[0] = 6.7644e+06f*nu_r_dot1 + 77071.05f*nu_r1 + t0*t15 + t1*t16 + t8*v_ref3 - t0*t9 - t1*t10;
+        tau[1] = -3.401568e+07f*nu_r_dot3 + 1.13412e+07f*nu_r_dot2 + 254678.94f*nu_r2 + t0*t16 + t1*t9 + v_ref3*(t17 - 2.0341591e+06f) - t0*t10 - t1*t15;
+        tau[2] = -3.401568e+07f*nu_r_dot2 + 4.452378e+09f*nu_r_dot3 + 3.8500726e+08f*v_ref3 + nu_r2*(-t17 - 672584.9f) - Kd_31*t11 - Kd_32*t12 - Kd_33*t14 - Ki_31*z1 - Ki_32*z2 - Ki_33*z3 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - nu_r1*t8;
+        z_dot[0] = -t2 - v_ref1 + t0*u;
+        z_dot[1] = t3 - v_ref2;
+        z_dot[2] = r + t13;
+    }
+    if (!supply_f32_finite_(tau, 3u) || !supply_f32_finite_(z_dot, 3u)) {
+        supply_f32_zero_(tau, 3u);
+        supply_f32_zero_(z_dot, 3u);
+        return SUPPLY_ERR_RANGE;
+    }
+    return SUPPLY_OK;
+}
+
 int supply_f32_reference_init(supply_f32_reference_t *state, const float eta[3])
 {
     size_t i;

@@ -2,7 +2,7 @@
  * supply_f32.h: port-Hamiltonian model and v-dPBC tracking controllers of supply (float).
  *
  * The lean firmware API: the body-frame model (J, M, C(nu), D(nu), g(eta)), the vector field of the
- * body port-Hamiltonian model, the two tracking laws and the reference filter that feeds them. The paper's inertial-frame quantities and the
+ * body port-Hamiltonian model, the two tracking laws (plain and with integral action) and the reference filter that feeds them. The paper's inertial-frame quantities and the
  * quantities behind its proofs are in supply_analysis_f32.h, which includes this header.
  *
  * GENERATED FILE, DO NOT EDIT. Regenerate with `make generate` (marine-ph generate).
@@ -22,7 +22,7 @@
  * Matrices are row-major arrays: element (i, j) of an n x n matrix is at index i*n + j.
  *
  * Calling convention (every function, here and in supply_analysis_f32.h):
- *   - the caller owns all memory; inputs first, in the documented order, the output last;
+ *   - the caller owns all memory; inputs first, in the documented order, the output (or outputs) last;
  *   - returns SUPPLY_OK (0) (or, from supply_f32_allocate, the non-error SUPPLY_SATURATED (1)), or a negative SUPPLY_ERR_* code; on failure every output
  *     element is set to 0 (unless the output pointer itself is NULL); on success every output element
  *     is finite (SUPPLY_ERR_RANGE otherwise);
@@ -88,6 +88,27 @@ typedef struct {
         {0.05f, 0.0f, 0.0f, 0.0f, 0.05f, 0.0f, 0.0f, 0.0f, 0.05f}, \
         {0.05f, 0.0f, 0.0f, 0.0f, 0.05f, 0.0f, 0.0f, 0.0f, 0.05f}, \
         {340000.0f, 0.0f, 0.0f, 0.0f, 570000.0f, 0.0f, 0.0f, 0.0f, 2.2e+08f} \
+    }
+
+/* Gains of the tracking laws with integral action (supply_f32_tau_body_integral, supply_f32_tau_inertial_integral),
+ * each 3 x 3 row-major: Lambda, Pi, Kd as in supply_f32_gains_t, and the integral gain Ki
+ * [N/m, N m/rad] (symmetric positive definite) on the integrator state z in {n} (docs/integral-action.md). */
+typedef struct {
+    float Lambda[9];
+    float Pi[9];
+    float Kd[9];
+    float Ki[9];
+} supply_f32_integral_gains_t;
+
+/* Initializer of the vessel file's default gains with integral action (Ki: controller.Ki of the vessel file,
+ * or its default beta_eta sym(Kd)):
+ * supply_f32_integral_gains_t g = SUPPLY_F32_DEFAULT_INTEGRAL_GAINS; */
+#define SUPPLY_F32_DEFAULT_INTEGRAL_GAINS \
+    { \
+        {0.05f, 0.0f, 0.0f, 0.0f, 0.05f, 0.0f, 0.0f, 0.0f, 0.05f}, \
+        {0.05f, 0.0f, 0.0f, 0.0f, 0.05f, 0.0f, 0.0f, 0.0f, 0.05f}, \
+        {340000.0f, 0.0f, 0.0f, 0.0f, 570000.0f, 0.0f, 0.0f, 0.0f, 2.2e+08f}, \
+        {17000.0f, 0.0f, 0.0f, 0.0f, 28500.0f, 0.0f, 0.0f, 0.0f, 1.1e+07f} \
     }
 
 /*
@@ -200,6 +221,50 @@ int supply_f32_tau_body(const float eta[3], const float nu[3], const float eta_d
  * Cost after CSE: 70 add/sub, 71 mul, 0 div, 3 libm calls.
  */
 int supply_f32_tau_inertial(const float eta[3], const float nu[3], const float eta_d[3], const float eta_d_dot[3], const float eta_d_ddot[3], const supply_f32_gains_t *gains, float tau[3]);
+
+/*
+ * supply_f32_tau_body_integral: body-frame tracking law with integral action, tau = tau_body - J^T Ki z, and the integrator rate (docs/integral-action.md).
+ * Paper: eq:controlaw1. Body-frame v-dPBC law with integral action (extends eq. controlaw1): [tau; z_dot].
+ *
+ *   eta[3]: pose in {n}: x, y [m] (North, East), psi [rad] (heading)
+ *   nu[3]: body velocity nu in {b} [m/s, m/s, rad/s]
+ *   eta_d[3]: desired pose, same units and frame as eta (angles need not be wrapped)
+ *   eta_d_dot[3]: desired velocity d eta_d/dt in {n} [m/s, m/s, rad/s]
+ *   eta_d_ddot[3]: desired acceleration d^2 eta_d/dt^2 in {n} [m/s^2, rad/s^2]
+ *   z[3]: integrator state z in {n} [m, m, rad], owned by the caller: z_(k+1) = z_k + dt z_dot_k from z_0 = 0 (docs/integral-action.md)
+ *   gains->Lambda[9]: gain Lambda of phi(eta~) = Lambda eta~, eta~ = eta - eta_d in {n} [1/s], n x n row-major
+ *   gains->Pi[9]: metric Pi (symmetric positive definite); Pi eta~ is a force in {n} coordinates [N/m, N m/rad], n x n row-major
+ *   gains->Kd[9]: damping injection Kd (symmetric positive definite) on the velocity error ({b} in tau_body, {n} in tau_inertial) [N s/m, N m s/rad], n x n row-major
+ *   gains->Ki[9]: integral gain Ki (symmetric positive definite); Ki z is a force in {n} coordinates [N/m, N m/rad], n x n row-major
+ *   tau[3] (output): vector of 3; body-frame force and moment tau in {b}; N and N m
+ *   z_dot[3] (output): vector of 3; integrator rate z_dot = J(eta) nu - eta_d_dot + Lambda eta~ in {n}; m/s and rad/s
+ *
+ * Returns SUPPLY_OK, SUPPLY_ERR_NULL, SUPPLY_ERR_NONFINITE, SUPPLY_ERR_RANGE.
+ * Cost after CSE: 89 add/sub, 93 mul, 0 div, 3 libm calls.
+ */
+int supply_f32_tau_body_integral(const float eta[3], const float nu[3], const float eta_d[3], const float eta_d_dot[3], const float eta_d_ddot[3], const float z[3], const supply_f32_integral_gains_t *gains, float tau[3], float z_dot[3]);
+
+/*
+ * supply_f32_tau_inertial_integral: inertial-frame tracking law with integral action, tau = J^T (tau_eta - Ki z), and the integrator rate (docs/integral-action.md).
+ * Paper: eq:controlaw1-inertial. Inertial-frame v-dPBC law with integral action (extends eq. controlaw1-inertial): [tau; z_dot].
+ *
+ *   eta[3]: pose in {n}: x, y [m] (North, East), psi [rad] (heading)
+ *   nu[3]: body velocity nu in {b} [m/s, m/s, rad/s]
+ *   eta_d[3]: desired pose, same units and frame as eta (angles need not be wrapped)
+ *   eta_d_dot[3]: desired velocity d eta_d/dt in {n} [m/s, m/s, rad/s]
+ *   eta_d_ddot[3]: desired acceleration d^2 eta_d/dt^2 in {n} [m/s^2, rad/s^2]
+ *   z[3]: integrator state z in {n} [m, m, rad], owned by the caller: z_(k+1) = z_k + dt z_dot_k from z_0 = 0 (docs/integral-action.md)
+ *   gains->Lambda[9]: gain Lambda of phi(eta~) = Lambda eta~, eta~ = eta - eta_d in {n} [1/s], n x n row-major
+ *   gains->Pi[9]: metric Pi (symmetric positive definite); Pi eta~ is a force in {n} coordinates [N/m, N m/rad], n x n row-major
+ *   gains->Kd[9]: damping injection Kd (symmetric positive definite) on the velocity error ({b} in tau_body, {n} in tau_inertial) [N s/m, N m s/rad], n x n row-major
+ *   gains->Ki[9]: integral gain Ki (symmetric positive definite); Ki z is a force in {n} coordinates [N/m, N m/rad], n x n row-major
+ *   tau[3] (output): vector of 3; body-frame force and moment tau in {b}; N and N m
+ *   z_dot[3] (output): vector of 3; integrator rate z_dot = J(eta) nu - eta_d_dot + Lambda eta~ in {n}; m/s and rad/s
+ *
+ * Returns SUPPLY_OK, SUPPLY_ERR_NULL, SUPPLY_ERR_NONFINITE, SUPPLY_ERR_RANGE.
+ * Cost after CSE: 85 add/sub, 85 mul, 0 div, 3 libm calls.
+ */
+int supply_f32_tau_inertial_integral(const float eta[3], const float nu[3], const float eta_d[3], const float eta_d_dot[3], const float eta_d_ddot[3], const float z[3], const supply_f32_integral_gains_t *gains, float tau[3], float z_dot[3]);
 
 /*
  * Reference filter (guidance): setpoints to a smooth desired trajectory for the tracking laws.

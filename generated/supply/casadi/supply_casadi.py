@@ -9,7 +9,8 @@ GENERATED FILE, DO NOT EDIT. Generator: marine-ph codegen 0.1.0 (sympy 1.14.0, m
 reference_step is the reference filter's step (state and setpoint to the next state, see below).
 
 Each Function is named supply_<name>; inputs are column vectors (3, 1) and the gains
-Lambda, Pi, Kd are (3, 3) matrices; the output is dense. Units, frames and the paper's
+Lambda, Pi, Kd (and Ki) are (3, 3) matrices; the outputs are dense (the laws with integral action
+have two, tau and z_dot). Units, frames and the paper's
 equations: see ../c/supply.h and ../c/supply_analysis.h. The singular-pitch and non-finite checks of the C and Python
 code are not part of a CasADi graph: keep |theta| < 90 deg.
 
@@ -663,6 +664,221 @@ def tau_inertial():
     return ca.Function("supply_tau_inertial", [eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda, Pi, Kd], [out], ["eta", "nu", "eta_d", "eta_d_dot", "eta_d_ddot", "Lambda", "Pi", "Kd"], ["tau"])
 
 
+def tau_body_integral():
+    """body-frame tracking law with integral action, tau = tau_body - J^T Ki z, and the integrator rate (docs/integral-action.md) (eq:controlaw1)."""
+    eta = ca.SX.sym("eta", 3)
+    nu = ca.SX.sym("nu", 3)
+    eta_d = ca.SX.sym("eta_d", 3)
+    eta_d_dot = ca.SX.sym("eta_d_dot", 3)
+    eta_d_ddot = ca.SX.sym("eta_d_ddot", 3)
+    z = ca.SX.sym("z", 3)
+    Lambda = ca.SX.sym("Lambda", 3, 3)
+    Pi = ca.SX.sym("Pi", 3, 3)
+    Kd = ca.SX.sym("Kd", 3, 3)
+    Ki = ca.SX.sym("Ki", 3, 3)
+    x = eta[0]
+    y = eta[1]
+    psi = eta[2]
+    u = nu[0]
+    v = nu[1]
+    r = nu[2]
+    eta_d1 = eta_d[0]
+    eta_d2 = eta_d[1]
+    eta_d3 = eta_d[2]
+    eta_d_dot1 = eta_d_dot[0]
+    eta_d_dot2 = eta_d_dot[1]
+    eta_d_dot3 = eta_d_dot[2]
+    eta_d_ddot1 = eta_d_ddot[0]
+    eta_d_ddot2 = eta_d_ddot[1]
+    eta_d_ddot3 = eta_d_ddot[2]
+    z1 = z[0]
+    z2 = z[1]
+    z3 = z[2]
+    Lambda_11 = Lambda[0, 0]
+    Lambda_12 = Lambda[0, 1]
+    Lambda_13 = Lambda[0, 2]
+    Lambda_21 = Lambda[1, 0]
+    Lambda_22 = Lambda[1, 1]
+    Lambda_23 = Lambda[1, 2]
+    Lambda_31 = Lambda[2, 0]
+    Lambda_32 = Lambda[2, 1]
+    Lambda_33 = Lambda[2, 2]
+    Pi_11 = Pi[0, 0]
+    Pi_12 = Pi[0, 1]
+    Pi_13 = Pi[0, 2]
+    Pi_21 = Pi[1, 0]
+    Pi_22 = Pi[1, 1]
+    Pi_23 = Pi[1, 2]
+    Pi_31 = Pi[2, 0]
+    Pi_32 = Pi[2, 1]
+    Pi_33 = Pi[2, 2]
+    Kd_11 = Kd[0, 0]
+    Kd_12 = Kd[0, 1]
+    Kd_13 = Kd[0, 2]
+    Kd_21 = Kd[1, 0]
+    Kd_22 = Kd[1, 1]
+    Kd_23 = Kd[1, 2]
+    Kd_31 = Kd[2, 0]
+    Kd_32 = Kd[2, 1]
+    Kd_33 = Kd[2, 2]
+    Ki_11 = Ki[0, 0]
+    Ki_12 = Ki[0, 1]
+    Ki_13 = Ki[0, 2]
+    Ki_21 = Ki[1, 0]
+    Ki_22 = Ki[1, 1]
+    Ki_23 = Ki[1, 2]
+    Ki_31 = Ki[2, 0]
+    Ki_32 = Ki[2, 1]
+    Ki_33 = Ki[2, 2]
+    e1 = x - eta_d1
+    e2 = y - eta_d2
+    e3 = psi - eta_d3 - 6.283185307179586*ca.floor(0.15915494309189535*(psi - eta_d3 + 3.141592653589793))
+    v_ref1 = eta_d_dot1 - Lambda_11*e1 - Lambda_12*e2 - Lambda_13*e3
+    v_ref2 = eta_d_dot2 - Lambda_21*e1 - Lambda_22*e2 - Lambda_23*e3
+    v_ref3 = eta_d_dot3 - Lambda_31*e1 - Lambda_32*e2 - Lambda_33*e3
+    t0 = ca.cos(psi)
+    t1 = ca.sin(psi)
+    nu_r1 = t0*v_ref1 + t1*v_ref2
+    nu_r2 = t0*v_ref2 - t1*v_ref1
+    t2 = t1*v
+    eta_dot_m1 = -t2 + t0*u
+    t3 = t0*v + t1*u
+    e_dot1 = eta_dot_m1 - eta_d_dot1
+    e_dot2 = t3 - eta_d_dot2
+    e_dot3 = r - eta_d_dot3
+    t4 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3
+    t5 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3
+    nu_r_dot1 = nu_r2*r + t0*t4 + t1*t5
+    nu_r_dot2 = t0*t5 - nu_r1*r - t1*t4
+    nu_r_dot3 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3
+    t6 = u - nu_r1
+    t7 = v - nu_r2
+    t8 = r - v_ref3
+    t9 = -11341200.0*v + 34015680.0*r
+    t10 = Ki_11*z1 + Ki_12*z2 + Ki_13*z3
+    t11 = Ki_21*z1 + Ki_22*z2 + Ki_23*z3
+    t12 = 6764400.0*u
+    tau = ca.SX.zeros(3, 1)
+    z_dot = ca.SX.zeros(3, 1)
+    tau[0, 0] = 6764400.0*nu_r_dot1 + 77071.05*nu_r1 + e1*(-Pi_11*t0 - Pi_21*t1) + e2*(-Pi_12*t0 - Pi_22*t1) + e3*(-Pi_13*t0 - Pi_23*t1) + t9*v_ref3 - Kd_11*t6 - Kd_12*t7 - Kd_13*t8 - t0*t10 - t1*t11
+    tau[1, 0] = -34015680.0*nu_r_dot3 + 11341200.0*nu_r_dot2 + 254678.93*nu_r2 + e1*(Pi_11*t1 - Pi_21*t0) + e2*(Pi_12*t1 - Pi_22*t0) + e3*(Pi_13*t1 - Pi_23*t0) + t1*t10 + v_ref3*(t12 - 2034159.13) - Kd_21*t6 - Kd_22*t7 - Kd_23*t8 - t0*t11
+    tau[2, 0] = -34015680.0*nu_r_dot2 + 4452378192.0*nu_r_dot3 + 385007267.62*v_ref3 + nu_r2*(-t12 - 672584.87) - Kd_31*t6 - Kd_32*t7 - Kd_33*t8 - Ki_31*z1 - Ki_32*z2 - Ki_33*z3 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - nu_r1*t9
+    z_dot[0, 0] = -t2 - v_ref1 + t0*u
+    z_dot[1, 0] = t3 - v_ref2
+    z_dot[2, 0] = r - v_ref3
+    return ca.Function("supply_tau_body_integral", [eta, nu, eta_d, eta_d_dot, eta_d_ddot, z, Lambda, Pi, Kd, Ki], [tau, z_dot], ["eta", "nu", "eta_d", "eta_d_dot", "eta_d_ddot", "z", "Lambda", "Pi", "Kd", "Ki"], ["tau", "z_dot"])
+
+
+def tau_inertial_integral():
+    """inertial-frame tracking law with integral action, tau = J^T (tau_eta - Ki z), and the integrator rate (docs/integral-action.md) (eq:controlaw1-inertial)."""
+    eta = ca.SX.sym("eta", 3)
+    nu = ca.SX.sym("nu", 3)
+    eta_d = ca.SX.sym("eta_d", 3)
+    eta_d_dot = ca.SX.sym("eta_d_dot", 3)
+    eta_d_ddot = ca.SX.sym("eta_d_ddot", 3)
+    z = ca.SX.sym("z", 3)
+    Lambda = ca.SX.sym("Lambda", 3, 3)
+    Pi = ca.SX.sym("Pi", 3, 3)
+    Kd = ca.SX.sym("Kd", 3, 3)
+    Ki = ca.SX.sym("Ki", 3, 3)
+    x = eta[0]
+    y = eta[1]
+    psi = eta[2]
+    u = nu[0]
+    v = nu[1]
+    r = nu[2]
+    eta_d1 = eta_d[0]
+    eta_d2 = eta_d[1]
+    eta_d3 = eta_d[2]
+    eta_d_dot1 = eta_d_dot[0]
+    eta_d_dot2 = eta_d_dot[1]
+    eta_d_dot3 = eta_d_dot[2]
+    eta_d_ddot1 = eta_d_ddot[0]
+    eta_d_ddot2 = eta_d_ddot[1]
+    eta_d_ddot3 = eta_d_ddot[2]
+    z1 = z[0]
+    z2 = z[1]
+    z3 = z[2]
+    Lambda_11 = Lambda[0, 0]
+    Lambda_12 = Lambda[0, 1]
+    Lambda_13 = Lambda[0, 2]
+    Lambda_21 = Lambda[1, 0]
+    Lambda_22 = Lambda[1, 1]
+    Lambda_23 = Lambda[1, 2]
+    Lambda_31 = Lambda[2, 0]
+    Lambda_32 = Lambda[2, 1]
+    Lambda_33 = Lambda[2, 2]
+    Pi_11 = Pi[0, 0]
+    Pi_12 = Pi[0, 1]
+    Pi_13 = Pi[0, 2]
+    Pi_21 = Pi[1, 0]
+    Pi_22 = Pi[1, 1]
+    Pi_23 = Pi[1, 2]
+    Pi_31 = Pi[2, 0]
+    Pi_32 = Pi[2, 1]
+    Pi_33 = Pi[2, 2]
+    Kd_11 = Kd[0, 0]
+    Kd_12 = Kd[0, 1]
+    Kd_13 = Kd[0, 2]
+    Kd_21 = Kd[1, 0]
+    Kd_22 = Kd[1, 1]
+    Kd_23 = Kd[1, 2]
+    Kd_31 = Kd[2, 0]
+    Kd_32 = Kd[2, 1]
+    Kd_33 = Kd[2, 2]
+    Ki_11 = Ki[0, 0]
+    Ki_12 = Ki[0, 1]
+    Ki_13 = Ki[0, 2]
+    Ki_21 = Ki[1, 0]
+    Ki_22 = Ki[1, 1]
+    Ki_23 = Ki[1, 2]
+    Ki_31 = Ki[2, 0]
+    Ki_32 = Ki[2, 1]
+    Ki_33 = Ki[2, 2]
+    e1 = x - eta_d1
+    e2 = y - eta_d2
+    e3 = psi - eta_d3 - 6.283185307179586*ca.floor(0.15915494309189535*(psi - eta_d3 + 3.141592653589793))
+    v_ref1 = eta_d_dot1 - Lambda_11*e1 - Lambda_12*e2 - Lambda_13*e3
+    v_ref2 = eta_d_dot2 - Lambda_21*e1 - Lambda_22*e2 - Lambda_23*e3
+    v_ref3 = eta_d_dot3 - Lambda_31*e1 - Lambda_32*e2 - Lambda_33*e3
+    t0 = ca.cos(psi)
+    t1 = ca.sin(psi)
+    t2 = t1*v
+    x_dot = -t2 + t0*u
+    t3 = t0*v + t1*u
+    t4 = -x_dot
+    e_dot1 = -eta_d_dot1 - t4
+    t5 = -t3
+    e_dot2 = -eta_d_dot2 - t5
+    e_dot3 = r - eta_d_dot3
+    nu_r1 = t0*v_ref1 + t1*v_ref2
+    nu_r2 = t0*v_ref2 - t1*v_ref1
+    t6 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3
+    t7 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3
+    nu_r_dot1 = nu_r2*r + t0*t6 + t1*t7
+    nu_r_dot2 = t0*t7 - nu_r1*r - t1*t6
+    nu_r_dot3 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3
+    t8 = -11341200.0*v + 34015680.0*r
+    t9 = Ki_11*z1 + Ki_12*z2 + Ki_13*z3
+    t10 = Ki_21*z1 + Ki_22*z2 + Ki_23*z3
+    t11 = -t4 - v_ref1
+    t12 = -t5 - v_ref2
+    t13 = -v_ref3
+    t14 = r + t13
+    t15 = -Kd_11*t11 - Kd_12*t12 - Kd_13*t14 - Pi_11*e1 - Pi_12*e2 - Pi_13*e3
+    t16 = -Kd_21*t11 - Kd_22*t12 - Kd_23*t14 - Pi_21*e1 - Pi_22*e2 - Pi_23*e3
+    t17 = 6764400.0*u
+    tau = ca.SX.zeros(3, 1)
+    z_dot = ca.SX.zeros(3, 1)
+    tau[0, 0] = 6764400.0*nu_r_dot1 + 77071.05*nu_r1 + t0*t15 + t1*t16 + t8*v_ref3 - t0*t9 - t1*t10
+    tau[1, 0] = -34015680.0*nu_r_dot3 + 11341200.0*nu_r_dot2 + 254678.93*nu_r2 + t0*t16 + t1*t9 + v_ref3*(t17 - 2034159.13) - t0*t10 - t1*t15
+    tau[2, 0] = -34015680.0*nu_r_dot2 + 4452378192.0*nu_r_dot3 + 385007267.62*v_ref3 + nu_r2*(-t17 - 672584.87) - Kd_31*t11 - Kd_32*t12 - Kd_33*t14 - Ki_31*z1 - Ki_32*z2 - Ki_33*z3 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - nu_r1*t8
+    z_dot[0, 0] = -t2 - v_ref1 + t0*u
+    z_dot[1, 0] = t3 - v_ref2
+    z_dot[2, 0] = r + t13
+    return ca.Function("supply_tau_inertial_integral", [eta, nu, eta_d, eta_d_dot, eta_d_ddot, z, Lambda, Pi, Kd, Ki], [tau, z_dot], ["eta", "nu", "eta_d", "eta_d_dot", "eta_d_ddot", "z", "Lambda", "Pi", "Kd", "Ki"], ["tau", "z_dot"])
+
+
 def reference_step():
     """One step of the reference filter (Fossen 2021, ch. 12; MSS refModel; docs/codegen.md, "Reference filter").
 
@@ -704,7 +920,7 @@ def reference_step():
     )
 
 
-FUNCTIONS = (J, J_inv, mass_matrix, coriolis, damping, restoring, potential, M_eta, M_eta_dot, C_eta, D_eta, g_eta, S_L_christoffel, S_L_alt, L, E, S_H, D_H, H_body, H_inertial, f_body, f_inertial, tau_body, tau_inertial, reference_step)
+FUNCTIONS = (J, J_inv, mass_matrix, coriolis, damping, restoring, potential, M_eta, M_eta_dot, C_eta, D_eta, g_eta, S_L_christoffel, S_L_alt, L, E, S_H, D_H, H_body, H_inertial, f_body, f_inertial, tau_body, tau_inertial, tau_body_integral, tau_inertial_integral, reference_step)
 
 
 def build():
