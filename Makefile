@@ -52,7 +52,7 @@ firmware-test: $(VENV)/.installed
 pil-test: $(VENV)/.installed
 	$(PY) -m firmware.pil
 
-# libFuzzer (clang, ASan + UBSan) on tau_body, tau_inertial, f_body and reference_step of every generated craft, double and
+# libFuzzer (clang, ASan + UBSan) on tau_body, tau_inertial, the laws with integral action, f_body and reference_step of every generated craft, double and
 # float, FUZZ_SECONDS (default 60) s per target, FUZZ_JOBS targets at once; corpus and crashes in build/fuzz/.
 # (make test runs a short smoke run, through tests/test_hardening.py.) docs/firmware.md.
 FUZZ_SECONDS ?= 60

@@ -38,7 +38,8 @@ def harness(name: str, specs: list, precision: str) -> str:
     scalar = "double" if precision == "double" else "float"
     analysis = f"{name}_analysis" if precision == "double" else f"{name}_analysis_f32"
     lines = [f'#include "{analysis}.h"', f'#include "test_{name}_vectors.h"', "#include <stddef.h>", "", "int main(void)", "{"]
-    lines += [f"    {scalar} out[64];", f"    {scalar} in[256];", f"    {stem}_gains_t g;", "    size_t k, i;", "    int s = 0;"]
+    lines += [f"    {scalar} out[64];", f"    {scalar} in[256];", f"    {stem}_gains_t g;", f"    {stem}_integral_gains_t gi;"]
+    lines += ["    size_t k, i;", "    int s = 0;"]
     for spec in specs:
         total = sum(i.size for i in spec.inputs)
         args, off = [], 0
@@ -47,15 +48,16 @@ def harness(name: str, specs: list, precision: str) -> str:
                 continue
             args.append(f"in + {off}")
             off += inp.size
+        gains = "gi" if spec.gain_struct == "integral_gains" else "g"
         if spec.has_gains:
-            args.append("&g")
-        args.append("out")
+            args.append(f"&{gains}")
+        args += [f"out + {o.offset}" if o.offset else "out" for o in spec.outputs]
         lines.append(f"    for (k = 0; k < {CALLS}u; ++k) {{")
         if total:
             lines.append(f"        for (i = 0; i < {total}u; ++i) in[i] = ({scalar})tv_{spec.name}_in[(k % 8u) * {total}u + i];")
         if spec.has_gains:
             nn = spec.inputs[-1].size
-            copy = f"g.Lambda[i] = in[{off} + i]; g.Pi[i] = in[{off + nn} + i]; g.Kd[i] = in[{off + 2 * nn} + i];"
+            copy = " ".join(f"{gains}.{inp.name}[i] = in[{off + k * nn} + i];" for k, inp in enumerate(spec.gain_inputs))
             lines.append(f"        for (i = 0; i < {nn}u; ++i) {{ {copy} }}")
         lines.append(f"        s += {stem}_{spec.name}({', '.join(args)});")
         lines.append("    }")

@@ -1,6 +1,6 @@
 /*
  * fuzz_common.h: input decoder and oracle shared by the libFuzzer harnesses of the generated C
- * (fuzz_controller.c: tau_body, tau_inertial; fuzz_f_body.c: f_body; fuzz_reference.c: reference_step, which
+ * (fuzz_controller.c: tau_body, tau_inertial and the laws with integral action; fuzz_f_body.c: f_body; fuzz_reference.c: reference_step, which
  * has an oracle of its own).
  *
  * Generic over the vessel and the precision through macros given on the command line (fuzz/run.py):
@@ -77,8 +77,8 @@ typedef uint64_t fuzz_bits_t;
 #define FUZZ_NEAR_VERTICAL 4.0e-6
 #endif
 
-/* The largest number of scalars of any call: the controllers of a 6-DOF craft, 5 * 6 + 3 * 36. */
-#define FUZZ_MAX_SCALARS 138
+/* The largest number of scalars of any call: the laws with integral action of a 6-DOF craft, 6 * 6 + 4 * 36. */
+#define FUZZ_MAX_SCALARS 180
 #define FUZZ_MAX_OUT 12
 #define FUZZ_MAX_SPECIALS 3
 #define FUZZ_SENTINEL ((fuzz_real)7.25)

@@ -1,5 +1,6 @@
-"""Build and run the libFuzzer harnesses of the generated C: tau_body, tau_inertial, f_body and the
-reference filter's reference_step of every craft in generated/, double and float library.
+"""Build and run the libFuzzer harnesses of the generated C: tau_body, tau_inertial, the laws with integral
+action tau_body_integral and tau_inertial_integral, f_body and the reference filter's reference_step of every
+craft in generated/, double and float library.
 
     python fuzz/run.py                       # every target for FUZZ_SECONDS (default 60) s each (`make fuzz`)
     python fuzz/run.py --seconds 10 --vessel rexrov --function tau_body
@@ -31,7 +32,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 FUZZ = ROOT / "fuzz"
 GENERATED = ROOT / "generated"
-FUNCTIONS = ("tau_body", "tau_inertial", "f_body", "reference_step")
+FUNCTIONS = ("tau_body", "tau_inertial", "tau_body_integral", "tau_inertial_integral", "f_body", "reference_step")
 #: The harness of each function that is not a tracking law (fuzz_controller.c takes those, with -DFUZZ_FUNCTION=).
 HARNESSES = {"f_body": "fuzz_f_body.c", "reference_step": "fuzz_reference.c"}
 PRECISIONS = ("double", "float")
@@ -40,7 +41,7 @@ SANITIZERS = "address,undefined,float-divide-by-zero,float-cast-overflow"
 SAN_FLAGS = (f"-fsanitize={SANITIZERS}", "-fno-sanitize-recover=all", "-fno-omit-frame-pointer", "-g")
 LIBRARY_FLAGS = ("-std=c99", "-fsanitize=fuzzer-no-link", *SAN_FLAGS)
 TARGET_FLAGS = ("-std=c99", "-Wall", "-Wextra", "-Werror", f"-fsanitize=fuzzer,{SANITIZERS}", "-fno-sanitize-recover=all", "-fno-omit-frame-pointer", "-g")
-#: Longest input the harnesses read (a 6-DOF controller: 1 + 1 + 3 * 11 + 2 * 138 bytes), with room.
+#: Longest input the harnesses read (a 6-DOF law with integral action: 1 + 1 + 3 * 11 + 2 * 180 bytes), with room.
 MAX_LEN = 512
 SMOKE_RUNS = 2000
 
@@ -100,6 +101,8 @@ def defines(vessel: str, precision: str, function: str | None = None) -> list[st
     ]
     if function is not None and function not in HARNESSES:
         out.append(f"-DFUZZ_FUNCTION={function}")
+        if function.endswith("_integral"):
+            out.append("-DFUZZ_INTEGRAL=1")
     return out
 
 

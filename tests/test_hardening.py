@@ -165,7 +165,8 @@ def clang_fuzzer() -> str:
 
 
 def test_fuzz_smoke_every_target(clang_fuzzer, tmp_path):
-    """Every harness (tau_body, tau_inertial, f_body, reference_step; double and float; every craft in generated/) builds and
+    """Every harness (tau_body, tau_inertial, tau_body_integral, tau_inertial_integral, f_body, reference_step; double and
+    float; every craft in generated/) builds and
     runs fuzz_run.SMOKE_RUNS inputs with a fixed seed from a fresh corpus: no oracle violation, no sanitizer report."""
     todo = fuzz_run.targets()
     assert set(VESSELS) <= {t.vessel for t in todo}
@@ -240,7 +241,16 @@ def test_fuzz_reference_oracle_catches_a_broken_filter(clang_fuzzer, mode, tmp_p
         assert not result.ok and REFERENCE_FAKES[mode] in result.detail, result.detail
 
 
-@pytest.mark.parametrize(("vessel", "function", "precision"), [("open_frame_uuv", "tau_body", "double"), ("rexrov", "tau_inertial", "float"), ("rexrov", "f_body", "double")])
+@pytest.mark.parametrize(
+    ("vessel", "function", "precision"),
+    [
+        ("open_frame_uuv", "tau_body", "double"),
+        ("rexrov", "tau_inertial", "float"),
+        ("rexrov", "tau_body_integral", "float"),
+        ("open_frame_uuv", "tau_inertial_integral", "double"),
+        ("rexrov", "f_body", "double"),
+    ],
+)
 def test_fuzz_decoder_makes_the_functions_compute(clang_fuzzer, vessel, function, precision, tmp_path):
     """Random bytes through the decoder: most calls pass the input checks and compute (OK), the rest are
     NaN/inf inputs (ERR_NONFINITE) and overflows (ERR_RANGE); no other code. Measured with fuzz/decode_stats.c."""
@@ -277,7 +287,8 @@ def test_python_module_reports_overflow_like_the_c_range_code(vessel):
     returning infinities; the same points at their emitted values compute, and a batch in which one point
     overflows fails as a whole."""
     py = python_module(vessel)
-    for fn, name in (("tau_body", "eta_d_ddot"), ("tau_inertial", "eta_d_ddot"), ("f_body", "p_b"), ("f_inertial", "p")):
+    laws = ("tau_body", "tau_inertial", "tau_body_integral", "tau_inertial_integral")
+    for fn, name in (*((law, "eta_d_ddot") for law in laws), ("f_body", "p_b"), ("f_inertial", "p")):
         points, _ = vector_cases(vessel, fn)
         for point in points:
             assert np.all(np.isfinite(getattr(py, fn)(*args_for(_spec(vessel, fn), point))))
