@@ -406,7 +406,9 @@ def check_python_reference(py: ModuleType, specs: list[FunctionSpec], out: Path,
                 bad.append(f"{spec.name} at the {label} points: error {ratio:.3g} x tolerance")
             if spec.inputs:  # all points as one batch: the NumPy path
                 per_point = [_args(spec, p) for p in pts]
-                batch = np.asarray(f(*[np.stack([a[k] for a in per_point]) for k in range(len(spec.inputs))]), dtype=float).reshape(len(pts), -1)
+                result = f(*[np.stack([a[k] for a in per_point]) for k in range(len(spec.inputs))])
+                parts = result if isinstance(result, tuple) else (result,)  # the laws with integral action: (tau, z_dot)
+                batch = np.concatenate([np.asarray(x, dtype=float).reshape(len(pts), -1) for x in parts], axis=1)
                 ratio = error_ratio(batch, ref, "double")
                 if not ratio <= 1.0:
                     bad.append(f"{spec.name} at the {label} points, as a batch: error {ratio:.3g} x tolerance")
