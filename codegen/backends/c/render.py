@@ -14,6 +14,7 @@ from ...allocation import AllocationConstants, constants
 from ...context import REFERENCE_FIELDS, Context
 from ...printing import round_to_bits
 from ...program import Program
+from ...propagation import carried_inputs
 from ...spec import ETA_DOC, FunctionSpec
 from ...templating import render
 from ...vectors import reference_run
@@ -43,11 +44,13 @@ class CFunction:
     spec: FunctionSpec
     cname: str
     params: tuple[CParam, ...]  # inputs, in API order; the gains become one struct parameter
-    checked: tuple[tuple[str, int], ...]  # (array expression, size) tested for NULL and finiteness
+    checked: tuple[tuple[str, int], ...]  # (array expression, size): every input, scanned on the slow path
+    explicit: tuple[tuple[str, int], ...]  # (array expression, size): input runs that no output carries, tested on the fast path
     null_checked: tuple[str, ...]
     out: str
     out_size: int
     body: tuple[str, ...]
+    res: str  # the local array of the outputs, tested for finiteness before the caller's output is written ("" without inputs)
     stores: tuple[str, ...]
     chart: bool
     ops: dict[str, int]
@@ -57,6 +60,24 @@ class CFunction:
     @property
     def signature(self) -> str:
         return ", ".join([p.decl for p in self.params] + [f"{self.scalar} {self.out}[{self.out_size}]"])
+
+    @property
+    def scan(self) -> str:
+        """The C condition "every input element is finite" (the slow path's test)."""
+        return " && ".join(f"{self.helper}_finite_({a}, {n}u)" for a, n in self.checked)
+
+
+def _runs(src: str, symbols: tuple[sp.Symbol, ...], keep: frozenset[sp.Symbol]) -> list[tuple[str, int]]:
+    """Maximal runs of the elements of ``src`` that are not in ``keep``, as (pointer expression, length)."""
+    runs: list[tuple[str, int]] = []
+    start = None
+    for k, sym in enumerate((*symbols, None)):
+        if sym is not None and sym not in keep:
+            start = k if start is None else start
+        elif start is not None:
+            runs.append((src if start == 0 else f"{src} + {start}", k - start))
+            start = None
+    return runs
 
 
 def _identifier(name: str, reserved: set[str]) -> str:
@@ -86,6 +107,15 @@ def c_function(ctx: Context, prog: Program, cfg: CConfig) -> CFunction:
             params.append(CParam(inp.name, f"const {cfg.scalar} {inp.name}[{inp.size}]", inp.size, False))
             nulls.append(inp.name)
             checked.append((inp.name, inp.size))
+    input_syms = [sym for inp in spec.inputs for sym in inp.symbols]
+    carrying = carried_inputs(input_syms, prog.body, prog.outputs)
+    # Tested before the arithmetic: the pose eta, whole (one early return on the data keeps cppcheck's
+    # analysis of the straight-line code fast: docs/codegen.md, "Argument checks"), and every input element
+    # that no output carries (codegen.propagation).
+    explicit: list[tuple[str, int]] = []
+    for inp in spec.inputs:
+        keep = frozenset() if inp.name == "eta" else carrying
+        explicit.extend(_runs(f"gains->{inp.name}" if inp.is_gain else inp.name, inp.symbols, keep))
     reserved = {p.name for p in params} | {out_name, "i", "gains"}
     names = {}
     seen: set[str] = set()
@@ -108,6 +138,7 @@ def c_function(ctx: Context, prog: Program, cfg: CConfig) -> CFunction:
                 load_of[sym] = f"const {cfg.scalar} {names[sym]} = {src}[{k}];"
     order = {sym: k for k, sym in enumerate(load_of)}
     body: list[str] = []
+    scan = " && ".join(f"{helper}_finite_({a}, {n}u)" for a, n in checked)
 
     def load(expr: sp.Expr) -> None:
         for sym in sorted((s for s in expr.free_symbols if s in load_of), key=order.__getitem__):
@@ -119,20 +150,31 @@ def c_function(ctx: Context, prog: Program, cfg: CConfig) -> CFunction:
         if prog.cth is not None and sym == prog.cth:
             body.append(f"if (!({cfg.fabs}({names[sym]}) >= {ctx.c_upper}{cfg.file_suffix.upper()}_SINGULAR_COS_THRESHOLD)) {{")
             body.append(f"    {helper}_zero_({out_name}, {spec.size}u);")
-            body.append(f"    return {ctx.c_upper}_ERR_SINGULAR;")
+            body.append(f"    return {scan} ? {ctx.c_upper}_ERR_SINGULAR : {ctx.c_upper}_ERR_NONFINITE;")
             body.append("}")
-    for e in prog.outputs:
+    # The outputs go to a local array first: it is tested for finiteness before the caller's output is
+    # written, so that the slow path still reads the caller's inputs when the output aliases one.
+    res = _identifier("res", reserved | seen)
+    results = [f"{cfg.scalar} {res}[{spec.size}];"] if spec.inputs else []
+    stores: list[str] = []
+    for k, e in enumerate(prog.outputs):
         load(e)
-    stores = [f"{out_name}[{k}] = {printer.doprint(e)};" for k, e in enumerate(prog.outputs)]
+        if spec.inputs:
+            results.append(f"{res}[{k}] = {printer.doprint(e)};")
+        else:
+            stores.append(f"{out_name}[{k}] = {printer.doprint(e)};")
+    body.extend(results)
     return CFunction(
         spec=spec,
         cname=f"{prefix}_{spec.name}",
         params=tuple(params),
         checked=tuple(checked),
+        explicit=tuple(explicit),
         null_checked=tuple(nulls),
         out=out_name,
         out_size=spec.size,
         body=tuple(body),
+        res=res if spec.inputs else "",
         stores=tuple(stores),
         chart=prog.cth is not None,
         ops=ctx.ops[spec.name],

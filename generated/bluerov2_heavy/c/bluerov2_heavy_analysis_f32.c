@@ -19,6 +19,14 @@ static void bluerov2_heavy_analysis_f32_zero_(float *out, size_t n)
     }
 }
 
+static void bluerov2_heavy_analysis_f32_copy_(float *out, const float *x, size_t n)
+{
+    size_t i;
+    for (i = 0; i < n; ++i) {
+        out[i] = x[i];
+    }
+}
+
 static int bluerov2_heavy_analysis_f32_finite_(const float *x, size_t n)
 {
     size_t i;
@@ -39,6 +47,7 @@ int bluerov2_heavy_f32_J_inv(const float eta[6], float out[36])
         bluerov2_heavy_analysis_f32_zero_(out, 36u);
         return BLUEROV2_HEAVY_ERR_NULL;
     }
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
     if (!bluerov2_heavy_analysis_f32_finite_(eta, 6u)) {
         bluerov2_heavy_analysis_f32_zero_(out, 36u);
         return BLUEROV2_HEAVY_ERR_NONFINITE;
@@ -48,7 +57,7 @@ int bluerov2_heavy_f32_J_inv(const float eta[6], float out[36])
         const float cth = cosf(theta);
         if (!(fabsf(cth) >= BLUEROV2_HEAVY_F32_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_analysis_f32_zero_(out, 36u);
-            return BLUEROV2_HEAVY_ERR_SINGULAR;
+            return bluerov2_heavy_analysis_f32_finite_(eta, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
         const float psi = eta[5];
         const float t0 = cosf(psi);
@@ -63,46 +72,49 @@ int bluerov2_heavy_f32_J_inv(const float eta[6], float out[36])
         const float t8 = t1*t5;
         const float t9 = cth*t5;
         const float t10 = cth*t4;
-        out[0] = cth*t0;
-        out[1] = cth*t1;
-        out[2] = t3;
-        out[3] = 0.0f;
-        out[4] = 0.0f;
-        out[5] = 0.0f;
-        out[6] = t2*t6 - t1*t4;
-        out[7] = t7 + t2*t8;
-        out[8] = t9;
-        out[9] = 0.0f;
-        out[10] = 0.0f;
-        out[11] = 0.0f;
-        out[12] = t8 + t2*t7;
-        out[13] = -t6 + t1*t2*t4;
-        out[14] = t10;
-        out[15] = 0.0f;
-        out[16] = 0.0f;
-        out[17] = 0.0f;
-        out[18] = 0.0f;
-        out[19] = 0.0f;
-        out[20] = 0.0f;
-        out[21] = 1.0f;
-        out[22] = 0.0f;
-        out[23] = t3;
-        out[24] = 0.0f;
-        out[25] = 0.0f;
-        out[26] = 0.0f;
-        out[27] = 0.0f;
-        out[28] = t4;
-        out[29] = t9;
-        out[30] = 0.0f;
-        out[31] = 0.0f;
-        out[32] = 0.0f;
-        out[33] = 0.0f;
-        out[34] = -t5;
-        out[35] = t10;
-    }
-    if (!bluerov2_heavy_analysis_f32_finite_(out, 36u)) {
-        bluerov2_heavy_analysis_f32_zero_(out, 36u);
-        return BLUEROV2_HEAVY_ERR_RANGE;
+        float res[36];
+        res[0] = cth*t0;
+        res[1] = cth*t1;
+        res[2] = t3;
+        res[3] = 0.0f;
+        res[4] = 0.0f;
+        res[5] = 0.0f;
+        res[6] = t2*t6 - t1*t4;
+        res[7] = t7 + t2*t8;
+        res[8] = t9;
+        res[9] = 0.0f;
+        res[10] = 0.0f;
+        res[11] = 0.0f;
+        res[12] = t8 + t2*t7;
+        res[13] = -t6 + t1*t2*t4;
+        res[14] = t10;
+        res[15] = 0.0f;
+        res[16] = 0.0f;
+        res[17] = 0.0f;
+        res[18] = 0.0f;
+        res[19] = 0.0f;
+        res[20] = 0.0f;
+        res[21] = 1.0f;
+        res[22] = 0.0f;
+        res[23] = t3;
+        res[24] = 0.0f;
+        res[25] = 0.0f;
+        res[26] = 0.0f;
+        res[27] = 0.0f;
+        res[28] = t4;
+        res[29] = t9;
+        res[30] = 0.0f;
+        res[31] = 0.0f;
+        res[32] = 0.0f;
+        res[33] = 0.0f;
+        res[34] = -t5;
+        res[35] = t10;
+        if (!bluerov2_heavy_analysis_f32_finite_(res, 36u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            bluerov2_heavy_analysis_f32_zero_(out, 36u);
+            return bluerov2_heavy_analysis_f32_finite_(eta, 6u) ? BLUEROV2_HEAVY_ERR_RANGE : BLUEROV2_HEAVY_ERR_NONFINITE;
+        }
+        bluerov2_heavy_analysis_f32_copy_(out, res, 36u);
     }
     return BLUEROV2_HEAVY_OK;
 }
@@ -116,6 +128,7 @@ int bluerov2_heavy_f32_potential(const float eta[6], float out[1])
         bluerov2_heavy_analysis_f32_zero_(out, 1u);
         return BLUEROV2_HEAVY_ERR_NULL;
     }
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
     if (!bluerov2_heavy_analysis_f32_finite_(eta, 6u)) {
         bluerov2_heavy_analysis_f32_zero_(out, 1u);
         return BLUEROV2_HEAVY_ERR_NONFINITE;
@@ -124,11 +137,14 @@ int bluerov2_heavy_f32_potential(const float eta[6], float out[1])
         const float z = eta[2];
         const float phi = eta[3];
         const float theta = eta[4];
-        out[0] = -0.982f*z - 1.31588f*cosf(phi)*cosf(theta);
-    }
-    if (!bluerov2_heavy_analysis_f32_finite_(out, 1u)) {
-        bluerov2_heavy_analysis_f32_zero_(out, 1u);
-        return BLUEROV2_HEAVY_ERR_RANGE;
+        float res[1];
+        res[0] = -0.982f*z - 1.31588f*cosf(phi)*cosf(theta);
+        if (!bluerov2_heavy_analysis_f32_finite_(res, 1u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            bluerov2_heavy_analysis_f32_zero_(out, 1u);
+            return bluerov2_heavy_analysis_f32_finite_(eta, 6u) ? BLUEROV2_HEAVY_ERR_RANGE : BLUEROV2_HEAVY_ERR_NONFINITE;
+        }
+        bluerov2_heavy_analysis_f32_copy_(out, res, 1u);
     }
     return BLUEROV2_HEAVY_OK;
 }
@@ -142,6 +158,7 @@ int bluerov2_heavy_f32_M_eta(const float eta[6], float out[36])
         bluerov2_heavy_analysis_f32_zero_(out, 36u);
         return BLUEROV2_HEAVY_ERR_NULL;
     }
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
     if (!bluerov2_heavy_analysis_f32_finite_(eta, 6u)) {
         bluerov2_heavy_analysis_f32_zero_(out, 36u);
         return BLUEROV2_HEAVY_ERR_NONFINITE;
@@ -151,7 +168,7 @@ int bluerov2_heavy_f32_M_eta(const float eta[6], float out[36])
         const float cth = cosf(theta);
         if (!(fabsf(cth) >= BLUEROV2_HEAVY_F32_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_analysis_f32_zero_(out, 36u);
-            return BLUEROV2_HEAVY_ERR_SINGULAR;
+            return bluerov2_heavy_analysis_f32_finite_(eta, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
         const float psi = eta[5];
         const float t0 = cosf(psi);
@@ -192,46 +209,49 @@ int bluerov2_heavy_f32_M_eta(const float eta[6], float out[36])
         const float t34 = t1*t33;
         const float t35 = -0.449f*t6;
         const float t36 = -0.227f*t24*t7;
-        out[0] = t10*t11 + t15*t16 + t2*t0*t0;
-        out[1] = t17 + t11*t20 + t16*t19;
-        out[2] = t22 + t11*t23 + t16*t24;
-        out[3] = 0.0f;
-        out[4] = 0.0f;
-        out[5] = 0.0f;
-        out[6] = t17 + t10*t25 + t15*t26;
-        out[7] = t19*t26 + t2*t4*t4 + t20*t25;
-        out[8] = t27 + t23*t25 + t24*t26;
-        out[9] = 0.0f;
-        out[10] = 0.0f;
-        out[11] = 0.0f;
-        out[12] = t22 + t10*t28 + t15*t29;
-        out[13] = t27 + t19*t29 + t20*t28;
-        out[14] = 19.86f*t30 + 20.62f*t32 + 32.18f*t34;
-        out[15] = 0.0f;
-        out[16] = 0.0f;
-        out[17] = 0.0f;
-        out[18] = 0.0f;
-        out[19] = 0.0f;
-        out[20] = 0.0f;
-        out[21] = 0.449f;
-        out[22] = 0.0f;
-        out[23] = t35;
-        out[24] = 0.0f;
-        out[25] = 0.0f;
-        out[26] = 0.0f;
-        out[27] = 0.0f;
-        out[28] = 0.365f*t33 + 0.592f*t31;
-        out[29] = t36;
-        out[30] = 0.0f;
-        out[31] = 0.0f;
-        out[32] = 0.0f;
-        out[33] = t35;
-        out[34] = t36;
-        out[35] = 0.365f*t32 + 0.592f*t34 + 0.449f*t30;
-    }
-    if (!bluerov2_heavy_analysis_f32_finite_(out, 36u)) {
-        bluerov2_heavy_analysis_f32_zero_(out, 36u);
-        return BLUEROV2_HEAVY_ERR_RANGE;
+        float res[36];
+        res[0] = t10*t11 + t15*t16 + t2*t0*t0;
+        res[1] = t17 + t11*t20 + t16*t19;
+        res[2] = t22 + t11*t23 + t16*t24;
+        res[3] = 0.0f;
+        res[4] = 0.0f;
+        res[5] = 0.0f;
+        res[6] = t17 + t10*t25 + t15*t26;
+        res[7] = t19*t26 + t2*t4*t4 + t20*t25;
+        res[8] = t27 + t23*t25 + t24*t26;
+        res[9] = 0.0f;
+        res[10] = 0.0f;
+        res[11] = 0.0f;
+        res[12] = t22 + t10*t28 + t15*t29;
+        res[13] = t27 + t19*t29 + t20*t28;
+        res[14] = 19.86f*t30 + 20.62f*t32 + 32.18f*t34;
+        res[15] = 0.0f;
+        res[16] = 0.0f;
+        res[17] = 0.0f;
+        res[18] = 0.0f;
+        res[19] = 0.0f;
+        res[20] = 0.0f;
+        res[21] = 0.449f;
+        res[22] = 0.0f;
+        res[23] = t35;
+        res[24] = 0.0f;
+        res[25] = 0.0f;
+        res[26] = 0.0f;
+        res[27] = 0.0f;
+        res[28] = 0.365f*t33 + 0.592f*t31;
+        res[29] = t36;
+        res[30] = 0.0f;
+        res[31] = 0.0f;
+        res[32] = 0.0f;
+        res[33] = t35;
+        res[34] = t36;
+        res[35] = 0.365f*t32 + 0.592f*t34 + 0.449f*t30;
+        if (!bluerov2_heavy_analysis_f32_finite_(res, 36u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            bluerov2_heavy_analysis_f32_zero_(out, 36u);
+            return bluerov2_heavy_analysis_f32_finite_(eta, 6u) ? BLUEROV2_HEAVY_ERR_RANGE : BLUEROV2_HEAVY_ERR_NONFINITE;
+        }
+        bluerov2_heavy_analysis_f32_copy_(out, res, 36u);
     }
     return BLUEROV2_HEAVY_OK;
 }
@@ -245,7 +265,8 @@ int bluerov2_heavy_f32_M_eta_dot(const float eta[6], const float eta_dot[6], flo
         bluerov2_heavy_analysis_f32_zero_(out, 36u);
         return BLUEROV2_HEAVY_ERR_NULL;
     }
-    if (!bluerov2_heavy_analysis_f32_finite_(eta, 6u) || !bluerov2_heavy_analysis_f32_finite_(eta_dot, 6u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!bluerov2_heavy_analysis_f32_finite_(eta, 6u) || !bluerov2_heavy_analysis_f32_finite_(eta_dot, 3u)) {
         bluerov2_heavy_analysis_f32_zero_(out, 36u);
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
@@ -254,7 +275,7 @@ int bluerov2_heavy_f32_M_eta_dot(const float eta[6], const float eta_dot[6], flo
         const float cth = cosf(theta);
         if (!(fabsf(cth) >= BLUEROV2_HEAVY_F32_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_analysis_f32_zero_(out, 36u);
-            return BLUEROV2_HEAVY_ERR_SINGULAR;
+            return bluerov2_heavy_analysis_f32_finite_(eta, 6u) && bluerov2_heavy_analysis_f32_finite_(eta_dot, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
         const float t0 = sinf(theta);
         const float psi = eta[5];
@@ -321,46 +342,49 @@ int bluerov2_heavy_f32_M_eta_dot(const float eta[6], const float eta_dot[6], flo
         const float t54 = -t24*t35 - t25*t38;
         const float t55 = t0*t35 - t24*t43 - cth*t48*t5;
         const float t56 = t0*t38 - cth*t49 - t25*t52;
-        out[0] = t11*t22 + t12*t19 + t2*t23;
-        out[1] = t14*t19 + t22*t9 + t23*t4;
-        out[2] = t19*t24 + t22*t25 - t0*t23;
-        out[3] = 0.0f;
-        out[4] = 0.0f;
-        out[5] = 0.0f;
-        out[6] = t11*t28 + t12*t27 + t2*t29;
-        out[7] = t14*t27 + t28*t9 + t29*t4;
-        out[8] = t24*t27 + t25*t28 - t0*t29;
-        out[9] = 0.0f;
-        out[10] = 0.0f;
-        out[11] = 0.0f;
-        out[12] = t11*t32 + t12*t31 + t2*t30;
-        out[13] = t14*t31 + t30*t4 + t32*t9;
-        out[14] = t24*t31 + t25*t32 - t0*t30;
-        out[15] = 0.0f;
-        out[16] = 0.0f;
-        out[17] = 0.0f;
-        out[18] = 0.0f;
-        out[19] = 0.0f;
-        out[20] = 0.0f;
-        out[21] = 0.0f;
-        out[22] = t39*t6 - t36*t5;
-        out[23] = t24*t36 + t25*t39;
-        out[24] = 0.0f;
-        out[25] = 0.0f;
-        out[26] = 0.0f;
-        out[27] = t40;
-        out[28] = t53*t6 - t5*t50;
-        out[29] = t24*t50 + t25*t53 - t0*t40;
-        out[30] = 0.0f;
-        out[31] = 0.0f;
-        out[32] = 0.0f;
-        out[33] = t54;
-        out[34] = t56*t6 - t5*t55;
-        out[35] = t24*t55 + t25*t56 - t0*t54;
-    }
-    if (!bluerov2_heavy_analysis_f32_finite_(out, 36u)) {
-        bluerov2_heavy_analysis_f32_zero_(out, 36u);
-        return BLUEROV2_HEAVY_ERR_RANGE;
+        float res[36];
+        res[0] = t11*t22 + t12*t19 + t2*t23;
+        res[1] = t14*t19 + t22*t9 + t23*t4;
+        res[2] = t19*t24 + t22*t25 - t0*t23;
+        res[3] = 0.0f;
+        res[4] = 0.0f;
+        res[5] = 0.0f;
+        res[6] = t11*t28 + t12*t27 + t2*t29;
+        res[7] = t14*t27 + t28*t9 + t29*t4;
+        res[8] = t24*t27 + t25*t28 - t0*t29;
+        res[9] = 0.0f;
+        res[10] = 0.0f;
+        res[11] = 0.0f;
+        res[12] = t11*t32 + t12*t31 + t2*t30;
+        res[13] = t14*t31 + t30*t4 + t32*t9;
+        res[14] = t24*t31 + t25*t32 - t0*t30;
+        res[15] = 0.0f;
+        res[16] = 0.0f;
+        res[17] = 0.0f;
+        res[18] = 0.0f;
+        res[19] = 0.0f;
+        res[20] = 0.0f;
+        res[21] = 0.0f;
+        res[22] = t39*t6 - t36*t5;
+        res[23] = t24*t36 + t25*t39;
+        res[24] = 0.0f;
+        res[25] = 0.0f;
+        res[26] = 0.0f;
+        res[27] = t40;
+        res[28] = t53*t6 - t5*t50;
+        res[29] = t24*t50 + t25*t53 - t0*t40;
+        res[30] = 0.0f;
+        res[31] = 0.0f;
+        res[32] = 0.0f;
+        res[33] = t54;
+        res[34] = t56*t6 - t5*t55;
+        res[35] = t24*t55 + t25*t56 - t0*t54;
+        if (!bluerov2_heavy_analysis_f32_finite_(res, 36u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            bluerov2_heavy_analysis_f32_zero_(out, 36u);
+            return bluerov2_heavy_analysis_f32_finite_(eta, 6u) && bluerov2_heavy_analysis_f32_finite_(eta_dot, 6u) ? BLUEROV2_HEAVY_ERR_RANGE : BLUEROV2_HEAVY_ERR_NONFINITE;
+        }
+        bluerov2_heavy_analysis_f32_copy_(out, res, 36u);
     }
     return BLUEROV2_HEAVY_OK;
 }
@@ -374,7 +398,8 @@ int bluerov2_heavy_f32_C_eta(const float eta[6], const float eta_dot[6], float o
         bluerov2_heavy_analysis_f32_zero_(out, 36u);
         return BLUEROV2_HEAVY_ERR_NULL;
     }
-    if (!bluerov2_heavy_analysis_f32_finite_(eta, 6u) || !bluerov2_heavy_analysis_f32_finite_(eta_dot, 6u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!bluerov2_heavy_analysis_f32_finite_(eta, 6u)) {
         bluerov2_heavy_analysis_f32_zero_(out, 36u);
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
@@ -383,7 +408,7 @@ int bluerov2_heavy_f32_C_eta(const float eta[6], const float eta_dot[6], float o
         const float cth = cosf(theta);
         if (!(fabsf(cth) >= BLUEROV2_HEAVY_F32_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_analysis_f32_zero_(out, 36u);
-            return BLUEROV2_HEAVY_ERR_SINGULAR;
+            return bluerov2_heavy_analysis_f32_finite_(eta, 6u) && bluerov2_heavy_analysis_f32_finite_(eta_dot, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
         const float t0 = sinf(theta);
         const float psi = eta[5];
@@ -475,46 +500,49 @@ int bluerov2_heavy_f32_C_eta(const float eta[6], const float eta_dot[6], float o
         const float t73 = t22*t49 - t21*t53;
         const float t74 = t21*t67 + t22*t64 - t0*t52;
         const float t75 = t21*t69 + t22*t71 - t0*t55;
-        out[0] = t12*t19 + t13*t17 + t2*t20;
-        out[1] = t10*t19 + t14*t17 + t20*t4;
-        out[2] = t17*t22 + t19*t21 - t0*t20;
-        out[3] = t25;
-        out[4] = t29*t7 - t26*t5;
-        out[5] = t21*t29 + t22*t26 - t0*t25;
-        out[6] = t12*t34 + t13*t31 + t2*t33;
-        out[7] = t10*t34 + t14*t31 + t33*t4;
-        out[8] = t21*t34 + t22*t31 - t0*t33;
-        out[9] = t35;
-        out[10] = t38*t7 - t36*t5;
-        out[11] = t21*t38 + t22*t36 - t0*t35;
-        out[12] = t12*t44 + t13*t43 + t2*t41;
-        out[13] = t10*t44 + t14*t43 + t4*t41;
-        out[14] = t21*t44 + t22*t43 - t0*t41;
-        out[15] = t45;
-        out[16] = t47*t7 - t46*t5;
-        out[17] = t48;
-        out[18] = -t25;
-        out[19] = -t35;
-        out[20] = -t45;
-        out[21] = 0.0f;
-        out[22] = t55*t7 - t5*t52;
-        out[23] = t21*t55 + t22*t52;
-        out[24] = t2*t56 + t28*t7 + t12*t27*t5;
-        out[25] = t37*t7 + t4*t56 + t10*t27*t5;
-        out[26] = t50*t57 + t54*t57 - t0*t56;
-        out[27] = t60;
-        out[28] = t7*t72 - t5*t68;
-        out[29] = t21*t72 + t22*t68 - t0*t60;
-        out[30] = t12*t47 + t13*t46 + t2*t45;
-        out[31] = t10*t47 + t14*t46 + t4*t45;
-        out[32] = t48;
-        out[33] = t73;
-        out[34] = t7*t75 - t5*t74;
-        out[35] = t21*t75 + t22*t74 - t0*t73;
-    }
-    if (!bluerov2_heavy_analysis_f32_finite_(out, 36u)) {
-        bluerov2_heavy_analysis_f32_zero_(out, 36u);
-        return BLUEROV2_HEAVY_ERR_RANGE;
+        float res[36];
+        res[0] = t12*t19 + t13*t17 + t2*t20;
+        res[1] = t10*t19 + t14*t17 + t20*t4;
+        res[2] = t17*t22 + t19*t21 - t0*t20;
+        res[3] = t25;
+        res[4] = t29*t7 - t26*t5;
+        res[5] = t21*t29 + t22*t26 - t0*t25;
+        res[6] = t12*t34 + t13*t31 + t2*t33;
+        res[7] = t10*t34 + t14*t31 + t33*t4;
+        res[8] = t21*t34 + t22*t31 - t0*t33;
+        res[9] = t35;
+        res[10] = t38*t7 - t36*t5;
+        res[11] = t21*t38 + t22*t36 - t0*t35;
+        res[12] = t12*t44 + t13*t43 + t2*t41;
+        res[13] = t10*t44 + t14*t43 + t4*t41;
+        res[14] = t21*t44 + t22*t43 - t0*t41;
+        res[15] = t45;
+        res[16] = t47*t7 - t46*t5;
+        res[17] = t48;
+        res[18] = -t25;
+        res[19] = -t35;
+        res[20] = -t45;
+        res[21] = 0.0f;
+        res[22] = t55*t7 - t5*t52;
+        res[23] = t21*t55 + t22*t52;
+        res[24] = t2*t56 + t28*t7 + t12*t27*t5;
+        res[25] = t37*t7 + t4*t56 + t10*t27*t5;
+        res[26] = t50*t57 + t54*t57 - t0*t56;
+        res[27] = t60;
+        res[28] = t7*t72 - t5*t68;
+        res[29] = t21*t72 + t22*t68 - t0*t60;
+        res[30] = t12*t47 + t13*t46 + t2*t45;
+        res[31] = t10*t47 + t14*t46 + t4*t45;
+        res[32] = t48;
+        res[33] = t73;
+        res[34] = t7*t75 - t5*t74;
+        res[35] = t21*t75 + t22*t74 - t0*t73;
+        if (!bluerov2_heavy_analysis_f32_finite_(res, 36u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            bluerov2_heavy_analysis_f32_zero_(out, 36u);
+            return bluerov2_heavy_analysis_f32_finite_(eta, 6u) && bluerov2_heavy_analysis_f32_finite_(eta_dot, 6u) ? BLUEROV2_HEAVY_ERR_RANGE : BLUEROV2_HEAVY_ERR_NONFINITE;
+        }
+        bluerov2_heavy_analysis_f32_copy_(out, res, 36u);
     }
     return BLUEROV2_HEAVY_OK;
 }
@@ -528,7 +556,8 @@ int bluerov2_heavy_f32_D_eta(const float eta[6], const float eta_dot[6], float o
         bluerov2_heavy_analysis_f32_zero_(out, 36u);
         return BLUEROV2_HEAVY_ERR_NULL;
     }
-    if (!bluerov2_heavy_analysis_f32_finite_(eta, 6u) || !bluerov2_heavy_analysis_f32_finite_(eta_dot, 6u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!bluerov2_heavy_analysis_f32_finite_(eta, 6u)) {
         bluerov2_heavy_analysis_f32_zero_(out, 36u);
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
@@ -537,7 +566,7 @@ int bluerov2_heavy_f32_D_eta(const float eta[6], const float eta_dot[6], float o
         const float cth = cosf(theta);
         if (!(fabsf(cth) >= BLUEROV2_HEAVY_F32_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_analysis_f32_zero_(out, 36u);
-            return BLUEROV2_HEAVY_ERR_SINGULAR;
+            return bluerov2_heavy_analysis_f32_finite_(eta, 6u) && bluerov2_heavy_analysis_f32_finite_(eta_dot, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
         const float t0 = sinf(theta);
         const float psi = eta[5];
@@ -593,46 +622,49 @@ int bluerov2_heavy_f32_D_eta(const float eta[6], const float eta_dot[6], float o
         const float t37 = 0.47f*fabsf(q) + 0.8f;
         const float t38 = t26*t5;
         const float t39 = t37*t38 - t36*t38;
-        out[0] = t18*t1*t1 + t19*t12*t12 + t20*t13*t13;
-        out[1] = t23;
-        out[2] = t27;
-        out[3] = 0.0f;
-        out[4] = 0.0f;
-        out[5] = 0.0f;
-        out[6] = t23;
-        out[7] = t18*t3*t3 + t19*t10*t10 + t20*t14*t14;
-        out[8] = t28;
-        out[9] = 0.0f;
-        out[10] = 0.0f;
-        out[11] = 0.0f;
-        out[12] = t27;
-        out[13] = t28;
-        out[14] = t16*t29 + t19*t31 + t20*t33;
-        out[15] = 0.0f;
-        out[16] = 0.0f;
-        out[17] = 0.0f;
-        out[18] = 0.0f;
-        out[19] = 0.0f;
-        out[20] = 0.0f;
-        out[21] = t34;
-        out[22] = 0.0f;
-        out[23] = t35;
-        out[24] = 0.0f;
-        out[25] = 0.0f;
-        out[26] = 0.0f;
-        out[27] = 0.0f;
-        out[28] = t30*t36 + t32*t37;
-        out[29] = t39;
-        out[30] = 0.0f;
-        out[31] = 0.0f;
-        out[32] = 0.0f;
-        out[33] = t35;
-        out[34] = t39;
-        out[35] = t29*t34 + t31*t37 + t33*t36;
-    }
-    if (!bluerov2_heavy_analysis_f32_finite_(out, 36u)) {
-        bluerov2_heavy_analysis_f32_zero_(out, 36u);
-        return BLUEROV2_HEAVY_ERR_RANGE;
+        float res[36];
+        res[0] = t18*t1*t1 + t19*t12*t12 + t20*t13*t13;
+        res[1] = t23;
+        res[2] = t27;
+        res[3] = 0.0f;
+        res[4] = 0.0f;
+        res[5] = 0.0f;
+        res[6] = t23;
+        res[7] = t18*t3*t3 + t19*t10*t10 + t20*t14*t14;
+        res[8] = t28;
+        res[9] = 0.0f;
+        res[10] = 0.0f;
+        res[11] = 0.0f;
+        res[12] = t27;
+        res[13] = t28;
+        res[14] = t16*t29 + t19*t31 + t20*t33;
+        res[15] = 0.0f;
+        res[16] = 0.0f;
+        res[17] = 0.0f;
+        res[18] = 0.0f;
+        res[19] = 0.0f;
+        res[20] = 0.0f;
+        res[21] = t34;
+        res[22] = 0.0f;
+        res[23] = t35;
+        res[24] = 0.0f;
+        res[25] = 0.0f;
+        res[26] = 0.0f;
+        res[27] = 0.0f;
+        res[28] = t30*t36 + t32*t37;
+        res[29] = t39;
+        res[30] = 0.0f;
+        res[31] = 0.0f;
+        res[32] = 0.0f;
+        res[33] = t35;
+        res[34] = t39;
+        res[35] = t29*t34 + t31*t37 + t33*t36;
+        if (!bluerov2_heavy_analysis_f32_finite_(res, 36u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            bluerov2_heavy_analysis_f32_zero_(out, 36u);
+            return bluerov2_heavy_analysis_f32_finite_(eta, 6u) && bluerov2_heavy_analysis_f32_finite_(eta_dot, 6u) ? BLUEROV2_HEAVY_ERR_RANGE : BLUEROV2_HEAVY_ERR_NONFINITE;
+        }
+        bluerov2_heavy_analysis_f32_copy_(out, res, 36u);
     }
     return BLUEROV2_HEAVY_OK;
 }
@@ -646,6 +678,7 @@ int bluerov2_heavy_f32_g_eta(const float eta[6], float out[6])
         bluerov2_heavy_analysis_f32_zero_(out, 6u);
         return BLUEROV2_HEAVY_ERR_NULL;
     }
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
     if (!bluerov2_heavy_analysis_f32_finite_(eta, 6u)) {
         bluerov2_heavy_analysis_f32_zero_(out, 6u);
         return BLUEROV2_HEAVY_ERR_NONFINITE;
@@ -655,7 +688,7 @@ int bluerov2_heavy_f32_g_eta(const float eta[6], float out[6])
         const float cth = cosf(theta);
         if (!(fabsf(cth) >= BLUEROV2_HEAVY_F32_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_analysis_f32_zero_(out, 6u);
-            return BLUEROV2_HEAVY_ERR_SINGULAR;
+            return bluerov2_heavy_analysis_f32_finite_(eta, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
         const float t0 = sinf(theta);
         const float psi = eta[5];
@@ -671,16 +704,19 @@ int bluerov2_heavy_f32_g_eta(const float eta[6], float out[6])
         const float t9 = cth*t2;
         const float t10 = 0.982f*t9;
         const float t11 = 0.982f*cth*cth;
-        out[0] = -t10*(t0*t8 - t3*t5) - t7*(t4 + t0*t6) + 0.982f*cth*t0*t1;
-        out[1] = -t10*(t6 + t0*t4) - t7*(-t8 + t0*t3*t5) + 0.982f*cth*t0*t3;
-        out[2] = -0.982f*t0*t0 - t11*t2*t2 - t11*t5*t5;
-        out[3] = 1.31588f*t9;
-        out[4] = 1.31588f*t0*t5;
-        out[5] = 0.0f;
-    }
-    if (!bluerov2_heavy_analysis_f32_finite_(out, 6u)) {
-        bluerov2_heavy_analysis_f32_zero_(out, 6u);
-        return BLUEROV2_HEAVY_ERR_RANGE;
+        float res[6];
+        res[0] = -t10*(t0*t8 - t3*t5) - t7*(t4 + t0*t6) + 0.982f*cth*t0*t1;
+        res[1] = -t10*(t6 + t0*t4) - t7*(-t8 + t0*t3*t5) + 0.982f*cth*t0*t3;
+        res[2] = -0.982f*t0*t0 - t11*t2*t2 - t11*t5*t5;
+        res[3] = 1.31588f*t9;
+        res[4] = 1.31588f*t0*t5;
+        res[5] = 0.0f;
+        if (!bluerov2_heavy_analysis_f32_finite_(res, 6u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            bluerov2_heavy_analysis_f32_zero_(out, 6u);
+            return bluerov2_heavy_analysis_f32_finite_(eta, 6u) ? BLUEROV2_HEAVY_ERR_RANGE : BLUEROV2_HEAVY_ERR_NONFINITE;
+        }
+        bluerov2_heavy_analysis_f32_copy_(out, res, 6u);
     }
     return BLUEROV2_HEAVY_OK;
 }
@@ -694,7 +730,8 @@ int bluerov2_heavy_f32_S_L_christoffel(const float eta[6], const float eta_dot[6
         bluerov2_heavy_analysis_f32_zero_(out, 36u);
         return BLUEROV2_HEAVY_ERR_NULL;
     }
-    if (!bluerov2_heavy_analysis_f32_finite_(eta, 6u) || !bluerov2_heavy_analysis_f32_finite_(eta_dot, 6u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!bluerov2_heavy_analysis_f32_finite_(eta, 6u)) {
         bluerov2_heavy_analysis_f32_zero_(out, 36u);
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
@@ -703,7 +740,7 @@ int bluerov2_heavy_f32_S_L_christoffel(const float eta[6], const float eta_dot[6
         const float cth = cosf(theta);
         if (!(fabsf(cth) >= BLUEROV2_HEAVY_F32_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_analysis_f32_zero_(out, 36u);
-            return BLUEROV2_HEAVY_ERR_SINGULAR;
+            return bluerov2_heavy_analysis_f32_finite_(eta, 6u) && bluerov2_heavy_analysis_f32_finite_(eta_dot, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
         const float t0 = sinf(theta);
         const float psi = eta[5];
@@ -776,46 +813,49 @@ int bluerov2_heavy_f32_S_L_christoffel(const float eta[6], const float eta_dot[6
         const float t54 = t0/cth;
         const float t55 = 0.957f*t54;
         const float t56 = 0.5f*t30*(t53*t7 + t49*t55*t7 + 1.184f*r*t45*t54) + 0.5f*t31*(t5*t53 + t5*t50*t55 + 0.73f*q*t43*t54) - t46*(0.449f*t49 + 0.449f*t50);
-        out[0] = 0.0f;
-        out[1] = 0.0f;
-        out[2] = 0.0f;
-        out[3] = t20;
-        out[4] = -t29;
-        out[5] = t36;
-        out[6] = 0.0f;
-        out[7] = 0.0f;
-        out[8] = 0.0f;
-        out[9] = t38;
-        out[10] = -t40;
-        out[11] = t41;
-        out[12] = 0.0f;
-        out[13] = 0.0f;
-        out[14] = 0.0f;
-        out[15] = -t42;
-        out[16] = t47;
-        out[17] = -t48;
-        out[18] = -t20;
-        out[19] = -t38;
-        out[20] = t42;
-        out[21] = 0.0f;
-        out[22] = -t51;
-        out[23] = t52;
-        out[24] = t29;
-        out[25] = t40;
-        out[26] = -t47;
-        out[27] = t51;
-        out[28] = 0.0f;
-        out[29] = t56;
-        out[30] = -t36;
-        out[31] = -t41;
-        out[32] = t48;
-        out[33] = -t52;
-        out[34] = -t56;
-        out[35] = 0.0f;
-    }
-    if (!bluerov2_heavy_analysis_f32_finite_(out, 36u)) {
-        bluerov2_heavy_analysis_f32_zero_(out, 36u);
-        return BLUEROV2_HEAVY_ERR_RANGE;
+        float res[36];
+        res[0] = 0.0f;
+        res[1] = 0.0f;
+        res[2] = 0.0f;
+        res[3] = t20;
+        res[4] = -t29;
+        res[5] = t36;
+        res[6] = 0.0f;
+        res[7] = 0.0f;
+        res[8] = 0.0f;
+        res[9] = t38;
+        res[10] = -t40;
+        res[11] = t41;
+        res[12] = 0.0f;
+        res[13] = 0.0f;
+        res[14] = 0.0f;
+        res[15] = -t42;
+        res[16] = t47;
+        res[17] = -t48;
+        res[18] = -t20;
+        res[19] = -t38;
+        res[20] = t42;
+        res[21] = 0.0f;
+        res[22] = -t51;
+        res[23] = t52;
+        res[24] = t29;
+        res[25] = t40;
+        res[26] = -t47;
+        res[27] = t51;
+        res[28] = 0.0f;
+        res[29] = t56;
+        res[30] = -t36;
+        res[31] = -t41;
+        res[32] = t48;
+        res[33] = -t52;
+        res[34] = -t56;
+        res[35] = 0.0f;
+        if (!bluerov2_heavy_analysis_f32_finite_(res, 36u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            bluerov2_heavy_analysis_f32_zero_(out, 36u);
+            return bluerov2_heavy_analysis_f32_finite_(eta, 6u) && bluerov2_heavy_analysis_f32_finite_(eta_dot, 6u) ? BLUEROV2_HEAVY_ERR_RANGE : BLUEROV2_HEAVY_ERR_NONFINITE;
+        }
+        bluerov2_heavy_analysis_f32_copy_(out, res, 36u);
     }
     return BLUEROV2_HEAVY_OK;
 }
@@ -829,7 +869,8 @@ int bluerov2_heavy_f32_S_L_alt(const float eta[6], const float eta_dot[6], float
         bluerov2_heavy_analysis_f32_zero_(out, 36u);
         return BLUEROV2_HEAVY_ERR_NULL;
     }
-    if (!bluerov2_heavy_analysis_f32_finite_(eta, 6u) || !bluerov2_heavy_analysis_f32_finite_(eta_dot, 6u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!bluerov2_heavy_analysis_f32_finite_(eta, 6u)) {
         bluerov2_heavy_analysis_f32_zero_(out, 36u);
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
@@ -838,7 +879,7 @@ int bluerov2_heavy_f32_S_L_alt(const float eta[6], const float eta_dot[6], float
         const float cth = cosf(theta);
         if (!(fabsf(cth) >= BLUEROV2_HEAVY_F32_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_analysis_f32_zero_(out, 36u);
-            return BLUEROV2_HEAVY_ERR_SINGULAR;
+            return bluerov2_heavy_analysis_f32_finite_(eta, 6u) && bluerov2_heavy_analysis_f32_finite_(eta_dot, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
         const float t0 = sinf(theta);
         const float psi = eta[5];
@@ -942,46 +983,49 @@ int bluerov2_heavy_f32_S_L_alt(const float eta[6], const float eta_dot[6], float
         const float t85 = -0.1825f*t7*(t41*t83 - t78*t5*t5*t5) + 0.296f*t41*(t7*t84 + t5*t67*t70*t79) + 0.296f*t5*(t39*t84 - t78*t7*t7*t7) + 0.1825f*t39*(-t5*t83 - t72*t80);
         const float t86 = -0.449f*t37 - 0.592f*t35;
         const float t87 = 0.365f*t43 + 0.449f*t44;
-        out[0] = 0.0f;
-        out[1] = -t31;
-        out[2] = t47;
-        out[3] = t50;
-        out[4] = t54*t7 - t5*t51;
-        out[5] = t39*t54 + t41*t51 - t0*t50;
-        out[6] = t31;
-        out[7] = 0.0f;
-        out[8] = t55;
-        out[9] = t56;
-        out[10] = t59*t7 - t5*t57;
-        out[11] = t39*t59 + t41*t57 - t0*t56;
-        out[12] = -t47;
-        out[13] = -t55;
-        out[14] = 0.0f;
-        out[15] = t60;
-        out[16] = t62*t7 - t5*t61;
-        out[17] = t63;
-        out[18] = -t50;
-        out[19] = -t56;
-        out[20] = -t60;
-        out[21] = 0.0f;
-        out[22] = t66;
-        out[23] = -t75;
-        out[24] = t2*t76 + t53*t7 + t15*t5*t52;
-        out[25] = t4*t76 + t58*t7 + t11*t5*t52;
-        out[26] = t52*t68 + t52*t73 - t0*t76;
-        out[27] = t77;
-        out[28] = 0.0f;
-        out[29] = -t85 - t0*t77 + 0.449f*cth*p*t67 + 0.449f*cth*p*t72;
-        out[30] = t15*t62 + t17*t61 + t2*t60;
-        out[31] = t11*t62 + t18*t61 + t4*t60;
-        out[32] = t63;
-        out[33] = t75;
-        out[34] = t85 + t7*t86 - t5*t87;
-        out[35] = t39*t86 + t41*t87 - t0*t74;
-    }
-    if (!bluerov2_heavy_analysis_f32_finite_(out, 36u)) {
-        bluerov2_heavy_analysis_f32_zero_(out, 36u);
-        return BLUEROV2_HEAVY_ERR_RANGE;
+        float res[36];
+        res[0] = 0.0f;
+        res[1] = -t31;
+        res[2] = t47;
+        res[3] = t50;
+        res[4] = t54*t7 - t5*t51;
+        res[5] = t39*t54 + t41*t51 - t0*t50;
+        res[6] = t31;
+        res[7] = 0.0f;
+        res[8] = t55;
+        res[9] = t56;
+        res[10] = t59*t7 - t5*t57;
+        res[11] = t39*t59 + t41*t57 - t0*t56;
+        res[12] = -t47;
+        res[13] = -t55;
+        res[14] = 0.0f;
+        res[15] = t60;
+        res[16] = t62*t7 - t5*t61;
+        res[17] = t63;
+        res[18] = -t50;
+        res[19] = -t56;
+        res[20] = -t60;
+        res[21] = 0.0f;
+        res[22] = t66;
+        res[23] = -t75;
+        res[24] = t2*t76 + t53*t7 + t15*t5*t52;
+        res[25] = t4*t76 + t58*t7 + t11*t5*t52;
+        res[26] = t52*t68 + t52*t73 - t0*t76;
+        res[27] = t77;
+        res[28] = 0.0f;
+        res[29] = -t85 - t0*t77 + 0.449f*cth*p*t67 + 0.449f*cth*p*t72;
+        res[30] = t15*t62 + t17*t61 + t2*t60;
+        res[31] = t11*t62 + t18*t61 + t4*t60;
+        res[32] = t63;
+        res[33] = t75;
+        res[34] = t85 + t7*t86 - t5*t87;
+        res[35] = t39*t86 + t41*t87 - t0*t74;
+        if (!bluerov2_heavy_analysis_f32_finite_(res, 36u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            bluerov2_heavy_analysis_f32_zero_(out, 36u);
+            return bluerov2_heavy_analysis_f32_finite_(eta, 6u) && bluerov2_heavy_analysis_f32_finite_(eta_dot, 6u) ? BLUEROV2_HEAVY_ERR_RANGE : BLUEROV2_HEAVY_ERR_NONFINITE;
+        }
+        bluerov2_heavy_analysis_f32_copy_(out, res, 36u);
     }
     return BLUEROV2_HEAVY_OK;
 }
@@ -995,7 +1039,8 @@ int bluerov2_heavy_f32_L(const float eta[6], const float p[6], float out[36])
         bluerov2_heavy_analysis_f32_zero_(out, 36u);
         return BLUEROV2_HEAVY_ERR_NULL;
     }
-    if (!bluerov2_heavy_analysis_f32_finite_(eta, 6u) || !bluerov2_heavy_analysis_f32_finite_(p, 6u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!bluerov2_heavy_analysis_f32_finite_(eta, 6u)) {
         bluerov2_heavy_analysis_f32_zero_(out, 36u);
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
@@ -1004,7 +1049,7 @@ int bluerov2_heavy_f32_L(const float eta[6], const float p[6], float out[36])
         const float cth = cosf(theta);
         if (!(fabsf(cth) >= BLUEROV2_HEAVY_F32_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_analysis_f32_zero_(out, 36u);
-            return BLUEROV2_HEAVY_ERR_SINGULAR;
+            return bluerov2_heavy_analysis_f32_finite_(eta, 6u) && bluerov2_heavy_analysis_f32_finite_(p, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
         const float t0 = sinf(theta);
         const float psi = eta[5];
@@ -1116,46 +1161,49 @@ int bluerov2_heavy_f32_L(const float eta[6], const float p[6], float out[36])
         const float t93 = t81 + t83 - t82;
         const float t94 = -t28*t87 - 0.592f*r*t0 + cth*t6*t90;
         const float t95 = t27*t87 + t28*t88 + 0.365f*q*t0;
-        out[0] = t35*t1*t1 + t36*t14*t14 + t37*t16*t16;
-        out[1] = t40;
-        out[2] = t42;
-        out[3] = -t45;
-        out[4] = -t54 + t50*t8 - t47*t6;
-        out[5] = t56 - t57 - t59 + t27*t50 + t28*t47 - t0*(-t44 + t16*t46);
-        out[6] = t40;
-        out[7] = t35*t3*t3 + t36*t11*t11 + t37*t18*t18;
-        out[8] = t60;
-        out[9] = -t62;
-        out[10] = -t66 + t65*t8 - t6*t63;
-        out[11] = -t67 - t0*(-t61 + t18*t46) + cth*t6*t65 + cth*t63*t8;
-        out[12] = t42;
-        out[13] = t60;
-        out[14] = t33*t0*t0 + t34*t36*t68 + t34*t37*t69;
-        out[15] = t71;
-        out[16] = t74 + t72*t8 - t6*t73;
-        out[17] = t75;
-        out[18] = t45;
-        out[19] = t62;
-        out[20] = -t71;
-        out[21] = t76;
-        out[22] = t80;
-        out[23] = t83 + t85 - t81 - t82 - t84;
-        out[24] = t54 + t2*t86 + t49*t8 + t14*t48*t6;
-        out[25] = t66 + t4*t86 + t64*t8 + t11*t48*t6;
-        out[26] = -t74 - t0*t86 + 19.86f*cth*t68*u + 19.86f*cth*t69*u;
-        out[27] = -t80;
-        out[28] = t8*t91 - t6*t89;
-        out[29] = -t92 + t0*t79 + cth*t6*t91 + cth*t8*t89;
-        out[30] = t57 + t59 - t56 + t14*t72 + t16*t73 + t2*t70;
-        out[31] = t67 + t11*t72 + t18*t73 + t4*t70;
-        out[32] = t75;
-        out[33] = t84 - t85 - t93;
-        out[34] = t92 + t8*t94 - t6*t95;
-        out[35] = t0*t93 + t27*t94 + t28*t95;
-    }
-    if (!bluerov2_heavy_analysis_f32_finite_(out, 36u)) {
-        bluerov2_heavy_analysis_f32_zero_(out, 36u);
-        return BLUEROV2_HEAVY_ERR_RANGE;
+        float res[36];
+        res[0] = t35*t1*t1 + t36*t14*t14 + t37*t16*t16;
+        res[1] = t40;
+        res[2] = t42;
+        res[3] = -t45;
+        res[4] = -t54 + t50*t8 - t47*t6;
+        res[5] = t56 - t57 - t59 + t27*t50 + t28*t47 - t0*(-t44 + t16*t46);
+        res[6] = t40;
+        res[7] = t35*t3*t3 + t36*t11*t11 + t37*t18*t18;
+        res[8] = t60;
+        res[9] = -t62;
+        res[10] = -t66 + t65*t8 - t6*t63;
+        res[11] = -t67 - t0*(-t61 + t18*t46) + cth*t6*t65 + cth*t63*t8;
+        res[12] = t42;
+        res[13] = t60;
+        res[14] = t33*t0*t0 + t34*t36*t68 + t34*t37*t69;
+        res[15] = t71;
+        res[16] = t74 + t72*t8 - t6*t73;
+        res[17] = t75;
+        res[18] = t45;
+        res[19] = t62;
+        res[20] = -t71;
+        res[21] = t76;
+        res[22] = t80;
+        res[23] = t83 + t85 - t81 - t82 - t84;
+        res[24] = t54 + t2*t86 + t49*t8 + t14*t48*t6;
+        res[25] = t66 + t4*t86 + t64*t8 + t11*t48*t6;
+        res[26] = -t74 - t0*t86 + 19.86f*cth*t68*u + 19.86f*cth*t69*u;
+        res[27] = -t80;
+        res[28] = t8*t91 - t6*t89;
+        res[29] = -t92 + t0*t79 + cth*t6*t91 + cth*t8*t89;
+        res[30] = t57 + t59 - t56 + t14*t72 + t16*t73 + t2*t70;
+        res[31] = t67 + t11*t72 + t18*t73 + t4*t70;
+        res[32] = t75;
+        res[33] = t84 - t85 - t93;
+        res[34] = t92 + t8*t94 - t6*t95;
+        res[35] = t0*t93 + t27*t94 + t28*t95;
+        if (!bluerov2_heavy_analysis_f32_finite_(res, 36u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            bluerov2_heavy_analysis_f32_zero_(out, 36u);
+            return bluerov2_heavy_analysis_f32_finite_(eta, 6u) && bluerov2_heavy_analysis_f32_finite_(p, 6u) ? BLUEROV2_HEAVY_ERR_RANGE : BLUEROV2_HEAVY_ERR_NONFINITE;
+        }
+        bluerov2_heavy_analysis_f32_copy_(out, res, 36u);
     }
     return BLUEROV2_HEAVY_OK;
 }
@@ -1169,7 +1217,8 @@ int bluerov2_heavy_f32_E(const float eta[6], const float p[6], float out[36])
         bluerov2_heavy_analysis_f32_zero_(out, 36u);
         return BLUEROV2_HEAVY_ERR_NULL;
     }
-    if (!bluerov2_heavy_analysis_f32_finite_(eta, 6u) || !bluerov2_heavy_analysis_f32_finite_(p, 6u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!bluerov2_heavy_analysis_f32_finite_(eta, 6u)) {
         bluerov2_heavy_analysis_f32_zero_(out, 36u);
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
@@ -1178,7 +1227,7 @@ int bluerov2_heavy_f32_E(const float eta[6], const float p[6], float out[36])
         const float cth = cosf(theta);
         if (!(fabsf(cth) >= BLUEROV2_HEAVY_F32_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_analysis_f32_zero_(out, 36u);
-            return BLUEROV2_HEAVY_ERR_SINGULAR;
+            return bluerov2_heavy_analysis_f32_finite_(eta, 6u) && bluerov2_heavy_analysis_f32_finite_(p, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
         const float t0 = sinf(theta);
         const float psi = eta[5];
@@ -1273,46 +1322,49 @@ int bluerov2_heavy_f32_E(const float eta[6], const float p[6], float out[36])
         const float t74 = t20*t60 + t21*t59;
         const float t75 = p_b5*t0 + t20*t67 + t21*t64;
         const float t76 = t20*t70 + t21*t72 - p_b6*t0;
-        out[0] = t12*t32 + t13*t29 + t2*t35;
-        out[1] = t10*t32 + t14*t29 + t35*t4;
-        out[2] = t20*t32 + t21*t29 - t0*t35;
-        out[3] = t36;
-        out[4] = t39*t7 - t37*t5;
-        out[5] = t20*t39 + t21*t37 - t0*t36;
-        out[6] = t12*t42 + t13*t40 + t2*t41;
-        out[7] = t10*t42 + t14*t40 + t4*t41;
-        out[8] = t20*t42 + t21*t40 - t0*t41;
-        out[9] = t43;
-        out[10] = t46*t7 - t44*t5;
-        out[11] = t20*t46 + t21*t44 - t0*t43;
-        out[12] = t12*t50 + t13*t49 + t2*t48;
-        out[13] = t10*t50 + t14*t49 + t4*t48;
-        out[14] = t20*t50 + t21*t49 - t0*t48;
-        out[15] = t51;
-        out[16] = t53*t7 - t5*t52;
-        out[17] = t54;
-        out[18] = -t36;
-        out[19] = -t43;
-        out[20] = -t51;
-        out[21] = 0.0f;
-        out[22] = p_b5*t5 + p_b6*t7;
-        out[23] = -p_b5*t21 + cth*p_b6*t5;
-        out[24] = t2*t55 + t38*t7 + p_b1*t12*t5;
-        out[25] = t4*t55 + t45*t7 + p_b1*t10*t5;
-        out[26] = t56*t57 + t57*t58 - t0*t55;
-        out[27] = t61;
-        out[28] = t7*t73 - t5*t68;
-        out[29] = t20*t73 + t21*t68 - t0*t61;
-        out[30] = t12*t53 + t13*t52 + t2*t51;
-        out[31] = t10*t53 + t14*t52 + t4*t51;
-        out[32] = t54;
-        out[33] = t74;
-        out[34] = t7*t76 - t5*t75;
-        out[35] = t20*t76 + t21*t75 - t0*t74;
-    }
-    if (!bluerov2_heavy_analysis_f32_finite_(out, 36u)) {
-        bluerov2_heavy_analysis_f32_zero_(out, 36u);
-        return BLUEROV2_HEAVY_ERR_RANGE;
+        float res[36];
+        res[0] = t12*t32 + t13*t29 + t2*t35;
+        res[1] = t10*t32 + t14*t29 + t35*t4;
+        res[2] = t20*t32 + t21*t29 - t0*t35;
+        res[3] = t36;
+        res[4] = t39*t7 - t37*t5;
+        res[5] = t20*t39 + t21*t37 - t0*t36;
+        res[6] = t12*t42 + t13*t40 + t2*t41;
+        res[7] = t10*t42 + t14*t40 + t4*t41;
+        res[8] = t20*t42 + t21*t40 - t0*t41;
+        res[9] = t43;
+        res[10] = t46*t7 - t44*t5;
+        res[11] = t20*t46 + t21*t44 - t0*t43;
+        res[12] = t12*t50 + t13*t49 + t2*t48;
+        res[13] = t10*t50 + t14*t49 + t4*t48;
+        res[14] = t20*t50 + t21*t49 - t0*t48;
+        res[15] = t51;
+        res[16] = t53*t7 - t5*t52;
+        res[17] = t54;
+        res[18] = -t36;
+        res[19] = -t43;
+        res[20] = -t51;
+        res[21] = 0.0f;
+        res[22] = p_b5*t5 + p_b6*t7;
+        res[23] = -p_b5*t21 + cth*p_b6*t5;
+        res[24] = t2*t55 + t38*t7 + p_b1*t12*t5;
+        res[25] = t4*t55 + t45*t7 + p_b1*t10*t5;
+        res[26] = t56*t57 + t57*t58 - t0*t55;
+        res[27] = t61;
+        res[28] = t7*t73 - t5*t68;
+        res[29] = t20*t73 + t21*t68 - t0*t61;
+        res[30] = t12*t53 + t13*t52 + t2*t51;
+        res[31] = t10*t53 + t14*t52 + t4*t51;
+        res[32] = t54;
+        res[33] = t74;
+        res[34] = t7*t76 - t5*t75;
+        res[35] = t20*t76 + t21*t75 - t0*t74;
+        if (!bluerov2_heavy_analysis_f32_finite_(res, 36u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            bluerov2_heavy_analysis_f32_zero_(out, 36u);
+            return bluerov2_heavy_analysis_f32_finite_(eta, 6u) && bluerov2_heavy_analysis_f32_finite_(p, 6u) ? BLUEROV2_HEAVY_ERR_RANGE : BLUEROV2_HEAVY_ERR_NONFINITE;
+        }
+        bluerov2_heavy_analysis_f32_copy_(out, res, 36u);
     }
     return BLUEROV2_HEAVY_OK;
 }
@@ -1326,7 +1378,8 @@ int bluerov2_heavy_f32_S_H(const float eta[6], const float p[6], float out[36])
         bluerov2_heavy_analysis_f32_zero_(out, 36u);
         return BLUEROV2_HEAVY_ERR_NULL;
     }
-    if (!bluerov2_heavy_analysis_f32_finite_(eta, 6u) || !bluerov2_heavy_analysis_f32_finite_(p, 6u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!bluerov2_heavy_analysis_f32_finite_(eta, 6u)) {
         bluerov2_heavy_analysis_f32_zero_(out, 36u);
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
@@ -1335,7 +1388,7 @@ int bluerov2_heavy_f32_S_H(const float eta[6], const float p[6], float out[36])
         const float cth = cosf(theta);
         if (!(fabsf(cth) >= BLUEROV2_HEAVY_F32_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_analysis_f32_zero_(out, 36u);
-            return BLUEROV2_HEAVY_ERR_SINGULAR;
+            return bluerov2_heavy_analysis_f32_finite_(eta, 6u) && bluerov2_heavy_analysis_f32_finite_(p, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
         const float t0 = sinf(theta);
         const float psi = eta[5];
@@ -1420,46 +1473,49 @@ int bluerov2_heavy_f32_S_H(const float eta[6], const float p[6], float out[36])
         const float t64 = t20*t59 + t21*t55;
         const float t65 = t21*t63 - t0*t53;
         const float t66 = t20*t61 - t0*t56;
-        out[0] = t12*t32 + t13*t29 + t2*t33;
-        out[1] = t10*t32 + t14*t29 + t33*t4;
-        out[2] = t20*t32 + t21*t29 - t0*t33;
-        out[3] = t34;
-        out[4] = t37*t7 - t35*t5;
-        out[5] = t20*t37 + t21*t35 - t0*t34;
-        out[6] = t12*t40 + t13*t38 + t2*t39;
-        out[7] = t10*t40 + t14*t38 + t39*t4;
-        out[8] = t20*t40 + t21*t38 - t0*t39;
-        out[9] = t41;
-        out[10] = t44*t7 - t42*t5;
-        out[11] = t20*t44 + t21*t42 - t0*t41;
-        out[12] = t12*t47 + t13*t46 + t2*t45;
-        out[13] = t10*t47 + t14*t46 + t4*t45;
-        out[14] = t20*t47 + t21*t46 - t0*t45;
-        out[15] = t48;
-        out[16] = t50*t7 - t49*t5;
-        out[17] = t51;
-        out[18] = -t34;
-        out[19] = -t41;
-        out[20] = -t48;
-        out[21] = 0.0f;
-        out[22] = t53*t7 - t5*t56;
-        out[23] = t20*t53 + t21*t56;
-        out[24] = t2*t57 + t36*t7 + p_b1*t12*t5;
-        out[25] = t4*t57 + t43*t7 + p_b1*t10*t5;
-        out[26] = t52*t58 + t54*t58 - t0*t57;
-        out[27] = t60;
-        out[28] = -t61*t62 - t62*t63;
-        out[29] = -t0*t60 + cth*t54*t61 - cth*t52*t63;
-        out[30] = t12*t50 + t13*t49 + t2*t48;
-        out[31] = t10*t50 + t14*t49 + t4*t48;
-        out[32] = t51;
-        out[33] = t64;
-        out[34] = t65*t7 - t5*t66;
-        out[35] = t20*t65 + t21*t66 - t0*t64;
-    }
-    if (!bluerov2_heavy_analysis_f32_finite_(out, 36u)) {
-        bluerov2_heavy_analysis_f32_zero_(out, 36u);
-        return BLUEROV2_HEAVY_ERR_RANGE;
+        float res[36];
+        res[0] = t12*t32 + t13*t29 + t2*t33;
+        res[1] = t10*t32 + t14*t29 + t33*t4;
+        res[2] = t20*t32 + t21*t29 - t0*t33;
+        res[3] = t34;
+        res[4] = t37*t7 - t35*t5;
+        res[5] = t20*t37 + t21*t35 - t0*t34;
+        res[6] = t12*t40 + t13*t38 + t2*t39;
+        res[7] = t10*t40 + t14*t38 + t39*t4;
+        res[8] = t20*t40 + t21*t38 - t0*t39;
+        res[9] = t41;
+        res[10] = t44*t7 - t42*t5;
+        res[11] = t20*t44 + t21*t42 - t0*t41;
+        res[12] = t12*t47 + t13*t46 + t2*t45;
+        res[13] = t10*t47 + t14*t46 + t4*t45;
+        res[14] = t20*t47 + t21*t46 - t0*t45;
+        res[15] = t48;
+        res[16] = t50*t7 - t49*t5;
+        res[17] = t51;
+        res[18] = -t34;
+        res[19] = -t41;
+        res[20] = -t48;
+        res[21] = 0.0f;
+        res[22] = t53*t7 - t5*t56;
+        res[23] = t20*t53 + t21*t56;
+        res[24] = t2*t57 + t36*t7 + p_b1*t12*t5;
+        res[25] = t4*t57 + t43*t7 + p_b1*t10*t5;
+        res[26] = t52*t58 + t54*t58 - t0*t57;
+        res[27] = t60;
+        res[28] = -t61*t62 - t62*t63;
+        res[29] = -t0*t60 + cth*t54*t61 - cth*t52*t63;
+        res[30] = t12*t50 + t13*t49 + t2*t48;
+        res[31] = t10*t50 + t14*t49 + t4*t48;
+        res[32] = t51;
+        res[33] = t64;
+        res[34] = t65*t7 - t5*t66;
+        res[35] = t20*t65 + t21*t66 - t0*t64;
+        if (!bluerov2_heavy_analysis_f32_finite_(res, 36u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            bluerov2_heavy_analysis_f32_zero_(out, 36u);
+            return bluerov2_heavy_analysis_f32_finite_(eta, 6u) && bluerov2_heavy_analysis_f32_finite_(p, 6u) ? BLUEROV2_HEAVY_ERR_RANGE : BLUEROV2_HEAVY_ERR_NONFINITE;
+        }
+        bluerov2_heavy_analysis_f32_copy_(out, res, 36u);
     }
     return BLUEROV2_HEAVY_OK;
 }
@@ -1473,7 +1529,8 @@ int bluerov2_heavy_f32_D_H(const float eta[6], const float p[6], float out[36])
         bluerov2_heavy_analysis_f32_zero_(out, 36u);
         return BLUEROV2_HEAVY_ERR_NULL;
     }
-    if (!bluerov2_heavy_analysis_f32_finite_(eta, 6u) || !bluerov2_heavy_analysis_f32_finite_(p, 6u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!bluerov2_heavy_analysis_f32_finite_(eta, 6u)) {
         bluerov2_heavy_analysis_f32_zero_(out, 36u);
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
@@ -1482,7 +1539,7 @@ int bluerov2_heavy_f32_D_H(const float eta[6], const float p[6], float out[36])
         const float cth = cosf(theta);
         if (!(fabsf(cth) >= BLUEROV2_HEAVY_F32_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_analysis_f32_zero_(out, 36u);
-            return BLUEROV2_HEAVY_ERR_SINGULAR;
+            return bluerov2_heavy_analysis_f32_finite_(eta, 6u) && bluerov2_heavy_analysis_f32_finite_(p, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
         const float t0 = sinf(theta);
         const float psi = eta[5];
@@ -1547,46 +1604,49 @@ int bluerov2_heavy_f32_D_H(const float eta[6], const float p[6], float out[36])
         const float t41 = 0.47f*fabsf(q) + 0.8f;
         const float t42 = t20*t7;
         const float t43 = t41*t42 - t40*t42;
-        out[0] = t24*t1*t1 + t25*t12*t12 + t26*t13*t13;
-        out[1] = t29;
-        out[2] = t31;
-        out[3] = 0.0f;
-        out[4] = 0.0f;
-        out[5] = 0.0f;
-        out[6] = t29;
-        out[7] = t24*t3*t3 + t25*t10*t10 + t26*t14*t14;
-        out[8] = t32;
-        out[9] = 0.0f;
-        out[10] = 0.0f;
-        out[11] = 0.0f;
-        out[12] = t31;
-        out[13] = t32;
-        out[14] = t22*t33 + t25*t35 + t26*t37;
-        out[15] = 0.0f;
-        out[16] = 0.0f;
-        out[17] = 0.0f;
-        out[18] = 0.0f;
-        out[19] = 0.0f;
-        out[20] = 0.0f;
-        out[21] = t38;
-        out[22] = 0.0f;
-        out[23] = t39;
-        out[24] = 0.0f;
-        out[25] = 0.0f;
-        out[26] = 0.0f;
-        out[27] = 0.0f;
-        out[28] = t34*t40 + t36*t41;
-        out[29] = t43;
-        out[30] = 0.0f;
-        out[31] = 0.0f;
-        out[32] = 0.0f;
-        out[33] = t39;
-        out[34] = t43;
-        out[35] = t33*t38 + t35*t41 + t37*t40;
-    }
-    if (!bluerov2_heavy_analysis_f32_finite_(out, 36u)) {
-        bluerov2_heavy_analysis_f32_zero_(out, 36u);
-        return BLUEROV2_HEAVY_ERR_RANGE;
+        float res[36];
+        res[0] = t24*t1*t1 + t25*t12*t12 + t26*t13*t13;
+        res[1] = t29;
+        res[2] = t31;
+        res[3] = 0.0f;
+        res[4] = 0.0f;
+        res[5] = 0.0f;
+        res[6] = t29;
+        res[7] = t24*t3*t3 + t25*t10*t10 + t26*t14*t14;
+        res[8] = t32;
+        res[9] = 0.0f;
+        res[10] = 0.0f;
+        res[11] = 0.0f;
+        res[12] = t31;
+        res[13] = t32;
+        res[14] = t22*t33 + t25*t35 + t26*t37;
+        res[15] = 0.0f;
+        res[16] = 0.0f;
+        res[17] = 0.0f;
+        res[18] = 0.0f;
+        res[19] = 0.0f;
+        res[20] = 0.0f;
+        res[21] = t38;
+        res[22] = 0.0f;
+        res[23] = t39;
+        res[24] = 0.0f;
+        res[25] = 0.0f;
+        res[26] = 0.0f;
+        res[27] = 0.0f;
+        res[28] = t34*t40 + t36*t41;
+        res[29] = t43;
+        res[30] = 0.0f;
+        res[31] = 0.0f;
+        res[32] = 0.0f;
+        res[33] = t39;
+        res[34] = t43;
+        res[35] = t33*t38 + t35*t41 + t37*t40;
+        if (!bluerov2_heavy_analysis_f32_finite_(res, 36u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            bluerov2_heavy_analysis_f32_zero_(out, 36u);
+            return bluerov2_heavy_analysis_f32_finite_(eta, 6u) && bluerov2_heavy_analysis_f32_finite_(p, 6u) ? BLUEROV2_HEAVY_ERR_RANGE : BLUEROV2_HEAVY_ERR_NONFINITE;
+        }
+        bluerov2_heavy_analysis_f32_copy_(out, res, 36u);
     }
     return BLUEROV2_HEAVY_OK;
 }
@@ -1600,7 +1660,8 @@ int bluerov2_heavy_f32_H_body(const float eta[6], const float p_b[6], float out[
         bluerov2_heavy_analysis_f32_zero_(out, 1u);
         return BLUEROV2_HEAVY_ERR_NULL;
     }
-    if (!bluerov2_heavy_analysis_f32_finite_(eta, 6u) || !bluerov2_heavy_analysis_f32_finite_(p_b, 6u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!bluerov2_heavy_analysis_f32_finite_(eta, 6u)) {
         bluerov2_heavy_analysis_f32_zero_(out, 1u);
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
@@ -1614,11 +1675,14 @@ int bluerov2_heavy_f32_H_body(const float eta[6], const float p_b[6], float out[
         const float p_b4 = p_b[3];
         const float p_b5 = p_b[4];
         const float p_b6 = p_b[5];
-        out[0] = -0.982f*z + 0.025176235f*p_b1*p_b1 + 0.024248302f*p_b2*p_b2 + 0.015537601f*p_b3*p_b3 + 1.369863f*p_b5*p_b5 + 0.8445946f*p_b6*p_b6 + 1.1135857f*p_b4*p_b4 - 1.31588f*cosf(phi)*cosf(theta);
-    }
-    if (!bluerov2_heavy_analysis_f32_finite_(out, 1u)) {
-        bluerov2_heavy_analysis_f32_zero_(out, 1u);
-        return BLUEROV2_HEAVY_ERR_RANGE;
+        float res[1];
+        res[0] = -0.982f*z + 0.025176235f*p_b1*p_b1 + 0.024248302f*p_b2*p_b2 + 0.015537601f*p_b3*p_b3 + 1.369863f*p_b5*p_b5 + 0.8445946f*p_b6*p_b6 + 1.1135857f*p_b4*p_b4 - 1.31588f*cosf(phi)*cosf(theta);
+        if (!bluerov2_heavy_analysis_f32_finite_(res, 1u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            bluerov2_heavy_analysis_f32_zero_(out, 1u);
+            return bluerov2_heavy_analysis_f32_finite_(eta, 6u) && bluerov2_heavy_analysis_f32_finite_(p_b, 6u) ? BLUEROV2_HEAVY_ERR_RANGE : BLUEROV2_HEAVY_ERR_NONFINITE;
+        }
+        bluerov2_heavy_analysis_f32_copy_(out, res, 1u);
     }
     return BLUEROV2_HEAVY_OK;
 }
@@ -1632,7 +1696,8 @@ int bluerov2_heavy_f32_H_inertial(const float eta[6], const float p[6], float ou
         bluerov2_heavy_analysis_f32_zero_(out, 1u);
         return BLUEROV2_HEAVY_ERR_NULL;
     }
-    if (!bluerov2_heavy_analysis_f32_finite_(eta, 6u) || !bluerov2_heavy_analysis_f32_finite_(p, 6u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!bluerov2_heavy_analysis_f32_finite_(eta, 6u)) {
         bluerov2_heavy_analysis_f32_zero_(out, 1u);
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
@@ -1641,7 +1706,7 @@ int bluerov2_heavy_f32_H_inertial(const float eta[6], const float p[6], float ou
         const float cth = cosf(theta);
         if (!(fabsf(cth) >= BLUEROV2_HEAVY_F32_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_analysis_f32_zero_(out, 1u);
-            return BLUEROV2_HEAVY_ERR_SINGULAR;
+            return bluerov2_heavy_analysis_f32_finite_(eta, 6u) && bluerov2_heavy_analysis_f32_finite_(p, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
         const float t0 = sinf(theta);
         const float psi = eta[5];
@@ -1669,11 +1734,14 @@ int bluerov2_heavy_f32_H_inertial(const float eta[6], const float p[6], float ou
         const float p_b5 = p_n5*t5 + t10*t3 + t11*t3;
         const float p_b6 = t10*t5 + t11*t5 - p_n5*t3;
         const float z = eta[2];
-        out[0] = -0.982f*z + 0.025176235f*p_b1*p_b1 + 0.024248302f*p_b2*p_b2 + 0.015537601f*p_b3*p_b3 + 1.369863f*p_b5*p_b5 + 0.8445946f*p_b6*p_b6 + 1.1135857f*p_n4*p_n4 - 1.31588f*cth*t5;
-    }
-    if (!bluerov2_heavy_analysis_f32_finite_(out, 1u)) {
-        bluerov2_heavy_analysis_f32_zero_(out, 1u);
-        return BLUEROV2_HEAVY_ERR_RANGE;
+        float res[1];
+        res[0] = -0.982f*z + 0.025176235f*p_b1*p_b1 + 0.024248302f*p_b2*p_b2 + 0.015537601f*p_b3*p_b3 + 1.369863f*p_b5*p_b5 + 0.8445946f*p_b6*p_b6 + 1.1135857f*p_n4*p_n4 - 1.31588f*cth*t5;
+        if (!bluerov2_heavy_analysis_f32_finite_(res, 1u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            bluerov2_heavy_analysis_f32_zero_(out, 1u);
+            return bluerov2_heavy_analysis_f32_finite_(eta, 6u) && bluerov2_heavy_analysis_f32_finite_(p, 6u) ? BLUEROV2_HEAVY_ERR_RANGE : BLUEROV2_HEAVY_ERR_NONFINITE;
+        }
+        bluerov2_heavy_analysis_f32_copy_(out, res, 1u);
     }
     return BLUEROV2_HEAVY_OK;
 }
@@ -1687,7 +1755,8 @@ int bluerov2_heavy_f32_f_inertial(const float eta[6], const float p[6], const fl
         bluerov2_heavy_analysis_f32_zero_(out, 12u);
         return BLUEROV2_HEAVY_ERR_NULL;
     }
-    if (!bluerov2_heavy_analysis_f32_finite_(eta, 6u) || !bluerov2_heavy_analysis_f32_finite_(p, 6u) || !bluerov2_heavy_analysis_f32_finite_(tau, 6u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!bluerov2_heavy_analysis_f32_finite_(eta, 6u)) {
         bluerov2_heavy_analysis_f32_zero_(out, 12u);
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
@@ -1696,7 +1765,7 @@ int bluerov2_heavy_f32_f_inertial(const float eta[6], const float p[6], const fl
         const float cth = cosf(theta);
         if (!(fabsf(cth) >= BLUEROV2_HEAVY_F32_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_analysis_f32_zero_(out, 12u);
-            return BLUEROV2_HEAVY_ERR_SINGULAR;
+            return bluerov2_heavy_analysis_f32_finite_(eta, 6u) && bluerov2_heavy_analysis_f32_finite_(p, 6u) && bluerov2_heavy_analysis_f32_finite_(tau, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
         const float t0 = sinf(theta);
         const float p_n3 = p[2];
@@ -1831,22 +1900,25 @@ int bluerov2_heavy_f32_f_inertial(const float eta[6], const float p[6], const fl
         const float tau4 = tau[3];
         const float tau5 = tau[4];
         const float tau6 = tau[5];
-        out[0] = x_dot;
-        out[1] = y_dot;
-        out[2] = z_dot;
-        out[3] = phi_dot;
-        out[4] = theta_dot;
-        out[5] = psi_dot;
-        out[6] = phi_dot*t50 + t16*tau2 + t18*tau3 - psi_dot*(t61 - t62 - t64 + t29*t55 + t30*t52 - t0*(-t48 + t18*t51)) - t45*z_dot - t46*y_dot - theta_dot*(-t59 + t10*t55 - t52*t7) - x_dot*(t39*t2*t2 + t40*t16*t16 + t41*t18*t18) + cth*t2*tau1;
-        out[7] = phi_dot*t67 + t13*tau2 + t20*tau3 - psi_dot*(-t72 - t0*(-t66 + t20*t51) + cth*t10*t68 + cth*t7*t70) - t46*x_dot - t65*z_dot - theta_dot*(-t71 + t10*t70 - t68*t7) - y_dot*(t39*t4*t4 + t40*t13*t13 + t41*t20*t20) + cth*t4*tau1;
-        out[8] = -phi_dot*t80 - psi_dot*t79 - t0*tau1 - t45*x_dot - t65*y_dot - theta_dot*(t81 + t10*t77 - t7*t76) - z_dot*(t37*t73 + t38*t40*t74 + t38*t41*t75) + cth*t10*tau3 + cth*t7*tau2 + 0.982f;
-        out[9] = tau4 - 1.31588f*t29 + r*t26 + t80*z_dot - phi_dot*t82 - psi_dot*(t89 + t91 - t87 - t88 - t90) - q*t28 - t21*v - t50*x_dot - t67*y_dot - t86*theta_dot - w*(-t9 + p_n1*t49 + p_n2*t63);
-        out[10] = -1.31588f*t27 + phi_dot*t86 + t10*tau5 - psi_dot*(-t102 + t0*t85 + cth*t10*t99 + cth*t101*t7) - q*(t24*t95 + t7*t96) - r*(t10*t96 + t27*t95) - t7*tau6 - theta_dot*(t10*t101 - t7*t99) - u*(-t8 - p_n1*t0*t2 - p_n2*t0*t4) - v*(t12*t93 + t15*t92 - t1*t7) - w*(t11*t92 + t14*t93 - t1*t10) - x_dot*(t59 + t10*t54 + t103*t3 + t16*t53*t7) - y_dot*(t71 + t10*t69 + t103*t5 + t13*t53*t7) - z_dot*(-t81 - t0*t103 + 19.86f*cth*t74*u + 19.86f*cth*t75*u);
-        out[11] = -phi_dot*(t90 - t104 - t91) - psi_dot*(t0*t104 + t105*t30 + t106*t29) - t0*tau4 - t79*z_dot - theta_dot*(t102 + t10*t106 - t105*t7) - u*(-p_n1*t5 + cth*p_n2*t2) - v*(p_n1*t63 + p_n2*t16) - w*(p_n1*t19 + p_n2*t18) - x_dot*(t62 + t64 - t61 + t16*t77 + t18*t76 + t3*t78) - y_dot*(t72 + t13*t77 + t20*t76 + t5*t78) + cth*t10*tau6 + cth*t7*tau5;
-    }
-    if (!bluerov2_heavy_analysis_f32_finite_(out, 12u)) {
-        bluerov2_heavy_analysis_f32_zero_(out, 12u);
-        return BLUEROV2_HEAVY_ERR_RANGE;
+        float res[12];
+        res[0] = x_dot;
+        res[1] = y_dot;
+        res[2] = z_dot;
+        res[3] = phi_dot;
+        res[4] = theta_dot;
+        res[5] = psi_dot;
+        res[6] = phi_dot*t50 + t16*tau2 + t18*tau3 - psi_dot*(t61 - t62 - t64 + t29*t55 + t30*t52 - t0*(-t48 + t18*t51)) - t45*z_dot - t46*y_dot - theta_dot*(-t59 + t10*t55 - t52*t7) - x_dot*(t39*t2*t2 + t40*t16*t16 + t41*t18*t18) + cth*t2*tau1;
+        res[7] = phi_dot*t67 + t13*tau2 + t20*tau3 - psi_dot*(-t72 - t0*(-t66 + t20*t51) + cth*t10*t68 + cth*t7*t70) - t46*x_dot - t65*z_dot - theta_dot*(-t71 + t10*t70 - t68*t7) - y_dot*(t39*t4*t4 + t40*t13*t13 + t41*t20*t20) + cth*t4*tau1;
+        res[8] = -phi_dot*t80 - psi_dot*t79 - t0*tau1 - t45*x_dot - t65*y_dot - theta_dot*(t81 + t10*t77 - t7*t76) - z_dot*(t37*t73 + t38*t40*t74 + t38*t41*t75) + cth*t10*tau3 + cth*t7*tau2 + 0.982f;
+        res[9] = tau4 - 1.31588f*t29 + r*t26 + t80*z_dot - phi_dot*t82 - psi_dot*(t89 + t91 - t87 - t88 - t90) - q*t28 - t21*v - t50*x_dot - t67*y_dot - t86*theta_dot - w*(-t9 + p_n1*t49 + p_n2*t63);
+        res[10] = -1.31588f*t27 + phi_dot*t86 + t10*tau5 - psi_dot*(-t102 + t0*t85 + cth*t10*t99 + cth*t101*t7) - q*(t24*t95 + t7*t96) - r*(t10*t96 + t27*t95) - t7*tau6 - theta_dot*(t10*t101 - t7*t99) - u*(-t8 - p_n1*t0*t2 - p_n2*t0*t4) - v*(t12*t93 + t15*t92 - t1*t7) - w*(t11*t92 + t14*t93 - t1*t10) - x_dot*(t59 + t10*t54 + t103*t3 + t16*t53*t7) - y_dot*(t71 + t10*t69 + t103*t5 + t13*t53*t7) - z_dot*(-t81 - t0*t103 + 19.86f*cth*t74*u + 19.86f*cth*t75*u);
+        res[11] = -phi_dot*(t90 - t104 - t91) - psi_dot*(t0*t104 + t105*t30 + t106*t29) - t0*tau4 - t79*z_dot - theta_dot*(t102 + t10*t106 - t105*t7) - u*(-p_n1*t5 + cth*p_n2*t2) - v*(p_n1*t63 + p_n2*t16) - w*(p_n1*t19 + p_n2*t18) - x_dot*(t62 + t64 - t61 + t16*t77 + t18*t76 + t3*t78) - y_dot*(t72 + t13*t77 + t20*t76 + t5*t78) + cth*t10*tau6 + cth*t7*tau5;
+        if (!bluerov2_heavy_analysis_f32_finite_(res, 12u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            bluerov2_heavy_analysis_f32_zero_(out, 12u);
+            return bluerov2_heavy_analysis_f32_finite_(eta, 6u) && bluerov2_heavy_analysis_f32_finite_(p, 6u) && bluerov2_heavy_analysis_f32_finite_(tau, 6u) ? BLUEROV2_HEAVY_ERR_RANGE : BLUEROV2_HEAVY_ERR_NONFINITE;
+        }
+        bluerov2_heavy_analysis_f32_copy_(out, res, 12u);
     }
     return BLUEROV2_HEAVY_OK;
 }

@@ -19,6 +19,14 @@ static void bluerov2_heavy_f32_zero_(float *out, size_t n)
     }
 }
 
+static void bluerov2_heavy_f32_copy_(float *out, const float *x, size_t n)
+{
+    size_t i;
+    for (i = 0; i < n; ++i) {
+        out[i] = x[i];
+    }
+}
+
 static int bluerov2_heavy_f32_finite_(const float *x, size_t n)
 {
     size_t i;
@@ -39,6 +47,7 @@ int bluerov2_heavy_f32_J(const float eta[6], float out[36])
         bluerov2_heavy_f32_zero_(out, 36u);
         return BLUEROV2_HEAVY_ERR_NULL;
     }
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
     if (!bluerov2_heavy_f32_finite_(eta, 6u)) {
         bluerov2_heavy_f32_zero_(out, 36u);
         return BLUEROV2_HEAVY_ERR_NONFINITE;
@@ -48,7 +57,7 @@ int bluerov2_heavy_f32_J(const float eta[6], float out[36])
         const float cth = cosf(theta);
         if (!(fabsf(cth) >= BLUEROV2_HEAVY_F32_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_f32_zero_(out, 36u);
-            return BLUEROV2_HEAVY_ERR_SINGULAR;
+            return bluerov2_heavy_f32_finite_(eta, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
         const float psi = eta[5];
         const float t0 = cosf(psi);
@@ -63,46 +72,49 @@ int bluerov2_heavy_f32_J(const float eta[6], float out[36])
         const float t8 = 1.0f/cth;
         const float t9 = t4*t8;
         const float t10 = t2*t8;
-        out[0] = cth*t0;
-        out[1] = t3*t5 - t1*t2;
-        out[2] = t6 + t3*t7;
-        out[3] = 0.0f;
-        out[4] = 0.0f;
-        out[5] = 0.0f;
-        out[6] = cth*t1;
-        out[7] = t7 + t3*t6;
-        out[8] = -t5 + t1*t2*t3;
-        out[9] = 0.0f;
-        out[10] = 0.0f;
-        out[11] = 0.0f;
-        out[12] = -t3;
-        out[13] = cth*t4;
-        out[14] = cth*t2;
-        out[15] = 0.0f;
-        out[16] = 0.0f;
-        out[17] = 0.0f;
-        out[18] = 0.0f;
-        out[19] = 0.0f;
-        out[20] = 0.0f;
-        out[21] = 1.0f;
-        out[22] = t3*t9;
-        out[23] = t10*t3;
-        out[24] = 0.0f;
-        out[25] = 0.0f;
-        out[26] = 0.0f;
-        out[27] = 0.0f;
-        out[28] = t2;
-        out[29] = -t4;
-        out[30] = 0.0f;
-        out[31] = 0.0f;
-        out[32] = 0.0f;
-        out[33] = 0.0f;
-        out[34] = t9;
-        out[35] = t10;
-    }
-    if (!bluerov2_heavy_f32_finite_(out, 36u)) {
-        bluerov2_heavy_f32_zero_(out, 36u);
-        return BLUEROV2_HEAVY_ERR_RANGE;
+        float res[36];
+        res[0] = cth*t0;
+        res[1] = t3*t5 - t1*t2;
+        res[2] = t6 + t3*t7;
+        res[3] = 0.0f;
+        res[4] = 0.0f;
+        res[5] = 0.0f;
+        res[6] = cth*t1;
+        res[7] = t7 + t3*t6;
+        res[8] = -t5 + t1*t2*t3;
+        res[9] = 0.0f;
+        res[10] = 0.0f;
+        res[11] = 0.0f;
+        res[12] = -t3;
+        res[13] = cth*t4;
+        res[14] = cth*t2;
+        res[15] = 0.0f;
+        res[16] = 0.0f;
+        res[17] = 0.0f;
+        res[18] = 0.0f;
+        res[19] = 0.0f;
+        res[20] = 0.0f;
+        res[21] = 1.0f;
+        res[22] = t3*t9;
+        res[23] = t10*t3;
+        res[24] = 0.0f;
+        res[25] = 0.0f;
+        res[26] = 0.0f;
+        res[27] = 0.0f;
+        res[28] = t2;
+        res[29] = -t4;
+        res[30] = 0.0f;
+        res[31] = 0.0f;
+        res[32] = 0.0f;
+        res[33] = 0.0f;
+        res[34] = t9;
+        res[35] = t10;
+        if (!bluerov2_heavy_f32_finite_(res, 36u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            bluerov2_heavy_f32_zero_(out, 36u);
+            return bluerov2_heavy_f32_finite_(eta, 6u) ? BLUEROV2_HEAVY_ERR_RANGE : BLUEROV2_HEAVY_ERR_NONFINITE;
+        }
+        bluerov2_heavy_f32_copy_(out, res, 36u);
     }
     return BLUEROV2_HEAVY_OK;
 }
@@ -162,10 +174,6 @@ int bluerov2_heavy_f32_coriolis(const float nu[6], float out[36])
         bluerov2_heavy_f32_zero_(out, 36u);
         return BLUEROV2_HEAVY_ERR_NULL;
     }
-    if (!bluerov2_heavy_f32_finite_(nu, 6u)) {
-        bluerov2_heavy_f32_zero_(out, 36u);
-        return BLUEROV2_HEAVY_ERR_NONFINITE;
-    }
     {
         const float w = nu[2];
         const float t0 = 32.18f*w;
@@ -182,46 +190,49 @@ int bluerov2_heavy_f32_coriolis(const float nu[6], float out[36])
         const float t7 = 0.365f*q;
         const float p = nu[3];
         const float t8 = 0.449f*p;
-        out[0] = 0.0f;
-        out[1] = 0.0f;
-        out[2] = 0.0f;
-        out[3] = 0.0f;
-        out[4] = t0;
-        out[5] = t2;
-        out[6] = 0.0f;
-        out[7] = 0.0f;
-        out[8] = 0.0f;
-        out[9] = t3;
-        out[10] = 0.0f;
-        out[11] = t4;
-        out[12] = 0.0f;
-        out[13] = 0.0f;
-        out[14] = 0.0f;
-        out[15] = t1;
-        out[16] = t5;
-        out[17] = 0.0f;
-        out[18] = 0.0f;
-        out[19] = t0;
-        out[20] = t2;
-        out[21] = 0.0f;
-        out[22] = t6;
-        out[23] = -t7;
-        out[24] = t3;
-        out[25] = 0.0f;
-        out[26] = t4;
-        out[27] = -t6;
-        out[28] = 0.0f;
-        out[29] = t8;
-        out[30] = t1;
-        out[31] = t5;
-        out[32] = 0.0f;
-        out[33] = t7;
-        out[34] = -t8;
-        out[35] = 0.0f;
-    }
-    if (!bluerov2_heavy_f32_finite_(out, 36u)) {
-        bluerov2_heavy_f32_zero_(out, 36u);
-        return BLUEROV2_HEAVY_ERR_RANGE;
+        float res[36];
+        res[0] = 0.0f;
+        res[1] = 0.0f;
+        res[2] = 0.0f;
+        res[3] = 0.0f;
+        res[4] = t0;
+        res[5] = t2;
+        res[6] = 0.0f;
+        res[7] = 0.0f;
+        res[8] = 0.0f;
+        res[9] = t3;
+        res[10] = 0.0f;
+        res[11] = t4;
+        res[12] = 0.0f;
+        res[13] = 0.0f;
+        res[14] = 0.0f;
+        res[15] = t1;
+        res[16] = t5;
+        res[17] = 0.0f;
+        res[18] = 0.0f;
+        res[19] = t0;
+        res[20] = t2;
+        res[21] = 0.0f;
+        res[22] = t6;
+        res[23] = -t7;
+        res[24] = t3;
+        res[25] = 0.0f;
+        res[26] = t4;
+        res[27] = -t6;
+        res[28] = 0.0f;
+        res[29] = t8;
+        res[30] = t1;
+        res[31] = t5;
+        res[32] = 0.0f;
+        res[33] = t7;
+        res[34] = -t8;
+        res[35] = 0.0f;
+        if (!bluerov2_heavy_f32_finite_(res, 36u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            bluerov2_heavy_f32_zero_(out, 36u);
+            return bluerov2_heavy_f32_finite_(nu, 6u) ? BLUEROV2_HEAVY_ERR_RANGE : BLUEROV2_HEAVY_ERR_NONFINITE;
+        }
+        bluerov2_heavy_f32_copy_(out, res, 36u);
     }
     return BLUEROV2_HEAVY_OK;
 }
@@ -235,10 +246,6 @@ int bluerov2_heavy_f32_damping(const float nu[6], float out[36])
         bluerov2_heavy_f32_zero_(out, 36u);
         return BLUEROV2_HEAVY_ERR_NULL;
     }
-    if (!bluerov2_heavy_f32_finite_(nu, 6u)) {
-        bluerov2_heavy_f32_zero_(out, 36u);
-        return BLUEROV2_HEAVY_ERR_NONFINITE;
-    }
     {
         const float u = nu[0];
         const float v = nu[1];
@@ -246,46 +253,49 @@ int bluerov2_heavy_f32_damping(const float nu[6], float out[36])
         const float p = nu[3];
         const float q = nu[4];
         const float r = nu[5];
-        out[0] = 141.0f*fabsf(u) + 13.7f;
-        out[1] = 0.0f;
-        out[2] = 0.0f;
-        out[3] = 0.0f;
-        out[4] = 0.0f;
-        out[5] = 0.0f;
-        out[6] = 0.0f;
-        out[7] = 217.0f*fabsf(v);
-        out[8] = 0.0f;
-        out[9] = 0.0f;
-        out[10] = 0.0f;
-        out[11] = 0.0f;
-        out[12] = 0.0f;
-        out[13] = 0.0f;
-        out[14] = 190.0f*fabsf(w) + 33.0f;
-        out[15] = 0.0f;
-        out[16] = 0.0f;
-        out[17] = 0.0f;
-        out[18] = 0.0f;
-        out[19] = 0.0f;
-        out[20] = 0.0f;
-        out[21] = 1.19f*fabsf(p);
-        out[22] = 0.0f;
-        out[23] = 0.0f;
-        out[24] = 0.0f;
-        out[25] = 0.0f;
-        out[26] = 0.0f;
-        out[27] = 0.0f;
-        out[28] = 0.47f*fabsf(q) + 0.8f;
-        out[29] = 0.0f;
-        out[30] = 0.0f;
-        out[31] = 0.0f;
-        out[32] = 0.0f;
-        out[33] = 0.0f;
-        out[34] = 0.0f;
-        out[35] = 1.5f*fabsf(r);
-    }
-    if (!bluerov2_heavy_f32_finite_(out, 36u)) {
-        bluerov2_heavy_f32_zero_(out, 36u);
-        return BLUEROV2_HEAVY_ERR_RANGE;
+        float res[36];
+        res[0] = 141.0f*fabsf(u) + 13.7f;
+        res[1] = 0.0f;
+        res[2] = 0.0f;
+        res[3] = 0.0f;
+        res[4] = 0.0f;
+        res[5] = 0.0f;
+        res[6] = 0.0f;
+        res[7] = 217.0f*fabsf(v);
+        res[8] = 0.0f;
+        res[9] = 0.0f;
+        res[10] = 0.0f;
+        res[11] = 0.0f;
+        res[12] = 0.0f;
+        res[13] = 0.0f;
+        res[14] = 190.0f*fabsf(w) + 33.0f;
+        res[15] = 0.0f;
+        res[16] = 0.0f;
+        res[17] = 0.0f;
+        res[18] = 0.0f;
+        res[19] = 0.0f;
+        res[20] = 0.0f;
+        res[21] = 1.19f*fabsf(p);
+        res[22] = 0.0f;
+        res[23] = 0.0f;
+        res[24] = 0.0f;
+        res[25] = 0.0f;
+        res[26] = 0.0f;
+        res[27] = 0.0f;
+        res[28] = 0.47f*fabsf(q) + 0.8f;
+        res[29] = 0.0f;
+        res[30] = 0.0f;
+        res[31] = 0.0f;
+        res[32] = 0.0f;
+        res[33] = 0.0f;
+        res[34] = 0.0f;
+        res[35] = 1.5f*fabsf(r);
+        if (!bluerov2_heavy_f32_finite_(res, 36u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            bluerov2_heavy_f32_zero_(out, 36u);
+            return bluerov2_heavy_f32_finite_(nu, 6u) ? BLUEROV2_HEAVY_ERR_RANGE : BLUEROV2_HEAVY_ERR_NONFINITE;
+        }
+        bluerov2_heavy_f32_copy_(out, res, 36u);
     }
     return BLUEROV2_HEAVY_OK;
 }
@@ -299,6 +309,7 @@ int bluerov2_heavy_f32_restoring(const float eta[6], float out[6])
         bluerov2_heavy_f32_zero_(out, 6u);
         return BLUEROV2_HEAVY_ERR_NULL;
     }
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
     if (!bluerov2_heavy_f32_finite_(eta, 6u)) {
         bluerov2_heavy_f32_zero_(out, 6u);
         return BLUEROV2_HEAVY_ERR_NONFINITE;
@@ -310,16 +321,19 @@ int bluerov2_heavy_f32_restoring(const float eta[6], float out[6])
         const float t1 = sinf(phi);
         const float t2 = cosf(theta);
         const float t3 = 0.982f*t2;
-        out[0] = 0.982f*t0;
-        out[1] = -t1*t3;
-        out[2] = -t3*cosf(phi);
-        out[3] = 1.31588f*t1*t2;
-        out[4] = 1.31588f*t0;
-        out[5] = 0.0f;
-    }
-    if (!bluerov2_heavy_f32_finite_(out, 6u)) {
-        bluerov2_heavy_f32_zero_(out, 6u);
-        return BLUEROV2_HEAVY_ERR_RANGE;
+        float res[6];
+        res[0] = 0.982f*t0;
+        res[1] = -t1*t3;
+        res[2] = -t3*cosf(phi);
+        res[3] = 1.31588f*t1*t2;
+        res[4] = 1.31588f*t0;
+        res[5] = 0.0f;
+        if (!bluerov2_heavy_f32_finite_(res, 6u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            bluerov2_heavy_f32_zero_(out, 6u);
+            return bluerov2_heavy_f32_finite_(eta, 6u) ? BLUEROV2_HEAVY_ERR_RANGE : BLUEROV2_HEAVY_ERR_NONFINITE;
+        }
+        bluerov2_heavy_f32_copy_(out, res, 6u);
     }
     return BLUEROV2_HEAVY_OK;
 }
@@ -333,7 +347,8 @@ int bluerov2_heavy_f32_f_body(const float eta[6], const float p_b[6], const floa
         bluerov2_heavy_f32_zero_(out, 12u);
         return BLUEROV2_HEAVY_ERR_NULL;
     }
-    if (!bluerov2_heavy_f32_finite_(eta, 6u) || !bluerov2_heavy_f32_finite_(p_b, 6u) || !bluerov2_heavy_f32_finite_(tau, 6u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!bluerov2_heavy_f32_finite_(eta, 6u)) {
         bluerov2_heavy_f32_zero_(out, 12u);
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
@@ -342,7 +357,7 @@ int bluerov2_heavy_f32_f_body(const float eta[6], const float p_b[6], const floa
         const float cth = cosf(theta);
         if (!(fabsf(cth) >= BLUEROV2_HEAVY_F32_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_f32_zero_(out, 12u);
-            return BLUEROV2_HEAVY_ERR_SINGULAR;
+            return bluerov2_heavy_f32_finite_(eta, 6u) && bluerov2_heavy_f32_finite_(p_b, 6u) && bluerov2_heavy_f32_finite_(tau, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
         const float p_b1 = p_b[0];
         const float t0 = 0.05035247f*p_b1;
@@ -379,22 +394,25 @@ int bluerov2_heavy_f32_f_body(const float eta[6], const float p_b[6], const floa
         const float tau4 = tau[3];
         const float tau5 = tau[4];
         const float tau6 = tau[5];
-        out[0] = t1*(t11*t14 - t12*t9) + t2*(t10 + t11*t13) + t6*t7;
-        out[1] = t1*(t13 + t10*t11) + t2*(-t14 + t11*t12*t9) + t7*t9;
-        out[2] = t1*t15 - t0*t11 + cth*t12*t2;
-        out[3] = t3 + t11*t17 + t11*t18;
-        out[4] = t12*t4 - t5*t8;
-        out[5] = t17 + t18;
-        out[6] = tau1 - 0.982f*t11 - p_b3*t4 - t0*(141.0f*fabsf(t0) + 13.7f) + 1.6891892f*p_b2*p_b6;
-        out[7] = tau2 + p_b3*t3 + t19*t8 - p_b1*t5 - 10.523764f*p_b2*fabsf(t1);
-        out[8] = tau3 + p_b1*t4 + t12*t19 - p_b2*t3 - t2*(190.0f*fabsf(t2) + 33.0f);
-        out[9] = tau4 - 1.31588f*t15 - 0.017421404f*p_b2*p_b3 - 1.0505369f*p_b5*p_b6 - 2.6503341f*p_b4*fabsf(t3);
-        out[10] = tau5 - t20*t12*t12 - t20*t8*t8 - t4*(0.47f*fabsf(t4) + 0.8f) + 0.5379823f*p_b4*p_b6 + 0.019277265f*p_b1*p_b3;
-        out[11] = tau6 - 0.001855862f*p_b1*p_b2 - 2.5337837f*p_b6*fabsf(t5) + 0.5125545f*p_b4*p_b5;
-    }
-    if (!bluerov2_heavy_f32_finite_(out, 12u)) {
-        bluerov2_heavy_f32_zero_(out, 12u);
-        return BLUEROV2_HEAVY_ERR_RANGE;
+        float res[12];
+        res[0] = t1*(t11*t14 - t12*t9) + t2*(t10 + t11*t13) + t6*t7;
+        res[1] = t1*(t13 + t10*t11) + t2*(-t14 + t11*t12*t9) + t7*t9;
+        res[2] = t1*t15 - t0*t11 + cth*t12*t2;
+        res[3] = t3 + t11*t17 + t11*t18;
+        res[4] = t12*t4 - t5*t8;
+        res[5] = t17 + t18;
+        res[6] = tau1 - 0.982f*t11 - p_b3*t4 - t0*(141.0f*fabsf(t0) + 13.7f) + 1.6891892f*p_b2*p_b6;
+        res[7] = tau2 + p_b3*t3 + t19*t8 - p_b1*t5 - 10.523764f*p_b2*fabsf(t1);
+        res[8] = tau3 + p_b1*t4 + t12*t19 - p_b2*t3 - t2*(190.0f*fabsf(t2) + 33.0f);
+        res[9] = tau4 - 1.31588f*t15 - 0.017421404f*p_b2*p_b3 - 1.0505369f*p_b5*p_b6 - 2.6503341f*p_b4*fabsf(t3);
+        res[10] = tau5 - t20*t12*t12 - t20*t8*t8 - t4*(0.47f*fabsf(t4) + 0.8f) + 0.5379823f*p_b4*p_b6 + 0.019277265f*p_b1*p_b3;
+        res[11] = tau6 - 0.001855862f*p_b1*p_b2 - 2.5337837f*p_b6*fabsf(t5) + 0.5125545f*p_b4*p_b5;
+        if (!bluerov2_heavy_f32_finite_(res, 12u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            bluerov2_heavy_f32_zero_(out, 12u);
+            return bluerov2_heavy_f32_finite_(eta, 6u) && bluerov2_heavy_f32_finite_(p_b, 6u) && bluerov2_heavy_f32_finite_(tau, 6u) ? BLUEROV2_HEAVY_ERR_RANGE : BLUEROV2_HEAVY_ERR_NONFINITE;
+        }
+        bluerov2_heavy_f32_copy_(out, res, 12u);
     }
     return BLUEROV2_HEAVY_OK;
 }
@@ -408,7 +426,8 @@ int bluerov2_heavy_f32_tau_body(const float eta[6], const float nu[6], const flo
         bluerov2_heavy_f32_zero_(tau, 6u);
         return BLUEROV2_HEAVY_ERR_NULL;
     }
-    if (!bluerov2_heavy_f32_finite_(eta, 6u) || !bluerov2_heavy_f32_finite_(nu, 6u) || !bluerov2_heavy_f32_finite_(eta_d, 6u) || !bluerov2_heavy_f32_finite_(eta_d_dot, 6u) || !bluerov2_heavy_f32_finite_(eta_d_ddot, 6u) || !bluerov2_heavy_f32_finite_(gains->Lambda, 36u) || !bluerov2_heavy_f32_finite_(gains->Pi, 36u) || !bluerov2_heavy_f32_finite_(gains->Kd, 36u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!bluerov2_heavy_f32_finite_(eta, 6u)) {
         bluerov2_heavy_f32_zero_(tau, 6u);
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
@@ -417,7 +436,7 @@ int bluerov2_heavy_f32_tau_body(const float eta[6], const float nu[6], const flo
         const float cth = cosf(theta);
         if (!(fabsf(cth) >= BLUEROV2_HEAVY_F32_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_f32_zero_(tau, 6u);
-            return BLUEROV2_HEAVY_ERR_SINGULAR;
+            return bluerov2_heavy_f32_finite_(eta, 6u) && bluerov2_heavy_f32_finite_(nu, 6u) && bluerov2_heavy_f32_finite_(eta_d, 6u) && bluerov2_heavy_f32_finite_(eta_d_dot, 6u) && bluerov2_heavy_f32_finite_(eta_d_ddot, 6u) && bluerov2_heavy_f32_finite_(gains->Lambda, 36u) && bluerov2_heavy_f32_finite_(gains->Pi, 36u) && bluerov2_heavy_f32_finite_(gains->Kd, 36u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
         const float x = eta[0];
         const float eta_d1 = eta_d[0];
@@ -648,16 +667,19 @@ int bluerov2_heavy_f32_tau_body(const float eta[6], const float nu[6], const flo
         const float Kd_64 = gains->Kd[33];
         const float Kd_65 = gains->Kd[34];
         const float Kd_66 = gains->Kd[35];
-        tau[0] = 0.982f*t2 + 19.86f*nu_r_dot1 + e1*(Pi_31*t2 - Pi_11*t4 - Pi_21*t6) + e2*(Pi_32*t2 - Pi_12*t4 - Pi_22*t6) + e3*(Pi_33*t2 - Pi_13*t4 - Pi_23*t6) + e4*(Pi_34*t2 - Pi_14*t4 - Pi_24*t6) + e5*(Pi_35*t2 - Pi_15*t4 - Pi_25*t6) + e6*(Pi_36*t2 - Pi_16*t4 - Pi_26*t6) + nu_r1*(141.0f*fabsf(u) + 13.7f) + nu_r5*t39 - Kd_11*t41 - Kd_12*t42 - Kd_13*t43 - Kd_14*t44 - Kd_15*t45 - Kd_16*t46 - nu_r6*t40;
-        tau[1] = -0.982f*t19 + 20.62f*nu_r_dot2 + e1*(Pi_11*t48 + Pi_21*t49 - Pi_31*t19) + e2*(Pi_12*t48 + Pi_22*t49 - Pi_32*t19) + e3*(Pi_13*t48 + Pi_23*t49 - Pi_33*t19) + e4*(Pi_14*t48 + Pi_24*t49 - Pi_34*t19) + e5*(Pi_15*t48 + Pi_25*t49 - Pi_35*t19) + e6*(Pi_16*t48 + Pi_26*t49 - Pi_36*t19) + nu_r6*t47 - Kd_21*t41 - Kd_22*t42 - Kd_23*t43 - Kd_24*t44 - Kd_25*t45 - Kd_26*t46 - nu_r4*t39 + 217.0f*nu_r2*fabsf(v);
-        tau[2] = -0.982f*t20 + 32.18f*nu_r_dot3 + e1*(Pi_11*t50 + Pi_21*t16 - Pi_31*t20) + e2*(Pi_12*t50 + Pi_22*t16 - Pi_32*t20) + e3*(Pi_13*t50 + Pi_23*t16 - Pi_33*t20) + e4*(Pi_14*t50 + Pi_24*t16 - Pi_34*t20) + e5*(Pi_15*t50 + Pi_25*t16 - Pi_35*t20) + e6*(Pi_16*t50 + Pi_26*t16 - Pi_36*t20) + nu_r3*(190.0f*fabsf(w) + 33.0f) + nu_r4*t40 - Kd_31*t41 - Kd_32*t42 - Kd_33*t43 - Kd_34*t44 - Kd_35*t45 - Kd_36*t46 - nu_r5*t47;
-        tau[3] = 0.449f*nu_r_dot4 - Kd_41*t41 - Kd_42*t42 - Kd_43*t43 - Kd_44*t44 - Kd_45*t45 - Kd_46*t46 - Pi_41*e1 - Pi_42*e2 - Pi_43*e3 - Pi_44*e4 - Pi_45*e5 - Pi_46*e6 - nu_r3*t40 - nu_r6*t51 + 0.592f*nu_r5*r + 1.19f*nu_r4*fabsf(p) + 32.18f*nu_r2*w + 1.31588f*cth*t7;
-        tau[4] = 0.365f*nu_r_dot5 + e1*(-Pi_41*t55 - Pi_51*t9 - Pi_61*t54) + e2*(-Pi_42*t55 - Pi_52*t9 - Pi_62*t54) + e3*(-Pi_43*t55 - Pi_53*t9 - Pi_63*t54) + e4*(-Pi_44*t55 - Pi_54*t9 - Pi_64*t54) + e5*(-Pi_45*t55 - Pi_55*t9 - Pi_65*t54) + e6*(-Pi_46*t55 - Pi_56*t9 - Pi_66*t54) + nu_r3*t47 + nu_r5*(0.47f*fabsf(q) + 0.8f) + nu_r6*t52 + t33*t53 + t37*t53 - Kd_51*t41 - Kd_52*t42 - Kd_53*t43 - Kd_54*t44 - Kd_55*t45 - Kd_56*t46 - nu_r1*t39 - 0.592f*nu_r4*r;
-        tau[5] = 0.592f*nu_r_dot6 + e1*(Pi_51*t7 - Pi_41*t38 - Pi_61*t56) + e2*(Pi_52*t7 - Pi_42*t38 - Pi_62*t56) + e3*(Pi_53*t7 - Pi_43*t38 - Pi_63*t56) + e4*(Pi_54*t7 - Pi_44*t38 - Pi_64*t56) + e5*(Pi_55*t7 - Pi_45*t38 - Pi_65*t56) + e6*(Pi_56*t7 - Pi_46*t38 - Pi_66*t56) + nu_r1*t40 + nu_r4*t51 - Kd_61*t41 - Kd_62*t42 - Kd_63*t43 - Kd_64*t44 - Kd_65*t45 - Kd_66*t46 - nu_r2*t47 - nu_r5*t52 + 1.5f*nu_r6*fabsf(r);
-    }
-    if (!bluerov2_heavy_f32_finite_(tau, 6u)) {
-        bluerov2_heavy_f32_zero_(tau, 6u);
-        return BLUEROV2_HEAVY_ERR_RANGE;
+        float res[6];
+        res[0] = 0.982f*t2 + 19.86f*nu_r_dot1 + e1*(Pi_31*t2 - Pi_11*t4 - Pi_21*t6) + e2*(Pi_32*t2 - Pi_12*t4 - Pi_22*t6) + e3*(Pi_33*t2 - Pi_13*t4 - Pi_23*t6) + e4*(Pi_34*t2 - Pi_14*t4 - Pi_24*t6) + e5*(Pi_35*t2 - Pi_15*t4 - Pi_25*t6) + e6*(Pi_36*t2 - Pi_16*t4 - Pi_26*t6) + nu_r1*(141.0f*fabsf(u) + 13.7f) + nu_r5*t39 - Kd_11*t41 - Kd_12*t42 - Kd_13*t43 - Kd_14*t44 - Kd_15*t45 - Kd_16*t46 - nu_r6*t40;
+        res[1] = -0.982f*t19 + 20.62f*nu_r_dot2 + e1*(Pi_11*t48 + Pi_21*t49 - Pi_31*t19) + e2*(Pi_12*t48 + Pi_22*t49 - Pi_32*t19) + e3*(Pi_13*t48 + Pi_23*t49 - Pi_33*t19) + e4*(Pi_14*t48 + Pi_24*t49 - Pi_34*t19) + e5*(Pi_15*t48 + Pi_25*t49 - Pi_35*t19) + e6*(Pi_16*t48 + Pi_26*t49 - Pi_36*t19) + nu_r6*t47 - Kd_21*t41 - Kd_22*t42 - Kd_23*t43 - Kd_24*t44 - Kd_25*t45 - Kd_26*t46 - nu_r4*t39 + 217.0f*nu_r2*fabsf(v);
+        res[2] = -0.982f*t20 + 32.18f*nu_r_dot3 + e1*(Pi_11*t50 + Pi_21*t16 - Pi_31*t20) + e2*(Pi_12*t50 + Pi_22*t16 - Pi_32*t20) + e3*(Pi_13*t50 + Pi_23*t16 - Pi_33*t20) + e4*(Pi_14*t50 + Pi_24*t16 - Pi_34*t20) + e5*(Pi_15*t50 + Pi_25*t16 - Pi_35*t20) + e6*(Pi_16*t50 + Pi_26*t16 - Pi_36*t20) + nu_r3*(190.0f*fabsf(w) + 33.0f) + nu_r4*t40 - Kd_31*t41 - Kd_32*t42 - Kd_33*t43 - Kd_34*t44 - Kd_35*t45 - Kd_36*t46 - nu_r5*t47;
+        res[3] = 0.449f*nu_r_dot4 - Kd_41*t41 - Kd_42*t42 - Kd_43*t43 - Kd_44*t44 - Kd_45*t45 - Kd_46*t46 - Pi_41*e1 - Pi_42*e2 - Pi_43*e3 - Pi_44*e4 - Pi_45*e5 - Pi_46*e6 - nu_r3*t40 - nu_r6*t51 + 0.592f*nu_r5*r + 1.19f*nu_r4*fabsf(p) + 32.18f*nu_r2*w + 1.31588f*cth*t7;
+        res[4] = 0.365f*nu_r_dot5 + e1*(-Pi_41*t55 - Pi_51*t9 - Pi_61*t54) + e2*(-Pi_42*t55 - Pi_52*t9 - Pi_62*t54) + e3*(-Pi_43*t55 - Pi_53*t9 - Pi_63*t54) + e4*(-Pi_44*t55 - Pi_54*t9 - Pi_64*t54) + e5*(-Pi_45*t55 - Pi_55*t9 - Pi_65*t54) + e6*(-Pi_46*t55 - Pi_56*t9 - Pi_66*t54) + nu_r3*t47 + nu_r5*(0.47f*fabsf(q) + 0.8f) + nu_r6*t52 + t33*t53 + t37*t53 - Kd_51*t41 - Kd_52*t42 - Kd_53*t43 - Kd_54*t44 - Kd_55*t45 - Kd_56*t46 - nu_r1*t39 - 0.592f*nu_r4*r;
+        res[5] = 0.592f*nu_r_dot6 + e1*(Pi_51*t7 - Pi_41*t38 - Pi_61*t56) + e2*(Pi_52*t7 - Pi_42*t38 - Pi_62*t56) + e3*(Pi_53*t7 - Pi_43*t38 - Pi_63*t56) + e4*(Pi_54*t7 - Pi_44*t38 - Pi_64*t56) + e5*(Pi_55*t7 - Pi_45*t38 - Pi_65*t56) + e6*(Pi_56*t7 - Pi_46*t38 - Pi_66*t56) + nu_r1*t40 + nu_r4*t51 - Kd_61*t41 - Kd_62*t42 - Kd_63*t43 - Kd_64*t44 - Kd_65*t45 - Kd_66*t46 - nu_r2*t47 - nu_r5*t52 + 1.5f*nu_r6*fabsf(r);
+        if (!bluerov2_heavy_f32_finite_(res, 6u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            bluerov2_heavy_f32_zero_(tau, 6u);
+            return bluerov2_heavy_f32_finite_(eta, 6u) && bluerov2_heavy_f32_finite_(nu, 6u) && bluerov2_heavy_f32_finite_(eta_d, 6u) && bluerov2_heavy_f32_finite_(eta_d_dot, 6u) && bluerov2_heavy_f32_finite_(eta_d_ddot, 6u) && bluerov2_heavy_f32_finite_(gains->Lambda, 36u) && bluerov2_heavy_f32_finite_(gains->Pi, 36u) && bluerov2_heavy_f32_finite_(gains->Kd, 36u) ? BLUEROV2_HEAVY_ERR_RANGE : BLUEROV2_HEAVY_ERR_NONFINITE;
+        }
+        bluerov2_heavy_f32_copy_(tau, res, 6u);
     }
     return BLUEROV2_HEAVY_OK;
 }
@@ -671,7 +693,8 @@ int bluerov2_heavy_f32_tau_inertial(const float eta[6], const float nu[6], const
         bluerov2_heavy_f32_zero_(tau, 6u);
         return BLUEROV2_HEAVY_ERR_NULL;
     }
-    if (!bluerov2_heavy_f32_finite_(eta, 6u) || !bluerov2_heavy_f32_finite_(nu, 6u) || !bluerov2_heavy_f32_finite_(eta_d, 6u) || !bluerov2_heavy_f32_finite_(eta_d_dot, 6u) || !bluerov2_heavy_f32_finite_(eta_d_ddot, 6u) || !bluerov2_heavy_f32_finite_(gains->Lambda, 36u) || !bluerov2_heavy_f32_finite_(gains->Pi, 36u) || !bluerov2_heavy_f32_finite_(gains->Kd, 36u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!bluerov2_heavy_f32_finite_(eta, 6u)) {
         bluerov2_heavy_f32_zero_(tau, 6u);
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
@@ -680,7 +703,7 @@ int bluerov2_heavy_f32_tau_inertial(const float eta[6], const float nu[6], const
         const float cth = cosf(theta);
         if (!(fabsf(cth) >= BLUEROV2_HEAVY_F32_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_f32_zero_(tau, 6u);
-            return BLUEROV2_HEAVY_ERR_SINGULAR;
+            return bluerov2_heavy_f32_finite_(eta, 6u) && bluerov2_heavy_f32_finite_(nu, 6u) && bluerov2_heavy_f32_finite_(eta_d, 6u) && bluerov2_heavy_f32_finite_(eta_d_dot, 6u) && bluerov2_heavy_f32_finite_(eta_d_ddot, 6u) && bluerov2_heavy_f32_finite_(gains->Lambda, 36u) && bluerov2_heavy_f32_finite_(gains->Pi, 36u) && bluerov2_heavy_f32_finite_(gains->Kd, 36u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
         const float x = eta[0];
         const float eta_d1 = eta_d[0];
@@ -909,16 +932,19 @@ int bluerov2_heavy_f32_tau_inertial(const float eta[6], const float nu[6], const
         const float Kd_56 = gains->Kd[29];
         const float t53 = -Kd_51*t39 - Kd_52*t40 - Kd_53*t41 - Kd_54*t42 - Kd_55*t43 - Kd_56*t44 - Pi_51*e1 - Pi_52*e2 - Pi_53*e3 - Pi_54*e4 - Pi_55*e5 - Pi_56*e6 + 1.31588f*t7*t8;
         const float t54 = -t34*t50;
-        tau[0] = 19.86f*nu_r_dot1 + nu_r1*(141.0f*fabsf(u) + 13.7f) + nu_r5*t37 + t26*t45 + t27*t46 - nu_r6*t38 - t47*t7;
-        tau[1] = 20.62f*nu_r_dot2 + nu_r6*t48 + t12*t45 + t13*t46 + t15*t47 - nu_r4*t37 + 217.0f*nu_r2*fabsf(v);
-        tau[2] = 32.18f*nu_r_dot3 + nu_r3*(190.0f*fabsf(w) + 33.0f) + nu_r4*t38 + t10*t45 + t14*t46 + t16*t47 - nu_r5*t48;
-        tau[3] = -t50 + 0.449f*nu_r_dot4 - nu_r3*t38 - nu_r6*t49 + 0.592f*nu_r5*r + 1.19f*nu_r4*fabsf(p) + 32.18f*nu_r2*w;
-        tau[4] = 0.365f*nu_r_dot5 + nu_r3*t48 + nu_r5*(0.47f*fabsf(q) + 0.8f) + nu_r6*t51 + t4*t52 + t4*t54 + t53*t8 - nu_r1*t37 - 0.592f*nu_r4*r;
-        tau[5] = 0.592f*nu_r_dot6 + nu_r1*t38 + nu_r4*t49 + t52*t8 + t54*t8 - nu_r2*t48 - nu_r5*t51 - t4*t53 + 1.5f*nu_r6*fabsf(r);
-    }
-    if (!bluerov2_heavy_f32_finite_(tau, 6u)) {
-        bluerov2_heavy_f32_zero_(tau, 6u);
-        return BLUEROV2_HEAVY_ERR_RANGE;
+        float res[6];
+        res[0] = 19.86f*nu_r_dot1 + nu_r1*(141.0f*fabsf(u) + 13.7f) + nu_r5*t37 + t26*t45 + t27*t46 - nu_r6*t38 - t47*t7;
+        res[1] = 20.62f*nu_r_dot2 + nu_r6*t48 + t12*t45 + t13*t46 + t15*t47 - nu_r4*t37 + 217.0f*nu_r2*fabsf(v);
+        res[2] = 32.18f*nu_r_dot3 + nu_r3*(190.0f*fabsf(w) + 33.0f) + nu_r4*t38 + t10*t45 + t14*t46 + t16*t47 - nu_r5*t48;
+        res[3] = -t50 + 0.449f*nu_r_dot4 - nu_r3*t38 - nu_r6*t49 + 0.592f*nu_r5*r + 1.19f*nu_r4*fabsf(p) + 32.18f*nu_r2*w;
+        res[4] = 0.365f*nu_r_dot5 + nu_r3*t48 + nu_r5*(0.47f*fabsf(q) + 0.8f) + nu_r6*t51 + t4*t52 + t4*t54 + t53*t8 - nu_r1*t37 - 0.592f*nu_r4*r;
+        res[5] = 0.592f*nu_r_dot6 + nu_r1*t38 + nu_r4*t49 + t52*t8 + t54*t8 - nu_r2*t48 - nu_r5*t51 - t4*t53 + 1.5f*nu_r6*fabsf(r);
+        if (!bluerov2_heavy_f32_finite_(res, 6u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            bluerov2_heavy_f32_zero_(tau, 6u);
+            return bluerov2_heavy_f32_finite_(eta, 6u) && bluerov2_heavy_f32_finite_(nu, 6u) && bluerov2_heavy_f32_finite_(eta_d, 6u) && bluerov2_heavy_f32_finite_(eta_d_dot, 6u) && bluerov2_heavy_f32_finite_(eta_d_ddot, 6u) && bluerov2_heavy_f32_finite_(gains->Lambda, 36u) && bluerov2_heavy_f32_finite_(gains->Pi, 36u) && bluerov2_heavy_f32_finite_(gains->Kd, 36u) ? BLUEROV2_HEAVY_ERR_RANGE : BLUEROV2_HEAVY_ERR_NONFINITE;
+        }
+        bluerov2_heavy_f32_copy_(tau, res, 6u);
     }
     return BLUEROV2_HEAVY_OK;
 }

@@ -19,6 +19,14 @@ static void cybership2_zero_(double *out, size_t n)
     }
 }
 
+static void cybership2_copy_(double *out, const double *x, size_t n)
+{
+    size_t i;
+    for (i = 0; i < n; ++i) {
+        out[i] = x[i];
+    }
+}
+
 static int cybership2_finite_(const double *x, size_t n)
 {
     size_t i;
@@ -39,6 +47,7 @@ int cybership2_J(const double eta[3], double out[9])
         cybership2_zero_(out, 9u);
         return CYBERSHIP2_ERR_NULL;
     }
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
     if (!cybership2_finite_(eta, 3u)) {
         cybership2_zero_(out, 9u);
         return CYBERSHIP2_ERR_NONFINITE;
@@ -47,19 +56,22 @@ int cybership2_J(const double eta[3], double out[9])
         const double psi = eta[2];
         const double t0 = cos(psi);
         const double t1 = sin(psi);
-        out[0] = t0;
-        out[1] = -t1;
-        out[2] = 0.0;
-        out[3] = t1;
-        out[4] = t0;
-        out[5] = 0.0;
-        out[6] = 0.0;
-        out[7] = 0.0;
-        out[8] = 1.0;
-    }
-    if (!cybership2_finite_(out, 9u)) {
-        cybership2_zero_(out, 9u);
-        return CYBERSHIP2_ERR_RANGE;
+        double res[9];
+        res[0] = t0;
+        res[1] = -t1;
+        res[2] = 0.0;
+        res[3] = t1;
+        res[4] = t0;
+        res[5] = 0.0;
+        res[6] = 0.0;
+        res[7] = 0.0;
+        res[8] = 1.0;
+        if (!cybership2_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            cybership2_zero_(out, 9u);
+            return cybership2_finite_(eta, 3u) ? CYBERSHIP2_ERR_RANGE : CYBERSHIP2_ERR_NONFINITE;
+        }
+        cybership2_copy_(out, res, 9u);
     }
     return CYBERSHIP2_OK;
 }
@@ -92,29 +104,28 @@ int cybership2_coriolis(const double nu[3], double out[9])
         cybership2_zero_(out, 9u);
         return CYBERSHIP2_ERR_NULL;
     }
-    if (!cybership2_finite_(nu, 3u)) {
-        cybership2_zero_(out, 9u);
-        return CYBERSHIP2_ERR_NONFINITE;
-    }
     {
         const double v = nu[1];
         const double r = nu[2];
         const double t0 = 33.8*v + 1.0948*r;
         const double u = nu[0];
         const double t1 = 25.8*u;
-        out[0] = 0.0;
-        out[1] = 0.0;
-        out[2] = -t0;
-        out[3] = 0.0;
-        out[4] = 0.0;
-        out[5] = t1;
-        out[6] = t0;
-        out[7] = -t1;
-        out[8] = 0.0;
-    }
-    if (!cybership2_finite_(out, 9u)) {
-        cybership2_zero_(out, 9u);
-        return CYBERSHIP2_ERR_RANGE;
+        double res[9];
+        res[0] = 0.0;
+        res[1] = 0.0;
+        res[2] = -t0;
+        res[3] = 0.0;
+        res[4] = 0.0;
+        res[5] = t1;
+        res[6] = t0;
+        res[7] = -t1;
+        res[8] = 0.0;
+        if (!cybership2_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            cybership2_zero_(out, 9u);
+            return cybership2_finite_(nu, 3u) ? CYBERSHIP2_ERR_RANGE : CYBERSHIP2_ERR_NONFINITE;
+        }
+        cybership2_copy_(out, res, 9u);
     }
     return CYBERSHIP2_OK;
 }
@@ -128,29 +139,28 @@ int cybership2_damping(const double nu[3], double out[9])
         cybership2_zero_(out, 9u);
         return CYBERSHIP2_ERR_NULL;
     }
-    if (!cybership2_finite_(nu, 3u)) {
-        cybership2_zero_(out, 9u);
-        return CYBERSHIP2_ERR_NONFINITE;
-    }
     {
         const double r = nu[2];
         const double t0 = fabs(r);
         const double v = nu[1];
         const double t1 = fabs(v);
         const double u = nu[0];
-        out[0] = 1.32742*fabs(u) + 5.86643*u*u + 0.72253;
-        out[1] = 0.0;
-        out[2] = 0.0;
-        out[3] = 0.0;
-        out[4] = 0.805*t0 + 36.47287*t1 + 0.88965;
-        out[5] = 3.45*t0 + 0.845*t1 + 7.25;
-        out[6] = 0.0;
-        out[7] = -3.95645*t1 - 0.13*t0 - 0.0313;
-        out[8] = 0.08*t1 + 0.75*t0 + 1.9;
-    }
-    if (!cybership2_finite_(out, 9u)) {
-        cybership2_zero_(out, 9u);
-        return CYBERSHIP2_ERR_RANGE;
+        double res[9];
+        res[0] = 1.32742*fabs(u) + 5.86643*u*u + 0.72253;
+        res[1] = 0.0;
+        res[2] = 0.0;
+        res[3] = 0.0;
+        res[4] = 0.805*t0 + 36.47287*t1 + 0.88965;
+        res[5] = 3.45*t0 + 0.845*t1 + 7.25;
+        res[6] = 0.0;
+        res[7] = -3.95645*t1 - 0.13*t0 - 0.0313;
+        res[8] = 0.08*t1 + 0.75*t0 + 1.9;
+        if (!cybership2_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            cybership2_zero_(out, 9u);
+            return cybership2_finite_(nu, 3u) ? CYBERSHIP2_ERR_RANGE : CYBERSHIP2_ERR_NONFINITE;
+        }
+        cybership2_copy_(out, res, 9u);
     }
     return CYBERSHIP2_OK;
 }
@@ -164,18 +174,22 @@ int cybership2_restoring(const double eta[3], double out[3])
         cybership2_zero_(out, 3u);
         return CYBERSHIP2_ERR_NULL;
     }
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
     if (!cybership2_finite_(eta, 3u)) {
         cybership2_zero_(out, 3u);
         return CYBERSHIP2_ERR_NONFINITE;
     }
     {
-        out[0] = 0.0;
-        out[1] = 0.0;
-        out[2] = 0.0;
-    }
-    if (!cybership2_finite_(out, 3u)) {
-        cybership2_zero_(out, 3u);
-        return CYBERSHIP2_ERR_RANGE;
+        double res[3];
+        res[0] = 0.0;
+        res[1] = 0.0;
+        res[2] = 0.0;
+        if (!cybership2_finite_(res, 3u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            cybership2_zero_(out, 3u);
+            return cybership2_finite_(eta, 3u) ? CYBERSHIP2_ERR_RANGE : CYBERSHIP2_ERR_NONFINITE;
+        }
+        cybership2_copy_(out, res, 3u);
     }
     return CYBERSHIP2_OK;
 }
@@ -189,7 +203,8 @@ int cybership2_f_body(const double eta[3], const double p_b[3], const double tau
         cybership2_zero_(out, 6u);
         return CYBERSHIP2_ERR_NULL;
     }
-    if (!cybership2_finite_(eta, 3u) || !cybership2_finite_(p_b, 3u) || !cybership2_finite_(tau, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!cybership2_finite_(eta, 3u)) {
         cybership2_zero_(out, 6u);
         return CYBERSHIP2_ERR_NONFINITE;
     }
@@ -208,16 +223,19 @@ int cybership2_f_body(const double eta[3], const double p_b[3], const double tau
         const double tau1 = tau[0];
         const double tau2 = tau[1];
         const double tau3 = tau[2];
-        out[0] = t0*t3 - t1*t4;
-        out[1] = t0*t4 + t1*t3;
-        out[2] = t2;
-        out[3] = tau1 + p_b2*t2 - t0*(1.32742*fabs(t0) + 5.86643*t0*t0 + 0.72253);
-        out[4] = tau2 - t1*(0.805*t5 + 36.47287*t6 + 0.88965) - t2*(p_b1 + 3.45*t5 + 0.845*t6 + 7.25);
-        out[5] = tau3 - p_b2*t0 - t1*(-p_b1 - 3.95645*t6 - 0.13*t5 - 0.0313) - t2*(0.08*t6 + 0.75*t5 + 1.9);
-    }
-    if (!cybership2_finite_(out, 6u)) {
-        cybership2_zero_(out, 6u);
-        return CYBERSHIP2_ERR_RANGE;
+        double res[6];
+        res[0] = t0*t3 - t1*t4;
+        res[1] = t0*t4 + t1*t3;
+        res[2] = t2;
+        res[3] = tau1 + p_b2*t2 - t0*(1.32742*fabs(t0) + 5.86643*t0*t0 + 0.72253);
+        res[4] = tau2 - t1*(0.805*t5 + 36.47287*t6 + 0.88965) - t2*(p_b1 + 3.45*t5 + 0.845*t6 + 7.25);
+        res[5] = tau3 - p_b2*t0 - t1*(-p_b1 - 3.95645*t6 - 0.13*t5 - 0.0313) - t2*(0.08*t6 + 0.75*t5 + 1.9);
+        if (!cybership2_finite_(res, 6u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            cybership2_zero_(out, 6u);
+            return cybership2_finite_(eta, 3u) && cybership2_finite_(p_b, 3u) && cybership2_finite_(tau, 3u) ? CYBERSHIP2_ERR_RANGE : CYBERSHIP2_ERR_NONFINITE;
+        }
+        cybership2_copy_(out, res, 6u);
     }
     return CYBERSHIP2_OK;
 }
@@ -231,7 +249,8 @@ int cybership2_tau_body(const double eta[3], const double nu[3], const double et
         cybership2_zero_(tau, 3u);
         return CYBERSHIP2_ERR_NULL;
     }
-    if (!cybership2_finite_(eta, 3u) || !cybership2_finite_(nu, 3u) || !cybership2_finite_(eta_d, 3u) || !cybership2_finite_(eta_d_dot, 3u) || !cybership2_finite_(eta_d_ddot, 3u) || !cybership2_finite_(gains->Lambda, 9u) || !cybership2_finite_(gains->Pi, 9u) || !cybership2_finite_(gains->Kd, 9u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!cybership2_finite_(eta, 3u)) {
         cybership2_zero_(tau, 3u);
         return CYBERSHIP2_ERR_NONFINITE;
     }
@@ -305,13 +324,16 @@ int cybership2_tau_body(const double eta[3], const double nu[3], const double et
         const double Kd_31 = gains->Kd[6];
         const double Kd_32 = gains->Kd[7];
         const double Kd_33 = gains->Kd[8];
-        tau[0] = 25.8*nu_r_dot1 + e1*(-Pi_11*t0 - Pi_21*t1) + e2*(-Pi_12*t0 - Pi_22*t1) + e3*(-Pi_13*t0 - Pi_23*t1) + nu_r1*(1.32742*fabs(u) + 5.86643*u*u + 0.72253) - Kd_11*t4 - Kd_12*t5 - Kd_13*t6 - t7*v_ref3;
-        tau[1] = 33.8*nu_r_dot2 + 1.0948*nu_r_dot3 + e1*(Pi_11*t1 - Pi_21*t0) + e2*(Pi_12*t1 - Pi_22*t0) + e3*(Pi_13*t1 - Pi_23*t0) + nu_r2*(0.805*t8 + 36.47287*t9 + 0.88965) + v_ref3*(t10 + 3.45*t8 + 0.845*t9 + 7.25) - Kd_21*t4 - Kd_22*t5 - Kd_23*t6;
-        tau[2] = 1.0948*nu_r_dot2 + 2.7599998*nu_r_dot3 + nu_r1*t7 + nu_r2*(-t10 - 3.95645*t9 - 0.13*t8 - 0.0313) + v_ref3*(0.08*t9 + 0.75*t8 + 1.9) - Kd_31*t4 - Kd_32*t5 - Kd_33*t6 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3;
-    }
-    if (!cybership2_finite_(tau, 3u)) {
-        cybership2_zero_(tau, 3u);
-        return CYBERSHIP2_ERR_RANGE;
+        double res[3];
+        res[0] = 25.8*nu_r_dot1 + e1*(-Pi_11*t0 - Pi_21*t1) + e2*(-Pi_12*t0 - Pi_22*t1) + e3*(-Pi_13*t0 - Pi_23*t1) + nu_r1*(1.32742*fabs(u) + 5.86643*u*u + 0.72253) - Kd_11*t4 - Kd_12*t5 - Kd_13*t6 - t7*v_ref3;
+        res[1] = 33.8*nu_r_dot2 + 1.0948*nu_r_dot3 + e1*(Pi_11*t1 - Pi_21*t0) + e2*(Pi_12*t1 - Pi_22*t0) + e3*(Pi_13*t1 - Pi_23*t0) + nu_r2*(0.805*t8 + 36.47287*t9 + 0.88965) + v_ref3*(t10 + 3.45*t8 + 0.845*t9 + 7.25) - Kd_21*t4 - Kd_22*t5 - Kd_23*t6;
+        res[2] = 1.0948*nu_r_dot2 + 2.7599998*nu_r_dot3 + nu_r1*t7 + nu_r2*(-t10 - 3.95645*t9 - 0.13*t8 - 0.0313) + v_ref3*(0.08*t9 + 0.75*t8 + 1.9) - Kd_31*t4 - Kd_32*t5 - Kd_33*t6 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3;
+        if (!cybership2_finite_(res, 3u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            cybership2_zero_(tau, 3u);
+            return cybership2_finite_(eta, 3u) && cybership2_finite_(nu, 3u) && cybership2_finite_(eta_d, 3u) && cybership2_finite_(eta_d_dot, 3u) && cybership2_finite_(eta_d_ddot, 3u) && cybership2_finite_(gains->Lambda, 9u) && cybership2_finite_(gains->Pi, 9u) && cybership2_finite_(gains->Kd, 9u) ? CYBERSHIP2_ERR_RANGE : CYBERSHIP2_ERR_NONFINITE;
+        }
+        cybership2_copy_(tau, res, 3u);
     }
     return CYBERSHIP2_OK;
 }
@@ -325,7 +347,8 @@ int cybership2_tau_inertial(const double eta[3], const double nu[3], const doubl
         cybership2_zero_(tau, 3u);
         return CYBERSHIP2_ERR_NULL;
     }
-    if (!cybership2_finite_(eta, 3u) || !cybership2_finite_(nu, 3u) || !cybership2_finite_(eta_d, 3u) || !cybership2_finite_(eta_d_dot, 3u) || !cybership2_finite_(eta_d_ddot, 3u) || !cybership2_finite_(gains->Lambda, 9u) || !cybership2_finite_(gains->Pi, 9u) || !cybership2_finite_(gains->Kd, 9u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!cybership2_finite_(eta, 3u)) {
         cybership2_zero_(tau, 3u);
         return CYBERSHIP2_ERR_NONFINITE;
     }
@@ -403,13 +426,16 @@ int cybership2_tau_inertial(const double eta[3], const double nu[3], const doubl
         const double Kd_31 = gains->Kd[6];
         const double Kd_32 = gains->Kd[7];
         const double Kd_33 = gains->Kd[8];
-        tau[0] = 25.8*nu_r_dot1 + nu_r1*(1.32742*fabs(u) + 5.86643*u*u + 0.72253) + t0*t10 + t1*t11 - t6*v_ref3;
-        tau[1] = 33.8*nu_r_dot2 + 1.0948*nu_r_dot3 + nu_r2*(0.805*t12 + 36.47287*t13 + 0.88965) + t0*t11 + v_ref3*(t14 + 3.45*t12 + 0.845*t13 + 7.25) - t1*t10;
-        tau[2] = 1.0948*nu_r_dot2 + 2.7599998*nu_r_dot3 + nu_r1*t6 + nu_r2*(-t14 - 3.95645*t13 - 0.13*t12 - 0.0313) + v_ref3*(0.08*t13 + 0.75*t12 + 1.9) - Kd_31*t7 - Kd_32*t8 - Kd_33*t9 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3;
-    }
-    if (!cybership2_finite_(tau, 3u)) {
-        cybership2_zero_(tau, 3u);
-        return CYBERSHIP2_ERR_RANGE;
+        double res[3];
+        res[0] = 25.8*nu_r_dot1 + nu_r1*(1.32742*fabs(u) + 5.86643*u*u + 0.72253) + t0*t10 + t1*t11 - t6*v_ref3;
+        res[1] = 33.8*nu_r_dot2 + 1.0948*nu_r_dot3 + nu_r2*(0.805*t12 + 36.47287*t13 + 0.88965) + t0*t11 + v_ref3*(t14 + 3.45*t12 + 0.845*t13 + 7.25) - t1*t10;
+        res[2] = 1.0948*nu_r_dot2 + 2.7599998*nu_r_dot3 + nu_r1*t6 + nu_r2*(-t14 - 3.95645*t13 - 0.13*t12 - 0.0313) + v_ref3*(0.08*t13 + 0.75*t12 + 1.9) - Kd_31*t7 - Kd_32*t8 - Kd_33*t9 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3;
+        if (!cybership2_finite_(res, 3u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            cybership2_zero_(tau, 3u);
+            return cybership2_finite_(eta, 3u) && cybership2_finite_(nu, 3u) && cybership2_finite_(eta_d, 3u) && cybership2_finite_(eta_d_dot, 3u) && cybership2_finite_(eta_d_ddot, 3u) && cybership2_finite_(gains->Lambda, 9u) && cybership2_finite_(gains->Pi, 9u) && cybership2_finite_(gains->Kd, 9u) ? CYBERSHIP2_ERR_RANGE : CYBERSHIP2_ERR_NONFINITE;
+        }
+        cybership2_copy_(tau, res, 3u);
     }
     return CYBERSHIP2_OK;
 }

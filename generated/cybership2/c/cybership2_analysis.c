@@ -19,6 +19,14 @@ static void cybership2_analysis_zero_(double *out, size_t n)
     }
 }
 
+static void cybership2_analysis_copy_(double *out, const double *x, size_t n)
+{
+    size_t i;
+    for (i = 0; i < n; ++i) {
+        out[i] = x[i];
+    }
+}
+
 static int cybership2_analysis_finite_(const double *x, size_t n)
 {
     size_t i;
@@ -39,6 +47,7 @@ int cybership2_J_inv(const double eta[3], double out[9])
         cybership2_analysis_zero_(out, 9u);
         return CYBERSHIP2_ERR_NULL;
     }
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
     if (!cybership2_analysis_finite_(eta, 3u)) {
         cybership2_analysis_zero_(out, 9u);
         return CYBERSHIP2_ERR_NONFINITE;
@@ -47,19 +56,22 @@ int cybership2_J_inv(const double eta[3], double out[9])
         const double psi = eta[2];
         const double t0 = cos(psi);
         const double t1 = sin(psi);
-        out[0] = t0;
-        out[1] = t1;
-        out[2] = 0.0;
-        out[3] = -t1;
-        out[4] = t0;
-        out[5] = 0.0;
-        out[6] = 0.0;
-        out[7] = 0.0;
-        out[8] = 1.0;
-    }
-    if (!cybership2_analysis_finite_(out, 9u)) {
-        cybership2_analysis_zero_(out, 9u);
-        return CYBERSHIP2_ERR_RANGE;
+        double res[9];
+        res[0] = t0;
+        res[1] = t1;
+        res[2] = 0.0;
+        res[3] = -t1;
+        res[4] = t0;
+        res[5] = 0.0;
+        res[6] = 0.0;
+        res[7] = 0.0;
+        res[8] = 1.0;
+        if (!cybership2_analysis_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            cybership2_analysis_zero_(out, 9u);
+            return cybership2_analysis_finite_(eta, 3u) ? CYBERSHIP2_ERR_RANGE : CYBERSHIP2_ERR_NONFINITE;
+        }
+        cybership2_analysis_copy_(out, res, 9u);
     }
     return CYBERSHIP2_OK;
 }
@@ -73,16 +85,20 @@ int cybership2_potential(const double eta[3], double out[1])
         cybership2_analysis_zero_(out, 1u);
         return CYBERSHIP2_ERR_NULL;
     }
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
     if (!cybership2_analysis_finite_(eta, 3u)) {
         cybership2_analysis_zero_(out, 1u);
         return CYBERSHIP2_ERR_NONFINITE;
     }
     {
-        out[0] = 0.0;
-    }
-    if (!cybership2_analysis_finite_(out, 1u)) {
-        cybership2_analysis_zero_(out, 1u);
-        return CYBERSHIP2_ERR_RANGE;
+        double res[1];
+        res[0] = 0.0;
+        if (!cybership2_analysis_finite_(res, 1u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            cybership2_analysis_zero_(out, 1u);
+            return cybership2_analysis_finite_(eta, 3u) ? CYBERSHIP2_ERR_RANGE : CYBERSHIP2_ERR_NONFINITE;
+        }
+        cybership2_analysis_copy_(out, res, 1u);
     }
     return CYBERSHIP2_OK;
 }
@@ -96,6 +112,7 @@ int cybership2_M_eta(const double eta[3], double out[9])
         cybership2_analysis_zero_(out, 9u);
         return CYBERSHIP2_ERR_NULL;
     }
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
     if (!cybership2_analysis_finite_(eta, 3u)) {
         cybership2_analysis_zero_(out, 9u);
         return CYBERSHIP2_ERR_NONFINITE;
@@ -109,19 +126,22 @@ int cybership2_M_eta(const double eta[3], double out[9])
         const double t4 = -8.0*t0*t2;
         const double t5 = -1.0948*t0;
         const double t6 = 1.0948*t2;
-        out[0] = 25.8*t3 + 33.8*t1;
-        out[1] = t4;
-        out[2] = t5;
-        out[3] = t4;
-        out[4] = 25.8*t1 + 33.8*t3;
-        out[5] = t6;
-        out[6] = t5;
-        out[7] = t6;
-        out[8] = 2.7599998;
-    }
-    if (!cybership2_analysis_finite_(out, 9u)) {
-        cybership2_analysis_zero_(out, 9u);
-        return CYBERSHIP2_ERR_RANGE;
+        double res[9];
+        res[0] = 25.8*t3 + 33.8*t1;
+        res[1] = t4;
+        res[2] = t5;
+        res[3] = t4;
+        res[4] = 25.8*t1 + 33.8*t3;
+        res[5] = t6;
+        res[6] = t5;
+        res[7] = t6;
+        res[8] = 2.7599998;
+        if (!cybership2_analysis_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            cybership2_analysis_zero_(out, 9u);
+            return cybership2_analysis_finite_(eta, 3u) ? CYBERSHIP2_ERR_RANGE : CYBERSHIP2_ERR_NONFINITE;
+        }
+        cybership2_analysis_copy_(out, res, 9u);
     }
     return CYBERSHIP2_OK;
 }
@@ -135,7 +155,8 @@ int cybership2_M_eta_dot(const double eta[3], const double eta_dot[3], double ou
         cybership2_analysis_zero_(out, 9u);
         return CYBERSHIP2_ERR_NULL;
     }
-    if (!cybership2_analysis_finite_(eta, 3u) || !cybership2_analysis_finite_(eta_dot, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!cybership2_analysis_finite_(eta, 3u) || !cybership2_analysis_finite_(eta_dot, 2u)) {
         cybership2_analysis_zero_(out, 9u);
         return CYBERSHIP2_ERR_NONFINITE;
     }
@@ -150,19 +171,22 @@ int cybership2_M_eta_dot(const double eta[3], const double eta_dot[3], double ou
         const double t5 = 1.0948*psi_dot;
         const double t6 = -t0*t5;
         const double t7 = -t1*t5;
-        out[0] = t2;
-        out[1] = t4;
-        out[2] = t6;
-        out[3] = t4;
-        out[4] = -t2;
-        out[5] = t7;
-        out[6] = t6;
-        out[7] = t7;
-        out[8] = 0.0;
-    }
-    if (!cybership2_analysis_finite_(out, 9u)) {
-        cybership2_analysis_zero_(out, 9u);
-        return CYBERSHIP2_ERR_RANGE;
+        double res[9];
+        res[0] = t2;
+        res[1] = t4;
+        res[2] = t6;
+        res[3] = t4;
+        res[4] = -t2;
+        res[5] = t7;
+        res[6] = t6;
+        res[7] = t7;
+        res[8] = 0.0;
+        if (!cybership2_analysis_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            cybership2_analysis_zero_(out, 9u);
+            return cybership2_analysis_finite_(eta, 3u) && cybership2_analysis_finite_(eta_dot, 3u) ? CYBERSHIP2_ERR_RANGE : CYBERSHIP2_ERR_NONFINITE;
+        }
+        cybership2_analysis_copy_(out, res, 9u);
     }
     return CYBERSHIP2_OK;
 }
@@ -176,7 +200,8 @@ int cybership2_C_eta(const double eta[3], const double eta_dot[3], double out[9]
         cybership2_analysis_zero_(out, 9u);
         return CYBERSHIP2_ERR_NULL;
     }
-    if (!cybership2_analysis_finite_(eta, 3u) || !cybership2_analysis_finite_(eta_dot, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!cybership2_analysis_finite_(eta, 3u)) {
         cybership2_analysis_zero_(out, 9u);
         return CYBERSHIP2_ERR_NONFINITE;
     }
@@ -197,19 +222,22 @@ int cybership2_C_eta(const double eta[3], const double eta_dot[3], double out[9]
         const double t7 = 33.8*v;
         const double t8 = -t7 - 1.0948*psi_dot;
         const double t9 = t0*t5;
-        out[0] = t2;
-        out[1] = 25.8*t4 + 33.8*t3;
-        out[2] = -t6 + t0*t8;
-        out[3] = -33.8*t4 - 25.8*t3;
-        out[4] = -t2;
-        out[5] = t9 + t1*t8;
-        out[6] = t6 + t0*t7;
-        out[7] = -t9 + 33.8*t1*v;
-        out[8] = 0.0;
-    }
-    if (!cybership2_analysis_finite_(out, 9u)) {
-        cybership2_analysis_zero_(out, 9u);
-        return CYBERSHIP2_ERR_RANGE;
+        double res[9];
+        res[0] = t2;
+        res[1] = 25.8*t4 + 33.8*t3;
+        res[2] = -t6 + t0*t8;
+        res[3] = -33.8*t4 - 25.8*t3;
+        res[4] = -t2;
+        res[5] = t9 + t1*t8;
+        res[6] = t6 + t0*t7;
+        res[7] = -t9 + 33.8*t1*v;
+        res[8] = 0.0;
+        if (!cybership2_analysis_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            cybership2_analysis_zero_(out, 9u);
+            return cybership2_analysis_finite_(eta, 3u) && cybership2_analysis_finite_(eta_dot, 3u) ? CYBERSHIP2_ERR_RANGE : CYBERSHIP2_ERR_NONFINITE;
+        }
+        cybership2_analysis_copy_(out, res, 9u);
     }
     return CYBERSHIP2_OK;
 }
@@ -223,7 +251,8 @@ int cybership2_D_eta(const double eta[3], const double eta_dot[3], double out[9]
         cybership2_analysis_zero_(out, 9u);
         return CYBERSHIP2_ERR_NULL;
     }
-    if (!cybership2_analysis_finite_(eta, 3u) || !cybership2_analysis_finite_(eta_dot, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!cybership2_analysis_finite_(eta, 3u)) {
         cybership2_analysis_zero_(out, 9u);
         return CYBERSHIP2_ERR_NONFINITE;
     }
@@ -246,19 +275,22 @@ int cybership2_D_eta(const double eta[3], const double eta_dot[3], double out[9]
         const double t9 = t7*t8 - t5*t8;
         const double t10 = 3.45*t3 + 0.845*t4 + 7.25;
         const double t11 = -3.95645*t4 - 0.13*t3 - 0.0313;
-        out[0] = t2*t5 + t6*t7;
-        out[1] = t9;
-        out[2] = -t1*t10;
-        out[3] = t9;
-        out[4] = t2*t7 + t5*t6;
-        out[5] = t0*t10;
-        out[6] = -t1*t11;
-        out[7] = t0*t11;
-        out[8] = 0.08*t4 + 0.75*t3 + 1.9;
-    }
-    if (!cybership2_analysis_finite_(out, 9u)) {
-        cybership2_analysis_zero_(out, 9u);
-        return CYBERSHIP2_ERR_RANGE;
+        double res[9];
+        res[0] = t2*t5 + t6*t7;
+        res[1] = t9;
+        res[2] = -t1*t10;
+        res[3] = t9;
+        res[4] = t2*t7 + t5*t6;
+        res[5] = t0*t10;
+        res[6] = -t1*t11;
+        res[7] = t0*t11;
+        res[8] = 0.08*t4 + 0.75*t3 + 1.9;
+        if (!cybership2_analysis_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            cybership2_analysis_zero_(out, 9u);
+            return cybership2_analysis_finite_(eta, 3u) && cybership2_analysis_finite_(eta_dot, 3u) ? CYBERSHIP2_ERR_RANGE : CYBERSHIP2_ERR_NONFINITE;
+        }
+        cybership2_analysis_copy_(out, res, 9u);
     }
     return CYBERSHIP2_OK;
 }
@@ -272,18 +304,22 @@ int cybership2_g_eta(const double eta[3], double out[3])
         cybership2_analysis_zero_(out, 3u);
         return CYBERSHIP2_ERR_NULL;
     }
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
     if (!cybership2_analysis_finite_(eta, 3u)) {
         cybership2_analysis_zero_(out, 3u);
         return CYBERSHIP2_ERR_NONFINITE;
     }
     {
-        out[0] = 0.0;
-        out[1] = 0.0;
-        out[2] = 0.0;
-    }
-    if (!cybership2_analysis_finite_(out, 3u)) {
-        cybership2_analysis_zero_(out, 3u);
-        return CYBERSHIP2_ERR_RANGE;
+        double res[3];
+        res[0] = 0.0;
+        res[1] = 0.0;
+        res[2] = 0.0;
+        if (!cybership2_analysis_finite_(res, 3u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            cybership2_analysis_zero_(out, 3u);
+            return cybership2_analysis_finite_(eta, 3u) ? CYBERSHIP2_ERR_RANGE : CYBERSHIP2_ERR_NONFINITE;
+        }
+        cybership2_analysis_copy_(out, res, 3u);
     }
     return CYBERSHIP2_OK;
 }
@@ -297,7 +333,8 @@ int cybership2_S_L_christoffel(const double eta[3], const double eta_dot[3], dou
         cybership2_analysis_zero_(out, 9u);
         return CYBERSHIP2_ERR_NULL;
     }
-    if (!cybership2_analysis_finite_(eta, 3u) || !cybership2_analysis_finite_(eta_dot, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!cybership2_analysis_finite_(eta, 3u)) {
         cybership2_analysis_zero_(out, 9u);
         return CYBERSHIP2_ERR_NONFINITE;
     }
@@ -314,19 +351,22 @@ int cybership2_S_L_christoffel(const double eta[3], const double eta_dot[3], dou
         const double t3 = 4.0*v + 0.5474*psi_dot;
         const double t4 = t1*t2 - t0*t3;
         const double t5 = t0*t2 + t1*t3;
-        out[0] = 0.0;
-        out[1] = 0.0;
-        out[2] = t4;
-        out[3] = 0.0;
-        out[4] = 0.0;
-        out[5] = -t5;
-        out[6] = -t4;
-        out[7] = t5;
-        out[8] = 0.0;
-    }
-    if (!cybership2_analysis_finite_(out, 9u)) {
-        cybership2_analysis_zero_(out, 9u);
-        return CYBERSHIP2_ERR_RANGE;
+        double res[9];
+        res[0] = 0.0;
+        res[1] = 0.0;
+        res[2] = t4;
+        res[3] = 0.0;
+        res[4] = 0.0;
+        res[5] = -t5;
+        res[6] = -t4;
+        res[7] = t5;
+        res[8] = 0.0;
+        if (!cybership2_analysis_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            cybership2_analysis_zero_(out, 9u);
+            return cybership2_analysis_finite_(eta, 3u) && cybership2_analysis_finite_(eta_dot, 3u) ? CYBERSHIP2_ERR_RANGE : CYBERSHIP2_ERR_NONFINITE;
+        }
+        cybership2_analysis_copy_(out, res, 9u);
     }
     return CYBERSHIP2_OK;
 }
@@ -340,7 +380,8 @@ int cybership2_S_L_alt(const double eta[3], const double eta_dot[3], double out[
         cybership2_analysis_zero_(out, 9u);
         return CYBERSHIP2_ERR_NULL;
     }
-    if (!cybership2_analysis_finite_(eta, 3u) || !cybership2_analysis_finite_(eta_dot, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!cybership2_analysis_finite_(eta, 3u)) {
         cybership2_analysis_zero_(out, 9u);
         return CYBERSHIP2_ERR_NONFINITE;
     }
@@ -362,19 +403,22 @@ int cybership2_S_L_alt(const double eta[3], const double eta_dot[3], double out[
         const double t8 = 33.8*v + 1.0948*psi_dot;
         const double t9 = -t8;
         const double t10 = t0*t6 + t1*t4;
-        out[0] = 0.0;
-        out[1] = t3;
-        out[2] = t5 - t7 + t0*t9;
-        out[3] = -t3;
-        out[4] = 0.0;
-        out[5] = t10 + t1*t9;
-        out[6] = t7 - t5 + t0*t8;
-        out[7] = -t10 + t1*t8;
-        out[8] = 0.0;
-    }
-    if (!cybership2_analysis_finite_(out, 9u)) {
-        cybership2_analysis_zero_(out, 9u);
-        return CYBERSHIP2_ERR_RANGE;
+        double res[9];
+        res[0] = 0.0;
+        res[1] = t3;
+        res[2] = t5 - t7 + t0*t9;
+        res[3] = -t3;
+        res[4] = 0.0;
+        res[5] = t10 + t1*t9;
+        res[6] = t7 - t5 + t0*t8;
+        res[7] = -t10 + t1*t8;
+        res[8] = 0.0;
+        if (!cybership2_analysis_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            cybership2_analysis_zero_(out, 9u);
+            return cybership2_analysis_finite_(eta, 3u) && cybership2_analysis_finite_(eta_dot, 3u) ? CYBERSHIP2_ERR_RANGE : CYBERSHIP2_ERR_NONFINITE;
+        }
+        cybership2_analysis_copy_(out, res, 9u);
     }
     return CYBERSHIP2_OK;
 }
@@ -388,7 +432,8 @@ int cybership2_L(const double eta[3], const double p[3], double out[9])
         cybership2_analysis_zero_(out, 9u);
         return CYBERSHIP2_ERR_NULL;
     }
-    if (!cybership2_analysis_finite_(eta, 3u) || !cybership2_analysis_finite_(p, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!cybership2_analysis_finite_(eta, 3u)) {
         cybership2_analysis_zero_(out, 9u);
         return CYBERSHIP2_ERR_NONFINITE;
     }
@@ -420,19 +465,22 @@ int cybership2_L(const double eta[3], const double p[3], double out[9])
         const double t17 = t1*t3;
         const double t18 = t0*t2;
         const double t19 = -t14 - 3.95645*t6 - 0.13*t5 - 0.0313;
-        out[0] = t4*t7 + t8*t9;
-        out[1] = t11;
-        out[2] = t16 + t0*t13 - t1*t15;
-        out[3] = t11;
-        out[4] = t4*t9 + t7*t8;
-        out[5] = t17 - t18 + t0*t15 + t1*t13;
-        out[6] = -t16 + t0*t12 - t1*t19;
-        out[7] = t18 - t17 + t0*t19 + t1*t12;
-        out[8] = 0.08*t6 + 0.75*t5 + 1.9;
-    }
-    if (!cybership2_analysis_finite_(out, 9u)) {
-        cybership2_analysis_zero_(out, 9u);
-        return CYBERSHIP2_ERR_RANGE;
+        double res[9];
+        res[0] = t4*t7 + t8*t9;
+        res[1] = t11;
+        res[2] = t16 + t0*t13 - t1*t15;
+        res[3] = t11;
+        res[4] = t4*t9 + t7*t8;
+        res[5] = t17 - t18 + t0*t15 + t1*t13;
+        res[6] = -t16 + t0*t12 - t1*t19;
+        res[7] = t18 - t17 + t0*t19 + t1*t12;
+        res[8] = 0.08*t6 + 0.75*t5 + 1.9;
+        if (!cybership2_analysis_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            cybership2_analysis_zero_(out, 9u);
+            return cybership2_analysis_finite_(eta, 3u) && cybership2_analysis_finite_(p, 3u) ? CYBERSHIP2_ERR_RANGE : CYBERSHIP2_ERR_NONFINITE;
+        }
+        cybership2_analysis_copy_(out, res, 9u);
     }
     return CYBERSHIP2_OK;
 }
@@ -446,7 +494,8 @@ int cybership2_E(const double eta[3], const double p[3], double out[9])
         cybership2_analysis_zero_(out, 9u);
         return CYBERSHIP2_ERR_NULL;
     }
-    if (!cybership2_analysis_finite_(eta, 3u) || !cybership2_analysis_finite_(p, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!cybership2_analysis_finite_(eta, 3u)) {
         cybership2_analysis_zero_(out, 9u);
         return CYBERSHIP2_ERR_NONFINITE;
     }
@@ -466,19 +515,22 @@ int cybership2_E(const double eta[3], const double p[3], double out[9])
         const double t5 = p_b1*t1;
         const double t6 = -p_b2 + 1.0948*r;
         const double t7 = p_b1*t0;
-        out[0] = -t2;
-        out[1] = 25.8*t3 + 33.8*t4;
-        out[2] = -t5 + t0*t6;
-        out[3] = -33.8*t3 - 25.8*t4;
-        out[4] = t2;
-        out[5] = t7 + t1*t6;
-        out[6] = t5 + p_b2*t0;
-        out[7] = -t7 + p_b2*t1;
-        out[8] = 0.0;
-    }
-    if (!cybership2_analysis_finite_(out, 9u)) {
-        cybership2_analysis_zero_(out, 9u);
-        return CYBERSHIP2_ERR_RANGE;
+        double res[9];
+        res[0] = -t2;
+        res[1] = 25.8*t3 + 33.8*t4;
+        res[2] = -t5 + t0*t6;
+        res[3] = -33.8*t3 - 25.8*t4;
+        res[4] = t2;
+        res[5] = t7 + t1*t6;
+        res[6] = t5 + p_b2*t0;
+        res[7] = -t7 + p_b2*t1;
+        res[8] = 0.0;
+        if (!cybership2_analysis_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            cybership2_analysis_zero_(out, 9u);
+            return cybership2_analysis_finite_(eta, 3u) && cybership2_analysis_finite_(p, 3u) ? CYBERSHIP2_ERR_RANGE : CYBERSHIP2_ERR_NONFINITE;
+        }
+        cybership2_analysis_copy_(out, res, 9u);
     }
     return CYBERSHIP2_OK;
 }
@@ -492,7 +544,8 @@ int cybership2_S_H(const double eta[3], const double p[3], double out[9])
         cybership2_analysis_zero_(out, 9u);
         return CYBERSHIP2_ERR_NULL;
     }
-    if (!cybership2_analysis_finite_(eta, 3u) || !cybership2_analysis_finite_(p, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!cybership2_analysis_finite_(eta, 3u)) {
         cybership2_analysis_zero_(out, 9u);
         return CYBERSHIP2_ERR_NONFINITE;
     }
@@ -512,19 +565,22 @@ int cybership2_S_H(const double eta[3], const double p[3], double out[9])
         const double t5 = p_b2 - 0.5474*r;
         const double t6 = -t5;
         const double t7 = p_b1*t0;
-        out[0] = 0.0;
-        out[1] = t3;
-        out[2] = -t4 + t0*t6;
-        out[3] = -t3;
-        out[4] = 0.0;
-        out[5] = t7 + t1*t6;
-        out[6] = t4 + t0*t5;
-        out[7] = -t7 + t1*t5;
-        out[8] = 0.0;
-    }
-    if (!cybership2_analysis_finite_(out, 9u)) {
-        cybership2_analysis_zero_(out, 9u);
-        return CYBERSHIP2_ERR_RANGE;
+        double res[9];
+        res[0] = 0.0;
+        res[1] = t3;
+        res[2] = -t4 + t0*t6;
+        res[3] = -t3;
+        res[4] = 0.0;
+        res[5] = t7 + t1*t6;
+        res[6] = t4 + t0*t5;
+        res[7] = -t7 + t1*t5;
+        res[8] = 0.0;
+        if (!cybership2_analysis_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            cybership2_analysis_zero_(out, 9u);
+            return cybership2_analysis_finite_(eta, 3u) && cybership2_analysis_finite_(p, 3u) ? CYBERSHIP2_ERR_RANGE : CYBERSHIP2_ERR_NONFINITE;
+        }
+        cybership2_analysis_copy_(out, res, 9u);
     }
     return CYBERSHIP2_OK;
 }
@@ -538,7 +594,8 @@ int cybership2_D_H(const double eta[3], const double p[3], double out[9])
         cybership2_analysis_zero_(out, 9u);
         return CYBERSHIP2_ERR_NULL;
     }
-    if (!cybership2_analysis_finite_(eta, 3u) || !cybership2_analysis_finite_(p, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!cybership2_analysis_finite_(eta, 3u)) {
         cybership2_analysis_zero_(out, 9u);
         return CYBERSHIP2_ERR_NONFINITE;
     }
@@ -564,19 +621,22 @@ int cybership2_D_H(const double eta[3], const double p[3], double out[9])
         const double t9 = t7*t8 - t5*t8;
         const double t10 = 3.45*t3 + 0.845*t4 + 7.25;
         const double t11 = -3.95645*t4 - 0.13*t3 - 0.0313;
-        out[0] = t2*t5 + t6*t7;
-        out[1] = t9;
-        out[2] = -t1*t10;
-        out[3] = t9;
-        out[4] = t2*t7 + t5*t6;
-        out[5] = t0*t10;
-        out[6] = -t1*t11;
-        out[7] = t0*t11;
-        out[8] = 0.08*t4 + 0.75*t3 + 1.9;
-    }
-    if (!cybership2_analysis_finite_(out, 9u)) {
-        cybership2_analysis_zero_(out, 9u);
-        return CYBERSHIP2_ERR_RANGE;
+        double res[9];
+        res[0] = t2*t5 + t6*t7;
+        res[1] = t9;
+        res[2] = -t1*t10;
+        res[3] = t9;
+        res[4] = t2*t7 + t5*t6;
+        res[5] = t0*t10;
+        res[6] = -t1*t11;
+        res[7] = t0*t11;
+        res[8] = 0.08*t4 + 0.75*t3 + 1.9;
+        if (!cybership2_analysis_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            cybership2_analysis_zero_(out, 9u);
+            return cybership2_analysis_finite_(eta, 3u) && cybership2_analysis_finite_(p, 3u) ? CYBERSHIP2_ERR_RANGE : CYBERSHIP2_ERR_NONFINITE;
+        }
+        cybership2_analysis_copy_(out, res, 9u);
     }
     return CYBERSHIP2_OK;
 }
@@ -590,7 +650,8 @@ int cybership2_H_body(const double eta[3], const double p_b[3], double out[1])
         cybership2_analysis_zero_(out, 1u);
         return CYBERSHIP2_ERR_NULL;
     }
-    if (!cybership2_analysis_finite_(eta, 3u) || !cybership2_analysis_finite_(p_b, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!cybership2_analysis_finite_(eta, 3u)) {
         cybership2_analysis_zero_(out, 1u);
         return CYBERSHIP2_ERR_NONFINITE;
     }
@@ -598,11 +659,14 @@ int cybership2_H_body(const double eta[3], const double p_b[3], double out[1])
         const double p_b1 = p_b[0];
         const double p_b2 = p_b[1];
         const double p_b3 = p_b[2];
-        out[0] = 0.01937984496124031*p_b1*p_b1 + 0.5*p_b2*(-0.011888446729934502*p_b3 + 0.029970871937276104*p_b2) + 0.5*p_b3*(-0.011888446729934502*p_b2 + 0.3670346177126289*p_b3);
-    }
-    if (!cybership2_analysis_finite_(out, 1u)) {
-        cybership2_analysis_zero_(out, 1u);
-        return CYBERSHIP2_ERR_RANGE;
+        double res[1];
+        res[0] = 0.01937984496124031*p_b1*p_b1 + 0.5*p_b2*(-0.011888446729934502*p_b3 + 0.029970871937276104*p_b2) + 0.5*p_b3*(-0.011888446729934502*p_b2 + 0.3670346177126289*p_b3);
+        if (!cybership2_analysis_finite_(res, 1u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            cybership2_analysis_zero_(out, 1u);
+            return cybership2_analysis_finite_(eta, 3u) && cybership2_analysis_finite_(p_b, 3u) ? CYBERSHIP2_ERR_RANGE : CYBERSHIP2_ERR_NONFINITE;
+        }
+        cybership2_analysis_copy_(out, res, 1u);
     }
     return CYBERSHIP2_OK;
 }
@@ -616,7 +680,8 @@ int cybership2_H_inertial(const double eta[3], const double p[3], double out[1])
         cybership2_analysis_zero_(out, 1u);
         return CYBERSHIP2_ERR_NULL;
     }
-    if (!cybership2_analysis_finite_(eta, 3u) || !cybership2_analysis_finite_(p, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!cybership2_analysis_finite_(eta, 3u)) {
         cybership2_analysis_zero_(out, 1u);
         return CYBERSHIP2_ERR_NONFINITE;
     }
@@ -629,11 +694,14 @@ int cybership2_H_inertial(const double eta[3], const double p[3], double out[1])
         const double p_b1 = p_n1*t0 + p_n2*t1;
         const double p_b2 = p_n2*t0 - p_n1*t1;
         const double p_n3 = p[2];
-        out[0] = 0.01937984496124031*p_b1*p_b1 + 0.5*p_b2*(-0.011888446729934502*p_n3 + 0.029970871937276104*p_b2) + 0.5*p_n3*(-0.011888446729934502*p_b2 + 0.3670346177126289*p_n3);
-    }
-    if (!cybership2_analysis_finite_(out, 1u)) {
-        cybership2_analysis_zero_(out, 1u);
-        return CYBERSHIP2_ERR_RANGE;
+        double res[1];
+        res[0] = 0.01937984496124031*p_b1*p_b1 + 0.5*p_b2*(-0.011888446729934502*p_n3 + 0.029970871937276104*p_b2) + 0.5*p_n3*(-0.011888446729934502*p_b2 + 0.3670346177126289*p_n3);
+        if (!cybership2_analysis_finite_(res, 1u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            cybership2_analysis_zero_(out, 1u);
+            return cybership2_analysis_finite_(eta, 3u) && cybership2_analysis_finite_(p, 3u) ? CYBERSHIP2_ERR_RANGE : CYBERSHIP2_ERR_NONFINITE;
+        }
+        cybership2_analysis_copy_(out, res, 1u);
     }
     return CYBERSHIP2_OK;
 }
@@ -647,7 +715,8 @@ int cybership2_f_inertial(const double eta[3], const double p[3], const double t
         cybership2_analysis_zero_(out, 6u);
         return CYBERSHIP2_ERR_NULL;
     }
-    if (!cybership2_analysis_finite_(eta, 3u) || !cybership2_analysis_finite_(p, 3u) || !cybership2_analysis_finite_(tau, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!cybership2_analysis_finite_(eta, 3u)) {
         cybership2_analysis_zero_(out, 6u);
         return CYBERSHIP2_ERR_NONFINITE;
     }
@@ -684,16 +753,19 @@ int cybership2_f_inertial(const double eta[3], const double p[3], const double t
         const double tau1 = tau[0];
         const double tau2 = tau[1];
         const double tau3 = tau[2];
-        out[0] = x_dot;
-        out[1] = y_dot;
-        out[2] = r;
-        out[3] = t0*tau1 - r*(t16 + t0*t13 - t1*t15) - t1*tau2 - t11*y_dot - x_dot*(t4*t7 + t8*t9);
-        out[4] = t0*tau2 + t1*tau1 - r*(t17 - t18 + t0*t15 + t1*t13) - t11*x_dot - y_dot*(t4*t9 + t7*t8);
-        out[5] = tau3 + t2*v - r*(0.08*t6 + 0.75*t5 + 1.9) - t3*u - x_dot*(-t16 + t0*t12 - t1*t19) - y_dot*(t18 - t17 + t0*t19 + t1*t12);
-    }
-    if (!cybership2_analysis_finite_(out, 6u)) {
-        cybership2_analysis_zero_(out, 6u);
-        return CYBERSHIP2_ERR_RANGE;
+        double res[6];
+        res[0] = x_dot;
+        res[1] = y_dot;
+        res[2] = r;
+        res[3] = t0*tau1 - r*(t16 + t0*t13 - t1*t15) - t1*tau2 - t11*y_dot - x_dot*(t4*t7 + t8*t9);
+        res[4] = t0*tau2 + t1*tau1 - r*(t17 - t18 + t0*t15 + t1*t13) - t11*x_dot - y_dot*(t4*t9 + t7*t8);
+        res[5] = tau3 + t2*v - r*(0.08*t6 + 0.75*t5 + 1.9) - t3*u - x_dot*(-t16 + t0*t12 - t1*t19) - y_dot*(t18 - t17 + t0*t19 + t1*t12);
+        if (!cybership2_analysis_finite_(res, 6u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            cybership2_analysis_zero_(out, 6u);
+            return cybership2_analysis_finite_(eta, 3u) && cybership2_analysis_finite_(p, 3u) && cybership2_analysis_finite_(tau, 3u) ? CYBERSHIP2_ERR_RANGE : CYBERSHIP2_ERR_NONFINITE;
+        }
+        cybership2_analysis_copy_(out, res, 6u);
     }
     return CYBERSHIP2_OK;
 }

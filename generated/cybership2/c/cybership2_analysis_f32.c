@@ -19,6 +19,14 @@ static void cybership2_analysis_f32_zero_(float *out, size_t n)
     }
 }
 
+static void cybership2_analysis_f32_copy_(float *out, const float *x, size_t n)
+{
+    size_t i;
+    for (i = 0; i < n; ++i) {
+        out[i] = x[i];
+    }
+}
+
 static int cybership2_analysis_f32_finite_(const float *x, size_t n)
 {
     size_t i;
@@ -39,6 +47,7 @@ int cybership2_f32_J_inv(const float eta[3], float out[9])
         cybership2_analysis_f32_zero_(out, 9u);
         return CYBERSHIP2_ERR_NULL;
     }
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
     if (!cybership2_analysis_f32_finite_(eta, 3u)) {
         cybership2_analysis_f32_zero_(out, 9u);
         return CYBERSHIP2_ERR_NONFINITE;
@@ -47,19 +56,22 @@ int cybership2_f32_J_inv(const float eta[3], float out[9])
         const float psi = eta[2];
         const float t0 = cosf(psi);
         const float t1 = sinf(psi);
-        out[0] = t0;
-        out[1] = t1;
-        out[2] = 0.0f;
-        out[3] = -t1;
-        out[4] = t0;
-        out[5] = 0.0f;
-        out[6] = 0.0f;
-        out[7] = 0.0f;
-        out[8] = 1.0f;
-    }
-    if (!cybership2_analysis_f32_finite_(out, 9u)) {
-        cybership2_analysis_f32_zero_(out, 9u);
-        return CYBERSHIP2_ERR_RANGE;
+        float res[9];
+        res[0] = t0;
+        res[1] = t1;
+        res[2] = 0.0f;
+        res[3] = -t1;
+        res[4] = t0;
+        res[5] = 0.0f;
+        res[6] = 0.0f;
+        res[7] = 0.0f;
+        res[8] = 1.0f;
+        if (!cybership2_analysis_f32_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            cybership2_analysis_f32_zero_(out, 9u);
+            return cybership2_analysis_f32_finite_(eta, 3u) ? CYBERSHIP2_ERR_RANGE : CYBERSHIP2_ERR_NONFINITE;
+        }
+        cybership2_analysis_f32_copy_(out, res, 9u);
     }
     return CYBERSHIP2_OK;
 }
@@ -73,16 +85,20 @@ int cybership2_f32_potential(const float eta[3], float out[1])
         cybership2_analysis_f32_zero_(out, 1u);
         return CYBERSHIP2_ERR_NULL;
     }
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
     if (!cybership2_analysis_f32_finite_(eta, 3u)) {
         cybership2_analysis_f32_zero_(out, 1u);
         return CYBERSHIP2_ERR_NONFINITE;
     }
     {
-        out[0] = 0.0f;
-    }
-    if (!cybership2_analysis_f32_finite_(out, 1u)) {
-        cybership2_analysis_f32_zero_(out, 1u);
-        return CYBERSHIP2_ERR_RANGE;
+        float res[1];
+        res[0] = 0.0f;
+        if (!cybership2_analysis_f32_finite_(res, 1u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            cybership2_analysis_f32_zero_(out, 1u);
+            return cybership2_analysis_f32_finite_(eta, 3u) ? CYBERSHIP2_ERR_RANGE : CYBERSHIP2_ERR_NONFINITE;
+        }
+        cybership2_analysis_f32_copy_(out, res, 1u);
     }
     return CYBERSHIP2_OK;
 }
@@ -96,6 +112,7 @@ int cybership2_f32_M_eta(const float eta[3], float out[9])
         cybership2_analysis_f32_zero_(out, 9u);
         return CYBERSHIP2_ERR_NULL;
     }
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
     if (!cybership2_analysis_f32_finite_(eta, 3u)) {
         cybership2_analysis_f32_zero_(out, 9u);
         return CYBERSHIP2_ERR_NONFINITE;
@@ -109,19 +126,22 @@ int cybership2_f32_M_eta(const float eta[3], float out[9])
         const float t4 = -8.0f*t0*t2;
         const float t5 = -1.0948f*t0;
         const float t6 = 1.0948f*t2;
-        out[0] = 25.8f*t3 + 33.8f*t1;
-        out[1] = t4;
-        out[2] = t5;
-        out[3] = t4;
-        out[4] = 25.8f*t1 + 33.8f*t3;
-        out[5] = t6;
-        out[6] = t5;
-        out[7] = t6;
-        out[8] = 2.7599998f;
-    }
-    if (!cybership2_analysis_f32_finite_(out, 9u)) {
-        cybership2_analysis_f32_zero_(out, 9u);
-        return CYBERSHIP2_ERR_RANGE;
+        float res[9];
+        res[0] = 25.8f*t3 + 33.8f*t1;
+        res[1] = t4;
+        res[2] = t5;
+        res[3] = t4;
+        res[4] = 25.8f*t1 + 33.8f*t3;
+        res[5] = t6;
+        res[6] = t5;
+        res[7] = t6;
+        res[8] = 2.7599998f;
+        if (!cybership2_analysis_f32_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            cybership2_analysis_f32_zero_(out, 9u);
+            return cybership2_analysis_f32_finite_(eta, 3u) ? CYBERSHIP2_ERR_RANGE : CYBERSHIP2_ERR_NONFINITE;
+        }
+        cybership2_analysis_f32_copy_(out, res, 9u);
     }
     return CYBERSHIP2_OK;
 }
@@ -135,7 +155,8 @@ int cybership2_f32_M_eta_dot(const float eta[3], const float eta_dot[3], float o
         cybership2_analysis_f32_zero_(out, 9u);
         return CYBERSHIP2_ERR_NULL;
     }
-    if (!cybership2_analysis_f32_finite_(eta, 3u) || !cybership2_analysis_f32_finite_(eta_dot, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!cybership2_analysis_f32_finite_(eta, 3u) || !cybership2_analysis_f32_finite_(eta_dot, 2u)) {
         cybership2_analysis_f32_zero_(out, 9u);
         return CYBERSHIP2_ERR_NONFINITE;
     }
@@ -150,19 +171,22 @@ int cybership2_f32_M_eta_dot(const float eta[3], const float eta_dot[3], float o
         const float t5 = 1.0948f*psi_dot;
         const float t6 = -t0*t5;
         const float t7 = -t1*t5;
-        out[0] = t2;
-        out[1] = t4;
-        out[2] = t6;
-        out[3] = t4;
-        out[4] = -t2;
-        out[5] = t7;
-        out[6] = t6;
-        out[7] = t7;
-        out[8] = 0.0f;
-    }
-    if (!cybership2_analysis_f32_finite_(out, 9u)) {
-        cybership2_analysis_f32_zero_(out, 9u);
-        return CYBERSHIP2_ERR_RANGE;
+        float res[9];
+        res[0] = t2;
+        res[1] = t4;
+        res[2] = t6;
+        res[3] = t4;
+        res[4] = -t2;
+        res[5] = t7;
+        res[6] = t6;
+        res[7] = t7;
+        res[8] = 0.0f;
+        if (!cybership2_analysis_f32_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            cybership2_analysis_f32_zero_(out, 9u);
+            return cybership2_analysis_f32_finite_(eta, 3u) && cybership2_analysis_f32_finite_(eta_dot, 3u) ? CYBERSHIP2_ERR_RANGE : CYBERSHIP2_ERR_NONFINITE;
+        }
+        cybership2_analysis_f32_copy_(out, res, 9u);
     }
     return CYBERSHIP2_OK;
 }
@@ -176,7 +200,8 @@ int cybership2_f32_C_eta(const float eta[3], const float eta_dot[3], float out[9
         cybership2_analysis_f32_zero_(out, 9u);
         return CYBERSHIP2_ERR_NULL;
     }
-    if (!cybership2_analysis_f32_finite_(eta, 3u) || !cybership2_analysis_f32_finite_(eta_dot, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!cybership2_analysis_f32_finite_(eta, 3u)) {
         cybership2_analysis_f32_zero_(out, 9u);
         return CYBERSHIP2_ERR_NONFINITE;
     }
@@ -197,19 +222,22 @@ int cybership2_f32_C_eta(const float eta[3], const float eta_dot[3], float out[9
         const float t7 = 33.8f*v;
         const float t8 = -t7 - 1.0948f*psi_dot;
         const float t9 = t0*t5;
-        out[0] = t2;
-        out[1] = 25.8f*t4 + 33.8f*t3;
-        out[2] = -t6 + t0*t8;
-        out[3] = -33.8f*t4 - 25.8f*t3;
-        out[4] = -t2;
-        out[5] = t9 + t1*t8;
-        out[6] = t6 + t0*t7;
-        out[7] = -t9 + 33.8f*t1*v;
-        out[8] = 0.0f;
-    }
-    if (!cybership2_analysis_f32_finite_(out, 9u)) {
-        cybership2_analysis_f32_zero_(out, 9u);
-        return CYBERSHIP2_ERR_RANGE;
+        float res[9];
+        res[0] = t2;
+        res[1] = 25.8f*t4 + 33.8f*t3;
+        res[2] = -t6 + t0*t8;
+        res[3] = -33.8f*t4 - 25.8f*t3;
+        res[4] = -t2;
+        res[5] = t9 + t1*t8;
+        res[6] = t6 + t0*t7;
+        res[7] = -t9 + 33.8f*t1*v;
+        res[8] = 0.0f;
+        if (!cybership2_analysis_f32_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            cybership2_analysis_f32_zero_(out, 9u);
+            return cybership2_analysis_f32_finite_(eta, 3u) && cybership2_analysis_f32_finite_(eta_dot, 3u) ? CYBERSHIP2_ERR_RANGE : CYBERSHIP2_ERR_NONFINITE;
+        }
+        cybership2_analysis_f32_copy_(out, res, 9u);
     }
     return CYBERSHIP2_OK;
 }
@@ -223,7 +251,8 @@ int cybership2_f32_D_eta(const float eta[3], const float eta_dot[3], float out[9
         cybership2_analysis_f32_zero_(out, 9u);
         return CYBERSHIP2_ERR_NULL;
     }
-    if (!cybership2_analysis_f32_finite_(eta, 3u) || !cybership2_analysis_f32_finite_(eta_dot, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!cybership2_analysis_f32_finite_(eta, 3u)) {
         cybership2_analysis_f32_zero_(out, 9u);
         return CYBERSHIP2_ERR_NONFINITE;
     }
@@ -246,19 +275,22 @@ int cybership2_f32_D_eta(const float eta[3], const float eta_dot[3], float out[9
         const float t9 = t7*t8 - t5*t8;
         const float t10 = 3.45f*t3 + 0.845f*t4 + 7.25f;
         const float t11 = -3.95645f*t4 - 0.13f*t3 - 0.0313f;
-        out[0] = t2*t5 + t6*t7;
-        out[1] = t9;
-        out[2] = -t1*t10;
-        out[3] = t9;
-        out[4] = t2*t7 + t5*t6;
-        out[5] = t0*t10;
-        out[6] = -t1*t11;
-        out[7] = t0*t11;
-        out[8] = 0.08f*t4 + 0.75f*t3 + 1.9f;
-    }
-    if (!cybership2_analysis_f32_finite_(out, 9u)) {
-        cybership2_analysis_f32_zero_(out, 9u);
-        return CYBERSHIP2_ERR_RANGE;
+        float res[9];
+        res[0] = t2*t5 + t6*t7;
+        res[1] = t9;
+        res[2] = -t1*t10;
+        res[3] = t9;
+        res[4] = t2*t7 + t5*t6;
+        res[5] = t0*t10;
+        res[6] = -t1*t11;
+        res[7] = t0*t11;
+        res[8] = 0.08f*t4 + 0.75f*t3 + 1.9f;
+        if (!cybership2_analysis_f32_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            cybership2_analysis_f32_zero_(out, 9u);
+            return cybership2_analysis_f32_finite_(eta, 3u) && cybership2_analysis_f32_finite_(eta_dot, 3u) ? CYBERSHIP2_ERR_RANGE : CYBERSHIP2_ERR_NONFINITE;
+        }
+        cybership2_analysis_f32_copy_(out, res, 9u);
     }
     return CYBERSHIP2_OK;
 }
@@ -272,18 +304,22 @@ int cybership2_f32_g_eta(const float eta[3], float out[3])
         cybership2_analysis_f32_zero_(out, 3u);
         return CYBERSHIP2_ERR_NULL;
     }
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
     if (!cybership2_analysis_f32_finite_(eta, 3u)) {
         cybership2_analysis_f32_zero_(out, 3u);
         return CYBERSHIP2_ERR_NONFINITE;
     }
     {
-        out[0] = 0.0f;
-        out[1] = 0.0f;
-        out[2] = 0.0f;
-    }
-    if (!cybership2_analysis_f32_finite_(out, 3u)) {
-        cybership2_analysis_f32_zero_(out, 3u);
-        return CYBERSHIP2_ERR_RANGE;
+        float res[3];
+        res[0] = 0.0f;
+        res[1] = 0.0f;
+        res[2] = 0.0f;
+        if (!cybership2_analysis_f32_finite_(res, 3u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            cybership2_analysis_f32_zero_(out, 3u);
+            return cybership2_analysis_f32_finite_(eta, 3u) ? CYBERSHIP2_ERR_RANGE : CYBERSHIP2_ERR_NONFINITE;
+        }
+        cybership2_analysis_f32_copy_(out, res, 3u);
     }
     return CYBERSHIP2_OK;
 }
@@ -297,7 +333,8 @@ int cybership2_f32_S_L_christoffel(const float eta[3], const float eta_dot[3], f
         cybership2_analysis_f32_zero_(out, 9u);
         return CYBERSHIP2_ERR_NULL;
     }
-    if (!cybership2_analysis_f32_finite_(eta, 3u) || !cybership2_analysis_f32_finite_(eta_dot, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!cybership2_analysis_f32_finite_(eta, 3u)) {
         cybership2_analysis_f32_zero_(out, 9u);
         return CYBERSHIP2_ERR_NONFINITE;
     }
@@ -314,19 +351,22 @@ int cybership2_f32_S_L_christoffel(const float eta[3], const float eta_dot[3], f
         const float t3 = 4.0f*v + 0.5474f*psi_dot;
         const float t4 = t1*t2 - t0*t3;
         const float t5 = t0*t2 + t1*t3;
-        out[0] = 0.0f;
-        out[1] = 0.0f;
-        out[2] = t4;
-        out[3] = 0.0f;
-        out[4] = 0.0f;
-        out[5] = -t5;
-        out[6] = -t4;
-        out[7] = t5;
-        out[8] = 0.0f;
-    }
-    if (!cybership2_analysis_f32_finite_(out, 9u)) {
-        cybership2_analysis_f32_zero_(out, 9u);
-        return CYBERSHIP2_ERR_RANGE;
+        float res[9];
+        res[0] = 0.0f;
+        res[1] = 0.0f;
+        res[2] = t4;
+        res[3] = 0.0f;
+        res[4] = 0.0f;
+        res[5] = -t5;
+        res[6] = -t4;
+        res[7] = t5;
+        res[8] = 0.0f;
+        if (!cybership2_analysis_f32_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            cybership2_analysis_f32_zero_(out, 9u);
+            return cybership2_analysis_f32_finite_(eta, 3u) && cybership2_analysis_f32_finite_(eta_dot, 3u) ? CYBERSHIP2_ERR_RANGE : CYBERSHIP2_ERR_NONFINITE;
+        }
+        cybership2_analysis_f32_copy_(out, res, 9u);
     }
     return CYBERSHIP2_OK;
 }
@@ -340,7 +380,8 @@ int cybership2_f32_S_L_alt(const float eta[3], const float eta_dot[3], float out
         cybership2_analysis_f32_zero_(out, 9u);
         return CYBERSHIP2_ERR_NULL;
     }
-    if (!cybership2_analysis_f32_finite_(eta, 3u) || !cybership2_analysis_f32_finite_(eta_dot, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!cybership2_analysis_f32_finite_(eta, 3u)) {
         cybership2_analysis_f32_zero_(out, 9u);
         return CYBERSHIP2_ERR_NONFINITE;
     }
@@ -362,19 +403,22 @@ int cybership2_f32_S_L_alt(const float eta[3], const float eta_dot[3], float out
         const float t8 = 33.8f*v + 1.0948f*psi_dot;
         const float t9 = -t8;
         const float t10 = t0*t6 + t1*t4;
-        out[0] = 0.0f;
-        out[1] = t3;
-        out[2] = t5 - t7 + t0*t9;
-        out[3] = -t3;
-        out[4] = 0.0f;
-        out[5] = t10 + t1*t9;
-        out[6] = t7 - t5 + t0*t8;
-        out[7] = -t10 + t1*t8;
-        out[8] = 0.0f;
-    }
-    if (!cybership2_analysis_f32_finite_(out, 9u)) {
-        cybership2_analysis_f32_zero_(out, 9u);
-        return CYBERSHIP2_ERR_RANGE;
+        float res[9];
+        res[0] = 0.0f;
+        res[1] = t3;
+        res[2] = t5 - t7 + t0*t9;
+        res[3] = -t3;
+        res[4] = 0.0f;
+        res[5] = t10 + t1*t9;
+        res[6] = t7 - t5 + t0*t8;
+        res[7] = -t10 + t1*t8;
+        res[8] = 0.0f;
+        if (!cybership2_analysis_f32_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            cybership2_analysis_f32_zero_(out, 9u);
+            return cybership2_analysis_f32_finite_(eta, 3u) && cybership2_analysis_f32_finite_(eta_dot, 3u) ? CYBERSHIP2_ERR_RANGE : CYBERSHIP2_ERR_NONFINITE;
+        }
+        cybership2_analysis_f32_copy_(out, res, 9u);
     }
     return CYBERSHIP2_OK;
 }
@@ -388,7 +432,8 @@ int cybership2_f32_L(const float eta[3], const float p[3], float out[9])
         cybership2_analysis_f32_zero_(out, 9u);
         return CYBERSHIP2_ERR_NULL;
     }
-    if (!cybership2_analysis_f32_finite_(eta, 3u) || !cybership2_analysis_f32_finite_(p, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!cybership2_analysis_f32_finite_(eta, 3u)) {
         cybership2_analysis_f32_zero_(out, 9u);
         return CYBERSHIP2_ERR_NONFINITE;
     }
@@ -420,19 +465,22 @@ int cybership2_f32_L(const float eta[3], const float p[3], float out[9])
         const float t17 = t1*t3;
         const float t18 = t0*t2;
         const float t19 = -t14 - 3.95645f*t6 - 0.13f*t5 - 0.0313f;
-        out[0] = t4*t7 + t8*t9;
-        out[1] = t11;
-        out[2] = t16 + t0*t13 - t1*t15;
-        out[3] = t11;
-        out[4] = t4*t9 + t7*t8;
-        out[5] = t17 - t18 + t0*t15 + t1*t13;
-        out[6] = -t16 + t0*t12 - t1*t19;
-        out[7] = t18 - t17 + t0*t19 + t1*t12;
-        out[8] = 0.08f*t6 + 0.75f*t5 + 1.9f;
-    }
-    if (!cybership2_analysis_f32_finite_(out, 9u)) {
-        cybership2_analysis_f32_zero_(out, 9u);
-        return CYBERSHIP2_ERR_RANGE;
+        float res[9];
+        res[0] = t4*t7 + t8*t9;
+        res[1] = t11;
+        res[2] = t16 + t0*t13 - t1*t15;
+        res[3] = t11;
+        res[4] = t4*t9 + t7*t8;
+        res[5] = t17 - t18 + t0*t15 + t1*t13;
+        res[6] = -t16 + t0*t12 - t1*t19;
+        res[7] = t18 - t17 + t0*t19 + t1*t12;
+        res[8] = 0.08f*t6 + 0.75f*t5 + 1.9f;
+        if (!cybership2_analysis_f32_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            cybership2_analysis_f32_zero_(out, 9u);
+            return cybership2_analysis_f32_finite_(eta, 3u) && cybership2_analysis_f32_finite_(p, 3u) ? CYBERSHIP2_ERR_RANGE : CYBERSHIP2_ERR_NONFINITE;
+        }
+        cybership2_analysis_f32_copy_(out, res, 9u);
     }
     return CYBERSHIP2_OK;
 }
@@ -446,7 +494,8 @@ int cybership2_f32_E(const float eta[3], const float p[3], float out[9])
         cybership2_analysis_f32_zero_(out, 9u);
         return CYBERSHIP2_ERR_NULL;
     }
-    if (!cybership2_analysis_f32_finite_(eta, 3u) || !cybership2_analysis_f32_finite_(p, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!cybership2_analysis_f32_finite_(eta, 3u)) {
         cybership2_analysis_f32_zero_(out, 9u);
         return CYBERSHIP2_ERR_NONFINITE;
     }
@@ -466,19 +515,22 @@ int cybership2_f32_E(const float eta[3], const float p[3], float out[9])
         const float t5 = p_b1*t1;
         const float t6 = -p_b2 + 1.0948f*r;
         const float t7 = p_b1*t0;
-        out[0] = -t2;
-        out[1] = 25.8f*t3 + 33.8f*t4;
-        out[2] = -t5 + t0*t6;
-        out[3] = -33.8f*t3 - 25.8f*t4;
-        out[4] = t2;
-        out[5] = t7 + t1*t6;
-        out[6] = t5 + p_b2*t0;
-        out[7] = -t7 + p_b2*t1;
-        out[8] = 0.0f;
-    }
-    if (!cybership2_analysis_f32_finite_(out, 9u)) {
-        cybership2_analysis_f32_zero_(out, 9u);
-        return CYBERSHIP2_ERR_RANGE;
+        float res[9];
+        res[0] = -t2;
+        res[1] = 25.8f*t3 + 33.8f*t4;
+        res[2] = -t5 + t0*t6;
+        res[3] = -33.8f*t3 - 25.8f*t4;
+        res[4] = t2;
+        res[5] = t7 + t1*t6;
+        res[6] = t5 + p_b2*t0;
+        res[7] = -t7 + p_b2*t1;
+        res[8] = 0.0f;
+        if (!cybership2_analysis_f32_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            cybership2_analysis_f32_zero_(out, 9u);
+            return cybership2_analysis_f32_finite_(eta, 3u) && cybership2_analysis_f32_finite_(p, 3u) ? CYBERSHIP2_ERR_RANGE : CYBERSHIP2_ERR_NONFINITE;
+        }
+        cybership2_analysis_f32_copy_(out, res, 9u);
     }
     return CYBERSHIP2_OK;
 }
@@ -492,7 +544,8 @@ int cybership2_f32_S_H(const float eta[3], const float p[3], float out[9])
         cybership2_analysis_f32_zero_(out, 9u);
         return CYBERSHIP2_ERR_NULL;
     }
-    if (!cybership2_analysis_f32_finite_(eta, 3u) || !cybership2_analysis_f32_finite_(p, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!cybership2_analysis_f32_finite_(eta, 3u)) {
         cybership2_analysis_f32_zero_(out, 9u);
         return CYBERSHIP2_ERR_NONFINITE;
     }
@@ -512,19 +565,22 @@ int cybership2_f32_S_H(const float eta[3], const float p[3], float out[9])
         const float t5 = p_b2 - 0.5474f*r;
         const float t6 = -t5;
         const float t7 = p_b1*t0;
-        out[0] = 0.0f;
-        out[1] = t3;
-        out[2] = -t4 + t0*t6;
-        out[3] = -t3;
-        out[4] = 0.0f;
-        out[5] = t7 + t1*t6;
-        out[6] = t4 + t0*t5;
-        out[7] = -t7 + t1*t5;
-        out[8] = 0.0f;
-    }
-    if (!cybership2_analysis_f32_finite_(out, 9u)) {
-        cybership2_analysis_f32_zero_(out, 9u);
-        return CYBERSHIP2_ERR_RANGE;
+        float res[9];
+        res[0] = 0.0f;
+        res[1] = t3;
+        res[2] = -t4 + t0*t6;
+        res[3] = -t3;
+        res[4] = 0.0f;
+        res[5] = t7 + t1*t6;
+        res[6] = t4 + t0*t5;
+        res[7] = -t7 + t1*t5;
+        res[8] = 0.0f;
+        if (!cybership2_analysis_f32_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            cybership2_analysis_f32_zero_(out, 9u);
+            return cybership2_analysis_f32_finite_(eta, 3u) && cybership2_analysis_f32_finite_(p, 3u) ? CYBERSHIP2_ERR_RANGE : CYBERSHIP2_ERR_NONFINITE;
+        }
+        cybership2_analysis_f32_copy_(out, res, 9u);
     }
     return CYBERSHIP2_OK;
 }
@@ -538,7 +594,8 @@ int cybership2_f32_D_H(const float eta[3], const float p[3], float out[9])
         cybership2_analysis_f32_zero_(out, 9u);
         return CYBERSHIP2_ERR_NULL;
     }
-    if (!cybership2_analysis_f32_finite_(eta, 3u) || !cybership2_analysis_f32_finite_(p, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!cybership2_analysis_f32_finite_(eta, 3u)) {
         cybership2_analysis_f32_zero_(out, 9u);
         return CYBERSHIP2_ERR_NONFINITE;
     }
@@ -564,19 +621,22 @@ int cybership2_f32_D_H(const float eta[3], const float p[3], float out[9])
         const float t9 = t7*t8 - t5*t8;
         const float t10 = 3.45f*t3 + 0.845f*t4 + 7.25f;
         const float t11 = -3.95645f*t4 - 0.13f*t3 - 0.0313f;
-        out[0] = t2*t5 + t6*t7;
-        out[1] = t9;
-        out[2] = -t1*t10;
-        out[3] = t9;
-        out[4] = t2*t7 + t5*t6;
-        out[5] = t0*t10;
-        out[6] = -t1*t11;
-        out[7] = t0*t11;
-        out[8] = 0.08f*t4 + 0.75f*t3 + 1.9f;
-    }
-    if (!cybership2_analysis_f32_finite_(out, 9u)) {
-        cybership2_analysis_f32_zero_(out, 9u);
-        return CYBERSHIP2_ERR_RANGE;
+        float res[9];
+        res[0] = t2*t5 + t6*t7;
+        res[1] = t9;
+        res[2] = -t1*t10;
+        res[3] = t9;
+        res[4] = t2*t7 + t5*t6;
+        res[5] = t0*t10;
+        res[6] = -t1*t11;
+        res[7] = t0*t11;
+        res[8] = 0.08f*t4 + 0.75f*t3 + 1.9f;
+        if (!cybership2_analysis_f32_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            cybership2_analysis_f32_zero_(out, 9u);
+            return cybership2_analysis_f32_finite_(eta, 3u) && cybership2_analysis_f32_finite_(p, 3u) ? CYBERSHIP2_ERR_RANGE : CYBERSHIP2_ERR_NONFINITE;
+        }
+        cybership2_analysis_f32_copy_(out, res, 9u);
     }
     return CYBERSHIP2_OK;
 }
@@ -590,7 +650,8 @@ int cybership2_f32_H_body(const float eta[3], const float p_b[3], float out[1])
         cybership2_analysis_f32_zero_(out, 1u);
         return CYBERSHIP2_ERR_NULL;
     }
-    if (!cybership2_analysis_f32_finite_(eta, 3u) || !cybership2_analysis_f32_finite_(p_b, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!cybership2_analysis_f32_finite_(eta, 3u)) {
         cybership2_analysis_f32_zero_(out, 1u);
         return CYBERSHIP2_ERR_NONFINITE;
     }
@@ -598,11 +659,14 @@ int cybership2_f32_H_body(const float eta[3], const float p_b[3], float out[1])
         const float p_b1 = p_b[0];
         const float p_b2 = p_b[1];
         const float p_b3 = p_b[2];
-        out[0] = 0.019379845f*p_b1*p_b1 + 0.5f*p_b2*(-0.011888446f*p_b3 + 0.029970871f*p_b2) + 0.5f*p_b3*(-0.011888446f*p_b2 + 0.3670346f*p_b3);
-    }
-    if (!cybership2_analysis_f32_finite_(out, 1u)) {
-        cybership2_analysis_f32_zero_(out, 1u);
-        return CYBERSHIP2_ERR_RANGE;
+        float res[1];
+        res[0] = 0.019379845f*p_b1*p_b1 + 0.5f*p_b2*(-0.011888446f*p_b3 + 0.029970871f*p_b2) + 0.5f*p_b3*(-0.011888446f*p_b2 + 0.3670346f*p_b3);
+        if (!cybership2_analysis_f32_finite_(res, 1u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            cybership2_analysis_f32_zero_(out, 1u);
+            return cybership2_analysis_f32_finite_(eta, 3u) && cybership2_analysis_f32_finite_(p_b, 3u) ? CYBERSHIP2_ERR_RANGE : CYBERSHIP2_ERR_NONFINITE;
+        }
+        cybership2_analysis_f32_copy_(out, res, 1u);
     }
     return CYBERSHIP2_OK;
 }
@@ -616,7 +680,8 @@ int cybership2_f32_H_inertial(const float eta[3], const float p[3], float out[1]
         cybership2_analysis_f32_zero_(out, 1u);
         return CYBERSHIP2_ERR_NULL;
     }
-    if (!cybership2_analysis_f32_finite_(eta, 3u) || !cybership2_analysis_f32_finite_(p, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!cybership2_analysis_f32_finite_(eta, 3u)) {
         cybership2_analysis_f32_zero_(out, 1u);
         return CYBERSHIP2_ERR_NONFINITE;
     }
@@ -629,11 +694,14 @@ int cybership2_f32_H_inertial(const float eta[3], const float p[3], float out[1]
         const float p_b1 = p_n1*t0 + p_n2*t1;
         const float p_b2 = p_n2*t0 - p_n1*t1;
         const float p_n3 = p[2];
-        out[0] = 0.019379845f*p_b1*p_b1 + 0.5f*p_b2*(-0.011888446f*p_n3 + 0.029970871f*p_b2) + 0.5f*p_n3*(-0.011888446f*p_b2 + 0.3670346f*p_n3);
-    }
-    if (!cybership2_analysis_f32_finite_(out, 1u)) {
-        cybership2_analysis_f32_zero_(out, 1u);
-        return CYBERSHIP2_ERR_RANGE;
+        float res[1];
+        res[0] = 0.019379845f*p_b1*p_b1 + 0.5f*p_b2*(-0.011888446f*p_n3 + 0.029970871f*p_b2) + 0.5f*p_n3*(-0.011888446f*p_b2 + 0.3670346f*p_n3);
+        if (!cybership2_analysis_f32_finite_(res, 1u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            cybership2_analysis_f32_zero_(out, 1u);
+            return cybership2_analysis_f32_finite_(eta, 3u) && cybership2_analysis_f32_finite_(p, 3u) ? CYBERSHIP2_ERR_RANGE : CYBERSHIP2_ERR_NONFINITE;
+        }
+        cybership2_analysis_f32_copy_(out, res, 1u);
     }
     return CYBERSHIP2_OK;
 }
@@ -647,7 +715,8 @@ int cybership2_f32_f_inertial(const float eta[3], const float p[3], const float 
         cybership2_analysis_f32_zero_(out, 6u);
         return CYBERSHIP2_ERR_NULL;
     }
-    if (!cybership2_analysis_f32_finite_(eta, 3u) || !cybership2_analysis_f32_finite_(p, 3u) || !cybership2_analysis_f32_finite_(tau, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!cybership2_analysis_f32_finite_(eta, 3u)) {
         cybership2_analysis_f32_zero_(out, 6u);
         return CYBERSHIP2_ERR_NONFINITE;
     }
@@ -684,16 +753,19 @@ int cybership2_f32_f_inertial(const float eta[3], const float p[3], const float 
         const float tau1 = tau[0];
         const float tau2 = tau[1];
         const float tau3 = tau[2];
-        out[0] = x_dot;
-        out[1] = y_dot;
-        out[2] = r;
-        out[3] = t0*tau1 - r*(t16 + t0*t13 - t1*t15) - t1*tau2 - t11*y_dot - x_dot*(t4*t7 + t8*t9);
-        out[4] = t0*tau2 + t1*tau1 - r*(t17 - t18 + t0*t15 + t1*t13) - t11*x_dot - y_dot*(t4*t9 + t7*t8);
-        out[5] = tau3 + t2*v - r*(0.08f*t6 + 0.75f*t5 + 1.9f) - t3*u - x_dot*(-t16 + t0*t12 - t1*t19) - y_dot*(t18 - t17 + t0*t19 + t1*t12);
-    }
-    if (!cybership2_analysis_f32_finite_(out, 6u)) {
-        cybership2_analysis_f32_zero_(out, 6u);
-        return CYBERSHIP2_ERR_RANGE;
+        float res[6];
+        res[0] = x_dot;
+        res[1] = y_dot;
+        res[2] = r;
+        res[3] = t0*tau1 - r*(t16 + t0*t13 - t1*t15) - t1*tau2 - t11*y_dot - x_dot*(t4*t7 + t8*t9);
+        res[4] = t0*tau2 + t1*tau1 - r*(t17 - t18 + t0*t15 + t1*t13) - t11*x_dot - y_dot*(t4*t9 + t7*t8);
+        res[5] = tau3 + t2*v - r*(0.08f*t6 + 0.75f*t5 + 1.9f) - t3*u - x_dot*(-t16 + t0*t12 - t1*t19) - y_dot*(t18 - t17 + t0*t19 + t1*t12);
+        if (!cybership2_analysis_f32_finite_(res, 6u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            cybership2_analysis_f32_zero_(out, 6u);
+            return cybership2_analysis_f32_finite_(eta, 3u) && cybership2_analysis_f32_finite_(p, 3u) && cybership2_analysis_f32_finite_(tau, 3u) ? CYBERSHIP2_ERR_RANGE : CYBERSHIP2_ERR_NONFINITE;
+        }
+        cybership2_analysis_f32_copy_(out, res, 6u);
     }
     return CYBERSHIP2_OK;
 }

@@ -19,6 +19,14 @@ static void cybership2_f32_zero_(float *out, size_t n)
     }
 }
 
+static void cybership2_f32_copy_(float *out, const float *x, size_t n)
+{
+    size_t i;
+    for (i = 0; i < n; ++i) {
+        out[i] = x[i];
+    }
+}
+
 static int cybership2_f32_finite_(const float *x, size_t n)
 {
     size_t i;
@@ -39,6 +47,7 @@ int cybership2_f32_J(const float eta[3], float out[9])
         cybership2_f32_zero_(out, 9u);
         return CYBERSHIP2_ERR_NULL;
     }
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
     if (!cybership2_f32_finite_(eta, 3u)) {
         cybership2_f32_zero_(out, 9u);
         return CYBERSHIP2_ERR_NONFINITE;
@@ -47,19 +56,22 @@ int cybership2_f32_J(const float eta[3], float out[9])
         const float psi = eta[2];
         const float t0 = cosf(psi);
         const float t1 = sinf(psi);
-        out[0] = t0;
-        out[1] = -t1;
-        out[2] = 0.0f;
-        out[3] = t1;
-        out[4] = t0;
-        out[5] = 0.0f;
-        out[6] = 0.0f;
-        out[7] = 0.0f;
-        out[8] = 1.0f;
-    }
-    if (!cybership2_f32_finite_(out, 9u)) {
-        cybership2_f32_zero_(out, 9u);
-        return CYBERSHIP2_ERR_RANGE;
+        float res[9];
+        res[0] = t0;
+        res[1] = -t1;
+        res[2] = 0.0f;
+        res[3] = t1;
+        res[4] = t0;
+        res[5] = 0.0f;
+        res[6] = 0.0f;
+        res[7] = 0.0f;
+        res[8] = 1.0f;
+        if (!cybership2_f32_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            cybership2_f32_zero_(out, 9u);
+            return cybership2_f32_finite_(eta, 3u) ? CYBERSHIP2_ERR_RANGE : CYBERSHIP2_ERR_NONFINITE;
+        }
+        cybership2_f32_copy_(out, res, 9u);
     }
     return CYBERSHIP2_OK;
 }
@@ -92,29 +104,28 @@ int cybership2_f32_coriolis(const float nu[3], float out[9])
         cybership2_f32_zero_(out, 9u);
         return CYBERSHIP2_ERR_NULL;
     }
-    if (!cybership2_f32_finite_(nu, 3u)) {
-        cybership2_f32_zero_(out, 9u);
-        return CYBERSHIP2_ERR_NONFINITE;
-    }
     {
         const float v = nu[1];
         const float r = nu[2];
         const float t0 = 33.8f*v + 1.0948f*r;
         const float u = nu[0];
         const float t1 = 25.8f*u;
-        out[0] = 0.0f;
-        out[1] = 0.0f;
-        out[2] = -t0;
-        out[3] = 0.0f;
-        out[4] = 0.0f;
-        out[5] = t1;
-        out[6] = t0;
-        out[7] = -t1;
-        out[8] = 0.0f;
-    }
-    if (!cybership2_f32_finite_(out, 9u)) {
-        cybership2_f32_zero_(out, 9u);
-        return CYBERSHIP2_ERR_RANGE;
+        float res[9];
+        res[0] = 0.0f;
+        res[1] = 0.0f;
+        res[2] = -t0;
+        res[3] = 0.0f;
+        res[4] = 0.0f;
+        res[5] = t1;
+        res[6] = t0;
+        res[7] = -t1;
+        res[8] = 0.0f;
+        if (!cybership2_f32_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            cybership2_f32_zero_(out, 9u);
+            return cybership2_f32_finite_(nu, 3u) ? CYBERSHIP2_ERR_RANGE : CYBERSHIP2_ERR_NONFINITE;
+        }
+        cybership2_f32_copy_(out, res, 9u);
     }
     return CYBERSHIP2_OK;
 }
@@ -128,29 +139,28 @@ int cybership2_f32_damping(const float nu[3], float out[9])
         cybership2_f32_zero_(out, 9u);
         return CYBERSHIP2_ERR_NULL;
     }
-    if (!cybership2_f32_finite_(nu, 3u)) {
-        cybership2_f32_zero_(out, 9u);
-        return CYBERSHIP2_ERR_NONFINITE;
-    }
     {
         const float r = nu[2];
         const float t0 = fabsf(r);
         const float v = nu[1];
         const float t1 = fabsf(v);
         const float u = nu[0];
-        out[0] = 1.32742f*fabsf(u) + 5.86643f*u*u + 0.72253f;
-        out[1] = 0.0f;
-        out[2] = 0.0f;
-        out[3] = 0.0f;
-        out[4] = 0.805f*t0 + 36.47287f*t1 + 0.88965f;
-        out[5] = 3.45f*t0 + 0.845f*t1 + 7.25f;
-        out[6] = 0.0f;
-        out[7] = -3.95645f*t1 - 0.13f*t0 - 0.0313f;
-        out[8] = 0.08f*t1 + 0.75f*t0 + 1.9f;
-    }
-    if (!cybership2_f32_finite_(out, 9u)) {
-        cybership2_f32_zero_(out, 9u);
-        return CYBERSHIP2_ERR_RANGE;
+        float res[9];
+        res[0] = 1.32742f*fabsf(u) + 5.86643f*u*u + 0.72253f;
+        res[1] = 0.0f;
+        res[2] = 0.0f;
+        res[3] = 0.0f;
+        res[4] = 0.805f*t0 + 36.47287f*t1 + 0.88965f;
+        res[5] = 3.45f*t0 + 0.845f*t1 + 7.25f;
+        res[6] = 0.0f;
+        res[7] = -3.95645f*t1 - 0.13f*t0 - 0.0313f;
+        res[8] = 0.08f*t1 + 0.75f*t0 + 1.9f;
+        if (!cybership2_f32_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            cybership2_f32_zero_(out, 9u);
+            return cybership2_f32_finite_(nu, 3u) ? CYBERSHIP2_ERR_RANGE : CYBERSHIP2_ERR_NONFINITE;
+        }
+        cybership2_f32_copy_(out, res, 9u);
     }
     return CYBERSHIP2_OK;
 }
@@ -164,18 +174,22 @@ int cybership2_f32_restoring(const float eta[3], float out[3])
         cybership2_f32_zero_(out, 3u);
         return CYBERSHIP2_ERR_NULL;
     }
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
     if (!cybership2_f32_finite_(eta, 3u)) {
         cybership2_f32_zero_(out, 3u);
         return CYBERSHIP2_ERR_NONFINITE;
     }
     {
-        out[0] = 0.0f;
-        out[1] = 0.0f;
-        out[2] = 0.0f;
-    }
-    if (!cybership2_f32_finite_(out, 3u)) {
-        cybership2_f32_zero_(out, 3u);
-        return CYBERSHIP2_ERR_RANGE;
+        float res[3];
+        res[0] = 0.0f;
+        res[1] = 0.0f;
+        res[2] = 0.0f;
+        if (!cybership2_f32_finite_(res, 3u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            cybership2_f32_zero_(out, 3u);
+            return cybership2_f32_finite_(eta, 3u) ? CYBERSHIP2_ERR_RANGE : CYBERSHIP2_ERR_NONFINITE;
+        }
+        cybership2_f32_copy_(out, res, 3u);
     }
     return CYBERSHIP2_OK;
 }
@@ -189,7 +203,8 @@ int cybership2_f32_f_body(const float eta[3], const float p_b[3], const float ta
         cybership2_f32_zero_(out, 6u);
         return CYBERSHIP2_ERR_NULL;
     }
-    if (!cybership2_f32_finite_(eta, 3u) || !cybership2_f32_finite_(p_b, 3u) || !cybership2_f32_finite_(tau, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!cybership2_f32_finite_(eta, 3u)) {
         cybership2_f32_zero_(out, 6u);
         return CYBERSHIP2_ERR_NONFINITE;
     }
@@ -208,16 +223,19 @@ int cybership2_f32_f_body(const float eta[3], const float p_b[3], const float ta
         const float tau1 = tau[0];
         const float tau2 = tau[1];
         const float tau3 = tau[2];
-        out[0] = t0*t3 - t1*t4;
-        out[1] = t0*t4 + t1*t3;
-        out[2] = t2;
-        out[3] = tau1 + p_b2*t2 - t0*(1.32742f*fabsf(t0) + 5.86643f*t0*t0 + 0.72253f);
-        out[4] = tau2 - t1*(0.805f*t5 + 36.47287f*t6 + 0.88965f) - t2*(p_b1 + 3.45f*t5 + 0.845f*t6 + 7.25f);
-        out[5] = tau3 - p_b2*t0 - t1*(-p_b1 - 3.95645f*t6 - 0.13f*t5 - 0.0313f) - t2*(0.08f*t6 + 0.75f*t5 + 1.9f);
-    }
-    if (!cybership2_f32_finite_(out, 6u)) {
-        cybership2_f32_zero_(out, 6u);
-        return CYBERSHIP2_ERR_RANGE;
+        float res[6];
+        res[0] = t0*t3 - t1*t4;
+        res[1] = t0*t4 + t1*t3;
+        res[2] = t2;
+        res[3] = tau1 + p_b2*t2 - t0*(1.32742f*fabsf(t0) + 5.86643f*t0*t0 + 0.72253f);
+        res[4] = tau2 - t1*(0.805f*t5 + 36.47287f*t6 + 0.88965f) - t2*(p_b1 + 3.45f*t5 + 0.845f*t6 + 7.25f);
+        res[5] = tau3 - p_b2*t0 - t1*(-p_b1 - 3.95645f*t6 - 0.13f*t5 - 0.0313f) - t2*(0.08f*t6 + 0.75f*t5 + 1.9f);
+        if (!cybership2_f32_finite_(res, 6u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            cybership2_f32_zero_(out, 6u);
+            return cybership2_f32_finite_(eta, 3u) && cybership2_f32_finite_(p_b, 3u) && cybership2_f32_finite_(tau, 3u) ? CYBERSHIP2_ERR_RANGE : CYBERSHIP2_ERR_NONFINITE;
+        }
+        cybership2_f32_copy_(out, res, 6u);
     }
     return CYBERSHIP2_OK;
 }
@@ -231,7 +249,8 @@ int cybership2_f32_tau_body(const float eta[3], const float nu[3], const float e
         cybership2_f32_zero_(tau, 3u);
         return CYBERSHIP2_ERR_NULL;
     }
-    if (!cybership2_f32_finite_(eta, 3u) || !cybership2_f32_finite_(nu, 3u) || !cybership2_f32_finite_(eta_d, 3u) || !cybership2_f32_finite_(eta_d_dot, 3u) || !cybership2_f32_finite_(eta_d_ddot, 3u) || !cybership2_f32_finite_(gains->Lambda, 9u) || !cybership2_f32_finite_(gains->Pi, 9u) || !cybership2_f32_finite_(gains->Kd, 9u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!cybership2_f32_finite_(eta, 3u)) {
         cybership2_f32_zero_(tau, 3u);
         return CYBERSHIP2_ERR_NONFINITE;
     }
@@ -305,13 +324,16 @@ int cybership2_f32_tau_body(const float eta[3], const float nu[3], const float e
         const float Kd_31 = gains->Kd[6];
         const float Kd_32 = gains->Kd[7];
         const float Kd_33 = gains->Kd[8];
-        tau[0] = 25.8f*nu_r_dot1 + e1*(-Pi_11*t0 - Pi_21*t1) + e2*(-Pi_12*t0 - Pi_22*t1) + e3*(-Pi_13*t0 - Pi_23*t1) + nu_r1*(1.32742f*fabsf(u) + 5.86643f*u*u + 0.72253f) - Kd_11*t4 - Kd_12*t5 - Kd_13*t6 - t7*v_ref3;
-        tau[1] = 33.8f*nu_r_dot2 + 1.0948f*nu_r_dot3 + e1*(Pi_11*t1 - Pi_21*t0) + e2*(Pi_12*t1 - Pi_22*t0) + e3*(Pi_13*t1 - Pi_23*t0) + nu_r2*(0.805f*t8 + 36.47287f*t9 + 0.88965f) + v_ref3*(t10 + 3.45f*t8 + 0.845f*t9 + 7.25f) - Kd_21*t4 - Kd_22*t5 - Kd_23*t6;
-        tau[2] = 1.0948f*nu_r_dot2 + 2.7599998f*nu_r_dot3 + nu_r1*t7 + nu_r2*(-t10 - 3.95645f*t9 - 0.13f*t8 - 0.0313f) + v_ref3*(0.08f*t9 + 0.75f*t8 + 1.9f) - Kd_31*t4 - Kd_32*t5 - Kd_33*t6 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3;
-    }
-    if (!cybership2_f32_finite_(tau, 3u)) {
-        cybership2_f32_zero_(tau, 3u);
-        return CYBERSHIP2_ERR_RANGE;
+        float res[3];
+        res[0] = 25.8f*nu_r_dot1 + e1*(-Pi_11*t0 - Pi_21*t1) + e2*(-Pi_12*t0 - Pi_22*t1) + e3*(-Pi_13*t0 - Pi_23*t1) + nu_r1*(1.32742f*fabsf(u) + 5.86643f*u*u + 0.72253f) - Kd_11*t4 - Kd_12*t5 - Kd_13*t6 - t7*v_ref3;
+        res[1] = 33.8f*nu_r_dot2 + 1.0948f*nu_r_dot3 + e1*(Pi_11*t1 - Pi_21*t0) + e2*(Pi_12*t1 - Pi_22*t0) + e3*(Pi_13*t1 - Pi_23*t0) + nu_r2*(0.805f*t8 + 36.47287f*t9 + 0.88965f) + v_ref3*(t10 + 3.45f*t8 + 0.845f*t9 + 7.25f) - Kd_21*t4 - Kd_22*t5 - Kd_23*t6;
+        res[2] = 1.0948f*nu_r_dot2 + 2.7599998f*nu_r_dot3 + nu_r1*t7 + nu_r2*(-t10 - 3.95645f*t9 - 0.13f*t8 - 0.0313f) + v_ref3*(0.08f*t9 + 0.75f*t8 + 1.9f) - Kd_31*t4 - Kd_32*t5 - Kd_33*t6 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3;
+        if (!cybership2_f32_finite_(res, 3u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            cybership2_f32_zero_(tau, 3u);
+            return cybership2_f32_finite_(eta, 3u) && cybership2_f32_finite_(nu, 3u) && cybership2_f32_finite_(eta_d, 3u) && cybership2_f32_finite_(eta_d_dot, 3u) && cybership2_f32_finite_(eta_d_ddot, 3u) && cybership2_f32_finite_(gains->Lambda, 9u) && cybership2_f32_finite_(gains->Pi, 9u) && cybership2_f32_finite_(gains->Kd, 9u) ? CYBERSHIP2_ERR_RANGE : CYBERSHIP2_ERR_NONFINITE;
+        }
+        cybership2_f32_copy_(tau, res, 3u);
     }
     return CYBERSHIP2_OK;
 }
@@ -325,7 +347,8 @@ int cybership2_f32_tau_inertial(const float eta[3], const float nu[3], const flo
         cybership2_f32_zero_(tau, 3u);
         return CYBERSHIP2_ERR_NULL;
     }
-    if (!cybership2_f32_finite_(eta, 3u) || !cybership2_f32_finite_(nu, 3u) || !cybership2_f32_finite_(eta_d, 3u) || !cybership2_f32_finite_(eta_d_dot, 3u) || !cybership2_f32_finite_(eta_d_ddot, 3u) || !cybership2_f32_finite_(gains->Lambda, 9u) || !cybership2_f32_finite_(gains->Pi, 9u) || !cybership2_f32_finite_(gains->Kd, 9u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!cybership2_f32_finite_(eta, 3u)) {
         cybership2_f32_zero_(tau, 3u);
         return CYBERSHIP2_ERR_NONFINITE;
     }
@@ -403,13 +426,16 @@ int cybership2_f32_tau_inertial(const float eta[3], const float nu[3], const flo
         const float Kd_31 = gains->Kd[6];
         const float Kd_32 = gains->Kd[7];
         const float Kd_33 = gains->Kd[8];
-        tau[0] = 25.8f*nu_r_dot1 + nu_r1*(1.32742f*fabsf(u) + 5.86643f*u*u + 0.72253f) + t0*t10 + t1*t11 - t6*v_ref3;
-        tau[1] = 33.8f*nu_r_dot2 + 1.0948f*nu_r_dot3 + nu_r2*(0.805f*t12 + 36.47287f*t13 + 0.88965f) + t0*t11 + v_ref3*(t14 + 3.45f*t12 + 0.845f*t13 + 7.25f) - t1*t10;
-        tau[2] = 1.0948f*nu_r_dot2 + 2.7599998f*nu_r_dot3 + nu_r1*t6 + nu_r2*(-t14 - 3.95645f*t13 - 0.13f*t12 - 0.0313f) + v_ref3*(0.08f*t13 + 0.75f*t12 + 1.9f) - Kd_31*t7 - Kd_32*t8 - Kd_33*t9 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3;
-    }
-    if (!cybership2_f32_finite_(tau, 3u)) {
-        cybership2_f32_zero_(tau, 3u);
-        return CYBERSHIP2_ERR_RANGE;
+        float res[3];
+        res[0] = 25.8f*nu_r_dot1 + nu_r1*(1.32742f*fabsf(u) + 5.86643f*u*u + 0.72253f) + t0*t10 + t1*t11 - t6*v_ref3;
+        res[1] = 33.8f*nu_r_dot2 + 1.0948f*nu_r_dot3 + nu_r2*(0.805f*t12 + 36.47287f*t13 + 0.88965f) + t0*t11 + v_ref3*(t14 + 3.45f*t12 + 0.845f*t13 + 7.25f) - t1*t10;
+        res[2] = 1.0948f*nu_r_dot2 + 2.7599998f*nu_r_dot3 + nu_r1*t6 + nu_r2*(-t14 - 3.95645f*t13 - 0.13f*t12 - 0.0313f) + v_ref3*(0.08f*t13 + 0.75f*t12 + 1.9f) - Kd_31*t7 - Kd_32*t8 - Kd_33*t9 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3;
+        if (!cybership2_f32_finite_(res, 3u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            cybership2_f32_zero_(tau, 3u);
+            return cybership2_f32_finite_(eta, 3u) && cybership2_f32_finite_(nu, 3u) && cybership2_f32_finite_(eta_d, 3u) && cybership2_f32_finite_(eta_d_dot, 3u) && cybership2_f32_finite_(eta_d_ddot, 3u) && cybership2_f32_finite_(gains->Lambda, 9u) && cybership2_f32_finite_(gains->Pi, 9u) && cybership2_f32_finite_(gains->Kd, 9u) ? CYBERSHIP2_ERR_RANGE : CYBERSHIP2_ERR_NONFINITE;
+        }
+        cybership2_f32_copy_(tau, res, 3u);
     }
     return CYBERSHIP2_OK;
 }

@@ -578,16 +578,19 @@ static void run(const function_t *f)
     {
         size_t off = 0;
         for (j = 0; j < f->n_in; ++j) {
-            double saved_first = in_d[off], saved_last = in_d[off + f->in_size[j] - 1];
+            size_t e;
             expect(f, in_d, (long)j, CYBERSHIP2_ERR_NULL, "NULL input");
-            in_d[off] = (double)NAN;
-            expect(f, in_d, -1, CYBERSHIP2_ERR_NONFINITE, "NaN input");
-            in_d[off] = saved_first;
-            in_d[off + f->in_size[j] - 1] = (double)INFINITY;
-            expect(f, in_d, -1, CYBERSHIP2_ERR_NONFINITE, "+inf input");
-            in_d[off + f->in_size[j] - 1] = -(double)INFINITY;
-            expect(f, in_d, -1, CYBERSHIP2_ERR_NONFINITE, "-inf input");
-            in_d[off + f->in_size[j] - 1] = saved_last;
+            /* every element, since the fast path tests most inputs only through the outputs */
+            for (e = off; e < off + f->in_size[j]; ++e) {
+                double saved = in_d[e];
+                in_d[e] = (double)NAN;
+                expect(f, in_d, -1, CYBERSHIP2_ERR_NONFINITE, "NaN input");
+                in_d[e] = (double)INFINITY;
+                expect(f, in_d, -1, CYBERSHIP2_ERR_NONFINITE, "+inf input");
+                in_d[e] = -(double)INFINITY;
+                expect(f, in_d, -1, CYBERSHIP2_ERR_NONFINITE, "-inf input");
+                in_d[e] = saved;
+            }
             off += f->in_size[j];
         }
     }
@@ -597,6 +600,14 @@ static void run(const function_t *f)
         expect(f, in_d, -1, CYBERSHIP2_ERR_SINGULAR, "theta = pi/2");
         in_d[t] = -1.5707963267948966;
         expect(f, in_d, -1, CYBERSHIP2_ERR_SINGULAR, "theta = -pi/2");
+        {
+            /* a non-finite input outranks the singular pitch (the singular branch scans the inputs) */
+            size_t last = total - 1u == t ? 0u : total - 1u;
+            double saved = in_d[last];
+            in_d[last] = (double)NAN;
+            expect(f, in_d, -1, CYBERSHIP2_ERR_NONFINITE, "NaN input at a singular pitch");
+            in_d[last] = saved;
+        }
         in_d[t] = acos(10.0 * (double)CYBERSHIP2_F32_SINGULAR_COS_THRESHOLD);
         expect(f, in_d, -1, CYBERSHIP2_OK, "|cos theta| just above the thresholds");
         in_d[t] = f->in[t];

@@ -19,6 +19,14 @@ static void open_frame_uuv_analysis_zero_(double *out, size_t n)
     }
 }
 
+static void open_frame_uuv_analysis_copy_(double *out, const double *x, size_t n)
+{
+    size_t i;
+    for (i = 0; i < n; ++i) {
+        out[i] = x[i];
+    }
+}
+
 static int open_frame_uuv_analysis_finite_(const double *x, size_t n)
 {
     size_t i;
@@ -39,6 +47,7 @@ int open_frame_uuv_J_inv(const double eta[3], double out[9])
         open_frame_uuv_analysis_zero_(out, 9u);
         return OPEN_FRAME_UUV_ERR_NULL;
     }
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
     if (!open_frame_uuv_analysis_finite_(eta, 3u)) {
         open_frame_uuv_analysis_zero_(out, 9u);
         return OPEN_FRAME_UUV_ERR_NONFINITE;
@@ -47,19 +56,22 @@ int open_frame_uuv_J_inv(const double eta[3], double out[9])
         const double psi = eta[2];
         const double t0 = cos(psi);
         const double t1 = sin(psi);
-        out[0] = t0;
-        out[1] = t1;
-        out[2] = 0.0;
-        out[3] = -t1;
-        out[4] = t0;
-        out[5] = 0.0;
-        out[6] = 0.0;
-        out[7] = 0.0;
-        out[8] = 1.0;
-    }
-    if (!open_frame_uuv_analysis_finite_(out, 9u)) {
-        open_frame_uuv_analysis_zero_(out, 9u);
-        return OPEN_FRAME_UUV_ERR_RANGE;
+        double res[9];
+        res[0] = t0;
+        res[1] = t1;
+        res[2] = 0.0;
+        res[3] = -t1;
+        res[4] = t0;
+        res[5] = 0.0;
+        res[6] = 0.0;
+        res[7] = 0.0;
+        res[8] = 1.0;
+        if (!open_frame_uuv_analysis_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            open_frame_uuv_analysis_zero_(out, 9u);
+            return open_frame_uuv_analysis_finite_(eta, 3u) ? OPEN_FRAME_UUV_ERR_RANGE : OPEN_FRAME_UUV_ERR_NONFINITE;
+        }
+        open_frame_uuv_analysis_copy_(out, res, 9u);
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -73,16 +85,20 @@ int open_frame_uuv_potential(const double eta[3], double out[1])
         open_frame_uuv_analysis_zero_(out, 1u);
         return OPEN_FRAME_UUV_ERR_NULL;
     }
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
     if (!open_frame_uuv_analysis_finite_(eta, 3u)) {
         open_frame_uuv_analysis_zero_(out, 1u);
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
     {
-        out[0] = 0.0;
-    }
-    if (!open_frame_uuv_analysis_finite_(out, 1u)) {
-        open_frame_uuv_analysis_zero_(out, 1u);
-        return OPEN_FRAME_UUV_ERR_RANGE;
+        double res[1];
+        res[0] = 0.0;
+        if (!open_frame_uuv_analysis_finite_(res, 1u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            open_frame_uuv_analysis_zero_(out, 1u);
+            return open_frame_uuv_analysis_finite_(eta, 3u) ? OPEN_FRAME_UUV_ERR_RANGE : OPEN_FRAME_UUV_ERR_NONFINITE;
+        }
+        open_frame_uuv_analysis_copy_(out, res, 1u);
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -96,6 +112,7 @@ int open_frame_uuv_M_eta(const double eta[3], double out[9])
         open_frame_uuv_analysis_zero_(out, 9u);
         return OPEN_FRAME_UUV_ERR_NULL;
     }
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
     if (!open_frame_uuv_analysis_finite_(eta, 3u)) {
         open_frame_uuv_analysis_zero_(out, 9u);
         return OPEN_FRAME_UUV_ERR_NONFINITE;
@@ -109,19 +126,22 @@ int open_frame_uuv_M_eta(const double eta[3], double out[9])
         const double t4 = -114.0*t0*t2;
         const double t5 = -50.0*t0;
         const double t6 = 50.0*t2;
-        out[0] = 290.0*t3 + 404.0*t1;
-        out[1] = t4;
-        out[2] = t5;
-        out[3] = t4;
-        out[4] = 290.0*t1 + 404.0*t3;
-        out[5] = t6;
-        out[6] = t5;
-        out[7] = t6;
-        out[8] = 132.0;
-    }
-    if (!open_frame_uuv_analysis_finite_(out, 9u)) {
-        open_frame_uuv_analysis_zero_(out, 9u);
-        return OPEN_FRAME_UUV_ERR_RANGE;
+        double res[9];
+        res[0] = 290.0*t3 + 404.0*t1;
+        res[1] = t4;
+        res[2] = t5;
+        res[3] = t4;
+        res[4] = 290.0*t1 + 404.0*t3;
+        res[5] = t6;
+        res[6] = t5;
+        res[7] = t6;
+        res[8] = 132.0;
+        if (!open_frame_uuv_analysis_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            open_frame_uuv_analysis_zero_(out, 9u);
+            return open_frame_uuv_analysis_finite_(eta, 3u) ? OPEN_FRAME_UUV_ERR_RANGE : OPEN_FRAME_UUV_ERR_NONFINITE;
+        }
+        open_frame_uuv_analysis_copy_(out, res, 9u);
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -135,7 +155,8 @@ int open_frame_uuv_M_eta_dot(const double eta[3], const double eta_dot[3], doubl
         open_frame_uuv_analysis_zero_(out, 9u);
         return OPEN_FRAME_UUV_ERR_NULL;
     }
-    if (!open_frame_uuv_analysis_finite_(eta, 3u) || !open_frame_uuv_analysis_finite_(eta_dot, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!open_frame_uuv_analysis_finite_(eta, 3u) || !open_frame_uuv_analysis_finite_(eta_dot, 2u)) {
         open_frame_uuv_analysis_zero_(out, 9u);
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
@@ -150,19 +171,22 @@ int open_frame_uuv_M_eta_dot(const double eta[3], const double eta_dot[3], doubl
         const double t5 = 50.0*psi_dot;
         const double t6 = -t0*t5;
         const double t7 = -t1*t5;
-        out[0] = t2;
-        out[1] = t4;
-        out[2] = t6;
-        out[3] = t4;
-        out[4] = -t2;
-        out[5] = t7;
-        out[6] = t6;
-        out[7] = t7;
-        out[8] = 0.0;
-    }
-    if (!open_frame_uuv_analysis_finite_(out, 9u)) {
-        open_frame_uuv_analysis_zero_(out, 9u);
-        return OPEN_FRAME_UUV_ERR_RANGE;
+        double res[9];
+        res[0] = t2;
+        res[1] = t4;
+        res[2] = t6;
+        res[3] = t4;
+        res[4] = -t2;
+        res[5] = t7;
+        res[6] = t6;
+        res[7] = t7;
+        res[8] = 0.0;
+        if (!open_frame_uuv_analysis_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            open_frame_uuv_analysis_zero_(out, 9u);
+            return open_frame_uuv_analysis_finite_(eta, 3u) && open_frame_uuv_analysis_finite_(eta_dot, 3u) ? OPEN_FRAME_UUV_ERR_RANGE : OPEN_FRAME_UUV_ERR_NONFINITE;
+        }
+        open_frame_uuv_analysis_copy_(out, res, 9u);
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -176,7 +200,8 @@ int open_frame_uuv_C_eta(const double eta[3], const double eta_dot[3], double ou
         open_frame_uuv_analysis_zero_(out, 9u);
         return OPEN_FRAME_UUV_ERR_NULL;
     }
-    if (!open_frame_uuv_analysis_finite_(eta, 3u) || !open_frame_uuv_analysis_finite_(eta_dot, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!open_frame_uuv_analysis_finite_(eta, 3u)) {
         open_frame_uuv_analysis_zero_(out, 9u);
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
@@ -197,19 +222,22 @@ int open_frame_uuv_C_eta(const double eta[3], const double eta_dot[3], double ou
         const double t7 = 404.0*v;
         const double t8 = -t7 - 50.0*psi_dot;
         const double t9 = t0*t5;
-        out[0] = t2;
-        out[1] = 290.0*t4 + 404.0*t3;
-        out[2] = -t6 + t0*t8;
-        out[3] = -404.0*t4 - 290.0*t3;
-        out[4] = -t2;
-        out[5] = t9 + t1*t8;
-        out[6] = t6 + t0*t7;
-        out[7] = -t9 + 404.0*t1*v;
-        out[8] = 0.0;
-    }
-    if (!open_frame_uuv_analysis_finite_(out, 9u)) {
-        open_frame_uuv_analysis_zero_(out, 9u);
-        return OPEN_FRAME_UUV_ERR_RANGE;
+        double res[9];
+        res[0] = t2;
+        res[1] = 290.0*t4 + 404.0*t3;
+        res[2] = -t6 + t0*t8;
+        res[3] = -404.0*t4 - 290.0*t3;
+        res[4] = -t2;
+        res[5] = t9 + t1*t8;
+        res[6] = t6 + t0*t7;
+        res[7] = -t9 + 404.0*t1*v;
+        res[8] = 0.0;
+        if (!open_frame_uuv_analysis_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            open_frame_uuv_analysis_zero_(out, 9u);
+            return open_frame_uuv_analysis_finite_(eta, 3u) && open_frame_uuv_analysis_finite_(eta_dot, 3u) ? OPEN_FRAME_UUV_ERR_RANGE : OPEN_FRAME_UUV_ERR_NONFINITE;
+        }
+        open_frame_uuv_analysis_copy_(out, res, 9u);
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -223,7 +251,8 @@ int open_frame_uuv_D_eta(const double eta[3], const double eta_dot[3], double ou
         open_frame_uuv_analysis_zero_(out, 9u);
         return OPEN_FRAME_UUV_ERR_NULL;
     }
-    if (!open_frame_uuv_analysis_finite_(eta, 3u) || !open_frame_uuv_analysis_finite_(eta_dot, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!open_frame_uuv_analysis_finite_(eta, 3u) || !open_frame_uuv_analysis_finite_(eta_dot + 2, 1u)) {
         open_frame_uuv_analysis_zero_(out, 9u);
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
@@ -240,19 +269,22 @@ int open_frame_uuv_D_eta(const double eta[3], const double eta_dot[3], double ou
         const double t4 = t0*t0;
         const double t5 = 268.0*fabs(v) + 95.0;
         const double t6 = t0*t1*t5 - t0*t1*t3;
-        out[0] = t2*t3 + t4*t5;
-        out[1] = t6;
-        out[2] = 0.0;
-        out[3] = t6;
-        out[4] = t2*t5 + t3*t4;
-        out[5] = 0.0;
-        out[6] = 0.0;
-        out[7] = 0.0;
-        out[8] = 105.0;
-    }
-    if (!open_frame_uuv_analysis_finite_(out, 9u)) {
-        open_frame_uuv_analysis_zero_(out, 9u);
-        return OPEN_FRAME_UUV_ERR_RANGE;
+        double res[9];
+        res[0] = t2*t3 + t4*t5;
+        res[1] = t6;
+        res[2] = 0.0;
+        res[3] = t6;
+        res[4] = t2*t5 + t3*t4;
+        res[5] = 0.0;
+        res[6] = 0.0;
+        res[7] = 0.0;
+        res[8] = 105.0;
+        if (!open_frame_uuv_analysis_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            open_frame_uuv_analysis_zero_(out, 9u);
+            return open_frame_uuv_analysis_finite_(eta, 3u) && open_frame_uuv_analysis_finite_(eta_dot, 3u) ? OPEN_FRAME_UUV_ERR_RANGE : OPEN_FRAME_UUV_ERR_NONFINITE;
+        }
+        open_frame_uuv_analysis_copy_(out, res, 9u);
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -266,18 +298,22 @@ int open_frame_uuv_g_eta(const double eta[3], double out[3])
         open_frame_uuv_analysis_zero_(out, 3u);
         return OPEN_FRAME_UUV_ERR_NULL;
     }
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
     if (!open_frame_uuv_analysis_finite_(eta, 3u)) {
         open_frame_uuv_analysis_zero_(out, 3u);
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
     {
-        out[0] = 0.0;
-        out[1] = 0.0;
-        out[2] = 0.0;
-    }
-    if (!open_frame_uuv_analysis_finite_(out, 3u)) {
-        open_frame_uuv_analysis_zero_(out, 3u);
-        return OPEN_FRAME_UUV_ERR_RANGE;
+        double res[3];
+        res[0] = 0.0;
+        res[1] = 0.0;
+        res[2] = 0.0;
+        if (!open_frame_uuv_analysis_finite_(res, 3u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            open_frame_uuv_analysis_zero_(out, 3u);
+            return open_frame_uuv_analysis_finite_(eta, 3u) ? OPEN_FRAME_UUV_ERR_RANGE : OPEN_FRAME_UUV_ERR_NONFINITE;
+        }
+        open_frame_uuv_analysis_copy_(out, res, 3u);
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -291,7 +327,8 @@ int open_frame_uuv_S_L_christoffel(const double eta[3], const double eta_dot[3],
         open_frame_uuv_analysis_zero_(out, 9u);
         return OPEN_FRAME_UUV_ERR_NULL;
     }
-    if (!open_frame_uuv_analysis_finite_(eta, 3u) || !open_frame_uuv_analysis_finite_(eta_dot, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!open_frame_uuv_analysis_finite_(eta, 3u)) {
         open_frame_uuv_analysis_zero_(out, 9u);
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
@@ -308,19 +345,22 @@ int open_frame_uuv_S_L_christoffel(const double eta[3], const double eta_dot[3],
         const double t3 = 25.0*psi_dot + 57.0*v;
         const double t4 = t1*t2 - t0*t3;
         const double t5 = t0*t2 + t1*t3;
-        out[0] = 0.0;
-        out[1] = 0.0;
-        out[2] = t4;
-        out[3] = 0.0;
-        out[4] = 0.0;
-        out[5] = -t5;
-        out[6] = -t4;
-        out[7] = t5;
-        out[8] = 0.0;
-    }
-    if (!open_frame_uuv_analysis_finite_(out, 9u)) {
-        open_frame_uuv_analysis_zero_(out, 9u);
-        return OPEN_FRAME_UUV_ERR_RANGE;
+        double res[9];
+        res[0] = 0.0;
+        res[1] = 0.0;
+        res[2] = t4;
+        res[3] = 0.0;
+        res[4] = 0.0;
+        res[5] = -t5;
+        res[6] = -t4;
+        res[7] = t5;
+        res[8] = 0.0;
+        if (!open_frame_uuv_analysis_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            open_frame_uuv_analysis_zero_(out, 9u);
+            return open_frame_uuv_analysis_finite_(eta, 3u) && open_frame_uuv_analysis_finite_(eta_dot, 3u) ? OPEN_FRAME_UUV_ERR_RANGE : OPEN_FRAME_UUV_ERR_NONFINITE;
+        }
+        open_frame_uuv_analysis_copy_(out, res, 9u);
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -334,7 +374,8 @@ int open_frame_uuv_S_L_alt(const double eta[3], const double eta_dot[3], double 
         open_frame_uuv_analysis_zero_(out, 9u);
         return OPEN_FRAME_UUV_ERR_NULL;
     }
-    if (!open_frame_uuv_analysis_finite_(eta, 3u) || !open_frame_uuv_analysis_finite_(eta_dot, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!open_frame_uuv_analysis_finite_(eta, 3u)) {
         open_frame_uuv_analysis_zero_(out, 9u);
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
@@ -356,19 +397,22 @@ int open_frame_uuv_S_L_alt(const double eta[3], const double eta_dot[3], double 
         const double t8 = 50.0*psi_dot + 404.0*v;
         const double t9 = -t8;
         const double t10 = t0*t6 + t1*t4;
-        out[0] = 0.0;
-        out[1] = t3;
-        out[2] = t5 - t7 + t0*t9;
-        out[3] = -t3;
-        out[4] = 0.0;
-        out[5] = t10 + t1*t9;
-        out[6] = t7 - t5 + t0*t8;
-        out[7] = -t10 + t1*t8;
-        out[8] = 0.0;
-    }
-    if (!open_frame_uuv_analysis_finite_(out, 9u)) {
-        open_frame_uuv_analysis_zero_(out, 9u);
-        return OPEN_FRAME_UUV_ERR_RANGE;
+        double res[9];
+        res[0] = 0.0;
+        res[1] = t3;
+        res[2] = t5 - t7 + t0*t9;
+        res[3] = -t3;
+        res[4] = 0.0;
+        res[5] = t10 + t1*t9;
+        res[6] = t7 - t5 + t0*t8;
+        res[7] = -t10 + t1*t8;
+        res[8] = 0.0;
+        if (!open_frame_uuv_analysis_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            open_frame_uuv_analysis_zero_(out, 9u);
+            return open_frame_uuv_analysis_finite_(eta, 3u) && open_frame_uuv_analysis_finite_(eta_dot, 3u) ? OPEN_FRAME_UUV_ERR_RANGE : OPEN_FRAME_UUV_ERR_NONFINITE;
+        }
+        open_frame_uuv_analysis_copy_(out, res, 9u);
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -382,7 +426,8 @@ int open_frame_uuv_L(const double eta[3], const double p[3], double out[9])
         open_frame_uuv_analysis_zero_(out, 9u);
         return OPEN_FRAME_UUV_ERR_NULL;
     }
-    if (!open_frame_uuv_analysis_finite_(eta, 3u) || !open_frame_uuv_analysis_finite_(p, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!open_frame_uuv_analysis_finite_(eta, 3u)) {
         open_frame_uuv_analysis_zero_(out, 9u);
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
@@ -411,19 +456,22 @@ int open_frame_uuv_L(const double eta[3], const double p[3], double out[9])
         const double t14 = t1*t2;
         const double t15 = t0*t3;
         const double t16 = 290.0*t4 + t1*t3 - t0*t2;
-        out[0] = t6*t7 + t8*t9;
-        out[1] = t10;
-        out[2] = t14 + t15 - t11 + t0*t13;
-        out[3] = t10;
-        out[4] = t6*t9 + t7*t8;
-        out[5] = t16 + t1*t13;
-        out[6] = t11 - t14 - t15 + t0*t12;
-        out[7] = -t16 + t1*t12;
-        out[8] = 105.0;
-    }
-    if (!open_frame_uuv_analysis_finite_(out, 9u)) {
-        open_frame_uuv_analysis_zero_(out, 9u);
-        return OPEN_FRAME_UUV_ERR_RANGE;
+        double res[9];
+        res[0] = t6*t7 + t8*t9;
+        res[1] = t10;
+        res[2] = t14 + t15 - t11 + t0*t13;
+        res[3] = t10;
+        res[4] = t6*t9 + t7*t8;
+        res[5] = t16 + t1*t13;
+        res[6] = t11 - t14 - t15 + t0*t12;
+        res[7] = -t16 + t1*t12;
+        res[8] = 105.0;
+        if (!open_frame_uuv_analysis_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            open_frame_uuv_analysis_zero_(out, 9u);
+            return open_frame_uuv_analysis_finite_(eta, 3u) && open_frame_uuv_analysis_finite_(p, 3u) ? OPEN_FRAME_UUV_ERR_RANGE : OPEN_FRAME_UUV_ERR_NONFINITE;
+        }
+        open_frame_uuv_analysis_copy_(out, res, 9u);
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -437,7 +485,8 @@ int open_frame_uuv_E(const double eta[3], const double p[3], double out[9])
         open_frame_uuv_analysis_zero_(out, 9u);
         return OPEN_FRAME_UUV_ERR_NULL;
     }
-    if (!open_frame_uuv_analysis_finite_(eta, 3u) || !open_frame_uuv_analysis_finite_(p, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!open_frame_uuv_analysis_finite_(eta, 3u)) {
         open_frame_uuv_analysis_zero_(out, 9u);
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
@@ -457,19 +506,22 @@ int open_frame_uuv_E(const double eta[3], const double p[3], double out[9])
         const double t5 = p_b1*t1;
         const double t6 = -p_b2 + 50.0*r;
         const double t7 = p_b1*t0;
-        out[0] = -t2;
-        out[1] = 290.0*t3 + 404.0*t4;
-        out[2] = -t5 + t0*t6;
-        out[3] = -404.0*t3 - 290.0*t4;
-        out[4] = t2;
-        out[5] = t7 + t1*t6;
-        out[6] = t5 + p_b2*t0;
-        out[7] = -t7 + p_b2*t1;
-        out[8] = 0.0;
-    }
-    if (!open_frame_uuv_analysis_finite_(out, 9u)) {
-        open_frame_uuv_analysis_zero_(out, 9u);
-        return OPEN_FRAME_UUV_ERR_RANGE;
+        double res[9];
+        res[0] = -t2;
+        res[1] = 290.0*t3 + 404.0*t4;
+        res[2] = -t5 + t0*t6;
+        res[3] = -404.0*t3 - 290.0*t4;
+        res[4] = t2;
+        res[5] = t7 + t1*t6;
+        res[6] = t5 + p_b2*t0;
+        res[7] = -t7 + p_b2*t1;
+        res[8] = 0.0;
+        if (!open_frame_uuv_analysis_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            open_frame_uuv_analysis_zero_(out, 9u);
+            return open_frame_uuv_analysis_finite_(eta, 3u) && open_frame_uuv_analysis_finite_(p, 3u) ? OPEN_FRAME_UUV_ERR_RANGE : OPEN_FRAME_UUV_ERR_NONFINITE;
+        }
+        open_frame_uuv_analysis_copy_(out, res, 9u);
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -483,7 +535,8 @@ int open_frame_uuv_S_H(const double eta[3], const double p[3], double out[9])
         open_frame_uuv_analysis_zero_(out, 9u);
         return OPEN_FRAME_UUV_ERR_NULL;
     }
-    if (!open_frame_uuv_analysis_finite_(eta, 3u) || !open_frame_uuv_analysis_finite_(p, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!open_frame_uuv_analysis_finite_(eta, 3u)) {
         open_frame_uuv_analysis_zero_(out, 9u);
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
@@ -503,19 +556,22 @@ int open_frame_uuv_S_H(const double eta[3], const double p[3], double out[9])
         const double t5 = p_b2 - 25.0*r;
         const double t6 = -t5;
         const double t7 = p_b1*t0;
-        out[0] = 0.0;
-        out[1] = t3;
-        out[2] = -t4 + t0*t6;
-        out[3] = -t3;
-        out[4] = 0.0;
-        out[5] = t7 + t1*t6;
-        out[6] = t4 + t0*t5;
-        out[7] = -t7 + t1*t5;
-        out[8] = 0.0;
-    }
-    if (!open_frame_uuv_analysis_finite_(out, 9u)) {
-        open_frame_uuv_analysis_zero_(out, 9u);
-        return OPEN_FRAME_UUV_ERR_RANGE;
+        double res[9];
+        res[0] = 0.0;
+        res[1] = t3;
+        res[2] = -t4 + t0*t6;
+        res[3] = -t3;
+        res[4] = 0.0;
+        res[5] = t7 + t1*t6;
+        res[6] = t4 + t0*t5;
+        res[7] = -t7 + t1*t5;
+        res[8] = 0.0;
+        if (!open_frame_uuv_analysis_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            open_frame_uuv_analysis_zero_(out, 9u);
+            return open_frame_uuv_analysis_finite_(eta, 3u) && open_frame_uuv_analysis_finite_(p, 3u) ? OPEN_FRAME_UUV_ERR_RANGE : OPEN_FRAME_UUV_ERR_NONFINITE;
+        }
+        open_frame_uuv_analysis_copy_(out, res, 9u);
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -529,7 +585,8 @@ int open_frame_uuv_D_H(const double eta[3], const double p[3], double out[9])
         open_frame_uuv_analysis_zero_(out, 9u);
         return OPEN_FRAME_UUV_ERR_NULL;
     }
-    if (!open_frame_uuv_analysis_finite_(eta, 3u) || !open_frame_uuv_analysis_finite_(p, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!open_frame_uuv_analysis_finite_(eta, 3u)) {
         open_frame_uuv_analysis_zero_(out, 9u);
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
@@ -549,19 +606,22 @@ int open_frame_uuv_D_H(const double eta[3], const double p[3], double out[9])
         const double t4 = t0*t0;
         const double t5 = 268.0*fabs(v) + 95.0;
         const double t6 = t0*t1*t5 - t0*t1*t3;
-        out[0] = t2*t3 + t4*t5;
-        out[1] = t6;
-        out[2] = 0.0;
-        out[3] = t6;
-        out[4] = t2*t5 + t3*t4;
-        out[5] = 0.0;
-        out[6] = 0.0;
-        out[7] = 0.0;
-        out[8] = 105.0;
-    }
-    if (!open_frame_uuv_analysis_finite_(out, 9u)) {
-        open_frame_uuv_analysis_zero_(out, 9u);
-        return OPEN_FRAME_UUV_ERR_RANGE;
+        double res[9];
+        res[0] = t2*t3 + t4*t5;
+        res[1] = t6;
+        res[2] = 0.0;
+        res[3] = t6;
+        res[4] = t2*t5 + t3*t4;
+        res[5] = 0.0;
+        res[6] = 0.0;
+        res[7] = 0.0;
+        res[8] = 105.0;
+        if (!open_frame_uuv_analysis_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            open_frame_uuv_analysis_zero_(out, 9u);
+            return open_frame_uuv_analysis_finite_(eta, 3u) && open_frame_uuv_analysis_finite_(p, 3u) ? OPEN_FRAME_UUV_ERR_RANGE : OPEN_FRAME_UUV_ERR_NONFINITE;
+        }
+        open_frame_uuv_analysis_copy_(out, res, 9u);
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -575,7 +635,8 @@ int open_frame_uuv_H_body(const double eta[3], const double p_b[3], double out[1
         open_frame_uuv_analysis_zero_(out, 1u);
         return OPEN_FRAME_UUV_ERR_NULL;
     }
-    if (!open_frame_uuv_analysis_finite_(eta, 3u) || !open_frame_uuv_analysis_finite_(p_b, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!open_frame_uuv_analysis_finite_(eta, 3u)) {
         open_frame_uuv_analysis_zero_(out, 1u);
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
@@ -583,11 +644,14 @@ int open_frame_uuv_H_body(const double eta[3], const double p_b[3], double out[1
         const double p_b1 = p_b[0];
         const double p_b2 = p_b[1];
         const double p_b3 = p_b[2];
-        out[0] = 0.0017241379310344827*p_b1*p_b1 + 0.5*p_b2*(-0.0009837097662705595*p_b3 + 0.002596993782954277*p_b2) + 0.5*p_b3*(-0.0009837097662705595*p_b2 + 0.00794837491146612*p_b3);
-    }
-    if (!open_frame_uuv_analysis_finite_(out, 1u)) {
-        open_frame_uuv_analysis_zero_(out, 1u);
-        return OPEN_FRAME_UUV_ERR_RANGE;
+        double res[1];
+        res[0] = 0.0017241379310344827*p_b1*p_b1 + 0.5*p_b2*(-0.0009837097662705595*p_b3 + 0.002596993782954277*p_b2) + 0.5*p_b3*(-0.0009837097662705595*p_b2 + 0.00794837491146612*p_b3);
+        if (!open_frame_uuv_analysis_finite_(res, 1u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            open_frame_uuv_analysis_zero_(out, 1u);
+            return open_frame_uuv_analysis_finite_(eta, 3u) && open_frame_uuv_analysis_finite_(p_b, 3u) ? OPEN_FRAME_UUV_ERR_RANGE : OPEN_FRAME_UUV_ERR_NONFINITE;
+        }
+        open_frame_uuv_analysis_copy_(out, res, 1u);
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -601,7 +665,8 @@ int open_frame_uuv_H_inertial(const double eta[3], const double p[3], double out
         open_frame_uuv_analysis_zero_(out, 1u);
         return OPEN_FRAME_UUV_ERR_NULL;
     }
-    if (!open_frame_uuv_analysis_finite_(eta, 3u) || !open_frame_uuv_analysis_finite_(p, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!open_frame_uuv_analysis_finite_(eta, 3u)) {
         open_frame_uuv_analysis_zero_(out, 1u);
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
@@ -614,11 +679,14 @@ int open_frame_uuv_H_inertial(const double eta[3], const double p[3], double out
         const double p_b1 = p_n1*t0 + p_n2*t1;
         const double p_b2 = p_n2*t0 - p_n1*t1;
         const double p_n3 = p[2];
-        out[0] = 0.0017241379310344827*p_b1*p_b1 + 0.5*p_b2*(-0.0009837097662705595*p_n3 + 0.002596993782954277*p_b2) + 0.5*p_n3*(-0.0009837097662705595*p_b2 + 0.00794837491146612*p_n3);
-    }
-    if (!open_frame_uuv_analysis_finite_(out, 1u)) {
-        open_frame_uuv_analysis_zero_(out, 1u);
-        return OPEN_FRAME_UUV_ERR_RANGE;
+        double res[1];
+        res[0] = 0.0017241379310344827*p_b1*p_b1 + 0.5*p_b2*(-0.0009837097662705595*p_n3 + 0.002596993782954277*p_b2) + 0.5*p_n3*(-0.0009837097662705595*p_b2 + 0.00794837491146612*p_n3);
+        if (!open_frame_uuv_analysis_finite_(res, 1u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            open_frame_uuv_analysis_zero_(out, 1u);
+            return open_frame_uuv_analysis_finite_(eta, 3u) && open_frame_uuv_analysis_finite_(p, 3u) ? OPEN_FRAME_UUV_ERR_RANGE : OPEN_FRAME_UUV_ERR_NONFINITE;
+        }
+        open_frame_uuv_analysis_copy_(out, res, 1u);
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -632,7 +700,8 @@ int open_frame_uuv_f_inertial(const double eta[3], const double p[3], const doub
         open_frame_uuv_analysis_zero_(out, 6u);
         return OPEN_FRAME_UUV_ERR_NULL;
     }
-    if (!open_frame_uuv_analysis_finite_(eta, 3u) || !open_frame_uuv_analysis_finite_(p, 3u) || !open_frame_uuv_analysis_finite_(tau, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!open_frame_uuv_analysis_finite_(eta, 3u)) {
         open_frame_uuv_analysis_zero_(out, 6u);
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
@@ -666,16 +735,19 @@ int open_frame_uuv_f_inertial(const double eta[3], const double p[3], const doub
         const double tau1 = tau[0];
         const double tau2 = tau[1];
         const double tau3 = tau[2];
-        out[0] = x_dot;
-        out[1] = y_dot;
-        out[2] = r;
-        out[3] = t0*tau1 - r*(t14 + t15 - t11 + t0*t13) - t1*tau2 - t10*y_dot - x_dot*(t6*t7 + t8*t9);
-        out[4] = t0*tau2 + t1*tau1 - r*(t16 + t1*t13) - t10*x_dot - y_dot*(t6*t9 + t7*t8);
-        out[5] = tau3 - 105.0*r + t2*v - t3*u - x_dot*(t11 - t14 - t15 + t0*t12) - y_dot*(-t16 + t1*t12);
-    }
-    if (!open_frame_uuv_analysis_finite_(out, 6u)) {
-        open_frame_uuv_analysis_zero_(out, 6u);
-        return OPEN_FRAME_UUV_ERR_RANGE;
+        double res[6];
+        res[0] = x_dot;
+        res[1] = y_dot;
+        res[2] = r;
+        res[3] = t0*tau1 - r*(t14 + t15 - t11 + t0*t13) - t1*tau2 - t10*y_dot - x_dot*(t6*t7 + t8*t9);
+        res[4] = t0*tau2 + t1*tau1 - r*(t16 + t1*t13) - t10*x_dot - y_dot*(t6*t9 + t7*t8);
+        res[5] = tau3 - 105.0*r + t2*v - t3*u - x_dot*(t11 - t14 - t15 + t0*t12) - y_dot*(-t16 + t1*t12);
+        if (!open_frame_uuv_analysis_finite_(res, 6u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            open_frame_uuv_analysis_zero_(out, 6u);
+            return open_frame_uuv_analysis_finite_(eta, 3u) && open_frame_uuv_analysis_finite_(p, 3u) && open_frame_uuv_analysis_finite_(tau, 3u) ? OPEN_FRAME_UUV_ERR_RANGE : OPEN_FRAME_UUV_ERR_NONFINITE;
+        }
+        open_frame_uuv_analysis_copy_(out, res, 6u);
     }
     return OPEN_FRAME_UUV_OK;
 }

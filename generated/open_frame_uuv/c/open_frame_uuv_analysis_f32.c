@@ -19,6 +19,14 @@ static void open_frame_uuv_analysis_f32_zero_(float *out, size_t n)
     }
 }
 
+static void open_frame_uuv_analysis_f32_copy_(float *out, const float *x, size_t n)
+{
+    size_t i;
+    for (i = 0; i < n; ++i) {
+        out[i] = x[i];
+    }
+}
+
 static int open_frame_uuv_analysis_f32_finite_(const float *x, size_t n)
 {
     size_t i;
@@ -39,6 +47,7 @@ int open_frame_uuv_f32_J_inv(const float eta[3], float out[9])
         open_frame_uuv_analysis_f32_zero_(out, 9u);
         return OPEN_FRAME_UUV_ERR_NULL;
     }
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
     if (!open_frame_uuv_analysis_f32_finite_(eta, 3u)) {
         open_frame_uuv_analysis_f32_zero_(out, 9u);
         return OPEN_FRAME_UUV_ERR_NONFINITE;
@@ -47,19 +56,22 @@ int open_frame_uuv_f32_J_inv(const float eta[3], float out[9])
         const float psi = eta[2];
         const float t0 = cosf(psi);
         const float t1 = sinf(psi);
-        out[0] = t0;
-        out[1] = t1;
-        out[2] = 0.0f;
-        out[3] = -t1;
-        out[4] = t0;
-        out[5] = 0.0f;
-        out[6] = 0.0f;
-        out[7] = 0.0f;
-        out[8] = 1.0f;
-    }
-    if (!open_frame_uuv_analysis_f32_finite_(out, 9u)) {
-        open_frame_uuv_analysis_f32_zero_(out, 9u);
-        return OPEN_FRAME_UUV_ERR_RANGE;
+        float res[9];
+        res[0] = t0;
+        res[1] = t1;
+        res[2] = 0.0f;
+        res[3] = -t1;
+        res[4] = t0;
+        res[5] = 0.0f;
+        res[6] = 0.0f;
+        res[7] = 0.0f;
+        res[8] = 1.0f;
+        if (!open_frame_uuv_analysis_f32_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            open_frame_uuv_analysis_f32_zero_(out, 9u);
+            return open_frame_uuv_analysis_f32_finite_(eta, 3u) ? OPEN_FRAME_UUV_ERR_RANGE : OPEN_FRAME_UUV_ERR_NONFINITE;
+        }
+        open_frame_uuv_analysis_f32_copy_(out, res, 9u);
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -73,16 +85,20 @@ int open_frame_uuv_f32_potential(const float eta[3], float out[1])
         open_frame_uuv_analysis_f32_zero_(out, 1u);
         return OPEN_FRAME_UUV_ERR_NULL;
     }
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
     if (!open_frame_uuv_analysis_f32_finite_(eta, 3u)) {
         open_frame_uuv_analysis_f32_zero_(out, 1u);
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
     {
-        out[0] = 0.0f;
-    }
-    if (!open_frame_uuv_analysis_f32_finite_(out, 1u)) {
-        open_frame_uuv_analysis_f32_zero_(out, 1u);
-        return OPEN_FRAME_UUV_ERR_RANGE;
+        float res[1];
+        res[0] = 0.0f;
+        if (!open_frame_uuv_analysis_f32_finite_(res, 1u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            open_frame_uuv_analysis_f32_zero_(out, 1u);
+            return open_frame_uuv_analysis_f32_finite_(eta, 3u) ? OPEN_FRAME_UUV_ERR_RANGE : OPEN_FRAME_UUV_ERR_NONFINITE;
+        }
+        open_frame_uuv_analysis_f32_copy_(out, res, 1u);
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -96,6 +112,7 @@ int open_frame_uuv_f32_M_eta(const float eta[3], float out[9])
         open_frame_uuv_analysis_f32_zero_(out, 9u);
         return OPEN_FRAME_UUV_ERR_NULL;
     }
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
     if (!open_frame_uuv_analysis_f32_finite_(eta, 3u)) {
         open_frame_uuv_analysis_f32_zero_(out, 9u);
         return OPEN_FRAME_UUV_ERR_NONFINITE;
@@ -109,19 +126,22 @@ int open_frame_uuv_f32_M_eta(const float eta[3], float out[9])
         const float t4 = -114.0f*t0*t2;
         const float t5 = -50.0f*t0;
         const float t6 = 50.0f*t2;
-        out[0] = 290.0f*t3 + 404.0f*t1;
-        out[1] = t4;
-        out[2] = t5;
-        out[3] = t4;
-        out[4] = 290.0f*t1 + 404.0f*t3;
-        out[5] = t6;
-        out[6] = t5;
-        out[7] = t6;
-        out[8] = 132.0f;
-    }
-    if (!open_frame_uuv_analysis_f32_finite_(out, 9u)) {
-        open_frame_uuv_analysis_f32_zero_(out, 9u);
-        return OPEN_FRAME_UUV_ERR_RANGE;
+        float res[9];
+        res[0] = 290.0f*t3 + 404.0f*t1;
+        res[1] = t4;
+        res[2] = t5;
+        res[3] = t4;
+        res[4] = 290.0f*t1 + 404.0f*t3;
+        res[5] = t6;
+        res[6] = t5;
+        res[7] = t6;
+        res[8] = 132.0f;
+        if (!open_frame_uuv_analysis_f32_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            open_frame_uuv_analysis_f32_zero_(out, 9u);
+            return open_frame_uuv_analysis_f32_finite_(eta, 3u) ? OPEN_FRAME_UUV_ERR_RANGE : OPEN_FRAME_UUV_ERR_NONFINITE;
+        }
+        open_frame_uuv_analysis_f32_copy_(out, res, 9u);
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -135,7 +155,8 @@ int open_frame_uuv_f32_M_eta_dot(const float eta[3], const float eta_dot[3], flo
         open_frame_uuv_analysis_f32_zero_(out, 9u);
         return OPEN_FRAME_UUV_ERR_NULL;
     }
-    if (!open_frame_uuv_analysis_f32_finite_(eta, 3u) || !open_frame_uuv_analysis_f32_finite_(eta_dot, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!open_frame_uuv_analysis_f32_finite_(eta, 3u) || !open_frame_uuv_analysis_f32_finite_(eta_dot, 2u)) {
         open_frame_uuv_analysis_f32_zero_(out, 9u);
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
@@ -150,19 +171,22 @@ int open_frame_uuv_f32_M_eta_dot(const float eta[3], const float eta_dot[3], flo
         const float t5 = 50.0f*psi_dot;
         const float t6 = -t0*t5;
         const float t7 = -t1*t5;
-        out[0] = t2;
-        out[1] = t4;
-        out[2] = t6;
-        out[3] = t4;
-        out[4] = -t2;
-        out[5] = t7;
-        out[6] = t6;
-        out[7] = t7;
-        out[8] = 0.0f;
-    }
-    if (!open_frame_uuv_analysis_f32_finite_(out, 9u)) {
-        open_frame_uuv_analysis_f32_zero_(out, 9u);
-        return OPEN_FRAME_UUV_ERR_RANGE;
+        float res[9];
+        res[0] = t2;
+        res[1] = t4;
+        res[2] = t6;
+        res[3] = t4;
+        res[4] = -t2;
+        res[5] = t7;
+        res[6] = t6;
+        res[7] = t7;
+        res[8] = 0.0f;
+        if (!open_frame_uuv_analysis_f32_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            open_frame_uuv_analysis_f32_zero_(out, 9u);
+            return open_frame_uuv_analysis_f32_finite_(eta, 3u) && open_frame_uuv_analysis_f32_finite_(eta_dot, 3u) ? OPEN_FRAME_UUV_ERR_RANGE : OPEN_FRAME_UUV_ERR_NONFINITE;
+        }
+        open_frame_uuv_analysis_f32_copy_(out, res, 9u);
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -176,7 +200,8 @@ int open_frame_uuv_f32_C_eta(const float eta[3], const float eta_dot[3], float o
         open_frame_uuv_analysis_f32_zero_(out, 9u);
         return OPEN_FRAME_UUV_ERR_NULL;
     }
-    if (!open_frame_uuv_analysis_f32_finite_(eta, 3u) || !open_frame_uuv_analysis_f32_finite_(eta_dot, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!open_frame_uuv_analysis_f32_finite_(eta, 3u)) {
         open_frame_uuv_analysis_f32_zero_(out, 9u);
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
@@ -197,19 +222,22 @@ int open_frame_uuv_f32_C_eta(const float eta[3], const float eta_dot[3], float o
         const float t7 = 404.0f*v;
         const float t8 = -t7 - 50.0f*psi_dot;
         const float t9 = t0*t5;
-        out[0] = t2;
-        out[1] = 290.0f*t4 + 404.0f*t3;
-        out[2] = -t6 + t0*t8;
-        out[3] = -404.0f*t4 - 290.0f*t3;
-        out[4] = -t2;
-        out[5] = t9 + t1*t8;
-        out[6] = t6 + t0*t7;
-        out[7] = -t9 + 404.0f*t1*v;
-        out[8] = 0.0f;
-    }
-    if (!open_frame_uuv_analysis_f32_finite_(out, 9u)) {
-        open_frame_uuv_analysis_f32_zero_(out, 9u);
-        return OPEN_FRAME_UUV_ERR_RANGE;
+        float res[9];
+        res[0] = t2;
+        res[1] = 290.0f*t4 + 404.0f*t3;
+        res[2] = -t6 + t0*t8;
+        res[3] = -404.0f*t4 - 290.0f*t3;
+        res[4] = -t2;
+        res[5] = t9 + t1*t8;
+        res[6] = t6 + t0*t7;
+        res[7] = -t9 + 404.0f*t1*v;
+        res[8] = 0.0f;
+        if (!open_frame_uuv_analysis_f32_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            open_frame_uuv_analysis_f32_zero_(out, 9u);
+            return open_frame_uuv_analysis_f32_finite_(eta, 3u) && open_frame_uuv_analysis_f32_finite_(eta_dot, 3u) ? OPEN_FRAME_UUV_ERR_RANGE : OPEN_FRAME_UUV_ERR_NONFINITE;
+        }
+        open_frame_uuv_analysis_f32_copy_(out, res, 9u);
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -223,7 +251,8 @@ int open_frame_uuv_f32_D_eta(const float eta[3], const float eta_dot[3], float o
         open_frame_uuv_analysis_f32_zero_(out, 9u);
         return OPEN_FRAME_UUV_ERR_NULL;
     }
-    if (!open_frame_uuv_analysis_f32_finite_(eta, 3u) || !open_frame_uuv_analysis_f32_finite_(eta_dot, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!open_frame_uuv_analysis_f32_finite_(eta, 3u) || !open_frame_uuv_analysis_f32_finite_(eta_dot + 2, 1u)) {
         open_frame_uuv_analysis_f32_zero_(out, 9u);
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
@@ -240,19 +269,22 @@ int open_frame_uuv_f32_D_eta(const float eta[3], const float eta_dot[3], float o
         const float t4 = t0*t0;
         const float t5 = 268.0f*fabsf(v) + 95.0f;
         const float t6 = t0*t1*t5 - t0*t1*t3;
-        out[0] = t2*t3 + t4*t5;
-        out[1] = t6;
-        out[2] = 0.0f;
-        out[3] = t6;
-        out[4] = t2*t5 + t3*t4;
-        out[5] = 0.0f;
-        out[6] = 0.0f;
-        out[7] = 0.0f;
-        out[8] = 105.0f;
-    }
-    if (!open_frame_uuv_analysis_f32_finite_(out, 9u)) {
-        open_frame_uuv_analysis_f32_zero_(out, 9u);
-        return OPEN_FRAME_UUV_ERR_RANGE;
+        float res[9];
+        res[0] = t2*t3 + t4*t5;
+        res[1] = t6;
+        res[2] = 0.0f;
+        res[3] = t6;
+        res[4] = t2*t5 + t3*t4;
+        res[5] = 0.0f;
+        res[6] = 0.0f;
+        res[7] = 0.0f;
+        res[8] = 105.0f;
+        if (!open_frame_uuv_analysis_f32_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            open_frame_uuv_analysis_f32_zero_(out, 9u);
+            return open_frame_uuv_analysis_f32_finite_(eta, 3u) && open_frame_uuv_analysis_f32_finite_(eta_dot, 3u) ? OPEN_FRAME_UUV_ERR_RANGE : OPEN_FRAME_UUV_ERR_NONFINITE;
+        }
+        open_frame_uuv_analysis_f32_copy_(out, res, 9u);
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -266,18 +298,22 @@ int open_frame_uuv_f32_g_eta(const float eta[3], float out[3])
         open_frame_uuv_analysis_f32_zero_(out, 3u);
         return OPEN_FRAME_UUV_ERR_NULL;
     }
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
     if (!open_frame_uuv_analysis_f32_finite_(eta, 3u)) {
         open_frame_uuv_analysis_f32_zero_(out, 3u);
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
     {
-        out[0] = 0.0f;
-        out[1] = 0.0f;
-        out[2] = 0.0f;
-    }
-    if (!open_frame_uuv_analysis_f32_finite_(out, 3u)) {
-        open_frame_uuv_analysis_f32_zero_(out, 3u);
-        return OPEN_FRAME_UUV_ERR_RANGE;
+        float res[3];
+        res[0] = 0.0f;
+        res[1] = 0.0f;
+        res[2] = 0.0f;
+        if (!open_frame_uuv_analysis_f32_finite_(res, 3u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            open_frame_uuv_analysis_f32_zero_(out, 3u);
+            return open_frame_uuv_analysis_f32_finite_(eta, 3u) ? OPEN_FRAME_UUV_ERR_RANGE : OPEN_FRAME_UUV_ERR_NONFINITE;
+        }
+        open_frame_uuv_analysis_f32_copy_(out, res, 3u);
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -291,7 +327,8 @@ int open_frame_uuv_f32_S_L_christoffel(const float eta[3], const float eta_dot[3
         open_frame_uuv_analysis_f32_zero_(out, 9u);
         return OPEN_FRAME_UUV_ERR_NULL;
     }
-    if (!open_frame_uuv_analysis_f32_finite_(eta, 3u) || !open_frame_uuv_analysis_f32_finite_(eta_dot, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!open_frame_uuv_analysis_f32_finite_(eta, 3u)) {
         open_frame_uuv_analysis_f32_zero_(out, 9u);
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
@@ -308,19 +345,22 @@ int open_frame_uuv_f32_S_L_christoffel(const float eta[3], const float eta_dot[3
         const float t3 = 25.0f*psi_dot + 57.0f*v;
         const float t4 = t1*t2 - t0*t3;
         const float t5 = t0*t2 + t1*t3;
-        out[0] = 0.0f;
-        out[1] = 0.0f;
-        out[2] = t4;
-        out[3] = 0.0f;
-        out[4] = 0.0f;
-        out[5] = -t5;
-        out[6] = -t4;
-        out[7] = t5;
-        out[8] = 0.0f;
-    }
-    if (!open_frame_uuv_analysis_f32_finite_(out, 9u)) {
-        open_frame_uuv_analysis_f32_zero_(out, 9u);
-        return OPEN_FRAME_UUV_ERR_RANGE;
+        float res[9];
+        res[0] = 0.0f;
+        res[1] = 0.0f;
+        res[2] = t4;
+        res[3] = 0.0f;
+        res[4] = 0.0f;
+        res[5] = -t5;
+        res[6] = -t4;
+        res[7] = t5;
+        res[8] = 0.0f;
+        if (!open_frame_uuv_analysis_f32_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            open_frame_uuv_analysis_f32_zero_(out, 9u);
+            return open_frame_uuv_analysis_f32_finite_(eta, 3u) && open_frame_uuv_analysis_f32_finite_(eta_dot, 3u) ? OPEN_FRAME_UUV_ERR_RANGE : OPEN_FRAME_UUV_ERR_NONFINITE;
+        }
+        open_frame_uuv_analysis_f32_copy_(out, res, 9u);
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -334,7 +374,8 @@ int open_frame_uuv_f32_S_L_alt(const float eta[3], const float eta_dot[3], float
         open_frame_uuv_analysis_f32_zero_(out, 9u);
         return OPEN_FRAME_UUV_ERR_NULL;
     }
-    if (!open_frame_uuv_analysis_f32_finite_(eta, 3u) || !open_frame_uuv_analysis_f32_finite_(eta_dot, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!open_frame_uuv_analysis_f32_finite_(eta, 3u)) {
         open_frame_uuv_analysis_f32_zero_(out, 9u);
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
@@ -356,19 +397,22 @@ int open_frame_uuv_f32_S_L_alt(const float eta[3], const float eta_dot[3], float
         const float t8 = 50.0f*psi_dot + 404.0f*v;
         const float t9 = -t8;
         const float t10 = t0*t6 + t1*t4;
-        out[0] = 0.0f;
-        out[1] = t3;
-        out[2] = t5 - t7 + t0*t9;
-        out[3] = -t3;
-        out[4] = 0.0f;
-        out[5] = t10 + t1*t9;
-        out[6] = t7 - t5 + t0*t8;
-        out[7] = -t10 + t1*t8;
-        out[8] = 0.0f;
-    }
-    if (!open_frame_uuv_analysis_f32_finite_(out, 9u)) {
-        open_frame_uuv_analysis_f32_zero_(out, 9u);
-        return OPEN_FRAME_UUV_ERR_RANGE;
+        float res[9];
+        res[0] = 0.0f;
+        res[1] = t3;
+        res[2] = t5 - t7 + t0*t9;
+        res[3] = -t3;
+        res[4] = 0.0f;
+        res[5] = t10 + t1*t9;
+        res[6] = t7 - t5 + t0*t8;
+        res[7] = -t10 + t1*t8;
+        res[8] = 0.0f;
+        if (!open_frame_uuv_analysis_f32_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            open_frame_uuv_analysis_f32_zero_(out, 9u);
+            return open_frame_uuv_analysis_f32_finite_(eta, 3u) && open_frame_uuv_analysis_f32_finite_(eta_dot, 3u) ? OPEN_FRAME_UUV_ERR_RANGE : OPEN_FRAME_UUV_ERR_NONFINITE;
+        }
+        open_frame_uuv_analysis_f32_copy_(out, res, 9u);
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -382,7 +426,8 @@ int open_frame_uuv_f32_L(const float eta[3], const float p[3], float out[9])
         open_frame_uuv_analysis_f32_zero_(out, 9u);
         return OPEN_FRAME_UUV_ERR_NULL;
     }
-    if (!open_frame_uuv_analysis_f32_finite_(eta, 3u) || !open_frame_uuv_analysis_f32_finite_(p, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!open_frame_uuv_analysis_f32_finite_(eta, 3u)) {
         open_frame_uuv_analysis_f32_zero_(out, 9u);
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
@@ -411,19 +456,22 @@ int open_frame_uuv_f32_L(const float eta[3], const float p[3], float out[9])
         const float t14 = t1*t2;
         const float t15 = t0*t3;
         const float t16 = 290.0f*t4 + t1*t3 - t0*t2;
-        out[0] = t6*t7 + t8*t9;
-        out[1] = t10;
-        out[2] = t14 + t15 - t11 + t0*t13;
-        out[3] = t10;
-        out[4] = t6*t9 + t7*t8;
-        out[5] = t16 + t1*t13;
-        out[6] = t11 - t14 - t15 + t0*t12;
-        out[7] = -t16 + t1*t12;
-        out[8] = 105.0f;
-    }
-    if (!open_frame_uuv_analysis_f32_finite_(out, 9u)) {
-        open_frame_uuv_analysis_f32_zero_(out, 9u);
-        return OPEN_FRAME_UUV_ERR_RANGE;
+        float res[9];
+        res[0] = t6*t7 + t8*t9;
+        res[1] = t10;
+        res[2] = t14 + t15 - t11 + t0*t13;
+        res[3] = t10;
+        res[4] = t6*t9 + t7*t8;
+        res[5] = t16 + t1*t13;
+        res[6] = t11 - t14 - t15 + t0*t12;
+        res[7] = -t16 + t1*t12;
+        res[8] = 105.0f;
+        if (!open_frame_uuv_analysis_f32_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            open_frame_uuv_analysis_f32_zero_(out, 9u);
+            return open_frame_uuv_analysis_f32_finite_(eta, 3u) && open_frame_uuv_analysis_f32_finite_(p, 3u) ? OPEN_FRAME_UUV_ERR_RANGE : OPEN_FRAME_UUV_ERR_NONFINITE;
+        }
+        open_frame_uuv_analysis_f32_copy_(out, res, 9u);
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -437,7 +485,8 @@ int open_frame_uuv_f32_E(const float eta[3], const float p[3], float out[9])
         open_frame_uuv_analysis_f32_zero_(out, 9u);
         return OPEN_FRAME_UUV_ERR_NULL;
     }
-    if (!open_frame_uuv_analysis_f32_finite_(eta, 3u) || !open_frame_uuv_analysis_f32_finite_(p, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!open_frame_uuv_analysis_f32_finite_(eta, 3u)) {
         open_frame_uuv_analysis_f32_zero_(out, 9u);
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
@@ -457,19 +506,22 @@ int open_frame_uuv_f32_E(const float eta[3], const float p[3], float out[9])
         const float t5 = p_b1*t1;
         const float t6 = -p_b2 + 50.0f*r;
         const float t7 = p_b1*t0;
-        out[0] = -t2;
-        out[1] = 290.0f*t3 + 404.0f*t4;
-        out[2] = -t5 + t0*t6;
-        out[3] = -404.0f*t3 - 290.0f*t4;
-        out[4] = t2;
-        out[5] = t7 + t1*t6;
-        out[6] = t5 + p_b2*t0;
-        out[7] = -t7 + p_b2*t1;
-        out[8] = 0.0f;
-    }
-    if (!open_frame_uuv_analysis_f32_finite_(out, 9u)) {
-        open_frame_uuv_analysis_f32_zero_(out, 9u);
-        return OPEN_FRAME_UUV_ERR_RANGE;
+        float res[9];
+        res[0] = -t2;
+        res[1] = 290.0f*t3 + 404.0f*t4;
+        res[2] = -t5 + t0*t6;
+        res[3] = -404.0f*t3 - 290.0f*t4;
+        res[4] = t2;
+        res[5] = t7 + t1*t6;
+        res[6] = t5 + p_b2*t0;
+        res[7] = -t7 + p_b2*t1;
+        res[8] = 0.0f;
+        if (!open_frame_uuv_analysis_f32_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            open_frame_uuv_analysis_f32_zero_(out, 9u);
+            return open_frame_uuv_analysis_f32_finite_(eta, 3u) && open_frame_uuv_analysis_f32_finite_(p, 3u) ? OPEN_FRAME_UUV_ERR_RANGE : OPEN_FRAME_UUV_ERR_NONFINITE;
+        }
+        open_frame_uuv_analysis_f32_copy_(out, res, 9u);
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -483,7 +535,8 @@ int open_frame_uuv_f32_S_H(const float eta[3], const float p[3], float out[9])
         open_frame_uuv_analysis_f32_zero_(out, 9u);
         return OPEN_FRAME_UUV_ERR_NULL;
     }
-    if (!open_frame_uuv_analysis_f32_finite_(eta, 3u) || !open_frame_uuv_analysis_f32_finite_(p, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!open_frame_uuv_analysis_f32_finite_(eta, 3u)) {
         open_frame_uuv_analysis_f32_zero_(out, 9u);
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
@@ -503,19 +556,22 @@ int open_frame_uuv_f32_S_H(const float eta[3], const float p[3], float out[9])
         const float t5 = p_b2 - 25.0f*r;
         const float t6 = -t5;
         const float t7 = p_b1*t0;
-        out[0] = 0.0f;
-        out[1] = t3;
-        out[2] = -t4 + t0*t6;
-        out[3] = -t3;
-        out[4] = 0.0f;
-        out[5] = t7 + t1*t6;
-        out[6] = t4 + t0*t5;
-        out[7] = -t7 + t1*t5;
-        out[8] = 0.0f;
-    }
-    if (!open_frame_uuv_analysis_f32_finite_(out, 9u)) {
-        open_frame_uuv_analysis_f32_zero_(out, 9u);
-        return OPEN_FRAME_UUV_ERR_RANGE;
+        float res[9];
+        res[0] = 0.0f;
+        res[1] = t3;
+        res[2] = -t4 + t0*t6;
+        res[3] = -t3;
+        res[4] = 0.0f;
+        res[5] = t7 + t1*t6;
+        res[6] = t4 + t0*t5;
+        res[7] = -t7 + t1*t5;
+        res[8] = 0.0f;
+        if (!open_frame_uuv_analysis_f32_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            open_frame_uuv_analysis_f32_zero_(out, 9u);
+            return open_frame_uuv_analysis_f32_finite_(eta, 3u) && open_frame_uuv_analysis_f32_finite_(p, 3u) ? OPEN_FRAME_UUV_ERR_RANGE : OPEN_FRAME_UUV_ERR_NONFINITE;
+        }
+        open_frame_uuv_analysis_f32_copy_(out, res, 9u);
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -529,7 +585,8 @@ int open_frame_uuv_f32_D_H(const float eta[3], const float p[3], float out[9])
         open_frame_uuv_analysis_f32_zero_(out, 9u);
         return OPEN_FRAME_UUV_ERR_NULL;
     }
-    if (!open_frame_uuv_analysis_f32_finite_(eta, 3u) || !open_frame_uuv_analysis_f32_finite_(p, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!open_frame_uuv_analysis_f32_finite_(eta, 3u)) {
         open_frame_uuv_analysis_f32_zero_(out, 9u);
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
@@ -549,19 +606,22 @@ int open_frame_uuv_f32_D_H(const float eta[3], const float p[3], float out[9])
         const float t4 = t0*t0;
         const float t5 = 268.0f*fabsf(v) + 95.0f;
         const float t6 = t0*t1*t5 - t0*t1*t3;
-        out[0] = t2*t3 + t4*t5;
-        out[1] = t6;
-        out[2] = 0.0f;
-        out[3] = t6;
-        out[4] = t2*t5 + t3*t4;
-        out[5] = 0.0f;
-        out[6] = 0.0f;
-        out[7] = 0.0f;
-        out[8] = 105.0f;
-    }
-    if (!open_frame_uuv_analysis_f32_finite_(out, 9u)) {
-        open_frame_uuv_analysis_f32_zero_(out, 9u);
-        return OPEN_FRAME_UUV_ERR_RANGE;
+        float res[9];
+        res[0] = t2*t3 + t4*t5;
+        res[1] = t6;
+        res[2] = 0.0f;
+        res[3] = t6;
+        res[4] = t2*t5 + t3*t4;
+        res[5] = 0.0f;
+        res[6] = 0.0f;
+        res[7] = 0.0f;
+        res[8] = 105.0f;
+        if (!open_frame_uuv_analysis_f32_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            open_frame_uuv_analysis_f32_zero_(out, 9u);
+            return open_frame_uuv_analysis_f32_finite_(eta, 3u) && open_frame_uuv_analysis_f32_finite_(p, 3u) ? OPEN_FRAME_UUV_ERR_RANGE : OPEN_FRAME_UUV_ERR_NONFINITE;
+        }
+        open_frame_uuv_analysis_f32_copy_(out, res, 9u);
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -575,7 +635,8 @@ int open_frame_uuv_f32_H_body(const float eta[3], const float p_b[3], float out[
         open_frame_uuv_analysis_f32_zero_(out, 1u);
         return OPEN_FRAME_UUV_ERR_NULL;
     }
-    if (!open_frame_uuv_analysis_f32_finite_(eta, 3u) || !open_frame_uuv_analysis_f32_finite_(p_b, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!open_frame_uuv_analysis_f32_finite_(eta, 3u)) {
         open_frame_uuv_analysis_f32_zero_(out, 1u);
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
@@ -583,11 +644,14 @@ int open_frame_uuv_f32_H_body(const float eta[3], const float p_b[3], float out[
         const float p_b1 = p_b[0];
         const float p_b2 = p_b[1];
         const float p_b3 = p_b[2];
-        out[0] = 0.0017241379f*p_b1*p_b1 + 0.5f*p_b2*(-0.0009837098f*p_b3 + 0.0025969937f*p_b2) + 0.5f*p_b3*(-0.0009837098f*p_b2 + 0.007948375f*p_b3);
-    }
-    if (!open_frame_uuv_analysis_f32_finite_(out, 1u)) {
-        open_frame_uuv_analysis_f32_zero_(out, 1u);
-        return OPEN_FRAME_UUV_ERR_RANGE;
+        float res[1];
+        res[0] = 0.0017241379f*p_b1*p_b1 + 0.5f*p_b2*(-0.0009837098f*p_b3 + 0.0025969937f*p_b2) + 0.5f*p_b3*(-0.0009837098f*p_b2 + 0.007948375f*p_b3);
+        if (!open_frame_uuv_analysis_f32_finite_(res, 1u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            open_frame_uuv_analysis_f32_zero_(out, 1u);
+            return open_frame_uuv_analysis_f32_finite_(eta, 3u) && open_frame_uuv_analysis_f32_finite_(p_b, 3u) ? OPEN_FRAME_UUV_ERR_RANGE : OPEN_FRAME_UUV_ERR_NONFINITE;
+        }
+        open_frame_uuv_analysis_f32_copy_(out, res, 1u);
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -601,7 +665,8 @@ int open_frame_uuv_f32_H_inertial(const float eta[3], const float p[3], float ou
         open_frame_uuv_analysis_f32_zero_(out, 1u);
         return OPEN_FRAME_UUV_ERR_NULL;
     }
-    if (!open_frame_uuv_analysis_f32_finite_(eta, 3u) || !open_frame_uuv_analysis_f32_finite_(p, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!open_frame_uuv_analysis_f32_finite_(eta, 3u)) {
         open_frame_uuv_analysis_f32_zero_(out, 1u);
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
@@ -614,11 +679,14 @@ int open_frame_uuv_f32_H_inertial(const float eta[3], const float p[3], float ou
         const float p_b1 = p_n1*t0 + p_n2*t1;
         const float p_b2 = p_n2*t0 - p_n1*t1;
         const float p_n3 = p[2];
-        out[0] = 0.0017241379f*p_b1*p_b1 + 0.5f*p_b2*(-0.0009837098f*p_n3 + 0.0025969937f*p_b2) + 0.5f*p_n3*(-0.0009837098f*p_b2 + 0.007948375f*p_n3);
-    }
-    if (!open_frame_uuv_analysis_f32_finite_(out, 1u)) {
-        open_frame_uuv_analysis_f32_zero_(out, 1u);
-        return OPEN_FRAME_UUV_ERR_RANGE;
+        float res[1];
+        res[0] = 0.0017241379f*p_b1*p_b1 + 0.5f*p_b2*(-0.0009837098f*p_n3 + 0.0025969937f*p_b2) + 0.5f*p_n3*(-0.0009837098f*p_b2 + 0.007948375f*p_n3);
+        if (!open_frame_uuv_analysis_f32_finite_(res, 1u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            open_frame_uuv_analysis_f32_zero_(out, 1u);
+            return open_frame_uuv_analysis_f32_finite_(eta, 3u) && open_frame_uuv_analysis_f32_finite_(p, 3u) ? OPEN_FRAME_UUV_ERR_RANGE : OPEN_FRAME_UUV_ERR_NONFINITE;
+        }
+        open_frame_uuv_analysis_f32_copy_(out, res, 1u);
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -632,7 +700,8 @@ int open_frame_uuv_f32_f_inertial(const float eta[3], const float p[3], const fl
         open_frame_uuv_analysis_f32_zero_(out, 6u);
         return OPEN_FRAME_UUV_ERR_NULL;
     }
-    if (!open_frame_uuv_analysis_f32_finite_(eta, 3u) || !open_frame_uuv_analysis_f32_finite_(p, 3u) || !open_frame_uuv_analysis_f32_finite_(tau, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!open_frame_uuv_analysis_f32_finite_(eta, 3u)) {
         open_frame_uuv_analysis_f32_zero_(out, 6u);
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
@@ -666,16 +735,19 @@ int open_frame_uuv_f32_f_inertial(const float eta[3], const float p[3], const fl
         const float tau1 = tau[0];
         const float tau2 = tau[1];
         const float tau3 = tau[2];
-        out[0] = x_dot;
-        out[1] = y_dot;
-        out[2] = r;
-        out[3] = t0*tau1 - r*(t14 + t15 - t11 + t0*t13) - t1*tau2 - t10*y_dot - x_dot*(t6*t7 + t8*t9);
-        out[4] = t0*tau2 + t1*tau1 - r*(t16 + t1*t13) - t10*x_dot - y_dot*(t6*t9 + t7*t8);
-        out[5] = tau3 - 105.0f*r + t2*v - t3*u - x_dot*(t11 - t14 - t15 + t0*t12) - y_dot*(-t16 + t1*t12);
-    }
-    if (!open_frame_uuv_analysis_f32_finite_(out, 6u)) {
-        open_frame_uuv_analysis_f32_zero_(out, 6u);
-        return OPEN_FRAME_UUV_ERR_RANGE;
+        float res[6];
+        res[0] = x_dot;
+        res[1] = y_dot;
+        res[2] = r;
+        res[3] = t0*tau1 - r*(t14 + t15 - t11 + t0*t13) - t1*tau2 - t10*y_dot - x_dot*(t6*t7 + t8*t9);
+        res[4] = t0*tau2 + t1*tau1 - r*(t16 + t1*t13) - t10*x_dot - y_dot*(t6*t9 + t7*t8);
+        res[5] = tau3 - 105.0f*r + t2*v - t3*u - x_dot*(t11 - t14 - t15 + t0*t12) - y_dot*(-t16 + t1*t12);
+        if (!open_frame_uuv_analysis_f32_finite_(res, 6u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            open_frame_uuv_analysis_f32_zero_(out, 6u);
+            return open_frame_uuv_analysis_f32_finite_(eta, 3u) && open_frame_uuv_analysis_f32_finite_(p, 3u) && open_frame_uuv_analysis_f32_finite_(tau, 3u) ? OPEN_FRAME_UUV_ERR_RANGE : OPEN_FRAME_UUV_ERR_NONFINITE;
+        }
+        open_frame_uuv_analysis_f32_copy_(out, res, 6u);
     }
     return OPEN_FRAME_UUV_OK;
 }

@@ -19,6 +19,14 @@ static void open_frame_uuv_f32_zero_(float *out, size_t n)
     }
 }
 
+static void open_frame_uuv_f32_copy_(float *out, const float *x, size_t n)
+{
+    size_t i;
+    for (i = 0; i < n; ++i) {
+        out[i] = x[i];
+    }
+}
+
 static int open_frame_uuv_f32_finite_(const float *x, size_t n)
 {
     size_t i;
@@ -39,6 +47,7 @@ int open_frame_uuv_f32_J(const float eta[3], float out[9])
         open_frame_uuv_f32_zero_(out, 9u);
         return OPEN_FRAME_UUV_ERR_NULL;
     }
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
     if (!open_frame_uuv_f32_finite_(eta, 3u)) {
         open_frame_uuv_f32_zero_(out, 9u);
         return OPEN_FRAME_UUV_ERR_NONFINITE;
@@ -47,19 +56,22 @@ int open_frame_uuv_f32_J(const float eta[3], float out[9])
         const float psi = eta[2];
         const float t0 = cosf(psi);
         const float t1 = sinf(psi);
-        out[0] = t0;
-        out[1] = -t1;
-        out[2] = 0.0f;
-        out[3] = t1;
-        out[4] = t0;
-        out[5] = 0.0f;
-        out[6] = 0.0f;
-        out[7] = 0.0f;
-        out[8] = 1.0f;
-    }
-    if (!open_frame_uuv_f32_finite_(out, 9u)) {
-        open_frame_uuv_f32_zero_(out, 9u);
-        return OPEN_FRAME_UUV_ERR_RANGE;
+        float res[9];
+        res[0] = t0;
+        res[1] = -t1;
+        res[2] = 0.0f;
+        res[3] = t1;
+        res[4] = t0;
+        res[5] = 0.0f;
+        res[6] = 0.0f;
+        res[7] = 0.0f;
+        res[8] = 1.0f;
+        if (!open_frame_uuv_f32_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            open_frame_uuv_f32_zero_(out, 9u);
+            return open_frame_uuv_f32_finite_(eta, 3u) ? OPEN_FRAME_UUV_ERR_RANGE : OPEN_FRAME_UUV_ERR_NONFINITE;
+        }
+        open_frame_uuv_f32_copy_(out, res, 9u);
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -92,29 +104,28 @@ int open_frame_uuv_f32_coriolis(const float nu[3], float out[9])
         open_frame_uuv_f32_zero_(out, 9u);
         return OPEN_FRAME_UUV_ERR_NULL;
     }
-    if (!open_frame_uuv_f32_finite_(nu, 3u)) {
-        open_frame_uuv_f32_zero_(out, 9u);
-        return OPEN_FRAME_UUV_ERR_NONFINITE;
-    }
     {
         const float v = nu[1];
         const float r = nu[2];
         const float t0 = 50.0f*r + 404.0f*v;
         const float u = nu[0];
         const float t1 = 290.0f*u;
-        out[0] = 0.0f;
-        out[1] = 0.0f;
-        out[2] = -t0;
-        out[3] = 0.0f;
-        out[4] = 0.0f;
-        out[5] = t1;
-        out[6] = t0;
-        out[7] = -t1;
-        out[8] = 0.0f;
-    }
-    if (!open_frame_uuv_f32_finite_(out, 9u)) {
-        open_frame_uuv_f32_zero_(out, 9u);
-        return OPEN_FRAME_UUV_ERR_RANGE;
+        float res[9];
+        res[0] = 0.0f;
+        res[1] = 0.0f;
+        res[2] = -t0;
+        res[3] = 0.0f;
+        res[4] = 0.0f;
+        res[5] = t1;
+        res[6] = t0;
+        res[7] = -t1;
+        res[8] = 0.0f;
+        if (!open_frame_uuv_f32_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            open_frame_uuv_f32_zero_(out, 9u);
+            return open_frame_uuv_f32_finite_(nu, 3u) ? OPEN_FRAME_UUV_ERR_RANGE : OPEN_FRAME_UUV_ERR_NONFINITE;
+        }
+        open_frame_uuv_f32_copy_(out, res, 9u);
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -128,26 +139,30 @@ int open_frame_uuv_f32_damping(const float nu[3], float out[9])
         open_frame_uuv_f32_zero_(out, 9u);
         return OPEN_FRAME_UUV_ERR_NULL;
     }
-    if (!open_frame_uuv_f32_finite_(nu, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!open_frame_uuv_f32_finite_(nu + 2, 1u)) {
         open_frame_uuv_f32_zero_(out, 9u);
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
     {
         const float v = nu[1];
         const float u = nu[0];
-        out[0] = 268.0f*fabsf(v) + 95.0f;
-        out[1] = 0.0f;
-        out[2] = 0.0f;
-        out[3] = 0.0f;
-        out[4] = 164.0f*fabsf(u) + 613.0f;
-        out[5] = 0.0f;
-        out[6] = 0.0f;
-        out[7] = 0.0f;
-        out[8] = 105.0f;
-    }
-    if (!open_frame_uuv_f32_finite_(out, 9u)) {
-        open_frame_uuv_f32_zero_(out, 9u);
-        return OPEN_FRAME_UUV_ERR_RANGE;
+        float res[9];
+        res[0] = 268.0f*fabsf(v) + 95.0f;
+        res[1] = 0.0f;
+        res[2] = 0.0f;
+        res[3] = 0.0f;
+        res[4] = 164.0f*fabsf(u) + 613.0f;
+        res[5] = 0.0f;
+        res[6] = 0.0f;
+        res[7] = 0.0f;
+        res[8] = 105.0f;
+        if (!open_frame_uuv_f32_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            open_frame_uuv_f32_zero_(out, 9u);
+            return open_frame_uuv_f32_finite_(nu, 3u) ? OPEN_FRAME_UUV_ERR_RANGE : OPEN_FRAME_UUV_ERR_NONFINITE;
+        }
+        open_frame_uuv_f32_copy_(out, res, 9u);
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -161,18 +176,22 @@ int open_frame_uuv_f32_restoring(const float eta[3], float out[3])
         open_frame_uuv_f32_zero_(out, 3u);
         return OPEN_FRAME_UUV_ERR_NULL;
     }
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
     if (!open_frame_uuv_f32_finite_(eta, 3u)) {
         open_frame_uuv_f32_zero_(out, 3u);
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
     {
-        out[0] = 0.0f;
-        out[1] = 0.0f;
-        out[2] = 0.0f;
-    }
-    if (!open_frame_uuv_f32_finite_(out, 3u)) {
-        open_frame_uuv_f32_zero_(out, 3u);
-        return OPEN_FRAME_UUV_ERR_RANGE;
+        float res[3];
+        res[0] = 0.0f;
+        res[1] = 0.0f;
+        res[2] = 0.0f;
+        if (!open_frame_uuv_f32_finite_(res, 3u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            open_frame_uuv_f32_zero_(out, 3u);
+            return open_frame_uuv_f32_finite_(eta, 3u) ? OPEN_FRAME_UUV_ERR_RANGE : OPEN_FRAME_UUV_ERR_NONFINITE;
+        }
+        open_frame_uuv_f32_copy_(out, res, 3u);
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -186,7 +205,8 @@ int open_frame_uuv_f32_f_body(const float eta[3], const float p_b[3], const floa
         open_frame_uuv_f32_zero_(out, 6u);
         return OPEN_FRAME_UUV_ERR_NULL;
     }
-    if (!open_frame_uuv_f32_finite_(eta, 3u) || !open_frame_uuv_f32_finite_(p_b, 3u) || !open_frame_uuv_f32_finite_(tau, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!open_frame_uuv_f32_finite_(eta, 3u)) {
         open_frame_uuv_f32_zero_(out, 6u);
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
@@ -203,16 +223,19 @@ int open_frame_uuv_f32_f_body(const float eta[3], const float p_b[3], const floa
         const float tau1 = tau[0];
         const float tau2 = tau[1];
         const float tau3 = tau[2];
-        out[0] = t0*t3 - t1*t4;
-        out[1] = t0*t4 + t1*t3;
-        out[2] = t2;
-        out[3] = tau1 + p_b2*t2 - t0*(268.0f*fabsf(t1) + 95.0f);
-        out[4] = tau2 - p_b1*t2 - t1*(164.0f*fabsf(t0) + 613.0f);
-        out[5] = tau3 - 0.83457935f*p_b3 + 0.10328952f*p_b2 + p_b1*t1 - p_b2*t0;
-    }
-    if (!open_frame_uuv_f32_finite_(out, 6u)) {
-        open_frame_uuv_f32_zero_(out, 6u);
-        return OPEN_FRAME_UUV_ERR_RANGE;
+        float res[6];
+        res[0] = t0*t3 - t1*t4;
+        res[1] = t0*t4 + t1*t3;
+        res[2] = t2;
+        res[3] = tau1 + p_b2*t2 - t0*(268.0f*fabsf(t1) + 95.0f);
+        res[4] = tau2 - p_b1*t2 - t1*(164.0f*fabsf(t0) + 613.0f);
+        res[5] = tau3 - 0.83457935f*p_b3 + 0.10328952f*p_b2 + p_b1*t1 - p_b2*t0;
+        if (!open_frame_uuv_f32_finite_(res, 6u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            open_frame_uuv_f32_zero_(out, 6u);
+            return open_frame_uuv_f32_finite_(eta, 3u) && open_frame_uuv_f32_finite_(p_b, 3u) && open_frame_uuv_f32_finite_(tau, 3u) ? OPEN_FRAME_UUV_ERR_RANGE : OPEN_FRAME_UUV_ERR_NONFINITE;
+        }
+        open_frame_uuv_f32_copy_(out, res, 6u);
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -226,7 +249,8 @@ int open_frame_uuv_f32_tau_body(const float eta[3], const float nu[3], const flo
         open_frame_uuv_f32_zero_(tau, 3u);
         return OPEN_FRAME_UUV_ERR_NULL;
     }
-    if (!open_frame_uuv_f32_finite_(eta, 3u) || !open_frame_uuv_f32_finite_(nu, 3u) || !open_frame_uuv_f32_finite_(eta_d, 3u) || !open_frame_uuv_f32_finite_(eta_d_dot, 3u) || !open_frame_uuv_f32_finite_(eta_d_ddot, 3u) || !open_frame_uuv_f32_finite_(gains->Lambda, 9u) || !open_frame_uuv_f32_finite_(gains->Pi, 9u) || !open_frame_uuv_f32_finite_(gains->Kd, 9u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!open_frame_uuv_f32_finite_(eta, 3u)) {
         open_frame_uuv_f32_zero_(tau, 3u);
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
@@ -298,13 +322,16 @@ int open_frame_uuv_f32_tau_body(const float eta[3], const float nu[3], const flo
         const float Kd_31 = gains->Kd[6];
         const float Kd_32 = gains->Kd[7];
         const float Kd_33 = gains->Kd[8];
-        tau[0] = 290.0f*nu_r_dot1 + e1*(-Pi_11*t0 - Pi_21*t1) + e2*(-Pi_12*t0 - Pi_22*t1) + e3*(-Pi_13*t0 - Pi_23*t1) + nu_r1*(268.0f*fabsf(v) + 95.0f) - Kd_11*t4 - Kd_12*t5 - Kd_13*t6 - t7*v_ref3;
-        tau[1] = 50.0f*nu_r_dot3 + 404.0f*nu_r_dot2 + e1*(Pi_11*t1 - Pi_21*t0) + e2*(Pi_12*t1 - Pi_22*t0) + e3*(Pi_13*t1 - Pi_23*t0) + nu_r2*(164.0f*fabsf(u) + 613.0f) + t8*v_ref3 - Kd_21*t4 - Kd_22*t5 - Kd_23*t6;
-        tau[2] = 50.0f*nu_r_dot2 + 105.0f*v_ref3 + 132.0f*nu_r_dot3 + nu_r1*t7 - Kd_31*t4 - Kd_32*t5 - Kd_33*t6 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - nu_r2*t8;
-    }
-    if (!open_frame_uuv_f32_finite_(tau, 3u)) {
-        open_frame_uuv_f32_zero_(tau, 3u);
-        return OPEN_FRAME_UUV_ERR_RANGE;
+        float res[3];
+        res[0] = 290.0f*nu_r_dot1 + e1*(-Pi_11*t0 - Pi_21*t1) + e2*(-Pi_12*t0 - Pi_22*t1) + e3*(-Pi_13*t0 - Pi_23*t1) + nu_r1*(268.0f*fabsf(v) + 95.0f) - Kd_11*t4 - Kd_12*t5 - Kd_13*t6 - t7*v_ref3;
+        res[1] = 50.0f*nu_r_dot3 + 404.0f*nu_r_dot2 + e1*(Pi_11*t1 - Pi_21*t0) + e2*(Pi_12*t1 - Pi_22*t0) + e3*(Pi_13*t1 - Pi_23*t0) + nu_r2*(164.0f*fabsf(u) + 613.0f) + t8*v_ref3 - Kd_21*t4 - Kd_22*t5 - Kd_23*t6;
+        res[2] = 50.0f*nu_r_dot2 + 105.0f*v_ref3 + 132.0f*nu_r_dot3 + nu_r1*t7 - Kd_31*t4 - Kd_32*t5 - Kd_33*t6 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - nu_r2*t8;
+        if (!open_frame_uuv_f32_finite_(res, 3u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            open_frame_uuv_f32_zero_(tau, 3u);
+            return open_frame_uuv_f32_finite_(eta, 3u) && open_frame_uuv_f32_finite_(nu, 3u) && open_frame_uuv_f32_finite_(eta_d, 3u) && open_frame_uuv_f32_finite_(eta_d_dot, 3u) && open_frame_uuv_f32_finite_(eta_d_ddot, 3u) && open_frame_uuv_f32_finite_(gains->Lambda, 9u) && open_frame_uuv_f32_finite_(gains->Pi, 9u) && open_frame_uuv_f32_finite_(gains->Kd, 9u) ? OPEN_FRAME_UUV_ERR_RANGE : OPEN_FRAME_UUV_ERR_NONFINITE;
+        }
+        open_frame_uuv_f32_copy_(tau, res, 3u);
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -318,7 +345,8 @@ int open_frame_uuv_f32_tau_inertial(const float eta[3], const float nu[3], const
         open_frame_uuv_f32_zero_(tau, 3u);
         return OPEN_FRAME_UUV_ERR_NULL;
     }
-    if (!open_frame_uuv_f32_finite_(eta, 3u) || !open_frame_uuv_f32_finite_(nu, 3u) || !open_frame_uuv_f32_finite_(eta_d, 3u) || !open_frame_uuv_f32_finite_(eta_d_dot, 3u) || !open_frame_uuv_f32_finite_(eta_d_ddot, 3u) || !open_frame_uuv_f32_finite_(gains->Lambda, 9u) || !open_frame_uuv_f32_finite_(gains->Pi, 9u) || !open_frame_uuv_f32_finite_(gains->Kd, 9u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!open_frame_uuv_f32_finite_(eta, 3u)) {
         open_frame_uuv_f32_zero_(tau, 3u);
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
@@ -394,13 +422,16 @@ int open_frame_uuv_f32_tau_inertial(const float eta[3], const float nu[3], const
         const float Kd_31 = gains->Kd[6];
         const float Kd_32 = gains->Kd[7];
         const float Kd_33 = gains->Kd[8];
-        tau[0] = 290.0f*nu_r_dot1 + nu_r1*(268.0f*fabsf(v) + 95.0f) + t0*t10 + t1*t11 - t6*v_ref3;
-        tau[1] = 50.0f*nu_r_dot3 + 404.0f*nu_r_dot2 + nu_r2*(164.0f*fabsf(u) + 613.0f) + t0*t11 + t12*v_ref3 - t1*t10;
-        tau[2] = 50.0f*nu_r_dot2 + 105.0f*v_ref3 + 132.0f*nu_r_dot3 + nu_r1*t6 - Kd_31*t7 - Kd_32*t8 - Kd_33*t9 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - nu_r2*t12;
-    }
-    if (!open_frame_uuv_f32_finite_(tau, 3u)) {
-        open_frame_uuv_f32_zero_(tau, 3u);
-        return OPEN_FRAME_UUV_ERR_RANGE;
+        float res[3];
+        res[0] = 290.0f*nu_r_dot1 + nu_r1*(268.0f*fabsf(v) + 95.0f) + t0*t10 + t1*t11 - t6*v_ref3;
+        res[1] = 50.0f*nu_r_dot3 + 404.0f*nu_r_dot2 + nu_r2*(164.0f*fabsf(u) + 613.0f) + t0*t11 + t12*v_ref3 - t1*t10;
+        res[2] = 50.0f*nu_r_dot2 + 105.0f*v_ref3 + 132.0f*nu_r_dot3 + nu_r1*t6 - Kd_31*t7 - Kd_32*t8 - Kd_33*t9 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - nu_r2*t12;
+        if (!open_frame_uuv_f32_finite_(res, 3u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            open_frame_uuv_f32_zero_(tau, 3u);
+            return open_frame_uuv_f32_finite_(eta, 3u) && open_frame_uuv_f32_finite_(nu, 3u) && open_frame_uuv_f32_finite_(eta_d, 3u) && open_frame_uuv_f32_finite_(eta_d_dot, 3u) && open_frame_uuv_f32_finite_(eta_d_ddot, 3u) && open_frame_uuv_f32_finite_(gains->Lambda, 9u) && open_frame_uuv_f32_finite_(gains->Pi, 9u) && open_frame_uuv_f32_finite_(gains->Kd, 9u) ? OPEN_FRAME_UUV_ERR_RANGE : OPEN_FRAME_UUV_ERR_NONFINITE;
+        }
+        open_frame_uuv_f32_copy_(tau, res, 3u);
     }
     return OPEN_FRAME_UUV_OK;
 }

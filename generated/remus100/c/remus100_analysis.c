@@ -19,6 +19,14 @@ static void remus100_analysis_zero_(double *out, size_t n)
     }
 }
 
+static void remus100_analysis_copy_(double *out, const double *x, size_t n)
+{
+    size_t i;
+    for (i = 0; i < n; ++i) {
+        out[i] = x[i];
+    }
+}
+
 static int remus100_analysis_finite_(const double *x, size_t n)
 {
     size_t i;
@@ -39,6 +47,7 @@ int remus100_J_inv(const double eta[6], double out[36])
         remus100_analysis_zero_(out, 36u);
         return REMUS100_ERR_NULL;
     }
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
     if (!remus100_analysis_finite_(eta, 6u)) {
         remus100_analysis_zero_(out, 36u);
         return REMUS100_ERR_NONFINITE;
@@ -48,7 +57,7 @@ int remus100_J_inv(const double eta[6], double out[36])
         const double cth = cos(theta);
         if (!(fabs(cth) >= REMUS100_SINGULAR_COS_THRESHOLD)) {
             remus100_analysis_zero_(out, 36u);
-            return REMUS100_ERR_SINGULAR;
+            return remus100_analysis_finite_(eta, 6u) ? REMUS100_ERR_SINGULAR : REMUS100_ERR_NONFINITE;
         }
         const double psi = eta[5];
         const double t0 = cos(psi);
@@ -63,46 +72,49 @@ int remus100_J_inv(const double eta[6], double out[36])
         const double t8 = t1*t5;
         const double t9 = cth*t5;
         const double t10 = cth*t4;
-        out[0] = cth*t0;
-        out[1] = cth*t1;
-        out[2] = t3;
-        out[3] = 0.0;
-        out[4] = 0.0;
-        out[5] = 0.0;
-        out[6] = t2*t6 - t1*t4;
-        out[7] = t7 + t2*t8;
-        out[8] = t9;
-        out[9] = 0.0;
-        out[10] = 0.0;
-        out[11] = 0.0;
-        out[12] = t8 + t2*t7;
-        out[13] = -t6 + t1*t2*t4;
-        out[14] = t10;
-        out[15] = 0.0;
-        out[16] = 0.0;
-        out[17] = 0.0;
-        out[18] = 0.0;
-        out[19] = 0.0;
-        out[20] = 0.0;
-        out[21] = 1.0;
-        out[22] = 0.0;
-        out[23] = t3;
-        out[24] = 0.0;
-        out[25] = 0.0;
-        out[26] = 0.0;
-        out[27] = 0.0;
-        out[28] = t4;
-        out[29] = t9;
-        out[30] = 0.0;
-        out[31] = 0.0;
-        out[32] = 0.0;
-        out[33] = 0.0;
-        out[34] = -t5;
-        out[35] = t10;
-    }
-    if (!remus100_analysis_finite_(out, 36u)) {
-        remus100_analysis_zero_(out, 36u);
-        return REMUS100_ERR_RANGE;
+        double res[36];
+        res[0] = cth*t0;
+        res[1] = cth*t1;
+        res[2] = t3;
+        res[3] = 0.0;
+        res[4] = 0.0;
+        res[5] = 0.0;
+        res[6] = t2*t6 - t1*t4;
+        res[7] = t7 + t2*t8;
+        res[8] = t9;
+        res[9] = 0.0;
+        res[10] = 0.0;
+        res[11] = 0.0;
+        res[12] = t8 + t2*t7;
+        res[13] = -t6 + t1*t2*t4;
+        res[14] = t10;
+        res[15] = 0.0;
+        res[16] = 0.0;
+        res[17] = 0.0;
+        res[18] = 0.0;
+        res[19] = 0.0;
+        res[20] = 0.0;
+        res[21] = 1.0;
+        res[22] = 0.0;
+        res[23] = t3;
+        res[24] = 0.0;
+        res[25] = 0.0;
+        res[26] = 0.0;
+        res[27] = 0.0;
+        res[28] = t4;
+        res[29] = t9;
+        res[30] = 0.0;
+        res[31] = 0.0;
+        res[32] = 0.0;
+        res[33] = 0.0;
+        res[34] = -t5;
+        res[35] = t10;
+        if (!remus100_analysis_finite_(res, 36u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            remus100_analysis_zero_(out, 36u);
+            return remus100_analysis_finite_(eta, 6u) ? REMUS100_ERR_RANGE : REMUS100_ERR_NONFINITE;
+        }
+        remus100_analysis_copy_(out, res, 36u);
     }
     return REMUS100_OK;
 }
@@ -116,6 +128,7 @@ int remus100_potential(const double eta[6], double out[1])
         remus100_analysis_zero_(out, 1u);
         return REMUS100_ERR_NULL;
     }
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
     if (!remus100_analysis_finite_(eta, 6u)) {
         remus100_analysis_zero_(out, 1u);
         return REMUS100_ERR_NONFINITE;
@@ -123,11 +136,14 @@ int remus100_potential(const double eta[6], double out[1])
     {
         const double phi = eta[3];
         const double theta = eta[4];
-        out[0] = -6.2664*cos(phi)*cos(theta);
-    }
-    if (!remus100_analysis_finite_(out, 1u)) {
-        remus100_analysis_zero_(out, 1u);
-        return REMUS100_ERR_RANGE;
+        double res[1];
+        res[0] = -6.2664*cos(phi)*cos(theta);
+        if (!remus100_analysis_finite_(res, 1u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            remus100_analysis_zero_(out, 1u);
+            return remus100_analysis_finite_(eta, 6u) ? REMUS100_ERR_RANGE : REMUS100_ERR_NONFINITE;
+        }
+        remus100_analysis_copy_(out, res, 1u);
     }
     return REMUS100_OK;
 }
@@ -141,6 +157,7 @@ int remus100_M_eta(const double eta[6], double out[36])
         remus100_analysis_zero_(out, 36u);
         return REMUS100_ERR_NULL;
     }
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
     if (!remus100_analysis_finite_(eta, 6u)) {
         remus100_analysis_zero_(out, 36u);
         return REMUS100_ERR_NONFINITE;
@@ -150,7 +167,7 @@ int remus100_M_eta(const double eta[6], double out[36])
         const double cth = cos(theta);
         if (!(fabs(cth) >= REMUS100_SINGULAR_COS_THRESHOLD)) {
             remus100_analysis_zero_(out, 36u);
-            return REMUS100_ERR_SINGULAR;
+            return remus100_analysis_finite_(eta, 6u) ? REMUS100_ERR_SINGULAR : REMUS100_ERR_NONFINITE;
         }
         const double psi = eta[5];
         const double t0 = cos(psi);
@@ -202,46 +219,49 @@ int remus100_M_eta(const double eta[6], double out[36])
         const double t45 = -t44*t7;
         const double t46 = -0.1653923*t6;
         const double t47 = 0.0127602*t25*t7;
-        out[0] = t10*t12 + t16*t17 + t2*t0*t0;
-        out[1] = t18 + t12*t21 + t17*t20;
-        out[2] = t23 + t12*t24 + t17*t25;
-        out[3] = t26;
-        out[4] = t28;
-        out[5] = t30 - t26*t6;
-        out[6] = t18 + t10*t31 + t16*t32;
-        out[7] = t2*t4*t4 + t20*t32 + t21*t31;
-        out[8] = t33 + t24*t31 + t25*t32;
-        out[9] = t34;
-        out[10] = t35;
-        out[11] = t36 - t34*t6;
-        out[12] = t23 + t10*t37 + t16*t38;
-        out[13] = t33 + t20*t38 + t21*t37;
-        out[14] = 32.763802*t39 + t40*t41 + t41*t42;
-        out[15] = t43;
-        out[16] = t45;
-        out[17] = 0.0;
-        out[18] = t26;
-        out[19] = t34;
-        out[20] = t43;
-        out[21] = 0.1653923;
-        out[22] = 0.0;
-        out[23] = t46;
-        out[24] = t28;
-        out[25] = t35;
-        out[26] = t45;
-        out[27] = 0.0;
-        out[28] = 7.81459*t40 + 7.8273502*t42;
-        out[29] = t47;
-        out[30] = t30 + t16*t44;
-        out[31] = t36 + t20*t44;
-        out[32] = 0.0;
-        out[33] = t46;
-        out[34] = t47;
-        out[35] = 0.1653923*t39 + 7.81459*t1*t42 + 7.8273502*t1*t40;
-    }
-    if (!remus100_analysis_finite_(out, 36u)) {
-        remus100_analysis_zero_(out, 36u);
-        return REMUS100_ERR_RANGE;
+        double res[36];
+        res[0] = t10*t12 + t16*t17 + t2*t0*t0;
+        res[1] = t18 + t12*t21 + t17*t20;
+        res[2] = t23 + t12*t24 + t17*t25;
+        res[3] = t26;
+        res[4] = t28;
+        res[5] = t30 - t26*t6;
+        res[6] = t18 + t10*t31 + t16*t32;
+        res[7] = t2*t4*t4 + t20*t32 + t21*t31;
+        res[8] = t33 + t24*t31 + t25*t32;
+        res[9] = t34;
+        res[10] = t35;
+        res[11] = t36 - t34*t6;
+        res[12] = t23 + t10*t37 + t16*t38;
+        res[13] = t33 + t20*t38 + t21*t37;
+        res[14] = 32.763802*t39 + t40*t41 + t41*t42;
+        res[15] = t43;
+        res[16] = t45;
+        res[17] = 0.0;
+        res[18] = t26;
+        res[19] = t34;
+        res[20] = t43;
+        res[21] = 0.1653923;
+        res[22] = 0.0;
+        res[23] = t46;
+        res[24] = t28;
+        res[25] = t35;
+        res[26] = t45;
+        res[27] = 0.0;
+        res[28] = 7.81459*t40 + 7.8273502*t42;
+        res[29] = t47;
+        res[30] = t30 + t16*t44;
+        res[31] = t36 + t20*t44;
+        res[32] = 0.0;
+        res[33] = t46;
+        res[34] = t47;
+        res[35] = 0.1653923*t39 + 7.81459*t1*t42 + 7.8273502*t1*t40;
+        if (!remus100_analysis_finite_(res, 36u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            remus100_analysis_zero_(out, 36u);
+            return remus100_analysis_finite_(eta, 6u) ? REMUS100_ERR_RANGE : REMUS100_ERR_NONFINITE;
+        }
+        remus100_analysis_copy_(out, res, 36u);
     }
     return REMUS100_OK;
 }
@@ -255,7 +275,8 @@ int remus100_M_eta_dot(const double eta[6], const double eta_dot[6], double out[
         remus100_analysis_zero_(out, 36u);
         return REMUS100_ERR_NULL;
     }
-    if (!remus100_analysis_finite_(eta, 6u) || !remus100_analysis_finite_(eta_dot, 6u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!remus100_analysis_finite_(eta, 6u) || !remus100_analysis_finite_(eta_dot, 3u)) {
         remus100_analysis_zero_(out, 36u);
         return REMUS100_ERR_NONFINITE;
     }
@@ -264,7 +285,7 @@ int remus100_M_eta_dot(const double eta[6], const double eta_dot[6], double out[
         const double cth = cos(theta);
         if (!(fabs(cth) >= REMUS100_SINGULAR_COS_THRESHOLD)) {
             remus100_analysis_zero_(out, 36u);
-            return REMUS100_ERR_SINGULAR;
+            return remus100_analysis_finite_(eta, 6u) && remus100_analysis_finite_(eta_dot, 6u) ? REMUS100_ERR_SINGULAR : REMUS100_ERR_NONFINITE;
         }
         const double t0 = sin(theta);
         const double psi = eta[5];
@@ -364,46 +385,49 @@ int remus100_M_eta_dot(const double eta[6], const double eta_dot[6], double out[
         const double t87 = -t48*t70 - t49*t68;
         const double t88 = t0*t68 - t49*t76 - cth*t5*t79;
         const double t89 = t0*t70 - cth*t80 - t48*t82;
-        out[0] = t12*t17 + t2*t23 - t11*t19;
-        out[1] = t14*t17 + t23*t4 - t19*t9;
-        out[2] = -t0*t23 - t10*t25 + 29.430298*q*t1*t24*t6;
-        out[3] = t29;
-        out[4] = t41*t6 - t47*t5;
-        out[5] = t41*t48 + t47*t49 - t0*t29;
-        out[6] = t12*t50 + t2*t53 - t11*t51;
-        out[7] = t14*t50 + t4*t53 - t51*t9;
-        out[8] = -t0*t53 - t25*t8 + 29.430298*q*t24*t3*t6;
-        out[9] = t55;
-        out[10] = t56*t6 - t5*t57;
-        out[11] = t48*t56 + t49*t57 - t0*t55;
-        out[12] = t11*t61 + t2*t59 - t12*t60;
-        out[13] = t4*t59 + t61*t9 - t14*t60;
-        out[14] = -t0*t58 - t0*t59 + 29.430298*cth*r*t0*t5;
-        out[15] = t62;
-        out[16] = t6*t64 - t5*t66;
-        out[17] = t48*t64 + t49*t66 - t0*t62;
-        out[18] = t27 - t12*t28;
-        out[19] = t54 - t14*t28;
-        out[20] = t62;
-        out[21] = 0.0;
-        out[22] = t6*t71 - t5*t69;
-        out[23] = t48*t71 + t49*t69;
-        out[24] = t11*t72 + t2*t73 - t12*t36;
-        out[25] = t4*t73 + t72*t9 - t14*t36;
-        out[26] = -cth*t43 - t0*t73 + cth*t5*t72;
-        out[27] = t74;
-        out[28] = t6*t83 - t5*t81;
-        out[29] = t48*t83 + t49*t81 - t0*t74;
-        out[30] = t11*t85 + t12*t84 + t2*t86;
-        out[31] = t14*t84 + t4*t86 + t85*t9;
-        out[32] = t48*t85 + t49*t84 - t0*t86;
-        out[33] = t87;
-        out[34] = t6*t89 - t5*t88;
-        out[35] = t48*t89 + t49*t88 - t0*t87;
-    }
-    if (!remus100_analysis_finite_(out, 36u)) {
-        remus100_analysis_zero_(out, 36u);
-        return REMUS100_ERR_RANGE;
+        double res[36];
+        res[0] = t12*t17 + t2*t23 - t11*t19;
+        res[1] = t14*t17 + t23*t4 - t19*t9;
+        res[2] = -t0*t23 - t10*t25 + 29.430298*q*t1*t24*t6;
+        res[3] = t29;
+        res[4] = t41*t6 - t47*t5;
+        res[5] = t41*t48 + t47*t49 - t0*t29;
+        res[6] = t12*t50 + t2*t53 - t11*t51;
+        res[7] = t14*t50 + t4*t53 - t51*t9;
+        res[8] = -t0*t53 - t25*t8 + 29.430298*q*t24*t3*t6;
+        res[9] = t55;
+        res[10] = t56*t6 - t5*t57;
+        res[11] = t48*t56 + t49*t57 - t0*t55;
+        res[12] = t11*t61 + t2*t59 - t12*t60;
+        res[13] = t4*t59 + t61*t9 - t14*t60;
+        res[14] = -t0*t58 - t0*t59 + 29.430298*cth*r*t0*t5;
+        res[15] = t62;
+        res[16] = t6*t64 - t5*t66;
+        res[17] = t48*t64 + t49*t66 - t0*t62;
+        res[18] = t27 - t12*t28;
+        res[19] = t54 - t14*t28;
+        res[20] = t62;
+        res[21] = 0.0;
+        res[22] = t6*t71 - t5*t69;
+        res[23] = t48*t71 + t49*t69;
+        res[24] = t11*t72 + t2*t73 - t12*t36;
+        res[25] = t4*t73 + t72*t9 - t14*t36;
+        res[26] = -cth*t43 - t0*t73 + cth*t5*t72;
+        res[27] = t74;
+        res[28] = t6*t83 - t5*t81;
+        res[29] = t48*t83 + t49*t81 - t0*t74;
+        res[30] = t11*t85 + t12*t84 + t2*t86;
+        res[31] = t14*t84 + t4*t86 + t85*t9;
+        res[32] = t48*t85 + t49*t84 - t0*t86;
+        res[33] = t87;
+        res[34] = t6*t89 - t5*t88;
+        res[35] = t48*t89 + t49*t88 - t0*t87;
+        if (!remus100_analysis_finite_(res, 36u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            remus100_analysis_zero_(out, 36u);
+            return remus100_analysis_finite_(eta, 6u) && remus100_analysis_finite_(eta_dot, 6u) ? REMUS100_ERR_RANGE : REMUS100_ERR_NONFINITE;
+        }
+        remus100_analysis_copy_(out, res, 36u);
     }
     return REMUS100_OK;
 }
@@ -417,7 +441,8 @@ int remus100_C_eta(const double eta[6], const double eta_dot[6], double out[36])
         remus100_analysis_zero_(out, 36u);
         return REMUS100_ERR_NULL;
     }
-    if (!remus100_analysis_finite_(eta, 6u) || !remus100_analysis_finite_(eta_dot, 6u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!remus100_analysis_finite_(eta, 6u)) {
         remus100_analysis_zero_(out, 36u);
         return REMUS100_ERR_NONFINITE;
     }
@@ -426,7 +451,7 @@ int remus100_C_eta(const double eta[6], const double eta_dot[6], double out[36])
         const double cth = cos(theta);
         if (!(fabs(cth) >= REMUS100_SINGULAR_COS_THRESHOLD)) {
             remus100_analysis_zero_(out, 36u);
-            return REMUS100_ERR_SINGULAR;
+            return remus100_analysis_finite_(eta, 6u) && remus100_analysis_finite_(eta_dot, 6u) ? REMUS100_ERR_SINGULAR : REMUS100_ERR_NONFINITE;
         }
         const double t0 = sin(theta);
         const double psi = eta[5];
@@ -544,46 +569,49 @@ int remus100_C_eta(const double eta[6], const double eta_dot[6], double out[36])
         const double t99 = -t23*t74 + cth*t7*t78;
         const double t100 = t23*t92 + t24*t94 - t0*t76;
         const double t101 = t23*t90 + t24*t86 - t0*t79;
-        out[0] = t12*t19 + t13*t17 + t2*t22;
-        out[1] = t10*t19 + t14*t17 + t22*t4;
-        out[2] = t17*t24 + t19*t23 - t0*t22;
-        out[3] = t30;
-        out[4] = t48*t7 - t5*t55;
-        out[5] = t23*t48 + t24*t55 - t0*t30;
-        out[6] = t12*t59 + t13*t57 + t2*t58;
-        out[7] = t10*t59 + t14*t57 + t4*t58;
-        out[8] = t23*t59 + t24*t57 - t0*t58;
-        out[9] = t61;
-        out[10] = t62*t7 - t5*t63;
-        out[11] = t23*t62 + t24*t63 - t0*t61;
-        out[12] = t12*t67 + t13*t66 + t2*t64;
-        out[13] = t10*t67 + t14*t66 + t4*t64;
-        out[14] = t23*t67 + t24*t66 - t0*t64;
-        out[15] = t70;
-        out[16] = t7*t72 - t5*t73;
-        out[17] = t23*t72 + t24*t73 - t0*t70;
-        out[18] = t26 + t2*t36 - t13*t27;
-        out[19] = t60 + t36*t4 - t14*t27;
-        out[20] = t68 - t42 - t24*t27;
-        out[21] = 0.0;
-        out[22] = t7*t76 - t5*t79;
-        out[23] = t23*t76 + t24*t79;
-        out[24] = t12*t82 + t13*t80 + t2*t81;
-        out[25] = t10*t82 + t14*t80 + t4*t81;
-        out[26] = t23*t82 - t0*t81 + cth*t32*t49;
-        out[27] = t84;
-        out[28] = t7*t95 - t5*t91;
-        out[29] = t23*t95 + t24*t91 - t0*t84;
-        out[30] = t12*t98 + t13*t96 + t2*t97;
-        out[31] = t10*t98 + t14*t96 + t4*t97;
-        out[32] = t23*t98 + t24*t96 - t0*t97;
-        out[33] = t99;
-        out[34] = t100*t7 - t101*t5;
-        out[35] = t100*t23 + t101*t24 - t0*t99;
-    }
-    if (!remus100_analysis_finite_(out, 36u)) {
-        remus100_analysis_zero_(out, 36u);
-        return REMUS100_ERR_RANGE;
+        double res[36];
+        res[0] = t12*t19 + t13*t17 + t2*t22;
+        res[1] = t10*t19 + t14*t17 + t22*t4;
+        res[2] = t17*t24 + t19*t23 - t0*t22;
+        res[3] = t30;
+        res[4] = t48*t7 - t5*t55;
+        res[5] = t23*t48 + t24*t55 - t0*t30;
+        res[6] = t12*t59 + t13*t57 + t2*t58;
+        res[7] = t10*t59 + t14*t57 + t4*t58;
+        res[8] = t23*t59 + t24*t57 - t0*t58;
+        res[9] = t61;
+        res[10] = t62*t7 - t5*t63;
+        res[11] = t23*t62 + t24*t63 - t0*t61;
+        res[12] = t12*t67 + t13*t66 + t2*t64;
+        res[13] = t10*t67 + t14*t66 + t4*t64;
+        res[14] = t23*t67 + t24*t66 - t0*t64;
+        res[15] = t70;
+        res[16] = t7*t72 - t5*t73;
+        res[17] = t23*t72 + t24*t73 - t0*t70;
+        res[18] = t26 + t2*t36 - t13*t27;
+        res[19] = t60 + t36*t4 - t14*t27;
+        res[20] = t68 - t42 - t24*t27;
+        res[21] = 0.0;
+        res[22] = t7*t76 - t5*t79;
+        res[23] = t23*t76 + t24*t79;
+        res[24] = t12*t82 + t13*t80 + t2*t81;
+        res[25] = t10*t82 + t14*t80 + t4*t81;
+        res[26] = t23*t82 - t0*t81 + cth*t32*t49;
+        res[27] = t84;
+        res[28] = t7*t95 - t5*t91;
+        res[29] = t23*t95 + t24*t91 - t0*t84;
+        res[30] = t12*t98 + t13*t96 + t2*t97;
+        res[31] = t10*t98 + t14*t96 + t4*t97;
+        res[32] = t23*t98 + t24*t96 - t0*t97;
+        res[33] = t99;
+        res[34] = t100*t7 - t101*t5;
+        res[35] = t100*t23 + t101*t24 - t0*t99;
+        if (!remus100_analysis_finite_(res, 36u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            remus100_analysis_zero_(out, 36u);
+            return remus100_analysis_finite_(eta, 6u) && remus100_analysis_finite_(eta_dot, 6u) ? REMUS100_ERR_RANGE : REMUS100_ERR_NONFINITE;
+        }
+        remus100_analysis_copy_(out, res, 36u);
     }
     return REMUS100_OK;
 }
@@ -597,7 +625,8 @@ int remus100_D_eta(const double eta[6], const double eta_dot[6], double out[36])
         remus100_analysis_zero_(out, 36u);
         return REMUS100_ERR_NULL;
     }
-    if (!remus100_analysis_finite_(eta, 6u) || !remus100_analysis_finite_(eta_dot, 6u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!remus100_analysis_finite_(eta, 6u) || !remus100_analysis_finite_(eta_dot + 3, 1u)) {
         remus100_analysis_zero_(out, 36u);
         return REMUS100_ERR_NONFINITE;
     }
@@ -606,7 +635,7 @@ int remus100_D_eta(const double eta[6], const double eta_dot[6], double out[36])
         const double cth = cos(theta);
         if (!(fabs(cth) >= REMUS100_SINGULAR_COS_THRESHOLD)) {
             remus100_analysis_zero_(out, 36u);
-            return REMUS100_ERR_SINGULAR;
+            return remus100_analysis_finite_(eta, 6u) && remus100_analysis_finite_(eta_dot, 6u) ? REMUS100_ERR_SINGULAR : REMUS100_ERR_NONFINITE;
         }
         const double t0 = sin(theta);
         const double psi = eta[5];
@@ -659,46 +688,49 @@ int remus100_D_eta(const double eta[6], const double eta_dot[6], double out[36])
         const double t36 = 19.3012*fabs(r) + 7.81459;
         const double t37 = t26*t7;
         const double t38 = t35*t37 - t36*t37;
-        out[0] = t18*t1*t1 + t19*t13*t13 + t20*t12*t12;
-        out[1] = t23;
-        out[2] = t27;
-        out[3] = 0.0;
-        out[4] = 0.0;
-        out[5] = 0.0;
-        out[6] = t23;
-        out[7] = t18*t3*t3 + t19*t14*t14 + t20*t10*t10;
-        out[8] = t28;
-        out[9] = 0.0;
-        out[10] = 0.0;
-        out[11] = 0.0;
-        out[12] = t27;
-        out[13] = t28;
-        out[14] = t16*t29 + t19*t33 + t20*t31;
-        out[15] = 0.0;
-        out[16] = 0.0;
-        out[17] = 0.0;
-        out[18] = 0.0;
-        out[19] = 0.0;
-        out[20] = 0.0;
-        out[21] = 0.610826;
-        out[22] = 0.0;
-        out[23] = t34;
-        out[24] = 0.0;
-        out[25] = 0.0;
-        out[26] = 0.0;
-        out[27] = 0.0;
-        out[28] = t30*t36 + t32*t35;
-        out[29] = t38;
-        out[30] = 0.0;
-        out[31] = 0.0;
-        out[32] = 0.0;
-        out[33] = t34;
-        out[34] = t38;
-        out[35] = 0.610826*t29 + t31*t35 + t33*t36;
-    }
-    if (!remus100_analysis_finite_(out, 36u)) {
-        remus100_analysis_zero_(out, 36u);
-        return REMUS100_ERR_RANGE;
+        double res[36];
+        res[0] = t18*t1*t1 + t19*t13*t13 + t20*t12*t12;
+        res[1] = t23;
+        res[2] = t27;
+        res[3] = 0.0;
+        res[4] = 0.0;
+        res[5] = 0.0;
+        res[6] = t23;
+        res[7] = t18*t3*t3 + t19*t14*t14 + t20*t10*t10;
+        res[8] = t28;
+        res[9] = 0.0;
+        res[10] = 0.0;
+        res[11] = 0.0;
+        res[12] = t27;
+        res[13] = t28;
+        res[14] = t16*t29 + t19*t33 + t20*t31;
+        res[15] = 0.0;
+        res[16] = 0.0;
+        res[17] = 0.0;
+        res[18] = 0.0;
+        res[19] = 0.0;
+        res[20] = 0.0;
+        res[21] = 0.610826;
+        res[22] = 0.0;
+        res[23] = t34;
+        res[24] = 0.0;
+        res[25] = 0.0;
+        res[26] = 0.0;
+        res[27] = 0.0;
+        res[28] = t30*t36 + t32*t35;
+        res[29] = t38;
+        res[30] = 0.0;
+        res[31] = 0.0;
+        res[32] = 0.0;
+        res[33] = t34;
+        res[34] = t38;
+        res[35] = 0.610826*t29 + t31*t35 + t33*t36;
+        if (!remus100_analysis_finite_(res, 36u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            remus100_analysis_zero_(out, 36u);
+            return remus100_analysis_finite_(eta, 6u) && remus100_analysis_finite_(eta_dot, 6u) ? REMUS100_ERR_RANGE : REMUS100_ERR_NONFINITE;
+        }
+        remus100_analysis_copy_(out, res, 36u);
     }
     return REMUS100_OK;
 }
@@ -712,6 +744,7 @@ int remus100_g_eta(const double eta[6], double out[6])
         remus100_analysis_zero_(out, 6u);
         return REMUS100_ERR_NULL;
     }
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
     if (!remus100_analysis_finite_(eta, 6u)) {
         remus100_analysis_zero_(out, 6u);
         return REMUS100_ERR_NONFINITE;
@@ -721,19 +754,22 @@ int remus100_g_eta(const double eta[6], double out[6])
         const double cth = cos(theta);
         if (!(fabs(cth) >= REMUS100_SINGULAR_COS_THRESHOLD)) {
             remus100_analysis_zero_(out, 6u);
-            return REMUS100_ERR_SINGULAR;
+            return remus100_analysis_finite_(eta, 6u) ? REMUS100_ERR_SINGULAR : REMUS100_ERR_NONFINITE;
         }
         const double phi = eta[3];
-        out[0] = 0.0;
-        out[1] = 0.0;
-        out[2] = 0.0;
-        out[3] = 6.2664*cth*sin(phi);
-        out[4] = 6.2664*cos(phi)*sin(theta);
-        out[5] = 0.0;
-    }
-    if (!remus100_analysis_finite_(out, 6u)) {
-        remus100_analysis_zero_(out, 6u);
-        return REMUS100_ERR_RANGE;
+        double res[6];
+        res[0] = 0.0;
+        res[1] = 0.0;
+        res[2] = 0.0;
+        res[3] = 6.2664*cth*sin(phi);
+        res[4] = 6.2664*cos(phi)*sin(theta);
+        res[5] = 0.0;
+        if (!remus100_analysis_finite_(res, 6u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            remus100_analysis_zero_(out, 6u);
+            return remus100_analysis_finite_(eta, 6u) ? REMUS100_ERR_RANGE : REMUS100_ERR_NONFINITE;
+        }
+        remus100_analysis_copy_(out, res, 6u);
     }
     return REMUS100_OK;
 }
@@ -747,7 +783,8 @@ int remus100_S_L_christoffel(const double eta[6], const double eta_dot[6], doubl
         remus100_analysis_zero_(out, 36u);
         return REMUS100_ERR_NULL;
     }
-    if (!remus100_analysis_finite_(eta, 6u) || !remus100_analysis_finite_(eta_dot, 6u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!remus100_analysis_finite_(eta, 6u)) {
         remus100_analysis_zero_(out, 36u);
         return REMUS100_ERR_NONFINITE;
     }
@@ -756,7 +793,7 @@ int remus100_S_L_christoffel(const double eta[6], const double eta_dot[6], doubl
         const double cth = cos(theta);
         if (!(fabs(cth) >= REMUS100_SINGULAR_COS_THRESHOLD)) {
             remus100_analysis_zero_(out, 36u);
-            return REMUS100_ERR_SINGULAR;
+            return remus100_analysis_finite_(eta, 6u) && remus100_analysis_finite_(eta_dot, 6u) ? REMUS100_ERR_SINGULAR : REMUS100_ERR_NONFINITE;
         }
         const double t0 = sin(theta);
         const double psi = eta[5];
@@ -840,46 +877,49 @@ int remus100_S_L_christoffel(const double eta[6], const double eta_dot[6], doubl
         const double t65 = 0.1653923*p;
         const double t66 = t31*t7;
         const double t67 = t51*(-t63 + t64*t66 + t65*t7 + 15.6419402*t56*t66 + 15.62918*r*t31*t7*t7) + t53*(15.6547004*t33 + t20*w + t32*t59 + t5*t65 + 15.6419402*t34*t57) - t50*(-cth*t63 + 0.63801*cth*t5*w) - 0.5*t0*(t64 + 0.1653923*t56 + 0.1653923*t57);
-        out[0] = 0.0;
-        out[1] = 0.0;
-        out[2] = 0.0;
-        out[3] = t19;
-        out[4] = t37;
-        out[5] = t41;
-        out[6] = 0.0;
-        out[7] = 0.0;
-        out[8] = 0.0;
-        out[9] = t42;
-        out[10] = t46;
-        out[11] = t47;
-        out[12] = 0.0;
-        out[13] = 0.0;
-        out[14] = 0.0;
-        out[15] = -t49;
-        out[16] = -t54;
-        out[17] = -t55;
-        out[18] = -t19;
-        out[19] = -t42;
-        out[20] = t49;
-        out[21] = 0.0;
-        out[22] = -t61;
-        out[23] = t62;
-        out[24] = -t37;
-        out[25] = -t46;
-        out[26] = t54;
-        out[27] = t61;
-        out[28] = 0.0;
-        out[29] = t67;
-        out[30] = -t41;
-        out[31] = -t47;
-        out[32] = t55;
-        out[33] = -t62;
-        out[34] = -t67;
-        out[35] = 0.0;
-    }
-    if (!remus100_analysis_finite_(out, 36u)) {
-        remus100_analysis_zero_(out, 36u);
-        return REMUS100_ERR_RANGE;
+        double res[36];
+        res[0] = 0.0;
+        res[1] = 0.0;
+        res[2] = 0.0;
+        res[3] = t19;
+        res[4] = t37;
+        res[5] = t41;
+        res[6] = 0.0;
+        res[7] = 0.0;
+        res[8] = 0.0;
+        res[9] = t42;
+        res[10] = t46;
+        res[11] = t47;
+        res[12] = 0.0;
+        res[13] = 0.0;
+        res[14] = 0.0;
+        res[15] = -t49;
+        res[16] = -t54;
+        res[17] = -t55;
+        res[18] = -t19;
+        res[19] = -t42;
+        res[20] = t49;
+        res[21] = 0.0;
+        res[22] = -t61;
+        res[23] = t62;
+        res[24] = -t37;
+        res[25] = -t46;
+        res[26] = t54;
+        res[27] = t61;
+        res[28] = 0.0;
+        res[29] = t67;
+        res[30] = -t41;
+        res[31] = -t47;
+        res[32] = t55;
+        res[33] = -t62;
+        res[34] = -t67;
+        res[35] = 0.0;
+        if (!remus100_analysis_finite_(res, 36u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            remus100_analysis_zero_(out, 36u);
+            return remus100_analysis_finite_(eta, 6u) && remus100_analysis_finite_(eta_dot, 6u) ? REMUS100_ERR_RANGE : REMUS100_ERR_NONFINITE;
+        }
+        remus100_analysis_copy_(out, res, 36u);
     }
     return REMUS100_OK;
 }
@@ -893,7 +933,8 @@ int remus100_S_L_alt(const double eta[6], const double eta_dot[6], double out[36
         remus100_analysis_zero_(out, 36u);
         return REMUS100_ERR_NULL;
     }
-    if (!remus100_analysis_finite_(eta, 6u) || !remus100_analysis_finite_(eta_dot, 6u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!remus100_analysis_finite_(eta, 6u)) {
         remus100_analysis_zero_(out, 36u);
         return REMUS100_ERR_NONFINITE;
     }
@@ -902,7 +943,7 @@ int remus100_S_L_alt(const double eta[6], const double eta_dot[6], double out[36
         const double cth = cos(theta);
         if (!(fabs(cth) >= REMUS100_SINGULAR_COS_THRESHOLD)) {
             remus100_analysis_zero_(out, 36u);
-            return REMUS100_ERR_SINGULAR;
+            return remus100_analysis_finite_(eta, 6u) && remus100_analysis_finite_(eta_dot, 6u) ? REMUS100_ERR_SINGULAR : REMUS100_ERR_NONFINITE;
         }
         const double t0 = sin(theta);
         const double psi = eta[5];
@@ -1042,46 +1083,49 @@ int remus100_S_L_alt(const double eta[6], const double eta_dot[6], double out[36
         const double t121 = -3.9136751*t7*t84 + 3.907295*t42*(t120*t7 + t5*t63*t78) + 3.907295*t5*(t120*t40 - t83*t7*t7*t7) + 3.9136751*t40*t69;
         const double t122 = -7.81459*t36 + t119*t42;
         const double t123 = t118*t40 - t0*t109;
-        out[0] = 0.0;
-        out[1] = -t33;
-        out[2] = t46;
-        out[3] = -t51 - t52;
-        out[4] = t71 - t57 + t55*t7 - t5*t58;
-        out[5] = t82 + t85 - t73 - t75 + t0*t51 + t40*t55 + t42*t58;
-        out[6] = t33;
-        out[7] = 0.0;
-        out[8] = t86;
-        out[9] = -t88 - t89;
-        out[10] = t94 - t91 + t7*t90 - t5*t92;
-        out[11] = t97 + t98 - t95 - t96 + t0*t88 + t40*t90 + t42*t92;
-        out[12] = -t46;
-        out[13] = -t86;
-        out[14] = 0.0;
-        out[15] = t100 + t42*t50;
-        out[16] = -t103 + t102*t7 - t101*t5;
-        out[17] = -t105 - t106 + cth*t101*t7 + cth*t102*t5;
-        out[18] = t48 + t52 + t17*t49;
-        out[19] = t87 + t89 + t18*t49;
-        out[20] = -t100 + cth*t49*t7;
-        out[21] = 0.0;
-        out[22] = t107 - t109*t5;
-        out[23] = t110 - t111 - t112 + t109*t42;
-        out[24] = t57 - t71 + t113*t2 + t114*t17 - t115*t15;
-        out[25] = t91 - t94 + t113*t4 + t114*t18 - t11*t115;
-        out[26] = t103 - t0*t113 - t116*t54 + cth*t53*t78;
-        out[27] = t117;
-        out[28] = -t118*t64 - t119*t64;
-        out[29] = -t121 - t0*t117 - t116*t119 + cth*t118*t78;
-        out[30] = t73 + t75 - t82 - t85 + t101*t17 + t102*t15 + t104*t2;
-        out[31] = t95 + t96 - t97 - t98 + t101*t18 + t102*t11 + t104*t4;
-        out[32] = t106 - t105 + t101*t42 + t102*t40;
-        out[33] = t111 + t112 - t110 + t108*t42;
-        out[34] = t121 + t122*t7 - t123*t5;
-        out[35] = t122*t40 + t123*t42 - t0*(-t110 + cth*t108*t7);
-    }
-    if (!remus100_analysis_finite_(out, 36u)) {
-        remus100_analysis_zero_(out, 36u);
-        return REMUS100_ERR_RANGE;
+        double res[36];
+        res[0] = 0.0;
+        res[1] = -t33;
+        res[2] = t46;
+        res[3] = -t51 - t52;
+        res[4] = t71 - t57 + t55*t7 - t5*t58;
+        res[5] = t82 + t85 - t73 - t75 + t0*t51 + t40*t55 + t42*t58;
+        res[6] = t33;
+        res[7] = 0.0;
+        res[8] = t86;
+        res[9] = -t88 - t89;
+        res[10] = t94 - t91 + t7*t90 - t5*t92;
+        res[11] = t97 + t98 - t95 - t96 + t0*t88 + t40*t90 + t42*t92;
+        res[12] = -t46;
+        res[13] = -t86;
+        res[14] = 0.0;
+        res[15] = t100 + t42*t50;
+        res[16] = -t103 + t102*t7 - t101*t5;
+        res[17] = -t105 - t106 + cth*t101*t7 + cth*t102*t5;
+        res[18] = t48 + t52 + t17*t49;
+        res[19] = t87 + t89 + t18*t49;
+        res[20] = -t100 + cth*t49*t7;
+        res[21] = 0.0;
+        res[22] = t107 - t109*t5;
+        res[23] = t110 - t111 - t112 + t109*t42;
+        res[24] = t57 - t71 + t113*t2 + t114*t17 - t115*t15;
+        res[25] = t91 - t94 + t113*t4 + t114*t18 - t11*t115;
+        res[26] = t103 - t0*t113 - t116*t54 + cth*t53*t78;
+        res[27] = t117;
+        res[28] = -t118*t64 - t119*t64;
+        res[29] = -t121 - t0*t117 - t116*t119 + cth*t118*t78;
+        res[30] = t73 + t75 - t82 - t85 + t101*t17 + t102*t15 + t104*t2;
+        res[31] = t95 + t96 - t97 - t98 + t101*t18 + t102*t11 + t104*t4;
+        res[32] = t106 - t105 + t101*t42 + t102*t40;
+        res[33] = t111 + t112 - t110 + t108*t42;
+        res[34] = t121 + t122*t7 - t123*t5;
+        res[35] = t122*t40 + t123*t42 - t0*(-t110 + cth*t108*t7);
+        if (!remus100_analysis_finite_(res, 36u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            remus100_analysis_zero_(out, 36u);
+            return remus100_analysis_finite_(eta, 6u) && remus100_analysis_finite_(eta_dot, 6u) ? REMUS100_ERR_RANGE : REMUS100_ERR_NONFINITE;
+        }
+        remus100_analysis_copy_(out, res, 36u);
     }
     return REMUS100_OK;
 }
@@ -1095,7 +1139,8 @@ int remus100_L(const double eta[6], const double p[6], double out[36])
         remus100_analysis_zero_(out, 36u);
         return REMUS100_ERR_NULL;
     }
-    if (!remus100_analysis_finite_(eta, 6u) || !remus100_analysis_finite_(p, 6u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!remus100_analysis_finite_(eta, 6u)) {
         remus100_analysis_zero_(out, 36u);
         return REMUS100_ERR_NONFINITE;
     }
@@ -1104,7 +1149,7 @@ int remus100_L(const double eta[6], const double p[6], double out[36])
         const double cth = cos(theta);
         if (!(fabs(cth) >= REMUS100_SINGULAR_COS_THRESHOLD)) {
             remus100_analysis_zero_(out, 36u);
-            return REMUS100_ERR_SINGULAR;
+            return remus100_analysis_finite_(eta, 6u) && remus100_analysis_finite_(p, 6u) ? REMUS100_ERR_SINGULAR : REMUS100_ERR_NONFINITE;
         }
         const double t0 = sin(theta);
         const double psi = eta[5];
@@ -1219,46 +1264,49 @@ int remus100_L(const double eta[6], const double p[6], double out[36])
         const double t96 = t82 + t83 - cth*t78*t8;
         const double t97 = t26*t91 + t27*t90 - 7.81459*r*t0;
         const double t98 = t26*t89 + t27*t93 - t0*t79;
-        out[0] = t32*t1*t1 + t33*t16*t16 + t34*t14*t14;
-        out[1] = t37;
-        out[2] = t39;
-        out[3] = -t44 - t45;
-        out[4] = -t53 + t49*t8 - t47*t6;
-        out[5] = t55 - t56 - t58 + t0*t44 + t26*t49 + t27*t47;
-        out[6] = t37;
-        out[7] = t32*t3*t3 + t33*t18*t18 + t34*t11*t11;
-        out[8] = t59;
-        out[9] = -t61 - t62;
-        out[10] = -t65 + t64*t8 - t6*t63;
-        out[11] = -t66 + t0*t61 + cth*t6*t64 + cth*t63*t8;
-        out[12] = t39;
-        out[13] = t59;
-        out[14] = t30*t0*t0 + t31*t33*t68 + t31*t34*t67;
-        out[15] = -t70 - t71;
-        out[16] = t74 + t72*t8 - t6*t73;
-        out[17] = t76;
-        out[18] = t41 + t45 + t16*t42;
-        out[19] = t60 + t62 + t18*t42;
-        out[20] = t69 + t71 + t27*t42;
-        out[21] = 0.610826;
-        out[22] = t77 - t80 - t81 - t6*t79;
-        out[23] = t82 + t84 - t83 + t27*t79;
-        out[24] = t53 + t16*t86 + t2*t85 - t14*t87;
-        out[25] = t65 + t18*t86 + t4*t85 - t11*t87;
-        out[26] = -t74 - t0*t85 + cth*t46*t68 - cth*t48*t67;
-        out[27] = t80 + t81 - t88;
-        out[28] = t8*t92 - t6*t94;
-        out[29] = -t95 + t0*t88 + cth*t6*t92 + cth*t8*t94;
-        out[30] = t56 + t58 - t55 + t14*t72 + t16*t73 + t2*t75;
-        out[31] = t66 + t11*t72 + t18*t73 + t4*t75;
-        out[32] = t76;
-        out[33] = -t84 - t96;
-        out[34] = t95 + t8*t97 - t6*t98;
-        out[35] = t0*t96 + t26*t97 + t27*t98;
-    }
-    if (!remus100_analysis_finite_(out, 36u)) {
-        remus100_analysis_zero_(out, 36u);
-        return REMUS100_ERR_RANGE;
+        double res[36];
+        res[0] = t32*t1*t1 + t33*t16*t16 + t34*t14*t14;
+        res[1] = t37;
+        res[2] = t39;
+        res[3] = -t44 - t45;
+        res[4] = -t53 + t49*t8 - t47*t6;
+        res[5] = t55 - t56 - t58 + t0*t44 + t26*t49 + t27*t47;
+        res[6] = t37;
+        res[7] = t32*t3*t3 + t33*t18*t18 + t34*t11*t11;
+        res[8] = t59;
+        res[9] = -t61 - t62;
+        res[10] = -t65 + t64*t8 - t6*t63;
+        res[11] = -t66 + t0*t61 + cth*t6*t64 + cth*t63*t8;
+        res[12] = t39;
+        res[13] = t59;
+        res[14] = t30*t0*t0 + t31*t33*t68 + t31*t34*t67;
+        res[15] = -t70 - t71;
+        res[16] = t74 + t72*t8 - t6*t73;
+        res[17] = t76;
+        res[18] = t41 + t45 + t16*t42;
+        res[19] = t60 + t62 + t18*t42;
+        res[20] = t69 + t71 + t27*t42;
+        res[21] = 0.610826;
+        res[22] = t77 - t80 - t81 - t6*t79;
+        res[23] = t82 + t84 - t83 + t27*t79;
+        res[24] = t53 + t16*t86 + t2*t85 - t14*t87;
+        res[25] = t65 + t18*t86 + t4*t85 - t11*t87;
+        res[26] = -t74 - t0*t85 + cth*t46*t68 - cth*t48*t67;
+        res[27] = t80 + t81 - t88;
+        res[28] = t8*t92 - t6*t94;
+        res[29] = -t95 + t0*t88 + cth*t6*t92 + cth*t8*t94;
+        res[30] = t56 + t58 - t55 + t14*t72 + t16*t73 + t2*t75;
+        res[31] = t66 + t11*t72 + t18*t73 + t4*t75;
+        res[32] = t76;
+        res[33] = -t84 - t96;
+        res[34] = t95 + t8*t97 - t6*t98;
+        res[35] = t0*t96 + t26*t97 + t27*t98;
+        if (!remus100_analysis_finite_(res, 36u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            remus100_analysis_zero_(out, 36u);
+            return remus100_analysis_finite_(eta, 6u) && remus100_analysis_finite_(p, 6u) ? REMUS100_ERR_RANGE : REMUS100_ERR_NONFINITE;
+        }
+        remus100_analysis_copy_(out, res, 36u);
     }
     return REMUS100_OK;
 }
@@ -1272,7 +1320,8 @@ int remus100_E(const double eta[6], const double p[6], double out[36])
         remus100_analysis_zero_(out, 36u);
         return REMUS100_ERR_NULL;
     }
-    if (!remus100_analysis_finite_(eta, 6u) || !remus100_analysis_finite_(p, 6u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!remus100_analysis_finite_(eta, 6u)) {
         remus100_analysis_zero_(out, 36u);
         return REMUS100_ERR_NONFINITE;
     }
@@ -1281,7 +1330,7 @@ int remus100_E(const double eta[6], const double p[6], double out[36])
         const double cth = cos(theta);
         if (!(fabs(cth) >= REMUS100_SINGULAR_COS_THRESHOLD)) {
             remus100_analysis_zero_(out, 36u);
-            return REMUS100_ERR_SINGULAR;
+            return remus100_analysis_finite_(eta, 6u) && remus100_analysis_finite_(p, 6u) ? REMUS100_ERR_SINGULAR : REMUS100_ERR_NONFINITE;
         }
         const double t0 = sin(theta);
         const double psi = eta[5];
@@ -1394,46 +1443,49 @@ int remus100_E(const double eta[6], const double p[6], double out[36])
         const double t92 = t20*t77 + t21*t76;
         const double t93 = p_b5*t0 + t20*t83 + t21*t80;
         const double t94 = t20*t86 + t21*t88 - p_b6*t0;
-        out[0] = t12*t31 + t13*t29 + t2*t34;
-        out[1] = t10*t31 + t14*t29 + t34*t4;
-        out[2] = t20*t31 + t21*t29 - t0*t34;
-        out[3] = t39;
-        out[4] = t42*t7 - t40*t5;
-        out[5] = t20*t42 + t21*t40 - t0*t39;
-        out[6] = t12*t47 + t13*t44 + t2*t46;
-        out[7] = t10*t47 + t14*t44 + t4*t46;
-        out[8] = t20*t47 + t21*t44 - t0*t46;
-        out[9] = t49;
-        out[10] = t51*t7 - t5*t50;
-        out[11] = t20*t51 + t21*t50 - t0*t49;
-        out[12] = t12*t56 + t13*t55 + t2*t53;
-        out[13] = t10*t56 + t14*t55 + t4*t53;
-        out[14] = t20*t56 + t21*t55 - t0*t53;
-        out[15] = t59;
-        out[16] = t62*t7 - t5*t60;
-        out[17] = t63 + t20*t62 - t0*t59;
-        out[18] = t36 - p_b2*t13;
-        out[19] = t48 - p_b2*t14;
-        out[20] = -t58 - p_b2*t21;
-        out[21] = 0.0;
-        out[22] = p_b5*t5 + p_b6*t7;
-        out[23] = -p_b5*t21 + cth*p_b6*t5;
-        out[24] = t12*t70 + t13*t64 + t2*t75;
-        out[25] = t10*t70 + t14*t64 + t4*t75;
-        out[26] = t20*t70 - t0*t75 + cth*p_b1*t67;
-        out[27] = t78;
-        out[28] = t7*t89 - t5*t84;
-        out[29] = t20*t89 + t21*t84 - t0*t78;
-        out[30] = t12*t90 + t13*t60 + t2*t91;
-        out[31] = t10*t90 + t14*t60 + t4*t91;
-        out[32] = t63 + t20*t90 - t0*t91;
-        out[33] = t92;
-        out[34] = t7*t94 - t5*t93;
-        out[35] = t20*t94 + t21*t93 - t0*t92;
-    }
-    if (!remus100_analysis_finite_(out, 36u)) {
-        remus100_analysis_zero_(out, 36u);
-        return REMUS100_ERR_RANGE;
+        double res[36];
+        res[0] = t12*t31 + t13*t29 + t2*t34;
+        res[1] = t10*t31 + t14*t29 + t34*t4;
+        res[2] = t20*t31 + t21*t29 - t0*t34;
+        res[3] = t39;
+        res[4] = t42*t7 - t40*t5;
+        res[5] = t20*t42 + t21*t40 - t0*t39;
+        res[6] = t12*t47 + t13*t44 + t2*t46;
+        res[7] = t10*t47 + t14*t44 + t4*t46;
+        res[8] = t20*t47 + t21*t44 - t0*t46;
+        res[9] = t49;
+        res[10] = t51*t7 - t5*t50;
+        res[11] = t20*t51 + t21*t50 - t0*t49;
+        res[12] = t12*t56 + t13*t55 + t2*t53;
+        res[13] = t10*t56 + t14*t55 + t4*t53;
+        res[14] = t20*t56 + t21*t55 - t0*t53;
+        res[15] = t59;
+        res[16] = t62*t7 - t5*t60;
+        res[17] = t63 + t20*t62 - t0*t59;
+        res[18] = t36 - p_b2*t13;
+        res[19] = t48 - p_b2*t14;
+        res[20] = -t58 - p_b2*t21;
+        res[21] = 0.0;
+        res[22] = p_b5*t5 + p_b6*t7;
+        res[23] = -p_b5*t21 + cth*p_b6*t5;
+        res[24] = t12*t70 + t13*t64 + t2*t75;
+        res[25] = t10*t70 + t14*t64 + t4*t75;
+        res[26] = t20*t70 - t0*t75 + cth*p_b1*t67;
+        res[27] = t78;
+        res[28] = t7*t89 - t5*t84;
+        res[29] = t20*t89 + t21*t84 - t0*t78;
+        res[30] = t12*t90 + t13*t60 + t2*t91;
+        res[31] = t10*t90 + t14*t60 + t4*t91;
+        res[32] = t63 + t20*t90 - t0*t91;
+        res[33] = t92;
+        res[34] = t7*t94 - t5*t93;
+        res[35] = t20*t94 + t21*t93 - t0*t92;
+        if (!remus100_analysis_finite_(res, 36u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            remus100_analysis_zero_(out, 36u);
+            return remus100_analysis_finite_(eta, 6u) && remus100_analysis_finite_(p, 6u) ? REMUS100_ERR_RANGE : REMUS100_ERR_NONFINITE;
+        }
+        remus100_analysis_copy_(out, res, 36u);
     }
     return REMUS100_OK;
 }
@@ -1447,7 +1499,8 @@ int remus100_S_H(const double eta[6], const double p[6], double out[36])
         remus100_analysis_zero_(out, 36u);
         return REMUS100_ERR_NULL;
     }
-    if (!remus100_analysis_finite_(eta, 6u) || !remus100_analysis_finite_(p, 6u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!remus100_analysis_finite_(eta, 6u)) {
         remus100_analysis_zero_(out, 36u);
         return REMUS100_ERR_NONFINITE;
     }
@@ -1456,7 +1509,7 @@ int remus100_S_H(const double eta[6], const double p[6], double out[36])
         const double cth = cos(theta);
         if (!(fabs(cth) >= REMUS100_SINGULAR_COS_THRESHOLD)) {
             remus100_analysis_zero_(out, 36u);
-            return REMUS100_ERR_SINGULAR;
+            return remus100_analysis_finite_(eta, 6u) && remus100_analysis_finite_(p, 6u) ? REMUS100_ERR_SINGULAR : REMUS100_ERR_NONFINITE;
         }
         const double t0 = sin(theta);
         const double psi = eta[5];
@@ -1566,46 +1619,49 @@ int remus100_S_H(const double eta[6], const double p[6], double out[36])
         const double t89 = t20*t81 + t21*t73;
         const double t90 = t21*t85 - t0*t72;
         const double t91 = t20*t83 - t0*t74;
-        out[0] = t12*t32 + t13*t29 + t2*t33;
-        out[1] = t10*t32 + t14*t29 + t33*t4;
-        out[2] = t20*t32 + t21*t29 - t0*t33;
-        out[3] = t38;
-        out[4] = t47*t7 - t5*t54;
-        out[5] = t20*t47 + t21*t54 - t0*t38;
-        out[6] = t12*t57 + t13*t55 + t2*t56;
-        out[7] = t10*t57 + t14*t55 + t4*t56;
-        out[8] = t20*t57 + t21*t55 - t0*t56;
-        out[9] = t59;
-        out[10] = t60*t7 - t5*t61;
-        out[11] = t20*t60 + t21*t61 - t0*t59;
-        out[12] = t12*t65 + t13*t64 + t2*t63;
-        out[13] = t10*t65 + t14*t64 + t4*t63;
-        out[14] = t20*t65 + t21*t64 - t0*t63;
-        out[15] = t67;
-        out[16] = t68*t7 - t5*t69;
-        out[17] = t20*t68 + t21*t69 - t0*t67;
-        out[18] = t37 + t13*t70;
-        out[19] = t58 + t14*t70;
-        out[20] = t66 + t71 + t21*t70;
-        out[21] = 0.0;
-        out[22] = t7*t72 - t5*t74;
-        out[23] = t20*t72 + t21*t74;
-        out[24] = t12*t77 + t13*t75 + t2*t80;
-        out[25] = t10*t77 + t14*t75 + t4*t80;
-        out[26] = t20*t77 - t0*t80 + cth*t39*t48;
-        out[27] = t82;
-        out[28] = -t83*t84 - t84*t85;
-        out[29] = -t0*t82 + cth*t48*t83 - cth*t42*t85;
-        out[30] = t12*t87 + t13*t86 + t2*t88;
-        out[31] = t10*t87 + t14*t86 + t4*t88;
-        out[32] = t20*t87 + t21*t86 - t0*t88;
-        out[33] = t89;
-        out[34] = t7*t90 - t5*t91;
-        out[35] = t20*t90 + t21*t91 - t0*t89;
-    }
-    if (!remus100_analysis_finite_(out, 36u)) {
-        remus100_analysis_zero_(out, 36u);
-        return REMUS100_ERR_RANGE;
+        double res[36];
+        res[0] = t12*t32 + t13*t29 + t2*t33;
+        res[1] = t10*t32 + t14*t29 + t33*t4;
+        res[2] = t20*t32 + t21*t29 - t0*t33;
+        res[3] = t38;
+        res[4] = t47*t7 - t5*t54;
+        res[5] = t20*t47 + t21*t54 - t0*t38;
+        res[6] = t12*t57 + t13*t55 + t2*t56;
+        res[7] = t10*t57 + t14*t55 + t4*t56;
+        res[8] = t20*t57 + t21*t55 - t0*t56;
+        res[9] = t59;
+        res[10] = t60*t7 - t5*t61;
+        res[11] = t20*t60 + t21*t61 - t0*t59;
+        res[12] = t12*t65 + t13*t64 + t2*t63;
+        res[13] = t10*t65 + t14*t64 + t4*t63;
+        res[14] = t20*t65 + t21*t64 - t0*t63;
+        res[15] = t67;
+        res[16] = t68*t7 - t5*t69;
+        res[17] = t20*t68 + t21*t69 - t0*t67;
+        res[18] = t37 + t13*t70;
+        res[19] = t58 + t14*t70;
+        res[20] = t66 + t71 + t21*t70;
+        res[21] = 0.0;
+        res[22] = t7*t72 - t5*t74;
+        res[23] = t20*t72 + t21*t74;
+        res[24] = t12*t77 + t13*t75 + t2*t80;
+        res[25] = t10*t77 + t14*t75 + t4*t80;
+        res[26] = t20*t77 - t0*t80 + cth*t39*t48;
+        res[27] = t82;
+        res[28] = -t83*t84 - t84*t85;
+        res[29] = -t0*t82 + cth*t48*t83 - cth*t42*t85;
+        res[30] = t12*t87 + t13*t86 + t2*t88;
+        res[31] = t10*t87 + t14*t86 + t4*t88;
+        res[32] = t20*t87 + t21*t86 - t0*t88;
+        res[33] = t89;
+        res[34] = t7*t90 - t5*t91;
+        res[35] = t20*t90 + t21*t91 - t0*t89;
+        if (!remus100_analysis_finite_(res, 36u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            remus100_analysis_zero_(out, 36u);
+            return remus100_analysis_finite_(eta, 6u) && remus100_analysis_finite_(p, 6u) ? REMUS100_ERR_RANGE : REMUS100_ERR_NONFINITE;
+        }
+        remus100_analysis_copy_(out, res, 36u);
     }
     return REMUS100_OK;
 }
@@ -1619,7 +1675,8 @@ int remus100_D_H(const double eta[6], const double p[6], double out[36])
         remus100_analysis_zero_(out, 36u);
         return REMUS100_ERR_NULL;
     }
-    if (!remus100_analysis_finite_(eta, 6u) || !remus100_analysis_finite_(p, 6u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!remus100_analysis_finite_(eta, 6u)) {
         remus100_analysis_zero_(out, 36u);
         return REMUS100_ERR_NONFINITE;
     }
@@ -1628,7 +1685,7 @@ int remus100_D_H(const double eta[6], const double p[6], double out[36])
         const double cth = cos(theta);
         if (!(fabs(cth) >= REMUS100_SINGULAR_COS_THRESHOLD)) {
             remus100_analysis_zero_(out, 36u);
-            return REMUS100_ERR_SINGULAR;
+            return remus100_analysis_finite_(eta, 6u) && remus100_analysis_finite_(p, 6u) ? REMUS100_ERR_SINGULAR : REMUS100_ERR_NONFINITE;
         }
         const double t0 = sin(theta);
         const double psi = eta[5];
@@ -1691,46 +1748,49 @@ int remus100_D_H(const double eta[6], const double p[6], double out[36])
         const double t40 = 19.3012*fabs(r) + 7.81459;
         const double t41 = t20*t7;
         const double t42 = t39*t41 - t40*t41;
-        out[0] = t24*t1*t1 + t25*t13*t13 + t26*t12*t12;
-        out[1] = t29;
-        out[2] = t31;
-        out[3] = 0.0;
-        out[4] = 0.0;
-        out[5] = 0.0;
-        out[6] = t29;
-        out[7] = t24*t3*t3 + t25*t14*t14 + t26*t10*t10;
-        out[8] = t32;
-        out[9] = 0.0;
-        out[10] = 0.0;
-        out[11] = 0.0;
-        out[12] = t31;
-        out[13] = t32;
-        out[14] = t22*t33 + t25*t37 + t26*t35;
-        out[15] = 0.0;
-        out[16] = 0.0;
-        out[17] = 0.0;
-        out[18] = 0.0;
-        out[19] = 0.0;
-        out[20] = 0.0;
-        out[21] = 0.610826;
-        out[22] = 0.0;
-        out[23] = t38;
-        out[24] = 0.0;
-        out[25] = 0.0;
-        out[26] = 0.0;
-        out[27] = 0.0;
-        out[28] = t34*t40 + t36*t39;
-        out[29] = t42;
-        out[30] = 0.0;
-        out[31] = 0.0;
-        out[32] = 0.0;
-        out[33] = t38;
-        out[34] = t42;
-        out[35] = 0.610826*t33 + t35*t39 + t37*t40;
-    }
-    if (!remus100_analysis_finite_(out, 36u)) {
-        remus100_analysis_zero_(out, 36u);
-        return REMUS100_ERR_RANGE;
+        double res[36];
+        res[0] = t24*t1*t1 + t25*t13*t13 + t26*t12*t12;
+        res[1] = t29;
+        res[2] = t31;
+        res[3] = 0.0;
+        res[4] = 0.0;
+        res[5] = 0.0;
+        res[6] = t29;
+        res[7] = t24*t3*t3 + t25*t14*t14 + t26*t10*t10;
+        res[8] = t32;
+        res[9] = 0.0;
+        res[10] = 0.0;
+        res[11] = 0.0;
+        res[12] = t31;
+        res[13] = t32;
+        res[14] = t22*t33 + t25*t37 + t26*t35;
+        res[15] = 0.0;
+        res[16] = 0.0;
+        res[17] = 0.0;
+        res[18] = 0.0;
+        res[19] = 0.0;
+        res[20] = 0.0;
+        res[21] = 0.610826;
+        res[22] = 0.0;
+        res[23] = t38;
+        res[24] = 0.0;
+        res[25] = 0.0;
+        res[26] = 0.0;
+        res[27] = 0.0;
+        res[28] = t34*t40 + t36*t39;
+        res[29] = t42;
+        res[30] = 0.0;
+        res[31] = 0.0;
+        res[32] = 0.0;
+        res[33] = t38;
+        res[34] = t42;
+        res[35] = 0.610826*t33 + t35*t39 + t37*t40;
+        if (!remus100_analysis_finite_(res, 36u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            remus100_analysis_zero_(out, 36u);
+            return remus100_analysis_finite_(eta, 6u) && remus100_analysis_finite_(p, 6u) ? REMUS100_ERR_RANGE : REMUS100_ERR_NONFINITE;
+        }
+        remus100_analysis_copy_(out, res, 36u);
     }
     return REMUS100_OK;
 }
@@ -1744,7 +1804,8 @@ int remus100_H_body(const double eta[6], const double p_b[6], double out[1])
         remus100_analysis_zero_(out, 1u);
         return REMUS100_ERR_NULL;
     }
-    if (!remus100_analysis_finite_(eta, 6u) || !remus100_analysis_finite_(p_b, 6u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!remus100_analysis_finite_(eta, 6u)) {
         remus100_analysis_zero_(out, 1u);
         return REMUS100_ERR_NONFINITE;
     }
@@ -1757,11 +1818,14 @@ int remus100_H_body(const double eta[6], const double p_b[6], double out[1])
         const double p_b4 = p_b[3];
         const double p_b5 = p_b[4];
         const double p_b6 = p_b[5];
-        out[0] = 0.008039347783792996*p_b3*p_b3 + 0.06398288329905984*p_b6*p_b6 + 0.5*p_b1*(-0.002491772053764271*p_b5 + 0.03057001063210009*p_b1) + 0.5*p_b2*(0.016741181407049766*p_b2 + 0.06458003878966445*p_b4) + 0.5*p_b4*(0.06458003878966445*p_b2 + 6.295351782085344*p_b4) + 0.5*p_b5*(-0.002491772053764271*p_b1 + 0.1279602611223428*p_b5) - 6.2664*cos(phi)*cos(theta);
-    }
-    if (!remus100_analysis_finite_(out, 1u)) {
-        remus100_analysis_zero_(out, 1u);
-        return REMUS100_ERR_RANGE;
+        double res[1];
+        res[0] = 0.008039347783792996*p_b3*p_b3 + 0.06398288329905984*p_b6*p_b6 + 0.5*p_b1*(-0.002491772053764271*p_b5 + 0.03057001063210009*p_b1) + 0.5*p_b2*(0.016741181407049766*p_b2 + 0.06458003878966445*p_b4) + 0.5*p_b4*(0.06458003878966445*p_b2 + 6.295351782085344*p_b4) + 0.5*p_b5*(-0.002491772053764271*p_b1 + 0.1279602611223428*p_b5) - 6.2664*cos(phi)*cos(theta);
+        if (!remus100_analysis_finite_(res, 1u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            remus100_analysis_zero_(out, 1u);
+            return remus100_analysis_finite_(eta, 6u) && remus100_analysis_finite_(p_b, 6u) ? REMUS100_ERR_RANGE : REMUS100_ERR_NONFINITE;
+        }
+        remus100_analysis_copy_(out, res, 1u);
     }
     return REMUS100_OK;
 }
@@ -1775,7 +1839,8 @@ int remus100_H_inertial(const double eta[6], const double p[6], double out[1])
         remus100_analysis_zero_(out, 1u);
         return REMUS100_ERR_NULL;
     }
-    if (!remus100_analysis_finite_(eta, 6u) || !remus100_analysis_finite_(p, 6u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!remus100_analysis_finite_(eta, 6u)) {
         remus100_analysis_zero_(out, 1u);
         return REMUS100_ERR_NONFINITE;
     }
@@ -1784,7 +1849,7 @@ int remus100_H_inertial(const double eta[6], const double p[6], double out[1])
         const double cth = cos(theta);
         if (!(fabs(cth) >= REMUS100_SINGULAR_COS_THRESHOLD)) {
             remus100_analysis_zero_(out, 1u);
-            return REMUS100_ERR_SINGULAR;
+            return remus100_analysis_finite_(eta, 6u) && remus100_analysis_finite_(p, 6u) ? REMUS100_ERR_SINGULAR : REMUS100_ERR_NONFINITE;
         }
         const double t0 = sin(theta);
         const double psi = eta[5];
@@ -1811,11 +1876,14 @@ int remus100_H_inertial(const double eta[6], const double p[6], double out[1])
         const double p_n5 = p[4];
         const double p_b5 = p_n5*t5 + t10*t3 + t11*t3;
         const double p_b6 = t10*t5 + t11*t5 - p_n5*t3;
-        out[0] = 0.008039347783792996*p_b3*p_b3 + 0.06398288329905984*p_b6*p_b6 + 0.5*p_b1*(-0.002491772053764271*p_b5 + 0.03057001063210009*p_b1) + 0.5*p_b2*(0.016741181407049766*p_b2 + 0.06458003878966445*p_n4) + 0.5*p_b5*(-0.002491772053764271*p_b1 + 0.1279602611223428*p_b5) + 0.5*p_n4*(0.06458003878966445*p_b2 + 6.295351782085344*p_n4) - 6.2664*cth*t5;
-    }
-    if (!remus100_analysis_finite_(out, 1u)) {
-        remus100_analysis_zero_(out, 1u);
-        return REMUS100_ERR_RANGE;
+        double res[1];
+        res[0] = 0.008039347783792996*p_b3*p_b3 + 0.06398288329905984*p_b6*p_b6 + 0.5*p_b1*(-0.002491772053764271*p_b5 + 0.03057001063210009*p_b1) + 0.5*p_b2*(0.016741181407049766*p_b2 + 0.06458003878966445*p_n4) + 0.5*p_b5*(-0.002491772053764271*p_b1 + 0.1279602611223428*p_b5) + 0.5*p_n4*(0.06458003878966445*p_b2 + 6.295351782085344*p_n4) - 6.2664*cth*t5;
+        if (!remus100_analysis_finite_(res, 1u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            remus100_analysis_zero_(out, 1u);
+            return remus100_analysis_finite_(eta, 6u) && remus100_analysis_finite_(p, 6u) ? REMUS100_ERR_RANGE : REMUS100_ERR_NONFINITE;
+        }
+        remus100_analysis_copy_(out, res, 1u);
     }
     return REMUS100_OK;
 }
@@ -1829,7 +1897,8 @@ int remus100_f_inertial(const double eta[6], const double p[6], const double tau
         remus100_analysis_zero_(out, 12u);
         return REMUS100_ERR_NULL;
     }
-    if (!remus100_analysis_finite_(eta, 6u) || !remus100_analysis_finite_(p, 6u) || !remus100_analysis_finite_(tau, 6u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!remus100_analysis_finite_(eta, 6u)) {
         remus100_analysis_zero_(out, 12u);
         return REMUS100_ERR_NONFINITE;
     }
@@ -1838,7 +1907,7 @@ int remus100_f_inertial(const double eta[6], const double p[6], const double tau
         const double cth = cos(theta);
         if (!(fabs(cth) >= REMUS100_SINGULAR_COS_THRESHOLD)) {
             remus100_analysis_zero_(out, 12u);
-            return REMUS100_ERR_SINGULAR;
+            return remus100_analysis_finite_(eta, 6u) && remus100_analysis_finite_(p, 6u) && remus100_analysis_finite_(tau, 6u) ? REMUS100_ERR_SINGULAR : REMUS100_ERR_NONFINITE;
         }
         const double t0 = sin(theta);
         const double p_n3 = p[2];
@@ -1977,22 +2046,25 @@ int remus100_f_inertial(const double eta[6], const double p[6], const double tau
         const double tau4 = tau[3];
         const double tau5 = tau[4];
         const double tau6 = tau[5];
-        out[0] = x_dot;
-        out[1] = y_dot;
-        out[2] = z_dot;
-        out[3] = phi_dot;
-        out[4] = theta_dot;
-        out[5] = psi_dot;
-        out[6] = t16*tau2 + t18*tau3 - phi_dot*(-t48 - t50) - psi_dot*(t60 - t61 - t63 + t0*t48 + t28*t54 + t29*t52) - t42*z_dot - t43*y_dot - theta_dot*(-t58 + t10*t54 - t52*t7) - x_dot*(t36*t2*t2 + t37*t18*t18 + t38*t16*t16) + cth*t2*tau1;
-        out[7] = t13*tau2 + t20*tau3 - phi_dot*(-t66 - t67) - psi_dot*(-t71 + t0*t66 + cth*t10*t68 + cth*t69*t7) - t43*x_dot - t64*z_dot - theta_dot*(-t70 + t10*t69 - t68*t7) - y_dot*(t36*t4*t4 + t37*t20*t20 + t38*t13*t13) + cth*t4*tau1;
-        out[8] = -phi_dot*(-t77 - t81) - psi_dot*t80 - t0*tau1 - t42*x_dot - t64*y_dot - theta_dot*(t83 + t10*t75 - t7*t79) - z_dot*(t34*t72 + t35*t37*t74 + t35*t38*t73) + cth*t10*tau3 + cth*t7*tau2;
-        out[9] = tau4 - 0.610826*phi_dot - 6.2664*t28 + r*t25 - psi_dot*(t89 + t91 - t90 + t29*t86) - q*t27 - t21*v - theta_dot*(t84 - t87 - t88 - t7*t86) - w*(-t9 + p_n1*t49 + p_n2*t62) - x_dot*(t45 + t50 + t18*t46) - y_dot*(t65 + t67 + t20*t46) - z_dot*(t76 + t81 + t29*t46);
-        out[10] = -6.2664*t26 + t10*tau5 - phi_dot*(t87 + t88 - t103) - psi_dot*(-t104 + t0*t103 + cth*t10*t102 + cth*t100*t7) - q*(t7*t96 + t82*t95) - r*(t10*t96 + t26*t95) - t7*tau6 - theta_dot*(t10*t100 - t102*t7) - u*(-t8 - p_n1*t0*t2 - p_n2*t0*t4) - v*(t12*t93 + t15*t92 - t1*t7) - w*(t11*t92 + t14*t93 - t1*t10) - x_dot*(t58 + t105*t3 + t106*t18 - t107*t16) - y_dot*(t70 + t105*t5 + t106*t20 - t107*t13) - z_dot*(-t83 - t0*t105 + cth*t51*t74 - cth*t53*t73);
-        out[11] = -phi_dot*(-t108 - t91) - psi_dot*(t0*t108 + t109*t28 + t110*t29) - t0*tau4 - t80*z_dot - theta_dot*(t104 + t10*t109 - t110*t7) - u*(-p_n1*t5 + cth*p_n2*t2) - v*(p_n1*t62 + p_n2*t16) - w*(p_n1*t19 + p_n2*t18) - x_dot*(t61 + t63 - t60 + t16*t75 + t18*t79 + t3*t78) - y_dot*(t71 + t13*t75 + t20*t79 + t5*t78) + cth*t10*tau6 + cth*t7*tau5;
-    }
-    if (!remus100_analysis_finite_(out, 12u)) {
-        remus100_analysis_zero_(out, 12u);
-        return REMUS100_ERR_RANGE;
+        double res[12];
+        res[0] = x_dot;
+        res[1] = y_dot;
+        res[2] = z_dot;
+        res[3] = phi_dot;
+        res[4] = theta_dot;
+        res[5] = psi_dot;
+        res[6] = t16*tau2 + t18*tau3 - phi_dot*(-t48 - t50) - psi_dot*(t60 - t61 - t63 + t0*t48 + t28*t54 + t29*t52) - t42*z_dot - t43*y_dot - theta_dot*(-t58 + t10*t54 - t52*t7) - x_dot*(t36*t2*t2 + t37*t18*t18 + t38*t16*t16) + cth*t2*tau1;
+        res[7] = t13*tau2 + t20*tau3 - phi_dot*(-t66 - t67) - psi_dot*(-t71 + t0*t66 + cth*t10*t68 + cth*t69*t7) - t43*x_dot - t64*z_dot - theta_dot*(-t70 + t10*t69 - t68*t7) - y_dot*(t36*t4*t4 + t37*t20*t20 + t38*t13*t13) + cth*t4*tau1;
+        res[8] = -phi_dot*(-t77 - t81) - psi_dot*t80 - t0*tau1 - t42*x_dot - t64*y_dot - theta_dot*(t83 + t10*t75 - t7*t79) - z_dot*(t34*t72 + t35*t37*t74 + t35*t38*t73) + cth*t10*tau3 + cth*t7*tau2;
+        res[9] = tau4 - 0.610826*phi_dot - 6.2664*t28 + r*t25 - psi_dot*(t89 + t91 - t90 + t29*t86) - q*t27 - t21*v - theta_dot*(t84 - t87 - t88 - t7*t86) - w*(-t9 + p_n1*t49 + p_n2*t62) - x_dot*(t45 + t50 + t18*t46) - y_dot*(t65 + t67 + t20*t46) - z_dot*(t76 + t81 + t29*t46);
+        res[10] = -6.2664*t26 + t10*tau5 - phi_dot*(t87 + t88 - t103) - psi_dot*(-t104 + t0*t103 + cth*t10*t102 + cth*t100*t7) - q*(t7*t96 + t82*t95) - r*(t10*t96 + t26*t95) - t7*tau6 - theta_dot*(t10*t100 - t102*t7) - u*(-t8 - p_n1*t0*t2 - p_n2*t0*t4) - v*(t12*t93 + t15*t92 - t1*t7) - w*(t11*t92 + t14*t93 - t1*t10) - x_dot*(t58 + t105*t3 + t106*t18 - t107*t16) - y_dot*(t70 + t105*t5 + t106*t20 - t107*t13) - z_dot*(-t83 - t0*t105 + cth*t51*t74 - cth*t53*t73);
+        res[11] = -phi_dot*(-t108 - t91) - psi_dot*(t0*t108 + t109*t28 + t110*t29) - t0*tau4 - t80*z_dot - theta_dot*(t104 + t10*t109 - t110*t7) - u*(-p_n1*t5 + cth*p_n2*t2) - v*(p_n1*t62 + p_n2*t16) - w*(p_n1*t19 + p_n2*t18) - x_dot*(t61 + t63 - t60 + t16*t75 + t18*t79 + t3*t78) - y_dot*(t71 + t13*t75 + t20*t79 + t5*t78) + cth*t10*tau6 + cth*t7*tau5;
+        if (!remus100_analysis_finite_(res, 12u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            remus100_analysis_zero_(out, 12u);
+            return remus100_analysis_finite_(eta, 6u) && remus100_analysis_finite_(p, 6u) && remus100_analysis_finite_(tau, 6u) ? REMUS100_ERR_RANGE : REMUS100_ERR_NONFINITE;
+        }
+        remus100_analysis_copy_(out, res, 12u);
     }
     return REMUS100_OK;
 }

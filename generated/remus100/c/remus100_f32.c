@@ -19,6 +19,14 @@ static void remus100_f32_zero_(float *out, size_t n)
     }
 }
 
+static void remus100_f32_copy_(float *out, const float *x, size_t n)
+{
+    size_t i;
+    for (i = 0; i < n; ++i) {
+        out[i] = x[i];
+    }
+}
+
 static int remus100_f32_finite_(const float *x, size_t n)
 {
     size_t i;
@@ -39,6 +47,7 @@ int remus100_f32_J(const float eta[6], float out[36])
         remus100_f32_zero_(out, 36u);
         return REMUS100_ERR_NULL;
     }
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
     if (!remus100_f32_finite_(eta, 6u)) {
         remus100_f32_zero_(out, 36u);
         return REMUS100_ERR_NONFINITE;
@@ -48,7 +57,7 @@ int remus100_f32_J(const float eta[6], float out[36])
         const float cth = cosf(theta);
         if (!(fabsf(cth) >= REMUS100_F32_SINGULAR_COS_THRESHOLD)) {
             remus100_f32_zero_(out, 36u);
-            return REMUS100_ERR_SINGULAR;
+            return remus100_f32_finite_(eta, 6u) ? REMUS100_ERR_SINGULAR : REMUS100_ERR_NONFINITE;
         }
         const float psi = eta[5];
         const float t0 = cosf(psi);
@@ -63,46 +72,49 @@ int remus100_f32_J(const float eta[6], float out[36])
         const float t8 = 1.0f/cth;
         const float t9 = t4*t8;
         const float t10 = t2*t8;
-        out[0] = cth*t0;
-        out[1] = t3*t5 - t1*t2;
-        out[2] = t6 + t3*t7;
-        out[3] = 0.0f;
-        out[4] = 0.0f;
-        out[5] = 0.0f;
-        out[6] = cth*t1;
-        out[7] = t7 + t3*t6;
-        out[8] = -t5 + t1*t2*t3;
-        out[9] = 0.0f;
-        out[10] = 0.0f;
-        out[11] = 0.0f;
-        out[12] = -t3;
-        out[13] = cth*t4;
-        out[14] = cth*t2;
-        out[15] = 0.0f;
-        out[16] = 0.0f;
-        out[17] = 0.0f;
-        out[18] = 0.0f;
-        out[19] = 0.0f;
-        out[20] = 0.0f;
-        out[21] = 1.0f;
-        out[22] = t3*t9;
-        out[23] = t10*t3;
-        out[24] = 0.0f;
-        out[25] = 0.0f;
-        out[26] = 0.0f;
-        out[27] = 0.0f;
-        out[28] = t2;
-        out[29] = -t4;
-        out[30] = 0.0f;
-        out[31] = 0.0f;
-        out[32] = 0.0f;
-        out[33] = 0.0f;
-        out[34] = t9;
-        out[35] = t10;
-    }
-    if (!remus100_f32_finite_(out, 36u)) {
-        remus100_f32_zero_(out, 36u);
-        return REMUS100_ERR_RANGE;
+        float res[36];
+        res[0] = cth*t0;
+        res[1] = t3*t5 - t1*t2;
+        res[2] = t6 + t3*t7;
+        res[3] = 0.0f;
+        res[4] = 0.0f;
+        res[5] = 0.0f;
+        res[6] = cth*t1;
+        res[7] = t7 + t3*t6;
+        res[8] = -t5 + t1*t2*t3;
+        res[9] = 0.0f;
+        res[10] = 0.0f;
+        res[11] = 0.0f;
+        res[12] = -t3;
+        res[13] = cth*t4;
+        res[14] = cth*t2;
+        res[15] = 0.0f;
+        res[16] = 0.0f;
+        res[17] = 0.0f;
+        res[18] = 0.0f;
+        res[19] = 0.0f;
+        res[20] = 0.0f;
+        res[21] = 1.0f;
+        res[22] = t3*t9;
+        res[23] = t10*t3;
+        res[24] = 0.0f;
+        res[25] = 0.0f;
+        res[26] = 0.0f;
+        res[27] = 0.0f;
+        res[28] = t2;
+        res[29] = -t4;
+        res[30] = 0.0f;
+        res[31] = 0.0f;
+        res[32] = 0.0f;
+        res[33] = 0.0f;
+        res[34] = t9;
+        res[35] = t10;
+        if (!remus100_f32_finite_(res, 36u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            remus100_f32_zero_(out, 36u);
+            return remus100_f32_finite_(eta, 6u) ? REMUS100_ERR_RANGE : REMUS100_ERR_NONFINITE;
+        }
+        remus100_f32_copy_(out, res, 36u);
     }
     return REMUS100_OK;
 }
@@ -162,10 +174,6 @@ int remus100_f32_coriolis(const float nu[6], float out[36])
         remus100_f32_zero_(out, 36u);
         return REMUS100_ERR_NULL;
     }
-    if (!remus100_f32_finite_(nu, 6u)) {
-        remus100_f32_zero_(out, 36u);
-        return REMUS100_ERR_NONFINITE;
-    }
     {
         const float w = nu[2];
         const float t0 = 62.1941f*w;
@@ -182,46 +190,49 @@ int remus100_f32_coriolis(const float nu[6], float out[36])
         const float t6 = 7.81459f*r;
         const float t7 = 0.63801f*u + 7.82735f*q;
         const float t8 = -0.63801f*v + 0.1653923f*p;
-        out[0] = 0.0f;
-        out[1] = 0.0f;
-        out[2] = 0.0f;
-        out[3] = 0.0f;
-        out[4] = t0;
-        out[5] = t1;
-        out[6] = 0.0f;
-        out[7] = 0.0f;
-        out[8] = 0.0f;
-        out[9] = t2;
-        out[10] = 0.0f;
-        out[11] = t3;
-        out[12] = 0.0f;
-        out[13] = 0.0f;
-        out[14] = 0.0f;
-        out[15] = t4;
-        out[16] = t5;
-        out[17] = 0.0f;
-        out[18] = 0.0f;
-        out[19] = t0;
-        out[20] = t1;
-        out[21] = 0.0f;
-        out[22] = t6;
-        out[23] = -t7;
-        out[24] = t2;
-        out[25] = 0.0f;
-        out[26] = t3;
-        out[27] = -t6;
-        out[28] = 0.0f;
-        out[29] = t8;
-        out[30] = t4;
-        out[31] = t5;
-        out[32] = 0.0f;
-        out[33] = t7;
-        out[34] = -t8;
-        out[35] = 0.0f;
-    }
-    if (!remus100_f32_finite_(out, 36u)) {
-        remus100_f32_zero_(out, 36u);
-        return REMUS100_ERR_RANGE;
+        float res[36];
+        res[0] = 0.0f;
+        res[1] = 0.0f;
+        res[2] = 0.0f;
+        res[3] = 0.0f;
+        res[4] = t0;
+        res[5] = t1;
+        res[6] = 0.0f;
+        res[7] = 0.0f;
+        res[8] = 0.0f;
+        res[9] = t2;
+        res[10] = 0.0f;
+        res[11] = t3;
+        res[12] = 0.0f;
+        res[13] = 0.0f;
+        res[14] = 0.0f;
+        res[15] = t4;
+        res[16] = t5;
+        res[17] = 0.0f;
+        res[18] = 0.0f;
+        res[19] = t0;
+        res[20] = t1;
+        res[21] = 0.0f;
+        res[22] = t6;
+        res[23] = -t7;
+        res[24] = t2;
+        res[25] = 0.0f;
+        res[26] = t3;
+        res[27] = -t6;
+        res[28] = 0.0f;
+        res[29] = t8;
+        res[30] = t4;
+        res[31] = t5;
+        res[32] = 0.0f;
+        res[33] = t7;
+        res[34] = -t8;
+        res[35] = 0.0f;
+        if (!remus100_f32_finite_(res, 36u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            remus100_f32_zero_(out, 36u);
+            return remus100_f32_finite_(nu, 6u) ? REMUS100_ERR_RANGE : REMUS100_ERR_NONFINITE;
+        }
+        remus100_f32_copy_(out, res, 36u);
     }
     return REMUS100_OK;
 }
@@ -235,7 +246,8 @@ int remus100_f32_damping(const float nu[6], float out[36])
         remus100_f32_zero_(out, 36u);
         return REMUS100_ERR_NULL;
     }
-    if (!remus100_f32_finite_(nu, 6u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!remus100_f32_finite_(nu + 3, 1u)) {
         remus100_f32_zero_(out, 36u);
         return REMUS100_ERR_NONFINITE;
     }
@@ -245,46 +257,49 @@ int remus100_f32_damping(const float nu[6], float out[36])
         const float w = nu[2];
         const float q = nu[4];
         const float r = nu[5];
-        out[0] = 6.22676f*fabsf(u) + 1.63819f;
-        out[1] = 0.0f;
-        out[2] = 0.0f;
-        out[3] = 0.0f;
-        out[4] = 0.0f;
-        out[5] = 0.0f;
-        out[6] = 0.0f;
-        out[7] = 130.851f*fabsf(v) + 3.10971f;
-        out[8] = 0.0f;
-        out[9] = 0.0f;
-        out[10] = 0.0f;
-        out[11] = 0.0f;
-        out[12] = 0.0f;
-        out[13] = 0.0f;
-        out[14] = 130.851f*fabsf(w) + 3.10971f;
-        out[15] = 0.0f;
-        out[16] = 0.0f;
-        out[17] = 0.0f;
-        out[18] = 0.0f;
-        out[19] = 0.0f;
-        out[20] = 0.0f;
-        out[21] = 0.610826f;
-        out[22] = 0.0f;
-        out[23] = 0.0f;
-        out[24] = 0.0f;
-        out[25] = 0.0f;
-        out[26] = 0.0f;
-        out[27] = 0.0f;
-        out[28] = 19.3012f*fabsf(q) + 11.2056f;
-        out[29] = 0.0f;
-        out[30] = 0.0f;
-        out[31] = 0.0f;
-        out[32] = 0.0f;
-        out[33] = 0.0f;
-        out[34] = 0.0f;
-        out[35] = 19.3012f*fabsf(r) + 7.81459f;
-    }
-    if (!remus100_f32_finite_(out, 36u)) {
-        remus100_f32_zero_(out, 36u);
-        return REMUS100_ERR_RANGE;
+        float res[36];
+        res[0] = 6.22676f*fabsf(u) + 1.63819f;
+        res[1] = 0.0f;
+        res[2] = 0.0f;
+        res[3] = 0.0f;
+        res[4] = 0.0f;
+        res[5] = 0.0f;
+        res[6] = 0.0f;
+        res[7] = 130.851f*fabsf(v) + 3.10971f;
+        res[8] = 0.0f;
+        res[9] = 0.0f;
+        res[10] = 0.0f;
+        res[11] = 0.0f;
+        res[12] = 0.0f;
+        res[13] = 0.0f;
+        res[14] = 130.851f*fabsf(w) + 3.10971f;
+        res[15] = 0.0f;
+        res[16] = 0.0f;
+        res[17] = 0.0f;
+        res[18] = 0.0f;
+        res[19] = 0.0f;
+        res[20] = 0.0f;
+        res[21] = 0.610826f;
+        res[22] = 0.0f;
+        res[23] = 0.0f;
+        res[24] = 0.0f;
+        res[25] = 0.0f;
+        res[26] = 0.0f;
+        res[27] = 0.0f;
+        res[28] = 19.3012f*fabsf(q) + 11.2056f;
+        res[29] = 0.0f;
+        res[30] = 0.0f;
+        res[31] = 0.0f;
+        res[32] = 0.0f;
+        res[33] = 0.0f;
+        res[34] = 0.0f;
+        res[35] = 19.3012f*fabsf(r) + 7.81459f;
+        if (!remus100_f32_finite_(res, 36u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            remus100_f32_zero_(out, 36u);
+            return remus100_f32_finite_(nu, 6u) ? REMUS100_ERR_RANGE : REMUS100_ERR_NONFINITE;
+        }
+        remus100_f32_copy_(out, res, 36u);
     }
     return REMUS100_OK;
 }
@@ -298,6 +313,7 @@ int remus100_f32_restoring(const float eta[6], float out[6])
         remus100_f32_zero_(out, 6u);
         return REMUS100_ERR_NULL;
     }
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
     if (!remus100_f32_finite_(eta, 6u)) {
         remus100_f32_zero_(out, 6u);
         return REMUS100_ERR_NONFINITE;
@@ -305,16 +321,19 @@ int remus100_f32_restoring(const float eta[6], float out[6])
     {
         const float phi = eta[3];
         const float theta = eta[4];
-        out[0] = 0.0f;
-        out[1] = 0.0f;
-        out[2] = 0.0f;
-        out[3] = 6.2664f*cosf(theta)*sinf(phi);
-        out[4] = 6.2664f*sinf(theta);
-        out[5] = 0.0f;
-    }
-    if (!remus100_f32_finite_(out, 6u)) {
-        remus100_f32_zero_(out, 6u);
-        return REMUS100_ERR_RANGE;
+        float res[6];
+        res[0] = 0.0f;
+        res[1] = 0.0f;
+        res[2] = 0.0f;
+        res[3] = 6.2664f*cosf(theta)*sinf(phi);
+        res[4] = 6.2664f*sinf(theta);
+        res[5] = 0.0f;
+        if (!remus100_f32_finite_(res, 6u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            remus100_f32_zero_(out, 6u);
+            return remus100_f32_finite_(eta, 6u) ? REMUS100_ERR_RANGE : REMUS100_ERR_NONFINITE;
+        }
+        remus100_f32_copy_(out, res, 6u);
     }
     return REMUS100_OK;
 }
@@ -328,7 +347,8 @@ int remus100_f32_f_body(const float eta[6], const float p_b[6], const float tau[
         remus100_f32_zero_(out, 12u);
         return REMUS100_ERR_NULL;
     }
-    if (!remus100_f32_finite_(eta, 6u) || !remus100_f32_finite_(p_b, 6u) || !remus100_f32_finite_(tau, 6u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!remus100_f32_finite_(eta, 6u)) {
         remus100_f32_zero_(out, 12u);
         return REMUS100_ERR_NONFINITE;
     }
@@ -337,7 +357,7 @@ int remus100_f32_f_body(const float eta[6], const float p_b[6], const float tau[
         const float cth = cosf(theta);
         if (!(fabsf(cth) >= REMUS100_F32_SINGULAR_COS_THRESHOLD)) {
             remus100_f32_zero_(out, 12u);
-            return REMUS100_ERR_SINGULAR;
+            return remus100_f32_finite_(eta, 6u) && remus100_f32_finite_(p_b, 6u) && remus100_f32_finite_(tau, 6u) ? REMUS100_ERR_SINGULAR : REMUS100_ERR_NONFINITE;
         }
         const float p_b1 = p_b[0];
         const float p_b5 = p_b[4];
@@ -373,22 +393,25 @@ int remus100_f32_f_body(const float eta[6], const float p_b[6], const float tau[
         const float tau4 = tau[3];
         const float tau5 = tau[4];
         const float tau6 = tau[5];
-        out[0] = t1*(t11*t14 - t12*t9) + t2*(t10 + t11*t13) + t6*t7;
-        out[1] = t1*(t13 + t10*t11) + t2*(-t14 + t11*t12*t9) + t7*t9;
-        out[2] = t1*t15 - t0*t11 + cth*t12*t2;
-        out[3] = t3 + t11*t17 + t11*t18;
-        out[4] = t12*t4 - t5*t8;
-        out[5] = t17 + t18;
-        out[6] = tau1 + p_b2*t5 - p_b3*t4 - t0*(6.22676f*fabsf(t0) + 1.63819f);
-        out[7] = tau2 + p_b3*t3 - p_b1*t5 - t1*(130.851f*fabsf(t1) + 3.10971f);
-        out[8] = tau3 + p_b1*t4 - p_b2*t3 - t2*(130.851f*fabsf(t2) + 3.10971f);
-        out[9] = tau4 - 3.8453646f*p_b4 - 0.039447166f*p_b2 - 6.2664f*t15 - p_b3*t1 - p_b6*t4 + 0.016078696f*p_b2*p_b3 + 0.12796576f*p_b5*p_b6;
-        out[10] = tau5 + p_b3*t0 + p_b6*t3 - p_b1*t2 - p_b4*t5 - t19*t12*t12 - t19*t8*t8 - t4*(19.3012f*fabsf(t4) + 11.2056f);
-        out[11] = tau6 + p_b1*t1 + p_b4*t4 - p_b2*t0 - p_b5*t3 - t5*(19.3012f*fabsf(t5) + 7.81459f);
-    }
-    if (!remus100_f32_finite_(out, 12u)) {
-        remus100_f32_zero_(out, 12u);
-        return REMUS100_ERR_RANGE;
+        float res[12];
+        res[0] = t1*(t11*t14 - t12*t9) + t2*(t10 + t11*t13) + t6*t7;
+        res[1] = t1*(t13 + t10*t11) + t2*(-t14 + t11*t12*t9) + t7*t9;
+        res[2] = t1*t15 - t0*t11 + cth*t12*t2;
+        res[3] = t3 + t11*t17 + t11*t18;
+        res[4] = t12*t4 - t5*t8;
+        res[5] = t17 + t18;
+        res[6] = tau1 + p_b2*t5 - p_b3*t4 - t0*(6.22676f*fabsf(t0) + 1.63819f);
+        res[7] = tau2 + p_b3*t3 - p_b1*t5 - t1*(130.851f*fabsf(t1) + 3.10971f);
+        res[8] = tau3 + p_b1*t4 - p_b2*t3 - t2*(130.851f*fabsf(t2) + 3.10971f);
+        res[9] = tau4 - 3.8453646f*p_b4 - 0.039447166f*p_b2 - 6.2664f*t15 - p_b3*t1 - p_b6*t4 + 0.016078696f*p_b2*p_b3 + 0.12796576f*p_b5*p_b6;
+        res[10] = tau5 + p_b3*t0 + p_b6*t3 - p_b1*t2 - p_b4*t5 - t19*t12*t12 - t19*t8*t8 - t4*(19.3012f*fabsf(t4) + 11.2056f);
+        res[11] = tau6 + p_b1*t1 + p_b4*t4 - p_b2*t0 - p_b5*t3 - t5*(19.3012f*fabsf(t5) + 7.81459f);
+        if (!remus100_f32_finite_(res, 12u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            remus100_f32_zero_(out, 12u);
+            return remus100_f32_finite_(eta, 6u) && remus100_f32_finite_(p_b, 6u) && remus100_f32_finite_(tau, 6u) ? REMUS100_ERR_RANGE : REMUS100_ERR_NONFINITE;
+        }
+        remus100_f32_copy_(out, res, 12u);
     }
     return REMUS100_OK;
 }
@@ -402,7 +425,8 @@ int remus100_f32_tau_body(const float eta[6], const float nu[6], const float eta
         remus100_f32_zero_(tau, 6u);
         return REMUS100_ERR_NULL;
     }
-    if (!remus100_f32_finite_(eta, 6u) || !remus100_f32_finite_(nu, 6u) || !remus100_f32_finite_(eta_d, 6u) || !remus100_f32_finite_(eta_d_dot, 6u) || !remus100_f32_finite_(eta_d_ddot, 6u) || !remus100_f32_finite_(gains->Lambda, 36u) || !remus100_f32_finite_(gains->Pi, 36u) || !remus100_f32_finite_(gains->Kd, 36u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!remus100_f32_finite_(eta, 6u)) {
         remus100_f32_zero_(tau, 6u);
         return REMUS100_ERR_NONFINITE;
     }
@@ -411,7 +435,7 @@ int remus100_f32_tau_body(const float eta[6], const float nu[6], const float eta
         const float cth = cosf(theta);
         if (!(fabsf(cth) >= REMUS100_F32_SINGULAR_COS_THRESHOLD)) {
             remus100_f32_zero_(tau, 6u);
-            return REMUS100_ERR_SINGULAR;
+            return remus100_f32_finite_(eta, 6u) && remus100_f32_finite_(nu, 6u) && remus100_f32_finite_(eta_d, 6u) && remus100_f32_finite_(eta_d_dot, 6u) && remus100_f32_finite_(eta_d_ddot, 6u) && remus100_f32_finite_(gains->Lambda, 36u) && remus100_f32_finite_(gains->Pi, 36u) && remus100_f32_finite_(gains->Kd, 36u) ? REMUS100_ERR_SINGULAR : REMUS100_ERR_NONFINITE;
         }
         const float x = eta[0];
         const float eta_d1 = eta_d[0];
@@ -644,16 +668,19 @@ int remus100_f32_tau_body(const float eta[6], const float nu[6], const float eta
         const float Kd_64 = gains->Kd[33];
         const float Kd_65 = gains->Kd[34];
         const float Kd_66 = gains->Kd[35];
-        tau[0] = 0.63801f*nu_r_dot5 + 32.7638f*nu_r_dot1 + e1*(Pi_31*t2 - Pi_11*t4 - Pi_21*t6) + e2*(Pi_32*t2 - Pi_12*t4 - Pi_22*t6) + e3*(Pi_33*t2 - Pi_13*t4 - Pi_23*t6) + e4*(Pi_34*t2 - Pi_14*t4 - Pi_24*t6) + e5*(Pi_35*t2 - Pi_15*t4 - Pi_25*t6) + e6*(Pi_36*t2 - Pi_16*t4 - Pi_26*t6) + nu_r1*(6.22676f*fabsf(u) + 1.63819f) + nu_r5*t39 + nu_r6*t46 - Kd_11*t40 - Kd_12*t41 - Kd_13*t42 - Kd_14*t43 - Kd_15*t44 - Kd_16*t45;
-        tau[1] = -0.63801f*nu_r_dot4 + 62.1941f*nu_r_dot2 + e1*(Pi_11*t48 + Pi_21*t49 - Pi_31*t19) + e2*(Pi_12*t48 + Pi_22*t49 - Pi_32*t19) + e3*(Pi_13*t48 + Pi_23*t49 - Pi_33*t19) + e4*(Pi_14*t48 + Pi_24*t49 - Pi_34*t19) + e5*(Pi_15*t48 + Pi_25*t49 - Pi_35*t19) + e6*(Pi_16*t48 + Pi_26*t49 - Pi_36*t19) + nu_r2*(130.851f*fabsf(v) + 3.10971f) + nu_r6*t47 - Kd_21*t40 - Kd_22*t41 - Kd_23*t42 - Kd_24*t43 - Kd_25*t44 - Kd_26*t45 - nu_r4*t39;
-        tau[2] = 62.1941f*nu_r_dot3 + e1*(Pi_11*t52 + Pi_21*t16 - Pi_31*t20) + e2*(Pi_12*t52 + Pi_22*t16 - Pi_32*t20) + e3*(Pi_13*t52 + Pi_23*t16 - Pi_33*t20) + e4*(Pi_14*t52 + Pi_24*t16 - Pi_34*t20) + e5*(Pi_15*t52 + Pi_25*t16 - Pi_35*t20) + e6*(Pi_16*t52 + Pi_26*t16 - Pi_36*t20) + nu_r3*(130.851f*fabsf(w) + 3.10971f) + nu_r4*t50 + nu_r5*t51 - Kd_31*t40 - Kd_32*t41 - Kd_33*t42 - Kd_34*t43 - Kd_35*t44 - Kd_36*t45;
-        tau[3] = -0.63801f*nu_r_dot2 + 0.610826f*nu_r4 + 0.1653923f*nu_r_dot4 + nu_r3*t46 - Kd_41*t40 - Kd_42*t41 - Kd_43*t42 - Kd_44*t43 - Kd_45*t44 - Kd_46*t45 - Pi_41*e1 - Pi_42*e2 - Pi_43*e3 - Pi_44*e4 - Pi_45*e5 - Pi_46*e6 - nu_r6*t53 + 6.2664f*cth*t7 + 62.1941f*nu_r2*w + 7.81459f*nu_r5*r;
-        tau[4] = 0.63801f*nu_r_dot1 + 7.82735f*nu_r_dot5 + e1*(-Pi_41*t57 - Pi_51*t9 - Pi_61*t56) + e2*(-Pi_42*t57 - Pi_52*t9 - Pi_62*t56) + e3*(-Pi_43*t57 - Pi_53*t9 - Pi_63*t56) + e4*(-Pi_44*t57 - Pi_54*t9 - Pi_64*t56) + e5*(-Pi_45*t57 - Pi_55*t9 - Pi_65*t56) + e6*(-Pi_46*t57 - Pi_56*t9 - Pi_66*t56) + nu_r3*t47 + nu_r5*(19.3012f*fabsf(q) + 11.2056f) + nu_r6*t55 + t33*t54 + t37*t54 - Kd_51*t40 - Kd_52*t41 - Kd_53*t42 - Kd_54*t43 - Kd_55*t44 - Kd_56*t45 - nu_r1*t39 - 7.81459f*nu_r4*r;
-        tau[5] = 7.81459f*nu_r_dot6 + e1*(Pi_51*t7 - Pi_41*t38 - Pi_61*t58) + e2*(Pi_52*t7 - Pi_42*t38 - Pi_62*t58) + e3*(Pi_53*t7 - Pi_43*t38 - Pi_63*t58) + e4*(Pi_54*t7 - Pi_44*t38 - Pi_64*t58) + e5*(Pi_55*t7 - Pi_45*t38 - Pi_65*t58) + e6*(Pi_56*t7 - Pi_46*t38 - Pi_66*t58) + nu_r1*t50 + nu_r2*t51 + nu_r4*t53 + nu_r6*(19.3012f*fabsf(r) + 7.81459f) - Kd_61*t40 - Kd_62*t41 - Kd_63*t42 - Kd_64*t43 - Kd_65*t44 - Kd_66*t45 - nu_r5*t55;
-    }
-    if (!remus100_f32_finite_(tau, 6u)) {
-        remus100_f32_zero_(tau, 6u);
-        return REMUS100_ERR_RANGE;
+        float res[6];
+        res[0] = 0.63801f*nu_r_dot5 + 32.7638f*nu_r_dot1 + e1*(Pi_31*t2 - Pi_11*t4 - Pi_21*t6) + e2*(Pi_32*t2 - Pi_12*t4 - Pi_22*t6) + e3*(Pi_33*t2 - Pi_13*t4 - Pi_23*t6) + e4*(Pi_34*t2 - Pi_14*t4 - Pi_24*t6) + e5*(Pi_35*t2 - Pi_15*t4 - Pi_25*t6) + e6*(Pi_36*t2 - Pi_16*t4 - Pi_26*t6) + nu_r1*(6.22676f*fabsf(u) + 1.63819f) + nu_r5*t39 + nu_r6*t46 - Kd_11*t40 - Kd_12*t41 - Kd_13*t42 - Kd_14*t43 - Kd_15*t44 - Kd_16*t45;
+        res[1] = -0.63801f*nu_r_dot4 + 62.1941f*nu_r_dot2 + e1*(Pi_11*t48 + Pi_21*t49 - Pi_31*t19) + e2*(Pi_12*t48 + Pi_22*t49 - Pi_32*t19) + e3*(Pi_13*t48 + Pi_23*t49 - Pi_33*t19) + e4*(Pi_14*t48 + Pi_24*t49 - Pi_34*t19) + e5*(Pi_15*t48 + Pi_25*t49 - Pi_35*t19) + e6*(Pi_16*t48 + Pi_26*t49 - Pi_36*t19) + nu_r2*(130.851f*fabsf(v) + 3.10971f) + nu_r6*t47 - Kd_21*t40 - Kd_22*t41 - Kd_23*t42 - Kd_24*t43 - Kd_25*t44 - Kd_26*t45 - nu_r4*t39;
+        res[2] = 62.1941f*nu_r_dot3 + e1*(Pi_11*t52 + Pi_21*t16 - Pi_31*t20) + e2*(Pi_12*t52 + Pi_22*t16 - Pi_32*t20) + e3*(Pi_13*t52 + Pi_23*t16 - Pi_33*t20) + e4*(Pi_14*t52 + Pi_24*t16 - Pi_34*t20) + e5*(Pi_15*t52 + Pi_25*t16 - Pi_35*t20) + e6*(Pi_16*t52 + Pi_26*t16 - Pi_36*t20) + nu_r3*(130.851f*fabsf(w) + 3.10971f) + nu_r4*t50 + nu_r5*t51 - Kd_31*t40 - Kd_32*t41 - Kd_33*t42 - Kd_34*t43 - Kd_35*t44 - Kd_36*t45;
+        res[3] = -0.63801f*nu_r_dot2 + 0.610826f*nu_r4 + 0.1653923f*nu_r_dot4 + nu_r3*t46 - Kd_41*t40 - Kd_42*t41 - Kd_43*t42 - Kd_44*t43 - Kd_45*t44 - Kd_46*t45 - Pi_41*e1 - Pi_42*e2 - Pi_43*e3 - Pi_44*e4 - Pi_45*e5 - Pi_46*e6 - nu_r6*t53 + 6.2664f*cth*t7 + 62.1941f*nu_r2*w + 7.81459f*nu_r5*r;
+        res[4] = 0.63801f*nu_r_dot1 + 7.82735f*nu_r_dot5 + e1*(-Pi_41*t57 - Pi_51*t9 - Pi_61*t56) + e2*(-Pi_42*t57 - Pi_52*t9 - Pi_62*t56) + e3*(-Pi_43*t57 - Pi_53*t9 - Pi_63*t56) + e4*(-Pi_44*t57 - Pi_54*t9 - Pi_64*t56) + e5*(-Pi_45*t57 - Pi_55*t9 - Pi_65*t56) + e6*(-Pi_46*t57 - Pi_56*t9 - Pi_66*t56) + nu_r3*t47 + nu_r5*(19.3012f*fabsf(q) + 11.2056f) + nu_r6*t55 + t33*t54 + t37*t54 - Kd_51*t40 - Kd_52*t41 - Kd_53*t42 - Kd_54*t43 - Kd_55*t44 - Kd_56*t45 - nu_r1*t39 - 7.81459f*nu_r4*r;
+        res[5] = 7.81459f*nu_r_dot6 + e1*(Pi_51*t7 - Pi_41*t38 - Pi_61*t58) + e2*(Pi_52*t7 - Pi_42*t38 - Pi_62*t58) + e3*(Pi_53*t7 - Pi_43*t38 - Pi_63*t58) + e4*(Pi_54*t7 - Pi_44*t38 - Pi_64*t58) + e5*(Pi_55*t7 - Pi_45*t38 - Pi_65*t58) + e6*(Pi_56*t7 - Pi_46*t38 - Pi_66*t58) + nu_r1*t50 + nu_r2*t51 + nu_r4*t53 + nu_r6*(19.3012f*fabsf(r) + 7.81459f) - Kd_61*t40 - Kd_62*t41 - Kd_63*t42 - Kd_64*t43 - Kd_65*t44 - Kd_66*t45 - nu_r5*t55;
+        if (!remus100_f32_finite_(res, 6u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            remus100_f32_zero_(tau, 6u);
+            return remus100_f32_finite_(eta, 6u) && remus100_f32_finite_(nu, 6u) && remus100_f32_finite_(eta_d, 6u) && remus100_f32_finite_(eta_d_dot, 6u) && remus100_f32_finite_(eta_d_ddot, 6u) && remus100_f32_finite_(gains->Lambda, 36u) && remus100_f32_finite_(gains->Pi, 36u) && remus100_f32_finite_(gains->Kd, 36u) ? REMUS100_ERR_RANGE : REMUS100_ERR_NONFINITE;
+        }
+        remus100_f32_copy_(tau, res, 6u);
     }
     return REMUS100_OK;
 }
@@ -667,7 +694,8 @@ int remus100_f32_tau_inertial(const float eta[6], const float nu[6], const float
         remus100_f32_zero_(tau, 6u);
         return REMUS100_ERR_NULL;
     }
-    if (!remus100_f32_finite_(eta, 6u) || !remus100_f32_finite_(nu, 6u) || !remus100_f32_finite_(eta_d, 6u) || !remus100_f32_finite_(eta_d_dot, 6u) || !remus100_f32_finite_(eta_d_ddot, 6u) || !remus100_f32_finite_(gains->Lambda, 36u) || !remus100_f32_finite_(gains->Pi, 36u) || !remus100_f32_finite_(gains->Kd, 36u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!remus100_f32_finite_(eta, 6u)) {
         remus100_f32_zero_(tau, 6u);
         return REMUS100_ERR_NONFINITE;
     }
@@ -676,7 +704,7 @@ int remus100_f32_tau_inertial(const float eta[6], const float nu[6], const float
         const float cth = cosf(theta);
         if (!(fabsf(cth) >= REMUS100_F32_SINGULAR_COS_THRESHOLD)) {
             remus100_f32_zero_(tau, 6u);
-            return REMUS100_ERR_SINGULAR;
+            return remus100_f32_finite_(eta, 6u) && remus100_f32_finite_(nu, 6u) && remus100_f32_finite_(eta_d, 6u) && remus100_f32_finite_(eta_d_dot, 6u) && remus100_f32_finite_(eta_d_ddot, 6u) && remus100_f32_finite_(gains->Lambda, 36u) && remus100_f32_finite_(gains->Pi, 36u) && remus100_f32_finite_(gains->Kd, 36u) ? REMUS100_ERR_SINGULAR : REMUS100_ERR_NONFINITE;
         }
         const float x = eta[0];
         const float eta_d1 = eta_d[0];
@@ -907,16 +935,19 @@ int remus100_f32_tau_inertial(const float eta[6], const float nu[6], const float
         const float Kd_56 = gains->Kd[29];
         const float t55 = -Kd_51*t39 - Kd_52*t40 - Kd_53*t41 - Kd_54*t42 - Kd_55*t43 - Kd_56*t44 - Pi_51*e1 - Pi_52*e2 - Pi_53*e3 - Pi_54*e4 - Pi_55*e5 - Pi_56*e6 + 6.2664f*t7*t8;
         const float t56 = -t34*t52;
-        tau[0] = 0.63801f*nu_r_dot5 + 32.7638f*nu_r_dot1 + nu_r1*(6.22676f*fabsf(u) + 1.63819f) + nu_r5*t37 + nu_r6*t38 + t26*t46 + t27*t47 - t45*t7;
-        tau[1] = -0.63801f*nu_r_dot4 + 62.1941f*nu_r_dot2 + nu_r2*(130.851f*fabsf(v) + 3.10971f) + nu_r6*t48 + t12*t46 + t13*t47 + t15*t45 - nu_r4*t37;
-        tau[2] = 62.1941f*nu_r_dot3 + nu_r3*(130.851f*fabsf(w) + 3.10971f) + nu_r4*t49 + nu_r5*t50 + t10*t46 + t14*t47 + t16*t45;
-        tau[3] = -t52 - 0.63801f*nu_r_dot2 + 0.610826f*nu_r4 + 0.1653923f*nu_r_dot4 + nu_r3*t38 - nu_r6*t51 + 62.1941f*nu_r2*w + 7.81459f*nu_r5*r;
-        tau[4] = 0.63801f*nu_r_dot1 + 7.82735f*nu_r_dot5 + nu_r3*t48 + nu_r5*(19.3012f*fabsf(q) + 11.2056f) + nu_r6*t53 + t4*t54 + t4*t56 + t55*t8 - nu_r1*t37 - 7.81459f*nu_r4*r;
-        tau[5] = 7.81459f*nu_r_dot6 + nu_r1*t49 + nu_r2*t50 + nu_r4*t51 + nu_r6*(19.3012f*fabsf(r) + 7.81459f) + t54*t8 + t56*t8 - nu_r5*t53 - t4*t55;
-    }
-    if (!remus100_f32_finite_(tau, 6u)) {
-        remus100_f32_zero_(tau, 6u);
-        return REMUS100_ERR_RANGE;
+        float res[6];
+        res[0] = 0.63801f*nu_r_dot5 + 32.7638f*nu_r_dot1 + nu_r1*(6.22676f*fabsf(u) + 1.63819f) + nu_r5*t37 + nu_r6*t38 + t26*t46 + t27*t47 - t45*t7;
+        res[1] = -0.63801f*nu_r_dot4 + 62.1941f*nu_r_dot2 + nu_r2*(130.851f*fabsf(v) + 3.10971f) + nu_r6*t48 + t12*t46 + t13*t47 + t15*t45 - nu_r4*t37;
+        res[2] = 62.1941f*nu_r_dot3 + nu_r3*(130.851f*fabsf(w) + 3.10971f) + nu_r4*t49 + nu_r5*t50 + t10*t46 + t14*t47 + t16*t45;
+        res[3] = -t52 - 0.63801f*nu_r_dot2 + 0.610826f*nu_r4 + 0.1653923f*nu_r_dot4 + nu_r3*t38 - nu_r6*t51 + 62.1941f*nu_r2*w + 7.81459f*nu_r5*r;
+        res[4] = 0.63801f*nu_r_dot1 + 7.82735f*nu_r_dot5 + nu_r3*t48 + nu_r5*(19.3012f*fabsf(q) + 11.2056f) + nu_r6*t53 + t4*t54 + t4*t56 + t55*t8 - nu_r1*t37 - 7.81459f*nu_r4*r;
+        res[5] = 7.81459f*nu_r_dot6 + nu_r1*t49 + nu_r2*t50 + nu_r4*t51 + nu_r6*(19.3012f*fabsf(r) + 7.81459f) + t54*t8 + t56*t8 - nu_r5*t53 - t4*t55;
+        if (!remus100_f32_finite_(res, 6u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            remus100_f32_zero_(tau, 6u);
+            return remus100_f32_finite_(eta, 6u) && remus100_f32_finite_(nu, 6u) && remus100_f32_finite_(eta_d, 6u) && remus100_f32_finite_(eta_d_dot, 6u) && remus100_f32_finite_(eta_d_ddot, 6u) && remus100_f32_finite_(gains->Lambda, 36u) && remus100_f32_finite_(gains->Pi, 36u) && remus100_f32_finite_(gains->Kd, 36u) ? REMUS100_ERR_RANGE : REMUS100_ERR_NONFINITE;
+        }
+        remus100_f32_copy_(tau, res, 6u);
     }
     return REMUS100_OK;
 }

@@ -19,6 +19,14 @@ static void rexrov_zero_(double *out, size_t n)
     }
 }
 
+static void rexrov_copy_(double *out, const double *x, size_t n)
+{
+    size_t i;
+    for (i = 0; i < n; ++i) {
+        out[i] = x[i];
+    }
+}
+
 static int rexrov_finite_(const double *x, size_t n)
 {
     size_t i;
@@ -39,6 +47,7 @@ int rexrov_J(const double eta[6], double out[36])
         rexrov_zero_(out, 36u);
         return REXROV_ERR_NULL;
     }
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
     if (!rexrov_finite_(eta, 6u)) {
         rexrov_zero_(out, 36u);
         return REXROV_ERR_NONFINITE;
@@ -48,7 +57,7 @@ int rexrov_J(const double eta[6], double out[36])
         const double cth = cos(theta);
         if (!(fabs(cth) >= REXROV_SINGULAR_COS_THRESHOLD)) {
             rexrov_zero_(out, 36u);
-            return REXROV_ERR_SINGULAR;
+            return rexrov_finite_(eta, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
         const double psi = eta[5];
         const double t0 = cos(psi);
@@ -63,46 +72,49 @@ int rexrov_J(const double eta[6], double out[36])
         const double t8 = 1.0/cth;
         const double t9 = t4*t8;
         const double t10 = t2*t8;
-        out[0] = cth*t0;
-        out[1] = t3*t5 - t1*t2;
-        out[2] = t6 + t3*t7;
-        out[3] = 0.0;
-        out[4] = 0.0;
-        out[5] = 0.0;
-        out[6] = cth*t1;
-        out[7] = t7 + t3*t6;
-        out[8] = -t5 + t1*t2*t3;
-        out[9] = 0.0;
-        out[10] = 0.0;
-        out[11] = 0.0;
-        out[12] = -t3;
-        out[13] = cth*t4;
-        out[14] = cth*t2;
-        out[15] = 0.0;
-        out[16] = 0.0;
-        out[17] = 0.0;
-        out[18] = 0.0;
-        out[19] = 0.0;
-        out[20] = 0.0;
-        out[21] = 1.0;
-        out[22] = t3*t9;
-        out[23] = t10*t3;
-        out[24] = 0.0;
-        out[25] = 0.0;
-        out[26] = 0.0;
-        out[27] = 0.0;
-        out[28] = t2;
-        out[29] = -t4;
-        out[30] = 0.0;
-        out[31] = 0.0;
-        out[32] = 0.0;
-        out[33] = 0.0;
-        out[34] = t9;
-        out[35] = t10;
-    }
-    if (!rexrov_finite_(out, 36u)) {
-        rexrov_zero_(out, 36u);
-        return REXROV_ERR_RANGE;
+        double res[36];
+        res[0] = cth*t0;
+        res[1] = t3*t5 - t1*t2;
+        res[2] = t6 + t3*t7;
+        res[3] = 0.0;
+        res[4] = 0.0;
+        res[5] = 0.0;
+        res[6] = cth*t1;
+        res[7] = t7 + t3*t6;
+        res[8] = -t5 + t1*t2*t3;
+        res[9] = 0.0;
+        res[10] = 0.0;
+        res[11] = 0.0;
+        res[12] = -t3;
+        res[13] = cth*t4;
+        res[14] = cth*t2;
+        res[15] = 0.0;
+        res[16] = 0.0;
+        res[17] = 0.0;
+        res[18] = 0.0;
+        res[19] = 0.0;
+        res[20] = 0.0;
+        res[21] = 1.0;
+        res[22] = t3*t9;
+        res[23] = t10*t3;
+        res[24] = 0.0;
+        res[25] = 0.0;
+        res[26] = 0.0;
+        res[27] = 0.0;
+        res[28] = t2;
+        res[29] = -t4;
+        res[30] = 0.0;
+        res[31] = 0.0;
+        res[32] = 0.0;
+        res[33] = 0.0;
+        res[34] = t9;
+        res[35] = t10;
+        if (!rexrov_finite_(res, 36u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            rexrov_zero_(out, 36u);
+            return rexrov_finite_(eta, 6u) ? REXROV_ERR_RANGE : REXROV_ERR_NONFINITE;
+        }
+        rexrov_copy_(out, res, 36u);
     }
     return REXROV_OK;
 }
@@ -162,10 +174,6 @@ int rexrov_coriolis(const double nu[6], double out[36])
         rexrov_zero_(out, 36u);
         return REXROV_ERR_NULL;
     }
-    if (!rexrov_finite_(nu, 6u)) {
-        rexrov_zero_(out, 36u);
-        return REXROV_ERR_NONFINITE;
-    }
     {
         const double u = nu[0];
         const double v = nu[1];
@@ -182,46 +190,49 @@ int rexrov_coriolis(const double nu[6], double out[36])
         const double t6 = -7.8033*u - 12.391*p + 1.4838*q + 915.55*r + 10.7745*w + 62.726*v;
         const double t7 = -1636.89*q - 1.4838*r + 5.8488*v + 165.54*u + 11.467*p + 386.42*w;
         const double t8 = -12.391*r - 11.467*q + 6.1112*w + 409.44*v + 8.5426*u + 1060.29*p;
-        out[0] = 0.0;
-        out[1] = 0.0;
-        out[2] = 0.0;
-        out[3] = 0.0;
-        out[4] = t0;
-        out[5] = t2;
-        out[6] = 0.0;
-        out[7] = 0.0;
-        out[8] = 0.0;
-        out[9] = t3;
-        out[10] = 0.0;
-        out[11] = t5;
-        out[12] = 0.0;
-        out[13] = 0.0;
-        out[14] = 0.0;
-        out[15] = t1;
-        out[16] = t4;
-        out[17] = 0.0;
-        out[18] = 0.0;
-        out[19] = t0;
-        out[20] = t2;
-        out[21] = 0.0;
-        out[22] = t6;
-        out[23] = t7;
-        out[24] = t3;
-        out[25] = 0.0;
-        out[26] = t5;
-        out[27] = -t6;
-        out[28] = 0.0;
-        out[29] = t8;
-        out[30] = t1;
-        out[31] = t4;
-        out[32] = 0.0;
-        out[33] = -t7;
-        out[34] = -t8;
-        out[35] = 0.0;
-    }
-    if (!rexrov_finite_(out, 36u)) {
-        rexrov_zero_(out, 36u);
-        return REXROV_ERR_RANGE;
+        double res[36];
+        res[0] = 0.0;
+        res[1] = 0.0;
+        res[2] = 0.0;
+        res[3] = 0.0;
+        res[4] = t0;
+        res[5] = t2;
+        res[6] = 0.0;
+        res[7] = 0.0;
+        res[8] = 0.0;
+        res[9] = t3;
+        res[10] = 0.0;
+        res[11] = t5;
+        res[12] = 0.0;
+        res[13] = 0.0;
+        res[14] = 0.0;
+        res[15] = t1;
+        res[16] = t4;
+        res[17] = 0.0;
+        res[18] = 0.0;
+        res[19] = t0;
+        res[20] = t2;
+        res[21] = 0.0;
+        res[22] = t6;
+        res[23] = t7;
+        res[24] = t3;
+        res[25] = 0.0;
+        res[26] = t5;
+        res[27] = -t6;
+        res[28] = 0.0;
+        res[29] = t8;
+        res[30] = t1;
+        res[31] = t4;
+        res[32] = 0.0;
+        res[33] = -t7;
+        res[34] = -t8;
+        res[35] = 0.0;
+        if (!rexrov_finite_(res, 36u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            rexrov_zero_(out, 36u);
+            return rexrov_finite_(nu, 6u) ? REXROV_ERR_RANGE : REXROV_ERR_NONFINITE;
+        }
+        rexrov_copy_(out, res, 36u);
     }
     return REXROV_OK;
 }
@@ -235,10 +246,6 @@ int rexrov_damping(const double nu[6], double out[36])
         rexrov_zero_(out, 36u);
         return REXROV_ERR_NULL;
     }
-    if (!rexrov_finite_(nu, 6u)) {
-        rexrov_zero_(out, 36u);
-        return REXROV_ERR_NONFINITE;
-    }
     {
         const double u = nu[0];
         const double v = nu[1];
@@ -246,46 +253,49 @@ int rexrov_damping(const double nu[6], double out[36])
         const double p = nu[3];
         const double q = nu[4];
         const double r = nu[5];
-        out[0] = 748.22*fabs(u) + 74.82;
-        out[1] = 0.0;
-        out[2] = 0.0;
-        out[3] = 0.0;
-        out[4] = 0.0;
-        out[5] = 0.0;
-        out[6] = 0.0;
-        out[7] = 992.53*fabs(v) + 69.48;
-        out[8] = 0.0;
-        out[9] = 0.0;
-        out[10] = 0.0;
-        out[11] = 0.0;
-        out[12] = 0.0;
-        out[13] = 0.0;
-        out[14] = 1821.01*fabs(w) + 728.4;
-        out[15] = 0.0;
-        out[16] = 0.0;
-        out[17] = 0.0;
-        out[18] = 0.0;
-        out[19] = 0.0;
-        out[20] = 0.0;
-        out[21] = 672.0*fabs(p) + 268.8;
-        out[22] = 0.0;
-        out[23] = 0.0;
-        out[24] = 0.0;
-        out[25] = 0.0;
-        out[26] = 0.0;
-        out[27] = 0.0;
-        out[28] = 774.44*fabs(q) + 309.77;
-        out[29] = 0.0;
-        out[30] = 0.0;
-        out[31] = 0.0;
-        out[32] = 0.0;
-        out[33] = 0.0;
-        out[34] = 0.0;
-        out[35] = 523.27*fabs(r) + 105.0;
-    }
-    if (!rexrov_finite_(out, 36u)) {
-        rexrov_zero_(out, 36u);
-        return REXROV_ERR_RANGE;
+        double res[36];
+        res[0] = 748.22*fabs(u) + 74.82;
+        res[1] = 0.0;
+        res[2] = 0.0;
+        res[3] = 0.0;
+        res[4] = 0.0;
+        res[5] = 0.0;
+        res[6] = 0.0;
+        res[7] = 992.53*fabs(v) + 69.48;
+        res[8] = 0.0;
+        res[9] = 0.0;
+        res[10] = 0.0;
+        res[11] = 0.0;
+        res[12] = 0.0;
+        res[13] = 0.0;
+        res[14] = 1821.01*fabs(w) + 728.4;
+        res[15] = 0.0;
+        res[16] = 0.0;
+        res[17] = 0.0;
+        res[18] = 0.0;
+        res[19] = 0.0;
+        res[20] = 0.0;
+        res[21] = 672.0*fabs(p) + 268.8;
+        res[22] = 0.0;
+        res[23] = 0.0;
+        res[24] = 0.0;
+        res[25] = 0.0;
+        res[26] = 0.0;
+        res[27] = 0.0;
+        res[28] = 774.44*fabs(q) + 309.77;
+        res[29] = 0.0;
+        res[30] = 0.0;
+        res[31] = 0.0;
+        res[32] = 0.0;
+        res[33] = 0.0;
+        res[34] = 0.0;
+        res[35] = 523.27*fabs(r) + 105.0;
+        if (!rexrov_finite_(res, 36u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            rexrov_zero_(out, 36u);
+            return rexrov_finite_(nu, 6u) ? REXROV_ERR_RANGE : REXROV_ERR_NONFINITE;
+        }
+        rexrov_copy_(out, res, 36u);
     }
     return REXROV_OK;
 }
@@ -299,6 +309,7 @@ int rexrov_restoring(const double eta[6], double out[6])
         rexrov_zero_(out, 6u);
         return REXROV_ERR_NULL;
     }
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
     if (!rexrov_finite_(eta, 6u)) {
         rexrov_zero_(out, 6u);
         return REXROV_ERR_NONFINITE;
@@ -310,16 +321,19 @@ int rexrov_restoring(const double eta[6], double out[6])
         const double t1 = sin(phi);
         const double t2 = cos(theta);
         const double t3 = 263.51*t2;
-        out[0] = -263.51*t0;
-        out[1] = t1*t3;
-        out[2] = t3*cos(phi);
-        out[3] = 5561.478*t1*t2;
-        out[4] = 5561.478*t0;
-        out[5] = 0.0;
-    }
-    if (!rexrov_finite_(out, 6u)) {
-        rexrov_zero_(out, 6u);
-        return REXROV_ERR_RANGE;
+        double res[6];
+        res[0] = -263.51*t0;
+        res[1] = t1*t3;
+        res[2] = t3*cos(phi);
+        res[3] = 5561.478*t1*t2;
+        res[4] = 5561.478*t0;
+        res[5] = 0.0;
+        if (!rexrov_finite_(res, 6u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            rexrov_zero_(out, 6u);
+            return rexrov_finite_(eta, 6u) ? REXROV_ERR_RANGE : REXROV_ERR_NONFINITE;
+        }
+        rexrov_copy_(out, res, 6u);
     }
     return REXROV_OK;
 }
@@ -333,7 +347,8 @@ int rexrov_f_body(const double eta[6], const double p_b[6], const double tau[6],
         rexrov_zero_(out, 12u);
         return REXROV_ERR_NULL;
     }
-    if (!rexrov_finite_(eta, 6u) || !rexrov_finite_(p_b, 6u) || !rexrov_finite_(tau, 6u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!rexrov_finite_(eta, 6u)) {
         rexrov_zero_(out, 12u);
         return REXROV_ERR_NONFINITE;
     }
@@ -342,7 +357,7 @@ int rexrov_f_body(const double eta[6], const double p_b[6], const double tau[6],
         const double cth = cos(theta);
         if (!(fabs(cth) >= REXROV_SINGULAR_COS_THRESHOLD)) {
             rexrov_zero_(out, 12u);
-            return REXROV_ERR_SINGULAR;
+            return rexrov_finite_(eta, 6u) && rexrov_finite_(p_b, 6u) && rexrov_finite_(tau, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
         const double p_b1 = p_b[0];
         const double p_b2 = p_b[1];
@@ -379,22 +394,25 @@ int rexrov_f_body(const double eta[6], const double p_b[6], const double tau[6],
         const double tau4 = tau[3];
         const double tau5 = tau[4];
         const double tau6 = tau[5];
-        out[0] = t1*(t11*t14 - t12*t9) + t2*(t10 + t11*t13) + t6*t7;
-        out[1] = t1*(t13 + t10*t11) + t2*(-t14 + t11*t12*t9) + t7*t9;
-        out[2] = t1*t15 + t16*t2 - t0*t11;
-        out[3] = t3 + t11*t18 + t11*t19;
-        out[4] = t12*t4 - t5*t8;
-        out[5] = t18 + t19;
-        out[6] = tau1 + 263.51*t11 + p_b2*t5 - p_b3*t4 - t0*(748.22*fabs(t0) + 74.82);
-        out[7] = tau2 - 263.51*t15 + p_b3*t3 - p_b1*t5 - t1*(992.53*fabs(t1) + 69.48);
-        out[8] = tau3 - 263.51*t16 + p_b1*t4 - p_b2*t3 - t2*(1821.01*fabs(t2) + 728.4);
-        out[9] = tau4 - 5561.478*t15 + p_b2*t2 + p_b5*t5 - p_b3*t1 - p_b6*t4 - t3*(672.0*fabs(t3) + 268.8);
-        out[10] = tau5 + p_b3*t0 + p_b6*t3 - p_b1*t2 - p_b4*t5 - t20*t12*t12 - t20*t8*t8 - t4*(774.44*fabs(t4) + 309.77);
-        out[11] = tau6 + p_b1*t1 + p_b4*t4 - p_b2*t0 - p_b5*t3 - t5*(523.27*fabs(t5) + 105.0);
-    }
-    if (!rexrov_finite_(out, 12u)) {
-        rexrov_zero_(out, 12u);
-        return REXROV_ERR_RANGE;
+        double res[12];
+        res[0] = t1*(t11*t14 - t12*t9) + t2*(t10 + t11*t13) + t6*t7;
+        res[1] = t1*(t13 + t10*t11) + t2*(-t14 + t11*t12*t9) + t7*t9;
+        res[2] = t1*t15 + t16*t2 - t0*t11;
+        res[3] = t3 + t11*t18 + t11*t19;
+        res[4] = t12*t4 - t5*t8;
+        res[5] = t18 + t19;
+        res[6] = tau1 + 263.51*t11 + p_b2*t5 - p_b3*t4 - t0*(748.22*fabs(t0) + 74.82);
+        res[7] = tau2 - 263.51*t15 + p_b3*t3 - p_b1*t5 - t1*(992.53*fabs(t1) + 69.48);
+        res[8] = tau3 - 263.51*t16 + p_b1*t4 - p_b2*t3 - t2*(1821.01*fabs(t2) + 728.4);
+        res[9] = tau4 - 5561.478*t15 + p_b2*t2 + p_b5*t5 - p_b3*t1 - p_b6*t4 - t3*(672.0*fabs(t3) + 268.8);
+        res[10] = tau5 + p_b3*t0 + p_b6*t3 - p_b1*t2 - p_b4*t5 - t20*t12*t12 - t20*t8*t8 - t4*(774.44*fabs(t4) + 309.77);
+        res[11] = tau6 + p_b1*t1 + p_b4*t4 - p_b2*t0 - p_b5*t3 - t5*(523.27*fabs(t5) + 105.0);
+        if (!rexrov_finite_(res, 12u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            rexrov_zero_(out, 12u);
+            return rexrov_finite_(eta, 6u) && rexrov_finite_(p_b, 6u) && rexrov_finite_(tau, 6u) ? REXROV_ERR_RANGE : REXROV_ERR_NONFINITE;
+        }
+        rexrov_copy_(out, res, 12u);
     }
     return REXROV_OK;
 }
@@ -408,7 +426,8 @@ int rexrov_tau_body(const double eta[6], const double nu[6], const double eta_d[
         rexrov_zero_(tau, 6u);
         return REXROV_ERR_NULL;
     }
-    if (!rexrov_finite_(eta, 6u) || !rexrov_finite_(nu, 6u) || !rexrov_finite_(eta_d, 6u) || !rexrov_finite_(eta_d_dot, 6u) || !rexrov_finite_(eta_d_ddot, 6u) || !rexrov_finite_(gains->Lambda, 36u) || !rexrov_finite_(gains->Pi, 36u) || !rexrov_finite_(gains->Kd, 36u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!rexrov_finite_(eta, 6u)) {
         rexrov_zero_(tau, 6u);
         return REXROV_ERR_NONFINITE;
     }
@@ -417,7 +436,7 @@ int rexrov_tau_body(const double eta[6], const double nu[6], const double eta_d[
         const double cth = cos(theta);
         if (!(fabs(cth) >= REXROV_SINGULAR_COS_THRESHOLD)) {
             rexrov_zero_(tau, 6u);
-            return REXROV_ERR_SINGULAR;
+            return rexrov_finite_(eta, 6u) && rexrov_finite_(nu, 6u) && rexrov_finite_(eta_d, 6u) && rexrov_finite_(eta_d_dot, 6u) && rexrov_finite_(eta_d_ddot, 6u) && rexrov_finite_(gains->Lambda, 36u) && rexrov_finite_(gains->Pi, 36u) && rexrov_finite_(gains->Kd, 36u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
         const double x = eta[0];
         const double eta_d1 = eta_d[0];
@@ -652,16 +671,19 @@ int rexrov_tau_body(const double eta[6], const double nu[6], const double eta_d[
         const double Kd_64 = gains->Kd[33];
         const double Kd_65 = gains->Kd[34];
         const double Kd_66 = gains->Kd[35];
-        tau[0] = -7.8033*nu_r_dot6 - 6.8773*nu_r_dot2 - 263.51*t2 - 165.54*nu_r_dot5 - 103.32*nu_r_dot3 + 8.5426*nu_r_dot4 + 2642.66*nu_r_dot1 + e1*(Pi_31*t2 - Pi_11*t4 - Pi_21*t6) + e2*(Pi_32*t2 - Pi_12*t4 - Pi_22*t6) + e3*(Pi_33*t2 - Pi_13*t4 - Pi_23*t6) + e4*(Pi_34*t2 - Pi_14*t4 - Pi_24*t6) + e5*(Pi_35*t2 - Pi_15*t4 - Pi_25*t6) + e6*(Pi_36*t2 - Pi_16*t4 - Pi_26*t6) + nu_r1*(748.22*fabs(u) + 74.82) + nu_r5*t45 + nu_r6*t47 - Kd_11*t39 - Kd_12*t40 - Kd_13*t41 - Kd_14*t42 - Kd_15*t43 - Kd_16*t44;
-        tau[1] = -6.8773*nu_r_dot1 - 5.8488*nu_r_dot5 + 51.29*nu_r_dot3 + 409.44*nu_r_dot4 + 263.51*t19 + 62.726*nu_r_dot6 + 3084.87*nu_r_dot2 + e1*(Pi_11*t51 + Pi_21*t52 - Pi_31*t19) + e2*(Pi_12*t51 + Pi_22*t52 - Pi_32*t19) + e3*(Pi_13*t51 + Pi_23*t52 - Pi_33*t19) + e4*(Pi_14*t51 + Pi_24*t52 - Pi_34*t19) + e5*(Pi_15*t51 + Pi_25*t52 - Pi_35*t19) + e6*(Pi_16*t51 + Pi_26*t52 - Pi_36*t19) + nu_r2*(992.53*fabs(v) + 69.48) + nu_r4*t48 + nu_r6*t50 - Kd_21*t39 - Kd_22*t40 - Kd_23*t41 - Kd_24*t42 - Kd_25*t43 - Kd_26*t44;
-        tau[2] = -386.42*nu_r_dot5 - 103.32*nu_r_dot1 + 51.29*nu_r_dot2 + 6.1112*nu_r_dot4 + 10.7745*nu_r_dot6 + 263.51*t20 + 5522.77*nu_r_dot3 + e1*(Pi_11*t53 + Pi_21*t16 - Pi_31*t20) + e2*(Pi_12*t53 + Pi_22*t16 - Pi_32*t20) + e3*(Pi_13*t53 + Pi_23*t16 - Pi_33*t20) + e4*(Pi_14*t53 + Pi_24*t16 - Pi_34*t20) + e5*(Pi_15*t53 + Pi_25*t16 - Pi_35*t20) + e6*(Pi_16*t53 + Pi_26*t16 - Pi_36*t20) + nu_r3*(1821.01*fabs(w) + 728.4) + nu_r4*t46 + nu_r5*t49 - Kd_31*t39 - Kd_32*t40 - Kd_33*t41 - Kd_34*t42 - Kd_35*t43 - Kd_36*t44;
-        tau[3] = -12.391*nu_r_dot6 - 11.467*nu_r_dot5 + 6.1112*nu_r_dot3 + 409.44*nu_r_dot2 + 8.5426*nu_r_dot1 + 1060.29*nu_r_dot4 + nu_r2*t45 + nu_r3*t47 + nu_r4*(672.0*fabs(p) + 268.8) + nu_r5*t54 + nu_r6*t55 - Kd_41*t39 - Kd_42*t40 - Kd_43*t41 - Kd_44*t42 - Kd_45*t43 - Kd_46*t44 - Pi_41*e1 - Pi_42*e2 - Pi_43*e3 - Pi_44*e4 - Pi_45*e5 - Pi_46*e6 + 5561.478*cth*t7;
-        tau[4] = -386.42*nu_r_dot3 - 11.467*nu_r_dot4 - 165.54*nu_r_dot1 - 5.8488*nu_r_dot2 + 1.4838*nu_r_dot6 + 1636.89*nu_r_dot5 + e1*(-Pi_41*t59 - Pi_51*t9 - Pi_61*t58) + e2*(-Pi_42*t59 - Pi_52*t9 - Pi_62*t58) + e3*(-Pi_43*t59 - Pi_53*t9 - Pi_63*t58) + e4*(-Pi_44*t59 - Pi_54*t9 - Pi_64*t58) + e5*(-Pi_45*t59 - Pi_55*t9 - Pi_65*t58) + e6*(-Pi_46*t59 - Pi_56*t9 - Pi_66*t58) + nu_r1*t48 + nu_r3*t50 + nu_r5*(774.44*fabs(q) + 309.77) + nu_r6*t57 + t33*t56 + t37*t56 - Kd_51*t39 - Kd_52*t40 - Kd_53*t41 - Kd_54*t42 - Kd_55*t43 - Kd_56*t44 - nu_r4*t54;
-        tau[5] = -7.8033*nu_r_dot1 - 12.391*nu_r_dot4 + 1.4838*nu_r_dot5 + 915.55*nu_r_dot6 + 10.7745*nu_r_dot3 + 62.726*nu_r_dot2 + e1*(Pi_51*t7 - Pi_41*t38 - Pi_61*t60) + e2*(Pi_52*t7 - Pi_42*t38 - Pi_62*t60) + e3*(Pi_53*t7 - Pi_43*t38 - Pi_63*t60) + e4*(Pi_54*t7 - Pi_44*t38 - Pi_64*t60) + e5*(Pi_55*t7 - Pi_45*t38 - Pi_65*t60) + e6*(Pi_56*t7 - Pi_46*t38 - Pi_66*t60) + nu_r1*t46 + nu_r2*t49 + nu_r6*(523.27*fabs(r) + 105.0) - Kd_61*t39 - Kd_62*t40 - Kd_63*t41 - Kd_64*t42 - Kd_65*t43 - Kd_66*t44 - nu_r4*t55 - nu_r5*t57;
-    }
-    if (!rexrov_finite_(tau, 6u)) {
-        rexrov_zero_(tau, 6u);
-        return REXROV_ERR_RANGE;
+        double res[6];
+        res[0] = -7.8033*nu_r_dot6 - 6.8773*nu_r_dot2 - 263.51*t2 - 165.54*nu_r_dot5 - 103.32*nu_r_dot3 + 8.5426*nu_r_dot4 + 2642.66*nu_r_dot1 + e1*(Pi_31*t2 - Pi_11*t4 - Pi_21*t6) + e2*(Pi_32*t2 - Pi_12*t4 - Pi_22*t6) + e3*(Pi_33*t2 - Pi_13*t4 - Pi_23*t6) + e4*(Pi_34*t2 - Pi_14*t4 - Pi_24*t6) + e5*(Pi_35*t2 - Pi_15*t4 - Pi_25*t6) + e6*(Pi_36*t2 - Pi_16*t4 - Pi_26*t6) + nu_r1*(748.22*fabs(u) + 74.82) + nu_r5*t45 + nu_r6*t47 - Kd_11*t39 - Kd_12*t40 - Kd_13*t41 - Kd_14*t42 - Kd_15*t43 - Kd_16*t44;
+        res[1] = -6.8773*nu_r_dot1 - 5.8488*nu_r_dot5 + 51.29*nu_r_dot3 + 409.44*nu_r_dot4 + 263.51*t19 + 62.726*nu_r_dot6 + 3084.87*nu_r_dot2 + e1*(Pi_11*t51 + Pi_21*t52 - Pi_31*t19) + e2*(Pi_12*t51 + Pi_22*t52 - Pi_32*t19) + e3*(Pi_13*t51 + Pi_23*t52 - Pi_33*t19) + e4*(Pi_14*t51 + Pi_24*t52 - Pi_34*t19) + e5*(Pi_15*t51 + Pi_25*t52 - Pi_35*t19) + e6*(Pi_16*t51 + Pi_26*t52 - Pi_36*t19) + nu_r2*(992.53*fabs(v) + 69.48) + nu_r4*t48 + nu_r6*t50 - Kd_21*t39 - Kd_22*t40 - Kd_23*t41 - Kd_24*t42 - Kd_25*t43 - Kd_26*t44;
+        res[2] = -386.42*nu_r_dot5 - 103.32*nu_r_dot1 + 51.29*nu_r_dot2 + 6.1112*nu_r_dot4 + 10.7745*nu_r_dot6 + 263.51*t20 + 5522.77*nu_r_dot3 + e1*(Pi_11*t53 + Pi_21*t16 - Pi_31*t20) + e2*(Pi_12*t53 + Pi_22*t16 - Pi_32*t20) + e3*(Pi_13*t53 + Pi_23*t16 - Pi_33*t20) + e4*(Pi_14*t53 + Pi_24*t16 - Pi_34*t20) + e5*(Pi_15*t53 + Pi_25*t16 - Pi_35*t20) + e6*(Pi_16*t53 + Pi_26*t16 - Pi_36*t20) + nu_r3*(1821.01*fabs(w) + 728.4) + nu_r4*t46 + nu_r5*t49 - Kd_31*t39 - Kd_32*t40 - Kd_33*t41 - Kd_34*t42 - Kd_35*t43 - Kd_36*t44;
+        res[3] = -12.391*nu_r_dot6 - 11.467*nu_r_dot5 + 6.1112*nu_r_dot3 + 409.44*nu_r_dot2 + 8.5426*nu_r_dot1 + 1060.29*nu_r_dot4 + nu_r2*t45 + nu_r3*t47 + nu_r4*(672.0*fabs(p) + 268.8) + nu_r5*t54 + nu_r6*t55 - Kd_41*t39 - Kd_42*t40 - Kd_43*t41 - Kd_44*t42 - Kd_45*t43 - Kd_46*t44 - Pi_41*e1 - Pi_42*e2 - Pi_43*e3 - Pi_44*e4 - Pi_45*e5 - Pi_46*e6 + 5561.478*cth*t7;
+        res[4] = -386.42*nu_r_dot3 - 11.467*nu_r_dot4 - 165.54*nu_r_dot1 - 5.8488*nu_r_dot2 + 1.4838*nu_r_dot6 + 1636.89*nu_r_dot5 + e1*(-Pi_41*t59 - Pi_51*t9 - Pi_61*t58) + e2*(-Pi_42*t59 - Pi_52*t9 - Pi_62*t58) + e3*(-Pi_43*t59 - Pi_53*t9 - Pi_63*t58) + e4*(-Pi_44*t59 - Pi_54*t9 - Pi_64*t58) + e5*(-Pi_45*t59 - Pi_55*t9 - Pi_65*t58) + e6*(-Pi_46*t59 - Pi_56*t9 - Pi_66*t58) + nu_r1*t48 + nu_r3*t50 + nu_r5*(774.44*fabs(q) + 309.77) + nu_r6*t57 + t33*t56 + t37*t56 - Kd_51*t39 - Kd_52*t40 - Kd_53*t41 - Kd_54*t42 - Kd_55*t43 - Kd_56*t44 - nu_r4*t54;
+        res[5] = -7.8033*nu_r_dot1 - 12.391*nu_r_dot4 + 1.4838*nu_r_dot5 + 915.55*nu_r_dot6 + 10.7745*nu_r_dot3 + 62.726*nu_r_dot2 + e1*(Pi_51*t7 - Pi_41*t38 - Pi_61*t60) + e2*(Pi_52*t7 - Pi_42*t38 - Pi_62*t60) + e3*(Pi_53*t7 - Pi_43*t38 - Pi_63*t60) + e4*(Pi_54*t7 - Pi_44*t38 - Pi_64*t60) + e5*(Pi_55*t7 - Pi_45*t38 - Pi_65*t60) + e6*(Pi_56*t7 - Pi_46*t38 - Pi_66*t60) + nu_r1*t46 + nu_r2*t49 + nu_r6*(523.27*fabs(r) + 105.0) - Kd_61*t39 - Kd_62*t40 - Kd_63*t41 - Kd_64*t42 - Kd_65*t43 - Kd_66*t44 - nu_r4*t55 - nu_r5*t57;
+        if (!rexrov_finite_(res, 6u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            rexrov_zero_(tau, 6u);
+            return rexrov_finite_(eta, 6u) && rexrov_finite_(nu, 6u) && rexrov_finite_(eta_d, 6u) && rexrov_finite_(eta_d_dot, 6u) && rexrov_finite_(eta_d_ddot, 6u) && rexrov_finite_(gains->Lambda, 36u) && rexrov_finite_(gains->Pi, 36u) && rexrov_finite_(gains->Kd, 36u) ? REXROV_ERR_RANGE : REXROV_ERR_NONFINITE;
+        }
+        rexrov_copy_(tau, res, 6u);
     }
     return REXROV_OK;
 }
@@ -675,7 +697,8 @@ int rexrov_tau_inertial(const double eta[6], const double nu[6], const double et
         rexrov_zero_(tau, 6u);
         return REXROV_ERR_NULL;
     }
-    if (!rexrov_finite_(eta, 6u) || !rexrov_finite_(nu, 6u) || !rexrov_finite_(eta_d, 6u) || !rexrov_finite_(eta_d_dot, 6u) || !rexrov_finite_(eta_d_ddot, 6u) || !rexrov_finite_(gains->Lambda, 36u) || !rexrov_finite_(gains->Pi, 36u) || !rexrov_finite_(gains->Kd, 36u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!rexrov_finite_(eta, 6u)) {
         rexrov_zero_(tau, 6u);
         return REXROV_ERR_NONFINITE;
     }
@@ -684,7 +707,7 @@ int rexrov_tau_inertial(const double eta[6], const double nu[6], const double et
         const double cth = cos(theta);
         if (!(fabs(cth) >= REXROV_SINGULAR_COS_THRESHOLD)) {
             rexrov_zero_(tau, 6u);
-            return REXROV_ERR_SINGULAR;
+            return rexrov_finite_(eta, 6u) && rexrov_finite_(nu, 6u) && rexrov_finite_(eta_d, 6u) && rexrov_finite_(eta_d_dot, 6u) && rexrov_finite_(eta_d_ddot, 6u) && rexrov_finite_(gains->Lambda, 36u) && rexrov_finite_(gains->Pi, 36u) && rexrov_finite_(gains->Kd, 36u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
         const double x = eta[0];
         const double eta_d1 = eta_d[0];
@@ -917,16 +940,19 @@ int rexrov_tau_inertial(const double eta[6], const double nu[6], const double et
         const double Kd_56 = gains->Kd[29];
         const double t57 = -Kd_51*t40 - Kd_52*t41 - Kd_53*t42 - Kd_54*t43 - Kd_55*t44 - Kd_56*t45 - Pi_51*e1 - Pi_52*e2 - Pi_53*e3 - Pi_54*e4 - Pi_55*e5 - Pi_56*e6 + 5561.478*t7*t8;
         const double t58 = -t34*t54;
-        tau[0] = -7.8033*nu_r_dot6 - 6.8773*nu_r_dot2 - 165.54*nu_r_dot5 - 103.32*nu_r_dot3 + 8.5426*nu_r_dot4 + 2642.66*nu_r_dot1 + nu_r1*(748.22*fabs(u) + 74.82) + nu_r5*t37 + nu_r6*t39 + t26*t46 + t27*t47 - t48*t7;
-        tau[1] = -6.8773*nu_r_dot1 - 5.8488*nu_r_dot5 + 51.29*nu_r_dot3 + 409.44*nu_r_dot4 + 62.726*nu_r_dot6 + 3084.87*nu_r_dot2 + nu_r2*(992.53*fabs(v) + 69.48) + nu_r4*t49 + nu_r6*t51 + t12*t46 + t13*t47 + t15*t48;
-        tau[2] = -386.42*nu_r_dot5 - 103.32*nu_r_dot1 + 51.29*nu_r_dot2 + 6.1112*nu_r_dot4 + 10.7745*nu_r_dot6 + 5522.77*nu_r_dot3 + nu_r3*(1821.01*fabs(w) + 728.4) + nu_r4*t38 + nu_r5*t50 + t10*t46 + t14*t47 + t16*t48;
-        tau[3] = -t54 - 12.391*nu_r_dot6 - 11.467*nu_r_dot5 + 6.1112*nu_r_dot3 + 409.44*nu_r_dot2 + 8.5426*nu_r_dot1 + 1060.29*nu_r_dot4 + nu_r2*t37 + nu_r3*t39 + nu_r4*(672.0*fabs(p) + 268.8) + nu_r5*t52 + nu_r6*t53;
-        tau[4] = -386.42*nu_r_dot3 - 11.467*nu_r_dot4 - 165.54*nu_r_dot1 - 5.8488*nu_r_dot2 + 1.4838*nu_r_dot6 + 1636.89*nu_r_dot5 + nu_r1*t49 + nu_r3*t51 + nu_r5*(774.44*fabs(q) + 309.77) + nu_r6*t55 + t4*t56 + t4*t58 + t57*t8 - nu_r4*t52;
-        tau[5] = -7.8033*nu_r_dot1 - 12.391*nu_r_dot4 + 1.4838*nu_r_dot5 + 915.55*nu_r_dot6 + 10.7745*nu_r_dot3 + 62.726*nu_r_dot2 + nu_r1*t38 + nu_r2*t50 + nu_r6*(523.27*fabs(r) + 105.0) + t56*t8 + t58*t8 - nu_r4*t53 - nu_r5*t55 - t4*t57;
-    }
-    if (!rexrov_finite_(tau, 6u)) {
-        rexrov_zero_(tau, 6u);
-        return REXROV_ERR_RANGE;
+        double res[6];
+        res[0] = -7.8033*nu_r_dot6 - 6.8773*nu_r_dot2 - 165.54*nu_r_dot5 - 103.32*nu_r_dot3 + 8.5426*nu_r_dot4 + 2642.66*nu_r_dot1 + nu_r1*(748.22*fabs(u) + 74.82) + nu_r5*t37 + nu_r6*t39 + t26*t46 + t27*t47 - t48*t7;
+        res[1] = -6.8773*nu_r_dot1 - 5.8488*nu_r_dot5 + 51.29*nu_r_dot3 + 409.44*nu_r_dot4 + 62.726*nu_r_dot6 + 3084.87*nu_r_dot2 + nu_r2*(992.53*fabs(v) + 69.48) + nu_r4*t49 + nu_r6*t51 + t12*t46 + t13*t47 + t15*t48;
+        res[2] = -386.42*nu_r_dot5 - 103.32*nu_r_dot1 + 51.29*nu_r_dot2 + 6.1112*nu_r_dot4 + 10.7745*nu_r_dot6 + 5522.77*nu_r_dot3 + nu_r3*(1821.01*fabs(w) + 728.4) + nu_r4*t38 + nu_r5*t50 + t10*t46 + t14*t47 + t16*t48;
+        res[3] = -t54 - 12.391*nu_r_dot6 - 11.467*nu_r_dot5 + 6.1112*nu_r_dot3 + 409.44*nu_r_dot2 + 8.5426*nu_r_dot1 + 1060.29*nu_r_dot4 + nu_r2*t37 + nu_r3*t39 + nu_r4*(672.0*fabs(p) + 268.8) + nu_r5*t52 + nu_r6*t53;
+        res[4] = -386.42*nu_r_dot3 - 11.467*nu_r_dot4 - 165.54*nu_r_dot1 - 5.8488*nu_r_dot2 + 1.4838*nu_r_dot6 + 1636.89*nu_r_dot5 + nu_r1*t49 + nu_r3*t51 + nu_r5*(774.44*fabs(q) + 309.77) + nu_r6*t55 + t4*t56 + t4*t58 + t57*t8 - nu_r4*t52;
+        res[5] = -7.8033*nu_r_dot1 - 12.391*nu_r_dot4 + 1.4838*nu_r_dot5 + 915.55*nu_r_dot6 + 10.7745*nu_r_dot3 + 62.726*nu_r_dot2 + nu_r1*t38 + nu_r2*t50 + nu_r6*(523.27*fabs(r) + 105.0) + t56*t8 + t58*t8 - nu_r4*t53 - nu_r5*t55 - t4*t57;
+        if (!rexrov_finite_(res, 6u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            rexrov_zero_(tau, 6u);
+            return rexrov_finite_(eta, 6u) && rexrov_finite_(nu, 6u) && rexrov_finite_(eta_d, 6u) && rexrov_finite_(eta_d_dot, 6u) && rexrov_finite_(eta_d_ddot, 6u) && rexrov_finite_(gains->Lambda, 36u) && rexrov_finite_(gains->Pi, 36u) && rexrov_finite_(gains->Kd, 36u) ? REXROV_ERR_RANGE : REXROV_ERR_NONFINITE;
+        }
+        rexrov_copy_(tau, res, 6u);
     }
     return REXROV_OK;
 }

@@ -19,6 +19,14 @@ static void rexrov_analysis_f32_zero_(float *out, size_t n)
     }
 }
 
+static void rexrov_analysis_f32_copy_(float *out, const float *x, size_t n)
+{
+    size_t i;
+    for (i = 0; i < n; ++i) {
+        out[i] = x[i];
+    }
+}
+
 static int rexrov_analysis_f32_finite_(const float *x, size_t n)
 {
     size_t i;
@@ -39,6 +47,7 @@ int rexrov_f32_J_inv(const float eta[6], float out[36])
         rexrov_analysis_f32_zero_(out, 36u);
         return REXROV_ERR_NULL;
     }
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
     if (!rexrov_analysis_f32_finite_(eta, 6u)) {
         rexrov_analysis_f32_zero_(out, 36u);
         return REXROV_ERR_NONFINITE;
@@ -48,7 +57,7 @@ int rexrov_f32_J_inv(const float eta[6], float out[36])
         const float cth = cosf(theta);
         if (!(fabsf(cth) >= REXROV_F32_SINGULAR_COS_THRESHOLD)) {
             rexrov_analysis_f32_zero_(out, 36u);
-            return REXROV_ERR_SINGULAR;
+            return rexrov_analysis_f32_finite_(eta, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
         const float psi = eta[5];
         const float t0 = cosf(psi);
@@ -63,46 +72,49 @@ int rexrov_f32_J_inv(const float eta[6], float out[36])
         const float t8 = t1*t5;
         const float t9 = cth*t5;
         const float t10 = cth*t4;
-        out[0] = cth*t0;
-        out[1] = cth*t1;
-        out[2] = t3;
-        out[3] = 0.0f;
-        out[4] = 0.0f;
-        out[5] = 0.0f;
-        out[6] = t2*t6 - t1*t4;
-        out[7] = t7 + t2*t8;
-        out[8] = t9;
-        out[9] = 0.0f;
-        out[10] = 0.0f;
-        out[11] = 0.0f;
-        out[12] = t8 + t2*t7;
-        out[13] = -t6 + t1*t2*t4;
-        out[14] = t10;
-        out[15] = 0.0f;
-        out[16] = 0.0f;
-        out[17] = 0.0f;
-        out[18] = 0.0f;
-        out[19] = 0.0f;
-        out[20] = 0.0f;
-        out[21] = 1.0f;
-        out[22] = 0.0f;
-        out[23] = t3;
-        out[24] = 0.0f;
-        out[25] = 0.0f;
-        out[26] = 0.0f;
-        out[27] = 0.0f;
-        out[28] = t4;
-        out[29] = t9;
-        out[30] = 0.0f;
-        out[31] = 0.0f;
-        out[32] = 0.0f;
-        out[33] = 0.0f;
-        out[34] = -t5;
-        out[35] = t10;
-    }
-    if (!rexrov_analysis_f32_finite_(out, 36u)) {
-        rexrov_analysis_f32_zero_(out, 36u);
-        return REXROV_ERR_RANGE;
+        float res[36];
+        res[0] = cth*t0;
+        res[1] = cth*t1;
+        res[2] = t3;
+        res[3] = 0.0f;
+        res[4] = 0.0f;
+        res[5] = 0.0f;
+        res[6] = t2*t6 - t1*t4;
+        res[7] = t7 + t2*t8;
+        res[8] = t9;
+        res[9] = 0.0f;
+        res[10] = 0.0f;
+        res[11] = 0.0f;
+        res[12] = t8 + t2*t7;
+        res[13] = -t6 + t1*t2*t4;
+        res[14] = t10;
+        res[15] = 0.0f;
+        res[16] = 0.0f;
+        res[17] = 0.0f;
+        res[18] = 0.0f;
+        res[19] = 0.0f;
+        res[20] = 0.0f;
+        res[21] = 1.0f;
+        res[22] = 0.0f;
+        res[23] = t3;
+        res[24] = 0.0f;
+        res[25] = 0.0f;
+        res[26] = 0.0f;
+        res[27] = 0.0f;
+        res[28] = t4;
+        res[29] = t9;
+        res[30] = 0.0f;
+        res[31] = 0.0f;
+        res[32] = 0.0f;
+        res[33] = 0.0f;
+        res[34] = -t5;
+        res[35] = t10;
+        if (!rexrov_analysis_f32_finite_(res, 36u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            rexrov_analysis_f32_zero_(out, 36u);
+            return rexrov_analysis_f32_finite_(eta, 6u) ? REXROV_ERR_RANGE : REXROV_ERR_NONFINITE;
+        }
+        rexrov_analysis_f32_copy_(out, res, 36u);
     }
     return REXROV_OK;
 }
@@ -116,6 +128,7 @@ int rexrov_f32_potential(const float eta[6], float out[1])
         rexrov_analysis_f32_zero_(out, 1u);
         return REXROV_ERR_NULL;
     }
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
     if (!rexrov_analysis_f32_finite_(eta, 6u)) {
         rexrov_analysis_f32_zero_(out, 1u);
         return REXROV_ERR_NONFINITE;
@@ -124,11 +137,14 @@ int rexrov_f32_potential(const float eta[6], float out[1])
         const float z = eta[2];
         const float phi = eta[3];
         const float theta = eta[4];
-        out[0] = 263.51f*z - 5561.478f*cosf(phi)*cosf(theta);
-    }
-    if (!rexrov_analysis_f32_finite_(out, 1u)) {
-        rexrov_analysis_f32_zero_(out, 1u);
-        return REXROV_ERR_RANGE;
+        float res[1];
+        res[0] = 263.51f*z - 5561.478f*cosf(phi)*cosf(theta);
+        if (!rexrov_analysis_f32_finite_(res, 1u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            rexrov_analysis_f32_zero_(out, 1u);
+            return rexrov_analysis_f32_finite_(eta, 6u) ? REXROV_ERR_RANGE : REXROV_ERR_NONFINITE;
+        }
+        rexrov_analysis_f32_copy_(out, res, 1u);
     }
     return REXROV_OK;
 }
@@ -142,6 +158,7 @@ int rexrov_f32_M_eta(const float eta[6], float out[36])
         rexrov_analysis_f32_zero_(out, 36u);
         return REXROV_ERR_NULL;
     }
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
     if (!rexrov_analysis_f32_finite_(eta, 6u)) {
         rexrov_analysis_f32_zero_(out, 36u);
         return REXROV_ERR_NONFINITE;
@@ -151,7 +168,7 @@ int rexrov_f32_M_eta(const float eta[6], float out[36])
         const float cth = cosf(theta);
         if (!(fabsf(cth) >= REXROV_F32_SINGULAR_COS_THRESHOLD)) {
             rexrov_analysis_f32_zero_(out, 36u);
-            return REXROV_ERR_SINGULAR;
+            return rexrov_analysis_f32_finite_(eta, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
         const float psi = eta[5];
         const float t0 = cosf(psi);
@@ -217,46 +234,49 @@ int rexrov_f32_M_eta(const float eta[6], float out[36])
         const float t59 = -t27 - t44 + 62.726f*cth*t4;
         const float t60 = 12.391f*t6 + 915.55f*t25 + cth*t55;
         const float t61 = 11.467f*t6 + 1636.89f*t26 + 1.4838f*cth*t4;
-        out[0] = t10*t11 + t13*t17 + t18*t20;
-        out[1] = t10*t21 + t17*t24 + t20*t23;
-        out[2] = t17*t25 + t20*t26 - t10*t6;
-        out[3] = t29;
-        out[4] = t30*t4 - t1*t31;
-        out[5] = t25*t31 + t26*t30 - t29*t6;
-        out[6] = t11*t32 + t13*t34 + t18*t35;
-        out[7] = t21*t32 + t23*t35 + t24*t34;
-        out[8] = t25*t34 + t26*t35 - t32*t6;
-        out[9] = t36;
-        out[10] = t37*t4 - t1*t38;
-        out[11] = t25*t38 + t26*t37 - t36*t6;
-        out[12] = t11*t39 + t13*t40 + t18*t41;
-        out[13] = t21*t39 + t23*t41 + t24*t40;
-        out[14] = t25*t40 + t26*t41 - t39*t6;
-        out[15] = t43;
-        out[16] = t4*t46 - t1*t48;
-        out[17] = t25*t48 + t26*t46 - t43*t6;
-        out[18] = t29;
-        out[19] = t36;
-        out[20] = t43;
-        out[21] = 1060.29f;
-        out[22] = t49;
-        out[23] = t50;
-        out[24] = t11*t51 + t13*t52 + t18*t53;
-        out[25] = t21*t51 + t23*t53 + t24*t52;
-        out[26] = t25*t52 + t26*t53 - t51*t6;
-        out[27] = t49;
-        out[28] = t4*t56 - t1*t54;
-        out[29] = t25*t54 + t26*t56 - t49*t6;
-        out[30] = t11*t57 + t13*t58 + t18*t59;
-        out[31] = t21*t57 + t23*t59 + t24*t58;
-        out[32] = t25*t58 + t26*t59 - t57*t6;
-        out[33] = t50;
-        out[34] = t4*t61 - t1*t60;
-        out[35] = t25*t60 + t26*t61 - t50*t6;
-    }
-    if (!rexrov_analysis_f32_finite_(out, 36u)) {
-        rexrov_analysis_f32_zero_(out, 36u);
-        return REXROV_ERR_RANGE;
+        float res[36];
+        res[0] = t10*t11 + t13*t17 + t18*t20;
+        res[1] = t10*t21 + t17*t24 + t20*t23;
+        res[2] = t17*t25 + t20*t26 - t10*t6;
+        res[3] = t29;
+        res[4] = t30*t4 - t1*t31;
+        res[5] = t25*t31 + t26*t30 - t29*t6;
+        res[6] = t11*t32 + t13*t34 + t18*t35;
+        res[7] = t21*t32 + t23*t35 + t24*t34;
+        res[8] = t25*t34 + t26*t35 - t32*t6;
+        res[9] = t36;
+        res[10] = t37*t4 - t1*t38;
+        res[11] = t25*t38 + t26*t37 - t36*t6;
+        res[12] = t11*t39 + t13*t40 + t18*t41;
+        res[13] = t21*t39 + t23*t41 + t24*t40;
+        res[14] = t25*t40 + t26*t41 - t39*t6;
+        res[15] = t43;
+        res[16] = t4*t46 - t1*t48;
+        res[17] = t25*t48 + t26*t46 - t43*t6;
+        res[18] = t29;
+        res[19] = t36;
+        res[20] = t43;
+        res[21] = 1060.29f;
+        res[22] = t49;
+        res[23] = t50;
+        res[24] = t11*t51 + t13*t52 + t18*t53;
+        res[25] = t21*t51 + t23*t53 + t24*t52;
+        res[26] = t25*t52 + t26*t53 - t51*t6;
+        res[27] = t49;
+        res[28] = t4*t56 - t1*t54;
+        res[29] = t25*t54 + t26*t56 - t49*t6;
+        res[30] = t11*t57 + t13*t58 + t18*t59;
+        res[31] = t21*t57 + t23*t59 + t24*t58;
+        res[32] = t25*t58 + t26*t59 - t57*t6;
+        res[33] = t50;
+        res[34] = t4*t61 - t1*t60;
+        res[35] = t25*t60 + t26*t61 - t50*t6;
+        if (!rexrov_analysis_f32_finite_(res, 36u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            rexrov_analysis_f32_zero_(out, 36u);
+            return rexrov_analysis_f32_finite_(eta, 6u) ? REXROV_ERR_RANGE : REXROV_ERR_NONFINITE;
+        }
+        rexrov_analysis_f32_copy_(out, res, 36u);
     }
     return REXROV_OK;
 }
@@ -270,7 +290,8 @@ int rexrov_f32_M_eta_dot(const float eta[6], const float eta_dot[6], float out[3
         rexrov_analysis_f32_zero_(out, 36u);
         return REXROV_ERR_NULL;
     }
-    if (!rexrov_analysis_f32_finite_(eta, 6u) || !rexrov_analysis_f32_finite_(eta_dot, 6u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!rexrov_analysis_f32_finite_(eta, 6u) || !rexrov_analysis_f32_finite_(eta_dot, 3u)) {
         rexrov_analysis_f32_zero_(out, 36u);
         return REXROV_ERR_NONFINITE;
     }
@@ -279,7 +300,7 @@ int rexrov_f32_M_eta_dot(const float eta[6], const float eta_dot[6], float out[3
         const float cth = cosf(theta);
         if (!(fabsf(cth) >= REXROV_F32_SINGULAR_COS_THRESHOLD)) {
             rexrov_analysis_f32_zero_(out, 36u);
-            return REXROV_ERR_SINGULAR;
+            return rexrov_analysis_f32_finite_(eta, 6u) && rexrov_analysis_f32_finite_(eta_dot, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
         const float t0 = sinf(theta);
         const float psi = eta[5];
@@ -419,46 +440,49 @@ int rexrov_f32_M_eta_dot(const float eta[6], const float eta_dot[6], float out[3
         const float t127 = -t107*t31 - t114*t30;
         const float t128 = t0*t107 - t118*t31 - cth*t119*t5;
         const float t129 = t0*t114 - cth*t120 - t122*t30;
-        out[0] = t11*t29 + t12*t27 + t2*t23;
-        out[1] = t14*t27 + t23*t4 + t29*t9;
-        out[2] = t27*t31 + t29*t30 - t0*t23;
-        out[3] = t39;
-        out[4] = t6*t76 - t5*t88;
-        out[5] = t30*t76 + t31*t88 - t0*t39;
-        out[6] = t11*t92 + t12*t91 + t2*t90;
-        out[7] = t14*t91 + t4*t90 + t9*t92;
-        out[8] = t30*t92 + t31*t91 - t0*t90;
-        out[9] = t93;
-        out[10] = t6*t94 - t5*t95;
-        out[11] = t30*t94 + t31*t95 - t0*t93;
-        out[12] = t11*t98 + t12*t97 + t2*t96;
-        out[13] = t14*t97 + t4*t96 + t9*t98;
-        out[14] = t30*t98 + t31*t97 - t0*t96;
-        out[15] = t100;
-        out[16] = t103*t6 - t105*t5;
-        out[17] = t103*t30 + t105*t31 - t0*t100;
-        out[18] = t106*t11 + t12*t37 + t2*t33;
-        out[19] = t106*t9 + t14*t37 + t33*t4;
-        out[20] = t106*t30 + t31*t37 - t0*t33;
-        out[21] = 0.0f;
-        out[22] = t110*t6 - t108*t5;
-        out[23] = t108*t31 + t110*t30;
-        out[24] = t11*t113 + t111*t2 + t112*t12;
-        out[25] = t111*t4 + t112*t14 + t113*t9;
-        out[26] = t112*t31 + t113*t30 - t0*t111;
-        out[27] = t115;
-        out[28] = t123*t6 - t121*t5;
-        out[29] = t121*t31 + t123*t30 - t0*t115;
-        out[30] = t11*t126 + t12*t125 + t124*t2;
-        out[31] = t124*t4 + t125*t14 + t126*t9;
-        out[32] = t125*t31 + t126*t30 - t0*t124;
-        out[33] = t127;
-        out[34] = t129*t6 - t128*t5;
-        out[35] = t128*t31 + t129*t30 - t0*t127;
-    }
-    if (!rexrov_analysis_f32_finite_(out, 36u)) {
-        rexrov_analysis_f32_zero_(out, 36u);
-        return REXROV_ERR_RANGE;
+        float res[36];
+        res[0] = t11*t29 + t12*t27 + t2*t23;
+        res[1] = t14*t27 + t23*t4 + t29*t9;
+        res[2] = t27*t31 + t29*t30 - t0*t23;
+        res[3] = t39;
+        res[4] = t6*t76 - t5*t88;
+        res[5] = t30*t76 + t31*t88 - t0*t39;
+        res[6] = t11*t92 + t12*t91 + t2*t90;
+        res[7] = t14*t91 + t4*t90 + t9*t92;
+        res[8] = t30*t92 + t31*t91 - t0*t90;
+        res[9] = t93;
+        res[10] = t6*t94 - t5*t95;
+        res[11] = t30*t94 + t31*t95 - t0*t93;
+        res[12] = t11*t98 + t12*t97 + t2*t96;
+        res[13] = t14*t97 + t4*t96 + t9*t98;
+        res[14] = t30*t98 + t31*t97 - t0*t96;
+        res[15] = t100;
+        res[16] = t103*t6 - t105*t5;
+        res[17] = t103*t30 + t105*t31 - t0*t100;
+        res[18] = t106*t11 + t12*t37 + t2*t33;
+        res[19] = t106*t9 + t14*t37 + t33*t4;
+        res[20] = t106*t30 + t31*t37 - t0*t33;
+        res[21] = 0.0f;
+        res[22] = t110*t6 - t108*t5;
+        res[23] = t108*t31 + t110*t30;
+        res[24] = t11*t113 + t111*t2 + t112*t12;
+        res[25] = t111*t4 + t112*t14 + t113*t9;
+        res[26] = t112*t31 + t113*t30 - t0*t111;
+        res[27] = t115;
+        res[28] = t123*t6 - t121*t5;
+        res[29] = t121*t31 + t123*t30 - t0*t115;
+        res[30] = t11*t126 + t12*t125 + t124*t2;
+        res[31] = t124*t4 + t125*t14 + t126*t9;
+        res[32] = t125*t31 + t126*t30 - t0*t124;
+        res[33] = t127;
+        res[34] = t129*t6 - t128*t5;
+        res[35] = t128*t31 + t129*t30 - t0*t127;
+        if (!rexrov_analysis_f32_finite_(res, 36u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            rexrov_analysis_f32_zero_(out, 36u);
+            return rexrov_analysis_f32_finite_(eta, 6u) && rexrov_analysis_f32_finite_(eta_dot, 6u) ? REXROV_ERR_RANGE : REXROV_ERR_NONFINITE;
+        }
+        rexrov_analysis_f32_copy_(out, res, 36u);
     }
     return REXROV_OK;
 }
@@ -472,7 +496,8 @@ int rexrov_f32_C_eta(const float eta[6], const float eta_dot[6], float out[36])
         rexrov_analysis_f32_zero_(out, 36u);
         return REXROV_ERR_NULL;
     }
-    if (!rexrov_analysis_f32_finite_(eta, 6u) || !rexrov_analysis_f32_finite_(eta_dot, 6u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!rexrov_analysis_f32_finite_(eta, 6u)) {
         rexrov_analysis_f32_zero_(out, 36u);
         return REXROV_ERR_NONFINITE;
     }
@@ -481,7 +506,7 @@ int rexrov_f32_C_eta(const float eta[6], const float eta_dot[6], float out[36])
         const float cth = cosf(theta);
         if (!(fabsf(cth) >= REXROV_F32_SINGULAR_COS_THRESHOLD)) {
             rexrov_analysis_f32_zero_(out, 36u);
-            return REXROV_ERR_SINGULAR;
+            return rexrov_analysis_f32_finite_(eta, 6u) && rexrov_analysis_f32_finite_(eta_dot, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
         const float t0 = sinf(theta);
         const float psi = eta[5];
@@ -654,46 +679,49 @@ int rexrov_f32_C_eta(const float eta[6], const float eta_dot[6], float out[36])
         const float t154 = t136*t31 + t137*t32;
         const float t155 = t143*t32 + t145*t31 - t0*t126;
         const float t156 = t147*t31 + t149*t32 - t0*t120;
-        out[0] = t12*t30 + t13*t26 + t2*t21;
-        out[1] = t10*t30 + t14*t26 + t21*t4;
-        out[2] = t26*t31 + t30*t32 - t0*t21;
-        out[3] = t47;
-        out[4] = t7*t94 - t5*t78;
-        out[5] = t31*t78 + t32*t94 - t0*t47;
-        out[6] = t12*t97 + t13*t96 + t2*t95;
-        out[7] = t10*t97 + t14*t96 + t4*t95;
-        out[8] = t31*t96 + t32*t97 - t0*t95;
-        out[9] = t98;
-        out[10] = t100*t7 - t5*t99;
-        out[11] = t100*t32 + t31*t99 - t0*t98;
-        out[12] = t101*t2 + t102*t13 + t103*t12;
-        out[13] = t10*t103 + t101*t4 + t102*t14;
-        out[14] = t102*t31 + t103*t32 - t0*t101;
-        out[15] = t104;
-        out[16] = t106*t7 - t105*t5;
-        out[17] = t105*t31 + t106*t32 - t0*t104;
-        out[18] = t107*t2 + t108*t13 + t109*t12;
-        out[19] = t10*t109 + t107*t4 + t108*t14;
-        out[20] = t110 + t108*t31 + t109*t32;
-        out[21] = 0.0f;
-        out[22] = t126*t7 - t120*t5;
-        out[23] = t120*t31 + t126*t32;
-        out[24] = t12*t135 + t129*t2 + t13*t132;
-        out[25] = t10*t135 + t129*t4 + t132*t14;
-        out[26] = t132*t31 + t135*t32 - t0*t129;
-        out[27] = t138;
-        out[28] = t146*t7 - t150*t5;
-        out[29] = t146*t32 + t150*t31 - t0*t138;
-        out[30] = t12*t153 + t13*t152 + t151*t2;
-        out[31] = t10*t153 + t14*t152 + t151*t4;
-        out[32] = t152*t31 + t153*t32 - t0*t151;
-        out[33] = t154;
-        out[34] = t155*t7 - t156*t5;
-        out[35] = t155*t32 + t156*t31 - t0*t154;
-    }
-    if (!rexrov_analysis_f32_finite_(out, 36u)) {
-        rexrov_analysis_f32_zero_(out, 36u);
-        return REXROV_ERR_RANGE;
+        float res[36];
+        res[0] = t12*t30 + t13*t26 + t2*t21;
+        res[1] = t10*t30 + t14*t26 + t21*t4;
+        res[2] = t26*t31 + t30*t32 - t0*t21;
+        res[3] = t47;
+        res[4] = t7*t94 - t5*t78;
+        res[5] = t31*t78 + t32*t94 - t0*t47;
+        res[6] = t12*t97 + t13*t96 + t2*t95;
+        res[7] = t10*t97 + t14*t96 + t4*t95;
+        res[8] = t31*t96 + t32*t97 - t0*t95;
+        res[9] = t98;
+        res[10] = t100*t7 - t5*t99;
+        res[11] = t100*t32 + t31*t99 - t0*t98;
+        res[12] = t101*t2 + t102*t13 + t103*t12;
+        res[13] = t10*t103 + t101*t4 + t102*t14;
+        res[14] = t102*t31 + t103*t32 - t0*t101;
+        res[15] = t104;
+        res[16] = t106*t7 - t105*t5;
+        res[17] = t105*t31 + t106*t32 - t0*t104;
+        res[18] = t107*t2 + t108*t13 + t109*t12;
+        res[19] = t10*t109 + t107*t4 + t108*t14;
+        res[20] = t110 + t108*t31 + t109*t32;
+        res[21] = 0.0f;
+        res[22] = t126*t7 - t120*t5;
+        res[23] = t120*t31 + t126*t32;
+        res[24] = t12*t135 + t129*t2 + t13*t132;
+        res[25] = t10*t135 + t129*t4 + t132*t14;
+        res[26] = t132*t31 + t135*t32 - t0*t129;
+        res[27] = t138;
+        res[28] = t146*t7 - t150*t5;
+        res[29] = t146*t32 + t150*t31 - t0*t138;
+        res[30] = t12*t153 + t13*t152 + t151*t2;
+        res[31] = t10*t153 + t14*t152 + t151*t4;
+        res[32] = t152*t31 + t153*t32 - t0*t151;
+        res[33] = t154;
+        res[34] = t155*t7 - t156*t5;
+        res[35] = t155*t32 + t156*t31 - t0*t154;
+        if (!rexrov_analysis_f32_finite_(res, 36u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            rexrov_analysis_f32_zero_(out, 36u);
+            return rexrov_analysis_f32_finite_(eta, 6u) && rexrov_analysis_f32_finite_(eta_dot, 6u) ? REXROV_ERR_RANGE : REXROV_ERR_NONFINITE;
+        }
+        rexrov_analysis_f32_copy_(out, res, 36u);
     }
     return REXROV_OK;
 }
@@ -707,7 +735,8 @@ int rexrov_f32_D_eta(const float eta[6], const float eta_dot[6], float out[36])
         rexrov_analysis_f32_zero_(out, 36u);
         return REXROV_ERR_NULL;
     }
-    if (!rexrov_analysis_f32_finite_(eta, 6u) || !rexrov_analysis_f32_finite_(eta_dot, 6u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!rexrov_analysis_f32_finite_(eta, 6u)) {
         rexrov_analysis_f32_zero_(out, 36u);
         return REXROV_ERR_NONFINITE;
     }
@@ -716,7 +745,7 @@ int rexrov_f32_D_eta(const float eta[6], const float eta_dot[6], float out[36])
         const float cth = cosf(theta);
         if (!(fabsf(cth) >= REXROV_F32_SINGULAR_COS_THRESHOLD)) {
             rexrov_analysis_f32_zero_(out, 36u);
-            return REXROV_ERR_SINGULAR;
+            return rexrov_analysis_f32_finite_(eta, 6u) && rexrov_analysis_f32_finite_(eta_dot, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
         const float t0 = sinf(theta);
         const float psi = eta[5];
@@ -772,46 +801,49 @@ int rexrov_f32_D_eta(const float eta[6], const float eta_dot[6], float out[36])
         const float t37 = 523.27f*fabsf(r) + 105.0f;
         const float t38 = t26*t7;
         const float t39 = t36*t38 - t37*t38;
-        out[0] = t18*t1*t1 + t19*t13*t13 + t20*t12*t12;
-        out[1] = t23;
-        out[2] = t27;
-        out[3] = 0.0f;
-        out[4] = 0.0f;
-        out[5] = 0.0f;
-        out[6] = t23;
-        out[7] = t18*t3*t3 + t19*t14*t14 + t20*t10*t10;
-        out[8] = t28;
-        out[9] = 0.0f;
-        out[10] = 0.0f;
-        out[11] = 0.0f;
-        out[12] = t27;
-        out[13] = t28;
-        out[14] = t16*t29 + t19*t33 + t20*t31;
-        out[15] = 0.0f;
-        out[16] = 0.0f;
-        out[17] = 0.0f;
-        out[18] = 0.0f;
-        out[19] = 0.0f;
-        out[20] = 0.0f;
-        out[21] = t34;
-        out[22] = 0.0f;
-        out[23] = t35;
-        out[24] = 0.0f;
-        out[25] = 0.0f;
-        out[26] = 0.0f;
-        out[27] = 0.0f;
-        out[28] = t30*t37 + t32*t36;
-        out[29] = t39;
-        out[30] = 0.0f;
-        out[31] = 0.0f;
-        out[32] = 0.0f;
-        out[33] = t35;
-        out[34] = t39;
-        out[35] = t29*t34 + t31*t36 + t33*t37;
-    }
-    if (!rexrov_analysis_f32_finite_(out, 36u)) {
-        rexrov_analysis_f32_zero_(out, 36u);
-        return REXROV_ERR_RANGE;
+        float res[36];
+        res[0] = t18*t1*t1 + t19*t13*t13 + t20*t12*t12;
+        res[1] = t23;
+        res[2] = t27;
+        res[3] = 0.0f;
+        res[4] = 0.0f;
+        res[5] = 0.0f;
+        res[6] = t23;
+        res[7] = t18*t3*t3 + t19*t14*t14 + t20*t10*t10;
+        res[8] = t28;
+        res[9] = 0.0f;
+        res[10] = 0.0f;
+        res[11] = 0.0f;
+        res[12] = t27;
+        res[13] = t28;
+        res[14] = t16*t29 + t19*t33 + t20*t31;
+        res[15] = 0.0f;
+        res[16] = 0.0f;
+        res[17] = 0.0f;
+        res[18] = 0.0f;
+        res[19] = 0.0f;
+        res[20] = 0.0f;
+        res[21] = t34;
+        res[22] = 0.0f;
+        res[23] = t35;
+        res[24] = 0.0f;
+        res[25] = 0.0f;
+        res[26] = 0.0f;
+        res[27] = 0.0f;
+        res[28] = t30*t37 + t32*t36;
+        res[29] = t39;
+        res[30] = 0.0f;
+        res[31] = 0.0f;
+        res[32] = 0.0f;
+        res[33] = t35;
+        res[34] = t39;
+        res[35] = t29*t34 + t31*t36 + t33*t37;
+        if (!rexrov_analysis_f32_finite_(res, 36u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            rexrov_analysis_f32_zero_(out, 36u);
+            return rexrov_analysis_f32_finite_(eta, 6u) && rexrov_analysis_f32_finite_(eta_dot, 6u) ? REXROV_ERR_RANGE : REXROV_ERR_NONFINITE;
+        }
+        rexrov_analysis_f32_copy_(out, res, 36u);
     }
     return REXROV_OK;
 }
@@ -825,6 +857,7 @@ int rexrov_f32_g_eta(const float eta[6], float out[6])
         rexrov_analysis_f32_zero_(out, 6u);
         return REXROV_ERR_NULL;
     }
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
     if (!rexrov_analysis_f32_finite_(eta, 6u)) {
         rexrov_analysis_f32_zero_(out, 6u);
         return REXROV_ERR_NONFINITE;
@@ -834,7 +867,7 @@ int rexrov_f32_g_eta(const float eta[6], float out[6])
         const float cth = cosf(theta);
         if (!(fabsf(cth) >= REXROV_F32_SINGULAR_COS_THRESHOLD)) {
             rexrov_analysis_f32_zero_(out, 6u);
-            return REXROV_ERR_SINGULAR;
+            return rexrov_analysis_f32_finite_(eta, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
         const float psi = eta[5];
         const float t0 = cosf(psi);
@@ -852,16 +885,19 @@ int rexrov_f32_g_eta(const float eta[6], float out[6])
         const float t11 = cth*t4;
         const float t12 = 263.51f*t11;
         const float t13 = 263.51f*cth*cth;
-        out[0] = t12*(t1*t10 - t5*t7) + t9*(t6 + t1*t8) - t0*t3;
-        out[1] = t12*(t8 + t1*t6) + t9*(-t10 + t1*t5*t7) - t3*t5;
-        out[2] = 263.51f*t1*t1 + t13*t4*t4 + t13*t7*t7;
-        out[3] = 5561.478f*t11;
-        out[4] = 5561.478f*t1*t7;
-        out[5] = 0.0f;
-    }
-    if (!rexrov_analysis_f32_finite_(out, 6u)) {
-        rexrov_analysis_f32_zero_(out, 6u);
-        return REXROV_ERR_RANGE;
+        float res[6];
+        res[0] = t12*(t1*t10 - t5*t7) + t9*(t6 + t1*t8) - t0*t3;
+        res[1] = t12*(t8 + t1*t6) + t9*(-t10 + t1*t5*t7) - t3*t5;
+        res[2] = 263.51f*t1*t1 + t13*t4*t4 + t13*t7*t7;
+        res[3] = 5561.478f*t11;
+        res[4] = 5561.478f*t1*t7;
+        res[5] = 0.0f;
+        if (!rexrov_analysis_f32_finite_(res, 6u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            rexrov_analysis_f32_zero_(out, 6u);
+            return rexrov_analysis_f32_finite_(eta, 6u) ? REXROV_ERR_RANGE : REXROV_ERR_NONFINITE;
+        }
+        rexrov_analysis_f32_copy_(out, res, 6u);
     }
     return REXROV_OK;
 }
@@ -875,7 +911,8 @@ int rexrov_f32_S_L_christoffel(const float eta[6], const float eta_dot[6], float
         rexrov_analysis_f32_zero_(out, 36u);
         return REXROV_ERR_NULL;
     }
-    if (!rexrov_analysis_f32_finite_(eta, 6u) || !rexrov_analysis_f32_finite_(eta_dot, 6u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!rexrov_analysis_f32_finite_(eta, 6u)) {
         rexrov_analysis_f32_zero_(out, 36u);
         return REXROV_ERR_NONFINITE;
     }
@@ -884,7 +921,7 @@ int rexrov_f32_S_L_christoffel(const float eta[6], const float eta_dot[6], float
         const float cth = cosf(theta);
         if (!(fabsf(cth) >= REXROV_F32_SINGULAR_COS_THRESHOLD)) {
             rexrov_analysis_f32_zero_(out, 36u);
-            return REXROV_ERR_SINGULAR;
+            return rexrov_analysis_f32_finite_(eta, 6u) && rexrov_analysis_f32_finite_(eta_dot, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
         const float t0 = sinf(theta);
         const float psi = eta[5];
@@ -1009,46 +1046,49 @@ int rexrov_f32_S_L_christoffel(const float eta[6], const float eta_dot[6], float
         const float t106 = 2.9676f*t105;
         const float t107 = -t96 - t99 + 1.4838f*t52 + 1.4838f*t54 + 2552.44f*t105;
         const float t108 = t85*(p*t100 + q*t107 + r*(t106 - 24.782f*t7 + 1831.1f*t54) + t37*v + t44*w + t55*u) + t86*(p*t97 + q*(t106 - 22.934f*t5 + 3273.78f*t52) + r*t107 + t33*v + t49*w + t53*u) + t95*(t62*u + t70*v + t76*w) - t103*(t101 + t92 + t98 + 8.5426f*t90 + 8.5426f*t91) - 0.5f*t7*(t61*u + t69*v + t75*w);
-        out[0] = 0.0f;
-        out[1] = 0.0f;
-        out[2] = 0.0f;
-        out[3] = t22;
-        out[4] = t57;
-        out[5] = t78;
-        out[6] = 0.0f;
-        out[7] = 0.0f;
-        out[8] = 0.0f;
-        out[9] = t82;
-        out[10] = t83;
-        out[11] = t84;
-        out[12] = 0.0f;
-        out[13] = 0.0f;
-        out[14] = 0.0f;
-        out[15] = -t87;
-        out[16] = -t88;
-        out[17] = -t89;
-        out[18] = -t22;
-        out[19] = -t82;
-        out[20] = t87;
-        out[21] = 0.0f;
-        out[22] = -t102;
-        out[23] = -t104;
-        out[24] = -t57;
-        out[25] = -t83;
-        out[26] = t88;
-        out[27] = t102;
-        out[28] = 0.0f;
-        out[29] = t108;
-        out[30] = -t78;
-        out[31] = -t84;
-        out[32] = t89;
-        out[33] = t104;
-        out[34] = -t108;
-        out[35] = 0.0f;
-    }
-    if (!rexrov_analysis_f32_finite_(out, 36u)) {
-        rexrov_analysis_f32_zero_(out, 36u);
-        return REXROV_ERR_RANGE;
+        float res[36];
+        res[0] = 0.0f;
+        res[1] = 0.0f;
+        res[2] = 0.0f;
+        res[3] = t22;
+        res[4] = t57;
+        res[5] = t78;
+        res[6] = 0.0f;
+        res[7] = 0.0f;
+        res[8] = 0.0f;
+        res[9] = t82;
+        res[10] = t83;
+        res[11] = t84;
+        res[12] = 0.0f;
+        res[13] = 0.0f;
+        res[14] = 0.0f;
+        res[15] = -t87;
+        res[16] = -t88;
+        res[17] = -t89;
+        res[18] = -t22;
+        res[19] = -t82;
+        res[20] = t87;
+        res[21] = 0.0f;
+        res[22] = -t102;
+        res[23] = -t104;
+        res[24] = -t57;
+        res[25] = -t83;
+        res[26] = t88;
+        res[27] = t102;
+        res[28] = 0.0f;
+        res[29] = t108;
+        res[30] = -t78;
+        res[31] = -t84;
+        res[32] = t89;
+        res[33] = t104;
+        res[34] = -t108;
+        res[35] = 0.0f;
+        if (!rexrov_analysis_f32_finite_(res, 36u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            rexrov_analysis_f32_zero_(out, 36u);
+            return rexrov_analysis_f32_finite_(eta, 6u) && rexrov_analysis_f32_finite_(eta_dot, 6u) ? REXROV_ERR_RANGE : REXROV_ERR_NONFINITE;
+        }
+        rexrov_analysis_f32_copy_(out, res, 36u);
     }
     return REXROV_OK;
 }
@@ -1062,7 +1102,8 @@ int rexrov_f32_S_L_alt(const float eta[6], const float eta_dot[6], float out[36]
         rexrov_analysis_f32_zero_(out, 36u);
         return REXROV_ERR_NULL;
     }
-    if (!rexrov_analysis_f32_finite_(eta, 6u) || !rexrov_analysis_f32_finite_(eta_dot, 6u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!rexrov_analysis_f32_finite_(eta, 6u)) {
         rexrov_analysis_f32_zero_(out, 36u);
         return REXROV_ERR_NONFINITE;
     }
@@ -1071,7 +1112,7 @@ int rexrov_f32_S_L_alt(const float eta[6], const float eta_dot[6], float out[36]
         const float cth = cosf(theta);
         if (!(fabsf(cth) >= REXROV_F32_SINGULAR_COS_THRESHOLD)) {
             rexrov_analysis_f32_zero_(out, 36u);
-            return REXROV_ERR_SINGULAR;
+            return rexrov_analysis_f32_finite_(eta, 6u) && rexrov_analysis_f32_finite_(eta_dot, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
         const float t0 = sinf(theta);
         const float psi = eta[5];
@@ -1281,46 +1322,49 @@ int rexrov_f32_S_L_alt(const float eta[6], const float eta_dot[6], float out[36]
         const float t191 = t180*t44 + t181*t45;
         const float t192 = t183*t44 - t0*t172;
         const float t193 = t184*t45 - t0*t173;
-        out[0] = 0.0f;
-        out[1] = -t43;
-        out[2] = -t59;
-        out[3] = t62 + t63 + t65 + t69 - t60 - t61 - t64;
-        out[4] = -t99 + t7*t74 - t5*t73;
-        out[5] = t114 + t119 + t123 - t103 - t106 - t109 + t44*t74 + t45*t73 - t0*t69;
-        out[6] = t43;
-        out[7] = 0.0f;
-        out[8] = -t127;
-        out[9] = t130 + t131 + t133 + t134 - t128 - t129 - t132;
-        out[10] = -t139 + t136*t7 - t135*t5;
-        out[11] = t143 + t144 + t145 - t140 - t141 - t142 + t135*t45 + t136*t44 - t0*t134;
-        out[12] = t59;
-        out[13] = t127;
-        out[14] = 0.0f;
-        out[15] = t147 + t150 + t151 + t152 - t146 - t148 - t149;
-        out[16] = t162 + t164 - t154 - t156 - t158 + t160*t7 - t159*t5;
-        out[17] = t165 + t166 + t167 + t171 - t168 - t169 - t170;
-        out[18] = t60 + t61 + t64 - t62 - t63 - t65 + t15*t67 + t17*t70;
-        out[19] = t128 + t129 + t132 - t130 - t131 - t133 + t11*t67 + t18*t70;
-        out[20] = t146 + t148 + t149 - t147 - t150 - t151 + t44*t67 + t45*t70;
-        out[21] = 0.0f;
-        out[22] = -t174 + t173*t7 - t172*t5;
-        out[23] = -t175 + cth*t172*t7 + cth*t173*t5;
-        out[24] = t99 + t17*t177 + t176*t2 - t15*t178;
-        out[25] = t139 + t176*t4 + t177*t18 - t11*t178;
-        out[26] = t154 + t156 + t158 - t162 - t164 - t0*t176 - t179*t71 + cth*t72*t80;
-        out[27] = t174 - t182 + t180*t7;
-        out[28] = -t183*t86 - t184*t86;
-        out[29] = t185 + t187 + t188 - t189 - t190 - t0*(-t182 + t180*t7) - t179*t184 + cth*t183*t80;
-        out[30] = t103 + t106 + t109 - t114 - t119 - t123 + t15*t160 + t152*t2 + t159*t17;
-        out[31] = t140 + t141 + t142 - t143 - t144 - t145 + t11*t160 + t152*t4 + t159*t18;
-        out[32] = t168 + t169 + t170 + t171 - t165 - t166 - t167;
-        out[33] = t175 + t191;
-        out[34] = t189 + t190 - t185 - t187 - t188 + t193*t7 - t192*t5;
-        out[35] = t192*t45 + t193*t44 - t0*t191;
-    }
-    if (!rexrov_analysis_f32_finite_(out, 36u)) {
-        rexrov_analysis_f32_zero_(out, 36u);
-        return REXROV_ERR_RANGE;
+        float res[36];
+        res[0] = 0.0f;
+        res[1] = -t43;
+        res[2] = -t59;
+        res[3] = t62 + t63 + t65 + t69 - t60 - t61 - t64;
+        res[4] = -t99 + t7*t74 - t5*t73;
+        res[5] = t114 + t119 + t123 - t103 - t106 - t109 + t44*t74 + t45*t73 - t0*t69;
+        res[6] = t43;
+        res[7] = 0.0f;
+        res[8] = -t127;
+        res[9] = t130 + t131 + t133 + t134 - t128 - t129 - t132;
+        res[10] = -t139 + t136*t7 - t135*t5;
+        res[11] = t143 + t144 + t145 - t140 - t141 - t142 + t135*t45 + t136*t44 - t0*t134;
+        res[12] = t59;
+        res[13] = t127;
+        res[14] = 0.0f;
+        res[15] = t147 + t150 + t151 + t152 - t146 - t148 - t149;
+        res[16] = t162 + t164 - t154 - t156 - t158 + t160*t7 - t159*t5;
+        res[17] = t165 + t166 + t167 + t171 - t168 - t169 - t170;
+        res[18] = t60 + t61 + t64 - t62 - t63 - t65 + t15*t67 + t17*t70;
+        res[19] = t128 + t129 + t132 - t130 - t131 - t133 + t11*t67 + t18*t70;
+        res[20] = t146 + t148 + t149 - t147 - t150 - t151 + t44*t67 + t45*t70;
+        res[21] = 0.0f;
+        res[22] = -t174 + t173*t7 - t172*t5;
+        res[23] = -t175 + cth*t172*t7 + cth*t173*t5;
+        res[24] = t99 + t17*t177 + t176*t2 - t15*t178;
+        res[25] = t139 + t176*t4 + t177*t18 - t11*t178;
+        res[26] = t154 + t156 + t158 - t162 - t164 - t0*t176 - t179*t71 + cth*t72*t80;
+        res[27] = t174 - t182 + t180*t7;
+        res[28] = -t183*t86 - t184*t86;
+        res[29] = t185 + t187 + t188 - t189 - t190 - t0*(-t182 + t180*t7) - t179*t184 + cth*t183*t80;
+        res[30] = t103 + t106 + t109 - t114 - t119 - t123 + t15*t160 + t152*t2 + t159*t17;
+        res[31] = t140 + t141 + t142 - t143 - t144 - t145 + t11*t160 + t152*t4 + t159*t18;
+        res[32] = t168 + t169 + t170 + t171 - t165 - t166 - t167;
+        res[33] = t175 + t191;
+        res[34] = t189 + t190 - t185 - t187 - t188 + t193*t7 - t192*t5;
+        res[35] = t192*t45 + t193*t44 - t0*t191;
+        if (!rexrov_analysis_f32_finite_(res, 36u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            rexrov_analysis_f32_zero_(out, 36u);
+            return rexrov_analysis_f32_finite_(eta, 6u) && rexrov_analysis_f32_finite_(eta_dot, 6u) ? REXROV_ERR_RANGE : REXROV_ERR_NONFINITE;
+        }
+        rexrov_analysis_f32_copy_(out, res, 36u);
     }
     return REXROV_OK;
 }
@@ -1334,7 +1378,8 @@ int rexrov_f32_L(const float eta[6], const float p[6], float out[36])
         rexrov_analysis_f32_zero_(out, 36u);
         return REXROV_ERR_NULL;
     }
-    if (!rexrov_analysis_f32_finite_(eta, 6u) || !rexrov_analysis_f32_finite_(p, 6u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!rexrov_analysis_f32_finite_(eta, 6u)) {
         rexrov_analysis_f32_zero_(out, 36u);
         return REXROV_ERR_NONFINITE;
     }
@@ -1343,7 +1388,7 @@ int rexrov_f32_L(const float eta[6], const float p[6], float out[36])
         const float cth = cosf(theta);
         if (!(fabsf(cth) >= REXROV_F32_SINGULAR_COS_THRESHOLD)) {
             rexrov_analysis_f32_zero_(out, 36u);
-            return REXROV_ERR_SINGULAR;
+            return rexrov_analysis_f32_finite_(eta, 6u) && rexrov_analysis_f32_finite_(p, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
         const float t0 = sinf(theta);
         const float psi = eta[5];
@@ -1456,46 +1501,49 @@ int rexrov_f32_L(const float eta[6], const float p[6], float out[36])
         const float t94 = t78 + t27*t84 + t28*t85;
         const float t95 = t27*t87 + t28*t89 - t0*t74;
         const float t96 = t27*t88 + t28*t91 - t0*t73;
-        out[0] = t31*t1*t1 + t32*t16*t16 + t33*t14*t14;
-        out[1] = t36;
-        out[2] = t38;
-        out[3] = -t42 + t14*t41 + t16*t39;
-        out[4] = -t51 + t47*t8 - t46*t6;
-        out[5] = t53 - t54 - t56 + t27*t47 + t28*t46 - t0*(t14*t41 + t16*t39);
-        out[6] = t36;
-        out[7] = t31*t3*t3 + t32*t18*t18 + t33*t11*t11;
-        out[8] = t57;
-        out[9] = -t58 + t11*t41 + t18*t39;
-        out[10] = -t61 + t60*t8 - t59*t6;
-        out[11] = -t62 - t0*(t11*t41 + t18*t39) + cth*t59*t8 + cth*t6*t60;
-        out[12] = t38;
-        out[13] = t57;
-        out[14] = t29*t0*t0 + t30*t32*t64 + t30*t33*t63;
-        out[15] = t65 + t67 - t66;
-        out[16] = t70 + t68*t8 - t6*t69;
-        out[17] = t71;
-        out[18] = t42 + t14*t40 + t16*t43;
-        out[19] = t58 + t11*t40 + t18*t43;
-        out[20] = t66 - t65 + t27*t40 + t28*t43;
-        out[21] = t72;
-        out[22] = -t77 + t74*t8 - t6*t73;
-        out[23] = t78 + t79 - t80 + t27*t74 + t28*t73;
-        out[24] = t51 + t16*t82 + t2*t81 - t14*t83;
-        out[25] = t61 + t18*t82 + t4*t81 - t11*t83;
-        out[26] = -t70 - t0*t81 + cth*t45*t64 - cth*t44*t63;
-        out[27] = t77 - t86 + t8*t84;
-        out[28] = t8*t90 - t6*t92;
-        out[29] = -t93 - t0*(-t86 + t8*t84) + cth*t6*t90 + cth*t8*t92;
-        out[30] = t54 + t56 - t53 + t14*t68 + t16*t69 + t2*t67;
-        out[31] = t62 + t11*t68 + t18*t69 + t4*t67;
-        out[32] = t71;
-        out[33] = t80 + t94 - t79;
-        out[34] = t93 + t8*t95 - t6*t96;
-        out[35] = t27*t95 + t28*t96 - t0*t94;
-    }
-    if (!rexrov_analysis_f32_finite_(out, 36u)) {
-        rexrov_analysis_f32_zero_(out, 36u);
-        return REXROV_ERR_RANGE;
+        float res[36];
+        res[0] = t31*t1*t1 + t32*t16*t16 + t33*t14*t14;
+        res[1] = t36;
+        res[2] = t38;
+        res[3] = -t42 + t14*t41 + t16*t39;
+        res[4] = -t51 + t47*t8 - t46*t6;
+        res[5] = t53 - t54 - t56 + t27*t47 + t28*t46 - t0*(t14*t41 + t16*t39);
+        res[6] = t36;
+        res[7] = t31*t3*t3 + t32*t18*t18 + t33*t11*t11;
+        res[8] = t57;
+        res[9] = -t58 + t11*t41 + t18*t39;
+        res[10] = -t61 + t60*t8 - t59*t6;
+        res[11] = -t62 - t0*(t11*t41 + t18*t39) + cth*t59*t8 + cth*t6*t60;
+        res[12] = t38;
+        res[13] = t57;
+        res[14] = t29*t0*t0 + t30*t32*t64 + t30*t33*t63;
+        res[15] = t65 + t67 - t66;
+        res[16] = t70 + t68*t8 - t6*t69;
+        res[17] = t71;
+        res[18] = t42 + t14*t40 + t16*t43;
+        res[19] = t58 + t11*t40 + t18*t43;
+        res[20] = t66 - t65 + t27*t40 + t28*t43;
+        res[21] = t72;
+        res[22] = -t77 + t74*t8 - t6*t73;
+        res[23] = t78 + t79 - t80 + t27*t74 + t28*t73;
+        res[24] = t51 + t16*t82 + t2*t81 - t14*t83;
+        res[25] = t61 + t18*t82 + t4*t81 - t11*t83;
+        res[26] = -t70 - t0*t81 + cth*t45*t64 - cth*t44*t63;
+        res[27] = t77 - t86 + t8*t84;
+        res[28] = t8*t90 - t6*t92;
+        res[29] = -t93 - t0*(-t86 + t8*t84) + cth*t6*t90 + cth*t8*t92;
+        res[30] = t54 + t56 - t53 + t14*t68 + t16*t69 + t2*t67;
+        res[31] = t62 + t11*t68 + t18*t69 + t4*t67;
+        res[32] = t71;
+        res[33] = t80 + t94 - t79;
+        res[34] = t93 + t8*t95 - t6*t96;
+        res[35] = t27*t95 + t28*t96 - t0*t94;
+        if (!rexrov_analysis_f32_finite_(res, 36u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            rexrov_analysis_f32_zero_(out, 36u);
+            return rexrov_analysis_f32_finite_(eta, 6u) && rexrov_analysis_f32_finite_(p, 6u) ? REXROV_ERR_RANGE : REXROV_ERR_NONFINITE;
+        }
+        rexrov_analysis_f32_copy_(out, res, 36u);
     }
     return REXROV_OK;
 }
@@ -1509,7 +1557,8 @@ int rexrov_f32_E(const float eta[6], const float p[6], float out[36])
         rexrov_analysis_f32_zero_(out, 36u);
         return REXROV_ERR_NULL;
     }
-    if (!rexrov_analysis_f32_finite_(eta, 6u) || !rexrov_analysis_f32_finite_(p, 6u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!rexrov_analysis_f32_finite_(eta, 6u)) {
         rexrov_analysis_f32_zero_(out, 36u);
         return REXROV_ERR_NONFINITE;
     }
@@ -1518,7 +1567,7 @@ int rexrov_f32_E(const float eta[6], const float p[6], float out[36])
         const float cth = cosf(theta);
         if (!(fabsf(cth) >= REXROV_F32_SINGULAR_COS_THRESHOLD)) {
             rexrov_analysis_f32_zero_(out, 36u);
-            return REXROV_ERR_SINGULAR;
+            return rexrov_analysis_f32_finite_(eta, 6u) && rexrov_analysis_f32_finite_(p, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
         const float t0 = sinf(theta);
         const float psi = eta[5];
@@ -1678,46 +1727,49 @@ int rexrov_f32_E(const float eta[6], const float p[6], float out[36])
         const float t139 = t119*t21 + t121*t20;
         const float t140 = p_b5*t0 + t127*t21 + t130*t20;
         const float t141 = t132*t20 + t134*t21 - p_b6*t0;
-        out[0] = t12*t42 + t13*t38 + t2*t33;
-        out[1] = t10*t42 + t14*t38 + t33*t4;
-        out[2] = t20*t42 + t21*t38 - t0*t33;
-        out[3] = t49;
-        out[4] = t66*t7 - t5*t58;
-        out[5] = t20*t66 + t21*t58 - t0*t49;
-        out[6] = t12*t69 + t13*t68 + t2*t67;
-        out[7] = t10*t69 + t14*t68 + t4*t67;
-        out[8] = t20*t69 + t21*t68 - t0*t67;
-        out[9] = t70;
-        out[10] = t7*t72 - t5*t71;
-        out[11] = t20*t72 + t21*t71 - t0*t70;
-        out[12] = t12*t75 + t13*t74 + t2*t73;
-        out[13] = t10*t75 + t14*t74 + t4*t73;
-        out[14] = t20*t75 + t21*t74 - t0*t73;
-        out[15] = t76;
-        out[16] = t7*t77 - t5*t78;
-        out[17] = t20*t77 + t21*t78 - t0*t76;
-        out[18] = p_b3*t12 - p_b2*t13;
-        out[19] = p_b3*t10 - p_b2*t14;
-        out[20] = -p_b2*t21 + cth*p_b3*t5;
-        out[21] = 0.0f;
-        out[22] = p_b5*t5 + p_b6*t7;
-        out[23] = -p_b5*t21 + cth*p_b6*t5;
-        out[24] = t106*t13 + t116*t12 + t2*t95;
-        out[25] = t10*t116 + t106*t14 + t4*t95;
-        out[26] = t106*t21 + t116*t20 - t0*t95;
-        out[27] = t122;
-        out[28] = t135*t7 - t131*t5;
-        out[29] = t131*t21 + t135*t20 - t0*t122;
-        out[30] = t12*t138 + t13*t137 + t136*t2;
-        out[31] = t10*t138 + t136*t4 + t137*t14;
-        out[32] = t137*t21 + t138*t20 - t0*t136;
-        out[33] = t139;
-        out[34] = t141*t7 - t140*t5;
-        out[35] = t140*t21 + t141*t20 - t0*t139;
-    }
-    if (!rexrov_analysis_f32_finite_(out, 36u)) {
-        rexrov_analysis_f32_zero_(out, 36u);
-        return REXROV_ERR_RANGE;
+        float res[36];
+        res[0] = t12*t42 + t13*t38 + t2*t33;
+        res[1] = t10*t42 + t14*t38 + t33*t4;
+        res[2] = t20*t42 + t21*t38 - t0*t33;
+        res[3] = t49;
+        res[4] = t66*t7 - t5*t58;
+        res[5] = t20*t66 + t21*t58 - t0*t49;
+        res[6] = t12*t69 + t13*t68 + t2*t67;
+        res[7] = t10*t69 + t14*t68 + t4*t67;
+        res[8] = t20*t69 + t21*t68 - t0*t67;
+        res[9] = t70;
+        res[10] = t7*t72 - t5*t71;
+        res[11] = t20*t72 + t21*t71 - t0*t70;
+        res[12] = t12*t75 + t13*t74 + t2*t73;
+        res[13] = t10*t75 + t14*t74 + t4*t73;
+        res[14] = t20*t75 + t21*t74 - t0*t73;
+        res[15] = t76;
+        res[16] = t7*t77 - t5*t78;
+        res[17] = t20*t77 + t21*t78 - t0*t76;
+        res[18] = p_b3*t12 - p_b2*t13;
+        res[19] = p_b3*t10 - p_b2*t14;
+        res[20] = -p_b2*t21 + cth*p_b3*t5;
+        res[21] = 0.0f;
+        res[22] = p_b5*t5 + p_b6*t7;
+        res[23] = -p_b5*t21 + cth*p_b6*t5;
+        res[24] = t106*t13 + t116*t12 + t2*t95;
+        res[25] = t10*t116 + t106*t14 + t4*t95;
+        res[26] = t106*t21 + t116*t20 - t0*t95;
+        res[27] = t122;
+        res[28] = t135*t7 - t131*t5;
+        res[29] = t131*t21 + t135*t20 - t0*t122;
+        res[30] = t12*t138 + t13*t137 + t136*t2;
+        res[31] = t10*t138 + t136*t4 + t137*t14;
+        res[32] = t137*t21 + t138*t20 - t0*t136;
+        res[33] = t139;
+        res[34] = t141*t7 - t140*t5;
+        res[35] = t140*t21 + t141*t20 - t0*t139;
+        if (!rexrov_analysis_f32_finite_(res, 36u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            rexrov_analysis_f32_zero_(out, 36u);
+            return rexrov_analysis_f32_finite_(eta, 6u) && rexrov_analysis_f32_finite_(p, 6u) ? REXROV_ERR_RANGE : REXROV_ERR_NONFINITE;
+        }
+        rexrov_analysis_f32_copy_(out, res, 36u);
     }
     return REXROV_OK;
 }
@@ -1731,7 +1783,8 @@ int rexrov_f32_S_H(const float eta[6], const float p[6], float out[36])
         rexrov_analysis_f32_zero_(out, 36u);
         return REXROV_ERR_NULL;
     }
-    if (!rexrov_analysis_f32_finite_(eta, 6u) || !rexrov_analysis_f32_finite_(p, 6u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!rexrov_analysis_f32_finite_(eta, 6u)) {
         rexrov_analysis_f32_zero_(out, 36u);
         return REXROV_ERR_NONFINITE;
     }
@@ -1740,7 +1793,7 @@ int rexrov_f32_S_H(const float eta[6], const float p[6], float out[36])
         const float cth = cosf(theta);
         if (!(fabsf(cth) >= REXROV_F32_SINGULAR_COS_THRESHOLD)) {
             rexrov_analysis_f32_zero_(out, 36u);
-            return REXROV_ERR_SINGULAR;
+            return rexrov_analysis_f32_finite_(eta, 6u) && rexrov_analysis_f32_finite_(p, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
         const float t0 = sinf(theta);
         const float psi = eta[5];
@@ -1885,46 +1938,49 @@ int rexrov_f32_S_H(const float eta[6], const float p[6], float out[36])
         const float t124 = t109*t21 + t116*t20;
         const float t125 = t120*t21 - t0*t107;
         const float t126 = t118*t20 - t0*t110;
-        out[0] = t12*t34 + t13*t31 + t2*t36;
-        out[1] = t10*t34 + t14*t31 + t36*t4;
-        out[2] = t20*t34 + t21*t31 - t0*t36;
-        out[3] = t45;
-        out[4] = t7*t89 - t5*t75;
-        out[5] = t20*t89 + t21*t75 - t0*t45;
-        out[6] = t12*t92 + t13*t90 + t2*t91;
-        out[7] = t10*t92 + t14*t90 + t4*t91;
-        out[8] = t20*t92 + t21*t90 - t0*t91;
-        out[9] = t93;
-        out[10] = t7*t95 - t5*t94;
-        out[11] = t20*t95 + t21*t94 - t0*t93;
-        out[12] = t12*t98 + t13*t97 + t2*t96;
-        out[13] = t10*t98 + t14*t97 + t4*t96;
-        out[14] = t20*t98 + t21*t97 - t0*t96;
-        out[15] = t99;
-        out[16] = t101*t7 - t100*t5;
-        out[17] = t100*t21 + t101*t20 - t0*t99;
-        out[18] = t102*t13 + t12*t43 + t2*t38;
-        out[19] = t10*t43 + t102*t14 + t38*t4;
-        out[20] = t103 + t102*t21 + t20*t43;
-        out[21] = 0.0f;
-        out[22] = t107*t7 - t110*t5;
-        out[23] = t107*t20 + t110*t21;
-        out[24] = t112*t2 + t113*t13 + t115*t12;
-        out[25] = t10*t115 + t112*t4 + t113*t14;
-        out[26] = t113*t21 + t115*t20 - t0*t112;
-        out[27] = t117;
-        out[28] = -t118*t119 - t119*t120;
-        out[29] = -t0*t117 + cth*t118*t47 - cth*t120*t56;
-        out[30] = t12*t123 + t121*t2 + t122*t13;
-        out[31] = t10*t123 + t121*t4 + t122*t14;
-        out[32] = t122*t21 + t123*t20 - t0*t121;
-        out[33] = t124;
-        out[34] = t125*t7 - t126*t5;
-        out[35] = t125*t20 + t126*t21 - t0*t124;
-    }
-    if (!rexrov_analysis_f32_finite_(out, 36u)) {
-        rexrov_analysis_f32_zero_(out, 36u);
-        return REXROV_ERR_RANGE;
+        float res[36];
+        res[0] = t12*t34 + t13*t31 + t2*t36;
+        res[1] = t10*t34 + t14*t31 + t36*t4;
+        res[2] = t20*t34 + t21*t31 - t0*t36;
+        res[3] = t45;
+        res[4] = t7*t89 - t5*t75;
+        res[5] = t20*t89 + t21*t75 - t0*t45;
+        res[6] = t12*t92 + t13*t90 + t2*t91;
+        res[7] = t10*t92 + t14*t90 + t4*t91;
+        res[8] = t20*t92 + t21*t90 - t0*t91;
+        res[9] = t93;
+        res[10] = t7*t95 - t5*t94;
+        res[11] = t20*t95 + t21*t94 - t0*t93;
+        res[12] = t12*t98 + t13*t97 + t2*t96;
+        res[13] = t10*t98 + t14*t97 + t4*t96;
+        res[14] = t20*t98 + t21*t97 - t0*t96;
+        res[15] = t99;
+        res[16] = t101*t7 - t100*t5;
+        res[17] = t100*t21 + t101*t20 - t0*t99;
+        res[18] = t102*t13 + t12*t43 + t2*t38;
+        res[19] = t10*t43 + t102*t14 + t38*t4;
+        res[20] = t103 + t102*t21 + t20*t43;
+        res[21] = 0.0f;
+        res[22] = t107*t7 - t110*t5;
+        res[23] = t107*t20 + t110*t21;
+        res[24] = t112*t2 + t113*t13 + t115*t12;
+        res[25] = t10*t115 + t112*t4 + t113*t14;
+        res[26] = t113*t21 + t115*t20 - t0*t112;
+        res[27] = t117;
+        res[28] = -t118*t119 - t119*t120;
+        res[29] = -t0*t117 + cth*t118*t47 - cth*t120*t56;
+        res[30] = t12*t123 + t121*t2 + t122*t13;
+        res[31] = t10*t123 + t121*t4 + t122*t14;
+        res[32] = t122*t21 + t123*t20 - t0*t121;
+        res[33] = t124;
+        res[34] = t125*t7 - t126*t5;
+        res[35] = t125*t20 + t126*t21 - t0*t124;
+        if (!rexrov_analysis_f32_finite_(res, 36u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            rexrov_analysis_f32_zero_(out, 36u);
+            return rexrov_analysis_f32_finite_(eta, 6u) && rexrov_analysis_f32_finite_(p, 6u) ? REXROV_ERR_RANGE : REXROV_ERR_NONFINITE;
+        }
+        rexrov_analysis_f32_copy_(out, res, 36u);
     }
     return REXROV_OK;
 }
@@ -1938,7 +1994,8 @@ int rexrov_f32_D_H(const float eta[6], const float p[6], float out[36])
         rexrov_analysis_f32_zero_(out, 36u);
         return REXROV_ERR_NULL;
     }
-    if (!rexrov_analysis_f32_finite_(eta, 6u) || !rexrov_analysis_f32_finite_(p, 6u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!rexrov_analysis_f32_finite_(eta, 6u)) {
         rexrov_analysis_f32_zero_(out, 36u);
         return REXROV_ERR_NONFINITE;
     }
@@ -1947,7 +2004,7 @@ int rexrov_f32_D_H(const float eta[6], const float p[6], float out[36])
         const float cth = cosf(theta);
         if (!(fabsf(cth) >= REXROV_F32_SINGULAR_COS_THRESHOLD)) {
             rexrov_analysis_f32_zero_(out, 36u);
-            return REXROV_ERR_SINGULAR;
+            return rexrov_analysis_f32_finite_(eta, 6u) && rexrov_analysis_f32_finite_(p, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
         const float t0 = sinf(theta);
         const float psi = eta[5];
@@ -2012,46 +2069,49 @@ int rexrov_f32_D_H(const float eta[6], const float p[6], float out[36])
         const float t41 = 523.27f*fabsf(r) + 105.0f;
         const float t42 = t20*t7;
         const float t43 = t40*t42 - t41*t42;
-        out[0] = t24*t1*t1 + t25*t13*t13 + t26*t12*t12;
-        out[1] = t29;
-        out[2] = t31;
-        out[3] = 0.0f;
-        out[4] = 0.0f;
-        out[5] = 0.0f;
-        out[6] = t29;
-        out[7] = t24*t3*t3 + t25*t14*t14 + t26*t10*t10;
-        out[8] = t32;
-        out[9] = 0.0f;
-        out[10] = 0.0f;
-        out[11] = 0.0f;
-        out[12] = t31;
-        out[13] = t32;
-        out[14] = t22*t33 + t25*t37 + t26*t35;
-        out[15] = 0.0f;
-        out[16] = 0.0f;
-        out[17] = 0.0f;
-        out[18] = 0.0f;
-        out[19] = 0.0f;
-        out[20] = 0.0f;
-        out[21] = t38;
-        out[22] = 0.0f;
-        out[23] = t39;
-        out[24] = 0.0f;
-        out[25] = 0.0f;
-        out[26] = 0.0f;
-        out[27] = 0.0f;
-        out[28] = t34*t41 + t36*t40;
-        out[29] = t43;
-        out[30] = 0.0f;
-        out[31] = 0.0f;
-        out[32] = 0.0f;
-        out[33] = t39;
-        out[34] = t43;
-        out[35] = t33*t38 + t35*t40 + t37*t41;
-    }
-    if (!rexrov_analysis_f32_finite_(out, 36u)) {
-        rexrov_analysis_f32_zero_(out, 36u);
-        return REXROV_ERR_RANGE;
+        float res[36];
+        res[0] = t24*t1*t1 + t25*t13*t13 + t26*t12*t12;
+        res[1] = t29;
+        res[2] = t31;
+        res[3] = 0.0f;
+        res[4] = 0.0f;
+        res[5] = 0.0f;
+        res[6] = t29;
+        res[7] = t24*t3*t3 + t25*t14*t14 + t26*t10*t10;
+        res[8] = t32;
+        res[9] = 0.0f;
+        res[10] = 0.0f;
+        res[11] = 0.0f;
+        res[12] = t31;
+        res[13] = t32;
+        res[14] = t22*t33 + t25*t37 + t26*t35;
+        res[15] = 0.0f;
+        res[16] = 0.0f;
+        res[17] = 0.0f;
+        res[18] = 0.0f;
+        res[19] = 0.0f;
+        res[20] = 0.0f;
+        res[21] = t38;
+        res[22] = 0.0f;
+        res[23] = t39;
+        res[24] = 0.0f;
+        res[25] = 0.0f;
+        res[26] = 0.0f;
+        res[27] = 0.0f;
+        res[28] = t34*t41 + t36*t40;
+        res[29] = t43;
+        res[30] = 0.0f;
+        res[31] = 0.0f;
+        res[32] = 0.0f;
+        res[33] = t39;
+        res[34] = t43;
+        res[35] = t33*t38 + t35*t40 + t37*t41;
+        if (!rexrov_analysis_f32_finite_(res, 36u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            rexrov_analysis_f32_zero_(out, 36u);
+            return rexrov_analysis_f32_finite_(eta, 6u) && rexrov_analysis_f32_finite_(p, 6u) ? REXROV_ERR_RANGE : REXROV_ERR_NONFINITE;
+        }
+        rexrov_analysis_f32_copy_(out, res, 36u);
     }
     return REXROV_OK;
 }
@@ -2065,7 +2125,8 @@ int rexrov_f32_H_body(const float eta[6], const float p_b[6], float out[1])
         rexrov_analysis_f32_zero_(out, 1u);
         return REXROV_ERR_NULL;
     }
-    if (!rexrov_analysis_f32_finite_(eta, 6u) || !rexrov_analysis_f32_finite_(p_b, 6u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!rexrov_analysis_f32_finite_(eta, 6u)) {
         rexrov_analysis_f32_zero_(out, 1u);
         return REXROV_ERR_NONFINITE;
     }
@@ -2079,11 +2140,14 @@ int rexrov_f32_H_body(const float eta[6], const float p_b[6], float out[1])
         const float p_b4 = p_b[3];
         const float p_b5 = p_b[4];
         const float p_b6 = p_b[5];
-        out[0] = 263.51f*z + 0.5f*p_b1*(-3.0824172e-06f*p_b4 + 9.984353e-06f*p_b3 + 1.1109436e-06f*p_b2 + 2.9489136e-06f*p_b6 + 4.0906067e-05f*p_b5 + 0.00038138093f*p_b1) + 0.5f*p_b2*(-2.5200154e-05f*p_b6 - 0.00013247493f*p_b4 - 2.981637e-06f*p_b3 - 2.7360244e-07f*p_b5 + 1.1109436e-06f*p_b1 + 0.00034230947f*p_b2) + 0.5f*p_b3*(-2.981637e-06f*p_b2 - 1.9465924e-06f*p_b6 + 4.6700634e-07f*p_b4 + 9.984353e-06f*p_b1 + 4.453592e-05f*p_b5 + 0.00018440242f*p_b3) + 0.5f*p_b4*(-0.00013247493f*p_b2 - 3.0824172e-06f*p_b1 + 4.6700634e-07f*p_b3 + 6.2726394e-06f*p_b5 + 2.2495666e-05f*p_b6 + 0.0009946474f*p_b4) + 0.5f*p_b5*(-1.0857324e-06f*p_b6 - 2.7360244e-07f*p_b2 + 6.2726394e-06f*p_b4 + 4.453592e-05f*p_b3 + 4.0906067e-05f*p_b1 + 0.000625609f*p_b5) + 0.5f*p_b6*(-2.5200154e-05f*p_b2 - 1.0857324e-06f*p_b5 - 1.9465924e-06f*p_b3 + 2.2495666e-05f*p_b4 + 2.9489136e-06f*p_b1 + 0.0010943204f*p_b6) - 5561.478f*cosf(phi)*cosf(theta);
-    }
-    if (!rexrov_analysis_f32_finite_(out, 1u)) {
-        rexrov_analysis_f32_zero_(out, 1u);
-        return REXROV_ERR_RANGE;
+        float res[1];
+        res[0] = 263.51f*z + 0.5f*p_b1*(-3.0824172e-06f*p_b4 + 9.984353e-06f*p_b3 + 1.1109436e-06f*p_b2 + 2.9489136e-06f*p_b6 + 4.0906067e-05f*p_b5 + 0.00038138093f*p_b1) + 0.5f*p_b2*(-2.5200154e-05f*p_b6 - 0.00013247493f*p_b4 - 2.981637e-06f*p_b3 - 2.7360244e-07f*p_b5 + 1.1109436e-06f*p_b1 + 0.00034230947f*p_b2) + 0.5f*p_b3*(-2.981637e-06f*p_b2 - 1.9465924e-06f*p_b6 + 4.6700634e-07f*p_b4 + 9.984353e-06f*p_b1 + 4.453592e-05f*p_b5 + 0.00018440242f*p_b3) + 0.5f*p_b4*(-0.00013247493f*p_b2 - 3.0824172e-06f*p_b1 + 4.6700634e-07f*p_b3 + 6.2726394e-06f*p_b5 + 2.2495666e-05f*p_b6 + 0.0009946474f*p_b4) + 0.5f*p_b5*(-1.0857324e-06f*p_b6 - 2.7360244e-07f*p_b2 + 6.2726394e-06f*p_b4 + 4.453592e-05f*p_b3 + 4.0906067e-05f*p_b1 + 0.000625609f*p_b5) + 0.5f*p_b6*(-2.5200154e-05f*p_b2 - 1.0857324e-06f*p_b5 - 1.9465924e-06f*p_b3 + 2.2495666e-05f*p_b4 + 2.9489136e-06f*p_b1 + 0.0010943204f*p_b6) - 5561.478f*cosf(phi)*cosf(theta);
+        if (!rexrov_analysis_f32_finite_(res, 1u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            rexrov_analysis_f32_zero_(out, 1u);
+            return rexrov_analysis_f32_finite_(eta, 6u) && rexrov_analysis_f32_finite_(p_b, 6u) ? REXROV_ERR_RANGE : REXROV_ERR_NONFINITE;
+        }
+        rexrov_analysis_f32_copy_(out, res, 1u);
     }
     return REXROV_OK;
 }
@@ -2097,7 +2161,8 @@ int rexrov_f32_H_inertial(const float eta[6], const float p[6], float out[1])
         rexrov_analysis_f32_zero_(out, 1u);
         return REXROV_ERR_NULL;
     }
-    if (!rexrov_analysis_f32_finite_(eta, 6u) || !rexrov_analysis_f32_finite_(p, 6u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!rexrov_analysis_f32_finite_(eta, 6u)) {
         rexrov_analysis_f32_zero_(out, 1u);
         return REXROV_ERR_NONFINITE;
     }
@@ -2106,7 +2171,7 @@ int rexrov_f32_H_inertial(const float eta[6], const float p[6], float out[1])
         const float cth = cosf(theta);
         if (!(fabsf(cth) >= REXROV_F32_SINGULAR_COS_THRESHOLD)) {
             rexrov_analysis_f32_zero_(out, 1u);
-            return REXROV_ERR_SINGULAR;
+            return rexrov_analysis_f32_finite_(eta, 6u) && rexrov_analysis_f32_finite_(p, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
         const float t0 = sinf(theta);
         const float psi = eta[5];
@@ -2134,11 +2199,14 @@ int rexrov_f32_H_inertial(const float eta[6], const float p[6], float out[1])
         const float p_b5 = p_n5*t5 + t10*t3 + t11*t3;
         const float p_b6 = t10*t5 + t11*t5 - p_n5*t3;
         const float z = eta[2];
-        out[0] = 263.51f*z + 0.5f*p_b1*(-3.0824172e-06f*p_n4 + 9.984353e-06f*p_b3 + 1.1109436e-06f*p_b2 + 2.9489136e-06f*p_b6 + 4.0906067e-05f*p_b5 + 0.00038138093f*p_b1) + 0.5f*p_b2*(-2.5200154e-05f*p_b6 - 0.00013247493f*p_n4 - 2.981637e-06f*p_b3 - 2.7360244e-07f*p_b5 + 1.1109436e-06f*p_b1 + 0.00034230947f*p_b2) + 0.5f*p_b3*(-2.981637e-06f*p_b2 - 1.9465924e-06f*p_b6 + 4.6700634e-07f*p_n4 + 9.984353e-06f*p_b1 + 4.453592e-05f*p_b5 + 0.00018440242f*p_b3) + 0.5f*p_b5*(-1.0857324e-06f*p_b6 - 2.7360244e-07f*p_b2 + 6.2726394e-06f*p_n4 + 4.453592e-05f*p_b3 + 4.0906067e-05f*p_b1 + 0.000625609f*p_b5) + 0.5f*p_b6*(-2.5200154e-05f*p_b2 - 1.0857324e-06f*p_b5 - 1.9465924e-06f*p_b3 + 2.2495666e-05f*p_n4 + 2.9489136e-06f*p_b1 + 0.0010943204f*p_b6) + 0.5f*p_n4*(-0.00013247493f*p_b2 - 3.0824172e-06f*p_b1 + 4.6700634e-07f*p_b3 + 6.2726394e-06f*p_b5 + 2.2495666e-05f*p_b6 + 0.0009946474f*p_n4) - 5561.478f*cth*t5;
-    }
-    if (!rexrov_analysis_f32_finite_(out, 1u)) {
-        rexrov_analysis_f32_zero_(out, 1u);
-        return REXROV_ERR_RANGE;
+        float res[1];
+        res[0] = 263.51f*z + 0.5f*p_b1*(-3.0824172e-06f*p_n4 + 9.984353e-06f*p_b3 + 1.1109436e-06f*p_b2 + 2.9489136e-06f*p_b6 + 4.0906067e-05f*p_b5 + 0.00038138093f*p_b1) + 0.5f*p_b2*(-2.5200154e-05f*p_b6 - 0.00013247493f*p_n4 - 2.981637e-06f*p_b3 - 2.7360244e-07f*p_b5 + 1.1109436e-06f*p_b1 + 0.00034230947f*p_b2) + 0.5f*p_b3*(-2.981637e-06f*p_b2 - 1.9465924e-06f*p_b6 + 4.6700634e-07f*p_n4 + 9.984353e-06f*p_b1 + 4.453592e-05f*p_b5 + 0.00018440242f*p_b3) + 0.5f*p_b5*(-1.0857324e-06f*p_b6 - 2.7360244e-07f*p_b2 + 6.2726394e-06f*p_n4 + 4.453592e-05f*p_b3 + 4.0906067e-05f*p_b1 + 0.000625609f*p_b5) + 0.5f*p_b6*(-2.5200154e-05f*p_b2 - 1.0857324e-06f*p_b5 - 1.9465924e-06f*p_b3 + 2.2495666e-05f*p_n4 + 2.9489136e-06f*p_b1 + 0.0010943204f*p_b6) + 0.5f*p_n4*(-0.00013247493f*p_b2 - 3.0824172e-06f*p_b1 + 4.6700634e-07f*p_b3 + 6.2726394e-06f*p_b5 + 2.2495666e-05f*p_b6 + 0.0009946474f*p_n4) - 5561.478f*cth*t5;
+        if (!rexrov_analysis_f32_finite_(res, 1u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            rexrov_analysis_f32_zero_(out, 1u);
+            return rexrov_analysis_f32_finite_(eta, 6u) && rexrov_analysis_f32_finite_(p, 6u) ? REXROV_ERR_RANGE : REXROV_ERR_NONFINITE;
+        }
+        rexrov_analysis_f32_copy_(out, res, 1u);
     }
     return REXROV_OK;
 }
@@ -2152,7 +2220,8 @@ int rexrov_f32_f_inertial(const float eta[6], const float p[6], const float tau[
         rexrov_analysis_f32_zero_(out, 12u);
         return REXROV_ERR_NULL;
     }
-    if (!rexrov_analysis_f32_finite_(eta, 6u) || !rexrov_analysis_f32_finite_(p, 6u) || !rexrov_analysis_f32_finite_(tau, 6u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!rexrov_analysis_f32_finite_(eta, 6u)) {
         rexrov_analysis_f32_zero_(out, 12u);
         return REXROV_ERR_NONFINITE;
     }
@@ -2161,7 +2230,7 @@ int rexrov_f32_f_inertial(const float eta[6], const float p[6], const float tau[
         const float cth = cosf(theta);
         if (!(fabsf(cth) >= REXROV_F32_SINGULAR_COS_THRESHOLD)) {
             rexrov_analysis_f32_zero_(out, 12u);
-            return REXROV_ERR_SINGULAR;
+            return rexrov_analysis_f32_finite_(eta, 6u) && rexrov_analysis_f32_finite_(p, 6u) && rexrov_analysis_f32_finite_(tau, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
         const float t0 = sinf(theta);
         const float p_n3 = p[2];
@@ -2299,22 +2368,25 @@ int rexrov_f32_f_inertial(const float eta[6], const float p[6], const float tau[
         const float tau4 = tau[3];
         const float tau5 = tau[4];
         const float tau6 = tau[5];
-        out[0] = x_dot;
-        out[1] = y_dot;
-        out[2] = z_dot;
-        out[3] = phi_dot;
-        out[4] = theta_dot;
-        out[5] = psi_dot;
-        out[6] = t16*tau2 + t18*tau3 - phi_dot*(-t47 + t16*t45 + t18*t43) - psi_dot*(t58 - t59 - t61 + t29*t52 + t30*t51 - t0*(t16*t45 + t18*t43)) - t41*z_dot - t42*y_dot - theta_dot*(-t56 + t10*t52 - t51*t7) - x_dot*(t35*t2*t2 + t36*t18*t18 + t37*t16*t16) + cth*t2*tau1;
-        out[7] = t13*tau2 + t20*tau3 - phi_dot*(-t63 + t13*t45 + t20*t43) - psi_dot*(-t67 - t0*(t13*t45 + t20*t43) + cth*t10*t64 + cth*t65*t7) - t42*x_dot - t62*z_dot - theta_dot*(-t66 + t10*t65 - t64*t7) - y_dot*(t35*t4*t4 + t36*t20*t20 + t37*t13*t13) + cth*t4*tau1;
-        out[8] = -phi_dot*(t71 + t73 - t72) - psi_dot*t76 - t0*tau1 - t41*x_dot - t62*y_dot - theta_dot*(t79 + t10*t74 - t7*t75) - z_dot*(t33*t68 + t34*t36*t70 + t34*t37*t69) + cth*t10*tau3 + cth*t7*tau2 - 263.51f;
-        out[9] = tau4 - 5561.478f*t29 + r*t26 - phi_dot*t80 - psi_dot*(t86 + t87 - t88 + t29*t82 + t30*t81) - q*t28 - t21*v - theta_dot*(-t85 + t10*t82 - t7*t81) - w*(-t9 + p_n1*t46 + p_n2*t60) - x_dot*(t47 + t16*t44 + t18*t48) - y_dot*(t63 + t13*t44 + t20*t48) - z_dot*(t72 - t71 + t29*t44 + t30*t48);
-        out[10] = -5561.478f*t77 + t10*tau5 - phi_dot*(t85 - t102 + t10*t100) - psi_dot*(-t103 - t0*(-t102 + t10*t100) + cth*t10*t99 + cth*t7*t97) - q*(t7*t93 + t78*t92) - r*(t10*t93 + t77*t92) - t7*tau6 - theta_dot*(t10*t97 - t7*t99) - u*(-t8 - p_n1*t0*t2 - p_n2*t0*t4) - v*(t12*t90 + t15*t89 - t1*t7) - w*(t11*t89 + t14*t90 - t1*t10) - x_dot*(t56 + t104*t3 + t105*t18 - t106*t16) - y_dot*(t66 + t104*t5 + t105*t20 - t106*t13) - z_dot*(-t79 - t0*t104 + cth*t50*t70 - cth*t49*t69);
-        out[11] = -phi_dot*(t107 + t88 - t87) - psi_dot*(t108*t29 + t109*t30 - t0*t107) - t0*tau4 - t76*z_dot - theta_dot*(t103 + t10*t108 - t109*t7) - u*(-p_n1*t5 + cth*p_n2*t2) - v*(p_n1*t60 + p_n2*t16) - w*(p_n1*t19 + p_n2*t18) - x_dot*(t59 + t61 - t58 + t16*t74 + t18*t75 + t3*t73) - y_dot*(t67 + t13*t74 + t20*t75 + t5*t73) + cth*t10*tau6 + cth*t7*tau5;
-    }
-    if (!rexrov_analysis_f32_finite_(out, 12u)) {
-        rexrov_analysis_f32_zero_(out, 12u);
-        return REXROV_ERR_RANGE;
+        float res[12];
+        res[0] = x_dot;
+        res[1] = y_dot;
+        res[2] = z_dot;
+        res[3] = phi_dot;
+        res[4] = theta_dot;
+        res[5] = psi_dot;
+        res[6] = t16*tau2 + t18*tau3 - phi_dot*(-t47 + t16*t45 + t18*t43) - psi_dot*(t58 - t59 - t61 + t29*t52 + t30*t51 - t0*(t16*t45 + t18*t43)) - t41*z_dot - t42*y_dot - theta_dot*(-t56 + t10*t52 - t51*t7) - x_dot*(t35*t2*t2 + t36*t18*t18 + t37*t16*t16) + cth*t2*tau1;
+        res[7] = t13*tau2 + t20*tau3 - phi_dot*(-t63 + t13*t45 + t20*t43) - psi_dot*(-t67 - t0*(t13*t45 + t20*t43) + cth*t10*t64 + cth*t65*t7) - t42*x_dot - t62*z_dot - theta_dot*(-t66 + t10*t65 - t64*t7) - y_dot*(t35*t4*t4 + t36*t20*t20 + t37*t13*t13) + cth*t4*tau1;
+        res[8] = -phi_dot*(t71 + t73 - t72) - psi_dot*t76 - t0*tau1 - t41*x_dot - t62*y_dot - theta_dot*(t79 + t10*t74 - t7*t75) - z_dot*(t33*t68 + t34*t36*t70 + t34*t37*t69) + cth*t10*tau3 + cth*t7*tau2 - 263.51f;
+        res[9] = tau4 - 5561.478f*t29 + r*t26 - phi_dot*t80 - psi_dot*(t86 + t87 - t88 + t29*t82 + t30*t81) - q*t28 - t21*v - theta_dot*(-t85 + t10*t82 - t7*t81) - w*(-t9 + p_n1*t46 + p_n2*t60) - x_dot*(t47 + t16*t44 + t18*t48) - y_dot*(t63 + t13*t44 + t20*t48) - z_dot*(t72 - t71 + t29*t44 + t30*t48);
+        res[10] = -5561.478f*t77 + t10*tau5 - phi_dot*(t85 - t102 + t10*t100) - psi_dot*(-t103 - t0*(-t102 + t10*t100) + cth*t10*t99 + cth*t7*t97) - q*(t7*t93 + t78*t92) - r*(t10*t93 + t77*t92) - t7*tau6 - theta_dot*(t10*t97 - t7*t99) - u*(-t8 - p_n1*t0*t2 - p_n2*t0*t4) - v*(t12*t90 + t15*t89 - t1*t7) - w*(t11*t89 + t14*t90 - t1*t10) - x_dot*(t56 + t104*t3 + t105*t18 - t106*t16) - y_dot*(t66 + t104*t5 + t105*t20 - t106*t13) - z_dot*(-t79 - t0*t104 + cth*t50*t70 - cth*t49*t69);
+        res[11] = -phi_dot*(t107 + t88 - t87) - psi_dot*(t108*t29 + t109*t30 - t0*t107) - t0*tau4 - t76*z_dot - theta_dot*(t103 + t10*t108 - t109*t7) - u*(-p_n1*t5 + cth*p_n2*t2) - v*(p_n1*t60 + p_n2*t16) - w*(p_n1*t19 + p_n2*t18) - x_dot*(t59 + t61 - t58 + t16*t74 + t18*t75 + t3*t73) - y_dot*(t67 + t13*t74 + t20*t75 + t5*t73) + cth*t10*tau6 + cth*t7*tau5;
+        if (!rexrov_analysis_f32_finite_(res, 12u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            rexrov_analysis_f32_zero_(out, 12u);
+            return rexrov_analysis_f32_finite_(eta, 6u) && rexrov_analysis_f32_finite_(p, 6u) && rexrov_analysis_f32_finite_(tau, 6u) ? REXROV_ERR_RANGE : REXROV_ERR_NONFINITE;
+        }
+        rexrov_analysis_f32_copy_(out, res, 12u);
     }
     return REXROV_OK;
 }

@@ -19,6 +19,14 @@ static void rexrov_f32_zero_(float *out, size_t n)
     }
 }
 
+static void rexrov_f32_copy_(float *out, const float *x, size_t n)
+{
+    size_t i;
+    for (i = 0; i < n; ++i) {
+        out[i] = x[i];
+    }
+}
+
 static int rexrov_f32_finite_(const float *x, size_t n)
 {
     size_t i;
@@ -39,6 +47,7 @@ int rexrov_f32_J(const float eta[6], float out[36])
         rexrov_f32_zero_(out, 36u);
         return REXROV_ERR_NULL;
     }
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
     if (!rexrov_f32_finite_(eta, 6u)) {
         rexrov_f32_zero_(out, 36u);
         return REXROV_ERR_NONFINITE;
@@ -48,7 +57,7 @@ int rexrov_f32_J(const float eta[6], float out[36])
         const float cth = cosf(theta);
         if (!(fabsf(cth) >= REXROV_F32_SINGULAR_COS_THRESHOLD)) {
             rexrov_f32_zero_(out, 36u);
-            return REXROV_ERR_SINGULAR;
+            return rexrov_f32_finite_(eta, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
         const float psi = eta[5];
         const float t0 = cosf(psi);
@@ -63,46 +72,49 @@ int rexrov_f32_J(const float eta[6], float out[36])
         const float t8 = 1.0f/cth;
         const float t9 = t4*t8;
         const float t10 = t2*t8;
-        out[0] = cth*t0;
-        out[1] = t3*t5 - t1*t2;
-        out[2] = t6 + t3*t7;
-        out[3] = 0.0f;
-        out[4] = 0.0f;
-        out[5] = 0.0f;
-        out[6] = cth*t1;
-        out[7] = t7 + t3*t6;
-        out[8] = -t5 + t1*t2*t3;
-        out[9] = 0.0f;
-        out[10] = 0.0f;
-        out[11] = 0.0f;
-        out[12] = -t3;
-        out[13] = cth*t4;
-        out[14] = cth*t2;
-        out[15] = 0.0f;
-        out[16] = 0.0f;
-        out[17] = 0.0f;
-        out[18] = 0.0f;
-        out[19] = 0.0f;
-        out[20] = 0.0f;
-        out[21] = 1.0f;
-        out[22] = t3*t9;
-        out[23] = t10*t3;
-        out[24] = 0.0f;
-        out[25] = 0.0f;
-        out[26] = 0.0f;
-        out[27] = 0.0f;
-        out[28] = t2;
-        out[29] = -t4;
-        out[30] = 0.0f;
-        out[31] = 0.0f;
-        out[32] = 0.0f;
-        out[33] = 0.0f;
-        out[34] = t9;
-        out[35] = t10;
-    }
-    if (!rexrov_f32_finite_(out, 36u)) {
-        rexrov_f32_zero_(out, 36u);
-        return REXROV_ERR_RANGE;
+        float res[36];
+        res[0] = cth*t0;
+        res[1] = t3*t5 - t1*t2;
+        res[2] = t6 + t3*t7;
+        res[3] = 0.0f;
+        res[4] = 0.0f;
+        res[5] = 0.0f;
+        res[6] = cth*t1;
+        res[7] = t7 + t3*t6;
+        res[8] = -t5 + t1*t2*t3;
+        res[9] = 0.0f;
+        res[10] = 0.0f;
+        res[11] = 0.0f;
+        res[12] = -t3;
+        res[13] = cth*t4;
+        res[14] = cth*t2;
+        res[15] = 0.0f;
+        res[16] = 0.0f;
+        res[17] = 0.0f;
+        res[18] = 0.0f;
+        res[19] = 0.0f;
+        res[20] = 0.0f;
+        res[21] = 1.0f;
+        res[22] = t3*t9;
+        res[23] = t10*t3;
+        res[24] = 0.0f;
+        res[25] = 0.0f;
+        res[26] = 0.0f;
+        res[27] = 0.0f;
+        res[28] = t2;
+        res[29] = -t4;
+        res[30] = 0.0f;
+        res[31] = 0.0f;
+        res[32] = 0.0f;
+        res[33] = 0.0f;
+        res[34] = t9;
+        res[35] = t10;
+        if (!rexrov_f32_finite_(res, 36u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            rexrov_f32_zero_(out, 36u);
+            return rexrov_f32_finite_(eta, 6u) ? REXROV_ERR_RANGE : REXROV_ERR_NONFINITE;
+        }
+        rexrov_f32_copy_(out, res, 36u);
     }
     return REXROV_OK;
 }
@@ -162,10 +174,6 @@ int rexrov_f32_coriolis(const float nu[6], float out[36])
         rexrov_f32_zero_(out, 36u);
         return REXROV_ERR_NULL;
     }
-    if (!rexrov_f32_finite_(nu, 6u)) {
-        rexrov_f32_zero_(out, 36u);
-        return REXROV_ERR_NONFINITE;
-    }
     {
         const float u = nu[0];
         const float v = nu[1];
@@ -182,46 +190,49 @@ int rexrov_f32_coriolis(const float nu[6], float out[36])
         const float t6 = -7.8033f*u - 12.391f*p + 1.4838f*q + 915.55f*r + 10.7745f*w + 62.726f*v;
         const float t7 = -1636.89f*q - 1.4838f*r + 5.8488f*v + 165.54f*u + 11.467f*p + 386.42f*w;
         const float t8 = -12.391f*r - 11.467f*q + 6.1112f*w + 409.44f*v + 8.5426f*u + 1060.29f*p;
-        out[0] = 0.0f;
-        out[1] = 0.0f;
-        out[2] = 0.0f;
-        out[3] = 0.0f;
-        out[4] = t0;
-        out[5] = t2;
-        out[6] = 0.0f;
-        out[7] = 0.0f;
-        out[8] = 0.0f;
-        out[9] = t3;
-        out[10] = 0.0f;
-        out[11] = t5;
-        out[12] = 0.0f;
-        out[13] = 0.0f;
-        out[14] = 0.0f;
-        out[15] = t1;
-        out[16] = t4;
-        out[17] = 0.0f;
-        out[18] = 0.0f;
-        out[19] = t0;
-        out[20] = t2;
-        out[21] = 0.0f;
-        out[22] = t6;
-        out[23] = t7;
-        out[24] = t3;
-        out[25] = 0.0f;
-        out[26] = t5;
-        out[27] = -t6;
-        out[28] = 0.0f;
-        out[29] = t8;
-        out[30] = t1;
-        out[31] = t4;
-        out[32] = 0.0f;
-        out[33] = -t7;
-        out[34] = -t8;
-        out[35] = 0.0f;
-    }
-    if (!rexrov_f32_finite_(out, 36u)) {
-        rexrov_f32_zero_(out, 36u);
-        return REXROV_ERR_RANGE;
+        float res[36];
+        res[0] = 0.0f;
+        res[1] = 0.0f;
+        res[2] = 0.0f;
+        res[3] = 0.0f;
+        res[4] = t0;
+        res[5] = t2;
+        res[6] = 0.0f;
+        res[7] = 0.0f;
+        res[8] = 0.0f;
+        res[9] = t3;
+        res[10] = 0.0f;
+        res[11] = t5;
+        res[12] = 0.0f;
+        res[13] = 0.0f;
+        res[14] = 0.0f;
+        res[15] = t1;
+        res[16] = t4;
+        res[17] = 0.0f;
+        res[18] = 0.0f;
+        res[19] = t0;
+        res[20] = t2;
+        res[21] = 0.0f;
+        res[22] = t6;
+        res[23] = t7;
+        res[24] = t3;
+        res[25] = 0.0f;
+        res[26] = t5;
+        res[27] = -t6;
+        res[28] = 0.0f;
+        res[29] = t8;
+        res[30] = t1;
+        res[31] = t4;
+        res[32] = 0.0f;
+        res[33] = -t7;
+        res[34] = -t8;
+        res[35] = 0.0f;
+        if (!rexrov_f32_finite_(res, 36u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            rexrov_f32_zero_(out, 36u);
+            return rexrov_f32_finite_(nu, 6u) ? REXROV_ERR_RANGE : REXROV_ERR_NONFINITE;
+        }
+        rexrov_f32_copy_(out, res, 36u);
     }
     return REXROV_OK;
 }
@@ -235,10 +246,6 @@ int rexrov_f32_damping(const float nu[6], float out[36])
         rexrov_f32_zero_(out, 36u);
         return REXROV_ERR_NULL;
     }
-    if (!rexrov_f32_finite_(nu, 6u)) {
-        rexrov_f32_zero_(out, 36u);
-        return REXROV_ERR_NONFINITE;
-    }
     {
         const float u = nu[0];
         const float v = nu[1];
@@ -246,46 +253,49 @@ int rexrov_f32_damping(const float nu[6], float out[36])
         const float p = nu[3];
         const float q = nu[4];
         const float r = nu[5];
-        out[0] = 748.22f*fabsf(u) + 74.82f;
-        out[1] = 0.0f;
-        out[2] = 0.0f;
-        out[3] = 0.0f;
-        out[4] = 0.0f;
-        out[5] = 0.0f;
-        out[6] = 0.0f;
-        out[7] = 992.53f*fabsf(v) + 69.48f;
-        out[8] = 0.0f;
-        out[9] = 0.0f;
-        out[10] = 0.0f;
-        out[11] = 0.0f;
-        out[12] = 0.0f;
-        out[13] = 0.0f;
-        out[14] = 1821.01f*fabsf(w) + 728.4f;
-        out[15] = 0.0f;
-        out[16] = 0.0f;
-        out[17] = 0.0f;
-        out[18] = 0.0f;
-        out[19] = 0.0f;
-        out[20] = 0.0f;
-        out[21] = 672.0f*fabsf(p) + 268.8f;
-        out[22] = 0.0f;
-        out[23] = 0.0f;
-        out[24] = 0.0f;
-        out[25] = 0.0f;
-        out[26] = 0.0f;
-        out[27] = 0.0f;
-        out[28] = 774.44f*fabsf(q) + 309.77f;
-        out[29] = 0.0f;
-        out[30] = 0.0f;
-        out[31] = 0.0f;
-        out[32] = 0.0f;
-        out[33] = 0.0f;
-        out[34] = 0.0f;
-        out[35] = 523.27f*fabsf(r) + 105.0f;
-    }
-    if (!rexrov_f32_finite_(out, 36u)) {
-        rexrov_f32_zero_(out, 36u);
-        return REXROV_ERR_RANGE;
+        float res[36];
+        res[0] = 748.22f*fabsf(u) + 74.82f;
+        res[1] = 0.0f;
+        res[2] = 0.0f;
+        res[3] = 0.0f;
+        res[4] = 0.0f;
+        res[5] = 0.0f;
+        res[6] = 0.0f;
+        res[7] = 992.53f*fabsf(v) + 69.48f;
+        res[8] = 0.0f;
+        res[9] = 0.0f;
+        res[10] = 0.0f;
+        res[11] = 0.0f;
+        res[12] = 0.0f;
+        res[13] = 0.0f;
+        res[14] = 1821.01f*fabsf(w) + 728.4f;
+        res[15] = 0.0f;
+        res[16] = 0.0f;
+        res[17] = 0.0f;
+        res[18] = 0.0f;
+        res[19] = 0.0f;
+        res[20] = 0.0f;
+        res[21] = 672.0f*fabsf(p) + 268.8f;
+        res[22] = 0.0f;
+        res[23] = 0.0f;
+        res[24] = 0.0f;
+        res[25] = 0.0f;
+        res[26] = 0.0f;
+        res[27] = 0.0f;
+        res[28] = 774.44f*fabsf(q) + 309.77f;
+        res[29] = 0.0f;
+        res[30] = 0.0f;
+        res[31] = 0.0f;
+        res[32] = 0.0f;
+        res[33] = 0.0f;
+        res[34] = 0.0f;
+        res[35] = 523.27f*fabsf(r) + 105.0f;
+        if (!rexrov_f32_finite_(res, 36u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            rexrov_f32_zero_(out, 36u);
+            return rexrov_f32_finite_(nu, 6u) ? REXROV_ERR_RANGE : REXROV_ERR_NONFINITE;
+        }
+        rexrov_f32_copy_(out, res, 36u);
     }
     return REXROV_OK;
 }
@@ -299,6 +309,7 @@ int rexrov_f32_restoring(const float eta[6], float out[6])
         rexrov_f32_zero_(out, 6u);
         return REXROV_ERR_NULL;
     }
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
     if (!rexrov_f32_finite_(eta, 6u)) {
         rexrov_f32_zero_(out, 6u);
         return REXROV_ERR_NONFINITE;
@@ -310,16 +321,19 @@ int rexrov_f32_restoring(const float eta[6], float out[6])
         const float t1 = sinf(phi);
         const float t2 = cosf(theta);
         const float t3 = 263.51f*t2;
-        out[0] = -263.51f*t0;
-        out[1] = t1*t3;
-        out[2] = t3*cosf(phi);
-        out[3] = 5561.478f*t1*t2;
-        out[4] = 5561.478f*t0;
-        out[5] = 0.0f;
-    }
-    if (!rexrov_f32_finite_(out, 6u)) {
-        rexrov_f32_zero_(out, 6u);
-        return REXROV_ERR_RANGE;
+        float res[6];
+        res[0] = -263.51f*t0;
+        res[1] = t1*t3;
+        res[2] = t3*cosf(phi);
+        res[3] = 5561.478f*t1*t2;
+        res[4] = 5561.478f*t0;
+        res[5] = 0.0f;
+        if (!rexrov_f32_finite_(res, 6u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            rexrov_f32_zero_(out, 6u);
+            return rexrov_f32_finite_(eta, 6u) ? REXROV_ERR_RANGE : REXROV_ERR_NONFINITE;
+        }
+        rexrov_f32_copy_(out, res, 6u);
     }
     return REXROV_OK;
 }
@@ -333,7 +347,8 @@ int rexrov_f32_f_body(const float eta[6], const float p_b[6], const float tau[6]
         rexrov_f32_zero_(out, 12u);
         return REXROV_ERR_NULL;
     }
-    if (!rexrov_f32_finite_(eta, 6u) || !rexrov_f32_finite_(p_b, 6u) || !rexrov_f32_finite_(tau, 6u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!rexrov_f32_finite_(eta, 6u)) {
         rexrov_f32_zero_(out, 12u);
         return REXROV_ERR_NONFINITE;
     }
@@ -342,7 +357,7 @@ int rexrov_f32_f_body(const float eta[6], const float p_b[6], const float tau[6]
         const float cth = cosf(theta);
         if (!(fabsf(cth) >= REXROV_F32_SINGULAR_COS_THRESHOLD)) {
             rexrov_f32_zero_(out, 12u);
-            return REXROV_ERR_SINGULAR;
+            return rexrov_f32_finite_(eta, 6u) && rexrov_f32_finite_(p_b, 6u) && rexrov_f32_finite_(tau, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
         const float p_b1 = p_b[0];
         const float p_b2 = p_b[1];
@@ -379,22 +394,25 @@ int rexrov_f32_f_body(const float eta[6], const float p_b[6], const float tau[6]
         const float tau4 = tau[3];
         const float tau5 = tau[4];
         const float tau6 = tau[5];
-        out[0] = t1*(t11*t14 - t12*t9) + t2*(t10 + t11*t13) + t6*t7;
-        out[1] = t1*(t13 + t10*t11) + t2*(-t14 + t11*t12*t9) + t7*t9;
-        out[2] = t1*t15 + t16*t2 - t0*t11;
-        out[3] = t3 + t11*t18 + t11*t19;
-        out[4] = t12*t4 - t5*t8;
-        out[5] = t18 + t19;
-        out[6] = tau1 + 263.51f*t11 + p_b2*t5 - p_b3*t4 - t0*(748.22f*fabsf(t0) + 74.82f);
-        out[7] = tau2 - 263.51f*t15 + p_b3*t3 - p_b1*t5 - t1*(992.53f*fabsf(t1) + 69.48f);
-        out[8] = tau3 - 263.51f*t16 + p_b1*t4 - p_b2*t3 - t2*(1821.01f*fabsf(t2) + 728.4f);
-        out[9] = tau4 - 5561.478f*t15 + p_b2*t2 + p_b5*t5 - p_b3*t1 - p_b6*t4 - t3*(672.0f*fabsf(t3) + 268.8f);
-        out[10] = tau5 + p_b3*t0 + p_b6*t3 - p_b1*t2 - p_b4*t5 - t20*t12*t12 - t20*t8*t8 - t4*(774.44f*fabsf(t4) + 309.77f);
-        out[11] = tau6 + p_b1*t1 + p_b4*t4 - p_b2*t0 - p_b5*t3 - t5*(523.27f*fabsf(t5) + 105.0f);
-    }
-    if (!rexrov_f32_finite_(out, 12u)) {
-        rexrov_f32_zero_(out, 12u);
-        return REXROV_ERR_RANGE;
+        float res[12];
+        res[0] = t1*(t11*t14 - t12*t9) + t2*(t10 + t11*t13) + t6*t7;
+        res[1] = t1*(t13 + t10*t11) + t2*(-t14 + t11*t12*t9) + t7*t9;
+        res[2] = t1*t15 + t16*t2 - t0*t11;
+        res[3] = t3 + t11*t18 + t11*t19;
+        res[4] = t12*t4 - t5*t8;
+        res[5] = t18 + t19;
+        res[6] = tau1 + 263.51f*t11 + p_b2*t5 - p_b3*t4 - t0*(748.22f*fabsf(t0) + 74.82f);
+        res[7] = tau2 - 263.51f*t15 + p_b3*t3 - p_b1*t5 - t1*(992.53f*fabsf(t1) + 69.48f);
+        res[8] = tau3 - 263.51f*t16 + p_b1*t4 - p_b2*t3 - t2*(1821.01f*fabsf(t2) + 728.4f);
+        res[9] = tau4 - 5561.478f*t15 + p_b2*t2 + p_b5*t5 - p_b3*t1 - p_b6*t4 - t3*(672.0f*fabsf(t3) + 268.8f);
+        res[10] = tau5 + p_b3*t0 + p_b6*t3 - p_b1*t2 - p_b4*t5 - t20*t12*t12 - t20*t8*t8 - t4*(774.44f*fabsf(t4) + 309.77f);
+        res[11] = tau6 + p_b1*t1 + p_b4*t4 - p_b2*t0 - p_b5*t3 - t5*(523.27f*fabsf(t5) + 105.0f);
+        if (!rexrov_f32_finite_(res, 12u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            rexrov_f32_zero_(out, 12u);
+            return rexrov_f32_finite_(eta, 6u) && rexrov_f32_finite_(p_b, 6u) && rexrov_f32_finite_(tau, 6u) ? REXROV_ERR_RANGE : REXROV_ERR_NONFINITE;
+        }
+        rexrov_f32_copy_(out, res, 12u);
     }
     return REXROV_OK;
 }
@@ -408,7 +426,8 @@ int rexrov_f32_tau_body(const float eta[6], const float nu[6], const float eta_d
         rexrov_f32_zero_(tau, 6u);
         return REXROV_ERR_NULL;
     }
-    if (!rexrov_f32_finite_(eta, 6u) || !rexrov_f32_finite_(nu, 6u) || !rexrov_f32_finite_(eta_d, 6u) || !rexrov_f32_finite_(eta_d_dot, 6u) || !rexrov_f32_finite_(eta_d_ddot, 6u) || !rexrov_f32_finite_(gains->Lambda, 36u) || !rexrov_f32_finite_(gains->Pi, 36u) || !rexrov_f32_finite_(gains->Kd, 36u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!rexrov_f32_finite_(eta, 6u)) {
         rexrov_f32_zero_(tau, 6u);
         return REXROV_ERR_NONFINITE;
     }
@@ -417,7 +436,7 @@ int rexrov_f32_tau_body(const float eta[6], const float nu[6], const float eta_d
         const float cth = cosf(theta);
         if (!(fabsf(cth) >= REXROV_F32_SINGULAR_COS_THRESHOLD)) {
             rexrov_f32_zero_(tau, 6u);
-            return REXROV_ERR_SINGULAR;
+            return rexrov_f32_finite_(eta, 6u) && rexrov_f32_finite_(nu, 6u) && rexrov_f32_finite_(eta_d, 6u) && rexrov_f32_finite_(eta_d_dot, 6u) && rexrov_f32_finite_(eta_d_ddot, 6u) && rexrov_f32_finite_(gains->Lambda, 36u) && rexrov_f32_finite_(gains->Pi, 36u) && rexrov_f32_finite_(gains->Kd, 36u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
         const float x = eta[0];
         const float eta_d1 = eta_d[0];
@@ -652,16 +671,19 @@ int rexrov_f32_tau_body(const float eta[6], const float nu[6], const float eta_d
         const float Kd_64 = gains->Kd[33];
         const float Kd_65 = gains->Kd[34];
         const float Kd_66 = gains->Kd[35];
-        tau[0] = -7.8033f*nu_r_dot6 - 6.8773f*nu_r_dot2 - 263.51f*t2 - 165.54f*nu_r_dot5 - 103.32f*nu_r_dot3 + 8.5426f*nu_r_dot4 + 2642.66f*nu_r_dot1 + e1*(Pi_31*t2 - Pi_11*t4 - Pi_21*t6) + e2*(Pi_32*t2 - Pi_12*t4 - Pi_22*t6) + e3*(Pi_33*t2 - Pi_13*t4 - Pi_23*t6) + e4*(Pi_34*t2 - Pi_14*t4 - Pi_24*t6) + e5*(Pi_35*t2 - Pi_15*t4 - Pi_25*t6) + e6*(Pi_36*t2 - Pi_16*t4 - Pi_26*t6) + nu_r1*(748.22f*fabsf(u) + 74.82f) + nu_r5*t45 + nu_r6*t47 - Kd_11*t39 - Kd_12*t40 - Kd_13*t41 - Kd_14*t42 - Kd_15*t43 - Kd_16*t44;
-        tau[1] = -6.8773f*nu_r_dot1 - 5.8488f*nu_r_dot5 + 51.29f*nu_r_dot3 + 409.44f*nu_r_dot4 + 263.51f*t19 + 62.726f*nu_r_dot6 + 3084.87f*nu_r_dot2 + e1*(Pi_11*t51 + Pi_21*t52 - Pi_31*t19) + e2*(Pi_12*t51 + Pi_22*t52 - Pi_32*t19) + e3*(Pi_13*t51 + Pi_23*t52 - Pi_33*t19) + e4*(Pi_14*t51 + Pi_24*t52 - Pi_34*t19) + e5*(Pi_15*t51 + Pi_25*t52 - Pi_35*t19) + e6*(Pi_16*t51 + Pi_26*t52 - Pi_36*t19) + nu_r2*(992.53f*fabsf(v) + 69.48f) + nu_r4*t48 + nu_r6*t50 - Kd_21*t39 - Kd_22*t40 - Kd_23*t41 - Kd_24*t42 - Kd_25*t43 - Kd_26*t44;
-        tau[2] = -386.42f*nu_r_dot5 - 103.32f*nu_r_dot1 + 51.29f*nu_r_dot2 + 6.1112f*nu_r_dot4 + 10.7745f*nu_r_dot6 + 263.51f*t20 + 5522.77f*nu_r_dot3 + e1*(Pi_11*t53 + Pi_21*t16 - Pi_31*t20) + e2*(Pi_12*t53 + Pi_22*t16 - Pi_32*t20) + e3*(Pi_13*t53 + Pi_23*t16 - Pi_33*t20) + e4*(Pi_14*t53 + Pi_24*t16 - Pi_34*t20) + e5*(Pi_15*t53 + Pi_25*t16 - Pi_35*t20) + e6*(Pi_16*t53 + Pi_26*t16 - Pi_36*t20) + nu_r3*(1821.01f*fabsf(w) + 728.4f) + nu_r4*t46 + nu_r5*t49 - Kd_31*t39 - Kd_32*t40 - Kd_33*t41 - Kd_34*t42 - Kd_35*t43 - Kd_36*t44;
-        tau[3] = -12.391f*nu_r_dot6 - 11.467f*nu_r_dot5 + 6.1112f*nu_r_dot3 + 409.44f*nu_r_dot2 + 8.5426f*nu_r_dot1 + 1060.29f*nu_r_dot4 + nu_r2*t45 + nu_r3*t47 + nu_r4*(672.0f*fabsf(p) + 268.8f) + nu_r5*t54 + nu_r6*t55 - Kd_41*t39 - Kd_42*t40 - Kd_43*t41 - Kd_44*t42 - Kd_45*t43 - Kd_46*t44 - Pi_41*e1 - Pi_42*e2 - Pi_43*e3 - Pi_44*e4 - Pi_45*e5 - Pi_46*e6 + 5561.478f*cth*t7;
-        tau[4] = -386.42f*nu_r_dot3 - 11.467f*nu_r_dot4 - 165.54f*nu_r_dot1 - 5.8488f*nu_r_dot2 + 1.4838f*nu_r_dot6 + 1636.89f*nu_r_dot5 + e1*(-Pi_41*t59 - Pi_51*t9 - Pi_61*t58) + e2*(-Pi_42*t59 - Pi_52*t9 - Pi_62*t58) + e3*(-Pi_43*t59 - Pi_53*t9 - Pi_63*t58) + e4*(-Pi_44*t59 - Pi_54*t9 - Pi_64*t58) + e5*(-Pi_45*t59 - Pi_55*t9 - Pi_65*t58) + e6*(-Pi_46*t59 - Pi_56*t9 - Pi_66*t58) + nu_r1*t48 + nu_r3*t50 + nu_r5*(774.44f*fabsf(q) + 309.77f) + nu_r6*t57 + t33*t56 + t37*t56 - Kd_51*t39 - Kd_52*t40 - Kd_53*t41 - Kd_54*t42 - Kd_55*t43 - Kd_56*t44 - nu_r4*t54;
-        tau[5] = -7.8033f*nu_r_dot1 - 12.391f*nu_r_dot4 + 1.4838f*nu_r_dot5 + 915.55f*nu_r_dot6 + 10.7745f*nu_r_dot3 + 62.726f*nu_r_dot2 + e1*(Pi_51*t7 - Pi_41*t38 - Pi_61*t60) + e2*(Pi_52*t7 - Pi_42*t38 - Pi_62*t60) + e3*(Pi_53*t7 - Pi_43*t38 - Pi_63*t60) + e4*(Pi_54*t7 - Pi_44*t38 - Pi_64*t60) + e5*(Pi_55*t7 - Pi_45*t38 - Pi_65*t60) + e6*(Pi_56*t7 - Pi_46*t38 - Pi_66*t60) + nu_r1*t46 + nu_r2*t49 + nu_r6*(523.27f*fabsf(r) + 105.0f) - Kd_61*t39 - Kd_62*t40 - Kd_63*t41 - Kd_64*t42 - Kd_65*t43 - Kd_66*t44 - nu_r4*t55 - nu_r5*t57;
-    }
-    if (!rexrov_f32_finite_(tau, 6u)) {
-        rexrov_f32_zero_(tau, 6u);
-        return REXROV_ERR_RANGE;
+        float res[6];
+        res[0] = -7.8033f*nu_r_dot6 - 6.8773f*nu_r_dot2 - 263.51f*t2 - 165.54f*nu_r_dot5 - 103.32f*nu_r_dot3 + 8.5426f*nu_r_dot4 + 2642.66f*nu_r_dot1 + e1*(Pi_31*t2 - Pi_11*t4 - Pi_21*t6) + e2*(Pi_32*t2 - Pi_12*t4 - Pi_22*t6) + e3*(Pi_33*t2 - Pi_13*t4 - Pi_23*t6) + e4*(Pi_34*t2 - Pi_14*t4 - Pi_24*t6) + e5*(Pi_35*t2 - Pi_15*t4 - Pi_25*t6) + e6*(Pi_36*t2 - Pi_16*t4 - Pi_26*t6) + nu_r1*(748.22f*fabsf(u) + 74.82f) + nu_r5*t45 + nu_r6*t47 - Kd_11*t39 - Kd_12*t40 - Kd_13*t41 - Kd_14*t42 - Kd_15*t43 - Kd_16*t44;
+        res[1] = -6.8773f*nu_r_dot1 - 5.8488f*nu_r_dot5 + 51.29f*nu_r_dot3 + 409.44f*nu_r_dot4 + 263.51f*t19 + 62.726f*nu_r_dot6 + 3084.87f*nu_r_dot2 + e1*(Pi_11*t51 + Pi_21*t52 - Pi_31*t19) + e2*(Pi_12*t51 + Pi_22*t52 - Pi_32*t19) + e3*(Pi_13*t51 + Pi_23*t52 - Pi_33*t19) + e4*(Pi_14*t51 + Pi_24*t52 - Pi_34*t19) + e5*(Pi_15*t51 + Pi_25*t52 - Pi_35*t19) + e6*(Pi_16*t51 + Pi_26*t52 - Pi_36*t19) + nu_r2*(992.53f*fabsf(v) + 69.48f) + nu_r4*t48 + nu_r6*t50 - Kd_21*t39 - Kd_22*t40 - Kd_23*t41 - Kd_24*t42 - Kd_25*t43 - Kd_26*t44;
+        res[2] = -386.42f*nu_r_dot5 - 103.32f*nu_r_dot1 + 51.29f*nu_r_dot2 + 6.1112f*nu_r_dot4 + 10.7745f*nu_r_dot6 + 263.51f*t20 + 5522.77f*nu_r_dot3 + e1*(Pi_11*t53 + Pi_21*t16 - Pi_31*t20) + e2*(Pi_12*t53 + Pi_22*t16 - Pi_32*t20) + e3*(Pi_13*t53 + Pi_23*t16 - Pi_33*t20) + e4*(Pi_14*t53 + Pi_24*t16 - Pi_34*t20) + e5*(Pi_15*t53 + Pi_25*t16 - Pi_35*t20) + e6*(Pi_16*t53 + Pi_26*t16 - Pi_36*t20) + nu_r3*(1821.01f*fabsf(w) + 728.4f) + nu_r4*t46 + nu_r5*t49 - Kd_31*t39 - Kd_32*t40 - Kd_33*t41 - Kd_34*t42 - Kd_35*t43 - Kd_36*t44;
+        res[3] = -12.391f*nu_r_dot6 - 11.467f*nu_r_dot5 + 6.1112f*nu_r_dot3 + 409.44f*nu_r_dot2 + 8.5426f*nu_r_dot1 + 1060.29f*nu_r_dot4 + nu_r2*t45 + nu_r3*t47 + nu_r4*(672.0f*fabsf(p) + 268.8f) + nu_r5*t54 + nu_r6*t55 - Kd_41*t39 - Kd_42*t40 - Kd_43*t41 - Kd_44*t42 - Kd_45*t43 - Kd_46*t44 - Pi_41*e1 - Pi_42*e2 - Pi_43*e3 - Pi_44*e4 - Pi_45*e5 - Pi_46*e6 + 5561.478f*cth*t7;
+        res[4] = -386.42f*nu_r_dot3 - 11.467f*nu_r_dot4 - 165.54f*nu_r_dot1 - 5.8488f*nu_r_dot2 + 1.4838f*nu_r_dot6 + 1636.89f*nu_r_dot5 + e1*(-Pi_41*t59 - Pi_51*t9 - Pi_61*t58) + e2*(-Pi_42*t59 - Pi_52*t9 - Pi_62*t58) + e3*(-Pi_43*t59 - Pi_53*t9 - Pi_63*t58) + e4*(-Pi_44*t59 - Pi_54*t9 - Pi_64*t58) + e5*(-Pi_45*t59 - Pi_55*t9 - Pi_65*t58) + e6*(-Pi_46*t59 - Pi_56*t9 - Pi_66*t58) + nu_r1*t48 + nu_r3*t50 + nu_r5*(774.44f*fabsf(q) + 309.77f) + nu_r6*t57 + t33*t56 + t37*t56 - Kd_51*t39 - Kd_52*t40 - Kd_53*t41 - Kd_54*t42 - Kd_55*t43 - Kd_56*t44 - nu_r4*t54;
+        res[5] = -7.8033f*nu_r_dot1 - 12.391f*nu_r_dot4 + 1.4838f*nu_r_dot5 + 915.55f*nu_r_dot6 + 10.7745f*nu_r_dot3 + 62.726f*nu_r_dot2 + e1*(Pi_51*t7 - Pi_41*t38 - Pi_61*t60) + e2*(Pi_52*t7 - Pi_42*t38 - Pi_62*t60) + e3*(Pi_53*t7 - Pi_43*t38 - Pi_63*t60) + e4*(Pi_54*t7 - Pi_44*t38 - Pi_64*t60) + e5*(Pi_55*t7 - Pi_45*t38 - Pi_65*t60) + e6*(Pi_56*t7 - Pi_46*t38 - Pi_66*t60) + nu_r1*t46 + nu_r2*t49 + nu_r6*(523.27f*fabsf(r) + 105.0f) - Kd_61*t39 - Kd_62*t40 - Kd_63*t41 - Kd_64*t42 - Kd_65*t43 - Kd_66*t44 - nu_r4*t55 - nu_r5*t57;
+        if (!rexrov_f32_finite_(res, 6u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            rexrov_f32_zero_(tau, 6u);
+            return rexrov_f32_finite_(eta, 6u) && rexrov_f32_finite_(nu, 6u) && rexrov_f32_finite_(eta_d, 6u) && rexrov_f32_finite_(eta_d_dot, 6u) && rexrov_f32_finite_(eta_d_ddot, 6u) && rexrov_f32_finite_(gains->Lambda, 36u) && rexrov_f32_finite_(gains->Pi, 36u) && rexrov_f32_finite_(gains->Kd, 36u) ? REXROV_ERR_RANGE : REXROV_ERR_NONFINITE;
+        }
+        rexrov_f32_copy_(tau, res, 6u);
     }
     return REXROV_OK;
 }
@@ -675,7 +697,8 @@ int rexrov_f32_tau_inertial(const float eta[6], const float nu[6], const float e
         rexrov_f32_zero_(tau, 6u);
         return REXROV_ERR_NULL;
     }
-    if (!rexrov_f32_finite_(eta, 6u) || !rexrov_f32_finite_(nu, 6u) || !rexrov_f32_finite_(eta_d, 6u) || !rexrov_f32_finite_(eta_d_dot, 6u) || !rexrov_f32_finite_(eta_d_ddot, 6u) || !rexrov_f32_finite_(gains->Lambda, 36u) || !rexrov_f32_finite_(gains->Pi, 36u) || !rexrov_f32_finite_(gains->Kd, 36u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!rexrov_f32_finite_(eta, 6u)) {
         rexrov_f32_zero_(tau, 6u);
         return REXROV_ERR_NONFINITE;
     }
@@ -684,7 +707,7 @@ int rexrov_f32_tau_inertial(const float eta[6], const float nu[6], const float e
         const float cth = cosf(theta);
         if (!(fabsf(cth) >= REXROV_F32_SINGULAR_COS_THRESHOLD)) {
             rexrov_f32_zero_(tau, 6u);
-            return REXROV_ERR_SINGULAR;
+            return rexrov_f32_finite_(eta, 6u) && rexrov_f32_finite_(nu, 6u) && rexrov_f32_finite_(eta_d, 6u) && rexrov_f32_finite_(eta_d_dot, 6u) && rexrov_f32_finite_(eta_d_ddot, 6u) && rexrov_f32_finite_(gains->Lambda, 36u) && rexrov_f32_finite_(gains->Pi, 36u) && rexrov_f32_finite_(gains->Kd, 36u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
         const float x = eta[0];
         const float eta_d1 = eta_d[0];
@@ -917,16 +940,19 @@ int rexrov_f32_tau_inertial(const float eta[6], const float nu[6], const float e
         const float Kd_56 = gains->Kd[29];
         const float t57 = -Kd_51*t40 - Kd_52*t41 - Kd_53*t42 - Kd_54*t43 - Kd_55*t44 - Kd_56*t45 - Pi_51*e1 - Pi_52*e2 - Pi_53*e3 - Pi_54*e4 - Pi_55*e5 - Pi_56*e6 + 5561.478f*t7*t8;
         const float t58 = -t34*t54;
-        tau[0] = -7.8033f*nu_r_dot6 - 6.8773f*nu_r_dot2 - 165.54f*nu_r_dot5 - 103.32f*nu_r_dot3 + 8.5426f*nu_r_dot4 + 2642.66f*nu_r_dot1 + nu_r1*(748.22f*fabsf(u) + 74.82f) + nu_r5*t37 + nu_r6*t39 + t26*t46 + t27*t47 - t48*t7;
-        tau[1] = -6.8773f*nu_r_dot1 - 5.8488f*nu_r_dot5 + 51.29f*nu_r_dot3 + 409.44f*nu_r_dot4 + 62.726f*nu_r_dot6 + 3084.87f*nu_r_dot2 + nu_r2*(992.53f*fabsf(v) + 69.48f) + nu_r4*t49 + nu_r6*t51 + t12*t46 + t13*t47 + t15*t48;
-        tau[2] = -386.42f*nu_r_dot5 - 103.32f*nu_r_dot1 + 51.29f*nu_r_dot2 + 6.1112f*nu_r_dot4 + 10.7745f*nu_r_dot6 + 5522.77f*nu_r_dot3 + nu_r3*(1821.01f*fabsf(w) + 728.4f) + nu_r4*t38 + nu_r5*t50 + t10*t46 + t14*t47 + t16*t48;
-        tau[3] = -t54 - 12.391f*nu_r_dot6 - 11.467f*nu_r_dot5 + 6.1112f*nu_r_dot3 + 409.44f*nu_r_dot2 + 8.5426f*nu_r_dot1 + 1060.29f*nu_r_dot4 + nu_r2*t37 + nu_r3*t39 + nu_r4*(672.0f*fabsf(p) + 268.8f) + nu_r5*t52 + nu_r6*t53;
-        tau[4] = -386.42f*nu_r_dot3 - 11.467f*nu_r_dot4 - 165.54f*nu_r_dot1 - 5.8488f*nu_r_dot2 + 1.4838f*nu_r_dot6 + 1636.89f*nu_r_dot5 + nu_r1*t49 + nu_r3*t51 + nu_r5*(774.44f*fabsf(q) + 309.77f) + nu_r6*t55 + t4*t56 + t4*t58 + t57*t8 - nu_r4*t52;
-        tau[5] = -7.8033f*nu_r_dot1 - 12.391f*nu_r_dot4 + 1.4838f*nu_r_dot5 + 915.55f*nu_r_dot6 + 10.7745f*nu_r_dot3 + 62.726f*nu_r_dot2 + nu_r1*t38 + nu_r2*t50 + nu_r6*(523.27f*fabsf(r) + 105.0f) + t56*t8 + t58*t8 - nu_r4*t53 - nu_r5*t55 - t4*t57;
-    }
-    if (!rexrov_f32_finite_(tau, 6u)) {
-        rexrov_f32_zero_(tau, 6u);
-        return REXROV_ERR_RANGE;
+        float res[6];
+        res[0] = -7.8033f*nu_r_dot6 - 6.8773f*nu_r_dot2 - 165.54f*nu_r_dot5 - 103.32f*nu_r_dot3 + 8.5426f*nu_r_dot4 + 2642.66f*nu_r_dot1 + nu_r1*(748.22f*fabsf(u) + 74.82f) + nu_r5*t37 + nu_r6*t39 + t26*t46 + t27*t47 - t48*t7;
+        res[1] = -6.8773f*nu_r_dot1 - 5.8488f*nu_r_dot5 + 51.29f*nu_r_dot3 + 409.44f*nu_r_dot4 + 62.726f*nu_r_dot6 + 3084.87f*nu_r_dot2 + nu_r2*(992.53f*fabsf(v) + 69.48f) + nu_r4*t49 + nu_r6*t51 + t12*t46 + t13*t47 + t15*t48;
+        res[2] = -386.42f*nu_r_dot5 - 103.32f*nu_r_dot1 + 51.29f*nu_r_dot2 + 6.1112f*nu_r_dot4 + 10.7745f*nu_r_dot6 + 5522.77f*nu_r_dot3 + nu_r3*(1821.01f*fabsf(w) + 728.4f) + nu_r4*t38 + nu_r5*t50 + t10*t46 + t14*t47 + t16*t48;
+        res[3] = -t54 - 12.391f*nu_r_dot6 - 11.467f*nu_r_dot5 + 6.1112f*nu_r_dot3 + 409.44f*nu_r_dot2 + 8.5426f*nu_r_dot1 + 1060.29f*nu_r_dot4 + nu_r2*t37 + nu_r3*t39 + nu_r4*(672.0f*fabsf(p) + 268.8f) + nu_r5*t52 + nu_r6*t53;
+        res[4] = -386.42f*nu_r_dot3 - 11.467f*nu_r_dot4 - 165.54f*nu_r_dot1 - 5.8488f*nu_r_dot2 + 1.4838f*nu_r_dot6 + 1636.89f*nu_r_dot5 + nu_r1*t49 + nu_r3*t51 + nu_r5*(774.44f*fabsf(q) + 309.77f) + nu_r6*t55 + t4*t56 + t4*t58 + t57*t8 - nu_r4*t52;
+        res[5] = -7.8033f*nu_r_dot1 - 12.391f*nu_r_dot4 + 1.4838f*nu_r_dot5 + 915.55f*nu_r_dot6 + 10.7745f*nu_r_dot3 + 62.726f*nu_r_dot2 + nu_r1*t38 + nu_r2*t50 + nu_r6*(523.27f*fabsf(r) + 105.0f) + t56*t8 + t58*t8 - nu_r4*t53 - nu_r5*t55 - t4*t57;
+        if (!rexrov_f32_finite_(res, 6u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            rexrov_f32_zero_(tau, 6u);
+            return rexrov_f32_finite_(eta, 6u) && rexrov_f32_finite_(nu, 6u) && rexrov_f32_finite_(eta_d, 6u) && rexrov_f32_finite_(eta_d_dot, 6u) && rexrov_f32_finite_(eta_d_ddot, 6u) && rexrov_f32_finite_(gains->Lambda, 36u) && rexrov_f32_finite_(gains->Pi, 36u) && rexrov_f32_finite_(gains->Kd, 36u) ? REXROV_ERR_RANGE : REXROV_ERR_NONFINITE;
+        }
+        rexrov_f32_copy_(tau, res, 6u);
     }
     return REXROV_OK;
 }

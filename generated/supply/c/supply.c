@@ -19,6 +19,14 @@ static void supply_zero_(double *out, size_t n)
     }
 }
 
+static void supply_copy_(double *out, const double *x, size_t n)
+{
+    size_t i;
+    for (i = 0; i < n; ++i) {
+        out[i] = x[i];
+    }
+}
+
 static int supply_finite_(const double *x, size_t n)
 {
     size_t i;
@@ -39,6 +47,7 @@ int supply_J(const double eta[3], double out[9])
         supply_zero_(out, 9u);
         return SUPPLY_ERR_NULL;
     }
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
     if (!supply_finite_(eta, 3u)) {
         supply_zero_(out, 9u);
         return SUPPLY_ERR_NONFINITE;
@@ -47,19 +56,22 @@ int supply_J(const double eta[3], double out[9])
         const double psi = eta[2];
         const double t0 = cos(psi);
         const double t1 = sin(psi);
-        out[0] = t0;
-        out[1] = -t1;
-        out[2] = 0.0;
-        out[3] = t1;
-        out[4] = t0;
-        out[5] = 0.0;
-        out[6] = 0.0;
-        out[7] = 0.0;
-        out[8] = 1.0;
-    }
-    if (!supply_finite_(out, 9u)) {
-        supply_zero_(out, 9u);
-        return SUPPLY_ERR_RANGE;
+        double res[9];
+        res[0] = t0;
+        res[1] = -t1;
+        res[2] = 0.0;
+        res[3] = t1;
+        res[4] = t0;
+        res[5] = 0.0;
+        res[6] = 0.0;
+        res[7] = 0.0;
+        res[8] = 1.0;
+        if (!supply_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            supply_zero_(out, 9u);
+            return supply_finite_(eta, 3u) ? SUPPLY_ERR_RANGE : SUPPLY_ERR_NONFINITE;
+        }
+        supply_copy_(out, res, 9u);
     }
     return SUPPLY_OK;
 }
@@ -92,29 +104,28 @@ int supply_coriolis(const double nu[3], double out[9])
         supply_zero_(out, 9u);
         return SUPPLY_ERR_NULL;
     }
-    if (!supply_finite_(nu, 3u)) {
-        supply_zero_(out, 9u);
-        return SUPPLY_ERR_NONFINITE;
-    }
     {
         const double v = nu[1];
         const double r = nu[2];
         const double t0 = -11341200.0*v + 34015680.0*r;
         const double u = nu[0];
         const double t1 = 6764400.0*u;
-        out[0] = 0.0;
-        out[1] = 0.0;
-        out[2] = t0;
-        out[3] = 0.0;
-        out[4] = 0.0;
-        out[5] = t1;
-        out[6] = -t0;
-        out[7] = -t1;
-        out[8] = 0.0;
-    }
-    if (!supply_finite_(out, 9u)) {
-        supply_zero_(out, 9u);
-        return SUPPLY_ERR_RANGE;
+        double res[9];
+        res[0] = 0.0;
+        res[1] = 0.0;
+        res[2] = t0;
+        res[3] = 0.0;
+        res[4] = 0.0;
+        res[5] = t1;
+        res[6] = -t0;
+        res[7] = -t1;
+        res[8] = 0.0;
+        if (!supply_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            supply_zero_(out, 9u);
+            return supply_finite_(nu, 3u) ? SUPPLY_ERR_RANGE : SUPPLY_ERR_NONFINITE;
+        }
+        supply_copy_(out, res, 9u);
     }
     return SUPPLY_OK;
 }
@@ -128,24 +139,28 @@ int supply_damping(const double nu[3], double out[9])
         supply_zero_(out, 9u);
         return SUPPLY_ERR_NULL;
     }
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
     if (!supply_finite_(nu, 3u)) {
         supply_zero_(out, 9u);
         return SUPPLY_ERR_NONFINITE;
     }
     {
-        out[0] = 77071.05;
-        out[1] = 0.0;
-        out[2] = 0.0;
-        out[3] = 0.0;
-        out[4] = 254678.93;
-        out[5] = -2034159.13;
-        out[6] = 0.0;
-        out[7] = -672584.87;
-        out[8] = 385007267.62;
-    }
-    if (!supply_finite_(out, 9u)) {
-        supply_zero_(out, 9u);
-        return SUPPLY_ERR_RANGE;
+        double res[9];
+        res[0] = 77071.05;
+        res[1] = 0.0;
+        res[2] = 0.0;
+        res[3] = 0.0;
+        res[4] = 254678.93;
+        res[5] = -2034159.13;
+        res[6] = 0.0;
+        res[7] = -672584.87;
+        res[8] = 385007267.62;
+        if (!supply_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            supply_zero_(out, 9u);
+            return supply_finite_(nu, 3u) ? SUPPLY_ERR_RANGE : SUPPLY_ERR_NONFINITE;
+        }
+        supply_copy_(out, res, 9u);
     }
     return SUPPLY_OK;
 }
@@ -159,18 +174,22 @@ int supply_restoring(const double eta[3], double out[3])
         supply_zero_(out, 3u);
         return SUPPLY_ERR_NULL;
     }
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
     if (!supply_finite_(eta, 3u)) {
         supply_zero_(out, 3u);
         return SUPPLY_ERR_NONFINITE;
     }
     {
-        out[0] = 0.0;
-        out[1] = 0.0;
-        out[2] = 0.0;
-    }
-    if (!supply_finite_(out, 3u)) {
-        supply_zero_(out, 3u);
-        return SUPPLY_ERR_RANGE;
+        double res[3];
+        res[0] = 0.0;
+        res[1] = 0.0;
+        res[2] = 0.0;
+        if (!supply_finite_(res, 3u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            supply_zero_(out, 3u);
+            return supply_finite_(eta, 3u) ? SUPPLY_ERR_RANGE : SUPPLY_ERR_NONFINITE;
+        }
+        supply_copy_(out, res, 3u);
     }
     return SUPPLY_OK;
 }
@@ -184,7 +203,8 @@ int supply_f_body(const double eta[3], const double p_b[3], const double tau[3],
         supply_zero_(out, 6u);
         return SUPPLY_ERR_NULL;
     }
-    if (!supply_finite_(eta, 3u) || !supply_finite_(p_b, 3u) || !supply_finite_(tau, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!supply_finite_(eta, 3u)) {
         supply_zero_(out, 6u);
         return SUPPLY_ERR_NONFINITE;
     }
@@ -201,16 +221,19 @@ int supply_f_body(const double eta[3], const double p_b[3], const double tau[3],
         const double tau1 = tau[0];
         const double tau2 = tau[1];
         const double tau3 = tau[2];
-        out[0] = t0*t3 - t1*t4;
-        out[1] = t0*t4 + t1*t3;
-        out[2] = t2;
-        out[3] = tau1 - 0.011393626929217669*p_b1 + p_b2*t2;
-        out[4] = tau2 - 0.022982716803046362*p_b2 - 0.00017558543021069765*p_b3 - t2*(p_b1 - 2034159.13);
-        out[5] = tau3 - 0.08850019731665533*p_b3 - 0.26543878882836086*p_b2 - p_b2*t0 - t1*(-p_b1 - 672584.87);
-    }
-    if (!supply_finite_(out, 6u)) {
-        supply_zero_(out, 6u);
-        return SUPPLY_ERR_RANGE;
+        double res[6];
+        res[0] = t0*t3 - t1*t4;
+        res[1] = t0*t4 + t1*t3;
+        res[2] = t2;
+        res[3] = tau1 - 0.011393626929217669*p_b1 + p_b2*t2;
+        res[4] = tau2 - 0.022982716803046362*p_b2 - 0.00017558543021069765*p_b3 - t2*(p_b1 - 2034159.13);
+        res[5] = tau3 - 0.08850019731665533*p_b3 - 0.26543878882836086*p_b2 - p_b2*t0 - t1*(-p_b1 - 672584.87);
+        if (!supply_finite_(res, 6u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            supply_zero_(out, 6u);
+            return supply_finite_(eta, 3u) && supply_finite_(p_b, 3u) && supply_finite_(tau, 3u) ? SUPPLY_ERR_RANGE : SUPPLY_ERR_NONFINITE;
+        }
+        supply_copy_(out, res, 6u);
     }
     return SUPPLY_OK;
 }
@@ -224,7 +247,8 @@ int supply_tau_body(const double eta[3], const double nu[3], const double eta_d[
         supply_zero_(tau, 3u);
         return SUPPLY_ERR_NULL;
     }
-    if (!supply_finite_(eta, 3u) || !supply_finite_(nu, 3u) || !supply_finite_(eta_d, 3u) || !supply_finite_(eta_d_dot, 3u) || !supply_finite_(eta_d_ddot, 3u) || !supply_finite_(gains->Lambda, 9u) || !supply_finite_(gains->Pi, 9u) || !supply_finite_(gains->Kd, 9u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!supply_finite_(eta, 3u)) {
         supply_zero_(tau, 3u);
         return SUPPLY_ERR_NONFINITE;
     }
@@ -296,13 +320,16 @@ int supply_tau_body(const double eta[3], const double nu[3], const double eta_d[
         const double Kd_31 = gains->Kd[6];
         const double Kd_32 = gains->Kd[7];
         const double Kd_33 = gains->Kd[8];
-        tau[0] = 6764400.0*nu_r_dot1 + 77071.05*nu_r1 + e1*(-Pi_11*t0 - Pi_21*t1) + e2*(-Pi_12*t0 - Pi_22*t1) + e3*(-Pi_13*t0 - Pi_23*t1) + t7*v_ref3 - Kd_11*t4 - Kd_12*t5 - Kd_13*t6;
-        tau[1] = -34015680.0*nu_r_dot3 + 11341200.0*nu_r_dot2 + 254678.93*nu_r2 + e1*(Pi_11*t1 - Pi_21*t0) + e2*(Pi_12*t1 - Pi_22*t0) + e3*(Pi_13*t1 - Pi_23*t0) + v_ref3*(t8 - 2034159.13) - Kd_21*t4 - Kd_22*t5 - Kd_23*t6;
-        tau[2] = -34015680.0*nu_r_dot2 + 4452378192.0*nu_r_dot3 + 385007267.62*v_ref3 + nu_r2*(-t8 - 672584.87) - Kd_31*t4 - Kd_32*t5 - Kd_33*t6 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - nu_r1*t7;
-    }
-    if (!supply_finite_(tau, 3u)) {
-        supply_zero_(tau, 3u);
-        return SUPPLY_ERR_RANGE;
+        double res[3];
+        res[0] = 6764400.0*nu_r_dot1 + 77071.05*nu_r1 + e1*(-Pi_11*t0 - Pi_21*t1) + e2*(-Pi_12*t0 - Pi_22*t1) + e3*(-Pi_13*t0 - Pi_23*t1) + t7*v_ref3 - Kd_11*t4 - Kd_12*t5 - Kd_13*t6;
+        res[1] = -34015680.0*nu_r_dot3 + 11341200.0*nu_r_dot2 + 254678.93*nu_r2 + e1*(Pi_11*t1 - Pi_21*t0) + e2*(Pi_12*t1 - Pi_22*t0) + e3*(Pi_13*t1 - Pi_23*t0) + v_ref3*(t8 - 2034159.13) - Kd_21*t4 - Kd_22*t5 - Kd_23*t6;
+        res[2] = -34015680.0*nu_r_dot2 + 4452378192.0*nu_r_dot3 + 385007267.62*v_ref3 + nu_r2*(-t8 - 672584.87) - Kd_31*t4 - Kd_32*t5 - Kd_33*t6 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - nu_r1*t7;
+        if (!supply_finite_(res, 3u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            supply_zero_(tau, 3u);
+            return supply_finite_(eta, 3u) && supply_finite_(nu, 3u) && supply_finite_(eta_d, 3u) && supply_finite_(eta_d_dot, 3u) && supply_finite_(eta_d_ddot, 3u) && supply_finite_(gains->Lambda, 9u) && supply_finite_(gains->Pi, 9u) && supply_finite_(gains->Kd, 9u) ? SUPPLY_ERR_RANGE : SUPPLY_ERR_NONFINITE;
+        }
+        supply_copy_(tau, res, 3u);
     }
     return SUPPLY_OK;
 }
@@ -316,7 +343,8 @@ int supply_tau_inertial(const double eta[3], const double nu[3], const double et
         supply_zero_(tau, 3u);
         return SUPPLY_ERR_NULL;
     }
-    if (!supply_finite_(eta, 3u) || !supply_finite_(nu, 3u) || !supply_finite_(eta_d, 3u) || !supply_finite_(eta_d_dot, 3u) || !supply_finite_(eta_d_ddot, 3u) || !supply_finite_(gains->Lambda, 9u) || !supply_finite_(gains->Pi, 9u) || !supply_finite_(gains->Kd, 9u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!supply_finite_(eta, 3u)) {
         supply_zero_(tau, 3u);
         return SUPPLY_ERR_NONFINITE;
     }
@@ -392,13 +420,16 @@ int supply_tau_inertial(const double eta[3], const double nu[3], const double et
         const double Kd_31 = gains->Kd[6];
         const double Kd_32 = gains->Kd[7];
         const double Kd_33 = gains->Kd[8];
-        tau[0] = 6764400.0*nu_r_dot1 + 77071.05*nu_r1 + t0*t10 + t1*t11 + t6*v_ref3;
-        tau[1] = -34015680.0*nu_r_dot3 + 11341200.0*nu_r_dot2 + 254678.93*nu_r2 + t0*t11 + v_ref3*(t12 - 2034159.13) - t1*t10;
-        tau[2] = -34015680.0*nu_r_dot2 + 4452378192.0*nu_r_dot3 + 385007267.62*v_ref3 + nu_r2*(-t12 - 672584.87) - Kd_31*t7 - Kd_32*t8 - Kd_33*t9 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - nu_r1*t6;
-    }
-    if (!supply_finite_(tau, 3u)) {
-        supply_zero_(tau, 3u);
-        return SUPPLY_ERR_RANGE;
+        double res[3];
+        res[0] = 6764400.0*nu_r_dot1 + 77071.05*nu_r1 + t0*t10 + t1*t11 + t6*v_ref3;
+        res[1] = -34015680.0*nu_r_dot3 + 11341200.0*nu_r_dot2 + 254678.93*nu_r2 + t0*t11 + v_ref3*(t12 - 2034159.13) - t1*t10;
+        res[2] = -34015680.0*nu_r_dot2 + 4452378192.0*nu_r_dot3 + 385007267.62*v_ref3 + nu_r2*(-t12 - 672584.87) - Kd_31*t7 - Kd_32*t8 - Kd_33*t9 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - nu_r1*t6;
+        if (!supply_finite_(res, 3u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            supply_zero_(tau, 3u);
+            return supply_finite_(eta, 3u) && supply_finite_(nu, 3u) && supply_finite_(eta_d, 3u) && supply_finite_(eta_d_dot, 3u) && supply_finite_(eta_d_ddot, 3u) && supply_finite_(gains->Lambda, 9u) && supply_finite_(gains->Pi, 9u) && supply_finite_(gains->Kd, 9u) ? SUPPLY_ERR_RANGE : SUPPLY_ERR_NONFINITE;
+        }
+        supply_copy_(tau, res, 3u);
     }
     return SUPPLY_OK;
 }

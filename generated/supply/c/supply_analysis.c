@@ -19,6 +19,14 @@ static void supply_analysis_zero_(double *out, size_t n)
     }
 }
 
+static void supply_analysis_copy_(double *out, const double *x, size_t n)
+{
+    size_t i;
+    for (i = 0; i < n; ++i) {
+        out[i] = x[i];
+    }
+}
+
 static int supply_analysis_finite_(const double *x, size_t n)
 {
     size_t i;
@@ -39,6 +47,7 @@ int supply_J_inv(const double eta[3], double out[9])
         supply_analysis_zero_(out, 9u);
         return SUPPLY_ERR_NULL;
     }
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
     if (!supply_analysis_finite_(eta, 3u)) {
         supply_analysis_zero_(out, 9u);
         return SUPPLY_ERR_NONFINITE;
@@ -47,19 +56,22 @@ int supply_J_inv(const double eta[3], double out[9])
         const double psi = eta[2];
         const double t0 = cos(psi);
         const double t1 = sin(psi);
-        out[0] = t0;
-        out[1] = t1;
-        out[2] = 0.0;
-        out[3] = -t1;
-        out[4] = t0;
-        out[5] = 0.0;
-        out[6] = 0.0;
-        out[7] = 0.0;
-        out[8] = 1.0;
-    }
-    if (!supply_analysis_finite_(out, 9u)) {
-        supply_analysis_zero_(out, 9u);
-        return SUPPLY_ERR_RANGE;
+        double res[9];
+        res[0] = t0;
+        res[1] = t1;
+        res[2] = 0.0;
+        res[3] = -t1;
+        res[4] = t0;
+        res[5] = 0.0;
+        res[6] = 0.0;
+        res[7] = 0.0;
+        res[8] = 1.0;
+        if (!supply_analysis_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            supply_analysis_zero_(out, 9u);
+            return supply_analysis_finite_(eta, 3u) ? SUPPLY_ERR_RANGE : SUPPLY_ERR_NONFINITE;
+        }
+        supply_analysis_copy_(out, res, 9u);
     }
     return SUPPLY_OK;
 }
@@ -73,16 +85,20 @@ int supply_potential(const double eta[3], double out[1])
         supply_analysis_zero_(out, 1u);
         return SUPPLY_ERR_NULL;
     }
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
     if (!supply_analysis_finite_(eta, 3u)) {
         supply_analysis_zero_(out, 1u);
         return SUPPLY_ERR_NONFINITE;
     }
     {
-        out[0] = 0.0;
-    }
-    if (!supply_analysis_finite_(out, 1u)) {
-        supply_analysis_zero_(out, 1u);
-        return SUPPLY_ERR_RANGE;
+        double res[1];
+        res[0] = 0.0;
+        if (!supply_analysis_finite_(res, 1u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            supply_analysis_zero_(out, 1u);
+            return supply_analysis_finite_(eta, 3u) ? SUPPLY_ERR_RANGE : SUPPLY_ERR_NONFINITE;
+        }
+        supply_analysis_copy_(out, res, 1u);
     }
     return SUPPLY_OK;
 }
@@ -96,6 +112,7 @@ int supply_M_eta(const double eta[3], double out[9])
         supply_analysis_zero_(out, 9u);
         return SUPPLY_ERR_NULL;
     }
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
     if (!supply_analysis_finite_(eta, 3u)) {
         supply_analysis_zero_(out, 9u);
         return SUPPLY_ERR_NONFINITE;
@@ -109,19 +126,22 @@ int supply_M_eta(const double eta[3], double out[9])
         const double t4 = -4576800.0*t0*t2;
         const double t5 = 34015680.0*t0;
         const double t6 = -34015680.0*t2;
-        out[0] = 6764400.0*t3 + 11341200.0*t1;
-        out[1] = t4;
-        out[2] = t5;
-        out[3] = t4;
-        out[4] = 6764400.0*t1 + 11341200.0*t3;
-        out[5] = t6;
-        out[6] = t5;
-        out[7] = t6;
-        out[8] = 4452378192.0;
-    }
-    if (!supply_analysis_finite_(out, 9u)) {
-        supply_analysis_zero_(out, 9u);
-        return SUPPLY_ERR_RANGE;
+        double res[9];
+        res[0] = 6764400.0*t3 + 11341200.0*t1;
+        res[1] = t4;
+        res[2] = t5;
+        res[3] = t4;
+        res[4] = 6764400.0*t1 + 11341200.0*t3;
+        res[5] = t6;
+        res[6] = t5;
+        res[7] = t6;
+        res[8] = 4452378192.0;
+        if (!supply_analysis_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            supply_analysis_zero_(out, 9u);
+            return supply_analysis_finite_(eta, 3u) ? SUPPLY_ERR_RANGE : SUPPLY_ERR_NONFINITE;
+        }
+        supply_analysis_copy_(out, res, 9u);
     }
     return SUPPLY_OK;
 }
@@ -135,7 +155,8 @@ int supply_M_eta_dot(const double eta[3], const double eta_dot[3], double out[9]
         supply_analysis_zero_(out, 9u);
         return SUPPLY_ERR_NULL;
     }
-    if (!supply_analysis_finite_(eta, 3u) || !supply_analysis_finite_(eta_dot, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!supply_analysis_finite_(eta, 3u) || !supply_analysis_finite_(eta_dot, 2u)) {
         supply_analysis_zero_(out, 9u);
         return SUPPLY_ERR_NONFINITE;
     }
@@ -150,19 +171,22 @@ int supply_M_eta_dot(const double eta[3], const double eta_dot[3], double out[9]
         const double t5 = 34015680.0*psi_dot;
         const double t6 = t0*t5;
         const double t7 = t1*t5;
-        out[0] = t2;
-        out[1] = t4;
-        out[2] = t6;
-        out[3] = t4;
-        out[4] = -t2;
-        out[5] = t7;
-        out[6] = t6;
-        out[7] = t7;
-        out[8] = 0.0;
-    }
-    if (!supply_analysis_finite_(out, 9u)) {
-        supply_analysis_zero_(out, 9u);
-        return SUPPLY_ERR_RANGE;
+        double res[9];
+        res[0] = t2;
+        res[1] = t4;
+        res[2] = t6;
+        res[3] = t4;
+        res[4] = -t2;
+        res[5] = t7;
+        res[6] = t6;
+        res[7] = t7;
+        res[8] = 0.0;
+        if (!supply_analysis_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            supply_analysis_zero_(out, 9u);
+            return supply_analysis_finite_(eta, 3u) && supply_analysis_finite_(eta_dot, 3u) ? SUPPLY_ERR_RANGE : SUPPLY_ERR_NONFINITE;
+        }
+        supply_analysis_copy_(out, res, 9u);
     }
     return SUPPLY_OK;
 }
@@ -176,7 +200,8 @@ int supply_C_eta(const double eta[3], const double eta_dot[3], double out[9])
         supply_analysis_zero_(out, 9u);
         return SUPPLY_ERR_NULL;
     }
-    if (!supply_analysis_finite_(eta, 3u) || !supply_analysis_finite_(eta_dot, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!supply_analysis_finite_(eta, 3u)) {
         supply_analysis_zero_(out, 9u);
         return SUPPLY_ERR_NONFINITE;
     }
@@ -197,19 +222,22 @@ int supply_C_eta(const double eta[3], const double eta_dot[3], double out[9])
         const double t7 = 11341200.0*v;
         const double t8 = -t7 + 34015680.0*psi_dot;
         const double t9 = t0*t5;
-        out[0] = t2;
-        out[1] = 6764400.0*t4 + 11341200.0*t3;
-        out[2] = -t6 + t0*t8;
-        out[3] = -11341200.0*t4 - 6764400.0*t3;
-        out[4] = -t2;
-        out[5] = t9 + t1*t8;
-        out[6] = t6 + t0*t7;
-        out[7] = -t9 + 11341200.0*t1*v;
-        out[8] = 0.0;
-    }
-    if (!supply_analysis_finite_(out, 9u)) {
-        supply_analysis_zero_(out, 9u);
-        return SUPPLY_ERR_RANGE;
+        double res[9];
+        res[0] = t2;
+        res[1] = 6764400.0*t4 + 11341200.0*t3;
+        res[2] = -t6 + t0*t8;
+        res[3] = -11341200.0*t4 - 6764400.0*t3;
+        res[4] = -t2;
+        res[5] = t9 + t1*t8;
+        res[6] = t6 + t0*t7;
+        res[7] = -t9 + 11341200.0*t1*v;
+        res[8] = 0.0;
+        if (!supply_analysis_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            supply_analysis_zero_(out, 9u);
+            return supply_analysis_finite_(eta, 3u) && supply_analysis_finite_(eta_dot, 3u) ? SUPPLY_ERR_RANGE : SUPPLY_ERR_NONFINITE;
+        }
+        supply_analysis_copy_(out, res, 9u);
     }
     return SUPPLY_OK;
 }
@@ -223,6 +251,7 @@ int supply_D_eta(const double eta[3], const double eta_dot[3], double out[9])
         supply_analysis_zero_(out, 9u);
         return SUPPLY_ERR_NULL;
     }
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
     if (!supply_analysis_finite_(eta, 3u) || !supply_analysis_finite_(eta_dot, 3u)) {
         supply_analysis_zero_(out, 9u);
         return SUPPLY_ERR_NONFINITE;
@@ -234,19 +263,22 @@ int supply_D_eta(const double eta[3], const double eta_dot[3], double out[9])
         const double t2 = t1*t1;
         const double t3 = t0*t0;
         const double t4 = -177607.88*t0*t1;
-        out[0] = 77071.05*t3 + 254678.93*t2;
-        out[1] = t4;
-        out[2] = 2034159.13*t1;
-        out[3] = t4;
-        out[4] = 77071.05*t2 + 254678.93*t3;
-        out[5] = -2034159.13*t0;
-        out[6] = 672584.87*t1;
-        out[7] = -672584.87*t0;
-        out[8] = 385007267.62;
-    }
-    if (!supply_analysis_finite_(out, 9u)) {
-        supply_analysis_zero_(out, 9u);
-        return SUPPLY_ERR_RANGE;
+        double res[9];
+        res[0] = 77071.05*t3 + 254678.93*t2;
+        res[1] = t4;
+        res[2] = 2034159.13*t1;
+        res[3] = t4;
+        res[4] = 77071.05*t2 + 254678.93*t3;
+        res[5] = -2034159.13*t0;
+        res[6] = 672584.87*t1;
+        res[7] = -672584.87*t0;
+        res[8] = 385007267.62;
+        if (!supply_analysis_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            supply_analysis_zero_(out, 9u);
+            return supply_analysis_finite_(eta, 3u) && supply_analysis_finite_(eta_dot, 3u) ? SUPPLY_ERR_RANGE : SUPPLY_ERR_NONFINITE;
+        }
+        supply_analysis_copy_(out, res, 9u);
     }
     return SUPPLY_OK;
 }
@@ -260,18 +292,22 @@ int supply_g_eta(const double eta[3], double out[3])
         supply_analysis_zero_(out, 3u);
         return SUPPLY_ERR_NULL;
     }
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
     if (!supply_analysis_finite_(eta, 3u)) {
         supply_analysis_zero_(out, 3u);
         return SUPPLY_ERR_NONFINITE;
     }
     {
-        out[0] = 0.0;
-        out[1] = 0.0;
-        out[2] = 0.0;
-    }
-    if (!supply_analysis_finite_(out, 3u)) {
-        supply_analysis_zero_(out, 3u);
-        return SUPPLY_ERR_RANGE;
+        double res[3];
+        res[0] = 0.0;
+        res[1] = 0.0;
+        res[2] = 0.0;
+        if (!supply_analysis_finite_(res, 3u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            supply_analysis_zero_(out, 3u);
+            return supply_analysis_finite_(eta, 3u) ? SUPPLY_ERR_RANGE : SUPPLY_ERR_NONFINITE;
+        }
+        supply_analysis_copy_(out, res, 3u);
     }
     return SUPPLY_OK;
 }
@@ -285,7 +321,8 @@ int supply_S_L_christoffel(const double eta[3], const double eta_dot[3], double 
         supply_analysis_zero_(out, 9u);
         return SUPPLY_ERR_NULL;
     }
-    if (!supply_analysis_finite_(eta, 3u) || !supply_analysis_finite_(eta_dot, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!supply_analysis_finite_(eta, 3u)) {
         supply_analysis_zero_(out, 9u);
         return SUPPLY_ERR_NONFINITE;
     }
@@ -302,19 +339,22 @@ int supply_S_L_christoffel(const double eta[3], const double eta_dot[3], double 
         const double t3 = -17007840.0*psi_dot + 2288400.0*v;
         const double t4 = t1*t2 - t0*t3;
         const double t5 = t0*t2 + t1*t3;
-        out[0] = 0.0;
-        out[1] = 0.0;
-        out[2] = t4;
-        out[3] = 0.0;
-        out[4] = 0.0;
-        out[5] = -t5;
-        out[6] = -t4;
-        out[7] = t5;
-        out[8] = 0.0;
-    }
-    if (!supply_analysis_finite_(out, 9u)) {
-        supply_analysis_zero_(out, 9u);
-        return SUPPLY_ERR_RANGE;
+        double res[9];
+        res[0] = 0.0;
+        res[1] = 0.0;
+        res[2] = t4;
+        res[3] = 0.0;
+        res[4] = 0.0;
+        res[5] = -t5;
+        res[6] = -t4;
+        res[7] = t5;
+        res[8] = 0.0;
+        if (!supply_analysis_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            supply_analysis_zero_(out, 9u);
+            return supply_analysis_finite_(eta, 3u) && supply_analysis_finite_(eta_dot, 3u) ? SUPPLY_ERR_RANGE : SUPPLY_ERR_NONFINITE;
+        }
+        supply_analysis_copy_(out, res, 9u);
     }
     return SUPPLY_OK;
 }
@@ -328,7 +368,8 @@ int supply_S_L_alt(const double eta[3], const double eta_dot[3], double out[9])
         supply_analysis_zero_(out, 9u);
         return SUPPLY_ERR_NULL;
     }
-    if (!supply_analysis_finite_(eta, 3u) || !supply_analysis_finite_(eta_dot, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!supply_analysis_finite_(eta, 3u)) {
         supply_analysis_zero_(out, 9u);
         return SUPPLY_ERR_NONFINITE;
     }
@@ -350,19 +391,22 @@ int supply_S_L_alt(const double eta[3], const double eta_dot[3], double out[9])
         const double t8 = t1*t6;
         const double t9 = t0*t5;
         const double t10 = -t4;
-        out[0] = 0.0;
-        out[1] = t3;
-        out[2] = -t7 + t0*t4;
-        out[3] = -t3;
-        out[4] = 0.0;
-        out[5] = t9 - t8 + t1*t4;
-        out[6] = t7 + t0*t10;
-        out[7] = t8 - t9 + t1*t10;
-        out[8] = 0.0;
-    }
-    if (!supply_analysis_finite_(out, 9u)) {
-        supply_analysis_zero_(out, 9u);
-        return SUPPLY_ERR_RANGE;
+        double res[9];
+        res[0] = 0.0;
+        res[1] = t3;
+        res[2] = -t7 + t0*t4;
+        res[3] = -t3;
+        res[4] = 0.0;
+        res[5] = t9 - t8 + t1*t4;
+        res[6] = t7 + t0*t10;
+        res[7] = t8 - t9 + t1*t10;
+        res[8] = 0.0;
+        if (!supply_analysis_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            supply_analysis_zero_(out, 9u);
+            return supply_analysis_finite_(eta, 3u) && supply_analysis_finite_(eta_dot, 3u) ? SUPPLY_ERR_RANGE : SUPPLY_ERR_NONFINITE;
+        }
+        supply_analysis_copy_(out, res, 9u);
     }
     return SUPPLY_OK;
 }
@@ -376,7 +420,8 @@ int supply_L(const double eta[3], const double p[3], double out[9])
         supply_analysis_zero_(out, 9u);
         return SUPPLY_ERR_NULL;
     }
-    if (!supply_analysis_finite_(eta, 3u) || !supply_analysis_finite_(p, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!supply_analysis_finite_(eta, 3u)) {
         supply_analysis_zero_(out, 9u);
         return SUPPLY_ERR_NONFINITE;
     }
@@ -403,19 +448,22 @@ int supply_L(const double eta[3], const double p[3], double out[9])
         const double t12 = t0*t2;
         const double t13 = -t8 - 672584.87;
         const double t14 = -t7;
-        out[0] = 77071.05*t5 + 254678.93*t4;
-        out[1] = t6;
-        out[2] = t10 + t0*t7 - t1*t9;
-        out[3] = t6;
-        out[4] = 77071.05*t4 + 254678.93*t5;
-        out[5] = t11 - t12 + t0*t9 + t1*t7;
-        out[6] = -t10 + t0*t14 - t1*t13;
-        out[7] = t12 - t11 + t0*t13 + t1*t14;
-        out[8] = 385007267.62;
-    }
-    if (!supply_analysis_finite_(out, 9u)) {
-        supply_analysis_zero_(out, 9u);
-        return SUPPLY_ERR_RANGE;
+        double res[9];
+        res[0] = 77071.05*t5 + 254678.93*t4;
+        res[1] = t6;
+        res[2] = t10 + t0*t7 - t1*t9;
+        res[3] = t6;
+        res[4] = 77071.05*t4 + 254678.93*t5;
+        res[5] = t11 - t12 + t0*t9 + t1*t7;
+        res[6] = -t10 + t0*t14 - t1*t13;
+        res[7] = t12 - t11 + t0*t13 + t1*t14;
+        res[8] = 385007267.62;
+        if (!supply_analysis_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            supply_analysis_zero_(out, 9u);
+            return supply_analysis_finite_(eta, 3u) && supply_analysis_finite_(p, 3u) ? SUPPLY_ERR_RANGE : SUPPLY_ERR_NONFINITE;
+        }
+        supply_analysis_copy_(out, res, 9u);
     }
     return SUPPLY_OK;
 }
@@ -429,7 +477,8 @@ int supply_E(const double eta[3], const double p[3], double out[9])
         supply_analysis_zero_(out, 9u);
         return SUPPLY_ERR_NULL;
     }
-    if (!supply_analysis_finite_(eta, 3u) || !supply_analysis_finite_(p, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!supply_analysis_finite_(eta, 3u)) {
         supply_analysis_zero_(out, 9u);
         return SUPPLY_ERR_NONFINITE;
     }
@@ -449,19 +498,22 @@ int supply_E(const double eta[3], const double p[3], double out[9])
         const double t5 = p_b1*t1;
         const double t6 = -p_b2 - 34015680.0*r;
         const double t7 = p_b1*t0;
-        out[0] = -t2;
-        out[1] = 6764400.0*t3 + 11341200.0*t4;
-        out[2] = -t5 + t0*t6;
-        out[3] = -11341200.0*t3 - 6764400.0*t4;
-        out[4] = t2;
-        out[5] = t7 + t1*t6;
-        out[6] = t5 + p_b2*t0;
-        out[7] = -t7 + p_b2*t1;
-        out[8] = 0.0;
-    }
-    if (!supply_analysis_finite_(out, 9u)) {
-        supply_analysis_zero_(out, 9u);
-        return SUPPLY_ERR_RANGE;
+        double res[9];
+        res[0] = -t2;
+        res[1] = 6764400.0*t3 + 11341200.0*t4;
+        res[2] = -t5 + t0*t6;
+        res[3] = -11341200.0*t3 - 6764400.0*t4;
+        res[4] = t2;
+        res[5] = t7 + t1*t6;
+        res[6] = t5 + p_b2*t0;
+        res[7] = -t7 + p_b2*t1;
+        res[8] = 0.0;
+        if (!supply_analysis_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            supply_analysis_zero_(out, 9u);
+            return supply_analysis_finite_(eta, 3u) && supply_analysis_finite_(p, 3u) ? SUPPLY_ERR_RANGE : SUPPLY_ERR_NONFINITE;
+        }
+        supply_analysis_copy_(out, res, 9u);
     }
     return SUPPLY_OK;
 }
@@ -475,7 +527,8 @@ int supply_S_H(const double eta[3], const double p[3], double out[9])
         supply_analysis_zero_(out, 9u);
         return SUPPLY_ERR_NULL;
     }
-    if (!supply_analysis_finite_(eta, 3u) || !supply_analysis_finite_(p, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!supply_analysis_finite_(eta, 3u)) {
         supply_analysis_zero_(out, 9u);
         return SUPPLY_ERR_NONFINITE;
     }
@@ -495,19 +548,22 @@ int supply_S_H(const double eta[3], const double p[3], double out[9])
         const double t5 = p_b2 + 17007840.0*r;
         const double t6 = -t5;
         const double t7 = p_b1*t0;
-        out[0] = 0.0;
-        out[1] = t3;
-        out[2] = -t4 + t0*t6;
-        out[3] = -t3;
-        out[4] = 0.0;
-        out[5] = t7 + t1*t6;
-        out[6] = t4 + t0*t5;
-        out[7] = -t7 + t1*t5;
-        out[8] = 0.0;
-    }
-    if (!supply_analysis_finite_(out, 9u)) {
-        supply_analysis_zero_(out, 9u);
-        return SUPPLY_ERR_RANGE;
+        double res[9];
+        res[0] = 0.0;
+        res[1] = t3;
+        res[2] = -t4 + t0*t6;
+        res[3] = -t3;
+        res[4] = 0.0;
+        res[5] = t7 + t1*t6;
+        res[6] = t4 + t0*t5;
+        res[7] = -t7 + t1*t5;
+        res[8] = 0.0;
+        if (!supply_analysis_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            supply_analysis_zero_(out, 9u);
+            return supply_analysis_finite_(eta, 3u) && supply_analysis_finite_(p, 3u) ? SUPPLY_ERR_RANGE : SUPPLY_ERR_NONFINITE;
+        }
+        supply_analysis_copy_(out, res, 9u);
     }
     return SUPPLY_OK;
 }
@@ -521,6 +577,7 @@ int supply_D_H(const double eta[3], const double p[3], double out[9])
         supply_analysis_zero_(out, 9u);
         return SUPPLY_ERR_NULL;
     }
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
     if (!supply_analysis_finite_(eta, 3u) || !supply_analysis_finite_(p, 3u)) {
         supply_analysis_zero_(out, 9u);
         return SUPPLY_ERR_NONFINITE;
@@ -532,19 +589,22 @@ int supply_D_H(const double eta[3], const double p[3], double out[9])
         const double t2 = t1*t1;
         const double t3 = t0*t0;
         const double t4 = -177607.88*t0*t1;
-        out[0] = 77071.05*t3 + 254678.93*t2;
-        out[1] = t4;
-        out[2] = 2034159.13*t1;
-        out[3] = t4;
-        out[4] = 77071.05*t2 + 254678.93*t3;
-        out[5] = -2034159.13*t0;
-        out[6] = 672584.87*t1;
-        out[7] = -672584.87*t0;
-        out[8] = 385007267.62;
-    }
-    if (!supply_analysis_finite_(out, 9u)) {
-        supply_analysis_zero_(out, 9u);
-        return SUPPLY_ERR_RANGE;
+        double res[9];
+        res[0] = 77071.05*t3 + 254678.93*t2;
+        res[1] = t4;
+        res[2] = 2034159.13*t1;
+        res[3] = t4;
+        res[4] = 77071.05*t2 + 254678.93*t3;
+        res[5] = -2034159.13*t0;
+        res[6] = 672584.87*t1;
+        res[7] = -672584.87*t0;
+        res[8] = 385007267.62;
+        if (!supply_analysis_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            supply_analysis_zero_(out, 9u);
+            return supply_analysis_finite_(eta, 3u) && supply_analysis_finite_(p, 3u) ? SUPPLY_ERR_RANGE : SUPPLY_ERR_NONFINITE;
+        }
+        supply_analysis_copy_(out, res, 9u);
     }
     return SUPPLY_OK;
 }
@@ -558,7 +618,8 @@ int supply_H_body(const double eta[3], const double p_b[3], double out[1])
         supply_analysis_zero_(out, 1u);
         return SUPPLY_ERR_NULL;
     }
-    if (!supply_analysis_finite_(eta, 3u) || !supply_analysis_finite_(p_b, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!supply_analysis_finite_(eta, 3u)) {
         supply_analysis_zero_(out, 1u);
         return SUPPLY_ERR_NONFINITE;
     }
@@ -566,11 +627,14 @@ int supply_H_body(const double eta[3], const double p_b[3], double out[1])
         const double p_b1 = p_b[0];
         const double p_b2 = p_b[1];
         const double p_b3 = p_b[2];
-        out[0] = 7.391638578440069e-08*p_b1*p_b1 + 0.5*p_b2*(6.894383850705578e-10*p_b3 + 9.024192461875964e-08*p_b2) + 0.5*p_b3*(6.894383850705578e-10*p_b2 + 2.2986630320964362e-10*p_b3);
-    }
-    if (!supply_analysis_finite_(out, 1u)) {
-        supply_analysis_zero_(out, 1u);
-        return SUPPLY_ERR_RANGE;
+        double res[1];
+        res[0] = 7.391638578440069e-08*p_b1*p_b1 + 0.5*p_b2*(6.894383850705578e-10*p_b3 + 9.024192461875964e-08*p_b2) + 0.5*p_b3*(6.894383850705578e-10*p_b2 + 2.2986630320964362e-10*p_b3);
+        if (!supply_analysis_finite_(res, 1u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            supply_analysis_zero_(out, 1u);
+            return supply_analysis_finite_(eta, 3u) && supply_analysis_finite_(p_b, 3u) ? SUPPLY_ERR_RANGE : SUPPLY_ERR_NONFINITE;
+        }
+        supply_analysis_copy_(out, res, 1u);
     }
     return SUPPLY_OK;
 }
@@ -584,7 +648,8 @@ int supply_H_inertial(const double eta[3], const double p[3], double out[1])
         supply_analysis_zero_(out, 1u);
         return SUPPLY_ERR_NULL;
     }
-    if (!supply_analysis_finite_(eta, 3u) || !supply_analysis_finite_(p, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!supply_analysis_finite_(eta, 3u)) {
         supply_analysis_zero_(out, 1u);
         return SUPPLY_ERR_NONFINITE;
     }
@@ -597,11 +662,14 @@ int supply_H_inertial(const double eta[3], const double p[3], double out[1])
         const double p_b1 = p_n1*t0 + p_n2*t1;
         const double p_b2 = p_n2*t0 - p_n1*t1;
         const double p_n3 = p[2];
-        out[0] = 7.391638578440069e-08*p_b1*p_b1 + 0.5*p_b2*(6.894383850705578e-10*p_n3 + 9.024192461875964e-08*p_b2) + 0.5*p_n3*(6.894383850705578e-10*p_b2 + 2.2986630320964362e-10*p_n3);
-    }
-    if (!supply_analysis_finite_(out, 1u)) {
-        supply_analysis_zero_(out, 1u);
-        return SUPPLY_ERR_RANGE;
+        double res[1];
+        res[0] = 7.391638578440069e-08*p_b1*p_b1 + 0.5*p_b2*(6.894383850705578e-10*p_n3 + 9.024192461875964e-08*p_b2) + 0.5*p_n3*(6.894383850705578e-10*p_b2 + 2.2986630320964362e-10*p_n3);
+        if (!supply_analysis_finite_(res, 1u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            supply_analysis_zero_(out, 1u);
+            return supply_analysis_finite_(eta, 3u) && supply_analysis_finite_(p, 3u) ? SUPPLY_ERR_RANGE : SUPPLY_ERR_NONFINITE;
+        }
+        supply_analysis_copy_(out, res, 1u);
     }
     return SUPPLY_OK;
 }
@@ -615,7 +683,8 @@ int supply_f_inertial(const double eta[3], const double p[3], const double tau[3
         supply_analysis_zero_(out, 6u);
         return SUPPLY_ERR_NULL;
     }
-    if (!supply_analysis_finite_(eta, 3u) || !supply_analysis_finite_(p, 3u) || !supply_analysis_finite_(tau, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!supply_analysis_finite_(eta, 3u)) {
         supply_analysis_zero_(out, 6u);
         return SUPPLY_ERR_NONFINITE;
     }
@@ -646,16 +715,19 @@ int supply_f_inertial(const double eta[3], const double p[3], const double tau[3
         const double tau1 = tau[0];
         const double tau2 = tau[1];
         const double tau3 = tau[2];
-        out[0] = x_dot;
-        out[1] = y_dot;
-        out[2] = r;
-        out[3] = t0*tau1 - r*(t9 + t0*t6 - t1*t8) - t1*tau2 - x_dot*(77071.05*t5 + 254678.93*t4) + 177607.88*t0*t1*y_dot;
-        out[4] = t0*tau2 + t1*tau1 - r*(t10 - t11 + t0*t8 + t1*t6) - y_dot*(77071.05*t4 + 254678.93*t5) + 177607.88*t0*t1*x_dot;
-        out[5] = tau3 - 385007267.62*r + t2*v - t3*u - x_dot*(-t9 + t0*t13 - t1*t12) - y_dot*(t11 - t10 + t0*t12 + t1*t13);
-    }
-    if (!supply_analysis_finite_(out, 6u)) {
-        supply_analysis_zero_(out, 6u);
-        return SUPPLY_ERR_RANGE;
+        double res[6];
+        res[0] = x_dot;
+        res[1] = y_dot;
+        res[2] = r;
+        res[3] = t0*tau1 - r*(t9 + t0*t6 - t1*t8) - t1*tau2 - x_dot*(77071.05*t5 + 254678.93*t4) + 177607.88*t0*t1*y_dot;
+        res[4] = t0*tau2 + t1*tau1 - r*(t10 - t11 + t0*t8 + t1*t6) - y_dot*(77071.05*t4 + 254678.93*t5) + 177607.88*t0*t1*x_dot;
+        res[5] = tau3 - 385007267.62*r + t2*v - t3*u - x_dot*(-t9 + t0*t13 - t1*t12) - y_dot*(t11 - t10 + t0*t12 + t1*t13);
+        if (!supply_analysis_finite_(res, 6u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            supply_analysis_zero_(out, 6u);
+            return supply_analysis_finite_(eta, 3u) && supply_analysis_finite_(p, 3u) && supply_analysis_finite_(tau, 3u) ? SUPPLY_ERR_RANGE : SUPPLY_ERR_NONFINITE;
+        }
+        supply_analysis_copy_(out, res, 6u);
     }
     return SUPPLY_OK;
 }

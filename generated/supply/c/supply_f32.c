@@ -19,6 +19,14 @@ static void supply_f32_zero_(float *out, size_t n)
     }
 }
 
+static void supply_f32_copy_(float *out, const float *x, size_t n)
+{
+    size_t i;
+    for (i = 0; i < n; ++i) {
+        out[i] = x[i];
+    }
+}
+
 static int supply_f32_finite_(const float *x, size_t n)
 {
     size_t i;
@@ -39,6 +47,7 @@ int supply_f32_J(const float eta[3], float out[9])
         supply_f32_zero_(out, 9u);
         return SUPPLY_ERR_NULL;
     }
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
     if (!supply_f32_finite_(eta, 3u)) {
         supply_f32_zero_(out, 9u);
         return SUPPLY_ERR_NONFINITE;
@@ -47,19 +56,22 @@ int supply_f32_J(const float eta[3], float out[9])
         const float psi = eta[2];
         const float t0 = cosf(psi);
         const float t1 = sinf(psi);
-        out[0] = t0;
-        out[1] = -t1;
-        out[2] = 0.0f;
-        out[3] = t1;
-        out[4] = t0;
-        out[5] = 0.0f;
-        out[6] = 0.0f;
-        out[7] = 0.0f;
-        out[8] = 1.0f;
-    }
-    if (!supply_f32_finite_(out, 9u)) {
-        supply_f32_zero_(out, 9u);
-        return SUPPLY_ERR_RANGE;
+        float res[9];
+        res[0] = t0;
+        res[1] = -t1;
+        res[2] = 0.0f;
+        res[3] = t1;
+        res[4] = t0;
+        res[5] = 0.0f;
+        res[6] = 0.0f;
+        res[7] = 0.0f;
+        res[8] = 1.0f;
+        if (!supply_f32_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            supply_f32_zero_(out, 9u);
+            return supply_f32_finite_(eta, 3u) ? SUPPLY_ERR_RANGE : SUPPLY_ERR_NONFINITE;
+        }
+        supply_f32_copy_(out, res, 9u);
     }
     return SUPPLY_OK;
 }
@@ -92,29 +104,28 @@ int supply_f32_coriolis(const float nu[3], float out[9])
         supply_f32_zero_(out, 9u);
         return SUPPLY_ERR_NULL;
     }
-    if (!supply_f32_finite_(nu, 3u)) {
-        supply_f32_zero_(out, 9u);
-        return SUPPLY_ERR_NONFINITE;
-    }
     {
         const float v = nu[1];
         const float r = nu[2];
         const float t0 = -1.13412e+07f*v + 3.401568e+07f*r;
         const float u = nu[0];
         const float t1 = 6.7644e+06f*u;
-        out[0] = 0.0f;
-        out[1] = 0.0f;
-        out[2] = t0;
-        out[3] = 0.0f;
-        out[4] = 0.0f;
-        out[5] = t1;
-        out[6] = -t0;
-        out[7] = -t1;
-        out[8] = 0.0f;
-    }
-    if (!supply_f32_finite_(out, 9u)) {
-        supply_f32_zero_(out, 9u);
-        return SUPPLY_ERR_RANGE;
+        float res[9];
+        res[0] = 0.0f;
+        res[1] = 0.0f;
+        res[2] = t0;
+        res[3] = 0.0f;
+        res[4] = 0.0f;
+        res[5] = t1;
+        res[6] = -t0;
+        res[7] = -t1;
+        res[8] = 0.0f;
+        if (!supply_f32_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            supply_f32_zero_(out, 9u);
+            return supply_f32_finite_(nu, 3u) ? SUPPLY_ERR_RANGE : SUPPLY_ERR_NONFINITE;
+        }
+        supply_f32_copy_(out, res, 9u);
     }
     return SUPPLY_OK;
 }
@@ -128,24 +139,28 @@ int supply_f32_damping(const float nu[3], float out[9])
         supply_f32_zero_(out, 9u);
         return SUPPLY_ERR_NULL;
     }
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
     if (!supply_f32_finite_(nu, 3u)) {
         supply_f32_zero_(out, 9u);
         return SUPPLY_ERR_NONFINITE;
     }
     {
-        out[0] = 77071.05f;
-        out[1] = 0.0f;
-        out[2] = 0.0f;
-        out[3] = 0.0f;
-        out[4] = 254678.94f;
-        out[5] = -2.0341591e+06f;
-        out[6] = 0.0f;
-        out[7] = -672584.9f;
-        out[8] = 3.8500726e+08f;
-    }
-    if (!supply_f32_finite_(out, 9u)) {
-        supply_f32_zero_(out, 9u);
-        return SUPPLY_ERR_RANGE;
+        float res[9];
+        res[0] = 77071.05f;
+        res[1] = 0.0f;
+        res[2] = 0.0f;
+        res[3] = 0.0f;
+        res[4] = 254678.94f;
+        res[5] = -2.0341591e+06f;
+        res[6] = 0.0f;
+        res[7] = -672584.9f;
+        res[8] = 3.8500726e+08f;
+        if (!supply_f32_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            supply_f32_zero_(out, 9u);
+            return supply_f32_finite_(nu, 3u) ? SUPPLY_ERR_RANGE : SUPPLY_ERR_NONFINITE;
+        }
+        supply_f32_copy_(out, res, 9u);
     }
     return SUPPLY_OK;
 }
@@ -159,18 +174,22 @@ int supply_f32_restoring(const float eta[3], float out[3])
         supply_f32_zero_(out, 3u);
         return SUPPLY_ERR_NULL;
     }
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
     if (!supply_f32_finite_(eta, 3u)) {
         supply_f32_zero_(out, 3u);
         return SUPPLY_ERR_NONFINITE;
     }
     {
-        out[0] = 0.0f;
-        out[1] = 0.0f;
-        out[2] = 0.0f;
-    }
-    if (!supply_f32_finite_(out, 3u)) {
-        supply_f32_zero_(out, 3u);
-        return SUPPLY_ERR_RANGE;
+        float res[3];
+        res[0] = 0.0f;
+        res[1] = 0.0f;
+        res[2] = 0.0f;
+        if (!supply_f32_finite_(res, 3u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            supply_f32_zero_(out, 3u);
+            return supply_f32_finite_(eta, 3u) ? SUPPLY_ERR_RANGE : SUPPLY_ERR_NONFINITE;
+        }
+        supply_f32_copy_(out, res, 3u);
     }
     return SUPPLY_OK;
 }
@@ -184,7 +203,8 @@ int supply_f32_f_body(const float eta[3], const float p_b[3], const float tau[3]
         supply_f32_zero_(out, 6u);
         return SUPPLY_ERR_NULL;
     }
-    if (!supply_f32_finite_(eta, 3u) || !supply_f32_finite_(p_b, 3u) || !supply_f32_finite_(tau, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!supply_f32_finite_(eta, 3u)) {
         supply_f32_zero_(out, 6u);
         return SUPPLY_ERR_NONFINITE;
     }
@@ -201,16 +221,19 @@ int supply_f32_f_body(const float eta[3], const float p_b[3], const float tau[3]
         const float tau1 = tau[0];
         const float tau2 = tau[1];
         const float tau3 = tau[2];
-        out[0] = t0*t3 - t1*t4;
-        out[1] = t0*t4 + t1*t3;
-        out[2] = t2;
-        out[3] = tau1 - 0.011393627f*p_b1 + p_b2*t2;
-        out[4] = tau2 - 0.022982717f*p_b2 - 0.00017558543f*p_b3 - t2*(p_b1 - 2.0341591e+06f);
-        out[5] = tau3 - 0.088500194f*p_b3 - 0.2654388f*p_b2 - p_b2*t0 - t1*(-p_b1 - 672584.9f);
-    }
-    if (!supply_f32_finite_(out, 6u)) {
-        supply_f32_zero_(out, 6u);
-        return SUPPLY_ERR_RANGE;
+        float res[6];
+        res[0] = t0*t3 - t1*t4;
+        res[1] = t0*t4 + t1*t3;
+        res[2] = t2;
+        res[3] = tau1 - 0.011393627f*p_b1 + p_b2*t2;
+        res[4] = tau2 - 0.022982717f*p_b2 - 0.00017558543f*p_b3 - t2*(p_b1 - 2.0341591e+06f);
+        res[5] = tau3 - 0.088500194f*p_b3 - 0.2654388f*p_b2 - p_b2*t0 - t1*(-p_b1 - 672584.9f);
+        if (!supply_f32_finite_(res, 6u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            supply_f32_zero_(out, 6u);
+            return supply_f32_finite_(eta, 3u) && supply_f32_finite_(p_b, 3u) && supply_f32_finite_(tau, 3u) ? SUPPLY_ERR_RANGE : SUPPLY_ERR_NONFINITE;
+        }
+        supply_f32_copy_(out, res, 6u);
     }
     return SUPPLY_OK;
 }
@@ -224,7 +247,8 @@ int supply_f32_tau_body(const float eta[3], const float nu[3], const float eta_d
         supply_f32_zero_(tau, 3u);
         return SUPPLY_ERR_NULL;
     }
-    if (!supply_f32_finite_(eta, 3u) || !supply_f32_finite_(nu, 3u) || !supply_f32_finite_(eta_d, 3u) || !supply_f32_finite_(eta_d_dot, 3u) || !supply_f32_finite_(eta_d_ddot, 3u) || !supply_f32_finite_(gains->Lambda, 9u) || !supply_f32_finite_(gains->Pi, 9u) || !supply_f32_finite_(gains->Kd, 9u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!supply_f32_finite_(eta, 3u)) {
         supply_f32_zero_(tau, 3u);
         return SUPPLY_ERR_NONFINITE;
     }
@@ -296,13 +320,16 @@ int supply_f32_tau_body(const float eta[3], const float nu[3], const float eta_d
         const float Kd_31 = gains->Kd[6];
         const float Kd_32 = gains->Kd[7];
         const float Kd_33 = gains->Kd[8];
-        tau[0] = 6.7644e+06f*nu_r_dot1 + 77071.05f*nu_r1 + e1*(-Pi_11*t0 - Pi_21*t1) + e2*(-Pi_12*t0 - Pi_22*t1) + e3*(-Pi_13*t0 - Pi_23*t1) + t7*v_ref3 - Kd_11*t4 - Kd_12*t5 - Kd_13*t6;
-        tau[1] = -3.401568e+07f*nu_r_dot3 + 1.13412e+07f*nu_r_dot2 + 254678.94f*nu_r2 + e1*(Pi_11*t1 - Pi_21*t0) + e2*(Pi_12*t1 - Pi_22*t0) + e3*(Pi_13*t1 - Pi_23*t0) + v_ref3*(t8 - 2.0341591e+06f) - Kd_21*t4 - Kd_22*t5 - Kd_23*t6;
-        tau[2] = -3.401568e+07f*nu_r_dot2 + 4.452378e+09f*nu_r_dot3 + 3.8500726e+08f*v_ref3 + nu_r2*(-t8 - 672584.9f) - Kd_31*t4 - Kd_32*t5 - Kd_33*t6 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - nu_r1*t7;
-    }
-    if (!supply_f32_finite_(tau, 3u)) {
-        supply_f32_zero_(tau, 3u);
-        return SUPPLY_ERR_RANGE;
+        float res[3];
+        res[0] = 6.7644e+06f*nu_r_dot1 + 77071.05f*nu_r1 + e1*(-Pi_11*t0 - Pi_21*t1) + e2*(-Pi_12*t0 - Pi_22*t1) + e3*(-Pi_13*t0 - Pi_23*t1) + t7*v_ref3 - Kd_11*t4 - Kd_12*t5 - Kd_13*t6;
+        res[1] = -3.401568e+07f*nu_r_dot3 + 1.13412e+07f*nu_r_dot2 + 254678.94f*nu_r2 + e1*(Pi_11*t1 - Pi_21*t0) + e2*(Pi_12*t1 - Pi_22*t0) + e3*(Pi_13*t1 - Pi_23*t0) + v_ref3*(t8 - 2.0341591e+06f) - Kd_21*t4 - Kd_22*t5 - Kd_23*t6;
+        res[2] = -3.401568e+07f*nu_r_dot2 + 4.452378e+09f*nu_r_dot3 + 3.8500726e+08f*v_ref3 + nu_r2*(-t8 - 672584.9f) - Kd_31*t4 - Kd_32*t5 - Kd_33*t6 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - nu_r1*t7;
+        if (!supply_f32_finite_(res, 3u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            supply_f32_zero_(tau, 3u);
+            return supply_f32_finite_(eta, 3u) && supply_f32_finite_(nu, 3u) && supply_f32_finite_(eta_d, 3u) && supply_f32_finite_(eta_d_dot, 3u) && supply_f32_finite_(eta_d_ddot, 3u) && supply_f32_finite_(gains->Lambda, 9u) && supply_f32_finite_(gains->Pi, 9u) && supply_f32_finite_(gains->Kd, 9u) ? SUPPLY_ERR_RANGE : SUPPLY_ERR_NONFINITE;
+        }
+        supply_f32_copy_(tau, res, 3u);
     }
     return SUPPLY_OK;
 }
@@ -316,7 +343,8 @@ int supply_f32_tau_inertial(const float eta[3], const float nu[3], const float e
         supply_f32_zero_(tau, 3u);
         return SUPPLY_ERR_NULL;
     }
-    if (!supply_f32_finite_(eta, 3u) || !supply_f32_finite_(nu, 3u) || !supply_f32_finite_(eta_d, 3u) || !supply_f32_finite_(eta_d_dot, 3u) || !supply_f32_finite_(eta_d_ddot, 3u) || !supply_f32_finite_(gains->Lambda, 9u) || !supply_f32_finite_(gains->Pi, 9u) || !supply_f32_finite_(gains->Kd, 9u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!supply_f32_finite_(eta, 3u)) {
         supply_f32_zero_(tau, 3u);
         return SUPPLY_ERR_NONFINITE;
     }
@@ -392,13 +420,16 @@ int supply_f32_tau_inertial(const float eta[3], const float nu[3], const float e
         const float Kd_31 = gains->Kd[6];
         const float Kd_32 = gains->Kd[7];
         const float Kd_33 = gains->Kd[8];
-        tau[0] = 6.7644e+06f*nu_r_dot1 + 77071.05f*nu_r1 + t0*t10 + t1*t11 + t6*v_ref3;
-        tau[1] = -3.401568e+07f*nu_r_dot3 + 1.13412e+07f*nu_r_dot2 + 254678.94f*nu_r2 + t0*t11 + v_ref3*(t12 - 2.0341591e+06f) - t1*t10;
-        tau[2] = -3.401568e+07f*nu_r_dot2 + 4.452378e+09f*nu_r_dot3 + 3.8500726e+08f*v_ref3 + nu_r2*(-t12 - 672584.9f) - Kd_31*t7 - Kd_32*t8 - Kd_33*t9 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - nu_r1*t6;
-    }
-    if (!supply_f32_finite_(tau, 3u)) {
-        supply_f32_zero_(tau, 3u);
-        return SUPPLY_ERR_RANGE;
+        float res[3];
+        res[0] = 6.7644e+06f*nu_r_dot1 + 77071.05f*nu_r1 + t0*t10 + t1*t11 + t6*v_ref3;
+        res[1] = -3.401568e+07f*nu_r_dot3 + 1.13412e+07f*nu_r_dot2 + 254678.94f*nu_r2 + t0*t11 + v_ref3*(t12 - 2.0341591e+06f) - t1*t10;
+        res[2] = -3.401568e+07f*nu_r_dot2 + 4.452378e+09f*nu_r_dot3 + 3.8500726e+08f*v_ref3 + nu_r2*(-t12 - 672584.9f) - Kd_31*t7 - Kd_32*t8 - Kd_33*t9 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - nu_r1*t6;
+        if (!supply_f32_finite_(res, 3u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            supply_f32_zero_(tau, 3u);
+            return supply_f32_finite_(eta, 3u) && supply_f32_finite_(nu, 3u) && supply_f32_finite_(eta_d, 3u) && supply_f32_finite_(eta_d_dot, 3u) && supply_f32_finite_(eta_d_ddot, 3u) && supply_f32_finite_(gains->Lambda, 9u) && supply_f32_finite_(gains->Pi, 9u) && supply_f32_finite_(gains->Kd, 9u) ? SUPPLY_ERR_RANGE : SUPPLY_ERR_NONFINITE;
+        }
+        supply_f32_copy_(tau, res, 3u);
     }
     return SUPPLY_OK;
 }
