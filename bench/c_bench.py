@@ -7,7 +7,8 @@ writes a C++ harness that links all of them. Compilation: gcc 12 ``-std=c99 -O2`
 (Eigen 3.4). The harness has three modes:
 
     check   prints every implementation's output at the 8 test vectors (the equal-work check)
-    reject  (mode 3) ours only, every call given NaN in the last element of its last input: what the checks cost
+    arith   (mode 3) ours with every argument check removed (bench.c_bench.unchecked_source): the arithmetic alone;
+            ours minus it is what the checks cost on the fast path
     count   calls each function CALLS times (cycling the 8 vectors): run under valgrind --tool=callgrind,
             the inclusive cost of each entry point / CALLS is the instructions per call (libm included)
     time    REPS rounds; in each round every (implementation, function) runs BATCH calls, timed with
@@ -32,6 +33,11 @@ import numpy as np
 
 from bench.casadi_peer import FUNCTIONS
 
+#: An if-block of the generated C that returns: the NULL tests, the tests before the arithmetic, the pitch test and
+#: the test of the outputs (templates/c/source.c.j2), each with its slow path.
+_RETURNING_BLOCK = re.compile(r"^( *)if \(.*\) \{\n(?:\1    .*\n)*?\1\}\n", re.M)
+_CHECK_COMMENT = re.compile(r"^ */\* the pose and the input elements .*\*/\n", re.M)
+
 ROOT = Path(__file__).resolve().parent.parent
 C_FLAGS = ["-std=c99", "-O2"]
 CXX_FLAGS = ["-std=c++17", "-O2", "-I/usr/include/eigen3"]
@@ -52,6 +58,8 @@ def entry(impl: str, vessel: str, fn: str, precision: str) -> str:
     """The name of the function whose inclusive cost callgrind reports."""
     if impl == "ours":
         return f"{vessel}_{fn}" if precision == "double" else f"{vessel}_f32_{fn}"
+    if impl == "arith":
+        return f"arith_{vessel}_{fn}" if precision == "double" else f"arith_{vessel}_f32_{fn}"
     if impl == "casadi":
         return f"peer_{fn}" if precision == "double" else f"peerf_{fn}"
     return f"sf_{fn}_{'d' if precision == 'double' else 'f'}"
@@ -107,6 +115,9 @@ def harness(vessel: str, n: int, symforce: bool) -> str:
                 off += n
             call = f"{stem}_{fn}({', '.join(args)}{', g' if fn.startswith('tau') else ''}, out)"
             add(f"static int ours_{fn}_{suf}(const {T}* in, const {gt}* g, {T}* out) {{ return {call}; }}")
+            params = [f"const {T}*" for i in ins if i not in GAINS] + ([f"const {gt}*"] if fn.startswith("tau") else []) + [f"{T}*"]
+            add(f'extern "C" int arith_{stem}_{fn}({", ".join(params)});')
+            add(f"static int arith_{fn}_{suf}(const {T}* in, const {gt}* g, {T}* out) {{ (void)g; return arith_{call}; }}")
             if symforce:
                 sfargs = []
                 vi = mi = 0
@@ -154,6 +165,8 @@ def harness(vessel: str, n: int, symforce: bool) -> str:
             add("        for (int k = 0; k < 8; ++k) {")
             add(f'            ours_{fn}_{suf}(in[k], &g[k], out); std::printf("ours {fn} {suf} %d", k);')
             add(f'            for (int i = 0; i < {size}; ++i) std::printf(" %.17g", (double)out[i]); std::printf("\\n");')
+            add(f'            arith_{fn}_{suf}(in[k], &g[k], out); std::printf("arith {fn} {suf} %d", k);')
+            add(f'            for (int i = 0; i < {size}; ++i) std::printf(" %.17g", (double)out[i]); std::printf("\\n");')
             pre = "peer" if T == "double" else "peerf"
             add(f"            {pre}_{fn}(cargs[k], cres, g_iw, casadi_w<{T}>(), 0); std::printf(\"casadi {fn} {suf} %d\", k);")
             add(f'            for (int i = 0; i < {rows}; ++i) for (int j = 0; j < {cols}; ++j) std::printf(" %.17g", (double)out[j * {rows} + i]);')
@@ -164,14 +177,9 @@ def harness(vessel: str, n: int, symforce: bool) -> str:
                 add('            std::printf("\\n");')
             add("        }\n        return;\n    }")
             add("    int s = 0;")
-            # mode 3: ours only, rejected at the last element of its last input (every check runs): the cost of the checks
-            add(f"    if (mode == 3) {{ static {T} bad[8][{total}]; static {gt} gbad[8];")
-            add("        for (int k = 0; k < 8; ++k) { std::memcpy(bad[k], in[k], sizeof(bad[k])); gbad[k] = g[k]; }")
-            if fn.startswith("tau"):
-                add("        for (int k = 0; k < 8; ++k) gbad[k].Kd[N * N - 1] = (T)NAN;".replace("(T)", f"({T})"))
-            else:
-                add(f"        for (int k = 0; k < 8; ++k) bad[k][{total - 1}] = ({T})NAN;")
-            add(f"        for (int k = 0; k < calls; ++k) {{ s += ours_{fn}_{suf}(bad[k & 7], &gbad[k & 7], out); }}")
+            # mode 3: ours without its argument checks (the arithmetic alone), at the same inputs
+            add("    if (mode == 3) {")
+            add(f"        for (int k = 0; k < calls; ++k) {{ s += arith_{fn}_{suf}(in[k & 7], &g[k & 7], out); }}")
             add("        (void)s; return;\n    }")
             impls = [("ours", f"s += ours_{fn}_{suf}(in[k & 7], &g[k & 7], out)"), ("casadi", f"s += {pre}_{fn}(cargs[k & 7], cres, g_iw, casadi_w<{T}>(), 0)")]
             if symforce:
@@ -205,6 +213,37 @@ def harness(vessel: str, n: int, symforce: bool) -> str:
     return "\n".join(L) + "\n"
 
 
+def unchecked_source(sources: dict[str, str], stem: str, functions: tuple[str, ...]) -> str:
+    """The generated ``stem``_<fn> of ``functions``, every argument check removed, renamed arith_``stem``_<fn>.
+
+    ``sources`` maps a file name to its text (the lean and the analysis library of one precision). Each
+    function keeps its loads, its arithmetic and its stores in the generated order; what goes is every
+    if-block that returns an error (the NULL tests, the tests before the arithmetic, the pitch test, the
+    test of the outputs with its slow path). Raises if a check is left or a function is missing."""
+    out = [f'#include "{stem}.h"', "#include <math.h>", "#include <stddef.h>"]
+    helper_done: set[str] = set()
+    for fn in functions:
+        found = [(name, text) for name, text in sources.items() if f"\nint {stem}_{fn}(" in text]
+        if not found:
+            raise ValueError(f"{stem}_{fn} not found")
+        name, text = found[0]
+        start = text.index(f"\nint {stem}_{fn}(")
+        helper = name[:-2]
+        if helper not in helper_done:
+            m = re.search(rf"static void {helper}_copy_\(.*?\n\}}\n", text, flags=re.S)
+            if not m:
+                raise ValueError(f"{name}: no copy helper")
+            out.append(m.group(0))
+            helper_done.add(helper)
+        body = text[start + 1 : text.index("\n}\n", start) + 3]
+        body = _CHECK_COMMENT.sub("", _RETURNING_BLOCK.sub("", body))
+        returns = re.findall(r"return [^;]*;", body)
+        if returns != [f"return {stem.split('_f32')[0].upper()}_OK;"] or "_finite_(" in body or "_zero_(" in body:
+            raise ValueError(f"{stem}_{fn}: a check is left: {returns}")
+        out.append(body.replace(f"int {stem}_{fn}(", f"int arith_{stem}_{fn}(", 1))
+    return "\n".join(out) + "\n"
+
+
 @dataclass
 class CBench:
     """A built harness for one vessel."""
@@ -224,7 +263,10 @@ def build(
     for f in (generated / vessel / "c").iterdir():
         shutil.copy(f, work / f.name)
     libraries = [f"{vessel}.c", f"{vessel}_f32.c", f"{vessel}_analysis.c", f"{vessel}_analysis_f32.c"]
-    sources = [*libraries, *casadi_sources(functions, work)]
+    for stem, files in ((vessel, libraries[0::2]), (f"{vessel}_f32", libraries[1::2])):
+        texts = {f: (work / f).read_text() for f in files}
+        (work / f"arith_{stem}.c").write_text(unchecked_source(texts, stem, FUNCTIONS))
+    sources = [*libraries, f"arith_{vessel}.c", f"arith_{vessel}_f32.c", *casadi_sources(functions, work)]
     if sf_dir is not None:
         shutil.copytree(sf_dir, work / "sf", dirs_exist_ok=True)
     (work / "harness.cpp").write_text(harness(vessel, n, sf_dir is not None))
@@ -245,24 +287,28 @@ def check(b: CBench) -> dict[tuple[str, str, str], np.ndarray]:
     for line in out.splitlines():
         parts = line.split()
         rows.setdefault((parts[0], parts[1], parts[2]), []).append([float(x) for x in parts[4:]])
-    return {k: np.array(v) for k, v in rows.items()}
+    res = {k: np.array(v) for k, v in rows.items() if k[0] != "arith"}
+    for (impl, fn, suf), v in rows.items():
+        if impl == "arith" and not np.array_equal(np.array(v), res["ours", fn, suf]):
+            raise AssertionError(f"{b.vessel} {fn} {suf}: the unchecked copy computes other bits than the generated function")
+    return res
 
 
-def count(b: CBench, calls: int, reject: bool = False) -> dict[tuple[str, str, str], float]:
+def count(b: CBench, calls: int, arith: bool = False) -> dict[tuple[str, str, str], float]:
     """(impl, fn, precision) -> instructions per call, callgrind's inclusive cost / calls.
 
-    With ``reject``, only ours, each call rejected (ERR_NONFINITE) at the last element of its last input.
+    With ``arith``, only ours without its argument checks (impl "arith"): the arithmetic alone.
     """
-    cg = b.work / ("callgrind.reject.out" if reject else "callgrind.out")
+    cg = b.work / ("callgrind.arith.out" if arith else "callgrind.out")
     subprocess.run(
-        ["valgrind", "--tool=callgrind", f"--callgrind-out-file={cg}", str(b.exe), "3" if reject else "1", str(calls)],
+        ["valgrind", "--tool=callgrind", f"--callgrind-out-file={cg}", str(b.exe), "3" if arith else "1", str(calls)],
         cwd=b.work,
         check=True,
         capture_output=True,
     )
     ann = subprocess.run(["callgrind_annotate", "--inclusive=yes", "--threshold=100", str(cg)], capture_output=True, text=True, check=True).stdout
     names = {}
-    for impl in IMPLS:
+    for impl in (*IMPLS, "arith"):
         for fn in FUNCTIONS:
             for prec in ("double", "float"):
                 names[entry(impl, b.vessel, fn, prec)] = (impl, fn, prec)

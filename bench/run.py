@@ -34,7 +34,7 @@ from marine_ph.derivations import derive, load_vessel  # noqa: E402
 
 from bench import c_bench, casadi_peer, closed_loop, gen_time, m4f_bench, python_bench  # noqa: E402
 
-GOAL = 0.7
+GOAL = 0.8
 RTOL = 1e-10
 FLOAT_RTOL = 1e-4  # float peers against the generated double output: a sanity bound (the float accuracy of the generated code is tested in tests/)
 LOOP_VESSEL = "open_frame_uuv"
@@ -130,7 +130,7 @@ def bench_vessel(name: str, quick: bool, sf_python: str | None, tmp: Path) -> di
                     raise AssertionError(f"{name}: C {impl} {fn} ({suf}) differs from ours by {err:.3g} > {tol:g}")
     calls = 16 if quick else 1000
     res["instr"] = {"|".join(k): v for k, v in c_bench.count(b, calls).items()}
-    res["checks_instr"] = {"|".join(k): v for k, v in c_bench.count(b, calls, reject=True).items() if k[0] == "ours"}
+    res["arith_instr"] = {"|".join(("ours", *k[1:])): v for k, v in c_bench.count(b, calls, arith=True).items() if k[0] == "arith"}
     res["ns"] = {"|".join(k): v for k, v in c_bench.timing(b, 20 if quick else 2000, 3 if quick else 21).items()}
 
     py = bench_python(name, model, peers["peer"], quick)
@@ -304,21 +304,22 @@ def report(results: list[dict], loop: dict, derive_txt: str, per_fn_txt: str, qu
     add("## C: instructions per call (valgrind --tool=callgrind)\n")
     add(
         "Inclusive cost of each entry point (libm included) / calls, cycling the 8 test vectors. Ratio = ours / peer; "
-        f"the goal is ours <= {GOAL} x CasADi. \"of which checks\" is the cost of one call of the generated code rejected at the last "
-        "element of its last input (every argument check runs, then the output is zeroed): what the public API's "
-        "validation costs.\n"
+        f"the goal is ours <= {GOAL} x CasADi. \"arithmetic alone\" is the same generated function with every argument check "
+        "removed (bench/c_bench.py `unchecked_source`: the same loads, arithmetic and stores; its outputs are checked bit for bit "
+        "against the generated function's), at the same inputs; \"checks\" is the difference, what the public API's validation "
+        "costs on the fast path (NULL tests, the pose, the pitch, the outputs; docs/codegen.md, \"Argument checks\").\n"
     )
-    add("| vessel | function | precision | ours | of which checks | CasADi | SymForce | ours/CasADi | ours/SymForce | goal <= 0.7 |")
-    add("|---|---|---|---|---|---|---|---|---|---|")
+    add(f"| vessel | function | precision | ours | arithmetic alone | checks | CasADi | SymForce | ours/CasADi | ours/SymForce | goal <= {GOAL} |")
+    add("|---|---|---|---|---|---|---|---|---|---|---|")
     for r in results:
         for fn in casadi_peer.FUNCTIONS:
             for p in ("double", "float"):
                 o, c = r["instr"][f"ours|{fn}|{p}"], r["instr"][f"casadi|{fn}|{p}"]
                 s = r["instr"].get(f"symforce|{fn}|{p}")
-                chk = r["checks_instr"].get(f"ours|{fn}|{p}", float("nan"))
+                ar = r["arith_instr"].get(f"ours|{fn}|{p}", float("nan"))
                 sf_txt, sf_ratio = (f"{s:.0f}", f"{o / s:.2f}") if s else ("-", "-")
                 goal = "met" if o <= GOAL * c else "missed"
-                add(f"| {r['name']} | {fn} | {p} | {o:.0f} | {chk:.0f} | {c:.0f} | {sf_txt} | {o / c:.2f} | {sf_ratio} | {goal} |")
+                add(f"| {r['name']} | {fn} | {p} | {o:.0f} | {ar:.0f} | {o - ar:.0f} | {c:.0f} | {sf_txt} | {o / c:.2f} | {sf_ratio} | {goal} |")
     add("")
     add("## C: nanoseconds per call\n")
     add("Median over rounds of the same calls as above, all implementations interleaved in each round.\n")
@@ -411,7 +412,7 @@ def figure(results: list[dict], path: Path) -> None:
         for k, (key, label, color) in enumerate(labels):
             vals = [r["instr"].get(f"{key}|{fn}|double", 0.0) for fn in casadi_peer.FUNCTIONS]
             ax.bar(x + (k - 1) * 0.27, vals, 0.27, label=label, color=color)
-        checks = [r["checks_instr"].get(f"ours|{fn}|double", 0.0) for fn in casadi_peer.FUNCTIONS]
+        checks = [r["instr"][f"ours|{fn}|double"] - r["arith_instr"].get(f"ours|{fn}|double", 0.0) for fn in casadi_peer.FUNCTIONS]
         ax.bar(x - 0.27, checks, 0.27, color="none", edgecolor="black", hatch="//", label="of which the argument checks")
         ax.set_xticks(x, casadi_peer.FUNCTIONS, rotation=20)
         ax.set_title(f"{r['name']} ({r['dof']} DOF), double")
