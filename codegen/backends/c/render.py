@@ -14,6 +14,7 @@ from ...allocation import AllocationConstants, constants
 from ...context import REFERENCE_FIELDS, Context
 from ...printing import round_to_bits
 from ...program import Program
+from ...propagation import carried_inputs
 from ...spec import ETA_DOC, FunctionSpec, OutputSpec
 from ...templating import render
 from ...vectors import reference_run
@@ -43,10 +44,13 @@ class CFunction:
     spec: FunctionSpec
     cname: str
     params: tuple[CParam, ...]  # inputs, in API order; the gains become one struct parameter
-    checked: tuple[tuple[str, int], ...]  # (array expression, size) tested for NULL and finiteness
+    checked: tuple[tuple[str, int], ...]  # (array expression, size): every input, scanned on the slow path
+    explicit: tuple[tuple[str, int], ...]  # (array expression, size): runs tested before the arithmetic
     null_checked: tuple[str, ...]
     outputs: tuple[tuple[str, int], ...]  # (parameter, size) of each output array, in order
     body: tuple[str, ...]
+    res: str  # the local array of every output, tested for finiteness before the caller's outputs are written ("" without inputs)
+    copies: tuple[tuple[str, str, int], ...]  # (output parameter, offset expression into res, size)
     stores: tuple[str, ...]
     chart: bool
     ops: dict[str, int]
@@ -59,6 +63,11 @@ class CFunction:
         return ", ".join([p.decl for p in self.params] + [f"{self.scalar} {o}[{size}]" for o, size in self.outputs])
 
     @property
+    def scan(self) -> str:
+        """The C condition "every input element is finite" (the slow path's test)."""
+        return " && ".join(f"{self.helper}_finite_({a}, {n}u)" for a, n in self.checked)
+
+    @property
     def out(self) -> str:
         """The first output's parameter."""
         return self.outputs[0][0]
@@ -67,6 +76,19 @@ class CFunction:
     def out_size(self) -> int:
         """The number of output scalars, over every output array."""
         return sum(size for _, size in self.outputs)
+
+
+def _runs(src: str, symbols: tuple[sp.Symbol, ...], keep: frozenset[sp.Symbol]) -> list[tuple[str, int]]:
+    """Maximal runs of the elements of ``src`` that are not in ``keep``, as (pointer expression, length)."""
+    runs: list[tuple[str, int]] = []
+    start = None
+    for k, sym in enumerate((*symbols, None)):
+        if sym is not None and sym not in keep:
+            start = k if start is None else start
+        elif start is not None:
+            runs.append((src if start == 0 else f"{src} + {start}", k - start))
+            start = None
+    return runs
 
 
 def _identifier(name: str, reserved: set[str]) -> str:
@@ -97,6 +119,15 @@ def c_function(ctx: Context, prog: Program, cfg: CConfig) -> CFunction:
             params.append(CParam(inp.name, f"const {cfg.scalar} {inp.name}[{inp.size}]", inp.size, False))
             nulls.append(inp.name)
             checked.append((inp.name, inp.size))
+    # Tested before the arithmetic: the pose eta, whole (one early return on the data keeps cppcheck's
+    # analysis of the straight-line code fast: docs/codegen.md, "Argument checks"), and every input element
+    # that no output carries (codegen.propagation).
+    input_syms = [sym for inp in spec.inputs for sym in inp.symbols]
+    carrying = carried_inputs(input_syms, prog.body, prog.outputs)
+    explicit: list[tuple[str, int]] = []
+    for inp in spec.inputs:
+        keep = frozenset() if inp.name == "eta" else carrying
+        explicit.extend(_runs(f"gains->{inp.name}" if inp.is_gain else inp.name, inp.symbols, keep))
     reserved = {p.name for p in params} | {o for o, _ in outputs} | {"i", "gains"}
     names = {}
     seen: set[str] = set()
@@ -119,6 +150,7 @@ def c_function(ctx: Context, prog: Program, cfg: CConfig) -> CFunction:
                 load_of[sym] = f"const {cfg.scalar} {names[sym]} = {src}[{k}];"
     order = {sym: k for k, sym in enumerate(load_of)}
     body: list[str] = []
+    scan = " && ".join(f"{helper}_finite_({a}, {n}u)" for a, n in checked)
 
     def load(expr: sp.Expr) -> None:
         for sym in sorted((s for s in expr.free_symbols if s in load_of), key=order.__getitem__):
@@ -130,19 +162,35 @@ def c_function(ctx: Context, prog: Program, cfg: CConfig) -> CFunction:
         if prog.cth is not None and sym == prog.cth:
             body.append(f"if (!({cfg.fabs}({names[sym]}) >= {ctx.c_upper}{cfg.file_suffix.upper()}_SINGULAR_COS_THRESHOLD)) {{")
             body.extend(f"    {helper}_zero_({o}, {size}u);" for o, size in outputs)
-            body.append(f"    return {ctx.c_upper}_ERR_SINGULAR;")
+            body.append(f"    return {scan} ? {ctx.c_upper}_ERR_SINGULAR : {ctx.c_upper}_ERR_NONFINITE;")
             body.append("}")
-    for e in prog.outputs:
+    # The outputs go to a local array first: it is tested for finiteness before the caller's outputs are
+    # written, so that the slow path still reads the caller's inputs when an output aliases one.
+    res = _identifier("res", reserved | seen) if spec.inputs else ""
+    stores: list[str] = []
+    copies: list[tuple[str, str, int]] = []
+    if res:
+        body.append(f"{cfg.scalar} {res}[{len(prog.outputs)}];")
+    for k, e in enumerate(prog.outputs):
         load(e)
-    stores = [f"{o.name}[{k}] = {printer.doprint(e)};" for o in spec.outputs for k, e in enumerate(prog.outputs[o.offset : o.offset + o.size])]
+        if res:
+            body.append(f"{res}[{k}] = {printer.doprint(e)};")
+    for o in spec.outputs:
+        if res:
+            copies.append((o.name, res if o.offset == 0 else f"{res} + {o.offset}", o.size))
+        else:
+            stores.extend(f"{o.name}[{k}] = {printer.doprint(e)};" for k, e in enumerate(prog.outputs[o.offset : o.offset + o.size]))
     return CFunction(
         spec=spec,
         cname=f"{prefix}_{spec.name}",
         params=tuple(params),
         checked=tuple(checked),
+        explicit=tuple(explicit),
         null_checked=tuple(nulls),
         outputs=outputs,
         body=tuple(body),
+        res=res,
+        copies=tuple(copies),
         stores=tuple(stores),
         chart=prog.cth is not None,
         ops=ctx.ops[spec.name],

@@ -19,6 +19,14 @@ static void open_frame_uuv_zero_(double *out, size_t n)
     }
 }
 
+static void open_frame_uuv_copy_(double *out, const double *x, size_t n)
+{
+    size_t i;
+    for (i = 0; i < n; ++i) {
+        out[i] = x[i];
+    }
+}
+
 static int open_frame_uuv_finite_(const double *x, size_t n)
 {
     size_t i;
@@ -39,6 +47,7 @@ int open_frame_uuv_J(const double eta[3], double out[9])
         open_frame_uuv_zero_(out, 9u);
         return OPEN_FRAME_UUV_ERR_NULL;
     }
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
     if (!open_frame_uuv_finite_(eta, 3u)) {
         open_frame_uuv_zero_(out, 9u);
         return OPEN_FRAME_UUV_ERR_NONFINITE;
@@ -47,19 +56,22 @@ int open_frame_uuv_J(const double eta[3], double out[9])
         const double psi = eta[2];
         const double t0 = cos(psi);
         const double t1 = sin(psi);
-        out[0] = t0;
-        out[1] = -t1;
-        out[2] = 0.0;
-        out[3] = t1;
-        out[4] = t0;
-        out[5] = 0.0;
-        out[6] = 0.0;
-        out[7] = 0.0;
-        out[8] = 1.0;
-    }
-    if (!open_frame_uuv_finite_(out, 9u)) {
-        open_frame_uuv_zero_(out, 9u);
-        return OPEN_FRAME_UUV_ERR_RANGE;
+        double res[9];
+        res[0] = t0;
+        res[1] = -t1;
+        res[2] = 0.0;
+        res[3] = t1;
+        res[4] = t0;
+        res[5] = 0.0;
+        res[6] = 0.0;
+        res[7] = 0.0;
+        res[8] = 1.0;
+        if (!open_frame_uuv_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            open_frame_uuv_zero_(out, 9u);
+            return open_frame_uuv_finite_(eta, 3u) ? OPEN_FRAME_UUV_ERR_RANGE : OPEN_FRAME_UUV_ERR_NONFINITE;
+        }
+        open_frame_uuv_copy_(out, res, 9u);
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -92,29 +104,28 @@ int open_frame_uuv_coriolis(const double nu[3], double out[9])
         open_frame_uuv_zero_(out, 9u);
         return OPEN_FRAME_UUV_ERR_NULL;
     }
-    if (!open_frame_uuv_finite_(nu, 3u)) {
-        open_frame_uuv_zero_(out, 9u);
-        return OPEN_FRAME_UUV_ERR_NONFINITE;
-    }
     {
         const double v = nu[1];
         const double r = nu[2];
         const double t0 = 50.0*r + 404.0*v;
         const double u = nu[0];
         const double t1 = 290.0*u;
-        out[0] = 0.0;
-        out[1] = 0.0;
-        out[2] = -t0;
-        out[3] = 0.0;
-        out[4] = 0.0;
-        out[5] = t1;
-        out[6] = t0;
-        out[7] = -t1;
-        out[8] = 0.0;
-    }
-    if (!open_frame_uuv_finite_(out, 9u)) {
-        open_frame_uuv_zero_(out, 9u);
-        return OPEN_FRAME_UUV_ERR_RANGE;
+        double res[9];
+        res[0] = 0.0;
+        res[1] = 0.0;
+        res[2] = -t0;
+        res[3] = 0.0;
+        res[4] = 0.0;
+        res[5] = t1;
+        res[6] = t0;
+        res[7] = -t1;
+        res[8] = 0.0;
+        if (!open_frame_uuv_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            open_frame_uuv_zero_(out, 9u);
+            return open_frame_uuv_finite_(nu, 3u) ? OPEN_FRAME_UUV_ERR_RANGE : OPEN_FRAME_UUV_ERR_NONFINITE;
+        }
+        open_frame_uuv_copy_(out, res, 9u);
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -128,26 +139,30 @@ int open_frame_uuv_damping(const double nu[3], double out[9])
         open_frame_uuv_zero_(out, 9u);
         return OPEN_FRAME_UUV_ERR_NULL;
     }
-    if (!open_frame_uuv_finite_(nu, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!open_frame_uuv_finite_(nu + 2, 1u)) {
         open_frame_uuv_zero_(out, 9u);
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
     {
+        double res[9];
         const double v = nu[1];
+        res[0] = 268.0*fabs(v) + 95.0;
+        res[1] = 0.0;
+        res[2] = 0.0;
+        res[3] = 0.0;
         const double u = nu[0];
-        out[0] = 268.0*fabs(v) + 95.0;
-        out[1] = 0.0;
-        out[2] = 0.0;
-        out[3] = 0.0;
-        out[4] = 164.0*fabs(u) + 613.0;
-        out[5] = 0.0;
-        out[6] = 0.0;
-        out[7] = 0.0;
-        out[8] = 105.0;
-    }
-    if (!open_frame_uuv_finite_(out, 9u)) {
-        open_frame_uuv_zero_(out, 9u);
-        return OPEN_FRAME_UUV_ERR_RANGE;
+        res[4] = 164.0*fabs(u) + 613.0;
+        res[5] = 0.0;
+        res[6] = 0.0;
+        res[7] = 0.0;
+        res[8] = 105.0;
+        if (!open_frame_uuv_finite_(res, 9u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            open_frame_uuv_zero_(out, 9u);
+            return open_frame_uuv_finite_(nu, 3u) ? OPEN_FRAME_UUV_ERR_RANGE : OPEN_FRAME_UUV_ERR_NONFINITE;
+        }
+        open_frame_uuv_copy_(out, res, 9u);
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -161,18 +176,22 @@ int open_frame_uuv_restoring(const double eta[3], double out[3])
         open_frame_uuv_zero_(out, 3u);
         return OPEN_FRAME_UUV_ERR_NULL;
     }
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
     if (!open_frame_uuv_finite_(eta, 3u)) {
         open_frame_uuv_zero_(out, 3u);
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
     {
-        out[0] = 0.0;
-        out[1] = 0.0;
-        out[2] = 0.0;
-    }
-    if (!open_frame_uuv_finite_(out, 3u)) {
-        open_frame_uuv_zero_(out, 3u);
-        return OPEN_FRAME_UUV_ERR_RANGE;
+        double res[3];
+        res[0] = 0.0;
+        res[1] = 0.0;
+        res[2] = 0.0;
+        if (!open_frame_uuv_finite_(res, 3u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            open_frame_uuv_zero_(out, 3u);
+            return open_frame_uuv_finite_(eta, 3u) ? OPEN_FRAME_UUV_ERR_RANGE : OPEN_FRAME_UUV_ERR_NONFINITE;
+        }
+        open_frame_uuv_copy_(out, res, 3u);
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -186,7 +205,8 @@ int open_frame_uuv_f_body(const double eta[3], const double p_b[3], const double
         open_frame_uuv_zero_(out, 6u);
         return OPEN_FRAME_UUV_ERR_NULL;
     }
-    if (!open_frame_uuv_finite_(eta, 3u) || !open_frame_uuv_finite_(p_b, 3u) || !open_frame_uuv_finite_(tau, 3u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!open_frame_uuv_finite_(eta, 3u)) {
         open_frame_uuv_zero_(out, 6u);
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
@@ -200,19 +220,22 @@ int open_frame_uuv_f_body(const double eta[3], const double p_b[3], const double
         const double psi = eta[2];
         const double t3 = cos(psi);
         const double t4 = sin(psi);
+        double res[6];
+        res[0] = t0*t3 - t1*t4;
+        res[1] = t0*t4 + t1*t3;
+        res[2] = t2;
         const double tau1 = tau[0];
+        res[3] = tau1 + p_b2*t2 - t0*(268.0*fabs(t1) + 95.0);
         const double tau2 = tau[1];
+        res[4] = tau2 - p_b1*t2 - t1*(164.0*fabs(t0) + 613.0);
         const double tau3 = tau[2];
-        out[0] = t0*t3 - t1*t4;
-        out[1] = t0*t4 + t1*t3;
-        out[2] = t2;
-        out[3] = tau1 + p_b2*t2 - t0*(268.0*fabs(t1) + 95.0);
-        out[4] = tau2 - p_b1*t2 - t1*(164.0*fabs(t0) + 613.0);
-        out[5] = tau3 - 0.8345793657039428*p_b3 + 0.10328952545840875*p_b2 + p_b1*t1 - p_b2*t0;
-    }
-    if (!open_frame_uuv_finite_(out, 6u)) {
-        open_frame_uuv_zero_(out, 6u);
-        return OPEN_FRAME_UUV_ERR_RANGE;
+        res[5] = tau3 - 0.8345793657039428*p_b3 + 0.10328952545840875*p_b2 + p_b1*t1 - p_b2*t0;
+        if (!open_frame_uuv_finite_(res, 6u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            open_frame_uuv_zero_(out, 6u);
+            return open_frame_uuv_finite_(eta, 3u) && open_frame_uuv_finite_(p_b, 3u) && open_frame_uuv_finite_(tau, 3u) ? OPEN_FRAME_UUV_ERR_RANGE : OPEN_FRAME_UUV_ERR_NONFINITE;
+        }
+        open_frame_uuv_copy_(out, res, 6u);
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -226,7 +249,8 @@ int open_frame_uuv_tau_body(const double eta[3], const double nu[3], const doubl
         open_frame_uuv_zero_(tau, 3u);
         return OPEN_FRAME_UUV_ERR_NULL;
     }
-    if (!open_frame_uuv_finite_(eta, 3u) || !open_frame_uuv_finite_(nu, 3u) || !open_frame_uuv_finite_(eta_d, 3u) || !open_frame_uuv_finite_(eta_d_dot, 3u) || !open_frame_uuv_finite_(eta_d_ddot, 3u) || !open_frame_uuv_finite_(gains->Lambda, 9u) || !open_frame_uuv_finite_(gains->Pi, 9u) || !open_frame_uuv_finite_(gains->Kd, 9u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!open_frame_uuv_finite_(eta, 3u)) {
         open_frame_uuv_zero_(tau, 3u);
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
@@ -280,6 +304,7 @@ int open_frame_uuv_tau_body(const double eta[3], const double nu[3], const doubl
         const double t6 = r - v_ref3;
         const double t7 = 50.0*r + 404.0*v;
         const double t8 = 290.0*u;
+        double res[3];
         const double Pi_11 = gains->Pi[0];
         const double Pi_12 = gains->Pi[1];
         const double Pi_13 = gains->Pi[2];
@@ -289,22 +314,24 @@ int open_frame_uuv_tau_body(const double eta[3], const double nu[3], const doubl
         const double Kd_11 = gains->Kd[0];
         const double Kd_12 = gains->Kd[1];
         const double Kd_13 = gains->Kd[2];
+        res[0] = 290.0*nu_r_dot1 + e1*(-Pi_11*t0 - Pi_21*t1) + e2*(-Pi_12*t0 - Pi_22*t1) + e3*(-Pi_13*t0 - Pi_23*t1) + nu_r1*(268.0*fabs(v) + 95.0) - Kd_11*t4 - Kd_12*t5 - Kd_13*t6 - t7*v_ref3;
         const double Kd_21 = gains->Kd[3];
         const double Kd_22 = gains->Kd[4];
         const double Kd_23 = gains->Kd[5];
+        res[1] = 50.0*nu_r_dot3 + 404.0*nu_r_dot2 + e1*(Pi_11*t1 - Pi_21*t0) + e2*(Pi_12*t1 - Pi_22*t0) + e3*(Pi_13*t1 - Pi_23*t0) + nu_r2*(164.0*fabs(u) + 613.0) + t8*v_ref3 - Kd_21*t4 - Kd_22*t5 - Kd_23*t6;
         const double Pi_31 = gains->Pi[6];
         const double Pi_32 = gains->Pi[7];
         const double Pi_33 = gains->Pi[8];
         const double Kd_31 = gains->Kd[6];
         const double Kd_32 = gains->Kd[7];
         const double Kd_33 = gains->Kd[8];
-        tau[0] = 290.0*nu_r_dot1 + e1*(-Pi_11*t0 - Pi_21*t1) + e2*(-Pi_12*t0 - Pi_22*t1) + e3*(-Pi_13*t0 - Pi_23*t1) + nu_r1*(268.0*fabs(v) + 95.0) - Kd_11*t4 - Kd_12*t5 - Kd_13*t6 - t7*v_ref3;
-        tau[1] = 50.0*nu_r_dot3 + 404.0*nu_r_dot2 + e1*(Pi_11*t1 - Pi_21*t0) + e2*(Pi_12*t1 - Pi_22*t0) + e3*(Pi_13*t1 - Pi_23*t0) + nu_r2*(164.0*fabs(u) + 613.0) + t8*v_ref3 - Kd_21*t4 - Kd_22*t5 - Kd_23*t6;
-        tau[2] = 50.0*nu_r_dot2 + 105.0*v_ref3 + 132.0*nu_r_dot3 + nu_r1*t7 - Kd_31*t4 - Kd_32*t5 - Kd_33*t6 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - nu_r2*t8;
-    }
-    if (!open_frame_uuv_finite_(tau, 3u)) {
-        open_frame_uuv_zero_(tau, 3u);
-        return OPEN_FRAME_UUV_ERR_RANGE;
+        res[2] = 50.0*nu_r_dot2 + 105.0*v_ref3 + 132.0*nu_r_dot3 + nu_r1*t7 - Kd_31*t4 - Kd_32*t5 - Kd_33*t6 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - nu_r2*t8;
+        if (!open_frame_uuv_finite_(res, 3u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            open_frame_uuv_zero_(tau, 3u);
+            return open_frame_uuv_finite_(eta, 3u) && open_frame_uuv_finite_(nu, 3u) && open_frame_uuv_finite_(eta_d, 3u) && open_frame_uuv_finite_(eta_d_dot, 3u) && open_frame_uuv_finite_(eta_d_ddot, 3u) && open_frame_uuv_finite_(gains->Lambda, 9u) && open_frame_uuv_finite_(gains->Pi, 9u) && open_frame_uuv_finite_(gains->Kd, 9u) ? OPEN_FRAME_UUV_ERR_RANGE : OPEN_FRAME_UUV_ERR_NONFINITE;
+        }
+        open_frame_uuv_copy_(tau, res, 3u);
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -318,7 +345,8 @@ int open_frame_uuv_tau_inertial(const double eta[3], const double nu[3], const d
         open_frame_uuv_zero_(tau, 3u);
         return OPEN_FRAME_UUV_ERR_NULL;
     }
-    if (!open_frame_uuv_finite_(eta, 3u) || !open_frame_uuv_finite_(nu, 3u) || !open_frame_uuv_finite_(eta_d, 3u) || !open_frame_uuv_finite_(eta_d_dot, 3u) || !open_frame_uuv_finite_(eta_d_ddot, 3u) || !open_frame_uuv_finite_(gains->Lambda, 9u) || !open_frame_uuv_finite_(gains->Pi, 9u) || !open_frame_uuv_finite_(gains->Kd, 9u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!open_frame_uuv_finite_(eta, 3u)) {
         open_frame_uuv_zero_(tau, 3u);
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
@@ -388,19 +416,22 @@ int open_frame_uuv_tau_inertial(const double eta[3], const double nu[3], const d
         const double Kd_23 = gains->Kd[5];
         const double t11 = -Kd_21*t7 - Kd_22*t8 - Kd_23*t9 - Pi_21*e1 - Pi_22*e2 - Pi_23*e3;
         const double t12 = 290.0*u;
+        double res[3];
+        res[0] = 290.0*nu_r_dot1 + nu_r1*(268.0*fabs(v) + 95.0) + t0*t10 + t1*t11 - t6*v_ref3;
+        res[1] = 50.0*nu_r_dot3 + 404.0*nu_r_dot2 + nu_r2*(164.0*fabs(u) + 613.0) + t0*t11 + t12*v_ref3 - t1*t10;
         const double Pi_31 = gains->Pi[6];
         const double Pi_32 = gains->Pi[7];
         const double Pi_33 = gains->Pi[8];
         const double Kd_31 = gains->Kd[6];
         const double Kd_32 = gains->Kd[7];
         const double Kd_33 = gains->Kd[8];
-        tau[0] = 290.0*nu_r_dot1 + nu_r1*(268.0*fabs(v) + 95.0) + t0*t10 + t1*t11 - t6*v_ref3;
-        tau[1] = 50.0*nu_r_dot3 + 404.0*nu_r_dot2 + nu_r2*(164.0*fabs(u) + 613.0) + t0*t11 + t12*v_ref3 - t1*t10;
-        tau[2] = 50.0*nu_r_dot2 + 105.0*v_ref3 + 132.0*nu_r_dot3 + nu_r1*t6 - Kd_31*t7 - Kd_32*t8 - Kd_33*t9 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - nu_r2*t12;
-    }
-    if (!open_frame_uuv_finite_(tau, 3u)) {
-        open_frame_uuv_zero_(tau, 3u);
-        return OPEN_FRAME_UUV_ERR_RANGE;
+        res[2] = 50.0*nu_r_dot2 + 105.0*v_ref3 + 132.0*nu_r_dot3 + nu_r1*t6 - Kd_31*t7 - Kd_32*t8 - Kd_33*t9 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - nu_r2*t12;
+        if (!open_frame_uuv_finite_(res, 3u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            open_frame_uuv_zero_(tau, 3u);
+            return open_frame_uuv_finite_(eta, 3u) && open_frame_uuv_finite_(nu, 3u) && open_frame_uuv_finite_(eta_d, 3u) && open_frame_uuv_finite_(eta_d_dot, 3u) && open_frame_uuv_finite_(eta_d_ddot, 3u) && open_frame_uuv_finite_(gains->Lambda, 9u) && open_frame_uuv_finite_(gains->Pi, 9u) && open_frame_uuv_finite_(gains->Kd, 9u) ? OPEN_FRAME_UUV_ERR_RANGE : OPEN_FRAME_UUV_ERR_NONFINITE;
+        }
+        open_frame_uuv_copy_(tau, res, 3u);
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -421,7 +452,8 @@ int open_frame_uuv_tau_body_integral(const double eta[3], const double nu[3], co
         open_frame_uuv_zero_(z_dot, 3u);
         return OPEN_FRAME_UUV_ERR_NULL;
     }
-    if (!open_frame_uuv_finite_(eta, 3u) || !open_frame_uuv_finite_(nu, 3u) || !open_frame_uuv_finite_(eta_d, 3u) || !open_frame_uuv_finite_(eta_d_dot, 3u) || !open_frame_uuv_finite_(eta_d_ddot, 3u) || !open_frame_uuv_finite_(z, 3u) || !open_frame_uuv_finite_(gains->Lambda, 9u) || !open_frame_uuv_finite_(gains->Pi, 9u) || !open_frame_uuv_finite_(gains->Kd, 9u) || !open_frame_uuv_finite_(gains->Ki, 9u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!open_frame_uuv_finite_(eta, 3u)) {
         open_frame_uuv_zero_(tau, 3u);
         open_frame_uuv_zero_(z_dot, 3u);
         return OPEN_FRAME_UUV_ERR_NONFINITE;
@@ -488,6 +520,7 @@ int open_frame_uuv_tau_body_integral(const double eta[3], const double nu[3], co
         const double Ki_23 = gains->Ki[5];
         const double t11 = Ki_21*z1 + Ki_22*z2 + Ki_23*z3;
         const double t12 = 290.0*u;
+        double res[6];
         const double Pi_11 = gains->Pi[0];
         const double Pi_12 = gains->Pi[1];
         const double Pi_13 = gains->Pi[2];
@@ -497,9 +530,11 @@ int open_frame_uuv_tau_body_integral(const double eta[3], const double nu[3], co
         const double Kd_11 = gains->Kd[0];
         const double Kd_12 = gains->Kd[1];
         const double Kd_13 = gains->Kd[2];
+        res[0] = 290.0*nu_r_dot1 + e1*(-Pi_11*t0 - Pi_21*t1) + e2*(-Pi_12*t0 - Pi_22*t1) + e3*(-Pi_13*t0 - Pi_23*t1) + nu_r1*(268.0*fabs(v) + 95.0) - Kd_11*t6 - Kd_12*t7 - Kd_13*t8 - t0*t10 - t1*t11 - t9*v_ref3;
         const double Kd_21 = gains->Kd[3];
         const double Kd_22 = gains->Kd[4];
         const double Kd_23 = gains->Kd[5];
+        res[1] = 50.0*nu_r_dot3 + 404.0*nu_r_dot2 + e1*(Pi_11*t1 - Pi_21*t0) + e2*(Pi_12*t1 - Pi_22*t0) + e3*(Pi_13*t1 - Pi_23*t0) + nu_r2*(164.0*fabs(u) + 613.0) + t1*t10 + t12*v_ref3 - Kd_21*t6 - Kd_22*t7 - Kd_23*t8 - t0*t11;
         const double Pi_31 = gains->Pi[6];
         const double Pi_32 = gains->Pi[7];
         const double Pi_33 = gains->Pi[8];
@@ -509,17 +544,18 @@ int open_frame_uuv_tau_body_integral(const double eta[3], const double nu[3], co
         const double Ki_31 = gains->Ki[6];
         const double Ki_32 = gains->Ki[7];
         const double Ki_33 = gains->Ki[8];
-        tau[0] = 290.0*nu_r_dot1 + e1*(-Pi_11*t0 - Pi_21*t1) + e2*(-Pi_12*t0 - Pi_22*t1) + e3*(-Pi_13*t0 - Pi_23*t1) + nu_r1*(268.0*fabs(v) + 95.0) - Kd_11*t6 - Kd_12*t7 - Kd_13*t8 - t0*t10 - t1*t11 - t9*v_ref3;
-        tau[1] = 50.0*nu_r_dot3 + 404.0*nu_r_dot2 + e1*(Pi_11*t1 - Pi_21*t0) + e2*(Pi_12*t1 - Pi_22*t0) + e3*(Pi_13*t1 - Pi_23*t0) + nu_r2*(164.0*fabs(u) + 613.0) + t1*t10 + t12*v_ref3 - Kd_21*t6 - Kd_22*t7 - Kd_23*t8 - t0*t11;
-        tau[2] = 50.0*nu_r_dot2 + 105.0*v_ref3 + 132.0*nu_r_dot3 + nu_r1*t9 - Kd_31*t6 - Kd_32*t7 - Kd_33*t8 - Ki_31*z1 - Ki_32*z2 - Ki_33*z3 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - nu_r2*t12;
-        z_dot[0] = -t2 - v_ref1 + t0*u;
-        z_dot[1] = t3 - v_ref2;
-        z_dot[2] = r - v_ref3;
-    }
-    if (!open_frame_uuv_finite_(tau, 3u) || !open_frame_uuv_finite_(z_dot, 3u)) {
-        open_frame_uuv_zero_(tau, 3u);
-        open_frame_uuv_zero_(z_dot, 3u);
-        return OPEN_FRAME_UUV_ERR_RANGE;
+        res[2] = 50.0*nu_r_dot2 + 105.0*v_ref3 + 132.0*nu_r_dot3 + nu_r1*t9 - Kd_31*t6 - Kd_32*t7 - Kd_33*t8 - Ki_31*z1 - Ki_32*z2 - Ki_33*z3 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - nu_r2*t12;
+        res[3] = -t2 - v_ref1 + t0*u;
+        res[4] = t3 - v_ref2;
+        res[5] = r - v_ref3;
+        if (!open_frame_uuv_finite_(res, 6u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            open_frame_uuv_zero_(tau, 3u);
+            open_frame_uuv_zero_(z_dot, 3u);
+            return open_frame_uuv_finite_(eta, 3u) && open_frame_uuv_finite_(nu, 3u) && open_frame_uuv_finite_(eta_d, 3u) && open_frame_uuv_finite_(eta_d_dot, 3u) && open_frame_uuv_finite_(eta_d_ddot, 3u) && open_frame_uuv_finite_(z, 3u) && open_frame_uuv_finite_(gains->Lambda, 9u) && open_frame_uuv_finite_(gains->Pi, 9u) && open_frame_uuv_finite_(gains->Kd, 9u) && open_frame_uuv_finite_(gains->Ki, 9u) ? OPEN_FRAME_UUV_ERR_RANGE : OPEN_FRAME_UUV_ERR_NONFINITE;
+        }
+        open_frame_uuv_copy_(tau, res, 3u);
+        open_frame_uuv_copy_(z_dot, res + 3, 3u);
     }
     return OPEN_FRAME_UUV_OK;
 }
@@ -540,7 +576,8 @@ int open_frame_uuv_tau_inertial_integral(const double eta[3], const double nu[3]
         open_frame_uuv_zero_(z_dot, 3u);
         return OPEN_FRAME_UUV_ERR_NULL;
     }
-    if (!open_frame_uuv_finite_(eta, 3u) || !open_frame_uuv_finite_(nu, 3u) || !open_frame_uuv_finite_(eta_d, 3u) || !open_frame_uuv_finite_(eta_d_dot, 3u) || !open_frame_uuv_finite_(eta_d_ddot, 3u) || !open_frame_uuv_finite_(z, 3u) || !open_frame_uuv_finite_(gains->Lambda, 9u) || !open_frame_uuv_finite_(gains->Pi, 9u) || !open_frame_uuv_finite_(gains->Kd, 9u) || !open_frame_uuv_finite_(gains->Ki, 9u)) {
+    /* the pose and the input elements that no output carries (docs/codegen.md, "Argument checks"); every other input is tested through the outputs */
+    if (!open_frame_uuv_finite_(eta, 3u)) {
         open_frame_uuv_zero_(tau, 3u);
         open_frame_uuv_zero_(z_dot, 3u);
         return OPEN_FRAME_UUV_ERR_NONFINITE;
@@ -624,6 +661,9 @@ int open_frame_uuv_tau_inertial_integral(const double eta[3], const double nu[3]
         const double Kd_23 = gains->Kd[5];
         const double t16 = -Kd_21*t11 - Kd_22*t12 - Kd_23*t14 - Pi_21*e1 - Pi_22*e2 - Pi_23*e3;
         const double t17 = 290.0*u;
+        double res[6];
+        res[0] = 290.0*nu_r_dot1 + nu_r1*(268.0*fabs(v) + 95.0) + t0*t15 + t1*t16 - t0*t9 - t1*t10 - t8*v_ref3;
+        res[1] = 50.0*nu_r_dot3 + 404.0*nu_r_dot2 + nu_r2*(164.0*fabs(u) + 613.0) + t0*t16 + t1*t9 + t17*v_ref3 - t0*t10 - t1*t15;
         const double Pi_31 = gains->Pi[6];
         const double Pi_32 = gains->Pi[7];
         const double Pi_33 = gains->Pi[8];
@@ -633,17 +673,18 @@ int open_frame_uuv_tau_inertial_integral(const double eta[3], const double nu[3]
         const double Ki_31 = gains->Ki[6];
         const double Ki_32 = gains->Ki[7];
         const double Ki_33 = gains->Ki[8];
-        tau[0] = 290.0*nu_r_dot1 + nu_r1*(268.0*fabs(v) + 95.0) + t0*t15 + t1*t16 - t0*t9 - t1*t10 - t8*v_ref3;
-        tau[1] = 50.0*nu_r_dot3 + 404.0*nu_r_dot2 + nu_r2*(164.0*fabs(u) + 613.0) + t0*t16 + t1*t9 + t17*v_ref3 - t0*t10 - t1*t15;
-        tau[2] = 50.0*nu_r_dot2 + 105.0*v_ref3 + 132.0*nu_r_dot3 + nu_r1*t8 - Kd_31*t11 - Kd_32*t12 - Kd_33*t14 - Ki_31*z1 - Ki_32*z2 - Ki_33*z3 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - nu_r2*t17;
-        z_dot[0] = -t2 - v_ref1 + t0*u;
-        z_dot[1] = t3 - v_ref2;
-        z_dot[2] = r + t13;
-    }
-    if (!open_frame_uuv_finite_(tau, 3u) || !open_frame_uuv_finite_(z_dot, 3u)) {
-        open_frame_uuv_zero_(tau, 3u);
-        open_frame_uuv_zero_(z_dot, 3u);
-        return OPEN_FRAME_UUV_ERR_RANGE;
+        res[2] = 50.0*nu_r_dot2 + 105.0*v_ref3 + 132.0*nu_r_dot3 + nu_r1*t8 - Kd_31*t11 - Kd_32*t12 - Kd_33*t14 - Ki_31*z1 - Ki_32*z2 - Ki_33*z3 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - nu_r2*t17;
+        res[3] = -t2 - v_ref1 + t0*u;
+        res[4] = t3 - v_ref2;
+        res[5] = r + t13;
+        if (!open_frame_uuv_finite_(res, 6u)) {
+            /* a NaN or infinite input, or an overflow: the slow path tells them apart */
+            open_frame_uuv_zero_(tau, 3u);
+            open_frame_uuv_zero_(z_dot, 3u);
+            return open_frame_uuv_finite_(eta, 3u) && open_frame_uuv_finite_(nu, 3u) && open_frame_uuv_finite_(eta_d, 3u) && open_frame_uuv_finite_(eta_d_dot, 3u) && open_frame_uuv_finite_(eta_d_ddot, 3u) && open_frame_uuv_finite_(z, 3u) && open_frame_uuv_finite_(gains->Lambda, 9u) && open_frame_uuv_finite_(gains->Pi, 9u) && open_frame_uuv_finite_(gains->Kd, 9u) && open_frame_uuv_finite_(gains->Ki, 9u) ? OPEN_FRAME_UUV_ERR_RANGE : OPEN_FRAME_UUV_ERR_NONFINITE;
+        }
+        open_frame_uuv_copy_(tau, res, 3u);
+        open_frame_uuv_copy_(z_dot, res + 3, 3u);
     }
     return OPEN_FRAME_UUV_OK;
 }
