@@ -28,8 +28,8 @@ from dataclasses import dataclass
 import sympy as sp
 
 from .function import Function, function
-from .inertial import coriolis_inertial, mass_matrix_inertial_dot
-from .kinematics import ANGLE_MASK
+from .inertial import coriolis_from_momentum, coriolis_inertial, mass_matrix_inertial_dot
+from .kinematics import ANGLE_MASK, inverse_rate_times, jacobian_times, transpose_times
 from .kinetics import gradient
 from .model import Model
 
@@ -91,6 +91,46 @@ def body_controller(m: Model, s: ControllerSymbols) -> Function:
     p_r^b = M J^-1 (eta_d_dot - Lambda eta~) (eq. auxiliarreference, corrected), its time derivative
     along the measured motion, tau_ff = p_r_dot + J^T dP/deta + [E^b + D] M^-1 p_r,
     tau_fb = -J^T Pi eta~ - Kd M^-1 sigma.
+
+    Written with nu_r = M^-1 p_r^b = J^-1 v_ref and the two J^T terms applied to one vector:
+        tau = M nu_r_dot + (C(nu) + D(nu)) nu_r + J^T (dP/deta - Pi eta~) - Kd (nu - nu_r),
+        nu_r_dot = J^-1 (eta_d_ddot - Lambda eta~_dot) + (J^-1)_dot v_ref,
+    with (J^-1)_dot v_ref in closed form (:func:`derivations.kinematics.inverse_rate_times`).
+    :func:`body_controller_composed` is the law as Proposition 3 reads (the reference the catalog checks it against).
+    """
+    n, kin = m.dof, m.kin
+    names = ("e", "v_ref", "nu_r", "eta_dot_m", "e_dot", "nu_r_dot", "p_m", "w_fb", "tau_fb")
+    e, v_ref, nu_r, eta_dot, e_dot, nu_r_dot, p_m, w, tau_fb = (_symbols(p, n) for p in names)
+    steps = [
+        (e, wrapped_error(n, kin.eta, s.eta_d)),
+        (v_ref, s.eta_d_dot - s.Lambda * e),
+        (nu_r, kin.J_inv * v_ref),  # M^-1 p_r^b
+        (eta_dot, jacobian_times(kin, kin.nu)),
+        (e_dot, eta_dot - s.eta_d_dot),
+        # M^-1 p_r^b_dot
+        (nu_r_dot, kin.J_inv * (s.eta_d_ddot - s.Lambda * e_dot) + inverse_rate_times(kin, v_ref, nu_r, eta_dot)),
+        (p_m, (m.M + m.M.T) / 2 * kin.nu),  # C(nu) = C over the momentum M nu (derivations.inertial.coriolis_from_momentum)
+        (w, gradient(m.P, kin.eta) - s.Pi * e),
+        (tau_fb, transpose_times(kin, w)),
+    ]
+    tau = m.M * nu_r_dot + (coriolis_from_momentum(p_m) + m.D) * nu_r + tau_fb - s.Kd * (kin.nu - nu_r)
+    return function(
+        "tau_body",
+        _inputs(m, s),
+        tau,
+        "eq:controlaw1",
+        "Body-frame v-dPBC tracking law (Proposition 3, Corollary 1), corrected: body-frame force tau.",
+        steps,
+    )
+
+
+def body_controller_composed(m: Model, s: ControllerSymbols) -> Function:
+    """tau_body composed as Proposition 3 reads (eq. controlaw, eq. controlaw1, corrected, errata E2): the reference the catalog
+    checks :func:`body_controller` against.
+
+    p_r^b = M J^-1 (eta_d_dot - Lambda eta~) (eq. auxiliarreference, corrected), its time derivative
+    along the measured motion, tau_ff = p_r_dot + J^T dP/deta + [E^b + D] M^-1 p_r,
+    tau_fb = -J^T Pi eta~ - Kd M^-1 sigma.
     """
     n, kin = m.dof, m.kin
     e, v_ref, nu_r, eta_dot, e_dot, nu_r_dot = (_symbols(p, n) for p in ("e", "v_ref", "nu_r", "eta_dot_m", "e_dot", "nu_r_dot"))
@@ -107,14 +147,7 @@ def body_controller(m: Model, s: ControllerSymbols) -> Function:
     g = kin.J.T * gradient(m.P, kin.eta)  # = g(eta) by Assumption 1
     tau_ff = p_r_dot + g + (m.C + m.D) * nu_r
     tau_fb = -kin.J.T * s.Pi * e - s.Kd * (kin.nu - nu_r)  # M^-1 sigma = nu - nu_r
-    return function(
-        "tau_body",
-        _inputs(m, s),
-        tau_ff + tau_fb,
-        "eq:controlaw1",
-        "Body-frame v-dPBC tracking law (Proposition 3, Corollary 1), corrected: body-frame force tau.",
-        steps,
-    )
+    return function("tau_body_composed", _inputs(m, s), tau_ff + tau_fb, "eq:controlaw1", "Proposition 3 composed (reference).", steps)
 
 
 def inertial_controller(m: Model, s: ControllerSymbols) -> Function:
@@ -128,7 +161,8 @@ def inertial_controller(m: Model, s: ControllerSymbols) -> Function:
     J^T M_eta_dot v_ref = -(M Omega + Omega^T M) nu_r, J^T E v_ref = (C + Omega^T M) nu_r and
     J^T D^H v_ref = D nu_r, so J^T J^-T = I drops out exactly and
         tau = M nu_r_dot + (C(nu) + D(nu)) nu_r + J^T (dP/deta - Pi eta~ - Kd (eta_dot - v_ref)),
-        nu_r_dot = J^-1 (eta_d_ddot - Lambda eta~_dot) - Omega(eta, nu) nu_r.
+        nu_r_dot = J^-1 (eta_d_ddot - Lambda eta~_dot) + (J^-1)_dot v_ref,
+    with (J^-1)_dot v_ref = -Omega(eta, nu) nu_r in closed form (:func:`derivations.kinematics.inverse_rate_times`).
     :func:`inertial_controller_composed` is the same law composed of the inertial-frame matrices
     (the reference the catalog checks it against).
     """
@@ -138,13 +172,13 @@ def inertial_controller(m: Model, s: ControllerSymbols) -> Function:
     steps = [
         (e, wrapped_error(n, kin.eta, s.eta_d)),
         (v_ref, s.eta_d_dot - s.Lambda * e),  # M_eta^-1 p_r
-        (eta_dot, kin.J * kin.nu),  # M_eta^-1 p
+        (eta_dot, jacobian_times(kin, kin.nu)),  # M_eta^-1 p
         (e_dot, eta_dot - s.eta_d_dot),
         (nu_r, kin.J_inv * v_ref),
-        (nu_r_dot, kin.J_inv * (s.eta_d_ddot - s.Lambda * e_dot) - kin.Omega * nu_r),  # J^-1 d/dt v_ref + (J^-1)_dot v_ref
+        (nu_r_dot, kin.J_inv * (s.eta_d_ddot - s.Lambda * e_dot) + inverse_rate_times(kin, v_ref, nu_r, eta_dot)),  # J^-1 d/dt v_ref + (J^-1)_dot v_ref
     ]
     tau_eta_fb = gradient(m.P, kin.eta) - s.Pi * e - s.Kd * (eta_dot - v_ref)  # M_eta^-1 sigma = eta_dot - v_ref
-    tau = m.M * nu_r_dot + (m.C + m.D) * nu_r + kin.J.T * tau_eta_fb
+    tau = m.M * nu_r_dot + (m.C + m.D) * nu_r + transpose_times(kin, tau_eta_fb)
     return function(
         "tau_inertial",
         _inputs(m, s),

@@ -18,10 +18,11 @@ import numpy as np
 import sympy as sp
 
 from . import inertial
-from .controllers import controller_symbols, inertial_controller_composed
+from .controllers import body_controller_composed, controller_symbols, inertial_controller_composed
 from .identity_registry import Identity, registrar
 from .identity_residuals import norm, rel
 from .identity_samples import SAMPLES, Samples, control_samples
+from .kinematics import ANGLE_MASK, inverse_rate_times, jacobian_times, transpose_times
 from .kinetics import gradient, m2c
 from .model import Model
 
@@ -39,6 +40,27 @@ def trig_zero(residual: sp.Matrix, angle: sp.Symbol) -> tuple[float, str]:
     for e in residual:
         poly = sp.expand(e.xreplace({sp.cos(angle): c, sp.sin(angle): s}))
         if poly != 0 and sp.expand(sp.rem(poly, unit, s)) != 0:
+            return float("inf"), f"residual {e}"
+    return 0.0, "exact"
+
+
+def trig_zero_angles(residual: sp.Matrix, angles: list[sp.Symbol]) -> tuple[float, str]:
+    """Exact zero test of a matrix of rational functions in cos, sin, tan of several angles.
+
+    tan = sin/cos; each entry's numerator is reduced modulo cos^2 + sin^2 - 1 of every angle (the
+    relations have coprime leading terms sin^2, so the successive remainders are a normal form).
+    """
+    cs = [sp.symbols(f"_c{k} _s{k}", real=True) for k in range(len(angles))]
+    rep = {}
+    for a, (c, s) in zip(angles, cs):
+        rep.update({sp.cos(a): c, sp.sin(a): s, sp.tan(a): s / c})
+    for e in residual:
+        num = sp.expand(sp.numer(sp.together(e.xreplace(rep))))
+        for c, s in cs:
+            if num == 0:
+                break
+            num = sp.expand(sp.rem(num, s**2 + c**2 - 1, s))
+        if num != 0:
             return float("inf"), f"residual {e}"
     return 0.0, "exact"
 
@@ -209,5 +231,51 @@ def _tau_inertial(m: Model, s: Samples) -> tuple[float, str]:
     key = "tau_inertial", id(m.M), id(m.kin)
     if key not in cache:
         cache[key] = inertial_controller_composed(m, controller_symbols(m.dof)).numeric()(*args)
+    want = cache[key]
+    return rel(got, want), ""
+
+
+@identity(
+    "eq:FossenmodelLagrange/inverse-rate",
+    "(J^-1)_dot v = [nu_r,1 x nu_2; phi_dot (0, nu_r6, -nu_r5) - theta_dot v_6 (cos theta, sin theta sin phi, sin theta cos phi)] "
+    "(3 DOF: -r S(e_3) nu_r), nu_r = J^-1 v, equals the chain-rule (J^-1)_dot v along eta_dot = J nu",
+    "symbolic",
+)
+def _inverse_rate(m: Model, s: Samples) -> tuple[float, str]:
+    kin = m.kin
+    v = sp.Matrix(sp.symbols([f"_v{i + 1}" for i in range(m.dof)], real=True))
+    eta_dot = kin.J * kin.nu
+    closed = inverse_rate_times(kin, v, kin.J_inv * v, eta_dot)
+    chain = (kin.J_inv_dot * v).xreplace(dict(zip(kin.eta_dot, eta_dot)))
+    return trig_zero_angles(closed - chain, [a for a, angle in zip(kin.eta, ANGLE_MASK[m.dof]) if angle])
+
+
+@identity(
+    "eq:FossenmodelLagrange/products",
+    "J nu and J^T w with the Euler-rate block factored, T nu_2 = (p + sin(theta) k, q cos(phi) - r sin(phi), k), "
+    "k = (q sin(phi) + r cos(phi))/cos(theta), and T^T w_2 over k = (sin(theta) w_4 + w_6)/cos(theta), equal J nu and J^T w",
+    "symbolic",
+)
+def _products(m: Model, s: Samples) -> tuple[float, str]:
+    kin = m.kin
+    w = sp.Matrix(sp.symbols([f"_w{i + 1}" for i in range(m.dof)], real=True))
+    residual = sp.Matrix.vstack(jacobian_times(kin, kin.nu) - kin.J * kin.nu, transpose_times(kin, w) - kin.J.T * w)
+    return trig_zero_angles(residual, [a for a, angle in zip(kin.eta, ANGLE_MASK[m.dof]) if angle])
+
+
+@identity(
+    "eq:controlaw1/structured",
+    "tau_body = M nu_r_dot + (C + D) nu_r + J^T (dP/deta - Pi eta~) - Kd (nu - nu_r), nu_r = J^-1 v_ref, "
+    "nu_r_dot = J^-1 (eta_d_ddot - Lambda eta~_dot) + (J^-1)_dot v_ref, equals Proposition 3 composed: "
+    "p_r^b_dot + J^T dP/deta + (C + D) M^-1 p_r^b - (J^T Pi) eta~ - Kd M^-1 sigma",
+)
+def _tau_body(m: Model, s: Samples) -> tuple[float, str]:
+    c = control_samples(s)
+    args = (s.eta, s.nu, *c.ref, *c.gains)
+    got = s.eval("tau_body", *args)
+    cache = s.__dict__.setdefault("_structure_reference", {})
+    key = "tau_body", id(m.M), id(m.kin)
+    if key not in cache:
+        cache[key] = body_controller_composed(m, controller_symbols(m.dof)).numeric()(*args)
     want = cache[key]
     return rel(got, want), ""

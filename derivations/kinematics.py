@@ -159,6 +159,55 @@ class Kinematics:
         return -self.Omega * self.J_inv
 
 
+def jacobian_times(kin: Kinematics, nu: sp.Matrix) -> sp.Matrix:
+    """J(eta) nu with the Euler-rate block factored (eq. FossenmodelLagrange).
+
+    T(Theta) nu_2 = (p + sin(theta) k, q cos(phi) - r sin(phi), k), k = (q sin(phi) + r cos(phi)) / cos(theta):
+    the entries tan(theta) sin(phi), tan(theta) cos(phi), sin(phi)/cos(theta), cos(phi)/cos(theta) of T share k.
+    """
+    if kin.dof == 3:
+        return kin.J * nu
+    phi, theta = kin.eta[3], kin.eta[4]
+    p, q, r = nu[3], nu[4], nu[5]
+    k = (q * sp.sin(phi) + r * sp.cos(phi)) / sp.cos(theta)
+    return sp.Matrix.vstack(kin.J[:3, :3] * nu[:3, 0], sp.Matrix([p + sp.sin(theta) * k, q * sp.cos(phi) - r * sp.sin(phi), k]))
+
+
+def transpose_times(kin: Kinematics, w: sp.Matrix) -> sp.Matrix:
+    """J(eta)^T w with the Euler-rate block factored (eq. FossenmodelLagrange).
+
+    T(Theta)^T w_2 = (w_4, sin(phi) k + cos(phi) w_5, cos(phi) k - sin(phi) w_5), k = (sin(theta) w_4 + w_6) / cos(theta).
+    """
+    if kin.dof == 3:
+        return kin.J.T * w
+    phi, theta = kin.eta[3], kin.eta[4]
+    k = (sp.sin(theta) * w[3] + w[5]) / sp.cos(theta)
+    rot = kin.J[:3, :3].T * w[:3, 0]
+    return sp.Matrix.vstack(rot, sp.Matrix([w[3], sp.sin(phi) * k + sp.cos(phi) * w[4], sp.cos(phi) * k - sp.sin(phi) * w[4]]))
+
+
+def inverse_rate_times(kin: Kinematics, v: sp.Matrix, nu_r: sp.Matrix, eta_dot: sp.Matrix) -> sp.Matrix:
+    """(J^-1)_dot v along eta_dot = J(eta) nu, in closed form, given nu_r = J^-1 v and eta_dot (eq. FossenmodelLagrange).
+
+    ``nu_r`` and ``eta_dot`` stand for J^-1(eta) v and J(eta) nu (the symbols of earlier steps, or those expressions).
+    3 DOF: (R^T)_dot v = -r S(e_3) R^T v = -Omega nu_r. 6 DOF, J^-1 = blockdiag(R^T, T^-1):
+    (R^T)_dot v_1 = -S(omega) R^T v_1 = nu_r,1 x omega (R_dot = R S(omega), omega = nu_2), and
+    (T^-1)_dot v_2 = phi_dot dT^-1/dphi v_2 + theta_dot dT^-1/dtheta v_2
+                   = phi_dot (0, nu_r6, -nu_r5) - theta_dot v_6 (cos(theta), sin(theta) sin(phi), sin(theta) cos(phi)),
+    with dT^-1/dphi v_2 = -S(e_1) T^-1 v_2 and T^-1 independent of psi. Products with v and nu_r are taken vector-first:
+    no matrix is formed.
+    """
+    if kin.dof == 3:
+        return -kin.Omega * nu_r
+    phi, theta = kin.eta[3], kin.eta[4]
+    omega = kin.nu[3:, 0]
+    rot = nu_r[:3, 0].cross(omega)
+    a = eta_dot[4] * v[5]
+    b = sp.sin(theta) * a
+    eul = sp.Matrix([-sp.cos(theta) * a, eta_dot[3] * nu_r[5] - sp.sin(phi) * b, -eta_dot[3] * nu_r[4] - sp.cos(phi) * b])
+    return sp.Matrix.vstack(rot, eul)
+
+
 def time_derivative(mat: sp.Matrix, q: sp.Matrix, q_dot: sp.Matrix) -> sp.Matrix:
     """d/dt of a matrix function of q along q_dot: sum_i dmat/dq_i q_dot_i."""
     out = sp.zeros(*mat.shape)

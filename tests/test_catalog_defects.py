@@ -17,7 +17,7 @@ from collections.abc import Callable
 import numpy as np
 import pytest
 import sympy as sp
-from marine_ph.derivations import bounds, identity_rows_control, identity_rows_integral, integral
+from marine_ph.derivations import bounds, identity_rows_control, identity_rows_integral, identity_rows_structure, integral
 from marine_ph.derivations.identities import CATALOG, Samples
 from marine_ph.derivations.identity_samples import control_samples
 
@@ -149,15 +149,28 @@ def parameter(frame: str, key: str, symmetric: bool = False) -> Defect:
     return make
 
 
-def patched(target: str, value: Callable[[object], object]) -> Callable[[str, pytest.MonkeyPatch], tuple[object, Samples]]:
-    """A wrong helper of identity_rows_control (a claimed rate, a metric rate), replaced for the row's run."""
+def patched(target: str, value: Callable[[object], object], module: object = identity_rows_control) -> Callable[[str, pytest.MonkeyPatch], tuple[object, Samples]]:
+    """A wrong helper of identity_rows_control (a claimed rate, a metric rate) or of ``module``, replaced for the row's run."""
 
     def make(craft: str, monkeypatch: pytest.MonkeyPatch) -> tuple[object, Samples]:
-        original = getattr(identity_rows_control, target)
-        monkeypatch.setattr(identity_rows_control, target, value(original))
+        original = getattr(module, target)
+        monkeypatch.setattr(module, target, value(original))
         return model(craft), samples(craft)
 
     return make
+
+
+def _last_entry_off(helper: Callable) -> Callable:
+    """A closed-form kinematic product whose last entry is off by a part in a thousand of the last entry of its vector argument
+    (times the heading rate for (J^-1)_dot v), as a wrong coefficient would be."""
+
+    def wrong(kin: object, vec: sp.Matrix, *rest: sp.Matrix) -> sp.Matrix:
+        out = sp.Matrix(helper(kin, vec, *rest))
+        scale = kin.nu[-1] if rest else 1  # type: ignore[attr-defined]
+        out[-1] += scale * vec[-1] / 1000
+        return out
+
+    return wrong
 
 
 def _rate_above_the_metric(rates: Callable) -> Callable:
@@ -252,6 +265,9 @@ DEFECTS: dict[str, Defect | Callable[[str, pytest.MonkeyPatch], tuple[object, Sa
     "eq:pH-inertial-alternative/structured": structured("E"),
     "eq:Coriolis-centripetal-Body/momentum": structured("f_body"),
     "eq:controlaw1-inertial/structured": function("tau_inertial"),
+    "eq:FossenmodelLagrange/inverse-rate": patched("inverse_rate_times", _last_entry_off, identity_rows_structure),
+    "eq:FossenmodelLagrange/products": patched("transpose_times", _last_entry_off, identity_rows_structure),
+    "eq:controlaw1/structured": function("tau_body"),
     "eq:pH-inertial-Hamiltonian": function("H_inertial"),
     "eq:virtualcontrolsystemTheorem/body": function("tau_body"),
     "eq:virtualcontrolsystemTheorem/inertial": function("tau_inertial"),
@@ -282,6 +298,7 @@ EXTRA = [
     ("eq:Cortiolis-Smatrix/Mdot-2C", function("C_eta")),
     ("eq:matricesequations-inertial/structured", structured("S_L_alt")),
     ("eq:pH-inertial-alternative/structured", structured("S_H")),
+    ("eq:FossenmodelLagrange/products", patched("jacobian_times", _last_entry_off, identity_rows_structure)),
 ]
 
 

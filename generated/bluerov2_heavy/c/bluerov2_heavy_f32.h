@@ -179,7 +179,7 @@ int bluerov2_heavy_f32_f_body(const float eta[6], const float p_b[6], const floa
  *   tau[6] (output): vector of 6; body-frame force and moment tau in {b}; N and N m
  *
  * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_F32_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
- * Cost after CSE: 312 add/sub, 383 mul, 1 div, 15 libm calls.
+ * Cost after CSE: 252 add/sub, 283 mul, 1 div, 15 libm calls.
  */
 int bluerov2_heavy_f32_tau_body(const float eta[6], const float nu[6], const float eta_d[6], const float eta_d_dot[6], const float eta_d_ddot[6], const bluerov2_heavy_f32_gains_t *gains, float tau[6]);
 
@@ -198,7 +198,7 @@ int bluerov2_heavy_f32_tau_body(const float eta[6], const float nu[6], const flo
  *   tau[6] (output): vector of 6; body-frame force and moment tau in {b}; N and N m
  *
  * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_F32_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
- * Cost after CSE: 259 add/sub, 302 mul, 1 div, 15 libm calls.
+ * Cost after CSE: 252 add/sub, 284 mul, 1 div, 15 libm calls.
  */
 int bluerov2_heavy_f32_tau_inertial(const float eta[6], const float nu[6], const float eta_d[6], const float eta_d_dot[6], const float eta_d_ddot[6], const bluerov2_heavy_f32_gains_t *gains, float tau[6]);
 

@@ -3927,7 +3927,7 @@ def tau_body(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda=None, Pi=None, Kd=Non
     Returns:
         array of shape (6,) (batch axis first for a batch); body-frame force and moment tau in {b}; N and N m.
 
-    Cost after CSE: 312 add/sub, 383 mul, 1 div, 15 calls.
+    Cost after CSE: 252 add/sub, 283 mul, 1 div, 15 calls.
     """
     if Lambda is None:
         Lambda = DEFAULT_GAINS["Lambda"]
@@ -3974,75 +3974,71 @@ def tau_body(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda=None, Pi=None, Kd=Non
             t14 = t13*t2 - t5*t9
             nu_r2 = t12*v_ref2 + t14*v_ref1 + t7*t8
             t15 = t11 + t10*t2
-            t16 = t13 - t2*t5*t9
-            t17 = -t16
-            nu_r3 = t15*v_ref1 + t17*v_ref2 + t8*t9
-            nu_r4 = v_ref4 - t2*v_ref6
+            t16 = -t13 + t2*t5*t9
+            nu_r3 = t15*v_ref1 + t16*v_ref2 + t8*t9
+            t17 = t2*v_ref6
+            nu_r4 = v_ref4 - t17
             t18 = cth*v_ref6
             nu_r5 = t18*t7 + t9*v_ref5
             nu_r6 = t18*t9 - t7*v_ref5
             eta_dot_m1 = t14*v + t15*w + t4*u
-            eta_dot_m2 = t12*v + t17*w + t6*u
+            eta_dot_m2 = t12*v + t16*w + t6*u
             t19 = cth*t7
             t20 = cth*t9
             eta_dot_m3 = t19*v + t20*w - t2*u
             t21 = 1.0/cth
-            t22 = q*t7
-            t23 = t21*t22
-            t24 = r*t9
-            t25 = t21*t24
-            eta_dot_m4 = p + t2*t23 + t2*t25
-            t26 = q*t9 - r*t7
-            eta_dot_m6 = t23 + t25
+            t22 = t21*(q*t7 + r*t9)
+            eta_dot_m4 = p + t2*t22
+            eta_dot_m5 = q*t9 - r*t7
             e_dot1 = eta_dot_m1 - eta_d_dot1
             e_dot2 = eta_dot_m2 - eta_d_dot2
             e_dot3 = eta_dot_m3 - eta_d_dot3
             e_dot4 = eta_dot_m4 - eta_d_dot4
-            e_dot5 = t26 - eta_d_dot5
-            e_dot6 = eta_dot_m6 - eta_d_dot6
-            t27 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3 - Lambda_34*e_dot4 - Lambda_35*e_dot5 - Lambda_36*e_dot6
-            t28 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3 - Lambda_14*e_dot4 - Lambda_15*e_dot5 - Lambda_16*e_dot6
-            t29 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3 - Lambda_24*e_dot4 - Lambda_25*e_dot5 - Lambda_26*e_dot6
-            nu_r_dot1 = nu_r2*r + t28*t4 + t29*t6 - nu_r3*q - t2*t27
-            nu_r_dot2 = nu_r3*p + t12*t29 + t14*t28 + t19*t27 - nu_r1*r
-            nu_r_dot3 = nu_r1*q + t15*t28 + t17*t29 + t20*t27 - nu_r2*p
-            t30 = t26*t7
-            t31 = nu_r6*t26
-            t32 = eta_d_ddot6 - Lambda_61*e_dot1 - Lambda_62*e_dot2 - Lambda_63*e_dot3 - Lambda_64*e_dot4 - Lambda_65*e_dot5 - Lambda_66*e_dot6
-            nu_r_dot4 = eta_d_ddot4 - Lambda_41*e_dot1 - Lambda_42*e_dot2 - Lambda_43*e_dot3 - Lambda_44*e_dot4 - Lambda_45*e_dot5 - Lambda_46*e_dot6 - nu_r5*t30 - t2*t32 - t31*t9
-            t33 = t7*t7
-            t34 = t2*t21
-            t35 = eta_d_ddot5 - Lambda_51*e_dot1 - Lambda_52*e_dot2 - Lambda_53*e_dot3 - Lambda_54*e_dot4 - Lambda_55*e_dot5 - Lambda_56*e_dot6
-            t36 = p + t34*(t22 + t24)
-            nu_r_dot5 = t19*t32 + t35*t9 - nu_r6*(-t36 + t2*t21*t26*t7*t9) - nu_r5*t26*t33*t34
-            t37 = t9*t9
-            t38 = t34*t9
-            nu_r_dot6 = -nu_r5*(t36 + t30*t38) - t35*t7 + cth*t32*t9 - t31*t34*t37
-            t39 = 32.18*w
-            t40 = 20.62*v
-            t41 = u - nu_r1
-            t42 = v - nu_r2
-            t43 = w - nu_r3
-            t44 = p - nu_r4
-            t45 = q - nu_r5
-            t46 = r - nu_r6
-            t47 = 19.86*u
-            t48 = -t14
-            t49 = -t12
-            t50 = -t15
-            t51 = 0.365*q
-            t52 = 0.449*p
-            t53 = 1.31588*t2
-            t54 = t21*t7
-            t55 = t34*t7
-            t56 = t21*t9
+            e_dot5 = eta_dot_m5 - eta_d_dot5
+            e_dot6 = t22 - eta_d_dot6
+            t23 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3 - Lambda_34*e_dot4 - Lambda_35*e_dot5 - Lambda_36*e_dot6
+            t24 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3 - Lambda_14*e_dot4 - Lambda_15*e_dot5 - Lambda_16*e_dot6
+            t25 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3 - Lambda_24*e_dot4 - Lambda_25*e_dot5 - Lambda_26*e_dot6
+            nu_r_dot1 = nu_r2*r + t24*t4 + t25*t6 - nu_r3*q - t2*t23
+            nu_r_dot2 = nu_r3*p + t12*t25 + t14*t24 + t19*t23 - nu_r1*r
+            nu_r_dot3 = nu_r1*q + t15*t24 + t16*t25 + t20*t23 - nu_r2*p
+            t26 = eta_d_ddot6 - Lambda_61*e_dot1 - Lambda_62*e_dot2 - Lambda_63*e_dot3 - Lambda_64*e_dot4 - Lambda_65*e_dot5 - Lambda_66*e_dot6
+            nu_r_dot4 = eta_d_ddot4 - Lambda_41*e_dot1 - Lambda_42*e_dot2 - Lambda_43*e_dot3 - Lambda_44*e_dot4 - Lambda_45*e_dot5 - Lambda_46*e_dot6 - eta_dot_m5*t18 - t2*t26
+            t27 = eta_dot_m5*t17
+            t28 = eta_d_ddot5 - Lambda_51*e_dot1 - Lambda_52*e_dot2 - Lambda_53*e_dot3 - Lambda_54*e_dot4 - Lambda_55*e_dot5 - Lambda_56*e_dot6
+            nu_r_dot5 = eta_dot_m4*nu_r6 + t19*t26 + t28*t9 - t27*t7
+            nu_r_dot6 = -eta_dot_m4*nu_r5 - t27*t9 - t28*t7 + cth*t26*t9
+            p_m1 = 19.86*u
+            p_m2 = 20.62*v
+            p_m3 = 32.18*w
+            p_m4 = 0.449*p
+            p_m5 = 0.365*q
+            p_m6 = 0.592*r
+            w_fb1 = -Pi_11*e1 - Pi_12*e2 - Pi_13*e3 - Pi_14*e4 - Pi_15*e5 - Pi_16*e6
+            w_fb2 = -Pi_21*e1 - Pi_22*e2 - Pi_23*e3 - Pi_24*e4 - Pi_25*e5 - Pi_26*e6
+            w_fb3 = -Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - Pi_34*e4 - Pi_35*e5 - Pi_36*e6 - 0.982
+            w_fb4 = -Pi_41*e1 - Pi_42*e2 - Pi_43*e3 - Pi_44*e4 - Pi_45*e5 - Pi_46*e6 + 1.31588*cth*t7
+            w_fb5 = -Pi_51*e1 - Pi_52*e2 - Pi_53*e3 - Pi_54*e4 - Pi_55*e5 - Pi_56*e6 + 1.31588*t2*t9
+            w_fb6 = -Pi_61*e1 - Pi_62*e2 - Pi_63*e3 - Pi_64*e4 - Pi_65*e5 - Pi_66*e6
+            tau_fb1 = t4*w_fb1 + t6*w_fb2 - t2*w_fb3
+            tau_fb2 = t12*w_fb2 + t14*w_fb1 + t19*w_fb3
+            tau_fb3 = t15*w_fb1 + t16*w_fb2 + t20*w_fb3
+            t29 = w_fb6 + t2*w_fb4
+            tau_fb5 = t9*w_fb5 + t21*t29*t7
+            tau_fb6 = -t7*w_fb5 + t21*t29*t9
+            t30 = u - nu_r1
+            t31 = v - nu_r2
+            t32 = w - nu_r3
+            t33 = p - nu_r4
+            t34 = q - nu_r5
+            t35 = r - nu_r6
             values = [
-                0.982*t2 + 19.86*nu_r_dot1 + e1*(Pi_31*t2 - Pi_11*t4 - Pi_21*t6) + e2*(Pi_32*t2 - Pi_12*t4 - Pi_22*t6) + e3*(Pi_33*t2 - Pi_13*t4 - Pi_23*t6) + e4*(Pi_34*t2 - Pi_14*t4 - Pi_24*t6) + e5*(Pi_35*t2 - Pi_15*t4 - Pi_25*t6) + e6*(Pi_36*t2 - Pi_16*t4 - Pi_26*t6) + nu_r1*(141.0*abs(u) + 13.7) + nu_r5*t39 - Kd_11*t41 - Kd_12*t42 - Kd_13*t43 - Kd_14*t44 - Kd_15*t45 - Kd_16*t46 - nu_r6*t40,
-                -0.982*t19 + 20.62*nu_r_dot2 + e1*(Pi_11*t48 + Pi_21*t49 - Pi_31*t19) + e2*(Pi_12*t48 + Pi_22*t49 - Pi_32*t19) + e3*(Pi_13*t48 + Pi_23*t49 - Pi_33*t19) + e4*(Pi_14*t48 + Pi_24*t49 - Pi_34*t19) + e5*(Pi_15*t48 + Pi_25*t49 - Pi_35*t19) + e6*(Pi_16*t48 + Pi_26*t49 - Pi_36*t19) + nu_r6*t47 - Kd_21*t41 - Kd_22*t42 - Kd_23*t43 - Kd_24*t44 - Kd_25*t45 - Kd_26*t46 - nu_r4*t39 + 217.0*nu_r2*abs(v),
-                -0.982*t20 + 32.18*nu_r_dot3 + e1*(Pi_11*t50 + Pi_21*t16 - Pi_31*t20) + e2*(Pi_12*t50 + Pi_22*t16 - Pi_32*t20) + e3*(Pi_13*t50 + Pi_23*t16 - Pi_33*t20) + e4*(Pi_14*t50 + Pi_24*t16 - Pi_34*t20) + e5*(Pi_15*t50 + Pi_25*t16 - Pi_35*t20) + e6*(Pi_16*t50 + Pi_26*t16 - Pi_36*t20) + nu_r3*(190.0*abs(w) + 33.0) + nu_r4*t40 - Kd_31*t41 - Kd_32*t42 - Kd_33*t43 - Kd_34*t44 - Kd_35*t45 - Kd_36*t46 - nu_r5*t47,
-                0.449*nu_r_dot4 - Kd_41*t41 - Kd_42*t42 - Kd_43*t43 - Kd_44*t44 - Kd_45*t45 - Kd_46*t46 - Pi_41*e1 - Pi_42*e2 - Pi_43*e3 - Pi_44*e4 - Pi_45*e5 - Pi_46*e6 - nu_r3*t40 - nu_r6*t51 + 0.592*nu_r5*r + 1.19*nu_r4*abs(p) + 32.18*nu_r2*w + 1.31588*cth*t7,
-                0.365*nu_r_dot5 + e1*(-Pi_41*t55 - Pi_51*t9 - Pi_61*t54) + e2*(-Pi_42*t55 - Pi_52*t9 - Pi_62*t54) + e3*(-Pi_43*t55 - Pi_53*t9 - Pi_63*t54) + e4*(-Pi_44*t55 - Pi_54*t9 - Pi_64*t54) + e5*(-Pi_45*t55 - Pi_55*t9 - Pi_65*t54) + e6*(-Pi_46*t55 - Pi_56*t9 - Pi_66*t54) + nu_r3*t47 + nu_r5*(0.47*abs(q) + 0.8) + nu_r6*t52 + t33*t53 + t37*t53 - Kd_51*t41 - Kd_52*t42 - Kd_53*t43 - Kd_54*t44 - Kd_55*t45 - Kd_56*t46 - nu_r1*t39 - 0.592*nu_r4*r,
-                0.592*nu_r_dot6 + e1*(Pi_51*t7 - Pi_41*t38 - Pi_61*t56) + e2*(Pi_52*t7 - Pi_42*t38 - Pi_62*t56) + e3*(Pi_53*t7 - Pi_43*t38 - Pi_63*t56) + e4*(Pi_54*t7 - Pi_44*t38 - Pi_64*t56) + e5*(Pi_55*t7 - Pi_45*t38 - Pi_65*t56) + e6*(Pi_56*t7 - Pi_46*t38 - Pi_66*t56) + nu_r1*t40 + nu_r4*t51 - Kd_61*t41 - Kd_62*t42 - Kd_63*t43 - Kd_64*t44 - Kd_65*t45 - Kd_66*t46 - nu_r2*t47 - nu_r5*t52 + 1.5*nu_r6*abs(r),
+                tau_fb1 + 19.86*nu_r_dot1 + nu_r1*(141.0*abs(u) + 13.7) + nu_r5*p_m3 - Kd_11*t30 - Kd_12*t31 - Kd_13*t32 - Kd_14*t33 - Kd_15*t34 - Kd_16*t35 - nu_r6*p_m2,
+                tau_fb2 + 20.62*nu_r_dot2 + nu_r6*p_m1 - Kd_21*t30 - Kd_22*t31 - Kd_23*t32 - Kd_24*t33 - Kd_25*t34 - Kd_26*t35 - nu_r4*p_m3 + 217.0*nu_r2*abs(v),
+                tau_fb3 + 32.18*nu_r_dot3 + nu_r3*(190.0*abs(w) + 33.0) + nu_r4*p_m2 - Kd_31*t30 - Kd_32*t31 - Kd_33*t32 - Kd_34*t33 - Kd_35*t34 - Kd_36*t35 - nu_r5*p_m1,
+                w_fb4 + 0.449*nu_r_dot4 + nu_r2*p_m3 + nu_r5*p_m6 - Kd_41*t30 - Kd_42*t31 - Kd_43*t32 - Kd_44*t33 - Kd_45*t34 - Kd_46*t35 - nu_r3*p_m2 - nu_r6*p_m5 + 1.19*nu_r4*abs(p),
+                tau_fb5 + 0.365*nu_r_dot5 + nu_r3*p_m1 + nu_r5*(0.47*abs(q) + 0.8) + nu_r6*p_m4 - Kd_51*t30 - Kd_52*t31 - Kd_53*t32 - Kd_54*t33 - Kd_55*t34 - Kd_56*t35 - nu_r1*p_m3 - nu_r4*p_m6,
+                tau_fb6 + 0.592*nu_r_dot6 + nu_r1*p_m2 + nu_r4*p_m5 - Kd_61*t30 - Kd_62*t31 - Kd_63*t32 - Kd_64*t33 - Kd_65*t34 - Kd_66*t35 - nu_r2*p_m1 - nu_r5*p_m4 + 1.5*nu_r6*abs(r),
             ]
         except (ArithmeticError, ValueError):
             pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
@@ -4225,75 +4221,71 @@ def tau_body(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda=None, Pi=None, Kd=Non
     t14 = t13*t2 - t5*t9
     nu_r2 = t12*v_ref2 + t14*v_ref1 + t7*t8
     t15 = t11 + t10*t2
-    t16 = t13 - t2*t5*t9
-    t17 = -t16
-    nu_r3 = t15*v_ref1 + t17*v_ref2 + t8*t9
-    nu_r4 = v_ref4 - t2*v_ref6
+    t16 = -t13 + t2*t5*t9
+    nu_r3 = t15*v_ref1 + t16*v_ref2 + t8*t9
+    t17 = t2*v_ref6
+    nu_r4 = v_ref4 - t17
     t18 = cth*v_ref6
     nu_r5 = t18*t7 + t9*v_ref5
     nu_r6 = t18*t9 - t7*v_ref5
     eta_dot_m1 = t14*v + t15*w + t4*u
-    eta_dot_m2 = t12*v + t17*w + t6*u
+    eta_dot_m2 = t12*v + t16*w + t6*u
     t19 = cth*t7
     t20 = cth*t9
     eta_dot_m3 = t19*v + t20*w - t2*u
     t21 = 1.0/cth
-    t22 = q*t7
-    t23 = t21*t22
-    t24 = r*t9
-    t25 = t21*t24
-    eta_dot_m4 = p + t2*t23 + t2*t25
-    t26 = q*t9 - r*t7
-    eta_dot_m6 = t23 + t25
+    t22 = t21*(q*t7 + r*t9)
+    eta_dot_m4 = p + t2*t22
+    eta_dot_m5 = q*t9 - r*t7
     e_dot1 = eta_dot_m1 - eta_d_dot1
     e_dot2 = eta_dot_m2 - eta_d_dot2
     e_dot3 = eta_dot_m3 - eta_d_dot3
     e_dot4 = eta_dot_m4 - eta_d_dot4
-    e_dot5 = t26 - eta_d_dot5
-    e_dot6 = eta_dot_m6 - eta_d_dot6
-    t27 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3 - Lambda_34*e_dot4 - Lambda_35*e_dot5 - Lambda_36*e_dot6
-    t28 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3 - Lambda_14*e_dot4 - Lambda_15*e_dot5 - Lambda_16*e_dot6
-    t29 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3 - Lambda_24*e_dot4 - Lambda_25*e_dot5 - Lambda_26*e_dot6
-    nu_r_dot1 = nu_r2*r + t28*t4 + t29*t6 - nu_r3*q - t2*t27
-    nu_r_dot2 = nu_r3*p + t12*t29 + t14*t28 + t19*t27 - nu_r1*r
-    nu_r_dot3 = nu_r1*q + t15*t28 + t17*t29 + t20*t27 - nu_r2*p
-    t30 = t26*t7
-    t31 = nu_r6*t26
-    t32 = eta_d_ddot6 - Lambda_61*e_dot1 - Lambda_62*e_dot2 - Lambda_63*e_dot3 - Lambda_64*e_dot4 - Lambda_65*e_dot5 - Lambda_66*e_dot6
-    nu_r_dot4 = eta_d_ddot4 - Lambda_41*e_dot1 - Lambda_42*e_dot2 - Lambda_43*e_dot3 - Lambda_44*e_dot4 - Lambda_45*e_dot5 - Lambda_46*e_dot6 - nu_r5*t30 - t2*t32 - t31*t9
-    t33 = t7*t7
-    t34 = t2*t21
-    t35 = eta_d_ddot5 - Lambda_51*e_dot1 - Lambda_52*e_dot2 - Lambda_53*e_dot3 - Lambda_54*e_dot4 - Lambda_55*e_dot5 - Lambda_56*e_dot6
-    t36 = p + t34*(t22 + t24)
-    nu_r_dot5 = t19*t32 + t35*t9 - nu_r6*(-t36 + t2*t21*t26*t7*t9) - nu_r5*t26*t33*t34
-    t37 = t9*t9
-    t38 = t34*t9
-    nu_r_dot6 = -nu_r5*(t36 + t30*t38) - t35*t7 + cth*t32*t9 - t31*t34*t37
-    t39 = 32.18*w
-    t40 = 20.62*v
-    t41 = u - nu_r1
-    t42 = v - nu_r2
-    t43 = w - nu_r3
-    t44 = p - nu_r4
-    t45 = q - nu_r5
-    t46 = r - nu_r6
-    t47 = 19.86*u
-    t48 = -t14
-    t49 = -t12
-    t50 = -t15
-    t51 = 0.365*q
-    t52 = 0.449*p
-    t53 = 1.31588*t2
-    t54 = t21*t7
-    t55 = t34*t7
-    t56 = t21*t9
+    e_dot5 = eta_dot_m5 - eta_d_dot5
+    e_dot6 = t22 - eta_d_dot6
+    t23 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3 - Lambda_34*e_dot4 - Lambda_35*e_dot5 - Lambda_36*e_dot6
+    t24 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3 - Lambda_14*e_dot4 - Lambda_15*e_dot5 - Lambda_16*e_dot6
+    t25 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3 - Lambda_24*e_dot4 - Lambda_25*e_dot5 - Lambda_26*e_dot6
+    nu_r_dot1 = nu_r2*r + t24*t4 + t25*t6 - nu_r3*q - t2*t23
+    nu_r_dot2 = nu_r3*p + t12*t25 + t14*t24 + t19*t23 - nu_r1*r
+    nu_r_dot3 = nu_r1*q + t15*t24 + t16*t25 + t20*t23 - nu_r2*p
+    t26 = eta_d_ddot6 - Lambda_61*e_dot1 - Lambda_62*e_dot2 - Lambda_63*e_dot3 - Lambda_64*e_dot4 - Lambda_65*e_dot5 - Lambda_66*e_dot6
+    nu_r_dot4 = eta_d_ddot4 - Lambda_41*e_dot1 - Lambda_42*e_dot2 - Lambda_43*e_dot3 - Lambda_44*e_dot4 - Lambda_45*e_dot5 - Lambda_46*e_dot6 - eta_dot_m5*t18 - t2*t26
+    t27 = eta_dot_m5*t17
+    t28 = eta_d_ddot5 - Lambda_51*e_dot1 - Lambda_52*e_dot2 - Lambda_53*e_dot3 - Lambda_54*e_dot4 - Lambda_55*e_dot5 - Lambda_56*e_dot6
+    nu_r_dot5 = eta_dot_m4*nu_r6 + t19*t26 + t28*t9 - t27*t7
+    nu_r_dot6 = -eta_dot_m4*nu_r5 - t27*t9 - t28*t7 + cth*t26*t9
+    p_m1 = 19.86*u
+    p_m2 = 20.62*v
+    p_m3 = 32.18*w
+    p_m4 = 0.449*p
+    p_m5 = 0.365*q
+    p_m6 = 0.592*r
+    w_fb1 = -Pi_11*e1 - Pi_12*e2 - Pi_13*e3 - Pi_14*e4 - Pi_15*e5 - Pi_16*e6
+    w_fb2 = -Pi_21*e1 - Pi_22*e2 - Pi_23*e3 - Pi_24*e4 - Pi_25*e5 - Pi_26*e6
+    w_fb3 = -Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - Pi_34*e4 - Pi_35*e5 - Pi_36*e6 - 0.982
+    w_fb4 = -Pi_41*e1 - Pi_42*e2 - Pi_43*e3 - Pi_44*e4 - Pi_45*e5 - Pi_46*e6 + 1.31588*cth*t7
+    w_fb5 = -Pi_51*e1 - Pi_52*e2 - Pi_53*e3 - Pi_54*e4 - Pi_55*e5 - Pi_56*e6 + 1.31588*t2*t9
+    w_fb6 = -Pi_61*e1 - Pi_62*e2 - Pi_63*e3 - Pi_64*e4 - Pi_65*e5 - Pi_66*e6
+    tau_fb1 = t4*w_fb1 + t6*w_fb2 - t2*w_fb3
+    tau_fb2 = t12*w_fb2 + t14*w_fb1 + t19*w_fb3
+    tau_fb3 = t15*w_fb1 + t16*w_fb2 + t20*w_fb3
+    t29 = w_fb6 + t2*w_fb4
+    tau_fb5 = t9*w_fb5 + t21*t29*t7
+    tau_fb6 = -t7*w_fb5 + t21*t29*t9
+    t30 = u - nu_r1
+    t31 = v - nu_r2
+    t32 = w - nu_r3
+    t33 = p - nu_r4
+    t34 = q - nu_r5
+    t35 = r - nu_r6
     out = np.zeros((n, 6))
-    out[:, 0] = 0.982*t2 + 19.86*nu_r_dot1 + e1*(Pi_31*t2 - Pi_11*t4 - Pi_21*t6) + e2*(Pi_32*t2 - Pi_12*t4 - Pi_22*t6) + e3*(Pi_33*t2 - Pi_13*t4 - Pi_23*t6) + e4*(Pi_34*t2 - Pi_14*t4 - Pi_24*t6) + e5*(Pi_35*t2 - Pi_15*t4 - Pi_25*t6) + e6*(Pi_36*t2 - Pi_16*t4 - Pi_26*t6) + nu_r1*(141.0*np.abs(u) + 13.7) + nu_r5*t39 - Kd_11*t41 - Kd_12*t42 - Kd_13*t43 - Kd_14*t44 - Kd_15*t45 - Kd_16*t46 - nu_r6*t40
-    out[:, 1] = -0.982*t19 + 20.62*nu_r_dot2 + e1*(Pi_11*t48 + Pi_21*t49 - Pi_31*t19) + e2*(Pi_12*t48 + Pi_22*t49 - Pi_32*t19) + e3*(Pi_13*t48 + Pi_23*t49 - Pi_33*t19) + e4*(Pi_14*t48 + Pi_24*t49 - Pi_34*t19) + e5*(Pi_15*t48 + Pi_25*t49 - Pi_35*t19) + e6*(Pi_16*t48 + Pi_26*t49 - Pi_36*t19) + nu_r6*t47 - Kd_21*t41 - Kd_22*t42 - Kd_23*t43 - Kd_24*t44 - Kd_25*t45 - Kd_26*t46 - nu_r4*t39 + 217.0*nu_r2*np.abs(v)
-    out[:, 2] = -0.982*t20 + 32.18*nu_r_dot3 + e1*(Pi_11*t50 + Pi_21*t16 - Pi_31*t20) + e2*(Pi_12*t50 + Pi_22*t16 - Pi_32*t20) + e3*(Pi_13*t50 + Pi_23*t16 - Pi_33*t20) + e4*(Pi_14*t50 + Pi_24*t16 - Pi_34*t20) + e5*(Pi_15*t50 + Pi_25*t16 - Pi_35*t20) + e6*(Pi_16*t50 + Pi_26*t16 - Pi_36*t20) + nu_r3*(190.0*np.abs(w) + 33.0) + nu_r4*t40 - Kd_31*t41 - Kd_32*t42 - Kd_33*t43 - Kd_34*t44 - Kd_35*t45 - Kd_36*t46 - nu_r5*t47
-    out[:, 3] = 0.449*nu_r_dot4 - Kd_41*t41 - Kd_42*t42 - Kd_43*t43 - Kd_44*t44 - Kd_45*t45 - Kd_46*t46 - Pi_41*e1 - Pi_42*e2 - Pi_43*e3 - Pi_44*e4 - Pi_45*e5 - Pi_46*e6 - nu_r3*t40 - nu_r6*t51 + 0.592*nu_r5*r + 1.19*nu_r4*np.abs(p) + 32.18*nu_r2*w + 1.31588*cth*t7
-    out[:, 4] = 0.365*nu_r_dot5 + e1*(-Pi_41*t55 - Pi_51*t9 - Pi_61*t54) + e2*(-Pi_42*t55 - Pi_52*t9 - Pi_62*t54) + e3*(-Pi_43*t55 - Pi_53*t9 - Pi_63*t54) + e4*(-Pi_44*t55 - Pi_54*t9 - Pi_64*t54) + e5*(-Pi_45*t55 - Pi_55*t9 - Pi_65*t54) + e6*(-Pi_46*t55 - Pi_56*t9 - Pi_66*t54) + nu_r3*t47 + nu_r5*(0.47*np.abs(q) + 0.8) + nu_r6*t52 + t33*t53 + t37*t53 - Kd_51*t41 - Kd_52*t42 - Kd_53*t43 - Kd_54*t44 - Kd_55*t45 - Kd_56*t46 - nu_r1*t39 - 0.592*nu_r4*r
-    out[:, 5] = 0.592*nu_r_dot6 + e1*(Pi_51*t7 - Pi_41*t38 - Pi_61*t56) + e2*(Pi_52*t7 - Pi_42*t38 - Pi_62*t56) + e3*(Pi_53*t7 - Pi_43*t38 - Pi_63*t56) + e4*(Pi_54*t7 - Pi_44*t38 - Pi_64*t56) + e5*(Pi_55*t7 - Pi_45*t38 - Pi_65*t56) + e6*(Pi_56*t7 - Pi_46*t38 - Pi_66*t56) + nu_r1*t40 + nu_r4*t51 - Kd_61*t41 - Kd_62*t42 - Kd_63*t43 - Kd_64*t44 - Kd_65*t45 - Kd_66*t46 - nu_r2*t47 - nu_r5*t52 + 1.5*nu_r6*np.abs(r)
+    out[:, 0] = tau_fb1 + 19.86*nu_r_dot1 + nu_r1*(141.0*np.abs(u) + 13.7) + nu_r5*p_m3 - Kd_11*t30 - Kd_12*t31 - Kd_13*t32 - Kd_14*t33 - Kd_15*t34 - Kd_16*t35 - nu_r6*p_m2
+    out[:, 1] = tau_fb2 + 20.62*nu_r_dot2 + nu_r6*p_m1 - Kd_21*t30 - Kd_22*t31 - Kd_23*t32 - Kd_24*t33 - Kd_25*t34 - Kd_26*t35 - nu_r4*p_m3 + 217.0*nu_r2*np.abs(v)
+    out[:, 2] = tau_fb3 + 32.18*nu_r_dot3 + nu_r3*(190.0*np.abs(w) + 33.0) + nu_r4*p_m2 - Kd_31*t30 - Kd_32*t31 - Kd_33*t32 - Kd_34*t33 - Kd_35*t34 - Kd_36*t35 - nu_r5*p_m1
+    out[:, 3] = w_fb4 + 0.449*nu_r_dot4 + nu_r2*p_m3 + nu_r5*p_m6 - Kd_41*t30 - Kd_42*t31 - Kd_43*t32 - Kd_44*t33 - Kd_45*t34 - Kd_46*t35 - nu_r3*p_m2 - nu_r6*p_m5 + 1.19*nu_r4*np.abs(p)
+    out[:, 4] = tau_fb5 + 0.365*nu_r_dot5 + nu_r3*p_m1 + nu_r5*(0.47*np.abs(q) + 0.8) + nu_r6*p_m4 - Kd_51*t30 - Kd_52*t31 - Kd_53*t32 - Kd_54*t33 - Kd_55*t34 - Kd_56*t35 - nu_r1*p_m3 - nu_r4*p_m6
+    out[:, 5] = tau_fb6 + 0.592*nu_r_dot6 + nu_r1*p_m2 + nu_r4*p_m5 - Kd_61*t30 - Kd_62*t31 - Kd_63*t32 - Kd_64*t33 - Kd_65*t34 - Kd_66*t35 - nu_r2*p_m1 - nu_r5*p_m4 + 1.5*nu_r6*np.abs(r)
     _check_result("tau_body", out)
     return out if batched else out[0]
 
@@ -4316,7 +4308,7 @@ def tau_inertial(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda=None, Pi=None, Kd
     Returns:
         array of shape (6,) (batch axis first for a batch); body-frame force and moment tau in {b}; N and N m.
 
-    Cost after CSE: 259 add/sub, 302 mul, 1 div, 15 calls.
+    Cost after CSE: 252 add/sub, 284 mul, 1 div, 15 calls.
     """
     if Lambda is None:
         Lambda = DEFAULT_GAINS["Lambda"]
@@ -4366,70 +4358,63 @@ def tau_inertial(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda=None, Pi=None, Kd
             t16 = cth*t8
             z_dot = t15*v + t16*w - t7*u
             t17 = 1.0/cth
-            t18 = q*t4
-            t19 = t17*t18
-            t20 = r*t8
-            t21 = t17*t20
-            phi_dot = p + t19*t7 + t21*t7
-            t22 = q*t8 - r*t4
-            psi_dot = t19 + t21
-            t23 = -x_dot
-            e_dot1 = -eta_d_dot1 - t23
-            t24 = -y_dot
-            e_dot2 = -eta_d_dot2 - t24
-            t25 = -z_dot
-            e_dot3 = -eta_d_dot3 - t25
+            t18 = t17*(q*t4 + r*t8)
+            phi_dot = p + t18*t7
+            theta_dot = q*t8 - r*t4
+            t19 = -x_dot
+            e_dot1 = -eta_d_dot1 - t19
+            t20 = -y_dot
+            e_dot2 = -eta_d_dot2 - t20
+            t21 = -z_dot
+            e_dot3 = -eta_d_dot3 - t21
             e_dot4 = phi_dot - eta_d_dot4
-            e_dot5 = t22 - eta_d_dot5
-            e_dot6 = psi_dot - eta_d_dot6
-            t26 = cth*t2
-            t27 = cth*t5
-            nu_r1 = t26*v_ref1 + t27*v_ref2 - t7*v_ref3
+            e_dot5 = theta_dot - eta_d_dot5
+            e_dot6 = t18 - eta_d_dot6
+            t22 = cth*t2
+            t23 = cth*t5
+            nu_r1 = t22*v_ref1 + t23*v_ref2 - t7*v_ref3
             nu_r2 = t12*v_ref1 + t13*v_ref2 + t15*v_ref3
             nu_r3 = t10*v_ref1 + t14*v_ref2 + t16*v_ref3
-            nu_r4 = v_ref4 - t7*v_ref6
+            t24 = t7*v_ref6
+            nu_r4 = v_ref4 - t24
             nu_r5 = t15*v_ref6 + t8*v_ref5
             nu_r6 = t16*v_ref6 - t4*v_ref5
-            t28 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3 - Lambda_34*e_dot4 - Lambda_35*e_dot5 - Lambda_36*e_dot6
-            t29 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3 - Lambda_14*e_dot4 - Lambda_15*e_dot5 - Lambda_16*e_dot6
-            t30 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3 - Lambda_24*e_dot4 - Lambda_25*e_dot5 - Lambda_26*e_dot6
-            nu_r_dot1 = nu_r2*r + t26*t29 + t27*t30 - nu_r3*q - t28*t7
-            nu_r_dot2 = nu_r3*p + t12*t29 + t13*t30 + t15*t28 - nu_r1*r
-            nu_r_dot3 = nu_r1*q + t10*t29 + t14*t30 + t16*t28 - nu_r2*p
-            t31 = t22*t4
-            t32 = nu_r6*t22
-            t33 = eta_d_ddot6 - Lambda_61*e_dot1 - Lambda_62*e_dot2 - Lambda_63*e_dot3 - Lambda_64*e_dot4 - Lambda_65*e_dot5 - Lambda_66*e_dot6
-            nu_r_dot4 = eta_d_ddot4 - Lambda_41*e_dot1 - Lambda_42*e_dot2 - Lambda_43*e_dot3 - Lambda_44*e_dot4 - Lambda_45*e_dot5 - Lambda_46*e_dot6 - nu_r5*t31 - t32*t8 - t33*t7
-            t34 = t17*t7
-            t35 = eta_d_ddot5 - Lambda_51*e_dot1 - Lambda_52*e_dot2 - Lambda_53*e_dot3 - Lambda_54*e_dot4 - Lambda_55*e_dot5 - Lambda_56*e_dot6
-            t36 = p + t34*(t18 + t20)
-            nu_r_dot5 = t15*t33 + t35*t8 - nu_r6*(-t36 + t17*t22*t4*t7*t8) - nu_r5*t22*t34*t4*t4
-            nu_r_dot6 = -nu_r5*(t36 + t31*t34*t8) - t35*t4 + cth*t33*t8 - t32*t34*t8*t8
-            t37 = 32.18*w
-            t38 = 20.62*v
-            t39 = -t23 - v_ref1
-            t40 = -t24 - v_ref2
-            t41 = -t25 - v_ref3
-            t42 = phi_dot - v_ref4
-            t43 = t22 - v_ref5
-            t44 = psi_dot - v_ref6
-            t45 = -Kd_11*t39 - Kd_12*t40 - Kd_13*t41 - Kd_14*t42 - Kd_15*t43 - Kd_16*t44 - Pi_11*e1 - Pi_12*e2 - Pi_13*e3 - Pi_14*e4 - Pi_15*e5 - Pi_16*e6
-            t46 = -Kd_21*t39 - Kd_22*t40 - Kd_23*t41 - Kd_24*t42 - Kd_25*t43 - Kd_26*t44 - Pi_21*e1 - Pi_22*e2 - Pi_23*e3 - Pi_24*e4 - Pi_25*e5 - Pi_26*e6
-            t47 = -Kd_31*t39 - Kd_32*t40 - Kd_33*t41 - Kd_34*t42 - Kd_35*t43 - Kd_36*t44 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - Pi_34*e4 - Pi_35*e5 - Pi_36*e6 - 0.982
-            t48 = 19.86*u
-            t49 = 0.365*q
-            t50 = Kd_41*t39 + Kd_42*t40 + Kd_43*t41 + Kd_44*t42 + Kd_45*t43 + Kd_46*t44 + Pi_41*e1 + Pi_42*e2 + Pi_43*e3 + Pi_44*e4 + Pi_45*e5 + Pi_46*e6 - 1.31588*cth*t4
-            t51 = 0.449*p
-            t52 = t17*(-Kd_61*t39 - Kd_62*t40 - Kd_63*t41 - Kd_64*t42 - Kd_65*t43 - Kd_66*t44 - Pi_61*e1 - Pi_62*e2 - Pi_63*e3 - Pi_64*e4 - Pi_65*e5 - Pi_66*e6)
-            t53 = -Kd_51*t39 - Kd_52*t40 - Kd_53*t41 - Kd_54*t42 - Kd_55*t43 - Kd_56*t44 - Pi_51*e1 - Pi_52*e2 - Pi_53*e3 - Pi_54*e4 - Pi_55*e5 - Pi_56*e6 + 1.31588*t7*t8
-            t54 = -t34*t50
+            t25 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3 - Lambda_34*e_dot4 - Lambda_35*e_dot5 - Lambda_36*e_dot6
+            t26 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3 - Lambda_14*e_dot4 - Lambda_15*e_dot5 - Lambda_16*e_dot6
+            t27 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3 - Lambda_24*e_dot4 - Lambda_25*e_dot5 - Lambda_26*e_dot6
+            nu_r_dot1 = nu_r2*r + t22*t26 + t23*t27 - nu_r3*q - t25*t7
+            nu_r_dot2 = nu_r3*p + t12*t26 + t13*t27 + t15*t25 - nu_r1*r
+            nu_r_dot3 = nu_r1*q + t10*t26 + t14*t27 + t16*t25 - nu_r2*p
+            t28 = eta_d_ddot6 - Lambda_61*e_dot1 - Lambda_62*e_dot2 - Lambda_63*e_dot3 - Lambda_64*e_dot4 - Lambda_65*e_dot5 - Lambda_66*e_dot6
+            nu_r_dot4 = eta_d_ddot4 - Lambda_41*e_dot1 - Lambda_42*e_dot2 - Lambda_43*e_dot3 - Lambda_44*e_dot4 - Lambda_45*e_dot5 - Lambda_46*e_dot6 - t28*t7 - cth*theta_dot*v_ref6
+            t29 = t24*theta_dot
+            t30 = eta_d_ddot5 - Lambda_51*e_dot1 - Lambda_52*e_dot2 - Lambda_53*e_dot3 - Lambda_54*e_dot4 - Lambda_55*e_dot5 - Lambda_56*e_dot6
+            nu_r_dot5 = nu_r6*phi_dot + t15*t28 + t30*t8 - t29*t4
+            nu_r_dot6 = -nu_r5*phi_dot - t29*t8 - t30*t4 + cth*t28*t8
+            t31 = 32.18*w
+            t32 = 20.62*v
+            t33 = -t19 - v_ref1
+            t34 = -t20 - v_ref2
+            t35 = -t21 - v_ref3
+            t36 = phi_dot - v_ref4
+            t37 = theta_dot - v_ref5
+            t38 = t18 - v_ref6
+            t39 = -Kd_11*t33 - Kd_12*t34 - Kd_13*t35 - Kd_14*t36 - Kd_15*t37 - Kd_16*t38 - Pi_11*e1 - Pi_12*e2 - Pi_13*e3 - Pi_14*e4 - Pi_15*e5 - Pi_16*e6
+            t40 = -Kd_21*t33 - Kd_22*t34 - Kd_23*t35 - Kd_24*t36 - Kd_25*t37 - Kd_26*t38 - Pi_21*e1 - Pi_22*e2 - Pi_23*e3 - Pi_24*e4 - Pi_25*e5 - Pi_26*e6
+            t41 = -Kd_31*t33 - Kd_32*t34 - Kd_33*t35 - Kd_34*t36 - Kd_35*t37 - Kd_36*t38 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - Pi_34*e4 - Pi_35*e5 - Pi_36*e6 - 0.982
+            t42 = 19.86*u
+            t43 = 0.365*q
+            t44 = Kd_41*t33 + Kd_42*t34 + Kd_43*t35 + Kd_44*t36 + Kd_45*t37 + Kd_46*t38 + Pi_41*e1 + Pi_42*e2 + Pi_43*e3 + Pi_44*e4 + Pi_45*e5 + Pi_46*e6 - 1.31588*cth*t4
+            t45 = 0.449*p
+            t46 = -Kd_51*t33 - Kd_52*t34 - Kd_53*t35 - Kd_54*t36 - Kd_55*t37 - Kd_56*t38 - Pi_51*e1 - Pi_52*e2 - Pi_53*e3 - Pi_54*e4 - Pi_55*e5 - Pi_56*e6 + 1.31588*t7*t8
+            t47 = t17*(-Kd_61*t33 - Kd_62*t34 - Kd_63*t35 - Kd_64*t36 - Kd_65*t37 - Kd_66*t38 - Pi_61*e1 - Pi_62*e2 - Pi_63*e3 - Pi_64*e4 - Pi_65*e5 - Pi_66*e6 - t44*t7)
             values = [
-                19.86*nu_r_dot1 + nu_r1*(141.0*abs(u) + 13.7) + nu_r5*t37 + t26*t45 + t27*t46 - nu_r6*t38 - t47*t7,
-                20.62*nu_r_dot2 + nu_r6*t48 + t12*t45 + t13*t46 + t15*t47 - nu_r4*t37 + 217.0*nu_r2*abs(v),
-                32.18*nu_r_dot3 + nu_r3*(190.0*abs(w) + 33.0) + nu_r4*t38 + t10*t45 + t14*t46 + t16*t47 - nu_r5*t48,
-                -t50 + 0.449*nu_r_dot4 - nu_r3*t38 - nu_r6*t49 + 0.592*nu_r5*r + 1.19*nu_r4*abs(p) + 32.18*nu_r2*w,
-                0.365*nu_r_dot5 + nu_r3*t48 + nu_r5*(0.47*abs(q) + 0.8) + nu_r6*t51 + t4*t52 + t4*t54 + t53*t8 - nu_r1*t37 - 0.592*nu_r4*r,
-                0.592*nu_r_dot6 + nu_r1*t38 + nu_r4*t49 + t52*t8 + t54*t8 - nu_r2*t48 - nu_r5*t51 - t4*t53 + 1.5*nu_r6*abs(r),
+                19.86*nu_r_dot1 + nu_r1*(141.0*abs(u) + 13.7) + nu_r5*t31 + t22*t39 + t23*t40 - nu_r6*t32 - t41*t7,
+                20.62*nu_r_dot2 + nu_r6*t42 + t12*t39 + t13*t40 + t15*t41 - nu_r4*t31 + 217.0*nu_r2*abs(v),
+                32.18*nu_r_dot3 + nu_r3*(190.0*abs(w) + 33.0) + nu_r4*t32 + t10*t39 + t14*t40 + t16*t41 - nu_r5*t42,
+                -t44 + 0.449*nu_r_dot4 - nu_r3*t32 - nu_r6*t43 + 0.592*nu_r5*r + 1.19*nu_r4*abs(p) + 32.18*nu_r2*w,
+                0.365*nu_r_dot5 + nu_r3*t42 + nu_r5*(0.47*abs(q) + 0.8) + nu_r6*t45 + t4*t47 + t46*t8 - nu_r1*t31 - 0.592*nu_r4*r,
+                0.592*nu_r_dot6 + nu_r1*t32 + nu_r4*t43 + t47*t8 - nu_r2*t42 - nu_r5*t45 - t4*t46 + 1.5*nu_r6*abs(r),
             ]
         except (ArithmeticError, ValueError):
             pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
@@ -4615,70 +4600,63 @@ def tau_inertial(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda=None, Pi=None, Kd
     t16 = cth*t8
     z_dot = t15*v + t16*w - t7*u
     t17 = 1.0/cth
-    t18 = q*t4
-    t19 = t17*t18
-    t20 = r*t8
-    t21 = t17*t20
-    phi_dot = p + t19*t7 + t21*t7
-    t22 = q*t8 - r*t4
-    psi_dot = t19 + t21
-    t23 = -x_dot
-    e_dot1 = -eta_d_dot1 - t23
-    t24 = -y_dot
-    e_dot2 = -eta_d_dot2 - t24
-    t25 = -z_dot
-    e_dot3 = -eta_d_dot3 - t25
+    t18 = t17*(q*t4 + r*t8)
+    phi_dot = p + t18*t7
+    theta_dot = q*t8 - r*t4
+    t19 = -x_dot
+    e_dot1 = -eta_d_dot1 - t19
+    t20 = -y_dot
+    e_dot2 = -eta_d_dot2 - t20
+    t21 = -z_dot
+    e_dot3 = -eta_d_dot3 - t21
     e_dot4 = phi_dot - eta_d_dot4
-    e_dot5 = t22 - eta_d_dot5
-    e_dot6 = psi_dot - eta_d_dot6
-    t26 = cth*t2
-    t27 = cth*t5
-    nu_r1 = t26*v_ref1 + t27*v_ref2 - t7*v_ref3
+    e_dot5 = theta_dot - eta_d_dot5
+    e_dot6 = t18 - eta_d_dot6
+    t22 = cth*t2
+    t23 = cth*t5
+    nu_r1 = t22*v_ref1 + t23*v_ref2 - t7*v_ref3
     nu_r2 = t12*v_ref1 + t13*v_ref2 + t15*v_ref3
     nu_r3 = t10*v_ref1 + t14*v_ref2 + t16*v_ref3
-    nu_r4 = v_ref4 - t7*v_ref6
+    t24 = t7*v_ref6
+    nu_r4 = v_ref4 - t24
     nu_r5 = t15*v_ref6 + t8*v_ref5
     nu_r6 = t16*v_ref6 - t4*v_ref5
-    t28 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3 - Lambda_34*e_dot4 - Lambda_35*e_dot5 - Lambda_36*e_dot6
-    t29 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3 - Lambda_14*e_dot4 - Lambda_15*e_dot5 - Lambda_16*e_dot6
-    t30 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3 - Lambda_24*e_dot4 - Lambda_25*e_dot5 - Lambda_26*e_dot6
-    nu_r_dot1 = nu_r2*r + t26*t29 + t27*t30 - nu_r3*q - t28*t7
-    nu_r_dot2 = nu_r3*p + t12*t29 + t13*t30 + t15*t28 - nu_r1*r
-    nu_r_dot3 = nu_r1*q + t10*t29 + t14*t30 + t16*t28 - nu_r2*p
-    t31 = t22*t4
-    t32 = nu_r6*t22
-    t33 = eta_d_ddot6 - Lambda_61*e_dot1 - Lambda_62*e_dot2 - Lambda_63*e_dot3 - Lambda_64*e_dot4 - Lambda_65*e_dot5 - Lambda_66*e_dot6
-    nu_r_dot4 = eta_d_ddot4 - Lambda_41*e_dot1 - Lambda_42*e_dot2 - Lambda_43*e_dot3 - Lambda_44*e_dot4 - Lambda_45*e_dot5 - Lambda_46*e_dot6 - nu_r5*t31 - t32*t8 - t33*t7
-    t34 = t17*t7
-    t35 = eta_d_ddot5 - Lambda_51*e_dot1 - Lambda_52*e_dot2 - Lambda_53*e_dot3 - Lambda_54*e_dot4 - Lambda_55*e_dot5 - Lambda_56*e_dot6
-    t36 = p + t34*(t18 + t20)
-    nu_r_dot5 = t15*t33 + t35*t8 - nu_r6*(-t36 + t17*t22*t4*t7*t8) - nu_r5*t22*t34*t4*t4
-    nu_r_dot6 = -nu_r5*(t36 + t31*t34*t8) - t35*t4 + cth*t33*t8 - t32*t34*t8*t8
-    t37 = 32.18*w
-    t38 = 20.62*v
-    t39 = -t23 - v_ref1
-    t40 = -t24 - v_ref2
-    t41 = -t25 - v_ref3
-    t42 = phi_dot - v_ref4
-    t43 = t22 - v_ref5
-    t44 = psi_dot - v_ref6
-    t45 = -Kd_11*t39 - Kd_12*t40 - Kd_13*t41 - Kd_14*t42 - Kd_15*t43 - Kd_16*t44 - Pi_11*e1 - Pi_12*e2 - Pi_13*e3 - Pi_14*e4 - Pi_15*e5 - Pi_16*e6
-    t46 = -Kd_21*t39 - Kd_22*t40 - Kd_23*t41 - Kd_24*t42 - Kd_25*t43 - Kd_26*t44 - Pi_21*e1 - Pi_22*e2 - Pi_23*e3 - Pi_24*e4 - Pi_25*e5 - Pi_26*e6
-    t47 = -Kd_31*t39 - Kd_32*t40 - Kd_33*t41 - Kd_34*t42 - Kd_35*t43 - Kd_36*t44 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - Pi_34*e4 - Pi_35*e5 - Pi_36*e6 - 0.982
-    t48 = 19.86*u
-    t49 = 0.365*q
-    t50 = Kd_41*t39 + Kd_42*t40 + Kd_43*t41 + Kd_44*t42 + Kd_45*t43 + Kd_46*t44 + Pi_41*e1 + Pi_42*e2 + Pi_43*e3 + Pi_44*e4 + Pi_45*e5 + Pi_46*e6 - 1.31588*cth*t4
-    t51 = 0.449*p
-    t52 = t17*(-Kd_61*t39 - Kd_62*t40 - Kd_63*t41 - Kd_64*t42 - Kd_65*t43 - Kd_66*t44 - Pi_61*e1 - Pi_62*e2 - Pi_63*e3 - Pi_64*e4 - Pi_65*e5 - Pi_66*e6)
-    t53 = -Kd_51*t39 - Kd_52*t40 - Kd_53*t41 - Kd_54*t42 - Kd_55*t43 - Kd_56*t44 - Pi_51*e1 - Pi_52*e2 - Pi_53*e3 - Pi_54*e4 - Pi_55*e5 - Pi_56*e6 + 1.31588*t7*t8
-    t54 = -t34*t50
+    t25 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3 - Lambda_34*e_dot4 - Lambda_35*e_dot5 - Lambda_36*e_dot6
+    t26 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3 - Lambda_14*e_dot4 - Lambda_15*e_dot5 - Lambda_16*e_dot6
+    t27 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3 - Lambda_24*e_dot4 - Lambda_25*e_dot5 - Lambda_26*e_dot6
+    nu_r_dot1 = nu_r2*r + t22*t26 + t23*t27 - nu_r3*q - t25*t7
+    nu_r_dot2 = nu_r3*p + t12*t26 + t13*t27 + t15*t25 - nu_r1*r
+    nu_r_dot3 = nu_r1*q + t10*t26 + t14*t27 + t16*t25 - nu_r2*p
+    t28 = eta_d_ddot6 - Lambda_61*e_dot1 - Lambda_62*e_dot2 - Lambda_63*e_dot3 - Lambda_64*e_dot4 - Lambda_65*e_dot5 - Lambda_66*e_dot6
+    nu_r_dot4 = eta_d_ddot4 - Lambda_41*e_dot1 - Lambda_42*e_dot2 - Lambda_43*e_dot3 - Lambda_44*e_dot4 - Lambda_45*e_dot5 - Lambda_46*e_dot6 - t28*t7 - cth*theta_dot*v_ref6
+    t29 = t24*theta_dot
+    t30 = eta_d_ddot5 - Lambda_51*e_dot1 - Lambda_52*e_dot2 - Lambda_53*e_dot3 - Lambda_54*e_dot4 - Lambda_55*e_dot5 - Lambda_56*e_dot6
+    nu_r_dot5 = nu_r6*phi_dot + t15*t28 + t30*t8 - t29*t4
+    nu_r_dot6 = -nu_r5*phi_dot - t29*t8 - t30*t4 + cth*t28*t8
+    t31 = 32.18*w
+    t32 = 20.62*v
+    t33 = -t19 - v_ref1
+    t34 = -t20 - v_ref2
+    t35 = -t21 - v_ref3
+    t36 = phi_dot - v_ref4
+    t37 = theta_dot - v_ref5
+    t38 = t18 - v_ref6
+    t39 = -Kd_11*t33 - Kd_12*t34 - Kd_13*t35 - Kd_14*t36 - Kd_15*t37 - Kd_16*t38 - Pi_11*e1 - Pi_12*e2 - Pi_13*e3 - Pi_14*e4 - Pi_15*e5 - Pi_16*e6
+    t40 = -Kd_21*t33 - Kd_22*t34 - Kd_23*t35 - Kd_24*t36 - Kd_25*t37 - Kd_26*t38 - Pi_21*e1 - Pi_22*e2 - Pi_23*e3 - Pi_24*e4 - Pi_25*e5 - Pi_26*e6
+    t41 = -Kd_31*t33 - Kd_32*t34 - Kd_33*t35 - Kd_34*t36 - Kd_35*t37 - Kd_36*t38 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - Pi_34*e4 - Pi_35*e5 - Pi_36*e6 - 0.982
+    t42 = 19.86*u
+    t43 = 0.365*q
+    t44 = Kd_41*t33 + Kd_42*t34 + Kd_43*t35 + Kd_44*t36 + Kd_45*t37 + Kd_46*t38 + Pi_41*e1 + Pi_42*e2 + Pi_43*e3 + Pi_44*e4 + Pi_45*e5 + Pi_46*e6 - 1.31588*cth*t4
+    t45 = 0.449*p
+    t46 = -Kd_51*t33 - Kd_52*t34 - Kd_53*t35 - Kd_54*t36 - Kd_55*t37 - Kd_56*t38 - Pi_51*e1 - Pi_52*e2 - Pi_53*e3 - Pi_54*e4 - Pi_55*e5 - Pi_56*e6 + 1.31588*t7*t8
+    t47 = t17*(-Kd_61*t33 - Kd_62*t34 - Kd_63*t35 - Kd_64*t36 - Kd_65*t37 - Kd_66*t38 - Pi_61*e1 - Pi_62*e2 - Pi_63*e3 - Pi_64*e4 - Pi_65*e5 - Pi_66*e6 - t44*t7)
     out = np.zeros((n, 6))
-    out[:, 0] = 19.86*nu_r_dot1 + nu_r1*(141.0*np.abs(u) + 13.7) + nu_r5*t37 + t26*t45 + t27*t46 - nu_r6*t38 - t47*t7
-    out[:, 1] = 20.62*nu_r_dot2 + nu_r6*t48 + t12*t45 + t13*t46 + t15*t47 - nu_r4*t37 + 217.0*nu_r2*np.abs(v)
-    out[:, 2] = 32.18*nu_r_dot3 + nu_r3*(190.0*np.abs(w) + 33.0) + nu_r4*t38 + t10*t45 + t14*t46 + t16*t47 - nu_r5*t48
-    out[:, 3] = -t50 + 0.449*nu_r_dot4 - nu_r3*t38 - nu_r6*t49 + 0.592*nu_r5*r + 1.19*nu_r4*np.abs(p) + 32.18*nu_r2*w
-    out[:, 4] = 0.365*nu_r_dot5 + nu_r3*t48 + nu_r5*(0.47*np.abs(q) + 0.8) + nu_r6*t51 + t4*t52 + t4*t54 + t53*t8 - nu_r1*t37 - 0.592*nu_r4*r
-    out[:, 5] = 0.592*nu_r_dot6 + nu_r1*t38 + nu_r4*t49 + t52*t8 + t54*t8 - nu_r2*t48 - nu_r5*t51 - t4*t53 + 1.5*nu_r6*np.abs(r)
+    out[:, 0] = 19.86*nu_r_dot1 + nu_r1*(141.0*np.abs(u) + 13.7) + nu_r5*t31 + t22*t39 + t23*t40 - nu_r6*t32 - t41*t7
+    out[:, 1] = 20.62*nu_r_dot2 + nu_r6*t42 + t12*t39 + t13*t40 + t15*t41 - nu_r4*t31 + 217.0*nu_r2*np.abs(v)
+    out[:, 2] = 32.18*nu_r_dot3 + nu_r3*(190.0*np.abs(w) + 33.0) + nu_r4*t32 + t10*t39 + t14*t40 + t16*t41 - nu_r5*t42
+    out[:, 3] = -t44 + 0.449*nu_r_dot4 - nu_r3*t32 - nu_r6*t43 + 0.592*nu_r5*r + 1.19*nu_r4*np.abs(p) + 32.18*nu_r2*w
+    out[:, 4] = 0.365*nu_r_dot5 + nu_r3*t42 + nu_r5*(0.47*np.abs(q) + 0.8) + nu_r6*t45 + t4*t47 + t46*t8 - nu_r1*t31 - 0.592*nu_r4*r
+    out[:, 5] = 0.592*nu_r_dot6 + nu_r1*t32 + nu_r4*t43 + t47*t8 - nu_r2*t42 - nu_r5*t45 - t4*t46 + 1.5*nu_r6*np.abs(r)
     _check_result("tau_inertial", out)
     return out if batched else out[0]
 

@@ -175,7 +175,7 @@ int cybership2_f_body(const double eta[3], const double p_b[3], const double tau
  *   tau[3] (output): vector of 3; body-frame force and moment tau in {b}; N and N m
  *
  * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
- * Cost after CSE: 84 add/sub, 90 mul, 0 div, 6 libm calls.
+ * Cost after CSE: 80 add/sub, 82 mul, 0 div, 6 libm calls.
  */
 int cybership2_tau_body(const double eta[3], const double nu[3], const double eta_d[3], const double eta_d_dot[3], const double eta_d_ddot[3], const cybership2_gains_t *gains, double tau[3]);
 

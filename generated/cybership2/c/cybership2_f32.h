@@ -176,7 +176,7 @@ int cybership2_f32_f_body(const float eta[3], const float p_b[3], const float ta
  *   tau[3] (output): vector of 3; body-frame force and moment tau in {b}; N and N m
  *
  * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
- * Cost after CSE: 84 add/sub, 90 mul, 0 div, 6 libm calls.
+ * Cost after CSE: 80 add/sub, 82 mul, 0 div, 6 libm calls.
  */
 int cybership2_f32_tau_body(const float eta[3], const float nu[3], const float eta_d[3], const float eta_d_dot[3], const float eta_d_ddot[3], const cybership2_f32_gains_t *gains, float tau[3]);
 

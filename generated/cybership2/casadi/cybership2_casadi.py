@@ -608,17 +608,22 @@ def tau_body():
     nu_r_dot1 = nu_r2*r + t0*t2 + t1*t3
     nu_r_dot2 = t0*t3 - nu_r1*r - t1*t2
     nu_r_dot3 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3
+    p_m1 = 25.8*u
+    p_m2 = 33.8*v + 1.0948*r
+    w_fb1 = -Pi_11*e1 - Pi_12*e2 - Pi_13*e3
+    w_fb2 = -Pi_21*e1 - Pi_22*e2 - Pi_23*e3
+    w_fb3 = -Pi_31*e1 - Pi_32*e2 - Pi_33*e3
+    tau_fb1 = t0*w_fb1 + t1*w_fb2
+    tau_fb2 = t0*w_fb2 - t1*w_fb1
     t4 = u - nu_r1
     t5 = v - nu_r2
     t6 = r - v_ref3
-    t7 = 33.8*v + 1.0948*r
-    t8 = ca.fabs(r)
-    t9 = ca.fabs(v)
-    t10 = 25.8*u
+    t7 = ca.fabs(r)
+    t8 = ca.fabs(v)
     out = ca.SX.zeros(3, 1)
-    out[0, 0] = 25.8*nu_r_dot1 + e1*(-Pi_11*t0 - Pi_21*t1) + e2*(-Pi_12*t0 - Pi_22*t1) + e3*(-Pi_13*t0 - Pi_23*t1) + nu_r1*(1.32742*ca.fabs(u) + 5.86643*u*u + 0.72253) - Kd_11*t4 - Kd_12*t5 - Kd_13*t6 - t7*v_ref3
-    out[1, 0] = 33.8*nu_r_dot2 + 1.0948*nu_r_dot3 + e1*(Pi_11*t1 - Pi_21*t0) + e2*(Pi_12*t1 - Pi_22*t0) + e3*(Pi_13*t1 - Pi_23*t0) + nu_r2*(0.805*t8 + 36.47287*t9 + 0.88965) + v_ref3*(t10 + 3.45*t8 + 0.845*t9 + 7.25) - Kd_21*t4 - Kd_22*t5 - Kd_23*t6
-    out[2, 0] = 1.0948*nu_r_dot2 + 2.7599998*nu_r_dot3 + nu_r1*t7 + nu_r2*(-t10 - 3.95645*t9 - 0.13*t8 - 0.0313) + v_ref3*(0.08*t9 + 0.75*t8 + 1.9) - Kd_31*t4 - Kd_32*t5 - Kd_33*t6 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3
+    out[0, 0] = tau_fb1 + 25.8*nu_r_dot1 + nu_r1*(1.32742*ca.fabs(u) + 5.86643*u*u + 0.72253) - Kd_11*t4 - Kd_12*t5 - Kd_13*t6 - p_m2*v_ref3
+    out[1, 0] = tau_fb2 + 33.8*nu_r_dot2 + 1.0948*nu_r_dot3 + nu_r2*(0.805*t7 + 36.47287*t8 + 0.88965) + v_ref3*(p_m1 + 3.45*t7 + 0.845*t8 + 7.25) - Kd_21*t4 - Kd_22*t5 - Kd_23*t6
+    out[2, 0] = w_fb3 + 1.0948*nu_r_dot2 + 2.7599998*nu_r_dot3 + nu_r1*p_m2 + nu_r2*(-p_m1 - 3.95645*t8 - 0.13*t7 - 0.0313) + v_ref3*(0.08*t8 + 0.75*t7 + 1.9) - Kd_31*t4 - Kd_32*t5 - Kd_33*t6
     return ca.Function("cybership2_tau_body", [eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda, Pi, Kd], [out], ["eta", "nu", "eta_d", "eta_d_dot", "eta_d_ddot", "Lambda", "Pi", "Kd"], ["tau"])
 
 

@@ -175,7 +175,7 @@ int open_frame_uuv_f_body(const double eta[3], const double p_b[3], const double
  *   tau[3] (output): vector of 3; body-frame force and moment tau in {b}; N and N m
  *
  * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
- * Cost after CSE: 74 add/sub, 81 mul, 0 div, 5 libm calls.
+ * Cost after CSE: 70 add/sub, 73 mul, 0 div, 5 libm calls.
  */
 int open_frame_uuv_tau_body(const double eta[3], const double nu[3], const double eta_d[3], const double eta_d_dot[3], const double eta_d_ddot[3], const open_frame_uuv_gains_t *gains, double tau[3]);
 

@@ -1604,7 +1604,7 @@ def tau_body(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda=None, Pi=None, Kd=Non
     Returns:
         array of shape (3,) (batch axis first for a batch); body-frame force and moment tau in {b}; N and N m.
 
-    Cost after CSE: 74 add/sub, 81 mul, 0 div, 5 calls.
+    Cost after CSE: 70 add/sub, 73 mul, 0 div, 5 calls.
     """
     if Lambda is None:
         Lambda = DEFAULT_GAINS["Lambda"]
@@ -1639,15 +1639,20 @@ def tau_body(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda=None, Pi=None, Kd=Non
             nu_r_dot1 = nu_r2*r + t0*t2 + t1*t3
             nu_r_dot2 = t0*t3 - nu_r1*r - t1*t2
             nu_r_dot3 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3
+            p_m1 = 290.0*u
+            p_m2 = 50.0*r + 404.0*v
+            w_fb1 = -Pi_11*e1 - Pi_12*e2 - Pi_13*e3
+            w_fb2 = -Pi_21*e1 - Pi_22*e2 - Pi_23*e3
+            w_fb3 = -Pi_31*e1 - Pi_32*e2 - Pi_33*e3
+            tau_fb1 = t0*w_fb1 + t1*w_fb2
+            tau_fb2 = t0*w_fb2 - t1*w_fb1
             t4 = u - nu_r1
             t5 = v - nu_r2
             t6 = r - v_ref3
-            t7 = 50.0*r + 404.0*v
-            t8 = 290.0*u
             values = [
-                290.0*nu_r_dot1 + e1*(-Pi_11*t0 - Pi_21*t1) + e2*(-Pi_12*t0 - Pi_22*t1) + e3*(-Pi_13*t0 - Pi_23*t1) + nu_r1*(268.0*abs(v) + 95.0) - Kd_11*t4 - Kd_12*t5 - Kd_13*t6 - t7*v_ref3,
-                50.0*nu_r_dot3 + 404.0*nu_r_dot2 + e1*(Pi_11*t1 - Pi_21*t0) + e2*(Pi_12*t1 - Pi_22*t0) + e3*(Pi_13*t1 - Pi_23*t0) + nu_r2*(164.0*abs(u) + 613.0) + t8*v_ref3 - Kd_21*t4 - Kd_22*t5 - Kd_23*t6,
-                50.0*nu_r_dot2 + 105.0*v_ref3 + 132.0*nu_r_dot3 + nu_r1*t7 - Kd_31*t4 - Kd_32*t5 - Kd_33*t6 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - nu_r2*t8,
+                tau_fb1 + 290.0*nu_r_dot1 + nu_r1*(268.0*abs(v) + 95.0) - Kd_11*t4 - Kd_12*t5 - Kd_13*t6 - p_m2*v_ref3,
+                tau_fb2 + 50.0*nu_r_dot3 + 404.0*nu_r_dot2 + nu_r2*(164.0*abs(u) + 613.0) + p_m1*v_ref3 - Kd_21*t4 - Kd_22*t5 - Kd_23*t6,
+                w_fb3 + 50.0*nu_r_dot2 + 105.0*v_ref3 + 132.0*nu_r_dot3 + nu_r1*p_m2 - Kd_31*t4 - Kd_32*t5 - Kd_33*t6 - nu_r2*p_m1,
             ]
         except (ArithmeticError, ValueError):
             pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
@@ -1722,15 +1727,20 @@ def tau_body(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda=None, Pi=None, Kd=Non
     nu_r_dot1 = nu_r2*r + t0*t2 + t1*t3
     nu_r_dot2 = t0*t3 - nu_r1*r - t1*t2
     nu_r_dot3 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3
+    p_m1 = 290.0*u
+    p_m2 = 50.0*r + 404.0*v
+    w_fb1 = -Pi_11*e1 - Pi_12*e2 - Pi_13*e3
+    w_fb2 = -Pi_21*e1 - Pi_22*e2 - Pi_23*e3
+    w_fb3 = -Pi_31*e1 - Pi_32*e2 - Pi_33*e3
+    tau_fb1 = t0*w_fb1 + t1*w_fb2
+    tau_fb2 = t0*w_fb2 - t1*w_fb1
     t4 = u - nu_r1
     t5 = v - nu_r2
     t6 = r - v_ref3
-    t7 = 50.0*r + 404.0*v
-    t8 = 290.0*u
     out = np.zeros((n, 3))
-    out[:, 0] = 290.0*nu_r_dot1 + e1*(-Pi_11*t0 - Pi_21*t1) + e2*(-Pi_12*t0 - Pi_22*t1) + e3*(-Pi_13*t0 - Pi_23*t1) + nu_r1*(268.0*np.abs(v) + 95.0) - Kd_11*t4 - Kd_12*t5 - Kd_13*t6 - t7*v_ref3
-    out[:, 1] = 50.0*nu_r_dot3 + 404.0*nu_r_dot2 + e1*(Pi_11*t1 - Pi_21*t0) + e2*(Pi_12*t1 - Pi_22*t0) + e3*(Pi_13*t1 - Pi_23*t0) + nu_r2*(164.0*np.abs(u) + 613.0) + t8*v_ref3 - Kd_21*t4 - Kd_22*t5 - Kd_23*t6
-    out[:, 2] = 50.0*nu_r_dot2 + 105.0*v_ref3 + 132.0*nu_r_dot3 + nu_r1*t7 - Kd_31*t4 - Kd_32*t5 - Kd_33*t6 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - nu_r2*t8
+    out[:, 0] = tau_fb1 + 290.0*nu_r_dot1 + nu_r1*(268.0*np.abs(v) + 95.0) - Kd_11*t4 - Kd_12*t5 - Kd_13*t6 - p_m2*v_ref3
+    out[:, 1] = tau_fb2 + 50.0*nu_r_dot3 + 404.0*nu_r_dot2 + nu_r2*(164.0*np.abs(u) + 613.0) + p_m1*v_ref3 - Kd_21*t4 - Kd_22*t5 - Kd_23*t6
+    out[:, 2] = w_fb3 + 50.0*nu_r_dot2 + 105.0*v_ref3 + 132.0*nu_r_dot3 + nu_r1*p_m2 - Kd_31*t4 - Kd_32*t5 - Kd_33*t6 - nu_r2*p_m1
     _check_result("tau_body", out)
     return out if batched else out[0]
 

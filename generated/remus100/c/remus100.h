@@ -178,7 +178,7 @@ int remus100_f_body(const double eta[6], const double p_b[6], const double tau[6
  *   tau[6] (output): vector of 6; body-frame force and moment tau in {b}; N and N m
  *
  * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE, REMUS100_ERR_SINGULAR (|cos theta| < REMUS100_SINGULAR_COS_THRESHOLD), REMUS100_ERR_RANGE.
- * Cost after CSE: 319 add/sub, 387 mul, 1 div, 14 libm calls.
+ * Cost after CSE: 261 add/sub, 290 mul, 1 div, 14 libm calls.
  */
 int remus100_tau_body(const double eta[6], const double nu[6], const double eta_d[6], const double eta_d_dot[6], const double eta_d_ddot[6], const remus100_gains_t *gains, double tau[6]);
 
@@ -197,7 +197,7 @@ int remus100_tau_body(const double eta[6], const double nu[6], const double eta_
  *   tau[6] (output): vector of 6; body-frame force and moment tau in {b}; N and N m
  *
  * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE, REMUS100_ERR_SINGULAR (|cos theta| < REMUS100_SINGULAR_COS_THRESHOLD), REMUS100_ERR_RANGE.
- * Cost after CSE: 268 add/sub, 309 mul, 1 div, 14 libm calls.
+ * Cost after CSE: 261 add/sub, 291 mul, 1 div, 14 libm calls.
  */
 int remus100_tau_inertial(const double eta[6], const double nu[6], const double eta_d[6], const double eta_d_dot[6], const double eta_d_ddot[6], const remus100_gains_t *gains, double tau[6]);
 

@@ -179,7 +179,7 @@ int remus100_f32_f_body(const float eta[6], const float p_b[6], const float tau[
  *   tau[6] (output): vector of 6; body-frame force and moment tau in {b}; N and N m
  *
  * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE, REMUS100_ERR_SINGULAR (|cos theta| < REMUS100_F32_SINGULAR_COS_THRESHOLD), REMUS100_ERR_RANGE.
- * Cost after CSE: 319 add/sub, 387 mul, 1 div, 14 libm calls.
+ * Cost after CSE: 261 add/sub, 290 mul, 1 div, 14 libm calls.
  */
 int remus100_f32_tau_body(const float eta[6], const float nu[6], const float eta_d[6], const float eta_d_dot[6], const float eta_d_ddot[6], const remus100_f32_gains_t *gains, float tau[6]);
 
@@ -198,7 +198,7 @@ int remus100_f32_tau_body(const float eta[6], const float nu[6], const float eta
  *   tau[6] (output): vector of 6; body-frame force and moment tau in {b}; N and N m
  *
  * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE, REMUS100_ERR_SINGULAR (|cos theta| < REMUS100_F32_SINGULAR_COS_THRESHOLD), REMUS100_ERR_RANGE.
- * Cost after CSE: 268 add/sub, 309 mul, 1 div, 14 libm calls.
+ * Cost after CSE: 261 add/sub, 291 mul, 1 div, 14 libm calls.
  */
 int remus100_f32_tau_inertial(const float eta[6], const float nu[6], const float eta_d[6], const float eta_d_dot[6], const float eta_d_ddot[6], const remus100_f32_gains_t *gains, float tau[6]);
 

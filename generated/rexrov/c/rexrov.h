@@ -178,7 +178,7 @@ int rexrov_f_body(const double eta[6], const double p_b[6], const double tau[6],
  *   tau[6] (output): vector of 6; body-frame force and moment tau in {b}; N and N m
  *
  * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
- * Cost after CSE: 375 add/sub, 441 mul, 1 div, 15 libm calls.
+ * Cost after CSE: 315 add/sub, 343 mul, 1 div, 15 libm calls.
  */
 int rexrov_tau_body(const double eta[6], const double nu[6], const double eta_d[6], const double eta_d_dot[6], const double eta_d_ddot[6], const rexrov_gains_t *gains, double tau[6]);
 
@@ -197,7 +197,7 @@ int rexrov_tau_body(const double eta[6], const double nu[6], const double eta_d[
  *   tau[6] (output): vector of 6; body-frame force and moment tau in {b}; N and N m
  *
  * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
- * Cost after CSE: 322 add/sub, 360 mul, 1 div, 15 libm calls.
+ * Cost after CSE: 315 add/sub, 342 mul, 1 div, 15 libm calls.
  */
 int rexrov_tau_inertial(const double eta[6], const double nu[6], const double eta_d[6], const double eta_d_dot[6], const double eta_d_ddot[6], const rexrov_gains_t *gains, double tau[6]);
 

@@ -179,7 +179,7 @@ int rexrov_f32_f_body(const float eta[6], const float p_b[6], const float tau[6]
  *   tau[6] (output): vector of 6; body-frame force and moment tau in {b}; N and N m
  *
  * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_F32_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
- * Cost after CSE: 375 add/sub, 441 mul, 1 div, 15 libm calls.
+ * Cost after CSE: 315 add/sub, 343 mul, 1 div, 15 libm calls.
  */
 int rexrov_f32_tau_body(const float eta[6], const float nu[6], const float eta_d[6], const float eta_d_dot[6], const float eta_d_ddot[6], const rexrov_f32_gains_t *gains, float tau[6]);
 
@@ -198,7 +198,7 @@ int rexrov_f32_tau_body(const float eta[6], const float nu[6], const float eta_d
  *   tau[6] (output): vector of 6; body-frame force and moment tau in {b}; N and N m
  *
  * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_F32_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
- * Cost after CSE: 322 add/sub, 360 mul, 1 div, 15 libm calls.
+ * Cost after CSE: 315 add/sub, 342 mul, 1 div, 15 libm calls.
  */
 int rexrov_f32_tau_inertial(const float eta[6], const float nu[6], const float eta_d[6], const float eta_d_dot[6], const float eta_d_ddot[6], const rexrov_f32_gains_t *gains, float tau[6]);
 

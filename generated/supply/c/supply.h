@@ -177,7 +177,7 @@ int supply_f_body(const double eta[3], const double p_b[3], const double tau[3],
  *   tau[3] (output): vector of 3; body-frame force and moment tau in {b}; N and N m
  *
  * Returns SUPPLY_OK, SUPPLY_ERR_NULL, SUPPLY_ERR_NONFINITE, SUPPLY_ERR_RANGE.
- * Cost after CSE: 74 add/sub, 79 mul, 0 div, 3 libm calls.
+ * Cost after CSE: 70 add/sub, 71 mul, 0 div, 3 libm calls.
  */
 int supply_tau_body(const double eta[3], const double nu[3], const double eta_d[3], const double eta_d_dot[3], const double eta_d_ddot[3], const supply_gains_t *gains, double tau[3]);
 
