@@ -30,6 +30,13 @@ BEGIN = "<!-- gen-time:begin (written by bench/gen_time.py and bench/run.py; do 
 END = "<!-- gen-time:end -->"
 
 
+def catalog_rows() -> int:
+    """The number of rows of the identity catalog (each craft runs every row)."""
+    from marine_ph.derivations.identities import CATALOG
+
+    return len(CATALOG)
+
+
 def command(vessel: Path, out: Path) -> list[str]:
     """The `marine-ph generate` command line of the installed console script (the module when the script is absent)."""
     script = Path(sys.executable).parent / "marine-ph"
@@ -159,8 +166,8 @@ def section(rows: list[dict], meta: dict, casadi_build: dict[str, float] | None 
     L.append(
         f"Measured {meta.get('date', '')}, {meta.get('repeats', '?')} runs per craft, load average at start {meta.get('load', '?')}. "
         f"\"before\": the same measurement of the toolchain before the changes below ({BEFORE_DATE}). The catalog has grown "
-        "since: 34 rows per craft then, 49 now (the structured time derivatives and the integral extension, each row with its "
-        "proof or samples), so the columns compare a smaller set of checks with the present one.\n"
+        f"since: 34 rows per craft then, {catalog_rows()} now (the structured time derivatives and the integral extension, each row "
+        "with its proof or samples), so the columns compare a smaller set of checks with the present one.\n"
     )
     L += table(rows, casadi_build)
     L += ["", "![generation time per craft](figures/gen_time.png)\n", FINDINGS, END]
