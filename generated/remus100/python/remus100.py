@@ -4247,7 +4247,7 @@ def tau_body(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda=None, Pi=None, Kd=Non
     Returns:
         array of shape (6,) (batch axis first for a batch); body-frame force and moment tau in {b}; N and N m.
 
-    Cost after CSE: 319 add/sub, 387 mul, 1 div, 14 calls.
+    Cost after CSE: 261 add/sub, 290 mul, 1 div, 14 calls.
     """
     if Lambda is None:
         Lambda = DEFAULT_GAINS["Lambda"]
@@ -4294,77 +4294,71 @@ def tau_body(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda=None, Pi=None, Kd=Non
             t14 = t13*t2 - t5*t9
             nu_r2 = t12*v_ref2 + t14*v_ref1 + t7*t8
             t15 = t11 + t10*t2
-            t16 = t13 - t2*t5*t9
-            t17 = -t16
-            nu_r3 = t15*v_ref1 + t17*v_ref2 + t8*t9
-            nu_r4 = v_ref4 - t2*v_ref6
+            t16 = -t13 + t2*t5*t9
+            nu_r3 = t15*v_ref1 + t16*v_ref2 + t8*t9
+            t17 = t2*v_ref6
+            nu_r4 = v_ref4 - t17
             t18 = cth*v_ref6
             nu_r5 = t18*t7 + t9*v_ref5
             nu_r6 = t18*t9 - t7*v_ref5
             eta_dot_m1 = t14*v + t15*w + t4*u
-            eta_dot_m2 = t12*v + t17*w + t6*u
+            eta_dot_m2 = t12*v + t16*w + t6*u
             t19 = cth*t7
             t20 = cth*t9
             eta_dot_m3 = t19*v + t20*w - t2*u
             t21 = 1.0/cth
-            t22 = q*t7
-            t23 = t21*t22
-            t24 = r*t9
-            t25 = t21*t24
-            eta_dot_m4 = p + t2*t23 + t2*t25
-            t26 = q*t9 - r*t7
-            eta_dot_m6 = t23 + t25
+            t22 = t21*(q*t7 + r*t9)
+            eta_dot_m4 = p + t2*t22
+            eta_dot_m5 = q*t9 - r*t7
             e_dot1 = eta_dot_m1 - eta_d_dot1
             e_dot2 = eta_dot_m2 - eta_d_dot2
             e_dot3 = eta_dot_m3 - eta_d_dot3
             e_dot4 = eta_dot_m4 - eta_d_dot4
-            e_dot5 = t26 - eta_d_dot5
-            e_dot6 = eta_dot_m6 - eta_d_dot6
-            t27 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3 - Lambda_34*e_dot4 - Lambda_35*e_dot5 - Lambda_36*e_dot6
-            t28 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3 - Lambda_14*e_dot4 - Lambda_15*e_dot5 - Lambda_16*e_dot6
-            t29 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3 - Lambda_24*e_dot4 - Lambda_25*e_dot5 - Lambda_26*e_dot6
-            nu_r_dot1 = nu_r2*r + t28*t4 + t29*t6 - nu_r3*q - t2*t27
-            nu_r_dot2 = nu_r3*p + t12*t29 + t14*t28 + t19*t27 - nu_r1*r
-            nu_r_dot3 = nu_r1*q + t15*t28 + t17*t29 + t20*t27 - nu_r2*p
-            t30 = t26*t7
-            t31 = nu_r6*t26
-            t32 = eta_d_ddot6 - Lambda_61*e_dot1 - Lambda_62*e_dot2 - Lambda_63*e_dot3 - Lambda_64*e_dot4 - Lambda_65*e_dot5 - Lambda_66*e_dot6
-            nu_r_dot4 = eta_d_ddot4 - Lambda_41*e_dot1 - Lambda_42*e_dot2 - Lambda_43*e_dot3 - Lambda_44*e_dot4 - Lambda_45*e_dot5 - Lambda_46*e_dot6 - nu_r5*t30 - t2*t32 - t31*t9
-            t33 = t7*t7
-            t34 = t2*t21
-            t35 = eta_d_ddot5 - Lambda_51*e_dot1 - Lambda_52*e_dot2 - Lambda_53*e_dot3 - Lambda_54*e_dot4 - Lambda_55*e_dot5 - Lambda_56*e_dot6
-            t36 = p + t34*(t22 + t24)
-            nu_r_dot5 = t19*t32 + t35*t9 - nu_r6*(-t36 + t2*t21*t26*t7*t9) - nu_r5*t26*t33*t34
-            t37 = t9*t9
-            t38 = t34*t9
-            nu_r_dot6 = -nu_r5*(t36 + t30*t38) - t35*t7 + cth*t32*t9 - t31*t34*t37
-            t39 = 62.1941*w
-            t40 = u - nu_r1
-            t41 = v - nu_r2
-            t42 = w - nu_r3
-            t43 = p - nu_r4
-            t44 = q - nu_r5
-            t45 = r - nu_r6
-            t46 = -62.1941*v + 0.63801*p
-            t47 = 0.63801*q + 32.763802*u
-            t48 = -t14
-            t49 = -t12
-            t50 = -t46
-            t51 = -t47
-            t52 = -t15
-            t53 = 0.63801*u + 7.8273502*q
-            t54 = 6.2664*t2
-            t55 = -0.63801*v + 0.1653923*p
-            t56 = t21*t7
-            t57 = t34*t7
-            t58 = t21*t9
+            e_dot5 = eta_dot_m5 - eta_d_dot5
+            e_dot6 = t22 - eta_d_dot6
+            t23 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3 - Lambda_34*e_dot4 - Lambda_35*e_dot5 - Lambda_36*e_dot6
+            t24 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3 - Lambda_14*e_dot4 - Lambda_15*e_dot5 - Lambda_16*e_dot6
+            t25 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3 - Lambda_24*e_dot4 - Lambda_25*e_dot5 - Lambda_26*e_dot6
+            nu_r_dot1 = nu_r2*r + t24*t4 + t25*t6 - nu_r3*q - t2*t23
+            nu_r_dot2 = nu_r3*p + t12*t25 + t14*t24 + t19*t23 - nu_r1*r
+            nu_r_dot3 = nu_r1*q + t15*t24 + t16*t25 + t20*t23 - nu_r2*p
+            t26 = eta_d_ddot6 - Lambda_61*e_dot1 - Lambda_62*e_dot2 - Lambda_63*e_dot3 - Lambda_64*e_dot4 - Lambda_65*e_dot5 - Lambda_66*e_dot6
+            nu_r_dot4 = eta_d_ddot4 - Lambda_41*e_dot1 - Lambda_42*e_dot2 - Lambda_43*e_dot3 - Lambda_44*e_dot4 - Lambda_45*e_dot5 - Lambda_46*e_dot6 - eta_dot_m5*t18 - t2*t26
+            t27 = eta_dot_m5*t17
+            t28 = eta_d_ddot5 - Lambda_51*e_dot1 - Lambda_52*e_dot2 - Lambda_53*e_dot3 - Lambda_54*e_dot4 - Lambda_55*e_dot5 - Lambda_56*e_dot6
+            nu_r_dot5 = eta_dot_m4*nu_r6 + t19*t26 + t28*t9 - t27*t7
+            nu_r_dot6 = -eta_dot_m4*nu_r5 - t27*t9 - t28*t7 + cth*t26*t9
+            p_m1 = 0.63801*q + 32.763802*u
+            p_m2 = -0.63801*p + 62.1941*v
+            p_m3 = 62.1941*w
+            p_m4 = -0.63801*v + 0.1653923*p
+            p_m5 = 0.63801*u + 7.8273502*q
+            p_m6 = 7.81459*r
+            w_fb1 = -Pi_11*e1 - Pi_12*e2 - Pi_13*e3 - Pi_14*e4 - Pi_15*e5 - Pi_16*e6
+            w_fb2 = -Pi_21*e1 - Pi_22*e2 - Pi_23*e3 - Pi_24*e4 - Pi_25*e5 - Pi_26*e6
+            w_fb3 = -Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - Pi_34*e4 - Pi_35*e5 - Pi_36*e6
+            w_fb4 = -Pi_41*e1 - Pi_42*e2 - Pi_43*e3 - Pi_44*e4 - Pi_45*e5 - Pi_46*e6 + 6.2664*cth*t7
+            w_fb5 = -Pi_51*e1 - Pi_52*e2 - Pi_53*e3 - Pi_54*e4 - Pi_55*e5 - Pi_56*e6 + 6.2664*t2*t9
+            w_fb6 = -Pi_61*e1 - Pi_62*e2 - Pi_63*e3 - Pi_64*e4 - Pi_65*e5 - Pi_66*e6
+            tau_fb1 = t4*w_fb1 + t6*w_fb2 - t2*w_fb3
+            tau_fb2 = t12*w_fb2 + t14*w_fb1 + t19*w_fb3
+            tau_fb3 = t15*w_fb1 + t16*w_fb2 + t20*w_fb3
+            t29 = w_fb6 + t2*w_fb4
+            tau_fb5 = t9*w_fb5 + t21*t29*t7
+            tau_fb6 = -t7*w_fb5 + t21*t29*t9
+            t30 = u - nu_r1
+            t31 = v - nu_r2
+            t32 = w - nu_r3
+            t33 = p - nu_r4
+            t34 = q - nu_r5
+            t35 = r - nu_r6
             values = [
-                0.63801*nu_r_dot5 + 32.763802*nu_r_dot1 + e1*(Pi_31*t2 - Pi_11*t4 - Pi_21*t6) + e2*(Pi_32*t2 - Pi_12*t4 - Pi_22*t6) + e3*(Pi_33*t2 - Pi_13*t4 - Pi_23*t6) + e4*(Pi_34*t2 - Pi_14*t4 - Pi_24*t6) + e5*(Pi_35*t2 - Pi_15*t4 - Pi_25*t6) + e6*(Pi_36*t2 - Pi_16*t4 - Pi_26*t6) + nu_r1*(6.22676*abs(u) + 1.63819) + nu_r5*t39 + nu_r6*t46 - Kd_11*t40 - Kd_12*t41 - Kd_13*t42 - Kd_14*t43 - Kd_15*t44 - Kd_16*t45,
-                -0.63801*nu_r_dot4 + 62.1941*nu_r_dot2 + e1*(Pi_11*t48 + Pi_21*t49 - Pi_31*t19) + e2*(Pi_12*t48 + Pi_22*t49 - Pi_32*t19) + e3*(Pi_13*t48 + Pi_23*t49 - Pi_33*t19) + e4*(Pi_14*t48 + Pi_24*t49 - Pi_34*t19) + e5*(Pi_15*t48 + Pi_25*t49 - Pi_35*t19) + e6*(Pi_16*t48 + Pi_26*t49 - Pi_36*t19) + nu_r2*(130.851*abs(v) + 3.10971) + nu_r6*t47 - Kd_21*t40 - Kd_22*t41 - Kd_23*t42 - Kd_24*t43 - Kd_25*t44 - Kd_26*t45 - nu_r4*t39,
-                62.1941*nu_r_dot3 + e1*(Pi_11*t52 + Pi_21*t16 - Pi_31*t20) + e2*(Pi_12*t52 + Pi_22*t16 - Pi_32*t20) + e3*(Pi_13*t52 + Pi_23*t16 - Pi_33*t20) + e4*(Pi_14*t52 + Pi_24*t16 - Pi_34*t20) + e5*(Pi_15*t52 + Pi_25*t16 - Pi_35*t20) + e6*(Pi_16*t52 + Pi_26*t16 - Pi_36*t20) + nu_r3*(130.851*abs(w) + 3.10971) + nu_r4*t50 + nu_r5*t51 - Kd_31*t40 - Kd_32*t41 - Kd_33*t42 - Kd_34*t43 - Kd_35*t44 - Kd_36*t45,
-                -0.63801*nu_r_dot2 + 0.610826*nu_r4 + 0.1653923*nu_r_dot4 + nu_r3*t46 - Kd_41*t40 - Kd_42*t41 - Kd_43*t42 - Kd_44*t43 - Kd_45*t44 - Kd_46*t45 - Pi_41*e1 - Pi_42*e2 - Pi_43*e3 - Pi_44*e4 - Pi_45*e5 - Pi_46*e6 - nu_r6*t53 + 6.2664*cth*t7 + 62.1941*nu_r2*w + 7.81459*nu_r5*r,
-                0.63801*nu_r_dot1 + 7.8273502*nu_r_dot5 + e1*(-Pi_41*t57 - Pi_51*t9 - Pi_61*t56) + e2*(-Pi_42*t57 - Pi_52*t9 - Pi_62*t56) + e3*(-Pi_43*t57 - Pi_53*t9 - Pi_63*t56) + e4*(-Pi_44*t57 - Pi_54*t9 - Pi_64*t56) + e5*(-Pi_45*t57 - Pi_55*t9 - Pi_65*t56) + e6*(-Pi_46*t57 - Pi_56*t9 - Pi_66*t56) + nu_r3*t47 + nu_r5*(19.3012*abs(q) + 11.2056) + nu_r6*t55 + t33*t54 + t37*t54 - Kd_51*t40 - Kd_52*t41 - Kd_53*t42 - Kd_54*t43 - Kd_55*t44 - Kd_56*t45 - nu_r1*t39 - 7.81459*nu_r4*r,
-                7.81459*nu_r_dot6 + e1*(Pi_51*t7 - Pi_41*t38 - Pi_61*t58) + e2*(Pi_52*t7 - Pi_42*t38 - Pi_62*t58) + e3*(Pi_53*t7 - Pi_43*t38 - Pi_63*t58) + e4*(Pi_54*t7 - Pi_44*t38 - Pi_64*t58) + e5*(Pi_55*t7 - Pi_45*t38 - Pi_65*t58) + e6*(Pi_56*t7 - Pi_46*t38 - Pi_66*t58) + nu_r1*t50 + nu_r2*t51 + nu_r4*t53 + nu_r6*(19.3012*abs(r) + 7.81459) - Kd_61*t40 - Kd_62*t41 - Kd_63*t42 - Kd_64*t43 - Kd_65*t44 - Kd_66*t45 - nu_r5*t55,
+                tau_fb1 + 0.63801*nu_r_dot5 + 32.763802*nu_r_dot1 + nu_r1*(6.22676*abs(u) + 1.63819) + nu_r5*p_m3 - Kd_11*t30 - Kd_12*t31 - Kd_13*t32 - Kd_14*t33 - Kd_15*t34 - Kd_16*t35 - nu_r6*p_m2,
+                tau_fb2 - 0.63801*nu_r_dot4 + 62.1941*nu_r_dot2 + nu_r2*(130.851*abs(v) + 3.10971) + nu_r6*p_m1 - Kd_21*t30 - Kd_22*t31 - Kd_23*t32 - Kd_24*t33 - Kd_25*t34 - Kd_26*t35 - nu_r4*p_m3,
+                tau_fb3 + 62.1941*nu_r_dot3 + nu_r3*(130.851*abs(w) + 3.10971) + nu_r4*p_m2 - Kd_31*t30 - Kd_32*t31 - Kd_33*t32 - Kd_34*t33 - Kd_35*t34 - Kd_36*t35 - nu_r5*p_m1,
+                w_fb4 - 0.63801*nu_r_dot2 + 0.610826*nu_r4 + 0.1653923*nu_r_dot4 + nu_r2*p_m3 + nu_r5*p_m6 - Kd_41*t30 - Kd_42*t31 - Kd_43*t32 - Kd_44*t33 - Kd_45*t34 - Kd_46*t35 - nu_r3*p_m2 - nu_r6*p_m5,
+                tau_fb5 + 0.63801*nu_r_dot1 + 7.8273502*nu_r_dot5 + nu_r3*p_m1 + nu_r5*(19.3012*abs(q) + 11.2056) + nu_r6*p_m4 - Kd_51*t30 - Kd_52*t31 - Kd_53*t32 - Kd_54*t33 - Kd_55*t34 - Kd_56*t35 - nu_r1*p_m3 - nu_r4*p_m6,
+                tau_fb6 + 7.81459*nu_r_dot6 + nu_r1*p_m2 + nu_r4*p_m5 + nu_r6*(19.3012*abs(r) + 7.81459) - Kd_61*t30 - Kd_62*t31 - Kd_63*t32 - Kd_64*t33 - Kd_65*t34 - Kd_66*t35 - nu_r2*p_m1 - nu_r5*p_m4,
             ]
         except (ArithmeticError, ValueError):
             pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
@@ -4547,77 +4541,71 @@ def tau_body(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda=None, Pi=None, Kd=Non
     t14 = t13*t2 - t5*t9
     nu_r2 = t12*v_ref2 + t14*v_ref1 + t7*t8
     t15 = t11 + t10*t2
-    t16 = t13 - t2*t5*t9
-    t17 = -t16
-    nu_r3 = t15*v_ref1 + t17*v_ref2 + t8*t9
-    nu_r4 = v_ref4 - t2*v_ref6
+    t16 = -t13 + t2*t5*t9
+    nu_r3 = t15*v_ref1 + t16*v_ref2 + t8*t9
+    t17 = t2*v_ref6
+    nu_r4 = v_ref4 - t17
     t18 = cth*v_ref6
     nu_r5 = t18*t7 + t9*v_ref5
     nu_r6 = t18*t9 - t7*v_ref5
     eta_dot_m1 = t14*v + t15*w + t4*u
-    eta_dot_m2 = t12*v + t17*w + t6*u
+    eta_dot_m2 = t12*v + t16*w + t6*u
     t19 = cth*t7
     t20 = cth*t9
     eta_dot_m3 = t19*v + t20*w - t2*u
     t21 = 1.0/cth
-    t22 = q*t7
-    t23 = t21*t22
-    t24 = r*t9
-    t25 = t21*t24
-    eta_dot_m4 = p + t2*t23 + t2*t25
-    t26 = q*t9 - r*t7
-    eta_dot_m6 = t23 + t25
+    t22 = t21*(q*t7 + r*t9)
+    eta_dot_m4 = p + t2*t22
+    eta_dot_m5 = q*t9 - r*t7
     e_dot1 = eta_dot_m1 - eta_d_dot1
     e_dot2 = eta_dot_m2 - eta_d_dot2
     e_dot3 = eta_dot_m3 - eta_d_dot3
     e_dot4 = eta_dot_m4 - eta_d_dot4
-    e_dot5 = t26 - eta_d_dot5
-    e_dot6 = eta_dot_m6 - eta_d_dot6
-    t27 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3 - Lambda_34*e_dot4 - Lambda_35*e_dot5 - Lambda_36*e_dot6
-    t28 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3 - Lambda_14*e_dot4 - Lambda_15*e_dot5 - Lambda_16*e_dot6
-    t29 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3 - Lambda_24*e_dot4 - Lambda_25*e_dot5 - Lambda_26*e_dot6
-    nu_r_dot1 = nu_r2*r + t28*t4 + t29*t6 - nu_r3*q - t2*t27
-    nu_r_dot2 = nu_r3*p + t12*t29 + t14*t28 + t19*t27 - nu_r1*r
-    nu_r_dot3 = nu_r1*q + t15*t28 + t17*t29 + t20*t27 - nu_r2*p
-    t30 = t26*t7
-    t31 = nu_r6*t26
-    t32 = eta_d_ddot6 - Lambda_61*e_dot1 - Lambda_62*e_dot2 - Lambda_63*e_dot3 - Lambda_64*e_dot4 - Lambda_65*e_dot5 - Lambda_66*e_dot6
-    nu_r_dot4 = eta_d_ddot4 - Lambda_41*e_dot1 - Lambda_42*e_dot2 - Lambda_43*e_dot3 - Lambda_44*e_dot4 - Lambda_45*e_dot5 - Lambda_46*e_dot6 - nu_r5*t30 - t2*t32 - t31*t9
-    t33 = t7*t7
-    t34 = t2*t21
-    t35 = eta_d_ddot5 - Lambda_51*e_dot1 - Lambda_52*e_dot2 - Lambda_53*e_dot3 - Lambda_54*e_dot4 - Lambda_55*e_dot5 - Lambda_56*e_dot6
-    t36 = p + t34*(t22 + t24)
-    nu_r_dot5 = t19*t32 + t35*t9 - nu_r6*(-t36 + t2*t21*t26*t7*t9) - nu_r5*t26*t33*t34
-    t37 = t9*t9
-    t38 = t34*t9
-    nu_r_dot6 = -nu_r5*(t36 + t30*t38) - t35*t7 + cth*t32*t9 - t31*t34*t37
-    t39 = 62.1941*w
-    t40 = u - nu_r1
-    t41 = v - nu_r2
-    t42 = w - nu_r3
-    t43 = p - nu_r4
-    t44 = q - nu_r5
-    t45 = r - nu_r6
-    t46 = -62.1941*v + 0.63801*p
-    t47 = 0.63801*q + 32.763802*u
-    t48 = -t14
-    t49 = -t12
-    t50 = -t46
-    t51 = -t47
-    t52 = -t15
-    t53 = 0.63801*u + 7.8273502*q
-    t54 = 6.2664*t2
-    t55 = -0.63801*v + 0.1653923*p
-    t56 = t21*t7
-    t57 = t34*t7
-    t58 = t21*t9
+    e_dot5 = eta_dot_m5 - eta_d_dot5
+    e_dot6 = t22 - eta_d_dot6
+    t23 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3 - Lambda_34*e_dot4 - Lambda_35*e_dot5 - Lambda_36*e_dot6
+    t24 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3 - Lambda_14*e_dot4 - Lambda_15*e_dot5 - Lambda_16*e_dot6
+    t25 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3 - Lambda_24*e_dot4 - Lambda_25*e_dot5 - Lambda_26*e_dot6
+    nu_r_dot1 = nu_r2*r + t24*t4 + t25*t6 - nu_r3*q - t2*t23
+    nu_r_dot2 = nu_r3*p + t12*t25 + t14*t24 + t19*t23 - nu_r1*r
+    nu_r_dot3 = nu_r1*q + t15*t24 + t16*t25 + t20*t23 - nu_r2*p
+    t26 = eta_d_ddot6 - Lambda_61*e_dot1 - Lambda_62*e_dot2 - Lambda_63*e_dot3 - Lambda_64*e_dot4 - Lambda_65*e_dot5 - Lambda_66*e_dot6
+    nu_r_dot4 = eta_d_ddot4 - Lambda_41*e_dot1 - Lambda_42*e_dot2 - Lambda_43*e_dot3 - Lambda_44*e_dot4 - Lambda_45*e_dot5 - Lambda_46*e_dot6 - eta_dot_m5*t18 - t2*t26
+    t27 = eta_dot_m5*t17
+    t28 = eta_d_ddot5 - Lambda_51*e_dot1 - Lambda_52*e_dot2 - Lambda_53*e_dot3 - Lambda_54*e_dot4 - Lambda_55*e_dot5 - Lambda_56*e_dot6
+    nu_r_dot5 = eta_dot_m4*nu_r6 + t19*t26 + t28*t9 - t27*t7
+    nu_r_dot6 = -eta_dot_m4*nu_r5 - t27*t9 - t28*t7 + cth*t26*t9
+    p_m1 = 0.63801*q + 32.763802*u
+    p_m2 = -0.63801*p + 62.1941*v
+    p_m3 = 62.1941*w
+    p_m4 = -0.63801*v + 0.1653923*p
+    p_m5 = 0.63801*u + 7.8273502*q
+    p_m6 = 7.81459*r
+    w_fb1 = -Pi_11*e1 - Pi_12*e2 - Pi_13*e3 - Pi_14*e4 - Pi_15*e5 - Pi_16*e6
+    w_fb2 = -Pi_21*e1 - Pi_22*e2 - Pi_23*e3 - Pi_24*e4 - Pi_25*e5 - Pi_26*e6
+    w_fb3 = -Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - Pi_34*e4 - Pi_35*e5 - Pi_36*e6
+    w_fb4 = -Pi_41*e1 - Pi_42*e2 - Pi_43*e3 - Pi_44*e4 - Pi_45*e5 - Pi_46*e6 + 6.2664*cth*t7
+    w_fb5 = -Pi_51*e1 - Pi_52*e2 - Pi_53*e3 - Pi_54*e4 - Pi_55*e5 - Pi_56*e6 + 6.2664*t2*t9
+    w_fb6 = -Pi_61*e1 - Pi_62*e2 - Pi_63*e3 - Pi_64*e4 - Pi_65*e5 - Pi_66*e6
+    tau_fb1 = t4*w_fb1 + t6*w_fb2 - t2*w_fb3
+    tau_fb2 = t12*w_fb2 + t14*w_fb1 + t19*w_fb3
+    tau_fb3 = t15*w_fb1 + t16*w_fb2 + t20*w_fb3
+    t29 = w_fb6 + t2*w_fb4
+    tau_fb5 = t9*w_fb5 + t21*t29*t7
+    tau_fb6 = -t7*w_fb5 + t21*t29*t9
+    t30 = u - nu_r1
+    t31 = v - nu_r2
+    t32 = w - nu_r3
+    t33 = p - nu_r4
+    t34 = q - nu_r5
+    t35 = r - nu_r6
     out = np.zeros((n, 6))
-    out[:, 0] = 0.63801*nu_r_dot5 + 32.763802*nu_r_dot1 + e1*(Pi_31*t2 - Pi_11*t4 - Pi_21*t6) + e2*(Pi_32*t2 - Pi_12*t4 - Pi_22*t6) + e3*(Pi_33*t2 - Pi_13*t4 - Pi_23*t6) + e4*(Pi_34*t2 - Pi_14*t4 - Pi_24*t6) + e5*(Pi_35*t2 - Pi_15*t4 - Pi_25*t6) + e6*(Pi_36*t2 - Pi_16*t4 - Pi_26*t6) + nu_r1*(6.22676*np.abs(u) + 1.63819) + nu_r5*t39 + nu_r6*t46 - Kd_11*t40 - Kd_12*t41 - Kd_13*t42 - Kd_14*t43 - Kd_15*t44 - Kd_16*t45
-    out[:, 1] = -0.63801*nu_r_dot4 + 62.1941*nu_r_dot2 + e1*(Pi_11*t48 + Pi_21*t49 - Pi_31*t19) + e2*(Pi_12*t48 + Pi_22*t49 - Pi_32*t19) + e3*(Pi_13*t48 + Pi_23*t49 - Pi_33*t19) + e4*(Pi_14*t48 + Pi_24*t49 - Pi_34*t19) + e5*(Pi_15*t48 + Pi_25*t49 - Pi_35*t19) + e6*(Pi_16*t48 + Pi_26*t49 - Pi_36*t19) + nu_r2*(130.851*np.abs(v) + 3.10971) + nu_r6*t47 - Kd_21*t40 - Kd_22*t41 - Kd_23*t42 - Kd_24*t43 - Kd_25*t44 - Kd_26*t45 - nu_r4*t39
-    out[:, 2] = 62.1941*nu_r_dot3 + e1*(Pi_11*t52 + Pi_21*t16 - Pi_31*t20) + e2*(Pi_12*t52 + Pi_22*t16 - Pi_32*t20) + e3*(Pi_13*t52 + Pi_23*t16 - Pi_33*t20) + e4*(Pi_14*t52 + Pi_24*t16 - Pi_34*t20) + e5*(Pi_15*t52 + Pi_25*t16 - Pi_35*t20) + e6*(Pi_16*t52 + Pi_26*t16 - Pi_36*t20) + nu_r3*(130.851*np.abs(w) + 3.10971) + nu_r4*t50 + nu_r5*t51 - Kd_31*t40 - Kd_32*t41 - Kd_33*t42 - Kd_34*t43 - Kd_35*t44 - Kd_36*t45
-    out[:, 3] = -0.63801*nu_r_dot2 + 0.610826*nu_r4 + 0.1653923*nu_r_dot4 + nu_r3*t46 - Kd_41*t40 - Kd_42*t41 - Kd_43*t42 - Kd_44*t43 - Kd_45*t44 - Kd_46*t45 - Pi_41*e1 - Pi_42*e2 - Pi_43*e3 - Pi_44*e4 - Pi_45*e5 - Pi_46*e6 - nu_r6*t53 + 6.2664*cth*t7 + 62.1941*nu_r2*w + 7.81459*nu_r5*r
-    out[:, 4] = 0.63801*nu_r_dot1 + 7.8273502*nu_r_dot5 + e1*(-Pi_41*t57 - Pi_51*t9 - Pi_61*t56) + e2*(-Pi_42*t57 - Pi_52*t9 - Pi_62*t56) + e3*(-Pi_43*t57 - Pi_53*t9 - Pi_63*t56) + e4*(-Pi_44*t57 - Pi_54*t9 - Pi_64*t56) + e5*(-Pi_45*t57 - Pi_55*t9 - Pi_65*t56) + e6*(-Pi_46*t57 - Pi_56*t9 - Pi_66*t56) + nu_r3*t47 + nu_r5*(19.3012*np.abs(q) + 11.2056) + nu_r6*t55 + t33*t54 + t37*t54 - Kd_51*t40 - Kd_52*t41 - Kd_53*t42 - Kd_54*t43 - Kd_55*t44 - Kd_56*t45 - nu_r1*t39 - 7.81459*nu_r4*r
-    out[:, 5] = 7.81459*nu_r_dot6 + e1*(Pi_51*t7 - Pi_41*t38 - Pi_61*t58) + e2*(Pi_52*t7 - Pi_42*t38 - Pi_62*t58) + e3*(Pi_53*t7 - Pi_43*t38 - Pi_63*t58) + e4*(Pi_54*t7 - Pi_44*t38 - Pi_64*t58) + e5*(Pi_55*t7 - Pi_45*t38 - Pi_65*t58) + e6*(Pi_56*t7 - Pi_46*t38 - Pi_66*t58) + nu_r1*t50 + nu_r2*t51 + nu_r4*t53 + nu_r6*(19.3012*np.abs(r) + 7.81459) - Kd_61*t40 - Kd_62*t41 - Kd_63*t42 - Kd_64*t43 - Kd_65*t44 - Kd_66*t45 - nu_r5*t55
+    out[:, 0] = tau_fb1 + 0.63801*nu_r_dot5 + 32.763802*nu_r_dot1 + nu_r1*(6.22676*np.abs(u) + 1.63819) + nu_r5*p_m3 - Kd_11*t30 - Kd_12*t31 - Kd_13*t32 - Kd_14*t33 - Kd_15*t34 - Kd_16*t35 - nu_r6*p_m2
+    out[:, 1] = tau_fb2 - 0.63801*nu_r_dot4 + 62.1941*nu_r_dot2 + nu_r2*(130.851*np.abs(v) + 3.10971) + nu_r6*p_m1 - Kd_21*t30 - Kd_22*t31 - Kd_23*t32 - Kd_24*t33 - Kd_25*t34 - Kd_26*t35 - nu_r4*p_m3
+    out[:, 2] = tau_fb3 + 62.1941*nu_r_dot3 + nu_r3*(130.851*np.abs(w) + 3.10971) + nu_r4*p_m2 - Kd_31*t30 - Kd_32*t31 - Kd_33*t32 - Kd_34*t33 - Kd_35*t34 - Kd_36*t35 - nu_r5*p_m1
+    out[:, 3] = w_fb4 - 0.63801*nu_r_dot2 + 0.610826*nu_r4 + 0.1653923*nu_r_dot4 + nu_r2*p_m3 + nu_r5*p_m6 - Kd_41*t30 - Kd_42*t31 - Kd_43*t32 - Kd_44*t33 - Kd_45*t34 - Kd_46*t35 - nu_r3*p_m2 - nu_r6*p_m5
+    out[:, 4] = tau_fb5 + 0.63801*nu_r_dot1 + 7.8273502*nu_r_dot5 + nu_r3*p_m1 + nu_r5*(19.3012*np.abs(q) + 11.2056) + nu_r6*p_m4 - Kd_51*t30 - Kd_52*t31 - Kd_53*t32 - Kd_54*t33 - Kd_55*t34 - Kd_56*t35 - nu_r1*p_m3 - nu_r4*p_m6
+    out[:, 5] = tau_fb6 + 7.81459*nu_r_dot6 + nu_r1*p_m2 + nu_r4*p_m5 + nu_r6*(19.3012*np.abs(r) + 7.81459) - Kd_61*t30 - Kd_62*t31 - Kd_63*t32 - Kd_64*t33 - Kd_65*t34 - Kd_66*t35 - nu_r2*p_m1 - nu_r5*p_m4
     _check_result("tau_body", out)
     return out if batched else out[0]
 
@@ -4640,7 +4628,7 @@ def tau_inertial(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda=None, Pi=None, Kd
     Returns:
         array of shape (6,) (batch axis first for a batch); body-frame force and moment tau in {b}; N and N m.
 
-    Cost after CSE: 268 add/sub, 309 mul, 1 div, 14 calls.
+    Cost after CSE: 261 add/sub, 291 mul, 1 div, 14 calls.
     """
     if Lambda is None:
         Lambda = DEFAULT_GAINS["Lambda"]
@@ -4690,72 +4678,65 @@ def tau_inertial(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda=None, Pi=None, Kd
             t16 = cth*t8
             z_dot = t15*v + t16*w - t7*u
             t17 = 1.0/cth
-            t18 = q*t4
-            t19 = t17*t18
-            t20 = r*t8
-            t21 = t17*t20
-            phi_dot = p + t19*t7 + t21*t7
-            t22 = q*t8 - r*t4
-            psi_dot = t19 + t21
-            t23 = -x_dot
-            e_dot1 = -eta_d_dot1 - t23
-            t24 = -y_dot
-            e_dot2 = -eta_d_dot2 - t24
-            t25 = -z_dot
-            e_dot3 = -eta_d_dot3 - t25
+            t18 = t17*(q*t4 + r*t8)
+            phi_dot = p + t18*t7
+            theta_dot = q*t8 - r*t4
+            t19 = -x_dot
+            e_dot1 = -eta_d_dot1 - t19
+            t20 = -y_dot
+            e_dot2 = -eta_d_dot2 - t20
+            t21 = -z_dot
+            e_dot3 = -eta_d_dot3 - t21
             e_dot4 = phi_dot - eta_d_dot4
-            e_dot5 = t22 - eta_d_dot5
-            e_dot6 = psi_dot - eta_d_dot6
-            t26 = cth*t2
-            t27 = cth*t5
-            nu_r1 = t26*v_ref1 + t27*v_ref2 - t7*v_ref3
+            e_dot5 = theta_dot - eta_d_dot5
+            e_dot6 = t18 - eta_d_dot6
+            t22 = cth*t2
+            t23 = cth*t5
+            nu_r1 = t22*v_ref1 + t23*v_ref2 - t7*v_ref3
             nu_r2 = t12*v_ref1 + t13*v_ref2 + t15*v_ref3
             nu_r3 = t10*v_ref1 + t14*v_ref2 + t16*v_ref3
-            nu_r4 = v_ref4 - t7*v_ref6
+            t24 = t7*v_ref6
+            nu_r4 = v_ref4 - t24
             nu_r5 = t15*v_ref6 + t8*v_ref5
             nu_r6 = t16*v_ref6 - t4*v_ref5
-            t28 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3 - Lambda_34*e_dot4 - Lambda_35*e_dot5 - Lambda_36*e_dot6
-            t29 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3 - Lambda_14*e_dot4 - Lambda_15*e_dot5 - Lambda_16*e_dot6
-            t30 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3 - Lambda_24*e_dot4 - Lambda_25*e_dot5 - Lambda_26*e_dot6
-            nu_r_dot1 = nu_r2*r + t26*t29 + t27*t30 - nu_r3*q - t28*t7
-            nu_r_dot2 = nu_r3*p + t12*t29 + t13*t30 + t15*t28 - nu_r1*r
-            nu_r_dot3 = nu_r1*q + t10*t29 + t14*t30 + t16*t28 - nu_r2*p
-            t31 = t22*t4
-            t32 = nu_r6*t22
-            t33 = eta_d_ddot6 - Lambda_61*e_dot1 - Lambda_62*e_dot2 - Lambda_63*e_dot3 - Lambda_64*e_dot4 - Lambda_65*e_dot5 - Lambda_66*e_dot6
-            nu_r_dot4 = eta_d_ddot4 - Lambda_41*e_dot1 - Lambda_42*e_dot2 - Lambda_43*e_dot3 - Lambda_44*e_dot4 - Lambda_45*e_dot5 - Lambda_46*e_dot6 - nu_r5*t31 - t32*t8 - t33*t7
-            t34 = t17*t7
-            t35 = eta_d_ddot5 - Lambda_51*e_dot1 - Lambda_52*e_dot2 - Lambda_53*e_dot3 - Lambda_54*e_dot4 - Lambda_55*e_dot5 - Lambda_56*e_dot6
-            t36 = p + t34*(t18 + t20)
-            nu_r_dot5 = t15*t33 + t35*t8 - nu_r6*(-t36 + t17*t22*t4*t7*t8) - nu_r5*t22*t34*t4*t4
-            nu_r_dot6 = -nu_r5*(t36 + t31*t34*t8) - t35*t4 + cth*t33*t8 - t32*t34*t8*t8
-            t37 = 62.1941*w
-            t38 = -62.1941*v + 0.63801*p
-            t39 = -t23 - v_ref1
-            t40 = -t24 - v_ref2
-            t41 = -t25 - v_ref3
-            t42 = phi_dot - v_ref4
-            t43 = t22 - v_ref5
-            t44 = psi_dot - v_ref6
-            t45 = -Kd_31*t39 - Kd_32*t40 - Kd_33*t41 - Kd_34*t42 - Kd_35*t43 - Kd_36*t44 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - Pi_34*e4 - Pi_35*e5 - Pi_36*e6
-            t46 = -Kd_11*t39 - Kd_12*t40 - Kd_13*t41 - Kd_14*t42 - Kd_15*t43 - Kd_16*t44 - Pi_11*e1 - Pi_12*e2 - Pi_13*e3 - Pi_14*e4 - Pi_15*e5 - Pi_16*e6
-            t47 = -Kd_21*t39 - Kd_22*t40 - Kd_23*t41 - Kd_24*t42 - Kd_25*t43 - Kd_26*t44 - Pi_21*e1 - Pi_22*e2 - Pi_23*e3 - Pi_24*e4 - Pi_25*e5 - Pi_26*e6
-            t48 = 0.63801*q + 32.763802*u
-            t49 = -t38
-            t50 = -t48
-            t51 = 0.63801*u + 7.8273502*q
-            t52 = Kd_41*t39 + Kd_42*t40 + Kd_43*t41 + Kd_44*t42 + Kd_45*t43 + Kd_46*t44 + Pi_41*e1 + Pi_42*e2 + Pi_43*e3 + Pi_44*e4 + Pi_45*e5 + Pi_46*e6 - 6.2664*cth*t4
-            t53 = -0.63801*v + 0.1653923*p
-            t54 = t17*(-Kd_61*t39 - Kd_62*t40 - Kd_63*t41 - Kd_64*t42 - Kd_65*t43 - Kd_66*t44 - Pi_61*e1 - Pi_62*e2 - Pi_63*e3 - Pi_64*e4 - Pi_65*e5 - Pi_66*e6)
-            t55 = -Kd_51*t39 - Kd_52*t40 - Kd_53*t41 - Kd_54*t42 - Kd_55*t43 - Kd_56*t44 - Pi_51*e1 - Pi_52*e2 - Pi_53*e3 - Pi_54*e4 - Pi_55*e5 - Pi_56*e6 + 6.2664*t7*t8
-            t56 = -t34*t52
+            t25 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3 - Lambda_34*e_dot4 - Lambda_35*e_dot5 - Lambda_36*e_dot6
+            t26 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3 - Lambda_14*e_dot4 - Lambda_15*e_dot5 - Lambda_16*e_dot6
+            t27 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3 - Lambda_24*e_dot4 - Lambda_25*e_dot5 - Lambda_26*e_dot6
+            nu_r_dot1 = nu_r2*r + t22*t26 + t23*t27 - nu_r3*q - t25*t7
+            nu_r_dot2 = nu_r3*p + t12*t26 + t13*t27 + t15*t25 - nu_r1*r
+            nu_r_dot3 = nu_r1*q + t10*t26 + t14*t27 + t16*t25 - nu_r2*p
+            t28 = eta_d_ddot6 - Lambda_61*e_dot1 - Lambda_62*e_dot2 - Lambda_63*e_dot3 - Lambda_64*e_dot4 - Lambda_65*e_dot5 - Lambda_66*e_dot6
+            nu_r_dot4 = eta_d_ddot4 - Lambda_41*e_dot1 - Lambda_42*e_dot2 - Lambda_43*e_dot3 - Lambda_44*e_dot4 - Lambda_45*e_dot5 - Lambda_46*e_dot6 - t28*t7 - cth*theta_dot*v_ref6
+            t29 = t24*theta_dot
+            t30 = eta_d_ddot5 - Lambda_51*e_dot1 - Lambda_52*e_dot2 - Lambda_53*e_dot3 - Lambda_54*e_dot4 - Lambda_55*e_dot5 - Lambda_56*e_dot6
+            nu_r_dot5 = nu_r6*phi_dot + t15*t28 + t30*t8 - t29*t4
+            nu_r_dot6 = -nu_r5*phi_dot - t29*t8 - t30*t4 + cth*t28*t8
+            t31 = 62.1941*w
+            t32 = -62.1941*v + 0.63801*p
+            t33 = -t19 - v_ref1
+            t34 = -t20 - v_ref2
+            t35 = -t21 - v_ref3
+            t36 = phi_dot - v_ref4
+            t37 = theta_dot - v_ref5
+            t38 = t18 - v_ref6
+            t39 = -Kd_31*t33 - Kd_32*t34 - Kd_33*t35 - Kd_34*t36 - Kd_35*t37 - Kd_36*t38 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - Pi_34*e4 - Pi_35*e5 - Pi_36*e6
+            t40 = -Kd_11*t33 - Kd_12*t34 - Kd_13*t35 - Kd_14*t36 - Kd_15*t37 - Kd_16*t38 - Pi_11*e1 - Pi_12*e2 - Pi_13*e3 - Pi_14*e4 - Pi_15*e5 - Pi_16*e6
+            t41 = -Kd_21*t33 - Kd_22*t34 - Kd_23*t35 - Kd_24*t36 - Kd_25*t37 - Kd_26*t38 - Pi_21*e1 - Pi_22*e2 - Pi_23*e3 - Pi_24*e4 - Pi_25*e5 - Pi_26*e6
+            t42 = 0.63801*q + 32.763802*u
+            t43 = -t32
+            t44 = -t42
+            t45 = 0.63801*u + 7.8273502*q
+            t46 = Kd_41*t33 + Kd_42*t34 + Kd_43*t35 + Kd_44*t36 + Kd_45*t37 + Kd_46*t38 + Pi_41*e1 + Pi_42*e2 + Pi_43*e3 + Pi_44*e4 + Pi_45*e5 + Pi_46*e6 - 6.2664*cth*t4
+            t47 = -0.63801*v + 0.1653923*p
+            t48 = -Kd_51*t33 - Kd_52*t34 - Kd_53*t35 - Kd_54*t36 - Kd_55*t37 - Kd_56*t38 - Pi_51*e1 - Pi_52*e2 - Pi_53*e3 - Pi_54*e4 - Pi_55*e5 - Pi_56*e6 + 6.2664*t7*t8
+            t49 = t17*(-Kd_61*t33 - Kd_62*t34 - Kd_63*t35 - Kd_64*t36 - Kd_65*t37 - Kd_66*t38 - Pi_61*e1 - Pi_62*e2 - Pi_63*e3 - Pi_64*e4 - Pi_65*e5 - Pi_66*e6 - t46*t7)
             values = [
-                0.63801*nu_r_dot5 + 32.763802*nu_r_dot1 + nu_r1*(6.22676*abs(u) + 1.63819) + nu_r5*t37 + nu_r6*t38 + t26*t46 + t27*t47 - t45*t7,
-                -0.63801*nu_r_dot4 + 62.1941*nu_r_dot2 + nu_r2*(130.851*abs(v) + 3.10971) + nu_r6*t48 + t12*t46 + t13*t47 + t15*t45 - nu_r4*t37,
-                62.1941*nu_r_dot3 + nu_r3*(130.851*abs(w) + 3.10971) + nu_r4*t49 + nu_r5*t50 + t10*t46 + t14*t47 + t16*t45,
-                -t52 - 0.63801*nu_r_dot2 + 0.610826*nu_r4 + 0.1653923*nu_r_dot4 + nu_r3*t38 - nu_r6*t51 + 62.1941*nu_r2*w + 7.81459*nu_r5*r,
-                0.63801*nu_r_dot1 + 7.8273502*nu_r_dot5 + nu_r3*t48 + nu_r5*(19.3012*abs(q) + 11.2056) + nu_r6*t53 + t4*t54 + t4*t56 + t55*t8 - nu_r1*t37 - 7.81459*nu_r4*r,
-                7.81459*nu_r_dot6 + nu_r1*t49 + nu_r2*t50 + nu_r4*t51 + nu_r6*(19.3012*abs(r) + 7.81459) + t54*t8 + t56*t8 - nu_r5*t53 - t4*t55,
+                0.63801*nu_r_dot5 + 32.763802*nu_r_dot1 + nu_r1*(6.22676*abs(u) + 1.63819) + nu_r5*t31 + nu_r6*t32 + t22*t40 + t23*t41 - t39*t7,
+                -0.63801*nu_r_dot4 + 62.1941*nu_r_dot2 + nu_r2*(130.851*abs(v) + 3.10971) + nu_r6*t42 + t12*t40 + t13*t41 + t15*t39 - nu_r4*t31,
+                62.1941*nu_r_dot3 + nu_r3*(130.851*abs(w) + 3.10971) + nu_r4*t43 + nu_r5*t44 + t10*t40 + t14*t41 + t16*t39,
+                -t46 - 0.63801*nu_r_dot2 + 0.610826*nu_r4 + 0.1653923*nu_r_dot4 + nu_r3*t32 - nu_r6*t45 + 62.1941*nu_r2*w + 7.81459*nu_r5*r,
+                0.63801*nu_r_dot1 + 7.8273502*nu_r_dot5 + nu_r3*t42 + nu_r5*(19.3012*abs(q) + 11.2056) + nu_r6*t47 + t4*t49 + t48*t8 - nu_r1*t31 - 7.81459*nu_r4*r,
+                7.81459*nu_r_dot6 + nu_r1*t43 + nu_r2*t44 + nu_r4*t45 + nu_r6*(19.3012*abs(r) + 7.81459) + t49*t8 - nu_r5*t47 - t4*t48,
             ]
         except (ArithmeticError, ValueError):
             pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
@@ -4941,72 +4922,65 @@ def tau_inertial(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda=None, Pi=None, Kd
     t16 = cth*t8
     z_dot = t15*v + t16*w - t7*u
     t17 = 1.0/cth
-    t18 = q*t4
-    t19 = t17*t18
-    t20 = r*t8
-    t21 = t17*t20
-    phi_dot = p + t19*t7 + t21*t7
-    t22 = q*t8 - r*t4
-    psi_dot = t19 + t21
-    t23 = -x_dot
-    e_dot1 = -eta_d_dot1 - t23
-    t24 = -y_dot
-    e_dot2 = -eta_d_dot2 - t24
-    t25 = -z_dot
-    e_dot3 = -eta_d_dot3 - t25
+    t18 = t17*(q*t4 + r*t8)
+    phi_dot = p + t18*t7
+    theta_dot = q*t8 - r*t4
+    t19 = -x_dot
+    e_dot1 = -eta_d_dot1 - t19
+    t20 = -y_dot
+    e_dot2 = -eta_d_dot2 - t20
+    t21 = -z_dot
+    e_dot3 = -eta_d_dot3 - t21
     e_dot4 = phi_dot - eta_d_dot4
-    e_dot5 = t22 - eta_d_dot5
-    e_dot6 = psi_dot - eta_d_dot6
-    t26 = cth*t2
-    t27 = cth*t5
-    nu_r1 = t26*v_ref1 + t27*v_ref2 - t7*v_ref3
+    e_dot5 = theta_dot - eta_d_dot5
+    e_dot6 = t18 - eta_d_dot6
+    t22 = cth*t2
+    t23 = cth*t5
+    nu_r1 = t22*v_ref1 + t23*v_ref2 - t7*v_ref3
     nu_r2 = t12*v_ref1 + t13*v_ref2 + t15*v_ref3
     nu_r3 = t10*v_ref1 + t14*v_ref2 + t16*v_ref3
-    nu_r4 = v_ref4 - t7*v_ref6
+    t24 = t7*v_ref6
+    nu_r4 = v_ref4 - t24
     nu_r5 = t15*v_ref6 + t8*v_ref5
     nu_r6 = t16*v_ref6 - t4*v_ref5
-    t28 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3 - Lambda_34*e_dot4 - Lambda_35*e_dot5 - Lambda_36*e_dot6
-    t29 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3 - Lambda_14*e_dot4 - Lambda_15*e_dot5 - Lambda_16*e_dot6
-    t30 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3 - Lambda_24*e_dot4 - Lambda_25*e_dot5 - Lambda_26*e_dot6
-    nu_r_dot1 = nu_r2*r + t26*t29 + t27*t30 - nu_r3*q - t28*t7
-    nu_r_dot2 = nu_r3*p + t12*t29 + t13*t30 + t15*t28 - nu_r1*r
-    nu_r_dot3 = nu_r1*q + t10*t29 + t14*t30 + t16*t28 - nu_r2*p
-    t31 = t22*t4
-    t32 = nu_r6*t22
-    t33 = eta_d_ddot6 - Lambda_61*e_dot1 - Lambda_62*e_dot2 - Lambda_63*e_dot3 - Lambda_64*e_dot4 - Lambda_65*e_dot5 - Lambda_66*e_dot6
-    nu_r_dot4 = eta_d_ddot4 - Lambda_41*e_dot1 - Lambda_42*e_dot2 - Lambda_43*e_dot3 - Lambda_44*e_dot4 - Lambda_45*e_dot5 - Lambda_46*e_dot6 - nu_r5*t31 - t32*t8 - t33*t7
-    t34 = t17*t7
-    t35 = eta_d_ddot5 - Lambda_51*e_dot1 - Lambda_52*e_dot2 - Lambda_53*e_dot3 - Lambda_54*e_dot4 - Lambda_55*e_dot5 - Lambda_56*e_dot6
-    t36 = p + t34*(t18 + t20)
-    nu_r_dot5 = t15*t33 + t35*t8 - nu_r6*(-t36 + t17*t22*t4*t7*t8) - nu_r5*t22*t34*t4*t4
-    nu_r_dot6 = -nu_r5*(t36 + t31*t34*t8) - t35*t4 + cth*t33*t8 - t32*t34*t8*t8
-    t37 = 62.1941*w
-    t38 = -62.1941*v + 0.63801*p
-    t39 = -t23 - v_ref1
-    t40 = -t24 - v_ref2
-    t41 = -t25 - v_ref3
-    t42 = phi_dot - v_ref4
-    t43 = t22 - v_ref5
-    t44 = psi_dot - v_ref6
-    t45 = -Kd_31*t39 - Kd_32*t40 - Kd_33*t41 - Kd_34*t42 - Kd_35*t43 - Kd_36*t44 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - Pi_34*e4 - Pi_35*e5 - Pi_36*e6
-    t46 = -Kd_11*t39 - Kd_12*t40 - Kd_13*t41 - Kd_14*t42 - Kd_15*t43 - Kd_16*t44 - Pi_11*e1 - Pi_12*e2 - Pi_13*e3 - Pi_14*e4 - Pi_15*e5 - Pi_16*e6
-    t47 = -Kd_21*t39 - Kd_22*t40 - Kd_23*t41 - Kd_24*t42 - Kd_25*t43 - Kd_26*t44 - Pi_21*e1 - Pi_22*e2 - Pi_23*e3 - Pi_24*e4 - Pi_25*e5 - Pi_26*e6
-    t48 = 0.63801*q + 32.763802*u
-    t49 = -t38
-    t50 = -t48
-    t51 = 0.63801*u + 7.8273502*q
-    t52 = Kd_41*t39 + Kd_42*t40 + Kd_43*t41 + Kd_44*t42 + Kd_45*t43 + Kd_46*t44 + Pi_41*e1 + Pi_42*e2 + Pi_43*e3 + Pi_44*e4 + Pi_45*e5 + Pi_46*e6 - 6.2664*cth*t4
-    t53 = -0.63801*v + 0.1653923*p
-    t54 = t17*(-Kd_61*t39 - Kd_62*t40 - Kd_63*t41 - Kd_64*t42 - Kd_65*t43 - Kd_66*t44 - Pi_61*e1 - Pi_62*e2 - Pi_63*e3 - Pi_64*e4 - Pi_65*e5 - Pi_66*e6)
-    t55 = -Kd_51*t39 - Kd_52*t40 - Kd_53*t41 - Kd_54*t42 - Kd_55*t43 - Kd_56*t44 - Pi_51*e1 - Pi_52*e2 - Pi_53*e3 - Pi_54*e4 - Pi_55*e5 - Pi_56*e6 + 6.2664*t7*t8
-    t56 = -t34*t52
+    t25 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3 - Lambda_34*e_dot4 - Lambda_35*e_dot5 - Lambda_36*e_dot6
+    t26 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3 - Lambda_14*e_dot4 - Lambda_15*e_dot5 - Lambda_16*e_dot6
+    t27 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3 - Lambda_24*e_dot4 - Lambda_25*e_dot5 - Lambda_26*e_dot6
+    nu_r_dot1 = nu_r2*r + t22*t26 + t23*t27 - nu_r3*q - t25*t7
+    nu_r_dot2 = nu_r3*p + t12*t26 + t13*t27 + t15*t25 - nu_r1*r
+    nu_r_dot3 = nu_r1*q + t10*t26 + t14*t27 + t16*t25 - nu_r2*p
+    t28 = eta_d_ddot6 - Lambda_61*e_dot1 - Lambda_62*e_dot2 - Lambda_63*e_dot3 - Lambda_64*e_dot4 - Lambda_65*e_dot5 - Lambda_66*e_dot6
+    nu_r_dot4 = eta_d_ddot4 - Lambda_41*e_dot1 - Lambda_42*e_dot2 - Lambda_43*e_dot3 - Lambda_44*e_dot4 - Lambda_45*e_dot5 - Lambda_46*e_dot6 - t28*t7 - cth*theta_dot*v_ref6
+    t29 = t24*theta_dot
+    t30 = eta_d_ddot5 - Lambda_51*e_dot1 - Lambda_52*e_dot2 - Lambda_53*e_dot3 - Lambda_54*e_dot4 - Lambda_55*e_dot5 - Lambda_56*e_dot6
+    nu_r_dot5 = nu_r6*phi_dot + t15*t28 + t30*t8 - t29*t4
+    nu_r_dot6 = -nu_r5*phi_dot - t29*t8 - t30*t4 + cth*t28*t8
+    t31 = 62.1941*w
+    t32 = -62.1941*v + 0.63801*p
+    t33 = -t19 - v_ref1
+    t34 = -t20 - v_ref2
+    t35 = -t21 - v_ref3
+    t36 = phi_dot - v_ref4
+    t37 = theta_dot - v_ref5
+    t38 = t18 - v_ref6
+    t39 = -Kd_31*t33 - Kd_32*t34 - Kd_33*t35 - Kd_34*t36 - Kd_35*t37 - Kd_36*t38 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - Pi_34*e4 - Pi_35*e5 - Pi_36*e6
+    t40 = -Kd_11*t33 - Kd_12*t34 - Kd_13*t35 - Kd_14*t36 - Kd_15*t37 - Kd_16*t38 - Pi_11*e1 - Pi_12*e2 - Pi_13*e3 - Pi_14*e4 - Pi_15*e5 - Pi_16*e6
+    t41 = -Kd_21*t33 - Kd_22*t34 - Kd_23*t35 - Kd_24*t36 - Kd_25*t37 - Kd_26*t38 - Pi_21*e1 - Pi_22*e2 - Pi_23*e3 - Pi_24*e4 - Pi_25*e5 - Pi_26*e6
+    t42 = 0.63801*q + 32.763802*u
+    t43 = -t32
+    t44 = -t42
+    t45 = 0.63801*u + 7.8273502*q
+    t46 = Kd_41*t33 + Kd_42*t34 + Kd_43*t35 + Kd_44*t36 + Kd_45*t37 + Kd_46*t38 + Pi_41*e1 + Pi_42*e2 + Pi_43*e3 + Pi_44*e4 + Pi_45*e5 + Pi_46*e6 - 6.2664*cth*t4
+    t47 = -0.63801*v + 0.1653923*p
+    t48 = -Kd_51*t33 - Kd_52*t34 - Kd_53*t35 - Kd_54*t36 - Kd_55*t37 - Kd_56*t38 - Pi_51*e1 - Pi_52*e2 - Pi_53*e3 - Pi_54*e4 - Pi_55*e5 - Pi_56*e6 + 6.2664*t7*t8
+    t49 = t17*(-Kd_61*t33 - Kd_62*t34 - Kd_63*t35 - Kd_64*t36 - Kd_65*t37 - Kd_66*t38 - Pi_61*e1 - Pi_62*e2 - Pi_63*e3 - Pi_64*e4 - Pi_65*e5 - Pi_66*e6 - t46*t7)
     out = np.zeros((n, 6))
-    out[:, 0] = 0.63801*nu_r_dot5 + 32.763802*nu_r_dot1 + nu_r1*(6.22676*np.abs(u) + 1.63819) + nu_r5*t37 + nu_r6*t38 + t26*t46 + t27*t47 - t45*t7
-    out[:, 1] = -0.63801*nu_r_dot4 + 62.1941*nu_r_dot2 + nu_r2*(130.851*np.abs(v) + 3.10971) + nu_r6*t48 + t12*t46 + t13*t47 + t15*t45 - nu_r4*t37
-    out[:, 2] = 62.1941*nu_r_dot3 + nu_r3*(130.851*np.abs(w) + 3.10971) + nu_r4*t49 + nu_r5*t50 + t10*t46 + t14*t47 + t16*t45
-    out[:, 3] = -t52 - 0.63801*nu_r_dot2 + 0.610826*nu_r4 + 0.1653923*nu_r_dot4 + nu_r3*t38 - nu_r6*t51 + 62.1941*nu_r2*w + 7.81459*nu_r5*r
-    out[:, 4] = 0.63801*nu_r_dot1 + 7.8273502*nu_r_dot5 + nu_r3*t48 + nu_r5*(19.3012*np.abs(q) + 11.2056) + nu_r6*t53 + t4*t54 + t4*t56 + t55*t8 - nu_r1*t37 - 7.81459*nu_r4*r
-    out[:, 5] = 7.81459*nu_r_dot6 + nu_r1*t49 + nu_r2*t50 + nu_r4*t51 + nu_r6*(19.3012*np.abs(r) + 7.81459) + t54*t8 + t56*t8 - nu_r5*t53 - t4*t55
+    out[:, 0] = 0.63801*nu_r_dot5 + 32.763802*nu_r_dot1 + nu_r1*(6.22676*np.abs(u) + 1.63819) + nu_r5*t31 + nu_r6*t32 + t22*t40 + t23*t41 - t39*t7
+    out[:, 1] = -0.63801*nu_r_dot4 + 62.1941*nu_r_dot2 + nu_r2*(130.851*np.abs(v) + 3.10971) + nu_r6*t42 + t12*t40 + t13*t41 + t15*t39 - nu_r4*t31
+    out[:, 2] = 62.1941*nu_r_dot3 + nu_r3*(130.851*np.abs(w) + 3.10971) + nu_r4*t43 + nu_r5*t44 + t10*t40 + t14*t41 + t16*t39
+    out[:, 3] = -t46 - 0.63801*nu_r_dot2 + 0.610826*nu_r4 + 0.1653923*nu_r_dot4 + nu_r3*t32 - nu_r6*t45 + 62.1941*nu_r2*w + 7.81459*nu_r5*r
+    out[:, 4] = 0.63801*nu_r_dot1 + 7.8273502*nu_r_dot5 + nu_r3*t42 + nu_r5*(19.3012*np.abs(q) + 11.2056) + nu_r6*t47 + t4*t49 + t48*t8 - nu_r1*t31 - 7.81459*nu_r4*r
+    out[:, 5] = 7.81459*nu_r_dot6 + nu_r1*t43 + nu_r2*t44 + nu_r4*t45 + nu_r6*(19.3012*np.abs(r) + 7.81459) + t49*t8 - nu_r5*t47 - t4*t48
     _check_result("tau_inertial", out)
     return out if batched else out[0]
 
@@ -5033,7 +5007,7 @@ def tau_body_integral(eta, nu, eta_d, eta_d_dot, eta_d_ddot, z, Lambda=None, Pi=
         tau: body-frame force and moment tau in {b}; N and N m.
         z_dot: integrator rate z_dot = J(eta) nu - eta_d_dot + Lambda eta~ in {n}; m/s and rad/s.
 
-    Cost after CSE: 372 add/sub, 439 mul, 1 div, 14 calls.
+    Cost after CSE: 317 add/sub, 350 mul, 1 div, 14 calls.
     """
     if Lambda is None:
         Lambda = DEFAULT_GAINS["Lambda"]
@@ -5082,90 +5056,89 @@ def tau_body_integral(eta, nu, eta_d, eta_d_dot, eta_d_ddot, z, Lambda=None, Pi=
             t14 = t13*t2 - t5*t9
             nu_r2 = t12*v_ref2 + t14*v_ref1 + t7*t8
             t15 = t11 + t10*t2
-            t16 = t13 - t2*t5*t9
-            t17 = -t16
-            nu_r3 = t15*v_ref1 + t17*v_ref2 + t8*t9
-            nu_r4 = v_ref4 - t2*v_ref6
+            t16 = -t13 + t2*t5*t9
+            nu_r3 = t15*v_ref1 + t16*v_ref2 + t8*t9
+            t17 = t2*v_ref6
+            nu_r4 = v_ref4 - t17
             t18 = cth*v_ref6
             nu_r5 = t18*t7 + t9*v_ref5
             nu_r6 = t18*t9 - t7*v_ref5
             t19 = t14*v + t15*w + t4*u
-            t20 = t12*v + t17*w + t6*u
+            t20 = t12*v + t16*w + t6*u
             t21 = cth*t7
             t22 = cth*t9
             t23 = t21*v + t22*w - t2*u
             t24 = 1.0/cth
             t25 = q*t7
-            t26 = t24*t25
-            t27 = r*t9
-            t28 = t24*t27
-            t29 = p + t2*t26 + t2*t28
-            t30 = r*t7
-            t31 = -t30 + q*t9
-            t32 = t26 + t28
+            t26 = r*t9
+            t27 = t24*(t25 + t26)
+            eta_dot_m4 = p + t2*t27
+            t28 = r*t7
+            eta_dot_m5 = -t28 + q*t9
             e_dot1 = t19 - eta_d_dot1
             e_dot2 = t20 - eta_d_dot2
             e_dot3 = t23 - eta_d_dot3
-            e_dot4 = t29 - eta_d_dot4
-            e_dot5 = t31 - eta_d_dot5
-            e_dot6 = t32 - eta_d_dot6
-            t33 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3 - Lambda_34*e_dot4 - Lambda_35*e_dot5 - Lambda_36*e_dot6
-            t34 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3 - Lambda_14*e_dot4 - Lambda_15*e_dot5 - Lambda_16*e_dot6
-            t35 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3 - Lambda_24*e_dot4 - Lambda_25*e_dot5 - Lambda_26*e_dot6
-            nu_r_dot1 = nu_r2*r + t34*t4 + t35*t6 - nu_r3*q - t2*t33
-            nu_r_dot2 = nu_r3*p + t12*t35 + t14*t34 + t21*t33 - nu_r1*r
-            nu_r_dot3 = nu_r1*q + t15*t34 + t17*t35 + t22*t33 - nu_r2*p
-            t36 = t31*t7
-            t37 = nu_r6*t31
-            t38 = eta_d_ddot6 - Lambda_61*e_dot1 - Lambda_62*e_dot2 - Lambda_63*e_dot3 - Lambda_64*e_dot4 - Lambda_65*e_dot5 - Lambda_66*e_dot6
-            nu_r_dot4 = eta_d_ddot4 - Lambda_41*e_dot1 - Lambda_42*e_dot2 - Lambda_43*e_dot3 - Lambda_44*e_dot4 - Lambda_45*e_dot5 - Lambda_46*e_dot6 - nu_r5*t36 - t2*t38 - t37*t9
-            t39 = t7*t7
-            t40 = t2*t24
-            t41 = eta_d_ddot5 - Lambda_51*e_dot1 - Lambda_52*e_dot2 - Lambda_53*e_dot3 - Lambda_54*e_dot4 - Lambda_55*e_dot5 - Lambda_56*e_dot6
-            t42 = p + t40*(t25 + t27)
-            nu_r_dot5 = t21*t38 + t41*t9 - nu_r6*(-t42 + t2*t24*t31*t7*t9) - nu_r5*t31*t39*t40
-            t43 = t9*t9
-            t44 = t40*t9
-            nu_r_dot6 = -nu_r5*(t42 + t36*t44) - t41*t7 + cth*t38*t9 - t37*t40*t43
-            t45 = 62.1941*w
-            t46 = u - nu_r1
-            t47 = v - nu_r2
-            t48 = w - nu_r3
-            t49 = p - nu_r4
-            t50 = q - nu_r5
-            t51 = r - nu_r6
-            t52 = -62.1941*v + 0.63801*p
-            t53 = Ki_31*z1 + Ki_32*z2 + Ki_33*z3 + Ki_34*z4 + Ki_35*z5 + Ki_36*z6
-            t54 = Ki_11*z1 + Ki_12*z2 + Ki_13*z3 + Ki_14*z4 + Ki_15*z5 + Ki_16*z6
-            t55 = Ki_21*z1 + Ki_22*z2 + Ki_23*z3 + Ki_24*z4 + Ki_25*z5 + Ki_26*z6
-            t56 = 0.63801*q + 32.763802*u
-            t57 = -t14
-            t58 = -t12
-            t59 = -t52
-            t60 = -t56
-            t61 = -t15
-            t62 = 0.63801*u + 7.8273502*q
-            t63 = Ki_41*z1 + Ki_42*z2 + Ki_43*z3 + Ki_44*z4 + Ki_45*z5 + Ki_46*z6
-            t64 = 6.2664*t2
-            t65 = -0.63801*v + 0.1653923*p
-            t66 = Ki_51*z1 + Ki_52*z2 + Ki_53*z3 + Ki_54*z4 + Ki_55*z5 + Ki_56*z6
-            t67 = t24*t7
-            t68 = t40*t7
-            t69 = Ki_61*z1 + Ki_62*z2 + Ki_63*z3 + Ki_64*z4 + Ki_65*z5 + Ki_66*z6
-            t70 = t24*t9
+            e_dot4 = eta_dot_m4 - eta_d_dot4
+            e_dot5 = eta_dot_m5 - eta_d_dot5
+            e_dot6 = t27 - eta_d_dot6
+            t29 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3 - Lambda_34*e_dot4 - Lambda_35*e_dot5 - Lambda_36*e_dot6
+            t30 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3 - Lambda_14*e_dot4 - Lambda_15*e_dot5 - Lambda_16*e_dot6
+            t31 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3 - Lambda_24*e_dot4 - Lambda_25*e_dot5 - Lambda_26*e_dot6
+            nu_r_dot1 = nu_r2*r + t30*t4 + t31*t6 - nu_r3*q - t2*t29
+            nu_r_dot2 = nu_r3*p + t12*t31 + t14*t30 + t21*t29 - nu_r1*r
+            nu_r_dot3 = nu_r1*q + t15*t30 + t16*t31 + t22*t29 - nu_r2*p
+            t32 = eta_d_ddot6 - Lambda_61*e_dot1 - Lambda_62*e_dot2 - Lambda_63*e_dot3 - Lambda_64*e_dot4 - Lambda_65*e_dot5 - Lambda_66*e_dot6
+            nu_r_dot4 = eta_d_ddot4 - Lambda_41*e_dot1 - Lambda_42*e_dot2 - Lambda_43*e_dot3 - Lambda_44*e_dot4 - Lambda_45*e_dot5 - Lambda_46*e_dot6 - eta_dot_m5*t18 - t2*t32
+            t33 = eta_dot_m5*t17
+            t34 = eta_d_ddot5 - Lambda_51*e_dot1 - Lambda_52*e_dot2 - Lambda_53*e_dot3 - Lambda_54*e_dot4 - Lambda_55*e_dot5 - Lambda_56*e_dot6
+            nu_r_dot5 = eta_dot_m4*nu_r6 + t21*t32 + t34*t9 - t33*t7
+            nu_r_dot6 = -eta_dot_m4*nu_r5 - t33*t9 - t34*t7 + cth*t32*t9
+            p_m1 = 0.63801*q + 32.763802*u
+            p_m2 = -0.63801*p + 62.1941*v
+            p_m3 = 62.1941*w
+            p_m4 = -0.63801*v + 0.1653923*p
+            p_m5 = 0.63801*u + 7.8273502*q
+            p_m6 = 7.81459*r
+            w_fb1 = -Pi_11*e1 - Pi_12*e2 - Pi_13*e3 - Pi_14*e4 - Pi_15*e5 - Pi_16*e6
+            w_fb2 = -Pi_21*e1 - Pi_22*e2 - Pi_23*e3 - Pi_24*e4 - Pi_25*e5 - Pi_26*e6
+            w_fb3 = -Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - Pi_34*e4 - Pi_35*e5 - Pi_36*e6
+            w_fb4 = -Pi_41*e1 - Pi_42*e2 - Pi_43*e3 - Pi_44*e4 - Pi_45*e5 - Pi_46*e6 + 6.2664*cth*t7
+            w_fb5 = -Pi_51*e1 - Pi_52*e2 - Pi_53*e3 - Pi_54*e4 - Pi_55*e5 - Pi_56*e6 + 6.2664*t2*t9
+            w_fb6 = -Pi_61*e1 - Pi_62*e2 - Pi_63*e3 - Pi_64*e4 - Pi_65*e5 - Pi_66*e6
+            tau_fb1 = t4*w_fb1 + t6*w_fb2 - t2*w_fb3
+            tau_fb2 = t12*w_fb2 + t14*w_fb1 + t21*w_fb3
+            tau_fb3 = t15*w_fb1 + t16*w_fb2 + t22*w_fb3
+            t35 = w_fb6 + t2*w_fb4
+            tau_fb5 = t9*w_fb5 + t24*t35*t7
+            tau_fb6 = -t7*w_fb5 + t24*t35*t9
+            t36 = u - nu_r1
+            t37 = v - nu_r2
+            t38 = w - nu_r3
+            t39 = p - nu_r4
+            t40 = q - nu_r5
+            t41 = r - nu_r6
+            t42 = Ki_31*z1 + Ki_32*z2 + Ki_33*z3 + Ki_34*z4 + Ki_35*z5 + Ki_36*z6
+            t43 = Ki_11*z1 + Ki_12*z2 + Ki_13*z3 + Ki_14*z4 + Ki_15*z5 + Ki_16*z6
+            t44 = Ki_21*z1 + Ki_22*z2 + Ki_23*z3 + Ki_24*z4 + Ki_25*z5 + Ki_26*z6
+            t45 = Ki_41*z1 + Ki_42*z2 + Ki_43*z3 + Ki_44*z4 + Ki_45*z5 + Ki_46*z6
+            t46 = Ki_51*z1 + Ki_52*z2 + Ki_53*z3 + Ki_54*z4 + Ki_55*z5 + Ki_56*z6
+            t47 = t24*(Ki_61*z1 + Ki_62*z2 + Ki_63*z3 + Ki_64*z4 + Ki_65*z5 + Ki_66*z6)
+            t48 = t24*t45
+            t49 = t24*t25
+            t50 = t24*t26
             values = [
-                0.63801*nu_r_dot5 + 32.763802*nu_r_dot1 + e1*(Pi_31*t2 - Pi_11*t4 - Pi_21*t6) + e2*(Pi_32*t2 - Pi_12*t4 - Pi_22*t6) + e3*(Pi_33*t2 - Pi_13*t4 - Pi_23*t6) + e4*(Pi_34*t2 - Pi_14*t4 - Pi_24*t6) + e5*(Pi_35*t2 - Pi_15*t4 - Pi_25*t6) + e6*(Pi_36*t2 - Pi_16*t4 - Pi_26*t6) + nu_r1*(6.22676*abs(u) + 1.63819) + nu_r5*t45 + nu_r6*t52 + t2*t53 - Kd_11*t46 - Kd_12*t47 - Kd_13*t48 - Kd_14*t49 - Kd_15*t50 - Kd_16*t51 - t4*t54 - t55*t6,
-                -0.63801*nu_r_dot4 + 62.1941*nu_r_dot2 + e1*(Pi_11*t57 + Pi_21*t58 - Pi_31*t21) + e2*(Pi_12*t57 + Pi_22*t58 - Pi_32*t21) + e3*(Pi_13*t57 + Pi_23*t58 - Pi_33*t21) + e4*(Pi_14*t57 + Pi_24*t58 - Pi_34*t21) + e5*(Pi_15*t57 + Pi_25*t58 - Pi_35*t21) + e6*(Pi_16*t57 + Pi_26*t58 - Pi_36*t21) + nu_r2*(130.851*abs(v) + 3.10971) + nu_r6*t56 - Kd_21*t46 - Kd_22*t47 - Kd_23*t48 - Kd_24*t49 - Kd_25*t50 - Kd_26*t51 - nu_r4*t45 - t12*t55 - t14*t54 - t21*t53,
-                62.1941*nu_r_dot3 + e1*(Pi_11*t61 + Pi_21*t16 - Pi_31*t22) + e2*(Pi_12*t61 + Pi_22*t16 - Pi_32*t22) + e3*(Pi_13*t61 + Pi_23*t16 - Pi_33*t22) + e4*(Pi_14*t61 + Pi_24*t16 - Pi_34*t22) + e5*(Pi_15*t61 + Pi_25*t16 - Pi_35*t22) + e6*(Pi_16*t61 + Pi_26*t16 - Pi_36*t22) + nu_r3*(130.851*abs(w) + 3.10971) + nu_r4*t59 + nu_r5*t60 - Kd_31*t46 - Kd_32*t47 - Kd_33*t48 - Kd_34*t49 - Kd_35*t50 - Kd_36*t51 - t15*t54 - t17*t55 - t22*t53,
-                -t63 - 0.63801*nu_r_dot2 + 0.610826*nu_r4 + 0.1653923*nu_r_dot4 + nu_r3*t52 - Kd_41*t46 - Kd_42*t47 - Kd_43*t48 - Kd_44*t49 - Kd_45*t50 - Kd_46*t51 - Pi_41*e1 - Pi_42*e2 - Pi_43*e3 - Pi_44*e4 - Pi_45*e5 - Pi_46*e6 - nu_r6*t62 + 6.2664*cth*t7 + 62.1941*nu_r2*w + 7.81459*nu_r5*r,
-                0.63801*nu_r_dot1 + 7.8273502*nu_r_dot5 + e1*(-Pi_41*t68 - Pi_51*t9 - Pi_61*t67) + e2*(-Pi_42*t68 - Pi_52*t9 - Pi_62*t67) + e3*(-Pi_43*t68 - Pi_53*t9 - Pi_63*t67) + e4*(-Pi_44*t68 - Pi_54*t9 - Pi_64*t67) + e5*(-Pi_45*t68 - Pi_55*t9 - Pi_65*t67) + e6*(-Pi_46*t68 - Pi_56*t9 - Pi_66*t67) + nu_r3*t56 + nu_r5*(19.3012*abs(q) + 11.2056) + nu_r6*t65 + t39*t64 + t43*t64 - Kd_51*t46 - Kd_52*t47 - Kd_53*t48 - Kd_54*t49 - Kd_55*t50 - Kd_56*t51 - nu_r1*t45 - t63*t68 - t66*t9 - t67*t69 - 7.81459*nu_r4*r,
-                7.81459*nu_r_dot6 + e1*(Pi_51*t7 - Pi_41*t44 - Pi_61*t70) + e2*(Pi_52*t7 - Pi_42*t44 - Pi_62*t70) + e3*(Pi_53*t7 - Pi_43*t44 - Pi_63*t70) + e4*(Pi_54*t7 - Pi_44*t44 - Pi_64*t70) + e5*(Pi_55*t7 - Pi_45*t44 - Pi_65*t70) + e6*(Pi_56*t7 - Pi_46*t44 - Pi_66*t70) + nu_r1*t59 + nu_r2*t60 + nu_r4*t62 + nu_r6*(19.3012*abs(r) + 7.81459) + t66*t7 - Kd_61*t46 - Kd_62*t47 - Kd_63*t48 - Kd_64*t49 - Kd_65*t50 - Kd_66*t51 - nu_r5*t65 - t44*t63 - t69*t70,
+                tau_fb1 + 0.63801*nu_r_dot5 + 32.763802*nu_r_dot1 + nu_r1*(6.22676*abs(u) + 1.63819) + nu_r5*p_m3 + t2*t42 - Kd_11*t36 - Kd_12*t37 - Kd_13*t38 - Kd_14*t39 - Kd_15*t40 - Kd_16*t41 - nu_r6*p_m2 - t4*t43 - t44*t6,
+                tau_fb2 - 0.63801*nu_r_dot4 + 62.1941*nu_r_dot2 + nu_r2*(130.851*abs(v) + 3.10971) + nu_r6*p_m1 - Kd_21*t36 - Kd_22*t37 - Kd_23*t38 - Kd_24*t39 - Kd_25*t40 - Kd_26*t41 - nu_r4*p_m3 - t12*t44 - t14*t43 - t21*t42,
+                tau_fb3 + 62.1941*nu_r_dot3 + nu_r3*(130.851*abs(w) + 3.10971) + nu_r4*p_m2 - Kd_31*t36 - Kd_32*t37 - Kd_33*t38 - Kd_34*t39 - Kd_35*t40 - Kd_36*t41 - nu_r5*p_m1 - t15*t43 - t16*t44 - t22*t42,
+                w_fb4 - t45 - 0.63801*nu_r_dot2 + 0.610826*nu_r4 + 0.1653923*nu_r_dot4 + nu_r2*p_m3 + nu_r5*p_m6 - Kd_41*t36 - Kd_42*t37 - Kd_43*t38 - Kd_44*t39 - Kd_45*t40 - Kd_46*t41 - nu_r3*p_m2 - nu_r6*p_m5,
+                tau_fb5 + 0.63801*nu_r_dot1 + 7.8273502*nu_r_dot5 + nu_r3*p_m1 + nu_r5*(19.3012*abs(q) + 11.2056) + nu_r6*p_m4 - Kd_51*t36 - Kd_52*t37 - Kd_53*t38 - Kd_54*t39 - Kd_55*t40 - Kd_56*t41 - nu_r1*p_m3 - nu_r4*p_m6 - t46*t9 - t47*t7 - t2*t48*t7,
+                tau_fb6 + 7.81459*nu_r_dot6 + nu_r1*p_m2 + nu_r4*p_m5 + nu_r6*(19.3012*abs(r) + 7.81459) + t46*t7 - Kd_61*t36 - Kd_62*t37 - Kd_63*t38 - Kd_64*t39 - Kd_65*t40 - Kd_66*t41 - nu_r2*p_m1 - nu_r5*p_m4 - t47*t9 - t2*t48*t9,
                 t19 - v_ref1,
                 t20 - v_ref2,
                 t23 - v_ref3,
-                t29 - v_ref4,
-                -t30 - v_ref5 + q*t9,
-                t32 - v_ref6,
+                p - v_ref4 + t2*t49 + t2*t50,
+                -t28 - v_ref5 + q*t9,
+                t49 + t50 - v_ref6,
             ]
         except (ArithmeticError, ValueError):
             pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
@@ -5390,90 +5363,89 @@ def tau_body_integral(eta, nu, eta_d, eta_d_dot, eta_d_ddot, z, Lambda=None, Pi=
     t14 = t13*t2 - t5*t9
     nu_r2 = t12*v_ref2 + t14*v_ref1 + t7*t8
     t15 = t11 + t10*t2
-    t16 = t13 - t2*t5*t9
-    t17 = -t16
-    nu_r3 = t15*v_ref1 + t17*v_ref2 + t8*t9
-    nu_r4 = v_ref4 - t2*v_ref6
+    t16 = -t13 + t2*t5*t9
+    nu_r3 = t15*v_ref1 + t16*v_ref2 + t8*t9
+    t17 = t2*v_ref6
+    nu_r4 = v_ref4 - t17
     t18 = cth*v_ref6
     nu_r5 = t18*t7 + t9*v_ref5
     nu_r6 = t18*t9 - t7*v_ref5
     t19 = t14*v + t15*w + t4*u
-    t20 = t12*v + t17*w + t6*u
+    t20 = t12*v + t16*w + t6*u
     t21 = cth*t7
     t22 = cth*t9
     t23 = t21*v + t22*w - t2*u
     t24 = 1.0/cth
     t25 = q*t7
-    t26 = t24*t25
-    t27 = r*t9
-    t28 = t24*t27
-    t29 = p + t2*t26 + t2*t28
-    t30 = r*t7
-    t31 = -t30 + q*t9
-    t32 = t26 + t28
+    t26 = r*t9
+    t27 = t24*(t25 + t26)
+    eta_dot_m4 = p + t2*t27
+    t28 = r*t7
+    eta_dot_m5 = -t28 + q*t9
     e_dot1 = t19 - eta_d_dot1
     e_dot2 = t20 - eta_d_dot2
     e_dot3 = t23 - eta_d_dot3
-    e_dot4 = t29 - eta_d_dot4
-    e_dot5 = t31 - eta_d_dot5
-    e_dot6 = t32 - eta_d_dot6
-    t33 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3 - Lambda_34*e_dot4 - Lambda_35*e_dot5 - Lambda_36*e_dot6
-    t34 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3 - Lambda_14*e_dot4 - Lambda_15*e_dot5 - Lambda_16*e_dot6
-    t35 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3 - Lambda_24*e_dot4 - Lambda_25*e_dot5 - Lambda_26*e_dot6
-    nu_r_dot1 = nu_r2*r + t34*t4 + t35*t6 - nu_r3*q - t2*t33
-    nu_r_dot2 = nu_r3*p + t12*t35 + t14*t34 + t21*t33 - nu_r1*r
-    nu_r_dot3 = nu_r1*q + t15*t34 + t17*t35 + t22*t33 - nu_r2*p
-    t36 = t31*t7
-    t37 = nu_r6*t31
-    t38 = eta_d_ddot6 - Lambda_61*e_dot1 - Lambda_62*e_dot2 - Lambda_63*e_dot3 - Lambda_64*e_dot4 - Lambda_65*e_dot5 - Lambda_66*e_dot6
-    nu_r_dot4 = eta_d_ddot4 - Lambda_41*e_dot1 - Lambda_42*e_dot2 - Lambda_43*e_dot3 - Lambda_44*e_dot4 - Lambda_45*e_dot5 - Lambda_46*e_dot6 - nu_r5*t36 - t2*t38 - t37*t9
-    t39 = t7*t7
-    t40 = t2*t24
-    t41 = eta_d_ddot5 - Lambda_51*e_dot1 - Lambda_52*e_dot2 - Lambda_53*e_dot3 - Lambda_54*e_dot4 - Lambda_55*e_dot5 - Lambda_56*e_dot6
-    t42 = p + t40*(t25 + t27)
-    nu_r_dot5 = t21*t38 + t41*t9 - nu_r6*(-t42 + t2*t24*t31*t7*t9) - nu_r5*t31*t39*t40
-    t43 = t9*t9
-    t44 = t40*t9
-    nu_r_dot6 = -nu_r5*(t42 + t36*t44) - t41*t7 + cth*t38*t9 - t37*t40*t43
-    t45 = 62.1941*w
-    t46 = u - nu_r1
-    t47 = v - nu_r2
-    t48 = w - nu_r3
-    t49 = p - nu_r4
-    t50 = q - nu_r5
-    t51 = r - nu_r6
-    t52 = -62.1941*v + 0.63801*p
-    t53 = Ki_31*z1 + Ki_32*z2 + Ki_33*z3 + Ki_34*z4 + Ki_35*z5 + Ki_36*z6
-    t54 = Ki_11*z1 + Ki_12*z2 + Ki_13*z3 + Ki_14*z4 + Ki_15*z5 + Ki_16*z6
-    t55 = Ki_21*z1 + Ki_22*z2 + Ki_23*z3 + Ki_24*z4 + Ki_25*z5 + Ki_26*z6
-    t56 = 0.63801*q + 32.763802*u
-    t57 = -t14
-    t58 = -t12
-    t59 = -t52
-    t60 = -t56
-    t61 = -t15
-    t62 = 0.63801*u + 7.8273502*q
-    t63 = Ki_41*z1 + Ki_42*z2 + Ki_43*z3 + Ki_44*z4 + Ki_45*z5 + Ki_46*z6
-    t64 = 6.2664*t2
-    t65 = -0.63801*v + 0.1653923*p
-    t66 = Ki_51*z1 + Ki_52*z2 + Ki_53*z3 + Ki_54*z4 + Ki_55*z5 + Ki_56*z6
-    t67 = t24*t7
-    t68 = t40*t7
-    t69 = Ki_61*z1 + Ki_62*z2 + Ki_63*z3 + Ki_64*z4 + Ki_65*z5 + Ki_66*z6
-    t70 = t24*t9
+    e_dot4 = eta_dot_m4 - eta_d_dot4
+    e_dot5 = eta_dot_m5 - eta_d_dot5
+    e_dot6 = t27 - eta_d_dot6
+    t29 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3 - Lambda_34*e_dot4 - Lambda_35*e_dot5 - Lambda_36*e_dot6
+    t30 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3 - Lambda_14*e_dot4 - Lambda_15*e_dot5 - Lambda_16*e_dot6
+    t31 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3 - Lambda_24*e_dot4 - Lambda_25*e_dot5 - Lambda_26*e_dot6
+    nu_r_dot1 = nu_r2*r + t30*t4 + t31*t6 - nu_r3*q - t2*t29
+    nu_r_dot2 = nu_r3*p + t12*t31 + t14*t30 + t21*t29 - nu_r1*r
+    nu_r_dot3 = nu_r1*q + t15*t30 + t16*t31 + t22*t29 - nu_r2*p
+    t32 = eta_d_ddot6 - Lambda_61*e_dot1 - Lambda_62*e_dot2 - Lambda_63*e_dot3 - Lambda_64*e_dot4 - Lambda_65*e_dot5 - Lambda_66*e_dot6
+    nu_r_dot4 = eta_d_ddot4 - Lambda_41*e_dot1 - Lambda_42*e_dot2 - Lambda_43*e_dot3 - Lambda_44*e_dot4 - Lambda_45*e_dot5 - Lambda_46*e_dot6 - eta_dot_m5*t18 - t2*t32
+    t33 = eta_dot_m5*t17
+    t34 = eta_d_ddot5 - Lambda_51*e_dot1 - Lambda_52*e_dot2 - Lambda_53*e_dot3 - Lambda_54*e_dot4 - Lambda_55*e_dot5 - Lambda_56*e_dot6
+    nu_r_dot5 = eta_dot_m4*nu_r6 + t21*t32 + t34*t9 - t33*t7
+    nu_r_dot6 = -eta_dot_m4*nu_r5 - t33*t9 - t34*t7 + cth*t32*t9
+    p_m1 = 0.63801*q + 32.763802*u
+    p_m2 = -0.63801*p + 62.1941*v
+    p_m3 = 62.1941*w
+    p_m4 = -0.63801*v + 0.1653923*p
+    p_m5 = 0.63801*u + 7.8273502*q
+    p_m6 = 7.81459*r
+    w_fb1 = -Pi_11*e1 - Pi_12*e2 - Pi_13*e3 - Pi_14*e4 - Pi_15*e5 - Pi_16*e6
+    w_fb2 = -Pi_21*e1 - Pi_22*e2 - Pi_23*e3 - Pi_24*e4 - Pi_25*e5 - Pi_26*e6
+    w_fb3 = -Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - Pi_34*e4 - Pi_35*e5 - Pi_36*e6
+    w_fb4 = -Pi_41*e1 - Pi_42*e2 - Pi_43*e3 - Pi_44*e4 - Pi_45*e5 - Pi_46*e6 + 6.2664*cth*t7
+    w_fb5 = -Pi_51*e1 - Pi_52*e2 - Pi_53*e3 - Pi_54*e4 - Pi_55*e5 - Pi_56*e6 + 6.2664*t2*t9
+    w_fb6 = -Pi_61*e1 - Pi_62*e2 - Pi_63*e3 - Pi_64*e4 - Pi_65*e5 - Pi_66*e6
+    tau_fb1 = t4*w_fb1 + t6*w_fb2 - t2*w_fb3
+    tau_fb2 = t12*w_fb2 + t14*w_fb1 + t21*w_fb3
+    tau_fb3 = t15*w_fb1 + t16*w_fb2 + t22*w_fb3
+    t35 = w_fb6 + t2*w_fb4
+    tau_fb5 = t9*w_fb5 + t24*t35*t7
+    tau_fb6 = -t7*w_fb5 + t24*t35*t9
+    t36 = u - nu_r1
+    t37 = v - nu_r2
+    t38 = w - nu_r3
+    t39 = p - nu_r4
+    t40 = q - nu_r5
+    t41 = r - nu_r6
+    t42 = Ki_31*z1 + Ki_32*z2 + Ki_33*z3 + Ki_34*z4 + Ki_35*z5 + Ki_36*z6
+    t43 = Ki_11*z1 + Ki_12*z2 + Ki_13*z3 + Ki_14*z4 + Ki_15*z5 + Ki_16*z6
+    t44 = Ki_21*z1 + Ki_22*z2 + Ki_23*z3 + Ki_24*z4 + Ki_25*z5 + Ki_26*z6
+    t45 = Ki_41*z1 + Ki_42*z2 + Ki_43*z3 + Ki_44*z4 + Ki_45*z5 + Ki_46*z6
+    t46 = Ki_51*z1 + Ki_52*z2 + Ki_53*z3 + Ki_54*z4 + Ki_55*z5 + Ki_56*z6
+    t47 = t24*(Ki_61*z1 + Ki_62*z2 + Ki_63*z3 + Ki_64*z4 + Ki_65*z5 + Ki_66*z6)
+    t48 = t24*t45
+    t49 = t24*t25
+    t50 = t24*t26
     out = np.zeros((2, n, 6))
-    out[0, :, 0] = 0.63801*nu_r_dot5 + 32.763802*nu_r_dot1 + e1*(Pi_31*t2 - Pi_11*t4 - Pi_21*t6) + e2*(Pi_32*t2 - Pi_12*t4 - Pi_22*t6) + e3*(Pi_33*t2 - Pi_13*t4 - Pi_23*t6) + e4*(Pi_34*t2 - Pi_14*t4 - Pi_24*t6) + e5*(Pi_35*t2 - Pi_15*t4 - Pi_25*t6) + e6*(Pi_36*t2 - Pi_16*t4 - Pi_26*t6) + nu_r1*(6.22676*np.abs(u) + 1.63819) + nu_r5*t45 + nu_r6*t52 + t2*t53 - Kd_11*t46 - Kd_12*t47 - Kd_13*t48 - Kd_14*t49 - Kd_15*t50 - Kd_16*t51 - t4*t54 - t55*t6
-    out[0, :, 1] = -0.63801*nu_r_dot4 + 62.1941*nu_r_dot2 + e1*(Pi_11*t57 + Pi_21*t58 - Pi_31*t21) + e2*(Pi_12*t57 + Pi_22*t58 - Pi_32*t21) + e3*(Pi_13*t57 + Pi_23*t58 - Pi_33*t21) + e4*(Pi_14*t57 + Pi_24*t58 - Pi_34*t21) + e5*(Pi_15*t57 + Pi_25*t58 - Pi_35*t21) + e6*(Pi_16*t57 + Pi_26*t58 - Pi_36*t21) + nu_r2*(130.851*np.abs(v) + 3.10971) + nu_r6*t56 - Kd_21*t46 - Kd_22*t47 - Kd_23*t48 - Kd_24*t49 - Kd_25*t50 - Kd_26*t51 - nu_r4*t45 - t12*t55 - t14*t54 - t21*t53
-    out[0, :, 2] = 62.1941*nu_r_dot3 + e1*(Pi_11*t61 + Pi_21*t16 - Pi_31*t22) + e2*(Pi_12*t61 + Pi_22*t16 - Pi_32*t22) + e3*(Pi_13*t61 + Pi_23*t16 - Pi_33*t22) + e4*(Pi_14*t61 + Pi_24*t16 - Pi_34*t22) + e5*(Pi_15*t61 + Pi_25*t16 - Pi_35*t22) + e6*(Pi_16*t61 + Pi_26*t16 - Pi_36*t22) + nu_r3*(130.851*np.abs(w) + 3.10971) + nu_r4*t59 + nu_r5*t60 - Kd_31*t46 - Kd_32*t47 - Kd_33*t48 - Kd_34*t49 - Kd_35*t50 - Kd_36*t51 - t15*t54 - t17*t55 - t22*t53
-    out[0, :, 3] = -t63 - 0.63801*nu_r_dot2 + 0.610826*nu_r4 + 0.1653923*nu_r_dot4 + nu_r3*t52 - Kd_41*t46 - Kd_42*t47 - Kd_43*t48 - Kd_44*t49 - Kd_45*t50 - Kd_46*t51 - Pi_41*e1 - Pi_42*e2 - Pi_43*e3 - Pi_44*e4 - Pi_45*e5 - Pi_46*e6 - nu_r6*t62 + 6.2664*cth*t7 + 62.1941*nu_r2*w + 7.81459*nu_r5*r
-    out[0, :, 4] = 0.63801*nu_r_dot1 + 7.8273502*nu_r_dot5 + e1*(-Pi_41*t68 - Pi_51*t9 - Pi_61*t67) + e2*(-Pi_42*t68 - Pi_52*t9 - Pi_62*t67) + e3*(-Pi_43*t68 - Pi_53*t9 - Pi_63*t67) + e4*(-Pi_44*t68 - Pi_54*t9 - Pi_64*t67) + e5*(-Pi_45*t68 - Pi_55*t9 - Pi_65*t67) + e6*(-Pi_46*t68 - Pi_56*t9 - Pi_66*t67) + nu_r3*t56 + nu_r5*(19.3012*np.abs(q) + 11.2056) + nu_r6*t65 + t39*t64 + t43*t64 - Kd_51*t46 - Kd_52*t47 - Kd_53*t48 - Kd_54*t49 - Kd_55*t50 - Kd_56*t51 - nu_r1*t45 - t63*t68 - t66*t9 - t67*t69 - 7.81459*nu_r4*r
-    out[0, :, 5] = 7.81459*nu_r_dot6 + e1*(Pi_51*t7 - Pi_41*t44 - Pi_61*t70) + e2*(Pi_52*t7 - Pi_42*t44 - Pi_62*t70) + e3*(Pi_53*t7 - Pi_43*t44 - Pi_63*t70) + e4*(Pi_54*t7 - Pi_44*t44 - Pi_64*t70) + e5*(Pi_55*t7 - Pi_45*t44 - Pi_65*t70) + e6*(Pi_56*t7 - Pi_46*t44 - Pi_66*t70) + nu_r1*t59 + nu_r2*t60 + nu_r4*t62 + nu_r6*(19.3012*np.abs(r) + 7.81459) + t66*t7 - Kd_61*t46 - Kd_62*t47 - Kd_63*t48 - Kd_64*t49 - Kd_65*t50 - Kd_66*t51 - nu_r5*t65 - t44*t63 - t69*t70
+    out[0, :, 0] = tau_fb1 + 0.63801*nu_r_dot5 + 32.763802*nu_r_dot1 + nu_r1*(6.22676*np.abs(u) + 1.63819) + nu_r5*p_m3 + t2*t42 - Kd_11*t36 - Kd_12*t37 - Kd_13*t38 - Kd_14*t39 - Kd_15*t40 - Kd_16*t41 - nu_r6*p_m2 - t4*t43 - t44*t6
+    out[0, :, 1] = tau_fb2 - 0.63801*nu_r_dot4 + 62.1941*nu_r_dot2 + nu_r2*(130.851*np.abs(v) + 3.10971) + nu_r6*p_m1 - Kd_21*t36 - Kd_22*t37 - Kd_23*t38 - Kd_24*t39 - Kd_25*t40 - Kd_26*t41 - nu_r4*p_m3 - t12*t44 - t14*t43 - t21*t42
+    out[0, :, 2] = tau_fb3 + 62.1941*nu_r_dot3 + nu_r3*(130.851*np.abs(w) + 3.10971) + nu_r4*p_m2 - Kd_31*t36 - Kd_32*t37 - Kd_33*t38 - Kd_34*t39 - Kd_35*t40 - Kd_36*t41 - nu_r5*p_m1 - t15*t43 - t16*t44 - t22*t42
+    out[0, :, 3] = w_fb4 - t45 - 0.63801*nu_r_dot2 + 0.610826*nu_r4 + 0.1653923*nu_r_dot4 + nu_r2*p_m3 + nu_r5*p_m6 - Kd_41*t36 - Kd_42*t37 - Kd_43*t38 - Kd_44*t39 - Kd_45*t40 - Kd_46*t41 - nu_r3*p_m2 - nu_r6*p_m5
+    out[0, :, 4] = tau_fb5 + 0.63801*nu_r_dot1 + 7.8273502*nu_r_dot5 + nu_r3*p_m1 + nu_r5*(19.3012*np.abs(q) + 11.2056) + nu_r6*p_m4 - Kd_51*t36 - Kd_52*t37 - Kd_53*t38 - Kd_54*t39 - Kd_55*t40 - Kd_56*t41 - nu_r1*p_m3 - nu_r4*p_m6 - t46*t9 - t47*t7 - t2*t48*t7
+    out[0, :, 5] = tau_fb6 + 7.81459*nu_r_dot6 + nu_r1*p_m2 + nu_r4*p_m5 + nu_r6*(19.3012*np.abs(r) + 7.81459) + t46*t7 - Kd_61*t36 - Kd_62*t37 - Kd_63*t38 - Kd_64*t39 - Kd_65*t40 - Kd_66*t41 - nu_r2*p_m1 - nu_r5*p_m4 - t47*t9 - t2*t48*t9
     out[1, :, 0] = t19 - v_ref1
     out[1, :, 1] = t20 - v_ref2
     out[1, :, 2] = t23 - v_ref3
-    out[1, :, 3] = t29 - v_ref4
-    out[1, :, 4] = -t30 - v_ref5 + q*t9
-    out[1, :, 5] = t32 - v_ref6
+    out[1, :, 3] = p - v_ref4 + t2*t49 + t2*t50
+    out[1, :, 4] = -t28 - v_ref5 + q*t9
+    out[1, :, 5] = t49 + t50 - v_ref6
     _check_result("tau_body_integral", out)
     return (out[0], out[1]) if batched else (out[0, 0], out[1, 0])
 
@@ -5500,7 +5472,7 @@ def tau_inertial_integral(eta, nu, eta_d, eta_d_dot, eta_d_ddot, z, Lambda=None,
         tau: body-frame force and moment tau in {b}; N and N m.
         z_dot: integrator rate z_dot = J(eta) nu - eta_d_dot + Lambda eta~ in {n}; m/s and rad/s.
 
-    Cost after CSE: 321 add/sub, 362 mul, 1 div, 14 calls.
+    Cost after CSE: 317 add/sub, 351 mul, 1 div, 14 calls.
     """
     if Lambda is None:
         Lambda = DEFAULT_GAINS["Lambda"]
@@ -5553,90 +5525,85 @@ def tau_inertial_integral(eta, nu, eta_d, eta_d_dot, eta_d_ddot, z, Lambda=None,
             t19 = t17*v + t18*w - t7*u
             t20 = 1.0/cth
             t21 = q*t4
-            t22 = t20*t21
-            t23 = r*t8
-            t24 = t20*t23
-            t25 = p + t22*t7 + t24*t7
-            t26 = r*t4
-            t27 = -t26 + q*t8
-            t28 = t22 + t24
-            t29 = -t13
-            e_dot1 = -eta_d_dot1 - t29
-            t30 = -t16
-            e_dot2 = -eta_d_dot2 - t30
-            t31 = -t19
-            e_dot3 = -eta_d_dot3 - t31
-            e_dot4 = t25 - eta_d_dot4
-            e_dot5 = t27 - eta_d_dot5
-            e_dot6 = t28 - eta_d_dot6
-            t32 = cth*t2
-            t33 = cth*t5
-            nu_r1 = t32*v_ref1 + t33*v_ref2 - t7*v_ref3
+            t22 = r*t8
+            t23 = t20*(t21 + t22)
+            phi_dot = p + t23*t7
+            t24 = r*t4
+            theta_dot = -t24 + q*t8
+            t25 = -t13
+            e_dot1 = -eta_d_dot1 - t25
+            t26 = -t16
+            e_dot2 = -eta_d_dot2 - t26
+            t27 = -t19
+            e_dot3 = -eta_d_dot3 - t27
+            e_dot4 = phi_dot - eta_d_dot4
+            e_dot5 = theta_dot - eta_d_dot5
+            e_dot6 = t23 - eta_d_dot6
+            t28 = cth*t2
+            t29 = cth*t5
+            nu_r1 = t28*v_ref1 + t29*v_ref2 - t7*v_ref3
             nu_r2 = t12*v_ref1 + t14*v_ref2 + t17*v_ref3
             nu_r3 = t10*v_ref1 + t15*v_ref2 + t18*v_ref3
-            nu_r4 = v_ref4 - t7*v_ref6
+            t30 = t7*v_ref6
+            nu_r4 = v_ref4 - t30
             nu_r5 = t17*v_ref6 + t8*v_ref5
             nu_r6 = t18*v_ref6 - t4*v_ref5
-            t34 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3 - Lambda_34*e_dot4 - Lambda_35*e_dot5 - Lambda_36*e_dot6
-            t35 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3 - Lambda_14*e_dot4 - Lambda_15*e_dot5 - Lambda_16*e_dot6
-            t36 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3 - Lambda_24*e_dot4 - Lambda_25*e_dot5 - Lambda_26*e_dot6
-            nu_r_dot1 = nu_r2*r + t32*t35 + t33*t36 - nu_r3*q - t34*t7
-            nu_r_dot2 = nu_r3*p + t12*t35 + t14*t36 + t17*t34 - nu_r1*r
-            nu_r_dot3 = nu_r1*q + t10*t35 + t15*t36 + t18*t34 - nu_r2*p
-            t37 = t27*t4
-            t38 = nu_r6*t27
-            t39 = eta_d_ddot6 - Lambda_61*e_dot1 - Lambda_62*e_dot2 - Lambda_63*e_dot3 - Lambda_64*e_dot4 - Lambda_65*e_dot5 - Lambda_66*e_dot6
-            nu_r_dot4 = eta_d_ddot4 - Lambda_41*e_dot1 - Lambda_42*e_dot2 - Lambda_43*e_dot3 - Lambda_44*e_dot4 - Lambda_45*e_dot5 - Lambda_46*e_dot6 - nu_r5*t37 - t38*t8 - t39*t7
-            t40 = t20*t7
-            t41 = eta_d_ddot5 - Lambda_51*e_dot1 - Lambda_52*e_dot2 - Lambda_53*e_dot3 - Lambda_54*e_dot4 - Lambda_55*e_dot5 - Lambda_56*e_dot6
-            t42 = p + t40*(t21 + t23)
-            nu_r_dot5 = t17*t39 + t41*t8 - nu_r6*(-t42 + t20*t27*t4*t7*t8) - nu_r5*t27*t40*t4*t4
-            t43 = t40*t8
-            nu_r_dot6 = -nu_r5*(t42 + t37*t43) - t4*t41 + cth*t39*t8 - t38*t40*t8*t8
-            t44 = 62.1941*w
-            t45 = -62.1941*v + 0.63801*p
-            t46 = Ki_31*z1 + Ki_32*z2 + Ki_33*z3 + Ki_34*z4 + Ki_35*z5 + Ki_36*z6
-            t47 = Ki_11*z1 + Ki_12*z2 + Ki_13*z3 + Ki_14*z4 + Ki_15*z5 + Ki_16*z6
-            t48 = Ki_21*z1 + Ki_22*z2 + Ki_23*z3 + Ki_24*z4 + Ki_25*z5 + Ki_26*z6
-            t49 = -t29 - v_ref1
-            t50 = -t30 - v_ref2
-            t51 = -t31 - v_ref3
-            t52 = -v_ref4
-            t53 = t25 + t52
-            t54 = t27 - v_ref5
-            t55 = -v_ref6
-            t56 = t28 + t55
-            t57 = -Kd_31*t49 - Kd_32*t50 - Kd_33*t51 - Kd_34*t53 - Kd_35*t54 - Kd_36*t56 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - Pi_34*e4 - Pi_35*e5 - Pi_36*e6
-            t58 = -Kd_11*t49 - Kd_12*t50 - Kd_13*t51 - Kd_14*t53 - Kd_15*t54 - Kd_16*t56 - Pi_11*e1 - Pi_12*e2 - Pi_13*e3 - Pi_14*e4 - Pi_15*e5 - Pi_16*e6
-            t59 = -Kd_21*t49 - Kd_22*t50 - Kd_23*t51 - Kd_24*t53 - Kd_25*t54 - Kd_26*t56 - Pi_21*e1 - Pi_22*e2 - Pi_23*e3 - Pi_24*e4 - Pi_25*e5 - Pi_26*e6
-            t60 = 0.63801*q + 32.763802*u
-            t61 = -t45
-            t62 = -t60
-            t63 = 0.63801*u + 7.8273502*q
-            t64 = Ki_41*z1 + Ki_42*z2 + Ki_43*z3 + Ki_44*z4 + Ki_45*z5 + Ki_46*z6
-            t65 = Kd_41*t49 + Kd_42*t50 + Kd_43*t51 + Kd_44*t53 + Kd_45*t54 + Kd_46*t56 + Pi_41*e1 + Pi_42*e2 + Pi_43*e3 + Pi_44*e4 + Pi_45*e5 + Pi_46*e6 - 6.2664*cth*t4
-            t66 = -0.63801*v + 0.1653923*p
-            t67 = Ki_51*z1 + Ki_52*z2 + Ki_53*z3 + Ki_54*z4 + Ki_55*z5 + Ki_56*z6
-            t68 = Ki_61*z1 + Ki_62*z2 + Ki_63*z3 + Ki_64*z4 + Ki_65*z5 + Ki_66*z6
-            t69 = t20*t4
-            t70 = t4*t40
-            t71 = -Kd_61*t49 - Kd_62*t50 - Kd_63*t51 - Kd_64*t53 - Kd_65*t54 - Kd_66*t56 - Pi_61*e1 - Pi_62*e2 - Pi_63*e3 - Pi_64*e4 - Pi_65*e5 - Pi_66*e6
-            t72 = -Kd_51*t49 - Kd_52*t50 - Kd_53*t51 - Kd_54*t53 - Kd_55*t54 - Kd_56*t56 - Pi_51*e1 - Pi_52*e2 - Pi_53*e3 - Pi_54*e4 - Pi_55*e5 - Pi_56*e6 + 6.2664*t7*t8
-            t73 = -t65
-            t74 = t20*t8
+            t31 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3 - Lambda_34*e_dot4 - Lambda_35*e_dot5 - Lambda_36*e_dot6
+            t32 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3 - Lambda_14*e_dot4 - Lambda_15*e_dot5 - Lambda_16*e_dot6
+            t33 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3 - Lambda_24*e_dot4 - Lambda_25*e_dot5 - Lambda_26*e_dot6
+            nu_r_dot1 = nu_r2*r + t28*t32 + t29*t33 - nu_r3*q - t31*t7
+            nu_r_dot2 = nu_r3*p + t12*t32 + t14*t33 + t17*t31 - nu_r1*r
+            nu_r_dot3 = nu_r1*q + t10*t32 + t15*t33 + t18*t31 - nu_r2*p
+            t34 = eta_d_ddot6 - Lambda_61*e_dot1 - Lambda_62*e_dot2 - Lambda_63*e_dot3 - Lambda_64*e_dot4 - Lambda_65*e_dot5 - Lambda_66*e_dot6
+            nu_r_dot4 = eta_d_ddot4 - Lambda_41*e_dot1 - Lambda_42*e_dot2 - Lambda_43*e_dot3 - Lambda_44*e_dot4 - Lambda_45*e_dot5 - Lambda_46*e_dot6 - t34*t7 - cth*theta_dot*v_ref6
+            t35 = t30*theta_dot
+            t36 = eta_d_ddot5 - Lambda_51*e_dot1 - Lambda_52*e_dot2 - Lambda_53*e_dot3 - Lambda_54*e_dot4 - Lambda_55*e_dot5 - Lambda_56*e_dot6
+            nu_r_dot5 = nu_r6*phi_dot + t17*t34 + t36*t8 - t35*t4
+            nu_r_dot6 = -nu_r5*phi_dot - t35*t8 - t36*t4 + cth*t34*t8
+            t37 = 62.1941*w
+            t38 = -62.1941*v + 0.63801*p
+            t39 = Ki_31*z1 + Ki_32*z2 + Ki_33*z3 + Ki_34*z4 + Ki_35*z5 + Ki_36*z6
+            t40 = Ki_11*z1 + Ki_12*z2 + Ki_13*z3 + Ki_14*z4 + Ki_15*z5 + Ki_16*z6
+            t41 = Ki_21*z1 + Ki_22*z2 + Ki_23*z3 + Ki_24*z4 + Ki_25*z5 + Ki_26*z6
+            t42 = -t25 - v_ref1
+            t43 = -t26 - v_ref2
+            t44 = -t27 - v_ref3
+            t45 = -v_ref4
+            t46 = phi_dot + t45
+            t47 = theta_dot - v_ref5
+            t48 = -v_ref6
+            t49 = t23 + t48
+            t50 = -Kd_31*t42 - Kd_32*t43 - Kd_33*t44 - Kd_34*t46 - Kd_35*t47 - Kd_36*t49 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - Pi_34*e4 - Pi_35*e5 - Pi_36*e6
+            t51 = -Kd_11*t42 - Kd_12*t43 - Kd_13*t44 - Kd_14*t46 - Kd_15*t47 - Kd_16*t49 - Pi_11*e1 - Pi_12*e2 - Pi_13*e3 - Pi_14*e4 - Pi_15*e5 - Pi_16*e6
+            t52 = -Kd_21*t42 - Kd_22*t43 - Kd_23*t44 - Kd_24*t46 - Kd_25*t47 - Kd_26*t49 - Pi_21*e1 - Pi_22*e2 - Pi_23*e3 - Pi_24*e4 - Pi_25*e5 - Pi_26*e6
+            t53 = 0.63801*q + 32.763802*u
+            t54 = -t38
+            t55 = -t53
+            t56 = 0.63801*u + 7.8273502*q
+            t57 = Ki_41*z1 + Ki_42*z2 + Ki_43*z3 + Ki_44*z4 + Ki_45*z5 + Ki_46*z6
+            t58 = Kd_41*t42 + Kd_42*t43 + Kd_43*t44 + Kd_44*t46 + Kd_45*t47 + Kd_46*t49 + Pi_41*e1 + Pi_42*e2 + Pi_43*e3 + Pi_44*e4 + Pi_45*e5 + Pi_46*e6 - 6.2664*cth*t4
+            t59 = -0.63801*v + 0.1653923*p
+            t60 = Ki_51*z1 + Ki_52*z2 + Ki_53*z3 + Ki_54*z4 + Ki_55*z5 + Ki_56*z6
+            t61 = Ki_61*z1 + Ki_62*z2 + Ki_63*z3 + Ki_64*z4 + Ki_65*z5 + Ki_66*z6
+            t62 = t20*t4
+            t63 = -Kd_51*t42 - Kd_52*t43 - Kd_53*t44 - Kd_54*t46 - Kd_55*t47 - Kd_56*t49 - Pi_51*e1 - Pi_52*e2 - Pi_53*e3 - Pi_54*e4 - Pi_55*e5 - Pi_56*e6 + 6.2664*t7*t8
+            t64 = -Kd_61*t42 - Kd_62*t43 - Kd_63*t44 - Kd_64*t46 - Kd_65*t47 - Kd_66*t49 - Pi_61*e1 - Pi_62*e2 - Pi_63*e3 - Pi_64*e4 - Pi_65*e5 - Pi_66*e6 - t58*t7
+            t65 = t20*t8
+            t66 = t20*t21
+            t67 = t20*t22
             values = [
-                0.63801*nu_r_dot5 + 32.763802*nu_r_dot1 + nu_r1*(6.22676*abs(u) + 1.63819) + nu_r5*t44 + nu_r6*t45 + t32*t58 + t33*t59 + t46*t7 - t32*t47 - t33*t48 - t57*t7,
-                -0.63801*nu_r_dot4 + 62.1941*nu_r_dot2 + nu_r2*(130.851*abs(v) + 3.10971) + nu_r6*t60 + t12*t58 + t14*t59 + t17*t57 - nu_r4*t44 - t12*t47 - t14*t48 - t17*t46,
-                62.1941*nu_r_dot3 + nu_r3*(130.851*abs(w) + 3.10971) + nu_r4*t61 + nu_r5*t62 + t10*t58 + t15*t59 + t18*t57 - t10*t47 - t15*t48 - t18*t46,
-                -t64 - t65 - 0.63801*nu_r_dot2 + 0.610826*nu_r4 + 0.1653923*nu_r_dot4 + nu_r3*t45 - nu_r6*t63 + 62.1941*nu_r2*w + 7.81459*nu_r5*r,
-                0.63801*nu_r_dot1 + 7.8273502*nu_r_dot5 + nu_r3*t60 + nu_r5*(19.3012*abs(q) + 11.2056) + nu_r6*t66 + t69*t71 + t70*t73 + t72*t8 - nu_r1*t44 - t64*t70 - t67*t8 - t68*t69 - 7.81459*nu_r4*r,
-                7.81459*nu_r_dot6 + nu_r1*t61 + nu_r2*t62 + nu_r4*t63 + nu_r6*(19.3012*abs(r) + 7.81459) + t4*t67 + t43*t73 + t71*t74 - nu_r5*t66 - t4*t72 - t43*t64 - t68*t74,
+                0.63801*nu_r_dot5 + 32.763802*nu_r_dot1 + nu_r1*(6.22676*abs(u) + 1.63819) + nu_r5*t37 + nu_r6*t38 + t28*t51 + t29*t52 + t39*t7 - t28*t40 - t29*t41 - t50*t7,
+                -0.63801*nu_r_dot4 + 62.1941*nu_r_dot2 + nu_r2*(130.851*abs(v) + 3.10971) + nu_r6*t53 + t12*t51 + t14*t52 + t17*t50 - nu_r4*t37 - t12*t40 - t14*t41 - t17*t39,
+                62.1941*nu_r_dot3 + nu_r3*(130.851*abs(w) + 3.10971) + nu_r4*t54 + nu_r5*t55 + t10*t51 + t15*t52 + t18*t50 - t10*t40 - t15*t41 - t18*t39,
+                -t57 - t58 - 0.63801*nu_r_dot2 + 0.610826*nu_r4 + 0.1653923*nu_r_dot4 + nu_r3*t38 - nu_r6*t56 + 62.1941*nu_r2*w + 7.81459*nu_r5*r,
+                0.63801*nu_r_dot1 + 7.8273502*nu_r_dot5 + nu_r3*t53 + nu_r5*(19.3012*abs(q) + 11.2056) + nu_r6*t59 + t62*t64 + t63*t8 - nu_r1*t37 - t60*t8 - t61*t62 - 7.81459*nu_r4*r - t57*t62*t7,
+                7.81459*nu_r_dot6 + nu_r1*t54 + nu_r2*t55 + nu_r4*t56 + nu_r6*(19.3012*abs(r) + 7.81459) + t4*t60 + t64*t65 - nu_r5*t59 - t4*t63 - t61*t65 - t20*t57*t7*t8,
                 t13 - v_ref1,
                 t16 - v_ref2,
                 t19 - v_ref3,
-                t25 + t52,
-                -t26 - v_ref5 + q*t8,
-                t28 + t55,
+                p + t45 + t66*t7 + t67*t7,
+                -t24 - v_ref5 + q*t8,
+                t48 + t66 + t67,
             ]
         except (ArithmeticError, ValueError):
             pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
@@ -5865,90 +5832,85 @@ def tau_inertial_integral(eta, nu, eta_d, eta_d_dot, eta_d_ddot, z, Lambda=None,
     t19 = t17*v + t18*w - t7*u
     t20 = 1.0/cth
     t21 = q*t4
-    t22 = t20*t21
-    t23 = r*t8
-    t24 = t20*t23
-    t25 = p + t22*t7 + t24*t7
-    t26 = r*t4
-    t27 = -t26 + q*t8
-    t28 = t22 + t24
-    t29 = -t13
-    e_dot1 = -eta_d_dot1 - t29
-    t30 = -t16
-    e_dot2 = -eta_d_dot2 - t30
-    t31 = -t19
-    e_dot3 = -eta_d_dot3 - t31
-    e_dot4 = t25 - eta_d_dot4
-    e_dot5 = t27 - eta_d_dot5
-    e_dot6 = t28 - eta_d_dot6
-    t32 = cth*t2
-    t33 = cth*t5
-    nu_r1 = t32*v_ref1 + t33*v_ref2 - t7*v_ref3
+    t22 = r*t8
+    t23 = t20*(t21 + t22)
+    phi_dot = p + t23*t7
+    t24 = r*t4
+    theta_dot = -t24 + q*t8
+    t25 = -t13
+    e_dot1 = -eta_d_dot1 - t25
+    t26 = -t16
+    e_dot2 = -eta_d_dot2 - t26
+    t27 = -t19
+    e_dot3 = -eta_d_dot3 - t27
+    e_dot4 = phi_dot - eta_d_dot4
+    e_dot5 = theta_dot - eta_d_dot5
+    e_dot6 = t23 - eta_d_dot6
+    t28 = cth*t2
+    t29 = cth*t5
+    nu_r1 = t28*v_ref1 + t29*v_ref2 - t7*v_ref3
     nu_r2 = t12*v_ref1 + t14*v_ref2 + t17*v_ref3
     nu_r3 = t10*v_ref1 + t15*v_ref2 + t18*v_ref3
-    nu_r4 = v_ref4 - t7*v_ref6
+    t30 = t7*v_ref6
+    nu_r4 = v_ref4 - t30
     nu_r5 = t17*v_ref6 + t8*v_ref5
     nu_r6 = t18*v_ref6 - t4*v_ref5
-    t34 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3 - Lambda_34*e_dot4 - Lambda_35*e_dot5 - Lambda_36*e_dot6
-    t35 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3 - Lambda_14*e_dot4 - Lambda_15*e_dot5 - Lambda_16*e_dot6
-    t36 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3 - Lambda_24*e_dot4 - Lambda_25*e_dot5 - Lambda_26*e_dot6
-    nu_r_dot1 = nu_r2*r + t32*t35 + t33*t36 - nu_r3*q - t34*t7
-    nu_r_dot2 = nu_r3*p + t12*t35 + t14*t36 + t17*t34 - nu_r1*r
-    nu_r_dot3 = nu_r1*q + t10*t35 + t15*t36 + t18*t34 - nu_r2*p
-    t37 = t27*t4
-    t38 = nu_r6*t27
-    t39 = eta_d_ddot6 - Lambda_61*e_dot1 - Lambda_62*e_dot2 - Lambda_63*e_dot3 - Lambda_64*e_dot4 - Lambda_65*e_dot5 - Lambda_66*e_dot6
-    nu_r_dot4 = eta_d_ddot4 - Lambda_41*e_dot1 - Lambda_42*e_dot2 - Lambda_43*e_dot3 - Lambda_44*e_dot4 - Lambda_45*e_dot5 - Lambda_46*e_dot6 - nu_r5*t37 - t38*t8 - t39*t7
-    t40 = t20*t7
-    t41 = eta_d_ddot5 - Lambda_51*e_dot1 - Lambda_52*e_dot2 - Lambda_53*e_dot3 - Lambda_54*e_dot4 - Lambda_55*e_dot5 - Lambda_56*e_dot6
-    t42 = p + t40*(t21 + t23)
-    nu_r_dot5 = t17*t39 + t41*t8 - nu_r6*(-t42 + t20*t27*t4*t7*t8) - nu_r5*t27*t40*t4*t4
-    t43 = t40*t8
-    nu_r_dot6 = -nu_r5*(t42 + t37*t43) - t4*t41 + cth*t39*t8 - t38*t40*t8*t8
-    t44 = 62.1941*w
-    t45 = -62.1941*v + 0.63801*p
-    t46 = Ki_31*z1 + Ki_32*z2 + Ki_33*z3 + Ki_34*z4 + Ki_35*z5 + Ki_36*z6
-    t47 = Ki_11*z1 + Ki_12*z2 + Ki_13*z3 + Ki_14*z4 + Ki_15*z5 + Ki_16*z6
-    t48 = Ki_21*z1 + Ki_22*z2 + Ki_23*z3 + Ki_24*z4 + Ki_25*z5 + Ki_26*z6
-    t49 = -t29 - v_ref1
-    t50 = -t30 - v_ref2
-    t51 = -t31 - v_ref3
-    t52 = -v_ref4
-    t53 = t25 + t52
-    t54 = t27 - v_ref5
-    t55 = -v_ref6
-    t56 = t28 + t55
-    t57 = -Kd_31*t49 - Kd_32*t50 - Kd_33*t51 - Kd_34*t53 - Kd_35*t54 - Kd_36*t56 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - Pi_34*e4 - Pi_35*e5 - Pi_36*e6
-    t58 = -Kd_11*t49 - Kd_12*t50 - Kd_13*t51 - Kd_14*t53 - Kd_15*t54 - Kd_16*t56 - Pi_11*e1 - Pi_12*e2 - Pi_13*e3 - Pi_14*e4 - Pi_15*e5 - Pi_16*e6
-    t59 = -Kd_21*t49 - Kd_22*t50 - Kd_23*t51 - Kd_24*t53 - Kd_25*t54 - Kd_26*t56 - Pi_21*e1 - Pi_22*e2 - Pi_23*e3 - Pi_24*e4 - Pi_25*e5 - Pi_26*e6
-    t60 = 0.63801*q + 32.763802*u
-    t61 = -t45
-    t62 = -t60
-    t63 = 0.63801*u + 7.8273502*q
-    t64 = Ki_41*z1 + Ki_42*z2 + Ki_43*z3 + Ki_44*z4 + Ki_45*z5 + Ki_46*z6
-    t65 = Kd_41*t49 + Kd_42*t50 + Kd_43*t51 + Kd_44*t53 + Kd_45*t54 + Kd_46*t56 + Pi_41*e1 + Pi_42*e2 + Pi_43*e3 + Pi_44*e4 + Pi_45*e5 + Pi_46*e6 - 6.2664*cth*t4
-    t66 = -0.63801*v + 0.1653923*p
-    t67 = Ki_51*z1 + Ki_52*z2 + Ki_53*z3 + Ki_54*z4 + Ki_55*z5 + Ki_56*z6
-    t68 = Ki_61*z1 + Ki_62*z2 + Ki_63*z3 + Ki_64*z4 + Ki_65*z5 + Ki_66*z6
-    t69 = t20*t4
-    t70 = t4*t40
-    t71 = -Kd_61*t49 - Kd_62*t50 - Kd_63*t51 - Kd_64*t53 - Kd_65*t54 - Kd_66*t56 - Pi_61*e1 - Pi_62*e2 - Pi_63*e3 - Pi_64*e4 - Pi_65*e5 - Pi_66*e6
-    t72 = -Kd_51*t49 - Kd_52*t50 - Kd_53*t51 - Kd_54*t53 - Kd_55*t54 - Kd_56*t56 - Pi_51*e1 - Pi_52*e2 - Pi_53*e3 - Pi_54*e4 - Pi_55*e5 - Pi_56*e6 + 6.2664*t7*t8
-    t73 = -t65
-    t74 = t20*t8
+    t31 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3 - Lambda_34*e_dot4 - Lambda_35*e_dot5 - Lambda_36*e_dot6
+    t32 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3 - Lambda_14*e_dot4 - Lambda_15*e_dot5 - Lambda_16*e_dot6
+    t33 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3 - Lambda_24*e_dot4 - Lambda_25*e_dot5 - Lambda_26*e_dot6
+    nu_r_dot1 = nu_r2*r + t28*t32 + t29*t33 - nu_r3*q - t31*t7
+    nu_r_dot2 = nu_r3*p + t12*t32 + t14*t33 + t17*t31 - nu_r1*r
+    nu_r_dot3 = nu_r1*q + t10*t32 + t15*t33 + t18*t31 - nu_r2*p
+    t34 = eta_d_ddot6 - Lambda_61*e_dot1 - Lambda_62*e_dot2 - Lambda_63*e_dot3 - Lambda_64*e_dot4 - Lambda_65*e_dot5 - Lambda_66*e_dot6
+    nu_r_dot4 = eta_d_ddot4 - Lambda_41*e_dot1 - Lambda_42*e_dot2 - Lambda_43*e_dot3 - Lambda_44*e_dot4 - Lambda_45*e_dot5 - Lambda_46*e_dot6 - t34*t7 - cth*theta_dot*v_ref6
+    t35 = t30*theta_dot
+    t36 = eta_d_ddot5 - Lambda_51*e_dot1 - Lambda_52*e_dot2 - Lambda_53*e_dot3 - Lambda_54*e_dot4 - Lambda_55*e_dot5 - Lambda_56*e_dot6
+    nu_r_dot5 = nu_r6*phi_dot + t17*t34 + t36*t8 - t35*t4
+    nu_r_dot6 = -nu_r5*phi_dot - t35*t8 - t36*t4 + cth*t34*t8
+    t37 = 62.1941*w
+    t38 = -62.1941*v + 0.63801*p
+    t39 = Ki_31*z1 + Ki_32*z2 + Ki_33*z3 + Ki_34*z4 + Ki_35*z5 + Ki_36*z6
+    t40 = Ki_11*z1 + Ki_12*z2 + Ki_13*z3 + Ki_14*z4 + Ki_15*z5 + Ki_16*z6
+    t41 = Ki_21*z1 + Ki_22*z2 + Ki_23*z3 + Ki_24*z4 + Ki_25*z5 + Ki_26*z6
+    t42 = -t25 - v_ref1
+    t43 = -t26 - v_ref2
+    t44 = -t27 - v_ref3
+    t45 = -v_ref4
+    t46 = phi_dot + t45
+    t47 = theta_dot - v_ref5
+    t48 = -v_ref6
+    t49 = t23 + t48
+    t50 = -Kd_31*t42 - Kd_32*t43 - Kd_33*t44 - Kd_34*t46 - Kd_35*t47 - Kd_36*t49 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - Pi_34*e4 - Pi_35*e5 - Pi_36*e6
+    t51 = -Kd_11*t42 - Kd_12*t43 - Kd_13*t44 - Kd_14*t46 - Kd_15*t47 - Kd_16*t49 - Pi_11*e1 - Pi_12*e2 - Pi_13*e3 - Pi_14*e4 - Pi_15*e5 - Pi_16*e6
+    t52 = -Kd_21*t42 - Kd_22*t43 - Kd_23*t44 - Kd_24*t46 - Kd_25*t47 - Kd_26*t49 - Pi_21*e1 - Pi_22*e2 - Pi_23*e3 - Pi_24*e4 - Pi_25*e5 - Pi_26*e6
+    t53 = 0.63801*q + 32.763802*u
+    t54 = -t38
+    t55 = -t53
+    t56 = 0.63801*u + 7.8273502*q
+    t57 = Ki_41*z1 + Ki_42*z2 + Ki_43*z3 + Ki_44*z4 + Ki_45*z5 + Ki_46*z6
+    t58 = Kd_41*t42 + Kd_42*t43 + Kd_43*t44 + Kd_44*t46 + Kd_45*t47 + Kd_46*t49 + Pi_41*e1 + Pi_42*e2 + Pi_43*e3 + Pi_44*e4 + Pi_45*e5 + Pi_46*e6 - 6.2664*cth*t4
+    t59 = -0.63801*v + 0.1653923*p
+    t60 = Ki_51*z1 + Ki_52*z2 + Ki_53*z3 + Ki_54*z4 + Ki_55*z5 + Ki_56*z6
+    t61 = Ki_61*z1 + Ki_62*z2 + Ki_63*z3 + Ki_64*z4 + Ki_65*z5 + Ki_66*z6
+    t62 = t20*t4
+    t63 = -Kd_51*t42 - Kd_52*t43 - Kd_53*t44 - Kd_54*t46 - Kd_55*t47 - Kd_56*t49 - Pi_51*e1 - Pi_52*e2 - Pi_53*e3 - Pi_54*e4 - Pi_55*e5 - Pi_56*e6 + 6.2664*t7*t8
+    t64 = -Kd_61*t42 - Kd_62*t43 - Kd_63*t44 - Kd_64*t46 - Kd_65*t47 - Kd_66*t49 - Pi_61*e1 - Pi_62*e2 - Pi_63*e3 - Pi_64*e4 - Pi_65*e5 - Pi_66*e6 - t58*t7
+    t65 = t20*t8
+    t66 = t20*t21
+    t67 = t20*t22
     out = np.zeros((2, n, 6))
-    out[0, :, 0] = 0.63801*nu_r_dot5 + 32.763802*nu_r_dot1 + nu_r1*(6.22676*np.abs(u) + 1.63819) + nu_r5*t44 + nu_r6*t45 + t32*t58 + t33*t59 + t46*t7 - t32*t47 - t33*t48 - t57*t7
-    out[0, :, 1] = -0.63801*nu_r_dot4 + 62.1941*nu_r_dot2 + nu_r2*(130.851*np.abs(v) + 3.10971) + nu_r6*t60 + t12*t58 + t14*t59 + t17*t57 - nu_r4*t44 - t12*t47 - t14*t48 - t17*t46
-    out[0, :, 2] = 62.1941*nu_r_dot3 + nu_r3*(130.851*np.abs(w) + 3.10971) + nu_r4*t61 + nu_r5*t62 + t10*t58 + t15*t59 + t18*t57 - t10*t47 - t15*t48 - t18*t46
-    out[0, :, 3] = -t64 - t65 - 0.63801*nu_r_dot2 + 0.610826*nu_r4 + 0.1653923*nu_r_dot4 + nu_r3*t45 - nu_r6*t63 + 62.1941*nu_r2*w + 7.81459*nu_r5*r
-    out[0, :, 4] = 0.63801*nu_r_dot1 + 7.8273502*nu_r_dot5 + nu_r3*t60 + nu_r5*(19.3012*np.abs(q) + 11.2056) + nu_r6*t66 + t69*t71 + t70*t73 + t72*t8 - nu_r1*t44 - t64*t70 - t67*t8 - t68*t69 - 7.81459*nu_r4*r
-    out[0, :, 5] = 7.81459*nu_r_dot6 + nu_r1*t61 + nu_r2*t62 + nu_r4*t63 + nu_r6*(19.3012*np.abs(r) + 7.81459) + t4*t67 + t43*t73 + t71*t74 - nu_r5*t66 - t4*t72 - t43*t64 - t68*t74
+    out[0, :, 0] = 0.63801*nu_r_dot5 + 32.763802*nu_r_dot1 + nu_r1*(6.22676*np.abs(u) + 1.63819) + nu_r5*t37 + nu_r6*t38 + t28*t51 + t29*t52 + t39*t7 - t28*t40 - t29*t41 - t50*t7
+    out[0, :, 1] = -0.63801*nu_r_dot4 + 62.1941*nu_r_dot2 + nu_r2*(130.851*np.abs(v) + 3.10971) + nu_r6*t53 + t12*t51 + t14*t52 + t17*t50 - nu_r4*t37 - t12*t40 - t14*t41 - t17*t39
+    out[0, :, 2] = 62.1941*nu_r_dot3 + nu_r3*(130.851*np.abs(w) + 3.10971) + nu_r4*t54 + nu_r5*t55 + t10*t51 + t15*t52 + t18*t50 - t10*t40 - t15*t41 - t18*t39
+    out[0, :, 3] = -t57 - t58 - 0.63801*nu_r_dot2 + 0.610826*nu_r4 + 0.1653923*nu_r_dot4 + nu_r3*t38 - nu_r6*t56 + 62.1941*nu_r2*w + 7.81459*nu_r5*r
+    out[0, :, 4] = 0.63801*nu_r_dot1 + 7.8273502*nu_r_dot5 + nu_r3*t53 + nu_r5*(19.3012*np.abs(q) + 11.2056) + nu_r6*t59 + t62*t64 + t63*t8 - nu_r1*t37 - t60*t8 - t61*t62 - 7.81459*nu_r4*r - t57*t62*t7
+    out[0, :, 5] = 7.81459*nu_r_dot6 + nu_r1*t54 + nu_r2*t55 + nu_r4*t56 + nu_r6*(19.3012*np.abs(r) + 7.81459) + t4*t60 + t64*t65 - nu_r5*t59 - t4*t63 - t61*t65 - t20*t57*t7*t8
     out[1, :, 0] = t13 - v_ref1
     out[1, :, 1] = t16 - v_ref2
     out[1, :, 2] = t19 - v_ref3
-    out[1, :, 3] = t25 + t52
-    out[1, :, 4] = -t26 - v_ref5 + q*t8
-    out[1, :, 5] = t28 + t55
+    out[1, :, 3] = p + t45 + t66*t7 + t67*t7
+    out[1, :, 4] = -t24 - v_ref5 + q*t8
+    out[1, :, 5] = t48 + t66 + t67
     _check_result("tau_inertial_integral", out)
     return (out[0], out[1]) if batched else (out[0, 0], out[1, 0])
 

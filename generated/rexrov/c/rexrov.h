@@ -199,7 +199,7 @@ int rexrov_f_body(const double eta[6], const double p_b[6], const double tau[6],
  *   tau[6] (output): vector of 6; body-frame force and moment tau in {b}; N and N m
  *
  * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
- * Cost after CSE: 375 add/sub, 441 mul, 1 div, 15 libm calls.
+ * Cost after CSE: 315 add/sub, 343 mul, 1 div, 15 libm calls.
  */
 int rexrov_tau_body(const double eta[6], const double nu[6], const double eta_d[6], const double eta_d_dot[6], const double eta_d_ddot[6], const rexrov_gains_t *gains, double tau[6]);
 
@@ -218,7 +218,7 @@ int rexrov_tau_body(const double eta[6], const double nu[6], const double eta_d[
  *   tau[6] (output): vector of 6; body-frame force and moment tau in {b}; N and N m
  *
  * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
- * Cost after CSE: 322 add/sub, 360 mul, 1 div, 15 libm calls.
+ * Cost after CSE: 315 add/sub, 342 mul, 1 div, 15 libm calls.
  */
 int rexrov_tau_inertial(const double eta[6], const double nu[6], const double eta_d[6], const double eta_d_dot[6], const double eta_d_ddot[6], const rexrov_gains_t *gains, double tau[6]);
 
@@ -240,7 +240,7 @@ int rexrov_tau_inertial(const double eta[6], const double nu[6], const double et
  *   z_dot[6] (output): vector of 6; integrator rate z_dot = J(eta) nu - eta_d_dot + Lambda eta~ in {n}; m/s and rad/s
  *
  * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
- * Cost after CSE: 428 add/sub, 493 mul, 1 div, 15 libm calls.
+ * Cost after CSE: 371 add/sub, 403 mul, 1 div, 15 libm calls.
  */
 int rexrov_tau_body_integral(const double eta[6], const double nu[6], const double eta_d[6], const double eta_d_dot[6], const double eta_d_ddot[6], const double z[6], const rexrov_integral_gains_t *gains, double tau[6], double z_dot[6]);
 
@@ -262,7 +262,7 @@ int rexrov_tau_body_integral(const double eta[6], const double nu[6], const doub
  *   z_dot[6] (output): vector of 6; integrator rate z_dot = J(eta) nu - eta_d_dot + Lambda eta~ in {n}; m/s and rad/s
  *
  * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
- * Cost after CSE: 375 add/sub, 413 mul, 1 div, 15 libm calls.
+ * Cost after CSE: 371 add/sub, 402 mul, 1 div, 15 libm calls.
  */
 int rexrov_tau_inertial_integral(const double eta[6], const double nu[6], const double eta_d[6], const double eta_d_dot[6], const double eta_d_ddot[6], const double z[6], const rexrov_integral_gains_t *gains, double tau[6], double z_dot[6]);
 

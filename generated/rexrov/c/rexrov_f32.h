@@ -200,7 +200,7 @@ int rexrov_f32_f_body(const float eta[6], const float p_b[6], const float tau[6]
  *   tau[6] (output): vector of 6; body-frame force and moment tau in {b}; N and N m
  *
  * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_F32_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
- * Cost after CSE: 375 add/sub, 441 mul, 1 div, 15 libm calls.
+ * Cost after CSE: 315 add/sub, 343 mul, 1 div, 15 libm calls.
  */
 int rexrov_f32_tau_body(const float eta[6], const float nu[6], const float eta_d[6], const float eta_d_dot[6], const float eta_d_ddot[6], const rexrov_f32_gains_t *gains, float tau[6]);
 
@@ -219,7 +219,7 @@ int rexrov_f32_tau_body(const float eta[6], const float nu[6], const float eta_d
  *   tau[6] (output): vector of 6; body-frame force and moment tau in {b}; N and N m
  *
  * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_F32_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
- * Cost after CSE: 322 add/sub, 360 mul, 1 div, 15 libm calls.
+ * Cost after CSE: 315 add/sub, 342 mul, 1 div, 15 libm calls.
  */
 int rexrov_f32_tau_inertial(const float eta[6], const float nu[6], const float eta_d[6], const float eta_d_dot[6], const float eta_d_ddot[6], const rexrov_f32_gains_t *gains, float tau[6]);
 
@@ -241,7 +241,7 @@ int rexrov_f32_tau_inertial(const float eta[6], const float nu[6], const float e
  *   z_dot[6] (output): vector of 6; integrator rate z_dot = J(eta) nu - eta_d_dot + Lambda eta~ in {n}; m/s and rad/s
  *
  * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_F32_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
- * Cost after CSE: 428 add/sub, 493 mul, 1 div, 15 libm calls.
+ * Cost after CSE: 371 add/sub, 403 mul, 1 div, 15 libm calls.
  */
 int rexrov_f32_tau_body_integral(const float eta[6], const float nu[6], const float eta_d[6], const float eta_d_dot[6], const float eta_d_ddot[6], const float z[6], const rexrov_f32_integral_gains_t *gains, float tau[6], float z_dot[6]);
 
@@ -263,7 +263,7 @@ int rexrov_f32_tau_body_integral(const float eta[6], const float nu[6], const fl
  *   z_dot[6] (output): vector of 6; integrator rate z_dot = J(eta) nu - eta_d_dot + Lambda eta~ in {n}; m/s and rad/s
  *
  * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_F32_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
- * Cost after CSE: 375 add/sub, 413 mul, 1 div, 15 libm calls.
+ * Cost after CSE: 371 add/sub, 402 mul, 1 div, 15 libm calls.
  */
 int rexrov_f32_tau_inertial_integral(const float eta[6], const float nu[6], const float eta_d[6], const float eta_d_dot[6], const float eta_d_ddot[6], const float z[6], const rexrov_f32_integral_gains_t *gains, float tau[6], float z_dot[6]);
 

@@ -4906,7 +4906,7 @@ def tau_body(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda=None, Pi=None, Kd=Non
     Returns:
         array of shape (6,) (batch axis first for a batch); body-frame force and moment tau in {b}; N and N m.
 
-    Cost after CSE: 375 add/sub, 441 mul, 1 div, 15 calls.
+    Cost after CSE: 315 add/sub, 343 mul, 1 div, 15 calls.
     """
     if Lambda is None:
         Lambda = DEFAULT_GAINS["Lambda"]
@@ -4953,79 +4953,71 @@ def tau_body(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda=None, Pi=None, Kd=Non
             t14 = t13*t2 - t5*t9
             nu_r2 = t12*v_ref2 + t14*v_ref1 + t7*t8
             t15 = t11 + t10*t2
-            t16 = t13 - t2*t5*t9
-            t17 = -t16
-            nu_r3 = t15*v_ref1 + t17*v_ref2 + t8*t9
-            nu_r4 = v_ref4 - t2*v_ref6
+            t16 = -t13 + t2*t5*t9
+            nu_r3 = t15*v_ref1 + t16*v_ref2 + t8*t9
+            t17 = t2*v_ref6
+            nu_r4 = v_ref4 - t17
             t18 = cth*v_ref6
             nu_r5 = t18*t7 + t9*v_ref5
             nu_r6 = t18*t9 - t7*v_ref5
             eta_dot_m1 = t14*v + t15*w + t4*u
-            eta_dot_m2 = t12*v + t17*w + t6*u
+            eta_dot_m2 = t12*v + t16*w + t6*u
             t19 = cth*t7
             t20 = cth*t9
             eta_dot_m3 = t19*v + t20*w - t2*u
             t21 = 1.0/cth
-            t22 = q*t7
-            t23 = t21*t22
-            t24 = r*t9
-            t25 = t21*t24
-            eta_dot_m4 = p + t2*t23 + t2*t25
-            t26 = q*t9 - r*t7
-            eta_dot_m6 = t23 + t25
+            t22 = t21*(q*t7 + r*t9)
+            eta_dot_m4 = p + t2*t22
+            eta_dot_m5 = q*t9 - r*t7
             e_dot1 = eta_dot_m1 - eta_d_dot1
             e_dot2 = eta_dot_m2 - eta_d_dot2
             e_dot3 = eta_dot_m3 - eta_d_dot3
             e_dot4 = eta_dot_m4 - eta_d_dot4
-            e_dot5 = t26 - eta_d_dot5
-            e_dot6 = eta_dot_m6 - eta_d_dot6
-            t27 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3 - Lambda_34*e_dot4 - Lambda_35*e_dot5 - Lambda_36*e_dot6
-            t28 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3 - Lambda_14*e_dot4 - Lambda_15*e_dot5 - Lambda_16*e_dot6
-            t29 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3 - Lambda_24*e_dot4 - Lambda_25*e_dot5 - Lambda_26*e_dot6
-            nu_r_dot1 = nu_r2*r + t28*t4 + t29*t6 - nu_r3*q - t2*t27
-            nu_r_dot2 = nu_r3*p + t12*t29 + t14*t28 + t19*t27 - nu_r1*r
-            nu_r_dot3 = nu_r1*q + t15*t28 + t17*t29 + t20*t27 - nu_r2*p
-            t30 = t26*t7
-            t31 = nu_r6*t26
-            t32 = eta_d_ddot6 - Lambda_61*e_dot1 - Lambda_62*e_dot2 - Lambda_63*e_dot3 - Lambda_64*e_dot4 - Lambda_65*e_dot5 - Lambda_66*e_dot6
-            nu_r_dot4 = eta_d_ddot4 - Lambda_41*e_dot1 - Lambda_42*e_dot2 - Lambda_43*e_dot3 - Lambda_44*e_dot4 - Lambda_45*e_dot5 - Lambda_46*e_dot6 - nu_r5*t30 - t2*t32 - t31*t9
-            t33 = t7*t7
-            t34 = t2*t21
-            t35 = eta_d_ddot5 - Lambda_51*e_dot1 - Lambda_52*e_dot2 - Lambda_53*e_dot3 - Lambda_54*e_dot4 - Lambda_55*e_dot5 - Lambda_56*e_dot6
-            t36 = p + t34*(t22 + t24)
-            nu_r_dot5 = t19*t32 + t35*t9 - nu_r6*(-t36 + t2*t21*t26*t7*t9) - nu_r5*t26*t33*t34
-            t37 = t9*t9
-            t38 = t34*t9
-            nu_r_dot6 = -nu_r5*(t36 + t30*t38) - t35*t7 + cth*t32*t9 - t31*t34*t37
-            t39 = u - nu_r1
-            t40 = v - nu_r2
-            t41 = w - nu_r3
-            t42 = p - nu_r4
-            t43 = q - nu_r5
-            t44 = r - nu_r6
-            t45 = -386.42*q - 103.32*u + 51.29*v + 6.1112*p + 10.7745*r + 5522.77*w
-            t46 = -6.8773*u - 5.8488*q + 51.29*w + 409.44*p + 62.726*r + 3084.87*v
-            t47 = -t46
-            t48 = -t45
-            t49 = -2642.66*u - 8.5426*p + 103.32*w + 165.54*q + 6.8773*v + 7.8033*r
-            t50 = -t49
-            t51 = -t14
-            t52 = -t12
-            t53 = -t15
-            t54 = -7.8033*u - 12.391*p + 1.4838*q + 915.55*r + 10.7745*w + 62.726*v
-            t55 = -1636.89*q - 1.4838*r + 5.8488*v + 165.54*u + 11.467*p + 386.42*w
-            t56 = 5561.478*t2
-            t57 = -12.391*r - 11.467*q + 6.1112*w + 409.44*v + 8.5426*u + 1060.29*p
-            t58 = t21*t7
-            t59 = t34*t7
-            t60 = t21*t9
+            e_dot5 = eta_dot_m5 - eta_d_dot5
+            e_dot6 = t22 - eta_d_dot6
+            t23 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3 - Lambda_34*e_dot4 - Lambda_35*e_dot5 - Lambda_36*e_dot6
+            t24 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3 - Lambda_14*e_dot4 - Lambda_15*e_dot5 - Lambda_16*e_dot6
+            t25 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3 - Lambda_24*e_dot4 - Lambda_25*e_dot5 - Lambda_26*e_dot6
+            nu_r_dot1 = nu_r2*r + t24*t4 + t25*t6 - nu_r3*q - t2*t23
+            nu_r_dot2 = nu_r3*p + t12*t25 + t14*t24 + t19*t23 - nu_r1*r
+            nu_r_dot3 = nu_r1*q + t15*t24 + t16*t25 + t20*t23 - nu_r2*p
+            t26 = eta_d_ddot6 - Lambda_61*e_dot1 - Lambda_62*e_dot2 - Lambda_63*e_dot3 - Lambda_64*e_dot4 - Lambda_65*e_dot5 - Lambda_66*e_dot6
+            nu_r_dot4 = eta_d_ddot4 - Lambda_41*e_dot1 - Lambda_42*e_dot2 - Lambda_43*e_dot3 - Lambda_44*e_dot4 - Lambda_45*e_dot5 - Lambda_46*e_dot6 - eta_dot_m5*t18 - t2*t26
+            t27 = eta_dot_m5*t17
+            t28 = eta_d_ddot5 - Lambda_51*e_dot1 - Lambda_52*e_dot2 - Lambda_53*e_dot3 - Lambda_54*e_dot4 - Lambda_55*e_dot5 - Lambda_56*e_dot6
+            nu_r_dot5 = eta_dot_m4*nu_r6 + t19*t26 + t28*t9 - t27*t7
+            nu_r_dot6 = -eta_dot_m4*nu_r5 - t27*t9 - t28*t7 + cth*t26*t9
+            p_m1 = -7.8033*r - 6.8773*v - 165.54*q - 103.32*w + 8.5426*p + 2642.66*u
+            p_m2 = -6.8773*u - 5.8488*q + 51.29*w + 409.44*p + 62.726*r + 3084.87*v
+            p_m3 = -386.42*q - 103.32*u + 51.29*v + 6.1112*p + 10.7745*r + 5522.77*w
+            p_m4 = -12.391*r - 11.467*q + 6.1112*w + 409.44*v + 8.5426*u + 1060.29*p
+            p_m5 = -386.42*w - 11.467*p - 165.54*u - 5.8488*v + 1.4838*r + 1636.89*q
+            p_m6 = -7.8033*u - 12.391*p + 1.4838*q + 915.55*r + 10.7745*w + 62.726*v
+            w_fb1 = -Pi_11*e1 - Pi_12*e2 - Pi_13*e3 - Pi_14*e4 - Pi_15*e5 - Pi_16*e6
+            w_fb2 = -Pi_21*e1 - Pi_22*e2 - Pi_23*e3 - Pi_24*e4 - Pi_25*e5 - Pi_26*e6
+            w_fb3 = -Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - Pi_34*e4 - Pi_35*e5 - Pi_36*e6 + 263.51
+            w_fb4 = -Pi_41*e1 - Pi_42*e2 - Pi_43*e3 - Pi_44*e4 - Pi_45*e5 - Pi_46*e6 + 5561.478*cth*t7
+            w_fb5 = -Pi_51*e1 - Pi_52*e2 - Pi_53*e3 - Pi_54*e4 - Pi_55*e5 - Pi_56*e6 + 5561.478*t2*t9
+            w_fb6 = -Pi_61*e1 - Pi_62*e2 - Pi_63*e3 - Pi_64*e4 - Pi_65*e5 - Pi_66*e6
+            tau_fb1 = t4*w_fb1 + t6*w_fb2 - t2*w_fb3
+            tau_fb2 = t12*w_fb2 + t14*w_fb1 + t19*w_fb3
+            tau_fb3 = t15*w_fb1 + t16*w_fb2 + t20*w_fb3
+            t29 = w_fb6 + t2*w_fb4
+            tau_fb5 = t9*w_fb5 + t21*t29*t7
+            tau_fb6 = -t7*w_fb5 + t21*t29*t9
+            t30 = u - nu_r1
+            t31 = v - nu_r2
+            t32 = w - nu_r3
+            t33 = p - nu_r4
+            t34 = q - nu_r5
+            t35 = r - nu_r6
             values = [
-                -7.8033*nu_r_dot6 - 6.8773*nu_r_dot2 - 263.51*t2 - 165.54*nu_r_dot5 - 103.32*nu_r_dot3 + 8.5426*nu_r_dot4 + 2642.66*nu_r_dot1 + e1*(Pi_31*t2 - Pi_11*t4 - Pi_21*t6) + e2*(Pi_32*t2 - Pi_12*t4 - Pi_22*t6) + e3*(Pi_33*t2 - Pi_13*t4 - Pi_23*t6) + e4*(Pi_34*t2 - Pi_14*t4 - Pi_24*t6) + e5*(Pi_35*t2 - Pi_15*t4 - Pi_25*t6) + e6*(Pi_36*t2 - Pi_16*t4 - Pi_26*t6) + nu_r1*(748.22*abs(u) + 74.82) + nu_r5*t45 + nu_r6*t47 - Kd_11*t39 - Kd_12*t40 - Kd_13*t41 - Kd_14*t42 - Kd_15*t43 - Kd_16*t44,
-                -6.8773*nu_r_dot1 - 5.8488*nu_r_dot5 + 51.29*nu_r_dot3 + 409.44*nu_r_dot4 + 263.51*t19 + 62.726*nu_r_dot6 + 3084.87*nu_r_dot2 + e1*(Pi_11*t51 + Pi_21*t52 - Pi_31*t19) + e2*(Pi_12*t51 + Pi_22*t52 - Pi_32*t19) + e3*(Pi_13*t51 + Pi_23*t52 - Pi_33*t19) + e4*(Pi_14*t51 + Pi_24*t52 - Pi_34*t19) + e5*(Pi_15*t51 + Pi_25*t52 - Pi_35*t19) + e6*(Pi_16*t51 + Pi_26*t52 - Pi_36*t19) + nu_r2*(992.53*abs(v) + 69.48) + nu_r4*t48 + nu_r6*t50 - Kd_21*t39 - Kd_22*t40 - Kd_23*t41 - Kd_24*t42 - Kd_25*t43 - Kd_26*t44,
-                -386.42*nu_r_dot5 - 103.32*nu_r_dot1 + 51.29*nu_r_dot2 + 6.1112*nu_r_dot4 + 10.7745*nu_r_dot6 + 263.51*t20 + 5522.77*nu_r_dot3 + e1*(Pi_11*t53 + Pi_21*t16 - Pi_31*t20) + e2*(Pi_12*t53 + Pi_22*t16 - Pi_32*t20) + e3*(Pi_13*t53 + Pi_23*t16 - Pi_33*t20) + e4*(Pi_14*t53 + Pi_24*t16 - Pi_34*t20) + e5*(Pi_15*t53 + Pi_25*t16 - Pi_35*t20) + e6*(Pi_16*t53 + Pi_26*t16 - Pi_36*t20) + nu_r3*(1821.01*abs(w) + 728.4) + nu_r4*t46 + nu_r5*t49 - Kd_31*t39 - Kd_32*t40 - Kd_33*t41 - Kd_34*t42 - Kd_35*t43 - Kd_36*t44,
-                -12.391*nu_r_dot6 - 11.467*nu_r_dot5 + 6.1112*nu_r_dot3 + 409.44*nu_r_dot2 + 8.5426*nu_r_dot1 + 1060.29*nu_r_dot4 + nu_r2*t45 + nu_r3*t47 + nu_r4*(672.0*abs(p) + 268.8) + nu_r5*t54 + nu_r6*t55 - Kd_41*t39 - Kd_42*t40 - Kd_43*t41 - Kd_44*t42 - Kd_45*t43 - Kd_46*t44 - Pi_41*e1 - Pi_42*e2 - Pi_43*e3 - Pi_44*e4 - Pi_45*e5 - Pi_46*e6 + 5561.478*cth*t7,
-                -386.42*nu_r_dot3 - 11.467*nu_r_dot4 - 165.54*nu_r_dot1 - 5.8488*nu_r_dot2 + 1.4838*nu_r_dot6 + 1636.89*nu_r_dot5 + e1*(-Pi_41*t59 - Pi_51*t9 - Pi_61*t58) + e2*(-Pi_42*t59 - Pi_52*t9 - Pi_62*t58) + e3*(-Pi_43*t59 - Pi_53*t9 - Pi_63*t58) + e4*(-Pi_44*t59 - Pi_54*t9 - Pi_64*t58) + e5*(-Pi_45*t59 - Pi_55*t9 - Pi_65*t58) + e6*(-Pi_46*t59 - Pi_56*t9 - Pi_66*t58) + nu_r1*t48 + nu_r3*t50 + nu_r5*(774.44*abs(q) + 309.77) + nu_r6*t57 + t33*t56 + t37*t56 - Kd_51*t39 - Kd_52*t40 - Kd_53*t41 - Kd_54*t42 - Kd_55*t43 - Kd_56*t44 - nu_r4*t54,
-                -7.8033*nu_r_dot1 - 12.391*nu_r_dot4 + 1.4838*nu_r_dot5 + 915.55*nu_r_dot6 + 10.7745*nu_r_dot3 + 62.726*nu_r_dot2 + e1*(Pi_51*t7 - Pi_41*t38 - Pi_61*t60) + e2*(Pi_52*t7 - Pi_42*t38 - Pi_62*t60) + e3*(Pi_53*t7 - Pi_43*t38 - Pi_63*t60) + e4*(Pi_54*t7 - Pi_44*t38 - Pi_64*t60) + e5*(Pi_55*t7 - Pi_45*t38 - Pi_65*t60) + e6*(Pi_56*t7 - Pi_46*t38 - Pi_66*t60) + nu_r1*t46 + nu_r2*t49 + nu_r6*(523.27*abs(r) + 105.0) - Kd_61*t39 - Kd_62*t40 - Kd_63*t41 - Kd_64*t42 - Kd_65*t43 - Kd_66*t44 - nu_r4*t55 - nu_r5*t57,
+                tau_fb1 - 7.8033*nu_r_dot6 - 6.8773*nu_r_dot2 - 165.54*nu_r_dot5 - 103.32*nu_r_dot3 + 8.5426*nu_r_dot4 + 2642.66*nu_r_dot1 + nu_r1*(748.22*abs(u) + 74.82) + nu_r5*p_m3 - Kd_11*t30 - Kd_12*t31 - Kd_13*t32 - Kd_14*t33 - Kd_15*t34 - Kd_16*t35 - nu_r6*p_m2,
+                tau_fb2 - 6.8773*nu_r_dot1 - 5.8488*nu_r_dot5 + 51.29*nu_r_dot3 + 409.44*nu_r_dot4 + 62.726*nu_r_dot6 + 3084.87*nu_r_dot2 + nu_r2*(992.53*abs(v) + 69.48) + nu_r6*p_m1 - Kd_21*t30 - Kd_22*t31 - Kd_23*t32 - Kd_24*t33 - Kd_25*t34 - Kd_26*t35 - nu_r4*p_m3,
+                tau_fb3 - 386.42*nu_r_dot5 - 103.32*nu_r_dot1 + 51.29*nu_r_dot2 + 6.1112*nu_r_dot4 + 10.7745*nu_r_dot6 + 5522.77*nu_r_dot3 + nu_r3*(1821.01*abs(w) + 728.4) + nu_r4*p_m2 - Kd_31*t30 - Kd_32*t31 - Kd_33*t32 - Kd_34*t33 - Kd_35*t34 - Kd_36*t35 - nu_r5*p_m1,
+                w_fb4 - 12.391*nu_r_dot6 - 11.467*nu_r_dot5 + 6.1112*nu_r_dot3 + 409.44*nu_r_dot2 + 8.5426*nu_r_dot1 + 1060.29*nu_r_dot4 + nu_r2*p_m3 + nu_r4*(672.0*abs(p) + 268.8) + nu_r5*p_m6 - Kd_41*t30 - Kd_42*t31 - Kd_43*t32 - Kd_44*t33 - Kd_45*t34 - Kd_46*t35 - nu_r3*p_m2 - nu_r6*p_m5,
+                tau_fb5 - 386.42*nu_r_dot3 - 11.467*nu_r_dot4 - 165.54*nu_r_dot1 - 5.8488*nu_r_dot2 + 1.4838*nu_r_dot6 + 1636.89*nu_r_dot5 + nu_r3*p_m1 + nu_r5*(774.44*abs(q) + 309.77) + nu_r6*p_m4 - Kd_51*t30 - Kd_52*t31 - Kd_53*t32 - Kd_54*t33 - Kd_55*t34 - Kd_56*t35 - nu_r1*p_m3 - nu_r4*p_m6,
+                tau_fb6 - 7.8033*nu_r_dot1 - 12.391*nu_r_dot4 + 1.4838*nu_r_dot5 + 915.55*nu_r_dot6 + 10.7745*nu_r_dot3 + 62.726*nu_r_dot2 + nu_r1*p_m2 + nu_r4*p_m5 + nu_r6*(523.27*abs(r) + 105.0) - Kd_61*t30 - Kd_62*t31 - Kd_63*t32 - Kd_64*t33 - Kd_65*t34 - Kd_66*t35 - nu_r2*p_m1 - nu_r5*p_m4,
             ]
         except (ArithmeticError, ValueError):
             pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
@@ -5208,79 +5200,71 @@ def tau_body(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda=None, Pi=None, Kd=Non
     t14 = t13*t2 - t5*t9
     nu_r2 = t12*v_ref2 + t14*v_ref1 + t7*t8
     t15 = t11 + t10*t2
-    t16 = t13 - t2*t5*t9
-    t17 = -t16
-    nu_r3 = t15*v_ref1 + t17*v_ref2 + t8*t9
-    nu_r4 = v_ref4 - t2*v_ref6
+    t16 = -t13 + t2*t5*t9
+    nu_r3 = t15*v_ref1 + t16*v_ref2 + t8*t9
+    t17 = t2*v_ref6
+    nu_r4 = v_ref4 - t17
     t18 = cth*v_ref6
     nu_r5 = t18*t7 + t9*v_ref5
     nu_r6 = t18*t9 - t7*v_ref5
     eta_dot_m1 = t14*v + t15*w + t4*u
-    eta_dot_m2 = t12*v + t17*w + t6*u
+    eta_dot_m2 = t12*v + t16*w + t6*u
     t19 = cth*t7
     t20 = cth*t9
     eta_dot_m3 = t19*v + t20*w - t2*u
     t21 = 1.0/cth
-    t22 = q*t7
-    t23 = t21*t22
-    t24 = r*t9
-    t25 = t21*t24
-    eta_dot_m4 = p + t2*t23 + t2*t25
-    t26 = q*t9 - r*t7
-    eta_dot_m6 = t23 + t25
+    t22 = t21*(q*t7 + r*t9)
+    eta_dot_m4 = p + t2*t22
+    eta_dot_m5 = q*t9 - r*t7
     e_dot1 = eta_dot_m1 - eta_d_dot1
     e_dot2 = eta_dot_m2 - eta_d_dot2
     e_dot3 = eta_dot_m3 - eta_d_dot3
     e_dot4 = eta_dot_m4 - eta_d_dot4
-    e_dot5 = t26 - eta_d_dot5
-    e_dot6 = eta_dot_m6 - eta_d_dot6
-    t27 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3 - Lambda_34*e_dot4 - Lambda_35*e_dot5 - Lambda_36*e_dot6
-    t28 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3 - Lambda_14*e_dot4 - Lambda_15*e_dot5 - Lambda_16*e_dot6
-    t29 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3 - Lambda_24*e_dot4 - Lambda_25*e_dot5 - Lambda_26*e_dot6
-    nu_r_dot1 = nu_r2*r + t28*t4 + t29*t6 - nu_r3*q - t2*t27
-    nu_r_dot2 = nu_r3*p + t12*t29 + t14*t28 + t19*t27 - nu_r1*r
-    nu_r_dot3 = nu_r1*q + t15*t28 + t17*t29 + t20*t27 - nu_r2*p
-    t30 = t26*t7
-    t31 = nu_r6*t26
-    t32 = eta_d_ddot6 - Lambda_61*e_dot1 - Lambda_62*e_dot2 - Lambda_63*e_dot3 - Lambda_64*e_dot4 - Lambda_65*e_dot5 - Lambda_66*e_dot6
-    nu_r_dot4 = eta_d_ddot4 - Lambda_41*e_dot1 - Lambda_42*e_dot2 - Lambda_43*e_dot3 - Lambda_44*e_dot4 - Lambda_45*e_dot5 - Lambda_46*e_dot6 - nu_r5*t30 - t2*t32 - t31*t9
-    t33 = t7*t7
-    t34 = t2*t21
-    t35 = eta_d_ddot5 - Lambda_51*e_dot1 - Lambda_52*e_dot2 - Lambda_53*e_dot3 - Lambda_54*e_dot4 - Lambda_55*e_dot5 - Lambda_56*e_dot6
-    t36 = p + t34*(t22 + t24)
-    nu_r_dot5 = t19*t32 + t35*t9 - nu_r6*(-t36 + t2*t21*t26*t7*t9) - nu_r5*t26*t33*t34
-    t37 = t9*t9
-    t38 = t34*t9
-    nu_r_dot6 = -nu_r5*(t36 + t30*t38) - t35*t7 + cth*t32*t9 - t31*t34*t37
-    t39 = u - nu_r1
-    t40 = v - nu_r2
-    t41 = w - nu_r3
-    t42 = p - nu_r4
-    t43 = q - nu_r5
-    t44 = r - nu_r6
-    t45 = -386.42*q - 103.32*u + 51.29*v + 6.1112*p + 10.7745*r + 5522.77*w
-    t46 = -6.8773*u - 5.8488*q + 51.29*w + 409.44*p + 62.726*r + 3084.87*v
-    t47 = -t46
-    t48 = -t45
-    t49 = -2642.66*u - 8.5426*p + 103.32*w + 165.54*q + 6.8773*v + 7.8033*r
-    t50 = -t49
-    t51 = -t14
-    t52 = -t12
-    t53 = -t15
-    t54 = -7.8033*u - 12.391*p + 1.4838*q + 915.55*r + 10.7745*w + 62.726*v
-    t55 = -1636.89*q - 1.4838*r + 5.8488*v + 165.54*u + 11.467*p + 386.42*w
-    t56 = 5561.478*t2
-    t57 = -12.391*r - 11.467*q + 6.1112*w + 409.44*v + 8.5426*u + 1060.29*p
-    t58 = t21*t7
-    t59 = t34*t7
-    t60 = t21*t9
+    e_dot5 = eta_dot_m5 - eta_d_dot5
+    e_dot6 = t22 - eta_d_dot6
+    t23 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3 - Lambda_34*e_dot4 - Lambda_35*e_dot5 - Lambda_36*e_dot6
+    t24 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3 - Lambda_14*e_dot4 - Lambda_15*e_dot5 - Lambda_16*e_dot6
+    t25 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3 - Lambda_24*e_dot4 - Lambda_25*e_dot5 - Lambda_26*e_dot6
+    nu_r_dot1 = nu_r2*r + t24*t4 + t25*t6 - nu_r3*q - t2*t23
+    nu_r_dot2 = nu_r3*p + t12*t25 + t14*t24 + t19*t23 - nu_r1*r
+    nu_r_dot3 = nu_r1*q + t15*t24 + t16*t25 + t20*t23 - nu_r2*p
+    t26 = eta_d_ddot6 - Lambda_61*e_dot1 - Lambda_62*e_dot2 - Lambda_63*e_dot3 - Lambda_64*e_dot4 - Lambda_65*e_dot5 - Lambda_66*e_dot6
+    nu_r_dot4 = eta_d_ddot4 - Lambda_41*e_dot1 - Lambda_42*e_dot2 - Lambda_43*e_dot3 - Lambda_44*e_dot4 - Lambda_45*e_dot5 - Lambda_46*e_dot6 - eta_dot_m5*t18 - t2*t26
+    t27 = eta_dot_m5*t17
+    t28 = eta_d_ddot5 - Lambda_51*e_dot1 - Lambda_52*e_dot2 - Lambda_53*e_dot3 - Lambda_54*e_dot4 - Lambda_55*e_dot5 - Lambda_56*e_dot6
+    nu_r_dot5 = eta_dot_m4*nu_r6 + t19*t26 + t28*t9 - t27*t7
+    nu_r_dot6 = -eta_dot_m4*nu_r5 - t27*t9 - t28*t7 + cth*t26*t9
+    p_m1 = -7.8033*r - 6.8773*v - 165.54*q - 103.32*w + 8.5426*p + 2642.66*u
+    p_m2 = -6.8773*u - 5.8488*q + 51.29*w + 409.44*p + 62.726*r + 3084.87*v
+    p_m3 = -386.42*q - 103.32*u + 51.29*v + 6.1112*p + 10.7745*r + 5522.77*w
+    p_m4 = -12.391*r - 11.467*q + 6.1112*w + 409.44*v + 8.5426*u + 1060.29*p
+    p_m5 = -386.42*w - 11.467*p - 165.54*u - 5.8488*v + 1.4838*r + 1636.89*q
+    p_m6 = -7.8033*u - 12.391*p + 1.4838*q + 915.55*r + 10.7745*w + 62.726*v
+    w_fb1 = -Pi_11*e1 - Pi_12*e2 - Pi_13*e3 - Pi_14*e4 - Pi_15*e5 - Pi_16*e6
+    w_fb2 = -Pi_21*e1 - Pi_22*e2 - Pi_23*e3 - Pi_24*e4 - Pi_25*e5 - Pi_26*e6
+    w_fb3 = -Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - Pi_34*e4 - Pi_35*e5 - Pi_36*e6 + 263.51
+    w_fb4 = -Pi_41*e1 - Pi_42*e2 - Pi_43*e3 - Pi_44*e4 - Pi_45*e5 - Pi_46*e6 + 5561.478*cth*t7
+    w_fb5 = -Pi_51*e1 - Pi_52*e2 - Pi_53*e3 - Pi_54*e4 - Pi_55*e5 - Pi_56*e6 + 5561.478*t2*t9
+    w_fb6 = -Pi_61*e1 - Pi_62*e2 - Pi_63*e3 - Pi_64*e4 - Pi_65*e5 - Pi_66*e6
+    tau_fb1 = t4*w_fb1 + t6*w_fb2 - t2*w_fb3
+    tau_fb2 = t12*w_fb2 + t14*w_fb1 + t19*w_fb3
+    tau_fb3 = t15*w_fb1 + t16*w_fb2 + t20*w_fb3
+    t29 = w_fb6 + t2*w_fb4
+    tau_fb5 = t9*w_fb5 + t21*t29*t7
+    tau_fb6 = -t7*w_fb5 + t21*t29*t9
+    t30 = u - nu_r1
+    t31 = v - nu_r2
+    t32 = w - nu_r3
+    t33 = p - nu_r4
+    t34 = q - nu_r5
+    t35 = r - nu_r6
     out = np.zeros((n, 6))
-    out[:, 0] = -7.8033*nu_r_dot6 - 6.8773*nu_r_dot2 - 263.51*t2 - 165.54*nu_r_dot5 - 103.32*nu_r_dot3 + 8.5426*nu_r_dot4 + 2642.66*nu_r_dot1 + e1*(Pi_31*t2 - Pi_11*t4 - Pi_21*t6) + e2*(Pi_32*t2 - Pi_12*t4 - Pi_22*t6) + e3*(Pi_33*t2 - Pi_13*t4 - Pi_23*t6) + e4*(Pi_34*t2 - Pi_14*t4 - Pi_24*t6) + e5*(Pi_35*t2 - Pi_15*t4 - Pi_25*t6) + e6*(Pi_36*t2 - Pi_16*t4 - Pi_26*t6) + nu_r1*(748.22*np.abs(u) + 74.82) + nu_r5*t45 + nu_r6*t47 - Kd_11*t39 - Kd_12*t40 - Kd_13*t41 - Kd_14*t42 - Kd_15*t43 - Kd_16*t44
-    out[:, 1] = -6.8773*nu_r_dot1 - 5.8488*nu_r_dot5 + 51.29*nu_r_dot3 + 409.44*nu_r_dot4 + 263.51*t19 + 62.726*nu_r_dot6 + 3084.87*nu_r_dot2 + e1*(Pi_11*t51 + Pi_21*t52 - Pi_31*t19) + e2*(Pi_12*t51 + Pi_22*t52 - Pi_32*t19) + e3*(Pi_13*t51 + Pi_23*t52 - Pi_33*t19) + e4*(Pi_14*t51 + Pi_24*t52 - Pi_34*t19) + e5*(Pi_15*t51 + Pi_25*t52 - Pi_35*t19) + e6*(Pi_16*t51 + Pi_26*t52 - Pi_36*t19) + nu_r2*(992.53*np.abs(v) + 69.48) + nu_r4*t48 + nu_r6*t50 - Kd_21*t39 - Kd_22*t40 - Kd_23*t41 - Kd_24*t42 - Kd_25*t43 - Kd_26*t44
-    out[:, 2] = -386.42*nu_r_dot5 - 103.32*nu_r_dot1 + 51.29*nu_r_dot2 + 6.1112*nu_r_dot4 + 10.7745*nu_r_dot6 + 263.51*t20 + 5522.77*nu_r_dot3 + e1*(Pi_11*t53 + Pi_21*t16 - Pi_31*t20) + e2*(Pi_12*t53 + Pi_22*t16 - Pi_32*t20) + e3*(Pi_13*t53 + Pi_23*t16 - Pi_33*t20) + e4*(Pi_14*t53 + Pi_24*t16 - Pi_34*t20) + e5*(Pi_15*t53 + Pi_25*t16 - Pi_35*t20) + e6*(Pi_16*t53 + Pi_26*t16 - Pi_36*t20) + nu_r3*(1821.01*np.abs(w) + 728.4) + nu_r4*t46 + nu_r5*t49 - Kd_31*t39 - Kd_32*t40 - Kd_33*t41 - Kd_34*t42 - Kd_35*t43 - Kd_36*t44
-    out[:, 3] = -12.391*nu_r_dot6 - 11.467*nu_r_dot5 + 6.1112*nu_r_dot3 + 409.44*nu_r_dot2 + 8.5426*nu_r_dot1 + 1060.29*nu_r_dot4 + nu_r2*t45 + nu_r3*t47 + nu_r4*(672.0*np.abs(p) + 268.8) + nu_r5*t54 + nu_r6*t55 - Kd_41*t39 - Kd_42*t40 - Kd_43*t41 - Kd_44*t42 - Kd_45*t43 - Kd_46*t44 - Pi_41*e1 - Pi_42*e2 - Pi_43*e3 - Pi_44*e4 - Pi_45*e5 - Pi_46*e6 + 5561.478*cth*t7
-    out[:, 4] = -386.42*nu_r_dot3 - 11.467*nu_r_dot4 - 165.54*nu_r_dot1 - 5.8488*nu_r_dot2 + 1.4838*nu_r_dot6 + 1636.89*nu_r_dot5 + e1*(-Pi_41*t59 - Pi_51*t9 - Pi_61*t58) + e2*(-Pi_42*t59 - Pi_52*t9 - Pi_62*t58) + e3*(-Pi_43*t59 - Pi_53*t9 - Pi_63*t58) + e4*(-Pi_44*t59 - Pi_54*t9 - Pi_64*t58) + e5*(-Pi_45*t59 - Pi_55*t9 - Pi_65*t58) + e6*(-Pi_46*t59 - Pi_56*t9 - Pi_66*t58) + nu_r1*t48 + nu_r3*t50 + nu_r5*(774.44*np.abs(q) + 309.77) + nu_r6*t57 + t33*t56 + t37*t56 - Kd_51*t39 - Kd_52*t40 - Kd_53*t41 - Kd_54*t42 - Kd_55*t43 - Kd_56*t44 - nu_r4*t54
-    out[:, 5] = -7.8033*nu_r_dot1 - 12.391*nu_r_dot4 + 1.4838*nu_r_dot5 + 915.55*nu_r_dot6 + 10.7745*nu_r_dot3 + 62.726*nu_r_dot2 + e1*(Pi_51*t7 - Pi_41*t38 - Pi_61*t60) + e2*(Pi_52*t7 - Pi_42*t38 - Pi_62*t60) + e3*(Pi_53*t7 - Pi_43*t38 - Pi_63*t60) + e4*(Pi_54*t7 - Pi_44*t38 - Pi_64*t60) + e5*(Pi_55*t7 - Pi_45*t38 - Pi_65*t60) + e6*(Pi_56*t7 - Pi_46*t38 - Pi_66*t60) + nu_r1*t46 + nu_r2*t49 + nu_r6*(523.27*np.abs(r) + 105.0) - Kd_61*t39 - Kd_62*t40 - Kd_63*t41 - Kd_64*t42 - Kd_65*t43 - Kd_66*t44 - nu_r4*t55 - nu_r5*t57
+    out[:, 0] = tau_fb1 - 7.8033*nu_r_dot6 - 6.8773*nu_r_dot2 - 165.54*nu_r_dot5 - 103.32*nu_r_dot3 + 8.5426*nu_r_dot4 + 2642.66*nu_r_dot1 + nu_r1*(748.22*np.abs(u) + 74.82) + nu_r5*p_m3 - Kd_11*t30 - Kd_12*t31 - Kd_13*t32 - Kd_14*t33 - Kd_15*t34 - Kd_16*t35 - nu_r6*p_m2
+    out[:, 1] = tau_fb2 - 6.8773*nu_r_dot1 - 5.8488*nu_r_dot5 + 51.29*nu_r_dot3 + 409.44*nu_r_dot4 + 62.726*nu_r_dot6 + 3084.87*nu_r_dot2 + nu_r2*(992.53*np.abs(v) + 69.48) + nu_r6*p_m1 - Kd_21*t30 - Kd_22*t31 - Kd_23*t32 - Kd_24*t33 - Kd_25*t34 - Kd_26*t35 - nu_r4*p_m3
+    out[:, 2] = tau_fb3 - 386.42*nu_r_dot5 - 103.32*nu_r_dot1 + 51.29*nu_r_dot2 + 6.1112*nu_r_dot4 + 10.7745*nu_r_dot6 + 5522.77*nu_r_dot3 + nu_r3*(1821.01*np.abs(w) + 728.4) + nu_r4*p_m2 - Kd_31*t30 - Kd_32*t31 - Kd_33*t32 - Kd_34*t33 - Kd_35*t34 - Kd_36*t35 - nu_r5*p_m1
+    out[:, 3] = w_fb4 - 12.391*nu_r_dot6 - 11.467*nu_r_dot5 + 6.1112*nu_r_dot3 + 409.44*nu_r_dot2 + 8.5426*nu_r_dot1 + 1060.29*nu_r_dot4 + nu_r2*p_m3 + nu_r4*(672.0*np.abs(p) + 268.8) + nu_r5*p_m6 - Kd_41*t30 - Kd_42*t31 - Kd_43*t32 - Kd_44*t33 - Kd_45*t34 - Kd_46*t35 - nu_r3*p_m2 - nu_r6*p_m5
+    out[:, 4] = tau_fb5 - 386.42*nu_r_dot3 - 11.467*nu_r_dot4 - 165.54*nu_r_dot1 - 5.8488*nu_r_dot2 + 1.4838*nu_r_dot6 + 1636.89*nu_r_dot5 + nu_r3*p_m1 + nu_r5*(774.44*np.abs(q) + 309.77) + nu_r6*p_m4 - Kd_51*t30 - Kd_52*t31 - Kd_53*t32 - Kd_54*t33 - Kd_55*t34 - Kd_56*t35 - nu_r1*p_m3 - nu_r4*p_m6
+    out[:, 5] = tau_fb6 - 7.8033*nu_r_dot1 - 12.391*nu_r_dot4 + 1.4838*nu_r_dot5 + 915.55*nu_r_dot6 + 10.7745*nu_r_dot3 + 62.726*nu_r_dot2 + nu_r1*p_m2 + nu_r4*p_m5 + nu_r6*(523.27*np.abs(r) + 105.0) - Kd_61*t30 - Kd_62*t31 - Kd_63*t32 - Kd_64*t33 - Kd_65*t34 - Kd_66*t35 - nu_r2*p_m1 - nu_r5*p_m4
     _check_result("tau_body", out)
     return out if batched else out[0]
 
@@ -5303,7 +5287,7 @@ def tau_inertial(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda=None, Pi=None, Kd
     Returns:
         array of shape (6,) (batch axis first for a batch); body-frame force and moment tau in {b}; N and N m.
 
-    Cost after CSE: 322 add/sub, 360 mul, 1 div, 15 calls.
+    Cost after CSE: 315 add/sub, 342 mul, 1 div, 15 calls.
     """
     if Lambda is None:
         Lambda = DEFAULT_GAINS["Lambda"]
@@ -5353,74 +5337,67 @@ def tau_inertial(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda=None, Pi=None, Kd
             t16 = cth*t8
             z_dot = t15*v + t16*w - t7*u
             t17 = 1.0/cth
-            t18 = q*t4
-            t19 = t17*t18
-            t20 = r*t8
-            t21 = t17*t20
-            phi_dot = p + t19*t7 + t21*t7
-            t22 = q*t8 - r*t4
-            psi_dot = t19 + t21
-            t23 = -x_dot
-            e_dot1 = -eta_d_dot1 - t23
-            t24 = -y_dot
-            e_dot2 = -eta_d_dot2 - t24
-            t25 = -z_dot
-            e_dot3 = -eta_d_dot3 - t25
+            t18 = t17*(q*t4 + r*t8)
+            phi_dot = p + t18*t7
+            theta_dot = q*t8 - r*t4
+            t19 = -x_dot
+            e_dot1 = -eta_d_dot1 - t19
+            t20 = -y_dot
+            e_dot2 = -eta_d_dot2 - t20
+            t21 = -z_dot
+            e_dot3 = -eta_d_dot3 - t21
             e_dot4 = phi_dot - eta_d_dot4
-            e_dot5 = t22 - eta_d_dot5
-            e_dot6 = psi_dot - eta_d_dot6
-            t26 = cth*t2
-            t27 = cth*t5
-            nu_r1 = t26*v_ref1 + t27*v_ref2 - t7*v_ref3
+            e_dot5 = theta_dot - eta_d_dot5
+            e_dot6 = t18 - eta_d_dot6
+            t22 = cth*t2
+            t23 = cth*t5
+            nu_r1 = t22*v_ref1 + t23*v_ref2 - t7*v_ref3
             nu_r2 = t12*v_ref1 + t13*v_ref2 + t15*v_ref3
             nu_r3 = t10*v_ref1 + t14*v_ref2 + t16*v_ref3
-            nu_r4 = v_ref4 - t7*v_ref6
+            t24 = t7*v_ref6
+            nu_r4 = v_ref4 - t24
             nu_r5 = t15*v_ref6 + t8*v_ref5
             nu_r6 = t16*v_ref6 - t4*v_ref5
-            t28 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3 - Lambda_34*e_dot4 - Lambda_35*e_dot5 - Lambda_36*e_dot6
-            t29 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3 - Lambda_14*e_dot4 - Lambda_15*e_dot5 - Lambda_16*e_dot6
-            t30 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3 - Lambda_24*e_dot4 - Lambda_25*e_dot5 - Lambda_26*e_dot6
-            nu_r_dot1 = nu_r2*r + t26*t29 + t27*t30 - nu_r3*q - t28*t7
-            nu_r_dot2 = nu_r3*p + t12*t29 + t13*t30 + t15*t28 - nu_r1*r
-            nu_r_dot3 = nu_r1*q + t10*t29 + t14*t30 + t16*t28 - nu_r2*p
-            t31 = t22*t4
-            t32 = nu_r6*t22
-            t33 = eta_d_ddot6 - Lambda_61*e_dot1 - Lambda_62*e_dot2 - Lambda_63*e_dot3 - Lambda_64*e_dot4 - Lambda_65*e_dot5 - Lambda_66*e_dot6
-            nu_r_dot4 = eta_d_ddot4 - Lambda_41*e_dot1 - Lambda_42*e_dot2 - Lambda_43*e_dot3 - Lambda_44*e_dot4 - Lambda_45*e_dot5 - Lambda_46*e_dot6 - nu_r5*t31 - t32*t8 - t33*t7
-            t34 = t17*t7
-            t35 = eta_d_ddot5 - Lambda_51*e_dot1 - Lambda_52*e_dot2 - Lambda_53*e_dot3 - Lambda_54*e_dot4 - Lambda_55*e_dot5 - Lambda_56*e_dot6
-            t36 = p + t34*(t18 + t20)
-            nu_r_dot5 = t15*t33 + t35*t8 - nu_r6*(-t36 + t17*t22*t4*t7*t8) - nu_r5*t22*t34*t4*t4
-            nu_r_dot6 = -nu_r5*(t36 + t31*t34*t8) - t35*t4 + cth*t33*t8 - t32*t34*t8*t8
-            t37 = -386.42*q - 103.32*u + 51.29*v + 6.1112*p + 10.7745*r + 5522.77*w
-            t38 = -6.8773*u - 5.8488*q + 51.29*w + 409.44*p + 62.726*r + 3084.87*v
-            t39 = -t38
-            t40 = -t23 - v_ref1
-            t41 = -t24 - v_ref2
-            t42 = -t25 - v_ref3
-            t43 = phi_dot - v_ref4
-            t44 = t22 - v_ref5
-            t45 = psi_dot - v_ref6
-            t46 = -Kd_11*t40 - Kd_12*t41 - Kd_13*t42 - Kd_14*t43 - Kd_15*t44 - Kd_16*t45 - Pi_11*e1 - Pi_12*e2 - Pi_13*e3 - Pi_14*e4 - Pi_15*e5 - Pi_16*e6
-            t47 = -Kd_21*t40 - Kd_22*t41 - Kd_23*t42 - Kd_24*t43 - Kd_25*t44 - Kd_26*t45 - Pi_21*e1 - Pi_22*e2 - Pi_23*e3 - Pi_24*e4 - Pi_25*e5 - Pi_26*e6
-            t48 = -Kd_31*t40 - Kd_32*t41 - Kd_33*t42 - Kd_34*t43 - Kd_35*t44 - Kd_36*t45 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - Pi_34*e4 - Pi_35*e5 - Pi_36*e6 + 263.51
-            t49 = -t37
-            t50 = -2642.66*u - 8.5426*p + 103.32*w + 165.54*q + 6.8773*v + 7.8033*r
-            t51 = -t50
-            t52 = -7.8033*u - 12.391*p + 1.4838*q + 915.55*r + 10.7745*w + 62.726*v
-            t53 = -1636.89*q - 1.4838*r + 5.8488*v + 165.54*u + 11.467*p + 386.42*w
-            t54 = Kd_41*t40 + Kd_42*t41 + Kd_43*t42 + Kd_44*t43 + Kd_45*t44 + Kd_46*t45 + Pi_41*e1 + Pi_42*e2 + Pi_43*e3 + Pi_44*e4 + Pi_45*e5 + Pi_46*e6 - 5561.478*cth*t4
-            t55 = -12.391*r - 11.467*q + 6.1112*w + 409.44*v + 8.5426*u + 1060.29*p
-            t56 = t17*(-Kd_61*t40 - Kd_62*t41 - Kd_63*t42 - Kd_64*t43 - Kd_65*t44 - Kd_66*t45 - Pi_61*e1 - Pi_62*e2 - Pi_63*e3 - Pi_64*e4 - Pi_65*e5 - Pi_66*e6)
-            t57 = -Kd_51*t40 - Kd_52*t41 - Kd_53*t42 - Kd_54*t43 - Kd_55*t44 - Kd_56*t45 - Pi_51*e1 - Pi_52*e2 - Pi_53*e3 - Pi_54*e4 - Pi_55*e5 - Pi_56*e6 + 5561.478*t7*t8
-            t58 = -t34*t54
+            t25 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3 - Lambda_34*e_dot4 - Lambda_35*e_dot5 - Lambda_36*e_dot6
+            t26 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3 - Lambda_14*e_dot4 - Lambda_15*e_dot5 - Lambda_16*e_dot6
+            t27 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3 - Lambda_24*e_dot4 - Lambda_25*e_dot5 - Lambda_26*e_dot6
+            nu_r_dot1 = nu_r2*r + t22*t26 + t23*t27 - nu_r3*q - t25*t7
+            nu_r_dot2 = nu_r3*p + t12*t26 + t13*t27 + t15*t25 - nu_r1*r
+            nu_r_dot3 = nu_r1*q + t10*t26 + t14*t27 + t16*t25 - nu_r2*p
+            t28 = eta_d_ddot6 - Lambda_61*e_dot1 - Lambda_62*e_dot2 - Lambda_63*e_dot3 - Lambda_64*e_dot4 - Lambda_65*e_dot5 - Lambda_66*e_dot6
+            nu_r_dot4 = eta_d_ddot4 - Lambda_41*e_dot1 - Lambda_42*e_dot2 - Lambda_43*e_dot3 - Lambda_44*e_dot4 - Lambda_45*e_dot5 - Lambda_46*e_dot6 - t28*t7 - cth*theta_dot*v_ref6
+            t29 = t24*theta_dot
+            t30 = eta_d_ddot5 - Lambda_51*e_dot1 - Lambda_52*e_dot2 - Lambda_53*e_dot3 - Lambda_54*e_dot4 - Lambda_55*e_dot5 - Lambda_56*e_dot6
+            nu_r_dot5 = nu_r6*phi_dot + t15*t28 + t30*t8 - t29*t4
+            nu_r_dot6 = -nu_r5*phi_dot - t29*t8 - t30*t4 + cth*t28*t8
+            t31 = -386.42*q - 103.32*u + 51.29*v + 6.1112*p + 10.7745*r + 5522.77*w
+            t32 = -6.8773*u - 5.8488*q + 51.29*w + 409.44*p + 62.726*r + 3084.87*v
+            t33 = -t32
+            t34 = -t19 - v_ref1
+            t35 = -t20 - v_ref2
+            t36 = -t21 - v_ref3
+            t37 = phi_dot - v_ref4
+            t38 = theta_dot - v_ref5
+            t39 = t18 - v_ref6
+            t40 = -Kd_11*t34 - Kd_12*t35 - Kd_13*t36 - Kd_14*t37 - Kd_15*t38 - Kd_16*t39 - Pi_11*e1 - Pi_12*e2 - Pi_13*e3 - Pi_14*e4 - Pi_15*e5 - Pi_16*e6
+            t41 = -Kd_21*t34 - Kd_22*t35 - Kd_23*t36 - Kd_24*t37 - Kd_25*t38 - Kd_26*t39 - Pi_21*e1 - Pi_22*e2 - Pi_23*e3 - Pi_24*e4 - Pi_25*e5 - Pi_26*e6
+            t42 = -Kd_31*t34 - Kd_32*t35 - Kd_33*t36 - Kd_34*t37 - Kd_35*t38 - Kd_36*t39 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - Pi_34*e4 - Pi_35*e5 - Pi_36*e6 + 263.51
+            t43 = -t31
+            t44 = -2642.66*u - 8.5426*p + 103.32*w + 165.54*q + 6.8773*v + 7.8033*r
+            t45 = -t44
+            t46 = -7.8033*u - 12.391*p + 1.4838*q + 915.55*r + 10.7745*w + 62.726*v
+            t47 = -1636.89*q - 1.4838*r + 5.8488*v + 165.54*u + 11.467*p + 386.42*w
+            t48 = Kd_41*t34 + Kd_42*t35 + Kd_43*t36 + Kd_44*t37 + Kd_45*t38 + Kd_46*t39 + Pi_41*e1 + Pi_42*e2 + Pi_43*e3 + Pi_44*e4 + Pi_45*e5 + Pi_46*e6 - 5561.478*cth*t4
+            t49 = -12.391*r - 11.467*q + 6.1112*w + 409.44*v + 8.5426*u + 1060.29*p
+            t50 = -Kd_51*t34 - Kd_52*t35 - Kd_53*t36 - Kd_54*t37 - Kd_55*t38 - Kd_56*t39 - Pi_51*e1 - Pi_52*e2 - Pi_53*e3 - Pi_54*e4 - Pi_55*e5 - Pi_56*e6 + 5561.478*t7*t8
+            t51 = t17*(-Kd_61*t34 - Kd_62*t35 - Kd_63*t36 - Kd_64*t37 - Kd_65*t38 - Kd_66*t39 - Pi_61*e1 - Pi_62*e2 - Pi_63*e3 - Pi_64*e4 - Pi_65*e5 - Pi_66*e6 - t48*t7)
             values = [
-                -7.8033*nu_r_dot6 - 6.8773*nu_r_dot2 - 165.54*nu_r_dot5 - 103.32*nu_r_dot3 + 8.5426*nu_r_dot4 + 2642.66*nu_r_dot1 + nu_r1*(748.22*abs(u) + 74.82) + nu_r5*t37 + nu_r6*t39 + t26*t46 + t27*t47 - t48*t7,
-                -6.8773*nu_r_dot1 - 5.8488*nu_r_dot5 + 51.29*nu_r_dot3 + 409.44*nu_r_dot4 + 62.726*nu_r_dot6 + 3084.87*nu_r_dot2 + nu_r2*(992.53*abs(v) + 69.48) + nu_r4*t49 + nu_r6*t51 + t12*t46 + t13*t47 + t15*t48,
-                -386.42*nu_r_dot5 - 103.32*nu_r_dot1 + 51.29*nu_r_dot2 + 6.1112*nu_r_dot4 + 10.7745*nu_r_dot6 + 5522.77*nu_r_dot3 + nu_r3*(1821.01*abs(w) + 728.4) + nu_r4*t38 + nu_r5*t50 + t10*t46 + t14*t47 + t16*t48,
-                -t54 - 12.391*nu_r_dot6 - 11.467*nu_r_dot5 + 6.1112*nu_r_dot3 + 409.44*nu_r_dot2 + 8.5426*nu_r_dot1 + 1060.29*nu_r_dot4 + nu_r2*t37 + nu_r3*t39 + nu_r4*(672.0*abs(p) + 268.8) + nu_r5*t52 + nu_r6*t53,
-                -386.42*nu_r_dot3 - 11.467*nu_r_dot4 - 165.54*nu_r_dot1 - 5.8488*nu_r_dot2 + 1.4838*nu_r_dot6 + 1636.89*nu_r_dot5 + nu_r1*t49 + nu_r3*t51 + nu_r5*(774.44*abs(q) + 309.77) + nu_r6*t55 + t4*t56 + t4*t58 + t57*t8 - nu_r4*t52,
-                -7.8033*nu_r_dot1 - 12.391*nu_r_dot4 + 1.4838*nu_r_dot5 + 915.55*nu_r_dot6 + 10.7745*nu_r_dot3 + 62.726*nu_r_dot2 + nu_r1*t38 + nu_r2*t50 + nu_r6*(523.27*abs(r) + 105.0) + t56*t8 + t58*t8 - nu_r4*t53 - nu_r5*t55 - t4*t57,
+                -7.8033*nu_r_dot6 - 6.8773*nu_r_dot2 - 165.54*nu_r_dot5 - 103.32*nu_r_dot3 + 8.5426*nu_r_dot4 + 2642.66*nu_r_dot1 + nu_r1*(748.22*abs(u) + 74.82) + nu_r5*t31 + nu_r6*t33 + t22*t40 + t23*t41 - t42*t7,
+                -6.8773*nu_r_dot1 - 5.8488*nu_r_dot5 + 51.29*nu_r_dot3 + 409.44*nu_r_dot4 + 62.726*nu_r_dot6 + 3084.87*nu_r_dot2 + nu_r2*(992.53*abs(v) + 69.48) + nu_r4*t43 + nu_r6*t45 + t12*t40 + t13*t41 + t15*t42,
+                -386.42*nu_r_dot5 - 103.32*nu_r_dot1 + 51.29*nu_r_dot2 + 6.1112*nu_r_dot4 + 10.7745*nu_r_dot6 + 5522.77*nu_r_dot3 + nu_r3*(1821.01*abs(w) + 728.4) + nu_r4*t32 + nu_r5*t44 + t10*t40 + t14*t41 + t16*t42,
+                -t48 - 12.391*nu_r_dot6 - 11.467*nu_r_dot5 + 6.1112*nu_r_dot3 + 409.44*nu_r_dot2 + 8.5426*nu_r_dot1 + 1060.29*nu_r_dot4 + nu_r2*t31 + nu_r3*t33 + nu_r4*(672.0*abs(p) + 268.8) + nu_r5*t46 + nu_r6*t47,
+                -386.42*nu_r_dot3 - 11.467*nu_r_dot4 - 165.54*nu_r_dot1 - 5.8488*nu_r_dot2 + 1.4838*nu_r_dot6 + 1636.89*nu_r_dot5 + nu_r1*t43 + nu_r3*t45 + nu_r5*(774.44*abs(q) + 309.77) + nu_r6*t49 + t4*t51 + t50*t8 - nu_r4*t46,
+                -7.8033*nu_r_dot1 - 12.391*nu_r_dot4 + 1.4838*nu_r_dot5 + 915.55*nu_r_dot6 + 10.7745*nu_r_dot3 + 62.726*nu_r_dot2 + nu_r1*t32 + nu_r2*t44 + nu_r6*(523.27*abs(r) + 105.0) + t51*t8 - nu_r4*t47 - nu_r5*t49 - t4*t50,
             ]
         except (ArithmeticError, ValueError):
             pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
@@ -5606,74 +5583,67 @@ def tau_inertial(eta, nu, eta_d, eta_d_dot, eta_d_ddot, Lambda=None, Pi=None, Kd
     t16 = cth*t8
     z_dot = t15*v + t16*w - t7*u
     t17 = 1.0/cth
-    t18 = q*t4
-    t19 = t17*t18
-    t20 = r*t8
-    t21 = t17*t20
-    phi_dot = p + t19*t7 + t21*t7
-    t22 = q*t8 - r*t4
-    psi_dot = t19 + t21
-    t23 = -x_dot
-    e_dot1 = -eta_d_dot1 - t23
-    t24 = -y_dot
-    e_dot2 = -eta_d_dot2 - t24
-    t25 = -z_dot
-    e_dot3 = -eta_d_dot3 - t25
+    t18 = t17*(q*t4 + r*t8)
+    phi_dot = p + t18*t7
+    theta_dot = q*t8 - r*t4
+    t19 = -x_dot
+    e_dot1 = -eta_d_dot1 - t19
+    t20 = -y_dot
+    e_dot2 = -eta_d_dot2 - t20
+    t21 = -z_dot
+    e_dot3 = -eta_d_dot3 - t21
     e_dot4 = phi_dot - eta_d_dot4
-    e_dot5 = t22 - eta_d_dot5
-    e_dot6 = psi_dot - eta_d_dot6
-    t26 = cth*t2
-    t27 = cth*t5
-    nu_r1 = t26*v_ref1 + t27*v_ref2 - t7*v_ref3
+    e_dot5 = theta_dot - eta_d_dot5
+    e_dot6 = t18 - eta_d_dot6
+    t22 = cth*t2
+    t23 = cth*t5
+    nu_r1 = t22*v_ref1 + t23*v_ref2 - t7*v_ref3
     nu_r2 = t12*v_ref1 + t13*v_ref2 + t15*v_ref3
     nu_r3 = t10*v_ref1 + t14*v_ref2 + t16*v_ref3
-    nu_r4 = v_ref4 - t7*v_ref6
+    t24 = t7*v_ref6
+    nu_r4 = v_ref4 - t24
     nu_r5 = t15*v_ref6 + t8*v_ref5
     nu_r6 = t16*v_ref6 - t4*v_ref5
-    t28 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3 - Lambda_34*e_dot4 - Lambda_35*e_dot5 - Lambda_36*e_dot6
-    t29 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3 - Lambda_14*e_dot4 - Lambda_15*e_dot5 - Lambda_16*e_dot6
-    t30 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3 - Lambda_24*e_dot4 - Lambda_25*e_dot5 - Lambda_26*e_dot6
-    nu_r_dot1 = nu_r2*r + t26*t29 + t27*t30 - nu_r3*q - t28*t7
-    nu_r_dot2 = nu_r3*p + t12*t29 + t13*t30 + t15*t28 - nu_r1*r
-    nu_r_dot3 = nu_r1*q + t10*t29 + t14*t30 + t16*t28 - nu_r2*p
-    t31 = t22*t4
-    t32 = nu_r6*t22
-    t33 = eta_d_ddot6 - Lambda_61*e_dot1 - Lambda_62*e_dot2 - Lambda_63*e_dot3 - Lambda_64*e_dot4 - Lambda_65*e_dot5 - Lambda_66*e_dot6
-    nu_r_dot4 = eta_d_ddot4 - Lambda_41*e_dot1 - Lambda_42*e_dot2 - Lambda_43*e_dot3 - Lambda_44*e_dot4 - Lambda_45*e_dot5 - Lambda_46*e_dot6 - nu_r5*t31 - t32*t8 - t33*t7
-    t34 = t17*t7
-    t35 = eta_d_ddot5 - Lambda_51*e_dot1 - Lambda_52*e_dot2 - Lambda_53*e_dot3 - Lambda_54*e_dot4 - Lambda_55*e_dot5 - Lambda_56*e_dot6
-    t36 = p + t34*(t18 + t20)
-    nu_r_dot5 = t15*t33 + t35*t8 - nu_r6*(-t36 + t17*t22*t4*t7*t8) - nu_r5*t22*t34*t4*t4
-    nu_r_dot6 = -nu_r5*(t36 + t31*t34*t8) - t35*t4 + cth*t33*t8 - t32*t34*t8*t8
-    t37 = -386.42*q - 103.32*u + 51.29*v + 6.1112*p + 10.7745*r + 5522.77*w
-    t38 = -6.8773*u - 5.8488*q + 51.29*w + 409.44*p + 62.726*r + 3084.87*v
-    t39 = -t38
-    t40 = -t23 - v_ref1
-    t41 = -t24 - v_ref2
-    t42 = -t25 - v_ref3
-    t43 = phi_dot - v_ref4
-    t44 = t22 - v_ref5
-    t45 = psi_dot - v_ref6
-    t46 = -Kd_11*t40 - Kd_12*t41 - Kd_13*t42 - Kd_14*t43 - Kd_15*t44 - Kd_16*t45 - Pi_11*e1 - Pi_12*e2 - Pi_13*e3 - Pi_14*e4 - Pi_15*e5 - Pi_16*e6
-    t47 = -Kd_21*t40 - Kd_22*t41 - Kd_23*t42 - Kd_24*t43 - Kd_25*t44 - Kd_26*t45 - Pi_21*e1 - Pi_22*e2 - Pi_23*e3 - Pi_24*e4 - Pi_25*e5 - Pi_26*e6
-    t48 = -Kd_31*t40 - Kd_32*t41 - Kd_33*t42 - Kd_34*t43 - Kd_35*t44 - Kd_36*t45 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - Pi_34*e4 - Pi_35*e5 - Pi_36*e6 + 263.51
-    t49 = -t37
-    t50 = -2642.66*u - 8.5426*p + 103.32*w + 165.54*q + 6.8773*v + 7.8033*r
-    t51 = -t50
-    t52 = -7.8033*u - 12.391*p + 1.4838*q + 915.55*r + 10.7745*w + 62.726*v
-    t53 = -1636.89*q - 1.4838*r + 5.8488*v + 165.54*u + 11.467*p + 386.42*w
-    t54 = Kd_41*t40 + Kd_42*t41 + Kd_43*t42 + Kd_44*t43 + Kd_45*t44 + Kd_46*t45 + Pi_41*e1 + Pi_42*e2 + Pi_43*e3 + Pi_44*e4 + Pi_45*e5 + Pi_46*e6 - 5561.478*cth*t4
-    t55 = -12.391*r - 11.467*q + 6.1112*w + 409.44*v + 8.5426*u + 1060.29*p
-    t56 = t17*(-Kd_61*t40 - Kd_62*t41 - Kd_63*t42 - Kd_64*t43 - Kd_65*t44 - Kd_66*t45 - Pi_61*e1 - Pi_62*e2 - Pi_63*e3 - Pi_64*e4 - Pi_65*e5 - Pi_66*e6)
-    t57 = -Kd_51*t40 - Kd_52*t41 - Kd_53*t42 - Kd_54*t43 - Kd_55*t44 - Kd_56*t45 - Pi_51*e1 - Pi_52*e2 - Pi_53*e3 - Pi_54*e4 - Pi_55*e5 - Pi_56*e6 + 5561.478*t7*t8
-    t58 = -t34*t54
+    t25 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3 - Lambda_34*e_dot4 - Lambda_35*e_dot5 - Lambda_36*e_dot6
+    t26 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3 - Lambda_14*e_dot4 - Lambda_15*e_dot5 - Lambda_16*e_dot6
+    t27 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3 - Lambda_24*e_dot4 - Lambda_25*e_dot5 - Lambda_26*e_dot6
+    nu_r_dot1 = nu_r2*r + t22*t26 + t23*t27 - nu_r3*q - t25*t7
+    nu_r_dot2 = nu_r3*p + t12*t26 + t13*t27 + t15*t25 - nu_r1*r
+    nu_r_dot3 = nu_r1*q + t10*t26 + t14*t27 + t16*t25 - nu_r2*p
+    t28 = eta_d_ddot6 - Lambda_61*e_dot1 - Lambda_62*e_dot2 - Lambda_63*e_dot3 - Lambda_64*e_dot4 - Lambda_65*e_dot5 - Lambda_66*e_dot6
+    nu_r_dot4 = eta_d_ddot4 - Lambda_41*e_dot1 - Lambda_42*e_dot2 - Lambda_43*e_dot3 - Lambda_44*e_dot4 - Lambda_45*e_dot5 - Lambda_46*e_dot6 - t28*t7 - cth*theta_dot*v_ref6
+    t29 = t24*theta_dot
+    t30 = eta_d_ddot5 - Lambda_51*e_dot1 - Lambda_52*e_dot2 - Lambda_53*e_dot3 - Lambda_54*e_dot4 - Lambda_55*e_dot5 - Lambda_56*e_dot6
+    nu_r_dot5 = nu_r6*phi_dot + t15*t28 + t30*t8 - t29*t4
+    nu_r_dot6 = -nu_r5*phi_dot - t29*t8 - t30*t4 + cth*t28*t8
+    t31 = -386.42*q - 103.32*u + 51.29*v + 6.1112*p + 10.7745*r + 5522.77*w
+    t32 = -6.8773*u - 5.8488*q + 51.29*w + 409.44*p + 62.726*r + 3084.87*v
+    t33 = -t32
+    t34 = -t19 - v_ref1
+    t35 = -t20 - v_ref2
+    t36 = -t21 - v_ref3
+    t37 = phi_dot - v_ref4
+    t38 = theta_dot - v_ref5
+    t39 = t18 - v_ref6
+    t40 = -Kd_11*t34 - Kd_12*t35 - Kd_13*t36 - Kd_14*t37 - Kd_15*t38 - Kd_16*t39 - Pi_11*e1 - Pi_12*e2 - Pi_13*e3 - Pi_14*e4 - Pi_15*e5 - Pi_16*e6
+    t41 = -Kd_21*t34 - Kd_22*t35 - Kd_23*t36 - Kd_24*t37 - Kd_25*t38 - Kd_26*t39 - Pi_21*e1 - Pi_22*e2 - Pi_23*e3 - Pi_24*e4 - Pi_25*e5 - Pi_26*e6
+    t42 = -Kd_31*t34 - Kd_32*t35 - Kd_33*t36 - Kd_34*t37 - Kd_35*t38 - Kd_36*t39 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - Pi_34*e4 - Pi_35*e5 - Pi_36*e6 + 263.51
+    t43 = -t31
+    t44 = -2642.66*u - 8.5426*p + 103.32*w + 165.54*q + 6.8773*v + 7.8033*r
+    t45 = -t44
+    t46 = -7.8033*u - 12.391*p + 1.4838*q + 915.55*r + 10.7745*w + 62.726*v
+    t47 = -1636.89*q - 1.4838*r + 5.8488*v + 165.54*u + 11.467*p + 386.42*w
+    t48 = Kd_41*t34 + Kd_42*t35 + Kd_43*t36 + Kd_44*t37 + Kd_45*t38 + Kd_46*t39 + Pi_41*e1 + Pi_42*e2 + Pi_43*e3 + Pi_44*e4 + Pi_45*e5 + Pi_46*e6 - 5561.478*cth*t4
+    t49 = -12.391*r - 11.467*q + 6.1112*w + 409.44*v + 8.5426*u + 1060.29*p
+    t50 = -Kd_51*t34 - Kd_52*t35 - Kd_53*t36 - Kd_54*t37 - Kd_55*t38 - Kd_56*t39 - Pi_51*e1 - Pi_52*e2 - Pi_53*e3 - Pi_54*e4 - Pi_55*e5 - Pi_56*e6 + 5561.478*t7*t8
+    t51 = t17*(-Kd_61*t34 - Kd_62*t35 - Kd_63*t36 - Kd_64*t37 - Kd_65*t38 - Kd_66*t39 - Pi_61*e1 - Pi_62*e2 - Pi_63*e3 - Pi_64*e4 - Pi_65*e5 - Pi_66*e6 - t48*t7)
     out = np.zeros((n, 6))
-    out[:, 0] = -7.8033*nu_r_dot6 - 6.8773*nu_r_dot2 - 165.54*nu_r_dot5 - 103.32*nu_r_dot3 + 8.5426*nu_r_dot4 + 2642.66*nu_r_dot1 + nu_r1*(748.22*np.abs(u) + 74.82) + nu_r5*t37 + nu_r6*t39 + t26*t46 + t27*t47 - t48*t7
-    out[:, 1] = -6.8773*nu_r_dot1 - 5.8488*nu_r_dot5 + 51.29*nu_r_dot3 + 409.44*nu_r_dot4 + 62.726*nu_r_dot6 + 3084.87*nu_r_dot2 + nu_r2*(992.53*np.abs(v) + 69.48) + nu_r4*t49 + nu_r6*t51 + t12*t46 + t13*t47 + t15*t48
-    out[:, 2] = -386.42*nu_r_dot5 - 103.32*nu_r_dot1 + 51.29*nu_r_dot2 + 6.1112*nu_r_dot4 + 10.7745*nu_r_dot6 + 5522.77*nu_r_dot3 + nu_r3*(1821.01*np.abs(w) + 728.4) + nu_r4*t38 + nu_r5*t50 + t10*t46 + t14*t47 + t16*t48
-    out[:, 3] = -t54 - 12.391*nu_r_dot6 - 11.467*nu_r_dot5 + 6.1112*nu_r_dot3 + 409.44*nu_r_dot2 + 8.5426*nu_r_dot1 + 1060.29*nu_r_dot4 + nu_r2*t37 + nu_r3*t39 + nu_r4*(672.0*np.abs(p) + 268.8) + nu_r5*t52 + nu_r6*t53
-    out[:, 4] = -386.42*nu_r_dot3 - 11.467*nu_r_dot4 - 165.54*nu_r_dot1 - 5.8488*nu_r_dot2 + 1.4838*nu_r_dot6 + 1636.89*nu_r_dot5 + nu_r1*t49 + nu_r3*t51 + nu_r5*(774.44*np.abs(q) + 309.77) + nu_r6*t55 + t4*t56 + t4*t58 + t57*t8 - nu_r4*t52
-    out[:, 5] = -7.8033*nu_r_dot1 - 12.391*nu_r_dot4 + 1.4838*nu_r_dot5 + 915.55*nu_r_dot6 + 10.7745*nu_r_dot3 + 62.726*nu_r_dot2 + nu_r1*t38 + nu_r2*t50 + nu_r6*(523.27*np.abs(r) + 105.0) + t56*t8 + t58*t8 - nu_r4*t53 - nu_r5*t55 - t4*t57
+    out[:, 0] = -7.8033*nu_r_dot6 - 6.8773*nu_r_dot2 - 165.54*nu_r_dot5 - 103.32*nu_r_dot3 + 8.5426*nu_r_dot4 + 2642.66*nu_r_dot1 + nu_r1*(748.22*np.abs(u) + 74.82) + nu_r5*t31 + nu_r6*t33 + t22*t40 + t23*t41 - t42*t7
+    out[:, 1] = -6.8773*nu_r_dot1 - 5.8488*nu_r_dot5 + 51.29*nu_r_dot3 + 409.44*nu_r_dot4 + 62.726*nu_r_dot6 + 3084.87*nu_r_dot2 + nu_r2*(992.53*np.abs(v) + 69.48) + nu_r4*t43 + nu_r6*t45 + t12*t40 + t13*t41 + t15*t42
+    out[:, 2] = -386.42*nu_r_dot5 - 103.32*nu_r_dot1 + 51.29*nu_r_dot2 + 6.1112*nu_r_dot4 + 10.7745*nu_r_dot6 + 5522.77*nu_r_dot3 + nu_r3*(1821.01*np.abs(w) + 728.4) + nu_r4*t32 + nu_r5*t44 + t10*t40 + t14*t41 + t16*t42
+    out[:, 3] = -t48 - 12.391*nu_r_dot6 - 11.467*nu_r_dot5 + 6.1112*nu_r_dot3 + 409.44*nu_r_dot2 + 8.5426*nu_r_dot1 + 1060.29*nu_r_dot4 + nu_r2*t31 + nu_r3*t33 + nu_r4*(672.0*np.abs(p) + 268.8) + nu_r5*t46 + nu_r6*t47
+    out[:, 4] = -386.42*nu_r_dot3 - 11.467*nu_r_dot4 - 165.54*nu_r_dot1 - 5.8488*nu_r_dot2 + 1.4838*nu_r_dot6 + 1636.89*nu_r_dot5 + nu_r1*t43 + nu_r3*t45 + nu_r5*(774.44*np.abs(q) + 309.77) + nu_r6*t49 + t4*t51 + t50*t8 - nu_r4*t46
+    out[:, 5] = -7.8033*nu_r_dot1 - 12.391*nu_r_dot4 + 1.4838*nu_r_dot5 + 915.55*nu_r_dot6 + 10.7745*nu_r_dot3 + 62.726*nu_r_dot2 + nu_r1*t32 + nu_r2*t44 + nu_r6*(523.27*np.abs(r) + 105.0) + t51*t8 - nu_r4*t47 - nu_r5*t49 - t4*t50
     _check_result("tau_inertial", out)
     return out if batched else out[0]
 
@@ -5700,7 +5670,7 @@ def tau_body_integral(eta, nu, eta_d, eta_d_dot, eta_d_ddot, z, Lambda=None, Pi=
         tau: body-frame force and moment tau in {b}; N and N m.
         z_dot: integrator rate z_dot = J(eta) nu - eta_d_dot + Lambda eta~ in {n}; m/s and rad/s.
 
-    Cost after CSE: 428 add/sub, 493 mul, 1 div, 15 calls.
+    Cost after CSE: 371 add/sub, 403 mul, 1 div, 15 calls.
     """
     if Lambda is None:
         Lambda = DEFAULT_GAINS["Lambda"]
@@ -5749,92 +5719,89 @@ def tau_body_integral(eta, nu, eta_d, eta_d_dot, eta_d_ddot, z, Lambda=None, Pi=
             t14 = t13*t2 - t5*t9
             nu_r2 = t12*v_ref2 + t14*v_ref1 + t7*t8
             t15 = t11 + t10*t2
-            t16 = t13 - t2*t5*t9
-            t17 = -t16
-            nu_r3 = t15*v_ref1 + t17*v_ref2 + t8*t9
-            nu_r4 = v_ref4 - t2*v_ref6
+            t16 = -t13 + t2*t5*t9
+            nu_r3 = t15*v_ref1 + t16*v_ref2 + t8*t9
+            t17 = t2*v_ref6
+            nu_r4 = v_ref4 - t17
             t18 = cth*v_ref6
             nu_r5 = t18*t7 + t9*v_ref5
             nu_r6 = t18*t9 - t7*v_ref5
             t19 = t14*v + t15*w + t4*u
-            t20 = t12*v + t17*w + t6*u
+            t20 = t12*v + t16*w + t6*u
             t21 = cth*t7
             t22 = cth*t9
             t23 = t21*v + t22*w - t2*u
             t24 = 1.0/cth
             t25 = q*t7
-            t26 = t24*t25
-            t27 = r*t9
-            t28 = t24*t27
-            t29 = p + t2*t26 + t2*t28
-            t30 = r*t7
-            t31 = -t30 + q*t9
-            t32 = t26 + t28
+            t26 = r*t9
+            t27 = t24*(t25 + t26)
+            eta_dot_m4 = p + t2*t27
+            t28 = r*t7
+            eta_dot_m5 = -t28 + q*t9
             e_dot1 = t19 - eta_d_dot1
             e_dot2 = t20 - eta_d_dot2
             e_dot3 = t23 - eta_d_dot3
-            e_dot4 = t29 - eta_d_dot4
-            e_dot5 = t31 - eta_d_dot5
-            e_dot6 = t32 - eta_d_dot6
-            t33 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3 - Lambda_34*e_dot4 - Lambda_35*e_dot5 - Lambda_36*e_dot6
-            t34 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3 - Lambda_14*e_dot4 - Lambda_15*e_dot5 - Lambda_16*e_dot6
-            t35 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3 - Lambda_24*e_dot4 - Lambda_25*e_dot5 - Lambda_26*e_dot6
-            nu_r_dot1 = nu_r2*r + t34*t4 + t35*t6 - nu_r3*q - t2*t33
-            nu_r_dot2 = nu_r3*p + t12*t35 + t14*t34 + t21*t33 - nu_r1*r
-            nu_r_dot3 = nu_r1*q + t15*t34 + t17*t35 + t22*t33 - nu_r2*p
-            t36 = t31*t7
-            t37 = nu_r6*t31
-            t38 = eta_d_ddot6 - Lambda_61*e_dot1 - Lambda_62*e_dot2 - Lambda_63*e_dot3 - Lambda_64*e_dot4 - Lambda_65*e_dot5 - Lambda_66*e_dot6
-            nu_r_dot4 = eta_d_ddot4 - Lambda_41*e_dot1 - Lambda_42*e_dot2 - Lambda_43*e_dot3 - Lambda_44*e_dot4 - Lambda_45*e_dot5 - Lambda_46*e_dot6 - nu_r5*t36 - t2*t38 - t37*t9
-            t39 = t7*t7
-            t40 = t2*t24
-            t41 = eta_d_ddot5 - Lambda_51*e_dot1 - Lambda_52*e_dot2 - Lambda_53*e_dot3 - Lambda_54*e_dot4 - Lambda_55*e_dot5 - Lambda_56*e_dot6
-            t42 = p + t40*(t25 + t27)
-            nu_r_dot5 = t21*t38 + t41*t9 - nu_r6*(-t42 + t2*t24*t31*t7*t9) - nu_r5*t31*t39*t40
-            t43 = t9*t9
-            t44 = t40*t9
-            nu_r_dot6 = -nu_r5*(t42 + t36*t44) - t41*t7 + cth*t38*t9 - t37*t40*t43
-            t45 = u - nu_r1
-            t46 = v - nu_r2
-            t47 = w - nu_r3
-            t48 = p - nu_r4
-            t49 = q - nu_r5
-            t50 = r - nu_r6
-            t51 = -386.42*q - 103.32*u + 51.29*v + 6.1112*p + 10.7745*r + 5522.77*w
-            t52 = -6.8773*u - 5.8488*q + 51.29*w + 409.44*p + 62.726*r + 3084.87*v
-            t53 = -t52
-            t54 = Ki_31*z1 + Ki_32*z2 + Ki_33*z3 + Ki_34*z4 + Ki_35*z5 + Ki_36*z6
-            t55 = Ki_11*z1 + Ki_12*z2 + Ki_13*z3 + Ki_14*z4 + Ki_15*z5 + Ki_16*z6
-            t56 = Ki_21*z1 + Ki_22*z2 + Ki_23*z3 + Ki_24*z4 + Ki_25*z5 + Ki_26*z6
-            t57 = -t51
-            t58 = -2642.66*u - 8.5426*p + 103.32*w + 165.54*q + 6.8773*v + 7.8033*r
-            t59 = -t58
-            t60 = -t14
-            t61 = -t12
-            t62 = -t15
-            t63 = -7.8033*u - 12.391*p + 1.4838*q + 915.55*r + 10.7745*w + 62.726*v
-            t64 = -1636.89*q - 1.4838*r + 5.8488*v + 165.54*u + 11.467*p + 386.42*w
-            t65 = Ki_41*z1 + Ki_42*z2 + Ki_43*z3 + Ki_44*z4 + Ki_45*z5 + Ki_46*z6
-            t66 = 5561.478*t2
-            t67 = -12.391*r - 11.467*q + 6.1112*w + 409.44*v + 8.5426*u + 1060.29*p
-            t68 = Ki_51*z1 + Ki_52*z2 + Ki_53*z3 + Ki_54*z4 + Ki_55*z5 + Ki_56*z6
-            t69 = t24*t7
-            t70 = t40*t7
-            t71 = Ki_61*z1 + Ki_62*z2 + Ki_63*z3 + Ki_64*z4 + Ki_65*z5 + Ki_66*z6
-            t72 = t24*t9
+            e_dot4 = eta_dot_m4 - eta_d_dot4
+            e_dot5 = eta_dot_m5 - eta_d_dot5
+            e_dot6 = t27 - eta_d_dot6
+            t29 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3 - Lambda_34*e_dot4 - Lambda_35*e_dot5 - Lambda_36*e_dot6
+            t30 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3 - Lambda_14*e_dot4 - Lambda_15*e_dot5 - Lambda_16*e_dot6
+            t31 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3 - Lambda_24*e_dot4 - Lambda_25*e_dot5 - Lambda_26*e_dot6
+            nu_r_dot1 = nu_r2*r + t30*t4 + t31*t6 - nu_r3*q - t2*t29
+            nu_r_dot2 = nu_r3*p + t12*t31 + t14*t30 + t21*t29 - nu_r1*r
+            nu_r_dot3 = nu_r1*q + t15*t30 + t16*t31 + t22*t29 - nu_r2*p
+            t32 = eta_d_ddot6 - Lambda_61*e_dot1 - Lambda_62*e_dot2 - Lambda_63*e_dot3 - Lambda_64*e_dot4 - Lambda_65*e_dot5 - Lambda_66*e_dot6
+            nu_r_dot4 = eta_d_ddot4 - Lambda_41*e_dot1 - Lambda_42*e_dot2 - Lambda_43*e_dot3 - Lambda_44*e_dot4 - Lambda_45*e_dot5 - Lambda_46*e_dot6 - eta_dot_m5*t18 - t2*t32
+            t33 = eta_dot_m5*t17
+            t34 = eta_d_ddot5 - Lambda_51*e_dot1 - Lambda_52*e_dot2 - Lambda_53*e_dot3 - Lambda_54*e_dot4 - Lambda_55*e_dot5 - Lambda_56*e_dot6
+            nu_r_dot5 = eta_dot_m4*nu_r6 + t21*t32 + t34*t9 - t33*t7
+            nu_r_dot6 = -eta_dot_m4*nu_r5 - t33*t9 - t34*t7 + cth*t32*t9
+            p_m1 = -7.8033*r - 6.8773*v - 165.54*q - 103.32*w + 8.5426*p + 2642.66*u
+            p_m2 = -6.8773*u - 5.8488*q + 51.29*w + 409.44*p + 62.726*r + 3084.87*v
+            p_m3 = -386.42*q - 103.32*u + 51.29*v + 6.1112*p + 10.7745*r + 5522.77*w
+            p_m4 = -12.391*r - 11.467*q + 6.1112*w + 409.44*v + 8.5426*u + 1060.29*p
+            p_m5 = -386.42*w - 11.467*p - 165.54*u - 5.8488*v + 1.4838*r + 1636.89*q
+            p_m6 = -7.8033*u - 12.391*p + 1.4838*q + 915.55*r + 10.7745*w + 62.726*v
+            w_fb1 = -Pi_11*e1 - Pi_12*e2 - Pi_13*e3 - Pi_14*e4 - Pi_15*e5 - Pi_16*e6
+            w_fb2 = -Pi_21*e1 - Pi_22*e2 - Pi_23*e3 - Pi_24*e4 - Pi_25*e5 - Pi_26*e6
+            w_fb3 = -Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - Pi_34*e4 - Pi_35*e5 - Pi_36*e6 + 263.51
+            w_fb4 = -Pi_41*e1 - Pi_42*e2 - Pi_43*e3 - Pi_44*e4 - Pi_45*e5 - Pi_46*e6 + 5561.478*cth*t7
+            w_fb5 = -Pi_51*e1 - Pi_52*e2 - Pi_53*e3 - Pi_54*e4 - Pi_55*e5 - Pi_56*e6 + 5561.478*t2*t9
+            w_fb6 = -Pi_61*e1 - Pi_62*e2 - Pi_63*e3 - Pi_64*e4 - Pi_65*e5 - Pi_66*e6
+            tau_fb1 = t4*w_fb1 + t6*w_fb2 - t2*w_fb3
+            tau_fb2 = t12*w_fb2 + t14*w_fb1 + t21*w_fb3
+            tau_fb3 = t15*w_fb1 + t16*w_fb2 + t22*w_fb3
+            t35 = w_fb6 + t2*w_fb4
+            tau_fb5 = t9*w_fb5 + t24*t35*t7
+            tau_fb6 = -t7*w_fb5 + t24*t35*t9
+            t36 = u - nu_r1
+            t37 = v - nu_r2
+            t38 = w - nu_r3
+            t39 = p - nu_r4
+            t40 = q - nu_r5
+            t41 = r - nu_r6
+            t42 = Ki_31*z1 + Ki_32*z2 + Ki_33*z3 + Ki_34*z4 + Ki_35*z5 + Ki_36*z6
+            t43 = Ki_11*z1 + Ki_12*z2 + Ki_13*z3 + Ki_14*z4 + Ki_15*z5 + Ki_16*z6
+            t44 = Ki_21*z1 + Ki_22*z2 + Ki_23*z3 + Ki_24*z4 + Ki_25*z5 + Ki_26*z6
+            t45 = Ki_41*z1 + Ki_42*z2 + Ki_43*z3 + Ki_44*z4 + Ki_45*z5 + Ki_46*z6
+            t46 = Ki_51*z1 + Ki_52*z2 + Ki_53*z3 + Ki_54*z4 + Ki_55*z5 + Ki_56*z6
+            t47 = t24*(Ki_61*z1 + Ki_62*z2 + Ki_63*z3 + Ki_64*z4 + Ki_65*z5 + Ki_66*z6)
+            t48 = t24*t45
+            t49 = t24*t25
+            t50 = t24*t26
             values = [
-                -7.8033*nu_r_dot6 - 6.8773*nu_r_dot2 - 263.51*t2 - 165.54*nu_r_dot5 - 103.32*nu_r_dot3 + 8.5426*nu_r_dot4 + 2642.66*nu_r_dot1 + e1*(Pi_31*t2 - Pi_11*t4 - Pi_21*t6) + e2*(Pi_32*t2 - Pi_12*t4 - Pi_22*t6) + e3*(Pi_33*t2 - Pi_13*t4 - Pi_23*t6) + e4*(Pi_34*t2 - Pi_14*t4 - Pi_24*t6) + e5*(Pi_35*t2 - Pi_15*t4 - Pi_25*t6) + e6*(Pi_36*t2 - Pi_16*t4 - Pi_26*t6) + nu_r1*(748.22*abs(u) + 74.82) + nu_r5*t51 + nu_r6*t53 + t2*t54 - Kd_11*t45 - Kd_12*t46 - Kd_13*t47 - Kd_14*t48 - Kd_15*t49 - Kd_16*t50 - t4*t55 - t56*t6,
-                -6.8773*nu_r_dot1 - 5.8488*nu_r_dot5 + 51.29*nu_r_dot3 + 409.44*nu_r_dot4 + 263.51*t21 + 62.726*nu_r_dot6 + 3084.87*nu_r_dot2 + e1*(Pi_11*t60 + Pi_21*t61 - Pi_31*t21) + e2*(Pi_12*t60 + Pi_22*t61 - Pi_32*t21) + e3*(Pi_13*t60 + Pi_23*t61 - Pi_33*t21) + e4*(Pi_14*t60 + Pi_24*t61 - Pi_34*t21) + e5*(Pi_15*t60 + Pi_25*t61 - Pi_35*t21) + e6*(Pi_16*t60 + Pi_26*t61 - Pi_36*t21) + nu_r2*(992.53*abs(v) + 69.48) + nu_r4*t57 + nu_r6*t59 - Kd_21*t45 - Kd_22*t46 - Kd_23*t47 - Kd_24*t48 - Kd_25*t49 - Kd_26*t50 - t12*t56 - t14*t55 - t21*t54,
-                -386.42*nu_r_dot5 - 103.32*nu_r_dot1 + 51.29*nu_r_dot2 + 6.1112*nu_r_dot4 + 10.7745*nu_r_dot6 + 263.51*t22 + 5522.77*nu_r_dot3 + e1*(Pi_11*t62 + Pi_21*t16 - Pi_31*t22) + e2*(Pi_12*t62 + Pi_22*t16 - Pi_32*t22) + e3*(Pi_13*t62 + Pi_23*t16 - Pi_33*t22) + e4*(Pi_14*t62 + Pi_24*t16 - Pi_34*t22) + e5*(Pi_15*t62 + Pi_25*t16 - Pi_35*t22) + e6*(Pi_16*t62 + Pi_26*t16 - Pi_36*t22) + nu_r3*(1821.01*abs(w) + 728.4) + nu_r4*t52 + nu_r5*t58 - Kd_31*t45 - Kd_32*t46 - Kd_33*t47 - Kd_34*t48 - Kd_35*t49 - Kd_36*t50 - t15*t55 - t17*t56 - t22*t54,
-                -t65 - 12.391*nu_r_dot6 - 11.467*nu_r_dot5 + 6.1112*nu_r_dot3 + 409.44*nu_r_dot2 + 8.5426*nu_r_dot1 + 1060.29*nu_r_dot4 + nu_r2*t51 + nu_r3*t53 + nu_r4*(672.0*abs(p) + 268.8) + nu_r5*t63 + nu_r6*t64 - Kd_41*t45 - Kd_42*t46 - Kd_43*t47 - Kd_44*t48 - Kd_45*t49 - Kd_46*t50 - Pi_41*e1 - Pi_42*e2 - Pi_43*e3 - Pi_44*e4 - Pi_45*e5 - Pi_46*e6 + 5561.478*cth*t7,
-                -386.42*nu_r_dot3 - 11.467*nu_r_dot4 - 165.54*nu_r_dot1 - 5.8488*nu_r_dot2 + 1.4838*nu_r_dot6 + 1636.89*nu_r_dot5 + e1*(-Pi_41*t70 - Pi_51*t9 - Pi_61*t69) + e2*(-Pi_42*t70 - Pi_52*t9 - Pi_62*t69) + e3*(-Pi_43*t70 - Pi_53*t9 - Pi_63*t69) + e4*(-Pi_44*t70 - Pi_54*t9 - Pi_64*t69) + e5*(-Pi_45*t70 - Pi_55*t9 - Pi_65*t69) + e6*(-Pi_46*t70 - Pi_56*t9 - Pi_66*t69) + nu_r1*t57 + nu_r3*t59 + nu_r5*(774.44*abs(q) + 309.77) + nu_r6*t67 + t39*t66 + t43*t66 - Kd_51*t45 - Kd_52*t46 - Kd_53*t47 - Kd_54*t48 - Kd_55*t49 - Kd_56*t50 - nu_r4*t63 - t65*t70 - t68*t9 - t69*t71,
-                -7.8033*nu_r_dot1 - 12.391*nu_r_dot4 + 1.4838*nu_r_dot5 + 915.55*nu_r_dot6 + 10.7745*nu_r_dot3 + 62.726*nu_r_dot2 + e1*(Pi_51*t7 - Pi_41*t44 - Pi_61*t72) + e2*(Pi_52*t7 - Pi_42*t44 - Pi_62*t72) + e3*(Pi_53*t7 - Pi_43*t44 - Pi_63*t72) + e4*(Pi_54*t7 - Pi_44*t44 - Pi_64*t72) + e5*(Pi_55*t7 - Pi_45*t44 - Pi_65*t72) + e6*(Pi_56*t7 - Pi_46*t44 - Pi_66*t72) + nu_r1*t52 + nu_r2*t58 + nu_r6*(523.27*abs(r) + 105.0) + t68*t7 - Kd_61*t45 - Kd_62*t46 - Kd_63*t47 - Kd_64*t48 - Kd_65*t49 - Kd_66*t50 - nu_r4*t64 - nu_r5*t67 - t44*t65 - t71*t72,
+                tau_fb1 - 7.8033*nu_r_dot6 - 6.8773*nu_r_dot2 - 165.54*nu_r_dot5 - 103.32*nu_r_dot3 + 8.5426*nu_r_dot4 + 2642.66*nu_r_dot1 + nu_r1*(748.22*abs(u) + 74.82) + nu_r5*p_m3 + t2*t42 - Kd_11*t36 - Kd_12*t37 - Kd_13*t38 - Kd_14*t39 - Kd_15*t40 - Kd_16*t41 - nu_r6*p_m2 - t4*t43 - t44*t6,
+                tau_fb2 - 6.8773*nu_r_dot1 - 5.8488*nu_r_dot5 + 51.29*nu_r_dot3 + 409.44*nu_r_dot4 + 62.726*nu_r_dot6 + 3084.87*nu_r_dot2 + nu_r2*(992.53*abs(v) + 69.48) + nu_r6*p_m1 - Kd_21*t36 - Kd_22*t37 - Kd_23*t38 - Kd_24*t39 - Kd_25*t40 - Kd_26*t41 - nu_r4*p_m3 - t12*t44 - t14*t43 - t21*t42,
+                tau_fb3 - 386.42*nu_r_dot5 - 103.32*nu_r_dot1 + 51.29*nu_r_dot2 + 6.1112*nu_r_dot4 + 10.7745*nu_r_dot6 + 5522.77*nu_r_dot3 + nu_r3*(1821.01*abs(w) + 728.4) + nu_r4*p_m2 - Kd_31*t36 - Kd_32*t37 - Kd_33*t38 - Kd_34*t39 - Kd_35*t40 - Kd_36*t41 - nu_r5*p_m1 - t15*t43 - t16*t44 - t22*t42,
+                w_fb4 - t45 - 12.391*nu_r_dot6 - 11.467*nu_r_dot5 + 6.1112*nu_r_dot3 + 409.44*nu_r_dot2 + 8.5426*nu_r_dot1 + 1060.29*nu_r_dot4 + nu_r2*p_m3 + nu_r4*(672.0*abs(p) + 268.8) + nu_r5*p_m6 - Kd_41*t36 - Kd_42*t37 - Kd_43*t38 - Kd_44*t39 - Kd_45*t40 - Kd_46*t41 - nu_r3*p_m2 - nu_r6*p_m5,
+                tau_fb5 - 386.42*nu_r_dot3 - 11.467*nu_r_dot4 - 165.54*nu_r_dot1 - 5.8488*nu_r_dot2 + 1.4838*nu_r_dot6 + 1636.89*nu_r_dot5 + nu_r3*p_m1 + nu_r5*(774.44*abs(q) + 309.77) + nu_r6*p_m4 - Kd_51*t36 - Kd_52*t37 - Kd_53*t38 - Kd_54*t39 - Kd_55*t40 - Kd_56*t41 - nu_r1*p_m3 - nu_r4*p_m6 - t46*t9 - t47*t7 - t2*t48*t7,
+                tau_fb6 - 7.8033*nu_r_dot1 - 12.391*nu_r_dot4 + 1.4838*nu_r_dot5 + 915.55*nu_r_dot6 + 10.7745*nu_r_dot3 + 62.726*nu_r_dot2 + nu_r1*p_m2 + nu_r4*p_m5 + nu_r6*(523.27*abs(r) + 105.0) + t46*t7 - Kd_61*t36 - Kd_62*t37 - Kd_63*t38 - Kd_64*t39 - Kd_65*t40 - Kd_66*t41 - nu_r2*p_m1 - nu_r5*p_m4 - t47*t9 - t2*t48*t9,
                 t19 - v_ref1,
                 t20 - v_ref2,
                 t23 - v_ref3,
-                t29 - v_ref4,
-                -t30 - v_ref5 + q*t9,
-                t32 - v_ref6,
+                p - v_ref4 + t2*t49 + t2*t50,
+                -t28 - v_ref5 + q*t9,
+                t49 + t50 - v_ref6,
             ]
         except (ArithmeticError, ValueError):
             pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
@@ -6059,92 +6026,89 @@ def tau_body_integral(eta, nu, eta_d, eta_d_dot, eta_d_ddot, z, Lambda=None, Pi=
     t14 = t13*t2 - t5*t9
     nu_r2 = t12*v_ref2 + t14*v_ref1 + t7*t8
     t15 = t11 + t10*t2
-    t16 = t13 - t2*t5*t9
-    t17 = -t16
-    nu_r3 = t15*v_ref1 + t17*v_ref2 + t8*t9
-    nu_r4 = v_ref4 - t2*v_ref6
+    t16 = -t13 + t2*t5*t9
+    nu_r3 = t15*v_ref1 + t16*v_ref2 + t8*t9
+    t17 = t2*v_ref6
+    nu_r4 = v_ref4 - t17
     t18 = cth*v_ref6
     nu_r5 = t18*t7 + t9*v_ref5
     nu_r6 = t18*t9 - t7*v_ref5
     t19 = t14*v + t15*w + t4*u
-    t20 = t12*v + t17*w + t6*u
+    t20 = t12*v + t16*w + t6*u
     t21 = cth*t7
     t22 = cth*t9
     t23 = t21*v + t22*w - t2*u
     t24 = 1.0/cth
     t25 = q*t7
-    t26 = t24*t25
-    t27 = r*t9
-    t28 = t24*t27
-    t29 = p + t2*t26 + t2*t28
-    t30 = r*t7
-    t31 = -t30 + q*t9
-    t32 = t26 + t28
+    t26 = r*t9
+    t27 = t24*(t25 + t26)
+    eta_dot_m4 = p + t2*t27
+    t28 = r*t7
+    eta_dot_m5 = -t28 + q*t9
     e_dot1 = t19 - eta_d_dot1
     e_dot2 = t20 - eta_d_dot2
     e_dot3 = t23 - eta_d_dot3
-    e_dot4 = t29 - eta_d_dot4
-    e_dot5 = t31 - eta_d_dot5
-    e_dot6 = t32 - eta_d_dot6
-    t33 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3 - Lambda_34*e_dot4 - Lambda_35*e_dot5 - Lambda_36*e_dot6
-    t34 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3 - Lambda_14*e_dot4 - Lambda_15*e_dot5 - Lambda_16*e_dot6
-    t35 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3 - Lambda_24*e_dot4 - Lambda_25*e_dot5 - Lambda_26*e_dot6
-    nu_r_dot1 = nu_r2*r + t34*t4 + t35*t6 - nu_r3*q - t2*t33
-    nu_r_dot2 = nu_r3*p + t12*t35 + t14*t34 + t21*t33 - nu_r1*r
-    nu_r_dot3 = nu_r1*q + t15*t34 + t17*t35 + t22*t33 - nu_r2*p
-    t36 = t31*t7
-    t37 = nu_r6*t31
-    t38 = eta_d_ddot6 - Lambda_61*e_dot1 - Lambda_62*e_dot2 - Lambda_63*e_dot3 - Lambda_64*e_dot4 - Lambda_65*e_dot5 - Lambda_66*e_dot6
-    nu_r_dot4 = eta_d_ddot4 - Lambda_41*e_dot1 - Lambda_42*e_dot2 - Lambda_43*e_dot3 - Lambda_44*e_dot4 - Lambda_45*e_dot5 - Lambda_46*e_dot6 - nu_r5*t36 - t2*t38 - t37*t9
-    t39 = t7*t7
-    t40 = t2*t24
-    t41 = eta_d_ddot5 - Lambda_51*e_dot1 - Lambda_52*e_dot2 - Lambda_53*e_dot3 - Lambda_54*e_dot4 - Lambda_55*e_dot5 - Lambda_56*e_dot6
-    t42 = p + t40*(t25 + t27)
-    nu_r_dot5 = t21*t38 + t41*t9 - nu_r6*(-t42 + t2*t24*t31*t7*t9) - nu_r5*t31*t39*t40
-    t43 = t9*t9
-    t44 = t40*t9
-    nu_r_dot6 = -nu_r5*(t42 + t36*t44) - t41*t7 + cth*t38*t9 - t37*t40*t43
-    t45 = u - nu_r1
-    t46 = v - nu_r2
-    t47 = w - nu_r3
-    t48 = p - nu_r4
-    t49 = q - nu_r5
-    t50 = r - nu_r6
-    t51 = -386.42*q - 103.32*u + 51.29*v + 6.1112*p + 10.7745*r + 5522.77*w
-    t52 = -6.8773*u - 5.8488*q + 51.29*w + 409.44*p + 62.726*r + 3084.87*v
-    t53 = -t52
-    t54 = Ki_31*z1 + Ki_32*z2 + Ki_33*z3 + Ki_34*z4 + Ki_35*z5 + Ki_36*z6
-    t55 = Ki_11*z1 + Ki_12*z2 + Ki_13*z3 + Ki_14*z4 + Ki_15*z5 + Ki_16*z6
-    t56 = Ki_21*z1 + Ki_22*z2 + Ki_23*z3 + Ki_24*z4 + Ki_25*z5 + Ki_26*z6
-    t57 = -t51
-    t58 = -2642.66*u - 8.5426*p + 103.32*w + 165.54*q + 6.8773*v + 7.8033*r
-    t59 = -t58
-    t60 = -t14
-    t61 = -t12
-    t62 = -t15
-    t63 = -7.8033*u - 12.391*p + 1.4838*q + 915.55*r + 10.7745*w + 62.726*v
-    t64 = -1636.89*q - 1.4838*r + 5.8488*v + 165.54*u + 11.467*p + 386.42*w
-    t65 = Ki_41*z1 + Ki_42*z2 + Ki_43*z3 + Ki_44*z4 + Ki_45*z5 + Ki_46*z6
-    t66 = 5561.478*t2
-    t67 = -12.391*r - 11.467*q + 6.1112*w + 409.44*v + 8.5426*u + 1060.29*p
-    t68 = Ki_51*z1 + Ki_52*z2 + Ki_53*z3 + Ki_54*z4 + Ki_55*z5 + Ki_56*z6
-    t69 = t24*t7
-    t70 = t40*t7
-    t71 = Ki_61*z1 + Ki_62*z2 + Ki_63*z3 + Ki_64*z4 + Ki_65*z5 + Ki_66*z6
-    t72 = t24*t9
+    e_dot4 = eta_dot_m4 - eta_d_dot4
+    e_dot5 = eta_dot_m5 - eta_d_dot5
+    e_dot6 = t27 - eta_d_dot6
+    t29 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3 - Lambda_34*e_dot4 - Lambda_35*e_dot5 - Lambda_36*e_dot6
+    t30 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3 - Lambda_14*e_dot4 - Lambda_15*e_dot5 - Lambda_16*e_dot6
+    t31 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3 - Lambda_24*e_dot4 - Lambda_25*e_dot5 - Lambda_26*e_dot6
+    nu_r_dot1 = nu_r2*r + t30*t4 + t31*t6 - nu_r3*q - t2*t29
+    nu_r_dot2 = nu_r3*p + t12*t31 + t14*t30 + t21*t29 - nu_r1*r
+    nu_r_dot3 = nu_r1*q + t15*t30 + t16*t31 + t22*t29 - nu_r2*p
+    t32 = eta_d_ddot6 - Lambda_61*e_dot1 - Lambda_62*e_dot2 - Lambda_63*e_dot3 - Lambda_64*e_dot4 - Lambda_65*e_dot5 - Lambda_66*e_dot6
+    nu_r_dot4 = eta_d_ddot4 - Lambda_41*e_dot1 - Lambda_42*e_dot2 - Lambda_43*e_dot3 - Lambda_44*e_dot4 - Lambda_45*e_dot5 - Lambda_46*e_dot6 - eta_dot_m5*t18 - t2*t32
+    t33 = eta_dot_m5*t17
+    t34 = eta_d_ddot5 - Lambda_51*e_dot1 - Lambda_52*e_dot2 - Lambda_53*e_dot3 - Lambda_54*e_dot4 - Lambda_55*e_dot5 - Lambda_56*e_dot6
+    nu_r_dot5 = eta_dot_m4*nu_r6 + t21*t32 + t34*t9 - t33*t7
+    nu_r_dot6 = -eta_dot_m4*nu_r5 - t33*t9 - t34*t7 + cth*t32*t9
+    p_m1 = -7.8033*r - 6.8773*v - 165.54*q - 103.32*w + 8.5426*p + 2642.66*u
+    p_m2 = -6.8773*u - 5.8488*q + 51.29*w + 409.44*p + 62.726*r + 3084.87*v
+    p_m3 = -386.42*q - 103.32*u + 51.29*v + 6.1112*p + 10.7745*r + 5522.77*w
+    p_m4 = -12.391*r - 11.467*q + 6.1112*w + 409.44*v + 8.5426*u + 1060.29*p
+    p_m5 = -386.42*w - 11.467*p - 165.54*u - 5.8488*v + 1.4838*r + 1636.89*q
+    p_m6 = -7.8033*u - 12.391*p + 1.4838*q + 915.55*r + 10.7745*w + 62.726*v
+    w_fb1 = -Pi_11*e1 - Pi_12*e2 - Pi_13*e3 - Pi_14*e4 - Pi_15*e5 - Pi_16*e6
+    w_fb2 = -Pi_21*e1 - Pi_22*e2 - Pi_23*e3 - Pi_24*e4 - Pi_25*e5 - Pi_26*e6
+    w_fb3 = -Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - Pi_34*e4 - Pi_35*e5 - Pi_36*e6 + 263.51
+    w_fb4 = -Pi_41*e1 - Pi_42*e2 - Pi_43*e3 - Pi_44*e4 - Pi_45*e5 - Pi_46*e6 + 5561.478*cth*t7
+    w_fb5 = -Pi_51*e1 - Pi_52*e2 - Pi_53*e3 - Pi_54*e4 - Pi_55*e5 - Pi_56*e6 + 5561.478*t2*t9
+    w_fb6 = -Pi_61*e1 - Pi_62*e2 - Pi_63*e3 - Pi_64*e4 - Pi_65*e5 - Pi_66*e6
+    tau_fb1 = t4*w_fb1 + t6*w_fb2 - t2*w_fb3
+    tau_fb2 = t12*w_fb2 + t14*w_fb1 + t21*w_fb3
+    tau_fb3 = t15*w_fb1 + t16*w_fb2 + t22*w_fb3
+    t35 = w_fb6 + t2*w_fb4
+    tau_fb5 = t9*w_fb5 + t24*t35*t7
+    tau_fb6 = -t7*w_fb5 + t24*t35*t9
+    t36 = u - nu_r1
+    t37 = v - nu_r2
+    t38 = w - nu_r3
+    t39 = p - nu_r4
+    t40 = q - nu_r5
+    t41 = r - nu_r6
+    t42 = Ki_31*z1 + Ki_32*z2 + Ki_33*z3 + Ki_34*z4 + Ki_35*z5 + Ki_36*z6
+    t43 = Ki_11*z1 + Ki_12*z2 + Ki_13*z3 + Ki_14*z4 + Ki_15*z5 + Ki_16*z6
+    t44 = Ki_21*z1 + Ki_22*z2 + Ki_23*z3 + Ki_24*z4 + Ki_25*z5 + Ki_26*z6
+    t45 = Ki_41*z1 + Ki_42*z2 + Ki_43*z3 + Ki_44*z4 + Ki_45*z5 + Ki_46*z6
+    t46 = Ki_51*z1 + Ki_52*z2 + Ki_53*z3 + Ki_54*z4 + Ki_55*z5 + Ki_56*z6
+    t47 = t24*(Ki_61*z1 + Ki_62*z2 + Ki_63*z3 + Ki_64*z4 + Ki_65*z5 + Ki_66*z6)
+    t48 = t24*t45
+    t49 = t24*t25
+    t50 = t24*t26
     out = np.zeros((2, n, 6))
-    out[0, :, 0] = -7.8033*nu_r_dot6 - 6.8773*nu_r_dot2 - 263.51*t2 - 165.54*nu_r_dot5 - 103.32*nu_r_dot3 + 8.5426*nu_r_dot4 + 2642.66*nu_r_dot1 + e1*(Pi_31*t2 - Pi_11*t4 - Pi_21*t6) + e2*(Pi_32*t2 - Pi_12*t4 - Pi_22*t6) + e3*(Pi_33*t2 - Pi_13*t4 - Pi_23*t6) + e4*(Pi_34*t2 - Pi_14*t4 - Pi_24*t6) + e5*(Pi_35*t2 - Pi_15*t4 - Pi_25*t6) + e6*(Pi_36*t2 - Pi_16*t4 - Pi_26*t6) + nu_r1*(748.22*np.abs(u) + 74.82) + nu_r5*t51 + nu_r6*t53 + t2*t54 - Kd_11*t45 - Kd_12*t46 - Kd_13*t47 - Kd_14*t48 - Kd_15*t49 - Kd_16*t50 - t4*t55 - t56*t6
-    out[0, :, 1] = -6.8773*nu_r_dot1 - 5.8488*nu_r_dot5 + 51.29*nu_r_dot3 + 409.44*nu_r_dot4 + 263.51*t21 + 62.726*nu_r_dot6 + 3084.87*nu_r_dot2 + e1*(Pi_11*t60 + Pi_21*t61 - Pi_31*t21) + e2*(Pi_12*t60 + Pi_22*t61 - Pi_32*t21) + e3*(Pi_13*t60 + Pi_23*t61 - Pi_33*t21) + e4*(Pi_14*t60 + Pi_24*t61 - Pi_34*t21) + e5*(Pi_15*t60 + Pi_25*t61 - Pi_35*t21) + e6*(Pi_16*t60 + Pi_26*t61 - Pi_36*t21) + nu_r2*(992.53*np.abs(v) + 69.48) + nu_r4*t57 + nu_r6*t59 - Kd_21*t45 - Kd_22*t46 - Kd_23*t47 - Kd_24*t48 - Kd_25*t49 - Kd_26*t50 - t12*t56 - t14*t55 - t21*t54
-    out[0, :, 2] = -386.42*nu_r_dot5 - 103.32*nu_r_dot1 + 51.29*nu_r_dot2 + 6.1112*nu_r_dot4 + 10.7745*nu_r_dot6 + 263.51*t22 + 5522.77*nu_r_dot3 + e1*(Pi_11*t62 + Pi_21*t16 - Pi_31*t22) + e2*(Pi_12*t62 + Pi_22*t16 - Pi_32*t22) + e3*(Pi_13*t62 + Pi_23*t16 - Pi_33*t22) + e4*(Pi_14*t62 + Pi_24*t16 - Pi_34*t22) + e5*(Pi_15*t62 + Pi_25*t16 - Pi_35*t22) + e6*(Pi_16*t62 + Pi_26*t16 - Pi_36*t22) + nu_r3*(1821.01*np.abs(w) + 728.4) + nu_r4*t52 + nu_r5*t58 - Kd_31*t45 - Kd_32*t46 - Kd_33*t47 - Kd_34*t48 - Kd_35*t49 - Kd_36*t50 - t15*t55 - t17*t56 - t22*t54
-    out[0, :, 3] = -t65 - 12.391*nu_r_dot6 - 11.467*nu_r_dot5 + 6.1112*nu_r_dot3 + 409.44*nu_r_dot2 + 8.5426*nu_r_dot1 + 1060.29*nu_r_dot4 + nu_r2*t51 + nu_r3*t53 + nu_r4*(672.0*np.abs(p) + 268.8) + nu_r5*t63 + nu_r6*t64 - Kd_41*t45 - Kd_42*t46 - Kd_43*t47 - Kd_44*t48 - Kd_45*t49 - Kd_46*t50 - Pi_41*e1 - Pi_42*e2 - Pi_43*e3 - Pi_44*e4 - Pi_45*e5 - Pi_46*e6 + 5561.478*cth*t7
-    out[0, :, 4] = -386.42*nu_r_dot3 - 11.467*nu_r_dot4 - 165.54*nu_r_dot1 - 5.8488*nu_r_dot2 + 1.4838*nu_r_dot6 + 1636.89*nu_r_dot5 + e1*(-Pi_41*t70 - Pi_51*t9 - Pi_61*t69) + e2*(-Pi_42*t70 - Pi_52*t9 - Pi_62*t69) + e3*(-Pi_43*t70 - Pi_53*t9 - Pi_63*t69) + e4*(-Pi_44*t70 - Pi_54*t9 - Pi_64*t69) + e5*(-Pi_45*t70 - Pi_55*t9 - Pi_65*t69) + e6*(-Pi_46*t70 - Pi_56*t9 - Pi_66*t69) + nu_r1*t57 + nu_r3*t59 + nu_r5*(774.44*np.abs(q) + 309.77) + nu_r6*t67 + t39*t66 + t43*t66 - Kd_51*t45 - Kd_52*t46 - Kd_53*t47 - Kd_54*t48 - Kd_55*t49 - Kd_56*t50 - nu_r4*t63 - t65*t70 - t68*t9 - t69*t71
-    out[0, :, 5] = -7.8033*nu_r_dot1 - 12.391*nu_r_dot4 + 1.4838*nu_r_dot5 + 915.55*nu_r_dot6 + 10.7745*nu_r_dot3 + 62.726*nu_r_dot2 + e1*(Pi_51*t7 - Pi_41*t44 - Pi_61*t72) + e2*(Pi_52*t7 - Pi_42*t44 - Pi_62*t72) + e3*(Pi_53*t7 - Pi_43*t44 - Pi_63*t72) + e4*(Pi_54*t7 - Pi_44*t44 - Pi_64*t72) + e5*(Pi_55*t7 - Pi_45*t44 - Pi_65*t72) + e6*(Pi_56*t7 - Pi_46*t44 - Pi_66*t72) + nu_r1*t52 + nu_r2*t58 + nu_r6*(523.27*np.abs(r) + 105.0) + t68*t7 - Kd_61*t45 - Kd_62*t46 - Kd_63*t47 - Kd_64*t48 - Kd_65*t49 - Kd_66*t50 - nu_r4*t64 - nu_r5*t67 - t44*t65 - t71*t72
+    out[0, :, 0] = tau_fb1 - 7.8033*nu_r_dot6 - 6.8773*nu_r_dot2 - 165.54*nu_r_dot5 - 103.32*nu_r_dot3 + 8.5426*nu_r_dot4 + 2642.66*nu_r_dot1 + nu_r1*(748.22*np.abs(u) + 74.82) + nu_r5*p_m3 + t2*t42 - Kd_11*t36 - Kd_12*t37 - Kd_13*t38 - Kd_14*t39 - Kd_15*t40 - Kd_16*t41 - nu_r6*p_m2 - t4*t43 - t44*t6
+    out[0, :, 1] = tau_fb2 - 6.8773*nu_r_dot1 - 5.8488*nu_r_dot5 + 51.29*nu_r_dot3 + 409.44*nu_r_dot4 + 62.726*nu_r_dot6 + 3084.87*nu_r_dot2 + nu_r2*(992.53*np.abs(v) + 69.48) + nu_r6*p_m1 - Kd_21*t36 - Kd_22*t37 - Kd_23*t38 - Kd_24*t39 - Kd_25*t40 - Kd_26*t41 - nu_r4*p_m3 - t12*t44 - t14*t43 - t21*t42
+    out[0, :, 2] = tau_fb3 - 386.42*nu_r_dot5 - 103.32*nu_r_dot1 + 51.29*nu_r_dot2 + 6.1112*nu_r_dot4 + 10.7745*nu_r_dot6 + 5522.77*nu_r_dot3 + nu_r3*(1821.01*np.abs(w) + 728.4) + nu_r4*p_m2 - Kd_31*t36 - Kd_32*t37 - Kd_33*t38 - Kd_34*t39 - Kd_35*t40 - Kd_36*t41 - nu_r5*p_m1 - t15*t43 - t16*t44 - t22*t42
+    out[0, :, 3] = w_fb4 - t45 - 12.391*nu_r_dot6 - 11.467*nu_r_dot5 + 6.1112*nu_r_dot3 + 409.44*nu_r_dot2 + 8.5426*nu_r_dot1 + 1060.29*nu_r_dot4 + nu_r2*p_m3 + nu_r4*(672.0*np.abs(p) + 268.8) + nu_r5*p_m6 - Kd_41*t36 - Kd_42*t37 - Kd_43*t38 - Kd_44*t39 - Kd_45*t40 - Kd_46*t41 - nu_r3*p_m2 - nu_r6*p_m5
+    out[0, :, 4] = tau_fb5 - 386.42*nu_r_dot3 - 11.467*nu_r_dot4 - 165.54*nu_r_dot1 - 5.8488*nu_r_dot2 + 1.4838*nu_r_dot6 + 1636.89*nu_r_dot5 + nu_r3*p_m1 + nu_r5*(774.44*np.abs(q) + 309.77) + nu_r6*p_m4 - Kd_51*t36 - Kd_52*t37 - Kd_53*t38 - Kd_54*t39 - Kd_55*t40 - Kd_56*t41 - nu_r1*p_m3 - nu_r4*p_m6 - t46*t9 - t47*t7 - t2*t48*t7
+    out[0, :, 5] = tau_fb6 - 7.8033*nu_r_dot1 - 12.391*nu_r_dot4 + 1.4838*nu_r_dot5 + 915.55*nu_r_dot6 + 10.7745*nu_r_dot3 + 62.726*nu_r_dot2 + nu_r1*p_m2 + nu_r4*p_m5 + nu_r6*(523.27*np.abs(r) + 105.0) + t46*t7 - Kd_61*t36 - Kd_62*t37 - Kd_63*t38 - Kd_64*t39 - Kd_65*t40 - Kd_66*t41 - nu_r2*p_m1 - nu_r5*p_m4 - t47*t9 - t2*t48*t9
     out[1, :, 0] = t19 - v_ref1
     out[1, :, 1] = t20 - v_ref2
     out[1, :, 2] = t23 - v_ref3
-    out[1, :, 3] = t29 - v_ref4
-    out[1, :, 4] = -t30 - v_ref5 + q*t9
-    out[1, :, 5] = t32 - v_ref6
+    out[1, :, 3] = p - v_ref4 + t2*t49 + t2*t50
+    out[1, :, 4] = -t28 - v_ref5 + q*t9
+    out[1, :, 5] = t49 + t50 - v_ref6
     _check_result("tau_body_integral", out)
     return (out[0], out[1]) if batched else (out[0, 0], out[1, 0])
 
@@ -6171,7 +6135,7 @@ def tau_inertial_integral(eta, nu, eta_d, eta_d_dot, eta_d_ddot, z, Lambda=None,
         tau: body-frame force and moment tau in {b}; N and N m.
         z_dot: integrator rate z_dot = J(eta) nu - eta_d_dot + Lambda eta~ in {n}; m/s and rad/s.
 
-    Cost after CSE: 375 add/sub, 413 mul, 1 div, 15 calls.
+    Cost after CSE: 371 add/sub, 402 mul, 1 div, 15 calls.
     """
     if Lambda is None:
         Lambda = DEFAULT_GAINS["Lambda"]
@@ -6224,92 +6188,87 @@ def tau_inertial_integral(eta, nu, eta_d, eta_d_dot, eta_d_ddot, z, Lambda=None,
             t19 = t17*v + t18*w - t7*u
             t20 = 1.0/cth
             t21 = q*t4
-            t22 = t20*t21
-            t23 = r*t8
-            t24 = t20*t23
-            t25 = p + t22*t7 + t24*t7
-            t26 = r*t4
-            t27 = -t26 + q*t8
-            t28 = t22 + t24
-            t29 = -t13
-            e_dot1 = -eta_d_dot1 - t29
-            t30 = -t16
-            e_dot2 = -eta_d_dot2 - t30
-            t31 = -t19
-            e_dot3 = -eta_d_dot3 - t31
-            e_dot4 = t25 - eta_d_dot4
-            e_dot5 = t27 - eta_d_dot5
-            e_dot6 = t28 - eta_d_dot6
-            t32 = cth*t2
-            t33 = cth*t5
-            nu_r1 = t32*v_ref1 + t33*v_ref2 - t7*v_ref3
+            t22 = r*t8
+            t23 = t20*(t21 + t22)
+            phi_dot = p + t23*t7
+            t24 = r*t4
+            theta_dot = -t24 + q*t8
+            t25 = -t13
+            e_dot1 = -eta_d_dot1 - t25
+            t26 = -t16
+            e_dot2 = -eta_d_dot2 - t26
+            t27 = -t19
+            e_dot3 = -eta_d_dot3 - t27
+            e_dot4 = phi_dot - eta_d_dot4
+            e_dot5 = theta_dot - eta_d_dot5
+            e_dot6 = t23 - eta_d_dot6
+            t28 = cth*t2
+            t29 = cth*t5
+            nu_r1 = t28*v_ref1 + t29*v_ref2 - t7*v_ref3
             nu_r2 = t12*v_ref1 + t14*v_ref2 + t17*v_ref3
             nu_r3 = t10*v_ref1 + t15*v_ref2 + t18*v_ref3
-            nu_r4 = v_ref4 - t7*v_ref6
+            t30 = t7*v_ref6
+            nu_r4 = v_ref4 - t30
             nu_r5 = t17*v_ref6 + t8*v_ref5
             nu_r6 = t18*v_ref6 - t4*v_ref5
-            t34 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3 - Lambda_34*e_dot4 - Lambda_35*e_dot5 - Lambda_36*e_dot6
-            t35 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3 - Lambda_14*e_dot4 - Lambda_15*e_dot5 - Lambda_16*e_dot6
-            t36 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3 - Lambda_24*e_dot4 - Lambda_25*e_dot5 - Lambda_26*e_dot6
-            nu_r_dot1 = nu_r2*r + t32*t35 + t33*t36 - nu_r3*q - t34*t7
-            nu_r_dot2 = nu_r3*p + t12*t35 + t14*t36 + t17*t34 - nu_r1*r
-            nu_r_dot3 = nu_r1*q + t10*t35 + t15*t36 + t18*t34 - nu_r2*p
-            t37 = t27*t4
-            t38 = nu_r6*t27
-            t39 = eta_d_ddot6 - Lambda_61*e_dot1 - Lambda_62*e_dot2 - Lambda_63*e_dot3 - Lambda_64*e_dot4 - Lambda_65*e_dot5 - Lambda_66*e_dot6
-            nu_r_dot4 = eta_d_ddot4 - Lambda_41*e_dot1 - Lambda_42*e_dot2 - Lambda_43*e_dot3 - Lambda_44*e_dot4 - Lambda_45*e_dot5 - Lambda_46*e_dot6 - nu_r5*t37 - t38*t8 - t39*t7
-            t40 = t20*t7
-            t41 = eta_d_ddot5 - Lambda_51*e_dot1 - Lambda_52*e_dot2 - Lambda_53*e_dot3 - Lambda_54*e_dot4 - Lambda_55*e_dot5 - Lambda_56*e_dot6
-            t42 = p + t40*(t21 + t23)
-            nu_r_dot5 = t17*t39 + t41*t8 - nu_r6*(-t42 + t20*t27*t4*t7*t8) - nu_r5*t27*t40*t4*t4
-            t43 = t40*t8
-            nu_r_dot6 = -nu_r5*(t42 + t37*t43) - t4*t41 + cth*t39*t8 - t38*t40*t8*t8
-            t44 = -386.42*q - 103.32*u + 51.29*v + 6.1112*p + 10.7745*r + 5522.77*w
-            t45 = -6.8773*u - 5.8488*q + 51.29*w + 409.44*p + 62.726*r + 3084.87*v
-            t46 = -t45
-            t47 = Ki_31*z1 + Ki_32*z2 + Ki_33*z3 + Ki_34*z4 + Ki_35*z5 + Ki_36*z6
-            t48 = Ki_11*z1 + Ki_12*z2 + Ki_13*z3 + Ki_14*z4 + Ki_15*z5 + Ki_16*z6
-            t49 = Ki_21*z1 + Ki_22*z2 + Ki_23*z3 + Ki_24*z4 + Ki_25*z5 + Ki_26*z6
-            t50 = -t29 - v_ref1
-            t51 = -t30 - v_ref2
-            t52 = -t31 - v_ref3
-            t53 = -v_ref4
-            t54 = t25 + t53
-            t55 = t27 - v_ref5
-            t56 = -v_ref6
-            t57 = t28 + t56
-            t58 = -Kd_11*t50 - Kd_12*t51 - Kd_13*t52 - Kd_14*t54 - Kd_15*t55 - Kd_16*t57 - Pi_11*e1 - Pi_12*e2 - Pi_13*e3 - Pi_14*e4 - Pi_15*e5 - Pi_16*e6
-            t59 = -Kd_21*t50 - Kd_22*t51 - Kd_23*t52 - Kd_24*t54 - Kd_25*t55 - Kd_26*t57 - Pi_21*e1 - Pi_22*e2 - Pi_23*e3 - Pi_24*e4 - Pi_25*e5 - Pi_26*e6
-            t60 = -Kd_31*t50 - Kd_32*t51 - Kd_33*t52 - Kd_34*t54 - Kd_35*t55 - Kd_36*t57 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - Pi_34*e4 - Pi_35*e5 - Pi_36*e6 + 263.51
-            t61 = -t44
-            t62 = -2642.66*u - 8.5426*p + 103.32*w + 165.54*q + 6.8773*v + 7.8033*r
-            t63 = -t62
-            t64 = -7.8033*u - 12.391*p + 1.4838*q + 915.55*r + 10.7745*w + 62.726*v
-            t65 = -1636.89*q - 1.4838*r + 5.8488*v + 165.54*u + 11.467*p + 386.42*w
-            t66 = Ki_41*z1 + Ki_42*z2 + Ki_43*z3 + Ki_44*z4 + Ki_45*z5 + Ki_46*z6
-            t67 = Kd_41*t50 + Kd_42*t51 + Kd_43*t52 + Kd_44*t54 + Kd_45*t55 + Kd_46*t57 + Pi_41*e1 + Pi_42*e2 + Pi_43*e3 + Pi_44*e4 + Pi_45*e5 + Pi_46*e6 - 5561.478*cth*t4
-            t68 = -12.391*r - 11.467*q + 6.1112*w + 409.44*v + 8.5426*u + 1060.29*p
-            t69 = Ki_51*z1 + Ki_52*z2 + Ki_53*z3 + Ki_54*z4 + Ki_55*z5 + Ki_56*z6
-            t70 = Ki_61*z1 + Ki_62*z2 + Ki_63*z3 + Ki_64*z4 + Ki_65*z5 + Ki_66*z6
-            t71 = t20*t4
-            t72 = t4*t40
-            t73 = -Kd_61*t50 - Kd_62*t51 - Kd_63*t52 - Kd_64*t54 - Kd_65*t55 - Kd_66*t57 - Pi_61*e1 - Pi_62*e2 - Pi_63*e3 - Pi_64*e4 - Pi_65*e5 - Pi_66*e6
-            t74 = -Kd_51*t50 - Kd_52*t51 - Kd_53*t52 - Kd_54*t54 - Kd_55*t55 - Kd_56*t57 - Pi_51*e1 - Pi_52*e2 - Pi_53*e3 - Pi_54*e4 - Pi_55*e5 - Pi_56*e6 + 5561.478*t7*t8
-            t75 = -t67
-            t76 = t20*t8
+            t31 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3 - Lambda_34*e_dot4 - Lambda_35*e_dot5 - Lambda_36*e_dot6
+            t32 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3 - Lambda_14*e_dot4 - Lambda_15*e_dot5 - Lambda_16*e_dot6
+            t33 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3 - Lambda_24*e_dot4 - Lambda_25*e_dot5 - Lambda_26*e_dot6
+            nu_r_dot1 = nu_r2*r + t28*t32 + t29*t33 - nu_r3*q - t31*t7
+            nu_r_dot2 = nu_r3*p + t12*t32 + t14*t33 + t17*t31 - nu_r1*r
+            nu_r_dot3 = nu_r1*q + t10*t32 + t15*t33 + t18*t31 - nu_r2*p
+            t34 = eta_d_ddot6 - Lambda_61*e_dot1 - Lambda_62*e_dot2 - Lambda_63*e_dot3 - Lambda_64*e_dot4 - Lambda_65*e_dot5 - Lambda_66*e_dot6
+            nu_r_dot4 = eta_d_ddot4 - Lambda_41*e_dot1 - Lambda_42*e_dot2 - Lambda_43*e_dot3 - Lambda_44*e_dot4 - Lambda_45*e_dot5 - Lambda_46*e_dot6 - t34*t7 - cth*theta_dot*v_ref6
+            t35 = t30*theta_dot
+            t36 = eta_d_ddot5 - Lambda_51*e_dot1 - Lambda_52*e_dot2 - Lambda_53*e_dot3 - Lambda_54*e_dot4 - Lambda_55*e_dot5 - Lambda_56*e_dot6
+            nu_r_dot5 = nu_r6*phi_dot + t17*t34 + t36*t8 - t35*t4
+            nu_r_dot6 = -nu_r5*phi_dot - t35*t8 - t36*t4 + cth*t34*t8
+            t37 = -386.42*q - 103.32*u + 51.29*v + 6.1112*p + 10.7745*r + 5522.77*w
+            t38 = -6.8773*u - 5.8488*q + 51.29*w + 409.44*p + 62.726*r + 3084.87*v
+            t39 = -t38
+            t40 = Ki_31*z1 + Ki_32*z2 + Ki_33*z3 + Ki_34*z4 + Ki_35*z5 + Ki_36*z6
+            t41 = Ki_11*z1 + Ki_12*z2 + Ki_13*z3 + Ki_14*z4 + Ki_15*z5 + Ki_16*z6
+            t42 = Ki_21*z1 + Ki_22*z2 + Ki_23*z3 + Ki_24*z4 + Ki_25*z5 + Ki_26*z6
+            t43 = -t25 - v_ref1
+            t44 = -t26 - v_ref2
+            t45 = -t27 - v_ref3
+            t46 = -v_ref4
+            t47 = phi_dot + t46
+            t48 = theta_dot - v_ref5
+            t49 = -v_ref6
+            t50 = t23 + t49
+            t51 = -Kd_11*t43 - Kd_12*t44 - Kd_13*t45 - Kd_14*t47 - Kd_15*t48 - Kd_16*t50 - Pi_11*e1 - Pi_12*e2 - Pi_13*e3 - Pi_14*e4 - Pi_15*e5 - Pi_16*e6
+            t52 = -Kd_21*t43 - Kd_22*t44 - Kd_23*t45 - Kd_24*t47 - Kd_25*t48 - Kd_26*t50 - Pi_21*e1 - Pi_22*e2 - Pi_23*e3 - Pi_24*e4 - Pi_25*e5 - Pi_26*e6
+            t53 = -Kd_31*t43 - Kd_32*t44 - Kd_33*t45 - Kd_34*t47 - Kd_35*t48 - Kd_36*t50 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - Pi_34*e4 - Pi_35*e5 - Pi_36*e6 + 263.51
+            t54 = -t37
+            t55 = -2642.66*u - 8.5426*p + 103.32*w + 165.54*q + 6.8773*v + 7.8033*r
+            t56 = -t55
+            t57 = -7.8033*u - 12.391*p + 1.4838*q + 915.55*r + 10.7745*w + 62.726*v
+            t58 = -1636.89*q - 1.4838*r + 5.8488*v + 165.54*u + 11.467*p + 386.42*w
+            t59 = Ki_41*z1 + Ki_42*z2 + Ki_43*z3 + Ki_44*z4 + Ki_45*z5 + Ki_46*z6
+            t60 = Kd_41*t43 + Kd_42*t44 + Kd_43*t45 + Kd_44*t47 + Kd_45*t48 + Kd_46*t50 + Pi_41*e1 + Pi_42*e2 + Pi_43*e3 + Pi_44*e4 + Pi_45*e5 + Pi_46*e6 - 5561.478*cth*t4
+            t61 = -12.391*r - 11.467*q + 6.1112*w + 409.44*v + 8.5426*u + 1060.29*p
+            t62 = Ki_51*z1 + Ki_52*z2 + Ki_53*z3 + Ki_54*z4 + Ki_55*z5 + Ki_56*z6
+            t63 = Ki_61*z1 + Ki_62*z2 + Ki_63*z3 + Ki_64*z4 + Ki_65*z5 + Ki_66*z6
+            t64 = t20*t4
+            t65 = -Kd_51*t43 - Kd_52*t44 - Kd_53*t45 - Kd_54*t47 - Kd_55*t48 - Kd_56*t50 - Pi_51*e1 - Pi_52*e2 - Pi_53*e3 - Pi_54*e4 - Pi_55*e5 - Pi_56*e6 + 5561.478*t7*t8
+            t66 = -Kd_61*t43 - Kd_62*t44 - Kd_63*t45 - Kd_64*t47 - Kd_65*t48 - Kd_66*t50 - Pi_61*e1 - Pi_62*e2 - Pi_63*e3 - Pi_64*e4 - Pi_65*e5 - Pi_66*e6 - t60*t7
+            t67 = t20*t8
+            t68 = t20*t21
+            t69 = t20*t22
             values = [
-                -7.8033*nu_r_dot6 - 6.8773*nu_r_dot2 - 165.54*nu_r_dot5 - 103.32*nu_r_dot3 + 8.5426*nu_r_dot4 + 2642.66*nu_r_dot1 + nu_r1*(748.22*abs(u) + 74.82) + nu_r5*t44 + nu_r6*t46 + t32*t58 + t33*t59 + t47*t7 - t32*t48 - t33*t49 - t60*t7,
-                -6.8773*nu_r_dot1 - 5.8488*nu_r_dot5 + 51.29*nu_r_dot3 + 409.44*nu_r_dot4 + 62.726*nu_r_dot6 + 3084.87*nu_r_dot2 + nu_r2*(992.53*abs(v) + 69.48) + nu_r4*t61 + nu_r6*t63 + t12*t58 + t14*t59 + t17*t60 - t12*t48 - t14*t49 - t17*t47,
-                -386.42*nu_r_dot5 - 103.32*nu_r_dot1 + 51.29*nu_r_dot2 + 6.1112*nu_r_dot4 + 10.7745*nu_r_dot6 + 5522.77*nu_r_dot3 + nu_r3*(1821.01*abs(w) + 728.4) + nu_r4*t45 + nu_r5*t62 + t10*t58 + t15*t59 + t18*t60 - t10*t48 - t15*t49 - t18*t47,
-                -t66 - t67 - 12.391*nu_r_dot6 - 11.467*nu_r_dot5 + 6.1112*nu_r_dot3 + 409.44*nu_r_dot2 + 8.5426*nu_r_dot1 + 1060.29*nu_r_dot4 + nu_r2*t44 + nu_r3*t46 + nu_r4*(672.0*abs(p) + 268.8) + nu_r5*t64 + nu_r6*t65,
-                -386.42*nu_r_dot3 - 11.467*nu_r_dot4 - 165.54*nu_r_dot1 - 5.8488*nu_r_dot2 + 1.4838*nu_r_dot6 + 1636.89*nu_r_dot5 + nu_r1*t61 + nu_r3*t63 + nu_r5*(774.44*abs(q) + 309.77) + nu_r6*t68 + t71*t73 + t72*t75 + t74*t8 - nu_r4*t64 - t66*t72 - t69*t8 - t70*t71,
-                -7.8033*nu_r_dot1 - 12.391*nu_r_dot4 + 1.4838*nu_r_dot5 + 915.55*nu_r_dot6 + 10.7745*nu_r_dot3 + 62.726*nu_r_dot2 + nu_r1*t45 + nu_r2*t62 + nu_r6*(523.27*abs(r) + 105.0) + t4*t69 + t43*t75 + t73*t76 - nu_r4*t65 - nu_r5*t68 - t4*t74 - t43*t66 - t70*t76,
+                -7.8033*nu_r_dot6 - 6.8773*nu_r_dot2 - 165.54*nu_r_dot5 - 103.32*nu_r_dot3 + 8.5426*nu_r_dot4 + 2642.66*nu_r_dot1 + nu_r1*(748.22*abs(u) + 74.82) + nu_r5*t37 + nu_r6*t39 + t28*t51 + t29*t52 + t40*t7 - t28*t41 - t29*t42 - t53*t7,
+                -6.8773*nu_r_dot1 - 5.8488*nu_r_dot5 + 51.29*nu_r_dot3 + 409.44*nu_r_dot4 + 62.726*nu_r_dot6 + 3084.87*nu_r_dot2 + nu_r2*(992.53*abs(v) + 69.48) + nu_r4*t54 + nu_r6*t56 + t12*t51 + t14*t52 + t17*t53 - t12*t41 - t14*t42 - t17*t40,
+                -386.42*nu_r_dot5 - 103.32*nu_r_dot1 + 51.29*nu_r_dot2 + 6.1112*nu_r_dot4 + 10.7745*nu_r_dot6 + 5522.77*nu_r_dot3 + nu_r3*(1821.01*abs(w) + 728.4) + nu_r4*t38 + nu_r5*t55 + t10*t51 + t15*t52 + t18*t53 - t10*t41 - t15*t42 - t18*t40,
+                -t59 - t60 - 12.391*nu_r_dot6 - 11.467*nu_r_dot5 + 6.1112*nu_r_dot3 + 409.44*nu_r_dot2 + 8.5426*nu_r_dot1 + 1060.29*nu_r_dot4 + nu_r2*t37 + nu_r3*t39 + nu_r4*(672.0*abs(p) + 268.8) + nu_r5*t57 + nu_r6*t58,
+                -386.42*nu_r_dot3 - 11.467*nu_r_dot4 - 165.54*nu_r_dot1 - 5.8488*nu_r_dot2 + 1.4838*nu_r_dot6 + 1636.89*nu_r_dot5 + nu_r1*t54 + nu_r3*t56 + nu_r5*(774.44*abs(q) + 309.77) + nu_r6*t61 + t64*t66 + t65*t8 - nu_r4*t57 - t62*t8 - t63*t64 - t59*t64*t7,
+                -7.8033*nu_r_dot1 - 12.391*nu_r_dot4 + 1.4838*nu_r_dot5 + 915.55*nu_r_dot6 + 10.7745*nu_r_dot3 + 62.726*nu_r_dot2 + nu_r1*t38 + nu_r2*t55 + nu_r6*(523.27*abs(r) + 105.0) + t4*t62 + t66*t67 - nu_r4*t58 - nu_r5*t61 - t4*t65 - t63*t67 - t20*t59*t7*t8,
                 t13 - v_ref1,
                 t16 - v_ref2,
                 t19 - v_ref3,
-                t25 + t53,
-                -t26 - v_ref5 + q*t8,
-                t28 + t56,
+                p + t46 + t68*t7 + t69*t7,
+                -t24 - v_ref5 + q*t8,
+                t49 + t68 + t69,
             ]
         except (ArithmeticError, ValueError):
             pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
@@ -6538,92 +6497,87 @@ def tau_inertial_integral(eta, nu, eta_d, eta_d_dot, eta_d_ddot, z, Lambda=None,
     t19 = t17*v + t18*w - t7*u
     t20 = 1.0/cth
     t21 = q*t4
-    t22 = t20*t21
-    t23 = r*t8
-    t24 = t20*t23
-    t25 = p + t22*t7 + t24*t7
-    t26 = r*t4
-    t27 = -t26 + q*t8
-    t28 = t22 + t24
-    t29 = -t13
-    e_dot1 = -eta_d_dot1 - t29
-    t30 = -t16
-    e_dot2 = -eta_d_dot2 - t30
-    t31 = -t19
-    e_dot3 = -eta_d_dot3 - t31
-    e_dot4 = t25 - eta_d_dot4
-    e_dot5 = t27 - eta_d_dot5
-    e_dot6 = t28 - eta_d_dot6
-    t32 = cth*t2
-    t33 = cth*t5
-    nu_r1 = t32*v_ref1 + t33*v_ref2 - t7*v_ref3
+    t22 = r*t8
+    t23 = t20*(t21 + t22)
+    phi_dot = p + t23*t7
+    t24 = r*t4
+    theta_dot = -t24 + q*t8
+    t25 = -t13
+    e_dot1 = -eta_d_dot1 - t25
+    t26 = -t16
+    e_dot2 = -eta_d_dot2 - t26
+    t27 = -t19
+    e_dot3 = -eta_d_dot3 - t27
+    e_dot4 = phi_dot - eta_d_dot4
+    e_dot5 = theta_dot - eta_d_dot5
+    e_dot6 = t23 - eta_d_dot6
+    t28 = cth*t2
+    t29 = cth*t5
+    nu_r1 = t28*v_ref1 + t29*v_ref2 - t7*v_ref3
     nu_r2 = t12*v_ref1 + t14*v_ref2 + t17*v_ref3
     nu_r3 = t10*v_ref1 + t15*v_ref2 + t18*v_ref3
-    nu_r4 = v_ref4 - t7*v_ref6
+    t30 = t7*v_ref6
+    nu_r4 = v_ref4 - t30
     nu_r5 = t17*v_ref6 + t8*v_ref5
     nu_r6 = t18*v_ref6 - t4*v_ref5
-    t34 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3 - Lambda_34*e_dot4 - Lambda_35*e_dot5 - Lambda_36*e_dot6
-    t35 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3 - Lambda_14*e_dot4 - Lambda_15*e_dot5 - Lambda_16*e_dot6
-    t36 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3 - Lambda_24*e_dot4 - Lambda_25*e_dot5 - Lambda_26*e_dot6
-    nu_r_dot1 = nu_r2*r + t32*t35 + t33*t36 - nu_r3*q - t34*t7
-    nu_r_dot2 = nu_r3*p + t12*t35 + t14*t36 + t17*t34 - nu_r1*r
-    nu_r_dot3 = nu_r1*q + t10*t35 + t15*t36 + t18*t34 - nu_r2*p
-    t37 = t27*t4
-    t38 = nu_r6*t27
-    t39 = eta_d_ddot6 - Lambda_61*e_dot1 - Lambda_62*e_dot2 - Lambda_63*e_dot3 - Lambda_64*e_dot4 - Lambda_65*e_dot5 - Lambda_66*e_dot6
-    nu_r_dot4 = eta_d_ddot4 - Lambda_41*e_dot1 - Lambda_42*e_dot2 - Lambda_43*e_dot3 - Lambda_44*e_dot4 - Lambda_45*e_dot5 - Lambda_46*e_dot6 - nu_r5*t37 - t38*t8 - t39*t7
-    t40 = t20*t7
-    t41 = eta_d_ddot5 - Lambda_51*e_dot1 - Lambda_52*e_dot2 - Lambda_53*e_dot3 - Lambda_54*e_dot4 - Lambda_55*e_dot5 - Lambda_56*e_dot6
-    t42 = p + t40*(t21 + t23)
-    nu_r_dot5 = t17*t39 + t41*t8 - nu_r6*(-t42 + t20*t27*t4*t7*t8) - nu_r5*t27*t40*t4*t4
-    t43 = t40*t8
-    nu_r_dot6 = -nu_r5*(t42 + t37*t43) - t4*t41 + cth*t39*t8 - t38*t40*t8*t8
-    t44 = -386.42*q - 103.32*u + 51.29*v + 6.1112*p + 10.7745*r + 5522.77*w
-    t45 = -6.8773*u - 5.8488*q + 51.29*w + 409.44*p + 62.726*r + 3084.87*v
-    t46 = -t45
-    t47 = Ki_31*z1 + Ki_32*z2 + Ki_33*z3 + Ki_34*z4 + Ki_35*z5 + Ki_36*z6
-    t48 = Ki_11*z1 + Ki_12*z2 + Ki_13*z3 + Ki_14*z4 + Ki_15*z5 + Ki_16*z6
-    t49 = Ki_21*z1 + Ki_22*z2 + Ki_23*z3 + Ki_24*z4 + Ki_25*z5 + Ki_26*z6
-    t50 = -t29 - v_ref1
-    t51 = -t30 - v_ref2
-    t52 = -t31 - v_ref3
-    t53 = -v_ref4
-    t54 = t25 + t53
-    t55 = t27 - v_ref5
-    t56 = -v_ref6
-    t57 = t28 + t56
-    t58 = -Kd_11*t50 - Kd_12*t51 - Kd_13*t52 - Kd_14*t54 - Kd_15*t55 - Kd_16*t57 - Pi_11*e1 - Pi_12*e2 - Pi_13*e3 - Pi_14*e4 - Pi_15*e5 - Pi_16*e6
-    t59 = -Kd_21*t50 - Kd_22*t51 - Kd_23*t52 - Kd_24*t54 - Kd_25*t55 - Kd_26*t57 - Pi_21*e1 - Pi_22*e2 - Pi_23*e3 - Pi_24*e4 - Pi_25*e5 - Pi_26*e6
-    t60 = -Kd_31*t50 - Kd_32*t51 - Kd_33*t52 - Kd_34*t54 - Kd_35*t55 - Kd_36*t57 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - Pi_34*e4 - Pi_35*e5 - Pi_36*e6 + 263.51
-    t61 = -t44
-    t62 = -2642.66*u - 8.5426*p + 103.32*w + 165.54*q + 6.8773*v + 7.8033*r
-    t63 = -t62
-    t64 = -7.8033*u - 12.391*p + 1.4838*q + 915.55*r + 10.7745*w + 62.726*v
-    t65 = -1636.89*q - 1.4838*r + 5.8488*v + 165.54*u + 11.467*p + 386.42*w
-    t66 = Ki_41*z1 + Ki_42*z2 + Ki_43*z3 + Ki_44*z4 + Ki_45*z5 + Ki_46*z6
-    t67 = Kd_41*t50 + Kd_42*t51 + Kd_43*t52 + Kd_44*t54 + Kd_45*t55 + Kd_46*t57 + Pi_41*e1 + Pi_42*e2 + Pi_43*e3 + Pi_44*e4 + Pi_45*e5 + Pi_46*e6 - 5561.478*cth*t4
-    t68 = -12.391*r - 11.467*q + 6.1112*w + 409.44*v + 8.5426*u + 1060.29*p
-    t69 = Ki_51*z1 + Ki_52*z2 + Ki_53*z3 + Ki_54*z4 + Ki_55*z5 + Ki_56*z6
-    t70 = Ki_61*z1 + Ki_62*z2 + Ki_63*z3 + Ki_64*z4 + Ki_65*z5 + Ki_66*z6
-    t71 = t20*t4
-    t72 = t4*t40
-    t73 = -Kd_61*t50 - Kd_62*t51 - Kd_63*t52 - Kd_64*t54 - Kd_65*t55 - Kd_66*t57 - Pi_61*e1 - Pi_62*e2 - Pi_63*e3 - Pi_64*e4 - Pi_65*e5 - Pi_66*e6
-    t74 = -Kd_51*t50 - Kd_52*t51 - Kd_53*t52 - Kd_54*t54 - Kd_55*t55 - Kd_56*t57 - Pi_51*e1 - Pi_52*e2 - Pi_53*e3 - Pi_54*e4 - Pi_55*e5 - Pi_56*e6 + 5561.478*t7*t8
-    t75 = -t67
-    t76 = t20*t8
+    t31 = eta_d_ddot3 - Lambda_31*e_dot1 - Lambda_32*e_dot2 - Lambda_33*e_dot3 - Lambda_34*e_dot4 - Lambda_35*e_dot5 - Lambda_36*e_dot6
+    t32 = eta_d_ddot1 - Lambda_11*e_dot1 - Lambda_12*e_dot2 - Lambda_13*e_dot3 - Lambda_14*e_dot4 - Lambda_15*e_dot5 - Lambda_16*e_dot6
+    t33 = eta_d_ddot2 - Lambda_21*e_dot1 - Lambda_22*e_dot2 - Lambda_23*e_dot3 - Lambda_24*e_dot4 - Lambda_25*e_dot5 - Lambda_26*e_dot6
+    nu_r_dot1 = nu_r2*r + t28*t32 + t29*t33 - nu_r3*q - t31*t7
+    nu_r_dot2 = nu_r3*p + t12*t32 + t14*t33 + t17*t31 - nu_r1*r
+    nu_r_dot3 = nu_r1*q + t10*t32 + t15*t33 + t18*t31 - nu_r2*p
+    t34 = eta_d_ddot6 - Lambda_61*e_dot1 - Lambda_62*e_dot2 - Lambda_63*e_dot3 - Lambda_64*e_dot4 - Lambda_65*e_dot5 - Lambda_66*e_dot6
+    nu_r_dot4 = eta_d_ddot4 - Lambda_41*e_dot1 - Lambda_42*e_dot2 - Lambda_43*e_dot3 - Lambda_44*e_dot4 - Lambda_45*e_dot5 - Lambda_46*e_dot6 - t34*t7 - cth*theta_dot*v_ref6
+    t35 = t30*theta_dot
+    t36 = eta_d_ddot5 - Lambda_51*e_dot1 - Lambda_52*e_dot2 - Lambda_53*e_dot3 - Lambda_54*e_dot4 - Lambda_55*e_dot5 - Lambda_56*e_dot6
+    nu_r_dot5 = nu_r6*phi_dot + t17*t34 + t36*t8 - t35*t4
+    nu_r_dot6 = -nu_r5*phi_dot - t35*t8 - t36*t4 + cth*t34*t8
+    t37 = -386.42*q - 103.32*u + 51.29*v + 6.1112*p + 10.7745*r + 5522.77*w
+    t38 = -6.8773*u - 5.8488*q + 51.29*w + 409.44*p + 62.726*r + 3084.87*v
+    t39 = -t38
+    t40 = Ki_31*z1 + Ki_32*z2 + Ki_33*z3 + Ki_34*z4 + Ki_35*z5 + Ki_36*z6
+    t41 = Ki_11*z1 + Ki_12*z2 + Ki_13*z3 + Ki_14*z4 + Ki_15*z5 + Ki_16*z6
+    t42 = Ki_21*z1 + Ki_22*z2 + Ki_23*z3 + Ki_24*z4 + Ki_25*z5 + Ki_26*z6
+    t43 = -t25 - v_ref1
+    t44 = -t26 - v_ref2
+    t45 = -t27 - v_ref3
+    t46 = -v_ref4
+    t47 = phi_dot + t46
+    t48 = theta_dot - v_ref5
+    t49 = -v_ref6
+    t50 = t23 + t49
+    t51 = -Kd_11*t43 - Kd_12*t44 - Kd_13*t45 - Kd_14*t47 - Kd_15*t48 - Kd_16*t50 - Pi_11*e1 - Pi_12*e2 - Pi_13*e3 - Pi_14*e4 - Pi_15*e5 - Pi_16*e6
+    t52 = -Kd_21*t43 - Kd_22*t44 - Kd_23*t45 - Kd_24*t47 - Kd_25*t48 - Kd_26*t50 - Pi_21*e1 - Pi_22*e2 - Pi_23*e3 - Pi_24*e4 - Pi_25*e5 - Pi_26*e6
+    t53 = -Kd_31*t43 - Kd_32*t44 - Kd_33*t45 - Kd_34*t47 - Kd_35*t48 - Kd_36*t50 - Pi_31*e1 - Pi_32*e2 - Pi_33*e3 - Pi_34*e4 - Pi_35*e5 - Pi_36*e6 + 263.51
+    t54 = -t37
+    t55 = -2642.66*u - 8.5426*p + 103.32*w + 165.54*q + 6.8773*v + 7.8033*r
+    t56 = -t55
+    t57 = -7.8033*u - 12.391*p + 1.4838*q + 915.55*r + 10.7745*w + 62.726*v
+    t58 = -1636.89*q - 1.4838*r + 5.8488*v + 165.54*u + 11.467*p + 386.42*w
+    t59 = Ki_41*z1 + Ki_42*z2 + Ki_43*z3 + Ki_44*z4 + Ki_45*z5 + Ki_46*z6
+    t60 = Kd_41*t43 + Kd_42*t44 + Kd_43*t45 + Kd_44*t47 + Kd_45*t48 + Kd_46*t50 + Pi_41*e1 + Pi_42*e2 + Pi_43*e3 + Pi_44*e4 + Pi_45*e5 + Pi_46*e6 - 5561.478*cth*t4
+    t61 = -12.391*r - 11.467*q + 6.1112*w + 409.44*v + 8.5426*u + 1060.29*p
+    t62 = Ki_51*z1 + Ki_52*z2 + Ki_53*z3 + Ki_54*z4 + Ki_55*z5 + Ki_56*z6
+    t63 = Ki_61*z1 + Ki_62*z2 + Ki_63*z3 + Ki_64*z4 + Ki_65*z5 + Ki_66*z6
+    t64 = t20*t4
+    t65 = -Kd_51*t43 - Kd_52*t44 - Kd_53*t45 - Kd_54*t47 - Kd_55*t48 - Kd_56*t50 - Pi_51*e1 - Pi_52*e2 - Pi_53*e3 - Pi_54*e4 - Pi_55*e5 - Pi_56*e6 + 5561.478*t7*t8
+    t66 = -Kd_61*t43 - Kd_62*t44 - Kd_63*t45 - Kd_64*t47 - Kd_65*t48 - Kd_66*t50 - Pi_61*e1 - Pi_62*e2 - Pi_63*e3 - Pi_64*e4 - Pi_65*e5 - Pi_66*e6 - t60*t7
+    t67 = t20*t8
+    t68 = t20*t21
+    t69 = t20*t22
     out = np.zeros((2, n, 6))
-    out[0, :, 0] = -7.8033*nu_r_dot6 - 6.8773*nu_r_dot2 - 165.54*nu_r_dot5 - 103.32*nu_r_dot3 + 8.5426*nu_r_dot4 + 2642.66*nu_r_dot1 + nu_r1*(748.22*np.abs(u) + 74.82) + nu_r5*t44 + nu_r6*t46 + t32*t58 + t33*t59 + t47*t7 - t32*t48 - t33*t49 - t60*t7
-    out[0, :, 1] = -6.8773*nu_r_dot1 - 5.8488*nu_r_dot5 + 51.29*nu_r_dot3 + 409.44*nu_r_dot4 + 62.726*nu_r_dot6 + 3084.87*nu_r_dot2 + nu_r2*(992.53*np.abs(v) + 69.48) + nu_r4*t61 + nu_r6*t63 + t12*t58 + t14*t59 + t17*t60 - t12*t48 - t14*t49 - t17*t47
-    out[0, :, 2] = -386.42*nu_r_dot5 - 103.32*nu_r_dot1 + 51.29*nu_r_dot2 + 6.1112*nu_r_dot4 + 10.7745*nu_r_dot6 + 5522.77*nu_r_dot3 + nu_r3*(1821.01*np.abs(w) + 728.4) + nu_r4*t45 + nu_r5*t62 + t10*t58 + t15*t59 + t18*t60 - t10*t48 - t15*t49 - t18*t47
-    out[0, :, 3] = -t66 - t67 - 12.391*nu_r_dot6 - 11.467*nu_r_dot5 + 6.1112*nu_r_dot3 + 409.44*nu_r_dot2 + 8.5426*nu_r_dot1 + 1060.29*nu_r_dot4 + nu_r2*t44 + nu_r3*t46 + nu_r4*(672.0*np.abs(p) + 268.8) + nu_r5*t64 + nu_r6*t65
-    out[0, :, 4] = -386.42*nu_r_dot3 - 11.467*nu_r_dot4 - 165.54*nu_r_dot1 - 5.8488*nu_r_dot2 + 1.4838*nu_r_dot6 + 1636.89*nu_r_dot5 + nu_r1*t61 + nu_r3*t63 + nu_r5*(774.44*np.abs(q) + 309.77) + nu_r6*t68 + t71*t73 + t72*t75 + t74*t8 - nu_r4*t64 - t66*t72 - t69*t8 - t70*t71
-    out[0, :, 5] = -7.8033*nu_r_dot1 - 12.391*nu_r_dot4 + 1.4838*nu_r_dot5 + 915.55*nu_r_dot6 + 10.7745*nu_r_dot3 + 62.726*nu_r_dot2 + nu_r1*t45 + nu_r2*t62 + nu_r6*(523.27*np.abs(r) + 105.0) + t4*t69 + t43*t75 + t73*t76 - nu_r4*t65 - nu_r5*t68 - t4*t74 - t43*t66 - t70*t76
+    out[0, :, 0] = -7.8033*nu_r_dot6 - 6.8773*nu_r_dot2 - 165.54*nu_r_dot5 - 103.32*nu_r_dot3 + 8.5426*nu_r_dot4 + 2642.66*nu_r_dot1 + nu_r1*(748.22*np.abs(u) + 74.82) + nu_r5*t37 + nu_r6*t39 + t28*t51 + t29*t52 + t40*t7 - t28*t41 - t29*t42 - t53*t7
+    out[0, :, 1] = -6.8773*nu_r_dot1 - 5.8488*nu_r_dot5 + 51.29*nu_r_dot3 + 409.44*nu_r_dot4 + 62.726*nu_r_dot6 + 3084.87*nu_r_dot2 + nu_r2*(992.53*np.abs(v) + 69.48) + nu_r4*t54 + nu_r6*t56 + t12*t51 + t14*t52 + t17*t53 - t12*t41 - t14*t42 - t17*t40
+    out[0, :, 2] = -386.42*nu_r_dot5 - 103.32*nu_r_dot1 + 51.29*nu_r_dot2 + 6.1112*nu_r_dot4 + 10.7745*nu_r_dot6 + 5522.77*nu_r_dot3 + nu_r3*(1821.01*np.abs(w) + 728.4) + nu_r4*t38 + nu_r5*t55 + t10*t51 + t15*t52 + t18*t53 - t10*t41 - t15*t42 - t18*t40
+    out[0, :, 3] = -t59 - t60 - 12.391*nu_r_dot6 - 11.467*nu_r_dot5 + 6.1112*nu_r_dot3 + 409.44*nu_r_dot2 + 8.5426*nu_r_dot1 + 1060.29*nu_r_dot4 + nu_r2*t37 + nu_r3*t39 + nu_r4*(672.0*np.abs(p) + 268.8) + nu_r5*t57 + nu_r6*t58
+    out[0, :, 4] = -386.42*nu_r_dot3 - 11.467*nu_r_dot4 - 165.54*nu_r_dot1 - 5.8488*nu_r_dot2 + 1.4838*nu_r_dot6 + 1636.89*nu_r_dot5 + nu_r1*t54 + nu_r3*t56 + nu_r5*(774.44*np.abs(q) + 309.77) + nu_r6*t61 + t64*t66 + t65*t8 - nu_r4*t57 - t62*t8 - t63*t64 - t59*t64*t7
+    out[0, :, 5] = -7.8033*nu_r_dot1 - 12.391*nu_r_dot4 + 1.4838*nu_r_dot5 + 915.55*nu_r_dot6 + 10.7745*nu_r_dot3 + 62.726*nu_r_dot2 + nu_r1*t38 + nu_r2*t55 + nu_r6*(523.27*np.abs(r) + 105.0) + t4*t62 + t66*t67 - nu_r4*t58 - nu_r5*t61 - t4*t65 - t63*t67 - t20*t59*t7*t8
     out[1, :, 0] = t13 - v_ref1
     out[1, :, 1] = t16 - v_ref2
     out[1, :, 2] = t19 - v_ref3
-    out[1, :, 3] = t25 + t53
-    out[1, :, 4] = -t26 - v_ref5 + q*t8
-    out[1, :, 5] = t28 + t56
+    out[1, :, 3] = p + t46 + t68*t7 + t69*t7
+    out[1, :, 4] = -t24 - v_ref5 + q*t8
+    out[1, :, 5] = t49 + t68 + t69
     _check_result("tau_inertial_integral", out)
     return (out[0], out[1]) if batched else (out[0, 0], out[1, 0])
 
