@@ -56,6 +56,7 @@ from .bounds import (
 )
 from .certificates import RATE_THETA_MAX, _numeric_gains, _opaque, _per_model, _virtual_potential_gradient, rates
 from .controllers import ControllerSymbols, body_controller, controller_symbols, inertial_controller
+from .differentiation import jacobian
 from .function import Function, function
 from .kinematics import ANGLE_MASK
 from .model import Model
@@ -183,7 +184,7 @@ def build_integral_loop(m: Model, frame: str, Ki: sp.Matrix) -> IntegralLoop:
     to_error = dict(zip(eta_v, s.eta_d + e_v))
     to_error.update(dict(zip(p_v, s_v + p_r.xreplace(to_error))))
     field = sp.Matrix.vstack((eta_v_dot - s.eta_d_dot).xreplace(to_error), (p_v_dot - p_r_dot).xreplace(to_error), z_v_dot.xreplace(to_error))
-    jac = field.jacobian(sp.Matrix.vstack(e_v, s_v, z_v))
+    jac = jacobian(field, sp.Matrix.vstack(e_v, s_v, z_v))  # Matrix.jacobian's entries (derivations.differentiation)
     return IntegralLoop(frame, s, par, eta_v, p_v, z_v, e_v, s_v, phi_v, field, jac)
 
 
