@@ -16,7 +16,6 @@ from dataclasses import dataclass
 
 import numpy as np
 import sympy as sp
-from scipy.integrate import solve_ivp
 
 from .function import Function
 from .kinematics import ANGLE_MASK
@@ -210,6 +209,8 @@ def simulate(
             if progress is not None:
                 progress(t)
             return loop.rhs(y.reshape(count, 2 * n), reference(t), gains)[0].ravel()
+
+        from scipy.integrate import solve_ivp  # here, not at import: the code generator never integrates
 
         sol = solve_ivp(f, (0.0, t_out[-1]), x.ravel(), method="DOP853", t_eval=t_out, rtol=1e-10, atol=1e-12)
         if not sol.success:
