@@ -1,9 +1,9 @@
 """``marine-ph``: the toolchain's command line (also ``python -m marine_ph.codegen``).
 
-    marine-ph generate [VESSEL.yaml ...] --out OUT [--docs DOCS]
+    marine-ph generate [VESSEL.yaml ...] --out OUT [--docs DOCS] [--jobs N]
                                              load, validate, derive, check, write OUT/<name>/ and
                                              the identity reports DOCS/identities/<name>.md
-    marine-ph identities [VESSEL.yaml ...] [--docs DOCS]   the same without code, printing each table
+    marine-ph identities [VESSEL.yaml ...] [--docs DOCS] [--jobs N]   the same without code, printing each table
     marine-ph check VESSEL.yaml              validate one file and print what was understood
     marine-ph simulate [VESSEL.yaml ...]     simulate both controllers, write DOCS/figures/<name>/
     marine-ph new-vessel NAME --dof 3|6      write a commented template to vessels/NAME.yaml
@@ -12,6 +12,11 @@
 
 Without vessel files, the commands take every vessels/*.yaml of the current folder. DOCS
 defaults to the folder ``docs`` beside OUT (for ``--out generated``: ``docs``).
+
+``--jobs N`` (default: the environment variable MARINE_PH_JOBS, else one per core, at most 2) runs
+the work in N processes: several craft side by side, or, for one craft, the identity catalog beside
+the code generation (codegen/workers.py). The log and the outputs are those of ``--jobs 1``, which
+runs everything in one process; nothing is written before a craft's results are all in.
 
 Exit status: 0 on success, 1 when an identity fails, 2 for bad input (one line
 on stderr naming the file, the key and the problem; nothing is written).
@@ -22,19 +27,22 @@ from __future__ import annotations
 import argparse
 import atexit
 import contextlib
+import dataclasses
 import gc
 import sys
 import tempfile
 import time
+import traceback
 from collections.abc import Iterator
 from pathlib import Path
 
 import numpy as np
-from marine_ph.derivations import Vessel, VesselError, derive, load_vessel
-from marine_ph.derivations.identities import Samples, run_catalog, run_errata
+from marine_ph.derivations import Model, Vessel, VesselError, derive, identity_rows_integral, load_vessel
+from marine_ph.derivations.identities import CATALOG, Identity, Result, Samples, run_catalog, run_errata
+from marine_ph.derivations.identity_samples import control_samples
 from marine_ph.derivations.vessel import NAME_PATTERN
 
-from . import report
+from . import report, workers
 from .output import replace_tree, write_atomic
 
 DEFAULT_VESSELS = "vessels"
@@ -59,6 +67,16 @@ def _sympy_workload() -> Iterator[None]:
         yield
     finally:
         gc.set_threshold(*before)
+
+
+def _positive(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        value = 0
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"expected a positive integer, got {text!r}")
+    return value
 
 
 def _progress(name: str, stage: str, message: str) -> None:
@@ -86,54 +104,157 @@ def _load_all(paths: list[str]) -> list[Vessel]:
     return vessels
 
 
-def _pipeline(vessels: list[Vessel], docs: Path, print_tables: bool, generated: Path | None) -> int:
-    """Derive, check and report every vessel; with ``generated``, also write generated/<name>/ for those that pass."""
+@dataclasses.dataclass
+class _Outcome:
+    """What one craft's run gives the writer: its log lines (stream, text) and outputs, nothing written yet."""
+
+    name: str
+    log: list[tuple[str, str]]
+    report: tuple[Path, str]
+    failed: bool
+    files: dict[str, str | bytes] | None = None
+
+
+class _Log:
+    """The log of one craft: printed as it comes when ``live``, else kept for the parent process to print."""
+
+    def __init__(self, live: bool):
+        self.live = live
+        self.lines: list[tuple[str, str]] = []
+
+    def __call__(self, text: str, stream: str = "out") -> None:
+        if self.live:
+            _emit(stream, text)
+        else:
+            self.lines.append((stream, text))
+
+    def progress(self, name: str, stage: str, message: str) -> None:
+        self(f"[{name}] {stage:<10} {message}")
+
+
+def _emit(stream: str, text: str) -> None:
+    print(text, file=sys.stderr if stream == "err" else sys.stdout, flush=True)
+
+
+def _codegen(model: Model) -> tuple[dict[str, str | bytes], dict[str, dict[str, int]], float]:
     from .generate import generate_files, summary
 
-    failures = 0
-    written = 0
-    for v in vessels:
-        t0 = time.perf_counter()
-        model = derive(v)
-        _progress(v.name, "derive", f"{v.dof} DOF, {len(model.functions)} functions ({time.perf_counter() - t0:.1f} s)")
-        t1 = time.perf_counter()
-        samples = Samples(model)
+    t0 = time.perf_counter()
+    files = generate_files(model)
+    return files, summary(model), time.perf_counter() - t0
+
+
+#: The rows of the catalog that the second process of one craft runs beside the code generation (with
+#: ``--jobs`` 2 or more): the integral extension, which shares the least with the other rows, so that the two
+#: processes take about the same time (for a 6-DOF craft, about the code generation plus these rows against
+#: the rest of the catalog and the errata).
+SECOND_LANE_ROWS = identity_rows_integral.ROWS
+
+
+def _second_lane(model: Model, samples: Samples, rows: list[Identity], with_code: bool) -> tuple[list[Result], tuple | None, str | None]:
+    """Catalog ``rows``, then the code (the second process of one craft). The code's failure is kept apart,
+    for the parent to raise only when the catalog passed (a failed catalog skips the code generation)."""
+    results = run_catalog(model, samples, rows)
+    if not with_code:
+        return results, None, None
+    try:
+        return results, _codegen(model), None
+    except Exception as err:  # noqa: BLE001 - reported by the parent when the code is wanted
+        return results, None, f"{type(err).__name__}: {err}\n\ntraceback of the worker process:\n{traceback.format_exc()}"
+
+
+def _run_vessel(v: Vessel, docs: Path, print_tables: bool, generated: Path | None, log: _Log, lanes: bool) -> _Outcome:
+    """Derive, check and, with ``generated``, generate one craft; with ``lanes``, a forked child runs
+    :data:`SECOND_LANE_ROWS` and the code generation while this process runs the other rows and the errata."""
+    t0 = time.perf_counter()
+    model = derive(v)
+    log.progress(v.name, "derive", f"{v.dof} DOF, {len(model.functions)} functions ({time.perf_counter() - t0:.1f} s)")
+    t1 = time.perf_counter()
+    samples = Samples(model)
+    if lanes:
+        control_samples(samples)  # drawn and evaluated once, for both processes
+        catalog = list(CATALOG)
+        second_ids = {id(r) for r in SECOND_LANE_ROWS}
+        mine = [r for r in catalog if id(r) not in second_ids]
+        theirs = [r for r in catalog if id(r) in second_ids]
+        second = workers.start(lambda: _second_lane(model, samples, theirs, generated is not None), f"{v.name}: identities and code generation")
+        try:
+            own = iter(run_catalog(model, samples, mine))
+            errata = run_errata(model, samples)
+        except BaseException:
+            second.stop()
+            raise
+        other, code, code_error = second.result()
+        other_iter = iter(other)
+        results = [next(other_iter) if id(r) in second_ids else next(own) for r in catalog]
+        t_catalog = time.perf_counter() - t1
+    else:
         results = run_catalog(model, samples)
         errata = run_errata(model, samples)
-        target = docs / "identities" / f"{v.name}.md"
-        write_atomic(target, report.markdown(model, results, errata))
-        passed = sum(r.passed for r in results)
-        confirmed = sum(r.error > r.tolerance for r in errata)
-        _progress(
-            v.name,
-            "identities",
-            f"{passed}/{len(results)} pass, {confirmed}/{len(errata)} errata confirmed -> {target} "
-            f"({time.perf_counter() - t1:.1f} s)",
-        )
-        if print_tables:
-            print(report.table(results))
-        for r in results:
-            if not r.passed:
-                print(f"[{v.name}] FAIL {r.id}: {r.statement} (error {r.error:.3g} > {r.tolerance:.0e})", file=sys.stderr)
-        for r in errata:
-            if not r.error > r.tolerance:
-                # the corrected form is what is generated; a printed form that happens to hold for this
-                # craft (e.g. E3 for equal surge and sway mass) is worth a note, not a reason to refuse
-                print(f"[{v.name}] note: erratum {r.id} does not show for this craft (printed form off by {r.error:.3g})")
-        failed = passed < len(results)
-        failures += failed
-        if generated is None:
-            continue
-        if failed:
-            _progress(v.name, "codegen", "skipped: a wrong controller that compiles is worse than none")
-            continue
-        t2 = time.perf_counter()
-        files = generate_files(model)
-        replace_tree(generated / v.name, files)
-        written += len(files)
-        ops = summary(model)
-        _progress(v.name, "codegen", f"{len(files)} files -> {generated / v.name} ({time.perf_counter() - t2:.1f} s)")
-        print(f"[{v.name}] {'operations after CSE':<10} " + ", ".join(f"{k} {c['total']}" for k, c in ops.items()))
+        t_catalog = time.perf_counter() - t1
+        code, code_error = None, None
+    target = docs / "identities" / f"{v.name}.md"
+    report_text = report.markdown(model, results, errata)
+    passed = sum(r.passed for r in results)
+    confirmed = sum(r.error > r.tolerance for r in errata)
+    log.progress(
+        v.name,
+        "identities",
+        f"{passed}/{len(results)} pass, {confirmed}/{len(errata)} errata confirmed -> {target} ({t_catalog:.1f} s)",
+    )
+    if print_tables:
+        log(report.table(results))
+    for r in results:
+        if not r.passed:
+            log(f"[{v.name}] FAIL {r.id}: {r.statement} (error {r.error:.3g} > {r.tolerance:.0e})", "err")
+    for r in errata:
+        if not r.error > r.tolerance:
+            # the corrected form is what is generated; a printed form that happens to hold for this
+            # craft (e.g. E3 for equal surge and sway mass) is worth a note, not a reason to refuse
+            log(f"[{v.name}] note: erratum {r.id} does not show for this craft (printed form off by {r.error:.3g})")
+    failed = passed < len(results)
+    outcome = _Outcome(v.name, log.lines, (target, report_text), failed)
+    if generated is None:
+        return outcome
+    if failed:
+        log.progress(v.name, "codegen", "skipped: a wrong controller that compiles is worse than none")
+        return outcome
+    if code_error is not None:
+        raise workers.WorkerError(f"{v.name}: code generation: {code_error}")
+    files, ops, t_code = code if code is not None else _codegen(model)
+    outcome.files = files
+    log.progress(v.name, "codegen", f"{len(files)} files -> {generated / v.name} ({t_code:.1f} s)")
+    log(f"[{v.name}] {'operations after CSE':<10} " + ", ".join(f"{k} {c['total']}" for k, c in ops.items()))
+    return outcome
+
+
+def _pipeline(vessels: list[Vessel], docs: Path, print_tables: bool, generated: Path | None, jobs: int = 1) -> int:
+    """Derive, check and report every vessel; with ``generated``, also write generated/<name>/ for those that pass.
+
+    With ``jobs`` > 1: one craft runs its catalog beside its code generation (two processes); several craft
+    run side by side, at most ``jobs`` at a time, the largest first. Either way each craft's log is printed
+    and its outputs are written in the order of ``vessels``, once its results are in: the same log lines
+    (but for the times) and the same bytes as the serial run (``jobs`` 1).
+    """
+    failures = 0
+    written = 0
+    parallel = jobs > 1 and len(vessels) > 1
+
+    def task(v: Vessel):  # noqa: ANN202 - returns the craft's runner
+        return lambda: _run_vessel(v, docs, print_tables, generated, _Log(live=not parallel), lanes=jobs > 1 and not parallel)
+
+    tasks = [(f"{v.name}: derivation, identities and code generation", task(v)) for v in vessels]
+    largest_first = sorted(range(len(vessels)), key=lambda i: (-vessels[i].dof, i))
+    for outcome in workers.ordered(tasks, jobs if parallel else 1, largest_first):
+        if parallel:
+            for stream, text in outcome.log:
+                _emit(stream, text)
+        target, text = outcome.report
+        write_atomic(target, text)
+        failures += outcome.failed
+        if generated is not None and outcome.files is not None:
+            replace_tree(generated / outcome.name, outcome.files)
+            written += len(outcome.files)
     tail = f", {written} generated files written" if generated is not None else ""
     print(f"summary: {len(vessels)} vessel(s), {'all identities pass' if not failures else f'{failures} with failures'}{tail}")
     return 1 if failures else 0
@@ -232,6 +353,11 @@ def main(argv: list[str] | None = None) -> int:
             cmd.add_argument("--docs", help="folder of the identity reports DOCS/identities/<name>.md (default: docs beside OUT)")
         else:
             cmd.add_argument("--docs", default="docs", help="folder of the identity reports DOCS/identities/<name>.md (default: docs)")
+        cmd.add_argument(
+            "--jobs",
+            type=_positive,
+            help=f"worker processes (default: ${workers.JOBS_ENV}, else one per core, at most {workers.MAX_DEFAULT_JOBS}; 1: all in one process)",
+        )
     sim = sub.add_parser("simulate", help="simulate both tracking controllers and write docs/figures/<name>/")
     sim.add_argument("vessels", nargs="*", help=f"vessel files (default: {DEFAULT_VESSELS}/*.yaml)")
     sim.add_argument("--docs", default="docs", help="documentation folder for the figures (default: docs)")
@@ -256,7 +382,14 @@ def main(argv: list[str] | None = None) -> int:
         if args.command in ("import-uuv", "import-coefficients"):
             return _import(args.command, args.source_file, args.name, Path(args.dir), args.force)
         vessels = _load_all(args.vessels)
+        jobs = 1
+        if args.command in ("generate", "identities"):
+            jobs = args.jobs if args.jobs is not None else workers.default_jobs()
+            jobs = jobs if workers.can_fork() else 1
     except VesselError as err:
+        print(f"error: {err}", file=sys.stderr)
+        return 2
+    except ValueError as err:  # a malformed MARINE_PH_JOBS
         print(f"error: {err}", file=sys.stderr)
         return 2
     for v in vessels:
@@ -266,7 +399,7 @@ def main(argv: list[str] | None = None) -> int:
             return _simulate(vessels, Path(args.docs))
         out = Path(args.out) if args.command == "generate" else None
         docs = Path(args.docs) if args.docs is not None else out.parent / "docs"
-        return _pipeline(vessels, docs, print_tables=args.command == "identities", generated=out)
+        return _pipeline(vessels, docs, print_tables=args.command == "identities", generated=out, jobs=jobs)
 
 
 def _simulate(vessels: list[Vessel], docs: Path) -> int:

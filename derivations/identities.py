@@ -45,11 +45,15 @@ CATALOG: list[Identity] = [*identity_rows_model.ROWS, *identity_rows_structure.R
 ERRATA: list[Erratum] = list(identity_rows_errata.ROWS)
 
 
-def run_catalog(model: Model, samples: Samples | None = None) -> list[Result]:
-    """Run every identity of the catalog on ``model``."""
+def run_catalog(model: Model, samples: Samples | None = None, rows: list[Identity] | None = None) -> list[Result]:
+    """Run every identity of the catalog (or the ``rows`` given, in their order) on ``model``.
+
+    A row's result does not depend on the rows run before it (each draws from the same seeded
+    samples, and what is cached is what a fresh computation gives), so the catalog may be run in parts.
+    """
     s = samples or Samples(model)
     out = []
-    for ident in CATALOG:
+    for ident in CATALOG if rows is None else rows:
         err, detail = ident.check(model, s)
         out.append(Result(ident.id, ident.statement, ident.method, err, ident.tolerance, detail))
     return out
