@@ -82,44 +82,56 @@ BEFORE_DATE = "commit 5452aa5, measured 2026-12-16, its runs interleaved with ru
 FINDINGS = """\
 ### Where the time goes
 
-Profile (cProfile, and process CPU time per stage) of `marine-ph generate vessels/rexrov.yaml`, the largest craft, before
-the changes (about 23 s of CPU): the identity catalog took about half, the code generation about 9 s, the derivation 2 s.
+Profile (cProfile, and process CPU time per stage and per catalog row) of `marine-ph generate vessels/rexrov.yaml`, the
+largest craft, with the 49-row catalog, before the changes of this section's last list (about 17.8 s of CPU on the loaded
+machine): start-up 1.2 s, derivation 1.8 s, identity catalog 11.9 s, code generation and test vectors about 4 s, one stage
+after the other on one core.
 
-- **Compiling expressions for numerical evaluation** dominated: 128 `sympy.lambdify(..., cse=True)` calls (the catalog's NumPy
-  evaluation and the mpmath reference of the 40-digit test vectors) covered only 48 distinct expression lists. Several model
-  functions were compiled up to three times, and the mpmath reference ran SymPy's `cse` again on expressions the catalog had
-  already reduced. SymPy's `cse` and lambdify's printers were most of that time; lambdify also walked every expression tree
-  once more for implemented functions and printed every small expression again for a docstring.
-- **The Jacobian of the closed-loop virtual system** (`Matrix.jacobian`, 144 entries per frame) took about 4 s: SymPy's
-  `Derivative` recomputes the free symbols of every subtree and walks every result, at every node of every call, and the
-  entries share large subexpressions.
-- **The interpreter**: SymPy's cache (1000 entries per cached function by default) evicted a working set of about 60 000
-  entries; the garbage collector traversed the large graph of live expressions again and again; the final collection at
-  exit took about 1.5 s.
-- The code printers evaluated the same constants at 40 digits (`sp.N`) about 43 000 times.
-- Not significant: drawing the samples (200 points), evaluating the 40-digit reference at the test points (about 0.3 s),
-  the numerical checks themselves and the proofs of the rates.
+- **The integral extension's rows** took 5.4 s of the catalog, 3 s of it SymPy's `Matrix.jacobian` of the extended virtual
+  system (18 x 18 entries per frame), which the structured Jacobian of the plain virtual loop did not yet cover.
+- **Compiling expressions for numerical evaluation** is most of the rest: about 66 distinct expression lists, each reduced
+  once by SymPy's `cse` (about 3.7 s) and printed by lambdify (about 3 s); no list is compiled twice, and no single list
+  dominates (the largest, the closed-loop virtual system, about 0.7 s).
+- **Start-up** imported `scipy.integrate` (0.5 s) for the simulation, which `generate` never runs.
+- The catalog, the errata and the code generation ran in sequence, although they only share the derived model (and the
+  reduced expressions of the model functions, which both the catalog and the 40-digit reference evaluate).
+- Not significant: drawing the samples (200 points), evaluating the 40-digit reference at the test points, the numerical
+  checks themselves and the proofs of the rates.
 
 ### What changed
 
-The outputs are unchanged byte for byte (`make generate` leaves generated/ and docs/identities/ as they were), and every
-row of the catalog runs the same check, at the same samples, with the same tolerance and report text.
+The outputs are unchanged byte for byte (`make generate` leaves generated/ and docs/identities/ as they were, with
+`--jobs 1` and `--jobs 2` alike), and every row of the catalog runs the same check, at the same samples, with the same
+tolerance and report text.
+
+Earlier (the "before" column against commit 5452aa5):
 
 - derivations/numeric.py memoises SymPy's `cse` per expression list and the compiled NumPy function per expression and
-  arguments; the mpmath reference (codegen/reference.py) takes the same memoised `cse`, so each list is reduced once and
-  the printed code is the one lambdify printed before. lambdify skips the implemented-function scan (there are none) and the
-  docstring.
-- derivations/differentiation.py computes the virtual loop's Jacobian with SymPy's own derivative rules (sum, Leibniz,
-  power and chain rule, with the same constructors in the same order), memoised per subexpression: the entries are SymPy's
-  (tests/test_differentiation.py compares them with `Matrix.jacobian`).
-- codegen/printing.py memoises the 40-digit value of a constant.
-- SymPy's cache holds 100 000 entries per function (derivations/__init__.py sets `SYMPY_CACHE_SIZE` unless it is set); the
+  arguments; the mpmath reference (codegen/reference.py) takes the same memoised `cse`. lambdify skips the
+  implemented-function scan (there are none) and the docstring.
+- derivations/differentiation.py computes the virtual loop's Jacobian with SymPy's own derivative rules, memoised per
+  subexpression: the entries are SymPy's (tests/test_differentiation.py compares them with `Matrix.jacobian`).
+- codegen/printing.py memoises the 40-digit value of a constant; SymPy's cache holds 100 000 entries per function; the
   command line raises the collector's thresholds while it works and freezes the heap at exit.
 
-What remains is mostly SymPy's `cse` and printing of the roughly 50 distinct expression lists of the catalog and the 24
-programs of the code generators, and the symbolic derivation. The common subexpressions and the printed order of the
-operations fix the floating-point evaluation, and with it the reported errors (two significant digits of rounding error),
-so they are kept as they are; rexrov, with a full added-mass matrix and quadratic damping, has the largest expressions.
+Then:
+
+- The integral extension's Jacobian (derivations/integral.py) goes through derivations/differentiation.py as well
+  (tests/test_differentiation.py compares it with `Matrix.jacobian` on open_frame_uuv and rexrov, both frames): rexrov's
+  catalog from about 11.9 s to 8.9 s of CPU.
+- `scipy.integrate` is imported where the simulation integrates.
+- `marine-ph generate` and `identities` work in two processes by default (`--jobs`, codegen/workers.py): for one craft,
+  a child forked after the derivation runs the integral extension's rows and the code generation while the parent runs the
+  other rows and the errata (the control samples are drawn before the fork, for both); several craft run side by side, the
+  largest first. The parent prints the logs and writes the outputs in the order given, once a craft's results are all in.
+  The two processes recompute some reduced expressions that one process shares, so the CPU time of one craft grows by
+  about a tenth while its wall time shrinks to the longer of the two processes.
+
+What remains is SymPy's `cse` and printing of the catalog's expression lists and of the 24 programs of the code
+generators, and the symbolic derivation, which runs before the fork. The common subexpressions and the printed order of
+the operations fix the floating-point evaluation, and with it the reported errors (two significant digits of rounding
+error), so they are kept as they are; rexrov, with a full added-mass matrix and quadratic damping, has the largest
+expressions.
 """
 
 
@@ -150,14 +162,25 @@ def section(rows: list[dict], meta: dict, casadi_build: dict[str, float] | None 
         "validate the file, derive both models and both controllers, run the identity catalog (every row, 200 points per "
         "numerical identity, the proofs of the rates), write every backend and the 40-digit test vectors. Each run is a fresh "
         "process writing into a temporary folder; the figures are medians over the runs: wall time, and CPU time (user + system "
-        "of the process, from `wait4`). The goal is at most 10 s wall for every 6-DOF craft. The machine is shared (2 cores): "
+        "of the process and of the worker processes it forks and reaps, from `wait4`). The goal is at most 10 s wall for every "
+        "6-DOF craft. The machine is shared (2 cores): "
         "under load the wall time includes waiting for a core, so the CPU time is the steadier figure."
     )
     if not rows:
         L += ["\nNot measured in this run (quick run).\n", END]
         return L
+    load = f"load average {meta.get('load', '?')} at the start" + (f" and {meta['load_end']} at the end" if "load_end" in meta else "")
+    busy = max(float(meta.get("load", 0) or 0), float(meta.get("load_end", 0) or 0)) > 2.0
     L.append(
-        f"Measured {meta.get('date', '')}, {meta.get('repeats', '?')} runs per craft, load average at start {meta.get('load', '?')}. "
+        f"Measured {meta.get('date', '')}, {meta.get('repeats', '?')} runs per craft, {load}"
+        + (
+            " (other jobs kept both cores busy, so each process waited for a core: the wall times are pessimistic, "
+            "the CPU times inflated by the contention less)"
+            if busy
+            else ""
+        )
+        + (f"; `marine-ph generate` with its default `--jobs {meta['jobs']}`" if "jobs" in meta else "")
+        + ". "
         f"\"before\": the same measurement of the toolchain before the changes below ({BEFORE_DATE}). The catalog has grown "
         "since: 34 rows per craft then, 49 now (the structured time derivatives and the integral extension, each row with its "
         "proof or samples), so the columns compare a smaller set of checks with the present one.\n"
@@ -226,11 +249,14 @@ def main(argv: list[str]) -> int:
         meta, rows = saved["meta"], saved["rows"]
     else:
         paths = [Path(p) for p in args.vessels] or sorted((ROOT / "vessels").glob("*.yaml"))
-        meta = {"date": time.strftime("%Y-%m-%d"), "load": f"{os.getloadavg()[0]:.2f}", "repeats": args.repeats}
+        from marine_ph.codegen.workers import default_jobs
+
+        meta = {"date": time.strftime("%Y-%m-%d"), "load": f"{os.getloadavg()[0]:.2f}", "repeats": args.repeats, "jobs": default_jobs()}
         rows = []
         for p in paths:
             print(f"[gen-time] {p.stem}", flush=True)
             rows.append(measure(p.resolve(), args.repeats))
+        meta["load_end"] = f"{os.getloadavg()[0]:.2f}"
     if args.json:
         Path(args.json).write_text(json.dumps({"meta": meta, "rows": rows}, indent=1) + "\n")
     out = Path(args.out)
