@@ -338,22 +338,31 @@ def report(results: list[dict], loop: dict, derive_txt: str, per_fn_txt: str, qu
     L.extend(closed_loop_section(loop))
     add("## Findings\n")
     ratios = [
-        (r["name"], fn, r["instr"][f"ours|{fn}|double"] / r["instr"][f"casadi|{fn}|double"]) for r in results for fn in casadi_peer.FUNCTIONS
+        (r["name"], fn, p, r["instr"][f"ours|{fn}|{p}"] / r["instr"][f"casadi|{fn}|{p}"])
+        for r in results
+        for fn in casadi_peer.FUNCTIONS
+        for p in ("double", "float")
     ]
     laws = [x for x in ratios if x[1].startswith("tau")]
-    met = [x for x in ratios if x[2] <= GOAL]
+    missed = [x for x in laws if x[3] > GOAL]
+    checks = [
+        r["instr"][key] - r["arith_instr"][key]
+        for r in results
+        for key in (f"ours|{fn}|{p}" for fn in ("tau_body", "tau_inertial") for p in ("double", "float"))
+        if key in r["arith_instr"]
+    ]
+    miss_txt = "; ".join(f"{v} {fn} {p} {x:.2f}" for v, fn, p, x in missed) or "none"
     add(
-        f"- **Goal ours <= {GOAL} x CasADi's instructions: {'met' if len(met) == len(ratios) else 'missed'}** "
-        f"({len(met)} of {len(ratios)} double cases). For the laws, ours/CasADi is "
-        f"{min(x[2] for x in laws):.2f} to {max(x[2] for x in laws):.2f} in double. "
-        "Where the instructions go (callgrind_annotate on the generated tau_body): the argument checks are the column \"of which checks\" "
-        "(a law checks 5n + 3n^2 inputs for NaN/inf, 39 for 3 DOF and 138 for 6 DOF, about 7 instructions each, "
-        "then its n results); "
-        "sincos (gcc already fuses sin and cos of one angle into one glibc sincos call, in the generated code and in CasADi's alike) "
-        "costs about 120 to 136 instructions per angle; the rest is arithmetic. After the checks the generated arithmetic is within a few percent of CasADi's "
-        "(the same count of add/mul after CSE: e.g. rexrov tau_body 385 add, 450 mul against CasADi's 388 add/sub, 456 mul). So "
-        "0.7 x CasADi is out of reach while the public API validates every input: it would need the generated arithmetic to be 30 % "
-        "below a peer that already has the same operation count, plus the checks for free.\n"
+        f"- **Goal: both laws <= {GOAL} x CasADi's instructions, double and float: {'met' if not missed else 'missed'}** "
+        f"({len(laws) - len(missed)} of {len(laws)} law cases; missed: {miss_txt}). For the laws, ours/CasADi is "
+        f"{min(x[3] for x in laws):.2f} to {max(x[3] for x in laws):.2f}. "
+        f"The argument checks of a law cost {min(checks):.0f} to {max(checks):.0f} instructions per call (the column \"checks\"): "
+        "the NULL tests, the pose, the pitch and the n outputs on the fast path, every other input only on the slow path "
+        "(docs/codegen.md, \"Argument checks\"); a scan of every input had cost about 300 (3 DOF) and 1030 (6 DOF). "
+        "sincos (gcc fuses sin and cos of one angle into one glibc sincos call, in the generated code and in CasADi's alike) "
+        "costs about 120 to 136 instructions per angle, and the call makes gcc keep the law's seven pointer arguments in "
+        "callee-saved registers (six pushes and pops); CasADi's entry point takes two pointer arrays. A 3-DOF law has one "
+        "angle, so those fixed costs weigh most there.\n"
         "- Input loading in the C generator: each input element is loaded just before the first statement that reads it "
         "(codegen/backends/c/render.py), not all at the top: loading the 3n^2 gains first made gcc spill them to the stack "
         "and read them back. Measured on 2026-12-13 (same harness, "
@@ -368,7 +377,8 @@ def report(results: list[dict], loop: dict, derive_txt: str, per_fn_txt: str, qu
         "750 -> 653 and tau_inertial 903 -> 813 instructions per call, rexrov tau_body 3124 -> 2589 and tau_inertial "
         "5206 -> 4720 (double, gcc -O2), still 1.1 to 1.3 x CasADi. But cppcheck 2.10's value flow then took 2 min 15 s on "
         "rexrov.c instead of 24 s (also with one short statement per term), which would add minutes to make test's "
-        "analysis; the probe waits for a form the analyser handles.\n"
+        "analysis. The present checks test n outputs instead of every input, after one early test of the pose that keeps "
+        "cppcheck's time as it was (docs/codegen.md).\n"
         "- In float, CasADi's `casadi_real=float` code still calls the double libm (sin, cos, floor) and converts, so the generated "
         "float code (sinf, cosf) wins there; SymForce's float C++ uses the float overloads.\n"
     )
