@@ -16,6 +16,14 @@ until the request exceeds what the thrusters can give) with the allocator and wi
 - error_norm_thrusters.png: V(t)/V(0) with thrusters against the certified envelope, saturation shaded;
 - saturation.png: allocator against clipped pseudo-inverse in the saturating scenario (force error, direction
   error, tracking error).
+
+Integral action (derivations.disturbance_sim, docs/integral-action.md), for every vessel:
+- integral_disturbance.png: |eta~|_2 of the plain and the integral law (both frames) on the scenario under a constant
+  force in {n} (with the certified error bound of Lemma 2) and under a constant current; the plain law's offset in
+  the legend.
+For a vessel with an ``actuators`` section, also:
+- anti_windup.png: the body-frame integral law through the allocator and the thrusters in a saturating scenario
+  under the constant force, without and with conditional integration.
 """
 
 from __future__ import annotations
@@ -34,6 +42,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from marine_ph.derivations.actuation import Actuation, derive_actuation  # noqa: E402
 from marine_ph.derivations.certificates import rates  # noqa: E402
+from marine_ph.derivations.disturbance_sim import SETTLED, AntiWindupRun, DisturbanceRun, run_anti_windup, run_disturbance, windup_initial_error  # noqa: E402
 from marine_ph.derivations.kinematics import ANGLE_MASK, ETA_NAMES, NU_NAMES  # noqa: E402
 from marine_ph.derivations.model import Model  # noqa: E402
 from marine_ph.derivations.simulation import ClosedLoop, Run, duration_for, scenario, simulate  # noqa: E402
@@ -403,6 +412,121 @@ def _thruster_runs(
     }
     return nominal, saturating, error, scale
 
+LAW_STYLE = {"plain": "--", "integral": "-"}
+WINDUP_COLORS = {"free": "tab:red", "conditional": "tab:green"}
+WINDUP_LABELS = {"free": "integrator free (no anti-windup)", "conditional": "conditional integration"}
+
+
+def _vector(v: np.ndarray) -> str:
+    return "[" + ", ".join(f"{x:.3g}" for x in v) + "]"
+
+
+def integral_disturbance_figure(m: Model, runs: dict[tuple[str, str], DisturbanceRun], subtitle: str) -> bytes:
+    """|eta~|_2 of the plain and the integral law, both frames, under the constant force (top, with the certified
+    bound) and under the current (bottom)."""
+    fig, axes = plt.subplots(2, 1, figsize=(13, 9), sharex=True)
+    for ax, kind in zip(axes, ("force", "current")):
+        floor, top = np.inf, 0.0
+        for frame in ("body", "inertial"):
+            run = runs[(kind, frame)]
+            for law in ("plain", "integral"):
+                y = run.norm[law]
+                label = f"{law} law, {frame} frame: offset {run.offset[law]:.3g}"
+                lw = 2.4 if frame == "body" else 1.3
+                ax.semilogy(run.t, y, color=COLORS[frame], ls=LAW_STYLE[law], lw=lw, label=label)
+                floor, top = min(floor, float(y[y > 0].min())), max(top, float(y.max()))
+            if run.bound is not None:
+                label = rf"certified bound $V(0)\,e^{{-\beta_I t}}/\sqrt{{\lambda_{{min}}(\Pi)}}$, {frame}, $\beta_I$ = {run.beta_I:.2g} 1/s"
+                ax.semilogy(run.t, run.bound, color=COLORS[frame], ls=":", lw=1.5, label=label)
+                top = max(top, float(run.bound.max()))
+        ax.set_ylim(max(1e-11, 0.3 * floor), 3 * top)
+        ax.set_ylabel(r"$|\tilde\eta|_2$ [m, rad]")
+        ax.grid(alpha=0.3, which="both")
+        ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8, frameon=False)
+    force, current = runs[("force", "body")], runs[("current", "body")]
+    axes[0].set_title(
+        f"constant force in {{n}}, w = {_vector(force.disturbance)} (N, N m; 20 % of the largest steady force and yaw moment)\n"
+        f"offset: max $|\\tilde\\eta|_2$ over the last {force.window:g} s; the bound is Lemma 2's, for the integral law",
+        fontsize=9,
+    )
+    axes[1].set_title(
+        f"irrotational current constant in {{n}}, $V_c$ = {_vector(current.disturbance)} m/s (half the reference speed)\n"
+        "not a constant force in {n}: no certified bound; offset over the same window",
+        fontsize=9,
+    )
+    axes[1].set_xlabel("time [s]")
+    fig.suptitle(f"{m.vessel.name}: tracking error of the plain and the integral law under disturbances\n{subtitle}", fontsize=10)
+    fig.tight_layout()
+    return _png(fig)
+
+
+def anti_windup_figure(m: Model, run: AntiWindupRun, subtitle: str) -> bytes:
+    """The integral law through the allocator and the thrusters, without and with conditional integration: |eta~|_2
+    (top) and the integral's force error |Ki z - w|_2 (bottom), saturation of the run with conditional integration shaded."""
+    fig, axes = plt.subplots(2, 1, figsize=(9, 8.5), sharex=True)
+    sat = run.saturated["conditional"]
+    for ax in axes:
+        for a, b in _intervals(run.t, sat):
+            ax.axvspan(a, b, color=SATURATING_COLOR, alpha=SATURATION_ALPHA, lw=0)
+    for key in ("free", "conditional"):
+        lw = 2.4 if key == "free" else 1.5
+        label = rf"{WINDUP_LABELS[key]}: $|\tilde\eta|_2$ < {SETTLED:g} from t = {run.settling[key]:.0f} s, end {run.final[key]:.2g}"
+        axes[0].semilogy(run.t, run.norm[key], color=WINDUP_COLORS[key], lw=lw, label=label)
+        axes[1].semilogy(run.t, run.z_error[key], color=WINDUP_COLORS[key], lw=lw, label=f"{WINDUP_LABELS[key]}: peak {run.peak_z_error[key]:.3g}")
+    axes[0].axhline(SETTLED, color="0.4", ls=":", lw=1.0)
+    axes[0].plot([], [], color=SATURATING_COLOR, alpha=0.4, lw=6, label="allocator saturated (conditional integration)")
+    axes[0].set_ylabel(r"$|\tilde\eta|_2$ [m, rad]")
+    axes[1].set_ylabel(r"$|K_i z - w|_2$ [N, N m]")
+    axes[1].set_xlabel("time [s]")
+    axes[0].set_title("tracking error", fontsize=9)
+    axes[1].set_title(r"integral's force error ($K_i z = w$ at the steady state)", fontsize=9)
+    for ax in axes:
+        ax.grid(alpha=0.3, which="both")
+        ax.legend(loc="upper right", fontsize=8)
+    share = 100 * float(sat.mean())
+    note = f"saturated {share:.0f} % of the time; while saturated, the components of z in {{n}}\nfed by a saturated body component are frozen ($\\dot z_j$ = 0)"
+    if not run.fully_actuated:
+        act = derive_actuation(m.vessel)
+        assert act is not None
+        note += f"\nrank B = {act.rank} < {act.dof}: the fully actuated laws are not realizable with these actuators"
+    axes[1].text(0.01, 0.03, note, transform=axes[1].transAxes, ha="left", va="bottom", fontsize=8, bbox={"boxstyle": "round", "fc": "white", "ec": "0.6"})
+    fig.suptitle(f"{m.vessel.name}: anti-windup of the body-frame integral law through the allocator and the thrusters\n{subtitle}", fontsize=10)
+    fig.tight_layout()
+    return _png(fig)
+
+
+def _integral_runs(m: Model, act: Actuation | None, allocate: Allocator | None, progress: Callable[[str], None]) -> dict[str, bytes]:
+    """The disturbance runs of both laws and frames, and (with thrusters) the anti-windup runs; their figures."""
+    traj = scenario(m.vessel.simulation, m.dof)
+    runs: dict[tuple[str, str], DisturbanceRun] = {}
+    for kind in ("force", "current"):
+        for frame in ("body", "inertial"):
+            started = time.perf_counter()
+            run = runs[(kind, frame)] = run_disturbance(m, frame, kind)
+            progress(
+                f"{kind}, {frame} frame: plain-law offset {run.offset['plain']:.3g}, integral law {run.offset['integral']:.2g} "
+                f"(max |eta~|_2 over the last {run.window:g} s of {run.t[-1]:.0f} s; {time.perf_counter() - started:.0f} s)"
+            )
+    subtitle = f"{traj.title}; initial error {list(m.vessel.simulation.initial_error)} (m, rad), starting at rest, z(0) = 0"
+    out = {"integral_disturbance.png": integral_disturbance_figure(m, runs, subtitle)}
+    if act is not None:
+        assert allocate is not None
+        error, scale = windup_initial_error(m, act)
+        started = time.perf_counter()
+        aw = run_anti_windup(m, act, allocate, error)
+        free, cond = "free", "conditional"
+        progress(
+            f"anti-windup (x{scale:g}): peak |Ki z - w| {aw.peak_z_error[free]:.3g} free, {aw.peak_z_error[cond]:.3g} conditional; "
+            f"|eta~|_2 < {SETTLED:g} from t = {aw.settling[free]:.0f} s free, {aw.settling[cond]:.0f} s conditional "
+            f"({time.perf_counter() - started:.0f} s)"
+        )
+        sub = (
+            f"{traj.title}; constant force w = {_vector(aw.disturbance)} in {{n}} (N, N m)\n"
+            f"horizontal initial position error x{scale:g}: {_vector(error)} (m, rad), at rest, z(0) = 0"
+        )
+        out["anti_windup.png"] = anti_windup_figure(m, aw, sub)
+    return out
+
 
 def simulate_vessel(m: Model, docs: Path, progress: Callable[[str], None], allocate: Allocator | None = None) -> list[str]:
     """Run both controllers on the vessel's scenario and write docs/figures/<name>/; returns the file names.
@@ -461,5 +585,6 @@ def simulate_vessel(m: Model, docs: Path, progress: Callable[[str], None], alloc
         label = f"horizontal position error x{scale:g}, {_saturated_text(saturating['allocator'])}"
         files["error_norm_thrusters.png"] = thruster_error_figure(m, nominal, saturating["allocator"], betas, label)
         files["saturation.png"] = saturation_figure(m, act, saturating, betas["body"], sat_subtitle)
+    files.update(_integral_runs(m, act, allocate, progress))
     replace_tree(docs / "figures" / v.name, files)
     return sorted(files)
