@@ -31,11 +31,13 @@ def test_bench_quick_writes_the_report_with_every_peer(tmp_path: Path) -> None:
     assert str(tmp_path) in proc.stdout
     for fn in FUNCTIONS:
         for precision in ("double", "float"):
-            row = re.search(rf"^\| open_frame_uuv \| {fn} \| {precision} \| (\d+) \| (\d+) \| (\d+) \| (\d+) \| ([\d.]+) \| ([\d.]+) \|", report, re.M)
-            assert row, f"no instruction row with ours, checks, CasADi and SymForce for {fn} {precision}"
-            ours, checks, casadi, symforce = (int(row.group(k)) for k in range(1, 5))
-            assert 0 < checks < ours and casadi > 0 and symforce > 0
-            assert abs(float(row.group(5)) - ours / casadi) < 0.01
+            row = re.search(
+                rf"^\| open_frame_uuv \| {fn} \| {precision} \| (\d+) \| (\d+) \| (\d+) \| (\d+) \| (\d+) \| ([\d.]+) \| ([\d.]+) \|", report, re.M
+            )
+            assert row, f"no instruction row with ours, arithmetic alone, checks, CasADi and SymForce for {fn} {precision}"
+            ours, arith, checks, casadi, symforce = (int(row.group(k)) for k in range(1, 6))
+            assert 0 < arith < ours and abs(ours - arith - checks) <= 1 and casadi > 0 and symforce > 0
+            assert abs(float(row.group(6)) - ours / casadi) < 0.01
         row = re.search(rf"^\| open_frame_uuv \| {fn} \| ([\d.]+) \| ([\d.]+) \| ([\d.]+) \| [\d.]+ [Mk] \| [\d.]+ [Mk] \| [\d.]+ [Mk] \|", report, re.M)
         assert row, f"no Python row (ours, lambdify, CasADi) for {fn}"
         for peer in ("casadi", "symforce"):
