@@ -460,6 +460,11 @@ def integral_disturbance_figure(m: Model, runs: dict[tuple[str, str], Disturbanc
     return _png(fig)
 
 
+def _settled(t: float) -> str:
+    """When |eta~|_2 stays below SETTLED: from a time, or never within the run."""
+    return f"< {SETTLED:g} from t = {t:.0f} s" if np.isfinite(t) else f"never below {SETTLED:g} within the run"
+
+
 def anti_windup_figure(m: Model, run: AntiWindupRun, subtitle: str) -> bytes:
     """The integral law through the allocator and the thrusters, without and with conditional integration: |eta~|_2
     (top) and the integral's force error |Ki z - w|_2 (bottom), saturation of the run with conditional integration shaded."""
@@ -470,7 +475,7 @@ def anti_windup_figure(m: Model, run: AntiWindupRun, subtitle: str) -> bytes:
             ax.axvspan(a, b, color=SATURATING_COLOR, alpha=SATURATION_ALPHA, lw=0)
     for key in ("free", "conditional"):
         lw = 2.4 if key == "free" else 1.5
-        label = rf"{WINDUP_LABELS[key]}: $|\tilde\eta|_2$ < {SETTLED:g} from t = {run.settling[key]:.0f} s, end {run.final[key]:.2g}"
+        label = rf"{WINDUP_LABELS[key]}: $|\tilde\eta|_2$ {_settled(run.settling[key])}, end {run.final[key]:.2g}"
         axes[0].semilogy(run.t, run.norm[key], color=WINDUP_COLORS[key], lw=lw, label=label)
         axes[1].semilogy(run.t, run.z_error[key], color=WINDUP_COLORS[key], lw=lw, label=f"{WINDUP_LABELS[key]}: peak {run.peak_z_error[key]:.3g}")
     axes[0].axhline(SETTLED, color="0.4", ls=":", lw=1.0)
@@ -517,7 +522,7 @@ def _integral_runs(m: Model, act: Actuation | None, allocate: Allocator | None, 
         free, cond = "free", "conditional"
         progress(
             f"anti-windup (x{scale:g}): peak |Ki z - w| {aw.peak_z_error[free]:.3g} free, {aw.peak_z_error[cond]:.3g} conditional; "
-            f"|eta~|_2 < {SETTLED:g} from t = {aw.settling[free]:.0f} s free, {aw.settling[cond]:.0f} s conditional "
+            f"|eta~|_2 {_settled(aw.settling[free])} free, {_settled(aw.settling[cond])} conditional "
             f"({time.perf_counter() - started:.0f} s)"
         )
         sub = (
