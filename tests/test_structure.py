@@ -161,7 +161,7 @@ def test_model_keeps_its_own_copy_of_the_mapping() -> None:
 
 def test_model_carries_both_sections() -> None:
     names = list(model("cybership2").functions)
-    assert names[-4:] == ["tau_body", "tau_inertial", "tau_body_printed", "tau_inertial_printed"]
+    assert names[-6:] == ["tau_body", "tau_inertial", "tau_body_printed", "tau_inertial_printed", "tau_body_integral", "tau_inertial_integral"]
     assert {"J", "f_body", "f_inertial"} <= set(names)
 
 
