@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import re
+
 import numpy as np
 import pytest
 import sympy as sp
@@ -62,4 +64,5 @@ def test_no_symbolic_inverse_in_derivations() -> None:
     # numeric (NumPy) inverses are allowed: the clipped pseudo-inverse baseline of derivations.thruster_sim is one
     symbolic = src.replace("M.inv()", "").replace("np.linalg.inv(", "").replace("np.linalg.pinv(", "")
     assert ".inv(" not in symbolic and "inv_quick" not in symbolic, "only the numeric M may be inverted symbolically-exactly"
-    assert "inverse_" not in symbolic and ".pinv(" not in symbolic
+    # SymPy's Matrix.inverse_ADJ / inverse_LU / inverse_GE / inverse_CH ... (not names such as inverse_rate_times)
+    assert re.search(r"\.inverse_[A-Z]", symbolic) is None and ".pinv(" not in symbolic
