@@ -137,11 +137,11 @@ Then:
 What remains is SymPy's `cse` and printing of the catalog's expression lists and of the 26 programs of the code
 generators, and the symbolic derivation, which runs before the fork. For rexrov the child is the longer process: in one
 process, measured stage by stage, the integral extension's rows take 4.6 s and the code generation 5.8 s, against 6.3 s
-for the other rows and 0.3 s for the errata (derivation 2.1 s and samples 0.7 s before the fork). Moving the inertial-
-frame integral rows to the parent made rexrov slower (13.3 s wall), since both processes then build the extended virtual
-loop. The common subexpressions and the printed order of the operations fix the floating-point evaluation, and with it
-the reported errors (two significant digits of rounding error), so they are kept as they are; rexrov, with a full added-
-mass matrix and quadratic damping, has the largest expressions.
+for the other rows and 0.3 s for the errata (derivation 2.1 s and samples 0.7 s before the fork). Moving the
+inertial-frame integral rows to the parent made rexrov slower (13.3 s wall), since both processes then build the
+extended virtual loop. The common subexpressions and the printed order of the operations fix the floating-point
+evaluation, and with it the reported errors (two significant digits of rounding error), so they are kept as they are;
+rexrov, with a full added-mass matrix and quadratic damping, has the largest expressions.
 """
 
 
