@@ -103,6 +103,9 @@ _INPUT_DOCS: dict[str, str] = {
     "Ki": "integral gain Ki (symmetric positive definite); Ki z is a force in {{n}} coordinates [N/m, N m/rad], n x n row-major",
 }
 
+#: The units and frame of a tracking law's force.
+_TAU_UNITS = "body-frame force and moment tau in {b}; N and N m"
+
 _OUTPUT_DOCS: dict[str, tuple[str, str]] = {
     # name: (what, units and frame)
     "J": ("kinematic transformation J(eta), eta_dot = J nu", "maps {b} velocities to {n} rates; dimensionless"),
@@ -127,10 +130,10 @@ _OUTPUT_DOCS: dict[str, tuple[str, str]] = {
     "H_inertial": ("Hamiltonian H = p^T M_eta^-1 p / 2 + P(eta)", "J (joule)"),
     "f_body": ("vector field [eta_dot; p_b_dot] of the body pH model", "eta_dot in {n} (m/s, rad/s), p_b_dot in {b} (N, N m)"),
     "f_inertial": ("vector field [eta_dot; p_dot] of the inertial pH model", "eta_dot and p_dot in {n} coordinates"),
-    "tau_body": ("body-frame tracking law (Proposition 3, corrected: docs/errata.md E2)", "body-frame force and moment tau in {b}; N and N m"),
+    "tau_body": ("body-frame tracking law (Proposition 3, corrected: docs/errata.md E2)", _TAU_UNITS),
     "tau_inertial": (
         "inertial-frame tracking law (Proposition 4, corrected: docs/errata.md E3), returned as tau = J^T tau_eta",
-        "body-frame force and moment tau in {b}; N and N m",
+        _TAU_UNITS,
     ),
     "tau_body_integral": (
         "body-frame tracking law with integral action, tau = tau_body - J^T Ki z, and the integrator rate (docs/integral-action.md)",
@@ -142,7 +145,6 @@ _OUTPUT_DOCS: dict[str, tuple[str, str]] = {
     ),
 }
 
-_TAU_UNITS = "body-frame force and moment tau in {b}; N and N m"
 _Z_DOT_UNITS = "integrator rate z_dot = J(eta) nu - eta_d_dot + Lambda eta~ in {n}; m/s and rad/s"
 #: Functions with more than one output: (name, rows, units) each, in the order of the stacked model output.
 _MULTI_OUTPUTS: dict[str, tuple[tuple[str, str], ...]] = {

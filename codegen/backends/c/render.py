@@ -45,6 +45,7 @@ class CFunction:
     cname: str
     params: tuple[CParam, ...]  # inputs, in API order; the gains become one struct parameter
     checked: tuple[tuple[str, int], ...]  # (array expression, size): every input, scanned on the slow path
+    scan: str  # the C condition "every input element is finite" over ``checked`` (the slow path's test)
     explicit: tuple[tuple[str, int], ...]  # (array expression, size): runs tested before the arithmetic
     null_checked: tuple[str, ...]
     outputs: tuple[tuple[str, int], ...]  # (parameter, size) of each output array, in order
@@ -61,11 +62,6 @@ class CFunction:
     @property
     def signature(self) -> str:
         return ", ".join([p.decl for p in self.params] + [f"{self.scalar} {o}[{size}]" for o, size in self.outputs])
-
-    @property
-    def scan(self) -> str:
-        """The C condition "every input element is finite" (the slow path's test)."""
-        return " && ".join(f"{self.helper}_finite_({a}, {n}u)" for a, n in self.checked)
 
     @property
     def out(self) -> str:
@@ -185,6 +181,7 @@ def c_function(ctx: Context, prog: Program, cfg: CConfig) -> CFunction:
         cname=f"{prefix}_{spec.name}",
         params=tuple(params),
         checked=tuple(checked),
+        scan=scan,
         explicit=tuple(explicit),
         null_checked=tuple(nulls),
         outputs=outputs,
