@@ -16,7 +16,8 @@ other symbols:
   pow(x, c) for a constant c > 0 (pow(+-inf, c) is +-inf or +inf, pow(NaN, c) = NaN) carry what x carries;
   negative exponents carry nothing (pow(inf, -1) = 0);
 - sin, cos, tan (NaN at +-inf and NaN), fabs and floor (+-inf to inf, NaN to NaN) carry what their
-  argument carries; every other function (exp: exp(-inf) = 0) carries nothing;
+  argument carries (the C backend's inline sine and cosine, codegen/sincos.py, hands NaN and +-inf to libm's
+  sin and cos); every other function (exp: exp(-inf) = 0) carries nothing;
 - a constant carries nothing; a symbol assigned earlier in the program carries what its expression carries.
 
 The compiler may not break these rules: the generated headers refuse -ffast-math, and without it C99

@@ -15,6 +15,7 @@ from ...context import REFERENCE_FIELDS, Context
 from ...printing import round_to_bits
 from ...program import Program
 from ...propagation import carried_inputs
+from ...sincos import constants as sincos_constants
 from ...spec import ETA_DOC, FunctionSpec, OutputSpec
 from ...templating import render
 from ...vectors import reference_run
@@ -58,6 +59,7 @@ class CFunction:
     scalar: str
     helper: str  # prefix of the static helpers (zero_, finite_) of the file that defines the function
     gains_type: str  # the gain struct's C type, "" without gains
+    sincos: bool  # calls the file's static sine-cosine helper (templates/c/sincos.c.j2)
 
     @property
     def signature(self) -> str:
@@ -152,9 +154,41 @@ def c_function(ctx: Context, prog: Program, cfg: CConfig) -> CFunction:
         for sym in sorted((s for s in expr.free_symbols if s in load_of), key=order.__getitem__):
             body.append(load_of.pop(sym))
 
+    # sin(a) and cos(a) of an angle a: one call of the file's helper (codegen/sincos.py) defines both, before
+    # any other arithmetic (so that no intermediate is live across the helper's libm fallback and the compiler
+    # need not keep any in memory); a statement that is only sin(a) or cos(a) names the result.
+    trig: dict[sp.Expr, sp.Symbol] = {}  # sin(a) or cos(a) -> the symbol printed for it
+    for sym, expr in prog.body:
+        if isinstance(expr, (sp.sin, sp.cos)) and expr.args[0].is_Symbol and expr not in trig:
+            trig[expr] = sym
+    angles = sorted(
+        {f.args[0] for e in (*(e for _, e in prog.body), *prog.outputs) for f in e.atoms(sp.sin, sp.cos) if f.args[0].is_Symbol},
+        key=lambda a: a.name,
+    )
+    for a in angles:
+        for fn in (sp.sin, sp.cos):
+            if fn(a) not in trig:
+                ident = _identifier(f"{fn.__name__}_{names[a]}", reserved | seen)
+                seen.add(ident)
+                trig[fn(a)] = sp.Symbol(ident, real=True)
+                names[trig[fn(a)]] = ident
+    defined = set(trig.values())
+    for a in angles:
+        load(a)
+        s_name, c_name = names[trig[sp.sin(a)]], names[trig[sp.cos(a)]]
+        body.append(f"{cfg.scalar} {s_name};")
+        body.append(f"{cfg.scalar} {c_name};")
+        body.append(f"{helper}_sincos_({names[a]}, &{s_name}, &{c_name});")
+
+    def sincos(expr: sp.Expr) -> sp.Expr:
+        """``expr`` with every sin(a) and cos(a) of an angle replaced by the helper's result."""
+        return expr.xreplace(trig) if trig else expr
+
     for sym, expr in prog.body:
         load(expr)
-        body.append(f"const {cfg.scalar} {names[sym]} = {printer.doprint(expr)};")
+        expr = sincos(expr)
+        if sym not in defined:
+            body.append(f"const {cfg.scalar} {names[sym]} = {printer.doprint(expr)};")
         if prog.cth is not None and sym == prog.cth:
             body.append(f"if (!({cfg.fabs}({names[sym]}) >= {ctx.c_upper}{cfg.file_suffix.upper()}_SINGULAR_COS_THRESHOLD)) {{")
             body.extend(f"    {helper}_zero_({o}, {size}u);" for o, size in outputs)
@@ -167,15 +201,18 @@ def c_function(ctx: Context, prog: Program, cfg: CConfig) -> CFunction:
     copies: list[tuple[str, str, int]] = []
     if res:
         body.append(f"{cfg.scalar} {res}[{len(prog.outputs)}];")
+    outs = []
     for k, e in enumerate(prog.outputs):
         load(e)
+        e = sincos(e)
+        outs.append(e)
         if res:
             body.append(f"{res}[{k}] = {printer.doprint(e)};")
     for o in spec.outputs:
         if res:
             copies.append((o.name, res if o.offset == 0 else f"{res} + {o.offset}", o.size))
         else:
-            stores.extend(f"{o.name}[{k}] = {printer.doprint(e)};" for k, e in enumerate(prog.outputs[o.offset : o.offset + o.size]))
+            stores.extend(f"{o.name}[{k}] = {printer.doprint(e)};" for k, e in enumerate(outs[o.offset : o.offset + o.size]))
     return CFunction(
         spec=spec,
         cname=f"{prefix}_{spec.name}",
@@ -194,7 +231,37 @@ def c_function(ctx: Context, prog: Program, cfg: CConfig) -> CFunction:
         scalar=cfg.scalar,
         helper=helper,
         gains_type=gains_type,
+        sincos=bool(angles),
     )
+
+
+def _horner(coeffs: tuple[float, ...], cfg: CConfig) -> str:
+    """c0 + z*(c1 + z*(c2 + ...)) with the coefficients as C literals."""
+    text = c_literal(coeffs[-1], cfg)
+    for c in reversed(coeffs[:-1]):
+        text = f"{c_literal(c, cfg)} + z*({text})"
+    return text
+
+
+def sincos_literals(cfg: CConfig) -> dict[str, object]:
+    """What templates/c/sincos.c.j2 prints for one precision (codegen.sincos)."""
+    k = sincos_constants(cfg.mantissa_bits)
+    bias = 1 << k.design.kbits
+    return {
+        "bound": k.design.bound,
+        "bound_literal": c_literal(float(k.design.bound), cfg),
+        "kbits": k.design.kbits,
+        "entries": k.design.entries,
+        "inv_step": c_literal(k.inv_step, cfg),
+        "bias": str(bias),
+        "bias_half": c_literal(bias + 0.5, cfg),
+        "pieces": [c_literal(p, cfg) for p in k.pieces],
+        "table": [tuple(c_literal(v, cfg) for v in row) for row in k.table],
+        "sin_poly": _horner(k.sin_coeffs, cfg),
+        "cos_poly": _horner((-0.5, *k.cos_coeffs), cfg),
+        "sin": cfg.functions["sin"],
+        "cos": cfg.functions["cos"],
+    }
 
 
 def analysis_stem(name: str, cfg: CConfig) -> str:
@@ -273,6 +340,7 @@ def files(ctx: Context) -> dict[str, str]:
             "gain_init": {k: ", ".join(c_literal(v, cfg) for v in vals) for k, vals in ctx.default_gains(cfg.mantissa_bits).items()},
         }
         common["ref"] = _reference_literals(ctx, cfg)
+        common["sc"] = sincos_literals(cfg)
         common["alloc"] = constants(ctx.actuation, cfg.mantissa_bits) if ctx.actuation is not None else None
         common["lit"] = _allocation_literals(common["alloc"], cfg) if common["alloc"] is not None else None
         common["dof_names"] = dof_names(ctx.dof)
@@ -348,3 +416,9 @@ def _theta_offset(spec: FunctionSpec) -> int:
             return offset + 4
         offset += inp.size
     return -1
+
+
+def sincos_source(cfg: CConfig, helper: str) -> str:
+    """The sine-cosine helper of one precision alone (its table and ``static inline void <helper>_sincos_``), as the
+    generated sources include it: for tests that compile it with a driver."""
+    return render("c", "sincos.c.j2", sc=sincos_literals(cfg), cfg=cfg, helper=helper)

@@ -119,7 +119,7 @@ typedef struct {
  *   out[36] (output): 6x6 matrix, row-major; maps {b} velocities to {n} rates; dimensionless
  *
  * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
- * Cost after CSE: 4 add/sub, 17 mul, 1 div, 6 libm calls.
+ * Cost after CSE: 4 add/sub, 17 mul, 1 div, 6 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int bluerov2_heavy_J(const double eta[6], double out[36]);
 
@@ -130,7 +130,7 @@ int bluerov2_heavy_J(const double eta[6], double out[36]);
  *   out[36] (output): 6x6 matrix, row-major; {b}; kg, kg m, kg m^2
  *
  * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL.
- * Cost after CSE: 0 add/sub, 0 mul, 0 div, 0 libm calls.
+ * Cost after CSE: 0 add/sub, 0 mul, 0 div, 0 elementary functions.
  */
 int bluerov2_heavy_mass_matrix(double out[36]);
 
@@ -142,7 +142,7 @@ int bluerov2_heavy_mass_matrix(double out[36]);
  *   out[36] (output): 6x6 matrix, row-major; {b}; C nu is in N and N m
  *
  * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_RANGE.
- * Cost after CSE: 0 add/sub, 6 mul, 0 div, 0 libm calls.
+ * Cost after CSE: 0 add/sub, 6 mul, 0 div, 0 elementary functions.
  */
 int bluerov2_heavy_coriolis(const double nu[6], double out[36]);
 
@@ -154,7 +154,7 @@ int bluerov2_heavy_coriolis(const double nu[6], double out[36]);
  *   out[36] (output): 6x6 matrix, row-major; {b}; D nu is in N and N m
  *
  * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_RANGE.
- * Cost after CSE: 3 add/sub, 6 mul, 0 div, 6 libm calls.
+ * Cost after CSE: 3 add/sub, 6 mul, 0 div, 6 elementary functions.
  */
 int bluerov2_heavy_damping(const double nu[6], double out[36]);
 
@@ -166,7 +166,7 @@ int bluerov2_heavy_damping(const double nu[6], double out[36]);
  *   out[6] (output): vector of 6; {b}; N and N m
  *
  * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_RANGE.
- * Cost after CSE: 0 add/sub, 7 mul, 0 div, 4 libm calls.
+ * Cost after CSE: 0 add/sub, 7 mul, 0 div, 4 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int bluerov2_heavy_restoring(const double eta[6], double out[6]);
 
@@ -180,7 +180,7 @@ int bluerov2_heavy_restoring(const double eta[6], double out[6]);
  *   out[12] (output): vector of 12; eta_dot in {n} (m/s, rad/s), p_b_dot in {b} (N, N m)
  *
  * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
- * Cost after CSE: 41 add/sub, 76 mul, 1 div, 12 libm calls.
+ * Cost after CSE: 41 add/sub, 76 mul, 1 div, 12 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int bluerov2_heavy_f_body(const double eta[6], const double p_b[6], const double tau[6], double out[12]);
 
@@ -199,7 +199,7 @@ int bluerov2_heavy_f_body(const double eta[6], const double p_b[6], const double
  *   tau[6] (output): vector of 6; body-frame force and moment tau in {b}; N and N m
  *
  * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
- * Cost after CSE: 252 add/sub, 283 mul, 1 div, 15 libm calls.
+ * Cost after CSE: 252 add/sub, 283 mul, 1 div, 15 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int bluerov2_heavy_tau_body(const double eta[6], const double nu[6], const double eta_d[6], const double eta_d_dot[6], const double eta_d_ddot[6], const bluerov2_heavy_gains_t *gains, double tau[6]);
 
@@ -218,7 +218,7 @@ int bluerov2_heavy_tau_body(const double eta[6], const double nu[6], const doubl
  *   tau[6] (output): vector of 6; body-frame force and moment tau in {b}; N and N m
  *
  * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
- * Cost after CSE: 252 add/sub, 284 mul, 1 div, 15 libm calls.
+ * Cost after CSE: 252 add/sub, 284 mul, 1 div, 15 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int bluerov2_heavy_tau_inertial(const double eta[6], const double nu[6], const double eta_d[6], const double eta_d_dot[6], const double eta_d_ddot[6], const bluerov2_heavy_gains_t *gains, double tau[6]);
 
@@ -240,7 +240,7 @@ int bluerov2_heavy_tau_inertial(const double eta[6], const double nu[6], const d
  *   z_dot[6] (output): vector of 6; integrator rate z_dot = J(eta) nu - eta_d_dot + Lambda eta~ in {n}; m/s and rad/s
  *
  * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
- * Cost after CSE: 308 add/sub, 343 mul, 1 div, 15 libm calls.
+ * Cost after CSE: 308 add/sub, 343 mul, 1 div, 15 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int bluerov2_heavy_tau_body_integral(const double eta[6], const double nu[6], const double eta_d[6], const double eta_d_dot[6], const double eta_d_ddot[6], const double z[6], const bluerov2_heavy_integral_gains_t *gains, double tau[6], double z_dot[6]);
 
@@ -262,7 +262,7 @@ int bluerov2_heavy_tau_body_integral(const double eta[6], const double nu[6], co
  *   z_dot[6] (output): vector of 6; integrator rate z_dot = J(eta) nu - eta_d_dot + Lambda eta~ in {n}; m/s and rad/s
  *
  * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
- * Cost after CSE: 308 add/sub, 344 mul, 1 div, 15 libm calls.
+ * Cost after CSE: 308 add/sub, 344 mul, 1 div, 15 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int bluerov2_heavy_tau_inertial_integral(const double eta[6], const double nu[6], const double eta_d[6], const double eta_d_dot[6], const double eta_d_ddot[6], const double z[6], const bluerov2_heavy_integral_gains_t *gains, double tau[6], double z_dot[6]);
 

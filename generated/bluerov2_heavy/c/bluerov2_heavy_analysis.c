@@ -38,6 +38,98 @@ static int bluerov2_heavy_analysis_finite_(const double *x, size_t n)
     return 1;
 }
 
+/* sin(j h) and cos(j h), h = 2 pi / 64, j = 0 .. 63: the table of bluerov2_heavy_analysis_sincos_ */
+static const double bluerov2_heavy_analysis_sincos_table_[64][2] = {
+    {0.0, 1.0},
+    {0.0980171403295606, 0.9951847266721969},
+    {0.19509032201612828, 0.9807852804032304},
+    {0.2902846772544624, 0.9569403357322088},
+    {0.3826834323650898, 0.9238795325112867},
+    {0.47139673682599764, 0.881921264348355},
+    {0.5555702330196022, 0.8314696123025452},
+    {0.6343932841636455, 0.773010453362737},
+    {0.7071067811865476, 0.7071067811865476},
+    {0.773010453362737, 0.6343932841636455},
+    {0.8314696123025452, 0.5555702330196022},
+    {0.881921264348355, 0.47139673682599764},
+    {0.9238795325112867, 0.3826834323650898},
+    {0.9569403357322088, 0.2902846772544624},
+    {0.9807852804032304, 0.19509032201612828},
+    {0.9951847266721969, 0.0980171403295606},
+    {1.0, 0.0},
+    {0.9951847266721969, -0.0980171403295606},
+    {0.9807852804032304, -0.19509032201612828},
+    {0.9569403357322088, -0.2902846772544624},
+    {0.9238795325112867, -0.3826834323650898},
+    {0.881921264348355, -0.47139673682599764},
+    {0.8314696123025452, -0.5555702330196022},
+    {0.773010453362737, -0.6343932841636455},
+    {0.7071067811865476, -0.7071067811865476},
+    {0.6343932841636455, -0.773010453362737},
+    {0.5555702330196022, -0.8314696123025452},
+    {0.47139673682599764, -0.881921264348355},
+    {0.3826834323650898, -0.9238795325112867},
+    {0.2902846772544624, -0.9569403357322088},
+    {0.19509032201612828, -0.9807852804032304},
+    {0.0980171403295606, -0.9951847266721969},
+    {0.0, -1.0},
+    {-0.0980171403295606, -0.9951847266721969},
+    {-0.19509032201612828, -0.9807852804032304},
+    {-0.2902846772544624, -0.9569403357322088},
+    {-0.3826834323650898, -0.9238795325112867},
+    {-0.47139673682599764, -0.881921264348355},
+    {-0.5555702330196022, -0.8314696123025452},
+    {-0.6343932841636455, -0.773010453362737},
+    {-0.7071067811865476, -0.7071067811865476},
+    {-0.773010453362737, -0.6343932841636455},
+    {-0.8314696123025452, -0.5555702330196022},
+    {-0.881921264348355, -0.47139673682599764},
+    {-0.9238795325112867, -0.3826834323650898},
+    {-0.9569403357322088, -0.2902846772544624},
+    {-0.9807852804032304, -0.19509032201612828},
+    {-0.9951847266721969, -0.0980171403295606},
+    {-1.0, 0.0},
+    {-0.9951847266721969, 0.0980171403295606},
+    {-0.9807852804032304, 0.19509032201612828},
+    {-0.9569403357322088, 0.2902846772544624},
+    {-0.9238795325112867, 0.3826834323650898},
+    {-0.881921264348355, 0.47139673682599764},
+    {-0.8314696123025452, 0.5555702330196022},
+    {-0.773010453362737, 0.6343932841636455},
+    {-0.7071067811865476, 0.7071067811865476},
+    {-0.6343932841636455, 0.773010453362737},
+    {-0.5555702330196022, 0.8314696123025452},
+    {-0.47139673682599764, 0.881921264348355},
+    {-0.3826834323650898, 0.9238795325112867},
+    {-0.2902846772544624, 0.9569403357322088},
+    {-0.19509032201612828, 0.9807852804032304},
+    {-0.0980171403295606, 0.9951847266721969}
+};
+
+/*
+ * *s = sin(x), *c = cos(x) (docs/codegen.md, "Sine and cosine"). For |x| <= 1600: x = k h + r with k the
+ * integer nearest to x/h and h = 0.09817477042452083 + 1.6020900947441083e-13 + 2.4659713541020034e-25
+ * (k times each of the first 2 pieces is exact for |k| < 2^14), minimax polynomials for sin r and
+ * cos r - 1 on |r| <= h/2, and the table entry j = k mod 64. Otherwise (huge angles, NaN, +-inf) libm's sin and cos.
+ */
+static inline void bluerov2_heavy_analysis_sincos_(double x, double *s, double *c)
+{
+    if (!(fabs(x) <= 1600.0)) {
+        *s = sin(x);
+        *c = cos(x);
+    } else {
+        const int k = (int)(x*10.185916357881302 + 16384.5) - 16384;
+        const double kf = (double)k;
+        const double r = x - kf*0.09817477042452083 - kf*1.6020900947441083e-13 - kf*2.4659713541020034e-25;
+        const double z = r*r;
+        const double sr = r + r*z*(-0.16666666666665958 + z*(0.008333333315517581 + z*(-0.00019839994368132843)));
+        const double cm = z*(-0.5 + z*(0.04166666658349882 + z*(-0.0013887957445921422)));
+        const double *t = bluerov2_heavy_analysis_sincos_table_[(unsigned int)k & 63u];
+        *s = t[0] + (t[0]*cm + t[1]*sr);
+        *c = t[1] + (t[1]*cm - t[0]*sr);
+    }
+}
+
 int bluerov2_heavy_J_inv(const double eta[6], double out[36])
 {
     if (out == NULL) {
@@ -53,20 +145,23 @@ int bluerov2_heavy_J_inv(const double eta[6], double out[36])
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
     {
+        const double phi = eta[3];
+        double t5;
+        double t4;
+        bluerov2_heavy_analysis_sincos_(phi, &t5, &t4);
+        const double psi = eta[5];
+        double t1;
+        double t0;
+        bluerov2_heavy_analysis_sincos_(psi, &t1, &t0);
         const double theta = eta[4];
-        const double cth = cos(theta);
+        double t2;
+        double cth;
+        bluerov2_heavy_analysis_sincos_(theta, &t2, &cth);
         if (!(fabs(cth) >= BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_analysis_zero_(out, 36u);
             return bluerov2_heavy_analysis_finite_(eta, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
-        const double psi = eta[5];
-        const double t0 = cos(psi);
-        const double t1 = sin(psi);
-        const double t2 = sin(theta);
         const double t3 = -t2;
-        const double phi = eta[3];
-        const double t4 = cos(phi);
-        const double t5 = sin(phi);
         const double t6 = t0*t5;
         const double t7 = t0*t4;
         const double t8 = t1*t5;
@@ -134,11 +229,17 @@ int bluerov2_heavy_potential(const double eta[6], double out[1])
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
     {
+        const double phi = eta[3];
+        double sin_phi;
+        double cos_phi;
+        bluerov2_heavy_analysis_sincos_(phi, &sin_phi, &cos_phi);
+        const double theta = eta[4];
+        double sin_theta;
+        double cos_theta;
+        bluerov2_heavy_analysis_sincos_(theta, &sin_theta, &cos_theta);
         double res[1];
         const double z = eta[2];
-        const double phi = eta[3];
-        const double theta = eta[4];
-        res[0] = -0.982*z - 1.31588*cos(phi)*cos(theta);
+        res[0] = -0.982*z - 1.31588*cos_phi*cos_theta;
         if (!bluerov2_heavy_analysis_finite_(res, 1u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             bluerov2_heavy_analysis_zero_(out, 1u);
@@ -164,22 +265,25 @@ int bluerov2_heavy_M_eta(const double eta[6], double out[36])
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
     {
+        const double phi = eta[3];
+        double t3;
+        double t7;
+        bluerov2_heavy_analysis_sincos_(phi, &t3, &t7);
+        const double psi = eta[5];
+        double t4;
+        double t0;
+        bluerov2_heavy_analysis_sincos_(psi, &t4, &t0);
         const double theta = eta[4];
-        const double cth = cos(theta);
+        double t6;
+        double cth;
+        bluerov2_heavy_analysis_sincos_(theta, &t6, &cth);
         if (!(fabs(cth) >= BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_analysis_zero_(out, 36u);
             return bluerov2_heavy_analysis_finite_(eta, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
-        const double psi = eta[5];
-        const double t0 = cos(psi);
         const double t1 = cth*cth;
         const double t2 = 19.86*t1;
-        const double phi = eta[3];
-        const double t3 = sin(phi);
-        const double t4 = sin(psi);
         const double t5 = t3*t4;
-        const double t6 = sin(theta);
-        const double t7 = cos(phi);
         const double t8 = t0*t7;
         const double t9 = t6*t8;
         const double t10 = t5 + t9;
@@ -271,21 +375,24 @@ int bluerov2_heavy_M_eta_dot(const double eta[6], const double eta_dot[6], doubl
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
     {
+        const double phi = eta[3];
+        double t5;
+        double t6;
+        bluerov2_heavy_analysis_sincos_(phi, &t5, &t6);
+        const double psi = eta[5];
+        double t3;
+        double t1;
+        bluerov2_heavy_analysis_sincos_(psi, &t3, &t1);
         const double theta = eta[4];
-        const double cth = cos(theta);
+        double t0;
+        double cth;
+        bluerov2_heavy_analysis_sincos_(theta, &t0, &cth);
         if (!(fabs(cth) >= BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_analysis_zero_(out, 36u);
             return bluerov2_heavy_analysis_finite_(eta, 6u) && bluerov2_heavy_analysis_finite_(eta_dot, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
-        const double t0 = sin(theta);
-        const double psi = eta[5];
-        const double t1 = cos(psi);
         const double t2 = cth*t1;
-        const double t3 = sin(psi);
         const double t4 = cth*t3;
-        const double phi = eta[3];
-        const double t5 = sin(phi);
-        const double t6 = cos(phi);
         const double t7 = t1*t6;
         const double t8 = t3*t5;
         const double t9 = t7 + t0*t8;
@@ -404,26 +511,29 @@ int bluerov2_heavy_C_eta(const double eta[6], const double eta_dot[6], double ou
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
     {
+        const double phi = eta[3];
+        double t5;
+        double t7;
+        bluerov2_heavy_analysis_sincos_(phi, &t5, &t7);
+        const double psi = eta[5];
+        double t3;
+        double t1;
+        bluerov2_heavy_analysis_sincos_(psi, &t3, &t1);
         const double theta = eta[4];
-        const double cth = cos(theta);
+        double t0;
+        double cth;
+        bluerov2_heavy_analysis_sincos_(theta, &t0, &cth);
         if (!(fabs(cth) >= BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_analysis_zero_(out, 36u);
             return bluerov2_heavy_analysis_finite_(eta, 6u) && bluerov2_heavy_analysis_finite_(eta_dot, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
-        const double t0 = sin(theta);
-        const double psi = eta[5];
-        const double t1 = cos(psi);
         const double t2 = cth*t1;
-        const double t3 = sin(psi);
         const double t4 = cth*t3;
         const double x_dot = eta_dot[0];
         const double y_dot = eta_dot[1];
         const double z_dot = eta_dot[2];
         const double u = t2*x_dot + t4*y_dot - t0*z_dot;
-        const double phi = eta[3];
-        const double t5 = sin(phi);
         const double t6 = cth*z_dot;
-        const double t7 = cos(phi);
         const double t8 = t1*t7;
         const double t9 = t3*t5;
         const double t10 = t8 + t0*t9;
@@ -562,26 +672,29 @@ int bluerov2_heavy_D_eta(const double eta[6], const double eta_dot[6], double ou
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
     {
+        const double phi = eta[3];
+        double t5;
+        double t7;
+        bluerov2_heavy_analysis_sincos_(phi, &t5, &t7);
+        const double psi = eta[5];
+        double t3;
+        double t1;
+        bluerov2_heavy_analysis_sincos_(psi, &t3, &t1);
         const double theta = eta[4];
-        const double cth = cos(theta);
+        double t0;
+        double cth;
+        bluerov2_heavy_analysis_sincos_(theta, &t0, &cth);
         if (!(fabs(cth) >= BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_analysis_zero_(out, 36u);
             return bluerov2_heavy_analysis_finite_(eta, 6u) && bluerov2_heavy_analysis_finite_(eta_dot, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
-        const double t0 = sin(theta);
-        const double psi = eta[5];
-        const double t1 = cos(psi);
         const double t2 = cth*t1;
-        const double t3 = sin(psi);
         const double t4 = cth*t3;
         const double x_dot = eta_dot[0];
         const double y_dot = eta_dot[1];
         const double z_dot = eta_dot[2];
         const double u = t2*x_dot + t4*y_dot - t0*z_dot;
-        const double phi = eta[3];
-        const double t5 = sin(phi);
         const double t6 = cth*z_dot;
-        const double t7 = cos(phi);
         const double t8 = t1*t7;
         const double t9 = t3*t5;
         const double t10 = t8 + t0*t9;
@@ -684,20 +797,23 @@ int bluerov2_heavy_g_eta(const double eta[6], double out[6])
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
     {
+        const double phi = eta[3];
+        double t2;
+        double t5;
+        bluerov2_heavy_analysis_sincos_(phi, &t2, &t5);
+        const double psi = eta[5];
+        double t3;
+        double t1;
+        bluerov2_heavy_analysis_sincos_(psi, &t3, &t1);
         const double theta = eta[4];
-        const double cth = cos(theta);
+        double t0;
+        double cth;
+        bluerov2_heavy_analysis_sincos_(theta, &t0, &cth);
         if (!(fabs(cth) >= BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_analysis_zero_(out, 6u);
             return bluerov2_heavy_analysis_finite_(eta, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
-        const double t0 = sin(theta);
-        const double psi = eta[5];
-        const double t1 = cos(psi);
-        const double phi = eta[3];
-        const double t2 = sin(phi);
-        const double t3 = sin(psi);
         const double t4 = t2*t3;
-        const double t5 = cos(phi);
         const double t6 = t1*t5;
         const double t7 = 0.982*cth*t5;
         const double t8 = t1*t2;
@@ -736,26 +852,29 @@ int bluerov2_heavy_S_L_christoffel(const double eta[6], const double eta_dot[6],
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
     {
+        const double phi = eta[3];
+        double t5;
+        double t7;
+        bluerov2_heavy_analysis_sincos_(phi, &t5, &t7);
+        const double psi = eta[5];
+        double t3;
+        double t1;
+        bluerov2_heavy_analysis_sincos_(psi, &t3, &t1);
         const double theta = eta[4];
-        const double cth = cos(theta);
+        double t0;
+        double cth;
+        bluerov2_heavy_analysis_sincos_(theta, &t0, &cth);
         if (!(fabs(cth) >= BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_analysis_zero_(out, 36u);
             return bluerov2_heavy_analysis_finite_(eta, 6u) && bluerov2_heavy_analysis_finite_(eta_dot, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
-        const double t0 = sin(theta);
-        const double psi = eta[5];
-        const double t1 = cos(psi);
         const double t2 = cth*t1;
-        const double t3 = sin(psi);
         const double t4 = cth*t3;
         const double x_dot = eta_dot[0];
         const double y_dot = eta_dot[1];
         const double z_dot = eta_dot[2];
         const double u = t2*x_dot + t4*y_dot - t0*z_dot;
-        const double phi = eta[3];
-        const double t5 = sin(phi);
         const double t6 = cth*z_dot;
-        const double t7 = cos(phi);
         const double t8 = t1*t7;
         const double t9 = t3*t5;
         const double t10 = t8 + t0*t9;
@@ -875,26 +994,29 @@ int bluerov2_heavy_S_L_alt(const double eta[6], const double eta_dot[6], double 
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
     {
+        const double phi = eta[3];
+        double t5;
+        double t7;
+        bluerov2_heavy_analysis_sincos_(phi, &t5, &t7);
+        const double psi = eta[5];
+        double t3;
+        double t1;
+        bluerov2_heavy_analysis_sincos_(psi, &t3, &t1);
         const double theta = eta[4];
-        const double cth = cos(theta);
+        double t0;
+        double cth;
+        bluerov2_heavy_analysis_sincos_(theta, &t0, &cth);
         if (!(fabs(cth) >= BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_analysis_zero_(out, 36u);
             return bluerov2_heavy_analysis_finite_(eta, 6u) && bluerov2_heavy_analysis_finite_(eta_dot, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
-        const double t0 = sin(theta);
-        const double psi = eta[5];
-        const double t1 = cos(psi);
         const double t2 = cth*t1;
-        const double t3 = sin(psi);
         const double t4 = cth*t3;
         const double x_dot = eta_dot[0];
         const double y_dot = eta_dot[1];
         const double z_dot = eta_dot[2];
         const double u = t2*x_dot + t4*y_dot - t0*z_dot;
-        const double phi = eta[3];
-        const double t5 = sin(phi);
         const double t6 = cth*z_dot;
-        const double t7 = cos(phi);
         const double t8 = t1*t7;
         const double t9 = t3*t5;
         const double t10 = t0*t9;
@@ -1045,26 +1167,29 @@ int bluerov2_heavy_L(const double eta[6], const double p[6], double out[36])
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
     {
+        const double phi = eta[3];
+        double t6;
+        double t8;
+        bluerov2_heavy_analysis_sincos_(phi, &t6, &t8);
+        const double psi = eta[5];
+        double t3;
+        double t1;
+        bluerov2_heavy_analysis_sincos_(psi, &t3, &t1);
         const double theta = eta[4];
-        const double cth = cos(theta);
+        double t0;
+        double cth;
+        bluerov2_heavy_analysis_sincos_(theta, &t0, &cth);
         if (!(fabs(cth) >= BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_analysis_zero_(out, 36u);
             return bluerov2_heavy_analysis_finite_(eta, 6u) && bluerov2_heavy_analysis_finite_(p, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
-        const double t0 = sin(theta);
-        const double psi = eta[5];
-        const double t1 = cos(psi);
         const double t2 = cth*t1;
-        const double t3 = sin(psi);
         const double t4 = cth*t3;
         const double p_n1 = p[0];
         const double p_n2 = p[1];
         const double p_n3 = p[2];
         const double t5 = p_n1*t2 + p_n2*t4 - p_n3*t0;
-        const double phi = eta[3];
-        const double t6 = sin(phi);
         const double t7 = cth*p_n3;
-        const double t8 = cos(phi);
         const double t9 = t1*t8;
         const double t10 = t3*t6;
         const double t11 = t9 + t0*t10;
@@ -1223,26 +1348,29 @@ int bluerov2_heavy_E(const double eta[6], const double p[6], double out[36])
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
     {
+        const double phi = eta[3];
+        double t5;
+        double t7;
+        bluerov2_heavy_analysis_sincos_(phi, &t5, &t7);
+        const double psi = eta[5];
+        double t3;
+        double t1;
+        bluerov2_heavy_analysis_sincos_(psi, &t3, &t1);
         const double theta = eta[4];
-        const double cth = cos(theta);
+        double t0;
+        double cth;
+        bluerov2_heavy_analysis_sincos_(theta, &t0, &cth);
         if (!(fabs(cth) >= BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_analysis_zero_(out, 36u);
             return bluerov2_heavy_analysis_finite_(eta, 6u) && bluerov2_heavy_analysis_finite_(p, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
-        const double t0 = sin(theta);
-        const double psi = eta[5];
-        const double t1 = cos(psi);
         const double t2 = cth*t1;
-        const double t3 = sin(psi);
         const double t4 = cth*t3;
         const double p_n1 = p[0];
         const double p_n2 = p[1];
         const double p_n3 = p[2];
         const double p_b1 = p_n1*t2 + p_n2*t4 - p_n3*t0;
-        const double phi = eta[3];
-        const double t5 = sin(phi);
         const double t6 = cth*p_n3;
-        const double t7 = cos(phi);
         const double t8 = t1*t7;
         const double t9 = t3*t5;
         const double t10 = t8 + t0*t9;
@@ -1384,26 +1512,29 @@ int bluerov2_heavy_S_H(const double eta[6], const double p[6], double out[36])
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
     {
+        const double phi = eta[3];
+        double t5;
+        double t7;
+        bluerov2_heavy_analysis_sincos_(phi, &t5, &t7);
+        const double psi = eta[5];
+        double t3;
+        double t1;
+        bluerov2_heavy_analysis_sincos_(psi, &t3, &t1);
         const double theta = eta[4];
-        const double cth = cos(theta);
+        double t0;
+        double cth;
+        bluerov2_heavy_analysis_sincos_(theta, &t0, &cth);
         if (!(fabs(cth) >= BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_analysis_zero_(out, 36u);
             return bluerov2_heavy_analysis_finite_(eta, 6u) && bluerov2_heavy_analysis_finite_(p, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
-        const double t0 = sin(theta);
-        const double psi = eta[5];
-        const double t1 = cos(psi);
         const double t2 = cth*t1;
-        const double t3 = sin(psi);
         const double t4 = cth*t3;
         const double p_n1 = p[0];
         const double p_n2 = p[1];
         const double p_n3 = p[2];
         const double p_b1 = p_n1*t2 + p_n2*t4 - p_n3*t0;
-        const double phi = eta[3];
-        const double t5 = sin(phi);
         const double t6 = cth*p_n3;
-        const double t7 = cos(phi);
         const double t8 = t1*t7;
         const double t9 = t3*t5;
         const double t10 = t8 + t0*t9;
@@ -1535,26 +1666,29 @@ int bluerov2_heavy_D_H(const double eta[6], const double p[6], double out[36])
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
     {
+        const double phi = eta[3];
+        double t5;
+        double t7;
+        bluerov2_heavy_analysis_sincos_(phi, &t5, &t7);
+        const double psi = eta[5];
+        double t3;
+        double t1;
+        bluerov2_heavy_analysis_sincos_(psi, &t3, &t1);
         const double theta = eta[4];
-        const double cth = cos(theta);
+        double t0;
+        double cth;
+        bluerov2_heavy_analysis_sincos_(theta, &t0, &cth);
         if (!(fabs(cth) >= BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_analysis_zero_(out, 36u);
             return bluerov2_heavy_analysis_finite_(eta, 6u) && bluerov2_heavy_analysis_finite_(p, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
-        const double t0 = sin(theta);
-        const double psi = eta[5];
-        const double t1 = cos(psi);
         const double t2 = cth*t1;
-        const double t3 = sin(psi);
         const double t4 = cth*t3;
         const double p_n1 = p[0];
         const double p_n2 = p[1];
         const double p_n3 = p[2];
         const double p_b1 = p_n1*t2 + p_n2*t4 - p_n3*t0;
-        const double phi = eta[3];
-        const double t5 = sin(phi);
         const double t6 = cth*p_n3;
-        const double t7 = cos(phi);
         const double t8 = t1*t7;
         const double t9 = t3*t5;
         const double t10 = t8 + t0*t9;
@@ -1666,17 +1800,23 @@ int bluerov2_heavy_H_body(const double eta[6], const double p_b[6], double out[1
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
     {
+        const double phi = eta[3];
+        double sin_phi;
+        double cos_phi;
+        bluerov2_heavy_analysis_sincos_(phi, &sin_phi, &cos_phi);
+        const double theta = eta[4];
+        double sin_theta;
+        double cos_theta;
+        bluerov2_heavy_analysis_sincos_(theta, &sin_theta, &cos_theta);
         double res[1];
         const double z = eta[2];
-        const double phi = eta[3];
-        const double theta = eta[4];
         const double p_b1 = p_b[0];
         const double p_b2 = p_b[1];
         const double p_b3 = p_b[2];
         const double p_b4 = p_b[3];
         const double p_b5 = p_b[4];
         const double p_b6 = p_b[5];
-        res[0] = -0.982*z + 0.025176233635448138*p_b1*p_b1 + 0.02424830261881668*p_b2*p_b2 + 0.015537600994406464*p_b3*p_b3 + 1.36986301369863*p_b5*p_b5 + 0.8445945945945946*p_b6*p_b6 + 1.1135857461024499*p_b4*p_b4 - 1.31588*cos(phi)*cos(theta);
+        res[0] = -0.982*z + 0.025176233635448138*p_b1*p_b1 + 0.02424830261881668*p_b2*p_b2 + 0.015537600994406464*p_b3*p_b3 + 1.36986301369863*p_b5*p_b5 + 0.8445945945945946*p_b6*p_b6 + 1.1135857461024499*p_b4*p_b4 - 1.31588*cos_phi*cos_theta;
         if (!bluerov2_heavy_analysis_finite_(res, 1u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             bluerov2_heavy_analysis_zero_(out, 1u);
@@ -1702,24 +1842,27 @@ int bluerov2_heavy_H_inertial(const double eta[6], const double p[6], double out
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
     {
+        const double phi = eta[3];
+        double t3;
+        double t5;
+        bluerov2_heavy_analysis_sincos_(phi, &t3, &t5);
+        const double psi = eta[5];
+        double t2;
+        double t1;
+        bluerov2_heavy_analysis_sincos_(psi, &t2, &t1);
         const double theta = eta[4];
-        const double cth = cos(theta);
+        double t0;
+        double cth;
+        bluerov2_heavy_analysis_sincos_(theta, &t0, &cth);
         if (!(fabs(cth) >= BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_analysis_zero_(out, 1u);
             return bluerov2_heavy_analysis_finite_(eta, 6u) && bluerov2_heavy_analysis_finite_(p, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
-        const double t0 = sin(theta);
-        const double psi = eta[5];
-        const double t1 = cos(psi);
-        const double t2 = sin(psi);
         const double p_n1 = p[0];
         const double p_n2 = p[1];
         const double p_n3 = p[2];
         const double p_b1 = -p_n3*t0 + cth*p_n1*t1 + cth*p_n2*t2;
-        const double phi = eta[3];
-        const double t3 = sin(phi);
         const double t4 = cth*p_n3;
-        const double t5 = cos(phi);
         const double t6 = t1*t5;
         const double t7 = t2*t3;
         const double t8 = t1*t3;
@@ -1761,28 +1904,31 @@ int bluerov2_heavy_f_inertial(const double eta[6], const double p[6], const doub
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
     {
+        const double phi = eta[3];
+        double t7;
+        double t10;
+        bluerov2_heavy_analysis_sincos_(phi, &t7, &t10);
+        const double psi = eta[5];
+        double t4;
+        double t2;
+        bluerov2_heavy_analysis_sincos_(psi, &t4, &t2);
         const double theta = eta[4];
-        const double cth = cos(theta);
+        double t0;
+        double cth;
+        bluerov2_heavy_analysis_sincos_(theta, &t0, &cth);
         if (!(fabs(cth) >= BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_analysis_zero_(out, 12u);
             return bluerov2_heavy_analysis_finite_(eta, 6u) && bluerov2_heavy_analysis_finite_(p, 6u) && bluerov2_heavy_analysis_finite_(tau, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
-        const double t0 = sin(theta);
         const double p_n3 = p[2];
         const double t1 = p_n3*t0;
-        const double psi = eta[5];
-        const double t2 = cos(psi);
         const double t3 = cth*t2;
-        const double t4 = sin(psi);
         const double t5 = cth*t4;
         const double p_n1 = p[0];
         const double p_n2 = p[1];
         const double t6 = -t1 + p_n1*t3 + p_n2*t5;
-        const double phi = eta[3];
-        const double t7 = sin(phi);
         const double t8 = cth*p_n3;
         const double t9 = t7*t8;
-        const double t10 = cos(phi);
         const double t11 = t10*t2;
         const double t12 = t4*t7;
         const double t13 = t11 + t0*t12;

@@ -36,7 +36,7 @@ extern "C" {
  *   out[36] (output): 6x6 matrix, row-major; maps {n} rates to {b} velocities; dimensionless
  *
  * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
- * Cost after CSE: 4 add/sub, 13 mul, 0 div, 6 libm calls.
+ * Cost after CSE: 4 add/sub, 13 mul, 0 div, 6 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int bluerov2_heavy_J_inv(const double eta[6], double out[36]);
 
@@ -48,7 +48,7 @@ int bluerov2_heavy_J_inv(const double eta[6], double out[36]);
  *   out[1] (output): scalar; J (joule)
  *
  * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_RANGE.
- * Cost after CSE: 1 add/sub, 3 mul, 0 div, 2 libm calls.
+ * Cost after CSE: 1 add/sub, 3 mul, 0 div, 2 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int bluerov2_heavy_potential(const double eta[6], double out[1]);
 
@@ -60,7 +60,7 @@ int bluerov2_heavy_potential(const double eta[6], double out[1]);
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
  * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
- * Cost after CSE: 29 add/sub, 67 mul, 0 div, 6 libm calls.
+ * Cost after CSE: 29 add/sub, 67 mul, 0 div, 6 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int bluerov2_heavy_M_eta(const double eta[6], double out[36]);
 
@@ -73,7 +73,7 @@ int bluerov2_heavy_M_eta(const double eta[6], double out[36]);
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
  * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
- * Cost after CSE: 58 add/sub, 139 mul, 1 div, 6 libm calls.
+ * Cost after CSE: 58 add/sub, 139 mul, 1 div, 6 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int bluerov2_heavy_M_eta_dot(const double eta[6], const double eta_dot[6], double out[36]);
 
@@ -86,7 +86,7 @@ int bluerov2_heavy_M_eta_dot(const double eta[6], const double eta_dot[6], doubl
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
  * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
- * Cost after CSE: 99 add/sub, 221 mul, 1 div, 6 libm calls.
+ * Cost after CSE: 99 add/sub, 221 mul, 1 div, 6 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int bluerov2_heavy_C_eta(const double eta[6], const double eta_dot[6], double out[36]);
 
@@ -99,7 +99,7 @@ int bluerov2_heavy_C_eta(const double eta[6], const double eta_dot[6], double ou
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
  * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
- * Cost after CSE: 32 add/sub, 81 mul, 0 div, 12 libm calls.
+ * Cost after CSE: 32 add/sub, 81 mul, 0 div, 12 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int bluerov2_heavy_D_eta(const double eta[6], const double eta_dot[6], double out[36]);
 
@@ -111,7 +111,7 @@ int bluerov2_heavy_D_eta(const double eta[6], const double eta_dot[6], double ou
  *   out[6] (output): vector of 6; {n} coordinates eta; N and N m per rad
  *
  * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
- * Cost after CSE: 10 add/sub, 34 mul, 0 div, 6 libm calls.
+ * Cost after CSE: 10 add/sub, 34 mul, 0 div, 6 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int bluerov2_heavy_g_eta(const double eta[6], double out[6]);
 
@@ -124,7 +124,7 @@ int bluerov2_heavy_g_eta(const double eta[6], double out[6]);
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
  * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
- * Cost after CSE: 41 add/sub, 112 mul, 1 div, 6 libm calls.
+ * Cost after CSE: 41 add/sub, 112 mul, 1 div, 6 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int bluerov2_heavy_S_L_christoffel(const double eta[6], const double eta_dot[6], double out[36]);
 
@@ -137,7 +137,7 @@ int bluerov2_heavy_S_L_christoffel(const double eta[6], const double eta_dot[6],
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
  * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
- * Cost after CSE: 95 add/sub, 204 mul, 1 div, 6 libm calls.
+ * Cost after CSE: 95 add/sub, 204 mul, 1 div, 6 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int bluerov2_heavy_S_L_alt(const double eta[6], const double eta_dot[6], double out[36]);
 
@@ -150,7 +150,7 @@ int bluerov2_heavy_S_L_alt(const double eta[6], const double eta_dot[6], double 
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
  * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
- * Cost after CSE: 115 add/sub, 217 mul, 1 div, 12 libm calls.
+ * Cost after CSE: 115 add/sub, 217 mul, 1 div, 12 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int bluerov2_heavy_L(const double eta[6], const double p[6], double out[36]);
 
@@ -163,7 +163,7 @@ int bluerov2_heavy_L(const double eta[6], const double p[6], double out[36]);
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
  * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
- * Cost after CSE: 102 add/sub, 218 mul, 1 div, 6 libm calls.
+ * Cost after CSE: 102 add/sub, 218 mul, 1 div, 6 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int bluerov2_heavy_E(const double eta[6], const double p[6], double out[36]);
 
@@ -176,7 +176,7 @@ int bluerov2_heavy_E(const double eta[6], const double p[6], double out[36]);
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
  * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
- * Cost after CSE: 91 add/sub, 190 mul, 1 div, 6 libm calls.
+ * Cost after CSE: 91 add/sub, 190 mul, 1 div, 6 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int bluerov2_heavy_S_H(const double eta[6], const double p[6], double out[36]);
 
@@ -189,7 +189,7 @@ int bluerov2_heavy_S_H(const double eta[6], const double p[6], double out[36]);
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
  * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
- * Cost after CSE: 33 add/sub, 91 mul, 1 div, 12 libm calls.
+ * Cost after CSE: 33 add/sub, 91 mul, 1 div, 12 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int bluerov2_heavy_D_H(const double eta[6], const double p[6], double out[36]);
 
@@ -202,7 +202,7 @@ int bluerov2_heavy_D_H(const double eta[6], const double p[6], double out[36]);
  *   out[1] (output): scalar; J (joule)
  *
  * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_RANGE.
- * Cost after CSE: 7 add/sub, 15 mul, 0 div, 2 libm calls.
+ * Cost after CSE: 7 add/sub, 15 mul, 0 div, 2 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int bluerov2_heavy_H_body(const double eta[6], const double p_b[6], double out[1]);
 
@@ -215,7 +215,7 @@ int bluerov2_heavy_H_body(const double eta[6], const double p_b[6], double out[1
  *   out[1] (output): scalar; J (joule)
  *
  * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
- * Cost after CSE: 21 add/sub, 45 mul, 1 div, 6 libm calls.
+ * Cost after CSE: 21 add/sub, 45 mul, 1 div, 6 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int bluerov2_heavy_H_inertial(const double eta[6], const double p[6], double out[1]);
 
@@ -229,7 +229,7 @@ int bluerov2_heavy_H_inertial(const double eta[6], const double p[6], double out
  *   out[12] (output): vector of 12; eta_dot and p_dot in {n} coordinates
  *
  * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
- * Cost after CSE: 199 add/sub, 328 mul, 2 div, 12 libm calls.
+ * Cost after CSE: 199 add/sub, 328 mul, 2 div, 12 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int bluerov2_heavy_f_inertial(const double eta[6], const double p[6], const double tau[6], double out[12]);
 

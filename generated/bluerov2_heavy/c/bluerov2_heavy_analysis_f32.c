@@ -38,6 +38,98 @@ static int bluerov2_heavy_analysis_f32_finite_(const float *x, size_t n)
     return 1;
 }
 
+/* sin(j h) and cos(j h), h = 2 pi / 64, j = 0 .. 63: the table of bluerov2_heavy_analysis_f32_sincos_ */
+static const float bluerov2_heavy_analysis_f32_sincos_table_[64][2] = {
+    {0.0f, 1.0f},
+    {0.09801714f, 0.9951847f},
+    {0.19509032f, 0.98078525f},
+    {0.29028466f, 0.95694035f},
+    {0.38268343f, 0.9238795f},
+    {0.47139674f, 0.8819213f},
+    {0.55557024f, 0.8314696f},
+    {0.6343933f, 0.77301043f},
+    {0.70710677f, 0.70710677f},
+    {0.77301043f, 0.6343933f},
+    {0.8314696f, 0.55557024f},
+    {0.8819213f, 0.47139674f},
+    {0.9238795f, 0.38268343f},
+    {0.95694035f, 0.29028466f},
+    {0.98078525f, 0.19509032f},
+    {0.9951847f, 0.09801714f},
+    {1.0f, 0.0f},
+    {0.9951847f, -0.09801714f},
+    {0.98078525f, -0.19509032f},
+    {0.95694035f, -0.29028466f},
+    {0.9238795f, -0.38268343f},
+    {0.8819213f, -0.47139674f},
+    {0.8314696f, -0.55557024f},
+    {0.77301043f, -0.6343933f},
+    {0.70710677f, -0.70710677f},
+    {0.6343933f, -0.77301043f},
+    {0.55557024f, -0.8314696f},
+    {0.47139674f, -0.8819213f},
+    {0.38268343f, -0.9238795f},
+    {0.29028466f, -0.95694035f},
+    {0.19509032f, -0.98078525f},
+    {0.09801714f, -0.9951847f},
+    {0.0f, -1.0f},
+    {-0.09801714f, -0.9951847f},
+    {-0.19509032f, -0.98078525f},
+    {-0.29028466f, -0.95694035f},
+    {-0.38268343f, -0.9238795f},
+    {-0.47139674f, -0.8819213f},
+    {-0.55557024f, -0.8314696f},
+    {-0.6343933f, -0.77301043f},
+    {-0.70710677f, -0.70710677f},
+    {-0.77301043f, -0.6343933f},
+    {-0.8314696f, -0.55557024f},
+    {-0.8819213f, -0.47139674f},
+    {-0.9238795f, -0.38268343f},
+    {-0.95694035f, -0.29028466f},
+    {-0.98078525f, -0.19509032f},
+    {-0.9951847f, -0.09801714f},
+    {-1.0f, 0.0f},
+    {-0.9951847f, 0.09801714f},
+    {-0.98078525f, 0.19509032f},
+    {-0.95694035f, 0.29028466f},
+    {-0.9238795f, 0.38268343f},
+    {-0.8819213f, 0.47139674f},
+    {-0.8314696f, 0.55557024f},
+    {-0.77301043f, 0.6343933f},
+    {-0.70710677f, 0.70710677f},
+    {-0.6343933f, 0.77301043f},
+    {-0.55557024f, 0.8314696f},
+    {-0.47139674f, 0.8819213f},
+    {-0.38268343f, 0.9238795f},
+    {-0.29028466f, 0.95694035f},
+    {-0.19509032f, 0.98078525f},
+    {-0.09801714f, 0.9951847f}
+};
+
+/*
+ * *s = sin(x), *c = cos(x) (docs/codegen.md, "Sine and cosine"). For |x| <= 100: x = k h + r with k the
+ * integer nearest to x/h and h = 0.09816742f + 7.350929e-06f + 6.200585e-11f
+ * (k times each of the first 2 pieces is exact for |k| < 2^10), minimax polynomials for sin r and
+ * cos r - 1 on |r| <= h/2, and the table entry j = k mod 64. Otherwise (huge angles, NaN, +-inf) libm's sinf and cosf.
+ */
+static inline void bluerov2_heavy_analysis_f32_sincos_(float x, float *s, float *c)
+{
+    if (!(fabsf(x) <= 100.0f)) {
+        *s = sinf(x);
+        *c = cosf(x);
+    } else {
+        const int k = (int)(x*10.185916f + 1024.5f) - 1024;
+        const float kf = (float)k;
+        const float r = x - kf*0.09816742f - kf*7.350929e-06f - kf*6.200585e-11f;
+        const float z = r*r;
+        const float sr = r + r*z*(-0.16664936f);
+        const float cm = z*(-0.5f + z*(0.041663554f));
+        const float *t = bluerov2_heavy_analysis_f32_sincos_table_[(unsigned int)k & 63u];
+        *s = t[0] + (t[0]*cm + t[1]*sr);
+        *c = t[1] + (t[1]*cm - t[0]*sr);
+    }
+}
+
 int bluerov2_heavy_f32_J_inv(const float eta[6], float out[36])
 {
     if (out == NULL) {
@@ -53,20 +145,23 @@ int bluerov2_heavy_f32_J_inv(const float eta[6], float out[36])
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
     {
+        const float phi = eta[3];
+        float t5;
+        float t4;
+        bluerov2_heavy_analysis_f32_sincos_(phi, &t5, &t4);
+        const float psi = eta[5];
+        float t1;
+        float t0;
+        bluerov2_heavy_analysis_f32_sincos_(psi, &t1, &t0);
         const float theta = eta[4];
-        const float cth = cosf(theta);
+        float t2;
+        float cth;
+        bluerov2_heavy_analysis_f32_sincos_(theta, &t2, &cth);
         if (!(fabsf(cth) >= BLUEROV2_HEAVY_F32_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_analysis_f32_zero_(out, 36u);
             return bluerov2_heavy_analysis_f32_finite_(eta, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
-        const float psi = eta[5];
-        const float t0 = cosf(psi);
-        const float t1 = sinf(psi);
-        const float t2 = sinf(theta);
         const float t3 = -t2;
-        const float phi = eta[3];
-        const float t4 = cosf(phi);
-        const float t5 = sinf(phi);
         const float t6 = t0*t5;
         const float t7 = t0*t4;
         const float t8 = t1*t5;
@@ -134,11 +229,17 @@ int bluerov2_heavy_f32_potential(const float eta[6], float out[1])
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
     {
+        const float phi = eta[3];
+        float sin_phi;
+        float cos_phi;
+        bluerov2_heavy_analysis_f32_sincos_(phi, &sin_phi, &cos_phi);
+        const float theta = eta[4];
+        float sin_theta;
+        float cos_theta;
+        bluerov2_heavy_analysis_f32_sincos_(theta, &sin_theta, &cos_theta);
         float res[1];
         const float z = eta[2];
-        const float phi = eta[3];
-        const float theta = eta[4];
-        res[0] = -0.982f*z - 1.31588f*cosf(phi)*cosf(theta);
+        res[0] = -0.982f*z - 1.31588f*cos_phi*cos_theta;
         if (!bluerov2_heavy_analysis_f32_finite_(res, 1u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             bluerov2_heavy_analysis_f32_zero_(out, 1u);
@@ -164,22 +265,25 @@ int bluerov2_heavy_f32_M_eta(const float eta[6], float out[36])
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
     {
+        const float phi = eta[3];
+        float t3;
+        float t7;
+        bluerov2_heavy_analysis_f32_sincos_(phi, &t3, &t7);
+        const float psi = eta[5];
+        float t4;
+        float t0;
+        bluerov2_heavy_analysis_f32_sincos_(psi, &t4, &t0);
         const float theta = eta[4];
-        const float cth = cosf(theta);
+        float t6;
+        float cth;
+        bluerov2_heavy_analysis_f32_sincos_(theta, &t6, &cth);
         if (!(fabsf(cth) >= BLUEROV2_HEAVY_F32_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_analysis_f32_zero_(out, 36u);
             return bluerov2_heavy_analysis_f32_finite_(eta, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
-        const float psi = eta[5];
-        const float t0 = cosf(psi);
         const float t1 = cth*cth;
         const float t2 = 19.86f*t1;
-        const float phi = eta[3];
-        const float t3 = sinf(phi);
-        const float t4 = sinf(psi);
         const float t5 = t3*t4;
-        const float t6 = sinf(theta);
-        const float t7 = cosf(phi);
         const float t8 = t0*t7;
         const float t9 = t6*t8;
         const float t10 = t5 + t9;
@@ -271,21 +375,24 @@ int bluerov2_heavy_f32_M_eta_dot(const float eta[6], const float eta_dot[6], flo
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
     {
+        const float phi = eta[3];
+        float t5;
+        float t6;
+        bluerov2_heavy_analysis_f32_sincos_(phi, &t5, &t6);
+        const float psi = eta[5];
+        float t3;
+        float t1;
+        bluerov2_heavy_analysis_f32_sincos_(psi, &t3, &t1);
         const float theta = eta[4];
-        const float cth = cosf(theta);
+        float t0;
+        float cth;
+        bluerov2_heavy_analysis_f32_sincos_(theta, &t0, &cth);
         if (!(fabsf(cth) >= BLUEROV2_HEAVY_F32_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_analysis_f32_zero_(out, 36u);
             return bluerov2_heavy_analysis_f32_finite_(eta, 6u) && bluerov2_heavy_analysis_f32_finite_(eta_dot, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
-        const float t0 = sinf(theta);
-        const float psi = eta[5];
-        const float t1 = cosf(psi);
         const float t2 = cth*t1;
-        const float t3 = sinf(psi);
         const float t4 = cth*t3;
-        const float phi = eta[3];
-        const float t5 = sinf(phi);
-        const float t6 = cosf(phi);
         const float t7 = t1*t6;
         const float t8 = t3*t5;
         const float t9 = t7 + t0*t8;
@@ -404,26 +511,29 @@ int bluerov2_heavy_f32_C_eta(const float eta[6], const float eta_dot[6], float o
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
     {
+        const float phi = eta[3];
+        float t5;
+        float t7;
+        bluerov2_heavy_analysis_f32_sincos_(phi, &t5, &t7);
+        const float psi = eta[5];
+        float t3;
+        float t1;
+        bluerov2_heavy_analysis_f32_sincos_(psi, &t3, &t1);
         const float theta = eta[4];
-        const float cth = cosf(theta);
+        float t0;
+        float cth;
+        bluerov2_heavy_analysis_f32_sincos_(theta, &t0, &cth);
         if (!(fabsf(cth) >= BLUEROV2_HEAVY_F32_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_analysis_f32_zero_(out, 36u);
             return bluerov2_heavy_analysis_f32_finite_(eta, 6u) && bluerov2_heavy_analysis_f32_finite_(eta_dot, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
-        const float t0 = sinf(theta);
-        const float psi = eta[5];
-        const float t1 = cosf(psi);
         const float t2 = cth*t1;
-        const float t3 = sinf(psi);
         const float t4 = cth*t3;
         const float x_dot = eta_dot[0];
         const float y_dot = eta_dot[1];
         const float z_dot = eta_dot[2];
         const float u = t2*x_dot + t4*y_dot - t0*z_dot;
-        const float phi = eta[3];
-        const float t5 = sinf(phi);
         const float t6 = cth*z_dot;
-        const float t7 = cosf(phi);
         const float t8 = t1*t7;
         const float t9 = t3*t5;
         const float t10 = t8 + t0*t9;
@@ -562,26 +672,29 @@ int bluerov2_heavy_f32_D_eta(const float eta[6], const float eta_dot[6], float o
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
     {
+        const float phi = eta[3];
+        float t5;
+        float t7;
+        bluerov2_heavy_analysis_f32_sincos_(phi, &t5, &t7);
+        const float psi = eta[5];
+        float t3;
+        float t1;
+        bluerov2_heavy_analysis_f32_sincos_(psi, &t3, &t1);
         const float theta = eta[4];
-        const float cth = cosf(theta);
+        float t0;
+        float cth;
+        bluerov2_heavy_analysis_f32_sincos_(theta, &t0, &cth);
         if (!(fabsf(cth) >= BLUEROV2_HEAVY_F32_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_analysis_f32_zero_(out, 36u);
             return bluerov2_heavy_analysis_f32_finite_(eta, 6u) && bluerov2_heavy_analysis_f32_finite_(eta_dot, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
-        const float t0 = sinf(theta);
-        const float psi = eta[5];
-        const float t1 = cosf(psi);
         const float t2 = cth*t1;
-        const float t3 = sinf(psi);
         const float t4 = cth*t3;
         const float x_dot = eta_dot[0];
         const float y_dot = eta_dot[1];
         const float z_dot = eta_dot[2];
         const float u = t2*x_dot + t4*y_dot - t0*z_dot;
-        const float phi = eta[3];
-        const float t5 = sinf(phi);
         const float t6 = cth*z_dot;
-        const float t7 = cosf(phi);
         const float t8 = t1*t7;
         const float t9 = t3*t5;
         const float t10 = t8 + t0*t9;
@@ -684,20 +797,23 @@ int bluerov2_heavy_f32_g_eta(const float eta[6], float out[6])
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
     {
+        const float phi = eta[3];
+        float t2;
+        float t5;
+        bluerov2_heavy_analysis_f32_sincos_(phi, &t2, &t5);
+        const float psi = eta[5];
+        float t3;
+        float t1;
+        bluerov2_heavy_analysis_f32_sincos_(psi, &t3, &t1);
         const float theta = eta[4];
-        const float cth = cosf(theta);
+        float t0;
+        float cth;
+        bluerov2_heavy_analysis_f32_sincos_(theta, &t0, &cth);
         if (!(fabsf(cth) >= BLUEROV2_HEAVY_F32_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_analysis_f32_zero_(out, 6u);
             return bluerov2_heavy_analysis_f32_finite_(eta, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
-        const float t0 = sinf(theta);
-        const float psi = eta[5];
-        const float t1 = cosf(psi);
-        const float phi = eta[3];
-        const float t2 = sinf(phi);
-        const float t3 = sinf(psi);
         const float t4 = t2*t3;
-        const float t5 = cosf(phi);
         const float t6 = t1*t5;
         const float t7 = 0.982f*cth*t5;
         const float t8 = t1*t2;
@@ -736,26 +852,29 @@ int bluerov2_heavy_f32_S_L_christoffel(const float eta[6], const float eta_dot[6
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
     {
+        const float phi = eta[3];
+        float t5;
+        float t7;
+        bluerov2_heavy_analysis_f32_sincos_(phi, &t5, &t7);
+        const float psi = eta[5];
+        float t3;
+        float t1;
+        bluerov2_heavy_analysis_f32_sincos_(psi, &t3, &t1);
         const float theta = eta[4];
-        const float cth = cosf(theta);
+        float t0;
+        float cth;
+        bluerov2_heavy_analysis_f32_sincos_(theta, &t0, &cth);
         if (!(fabsf(cth) >= BLUEROV2_HEAVY_F32_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_analysis_f32_zero_(out, 36u);
             return bluerov2_heavy_analysis_f32_finite_(eta, 6u) && bluerov2_heavy_analysis_f32_finite_(eta_dot, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
-        const float t0 = sinf(theta);
-        const float psi = eta[5];
-        const float t1 = cosf(psi);
         const float t2 = cth*t1;
-        const float t3 = sinf(psi);
         const float t4 = cth*t3;
         const float x_dot = eta_dot[0];
         const float y_dot = eta_dot[1];
         const float z_dot = eta_dot[2];
         const float u = t2*x_dot + t4*y_dot - t0*z_dot;
-        const float phi = eta[3];
-        const float t5 = sinf(phi);
         const float t6 = cth*z_dot;
-        const float t7 = cosf(phi);
         const float t8 = t1*t7;
         const float t9 = t3*t5;
         const float t10 = t8 + t0*t9;
@@ -875,26 +994,29 @@ int bluerov2_heavy_f32_S_L_alt(const float eta[6], const float eta_dot[6], float
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
     {
+        const float phi = eta[3];
+        float t5;
+        float t7;
+        bluerov2_heavy_analysis_f32_sincos_(phi, &t5, &t7);
+        const float psi = eta[5];
+        float t3;
+        float t1;
+        bluerov2_heavy_analysis_f32_sincos_(psi, &t3, &t1);
         const float theta = eta[4];
-        const float cth = cosf(theta);
+        float t0;
+        float cth;
+        bluerov2_heavy_analysis_f32_sincos_(theta, &t0, &cth);
         if (!(fabsf(cth) >= BLUEROV2_HEAVY_F32_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_analysis_f32_zero_(out, 36u);
             return bluerov2_heavy_analysis_f32_finite_(eta, 6u) && bluerov2_heavy_analysis_f32_finite_(eta_dot, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
-        const float t0 = sinf(theta);
-        const float psi = eta[5];
-        const float t1 = cosf(psi);
         const float t2 = cth*t1;
-        const float t3 = sinf(psi);
         const float t4 = cth*t3;
         const float x_dot = eta_dot[0];
         const float y_dot = eta_dot[1];
         const float z_dot = eta_dot[2];
         const float u = t2*x_dot + t4*y_dot - t0*z_dot;
-        const float phi = eta[3];
-        const float t5 = sinf(phi);
         const float t6 = cth*z_dot;
-        const float t7 = cosf(phi);
         const float t8 = t1*t7;
         const float t9 = t3*t5;
         const float t10 = t0*t9;
@@ -1045,26 +1167,29 @@ int bluerov2_heavy_f32_L(const float eta[6], const float p[6], float out[36])
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
     {
+        const float phi = eta[3];
+        float t6;
+        float t8;
+        bluerov2_heavy_analysis_f32_sincos_(phi, &t6, &t8);
+        const float psi = eta[5];
+        float t3;
+        float t1;
+        bluerov2_heavy_analysis_f32_sincos_(psi, &t3, &t1);
         const float theta = eta[4];
-        const float cth = cosf(theta);
+        float t0;
+        float cth;
+        bluerov2_heavy_analysis_f32_sincos_(theta, &t0, &cth);
         if (!(fabsf(cth) >= BLUEROV2_HEAVY_F32_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_analysis_f32_zero_(out, 36u);
             return bluerov2_heavy_analysis_f32_finite_(eta, 6u) && bluerov2_heavy_analysis_f32_finite_(p, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
-        const float t0 = sinf(theta);
-        const float psi = eta[5];
-        const float t1 = cosf(psi);
         const float t2 = cth*t1;
-        const float t3 = sinf(psi);
         const float t4 = cth*t3;
         const float p_n1 = p[0];
         const float p_n2 = p[1];
         const float p_n3 = p[2];
         const float t5 = p_n1*t2 + p_n2*t4 - p_n3*t0;
-        const float phi = eta[3];
-        const float t6 = sinf(phi);
         const float t7 = cth*p_n3;
-        const float t8 = cosf(phi);
         const float t9 = t1*t8;
         const float t10 = t3*t6;
         const float t11 = t9 + t0*t10;
@@ -1223,26 +1348,29 @@ int bluerov2_heavy_f32_E(const float eta[6], const float p[6], float out[36])
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
     {
+        const float phi = eta[3];
+        float t5;
+        float t7;
+        bluerov2_heavy_analysis_f32_sincos_(phi, &t5, &t7);
+        const float psi = eta[5];
+        float t3;
+        float t1;
+        bluerov2_heavy_analysis_f32_sincos_(psi, &t3, &t1);
         const float theta = eta[4];
-        const float cth = cosf(theta);
+        float t0;
+        float cth;
+        bluerov2_heavy_analysis_f32_sincos_(theta, &t0, &cth);
         if (!(fabsf(cth) >= BLUEROV2_HEAVY_F32_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_analysis_f32_zero_(out, 36u);
             return bluerov2_heavy_analysis_f32_finite_(eta, 6u) && bluerov2_heavy_analysis_f32_finite_(p, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
-        const float t0 = sinf(theta);
-        const float psi = eta[5];
-        const float t1 = cosf(psi);
         const float t2 = cth*t1;
-        const float t3 = sinf(psi);
         const float t4 = cth*t3;
         const float p_n1 = p[0];
         const float p_n2 = p[1];
         const float p_n3 = p[2];
         const float p_b1 = p_n1*t2 + p_n2*t4 - p_n3*t0;
-        const float phi = eta[3];
-        const float t5 = sinf(phi);
         const float t6 = cth*p_n3;
-        const float t7 = cosf(phi);
         const float t8 = t1*t7;
         const float t9 = t3*t5;
         const float t10 = t8 + t0*t9;
@@ -1384,26 +1512,29 @@ int bluerov2_heavy_f32_S_H(const float eta[6], const float p[6], float out[36])
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
     {
+        const float phi = eta[3];
+        float t5;
+        float t7;
+        bluerov2_heavy_analysis_f32_sincos_(phi, &t5, &t7);
+        const float psi = eta[5];
+        float t3;
+        float t1;
+        bluerov2_heavy_analysis_f32_sincos_(psi, &t3, &t1);
         const float theta = eta[4];
-        const float cth = cosf(theta);
+        float t0;
+        float cth;
+        bluerov2_heavy_analysis_f32_sincos_(theta, &t0, &cth);
         if (!(fabsf(cth) >= BLUEROV2_HEAVY_F32_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_analysis_f32_zero_(out, 36u);
             return bluerov2_heavy_analysis_f32_finite_(eta, 6u) && bluerov2_heavy_analysis_f32_finite_(p, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
-        const float t0 = sinf(theta);
-        const float psi = eta[5];
-        const float t1 = cosf(psi);
         const float t2 = cth*t1;
-        const float t3 = sinf(psi);
         const float t4 = cth*t3;
         const float p_n1 = p[0];
         const float p_n2 = p[1];
         const float p_n3 = p[2];
         const float p_b1 = p_n1*t2 + p_n2*t4 - p_n3*t0;
-        const float phi = eta[3];
-        const float t5 = sinf(phi);
         const float t6 = cth*p_n3;
-        const float t7 = cosf(phi);
         const float t8 = t1*t7;
         const float t9 = t3*t5;
         const float t10 = t8 + t0*t9;
@@ -1535,26 +1666,29 @@ int bluerov2_heavy_f32_D_H(const float eta[6], const float p[6], float out[36])
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
     {
+        const float phi = eta[3];
+        float t5;
+        float t7;
+        bluerov2_heavy_analysis_f32_sincos_(phi, &t5, &t7);
+        const float psi = eta[5];
+        float t3;
+        float t1;
+        bluerov2_heavy_analysis_f32_sincos_(psi, &t3, &t1);
         const float theta = eta[4];
-        const float cth = cosf(theta);
+        float t0;
+        float cth;
+        bluerov2_heavy_analysis_f32_sincos_(theta, &t0, &cth);
         if (!(fabsf(cth) >= BLUEROV2_HEAVY_F32_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_analysis_f32_zero_(out, 36u);
             return bluerov2_heavy_analysis_f32_finite_(eta, 6u) && bluerov2_heavy_analysis_f32_finite_(p, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
-        const float t0 = sinf(theta);
-        const float psi = eta[5];
-        const float t1 = cosf(psi);
         const float t2 = cth*t1;
-        const float t3 = sinf(psi);
         const float t4 = cth*t3;
         const float p_n1 = p[0];
         const float p_n2 = p[1];
         const float p_n3 = p[2];
         const float p_b1 = p_n1*t2 + p_n2*t4 - p_n3*t0;
-        const float phi = eta[3];
-        const float t5 = sinf(phi);
         const float t6 = cth*p_n3;
-        const float t7 = cosf(phi);
         const float t8 = t1*t7;
         const float t9 = t3*t5;
         const float t10 = t8 + t0*t9;
@@ -1666,17 +1800,23 @@ int bluerov2_heavy_f32_H_body(const float eta[6], const float p_b[6], float out[
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
     {
+        const float phi = eta[3];
+        float sin_phi;
+        float cos_phi;
+        bluerov2_heavy_analysis_f32_sincos_(phi, &sin_phi, &cos_phi);
+        const float theta = eta[4];
+        float sin_theta;
+        float cos_theta;
+        bluerov2_heavy_analysis_f32_sincos_(theta, &sin_theta, &cos_theta);
         float res[1];
         const float z = eta[2];
-        const float phi = eta[3];
-        const float theta = eta[4];
         const float p_b1 = p_b[0];
         const float p_b2 = p_b[1];
         const float p_b3 = p_b[2];
         const float p_b4 = p_b[3];
         const float p_b5 = p_b[4];
         const float p_b6 = p_b[5];
-        res[0] = -0.982f*z + 0.025176235f*p_b1*p_b1 + 0.024248302f*p_b2*p_b2 + 0.015537601f*p_b3*p_b3 + 1.369863f*p_b5*p_b5 + 0.8445946f*p_b6*p_b6 + 1.1135857f*p_b4*p_b4 - 1.31588f*cosf(phi)*cosf(theta);
+        res[0] = -0.982f*z + 0.025176235f*p_b1*p_b1 + 0.024248302f*p_b2*p_b2 + 0.015537601f*p_b3*p_b3 + 1.369863f*p_b5*p_b5 + 0.8445946f*p_b6*p_b6 + 1.1135857f*p_b4*p_b4 - 1.31588f*cos_phi*cos_theta;
         if (!bluerov2_heavy_analysis_f32_finite_(res, 1u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             bluerov2_heavy_analysis_f32_zero_(out, 1u);
@@ -1702,24 +1842,27 @@ int bluerov2_heavy_f32_H_inertial(const float eta[6], const float p[6], float ou
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
     {
+        const float phi = eta[3];
+        float t3;
+        float t5;
+        bluerov2_heavy_analysis_f32_sincos_(phi, &t3, &t5);
+        const float psi = eta[5];
+        float t2;
+        float t1;
+        bluerov2_heavy_analysis_f32_sincos_(psi, &t2, &t1);
         const float theta = eta[4];
-        const float cth = cosf(theta);
+        float t0;
+        float cth;
+        bluerov2_heavy_analysis_f32_sincos_(theta, &t0, &cth);
         if (!(fabsf(cth) >= BLUEROV2_HEAVY_F32_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_analysis_f32_zero_(out, 1u);
             return bluerov2_heavy_analysis_f32_finite_(eta, 6u) && bluerov2_heavy_analysis_f32_finite_(p, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
-        const float t0 = sinf(theta);
-        const float psi = eta[5];
-        const float t1 = cosf(psi);
-        const float t2 = sinf(psi);
         const float p_n1 = p[0];
         const float p_n2 = p[1];
         const float p_n3 = p[2];
         const float p_b1 = -p_n3*t0 + cth*p_n1*t1 + cth*p_n2*t2;
-        const float phi = eta[3];
-        const float t3 = sinf(phi);
         const float t4 = cth*p_n3;
-        const float t5 = cosf(phi);
         const float t6 = t1*t5;
         const float t7 = t2*t3;
         const float t8 = t1*t3;
@@ -1761,28 +1904,31 @@ int bluerov2_heavy_f32_f_inertial(const float eta[6], const float p[6], const fl
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
     {
+        const float phi = eta[3];
+        float t7;
+        float t10;
+        bluerov2_heavy_analysis_f32_sincos_(phi, &t7, &t10);
+        const float psi = eta[5];
+        float t4;
+        float t2;
+        bluerov2_heavy_analysis_f32_sincos_(psi, &t4, &t2);
         const float theta = eta[4];
-        const float cth = cosf(theta);
+        float t0;
+        float cth;
+        bluerov2_heavy_analysis_f32_sincos_(theta, &t0, &cth);
         if (!(fabsf(cth) >= BLUEROV2_HEAVY_F32_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_analysis_f32_zero_(out, 12u);
             return bluerov2_heavy_analysis_f32_finite_(eta, 6u) && bluerov2_heavy_analysis_f32_finite_(p, 6u) && bluerov2_heavy_analysis_f32_finite_(tau, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
-        const float t0 = sinf(theta);
         const float p_n3 = p[2];
         const float t1 = p_n3*t0;
-        const float psi = eta[5];
-        const float t2 = cosf(psi);
         const float t3 = cth*t2;
-        const float t4 = sinf(psi);
         const float t5 = cth*t4;
         const float p_n1 = p[0];
         const float p_n2 = p[1];
         const float t6 = -t1 + p_n1*t3 + p_n2*t5;
-        const float phi = eta[3];
-        const float t7 = sinf(phi);
         const float t8 = cth*p_n3;
         const float t9 = t7*t8;
-        const float t10 = cosf(phi);
         const float t11 = t10*t2;
         const float t12 = t4*t7;
         const float t13 = t11 + t0*t12;

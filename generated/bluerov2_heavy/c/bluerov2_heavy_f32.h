@@ -30,7 +30,7 @@
  *   - all inputs are read before the first output element is written, so an output may alias an input;
  *   - reentrant and thread-safe: no global or static mutable state, no allocation, no recursion,
  *     fixed stack use (every frame static; sizes in docs/benchmarks.md);
- *   - C99; includes only <math.h> and <stddef.h>; float arithmetic only (sinf, cosf, tanf, fabsf, floorf): no double
+ *   - C99; includes only <math.h> and <stddef.h>; float arithmetic only (fabsf, floorf; sinf and cosf only beyond the range of the inline sine and cosine): no double
  *     is used anywhere, for single-precision FPUs (Cortex-M4F and the like).
  *   - not to be compiled with -ffast-math (refused below): it lets the compiler assume every value is
  *     finite and so delete the checks behind BLUEROV2_HEAVY_ERR_NONFINITE and BLUEROV2_HEAVY_ERR_RANGE.
@@ -120,7 +120,7 @@ typedef struct {
  *   out[36] (output): 6x6 matrix, row-major; maps {b} velocities to {n} rates; dimensionless
  *
  * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_F32_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
- * Cost after CSE: 4 add/sub, 17 mul, 1 div, 6 libm calls.
+ * Cost after CSE: 4 add/sub, 17 mul, 1 div, 6 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int bluerov2_heavy_f32_J(const float eta[6], float out[36]);
 
@@ -131,7 +131,7 @@ int bluerov2_heavy_f32_J(const float eta[6], float out[36]);
  *   out[36] (output): 6x6 matrix, row-major; {b}; kg, kg m, kg m^2
  *
  * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL.
- * Cost after CSE: 0 add/sub, 0 mul, 0 div, 0 libm calls.
+ * Cost after CSE: 0 add/sub, 0 mul, 0 div, 0 elementary functions.
  */
 int bluerov2_heavy_f32_mass_matrix(float out[36]);
 
@@ -143,7 +143,7 @@ int bluerov2_heavy_f32_mass_matrix(float out[36]);
  *   out[36] (output): 6x6 matrix, row-major; {b}; C nu is in N and N m
  *
  * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_RANGE.
- * Cost after CSE: 0 add/sub, 6 mul, 0 div, 0 libm calls.
+ * Cost after CSE: 0 add/sub, 6 mul, 0 div, 0 elementary functions.
  */
 int bluerov2_heavy_f32_coriolis(const float nu[6], float out[36]);
 
@@ -155,7 +155,7 @@ int bluerov2_heavy_f32_coriolis(const float nu[6], float out[36]);
  *   out[36] (output): 6x6 matrix, row-major; {b}; D nu is in N and N m
  *
  * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_RANGE.
- * Cost after CSE: 3 add/sub, 6 mul, 0 div, 6 libm calls.
+ * Cost after CSE: 3 add/sub, 6 mul, 0 div, 6 elementary functions.
  */
 int bluerov2_heavy_f32_damping(const float nu[6], float out[36]);
 
@@ -167,7 +167,7 @@ int bluerov2_heavy_f32_damping(const float nu[6], float out[36]);
  *   out[6] (output): vector of 6; {b}; N and N m
  *
  * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_RANGE.
- * Cost after CSE: 0 add/sub, 7 mul, 0 div, 4 libm calls.
+ * Cost after CSE: 0 add/sub, 7 mul, 0 div, 4 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int bluerov2_heavy_f32_restoring(const float eta[6], float out[6]);
 
@@ -181,7 +181,7 @@ int bluerov2_heavy_f32_restoring(const float eta[6], float out[6]);
  *   out[12] (output): vector of 12; eta_dot in {n} (m/s, rad/s), p_b_dot in {b} (N, N m)
  *
  * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_F32_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
- * Cost after CSE: 41 add/sub, 76 mul, 1 div, 12 libm calls.
+ * Cost after CSE: 41 add/sub, 76 mul, 1 div, 12 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int bluerov2_heavy_f32_f_body(const float eta[6], const float p_b[6], const float tau[6], float out[12]);
 
@@ -200,7 +200,7 @@ int bluerov2_heavy_f32_f_body(const float eta[6], const float p_b[6], const floa
  *   tau[6] (output): vector of 6; body-frame force and moment tau in {b}; N and N m
  *
  * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_F32_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
- * Cost after CSE: 252 add/sub, 283 mul, 1 div, 15 libm calls.
+ * Cost after CSE: 252 add/sub, 283 mul, 1 div, 15 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int bluerov2_heavy_f32_tau_body(const float eta[6], const float nu[6], const float eta_d[6], const float eta_d_dot[6], const float eta_d_ddot[6], const bluerov2_heavy_f32_gains_t *gains, float tau[6]);
 
@@ -219,7 +219,7 @@ int bluerov2_heavy_f32_tau_body(const float eta[6], const float nu[6], const flo
  *   tau[6] (output): vector of 6; body-frame force and moment tau in {b}; N and N m
  *
  * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_F32_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
- * Cost after CSE: 252 add/sub, 284 mul, 1 div, 15 libm calls.
+ * Cost after CSE: 252 add/sub, 284 mul, 1 div, 15 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int bluerov2_heavy_f32_tau_inertial(const float eta[6], const float nu[6], const float eta_d[6], const float eta_d_dot[6], const float eta_d_ddot[6], const bluerov2_heavy_f32_gains_t *gains, float tau[6]);
 
@@ -241,7 +241,7 @@ int bluerov2_heavy_f32_tau_inertial(const float eta[6], const float nu[6], const
  *   z_dot[6] (output): vector of 6; integrator rate z_dot = J(eta) nu - eta_d_dot + Lambda eta~ in {n}; m/s and rad/s
  *
  * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_F32_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
- * Cost after CSE: 308 add/sub, 343 mul, 1 div, 15 libm calls.
+ * Cost after CSE: 308 add/sub, 343 mul, 1 div, 15 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int bluerov2_heavy_f32_tau_body_integral(const float eta[6], const float nu[6], const float eta_d[6], const float eta_d_dot[6], const float eta_d_ddot[6], const float z[6], const bluerov2_heavy_f32_integral_gains_t *gains, float tau[6], float z_dot[6]);
 
@@ -263,7 +263,7 @@ int bluerov2_heavy_f32_tau_body_integral(const float eta[6], const float nu[6], 
  *   z_dot[6] (output): vector of 6; integrator rate z_dot = J(eta) nu - eta_d_dot + Lambda eta~ in {n}; m/s and rad/s
  *
  * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_F32_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
- * Cost after CSE: 308 add/sub, 344 mul, 1 div, 15 libm calls.
+ * Cost after CSE: 308 add/sub, 344 mul, 1 div, 15 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int bluerov2_heavy_f32_tau_inertial_integral(const float eta[6], const float nu[6], const float eta_d[6], const float eta_d_dot[6], const float eta_d_ddot[6], const float z[6], const bluerov2_heavy_f32_integral_gains_t *gains, float tau[6], float z_dot[6]);
 

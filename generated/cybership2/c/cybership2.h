@@ -116,7 +116,7 @@ typedef struct {
  *   out[9] (output): 3x3 matrix, row-major; maps {b} velocities to {n} rates; dimensionless
  *
  * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
- * Cost after CSE: 0 add/sub, 0 mul, 0 div, 2 libm calls.
+ * Cost after CSE: 0 add/sub, 0 mul, 0 div, 2 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int cybership2_J(const double eta[3], double out[9]);
 
@@ -127,7 +127,7 @@ int cybership2_J(const double eta[3], double out[9]);
  *   out[9] (output): 3x3 matrix, row-major; {b}; kg, kg m, kg m^2
  *
  * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL.
- * Cost after CSE: 0 add/sub, 0 mul, 0 div, 0 libm calls.
+ * Cost after CSE: 0 add/sub, 0 mul, 0 div, 0 elementary functions.
  */
 int cybership2_mass_matrix(double out[9]);
 
@@ -139,7 +139,7 @@ int cybership2_mass_matrix(double out[9]);
  *   out[9] (output): 3x3 matrix, row-major; {b}; C nu is in N and N m
  *
  * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
- * Cost after CSE: 1 add/sub, 3 mul, 0 div, 0 libm calls.
+ * Cost after CSE: 1 add/sub, 3 mul, 0 div, 0 elementary functions.
  */
 int cybership2_coriolis(const double nu[3], double out[9]);
 
@@ -151,7 +151,7 @@ int cybership2_coriolis(const double nu[3], double out[9]);
  *   out[9] (output): 3x3 matrix, row-major; {b}; D nu is in N and N m
  *
  * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
- * Cost after CSE: 10 add/sub, 11 mul, 0 div, 3 libm calls.
+ * Cost after CSE: 10 add/sub, 11 mul, 0 div, 3 elementary functions.
  */
 int cybership2_damping(const double nu[3], double out[9]);
 
@@ -163,7 +163,7 @@ int cybership2_damping(const double nu[3], double out[9]);
  *   out[3] (output): vector of 3; {b}; N and N m
  *
  * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
- * Cost after CSE: 0 add/sub, 0 mul, 0 div, 0 libm calls.
+ * Cost after CSE: 0 add/sub, 0 mul, 0 div, 0 elementary functions.
  */
 int cybership2_restoring(const double eta[3], double out[3]);
 
@@ -177,7 +177,7 @@ int cybership2_restoring(const double eta[3], double out[3]);
  *   out[6] (output): vector of 6; eta_dot in {n} (m/s, rad/s), p_b_dot in {b} (N, N m)
  *
  * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
- * Cost after CSE: 23 add/sub, 27 mul, 0 div, 5 libm calls.
+ * Cost after CSE: 23 add/sub, 27 mul, 0 div, 5 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int cybership2_f_body(const double eta[3], const double p_b[3], const double tau[3], double out[6]);
 
@@ -196,7 +196,7 @@ int cybership2_f_body(const double eta[3], const double p_b[3], const double tau
  *   tau[3] (output): vector of 3; body-frame force and moment tau in {b}; N and N m
  *
  * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
- * Cost after CSE: 80 add/sub, 82 mul, 0 div, 6 libm calls.
+ * Cost after CSE: 80 add/sub, 82 mul, 0 div, 6 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int cybership2_tau_body(const double eta[3], const double nu[3], const double eta_d[3], const double eta_d_dot[3], const double eta_d_ddot[3], const cybership2_gains_t *gains, double tau[3]);
 
@@ -215,7 +215,7 @@ int cybership2_tau_body(const double eta[3], const double nu[3], const double et
  *   tau[3] (output): vector of 3; body-frame force and moment tau in {b}; N and N m
  *
  * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
- * Cost after CSE: 80 add/sub, 82 mul, 0 div, 6 libm calls.
+ * Cost after CSE: 80 add/sub, 82 mul, 0 div, 6 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int cybership2_tau_inertial(const double eta[3], const double nu[3], const double eta_d[3], const double eta_d_dot[3], const double eta_d_ddot[3], const cybership2_gains_t *gains, double tau[3]);
 
@@ -237,7 +237,7 @@ int cybership2_tau_inertial(const double eta[3], const double nu[3], const doubl
  *   z_dot[3] (output): vector of 3; integrator rate z_dot = J(eta) nu - eta_d_dot + Lambda eta~ in {n}; m/s and rad/s
  *
  * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
- * Cost after CSE: 95 add/sub, 96 mul, 0 div, 6 libm calls.
+ * Cost after CSE: 95 add/sub, 96 mul, 0 div, 6 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int cybership2_tau_body_integral(const double eta[3], const double nu[3], const double eta_d[3], const double eta_d_dot[3], const double eta_d_ddot[3], const double z[3], const cybership2_integral_gains_t *gains, double tau[3], double z_dot[3]);
 
@@ -259,7 +259,7 @@ int cybership2_tau_body_integral(const double eta[3], const double nu[3], const 
  *   z_dot[3] (output): vector of 3; integrator rate z_dot = J(eta) nu - eta_d_dot + Lambda eta~ in {n}; m/s and rad/s
  *
  * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
- * Cost after CSE: 95 add/sub, 96 mul, 0 div, 6 libm calls.
+ * Cost after CSE: 95 add/sub, 96 mul, 0 div, 6 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int cybership2_tau_inertial_integral(const double eta[3], const double nu[3], const double eta_d[3], const double eta_d_dot[3], const double eta_d_ddot[3], const double z[3], const cybership2_integral_gains_t *gains, double tau[3], double z_dot[3]);
 

@@ -36,7 +36,7 @@ extern "C" {
  *   out[9] (output): 3x3 matrix, row-major; maps {n} rates to {b} velocities; dimensionless
  *
  * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
- * Cost after CSE: 0 add/sub, 0 mul, 0 div, 2 libm calls.
+ * Cost after CSE: 0 add/sub, 0 mul, 0 div, 2 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int cybership2_f32_J_inv(const float eta[3], float out[9]);
 
@@ -48,7 +48,7 @@ int cybership2_f32_J_inv(const float eta[3], float out[9]);
  *   out[1] (output): scalar; J (joule)
  *
  * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
- * Cost after CSE: 0 add/sub, 0 mul, 0 div, 0 libm calls.
+ * Cost after CSE: 0 add/sub, 0 mul, 0 div, 0 elementary functions.
  */
 int cybership2_f32_potential(const float eta[3], float out[1]);
 
@@ -60,7 +60,7 @@ int cybership2_f32_potential(const float eta[3], float out[1]);
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
  * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
- * Cost after CSE: 2 add/sub, 10 mul, 0 div, 2 libm calls.
+ * Cost after CSE: 2 add/sub, 10 mul, 0 div, 2 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int cybership2_f32_M_eta(const float eta[3], float out[9]);
 
@@ -73,7 +73,7 @@ int cybership2_f32_M_eta(const float eta[3], float out[9]);
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
  * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
- * Cost after CSE: 1 add/sub, 11 mul, 0 div, 2 libm calls.
+ * Cost after CSE: 1 add/sub, 11 mul, 0 div, 2 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int cybership2_f32_M_eta_dot(const float eta[3], const float eta_dot[3], float out[9]);
 
@@ -86,7 +86,7 @@ int cybership2_f32_M_eta_dot(const float eta[3], const float eta_dot[3], float o
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
  * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
- * Cost after CSE: 9 add/sub, 25 mul, 0 div, 2 libm calls.
+ * Cost after CSE: 9 add/sub, 25 mul, 0 div, 2 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int cybership2_f32_C_eta(const float eta[3], const float eta_dot[3], float out[9]);
 
@@ -99,7 +99,7 @@ int cybership2_f32_C_eta(const float eta[3], const float eta_dot[3], float out[9
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
  * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
- * Cost after CSE: 15 add/sub, 28 mul, 0 div, 5 libm calls.
+ * Cost after CSE: 15 add/sub, 28 mul, 0 div, 5 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int cybership2_f32_D_eta(const float eta[3], const float eta_dot[3], float out[9]);
 
@@ -111,7 +111,7 @@ int cybership2_f32_D_eta(const float eta[3], const float eta_dot[3], float out[9
  *   out[3] (output): vector of 3; {n} coordinates eta; N and N m per rad
  *
  * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
- * Cost after CSE: 0 add/sub, 0 mul, 0 div, 0 libm calls.
+ * Cost after CSE: 0 add/sub, 0 mul, 0 div, 0 elementary functions.
  */
 int cybership2_f32_g_eta(const float eta[3], float out[3]);
 
@@ -124,7 +124,7 @@ int cybership2_f32_g_eta(const float eta[3], float out[3]);
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
  * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
- * Cost after CSE: 5 add/sub, 11 mul, 0 div, 2 libm calls.
+ * Cost after CSE: 5 add/sub, 11 mul, 0 div, 2 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int cybership2_f32_S_L_christoffel(const float eta[3], const float eta_dot[3], float out[9]);
 
@@ -137,7 +137,7 @@ int cybership2_f32_S_L_christoffel(const float eta[3], const float eta_dot[3], f
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
  * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
- * Cost after CSE: 11 add/sub, 21 mul, 0 div, 2 libm calls.
+ * Cost after CSE: 11 add/sub, 21 mul, 0 div, 2 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int cybership2_f32_S_L_alt(const float eta[3], const float eta_dot[3], float out[9]);
 
@@ -150,7 +150,7 @@ int cybership2_f32_S_L_alt(const float eta[3], const float eta_dot[3], float out
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
  * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
- * Cost after CSE: 31 add/sub, 44 mul, 0 div, 5 libm calls.
+ * Cost after CSE: 31 add/sub, 44 mul, 0 div, 5 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int cybership2_f32_L(const float eta[3], const float p[3], float out[9]);
 
@@ -163,7 +163,7 @@ int cybership2_f32_L(const float eta[3], const float p[3], float out[9]);
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
  * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
- * Cost after CSE: 10 add/sub, 24 mul, 0 div, 2 libm calls.
+ * Cost after CSE: 10 add/sub, 24 mul, 0 div, 2 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int cybership2_f32_E(const float eta[3], const float p[3], float out[9]);
 
@@ -176,7 +176,7 @@ int cybership2_f32_E(const float eta[3], const float p[3], float out[9]);
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
  * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
- * Cost after CSE: 9 add/sub, 18 mul, 0 div, 2 libm calls.
+ * Cost after CSE: 9 add/sub, 18 mul, 0 div, 2 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int cybership2_f32_S_H(const float eta[3], const float p[3], float out[9]);
 
@@ -189,7 +189,7 @@ int cybership2_f32_S_H(const float eta[3], const float p[3], float out[9]);
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
  * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
- * Cost after CSE: 17 add/sub, 33 mul, 0 div, 5 libm calls.
+ * Cost after CSE: 17 add/sub, 33 mul, 0 div, 5 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int cybership2_f32_D_H(const float eta[3], const float p[3], float out[9]);
 
@@ -202,7 +202,7 @@ int cybership2_f32_D_H(const float eta[3], const float p[3], float out[9]);
  *   out[1] (output): scalar; J (joule)
  *
  * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
- * Cost after CSE: 4 add/sub, 10 mul, 0 div, 0 libm calls.
+ * Cost after CSE: 4 add/sub, 10 mul, 0 div, 0 elementary functions.
  */
 int cybership2_f32_H_body(const float eta[3], const float p_b[3], float out[1]);
 
@@ -215,7 +215,7 @@ int cybership2_f32_H_body(const float eta[3], const float p_b[3], float out[1]);
  *   out[1] (output): scalar; J (joule)
  *
  * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
- * Cost after CSE: 6 add/sub, 14 mul, 0 div, 2 libm calls.
+ * Cost after CSE: 6 add/sub, 14 mul, 0 div, 2 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int cybership2_f32_H_inertial(const float eta[3], const float p[3], float out[1]);
 
@@ -229,7 +229,7 @@ int cybership2_f32_H_inertial(const float eta[3], const float p[3], float out[1]
  *   out[6] (output): vector of 6; eta_dot and p_dot in {n} coordinates
  *
  * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
- * Cost after CSE: 46 add/sub, 63 mul, 0 div, 5 libm calls.
+ * Cost after CSE: 46 add/sub, 63 mul, 0 div, 5 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int cybership2_f32_f_inertial(const float eta[3], const float p[3], const float tau[3], float out[6]);
 

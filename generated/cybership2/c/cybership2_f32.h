@@ -30,7 +30,7 @@
  *   - all inputs are read before the first output element is written, so an output may alias an input;
  *   - reentrant and thread-safe: no global or static mutable state, no allocation, no recursion,
  *     fixed stack use (every frame static; sizes in docs/benchmarks.md);
- *   - C99; includes only <math.h> and <stddef.h>; float arithmetic only (sinf, cosf, tanf, fabsf, floorf): no double
+ *   - C99; includes only <math.h> and <stddef.h>; float arithmetic only (fabsf, floorf; sinf and cosf only beyond the range of the inline sine and cosine): no double
  *     is used anywhere, for single-precision FPUs (Cortex-M4F and the like).
  *   - not to be compiled with -ffast-math (refused below): it lets the compiler assume every value is
  *     finite and so delete the checks behind CYBERSHIP2_ERR_NONFINITE and CYBERSHIP2_ERR_RANGE.
@@ -117,7 +117,7 @@ typedef struct {
  *   out[9] (output): 3x3 matrix, row-major; maps {b} velocities to {n} rates; dimensionless
  *
  * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
- * Cost after CSE: 0 add/sub, 0 mul, 0 div, 2 libm calls.
+ * Cost after CSE: 0 add/sub, 0 mul, 0 div, 2 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int cybership2_f32_J(const float eta[3], float out[9]);
 
@@ -128,7 +128,7 @@ int cybership2_f32_J(const float eta[3], float out[9]);
  *   out[9] (output): 3x3 matrix, row-major; {b}; kg, kg m, kg m^2
  *
  * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL.
- * Cost after CSE: 0 add/sub, 0 mul, 0 div, 0 libm calls.
+ * Cost after CSE: 0 add/sub, 0 mul, 0 div, 0 elementary functions.
  */
 int cybership2_f32_mass_matrix(float out[9]);
 
@@ -140,7 +140,7 @@ int cybership2_f32_mass_matrix(float out[9]);
  *   out[9] (output): 3x3 matrix, row-major; {b}; C nu is in N and N m
  *
  * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
- * Cost after CSE: 1 add/sub, 3 mul, 0 div, 0 libm calls.
+ * Cost after CSE: 1 add/sub, 3 mul, 0 div, 0 elementary functions.
  */
 int cybership2_f32_coriolis(const float nu[3], float out[9]);
 
@@ -152,7 +152,7 @@ int cybership2_f32_coriolis(const float nu[3], float out[9]);
  *   out[9] (output): 3x3 matrix, row-major; {b}; D nu is in N and N m
  *
  * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
- * Cost after CSE: 10 add/sub, 11 mul, 0 div, 3 libm calls.
+ * Cost after CSE: 10 add/sub, 11 mul, 0 div, 3 elementary functions.
  */
 int cybership2_f32_damping(const float nu[3], float out[9]);
 
@@ -164,7 +164,7 @@ int cybership2_f32_damping(const float nu[3], float out[9]);
  *   out[3] (output): vector of 3; {b}; N and N m
  *
  * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
- * Cost after CSE: 0 add/sub, 0 mul, 0 div, 0 libm calls.
+ * Cost after CSE: 0 add/sub, 0 mul, 0 div, 0 elementary functions.
  */
 int cybership2_f32_restoring(const float eta[3], float out[3]);
 
@@ -178,7 +178,7 @@ int cybership2_f32_restoring(const float eta[3], float out[3]);
  *   out[6] (output): vector of 6; eta_dot in {n} (m/s, rad/s), p_b_dot in {b} (N, N m)
  *
  * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
- * Cost after CSE: 23 add/sub, 27 mul, 0 div, 5 libm calls.
+ * Cost after CSE: 23 add/sub, 27 mul, 0 div, 5 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int cybership2_f32_f_body(const float eta[3], const float p_b[3], const float tau[3], float out[6]);
 
@@ -197,7 +197,7 @@ int cybership2_f32_f_body(const float eta[3], const float p_b[3], const float ta
  *   tau[3] (output): vector of 3; body-frame force and moment tau in {b}; N and N m
  *
  * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
- * Cost after CSE: 80 add/sub, 82 mul, 0 div, 6 libm calls.
+ * Cost after CSE: 80 add/sub, 82 mul, 0 div, 6 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int cybership2_f32_tau_body(const float eta[3], const float nu[3], const float eta_d[3], const float eta_d_dot[3], const float eta_d_ddot[3], const cybership2_f32_gains_t *gains, float tau[3]);
 
@@ -216,7 +216,7 @@ int cybership2_f32_tau_body(const float eta[3], const float nu[3], const float e
  *   tau[3] (output): vector of 3; body-frame force and moment tau in {b}; N and N m
  *
  * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
- * Cost after CSE: 80 add/sub, 82 mul, 0 div, 6 libm calls.
+ * Cost after CSE: 80 add/sub, 82 mul, 0 div, 6 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int cybership2_f32_tau_inertial(const float eta[3], const float nu[3], const float eta_d[3], const float eta_d_dot[3], const float eta_d_ddot[3], const cybership2_f32_gains_t *gains, float tau[3]);
 
@@ -238,7 +238,7 @@ int cybership2_f32_tau_inertial(const float eta[3], const float nu[3], const flo
  *   z_dot[3] (output): vector of 3; integrator rate z_dot = J(eta) nu - eta_d_dot + Lambda eta~ in {n}; m/s and rad/s
  *
  * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
- * Cost after CSE: 95 add/sub, 96 mul, 0 div, 6 libm calls.
+ * Cost after CSE: 95 add/sub, 96 mul, 0 div, 6 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int cybership2_f32_tau_body_integral(const float eta[3], const float nu[3], const float eta_d[3], const float eta_d_dot[3], const float eta_d_ddot[3], const float z[3], const cybership2_f32_integral_gains_t *gains, float tau[3], float z_dot[3]);
 
@@ -260,7 +260,7 @@ int cybership2_f32_tau_body_integral(const float eta[3], const float nu[3], cons
  *   z_dot[3] (output): vector of 3; integrator rate z_dot = J(eta) nu - eta_d_dot + Lambda eta~ in {n}; m/s and rad/s
  *
  * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
- * Cost after CSE: 95 add/sub, 96 mul, 0 div, 6 libm calls.
+ * Cost after CSE: 95 add/sub, 96 mul, 0 div, 6 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int cybership2_f32_tau_inertial_integral(const float eta[3], const float nu[3], const float eta_d[3], const float eta_d_dot[3], const float eta_d_ddot[3], const float z[3], const cybership2_f32_integral_gains_t *gains, float tau[3], float z_dot[3]);
 

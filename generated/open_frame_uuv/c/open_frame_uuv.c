@@ -38,6 +38,98 @@ static int open_frame_uuv_finite_(const double *x, size_t n)
     return 1;
 }
 
+/* sin(j h) and cos(j h), h = 2 pi / 64, j = 0 .. 63: the table of open_frame_uuv_sincos_ */
+static const double open_frame_uuv_sincos_table_[64][2] = {
+    {0.0, 1.0},
+    {0.0980171403295606, 0.9951847266721969},
+    {0.19509032201612828, 0.9807852804032304},
+    {0.2902846772544624, 0.9569403357322088},
+    {0.3826834323650898, 0.9238795325112867},
+    {0.47139673682599764, 0.881921264348355},
+    {0.5555702330196022, 0.8314696123025452},
+    {0.6343932841636455, 0.773010453362737},
+    {0.7071067811865476, 0.7071067811865476},
+    {0.773010453362737, 0.6343932841636455},
+    {0.8314696123025452, 0.5555702330196022},
+    {0.881921264348355, 0.47139673682599764},
+    {0.9238795325112867, 0.3826834323650898},
+    {0.9569403357322088, 0.2902846772544624},
+    {0.9807852804032304, 0.19509032201612828},
+    {0.9951847266721969, 0.0980171403295606},
+    {1.0, 0.0},
+    {0.9951847266721969, -0.0980171403295606},
+    {0.9807852804032304, -0.19509032201612828},
+    {0.9569403357322088, -0.2902846772544624},
+    {0.9238795325112867, -0.3826834323650898},
+    {0.881921264348355, -0.47139673682599764},
+    {0.8314696123025452, -0.5555702330196022},
+    {0.773010453362737, -0.6343932841636455},
+    {0.7071067811865476, -0.7071067811865476},
+    {0.6343932841636455, -0.773010453362737},
+    {0.5555702330196022, -0.8314696123025452},
+    {0.47139673682599764, -0.881921264348355},
+    {0.3826834323650898, -0.9238795325112867},
+    {0.2902846772544624, -0.9569403357322088},
+    {0.19509032201612828, -0.9807852804032304},
+    {0.0980171403295606, -0.9951847266721969},
+    {0.0, -1.0},
+    {-0.0980171403295606, -0.9951847266721969},
+    {-0.19509032201612828, -0.9807852804032304},
+    {-0.2902846772544624, -0.9569403357322088},
+    {-0.3826834323650898, -0.9238795325112867},
+    {-0.47139673682599764, -0.881921264348355},
+    {-0.5555702330196022, -0.8314696123025452},
+    {-0.6343932841636455, -0.773010453362737},
+    {-0.7071067811865476, -0.7071067811865476},
+    {-0.773010453362737, -0.6343932841636455},
+    {-0.8314696123025452, -0.5555702330196022},
+    {-0.881921264348355, -0.47139673682599764},
+    {-0.9238795325112867, -0.3826834323650898},
+    {-0.9569403357322088, -0.2902846772544624},
+    {-0.9807852804032304, -0.19509032201612828},
+    {-0.9951847266721969, -0.0980171403295606},
+    {-1.0, 0.0},
+    {-0.9951847266721969, 0.0980171403295606},
+    {-0.9807852804032304, 0.19509032201612828},
+    {-0.9569403357322088, 0.2902846772544624},
+    {-0.9238795325112867, 0.3826834323650898},
+    {-0.881921264348355, 0.47139673682599764},
+    {-0.8314696123025452, 0.5555702330196022},
+    {-0.773010453362737, 0.6343932841636455},
+    {-0.7071067811865476, 0.7071067811865476},
+    {-0.6343932841636455, 0.773010453362737},
+    {-0.5555702330196022, 0.8314696123025452},
+    {-0.47139673682599764, 0.881921264348355},
+    {-0.3826834323650898, 0.9238795325112867},
+    {-0.2902846772544624, 0.9569403357322088},
+    {-0.19509032201612828, 0.9807852804032304},
+    {-0.0980171403295606, 0.9951847266721969}
+};
+
+/*
+ * *s = sin(x), *c = cos(x) (docs/codegen.md, "Sine and cosine"). For |x| <= 1600: x = k h + r with k the
+ * integer nearest to x/h and h = 0.09817477042452083 + 1.6020900947441083e-13 + 2.4659713541020034e-25
+ * (k times each of the first 2 pieces is exact for |k| < 2^14), minimax polynomials for sin r and
+ * cos r - 1 on |r| <= h/2, and the table entry j = k mod 64. Otherwise (huge angles, NaN, +-inf) libm's sin and cos.
+ */
+static inline void open_frame_uuv_sincos_(double x, double *s, double *c)
+{
+    if (!(fabs(x) <= 1600.0)) {
+        *s = sin(x);
+        *c = cos(x);
+    } else {
+        const int k = (int)(x*10.185916357881302 + 16384.5) - 16384;
+        const double kf = (double)k;
+        const double r = x - kf*0.09817477042452083 - kf*1.6020900947441083e-13 - kf*2.4659713541020034e-25;
+        const double z = r*r;
+        const double sr = r + r*z*(-0.16666666666665958 + z*(0.008333333315517581 + z*(-0.00019839994368132843)));
+        const double cm = z*(-0.5 + z*(0.04166666658349882 + z*(-0.0013887957445921422)));
+        const double *t = open_frame_uuv_sincos_table_[(unsigned int)k & 63u];
+        *s = t[0] + (t[0]*cm + t[1]*sr);
+        *c = t[1] + (t[1]*cm - t[0]*sr);
+    }
+}
+
 int open_frame_uuv_J(const double eta[3], double out[9])
 {
     if (out == NULL) {
@@ -54,8 +146,9 @@ int open_frame_uuv_J(const double eta[3], double out[9])
     }
     {
         const double psi = eta[2];
-        const double t0 = cos(psi);
-        const double t1 = sin(psi);
+        double t1;
+        double t0;
+        open_frame_uuv_sincos_(psi, &t1, &t0);
         double res[9];
         res[0] = t0;
         res[1] = -t1;
@@ -211,15 +304,16 @@ int open_frame_uuv_f_body(const double eta[3], const double p_b[3], const double
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
     {
+        const double psi = eta[2];
+        double t4;
+        double t3;
+        open_frame_uuv_sincos_(psi, &t4, &t3);
         const double p_b1 = p_b[0];
         const double t0 = 0.0034482758620689655*p_b1;
         const double p_b2 = p_b[1];
         const double p_b3 = p_b[2];
         const double t1 = -0.0009837097662705595*p_b3 + 0.002596993782954277*p_b2;
         const double t2 = -0.0009837097662705595*p_b2 + 0.00794837491146612*p_b3;
-        const double psi = eta[2];
-        const double t3 = cos(psi);
-        const double t4 = sin(psi);
         double res[6];
         res[0] = t0*t3 - t1*t4;
         res[1] = t0*t4 + t1*t3;
@@ -255,13 +349,16 @@ int open_frame_uuv_tau_body(const double eta[3], const double nu[3], const doubl
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
     {
+        const double psi = eta[2];
+        double t1;
+        double t0;
+        open_frame_uuv_sincos_(psi, &t1, &t0);
         const double x = eta[0];
         const double eta_d1 = eta_d[0];
         const double e1 = x - eta_d1;
         const double y = eta[1];
         const double eta_d2 = eta_d[1];
         const double e2 = y - eta_d2;
-        const double psi = eta[2];
         const double eta_d3 = eta_d[2];
         const double e3 = psi - eta_d3 - 6.283185307179586*floor(0.15915494309189535*(psi - eta_d3 + 3.141592653589793));
         const double eta_d_dot1 = eta_d_dot[0];
@@ -279,8 +376,6 @@ int open_frame_uuv_tau_body(const double eta[3], const double nu[3], const doubl
         const double Lambda_32 = gains->Lambda[7];
         const double Lambda_33 = gains->Lambda[8];
         const double v_ref3 = eta_d_dot3 - Lambda_31*e1 - Lambda_32*e2 - Lambda_33*e3;
-        const double t0 = cos(psi);
-        const double t1 = sin(psi);
         const double nu_r1 = t0*v_ref1 + t1*v_ref2;
         const double nu_r2 = t0*v_ref2 - t1*v_ref1;
         const double u = nu[0];
@@ -356,13 +451,16 @@ int open_frame_uuv_tau_inertial(const double eta[3], const double nu[3], const d
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
     {
+        const double psi = eta[2];
+        double t1;
+        double t0;
+        open_frame_uuv_sincos_(psi, &t1, &t0);
         const double x = eta[0];
         const double eta_d1 = eta_d[0];
         const double e1 = x - eta_d1;
         const double y = eta[1];
         const double eta_d2 = eta_d[1];
         const double e2 = y - eta_d2;
-        const double psi = eta[2];
         const double eta_d3 = eta_d[2];
         const double e3 = psi - eta_d3 - 6.283185307179586*floor(0.15915494309189535*(psi - eta_d3 + 3.141592653589793));
         const double eta_d_dot1 = eta_d_dot[0];
@@ -380,8 +478,6 @@ int open_frame_uuv_tau_inertial(const double eta[3], const double nu[3], const d
         const double Lambda_32 = gains->Lambda[7];
         const double Lambda_33 = gains->Lambda[8];
         const double v_ref3 = eta_d_dot3 - Lambda_31*e1 - Lambda_32*e2 - Lambda_33*e3;
-        const double t0 = cos(psi);
-        const double t1 = sin(psi);
         const double u = nu[0];
         const double v = nu[1];
         const double x_dot = t0*u - t1*v;
@@ -464,13 +560,16 @@ int open_frame_uuv_tau_body_integral(const double eta[3], const double nu[3], co
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
     {
+        const double psi = eta[2];
+        double t1;
+        double t0;
+        open_frame_uuv_sincos_(psi, &t1, &t0);
         const double x = eta[0];
         const double eta_d1 = eta_d[0];
         const double e1 = x - eta_d1;
         const double y = eta[1];
         const double eta_d2 = eta_d[1];
         const double e2 = y - eta_d2;
-        const double psi = eta[2];
         const double eta_d3 = eta_d[2];
         const double e3 = psi - eta_d3 - 6.283185307179586*floor(0.15915494309189535*(psi - eta_d3 + 3.141592653589793));
         const double eta_d_dot1 = eta_d_dot[0];
@@ -488,8 +587,6 @@ int open_frame_uuv_tau_body_integral(const double eta[3], const double nu[3], co
         const double Lambda_32 = gains->Lambda[7];
         const double Lambda_33 = gains->Lambda[8];
         const double v_ref3 = eta_d_dot3 - Lambda_31*e1 - Lambda_32*e2 - Lambda_33*e3;
-        const double t0 = cos(psi);
-        const double t1 = sin(psi);
         const double nu_r1 = t0*v_ref1 + t1*v_ref2;
         const double nu_r2 = t0*v_ref2 - t1*v_ref1;
         const double v = nu[1];
@@ -593,13 +690,16 @@ int open_frame_uuv_tau_inertial_integral(const double eta[3], const double nu[3]
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
     {
+        const double psi = eta[2];
+        double t1;
+        double t0;
+        open_frame_uuv_sincos_(psi, &t1, &t0);
         const double x = eta[0];
         const double eta_d1 = eta_d[0];
         const double e1 = x - eta_d1;
         const double y = eta[1];
         const double eta_d2 = eta_d[1];
         const double e2 = y - eta_d2;
-        const double psi = eta[2];
         const double eta_d3 = eta_d[2];
         const double e3 = psi - eta_d3 - 6.283185307179586*floor(0.15915494309189535*(psi - eta_d3 + 3.141592653589793));
         const double eta_d_dot1 = eta_d_dot[0];
@@ -617,8 +717,6 @@ int open_frame_uuv_tau_inertial_integral(const double eta[3], const double nu[3]
         const double Lambda_32 = gains->Lambda[7];
         const double Lambda_33 = gains->Lambda[8];
         const double v_ref3 = eta_d_dot3 - Lambda_31*e1 - Lambda_32*e2 - Lambda_33*e3;
-        const double t0 = cos(psi);
-        const double t1 = sin(psi);
         const double v = nu[1];
         const double t2 = t1*v;
         const double u = nu[0];

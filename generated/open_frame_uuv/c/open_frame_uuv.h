@@ -116,7 +116,7 @@ typedef struct {
  *   out[9] (output): 3x3 matrix, row-major; maps {b} velocities to {n} rates; dimensionless
  *
  * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
- * Cost after CSE: 0 add/sub, 0 mul, 0 div, 2 libm calls.
+ * Cost after CSE: 0 add/sub, 0 mul, 0 div, 2 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int open_frame_uuv_J(const double eta[3], double out[9]);
 
@@ -127,7 +127,7 @@ int open_frame_uuv_J(const double eta[3], double out[9]);
  *   out[9] (output): 3x3 matrix, row-major; {b}; kg, kg m, kg m^2
  *
  * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL.
- * Cost after CSE: 0 add/sub, 0 mul, 0 div, 0 libm calls.
+ * Cost after CSE: 0 add/sub, 0 mul, 0 div, 0 elementary functions.
  */
 int open_frame_uuv_mass_matrix(double out[9]);
 
@@ -139,7 +139,7 @@ int open_frame_uuv_mass_matrix(double out[9]);
  *   out[9] (output): 3x3 matrix, row-major; {b}; C nu is in N and N m
  *
  * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
- * Cost after CSE: 1 add/sub, 3 mul, 0 div, 0 libm calls.
+ * Cost after CSE: 1 add/sub, 3 mul, 0 div, 0 elementary functions.
  */
 int open_frame_uuv_coriolis(const double nu[3], double out[9]);
 
@@ -151,7 +151,7 @@ int open_frame_uuv_coriolis(const double nu[3], double out[9]);
  *   out[9] (output): 3x3 matrix, row-major; {b}; D nu is in N and N m
  *
  * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
- * Cost after CSE: 2 add/sub, 2 mul, 0 div, 2 libm calls.
+ * Cost after CSE: 2 add/sub, 2 mul, 0 div, 2 elementary functions.
  */
 int open_frame_uuv_damping(const double nu[3], double out[9]);
 
@@ -163,7 +163,7 @@ int open_frame_uuv_damping(const double nu[3], double out[9]);
  *   out[3] (output): vector of 3; {b}; N and N m
  *
  * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
- * Cost after CSE: 0 add/sub, 0 mul, 0 div, 0 libm calls.
+ * Cost after CSE: 0 add/sub, 0 mul, 0 div, 0 elementary functions.
  */
 int open_frame_uuv_restoring(const double eta[3], double out[3]);
 
@@ -177,7 +177,7 @@ int open_frame_uuv_restoring(const double eta[3], double out[3]);
  *   out[6] (output): vector of 6; eta_dot in {n} (m/s, rad/s), p_b_dot in {b} (N, N m)
  *
  * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
- * Cost after CSE: 14 add/sub, 19 mul, 0 div, 4 libm calls.
+ * Cost after CSE: 14 add/sub, 19 mul, 0 div, 4 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int open_frame_uuv_f_body(const double eta[3], const double p_b[3], const double tau[3], double out[6]);
 
@@ -196,7 +196,7 @@ int open_frame_uuv_f_body(const double eta[3], const double p_b[3], const double
  *   tau[3] (output): vector of 3; body-frame force and moment tau in {b}; N and N m
  *
  * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
- * Cost after CSE: 70 add/sub, 73 mul, 0 div, 5 libm calls.
+ * Cost after CSE: 70 add/sub, 73 mul, 0 div, 5 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int open_frame_uuv_tau_body(const double eta[3], const double nu[3], const double eta_d[3], const double eta_d_dot[3], const double eta_d_ddot[3], const open_frame_uuv_gains_t *gains, double tau[3]);
 
@@ -215,7 +215,7 @@ int open_frame_uuv_tau_body(const double eta[3], const double nu[3], const doubl
  *   tau[3] (output): vector of 3; body-frame force and moment tau in {b}; N and N m
  *
  * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
- * Cost after CSE: 70 add/sub, 73 mul, 0 div, 5 libm calls.
+ * Cost after CSE: 70 add/sub, 73 mul, 0 div, 5 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int open_frame_uuv_tau_inertial(const double eta[3], const double nu[3], const double eta_d[3], const double eta_d_dot[3], const double eta_d_ddot[3], const open_frame_uuv_gains_t *gains, double tau[3]);
 
@@ -237,7 +237,7 @@ int open_frame_uuv_tau_inertial(const double eta[3], const double nu[3], const d
  *   z_dot[3] (output): vector of 3; integrator rate z_dot = J(eta) nu - eta_d_dot + Lambda eta~ in {n}; m/s and rad/s
  *
  * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
- * Cost after CSE: 85 add/sub, 87 mul, 0 div, 5 libm calls.
+ * Cost after CSE: 85 add/sub, 87 mul, 0 div, 5 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int open_frame_uuv_tau_body_integral(const double eta[3], const double nu[3], const double eta_d[3], const double eta_d_dot[3], const double eta_d_ddot[3], const double z[3], const open_frame_uuv_integral_gains_t *gains, double tau[3], double z_dot[3]);
 
@@ -259,7 +259,7 @@ int open_frame_uuv_tau_body_integral(const double eta[3], const double nu[3], co
  *   z_dot[3] (output): vector of 3; integrator rate z_dot = J(eta) nu - eta_d_dot + Lambda eta~ in {n}; m/s and rad/s
  *
  * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
- * Cost after CSE: 85 add/sub, 87 mul, 0 div, 5 libm calls.
+ * Cost after CSE: 85 add/sub, 87 mul, 0 div, 5 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int open_frame_uuv_tau_inertial_integral(const double eta[3], const double nu[3], const double eta_d[3], const double eta_d_dot[3], const double eta_d_ddot[3], const double z[3], const open_frame_uuv_integral_gains_t *gains, double tau[3], double z_dot[3]);
 

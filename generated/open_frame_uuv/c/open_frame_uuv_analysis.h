@@ -36,7 +36,7 @@ extern "C" {
  *   out[9] (output): 3x3 matrix, row-major; maps {n} rates to {b} velocities; dimensionless
  *
  * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
- * Cost after CSE: 0 add/sub, 0 mul, 0 div, 2 libm calls.
+ * Cost after CSE: 0 add/sub, 0 mul, 0 div, 2 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int open_frame_uuv_J_inv(const double eta[3], double out[9]);
 
@@ -48,7 +48,7 @@ int open_frame_uuv_J_inv(const double eta[3], double out[9]);
  *   out[1] (output): scalar; J (joule)
  *
  * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
- * Cost after CSE: 0 add/sub, 0 mul, 0 div, 0 libm calls.
+ * Cost after CSE: 0 add/sub, 0 mul, 0 div, 0 elementary functions.
  */
 int open_frame_uuv_potential(const double eta[3], double out[1]);
 
@@ -60,7 +60,7 @@ int open_frame_uuv_potential(const double eta[3], double out[1]);
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
  * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
- * Cost after CSE: 2 add/sub, 10 mul, 0 div, 2 libm calls.
+ * Cost after CSE: 2 add/sub, 10 mul, 0 div, 2 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int open_frame_uuv_M_eta(const double eta[3], double out[9]);
 
@@ -73,7 +73,7 @@ int open_frame_uuv_M_eta(const double eta[3], double out[9]);
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
  * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
- * Cost after CSE: 1 add/sub, 11 mul, 0 div, 2 libm calls.
+ * Cost after CSE: 1 add/sub, 11 mul, 0 div, 2 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int open_frame_uuv_M_eta_dot(const double eta[3], const double eta_dot[3], double out[9]);
 
@@ -86,7 +86,7 @@ int open_frame_uuv_M_eta_dot(const double eta[3], const double eta_dot[3], doubl
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
  * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
- * Cost after CSE: 9 add/sub, 25 mul, 0 div, 2 libm calls.
+ * Cost after CSE: 9 add/sub, 25 mul, 0 div, 2 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int open_frame_uuv_C_eta(const double eta[3], const double eta_dot[3], double out[9]);
 
@@ -99,7 +99,7 @@ int open_frame_uuv_C_eta(const double eta[3], const double eta_dot[3], double ou
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
  * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
- * Cost after CSE: 7 add/sub, 16 mul, 0 div, 4 libm calls.
+ * Cost after CSE: 7 add/sub, 16 mul, 0 div, 4 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int open_frame_uuv_D_eta(const double eta[3], const double eta_dot[3], double out[9]);
 
@@ -111,7 +111,7 @@ int open_frame_uuv_D_eta(const double eta[3], const double eta_dot[3], double ou
  *   out[3] (output): vector of 3; {n} coordinates eta; N and N m per rad
  *
  * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
- * Cost after CSE: 0 add/sub, 0 mul, 0 div, 0 libm calls.
+ * Cost after CSE: 0 add/sub, 0 mul, 0 div, 0 elementary functions.
  */
 int open_frame_uuv_g_eta(const double eta[3], double out[3]);
 
@@ -124,7 +124,7 @@ int open_frame_uuv_g_eta(const double eta[3], double out[3]);
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
  * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
- * Cost after CSE: 5 add/sub, 11 mul, 0 div, 2 libm calls.
+ * Cost after CSE: 5 add/sub, 11 mul, 0 div, 2 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int open_frame_uuv_S_L_christoffel(const double eta[3], const double eta_dot[3], double out[9]);
 
@@ -137,7 +137,7 @@ int open_frame_uuv_S_L_christoffel(const double eta[3], const double eta_dot[3],
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
  * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
- * Cost after CSE: 11 add/sub, 21 mul, 0 div, 2 libm calls.
+ * Cost after CSE: 11 add/sub, 21 mul, 0 div, 2 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int open_frame_uuv_S_L_alt(const double eta[3], const double eta_dot[3], double out[9]);
 
@@ -150,7 +150,7 @@ int open_frame_uuv_S_L_alt(const double eta[3], const double eta_dot[3], double 
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
  * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
- * Cost after CSE: 20 add/sub, 35 mul, 0 div, 4 libm calls.
+ * Cost after CSE: 20 add/sub, 35 mul, 0 div, 4 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int open_frame_uuv_L(const double eta[3], const double p[3], double out[9]);
 
@@ -163,7 +163,7 @@ int open_frame_uuv_L(const double eta[3], const double p[3], double out[9]);
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
  * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
- * Cost after CSE: 10 add/sub, 24 mul, 0 div, 2 libm calls.
+ * Cost after CSE: 10 add/sub, 24 mul, 0 div, 2 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int open_frame_uuv_E(const double eta[3], const double p[3], double out[9]);
 
@@ -176,7 +176,7 @@ int open_frame_uuv_E(const double eta[3], const double p[3], double out[9]);
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
  * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
- * Cost after CSE: 9 add/sub, 18 mul, 0 div, 2 libm calls.
+ * Cost after CSE: 9 add/sub, 18 mul, 0 div, 2 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int open_frame_uuv_S_H(const double eta[3], const double p[3], double out[9]);
 
@@ -189,7 +189,7 @@ int open_frame_uuv_S_H(const double eta[3], const double p[3], double out[9]);
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
  * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
- * Cost after CSE: 8 add/sub, 19 mul, 0 div, 4 libm calls.
+ * Cost after CSE: 8 add/sub, 19 mul, 0 div, 4 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int open_frame_uuv_D_H(const double eta[3], const double p[3], double out[9]);
 
@@ -202,7 +202,7 @@ int open_frame_uuv_D_H(const double eta[3], const double p[3], double out[9]);
  *   out[1] (output): scalar; J (joule)
  *
  * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
- * Cost after CSE: 4 add/sub, 10 mul, 0 div, 0 libm calls.
+ * Cost after CSE: 4 add/sub, 10 mul, 0 div, 0 elementary functions.
  */
 int open_frame_uuv_H_body(const double eta[3], const double p_b[3], double out[1]);
 
@@ -215,7 +215,7 @@ int open_frame_uuv_H_body(const double eta[3], const double p_b[3], double out[1
  *   out[1] (output): scalar; J (joule)
  *
  * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
- * Cost after CSE: 6 add/sub, 14 mul, 0 div, 2 libm calls.
+ * Cost after CSE: 6 add/sub, 14 mul, 0 div, 2 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int open_frame_uuv_H_inertial(const double eta[3], const double p[3], double out[1]);
 
@@ -229,7 +229,7 @@ int open_frame_uuv_H_inertial(const double eta[3], const double p[3], double out
  *   out[6] (output): vector of 6; eta_dot and p_dot in {n} coordinates
  *
  * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
- * Cost after CSE: 35 add/sub, 52 mul, 0 div, 4 libm calls.
+ * Cost after CSE: 35 add/sub, 52 mul, 0 div, 4 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int open_frame_uuv_f_inertial(const double eta[3], const double p[3], const double tau[3], double out[6]);
 

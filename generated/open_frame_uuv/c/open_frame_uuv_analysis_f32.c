@@ -38,6 +38,98 @@ static int open_frame_uuv_analysis_f32_finite_(const float *x, size_t n)
     return 1;
 }
 
+/* sin(j h) and cos(j h), h = 2 pi / 64, j = 0 .. 63: the table of open_frame_uuv_analysis_f32_sincos_ */
+static const float open_frame_uuv_analysis_f32_sincos_table_[64][2] = {
+    {0.0f, 1.0f},
+    {0.09801714f, 0.9951847f},
+    {0.19509032f, 0.98078525f},
+    {0.29028466f, 0.95694035f},
+    {0.38268343f, 0.9238795f},
+    {0.47139674f, 0.8819213f},
+    {0.55557024f, 0.8314696f},
+    {0.6343933f, 0.77301043f},
+    {0.70710677f, 0.70710677f},
+    {0.77301043f, 0.6343933f},
+    {0.8314696f, 0.55557024f},
+    {0.8819213f, 0.47139674f},
+    {0.9238795f, 0.38268343f},
+    {0.95694035f, 0.29028466f},
+    {0.98078525f, 0.19509032f},
+    {0.9951847f, 0.09801714f},
+    {1.0f, 0.0f},
+    {0.9951847f, -0.09801714f},
+    {0.98078525f, -0.19509032f},
+    {0.95694035f, -0.29028466f},
+    {0.9238795f, -0.38268343f},
+    {0.8819213f, -0.47139674f},
+    {0.8314696f, -0.55557024f},
+    {0.77301043f, -0.6343933f},
+    {0.70710677f, -0.70710677f},
+    {0.6343933f, -0.77301043f},
+    {0.55557024f, -0.8314696f},
+    {0.47139674f, -0.8819213f},
+    {0.38268343f, -0.9238795f},
+    {0.29028466f, -0.95694035f},
+    {0.19509032f, -0.98078525f},
+    {0.09801714f, -0.9951847f},
+    {0.0f, -1.0f},
+    {-0.09801714f, -0.9951847f},
+    {-0.19509032f, -0.98078525f},
+    {-0.29028466f, -0.95694035f},
+    {-0.38268343f, -0.9238795f},
+    {-0.47139674f, -0.8819213f},
+    {-0.55557024f, -0.8314696f},
+    {-0.6343933f, -0.77301043f},
+    {-0.70710677f, -0.70710677f},
+    {-0.77301043f, -0.6343933f},
+    {-0.8314696f, -0.55557024f},
+    {-0.8819213f, -0.47139674f},
+    {-0.9238795f, -0.38268343f},
+    {-0.95694035f, -0.29028466f},
+    {-0.98078525f, -0.19509032f},
+    {-0.9951847f, -0.09801714f},
+    {-1.0f, 0.0f},
+    {-0.9951847f, 0.09801714f},
+    {-0.98078525f, 0.19509032f},
+    {-0.95694035f, 0.29028466f},
+    {-0.9238795f, 0.38268343f},
+    {-0.8819213f, 0.47139674f},
+    {-0.8314696f, 0.55557024f},
+    {-0.77301043f, 0.6343933f},
+    {-0.70710677f, 0.70710677f},
+    {-0.6343933f, 0.77301043f},
+    {-0.55557024f, 0.8314696f},
+    {-0.47139674f, 0.8819213f},
+    {-0.38268343f, 0.9238795f},
+    {-0.29028466f, 0.95694035f},
+    {-0.19509032f, 0.98078525f},
+    {-0.09801714f, 0.9951847f}
+};
+
+/*
+ * *s = sin(x), *c = cos(x) (docs/codegen.md, "Sine and cosine"). For |x| <= 100: x = k h + r with k the
+ * integer nearest to x/h and h = 0.09816742f + 7.350929e-06f + 6.200585e-11f
+ * (k times each of the first 2 pieces is exact for |k| < 2^10), minimax polynomials for sin r and
+ * cos r - 1 on |r| <= h/2, and the table entry j = k mod 64. Otherwise (huge angles, NaN, +-inf) libm's sinf and cosf.
+ */
+static inline void open_frame_uuv_analysis_f32_sincos_(float x, float *s, float *c)
+{
+    if (!(fabsf(x) <= 100.0f)) {
+        *s = sinf(x);
+        *c = cosf(x);
+    } else {
+        const int k = (int)(x*10.185916f + 1024.5f) - 1024;
+        const float kf = (float)k;
+        const float r = x - kf*0.09816742f - kf*7.350929e-06f - kf*6.200585e-11f;
+        const float z = r*r;
+        const float sr = r + r*z*(-0.16664936f);
+        const float cm = z*(-0.5f + z*(0.041663554f));
+        const float *t = open_frame_uuv_analysis_f32_sincos_table_[(unsigned int)k & 63u];
+        *s = t[0] + (t[0]*cm + t[1]*sr);
+        *c = t[1] + (t[1]*cm - t[0]*sr);
+    }
+}
+
 int open_frame_uuv_f32_J_inv(const float eta[3], float out[9])
 {
     if (out == NULL) {
@@ -54,8 +146,9 @@ int open_frame_uuv_f32_J_inv(const float eta[3], float out[9])
     }
     {
         const float psi = eta[2];
-        const float t0 = cosf(psi);
-        const float t1 = sinf(psi);
+        float t1;
+        float t0;
+        open_frame_uuv_analysis_f32_sincos_(psi, &t1, &t0);
         float res[9];
         res[0] = t0;
         res[1] = t1;
@@ -119,9 +212,10 @@ int open_frame_uuv_f32_M_eta(const float eta[3], float out[9])
     }
     {
         const float psi = eta[2];
-        const float t0 = sinf(psi);
+        float t0;
+        float t2;
+        open_frame_uuv_analysis_f32_sincos_(psi, &t0, &t2);
         const float t1 = t0*t0;
-        const float t2 = cosf(psi);
         const float t3 = t2*t2;
         const float t4 = -114.0f*t0*t2;
         const float t5 = -50.0f*t0;
@@ -162,8 +256,9 @@ int open_frame_uuv_f32_M_eta_dot(const float eta[3], const float eta_dot[3], flo
     }
     {
         const float psi = eta[2];
-        const float t0 = cosf(psi);
-        const float t1 = sinf(psi);
+        float t1;
+        float t0;
+        open_frame_uuv_analysis_f32_sincos_(psi, &t1, &t0);
         const float psi_dot = eta_dot[2];
         const float t2 = 228.0f*psi_dot*t0*t1;
         const float t3 = 114.0f*psi_dot;
@@ -207,8 +302,9 @@ int open_frame_uuv_f32_C_eta(const float eta[3], const float eta_dot[3], float o
     }
     {
         const float psi = eta[2];
-        const float t0 = cosf(psi);
-        const float t1 = sinf(psi);
+        float t1;
+        float t0;
+        open_frame_uuv_analysis_f32_sincos_(psi, &t1, &t0);
         const float x_dot = eta_dot[0];
         const float y_dot = eta_dot[1];
         const float u = t0*x_dot + t1*y_dot;
@@ -258,8 +354,9 @@ int open_frame_uuv_f32_D_eta(const float eta[3], const float eta_dot[3], float o
     }
     {
         const float psi = eta[2];
-        const float t0 = cosf(psi);
-        const float t1 = sinf(psi);
+        float t1;
+        float t0;
+        open_frame_uuv_analysis_f32_sincos_(psi, &t1, &t0);
         const float x_dot = eta_dot[0];
         const float y_dot = eta_dot[1];
         const float u = t0*x_dot + t1*y_dot;
@@ -334,8 +431,9 @@ int open_frame_uuv_f32_S_L_christoffel(const float eta[3], const float eta_dot[3
     }
     {
         const float psi = eta[2];
-        const float t0 = cosf(psi);
-        const float t1 = sinf(psi);
+        float t1;
+        float t0;
+        open_frame_uuv_analysis_f32_sincos_(psi, &t1, &t0);
         const float x_dot = eta_dot[0];
         const float y_dot = eta_dot[1];
         const float u = t0*x_dot + t1*y_dot;
@@ -381,8 +479,9 @@ int open_frame_uuv_f32_S_L_alt(const float eta[3], const float eta_dot[3], float
     }
     {
         const float psi = eta[2];
-        const float t0 = cosf(psi);
-        const float t1 = sinf(psi);
+        float t1;
+        float t0;
+        open_frame_uuv_analysis_f32_sincos_(psi, &t1, &t0);
         const float x_dot = eta_dot[0];
         const float y_dot = eta_dot[1];
         const float u = t0*x_dot + t1*y_dot;
@@ -433,8 +532,9 @@ int open_frame_uuv_f32_L(const float eta[3], const float p[3], float out[9])
     }
     {
         const float psi = eta[2];
-        const float t0 = cosf(psi);
-        const float t1 = sinf(psi);
+        float t1;
+        float t0;
+        open_frame_uuv_analysis_f32_sincos_(psi, &t1, &t0);
         const float p_n1 = p[0];
         const float p_n2 = p[1];
         const float t2 = p_n1*t0 + p_n2*t1;
@@ -492,8 +592,9 @@ int open_frame_uuv_f32_E(const float eta[3], const float p[3], float out[9])
     }
     {
         const float psi = eta[2];
-        const float t0 = cosf(psi);
-        const float t1 = sinf(psi);
+        float t1;
+        float t0;
+        open_frame_uuv_analysis_f32_sincos_(psi, &t1, &t0);
         const float p_n1 = p[0];
         const float p_n2 = p[1];
         const float p_b1 = p_n1*t0 + p_n2*t1;
@@ -542,8 +643,9 @@ int open_frame_uuv_f32_S_H(const float eta[3], const float p[3], float out[9])
     }
     {
         const float psi = eta[2];
-        const float t0 = cosf(psi);
-        const float t1 = sinf(psi);
+        float t1;
+        float t0;
+        open_frame_uuv_analysis_f32_sincos_(psi, &t1, &t0);
         const float p_n1 = p[0];
         const float p_n2 = p[1];
         const float p_b1 = p_n1*t0 + p_n2*t1;
@@ -592,8 +694,9 @@ int open_frame_uuv_f32_D_H(const float eta[3], const float p[3], float out[9])
     }
     {
         const float psi = eta[2];
-        const float t0 = cosf(psi);
-        const float t1 = sinf(psi);
+        float t1;
+        float t0;
+        open_frame_uuv_analysis_f32_sincos_(psi, &t1, &t0);
         const float p_n1 = p[0];
         const float p_n2 = p[1];
         const float p_b1 = p_n1*t0 + p_n2*t1;
@@ -672,8 +775,9 @@ int open_frame_uuv_f32_H_inertial(const float eta[3], const float p[3], float ou
     }
     {
         const float psi = eta[2];
-        const float t0 = cosf(psi);
-        const float t1 = sinf(psi);
+        float t1;
+        float t0;
+        open_frame_uuv_analysis_f32_sincos_(psi, &t1, &t0);
         const float p_n1 = p[0];
         const float p_n2 = p[1];
         const float p_b1 = p_n1*t0 + p_n2*t1;
@@ -707,8 +811,9 @@ int open_frame_uuv_f32_f_inertial(const float eta[3], const float p[3], const fl
     }
     {
         const float psi = eta[2];
-        const float t0 = cosf(psi);
-        const float t1 = sinf(psi);
+        float t1;
+        float t0;
+        open_frame_uuv_analysis_f32_sincos_(psi, &t1, &t0);
         const float p_n1 = p[0];
         const float p_n2 = p[1];
         const float t2 = p_n1*t0 + p_n2*t1;

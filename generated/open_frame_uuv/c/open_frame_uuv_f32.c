@@ -38,6 +38,98 @@ static int open_frame_uuv_f32_finite_(const float *x, size_t n)
     return 1;
 }
 
+/* sin(j h) and cos(j h), h = 2 pi / 64, j = 0 .. 63: the table of open_frame_uuv_f32_sincos_ */
+static const float open_frame_uuv_f32_sincos_table_[64][2] = {
+    {0.0f, 1.0f},
+    {0.09801714f, 0.9951847f},
+    {0.19509032f, 0.98078525f},
+    {0.29028466f, 0.95694035f},
+    {0.38268343f, 0.9238795f},
+    {0.47139674f, 0.8819213f},
+    {0.55557024f, 0.8314696f},
+    {0.6343933f, 0.77301043f},
+    {0.70710677f, 0.70710677f},
+    {0.77301043f, 0.6343933f},
+    {0.8314696f, 0.55557024f},
+    {0.8819213f, 0.47139674f},
+    {0.9238795f, 0.38268343f},
+    {0.95694035f, 0.29028466f},
+    {0.98078525f, 0.19509032f},
+    {0.9951847f, 0.09801714f},
+    {1.0f, 0.0f},
+    {0.9951847f, -0.09801714f},
+    {0.98078525f, -0.19509032f},
+    {0.95694035f, -0.29028466f},
+    {0.9238795f, -0.38268343f},
+    {0.8819213f, -0.47139674f},
+    {0.8314696f, -0.55557024f},
+    {0.77301043f, -0.6343933f},
+    {0.70710677f, -0.70710677f},
+    {0.6343933f, -0.77301043f},
+    {0.55557024f, -0.8314696f},
+    {0.47139674f, -0.8819213f},
+    {0.38268343f, -0.9238795f},
+    {0.29028466f, -0.95694035f},
+    {0.19509032f, -0.98078525f},
+    {0.09801714f, -0.9951847f},
+    {0.0f, -1.0f},
+    {-0.09801714f, -0.9951847f},
+    {-0.19509032f, -0.98078525f},
+    {-0.29028466f, -0.95694035f},
+    {-0.38268343f, -0.9238795f},
+    {-0.47139674f, -0.8819213f},
+    {-0.55557024f, -0.8314696f},
+    {-0.6343933f, -0.77301043f},
+    {-0.70710677f, -0.70710677f},
+    {-0.77301043f, -0.6343933f},
+    {-0.8314696f, -0.55557024f},
+    {-0.8819213f, -0.47139674f},
+    {-0.9238795f, -0.38268343f},
+    {-0.95694035f, -0.29028466f},
+    {-0.98078525f, -0.19509032f},
+    {-0.9951847f, -0.09801714f},
+    {-1.0f, 0.0f},
+    {-0.9951847f, 0.09801714f},
+    {-0.98078525f, 0.19509032f},
+    {-0.95694035f, 0.29028466f},
+    {-0.9238795f, 0.38268343f},
+    {-0.8819213f, 0.47139674f},
+    {-0.8314696f, 0.55557024f},
+    {-0.77301043f, 0.6343933f},
+    {-0.70710677f, 0.70710677f},
+    {-0.6343933f, 0.77301043f},
+    {-0.55557024f, 0.8314696f},
+    {-0.47139674f, 0.8819213f},
+    {-0.38268343f, 0.9238795f},
+    {-0.29028466f, 0.95694035f},
+    {-0.19509032f, 0.98078525f},
+    {-0.09801714f, 0.9951847f}
+};
+
+/*
+ * *s = sin(x), *c = cos(x) (docs/codegen.md, "Sine and cosine"). For |x| <= 100: x = k h + r with k the
+ * integer nearest to x/h and h = 0.09816742f + 7.350929e-06f + 6.200585e-11f
+ * (k times each of the first 2 pieces is exact for |k| < 2^10), minimax polynomials for sin r and
+ * cos r - 1 on |r| <= h/2, and the table entry j = k mod 64. Otherwise (huge angles, NaN, +-inf) libm's sinf and cosf.
+ */
+static inline void open_frame_uuv_f32_sincos_(float x, float *s, float *c)
+{
+    if (!(fabsf(x) <= 100.0f)) {
+        *s = sinf(x);
+        *c = cosf(x);
+    } else {
+        const int k = (int)(x*10.185916f + 1024.5f) - 1024;
+        const float kf = (float)k;
+        const float r = x - kf*0.09816742f - kf*7.350929e-06f - kf*6.200585e-11f;
+        const float z = r*r;
+        const float sr = r + r*z*(-0.16664936f);
+        const float cm = z*(-0.5f + z*(0.041663554f));
+        const float *t = open_frame_uuv_f32_sincos_table_[(unsigned int)k & 63u];
+        *s = t[0] + (t[0]*cm + t[1]*sr);
+        *c = t[1] + (t[1]*cm - t[0]*sr);
+    }
+}
+
 int open_frame_uuv_f32_J(const float eta[3], float out[9])
 {
     if (out == NULL) {
@@ -54,8 +146,9 @@ int open_frame_uuv_f32_J(const float eta[3], float out[9])
     }
     {
         const float psi = eta[2];
-        const float t0 = cosf(psi);
-        const float t1 = sinf(psi);
+        float t1;
+        float t0;
+        open_frame_uuv_f32_sincos_(psi, &t1, &t0);
         float res[9];
         res[0] = t0;
         res[1] = -t1;
@@ -211,15 +304,16 @@ int open_frame_uuv_f32_f_body(const float eta[3], const float p_b[3], const floa
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
     {
+        const float psi = eta[2];
+        float t4;
+        float t3;
+        open_frame_uuv_f32_sincos_(psi, &t4, &t3);
         const float p_b1 = p_b[0];
         const float t0 = 0.0034482758f*p_b1;
         const float p_b2 = p_b[1];
         const float p_b3 = p_b[2];
         const float t1 = -0.0009837098f*p_b3 + 0.0025969937f*p_b2;
         const float t2 = -0.0009837098f*p_b2 + 0.007948375f*p_b3;
-        const float psi = eta[2];
-        const float t3 = cosf(psi);
-        const float t4 = sinf(psi);
         float res[6];
         res[0] = t0*t3 - t1*t4;
         res[1] = t0*t4 + t1*t3;
@@ -255,13 +349,16 @@ int open_frame_uuv_f32_tau_body(const float eta[3], const float nu[3], const flo
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
     {
+        const float psi = eta[2];
+        float t1;
+        float t0;
+        open_frame_uuv_f32_sincos_(psi, &t1, &t0);
         const float x = eta[0];
         const float eta_d1 = eta_d[0];
         const float e1 = x - eta_d1;
         const float y = eta[1];
         const float eta_d2 = eta_d[1];
         const float e2 = y - eta_d2;
-        const float psi = eta[2];
         const float eta_d3 = eta_d[2];
         const float e3 = psi - eta_d3 - 6.2831855f*floorf(0.15915494f*(psi - eta_d3 + 3.1415927f));
         const float eta_d_dot1 = eta_d_dot[0];
@@ -279,8 +376,6 @@ int open_frame_uuv_f32_tau_body(const float eta[3], const float nu[3], const flo
         const float Lambda_32 = gains->Lambda[7];
         const float Lambda_33 = gains->Lambda[8];
         const float v_ref3 = eta_d_dot3 - Lambda_31*e1 - Lambda_32*e2 - Lambda_33*e3;
-        const float t0 = cosf(psi);
-        const float t1 = sinf(psi);
         const float nu_r1 = t0*v_ref1 + t1*v_ref2;
         const float nu_r2 = t0*v_ref2 - t1*v_ref1;
         const float u = nu[0];
@@ -356,13 +451,16 @@ int open_frame_uuv_f32_tau_inertial(const float eta[3], const float nu[3], const
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
     {
+        const float psi = eta[2];
+        float t1;
+        float t0;
+        open_frame_uuv_f32_sincos_(psi, &t1, &t0);
         const float x = eta[0];
         const float eta_d1 = eta_d[0];
         const float e1 = x - eta_d1;
         const float y = eta[1];
         const float eta_d2 = eta_d[1];
         const float e2 = y - eta_d2;
-        const float psi = eta[2];
         const float eta_d3 = eta_d[2];
         const float e3 = psi - eta_d3 - 6.2831855f*floorf(0.15915494f*(psi - eta_d3 + 3.1415927f));
         const float eta_d_dot1 = eta_d_dot[0];
@@ -380,8 +478,6 @@ int open_frame_uuv_f32_tau_inertial(const float eta[3], const float nu[3], const
         const float Lambda_32 = gains->Lambda[7];
         const float Lambda_33 = gains->Lambda[8];
         const float v_ref3 = eta_d_dot3 - Lambda_31*e1 - Lambda_32*e2 - Lambda_33*e3;
-        const float t0 = cosf(psi);
-        const float t1 = sinf(psi);
         const float u = nu[0];
         const float v = nu[1];
         const float x_dot = t0*u - t1*v;
@@ -464,13 +560,16 @@ int open_frame_uuv_f32_tau_body_integral(const float eta[3], const float nu[3], 
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
     {
+        const float psi = eta[2];
+        float t1;
+        float t0;
+        open_frame_uuv_f32_sincos_(psi, &t1, &t0);
         const float x = eta[0];
         const float eta_d1 = eta_d[0];
         const float e1 = x - eta_d1;
         const float y = eta[1];
         const float eta_d2 = eta_d[1];
         const float e2 = y - eta_d2;
-        const float psi = eta[2];
         const float eta_d3 = eta_d[2];
         const float e3 = psi - eta_d3 - 6.2831855f*floorf(0.15915494f*(psi - eta_d3 + 3.1415927f));
         const float eta_d_dot1 = eta_d_dot[0];
@@ -488,8 +587,6 @@ int open_frame_uuv_f32_tau_body_integral(const float eta[3], const float nu[3], 
         const float Lambda_32 = gains->Lambda[7];
         const float Lambda_33 = gains->Lambda[8];
         const float v_ref3 = eta_d_dot3 - Lambda_31*e1 - Lambda_32*e2 - Lambda_33*e3;
-        const float t0 = cosf(psi);
-        const float t1 = sinf(psi);
         const float nu_r1 = t0*v_ref1 + t1*v_ref2;
         const float nu_r2 = t0*v_ref2 - t1*v_ref1;
         const float v = nu[1];
@@ -593,13 +690,16 @@ int open_frame_uuv_f32_tau_inertial_integral(const float eta[3], const float nu[
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
     {
+        const float psi = eta[2];
+        float t1;
+        float t0;
+        open_frame_uuv_f32_sincos_(psi, &t1, &t0);
         const float x = eta[0];
         const float eta_d1 = eta_d[0];
         const float e1 = x - eta_d1;
         const float y = eta[1];
         const float eta_d2 = eta_d[1];
         const float e2 = y - eta_d2;
-        const float psi = eta[2];
         const float eta_d3 = eta_d[2];
         const float e3 = psi - eta_d3 - 6.2831855f*floorf(0.15915494f*(psi - eta_d3 + 3.1415927f));
         const float eta_d_dot1 = eta_d_dot[0];
@@ -617,8 +717,6 @@ int open_frame_uuv_f32_tau_inertial_integral(const float eta[3], const float nu[
         const float Lambda_32 = gains->Lambda[7];
         const float Lambda_33 = gains->Lambda[8];
         const float v_ref3 = eta_d_dot3 - Lambda_31*e1 - Lambda_32*e2 - Lambda_33*e3;
-        const float t0 = cosf(psi);
-        const float t1 = sinf(psi);
         const float v = nu[1];
         const float t2 = t1*v;
         const float u = nu[0];

@@ -38,6 +38,98 @@ static int remus100_finite_(const double *x, size_t n)
     return 1;
 }
 
+/* sin(j h) and cos(j h), h = 2 pi / 64, j = 0 .. 63: the table of remus100_sincos_ */
+static const double remus100_sincos_table_[64][2] = {
+    {0.0, 1.0},
+    {0.0980171403295606, 0.9951847266721969},
+    {0.19509032201612828, 0.9807852804032304},
+    {0.2902846772544624, 0.9569403357322088},
+    {0.3826834323650898, 0.9238795325112867},
+    {0.47139673682599764, 0.881921264348355},
+    {0.5555702330196022, 0.8314696123025452},
+    {0.6343932841636455, 0.773010453362737},
+    {0.7071067811865476, 0.7071067811865476},
+    {0.773010453362737, 0.6343932841636455},
+    {0.8314696123025452, 0.5555702330196022},
+    {0.881921264348355, 0.47139673682599764},
+    {0.9238795325112867, 0.3826834323650898},
+    {0.9569403357322088, 0.2902846772544624},
+    {0.9807852804032304, 0.19509032201612828},
+    {0.9951847266721969, 0.0980171403295606},
+    {1.0, 0.0},
+    {0.9951847266721969, -0.0980171403295606},
+    {0.9807852804032304, -0.19509032201612828},
+    {0.9569403357322088, -0.2902846772544624},
+    {0.9238795325112867, -0.3826834323650898},
+    {0.881921264348355, -0.47139673682599764},
+    {0.8314696123025452, -0.5555702330196022},
+    {0.773010453362737, -0.6343932841636455},
+    {0.7071067811865476, -0.7071067811865476},
+    {0.6343932841636455, -0.773010453362737},
+    {0.5555702330196022, -0.8314696123025452},
+    {0.47139673682599764, -0.881921264348355},
+    {0.3826834323650898, -0.9238795325112867},
+    {0.2902846772544624, -0.9569403357322088},
+    {0.19509032201612828, -0.9807852804032304},
+    {0.0980171403295606, -0.9951847266721969},
+    {0.0, -1.0},
+    {-0.0980171403295606, -0.9951847266721969},
+    {-0.19509032201612828, -0.9807852804032304},
+    {-0.2902846772544624, -0.9569403357322088},
+    {-0.3826834323650898, -0.9238795325112867},
+    {-0.47139673682599764, -0.881921264348355},
+    {-0.5555702330196022, -0.8314696123025452},
+    {-0.6343932841636455, -0.773010453362737},
+    {-0.7071067811865476, -0.7071067811865476},
+    {-0.773010453362737, -0.6343932841636455},
+    {-0.8314696123025452, -0.5555702330196022},
+    {-0.881921264348355, -0.47139673682599764},
+    {-0.9238795325112867, -0.3826834323650898},
+    {-0.9569403357322088, -0.2902846772544624},
+    {-0.9807852804032304, -0.19509032201612828},
+    {-0.9951847266721969, -0.0980171403295606},
+    {-1.0, 0.0},
+    {-0.9951847266721969, 0.0980171403295606},
+    {-0.9807852804032304, 0.19509032201612828},
+    {-0.9569403357322088, 0.2902846772544624},
+    {-0.9238795325112867, 0.3826834323650898},
+    {-0.881921264348355, 0.47139673682599764},
+    {-0.8314696123025452, 0.5555702330196022},
+    {-0.773010453362737, 0.6343932841636455},
+    {-0.7071067811865476, 0.7071067811865476},
+    {-0.6343932841636455, 0.773010453362737},
+    {-0.5555702330196022, 0.8314696123025452},
+    {-0.47139673682599764, 0.881921264348355},
+    {-0.3826834323650898, 0.9238795325112867},
+    {-0.2902846772544624, 0.9569403357322088},
+    {-0.19509032201612828, 0.9807852804032304},
+    {-0.0980171403295606, 0.9951847266721969}
+};
+
+/*
+ * *s = sin(x), *c = cos(x) (docs/codegen.md, "Sine and cosine"). For |x| <= 1600: x = k h + r with k the
+ * integer nearest to x/h and h = 0.09817477042452083 + 1.6020900947441083e-13 + 2.4659713541020034e-25
+ * (k times each of the first 2 pieces is exact for |k| < 2^14), minimax polynomials for sin r and
+ * cos r - 1 on |r| <= h/2, and the table entry j = k mod 64. Otherwise (huge angles, NaN, +-inf) libm's sin and cos.
+ */
+static inline void remus100_sincos_(double x, double *s, double *c)
+{
+    if (!(fabs(x) <= 1600.0)) {
+        *s = sin(x);
+        *c = cos(x);
+    } else {
+        const int k = (int)(x*10.185916357881302 + 16384.5) - 16384;
+        const double kf = (double)k;
+        const double r = x - kf*0.09817477042452083 - kf*1.6020900947441083e-13 - kf*2.4659713541020034e-25;
+        const double z = r*r;
+        const double sr = r + r*z*(-0.16666666666665958 + z*(0.008333333315517581 + z*(-0.00019839994368132843)));
+        const double cm = z*(-0.5 + z*(0.04166666658349882 + z*(-0.0013887957445921422)));
+        const double *t = remus100_sincos_table_[(unsigned int)k & 63u];
+        *s = t[0] + (t[0]*cm + t[1]*sr);
+        *c = t[1] + (t[1]*cm - t[0]*sr);
+    }
+}
+
 int remus100_J(const double eta[6], double out[36])
 {
     if (out == NULL) {
@@ -53,19 +145,22 @@ int remus100_J(const double eta[6], double out[36])
         return REMUS100_ERR_NONFINITE;
     }
     {
+        const double phi = eta[3];
+        double t4;
+        double t2;
+        remus100_sincos_(phi, &t4, &t2);
+        const double psi = eta[5];
+        double t1;
+        double t0;
+        remus100_sincos_(psi, &t1, &t0);
         const double theta = eta[4];
-        const double cth = cos(theta);
+        double t3;
+        double cth;
+        remus100_sincos_(theta, &t3, &cth);
         if (!(fabs(cth) >= REMUS100_SINGULAR_COS_THRESHOLD)) {
             remus100_zero_(out, 36u);
             return remus100_finite_(eta, 6u) ? REMUS100_ERR_SINGULAR : REMUS100_ERR_NONFINITE;
         }
-        const double psi = eta[5];
-        const double t0 = cos(psi);
-        const double t1 = sin(psi);
-        const double phi = eta[3];
-        const double t2 = cos(phi);
-        const double t3 = sin(theta);
-        const double t4 = sin(phi);
         const double t5 = t0*t4;
         const double t6 = t1*t4;
         const double t7 = t0*t2;
@@ -319,14 +414,20 @@ int remus100_restoring(const double eta[6], double out[6])
         return REMUS100_ERR_NONFINITE;
     }
     {
+        const double phi = eta[3];
+        double sin_phi;
+        double cos_phi;
+        remus100_sincos_(phi, &sin_phi, &cos_phi);
+        const double theta = eta[4];
+        double sin_theta;
+        double cos_theta;
+        remus100_sincos_(theta, &sin_theta, &cos_theta);
         double res[6];
         res[0] = 0.0;
         res[1] = 0.0;
         res[2] = 0.0;
-        const double phi = eta[3];
-        const double theta = eta[4];
-        res[3] = 6.2664*cos(theta)*sin(phi);
-        res[4] = 6.2664*sin(theta);
+        res[3] = 6.2664*cos_theta*sin_phi;
+        res[4] = 6.2664*sin_theta;
         res[5] = 0.0;
         if (!remus100_finite_(res, 6u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
@@ -353,8 +454,18 @@ int remus100_f_body(const double eta[6], const double p_b[6], const double tau[6
         return REMUS100_ERR_NONFINITE;
     }
     {
+        const double phi = eta[3];
+        double t8;
+        double t12;
+        remus100_sincos_(phi, &t8, &t12);
+        const double psi = eta[5];
+        double t9;
+        double t6;
+        remus100_sincos_(psi, &t9, &t6);
         const double theta = eta[4];
-        const double cth = cos(theta);
+        double t11;
+        double cth;
+        remus100_sincos_(theta, &t11, &cth);
         if (!(fabs(cth) >= REMUS100_SINGULAR_COS_THRESHOLD)) {
             remus100_zero_(out, 12u);
             return remus100_finite_(eta, 6u) && remus100_finite_(p_b, 6u) && remus100_finite_(tau, 6u) ? REMUS100_ERR_SINGULAR : REMUS100_ERR_NONFINITE;
@@ -371,15 +482,8 @@ int remus100_f_body(const double eta[6], const double p_b[6], const double tau[6
         const double t4 = -0.002491772053764271*p_b1 + 0.1279602611223428*p_b5;
         const double p_b6 = p_b[5];
         const double t5 = 0.12796576659811967*p_b6;
-        const double psi = eta[5];
-        const double t6 = cos(psi);
         const double t7 = cth*t0;
-        const double phi = eta[3];
-        const double t8 = sin(phi);
-        const double t9 = sin(psi);
         const double t10 = t8*t9;
-        const double t11 = sin(theta);
-        const double t12 = cos(phi);
         const double t13 = t12*t6;
         const double t14 = t6*t8;
         const double t15 = cth*t8;
@@ -431,8 +535,18 @@ int remus100_tau_body(const double eta[6], const double nu[6], const double eta_
         return REMUS100_ERR_NONFINITE;
     }
     {
+        const double phi = eta[3];
+        double t7;
+        double t9;
+        remus100_sincos_(phi, &t7, &t9);
+        const double psi = eta[5];
+        double t5;
+        double t3;
+        remus100_sincos_(psi, &t5, &t3);
         const double theta = eta[4];
-        const double cth = cos(theta);
+        double t2;
+        double cth;
+        remus100_sincos_(theta, &t2, &cth);
         if (!(fabs(cth) >= REMUS100_SINGULAR_COS_THRESHOLD)) {
             remus100_zero_(tau, 6u);
             return remus100_finite_(eta, 6u) && remus100_finite_(nu, 6u) && remus100_finite_(eta_d, 6u) && remus100_finite_(eta_d_dot, 6u) && remus100_finite_(eta_d_ddot, 6u) && remus100_finite_(gains->Lambda, 36u) && remus100_finite_(gains->Pi, 36u) && remus100_finite_(gains->Kd, 36u) ? REMUS100_ERR_SINGULAR : REMUS100_ERR_NONFINITE;
@@ -448,12 +562,10 @@ int remus100_tau_body(const double eta[6], const double nu[6], const double eta_
         const double e3 = z - eta_d3;
         const double t0 = 0.15915494309189535;
         const double t1 = 6.283185307179586;
-        const double phi = eta[3];
         const double eta_d4 = eta_d[3];
         const double e4 = phi - eta_d4 - t1*floor(t0*(phi - eta_d4 + 3.141592653589793));
         const double eta_d5 = eta_d[4];
         const double e5 = theta - eta_d5 - t1*floor(t0*(theta - eta_d5 + 3.141592653589793));
-        const double psi = eta[5];
         const double eta_d6 = eta_d[5];
         const double e6 = psi - eta_d6 - t1*floor(t0*(psi - eta_d6 + 3.141592653589793));
         const double eta_d_dot1 = eta_d_dot[0];
@@ -504,15 +616,10 @@ int remus100_tau_body(const double eta[6], const double nu[6], const double eta_
         const double Lambda_65 = gains->Lambda[34];
         const double Lambda_66 = gains->Lambda[35];
         const double v_ref6 = eta_d_dot6 - Lambda_61*e1 - Lambda_62*e2 - Lambda_63*e3 - Lambda_64*e4 - Lambda_65*e5 - Lambda_66*e6;
-        const double t2 = sin(theta);
-        const double t3 = cos(psi);
         const double t4 = cth*t3;
-        const double t5 = sin(psi);
         const double t6 = cth*t5;
         const double nu_r1 = t4*v_ref1 + t6*v_ref2 - t2*v_ref3;
-        const double t7 = sin(phi);
         const double t8 = cth*v_ref3;
-        const double t9 = cos(phi);
         const double t10 = t3*t9;
         const double t11 = t5*t7;
         const double t12 = t10 + t11*t2;
@@ -694,8 +801,18 @@ int remus100_tau_inertial(const double eta[6], const double nu[6], const double 
         return REMUS100_ERR_NONFINITE;
     }
     {
+        const double phi = eta[3];
+        double t4;
+        double t8;
+        remus100_sincos_(phi, &t4, &t8);
+        const double psi = eta[5];
+        double t5;
+        double t2;
+        remus100_sincos_(psi, &t5, &t2);
         const double theta = eta[4];
-        const double cth = cos(theta);
+        double t7;
+        double cth;
+        remus100_sincos_(theta, &t7, &cth);
         if (!(fabs(cth) >= REMUS100_SINGULAR_COS_THRESHOLD)) {
             remus100_zero_(tau, 6u);
             return remus100_finite_(eta, 6u) && remus100_finite_(nu, 6u) && remus100_finite_(eta_d, 6u) && remus100_finite_(eta_d_dot, 6u) && remus100_finite_(eta_d_ddot, 6u) && remus100_finite_(gains->Lambda, 36u) && remus100_finite_(gains->Pi, 36u) && remus100_finite_(gains->Kd, 36u) ? REMUS100_ERR_SINGULAR : REMUS100_ERR_NONFINITE;
@@ -711,12 +828,10 @@ int remus100_tau_inertial(const double eta[6], const double nu[6], const double 
         const double e3 = z - eta_d3;
         const double t0 = 0.15915494309189535;
         const double t1 = 6.283185307179586;
-        const double phi = eta[3];
         const double eta_d4 = eta_d[3];
         const double e4 = phi - eta_d4 - t1*floor(t0*(phi - eta_d4 + 3.141592653589793));
         const double eta_d5 = eta_d[4];
         const double e5 = theta - eta_d5 - t1*floor(t0*(theta - eta_d5 + 3.141592653589793));
-        const double psi = eta[5];
         const double eta_d6 = eta_d[5];
         const double e6 = psi - eta_d6 - t1*floor(t0*(psi - eta_d6 + 3.141592653589793));
         const double eta_d_dot1 = eta_d_dot[0];
@@ -767,14 +882,9 @@ int remus100_tau_inertial(const double eta[6], const double nu[6], const double 
         const double Lambda_65 = gains->Lambda[34];
         const double Lambda_66 = gains->Lambda[35];
         const double v_ref6 = eta_d_dot6 - Lambda_61*e1 - Lambda_62*e2 - Lambda_63*e3 - Lambda_64*e4 - Lambda_65*e5 - Lambda_66*e6;
-        const double t2 = cos(psi);
         const double u = nu[0];
         const double t3 = cth*u;
-        const double t4 = sin(phi);
-        const double t5 = sin(psi);
         const double t6 = t4*t5;
-        const double t7 = sin(theta);
-        const double t8 = cos(phi);
         const double t9 = t2*t8;
         const double t10 = t6 + t7*t9;
         const double t11 = t2*t4;
@@ -962,8 +1072,18 @@ int remus100_tau_body_integral(const double eta[6], const double nu[6], const do
         return REMUS100_ERR_NONFINITE;
     }
     {
+        const double phi = eta[3];
+        double t7;
+        double t9;
+        remus100_sincos_(phi, &t7, &t9);
+        const double psi = eta[5];
+        double t5;
+        double t3;
+        remus100_sincos_(psi, &t5, &t3);
         const double theta = eta[4];
-        const double cth = cos(theta);
+        double t2;
+        double cth;
+        remus100_sincos_(theta, &t2, &cth);
         if (!(fabs(cth) >= REMUS100_SINGULAR_COS_THRESHOLD)) {
             remus100_zero_(tau, 6u);
             remus100_zero_(z_dot, 6u);
@@ -980,12 +1100,10 @@ int remus100_tau_body_integral(const double eta[6], const double nu[6], const do
         const double e3 = z_ - eta_d3;
         const double t0 = 0.15915494309189535;
         const double t1 = 6.283185307179586;
-        const double phi = eta[3];
         const double eta_d4 = eta_d[3];
         const double e4 = phi - eta_d4 - t1*floor(t0*(phi - eta_d4 + 3.141592653589793));
         const double eta_d5 = eta_d[4];
         const double e5 = theta - eta_d5 - t1*floor(t0*(theta - eta_d5 + 3.141592653589793));
-        const double psi = eta[5];
         const double eta_d6 = eta_d[5];
         const double e6 = psi - eta_d6 - t1*floor(t0*(psi - eta_d6 + 3.141592653589793));
         const double eta_d_dot1 = eta_d_dot[0];
@@ -1036,15 +1154,10 @@ int remus100_tau_body_integral(const double eta[6], const double nu[6], const do
         const double Lambda_65 = gains->Lambda[34];
         const double Lambda_66 = gains->Lambda[35];
         const double v_ref6 = eta_d_dot6 - Lambda_61*e1 - Lambda_62*e2 - Lambda_63*e3 - Lambda_64*e4 - Lambda_65*e5 - Lambda_66*e6;
-        const double t2 = sin(theta);
-        const double t3 = cos(psi);
         const double t4 = cth*t3;
-        const double t5 = sin(psi);
         const double t6 = cth*t5;
         const double nu_r1 = t4*v_ref1 + t6*v_ref2 - t2*v_ref3;
-        const double t7 = sin(phi);
         const double t8 = cth*v_ref3;
-        const double t9 = cos(phi);
         const double t10 = t3*t9;
         const double t11 = t5*t7;
         const double t12 = t10 + t11*t2;
@@ -1296,8 +1409,18 @@ int remus100_tau_inertial_integral(const double eta[6], const double nu[6], cons
         return REMUS100_ERR_NONFINITE;
     }
     {
+        const double phi = eta[3];
+        double t4;
+        double t8;
+        remus100_sincos_(phi, &t4, &t8);
+        const double psi = eta[5];
+        double t5;
+        double t2;
+        remus100_sincos_(psi, &t5, &t2);
         const double theta = eta[4];
-        const double cth = cos(theta);
+        double t7;
+        double cth;
+        remus100_sincos_(theta, &t7, &cth);
         if (!(fabs(cth) >= REMUS100_SINGULAR_COS_THRESHOLD)) {
             remus100_zero_(tau, 6u);
             remus100_zero_(z_dot, 6u);
@@ -1314,12 +1437,10 @@ int remus100_tau_inertial_integral(const double eta[6], const double nu[6], cons
         const double e3 = z_ - eta_d3;
         const double t0 = 0.15915494309189535;
         const double t1 = 6.283185307179586;
-        const double phi = eta[3];
         const double eta_d4 = eta_d[3];
         const double e4 = phi - eta_d4 - t1*floor(t0*(phi - eta_d4 + 3.141592653589793));
         const double eta_d5 = eta_d[4];
         const double e5 = theta - eta_d5 - t1*floor(t0*(theta - eta_d5 + 3.141592653589793));
-        const double psi = eta[5];
         const double eta_d6 = eta_d[5];
         const double e6 = psi - eta_d6 - t1*floor(t0*(psi - eta_d6 + 3.141592653589793));
         const double eta_d_dot1 = eta_d_dot[0];
@@ -1370,14 +1491,9 @@ int remus100_tau_inertial_integral(const double eta[6], const double nu[6], cons
         const double Lambda_65 = gains->Lambda[34];
         const double Lambda_66 = gains->Lambda[35];
         const double v_ref6 = eta_d_dot6 - Lambda_61*e1 - Lambda_62*e2 - Lambda_63*e3 - Lambda_64*e4 - Lambda_65*e5 - Lambda_66*e6;
-        const double t2 = cos(psi);
         const double u = nu[0];
         const double t3 = cth*u;
-        const double t4 = sin(phi);
-        const double t5 = sin(psi);
         const double t6 = t4*t5;
-        const double t7 = sin(theta);
-        const double t8 = cos(phi);
         const double t9 = t2*t8;
         const double t10 = t6 + t7*t9;
         const double t11 = t2*t4;

@@ -119,7 +119,7 @@ typedef struct {
  *   out[36] (output): 6x6 matrix, row-major; maps {b} velocities to {n} rates; dimensionless
  *
  * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE, REMUS100_ERR_SINGULAR (|cos theta| < REMUS100_SINGULAR_COS_THRESHOLD), REMUS100_ERR_RANGE.
- * Cost after CSE: 4 add/sub, 17 mul, 1 div, 6 libm calls.
+ * Cost after CSE: 4 add/sub, 17 mul, 1 div, 6 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int remus100_J(const double eta[6], double out[36]);
 
@@ -130,7 +130,7 @@ int remus100_J(const double eta[6], double out[36]);
  *   out[36] (output): 6x6 matrix, row-major; {b}; kg, kg m, kg m^2
  *
  * Returns REMUS100_OK, REMUS100_ERR_NULL.
- * Cost after CSE: 0 add/sub, 0 mul, 0 div, 0 libm calls.
+ * Cost after CSE: 0 add/sub, 0 mul, 0 div, 0 elementary functions.
  */
 int remus100_mass_matrix(double out[36]);
 
@@ -142,7 +142,7 @@ int remus100_mass_matrix(double out[36]);
  *   out[36] (output): 6x6 matrix, row-major; {b}; C nu is in N and N m
  *
  * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE, REMUS100_ERR_RANGE.
- * Cost after CSE: 4 add/sub, 10 mul, 0 div, 0 libm calls.
+ * Cost after CSE: 4 add/sub, 10 mul, 0 div, 0 elementary functions.
  */
 int remus100_coriolis(const double nu[6], double out[36]);
 
@@ -154,7 +154,7 @@ int remus100_coriolis(const double nu[6], double out[36]);
  *   out[36] (output): 6x6 matrix, row-major; {b}; D nu is in N and N m
  *
  * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE, REMUS100_ERR_RANGE.
- * Cost after CSE: 5 add/sub, 5 mul, 0 div, 5 libm calls.
+ * Cost after CSE: 5 add/sub, 5 mul, 0 div, 5 elementary functions.
  */
 int remus100_damping(const double nu[6], double out[36]);
 
@@ -166,7 +166,7 @@ int remus100_damping(const double nu[6], double out[36]);
  *   out[6] (output): vector of 6; {b}; N and N m
  *
  * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE, REMUS100_ERR_RANGE.
- * Cost after CSE: 0 add/sub, 3 mul, 0 div, 3 libm calls.
+ * Cost after CSE: 0 add/sub, 3 mul, 0 div, 3 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int remus100_restoring(const double eta[6], double out[6]);
 
@@ -180,7 +180,7 @@ int remus100_restoring(const double eta[6], double out[6]);
  *   out[12] (output): vector of 12; eta_dot in {n} (m/s, rad/s), p_b_dot in {b} (N, N m)
  *
  * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE, REMUS100_ERR_SINGULAR (|cos theta| < REMUS100_SINGULAR_COS_THRESHOLD), REMUS100_ERR_RANGE.
- * Cost after CSE: 51 add/sub, 77 mul, 1 div, 11 libm calls.
+ * Cost after CSE: 51 add/sub, 77 mul, 1 div, 11 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int remus100_f_body(const double eta[6], const double p_b[6], const double tau[6], double out[12]);
 
@@ -199,7 +199,7 @@ int remus100_f_body(const double eta[6], const double p_b[6], const double tau[6
  *   tau[6] (output): vector of 6; body-frame force and moment tau in {b}; N and N m
  *
  * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE, REMUS100_ERR_SINGULAR (|cos theta| < REMUS100_SINGULAR_COS_THRESHOLD), REMUS100_ERR_RANGE.
- * Cost after CSE: 261 add/sub, 290 mul, 1 div, 14 libm calls.
+ * Cost after CSE: 261 add/sub, 290 mul, 1 div, 14 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int remus100_tau_body(const double eta[6], const double nu[6], const double eta_d[6], const double eta_d_dot[6], const double eta_d_ddot[6], const remus100_gains_t *gains, double tau[6]);
 
@@ -218,7 +218,7 @@ int remus100_tau_body(const double eta[6], const double nu[6], const double eta_
  *   tau[6] (output): vector of 6; body-frame force and moment tau in {b}; N and N m
  *
  * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE, REMUS100_ERR_SINGULAR (|cos theta| < REMUS100_SINGULAR_COS_THRESHOLD), REMUS100_ERR_RANGE.
- * Cost after CSE: 261 add/sub, 291 mul, 1 div, 14 libm calls.
+ * Cost after CSE: 261 add/sub, 291 mul, 1 div, 14 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int remus100_tau_inertial(const double eta[6], const double nu[6], const double eta_d[6], const double eta_d_dot[6], const double eta_d_ddot[6], const remus100_gains_t *gains, double tau[6]);
 
@@ -240,7 +240,7 @@ int remus100_tau_inertial(const double eta[6], const double nu[6], const double 
  *   z_dot[6] (output): vector of 6; integrator rate z_dot = J(eta) nu - eta_d_dot + Lambda eta~ in {n}; m/s and rad/s
  *
  * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE, REMUS100_ERR_SINGULAR (|cos theta| < REMUS100_SINGULAR_COS_THRESHOLD), REMUS100_ERR_RANGE.
- * Cost after CSE: 317 add/sub, 350 mul, 1 div, 14 libm calls.
+ * Cost after CSE: 317 add/sub, 350 mul, 1 div, 14 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int remus100_tau_body_integral(const double eta[6], const double nu[6], const double eta_d[6], const double eta_d_dot[6], const double eta_d_ddot[6], const double z[6], const remus100_integral_gains_t *gains, double tau[6], double z_dot[6]);
 
@@ -262,7 +262,7 @@ int remus100_tau_body_integral(const double eta[6], const double nu[6], const do
  *   z_dot[6] (output): vector of 6; integrator rate z_dot = J(eta) nu - eta_d_dot + Lambda eta~ in {n}; m/s and rad/s
  *
  * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE, REMUS100_ERR_SINGULAR (|cos theta| < REMUS100_SINGULAR_COS_THRESHOLD), REMUS100_ERR_RANGE.
- * Cost after CSE: 317 add/sub, 351 mul, 1 div, 14 libm calls.
+ * Cost after CSE: 317 add/sub, 351 mul, 1 div, 14 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int remus100_tau_inertial_integral(const double eta[6], const double nu[6], const double eta_d[6], const double eta_d_dot[6], const double eta_d_ddot[6], const double z[6], const remus100_integral_gains_t *gains, double tau[6], double z_dot[6]);
 

@@ -38,6 +38,98 @@ static int remus100_analysis_f32_finite_(const float *x, size_t n)
     return 1;
 }
 
+/* sin(j h) and cos(j h), h = 2 pi / 64, j = 0 .. 63: the table of remus100_analysis_f32_sincos_ */
+static const float remus100_analysis_f32_sincos_table_[64][2] = {
+    {0.0f, 1.0f},
+    {0.09801714f, 0.9951847f},
+    {0.19509032f, 0.98078525f},
+    {0.29028466f, 0.95694035f},
+    {0.38268343f, 0.9238795f},
+    {0.47139674f, 0.8819213f},
+    {0.55557024f, 0.8314696f},
+    {0.6343933f, 0.77301043f},
+    {0.70710677f, 0.70710677f},
+    {0.77301043f, 0.6343933f},
+    {0.8314696f, 0.55557024f},
+    {0.8819213f, 0.47139674f},
+    {0.9238795f, 0.38268343f},
+    {0.95694035f, 0.29028466f},
+    {0.98078525f, 0.19509032f},
+    {0.9951847f, 0.09801714f},
+    {1.0f, 0.0f},
+    {0.9951847f, -0.09801714f},
+    {0.98078525f, -0.19509032f},
+    {0.95694035f, -0.29028466f},
+    {0.9238795f, -0.38268343f},
+    {0.8819213f, -0.47139674f},
+    {0.8314696f, -0.55557024f},
+    {0.77301043f, -0.6343933f},
+    {0.70710677f, -0.70710677f},
+    {0.6343933f, -0.77301043f},
+    {0.55557024f, -0.8314696f},
+    {0.47139674f, -0.8819213f},
+    {0.38268343f, -0.9238795f},
+    {0.29028466f, -0.95694035f},
+    {0.19509032f, -0.98078525f},
+    {0.09801714f, -0.9951847f},
+    {0.0f, -1.0f},
+    {-0.09801714f, -0.9951847f},
+    {-0.19509032f, -0.98078525f},
+    {-0.29028466f, -0.95694035f},
+    {-0.38268343f, -0.9238795f},
+    {-0.47139674f, -0.8819213f},
+    {-0.55557024f, -0.8314696f},
+    {-0.6343933f, -0.77301043f},
+    {-0.70710677f, -0.70710677f},
+    {-0.77301043f, -0.6343933f},
+    {-0.8314696f, -0.55557024f},
+    {-0.8819213f, -0.47139674f},
+    {-0.9238795f, -0.38268343f},
+    {-0.95694035f, -0.29028466f},
+    {-0.98078525f, -0.19509032f},
+    {-0.9951847f, -0.09801714f},
+    {-1.0f, 0.0f},
+    {-0.9951847f, 0.09801714f},
+    {-0.98078525f, 0.19509032f},
+    {-0.95694035f, 0.29028466f},
+    {-0.9238795f, 0.38268343f},
+    {-0.8819213f, 0.47139674f},
+    {-0.8314696f, 0.55557024f},
+    {-0.77301043f, 0.6343933f},
+    {-0.70710677f, 0.70710677f},
+    {-0.6343933f, 0.77301043f},
+    {-0.55557024f, 0.8314696f},
+    {-0.47139674f, 0.8819213f},
+    {-0.38268343f, 0.9238795f},
+    {-0.29028466f, 0.95694035f},
+    {-0.19509032f, 0.98078525f},
+    {-0.09801714f, 0.9951847f}
+};
+
+/*
+ * *s = sin(x), *c = cos(x) (docs/codegen.md, "Sine and cosine"). For |x| <= 100: x = k h + r with k the
+ * integer nearest to x/h and h = 0.09816742f + 7.350929e-06f + 6.200585e-11f
+ * (k times each of the first 2 pieces is exact for |k| < 2^10), minimax polynomials for sin r and
+ * cos r - 1 on |r| <= h/2, and the table entry j = k mod 64. Otherwise (huge angles, NaN, +-inf) libm's sinf and cosf.
+ */
+static inline void remus100_analysis_f32_sincos_(float x, float *s, float *c)
+{
+    if (!(fabsf(x) <= 100.0f)) {
+        *s = sinf(x);
+        *c = cosf(x);
+    } else {
+        const int k = (int)(x*10.185916f + 1024.5f) - 1024;
+        const float kf = (float)k;
+        const float r = x - kf*0.09816742f - kf*7.350929e-06f - kf*6.200585e-11f;
+        const float z = r*r;
+        const float sr = r + r*z*(-0.16664936f);
+        const float cm = z*(-0.5f + z*(0.041663554f));
+        const float *t = remus100_analysis_f32_sincos_table_[(unsigned int)k & 63u];
+        *s = t[0] + (t[0]*cm + t[1]*sr);
+        *c = t[1] + (t[1]*cm - t[0]*sr);
+    }
+}
+
 int remus100_f32_J_inv(const float eta[6], float out[36])
 {
     if (out == NULL) {
@@ -53,20 +145,23 @@ int remus100_f32_J_inv(const float eta[6], float out[36])
         return REMUS100_ERR_NONFINITE;
     }
     {
+        const float phi = eta[3];
+        float t5;
+        float t4;
+        remus100_analysis_f32_sincos_(phi, &t5, &t4);
+        const float psi = eta[5];
+        float t1;
+        float t0;
+        remus100_analysis_f32_sincos_(psi, &t1, &t0);
         const float theta = eta[4];
-        const float cth = cosf(theta);
+        float t2;
+        float cth;
+        remus100_analysis_f32_sincos_(theta, &t2, &cth);
         if (!(fabsf(cth) >= REMUS100_F32_SINGULAR_COS_THRESHOLD)) {
             remus100_analysis_f32_zero_(out, 36u);
             return remus100_analysis_f32_finite_(eta, 6u) ? REMUS100_ERR_SINGULAR : REMUS100_ERR_NONFINITE;
         }
-        const float psi = eta[5];
-        const float t0 = cosf(psi);
-        const float t1 = sinf(psi);
-        const float t2 = sinf(theta);
         const float t3 = -t2;
-        const float phi = eta[3];
-        const float t4 = cosf(phi);
-        const float t5 = sinf(phi);
         const float t6 = t0*t5;
         const float t7 = t0*t4;
         const float t8 = t1*t5;
@@ -134,10 +229,16 @@ int remus100_f32_potential(const float eta[6], float out[1])
         return REMUS100_ERR_NONFINITE;
     }
     {
-        float res[1];
         const float phi = eta[3];
+        float sin_phi;
+        float cos_phi;
+        remus100_analysis_f32_sincos_(phi, &sin_phi, &cos_phi);
         const float theta = eta[4];
-        res[0] = -6.2664f*cosf(phi)*cosf(theta);
+        float sin_theta;
+        float cos_theta;
+        remus100_analysis_f32_sincos_(theta, &sin_theta, &cos_theta);
+        float res[1];
+        res[0] = -6.2664f*cos_phi*cos_theta;
         if (!remus100_analysis_f32_finite_(res, 1u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             remus100_analysis_f32_zero_(out, 1u);
@@ -163,22 +264,25 @@ int remus100_f32_M_eta(const float eta[6], float out[36])
         return REMUS100_ERR_NONFINITE;
     }
     {
+        const float phi = eta[3];
+        float t3;
+        float t7;
+        remus100_analysis_f32_sincos_(phi, &t3, &t7);
+        const float psi = eta[5];
+        float t4;
+        float t0;
+        remus100_analysis_f32_sincos_(psi, &t4, &t0);
         const float theta = eta[4];
-        const float cth = cosf(theta);
+        float t6;
+        float cth;
+        remus100_analysis_f32_sincos_(theta, &t6, &cth);
         if (!(fabsf(cth) >= REMUS100_F32_SINGULAR_COS_THRESHOLD)) {
             remus100_analysis_f32_zero_(out, 36u);
             return remus100_analysis_f32_finite_(eta, 6u) ? REMUS100_ERR_SINGULAR : REMUS100_ERR_NONFINITE;
         }
-        const float psi = eta[5];
-        const float t0 = cosf(psi);
         const float t1 = cth*cth;
         const float t2 = 32.7638f*t1;
-        const float phi = eta[3];
-        const float t3 = sinf(phi);
-        const float t4 = sinf(psi);
         const float t5 = t3*t4;
-        const float t6 = sinf(theta);
-        const float t7 = cosf(phi);
         const float t8 = t0*t7;
         const float t9 = t6*t8;
         const float t10 = t5 + t9;
@@ -281,21 +385,24 @@ int remus100_f32_M_eta_dot(const float eta[6], const float eta_dot[6], float out
         return REMUS100_ERR_NONFINITE;
     }
     {
+        const float phi = eta[3];
+        float t5;
+        float t6;
+        remus100_analysis_f32_sincos_(phi, &t5, &t6);
+        const float psi = eta[5];
+        float t3;
+        float t1;
+        remus100_analysis_f32_sincos_(psi, &t3, &t1);
         const float theta = eta[4];
-        const float cth = cosf(theta);
+        float t0;
+        float cth;
+        remus100_analysis_f32_sincos_(theta, &t0, &cth);
         if (!(fabsf(cth) >= REMUS100_F32_SINGULAR_COS_THRESHOLD)) {
             remus100_analysis_f32_zero_(out, 36u);
             return remus100_analysis_f32_finite_(eta, 6u) && remus100_analysis_f32_finite_(eta_dot, 6u) ? REMUS100_ERR_SINGULAR : REMUS100_ERR_NONFINITE;
         }
-        const float t0 = sinf(theta);
-        const float psi = eta[5];
-        const float t1 = cosf(psi);
         const float t2 = cth*t1;
-        const float t3 = sinf(psi);
         const float t4 = cth*t3;
-        const float phi = eta[3];
-        const float t5 = sinf(phi);
-        const float t6 = cosf(phi);
         const float t7 = t1*t6;
         const float t8 = t3*t5;
         const float t9 = t7 + t0*t8;
@@ -447,26 +554,29 @@ int remus100_f32_C_eta(const float eta[6], const float eta_dot[6], float out[36]
         return REMUS100_ERR_NONFINITE;
     }
     {
+        const float phi = eta[3];
+        float t5;
+        float t7;
+        remus100_analysis_f32_sincos_(phi, &t5, &t7);
+        const float psi = eta[5];
+        float t3;
+        float t1;
+        remus100_analysis_f32_sincos_(psi, &t3, &t1);
         const float theta = eta[4];
-        const float cth = cosf(theta);
+        float t0;
+        float cth;
+        remus100_analysis_f32_sincos_(theta, &t0, &cth);
         if (!(fabsf(cth) >= REMUS100_F32_SINGULAR_COS_THRESHOLD)) {
             remus100_analysis_f32_zero_(out, 36u);
             return remus100_analysis_f32_finite_(eta, 6u) && remus100_analysis_f32_finite_(eta_dot, 6u) ? REMUS100_ERR_SINGULAR : REMUS100_ERR_NONFINITE;
         }
-        const float t0 = sinf(theta);
-        const float psi = eta[5];
-        const float t1 = cosf(psi);
         const float t2 = cth*t1;
-        const float t3 = sinf(psi);
         const float t4 = cth*t3;
         const float x_dot = eta_dot[0];
         const float y_dot = eta_dot[1];
         const float z_dot = eta_dot[2];
         const float u = t2*x_dot + t4*y_dot - t0*z_dot;
-        const float phi = eta[3];
-        const float t5 = sinf(phi);
         const float t6 = cth*z_dot;
-        const float t7 = cosf(phi);
         const float t8 = t1*t7;
         const float t9 = t3*t5;
         const float t10 = t8 + t0*t9;
@@ -631,26 +741,29 @@ int remus100_f32_D_eta(const float eta[6], const float eta_dot[6], float out[36]
         return REMUS100_ERR_NONFINITE;
     }
     {
+        const float phi = eta[3];
+        float t5;
+        float t7;
+        remus100_analysis_f32_sincos_(phi, &t5, &t7);
+        const float psi = eta[5];
+        float t3;
+        float t1;
+        remus100_analysis_f32_sincos_(psi, &t3, &t1);
         const float theta = eta[4];
-        const float cth = cosf(theta);
+        float t0;
+        float cth;
+        remus100_analysis_f32_sincos_(theta, &t0, &cth);
         if (!(fabsf(cth) >= REMUS100_F32_SINGULAR_COS_THRESHOLD)) {
             remus100_analysis_f32_zero_(out, 36u);
             return remus100_analysis_f32_finite_(eta, 6u) && remus100_analysis_f32_finite_(eta_dot, 6u) ? REMUS100_ERR_SINGULAR : REMUS100_ERR_NONFINITE;
         }
-        const float t0 = sinf(theta);
-        const float psi = eta[5];
-        const float t1 = cosf(psi);
         const float t2 = cth*t1;
-        const float t3 = sinf(psi);
         const float t4 = cth*t3;
         const float x_dot = eta_dot[0];
         const float y_dot = eta_dot[1];
         const float z_dot = eta_dot[2];
         const float u = t2*x_dot + t4*y_dot - t0*z_dot;
-        const float phi = eta[3];
-        const float t5 = sinf(phi);
         const float t6 = cth*z_dot;
-        const float t7 = cosf(phi);
         const float t8 = t1*t7;
         const float t9 = t3*t5;
         const float t10 = t8 + t0*t9;
@@ -750,8 +863,14 @@ int remus100_f32_g_eta(const float eta[6], float out[6])
         return REMUS100_ERR_NONFINITE;
     }
     {
+        const float phi = eta[3];
+        float sin_phi;
+        float cos_phi;
+        remus100_analysis_f32_sincos_(phi, &sin_phi, &cos_phi);
         const float theta = eta[4];
-        const float cth = cosf(theta);
+        float sin_theta;
+        float cth;
+        remus100_analysis_f32_sincos_(theta, &sin_theta, &cth);
         if (!(fabsf(cth) >= REMUS100_F32_SINGULAR_COS_THRESHOLD)) {
             remus100_analysis_f32_zero_(out, 6u);
             return remus100_analysis_f32_finite_(eta, 6u) ? REMUS100_ERR_SINGULAR : REMUS100_ERR_NONFINITE;
@@ -760,9 +879,8 @@ int remus100_f32_g_eta(const float eta[6], float out[6])
         res[0] = 0.0f;
         res[1] = 0.0f;
         res[2] = 0.0f;
-        const float phi = eta[3];
-        res[3] = 6.2664f*cth*sinf(phi);
-        res[4] = 6.2664f*cosf(phi)*sinf(theta);
+        res[3] = 6.2664f*cth*sin_phi;
+        res[4] = 6.2664f*cos_phi*sin_theta;
         res[5] = 0.0f;
         if (!remus100_analysis_f32_finite_(res, 6u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
@@ -789,26 +907,29 @@ int remus100_f32_S_L_christoffel(const float eta[6], const float eta_dot[6], flo
         return REMUS100_ERR_NONFINITE;
     }
     {
+        const float phi = eta[3];
+        float t5;
+        float t7;
+        remus100_analysis_f32_sincos_(phi, &t5, &t7);
+        const float psi = eta[5];
+        float t3;
+        float t1;
+        remus100_analysis_f32_sincos_(psi, &t3, &t1);
         const float theta = eta[4];
-        const float cth = cosf(theta);
+        float t0;
+        float cth;
+        remus100_analysis_f32_sincos_(theta, &t0, &cth);
         if (!(fabsf(cth) >= REMUS100_F32_SINGULAR_COS_THRESHOLD)) {
             remus100_analysis_f32_zero_(out, 36u);
             return remus100_analysis_f32_finite_(eta, 6u) && remus100_analysis_f32_finite_(eta_dot, 6u) ? REMUS100_ERR_SINGULAR : REMUS100_ERR_NONFINITE;
         }
-        const float t0 = sinf(theta);
-        const float psi = eta[5];
-        const float t1 = cosf(psi);
         const float t2 = cth*t1;
-        const float t3 = sinf(psi);
         const float t4 = cth*t3;
         const float x_dot = eta_dot[0];
         const float y_dot = eta_dot[1];
         const float z_dot = eta_dot[2];
         const float u = t2*x_dot + t4*y_dot - t0*z_dot;
-        const float phi = eta[3];
-        const float t5 = sinf(phi);
         const float t6 = cth*z_dot;
-        const float t7 = cosf(phi);
         const float t8 = t1*t7;
         const float t9 = t3*t5;
         const float t10 = t8 + t0*t9;
@@ -939,26 +1060,29 @@ int remus100_f32_S_L_alt(const float eta[6], const float eta_dot[6], float out[3
         return REMUS100_ERR_NONFINITE;
     }
     {
+        const float phi = eta[3];
+        float t5;
+        float t7;
+        remus100_analysis_f32_sincos_(phi, &t5, &t7);
+        const float psi = eta[5];
+        float t3;
+        float t1;
+        remus100_analysis_f32_sincos_(psi, &t3, &t1);
         const float theta = eta[4];
-        const float cth = cosf(theta);
+        float t0;
+        float cth;
+        remus100_analysis_f32_sincos_(theta, &t0, &cth);
         if (!(fabsf(cth) >= REMUS100_F32_SINGULAR_COS_THRESHOLD)) {
             remus100_analysis_f32_zero_(out, 36u);
             return remus100_analysis_f32_finite_(eta, 6u) && remus100_analysis_f32_finite_(eta_dot, 6u) ? REMUS100_ERR_SINGULAR : REMUS100_ERR_NONFINITE;
         }
-        const float t0 = sinf(theta);
-        const float psi = eta[5];
-        const float t1 = cosf(psi);
         const float t2 = cth*t1;
-        const float t3 = sinf(psi);
         const float t4 = cth*t3;
         const float x_dot = eta_dot[0];
         const float y_dot = eta_dot[1];
         const float z_dot = eta_dot[2];
         const float u = t2*x_dot + t4*y_dot - t0*z_dot;
-        const float phi = eta[3];
-        const float t5 = sinf(phi);
         const float t6 = cth*z_dot;
-        const float t7 = cosf(phi);
         const float t8 = t1*t7;
         const float t9 = t3*t5;
         const float t10 = t0*t9;
@@ -1145,26 +1269,29 @@ int remus100_f32_L(const float eta[6], const float p[6], float out[36])
         return REMUS100_ERR_NONFINITE;
     }
     {
+        const float phi = eta[3];
+        float t6;
+        float t8;
+        remus100_analysis_f32_sincos_(phi, &t6, &t8);
+        const float psi = eta[5];
+        float t3;
+        float t1;
+        remus100_analysis_f32_sincos_(psi, &t3, &t1);
         const float theta = eta[4];
-        const float cth = cosf(theta);
+        float t0;
+        float cth;
+        remus100_analysis_f32_sincos_(theta, &t0, &cth);
         if (!(fabsf(cth) >= REMUS100_F32_SINGULAR_COS_THRESHOLD)) {
             remus100_analysis_f32_zero_(out, 36u);
             return remus100_analysis_f32_finite_(eta, 6u) && remus100_analysis_f32_finite_(p, 6u) ? REMUS100_ERR_SINGULAR : REMUS100_ERR_NONFINITE;
         }
-        const float t0 = sinf(theta);
-        const float psi = eta[5];
-        const float t1 = cosf(psi);
         const float t2 = cth*t1;
-        const float t3 = sinf(psi);
         const float t4 = cth*t3;
         const float p_n1 = p[0];
         const float p_n2 = p[1];
         const float p_n3 = p[2];
         const float t5 = p_n1*t2 + p_n2*t4 - p_n3*t0;
-        const float phi = eta[3];
-        const float t6 = sinf(phi);
         const float t7 = cth*p_n3;
-        const float t8 = cosf(phi);
         const float t9 = t1*t8;
         const float t10 = t3*t6;
         const float t11 = t9 + t0*t10;
@@ -1326,26 +1453,29 @@ int remus100_f32_E(const float eta[6], const float p[6], float out[36])
         return REMUS100_ERR_NONFINITE;
     }
     {
+        const float phi = eta[3];
+        float t5;
+        float t7;
+        remus100_analysis_f32_sincos_(phi, &t5, &t7);
+        const float psi = eta[5];
+        float t3;
+        float t1;
+        remus100_analysis_f32_sincos_(psi, &t3, &t1);
         const float theta = eta[4];
-        const float cth = cosf(theta);
+        float t0;
+        float cth;
+        remus100_analysis_f32_sincos_(theta, &t0, &cth);
         if (!(fabsf(cth) >= REMUS100_F32_SINGULAR_COS_THRESHOLD)) {
             remus100_analysis_f32_zero_(out, 36u);
             return remus100_analysis_f32_finite_(eta, 6u) && remus100_analysis_f32_finite_(p, 6u) ? REMUS100_ERR_SINGULAR : REMUS100_ERR_NONFINITE;
         }
-        const float t0 = sinf(theta);
-        const float psi = eta[5];
-        const float t1 = cosf(psi);
         const float t2 = cth*t1;
-        const float t3 = sinf(psi);
         const float t4 = cth*t3;
         const float p_n1 = p[0];
         const float p_n2 = p[1];
         const float p_n3 = p[2];
         const float p_b1 = p_n1*t2 + p_n2*t4 - p_n3*t0;
-        const float phi = eta[3];
-        const float t5 = sinf(phi);
         const float t6 = cth*p_n3;
-        const float t7 = cosf(phi);
         const float t8 = t1*t7;
         const float t9 = t3*t5;
         const float t10 = t8 + t0*t9;
@@ -1505,26 +1635,29 @@ int remus100_f32_S_H(const float eta[6], const float p[6], float out[36])
         return REMUS100_ERR_NONFINITE;
     }
     {
+        const float phi = eta[3];
+        float t5;
+        float t7;
+        remus100_analysis_f32_sincos_(phi, &t5, &t7);
+        const float psi = eta[5];
+        float t3;
+        float t1;
+        remus100_analysis_f32_sincos_(psi, &t3, &t1);
         const float theta = eta[4];
-        const float cth = cosf(theta);
+        float t0;
+        float cth;
+        remus100_analysis_f32_sincos_(theta, &t0, &cth);
         if (!(fabsf(cth) >= REMUS100_F32_SINGULAR_COS_THRESHOLD)) {
             remus100_analysis_f32_zero_(out, 36u);
             return remus100_analysis_f32_finite_(eta, 6u) && remus100_analysis_f32_finite_(p, 6u) ? REMUS100_ERR_SINGULAR : REMUS100_ERR_NONFINITE;
         }
-        const float t0 = sinf(theta);
-        const float psi = eta[5];
-        const float t1 = cosf(psi);
         const float t2 = cth*t1;
-        const float t3 = sinf(psi);
         const float t4 = cth*t3;
         const float p_n1 = p[0];
         const float p_n2 = p[1];
         const float p_n3 = p[2];
         const float p_b1 = p_n1*t2 + p_n2*t4 - p_n3*t0;
-        const float phi = eta[3];
-        const float t5 = sinf(phi);
         const float t6 = cth*p_n3;
-        const float t7 = cosf(phi);
         const float t8 = t1*t7;
         const float t9 = t3*t5;
         const float t10 = t8 + t0*t9;
@@ -1681,26 +1814,29 @@ int remus100_f32_D_H(const float eta[6], const float p[6], float out[36])
         return REMUS100_ERR_NONFINITE;
     }
     {
+        const float phi = eta[3];
+        float t5;
+        float t7;
+        remus100_analysis_f32_sincos_(phi, &t5, &t7);
+        const float psi = eta[5];
+        float t3;
+        float t1;
+        remus100_analysis_f32_sincos_(psi, &t3, &t1);
         const float theta = eta[4];
-        const float cth = cosf(theta);
+        float t0;
+        float cth;
+        remus100_analysis_f32_sincos_(theta, &t0, &cth);
         if (!(fabsf(cth) >= REMUS100_F32_SINGULAR_COS_THRESHOLD)) {
             remus100_analysis_f32_zero_(out, 36u);
             return remus100_analysis_f32_finite_(eta, 6u) && remus100_analysis_f32_finite_(p, 6u) ? REMUS100_ERR_SINGULAR : REMUS100_ERR_NONFINITE;
         }
-        const float t0 = sinf(theta);
-        const float psi = eta[5];
-        const float t1 = cosf(psi);
         const float t2 = cth*t1;
-        const float t3 = sinf(psi);
         const float t4 = cth*t3;
         const float p_n1 = p[0];
         const float p_n2 = p[1];
         const float p_n3 = p[2];
         const float p_b1 = p_n1*t2 + p_n2*t4 - p_n3*t0;
-        const float phi = eta[3];
-        const float t5 = sinf(phi);
         const float t6 = cth*p_n3;
-        const float t7 = cosf(phi);
         const float t8 = t1*t7;
         const float t9 = t3*t5;
         const float t10 = t8 + t0*t9;
@@ -1810,16 +1946,22 @@ int remus100_f32_H_body(const float eta[6], const float p_b[6], float out[1])
         return REMUS100_ERR_NONFINITE;
     }
     {
-        float res[1];
         const float phi = eta[3];
+        float sin_phi;
+        float cos_phi;
+        remus100_analysis_f32_sincos_(phi, &sin_phi, &cos_phi);
         const float theta = eta[4];
+        float sin_theta;
+        float cos_theta;
+        remus100_analysis_f32_sincos_(theta, &sin_theta, &cos_theta);
+        float res[1];
         const float p_b1 = p_b[0];
         const float p_b2 = p_b[1];
         const float p_b3 = p_b[2];
         const float p_b4 = p_b[3];
         const float p_b5 = p_b[4];
         const float p_b6 = p_b[5];
-        res[0] = 0.008039348f*p_b3*p_b3 + 0.06398288f*p_b6*p_b6 + 0.5f*p_b1*(-0.002491772f*p_b5 + 0.03057001f*p_b1) + 0.5f*p_b2*(0.01674118f*p_b2 + 0.06458004f*p_b4) + 0.5f*p_b4*(0.06458004f*p_b2 + 6.295352f*p_b4) + 0.5f*p_b5*(-0.002491772f*p_b1 + 0.12796026f*p_b5) - 6.2664f*cosf(phi)*cosf(theta);
+        res[0] = 0.008039348f*p_b3*p_b3 + 0.06398288f*p_b6*p_b6 + 0.5f*p_b1*(-0.002491772f*p_b5 + 0.03057001f*p_b1) + 0.5f*p_b2*(0.01674118f*p_b2 + 0.06458004f*p_b4) + 0.5f*p_b4*(0.06458004f*p_b2 + 6.295352f*p_b4) + 0.5f*p_b5*(-0.002491772f*p_b1 + 0.12796026f*p_b5) - 6.2664f*cos_phi*cos_theta;
         if (!remus100_analysis_f32_finite_(res, 1u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             remus100_analysis_f32_zero_(out, 1u);
@@ -1845,24 +1987,27 @@ int remus100_f32_H_inertial(const float eta[6], const float p[6], float out[1])
         return REMUS100_ERR_NONFINITE;
     }
     {
+        const float phi = eta[3];
+        float t3;
+        float t5;
+        remus100_analysis_f32_sincos_(phi, &t3, &t5);
+        const float psi = eta[5];
+        float t2;
+        float t1;
+        remus100_analysis_f32_sincos_(psi, &t2, &t1);
         const float theta = eta[4];
-        const float cth = cosf(theta);
+        float t0;
+        float cth;
+        remus100_analysis_f32_sincos_(theta, &t0, &cth);
         if (!(fabsf(cth) >= REMUS100_F32_SINGULAR_COS_THRESHOLD)) {
             remus100_analysis_f32_zero_(out, 1u);
             return remus100_analysis_f32_finite_(eta, 6u) && remus100_analysis_f32_finite_(p, 6u) ? REMUS100_ERR_SINGULAR : REMUS100_ERR_NONFINITE;
         }
-        const float t0 = sinf(theta);
-        const float psi = eta[5];
-        const float t1 = cosf(psi);
-        const float t2 = sinf(psi);
         const float p_n1 = p[0];
         const float p_n2 = p[1];
         const float p_n3 = p[2];
         const float p_b1 = -p_n3*t0 + cth*p_n1*t1 + cth*p_n2*t2;
-        const float phi = eta[3];
-        const float t3 = sinf(phi);
         const float t4 = cth*p_n3;
-        const float t5 = cosf(phi);
         const float t6 = t1*t5;
         const float t7 = t2*t3;
         const float t8 = t1*t3;
@@ -1903,28 +2048,31 @@ int remus100_f32_f_inertial(const float eta[6], const float p[6], const float ta
         return REMUS100_ERR_NONFINITE;
     }
     {
+        const float phi = eta[3];
+        float t7;
+        float t10;
+        remus100_analysis_f32_sincos_(phi, &t7, &t10);
+        const float psi = eta[5];
+        float t4;
+        float t2;
+        remus100_analysis_f32_sincos_(psi, &t4, &t2);
         const float theta = eta[4];
-        const float cth = cosf(theta);
+        float t0;
+        float cth;
+        remus100_analysis_f32_sincos_(theta, &t0, &cth);
         if (!(fabsf(cth) >= REMUS100_F32_SINGULAR_COS_THRESHOLD)) {
             remus100_analysis_f32_zero_(out, 12u);
             return remus100_analysis_f32_finite_(eta, 6u) && remus100_analysis_f32_finite_(p, 6u) && remus100_analysis_f32_finite_(tau, 6u) ? REMUS100_ERR_SINGULAR : REMUS100_ERR_NONFINITE;
         }
-        const float t0 = sinf(theta);
         const float p_n3 = p[2];
         const float t1 = p_n3*t0;
-        const float psi = eta[5];
-        const float t2 = cosf(psi);
         const float t3 = cth*t2;
-        const float t4 = sinf(psi);
         const float t5 = cth*t4;
         const float p_n1 = p[0];
         const float p_n2 = p[1];
         const float t6 = -t1 + p_n1*t3 + p_n2*t5;
-        const float phi = eta[3];
-        const float t7 = sinf(phi);
         const float t8 = cth*p_n3;
         const float t9 = t7*t8;
-        const float t10 = cosf(phi);
         const float t11 = t10*t2;
         const float t12 = t4*t7;
         const float t13 = t11 + t0*t12;

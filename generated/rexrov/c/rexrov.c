@@ -38,6 +38,98 @@ static int rexrov_finite_(const double *x, size_t n)
     return 1;
 }
 
+/* sin(j h) and cos(j h), h = 2 pi / 64, j = 0 .. 63: the table of rexrov_sincos_ */
+static const double rexrov_sincos_table_[64][2] = {
+    {0.0, 1.0},
+    {0.0980171403295606, 0.9951847266721969},
+    {0.19509032201612828, 0.9807852804032304},
+    {0.2902846772544624, 0.9569403357322088},
+    {0.3826834323650898, 0.9238795325112867},
+    {0.47139673682599764, 0.881921264348355},
+    {0.5555702330196022, 0.8314696123025452},
+    {0.6343932841636455, 0.773010453362737},
+    {0.7071067811865476, 0.7071067811865476},
+    {0.773010453362737, 0.6343932841636455},
+    {0.8314696123025452, 0.5555702330196022},
+    {0.881921264348355, 0.47139673682599764},
+    {0.9238795325112867, 0.3826834323650898},
+    {0.9569403357322088, 0.2902846772544624},
+    {0.9807852804032304, 0.19509032201612828},
+    {0.9951847266721969, 0.0980171403295606},
+    {1.0, 0.0},
+    {0.9951847266721969, -0.0980171403295606},
+    {0.9807852804032304, -0.19509032201612828},
+    {0.9569403357322088, -0.2902846772544624},
+    {0.9238795325112867, -0.3826834323650898},
+    {0.881921264348355, -0.47139673682599764},
+    {0.8314696123025452, -0.5555702330196022},
+    {0.773010453362737, -0.6343932841636455},
+    {0.7071067811865476, -0.7071067811865476},
+    {0.6343932841636455, -0.773010453362737},
+    {0.5555702330196022, -0.8314696123025452},
+    {0.47139673682599764, -0.881921264348355},
+    {0.3826834323650898, -0.9238795325112867},
+    {0.2902846772544624, -0.9569403357322088},
+    {0.19509032201612828, -0.9807852804032304},
+    {0.0980171403295606, -0.9951847266721969},
+    {0.0, -1.0},
+    {-0.0980171403295606, -0.9951847266721969},
+    {-0.19509032201612828, -0.9807852804032304},
+    {-0.2902846772544624, -0.9569403357322088},
+    {-0.3826834323650898, -0.9238795325112867},
+    {-0.47139673682599764, -0.881921264348355},
+    {-0.5555702330196022, -0.8314696123025452},
+    {-0.6343932841636455, -0.773010453362737},
+    {-0.7071067811865476, -0.7071067811865476},
+    {-0.773010453362737, -0.6343932841636455},
+    {-0.8314696123025452, -0.5555702330196022},
+    {-0.881921264348355, -0.47139673682599764},
+    {-0.9238795325112867, -0.3826834323650898},
+    {-0.9569403357322088, -0.2902846772544624},
+    {-0.9807852804032304, -0.19509032201612828},
+    {-0.9951847266721969, -0.0980171403295606},
+    {-1.0, 0.0},
+    {-0.9951847266721969, 0.0980171403295606},
+    {-0.9807852804032304, 0.19509032201612828},
+    {-0.9569403357322088, 0.2902846772544624},
+    {-0.9238795325112867, 0.3826834323650898},
+    {-0.881921264348355, 0.47139673682599764},
+    {-0.8314696123025452, 0.5555702330196022},
+    {-0.773010453362737, 0.6343932841636455},
+    {-0.7071067811865476, 0.7071067811865476},
+    {-0.6343932841636455, 0.773010453362737},
+    {-0.5555702330196022, 0.8314696123025452},
+    {-0.47139673682599764, 0.881921264348355},
+    {-0.3826834323650898, 0.9238795325112867},
+    {-0.2902846772544624, 0.9569403357322088},
+    {-0.19509032201612828, 0.9807852804032304},
+    {-0.0980171403295606, 0.9951847266721969}
+};
+
+/*
+ * *s = sin(x), *c = cos(x) (docs/codegen.md, "Sine and cosine"). For |x| <= 1600: x = k h + r with k the
+ * integer nearest to x/h and h = 0.09817477042452083 + 1.6020900947441083e-13 + 2.4659713541020034e-25
+ * (k times each of the first 2 pieces is exact for |k| < 2^14), minimax polynomials for sin r and
+ * cos r - 1 on |r| <= h/2, and the table entry j = k mod 64. Otherwise (huge angles, NaN, +-inf) libm's sin and cos.
+ */
+static inline void rexrov_sincos_(double x, double *s, double *c)
+{
+    if (!(fabs(x) <= 1600.0)) {
+        *s = sin(x);
+        *c = cos(x);
+    } else {
+        const int k = (int)(x*10.185916357881302 + 16384.5) - 16384;
+        const double kf = (double)k;
+        const double r = x - kf*0.09817477042452083 - kf*1.6020900947441083e-13 - kf*2.4659713541020034e-25;
+        const double z = r*r;
+        const double sr = r + r*z*(-0.16666666666665958 + z*(0.008333333315517581 + z*(-0.00019839994368132843)));
+        const double cm = z*(-0.5 + z*(0.04166666658349882 + z*(-0.0013887957445921422)));
+        const double *t = rexrov_sincos_table_[(unsigned int)k & 63u];
+        *s = t[0] + (t[0]*cm + t[1]*sr);
+        *c = t[1] + (t[1]*cm - t[0]*sr);
+    }
+}
+
 int rexrov_J(const double eta[6], double out[36])
 {
     if (out == NULL) {
@@ -53,19 +145,22 @@ int rexrov_J(const double eta[6], double out[36])
         return REXROV_ERR_NONFINITE;
     }
     {
+        const double phi = eta[3];
+        double t4;
+        double t2;
+        rexrov_sincos_(phi, &t4, &t2);
+        const double psi = eta[5];
+        double t1;
+        double t0;
+        rexrov_sincos_(psi, &t1, &t0);
         const double theta = eta[4];
-        const double cth = cos(theta);
+        double t3;
+        double cth;
+        rexrov_sincos_(theta, &t3, &cth);
         if (!(fabs(cth) >= REXROV_SINGULAR_COS_THRESHOLD)) {
             rexrov_zero_(out, 36u);
             return rexrov_finite_(eta, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
-        const double psi = eta[5];
-        const double t0 = cos(psi);
-        const double t1 = sin(psi);
-        const double phi = eta[3];
-        const double t2 = cos(phi);
-        const double t3 = sin(theta);
-        const double t4 = sin(phi);
         const double t5 = t0*t4;
         const double t6 = t1*t4;
         const double t7 = t0*t2;
@@ -315,16 +410,19 @@ int rexrov_restoring(const double eta[6], double out[6])
         return REXROV_ERR_NONFINITE;
     }
     {
-        const double theta = eta[4];
-        const double t0 = sin(theta);
         const double phi = eta[3];
-        const double t1 = sin(phi);
-        const double t2 = cos(theta);
+        double t1;
+        double cos_phi;
+        rexrov_sincos_(phi, &t1, &cos_phi);
+        const double theta = eta[4];
+        double t0;
+        double t2;
+        rexrov_sincos_(theta, &t0, &t2);
         const double t3 = 263.51*t2;
         double res[6];
         res[0] = -263.51*t0;
         res[1] = t1*t3;
-        res[2] = t3*cos(phi);
+        res[2] = cos_phi*t3;
         res[3] = 5561.478*t1*t2;
         res[4] = 5561.478*t0;
         res[5] = 0.0;
@@ -353,8 +451,18 @@ int rexrov_f_body(const double eta[6], const double p_b[6], const double tau[6],
         return REXROV_ERR_NONFINITE;
     }
     {
+        const double phi = eta[3];
+        double t8;
+        double t12;
+        rexrov_sincos_(phi, &t8, &t12);
+        const double psi = eta[5];
+        double t9;
+        double t6;
+        rexrov_sincos_(psi, &t9, &t6);
         const double theta = eta[4];
-        const double cth = cos(theta);
+        double t11;
+        double cth;
+        rexrov_sincos_(theta, &t11, &cth);
         if (!(fabs(cth) >= REXROV_SINGULAR_COS_THRESHOLD)) {
             rexrov_zero_(out, 12u);
             return rexrov_finite_(eta, 6u) && rexrov_finite_(p_b, 6u) && rexrov_finite_(tau, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
@@ -371,15 +479,8 @@ int rexrov_f_body(const double eta[6], const double p_b[6], const double tau[6],
         const double t3 = -0.00013247493644276057*p_b2 - 3.0824171487332555e-06*p_b1 + 4.670063564861676e-07*p_b3 + 6.2726392610508295e-06*p_b5 + 2.2495665583750435e-05*p_b6 + 0.0009946473964776313*p_b4;
         const double t4 = -1.085732418421124e-06*p_b6 - 2.7360242589095586e-07*p_b2 + 6.2726392610508295e-06*p_b4 + 4.453591920465397e-05*p_b3 + 4.0906066139014734e-05*p_b1 + 0.0006256089897342003*p_b5;
         const double t5 = -2.520015294790868e-05*p_b2 - 1.085732418421124e-06*p_b5 - 1.9465923471345707e-06*p_b3 + 2.2495665583750435e-05*p_b4 + 2.9489135361595253e-06*p_b1 + 0.0010943204023942572*p_b6;
-        const double psi = eta[5];
-        const double t6 = cos(psi);
         const double t7 = cth*t0;
-        const double phi = eta[3];
-        const double t8 = sin(phi);
-        const double t9 = sin(psi);
         const double t10 = t8*t9;
-        const double t11 = sin(theta);
-        const double t12 = cos(phi);
         const double t13 = t12*t6;
         const double t14 = t6*t8;
         const double t15 = cth*t8;
@@ -432,8 +533,18 @@ int rexrov_tau_body(const double eta[6], const double nu[6], const double eta_d[
         return REXROV_ERR_NONFINITE;
     }
     {
+        const double phi = eta[3];
+        double t7;
+        double t9;
+        rexrov_sincos_(phi, &t7, &t9);
+        const double psi = eta[5];
+        double t5;
+        double t3;
+        rexrov_sincos_(psi, &t5, &t3);
         const double theta = eta[4];
-        const double cth = cos(theta);
+        double t2;
+        double cth;
+        rexrov_sincos_(theta, &t2, &cth);
         if (!(fabs(cth) >= REXROV_SINGULAR_COS_THRESHOLD)) {
             rexrov_zero_(tau, 6u);
             return rexrov_finite_(eta, 6u) && rexrov_finite_(nu, 6u) && rexrov_finite_(eta_d, 6u) && rexrov_finite_(eta_d_dot, 6u) && rexrov_finite_(eta_d_ddot, 6u) && rexrov_finite_(gains->Lambda, 36u) && rexrov_finite_(gains->Pi, 36u) && rexrov_finite_(gains->Kd, 36u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
@@ -449,12 +560,10 @@ int rexrov_tau_body(const double eta[6], const double nu[6], const double eta_d[
         const double e3 = z - eta_d3;
         const double t0 = 0.15915494309189535;
         const double t1 = 6.283185307179586;
-        const double phi = eta[3];
         const double eta_d4 = eta_d[3];
         const double e4 = phi - eta_d4 - t1*floor(t0*(phi - eta_d4 + 3.141592653589793));
         const double eta_d5 = eta_d[4];
         const double e5 = theta - eta_d5 - t1*floor(t0*(theta - eta_d5 + 3.141592653589793));
-        const double psi = eta[5];
         const double eta_d6 = eta_d[5];
         const double e6 = psi - eta_d6 - t1*floor(t0*(psi - eta_d6 + 3.141592653589793));
         const double eta_d_dot1 = eta_d_dot[0];
@@ -505,15 +614,10 @@ int rexrov_tau_body(const double eta[6], const double nu[6], const double eta_d[
         const double Lambda_65 = gains->Lambda[34];
         const double Lambda_66 = gains->Lambda[35];
         const double v_ref6 = eta_d_dot6 - Lambda_61*e1 - Lambda_62*e2 - Lambda_63*e3 - Lambda_64*e4 - Lambda_65*e5 - Lambda_66*e6;
-        const double t2 = sin(theta);
-        const double t3 = cos(psi);
         const double t4 = cth*t3;
-        const double t5 = sin(psi);
         const double t6 = cth*t5;
         const double nu_r1 = t4*v_ref1 + t6*v_ref2 - t2*v_ref3;
-        const double t7 = sin(phi);
         const double t8 = cth*v_ref3;
-        const double t9 = cos(phi);
         const double t10 = t3*t9;
         const double t11 = t5*t7;
         const double t12 = t10 + t11*t2;
@@ -695,8 +799,18 @@ int rexrov_tau_inertial(const double eta[6], const double nu[6], const double et
         return REXROV_ERR_NONFINITE;
     }
     {
+        const double phi = eta[3];
+        double t4;
+        double t8;
+        rexrov_sincos_(phi, &t4, &t8);
+        const double psi = eta[5];
+        double t5;
+        double t2;
+        rexrov_sincos_(psi, &t5, &t2);
         const double theta = eta[4];
-        const double cth = cos(theta);
+        double t7;
+        double cth;
+        rexrov_sincos_(theta, &t7, &cth);
         if (!(fabs(cth) >= REXROV_SINGULAR_COS_THRESHOLD)) {
             rexrov_zero_(tau, 6u);
             return rexrov_finite_(eta, 6u) && rexrov_finite_(nu, 6u) && rexrov_finite_(eta_d, 6u) && rexrov_finite_(eta_d_dot, 6u) && rexrov_finite_(eta_d_ddot, 6u) && rexrov_finite_(gains->Lambda, 36u) && rexrov_finite_(gains->Pi, 36u) && rexrov_finite_(gains->Kd, 36u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
@@ -712,12 +826,10 @@ int rexrov_tau_inertial(const double eta[6], const double nu[6], const double et
         const double e3 = z - eta_d3;
         const double t0 = 0.15915494309189535;
         const double t1 = 6.283185307179586;
-        const double phi = eta[3];
         const double eta_d4 = eta_d[3];
         const double e4 = phi - eta_d4 - t1*floor(t0*(phi - eta_d4 + 3.141592653589793));
         const double eta_d5 = eta_d[4];
         const double e5 = theta - eta_d5 - t1*floor(t0*(theta - eta_d5 + 3.141592653589793));
-        const double psi = eta[5];
         const double eta_d6 = eta_d[5];
         const double e6 = psi - eta_d6 - t1*floor(t0*(psi - eta_d6 + 3.141592653589793));
         const double eta_d_dot1 = eta_d_dot[0];
@@ -768,14 +880,9 @@ int rexrov_tau_inertial(const double eta[6], const double nu[6], const double et
         const double Lambda_65 = gains->Lambda[34];
         const double Lambda_66 = gains->Lambda[35];
         const double v_ref6 = eta_d_dot6 - Lambda_61*e1 - Lambda_62*e2 - Lambda_63*e3 - Lambda_64*e4 - Lambda_65*e5 - Lambda_66*e6;
-        const double t2 = cos(psi);
         const double u = nu[0];
         const double t3 = cth*u;
-        const double t4 = sin(phi);
-        const double t5 = sin(psi);
         const double t6 = t4*t5;
-        const double t7 = sin(theta);
-        const double t8 = cos(phi);
         const double t9 = t2*t8;
         const double t10 = t6 + t7*t9;
         const double t11 = t2*t4;
@@ -965,8 +1072,18 @@ int rexrov_tau_body_integral(const double eta[6], const double nu[6], const doub
         return REXROV_ERR_NONFINITE;
     }
     {
+        const double phi = eta[3];
+        double t7;
+        double t9;
+        rexrov_sincos_(phi, &t7, &t9);
+        const double psi = eta[5];
+        double t5;
+        double t3;
+        rexrov_sincos_(psi, &t5, &t3);
         const double theta = eta[4];
-        const double cth = cos(theta);
+        double t2;
+        double cth;
+        rexrov_sincos_(theta, &t2, &cth);
         if (!(fabs(cth) >= REXROV_SINGULAR_COS_THRESHOLD)) {
             rexrov_zero_(tau, 6u);
             rexrov_zero_(z_dot, 6u);
@@ -983,12 +1100,10 @@ int rexrov_tau_body_integral(const double eta[6], const double nu[6], const doub
         const double e3 = z_ - eta_d3;
         const double t0 = 0.15915494309189535;
         const double t1 = 6.283185307179586;
-        const double phi = eta[3];
         const double eta_d4 = eta_d[3];
         const double e4 = phi - eta_d4 - t1*floor(t0*(phi - eta_d4 + 3.141592653589793));
         const double eta_d5 = eta_d[4];
         const double e5 = theta - eta_d5 - t1*floor(t0*(theta - eta_d5 + 3.141592653589793));
-        const double psi = eta[5];
         const double eta_d6 = eta_d[5];
         const double e6 = psi - eta_d6 - t1*floor(t0*(psi - eta_d6 + 3.141592653589793));
         const double eta_d_dot1 = eta_d_dot[0];
@@ -1039,15 +1154,10 @@ int rexrov_tau_body_integral(const double eta[6], const double nu[6], const doub
         const double Lambda_65 = gains->Lambda[34];
         const double Lambda_66 = gains->Lambda[35];
         const double v_ref6 = eta_d_dot6 - Lambda_61*e1 - Lambda_62*e2 - Lambda_63*e3 - Lambda_64*e4 - Lambda_65*e5 - Lambda_66*e6;
-        const double t2 = sin(theta);
-        const double t3 = cos(psi);
         const double t4 = cth*t3;
-        const double t5 = sin(psi);
         const double t6 = cth*t5;
         const double nu_r1 = t4*v_ref1 + t6*v_ref2 - t2*v_ref3;
-        const double t7 = sin(phi);
         const double t8 = cth*v_ref3;
-        const double t9 = cos(phi);
         const double t10 = t3*t9;
         const double t11 = t5*t7;
         const double t12 = t10 + t11*t2;
@@ -1299,8 +1409,18 @@ int rexrov_tau_inertial_integral(const double eta[6], const double nu[6], const 
         return REXROV_ERR_NONFINITE;
     }
     {
+        const double phi = eta[3];
+        double t4;
+        double t8;
+        rexrov_sincos_(phi, &t4, &t8);
+        const double psi = eta[5];
+        double t5;
+        double t2;
+        rexrov_sincos_(psi, &t5, &t2);
         const double theta = eta[4];
-        const double cth = cos(theta);
+        double t7;
+        double cth;
+        rexrov_sincos_(theta, &t7, &cth);
         if (!(fabs(cth) >= REXROV_SINGULAR_COS_THRESHOLD)) {
             rexrov_zero_(tau, 6u);
             rexrov_zero_(z_dot, 6u);
@@ -1317,12 +1437,10 @@ int rexrov_tau_inertial_integral(const double eta[6], const double nu[6], const 
         const double e3 = z_ - eta_d3;
         const double t0 = 0.15915494309189535;
         const double t1 = 6.283185307179586;
-        const double phi = eta[3];
         const double eta_d4 = eta_d[3];
         const double e4 = phi - eta_d4 - t1*floor(t0*(phi - eta_d4 + 3.141592653589793));
         const double eta_d5 = eta_d[4];
         const double e5 = theta - eta_d5 - t1*floor(t0*(theta - eta_d5 + 3.141592653589793));
-        const double psi = eta[5];
         const double eta_d6 = eta_d[5];
         const double e6 = psi - eta_d6 - t1*floor(t0*(psi - eta_d6 + 3.141592653589793));
         const double eta_d_dot1 = eta_d_dot[0];
@@ -1373,14 +1491,9 @@ int rexrov_tau_inertial_integral(const double eta[6], const double nu[6], const 
         const double Lambda_65 = gains->Lambda[34];
         const double Lambda_66 = gains->Lambda[35];
         const double v_ref6 = eta_d_dot6 - Lambda_61*e1 - Lambda_62*e2 - Lambda_63*e3 - Lambda_64*e4 - Lambda_65*e5 - Lambda_66*e6;
-        const double t2 = cos(psi);
         const double u = nu[0];
         const double t3 = cth*u;
-        const double t4 = sin(phi);
-        const double t5 = sin(psi);
         const double t6 = t4*t5;
-        const double t7 = sin(theta);
-        const double t8 = cos(phi);
         const double t9 = t2*t8;
         const double t10 = t6 + t7*t9;
         const double t11 = t2*t4;

@@ -119,7 +119,7 @@ typedef struct {
  *   out[36] (output): 6x6 matrix, row-major; maps {b} velocities to {n} rates; dimensionless
  *
  * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
- * Cost after CSE: 4 add/sub, 17 mul, 1 div, 6 libm calls.
+ * Cost after CSE: 4 add/sub, 17 mul, 1 div, 6 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int rexrov_J(const double eta[6], double out[36]);
 
@@ -130,7 +130,7 @@ int rexrov_J(const double eta[6], double out[36]);
  *   out[36] (output): 6x6 matrix, row-major; {b}; kg, kg m, kg m^2
  *
  * Returns REXROV_OK, REXROV_ERR_NULL.
- * Cost after CSE: 0 add/sub, 0 mul, 0 div, 0 libm calls.
+ * Cost after CSE: 0 add/sub, 0 mul, 0 div, 0 elementary functions.
  */
 int rexrov_mass_matrix(double out[36]);
 
@@ -142,7 +142,7 @@ int rexrov_mass_matrix(double out[36]);
  *   out[36] (output): 6x6 matrix, row-major; {b}; C nu is in N and N m
  *
  * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_RANGE.
- * Cost after CSE: 30 add/sub, 36 mul, 0 div, 0 libm calls.
+ * Cost after CSE: 30 add/sub, 36 mul, 0 div, 0 elementary functions.
  */
 int rexrov_coriolis(const double nu[6], double out[36]);
 
@@ -154,7 +154,7 @@ int rexrov_coriolis(const double nu[6], double out[36]);
  *   out[36] (output): 6x6 matrix, row-major; {b}; D nu is in N and N m
  *
  * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_RANGE.
- * Cost after CSE: 6 add/sub, 6 mul, 0 div, 6 libm calls.
+ * Cost after CSE: 6 add/sub, 6 mul, 0 div, 6 elementary functions.
  */
 int rexrov_damping(const double nu[6], double out[36]);
 
@@ -166,7 +166,7 @@ int rexrov_damping(const double nu[6], double out[36]);
  *   out[6] (output): vector of 6; {b}; N and N m
  *
  * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_RANGE.
- * Cost after CSE: 0 add/sub, 7 mul, 0 div, 4 libm calls.
+ * Cost after CSE: 0 add/sub, 7 mul, 0 div, 4 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int rexrov_restoring(const double eta[6], double out[6]);
 
@@ -180,7 +180,7 @@ int rexrov_restoring(const double eta[6], double out[6]);
  *   out[12] (output): vector of 12; eta_dot in {n} (m/s, rad/s), p_b_dot in {b} (N, N m)
  *
  * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
- * Cost after CSE: 80 add/sub, 104 mul, 1 div, 12 libm calls.
+ * Cost after CSE: 80 add/sub, 104 mul, 1 div, 12 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int rexrov_f_body(const double eta[6], const double p_b[6], const double tau[6], double out[12]);
 
@@ -199,7 +199,7 @@ int rexrov_f_body(const double eta[6], const double p_b[6], const double tau[6],
  *   tau[6] (output): vector of 6; body-frame force and moment tau in {b}; N and N m
  *
  * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
- * Cost after CSE: 315 add/sub, 343 mul, 1 div, 15 libm calls.
+ * Cost after CSE: 315 add/sub, 343 mul, 1 div, 15 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int rexrov_tau_body(const double eta[6], const double nu[6], const double eta_d[6], const double eta_d_dot[6], const double eta_d_ddot[6], const rexrov_gains_t *gains, double tau[6]);
 
@@ -218,7 +218,7 @@ int rexrov_tau_body(const double eta[6], const double nu[6], const double eta_d[
  *   tau[6] (output): vector of 6; body-frame force and moment tau in {b}; N and N m
  *
  * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
- * Cost after CSE: 315 add/sub, 342 mul, 1 div, 15 libm calls.
+ * Cost after CSE: 315 add/sub, 342 mul, 1 div, 15 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int rexrov_tau_inertial(const double eta[6], const double nu[6], const double eta_d[6], const double eta_d_dot[6], const double eta_d_ddot[6], const rexrov_gains_t *gains, double tau[6]);
 
@@ -240,7 +240,7 @@ int rexrov_tau_inertial(const double eta[6], const double nu[6], const double et
  *   z_dot[6] (output): vector of 6; integrator rate z_dot = J(eta) nu - eta_d_dot + Lambda eta~ in {n}; m/s and rad/s
  *
  * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
- * Cost after CSE: 371 add/sub, 403 mul, 1 div, 15 libm calls.
+ * Cost after CSE: 371 add/sub, 403 mul, 1 div, 15 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int rexrov_tau_body_integral(const double eta[6], const double nu[6], const double eta_d[6], const double eta_d_dot[6], const double eta_d_ddot[6], const double z[6], const rexrov_integral_gains_t *gains, double tau[6], double z_dot[6]);
 
@@ -262,7 +262,7 @@ int rexrov_tau_body_integral(const double eta[6], const double nu[6], const doub
  *   z_dot[6] (output): vector of 6; integrator rate z_dot = J(eta) nu - eta_d_dot + Lambda eta~ in {n}; m/s and rad/s
  *
  * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
- * Cost after CSE: 371 add/sub, 402 mul, 1 div, 15 libm calls.
+ * Cost after CSE: 371 add/sub, 402 mul, 1 div, 15 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int rexrov_tau_inertial_integral(const double eta[6], const double nu[6], const double eta_d[6], const double eta_d_dot[6], const double eta_d_ddot[6], const double z[6], const rexrov_integral_gains_t *gains, double tau[6], double z_dot[6]);
 

@@ -38,6 +38,98 @@ static int rexrov_analysis_finite_(const double *x, size_t n)
     return 1;
 }
 
+/* sin(j h) and cos(j h), h = 2 pi / 64, j = 0 .. 63: the table of rexrov_analysis_sincos_ */
+static const double rexrov_analysis_sincos_table_[64][2] = {
+    {0.0, 1.0},
+    {0.0980171403295606, 0.9951847266721969},
+    {0.19509032201612828, 0.9807852804032304},
+    {0.2902846772544624, 0.9569403357322088},
+    {0.3826834323650898, 0.9238795325112867},
+    {0.47139673682599764, 0.881921264348355},
+    {0.5555702330196022, 0.8314696123025452},
+    {0.6343932841636455, 0.773010453362737},
+    {0.7071067811865476, 0.7071067811865476},
+    {0.773010453362737, 0.6343932841636455},
+    {0.8314696123025452, 0.5555702330196022},
+    {0.881921264348355, 0.47139673682599764},
+    {0.9238795325112867, 0.3826834323650898},
+    {0.9569403357322088, 0.2902846772544624},
+    {0.9807852804032304, 0.19509032201612828},
+    {0.9951847266721969, 0.0980171403295606},
+    {1.0, 0.0},
+    {0.9951847266721969, -0.0980171403295606},
+    {0.9807852804032304, -0.19509032201612828},
+    {0.9569403357322088, -0.2902846772544624},
+    {0.9238795325112867, -0.3826834323650898},
+    {0.881921264348355, -0.47139673682599764},
+    {0.8314696123025452, -0.5555702330196022},
+    {0.773010453362737, -0.6343932841636455},
+    {0.7071067811865476, -0.7071067811865476},
+    {0.6343932841636455, -0.773010453362737},
+    {0.5555702330196022, -0.8314696123025452},
+    {0.47139673682599764, -0.881921264348355},
+    {0.3826834323650898, -0.9238795325112867},
+    {0.2902846772544624, -0.9569403357322088},
+    {0.19509032201612828, -0.9807852804032304},
+    {0.0980171403295606, -0.9951847266721969},
+    {0.0, -1.0},
+    {-0.0980171403295606, -0.9951847266721969},
+    {-0.19509032201612828, -0.9807852804032304},
+    {-0.2902846772544624, -0.9569403357322088},
+    {-0.3826834323650898, -0.9238795325112867},
+    {-0.47139673682599764, -0.881921264348355},
+    {-0.5555702330196022, -0.8314696123025452},
+    {-0.6343932841636455, -0.773010453362737},
+    {-0.7071067811865476, -0.7071067811865476},
+    {-0.773010453362737, -0.6343932841636455},
+    {-0.8314696123025452, -0.5555702330196022},
+    {-0.881921264348355, -0.47139673682599764},
+    {-0.9238795325112867, -0.3826834323650898},
+    {-0.9569403357322088, -0.2902846772544624},
+    {-0.9807852804032304, -0.19509032201612828},
+    {-0.9951847266721969, -0.0980171403295606},
+    {-1.0, 0.0},
+    {-0.9951847266721969, 0.0980171403295606},
+    {-0.9807852804032304, 0.19509032201612828},
+    {-0.9569403357322088, 0.2902846772544624},
+    {-0.9238795325112867, 0.3826834323650898},
+    {-0.881921264348355, 0.47139673682599764},
+    {-0.8314696123025452, 0.5555702330196022},
+    {-0.773010453362737, 0.6343932841636455},
+    {-0.7071067811865476, 0.7071067811865476},
+    {-0.6343932841636455, 0.773010453362737},
+    {-0.5555702330196022, 0.8314696123025452},
+    {-0.47139673682599764, 0.881921264348355},
+    {-0.3826834323650898, 0.9238795325112867},
+    {-0.2902846772544624, 0.9569403357322088},
+    {-0.19509032201612828, 0.9807852804032304},
+    {-0.0980171403295606, 0.9951847266721969}
+};
+
+/*
+ * *s = sin(x), *c = cos(x) (docs/codegen.md, "Sine and cosine"). For |x| <= 1600: x = k h + r with k the
+ * integer nearest to x/h and h = 0.09817477042452083 + 1.6020900947441083e-13 + 2.4659713541020034e-25
+ * (k times each of the first 2 pieces is exact for |k| < 2^14), minimax polynomials for sin r and
+ * cos r - 1 on |r| <= h/2, and the table entry j = k mod 64. Otherwise (huge angles, NaN, +-inf) libm's sin and cos.
+ */
+static inline void rexrov_analysis_sincos_(double x, double *s, double *c)
+{
+    if (!(fabs(x) <= 1600.0)) {
+        *s = sin(x);
+        *c = cos(x);
+    } else {
+        const int k = (int)(x*10.185916357881302 + 16384.5) - 16384;
+        const double kf = (double)k;
+        const double r = x - kf*0.09817477042452083 - kf*1.6020900947441083e-13 - kf*2.4659713541020034e-25;
+        const double z = r*r;
+        const double sr = r + r*z*(-0.16666666666665958 + z*(0.008333333315517581 + z*(-0.00019839994368132843)));
+        const double cm = z*(-0.5 + z*(0.04166666658349882 + z*(-0.0013887957445921422)));
+        const double *t = rexrov_analysis_sincos_table_[(unsigned int)k & 63u];
+        *s = t[0] + (t[0]*cm + t[1]*sr);
+        *c = t[1] + (t[1]*cm - t[0]*sr);
+    }
+}
+
 int rexrov_J_inv(const double eta[6], double out[36])
 {
     if (out == NULL) {
@@ -53,20 +145,23 @@ int rexrov_J_inv(const double eta[6], double out[36])
         return REXROV_ERR_NONFINITE;
     }
     {
+        const double phi = eta[3];
+        double t5;
+        double t4;
+        rexrov_analysis_sincos_(phi, &t5, &t4);
+        const double psi = eta[5];
+        double t1;
+        double t0;
+        rexrov_analysis_sincos_(psi, &t1, &t0);
         const double theta = eta[4];
-        const double cth = cos(theta);
+        double t2;
+        double cth;
+        rexrov_analysis_sincos_(theta, &t2, &cth);
         if (!(fabs(cth) >= REXROV_SINGULAR_COS_THRESHOLD)) {
             rexrov_analysis_zero_(out, 36u);
             return rexrov_analysis_finite_(eta, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
-        const double psi = eta[5];
-        const double t0 = cos(psi);
-        const double t1 = sin(psi);
-        const double t2 = sin(theta);
         const double t3 = -t2;
-        const double phi = eta[3];
-        const double t4 = cos(phi);
-        const double t5 = sin(phi);
         const double t6 = t0*t5;
         const double t7 = t0*t4;
         const double t8 = t1*t5;
@@ -134,11 +229,17 @@ int rexrov_potential(const double eta[6], double out[1])
         return REXROV_ERR_NONFINITE;
     }
     {
+        const double phi = eta[3];
+        double sin_phi;
+        double cos_phi;
+        rexrov_analysis_sincos_(phi, &sin_phi, &cos_phi);
+        const double theta = eta[4];
+        double sin_theta;
+        double cos_theta;
+        rexrov_analysis_sincos_(theta, &sin_theta, &cos_theta);
         double res[1];
         const double z = eta[2];
-        const double phi = eta[3];
-        const double theta = eta[4];
-        res[0] = 263.51*z - 5561.478*cos(phi)*cos(theta);
+        res[0] = 263.51*z - 5561.478*cos_phi*cos_theta;
         if (!rexrov_analysis_finite_(res, 1u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             rexrov_analysis_zero_(out, 1u);
@@ -164,21 +265,24 @@ int rexrov_M_eta(const double eta[6], double out[36])
         return REXROV_ERR_NONFINITE;
     }
     {
+        const double phi = eta[3];
+        double t1;
+        double t4;
+        rexrov_analysis_sincos_(phi, &t1, &t4);
+        const double psi = eta[5];
+        double t2;
+        double t0;
+        rexrov_analysis_sincos_(psi, &t2, &t0);
         const double theta = eta[4];
-        const double cth = cos(theta);
+        double t6;
+        double cth;
+        rexrov_analysis_sincos_(theta, &t6, &cth);
         if (!(fabs(cth) >= REXROV_SINGULAR_COS_THRESHOLD)) {
             rexrov_analysis_zero_(out, 36u);
             return rexrov_analysis_finite_(eta, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
-        const double psi = eta[5];
-        const double t0 = cos(psi);
-        const double phi = eta[3];
-        const double t1 = sin(phi);
-        const double t2 = sin(psi);
         const double t3 = t1*t2;
-        const double t4 = cos(phi);
         const double t5 = t0*t1;
-        const double t6 = sin(theta);
         const double t7 = 6.8773*t6;
         const double t8 = t0*t4;
         const double t9 = 103.32*t6;
@@ -296,21 +400,24 @@ int rexrov_M_eta_dot(const double eta[6], const double eta_dot[6], double out[36
         return REXROV_ERR_NONFINITE;
     }
     {
+        const double phi = eta[3];
+        double t5;
+        double t6;
+        rexrov_analysis_sincos_(phi, &t5, &t6);
+        const double psi = eta[5];
+        double t3;
+        double t1;
+        rexrov_analysis_sincos_(psi, &t3, &t1);
         const double theta = eta[4];
-        const double cth = cos(theta);
+        double t0;
+        double cth;
+        rexrov_analysis_sincos_(theta, &t0, &cth);
         if (!(fabs(cth) >= REXROV_SINGULAR_COS_THRESHOLD)) {
             rexrov_analysis_zero_(out, 36u);
             return rexrov_analysis_finite_(eta, 6u) && rexrov_analysis_finite_(eta_dot, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
-        const double t0 = sin(theta);
-        const double psi = eta[5];
-        const double t1 = cos(psi);
         const double t2 = cth*t1;
-        const double t3 = sin(psi);
         const double t4 = cth*t3;
-        const double phi = eta[3];
-        const double t5 = sin(phi);
-        const double t6 = cos(phi);
         const double t7 = t1*t6;
         const double t8 = t3*t5;
         const double t9 = t7 + t0*t8;
@@ -502,26 +609,29 @@ int rexrov_C_eta(const double eta[6], const double eta_dot[6], double out[36])
         return REXROV_ERR_NONFINITE;
     }
     {
+        const double phi = eta[3];
+        double t5;
+        double t7;
+        rexrov_analysis_sincos_(phi, &t5, &t7);
+        const double psi = eta[5];
+        double t3;
+        double t1;
+        rexrov_analysis_sincos_(psi, &t3, &t1);
         const double theta = eta[4];
-        const double cth = cos(theta);
+        double t0;
+        double cth;
+        rexrov_analysis_sincos_(theta, &t0, &cth);
         if (!(fabs(cth) >= REXROV_SINGULAR_COS_THRESHOLD)) {
             rexrov_analysis_zero_(out, 36u);
             return rexrov_analysis_finite_(eta, 6u) && rexrov_analysis_finite_(eta_dot, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
-        const double t0 = sin(theta);
-        const double psi = eta[5];
-        const double t1 = cos(psi);
         const double t2 = cth*t1;
-        const double t3 = sin(psi);
         const double t4 = cth*t3;
         const double x_dot = eta_dot[0];
         const double y_dot = eta_dot[1];
         const double z_dot = eta_dot[2];
         const double u = t2*x_dot + t4*y_dot - t0*z_dot;
-        const double phi = eta[3];
-        const double t5 = sin(phi);
         const double t6 = cth*z_dot;
-        const double t7 = cos(phi);
         const double t8 = t1*t7;
         const double t9 = t3*t5;
         const double t10 = t8 + t0*t9;
@@ -741,26 +851,29 @@ int rexrov_D_eta(const double eta[6], const double eta_dot[6], double out[36])
         return REXROV_ERR_NONFINITE;
     }
     {
+        const double phi = eta[3];
+        double t5;
+        double t7;
+        rexrov_analysis_sincos_(phi, &t5, &t7);
+        const double psi = eta[5];
+        double t3;
+        double t1;
+        rexrov_analysis_sincos_(psi, &t3, &t1);
         const double theta = eta[4];
-        const double cth = cos(theta);
+        double t0;
+        double cth;
+        rexrov_analysis_sincos_(theta, &t0, &cth);
         if (!(fabs(cth) >= REXROV_SINGULAR_COS_THRESHOLD)) {
             rexrov_analysis_zero_(out, 36u);
             return rexrov_analysis_finite_(eta, 6u) && rexrov_analysis_finite_(eta_dot, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
-        const double t0 = sin(theta);
-        const double psi = eta[5];
-        const double t1 = cos(psi);
         const double t2 = cth*t1;
-        const double t3 = sin(psi);
         const double t4 = cth*t3;
         const double x_dot = eta_dot[0];
         const double y_dot = eta_dot[1];
         const double z_dot = eta_dot[2];
         const double u = t2*x_dot + t4*y_dot - t0*z_dot;
-        const double phi = eta[3];
-        const double t5 = sin(phi);
         const double t6 = cth*z_dot;
-        const double t7 = cos(phi);
         const double t8 = t1*t7;
         const double t9 = t3*t5;
         const double t10 = t8 + t0*t9;
@@ -863,22 +976,25 @@ int rexrov_g_eta(const double eta[6], double out[6])
         return REXROV_ERR_NONFINITE;
     }
     {
+        const double phi = eta[3];
+        double t4;
+        double t7;
+        rexrov_analysis_sincos_(phi, &t4, &t7);
+        const double psi = eta[5];
+        double t5;
+        double t0;
+        rexrov_analysis_sincos_(psi, &t5, &t0);
         const double theta = eta[4];
-        const double cth = cos(theta);
+        double t1;
+        double cth;
+        rexrov_analysis_sincos_(theta, &t1, &cth);
         if (!(fabs(cth) >= REXROV_SINGULAR_COS_THRESHOLD)) {
             rexrov_analysis_zero_(out, 6u);
             return rexrov_analysis_finite_(eta, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
-        const double psi = eta[5];
-        const double t0 = cos(psi);
-        const double t1 = sin(theta);
         const double t2 = 263.51*cth;
         const double t3 = t1*t2;
-        const double phi = eta[3];
-        const double t4 = sin(phi);
-        const double t5 = sin(psi);
         const double t6 = t4*t5;
-        const double t7 = cos(phi);
         const double t8 = t0*t7;
         const double t9 = t2*t7;
         const double t10 = t0*t4;
@@ -917,26 +1033,29 @@ int rexrov_S_L_christoffel(const double eta[6], const double eta_dot[6], double 
         return REXROV_ERR_NONFINITE;
     }
     {
+        const double phi = eta[3];
+        double t5;
+        double t7;
+        rexrov_analysis_sincos_(phi, &t5, &t7);
+        const double psi = eta[5];
+        double t3;
+        double t1;
+        rexrov_analysis_sincos_(psi, &t3, &t1);
         const double theta = eta[4];
-        const double cth = cos(theta);
+        double t0;
+        double cth;
+        rexrov_analysis_sincos_(theta, &t0, &cth);
         if (!(fabs(cth) >= REXROV_SINGULAR_COS_THRESHOLD)) {
             rexrov_analysis_zero_(out, 36u);
             return rexrov_analysis_finite_(eta, 6u) && rexrov_analysis_finite_(eta_dot, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
-        const double t0 = sin(theta);
-        const double psi = eta[5];
-        const double t1 = cos(psi);
         const double t2 = cth*t1;
-        const double t3 = sin(psi);
         const double t4 = cth*t3;
         const double x_dot = eta_dot[0];
         const double y_dot = eta_dot[1];
         const double z_dot = eta_dot[2];
         const double u = t2*x_dot + t4*y_dot - t0*z_dot;
-        const double phi = eta[3];
-        const double t5 = sin(phi);
         const double t6 = cth*z_dot;
-        const double t7 = cos(phi);
         const double t8 = t1*t7;
         const double t9 = t3*t5;
         const double t10 = t8 + t0*t9;
@@ -1108,26 +1227,29 @@ int rexrov_S_L_alt(const double eta[6], const double eta_dot[6], double out[36])
         return REXROV_ERR_NONFINITE;
     }
     {
+        const double phi = eta[3];
+        double t5;
+        double t7;
+        rexrov_analysis_sincos_(phi, &t5, &t7);
+        const double psi = eta[5];
+        double t3;
+        double t1;
+        rexrov_analysis_sincos_(psi, &t3, &t1);
         const double theta = eta[4];
-        const double cth = cos(theta);
+        double t0;
+        double cth;
+        rexrov_analysis_sincos_(theta, &t0, &cth);
         if (!(fabs(cth) >= REXROV_SINGULAR_COS_THRESHOLD)) {
             rexrov_analysis_zero_(out, 36u);
             return rexrov_analysis_finite_(eta, 6u) && rexrov_analysis_finite_(eta_dot, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
-        const double t0 = sin(theta);
-        const double psi = eta[5];
-        const double t1 = cos(psi);
         const double t2 = cth*t1;
-        const double t3 = sin(psi);
         const double t4 = cth*t3;
         const double x_dot = eta_dot[0];
         const double y_dot = eta_dot[1];
         const double z_dot = eta_dot[2];
         const double u = t2*x_dot + t4*y_dot - t0*z_dot;
-        const double phi = eta[3];
-        const double t5 = sin(phi);
         const double t6 = cth*z_dot;
-        const double t7 = cos(phi);
         const double t8 = t1*t7;
         const double t9 = t3*t5;
         const double t10 = t0*t9;
@@ -1384,26 +1506,29 @@ int rexrov_L(const double eta[6], const double p[6], double out[36])
         return REXROV_ERR_NONFINITE;
     }
     {
+        const double phi = eta[3];
+        double t6;
+        double t8;
+        rexrov_analysis_sincos_(phi, &t6, &t8);
+        const double psi = eta[5];
+        double t3;
+        double t1;
+        rexrov_analysis_sincos_(psi, &t3, &t1);
         const double theta = eta[4];
-        const double cth = cos(theta);
+        double t0;
+        double cth;
+        rexrov_analysis_sincos_(theta, &t0, &cth);
         if (!(fabs(cth) >= REXROV_SINGULAR_COS_THRESHOLD)) {
             rexrov_analysis_zero_(out, 36u);
             return rexrov_analysis_finite_(eta, 6u) && rexrov_analysis_finite_(p, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
-        const double t0 = sin(theta);
-        const double psi = eta[5];
-        const double t1 = cos(psi);
         const double t2 = cth*t1;
-        const double t3 = sin(psi);
         const double t4 = cth*t3;
         const double p_n1 = p[0];
         const double p_n2 = p[1];
         const double p_n3 = p[2];
         const double t5 = p_n1*t2 + p_n2*t4 - p_n3*t0;
-        const double phi = eta[3];
-        const double t6 = sin(phi);
         const double t7 = cth*p_n3;
-        const double t8 = cos(phi);
         const double t9 = t1*t8;
         const double t10 = t3*t6;
         const double t11 = t9 + t0*t10;
@@ -1563,26 +1688,29 @@ int rexrov_E(const double eta[6], const double p[6], double out[36])
         return REXROV_ERR_NONFINITE;
     }
     {
+        const double phi = eta[3];
+        double t5;
+        double t7;
+        rexrov_analysis_sincos_(phi, &t5, &t7);
+        const double psi = eta[5];
+        double t3;
+        double t1;
+        rexrov_analysis_sincos_(psi, &t3, &t1);
         const double theta = eta[4];
-        const double cth = cos(theta);
+        double t0;
+        double cth;
+        rexrov_analysis_sincos_(theta, &t0, &cth);
         if (!(fabs(cth) >= REXROV_SINGULAR_COS_THRESHOLD)) {
             rexrov_analysis_zero_(out, 36u);
             return rexrov_analysis_finite_(eta, 6u) && rexrov_analysis_finite_(p, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
-        const double t0 = sin(theta);
-        const double psi = eta[5];
-        const double t1 = cos(psi);
         const double t2 = cth*t1;
-        const double t3 = sin(psi);
         const double t4 = cth*t3;
         const double p_n1 = p[0];
         const double p_n2 = p[1];
         const double p_n3 = p[2];
         const double p_b1 = p_n1*t2 + p_n2*t4 - p_n3*t0;
-        const double phi = eta[3];
-        const double t5 = sin(phi);
         const double t6 = cth*p_n3;
-        const double t7 = cos(phi);
         const double t8 = t1*t7;
         const double t9 = t3*t5;
         const double t10 = t8 + t0*t9;
@@ -1789,26 +1917,29 @@ int rexrov_S_H(const double eta[6], const double p[6], double out[36])
         return REXROV_ERR_NONFINITE;
     }
     {
+        const double phi = eta[3];
+        double t5;
+        double t7;
+        rexrov_analysis_sincos_(phi, &t5, &t7);
+        const double psi = eta[5];
+        double t3;
+        double t1;
+        rexrov_analysis_sincos_(psi, &t3, &t1);
         const double theta = eta[4];
-        const double cth = cos(theta);
+        double t0;
+        double cth;
+        rexrov_analysis_sincos_(theta, &t0, &cth);
         if (!(fabs(cth) >= REXROV_SINGULAR_COS_THRESHOLD)) {
             rexrov_analysis_zero_(out, 36u);
             return rexrov_analysis_finite_(eta, 6u) && rexrov_analysis_finite_(p, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
-        const double t0 = sin(theta);
-        const double psi = eta[5];
-        const double t1 = cos(psi);
         const double t2 = cth*t1;
-        const double t3 = sin(psi);
         const double t4 = cth*t3;
         const double p_n1 = p[0];
         const double p_n2 = p[1];
         const double p_n3 = p[2];
         const double p_b1 = p_n1*t2 + p_n2*t4 - p_n3*t0;
-        const double phi = eta[3];
-        const double t5 = sin(phi);
         const double t6 = cth*p_n3;
-        const double t7 = cos(phi);
         const double t8 = t1*t7;
         const double t9 = t3*t5;
         const double t10 = t8 + t0*t9;
@@ -2000,26 +2131,29 @@ int rexrov_D_H(const double eta[6], const double p[6], double out[36])
         return REXROV_ERR_NONFINITE;
     }
     {
+        const double phi = eta[3];
+        double t5;
+        double t7;
+        rexrov_analysis_sincos_(phi, &t5, &t7);
+        const double psi = eta[5];
+        double t3;
+        double t1;
+        rexrov_analysis_sincos_(psi, &t3, &t1);
         const double theta = eta[4];
-        const double cth = cos(theta);
+        double t0;
+        double cth;
+        rexrov_analysis_sincos_(theta, &t0, &cth);
         if (!(fabs(cth) >= REXROV_SINGULAR_COS_THRESHOLD)) {
             rexrov_analysis_zero_(out, 36u);
             return rexrov_analysis_finite_(eta, 6u) && rexrov_analysis_finite_(p, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
-        const double t0 = sin(theta);
-        const double psi = eta[5];
-        const double t1 = cos(psi);
         const double t2 = cth*t1;
-        const double t3 = sin(psi);
         const double t4 = cth*t3;
         const double p_n1 = p[0];
         const double p_n2 = p[1];
         const double p_n3 = p[2];
         const double p_b1 = p_n1*t2 + p_n2*t4 - p_n3*t0;
-        const double phi = eta[3];
-        const double t5 = sin(phi);
         const double t6 = cth*p_n3;
-        const double t7 = cos(phi);
         const double t8 = t1*t7;
         const double t9 = t3*t5;
         const double t10 = t8 + t0*t9;
@@ -2131,17 +2265,23 @@ int rexrov_H_body(const double eta[6], const double p_b[6], double out[1])
         return REXROV_ERR_NONFINITE;
     }
     {
+        const double phi = eta[3];
+        double sin_phi;
+        double cos_phi;
+        rexrov_analysis_sincos_(phi, &sin_phi, &cos_phi);
+        const double theta = eta[4];
+        double sin_theta;
+        double cos_theta;
+        rexrov_analysis_sincos_(theta, &sin_theta, &cos_theta);
         double res[1];
         const double z = eta[2];
-        const double phi = eta[3];
-        const double theta = eta[4];
         const double p_b1 = p_b[0];
         const double p_b2 = p_b[1];
         const double p_b3 = p_b[2];
         const double p_b4 = p_b[3];
         const double p_b5 = p_b[4];
         const double p_b6 = p_b[5];
-        res[0] = 263.51*z + 0.5*p_b1*(-3.0824171487332555e-06*p_b4 + 9.984352921151252e-06*p_b3 + 1.1109435435468927e-06*p_b2 + 2.9489135361595253e-06*p_b6 + 4.0906066139014734e-05*p_b5 + 0.0003813809407711281*p_b1) + 0.5*p_b2*(-2.520015294790868e-05*p_b6 - 0.00013247493644276057*p_b4 - 2.981637029445151e-06*p_b3 - 2.7360242589095586e-07*p_b5 + 1.1109435435468927e-06*p_b1 + 0.00034230946878809743*p_b2) + 0.5*p_b3*(-2.981637029445151e-06*p_b2 - 1.9465923471345707e-06*p_b6 + 4.670063564861676e-07*p_b4 + 9.984352921151252e-06*p_b1 + 4.453591920465397e-05*p_b5 + 0.00018440242867186473*p_b3) + 0.5*p_b4*(-0.00013247493644276057*p_b2 - 3.0824171487332555e-06*p_b1 + 4.670063564861676e-07*p_b3 + 6.2726392610508295e-06*p_b5 + 2.2495665583750435e-05*p_b6 + 0.0009946473964776313*p_b4) + 0.5*p_b5*(-1.085732418421124e-06*p_b6 - 2.7360242589095586e-07*p_b2 + 6.2726392610508295e-06*p_b4 + 4.453591920465397e-05*p_b3 + 4.0906066139014734e-05*p_b1 + 0.0006256089897342003*p_b5) + 0.5*p_b6*(-2.520015294790868e-05*p_b2 - 1.085732418421124e-06*p_b5 - 1.9465923471345707e-06*p_b3 + 2.2495665583750435e-05*p_b4 + 2.9489135361595253e-06*p_b1 + 0.0010943204023942572*p_b6) - 5561.478*cos(phi)*cos(theta);
+        res[0] = 263.51*z + 0.5*p_b1*(-3.0824171487332555e-06*p_b4 + 9.984352921151252e-06*p_b3 + 1.1109435435468927e-06*p_b2 + 2.9489135361595253e-06*p_b6 + 4.0906066139014734e-05*p_b5 + 0.0003813809407711281*p_b1) + 0.5*p_b2*(-2.520015294790868e-05*p_b6 - 0.00013247493644276057*p_b4 - 2.981637029445151e-06*p_b3 - 2.7360242589095586e-07*p_b5 + 1.1109435435468927e-06*p_b1 + 0.00034230946878809743*p_b2) + 0.5*p_b3*(-2.981637029445151e-06*p_b2 - 1.9465923471345707e-06*p_b6 + 4.670063564861676e-07*p_b4 + 9.984352921151252e-06*p_b1 + 4.453591920465397e-05*p_b5 + 0.00018440242867186473*p_b3) + 0.5*p_b4*(-0.00013247493644276057*p_b2 - 3.0824171487332555e-06*p_b1 + 4.670063564861676e-07*p_b3 + 6.2726392610508295e-06*p_b5 + 2.2495665583750435e-05*p_b6 + 0.0009946473964776313*p_b4) + 0.5*p_b5*(-1.085732418421124e-06*p_b6 - 2.7360242589095586e-07*p_b2 + 6.2726392610508295e-06*p_b4 + 4.453591920465397e-05*p_b3 + 4.0906066139014734e-05*p_b1 + 0.0006256089897342003*p_b5) + 0.5*p_b6*(-2.520015294790868e-05*p_b2 - 1.085732418421124e-06*p_b5 - 1.9465923471345707e-06*p_b3 + 2.2495665583750435e-05*p_b4 + 2.9489135361595253e-06*p_b1 + 0.0010943204023942572*p_b6) - 5561.478*cos_phi*cos_theta;
         if (!rexrov_analysis_finite_(res, 1u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             rexrov_analysis_zero_(out, 1u);
@@ -2167,24 +2307,27 @@ int rexrov_H_inertial(const double eta[6], const double p[6], double out[1])
         return REXROV_ERR_NONFINITE;
     }
     {
+        const double phi = eta[3];
+        double t3;
+        double t5;
+        rexrov_analysis_sincos_(phi, &t3, &t5);
+        const double psi = eta[5];
+        double t2;
+        double t1;
+        rexrov_analysis_sincos_(psi, &t2, &t1);
         const double theta = eta[4];
-        const double cth = cos(theta);
+        double t0;
+        double cth;
+        rexrov_analysis_sincos_(theta, &t0, &cth);
         if (!(fabs(cth) >= REXROV_SINGULAR_COS_THRESHOLD)) {
             rexrov_analysis_zero_(out, 1u);
             return rexrov_analysis_finite_(eta, 6u) && rexrov_analysis_finite_(p, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
-        const double t0 = sin(theta);
-        const double psi = eta[5];
-        const double t1 = cos(psi);
-        const double t2 = sin(psi);
         const double p_n1 = p[0];
         const double p_n2 = p[1];
         const double p_n3 = p[2];
         const double p_b1 = -p_n3*t0 + cth*p_n1*t1 + cth*p_n2*t2;
-        const double phi = eta[3];
-        const double t3 = sin(phi);
         const double t4 = cth*p_n3;
-        const double t5 = cos(phi);
         const double t6 = t1*t5;
         const double t7 = t2*t3;
         const double t8 = t1*t3;
@@ -2226,28 +2369,31 @@ int rexrov_f_inertial(const double eta[6], const double p[6], const double tau[6
         return REXROV_ERR_NONFINITE;
     }
     {
+        const double phi = eta[3];
+        double t7;
+        double t10;
+        rexrov_analysis_sincos_(phi, &t7, &t10);
+        const double psi = eta[5];
+        double t4;
+        double t2;
+        rexrov_analysis_sincos_(psi, &t4, &t2);
         const double theta = eta[4];
-        const double cth = cos(theta);
+        double t0;
+        double cth;
+        rexrov_analysis_sincos_(theta, &t0, &cth);
         if (!(fabs(cth) >= REXROV_SINGULAR_COS_THRESHOLD)) {
             rexrov_analysis_zero_(out, 12u);
             return rexrov_analysis_finite_(eta, 6u) && rexrov_analysis_finite_(p, 6u) && rexrov_analysis_finite_(tau, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
-        const double t0 = sin(theta);
         const double p_n3 = p[2];
         const double t1 = p_n3*t0;
-        const double psi = eta[5];
-        const double t2 = cos(psi);
         const double t3 = cth*t2;
-        const double t4 = sin(psi);
         const double t5 = cth*t4;
         const double p_n1 = p[0];
         const double p_n2 = p[1];
         const double t6 = -t1 + p_n1*t3 + p_n2*t5;
-        const double phi = eta[3];
-        const double t7 = sin(phi);
         const double t8 = cth*p_n3;
         const double t9 = t7*t8;
-        const double t10 = cos(phi);
         const double t11 = t10*t2;
         const double t12 = t4*t7;
         const double t13 = t11 + t0*t12;

@@ -38,6 +38,98 @@ static int rexrov_analysis_f32_finite_(const float *x, size_t n)
     return 1;
 }
 
+/* sin(j h) and cos(j h), h = 2 pi / 64, j = 0 .. 63: the table of rexrov_analysis_f32_sincos_ */
+static const float rexrov_analysis_f32_sincos_table_[64][2] = {
+    {0.0f, 1.0f},
+    {0.09801714f, 0.9951847f},
+    {0.19509032f, 0.98078525f},
+    {0.29028466f, 0.95694035f},
+    {0.38268343f, 0.9238795f},
+    {0.47139674f, 0.8819213f},
+    {0.55557024f, 0.8314696f},
+    {0.6343933f, 0.77301043f},
+    {0.70710677f, 0.70710677f},
+    {0.77301043f, 0.6343933f},
+    {0.8314696f, 0.55557024f},
+    {0.8819213f, 0.47139674f},
+    {0.9238795f, 0.38268343f},
+    {0.95694035f, 0.29028466f},
+    {0.98078525f, 0.19509032f},
+    {0.9951847f, 0.09801714f},
+    {1.0f, 0.0f},
+    {0.9951847f, -0.09801714f},
+    {0.98078525f, -0.19509032f},
+    {0.95694035f, -0.29028466f},
+    {0.9238795f, -0.38268343f},
+    {0.8819213f, -0.47139674f},
+    {0.8314696f, -0.55557024f},
+    {0.77301043f, -0.6343933f},
+    {0.70710677f, -0.70710677f},
+    {0.6343933f, -0.77301043f},
+    {0.55557024f, -0.8314696f},
+    {0.47139674f, -0.8819213f},
+    {0.38268343f, -0.9238795f},
+    {0.29028466f, -0.95694035f},
+    {0.19509032f, -0.98078525f},
+    {0.09801714f, -0.9951847f},
+    {0.0f, -1.0f},
+    {-0.09801714f, -0.9951847f},
+    {-0.19509032f, -0.98078525f},
+    {-0.29028466f, -0.95694035f},
+    {-0.38268343f, -0.9238795f},
+    {-0.47139674f, -0.8819213f},
+    {-0.55557024f, -0.8314696f},
+    {-0.6343933f, -0.77301043f},
+    {-0.70710677f, -0.70710677f},
+    {-0.77301043f, -0.6343933f},
+    {-0.8314696f, -0.55557024f},
+    {-0.8819213f, -0.47139674f},
+    {-0.9238795f, -0.38268343f},
+    {-0.95694035f, -0.29028466f},
+    {-0.98078525f, -0.19509032f},
+    {-0.9951847f, -0.09801714f},
+    {-1.0f, 0.0f},
+    {-0.9951847f, 0.09801714f},
+    {-0.98078525f, 0.19509032f},
+    {-0.95694035f, 0.29028466f},
+    {-0.9238795f, 0.38268343f},
+    {-0.8819213f, 0.47139674f},
+    {-0.8314696f, 0.55557024f},
+    {-0.77301043f, 0.6343933f},
+    {-0.70710677f, 0.70710677f},
+    {-0.6343933f, 0.77301043f},
+    {-0.55557024f, 0.8314696f},
+    {-0.47139674f, 0.8819213f},
+    {-0.38268343f, 0.9238795f},
+    {-0.29028466f, 0.95694035f},
+    {-0.19509032f, 0.98078525f},
+    {-0.09801714f, 0.9951847f}
+};
+
+/*
+ * *s = sin(x), *c = cos(x) (docs/codegen.md, "Sine and cosine"). For |x| <= 100: x = k h + r with k the
+ * integer nearest to x/h and h = 0.09816742f + 7.350929e-06f + 6.200585e-11f
+ * (k times each of the first 2 pieces is exact for |k| < 2^10), minimax polynomials for sin r and
+ * cos r - 1 on |r| <= h/2, and the table entry j = k mod 64. Otherwise (huge angles, NaN, +-inf) libm's sinf and cosf.
+ */
+static inline void rexrov_analysis_f32_sincos_(float x, float *s, float *c)
+{
+    if (!(fabsf(x) <= 100.0f)) {
+        *s = sinf(x);
+        *c = cosf(x);
+    } else {
+        const int k = (int)(x*10.185916f + 1024.5f) - 1024;
+        const float kf = (float)k;
+        const float r = x - kf*0.09816742f - kf*7.350929e-06f - kf*6.200585e-11f;
+        const float z = r*r;
+        const float sr = r + r*z*(-0.16664936f);
+        const float cm = z*(-0.5f + z*(0.041663554f));
+        const float *t = rexrov_analysis_f32_sincos_table_[(unsigned int)k & 63u];
+        *s = t[0] + (t[0]*cm + t[1]*sr);
+        *c = t[1] + (t[1]*cm - t[0]*sr);
+    }
+}
+
 int rexrov_f32_J_inv(const float eta[6], float out[36])
 {
     if (out == NULL) {
@@ -53,20 +145,23 @@ int rexrov_f32_J_inv(const float eta[6], float out[36])
         return REXROV_ERR_NONFINITE;
     }
     {
+        const float phi = eta[3];
+        float t5;
+        float t4;
+        rexrov_analysis_f32_sincos_(phi, &t5, &t4);
+        const float psi = eta[5];
+        float t1;
+        float t0;
+        rexrov_analysis_f32_sincos_(psi, &t1, &t0);
         const float theta = eta[4];
-        const float cth = cosf(theta);
+        float t2;
+        float cth;
+        rexrov_analysis_f32_sincos_(theta, &t2, &cth);
         if (!(fabsf(cth) >= REXROV_F32_SINGULAR_COS_THRESHOLD)) {
             rexrov_analysis_f32_zero_(out, 36u);
             return rexrov_analysis_f32_finite_(eta, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
-        const float psi = eta[5];
-        const float t0 = cosf(psi);
-        const float t1 = sinf(psi);
-        const float t2 = sinf(theta);
         const float t3 = -t2;
-        const float phi = eta[3];
-        const float t4 = cosf(phi);
-        const float t5 = sinf(phi);
         const float t6 = t0*t5;
         const float t7 = t0*t4;
         const float t8 = t1*t5;
@@ -134,11 +229,17 @@ int rexrov_f32_potential(const float eta[6], float out[1])
         return REXROV_ERR_NONFINITE;
     }
     {
+        const float phi = eta[3];
+        float sin_phi;
+        float cos_phi;
+        rexrov_analysis_f32_sincos_(phi, &sin_phi, &cos_phi);
+        const float theta = eta[4];
+        float sin_theta;
+        float cos_theta;
+        rexrov_analysis_f32_sincos_(theta, &sin_theta, &cos_theta);
         float res[1];
         const float z = eta[2];
-        const float phi = eta[3];
-        const float theta = eta[4];
-        res[0] = 263.51f*z - 5561.478f*cosf(phi)*cosf(theta);
+        res[0] = 263.51f*z - 5561.478f*cos_phi*cos_theta;
         if (!rexrov_analysis_f32_finite_(res, 1u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             rexrov_analysis_f32_zero_(out, 1u);
@@ -164,21 +265,24 @@ int rexrov_f32_M_eta(const float eta[6], float out[36])
         return REXROV_ERR_NONFINITE;
     }
     {
+        const float phi = eta[3];
+        float t1;
+        float t4;
+        rexrov_analysis_f32_sincos_(phi, &t1, &t4);
+        const float psi = eta[5];
+        float t2;
+        float t0;
+        rexrov_analysis_f32_sincos_(psi, &t2, &t0);
         const float theta = eta[4];
-        const float cth = cosf(theta);
+        float t6;
+        float cth;
+        rexrov_analysis_f32_sincos_(theta, &t6, &cth);
         if (!(fabsf(cth) >= REXROV_F32_SINGULAR_COS_THRESHOLD)) {
             rexrov_analysis_f32_zero_(out, 36u);
             return rexrov_analysis_f32_finite_(eta, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
-        const float psi = eta[5];
-        const float t0 = cosf(psi);
-        const float phi = eta[3];
-        const float t1 = sinf(phi);
-        const float t2 = sinf(psi);
         const float t3 = t1*t2;
-        const float t4 = cosf(phi);
         const float t5 = t0*t1;
-        const float t6 = sinf(theta);
         const float t7 = 6.8773f*t6;
         const float t8 = t0*t4;
         const float t9 = 103.32f*t6;
@@ -296,21 +400,24 @@ int rexrov_f32_M_eta_dot(const float eta[6], const float eta_dot[6], float out[3
         return REXROV_ERR_NONFINITE;
     }
     {
+        const float phi = eta[3];
+        float t5;
+        float t6;
+        rexrov_analysis_f32_sincos_(phi, &t5, &t6);
+        const float psi = eta[5];
+        float t3;
+        float t1;
+        rexrov_analysis_f32_sincos_(psi, &t3, &t1);
         const float theta = eta[4];
-        const float cth = cosf(theta);
+        float t0;
+        float cth;
+        rexrov_analysis_f32_sincos_(theta, &t0, &cth);
         if (!(fabsf(cth) >= REXROV_F32_SINGULAR_COS_THRESHOLD)) {
             rexrov_analysis_f32_zero_(out, 36u);
             return rexrov_analysis_f32_finite_(eta, 6u) && rexrov_analysis_f32_finite_(eta_dot, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
-        const float t0 = sinf(theta);
-        const float psi = eta[5];
-        const float t1 = cosf(psi);
         const float t2 = cth*t1;
-        const float t3 = sinf(psi);
         const float t4 = cth*t3;
-        const float phi = eta[3];
-        const float t5 = sinf(phi);
-        const float t6 = cosf(phi);
         const float t7 = t1*t6;
         const float t8 = t3*t5;
         const float t9 = t7 + t0*t8;
@@ -502,26 +609,29 @@ int rexrov_f32_C_eta(const float eta[6], const float eta_dot[6], float out[36])
         return REXROV_ERR_NONFINITE;
     }
     {
+        const float phi = eta[3];
+        float t5;
+        float t7;
+        rexrov_analysis_f32_sincos_(phi, &t5, &t7);
+        const float psi = eta[5];
+        float t3;
+        float t1;
+        rexrov_analysis_f32_sincos_(psi, &t3, &t1);
         const float theta = eta[4];
-        const float cth = cosf(theta);
+        float t0;
+        float cth;
+        rexrov_analysis_f32_sincos_(theta, &t0, &cth);
         if (!(fabsf(cth) >= REXROV_F32_SINGULAR_COS_THRESHOLD)) {
             rexrov_analysis_f32_zero_(out, 36u);
             return rexrov_analysis_f32_finite_(eta, 6u) && rexrov_analysis_f32_finite_(eta_dot, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
-        const float t0 = sinf(theta);
-        const float psi = eta[5];
-        const float t1 = cosf(psi);
         const float t2 = cth*t1;
-        const float t3 = sinf(psi);
         const float t4 = cth*t3;
         const float x_dot = eta_dot[0];
         const float y_dot = eta_dot[1];
         const float z_dot = eta_dot[2];
         const float u = t2*x_dot + t4*y_dot - t0*z_dot;
-        const float phi = eta[3];
-        const float t5 = sinf(phi);
         const float t6 = cth*z_dot;
-        const float t7 = cosf(phi);
         const float t8 = t1*t7;
         const float t9 = t3*t5;
         const float t10 = t8 + t0*t9;
@@ -741,26 +851,29 @@ int rexrov_f32_D_eta(const float eta[6], const float eta_dot[6], float out[36])
         return REXROV_ERR_NONFINITE;
     }
     {
+        const float phi = eta[3];
+        float t5;
+        float t7;
+        rexrov_analysis_f32_sincos_(phi, &t5, &t7);
+        const float psi = eta[5];
+        float t3;
+        float t1;
+        rexrov_analysis_f32_sincos_(psi, &t3, &t1);
         const float theta = eta[4];
-        const float cth = cosf(theta);
+        float t0;
+        float cth;
+        rexrov_analysis_f32_sincos_(theta, &t0, &cth);
         if (!(fabsf(cth) >= REXROV_F32_SINGULAR_COS_THRESHOLD)) {
             rexrov_analysis_f32_zero_(out, 36u);
             return rexrov_analysis_f32_finite_(eta, 6u) && rexrov_analysis_f32_finite_(eta_dot, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
-        const float t0 = sinf(theta);
-        const float psi = eta[5];
-        const float t1 = cosf(psi);
         const float t2 = cth*t1;
-        const float t3 = sinf(psi);
         const float t4 = cth*t3;
         const float x_dot = eta_dot[0];
         const float y_dot = eta_dot[1];
         const float z_dot = eta_dot[2];
         const float u = t2*x_dot + t4*y_dot - t0*z_dot;
-        const float phi = eta[3];
-        const float t5 = sinf(phi);
         const float t6 = cth*z_dot;
-        const float t7 = cosf(phi);
         const float t8 = t1*t7;
         const float t9 = t3*t5;
         const float t10 = t8 + t0*t9;
@@ -863,22 +976,25 @@ int rexrov_f32_g_eta(const float eta[6], float out[6])
         return REXROV_ERR_NONFINITE;
     }
     {
+        const float phi = eta[3];
+        float t4;
+        float t7;
+        rexrov_analysis_f32_sincos_(phi, &t4, &t7);
+        const float psi = eta[5];
+        float t5;
+        float t0;
+        rexrov_analysis_f32_sincos_(psi, &t5, &t0);
         const float theta = eta[4];
-        const float cth = cosf(theta);
+        float t1;
+        float cth;
+        rexrov_analysis_f32_sincos_(theta, &t1, &cth);
         if (!(fabsf(cth) >= REXROV_F32_SINGULAR_COS_THRESHOLD)) {
             rexrov_analysis_f32_zero_(out, 6u);
             return rexrov_analysis_f32_finite_(eta, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
-        const float psi = eta[5];
-        const float t0 = cosf(psi);
-        const float t1 = sinf(theta);
         const float t2 = 263.51f*cth;
         const float t3 = t1*t2;
-        const float phi = eta[3];
-        const float t4 = sinf(phi);
-        const float t5 = sinf(psi);
         const float t6 = t4*t5;
-        const float t7 = cosf(phi);
         const float t8 = t0*t7;
         const float t9 = t2*t7;
         const float t10 = t0*t4;
@@ -917,26 +1033,29 @@ int rexrov_f32_S_L_christoffel(const float eta[6], const float eta_dot[6], float
         return REXROV_ERR_NONFINITE;
     }
     {
+        const float phi = eta[3];
+        float t5;
+        float t7;
+        rexrov_analysis_f32_sincos_(phi, &t5, &t7);
+        const float psi = eta[5];
+        float t3;
+        float t1;
+        rexrov_analysis_f32_sincos_(psi, &t3, &t1);
         const float theta = eta[4];
-        const float cth = cosf(theta);
+        float t0;
+        float cth;
+        rexrov_analysis_f32_sincos_(theta, &t0, &cth);
         if (!(fabsf(cth) >= REXROV_F32_SINGULAR_COS_THRESHOLD)) {
             rexrov_analysis_f32_zero_(out, 36u);
             return rexrov_analysis_f32_finite_(eta, 6u) && rexrov_analysis_f32_finite_(eta_dot, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
-        const float t0 = sinf(theta);
-        const float psi = eta[5];
-        const float t1 = cosf(psi);
         const float t2 = cth*t1;
-        const float t3 = sinf(psi);
         const float t4 = cth*t3;
         const float x_dot = eta_dot[0];
         const float y_dot = eta_dot[1];
         const float z_dot = eta_dot[2];
         const float u = t2*x_dot + t4*y_dot - t0*z_dot;
-        const float phi = eta[3];
-        const float t5 = sinf(phi);
         const float t6 = cth*z_dot;
-        const float t7 = cosf(phi);
         const float t8 = t1*t7;
         const float t9 = t3*t5;
         const float t10 = t8 + t0*t9;
@@ -1108,26 +1227,29 @@ int rexrov_f32_S_L_alt(const float eta[6], const float eta_dot[6], float out[36]
         return REXROV_ERR_NONFINITE;
     }
     {
+        const float phi = eta[3];
+        float t5;
+        float t7;
+        rexrov_analysis_f32_sincos_(phi, &t5, &t7);
+        const float psi = eta[5];
+        float t3;
+        float t1;
+        rexrov_analysis_f32_sincos_(psi, &t3, &t1);
         const float theta = eta[4];
-        const float cth = cosf(theta);
+        float t0;
+        float cth;
+        rexrov_analysis_f32_sincos_(theta, &t0, &cth);
         if (!(fabsf(cth) >= REXROV_F32_SINGULAR_COS_THRESHOLD)) {
             rexrov_analysis_f32_zero_(out, 36u);
             return rexrov_analysis_f32_finite_(eta, 6u) && rexrov_analysis_f32_finite_(eta_dot, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
-        const float t0 = sinf(theta);
-        const float psi = eta[5];
-        const float t1 = cosf(psi);
         const float t2 = cth*t1;
-        const float t3 = sinf(psi);
         const float t4 = cth*t3;
         const float x_dot = eta_dot[0];
         const float y_dot = eta_dot[1];
         const float z_dot = eta_dot[2];
         const float u = t2*x_dot + t4*y_dot - t0*z_dot;
-        const float phi = eta[3];
-        const float t5 = sinf(phi);
         const float t6 = cth*z_dot;
-        const float t7 = cosf(phi);
         const float t8 = t1*t7;
         const float t9 = t3*t5;
         const float t10 = t0*t9;
@@ -1384,26 +1506,29 @@ int rexrov_f32_L(const float eta[6], const float p[6], float out[36])
         return REXROV_ERR_NONFINITE;
     }
     {
+        const float phi = eta[3];
+        float t6;
+        float t8;
+        rexrov_analysis_f32_sincos_(phi, &t6, &t8);
+        const float psi = eta[5];
+        float t3;
+        float t1;
+        rexrov_analysis_f32_sincos_(psi, &t3, &t1);
         const float theta = eta[4];
-        const float cth = cosf(theta);
+        float t0;
+        float cth;
+        rexrov_analysis_f32_sincos_(theta, &t0, &cth);
         if (!(fabsf(cth) >= REXROV_F32_SINGULAR_COS_THRESHOLD)) {
             rexrov_analysis_f32_zero_(out, 36u);
             return rexrov_analysis_f32_finite_(eta, 6u) && rexrov_analysis_f32_finite_(p, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
-        const float t0 = sinf(theta);
-        const float psi = eta[5];
-        const float t1 = cosf(psi);
         const float t2 = cth*t1;
-        const float t3 = sinf(psi);
         const float t4 = cth*t3;
         const float p_n1 = p[0];
         const float p_n2 = p[1];
         const float p_n3 = p[2];
         const float t5 = p_n1*t2 + p_n2*t4 - p_n3*t0;
-        const float phi = eta[3];
-        const float t6 = sinf(phi);
         const float t7 = cth*p_n3;
-        const float t8 = cosf(phi);
         const float t9 = t1*t8;
         const float t10 = t3*t6;
         const float t11 = t9 + t0*t10;
@@ -1563,26 +1688,29 @@ int rexrov_f32_E(const float eta[6], const float p[6], float out[36])
         return REXROV_ERR_NONFINITE;
     }
     {
+        const float phi = eta[3];
+        float t5;
+        float t7;
+        rexrov_analysis_f32_sincos_(phi, &t5, &t7);
+        const float psi = eta[5];
+        float t3;
+        float t1;
+        rexrov_analysis_f32_sincos_(psi, &t3, &t1);
         const float theta = eta[4];
-        const float cth = cosf(theta);
+        float t0;
+        float cth;
+        rexrov_analysis_f32_sincos_(theta, &t0, &cth);
         if (!(fabsf(cth) >= REXROV_F32_SINGULAR_COS_THRESHOLD)) {
             rexrov_analysis_f32_zero_(out, 36u);
             return rexrov_analysis_f32_finite_(eta, 6u) && rexrov_analysis_f32_finite_(p, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
-        const float t0 = sinf(theta);
-        const float psi = eta[5];
-        const float t1 = cosf(psi);
         const float t2 = cth*t1;
-        const float t3 = sinf(psi);
         const float t4 = cth*t3;
         const float p_n1 = p[0];
         const float p_n2 = p[1];
         const float p_n3 = p[2];
         const float p_b1 = p_n1*t2 + p_n2*t4 - p_n3*t0;
-        const float phi = eta[3];
-        const float t5 = sinf(phi);
         const float t6 = cth*p_n3;
-        const float t7 = cosf(phi);
         const float t8 = t1*t7;
         const float t9 = t3*t5;
         const float t10 = t8 + t0*t9;
@@ -1789,26 +1917,29 @@ int rexrov_f32_S_H(const float eta[6], const float p[6], float out[36])
         return REXROV_ERR_NONFINITE;
     }
     {
+        const float phi = eta[3];
+        float t5;
+        float t7;
+        rexrov_analysis_f32_sincos_(phi, &t5, &t7);
+        const float psi = eta[5];
+        float t3;
+        float t1;
+        rexrov_analysis_f32_sincos_(psi, &t3, &t1);
         const float theta = eta[4];
-        const float cth = cosf(theta);
+        float t0;
+        float cth;
+        rexrov_analysis_f32_sincos_(theta, &t0, &cth);
         if (!(fabsf(cth) >= REXROV_F32_SINGULAR_COS_THRESHOLD)) {
             rexrov_analysis_f32_zero_(out, 36u);
             return rexrov_analysis_f32_finite_(eta, 6u) && rexrov_analysis_f32_finite_(p, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
-        const float t0 = sinf(theta);
-        const float psi = eta[5];
-        const float t1 = cosf(psi);
         const float t2 = cth*t1;
-        const float t3 = sinf(psi);
         const float t4 = cth*t3;
         const float p_n1 = p[0];
         const float p_n2 = p[1];
         const float p_n3 = p[2];
         const float p_b1 = p_n1*t2 + p_n2*t4 - p_n3*t0;
-        const float phi = eta[3];
-        const float t5 = sinf(phi);
         const float t6 = cth*p_n3;
-        const float t7 = cosf(phi);
         const float t8 = t1*t7;
         const float t9 = t3*t5;
         const float t10 = t8 + t0*t9;
@@ -2000,26 +2131,29 @@ int rexrov_f32_D_H(const float eta[6], const float p[6], float out[36])
         return REXROV_ERR_NONFINITE;
     }
     {
+        const float phi = eta[3];
+        float t5;
+        float t7;
+        rexrov_analysis_f32_sincos_(phi, &t5, &t7);
+        const float psi = eta[5];
+        float t3;
+        float t1;
+        rexrov_analysis_f32_sincos_(psi, &t3, &t1);
         const float theta = eta[4];
-        const float cth = cosf(theta);
+        float t0;
+        float cth;
+        rexrov_analysis_f32_sincos_(theta, &t0, &cth);
         if (!(fabsf(cth) >= REXROV_F32_SINGULAR_COS_THRESHOLD)) {
             rexrov_analysis_f32_zero_(out, 36u);
             return rexrov_analysis_f32_finite_(eta, 6u) && rexrov_analysis_f32_finite_(p, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
-        const float t0 = sinf(theta);
-        const float psi = eta[5];
-        const float t1 = cosf(psi);
         const float t2 = cth*t1;
-        const float t3 = sinf(psi);
         const float t4 = cth*t3;
         const float p_n1 = p[0];
         const float p_n2 = p[1];
         const float p_n3 = p[2];
         const float p_b1 = p_n1*t2 + p_n2*t4 - p_n3*t0;
-        const float phi = eta[3];
-        const float t5 = sinf(phi);
         const float t6 = cth*p_n3;
-        const float t7 = cosf(phi);
         const float t8 = t1*t7;
         const float t9 = t3*t5;
         const float t10 = t8 + t0*t9;
@@ -2131,17 +2265,23 @@ int rexrov_f32_H_body(const float eta[6], const float p_b[6], float out[1])
         return REXROV_ERR_NONFINITE;
     }
     {
+        const float phi = eta[3];
+        float sin_phi;
+        float cos_phi;
+        rexrov_analysis_f32_sincos_(phi, &sin_phi, &cos_phi);
+        const float theta = eta[4];
+        float sin_theta;
+        float cos_theta;
+        rexrov_analysis_f32_sincos_(theta, &sin_theta, &cos_theta);
         float res[1];
         const float z = eta[2];
-        const float phi = eta[3];
-        const float theta = eta[4];
         const float p_b1 = p_b[0];
         const float p_b2 = p_b[1];
         const float p_b3 = p_b[2];
         const float p_b4 = p_b[3];
         const float p_b5 = p_b[4];
         const float p_b6 = p_b[5];
-        res[0] = 263.51f*z + 0.5f*p_b1*(-3.0824172e-06f*p_b4 + 9.984353e-06f*p_b3 + 1.1109436e-06f*p_b2 + 2.9489136e-06f*p_b6 + 4.0906067e-05f*p_b5 + 0.00038138093f*p_b1) + 0.5f*p_b2*(-2.5200154e-05f*p_b6 - 0.00013247493f*p_b4 - 2.981637e-06f*p_b3 - 2.7360244e-07f*p_b5 + 1.1109436e-06f*p_b1 + 0.00034230947f*p_b2) + 0.5f*p_b3*(-2.981637e-06f*p_b2 - 1.9465924e-06f*p_b6 + 4.6700634e-07f*p_b4 + 9.984353e-06f*p_b1 + 4.453592e-05f*p_b5 + 0.00018440242f*p_b3) + 0.5f*p_b4*(-0.00013247493f*p_b2 - 3.0824172e-06f*p_b1 + 4.6700634e-07f*p_b3 + 6.2726394e-06f*p_b5 + 2.2495666e-05f*p_b6 + 0.0009946474f*p_b4) + 0.5f*p_b5*(-1.0857324e-06f*p_b6 - 2.7360244e-07f*p_b2 + 6.2726394e-06f*p_b4 + 4.453592e-05f*p_b3 + 4.0906067e-05f*p_b1 + 0.000625609f*p_b5) + 0.5f*p_b6*(-2.5200154e-05f*p_b2 - 1.0857324e-06f*p_b5 - 1.9465924e-06f*p_b3 + 2.2495666e-05f*p_b4 + 2.9489136e-06f*p_b1 + 0.0010943204f*p_b6) - 5561.478f*cosf(phi)*cosf(theta);
+        res[0] = 263.51f*z + 0.5f*p_b1*(-3.0824172e-06f*p_b4 + 9.984353e-06f*p_b3 + 1.1109436e-06f*p_b2 + 2.9489136e-06f*p_b6 + 4.0906067e-05f*p_b5 + 0.00038138093f*p_b1) + 0.5f*p_b2*(-2.5200154e-05f*p_b6 - 0.00013247493f*p_b4 - 2.981637e-06f*p_b3 - 2.7360244e-07f*p_b5 + 1.1109436e-06f*p_b1 + 0.00034230947f*p_b2) + 0.5f*p_b3*(-2.981637e-06f*p_b2 - 1.9465924e-06f*p_b6 + 4.6700634e-07f*p_b4 + 9.984353e-06f*p_b1 + 4.453592e-05f*p_b5 + 0.00018440242f*p_b3) + 0.5f*p_b4*(-0.00013247493f*p_b2 - 3.0824172e-06f*p_b1 + 4.6700634e-07f*p_b3 + 6.2726394e-06f*p_b5 + 2.2495666e-05f*p_b6 + 0.0009946474f*p_b4) + 0.5f*p_b5*(-1.0857324e-06f*p_b6 - 2.7360244e-07f*p_b2 + 6.2726394e-06f*p_b4 + 4.453592e-05f*p_b3 + 4.0906067e-05f*p_b1 + 0.000625609f*p_b5) + 0.5f*p_b6*(-2.5200154e-05f*p_b2 - 1.0857324e-06f*p_b5 - 1.9465924e-06f*p_b3 + 2.2495666e-05f*p_b4 + 2.9489136e-06f*p_b1 + 0.0010943204f*p_b6) - 5561.478f*cos_phi*cos_theta;
         if (!rexrov_analysis_f32_finite_(res, 1u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             rexrov_analysis_f32_zero_(out, 1u);
@@ -2167,24 +2307,27 @@ int rexrov_f32_H_inertial(const float eta[6], const float p[6], float out[1])
         return REXROV_ERR_NONFINITE;
     }
     {
+        const float phi = eta[3];
+        float t3;
+        float t5;
+        rexrov_analysis_f32_sincos_(phi, &t3, &t5);
+        const float psi = eta[5];
+        float t2;
+        float t1;
+        rexrov_analysis_f32_sincos_(psi, &t2, &t1);
         const float theta = eta[4];
-        const float cth = cosf(theta);
+        float t0;
+        float cth;
+        rexrov_analysis_f32_sincos_(theta, &t0, &cth);
         if (!(fabsf(cth) >= REXROV_F32_SINGULAR_COS_THRESHOLD)) {
             rexrov_analysis_f32_zero_(out, 1u);
             return rexrov_analysis_f32_finite_(eta, 6u) && rexrov_analysis_f32_finite_(p, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
-        const float t0 = sinf(theta);
-        const float psi = eta[5];
-        const float t1 = cosf(psi);
-        const float t2 = sinf(psi);
         const float p_n1 = p[0];
         const float p_n2 = p[1];
         const float p_n3 = p[2];
         const float p_b1 = -p_n3*t0 + cth*p_n1*t1 + cth*p_n2*t2;
-        const float phi = eta[3];
-        const float t3 = sinf(phi);
         const float t4 = cth*p_n3;
-        const float t5 = cosf(phi);
         const float t6 = t1*t5;
         const float t7 = t2*t3;
         const float t8 = t1*t3;
@@ -2226,28 +2369,31 @@ int rexrov_f32_f_inertial(const float eta[6], const float p[6], const float tau[
         return REXROV_ERR_NONFINITE;
     }
     {
+        const float phi = eta[3];
+        float t7;
+        float t10;
+        rexrov_analysis_f32_sincos_(phi, &t7, &t10);
+        const float psi = eta[5];
+        float t4;
+        float t2;
+        rexrov_analysis_f32_sincos_(psi, &t4, &t2);
         const float theta = eta[4];
-        const float cth = cosf(theta);
+        float t0;
+        float cth;
+        rexrov_analysis_f32_sincos_(theta, &t0, &cth);
         if (!(fabsf(cth) >= REXROV_F32_SINGULAR_COS_THRESHOLD)) {
             rexrov_analysis_f32_zero_(out, 12u);
             return rexrov_analysis_f32_finite_(eta, 6u) && rexrov_analysis_f32_finite_(p, 6u) && rexrov_analysis_f32_finite_(tau, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
-        const float t0 = sinf(theta);
         const float p_n3 = p[2];
         const float t1 = p_n3*t0;
-        const float psi = eta[5];
-        const float t2 = cosf(psi);
         const float t3 = cth*t2;
-        const float t4 = sinf(psi);
         const float t5 = cth*t4;
         const float p_n1 = p[0];
         const float p_n2 = p[1];
         const float t6 = -t1 + p_n1*t3 + p_n2*t5;
-        const float phi = eta[3];
-        const float t7 = sinf(phi);
         const float t8 = cth*p_n3;
         const float t9 = t7*t8;
-        const float t10 = cosf(phi);
         const float t11 = t10*t2;
         const float t12 = t4*t7;
         const float t13 = t11 + t0*t12;

@@ -36,7 +36,7 @@ extern "C" {
  *   out[36] (output): 6x6 matrix, row-major; maps {n} rates to {b} velocities; dimensionless
  *
  * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_F32_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
- * Cost after CSE: 4 add/sub, 13 mul, 0 div, 6 libm calls.
+ * Cost after CSE: 4 add/sub, 13 mul, 0 div, 6 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int rexrov_f32_J_inv(const float eta[6], float out[36]);
 
@@ -48,7 +48,7 @@ int rexrov_f32_J_inv(const float eta[6], float out[36]);
  *   out[1] (output): scalar; J (joule)
  *
  * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_RANGE.
- * Cost after CSE: 1 add/sub, 3 mul, 0 div, 2 libm calls.
+ * Cost after CSE: 1 add/sub, 3 mul, 0 div, 2 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int rexrov_f32_potential(const float eta[6], float out[1]);
 
@@ -60,7 +60,7 @@ int rexrov_f32_potential(const float eta[6], float out[1]);
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
  * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_F32_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
- * Cost after CSE: 127 add/sub, 199 mul, 0 div, 6 libm calls.
+ * Cost after CSE: 127 add/sub, 199 mul, 0 div, 6 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int rexrov_f32_M_eta(const float eta[6], float out[36]);
 
@@ -73,7 +73,7 @@ int rexrov_f32_M_eta(const float eta[6], float out[36]);
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
  * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_F32_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
- * Cost after CSE: 223 add/sub, 379 mul, 1 div, 6 libm calls.
+ * Cost after CSE: 223 add/sub, 379 mul, 1 div, 6 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int rexrov_f32_M_eta_dot(const float eta[6], const float eta_dot[6], float out[36]);
 
@@ -86,7 +86,7 @@ int rexrov_f32_M_eta_dot(const float eta[6], const float eta_dot[6], float out[3
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
  * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_F32_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
- * Cost after CSE: 272 add/sub, 450 mul, 1 div, 6 libm calls.
+ * Cost after CSE: 272 add/sub, 450 mul, 1 div, 6 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int rexrov_f32_C_eta(const float eta[6], const float eta_dot[6], float out[36]);
 
@@ -99,7 +99,7 @@ int rexrov_f32_C_eta(const float eta[6], const float eta_dot[6], float out[36]);
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
  * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_F32_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
- * Cost after CSE: 35 add/sub, 81 mul, 0 div, 12 libm calls.
+ * Cost after CSE: 35 add/sub, 81 mul, 0 div, 12 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int rexrov_f32_D_eta(const float eta[6], const float eta_dot[6], float out[36]);
 
@@ -111,7 +111,7 @@ int rexrov_f32_D_eta(const float eta[6], const float eta_dot[6], float out[36]);
  *   out[6] (output): vector of 6; {n} coordinates eta; N and N m per rad
  *
  * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_F32_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
- * Cost after CSE: 10 add/sub, 31 mul, 0 div, 6 libm calls.
+ * Cost after CSE: 10 add/sub, 31 mul, 0 div, 6 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int rexrov_f32_g_eta(const float eta[6], float out[6]);
 
@@ -124,7 +124,7 @@ int rexrov_f32_g_eta(const float eta[6], float out[6]);
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
  * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_F32_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
- * Cost after CSE: 171 add/sub, 288 mul, 1 div, 6 libm calls.
+ * Cost after CSE: 171 add/sub, 288 mul, 1 div, 6 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int rexrov_f32_S_L_christoffel(const float eta[6], const float eta_dot[6], float out[36]);
 
@@ -137,7 +137,7 @@ int rexrov_f32_S_L_christoffel(const float eta[6], const float eta_dot[6], float
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
  * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_F32_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
- * Cost after CSE: 314 add/sub, 431 mul, 1 div, 6 libm calls.
+ * Cost after CSE: 314 add/sub, 431 mul, 1 div, 6 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int rexrov_f32_S_L_alt(const float eta[6], const float eta_dot[6], float out[36]);
 
@@ -150,7 +150,7 @@ int rexrov_f32_S_L_alt(const float eta[6], const float eta_dot[6], float out[36]
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
  * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_F32_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
- * Cost after CSE: 188 add/sub, 279 mul, 1 div, 12 libm calls.
+ * Cost after CSE: 188 add/sub, 279 mul, 1 div, 12 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int rexrov_f32_L(const float eta[6], const float p[6], float out[36]);
 
@@ -163,7 +163,7 @@ int rexrov_f32_L(const float eta[6], const float p[6], float out[36]);
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
  * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_F32_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
- * Cost after CSE: 256 add/sub, 417 mul, 1 div, 6 libm calls.
+ * Cost after CSE: 256 add/sub, 417 mul, 1 div, 6 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int rexrov_f32_E(const float eta[6], const float p[6], float out[36]);
 
@@ -176,7 +176,7 @@ int rexrov_f32_E(const float eta[6], const float p[6], float out[36]);
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
  * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_F32_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
- * Cost after CSE: 223 add/sub, 387 mul, 1 div, 6 libm calls.
+ * Cost after CSE: 223 add/sub, 387 mul, 1 div, 6 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int rexrov_f32_S_H(const float eta[6], const float p[6], float out[36]);
 
@@ -189,7 +189,7 @@ int rexrov_f32_S_H(const float eta[6], const float p[6], float out[36]);
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
  * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_F32_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
- * Cost after CSE: 66 add/sub, 121 mul, 1 div, 12 libm calls.
+ * Cost after CSE: 66 add/sub, 121 mul, 1 div, 12 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int rexrov_f32_D_H(const float eta[6], const float p[6], float out[36]);
 
@@ -202,7 +202,7 @@ int rexrov_f32_D_H(const float eta[6], const float p[6], float out[36]);
  *   out[1] (output): scalar; J (joule)
  *
  * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_RANGE.
- * Cost after CSE: 37 add/sub, 51 mul, 0 div, 2 libm calls.
+ * Cost after CSE: 37 add/sub, 51 mul, 0 div, 2 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int rexrov_f32_H_body(const float eta[6], const float p_b[6], float out[1]);
 
@@ -215,7 +215,7 @@ int rexrov_f32_H_body(const float eta[6], const float p_b[6], float out[1]);
  *   out[1] (output): scalar; J (joule)
  *
  * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_F32_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
- * Cost after CSE: 51 add/sub, 81 mul, 1 div, 6 libm calls.
+ * Cost after CSE: 51 add/sub, 81 mul, 1 div, 6 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int rexrov_f32_H_inertial(const float eta[6], const float p[6], float out[1]);
 
@@ -229,7 +229,7 @@ int rexrov_f32_H_inertial(const float eta[6], const float p[6], float out[1]);
  *   out[12] (output): vector of 12; eta_dot and p_dot in {n} coordinates
  *
  * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_F32_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
- * Cost after CSE: 272 add/sub, 392 mul, 2 div, 12 libm calls.
+ * Cost after CSE: 272 add/sub, 392 mul, 2 div, 12 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int rexrov_f32_f_inertial(const float eta[6], const float p[6], const float tau[6], float out[12]);
 

@@ -38,6 +38,98 @@ static int rexrov_f32_finite_(const float *x, size_t n)
     return 1;
 }
 
+/* sin(j h) and cos(j h), h = 2 pi / 64, j = 0 .. 63: the table of rexrov_f32_sincos_ */
+static const float rexrov_f32_sincos_table_[64][2] = {
+    {0.0f, 1.0f},
+    {0.09801714f, 0.9951847f},
+    {0.19509032f, 0.98078525f},
+    {0.29028466f, 0.95694035f},
+    {0.38268343f, 0.9238795f},
+    {0.47139674f, 0.8819213f},
+    {0.55557024f, 0.8314696f},
+    {0.6343933f, 0.77301043f},
+    {0.70710677f, 0.70710677f},
+    {0.77301043f, 0.6343933f},
+    {0.8314696f, 0.55557024f},
+    {0.8819213f, 0.47139674f},
+    {0.9238795f, 0.38268343f},
+    {0.95694035f, 0.29028466f},
+    {0.98078525f, 0.19509032f},
+    {0.9951847f, 0.09801714f},
+    {1.0f, 0.0f},
+    {0.9951847f, -0.09801714f},
+    {0.98078525f, -0.19509032f},
+    {0.95694035f, -0.29028466f},
+    {0.9238795f, -0.38268343f},
+    {0.8819213f, -0.47139674f},
+    {0.8314696f, -0.55557024f},
+    {0.77301043f, -0.6343933f},
+    {0.70710677f, -0.70710677f},
+    {0.6343933f, -0.77301043f},
+    {0.55557024f, -0.8314696f},
+    {0.47139674f, -0.8819213f},
+    {0.38268343f, -0.9238795f},
+    {0.29028466f, -0.95694035f},
+    {0.19509032f, -0.98078525f},
+    {0.09801714f, -0.9951847f},
+    {0.0f, -1.0f},
+    {-0.09801714f, -0.9951847f},
+    {-0.19509032f, -0.98078525f},
+    {-0.29028466f, -0.95694035f},
+    {-0.38268343f, -0.9238795f},
+    {-0.47139674f, -0.8819213f},
+    {-0.55557024f, -0.8314696f},
+    {-0.6343933f, -0.77301043f},
+    {-0.70710677f, -0.70710677f},
+    {-0.77301043f, -0.6343933f},
+    {-0.8314696f, -0.55557024f},
+    {-0.8819213f, -0.47139674f},
+    {-0.9238795f, -0.38268343f},
+    {-0.95694035f, -0.29028466f},
+    {-0.98078525f, -0.19509032f},
+    {-0.9951847f, -0.09801714f},
+    {-1.0f, 0.0f},
+    {-0.9951847f, 0.09801714f},
+    {-0.98078525f, 0.19509032f},
+    {-0.95694035f, 0.29028466f},
+    {-0.9238795f, 0.38268343f},
+    {-0.8819213f, 0.47139674f},
+    {-0.8314696f, 0.55557024f},
+    {-0.77301043f, 0.6343933f},
+    {-0.70710677f, 0.70710677f},
+    {-0.6343933f, 0.77301043f},
+    {-0.55557024f, 0.8314696f},
+    {-0.47139674f, 0.8819213f},
+    {-0.38268343f, 0.9238795f},
+    {-0.29028466f, 0.95694035f},
+    {-0.19509032f, 0.98078525f},
+    {-0.09801714f, 0.9951847f}
+};
+
+/*
+ * *s = sin(x), *c = cos(x) (docs/codegen.md, "Sine and cosine"). For |x| <= 100: x = k h + r with k the
+ * integer nearest to x/h and h = 0.09816742f + 7.350929e-06f + 6.200585e-11f
+ * (k times each of the first 2 pieces is exact for |k| < 2^10), minimax polynomials for sin r and
+ * cos r - 1 on |r| <= h/2, and the table entry j = k mod 64. Otherwise (huge angles, NaN, +-inf) libm's sinf and cosf.
+ */
+static inline void rexrov_f32_sincos_(float x, float *s, float *c)
+{
+    if (!(fabsf(x) <= 100.0f)) {
+        *s = sinf(x);
+        *c = cosf(x);
+    } else {
+        const int k = (int)(x*10.185916f + 1024.5f) - 1024;
+        const float kf = (float)k;
+        const float r = x - kf*0.09816742f - kf*7.350929e-06f - kf*6.200585e-11f;
+        const float z = r*r;
+        const float sr = r + r*z*(-0.16664936f);
+        const float cm = z*(-0.5f + z*(0.041663554f));
+        const float *t = rexrov_f32_sincos_table_[(unsigned int)k & 63u];
+        *s = t[0] + (t[0]*cm + t[1]*sr);
+        *c = t[1] + (t[1]*cm - t[0]*sr);
+    }
+}
+
 int rexrov_f32_J(const float eta[6], float out[36])
 {
     if (out == NULL) {
@@ -53,19 +145,22 @@ int rexrov_f32_J(const float eta[6], float out[36])
         return REXROV_ERR_NONFINITE;
     }
     {
+        const float phi = eta[3];
+        float t4;
+        float t2;
+        rexrov_f32_sincos_(phi, &t4, &t2);
+        const float psi = eta[5];
+        float t1;
+        float t0;
+        rexrov_f32_sincos_(psi, &t1, &t0);
         const float theta = eta[4];
-        const float cth = cosf(theta);
+        float t3;
+        float cth;
+        rexrov_f32_sincos_(theta, &t3, &cth);
         if (!(fabsf(cth) >= REXROV_F32_SINGULAR_COS_THRESHOLD)) {
             rexrov_f32_zero_(out, 36u);
             return rexrov_f32_finite_(eta, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
-        const float psi = eta[5];
-        const float t0 = cosf(psi);
-        const float t1 = sinf(psi);
-        const float phi = eta[3];
-        const float t2 = cosf(phi);
-        const float t3 = sinf(theta);
-        const float t4 = sinf(phi);
         const float t5 = t0*t4;
         const float t6 = t1*t4;
         const float t7 = t0*t2;
@@ -315,16 +410,19 @@ int rexrov_f32_restoring(const float eta[6], float out[6])
         return REXROV_ERR_NONFINITE;
     }
     {
-        const float theta = eta[4];
-        const float t0 = sinf(theta);
         const float phi = eta[3];
-        const float t1 = sinf(phi);
-        const float t2 = cosf(theta);
+        float t1;
+        float cos_phi;
+        rexrov_f32_sincos_(phi, &t1, &cos_phi);
+        const float theta = eta[4];
+        float t0;
+        float t2;
+        rexrov_f32_sincos_(theta, &t0, &t2);
         const float t3 = 263.51f*t2;
         float res[6];
         res[0] = -263.51f*t0;
         res[1] = t1*t3;
-        res[2] = t3*cosf(phi);
+        res[2] = cos_phi*t3;
         res[3] = 5561.478f*t1*t2;
         res[4] = 5561.478f*t0;
         res[5] = 0.0f;
@@ -353,8 +451,18 @@ int rexrov_f32_f_body(const float eta[6], const float p_b[6], const float tau[6]
         return REXROV_ERR_NONFINITE;
     }
     {
+        const float phi = eta[3];
+        float t8;
+        float t12;
+        rexrov_f32_sincos_(phi, &t8, &t12);
+        const float psi = eta[5];
+        float t9;
+        float t6;
+        rexrov_f32_sincos_(psi, &t9, &t6);
         const float theta = eta[4];
-        const float cth = cosf(theta);
+        float t11;
+        float cth;
+        rexrov_f32_sincos_(theta, &t11, &cth);
         if (!(fabsf(cth) >= REXROV_F32_SINGULAR_COS_THRESHOLD)) {
             rexrov_f32_zero_(out, 12u);
             return rexrov_f32_finite_(eta, 6u) && rexrov_f32_finite_(p_b, 6u) && rexrov_f32_finite_(tau, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
@@ -371,15 +479,8 @@ int rexrov_f32_f_body(const float eta[6], const float p_b[6], const float tau[6]
         const float t3 = -0.00013247493f*p_b2 - 3.0824172e-06f*p_b1 + 4.6700634e-07f*p_b3 + 6.2726394e-06f*p_b5 + 2.2495666e-05f*p_b6 + 0.0009946474f*p_b4;
         const float t4 = -1.0857324e-06f*p_b6 - 2.7360244e-07f*p_b2 + 6.2726394e-06f*p_b4 + 4.453592e-05f*p_b3 + 4.0906067e-05f*p_b1 + 0.000625609f*p_b5;
         const float t5 = -2.5200154e-05f*p_b2 - 1.0857324e-06f*p_b5 - 1.9465924e-06f*p_b3 + 2.2495666e-05f*p_b4 + 2.9489136e-06f*p_b1 + 0.0010943204f*p_b6;
-        const float psi = eta[5];
-        const float t6 = cosf(psi);
         const float t7 = cth*t0;
-        const float phi = eta[3];
-        const float t8 = sinf(phi);
-        const float t9 = sinf(psi);
         const float t10 = t8*t9;
-        const float t11 = sinf(theta);
-        const float t12 = cosf(phi);
         const float t13 = t12*t6;
         const float t14 = t6*t8;
         const float t15 = cth*t8;
@@ -432,8 +533,18 @@ int rexrov_f32_tau_body(const float eta[6], const float nu[6], const float eta_d
         return REXROV_ERR_NONFINITE;
     }
     {
+        const float phi = eta[3];
+        float t7;
+        float t9;
+        rexrov_f32_sincos_(phi, &t7, &t9);
+        const float psi = eta[5];
+        float t5;
+        float t3;
+        rexrov_f32_sincos_(psi, &t5, &t3);
         const float theta = eta[4];
-        const float cth = cosf(theta);
+        float t2;
+        float cth;
+        rexrov_f32_sincos_(theta, &t2, &cth);
         if (!(fabsf(cth) >= REXROV_F32_SINGULAR_COS_THRESHOLD)) {
             rexrov_f32_zero_(tau, 6u);
             return rexrov_f32_finite_(eta, 6u) && rexrov_f32_finite_(nu, 6u) && rexrov_f32_finite_(eta_d, 6u) && rexrov_f32_finite_(eta_d_dot, 6u) && rexrov_f32_finite_(eta_d_ddot, 6u) && rexrov_f32_finite_(gains->Lambda, 36u) && rexrov_f32_finite_(gains->Pi, 36u) && rexrov_f32_finite_(gains->Kd, 36u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
@@ -449,12 +560,10 @@ int rexrov_f32_tau_body(const float eta[6], const float nu[6], const float eta_d
         const float e3 = z - eta_d3;
         const float t0 = 0.15915494f;
         const float t1 = 6.2831855f;
-        const float phi = eta[3];
         const float eta_d4 = eta_d[3];
         const float e4 = phi - eta_d4 - t1*floorf(t0*(phi - eta_d4 + 3.1415927f));
         const float eta_d5 = eta_d[4];
         const float e5 = theta - eta_d5 - t1*floorf(t0*(theta - eta_d5 + 3.1415927f));
-        const float psi = eta[5];
         const float eta_d6 = eta_d[5];
         const float e6 = psi - eta_d6 - t1*floorf(t0*(psi - eta_d6 + 3.1415927f));
         const float eta_d_dot1 = eta_d_dot[0];
@@ -505,15 +614,10 @@ int rexrov_f32_tau_body(const float eta[6], const float nu[6], const float eta_d
         const float Lambda_65 = gains->Lambda[34];
         const float Lambda_66 = gains->Lambda[35];
         const float v_ref6 = eta_d_dot6 - Lambda_61*e1 - Lambda_62*e2 - Lambda_63*e3 - Lambda_64*e4 - Lambda_65*e5 - Lambda_66*e6;
-        const float t2 = sinf(theta);
-        const float t3 = cosf(psi);
         const float t4 = cth*t3;
-        const float t5 = sinf(psi);
         const float t6 = cth*t5;
         const float nu_r1 = t4*v_ref1 + t6*v_ref2 - t2*v_ref3;
-        const float t7 = sinf(phi);
         const float t8 = cth*v_ref3;
-        const float t9 = cosf(phi);
         const float t10 = t3*t9;
         const float t11 = t5*t7;
         const float t12 = t10 + t11*t2;
@@ -695,8 +799,18 @@ int rexrov_f32_tau_inertial(const float eta[6], const float nu[6], const float e
         return REXROV_ERR_NONFINITE;
     }
     {
+        const float phi = eta[3];
+        float t4;
+        float t8;
+        rexrov_f32_sincos_(phi, &t4, &t8);
+        const float psi = eta[5];
+        float t5;
+        float t2;
+        rexrov_f32_sincos_(psi, &t5, &t2);
         const float theta = eta[4];
-        const float cth = cosf(theta);
+        float t7;
+        float cth;
+        rexrov_f32_sincos_(theta, &t7, &cth);
         if (!(fabsf(cth) >= REXROV_F32_SINGULAR_COS_THRESHOLD)) {
             rexrov_f32_zero_(tau, 6u);
             return rexrov_f32_finite_(eta, 6u) && rexrov_f32_finite_(nu, 6u) && rexrov_f32_finite_(eta_d, 6u) && rexrov_f32_finite_(eta_d_dot, 6u) && rexrov_f32_finite_(eta_d_ddot, 6u) && rexrov_f32_finite_(gains->Lambda, 36u) && rexrov_f32_finite_(gains->Pi, 36u) && rexrov_f32_finite_(gains->Kd, 36u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
@@ -712,12 +826,10 @@ int rexrov_f32_tau_inertial(const float eta[6], const float nu[6], const float e
         const float e3 = z - eta_d3;
         const float t0 = 0.15915494f;
         const float t1 = 6.2831855f;
-        const float phi = eta[3];
         const float eta_d4 = eta_d[3];
         const float e4 = phi - eta_d4 - t1*floorf(t0*(phi - eta_d4 + 3.1415927f));
         const float eta_d5 = eta_d[4];
         const float e5 = theta - eta_d5 - t1*floorf(t0*(theta - eta_d5 + 3.1415927f));
-        const float psi = eta[5];
         const float eta_d6 = eta_d[5];
         const float e6 = psi - eta_d6 - t1*floorf(t0*(psi - eta_d6 + 3.1415927f));
         const float eta_d_dot1 = eta_d_dot[0];
@@ -768,14 +880,9 @@ int rexrov_f32_tau_inertial(const float eta[6], const float nu[6], const float e
         const float Lambda_65 = gains->Lambda[34];
         const float Lambda_66 = gains->Lambda[35];
         const float v_ref6 = eta_d_dot6 - Lambda_61*e1 - Lambda_62*e2 - Lambda_63*e3 - Lambda_64*e4 - Lambda_65*e5 - Lambda_66*e6;
-        const float t2 = cosf(psi);
         const float u = nu[0];
         const float t3 = cth*u;
-        const float t4 = sinf(phi);
-        const float t5 = sinf(psi);
         const float t6 = t4*t5;
-        const float t7 = sinf(theta);
-        const float t8 = cosf(phi);
         const float t9 = t2*t8;
         const float t10 = t6 + t7*t9;
         const float t11 = t2*t4;
@@ -965,8 +1072,18 @@ int rexrov_f32_tau_body_integral(const float eta[6], const float nu[6], const fl
         return REXROV_ERR_NONFINITE;
     }
     {
+        const float phi = eta[3];
+        float t7;
+        float t9;
+        rexrov_f32_sincos_(phi, &t7, &t9);
+        const float psi = eta[5];
+        float t5;
+        float t3;
+        rexrov_f32_sincos_(psi, &t5, &t3);
         const float theta = eta[4];
-        const float cth = cosf(theta);
+        float t2;
+        float cth;
+        rexrov_f32_sincos_(theta, &t2, &cth);
         if (!(fabsf(cth) >= REXROV_F32_SINGULAR_COS_THRESHOLD)) {
             rexrov_f32_zero_(tau, 6u);
             rexrov_f32_zero_(z_dot, 6u);
@@ -983,12 +1100,10 @@ int rexrov_f32_tau_body_integral(const float eta[6], const float nu[6], const fl
         const float e3 = z_ - eta_d3;
         const float t0 = 0.15915494f;
         const float t1 = 6.2831855f;
-        const float phi = eta[3];
         const float eta_d4 = eta_d[3];
         const float e4 = phi - eta_d4 - t1*floorf(t0*(phi - eta_d4 + 3.1415927f));
         const float eta_d5 = eta_d[4];
         const float e5 = theta - eta_d5 - t1*floorf(t0*(theta - eta_d5 + 3.1415927f));
-        const float psi = eta[5];
         const float eta_d6 = eta_d[5];
         const float e6 = psi - eta_d6 - t1*floorf(t0*(psi - eta_d6 + 3.1415927f));
         const float eta_d_dot1 = eta_d_dot[0];
@@ -1039,15 +1154,10 @@ int rexrov_f32_tau_body_integral(const float eta[6], const float nu[6], const fl
         const float Lambda_65 = gains->Lambda[34];
         const float Lambda_66 = gains->Lambda[35];
         const float v_ref6 = eta_d_dot6 - Lambda_61*e1 - Lambda_62*e2 - Lambda_63*e3 - Lambda_64*e4 - Lambda_65*e5 - Lambda_66*e6;
-        const float t2 = sinf(theta);
-        const float t3 = cosf(psi);
         const float t4 = cth*t3;
-        const float t5 = sinf(psi);
         const float t6 = cth*t5;
         const float nu_r1 = t4*v_ref1 + t6*v_ref2 - t2*v_ref3;
-        const float t7 = sinf(phi);
         const float t8 = cth*v_ref3;
-        const float t9 = cosf(phi);
         const float t10 = t3*t9;
         const float t11 = t5*t7;
         const float t12 = t10 + t11*t2;
@@ -1299,8 +1409,18 @@ int rexrov_f32_tau_inertial_integral(const float eta[6], const float nu[6], cons
         return REXROV_ERR_NONFINITE;
     }
     {
+        const float phi = eta[3];
+        float t4;
+        float t8;
+        rexrov_f32_sincos_(phi, &t4, &t8);
+        const float psi = eta[5];
+        float t5;
+        float t2;
+        rexrov_f32_sincos_(psi, &t5, &t2);
         const float theta = eta[4];
-        const float cth = cosf(theta);
+        float t7;
+        float cth;
+        rexrov_f32_sincos_(theta, &t7, &cth);
         if (!(fabsf(cth) >= REXROV_F32_SINGULAR_COS_THRESHOLD)) {
             rexrov_f32_zero_(tau, 6u);
             rexrov_f32_zero_(z_dot, 6u);
@@ -1317,12 +1437,10 @@ int rexrov_f32_tau_inertial_integral(const float eta[6], const float nu[6], cons
         const float e3 = z_ - eta_d3;
         const float t0 = 0.15915494f;
         const float t1 = 6.2831855f;
-        const float phi = eta[3];
         const float eta_d4 = eta_d[3];
         const float e4 = phi - eta_d4 - t1*floorf(t0*(phi - eta_d4 + 3.1415927f));
         const float eta_d5 = eta_d[4];
         const float e5 = theta - eta_d5 - t1*floorf(t0*(theta - eta_d5 + 3.1415927f));
-        const float psi = eta[5];
         const float eta_d6 = eta_d[5];
         const float e6 = psi - eta_d6 - t1*floorf(t0*(psi - eta_d6 + 3.1415927f));
         const float eta_d_dot1 = eta_d_dot[0];
@@ -1373,14 +1491,9 @@ int rexrov_f32_tau_inertial_integral(const float eta[6], const float nu[6], cons
         const float Lambda_65 = gains->Lambda[34];
         const float Lambda_66 = gains->Lambda[35];
         const float v_ref6 = eta_d_dot6 - Lambda_61*e1 - Lambda_62*e2 - Lambda_63*e3 - Lambda_64*e4 - Lambda_65*e5 - Lambda_66*e6;
-        const float t2 = cosf(psi);
         const float u = nu[0];
         const float t3 = cth*u;
-        const float t4 = sinf(phi);
-        const float t5 = sinf(psi);
         const float t6 = t4*t5;
-        const float t7 = sinf(theta);
-        const float t8 = cosf(phi);
         const float t9 = t2*t8;
         const float t10 = t6 + t7*t9;
         const float t11 = t2*t4;

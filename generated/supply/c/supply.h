@@ -118,7 +118,7 @@ typedef struct {
  *   out[9] (output): 3x3 matrix, row-major; maps {b} velocities to {n} rates; dimensionless
  *
  * Returns SUPPLY_OK, SUPPLY_ERR_NULL, SUPPLY_ERR_NONFINITE, SUPPLY_ERR_RANGE.
- * Cost after CSE: 0 add/sub, 0 mul, 0 div, 2 libm calls.
+ * Cost after CSE: 0 add/sub, 0 mul, 0 div, 2 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int supply_J(const double eta[3], double out[9]);
 
@@ -129,7 +129,7 @@ int supply_J(const double eta[3], double out[9]);
  *   out[9] (output): 3x3 matrix, row-major; {b}; kg, kg m, kg m^2
  *
  * Returns SUPPLY_OK, SUPPLY_ERR_NULL.
- * Cost after CSE: 0 add/sub, 0 mul, 0 div, 0 libm calls.
+ * Cost after CSE: 0 add/sub, 0 mul, 0 div, 0 elementary functions.
  */
 int supply_mass_matrix(double out[9]);
 
@@ -141,7 +141,7 @@ int supply_mass_matrix(double out[9]);
  *   out[9] (output): 3x3 matrix, row-major; {b}; C nu is in N and N m
  *
  * Returns SUPPLY_OK, SUPPLY_ERR_NULL, SUPPLY_ERR_NONFINITE, SUPPLY_ERR_RANGE.
- * Cost after CSE: 1 add/sub, 3 mul, 0 div, 0 libm calls.
+ * Cost after CSE: 1 add/sub, 3 mul, 0 div, 0 elementary functions.
  */
 int supply_coriolis(const double nu[3], double out[9]);
 
@@ -153,7 +153,7 @@ int supply_coriolis(const double nu[3], double out[9]);
  *   out[9] (output): 3x3 matrix, row-major; {b}; D nu is in N and N m
  *
  * Returns SUPPLY_OK, SUPPLY_ERR_NULL, SUPPLY_ERR_NONFINITE, SUPPLY_ERR_RANGE.
- * Cost after CSE: 0 add/sub, 0 mul, 0 div, 0 libm calls.
+ * Cost after CSE: 0 add/sub, 0 mul, 0 div, 0 elementary functions.
  */
 int supply_damping(const double nu[3], double out[9]);
 
@@ -165,7 +165,7 @@ int supply_damping(const double nu[3], double out[9]);
  *   out[3] (output): vector of 3; {b}; N and N m
  *
  * Returns SUPPLY_OK, SUPPLY_ERR_NULL, SUPPLY_ERR_NONFINITE, SUPPLY_ERR_RANGE.
- * Cost after CSE: 0 add/sub, 0 mul, 0 div, 0 libm calls.
+ * Cost after CSE: 0 add/sub, 0 mul, 0 div, 0 elementary functions.
  */
 int supply_restoring(const double eta[3], double out[3]);
 
@@ -179,7 +179,7 @@ int supply_restoring(const double eta[3], double out[3]);
  *   out[6] (output): vector of 6; eta_dot in {n} (m/s, rad/s), p_b_dot in {b} (N, N m)
  *
  * Returns SUPPLY_OK, SUPPLY_ERR_NULL, SUPPLY_ERR_NONFINITE, SUPPLY_ERR_RANGE.
- * Cost after CSE: 15 add/sub, 18 mul, 0 div, 2 libm calls.
+ * Cost after CSE: 15 add/sub, 18 mul, 0 div, 2 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int supply_f_body(const double eta[3], const double p_b[3], const double tau[3], double out[6]);
 
@@ -198,7 +198,7 @@ int supply_f_body(const double eta[3], const double p_b[3], const double tau[3],
  *   tau[3] (output): vector of 3; body-frame force and moment tau in {b}; N and N m
  *
  * Returns SUPPLY_OK, SUPPLY_ERR_NULL, SUPPLY_ERR_NONFINITE, SUPPLY_ERR_RANGE.
- * Cost after CSE: 70 add/sub, 71 mul, 0 div, 3 libm calls.
+ * Cost after CSE: 70 add/sub, 71 mul, 0 div, 3 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int supply_tau_body(const double eta[3], const double nu[3], const double eta_d[3], const double eta_d_dot[3], const double eta_d_ddot[3], const supply_gains_t *gains, double tau[3]);
 
@@ -217,7 +217,7 @@ int supply_tau_body(const double eta[3], const double nu[3], const double eta_d[
  *   tau[3] (output): vector of 3; body-frame force and moment tau in {b}; N and N m
  *
  * Returns SUPPLY_OK, SUPPLY_ERR_NULL, SUPPLY_ERR_NONFINITE, SUPPLY_ERR_RANGE.
- * Cost after CSE: 70 add/sub, 71 mul, 0 div, 3 libm calls.
+ * Cost after CSE: 70 add/sub, 71 mul, 0 div, 3 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int supply_tau_inertial(const double eta[3], const double nu[3], const double eta_d[3], const double eta_d_dot[3], const double eta_d_ddot[3], const supply_gains_t *gains, double tau[3]);
 
@@ -239,7 +239,7 @@ int supply_tau_inertial(const double eta[3], const double nu[3], const double et
  *   z_dot[3] (output): vector of 3; integrator rate z_dot = J(eta) nu - eta_d_dot + Lambda eta~ in {n}; m/s and rad/s
  *
  * Returns SUPPLY_OK, SUPPLY_ERR_NULL, SUPPLY_ERR_NONFINITE, SUPPLY_ERR_RANGE.
- * Cost after CSE: 85 add/sub, 85 mul, 0 div, 3 libm calls.
+ * Cost after CSE: 85 add/sub, 85 mul, 0 div, 3 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int supply_tau_body_integral(const double eta[3], const double nu[3], const double eta_d[3], const double eta_d_dot[3], const double eta_d_ddot[3], const double z[3], const supply_integral_gains_t *gains, double tau[3], double z_dot[3]);
 
@@ -261,7 +261,7 @@ int supply_tau_body_integral(const double eta[3], const double nu[3], const doub
  *   z_dot[3] (output): vector of 3; integrator rate z_dot = J(eta) nu - eta_d_dot + Lambda eta~ in {n}; m/s and rad/s
  *
  * Returns SUPPLY_OK, SUPPLY_ERR_NULL, SUPPLY_ERR_NONFINITE, SUPPLY_ERR_RANGE.
- * Cost after CSE: 85 add/sub, 85 mul, 0 div, 3 libm calls.
+ * Cost after CSE: 85 add/sub, 85 mul, 0 div, 3 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int supply_tau_inertial_integral(const double eta[3], const double nu[3], const double eta_d[3], const double eta_d_dot[3], const double eta_d_ddot[3], const double z[3], const supply_integral_gains_t *gains, double tau[3], double z_dot[3]);
 

@@ -38,6 +38,98 @@ static int supply_analysis_finite_(const double *x, size_t n)
     return 1;
 }
 
+/* sin(j h) and cos(j h), h = 2 pi / 64, j = 0 .. 63: the table of supply_analysis_sincos_ */
+static const double supply_analysis_sincos_table_[64][2] = {
+    {0.0, 1.0},
+    {0.0980171403295606, 0.9951847266721969},
+    {0.19509032201612828, 0.9807852804032304},
+    {0.2902846772544624, 0.9569403357322088},
+    {0.3826834323650898, 0.9238795325112867},
+    {0.47139673682599764, 0.881921264348355},
+    {0.5555702330196022, 0.8314696123025452},
+    {0.6343932841636455, 0.773010453362737},
+    {0.7071067811865476, 0.7071067811865476},
+    {0.773010453362737, 0.6343932841636455},
+    {0.8314696123025452, 0.5555702330196022},
+    {0.881921264348355, 0.47139673682599764},
+    {0.9238795325112867, 0.3826834323650898},
+    {0.9569403357322088, 0.2902846772544624},
+    {0.9807852804032304, 0.19509032201612828},
+    {0.9951847266721969, 0.0980171403295606},
+    {1.0, 0.0},
+    {0.9951847266721969, -0.0980171403295606},
+    {0.9807852804032304, -0.19509032201612828},
+    {0.9569403357322088, -0.2902846772544624},
+    {0.9238795325112867, -0.3826834323650898},
+    {0.881921264348355, -0.47139673682599764},
+    {0.8314696123025452, -0.5555702330196022},
+    {0.773010453362737, -0.6343932841636455},
+    {0.7071067811865476, -0.7071067811865476},
+    {0.6343932841636455, -0.773010453362737},
+    {0.5555702330196022, -0.8314696123025452},
+    {0.47139673682599764, -0.881921264348355},
+    {0.3826834323650898, -0.9238795325112867},
+    {0.2902846772544624, -0.9569403357322088},
+    {0.19509032201612828, -0.9807852804032304},
+    {0.0980171403295606, -0.9951847266721969},
+    {0.0, -1.0},
+    {-0.0980171403295606, -0.9951847266721969},
+    {-0.19509032201612828, -0.9807852804032304},
+    {-0.2902846772544624, -0.9569403357322088},
+    {-0.3826834323650898, -0.9238795325112867},
+    {-0.47139673682599764, -0.881921264348355},
+    {-0.5555702330196022, -0.8314696123025452},
+    {-0.6343932841636455, -0.773010453362737},
+    {-0.7071067811865476, -0.7071067811865476},
+    {-0.773010453362737, -0.6343932841636455},
+    {-0.8314696123025452, -0.5555702330196022},
+    {-0.881921264348355, -0.47139673682599764},
+    {-0.9238795325112867, -0.3826834323650898},
+    {-0.9569403357322088, -0.2902846772544624},
+    {-0.9807852804032304, -0.19509032201612828},
+    {-0.9951847266721969, -0.0980171403295606},
+    {-1.0, 0.0},
+    {-0.9951847266721969, 0.0980171403295606},
+    {-0.9807852804032304, 0.19509032201612828},
+    {-0.9569403357322088, 0.2902846772544624},
+    {-0.9238795325112867, 0.3826834323650898},
+    {-0.881921264348355, 0.47139673682599764},
+    {-0.8314696123025452, 0.5555702330196022},
+    {-0.773010453362737, 0.6343932841636455},
+    {-0.7071067811865476, 0.7071067811865476},
+    {-0.6343932841636455, 0.773010453362737},
+    {-0.5555702330196022, 0.8314696123025452},
+    {-0.47139673682599764, 0.881921264348355},
+    {-0.3826834323650898, 0.9238795325112867},
+    {-0.2902846772544624, 0.9569403357322088},
+    {-0.19509032201612828, 0.9807852804032304},
+    {-0.0980171403295606, 0.9951847266721969}
+};
+
+/*
+ * *s = sin(x), *c = cos(x) (docs/codegen.md, "Sine and cosine"). For |x| <= 1600: x = k h + r with k the
+ * integer nearest to x/h and h = 0.09817477042452083 + 1.6020900947441083e-13 + 2.4659713541020034e-25
+ * (k times each of the first 2 pieces is exact for |k| < 2^14), minimax polynomials for sin r and
+ * cos r - 1 on |r| <= h/2, and the table entry j = k mod 64. Otherwise (huge angles, NaN, +-inf) libm's sin and cos.
+ */
+static inline void supply_analysis_sincos_(double x, double *s, double *c)
+{
+    if (!(fabs(x) <= 1600.0)) {
+        *s = sin(x);
+        *c = cos(x);
+    } else {
+        const int k = (int)(x*10.185916357881302 + 16384.5) - 16384;
+        const double kf = (double)k;
+        const double r = x - kf*0.09817477042452083 - kf*1.6020900947441083e-13 - kf*2.4659713541020034e-25;
+        const double z = r*r;
+        const double sr = r + r*z*(-0.16666666666665958 + z*(0.008333333315517581 + z*(-0.00019839994368132843)));
+        const double cm = z*(-0.5 + z*(0.04166666658349882 + z*(-0.0013887957445921422)));
+        const double *t = supply_analysis_sincos_table_[(unsigned int)k & 63u];
+        *s = t[0] + (t[0]*cm + t[1]*sr);
+        *c = t[1] + (t[1]*cm - t[0]*sr);
+    }
+}
+
 int supply_J_inv(const double eta[3], double out[9])
 {
     if (out == NULL) {
@@ -54,8 +146,9 @@ int supply_J_inv(const double eta[3], double out[9])
     }
     {
         const double psi = eta[2];
-        const double t0 = cos(psi);
-        const double t1 = sin(psi);
+        double t1;
+        double t0;
+        supply_analysis_sincos_(psi, &t1, &t0);
         double res[9];
         res[0] = t0;
         res[1] = t1;
@@ -119,9 +212,10 @@ int supply_M_eta(const double eta[3], double out[9])
     }
     {
         const double psi = eta[2];
-        const double t0 = sin(psi);
+        double t0;
+        double t2;
+        supply_analysis_sincos_(psi, &t0, &t2);
         const double t1 = t0*t0;
-        const double t2 = cos(psi);
         const double t3 = t2*t2;
         const double t4 = -4576800.0*t0*t2;
         const double t5 = 34015680.0*t0;
@@ -162,8 +256,9 @@ int supply_M_eta_dot(const double eta[3], const double eta_dot[3], double out[9]
     }
     {
         const double psi = eta[2];
-        const double t0 = cos(psi);
-        const double t1 = sin(psi);
+        double t1;
+        double t0;
+        supply_analysis_sincos_(psi, &t1, &t0);
         const double psi_dot = eta_dot[2];
         const double t2 = 9153600.0*psi_dot*t0*t1;
         const double t3 = 4576800.0*psi_dot;
@@ -207,8 +302,9 @@ int supply_C_eta(const double eta[3], const double eta_dot[3], double out[9])
     }
     {
         const double psi = eta[2];
-        const double t0 = cos(psi);
-        const double t1 = sin(psi);
+        double t1;
+        double t0;
+        supply_analysis_sincos_(psi, &t1, &t0);
         const double x_dot = eta_dot[0];
         const double y_dot = eta_dot[1];
         const double u = t0*x_dot + t1*y_dot;
@@ -258,8 +354,9 @@ int supply_D_eta(const double eta[3], const double eta_dot[3], double out[9])
     }
     {
         const double psi = eta[2];
-        const double t0 = cos(psi);
-        const double t1 = sin(psi);
+        double t1;
+        double t0;
+        supply_analysis_sincos_(psi, &t1, &t0);
         const double t2 = t1*t1;
         const double t3 = t0*t0;
         const double t4 = -177607.88*t0*t1;
@@ -328,8 +425,9 @@ int supply_S_L_christoffel(const double eta[3], const double eta_dot[3], double 
     }
     {
         const double psi = eta[2];
-        const double t0 = cos(psi);
-        const double t1 = sin(psi);
+        double t1;
+        double t0;
+        supply_analysis_sincos_(psi, &t1, &t0);
         const double x_dot = eta_dot[0];
         const double y_dot = eta_dot[1];
         const double u = t0*x_dot + t1*y_dot;
@@ -375,8 +473,9 @@ int supply_S_L_alt(const double eta[3], const double eta_dot[3], double out[9])
     }
     {
         const double psi = eta[2];
-        const double t0 = cos(psi);
-        const double t1 = sin(psi);
+        double t1;
+        double t0;
+        supply_analysis_sincos_(psi, &t1, &t0);
         const double x_dot = eta_dot[0];
         const double y_dot = eta_dot[1];
         const double u = t0*x_dot + t1*y_dot;
@@ -427,8 +526,9 @@ int supply_L(const double eta[3], const double p[3], double out[9])
     }
     {
         const double psi = eta[2];
-        const double t0 = cos(psi);
-        const double t1 = sin(psi);
+        double t1;
+        double t0;
+        supply_analysis_sincos_(psi, &t1, &t0);
         const double p_n1 = p[0];
         const double p_n2 = p[1];
         const double t2 = p_n1*t0 + p_n2*t1;
@@ -484,8 +584,9 @@ int supply_E(const double eta[3], const double p[3], double out[9])
     }
     {
         const double psi = eta[2];
-        const double t0 = cos(psi);
-        const double t1 = sin(psi);
+        double t1;
+        double t0;
+        supply_analysis_sincos_(psi, &t1, &t0);
         const double p_n1 = p[0];
         const double p_n2 = p[1];
         const double p_b1 = p_n1*t0 + p_n2*t1;
@@ -534,8 +635,9 @@ int supply_S_H(const double eta[3], const double p[3], double out[9])
     }
     {
         const double psi = eta[2];
-        const double t0 = cos(psi);
-        const double t1 = sin(psi);
+        double t1;
+        double t0;
+        supply_analysis_sincos_(psi, &t1, &t0);
         const double p_n1 = p[0];
         const double p_n2 = p[1];
         const double p_b1 = p_n1*t0 + p_n2*t1;
@@ -584,8 +686,9 @@ int supply_D_H(const double eta[3], const double p[3], double out[9])
     }
     {
         const double psi = eta[2];
-        const double t0 = cos(psi);
-        const double t1 = sin(psi);
+        double t1;
+        double t0;
+        supply_analysis_sincos_(psi, &t1, &t0);
         const double t2 = t1*t1;
         const double t3 = t0*t0;
         const double t4 = -177607.88*t0*t1;
@@ -655,8 +758,9 @@ int supply_H_inertial(const double eta[3], const double p[3], double out[1])
     }
     {
         const double psi = eta[2];
-        const double t0 = cos(psi);
-        const double t1 = sin(psi);
+        double t1;
+        double t0;
+        supply_analysis_sincos_(psi, &t1, &t0);
         const double p_n1 = p[0];
         const double p_n2 = p[1];
         const double p_b1 = p_n1*t0 + p_n2*t1;
@@ -690,8 +794,9 @@ int supply_f_inertial(const double eta[3], const double p[3], const double tau[3
     }
     {
         const double psi = eta[2];
-        const double t0 = cos(psi);
-        const double t1 = sin(psi);
+        double t1;
+        double t0;
+        supply_analysis_sincos_(psi, &t1, &t0);
         const double p_n1 = p[0];
         const double p_n2 = p[1];
         const double t2 = p_n1*t0 + p_n2*t1;

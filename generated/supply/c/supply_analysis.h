@@ -35,7 +35,7 @@ extern "C" {
  *   out[9] (output): 3x3 matrix, row-major; maps {n} rates to {b} velocities; dimensionless
  *
  * Returns SUPPLY_OK, SUPPLY_ERR_NULL, SUPPLY_ERR_NONFINITE, SUPPLY_ERR_RANGE.
- * Cost after CSE: 0 add/sub, 0 mul, 0 div, 2 libm calls.
+ * Cost after CSE: 0 add/sub, 0 mul, 0 div, 2 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int supply_J_inv(const double eta[3], double out[9]);
 
@@ -47,7 +47,7 @@ int supply_J_inv(const double eta[3], double out[9]);
  *   out[1] (output): scalar; J (joule)
  *
  * Returns SUPPLY_OK, SUPPLY_ERR_NULL, SUPPLY_ERR_NONFINITE, SUPPLY_ERR_RANGE.
- * Cost after CSE: 0 add/sub, 0 mul, 0 div, 0 libm calls.
+ * Cost after CSE: 0 add/sub, 0 mul, 0 div, 0 elementary functions.
  */
 int supply_potential(const double eta[3], double out[1]);
 
@@ -59,7 +59,7 @@ int supply_potential(const double eta[3], double out[1]);
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
  * Returns SUPPLY_OK, SUPPLY_ERR_NULL, SUPPLY_ERR_NONFINITE, SUPPLY_ERR_RANGE.
- * Cost after CSE: 2 add/sub, 10 mul, 0 div, 2 libm calls.
+ * Cost after CSE: 2 add/sub, 10 mul, 0 div, 2 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int supply_M_eta(const double eta[3], double out[9]);
 
@@ -72,7 +72,7 @@ int supply_M_eta(const double eta[3], double out[9]);
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
  * Returns SUPPLY_OK, SUPPLY_ERR_NULL, SUPPLY_ERR_NONFINITE, SUPPLY_ERR_RANGE.
- * Cost after CSE: 1 add/sub, 11 mul, 0 div, 2 libm calls.
+ * Cost after CSE: 1 add/sub, 11 mul, 0 div, 2 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int supply_M_eta_dot(const double eta[3], const double eta_dot[3], double out[9]);
 
@@ -85,7 +85,7 @@ int supply_M_eta_dot(const double eta[3], const double eta_dot[3], double out[9]
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
  * Returns SUPPLY_OK, SUPPLY_ERR_NULL, SUPPLY_ERR_NONFINITE, SUPPLY_ERR_RANGE.
- * Cost after CSE: 9 add/sub, 25 mul, 0 div, 2 libm calls.
+ * Cost after CSE: 9 add/sub, 25 mul, 0 div, 2 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int supply_C_eta(const double eta[3], const double eta_dot[3], double out[9]);
 
@@ -98,7 +98,7 @@ int supply_C_eta(const double eta[3], const double eta_dot[3], double out[9]);
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
  * Returns SUPPLY_OK, SUPPLY_ERR_NULL, SUPPLY_ERR_NONFINITE, SUPPLY_ERR_RANGE.
- * Cost after CSE: 2 add/sub, 12 mul, 0 div, 2 libm calls.
+ * Cost after CSE: 2 add/sub, 12 mul, 0 div, 2 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int supply_D_eta(const double eta[3], const double eta_dot[3], double out[9]);
 
@@ -110,7 +110,7 @@ int supply_D_eta(const double eta[3], const double eta_dot[3], double out[9]);
  *   out[3] (output): vector of 3; {n} coordinates eta; N and N m per rad
  *
  * Returns SUPPLY_OK, SUPPLY_ERR_NULL, SUPPLY_ERR_NONFINITE, SUPPLY_ERR_RANGE.
- * Cost after CSE: 0 add/sub, 0 mul, 0 div, 0 libm calls.
+ * Cost after CSE: 0 add/sub, 0 mul, 0 div, 0 elementary functions.
  */
 int supply_g_eta(const double eta[3], double out[3]);
 
@@ -123,7 +123,7 @@ int supply_g_eta(const double eta[3], double out[3]);
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
  * Returns SUPPLY_OK, SUPPLY_ERR_NULL, SUPPLY_ERR_NONFINITE, SUPPLY_ERR_RANGE.
- * Cost after CSE: 5 add/sub, 11 mul, 0 div, 2 libm calls.
+ * Cost after CSE: 5 add/sub, 11 mul, 0 div, 2 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int supply_S_L_christoffel(const double eta[3], const double eta_dot[3], double out[9]);
 
@@ -136,7 +136,7 @@ int supply_S_L_christoffel(const double eta[3], const double eta_dot[3], double 
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
  * Returns SUPPLY_OK, SUPPLY_ERR_NULL, SUPPLY_ERR_NONFINITE, SUPPLY_ERR_RANGE.
- * Cost after CSE: 11 add/sub, 21 mul, 0 div, 2 libm calls.
+ * Cost after CSE: 11 add/sub, 21 mul, 0 div, 2 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int supply_S_L_alt(const double eta[3], const double eta_dot[3], double out[9]);
 
@@ -149,7 +149,7 @@ int supply_S_L_alt(const double eta[3], const double eta_dot[3], double out[9]);
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
  * Returns SUPPLY_OK, SUPPLY_ERR_NULL, SUPPLY_ERR_NONFINITE, SUPPLY_ERR_RANGE.
- * Cost after CSE: 20 add/sub, 32 mul, 0 div, 2 libm calls.
+ * Cost after CSE: 20 add/sub, 32 mul, 0 div, 2 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int supply_L(const double eta[3], const double p[3], double out[9]);
 
@@ -162,7 +162,7 @@ int supply_L(const double eta[3], const double p[3], double out[9]);
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
  * Returns SUPPLY_OK, SUPPLY_ERR_NULL, SUPPLY_ERR_NONFINITE, SUPPLY_ERR_RANGE.
- * Cost after CSE: 10 add/sub, 24 mul, 0 div, 2 libm calls.
+ * Cost after CSE: 10 add/sub, 24 mul, 0 div, 2 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int supply_E(const double eta[3], const double p[3], double out[9]);
 
@@ -175,7 +175,7 @@ int supply_E(const double eta[3], const double p[3], double out[9]);
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
  * Returns SUPPLY_OK, SUPPLY_ERR_NULL, SUPPLY_ERR_NONFINITE, SUPPLY_ERR_RANGE.
- * Cost after CSE: 9 add/sub, 18 mul, 0 div, 2 libm calls.
+ * Cost after CSE: 9 add/sub, 18 mul, 0 div, 2 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int supply_S_H(const double eta[3], const double p[3], double out[9]);
 
@@ -188,7 +188,7 @@ int supply_S_H(const double eta[3], const double p[3], double out[9]);
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
  * Returns SUPPLY_OK, SUPPLY_ERR_NULL, SUPPLY_ERR_NONFINITE, SUPPLY_ERR_RANGE.
- * Cost after CSE: 2 add/sub, 12 mul, 0 div, 2 libm calls.
+ * Cost after CSE: 2 add/sub, 12 mul, 0 div, 2 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int supply_D_H(const double eta[3], const double p[3], double out[9]);
 
@@ -201,7 +201,7 @@ int supply_D_H(const double eta[3], const double p[3], double out[9]);
  *   out[1] (output): scalar; J (joule)
  *
  * Returns SUPPLY_OK, SUPPLY_ERR_NULL, SUPPLY_ERR_NONFINITE, SUPPLY_ERR_RANGE.
- * Cost after CSE: 4 add/sub, 10 mul, 0 div, 0 libm calls.
+ * Cost after CSE: 4 add/sub, 10 mul, 0 div, 0 elementary functions.
  */
 int supply_H_body(const double eta[3], const double p_b[3], double out[1]);
 
@@ -214,7 +214,7 @@ int supply_H_body(const double eta[3], const double p_b[3], double out[1]);
  *   out[1] (output): scalar; J (joule)
  *
  * Returns SUPPLY_OK, SUPPLY_ERR_NULL, SUPPLY_ERR_NONFINITE, SUPPLY_ERR_RANGE.
- * Cost after CSE: 6 add/sub, 14 mul, 0 div, 2 libm calls.
+ * Cost after CSE: 6 add/sub, 14 mul, 0 div, 2 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int supply_H_inertial(const double eta[3], const double p[3], double out[1]);
 
@@ -228,7 +228,7 @@ int supply_H_inertial(const double eta[3], const double p[3], double out[1]);
  *   out[6] (output): vector of 6; eta_dot and p_dot in {n} coordinates
  *
  * Returns SUPPLY_OK, SUPPLY_ERR_NULL, SUPPLY_ERR_NONFINITE, SUPPLY_ERR_RANGE.
- * Cost after CSE: 35 add/sub, 53 mul, 0 div, 2 libm calls.
+ * Cost after CSE: 35 add/sub, 53 mul, 0 div, 2 elementary functions (sin and cos of each angle from one inline sincos helper).
  */
 int supply_f_inertial(const double eta[3], const double p[3], const double tau[3], double out[6]);
 
