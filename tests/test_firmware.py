@@ -102,9 +102,10 @@ def test_firmware_float_elf_has_no_soft_double_helper(results, vessel, tmp_path)
 
 @pytest.mark.parametrize("vessel", VESSELS)
 def test_firmware_library_objects_hold_code_only(results, vessel):
-    """No .data or .bss in any library, and no .rodata except the control allocator's constant tables (facets, B, the
-    stage-1 factor, the limits) in the lean libraries of a craft with thrusters: the per-function .text of
-    docs/firmware.md is the whole footprint, with those tables beside it (docs/firmware.md, "The control allocator")."""
+    """No .data or .bss in any library, and no .rodata except the sine-cosine helper's table (in every library whose
+    functions take an angle) and the control allocator's constant tables (facets, B, the stage-1 factor, the limits)
+    in the lean libraries of a craft with thrusters: the per-function .text of docs/firmware.md is the whole
+    footprint, with those tables beside it (docs/firmware.md, "Code and stack size", "The control allocator")."""
     objdir = results[vessel].elf.parent
     allocator = m4f.has_allocator(vessel, GENERATED)
     lean = {vessel, f"{vessel}_f32"}
@@ -112,13 +113,19 @@ def test_firmware_library_objects_hold_code_only(results, vessel):
         obj = objdir / f"{stem}.o"
         out = run(["arm-none-eabi-size", "-A", str(obj)]).stdout
         writable = [line for line in out.splitlines() if re.match(r"^\.(data|bss)\S*\s+[1-9]", line)]
-        rodata = [line for line in out.splitlines() if re.match(r"^\.rodata\S*\s+[1-9]", line)]
         assert not writable, writable
-        assert bool(rodata) == (allocator and stem in lean), (stem, rodata)
-        if rodata:
-            syms = run(["arm-none-eabi-nm", "--size-sort", str(obj)]).stdout.split("\n")
-            tables = [line for line in syms if re.search(r" [rR] ", line)]
-            assert tables and all("_alloc_" in line for line in tables), tables
+        syms = run(["arm-none-eabi-nm", "--size-sort", str(obj)]).stdout.split("\n")
+        tables = {line.split()[-1]: int(line.split()[0], 16) for line in syms if re.search(r" [rR] ", line)}
+        sincos = f"{stem}_sincos_table_"
+        scalar = 4 if stem.endswith("_f32") else 8
+        expect_sincos = f"{stem}_sincos_(" in (GENERATED / vessel / "c" / f"{stem}.c").read_text()
+        assert (sincos in tables) == expect_sincos, (stem, sorted(tables))
+        if expect_sincos:
+            assert tables.pop(sincos) == 64 * 2 * scalar
+        assert bool(tables) == (allocator and stem in lean), (stem, sorted(tables))
+        assert all("_alloc_" in t for t in tables), tables
+        rodata = sum(int(line.split()[1]) for line in out.splitlines() if re.match(r"^\.rodata\S*\s+[1-9]", line))
+        assert rodata == sum(tables.values()) + (64 * 2 * scalar if expect_sincos else 0), (stem, out)
         assert sum(sizes.section_sizes(obj).values()) > 1000
 
 

@@ -67,15 +67,17 @@ def test_pil_scenario_turns_the_heading_by_more_than_90_degrees():
 
 
 def test_pil_target_really_runs_float_and_the_host_double(tmp_path):
-    """The comparisons compare something: target and host float differ (libm), by far less than TOLERANCE; target
-    and host double differ by more than that (float against double), within the reference filter's bound."""
+    """The comparisons compare something: target and host double differ by more than ten times TOLERANCE (float
+    against double), within the reference filter's bound, while target and host float agree within a tenth of it
+    (they run the same C, sine and cosine included: docs/codegen.md, "Sine and cosine"); the planted defects below
+    make the float comparison fail."""
     _require_tools()
     rows = pil.check_craft("open_frame_uuv", GENERATED, tmp_path)
     assert all(r.passed for r in rows), [r.line() for r in rows]
     tol = pil.TOLERANCE["position"], pil.TOLERANCE["angle"]
     for r in rows:
         same, state, ref = _deviations(r.detail)
-        assert 0.0 < same[0] < 0.1 * tol[0] and 0.0 < same[1] < 0.1 * tol[1], r.detail
+        assert 0.0 <= same[0] < 0.1 * tol[0] and 0.0 <= same[1] < 0.1 * tol[1], r.detail
         assert state[0] > 10 * tol[0] and ref[0] > 10 * tol[0], r.detail
     nm = subprocess.run(["arm-none-eabi-nm", str(tmp_path / "open_frame_uuv" / "m4f" / "pil_open_frame_uuv.elf")], capture_output=True, text=True).stdout
     for fn in ("open_frame_uuv_f32_reference_step", "open_frame_uuv_f32_tau_body", "open_frame_uuv_f32_tau_inertial", "open_frame_uuv_f_body"):
