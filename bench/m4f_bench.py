@@ -38,6 +38,7 @@ from pathlib import Path
 
 import casadi as ca
 import numpy as np
+from marine_ph.codegen.sincos import FLOAT_DESIGN
 
 from bench.c_bench import GAINS, INPUTS, SF_FILES, SF_NAMES, out_shape
 from bench.casadi_peer import FUNCTIONS
@@ -447,6 +448,12 @@ class Static:
     calls: dict[str, int]
     vdiv: int
     vsqrt: int
+    fallback: dict[str, int] = field(default_factory=dict)  # ours: call sites of OURS_FALLBACK, not priced
+
+
+#: ours' calls to these are the inline sine and cosine's fallback for |x| above its bound (docs/codegen.md, "Sine and
+#: cosine"), a branch the test vectors never take: listed apart from the helper calls and not priced.
+OURS_FALLBACK = frozenset({"sinf", "cosf"})
 
 
 def static_profile(b: Build) -> dict[tuple[str, str], Static]:
@@ -486,7 +493,8 @@ def static_profile(b: Build) -> dict[tuple[str, str], Static]:
                         else:
                             calls[target] = calls.get(target, 0) + 1
             stack = sum(v for k, v in frames.items() if any(_frame_of(k, s) for s in seen))
-            res[impl, fn] = Static(seen, sum(sizes.get(s, 0) for s in seen), stack, calls, vdiv, vsqrt)
+            fallback = {h: calls.pop(h) for h in sorted(OURS_FALLBACK & calls.keys())} if impl == "ours" else {}
+            res[impl, fn] = Static(seen, sum(sizes.get(s, 0) for s in seen), stack, calls, vdiv, vsqrt, fallback)
     return res
 
 
@@ -659,7 +667,9 @@ def section(results: list[Result], quick: bool = False) -> list[str]:
         "Instructions per call of the libm and libgcc helpers on the target (the same count, on 8 arguments in [-2.4, 3.1]; "
         "newlib 3.3's libm): " + ", ".join(f"`{k}` {v:.0f}" for k, v in h.items()) + ". The calls each function makes "
         "(call sites in its disassembly, `arm-none-eabi-objdump -d`, straight-line code: one site is one call per "
-        "evaluation), priced by those counts: the estimated instructions spent in helpers, and its share of the measured "
+        "evaluation; ours' `sinf` and `cosf` sites are the fallback of its inline sine and cosine for angles beyond "
+        f"{FLOAT_DESIGN.bound} rad, which the test vectors never take: listed in brackets, not priced), priced by those counts: the "
+        "estimated instructions spent in helpers, and its share of the measured "
         "count. A rough estimate: a helper's cost depends on its argument (sin and cos of a small angle skip the range "
         "reduction), so the share exceeds 100 % where the actual arguments are cheaper than the sample ones; "
         "VDIV/VSQRT: the division and square root instructions in the function's own code.\n"
@@ -672,7 +682,8 @@ def section(results: list[Result], quick: bool = False) -> list[str]:
                 st = r.static[i, fn]
                 est = helper_instructions(r, i, fn)
                 add(
-                    f"| {r.vessel} | {fn} | {LABELS[i]} | {_fmt_calls(st.calls)} | {est:.0f} | {100 * est / r.instructions[f'{i} {fn}']:.0f} % | "
+                    f"| {r.vessel} | {fn} | {LABELS[i]} | {_fmt_calls(st.calls)}{f' ({_fmt_calls(st.fallback)})' if st.fallback else ''} | "
+                    f"{est:.0f} | {100 * est / r.instructions[f'{i} {fn}']:.0f} % | "
                     f"{st.vdiv}, {st.vsqrt} |"
                 )
     add("")
@@ -702,7 +713,7 @@ def findings(results: list[Result]) -> str:
             "Its `casadi_real=float` code calls the double `sin`, `cos`, `floor` (and `tan`), with float-to-double conversions "
             f"around them, all in libgcc's software double precision on this FPU: those helpers dominate its count (estimated "
             f"{100 * min(shares):.0f} to {100 * max(shares):.0f} % from the call sites and the helper counts, see above). Ours spends "
-            "its helper instructions in `sinf`, `cosf` and `floorf`, "
+            "its helper instructions in `floorf` (sine and cosine are inline), "
             f"{100 * min(own):.0f} to {100 * max(own):.0f} % by the same estimate, and the rest in VFP "
             "arithmetic and the argument checks."
         )
