@@ -29,11 +29,12 @@ import atexit
 import contextlib
 import dataclasses
 import gc
+import multiprocessing.connection
 import sys
 import tempfile
 import time
 import traceback
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from pathlib import Path
 
 import numpy as np
@@ -136,36 +137,70 @@ def _emit(stream: str, text: str) -> None:
     print(text, file=sys.stderr if stream == "err" else sys.stdout, flush=True)
 
 
-def _codegen(model: Model) -> tuple[dict[str, str | bytes], dict[str, dict[str, int]], float]:
+def _codegen(model: Model, vectors: Callable[[], dict] | None = None) -> tuple[dict[str, str | bytes], dict[str, dict[str, int]], float]:
     from .generate import generate_files, summary
 
     t0 = time.perf_counter()
-    files = generate_files(model)
+    files = generate_files(model, vectors=vectors)
     return files, summary(model), time.perf_counter() - t0
+
+
+class _CodeNotWantedError(Exception):
+    """The parent sent no test vectors: its rows of the catalog failed, so the code is not wanted."""
+
+
+def _received(conn: multiprocessing.connection.Connection) -> Callable[[], dict]:
+    """The test vectors as the parent process sends them through ``conn`` (codegen.generate's ``vectors``)."""
+
+    def receive() -> dict:
+        try:
+            vectors = conn.recv()
+        finally:
+            conn.close()
+        if vectors is None:
+            raise _CodeNotWantedError
+        return vectors
+
+    return receive
+
+
+def _test_vectors(model: Model) -> dict:
+    """The test vectors of ``model``'s generated functions, as the code generation computes them."""
+    from .spec import function_specs
+    from .vectors import compute_vectors
+
+    return compute_vectors(model, function_specs(model))
 
 
 #: The rows of the catalog that the second process of one craft runs beside the code generation (with
 #: ``--jobs`` 2 or more): the integral extension, which shares the least with the other rows, so that the two
-#: processes take about the same time (for a 6-DOF craft, about the code generation plus these rows against
-#: the rest of the catalog and the errata).
+#: processes take about the same time (for a 6-DOF craft, these rows and the code generation but for its
+#: test vectors, against the rest of the catalog, the errata and the test vectors).
 SECOND_LANE_ROWS = identity_rows_integral.ROWS
 
 
-def _second_lane(model: Model, samples: Samples, rows: list[Identity], with_code: bool) -> tuple[list[Result], tuple | None, str | None]:
-    """Catalog ``rows``, then the code (the second process of one craft). The code's failure is kept apart,
-    for the parent to raise only when the catalog passed (a failed catalog skips the code generation)."""
+def _second_lane(
+    model: Model, samples: Samples, rows: list[Identity], with_code: bool, vectors: Callable[[], dict] | None = None
+) -> tuple[list[Result], tuple | None, str | None]:
+    """Catalog ``rows``, then the code (the second process of one craft), its test vectors from ``vectors``. The
+    code's failure is kept apart, for the parent to raise only when the catalog passed (a failed catalog skips
+    the code generation)."""
     results = run_catalog(model, samples, rows)
     if not with_code:
         return results, None, None
     try:
-        return results, _codegen(model), None
+        return results, _codegen(model, vectors), None
+    except _CodeNotWantedError:
+        return results, None, None
     except Exception as err:  # noqa: BLE001 - reported by the parent when the code is wanted
         return results, None, f"{type(err).__name__}: {err}\n\ntraceback of the worker process:\n{traceback.format_exc()}"
 
 
 def _run_vessel(v: Vessel, docs: Path, print_tables: bool, generated: Path | None, log: _Log, lanes: bool) -> _Outcome:
     """Derive, check and, with ``generated``, generate one craft; with ``lanes``, a forked child runs
-    :data:`SECOND_LANE_ROWS` and the code generation while this process runs the other rows and the errata."""
+    :data:`SECOND_LANE_ROWS` and the code generation while this process runs the other rows and the errata,
+    then computes the test vectors (sharing the reduced expressions of the model functions with the catalog)
+    and sends them to the child, which needs them last."""
     t0 = time.perf_counter()
     model = derive(v)
     log.progress(v.name, "derive", f"{v.dof} DOF, {len(model.functions)} functions ({time.perf_counter() - t0:.1f} s)")
@@ -177,13 +212,31 @@ def _run_vessel(v: Vessel, docs: Path, print_tables: bool, generated: Path | Non
         second_ids = {id(r) for r in SECOND_LANE_ROWS}
         mine = [r for r in catalog if id(r) not in second_ids]
         theirs = [r for r in catalog if id(r) in second_ids]
-        second = workers.start(lambda: _second_lane(model, samples, theirs, generated is not None), f"{v.name}: identities and code generation")
+        with_code = generated is not None
+        receiver, sender = workers.channel() if with_code else (None, None)
+
+        def lane() -> tuple[list[Result], tuple | None, str | None]:
+            if sender is not None:
+                sender.close()  # the parent's end
+            return _second_lane(model, samples, theirs, with_code, _received(receiver) if receiver is not None else None)
+
+        second = workers.start(lane, f"{v.name}: identities and code generation")
+        if receiver is not None:
+            receiver.close()  # the child's end
         try:
-            own = iter(run_catalog(model, samples, mine))
+            mine_results = run_catalog(model, samples, mine)
             errata = run_errata(model, samples)
+            if sender is not None:
+                # the code is skipped when a row fails; these rows are known to fail already
+                vectors = _test_vectors(model) if all(r.passed for r in mine_results) else None
+                workers.send(sender, vectors)
         except BaseException:
             second.stop()
             raise
+        finally:
+            if sender is not None:
+                sender.close()
+        own = iter(mine_results)
         other, code, code_error = second.result()
         other_iter = iter(other)
         results = [next(other_iter) if id(r) in second_ids else next(own) for r in catalog]

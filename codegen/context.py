@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable, Iterator, Mapping
 from dataclasses import dataclass
 
 import casadi
@@ -37,7 +38,7 @@ class Context:
     source: str
     programs: tuple[Program, ...]
     ops: dict[str, dict[str, int]]
-    vectors: dict[str, list[Case]]
+    vectors: Mapping[str, list[Case]]
     gains: dict[str, tuple[float, ...]]
     reference: ReferenceParams
     actuation: Actuation | None = None  # thrusters (derivations.actuation); None: no allocator is generated
@@ -91,7 +92,38 @@ def programs(model: Model) -> tuple[Program, ...]:
     return tuple(build_program(s, theta_symbol(s, model.dof)) for s in function_specs(model))
 
 
-def build_context(model: Model, with_vectors: bool = True) -> Context:
+#: A source of the test vectors: called once, when a backend first needs them, it returns what
+#: codegen.vectors.compute_vectors gives for the model's specs (codegen.spec.function_specs, in their order).
+VectorSource = Callable[[], dict[str, list[Case]]]
+
+
+class _LateVectors(Mapping):
+    """The test vectors of a :class:`Context`, taken from a :data:`VectorSource` when first read, so that
+    another process can compute them while the programs are built and printed (codegen.cli)."""
+
+    def __init__(self, source: VectorSource):
+        self._source: VectorSource | None = source
+        self._vectors: dict[str, list[Case]] = {}
+
+    def _load(self) -> dict[str, list[Case]]:
+        if self._source is not None:
+            source, self._source = self._source, None
+            self._vectors = dict(source())
+        return self._vectors
+
+    def __getitem__(self, name: str) -> list[Case]:
+        return self._load()[name]
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self._load())
+
+    def __len__(self) -> int:
+        return len(self._load())
+
+
+def build_context(model: Model, with_vectors: bool = True, vectors: VectorSource | None = None) -> Context:
+    """Programs, operation counts and, ``with_vectors``, the test vectors: computed here, or, with
+    ``vectors``, taken from that source when a backend first reads them."""
     progs = programs(model)
     v = model.vessel
     n = model.dof
@@ -105,7 +137,7 @@ def build_context(model: Model, with_vectors: bool = True) -> Context:
         source=v.source,
         programs=progs,
         ops={p.spec.name: program_ops(p) for p in progs},
-        vectors=compute_vectors(model, [p.spec for p in progs]) if with_vectors else {},
+        vectors=(_LateVectors(vectors) if vectors is not None else compute_vectors(model, [p.spec for p in progs])) if with_vectors else {},
         gains=gains,
         reference=v.reference,
         actuation=act,

@@ -32,7 +32,7 @@ from marine_ph.derivations import Model
 from .backends.c import render as c_backend
 from .backends.casadi import render as casadi_backend
 from .backends.python import render as python_backend
-from .context import GENERATOR_VERSION, Context, build_context
+from .context import GENERATOR_VERSION, Context, VectorSource, build_context
 from .spec import API
 from .templating import render
 from .vectors import to_json
@@ -42,24 +42,30 @@ __all__ = ["API", "GENERATOR_VERSION", "generate_files", "summary"]
 _contexts: dict[int, tuple[Model, Context]] = {}
 
 
-def _context(model: Model, with_vectors: bool) -> Context:
+def _context(model: Model, with_vectors: bool, vectors: VectorSource | None = None) -> Context:
     cached = _contexts.get(id(model))
-    if cached is not None and cached[0] is model and (cached[1].vectors or not with_vectors):
+    if cached is not None and cached[0] is model and (not with_vectors or cached[1].vectors):
         return cached[1]
-    ctx = build_context(model, with_vectors=with_vectors)
+    ctx = build_context(model, with_vectors=with_vectors, vectors=vectors)
     if len(_contexts) >= 4:
         _contexts.clear()
     _contexts[id(model)] = (model, ctx)
     return ctx
 
 
-def generate_files(model: Model) -> dict[str, str | bytes]:
-    """Every generated file of ``model``'s craft: relative path -> content (text or bytes), sorted by path."""
-    ctx = _context(model, with_vectors=True)
+def generate_files(model: Model, vectors: VectorSource | None = None) -> dict[str, str | bytes]:
+    """Every generated file of ``model``'s craft: relative path -> content (text or bytes), sorted by path.
+
+    ``vectors`` (optional): where the test vectors come from, called once when they are first needed
+    (after the programs and every file but the C test program and the vector files are printed); it
+    must return what codegen.vectors.compute_vectors gives for ``codegen.spec.function_specs(model)``.
+    Without it they are computed here. The bytes are the same either way.
+    """
+    ctx = _context(model, with_vectors=True, vectors=vectors)
     files: dict[str, str | bytes] = {}
     files.update(python_backend.files(ctx))
-    files.update(c_backend.files(ctx))
     files.update(casadi_backend.files(ctx))
+    files.update(c_backend.files(ctx))  # the last backend: it reads the test vectors
     files["test_vectors.json"] = to_json(ctx.name, ctx.dof, ctx.generator, [p.spec for p in ctx.programs], ctx.vectors)
     files["README.md"] = render("common", "README.md.j2", ctx=ctx, files=sorted(files))
     return dict(sorted(files.items()))

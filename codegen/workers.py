@@ -122,6 +122,21 @@ class Worker:
             self._value = ("error", "stopped", "")
 
 
+def channel() -> tuple[multiprocessing.connection.Connection, multiprocessing.connection.Connection]:
+    """A one-way pipe (receiving end, sending end) for a parent to send a child something it computes after
+    the fork: create it before :func:`start`, then each process closes the end it does not use."""
+    return multiprocessing.get_context("fork").Pipe(duplex=False)
+
+
+def send(conn: multiprocessing.connection.Connection, value: Any) -> None:
+    """Send ``value`` through ``conn`` (waiting until the child reads it); a child that has already ended
+    (its result says why) is not an error here."""
+    try:
+        conn.send(value)
+    except (BrokenPipeError, ConnectionResetError):
+        pass
+
+
 def start(fn: Callable[[], Any], label: str) -> Worker:
     """Fork a child process that runs ``fn()`` (a function of the parent's state at this moment)."""
     return Worker(fn, label)

@@ -91,8 +91,21 @@ def test_a_failing_row_of_the_second_process_fails_the_run(tmp_path: Path, capsy
     assert "**FAIL**" in (tmp_path / "docs" / "identities" / "open_frame_uuv.md").read_text()
 
 
+def test_a_failing_row_of_the_first_process_stops_the_code_of_the_second(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    # the parent then sends no test vectors: the child ends without code instead of waiting for them
+    bad = identities.Identity("test/fails-in-the-parent", "an identity that does not hold", "test", lambda m, s: (1.0, ""), 1e-9)
+    identities.CATALOG.append(bad)
+    try:
+        assert main(["generate", VESSEL, "--out", str(tmp_path / "gen"), "--docs", str(tmp_path / "docs"), "--jobs", "2"]) == 1
+    finally:
+        identities.CATALOG.remove(bad)
+    captured = capsys.readouterr()
+    assert "FAIL test/fails-in-the-parent" in captured.err and "skipped" in captured.out
+    assert not (tmp_path / "gen").exists()
+
+
 def test_a_code_generation_error_in_the_child_reaches_the_parent(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
-    def broken(model):  # noqa: ANN001, ANN202
+    def broken(model, vectors=None):  # noqa: ANN001, ANN202
         raise RuntimeError("planted code generation failure")
 
     monkeypatch.setattr(cli, "_codegen", broken)
