@@ -21,7 +21,7 @@ import sympy as sp
 from marine_ph.derivations import Model
 from marine_ph.derivations.function import Function
 from marine_ph.derivations.integral import integral_gain
-from marine_ph.derivations.numeric import cse
+from marine_ph.derivations.numeric import cse, lambdify_printer
 
 #: Working precision of the reference, in decimal digits.
 DPS = 40
@@ -33,7 +33,7 @@ _cache: dict[int, tuple[Function, Callable[..., list[mpmath.mpf]]]] = {}
 
 def _mp_lambdify(args: list[sp.Symbol], exprs: list[sp.Expr]) -> Callable[..., list]:
     """The mpmath function of ``exprs``: lambdify's code with its CSE (memoised); no implemented functions, no docstring."""
-    return sp.lambdify(args, exprs, modules="mpmath", cse=cse, use_imps=False, docstring_limit=0)
+    return sp.lambdify(args, exprs, modules="mpmath", printer=lambdify_printer("mpmath"), cse=cse, use_imps=False, docstring_limit=0)
 
 
 def mp_evaluator(fn: Function) -> Callable[[Mapping[str, Sequence[float]]], list[mpmath.mpf]]:
