@@ -49,15 +49,18 @@ from .output import replace_tree, write_atomic
 DEFAULT_VESSELS = "vessels"
 
 
-#: Collector thresholds while deriving and generating (generation 0, 1, 2; Python's default is 700, 10, 10).
-GC_THRESHOLDS = (50_000, 20, 100)
+#: Collector thresholds while deriving and generating (generation 0, 1, 2; Python's default is 700, 10, 10):
+#: 0 for generation 0 turns automatic collection off.
+GC_THRESHOLDS = (0, 20, 100)
 
 
 @contextlib.contextmanager
 def _sympy_workload() -> Iterator[None]:
-    """Fewer garbage collections while SymPy works: a 6-DOF craft allocates millions of short-lived
-    objects beside a large graph of live expressions, which every collection of the older
-    generations traverses again (about a fifth of the CPU time at the default thresholds)."""
+    """No garbage collections while SymPy works: a 6-DOF craft allocates millions of short-lived
+    objects beside a large graph of live expressions, which every collection traverses again (about
+    a fifth of the CPU time at the default thresholds, still about 0.4 s for rexrov at 50 000, 20, 100),
+    while reference cycles are rare in SymPy's trees: without collections rexrov's process peaks at
+    about 235 MB instead of 200 MB."""
     before = gc.get_threshold()
     gc.set_threshold(*GC_THRESHOLDS)
     # At exit, the interpreter's last collection would traverse that graph and SymPy's caches once
@@ -173,10 +176,11 @@ def _test_vectors(model: Model) -> dict:
 
 
 #: The rows of the catalog that the second process of one craft runs beside the code generation (with
-#: ``--jobs`` 2 or more): the integral extension, which shares the least with the other rows, so that the two
-#: processes take about the same time (for a 6-DOF craft, these rows and the code generation but for its
-#: test vectors, against the rest of the catalog, the errata and the test vectors).
-SECOND_LANE_ROWS = identity_rows_integral.ROWS
+#: ``--jobs`` 2 or more): the integral extension, which shares the least with the other rows, and the inertial
+#: law against its composed chain-rule form, which shares nothing with them, so that the two processes take
+#: about the same time (for a 6-DOF craft, these rows and the code generation but for its test vectors,
+#: against the rest of the catalog, the errata and the test vectors).
+SECOND_LANE_ROWS = [*identity_rows_integral.ROWS, *(r for r in CATALOG if r.id == "eq:controlaw1-inertial/structured")]
 
 
 def _second_lane(
