@@ -134,14 +134,33 @@ Then:
   The two processes recompute some reduced expressions that one process shares, so the CPU time of one craft grows by
   about a tenth while its wall time shrinks to the longer of the two processes.
 
-What remains is SymPy's `cse` and printing of the catalog's expression lists and of the 26 programs of the code
-generators, and the symbolic derivation, which runs before the fork. For rexrov the child is the longer process: in one
-process, measured stage by stage, the integral extension's rows take 4.6 s and the code generation 5.8 s, against 6.3 s
-for the other rows and 0.3 s for the errata (derivation 2.1 s and samples 0.7 s before the fork). Moving the
-inertial-frame integral rows to the parent made rexrov slower (13.3 s wall), since both processes then build the
-extended virtual loop. The common subexpressions and the printed order of the operations fix the floating-point
-evaluation, and with it the reported errors (two significant digits of rounding error), so they are kept as they are;
-rexrov, with a full added-mass matrix and quadratic damping, has the largest expressions.
+Then, for the balance of the two processes (profiles of each process of rexrov, and each row run alone in a process of
+its own after the derivation): the child was the longer, integral extension's rows 4.2 to 4.7 s of CPU and code generation
+3.7 to 5.2 s, of which the test vectors 1.6 to 1.9 s, against 6 to 7.5 s for the parent's rows and 0.3 s for the errata.
+Alone, the integral extension's rows take about 2 s more than after the other rows, with which they share SymPy's cache
+(the products of the virtual loop, and the finiteness of each entry that SymPy's matrix product checks); the test vectors
+take about 0.6 s more alone than after the catalog, which has already reduced most of their expression lists.
+
+- The parent computes the test vectors after its rows and sends them to the child (codegen/workers.py `channel`), which
+  reads them last, for the C test program and the vector files; the child also runs the row of the inertial law against
+  its composed chain-rule form (`eq:controlaw1-inertial/structured`, about 1 s, which shares nothing with the other rows).
+  The two processes of rexrov then take about the same CPU time (about 7 s each after the fork, on the loaded machine).
+- lambdify's printers (NumPy for the catalog, mpmath for the 40-digit reference; derivations/numeric.py) keep the order of
+  each sum's terms once sorted: sorting took about 2 s of rexrov's 17 s of CPU in one process, half of it on sums already
+  sorted. The printed code is lambdify's own, character for character (tests/test_numeric.py).
+- The command line turns automatic garbage collection off while it works (the collections still cost about 0.4 s at the
+  raised thresholds and freed little: rexrov's process peaks at about 235 MB instead of 200 MB).
+
+Tried and not kept: skipping the check for infinite entries in SymPy's matrix products halved the derivation (1.7 s to 0.9 s)
+but the same assumption queries then ran later, in both processes, for more CPU time in all; keeping the printed text of
+every sum, product and power saved about 1 % of the function calls; SymPy and mpmath on gmpy2 showed no clear gain.
+
+What remains is SymPy's `cse` (about a third of the CPU time) and printing of the catalog's expression lists and of the 26
+programs of the code generators, the symbolic products of the structured and chain-rule forms, and the symbolic derivation
+with the control samples (about 2.5 s with the start-up of about 0.8 s, before the fork, so in the wall time of both
+processes). The common subexpressions and the printed order of the operations fix the floating-point evaluation, and with it
+the reported errors (two significant digits of rounding error), so they are kept as they are; rexrov, with a full
+added-mass matrix and quadratic damping, has the largest expressions.
 """
 
 
