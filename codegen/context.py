@@ -15,7 +15,8 @@ from marine_ph.derivations.reference_model import dt_max
 from marine_ph.derivations.vessel_types import ReferenceParams
 
 from .allocation import AllocationCase, allocation_cases
-from .printing import count_ops, round_to_bits
+from .extended import block_ops
+from .printing import Extended, count_ops, round_to_bits
 from .program import Program, build_program, theta_symbol
 from .provenance import citation, vessel_file
 from .spec import GAIN_NAMES, function_specs
@@ -74,9 +75,14 @@ class Context:
         return {k: [round_to_bits(mpmath.mpf(v), bits) for v in vals] for k, vals in self.gains.items()}
 
 
-def program_ops(prog: Program) -> dict[str, int]:
+def program_ops(prog: Program, bits: int = 53) -> dict[str, int]:
+    """Arithmetic after CSE; the double-word block (codegen.extended) as its routines' operations."""
     ops = {"add": 0, "mul": 0, "div": 0, "call": 0}
+    if prog.extended is not None:
+        ops = block_ops(prog.extended, bits)
     for _, e in prog.body:
+        if isinstance(e, Extended):
+            continue
         for k, c in count_ops(e).items():
             ops[k] += c
     for e in prog.outputs:

@@ -79,6 +79,8 @@ class ExprPrinter(abc.ABC):
         return f"({text})" if p < prec else text
 
     def _print(self, e: sp.Expr) -> tuple[str, int]:
+        if isinstance(e, Extended):  # a backend without double-word routines prints the plain value
+            return self._print(e.args[0])
         if not e.free_symbols:
             return self._const(e)
         if e.is_Symbol:
@@ -164,6 +166,15 @@ class ExprPrinter(abc.ABC):
         if exp == sp.Rational(-1, 2):
             return f"{self.literal(mpmath.mpf(1))}/{self.call(self.sqrt_name, [self._print(base)[0]])}", _PREC_MUL
         return self.call(self.pow_name, [self._print(base)[0], self._print(exp)[0]]), _PREC_ATOM
+
+
+class Extended(sp.Function):
+    """Marks a body assignment of the double-word block (codegen.extended): its value is its argument.
+
+    The C and NumPy backends evaluate the block in double-word arithmetic and round it once; a printer
+    that meets it elsewhere prints the argument (the CasADi backend). codegen.propagation treats it as its
+    argument: a double-word sum or product of a NaN or an infinity is NaN or infinite.
+    """
 
 
 def count_ops(expr: sp.Expr) -> dict[str, int]:

@@ -21,6 +21,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
+from .extended import Block, block
 from .spec import FunctionSpec
 
 #: The name of the cos(theta) variable of chart functions.
@@ -43,6 +44,7 @@ class Program:
     names: dict[sp.Symbol, str]
     cth: sp.Symbol | None
     used_inputs: frozenset[sp.Symbol]
+    extended: Block | None = None  # the double-word block (codegen.extended), assigned right after cth
 
 
 def _ordered_free(expr: sp.Expr, pool: set[sp.Symbol]) -> list[sp.Symbol]:
@@ -67,9 +69,14 @@ def build_program(spec: FunctionSpec, theta: sp.Symbol | None) -> Program:
     def prep(e: sp.Expr) -> sp.Expr:
         return e.xreplace(subs) if subs else e
 
+    # p_b = J^T p and nu = M^-1 p_b: evaluated in double-word arithmetic by the backends, outside the CSE
+    # (the rest of the function reads them as it reads the inputs)
+    ext = block(spec)
+    if ext is not None:
+        pre.extend(ext.assignments())
     step_syms: list[sp.Symbol] = []
     exprs: list[sp.Expr] = []
-    for syms, ex in fn.steps:
+    for syms, ex in fn.steps[(2 if ext.rotation else 1) if ext is not None else 0 :]:
         step_syms.extend(syms)
         exprs.extend(prep(e) for e in ex)
     n_steps = len(exprs)
@@ -117,7 +124,7 @@ def build_program(spec: FunctionSpec, theta: sp.Symbol | None) -> Program:
         used |= e.free_symbols
     for e in outputs:
         used |= e.free_symbols
-    return Program(spec, tuple(body), tuple(outputs), names, cth, frozenset(used & set(input_syms)))
+    return Program(spec, tuple(body), tuple(outputs), names, cth, frozenset(used & set(input_syms)), ext)
 
 
 def _propagate_copies(

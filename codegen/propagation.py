@@ -17,7 +17,10 @@ other symbols:
   negative exponents carry nothing (pow(inf, -1) = 0);
 - sin, cos, tan (NaN at +-inf and NaN), fabs and floor (+-inf to inf, NaN to NaN) carry what their
   argument carries; every other function (exp: exp(-inf) = 0) carries nothing;
-- a constant carries nothing; a symbol assigned earlier in the program carries what its expression carries.
+- a constant carries nothing; a symbol assigned earlier in the program carries what its expression carries;
+- an assignment of the double-word block (codegen.extended) carries what its plain value carries: the
+  routines evaluate every product and sum of that value, and a double-word product or sum with a NaN or an
+  infinity in it is NaN or infinite (its error term is inf - inf or NaN).
 
 The compiler may not break these rules: the generated headers refuse -ffast-math, and without it C99
 (with FP_CONTRACT off or on: a fused multiply-add keeps the rules) preserves NaN and infinity semantics
@@ -52,6 +55,8 @@ def carried(expr: sp.Expr, known: dict[sp.Symbol, frozenset[sp.Symbol]]) -> froz
         if exp.is_Number and exp.is_positive:
             return carried(expr.base, known)
         return frozenset()
+    if type(expr).__name__ == "Extended":  # the double-word block (codegen.extended): every term is evaluated
+        return carried(expr.args[0], known)
     if isinstance(expr, sp.Function) and type(expr).__name__ in CARRYING_FUNCTIONS:
         return frozenset().union(*(carried(a, known) for a in expr.args))
     return frozenset()

@@ -107,7 +107,7 @@ def _ph_body(m: Model, s: Samples) -> tuple[float, str]:
 
 @identity("eq:pH-body-Hamiltonian/power", "dH/dt = -nu^T D(nu) nu + nu^T tau along eq. pH-body")
 def _power_body(m: Model, s: Samples) -> tuple[float, str]:
-    H = m.functions["H_body"].output[0, 0]
+    H = m.functions["H_body"].flat()[0, 0]  # the steps (nu = M^-1 p_b) substituted
     grad = sp.Matrix.vstack(gradient(H, m.kin.eta), gradient(H, m.p_b))
     dH = s.raw(grad, [m.kin.eta, m.p_b], s.eta, s.p_b)[:, :, 0]
     f = s.eval("f_body", s.eta, s.p_b, s.tau)[:, :, 0]

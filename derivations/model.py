@@ -97,9 +97,9 @@ def derive_model(vessel: Vessel) -> Model:
     dP = gradient(P, eta)
 
     # --- body frame, eq. pH-body
-    H_body = body.hamiltonian_body(M_inv, p_b, P)
+    H_named = body.hamiltonian_named(p_b, nu, P)  # the same at nu = M^-1 p_b
     C_pb = inertial.coriolis_from_momentum(p_b)  # = C(M^-1 p_b), without M (M^-1 p_b)
-    f_body = body.vector_field_body(J, eta, p_b, H_body, C_pb + D, tau)
+    f_body = body.vector_field_body_named(J, dP, nu, C_pb + D, tau)  # nu = M^-1 p_b a named step
 
     # --- inertial frame in (eta, eta_dot), eq. matricesequations-inertial
     M_eta = inertial.mass_matrix_inertial(kin, M)
@@ -149,14 +149,14 @@ def derive_model(vessel: Vessel) -> Model:
         function("E", [i_eta, i_p], E, "eq:pH-inertial-alternative", "E = C_eta - M_eta_dot at eta_dot = M_eta^-1 p (errata E1).", from_p),
         function("S_H", [i_eta, i_p], S_H, "eq:pH-inertial-alternative", "S^H = E + M_eta_dot/2, skew (errata E1).", from_p),
         function("D_H", [i_eta, i_p], D_eta, "eq:pH-inertial-alternative", "D^H = D_eta(eta, M_eta^-1 p).", from_p),
-        function("H_body", [i_eta, i_pb], H_body, "eq:pH-body-Hamiltonian", "Hamiltonian in (eta, p_b)."),
+        function("H_body", [i_eta, i_pb], H_named, "eq:pH-body-Hamiltonian", "Hamiltonian in (eta, p_b).", from_pb),
         function(
             "H_inertial",
             [i_eta, i_p],
-            body.hamiltonian_body(M_inv, p_b, P),  # = p^T M_eta^-1 p / 2 + P with p_b = J^T p named: no cancellation in float
+            H_named,  # = p^T M_eta^-1 p / 2 + P with p_b = J^T p and nu = M^-1 p_b named: no cancellation
             "eq:pH-inertial-Hamiltonian",
             "Hamiltonian in (eta, p).",
-            ((p_b, J.T * p),),
+            from_p[:2],
         ),
         function("f_body", [i_eta, i_pb, i_tau], f_body, "eq:pH-body", "[eta_dot; p_b_dot] of the body pH model.", from_pb),
         function("f_inertial", [i_eta, i_p, i_tau], f_in, "eq:pH-inertial", "[eta_dot; p_dot] of the inertial pH model.", from_p),

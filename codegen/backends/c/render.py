@@ -12,7 +12,8 @@ from marine_ph.derivations.reference_model import ANGLE_MASK
 
 from ...allocation import AllocationConstants, constants
 from ...context import REFERENCE_FIELDS, Context
-from ...printing import round_to_bits
+from ...extended import Block, half_pi_pieces, reduction_bits, reduction_bound, split_pairs, taylor_terms
+from ...printing import Extended, round_to_bits
 from ...program import Program
 from ...propagation import carried_inputs
 from ...spec import ETA_DOC, FunctionSpec, OutputSpec
@@ -58,6 +59,7 @@ class CFunction:
     scalar: str
     helper: str  # prefix of the static helpers (zero_, finite_) of the file that defines the function
     gains_type: str  # the gain struct's C type, "" without gains
+    extended: Block | None = None  # the double-word block (codegen.extended)
 
     @property
     def signature(self) -> str:
@@ -146,13 +148,42 @@ def c_function(ctx: Context, prog: Program, cfg: CConfig) -> CFunction:
                 load_of[sym] = f"const {cfg.scalar} {names[sym]} = {src}[{k}];"
     order = {sym: k for k, sym in enumerate(load_of)}
     body: list[str] = []
+    dw_lines: list[str] = []
+    block_started = False
     scan = " && ".join(f"{helper}_finite_({a}, {n}u)" for a, n in checked)
 
     def load(expr: sp.Expr) -> None:
         for sym in sorted((s for s in expr.free_symbols if s in load_of), key=order.__getitem__):
             body.append(load_of.pop(sym))
 
+    ext = prog.extended
+    if ext is not None:
+        pb_dw, nu_dw = _identifier("pb_dw", reserved | seen), _identifier("nu_dw", reserved | seen)
+        seen |= {pb_dw, nu_dw}
     for sym, expr in prog.body:
+        if isinstance(expr, Extended):
+            # the double-word block (docs/codegen.md, "Extended precision"): it reads the input arrays
+            if ext is None:
+                raise ValueError(f"{spec.name}: a double-word assignment without its block")
+            if not block_started:
+                block_started = True
+                n = ext.dof
+                if ext.rotation:
+                    body.append(f"{helper}_dw_t {pb_dw}[{n}];")
+                    body.append(f"{cfg.scalar} {nu_dw}[{n}];")
+                    body.append(f"{helper}_dw_jt_(eta, p, {pb_dw});")
+                else:
+                    init = ", ".join(f"{{ p_b[{k}], 0.0{cfg.suffix} }}" for k in range(n))
+                    body.append(f"const {helper}_dw_t {pb_dw}[{n}] = {{ {init} }};")
+                    body.append(f"{cfg.scalar} {nu_dw}[{n}];")
+                body.append(f"{helper}_dw_minv_({pb_dw}, {nu_dw});")
+            dw_lines.append(
+                f"const {cfg.scalar} {names[sym]} = "
+                + (f"{pb_dw}[{ext.p_b.index(sym)}].hi;" if sym in ext.p_b and ext.rotation else f"{nu_dw}[{ext.nu.index(sym)}];")
+            )
+            continue
+        body.extend(dw_lines)
+        dw_lines.clear()
         load(expr)
         body.append(f"const {cfg.scalar} {names[sym]} = {printer.doprint(expr)};")
         if prog.cth is not None and sym == prog.cth:
@@ -160,6 +191,7 @@ def c_function(ctx: Context, prog: Program, cfg: CConfig) -> CFunction:
             body.extend(f"    {helper}_zero_({o}, {size}u);" for o, size in outputs)
             body.append(f"    return {scan} ? {ctx.c_upper}_ERR_SINGULAR : {ctx.c_upper}_ERR_NONFINITE;")
             body.append("}")
+    body.extend(dw_lines)
     # The outputs go to a local array first: it is tested for finiteness before the caller's outputs are
     # written, so that the slow path still reads the caller's inputs when an output aliases one.
     res = _identifier("res", reserved | seen) if spec.inputs else ""
@@ -194,7 +226,42 @@ def c_function(ctx: Context, prog: Program, cfg: CConfig) -> CFunction:
         scalar=cfg.scalar,
         helper=helper,
         gains_type=gains_type,
+        extended=ext,
     )
+
+
+def _double_word_literals(ctx: Context, cfg: CConfig, part: list[CFunction]) -> dict[str, object] | None:
+    """The constants of templates/c/double_word.c.j2 for the functions ``part`` of one file (None: no block)."""
+    blocks = [f.extended for f in part if f.extended is not None]
+    if not blocks:
+        return None
+    bits = cfg.mantissa_bits
+
+    def lit(v: float) -> str:
+        return c_literal(v, cfg)
+
+    sin_c, cos_c = taylor_terms(bits)
+    p1, p2, p3 = half_pi_pieces(bits)
+    with mpmath.workdps(40):
+        two_over_pi = round_to_bits(2 / mpmath.pi, bits)
+    mask_bits = 27 if bits == 53 else 12
+    width = 64 if bits == 53 else 32
+    return {
+        "rotation": any(b.rotation for b in blocks),
+        "uint": f"uint{width}_t",
+        "mask": f"UINT{width}_C(0x{(2**width - 1) ^ (2**mask_bits - 1):0{width // 4}X})",
+        "mask_bits": mask_bits,
+        "high_bits": bits - mask_bits,
+        "k_bits": reduction_bits(bits),
+        "bound": lit(reduction_bound(bits)),
+        "two_over_pi": lit(two_over_pi),
+        "p1": lit(p1),
+        "p2": lit(p2),
+        "p3": lit(p3),
+        "sin": [(lit(h), lit(lo)) for h, lo in sin_c],
+        "cos": [(lit(h), lit(lo)) for h, lo in cos_c],
+        "minv": [(lit(h), lit(lo)) for h, lo in split_pairs(blocks[0].M_inv, bits)],
+    }
 
 
 def analysis_stem(name: str, cfg: CConfig) -> str:
@@ -282,9 +349,11 @@ def files(ctx: Context) -> dict[str, str]:
         lean = [f for f in fns if f.spec.lean]
         analysis = [f for f in fns if not f.spec.lean]
         out[f"c/{stem}.h"] = render("c", "header.h.j2", lean=lean, analysis=analysis, astem=astem, **common)
-        out[f"c/{stem}.c"] = render("c", "source.c.j2", stem=stem, helper=stem, part=lean, reference=True, **common)
+        out[f"c/{stem}.c"] = render("c", "source.c.j2", stem=stem, helper=stem, part=lean, reference=True, dw=_double_word_literals(ctx, cfg, lean), **common)
         out[f"c/{astem}.h"] = render("c", "analysis.h.j2", stem=stem, astem=astem, analysis=analysis, **common)
-        out[f"c/{astem}.c"] = render("c", "source.c.j2", stem=astem, helper=astem, part=analysis, reference=False, **common)
+        out[f"c/{astem}.c"] = render(
+            "c", "source.c.j2", stem=astem, helper=astem, part=analysis, reference=False, dw=_double_word_literals(ctx, cfg, analysis), **common
+        )
     out["c/CMakeLists.txt"] = render("c", "CMakeLists.txt.j2", ctx=ctx, upper=ctx.c_upper)
     cases = []
     for k, prog in enumerate(ctx.programs):

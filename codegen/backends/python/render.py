@@ -3,18 +3,23 @@
 from __future__ import annotations
 
 import mpmath
+import sympy as sp
 from marine_ph.derivations.actuation import dof_names
 from marine_ph.derivations.reference_model import ANGLE_MASK
 
 from ...allocation import constants
 from ...context import GENERATOR_VERSION, REFERENCE_FIELDS, Context
-from ...printing import exact_value, round_to_bits
+from ...extended import half_pi_pieces, reduction_bound, split_pairs, taylor_terms
+from ...printing import Extended, exact_value, round_to_bits
 from ...program import Program
 from ...spec import ETA_DOC, SINGULAR_COS_THRESHOLD
 from ...templating import render
 from ..naming import index_text, python_names
 from . import config
-from .printer import NumPyPrinter, PointPrinter, py_literal
+from .printer import NumPyPrinter, PointPrinter, PythonSyntaxPrinter, py_literal
+
+#: the angles of eta (phi, theta, psi; psi for 3 DOF), as the double-word block takes them
+ANGLES = {3: (2,), 6: (3, 4, 5)}
 
 
 def _constant(prog: Program) -> list[str]:
@@ -41,6 +46,28 @@ def distribution_name(name: str) -> str:
     return "marine-ph-" + name.replace("_", "-")
 
 
+def _statements(prog: Program, names: dict[sp.Symbol, str], printer: PythonSyntaxPrinter, block_fn: str) -> list[str]:
+    """The body's assignments; the double-word block (codegen.extended) as one call of ``block_fn``."""
+    out: list[str] = []
+    ext = prog.extended
+    assigned = {s for s, _ in prog.body}
+    done = False
+    for sym, e in prog.body:
+        if not isinstance(e, Extended):
+            out.append(f"{names[sym]} = {printer.doprint(e)}")
+            continue
+        if ext is None:
+            raise ValueError(f"{prog.spec.name}: a double-word assignment without its block")
+        if done:
+            continue
+        done = True
+        angles = f"[{', '.join(names[ext.eta[i]] for i in ANGLES[ext.dof])}]" if ext.rotation else "None"
+        pb = ", ".join(names[s] if s in assigned and ext.rotation else "_" for s in ext.p_b)
+        nu = ", ".join(names[s] if s in assigned else "_" for s in ext.nu)
+        out.append(f"({pb},), ({nu},) = {block_fn}({angles}, [{', '.join(names[s] for s in ext.p)}])")
+    return out
+
+
 def _function(prog: Program, ops: dict[str, int]) -> dict:
     spec = prog.spec
     gains = [i for i in spec.inputs if i.is_gain]
@@ -51,7 +78,7 @@ def _function(prog: Program, ops: dict[str, int]) -> dict:
     point = PointPrinter(names)
     # The batch path: columns of (rows, size) arrays, NumPy element-wise.
     loads = [f"{names[sym]} = {inp.name}[:, {k}]" for inp in spec.inputs for k, sym in enumerate(inp.symbols) if sym in prog.used_inputs]
-    body = [f"{names[sym]} = {batch.doprint(e)}" for sym, e in prog.body]
+    body = _statements(prog, names, batch, "_dw_block")
     if len(spec.outputs) == 1:
         stores = [f"out[:{index_text(spec.shape, k)}] = {batch.doprint(e)}" for k, e in enumerate(prog.outputs) if e != 0]
     else:  # out[j] is output j (every output a vector of the same length): the arrays returned are contiguous
@@ -65,7 +92,7 @@ def _function(prog: Program, ops: dict[str, int]) -> dict:
         ]
     # The single-point path: the same program on Python floats.
     targets = [names[sym] if sym in prog.used_inputs else "_" for inp in spec.inputs for sym in inp.symbols]
-    point_body = [f"{names[sym]} = {point.doprint(e)}" for sym, e in prog.body]
+    point_body = _statements(prog, names, point, "_dw_block_point")
     point_outputs = [point.doprint(e) if e != 0 else py_literal(0.0) for e in prog.outputs]
     return {
         "spec": spec,
@@ -82,6 +109,30 @@ def _function(prog: Program, ops: dict[str, int]) -> dict:
     }
 
 
+def _double_word_literals(ctx: Context) -> dict[str, object] | None:
+    """The constants of templates/python/double_word.py.j2 (None: no function has the block)."""
+    blocks = [p.extended for p in ctx.programs if p.extended is not None]
+    if not blocks:
+        return None
+    bits = config.MANTISSA_BITS
+    sin_c, cos_c = taylor_terms(bits)
+    p1, p2, p3 = half_pi_pieces(bits)
+    with mpmath.workdps(40):
+        two_over_pi = round_to_bits(2 / mpmath.pi, bits)
+    pairs = [(py_literal(h), py_literal(lo)) for h, lo in split_pairs(blocks[0].M_inv, bits)]
+    n = ctx.dof
+    return {
+        "bound": py_literal(reduction_bound(bits)),
+        "two_over_pi": py_literal(two_over_pi),
+        "p1": py_literal(p1),
+        "p2": py_literal(p2),
+        "p3": py_literal(p3),
+        "sin": [(py_literal(h), py_literal(lo)) for h, lo in sin_c],
+        "cos": [(py_literal(h), py_literal(lo)) for h, lo in cos_c],
+        "minv_rows": [pairs[i * n : (i + 1) * n] for i in range(n)],
+    }
+
+
 def files(ctx: Context) -> dict[str, str]:
     fns = [_function(prog, ctx.ops[prog.spec.name]) for prog in ctx.programs]
     text = render(
@@ -94,6 +145,7 @@ def files(ctx: Context) -> dict[str, str]:
         eta_doc=ETA_DOC[ctx.dof],
         alloc=constants(ctx.actuation, config.MANTISSA_BITS) if ctx.actuation is not None else None,
         dof_names=dof_names(ctx.dof),
+        dw=_double_word_literals(ctx),
     )
     meta = render("python", "pyproject.toml.j2", ctx=ctx, distribution=distribution_name(ctx.name), version=GENERATOR_VERSION)
     return {f"python/{ctx.name}.py": text, "python/pyproject.toml": meta}
