@@ -213,8 +213,7 @@ _DIV = _sum(_MUL, _ADD, _FAST, _ops(div=2))
 def block_ops(b: Block, bits: int) -> dict[str, int]:
     """Arithmetic of the double-word routines for ``b`` (add, mul, div, call as in codegen.printing.count_ops;
     the masking of the significand and the quadrant selection are not arithmetic)."""
-    nnz = sum(1 for v in b.M_inv if v != 0)
-    ops = _sum(_sum(_MUL, _ADD, times=nnz), _ops(add=b.dof))
+    ops = _sum(_sum(_MUL, _ADD, times=b.dof**2), _ops(add=b.dof))  # the product with M^-1, dense
     if not b.rotation:
         return ops
     sin_c, cos_c = taylor_terms(bits)

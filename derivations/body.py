@@ -35,7 +35,7 @@ def vector_field_body_named(J: sp.Matrix, dP: sp.Matrix, nu: sp.Matrix, J2: sp.M
 
         eta_dot = J(eta) nu,    p_b_dot = -J^T(eta) dP/deta - J2 nu + tau.
 
-    The same function as :func:`vector_field_body` once nu is substituted (tests/test_structure.py checks it).
+    The same function as :func:`vector_field_body` once nu is substituted (tests/test_extended.py checks it).
     """
     return sp.Matrix.vstack(J * nu, -J.T * dP - J2 * nu + tau)
 

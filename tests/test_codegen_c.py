@@ -246,13 +246,18 @@ def test_c_test_program_passes(built, vessel):
 
 @pytest.mark.parametrize("vessel", VESSELS)
 def test_c_test_program_catches_a_wrong_constant(built, vessel, tmp_path):
-    """Change one literal (from M_eta on) of the double analysis library by 3e-11, relatively: the test program must fail."""
+    """Change one literal (from M_eta on, else of M^-1 in the double-word table) of the double analysis library by
+    3e-11, relatively: the test program must fail."""
     target = f"{_analysis(vessel, 'double')}.c"
     src = (built[vessel] / target).read_text()
-    start = src.index(f"int {vessel}_M_eta(")
-    m = re.compile(r"(\d+\.\d{6,})").search(src, start)
+    long_literal = re.compile(r"(\d+\.\d{6,})")
+    m = long_literal.search(src, src.index(f"int {vessel}_M_eta("))
+    if m:
+        fn = re.findall(rf"^int {vessel}_(\w+)\(", src[: m.start()], flags=re.M)[-1]
+    else:  # M^-1 is printed once, as pairs hi + lo, for the double-word block (docs/codegen.md, "Extended precision")
+        m = long_literal.search(src, src.index(f"{_analysis(vessel, 'double')}_DW_MINV_["))
+        fn = "L"
     assert m, "no long literal"
-    fn = re.findall(rf"^int {vessel}_(\w+)\(", src[: m.start()], flags=re.M)[-1]
     value = float(m.group(1))
     wrong = src[: m.start()] + repr(value * (1 + 3e-11)) + src[m.end() :]
     for path in built[vessel].iterdir():
@@ -301,7 +306,7 @@ def test_c_sources_include_only_the_allowed_headers_and_no_forbidden_constructs(
         for precision in PRECISIONS:
             lean = _stem(vessel, precision)
             for stem in stems(vessel, precision):
-                _check_file_pair(GENERATED / vessel / "c", stem, {"math.h", "stddef.h", "stdint.h", f"{stem}.h", f"{lean}.h"}, precision)
+                _check_file_pair(GENERATED / vessel / "c", stem, {"math.h", "stddef.h", "stdint.h", "string.h", f"{stem}.h", f"{lean}.h"}, precision)
 
 
 def _check_file_pair(d: Path, stem: str, allowed_includes: set[str], precision: str) -> None:

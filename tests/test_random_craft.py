@@ -16,7 +16,7 @@ reads it. For each craft:
 3. the generated C (double and float) compiled with the firmware warning flags and its generated test
    program run; the generated NumPy module and both C libraries (ctypes) against the 40-digit SymPy
    reference at the emitted test vectors and at points drawn for this example, with the accuracy
-   criterion of docs/codegen.md, for any translational anisotropy and cond(M) <= ACCURACY_MAX_CONDITION;
+   criterion of docs/codegen.md, for any translational anisotropy and cond(M) up to ACCURACY_MAX_CONDITION (1e4);
 4. identities checked on the generated code itself (Python and C double), not only against the
    reference: the power balance dH/dt = -nu^T D(nu) nu + nu^T tau of eq. pH-body (H_body differentiated
    along f_body), and for both controllers the closed-loop error dynamics of Propositions 3 and 4 and the
@@ -127,11 +127,12 @@ def _correlation(draw: st.DrawFn, n: int) -> np.ndarray:
 
     Either diagonally dominant (off-diagonal terms of random sign and size up to 0.9/(n-1): smallest
     eigenvalue >= 0.1; this is the branch of the simplest example, so that one is coupled too), or a
-    normalised Gram matrix A A^T + c I (any SPD matrix, up to a condition number of about 100: strong couplings).
+    normalised Gram matrix A A^T + c I with c from 1 down to 1e-3 (any SPD matrix, up to a condition number of
+    several thousand: strong couplings, where nu = M^-1 p_b is ill-conditioned).
     """
     if draw(st.booleans()):
         A = np.array([[2 * draw(_unit) - 1 for _ in range(n)] for _ in range(n)])
-        G = A @ A.T + _between(draw, 0.3, 1.0) * np.eye(n)
+        G = A @ A.T + _between(draw, 1.0, 1e-3, log=True) * np.eye(n)
         d = 1 / np.sqrt(np.diag(G))
         return G * d[:, None] * d[None, :]
     R = np.eye(n)
@@ -417,13 +418,12 @@ def check_python_reference(py: ModuleType, specs: list[FunctionSpec], out: Path,
 
 #: The generated code is compared with the reference for craft of any translational anisotropy (down to surge, sway
 #: and heave mass equal: the structured forms of derivations.inertial fold m11 - m22 exactly, so M_eta_dot and
-#: S_L_christoffel carry no cancellation) with the criterion of docs/codegen.md in both precisions, for
-#: cond(M) <= ACCURACY_MAX_CONDITION. Beyond it (strong surge-sway-yaw correlations) the functions of (eta, p)
-#: and f_body are themselves ill-conditioned in p: nu = M^-1 J^T p moves by cond(M) eps_float relatively when p
-#: moves by eps_float, so E, S_H, L and f_body in float miss the criterion by up to cond(M) eps_float / RTOL
-#: (docs/codegen.md, "Accuracy criterion"). Outside it the code must still compile cleanly, its test program may
-#: report result failures only, and the identities on the generated code hold with their own tolerances.
-ACCURACY_MAX_CONDITION = 500.0
+#: S_L_christoffel carry no cancellation) and any cond(M) up to ACCURACY_MAX_CONDITION, with the criterion of
+#: docs/codegen.md in both precisions: the functions of (eta, p) and (eta, p_b), ill-conditioned in p by cond(M),
+#: evaluate p_b = J^T p and nu = M^-1 p_b in double-word arithmetic (docs/codegen.md, "Extended precision"). Beyond
+#: it the code must still compile cleanly, its test program may report result failures only, and the identities on
+#: the generated code hold with their own tolerances.
+ACCURACY_MAX_CONDITION = 1e4
 
 
 def translational_anisotropy(M: np.ndarray) -> float:
@@ -700,7 +700,7 @@ def exercise(craft: Craft, folder: Path) -> None:
     event("inside the accuracy domain" if inside else "outside the accuracy domain: no comparison with the reference")
     if inside:
         check_python_reference(py, specs, out, points, refs)
-    libs = build_c(out / "c", model.dof, ("float result",) if inside else ("float result", "double result"))
+    libs = build_c(out / "c", model.dof, () if inside else ("float result", "double result"))
     if inside:
         check_c_reference(libs, specs, out, points, refs)
     for api in (Api(specs, py=py), Api(specs, lib=libs["double"])):
@@ -915,6 +915,90 @@ def test_accuracy_finding_is_fixed(case: str, tmp_path: Path) -> None:
     points, refs = fresh_references(model, specs, seed=sum(map(ord, case)))
     check_python_reference(import_module(out / "python" / f"{NAME}.py"), specs, out, points, refs)
     check_c_reference(build_c(out / "c", 3), specs, out, points, refs)
+
+
+#: Craft with cond(M) about 1e4 from strong correlations of the inertia (not from scaling): 3 DOF (eigenvalues 0.011,
+#: 42, 112 kg, kg m^2) and 6 DOF (eigenvalues 0.06 to 600, all six DOF mixed). Evaluated in the working precision,
+#: nu = M^-1 J^T p loses cond(M) units of roundoff: L, E, S_H, D_H, the vector fields and the Hamiltonians missed
+#: the criterion by up to 375x (float) and 112x (double); with the double-word block they are within 0.1 of it.
+ILL_CONDITIONED_CRAFT = {
+    3: """dof: 3
+source:
+  reference: "tests/test_random_craft.py: strongly correlated surge, sway and yaw inertia (cond(M) 9.9e3)"
+inertia:
+  mass_matrix:
+    - [50, -21.4388, -9.92415]
+    - [-21.4388, 70, 48.2032]
+    - [-9.92415, 48.2032, 33.75]
+damping:
+  linear: [16.6667, 23.3333, 11.25]
+  quadratic: [10, 14, 6.75]
+controller:
+  Lambda: [0.5, 0.5, 0.5]
+  Pi: [1, 1, 1]
+  Kd: [50, 70, 33.75]
+""",
+    6: """dof: 6
+source:
+  reference: "tests/test_random_craft.py: the inertia of every DOF correlated (cond(M) 1.0e4)"
+inertia:
+  mass_matrix:
+    - [158.55, 37.801, 35.003, -166.487, 87.709, -31.668]
+    - [37.801, 127.336, 12.895, -100.696, 75.751, -14.434]
+    - [35.003, 12.895, 65.592, 6.527, -0.294, -79.277]
+    - [-166.487, -100.696, 6.527, 387.415, -155.285, -96.526]
+    - [87.709, 75.751, -0.294, -155.285, 143.246, 34.477]
+    - [-31.668, -14.434, -79.277, -96.526, 34.477, 142.92]
+damping:
+  linear: [74.82, 69.48, 728.4, 268.8, 309.77, 105.0]
+  quadratic: [748.22, 992.53, 1821.01, 672.0, 774.44, 523.27]
+restoring:
+  W: 18274.75
+  B: 18538.26
+  r_g: [0.0, 0.0, 0.0]
+  r_b: [0.0, 0.0, -0.3]
+controller:
+  Lambda: [0.5, 0.5, 0.5, 0.5, 0.5, 0.5]
+  Pi: [0.5, 0.5, 0.5, 0.5, 0.5, 0.5]
+  Kd: [2640, 3080, 5520, 1060, 1640, 920]
+""",
+}
+
+
+def _ill_conditioned(dof: int, folder: Path) -> tuple[Model, Path, list[FunctionSpec]]:
+    (folder / f"{NAME}.yaml").write_text(ILL_CONDITIONED_CRAFT[dof])
+    model = derive(load_vessel(folder / f"{NAME}.yaml"))
+    assert 9e3 < np.linalg.cond(np.array(model.M.tolist(), dtype=float)) <= ACCURACY_MAX_CONDITION
+    return model, generate(model, folder / "generated"), function_specs(model)
+
+
+@pytest.mark.parametrize("dof", [3, 6])
+def test_ill_conditioned_craft_within_criterion(dof: int, tmp_path: Path) -> None:
+    """cond(M) ~ 1e4 from correlations: the generated test program reports no failure in either precision, and both C
+    libraries and the NumPy module (point by point and batched) meet the criterion at the vectors and at fresh points,
+    every function."""
+    model, out, specs = _ill_conditioned(dof, tmp_path)
+    points, refs = fresh_references(model, specs, seed=9923 + dof)
+    check_python_reference(import_module(out / "python" / f"{NAME}.py"), specs, out, points, refs)
+    check_c_reference(build_c(out / "c", dof), specs, out, points, refs)
+
+
+def test_ill_conditioned_craft_needs_the_double_word_block(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """The planted defect of the test above: the same 3-DOF craft generated without the double-word block (p_b and nu
+    in the working precision) misses the criterion, in the C test program and through ctypes."""
+    import marine_ph.codegen.program as program
+
+    monkeypatch.setattr(program, "block", lambda spec: None)
+    model, out, specs = _ill_conditioned(3, tmp_path)
+    assert "_dw_" not in (out / "c" / f"{NAME}_analysis.c").read_text()
+    with pytest.raises(AssertionError, match="FAIL L case"):
+        build_c(out / "c", 3)
+    libs = build_c(out / "c", 3, ("float result", "double result"))
+    points, refs = fresh_references(model, specs, seed=9926)
+    L = [s for s in specs if s.name == "L"]
+    for precision, lib in libs.items():
+        with pytest.raises(AssertionError, match=f"C {precision} L at the vectors points: error"):
+            check_c_reference({precision: lib}, L, out, points, refs)
 
 
 ISOTROPIC_CRAFT = """dof: 3

@@ -10,6 +10,8 @@
 
 #include <math.h>
 #include <stddef.h>
+#include <stdint.h>
+#include <string.h>
 
 static void bluerov2_heavy_zero_(double *out, size_t n)
 {
@@ -36,6 +38,128 @@ static int bluerov2_heavy_finite_(const double *x, size_t n)
         }
     }
     return 1;
+}
+/*
+ * Double-word arithmetic (docs/codegen.md, "Extended precision"): a value is the unevaluated sum hi + lo
+ * of two doubles, about twice the working precision. The functions of (eta, p) and (eta, p_b) evaluate
+ * p_b = J^T p and nu = M^-1 p_b with it and round both once; the rest of each function is plain double.
+ * Products are split by masking the low bits of the significand (no multiplication, so a fused
+ * multiply-add cannot change the split, and nothing overflows in it).
+ */
+typedef struct {
+    double hi;
+    double lo;
+} bluerov2_heavy_dw_t;
+
+static bluerov2_heavy_dw_t bluerov2_heavy_dw_(const double hi, const double lo)
+{
+    bluerov2_heavy_dw_t r;
+    r.hi = hi;
+    r.lo = lo;
+    return r;
+}
+
+/* a + b exactly, as s + e (Knuth's TwoSum) */
+static bluerov2_heavy_dw_t bluerov2_heavy_dw_two_sum_(const double a, const double b)
+{
+    const double s = a + b;
+    const double z = s - a;
+    return bluerov2_heavy_dw_(s, (a - (s - z)) + (b - z));
+}
+
+/* a + b as s + e, for |a| >= |b| or a = 0 (Dekker's FastTwoSum): the renormalisation */
+static bluerov2_heavy_dw_t bluerov2_heavy_dw_fast_(const double a, const double b)
+{
+    const double s = a + b;
+    return bluerov2_heavy_dw_(s, b - (s - a));
+}
+
+/* a with the low 27 bits of its significand cleared: at most 26 significant bits */
+static double bluerov2_heavy_dw_high_(double a)
+{
+    uint64_t bits;
+    memcpy(&bits, &a, sizeof bits);
+    bits &= UINT64_C(0xFFFFFFFFF8000000);
+    memcpy(&a, &bits, sizeof bits);
+    return a;
+}
+
+/* a b as p + e, e within 2^-104 |a b| of the exact error (Dekker's TwoProduct) */
+static bluerov2_heavy_dw_t bluerov2_heavy_dw_two_prod_(const double a, const double b)
+{
+    const double a1 = bluerov2_heavy_dw_high_(a);
+    const double a2 = a - a1;
+    const double b1 = bluerov2_heavy_dw_high_(b);
+    const double b2 = b - b1;
+    const double p = a * b;
+    return bluerov2_heavy_dw_(p, (((a1 * b1 - p) + a1 * b2) + a2 * b1) + a2 * b2);
+}
+
+static bluerov2_heavy_dw_t bluerov2_heavy_dw_add_(const bluerov2_heavy_dw_t a, const bluerov2_heavy_dw_t b)
+{
+    const bluerov2_heavy_dw_t s = bluerov2_heavy_dw_two_sum_(a.hi, b.hi);
+    return bluerov2_heavy_dw_fast_(s.hi, s.lo + (a.lo + b.lo));
+}
+
+static bluerov2_heavy_dw_t bluerov2_heavy_dw_mul_(const bluerov2_heavy_dw_t a, const bluerov2_heavy_dw_t b)
+{
+    const bluerov2_heavy_dw_t p = bluerov2_heavy_dw_two_prod_(a.hi, b.hi);
+    return bluerov2_heavy_dw_fast_(p.hi, p.lo + (a.hi * b.lo + a.lo * b.hi));
+}
+
+/* M^-1 as hi + lo, row-major */
+static const double bluerov2_heavy_DW_MINV_[36][2] = {
+    { 0.050352467270896276, -1.6910496724527182e-18 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.04849660523763336, 3.1026480016500798e-18 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.031075201988812928, -2.9972226620357513e-19 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 2.2271714922048997, 3.8573450298780493e-17 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 2.73972602739726, 1.5208534583906253e-16 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 1.6891891891891893, -6.601326092365796e-17 }
+};
+
+/* nu = M^-1 p_b, rounded once (a zero entry adds an exact zero) */
+static void bluerov2_heavy_dw_minv_(const bluerov2_heavy_dw_t pb[6], double nu[6])
+{
+    int i;
+    int j;
+    for (i = 0; i < 6; ++i) {
+        bluerov2_heavy_dw_t acc = bluerov2_heavy_dw_(0.0, 0.0);
+        for (j = 0; j < 6; ++j) {
+            const int k = i * 6 + j;
+            acc = bluerov2_heavy_dw_add_(acc, bluerov2_heavy_dw_mul_(bluerov2_heavy_dw_(bluerov2_heavy_DW_MINV_[k][0], bluerov2_heavy_DW_MINV_[k][1]), pb[j]));
+        }
+        nu[i] = acc.hi + acc.lo;
+    }
 }
 
 int bluerov2_heavy_J(const double eta[6], double out[36])
@@ -359,54 +483,57 @@ int bluerov2_heavy_f_body(const double eta[6], const double p_b[6], const double
             bluerov2_heavy_zero_(out, 12u);
             return bluerov2_heavy_finite_(eta, 6u) && bluerov2_heavy_finite_(p_b, 6u) && bluerov2_heavy_finite_(tau, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
-        const double p_b1 = p_b[0];
-        const double t0 = 0.050352467270896276*p_b1;
-        const double p_b2 = p_b[1];
-        const double t1 = 0.04849660523763336*p_b2;
-        const double p_b3 = p_b[2];
-        const double t2 = 0.031075201988812928*p_b3;
-        const double p_b4 = p_b[3];
-        const double t3 = 2.2271714922048997*p_b4;
-        const double p_b5 = p_b[4];
-        const double t4 = 2.73972602739726*p_b5;
-        const double p_b6 = p_b[5];
-        const double t5 = 1.6891891891891893*p_b6;
+        const bluerov2_heavy_dw_t pb_dw[6] = { { p_b[0], 0.0 }, { p_b[1], 0.0 }, { p_b[2], 0.0 }, { p_b[3], 0.0 }, { p_b[4], 0.0 }, { p_b[5], 0.0 } };
+        double nu_dw[6];
+        bluerov2_heavy_dw_minv_(pb_dw, nu_dw);
+        const double u = nu_dw[0];
+        const double v = nu_dw[1];
+        const double w = nu_dw[2];
+        const double p = nu_dw[3];
+        const double q = nu_dw[4];
+        const double r = nu_dw[5];
         const double psi = eta[5];
-        const double t6 = cos(psi);
-        const double t7 = cth*t0;
+        const double t0 = cos(psi);
+        const double t1 = cth*u;
         const double phi = eta[3];
-        const double t8 = sin(phi);
-        const double t9 = sin(psi);
-        const double t10 = t8*t9;
-        const double t11 = sin(theta);
-        const double t12 = cos(phi);
-        const double t13 = t12*t6;
-        const double t14 = t6*t8;
-        const double t15 = cth*t8;
-        const double t16 = 1.0/cth;
-        const double t17 = t16*t4*t8;
-        const double t18 = t12*t16*t5;
-        const double t19 = 0.982*cth;
-        const double t20 = 1.31588*t11;
+        const double t2 = sin(phi);
+        const double t3 = sin(psi);
+        const double t4 = t2*t3;
+        const double t5 = sin(theta);
+        const double t6 = cos(phi);
+        const double t7 = t0*t6;
+        const double t8 = t0*t2;
+        const double t9 = cth*t2;
+        const double t10 = cth*t6;
+        const double t11 = 1.0/cth;
+        const double t12 = q*t11*t2;
+        const double t13 = r*t11*t6;
+        const double t14 = 1.31588*t5;
         double res[12];
-        res[0] = t1*(t11*t14 - t12*t9) + t2*(t10 + t11*t13) + t6*t7;
-        res[1] = t1*(t13 + t10*t11) + t2*(-t14 + t11*t12*t9) + t7*t9;
-        res[2] = t1*t15 - t0*t11 + cth*t12*t2;
-        res[3] = t3 + t11*t17 + t11*t18;
-        res[4] = t12*t4 - t5*t8;
-        res[5] = t17 + t18;
+        res[0] = t0*t1 + v*(t5*t8 - t3*t6) + w*(t4 + t5*t7);
+        res[1] = t1*t3 + v*(t7 + t4*t5) + w*(-t8 + t3*t5*t6);
+        res[2] = t10*w + t9*v - t5*u;
+        res[3] = p + t12*t5 + t13*t5;
+        res[4] = q*t6 - r*t2;
+        res[5] = t12 + t13;
+        const double p_b2 = p_b[1];
+        const double p_b3 = p_b[2];
         const double tau1 = tau[0];
-        res[6] = tau1 - 0.982*t11 - p_b3*t4 - t0*(141.0*fabs(t0) + 13.7) + 1.6891891891891893*p_b2*p_b6;
+        res[6] = tau1 - 0.982*t5 + p_b2*r - p_b3*q - u*(141.0*fabs(u) + 13.7);
+        const double p_b1 = p_b[0];
         const double tau2 = tau[1];
-        res[7] = tau2 + p_b3*t3 + t19*t8 - p_b1*t5 - 10.523763336566441*p_b2*fabs(t1);
+        res[7] = tau2 + 0.982*t9 + p*p_b3 - p_b1*r - 217.0*v*fabs(v);
         const double tau3 = tau[2];
-        res[8] = tau3 + p_b1*t4 + t12*t19 - p_b2*t3 - t2*(190.0*fabs(t2) + 33.0);
+        res[8] = tau3 + 0.982*t10 + p_b1*q - p*p_b2 - w*(190.0*fabs(w) + 33.0);
+        const double p_b5 = p_b[4];
+        const double p_b6 = p_b[5];
         const double tau4 = tau[3];
-        res[9] = tau4 - 1.31588*t15 - 0.01742140324882044*p_b2*p_b3 - 1.050536838208071*p_b5*p_b6 - 2.6503340757238307*p_b4*fabs(t3);
+        res[9] = tau4 - 1.31588*t9 + p_b2*w + p_b5*r - p_b3*v - p_b6*q - 1.19*p*fabs(p);
+        const double p_b4 = p_b[3];
         const double tau5 = tau[4];
-        res[10] = tau5 - t20*t12*t12 - t20*t8*t8 - t4*(0.47*fabs(t4) + 0.8) + 0.5379823030157106*p_b4*p_b6 + 0.019277265282083348*p_b1*p_b3;
+        res[10] = tau5 + p*p_b6 + p_b3*u - p_b1*w - p_b4*r - q*(0.47*fabs(q) + 0.8) - t14*t2*t2 - t14*t6*t6;
         const double tau6 = tau[5];
-        res[11] = tau6 - 0.0018558620332629083*p_b1*p_b2 - 2.5337837837837838*p_b6*fabs(t5) + 0.5125545351923605*p_b4*p_b5;
+        res[11] = tau6 + p_b1*v + p_b4*q - p*p_b5 - p_b2*u - 1.5*r*fabs(r);
         if (!bluerov2_heavy_finite_(res, 12u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             bluerov2_heavy_zero_(out, 12u);

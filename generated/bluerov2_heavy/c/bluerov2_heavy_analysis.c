@@ -10,6 +10,8 @@
 
 #include <math.h>
 #include <stddef.h>
+#include <stdint.h>
+#include <string.h>
 
 static void bluerov2_heavy_analysis_zero_(double *out, size_t n)
 {
@@ -36,6 +38,263 @@ static int bluerov2_heavy_analysis_finite_(const double *x, size_t n)
         }
     }
     return 1;
+}
+/*
+ * Double-word arithmetic (docs/codegen.md, "Extended precision"): a value is the unevaluated sum hi + lo
+ * of two doubles, about twice the working precision. The functions of (eta, p) and (eta, p_b) evaluate
+ * p_b = J^T p and nu = M^-1 p_b with it and round both once; the rest of each function is plain double.
+ * Products are split by masking the low bits of the significand (no multiplication, so a fused
+ * multiply-add cannot change the split, and nothing overflows in it).
+ */
+typedef struct {
+    double hi;
+    double lo;
+} bluerov2_heavy_analysis_dw_t;
+
+static bluerov2_heavy_analysis_dw_t bluerov2_heavy_analysis_dw_(const double hi, const double lo)
+{
+    bluerov2_heavy_analysis_dw_t r;
+    r.hi = hi;
+    r.lo = lo;
+    return r;
+}
+
+/* a + b exactly, as s + e (Knuth's TwoSum) */
+static bluerov2_heavy_analysis_dw_t bluerov2_heavy_analysis_dw_two_sum_(const double a, const double b)
+{
+    const double s = a + b;
+    const double z = s - a;
+    return bluerov2_heavy_analysis_dw_(s, (a - (s - z)) + (b - z));
+}
+
+/* a + b as s + e, for |a| >= |b| or a = 0 (Dekker's FastTwoSum): the renormalisation */
+static bluerov2_heavy_analysis_dw_t bluerov2_heavy_analysis_dw_fast_(const double a, const double b)
+{
+    const double s = a + b;
+    return bluerov2_heavy_analysis_dw_(s, b - (s - a));
+}
+
+/* a with the low 27 bits of its significand cleared: at most 26 significant bits */
+static double bluerov2_heavy_analysis_dw_high_(double a)
+{
+    uint64_t bits;
+    memcpy(&bits, &a, sizeof bits);
+    bits &= UINT64_C(0xFFFFFFFFF8000000);
+    memcpy(&a, &bits, sizeof bits);
+    return a;
+}
+
+/* a b as p + e, e within 2^-104 |a b| of the exact error (Dekker's TwoProduct) */
+static bluerov2_heavy_analysis_dw_t bluerov2_heavy_analysis_dw_two_prod_(const double a, const double b)
+{
+    const double a1 = bluerov2_heavy_analysis_dw_high_(a);
+    const double a2 = a - a1;
+    const double b1 = bluerov2_heavy_analysis_dw_high_(b);
+    const double b2 = b - b1;
+    const double p = a * b;
+    return bluerov2_heavy_analysis_dw_(p, (((a1 * b1 - p) + a1 * b2) + a2 * b1) + a2 * b2);
+}
+
+static bluerov2_heavy_analysis_dw_t bluerov2_heavy_analysis_dw_add_(const bluerov2_heavy_analysis_dw_t a, const bluerov2_heavy_analysis_dw_t b)
+{
+    const bluerov2_heavy_analysis_dw_t s = bluerov2_heavy_analysis_dw_two_sum_(a.hi, b.hi);
+    return bluerov2_heavy_analysis_dw_fast_(s.hi, s.lo + (a.lo + b.lo));
+}
+
+static bluerov2_heavy_analysis_dw_t bluerov2_heavy_analysis_dw_mul_(const bluerov2_heavy_analysis_dw_t a, const bluerov2_heavy_analysis_dw_t b)
+{
+    const bluerov2_heavy_analysis_dw_t p = bluerov2_heavy_analysis_dw_two_prod_(a.hi, b.hi);
+    return bluerov2_heavy_analysis_dw_fast_(p.hi, p.lo + (a.hi * b.lo + a.lo * b.hi));
+}
+
+static bluerov2_heavy_analysis_dw_t bluerov2_heavy_analysis_dw_neg_(const bluerov2_heavy_analysis_dw_t a)
+{
+    return bluerov2_heavy_analysis_dw_(-a.hi, -a.lo);
+}
+
+/* a / b, b != 0: the quotient of the high parts corrected once by the remainder */
+static bluerov2_heavy_analysis_dw_t bluerov2_heavy_analysis_dw_div_(const bluerov2_heavy_analysis_dw_t a, const bluerov2_heavy_analysis_dw_t b)
+{
+    const double q1 = a.hi / b.hi;
+    const bluerov2_heavy_analysis_dw_t r = bluerov2_heavy_analysis_dw_add_(a, bluerov2_heavy_analysis_dw_neg_(bluerov2_heavy_analysis_dw_mul_(bluerov2_heavy_analysis_dw_(q1, 0.0), b)));
+    return bluerov2_heavy_analysis_dw_fast_(q1, r.hi / b.hi);
+}
+
+static const double bluerov2_heavy_analysis_DW_SIN_[14][2] = {
+    { 1.0, 0.0 },
+    { -0.16666666666666666, -9.25185853854297e-18 },
+    { 0.008333333333333333, 1.1564823173178714e-19 },
+    { -0.0001984126984126984, -1.7209558293420705e-22 },
+    { 2.7557319223985893e-06, -1.858393274046472e-22 },
+    { -2.505210838544172e-08, 1.448814070935912e-24 },
+    { 1.6059043836821613e-10, 1.2585294588752098e-26 },
+    { -7.647163731819816e-13, -7.03872877733453e-30 },
+    { 2.8114572543455206e-15, 1.6508842730861433e-31 },
+    { -8.22063524662433e-18, -2.2141894119604265e-34 },
+    { 1.9572941063391263e-20, -1.3643503830087908e-36 },
+    { -3.868170170630684e-23, 8.843177655482344e-40 },
+    { 6.446950284384474e-26, -1.9330404233703465e-42 },
+    { -9.183689863795546e-29, -1.4303150396787322e-45 }
+};
+
+static const double bluerov2_heavy_analysis_DW_COS_[14][2] = {
+    { 1.0, 0.0 },
+    { -0.5, 0.0 },
+    { 0.041666666666666664, 2.3129646346357427e-18 },
+    { -0.001388888888888889, 5.300543954373577e-20 },
+    { 2.48015873015873e-05, 2.1511947866775882e-23 },
+    { -2.755731922398589e-07, -2.3767714622250297e-23 },
+    { 2.08767569878681e-09, -1.20734505911326e-25 },
+    { -1.1470745597729725e-11, -2.0655512752830745e-28 },
+    { 4.779477332387385e-14, 4.399205485834081e-31 },
+    { -1.5619206968586225e-16, -1.1910679660273754e-32 },
+    { 4.110317623312165e-19, 1.4412973378659527e-36 },
+    { -8.896791392450574e-22, 7.911402614872376e-38 },
+    { 1.6117375710961184e-24, -3.6846573564509766e-41 },
+    { -2.4795962632247976e-27, 1.2953730964765229e-43 }
+};
+
+/* z^k c_k summed by Horner's rule, k = 0 .. n-1 */
+static bluerov2_heavy_analysis_dw_t bluerov2_heavy_analysis_dw_series_(const double (*c)[2], const int n, const bluerov2_heavy_analysis_dw_t z)
+{
+    bluerov2_heavy_analysis_dw_t acc = bluerov2_heavy_analysis_dw_(c[n - 1][0], c[n - 1][1]);
+    int k;
+    for (k = n - 2; k >= 0; --k) {
+        acc = bluerov2_heavy_analysis_dw_add_(bluerov2_heavy_analysis_dw_mul_(acc, z), bluerov2_heavy_analysis_dw_(c[k][0], c[k][1]));
+    }
+    return acc;
+}
+
+/*
+ * sin x and cos x in double-word arithmetic, for |x| <= 1647097.0: x = k pi/2 + r with pi/2 in three
+ * pieces (k P1 exact for |k| < 2^20), the Taylor series of sin r / r and cos r in r^2 to the first
+ * term below 2^-106 at |r| = 0.8, and the quadrant of k. Above the bound: the libm values.
+ */
+static void bluerov2_heavy_analysis_dw_sincos_(const double x, bluerov2_heavy_analysis_dw_t *s, bluerov2_heavy_analysis_dw_t *c)
+{
+    double k;
+    int q;
+    bluerov2_heavy_analysis_dw_t r;
+    bluerov2_heavy_analysis_dw_t z;
+    bluerov2_heavy_analysis_dw_t sr;
+    bluerov2_heavy_analysis_dw_t cr;
+    if (!(fabs(x) <= 1647097.0)) {
+        *s = bluerov2_heavy_analysis_dw_(sin(x), 0.0);
+        *c = bluerov2_heavy_analysis_dw_(cos(x), 0.0);
+        return;
+    }
+    k = floor(x * 0.6366197723675814 + 0.5);
+    r = bluerov2_heavy_analysis_dw_add_(bluerov2_heavy_analysis_dw_(x - k * 1.5707963267341256, 0.0), bluerov2_heavy_analysis_dw_neg_(bluerov2_heavy_analysis_dw_two_prod_(k, 6.077100506506192e-11)));
+    r = bluerov2_heavy_analysis_dw_add_(r, bluerov2_heavy_analysis_dw_(-k * 3.5215598651832e-27, 0.0));
+    z = bluerov2_heavy_analysis_dw_mul_(r, r);
+    sr = bluerov2_heavy_analysis_dw_mul_(r, bluerov2_heavy_analysis_dw_series_(bluerov2_heavy_analysis_DW_SIN_, 14, z));
+    cr = bluerov2_heavy_analysis_dw_series_(bluerov2_heavy_analysis_DW_COS_, 14, z);
+    q = (int)(k - 4.0 * floor(0.25 * k));
+    switch (q) {
+    case 1:
+        *s = cr;
+        *c = bluerov2_heavy_analysis_dw_neg_(sr);
+        break;
+    case 2:
+        *s = bluerov2_heavy_analysis_dw_neg_(sr);
+        *c = bluerov2_heavy_analysis_dw_neg_(cr);
+        break;
+    case 3:
+        *s = bluerov2_heavy_analysis_dw_neg_(cr);
+        *c = sr;
+        break;
+    default:
+        *s = sr;
+        *c = cr;
+        break;
+    }
+}
+
+/* (c a + s b, c b - s a): a plane rotation by -angle */
+static void bluerov2_heavy_analysis_dw_rotate_(const bluerov2_heavy_analysis_dw_t c, const bluerov2_heavy_analysis_dw_t s, bluerov2_heavy_analysis_dw_t *a, bluerov2_heavy_analysis_dw_t *b)
+{
+    const bluerov2_heavy_analysis_dw_t x = bluerov2_heavy_analysis_dw_add_(bluerov2_heavy_analysis_dw_mul_(c, *a), bluerov2_heavy_analysis_dw_mul_(s, *b));
+    *b = bluerov2_heavy_analysis_dw_add_(bluerov2_heavy_analysis_dw_mul_(c, *b), bluerov2_heavy_analysis_dw_neg_(bluerov2_heavy_analysis_dw_mul_(s, *a)));
+    *a = x;
+}
+
+/* p_b = J(eta)^T p (codegen/extended.py jt_p): R^T = Rx(phi)^T Ry(theta)^T Rz(psi)^T, T^T p_2 through
+   w = (sin(theta) p4 + p6) / cos(theta); cos(theta) is away from 0 (the pitch check comes first) */
+static void bluerov2_heavy_analysis_dw_jt_(const double eta[6], const double p[6], bluerov2_heavy_analysis_dw_t pb[6])
+{
+    bluerov2_heavy_analysis_dw_t s;
+    bluerov2_heavy_analysis_dw_t c;
+    int i;
+    for (i = 0; i < 6; ++i) {
+        pb[i] = bluerov2_heavy_analysis_dw_(p[i], 0.0);
+    }
+    {
+        bluerov2_heavy_analysis_dw_t w;
+        bluerov2_heavy_analysis_dw_sincos_(eta[5], &s, &c);
+        bluerov2_heavy_analysis_dw_rotate_(c, s, &pb[0], &pb[1]);
+        bluerov2_heavy_analysis_dw_sincos_(eta[4], &s, &c);
+        bluerov2_heavy_analysis_dw_rotate_(c, bluerov2_heavy_analysis_dw_neg_(s), &pb[0], &pb[2]);
+        w = bluerov2_heavy_analysis_dw_div_(bluerov2_heavy_analysis_dw_add_(bluerov2_heavy_analysis_dw_mul_(s, pb[3]), pb[5]), c);
+        bluerov2_heavy_analysis_dw_sincos_(eta[3], &s, &c);
+        bluerov2_heavy_analysis_dw_rotate_(c, s, &pb[1], &pb[2]);
+        pb[5] = w;
+        bluerov2_heavy_analysis_dw_rotate_(c, bluerov2_heavy_analysis_dw_neg_(s), &pb[5], &pb[4]);
+    }
+}
+
+/* M^-1 as hi + lo, row-major */
+static const double bluerov2_heavy_analysis_DW_MINV_[36][2] = {
+    { 0.050352467270896276, -1.6910496724527182e-18 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.04849660523763336, 3.1026480016500798e-18 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.031075201988812928, -2.9972226620357513e-19 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 2.2271714922048997, 3.8573450298780493e-17 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 2.73972602739726, 1.5208534583906253e-16 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 1.6891891891891893, -6.601326092365796e-17 }
+};
+
+/* nu = M^-1 p_b, rounded once (a zero entry adds an exact zero) */
+static void bluerov2_heavy_analysis_dw_minv_(const bluerov2_heavy_analysis_dw_t pb[6], double nu[6])
+{
+    int i;
+    int j;
+    for (i = 0; i < 6; ++i) {
+        bluerov2_heavy_analysis_dw_t acc = bluerov2_heavy_analysis_dw_(0.0, 0.0);
+        for (j = 0; j < 6; ++j) {
+            const int k = i * 6 + j;
+            acc = bluerov2_heavy_analysis_dw_add_(acc, bluerov2_heavy_analysis_dw_mul_(bluerov2_heavy_analysis_dw_(bluerov2_heavy_analysis_DW_MINV_[k][0], bluerov2_heavy_analysis_DW_MINV_[k][1]), pb[j]));
+        }
+        nu[i] = acc.hi + acc.lo;
+    }
 }
 
 int bluerov2_heavy_J_inv(const double eta[6], double out[36])
@@ -1051,153 +1310,157 @@ int bluerov2_heavy_L(const double eta[6], const double p[6], double out[36])
             bluerov2_heavy_analysis_zero_(out, 36u);
             return bluerov2_heavy_analysis_finite_(eta, 6u) && bluerov2_heavy_analysis_finite_(p, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
-        const double t0 = sin(theta);
+        bluerov2_heavy_analysis_dw_t pb_dw[6];
+        double nu_dw[6];
+        bluerov2_heavy_analysis_dw_jt_(eta, p, pb_dw);
+        bluerov2_heavy_analysis_dw_minv_(pb_dw, nu_dw);
+        const double u = nu_dw[0];
+        const double v = nu_dw[1];
+        const double w = nu_dw[2];
+        const double p_ = nu_dw[3];
+        const double q = nu_dw[4];
+        const double r = nu_dw[5];
         const double psi = eta[5];
-        const double t1 = cos(psi);
-        const double t2 = cth*t1;
+        const double t0 = cos(psi);
+        const double t1 = cth*u;
+        const double phi = eta[3];
+        const double t2 = sin(phi);
         const double t3 = sin(psi);
-        const double t4 = cth*t3;
+        const double t4 = t2*t3;
+        const double t5 = sin(theta);
+        const double t6 = cos(phi);
+        const double t7 = t0*t6;
+        const double t8 = t4 + t5*t7;
+        const double t9 = t3*t6;
+        const double t10 = t0*t2;
+        const double t11 = -t9 + t10*t5;
+        const double t12 = t7 + t4*t5;
+        const double t13 = t10 - t3*t5*t6;
+        const double t14 = -t13;
+        const double t15 = cth*t2;
+        const double t16 = cth*t6;
+        const double t17 = 1.0/cth;
+        const double t18 = t17*t2;
+        const double t19 = t17*t6;
+        const double t20 = q*t6;
+        const double t21 = r*t2;
+        const double t22 = 141.0*fabs(u) + 13.7;
+        const double t23 = cth*cth;
+        const double t24 = t22*t23;
+        const double t25 = 217.0*fabs(v);
+        const double t26 = 190.0*fabs(w) + 33.0;
+        const double t27 = t11*t25;
+        const double t28 = t26*t8;
+        const double t29 = t12*t27 + t14*t28 + t0*t24*t3;
+        const double t30 = cth*t0;
+        const double t31 = t22*t5;
+        const double t32 = t15*t27 + t16*t28 - t30*t31;
+        const double t33 = 32.18*w;
+        const double t34 = t11*t33;
         const double p_n1 = p[0];
         const double p_n2 = p[1];
         const double p_n3 = p[2];
-        const double t5 = p_n1*t2 + p_n2*t4 - p_n3*t0;
-        const double phi = eta[3];
-        const double t6 = sin(phi);
-        const double t7 = cth*p_n3;
-        const double t8 = cos(phi);
-        const double t9 = t1*t8;
-        const double t10 = t3*t6;
-        const double t11 = t9 + t0*t10;
-        const double t12 = t3*t8;
-        const double t13 = t1*t6;
-        const double t14 = -t12 + t0*t13;
-        const double t15 = p_n1*t14 + p_n2*t11 + t6*t7;
-        const double t16 = t10 + t0*t9;
-        const double t17 = t13 - t0*t3*t8;
-        const double t18 = -t17;
-        const double t19 = p_n1*t16 + p_n2*t18 + t7*t8;
-        const double t20 = 1.0/cth;
-        const double p_n6 = p[5];
-        const double t21 = p_n6*t20;
-        const double t22 = t0*t6;
+        const double t35 = p_n1*t11 + p_n2*t12 + p_n3*t15;
+        const double t36 = p_n1*t8 + p_n2*t14 + p_n3*t16;
+        const double t37 = t34 + t35*t8 - t11*t36 - 20.62*t8*v;
+        const double t38 = 20.62*v;
+        const double t39 = -t30*t38 + 19.86*t11*u;
+        const double t40 = 19.86*u;
+        const double t41 = t40*t8;
+        const double t42 = -t41 + t30*t33;
+        const double t43 = cth*t3;
+        const double t44 = p_n1*t30 + p_n2*t43 - p_n3*t5;
+        const double t45 = t44*t5;
+        const double t46 = cth*t36;
+        const double t47 = cth*t35;
+        const double t48 = t10*t47 + t46*t7 - t0*t45;
+        const double t49 = cth*t44;
+        const double t50 = t3*t49;
+        const double t51 = t13*t36;
+        const double t52 = -t12;
+        const double t53 = t35*t52;
+        const double t54 = -t31*t43 + t12*t15*t25 + t14*t16*t26;
+        const double t55 = t12*t33;
+        const double t56 = t55 + t14*t35 + t36*t52 - 20.62*t14*v;
+        const double t57 = -t38*t43 + 19.86*t12*u;
+        const double t58 = t14*t40;
+        const double t59 = -t58 + t33*t43;
+        const double t60 = t4*t47 + t46*t9 - t3*t45;
+        const double t61 = t0*t49 + t11*t35 + t36*t8;
+        const double t62 = t2*t2;
+        const double t63 = t6*t6;
+        const double t64 = t16*t38 - t15*t33;
+        const double t65 = t64 + t15*t36 - t16*t35;
+        const double t66 = 19.86*t1;
+        const double t67 = -t33*t5 - t6*t66;
+        const double t68 = t2*t66 + t38*t5;
+        const double t69 = t49 + t2*t35*t5 + t36*t5*t6;
+        const double t70 = t15*t67 + t16*t68 - t5*t64;
+        const double t71 = 1.19*fabs(p_);
         const double p_n4 = p[3];
-        const double t23 = p_n4*t20;
+        const double t72 = p_n4*t5;
         const double p_n5 = p[4];
-        const double t24 = p_n5*t8 + t21*t6 + t22*t23;
-        const double t25 = t0*t8;
-        const double t26 = t21*t8 + t23*t25 - p_n5*t6;
-        const double u = 0.050352467270896276*t5;
-        const double v = 0.04849660523763336*t15;
-        const double w = 0.031075201988812928*t19;
-        const double p_ = 2.2271714922048997*p_n4;
-        const double q = 2.73972602739726*t24;
-        const double r = 1.6891891891891893*t26;
-        const double t27 = cth*t6;
-        const double t28 = cth*t8;
-        const double t29 = q*t6;
-        const double t30 = r*t8;
-        const double t31 = q*t8;
-        const double t32 = r*t6;
-        const double t33 = 141.0*fabs(u) + 13.7;
-        const double t34 = cth*cth;
-        const double t35 = t33*t34;
-        const double t36 = 217.0*fabs(v);
-        const double t37 = 190.0*fabs(w) + 33.0;
-        const double t38 = t14*t36;
-        const double t39 = t16*t37;
-        const double t40 = t11*t38 + t18*t39 + t1*t3*t35;
-        const double t41 = t0*t33;
-        const double t42 = t27*t38 + t28*t39 - t2*t41;
-        const double t43 = 32.18*w;
-        const double t44 = t14*t43;
-        const double t45 = t44 + t15*t16 - t14*t19 - 20.62*t16*v;
-        const double t46 = 20.62*v;
-        const double t47 = -t2*t46 + 19.86*t14*u;
-        const double t48 = 19.86*u;
-        const double t49 = t16*t48;
-        const double t50 = -t49 + t2*t43;
-        const double t51 = t0*t5;
-        const double t52 = cth*t19;
-        const double t53 = cth*t15;
-        const double t54 = t13*t53 + t52*t9 - t1*t51;
-        const double t55 = cth*t5;
-        const double t56 = t3*t55;
-        const double t57 = t17*t19;
-        const double t58 = -t11;
-        const double t59 = t15*t58;
-        const double t60 = -t4*t41 + t11*t27*t36 + t18*t28*t37;
-        const double t61 = t11*t43;
-        const double t62 = t61 + t15*t18 + t19*t58 - 20.62*t18*v;
-        const double t63 = -t4*t46 + 19.86*t11*u;
-        const double t64 = t18*t48;
-        const double t65 = -t64 + t4*t43;
-        const double t66 = t10*t53 + t12*t52 - t3*t51;
-        const double t67 = t1*t55 + t14*t15 + t16*t19;
-        const double t68 = t6*t6;
-        const double t69 = t8*t8;
-        const double t70 = t28*t46 - t27*t43;
-        const double t71 = t70 + t19*t27 - t15*t28;
-        const double t72 = -t0*t43 - t28*t48;
-        const double t73 = t0*t46 + t27*t48;
-        const double t74 = t55 + t15*t22 + t19*t25;
-        const double t75 = t27*t72 + t28*t73 - t0*t70;
-        const double t76 = 1.19*fabs(p_);
-        const double t77 = t24*t6;
-        const double t78 = t26*t8;
-        const double t79 = 0.365*t29 + 0.592*t30;
-        const double t80 = t79 - t77 - t78;
-        const double t81 = t0*t76;
-        const double t82 = 0.365*cth*t31;
-        const double t83 = 0.592*cth*t32;
-        const double t84 = t26*t27;
-        const double t85 = t24*t28;
-        const double t86 = -t43*t8 - t46*t6;
+        const double p_n6 = p[5];
+        const double t73 = p_n5*t6 + p_n6*t18 + t18*t72;
+        const double t74 = t2*t73;
+        const double t75 = p_n6*t19 + t19*t72 - p_n5*t2;
+        const double t76 = t6*t75;
+        const double t77 = 0.365*q;
+        const double t78 = 0.592*r;
+        const double t79 = t2*t77 + t6*t78;
+        const double t80 = t79 - t74 - t76;
+        const double t81 = t5*t71;
+        const double t82 = 0.365*cth*t20;
+        const double t83 = 0.592*cth*t21;
+        const double t84 = t15*t75;
+        const double t85 = t16*t73;
+        const double t86 = -t2*t38 - t33*t6;
         const double t87 = 0.449*p_;
         const double t88 = 1.5*fabs(r);
-        const double t89 = t8*t87 - t6*t88;
+        const double t89 = t6*t87 - t2*t88;
         const double t90 = 0.47*fabs(q) + 0.8;
-        const double t91 = t6*t87 + t8*t90;
-        const double t92 = cth*p_n4 + t0*t77 + t0*t78;
+        const double t91 = t2*t87 + t6*t90;
+        const double t92 = cth*p_n4 + t5*t74 + t5*t76;
         const double t93 = t81 + t83 - t82;
-        const double t94 = -t28*t87 - 0.592*r*t0 + cth*t6*t90;
-        const double t95 = t27*t87 + t28*t88 + 0.365*q*t0;
+        const double t94 = -t16*t87 - t5*t78 + cth*t2*t90;
+        const double t95 = t15*t87 + t16*t88 + t5*t77;
         double res[36];
-        res[0] = t35*t1*t1 + t36*t14*t14 + t37*t16*t16;
-        res[1] = t40;
-        res[2] = t42;
-        res[3] = -t45;
-        res[4] = -t54 + t50*t8 - t47*t6;
-        res[5] = t56 - t57 - t59 + t27*t50 + t28*t47 - t0*(-t44 + t16*t46);
-        res[6] = t40;
-        res[7] = t35*t3*t3 + t36*t11*t11 + t37*t18*t18;
-        res[8] = t60;
-        res[9] = -t62;
-        res[10] = -t66 + t65*t8 - t6*t63;
-        res[11] = -t67 - t0*(-t61 + t18*t46) + cth*t6*t65 + cth*t63*t8;
-        res[12] = t42;
-        res[13] = t60;
-        res[14] = t33*t0*t0 + t34*t36*t68 + t34*t37*t69;
-        res[15] = t71;
-        res[16] = t74 + t72*t8 - t6*t73;
-        res[17] = t75;
-        res[18] = t45;
-        res[19] = t62;
-        res[20] = -t71;
-        res[21] = t76;
+        res[0] = t24*t0*t0 + t25*t11*t11 + t26*t8*t8;
+        res[1] = t29;
+        res[2] = t32;
+        res[3] = -t37;
+        res[4] = -t48 + t42*t6 - t2*t39;
+        res[5] = t50 - t51 - t53 + t15*t42 + t16*t39 - t5*(-t34 + t38*t8);
+        res[6] = t29;
+        res[7] = t24*t3*t3 + t25*t12*t12 + t26*t14*t14;
+        res[8] = t54;
+        res[9] = -t56;
+        res[10] = -t60 + t59*t6 - t2*t57;
+        res[11] = -t61 - t5*(-t55 + t14*t38) + cth*t2*t59 + cth*t57*t6;
+        res[12] = t32;
+        res[13] = t54;
+        res[14] = t22*t5*t5 + t23*t25*t62 + t23*t26*t63;
+        res[15] = t65;
+        res[16] = t69 + t6*t67 - t2*t68;
+        res[17] = t70;
+        res[18] = t37;
+        res[19] = t56;
+        res[20] = -t65;
+        res[21] = t71;
         res[22] = t80;
         res[23] = t83 + t85 - t81 - t82 - t84;
-        res[24] = t54 + t2*t86 + t49*t8 + t14*t48*t6;
-        res[25] = t66 + t4*t86 + t64*t8 + t11*t48*t6;
-        res[26] = -t74 - t0*t86 + 19.86*cth*t68*u + 19.86*cth*t69*u;
+        res[24] = t48 + t30*t86 + t41*t6 + t11*t2*t40;
+        res[25] = t60 + t43*t86 + t58*t6 + t12*t2*t40;
+        res[26] = -t69 - t5*t86 + 19.86*cth*t62*u + 19.86*cth*t63*u;
         res[27] = -t80;
-        res[28] = t8*t91 - t6*t89;
-        res[29] = -t92 + t0*t79 + cth*t6*t91 + cth*t8*t89;
-        res[30] = t57 + t59 - t56 + t14*t72 + t16*t73 + t2*t70;
-        res[31] = t67 + t11*t72 + t18*t73 + t4*t70;
-        res[32] = t75;
+        res[28] = t6*t91 - t2*t89;
+        res[29] = -t92 + t5*t79 + cth*t2*t91 + cth*t6*t89;
+        res[30] = t51 + t53 - t50 + t11*t67 + t30*t64 + t68*t8;
+        res[31] = t61 + t12*t67 + t14*t68 + t43*t64;
+        res[32] = t70;
         res[33] = t84 - t85 - t93;
-        res[34] = t92 + t8*t94 - t6*t95;
-        res[35] = t0*t93 + t27*t94 + t28*t95;
+        res[34] = t92 + t6*t94 - t2*t95;
+        res[35] = t15*t94 + t16*t95 + t5*t93;
         if (!bluerov2_heavy_analysis_finite_(res, 36u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             bluerov2_heavy_analysis_zero_(out, 36u);
@@ -1229,136 +1492,132 @@ int bluerov2_heavy_E(const double eta[6], const double p[6], double out[36])
             bluerov2_heavy_analysis_zero_(out, 36u);
             return bluerov2_heavy_analysis_finite_(eta, 6u) && bluerov2_heavy_analysis_finite_(p, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
-        const double t0 = sin(theta);
+        bluerov2_heavy_analysis_dw_t pb_dw[6];
+        double nu_dw[6];
+        bluerov2_heavy_analysis_dw_jt_(eta, p, pb_dw);
+        bluerov2_heavy_analysis_dw_minv_(pb_dw, nu_dw);
+        const double p_b1 = pb_dw[0].hi;
+        const double p_b2 = pb_dw[1].hi;
+        const double p_b3 = pb_dw[2].hi;
+        const double p_b4 = pb_dw[3].hi;
+        const double p_b5 = pb_dw[4].hi;
+        const double p_b6 = pb_dw[5].hi;
+        const double p_ = nu_dw[3];
+        const double q = nu_dw[4];
+        const double r = nu_dw[5];
         const double psi = eta[5];
-        const double t1 = cos(psi);
-        const double t2 = cth*t1;
-        const double t3 = sin(psi);
-        const double t4 = cth*t3;
-        const double p_n1 = p[0];
-        const double p_n2 = p[1];
-        const double p_n3 = p[2];
-        const double p_b1 = p_n1*t2 + p_n2*t4 - p_n3*t0;
+        const double t0 = cos(psi);
         const double phi = eta[3];
-        const double t5 = sin(phi);
-        const double t6 = cth*p_n3;
-        const double t7 = cos(phi);
-        const double t8 = t1*t7;
-        const double t9 = t3*t5;
-        const double t10 = t8 + t0*t9;
-        const double t11 = t1*t5;
-        const double t12 = t0*t11 - t3*t7;
-        const double p_b2 = p_n1*t12 + p_n2*t10 + t5*t6;
-        const double t13 = t9 + t0*t8;
-        const double t14 = -t11 + t0*t3*t7;
-        const double p_b3 = p_n1*t13 + p_n2*t14 + t6*t7;
-        const double t15 = 1.0/cth;
-        const double p_n6 = p[5];
-        const double t16 = p_n6*t15;
-        const double t17 = t15*t5;
-        const double p_n4 = p[3];
-        const double t18 = p_n4*t0;
-        const double p_n5 = p[4];
-        const double p_b5 = p_n5*t7 + t16*t5 + t17*t18;
-        const double t19 = t15*t7;
-        const double p_b6 = t16*t7 + t18*t19 - p_n5*t5;
-        const double p_ = 2.2271714922048997*p_n4;
-        const double q = 2.73972602739726*p_b5;
-        const double r = 1.6891891891891893*p_b6;
-        const double t20 = cth*t5;
-        const double t21 = cth*t7;
-        const double t22 = q*t17;
-        const double t23 = t0*t22;
-        const double t24 = r*t19;
-        const double t25 = t0*t24;
-        const double t26 = q*t7;
-        const double t27 = r*t5;
-        const double t28 = 32.18*q;
-        const double t29 = -t2*t28 + 32.18*p_*t12;
-        const double t30 = 20.62*r;
-        const double t31 = 20.62*p_;
-        const double t32 = t2*t30 - t13*t31;
-        const double t33 = 19.86*q;
-        const double t34 = 19.86*r;
-        const double t35 = t13*t33 - t12*t34;
-        const double t36 = p_b2*t13 - p_b3*t12;
-        const double t37 = p_b1*t12 - p_b2*t2;
-        const double t38 = p_b1*t13;
-        const double t39 = -t38 + p_b3*t2;
-        const double t40 = -t28*t4 + 32.18*p_*t10;
-        const double t41 = t14*t33 - t10*t34;
-        const double t42 = t30*t4 - t14*t31;
-        const double t43 = p_b2*t14 - p_b3*t10;
-        const double t44 = p_b1*t10 - p_b2*t4;
-        const double t45 = p_b1*t14;
-        const double t46 = -t45 + p_b3*t4;
-        const double t47 = 19.86*cth;
-        const double t48 = t26*t47 - t27*t47;
-        const double t49 = t0*t28 + 32.18*p_*t20;
-        const double t50 = -t0*t30 - t21*t31;
-        const double t51 = p_b2*t21 - p_b3*t20;
-        const double t52 = p_b1*t20 + p_b2*t0;
-        const double t53 = -p_b1*t21 - p_b3*t0;
-        const double t54 = t20*t53 + t21*t52 - t0*t51;
-        const double t55 = -p_b2*t5 - p_b3*t7;
+        const double t1 = sin(phi);
+        const double t2 = sin(psi);
+        const double t3 = t1*t2;
+        const double t4 = sin(theta);
+        const double t5 = cos(phi);
+        const double t6 = t0*t5;
+        const double t7 = t3 + t4*t6;
+        const double t8 = t0*t1;
+        const double t9 = t4*t8 - t2*t5;
+        const double t10 = t6 + t3*t4;
+        const double t11 = -t8 + t2*t4*t5;
+        const double t12 = cth*t1;
+        const double t13 = cth*t5;
+        const double t14 = 1.0/cth;
+        const double t15 = q*t14;
+        const double t16 = t1*t15;
+        const double t17 = t16*t4;
+        const double t18 = r*t14;
+        const double t19 = t18*t5;
+        const double t20 = t19*t4;
+        const double t21 = q*t5;
+        const double t22 = r*t1;
+        const double t23 = cth*t0;
+        const double t24 = 32.18*q;
+        const double t25 = -t23*t24 + 32.18*p_*t9;
+        const double t26 = 20.62*r;
+        const double t27 = 20.62*p_;
+        const double t28 = t23*t26 - t27*t7;
+        const double t29 = 19.86*q;
+        const double t30 = 19.86*r;
+        const double t31 = t29*t7 - t30*t9;
+        const double t32 = cth*t31;
+        const double t33 = p_b2*t7 - p_b3*t9;
+        const double t34 = p_b1*t9 - p_b2*t23;
+        const double t35 = p_b1*t7;
+        const double t36 = -t35 + p_b3*t23;
+        const double t37 = cth*t2;
+        const double t38 = -t24*t37 + 32.18*p_*t10;
+        const double t39 = t11*t29 - t10*t30;
+        const double t40 = t26*t37 - t11*t27;
+        const double t41 = p_b2*t11 - p_b3*t10;
+        const double t42 = p_b1*t10 - p_b2*t37;
+        const double t43 = p_b1*t11;
+        const double t44 = -t43 + p_b3*t37;
+        const double t45 = 19.86*cth;
+        const double t46 = t21*t45 - t22*t45;
+        const double t47 = t24*t4 + 32.18*p_*t12;
+        const double t48 = -t13*t27 - t26*t4;
+        const double t49 = p_b2*t13 - p_b3*t12;
+        const double t50 = p_b1*t12 + p_b2*t4;
+        const double t51 = -p_b1*t13 - p_b3*t4;
+        const double t52 = t12*t51 + t13*t50 - t4*t49;
+        const double t53 = -p_b2*t1 - p_b3*t5;
+        const double t54 = t1*t1;
+        const double t55 = cth*p_b1;
         const double t56 = t5*t5;
-        const double t57 = cth*p_b1;
-        const double t58 = t7*t7;
-        const double t59 = p_b5 - 0.449*t27*t7 + 0.449*q*t58;
-        const double t60 = -p_b6 - 0.449*r*t56 + 0.449*q*t5*t7;
-        const double t61 = t60*t7 - t5*t59;
-        const double t62 = t0*t15;
-        const double t63 = 0.592*t62;
-        const double t64 = q*t63*t7*t7*t7 - t27*t58*t63;
-        const double t65 = 0.592*t23;
-        const double t66 = 0.592*t25;
-        const double t67 = p_n4 + t65 + t66 + 0.592*p_ + t58*t65 - t56*t66;
-        const double t68 = t67*t7 - t5*t64;
-        const double t69 = 0.365*t62;
-        const double t70 = t26*t56*t69 - r*t69*t5*t5*t5;
-        const double t71 = 0.365*t25;
-        const double t72 = -p_n4 - t71 - 0.365*p_ - 0.365*t23 - t56*t71 + 0.365*q*t0*t15*t5*t58;
-        const double t73 = t7*t70 - t5*t72;
-        const double t74 = t20*t60 + t21*t59;
-        const double t75 = p_b5*t0 + t20*t67 + t21*t64;
-        const double t76 = t20*t70 + t21*t72 - p_b6*t0;
+        const double t57 = p_b5 - 0.449*t22*t5 + 0.449*q*t56;
+        const double t58 = -p_b6 - 0.449*r*t54 + 0.449*q*t1*t5;
+        const double t59 = t5*t58 - t1*t57;
+        const double t60 = 0.592*t4;
+        const double t61 = t15*t60*t5*t5*t5 - t14*t22*t56*t60;
+        const double t62 = 0.592*t17;
+        const double t63 = 0.592*t20;
+        const double t64 = p_b4 + t62 + t63 + 0.592*p_ + t56*t62 - t54*t63;
+        const double t65 = t5*t64 - t1*t61;
+        const double t66 = 0.365*t4;
+        const double t67 = -t18*t66*t1*t1*t1 + t14*t21*t54*t66;
+        const double t68 = 0.365*t20;
+        const double t69 = -p_b4 - t68 - 0.365*p_ - 0.365*t17 - t54*t68 + 0.365*q*t1*t14*t4*t56;
+        const double t70 = t5*t67 - t1*t69;
+        const double t71 = t12*t58 + t13*t57;
+        const double t72 = p_b5*t4 + t12*t64 + t13*t61;
+        const double t73 = t12*t67 + t13*t69 - p_b6*t4;
         double res[36];
-        res[0] = t12*t32 + t13*t29 + t2*t35;
-        res[1] = t10*t32 + t14*t29 + t35*t4;
-        res[2] = t20*t32 + t21*t29 - t0*t35;
-        res[3] = t36;
-        res[4] = t39*t7 - t37*t5;
-        res[5] = t20*t39 + t21*t37 - t0*t36;
-        res[6] = t12*t42 + t13*t40 + t2*t41;
-        res[7] = t10*t42 + t14*t40 + t4*t41;
-        res[8] = t20*t42 + t21*t40 - t0*t41;
-        res[9] = t43;
-        res[10] = t46*t7 - t44*t5;
-        res[11] = t20*t46 + t21*t44 - t0*t43;
-        res[12] = t12*t50 + t13*t49 + t2*t48;
-        res[13] = t10*t50 + t14*t49 + t4*t48;
-        res[14] = t20*t50 + t21*t49 - t0*t48;
-        res[15] = t51;
-        res[16] = t53*t7 - t5*t52;
-        res[17] = t54;
-        res[18] = -t36;
-        res[19] = -t43;
-        res[20] = -t51;
+        res[0] = t0*t32 + t25*t7 + t28*t9;
+        res[1] = t10*t28 + t11*t25 + t2*t32;
+        res[2] = t12*t28 + t13*t25 - t31*t4;
+        res[3] = t33;
+        res[4] = t36*t5 - t1*t34;
+        res[5] = t12*t36 + t13*t34 - t33*t4;
+        res[6] = t23*t39 + t38*t7 + t40*t9;
+        res[7] = t10*t40 + t11*t38 + t37*t39;
+        res[8] = t12*t40 + t13*t38 - t39*t4;
+        res[9] = t41;
+        res[10] = t44*t5 - t1*t42;
+        res[11] = t12*t44 + t13*t42 - t4*t41;
+        res[12] = t23*t46 + t47*t7 + t48*t9;
+        res[13] = t10*t48 + t11*t47 + t37*t46;
+        res[14] = t12*t48 + t13*t47 - t4*t46;
+        res[15] = t49;
+        res[16] = t5*t51 - t1*t50;
+        res[17] = t52;
+        res[18] = -t33;
+        res[19] = -t41;
+        res[20] = -t49;
         res[21] = 0.0;
-        res[22] = p_b5*t5 + p_b6*t7;
-        res[23] = -p_b5*t21 + cth*p_b6*t5;
-        res[24] = t2*t55 + t38*t7 + p_b1*t12*t5;
-        res[25] = t4*t55 + t45*t7 + p_b1*t10*t5;
-        res[26] = t56*t57 + t57*t58 - t0*t55;
-        res[27] = t61;
-        res[28] = t7*t73 - t5*t68;
-        res[29] = t20*t73 + t21*t68 - t0*t61;
-        res[30] = t12*t53 + t13*t52 + t2*t51;
-        res[31] = t10*t53 + t14*t52 + t4*t51;
-        res[32] = t54;
-        res[33] = t74;
-        res[34] = t7*t76 - t5*t75;
-        res[35] = t20*t76 + t21*t75 - t0*t74;
+        res[22] = p_b5*t1 + p_b6*t5;
+        res[23] = -p_b5*t13 + cth*p_b6*t1;
+        res[24] = t23*t53 + t35*t5 + p_b1*t1*t9;
+        res[25] = t37*t53 + t43*t5 + p_b1*t1*t10;
+        res[26] = t54*t55 + t55*t56 - t4*t53;
+        res[27] = t59;
+        res[28] = t5*t70 - t1*t65;
+        res[29] = t12*t70 + t13*t65 - t4*t59;
+        res[30] = t23*t49 + t50*t7 + t51*t9;
+        res[31] = t10*t51 + t11*t50 + t37*t49;
+        res[32] = t52;
+        res[33] = t71;
+        res[34] = t5*t73 - t1*t72;
+        res[35] = t12*t73 + t13*t72 - t4*t71;
         if (!bluerov2_heavy_analysis_finite_(res, 36u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             bluerov2_heavy_analysis_zero_(out, 36u);
@@ -1390,126 +1649,121 @@ int bluerov2_heavy_S_H(const double eta[6], const double p[6], double out[36])
             bluerov2_heavy_analysis_zero_(out, 36u);
             return bluerov2_heavy_analysis_finite_(eta, 6u) && bluerov2_heavy_analysis_finite_(p, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
-        const double t0 = sin(theta);
+        bluerov2_heavy_analysis_dw_t pb_dw[6];
+        double nu_dw[6];
+        bluerov2_heavy_analysis_dw_jt_(eta, p, pb_dw);
+        bluerov2_heavy_analysis_dw_minv_(pb_dw, nu_dw);
+        const double p_b1 = pb_dw[0].hi;
+        const double p_b2 = pb_dw[1].hi;
+        const double p_b3 = pb_dw[2].hi;
+        const double p_b4 = pb_dw[3].hi;
+        const double p_b5 = pb_dw[4].hi;
+        const double p_b6 = pb_dw[5].hi;
+        const double p_ = nu_dw[3];
+        const double q = nu_dw[4];
+        const double r = nu_dw[5];
         const double psi = eta[5];
-        const double t1 = cos(psi);
-        const double t2 = cth*t1;
-        const double t3 = sin(psi);
-        const double t4 = cth*t3;
-        const double p_n1 = p[0];
-        const double p_n2 = p[1];
-        const double p_n3 = p[2];
-        const double p_b1 = p_n1*t2 + p_n2*t4 - p_n3*t0;
+        const double t0 = cos(psi);
         const double phi = eta[3];
-        const double t5 = sin(phi);
-        const double t6 = cth*p_n3;
-        const double t7 = cos(phi);
-        const double t8 = t1*t7;
-        const double t9 = t3*t5;
-        const double t10 = t8 + t0*t9;
-        const double t11 = t1*t5;
-        const double t12 = t0*t11 - t3*t7;
-        const double p_b2 = p_n1*t12 + p_n2*t10 + t5*t6;
-        const double t13 = t9 + t0*t8;
-        const double t14 = -t11 + t0*t3*t7;
-        const double p_b3 = p_n1*t13 + p_n2*t14 + t6*t7;
-        const double t15 = 1.0/cth;
-        const double p_n6 = p[5];
-        const double t16 = p_n6*t15;
-        const double t17 = t15*t5;
-        const double p_n4 = p[3];
-        const double t18 = p_n4*t0;
-        const double p_n5 = p[4];
-        const double p_b5 = p_n5*t7 + t16*t5 + t17*t18;
-        const double t19 = t15*t7;
-        const double p_b6 = t16*t7 + t18*t19 - p_n5*t5;
-        const double p_ = 2.2271714922048997*p_n4;
-        const double q = 2.73972602739726*p_b5;
-        const double r = 1.6891891891891893*p_b6;
-        const double t20 = cth*t5;
-        const double t21 = cth*t7;
-        const double t22 = q*t17;
-        const double t23 = t0*t22;
-        const double t24 = r*t19;
-        const double t25 = t0*t24;
-        const double t26 = q*t7;
-        const double t27 = r*t5;
-        const double t28 = 26.02*q;
-        const double t29 = -t2*t28 + 26.4*p_*t12;
-        const double t30 = 20.24*r;
-        const double t31 = 26.4*p_;
-        const double t32 = t2*t30 - t13*t31;
-        const double t33 = t13*t28 - t12*t30;
-        const double t34 = p_b2*t13 - p_b3*t12;
-        const double t35 = p_b1*t12 - p_b2*t2;
-        const double t36 = p_b1*t13;
-        const double t37 = -t36 + p_b3*t2;
-        const double t38 = -t28*t4 + 26.4*p_*t10;
-        const double t39 = t14*t28 - t10*t30;
-        const double t40 = t30*t4 - t14*t31;
-        const double t41 = p_b2*t14 - p_b3*t10;
-        const double t42 = p_b1*t10 - p_b2*t4;
-        const double t43 = p_b1*t14;
-        const double t44 = -t43 + p_b3*t4;
-        const double t45 = -20.24*cth*t27 + 26.02*cth*t26;
-        const double t46 = t0*t28 + t20*t31;
-        const double t47 = -t0*t30 - t21*t31;
-        const double t48 = p_b2*t21 - p_b3*t20;
-        const double t49 = p_b1*t20 + p_b2*t0;
-        const double t50 = -p_b1*t21 - p_b3*t0;
-        const double t51 = t20*t50 + t21*t49 - t0*t48;
-        const double t52 = t5*t5;
-        const double t53 = p_b6 - 0.2245*t26*t5 + 0.2245*r*t52;
-        const double t54 = t7*t7;
-        const double t55 = p_b5 + 0.2245*q*t54 - 0.2245*r*t5*t7;
-        const double t56 = -t55;
-        const double t57 = -p_b2*t5 - p_b3*t7;
-        const double t58 = cth*p_b1;
-        const double t59 = -t53;
-        const double t60 = t59*t7 - t5*t55;
-        const double t61 = p_n4 + 0.4785*p_ + 0.4785*t23 + 0.4785*t25 - 0.1135*t25*t52 + 0.1135*t23*t54;
-        const double t62 = t5*t7;
-        const double t63 = -t61;
-        const double t64 = t20*t59 + t21*t55;
-        const double t65 = t21*t63 - t0*t53;
-        const double t66 = t20*t61 - t0*t56;
+        const double t1 = sin(phi);
+        const double t2 = sin(psi);
+        const double t3 = t1*t2;
+        const double t4 = sin(theta);
+        const double t5 = cos(phi);
+        const double t6 = t0*t5;
+        const double t7 = t3 + t4*t6;
+        const double t8 = t0*t1;
+        const double t9 = t4*t8 - t2*t5;
+        const double t10 = t6 + t3*t4;
+        const double t11 = -t8 + t2*t4*t5;
+        const double t12 = cth*t1;
+        const double t13 = cth*t5;
+        const double t14 = 1.0/cth;
+        const double t15 = q*t1*t14;
+        const double t16 = t15*t4;
+        const double t17 = r*t14*t5;
+        const double t18 = t17*t4;
+        const double t19 = q*t5;
+        const double t20 = r*t1;
+        const double t21 = 26.02*q;
+        const double t22 = cth*t0;
+        const double t23 = -t21*t22 + 26.4*p_*t9;
+        const double t24 = 20.24*r;
+        const double t25 = 26.4*p_;
+        const double t26 = t22*t24 - t25*t7;
+        const double t27 = t21*t7 - t24*t9;
+        const double t28 = cth*t27;
+        const double t29 = p_b2*t7 - p_b3*t9;
+        const double t30 = p_b1*t9 - p_b2*t22;
+        const double t31 = p_b1*t7;
+        const double t32 = -t31 + p_b3*t22;
+        const double t33 = cth*t2;
+        const double t34 = -t21*t33 + 26.4*p_*t10;
+        const double t35 = t11*t21 - t10*t24;
+        const double t36 = t24*t33 - t11*t25;
+        const double t37 = p_b2*t11 - p_b3*t10;
+        const double t38 = p_b1*t10 - p_b2*t33;
+        const double t39 = p_b1*t11;
+        const double t40 = -t39 + p_b3*t33;
+        const double t41 = -20.24*cth*t20 + 26.02*cth*t19;
+        const double t42 = t12*t25 + t21*t4;
+        const double t43 = -t13*t25 - t24*t4;
+        const double t44 = p_b2*t13 - p_b3*t12;
+        const double t45 = p_b1*t12 + p_b2*t4;
+        const double t46 = -p_b1*t13 - p_b3*t4;
+        const double t47 = t12*t46 + t13*t45 - t4*t44;
+        const double t48 = t1*t1;
+        const double t49 = p_b6 - 0.2245*t1*t19 + 0.2245*r*t48;
+        const double t50 = t5*t5;
+        const double t51 = p_b5 + 0.2245*q*t50 - 0.2245*r*t1*t5;
+        const double t52 = -t51;
+        const double t53 = -p_b2*t1 - p_b3*t5;
+        const double t54 = cth*p_b1;
+        const double t55 = -t49;
+        const double t56 = t5*t55 - t1*t51;
+        const double t57 = p_b4 + 0.4785*p_ + 0.4785*t16 + 0.4785*t18 - 0.1135*t18*t48 + 0.1135*t16*t50;
+        const double t58 = t1*t5;
+        const double t59 = -t57;
+        const double t60 = t12*t55 + t13*t51;
+        const double t61 = t13*t59 - t4*t49;
+        const double t62 = t12*t57 - t4*t52;
         double res[36];
-        res[0] = t12*t32 + t13*t29 + t2*t33;
-        res[1] = t10*t32 + t14*t29 + t33*t4;
-        res[2] = t20*t32 + t21*t29 - t0*t33;
-        res[3] = t34;
-        res[4] = t37*t7 - t35*t5;
-        res[5] = t20*t37 + t21*t35 - t0*t34;
-        res[6] = t12*t40 + t13*t38 + t2*t39;
-        res[7] = t10*t40 + t14*t38 + t39*t4;
-        res[8] = t20*t40 + t21*t38 - t0*t39;
-        res[9] = t41;
-        res[10] = t44*t7 - t42*t5;
-        res[11] = t20*t44 + t21*t42 - t0*t41;
-        res[12] = t12*t47 + t13*t46 + t2*t45;
-        res[13] = t10*t47 + t14*t46 + t4*t45;
-        res[14] = t20*t47 + t21*t46 - t0*t45;
-        res[15] = t48;
-        res[16] = t50*t7 - t49*t5;
-        res[17] = t51;
-        res[18] = -t34;
-        res[19] = -t41;
-        res[20] = -t48;
+        res[0] = t0*t28 + t23*t7 + t26*t9;
+        res[1] = t10*t26 + t11*t23 + t2*t28;
+        res[2] = t12*t26 + t13*t23 - t27*t4;
+        res[3] = t29;
+        res[4] = t32*t5 - t1*t30;
+        res[5] = t12*t32 + t13*t30 - t29*t4;
+        res[6] = t22*t35 + t34*t7 + t36*t9;
+        res[7] = t10*t36 + t11*t34 + t33*t35;
+        res[8] = t12*t36 + t13*t34 - t35*t4;
+        res[9] = t37;
+        res[10] = t40*t5 - t1*t38;
+        res[11] = t12*t40 + t13*t38 - t37*t4;
+        res[12] = t22*t41 + t42*t7 + t43*t9;
+        res[13] = t10*t43 + t11*t42 + t33*t41;
+        res[14] = t12*t43 + t13*t42 - t4*t41;
+        res[15] = t44;
+        res[16] = t46*t5 - t1*t45;
+        res[17] = t47;
+        res[18] = -t29;
+        res[19] = -t37;
+        res[20] = -t44;
         res[21] = 0.0;
-        res[22] = t53*t7 - t5*t56;
-        res[23] = t20*t53 + t21*t56;
-        res[24] = t2*t57 + t36*t7 + p_b1*t12*t5;
-        res[25] = t4*t57 + t43*t7 + p_b1*t10*t5;
-        res[26] = t52*t58 + t54*t58 - t0*t57;
-        res[27] = t60;
-        res[28] = -t61*t62 - t62*t63;
-        res[29] = -t0*t60 + cth*t54*t61 - cth*t52*t63;
-        res[30] = t12*t50 + t13*t49 + t2*t48;
-        res[31] = t10*t50 + t14*t49 + t4*t48;
-        res[32] = t51;
-        res[33] = t64;
-        res[34] = t65*t7 - t5*t66;
-        res[35] = t20*t65 + t21*t66 - t0*t64;
+        res[22] = t49*t5 - t1*t52;
+        res[23] = t12*t49 + t13*t52;
+        res[24] = t22*t53 + t31*t5 + p_b1*t1*t9;
+        res[25] = t33*t53 + t39*t5 + p_b1*t1*t10;
+        res[26] = t48*t54 + t50*t54 - t4*t53;
+        res[27] = t56;
+        res[28] = -t57*t58 - t58*t59;
+        res[29] = -t4*t56 + cth*t50*t57 - cth*t48*t59;
+        res[30] = t22*t44 + t45*t7 + t46*t9;
+        res[31] = t10*t46 + t11*t45 + t33*t44;
+        res[32] = t47;
+        res[33] = t60;
+        res[34] = t5*t61 - t1*t62;
+        res[35] = t12*t61 + t13*t62 - t4*t60;
         if (!bluerov2_heavy_analysis_finite_(res, 36u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             bluerov2_heavy_analysis_zero_(out, 36u);
@@ -1541,106 +1795,91 @@ int bluerov2_heavy_D_H(const double eta[6], const double p[6], double out[36])
             bluerov2_heavy_analysis_zero_(out, 36u);
             return bluerov2_heavy_analysis_finite_(eta, 6u) && bluerov2_heavy_analysis_finite_(p, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
-        const double t0 = sin(theta);
+        bluerov2_heavy_analysis_dw_t pb_dw[6];
+        double nu_dw[6];
+        bluerov2_heavy_analysis_dw_jt_(eta, p, pb_dw);
+        bluerov2_heavy_analysis_dw_minv_(pb_dw, nu_dw);
+        const double u = nu_dw[0];
+        const double v = nu_dw[1];
+        const double w = nu_dw[2];
+        const double p_ = nu_dw[3];
+        const double q = nu_dw[4];
+        const double r = nu_dw[5];
         const double psi = eta[5];
-        const double t1 = cos(psi);
-        const double t2 = cth*t1;
-        const double t3 = sin(psi);
-        const double t4 = cth*t3;
-        const double p_n1 = p[0];
-        const double p_n2 = p[1];
-        const double p_n3 = p[2];
-        const double p_b1 = p_n1*t2 + p_n2*t4 - p_n3*t0;
+        const double t0 = cos(psi);
         const double phi = eta[3];
-        const double t5 = sin(phi);
-        const double t6 = cth*p_n3;
-        const double t7 = cos(phi);
-        const double t8 = t1*t7;
-        const double t9 = t3*t5;
-        const double t10 = t8 + t0*t9;
-        const double t11 = t1*t5;
-        const double t12 = t0*t11 - t3*t7;
-        const double p_b2 = p_n1*t12 + p_n2*t10 + t5*t6;
-        const double t13 = t9 + t0*t8;
-        const double t14 = -t11 + t0*t3*t7;
-        const double p_b3 = p_n1*t13 + p_n2*t14 + t6*t7;
-        const double t15 = 1.0/cth;
-        const double p_n6 = p[5];
-        const double t16 = p_n6*t15;
-        const double t17 = t15*t5;
-        const double p_n4 = p[3];
-        const double t18 = p_n4*t0;
-        const double p_n5 = p[4];
-        const double p_b5 = p_n5*t7 + t16*t5 + t17*t18;
-        const double t19 = t15*t7;
-        const double p_b6 = t16*t7 + t18*t19 - p_n5*t5;
-        const double u = 0.050352467270896276*p_b1;
-        const double v = 0.04849660523763336*p_b2;
-        const double w = 0.031075201988812928*p_b3;
-        const double p_ = 2.2271714922048997*p_n4;
-        const double q = 2.73972602739726*p_b5;
-        const double r = 1.6891891891891893*p_b6;
-        const double t20 = cth*t5;
-        const double t21 = cth*t7;
-        const double t22 = 141.0*fabs(u) + 13.7;
-        const double t23 = cth*cth;
-        const double t24 = t22*t23;
-        const double t25 = 217.0*fabs(v);
-        const double t26 = 190.0*fabs(w) + 33.0;
-        const double t27 = t12*t25;
-        const double t28 = t13*t26;
-        const double t29 = t10*t27 + t14*t28 + t1*t24*t3;
-        const double t30 = t0*t22;
-        const double t31 = t20*t27 + t21*t28 - t2*t30;
-        const double t32 = -t30*t4 + t10*t20*t25 + t14*t21*t26;
-        const double t33 = t0*t0;
-        const double t34 = t5*t5;
-        const double t35 = t23*t34;
-        const double t36 = t7*t7;
-        const double t37 = t23*t36;
-        const double t38 = 1.19*fabs(p_);
-        const double t39 = -t0*t38;
-        const double t40 = 1.5*fabs(r);
-        const double t41 = 0.47*fabs(q) + 0.8;
-        const double t42 = t20*t7;
-        const double t43 = t41*t42 - t40*t42;
+        const double t1 = sin(phi);
+        const double t2 = sin(psi);
+        const double t3 = t1*t2;
+        const double t4 = sin(theta);
+        const double t5 = cos(phi);
+        const double t6 = t0*t5;
+        const double t7 = t3 + t4*t6;
+        const double t8 = t0*t1;
+        const double t9 = t4*t8 - t2*t5;
+        const double t10 = t6 + t3*t4;
+        const double t11 = -t8 + t2*t4*t5;
+        const double t12 = cth*t1;
+        const double t13 = cth*t5;
+        const double t14 = 141.0*fabs(u) + 13.7;
+        const double t15 = cth*cth;
+        const double t16 = t14*t15;
+        const double t17 = 217.0*fabs(v);
+        const double t18 = 190.0*fabs(w) + 33.0;
+        const double t19 = t17*t9;
+        const double t20 = t18*t7;
+        const double t21 = t10*t19 + t11*t20 + t0*t16*t2;
+        const double t22 = cth*t14*t4;
+        const double t23 = t12*t19 + t13*t20 - t0*t22;
+        const double t24 = -t2*t22 + t10*t12*t17 + t11*t13*t18;
+        const double t25 = t4*t4;
+        const double t26 = t1*t1;
+        const double t27 = t15*t26;
+        const double t28 = t5*t5;
+        const double t29 = t15*t28;
+        const double t30 = 1.19*fabs(p_);
+        const double t31 = -t30*t4;
+        const double t32 = 1.5*fabs(r);
+        const double t33 = 0.47*fabs(q) + 0.8;
+        const double t34 = t12*t5;
+        const double t35 = t33*t34 - t32*t34;
         double res[36];
-        res[0] = t24*t1*t1 + t25*t12*t12 + t26*t13*t13;
-        res[1] = t29;
-        res[2] = t31;
+        res[0] = t16*t0*t0 + t17*t9*t9 + t18*t7*t7;
+        res[1] = t21;
+        res[2] = t23;
         res[3] = 0.0;
         res[4] = 0.0;
         res[5] = 0.0;
-        res[6] = t29;
-        res[7] = t24*t3*t3 + t25*t10*t10 + t26*t14*t14;
-        res[8] = t32;
+        res[6] = t21;
+        res[7] = t16*t2*t2 + t17*t10*t10 + t18*t11*t11;
+        res[8] = t24;
         res[9] = 0.0;
         res[10] = 0.0;
         res[11] = 0.0;
-        res[12] = t31;
-        res[13] = t32;
-        res[14] = t22*t33 + t25*t35 + t26*t37;
+        res[12] = t23;
+        res[13] = t24;
+        res[14] = t14*t25 + t17*t27 + t18*t29;
         res[15] = 0.0;
         res[16] = 0.0;
         res[17] = 0.0;
         res[18] = 0.0;
         res[19] = 0.0;
         res[20] = 0.0;
-        res[21] = t38;
+        res[21] = t30;
         res[22] = 0.0;
-        res[23] = t39;
+        res[23] = t31;
         res[24] = 0.0;
         res[25] = 0.0;
         res[26] = 0.0;
         res[27] = 0.0;
-        res[28] = t34*t40 + t36*t41;
-        res[29] = t43;
+        res[28] = t26*t32 + t28*t33;
+        res[29] = t35;
         res[30] = 0.0;
         res[31] = 0.0;
         res[32] = 0.0;
-        res[33] = t39;
-        res[34] = t43;
-        res[35] = t33*t38 + t35*t41 + t37*t40;
+        res[33] = t31;
+        res[34] = t35;
+        res[35] = t25*t30 + t27*t33 + t29*t32;
         if (!bluerov2_heavy_analysis_finite_(res, 36u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             bluerov2_heavy_analysis_zero_(out, 36u);
@@ -1666,6 +1905,15 @@ int bluerov2_heavy_H_body(const double eta[6], const double p_b[6], double out[1
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
     {
+        const bluerov2_heavy_analysis_dw_t pb_dw[6] = { { p_b[0], 0.0 }, { p_b[1], 0.0 }, { p_b[2], 0.0 }, { p_b[3], 0.0 }, { p_b[4], 0.0 }, { p_b[5], 0.0 } };
+        double nu_dw[6];
+        bluerov2_heavy_analysis_dw_minv_(pb_dw, nu_dw);
+        const double u = nu_dw[0];
+        const double v = nu_dw[1];
+        const double w = nu_dw[2];
+        const double p = nu_dw[3];
+        const double q = nu_dw[4];
+        const double r = nu_dw[5];
         double res[1];
         const double z = eta[2];
         const double phi = eta[3];
@@ -1676,7 +1924,7 @@ int bluerov2_heavy_H_body(const double eta[6], const double p_b[6], double out[1
         const double p_b4 = p_b[3];
         const double p_b5 = p_b[4];
         const double p_b6 = p_b[5];
-        res[0] = -0.982*z + 0.025176233635448138*p_b1*p_b1 + 0.02424830261881668*p_b2*p_b2 + 0.015537600994406464*p_b3*p_b3 + 1.36986301369863*p_b5*p_b5 + 0.8445945945945946*p_b6*p_b6 + 1.1135857461024499*p_b4*p_b4 - 1.31588*cos(phi)*cos(theta);
+        res[0] = -0.982*z + 0.5*p*p_b4 + 0.5*p_b1*u + 0.5*p_b2*v + 0.5*p_b3*w + 0.5*p_b5*q + 0.5*p_b6*r - 1.31588*cos(phi)*cos(theta);
         if (!bluerov2_heavy_analysis_finite_(res, 1u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             bluerov2_heavy_analysis_zero_(out, 1u);
@@ -1708,34 +1956,26 @@ int bluerov2_heavy_H_inertial(const double eta[6], const double p[6], double out
             bluerov2_heavy_analysis_zero_(out, 1u);
             return bluerov2_heavy_analysis_finite_(eta, 6u) && bluerov2_heavy_analysis_finite_(p, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
-        const double t0 = sin(theta);
-        const double psi = eta[5];
-        const double t1 = cos(psi);
-        const double t2 = sin(psi);
-        const double p_n1 = p[0];
-        const double p_n2 = p[1];
-        const double p_n3 = p[2];
-        const double p_b1 = -p_n3*t0 + cth*p_n1*t1 + cth*p_n2*t2;
-        const double phi = eta[3];
-        const double t3 = sin(phi);
-        const double t4 = cth*p_n3;
-        const double t5 = cos(phi);
-        const double t6 = t1*t5;
-        const double t7 = t2*t3;
-        const double t8 = t1*t3;
-        const double p_b2 = p_n1*(t0*t8 - t2*t5) + p_n2*(t6 + t0*t7) + t3*t4;
-        const double p_b3 = p_n1*(t7 + t0*t6) + p_n2*(-t8 + t0*t2*t5) + t4*t5;
-        const double t9 = 1.0/cth;
-        const double p_n6 = p[5];
-        const double t10 = p_n6*t9;
-        const double p_n4 = p[3];
-        const double t11 = p_n4*t0*t9;
-        const double p_n5 = p[4];
-        const double p_b5 = p_n5*t5 + t10*t3 + t11*t3;
-        const double p_b6 = t10*t5 + t11*t5 - p_n5*t3;
+        bluerov2_heavy_analysis_dw_t pb_dw[6];
+        double nu_dw[6];
+        bluerov2_heavy_analysis_dw_jt_(eta, p, pb_dw);
+        bluerov2_heavy_analysis_dw_minv_(pb_dw, nu_dw);
+        const double p_b1 = pb_dw[0].hi;
+        const double p_b2 = pb_dw[1].hi;
+        const double p_b3 = pb_dw[2].hi;
+        const double p_b4 = pb_dw[3].hi;
+        const double p_b5 = pb_dw[4].hi;
+        const double p_b6 = pb_dw[5].hi;
+        const double u = nu_dw[0];
+        const double v = nu_dw[1];
+        const double w = nu_dw[2];
+        const double p_ = nu_dw[3];
+        const double q = nu_dw[4];
+        const double r = nu_dw[5];
         double res[1];
         const double z = eta[2];
-        res[0] = -0.982*z + 0.025176233635448138*p_b1*p_b1 + 0.02424830261881668*p_b2*p_b2 + 0.015537600994406464*p_b3*p_b3 + 1.36986301369863*p_b5*p_b5 + 0.8445945945945946*p_b6*p_b6 + 1.1135857461024499*p_n4*p_n4 - 1.31588*cth*t5;
+        const double phi = eta[3];
+        res[0] = -0.982*z + 0.5*p_*p_b4 + 0.5*p_b1*u + 0.5*p_b2*v + 0.5*p_b3*w + 0.5*p_b5*q + 0.5*p_b6*r - 1.31588*cth*cos(phi);
         if (!bluerov2_heavy_analysis_finite_(res, 1u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             bluerov2_heavy_analysis_zero_(out, 1u);
@@ -1767,133 +2007,140 @@ int bluerov2_heavy_f_inertial(const double eta[6], const double p[6], const doub
             bluerov2_heavy_analysis_zero_(out, 12u);
             return bluerov2_heavy_analysis_finite_(eta, 6u) && bluerov2_heavy_analysis_finite_(p, 6u) && bluerov2_heavy_analysis_finite_(tau, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
-        const double t0 = sin(theta);
-        const double p_n3 = p[2];
-        const double t1 = p_n3*t0;
+        bluerov2_heavy_analysis_dw_t pb_dw[6];
+        double nu_dw[6];
+        bluerov2_heavy_analysis_dw_jt_(eta, p, pb_dw);
+        bluerov2_heavy_analysis_dw_minv_(pb_dw, nu_dw);
+        const double u = nu_dw[0];
+        const double v = nu_dw[1];
+        const double w = nu_dw[2];
+        const double p_ = nu_dw[3];
+        const double q = nu_dw[4];
+        const double r = nu_dw[5];
         const double psi = eta[5];
-        const double t2 = cos(psi);
-        const double t3 = cth*t2;
-        const double t4 = sin(psi);
-        const double t5 = cth*t4;
+        const double t0 = cos(psi);
+        const double t1 = cth*u;
+        const double phi = eta[3];
+        const double t2 = sin(phi);
+        const double t3 = sin(psi);
+        const double t4 = t2*t3;
+        const double t5 = sin(theta);
+        const double t6 = cos(phi);
+        const double t7 = t0*t6;
+        const double t8 = t4 + t5*t7;
+        const double t9 = t3*t6;
+        const double t10 = t0*t2;
+        const double t11 = -t9 + t10*t5;
+        const double x_dot = t0*t1 + t11*v + t8*w;
+        const double t12 = t7 + t4*t5;
+        const double t13 = t10 - t3*t5*t6;
+        const double t14 = -t13;
+        const double y_dot = t1*t3 + t12*v + t14*w;
+        const double t15 = cth*t2;
+        const double t16 = cth*t6;
+        const double z_dot = t15*v + t16*w - t5*u;
+        const double t17 = 1.0/cth;
+        const double t18 = t17*t2;
+        const double t19 = q*t18;
+        const double t20 = t17*t6;
+        const double t21 = r*t20;
+        const double phi_dot = p_ + t19*t5 + t21*t5;
+        const double t22 = q*t6;
+        const double t23 = r*t2;
+        const double theta_dot = t22 - t23;
+        const double psi_dot = t19 + t21;
+        const double t24 = 141.0*fabs(u) + 13.7;
+        const double t25 = cth*cth;
+        const double t26 = t24*t25;
+        const double t27 = 217.0*fabs(v);
+        const double t28 = 190.0*fabs(w) + 33.0;
+        const double t29 = cth*t0;
+        const double t30 = t24*t5;
+        const double t31 = t11*t27;
+        const double t32 = t28*t8;
+        const double t33 = t15*t31 + t16*t32 - t29*t30;
+        const double t34 = t12*t31 + t14*t32 + t0*t26*t3;
+        const double t35 = 32.18*w;
+        const double t36 = t11*t35;
+        const double p_n3 = p[2];
+        const double t37 = cth*p_n3;
+        const double t38 = t2*t37;
         const double p_n1 = p[0];
         const double p_n2 = p[1];
-        const double t6 = -t1 + p_n1*t3 + p_n2*t5;
-        const double phi = eta[3];
-        const double t7 = sin(phi);
-        const double t8 = cth*p_n3;
-        const double t9 = t7*t8;
-        const double t10 = cos(phi);
-        const double t11 = t10*t2;
-        const double t12 = t4*t7;
-        const double t13 = t11 + t0*t12;
-        const double t14 = t10*t4;
-        const double t15 = t2*t7;
-        const double t16 = -t14 + t0*t15;
-        const double t17 = t9 + p_n1*t16 + p_n2*t13;
-        const double t18 = t12 + t0*t11;
-        const double t19 = t15 - t0*t10*t4;
-        const double t20 = -t19;
-        const double t21 = p_n1*t18 + p_n2*t20 + t10*t8;
-        const double t22 = 1.0/cth;
-        const double p_n6 = p[5];
-        const double t23 = p_n6*t22;
-        const double t24 = t0*t7;
+        const double t39 = t38 + p_n1*t11 + p_n2*t12;
+        const double t40 = -t11;
+        const double t41 = p_n1*t8 + p_n2*t14 + t37*t6;
+        const double t42 = t36 + t39*t8 + t40*t41 - 20.62*t8*v;
+        const double t43 = 20.62*v;
+        const double t44 = -t29*t43 + 19.86*t11*u;
+        const double t45 = 19.86*u;
+        const double t46 = t45*t8;
+        const double t47 = -t46 + t29*t35;
+        const double t48 = p_n3*t5;
+        const double t49 = cth*t3;
+        const double t50 = -t48 + p_n1*t29 + p_n2*t49;
+        const double t51 = t5*t50;
+        const double t52 = cth*t41;
+        const double t53 = cth*t39;
+        const double t54 = t10*t53 + t52*t7 - t0*t51;
+        const double t55 = cth*t50;
+        const double t56 = t3*t55;
+        const double t57 = t13*t41;
+        const double t58 = -t12;
+        const double t59 = t39*t58;
+        const double t60 = -t30*t49 + t12*t15*t27 + t14*t16*t28;
+        const double t61 = t12*t35;
+        const double t62 = t61 + t14*t39 + t41*t58 - 20.62*t14*v;
+        const double t63 = -t43*t49 + 19.86*t12*u;
+        const double t64 = t14*t45;
+        const double t65 = -t64 + t35*t49;
+        const double t66 = t4*t53 + t52*t9 - t3*t51;
+        const double t67 = t0*t55 + t11*t39 + t41*t8;
+        const double t68 = t5*t5;
+        const double t69 = t2*t2;
+        const double t70 = t6*t6;
+        const double t71 = 19.86*t1;
+        const double t72 = t2*t71 + t43*t5;
+        const double t73 = -t35*t5 - t6*t71;
+        const double t74 = t16*t43 - t15*t35;
+        const double t75 = t15*t73 + t16*t72 - t5*t74;
+        const double t76 = t74 + t15*t41 - t16*t39;
+        const double t77 = t5*t6;
+        const double t78 = t2*t5;
+        const double t79 = t55 + t39*t78 + t41*t77;
+        const double t80 = 1.19*fabs(p_);
         const double p_n4 = p[3];
-        const double t25 = p_n4*t22;
+        const double t81 = p_n4*t5;
         const double p_n5 = p[4];
-        const double t26 = p_n5*t10 + t23*t7 + t24*t25;
-        const double t27 = t0*t10;
-        const double t28 = t10*t23 + t25*t27 - p_n5*t7;
-        const double u = 0.050352467270896276*t6;
-        const double v = 0.04849660523763336*t17;
-        const double w = 0.031075201988812928*t21;
-        const double p_ = 2.2271714922048997*p_n4;
-        const double q = 2.73972602739726*t26;
-        const double r = 1.6891891891891893*t28;
-        const double x_dot = t16*v + t18*w + t3*u;
-        const double y_dot = t13*v + t20*w + t5*u;
-        const double t29 = cth*t7;
-        const double t30 = cth*t10;
-        const double z_dot = t29*v + t30*w - t0*u;
-        const double t31 = q*t7;
-        const double t32 = t22*t31;
-        const double t33 = r*t10;
-        const double t34 = t22*t33;
-        const double phi_dot = p_ + t0*t32 + t0*t34;
-        const double t35 = q*t10;
-        const double t36 = r*t7;
-        const double theta_dot = t35 - t36;
-        const double psi_dot = t32 + t34;
-        const double t37 = 141.0*fabs(u) + 13.7;
-        const double t38 = cth*cth;
-        const double t39 = t37*t38;
-        const double t40 = 217.0*fabs(v);
-        const double t41 = 190.0*fabs(w) + 33.0;
-        const double t42 = t0*t37;
-        const double t43 = t16*t40;
-        const double t44 = t18*t41;
-        const double t45 = t29*t43 + t30*t44 - t3*t42;
-        const double t46 = t13*t43 + t20*t44 + t2*t39*t4;
-        const double t47 = 32.18*w;
-        const double t48 = t16*t47;
-        const double t49 = -t16;
-        const double t50 = t48 + t17*t18 + t21*t49 - 20.62*t18*v;
-        const double t51 = 20.62*v;
-        const double t52 = -t3*t51 + 19.86*t16*u;
-        const double t53 = 19.86*u;
-        const double t54 = t18*t53;
-        const double t55 = -t54 + t3*t47;
-        const double t56 = t0*t6;
-        const double t57 = cth*t21;
-        const double t58 = cth*t17;
-        const double t59 = t11*t57 + t15*t58 - t2*t56;
-        const double t60 = cth*t6;
-        const double t61 = t4*t60;
-        const double t62 = t19*t21;
-        const double t63 = -t13;
-        const double t64 = t17*t63;
-        const double t65 = -t42*t5 + t13*t29*t40 + t20*t30*t41;
-        const double t66 = t13*t47;
-        const double t67 = t66 + t17*t20 + t21*t63 - 20.62*t20*v;
-        const double t68 = -t5*t51 + 19.86*t13*u;
-        const double t69 = t20*t53;
-        const double t70 = -t69 + t47*t5;
-        const double t71 = t12*t58 + t14*t57 - t4*t56;
-        const double t72 = t16*t17 + t18*t21 + t2*t60;
-        const double t73 = t0*t0;
-        const double t74 = t7*t7;
-        const double t75 = t10*t10;
-        const double t76 = t0*t51 + t29*t53;
-        const double t77 = -t0*t47 - t30*t53;
-        const double t78 = t30*t51 - t29*t47;
-        const double t79 = t29*t77 + t30*t76 - t0*t78;
-        const double t80 = t78 + t21*t29 - t17*t30;
-        const double t81 = t60 + t17*t24 + t21*t27;
-        const double t82 = 1.19*fabs(p_);
-        const double t83 = t26*t7;
-        const double t84 = t10*t28;
-        const double t85 = 0.365*t31 + 0.592*t33;
-        const double t86 = t85 - t83 - t84;
-        const double t87 = t0*t82;
-        const double t88 = 0.365*cth*t35;
-        const double t89 = 0.592*cth*t36;
-        const double t90 = t28*t29;
-        const double t91 = t26*t30;
-        const double t92 = cth*p_n1;
-        const double t93 = cth*p_n2;
-        const double t94 = 1.0/t38;
-        const double t95 = p_n6*t94;
-        const double t96 = p_n4*(t73*t94 + 1.0);
-        const double t97 = 0.449*p_;
-        const double t98 = 1.5*fabs(r);
-        const double t99 = t10*t97 - t7*t98;
-        const double t100 = 0.47*fabs(q) + 0.8;
-        const double t101 = t10*t100 + t7*t97;
-        const double t102 = cth*p_n4 + t0*t83 + t0*t84;
-        const double t103 = -t10*t47 - t51*t7;
-        const double t104 = t87 + t89 - t88;
-        const double t105 = t29*t97 + t30*t98 + 0.365*q*t0;
-        const double t106 = -t30*t97 - 0.592*r*t0 + cth*t100*t7;
+        const double p_n6 = p[5];
+        const double t82 = p_n6*t20 + t20*t81 - p_n5*t2;
+        const double t83 = p_n5*t6 + p_n6*t18 + t18*t81;
+        const double t84 = t2*t83;
+        const double t85 = t6*t82;
+        const double t86 = 0.365*q;
+        const double t87 = 0.592*r;
+        const double t88 = t2*t86 + t6*t87;
+        const double t89 = t88 - t84 - t85;
+        const double t90 = t5*t80;
+        const double t91 = 0.365*cth*t22;
+        const double t92 = 0.592*cth*t23;
+        const double t93 = t15*t82;
+        const double t94 = t16*t83;
+        const double t95 = cth*p_n1;
+        const double t96 = cth*p_n2;
+        const double t97 = 1.0/t25;
+        const double t98 = p_n6*t97;
+        const double t99 = p_n4*(t68*t97 + 1.0);
+        const double t100 = 0.449*p_;
+        const double t101 = 1.5*fabs(r);
+        const double t102 = t100*t6 - t101*t2;
+        const double t103 = 0.47*fabs(q) + 0.8;
+        const double t104 = t100*t2 + t103*t6;
+        const double t105 = cth*p_n4 + t5*t84 + t5*t85;
+        const double t106 = -t2*t43 - t35*t6;
+        const double t107 = t90 + t92 - t91;
+        const double t108 = t100*t15 + t101*t16 + t5*t86;
+        const double t109 = -t100*t16 - t5*t87 + cth*t103*t2;
         double res[12];
         res[0] = x_dot;
         res[1] = y_dot;
@@ -1904,15 +2151,15 @@ int bluerov2_heavy_f_inertial(const double eta[6], const double p[6], const doub
         const double tau1 = tau[0];
         const double tau2 = tau[1];
         const double tau3 = tau[2];
-        res[6] = phi_dot*t50 + t16*tau2 + t18*tau3 - psi_dot*(t61 - t62 - t64 + t29*t55 + t30*t52 - t0*(-t48 + t18*t51)) - t45*z_dot - t46*y_dot - theta_dot*(-t59 + t10*t55 - t52*t7) - x_dot*(t39*t2*t2 + t40*t16*t16 + t41*t18*t18) + cth*t2*tau1;
-        res[7] = phi_dot*t67 + t13*tau2 + t20*tau3 - psi_dot*(-t72 - t0*(-t66 + t20*t51) + cth*t10*t68 + cth*t7*t70) - t46*x_dot - t65*z_dot - theta_dot*(-t71 + t10*t70 - t68*t7) - y_dot*(t39*t4*t4 + t40*t13*t13 + t41*t20*t20) + cth*t4*tau1;
-        res[8] = -phi_dot*t80 - psi_dot*t79 - t0*tau1 - t45*x_dot - t65*y_dot - theta_dot*(t81 + t10*t77 - t7*t76) - z_dot*(t37*t73 + t38*t40*t74 + t38*t41*t75) + cth*t10*tau3 + cth*t7*tau2 + 0.982;
+        res[6] = phi_dot*t42 + t11*tau2 + t8*tau3 - psi_dot*(t56 - t57 - t59 + t15*t47 + t16*t44 - t5*(-t36 + t43*t8)) - t33*z_dot - t34*y_dot - theta_dot*(-t54 + t47*t6 - t2*t44) - x_dot*(t26*t0*t0 + t27*t11*t11 + t28*t8*t8) + cth*t0*tau1;
+        res[7] = phi_dot*t62 + t12*tau2 + t14*tau3 - psi_dot*(-t67 - t5*(-t61 + t14*t43) + cth*t2*t65 + cth*t6*t63) - t34*x_dot - t60*z_dot - theta_dot*(-t66 + t6*t65 - t2*t63) - y_dot*(t26*t3*t3 + t27*t12*t12 + t28*t14*t14) + cth*t3*tau1;
+        res[8] = -phi_dot*t76 - psi_dot*t75 - t33*x_dot - t5*tau1 - t60*y_dot - theta_dot*(t79 + t6*t73 - t2*t72) - z_dot*(t24*t68 + t25*t27*t69 + t25*t28*t70) + cth*t2*tau2 + cth*t6*tau3 + 0.982;
         const double tau4 = tau[3];
-        res[9] = tau4 - 1.31588*t29 + r*t26 + t80*z_dot - phi_dot*t82 - psi_dot*(t89 + t91 - t87 - t88 - t90) - q*t28 - t21*v - t50*x_dot - t67*y_dot - t86*theta_dot - w*(-t9 + p_n1*t49 + p_n2*t63);
+        res[9] = tau4 - 1.31588*t15 + r*t83 + t76*z_dot - phi_dot*t80 - psi_dot*(t92 + t94 - t90 - t91 - t93) - q*t82 - t41*v - t42*x_dot - t62*y_dot - t89*theta_dot - w*(-t38 + p_n1*t40 + p_n2*t58);
         const double tau5 = tau[4];
         const double tau6 = tau[5];
-        res[10] = -1.31588*t27 + phi_dot*t86 + t10*tau5 - psi_dot*(-t102 + t0*t85 + cth*t10*t99 + cth*t101*t7) - q*(t24*t95 + t7*t96) - r*(t10*t96 + t27*t95) - t7*tau6 - theta_dot*(t10*t101 - t7*t99) - u*(-t8 - p_n1*t0*t2 - p_n2*t0*t4) - v*(t12*t93 + t15*t92 - t1*t7) - w*(t11*t92 + t14*t93 - t1*t10) - x_dot*(t59 + t10*t54 + t103*t3 + t16*t53*t7) - y_dot*(t71 + t10*t69 + t103*t5 + t13*t53*t7) - z_dot*(-t81 - t0*t103 + 19.86*cth*t74*u + 19.86*cth*t75*u);
-        res[11] = -phi_dot*(t90 - t104 - t91) - psi_dot*(t0*t104 + t105*t30 + t106*t29) - t0*tau4 - t79*z_dot - theta_dot*(t102 + t10*t106 - t105*t7) - u*(-p_n1*t5 + cth*p_n2*t2) - v*(p_n1*t63 + p_n2*t16) - w*(p_n1*t19 + p_n2*t18) - x_dot*(t62 + t64 - t61 + t16*t77 + t18*t76 + t3*t78) - y_dot*(t72 + t13*t77 + t20*t76 + t5*t78) + cth*t10*tau6 + cth*t7*tau5;
+        res[10] = -1.31588*t77 + phi_dot*t89 + t6*tau5 - psi_dot*(-t105 + t5*t88 + cth*t102*t6 + cth*t104*t2) - q*(t2*t99 + t78*t98) - r*(t6*t99 + t77*t98) - t2*tau6 - theta_dot*(t104*t6 - t102*t2) - u*(-t37 - p_n1*t0*t5 - p_n2*t3*t5) - v*(t10*t95 + t4*t96 - t2*t48) - w*(t7*t95 + t9*t96 - t48*t6) - x_dot*(t54 + t106*t29 + t46*t6 + t11*t2*t45) - y_dot*(t66 + t106*t49 + t6*t64 + t12*t2*t45) - z_dot*(-t79 - t106*t5 + 19.86*cth*t69*u + 19.86*cth*t70*u);
+        res[11] = -phi_dot*(t93 - t107 - t94) - psi_dot*(t107*t5 + t108*t16 + t109*t15) - t5*tau4 - t75*z_dot - theta_dot*(t105 + t109*t6 - t108*t2) - u*(-p_n1*t49 + cth*p_n2*t0) - v*(p_n1*t58 + p_n2*t11) - w*(p_n1*t13 + p_n2*t8) - x_dot*(t57 + t59 - t56 + t11*t73 + t29*t74 + t72*t8) - y_dot*(t67 + t12*t73 + t14*t72 + t49*t74) + cth*t2*tau5 + cth*t6*tau6;
         if (!bluerov2_heavy_analysis_finite_(res, 12u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             bluerov2_heavy_analysis_zero_(out, 12u);

@@ -10,6 +10,8 @@
 
 #include <math.h>
 #include <stddef.h>
+#include <stdint.h>
+#include <string.h>
 
 static void bluerov2_heavy_analysis_f32_zero_(float *out, size_t n)
 {
@@ -36,6 +38,251 @@ static int bluerov2_heavy_analysis_f32_finite_(const float *x, size_t n)
         }
     }
     return 1;
+}
+/*
+ * Double-word arithmetic (docs/codegen.md, "Extended precision"): a value is the unevaluated sum hi + lo
+ * of two floats, about twice the working precision. The functions of (eta, p) and (eta, p_b) evaluate
+ * p_b = J^T p and nu = M^-1 p_b with it and round both once; the rest of each function is plain float.
+ * Products are split by masking the low bits of the significand (no multiplication, so a fused
+ * multiply-add cannot change the split, and nothing overflows in it).
+ */
+typedef struct {
+    float hi;
+    float lo;
+} bluerov2_heavy_analysis_f32_dw_t;
+
+static bluerov2_heavy_analysis_f32_dw_t bluerov2_heavy_analysis_f32_dw_(const float hi, const float lo)
+{
+    bluerov2_heavy_analysis_f32_dw_t r;
+    r.hi = hi;
+    r.lo = lo;
+    return r;
+}
+
+/* a + b exactly, as s + e (Knuth's TwoSum) */
+static bluerov2_heavy_analysis_f32_dw_t bluerov2_heavy_analysis_f32_dw_two_sum_(const float a, const float b)
+{
+    const float s = a + b;
+    const float z = s - a;
+    return bluerov2_heavy_analysis_f32_dw_(s, (a - (s - z)) + (b - z));
+}
+
+/* a + b as s + e, for |a| >= |b| or a = 0 (Dekker's FastTwoSum): the renormalisation */
+static bluerov2_heavy_analysis_f32_dw_t bluerov2_heavy_analysis_f32_dw_fast_(const float a, const float b)
+{
+    const float s = a + b;
+    return bluerov2_heavy_analysis_f32_dw_(s, b - (s - a));
+}
+
+/* a with the low 12 bits of its significand cleared: at most 12 significant bits */
+static float bluerov2_heavy_analysis_f32_dw_high_(float a)
+{
+    uint32_t bits;
+    memcpy(&bits, &a, sizeof bits);
+    bits &= UINT32_C(0xFFFFF000);
+    memcpy(&a, &bits, sizeof bits);
+    return a;
+}
+
+/* a b as p + e, e within 2^-46 |a b| of the exact error (Dekker's TwoProduct) */
+static bluerov2_heavy_analysis_f32_dw_t bluerov2_heavy_analysis_f32_dw_two_prod_(const float a, const float b)
+{
+    const float a1 = bluerov2_heavy_analysis_f32_dw_high_(a);
+    const float a2 = a - a1;
+    const float b1 = bluerov2_heavy_analysis_f32_dw_high_(b);
+    const float b2 = b - b1;
+    const float p = a * b;
+    return bluerov2_heavy_analysis_f32_dw_(p, (((a1 * b1 - p) + a1 * b2) + a2 * b1) + a2 * b2);
+}
+
+static bluerov2_heavy_analysis_f32_dw_t bluerov2_heavy_analysis_f32_dw_add_(const bluerov2_heavy_analysis_f32_dw_t a, const bluerov2_heavy_analysis_f32_dw_t b)
+{
+    const bluerov2_heavy_analysis_f32_dw_t s = bluerov2_heavy_analysis_f32_dw_two_sum_(a.hi, b.hi);
+    return bluerov2_heavy_analysis_f32_dw_fast_(s.hi, s.lo + (a.lo + b.lo));
+}
+
+static bluerov2_heavy_analysis_f32_dw_t bluerov2_heavy_analysis_f32_dw_mul_(const bluerov2_heavy_analysis_f32_dw_t a, const bluerov2_heavy_analysis_f32_dw_t b)
+{
+    const bluerov2_heavy_analysis_f32_dw_t p = bluerov2_heavy_analysis_f32_dw_two_prod_(a.hi, b.hi);
+    return bluerov2_heavy_analysis_f32_dw_fast_(p.hi, p.lo + (a.hi * b.lo + a.lo * b.hi));
+}
+
+static bluerov2_heavy_analysis_f32_dw_t bluerov2_heavy_analysis_f32_dw_neg_(const bluerov2_heavy_analysis_f32_dw_t a)
+{
+    return bluerov2_heavy_analysis_f32_dw_(-a.hi, -a.lo);
+}
+
+/* a / b, b != 0: the quotient of the high parts corrected once by the remainder */
+static bluerov2_heavy_analysis_f32_dw_t bluerov2_heavy_analysis_f32_dw_div_(const bluerov2_heavy_analysis_f32_dw_t a, const bluerov2_heavy_analysis_f32_dw_t b)
+{
+    const float q1 = a.hi / b.hi;
+    const bluerov2_heavy_analysis_f32_dw_t r = bluerov2_heavy_analysis_f32_dw_add_(a, bluerov2_heavy_analysis_f32_dw_neg_(bluerov2_heavy_analysis_f32_dw_mul_(bluerov2_heavy_analysis_f32_dw_(q1, 0.0f), b)));
+    return bluerov2_heavy_analysis_f32_dw_fast_(q1, r.hi / b.hi);
+}
+
+static const float bluerov2_heavy_analysis_f32_DW_SIN_[8][2] = {
+    { 1.0f, 0.0f },
+    { -0.16666667f, 4.967054e-09f },
+    { 0.008333334f, -4.346172e-10f },
+    { -0.0001984127f, 2.7255969e-12f },
+    { 2.7557319e-06f, 3.7935712e-14f },
+    { -2.5052108e-08f, -4.417623e-16f },
+    { 1.6059044e-10f, -5.3525265e-18f },
+    { -7.6471636e-13f, -1.22007105e-20f }
+};
+
+static const float bluerov2_heavy_analysis_f32_DW_COS_[8][2] = {
+    { 1.0f, 0.0f },
+    { -0.5f, 0.0f },
+    { 0.041666668f, -1.2417635e-09f },
+    { -0.0013888889f, 3.3631094e-11f },
+    { 2.4801588e-05f, -3.406996e-13f },
+    { -2.755732e-07f, 7.575112e-15f },
+    { 2.0876756e-09f, 1.1082839e-16f },
+    { -1.1470745e-11f, -2.3722077e-19f }
+};
+
+/* z^k c_k summed by Horner's rule, k = 0 .. n-1 */
+static bluerov2_heavy_analysis_f32_dw_t bluerov2_heavy_analysis_f32_dw_series_(const float (*c)[2], const int n, const bluerov2_heavy_analysis_f32_dw_t z)
+{
+    bluerov2_heavy_analysis_f32_dw_t acc = bluerov2_heavy_analysis_f32_dw_(c[n - 1][0], c[n - 1][1]);
+    int k;
+    for (k = n - 2; k >= 0; --k) {
+        acc = bluerov2_heavy_analysis_f32_dw_add_(bluerov2_heavy_analysis_f32_dw_mul_(acc, z), bluerov2_heavy_analysis_f32_dw_(c[k][0], c[k][1]));
+    }
+    return acc;
+}
+
+/*
+ * sin x and cos x in double-word arithmetic, for |x| <= 6432.0f: x = k pi/2 + r with pi/2 in three
+ * pieces (k P1 exact for |k| < 2^12), the Taylor series of sin r / r and cos r in r^2 to the first
+ * term below 2^-48 at |r| = 0.8, and the quadrant of k. Above the bound: the libm values.
+ */
+static void bluerov2_heavy_analysis_f32_dw_sincos_(const float x, bluerov2_heavy_analysis_f32_dw_t *s, bluerov2_heavy_analysis_f32_dw_t *c)
+{
+    float k;
+    int q;
+    bluerov2_heavy_analysis_f32_dw_t r;
+    bluerov2_heavy_analysis_f32_dw_t z;
+    bluerov2_heavy_analysis_f32_dw_t sr;
+    bluerov2_heavy_analysis_f32_dw_t cr;
+    if (!(fabsf(x) <= 6432.0f)) {
+        *s = bluerov2_heavy_analysis_f32_dw_(sinf(x), 0.0f);
+        *c = bluerov2_heavy_analysis_f32_dw_(cosf(x), 0.0f);
+        return;
+    }
+    k = floorf(x * 0.63661975f + 0.5f);
+    r = bluerov2_heavy_analysis_f32_dw_add_(bluerov2_heavy_analysis_f32_dw_(x - k * 1.5708008f, 0.0f), bluerov2_heavy_analysis_f32_dw_neg_(bluerov2_heavy_analysis_f32_dw_two_prod_(k, -4.454455e-06f)));
+    r = bluerov2_heavy_analysis_f32_dw_add_(r, bluerov2_heavy_analysis_f32_dw_(-k * -1.6513996e-13f, 0.0f));
+    z = bluerov2_heavy_analysis_f32_dw_mul_(r, r);
+    sr = bluerov2_heavy_analysis_f32_dw_mul_(r, bluerov2_heavy_analysis_f32_dw_series_(bluerov2_heavy_analysis_f32_DW_SIN_, 8, z));
+    cr = bluerov2_heavy_analysis_f32_dw_series_(bluerov2_heavy_analysis_f32_DW_COS_, 8, z);
+    q = (int)(k - 4.0f * floorf(0.25f * k));
+    switch (q) {
+    case 1:
+        *s = cr;
+        *c = bluerov2_heavy_analysis_f32_dw_neg_(sr);
+        break;
+    case 2:
+        *s = bluerov2_heavy_analysis_f32_dw_neg_(sr);
+        *c = bluerov2_heavy_analysis_f32_dw_neg_(cr);
+        break;
+    case 3:
+        *s = bluerov2_heavy_analysis_f32_dw_neg_(cr);
+        *c = sr;
+        break;
+    default:
+        *s = sr;
+        *c = cr;
+        break;
+    }
+}
+
+/* (c a + s b, c b - s a): a plane rotation by -angle */
+static void bluerov2_heavy_analysis_f32_dw_rotate_(const bluerov2_heavy_analysis_f32_dw_t c, const bluerov2_heavy_analysis_f32_dw_t s, bluerov2_heavy_analysis_f32_dw_t *a, bluerov2_heavy_analysis_f32_dw_t *b)
+{
+    const bluerov2_heavy_analysis_f32_dw_t x = bluerov2_heavy_analysis_f32_dw_add_(bluerov2_heavy_analysis_f32_dw_mul_(c, *a), bluerov2_heavy_analysis_f32_dw_mul_(s, *b));
+    *b = bluerov2_heavy_analysis_f32_dw_add_(bluerov2_heavy_analysis_f32_dw_mul_(c, *b), bluerov2_heavy_analysis_f32_dw_neg_(bluerov2_heavy_analysis_f32_dw_mul_(s, *a)));
+    *a = x;
+}
+
+/* p_b = J(eta)^T p (codegen/extended.py jt_p): R^T = Rx(phi)^T Ry(theta)^T Rz(psi)^T, T^T p_2 through
+   w = (sin(theta) p4 + p6) / cos(theta); cos(theta) is away from 0 (the pitch check comes first) */
+static void bluerov2_heavy_analysis_f32_dw_jt_(const float eta[6], const float p[6], bluerov2_heavy_analysis_f32_dw_t pb[6])
+{
+    bluerov2_heavy_analysis_f32_dw_t s;
+    bluerov2_heavy_analysis_f32_dw_t c;
+    int i;
+    for (i = 0; i < 6; ++i) {
+        pb[i] = bluerov2_heavy_analysis_f32_dw_(p[i], 0.0f);
+    }
+    {
+        bluerov2_heavy_analysis_f32_dw_t w;
+        bluerov2_heavy_analysis_f32_dw_sincos_(eta[5], &s, &c);
+        bluerov2_heavy_analysis_f32_dw_rotate_(c, s, &pb[0], &pb[1]);
+        bluerov2_heavy_analysis_f32_dw_sincos_(eta[4], &s, &c);
+        bluerov2_heavy_analysis_f32_dw_rotate_(c, bluerov2_heavy_analysis_f32_dw_neg_(s), &pb[0], &pb[2]);
+        w = bluerov2_heavy_analysis_f32_dw_div_(bluerov2_heavy_analysis_f32_dw_add_(bluerov2_heavy_analysis_f32_dw_mul_(s, pb[3]), pb[5]), c);
+        bluerov2_heavy_analysis_f32_dw_sincos_(eta[3], &s, &c);
+        bluerov2_heavy_analysis_f32_dw_rotate_(c, s, &pb[1], &pb[2]);
+        pb[5] = w;
+        bluerov2_heavy_analysis_f32_dw_rotate_(c, bluerov2_heavy_analysis_f32_dw_neg_(s), &pb[5], &pb[4]);
+    }
+}
+
+/* M^-1 as hi + lo, row-major */
+static const float bluerov2_heavy_analysis_f32_DW_MINV_[36][2] = {
+    { 0.05035247f, -1.8157508e-09f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.048496604f, 1.271874e-09f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.031075202f, 6.0197354e-11f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 2.2271714f, 7.115388e-08f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 2.739726f, -3.9192095e-08f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 1.6891892f, -6.4437455e-09f }
+};
+
+/* nu = M^-1 p_b, rounded once (a zero entry adds an exact zero) */
+static void bluerov2_heavy_analysis_f32_dw_minv_(const bluerov2_heavy_analysis_f32_dw_t pb[6], float nu[6])
+{
+    int i;
+    int j;
+    for (i = 0; i < 6; ++i) {
+        bluerov2_heavy_analysis_f32_dw_t acc = bluerov2_heavy_analysis_f32_dw_(0.0f, 0.0f);
+        for (j = 0; j < 6; ++j) {
+            const int k = i * 6 + j;
+            acc = bluerov2_heavy_analysis_f32_dw_add_(acc, bluerov2_heavy_analysis_f32_dw_mul_(bluerov2_heavy_analysis_f32_dw_(bluerov2_heavy_analysis_f32_DW_MINV_[k][0], bluerov2_heavy_analysis_f32_DW_MINV_[k][1]), pb[j]));
+        }
+        nu[i] = acc.hi + acc.lo;
+    }
 }
 
 int bluerov2_heavy_f32_J_inv(const float eta[6], float out[36])
@@ -1051,153 +1298,157 @@ int bluerov2_heavy_f32_L(const float eta[6], const float p[6], float out[36])
             bluerov2_heavy_analysis_f32_zero_(out, 36u);
             return bluerov2_heavy_analysis_f32_finite_(eta, 6u) && bluerov2_heavy_analysis_f32_finite_(p, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
-        const float t0 = sinf(theta);
+        bluerov2_heavy_analysis_f32_dw_t pb_dw[6];
+        float nu_dw[6];
+        bluerov2_heavy_analysis_f32_dw_jt_(eta, p, pb_dw);
+        bluerov2_heavy_analysis_f32_dw_minv_(pb_dw, nu_dw);
+        const float u = nu_dw[0];
+        const float v = nu_dw[1];
+        const float w = nu_dw[2];
+        const float p_ = nu_dw[3];
+        const float q = nu_dw[4];
+        const float r = nu_dw[5];
         const float psi = eta[5];
-        const float t1 = cosf(psi);
-        const float t2 = cth*t1;
+        const float t0 = cosf(psi);
+        const float t1 = cth*u;
+        const float phi = eta[3];
+        const float t2 = sinf(phi);
         const float t3 = sinf(psi);
-        const float t4 = cth*t3;
+        const float t4 = t2*t3;
+        const float t5 = sinf(theta);
+        const float t6 = cosf(phi);
+        const float t7 = t0*t6;
+        const float t8 = t4 + t5*t7;
+        const float t9 = t3*t6;
+        const float t10 = t0*t2;
+        const float t11 = -t9 + t10*t5;
+        const float t12 = t7 + t4*t5;
+        const float t13 = t10 - t3*t5*t6;
+        const float t14 = -t13;
+        const float t15 = cth*t2;
+        const float t16 = cth*t6;
+        const float t17 = 1.0f/cth;
+        const float t18 = t17*t2;
+        const float t19 = t17*t6;
+        const float t20 = q*t6;
+        const float t21 = r*t2;
+        const float t22 = 141.0f*fabsf(u) + 13.7f;
+        const float t23 = cth*cth;
+        const float t24 = t22*t23;
+        const float t25 = 217.0f*fabsf(v);
+        const float t26 = 190.0f*fabsf(w) + 33.0f;
+        const float t27 = t11*t25;
+        const float t28 = t26*t8;
+        const float t29 = t12*t27 + t14*t28 + t0*t24*t3;
+        const float t30 = cth*t0;
+        const float t31 = t22*t5;
+        const float t32 = t15*t27 + t16*t28 - t30*t31;
+        const float t33 = 32.18f*w;
+        const float t34 = t11*t33;
         const float p_n1 = p[0];
         const float p_n2 = p[1];
         const float p_n3 = p[2];
-        const float t5 = p_n1*t2 + p_n2*t4 - p_n3*t0;
-        const float phi = eta[3];
-        const float t6 = sinf(phi);
-        const float t7 = cth*p_n3;
-        const float t8 = cosf(phi);
-        const float t9 = t1*t8;
-        const float t10 = t3*t6;
-        const float t11 = t9 + t0*t10;
-        const float t12 = t3*t8;
-        const float t13 = t1*t6;
-        const float t14 = -t12 + t0*t13;
-        const float t15 = p_n1*t14 + p_n2*t11 + t6*t7;
-        const float t16 = t10 + t0*t9;
-        const float t17 = t13 - t0*t3*t8;
-        const float t18 = -t17;
-        const float t19 = p_n1*t16 + p_n2*t18 + t7*t8;
-        const float t20 = 1.0f/cth;
-        const float p_n6 = p[5];
-        const float t21 = p_n6*t20;
-        const float t22 = t0*t6;
+        const float t35 = p_n1*t11 + p_n2*t12 + p_n3*t15;
+        const float t36 = p_n1*t8 + p_n2*t14 + p_n3*t16;
+        const float t37 = t34 + t35*t8 - t11*t36 - 20.62f*t8*v;
+        const float t38 = 20.62f*v;
+        const float t39 = -t30*t38 + 19.86f*t11*u;
+        const float t40 = 19.86f*u;
+        const float t41 = t40*t8;
+        const float t42 = -t41 + t30*t33;
+        const float t43 = cth*t3;
+        const float t44 = p_n1*t30 + p_n2*t43 - p_n3*t5;
+        const float t45 = t44*t5;
+        const float t46 = cth*t36;
+        const float t47 = cth*t35;
+        const float t48 = t10*t47 + t46*t7 - t0*t45;
+        const float t49 = cth*t44;
+        const float t50 = t3*t49;
+        const float t51 = t13*t36;
+        const float t52 = -t12;
+        const float t53 = t35*t52;
+        const float t54 = -t31*t43 + t12*t15*t25 + t14*t16*t26;
+        const float t55 = t12*t33;
+        const float t56 = t55 + t14*t35 + t36*t52 - 20.62f*t14*v;
+        const float t57 = -t38*t43 + 19.86f*t12*u;
+        const float t58 = t14*t40;
+        const float t59 = -t58 + t33*t43;
+        const float t60 = t4*t47 + t46*t9 - t3*t45;
+        const float t61 = t0*t49 + t11*t35 + t36*t8;
+        const float t62 = t2*t2;
+        const float t63 = t6*t6;
+        const float t64 = t16*t38 - t15*t33;
+        const float t65 = t64 + t15*t36 - t16*t35;
+        const float t66 = 19.86f*t1;
+        const float t67 = -t33*t5 - t6*t66;
+        const float t68 = t2*t66 + t38*t5;
+        const float t69 = t49 + t2*t35*t5 + t36*t5*t6;
+        const float t70 = t15*t67 + t16*t68 - t5*t64;
+        const float t71 = 1.19f*fabsf(p_);
         const float p_n4 = p[3];
-        const float t23 = p_n4*t20;
+        const float t72 = p_n4*t5;
         const float p_n5 = p[4];
-        const float t24 = p_n5*t8 + t21*t6 + t22*t23;
-        const float t25 = t0*t8;
-        const float t26 = t21*t8 + t23*t25 - p_n5*t6;
-        const float u = 0.05035247f*t5;
-        const float v = 0.048496604f*t15;
-        const float w = 0.031075202f*t19;
-        const float p_ = 2.2271714f*p_n4;
-        const float q = 2.739726f*t24;
-        const float r = 1.6891892f*t26;
-        const float t27 = cth*t6;
-        const float t28 = cth*t8;
-        const float t29 = q*t6;
-        const float t30 = r*t8;
-        const float t31 = q*t8;
-        const float t32 = r*t6;
-        const float t33 = 141.0f*fabsf(u) + 13.7f;
-        const float t34 = cth*cth;
-        const float t35 = t33*t34;
-        const float t36 = 217.0f*fabsf(v);
-        const float t37 = 190.0f*fabsf(w) + 33.0f;
-        const float t38 = t14*t36;
-        const float t39 = t16*t37;
-        const float t40 = t11*t38 + t18*t39 + t1*t3*t35;
-        const float t41 = t0*t33;
-        const float t42 = t27*t38 + t28*t39 - t2*t41;
-        const float t43 = 32.18f*w;
-        const float t44 = t14*t43;
-        const float t45 = t44 + t15*t16 - t14*t19 - 20.62f*t16*v;
-        const float t46 = 20.62f*v;
-        const float t47 = -t2*t46 + 19.86f*t14*u;
-        const float t48 = 19.86f*u;
-        const float t49 = t16*t48;
-        const float t50 = -t49 + t2*t43;
-        const float t51 = t0*t5;
-        const float t52 = cth*t19;
-        const float t53 = cth*t15;
-        const float t54 = t13*t53 + t52*t9 - t1*t51;
-        const float t55 = cth*t5;
-        const float t56 = t3*t55;
-        const float t57 = t17*t19;
-        const float t58 = -t11;
-        const float t59 = t15*t58;
-        const float t60 = -t4*t41 + t11*t27*t36 + t18*t28*t37;
-        const float t61 = t11*t43;
-        const float t62 = t61 + t15*t18 + t19*t58 - 20.62f*t18*v;
-        const float t63 = -t4*t46 + 19.86f*t11*u;
-        const float t64 = t18*t48;
-        const float t65 = -t64 + t4*t43;
-        const float t66 = t10*t53 + t12*t52 - t3*t51;
-        const float t67 = t1*t55 + t14*t15 + t16*t19;
-        const float t68 = t6*t6;
-        const float t69 = t8*t8;
-        const float t70 = t28*t46 - t27*t43;
-        const float t71 = t70 + t19*t27 - t15*t28;
-        const float t72 = -t0*t43 - t28*t48;
-        const float t73 = t0*t46 + t27*t48;
-        const float t74 = t55 + t15*t22 + t19*t25;
-        const float t75 = t27*t72 + t28*t73 - t0*t70;
-        const float t76 = 1.19f*fabsf(p_);
-        const float t77 = t24*t6;
-        const float t78 = t26*t8;
-        const float t79 = 0.365f*t29 + 0.592f*t30;
-        const float t80 = t79 - t77 - t78;
-        const float t81 = t0*t76;
-        const float t82 = 0.365f*cth*t31;
-        const float t83 = 0.592f*cth*t32;
-        const float t84 = t26*t27;
-        const float t85 = t24*t28;
-        const float t86 = -t43*t8 - t46*t6;
+        const float p_n6 = p[5];
+        const float t73 = p_n5*t6 + p_n6*t18 + t18*t72;
+        const float t74 = t2*t73;
+        const float t75 = p_n6*t19 + t19*t72 - p_n5*t2;
+        const float t76 = t6*t75;
+        const float t77 = 0.365f*q;
+        const float t78 = 0.592f*r;
+        const float t79 = t2*t77 + t6*t78;
+        const float t80 = t79 - t74 - t76;
+        const float t81 = t5*t71;
+        const float t82 = 0.365f*cth*t20;
+        const float t83 = 0.592f*cth*t21;
+        const float t84 = t15*t75;
+        const float t85 = t16*t73;
+        const float t86 = -t2*t38 - t33*t6;
         const float t87 = 0.449f*p_;
         const float t88 = 1.5f*fabsf(r);
-        const float t89 = t8*t87 - t6*t88;
+        const float t89 = t6*t87 - t2*t88;
         const float t90 = 0.47f*fabsf(q) + 0.8f;
-        const float t91 = t6*t87 + t8*t90;
-        const float t92 = cth*p_n4 + t0*t77 + t0*t78;
+        const float t91 = t2*t87 + t6*t90;
+        const float t92 = cth*p_n4 + t5*t74 + t5*t76;
         const float t93 = t81 + t83 - t82;
-        const float t94 = -t28*t87 - 0.592f*r*t0 + cth*t6*t90;
-        const float t95 = t27*t87 + t28*t88 + 0.365f*q*t0;
+        const float t94 = -t16*t87 - t5*t78 + cth*t2*t90;
+        const float t95 = t15*t87 + t16*t88 + t5*t77;
         float res[36];
-        res[0] = t35*t1*t1 + t36*t14*t14 + t37*t16*t16;
-        res[1] = t40;
-        res[2] = t42;
-        res[3] = -t45;
-        res[4] = -t54 + t50*t8 - t47*t6;
-        res[5] = t56 - t57 - t59 + t27*t50 + t28*t47 - t0*(-t44 + t16*t46);
-        res[6] = t40;
-        res[7] = t35*t3*t3 + t36*t11*t11 + t37*t18*t18;
-        res[8] = t60;
-        res[9] = -t62;
-        res[10] = -t66 + t65*t8 - t6*t63;
-        res[11] = -t67 - t0*(-t61 + t18*t46) + cth*t6*t65 + cth*t63*t8;
-        res[12] = t42;
-        res[13] = t60;
-        res[14] = t33*t0*t0 + t34*t36*t68 + t34*t37*t69;
-        res[15] = t71;
-        res[16] = t74 + t72*t8 - t6*t73;
-        res[17] = t75;
-        res[18] = t45;
-        res[19] = t62;
-        res[20] = -t71;
-        res[21] = t76;
+        res[0] = t24*t0*t0 + t25*t11*t11 + t26*t8*t8;
+        res[1] = t29;
+        res[2] = t32;
+        res[3] = -t37;
+        res[4] = -t48 + t42*t6 - t2*t39;
+        res[5] = t50 - t51 - t53 + t15*t42 + t16*t39 - t5*(-t34 + t38*t8);
+        res[6] = t29;
+        res[7] = t24*t3*t3 + t25*t12*t12 + t26*t14*t14;
+        res[8] = t54;
+        res[9] = -t56;
+        res[10] = -t60 + t59*t6 - t2*t57;
+        res[11] = -t61 - t5*(-t55 + t14*t38) + cth*t2*t59 + cth*t57*t6;
+        res[12] = t32;
+        res[13] = t54;
+        res[14] = t22*t5*t5 + t23*t25*t62 + t23*t26*t63;
+        res[15] = t65;
+        res[16] = t69 + t6*t67 - t2*t68;
+        res[17] = t70;
+        res[18] = t37;
+        res[19] = t56;
+        res[20] = -t65;
+        res[21] = t71;
         res[22] = t80;
         res[23] = t83 + t85 - t81 - t82 - t84;
-        res[24] = t54 + t2*t86 + t49*t8 + t14*t48*t6;
-        res[25] = t66 + t4*t86 + t64*t8 + t11*t48*t6;
-        res[26] = -t74 - t0*t86 + 19.86f*cth*t68*u + 19.86f*cth*t69*u;
+        res[24] = t48 + t30*t86 + t41*t6 + t11*t2*t40;
+        res[25] = t60 + t43*t86 + t58*t6 + t12*t2*t40;
+        res[26] = -t69 - t5*t86 + 19.86f*cth*t62*u + 19.86f*cth*t63*u;
         res[27] = -t80;
-        res[28] = t8*t91 - t6*t89;
-        res[29] = -t92 + t0*t79 + cth*t6*t91 + cth*t8*t89;
-        res[30] = t57 + t59 - t56 + t14*t72 + t16*t73 + t2*t70;
-        res[31] = t67 + t11*t72 + t18*t73 + t4*t70;
-        res[32] = t75;
+        res[28] = t6*t91 - t2*t89;
+        res[29] = -t92 + t5*t79 + cth*t2*t91 + cth*t6*t89;
+        res[30] = t51 + t53 - t50 + t11*t67 + t30*t64 + t68*t8;
+        res[31] = t61 + t12*t67 + t14*t68 + t43*t64;
+        res[32] = t70;
         res[33] = t84 - t85 - t93;
-        res[34] = t92 + t8*t94 - t6*t95;
-        res[35] = t0*t93 + t27*t94 + t28*t95;
+        res[34] = t92 + t6*t94 - t2*t95;
+        res[35] = t15*t94 + t16*t95 + t5*t93;
         if (!bluerov2_heavy_analysis_f32_finite_(res, 36u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             bluerov2_heavy_analysis_f32_zero_(out, 36u);
@@ -1229,136 +1480,132 @@ int bluerov2_heavy_f32_E(const float eta[6], const float p[6], float out[36])
             bluerov2_heavy_analysis_f32_zero_(out, 36u);
             return bluerov2_heavy_analysis_f32_finite_(eta, 6u) && bluerov2_heavy_analysis_f32_finite_(p, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
-        const float t0 = sinf(theta);
+        bluerov2_heavy_analysis_f32_dw_t pb_dw[6];
+        float nu_dw[6];
+        bluerov2_heavy_analysis_f32_dw_jt_(eta, p, pb_dw);
+        bluerov2_heavy_analysis_f32_dw_minv_(pb_dw, nu_dw);
+        const float p_b1 = pb_dw[0].hi;
+        const float p_b2 = pb_dw[1].hi;
+        const float p_b3 = pb_dw[2].hi;
+        const float p_b4 = pb_dw[3].hi;
+        const float p_b5 = pb_dw[4].hi;
+        const float p_b6 = pb_dw[5].hi;
+        const float p_ = nu_dw[3];
+        const float q = nu_dw[4];
+        const float r = nu_dw[5];
         const float psi = eta[5];
-        const float t1 = cosf(psi);
-        const float t2 = cth*t1;
-        const float t3 = sinf(psi);
-        const float t4 = cth*t3;
-        const float p_n1 = p[0];
-        const float p_n2 = p[1];
-        const float p_n3 = p[2];
-        const float p_b1 = p_n1*t2 + p_n2*t4 - p_n3*t0;
+        const float t0 = cosf(psi);
         const float phi = eta[3];
-        const float t5 = sinf(phi);
-        const float t6 = cth*p_n3;
-        const float t7 = cosf(phi);
-        const float t8 = t1*t7;
-        const float t9 = t3*t5;
-        const float t10 = t8 + t0*t9;
-        const float t11 = t1*t5;
-        const float t12 = t0*t11 - t3*t7;
-        const float p_b2 = p_n1*t12 + p_n2*t10 + t5*t6;
-        const float t13 = t9 + t0*t8;
-        const float t14 = -t11 + t0*t3*t7;
-        const float p_b3 = p_n1*t13 + p_n2*t14 + t6*t7;
-        const float t15 = 1.0f/cth;
-        const float p_n6 = p[5];
-        const float t16 = p_n6*t15;
-        const float t17 = t15*t5;
-        const float p_n4 = p[3];
-        const float t18 = p_n4*t0;
-        const float p_n5 = p[4];
-        const float p_b5 = p_n5*t7 + t16*t5 + t17*t18;
-        const float t19 = t15*t7;
-        const float p_b6 = t16*t7 + t18*t19 - p_n5*t5;
-        const float p_ = 2.2271714f*p_n4;
-        const float q = 2.739726f*p_b5;
-        const float r = 1.6891892f*p_b6;
-        const float t20 = cth*t5;
-        const float t21 = cth*t7;
-        const float t22 = q*t17;
-        const float t23 = t0*t22;
-        const float t24 = r*t19;
-        const float t25 = t0*t24;
-        const float t26 = q*t7;
-        const float t27 = r*t5;
-        const float t28 = 32.18f*q;
-        const float t29 = -t2*t28 + 32.18f*p_*t12;
-        const float t30 = 20.62f*r;
-        const float t31 = 20.62f*p_;
-        const float t32 = t2*t30 - t13*t31;
-        const float t33 = 19.86f*q;
-        const float t34 = 19.86f*r;
-        const float t35 = t13*t33 - t12*t34;
-        const float t36 = p_b2*t13 - p_b3*t12;
-        const float t37 = p_b1*t12 - p_b2*t2;
-        const float t38 = p_b1*t13;
-        const float t39 = -t38 + p_b3*t2;
-        const float t40 = -t28*t4 + 32.18f*p_*t10;
-        const float t41 = t14*t33 - t10*t34;
-        const float t42 = t30*t4 - t14*t31;
-        const float t43 = p_b2*t14 - p_b3*t10;
-        const float t44 = p_b1*t10 - p_b2*t4;
-        const float t45 = p_b1*t14;
-        const float t46 = -t45 + p_b3*t4;
-        const float t47 = 19.86f*cth;
-        const float t48 = t26*t47 - t27*t47;
-        const float t49 = t0*t28 + 32.18f*p_*t20;
-        const float t50 = -t0*t30 - t21*t31;
-        const float t51 = p_b2*t21 - p_b3*t20;
-        const float t52 = p_b1*t20 + p_b2*t0;
-        const float t53 = -p_b1*t21 - p_b3*t0;
-        const float t54 = t20*t53 + t21*t52 - t0*t51;
-        const float t55 = -p_b2*t5 - p_b3*t7;
+        const float t1 = sinf(phi);
+        const float t2 = sinf(psi);
+        const float t3 = t1*t2;
+        const float t4 = sinf(theta);
+        const float t5 = cosf(phi);
+        const float t6 = t0*t5;
+        const float t7 = t3 + t4*t6;
+        const float t8 = t0*t1;
+        const float t9 = t4*t8 - t2*t5;
+        const float t10 = t6 + t3*t4;
+        const float t11 = -t8 + t2*t4*t5;
+        const float t12 = cth*t1;
+        const float t13 = cth*t5;
+        const float t14 = 1.0f/cth;
+        const float t15 = q*t14;
+        const float t16 = t1*t15;
+        const float t17 = t16*t4;
+        const float t18 = r*t14;
+        const float t19 = t18*t5;
+        const float t20 = t19*t4;
+        const float t21 = q*t5;
+        const float t22 = r*t1;
+        const float t23 = cth*t0;
+        const float t24 = 32.18f*q;
+        const float t25 = -t23*t24 + 32.18f*p_*t9;
+        const float t26 = 20.62f*r;
+        const float t27 = 20.62f*p_;
+        const float t28 = t23*t26 - t27*t7;
+        const float t29 = 19.86f*q;
+        const float t30 = 19.86f*r;
+        const float t31 = t29*t7 - t30*t9;
+        const float t32 = cth*t31;
+        const float t33 = p_b2*t7 - p_b3*t9;
+        const float t34 = p_b1*t9 - p_b2*t23;
+        const float t35 = p_b1*t7;
+        const float t36 = -t35 + p_b3*t23;
+        const float t37 = cth*t2;
+        const float t38 = -t24*t37 + 32.18f*p_*t10;
+        const float t39 = t11*t29 - t10*t30;
+        const float t40 = t26*t37 - t11*t27;
+        const float t41 = p_b2*t11 - p_b3*t10;
+        const float t42 = p_b1*t10 - p_b2*t37;
+        const float t43 = p_b1*t11;
+        const float t44 = -t43 + p_b3*t37;
+        const float t45 = 19.86f*cth;
+        const float t46 = t21*t45 - t22*t45;
+        const float t47 = t24*t4 + 32.18f*p_*t12;
+        const float t48 = -t13*t27 - t26*t4;
+        const float t49 = p_b2*t13 - p_b3*t12;
+        const float t50 = p_b1*t12 + p_b2*t4;
+        const float t51 = -p_b1*t13 - p_b3*t4;
+        const float t52 = t12*t51 + t13*t50 - t4*t49;
+        const float t53 = -p_b2*t1 - p_b3*t5;
+        const float t54 = t1*t1;
+        const float t55 = cth*p_b1;
         const float t56 = t5*t5;
-        const float t57 = cth*p_b1;
-        const float t58 = t7*t7;
-        const float t59 = p_b5 - 0.449f*t27*t7 + 0.449f*q*t58;
-        const float t60 = -p_b6 - 0.449f*r*t56 + 0.449f*q*t5*t7;
-        const float t61 = t60*t7 - t5*t59;
-        const float t62 = t0*t15;
-        const float t63 = 0.592f*t62;
-        const float t64 = q*t63*t7*t7*t7 - t27*t58*t63;
-        const float t65 = 0.592f*t23;
-        const float t66 = 0.592f*t25;
-        const float t67 = p_n4 + t65 + t66 + 0.592f*p_ + t58*t65 - t56*t66;
-        const float t68 = t67*t7 - t5*t64;
-        const float t69 = 0.365f*t62;
-        const float t70 = t26*t56*t69 - r*t69*t5*t5*t5;
-        const float t71 = 0.365f*t25;
-        const float t72 = -p_n4 - t71 - 0.365f*p_ - 0.365f*t23 - t56*t71 + 0.365f*q*t0*t15*t5*t58;
-        const float t73 = t7*t70 - t5*t72;
-        const float t74 = t20*t60 + t21*t59;
-        const float t75 = p_b5*t0 + t20*t67 + t21*t64;
-        const float t76 = t20*t70 + t21*t72 - p_b6*t0;
+        const float t57 = p_b5 - 0.449f*t22*t5 + 0.449f*q*t56;
+        const float t58 = -p_b6 - 0.449f*r*t54 + 0.449f*q*t1*t5;
+        const float t59 = t5*t58 - t1*t57;
+        const float t60 = 0.592f*t4;
+        const float t61 = t15*t60*t5*t5*t5 - t14*t22*t56*t60;
+        const float t62 = 0.592f*t17;
+        const float t63 = 0.592f*t20;
+        const float t64 = p_b4 + t62 + t63 + 0.592f*p_ + t56*t62 - t54*t63;
+        const float t65 = t5*t64 - t1*t61;
+        const float t66 = 0.365f*t4;
+        const float t67 = -t18*t66*t1*t1*t1 + t14*t21*t54*t66;
+        const float t68 = 0.365f*t20;
+        const float t69 = -p_b4 - t68 - 0.365f*p_ - 0.365f*t17 - t54*t68 + 0.365f*q*t1*t14*t4*t56;
+        const float t70 = t5*t67 - t1*t69;
+        const float t71 = t12*t58 + t13*t57;
+        const float t72 = p_b5*t4 + t12*t64 + t13*t61;
+        const float t73 = t12*t67 + t13*t69 - p_b6*t4;
         float res[36];
-        res[0] = t12*t32 + t13*t29 + t2*t35;
-        res[1] = t10*t32 + t14*t29 + t35*t4;
-        res[2] = t20*t32 + t21*t29 - t0*t35;
-        res[3] = t36;
-        res[4] = t39*t7 - t37*t5;
-        res[5] = t20*t39 + t21*t37 - t0*t36;
-        res[6] = t12*t42 + t13*t40 + t2*t41;
-        res[7] = t10*t42 + t14*t40 + t4*t41;
-        res[8] = t20*t42 + t21*t40 - t0*t41;
-        res[9] = t43;
-        res[10] = t46*t7 - t44*t5;
-        res[11] = t20*t46 + t21*t44 - t0*t43;
-        res[12] = t12*t50 + t13*t49 + t2*t48;
-        res[13] = t10*t50 + t14*t49 + t4*t48;
-        res[14] = t20*t50 + t21*t49 - t0*t48;
-        res[15] = t51;
-        res[16] = t53*t7 - t5*t52;
-        res[17] = t54;
-        res[18] = -t36;
-        res[19] = -t43;
-        res[20] = -t51;
+        res[0] = t0*t32 + t25*t7 + t28*t9;
+        res[1] = t10*t28 + t11*t25 + t2*t32;
+        res[2] = t12*t28 + t13*t25 - t31*t4;
+        res[3] = t33;
+        res[4] = t36*t5 - t1*t34;
+        res[5] = t12*t36 + t13*t34 - t33*t4;
+        res[6] = t23*t39 + t38*t7 + t40*t9;
+        res[7] = t10*t40 + t11*t38 + t37*t39;
+        res[8] = t12*t40 + t13*t38 - t39*t4;
+        res[9] = t41;
+        res[10] = t44*t5 - t1*t42;
+        res[11] = t12*t44 + t13*t42 - t4*t41;
+        res[12] = t23*t46 + t47*t7 + t48*t9;
+        res[13] = t10*t48 + t11*t47 + t37*t46;
+        res[14] = t12*t48 + t13*t47 - t4*t46;
+        res[15] = t49;
+        res[16] = t5*t51 - t1*t50;
+        res[17] = t52;
+        res[18] = -t33;
+        res[19] = -t41;
+        res[20] = -t49;
         res[21] = 0.0f;
-        res[22] = p_b5*t5 + p_b6*t7;
-        res[23] = -p_b5*t21 + cth*p_b6*t5;
-        res[24] = t2*t55 + t38*t7 + p_b1*t12*t5;
-        res[25] = t4*t55 + t45*t7 + p_b1*t10*t5;
-        res[26] = t56*t57 + t57*t58 - t0*t55;
-        res[27] = t61;
-        res[28] = t7*t73 - t5*t68;
-        res[29] = t20*t73 + t21*t68 - t0*t61;
-        res[30] = t12*t53 + t13*t52 + t2*t51;
-        res[31] = t10*t53 + t14*t52 + t4*t51;
-        res[32] = t54;
-        res[33] = t74;
-        res[34] = t7*t76 - t5*t75;
-        res[35] = t20*t76 + t21*t75 - t0*t74;
+        res[22] = p_b5*t1 + p_b6*t5;
+        res[23] = -p_b5*t13 + cth*p_b6*t1;
+        res[24] = t23*t53 + t35*t5 + p_b1*t1*t9;
+        res[25] = t37*t53 + t43*t5 + p_b1*t1*t10;
+        res[26] = t54*t55 + t55*t56 - t4*t53;
+        res[27] = t59;
+        res[28] = t5*t70 - t1*t65;
+        res[29] = t12*t70 + t13*t65 - t4*t59;
+        res[30] = t23*t49 + t50*t7 + t51*t9;
+        res[31] = t10*t51 + t11*t50 + t37*t49;
+        res[32] = t52;
+        res[33] = t71;
+        res[34] = t5*t73 - t1*t72;
+        res[35] = t12*t73 + t13*t72 - t4*t71;
         if (!bluerov2_heavy_analysis_f32_finite_(res, 36u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             bluerov2_heavy_analysis_f32_zero_(out, 36u);
@@ -1390,126 +1637,121 @@ int bluerov2_heavy_f32_S_H(const float eta[6], const float p[6], float out[36])
             bluerov2_heavy_analysis_f32_zero_(out, 36u);
             return bluerov2_heavy_analysis_f32_finite_(eta, 6u) && bluerov2_heavy_analysis_f32_finite_(p, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
-        const float t0 = sinf(theta);
+        bluerov2_heavy_analysis_f32_dw_t pb_dw[6];
+        float nu_dw[6];
+        bluerov2_heavy_analysis_f32_dw_jt_(eta, p, pb_dw);
+        bluerov2_heavy_analysis_f32_dw_minv_(pb_dw, nu_dw);
+        const float p_b1 = pb_dw[0].hi;
+        const float p_b2 = pb_dw[1].hi;
+        const float p_b3 = pb_dw[2].hi;
+        const float p_b4 = pb_dw[3].hi;
+        const float p_b5 = pb_dw[4].hi;
+        const float p_b6 = pb_dw[5].hi;
+        const float p_ = nu_dw[3];
+        const float q = nu_dw[4];
+        const float r = nu_dw[5];
         const float psi = eta[5];
-        const float t1 = cosf(psi);
-        const float t2 = cth*t1;
-        const float t3 = sinf(psi);
-        const float t4 = cth*t3;
-        const float p_n1 = p[0];
-        const float p_n2 = p[1];
-        const float p_n3 = p[2];
-        const float p_b1 = p_n1*t2 + p_n2*t4 - p_n3*t0;
+        const float t0 = cosf(psi);
         const float phi = eta[3];
-        const float t5 = sinf(phi);
-        const float t6 = cth*p_n3;
-        const float t7 = cosf(phi);
-        const float t8 = t1*t7;
-        const float t9 = t3*t5;
-        const float t10 = t8 + t0*t9;
-        const float t11 = t1*t5;
-        const float t12 = t0*t11 - t3*t7;
-        const float p_b2 = p_n1*t12 + p_n2*t10 + t5*t6;
-        const float t13 = t9 + t0*t8;
-        const float t14 = -t11 + t0*t3*t7;
-        const float p_b3 = p_n1*t13 + p_n2*t14 + t6*t7;
-        const float t15 = 1.0f/cth;
-        const float p_n6 = p[5];
-        const float t16 = p_n6*t15;
-        const float t17 = t15*t5;
-        const float p_n4 = p[3];
-        const float t18 = p_n4*t0;
-        const float p_n5 = p[4];
-        const float p_b5 = p_n5*t7 + t16*t5 + t17*t18;
-        const float t19 = t15*t7;
-        const float p_b6 = t16*t7 + t18*t19 - p_n5*t5;
-        const float p_ = 2.2271714f*p_n4;
-        const float q = 2.739726f*p_b5;
-        const float r = 1.6891892f*p_b6;
-        const float t20 = cth*t5;
-        const float t21 = cth*t7;
-        const float t22 = q*t17;
-        const float t23 = t0*t22;
-        const float t24 = r*t19;
-        const float t25 = t0*t24;
-        const float t26 = q*t7;
-        const float t27 = r*t5;
-        const float t28 = 26.02f*q;
-        const float t29 = -t2*t28 + 26.4f*p_*t12;
-        const float t30 = 20.24f*r;
-        const float t31 = 26.4f*p_;
-        const float t32 = t2*t30 - t13*t31;
-        const float t33 = t13*t28 - t12*t30;
-        const float t34 = p_b2*t13 - p_b3*t12;
-        const float t35 = p_b1*t12 - p_b2*t2;
-        const float t36 = p_b1*t13;
-        const float t37 = -t36 + p_b3*t2;
-        const float t38 = -t28*t4 + 26.4f*p_*t10;
-        const float t39 = t14*t28 - t10*t30;
-        const float t40 = t30*t4 - t14*t31;
-        const float t41 = p_b2*t14 - p_b3*t10;
-        const float t42 = p_b1*t10 - p_b2*t4;
-        const float t43 = p_b1*t14;
-        const float t44 = -t43 + p_b3*t4;
-        const float t45 = -20.24f*cth*t27 + 26.02f*cth*t26;
-        const float t46 = t0*t28 + t20*t31;
-        const float t47 = -t0*t30 - t21*t31;
-        const float t48 = p_b2*t21 - p_b3*t20;
-        const float t49 = p_b1*t20 + p_b2*t0;
-        const float t50 = -p_b1*t21 - p_b3*t0;
-        const float t51 = t20*t50 + t21*t49 - t0*t48;
-        const float t52 = t5*t5;
-        const float t53 = p_b6 - 0.2245f*t26*t5 + 0.2245f*r*t52;
-        const float t54 = t7*t7;
-        const float t55 = p_b5 + 0.2245f*q*t54 - 0.2245f*r*t5*t7;
-        const float t56 = -t55;
-        const float t57 = -p_b2*t5 - p_b3*t7;
-        const float t58 = cth*p_b1;
-        const float t59 = -t53;
-        const float t60 = t59*t7 - t5*t55;
-        const float t61 = p_n4 + 0.4785f*p_ + 0.4785f*t23 + 0.4785f*t25 - 0.1135f*t25*t52 + 0.1135f*t23*t54;
-        const float t62 = t5*t7;
-        const float t63 = -t61;
-        const float t64 = t20*t59 + t21*t55;
-        const float t65 = t21*t63 - t0*t53;
-        const float t66 = t20*t61 - t0*t56;
+        const float t1 = sinf(phi);
+        const float t2 = sinf(psi);
+        const float t3 = t1*t2;
+        const float t4 = sinf(theta);
+        const float t5 = cosf(phi);
+        const float t6 = t0*t5;
+        const float t7 = t3 + t4*t6;
+        const float t8 = t0*t1;
+        const float t9 = t4*t8 - t2*t5;
+        const float t10 = t6 + t3*t4;
+        const float t11 = -t8 + t2*t4*t5;
+        const float t12 = cth*t1;
+        const float t13 = cth*t5;
+        const float t14 = 1.0f/cth;
+        const float t15 = q*t1*t14;
+        const float t16 = t15*t4;
+        const float t17 = r*t14*t5;
+        const float t18 = t17*t4;
+        const float t19 = q*t5;
+        const float t20 = r*t1;
+        const float t21 = 26.02f*q;
+        const float t22 = cth*t0;
+        const float t23 = -t21*t22 + 26.4f*p_*t9;
+        const float t24 = 20.24f*r;
+        const float t25 = 26.4f*p_;
+        const float t26 = t22*t24 - t25*t7;
+        const float t27 = t21*t7 - t24*t9;
+        const float t28 = cth*t27;
+        const float t29 = p_b2*t7 - p_b3*t9;
+        const float t30 = p_b1*t9 - p_b2*t22;
+        const float t31 = p_b1*t7;
+        const float t32 = -t31 + p_b3*t22;
+        const float t33 = cth*t2;
+        const float t34 = -t21*t33 + 26.4f*p_*t10;
+        const float t35 = t11*t21 - t10*t24;
+        const float t36 = t24*t33 - t11*t25;
+        const float t37 = p_b2*t11 - p_b3*t10;
+        const float t38 = p_b1*t10 - p_b2*t33;
+        const float t39 = p_b1*t11;
+        const float t40 = -t39 + p_b3*t33;
+        const float t41 = -20.24f*cth*t20 + 26.02f*cth*t19;
+        const float t42 = t12*t25 + t21*t4;
+        const float t43 = -t13*t25 - t24*t4;
+        const float t44 = p_b2*t13 - p_b3*t12;
+        const float t45 = p_b1*t12 + p_b2*t4;
+        const float t46 = -p_b1*t13 - p_b3*t4;
+        const float t47 = t12*t46 + t13*t45 - t4*t44;
+        const float t48 = t1*t1;
+        const float t49 = p_b6 - 0.2245f*t1*t19 + 0.2245f*r*t48;
+        const float t50 = t5*t5;
+        const float t51 = p_b5 + 0.2245f*q*t50 - 0.2245f*r*t1*t5;
+        const float t52 = -t51;
+        const float t53 = -p_b2*t1 - p_b3*t5;
+        const float t54 = cth*p_b1;
+        const float t55 = -t49;
+        const float t56 = t5*t55 - t1*t51;
+        const float t57 = p_b4 + 0.4785f*p_ + 0.4785f*t16 + 0.4785f*t18 - 0.1135f*t18*t48 + 0.1135f*t16*t50;
+        const float t58 = t1*t5;
+        const float t59 = -t57;
+        const float t60 = t12*t55 + t13*t51;
+        const float t61 = t13*t59 - t4*t49;
+        const float t62 = t12*t57 - t4*t52;
         float res[36];
-        res[0] = t12*t32 + t13*t29 + t2*t33;
-        res[1] = t10*t32 + t14*t29 + t33*t4;
-        res[2] = t20*t32 + t21*t29 - t0*t33;
-        res[3] = t34;
-        res[4] = t37*t7 - t35*t5;
-        res[5] = t20*t37 + t21*t35 - t0*t34;
-        res[6] = t12*t40 + t13*t38 + t2*t39;
-        res[7] = t10*t40 + t14*t38 + t39*t4;
-        res[8] = t20*t40 + t21*t38 - t0*t39;
-        res[9] = t41;
-        res[10] = t44*t7 - t42*t5;
-        res[11] = t20*t44 + t21*t42 - t0*t41;
-        res[12] = t12*t47 + t13*t46 + t2*t45;
-        res[13] = t10*t47 + t14*t46 + t4*t45;
-        res[14] = t20*t47 + t21*t46 - t0*t45;
-        res[15] = t48;
-        res[16] = t50*t7 - t49*t5;
-        res[17] = t51;
-        res[18] = -t34;
-        res[19] = -t41;
-        res[20] = -t48;
+        res[0] = t0*t28 + t23*t7 + t26*t9;
+        res[1] = t10*t26 + t11*t23 + t2*t28;
+        res[2] = t12*t26 + t13*t23 - t27*t4;
+        res[3] = t29;
+        res[4] = t32*t5 - t1*t30;
+        res[5] = t12*t32 + t13*t30 - t29*t4;
+        res[6] = t22*t35 + t34*t7 + t36*t9;
+        res[7] = t10*t36 + t11*t34 + t33*t35;
+        res[8] = t12*t36 + t13*t34 - t35*t4;
+        res[9] = t37;
+        res[10] = t40*t5 - t1*t38;
+        res[11] = t12*t40 + t13*t38 - t37*t4;
+        res[12] = t22*t41 + t42*t7 + t43*t9;
+        res[13] = t10*t43 + t11*t42 + t33*t41;
+        res[14] = t12*t43 + t13*t42 - t4*t41;
+        res[15] = t44;
+        res[16] = t46*t5 - t1*t45;
+        res[17] = t47;
+        res[18] = -t29;
+        res[19] = -t37;
+        res[20] = -t44;
         res[21] = 0.0f;
-        res[22] = t53*t7 - t5*t56;
-        res[23] = t20*t53 + t21*t56;
-        res[24] = t2*t57 + t36*t7 + p_b1*t12*t5;
-        res[25] = t4*t57 + t43*t7 + p_b1*t10*t5;
-        res[26] = t52*t58 + t54*t58 - t0*t57;
-        res[27] = t60;
-        res[28] = -t61*t62 - t62*t63;
-        res[29] = -t0*t60 + cth*t54*t61 - cth*t52*t63;
-        res[30] = t12*t50 + t13*t49 + t2*t48;
-        res[31] = t10*t50 + t14*t49 + t4*t48;
-        res[32] = t51;
-        res[33] = t64;
-        res[34] = t65*t7 - t5*t66;
-        res[35] = t20*t65 + t21*t66 - t0*t64;
+        res[22] = t49*t5 - t1*t52;
+        res[23] = t12*t49 + t13*t52;
+        res[24] = t22*t53 + t31*t5 + p_b1*t1*t9;
+        res[25] = t33*t53 + t39*t5 + p_b1*t1*t10;
+        res[26] = t48*t54 + t50*t54 - t4*t53;
+        res[27] = t56;
+        res[28] = -t57*t58 - t58*t59;
+        res[29] = -t4*t56 + cth*t50*t57 - cth*t48*t59;
+        res[30] = t22*t44 + t45*t7 + t46*t9;
+        res[31] = t10*t46 + t11*t45 + t33*t44;
+        res[32] = t47;
+        res[33] = t60;
+        res[34] = t5*t61 - t1*t62;
+        res[35] = t12*t61 + t13*t62 - t4*t60;
         if (!bluerov2_heavy_analysis_f32_finite_(res, 36u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             bluerov2_heavy_analysis_f32_zero_(out, 36u);
@@ -1541,106 +1783,91 @@ int bluerov2_heavy_f32_D_H(const float eta[6], const float p[6], float out[36])
             bluerov2_heavy_analysis_f32_zero_(out, 36u);
             return bluerov2_heavy_analysis_f32_finite_(eta, 6u) && bluerov2_heavy_analysis_f32_finite_(p, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
-        const float t0 = sinf(theta);
+        bluerov2_heavy_analysis_f32_dw_t pb_dw[6];
+        float nu_dw[6];
+        bluerov2_heavy_analysis_f32_dw_jt_(eta, p, pb_dw);
+        bluerov2_heavy_analysis_f32_dw_minv_(pb_dw, nu_dw);
+        const float u = nu_dw[0];
+        const float v = nu_dw[1];
+        const float w = nu_dw[2];
+        const float p_ = nu_dw[3];
+        const float q = nu_dw[4];
+        const float r = nu_dw[5];
         const float psi = eta[5];
-        const float t1 = cosf(psi);
-        const float t2 = cth*t1;
-        const float t3 = sinf(psi);
-        const float t4 = cth*t3;
-        const float p_n1 = p[0];
-        const float p_n2 = p[1];
-        const float p_n3 = p[2];
-        const float p_b1 = p_n1*t2 + p_n2*t4 - p_n3*t0;
+        const float t0 = cosf(psi);
         const float phi = eta[3];
-        const float t5 = sinf(phi);
-        const float t6 = cth*p_n3;
-        const float t7 = cosf(phi);
-        const float t8 = t1*t7;
-        const float t9 = t3*t5;
-        const float t10 = t8 + t0*t9;
-        const float t11 = t1*t5;
-        const float t12 = t0*t11 - t3*t7;
-        const float p_b2 = p_n1*t12 + p_n2*t10 + t5*t6;
-        const float t13 = t9 + t0*t8;
-        const float t14 = -t11 + t0*t3*t7;
-        const float p_b3 = p_n1*t13 + p_n2*t14 + t6*t7;
-        const float t15 = 1.0f/cth;
-        const float p_n6 = p[5];
-        const float t16 = p_n6*t15;
-        const float t17 = t15*t5;
-        const float p_n4 = p[3];
-        const float t18 = p_n4*t0;
-        const float p_n5 = p[4];
-        const float p_b5 = p_n5*t7 + t16*t5 + t17*t18;
-        const float t19 = t15*t7;
-        const float p_b6 = t16*t7 + t18*t19 - p_n5*t5;
-        const float u = 0.05035247f*p_b1;
-        const float v = 0.048496604f*p_b2;
-        const float w = 0.031075202f*p_b3;
-        const float p_ = 2.2271714f*p_n4;
-        const float q = 2.739726f*p_b5;
-        const float r = 1.6891892f*p_b6;
-        const float t20 = cth*t5;
-        const float t21 = cth*t7;
-        const float t22 = 141.0f*fabsf(u) + 13.7f;
-        const float t23 = cth*cth;
-        const float t24 = t22*t23;
-        const float t25 = 217.0f*fabsf(v);
-        const float t26 = 190.0f*fabsf(w) + 33.0f;
-        const float t27 = t12*t25;
-        const float t28 = t13*t26;
-        const float t29 = t10*t27 + t14*t28 + t1*t24*t3;
-        const float t30 = t0*t22;
-        const float t31 = t20*t27 + t21*t28 - t2*t30;
-        const float t32 = -t30*t4 + t10*t20*t25 + t14*t21*t26;
-        const float t33 = t0*t0;
-        const float t34 = t5*t5;
-        const float t35 = t23*t34;
-        const float t36 = t7*t7;
-        const float t37 = t23*t36;
-        const float t38 = 1.19f*fabsf(p_);
-        const float t39 = -t0*t38;
-        const float t40 = 1.5f*fabsf(r);
-        const float t41 = 0.47f*fabsf(q) + 0.8f;
-        const float t42 = t20*t7;
-        const float t43 = t41*t42 - t40*t42;
+        const float t1 = sinf(phi);
+        const float t2 = sinf(psi);
+        const float t3 = t1*t2;
+        const float t4 = sinf(theta);
+        const float t5 = cosf(phi);
+        const float t6 = t0*t5;
+        const float t7 = t3 + t4*t6;
+        const float t8 = t0*t1;
+        const float t9 = t4*t8 - t2*t5;
+        const float t10 = t6 + t3*t4;
+        const float t11 = -t8 + t2*t4*t5;
+        const float t12 = cth*t1;
+        const float t13 = cth*t5;
+        const float t14 = 141.0f*fabsf(u) + 13.7f;
+        const float t15 = cth*cth;
+        const float t16 = t14*t15;
+        const float t17 = 217.0f*fabsf(v);
+        const float t18 = 190.0f*fabsf(w) + 33.0f;
+        const float t19 = t17*t9;
+        const float t20 = t18*t7;
+        const float t21 = t10*t19 + t11*t20 + t0*t16*t2;
+        const float t22 = cth*t14*t4;
+        const float t23 = t12*t19 + t13*t20 - t0*t22;
+        const float t24 = -t2*t22 + t10*t12*t17 + t11*t13*t18;
+        const float t25 = t4*t4;
+        const float t26 = t1*t1;
+        const float t27 = t15*t26;
+        const float t28 = t5*t5;
+        const float t29 = t15*t28;
+        const float t30 = 1.19f*fabsf(p_);
+        const float t31 = -t30*t4;
+        const float t32 = 1.5f*fabsf(r);
+        const float t33 = 0.47f*fabsf(q) + 0.8f;
+        const float t34 = t12*t5;
+        const float t35 = t33*t34 - t32*t34;
         float res[36];
-        res[0] = t24*t1*t1 + t25*t12*t12 + t26*t13*t13;
-        res[1] = t29;
-        res[2] = t31;
+        res[0] = t16*t0*t0 + t17*t9*t9 + t18*t7*t7;
+        res[1] = t21;
+        res[2] = t23;
         res[3] = 0.0f;
         res[4] = 0.0f;
         res[5] = 0.0f;
-        res[6] = t29;
-        res[7] = t24*t3*t3 + t25*t10*t10 + t26*t14*t14;
-        res[8] = t32;
+        res[6] = t21;
+        res[7] = t16*t2*t2 + t17*t10*t10 + t18*t11*t11;
+        res[8] = t24;
         res[9] = 0.0f;
         res[10] = 0.0f;
         res[11] = 0.0f;
-        res[12] = t31;
-        res[13] = t32;
-        res[14] = t22*t33 + t25*t35 + t26*t37;
+        res[12] = t23;
+        res[13] = t24;
+        res[14] = t14*t25 + t17*t27 + t18*t29;
         res[15] = 0.0f;
         res[16] = 0.0f;
         res[17] = 0.0f;
         res[18] = 0.0f;
         res[19] = 0.0f;
         res[20] = 0.0f;
-        res[21] = t38;
+        res[21] = t30;
         res[22] = 0.0f;
-        res[23] = t39;
+        res[23] = t31;
         res[24] = 0.0f;
         res[25] = 0.0f;
         res[26] = 0.0f;
         res[27] = 0.0f;
-        res[28] = t34*t40 + t36*t41;
-        res[29] = t43;
+        res[28] = t26*t32 + t28*t33;
+        res[29] = t35;
         res[30] = 0.0f;
         res[31] = 0.0f;
         res[32] = 0.0f;
-        res[33] = t39;
-        res[34] = t43;
-        res[35] = t33*t38 + t35*t41 + t37*t40;
+        res[33] = t31;
+        res[34] = t35;
+        res[35] = t25*t30 + t27*t33 + t29*t32;
         if (!bluerov2_heavy_analysis_f32_finite_(res, 36u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             bluerov2_heavy_analysis_f32_zero_(out, 36u);
@@ -1666,6 +1893,15 @@ int bluerov2_heavy_f32_H_body(const float eta[6], const float p_b[6], float out[
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
     {
+        const bluerov2_heavy_analysis_f32_dw_t pb_dw[6] = { { p_b[0], 0.0f }, { p_b[1], 0.0f }, { p_b[2], 0.0f }, { p_b[3], 0.0f }, { p_b[4], 0.0f }, { p_b[5], 0.0f } };
+        float nu_dw[6];
+        bluerov2_heavy_analysis_f32_dw_minv_(pb_dw, nu_dw);
+        const float u = nu_dw[0];
+        const float v = nu_dw[1];
+        const float w = nu_dw[2];
+        const float p = nu_dw[3];
+        const float q = nu_dw[4];
+        const float r = nu_dw[5];
         float res[1];
         const float z = eta[2];
         const float phi = eta[3];
@@ -1676,7 +1912,7 @@ int bluerov2_heavy_f32_H_body(const float eta[6], const float p_b[6], float out[
         const float p_b4 = p_b[3];
         const float p_b5 = p_b[4];
         const float p_b6 = p_b[5];
-        res[0] = -0.982f*z + 0.025176235f*p_b1*p_b1 + 0.024248302f*p_b2*p_b2 + 0.015537601f*p_b3*p_b3 + 1.369863f*p_b5*p_b5 + 0.8445946f*p_b6*p_b6 + 1.1135857f*p_b4*p_b4 - 1.31588f*cosf(phi)*cosf(theta);
+        res[0] = -0.982f*z + 0.5f*p*p_b4 + 0.5f*p_b1*u + 0.5f*p_b2*v + 0.5f*p_b3*w + 0.5f*p_b5*q + 0.5f*p_b6*r - 1.31588f*cosf(phi)*cosf(theta);
         if (!bluerov2_heavy_analysis_f32_finite_(res, 1u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             bluerov2_heavy_analysis_f32_zero_(out, 1u);
@@ -1708,34 +1944,26 @@ int bluerov2_heavy_f32_H_inertial(const float eta[6], const float p[6], float ou
             bluerov2_heavy_analysis_f32_zero_(out, 1u);
             return bluerov2_heavy_analysis_f32_finite_(eta, 6u) && bluerov2_heavy_analysis_f32_finite_(p, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
-        const float t0 = sinf(theta);
-        const float psi = eta[5];
-        const float t1 = cosf(psi);
-        const float t2 = sinf(psi);
-        const float p_n1 = p[0];
-        const float p_n2 = p[1];
-        const float p_n3 = p[2];
-        const float p_b1 = -p_n3*t0 + cth*p_n1*t1 + cth*p_n2*t2;
-        const float phi = eta[3];
-        const float t3 = sinf(phi);
-        const float t4 = cth*p_n3;
-        const float t5 = cosf(phi);
-        const float t6 = t1*t5;
-        const float t7 = t2*t3;
-        const float t8 = t1*t3;
-        const float p_b2 = p_n1*(t0*t8 - t2*t5) + p_n2*(t6 + t0*t7) + t3*t4;
-        const float p_b3 = p_n1*(t7 + t0*t6) + p_n2*(-t8 + t0*t2*t5) + t4*t5;
-        const float t9 = 1.0f/cth;
-        const float p_n6 = p[5];
-        const float t10 = p_n6*t9;
-        const float p_n4 = p[3];
-        const float t11 = p_n4*t0*t9;
-        const float p_n5 = p[4];
-        const float p_b5 = p_n5*t5 + t10*t3 + t11*t3;
-        const float p_b6 = t10*t5 + t11*t5 - p_n5*t3;
+        bluerov2_heavy_analysis_f32_dw_t pb_dw[6];
+        float nu_dw[6];
+        bluerov2_heavy_analysis_f32_dw_jt_(eta, p, pb_dw);
+        bluerov2_heavy_analysis_f32_dw_minv_(pb_dw, nu_dw);
+        const float p_b1 = pb_dw[0].hi;
+        const float p_b2 = pb_dw[1].hi;
+        const float p_b3 = pb_dw[2].hi;
+        const float p_b4 = pb_dw[3].hi;
+        const float p_b5 = pb_dw[4].hi;
+        const float p_b6 = pb_dw[5].hi;
+        const float u = nu_dw[0];
+        const float v = nu_dw[1];
+        const float w = nu_dw[2];
+        const float p_ = nu_dw[3];
+        const float q = nu_dw[4];
+        const float r = nu_dw[5];
         float res[1];
         const float z = eta[2];
-        res[0] = -0.982f*z + 0.025176235f*p_b1*p_b1 + 0.024248302f*p_b2*p_b2 + 0.015537601f*p_b3*p_b3 + 1.369863f*p_b5*p_b5 + 0.8445946f*p_b6*p_b6 + 1.1135857f*p_n4*p_n4 - 1.31588f*cth*t5;
+        const float phi = eta[3];
+        res[0] = -0.982f*z + 0.5f*p_*p_b4 + 0.5f*p_b1*u + 0.5f*p_b2*v + 0.5f*p_b3*w + 0.5f*p_b5*q + 0.5f*p_b6*r - 1.31588f*cth*cosf(phi);
         if (!bluerov2_heavy_analysis_f32_finite_(res, 1u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             bluerov2_heavy_analysis_f32_zero_(out, 1u);
@@ -1767,133 +1995,140 @@ int bluerov2_heavy_f32_f_inertial(const float eta[6], const float p[6], const fl
             bluerov2_heavy_analysis_f32_zero_(out, 12u);
             return bluerov2_heavy_analysis_f32_finite_(eta, 6u) && bluerov2_heavy_analysis_f32_finite_(p, 6u) && bluerov2_heavy_analysis_f32_finite_(tau, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
-        const float t0 = sinf(theta);
-        const float p_n3 = p[2];
-        const float t1 = p_n3*t0;
+        bluerov2_heavy_analysis_f32_dw_t pb_dw[6];
+        float nu_dw[6];
+        bluerov2_heavy_analysis_f32_dw_jt_(eta, p, pb_dw);
+        bluerov2_heavy_analysis_f32_dw_minv_(pb_dw, nu_dw);
+        const float u = nu_dw[0];
+        const float v = nu_dw[1];
+        const float w = nu_dw[2];
+        const float p_ = nu_dw[3];
+        const float q = nu_dw[4];
+        const float r = nu_dw[5];
         const float psi = eta[5];
-        const float t2 = cosf(psi);
-        const float t3 = cth*t2;
-        const float t4 = sinf(psi);
-        const float t5 = cth*t4;
+        const float t0 = cosf(psi);
+        const float t1 = cth*u;
+        const float phi = eta[3];
+        const float t2 = sinf(phi);
+        const float t3 = sinf(psi);
+        const float t4 = t2*t3;
+        const float t5 = sinf(theta);
+        const float t6 = cosf(phi);
+        const float t7 = t0*t6;
+        const float t8 = t4 + t5*t7;
+        const float t9 = t3*t6;
+        const float t10 = t0*t2;
+        const float t11 = -t9 + t10*t5;
+        const float x_dot = t0*t1 + t11*v + t8*w;
+        const float t12 = t7 + t4*t5;
+        const float t13 = t10 - t3*t5*t6;
+        const float t14 = -t13;
+        const float y_dot = t1*t3 + t12*v + t14*w;
+        const float t15 = cth*t2;
+        const float t16 = cth*t6;
+        const float z_dot = t15*v + t16*w - t5*u;
+        const float t17 = 1.0f/cth;
+        const float t18 = t17*t2;
+        const float t19 = q*t18;
+        const float t20 = t17*t6;
+        const float t21 = r*t20;
+        const float phi_dot = p_ + t19*t5 + t21*t5;
+        const float t22 = q*t6;
+        const float t23 = r*t2;
+        const float theta_dot = t22 - t23;
+        const float psi_dot = t19 + t21;
+        const float t24 = 141.0f*fabsf(u) + 13.7f;
+        const float t25 = cth*cth;
+        const float t26 = t24*t25;
+        const float t27 = 217.0f*fabsf(v);
+        const float t28 = 190.0f*fabsf(w) + 33.0f;
+        const float t29 = cth*t0;
+        const float t30 = t24*t5;
+        const float t31 = t11*t27;
+        const float t32 = t28*t8;
+        const float t33 = t15*t31 + t16*t32 - t29*t30;
+        const float t34 = t12*t31 + t14*t32 + t0*t26*t3;
+        const float t35 = 32.18f*w;
+        const float t36 = t11*t35;
+        const float p_n3 = p[2];
+        const float t37 = cth*p_n3;
+        const float t38 = t2*t37;
         const float p_n1 = p[0];
         const float p_n2 = p[1];
-        const float t6 = -t1 + p_n1*t3 + p_n2*t5;
-        const float phi = eta[3];
-        const float t7 = sinf(phi);
-        const float t8 = cth*p_n3;
-        const float t9 = t7*t8;
-        const float t10 = cosf(phi);
-        const float t11 = t10*t2;
-        const float t12 = t4*t7;
-        const float t13 = t11 + t0*t12;
-        const float t14 = t10*t4;
-        const float t15 = t2*t7;
-        const float t16 = -t14 + t0*t15;
-        const float t17 = t9 + p_n1*t16 + p_n2*t13;
-        const float t18 = t12 + t0*t11;
-        const float t19 = t15 - t0*t10*t4;
-        const float t20 = -t19;
-        const float t21 = p_n1*t18 + p_n2*t20 + t10*t8;
-        const float t22 = 1.0f/cth;
-        const float p_n6 = p[5];
-        const float t23 = p_n6*t22;
-        const float t24 = t0*t7;
+        const float t39 = t38 + p_n1*t11 + p_n2*t12;
+        const float t40 = -t11;
+        const float t41 = p_n1*t8 + p_n2*t14 + t37*t6;
+        const float t42 = t36 + t39*t8 + t40*t41 - 20.62f*t8*v;
+        const float t43 = 20.62f*v;
+        const float t44 = -t29*t43 + 19.86f*t11*u;
+        const float t45 = 19.86f*u;
+        const float t46 = t45*t8;
+        const float t47 = -t46 + t29*t35;
+        const float t48 = p_n3*t5;
+        const float t49 = cth*t3;
+        const float t50 = -t48 + p_n1*t29 + p_n2*t49;
+        const float t51 = t5*t50;
+        const float t52 = cth*t41;
+        const float t53 = cth*t39;
+        const float t54 = t10*t53 + t52*t7 - t0*t51;
+        const float t55 = cth*t50;
+        const float t56 = t3*t55;
+        const float t57 = t13*t41;
+        const float t58 = -t12;
+        const float t59 = t39*t58;
+        const float t60 = -t30*t49 + t12*t15*t27 + t14*t16*t28;
+        const float t61 = t12*t35;
+        const float t62 = t61 + t14*t39 + t41*t58 - 20.62f*t14*v;
+        const float t63 = -t43*t49 + 19.86f*t12*u;
+        const float t64 = t14*t45;
+        const float t65 = -t64 + t35*t49;
+        const float t66 = t4*t53 + t52*t9 - t3*t51;
+        const float t67 = t0*t55 + t11*t39 + t41*t8;
+        const float t68 = t5*t5;
+        const float t69 = t2*t2;
+        const float t70 = t6*t6;
+        const float t71 = 19.86f*t1;
+        const float t72 = t2*t71 + t43*t5;
+        const float t73 = -t35*t5 - t6*t71;
+        const float t74 = t16*t43 - t15*t35;
+        const float t75 = t15*t73 + t16*t72 - t5*t74;
+        const float t76 = t74 + t15*t41 - t16*t39;
+        const float t77 = t5*t6;
+        const float t78 = t2*t5;
+        const float t79 = t55 + t39*t78 + t41*t77;
+        const float t80 = 1.19f*fabsf(p_);
         const float p_n4 = p[3];
-        const float t25 = p_n4*t22;
+        const float t81 = p_n4*t5;
         const float p_n5 = p[4];
-        const float t26 = p_n5*t10 + t23*t7 + t24*t25;
-        const float t27 = t0*t10;
-        const float t28 = t10*t23 + t25*t27 - p_n5*t7;
-        const float u = 0.05035247f*t6;
-        const float v = 0.048496604f*t17;
-        const float w = 0.031075202f*t21;
-        const float p_ = 2.2271714f*p_n4;
-        const float q = 2.739726f*t26;
-        const float r = 1.6891892f*t28;
-        const float x_dot = t16*v + t18*w + t3*u;
-        const float y_dot = t13*v + t20*w + t5*u;
-        const float t29 = cth*t7;
-        const float t30 = cth*t10;
-        const float z_dot = t29*v + t30*w - t0*u;
-        const float t31 = q*t7;
-        const float t32 = t22*t31;
-        const float t33 = r*t10;
-        const float t34 = t22*t33;
-        const float phi_dot = p_ + t0*t32 + t0*t34;
-        const float t35 = q*t10;
-        const float t36 = r*t7;
-        const float theta_dot = t35 - t36;
-        const float psi_dot = t32 + t34;
-        const float t37 = 141.0f*fabsf(u) + 13.7f;
-        const float t38 = cth*cth;
-        const float t39 = t37*t38;
-        const float t40 = 217.0f*fabsf(v);
-        const float t41 = 190.0f*fabsf(w) + 33.0f;
-        const float t42 = t0*t37;
-        const float t43 = t16*t40;
-        const float t44 = t18*t41;
-        const float t45 = t29*t43 + t30*t44 - t3*t42;
-        const float t46 = t13*t43 + t20*t44 + t2*t39*t4;
-        const float t47 = 32.18f*w;
-        const float t48 = t16*t47;
-        const float t49 = -t16;
-        const float t50 = t48 + t17*t18 + t21*t49 - 20.62f*t18*v;
-        const float t51 = 20.62f*v;
-        const float t52 = -t3*t51 + 19.86f*t16*u;
-        const float t53 = 19.86f*u;
-        const float t54 = t18*t53;
-        const float t55 = -t54 + t3*t47;
-        const float t56 = t0*t6;
-        const float t57 = cth*t21;
-        const float t58 = cth*t17;
-        const float t59 = t11*t57 + t15*t58 - t2*t56;
-        const float t60 = cth*t6;
-        const float t61 = t4*t60;
-        const float t62 = t19*t21;
-        const float t63 = -t13;
-        const float t64 = t17*t63;
-        const float t65 = -t42*t5 + t13*t29*t40 + t20*t30*t41;
-        const float t66 = t13*t47;
-        const float t67 = t66 + t17*t20 + t21*t63 - 20.62f*t20*v;
-        const float t68 = -t5*t51 + 19.86f*t13*u;
-        const float t69 = t20*t53;
-        const float t70 = -t69 + t47*t5;
-        const float t71 = t12*t58 + t14*t57 - t4*t56;
-        const float t72 = t16*t17 + t18*t21 + t2*t60;
-        const float t73 = t0*t0;
-        const float t74 = t7*t7;
-        const float t75 = t10*t10;
-        const float t76 = t0*t51 + t29*t53;
-        const float t77 = -t0*t47 - t30*t53;
-        const float t78 = t30*t51 - t29*t47;
-        const float t79 = t29*t77 + t30*t76 - t0*t78;
-        const float t80 = t78 + t21*t29 - t17*t30;
-        const float t81 = t60 + t17*t24 + t21*t27;
-        const float t82 = 1.19f*fabsf(p_);
-        const float t83 = t26*t7;
-        const float t84 = t10*t28;
-        const float t85 = 0.365f*t31 + 0.592f*t33;
-        const float t86 = t85 - t83 - t84;
-        const float t87 = t0*t82;
-        const float t88 = 0.365f*cth*t35;
-        const float t89 = 0.592f*cth*t36;
-        const float t90 = t28*t29;
-        const float t91 = t26*t30;
-        const float t92 = cth*p_n1;
-        const float t93 = cth*p_n2;
-        const float t94 = 1.0f/t38;
-        const float t95 = p_n6*t94;
-        const float t96 = p_n4*(t73*t94 + 1.0f);
-        const float t97 = 0.449f*p_;
-        const float t98 = 1.5f*fabsf(r);
-        const float t99 = t10*t97 - t7*t98;
-        const float t100 = 0.47f*fabsf(q) + 0.8f;
-        const float t101 = t10*t100 + t7*t97;
-        const float t102 = cth*p_n4 + t0*t83 + t0*t84;
-        const float t103 = -t10*t47 - t51*t7;
-        const float t104 = t87 + t89 - t88;
-        const float t105 = t29*t97 + t30*t98 + 0.365f*q*t0;
-        const float t106 = -t30*t97 - 0.592f*r*t0 + cth*t100*t7;
+        const float p_n6 = p[5];
+        const float t82 = p_n6*t20 + t20*t81 - p_n5*t2;
+        const float t83 = p_n5*t6 + p_n6*t18 + t18*t81;
+        const float t84 = t2*t83;
+        const float t85 = t6*t82;
+        const float t86 = 0.365f*q;
+        const float t87 = 0.592f*r;
+        const float t88 = t2*t86 + t6*t87;
+        const float t89 = t88 - t84 - t85;
+        const float t90 = t5*t80;
+        const float t91 = 0.365f*cth*t22;
+        const float t92 = 0.592f*cth*t23;
+        const float t93 = t15*t82;
+        const float t94 = t16*t83;
+        const float t95 = cth*p_n1;
+        const float t96 = cth*p_n2;
+        const float t97 = 1.0f/t25;
+        const float t98 = p_n6*t97;
+        const float t99 = p_n4*(t68*t97 + 1.0f);
+        const float t100 = 0.449f*p_;
+        const float t101 = 1.5f*fabsf(r);
+        const float t102 = t100*t6 - t101*t2;
+        const float t103 = 0.47f*fabsf(q) + 0.8f;
+        const float t104 = t100*t2 + t103*t6;
+        const float t105 = cth*p_n4 + t5*t84 + t5*t85;
+        const float t106 = -t2*t43 - t35*t6;
+        const float t107 = t90 + t92 - t91;
+        const float t108 = t100*t15 + t101*t16 + t5*t86;
+        const float t109 = -t100*t16 - t5*t87 + cth*t103*t2;
         float res[12];
         res[0] = x_dot;
         res[1] = y_dot;
@@ -1904,15 +2139,15 @@ int bluerov2_heavy_f32_f_inertial(const float eta[6], const float p[6], const fl
         const float tau1 = tau[0];
         const float tau2 = tau[1];
         const float tau3 = tau[2];
-        res[6] = phi_dot*t50 + t16*tau2 + t18*tau3 - psi_dot*(t61 - t62 - t64 + t29*t55 + t30*t52 - t0*(-t48 + t18*t51)) - t45*z_dot - t46*y_dot - theta_dot*(-t59 + t10*t55 - t52*t7) - x_dot*(t39*t2*t2 + t40*t16*t16 + t41*t18*t18) + cth*t2*tau1;
-        res[7] = phi_dot*t67 + t13*tau2 + t20*tau3 - psi_dot*(-t72 - t0*(-t66 + t20*t51) + cth*t10*t68 + cth*t7*t70) - t46*x_dot - t65*z_dot - theta_dot*(-t71 + t10*t70 - t68*t7) - y_dot*(t39*t4*t4 + t40*t13*t13 + t41*t20*t20) + cth*t4*tau1;
-        res[8] = -phi_dot*t80 - psi_dot*t79 - t0*tau1 - t45*x_dot - t65*y_dot - theta_dot*(t81 + t10*t77 - t7*t76) - z_dot*(t37*t73 + t38*t40*t74 + t38*t41*t75) + cth*t10*tau3 + cth*t7*tau2 + 0.982f;
+        res[6] = phi_dot*t42 + t11*tau2 + t8*tau3 - psi_dot*(t56 - t57 - t59 + t15*t47 + t16*t44 - t5*(-t36 + t43*t8)) - t33*z_dot - t34*y_dot - theta_dot*(-t54 + t47*t6 - t2*t44) - x_dot*(t26*t0*t0 + t27*t11*t11 + t28*t8*t8) + cth*t0*tau1;
+        res[7] = phi_dot*t62 + t12*tau2 + t14*tau3 - psi_dot*(-t67 - t5*(-t61 + t14*t43) + cth*t2*t65 + cth*t6*t63) - t34*x_dot - t60*z_dot - theta_dot*(-t66 + t6*t65 - t2*t63) - y_dot*(t26*t3*t3 + t27*t12*t12 + t28*t14*t14) + cth*t3*tau1;
+        res[8] = -phi_dot*t76 - psi_dot*t75 - t33*x_dot - t5*tau1 - t60*y_dot - theta_dot*(t79 + t6*t73 - t2*t72) - z_dot*(t24*t68 + t25*t27*t69 + t25*t28*t70) + cth*t2*tau2 + cth*t6*tau3 + 0.982f;
         const float tau4 = tau[3];
-        res[9] = tau4 - 1.31588f*t29 + r*t26 + t80*z_dot - phi_dot*t82 - psi_dot*(t89 + t91 - t87 - t88 - t90) - q*t28 - t21*v - t50*x_dot - t67*y_dot - t86*theta_dot - w*(-t9 + p_n1*t49 + p_n2*t63);
+        res[9] = tau4 - 1.31588f*t15 + r*t83 + t76*z_dot - phi_dot*t80 - psi_dot*(t92 + t94 - t90 - t91 - t93) - q*t82 - t41*v - t42*x_dot - t62*y_dot - t89*theta_dot - w*(-t38 + p_n1*t40 + p_n2*t58);
         const float tau5 = tau[4];
         const float tau6 = tau[5];
-        res[10] = -1.31588f*t27 + phi_dot*t86 + t10*tau5 - psi_dot*(-t102 + t0*t85 + cth*t10*t99 + cth*t101*t7) - q*(t24*t95 + t7*t96) - r*(t10*t96 + t27*t95) - t7*tau6 - theta_dot*(t10*t101 - t7*t99) - u*(-t8 - p_n1*t0*t2 - p_n2*t0*t4) - v*(t12*t93 + t15*t92 - t1*t7) - w*(t11*t92 + t14*t93 - t1*t10) - x_dot*(t59 + t10*t54 + t103*t3 + t16*t53*t7) - y_dot*(t71 + t10*t69 + t103*t5 + t13*t53*t7) - z_dot*(-t81 - t0*t103 + 19.86f*cth*t74*u + 19.86f*cth*t75*u);
-        res[11] = -phi_dot*(t90 - t104 - t91) - psi_dot*(t0*t104 + t105*t30 + t106*t29) - t0*tau4 - t79*z_dot - theta_dot*(t102 + t10*t106 - t105*t7) - u*(-p_n1*t5 + cth*p_n2*t2) - v*(p_n1*t63 + p_n2*t16) - w*(p_n1*t19 + p_n2*t18) - x_dot*(t62 + t64 - t61 + t16*t77 + t18*t76 + t3*t78) - y_dot*(t72 + t13*t77 + t20*t76 + t5*t78) + cth*t10*tau6 + cth*t7*tau5;
+        res[10] = -1.31588f*t77 + phi_dot*t89 + t6*tau5 - psi_dot*(-t105 + t5*t88 + cth*t102*t6 + cth*t104*t2) - q*(t2*t99 + t78*t98) - r*(t6*t99 + t77*t98) - t2*tau6 - theta_dot*(t104*t6 - t102*t2) - u*(-t37 - p_n1*t0*t5 - p_n2*t3*t5) - v*(t10*t95 + t4*t96 - t2*t48) - w*(t7*t95 + t9*t96 - t48*t6) - x_dot*(t54 + t106*t29 + t46*t6 + t11*t2*t45) - y_dot*(t66 + t106*t49 + t6*t64 + t12*t2*t45) - z_dot*(-t79 - t106*t5 + 19.86f*cth*t69*u + 19.86f*cth*t70*u);
+        res[11] = -phi_dot*(t93 - t107 - t94) - psi_dot*(t107*t5 + t108*t16 + t109*t15) - t5*tau4 - t75*z_dot - theta_dot*(t105 + t109*t6 - t108*t2) - u*(-p_n1*t49 + cth*p_n2*t0) - v*(p_n1*t58 + p_n2*t11) - w*(p_n1*t13 + p_n2*t8) - x_dot*(t57 + t59 - t56 + t11*t73 + t29*t74 + t72*t8) - y_dot*(t67 + t12*t73 + t14*t72 + t49*t74) + cth*t2*tau5 + cth*t6*tau6;
         if (!bluerov2_heavy_analysis_f32_finite_(res, 12u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             bluerov2_heavy_analysis_f32_zero_(out, 12u);

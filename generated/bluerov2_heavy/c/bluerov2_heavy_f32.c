@@ -10,6 +10,8 @@
 
 #include <math.h>
 #include <stddef.h>
+#include <stdint.h>
+#include <string.h>
 
 static void bluerov2_heavy_f32_zero_(float *out, size_t n)
 {
@@ -36,6 +38,128 @@ static int bluerov2_heavy_f32_finite_(const float *x, size_t n)
         }
     }
     return 1;
+}
+/*
+ * Double-word arithmetic (docs/codegen.md, "Extended precision"): a value is the unevaluated sum hi + lo
+ * of two floats, about twice the working precision. The functions of (eta, p) and (eta, p_b) evaluate
+ * p_b = J^T p and nu = M^-1 p_b with it and round both once; the rest of each function is plain float.
+ * Products are split by masking the low bits of the significand (no multiplication, so a fused
+ * multiply-add cannot change the split, and nothing overflows in it).
+ */
+typedef struct {
+    float hi;
+    float lo;
+} bluerov2_heavy_f32_dw_t;
+
+static bluerov2_heavy_f32_dw_t bluerov2_heavy_f32_dw_(const float hi, const float lo)
+{
+    bluerov2_heavy_f32_dw_t r;
+    r.hi = hi;
+    r.lo = lo;
+    return r;
+}
+
+/* a + b exactly, as s + e (Knuth's TwoSum) */
+static bluerov2_heavy_f32_dw_t bluerov2_heavy_f32_dw_two_sum_(const float a, const float b)
+{
+    const float s = a + b;
+    const float z = s - a;
+    return bluerov2_heavy_f32_dw_(s, (a - (s - z)) + (b - z));
+}
+
+/* a + b as s + e, for |a| >= |b| or a = 0 (Dekker's FastTwoSum): the renormalisation */
+static bluerov2_heavy_f32_dw_t bluerov2_heavy_f32_dw_fast_(const float a, const float b)
+{
+    const float s = a + b;
+    return bluerov2_heavy_f32_dw_(s, b - (s - a));
+}
+
+/* a with the low 12 bits of its significand cleared: at most 12 significant bits */
+static float bluerov2_heavy_f32_dw_high_(float a)
+{
+    uint32_t bits;
+    memcpy(&bits, &a, sizeof bits);
+    bits &= UINT32_C(0xFFFFF000);
+    memcpy(&a, &bits, sizeof bits);
+    return a;
+}
+
+/* a b as p + e, e within 2^-46 |a b| of the exact error (Dekker's TwoProduct) */
+static bluerov2_heavy_f32_dw_t bluerov2_heavy_f32_dw_two_prod_(const float a, const float b)
+{
+    const float a1 = bluerov2_heavy_f32_dw_high_(a);
+    const float a2 = a - a1;
+    const float b1 = bluerov2_heavy_f32_dw_high_(b);
+    const float b2 = b - b1;
+    const float p = a * b;
+    return bluerov2_heavy_f32_dw_(p, (((a1 * b1 - p) + a1 * b2) + a2 * b1) + a2 * b2);
+}
+
+static bluerov2_heavy_f32_dw_t bluerov2_heavy_f32_dw_add_(const bluerov2_heavy_f32_dw_t a, const bluerov2_heavy_f32_dw_t b)
+{
+    const bluerov2_heavy_f32_dw_t s = bluerov2_heavy_f32_dw_two_sum_(a.hi, b.hi);
+    return bluerov2_heavy_f32_dw_fast_(s.hi, s.lo + (a.lo + b.lo));
+}
+
+static bluerov2_heavy_f32_dw_t bluerov2_heavy_f32_dw_mul_(const bluerov2_heavy_f32_dw_t a, const bluerov2_heavy_f32_dw_t b)
+{
+    const bluerov2_heavy_f32_dw_t p = bluerov2_heavy_f32_dw_two_prod_(a.hi, b.hi);
+    return bluerov2_heavy_f32_dw_fast_(p.hi, p.lo + (a.hi * b.lo + a.lo * b.hi));
+}
+
+/* M^-1 as hi + lo, row-major */
+static const float bluerov2_heavy_f32_DW_MINV_[36][2] = {
+    { 0.05035247f, -1.8157508e-09f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.048496604f, 1.271874e-09f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.031075202f, 6.0197354e-11f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 2.2271714f, 7.115388e-08f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 2.739726f, -3.9192095e-08f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 1.6891892f, -6.4437455e-09f }
+};
+
+/* nu = M^-1 p_b, rounded once (a zero entry adds an exact zero) */
+static void bluerov2_heavy_f32_dw_minv_(const bluerov2_heavy_f32_dw_t pb[6], float nu[6])
+{
+    int i;
+    int j;
+    for (i = 0; i < 6; ++i) {
+        bluerov2_heavy_f32_dw_t acc = bluerov2_heavy_f32_dw_(0.0f, 0.0f);
+        for (j = 0; j < 6; ++j) {
+            const int k = i * 6 + j;
+            acc = bluerov2_heavy_f32_dw_add_(acc, bluerov2_heavy_f32_dw_mul_(bluerov2_heavy_f32_dw_(bluerov2_heavy_f32_DW_MINV_[k][0], bluerov2_heavy_f32_DW_MINV_[k][1]), pb[j]));
+        }
+        nu[i] = acc.hi + acc.lo;
+    }
 }
 
 int bluerov2_heavy_f32_J(const float eta[6], float out[36])
@@ -359,54 +483,57 @@ int bluerov2_heavy_f32_f_body(const float eta[6], const float p_b[6], const floa
             bluerov2_heavy_f32_zero_(out, 12u);
             return bluerov2_heavy_f32_finite_(eta, 6u) && bluerov2_heavy_f32_finite_(p_b, 6u) && bluerov2_heavy_f32_finite_(tau, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
-        const float p_b1 = p_b[0];
-        const float t0 = 0.05035247f*p_b1;
-        const float p_b2 = p_b[1];
-        const float t1 = 0.048496604f*p_b2;
-        const float p_b3 = p_b[2];
-        const float t2 = 0.031075202f*p_b3;
-        const float p_b4 = p_b[3];
-        const float t3 = 2.2271714f*p_b4;
-        const float p_b5 = p_b[4];
-        const float t4 = 2.739726f*p_b5;
-        const float p_b6 = p_b[5];
-        const float t5 = 1.6891892f*p_b6;
+        const bluerov2_heavy_f32_dw_t pb_dw[6] = { { p_b[0], 0.0f }, { p_b[1], 0.0f }, { p_b[2], 0.0f }, { p_b[3], 0.0f }, { p_b[4], 0.0f }, { p_b[5], 0.0f } };
+        float nu_dw[6];
+        bluerov2_heavy_f32_dw_minv_(pb_dw, nu_dw);
+        const float u = nu_dw[0];
+        const float v = nu_dw[1];
+        const float w = nu_dw[2];
+        const float p = nu_dw[3];
+        const float q = nu_dw[4];
+        const float r = nu_dw[5];
         const float psi = eta[5];
-        const float t6 = cosf(psi);
-        const float t7 = cth*t0;
+        const float t0 = cosf(psi);
+        const float t1 = cth*u;
         const float phi = eta[3];
-        const float t8 = sinf(phi);
-        const float t9 = sinf(psi);
-        const float t10 = t8*t9;
-        const float t11 = sinf(theta);
-        const float t12 = cosf(phi);
-        const float t13 = t12*t6;
-        const float t14 = t6*t8;
-        const float t15 = cth*t8;
-        const float t16 = 1.0f/cth;
-        const float t17 = t16*t4*t8;
-        const float t18 = t12*t16*t5;
-        const float t19 = 0.982f*cth;
-        const float t20 = 1.31588f*t11;
+        const float t2 = sinf(phi);
+        const float t3 = sinf(psi);
+        const float t4 = t2*t3;
+        const float t5 = sinf(theta);
+        const float t6 = cosf(phi);
+        const float t7 = t0*t6;
+        const float t8 = t0*t2;
+        const float t9 = cth*t2;
+        const float t10 = cth*t6;
+        const float t11 = 1.0f/cth;
+        const float t12 = q*t11*t2;
+        const float t13 = r*t11*t6;
+        const float t14 = 1.31588f*t5;
         float res[12];
-        res[0] = t1*(t11*t14 - t12*t9) + t2*(t10 + t11*t13) + t6*t7;
-        res[1] = t1*(t13 + t10*t11) + t2*(-t14 + t11*t12*t9) + t7*t9;
-        res[2] = t1*t15 - t0*t11 + cth*t12*t2;
-        res[3] = t3 + t11*t17 + t11*t18;
-        res[4] = t12*t4 - t5*t8;
-        res[5] = t17 + t18;
+        res[0] = t0*t1 + v*(t5*t8 - t3*t6) + w*(t4 + t5*t7);
+        res[1] = t1*t3 + v*(t7 + t4*t5) + w*(-t8 + t3*t5*t6);
+        res[2] = t10*w + t9*v - t5*u;
+        res[3] = p + t12*t5 + t13*t5;
+        res[4] = q*t6 - r*t2;
+        res[5] = t12 + t13;
+        const float p_b2 = p_b[1];
+        const float p_b3 = p_b[2];
         const float tau1 = tau[0];
-        res[6] = tau1 - 0.982f*t11 - p_b3*t4 - t0*(141.0f*fabsf(t0) + 13.7f) + 1.6891892f*p_b2*p_b6;
+        res[6] = tau1 - 0.982f*t5 + p_b2*r - p_b3*q - u*(141.0f*fabsf(u) + 13.7f);
+        const float p_b1 = p_b[0];
         const float tau2 = tau[1];
-        res[7] = tau2 + p_b3*t3 + t19*t8 - p_b1*t5 - 10.523764f*p_b2*fabsf(t1);
+        res[7] = tau2 + 0.982f*t9 + p*p_b3 - p_b1*r - 217.0f*v*fabsf(v);
         const float tau3 = tau[2];
-        res[8] = tau3 + p_b1*t4 + t12*t19 - p_b2*t3 - t2*(190.0f*fabsf(t2) + 33.0f);
+        res[8] = tau3 + 0.982f*t10 + p_b1*q - p*p_b2 - w*(190.0f*fabsf(w) + 33.0f);
+        const float p_b5 = p_b[4];
+        const float p_b6 = p_b[5];
         const float tau4 = tau[3];
-        res[9] = tau4 - 1.31588f*t15 - 0.017421404f*p_b2*p_b3 - 1.0505369f*p_b5*p_b6 - 2.6503341f*p_b4*fabsf(t3);
+        res[9] = tau4 - 1.31588f*t9 + p_b2*w + p_b5*r - p_b3*v - p_b6*q - 1.19f*p*fabsf(p);
+        const float p_b4 = p_b[3];
         const float tau5 = tau[4];
-        res[10] = tau5 - t20*t12*t12 - t20*t8*t8 - t4*(0.47f*fabsf(t4) + 0.8f) + 0.5379823f*p_b4*p_b6 + 0.019277265f*p_b1*p_b3;
+        res[10] = tau5 + p*p_b6 + p_b3*u - p_b1*w - p_b4*r - q*(0.47f*fabsf(q) + 0.8f) - t14*t2*t2 - t14*t6*t6;
         const float tau6 = tau[5];
-        res[11] = tau6 - 0.001855862f*p_b1*p_b2 - 2.5337837f*p_b6*fabsf(t5) + 0.5125545f*p_b4*p_b5;
+        res[11] = tau6 + p_b1*v + p_b4*q - p*p_b5 - p_b2*u - 1.5f*r*fabsf(r);
         if (!bluerov2_heavy_f32_finite_(res, 12u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             bluerov2_heavy_f32_zero_(out, 12u);

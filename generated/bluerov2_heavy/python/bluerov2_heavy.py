@@ -166,6 +166,164 @@ def _check_result(fn, out):
         raise ValueError(f"{fn}: a result element is not finite (overflow for huge finite inputs)")
 
 
+# ------------------------------------------------------------------ double-word arithmetic
+# docs/codegen.md, "Extended precision": the functions of (eta, p) and (eta, p_b) evaluate p_b = J^T p and
+# nu = M^-1 p_b on pairs (hi, lo) of float64 arrays, about twice the precision, and round both once. Products
+# are split by masking the low 27 bits of the significand (Dekker's TwoProduct); sums by Knuth's TwoSum.
+
+_DW_MASK = np.uint64(0xFFFFFFFFF8000000)
+_DW_SIN = (
+    (1.0, 0.0),
+    (-0.16666666666666666, -9.25185853854297e-18),
+    (0.008333333333333333, 1.1564823173178714e-19),
+    (-0.0001984126984126984, -1.7209558293420705e-22),
+    (2.7557319223985893e-06, -1.858393274046472e-22),
+    (-2.505210838544172e-08, 1.448814070935912e-24),
+    (1.6059043836821613e-10, 1.2585294588752098e-26),
+    (-7.647163731819816e-13, -7.03872877733453e-30),
+    (2.8114572543455206e-15, 1.6508842730861433e-31),
+    (-8.22063524662433e-18, -2.2141894119604265e-34),
+    (1.9572941063391263e-20, -1.3643503830087908e-36),
+    (-3.868170170630684e-23, 8.843177655482344e-40),
+    (6.446950284384474e-26, -1.9330404233703465e-42),
+    (-9.183689863795546e-29, -1.4303150396787322e-45),
+)
+_DW_COS = (
+    (1.0, 0.0),
+    (-0.5, 0.0),
+    (0.041666666666666664, 2.3129646346357427e-18),
+    (-0.001388888888888889, 5.300543954373577e-20),
+    (2.48015873015873e-05, 2.1511947866775882e-23),
+    (-2.755731922398589e-07, -2.3767714622250297e-23),
+    (2.08767569878681e-09, -1.20734505911326e-25),
+    (-1.1470745597729725e-11, -2.0655512752830745e-28),
+    (4.779477332387385e-14, 4.399205485834081e-31),
+    (-1.5619206968586225e-16, -1.1910679660273754e-32),
+    (4.110317623312165e-19, 1.4412973378659527e-36),
+    (-8.896791392450574e-22, 7.911402614872376e-38),
+    (1.6117375710961184e-24, -3.6846573564509766e-41),
+    (-2.4795962632247976e-27, 1.2953730964765229e-43),
+)
+_DW_MINV = (
+    ((0.050352467270896276, -1.6910496724527182e-18), (0.0, 0.0), (0.0, 0.0), (0.0, 0.0), (0.0, 0.0), (0.0, 0.0)),
+    ((0.0, 0.0), (0.04849660523763336, 3.1026480016500798e-18), (0.0, 0.0), (0.0, 0.0), (0.0, 0.0), (0.0, 0.0)),
+    ((0.0, 0.0), (0.0, 0.0), (0.031075201988812928, -2.9972226620357513e-19), (0.0, 0.0), (0.0, 0.0), (0.0, 0.0)),
+    ((0.0, 0.0), (0.0, 0.0), (0.0, 0.0), (2.2271714922048997, 3.8573450298780493e-17), (0.0, 0.0), (0.0, 0.0)),
+    ((0.0, 0.0), (0.0, 0.0), (0.0, 0.0), (0.0, 0.0), (2.73972602739726, 1.5208534583906253e-16), (0.0, 0.0)),
+    ((0.0, 0.0), (0.0, 0.0), (0.0, 0.0), (0.0, 0.0), (0.0, 0.0), (1.6891891891891893, -6.601326092365796e-17)),
+)
+
+
+def _dw_high(a):
+    return (np.ascontiguousarray(a, dtype=np.float64).view(np.uint64) & _DW_MASK).view(np.float64)
+
+
+def _dw_two_sum(a, b):
+    s = a + b
+    z = s - a
+    return s, (a - (s - z)) + (b - z)
+
+
+def _dw_fast(a, b):
+    s = a + b
+    return s, b - (s - a)
+
+
+def _dw_two_prod(a, b):
+    a1 = _dw_high(a)
+    b1 = _dw_high(b)
+    a2 = a - a1
+    b2 = b - b1
+    p = a * b
+    return p, (((a1 * b1 - p) + a1 * b2) + a2 * b1) + a2 * b2
+
+
+def _dw_add(a, b):
+    s, e = _dw_two_sum(a[0], b[0])
+    return _dw_fast(s, e + (a[1] + b[1]))
+
+
+def _dw_mul(a, b):
+    p, e = _dw_two_prod(a[0], b[0])
+    return _dw_fast(p, e + (a[0] * b[1] + a[1] * b[0]))
+
+
+def _dw_neg(a):
+    return -a[0], -a[1]
+
+
+def _dw_div(a, b):
+    q1 = a[0] / b[0]
+    r = _dw_add(a, _dw_neg(_dw_mul((q1, np.zeros_like(q1)), b)))
+    return _dw_fast(q1, r[0] / b[0])
+
+
+def _dw_const(c, like):
+    return np.full_like(like, c[0]), np.full_like(like, c[1])
+
+
+def _dw_series(c, z):
+    acc = _dw_const(c[-1], z[0])
+    for k in range(len(c) - 2, -1, -1):
+        acc = _dw_add(_dw_mul(acc, z), _dw_const(c[k], z[0]))
+    return acc
+
+
+def _dw_sincos(x):
+    """sin x and cos x as pairs (templates/c/double_word.c.j2 does the same): x = k pi/2 + r, the Taylor
+    series of sin r / r and cos r in r^2, the quadrant of k; above |x| = 1647097.0 the float64 values."""
+    k = np.floor(x * 0.6366197723675814 + 0.5)
+    zero = np.zeros_like(x)
+    r = _dw_add((x - k * 1.5707963267341256, zero), _dw_neg(_dw_two_prod(k, np.full_like(x, 6.077100506506192e-11))))
+    r = _dw_add(r, (-k * 3.5215598651832e-27, zero))
+    z = _dw_mul(r, r)
+    sr = _dw_mul(r, _dw_series(_DW_SIN, z))
+    cr = _dw_series(_DW_COS, z)
+    q = k - 4.0 * np.floor(0.25 * k)
+    odd = (q == 1.0) | (q == 3.0)
+    s_sign = np.where(q >= 2.0, -1.0, 1.0)
+    c_sign = np.where((q == 1.0) | (q == 2.0), -1.0, 1.0)
+    big = ~(np.abs(x) <= 1647097.0)
+    parts = ((np.sin(x), np.cos(x), cr[0], sr[0]), (zero, zero, cr[1], sr[1]))  # hi, lo
+    sin_x = tuple(np.where(big, libm_s, s_sign * np.where(odd, cv, sv)) for libm_s, _, cv, sv in parts)
+    cos_x = tuple(np.where(big, libm_c, c_sign * np.where(odd, sv, cv)) for _, libm_c, cv, sv in parts)
+    return sin_x, cos_x
+
+
+def _dw_rotate(c, s, a, b):
+    """(c a + s b, c b - s a)"""
+    return _dw_add(_dw_mul(c, a), _dw_mul(s, b)), _dw_add(_dw_mul(c, b), _dw_neg(_dw_mul(s, a)))
+
+
+def _dw_block(angles, p):
+    """p_b = J^T p (codegen/extended.py jt_p; p_b = p when ``angles`` is None) and nu = M^-1 p_b: the lists
+    (p_b rounded, nu rounded) of float64 arrays."""
+    pb = [(np.asarray(q, dtype=np.float64), np.zeros_like(q, dtype=np.float64)) for q in p]
+    if angles is not None:
+        phi, theta, psi = (np.asarray(a, dtype=np.float64) for a in angles)
+        s, c = _dw_sincos(psi)
+        pb[0], pb[1] = _dw_rotate(c, s, pb[0], pb[1])
+        s, c = _dw_sincos(theta)
+        pb[0], pb[2] = _dw_rotate(c, _dw_neg(s), pb[0], pb[2])
+        w = _dw_div(_dw_add(_dw_mul(s, pb[3]), pb[5]), c)
+        s, c = _dw_sincos(phi)
+        pb[1], pb[2] = _dw_rotate(c, s, pb[1], pb[2])
+        pb[5], pb[4] = _dw_rotate(c, _dw_neg(s), w, pb[4])
+    nu = []
+    for row in _DW_MINV:
+        acc = (np.zeros_like(pb[0][0]), np.zeros_like(pb[0][0]))
+        for m, q in zip(row, pb):  # a zero entry adds an exact zero
+            acc = _dw_add(acc, _dw_mul(_dw_const(m, q[0]), q))
+        nu.append(acc[0] + acc[1])
+    return [h for h, _ in pb], nu
+
+
+def _dw_block_point(angles, p):
+    """:func:`_dw_block` on one point of floats: the same values as floats."""
+    pb, nu = _dw_block(None if angles is None else [np.array([a]) for a in angles], [np.array([q]) for q in p])
+    return [float(v[0]) for v in pb], [float(v[0]) for v in nu]
+
+
 def J(eta):
     """kinematic transformation J(eta), eta_dot = J nu.
 
@@ -2233,7 +2391,7 @@ def L(eta, p):
     Returns:
         array of shape (6, 6) (batch axis first for a batch); {n} coordinates eta.
 
-    Cost after CSE: 115 add/sub, 217 mul, 1 div, 12 calls.
+    Cost after CSE: 3102 add/sub, 1207 mul, 3 div, 21 calls.
     """
     point = _point(
         [(eta, 6), (p, 6)],
@@ -2244,145 +2402,140 @@ def L(eta, p):
             (_, _, _, phi, theta, psi, p_n1, p_n2, p_n3, p_n4, p_n5, p_n6,) = point
             cth = math.cos(theta)
             _check_pitch_point("L", cth)
-            t0 = math.sin(theta)
-            t1 = math.cos(psi)
-            t2 = cth*t1
+            (_, _, _, _, _, _,), (u, v, w, p_, q, r,) = _dw_block_point([phi, theta, psi], [p_n1, p_n2, p_n3, p_n4, p_n5, p_n6])
+            t0 = math.cos(psi)
+            t1 = cth*u
+            t2 = math.sin(phi)
             t3 = math.sin(psi)
-            t4 = cth*t3
-            t5 = p_n1*t2 + p_n2*t4 - p_n3*t0
-            t6 = math.sin(phi)
-            t7 = cth*p_n3
-            t8 = math.cos(phi)
-            t9 = t1*t8
-            t10 = t3*t6
-            t11 = t9 + t0*t10
-            t12 = t3*t8
-            t13 = t1*t6
-            t14 = -t12 + t0*t13
-            t15 = p_n1*t14 + p_n2*t11 + t6*t7
-            t16 = t10 + t0*t9
-            t17 = t13 - t0*t3*t8
-            t18 = -t17
-            t19 = p_n1*t16 + p_n2*t18 + t7*t8
-            t20 = 1.0/cth
-            t21 = p_n6*t20
-            t22 = t0*t6
-            t23 = p_n4*t20
-            t24 = p_n5*t8 + t21*t6 + t22*t23
-            t25 = t0*t8
-            t26 = t21*t8 + t23*t25 - p_n5*t6
-            u = 0.050352467270896276*t5
-            v = 0.04849660523763336*t15
-            w = 0.031075201988812928*t19
-            p_ = 2.2271714922048997*p_n4
-            q = 2.73972602739726*t24
-            r = 1.6891891891891893*t26
-            t27 = cth*t6
-            t28 = cth*t8
-            t29 = q*t6
-            t30 = r*t8
-            t31 = q*t8
-            t32 = r*t6
-            t33 = 141.0*abs(u) + 13.7
-            t34 = cth*cth
-            t35 = t33*t34
-            t36 = 217.0*abs(v)
-            t37 = 190.0*abs(w) + 33.0
-            t38 = t14*t36
-            t39 = t16*t37
-            t40 = t11*t38 + t18*t39 + t1*t3*t35
-            t41 = t0*t33
-            t42 = t27*t38 + t28*t39 - t2*t41
-            t43 = 32.18*w
-            t44 = t14*t43
-            t45 = t44 + t15*t16 - t14*t19 - 20.62*t16*v
-            t46 = 20.62*v
-            t47 = -t2*t46 + 19.86*t14*u
-            t48 = 19.86*u
-            t49 = t16*t48
-            t50 = -t49 + t2*t43
-            t51 = t0*t5
-            t52 = cth*t19
-            t53 = cth*t15
-            t54 = t13*t53 + t52*t9 - t1*t51
-            t55 = cth*t5
-            t56 = t3*t55
-            t57 = t17*t19
-            t58 = -t11
-            t59 = t15*t58
-            t60 = -t4*t41 + t11*t27*t36 + t18*t28*t37
-            t61 = t11*t43
-            t62 = t61 + t15*t18 + t19*t58 - 20.62*t18*v
-            t63 = -t4*t46 + 19.86*t11*u
-            t64 = t18*t48
-            t65 = -t64 + t4*t43
-            t66 = t10*t53 + t12*t52 - t3*t51
-            t67 = t1*t55 + t14*t15 + t16*t19
-            t68 = t6*t6
-            t69 = t8*t8
-            t70 = t28*t46 - t27*t43
-            t71 = t70 + t19*t27 - t15*t28
-            t72 = -t0*t43 - t28*t48
-            t73 = t0*t46 + t27*t48
-            t74 = t55 + t15*t22 + t19*t25
-            t75 = t27*t72 + t28*t73 - t0*t70
-            t76 = 1.19*abs(p_)
-            t77 = t24*t6
-            t78 = t26*t8
-            t79 = 0.365*t29 + 0.592*t30
-            t80 = t79 - t77 - t78
-            t81 = t0*t76
-            t82 = 0.365*cth*t31
-            t83 = 0.592*cth*t32
-            t84 = t26*t27
-            t85 = t24*t28
-            t86 = -t43*t8 - t46*t6
+            t4 = t2*t3
+            t5 = math.sin(theta)
+            t6 = math.cos(phi)
+            t7 = t0*t6
+            t8 = t4 + t5*t7
+            t9 = t3*t6
+            t10 = t0*t2
+            t11 = -t9 + t10*t5
+            t12 = t7 + t4*t5
+            t13 = t10 - t3*t5*t6
+            t14 = -t13
+            t15 = cth*t2
+            t16 = cth*t6
+            t17 = 1.0/cth
+            t18 = t17*t2
+            t19 = t17*t6
+            t20 = q*t6
+            t21 = r*t2
+            t22 = 141.0*abs(u) + 13.7
+            t23 = cth*cth
+            t24 = t22*t23
+            t25 = 217.0*abs(v)
+            t26 = 190.0*abs(w) + 33.0
+            t27 = t11*t25
+            t28 = t26*t8
+            t29 = t12*t27 + t14*t28 + t0*t24*t3
+            t30 = cth*t0
+            t31 = t22*t5
+            t32 = t15*t27 + t16*t28 - t30*t31
+            t33 = 32.18*w
+            t34 = t11*t33
+            t35 = p_n1*t11 + p_n2*t12 + p_n3*t15
+            t36 = p_n1*t8 + p_n2*t14 + p_n3*t16
+            t37 = t34 + t35*t8 - t11*t36 - 20.62*t8*v
+            t38 = 20.62*v
+            t39 = -t30*t38 + 19.86*t11*u
+            t40 = 19.86*u
+            t41 = t40*t8
+            t42 = -t41 + t30*t33
+            t43 = cth*t3
+            t44 = p_n1*t30 + p_n2*t43 - p_n3*t5
+            t45 = t44*t5
+            t46 = cth*t36
+            t47 = cth*t35
+            t48 = t10*t47 + t46*t7 - t0*t45
+            t49 = cth*t44
+            t50 = t3*t49
+            t51 = t13*t36
+            t52 = -t12
+            t53 = t35*t52
+            t54 = -t31*t43 + t12*t15*t25 + t14*t16*t26
+            t55 = t12*t33
+            t56 = t55 + t14*t35 + t36*t52 - 20.62*t14*v
+            t57 = -t38*t43 + 19.86*t12*u
+            t58 = t14*t40
+            t59 = -t58 + t33*t43
+            t60 = t4*t47 + t46*t9 - t3*t45
+            t61 = t0*t49 + t11*t35 + t36*t8
+            t62 = t2*t2
+            t63 = t6*t6
+            t64 = t16*t38 - t15*t33
+            t65 = t64 + t15*t36 - t16*t35
+            t66 = 19.86*t1
+            t67 = -t33*t5 - t6*t66
+            t68 = t2*t66 + t38*t5
+            t69 = t49 + t2*t35*t5 + t36*t5*t6
+            t70 = t15*t67 + t16*t68 - t5*t64
+            t71 = 1.19*abs(p_)
+            t72 = p_n4*t5
+            t73 = p_n5*t6 + p_n6*t18 + t18*t72
+            t74 = t2*t73
+            t75 = p_n6*t19 + t19*t72 - p_n5*t2
+            t76 = t6*t75
+            t77 = 0.365*q
+            t78 = 0.592*r
+            t79 = t2*t77 + t6*t78
+            t80 = t79 - t74 - t76
+            t81 = t5*t71
+            t82 = 0.365*cth*t20
+            t83 = 0.592*cth*t21
+            t84 = t15*t75
+            t85 = t16*t73
+            t86 = -t2*t38 - t33*t6
             t87 = 0.449*p_
             t88 = 1.5*abs(r)
-            t89 = t8*t87 - t6*t88
+            t89 = t6*t87 - t2*t88
             t90 = 0.47*abs(q) + 0.8
-            t91 = t6*t87 + t8*t90
-            t92 = cth*p_n4 + t0*t77 + t0*t78
+            t91 = t2*t87 + t6*t90
+            t92 = cth*p_n4 + t5*t74 + t5*t76
             t93 = t81 + t83 - t82
-            t94 = -t28*t87 - 0.592*r*t0 + cth*t6*t90
-            t95 = t27*t87 + t28*t88 + 0.365*q*t0
+            t94 = -t16*t87 - t5*t78 + cth*t2*t90
+            t95 = t15*t87 + t16*t88 + t5*t77
             values = [
-                t35*t1*t1 + t36*t14*t14 + t37*t16*t16,
-                t40,
-                t42,
-                -t45,
-                -t54 + t50*t8 - t47*t6,
-                t56 - t57 - t59 + t27*t50 + t28*t47 - t0*(-t44 + t16*t46),
-                t40,
-                t35*t3*t3 + t36*t11*t11 + t37*t18*t18,
-                t60,
-                -t62,
-                -t66 + t65*t8 - t6*t63,
-                -t67 - t0*(-t61 + t18*t46) + cth*t6*t65 + cth*t63*t8,
-                t42,
-                t60,
-                t33*t0*t0 + t34*t36*t68 + t34*t37*t69,
+                t24*t0*t0 + t25*t11*t11 + t26*t8*t8,
+                t29,
+                t32,
+                -t37,
+                -t48 + t42*t6 - t2*t39,
+                t50 - t51 - t53 + t15*t42 + t16*t39 - t5*(-t34 + t38*t8),
+                t29,
+                t24*t3*t3 + t25*t12*t12 + t26*t14*t14,
+                t54,
+                -t56,
+                -t60 + t59*t6 - t2*t57,
+                -t61 - t5*(-t55 + t14*t38) + cth*t2*t59 + cth*t57*t6,
+                t32,
+                t54,
+                t22*t5*t5 + t23*t25*t62 + t23*t26*t63,
+                t65,
+                t69 + t6*t67 - t2*t68,
+                t70,
+                t37,
+                t56,
+                -t65,
                 t71,
-                t74 + t72*t8 - t6*t73,
-                t75,
-                t45,
-                t62,
-                -t71,
-                t76,
                 t80,
                 t83 + t85 - t81 - t82 - t84,
-                t54 + t2*t86 + t49*t8 + t14*t48*t6,
-                t66 + t4*t86 + t64*t8 + t11*t48*t6,
-                -t74 - t0*t86 + 19.86*cth*t68*u + 19.86*cth*t69*u,
+                t48 + t30*t86 + t41*t6 + t11*t2*t40,
+                t60 + t43*t86 + t58*t6 + t12*t2*t40,
+                -t69 - t5*t86 + 19.86*cth*t62*u + 19.86*cth*t63*u,
                 -t80,
-                t8*t91 - t6*t89,
-                -t92 + t0*t79 + cth*t6*t91 + cth*t8*t89,
-                t57 + t59 - t56 + t14*t72 + t16*t73 + t2*t70,
-                t67 + t11*t72 + t18*t73 + t4*t70,
-                t75,
+                t6*t91 - t2*t89,
+                -t92 + t5*t79 + cth*t2*t91 + cth*t6*t89,
+                t51 + t53 - t50 + t11*t67 + t30*t64 + t68*t8,
+                t61 + t12*t67 + t14*t68 + t43*t64,
+                t70,
                 t84 - t85 - t93,
-                t92 + t8*t94 - t6*t95,
-                t0*t93 + t27*t94 + t28*t95,
+                t92 + t6*t94 - t2*t95,
+                t15*t94 + t16*t95 + t5*t93,
             ]
         except (ArithmeticError, ValueError):
             pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
@@ -2406,145 +2559,140 @@ def L(eta, p):
     p_n6 = p[:, 5]
     cth = np.cos(theta)
     _check_pitch("L", cth)
-    t0 = np.sin(theta)
-    t1 = np.cos(psi)
-    t2 = cth*t1
+    (_, _, _, _, _, _,), (u, v, w, p_, q, r,) = _dw_block([phi, theta, psi], [p_n1, p_n2, p_n3, p_n4, p_n5, p_n6])
+    t0 = np.cos(psi)
+    t1 = cth*u
+    t2 = np.sin(phi)
     t3 = np.sin(psi)
-    t4 = cth*t3
-    t5 = p_n1*t2 + p_n2*t4 - p_n3*t0
-    t6 = np.sin(phi)
-    t7 = cth*p_n3
-    t8 = np.cos(phi)
-    t9 = t1*t8
-    t10 = t3*t6
-    t11 = t9 + t0*t10
-    t12 = t3*t8
-    t13 = t1*t6
-    t14 = -t12 + t0*t13
-    t15 = p_n1*t14 + p_n2*t11 + t6*t7
-    t16 = t10 + t0*t9
-    t17 = t13 - t0*t3*t8
-    t18 = -t17
-    t19 = p_n1*t16 + p_n2*t18 + t7*t8
-    t20 = 1.0/cth
-    t21 = p_n6*t20
-    t22 = t0*t6
-    t23 = p_n4*t20
-    t24 = p_n5*t8 + t21*t6 + t22*t23
-    t25 = t0*t8
-    t26 = t21*t8 + t23*t25 - p_n5*t6
-    u = 0.050352467270896276*t5
-    v = 0.04849660523763336*t15
-    w = 0.031075201988812928*t19
-    p_ = 2.2271714922048997*p_n4
-    q = 2.73972602739726*t24
-    r = 1.6891891891891893*t26
-    t27 = cth*t6
-    t28 = cth*t8
-    t29 = q*t6
-    t30 = r*t8
-    t31 = q*t8
-    t32 = r*t6
-    t33 = 141.0*np.abs(u) + 13.7
-    t34 = cth*cth
-    t35 = t33*t34
-    t36 = 217.0*np.abs(v)
-    t37 = 190.0*np.abs(w) + 33.0
-    t38 = t14*t36
-    t39 = t16*t37
-    t40 = t11*t38 + t18*t39 + t1*t3*t35
-    t41 = t0*t33
-    t42 = t27*t38 + t28*t39 - t2*t41
-    t43 = 32.18*w
-    t44 = t14*t43
-    t45 = t44 + t15*t16 - t14*t19 - 20.62*t16*v
-    t46 = 20.62*v
-    t47 = -t2*t46 + 19.86*t14*u
-    t48 = 19.86*u
-    t49 = t16*t48
-    t50 = -t49 + t2*t43
-    t51 = t0*t5
-    t52 = cth*t19
-    t53 = cth*t15
-    t54 = t13*t53 + t52*t9 - t1*t51
-    t55 = cth*t5
-    t56 = t3*t55
-    t57 = t17*t19
-    t58 = -t11
-    t59 = t15*t58
-    t60 = -t4*t41 + t11*t27*t36 + t18*t28*t37
-    t61 = t11*t43
-    t62 = t61 + t15*t18 + t19*t58 - 20.62*t18*v
-    t63 = -t4*t46 + 19.86*t11*u
-    t64 = t18*t48
-    t65 = -t64 + t4*t43
-    t66 = t10*t53 + t12*t52 - t3*t51
-    t67 = t1*t55 + t14*t15 + t16*t19
-    t68 = t6*t6
-    t69 = t8*t8
-    t70 = t28*t46 - t27*t43
-    t71 = t70 + t19*t27 - t15*t28
-    t72 = -t0*t43 - t28*t48
-    t73 = t0*t46 + t27*t48
-    t74 = t55 + t15*t22 + t19*t25
-    t75 = t27*t72 + t28*t73 - t0*t70
-    t76 = 1.19*np.abs(p_)
-    t77 = t24*t6
-    t78 = t26*t8
-    t79 = 0.365*t29 + 0.592*t30
-    t80 = t79 - t77 - t78
-    t81 = t0*t76
-    t82 = 0.365*cth*t31
-    t83 = 0.592*cth*t32
-    t84 = t26*t27
-    t85 = t24*t28
-    t86 = -t43*t8 - t46*t6
+    t4 = t2*t3
+    t5 = np.sin(theta)
+    t6 = np.cos(phi)
+    t7 = t0*t6
+    t8 = t4 + t5*t7
+    t9 = t3*t6
+    t10 = t0*t2
+    t11 = -t9 + t10*t5
+    t12 = t7 + t4*t5
+    t13 = t10 - t3*t5*t6
+    t14 = -t13
+    t15 = cth*t2
+    t16 = cth*t6
+    t17 = 1.0/cth
+    t18 = t17*t2
+    t19 = t17*t6
+    t20 = q*t6
+    t21 = r*t2
+    t22 = 141.0*np.abs(u) + 13.7
+    t23 = cth*cth
+    t24 = t22*t23
+    t25 = 217.0*np.abs(v)
+    t26 = 190.0*np.abs(w) + 33.0
+    t27 = t11*t25
+    t28 = t26*t8
+    t29 = t12*t27 + t14*t28 + t0*t24*t3
+    t30 = cth*t0
+    t31 = t22*t5
+    t32 = t15*t27 + t16*t28 - t30*t31
+    t33 = 32.18*w
+    t34 = t11*t33
+    t35 = p_n1*t11 + p_n2*t12 + p_n3*t15
+    t36 = p_n1*t8 + p_n2*t14 + p_n3*t16
+    t37 = t34 + t35*t8 - t11*t36 - 20.62*t8*v
+    t38 = 20.62*v
+    t39 = -t30*t38 + 19.86*t11*u
+    t40 = 19.86*u
+    t41 = t40*t8
+    t42 = -t41 + t30*t33
+    t43 = cth*t3
+    t44 = p_n1*t30 + p_n2*t43 - p_n3*t5
+    t45 = t44*t5
+    t46 = cth*t36
+    t47 = cth*t35
+    t48 = t10*t47 + t46*t7 - t0*t45
+    t49 = cth*t44
+    t50 = t3*t49
+    t51 = t13*t36
+    t52 = -t12
+    t53 = t35*t52
+    t54 = -t31*t43 + t12*t15*t25 + t14*t16*t26
+    t55 = t12*t33
+    t56 = t55 + t14*t35 + t36*t52 - 20.62*t14*v
+    t57 = -t38*t43 + 19.86*t12*u
+    t58 = t14*t40
+    t59 = -t58 + t33*t43
+    t60 = t4*t47 + t46*t9 - t3*t45
+    t61 = t0*t49 + t11*t35 + t36*t8
+    t62 = t2*t2
+    t63 = t6*t6
+    t64 = t16*t38 - t15*t33
+    t65 = t64 + t15*t36 - t16*t35
+    t66 = 19.86*t1
+    t67 = -t33*t5 - t6*t66
+    t68 = t2*t66 + t38*t5
+    t69 = t49 + t2*t35*t5 + t36*t5*t6
+    t70 = t15*t67 + t16*t68 - t5*t64
+    t71 = 1.19*np.abs(p_)
+    t72 = p_n4*t5
+    t73 = p_n5*t6 + p_n6*t18 + t18*t72
+    t74 = t2*t73
+    t75 = p_n6*t19 + t19*t72 - p_n5*t2
+    t76 = t6*t75
+    t77 = 0.365*q
+    t78 = 0.592*r
+    t79 = t2*t77 + t6*t78
+    t80 = t79 - t74 - t76
+    t81 = t5*t71
+    t82 = 0.365*cth*t20
+    t83 = 0.592*cth*t21
+    t84 = t15*t75
+    t85 = t16*t73
+    t86 = -t2*t38 - t33*t6
     t87 = 0.449*p_
     t88 = 1.5*np.abs(r)
-    t89 = t8*t87 - t6*t88
+    t89 = t6*t87 - t2*t88
     t90 = 0.47*np.abs(q) + 0.8
-    t91 = t6*t87 + t8*t90
-    t92 = cth*p_n4 + t0*t77 + t0*t78
+    t91 = t2*t87 + t6*t90
+    t92 = cth*p_n4 + t5*t74 + t5*t76
     t93 = t81 + t83 - t82
-    t94 = -t28*t87 - 0.592*r*t0 + cth*t6*t90
-    t95 = t27*t87 + t28*t88 + 0.365*q*t0
+    t94 = -t16*t87 - t5*t78 + cth*t2*t90
+    t95 = t15*t87 + t16*t88 + t5*t77
     out = np.zeros((n, 6, 6))
-    out[:, 0, 0] = t35*t1*t1 + t36*t14*t14 + t37*t16*t16
-    out[:, 0, 1] = t40
-    out[:, 0, 2] = t42
-    out[:, 0, 3] = -t45
-    out[:, 0, 4] = -t54 + t50*t8 - t47*t6
-    out[:, 0, 5] = t56 - t57 - t59 + t27*t50 + t28*t47 - t0*(-t44 + t16*t46)
-    out[:, 1, 0] = t40
-    out[:, 1, 1] = t35*t3*t3 + t36*t11*t11 + t37*t18*t18
-    out[:, 1, 2] = t60
-    out[:, 1, 3] = -t62
-    out[:, 1, 4] = -t66 + t65*t8 - t6*t63
-    out[:, 1, 5] = -t67 - t0*(-t61 + t18*t46) + cth*t6*t65 + cth*t63*t8
-    out[:, 2, 0] = t42
-    out[:, 2, 1] = t60
-    out[:, 2, 2] = t33*t0*t0 + t34*t36*t68 + t34*t37*t69
-    out[:, 2, 3] = t71
-    out[:, 2, 4] = t74 + t72*t8 - t6*t73
-    out[:, 2, 5] = t75
-    out[:, 3, 0] = t45
-    out[:, 3, 1] = t62
-    out[:, 3, 2] = -t71
-    out[:, 3, 3] = t76
+    out[:, 0, 0] = t24*t0*t0 + t25*t11*t11 + t26*t8*t8
+    out[:, 0, 1] = t29
+    out[:, 0, 2] = t32
+    out[:, 0, 3] = -t37
+    out[:, 0, 4] = -t48 + t42*t6 - t2*t39
+    out[:, 0, 5] = t50 - t51 - t53 + t15*t42 + t16*t39 - t5*(-t34 + t38*t8)
+    out[:, 1, 0] = t29
+    out[:, 1, 1] = t24*t3*t3 + t25*t12*t12 + t26*t14*t14
+    out[:, 1, 2] = t54
+    out[:, 1, 3] = -t56
+    out[:, 1, 4] = -t60 + t59*t6 - t2*t57
+    out[:, 1, 5] = -t61 - t5*(-t55 + t14*t38) + cth*t2*t59 + cth*t57*t6
+    out[:, 2, 0] = t32
+    out[:, 2, 1] = t54
+    out[:, 2, 2] = t22*t5*t5 + t23*t25*t62 + t23*t26*t63
+    out[:, 2, 3] = t65
+    out[:, 2, 4] = t69 + t6*t67 - t2*t68
+    out[:, 2, 5] = t70
+    out[:, 3, 0] = t37
+    out[:, 3, 1] = t56
+    out[:, 3, 2] = -t65
+    out[:, 3, 3] = t71
     out[:, 3, 4] = t80
     out[:, 3, 5] = t83 + t85 - t81 - t82 - t84
-    out[:, 4, 0] = t54 + t2*t86 + t49*t8 + t14*t48*t6
-    out[:, 4, 1] = t66 + t4*t86 + t64*t8 + t11*t48*t6
-    out[:, 4, 2] = -t74 - t0*t86 + 19.86*cth*t68*u + 19.86*cth*t69*u
+    out[:, 4, 0] = t48 + t30*t86 + t41*t6 + t11*t2*t40
+    out[:, 4, 1] = t60 + t43*t86 + t58*t6 + t12*t2*t40
+    out[:, 4, 2] = -t69 - t5*t86 + 19.86*cth*t62*u + 19.86*cth*t63*u
     out[:, 4, 3] = -t80
-    out[:, 4, 4] = t8*t91 - t6*t89
-    out[:, 4, 5] = -t92 + t0*t79 + cth*t6*t91 + cth*t8*t89
-    out[:, 5, 0] = t57 + t59 - t56 + t14*t72 + t16*t73 + t2*t70
-    out[:, 5, 1] = t67 + t11*t72 + t18*t73 + t4*t70
-    out[:, 5, 2] = t75
+    out[:, 4, 4] = t6*t91 - t2*t89
+    out[:, 4, 5] = -t92 + t5*t79 + cth*t2*t91 + cth*t6*t89
+    out[:, 5, 0] = t51 + t53 - t50 + t11*t67 + t30*t64 + t68*t8
+    out[:, 5, 1] = t61 + t12*t67 + t14*t68 + t43*t64
+    out[:, 5, 2] = t70
     out[:, 5, 3] = t84 - t85 - t93
-    out[:, 5, 4] = t92 + t8*t94 - t6*t95
-    out[:, 5, 5] = t0*t93 + t27*t94 + t28*t95
+    out[:, 5, 4] = t92 + t6*t94 - t2*t95
+    out[:, 5, 5] = t15*t94 + t16*t95 + t5*t93
     _check_result("L", out)
     return out if batched else out[0]
 
@@ -2561,7 +2709,7 @@ def E(eta, p):
     Returns:
         array of shape (6, 6) (batch axis first for a batch); {n} coordinates eta.
 
-    Cost after CSE: 102 add/sub, 218 mul, 1 div, 6 calls.
+    Cost after CSE: 3079 add/sub, 1195 mul, 3 div, 15 calls.
     """
     point = _point(
         [(eta, 6), (p, 6)],
@@ -2572,128 +2720,118 @@ def E(eta, p):
             (_, _, _, phi, theta, psi, p_n1, p_n2, p_n3, p_n4, p_n5, p_n6,) = point
             cth = math.cos(theta)
             _check_pitch_point("E", cth)
-            t0 = math.sin(theta)
-            t1 = math.cos(psi)
-            t2 = cth*t1
-            t3 = math.sin(psi)
-            t4 = cth*t3
-            p_b1 = p_n1*t2 + p_n2*t4 - p_n3*t0
-            t5 = math.sin(phi)
-            t6 = cth*p_n3
-            t7 = math.cos(phi)
-            t8 = t1*t7
-            t9 = t3*t5
-            t10 = t8 + t0*t9
-            t11 = t1*t5
-            t12 = t0*t11 - t3*t7
-            p_b2 = p_n1*t12 + p_n2*t10 + t5*t6
-            t13 = t9 + t0*t8
-            t14 = -t11 + t0*t3*t7
-            p_b3 = p_n1*t13 + p_n2*t14 + t6*t7
-            t15 = 1.0/cth
-            t16 = p_n6*t15
-            t17 = t15*t5
-            t18 = p_n4*t0
-            p_b5 = p_n5*t7 + t16*t5 + t17*t18
-            t19 = t15*t7
-            p_b6 = t16*t7 + t18*t19 - p_n5*t5
-            p_ = 2.2271714922048997*p_n4
-            q = 2.73972602739726*p_b5
-            r = 1.6891891891891893*p_b6
-            t20 = cth*t5
-            t21 = cth*t7
-            t22 = q*t17
-            t23 = t0*t22
-            t24 = r*t19
-            t25 = t0*t24
-            t26 = q*t7
-            t27 = r*t5
-            t28 = 32.18*q
-            t29 = -t2*t28 + 32.18*p_*t12
-            t30 = 20.62*r
-            t31 = 20.62*p_
-            t32 = t2*t30 - t13*t31
-            t33 = 19.86*q
-            t34 = 19.86*r
-            t35 = t13*t33 - t12*t34
-            t36 = p_b2*t13 - p_b3*t12
-            t37 = p_b1*t12 - p_b2*t2
-            t38 = p_b1*t13
-            t39 = -t38 + p_b3*t2
-            t40 = -t28*t4 + 32.18*p_*t10
-            t41 = t14*t33 - t10*t34
-            t42 = t30*t4 - t14*t31
-            t43 = p_b2*t14 - p_b3*t10
-            t44 = p_b1*t10 - p_b2*t4
-            t45 = p_b1*t14
-            t46 = -t45 + p_b3*t4
-            t47 = 19.86*cth
-            t48 = t26*t47 - t27*t47
-            t49 = t0*t28 + 32.18*p_*t20
-            t50 = -t0*t30 - t21*t31
-            t51 = p_b2*t21 - p_b3*t20
-            t52 = p_b1*t20 + p_b2*t0
-            t53 = -p_b1*t21 - p_b3*t0
-            t54 = t20*t53 + t21*t52 - t0*t51
-            t55 = -p_b2*t5 - p_b3*t7
+            (p_b1, p_b2, p_b3, p_b4, p_b5, p_b6,), (_, _, _, p_, q, r,) = _dw_block_point([phi, theta, psi], [p_n1, p_n2, p_n3, p_n4, p_n5, p_n6])
+            t0 = math.cos(psi)
+            t1 = math.sin(phi)
+            t2 = math.sin(psi)
+            t3 = t1*t2
+            t4 = math.sin(theta)
+            t5 = math.cos(phi)
+            t6 = t0*t5
+            t7 = t3 + t4*t6
+            t8 = t0*t1
+            t9 = t4*t8 - t2*t5
+            t10 = t6 + t3*t4
+            t11 = -t8 + t2*t4*t5
+            t12 = cth*t1
+            t13 = cth*t5
+            t14 = 1.0/cth
+            t15 = q*t14
+            t16 = t1*t15
+            t17 = t16*t4
+            t18 = r*t14
+            t19 = t18*t5
+            t20 = t19*t4
+            t21 = q*t5
+            t22 = r*t1
+            t23 = cth*t0
+            t24 = 32.18*q
+            t25 = -t23*t24 + 32.18*p_*t9
+            t26 = 20.62*r
+            t27 = 20.62*p_
+            t28 = t23*t26 - t27*t7
+            t29 = 19.86*q
+            t30 = 19.86*r
+            t31 = t29*t7 - t30*t9
+            t32 = cth*t31
+            t33 = p_b2*t7 - p_b3*t9
+            t34 = p_b1*t9 - p_b2*t23
+            t35 = p_b1*t7
+            t36 = -t35 + p_b3*t23
+            t37 = cth*t2
+            t38 = -t24*t37 + 32.18*p_*t10
+            t39 = t11*t29 - t10*t30
+            t40 = t26*t37 - t11*t27
+            t41 = p_b2*t11 - p_b3*t10
+            t42 = p_b1*t10 - p_b2*t37
+            t43 = p_b1*t11
+            t44 = -t43 + p_b3*t37
+            t45 = 19.86*cth
+            t46 = t21*t45 - t22*t45
+            t47 = t24*t4 + 32.18*p_*t12
+            t48 = -t13*t27 - t26*t4
+            t49 = p_b2*t13 - p_b3*t12
+            t50 = p_b1*t12 + p_b2*t4
+            t51 = -p_b1*t13 - p_b3*t4
+            t52 = t12*t51 + t13*t50 - t4*t49
+            t53 = -p_b2*t1 - p_b3*t5
+            t54 = t1*t1
+            t55 = cth*p_b1
             t56 = t5*t5
-            t57 = cth*p_b1
-            t58 = t7*t7
-            t59 = p_b5 - 0.449*t27*t7 + 0.449*q*t58
-            t60 = -p_b6 - 0.449*r*t56 + 0.449*q*t5*t7
-            t61 = t60*t7 - t5*t59
-            t62 = t0*t15
-            t63 = 0.592*t62
-            t64 = q*t63*t7*t7*t7 - t27*t58*t63
-            t65 = 0.592*t23
-            t66 = 0.592*t25
-            t67 = p_n4 + t65 + t66 + 0.592*p_ + t58*t65 - t56*t66
-            t68 = t67*t7 - t5*t64
-            t69 = 0.365*t62
-            t70 = t26*t56*t69 - r*t69*t5*t5*t5
-            t71 = 0.365*t25
-            t72 = -p_n4 - t71 - 0.365*p_ - 0.365*t23 - t56*t71 + 0.365*q*t0*t15*t5*t58
-            t73 = t7*t70 - t5*t72
-            t74 = t20*t60 + t21*t59
-            t75 = p_b5*t0 + t20*t67 + t21*t64
-            t76 = t20*t70 + t21*t72 - p_b6*t0
+            t57 = p_b5 - 0.449*t22*t5 + 0.449*q*t56
+            t58 = -p_b6 - 0.449*r*t54 + 0.449*q*t1*t5
+            t59 = t5*t58 - t1*t57
+            t60 = 0.592*t4
+            t61 = t15*t60*t5*t5*t5 - t14*t22*t56*t60
+            t62 = 0.592*t17
+            t63 = 0.592*t20
+            t64 = p_b4 + t62 + t63 + 0.592*p_ + t56*t62 - t54*t63
+            t65 = t5*t64 - t1*t61
+            t66 = 0.365*t4
+            t67 = -t18*t66*t1*t1*t1 + t14*t21*t54*t66
+            t68 = 0.365*t20
+            t69 = -p_b4 - t68 - 0.365*p_ - 0.365*t17 - t54*t68 + 0.365*q*t1*t14*t4*t56
+            t70 = t5*t67 - t1*t69
+            t71 = t12*t58 + t13*t57
+            t72 = p_b5*t4 + t12*t64 + t13*t61
+            t73 = t12*t67 + t13*t69 - p_b6*t4
             values = [
-                t12*t32 + t13*t29 + t2*t35,
-                t10*t32 + t14*t29 + t35*t4,
-                t20*t32 + t21*t29 - t0*t35,
-                t36,
-                t39*t7 - t37*t5,
-                t20*t39 + t21*t37 - t0*t36,
-                t12*t42 + t13*t40 + t2*t41,
-                t10*t42 + t14*t40 + t4*t41,
-                t20*t42 + t21*t40 - t0*t41,
-                t43,
-                t46*t7 - t44*t5,
-                t20*t46 + t21*t44 - t0*t43,
-                t12*t50 + t13*t49 + t2*t48,
-                t10*t50 + t14*t49 + t4*t48,
-                t20*t50 + t21*t49 - t0*t48,
-                t51,
-                t53*t7 - t5*t52,
-                t54,
-                -t36,
-                -t43,
-                -t51,
+                t0*t32 + t25*t7 + t28*t9,
+                t10*t28 + t11*t25 + t2*t32,
+                t12*t28 + t13*t25 - t31*t4,
+                t33,
+                t36*t5 - t1*t34,
+                t12*t36 + t13*t34 - t33*t4,
+                t23*t39 + t38*t7 + t40*t9,
+                t10*t40 + t11*t38 + t37*t39,
+                t12*t40 + t13*t38 - t39*t4,
+                t41,
+                t44*t5 - t1*t42,
+                t12*t44 + t13*t42 - t4*t41,
+                t23*t46 + t47*t7 + t48*t9,
+                t10*t48 + t11*t47 + t37*t46,
+                t12*t48 + t13*t47 - t4*t46,
+                t49,
+                t5*t51 - t1*t50,
+                t52,
+                -t33,
+                -t41,
+                -t49,
                 0.0,
-                p_b5*t5 + p_b6*t7,
-                -p_b5*t21 + cth*p_b6*t5,
-                t2*t55 + t38*t7 + p_b1*t12*t5,
-                t4*t55 + t45*t7 + p_b1*t10*t5,
-                t56*t57 + t57*t58 - t0*t55,
-                t61,
-                t7*t73 - t5*t68,
-                t20*t73 + t21*t68 - t0*t61,
-                t12*t53 + t13*t52 + t2*t51,
-                t10*t53 + t14*t52 + t4*t51,
-                t54,
-                t74,
-                t7*t76 - t5*t75,
-                t20*t76 + t21*t75 - t0*t74,
+                p_b5*t1 + p_b6*t5,
+                -p_b5*t13 + cth*p_b6*t1,
+                t23*t53 + t35*t5 + p_b1*t1*t9,
+                t37*t53 + t43*t5 + p_b1*t1*t10,
+                t54*t55 + t55*t56 - t4*t53,
+                t59,
+                t5*t70 - t1*t65,
+                t12*t70 + t13*t65 - t4*t59,
+                t23*t49 + t50*t7 + t51*t9,
+                t10*t51 + t11*t50 + t37*t49,
+                t52,
+                t71,
+                t5*t73 - t1*t72,
+                t12*t73 + t13*t72 - t4*t71,
             ]
         except (ArithmeticError, ValueError):
             pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
@@ -2717,127 +2855,117 @@ def E(eta, p):
     p_n6 = p[:, 5]
     cth = np.cos(theta)
     _check_pitch("E", cth)
-    t0 = np.sin(theta)
-    t1 = np.cos(psi)
-    t2 = cth*t1
-    t3 = np.sin(psi)
-    t4 = cth*t3
-    p_b1 = p_n1*t2 + p_n2*t4 - p_n3*t0
-    t5 = np.sin(phi)
-    t6 = cth*p_n3
-    t7 = np.cos(phi)
-    t8 = t1*t7
-    t9 = t3*t5
-    t10 = t8 + t0*t9
-    t11 = t1*t5
-    t12 = t0*t11 - t3*t7
-    p_b2 = p_n1*t12 + p_n2*t10 + t5*t6
-    t13 = t9 + t0*t8
-    t14 = -t11 + t0*t3*t7
-    p_b3 = p_n1*t13 + p_n2*t14 + t6*t7
-    t15 = 1.0/cth
-    t16 = p_n6*t15
-    t17 = t15*t5
-    t18 = p_n4*t0
-    p_b5 = p_n5*t7 + t16*t5 + t17*t18
-    t19 = t15*t7
-    p_b6 = t16*t7 + t18*t19 - p_n5*t5
-    p_ = 2.2271714922048997*p_n4
-    q = 2.73972602739726*p_b5
-    r = 1.6891891891891893*p_b6
-    t20 = cth*t5
-    t21 = cth*t7
-    t22 = q*t17
-    t23 = t0*t22
-    t24 = r*t19
-    t25 = t0*t24
-    t26 = q*t7
-    t27 = r*t5
-    t28 = 32.18*q
-    t29 = -t2*t28 + 32.18*p_*t12
-    t30 = 20.62*r
-    t31 = 20.62*p_
-    t32 = t2*t30 - t13*t31
-    t33 = 19.86*q
-    t34 = 19.86*r
-    t35 = t13*t33 - t12*t34
-    t36 = p_b2*t13 - p_b3*t12
-    t37 = p_b1*t12 - p_b2*t2
-    t38 = p_b1*t13
-    t39 = -t38 + p_b3*t2
-    t40 = -t28*t4 + 32.18*p_*t10
-    t41 = t14*t33 - t10*t34
-    t42 = t30*t4 - t14*t31
-    t43 = p_b2*t14 - p_b3*t10
-    t44 = p_b1*t10 - p_b2*t4
-    t45 = p_b1*t14
-    t46 = -t45 + p_b3*t4
-    t47 = 19.86*cth
-    t48 = t26*t47 - t27*t47
-    t49 = t0*t28 + 32.18*p_*t20
-    t50 = -t0*t30 - t21*t31
-    t51 = p_b2*t21 - p_b3*t20
-    t52 = p_b1*t20 + p_b2*t0
-    t53 = -p_b1*t21 - p_b3*t0
-    t54 = t20*t53 + t21*t52 - t0*t51
-    t55 = -p_b2*t5 - p_b3*t7
+    (p_b1, p_b2, p_b3, p_b4, p_b5, p_b6,), (_, _, _, p_, q, r,) = _dw_block([phi, theta, psi], [p_n1, p_n2, p_n3, p_n4, p_n5, p_n6])
+    t0 = np.cos(psi)
+    t1 = np.sin(phi)
+    t2 = np.sin(psi)
+    t3 = t1*t2
+    t4 = np.sin(theta)
+    t5 = np.cos(phi)
+    t6 = t0*t5
+    t7 = t3 + t4*t6
+    t8 = t0*t1
+    t9 = t4*t8 - t2*t5
+    t10 = t6 + t3*t4
+    t11 = -t8 + t2*t4*t5
+    t12 = cth*t1
+    t13 = cth*t5
+    t14 = 1.0/cth
+    t15 = q*t14
+    t16 = t1*t15
+    t17 = t16*t4
+    t18 = r*t14
+    t19 = t18*t5
+    t20 = t19*t4
+    t21 = q*t5
+    t22 = r*t1
+    t23 = cth*t0
+    t24 = 32.18*q
+    t25 = -t23*t24 + 32.18*p_*t9
+    t26 = 20.62*r
+    t27 = 20.62*p_
+    t28 = t23*t26 - t27*t7
+    t29 = 19.86*q
+    t30 = 19.86*r
+    t31 = t29*t7 - t30*t9
+    t32 = cth*t31
+    t33 = p_b2*t7 - p_b3*t9
+    t34 = p_b1*t9 - p_b2*t23
+    t35 = p_b1*t7
+    t36 = -t35 + p_b3*t23
+    t37 = cth*t2
+    t38 = -t24*t37 + 32.18*p_*t10
+    t39 = t11*t29 - t10*t30
+    t40 = t26*t37 - t11*t27
+    t41 = p_b2*t11 - p_b3*t10
+    t42 = p_b1*t10 - p_b2*t37
+    t43 = p_b1*t11
+    t44 = -t43 + p_b3*t37
+    t45 = 19.86*cth
+    t46 = t21*t45 - t22*t45
+    t47 = t24*t4 + 32.18*p_*t12
+    t48 = -t13*t27 - t26*t4
+    t49 = p_b2*t13 - p_b3*t12
+    t50 = p_b1*t12 + p_b2*t4
+    t51 = -p_b1*t13 - p_b3*t4
+    t52 = t12*t51 + t13*t50 - t4*t49
+    t53 = -p_b2*t1 - p_b3*t5
+    t54 = t1*t1
+    t55 = cth*p_b1
     t56 = t5*t5
-    t57 = cth*p_b1
-    t58 = t7*t7
-    t59 = p_b5 - 0.449*t27*t7 + 0.449*q*t58
-    t60 = -p_b6 - 0.449*r*t56 + 0.449*q*t5*t7
-    t61 = t60*t7 - t5*t59
-    t62 = t0*t15
-    t63 = 0.592*t62
-    t64 = q*t63*t7*t7*t7 - t27*t58*t63
-    t65 = 0.592*t23
-    t66 = 0.592*t25
-    t67 = p_n4 + t65 + t66 + 0.592*p_ + t58*t65 - t56*t66
-    t68 = t67*t7 - t5*t64
-    t69 = 0.365*t62
-    t70 = t26*t56*t69 - r*t69*t5*t5*t5
-    t71 = 0.365*t25
-    t72 = -p_n4 - t71 - 0.365*p_ - 0.365*t23 - t56*t71 + 0.365*q*t0*t15*t5*t58
-    t73 = t7*t70 - t5*t72
-    t74 = t20*t60 + t21*t59
-    t75 = p_b5*t0 + t20*t67 + t21*t64
-    t76 = t20*t70 + t21*t72 - p_b6*t0
+    t57 = p_b5 - 0.449*t22*t5 + 0.449*q*t56
+    t58 = -p_b6 - 0.449*r*t54 + 0.449*q*t1*t5
+    t59 = t5*t58 - t1*t57
+    t60 = 0.592*t4
+    t61 = t15*t60*t5*t5*t5 - t14*t22*t56*t60
+    t62 = 0.592*t17
+    t63 = 0.592*t20
+    t64 = p_b4 + t62 + t63 + 0.592*p_ + t56*t62 - t54*t63
+    t65 = t5*t64 - t1*t61
+    t66 = 0.365*t4
+    t67 = -t18*t66*t1*t1*t1 + t14*t21*t54*t66
+    t68 = 0.365*t20
+    t69 = -p_b4 - t68 - 0.365*p_ - 0.365*t17 - t54*t68 + 0.365*q*t1*t14*t4*t56
+    t70 = t5*t67 - t1*t69
+    t71 = t12*t58 + t13*t57
+    t72 = p_b5*t4 + t12*t64 + t13*t61
+    t73 = t12*t67 + t13*t69 - p_b6*t4
     out = np.zeros((n, 6, 6))
-    out[:, 0, 0] = t12*t32 + t13*t29 + t2*t35
-    out[:, 0, 1] = t10*t32 + t14*t29 + t35*t4
-    out[:, 0, 2] = t20*t32 + t21*t29 - t0*t35
-    out[:, 0, 3] = t36
-    out[:, 0, 4] = t39*t7 - t37*t5
-    out[:, 0, 5] = t20*t39 + t21*t37 - t0*t36
-    out[:, 1, 0] = t12*t42 + t13*t40 + t2*t41
-    out[:, 1, 1] = t10*t42 + t14*t40 + t4*t41
-    out[:, 1, 2] = t20*t42 + t21*t40 - t0*t41
-    out[:, 1, 3] = t43
-    out[:, 1, 4] = t46*t7 - t44*t5
-    out[:, 1, 5] = t20*t46 + t21*t44 - t0*t43
-    out[:, 2, 0] = t12*t50 + t13*t49 + t2*t48
-    out[:, 2, 1] = t10*t50 + t14*t49 + t4*t48
-    out[:, 2, 2] = t20*t50 + t21*t49 - t0*t48
-    out[:, 2, 3] = t51
-    out[:, 2, 4] = t53*t7 - t5*t52
-    out[:, 2, 5] = t54
-    out[:, 3, 0] = -t36
-    out[:, 3, 1] = -t43
-    out[:, 3, 2] = -t51
-    out[:, 3, 4] = p_b5*t5 + p_b6*t7
-    out[:, 3, 5] = -p_b5*t21 + cth*p_b6*t5
-    out[:, 4, 0] = t2*t55 + t38*t7 + p_b1*t12*t5
-    out[:, 4, 1] = t4*t55 + t45*t7 + p_b1*t10*t5
-    out[:, 4, 2] = t56*t57 + t57*t58 - t0*t55
-    out[:, 4, 3] = t61
-    out[:, 4, 4] = t7*t73 - t5*t68
-    out[:, 4, 5] = t20*t73 + t21*t68 - t0*t61
-    out[:, 5, 0] = t12*t53 + t13*t52 + t2*t51
-    out[:, 5, 1] = t10*t53 + t14*t52 + t4*t51
-    out[:, 5, 2] = t54
-    out[:, 5, 3] = t74
-    out[:, 5, 4] = t7*t76 - t5*t75
-    out[:, 5, 5] = t20*t76 + t21*t75 - t0*t74
+    out[:, 0, 0] = t0*t32 + t25*t7 + t28*t9
+    out[:, 0, 1] = t10*t28 + t11*t25 + t2*t32
+    out[:, 0, 2] = t12*t28 + t13*t25 - t31*t4
+    out[:, 0, 3] = t33
+    out[:, 0, 4] = t36*t5 - t1*t34
+    out[:, 0, 5] = t12*t36 + t13*t34 - t33*t4
+    out[:, 1, 0] = t23*t39 + t38*t7 + t40*t9
+    out[:, 1, 1] = t10*t40 + t11*t38 + t37*t39
+    out[:, 1, 2] = t12*t40 + t13*t38 - t39*t4
+    out[:, 1, 3] = t41
+    out[:, 1, 4] = t44*t5 - t1*t42
+    out[:, 1, 5] = t12*t44 + t13*t42 - t4*t41
+    out[:, 2, 0] = t23*t46 + t47*t7 + t48*t9
+    out[:, 2, 1] = t10*t48 + t11*t47 + t37*t46
+    out[:, 2, 2] = t12*t48 + t13*t47 - t4*t46
+    out[:, 2, 3] = t49
+    out[:, 2, 4] = t5*t51 - t1*t50
+    out[:, 2, 5] = t52
+    out[:, 3, 0] = -t33
+    out[:, 3, 1] = -t41
+    out[:, 3, 2] = -t49
+    out[:, 3, 4] = p_b5*t1 + p_b6*t5
+    out[:, 3, 5] = -p_b5*t13 + cth*p_b6*t1
+    out[:, 4, 0] = t23*t53 + t35*t5 + p_b1*t1*t9
+    out[:, 4, 1] = t37*t53 + t43*t5 + p_b1*t1*t10
+    out[:, 4, 2] = t54*t55 + t55*t56 - t4*t53
+    out[:, 4, 3] = t59
+    out[:, 4, 4] = t5*t70 - t1*t65
+    out[:, 4, 5] = t12*t70 + t13*t65 - t4*t59
+    out[:, 5, 0] = t23*t49 + t50*t7 + t51*t9
+    out[:, 5, 1] = t10*t51 + t11*t50 + t37*t49
+    out[:, 5, 2] = t52
+    out[:, 5, 3] = t71
+    out[:, 5, 4] = t5*t73 - t1*t72
+    out[:, 5, 5] = t12*t73 + t13*t72 - t4*t71
     _check_result("E", out)
     return out if batched else out[0]
 
@@ -2854,7 +2982,7 @@ def S_H(eta, p):
     Returns:
         array of shape (6, 6) (batch axis first for a batch); {n} coordinates eta.
 
-    Cost after CSE: 91 add/sub, 190 mul, 1 div, 6 calls.
+    Cost after CSE: 3068 add/sub, 1166 mul, 3 div, 15 calls.
     """
     point = _point(
         [(eta, 6), (p, 6)],
@@ -2865,118 +2993,107 @@ def S_H(eta, p):
             (_, _, _, phi, theta, psi, p_n1, p_n2, p_n3, p_n4, p_n5, p_n6,) = point
             cth = math.cos(theta)
             _check_pitch_point("S_H", cth)
-            t0 = math.sin(theta)
-            t1 = math.cos(psi)
-            t2 = cth*t1
-            t3 = math.sin(psi)
-            t4 = cth*t3
-            p_b1 = p_n1*t2 + p_n2*t4 - p_n3*t0
-            t5 = math.sin(phi)
-            t6 = cth*p_n3
-            t7 = math.cos(phi)
-            t8 = t1*t7
-            t9 = t3*t5
-            t10 = t8 + t0*t9
-            t11 = t1*t5
-            t12 = t0*t11 - t3*t7
-            p_b2 = p_n1*t12 + p_n2*t10 + t5*t6
-            t13 = t9 + t0*t8
-            t14 = -t11 + t0*t3*t7
-            p_b3 = p_n1*t13 + p_n2*t14 + t6*t7
-            t15 = 1.0/cth
-            t16 = p_n6*t15
-            t17 = t15*t5
-            t18 = p_n4*t0
-            p_b5 = p_n5*t7 + t16*t5 + t17*t18
-            t19 = t15*t7
-            p_b6 = t16*t7 + t18*t19 - p_n5*t5
-            p_ = 2.2271714922048997*p_n4
-            q = 2.73972602739726*p_b5
-            r = 1.6891891891891893*p_b6
-            t20 = cth*t5
-            t21 = cth*t7
-            t22 = q*t17
-            t23 = t0*t22
-            t24 = r*t19
-            t25 = t0*t24
-            t26 = q*t7
-            t27 = r*t5
-            t28 = 26.02*q
-            t29 = -t2*t28 + 26.4*p_*t12
-            t30 = 20.24*r
-            t31 = 26.4*p_
-            t32 = t2*t30 - t13*t31
-            t33 = t13*t28 - t12*t30
-            t34 = p_b2*t13 - p_b3*t12
-            t35 = p_b1*t12 - p_b2*t2
-            t36 = p_b1*t13
-            t37 = -t36 + p_b3*t2
-            t38 = -t28*t4 + 26.4*p_*t10
-            t39 = t14*t28 - t10*t30
-            t40 = t30*t4 - t14*t31
-            t41 = p_b2*t14 - p_b3*t10
-            t42 = p_b1*t10 - p_b2*t4
-            t43 = p_b1*t14
-            t44 = -t43 + p_b3*t4
-            t45 = -20.24*cth*t27 + 26.02*cth*t26
-            t46 = t0*t28 + t20*t31
-            t47 = -t0*t30 - t21*t31
-            t48 = p_b2*t21 - p_b3*t20
-            t49 = p_b1*t20 + p_b2*t0
-            t50 = -p_b1*t21 - p_b3*t0
-            t51 = t20*t50 + t21*t49 - t0*t48
-            t52 = t5*t5
-            t53 = p_b6 - 0.2245*t26*t5 + 0.2245*r*t52
-            t54 = t7*t7
-            t55 = p_b5 + 0.2245*q*t54 - 0.2245*r*t5*t7
-            t56 = -t55
-            t57 = -p_b2*t5 - p_b3*t7
-            t58 = cth*p_b1
-            t59 = -t53
-            t60 = t59*t7 - t5*t55
-            t61 = p_n4 + 0.4785*p_ + 0.4785*t23 + 0.4785*t25 - 0.1135*t25*t52 + 0.1135*t23*t54
-            t62 = t5*t7
-            t63 = -t61
-            t64 = t20*t59 + t21*t55
-            t65 = t21*t63 - t0*t53
-            t66 = t20*t61 - t0*t56
+            (p_b1, p_b2, p_b3, p_b4, p_b5, p_b6,), (_, _, _, p_, q, r,) = _dw_block_point([phi, theta, psi], [p_n1, p_n2, p_n3, p_n4, p_n5, p_n6])
+            t0 = math.cos(psi)
+            t1 = math.sin(phi)
+            t2 = math.sin(psi)
+            t3 = t1*t2
+            t4 = math.sin(theta)
+            t5 = math.cos(phi)
+            t6 = t0*t5
+            t7 = t3 + t4*t6
+            t8 = t0*t1
+            t9 = t4*t8 - t2*t5
+            t10 = t6 + t3*t4
+            t11 = -t8 + t2*t4*t5
+            t12 = cth*t1
+            t13 = cth*t5
+            t14 = 1.0/cth
+            t15 = q*t1*t14
+            t16 = t15*t4
+            t17 = r*t14*t5
+            t18 = t17*t4
+            t19 = q*t5
+            t20 = r*t1
+            t21 = 26.02*q
+            t22 = cth*t0
+            t23 = -t21*t22 + 26.4*p_*t9
+            t24 = 20.24*r
+            t25 = 26.4*p_
+            t26 = t22*t24 - t25*t7
+            t27 = t21*t7 - t24*t9
+            t28 = cth*t27
+            t29 = p_b2*t7 - p_b3*t9
+            t30 = p_b1*t9 - p_b2*t22
+            t31 = p_b1*t7
+            t32 = -t31 + p_b3*t22
+            t33 = cth*t2
+            t34 = -t21*t33 + 26.4*p_*t10
+            t35 = t11*t21 - t10*t24
+            t36 = t24*t33 - t11*t25
+            t37 = p_b2*t11 - p_b3*t10
+            t38 = p_b1*t10 - p_b2*t33
+            t39 = p_b1*t11
+            t40 = -t39 + p_b3*t33
+            t41 = -20.24*cth*t20 + 26.02*cth*t19
+            t42 = t12*t25 + t21*t4
+            t43 = -t13*t25 - t24*t4
+            t44 = p_b2*t13 - p_b3*t12
+            t45 = p_b1*t12 + p_b2*t4
+            t46 = -p_b1*t13 - p_b3*t4
+            t47 = t12*t46 + t13*t45 - t4*t44
+            t48 = t1*t1
+            t49 = p_b6 - 0.2245*t1*t19 + 0.2245*r*t48
+            t50 = t5*t5
+            t51 = p_b5 + 0.2245*q*t50 - 0.2245*r*t1*t5
+            t52 = -t51
+            t53 = -p_b2*t1 - p_b3*t5
+            t54 = cth*p_b1
+            t55 = -t49
+            t56 = t5*t55 - t1*t51
+            t57 = p_b4 + 0.4785*p_ + 0.4785*t16 + 0.4785*t18 - 0.1135*t18*t48 + 0.1135*t16*t50
+            t58 = t1*t5
+            t59 = -t57
+            t60 = t12*t55 + t13*t51
+            t61 = t13*t59 - t4*t49
+            t62 = t12*t57 - t4*t52
             values = [
-                t12*t32 + t13*t29 + t2*t33,
-                t10*t32 + t14*t29 + t33*t4,
-                t20*t32 + t21*t29 - t0*t33,
-                t34,
-                t37*t7 - t35*t5,
-                t20*t37 + t21*t35 - t0*t34,
-                t12*t40 + t13*t38 + t2*t39,
-                t10*t40 + t14*t38 + t39*t4,
-                t20*t40 + t21*t38 - t0*t39,
-                t41,
-                t44*t7 - t42*t5,
-                t20*t44 + t21*t42 - t0*t41,
-                t12*t47 + t13*t46 + t2*t45,
-                t10*t47 + t14*t46 + t4*t45,
-                t20*t47 + t21*t46 - t0*t45,
-                t48,
-                t50*t7 - t49*t5,
-                t51,
-                -t34,
-                -t41,
-                -t48,
+                t0*t28 + t23*t7 + t26*t9,
+                t10*t26 + t11*t23 + t2*t28,
+                t12*t26 + t13*t23 - t27*t4,
+                t29,
+                t32*t5 - t1*t30,
+                t12*t32 + t13*t30 - t29*t4,
+                t22*t35 + t34*t7 + t36*t9,
+                t10*t36 + t11*t34 + t33*t35,
+                t12*t36 + t13*t34 - t35*t4,
+                t37,
+                t40*t5 - t1*t38,
+                t12*t40 + t13*t38 - t37*t4,
+                t22*t41 + t42*t7 + t43*t9,
+                t10*t43 + t11*t42 + t33*t41,
+                t12*t43 + t13*t42 - t4*t41,
+                t44,
+                t46*t5 - t1*t45,
+                t47,
+                -t29,
+                -t37,
+                -t44,
                 0.0,
-                t53*t7 - t5*t56,
-                t20*t53 + t21*t56,
-                t2*t57 + t36*t7 + p_b1*t12*t5,
-                t4*t57 + t43*t7 + p_b1*t10*t5,
-                t52*t58 + t54*t58 - t0*t57,
+                t49*t5 - t1*t52,
+                t12*t49 + t13*t52,
+                t22*t53 + t31*t5 + p_b1*t1*t9,
+                t33*t53 + t39*t5 + p_b1*t1*t10,
+                t48*t54 + t50*t54 - t4*t53,
+                t56,
+                -t57*t58 - t58*t59,
+                -t4*t56 + cth*t50*t57 - cth*t48*t59,
+                t22*t44 + t45*t7 + t46*t9,
+                t10*t46 + t11*t45 + t33*t44,
+                t47,
                 t60,
-                -t61*t62 - t62*t63,
-                -t0*t60 + cth*t54*t61 - cth*t52*t63,
-                t12*t50 + t13*t49 + t2*t48,
-                t10*t50 + t14*t49 + t4*t48,
-                t51,
-                t64,
-                t65*t7 - t5*t66,
-                t20*t65 + t21*t66 - t0*t64,
+                t5*t61 - t1*t62,
+                t12*t61 + t13*t62 - t4*t60,
             ]
         except (ArithmeticError, ValueError):
             pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
@@ -3000,117 +3117,106 @@ def S_H(eta, p):
     p_n6 = p[:, 5]
     cth = np.cos(theta)
     _check_pitch("S_H", cth)
-    t0 = np.sin(theta)
-    t1 = np.cos(psi)
-    t2 = cth*t1
-    t3 = np.sin(psi)
-    t4 = cth*t3
-    p_b1 = p_n1*t2 + p_n2*t4 - p_n3*t0
-    t5 = np.sin(phi)
-    t6 = cth*p_n3
-    t7 = np.cos(phi)
-    t8 = t1*t7
-    t9 = t3*t5
-    t10 = t8 + t0*t9
-    t11 = t1*t5
-    t12 = t0*t11 - t3*t7
-    p_b2 = p_n1*t12 + p_n2*t10 + t5*t6
-    t13 = t9 + t0*t8
-    t14 = -t11 + t0*t3*t7
-    p_b3 = p_n1*t13 + p_n2*t14 + t6*t7
-    t15 = 1.0/cth
-    t16 = p_n6*t15
-    t17 = t15*t5
-    t18 = p_n4*t0
-    p_b5 = p_n5*t7 + t16*t5 + t17*t18
-    t19 = t15*t7
-    p_b6 = t16*t7 + t18*t19 - p_n5*t5
-    p_ = 2.2271714922048997*p_n4
-    q = 2.73972602739726*p_b5
-    r = 1.6891891891891893*p_b6
-    t20 = cth*t5
-    t21 = cth*t7
-    t22 = q*t17
-    t23 = t0*t22
-    t24 = r*t19
-    t25 = t0*t24
-    t26 = q*t7
-    t27 = r*t5
-    t28 = 26.02*q
-    t29 = -t2*t28 + 26.4*p_*t12
-    t30 = 20.24*r
-    t31 = 26.4*p_
-    t32 = t2*t30 - t13*t31
-    t33 = t13*t28 - t12*t30
-    t34 = p_b2*t13 - p_b3*t12
-    t35 = p_b1*t12 - p_b2*t2
-    t36 = p_b1*t13
-    t37 = -t36 + p_b3*t2
-    t38 = -t28*t4 + 26.4*p_*t10
-    t39 = t14*t28 - t10*t30
-    t40 = t30*t4 - t14*t31
-    t41 = p_b2*t14 - p_b3*t10
-    t42 = p_b1*t10 - p_b2*t4
-    t43 = p_b1*t14
-    t44 = -t43 + p_b3*t4
-    t45 = -20.24*cth*t27 + 26.02*cth*t26
-    t46 = t0*t28 + t20*t31
-    t47 = -t0*t30 - t21*t31
-    t48 = p_b2*t21 - p_b3*t20
-    t49 = p_b1*t20 + p_b2*t0
-    t50 = -p_b1*t21 - p_b3*t0
-    t51 = t20*t50 + t21*t49 - t0*t48
-    t52 = t5*t5
-    t53 = p_b6 - 0.2245*t26*t5 + 0.2245*r*t52
-    t54 = t7*t7
-    t55 = p_b5 + 0.2245*q*t54 - 0.2245*r*t5*t7
-    t56 = -t55
-    t57 = -p_b2*t5 - p_b3*t7
-    t58 = cth*p_b1
-    t59 = -t53
-    t60 = t59*t7 - t5*t55
-    t61 = p_n4 + 0.4785*p_ + 0.4785*t23 + 0.4785*t25 - 0.1135*t25*t52 + 0.1135*t23*t54
-    t62 = t5*t7
-    t63 = -t61
-    t64 = t20*t59 + t21*t55
-    t65 = t21*t63 - t0*t53
-    t66 = t20*t61 - t0*t56
+    (p_b1, p_b2, p_b3, p_b4, p_b5, p_b6,), (_, _, _, p_, q, r,) = _dw_block([phi, theta, psi], [p_n1, p_n2, p_n3, p_n4, p_n5, p_n6])
+    t0 = np.cos(psi)
+    t1 = np.sin(phi)
+    t2 = np.sin(psi)
+    t3 = t1*t2
+    t4 = np.sin(theta)
+    t5 = np.cos(phi)
+    t6 = t0*t5
+    t7 = t3 + t4*t6
+    t8 = t0*t1
+    t9 = t4*t8 - t2*t5
+    t10 = t6 + t3*t4
+    t11 = -t8 + t2*t4*t5
+    t12 = cth*t1
+    t13 = cth*t5
+    t14 = 1.0/cth
+    t15 = q*t1*t14
+    t16 = t15*t4
+    t17 = r*t14*t5
+    t18 = t17*t4
+    t19 = q*t5
+    t20 = r*t1
+    t21 = 26.02*q
+    t22 = cth*t0
+    t23 = -t21*t22 + 26.4*p_*t9
+    t24 = 20.24*r
+    t25 = 26.4*p_
+    t26 = t22*t24 - t25*t7
+    t27 = t21*t7 - t24*t9
+    t28 = cth*t27
+    t29 = p_b2*t7 - p_b3*t9
+    t30 = p_b1*t9 - p_b2*t22
+    t31 = p_b1*t7
+    t32 = -t31 + p_b3*t22
+    t33 = cth*t2
+    t34 = -t21*t33 + 26.4*p_*t10
+    t35 = t11*t21 - t10*t24
+    t36 = t24*t33 - t11*t25
+    t37 = p_b2*t11 - p_b3*t10
+    t38 = p_b1*t10 - p_b2*t33
+    t39 = p_b1*t11
+    t40 = -t39 + p_b3*t33
+    t41 = -20.24*cth*t20 + 26.02*cth*t19
+    t42 = t12*t25 + t21*t4
+    t43 = -t13*t25 - t24*t4
+    t44 = p_b2*t13 - p_b3*t12
+    t45 = p_b1*t12 + p_b2*t4
+    t46 = -p_b1*t13 - p_b3*t4
+    t47 = t12*t46 + t13*t45 - t4*t44
+    t48 = t1*t1
+    t49 = p_b6 - 0.2245*t1*t19 + 0.2245*r*t48
+    t50 = t5*t5
+    t51 = p_b5 + 0.2245*q*t50 - 0.2245*r*t1*t5
+    t52 = -t51
+    t53 = -p_b2*t1 - p_b3*t5
+    t54 = cth*p_b1
+    t55 = -t49
+    t56 = t5*t55 - t1*t51
+    t57 = p_b4 + 0.4785*p_ + 0.4785*t16 + 0.4785*t18 - 0.1135*t18*t48 + 0.1135*t16*t50
+    t58 = t1*t5
+    t59 = -t57
+    t60 = t12*t55 + t13*t51
+    t61 = t13*t59 - t4*t49
+    t62 = t12*t57 - t4*t52
     out = np.zeros((n, 6, 6))
-    out[:, 0, 0] = t12*t32 + t13*t29 + t2*t33
-    out[:, 0, 1] = t10*t32 + t14*t29 + t33*t4
-    out[:, 0, 2] = t20*t32 + t21*t29 - t0*t33
-    out[:, 0, 3] = t34
-    out[:, 0, 4] = t37*t7 - t35*t5
-    out[:, 0, 5] = t20*t37 + t21*t35 - t0*t34
-    out[:, 1, 0] = t12*t40 + t13*t38 + t2*t39
-    out[:, 1, 1] = t10*t40 + t14*t38 + t39*t4
-    out[:, 1, 2] = t20*t40 + t21*t38 - t0*t39
-    out[:, 1, 3] = t41
-    out[:, 1, 4] = t44*t7 - t42*t5
-    out[:, 1, 5] = t20*t44 + t21*t42 - t0*t41
-    out[:, 2, 0] = t12*t47 + t13*t46 + t2*t45
-    out[:, 2, 1] = t10*t47 + t14*t46 + t4*t45
-    out[:, 2, 2] = t20*t47 + t21*t46 - t0*t45
-    out[:, 2, 3] = t48
-    out[:, 2, 4] = t50*t7 - t49*t5
-    out[:, 2, 5] = t51
-    out[:, 3, 0] = -t34
-    out[:, 3, 1] = -t41
-    out[:, 3, 2] = -t48
-    out[:, 3, 4] = t53*t7 - t5*t56
-    out[:, 3, 5] = t20*t53 + t21*t56
-    out[:, 4, 0] = t2*t57 + t36*t7 + p_b1*t12*t5
-    out[:, 4, 1] = t4*t57 + t43*t7 + p_b1*t10*t5
-    out[:, 4, 2] = t52*t58 + t54*t58 - t0*t57
-    out[:, 4, 3] = t60
-    out[:, 4, 4] = -t61*t62 - t62*t63
-    out[:, 4, 5] = -t0*t60 + cth*t54*t61 - cth*t52*t63
-    out[:, 5, 0] = t12*t50 + t13*t49 + t2*t48
-    out[:, 5, 1] = t10*t50 + t14*t49 + t4*t48
-    out[:, 5, 2] = t51
-    out[:, 5, 3] = t64
-    out[:, 5, 4] = t65*t7 - t5*t66
-    out[:, 5, 5] = t20*t65 + t21*t66 - t0*t64
+    out[:, 0, 0] = t0*t28 + t23*t7 + t26*t9
+    out[:, 0, 1] = t10*t26 + t11*t23 + t2*t28
+    out[:, 0, 2] = t12*t26 + t13*t23 - t27*t4
+    out[:, 0, 3] = t29
+    out[:, 0, 4] = t32*t5 - t1*t30
+    out[:, 0, 5] = t12*t32 + t13*t30 - t29*t4
+    out[:, 1, 0] = t22*t35 + t34*t7 + t36*t9
+    out[:, 1, 1] = t10*t36 + t11*t34 + t33*t35
+    out[:, 1, 2] = t12*t36 + t13*t34 - t35*t4
+    out[:, 1, 3] = t37
+    out[:, 1, 4] = t40*t5 - t1*t38
+    out[:, 1, 5] = t12*t40 + t13*t38 - t37*t4
+    out[:, 2, 0] = t22*t41 + t42*t7 + t43*t9
+    out[:, 2, 1] = t10*t43 + t11*t42 + t33*t41
+    out[:, 2, 2] = t12*t43 + t13*t42 - t4*t41
+    out[:, 2, 3] = t44
+    out[:, 2, 4] = t46*t5 - t1*t45
+    out[:, 2, 5] = t47
+    out[:, 3, 0] = -t29
+    out[:, 3, 1] = -t37
+    out[:, 3, 2] = -t44
+    out[:, 3, 4] = t49*t5 - t1*t52
+    out[:, 3, 5] = t12*t49 + t13*t52
+    out[:, 4, 0] = t22*t53 + t31*t5 + p_b1*t1*t9
+    out[:, 4, 1] = t33*t53 + t39*t5 + p_b1*t1*t10
+    out[:, 4, 2] = t48*t54 + t50*t54 - t4*t53
+    out[:, 4, 3] = t56
+    out[:, 4, 4] = -t57*t58 - t58*t59
+    out[:, 4, 5] = -t4*t56 + cth*t50*t57 - cth*t48*t59
+    out[:, 5, 0] = t22*t44 + t45*t7 + t46*t9
+    out[:, 5, 1] = t10*t46 + t11*t45 + t33*t44
+    out[:, 5, 2] = t47
+    out[:, 5, 3] = t60
+    out[:, 5, 4] = t5*t61 - t1*t62
+    out[:, 5, 5] = t12*t61 + t13*t62 - t4*t60
     _check_result("S_H", out)
     return out if batched else out[0]
 
@@ -3127,7 +3233,7 @@ def D_H(eta, p):
     Returns:
         array of shape (6, 6) (batch axis first for a batch); {n} coordinates eta.
 
-    Cost after CSE: 33 add/sub, 91 mul, 1 div, 12 calls.
+    Cost after CSE: 3010 add/sub, 1060 mul, 2 div, 21 calls.
     """
     point = _point(
         [(eta, 6), (p, 6)],
@@ -3138,98 +3244,80 @@ def D_H(eta, p):
             (_, _, _, phi, theta, psi, p_n1, p_n2, p_n3, p_n4, p_n5, p_n6,) = point
             cth = math.cos(theta)
             _check_pitch_point("D_H", cth)
-            t0 = math.sin(theta)
-            t1 = math.cos(psi)
-            t2 = cth*t1
-            t3 = math.sin(psi)
-            t4 = cth*t3
-            p_b1 = p_n1*t2 + p_n2*t4 - p_n3*t0
-            t5 = math.sin(phi)
-            t6 = cth*p_n3
-            t7 = math.cos(phi)
-            t8 = t1*t7
-            t9 = t3*t5
-            t10 = t8 + t0*t9
-            t11 = t1*t5
-            t12 = t0*t11 - t3*t7
-            p_b2 = p_n1*t12 + p_n2*t10 + t5*t6
-            t13 = t9 + t0*t8
-            t14 = -t11 + t0*t3*t7
-            p_b3 = p_n1*t13 + p_n2*t14 + t6*t7
-            t15 = 1.0/cth
-            t16 = p_n6*t15
-            t17 = t15*t5
-            t18 = p_n4*t0
-            p_b5 = p_n5*t7 + t16*t5 + t17*t18
-            t19 = t15*t7
-            p_b6 = t16*t7 + t18*t19 - p_n5*t5
-            u = 0.050352467270896276*p_b1
-            v = 0.04849660523763336*p_b2
-            w = 0.031075201988812928*p_b3
-            p_ = 2.2271714922048997*p_n4
-            q = 2.73972602739726*p_b5
-            r = 1.6891891891891893*p_b6
-            t20 = cth*t5
-            t21 = cth*t7
-            t22 = 141.0*abs(u) + 13.7
-            t23 = cth*cth
-            t24 = t22*t23
-            t25 = 217.0*abs(v)
-            t26 = 190.0*abs(w) + 33.0
-            t27 = t12*t25
-            t28 = t13*t26
-            t29 = t10*t27 + t14*t28 + t1*t24*t3
-            t30 = t0*t22
-            t31 = t20*t27 + t21*t28 - t2*t30
-            t32 = -t30*t4 + t10*t20*t25 + t14*t21*t26
-            t33 = t0*t0
-            t34 = t5*t5
-            t35 = t23*t34
-            t36 = t7*t7
-            t37 = t23*t36
-            t38 = 1.19*abs(p_)
-            t39 = -t0*t38
-            t40 = 1.5*abs(r)
-            t41 = 0.47*abs(q) + 0.8
-            t42 = t20*t7
-            t43 = t41*t42 - t40*t42
+            (_, _, _, _, _, _,), (u, v, w, p_, q, r,) = _dw_block_point([phi, theta, psi], [p_n1, p_n2, p_n3, p_n4, p_n5, p_n6])
+            t0 = math.cos(psi)
+            t1 = math.sin(phi)
+            t2 = math.sin(psi)
+            t3 = t1*t2
+            t4 = math.sin(theta)
+            t5 = math.cos(phi)
+            t6 = t0*t5
+            t7 = t3 + t4*t6
+            t8 = t0*t1
+            t9 = t4*t8 - t2*t5
+            t10 = t6 + t3*t4
+            t11 = -t8 + t2*t4*t5
+            t12 = cth*t1
+            t13 = cth*t5
+            t14 = 141.0*abs(u) + 13.7
+            t15 = cth*cth
+            t16 = t14*t15
+            t17 = 217.0*abs(v)
+            t18 = 190.0*abs(w) + 33.0
+            t19 = t17*t9
+            t20 = t18*t7
+            t21 = t10*t19 + t11*t20 + t0*t16*t2
+            t22 = cth*t14*t4
+            t23 = t12*t19 + t13*t20 - t0*t22
+            t24 = -t2*t22 + t10*t12*t17 + t11*t13*t18
+            t25 = t4*t4
+            t26 = t1*t1
+            t27 = t15*t26
+            t28 = t5*t5
+            t29 = t15*t28
+            t30 = 1.19*abs(p_)
+            t31 = -t30*t4
+            t32 = 1.5*abs(r)
+            t33 = 0.47*abs(q) + 0.8
+            t34 = t12*t5
+            t35 = t33*t34 - t32*t34
             values = [
-                t24*t1*t1 + t25*t12*t12 + t26*t13*t13,
-                t29,
+                t16*t0*t0 + t17*t9*t9 + t18*t7*t7,
+                t21,
+                t23,
+                0.0,
+                0.0,
+                0.0,
+                t21,
+                t16*t2*t2 + t17*t10*t10 + t18*t11*t11,
+                t24,
+                0.0,
+                0.0,
+                0.0,
+                t23,
+                t24,
+                t14*t25 + t17*t27 + t18*t29,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                t30,
+                0.0,
                 t31,
                 0.0,
                 0.0,
                 0.0,
-                t29,
-                t24*t3*t3 + t25*t10*t10 + t26*t14*t14,
-                t32,
+                0.0,
+                t26*t32 + t28*t33,
+                t35,
                 0.0,
                 0.0,
                 0.0,
                 t31,
-                t32,
-                t22*t33 + t25*t35 + t26*t37,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                t38,
-                0.0,
-                t39,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                t34*t40 + t36*t41,
-                t43,
-                0.0,
-                0.0,
-                0.0,
-                t39,
-                t43,
-                t33*t38 + t35*t41 + t37*t40,
+                t35,
+                t25*t30 + t27*t33 + t29*t32,
             ]
         except (ArithmeticError, ValueError):
             pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
@@ -3253,78 +3341,60 @@ def D_H(eta, p):
     p_n6 = p[:, 5]
     cth = np.cos(theta)
     _check_pitch("D_H", cth)
-    t0 = np.sin(theta)
-    t1 = np.cos(psi)
-    t2 = cth*t1
-    t3 = np.sin(psi)
-    t4 = cth*t3
-    p_b1 = p_n1*t2 + p_n2*t4 - p_n3*t0
-    t5 = np.sin(phi)
-    t6 = cth*p_n3
-    t7 = np.cos(phi)
-    t8 = t1*t7
-    t9 = t3*t5
-    t10 = t8 + t0*t9
-    t11 = t1*t5
-    t12 = t0*t11 - t3*t7
-    p_b2 = p_n1*t12 + p_n2*t10 + t5*t6
-    t13 = t9 + t0*t8
-    t14 = -t11 + t0*t3*t7
-    p_b3 = p_n1*t13 + p_n2*t14 + t6*t7
-    t15 = 1.0/cth
-    t16 = p_n6*t15
-    t17 = t15*t5
-    t18 = p_n4*t0
-    p_b5 = p_n5*t7 + t16*t5 + t17*t18
-    t19 = t15*t7
-    p_b6 = t16*t7 + t18*t19 - p_n5*t5
-    u = 0.050352467270896276*p_b1
-    v = 0.04849660523763336*p_b2
-    w = 0.031075201988812928*p_b3
-    p_ = 2.2271714922048997*p_n4
-    q = 2.73972602739726*p_b5
-    r = 1.6891891891891893*p_b6
-    t20 = cth*t5
-    t21 = cth*t7
-    t22 = 141.0*np.abs(u) + 13.7
-    t23 = cth*cth
-    t24 = t22*t23
-    t25 = 217.0*np.abs(v)
-    t26 = 190.0*np.abs(w) + 33.0
-    t27 = t12*t25
-    t28 = t13*t26
-    t29 = t10*t27 + t14*t28 + t1*t24*t3
-    t30 = t0*t22
-    t31 = t20*t27 + t21*t28 - t2*t30
-    t32 = -t30*t4 + t10*t20*t25 + t14*t21*t26
-    t33 = t0*t0
-    t34 = t5*t5
-    t35 = t23*t34
-    t36 = t7*t7
-    t37 = t23*t36
-    t38 = 1.19*np.abs(p_)
-    t39 = -t0*t38
-    t40 = 1.5*np.abs(r)
-    t41 = 0.47*np.abs(q) + 0.8
-    t42 = t20*t7
-    t43 = t41*t42 - t40*t42
+    (_, _, _, _, _, _,), (u, v, w, p_, q, r,) = _dw_block([phi, theta, psi], [p_n1, p_n2, p_n3, p_n4, p_n5, p_n6])
+    t0 = np.cos(psi)
+    t1 = np.sin(phi)
+    t2 = np.sin(psi)
+    t3 = t1*t2
+    t4 = np.sin(theta)
+    t5 = np.cos(phi)
+    t6 = t0*t5
+    t7 = t3 + t4*t6
+    t8 = t0*t1
+    t9 = t4*t8 - t2*t5
+    t10 = t6 + t3*t4
+    t11 = -t8 + t2*t4*t5
+    t12 = cth*t1
+    t13 = cth*t5
+    t14 = 141.0*np.abs(u) + 13.7
+    t15 = cth*cth
+    t16 = t14*t15
+    t17 = 217.0*np.abs(v)
+    t18 = 190.0*np.abs(w) + 33.0
+    t19 = t17*t9
+    t20 = t18*t7
+    t21 = t10*t19 + t11*t20 + t0*t16*t2
+    t22 = cth*t14*t4
+    t23 = t12*t19 + t13*t20 - t0*t22
+    t24 = -t2*t22 + t10*t12*t17 + t11*t13*t18
+    t25 = t4*t4
+    t26 = t1*t1
+    t27 = t15*t26
+    t28 = t5*t5
+    t29 = t15*t28
+    t30 = 1.19*np.abs(p_)
+    t31 = -t30*t4
+    t32 = 1.5*np.abs(r)
+    t33 = 0.47*np.abs(q) + 0.8
+    t34 = t12*t5
+    t35 = t33*t34 - t32*t34
     out = np.zeros((n, 6, 6))
-    out[:, 0, 0] = t24*t1*t1 + t25*t12*t12 + t26*t13*t13
-    out[:, 0, 1] = t29
-    out[:, 0, 2] = t31
-    out[:, 1, 0] = t29
-    out[:, 1, 1] = t24*t3*t3 + t25*t10*t10 + t26*t14*t14
-    out[:, 1, 2] = t32
-    out[:, 2, 0] = t31
-    out[:, 2, 1] = t32
-    out[:, 2, 2] = t22*t33 + t25*t35 + t26*t37
-    out[:, 3, 3] = t38
-    out[:, 3, 5] = t39
-    out[:, 4, 4] = t34*t40 + t36*t41
-    out[:, 4, 5] = t43
-    out[:, 5, 3] = t39
-    out[:, 5, 4] = t43
-    out[:, 5, 5] = t33*t38 + t35*t41 + t37*t40
+    out[:, 0, 0] = t16*t0*t0 + t17*t9*t9 + t18*t7*t7
+    out[:, 0, 1] = t21
+    out[:, 0, 2] = t23
+    out[:, 1, 0] = t21
+    out[:, 1, 1] = t16*t2*t2 + t17*t10*t10 + t18*t11*t11
+    out[:, 1, 2] = t24
+    out[:, 2, 0] = t23
+    out[:, 2, 1] = t24
+    out[:, 2, 2] = t14*t25 + t17*t27 + t18*t29
+    out[:, 3, 3] = t30
+    out[:, 3, 5] = t31
+    out[:, 4, 4] = t26*t32 + t28*t33
+    out[:, 4, 5] = t35
+    out[:, 5, 3] = t31
+    out[:, 5, 4] = t35
+    out[:, 5, 5] = t25*t30 + t27*t33 + t29*t32
     _check_result("D_H", out)
     return out if batched else out[0]
 
@@ -3341,7 +3411,7 @@ def H_body(eta, p_b):
     Returns:
         float (batch axis first for a batch); J (joule).
 
-    Cost after CSE: 7 add/sub, 15 mul, 0 div, 2 calls.
+    Cost after CSE: 805 add/sub, 267 mul, 0 div, 2 calls.
     """
     point = _point(
         [(eta, 6), (p_b, 6)],
@@ -3350,8 +3420,9 @@ def H_body(eta, p_b):
     if point is not None:
         try:
             (_, _, z, phi, theta, _, p_b1, p_b2, p_b3, p_b4, p_b5, p_b6,) = point
+            (_, _, _, _, _, _,), (u, v, w, p, q, r,) = _dw_block_point(None, [p_b1, p_b2, p_b3, p_b4, p_b5, p_b6])
             values = [
-                -0.982*z + 0.025176233635448138*p_b1*p_b1 + 0.02424830261881668*p_b2*p_b2 + 0.015537600994406464*p_b3*p_b3 + 1.36986301369863*p_b5*p_b5 + 0.8445945945945946*p_b6*p_b6 + 1.1135857461024499*p_b4*p_b4 - 1.31588*math.cos(phi)*math.cos(theta),
+                -0.982*z + 0.5*p*p_b4 + 0.5*p_b1*u + 0.5*p_b2*v + 0.5*p_b3*w + 0.5*p_b5*q + 0.5*p_b6*r - 1.31588*math.cos(phi)*math.cos(theta),
             ]
         except (ArithmeticError, ValueError):
             pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
@@ -3373,8 +3444,9 @@ def H_body(eta, p_b):
     p_b4 = p_b[:, 3]
     p_b5 = p_b[:, 4]
     p_b6 = p_b[:, 5]
+    (_, _, _, _, _, _,), (u, v, w, p, q, r,) = _dw_block(None, [p_b1, p_b2, p_b3, p_b4, p_b5, p_b6])
     out = np.zeros((n))
-    out[:] = -0.982*z + 0.025176233635448138*p_b1*p_b1 + 0.02424830261881668*p_b2*p_b2 + 0.015537600994406464*p_b3*p_b3 + 1.36986301369863*p_b5*p_b5 + 0.8445945945945946*p_b6*p_b6 + 1.1135857461024499*p_b4*p_b4 - 1.31588*np.cos(phi)*np.cos(theta)
+    out[:] = -0.982*z + 0.5*p*p_b4 + 0.5*p_b1*u + 0.5*p_b2*v + 0.5*p_b3*w + 0.5*p_b5*q + 0.5*p_b6*r - 1.31588*np.cos(phi)*np.cos(theta)
     _check_result("H_body", out)
     return out if batched else out[0]
 
@@ -3391,7 +3463,7 @@ def H_inertial(eta, p):
     Returns:
         float (batch axis first for a batch); J (joule).
 
-    Cost after CSE: 21 add/sub, 45 mul, 1 div, 6 calls.
+    Cost after CSE: 2994 add/sub, 1011 mul, 2 div, 11 calls.
     """
     point = _point(
         [(eta, 6), (p, 6)],
@@ -3402,25 +3474,9 @@ def H_inertial(eta, p):
             (_, _, z, phi, theta, psi, p_n1, p_n2, p_n3, p_n4, p_n5, p_n6,) = point
             cth = math.cos(theta)
             _check_pitch_point("H_inertial", cth)
-            t0 = math.sin(theta)
-            t1 = math.cos(psi)
-            t2 = math.sin(psi)
-            p_b1 = -p_n3*t0 + cth*p_n1*t1 + cth*p_n2*t2
-            t3 = math.sin(phi)
-            t4 = cth*p_n3
-            t5 = math.cos(phi)
-            t6 = t1*t5
-            t7 = t2*t3
-            t8 = t1*t3
-            p_b2 = p_n1*(t0*t8 - t2*t5) + p_n2*(t6 + t0*t7) + t3*t4
-            p_b3 = p_n1*(t7 + t0*t6) + p_n2*(-t8 + t0*t2*t5) + t4*t5
-            t9 = 1.0/cth
-            t10 = p_n6*t9
-            t11 = p_n4*t0*t9
-            p_b5 = p_n5*t5 + t10*t3 + t11*t3
-            p_b6 = t10*t5 + t11*t5 - p_n5*t3
+            (p_b1, p_b2, p_b3, p_b4, p_b5, p_b6,), (u, v, w, p_, q, r,) = _dw_block_point([phi, theta, psi], [p_n1, p_n2, p_n3, p_n4, p_n5, p_n6])
             values = [
-                -0.982*z + 0.025176233635448138*p_b1*p_b1 + 0.02424830261881668*p_b2*p_b2 + 0.015537600994406464*p_b3*p_b3 + 1.36986301369863*p_b5*p_b5 + 0.8445945945945946*p_b6*p_b6 + 1.1135857461024499*p_n4*p_n4 - 1.31588*cth*t5,
+                -0.982*z + 0.5*p_*p_b4 + 0.5*p_b1*u + 0.5*p_b2*v + 0.5*p_b3*w + 0.5*p_b5*q + 0.5*p_b6*r - 1.31588*cth*math.cos(phi),
             ]
         except (ArithmeticError, ValueError):
             pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
@@ -3445,25 +3501,9 @@ def H_inertial(eta, p):
     p_n6 = p[:, 5]
     cth = np.cos(theta)
     _check_pitch("H_inertial", cth)
-    t0 = np.sin(theta)
-    t1 = np.cos(psi)
-    t2 = np.sin(psi)
-    p_b1 = -p_n3*t0 + cth*p_n1*t1 + cth*p_n2*t2
-    t3 = np.sin(phi)
-    t4 = cth*p_n3
-    t5 = np.cos(phi)
-    t6 = t1*t5
-    t7 = t2*t3
-    t8 = t1*t3
-    p_b2 = p_n1*(t0*t8 - t2*t5) + p_n2*(t6 + t0*t7) + t3*t4
-    p_b3 = p_n1*(t7 + t0*t6) + p_n2*(-t8 + t0*t2*t5) + t4*t5
-    t9 = 1.0/cth
-    t10 = p_n6*t9
-    t11 = p_n4*t0*t9
-    p_b5 = p_n5*t5 + t10*t3 + t11*t3
-    p_b6 = t10*t5 + t11*t5 - p_n5*t3
+    (p_b1, p_b2, p_b3, p_b4, p_b5, p_b6,), (u, v, w, p_, q, r,) = _dw_block([phi, theta, psi], [p_n1, p_n2, p_n3, p_n4, p_n5, p_n6])
     out = np.zeros((n))
-    out[:] = -0.982*z + 0.025176233635448138*p_b1*p_b1 + 0.02424830261881668*p_b2*p_b2 + 0.015537600994406464*p_b3*p_b3 + 1.36986301369863*p_b5*p_b5 + 0.8445945945945946*p_b6*p_b6 + 1.1135857461024499*p_n4*p_n4 - 1.31588*cth*t5
+    out[:] = -0.982*z + 0.5*p_*p_b4 + 0.5*p_b1*u + 0.5*p_b2*v + 0.5*p_b3*w + 0.5*p_b5*q + 0.5*p_b6*r - 1.31588*cth*np.cos(phi)
     _check_result("H_inertial", out)
     return out if batched else out[0]
 
@@ -3481,7 +3521,7 @@ def f_body(eta, p_b, tau):
     Returns:
         array of shape (12,) (batch axis first for a batch); eta_dot in {n} (m/s, rad/s), p_b_dot in {b} (N, N m).
 
-    Cost after CSE: 41 add/sub, 76 mul, 1 div, 12 calls.
+    Cost after CSE: 845 add/sub, 320 mul, 1 div, 12 calls.
     """
     point = _point(
         [(eta, 6), (p_b, 6), (tau, 6)],
@@ -3492,40 +3532,35 @@ def f_body(eta, p_b, tau):
             (_, _, _, phi, theta, psi, p_b1, p_b2, p_b3, p_b4, p_b5, p_b6, tau1, tau2, tau3, tau4, tau5, tau6,) = point
             cth = math.cos(theta)
             _check_pitch_point("f_body", cth)
-            t0 = 0.050352467270896276*p_b1
-            t1 = 0.04849660523763336*p_b2
-            t2 = 0.031075201988812928*p_b3
-            t3 = 2.2271714922048997*p_b4
-            t4 = 2.73972602739726*p_b5
-            t5 = 1.6891891891891893*p_b6
-            t6 = math.cos(psi)
-            t7 = cth*t0
-            t8 = math.sin(phi)
-            t9 = math.sin(psi)
-            t10 = t8*t9
-            t11 = math.sin(theta)
-            t12 = math.cos(phi)
-            t13 = t12*t6
-            t14 = t6*t8
-            t15 = cth*t8
-            t16 = 1.0/cth
-            t17 = t16*t4*t8
-            t18 = t12*t16*t5
-            t19 = 0.982*cth
-            t20 = 1.31588*t11
+            (_, _, _, _, _, _,), (u, v, w, p, q, r,) = _dw_block_point(None, [p_b1, p_b2, p_b3, p_b4, p_b5, p_b6])
+            t0 = math.cos(psi)
+            t1 = cth*u
+            t2 = math.sin(phi)
+            t3 = math.sin(psi)
+            t4 = t2*t3
+            t5 = math.sin(theta)
+            t6 = math.cos(phi)
+            t7 = t0*t6
+            t8 = t0*t2
+            t9 = cth*t2
+            t10 = cth*t6
+            t11 = 1.0/cth
+            t12 = q*t11*t2
+            t13 = r*t11*t6
+            t14 = 1.31588*t5
             values = [
-                t1*(t11*t14 - t12*t9) + t2*(t10 + t11*t13) + t6*t7,
-                t1*(t13 + t10*t11) + t2*(-t14 + t11*t12*t9) + t7*t9,
-                t1*t15 - t0*t11 + cth*t12*t2,
-                t3 + t11*t17 + t11*t18,
-                t12*t4 - t5*t8,
-                t17 + t18,
-                tau1 - 0.982*t11 - p_b3*t4 - t0*(141.0*abs(t0) + 13.7) + 1.6891891891891893*p_b2*p_b6,
-                tau2 + p_b3*t3 + t19*t8 - p_b1*t5 - 10.523763336566441*p_b2*abs(t1),
-                tau3 + p_b1*t4 + t12*t19 - p_b2*t3 - t2*(190.0*abs(t2) + 33.0),
-                tau4 - 1.31588*t15 - 0.01742140324882044*p_b2*p_b3 - 1.050536838208071*p_b5*p_b6 - 2.6503340757238307*p_b4*abs(t3),
-                tau5 - t20*t12*t12 - t20*t8*t8 - t4*(0.47*abs(t4) + 0.8) + 0.5379823030157106*p_b4*p_b6 + 0.019277265282083348*p_b1*p_b3,
-                tau6 - 0.0018558620332629083*p_b1*p_b2 - 2.5337837837837838*p_b6*abs(t5) + 0.5125545351923605*p_b4*p_b5,
+                t0*t1 + v*(t5*t8 - t3*t6) + w*(t4 + t5*t7),
+                t1*t3 + v*(t7 + t4*t5) + w*(-t8 + t3*t5*t6),
+                t10*w + t9*v - t5*u,
+                p + t12*t5 + t13*t5,
+                q*t6 - r*t2,
+                t12 + t13,
+                tau1 - 0.982*t5 + p_b2*r - p_b3*q - u*(141.0*abs(u) + 13.7),
+                tau2 + 0.982*t9 + p*p_b3 - p_b1*r - 217.0*v*abs(v),
+                tau3 + 0.982*t10 + p_b1*q - p*p_b2 - w*(190.0*abs(w) + 33.0),
+                tau4 - 1.31588*t9 + p_b2*w + p_b5*r - p_b3*v - p_b6*q - 1.19*p*abs(p),
+                tau5 + p*p_b6 + p_b3*u - p_b1*w - p_b4*r - q*(0.47*abs(q) + 0.8) - t14*t2*t2 - t14*t6*t6,
+                tau6 + p_b1*v + p_b4*q - p*p_b5 - p_b2*u - 1.5*r*abs(r),
             ]
         except (ArithmeticError, ValueError):
             pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
@@ -3555,40 +3590,35 @@ def f_body(eta, p_b, tau):
     tau6 = tau[:, 5]
     cth = np.cos(theta)
     _check_pitch("f_body", cth)
-    t0 = 0.050352467270896276*p_b1
-    t1 = 0.04849660523763336*p_b2
-    t2 = 0.031075201988812928*p_b3
-    t3 = 2.2271714922048997*p_b4
-    t4 = 2.73972602739726*p_b5
-    t5 = 1.6891891891891893*p_b6
-    t6 = np.cos(psi)
-    t7 = cth*t0
-    t8 = np.sin(phi)
-    t9 = np.sin(psi)
-    t10 = t8*t9
-    t11 = np.sin(theta)
-    t12 = np.cos(phi)
-    t13 = t12*t6
-    t14 = t6*t8
-    t15 = cth*t8
-    t16 = 1.0/cth
-    t17 = t16*t4*t8
-    t18 = t12*t16*t5
-    t19 = 0.982*cth
-    t20 = 1.31588*t11
+    (_, _, _, _, _, _,), (u, v, w, p, q, r,) = _dw_block(None, [p_b1, p_b2, p_b3, p_b4, p_b5, p_b6])
+    t0 = np.cos(psi)
+    t1 = cth*u
+    t2 = np.sin(phi)
+    t3 = np.sin(psi)
+    t4 = t2*t3
+    t5 = np.sin(theta)
+    t6 = np.cos(phi)
+    t7 = t0*t6
+    t8 = t0*t2
+    t9 = cth*t2
+    t10 = cth*t6
+    t11 = 1.0/cth
+    t12 = q*t11*t2
+    t13 = r*t11*t6
+    t14 = 1.31588*t5
     out = np.zeros((n, 12))
-    out[:, 0] = t1*(t11*t14 - t12*t9) + t2*(t10 + t11*t13) + t6*t7
-    out[:, 1] = t1*(t13 + t10*t11) + t2*(-t14 + t11*t12*t9) + t7*t9
-    out[:, 2] = t1*t15 - t0*t11 + cth*t12*t2
-    out[:, 3] = t3 + t11*t17 + t11*t18
-    out[:, 4] = t12*t4 - t5*t8
-    out[:, 5] = t17 + t18
-    out[:, 6] = tau1 - 0.982*t11 - p_b3*t4 - t0*(141.0*np.abs(t0) + 13.7) + 1.6891891891891893*p_b2*p_b6
-    out[:, 7] = tau2 + p_b3*t3 + t19*t8 - p_b1*t5 - 10.523763336566441*p_b2*np.abs(t1)
-    out[:, 8] = tau3 + p_b1*t4 + t12*t19 - p_b2*t3 - t2*(190.0*np.abs(t2) + 33.0)
-    out[:, 9] = tau4 - 1.31588*t15 - 0.01742140324882044*p_b2*p_b3 - 1.050536838208071*p_b5*p_b6 - 2.6503340757238307*p_b4*np.abs(t3)
-    out[:, 10] = tau5 - t20*t12*t12 - t20*t8*t8 - t4*(0.47*np.abs(t4) + 0.8) + 0.5379823030157106*p_b4*p_b6 + 0.019277265282083348*p_b1*p_b3
-    out[:, 11] = tau6 - 0.0018558620332629083*p_b1*p_b2 - 2.5337837837837838*p_b6*np.abs(t5) + 0.5125545351923605*p_b4*p_b5
+    out[:, 0] = t0*t1 + v*(t5*t8 - t3*t6) + w*(t4 + t5*t7)
+    out[:, 1] = t1*t3 + v*(t7 + t4*t5) + w*(-t8 + t3*t5*t6)
+    out[:, 2] = t10*w + t9*v - t5*u
+    out[:, 3] = p + t12*t5 + t13*t5
+    out[:, 4] = q*t6 - r*t2
+    out[:, 5] = t12 + t13
+    out[:, 6] = tau1 - 0.982*t5 + p_b2*r - p_b3*q - u*(141.0*np.abs(u) + 13.7)
+    out[:, 7] = tau2 + 0.982*t9 + p*p_b3 - p_b1*r - 217.0*v*np.abs(v)
+    out[:, 8] = tau3 + 0.982*t10 + p_b1*q - p*p_b2 - w*(190.0*np.abs(w) + 33.0)
+    out[:, 9] = tau4 - 1.31588*t9 + p_b2*w + p_b5*r - p_b3*v - p_b6*q - 1.19*p*np.abs(p)
+    out[:, 10] = tau5 + p*p_b6 + p_b3*u - p_b1*w - p_b4*r - q*(0.47*np.abs(q) + 0.8) - t14*t2*t2 - t14*t6*t6
+    out[:, 11] = tau6 + p_b1*v + p_b4*q - p*p_b5 - p_b2*u - 1.5*r*np.abs(r)
     _check_result("f_body", out)
     return out if batched else out[0]
 
@@ -3606,7 +3636,7 @@ def f_inertial(eta, p, tau):
     Returns:
         array of shape (12,) (batch axis first for a batch); eta_dot and p_dot in {n} coordinates.
 
-    Cost after CSE: 199 add/sub, 328 mul, 2 div, 12 calls.
+    Cost after CSE: 3186 add/sub, 1319 mul, 4 div, 21 calls.
     """
     point = _point(
         [(eta, 6), (p, 6), (tau, 6)],
@@ -3617,125 +3647,123 @@ def f_inertial(eta, p, tau):
             (_, _, _, phi, theta, psi, p_n1, p_n2, p_n3, p_n4, p_n5, p_n6, tau1, tau2, tau3, tau4, tau5, tau6,) = point
             cth = math.cos(theta)
             _check_pitch_point("f_inertial", cth)
-            t0 = math.sin(theta)
-            t1 = p_n3*t0
-            t2 = math.cos(psi)
-            t3 = cth*t2
-            t4 = math.sin(psi)
-            t5 = cth*t4
-            t6 = -t1 + p_n1*t3 + p_n2*t5
-            t7 = math.sin(phi)
-            t8 = cth*p_n3
-            t9 = t7*t8
-            t10 = math.cos(phi)
-            t11 = t10*t2
-            t12 = t4*t7
-            t13 = t11 + t0*t12
-            t14 = t10*t4
-            t15 = t2*t7
-            t16 = -t14 + t0*t15
-            t17 = t9 + p_n1*t16 + p_n2*t13
-            t18 = t12 + t0*t11
-            t19 = t15 - t0*t10*t4
-            t20 = -t19
-            t21 = p_n1*t18 + p_n2*t20 + t10*t8
-            t22 = 1.0/cth
-            t23 = p_n6*t22
-            t24 = t0*t7
-            t25 = p_n4*t22
-            t26 = p_n5*t10 + t23*t7 + t24*t25
-            t27 = t0*t10
-            t28 = t10*t23 + t25*t27 - p_n5*t7
-            u = 0.050352467270896276*t6
-            v = 0.04849660523763336*t17
-            w = 0.031075201988812928*t21
-            p_ = 2.2271714922048997*p_n4
-            q = 2.73972602739726*t26
-            r = 1.6891891891891893*t28
-            x_dot = t16*v + t18*w + t3*u
-            y_dot = t13*v + t20*w + t5*u
-            t29 = cth*t7
-            t30 = cth*t10
-            z_dot = t29*v + t30*w - t0*u
-            t31 = q*t7
-            t32 = t22*t31
-            t33 = r*t10
-            t34 = t22*t33
-            phi_dot = p_ + t0*t32 + t0*t34
-            t35 = q*t10
-            t36 = r*t7
-            theta_dot = t35 - t36
-            psi_dot = t32 + t34
-            t37 = 141.0*abs(u) + 13.7
-            t38 = cth*cth
-            t39 = t37*t38
-            t40 = 217.0*abs(v)
-            t41 = 190.0*abs(w) + 33.0
-            t42 = t0*t37
-            t43 = t16*t40
-            t44 = t18*t41
-            t45 = t29*t43 + t30*t44 - t3*t42
-            t46 = t13*t43 + t20*t44 + t2*t39*t4
-            t47 = 32.18*w
-            t48 = t16*t47
-            t49 = -t16
-            t50 = t48 + t17*t18 + t21*t49 - 20.62*t18*v
-            t51 = 20.62*v
-            t52 = -t3*t51 + 19.86*t16*u
-            t53 = 19.86*u
-            t54 = t18*t53
-            t55 = -t54 + t3*t47
-            t56 = t0*t6
-            t57 = cth*t21
-            t58 = cth*t17
-            t59 = t11*t57 + t15*t58 - t2*t56
-            t60 = cth*t6
-            t61 = t4*t60
-            t62 = t19*t21
-            t63 = -t13
-            t64 = t17*t63
-            t65 = -t42*t5 + t13*t29*t40 + t20*t30*t41
-            t66 = t13*t47
-            t67 = t66 + t17*t20 + t21*t63 - 20.62*t20*v
-            t68 = -t5*t51 + 19.86*t13*u
-            t69 = t20*t53
-            t70 = -t69 + t47*t5
-            t71 = t12*t58 + t14*t57 - t4*t56
-            t72 = t16*t17 + t18*t21 + t2*t60
-            t73 = t0*t0
-            t74 = t7*t7
-            t75 = t10*t10
-            t76 = t0*t51 + t29*t53
-            t77 = -t0*t47 - t30*t53
-            t78 = t30*t51 - t29*t47
-            t79 = t29*t77 + t30*t76 - t0*t78
-            t80 = t78 + t21*t29 - t17*t30
-            t81 = t60 + t17*t24 + t21*t27
-            t82 = 1.19*abs(p_)
-            t83 = t26*t7
-            t84 = t10*t28
-            t85 = 0.365*t31 + 0.592*t33
-            t86 = t85 - t83 - t84
-            t87 = t0*t82
-            t88 = 0.365*cth*t35
-            t89 = 0.592*cth*t36
-            t90 = t28*t29
-            t91 = t26*t30
-            t92 = cth*p_n1
-            t93 = cth*p_n2
-            t94 = 1.0/t38
-            t95 = p_n6*t94
-            t96 = p_n4*(t73*t94 + 1.0)
-            t97 = 0.449*p_
-            t98 = 1.5*abs(r)
-            t99 = t10*t97 - t7*t98
-            t100 = 0.47*abs(q) + 0.8
-            t101 = t10*t100 + t7*t97
-            t102 = cth*p_n4 + t0*t83 + t0*t84
-            t103 = -t10*t47 - t51*t7
-            t104 = t87 + t89 - t88
-            t105 = t29*t97 + t30*t98 + 0.365*q*t0
-            t106 = -t30*t97 - 0.592*r*t0 + cth*t100*t7
+            (_, _, _, _, _, _,), (u, v, w, p_, q, r,) = _dw_block_point([phi, theta, psi], [p_n1, p_n2, p_n3, p_n4, p_n5, p_n6])
+            t0 = math.cos(psi)
+            t1 = cth*u
+            t2 = math.sin(phi)
+            t3 = math.sin(psi)
+            t4 = t2*t3
+            t5 = math.sin(theta)
+            t6 = math.cos(phi)
+            t7 = t0*t6
+            t8 = t4 + t5*t7
+            t9 = t3*t6
+            t10 = t0*t2
+            t11 = -t9 + t10*t5
+            x_dot = t0*t1 + t11*v + t8*w
+            t12 = t7 + t4*t5
+            t13 = t10 - t3*t5*t6
+            t14 = -t13
+            y_dot = t1*t3 + t12*v + t14*w
+            t15 = cth*t2
+            t16 = cth*t6
+            z_dot = t15*v + t16*w - t5*u
+            t17 = 1.0/cth
+            t18 = t17*t2
+            t19 = q*t18
+            t20 = t17*t6
+            t21 = r*t20
+            phi_dot = p_ + t19*t5 + t21*t5
+            t22 = q*t6
+            t23 = r*t2
+            theta_dot = t22 - t23
+            psi_dot = t19 + t21
+            t24 = 141.0*abs(u) + 13.7
+            t25 = cth*cth
+            t26 = t24*t25
+            t27 = 217.0*abs(v)
+            t28 = 190.0*abs(w) + 33.0
+            t29 = cth*t0
+            t30 = t24*t5
+            t31 = t11*t27
+            t32 = t28*t8
+            t33 = t15*t31 + t16*t32 - t29*t30
+            t34 = t12*t31 + t14*t32 + t0*t26*t3
+            t35 = 32.18*w
+            t36 = t11*t35
+            t37 = cth*p_n3
+            t38 = t2*t37
+            t39 = t38 + p_n1*t11 + p_n2*t12
+            t40 = -t11
+            t41 = p_n1*t8 + p_n2*t14 + t37*t6
+            t42 = t36 + t39*t8 + t40*t41 - 20.62*t8*v
+            t43 = 20.62*v
+            t44 = -t29*t43 + 19.86*t11*u
+            t45 = 19.86*u
+            t46 = t45*t8
+            t47 = -t46 + t29*t35
+            t48 = p_n3*t5
+            t49 = cth*t3
+            t50 = -t48 + p_n1*t29 + p_n2*t49
+            t51 = t5*t50
+            t52 = cth*t41
+            t53 = cth*t39
+            t54 = t10*t53 + t52*t7 - t0*t51
+            t55 = cth*t50
+            t56 = t3*t55
+            t57 = t13*t41
+            t58 = -t12
+            t59 = t39*t58
+            t60 = -t30*t49 + t12*t15*t27 + t14*t16*t28
+            t61 = t12*t35
+            t62 = t61 + t14*t39 + t41*t58 - 20.62*t14*v
+            t63 = -t43*t49 + 19.86*t12*u
+            t64 = t14*t45
+            t65 = -t64 + t35*t49
+            t66 = t4*t53 + t52*t9 - t3*t51
+            t67 = t0*t55 + t11*t39 + t41*t8
+            t68 = t5*t5
+            t69 = t2*t2
+            t70 = t6*t6
+            t71 = 19.86*t1
+            t72 = t2*t71 + t43*t5
+            t73 = -t35*t5 - t6*t71
+            t74 = t16*t43 - t15*t35
+            t75 = t15*t73 + t16*t72 - t5*t74
+            t76 = t74 + t15*t41 - t16*t39
+            t77 = t5*t6
+            t78 = t2*t5
+            t79 = t55 + t39*t78 + t41*t77
+            t80 = 1.19*abs(p_)
+            t81 = p_n4*t5
+            t82 = p_n6*t20 + t20*t81 - p_n5*t2
+            t83 = p_n5*t6 + p_n6*t18 + t18*t81
+            t84 = t2*t83
+            t85 = t6*t82
+            t86 = 0.365*q
+            t87 = 0.592*r
+            t88 = t2*t86 + t6*t87
+            t89 = t88 - t84 - t85
+            t90 = t5*t80
+            t91 = 0.365*cth*t22
+            t92 = 0.592*cth*t23
+            t93 = t15*t82
+            t94 = t16*t83
+            t95 = cth*p_n1
+            t96 = cth*p_n2
+            t97 = 1.0/t25
+            t98 = p_n6*t97
+            t99 = p_n4*(t68*t97 + 1.0)
+            t100 = 0.449*p_
+            t101 = 1.5*abs(r)
+            t102 = t100*t6 - t101*t2
+            t103 = 0.47*abs(q) + 0.8
+            t104 = t100*t2 + t103*t6
+            t105 = cth*p_n4 + t5*t84 + t5*t85
+            t106 = -t2*t43 - t35*t6
+            t107 = t90 + t92 - t91
+            t108 = t100*t15 + t101*t16 + t5*t86
+            t109 = -t100*t16 - t5*t87 + cth*t103*t2
             values = [
                 x_dot,
                 y_dot,
@@ -3743,12 +3771,12 @@ def f_inertial(eta, p, tau):
                 phi_dot,
                 theta_dot,
                 psi_dot,
-                phi_dot*t50 + t16*tau2 + t18*tau3 - psi_dot*(t61 - t62 - t64 + t29*t55 + t30*t52 - t0*(-t48 + t18*t51)) - t45*z_dot - t46*y_dot - theta_dot*(-t59 + t10*t55 - t52*t7) - x_dot*(t39*t2*t2 + t40*t16*t16 + t41*t18*t18) + cth*t2*tau1,
-                phi_dot*t67 + t13*tau2 + t20*tau3 - psi_dot*(-t72 - t0*(-t66 + t20*t51) + cth*t10*t68 + cth*t7*t70) - t46*x_dot - t65*z_dot - theta_dot*(-t71 + t10*t70 - t68*t7) - y_dot*(t39*t4*t4 + t40*t13*t13 + t41*t20*t20) + cth*t4*tau1,
-                -phi_dot*t80 - psi_dot*t79 - t0*tau1 - t45*x_dot - t65*y_dot - theta_dot*(t81 + t10*t77 - t7*t76) - z_dot*(t37*t73 + t38*t40*t74 + t38*t41*t75) + cth*t10*tau3 + cth*t7*tau2 + 0.982,
-                tau4 - 1.31588*t29 + r*t26 + t80*z_dot - phi_dot*t82 - psi_dot*(t89 + t91 - t87 - t88 - t90) - q*t28 - t21*v - t50*x_dot - t67*y_dot - t86*theta_dot - w*(-t9 + p_n1*t49 + p_n2*t63),
-                -1.31588*t27 + phi_dot*t86 + t10*tau5 - psi_dot*(-t102 + t0*t85 + cth*t10*t99 + cth*t101*t7) - q*(t24*t95 + t7*t96) - r*(t10*t96 + t27*t95) - t7*tau6 - theta_dot*(t10*t101 - t7*t99) - u*(-t8 - p_n1*t0*t2 - p_n2*t0*t4) - v*(t12*t93 + t15*t92 - t1*t7) - w*(t11*t92 + t14*t93 - t1*t10) - x_dot*(t59 + t10*t54 + t103*t3 + t16*t53*t7) - y_dot*(t71 + t10*t69 + t103*t5 + t13*t53*t7) - z_dot*(-t81 - t0*t103 + 19.86*cth*t74*u + 19.86*cth*t75*u),
-                -phi_dot*(t90 - t104 - t91) - psi_dot*(t0*t104 + t105*t30 + t106*t29) - t0*tau4 - t79*z_dot - theta_dot*(t102 + t10*t106 - t105*t7) - u*(-p_n1*t5 + cth*p_n2*t2) - v*(p_n1*t63 + p_n2*t16) - w*(p_n1*t19 + p_n2*t18) - x_dot*(t62 + t64 - t61 + t16*t77 + t18*t76 + t3*t78) - y_dot*(t72 + t13*t77 + t20*t76 + t5*t78) + cth*t10*tau6 + cth*t7*tau5,
+                phi_dot*t42 + t11*tau2 + t8*tau3 - psi_dot*(t56 - t57 - t59 + t15*t47 + t16*t44 - t5*(-t36 + t43*t8)) - t33*z_dot - t34*y_dot - theta_dot*(-t54 + t47*t6 - t2*t44) - x_dot*(t26*t0*t0 + t27*t11*t11 + t28*t8*t8) + cth*t0*tau1,
+                phi_dot*t62 + t12*tau2 + t14*tau3 - psi_dot*(-t67 - t5*(-t61 + t14*t43) + cth*t2*t65 + cth*t6*t63) - t34*x_dot - t60*z_dot - theta_dot*(-t66 + t6*t65 - t2*t63) - y_dot*(t26*t3*t3 + t27*t12*t12 + t28*t14*t14) + cth*t3*tau1,
+                -phi_dot*t76 - psi_dot*t75 - t33*x_dot - t5*tau1 - t60*y_dot - theta_dot*(t79 + t6*t73 - t2*t72) - z_dot*(t24*t68 + t25*t27*t69 + t25*t28*t70) + cth*t2*tau2 + cth*t6*tau3 + 0.982,
+                tau4 - 1.31588*t15 + r*t83 + t76*z_dot - phi_dot*t80 - psi_dot*(t92 + t94 - t90 - t91 - t93) - q*t82 - t41*v - t42*x_dot - t62*y_dot - t89*theta_dot - w*(-t38 + p_n1*t40 + p_n2*t58),
+                -1.31588*t77 + phi_dot*t89 + t6*tau5 - psi_dot*(-t105 + t5*t88 + cth*t102*t6 + cth*t104*t2) - q*(t2*t99 + t78*t98) - r*(t6*t99 + t77*t98) - t2*tau6 - theta_dot*(t104*t6 - t102*t2) - u*(-t37 - p_n1*t0*t5 - p_n2*t3*t5) - v*(t10*t95 + t4*t96 - t2*t48) - w*(t7*t95 + t9*t96 - t48*t6) - x_dot*(t54 + t106*t29 + t46*t6 + t11*t2*t45) - y_dot*(t66 + t106*t49 + t6*t64 + t12*t2*t45) - z_dot*(-t79 - t106*t5 + 19.86*cth*t69*u + 19.86*cth*t70*u),
+                -phi_dot*(t93 - t107 - t94) - psi_dot*(t107*t5 + t108*t16 + t109*t15) - t5*tau4 - t75*z_dot - theta_dot*(t105 + t109*t6 - t108*t2) - u*(-p_n1*t49 + cth*p_n2*t0) - v*(p_n1*t58 + p_n2*t11) - w*(p_n1*t13 + p_n2*t8) - x_dot*(t57 + t59 - t56 + t11*t73 + t29*t74 + t72*t8) - y_dot*(t67 + t12*t73 + t14*t72 + t49*t74) + cth*t2*tau5 + cth*t6*tau6,
             ]
         except (ArithmeticError, ValueError):
             pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
@@ -3778,125 +3806,123 @@ def f_inertial(eta, p, tau):
     tau6 = tau[:, 5]
     cth = np.cos(theta)
     _check_pitch("f_inertial", cth)
-    t0 = np.sin(theta)
-    t1 = p_n3*t0
-    t2 = np.cos(psi)
-    t3 = cth*t2
-    t4 = np.sin(psi)
-    t5 = cth*t4
-    t6 = -t1 + p_n1*t3 + p_n2*t5
-    t7 = np.sin(phi)
-    t8 = cth*p_n3
-    t9 = t7*t8
-    t10 = np.cos(phi)
-    t11 = t10*t2
-    t12 = t4*t7
-    t13 = t11 + t0*t12
-    t14 = t10*t4
-    t15 = t2*t7
-    t16 = -t14 + t0*t15
-    t17 = t9 + p_n1*t16 + p_n2*t13
-    t18 = t12 + t0*t11
-    t19 = t15 - t0*t10*t4
-    t20 = -t19
-    t21 = p_n1*t18 + p_n2*t20 + t10*t8
-    t22 = 1.0/cth
-    t23 = p_n6*t22
-    t24 = t0*t7
-    t25 = p_n4*t22
-    t26 = p_n5*t10 + t23*t7 + t24*t25
-    t27 = t0*t10
-    t28 = t10*t23 + t25*t27 - p_n5*t7
-    u = 0.050352467270896276*t6
-    v = 0.04849660523763336*t17
-    w = 0.031075201988812928*t21
-    p_ = 2.2271714922048997*p_n4
-    q = 2.73972602739726*t26
-    r = 1.6891891891891893*t28
-    x_dot = t16*v + t18*w + t3*u
-    y_dot = t13*v + t20*w + t5*u
-    t29 = cth*t7
-    t30 = cth*t10
-    z_dot = t29*v + t30*w - t0*u
-    t31 = q*t7
-    t32 = t22*t31
-    t33 = r*t10
-    t34 = t22*t33
-    phi_dot = p_ + t0*t32 + t0*t34
-    t35 = q*t10
-    t36 = r*t7
-    theta_dot = t35 - t36
-    psi_dot = t32 + t34
-    t37 = 141.0*np.abs(u) + 13.7
-    t38 = cth*cth
-    t39 = t37*t38
-    t40 = 217.0*np.abs(v)
-    t41 = 190.0*np.abs(w) + 33.0
-    t42 = t0*t37
-    t43 = t16*t40
-    t44 = t18*t41
-    t45 = t29*t43 + t30*t44 - t3*t42
-    t46 = t13*t43 + t20*t44 + t2*t39*t4
-    t47 = 32.18*w
-    t48 = t16*t47
-    t49 = -t16
-    t50 = t48 + t17*t18 + t21*t49 - 20.62*t18*v
-    t51 = 20.62*v
-    t52 = -t3*t51 + 19.86*t16*u
-    t53 = 19.86*u
-    t54 = t18*t53
-    t55 = -t54 + t3*t47
-    t56 = t0*t6
-    t57 = cth*t21
-    t58 = cth*t17
-    t59 = t11*t57 + t15*t58 - t2*t56
-    t60 = cth*t6
-    t61 = t4*t60
-    t62 = t19*t21
-    t63 = -t13
-    t64 = t17*t63
-    t65 = -t42*t5 + t13*t29*t40 + t20*t30*t41
-    t66 = t13*t47
-    t67 = t66 + t17*t20 + t21*t63 - 20.62*t20*v
-    t68 = -t5*t51 + 19.86*t13*u
-    t69 = t20*t53
-    t70 = -t69 + t47*t5
-    t71 = t12*t58 + t14*t57 - t4*t56
-    t72 = t16*t17 + t18*t21 + t2*t60
-    t73 = t0*t0
-    t74 = t7*t7
-    t75 = t10*t10
-    t76 = t0*t51 + t29*t53
-    t77 = -t0*t47 - t30*t53
-    t78 = t30*t51 - t29*t47
-    t79 = t29*t77 + t30*t76 - t0*t78
-    t80 = t78 + t21*t29 - t17*t30
-    t81 = t60 + t17*t24 + t21*t27
-    t82 = 1.19*np.abs(p_)
-    t83 = t26*t7
-    t84 = t10*t28
-    t85 = 0.365*t31 + 0.592*t33
-    t86 = t85 - t83 - t84
-    t87 = t0*t82
-    t88 = 0.365*cth*t35
-    t89 = 0.592*cth*t36
-    t90 = t28*t29
-    t91 = t26*t30
-    t92 = cth*p_n1
-    t93 = cth*p_n2
-    t94 = 1.0/t38
-    t95 = p_n6*t94
-    t96 = p_n4*(t73*t94 + 1.0)
-    t97 = 0.449*p_
-    t98 = 1.5*np.abs(r)
-    t99 = t10*t97 - t7*t98
-    t100 = 0.47*np.abs(q) + 0.8
-    t101 = t10*t100 + t7*t97
-    t102 = cth*p_n4 + t0*t83 + t0*t84
-    t103 = -t10*t47 - t51*t7
-    t104 = t87 + t89 - t88
-    t105 = t29*t97 + t30*t98 + 0.365*q*t0
-    t106 = -t30*t97 - 0.592*r*t0 + cth*t100*t7
+    (_, _, _, _, _, _,), (u, v, w, p_, q, r,) = _dw_block([phi, theta, psi], [p_n1, p_n2, p_n3, p_n4, p_n5, p_n6])
+    t0 = np.cos(psi)
+    t1 = cth*u
+    t2 = np.sin(phi)
+    t3 = np.sin(psi)
+    t4 = t2*t3
+    t5 = np.sin(theta)
+    t6 = np.cos(phi)
+    t7 = t0*t6
+    t8 = t4 + t5*t7
+    t9 = t3*t6
+    t10 = t0*t2
+    t11 = -t9 + t10*t5
+    x_dot = t0*t1 + t11*v + t8*w
+    t12 = t7 + t4*t5
+    t13 = t10 - t3*t5*t6
+    t14 = -t13
+    y_dot = t1*t3 + t12*v + t14*w
+    t15 = cth*t2
+    t16 = cth*t6
+    z_dot = t15*v + t16*w - t5*u
+    t17 = 1.0/cth
+    t18 = t17*t2
+    t19 = q*t18
+    t20 = t17*t6
+    t21 = r*t20
+    phi_dot = p_ + t19*t5 + t21*t5
+    t22 = q*t6
+    t23 = r*t2
+    theta_dot = t22 - t23
+    psi_dot = t19 + t21
+    t24 = 141.0*np.abs(u) + 13.7
+    t25 = cth*cth
+    t26 = t24*t25
+    t27 = 217.0*np.abs(v)
+    t28 = 190.0*np.abs(w) + 33.0
+    t29 = cth*t0
+    t30 = t24*t5
+    t31 = t11*t27
+    t32 = t28*t8
+    t33 = t15*t31 + t16*t32 - t29*t30
+    t34 = t12*t31 + t14*t32 + t0*t26*t3
+    t35 = 32.18*w
+    t36 = t11*t35
+    t37 = cth*p_n3
+    t38 = t2*t37
+    t39 = t38 + p_n1*t11 + p_n2*t12
+    t40 = -t11
+    t41 = p_n1*t8 + p_n2*t14 + t37*t6
+    t42 = t36 + t39*t8 + t40*t41 - 20.62*t8*v
+    t43 = 20.62*v
+    t44 = -t29*t43 + 19.86*t11*u
+    t45 = 19.86*u
+    t46 = t45*t8
+    t47 = -t46 + t29*t35
+    t48 = p_n3*t5
+    t49 = cth*t3
+    t50 = -t48 + p_n1*t29 + p_n2*t49
+    t51 = t5*t50
+    t52 = cth*t41
+    t53 = cth*t39
+    t54 = t10*t53 + t52*t7 - t0*t51
+    t55 = cth*t50
+    t56 = t3*t55
+    t57 = t13*t41
+    t58 = -t12
+    t59 = t39*t58
+    t60 = -t30*t49 + t12*t15*t27 + t14*t16*t28
+    t61 = t12*t35
+    t62 = t61 + t14*t39 + t41*t58 - 20.62*t14*v
+    t63 = -t43*t49 + 19.86*t12*u
+    t64 = t14*t45
+    t65 = -t64 + t35*t49
+    t66 = t4*t53 + t52*t9 - t3*t51
+    t67 = t0*t55 + t11*t39 + t41*t8
+    t68 = t5*t5
+    t69 = t2*t2
+    t70 = t6*t6
+    t71 = 19.86*t1
+    t72 = t2*t71 + t43*t5
+    t73 = -t35*t5 - t6*t71
+    t74 = t16*t43 - t15*t35
+    t75 = t15*t73 + t16*t72 - t5*t74
+    t76 = t74 + t15*t41 - t16*t39
+    t77 = t5*t6
+    t78 = t2*t5
+    t79 = t55 + t39*t78 + t41*t77
+    t80 = 1.19*np.abs(p_)
+    t81 = p_n4*t5
+    t82 = p_n6*t20 + t20*t81 - p_n5*t2
+    t83 = p_n5*t6 + p_n6*t18 + t18*t81
+    t84 = t2*t83
+    t85 = t6*t82
+    t86 = 0.365*q
+    t87 = 0.592*r
+    t88 = t2*t86 + t6*t87
+    t89 = t88 - t84 - t85
+    t90 = t5*t80
+    t91 = 0.365*cth*t22
+    t92 = 0.592*cth*t23
+    t93 = t15*t82
+    t94 = t16*t83
+    t95 = cth*p_n1
+    t96 = cth*p_n2
+    t97 = 1.0/t25
+    t98 = p_n6*t97
+    t99 = p_n4*(t68*t97 + 1.0)
+    t100 = 0.449*p_
+    t101 = 1.5*np.abs(r)
+    t102 = t100*t6 - t101*t2
+    t103 = 0.47*np.abs(q) + 0.8
+    t104 = t100*t2 + t103*t6
+    t105 = cth*p_n4 + t5*t84 + t5*t85
+    t106 = -t2*t43 - t35*t6
+    t107 = t90 + t92 - t91
+    t108 = t100*t15 + t101*t16 + t5*t86
+    t109 = -t100*t16 - t5*t87 + cth*t103*t2
     out = np.zeros((n, 12))
     out[:, 0] = x_dot
     out[:, 1] = y_dot
@@ -3904,12 +3930,12 @@ def f_inertial(eta, p, tau):
     out[:, 3] = phi_dot
     out[:, 4] = theta_dot
     out[:, 5] = psi_dot
-    out[:, 6] = phi_dot*t50 + t16*tau2 + t18*tau3 - psi_dot*(t61 - t62 - t64 + t29*t55 + t30*t52 - t0*(-t48 + t18*t51)) - t45*z_dot - t46*y_dot - theta_dot*(-t59 + t10*t55 - t52*t7) - x_dot*(t39*t2*t2 + t40*t16*t16 + t41*t18*t18) + cth*t2*tau1
-    out[:, 7] = phi_dot*t67 + t13*tau2 + t20*tau3 - psi_dot*(-t72 - t0*(-t66 + t20*t51) + cth*t10*t68 + cth*t7*t70) - t46*x_dot - t65*z_dot - theta_dot*(-t71 + t10*t70 - t68*t7) - y_dot*(t39*t4*t4 + t40*t13*t13 + t41*t20*t20) + cth*t4*tau1
-    out[:, 8] = -phi_dot*t80 - psi_dot*t79 - t0*tau1 - t45*x_dot - t65*y_dot - theta_dot*(t81 + t10*t77 - t7*t76) - z_dot*(t37*t73 + t38*t40*t74 + t38*t41*t75) + cth*t10*tau3 + cth*t7*tau2 + 0.982
-    out[:, 9] = tau4 - 1.31588*t29 + r*t26 + t80*z_dot - phi_dot*t82 - psi_dot*(t89 + t91 - t87 - t88 - t90) - q*t28 - t21*v - t50*x_dot - t67*y_dot - t86*theta_dot - w*(-t9 + p_n1*t49 + p_n2*t63)
-    out[:, 10] = -1.31588*t27 + phi_dot*t86 + t10*tau5 - psi_dot*(-t102 + t0*t85 + cth*t10*t99 + cth*t101*t7) - q*(t24*t95 + t7*t96) - r*(t10*t96 + t27*t95) - t7*tau6 - theta_dot*(t10*t101 - t7*t99) - u*(-t8 - p_n1*t0*t2 - p_n2*t0*t4) - v*(t12*t93 + t15*t92 - t1*t7) - w*(t11*t92 + t14*t93 - t1*t10) - x_dot*(t59 + t10*t54 + t103*t3 + t16*t53*t7) - y_dot*(t71 + t10*t69 + t103*t5 + t13*t53*t7) - z_dot*(-t81 - t0*t103 + 19.86*cth*t74*u + 19.86*cth*t75*u)
-    out[:, 11] = -phi_dot*(t90 - t104 - t91) - psi_dot*(t0*t104 + t105*t30 + t106*t29) - t0*tau4 - t79*z_dot - theta_dot*(t102 + t10*t106 - t105*t7) - u*(-p_n1*t5 + cth*p_n2*t2) - v*(p_n1*t63 + p_n2*t16) - w*(p_n1*t19 + p_n2*t18) - x_dot*(t62 + t64 - t61 + t16*t77 + t18*t76 + t3*t78) - y_dot*(t72 + t13*t77 + t20*t76 + t5*t78) + cth*t10*tau6 + cth*t7*tau5
+    out[:, 6] = phi_dot*t42 + t11*tau2 + t8*tau3 - psi_dot*(t56 - t57 - t59 + t15*t47 + t16*t44 - t5*(-t36 + t43*t8)) - t33*z_dot - t34*y_dot - theta_dot*(-t54 + t47*t6 - t2*t44) - x_dot*(t26*t0*t0 + t27*t11*t11 + t28*t8*t8) + cth*t0*tau1
+    out[:, 7] = phi_dot*t62 + t12*tau2 + t14*tau3 - psi_dot*(-t67 - t5*(-t61 + t14*t43) + cth*t2*t65 + cth*t6*t63) - t34*x_dot - t60*z_dot - theta_dot*(-t66 + t6*t65 - t2*t63) - y_dot*(t26*t3*t3 + t27*t12*t12 + t28*t14*t14) + cth*t3*tau1
+    out[:, 8] = -phi_dot*t76 - psi_dot*t75 - t33*x_dot - t5*tau1 - t60*y_dot - theta_dot*(t79 + t6*t73 - t2*t72) - z_dot*(t24*t68 + t25*t27*t69 + t25*t28*t70) + cth*t2*tau2 + cth*t6*tau3 + 0.982
+    out[:, 9] = tau4 - 1.31588*t15 + r*t83 + t76*z_dot - phi_dot*t80 - psi_dot*(t92 + t94 - t90 - t91 - t93) - q*t82 - t41*v - t42*x_dot - t62*y_dot - t89*theta_dot - w*(-t38 + p_n1*t40 + p_n2*t58)
+    out[:, 10] = -1.31588*t77 + phi_dot*t89 + t6*tau5 - psi_dot*(-t105 + t5*t88 + cth*t102*t6 + cth*t104*t2) - q*(t2*t99 + t78*t98) - r*(t6*t99 + t77*t98) - t2*tau6 - theta_dot*(t104*t6 - t102*t2) - u*(-t37 - p_n1*t0*t5 - p_n2*t3*t5) - v*(t10*t95 + t4*t96 - t2*t48) - w*(t7*t95 + t9*t96 - t48*t6) - x_dot*(t54 + t106*t29 + t46*t6 + t11*t2*t45) - y_dot*(t66 + t106*t49 + t6*t64 + t12*t2*t45) - z_dot*(-t79 - t106*t5 + 19.86*cth*t69*u + 19.86*cth*t70*u)
+    out[:, 11] = -phi_dot*(t93 - t107 - t94) - psi_dot*(t107*t5 + t108*t16 + t109*t15) - t5*tau4 - t75*z_dot - theta_dot*(t105 + t109*t6 - t108*t2) - u*(-p_n1*t49 + cth*p_n2*t0) - v*(p_n1*t58 + p_n2*t11) - w*(p_n1*t13 + p_n2*t8) - x_dot*(t57 + t59 - t56 + t11*t73 + t29*t74 + t72*t8) - y_dot*(t67 + t12*t73 + t14*t72 + t49*t74) + cth*t2*tau5 + cth*t6*tau6
     _check_result("f_inertial", out)
     return out if batched else out[0]
 

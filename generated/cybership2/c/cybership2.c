@@ -10,6 +10,8 @@
 
 #include <math.h>
 #include <stddef.h>
+#include <stdint.h>
+#include <string.h>
 
 static void cybership2_zero_(double *out, size_t n)
 {
@@ -36,6 +38,101 @@ static int cybership2_finite_(const double *x, size_t n)
         }
     }
     return 1;
+}
+/*
+ * Double-word arithmetic (docs/codegen.md, "Extended precision"): a value is the unevaluated sum hi + lo
+ * of two doubles, about twice the working precision. The functions of (eta, p) and (eta, p_b) evaluate
+ * p_b = J^T p and nu = M^-1 p_b with it and round both once; the rest of each function is plain double.
+ * Products are split by masking the low bits of the significand (no multiplication, so a fused
+ * multiply-add cannot change the split, and nothing overflows in it).
+ */
+typedef struct {
+    double hi;
+    double lo;
+} cybership2_dw_t;
+
+static cybership2_dw_t cybership2_dw_(const double hi, const double lo)
+{
+    cybership2_dw_t r;
+    r.hi = hi;
+    r.lo = lo;
+    return r;
+}
+
+/* a + b exactly, as s + e (Knuth's TwoSum) */
+static cybership2_dw_t cybership2_dw_two_sum_(const double a, const double b)
+{
+    const double s = a + b;
+    const double z = s - a;
+    return cybership2_dw_(s, (a - (s - z)) + (b - z));
+}
+
+/* a + b as s + e, for |a| >= |b| or a = 0 (Dekker's FastTwoSum): the renormalisation */
+static cybership2_dw_t cybership2_dw_fast_(const double a, const double b)
+{
+    const double s = a + b;
+    return cybership2_dw_(s, b - (s - a));
+}
+
+/* a with the low 27 bits of its significand cleared: at most 26 significant bits */
+static double cybership2_dw_high_(double a)
+{
+    uint64_t bits;
+    memcpy(&bits, &a, sizeof bits);
+    bits &= UINT64_C(0xFFFFFFFFF8000000);
+    memcpy(&a, &bits, sizeof bits);
+    return a;
+}
+
+/* a b as p + e, e within 2^-104 |a b| of the exact error (Dekker's TwoProduct) */
+static cybership2_dw_t cybership2_dw_two_prod_(const double a, const double b)
+{
+    const double a1 = cybership2_dw_high_(a);
+    const double a2 = a - a1;
+    const double b1 = cybership2_dw_high_(b);
+    const double b2 = b - b1;
+    const double p = a * b;
+    return cybership2_dw_(p, (((a1 * b1 - p) + a1 * b2) + a2 * b1) + a2 * b2);
+}
+
+static cybership2_dw_t cybership2_dw_add_(const cybership2_dw_t a, const cybership2_dw_t b)
+{
+    const cybership2_dw_t s = cybership2_dw_two_sum_(a.hi, b.hi);
+    return cybership2_dw_fast_(s.hi, s.lo + (a.lo + b.lo));
+}
+
+static cybership2_dw_t cybership2_dw_mul_(const cybership2_dw_t a, const cybership2_dw_t b)
+{
+    const cybership2_dw_t p = cybership2_dw_two_prod_(a.hi, b.hi);
+    return cybership2_dw_fast_(p.hi, p.lo + (a.hi * b.lo + a.lo * b.hi));
+}
+
+/* M^-1 as hi + lo, row-major */
+static const double cybership2_DW_MINV_[9][2] = {
+    { 0.03875968992248062, 5.378987522408704e-19 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.029970871937276104, -2.56902784163238e-19 },
+    { -0.011888446729934502, 7.478733595442009e-19 },
+    { 0.0, 0.0 },
+    { -0.011888446729934502, 7.478733595442009e-19 },
+    { 0.3670346177126289, 1.7824103375875e-17 }
+};
+
+/* nu = M^-1 p_b, rounded once (a zero entry adds an exact zero) */
+static void cybership2_dw_minv_(const cybership2_dw_t pb[3], double nu[3])
+{
+    int i;
+    int j;
+    for (i = 0; i < 3; ++i) {
+        cybership2_dw_t acc = cybership2_dw_(0.0, 0.0);
+        for (j = 0; j < 3; ++j) {
+            const int k = i * 3 + j;
+            acc = cybership2_dw_add_(acc, cybership2_dw_mul_(cybership2_dw_(cybership2_DW_MINV_[k][0], cybership2_DW_MINV_[k][1]), pb[j]));
+        }
+        nu[i] = acc.hi + acc.lo;
+    }
 }
 
 int cybership2_J(const double eta[3], double out[9])
@@ -209,27 +306,29 @@ int cybership2_f_body(const double eta[3], const double p_b[3], const double tau
         return CYBERSHIP2_ERR_NONFINITE;
     }
     {
-        const double p_b1 = p_b[0];
-        const double t0 = 0.03875968992248062*p_b1;
-        const double p_b2 = p_b[1];
-        const double p_b3 = p_b[2];
-        const double t1 = -0.011888446729934502*p_b3 + 0.029970871937276104*p_b2;
-        const double t2 = -0.011888446729934502*p_b2 + 0.3670346177126289*p_b3;
+        const cybership2_dw_t pb_dw[3] = { { p_b[0], 0.0 }, { p_b[1], 0.0 }, { p_b[2], 0.0 } };
+        double nu_dw[3];
+        cybership2_dw_minv_(pb_dw, nu_dw);
+        const double u = nu_dw[0];
+        const double v = nu_dw[1];
+        const double r = nu_dw[2];
         const double psi = eta[2];
-        const double t3 = cos(psi);
-        const double t4 = sin(psi);
-        const double t5 = fabs(t2);
-        const double t6 = fabs(t1);
+        const double t0 = cos(psi);
+        const double t1 = sin(psi);
+        const double t2 = fabs(r);
+        const double t3 = fabs(v);
         double res[6];
-        res[0] = t0*t3 - t1*t4;
-        res[1] = t0*t4 + t1*t3;
-        res[2] = t2;
+        res[0] = t0*u - t1*v;
+        res[1] = t0*v + t1*u;
+        res[2] = r;
+        const double p_b2 = p_b[1];
         const double tau1 = tau[0];
-        res[3] = tau1 + p_b2*t2 - t0*(1.32742*fabs(t0) + 5.86643*t0*t0 + 0.72253);
+        res[3] = tau1 + p_b2*r - u*(1.32742*fabs(u) + 5.86643*u*u + 0.72253);
+        const double p_b1 = p_b[0];
         const double tau2 = tau[1];
-        res[4] = tau2 - t1*(0.805*t5 + 36.47287*t6 + 0.88965) - t2*(p_b1 + 3.45*t5 + 0.845*t6 + 7.25);
+        res[4] = tau2 - r*(p_b1 + 3.45*t2 + 0.845*t3 + 7.25) - v*(0.805*t2 + 36.47287*t3 + 0.88965);
         const double tau3 = tau[2];
-        res[5] = tau3 - p_b2*t0 - t1*(-p_b1 - 3.95645*t6 - 0.13*t5 - 0.0313) - t2*(0.08*t6 + 0.75*t5 + 1.9);
+        res[5] = tau3 - p_b2*u - r*(0.08*t3 + 0.75*t2 + 1.9) - v*(-p_b1 - 3.95645*t3 - 0.13*t2 - 0.0313);
         if (!cybership2_finite_(res, 6u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             cybership2_zero_(out, 6u);

@@ -10,6 +10,8 @@
 
 #include <math.h>
 #include <stddef.h>
+#include <stdint.h>
+#include <string.h>
 
 static void open_frame_uuv_zero_(double *out, size_t n)
 {
@@ -36,6 +38,101 @@ static int open_frame_uuv_finite_(const double *x, size_t n)
         }
     }
     return 1;
+}
+/*
+ * Double-word arithmetic (docs/codegen.md, "Extended precision"): a value is the unevaluated sum hi + lo
+ * of two doubles, about twice the working precision. The functions of (eta, p) and (eta, p_b) evaluate
+ * p_b = J^T p and nu = M^-1 p_b with it and round both once; the rest of each function is plain double.
+ * Products are split by masking the low bits of the significand (no multiplication, so a fused
+ * multiply-add cannot change the split, and nothing overflows in it).
+ */
+typedef struct {
+    double hi;
+    double lo;
+} open_frame_uuv_dw_t;
+
+static open_frame_uuv_dw_t open_frame_uuv_dw_(const double hi, const double lo)
+{
+    open_frame_uuv_dw_t r;
+    r.hi = hi;
+    r.lo = lo;
+    return r;
+}
+
+/* a + b exactly, as s + e (Knuth's TwoSum) */
+static open_frame_uuv_dw_t open_frame_uuv_dw_two_sum_(const double a, const double b)
+{
+    const double s = a + b;
+    const double z = s - a;
+    return open_frame_uuv_dw_(s, (a - (s - z)) + (b - z));
+}
+
+/* a + b as s + e, for |a| >= |b| or a = 0 (Dekker's FastTwoSum): the renormalisation */
+static open_frame_uuv_dw_t open_frame_uuv_dw_fast_(const double a, const double b)
+{
+    const double s = a + b;
+    return open_frame_uuv_dw_(s, b - (s - a));
+}
+
+/* a with the low 27 bits of its significand cleared: at most 26 significant bits */
+static double open_frame_uuv_dw_high_(double a)
+{
+    uint64_t bits;
+    memcpy(&bits, &a, sizeof bits);
+    bits &= UINT64_C(0xFFFFFFFFF8000000);
+    memcpy(&a, &bits, sizeof bits);
+    return a;
+}
+
+/* a b as p + e, e within 2^-104 |a b| of the exact error (Dekker's TwoProduct) */
+static open_frame_uuv_dw_t open_frame_uuv_dw_two_prod_(const double a, const double b)
+{
+    const double a1 = open_frame_uuv_dw_high_(a);
+    const double a2 = a - a1;
+    const double b1 = open_frame_uuv_dw_high_(b);
+    const double b2 = b - b1;
+    const double p = a * b;
+    return open_frame_uuv_dw_(p, (((a1 * b1 - p) + a1 * b2) + a2 * b1) + a2 * b2);
+}
+
+static open_frame_uuv_dw_t open_frame_uuv_dw_add_(const open_frame_uuv_dw_t a, const open_frame_uuv_dw_t b)
+{
+    const open_frame_uuv_dw_t s = open_frame_uuv_dw_two_sum_(a.hi, b.hi);
+    return open_frame_uuv_dw_fast_(s.hi, s.lo + (a.lo + b.lo));
+}
+
+static open_frame_uuv_dw_t open_frame_uuv_dw_mul_(const open_frame_uuv_dw_t a, const open_frame_uuv_dw_t b)
+{
+    const open_frame_uuv_dw_t p = open_frame_uuv_dw_two_prod_(a.hi, b.hi);
+    return open_frame_uuv_dw_fast_(p.hi, p.lo + (a.hi * b.lo + a.lo * b.hi));
+}
+
+/* M^-1 as hi + lo, row-major */
+static const double open_frame_uuv_DW_MINV_[9][2] = {
+    { 0.0034482758620689655, 4.7854440716601574e-20 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.002596993782954277, 1.0583492364452819e-19 },
+    { -0.0009837097662705595, -1.380529719903633e-20 },
+    { 0.0, 0.0 },
+    { -0.0009837097662705595, -1.380529719903633e-20 },
+    { 0.00794837491146612, 3.3706085324519846e-19 }
+};
+
+/* nu = M^-1 p_b, rounded once (a zero entry adds an exact zero) */
+static void open_frame_uuv_dw_minv_(const open_frame_uuv_dw_t pb[3], double nu[3])
+{
+    int i;
+    int j;
+    for (i = 0; i < 3; ++i) {
+        open_frame_uuv_dw_t acc = open_frame_uuv_dw_(0.0, 0.0);
+        for (j = 0; j < 3; ++j) {
+            const int k = i * 3 + j;
+            acc = open_frame_uuv_dw_add_(acc, open_frame_uuv_dw_mul_(open_frame_uuv_dw_(open_frame_uuv_DW_MINV_[k][0], open_frame_uuv_DW_MINV_[k][1]), pb[j]));
+        }
+        nu[i] = acc.hi + acc.lo;
+    }
 }
 
 int open_frame_uuv_J(const double eta[3], double out[9])
@@ -211,25 +308,27 @@ int open_frame_uuv_f_body(const double eta[3], const double p_b[3], const double
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
     {
-        const double p_b1 = p_b[0];
-        const double t0 = 0.0034482758620689655*p_b1;
-        const double p_b2 = p_b[1];
-        const double p_b3 = p_b[2];
-        const double t1 = -0.0009837097662705595*p_b3 + 0.002596993782954277*p_b2;
-        const double t2 = -0.0009837097662705595*p_b2 + 0.00794837491146612*p_b3;
+        const open_frame_uuv_dw_t pb_dw[3] = { { p_b[0], 0.0 }, { p_b[1], 0.0 }, { p_b[2], 0.0 } };
+        double nu_dw[3];
+        open_frame_uuv_dw_minv_(pb_dw, nu_dw);
+        const double u = nu_dw[0];
+        const double v = nu_dw[1];
+        const double r = nu_dw[2];
         const double psi = eta[2];
-        const double t3 = cos(psi);
-        const double t4 = sin(psi);
+        const double t0 = cos(psi);
+        const double t1 = sin(psi);
         double res[6];
-        res[0] = t0*t3 - t1*t4;
-        res[1] = t0*t4 + t1*t3;
-        res[2] = t2;
+        res[0] = t0*u - t1*v;
+        res[1] = t0*v + t1*u;
+        res[2] = r;
+        const double p_b2 = p_b[1];
         const double tau1 = tau[0];
-        res[3] = tau1 + p_b2*t2 - t0*(268.0*fabs(t1) + 95.0);
+        res[3] = tau1 + p_b2*r - u*(268.0*fabs(v) + 95.0);
+        const double p_b1 = p_b[0];
         const double tau2 = tau[1];
-        res[4] = tau2 - p_b1*t2 - t1*(164.0*fabs(t0) + 613.0);
+        res[4] = tau2 - p_b1*r - v*(164.0*fabs(u) + 613.0);
         const double tau3 = tau[2];
-        res[5] = tau3 - 0.8345793657039428*p_b3 + 0.10328952545840875*p_b2 + p_b1*t1 - p_b2*t0;
+        res[5] = tau3 - 105.0*r + p_b1*v - p_b2*u;
         if (!open_frame_uuv_finite_(res, 6u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             open_frame_uuv_zero_(out, 6u);

@@ -10,6 +10,8 @@
 
 #include <math.h>
 #include <stddef.h>
+#include <stdint.h>
+#include <string.h>
 
 static void open_frame_uuv_f32_zero_(float *out, size_t n)
 {
@@ -36,6 +38,101 @@ static int open_frame_uuv_f32_finite_(const float *x, size_t n)
         }
     }
     return 1;
+}
+/*
+ * Double-word arithmetic (docs/codegen.md, "Extended precision"): a value is the unevaluated sum hi + lo
+ * of two floats, about twice the working precision. The functions of (eta, p) and (eta, p_b) evaluate
+ * p_b = J^T p and nu = M^-1 p_b with it and round both once; the rest of each function is plain float.
+ * Products are split by masking the low bits of the significand (no multiplication, so a fused
+ * multiply-add cannot change the split, and nothing overflows in it).
+ */
+typedef struct {
+    float hi;
+    float lo;
+} open_frame_uuv_f32_dw_t;
+
+static open_frame_uuv_f32_dw_t open_frame_uuv_f32_dw_(const float hi, const float lo)
+{
+    open_frame_uuv_f32_dw_t r;
+    r.hi = hi;
+    r.lo = lo;
+    return r;
+}
+
+/* a + b exactly, as s + e (Knuth's TwoSum) */
+static open_frame_uuv_f32_dw_t open_frame_uuv_f32_dw_two_sum_(const float a, const float b)
+{
+    const float s = a + b;
+    const float z = s - a;
+    return open_frame_uuv_f32_dw_(s, (a - (s - z)) + (b - z));
+}
+
+/* a + b as s + e, for |a| >= |b| or a = 0 (Dekker's FastTwoSum): the renormalisation */
+static open_frame_uuv_f32_dw_t open_frame_uuv_f32_dw_fast_(const float a, const float b)
+{
+    const float s = a + b;
+    return open_frame_uuv_f32_dw_(s, b - (s - a));
+}
+
+/* a with the low 12 bits of its significand cleared: at most 12 significant bits */
+static float open_frame_uuv_f32_dw_high_(float a)
+{
+    uint32_t bits;
+    memcpy(&bits, &a, sizeof bits);
+    bits &= UINT32_C(0xFFFFF000);
+    memcpy(&a, &bits, sizeof bits);
+    return a;
+}
+
+/* a b as p + e, e within 2^-46 |a b| of the exact error (Dekker's TwoProduct) */
+static open_frame_uuv_f32_dw_t open_frame_uuv_f32_dw_two_prod_(const float a, const float b)
+{
+    const float a1 = open_frame_uuv_f32_dw_high_(a);
+    const float a2 = a - a1;
+    const float b1 = open_frame_uuv_f32_dw_high_(b);
+    const float b2 = b - b1;
+    const float p = a * b;
+    return open_frame_uuv_f32_dw_(p, (((a1 * b1 - p) + a1 * b2) + a2 * b1) + a2 * b2);
+}
+
+static open_frame_uuv_f32_dw_t open_frame_uuv_f32_dw_add_(const open_frame_uuv_f32_dw_t a, const open_frame_uuv_f32_dw_t b)
+{
+    const open_frame_uuv_f32_dw_t s = open_frame_uuv_f32_dw_two_sum_(a.hi, b.hi);
+    return open_frame_uuv_f32_dw_fast_(s.hi, s.lo + (a.lo + b.lo));
+}
+
+static open_frame_uuv_f32_dw_t open_frame_uuv_f32_dw_mul_(const open_frame_uuv_f32_dw_t a, const open_frame_uuv_f32_dw_t b)
+{
+    const open_frame_uuv_f32_dw_t p = open_frame_uuv_f32_dw_two_prod_(a.hi, b.hi);
+    return open_frame_uuv_f32_dw_fast_(p.hi, p.lo + (a.hi * b.lo + a.lo * b.hi));
+}
+
+/* M^-1 as hi + lo, row-major */
+static const float open_frame_uuv_f32_DW_MINV_[9][2] = {
+    { 0.0034482758f, 1.2845829e-11f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.0025969937f, 8.5147084e-11f },
+    { -0.0009837098f, 5.2413004e-11f },
+    { 0.0f, 0.0f },
+    { -0.0009837098f, 5.2413004e-11f },
+    { 0.007948375f, -3.955574e-10f }
+};
+
+/* nu = M^-1 p_b, rounded once (a zero entry adds an exact zero) */
+static void open_frame_uuv_f32_dw_minv_(const open_frame_uuv_f32_dw_t pb[3], float nu[3])
+{
+    int i;
+    int j;
+    for (i = 0; i < 3; ++i) {
+        open_frame_uuv_f32_dw_t acc = open_frame_uuv_f32_dw_(0.0f, 0.0f);
+        for (j = 0; j < 3; ++j) {
+            const int k = i * 3 + j;
+            acc = open_frame_uuv_f32_dw_add_(acc, open_frame_uuv_f32_dw_mul_(open_frame_uuv_f32_dw_(open_frame_uuv_f32_DW_MINV_[k][0], open_frame_uuv_f32_DW_MINV_[k][1]), pb[j]));
+        }
+        nu[i] = acc.hi + acc.lo;
+    }
 }
 
 int open_frame_uuv_f32_J(const float eta[3], float out[9])
@@ -211,25 +308,27 @@ int open_frame_uuv_f32_f_body(const float eta[3], const float p_b[3], const floa
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
     {
-        const float p_b1 = p_b[0];
-        const float t0 = 0.0034482758f*p_b1;
-        const float p_b2 = p_b[1];
-        const float p_b3 = p_b[2];
-        const float t1 = -0.0009837098f*p_b3 + 0.0025969937f*p_b2;
-        const float t2 = -0.0009837098f*p_b2 + 0.007948375f*p_b3;
+        const open_frame_uuv_f32_dw_t pb_dw[3] = { { p_b[0], 0.0f }, { p_b[1], 0.0f }, { p_b[2], 0.0f } };
+        float nu_dw[3];
+        open_frame_uuv_f32_dw_minv_(pb_dw, nu_dw);
+        const float u = nu_dw[0];
+        const float v = nu_dw[1];
+        const float r = nu_dw[2];
         const float psi = eta[2];
-        const float t3 = cosf(psi);
-        const float t4 = sinf(psi);
+        const float t0 = cosf(psi);
+        const float t1 = sinf(psi);
         float res[6];
-        res[0] = t0*t3 - t1*t4;
-        res[1] = t0*t4 + t1*t3;
-        res[2] = t2;
+        res[0] = t0*u - t1*v;
+        res[1] = t0*v + t1*u;
+        res[2] = r;
+        const float p_b2 = p_b[1];
         const float tau1 = tau[0];
-        res[3] = tau1 + p_b2*t2 - t0*(268.0f*fabsf(t1) + 95.0f);
+        res[3] = tau1 + p_b2*r - u*(268.0f*fabsf(v) + 95.0f);
+        const float p_b1 = p_b[0];
         const float tau2 = tau[1];
-        res[4] = tau2 - p_b1*t2 - t1*(164.0f*fabsf(t0) + 613.0f);
+        res[4] = tau2 - p_b1*r - v*(164.0f*fabsf(u) + 613.0f);
         const float tau3 = tau[2];
-        res[5] = tau3 - 0.83457935f*p_b3 + 0.10328952f*p_b2 + p_b1*t1 - p_b2*t0;
+        res[5] = tau3 - 105.0f*r + p_b1*v - p_b2*u;
         if (!open_frame_uuv_f32_finite_(res, 6u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             open_frame_uuv_f32_zero_(out, 6u);

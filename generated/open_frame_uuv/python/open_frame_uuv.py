@@ -163,6 +163,154 @@ def _check_result(fn, out):
         raise ValueError(f"{fn}: a result element is not finite (overflow for huge finite inputs)")
 
 
+# ------------------------------------------------------------------ double-word arithmetic
+# docs/codegen.md, "Extended precision": the functions of (eta, p) and (eta, p_b) evaluate p_b = J^T p and
+# nu = M^-1 p_b on pairs (hi, lo) of float64 arrays, about twice the precision, and round both once. Products
+# are split by masking the low 27 bits of the significand (Dekker's TwoProduct); sums by Knuth's TwoSum.
+
+_DW_MASK = np.uint64(0xFFFFFFFFF8000000)
+_DW_SIN = (
+    (1.0, 0.0),
+    (-0.16666666666666666, -9.25185853854297e-18),
+    (0.008333333333333333, 1.1564823173178714e-19),
+    (-0.0001984126984126984, -1.7209558293420705e-22),
+    (2.7557319223985893e-06, -1.858393274046472e-22),
+    (-2.505210838544172e-08, 1.448814070935912e-24),
+    (1.6059043836821613e-10, 1.2585294588752098e-26),
+    (-7.647163731819816e-13, -7.03872877733453e-30),
+    (2.8114572543455206e-15, 1.6508842730861433e-31),
+    (-8.22063524662433e-18, -2.2141894119604265e-34),
+    (1.9572941063391263e-20, -1.3643503830087908e-36),
+    (-3.868170170630684e-23, 8.843177655482344e-40),
+    (6.446950284384474e-26, -1.9330404233703465e-42),
+    (-9.183689863795546e-29, -1.4303150396787322e-45),
+)
+_DW_COS = (
+    (1.0, 0.0),
+    (-0.5, 0.0),
+    (0.041666666666666664, 2.3129646346357427e-18),
+    (-0.001388888888888889, 5.300543954373577e-20),
+    (2.48015873015873e-05, 2.1511947866775882e-23),
+    (-2.755731922398589e-07, -2.3767714622250297e-23),
+    (2.08767569878681e-09, -1.20734505911326e-25),
+    (-1.1470745597729725e-11, -2.0655512752830745e-28),
+    (4.779477332387385e-14, 4.399205485834081e-31),
+    (-1.5619206968586225e-16, -1.1910679660273754e-32),
+    (4.110317623312165e-19, 1.4412973378659527e-36),
+    (-8.896791392450574e-22, 7.911402614872376e-38),
+    (1.6117375710961184e-24, -3.6846573564509766e-41),
+    (-2.4795962632247976e-27, 1.2953730964765229e-43),
+)
+_DW_MINV = (
+    ((0.0034482758620689655, 4.7854440716601574e-20), (0.0, 0.0), (0.0, 0.0)),
+    ((0.0, 0.0), (0.002596993782954277, 1.0583492364452819e-19), (-0.0009837097662705595, -1.380529719903633e-20)),
+    ((0.0, 0.0), (-0.0009837097662705595, -1.380529719903633e-20), (0.00794837491146612, 3.3706085324519846e-19)),
+)
+
+
+def _dw_high(a):
+    return (np.ascontiguousarray(a, dtype=np.float64).view(np.uint64) & _DW_MASK).view(np.float64)
+
+
+def _dw_two_sum(a, b):
+    s = a + b
+    z = s - a
+    return s, (a - (s - z)) + (b - z)
+
+
+def _dw_fast(a, b):
+    s = a + b
+    return s, b - (s - a)
+
+
+def _dw_two_prod(a, b):
+    a1 = _dw_high(a)
+    b1 = _dw_high(b)
+    a2 = a - a1
+    b2 = b - b1
+    p = a * b
+    return p, (((a1 * b1 - p) + a1 * b2) + a2 * b1) + a2 * b2
+
+
+def _dw_add(a, b):
+    s, e = _dw_two_sum(a[0], b[0])
+    return _dw_fast(s, e + (a[1] + b[1]))
+
+
+def _dw_mul(a, b):
+    p, e = _dw_two_prod(a[0], b[0])
+    return _dw_fast(p, e + (a[0] * b[1] + a[1] * b[0]))
+
+
+def _dw_neg(a):
+    return -a[0], -a[1]
+
+
+def _dw_div(a, b):
+    q1 = a[0] / b[0]
+    r = _dw_add(a, _dw_neg(_dw_mul((q1, np.zeros_like(q1)), b)))
+    return _dw_fast(q1, r[0] / b[0])
+
+
+def _dw_const(c, like):
+    return np.full_like(like, c[0]), np.full_like(like, c[1])
+
+
+def _dw_series(c, z):
+    acc = _dw_const(c[-1], z[0])
+    for k in range(len(c) - 2, -1, -1):
+        acc = _dw_add(_dw_mul(acc, z), _dw_const(c[k], z[0]))
+    return acc
+
+
+def _dw_sincos(x):
+    """sin x and cos x as pairs (templates/c/double_word.c.j2 does the same): x = k pi/2 + r, the Taylor
+    series of sin r / r and cos r in r^2, the quadrant of k; above |x| = 1647097.0 the float64 values."""
+    k = np.floor(x * 0.6366197723675814 + 0.5)
+    zero = np.zeros_like(x)
+    r = _dw_add((x - k * 1.5707963267341256, zero), _dw_neg(_dw_two_prod(k, np.full_like(x, 6.077100506506192e-11))))
+    r = _dw_add(r, (-k * 3.5215598651832e-27, zero))
+    z = _dw_mul(r, r)
+    sr = _dw_mul(r, _dw_series(_DW_SIN, z))
+    cr = _dw_series(_DW_COS, z)
+    q = k - 4.0 * np.floor(0.25 * k)
+    odd = (q == 1.0) | (q == 3.0)
+    s_sign = np.where(q >= 2.0, -1.0, 1.0)
+    c_sign = np.where((q == 1.0) | (q == 2.0), -1.0, 1.0)
+    big = ~(np.abs(x) <= 1647097.0)
+    parts = ((np.sin(x), np.cos(x), cr[0], sr[0]), (zero, zero, cr[1], sr[1]))  # hi, lo
+    sin_x = tuple(np.where(big, libm_s, s_sign * np.where(odd, cv, sv)) for libm_s, _, cv, sv in parts)
+    cos_x = tuple(np.where(big, libm_c, c_sign * np.where(odd, sv, cv)) for _, libm_c, cv, sv in parts)
+    return sin_x, cos_x
+
+
+def _dw_rotate(c, s, a, b):
+    """(c a + s b, c b - s a)"""
+    return _dw_add(_dw_mul(c, a), _dw_mul(s, b)), _dw_add(_dw_mul(c, b), _dw_neg(_dw_mul(s, a)))
+
+
+def _dw_block(angles, p):
+    """p_b = J^T p (codegen/extended.py jt_p; p_b = p when ``angles`` is None) and nu = M^-1 p_b: the lists
+    (p_b rounded, nu rounded) of float64 arrays."""
+    pb = [(np.asarray(q, dtype=np.float64), np.zeros_like(q, dtype=np.float64)) for q in p]
+    if angles is not None:
+        s, c = _dw_sincos(np.asarray(angles[0], dtype=np.float64))
+        pb[0], pb[1] = _dw_rotate(c, s, pb[0], pb[1])
+    nu = []
+    for row in _DW_MINV:
+        acc = (np.zeros_like(pb[0][0]), np.zeros_like(pb[0][0]))
+        for m, q in zip(row, pb):  # a zero entry adds an exact zero
+            acc = _dw_add(acc, _dw_mul(_dw_const(m, q[0]), q))
+        nu.append(acc[0] + acc[1])
+    return [h for h, _ in pb], nu
+
+
+def _dw_block_point(angles, p):
+    """:func:`_dw_block` on one point of floats: the same values as floats."""
+    pb, nu = _dw_block(None if angles is None else [np.array([a]) for a in angles], [np.array([q]) for q in p])
+    return [float(v[0]) for v in pb], [float(v[0]) for v in nu]
+
+
 def J(eta):
     """kinematic transformation J(eta), eta_dot = J nu.
 
@@ -992,7 +1140,7 @@ def L(eta, p):
     Returns:
         array of shape (3, 3) (batch axis first for a batch); {n} coordinates eta.
 
-    Cost after CSE: 20 add/sub, 35 mul, 0 div, 4 calls.
+    Cost after CSE: 911 add/sub, 327 mul, 0 div, 7 calls.
     """
     point = _point(
         [(eta, 3), (p, 3)],
@@ -1001,35 +1149,33 @@ def L(eta, p):
     if point is not None:
         try:
             (_, _, psi, p_n1, p_n2, p_n3,) = point
+            (_, _, _,), (u, v, r,) = _dw_block_point([psi], [p_n1, p_n2, p_n3])
             t0 = math.cos(psi)
-            t1 = math.sin(psi)
-            t2 = p_n1*t0 + p_n2*t1
-            t3 = p_n2*t0 - p_n1*t1
-            u = 0.0034482758620689655*t2
-            v = -0.0009837097662705595*p_n3 + 0.002596993782954277*t3
-            r = -0.0009837097662705595*t3 + 0.00794837491146612*p_n3
-            t4 = t0*u
-            t5 = t1*u
-            t6 = t1*t1
-            t7 = 164.0*abs(u) + 613.0
-            t8 = t0*t0
-            t9 = 268.0*abs(v) + 95.0
-            t10 = t0*t1*t9 - t0*t1*t7
-            t11 = 290.0*t5
-            t12 = 50.0*r + 404.0*v
-            t13 = -t12
-            t14 = t1*t2
-            t15 = t0*t3
-            t16 = 290.0*t4 + t1*t3 - t0*t2
+            t1 = t0*u
+            t2 = math.sin(psi)
+            t3 = t2*u
+            t4 = t2*t2
+            t5 = 164.0*abs(u) + 613.0
+            t6 = t0*t0
+            t7 = 268.0*abs(v) + 95.0
+            t8 = t0*t2*t7 - t0*t2*t5
+            t9 = 290.0*t3
+            t10 = 50.0*r + 404.0*v
+            t11 = -t10
+            t12 = p_n1*t0 + p_n2*t2
+            t13 = t12*t2
+            t14 = p_n2*t0 - p_n1*t2
+            t15 = t0*t14
+            t16 = 290.0*t1 + t14*t2 - t0*t12
             values = [
-                t6*t7 + t8*t9,
-                t10,
-                t14 + t15 - t11 + t0*t13,
-                t10,
-                t6*t9 + t7*t8,
-                t16 + t1*t13,
-                t11 - t14 - t15 + t0*t12,
-                -t16 + t1*t12,
+                t4*t5 + t6*t7,
+                t8,
+                t13 + t15 - t9 + t0*t11,
+                t8,
+                t4*t7 + t5*t6,
+                t16 + t11*t2,
+                t9 - t13 - t15 + t0*t10,
+                -t16 + t10*t2,
                 105.0,
             ]
         except (ArithmeticError, ValueError):
@@ -1047,35 +1193,33 @@ def L(eta, p):
     p_n1 = p[:, 0]
     p_n2 = p[:, 1]
     p_n3 = p[:, 2]
+    (_, _, _,), (u, v, r,) = _dw_block([psi], [p_n1, p_n2, p_n3])
     t0 = np.cos(psi)
-    t1 = np.sin(psi)
-    t2 = p_n1*t0 + p_n2*t1
-    t3 = p_n2*t0 - p_n1*t1
-    u = 0.0034482758620689655*t2
-    v = -0.0009837097662705595*p_n3 + 0.002596993782954277*t3
-    r = -0.0009837097662705595*t3 + 0.00794837491146612*p_n3
-    t4 = t0*u
-    t5 = t1*u
-    t6 = t1*t1
-    t7 = 164.0*np.abs(u) + 613.0
-    t8 = t0*t0
-    t9 = 268.0*np.abs(v) + 95.0
-    t10 = t0*t1*t9 - t0*t1*t7
-    t11 = 290.0*t5
-    t12 = 50.0*r + 404.0*v
-    t13 = -t12
-    t14 = t1*t2
-    t15 = t0*t3
-    t16 = 290.0*t4 + t1*t3 - t0*t2
+    t1 = t0*u
+    t2 = np.sin(psi)
+    t3 = t2*u
+    t4 = t2*t2
+    t5 = 164.0*np.abs(u) + 613.0
+    t6 = t0*t0
+    t7 = 268.0*np.abs(v) + 95.0
+    t8 = t0*t2*t7 - t0*t2*t5
+    t9 = 290.0*t3
+    t10 = 50.0*r + 404.0*v
+    t11 = -t10
+    t12 = p_n1*t0 + p_n2*t2
+    t13 = t12*t2
+    t14 = p_n2*t0 - p_n1*t2
+    t15 = t0*t14
+    t16 = 290.0*t1 + t14*t2 - t0*t12
     out = np.zeros((n, 3, 3))
-    out[:, 0, 0] = t6*t7 + t8*t9
-    out[:, 0, 1] = t10
-    out[:, 0, 2] = t14 + t15 - t11 + t0*t13
-    out[:, 1, 0] = t10
-    out[:, 1, 1] = t6*t9 + t7*t8
-    out[:, 1, 2] = t16 + t1*t13
-    out[:, 2, 0] = t11 - t14 - t15 + t0*t12
-    out[:, 2, 1] = -t16 + t1*t12
+    out[:, 0, 0] = t4*t5 + t6*t7
+    out[:, 0, 1] = t8
+    out[:, 0, 2] = t13 + t15 - t9 + t0*t11
+    out[:, 1, 0] = t8
+    out[:, 1, 1] = t4*t7 + t5*t6
+    out[:, 1, 2] = t16 + t11*t2
+    out[:, 2, 0] = t9 - t13 - t15 + t0*t10
+    out[:, 2, 1] = -t16 + t10*t2
     out[:, 2, 2] = 105.0
     _check_result("L", out)
     return out if batched else out[0]
@@ -1093,7 +1237,7 @@ def E(eta, p):
     Returns:
         array of shape (3, 3) (batch axis first for a batch); {n} coordinates eta.
 
-    Cost after CSE: 10 add/sub, 24 mul, 0 div, 2 calls.
+    Cost after CSE: 900 add/sub, 315 mul, 0 div, 5 calls.
     """
     point = _point(
         [(eta, 3), (p, 3)],
@@ -1102,11 +1246,9 @@ def E(eta, p):
     if point is not None:
         try:
             (_, _, psi, p_n1, p_n2, p_n3,) = point
+            (p_b1, p_b2, _,), (_, _, r,) = _dw_block_point([psi], [p_n1, p_n2, p_n3])
             t0 = math.cos(psi)
             t1 = math.sin(psi)
-            p_b1 = p_n1*t0 + p_n2*t1
-            p_b2 = p_n2*t0 - p_n1*t1
-            r = -0.0009837097662705595*p_b2 + 0.00794837491146612*p_n3
             t2 = 114.0*r*t0*t1
             t3 = r*t1*t1
             t4 = r*t0*t0
@@ -1139,11 +1281,9 @@ def E(eta, p):
     p_n1 = p[:, 0]
     p_n2 = p[:, 1]
     p_n3 = p[:, 2]
+    (p_b1, p_b2, _,), (_, _, r,) = _dw_block([psi], [p_n1, p_n2, p_n3])
     t0 = np.cos(psi)
     t1 = np.sin(psi)
-    p_b1 = p_n1*t0 + p_n2*t1
-    p_b2 = p_n2*t0 - p_n1*t1
-    r = -0.0009837097662705595*p_b2 + 0.00794837491146612*p_n3
     t2 = 114.0*r*t0*t1
     t3 = r*t1*t1
     t4 = r*t0*t0
@@ -1175,7 +1315,7 @@ def S_H(eta, p):
     Returns:
         array of shape (3, 3) (batch axis first for a batch); {n} coordinates eta.
 
-    Cost after CSE: 9 add/sub, 18 mul, 0 div, 2 calls.
+    Cost after CSE: 899 add/sub, 309 mul, 0 div, 5 calls.
     """
     point = _point(
         [(eta, 3), (p, 3)],
@@ -1184,11 +1324,9 @@ def S_H(eta, p):
     if point is not None:
         try:
             (_, _, psi, p_n1, p_n2, p_n3,) = point
+            (p_b1, p_b2, _,), (_, _, r,) = _dw_block_point([psi], [p_n1, p_n2, p_n3])
             t0 = math.cos(psi)
             t1 = math.sin(psi)
-            p_b1 = p_n1*t0 + p_n2*t1
-            p_b2 = p_n2*t0 - p_n1*t1
-            r = -0.0009837097662705595*p_b2 + 0.00794837491146612*p_n3
             t2 = 347.0*r
             t3 = t2*t0*t0 + t2*t1*t1
             t4 = p_b1*t1
@@ -1221,11 +1359,9 @@ def S_H(eta, p):
     p_n1 = p[:, 0]
     p_n2 = p[:, 1]
     p_n3 = p[:, 2]
+    (p_b1, p_b2, _,), (_, _, r,) = _dw_block([psi], [p_n1, p_n2, p_n3])
     t0 = np.cos(psi)
     t1 = np.sin(psi)
-    p_b1 = p_n1*t0 + p_n2*t1
-    p_b2 = p_n2*t0 - p_n1*t1
-    r = -0.0009837097662705595*p_b2 + 0.00794837491146612*p_n3
     t2 = 347.0*r
     t3 = t2*t0*t0 + t2*t1*t1
     t4 = p_b1*t1
@@ -1255,7 +1391,7 @@ def D_H(eta, p):
     Returns:
         array of shape (3, 3) (batch axis first for a batch); {n} coordinates eta.
 
-    Cost after CSE: 8 add/sub, 19 mul, 0 div, 4 calls.
+    Cost after CSE: 898 add/sub, 309 mul, 0 div, 7 calls.
     """
     point = _point(
         [(eta, 3), (p, 3)],
@@ -1264,12 +1400,9 @@ def D_H(eta, p):
     if point is not None:
         try:
             (_, _, psi, p_n1, p_n2, p_n3,) = point
+            (_, _, _,), (u, v, _,) = _dw_block_point([psi], [p_n1, p_n2, p_n3])
             t0 = math.cos(psi)
             t1 = math.sin(psi)
-            p_b1 = p_n1*t0 + p_n2*t1
-            p_b2 = p_n2*t0 - p_n1*t1
-            u = 0.0034482758620689655*p_b1
-            v = -0.0009837097662705595*p_n3 + 0.002596993782954277*p_b2
             t2 = t1*t1
             t3 = 164.0*abs(u) + 613.0
             t4 = t0*t0
@@ -1301,12 +1434,9 @@ def D_H(eta, p):
     p_n1 = p[:, 0]
     p_n2 = p[:, 1]
     p_n3 = p[:, 2]
+    (_, _, _,), (u, v, _,) = _dw_block([psi], [p_n1, p_n2, p_n3])
     t0 = np.cos(psi)
     t1 = np.sin(psi)
-    p_b1 = p_n1*t0 + p_n2*t1
-    p_b2 = p_n2*t0 - p_n1*t1
-    u = 0.0034482758620689655*p_b1
-    v = -0.0009837097662705595*p_n3 + 0.002596993782954277*p_b2
     t2 = t1*t1
     t3 = 164.0*np.abs(u) + 613.0
     t4 = t0*t0
@@ -1334,7 +1464,7 @@ def H_body(eta, p_b):
     Returns:
         float (batch axis first for a batch); J (joule).
 
-    Cost after CSE: 4 add/sub, 10 mul, 0 div, 0 calls.
+    Cost after CSE: 203 add/sub, 69 mul, 0 div, 0 calls.
     """
     point = _point(
         [(eta, 3), (p_b, 3)],
@@ -1343,8 +1473,9 @@ def H_body(eta, p_b):
     if point is not None:
         try:
             (_, _, _, p_b1, p_b2, p_b3,) = point
+            (_, _, _,), (u, v, r,) = _dw_block_point(None, [p_b1, p_b2, p_b3])
             values = [
-                0.0017241379310344827*p_b1*p_b1 + 0.5*p_b2*(-0.0009837097662705595*p_b3 + 0.002596993782954277*p_b2) + 0.5*p_b3*(-0.0009837097662705595*p_b2 + 0.00794837491146612*p_b3),
+                0.5*p_b1*u + 0.5*p_b2*v + 0.5*p_b3*r,
             ]
         except (ArithmeticError, ValueError):
             pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
@@ -1360,8 +1491,9 @@ def H_body(eta, p_b):
     p_b1 = p_b[:, 0]
     p_b2 = p_b[:, 1]
     p_b3 = p_b[:, 2]
+    (_, _, _,), (u, v, r,) = _dw_block(None, [p_b1, p_b2, p_b3])
     out = np.zeros((n))
-    out[:] = 0.0017241379310344827*p_b1*p_b1 + 0.5*p_b2*(-0.0009837097662705595*p_b3 + 0.002596993782954277*p_b2) + 0.5*p_b3*(-0.0009837097662705595*p_b2 + 0.00794837491146612*p_b3)
+    out[:] = 0.5*p_b1*u + 0.5*p_b2*v + 0.5*p_b3*r
     _check_result("H_body", out)
     return out if batched else out[0]
 
@@ -1378,7 +1510,7 @@ def H_inertial(eta, p):
     Returns:
         float (batch axis first for a batch); J (joule).
 
-    Cost after CSE: 6 add/sub, 14 mul, 0 div, 2 calls.
+    Cost after CSE: 895 add/sub, 303 mul, 0 div, 3 calls.
     """
     point = _point(
         [(eta, 3), (p, 3)],
@@ -1387,12 +1519,9 @@ def H_inertial(eta, p):
     if point is not None:
         try:
             (_, _, psi, p_n1, p_n2, p_n3,) = point
-            t0 = math.cos(psi)
-            t1 = math.sin(psi)
-            p_b1 = p_n1*t0 + p_n2*t1
-            p_b2 = p_n2*t0 - p_n1*t1
+            (p_b1, p_b2, p_b3,), (u, v, r,) = _dw_block_point([psi], [p_n1, p_n2, p_n3])
             values = [
-                0.0017241379310344827*p_b1*p_b1 + 0.5*p_b2*(-0.0009837097662705595*p_n3 + 0.002596993782954277*p_b2) + 0.5*p_n3*(-0.0009837097662705595*p_b2 + 0.00794837491146612*p_n3),
+                0.5*p_b1*u + 0.5*p_b2*v + 0.5*p_b3*r,
             ]
         except (ArithmeticError, ValueError):
             pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
@@ -1409,12 +1538,9 @@ def H_inertial(eta, p):
     p_n1 = p[:, 0]
     p_n2 = p[:, 1]
     p_n3 = p[:, 2]
-    t0 = np.cos(psi)
-    t1 = np.sin(psi)
-    p_b1 = p_n1*t0 + p_n2*t1
-    p_b2 = p_n2*t0 - p_n1*t1
+    (p_b1, p_b2, p_b3,), (u, v, r,) = _dw_block([psi], [p_n1, p_n2, p_n3])
     out = np.zeros((n))
-    out[:] = 0.0017241379310344827*p_b1*p_b1 + 0.5*p_b2*(-0.0009837097662705595*p_n3 + 0.002596993782954277*p_b2) + 0.5*p_n3*(-0.0009837097662705595*p_b2 + 0.00794837491146612*p_n3)
+    out[:] = 0.5*p_b1*u + 0.5*p_b2*v + 0.5*p_b3*r
     _check_result("H_inertial", out)
     return out if batched else out[0]
 
@@ -1432,7 +1558,7 @@ def f_body(eta, p_b, tau):
     Returns:
         array of shape (6,) (batch axis first for a batch); eta_dot in {n} (m/s, rad/s), p_b_dot in {b} (N, N m).
 
-    Cost after CSE: 14 add/sub, 19 mul, 0 div, 4 calls.
+    Cost after CSE: 212 add/sub, 76 mul, 0 div, 4 calls.
     """
     point = _point(
         [(eta, 3), (p_b, 3), (tau, 3)],
@@ -1441,18 +1567,16 @@ def f_body(eta, p_b, tau):
     if point is not None:
         try:
             (_, _, psi, p_b1, p_b2, p_b3, tau1, tau2, tau3,) = point
-            t0 = 0.0034482758620689655*p_b1
-            t1 = -0.0009837097662705595*p_b3 + 0.002596993782954277*p_b2
-            t2 = -0.0009837097662705595*p_b2 + 0.00794837491146612*p_b3
-            t3 = math.cos(psi)
-            t4 = math.sin(psi)
+            (_, _, _,), (u, v, r,) = _dw_block_point(None, [p_b1, p_b2, p_b3])
+            t0 = math.cos(psi)
+            t1 = math.sin(psi)
             values = [
-                t0*t3 - t1*t4,
-                t0*t4 + t1*t3,
-                t2,
-                tau1 + p_b2*t2 - t0*(268.0*abs(t1) + 95.0),
-                tau2 - p_b1*t2 - t1*(164.0*abs(t0) + 613.0),
-                tau3 - 0.8345793657039428*p_b3 + 0.10328952545840875*p_b2 + p_b1*t1 - p_b2*t0,
+                t0*u - t1*v,
+                t0*v + t1*u,
+                r,
+                tau1 + p_b2*r - u*(268.0*abs(v) + 95.0),
+                tau2 - p_b1*r - v*(164.0*abs(u) + 613.0),
+                tau3 - 105.0*r + p_b1*v - p_b2*u,
             ]
         except (ArithmeticError, ValueError):
             pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
@@ -1472,18 +1596,16 @@ def f_body(eta, p_b, tau):
     tau1 = tau[:, 0]
     tau2 = tau[:, 1]
     tau3 = tau[:, 2]
-    t0 = 0.0034482758620689655*p_b1
-    t1 = -0.0009837097662705595*p_b3 + 0.002596993782954277*p_b2
-    t2 = -0.0009837097662705595*p_b2 + 0.00794837491146612*p_b3
-    t3 = np.cos(psi)
-    t4 = np.sin(psi)
+    (_, _, _,), (u, v, r,) = _dw_block(None, [p_b1, p_b2, p_b3])
+    t0 = np.cos(psi)
+    t1 = np.sin(psi)
     out = np.zeros((n, 6))
-    out[:, 0] = t0*t3 - t1*t4
-    out[:, 1] = t0*t4 + t1*t3
-    out[:, 2] = t2
-    out[:, 3] = tau1 + p_b2*t2 - t0*(268.0*np.abs(t1) + 95.0)
-    out[:, 4] = tau2 - p_b1*t2 - t1*(164.0*np.abs(t0) + 613.0)
-    out[:, 5] = tau3 - 0.8345793657039428*p_b3 + 0.10328952545840875*p_b2 + p_b1*t1 - p_b2*t0
+    out[:, 0] = t0*u - t1*v
+    out[:, 1] = t0*v + t1*u
+    out[:, 2] = r
+    out[:, 3] = tau1 + p_b2*r - u*(268.0*np.abs(v) + 95.0)
+    out[:, 4] = tau2 - p_b1*r - v*(164.0*np.abs(u) + 613.0)
+    out[:, 5] = tau3 - 105.0*r + p_b1*v - p_b2*u
     _check_result("f_body", out)
     return out if batched else out[0]
 
@@ -1501,7 +1623,7 @@ def f_inertial(eta, p, tau):
     Returns:
         array of shape (6,) (batch axis first for a batch); eta_dot and p_dot in {n} coordinates.
 
-    Cost after CSE: 35 add/sub, 52 mul, 0 div, 4 calls.
+    Cost after CSE: 926 add/sub, 344 mul, 0 div, 7 calls.
     """
     point = _point(
         [(eta, 3), (p, 3), (tau, 3)],
@@ -1510,35 +1632,33 @@ def f_inertial(eta, p, tau):
     if point is not None:
         try:
             (_, _, psi, p_n1, p_n2, p_n3, tau1, tau2, tau3,) = point
+            (_, _, _,), (u, v, r,) = _dw_block_point([psi], [p_n1, p_n2, p_n3])
             t0 = math.cos(psi)
-            t1 = math.sin(psi)
-            t2 = p_n1*t0 + p_n2*t1
-            t3 = p_n2*t0 - p_n1*t1
-            u = 0.0034482758620689655*t2
-            v = -0.0009837097662705595*p_n3 + 0.002596993782954277*t3
-            r = -0.0009837097662705595*t3 + 0.00794837491146612*p_n3
-            t4 = t0*u
-            x_dot = t4 - t1*v
-            t5 = t1*u
-            y_dot = t5 + t0*v
-            t6 = t1*t1
-            t7 = 164.0*abs(u) + 613.0
-            t8 = t0*t0
-            t9 = 268.0*abs(v) + 95.0
-            t10 = t0*t1*t9 - t0*t1*t7
-            t11 = 290.0*t5
-            t12 = 50.0*r + 404.0*v
-            t13 = -t12
-            t14 = t1*t2
-            t15 = t0*t3
-            t16 = 290.0*t4 + t1*t3 - t0*t2
+            t1 = t0*u
+            t2 = math.sin(psi)
+            x_dot = t1 - t2*v
+            t3 = t2*u
+            y_dot = t3 + t0*v
+            t4 = t2*t2
+            t5 = 164.0*abs(u) + 613.0
+            t6 = t0*t0
+            t7 = 268.0*abs(v) + 95.0
+            t8 = t0*t2*t7 - t0*t2*t5
+            t9 = 290.0*t3
+            t10 = 50.0*r + 404.0*v
+            t11 = -t10
+            t12 = p_n1*t0 + p_n2*t2
+            t13 = t12*t2
+            t14 = p_n2*t0 - p_n1*t2
+            t15 = t0*t14
+            t16 = 290.0*t1 + t14*t2 - t0*t12
             values = [
                 x_dot,
                 y_dot,
                 r,
-                t0*tau1 - r*(t14 + t15 - t11 + t0*t13) - t1*tau2 - t10*y_dot - x_dot*(t6*t7 + t8*t9),
-                t0*tau2 + t1*tau1 - r*(t16 + t1*t13) - t10*x_dot - y_dot*(t6*t9 + t7*t8),
-                tau3 - 105.0*r + t2*v - t3*u - x_dot*(t11 - t14 - t15 + t0*t12) - y_dot*(-t16 + t1*t12),
+                t0*tau1 - r*(t13 + t15 - t9 + t0*t11) - t2*tau2 - t8*y_dot - x_dot*(t4*t5 + t6*t7),
+                t0*tau2 + t2*tau1 - r*(t16 + t11*t2) - t8*x_dot - y_dot*(t4*t7 + t5*t6),
+                tau3 - 105.0*r + t12*v - t14*u - x_dot*(t9 - t13 - t15 + t0*t10) - y_dot*(-t16 + t10*t2),
             ]
         except (ArithmeticError, ValueError):
             pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
@@ -1558,35 +1678,33 @@ def f_inertial(eta, p, tau):
     tau1 = tau[:, 0]
     tau2 = tau[:, 1]
     tau3 = tau[:, 2]
+    (_, _, _,), (u, v, r,) = _dw_block([psi], [p_n1, p_n2, p_n3])
     t0 = np.cos(psi)
-    t1 = np.sin(psi)
-    t2 = p_n1*t0 + p_n2*t1
-    t3 = p_n2*t0 - p_n1*t1
-    u = 0.0034482758620689655*t2
-    v = -0.0009837097662705595*p_n3 + 0.002596993782954277*t3
-    r = -0.0009837097662705595*t3 + 0.00794837491146612*p_n3
-    t4 = t0*u
-    x_dot = t4 - t1*v
-    t5 = t1*u
-    y_dot = t5 + t0*v
-    t6 = t1*t1
-    t7 = 164.0*np.abs(u) + 613.0
-    t8 = t0*t0
-    t9 = 268.0*np.abs(v) + 95.0
-    t10 = t0*t1*t9 - t0*t1*t7
-    t11 = 290.0*t5
-    t12 = 50.0*r + 404.0*v
-    t13 = -t12
-    t14 = t1*t2
-    t15 = t0*t3
-    t16 = 290.0*t4 + t1*t3 - t0*t2
+    t1 = t0*u
+    t2 = np.sin(psi)
+    x_dot = t1 - t2*v
+    t3 = t2*u
+    y_dot = t3 + t0*v
+    t4 = t2*t2
+    t5 = 164.0*np.abs(u) + 613.0
+    t6 = t0*t0
+    t7 = 268.0*np.abs(v) + 95.0
+    t8 = t0*t2*t7 - t0*t2*t5
+    t9 = 290.0*t3
+    t10 = 50.0*r + 404.0*v
+    t11 = -t10
+    t12 = p_n1*t0 + p_n2*t2
+    t13 = t12*t2
+    t14 = p_n2*t0 - p_n1*t2
+    t15 = t0*t14
+    t16 = 290.0*t1 + t14*t2 - t0*t12
     out = np.zeros((n, 6))
     out[:, 0] = x_dot
     out[:, 1] = y_dot
     out[:, 2] = r
-    out[:, 3] = t0*tau1 - r*(t14 + t15 - t11 + t0*t13) - t1*tau2 - t10*y_dot - x_dot*(t6*t7 + t8*t9)
-    out[:, 4] = t0*tau2 + t1*tau1 - r*(t16 + t1*t13) - t10*x_dot - y_dot*(t6*t9 + t7*t8)
-    out[:, 5] = tau3 - 105.0*r + t2*v - t3*u - x_dot*(t11 - t14 - t15 + t0*t12) - y_dot*(-t16 + t1*t12)
+    out[:, 3] = t0*tau1 - r*(t13 + t15 - t9 + t0*t11) - t2*tau2 - t8*y_dot - x_dot*(t4*t5 + t6*t7)
+    out[:, 4] = t0*tau2 + t2*tau1 - r*(t16 + t11*t2) - t8*x_dot - y_dot*(t4*t7 + t5*t6)
+    out[:, 5] = tau3 - 105.0*r + t12*v - t14*u - x_dot*(t9 - t13 - t15 + t0*t10) - y_dot*(-t16 + t10*t2)
     _check_result("f_inertial", out)
     return out if batched else out[0]
 

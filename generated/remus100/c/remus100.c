@@ -10,6 +10,8 @@
 
 #include <math.h>
 #include <stddef.h>
+#include <stdint.h>
+#include <string.h>
 
 static void remus100_zero_(double *out, size_t n)
 {
@@ -36,6 +38,128 @@ static int remus100_finite_(const double *x, size_t n)
         }
     }
     return 1;
+}
+/*
+ * Double-word arithmetic (docs/codegen.md, "Extended precision"): a value is the unevaluated sum hi + lo
+ * of two doubles, about twice the working precision. The functions of (eta, p) and (eta, p_b) evaluate
+ * p_b = J^T p and nu = M^-1 p_b with it and round both once; the rest of each function is plain double.
+ * Products are split by masking the low bits of the significand (no multiplication, so a fused
+ * multiply-add cannot change the split, and nothing overflows in it).
+ */
+typedef struct {
+    double hi;
+    double lo;
+} remus100_dw_t;
+
+static remus100_dw_t remus100_dw_(const double hi, const double lo)
+{
+    remus100_dw_t r;
+    r.hi = hi;
+    r.lo = lo;
+    return r;
+}
+
+/* a + b exactly, as s + e (Knuth's TwoSum) */
+static remus100_dw_t remus100_dw_two_sum_(const double a, const double b)
+{
+    const double s = a + b;
+    const double z = s - a;
+    return remus100_dw_(s, (a - (s - z)) + (b - z));
+}
+
+/* a + b as s + e, for |a| >= |b| or a = 0 (Dekker's FastTwoSum): the renormalisation */
+static remus100_dw_t remus100_dw_fast_(const double a, const double b)
+{
+    const double s = a + b;
+    return remus100_dw_(s, b - (s - a));
+}
+
+/* a with the low 27 bits of its significand cleared: at most 26 significant bits */
+static double remus100_dw_high_(double a)
+{
+    uint64_t bits;
+    memcpy(&bits, &a, sizeof bits);
+    bits &= UINT64_C(0xFFFFFFFFF8000000);
+    memcpy(&a, &bits, sizeof bits);
+    return a;
+}
+
+/* a b as p + e, e within 2^-104 |a b| of the exact error (Dekker's TwoProduct) */
+static remus100_dw_t remus100_dw_two_prod_(const double a, const double b)
+{
+    const double a1 = remus100_dw_high_(a);
+    const double a2 = a - a1;
+    const double b1 = remus100_dw_high_(b);
+    const double b2 = b - b1;
+    const double p = a * b;
+    return remus100_dw_(p, (((a1 * b1 - p) + a1 * b2) + a2 * b1) + a2 * b2);
+}
+
+static remus100_dw_t remus100_dw_add_(const remus100_dw_t a, const remus100_dw_t b)
+{
+    const remus100_dw_t s = remus100_dw_two_sum_(a.hi, b.hi);
+    return remus100_dw_fast_(s.hi, s.lo + (a.lo + b.lo));
+}
+
+static remus100_dw_t remus100_dw_mul_(const remus100_dw_t a, const remus100_dw_t b)
+{
+    const remus100_dw_t p = remus100_dw_two_prod_(a.hi, b.hi);
+    return remus100_dw_fast_(p.hi, p.lo + (a.hi * b.lo + a.lo * b.hi));
+}
+
+/* M^-1 as hi + lo, row-major */
+static const double remus100_DW_MINV_[36][2] = {
+    { 0.03057001063210009, -7.143968278295271e-19 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { -0.002491772053764271, -2.560114479883333e-20 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.016741181407049766, -7.303624872847946e-19 },
+    { 0.0, 0.0 },
+    { 0.06458003878966445, 6.4920868146989335e-18 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.016078695567585993, 3.017310583869194e-19 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.06458003878966445, 6.4920868146989335e-18 },
+    { 0.0, 0.0 },
+    { 6.295351782085344, -3.029656641824528e-16 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { -0.002491772053764271, -2.560114479883333e-20 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.1279602611223428, 5.948204227545046e-18 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.12796576659811967, -2.4438619190316813e-18 }
+};
+
+/* nu = M^-1 p_b, rounded once (a zero entry adds an exact zero) */
+static void remus100_dw_minv_(const remus100_dw_t pb[6], double nu[6])
+{
+    int i;
+    int j;
+    for (i = 0; i < 6; ++i) {
+        remus100_dw_t acc = remus100_dw_(0.0, 0.0);
+        for (j = 0; j < 6; ++j) {
+            const int k = i * 6 + j;
+            acc = remus100_dw_add_(acc, remus100_dw_mul_(remus100_dw_(remus100_DW_MINV_[k][0], remus100_DW_MINV_[k][1]), pb[j]));
+        }
+        nu[i] = acc.hi + acc.lo;
+    }
 }
 
 int remus100_J(const double eta[6], double out[36])
@@ -359,53 +483,56 @@ int remus100_f_body(const double eta[6], const double p_b[6], const double tau[6
             remus100_zero_(out, 12u);
             return remus100_finite_(eta, 6u) && remus100_finite_(p_b, 6u) && remus100_finite_(tau, 6u) ? REMUS100_ERR_SINGULAR : REMUS100_ERR_NONFINITE;
         }
-        const double p_b1 = p_b[0];
-        const double p_b5 = p_b[4];
-        const double t0 = -0.002491772053764271*p_b5 + 0.03057001063210009*p_b1;
-        const double p_b2 = p_b[1];
-        const double p_b4 = p_b[3];
-        const double t1 = 0.016741181407049766*p_b2 + 0.06458003878966445*p_b4;
-        const double p_b3 = p_b[2];
-        const double t2 = 0.016078695567585993*p_b3;
-        const double t3 = 0.06458003878966445*p_b2 + 6.295351782085344*p_b4;
-        const double t4 = -0.002491772053764271*p_b1 + 0.1279602611223428*p_b5;
-        const double p_b6 = p_b[5];
-        const double t5 = 0.12796576659811967*p_b6;
+        const remus100_dw_t pb_dw[6] = { { p_b[0], 0.0 }, { p_b[1], 0.0 }, { p_b[2], 0.0 }, { p_b[3], 0.0 }, { p_b[4], 0.0 }, { p_b[5], 0.0 } };
+        double nu_dw[6];
+        remus100_dw_minv_(pb_dw, nu_dw);
+        const double u = nu_dw[0];
+        const double v = nu_dw[1];
+        const double w = nu_dw[2];
+        const double p = nu_dw[3];
+        const double q = nu_dw[4];
+        const double r = nu_dw[5];
         const double psi = eta[5];
-        const double t6 = cos(psi);
-        const double t7 = cth*t0;
+        const double t0 = cos(psi);
+        const double t1 = cth*u;
         const double phi = eta[3];
-        const double t8 = sin(phi);
-        const double t9 = sin(psi);
-        const double t10 = t8*t9;
-        const double t11 = sin(theta);
-        const double t12 = cos(phi);
-        const double t13 = t12*t6;
-        const double t14 = t6*t8;
-        const double t15 = cth*t8;
-        const double t16 = 1.0/cth;
-        const double t17 = t16*t4*t8;
-        const double t18 = t12*t16*t5;
-        const double t19 = 6.2664*t11;
+        const double t2 = sin(phi);
+        const double t3 = sin(psi);
+        const double t4 = t2*t3;
+        const double t5 = sin(theta);
+        const double t6 = cos(phi);
+        const double t7 = t0*t6;
+        const double t8 = t0*t2;
+        const double t9 = cth*t2;
+        const double t10 = 1.0/cth;
+        const double t11 = q*t10*t2;
+        const double t12 = r*t10*t6;
+        const double t13 = 6.2664*t5;
         double res[12];
-        res[0] = t1*(t11*t14 - t12*t9) + t2*(t10 + t11*t13) + t6*t7;
-        res[1] = t1*(t13 + t10*t11) + t2*(-t14 + t11*t12*t9) + t7*t9;
-        res[2] = t1*t15 - t0*t11 + cth*t12*t2;
-        res[3] = t3 + t11*t17 + t11*t18;
-        res[4] = t12*t4 - t5*t8;
-        res[5] = t17 + t18;
+        res[0] = t0*t1 + v*(t5*t8 - t3*t6) + w*(t4 + t5*t7);
+        res[1] = t1*t3 + v*(t7 + t4*t5) + w*(-t8 + t3*t5*t6);
+        res[2] = t9*v - t5*u + cth*t6*w;
+        res[3] = p + t11*t5 + t12*t5;
+        res[4] = q*t6 - r*t2;
+        res[5] = t11 + t12;
+        const double p_b2 = p_b[1];
+        const double p_b3 = p_b[2];
         const double tau1 = tau[0];
-        res[6] = tau1 + p_b2*t5 - p_b3*t4 - t0*(6.22676*fabs(t0) + 1.63819);
+        res[6] = tau1 + p_b2*r - p_b3*q - u*(6.22676*fabs(u) + 1.63819);
+        const double p_b1 = p_b[0];
         const double tau2 = tau[1];
-        res[7] = tau2 + p_b3*t3 - p_b1*t5 - t1*(130.851*fabs(t1) + 3.10971);
+        res[7] = tau2 + p*p_b3 - p_b1*r - v*(130.851*fabs(v) + 3.10971);
         const double tau3 = tau[2];
-        res[8] = tau3 + p_b1*t4 - p_b2*t3 - t2*(130.851*fabs(t2) + 3.10971);
+        res[8] = tau3 + p_b1*q - p*p_b2 - w*(130.851*fabs(w) + 3.10971);
+        const double p_b5 = p_b[4];
+        const double p_b6 = p_b[5];
         const double tau4 = tau[3];
-        res[9] = tau4 - 3.845364547644062*p_b4 - 0.03944716677373558*p_b2 - 6.2664*t15 - p_b3*t1 - p_b6*t4 + 0.016078695567585993*p_b2*p_b3 + 0.12796576659811967*p_b5*p_b6;
+        res[9] = tau4 - 0.610826*p - 6.2664*t9 + p_b2*w + p_b5*r - p_b3*v - p_b6*q;
+        const double p_b4 = p_b[3];
         const double tau5 = tau[4];
-        res[10] = tau5 + p_b3*t0 + p_b6*t3 - p_b1*t2 - p_b4*t5 - t19*t12*t12 - t19*t8*t8 - t4*(19.3012*fabs(t4) + 11.2056);
+        res[10] = tau5 + p*p_b6 + p_b3*u - p_b1*w - p_b4*r - q*(19.3012*fabs(q) + 11.2056) - t13*t2*t2 - t13*t6*t6;
         const double tau6 = tau[5];
-        res[11] = tau6 + p_b1*t1 + p_b4*t4 - p_b2*t0 - p_b5*t3 - t5*(19.3012*fabs(t5) + 7.81459);
+        res[11] = tau6 + p_b1*v + p_b4*q - p*p_b5 - p_b2*u - r*(19.3012*fabs(r) + 7.81459);
         if (!remus100_finite_(res, 12u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             remus100_zero_(out, 12u);

@@ -10,6 +10,8 @@
 
 #include <math.h>
 #include <stddef.h>
+#include <stdint.h>
+#include <string.h>
 
 static void remus100_analysis_zero_(double *out, size_t n)
 {
@@ -36,6 +38,263 @@ static int remus100_analysis_finite_(const double *x, size_t n)
         }
     }
     return 1;
+}
+/*
+ * Double-word arithmetic (docs/codegen.md, "Extended precision"): a value is the unevaluated sum hi + lo
+ * of two doubles, about twice the working precision. The functions of (eta, p) and (eta, p_b) evaluate
+ * p_b = J^T p and nu = M^-1 p_b with it and round both once; the rest of each function is plain double.
+ * Products are split by masking the low bits of the significand (no multiplication, so a fused
+ * multiply-add cannot change the split, and nothing overflows in it).
+ */
+typedef struct {
+    double hi;
+    double lo;
+} remus100_analysis_dw_t;
+
+static remus100_analysis_dw_t remus100_analysis_dw_(const double hi, const double lo)
+{
+    remus100_analysis_dw_t r;
+    r.hi = hi;
+    r.lo = lo;
+    return r;
+}
+
+/* a + b exactly, as s + e (Knuth's TwoSum) */
+static remus100_analysis_dw_t remus100_analysis_dw_two_sum_(const double a, const double b)
+{
+    const double s = a + b;
+    const double z = s - a;
+    return remus100_analysis_dw_(s, (a - (s - z)) + (b - z));
+}
+
+/* a + b as s + e, for |a| >= |b| or a = 0 (Dekker's FastTwoSum): the renormalisation */
+static remus100_analysis_dw_t remus100_analysis_dw_fast_(const double a, const double b)
+{
+    const double s = a + b;
+    return remus100_analysis_dw_(s, b - (s - a));
+}
+
+/* a with the low 27 bits of its significand cleared: at most 26 significant bits */
+static double remus100_analysis_dw_high_(double a)
+{
+    uint64_t bits;
+    memcpy(&bits, &a, sizeof bits);
+    bits &= UINT64_C(0xFFFFFFFFF8000000);
+    memcpy(&a, &bits, sizeof bits);
+    return a;
+}
+
+/* a b as p + e, e within 2^-104 |a b| of the exact error (Dekker's TwoProduct) */
+static remus100_analysis_dw_t remus100_analysis_dw_two_prod_(const double a, const double b)
+{
+    const double a1 = remus100_analysis_dw_high_(a);
+    const double a2 = a - a1;
+    const double b1 = remus100_analysis_dw_high_(b);
+    const double b2 = b - b1;
+    const double p = a * b;
+    return remus100_analysis_dw_(p, (((a1 * b1 - p) + a1 * b2) + a2 * b1) + a2 * b2);
+}
+
+static remus100_analysis_dw_t remus100_analysis_dw_add_(const remus100_analysis_dw_t a, const remus100_analysis_dw_t b)
+{
+    const remus100_analysis_dw_t s = remus100_analysis_dw_two_sum_(a.hi, b.hi);
+    return remus100_analysis_dw_fast_(s.hi, s.lo + (a.lo + b.lo));
+}
+
+static remus100_analysis_dw_t remus100_analysis_dw_mul_(const remus100_analysis_dw_t a, const remus100_analysis_dw_t b)
+{
+    const remus100_analysis_dw_t p = remus100_analysis_dw_two_prod_(a.hi, b.hi);
+    return remus100_analysis_dw_fast_(p.hi, p.lo + (a.hi * b.lo + a.lo * b.hi));
+}
+
+static remus100_analysis_dw_t remus100_analysis_dw_neg_(const remus100_analysis_dw_t a)
+{
+    return remus100_analysis_dw_(-a.hi, -a.lo);
+}
+
+/* a / b, b != 0: the quotient of the high parts corrected once by the remainder */
+static remus100_analysis_dw_t remus100_analysis_dw_div_(const remus100_analysis_dw_t a, const remus100_analysis_dw_t b)
+{
+    const double q1 = a.hi / b.hi;
+    const remus100_analysis_dw_t r = remus100_analysis_dw_add_(a, remus100_analysis_dw_neg_(remus100_analysis_dw_mul_(remus100_analysis_dw_(q1, 0.0), b)));
+    return remus100_analysis_dw_fast_(q1, r.hi / b.hi);
+}
+
+static const double remus100_analysis_DW_SIN_[14][2] = {
+    { 1.0, 0.0 },
+    { -0.16666666666666666, -9.25185853854297e-18 },
+    { 0.008333333333333333, 1.1564823173178714e-19 },
+    { -0.0001984126984126984, -1.7209558293420705e-22 },
+    { 2.7557319223985893e-06, -1.858393274046472e-22 },
+    { -2.505210838544172e-08, 1.448814070935912e-24 },
+    { 1.6059043836821613e-10, 1.2585294588752098e-26 },
+    { -7.647163731819816e-13, -7.03872877733453e-30 },
+    { 2.8114572543455206e-15, 1.6508842730861433e-31 },
+    { -8.22063524662433e-18, -2.2141894119604265e-34 },
+    { 1.9572941063391263e-20, -1.3643503830087908e-36 },
+    { -3.868170170630684e-23, 8.843177655482344e-40 },
+    { 6.446950284384474e-26, -1.9330404233703465e-42 },
+    { -9.183689863795546e-29, -1.4303150396787322e-45 }
+};
+
+static const double remus100_analysis_DW_COS_[14][2] = {
+    { 1.0, 0.0 },
+    { -0.5, 0.0 },
+    { 0.041666666666666664, 2.3129646346357427e-18 },
+    { -0.001388888888888889, 5.300543954373577e-20 },
+    { 2.48015873015873e-05, 2.1511947866775882e-23 },
+    { -2.755731922398589e-07, -2.3767714622250297e-23 },
+    { 2.08767569878681e-09, -1.20734505911326e-25 },
+    { -1.1470745597729725e-11, -2.0655512752830745e-28 },
+    { 4.779477332387385e-14, 4.399205485834081e-31 },
+    { -1.5619206968586225e-16, -1.1910679660273754e-32 },
+    { 4.110317623312165e-19, 1.4412973378659527e-36 },
+    { -8.896791392450574e-22, 7.911402614872376e-38 },
+    { 1.6117375710961184e-24, -3.6846573564509766e-41 },
+    { -2.4795962632247976e-27, 1.2953730964765229e-43 }
+};
+
+/* z^k c_k summed by Horner's rule, k = 0 .. n-1 */
+static remus100_analysis_dw_t remus100_analysis_dw_series_(const double (*c)[2], const int n, const remus100_analysis_dw_t z)
+{
+    remus100_analysis_dw_t acc = remus100_analysis_dw_(c[n - 1][0], c[n - 1][1]);
+    int k;
+    for (k = n - 2; k >= 0; --k) {
+        acc = remus100_analysis_dw_add_(remus100_analysis_dw_mul_(acc, z), remus100_analysis_dw_(c[k][0], c[k][1]));
+    }
+    return acc;
+}
+
+/*
+ * sin x and cos x in double-word arithmetic, for |x| <= 1647097.0: x = k pi/2 + r with pi/2 in three
+ * pieces (k P1 exact for |k| < 2^20), the Taylor series of sin r / r and cos r in r^2 to the first
+ * term below 2^-106 at |r| = 0.8, and the quadrant of k. Above the bound: the libm values.
+ */
+static void remus100_analysis_dw_sincos_(const double x, remus100_analysis_dw_t *s, remus100_analysis_dw_t *c)
+{
+    double k;
+    int q;
+    remus100_analysis_dw_t r;
+    remus100_analysis_dw_t z;
+    remus100_analysis_dw_t sr;
+    remus100_analysis_dw_t cr;
+    if (!(fabs(x) <= 1647097.0)) {
+        *s = remus100_analysis_dw_(sin(x), 0.0);
+        *c = remus100_analysis_dw_(cos(x), 0.0);
+        return;
+    }
+    k = floor(x * 0.6366197723675814 + 0.5);
+    r = remus100_analysis_dw_add_(remus100_analysis_dw_(x - k * 1.5707963267341256, 0.0), remus100_analysis_dw_neg_(remus100_analysis_dw_two_prod_(k, 6.077100506506192e-11)));
+    r = remus100_analysis_dw_add_(r, remus100_analysis_dw_(-k * 3.5215598651832e-27, 0.0));
+    z = remus100_analysis_dw_mul_(r, r);
+    sr = remus100_analysis_dw_mul_(r, remus100_analysis_dw_series_(remus100_analysis_DW_SIN_, 14, z));
+    cr = remus100_analysis_dw_series_(remus100_analysis_DW_COS_, 14, z);
+    q = (int)(k - 4.0 * floor(0.25 * k));
+    switch (q) {
+    case 1:
+        *s = cr;
+        *c = remus100_analysis_dw_neg_(sr);
+        break;
+    case 2:
+        *s = remus100_analysis_dw_neg_(sr);
+        *c = remus100_analysis_dw_neg_(cr);
+        break;
+    case 3:
+        *s = remus100_analysis_dw_neg_(cr);
+        *c = sr;
+        break;
+    default:
+        *s = sr;
+        *c = cr;
+        break;
+    }
+}
+
+/* (c a + s b, c b - s a): a plane rotation by -angle */
+static void remus100_analysis_dw_rotate_(const remus100_analysis_dw_t c, const remus100_analysis_dw_t s, remus100_analysis_dw_t *a, remus100_analysis_dw_t *b)
+{
+    const remus100_analysis_dw_t x = remus100_analysis_dw_add_(remus100_analysis_dw_mul_(c, *a), remus100_analysis_dw_mul_(s, *b));
+    *b = remus100_analysis_dw_add_(remus100_analysis_dw_mul_(c, *b), remus100_analysis_dw_neg_(remus100_analysis_dw_mul_(s, *a)));
+    *a = x;
+}
+
+/* p_b = J(eta)^T p (codegen/extended.py jt_p): R^T = Rx(phi)^T Ry(theta)^T Rz(psi)^T, T^T p_2 through
+   w = (sin(theta) p4 + p6) / cos(theta); cos(theta) is away from 0 (the pitch check comes first) */
+static void remus100_analysis_dw_jt_(const double eta[6], const double p[6], remus100_analysis_dw_t pb[6])
+{
+    remus100_analysis_dw_t s;
+    remus100_analysis_dw_t c;
+    int i;
+    for (i = 0; i < 6; ++i) {
+        pb[i] = remus100_analysis_dw_(p[i], 0.0);
+    }
+    {
+        remus100_analysis_dw_t w;
+        remus100_analysis_dw_sincos_(eta[5], &s, &c);
+        remus100_analysis_dw_rotate_(c, s, &pb[0], &pb[1]);
+        remus100_analysis_dw_sincos_(eta[4], &s, &c);
+        remus100_analysis_dw_rotate_(c, remus100_analysis_dw_neg_(s), &pb[0], &pb[2]);
+        w = remus100_analysis_dw_div_(remus100_analysis_dw_add_(remus100_analysis_dw_mul_(s, pb[3]), pb[5]), c);
+        remus100_analysis_dw_sincos_(eta[3], &s, &c);
+        remus100_analysis_dw_rotate_(c, s, &pb[1], &pb[2]);
+        pb[5] = w;
+        remus100_analysis_dw_rotate_(c, remus100_analysis_dw_neg_(s), &pb[5], &pb[4]);
+    }
+}
+
+/* M^-1 as hi + lo, row-major */
+static const double remus100_analysis_DW_MINV_[36][2] = {
+    { 0.03057001063210009, -7.143968278295271e-19 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { -0.002491772053764271, -2.560114479883333e-20 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.016741181407049766, -7.303624872847946e-19 },
+    { 0.0, 0.0 },
+    { 0.06458003878966445, 6.4920868146989335e-18 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.016078695567585993, 3.017310583869194e-19 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.06458003878966445, 6.4920868146989335e-18 },
+    { 0.0, 0.0 },
+    { 6.295351782085344, -3.029656641824528e-16 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { -0.002491772053764271, -2.560114479883333e-20 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.1279602611223428, 5.948204227545046e-18 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.12796576659811967, -2.4438619190316813e-18 }
+};
+
+/* nu = M^-1 p_b, rounded once (a zero entry adds an exact zero) */
+static void remus100_analysis_dw_minv_(const remus100_analysis_dw_t pb[6], double nu[6])
+{
+    int i;
+    int j;
+    for (i = 0; i < 6; ++i) {
+        remus100_analysis_dw_t acc = remus100_analysis_dw_(0.0, 0.0);
+        for (j = 0; j < 6; ++j) {
+            const int k = i * 6 + j;
+            acc = remus100_analysis_dw_add_(acc, remus100_analysis_dw_mul_(remus100_analysis_dw_(remus100_analysis_DW_MINV_[k][0], remus100_analysis_DW_MINV_[k][1]), pb[j]));
+        }
+        nu[i] = acc.hi + acc.lo;
+    }
 }
 
 int remus100_J_inv(const double eta[6], double out[36])
@@ -1151,156 +1410,159 @@ int remus100_L(const double eta[6], const double p[6], double out[36])
             remus100_analysis_zero_(out, 36u);
             return remus100_analysis_finite_(eta, 6u) && remus100_analysis_finite_(p, 6u) ? REMUS100_ERR_SINGULAR : REMUS100_ERR_NONFINITE;
         }
-        const double t0 = sin(theta);
+        remus100_analysis_dw_t pb_dw[6];
+        double nu_dw[6];
+        remus100_analysis_dw_jt_(eta, p, pb_dw);
+        remus100_analysis_dw_minv_(pb_dw, nu_dw);
+        const double u = nu_dw[0];
+        const double v = nu_dw[1];
+        const double w = nu_dw[2];
+        const double p_ = nu_dw[3];
+        const double q = nu_dw[4];
+        const double r = nu_dw[5];
         const double psi = eta[5];
-        const double t1 = cos(psi);
-        const double t2 = cth*t1;
-        const double t3 = sin(psi);
-        const double t4 = cth*t3;
+        const double t0 = cos(psi);
+        const double phi = eta[3];
+        const double t1 = sin(phi);
+        const double t2 = sin(psi);
+        const double t3 = t1*t2;
+        const double t4 = sin(theta);
+        const double t5 = cos(phi);
+        const double t6 = t0*t5;
+        const double t7 = t3 + t4*t6;
+        const double t8 = t2*t5;
+        const double t9 = t0*t1;
+        const double t10 = -t8 + t4*t9;
+        const double t11 = t6 + t3*t4;
+        const double t12 = t9 - t2*t4*t5;
+        const double t13 = -t12;
+        const double t14 = cth*t1;
+        const double t15 = cth*t5;
+        const double t16 = 1.0/cth;
+        const double t17 = t1*t16;
+        const double t18 = t16*t5;
+        const double t19 = r*t1;
+        const double t20 = 6.22676*fabs(u) + 1.63819;
+        const double t21 = cth*cth;
+        const double t22 = t20*t21;
+        const double t23 = 130.851*fabs(w) + 3.10971;
+        const double t24 = 130.851*fabs(v) + 3.10971;
+        const double t25 = t23*t7;
+        const double t26 = t10*t24;
+        const double t27 = t11*t26 + t13*t25 + t0*t2*t22;
+        const double t28 = cth*t0;
+        const double t29 = t20*t4;
+        const double t30 = t14*t26 + t15*t25 - t28*t29;
+        const double t31 = 62.1941*w;
+        const double t32 = t10*t31;
+        const double t33 = -62.1941*v + 0.63801*p_;
+        const double t34 = -t33;
+        const double t35 = t32 - t34*t7;
         const double p_n1 = p[0];
         const double p_n2 = p[1];
         const double p_n3 = p[2];
-        const double t5 = p_n1*t2 + p_n2*t4 - p_n3*t0;
-        const double phi = eta[3];
-        const double t6 = sin(phi);
-        const double t7 = cth*p_n3;
-        const double t8 = cos(phi);
-        const double t9 = t1*t8;
-        const double t10 = t3*t6;
-        const double t11 = t9 + t0*t10;
-        const double t12 = t3*t8;
-        const double t13 = t1*t6;
-        const double t14 = -t12 + t0*t13;
-        const double t15 = p_n1*t14 + p_n2*t11 + t6*t7;
-        const double t16 = t10 + t0*t9;
-        const double t17 = t13 - t0*t3*t8;
-        const double t18 = -t17;
-        const double t19 = p_n1*t16 + p_n2*t18 + t7*t8;
-        const double t20 = 1.0/cth;
-        const double p_n6 = p[5];
-        const double t21 = p_n6*t20;
-        const double t22 = t20*t6;
+        const double t36 = p_n1*t7 + p_n2*t13 + p_n3*t15;
+        const double t37 = p_n1*t10 + p_n2*t11 + p_n3*t14;
+        const double t38 = t37*t7 - t10*t36;
+        const double t39 = 0.63801*q + 32.763802*u;
+        const double t40 = t10*t39 + t28*t33;
+        const double t41 = -t39;
+        const double t42 = t28*t31 + t41*t7;
+        const double t43 = cth*t2;
+        const double t44 = p_n1*t28 + p_n2*t43 - p_n3*t4;
+        const double t45 = t4*t44;
+        const double t46 = cth*t36;
+        const double t47 = cth*t37;
+        const double t48 = t46*t6 + t47*t9 - t0*t45;
+        const double t49 = cth*t44;
+        const double t50 = t2*t49;
+        const double t51 = t12*t36;
+        const double t52 = -t11;
+        const double t53 = t37*t52;
+        const double t54 = -t29*t43 + t11*t14*t24 + t13*t15*t23;
+        const double t55 = t11*t31;
+        const double t56 = t55 - t13*t34;
+        const double t57 = t13*t37 + t36*t52;
+        const double t58 = t11*t39 + t33*t43;
+        const double t59 = t13*t41 + t31*t43;
+        const double t60 = t3*t47 + t46*t8 - t2*t45;
+        const double t61 = t0*t49 + t10*t37 + t36*t7;
+        const double t62 = t1*t1;
+        const double t63 = t5*t5;
+        const double t64 = t14*t31;
+        const double t65 = t64 - cth*t34*t5;
+        const double t66 = t15*t37 - t14*t36;
+        const double t67 = t15*t41 - t31*t4;
+        const double t68 = t14*t39 - t33*t4;
+        const double t69 = t49 + t1*t37*t4 + t36*t4*t5;
+        const double t70 = -t65;
+        const double t71 = t14*t67 + t15*t68 - t4*t70;
+        const double t72 = 7.81459*r;
+        const double t73 = t5*t72;
+        const double t74 = 0.63801*u + 7.8273502*q;
+        const double t75 = -t74;
         const double p_n4 = p[3];
+        const double t76 = p_n4*t4;
         const double p_n5 = p[4];
-        const double t23 = p_n5*t8 + t21*t6 + p_n4*t0*t22;
-        const double t24 = t0*t8;
-        const double t25 = t21*t8 - p_n5*t6 + p_n4*t20*t24;
-        const double u = -0.002491772053764271*t23 + 0.03057001063210009*t5;
-        const double v = 0.016741181407049766*t15 + 0.06458003878966445*p_n4;
-        const double w = 0.016078695567585993*t19;
-        const double p_ = 0.06458003878966445*t15 + 6.295351782085344*p_n4;
-        const double q = -0.002491772053764271*t5 + 0.1279602611223428*t23;
-        const double r = 0.12796576659811967*t25;
-        const double t26 = cth*t6;
-        const double t27 = cth*t8;
-        const double t28 = r*t8;
-        const double t29 = r*t6;
-        const double t30 = 6.22676*fabs(u) + 1.63819;
-        const double t31 = cth*cth;
-        const double t32 = t30*t31;
-        const double t33 = 130.851*fabs(w) + 3.10971;
-        const double t34 = 130.851*fabs(v) + 3.10971;
-        const double t35 = t16*t33;
-        const double t36 = t14*t34;
-        const double t37 = t11*t36 + t18*t35 + t1*t3*t32;
-        const double t38 = t0*t30;
-        const double t39 = t26*t36 + t27*t35 - t2*t38;
-        const double t40 = 62.1941*w;
-        const double t41 = t14*t40;
-        const double t42 = -62.1941*v + 0.63801*p_;
-        const double t43 = -t42;
-        const double t44 = t41 - t16*t43;
-        const double t45 = t15*t16 - t14*t19;
-        const double t46 = 0.63801*q + 32.763802*u;
-        const double t47 = t14*t46 + t2*t42;
-        const double t48 = -t46;
-        const double t49 = t16*t48 + t2*t40;
-        const double t50 = t0*t5;
-        const double t51 = cth*t19;
-        const double t52 = cth*t15;
-        const double t53 = t13*t52 + t51*t9 - t1*t50;
-        const double t54 = cth*t5;
-        const double t55 = t3*t54;
-        const double t56 = t17*t19;
-        const double t57 = -t11;
-        const double t58 = t15*t57;
-        const double t59 = -t38*t4 + t11*t26*t34 + t18*t27*t33;
-        const double t60 = t11*t40;
-        const double t61 = t60 - t18*t43;
-        const double t62 = t15*t18 + t19*t57;
-        const double t63 = t11*t46 + t4*t42;
-        const double t64 = t18*t48 + t4*t40;
-        const double t65 = t10*t52 + t12*t51 - t3*t50;
-        const double t66 = t1*t54 + t14*t15 + t16*t19;
-        const double t67 = t6*t6;
-        const double t68 = t8*t8;
-        const double t69 = t26*t40;
-        const double t70 = t69 - cth*t43*t8;
-        const double t71 = t15*t27 - t19*t26;
-        const double t72 = t27*t48 - t0*t40;
-        const double t73 = t26*t46 - t0*t42;
-        const double t74 = t54 + t19*t24 + t0*t15*t6;
-        const double t75 = -t70;
-        const double t76 = t26*t72 + t27*t73 - t0*t75;
-        const double t77 = 7.81459*t28;
-        const double t78 = 0.63801*u + 7.8273502*q;
-        const double t79 = -t78;
-        const double t80 = t23*t6;
-        const double t81 = t25*t8;
-        const double t82 = 7.81459*cth*t29;
-        const double t83 = 0.610826*t0;
-        const double t84 = t23*t27 - t25*t26;
-        const double t85 = -t40*t8 - t43*t6;
-        const double t86 = t46*t8;
-        const double t87 = t48*t6;
-        const double t88 = t77 + t6*t78;
-        const double t89 = -0.63801*v + 0.1653923*p_;
-        const double t90 = -t89;
-        const double t91 = 19.3012*fabs(q) + 11.2056;
-        const double t92 = t8*t91 - t6*t90;
-        const double t93 = 19.3012*fabs(r) + 7.81459;
-        const double t94 = t8*t89 - t6*t93;
-        const double t95 = cth*p_n4 + t0*t80 + t0*t81;
-        const double t96 = t82 + t83 - cth*t78*t8;
-        const double t97 = t26*t91 + t27*t90 - 7.81459*r*t0;
-        const double t98 = t26*t89 + t27*t93 - t0*t79;
+        const double p_n6 = p[5];
+        const double t77 = p_n5*t5 + p_n6*t17 + t17*t76;
+        const double t78 = t1*t77;
+        const double t79 = p_n6*t18 + t18*t76 - p_n5*t1;
+        const double t80 = t5*t79;
+        const double t81 = 7.81459*cth*t19;
+        const double t82 = 0.610826*t4;
+        const double t83 = t15*t77 - t14*t79;
+        const double t84 = -t1*t34 - t31*t5;
+        const double t85 = t39*t5;
+        const double t86 = t1*t41;
+        const double t87 = t73 + t1*t74;
+        const double t88 = -0.63801*v + 0.1653923*p_;
+        const double t89 = -t88;
+        const double t90 = 19.3012*fabs(q) + 11.2056;
+        const double t91 = t5*t90 - t1*t89;
+        const double t92 = 19.3012*fabs(r) + 7.81459;
+        const double t93 = t5*t88 - t1*t92;
+        const double t94 = cth*p_n4 + t4*t78 + t4*t80;
+        const double t95 = t81 + t82 - cth*t5*t74;
+        const double t96 = t14*t90 + t15*t89 - t4*t72;
+        const double t97 = t14*t88 + t15*t92 - t4*t75;
         double res[36];
-        res[0] = t32*t1*t1 + t33*t16*t16 + t34*t14*t14;
-        res[1] = t37;
-        res[2] = t39;
-        res[3] = -t44 - t45;
-        res[4] = -t53 + t49*t8 - t47*t6;
-        res[5] = t55 - t56 - t58 + t0*t44 + t26*t49 + t27*t47;
-        res[6] = t37;
-        res[7] = t32*t3*t3 + t33*t18*t18 + t34*t11*t11;
-        res[8] = t59;
-        res[9] = -t61 - t62;
-        res[10] = -t65 + t64*t8 - t6*t63;
-        res[11] = -t66 + t0*t61 + cth*t6*t64 + cth*t63*t8;
-        res[12] = t39;
-        res[13] = t59;
-        res[14] = t30*t0*t0 + t31*t33*t68 + t31*t34*t67;
-        res[15] = -t70 - t71;
-        res[16] = t74 + t72*t8 - t6*t73;
-        res[17] = t76;
-        res[18] = t41 + t45 + t16*t42;
-        res[19] = t60 + t62 + t18*t42;
-        res[20] = t69 + t71 + t27*t42;
+        res[0] = t22*t0*t0 + t23*t7*t7 + t24*t10*t10;
+        res[1] = t27;
+        res[2] = t30;
+        res[3] = -t35 - t38;
+        res[4] = -t48 + t42*t5 - t1*t40;
+        res[5] = t50 - t51 - t53 + t14*t42 + t15*t40 + t35*t4;
+        res[6] = t27;
+        res[7] = t22*t2*t2 + t23*t13*t13 + t24*t11*t11;
+        res[8] = t54;
+        res[9] = -t56 - t57;
+        res[10] = -t60 + t5*t59 - t1*t58;
+        res[11] = -t61 + t4*t56 + cth*t1*t59 + cth*t5*t58;
+        res[12] = t30;
+        res[13] = t54;
+        res[14] = t20*t4*t4 + t21*t23*t63 + t21*t24*t62;
+        res[15] = -t65 - t66;
+        res[16] = t69 + t5*t67 - t1*t68;
+        res[17] = t71;
+        res[18] = t32 + t38 + t33*t7;
+        res[19] = t55 + t57 + t13*t33;
+        res[20] = t64 + t66 + t15*t33;
         res[21] = 0.610826;
-        res[22] = t77 - t80 - t81 - t6*t79;
-        res[23] = t82 + t84 - t83 + t27*t79;
-        res[24] = t53 + t16*t86 + t2*t85 - t14*t87;
-        res[25] = t65 + t18*t86 + t4*t85 - t11*t87;
-        res[26] = -t74 - t0*t85 + cth*t46*t68 - cth*t48*t67;
-        res[27] = t80 + t81 - t88;
-        res[28] = t8*t92 - t6*t94;
-        res[29] = -t95 + t0*t88 + cth*t6*t92 + cth*t8*t94;
-        res[30] = t56 + t58 - t55 + t14*t72 + t16*t73 + t2*t75;
-        res[31] = t66 + t11*t72 + t18*t73 + t4*t75;
-        res[32] = t76;
-        res[33] = -t84 - t96;
-        res[34] = t95 + t8*t97 - t6*t98;
-        res[35] = t0*t96 + t26*t97 + t27*t98;
+        res[22] = t73 - t78 - t80 - t1*t75;
+        res[23] = t81 + t83 - t82 + t15*t75;
+        res[24] = t48 + t28*t84 + t7*t85 - t10*t86;
+        res[25] = t60 + t13*t85 + t43*t84 - t11*t86;
+        res[26] = -t69 - t4*t84 + cth*t39*t63 - cth*t41*t62;
+        res[27] = t78 + t80 - t87;
+        res[28] = t5*t91 - t1*t93;
+        res[29] = -t94 + t4*t87 + cth*t1*t91 + cth*t5*t93;
+        res[30] = t51 + t53 - t50 + t10*t67 + t28*t70 + t68*t7;
+        res[31] = t61 + t11*t67 + t13*t68 + t43*t70;
+        res[32] = t71;
+        res[33] = -t83 - t95;
+        res[34] = t94 + t5*t96 - t1*t97;
+        res[35] = t14*t96 + t15*t97 + t4*t95;
         if (!remus100_analysis_finite_(res, 36u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             remus100_analysis_zero_(out, 36u);
@@ -1332,154 +1594,150 @@ int remus100_E(const double eta[6], const double p[6], double out[36])
             remus100_analysis_zero_(out, 36u);
             return remus100_analysis_finite_(eta, 6u) && remus100_analysis_finite_(p, 6u) ? REMUS100_ERR_SINGULAR : REMUS100_ERR_NONFINITE;
         }
-        const double t0 = sin(theta);
+        remus100_analysis_dw_t pb_dw[6];
+        double nu_dw[6];
+        remus100_analysis_dw_jt_(eta, p, pb_dw);
+        remus100_analysis_dw_minv_(pb_dw, nu_dw);
+        const double p_b1 = pb_dw[0].hi;
+        const double p_b2 = pb_dw[1].hi;
+        const double p_b3 = pb_dw[2].hi;
+        const double p_b4 = pb_dw[3].hi;
+        const double p_b5 = pb_dw[4].hi;
+        const double p_b6 = pb_dw[5].hi;
+        const double p_ = nu_dw[3];
+        const double q = nu_dw[4];
+        const double r = nu_dw[5];
         const double psi = eta[5];
-        const double t1 = cos(psi);
-        const double t2 = cth*t1;
-        const double t3 = sin(psi);
-        const double t4 = cth*t3;
-        const double p_n1 = p[0];
-        const double p_n2 = p[1];
-        const double p_n3 = p[2];
-        const double p_b1 = p_n1*t2 + p_n2*t4 - p_n3*t0;
+        const double t0 = cos(psi);
         const double phi = eta[3];
-        const double t5 = sin(phi);
-        const double t6 = cth*p_n3;
-        const double t7 = cos(phi);
-        const double t8 = t1*t7;
-        const double t9 = t3*t5;
-        const double t10 = t8 + t0*t9;
-        const double t11 = t1*t5;
-        const double t12 = t0*t11 - t3*t7;
-        const double p_b2 = p_n1*t12 + p_n2*t10 + t5*t6;
-        const double t13 = t9 + t0*t8;
-        const double t14 = -t11 + t0*t3*t7;
-        const double p_b3 = p_n1*t13 + p_n2*t14 + t6*t7;
-        const double t15 = 1.0/cth;
-        const double p_n6 = p[5];
-        const double t16 = p_n6*t15;
-        const double t17 = t15*t5;
-        const double p_n4 = p[3];
-        const double t18 = p_n4*t0;
-        const double p_n5 = p[4];
-        const double p_b5 = p_n5*t7 + t16*t5 + t17*t18;
-        const double t19 = t15*t7;
-        const double p_b6 = t16*t7 + t18*t19 - p_n5*t5;
-        const double p_ = 0.06458003878966445*p_b2 + 6.295351782085344*p_n4;
-        const double q = -0.002491772053764271*p_b1 + 0.1279602611223428*p_b5;
-        const double r = 0.12796576659811967*p_b6;
-        const double t20 = cth*t5;
-        const double t21 = cth*t7;
-        const double t22 = q*t17;
-        const double t23 = t0*t22;
-        const double t24 = r*t19;
-        const double t25 = t0*t24;
-        const double t26 = q*t7;
-        const double t27 = r*t5;
-        const double t28 = 62.1941*t2;
-        const double t29 = -q*t28 + 62.1941*p_*t12;
-        const double t30 = 62.1941*p_;
-        const double t31 = r*t28 - t13*t30;
-        const double t32 = 32.763802*q;
-        const double t33 = r*t12;
-        const double t34 = -32.763802*t33 + t13*t32;
-        const double t35 = 0.63801*r;
-        const double t36 = p_b3*t12;
-        const double t37 = 0.63801*p_;
-        const double t38 = p_b2 + t37;
-        const double t39 = -t36 + t13*t38 - t2*t35;
-        const double t40 = p_b1*t12 - p_b2*t2;
-        const double t41 = -p_b1 + 0.63801*q;
-        const double t42 = -0.63801*t33 + p_b3*t2 + t13*t41;
-        const double t43 = 62.1941*t4;
-        const double t44 = -q*t43 + 62.1941*p_*t10;
-        const double t45 = r*t10;
-        const double t46 = -32.763802*t45 + t14*t32;
-        const double t47 = r*t43 - t14*t30;
-        const double t48 = p_b3*t10;
-        const double t49 = -t48 + t14*t38 - t35*t4;
-        const double t50 = p_b1*t10 - p_b2*t4;
-        const double t51 = -0.63801*t45 + p_b3*t4 + t14*t41;
-        const double t52 = 32.763802*cth;
-        const double t53 = t26*t52 - t27*t52;
-        const double t54 = 62.1941*t0;
-        const double t55 = q*t54 + t20*t30;
-        const double t56 = -r*t54 - t21*t30;
-        const double t57 = t0*t35;
-        const double t58 = -p_b3*t20;
-        const double t59 = t57 + t58 + t21*t38;
-        const double t60 = p_b1*t20 + p_b2*t0;
-        const double t61 = p_b3*t0;
-        const double t62 = -t61 - 0.63801*cth*t27 + cth*t41*t7;
-        const double t63 = t21*t60;
-        const double t64 = p_b1*t7;
-        const double t65 = t5*t5;
-        const double t66 = -0.63801*t26*t5 + 0.63801*r*t65;
-        const double t67 = t7*t7;
-        const double t68 = 0.63801*q;
-        const double t69 = -p_b1 - t67*t68 + 0.63801*r*t5*t7;
-        const double t70 = t66*t7 - t5*t69;
-        const double t71 = t15*t5*t5*t5;
-        const double t72 = -p_b3 - t57*t71 + 0.63801*q*t0*t15*t65*t7;
-        const double t73 = 0.63801*t25;
-        const double t74 = p_b2 - t37 - t73 - t65*t73 - t0*t17*t68 + 0.63801*q*t0*t15*t5*t67;
-        const double t75 = t7*t72 - t5*t74;
-        const double t76 = p_b5 - 0.1653923*t27*t7 + 0.1653923*q*t67;
-        const double t77 = -p_b6 - 0.1653923*r*t65 + 0.1653923*q*t5*t7;
-        const double t78 = t7*t77 - t5*t76;
-        const double t79 = 7.81459*t0*t15;
-        const double t80 = q*t79*t7*t7*t7 - t27*t67*t79;
-        const double t81 = 7.81459*t23;
-        const double t82 = 7.81459*t25;
-        const double t83 = p_n4 + t81 + t82 + 7.81459*p_ + t67*t81 - t65*t82;
-        const double t84 = t7*t83 - t5*t80;
-        const double t85 = 7.8273502*t0;
-        const double t86 = -r*t71*t85 + t15*t26*t65*t85;
-        const double t87 = 7.8273502*t25;
-        const double t88 = -p_n4 - t87 - 7.8273502*p_ - 7.8273502*t23 - t65*t87 + 7.8273502*q*t0*t15*t5*t67;
-        const double t89 = t7*t86 - t5*t88;
-        const double t90 = -t61 + t20*t66 + t21*t69;
-        const double t91 = t20*t72 + t21*t74;
-        const double t92 = t20*t77 + t21*t76;
-        const double t93 = p_b5*t0 + t20*t83 + t21*t80;
-        const double t94 = t20*t86 + t21*t88 - p_b6*t0;
+        const double t1 = sin(phi);
+        const double t2 = sin(psi);
+        const double t3 = t1*t2;
+        const double t4 = sin(theta);
+        const double t5 = cos(phi);
+        const double t6 = t0*t5;
+        const double t7 = t3 + t4*t6;
+        const double t8 = t0*t1;
+        const double t9 = t4*t8 - t2*t5;
+        const double t10 = t6 + t3*t4;
+        const double t11 = -t8 + t2*t4*t5;
+        const double t12 = cth*t1;
+        const double t13 = cth*t5;
+        const double t14 = 1.0/cth;
+        const double t15 = t1*t14;
+        const double t16 = q*t15;
+        const double t17 = t16*t4;
+        const double t18 = r*t14;
+        const double t19 = t18*t5;
+        const double t20 = t19*t4;
+        const double t21 = q*t5;
+        const double t22 = r*t1;
+        const double t23 = cth*t0;
+        const double t24 = 62.1941*t23;
+        const double t25 = -q*t24 + 62.1941*p_*t9;
+        const double t26 = 62.1941*p_;
+        const double t27 = r*t24 - t26*t7;
+        const double t28 = 32.763802*q;
+        const double t29 = r*t9;
+        const double t30 = -32.763802*t29 + t28*t7;
+        const double t31 = cth*t30;
+        const double t32 = 0.63801*r;
+        const double t33 = p_b3*t9;
+        const double t34 = 0.63801*p_;
+        const double t35 = p_b2 + t34;
+        const double t36 = -t33 + t35*t7 - t23*t32;
+        const double t37 = p_b1*t9 - p_b2*t23;
+        const double t38 = -p_b1 + 0.63801*q;
+        const double t39 = -0.63801*t29 + p_b3*t23 + t38*t7;
+        const double t40 = cth*t2;
+        const double t41 = 62.1941*t40;
+        const double t42 = -q*t41 + 62.1941*p_*t10;
+        const double t43 = r*t10;
+        const double t44 = -32.763802*t43 + t11*t28;
+        const double t45 = r*t41 - t11*t26;
+        const double t46 = p_b3*t10;
+        const double t47 = -t46 + t11*t35 - t32*t40;
+        const double t48 = p_b1*t10 - p_b2*t40;
+        const double t49 = -0.63801*t43 + p_b3*t40 + t11*t38;
+        const double t50 = 32.763802*cth;
+        const double t51 = t21*t50 - t22*t50;
+        const double t52 = 62.1941*t4;
+        const double t53 = q*t52 + t12*t26;
+        const double t54 = -r*t52 - t13*t26;
+        const double t55 = -p_b3*t12;
+        const double t56 = t55 + t13*t35 + t32*t4;
+        const double t57 = p_b1*t12 + p_b2*t4;
+        const double t58 = p_b3*t4;
+        const double t59 = -t58 - 0.63801*cth*t22 + cth*t38*t5;
+        const double t60 = t13*t57;
+        const double t61 = p_b1*t5;
+        const double t62 = t1*t1;
+        const double t63 = -0.63801*t1*t21 + 0.63801*r*t62;
+        const double t64 = t5*t5;
+        const double t65 = 0.63801*q;
+        const double t66 = -p_b1 - t64*t65 + 0.63801*r*t1*t5;
+        const double t67 = t5*t63 - t1*t66;
+        const double t68 = t18*t1*t1*t1;
+        const double t69 = -p_b3 - 0.63801*t4*t68 + 0.63801*q*t14*t4*t5*t62;
+        const double t70 = 0.63801*t20;
+        const double t71 = p_b2 - t34 - t70 - t62*t70 - t15*t4*t65 + 0.63801*q*t1*t14*t4*t64;
+        const double t72 = t5*t69 - t1*t71;
+        const double t73 = p_b5 - 0.1653923*t22*t5 + 0.1653923*q*t64;
+        const double t74 = -p_b6 - 0.1653923*r*t62 + 0.1653923*q*t1*t5;
+        const double t75 = t5*t74 - t1*t73;
+        const double t76 = 7.81459*t14*t4;
+        const double t77 = q*t76*t5*t5*t5 - t22*t64*t76;
+        const double t78 = 7.81459*t17;
+        const double t79 = 7.81459*t20;
+        const double t80 = p_b4 + t78 + t79 + 7.81459*p_ + t64*t78 - t62*t79;
+        const double t81 = t5*t80 - t1*t77;
+        const double t82 = 7.8273502*t4;
+        const double t83 = -t68*t82 + t14*t21*t62*t82;
+        const double t84 = 7.8273502*t20;
+        const double t85 = -p_b4 - t84 - 7.8273502*p_ - 7.8273502*t17 - t62*t84 + 7.8273502*q*t1*t14*t4*t64;
+        const double t86 = t5*t83 - t1*t85;
+        const double t87 = -t58 + t12*t63 + t13*t66;
+        const double t88 = t12*t69 + t13*t71;
+        const double t89 = t12*t74 + t13*t73;
+        const double t90 = p_b5*t4 + t12*t80 + t13*t77;
+        const double t91 = t12*t83 + t13*t85 - p_b6*t4;
         double res[36];
-        res[0] = t12*t31 + t13*t29 + t2*t34;
-        res[1] = t10*t31 + t14*t29 + t34*t4;
-        res[2] = t20*t31 + t21*t29 - t0*t34;
-        res[3] = t39;
-        res[4] = t42*t7 - t40*t5;
-        res[5] = t20*t42 + t21*t40 - t0*t39;
-        res[6] = t12*t47 + t13*t44 + t2*t46;
-        res[7] = t10*t47 + t14*t44 + t4*t46;
-        res[8] = t20*t47 + t21*t44 - t0*t46;
-        res[9] = t49;
-        res[10] = t51*t7 - t5*t50;
-        res[11] = t20*t51 + t21*t50 - t0*t49;
-        res[12] = t12*t56 + t13*t55 + t2*t53;
-        res[13] = t10*t56 + t14*t55 + t4*t53;
-        res[14] = t20*t56 + t21*t55 - t0*t53;
-        res[15] = t59;
-        res[16] = t62*t7 - t5*t60;
-        res[17] = t63 + t20*t62 - t0*t59;
-        res[18] = t36 - p_b2*t13;
-        res[19] = t48 - p_b2*t14;
-        res[20] = -t58 - p_b2*t21;
+        res[0] = t0*t31 + t25*t7 + t27*t9;
+        res[1] = t10*t27 + t11*t25 + t2*t31;
+        res[2] = t12*t27 + t13*t25 - t30*t4;
+        res[3] = t36;
+        res[4] = t39*t5 - t1*t37;
+        res[5] = t12*t39 + t13*t37 - t36*t4;
+        res[6] = t23*t44 + t42*t7 + t45*t9;
+        res[7] = t10*t45 + t11*t42 + t40*t44;
+        res[8] = t12*t45 + t13*t42 - t4*t44;
+        res[9] = t47;
+        res[10] = t49*t5 - t1*t48;
+        res[11] = t12*t49 + t13*t48 - t4*t47;
+        res[12] = t23*t51 + t53*t7 + t54*t9;
+        res[13] = t10*t54 + t11*t53 + t40*t51;
+        res[14] = t12*t54 + t13*t53 - t4*t51;
+        res[15] = t56;
+        res[16] = t5*t59 - t1*t57;
+        res[17] = t60 + t12*t59 - t4*t56;
+        res[18] = t33 - p_b2*t7;
+        res[19] = t46 - p_b2*t11;
+        res[20] = -t55 - p_b2*t13;
         res[21] = 0.0;
-        res[22] = p_b5*t5 + p_b6*t7;
-        res[23] = -p_b5*t21 + cth*p_b6*t5;
-        res[24] = t12*t70 + t13*t64 + t2*t75;
-        res[25] = t10*t70 + t14*t64 + t4*t75;
-        res[26] = t20*t70 - t0*t75 + cth*p_b1*t67;
-        res[27] = t78;
-        res[28] = t7*t89 - t5*t84;
-        res[29] = t20*t89 + t21*t84 - t0*t78;
-        res[30] = t12*t90 + t13*t60 + t2*t91;
-        res[31] = t10*t90 + t14*t60 + t4*t91;
-        res[32] = t63 + t20*t90 - t0*t91;
-        res[33] = t92;
-        res[34] = t7*t94 - t5*t93;
-        res[35] = t20*t94 + t21*t93 - t0*t92;
+        res[22] = p_b5*t1 + p_b6*t5;
+        res[23] = -p_b5*t13 + cth*p_b6*t1;
+        res[24] = t23*t72 + t61*t7 + t67*t9;
+        res[25] = t10*t67 + t11*t61 + t40*t72;
+        res[26] = t12*t67 - t4*t72 + cth*p_b1*t64;
+        res[27] = t75;
+        res[28] = t5*t86 - t1*t81;
+        res[29] = t12*t86 + t13*t81 - t4*t75;
+        res[30] = t23*t88 + t57*t7 + t87*t9;
+        res[31] = t10*t87 + t11*t57 + t40*t88;
+        res[32] = t60 + t12*t87 - t4*t88;
+        res[33] = t89;
+        res[34] = t5*t91 - t1*t90;
+        res[35] = t12*t91 + t13*t90 - t4*t89;
         if (!remus100_analysis_finite_(res, 36u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             remus100_analysis_zero_(out, 36u);
@@ -1511,151 +1769,148 @@ int remus100_S_H(const double eta[6], const double p[6], double out[36])
             remus100_analysis_zero_(out, 36u);
             return remus100_analysis_finite_(eta, 6u) && remus100_analysis_finite_(p, 6u) ? REMUS100_ERR_SINGULAR : REMUS100_ERR_NONFINITE;
         }
-        const double t0 = sin(theta);
+        remus100_analysis_dw_t pb_dw[6];
+        double nu_dw[6];
+        remus100_analysis_dw_jt_(eta, p, pb_dw);
+        remus100_analysis_dw_minv_(pb_dw, nu_dw);
+        const double p_b1 = pb_dw[0].hi;
+        const double p_b2 = pb_dw[1].hi;
+        const double p_b3 = pb_dw[2].hi;
+        const double p_b4 = pb_dw[3].hi;
+        const double p_b5 = pb_dw[4].hi;
+        const double p_b6 = pb_dw[5].hi;
+        const double p_ = nu_dw[3];
+        const double q = nu_dw[4];
+        const double r = nu_dw[5];
         const double psi = eta[5];
-        const double t1 = cos(psi);
-        const double t2 = cth*t1;
-        const double t3 = sin(psi);
-        const double t4 = cth*t3;
-        const double p_n1 = p[0];
-        const double p_n2 = p[1];
-        const double p_n3 = p[2];
-        const double p_b1 = p_n1*t2 + p_n2*t4 - p_n3*t0;
+        const double t0 = cos(psi);
         const double phi = eta[3];
-        const double t5 = sin(phi);
-        const double t6 = cth*p_n3;
-        const double t7 = cos(phi);
-        const double t8 = t1*t7;
-        const double t9 = t3*t5;
-        const double t10 = t8 + t0*t9;
-        const double t11 = t1*t5;
-        const double t12 = t0*t11 - t3*t7;
-        const double p_b2 = p_n1*t12 + p_n2*t10 + t5*t6;
-        const double t13 = t9 + t0*t8;
-        const double t14 = -t11 + t0*t3*t7;
-        const double p_b3 = p_n1*t13 + p_n2*t14 + t6*t7;
-        const double t15 = 1.0/cth;
-        const double p_n6 = p[5];
-        const double t16 = p_n6*t15;
-        const double t17 = t15*t5;
-        const double p_n4 = p[3];
-        const double t18 = p_n4*t0;
-        const double p_n5 = p[4];
-        const double p_b5 = p_n5*t7 + t16*t5 + t17*t18;
-        const double t19 = t15*t7;
-        const double p_b6 = t16*t7 + t18*t19 - p_n5*t5;
-        const double p_ = 0.06458003878966445*p_b2 + 6.295351782085344*p_n4;
-        const double q = -0.002491772053764271*p_b1 + 0.1279602611223428*p_b5;
-        const double r = 0.12796576659811967*p_b6;
-        const double t20 = cth*t5;
-        const double t21 = cth*t7;
-        const double t22 = q*t17;
-        const double t23 = t0*t22;
-        const double t24 = r*t19;
-        const double t25 = t0*t24;
-        const double t26 = q*t7;
-        const double t27 = r*t5;
-        const double t28 = 47.478951*q;
-        const double t29 = -t2*t28 + 62.1941*p_*t12;
-        const double t30 = 47.478951*r;
-        const double t31 = 62.1941*p_;
-        const double t32 = t2*t30 - t13*t31;
-        const double t33 = t13*t28 - t12*t30;
-        const double t34 = 0.319005*p_;
-        const double t35 = p_b2 + t34;
-        const double t36 = 0.319005*r;
-        const double t37 = p_b3*t12 + t2*t36;
-        const double t38 = -t37 + t13*t35;
-        const double t39 = p_b1 - 0.319005*q;
-        const double t40 = -t39;
-        const double t41 = t0*t36;
-        const double t42 = t5*t5;
-        const double t43 = p_b3 + t15*t41*t5*t5*t5 - 0.319005*t0*t15*t26*t42;
-        const double t44 = t36*t42;
-        const double t45 = t36 + t44 - 0.319005*q*t5*t7;
-        const double t46 = -t45;
-        const double t47 = t12*t46 + t13*t40 + t2*t43;
-        const double t48 = t7*t7;
-        const double t49 = 0.319005*q;
-        const double t50 = t48*t49;
-        const double t51 = p_b1 + t50 - 0.319005*t27*t7;
-        const double t52 = t0*t17;
-        const double t53 = t34 - p_b2 + t19*t41 + t49*t52 - t50*t52 + t0*t19*t44;
-        const double t54 = t12*t51 + t2*t53;
-        const double t55 = -t28*t4 + 62.1941*p_*t10;
-        const double t56 = t14*t28 - t10*t30;
-        const double t57 = t30*t4 - t14*t31;
-        const double t58 = p_b3*t10 + t36*t4;
-        const double t59 = -t58 + t14*t35;
-        const double t60 = t10*t46 + t14*t40 + t4*t43;
-        const double t61 = t10*t51 + t4*t53;
-        const double t62 = 47.478951*cth;
-        const double t63 = t26*t62 - t27*t62;
-        const double t64 = t0*t28 + t20*t31;
-        const double t65 = -t0*t30 - t21*t31;
-        const double t66 = p_b3*t20;
-        const double t67 = t41 - t66 + t21*t35;
-        const double t68 = t20*t46 + t21*t40 - t0*t43;
-        const double t69 = t20*t51 - t0*t53;
-        const double t70 = -t35;
-        const double t71 = -t41;
-        const double t72 = p_b6 - 0.08269615*t26*t5 + 0.08269615*r*t42;
-        const double t73 = p_b5 + 0.08269615*q*t48 - 0.08269615*r*t5*t7;
-        const double t74 = -t73;
-        const double t75 = t39*t7;
-        const double t76 = -t51;
-        const double t77 = t45*t7 - t5*t76;
-        const double t78 = -t43;
-        const double t79 = -t53;
-        const double t80 = t7*t78 - t5*t79;
-        const double t81 = -t72;
-        const double t82 = t7*t81 - t5*t73;
-        const double t83 = p_n4 + 7.8209701*p_ + 7.8209701*t23 + 7.8209701*t25 - 0.0063801*t23*t48 + 0.0063801*t25*t42;
-        const double t84 = t5*t7;
-        const double t85 = -t83;
-        const double t86 = t20*t39 - t0*t70;
-        const double t87 = t20*t45 + t21*t76 - p_b3*t0;
-        const double t88 = t71 + t20*t78 + t21*t79;
-        const double t89 = t20*t81 + t21*t73;
-        const double t90 = t21*t85 - t0*t72;
-        const double t91 = t20*t83 - t0*t74;
+        const double t1 = sin(phi);
+        const double t2 = sin(psi);
+        const double t3 = t1*t2;
+        const double t4 = sin(theta);
+        const double t5 = cos(phi);
+        const double t6 = t0*t5;
+        const double t7 = t3 + t4*t6;
+        const double t8 = t0*t1;
+        const double t9 = t4*t8 - t2*t5;
+        const double t10 = t6 + t3*t4;
+        const double t11 = -t8 + t2*t4*t5;
+        const double t12 = cth*t1;
+        const double t13 = cth*t5;
+        const double t14 = 1.0/cth;
+        const double t15 = t1*t14;
+        const double t16 = q*t15;
+        const double t17 = t16*t4;
+        const double t18 = t14*t5;
+        const double t19 = r*t18;
+        const double t20 = t19*t4;
+        const double t21 = q*t5;
+        const double t22 = r*t1;
+        const double t23 = 47.478951*q;
+        const double t24 = cth*t0;
+        const double t25 = -t23*t24 + 62.1941*p_*t9;
+        const double t26 = 47.478951*r;
+        const double t27 = 62.1941*p_;
+        const double t28 = t24*t26 - t27*t7;
+        const double t29 = t23*t7 - t26*t9;
+        const double t30 = cth*t29;
+        const double t31 = 0.319005*p_;
+        const double t32 = p_b2 + t31;
+        const double t33 = 0.319005*r;
+        const double t34 = p_b3*t9 + t24*t33;
+        const double t35 = -t34 + t32*t7;
+        const double t36 = p_b1 - 0.319005*q;
+        const double t37 = -t36;
+        const double t38 = t33*t4;
+        const double t39 = t1*t1;
+        const double t40 = p_b3 + t14*t38*t1*t1*t1 - 0.319005*t14*t21*t39*t4;
+        const double t41 = t33*t39;
+        const double t42 = t33 + t41 - 0.319005*q*t1*t5;
+        const double t43 = -t42;
+        const double t44 = t24*t40 + t37*t7 + t43*t9;
+        const double t45 = t5*t5;
+        const double t46 = 0.319005*q;
+        const double t47 = t45*t46;
+        const double t48 = p_b1 + t47 - 0.319005*t22*t5;
+        const double t49 = t15*t4;
+        const double t50 = t31 - p_b2 + t18*t38 + t46*t49 - t47*t49 + t18*t4*t41;
+        const double t51 = t24*t50 + t48*t9;
+        const double t52 = cth*t2;
+        const double t53 = -t23*t52 + 62.1941*p_*t10;
+        const double t54 = t11*t23 - t10*t26;
+        const double t55 = t26*t52 - t11*t27;
+        const double t56 = p_b3*t10 + t33*t52;
+        const double t57 = -t56 + t11*t32;
+        const double t58 = t10*t43 + t11*t37 + t40*t52;
+        const double t59 = t10*t48 + t50*t52;
+        const double t60 = 47.478951*cth;
+        const double t61 = t21*t60 - t22*t60;
+        const double t62 = t12*t27 + t23*t4;
+        const double t63 = -t13*t27 - t26*t4;
+        const double t64 = p_b3*t12;
+        const double t65 = t38 - t64 + t13*t32;
+        const double t66 = t12*t43 + t13*t37 - t4*t40;
+        const double t67 = t12*t48 - t4*t50;
+        const double t68 = -t32;
+        const double t69 = -t38;
+        const double t70 = p_b6 - 0.08269615*t1*t21 + 0.08269615*r*t39;
+        const double t71 = p_b5 + 0.08269615*q*t45 - 0.08269615*r*t1*t5;
+        const double t72 = -t71;
+        const double t73 = t36*t5;
+        const double t74 = -t48;
+        const double t75 = t42*t5 - t1*t74;
+        const double t76 = -t40;
+        const double t77 = -t50;
+        const double t78 = t5*t76 - t1*t77;
+        const double t79 = -t70;
+        const double t80 = t5*t79 - t1*t71;
+        const double t81 = p_b4 + 7.8209701*p_ + 7.8209701*t17 + 7.8209701*t20 - 0.0063801*t17*t45 + 0.0063801*t20*t39;
+        const double t82 = t1*t5;
+        const double t83 = -t81;
+        const double t84 = t12*t36 - t4*t68;
+        const double t85 = t12*t42 + t13*t74 - p_b3*t4;
+        const double t86 = t69 + t12*t76 + t13*t77;
+        const double t87 = t12*t79 + t13*t71;
+        const double t88 = t13*t83 - t4*t70;
+        const double t89 = t12*t81 - t4*t72;
         double res[36];
-        res[0] = t12*t32 + t13*t29 + t2*t33;
-        res[1] = t10*t32 + t14*t29 + t33*t4;
-        res[2] = t20*t32 + t21*t29 - t0*t33;
-        res[3] = t38;
-        res[4] = t47*t7 - t5*t54;
-        res[5] = t20*t47 + t21*t54 - t0*t38;
-        res[6] = t12*t57 + t13*t55 + t2*t56;
-        res[7] = t10*t57 + t14*t55 + t4*t56;
-        res[8] = t20*t57 + t21*t55 - t0*t56;
-        res[9] = t59;
-        res[10] = t60*t7 - t5*t61;
-        res[11] = t20*t60 + t21*t61 - t0*t59;
-        res[12] = t12*t65 + t13*t64 + t2*t63;
-        res[13] = t10*t65 + t14*t64 + t4*t63;
-        res[14] = t20*t65 + t21*t64 - t0*t63;
-        res[15] = t67;
-        res[16] = t68*t7 - t5*t69;
-        res[17] = t20*t68 + t21*t69 - t0*t67;
-        res[18] = t37 + t13*t70;
-        res[19] = t58 + t14*t70;
-        res[20] = t66 + t71 + t21*t70;
+        res[0] = t0*t30 + t25*t7 + t28*t9;
+        res[1] = t10*t28 + t11*t25 + t2*t30;
+        res[2] = t12*t28 + t13*t25 - t29*t4;
+        res[3] = t35;
+        res[4] = t44*t5 - t1*t51;
+        res[5] = t12*t44 + t13*t51 - t35*t4;
+        res[6] = t24*t54 + t53*t7 + t55*t9;
+        res[7] = t10*t55 + t11*t53 + t52*t54;
+        res[8] = t12*t55 + t13*t53 - t4*t54;
+        res[9] = t57;
+        res[10] = t5*t58 - t1*t59;
+        res[11] = t12*t58 + t13*t59 - t4*t57;
+        res[12] = t24*t61 + t62*t7 + t63*t9;
+        res[13] = t10*t63 + t11*t62 + t52*t61;
+        res[14] = t12*t63 + t13*t62 - t4*t61;
+        res[15] = t65;
+        res[16] = t5*t66 - t1*t67;
+        res[17] = t12*t66 + t13*t67 - t4*t65;
+        res[18] = t34 + t68*t7;
+        res[19] = t56 + t11*t68;
+        res[20] = t64 + t69 + t13*t68;
         res[21] = 0.0;
-        res[22] = t7*t72 - t5*t74;
-        res[23] = t20*t72 + t21*t74;
-        res[24] = t12*t77 + t13*t75 + t2*t80;
-        res[25] = t10*t77 + t14*t75 + t4*t80;
-        res[26] = t20*t77 - t0*t80 + cth*t39*t48;
-        res[27] = t82;
-        res[28] = -t83*t84 - t84*t85;
-        res[29] = -t0*t82 + cth*t48*t83 - cth*t42*t85;
-        res[30] = t12*t87 + t13*t86 + t2*t88;
-        res[31] = t10*t87 + t14*t86 + t4*t88;
-        res[32] = t20*t87 + t21*t86 - t0*t88;
-        res[33] = t89;
-        res[34] = t7*t90 - t5*t91;
-        res[35] = t20*t90 + t21*t91 - t0*t89;
+        res[22] = t5*t70 - t1*t72;
+        res[23] = t12*t70 + t13*t72;
+        res[24] = t24*t78 + t7*t73 + t75*t9;
+        res[25] = t10*t75 + t11*t73 + t52*t78;
+        res[26] = t12*t75 - t4*t78 + cth*t36*t45;
+        res[27] = t80;
+        res[28] = -t81*t82 - t82*t83;
+        res[29] = -t4*t80 + cth*t45*t81 - cth*t39*t83;
+        res[30] = t24*t86 + t7*t84 + t85*t9;
+        res[31] = t10*t85 + t11*t84 + t52*t86;
+        res[32] = t12*t85 + t13*t84 - t4*t86;
+        res[33] = t87;
+        res[34] = t5*t88 - t1*t89;
+        res[35] = t12*t88 + t13*t89 - t4*t87;
         if (!remus100_analysis_finite_(res, 36u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             remus100_analysis_zero_(out, 36u);
@@ -1687,83 +1942,68 @@ int remus100_D_H(const double eta[6], const double p[6], double out[36])
             remus100_analysis_zero_(out, 36u);
             return remus100_analysis_finite_(eta, 6u) && remus100_analysis_finite_(p, 6u) ? REMUS100_ERR_SINGULAR : REMUS100_ERR_NONFINITE;
         }
-        const double t0 = sin(theta);
+        remus100_analysis_dw_t pb_dw[6];
+        double nu_dw[6];
+        remus100_analysis_dw_jt_(eta, p, pb_dw);
+        remus100_analysis_dw_minv_(pb_dw, nu_dw);
+        const double u = nu_dw[0];
+        const double v = nu_dw[1];
+        const double w = nu_dw[2];
+        const double q = nu_dw[4];
+        const double r = nu_dw[5];
         const double psi = eta[5];
-        const double t1 = cos(psi);
-        const double t2 = cth*t1;
-        const double t3 = sin(psi);
-        const double t4 = cth*t3;
-        const double p_n1 = p[0];
-        const double p_n2 = p[1];
-        const double p_n3 = p[2];
-        const double p_b1 = p_n1*t2 + p_n2*t4 - p_n3*t0;
+        const double t0 = cos(psi);
         const double phi = eta[3];
-        const double t5 = sin(phi);
-        const double t6 = cth*p_n3;
-        const double t7 = cos(phi);
-        const double t8 = t1*t7;
-        const double t9 = t3*t5;
-        const double t10 = t8 + t0*t9;
-        const double t11 = t1*t5;
-        const double t12 = t0*t11 - t3*t7;
-        const double p_b2 = p_n1*t12 + p_n2*t10 + t5*t6;
-        const double t13 = t9 + t0*t8;
-        const double t14 = -t11 + t0*t3*t7;
-        const double p_b3 = p_n1*t13 + p_n2*t14 + t6*t7;
-        const double t15 = 1.0/cth;
-        const double p_n6 = p[5];
-        const double t16 = p_n6*t15;
-        const double t17 = t15*t5;
-        const double p_n4 = p[3];
-        const double t18 = p_n4*t0;
-        const double p_n5 = p[4];
-        const double p_b5 = p_n5*t7 + t16*t5 + t17*t18;
-        const double t19 = t15*t7;
-        const double p_b6 = t16*t7 + t18*t19 - p_n5*t5;
-        const double u = -0.002491772053764271*p_b5 + 0.03057001063210009*p_b1;
-        const double v = 0.016741181407049766*p_b2 + 0.06458003878966445*p_n4;
-        const double w = 0.016078695567585993*p_b3;
-        const double q = -0.002491772053764271*p_b1 + 0.1279602611223428*p_b5;
-        const double r = 0.12796576659811967*p_b6;
-        const double t20 = cth*t5;
-        const double t21 = cth*t7;
-        const double t22 = 6.22676*fabs(u) + 1.63819;
-        const double t23 = cth*cth;
-        const double t24 = t22*t23;
-        const double t25 = 130.851*fabs(w) + 3.10971;
-        const double t26 = 130.851*fabs(v) + 3.10971;
-        const double t27 = t13*t25;
-        const double t28 = t12*t26;
-        const double t29 = t10*t28 + t14*t27 + t1*t24*t3;
-        const double t30 = t0*t22;
-        const double t31 = t20*t28 + t21*t27 - t2*t30;
-        const double t32 = -t30*t4 + t10*t20*t26 + t14*t21*t25;
-        const double t33 = t0*t0;
-        const double t34 = t5*t5;
-        const double t35 = t23*t34;
-        const double t36 = t7*t7;
-        const double t37 = t23*t36;
-        const double t38 = -0.610826*t0;
-        const double t39 = 19.3012*fabs(q) + 11.2056;
-        const double t40 = 19.3012*fabs(r) + 7.81459;
-        const double t41 = t20*t7;
-        const double t42 = t39*t41 - t40*t41;
+        const double t1 = sin(phi);
+        const double t2 = sin(psi);
+        const double t3 = t1*t2;
+        const double t4 = sin(theta);
+        const double t5 = cos(phi);
+        const double t6 = t0*t5;
+        const double t7 = t3 + t4*t6;
+        const double t8 = t0*t1;
+        const double t9 = t4*t8 - t2*t5;
+        const double t10 = t6 + t3*t4;
+        const double t11 = -t8 + t2*t4*t5;
+        const double t12 = cth*t1;
+        const double t13 = cth*t5;
+        const double t14 = 6.22676*fabs(u) + 1.63819;
+        const double t15 = cth*cth;
+        const double t16 = t14*t15;
+        const double t17 = 130.851*fabs(w) + 3.10971;
+        const double t18 = 130.851*fabs(v) + 3.10971;
+        const double t19 = t17*t7;
+        const double t20 = t18*t9;
+        const double t21 = t10*t20 + t11*t19 + t0*t16*t2;
+        const double t22 = cth*t14*t4;
+        const double t23 = t12*t20 + t13*t19 - t0*t22;
+        const double t24 = -t2*t22 + t10*t12*t18 + t11*t13*t17;
+        const double t25 = t4*t4;
+        const double t26 = t1*t1;
+        const double t27 = t15*t26;
+        const double t28 = t5*t5;
+        const double t29 = t15*t28;
+        const double t30 = -0.610826*t4;
+        const double t31 = 19.3012*fabs(q) + 11.2056;
+        const double t32 = 19.3012*fabs(r) + 7.81459;
+        const double t33 = t12*t5;
+        const double t34 = t31*t33 - t32*t33;
         double res[36];
-        res[0] = t24*t1*t1 + t25*t13*t13 + t26*t12*t12;
-        res[1] = t29;
-        res[2] = t31;
+        res[0] = t16*t0*t0 + t17*t7*t7 + t18*t9*t9;
+        res[1] = t21;
+        res[2] = t23;
         res[3] = 0.0;
         res[4] = 0.0;
         res[5] = 0.0;
-        res[6] = t29;
-        res[7] = t24*t3*t3 + t25*t14*t14 + t26*t10*t10;
-        res[8] = t32;
+        res[6] = t21;
+        res[7] = t16*t2*t2 + t17*t11*t11 + t18*t10*t10;
+        res[8] = t24;
         res[9] = 0.0;
         res[10] = 0.0;
         res[11] = 0.0;
-        res[12] = t31;
-        res[13] = t32;
-        res[14] = t22*t33 + t25*t37 + t26*t35;
+        res[12] = t23;
+        res[13] = t24;
+        res[14] = t14*t25 + t17*t29 + t18*t27;
         res[15] = 0.0;
         res[16] = 0.0;
         res[17] = 0.0;
@@ -1772,19 +2012,19 @@ int remus100_D_H(const double eta[6], const double p[6], double out[36])
         res[20] = 0.0;
         res[21] = 0.610826;
         res[22] = 0.0;
-        res[23] = t38;
+        res[23] = t30;
         res[24] = 0.0;
         res[25] = 0.0;
         res[26] = 0.0;
         res[27] = 0.0;
-        res[28] = t34*t40 + t36*t39;
-        res[29] = t42;
+        res[28] = t26*t32 + t28*t31;
+        res[29] = t34;
         res[30] = 0.0;
         res[31] = 0.0;
         res[32] = 0.0;
-        res[33] = t38;
-        res[34] = t42;
-        res[35] = 0.610826*t33 + t35*t39 + t37*t40;
+        res[33] = t30;
+        res[34] = t34;
+        res[35] = 0.610826*t25 + t27*t31 + t29*t32;
         if (!remus100_analysis_finite_(res, 36u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             remus100_analysis_zero_(out, 36u);
@@ -1810,6 +2050,15 @@ int remus100_H_body(const double eta[6], const double p_b[6], double out[1])
         return REMUS100_ERR_NONFINITE;
     }
     {
+        const remus100_analysis_dw_t pb_dw[6] = { { p_b[0], 0.0 }, { p_b[1], 0.0 }, { p_b[2], 0.0 }, { p_b[3], 0.0 }, { p_b[4], 0.0 }, { p_b[5], 0.0 } };
+        double nu_dw[6];
+        remus100_analysis_dw_minv_(pb_dw, nu_dw);
+        const double u = nu_dw[0];
+        const double v = nu_dw[1];
+        const double w = nu_dw[2];
+        const double p = nu_dw[3];
+        const double q = nu_dw[4];
+        const double r = nu_dw[5];
         double res[1];
         const double phi = eta[3];
         const double theta = eta[4];
@@ -1819,7 +2068,7 @@ int remus100_H_body(const double eta[6], const double p_b[6], double out[1])
         const double p_b4 = p_b[3];
         const double p_b5 = p_b[4];
         const double p_b6 = p_b[5];
-        res[0] = 0.008039347783792996*p_b3*p_b3 + 0.06398288329905984*p_b6*p_b6 + 0.5*p_b1*(-0.002491772053764271*p_b5 + 0.03057001063210009*p_b1) + 0.5*p_b2*(0.016741181407049766*p_b2 + 0.06458003878966445*p_b4) + 0.5*p_b4*(0.06458003878966445*p_b2 + 6.295351782085344*p_b4) + 0.5*p_b5*(-0.002491772053764271*p_b1 + 0.1279602611223428*p_b5) - 6.2664*cos(phi)*cos(theta);
+        res[0] = 0.5*p*p_b4 + 0.5*p_b1*u + 0.5*p_b2*v + 0.5*p_b3*w + 0.5*p_b5*q + 0.5*p_b6*r - 6.2664*cos(phi)*cos(theta);
         if (!remus100_analysis_finite_(res, 1u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             remus100_analysis_zero_(out, 1u);
@@ -1851,33 +2100,25 @@ int remus100_H_inertial(const double eta[6], const double p[6], double out[1])
             remus100_analysis_zero_(out, 1u);
             return remus100_analysis_finite_(eta, 6u) && remus100_analysis_finite_(p, 6u) ? REMUS100_ERR_SINGULAR : REMUS100_ERR_NONFINITE;
         }
-        const double t0 = sin(theta);
-        const double psi = eta[5];
-        const double t1 = cos(psi);
-        const double t2 = sin(psi);
-        const double p_n1 = p[0];
-        const double p_n2 = p[1];
-        const double p_n3 = p[2];
-        const double p_b1 = -p_n3*t0 + cth*p_n1*t1 + cth*p_n2*t2;
-        const double phi = eta[3];
-        const double t3 = sin(phi);
-        const double t4 = cth*p_n3;
-        const double t5 = cos(phi);
-        const double t6 = t1*t5;
-        const double t7 = t2*t3;
-        const double t8 = t1*t3;
-        const double p_b2 = p_n1*(t0*t8 - t2*t5) + p_n2*(t6 + t0*t7) + t3*t4;
-        const double p_b3 = p_n1*(t7 + t0*t6) + p_n2*(-t8 + t0*t2*t5) + t4*t5;
-        const double t9 = 1.0/cth;
-        const double p_n6 = p[5];
-        const double t10 = p_n6*t9;
-        const double p_n4 = p[3];
-        const double t11 = p_n4*t0*t9;
-        const double p_n5 = p[4];
-        const double p_b5 = p_n5*t5 + t10*t3 + t11*t3;
-        const double p_b6 = t10*t5 + t11*t5 - p_n5*t3;
+        remus100_analysis_dw_t pb_dw[6];
+        double nu_dw[6];
+        remus100_analysis_dw_jt_(eta, p, pb_dw);
+        remus100_analysis_dw_minv_(pb_dw, nu_dw);
+        const double p_b1 = pb_dw[0].hi;
+        const double p_b2 = pb_dw[1].hi;
+        const double p_b3 = pb_dw[2].hi;
+        const double p_b4 = pb_dw[3].hi;
+        const double p_b5 = pb_dw[4].hi;
+        const double p_b6 = pb_dw[5].hi;
+        const double u = nu_dw[0];
+        const double v = nu_dw[1];
+        const double w = nu_dw[2];
+        const double p_ = nu_dw[3];
+        const double q = nu_dw[4];
+        const double r = nu_dw[5];
         double res[1];
-        res[0] = 0.008039347783792996*p_b3*p_b3 + 0.06398288329905984*p_b6*p_b6 + 0.5*p_b1*(-0.002491772053764271*p_b5 + 0.03057001063210009*p_b1) + 0.5*p_b2*(0.016741181407049766*p_b2 + 0.06458003878966445*p_n4) + 0.5*p_b5*(-0.002491772053764271*p_b1 + 0.1279602611223428*p_b5) + 0.5*p_n4*(0.06458003878966445*p_b2 + 6.295351782085344*p_n4) - 6.2664*cth*t5;
+        const double phi = eta[3];
+        res[0] = 0.5*p_*p_b4 + 0.5*p_b1*u + 0.5*p_b2*v + 0.5*p_b3*w + 0.5*p_b5*q + 0.5*p_b6*r - 6.2664*cth*cos(phi);
         if (!remus100_analysis_finite_(res, 1u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             remus100_analysis_zero_(out, 1u);
@@ -1909,137 +2150,143 @@ int remus100_f_inertial(const double eta[6], const double p[6], const double tau
             remus100_analysis_zero_(out, 12u);
             return remus100_analysis_finite_(eta, 6u) && remus100_analysis_finite_(p, 6u) && remus100_analysis_finite_(tau, 6u) ? REMUS100_ERR_SINGULAR : REMUS100_ERR_NONFINITE;
         }
-        const double t0 = sin(theta);
-        const double p_n3 = p[2];
-        const double t1 = p_n3*t0;
+        remus100_analysis_dw_t pb_dw[6];
+        double nu_dw[6];
+        remus100_analysis_dw_jt_(eta, p, pb_dw);
+        remus100_analysis_dw_minv_(pb_dw, nu_dw);
+        const double u = nu_dw[0];
+        const double v = nu_dw[1];
+        const double w = nu_dw[2];
+        const double p_ = nu_dw[3];
+        const double q = nu_dw[4];
+        const double r = nu_dw[5];
         const double psi = eta[5];
-        const double t2 = cos(psi);
-        const double t3 = cth*t2;
-        const double t4 = sin(psi);
-        const double t5 = cth*t4;
+        const double t0 = cos(psi);
+        const double t1 = cth*u;
+        const double phi = eta[3];
+        const double t2 = sin(phi);
+        const double t3 = sin(psi);
+        const double t4 = t2*t3;
+        const double t5 = sin(theta);
+        const double t6 = cos(phi);
+        const double t7 = t0*t6;
+        const double t8 = t4 + t5*t7;
+        const double t9 = t3*t6;
+        const double t10 = t0*t2;
+        const double t11 = -t9 + t10*t5;
+        const double x_dot = t0*t1 + t11*v + t8*w;
+        const double t12 = t7 + t4*t5;
+        const double t13 = t10 - t3*t5*t6;
+        const double t14 = -t13;
+        const double y_dot = t1*t3 + t12*v + t14*w;
+        const double t15 = cth*t2;
+        const double t16 = cth*t6;
+        const double z_dot = t15*v + t16*w - t5*u;
+        const double t17 = 1.0/cth;
+        const double t18 = t17*t2;
+        const double t19 = q*t18;
+        const double t20 = t17*t6;
+        const double t21 = r*t20;
+        const double phi_dot = p_ + t19*t5 + t21*t5;
+        const double t22 = r*t2;
+        const double theta_dot = -t22 + q*t6;
+        const double psi_dot = t19 + t21;
+        const double t23 = 6.22676*fabs(u) + 1.63819;
+        const double t24 = cth*cth;
+        const double t25 = t23*t24;
+        const double t26 = 130.851*fabs(w) + 3.10971;
+        const double t27 = 130.851*fabs(v) + 3.10971;
+        const double t28 = cth*t0;
+        const double t29 = t23*t5;
+        const double t30 = t26*t8;
+        const double t31 = t11*t27;
+        const double t32 = t15*t31 + t16*t30 - t28*t29;
+        const double t33 = t12*t31 + t14*t30 + t0*t25*t3;
+        const double t34 = 62.1941*w;
+        const double t35 = t11*t34;
+        const double t36 = -62.1941*v + 0.63801*p_;
+        const double t37 = -t36;
+        const double t38 = t35 - t37*t8;
+        const double t39 = -t11;
+        const double p_n3 = p[2];
+        const double t40 = cth*p_n3;
         const double p_n1 = p[0];
         const double p_n2 = p[1];
-        const double t6 = -t1 + p_n1*t3 + p_n2*t5;
-        const double phi = eta[3];
-        const double t7 = sin(phi);
-        const double t8 = cth*p_n3;
-        const double t9 = t7*t8;
-        const double t10 = cos(phi);
-        const double t11 = t10*t2;
-        const double t12 = t4*t7;
-        const double t13 = t11 + t0*t12;
-        const double t14 = t10*t4;
-        const double t15 = t2*t7;
-        const double t16 = -t14 + t0*t15;
-        const double t17 = t9 + p_n1*t16 + p_n2*t13;
-        const double t18 = t12 + t0*t11;
-        const double t19 = t15 - t0*t10*t4;
-        const double t20 = -t19;
-        const double t21 = p_n1*t18 + p_n2*t20 + t10*t8;
-        const double t22 = 1.0/cth;
-        const double p_n6 = p[5];
-        const double t23 = p_n6*t22;
-        const double t24 = t22*t7;
+        const double t41 = p_n1*t8 + p_n2*t14 + t40*t6;
+        const double t42 = t2*t40;
+        const double t43 = t42 + p_n1*t11 + p_n2*t12;
+        const double t44 = t39*t41 + t43*t8;
+        const double t45 = 0.63801*q + 32.763802*u;
+        const double t46 = t11*t45 + t28*t36;
+        const double t47 = -t45;
+        const double t48 = t28*t34 + t47*t8;
+        const double t49 = p_n3*t5;
+        const double t50 = cth*t3;
+        const double t51 = -t49 + p_n1*t28 + p_n2*t50;
+        const double t52 = t5*t51;
+        const double t53 = cth*t41;
+        const double t54 = cth*t43;
+        const double t55 = t10*t54 + t53*t7 - t0*t52;
+        const double t56 = cth*t51;
+        const double t57 = t3*t56;
+        const double t58 = t13*t41;
+        const double t59 = -t12;
+        const double t60 = t43*t59;
+        const double t61 = -t29*t50 + t12*t15*t27 + t14*t16*t26;
+        const double t62 = t12*t34;
+        const double t63 = t62 - t14*t37;
+        const double t64 = t14*t43 + t41*t59;
+        const double t65 = t12*t45 + t36*t50;
+        const double t66 = t14*t47 + t34*t50;
+        const double t67 = t4*t54 + t53*t9 - t3*t52;
+        const double t68 = t0*t56 + t11*t43 + t41*t8;
+        const double t69 = t5*t5;
+        const double t70 = t2*t2;
+        const double t71 = t6*t6;
+        const double t72 = t16*t47 - t34*t5;
+        const double t73 = t15*t34;
+        const double t74 = t73 - cth*t37*t6;
+        const double t75 = -t74;
+        const double t76 = t15*t45 - t36*t5;
+        const double t77 = t15*t72 + t16*t76 - t5*t75;
+        const double t78 = t16*t43 - t15*t41;
+        const double t79 = t5*t6;
+        const double t80 = t2*t5;
+        const double t81 = t56 + t41*t79 + t43*t80;
         const double p_n4 = p[3];
+        const double t82 = p_n4*t5;
         const double p_n5 = p[4];
-        const double t25 = p_n5*t10 + t23*t7 + p_n4*t0*t24;
-        const double t26 = t0*t10;
-        const double t27 = t10*t23 - p_n5*t7 + p_n4*t22*t26;
-        const double u = -0.002491772053764271*t25 + 0.03057001063210009*t6;
-        const double v = 0.016741181407049766*t17 + 0.06458003878966445*p_n4;
-        const double w = 0.016078695567585993*t21;
-        const double p_ = 0.06458003878966445*t17 + 6.295351782085344*p_n4;
-        const double q = -0.002491772053764271*t6 + 0.1279602611223428*t25;
-        const double r = 0.12796576659811967*t27;
-        const double x_dot = t16*v + t18*w + t3*u;
-        const double y_dot = t13*v + t20*w + t5*u;
-        const double t28 = cth*t7;
-        const double t29 = cth*t10;
-        const double z_dot = t28*v + t29*w - t0*u;
-        const double t30 = q*t24;
-        const double t31 = r*t10;
-        const double t32 = t22*t31;
-        const double phi_dot = p_ + t0*t30 + t0*t32;
-        const double t33 = r*t7;
-        const double theta_dot = -t33 + q*t10;
-        const double psi_dot = t30 + t32;
-        const double t34 = 6.22676*fabs(u) + 1.63819;
-        const double t35 = cth*cth;
-        const double t36 = t34*t35;
-        const double t37 = 130.851*fabs(w) + 3.10971;
-        const double t38 = 130.851*fabs(v) + 3.10971;
-        const double t39 = t0*t34;
-        const double t40 = t18*t37;
-        const double t41 = t16*t38;
-        const double t42 = t28*t41 + t29*t40 - t3*t39;
-        const double t43 = t13*t41 + t20*t40 + t2*t36*t4;
-        const double t44 = 62.1941*w;
-        const double t45 = t16*t44;
-        const double t46 = -62.1941*v + 0.63801*p_;
-        const double t47 = -t46;
-        const double t48 = t45 - t18*t47;
-        const double t49 = -t16;
-        const double t50 = t17*t18 + t21*t49;
-        const double t51 = 0.63801*q + 32.763802*u;
-        const double t52 = t16*t51 + t3*t46;
-        const double t53 = -t51;
-        const double t54 = t18*t53 + t3*t44;
-        const double t55 = t0*t6;
-        const double t56 = cth*t21;
-        const double t57 = cth*t17;
-        const double t58 = t11*t56 + t15*t57 - t2*t55;
-        const double t59 = cth*t6;
-        const double t60 = t4*t59;
-        const double t61 = t19*t21;
-        const double t62 = -t13;
-        const double t63 = t17*t62;
-        const double t64 = -t39*t5 + t13*t28*t38 + t20*t29*t37;
-        const double t65 = t13*t44;
-        const double t66 = t65 - t20*t47;
-        const double t67 = t17*t20 + t21*t62;
-        const double t68 = t13*t51 + t46*t5;
-        const double t69 = t20*t53 + t44*t5;
-        const double t70 = t12*t57 + t14*t56 - t4*t55;
-        const double t71 = t16*t17 + t18*t21 + t2*t59;
-        const double t72 = t0*t0;
-        const double t73 = t7*t7;
-        const double t74 = t10*t10;
-        const double t75 = t29*t53 - t0*t44;
-        const double t76 = t28*t44;
-        const double t77 = t76 - cth*t10*t47;
-        const double t78 = -t77;
-        const double t79 = t28*t51 - t0*t46;
-        const double t80 = t28*t75 + t29*t79 - t0*t78;
-        const double t81 = t17*t29 - t21*t28;
-        const double t82 = t0*t7;
-        const double t83 = t59 + t17*t82 + t21*t26;
-        const double t84 = 7.81459*t31;
-        const double t85 = 0.63801*u + 7.8273502*q;
-        const double t86 = -t85;
-        const double t87 = t25*t7;
-        const double t88 = t10*t27;
-        const double t89 = 7.81459*cth*t33;
-        const double t90 = 0.610826*t0;
-        const double t91 = t25*t29 - t27*t28;
-        const double t92 = cth*p_n1;
-        const double t93 = cth*p_n2;
-        const double t94 = 1.0/t35;
-        const double t95 = p_n6*t94;
-        const double t96 = p_n4*(t72*t94 + 1.0);
-        const double t97 = -0.63801*v + 0.1653923*p_;
-        const double t98 = -t97;
-        const double t99 = 19.3012*fabs(q) + 11.2056;
-        const double t100 = t10*t99 - t7*t98;
-        const double t101 = 19.3012*fabs(r) + 7.81459;
-        const double t102 = t10*t97 - t101*t7;
-        const double t103 = t84 + t7*t85;
-        const double t104 = cth*p_n4 + t0*t87 + t0*t88;
-        const double t105 = -t10*t44 - t47*t7;
-        const double t106 = t10*t51;
-        const double t107 = t53*t7;
-        const double t108 = t89 + t90 - cth*t10*t85;
-        const double t109 = t28*t99 + t29*t98 - 7.81459*r*t0;
-        const double t110 = t101*t29 + t28*t97 - t0*t86;
+        const double p_n6 = p[5];
+        const double t83 = p_n6*t20 + t20*t82 - p_n5*t2;
+        const double t84 = p_n5*t6 + p_n6*t18 + t18*t82;
+        const double t85 = 7.81459*r;
+        const double t86 = t6*t85;
+        const double t87 = 0.63801*u + 7.8273502*q;
+        const double t88 = -t87;
+        const double t89 = t2*t84;
+        const double t90 = t6*t83;
+        const double t91 = 7.81459*cth*t22;
+        const double t92 = 0.610826*t5;
+        const double t93 = t16*t84 - t15*t83;
+        const double t94 = cth*p_n1;
+        const double t95 = cth*p_n2;
+        const double t96 = 1.0/t24;
+        const double t97 = p_n6*t96;
+        const double t98 = p_n4*(t69*t96 + 1.0);
+        const double t99 = -0.63801*v + 0.1653923*p_;
+        const double t100 = -t99;
+        const double t101 = 19.3012*fabs(q) + 11.2056;
+        const double t102 = t101*t6 - t100*t2;
+        const double t103 = 19.3012*fabs(r) + 7.81459;
+        const double t104 = t6*t99 - t103*t2;
+        const double t105 = t86 + t2*t87;
+        const double t106 = cth*p_n4 + t5*t89 + t5*t90;
+        const double t107 = -t2*t37 - t34*t6;
+        const double t108 = t45*t6;
+        const double t109 = t2*t47;
+        const double t110 = t91 + t92 - cth*t6*t87;
+        const double t111 = t100*t16 + t101*t15 - t5*t85;
+        const double t112 = t103*t16 + t15*t99 - t5*t88;
         double res[12];
         res[0] = x_dot;
         res[1] = y_dot;
@@ -2050,15 +2297,15 @@ int remus100_f_inertial(const double eta[6], const double p[6], const double tau
         const double tau1 = tau[0];
         const double tau2 = tau[1];
         const double tau3 = tau[2];
-        res[6] = t16*tau2 + t18*tau3 - phi_dot*(-t48 - t50) - psi_dot*(t60 - t61 - t63 + t0*t48 + t28*t54 + t29*t52) - t42*z_dot - t43*y_dot - theta_dot*(-t58 + t10*t54 - t52*t7) - x_dot*(t36*t2*t2 + t37*t18*t18 + t38*t16*t16) + cth*t2*tau1;
-        res[7] = t13*tau2 + t20*tau3 - phi_dot*(-t66 - t67) - psi_dot*(-t71 + t0*t66 + cth*t10*t68 + cth*t69*t7) - t43*x_dot - t64*z_dot - theta_dot*(-t70 + t10*t69 - t68*t7) - y_dot*(t36*t4*t4 + t37*t20*t20 + t38*t13*t13) + cth*t4*tau1;
-        res[8] = -phi_dot*(-t77 - t81) - psi_dot*t80 - t0*tau1 - t42*x_dot - t64*y_dot - theta_dot*(t83 + t10*t75 - t7*t79) - z_dot*(t34*t72 + t35*t37*t74 + t35*t38*t73) + cth*t10*tau3 + cth*t7*tau2;
+        res[6] = t11*tau2 + t8*tau3 - phi_dot*(-t38 - t44) - psi_dot*(t57 - t58 - t60 + t15*t48 + t16*t46 + t38*t5) - t32*z_dot - t33*y_dot - theta_dot*(-t55 + t48*t6 - t2*t46) - x_dot*(t25*t0*t0 + t26*t8*t8 + t27*t11*t11) + cth*t0*tau1;
+        res[7] = t12*tau2 + t14*tau3 - phi_dot*(-t63 - t64) - psi_dot*(-t68 + t5*t63 + cth*t2*t66 + cth*t6*t65) - t33*x_dot - t61*z_dot - theta_dot*(-t67 + t6*t66 - t2*t65) - y_dot*(t25*t3*t3 + t26*t14*t14 + t27*t12*t12) + cth*t3*tau1;
+        res[8] = -phi_dot*(-t74 - t78) - psi_dot*t77 - t32*x_dot - t5*tau1 - t61*y_dot - theta_dot*(t81 + t6*t72 - t2*t76) - z_dot*(t23*t69 + t24*t26*t71 + t24*t27*t70) + cth*t2*tau2 + cth*t6*tau3;
         const double tau4 = tau[3];
-        res[9] = tau4 - 0.610826*phi_dot - 6.2664*t28 + r*t25 - psi_dot*(t89 + t91 - t90 + t29*t86) - q*t27 - t21*v - theta_dot*(t84 - t87 - t88 - t7*t86) - w*(-t9 + p_n1*t49 + p_n2*t62) - x_dot*(t45 + t50 + t18*t46) - y_dot*(t65 + t67 + t20*t46) - z_dot*(t76 + t81 + t29*t46);
+        res[9] = tau4 - 0.610826*phi_dot - 6.2664*t15 + r*t84 - psi_dot*(t91 + t93 - t92 + t16*t88) - q*t83 - t41*v - theta_dot*(t86 - t89 - t90 - t2*t88) - w*(-t42 + p_n1*t39 + p_n2*t59) - x_dot*(t35 + t44 + t36*t8) - y_dot*(t62 + t64 + t14*t36) - z_dot*(t73 + t78 + t16*t36);
         const double tau5 = tau[4];
         const double tau6 = tau[5];
-        res[10] = -6.2664*t26 + t10*tau5 - phi_dot*(t87 + t88 - t103) - psi_dot*(-t104 + t0*t103 + cth*t10*t102 + cth*t100*t7) - q*(t7*t96 + t82*t95) - r*(t10*t96 + t26*t95) - t7*tau6 - theta_dot*(t10*t100 - t102*t7) - u*(-t8 - p_n1*t0*t2 - p_n2*t0*t4) - v*(t12*t93 + t15*t92 - t1*t7) - w*(t11*t92 + t14*t93 - t1*t10) - x_dot*(t58 + t105*t3 + t106*t18 - t107*t16) - y_dot*(t70 + t105*t5 + t106*t20 - t107*t13) - z_dot*(-t83 - t0*t105 + cth*t51*t74 - cth*t53*t73);
-        res[11] = -phi_dot*(-t108 - t91) - psi_dot*(t0*t108 + t109*t28 + t110*t29) - t0*tau4 - t80*z_dot - theta_dot*(t104 + t10*t109 - t110*t7) - u*(-p_n1*t5 + cth*p_n2*t2) - v*(p_n1*t62 + p_n2*t16) - w*(p_n1*t19 + p_n2*t18) - x_dot*(t61 + t63 - t60 + t16*t75 + t18*t79 + t3*t78) - y_dot*(t71 + t13*t75 + t20*t79 + t5*t78) + cth*t10*tau6 + cth*t7*tau5;
+        res[10] = -6.2664*t79 + t6*tau5 - phi_dot*(t89 + t90 - t105) - psi_dot*(-t106 + t105*t5 + cth*t102*t2 + cth*t104*t6) - q*(t2*t98 + t80*t97) - r*(t6*t98 + t79*t97) - t2*tau6 - theta_dot*(t102*t6 - t104*t2) - u*(-t40 - p_n1*t0*t5 - p_n2*t3*t5) - v*(t10*t94 + t4*t95 - t2*t49) - w*(t7*t94 + t9*t95 - t49*t6) - x_dot*(t55 + t107*t28 + t108*t8 - t109*t11) - y_dot*(t67 + t107*t50 + t108*t14 - t109*t12) - z_dot*(-t81 - t107*t5 + cth*t45*t71 - cth*t47*t70);
+        res[11] = -phi_dot*(-t110 - t93) - psi_dot*(t110*t5 + t111*t15 + t112*t16) - t5*tau4 - t77*z_dot - theta_dot*(t106 + t111*t6 - t112*t2) - u*(-p_n1*t50 + cth*p_n2*t0) - v*(p_n1*t59 + p_n2*t11) - w*(p_n1*t13 + p_n2*t8) - x_dot*(t58 + t60 - t57 + t11*t72 + t28*t75 + t76*t8) - y_dot*(t68 + t12*t72 + t14*t76 + t50*t75) + cth*t2*tau5 + cth*t6*tau6;
         if (!remus100_analysis_finite_(res, 12u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             remus100_analysis_zero_(out, 12u);

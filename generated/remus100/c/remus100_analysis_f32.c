@@ -10,6 +10,8 @@
 
 #include <math.h>
 #include <stddef.h>
+#include <stdint.h>
+#include <string.h>
 
 static void remus100_analysis_f32_zero_(float *out, size_t n)
 {
@@ -36,6 +38,251 @@ static int remus100_analysis_f32_finite_(const float *x, size_t n)
         }
     }
     return 1;
+}
+/*
+ * Double-word arithmetic (docs/codegen.md, "Extended precision"): a value is the unevaluated sum hi + lo
+ * of two floats, about twice the working precision. The functions of (eta, p) and (eta, p_b) evaluate
+ * p_b = J^T p and nu = M^-1 p_b with it and round both once; the rest of each function is plain float.
+ * Products are split by masking the low bits of the significand (no multiplication, so a fused
+ * multiply-add cannot change the split, and nothing overflows in it).
+ */
+typedef struct {
+    float hi;
+    float lo;
+} remus100_analysis_f32_dw_t;
+
+static remus100_analysis_f32_dw_t remus100_analysis_f32_dw_(const float hi, const float lo)
+{
+    remus100_analysis_f32_dw_t r;
+    r.hi = hi;
+    r.lo = lo;
+    return r;
+}
+
+/* a + b exactly, as s + e (Knuth's TwoSum) */
+static remus100_analysis_f32_dw_t remus100_analysis_f32_dw_two_sum_(const float a, const float b)
+{
+    const float s = a + b;
+    const float z = s - a;
+    return remus100_analysis_f32_dw_(s, (a - (s - z)) + (b - z));
+}
+
+/* a + b as s + e, for |a| >= |b| or a = 0 (Dekker's FastTwoSum): the renormalisation */
+static remus100_analysis_f32_dw_t remus100_analysis_f32_dw_fast_(const float a, const float b)
+{
+    const float s = a + b;
+    return remus100_analysis_f32_dw_(s, b - (s - a));
+}
+
+/* a with the low 12 bits of its significand cleared: at most 12 significant bits */
+static float remus100_analysis_f32_dw_high_(float a)
+{
+    uint32_t bits;
+    memcpy(&bits, &a, sizeof bits);
+    bits &= UINT32_C(0xFFFFF000);
+    memcpy(&a, &bits, sizeof bits);
+    return a;
+}
+
+/* a b as p + e, e within 2^-46 |a b| of the exact error (Dekker's TwoProduct) */
+static remus100_analysis_f32_dw_t remus100_analysis_f32_dw_two_prod_(const float a, const float b)
+{
+    const float a1 = remus100_analysis_f32_dw_high_(a);
+    const float a2 = a - a1;
+    const float b1 = remus100_analysis_f32_dw_high_(b);
+    const float b2 = b - b1;
+    const float p = a * b;
+    return remus100_analysis_f32_dw_(p, (((a1 * b1 - p) + a1 * b2) + a2 * b1) + a2 * b2);
+}
+
+static remus100_analysis_f32_dw_t remus100_analysis_f32_dw_add_(const remus100_analysis_f32_dw_t a, const remus100_analysis_f32_dw_t b)
+{
+    const remus100_analysis_f32_dw_t s = remus100_analysis_f32_dw_two_sum_(a.hi, b.hi);
+    return remus100_analysis_f32_dw_fast_(s.hi, s.lo + (a.lo + b.lo));
+}
+
+static remus100_analysis_f32_dw_t remus100_analysis_f32_dw_mul_(const remus100_analysis_f32_dw_t a, const remus100_analysis_f32_dw_t b)
+{
+    const remus100_analysis_f32_dw_t p = remus100_analysis_f32_dw_two_prod_(a.hi, b.hi);
+    return remus100_analysis_f32_dw_fast_(p.hi, p.lo + (a.hi * b.lo + a.lo * b.hi));
+}
+
+static remus100_analysis_f32_dw_t remus100_analysis_f32_dw_neg_(const remus100_analysis_f32_dw_t a)
+{
+    return remus100_analysis_f32_dw_(-a.hi, -a.lo);
+}
+
+/* a / b, b != 0: the quotient of the high parts corrected once by the remainder */
+static remus100_analysis_f32_dw_t remus100_analysis_f32_dw_div_(const remus100_analysis_f32_dw_t a, const remus100_analysis_f32_dw_t b)
+{
+    const float q1 = a.hi / b.hi;
+    const remus100_analysis_f32_dw_t r = remus100_analysis_f32_dw_add_(a, remus100_analysis_f32_dw_neg_(remus100_analysis_f32_dw_mul_(remus100_analysis_f32_dw_(q1, 0.0f), b)));
+    return remus100_analysis_f32_dw_fast_(q1, r.hi / b.hi);
+}
+
+static const float remus100_analysis_f32_DW_SIN_[8][2] = {
+    { 1.0f, 0.0f },
+    { -0.16666667f, 4.967054e-09f },
+    { 0.008333334f, -4.346172e-10f },
+    { -0.0001984127f, 2.7255969e-12f },
+    { 2.7557319e-06f, 3.7935712e-14f },
+    { -2.5052108e-08f, -4.417623e-16f },
+    { 1.6059044e-10f, -5.3525265e-18f },
+    { -7.6471636e-13f, -1.22007105e-20f }
+};
+
+static const float remus100_analysis_f32_DW_COS_[8][2] = {
+    { 1.0f, 0.0f },
+    { -0.5f, 0.0f },
+    { 0.041666668f, -1.2417635e-09f },
+    { -0.0013888889f, 3.3631094e-11f },
+    { 2.4801588e-05f, -3.406996e-13f },
+    { -2.755732e-07f, 7.575112e-15f },
+    { 2.0876756e-09f, 1.1082839e-16f },
+    { -1.1470745e-11f, -2.3722077e-19f }
+};
+
+/* z^k c_k summed by Horner's rule, k = 0 .. n-1 */
+static remus100_analysis_f32_dw_t remus100_analysis_f32_dw_series_(const float (*c)[2], const int n, const remus100_analysis_f32_dw_t z)
+{
+    remus100_analysis_f32_dw_t acc = remus100_analysis_f32_dw_(c[n - 1][0], c[n - 1][1]);
+    int k;
+    for (k = n - 2; k >= 0; --k) {
+        acc = remus100_analysis_f32_dw_add_(remus100_analysis_f32_dw_mul_(acc, z), remus100_analysis_f32_dw_(c[k][0], c[k][1]));
+    }
+    return acc;
+}
+
+/*
+ * sin x and cos x in double-word arithmetic, for |x| <= 6432.0f: x = k pi/2 + r with pi/2 in three
+ * pieces (k P1 exact for |k| < 2^12), the Taylor series of sin r / r and cos r in r^2 to the first
+ * term below 2^-48 at |r| = 0.8, and the quadrant of k. Above the bound: the libm values.
+ */
+static void remus100_analysis_f32_dw_sincos_(const float x, remus100_analysis_f32_dw_t *s, remus100_analysis_f32_dw_t *c)
+{
+    float k;
+    int q;
+    remus100_analysis_f32_dw_t r;
+    remus100_analysis_f32_dw_t z;
+    remus100_analysis_f32_dw_t sr;
+    remus100_analysis_f32_dw_t cr;
+    if (!(fabsf(x) <= 6432.0f)) {
+        *s = remus100_analysis_f32_dw_(sinf(x), 0.0f);
+        *c = remus100_analysis_f32_dw_(cosf(x), 0.0f);
+        return;
+    }
+    k = floorf(x * 0.63661975f + 0.5f);
+    r = remus100_analysis_f32_dw_add_(remus100_analysis_f32_dw_(x - k * 1.5708008f, 0.0f), remus100_analysis_f32_dw_neg_(remus100_analysis_f32_dw_two_prod_(k, -4.454455e-06f)));
+    r = remus100_analysis_f32_dw_add_(r, remus100_analysis_f32_dw_(-k * -1.6513996e-13f, 0.0f));
+    z = remus100_analysis_f32_dw_mul_(r, r);
+    sr = remus100_analysis_f32_dw_mul_(r, remus100_analysis_f32_dw_series_(remus100_analysis_f32_DW_SIN_, 8, z));
+    cr = remus100_analysis_f32_dw_series_(remus100_analysis_f32_DW_COS_, 8, z);
+    q = (int)(k - 4.0f * floorf(0.25f * k));
+    switch (q) {
+    case 1:
+        *s = cr;
+        *c = remus100_analysis_f32_dw_neg_(sr);
+        break;
+    case 2:
+        *s = remus100_analysis_f32_dw_neg_(sr);
+        *c = remus100_analysis_f32_dw_neg_(cr);
+        break;
+    case 3:
+        *s = remus100_analysis_f32_dw_neg_(cr);
+        *c = sr;
+        break;
+    default:
+        *s = sr;
+        *c = cr;
+        break;
+    }
+}
+
+/* (c a + s b, c b - s a): a plane rotation by -angle */
+static void remus100_analysis_f32_dw_rotate_(const remus100_analysis_f32_dw_t c, const remus100_analysis_f32_dw_t s, remus100_analysis_f32_dw_t *a, remus100_analysis_f32_dw_t *b)
+{
+    const remus100_analysis_f32_dw_t x = remus100_analysis_f32_dw_add_(remus100_analysis_f32_dw_mul_(c, *a), remus100_analysis_f32_dw_mul_(s, *b));
+    *b = remus100_analysis_f32_dw_add_(remus100_analysis_f32_dw_mul_(c, *b), remus100_analysis_f32_dw_neg_(remus100_analysis_f32_dw_mul_(s, *a)));
+    *a = x;
+}
+
+/* p_b = J(eta)^T p (codegen/extended.py jt_p): R^T = Rx(phi)^T Ry(theta)^T Rz(psi)^T, T^T p_2 through
+   w = (sin(theta) p4 + p6) / cos(theta); cos(theta) is away from 0 (the pitch check comes first) */
+static void remus100_analysis_f32_dw_jt_(const float eta[6], const float p[6], remus100_analysis_f32_dw_t pb[6])
+{
+    remus100_analysis_f32_dw_t s;
+    remus100_analysis_f32_dw_t c;
+    int i;
+    for (i = 0; i < 6; ++i) {
+        pb[i] = remus100_analysis_f32_dw_(p[i], 0.0f);
+    }
+    {
+        remus100_analysis_f32_dw_t w;
+        remus100_analysis_f32_dw_sincos_(eta[5], &s, &c);
+        remus100_analysis_f32_dw_rotate_(c, s, &pb[0], &pb[1]);
+        remus100_analysis_f32_dw_sincos_(eta[4], &s, &c);
+        remus100_analysis_f32_dw_rotate_(c, remus100_analysis_f32_dw_neg_(s), &pb[0], &pb[2]);
+        w = remus100_analysis_f32_dw_div_(remus100_analysis_f32_dw_add_(remus100_analysis_f32_dw_mul_(s, pb[3]), pb[5]), c);
+        remus100_analysis_f32_dw_sincos_(eta[3], &s, &c);
+        remus100_analysis_f32_dw_rotate_(c, s, &pb[1], &pb[2]);
+        pb[5] = w;
+        remus100_analysis_f32_dw_rotate_(c, remus100_analysis_f32_dw_neg_(s), &pb[5], &pb[4]);
+    }
+}
+
+/* M^-1 as hi + lo, row-major */
+static const float remus100_analysis_f32_DW_MINV_[36][2] = {
+    { 0.03057001f, 9.087944e-10f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { -0.002491772f, -1.1175971e-10f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.01674118f, 6.1459887e-10f },
+    { 0.0f, 0.0f },
+    { 0.06458004f, 5.9977645e-10f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.016078696f, -8.7283084e-11f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.06458004f, 5.9977645e-10f },
+    { 0.0f, 0.0f },
+    { 6.295352f, -2.0003135e-07f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { -0.002491772f, -1.1175971e-10f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.12796026f, -3.560427e-09f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.12796576f, 3.3868695e-09f }
+};
+
+/* nu = M^-1 p_b, rounded once (a zero entry adds an exact zero) */
+static void remus100_analysis_f32_dw_minv_(const remus100_analysis_f32_dw_t pb[6], float nu[6])
+{
+    int i;
+    int j;
+    for (i = 0; i < 6; ++i) {
+        remus100_analysis_f32_dw_t acc = remus100_analysis_f32_dw_(0.0f, 0.0f);
+        for (j = 0; j < 6; ++j) {
+            const int k = i * 6 + j;
+            acc = remus100_analysis_f32_dw_add_(acc, remus100_analysis_f32_dw_mul_(remus100_analysis_f32_dw_(remus100_analysis_f32_DW_MINV_[k][0], remus100_analysis_f32_DW_MINV_[k][1]), pb[j]));
+        }
+        nu[i] = acc.hi + acc.lo;
+    }
 }
 
 int remus100_f32_J_inv(const float eta[6], float out[36])
@@ -1151,156 +1398,159 @@ int remus100_f32_L(const float eta[6], const float p[6], float out[36])
             remus100_analysis_f32_zero_(out, 36u);
             return remus100_analysis_f32_finite_(eta, 6u) && remus100_analysis_f32_finite_(p, 6u) ? REMUS100_ERR_SINGULAR : REMUS100_ERR_NONFINITE;
         }
-        const float t0 = sinf(theta);
+        remus100_analysis_f32_dw_t pb_dw[6];
+        float nu_dw[6];
+        remus100_analysis_f32_dw_jt_(eta, p, pb_dw);
+        remus100_analysis_f32_dw_minv_(pb_dw, nu_dw);
+        const float u = nu_dw[0];
+        const float v = nu_dw[1];
+        const float w = nu_dw[2];
+        const float p_ = nu_dw[3];
+        const float q = nu_dw[4];
+        const float r = nu_dw[5];
         const float psi = eta[5];
-        const float t1 = cosf(psi);
-        const float t2 = cth*t1;
-        const float t3 = sinf(psi);
-        const float t4 = cth*t3;
+        const float t0 = cosf(psi);
+        const float phi = eta[3];
+        const float t1 = sinf(phi);
+        const float t2 = sinf(psi);
+        const float t3 = t1*t2;
+        const float t4 = sinf(theta);
+        const float t5 = cosf(phi);
+        const float t6 = t0*t5;
+        const float t7 = t3 + t4*t6;
+        const float t8 = t2*t5;
+        const float t9 = t0*t1;
+        const float t10 = -t8 + t4*t9;
+        const float t11 = t6 + t3*t4;
+        const float t12 = t9 - t2*t4*t5;
+        const float t13 = -t12;
+        const float t14 = cth*t1;
+        const float t15 = cth*t5;
+        const float t16 = 1.0f/cth;
+        const float t17 = t1*t16;
+        const float t18 = t16*t5;
+        const float t19 = r*t1;
+        const float t20 = 6.22676f*fabsf(u) + 1.63819f;
+        const float t21 = cth*cth;
+        const float t22 = t20*t21;
+        const float t23 = 130.851f*fabsf(w) + 3.10971f;
+        const float t24 = 130.851f*fabsf(v) + 3.10971f;
+        const float t25 = t23*t7;
+        const float t26 = t10*t24;
+        const float t27 = t11*t26 + t13*t25 + t0*t2*t22;
+        const float t28 = cth*t0;
+        const float t29 = t20*t4;
+        const float t30 = t14*t26 + t15*t25 - t28*t29;
+        const float t31 = 62.1941f*w;
+        const float t32 = t10*t31;
+        const float t33 = -62.1941f*v + 0.63801f*p_;
+        const float t34 = -t33;
+        const float t35 = t32 - t34*t7;
         const float p_n1 = p[0];
         const float p_n2 = p[1];
         const float p_n3 = p[2];
-        const float t5 = p_n1*t2 + p_n2*t4 - p_n3*t0;
-        const float phi = eta[3];
-        const float t6 = sinf(phi);
-        const float t7 = cth*p_n3;
-        const float t8 = cosf(phi);
-        const float t9 = t1*t8;
-        const float t10 = t3*t6;
-        const float t11 = t9 + t0*t10;
-        const float t12 = t3*t8;
-        const float t13 = t1*t6;
-        const float t14 = -t12 + t0*t13;
-        const float t15 = p_n1*t14 + p_n2*t11 + t6*t7;
-        const float t16 = t10 + t0*t9;
-        const float t17 = t13 - t0*t3*t8;
-        const float t18 = -t17;
-        const float t19 = p_n1*t16 + p_n2*t18 + t7*t8;
-        const float t20 = 1.0f/cth;
-        const float p_n6 = p[5];
-        const float t21 = p_n6*t20;
-        const float t22 = t20*t6;
+        const float t36 = p_n1*t7 + p_n2*t13 + p_n3*t15;
+        const float t37 = p_n1*t10 + p_n2*t11 + p_n3*t14;
+        const float t38 = t37*t7 - t10*t36;
+        const float t39 = 0.63801f*q + 32.7638f*u;
+        const float t40 = t10*t39 + t28*t33;
+        const float t41 = -t39;
+        const float t42 = t28*t31 + t41*t7;
+        const float t43 = cth*t2;
+        const float t44 = p_n1*t28 + p_n2*t43 - p_n3*t4;
+        const float t45 = t4*t44;
+        const float t46 = cth*t36;
+        const float t47 = cth*t37;
+        const float t48 = t46*t6 + t47*t9 - t0*t45;
+        const float t49 = cth*t44;
+        const float t50 = t2*t49;
+        const float t51 = t12*t36;
+        const float t52 = -t11;
+        const float t53 = t37*t52;
+        const float t54 = -t29*t43 + t11*t14*t24 + t13*t15*t23;
+        const float t55 = t11*t31;
+        const float t56 = t55 - t13*t34;
+        const float t57 = t13*t37 + t36*t52;
+        const float t58 = t11*t39 + t33*t43;
+        const float t59 = t13*t41 + t31*t43;
+        const float t60 = t3*t47 + t46*t8 - t2*t45;
+        const float t61 = t0*t49 + t10*t37 + t36*t7;
+        const float t62 = t1*t1;
+        const float t63 = t5*t5;
+        const float t64 = t14*t31;
+        const float t65 = t64 - cth*t34*t5;
+        const float t66 = t15*t37 - t14*t36;
+        const float t67 = t15*t41 - t31*t4;
+        const float t68 = t14*t39 - t33*t4;
+        const float t69 = t49 + t1*t37*t4 + t36*t4*t5;
+        const float t70 = -t65;
+        const float t71 = t14*t67 + t15*t68 - t4*t70;
+        const float t72 = 7.81459f*r;
+        const float t73 = t5*t72;
+        const float t74 = 0.63801f*u + 7.82735f*q;
+        const float t75 = -t74;
         const float p_n4 = p[3];
+        const float t76 = p_n4*t4;
         const float p_n5 = p[4];
-        const float t23 = p_n5*t8 + t21*t6 + p_n4*t0*t22;
-        const float t24 = t0*t8;
-        const float t25 = t21*t8 - p_n5*t6 + p_n4*t20*t24;
-        const float u = -0.002491772f*t23 + 0.03057001f*t5;
-        const float v = 0.01674118f*t15 + 0.06458004f*p_n4;
-        const float w = 0.016078696f*t19;
-        const float p_ = 0.06458004f*t15 + 6.295352f*p_n4;
-        const float q = -0.002491772f*t5 + 0.12796026f*t23;
-        const float r = 0.12796576f*t25;
-        const float t26 = cth*t6;
-        const float t27 = cth*t8;
-        const float t28 = r*t8;
-        const float t29 = r*t6;
-        const float t30 = 6.22676f*fabsf(u) + 1.63819f;
-        const float t31 = cth*cth;
-        const float t32 = t30*t31;
-        const float t33 = 130.851f*fabsf(w) + 3.10971f;
-        const float t34 = 130.851f*fabsf(v) + 3.10971f;
-        const float t35 = t16*t33;
-        const float t36 = t14*t34;
-        const float t37 = t11*t36 + t18*t35 + t1*t3*t32;
-        const float t38 = t0*t30;
-        const float t39 = t26*t36 + t27*t35 - t2*t38;
-        const float t40 = 62.1941f*w;
-        const float t41 = t14*t40;
-        const float t42 = -62.1941f*v + 0.63801f*p_;
-        const float t43 = -t42;
-        const float t44 = t41 - t16*t43;
-        const float t45 = t15*t16 - t14*t19;
-        const float t46 = 0.63801f*q + 32.7638f*u;
-        const float t47 = t14*t46 + t2*t42;
-        const float t48 = -t46;
-        const float t49 = t16*t48 + t2*t40;
-        const float t50 = t0*t5;
-        const float t51 = cth*t19;
-        const float t52 = cth*t15;
-        const float t53 = t13*t52 + t51*t9 - t1*t50;
-        const float t54 = cth*t5;
-        const float t55 = t3*t54;
-        const float t56 = t17*t19;
-        const float t57 = -t11;
-        const float t58 = t15*t57;
-        const float t59 = -t38*t4 + t11*t26*t34 + t18*t27*t33;
-        const float t60 = t11*t40;
-        const float t61 = t60 - t18*t43;
-        const float t62 = t15*t18 + t19*t57;
-        const float t63 = t11*t46 + t4*t42;
-        const float t64 = t18*t48 + t4*t40;
-        const float t65 = t10*t52 + t12*t51 - t3*t50;
-        const float t66 = t1*t54 + t14*t15 + t16*t19;
-        const float t67 = t6*t6;
-        const float t68 = t8*t8;
-        const float t69 = t26*t40;
-        const float t70 = t69 - cth*t43*t8;
-        const float t71 = t15*t27 - t19*t26;
-        const float t72 = t27*t48 - t0*t40;
-        const float t73 = t26*t46 - t0*t42;
-        const float t74 = t54 + t19*t24 + t0*t15*t6;
-        const float t75 = -t70;
-        const float t76 = t26*t72 + t27*t73 - t0*t75;
-        const float t77 = 7.81459f*t28;
-        const float t78 = 0.63801f*u + 7.82735f*q;
-        const float t79 = -t78;
-        const float t80 = t23*t6;
-        const float t81 = t25*t8;
-        const float t82 = 7.81459f*cth*t29;
-        const float t83 = 0.610826f*t0;
-        const float t84 = t23*t27 - t25*t26;
-        const float t85 = -t40*t8 - t43*t6;
-        const float t86 = t46*t8;
-        const float t87 = t48*t6;
-        const float t88 = t77 + t6*t78;
-        const float t89 = -0.63801f*v + 0.1653923f*p_;
-        const float t90 = -t89;
-        const float t91 = 19.3012f*fabsf(q) + 11.2056f;
-        const float t92 = t8*t91 - t6*t90;
-        const float t93 = 19.3012f*fabsf(r) + 7.81459f;
-        const float t94 = t8*t89 - t6*t93;
-        const float t95 = cth*p_n4 + t0*t80 + t0*t81;
-        const float t96 = t82 + t83 - cth*t78*t8;
-        const float t97 = t26*t91 + t27*t90 - 7.81459f*r*t0;
-        const float t98 = t26*t89 + t27*t93 - t0*t79;
+        const float p_n6 = p[5];
+        const float t77 = p_n5*t5 + p_n6*t17 + t17*t76;
+        const float t78 = t1*t77;
+        const float t79 = p_n6*t18 + t18*t76 - p_n5*t1;
+        const float t80 = t5*t79;
+        const float t81 = 7.81459f*cth*t19;
+        const float t82 = 0.610826f*t4;
+        const float t83 = t15*t77 - t14*t79;
+        const float t84 = -t1*t34 - t31*t5;
+        const float t85 = t39*t5;
+        const float t86 = t1*t41;
+        const float t87 = t73 + t1*t74;
+        const float t88 = -0.63801f*v + 0.1653923f*p_;
+        const float t89 = -t88;
+        const float t90 = 19.3012f*fabsf(q) + 11.2056f;
+        const float t91 = t5*t90 - t1*t89;
+        const float t92 = 19.3012f*fabsf(r) + 7.81459f;
+        const float t93 = t5*t88 - t1*t92;
+        const float t94 = cth*p_n4 + t4*t78 + t4*t80;
+        const float t95 = t81 + t82 - cth*t5*t74;
+        const float t96 = t14*t90 + t15*t89 - t4*t72;
+        const float t97 = t14*t88 + t15*t92 - t4*t75;
         float res[36];
-        res[0] = t32*t1*t1 + t33*t16*t16 + t34*t14*t14;
-        res[1] = t37;
-        res[2] = t39;
-        res[3] = -t44 - t45;
-        res[4] = -t53 + t49*t8 - t47*t6;
-        res[5] = t55 - t56 - t58 + t0*t44 + t26*t49 + t27*t47;
-        res[6] = t37;
-        res[7] = t32*t3*t3 + t33*t18*t18 + t34*t11*t11;
-        res[8] = t59;
-        res[9] = -t61 - t62;
-        res[10] = -t65 + t64*t8 - t6*t63;
-        res[11] = -t66 + t0*t61 + cth*t6*t64 + cth*t63*t8;
-        res[12] = t39;
-        res[13] = t59;
-        res[14] = t30*t0*t0 + t31*t33*t68 + t31*t34*t67;
-        res[15] = -t70 - t71;
-        res[16] = t74 + t72*t8 - t6*t73;
-        res[17] = t76;
-        res[18] = t41 + t45 + t16*t42;
-        res[19] = t60 + t62 + t18*t42;
-        res[20] = t69 + t71 + t27*t42;
+        res[0] = t22*t0*t0 + t23*t7*t7 + t24*t10*t10;
+        res[1] = t27;
+        res[2] = t30;
+        res[3] = -t35 - t38;
+        res[4] = -t48 + t42*t5 - t1*t40;
+        res[5] = t50 - t51 - t53 + t14*t42 + t15*t40 + t35*t4;
+        res[6] = t27;
+        res[7] = t22*t2*t2 + t23*t13*t13 + t24*t11*t11;
+        res[8] = t54;
+        res[9] = -t56 - t57;
+        res[10] = -t60 + t5*t59 - t1*t58;
+        res[11] = -t61 + t4*t56 + cth*t1*t59 + cth*t5*t58;
+        res[12] = t30;
+        res[13] = t54;
+        res[14] = t20*t4*t4 + t21*t23*t63 + t21*t24*t62;
+        res[15] = -t65 - t66;
+        res[16] = t69 + t5*t67 - t1*t68;
+        res[17] = t71;
+        res[18] = t32 + t38 + t33*t7;
+        res[19] = t55 + t57 + t13*t33;
+        res[20] = t64 + t66 + t15*t33;
         res[21] = 0.610826f;
-        res[22] = t77 - t80 - t81 - t6*t79;
-        res[23] = t82 + t84 - t83 + t27*t79;
-        res[24] = t53 + t16*t86 + t2*t85 - t14*t87;
-        res[25] = t65 + t18*t86 + t4*t85 - t11*t87;
-        res[26] = -t74 - t0*t85 + cth*t46*t68 - cth*t48*t67;
-        res[27] = t80 + t81 - t88;
-        res[28] = t8*t92 - t6*t94;
-        res[29] = -t95 + t0*t88 + cth*t6*t92 + cth*t8*t94;
-        res[30] = t56 + t58 - t55 + t14*t72 + t16*t73 + t2*t75;
-        res[31] = t66 + t11*t72 + t18*t73 + t4*t75;
-        res[32] = t76;
-        res[33] = -t84 - t96;
-        res[34] = t95 + t8*t97 - t6*t98;
-        res[35] = t0*t96 + t26*t97 + t27*t98;
+        res[22] = t73 - t78 - t80 - t1*t75;
+        res[23] = t81 + t83 - t82 + t15*t75;
+        res[24] = t48 + t28*t84 + t7*t85 - t10*t86;
+        res[25] = t60 + t13*t85 + t43*t84 - t11*t86;
+        res[26] = -t69 - t4*t84 + cth*t39*t63 - cth*t41*t62;
+        res[27] = t78 + t80 - t87;
+        res[28] = t5*t91 - t1*t93;
+        res[29] = -t94 + t4*t87 + cth*t1*t91 + cth*t5*t93;
+        res[30] = t51 + t53 - t50 + t10*t67 + t28*t70 + t68*t7;
+        res[31] = t61 + t11*t67 + t13*t68 + t43*t70;
+        res[32] = t71;
+        res[33] = -t83 - t95;
+        res[34] = t94 + t5*t96 - t1*t97;
+        res[35] = t14*t96 + t15*t97 + t4*t95;
         if (!remus100_analysis_f32_finite_(res, 36u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             remus100_analysis_f32_zero_(out, 36u);
@@ -1332,154 +1582,150 @@ int remus100_f32_E(const float eta[6], const float p[6], float out[36])
             remus100_analysis_f32_zero_(out, 36u);
             return remus100_analysis_f32_finite_(eta, 6u) && remus100_analysis_f32_finite_(p, 6u) ? REMUS100_ERR_SINGULAR : REMUS100_ERR_NONFINITE;
         }
-        const float t0 = sinf(theta);
+        remus100_analysis_f32_dw_t pb_dw[6];
+        float nu_dw[6];
+        remus100_analysis_f32_dw_jt_(eta, p, pb_dw);
+        remus100_analysis_f32_dw_minv_(pb_dw, nu_dw);
+        const float p_b1 = pb_dw[0].hi;
+        const float p_b2 = pb_dw[1].hi;
+        const float p_b3 = pb_dw[2].hi;
+        const float p_b4 = pb_dw[3].hi;
+        const float p_b5 = pb_dw[4].hi;
+        const float p_b6 = pb_dw[5].hi;
+        const float p_ = nu_dw[3];
+        const float q = nu_dw[4];
+        const float r = nu_dw[5];
         const float psi = eta[5];
-        const float t1 = cosf(psi);
-        const float t2 = cth*t1;
-        const float t3 = sinf(psi);
-        const float t4 = cth*t3;
-        const float p_n1 = p[0];
-        const float p_n2 = p[1];
-        const float p_n3 = p[2];
-        const float p_b1 = p_n1*t2 + p_n2*t4 - p_n3*t0;
+        const float t0 = cosf(psi);
         const float phi = eta[3];
-        const float t5 = sinf(phi);
-        const float t6 = cth*p_n3;
-        const float t7 = cosf(phi);
-        const float t8 = t1*t7;
-        const float t9 = t3*t5;
-        const float t10 = t8 + t0*t9;
-        const float t11 = t1*t5;
-        const float t12 = t0*t11 - t3*t7;
-        const float p_b2 = p_n1*t12 + p_n2*t10 + t5*t6;
-        const float t13 = t9 + t0*t8;
-        const float t14 = -t11 + t0*t3*t7;
-        const float p_b3 = p_n1*t13 + p_n2*t14 + t6*t7;
-        const float t15 = 1.0f/cth;
-        const float p_n6 = p[5];
-        const float t16 = p_n6*t15;
-        const float t17 = t15*t5;
-        const float p_n4 = p[3];
-        const float t18 = p_n4*t0;
-        const float p_n5 = p[4];
-        const float p_b5 = p_n5*t7 + t16*t5 + t17*t18;
-        const float t19 = t15*t7;
-        const float p_b6 = t16*t7 + t18*t19 - p_n5*t5;
-        const float p_ = 0.06458004f*p_b2 + 6.295352f*p_n4;
-        const float q = -0.002491772f*p_b1 + 0.12796026f*p_b5;
-        const float r = 0.12796576f*p_b6;
-        const float t20 = cth*t5;
-        const float t21 = cth*t7;
-        const float t22 = q*t17;
-        const float t23 = t0*t22;
-        const float t24 = r*t19;
-        const float t25 = t0*t24;
-        const float t26 = q*t7;
-        const float t27 = r*t5;
-        const float t28 = 62.1941f*t2;
-        const float t29 = -q*t28 + 62.1941f*p_*t12;
-        const float t30 = 62.1941f*p_;
-        const float t31 = r*t28 - t13*t30;
-        const float t32 = 32.7638f*q;
-        const float t33 = r*t12;
-        const float t34 = -32.7638f*t33 + t13*t32;
-        const float t35 = 0.63801f*r;
-        const float t36 = p_b3*t12;
-        const float t37 = 0.63801f*p_;
-        const float t38 = p_b2 + t37;
-        const float t39 = -t36 + t13*t38 - t2*t35;
-        const float t40 = p_b1*t12 - p_b2*t2;
-        const float t41 = -p_b1 + 0.63801f*q;
-        const float t42 = -0.63801f*t33 + p_b3*t2 + t13*t41;
-        const float t43 = 62.1941f*t4;
-        const float t44 = -q*t43 + 62.1941f*p_*t10;
-        const float t45 = r*t10;
-        const float t46 = -32.7638f*t45 + t14*t32;
-        const float t47 = r*t43 - t14*t30;
-        const float t48 = p_b3*t10;
-        const float t49 = -t48 + t14*t38 - t35*t4;
-        const float t50 = p_b1*t10 - p_b2*t4;
-        const float t51 = -0.63801f*t45 + p_b3*t4 + t14*t41;
-        const float t52 = 32.7638f*cth;
-        const float t53 = t26*t52 - t27*t52;
-        const float t54 = 62.1941f*t0;
-        const float t55 = q*t54 + t20*t30;
-        const float t56 = -r*t54 - t21*t30;
-        const float t57 = t0*t35;
-        const float t58 = -p_b3*t20;
-        const float t59 = t57 + t58 + t21*t38;
-        const float t60 = p_b1*t20 + p_b2*t0;
-        const float t61 = p_b3*t0;
-        const float t62 = -t61 - 0.63801f*cth*t27 + cth*t41*t7;
-        const float t63 = t21*t60;
-        const float t64 = p_b1*t7;
-        const float t65 = t5*t5;
-        const float t66 = -0.63801f*t26*t5 + 0.63801f*r*t65;
-        const float t67 = t7*t7;
-        const float t68 = 0.63801f*q;
-        const float t69 = -p_b1 - t67*t68 + 0.63801f*r*t5*t7;
-        const float t70 = t66*t7 - t5*t69;
-        const float t71 = t15*t5*t5*t5;
-        const float t72 = -p_b3 - t57*t71 + 0.63801f*q*t0*t15*t65*t7;
-        const float t73 = 0.63801f*t25;
-        const float t74 = p_b2 - t37 - t73 - t65*t73 - t0*t17*t68 + 0.63801f*q*t0*t15*t5*t67;
-        const float t75 = t7*t72 - t5*t74;
-        const float t76 = p_b5 - 0.1653923f*t27*t7 + 0.1653923f*q*t67;
-        const float t77 = -p_b6 - 0.1653923f*r*t65 + 0.1653923f*q*t5*t7;
-        const float t78 = t7*t77 - t5*t76;
-        const float t79 = 7.81459f*t0*t15;
-        const float t80 = q*t79*t7*t7*t7 - t27*t67*t79;
-        const float t81 = 7.81459f*t23;
-        const float t82 = 7.81459f*t25;
-        const float t83 = p_n4 + t81 + t82 + 7.81459f*p_ + t67*t81 - t65*t82;
-        const float t84 = t7*t83 - t5*t80;
-        const float t85 = 7.82735f*t0;
-        const float t86 = -r*t71*t85 + t15*t26*t65*t85;
-        const float t87 = 7.82735f*t25;
-        const float t88 = -p_n4 - t87 - 7.82735f*p_ - 7.82735f*t23 - t65*t87 + 7.82735f*q*t0*t15*t5*t67;
-        const float t89 = t7*t86 - t5*t88;
-        const float t90 = -t61 + t20*t66 + t21*t69;
-        const float t91 = t20*t72 + t21*t74;
-        const float t92 = t20*t77 + t21*t76;
-        const float t93 = p_b5*t0 + t20*t83 + t21*t80;
-        const float t94 = t20*t86 + t21*t88 - p_b6*t0;
+        const float t1 = sinf(phi);
+        const float t2 = sinf(psi);
+        const float t3 = t1*t2;
+        const float t4 = sinf(theta);
+        const float t5 = cosf(phi);
+        const float t6 = t0*t5;
+        const float t7 = t3 + t4*t6;
+        const float t8 = t0*t1;
+        const float t9 = t4*t8 - t2*t5;
+        const float t10 = t6 + t3*t4;
+        const float t11 = -t8 + t2*t4*t5;
+        const float t12 = cth*t1;
+        const float t13 = cth*t5;
+        const float t14 = 1.0f/cth;
+        const float t15 = t1*t14;
+        const float t16 = q*t15;
+        const float t17 = t16*t4;
+        const float t18 = r*t14;
+        const float t19 = t18*t5;
+        const float t20 = t19*t4;
+        const float t21 = q*t5;
+        const float t22 = r*t1;
+        const float t23 = cth*t0;
+        const float t24 = 62.1941f*t23;
+        const float t25 = -q*t24 + 62.1941f*p_*t9;
+        const float t26 = 62.1941f*p_;
+        const float t27 = r*t24 - t26*t7;
+        const float t28 = 32.7638f*q;
+        const float t29 = r*t9;
+        const float t30 = -32.7638f*t29 + t28*t7;
+        const float t31 = cth*t30;
+        const float t32 = 0.63801f*r;
+        const float t33 = p_b3*t9;
+        const float t34 = 0.63801f*p_;
+        const float t35 = p_b2 + t34;
+        const float t36 = -t33 + t35*t7 - t23*t32;
+        const float t37 = p_b1*t9 - p_b2*t23;
+        const float t38 = -p_b1 + 0.63801f*q;
+        const float t39 = -0.63801f*t29 + p_b3*t23 + t38*t7;
+        const float t40 = cth*t2;
+        const float t41 = 62.1941f*t40;
+        const float t42 = -q*t41 + 62.1941f*p_*t10;
+        const float t43 = r*t10;
+        const float t44 = -32.7638f*t43 + t11*t28;
+        const float t45 = r*t41 - t11*t26;
+        const float t46 = p_b3*t10;
+        const float t47 = -t46 + t11*t35 - t32*t40;
+        const float t48 = p_b1*t10 - p_b2*t40;
+        const float t49 = -0.63801f*t43 + p_b3*t40 + t11*t38;
+        const float t50 = 32.7638f*cth;
+        const float t51 = t21*t50 - t22*t50;
+        const float t52 = 62.1941f*t4;
+        const float t53 = q*t52 + t12*t26;
+        const float t54 = -r*t52 - t13*t26;
+        const float t55 = -p_b3*t12;
+        const float t56 = t55 + t13*t35 + t32*t4;
+        const float t57 = p_b1*t12 + p_b2*t4;
+        const float t58 = p_b3*t4;
+        const float t59 = -t58 - 0.63801f*cth*t22 + cth*t38*t5;
+        const float t60 = t13*t57;
+        const float t61 = p_b1*t5;
+        const float t62 = t1*t1;
+        const float t63 = -0.63801f*t1*t21 + 0.63801f*r*t62;
+        const float t64 = t5*t5;
+        const float t65 = 0.63801f*q;
+        const float t66 = -p_b1 - t64*t65 + 0.63801f*r*t1*t5;
+        const float t67 = t5*t63 - t1*t66;
+        const float t68 = t18*t1*t1*t1;
+        const float t69 = -p_b3 - 0.63801f*t4*t68 + 0.63801f*q*t14*t4*t5*t62;
+        const float t70 = 0.63801f*t20;
+        const float t71 = p_b2 - t34 - t70 - t62*t70 - t15*t4*t65 + 0.63801f*q*t1*t14*t4*t64;
+        const float t72 = t5*t69 - t1*t71;
+        const float t73 = p_b5 - 0.1653923f*t22*t5 + 0.1653923f*q*t64;
+        const float t74 = -p_b6 - 0.1653923f*r*t62 + 0.1653923f*q*t1*t5;
+        const float t75 = t5*t74 - t1*t73;
+        const float t76 = 7.81459f*t14*t4;
+        const float t77 = q*t76*t5*t5*t5 - t22*t64*t76;
+        const float t78 = 7.81459f*t17;
+        const float t79 = 7.81459f*t20;
+        const float t80 = p_b4 + t78 + t79 + 7.81459f*p_ + t64*t78 - t62*t79;
+        const float t81 = t5*t80 - t1*t77;
+        const float t82 = 7.82735f*t4;
+        const float t83 = -t68*t82 + t14*t21*t62*t82;
+        const float t84 = 7.82735f*t20;
+        const float t85 = -p_b4 - t84 - 7.82735f*p_ - 7.82735f*t17 - t62*t84 + 7.82735f*q*t1*t14*t4*t64;
+        const float t86 = t5*t83 - t1*t85;
+        const float t87 = -t58 + t12*t63 + t13*t66;
+        const float t88 = t12*t69 + t13*t71;
+        const float t89 = t12*t74 + t13*t73;
+        const float t90 = p_b5*t4 + t12*t80 + t13*t77;
+        const float t91 = t12*t83 + t13*t85 - p_b6*t4;
         float res[36];
-        res[0] = t12*t31 + t13*t29 + t2*t34;
-        res[1] = t10*t31 + t14*t29 + t34*t4;
-        res[2] = t20*t31 + t21*t29 - t0*t34;
-        res[3] = t39;
-        res[4] = t42*t7 - t40*t5;
-        res[5] = t20*t42 + t21*t40 - t0*t39;
-        res[6] = t12*t47 + t13*t44 + t2*t46;
-        res[7] = t10*t47 + t14*t44 + t4*t46;
-        res[8] = t20*t47 + t21*t44 - t0*t46;
-        res[9] = t49;
-        res[10] = t51*t7 - t5*t50;
-        res[11] = t20*t51 + t21*t50 - t0*t49;
-        res[12] = t12*t56 + t13*t55 + t2*t53;
-        res[13] = t10*t56 + t14*t55 + t4*t53;
-        res[14] = t20*t56 + t21*t55 - t0*t53;
-        res[15] = t59;
-        res[16] = t62*t7 - t5*t60;
-        res[17] = t63 + t20*t62 - t0*t59;
-        res[18] = t36 - p_b2*t13;
-        res[19] = t48 - p_b2*t14;
-        res[20] = -t58 - p_b2*t21;
+        res[0] = t0*t31 + t25*t7 + t27*t9;
+        res[1] = t10*t27 + t11*t25 + t2*t31;
+        res[2] = t12*t27 + t13*t25 - t30*t4;
+        res[3] = t36;
+        res[4] = t39*t5 - t1*t37;
+        res[5] = t12*t39 + t13*t37 - t36*t4;
+        res[6] = t23*t44 + t42*t7 + t45*t9;
+        res[7] = t10*t45 + t11*t42 + t40*t44;
+        res[8] = t12*t45 + t13*t42 - t4*t44;
+        res[9] = t47;
+        res[10] = t49*t5 - t1*t48;
+        res[11] = t12*t49 + t13*t48 - t4*t47;
+        res[12] = t23*t51 + t53*t7 + t54*t9;
+        res[13] = t10*t54 + t11*t53 + t40*t51;
+        res[14] = t12*t54 + t13*t53 - t4*t51;
+        res[15] = t56;
+        res[16] = t5*t59 - t1*t57;
+        res[17] = t60 + t12*t59 - t4*t56;
+        res[18] = t33 - p_b2*t7;
+        res[19] = t46 - p_b2*t11;
+        res[20] = -t55 - p_b2*t13;
         res[21] = 0.0f;
-        res[22] = p_b5*t5 + p_b6*t7;
-        res[23] = -p_b5*t21 + cth*p_b6*t5;
-        res[24] = t12*t70 + t13*t64 + t2*t75;
-        res[25] = t10*t70 + t14*t64 + t4*t75;
-        res[26] = t20*t70 - t0*t75 + cth*p_b1*t67;
-        res[27] = t78;
-        res[28] = t7*t89 - t5*t84;
-        res[29] = t20*t89 + t21*t84 - t0*t78;
-        res[30] = t12*t90 + t13*t60 + t2*t91;
-        res[31] = t10*t90 + t14*t60 + t4*t91;
-        res[32] = t63 + t20*t90 - t0*t91;
-        res[33] = t92;
-        res[34] = t7*t94 - t5*t93;
-        res[35] = t20*t94 + t21*t93 - t0*t92;
+        res[22] = p_b5*t1 + p_b6*t5;
+        res[23] = -p_b5*t13 + cth*p_b6*t1;
+        res[24] = t23*t72 + t61*t7 + t67*t9;
+        res[25] = t10*t67 + t11*t61 + t40*t72;
+        res[26] = t12*t67 - t4*t72 + cth*p_b1*t64;
+        res[27] = t75;
+        res[28] = t5*t86 - t1*t81;
+        res[29] = t12*t86 + t13*t81 - t4*t75;
+        res[30] = t23*t88 + t57*t7 + t87*t9;
+        res[31] = t10*t87 + t11*t57 + t40*t88;
+        res[32] = t60 + t12*t87 - t4*t88;
+        res[33] = t89;
+        res[34] = t5*t91 - t1*t90;
+        res[35] = t12*t91 + t13*t90 - t4*t89;
         if (!remus100_analysis_f32_finite_(res, 36u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             remus100_analysis_f32_zero_(out, 36u);
@@ -1511,151 +1757,148 @@ int remus100_f32_S_H(const float eta[6], const float p[6], float out[36])
             remus100_analysis_f32_zero_(out, 36u);
             return remus100_analysis_f32_finite_(eta, 6u) && remus100_analysis_f32_finite_(p, 6u) ? REMUS100_ERR_SINGULAR : REMUS100_ERR_NONFINITE;
         }
-        const float t0 = sinf(theta);
+        remus100_analysis_f32_dw_t pb_dw[6];
+        float nu_dw[6];
+        remus100_analysis_f32_dw_jt_(eta, p, pb_dw);
+        remus100_analysis_f32_dw_minv_(pb_dw, nu_dw);
+        const float p_b1 = pb_dw[0].hi;
+        const float p_b2 = pb_dw[1].hi;
+        const float p_b3 = pb_dw[2].hi;
+        const float p_b4 = pb_dw[3].hi;
+        const float p_b5 = pb_dw[4].hi;
+        const float p_b6 = pb_dw[5].hi;
+        const float p_ = nu_dw[3];
+        const float q = nu_dw[4];
+        const float r = nu_dw[5];
         const float psi = eta[5];
-        const float t1 = cosf(psi);
-        const float t2 = cth*t1;
-        const float t3 = sinf(psi);
-        const float t4 = cth*t3;
-        const float p_n1 = p[0];
-        const float p_n2 = p[1];
-        const float p_n3 = p[2];
-        const float p_b1 = p_n1*t2 + p_n2*t4 - p_n3*t0;
+        const float t0 = cosf(psi);
         const float phi = eta[3];
-        const float t5 = sinf(phi);
-        const float t6 = cth*p_n3;
-        const float t7 = cosf(phi);
-        const float t8 = t1*t7;
-        const float t9 = t3*t5;
-        const float t10 = t8 + t0*t9;
-        const float t11 = t1*t5;
-        const float t12 = t0*t11 - t3*t7;
-        const float p_b2 = p_n1*t12 + p_n2*t10 + t5*t6;
-        const float t13 = t9 + t0*t8;
-        const float t14 = -t11 + t0*t3*t7;
-        const float p_b3 = p_n1*t13 + p_n2*t14 + t6*t7;
-        const float t15 = 1.0f/cth;
-        const float p_n6 = p[5];
-        const float t16 = p_n6*t15;
-        const float t17 = t15*t5;
-        const float p_n4 = p[3];
-        const float t18 = p_n4*t0;
-        const float p_n5 = p[4];
-        const float p_b5 = p_n5*t7 + t16*t5 + t17*t18;
-        const float t19 = t15*t7;
-        const float p_b6 = t16*t7 + t18*t19 - p_n5*t5;
-        const float p_ = 0.06458004f*p_b2 + 6.295352f*p_n4;
-        const float q = -0.002491772f*p_b1 + 0.12796026f*p_b5;
-        const float r = 0.12796576f*p_b6;
-        const float t20 = cth*t5;
-        const float t21 = cth*t7;
-        const float t22 = q*t17;
-        const float t23 = t0*t22;
-        const float t24 = r*t19;
-        const float t25 = t0*t24;
-        const float t26 = q*t7;
-        const float t27 = r*t5;
-        const float t28 = 47.47895f*q;
-        const float t29 = -t2*t28 + 62.1941f*p_*t12;
-        const float t30 = 47.47895f*r;
-        const float t31 = 62.1941f*p_;
-        const float t32 = t2*t30 - t13*t31;
-        const float t33 = t13*t28 - t12*t30;
-        const float t34 = 0.319005f*p_;
-        const float t35 = p_b2 + t34;
-        const float t36 = 0.319005f*r;
-        const float t37 = p_b3*t12 + t2*t36;
-        const float t38 = -t37 + t13*t35;
-        const float t39 = p_b1 - 0.319005f*q;
-        const float t40 = -t39;
-        const float t41 = t0*t36;
-        const float t42 = t5*t5;
-        const float t43 = p_b3 + t15*t41*t5*t5*t5 - 0.319005f*t0*t15*t26*t42;
-        const float t44 = t36*t42;
-        const float t45 = t36 + t44 - 0.319005f*q*t5*t7;
-        const float t46 = -t45;
-        const float t47 = t12*t46 + t13*t40 + t2*t43;
-        const float t48 = t7*t7;
-        const float t49 = 0.319005f*q;
-        const float t50 = t48*t49;
-        const float t51 = p_b1 + t50 - 0.319005f*t27*t7;
-        const float t52 = t0*t17;
-        const float t53 = t34 - p_b2 + t19*t41 + t49*t52 - t50*t52 + t0*t19*t44;
-        const float t54 = t12*t51 + t2*t53;
-        const float t55 = -t28*t4 + 62.1941f*p_*t10;
-        const float t56 = t14*t28 - t10*t30;
-        const float t57 = t30*t4 - t14*t31;
-        const float t58 = p_b3*t10 + t36*t4;
-        const float t59 = -t58 + t14*t35;
-        const float t60 = t10*t46 + t14*t40 + t4*t43;
-        const float t61 = t10*t51 + t4*t53;
-        const float t62 = 47.47895f*cth;
-        const float t63 = t26*t62 - t27*t62;
-        const float t64 = t0*t28 + t20*t31;
-        const float t65 = -t0*t30 - t21*t31;
-        const float t66 = p_b3*t20;
-        const float t67 = t41 - t66 + t21*t35;
-        const float t68 = t20*t46 + t21*t40 - t0*t43;
-        const float t69 = t20*t51 - t0*t53;
-        const float t70 = -t35;
-        const float t71 = -t41;
-        const float t72 = p_b6 - 0.08269615f*t26*t5 + 0.08269615f*r*t42;
-        const float t73 = p_b5 + 0.08269615f*q*t48 - 0.08269615f*r*t5*t7;
-        const float t74 = -t73;
-        const float t75 = t39*t7;
-        const float t76 = -t51;
-        const float t77 = t45*t7 - t5*t76;
-        const float t78 = -t43;
-        const float t79 = -t53;
-        const float t80 = t7*t78 - t5*t79;
-        const float t81 = -t72;
-        const float t82 = t7*t81 - t5*t73;
-        const float t83 = p_n4 + 7.82097f*p_ + 7.82097f*t23 + 7.82097f*t25 - 0.0063801f*t23*t48 + 0.0063801f*t25*t42;
-        const float t84 = t5*t7;
-        const float t85 = -t83;
-        const float t86 = t20*t39 - t0*t70;
-        const float t87 = t20*t45 + t21*t76 - p_b3*t0;
-        const float t88 = t71 + t20*t78 + t21*t79;
-        const float t89 = t20*t81 + t21*t73;
-        const float t90 = t21*t85 - t0*t72;
-        const float t91 = t20*t83 - t0*t74;
+        const float t1 = sinf(phi);
+        const float t2 = sinf(psi);
+        const float t3 = t1*t2;
+        const float t4 = sinf(theta);
+        const float t5 = cosf(phi);
+        const float t6 = t0*t5;
+        const float t7 = t3 + t4*t6;
+        const float t8 = t0*t1;
+        const float t9 = t4*t8 - t2*t5;
+        const float t10 = t6 + t3*t4;
+        const float t11 = -t8 + t2*t4*t5;
+        const float t12 = cth*t1;
+        const float t13 = cth*t5;
+        const float t14 = 1.0f/cth;
+        const float t15 = t1*t14;
+        const float t16 = q*t15;
+        const float t17 = t16*t4;
+        const float t18 = t14*t5;
+        const float t19 = r*t18;
+        const float t20 = t19*t4;
+        const float t21 = q*t5;
+        const float t22 = r*t1;
+        const float t23 = 47.47895f*q;
+        const float t24 = cth*t0;
+        const float t25 = -t23*t24 + 62.1941f*p_*t9;
+        const float t26 = 47.47895f*r;
+        const float t27 = 62.1941f*p_;
+        const float t28 = t24*t26 - t27*t7;
+        const float t29 = t23*t7 - t26*t9;
+        const float t30 = cth*t29;
+        const float t31 = 0.319005f*p_;
+        const float t32 = p_b2 + t31;
+        const float t33 = 0.319005f*r;
+        const float t34 = p_b3*t9 + t24*t33;
+        const float t35 = -t34 + t32*t7;
+        const float t36 = p_b1 - 0.319005f*q;
+        const float t37 = -t36;
+        const float t38 = t33*t4;
+        const float t39 = t1*t1;
+        const float t40 = p_b3 + t14*t38*t1*t1*t1 - 0.319005f*t14*t21*t39*t4;
+        const float t41 = t33*t39;
+        const float t42 = t33 + t41 - 0.319005f*q*t1*t5;
+        const float t43 = -t42;
+        const float t44 = t24*t40 + t37*t7 + t43*t9;
+        const float t45 = t5*t5;
+        const float t46 = 0.319005f*q;
+        const float t47 = t45*t46;
+        const float t48 = p_b1 + t47 - 0.319005f*t22*t5;
+        const float t49 = t15*t4;
+        const float t50 = t31 - p_b2 + t18*t38 + t46*t49 - t47*t49 + t18*t4*t41;
+        const float t51 = t24*t50 + t48*t9;
+        const float t52 = cth*t2;
+        const float t53 = -t23*t52 + 62.1941f*p_*t10;
+        const float t54 = t11*t23 - t10*t26;
+        const float t55 = t26*t52 - t11*t27;
+        const float t56 = p_b3*t10 + t33*t52;
+        const float t57 = -t56 + t11*t32;
+        const float t58 = t10*t43 + t11*t37 + t40*t52;
+        const float t59 = t10*t48 + t50*t52;
+        const float t60 = 47.47895f*cth;
+        const float t61 = t21*t60 - t22*t60;
+        const float t62 = t12*t27 + t23*t4;
+        const float t63 = -t13*t27 - t26*t4;
+        const float t64 = p_b3*t12;
+        const float t65 = t38 - t64 + t13*t32;
+        const float t66 = t12*t43 + t13*t37 - t4*t40;
+        const float t67 = t12*t48 - t4*t50;
+        const float t68 = -t32;
+        const float t69 = -t38;
+        const float t70 = p_b6 - 0.08269615f*t1*t21 + 0.08269615f*r*t39;
+        const float t71 = p_b5 + 0.08269615f*q*t45 - 0.08269615f*r*t1*t5;
+        const float t72 = -t71;
+        const float t73 = t36*t5;
+        const float t74 = -t48;
+        const float t75 = t42*t5 - t1*t74;
+        const float t76 = -t40;
+        const float t77 = -t50;
+        const float t78 = t5*t76 - t1*t77;
+        const float t79 = -t70;
+        const float t80 = t5*t79 - t1*t71;
+        const float t81 = p_b4 + 7.82097f*p_ + 7.82097f*t17 + 7.82097f*t20 - 0.0063801f*t17*t45 + 0.0063801f*t20*t39;
+        const float t82 = t1*t5;
+        const float t83 = -t81;
+        const float t84 = t12*t36 - t4*t68;
+        const float t85 = t12*t42 + t13*t74 - p_b3*t4;
+        const float t86 = t69 + t12*t76 + t13*t77;
+        const float t87 = t12*t79 + t13*t71;
+        const float t88 = t13*t83 - t4*t70;
+        const float t89 = t12*t81 - t4*t72;
         float res[36];
-        res[0] = t12*t32 + t13*t29 + t2*t33;
-        res[1] = t10*t32 + t14*t29 + t33*t4;
-        res[2] = t20*t32 + t21*t29 - t0*t33;
-        res[3] = t38;
-        res[4] = t47*t7 - t5*t54;
-        res[5] = t20*t47 + t21*t54 - t0*t38;
-        res[6] = t12*t57 + t13*t55 + t2*t56;
-        res[7] = t10*t57 + t14*t55 + t4*t56;
-        res[8] = t20*t57 + t21*t55 - t0*t56;
-        res[9] = t59;
-        res[10] = t60*t7 - t5*t61;
-        res[11] = t20*t60 + t21*t61 - t0*t59;
-        res[12] = t12*t65 + t13*t64 + t2*t63;
-        res[13] = t10*t65 + t14*t64 + t4*t63;
-        res[14] = t20*t65 + t21*t64 - t0*t63;
-        res[15] = t67;
-        res[16] = t68*t7 - t5*t69;
-        res[17] = t20*t68 + t21*t69 - t0*t67;
-        res[18] = t37 + t13*t70;
-        res[19] = t58 + t14*t70;
-        res[20] = t66 + t71 + t21*t70;
+        res[0] = t0*t30 + t25*t7 + t28*t9;
+        res[1] = t10*t28 + t11*t25 + t2*t30;
+        res[2] = t12*t28 + t13*t25 - t29*t4;
+        res[3] = t35;
+        res[4] = t44*t5 - t1*t51;
+        res[5] = t12*t44 + t13*t51 - t35*t4;
+        res[6] = t24*t54 + t53*t7 + t55*t9;
+        res[7] = t10*t55 + t11*t53 + t52*t54;
+        res[8] = t12*t55 + t13*t53 - t4*t54;
+        res[9] = t57;
+        res[10] = t5*t58 - t1*t59;
+        res[11] = t12*t58 + t13*t59 - t4*t57;
+        res[12] = t24*t61 + t62*t7 + t63*t9;
+        res[13] = t10*t63 + t11*t62 + t52*t61;
+        res[14] = t12*t63 + t13*t62 - t4*t61;
+        res[15] = t65;
+        res[16] = t5*t66 - t1*t67;
+        res[17] = t12*t66 + t13*t67 - t4*t65;
+        res[18] = t34 + t68*t7;
+        res[19] = t56 + t11*t68;
+        res[20] = t64 + t69 + t13*t68;
         res[21] = 0.0f;
-        res[22] = t7*t72 - t5*t74;
-        res[23] = t20*t72 + t21*t74;
-        res[24] = t12*t77 + t13*t75 + t2*t80;
-        res[25] = t10*t77 + t14*t75 + t4*t80;
-        res[26] = t20*t77 - t0*t80 + cth*t39*t48;
-        res[27] = t82;
-        res[28] = -t83*t84 - t84*t85;
-        res[29] = -t0*t82 + cth*t48*t83 - cth*t42*t85;
-        res[30] = t12*t87 + t13*t86 + t2*t88;
-        res[31] = t10*t87 + t14*t86 + t4*t88;
-        res[32] = t20*t87 + t21*t86 - t0*t88;
-        res[33] = t89;
-        res[34] = t7*t90 - t5*t91;
-        res[35] = t20*t90 + t21*t91 - t0*t89;
+        res[22] = t5*t70 - t1*t72;
+        res[23] = t12*t70 + t13*t72;
+        res[24] = t24*t78 + t7*t73 + t75*t9;
+        res[25] = t10*t75 + t11*t73 + t52*t78;
+        res[26] = t12*t75 - t4*t78 + cth*t36*t45;
+        res[27] = t80;
+        res[28] = -t81*t82 - t82*t83;
+        res[29] = -t4*t80 + cth*t45*t81 - cth*t39*t83;
+        res[30] = t24*t86 + t7*t84 + t85*t9;
+        res[31] = t10*t85 + t11*t84 + t52*t86;
+        res[32] = t12*t85 + t13*t84 - t4*t86;
+        res[33] = t87;
+        res[34] = t5*t88 - t1*t89;
+        res[35] = t12*t88 + t13*t89 - t4*t87;
         if (!remus100_analysis_f32_finite_(res, 36u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             remus100_analysis_f32_zero_(out, 36u);
@@ -1687,83 +1930,68 @@ int remus100_f32_D_H(const float eta[6], const float p[6], float out[36])
             remus100_analysis_f32_zero_(out, 36u);
             return remus100_analysis_f32_finite_(eta, 6u) && remus100_analysis_f32_finite_(p, 6u) ? REMUS100_ERR_SINGULAR : REMUS100_ERR_NONFINITE;
         }
-        const float t0 = sinf(theta);
+        remus100_analysis_f32_dw_t pb_dw[6];
+        float nu_dw[6];
+        remus100_analysis_f32_dw_jt_(eta, p, pb_dw);
+        remus100_analysis_f32_dw_minv_(pb_dw, nu_dw);
+        const float u = nu_dw[0];
+        const float v = nu_dw[1];
+        const float w = nu_dw[2];
+        const float q = nu_dw[4];
+        const float r = nu_dw[5];
         const float psi = eta[5];
-        const float t1 = cosf(psi);
-        const float t2 = cth*t1;
-        const float t3 = sinf(psi);
-        const float t4 = cth*t3;
-        const float p_n1 = p[0];
-        const float p_n2 = p[1];
-        const float p_n3 = p[2];
-        const float p_b1 = p_n1*t2 + p_n2*t4 - p_n3*t0;
+        const float t0 = cosf(psi);
         const float phi = eta[3];
-        const float t5 = sinf(phi);
-        const float t6 = cth*p_n3;
-        const float t7 = cosf(phi);
-        const float t8 = t1*t7;
-        const float t9 = t3*t5;
-        const float t10 = t8 + t0*t9;
-        const float t11 = t1*t5;
-        const float t12 = t0*t11 - t3*t7;
-        const float p_b2 = p_n1*t12 + p_n2*t10 + t5*t6;
-        const float t13 = t9 + t0*t8;
-        const float t14 = -t11 + t0*t3*t7;
-        const float p_b3 = p_n1*t13 + p_n2*t14 + t6*t7;
-        const float t15 = 1.0f/cth;
-        const float p_n6 = p[5];
-        const float t16 = p_n6*t15;
-        const float t17 = t15*t5;
-        const float p_n4 = p[3];
-        const float t18 = p_n4*t0;
-        const float p_n5 = p[4];
-        const float p_b5 = p_n5*t7 + t16*t5 + t17*t18;
-        const float t19 = t15*t7;
-        const float p_b6 = t16*t7 + t18*t19 - p_n5*t5;
-        const float u = -0.002491772f*p_b5 + 0.03057001f*p_b1;
-        const float v = 0.01674118f*p_b2 + 0.06458004f*p_n4;
-        const float w = 0.016078696f*p_b3;
-        const float q = -0.002491772f*p_b1 + 0.12796026f*p_b5;
-        const float r = 0.12796576f*p_b6;
-        const float t20 = cth*t5;
-        const float t21 = cth*t7;
-        const float t22 = 6.22676f*fabsf(u) + 1.63819f;
-        const float t23 = cth*cth;
-        const float t24 = t22*t23;
-        const float t25 = 130.851f*fabsf(w) + 3.10971f;
-        const float t26 = 130.851f*fabsf(v) + 3.10971f;
-        const float t27 = t13*t25;
-        const float t28 = t12*t26;
-        const float t29 = t10*t28 + t14*t27 + t1*t24*t3;
-        const float t30 = t0*t22;
-        const float t31 = t20*t28 + t21*t27 - t2*t30;
-        const float t32 = -t30*t4 + t10*t20*t26 + t14*t21*t25;
-        const float t33 = t0*t0;
-        const float t34 = t5*t5;
-        const float t35 = t23*t34;
-        const float t36 = t7*t7;
-        const float t37 = t23*t36;
-        const float t38 = -0.610826f*t0;
-        const float t39 = 19.3012f*fabsf(q) + 11.2056f;
-        const float t40 = 19.3012f*fabsf(r) + 7.81459f;
-        const float t41 = t20*t7;
-        const float t42 = t39*t41 - t40*t41;
+        const float t1 = sinf(phi);
+        const float t2 = sinf(psi);
+        const float t3 = t1*t2;
+        const float t4 = sinf(theta);
+        const float t5 = cosf(phi);
+        const float t6 = t0*t5;
+        const float t7 = t3 + t4*t6;
+        const float t8 = t0*t1;
+        const float t9 = t4*t8 - t2*t5;
+        const float t10 = t6 + t3*t4;
+        const float t11 = -t8 + t2*t4*t5;
+        const float t12 = cth*t1;
+        const float t13 = cth*t5;
+        const float t14 = 6.22676f*fabsf(u) + 1.63819f;
+        const float t15 = cth*cth;
+        const float t16 = t14*t15;
+        const float t17 = 130.851f*fabsf(w) + 3.10971f;
+        const float t18 = 130.851f*fabsf(v) + 3.10971f;
+        const float t19 = t17*t7;
+        const float t20 = t18*t9;
+        const float t21 = t10*t20 + t11*t19 + t0*t16*t2;
+        const float t22 = cth*t14*t4;
+        const float t23 = t12*t20 + t13*t19 - t0*t22;
+        const float t24 = -t2*t22 + t10*t12*t18 + t11*t13*t17;
+        const float t25 = t4*t4;
+        const float t26 = t1*t1;
+        const float t27 = t15*t26;
+        const float t28 = t5*t5;
+        const float t29 = t15*t28;
+        const float t30 = -0.610826f*t4;
+        const float t31 = 19.3012f*fabsf(q) + 11.2056f;
+        const float t32 = 19.3012f*fabsf(r) + 7.81459f;
+        const float t33 = t12*t5;
+        const float t34 = t31*t33 - t32*t33;
         float res[36];
-        res[0] = t24*t1*t1 + t25*t13*t13 + t26*t12*t12;
-        res[1] = t29;
-        res[2] = t31;
+        res[0] = t16*t0*t0 + t17*t7*t7 + t18*t9*t9;
+        res[1] = t21;
+        res[2] = t23;
         res[3] = 0.0f;
         res[4] = 0.0f;
         res[5] = 0.0f;
-        res[6] = t29;
-        res[7] = t24*t3*t3 + t25*t14*t14 + t26*t10*t10;
-        res[8] = t32;
+        res[6] = t21;
+        res[7] = t16*t2*t2 + t17*t11*t11 + t18*t10*t10;
+        res[8] = t24;
         res[9] = 0.0f;
         res[10] = 0.0f;
         res[11] = 0.0f;
-        res[12] = t31;
-        res[13] = t32;
-        res[14] = t22*t33 + t25*t37 + t26*t35;
+        res[12] = t23;
+        res[13] = t24;
+        res[14] = t14*t25 + t17*t29 + t18*t27;
         res[15] = 0.0f;
         res[16] = 0.0f;
         res[17] = 0.0f;
@@ -1772,19 +2000,19 @@ int remus100_f32_D_H(const float eta[6], const float p[6], float out[36])
         res[20] = 0.0f;
         res[21] = 0.610826f;
         res[22] = 0.0f;
-        res[23] = t38;
+        res[23] = t30;
         res[24] = 0.0f;
         res[25] = 0.0f;
         res[26] = 0.0f;
         res[27] = 0.0f;
-        res[28] = t34*t40 + t36*t39;
-        res[29] = t42;
+        res[28] = t26*t32 + t28*t31;
+        res[29] = t34;
         res[30] = 0.0f;
         res[31] = 0.0f;
         res[32] = 0.0f;
-        res[33] = t38;
-        res[34] = t42;
-        res[35] = 0.610826f*t33 + t35*t39 + t37*t40;
+        res[33] = t30;
+        res[34] = t34;
+        res[35] = 0.610826f*t25 + t27*t31 + t29*t32;
         if (!remus100_analysis_f32_finite_(res, 36u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             remus100_analysis_f32_zero_(out, 36u);
@@ -1810,6 +2038,15 @@ int remus100_f32_H_body(const float eta[6], const float p_b[6], float out[1])
         return REMUS100_ERR_NONFINITE;
     }
     {
+        const remus100_analysis_f32_dw_t pb_dw[6] = { { p_b[0], 0.0f }, { p_b[1], 0.0f }, { p_b[2], 0.0f }, { p_b[3], 0.0f }, { p_b[4], 0.0f }, { p_b[5], 0.0f } };
+        float nu_dw[6];
+        remus100_analysis_f32_dw_minv_(pb_dw, nu_dw);
+        const float u = nu_dw[0];
+        const float v = nu_dw[1];
+        const float w = nu_dw[2];
+        const float p = nu_dw[3];
+        const float q = nu_dw[4];
+        const float r = nu_dw[5];
         float res[1];
         const float phi = eta[3];
         const float theta = eta[4];
@@ -1819,7 +2056,7 @@ int remus100_f32_H_body(const float eta[6], const float p_b[6], float out[1])
         const float p_b4 = p_b[3];
         const float p_b5 = p_b[4];
         const float p_b6 = p_b[5];
-        res[0] = 0.008039348f*p_b3*p_b3 + 0.06398288f*p_b6*p_b6 + 0.5f*p_b1*(-0.002491772f*p_b5 + 0.03057001f*p_b1) + 0.5f*p_b2*(0.01674118f*p_b2 + 0.06458004f*p_b4) + 0.5f*p_b4*(0.06458004f*p_b2 + 6.295352f*p_b4) + 0.5f*p_b5*(-0.002491772f*p_b1 + 0.12796026f*p_b5) - 6.2664f*cosf(phi)*cosf(theta);
+        res[0] = 0.5f*p*p_b4 + 0.5f*p_b1*u + 0.5f*p_b2*v + 0.5f*p_b3*w + 0.5f*p_b5*q + 0.5f*p_b6*r - 6.2664f*cosf(phi)*cosf(theta);
         if (!remus100_analysis_f32_finite_(res, 1u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             remus100_analysis_f32_zero_(out, 1u);
@@ -1851,33 +2088,25 @@ int remus100_f32_H_inertial(const float eta[6], const float p[6], float out[1])
             remus100_analysis_f32_zero_(out, 1u);
             return remus100_analysis_f32_finite_(eta, 6u) && remus100_analysis_f32_finite_(p, 6u) ? REMUS100_ERR_SINGULAR : REMUS100_ERR_NONFINITE;
         }
-        const float t0 = sinf(theta);
-        const float psi = eta[5];
-        const float t1 = cosf(psi);
-        const float t2 = sinf(psi);
-        const float p_n1 = p[0];
-        const float p_n2 = p[1];
-        const float p_n3 = p[2];
-        const float p_b1 = -p_n3*t0 + cth*p_n1*t1 + cth*p_n2*t2;
-        const float phi = eta[3];
-        const float t3 = sinf(phi);
-        const float t4 = cth*p_n3;
-        const float t5 = cosf(phi);
-        const float t6 = t1*t5;
-        const float t7 = t2*t3;
-        const float t8 = t1*t3;
-        const float p_b2 = p_n1*(t0*t8 - t2*t5) + p_n2*(t6 + t0*t7) + t3*t4;
-        const float p_b3 = p_n1*(t7 + t0*t6) + p_n2*(-t8 + t0*t2*t5) + t4*t5;
-        const float t9 = 1.0f/cth;
-        const float p_n6 = p[5];
-        const float t10 = p_n6*t9;
-        const float p_n4 = p[3];
-        const float t11 = p_n4*t0*t9;
-        const float p_n5 = p[4];
-        const float p_b5 = p_n5*t5 + t10*t3 + t11*t3;
-        const float p_b6 = t10*t5 + t11*t5 - p_n5*t3;
+        remus100_analysis_f32_dw_t pb_dw[6];
+        float nu_dw[6];
+        remus100_analysis_f32_dw_jt_(eta, p, pb_dw);
+        remus100_analysis_f32_dw_minv_(pb_dw, nu_dw);
+        const float p_b1 = pb_dw[0].hi;
+        const float p_b2 = pb_dw[1].hi;
+        const float p_b3 = pb_dw[2].hi;
+        const float p_b4 = pb_dw[3].hi;
+        const float p_b5 = pb_dw[4].hi;
+        const float p_b6 = pb_dw[5].hi;
+        const float u = nu_dw[0];
+        const float v = nu_dw[1];
+        const float w = nu_dw[2];
+        const float p_ = nu_dw[3];
+        const float q = nu_dw[4];
+        const float r = nu_dw[5];
         float res[1];
-        res[0] = 0.008039348f*p_b3*p_b3 + 0.06398288f*p_b6*p_b6 + 0.5f*p_b1*(-0.002491772f*p_b5 + 0.03057001f*p_b1) + 0.5f*p_b2*(0.01674118f*p_b2 + 0.06458004f*p_n4) + 0.5f*p_b5*(-0.002491772f*p_b1 + 0.12796026f*p_b5) + 0.5f*p_n4*(0.06458004f*p_b2 + 6.295352f*p_n4) - 6.2664f*cth*t5;
+        const float phi = eta[3];
+        res[0] = 0.5f*p_*p_b4 + 0.5f*p_b1*u + 0.5f*p_b2*v + 0.5f*p_b3*w + 0.5f*p_b5*q + 0.5f*p_b6*r - 6.2664f*cth*cosf(phi);
         if (!remus100_analysis_f32_finite_(res, 1u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             remus100_analysis_f32_zero_(out, 1u);
@@ -1909,137 +2138,143 @@ int remus100_f32_f_inertial(const float eta[6], const float p[6], const float ta
             remus100_analysis_f32_zero_(out, 12u);
             return remus100_analysis_f32_finite_(eta, 6u) && remus100_analysis_f32_finite_(p, 6u) && remus100_analysis_f32_finite_(tau, 6u) ? REMUS100_ERR_SINGULAR : REMUS100_ERR_NONFINITE;
         }
-        const float t0 = sinf(theta);
-        const float p_n3 = p[2];
-        const float t1 = p_n3*t0;
+        remus100_analysis_f32_dw_t pb_dw[6];
+        float nu_dw[6];
+        remus100_analysis_f32_dw_jt_(eta, p, pb_dw);
+        remus100_analysis_f32_dw_minv_(pb_dw, nu_dw);
+        const float u = nu_dw[0];
+        const float v = nu_dw[1];
+        const float w = nu_dw[2];
+        const float p_ = nu_dw[3];
+        const float q = nu_dw[4];
+        const float r = nu_dw[5];
         const float psi = eta[5];
-        const float t2 = cosf(psi);
-        const float t3 = cth*t2;
-        const float t4 = sinf(psi);
-        const float t5 = cth*t4;
+        const float t0 = cosf(psi);
+        const float t1 = cth*u;
+        const float phi = eta[3];
+        const float t2 = sinf(phi);
+        const float t3 = sinf(psi);
+        const float t4 = t2*t3;
+        const float t5 = sinf(theta);
+        const float t6 = cosf(phi);
+        const float t7 = t0*t6;
+        const float t8 = t4 + t5*t7;
+        const float t9 = t3*t6;
+        const float t10 = t0*t2;
+        const float t11 = -t9 + t10*t5;
+        const float x_dot = t0*t1 + t11*v + t8*w;
+        const float t12 = t7 + t4*t5;
+        const float t13 = t10 - t3*t5*t6;
+        const float t14 = -t13;
+        const float y_dot = t1*t3 + t12*v + t14*w;
+        const float t15 = cth*t2;
+        const float t16 = cth*t6;
+        const float z_dot = t15*v + t16*w - t5*u;
+        const float t17 = 1.0f/cth;
+        const float t18 = t17*t2;
+        const float t19 = q*t18;
+        const float t20 = t17*t6;
+        const float t21 = r*t20;
+        const float phi_dot = p_ + t19*t5 + t21*t5;
+        const float t22 = r*t2;
+        const float theta_dot = -t22 + q*t6;
+        const float psi_dot = t19 + t21;
+        const float t23 = 6.22676f*fabsf(u) + 1.63819f;
+        const float t24 = cth*cth;
+        const float t25 = t23*t24;
+        const float t26 = 130.851f*fabsf(w) + 3.10971f;
+        const float t27 = 130.851f*fabsf(v) + 3.10971f;
+        const float t28 = cth*t0;
+        const float t29 = t23*t5;
+        const float t30 = t26*t8;
+        const float t31 = t11*t27;
+        const float t32 = t15*t31 + t16*t30 - t28*t29;
+        const float t33 = t12*t31 + t14*t30 + t0*t25*t3;
+        const float t34 = 62.1941f*w;
+        const float t35 = t11*t34;
+        const float t36 = -62.1941f*v + 0.63801f*p_;
+        const float t37 = -t36;
+        const float t38 = t35 - t37*t8;
+        const float t39 = -t11;
+        const float p_n3 = p[2];
+        const float t40 = cth*p_n3;
         const float p_n1 = p[0];
         const float p_n2 = p[1];
-        const float t6 = -t1 + p_n1*t3 + p_n2*t5;
-        const float phi = eta[3];
-        const float t7 = sinf(phi);
-        const float t8 = cth*p_n3;
-        const float t9 = t7*t8;
-        const float t10 = cosf(phi);
-        const float t11 = t10*t2;
-        const float t12 = t4*t7;
-        const float t13 = t11 + t0*t12;
-        const float t14 = t10*t4;
-        const float t15 = t2*t7;
-        const float t16 = -t14 + t0*t15;
-        const float t17 = t9 + p_n1*t16 + p_n2*t13;
-        const float t18 = t12 + t0*t11;
-        const float t19 = t15 - t0*t10*t4;
-        const float t20 = -t19;
-        const float t21 = p_n1*t18 + p_n2*t20 + t10*t8;
-        const float t22 = 1.0f/cth;
-        const float p_n6 = p[5];
-        const float t23 = p_n6*t22;
-        const float t24 = t22*t7;
+        const float t41 = p_n1*t8 + p_n2*t14 + t40*t6;
+        const float t42 = t2*t40;
+        const float t43 = t42 + p_n1*t11 + p_n2*t12;
+        const float t44 = t39*t41 + t43*t8;
+        const float t45 = 0.63801f*q + 32.7638f*u;
+        const float t46 = t11*t45 + t28*t36;
+        const float t47 = -t45;
+        const float t48 = t28*t34 + t47*t8;
+        const float t49 = p_n3*t5;
+        const float t50 = cth*t3;
+        const float t51 = -t49 + p_n1*t28 + p_n2*t50;
+        const float t52 = t5*t51;
+        const float t53 = cth*t41;
+        const float t54 = cth*t43;
+        const float t55 = t10*t54 + t53*t7 - t0*t52;
+        const float t56 = cth*t51;
+        const float t57 = t3*t56;
+        const float t58 = t13*t41;
+        const float t59 = -t12;
+        const float t60 = t43*t59;
+        const float t61 = -t29*t50 + t12*t15*t27 + t14*t16*t26;
+        const float t62 = t12*t34;
+        const float t63 = t62 - t14*t37;
+        const float t64 = t14*t43 + t41*t59;
+        const float t65 = t12*t45 + t36*t50;
+        const float t66 = t14*t47 + t34*t50;
+        const float t67 = t4*t54 + t53*t9 - t3*t52;
+        const float t68 = t0*t56 + t11*t43 + t41*t8;
+        const float t69 = t5*t5;
+        const float t70 = t2*t2;
+        const float t71 = t6*t6;
+        const float t72 = t16*t47 - t34*t5;
+        const float t73 = t15*t34;
+        const float t74 = t73 - cth*t37*t6;
+        const float t75 = -t74;
+        const float t76 = t15*t45 - t36*t5;
+        const float t77 = t15*t72 + t16*t76 - t5*t75;
+        const float t78 = t16*t43 - t15*t41;
+        const float t79 = t5*t6;
+        const float t80 = t2*t5;
+        const float t81 = t56 + t41*t79 + t43*t80;
         const float p_n4 = p[3];
+        const float t82 = p_n4*t5;
         const float p_n5 = p[4];
-        const float t25 = p_n5*t10 + t23*t7 + p_n4*t0*t24;
-        const float t26 = t0*t10;
-        const float t27 = t10*t23 - p_n5*t7 + p_n4*t22*t26;
-        const float u = -0.002491772f*t25 + 0.03057001f*t6;
-        const float v = 0.01674118f*t17 + 0.06458004f*p_n4;
-        const float w = 0.016078696f*t21;
-        const float p_ = 0.06458004f*t17 + 6.295352f*p_n4;
-        const float q = -0.002491772f*t6 + 0.12796026f*t25;
-        const float r = 0.12796576f*t27;
-        const float x_dot = t16*v + t18*w + t3*u;
-        const float y_dot = t13*v + t20*w + t5*u;
-        const float t28 = cth*t7;
-        const float t29 = cth*t10;
-        const float z_dot = t28*v + t29*w - t0*u;
-        const float t30 = q*t24;
-        const float t31 = r*t10;
-        const float t32 = t22*t31;
-        const float phi_dot = p_ + t0*t30 + t0*t32;
-        const float t33 = r*t7;
-        const float theta_dot = -t33 + q*t10;
-        const float psi_dot = t30 + t32;
-        const float t34 = 6.22676f*fabsf(u) + 1.63819f;
-        const float t35 = cth*cth;
-        const float t36 = t34*t35;
-        const float t37 = 130.851f*fabsf(w) + 3.10971f;
-        const float t38 = 130.851f*fabsf(v) + 3.10971f;
-        const float t39 = t0*t34;
-        const float t40 = t18*t37;
-        const float t41 = t16*t38;
-        const float t42 = t28*t41 + t29*t40 - t3*t39;
-        const float t43 = t13*t41 + t20*t40 + t2*t36*t4;
-        const float t44 = 62.1941f*w;
-        const float t45 = t16*t44;
-        const float t46 = -62.1941f*v + 0.63801f*p_;
-        const float t47 = -t46;
-        const float t48 = t45 - t18*t47;
-        const float t49 = -t16;
-        const float t50 = t17*t18 + t21*t49;
-        const float t51 = 0.63801f*q + 32.7638f*u;
-        const float t52 = t16*t51 + t3*t46;
-        const float t53 = -t51;
-        const float t54 = t18*t53 + t3*t44;
-        const float t55 = t0*t6;
-        const float t56 = cth*t21;
-        const float t57 = cth*t17;
-        const float t58 = t11*t56 + t15*t57 - t2*t55;
-        const float t59 = cth*t6;
-        const float t60 = t4*t59;
-        const float t61 = t19*t21;
-        const float t62 = -t13;
-        const float t63 = t17*t62;
-        const float t64 = -t39*t5 + t13*t28*t38 + t20*t29*t37;
-        const float t65 = t13*t44;
-        const float t66 = t65 - t20*t47;
-        const float t67 = t17*t20 + t21*t62;
-        const float t68 = t13*t51 + t46*t5;
-        const float t69 = t20*t53 + t44*t5;
-        const float t70 = t12*t57 + t14*t56 - t4*t55;
-        const float t71 = t16*t17 + t18*t21 + t2*t59;
-        const float t72 = t0*t0;
-        const float t73 = t7*t7;
-        const float t74 = t10*t10;
-        const float t75 = t29*t53 - t0*t44;
-        const float t76 = t28*t44;
-        const float t77 = t76 - cth*t10*t47;
-        const float t78 = -t77;
-        const float t79 = t28*t51 - t0*t46;
-        const float t80 = t28*t75 + t29*t79 - t0*t78;
-        const float t81 = t17*t29 - t21*t28;
-        const float t82 = t0*t7;
-        const float t83 = t59 + t17*t82 + t21*t26;
-        const float t84 = 7.81459f*t31;
-        const float t85 = 0.63801f*u + 7.82735f*q;
-        const float t86 = -t85;
-        const float t87 = t25*t7;
-        const float t88 = t10*t27;
-        const float t89 = 7.81459f*cth*t33;
-        const float t90 = 0.610826f*t0;
-        const float t91 = t25*t29 - t27*t28;
-        const float t92 = cth*p_n1;
-        const float t93 = cth*p_n2;
-        const float t94 = 1.0f/t35;
-        const float t95 = p_n6*t94;
-        const float t96 = p_n4*(t72*t94 + 1.0f);
-        const float t97 = -0.63801f*v + 0.1653923f*p_;
-        const float t98 = -t97;
-        const float t99 = 19.3012f*fabsf(q) + 11.2056f;
-        const float t100 = t10*t99 - t7*t98;
-        const float t101 = 19.3012f*fabsf(r) + 7.81459f;
-        const float t102 = t10*t97 - t101*t7;
-        const float t103 = t84 + t7*t85;
-        const float t104 = cth*p_n4 + t0*t87 + t0*t88;
-        const float t105 = -t10*t44 - t47*t7;
-        const float t106 = t10*t51;
-        const float t107 = t53*t7;
-        const float t108 = t89 + t90 - cth*t10*t85;
-        const float t109 = t28*t99 + t29*t98 - 7.81459f*r*t0;
-        const float t110 = t101*t29 + t28*t97 - t0*t86;
+        const float p_n6 = p[5];
+        const float t83 = p_n6*t20 + t20*t82 - p_n5*t2;
+        const float t84 = p_n5*t6 + p_n6*t18 + t18*t82;
+        const float t85 = 7.81459f*r;
+        const float t86 = t6*t85;
+        const float t87 = 0.63801f*u + 7.82735f*q;
+        const float t88 = -t87;
+        const float t89 = t2*t84;
+        const float t90 = t6*t83;
+        const float t91 = 7.81459f*cth*t22;
+        const float t92 = 0.610826f*t5;
+        const float t93 = t16*t84 - t15*t83;
+        const float t94 = cth*p_n1;
+        const float t95 = cth*p_n2;
+        const float t96 = 1.0f/t24;
+        const float t97 = p_n6*t96;
+        const float t98 = p_n4*(t69*t96 + 1.0f);
+        const float t99 = -0.63801f*v + 0.1653923f*p_;
+        const float t100 = -t99;
+        const float t101 = 19.3012f*fabsf(q) + 11.2056f;
+        const float t102 = t101*t6 - t100*t2;
+        const float t103 = 19.3012f*fabsf(r) + 7.81459f;
+        const float t104 = t6*t99 - t103*t2;
+        const float t105 = t86 + t2*t87;
+        const float t106 = cth*p_n4 + t5*t89 + t5*t90;
+        const float t107 = -t2*t37 - t34*t6;
+        const float t108 = t45*t6;
+        const float t109 = t2*t47;
+        const float t110 = t91 + t92 - cth*t6*t87;
+        const float t111 = t100*t16 + t101*t15 - t5*t85;
+        const float t112 = t103*t16 + t15*t99 - t5*t88;
         float res[12];
         res[0] = x_dot;
         res[1] = y_dot;
@@ -2050,15 +2285,15 @@ int remus100_f32_f_inertial(const float eta[6], const float p[6], const float ta
         const float tau1 = tau[0];
         const float tau2 = tau[1];
         const float tau3 = tau[2];
-        res[6] = t16*tau2 + t18*tau3 - phi_dot*(-t48 - t50) - psi_dot*(t60 - t61 - t63 + t0*t48 + t28*t54 + t29*t52) - t42*z_dot - t43*y_dot - theta_dot*(-t58 + t10*t54 - t52*t7) - x_dot*(t36*t2*t2 + t37*t18*t18 + t38*t16*t16) + cth*t2*tau1;
-        res[7] = t13*tau2 + t20*tau3 - phi_dot*(-t66 - t67) - psi_dot*(-t71 + t0*t66 + cth*t10*t68 + cth*t69*t7) - t43*x_dot - t64*z_dot - theta_dot*(-t70 + t10*t69 - t68*t7) - y_dot*(t36*t4*t4 + t37*t20*t20 + t38*t13*t13) + cth*t4*tau1;
-        res[8] = -phi_dot*(-t77 - t81) - psi_dot*t80 - t0*tau1 - t42*x_dot - t64*y_dot - theta_dot*(t83 + t10*t75 - t7*t79) - z_dot*(t34*t72 + t35*t37*t74 + t35*t38*t73) + cth*t10*tau3 + cth*t7*tau2;
+        res[6] = t11*tau2 + t8*tau3 - phi_dot*(-t38 - t44) - psi_dot*(t57 - t58 - t60 + t15*t48 + t16*t46 + t38*t5) - t32*z_dot - t33*y_dot - theta_dot*(-t55 + t48*t6 - t2*t46) - x_dot*(t25*t0*t0 + t26*t8*t8 + t27*t11*t11) + cth*t0*tau1;
+        res[7] = t12*tau2 + t14*tau3 - phi_dot*(-t63 - t64) - psi_dot*(-t68 + t5*t63 + cth*t2*t66 + cth*t6*t65) - t33*x_dot - t61*z_dot - theta_dot*(-t67 + t6*t66 - t2*t65) - y_dot*(t25*t3*t3 + t26*t14*t14 + t27*t12*t12) + cth*t3*tau1;
+        res[8] = -phi_dot*(-t74 - t78) - psi_dot*t77 - t32*x_dot - t5*tau1 - t61*y_dot - theta_dot*(t81 + t6*t72 - t2*t76) - z_dot*(t23*t69 + t24*t26*t71 + t24*t27*t70) + cth*t2*tau2 + cth*t6*tau3;
         const float tau4 = tau[3];
-        res[9] = tau4 - 0.610826f*phi_dot - 6.2664f*t28 + r*t25 - psi_dot*(t89 + t91 - t90 + t29*t86) - q*t27 - t21*v - theta_dot*(t84 - t87 - t88 - t7*t86) - w*(-t9 + p_n1*t49 + p_n2*t62) - x_dot*(t45 + t50 + t18*t46) - y_dot*(t65 + t67 + t20*t46) - z_dot*(t76 + t81 + t29*t46);
+        res[9] = tau4 - 0.610826f*phi_dot - 6.2664f*t15 + r*t84 - psi_dot*(t91 + t93 - t92 + t16*t88) - q*t83 - t41*v - theta_dot*(t86 - t89 - t90 - t2*t88) - w*(-t42 + p_n1*t39 + p_n2*t59) - x_dot*(t35 + t44 + t36*t8) - y_dot*(t62 + t64 + t14*t36) - z_dot*(t73 + t78 + t16*t36);
         const float tau5 = tau[4];
         const float tau6 = tau[5];
-        res[10] = -6.2664f*t26 + t10*tau5 - phi_dot*(t87 + t88 - t103) - psi_dot*(-t104 + t0*t103 + cth*t10*t102 + cth*t100*t7) - q*(t7*t96 + t82*t95) - r*(t10*t96 + t26*t95) - t7*tau6 - theta_dot*(t10*t100 - t102*t7) - u*(-t8 - p_n1*t0*t2 - p_n2*t0*t4) - v*(t12*t93 + t15*t92 - t1*t7) - w*(t11*t92 + t14*t93 - t1*t10) - x_dot*(t58 + t105*t3 + t106*t18 - t107*t16) - y_dot*(t70 + t105*t5 + t106*t20 - t107*t13) - z_dot*(-t83 - t0*t105 + cth*t51*t74 - cth*t53*t73);
-        res[11] = -phi_dot*(-t108 - t91) - psi_dot*(t0*t108 + t109*t28 + t110*t29) - t0*tau4 - t80*z_dot - theta_dot*(t104 + t10*t109 - t110*t7) - u*(-p_n1*t5 + cth*p_n2*t2) - v*(p_n1*t62 + p_n2*t16) - w*(p_n1*t19 + p_n2*t18) - x_dot*(t61 + t63 - t60 + t16*t75 + t18*t79 + t3*t78) - y_dot*(t71 + t13*t75 + t20*t79 + t5*t78) + cth*t10*tau6 + cth*t7*tau5;
+        res[10] = -6.2664f*t79 + t6*tau5 - phi_dot*(t89 + t90 - t105) - psi_dot*(-t106 + t105*t5 + cth*t102*t2 + cth*t104*t6) - q*(t2*t98 + t80*t97) - r*(t6*t98 + t79*t97) - t2*tau6 - theta_dot*(t102*t6 - t104*t2) - u*(-t40 - p_n1*t0*t5 - p_n2*t3*t5) - v*(t10*t94 + t4*t95 - t2*t49) - w*(t7*t94 + t9*t95 - t49*t6) - x_dot*(t55 + t107*t28 + t108*t8 - t109*t11) - y_dot*(t67 + t107*t50 + t108*t14 - t109*t12) - z_dot*(-t81 - t107*t5 + cth*t45*t71 - cth*t47*t70);
+        res[11] = -phi_dot*(-t110 - t93) - psi_dot*(t110*t5 + t111*t15 + t112*t16) - t5*tau4 - t77*z_dot - theta_dot*(t106 + t111*t6 - t112*t2) - u*(-p_n1*t50 + cth*p_n2*t0) - v*(p_n1*t59 + p_n2*t11) - w*(p_n1*t13 + p_n2*t8) - x_dot*(t58 + t60 - t57 + t11*t72 + t28*t75 + t76*t8) - y_dot*(t68 + t12*t72 + t14*t76 + t50*t75) + cth*t2*tau5 + cth*t6*tau6;
         if (!remus100_analysis_f32_finite_(res, 12u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             remus100_analysis_f32_zero_(out, 12u);

@@ -10,6 +10,8 @@
 
 #include <math.h>
 #include <stddef.h>
+#include <stdint.h>
+#include <string.h>
 
 static void remus100_f32_zero_(float *out, size_t n)
 {
@@ -36,6 +38,128 @@ static int remus100_f32_finite_(const float *x, size_t n)
         }
     }
     return 1;
+}
+/*
+ * Double-word arithmetic (docs/codegen.md, "Extended precision"): a value is the unevaluated sum hi + lo
+ * of two floats, about twice the working precision. The functions of (eta, p) and (eta, p_b) evaluate
+ * p_b = J^T p and nu = M^-1 p_b with it and round both once; the rest of each function is plain float.
+ * Products are split by masking the low bits of the significand (no multiplication, so a fused
+ * multiply-add cannot change the split, and nothing overflows in it).
+ */
+typedef struct {
+    float hi;
+    float lo;
+} remus100_f32_dw_t;
+
+static remus100_f32_dw_t remus100_f32_dw_(const float hi, const float lo)
+{
+    remus100_f32_dw_t r;
+    r.hi = hi;
+    r.lo = lo;
+    return r;
+}
+
+/* a + b exactly, as s + e (Knuth's TwoSum) */
+static remus100_f32_dw_t remus100_f32_dw_two_sum_(const float a, const float b)
+{
+    const float s = a + b;
+    const float z = s - a;
+    return remus100_f32_dw_(s, (a - (s - z)) + (b - z));
+}
+
+/* a + b as s + e, for |a| >= |b| or a = 0 (Dekker's FastTwoSum): the renormalisation */
+static remus100_f32_dw_t remus100_f32_dw_fast_(const float a, const float b)
+{
+    const float s = a + b;
+    return remus100_f32_dw_(s, b - (s - a));
+}
+
+/* a with the low 12 bits of its significand cleared: at most 12 significant bits */
+static float remus100_f32_dw_high_(float a)
+{
+    uint32_t bits;
+    memcpy(&bits, &a, sizeof bits);
+    bits &= UINT32_C(0xFFFFF000);
+    memcpy(&a, &bits, sizeof bits);
+    return a;
+}
+
+/* a b as p + e, e within 2^-46 |a b| of the exact error (Dekker's TwoProduct) */
+static remus100_f32_dw_t remus100_f32_dw_two_prod_(const float a, const float b)
+{
+    const float a1 = remus100_f32_dw_high_(a);
+    const float a2 = a - a1;
+    const float b1 = remus100_f32_dw_high_(b);
+    const float b2 = b - b1;
+    const float p = a * b;
+    return remus100_f32_dw_(p, (((a1 * b1 - p) + a1 * b2) + a2 * b1) + a2 * b2);
+}
+
+static remus100_f32_dw_t remus100_f32_dw_add_(const remus100_f32_dw_t a, const remus100_f32_dw_t b)
+{
+    const remus100_f32_dw_t s = remus100_f32_dw_two_sum_(a.hi, b.hi);
+    return remus100_f32_dw_fast_(s.hi, s.lo + (a.lo + b.lo));
+}
+
+static remus100_f32_dw_t remus100_f32_dw_mul_(const remus100_f32_dw_t a, const remus100_f32_dw_t b)
+{
+    const remus100_f32_dw_t p = remus100_f32_dw_two_prod_(a.hi, b.hi);
+    return remus100_f32_dw_fast_(p.hi, p.lo + (a.hi * b.lo + a.lo * b.hi));
+}
+
+/* M^-1 as hi + lo, row-major */
+static const float remus100_f32_DW_MINV_[36][2] = {
+    { 0.03057001f, 9.087944e-10f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { -0.002491772f, -1.1175971e-10f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.01674118f, 6.1459887e-10f },
+    { 0.0f, 0.0f },
+    { 0.06458004f, 5.9977645e-10f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.016078696f, -8.7283084e-11f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.06458004f, 5.9977645e-10f },
+    { 0.0f, 0.0f },
+    { 6.295352f, -2.0003135e-07f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { -0.002491772f, -1.1175971e-10f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.12796026f, -3.560427e-09f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.12796576f, 3.3868695e-09f }
+};
+
+/* nu = M^-1 p_b, rounded once (a zero entry adds an exact zero) */
+static void remus100_f32_dw_minv_(const remus100_f32_dw_t pb[6], float nu[6])
+{
+    int i;
+    int j;
+    for (i = 0; i < 6; ++i) {
+        remus100_f32_dw_t acc = remus100_f32_dw_(0.0f, 0.0f);
+        for (j = 0; j < 6; ++j) {
+            const int k = i * 6 + j;
+            acc = remus100_f32_dw_add_(acc, remus100_f32_dw_mul_(remus100_f32_dw_(remus100_f32_DW_MINV_[k][0], remus100_f32_DW_MINV_[k][1]), pb[j]));
+        }
+        nu[i] = acc.hi + acc.lo;
+    }
 }
 
 int remus100_f32_J(const float eta[6], float out[36])
@@ -359,53 +483,56 @@ int remus100_f32_f_body(const float eta[6], const float p_b[6], const float tau[
             remus100_f32_zero_(out, 12u);
             return remus100_f32_finite_(eta, 6u) && remus100_f32_finite_(p_b, 6u) && remus100_f32_finite_(tau, 6u) ? REMUS100_ERR_SINGULAR : REMUS100_ERR_NONFINITE;
         }
-        const float p_b1 = p_b[0];
-        const float p_b5 = p_b[4];
-        const float t0 = -0.002491772f*p_b5 + 0.03057001f*p_b1;
-        const float p_b2 = p_b[1];
-        const float p_b4 = p_b[3];
-        const float t1 = 0.01674118f*p_b2 + 0.06458004f*p_b4;
-        const float p_b3 = p_b[2];
-        const float t2 = 0.016078696f*p_b3;
-        const float t3 = 0.06458004f*p_b2 + 6.295352f*p_b4;
-        const float t4 = -0.002491772f*p_b1 + 0.12796026f*p_b5;
-        const float p_b6 = p_b[5];
-        const float t5 = 0.12796576f*p_b6;
+        const remus100_f32_dw_t pb_dw[6] = { { p_b[0], 0.0f }, { p_b[1], 0.0f }, { p_b[2], 0.0f }, { p_b[3], 0.0f }, { p_b[4], 0.0f }, { p_b[5], 0.0f } };
+        float nu_dw[6];
+        remus100_f32_dw_minv_(pb_dw, nu_dw);
+        const float u = nu_dw[0];
+        const float v = nu_dw[1];
+        const float w = nu_dw[2];
+        const float p = nu_dw[3];
+        const float q = nu_dw[4];
+        const float r = nu_dw[5];
         const float psi = eta[5];
-        const float t6 = cosf(psi);
-        const float t7 = cth*t0;
+        const float t0 = cosf(psi);
+        const float t1 = cth*u;
         const float phi = eta[3];
-        const float t8 = sinf(phi);
-        const float t9 = sinf(psi);
-        const float t10 = t8*t9;
-        const float t11 = sinf(theta);
-        const float t12 = cosf(phi);
-        const float t13 = t12*t6;
-        const float t14 = t6*t8;
-        const float t15 = cth*t8;
-        const float t16 = 1.0f/cth;
-        const float t17 = t16*t4*t8;
-        const float t18 = t12*t16*t5;
-        const float t19 = 6.2664f*t11;
+        const float t2 = sinf(phi);
+        const float t3 = sinf(psi);
+        const float t4 = t2*t3;
+        const float t5 = sinf(theta);
+        const float t6 = cosf(phi);
+        const float t7 = t0*t6;
+        const float t8 = t0*t2;
+        const float t9 = cth*t2;
+        const float t10 = 1.0f/cth;
+        const float t11 = q*t10*t2;
+        const float t12 = r*t10*t6;
+        const float t13 = 6.2664f*t5;
         float res[12];
-        res[0] = t1*(t11*t14 - t12*t9) + t2*(t10 + t11*t13) + t6*t7;
-        res[1] = t1*(t13 + t10*t11) + t2*(-t14 + t11*t12*t9) + t7*t9;
-        res[2] = t1*t15 - t0*t11 + cth*t12*t2;
-        res[3] = t3 + t11*t17 + t11*t18;
-        res[4] = t12*t4 - t5*t8;
-        res[5] = t17 + t18;
+        res[0] = t0*t1 + v*(t5*t8 - t3*t6) + w*(t4 + t5*t7);
+        res[1] = t1*t3 + v*(t7 + t4*t5) + w*(-t8 + t3*t5*t6);
+        res[2] = t9*v - t5*u + cth*t6*w;
+        res[3] = p + t11*t5 + t12*t5;
+        res[4] = q*t6 - r*t2;
+        res[5] = t11 + t12;
+        const float p_b2 = p_b[1];
+        const float p_b3 = p_b[2];
         const float tau1 = tau[0];
-        res[6] = tau1 + p_b2*t5 - p_b3*t4 - t0*(6.22676f*fabsf(t0) + 1.63819f);
+        res[6] = tau1 + p_b2*r - p_b3*q - u*(6.22676f*fabsf(u) + 1.63819f);
+        const float p_b1 = p_b[0];
         const float tau2 = tau[1];
-        res[7] = tau2 + p_b3*t3 - p_b1*t5 - t1*(130.851f*fabsf(t1) + 3.10971f);
+        res[7] = tau2 + p*p_b3 - p_b1*r - v*(130.851f*fabsf(v) + 3.10971f);
         const float tau3 = tau[2];
-        res[8] = tau3 + p_b1*t4 - p_b2*t3 - t2*(130.851f*fabsf(t2) + 3.10971f);
+        res[8] = tau3 + p_b1*q - p*p_b2 - w*(130.851f*fabsf(w) + 3.10971f);
+        const float p_b5 = p_b[4];
+        const float p_b6 = p_b[5];
         const float tau4 = tau[3];
-        res[9] = tau4 - 3.8453646f*p_b4 - 0.039447166f*p_b2 - 6.2664f*t15 - p_b3*t1 - p_b6*t4 + 0.016078696f*p_b2*p_b3 + 0.12796576f*p_b5*p_b6;
+        res[9] = tau4 - 0.610826f*p - 6.2664f*t9 + p_b2*w + p_b5*r - p_b3*v - p_b6*q;
+        const float p_b4 = p_b[3];
         const float tau5 = tau[4];
-        res[10] = tau5 + p_b3*t0 + p_b6*t3 - p_b1*t2 - p_b4*t5 - t19*t12*t12 - t19*t8*t8 - t4*(19.3012f*fabsf(t4) + 11.2056f);
+        res[10] = tau5 + p*p_b6 + p_b3*u - p_b1*w - p_b4*r - q*(19.3012f*fabsf(q) + 11.2056f) - t13*t2*t2 - t13*t6*t6;
         const float tau6 = tau[5];
-        res[11] = tau6 + p_b1*t1 + p_b4*t4 - p_b2*t0 - p_b5*t3 - t5*(19.3012f*fabsf(t5) + 7.81459f);
+        res[11] = tau6 + p_b1*v + p_b4*q - p*p_b5 - p_b2*u - r*(19.3012f*fabsf(r) + 7.81459f);
         if (!remus100_f32_finite_(res, 12u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             remus100_f32_zero_(out, 12u);

@@ -166,6 +166,164 @@ def _check_result(fn, out):
         raise ValueError(f"{fn}: a result element is not finite (overflow for huge finite inputs)")
 
 
+# ------------------------------------------------------------------ double-word arithmetic
+# docs/codegen.md, "Extended precision": the functions of (eta, p) and (eta, p_b) evaluate p_b = J^T p and
+# nu = M^-1 p_b on pairs (hi, lo) of float64 arrays, about twice the precision, and round both once. Products
+# are split by masking the low 27 bits of the significand (Dekker's TwoProduct); sums by Knuth's TwoSum.
+
+_DW_MASK = np.uint64(0xFFFFFFFFF8000000)
+_DW_SIN = (
+    (1.0, 0.0),
+    (-0.16666666666666666, -9.25185853854297e-18),
+    (0.008333333333333333, 1.1564823173178714e-19),
+    (-0.0001984126984126984, -1.7209558293420705e-22),
+    (2.7557319223985893e-06, -1.858393274046472e-22),
+    (-2.505210838544172e-08, 1.448814070935912e-24),
+    (1.6059043836821613e-10, 1.2585294588752098e-26),
+    (-7.647163731819816e-13, -7.03872877733453e-30),
+    (2.8114572543455206e-15, 1.6508842730861433e-31),
+    (-8.22063524662433e-18, -2.2141894119604265e-34),
+    (1.9572941063391263e-20, -1.3643503830087908e-36),
+    (-3.868170170630684e-23, 8.843177655482344e-40),
+    (6.446950284384474e-26, -1.9330404233703465e-42),
+    (-9.183689863795546e-29, -1.4303150396787322e-45),
+)
+_DW_COS = (
+    (1.0, 0.0),
+    (-0.5, 0.0),
+    (0.041666666666666664, 2.3129646346357427e-18),
+    (-0.001388888888888889, 5.300543954373577e-20),
+    (2.48015873015873e-05, 2.1511947866775882e-23),
+    (-2.755731922398589e-07, -2.3767714622250297e-23),
+    (2.08767569878681e-09, -1.20734505911326e-25),
+    (-1.1470745597729725e-11, -2.0655512752830745e-28),
+    (4.779477332387385e-14, 4.399205485834081e-31),
+    (-1.5619206968586225e-16, -1.1910679660273754e-32),
+    (4.110317623312165e-19, 1.4412973378659527e-36),
+    (-8.896791392450574e-22, 7.911402614872376e-38),
+    (1.6117375710961184e-24, -3.6846573564509766e-41),
+    (-2.4795962632247976e-27, 1.2953730964765229e-43),
+)
+_DW_MINV = (
+    ((0.03057001063210009, -7.143968278295271e-19), (0.0, 0.0), (0.0, 0.0), (0.0, 0.0), (-0.002491772053764271, -2.560114479883333e-20), (0.0, 0.0)),
+    ((0.0, 0.0), (0.016741181407049766, -7.303624872847946e-19), (0.0, 0.0), (0.06458003878966445, 6.4920868146989335e-18), (0.0, 0.0), (0.0, 0.0)),
+    ((0.0, 0.0), (0.0, 0.0), (0.016078695567585993, 3.017310583869194e-19), (0.0, 0.0), (0.0, 0.0), (0.0, 0.0)),
+    ((0.0, 0.0), (0.06458003878966445, 6.4920868146989335e-18), (0.0, 0.0), (6.295351782085344, -3.029656641824528e-16), (0.0, 0.0), (0.0, 0.0)),
+    ((-0.002491772053764271, -2.560114479883333e-20), (0.0, 0.0), (0.0, 0.0), (0.0, 0.0), (0.1279602611223428, 5.948204227545046e-18), (0.0, 0.0)),
+    ((0.0, 0.0), (0.0, 0.0), (0.0, 0.0), (0.0, 0.0), (0.0, 0.0), (0.12796576659811967, -2.4438619190316813e-18)),
+)
+
+
+def _dw_high(a):
+    return (np.ascontiguousarray(a, dtype=np.float64).view(np.uint64) & _DW_MASK).view(np.float64)
+
+
+def _dw_two_sum(a, b):
+    s = a + b
+    z = s - a
+    return s, (a - (s - z)) + (b - z)
+
+
+def _dw_fast(a, b):
+    s = a + b
+    return s, b - (s - a)
+
+
+def _dw_two_prod(a, b):
+    a1 = _dw_high(a)
+    b1 = _dw_high(b)
+    a2 = a - a1
+    b2 = b - b1
+    p = a * b
+    return p, (((a1 * b1 - p) + a1 * b2) + a2 * b1) + a2 * b2
+
+
+def _dw_add(a, b):
+    s, e = _dw_two_sum(a[0], b[0])
+    return _dw_fast(s, e + (a[1] + b[1]))
+
+
+def _dw_mul(a, b):
+    p, e = _dw_two_prod(a[0], b[0])
+    return _dw_fast(p, e + (a[0] * b[1] + a[1] * b[0]))
+
+
+def _dw_neg(a):
+    return -a[0], -a[1]
+
+
+def _dw_div(a, b):
+    q1 = a[0] / b[0]
+    r = _dw_add(a, _dw_neg(_dw_mul((q1, np.zeros_like(q1)), b)))
+    return _dw_fast(q1, r[0] / b[0])
+
+
+def _dw_const(c, like):
+    return np.full_like(like, c[0]), np.full_like(like, c[1])
+
+
+def _dw_series(c, z):
+    acc = _dw_const(c[-1], z[0])
+    for k in range(len(c) - 2, -1, -1):
+        acc = _dw_add(_dw_mul(acc, z), _dw_const(c[k], z[0]))
+    return acc
+
+
+def _dw_sincos(x):
+    """sin x and cos x as pairs (templates/c/double_word.c.j2 does the same): x = k pi/2 + r, the Taylor
+    series of sin r / r and cos r in r^2, the quadrant of k; above |x| = 1647097.0 the float64 values."""
+    k = np.floor(x * 0.6366197723675814 + 0.5)
+    zero = np.zeros_like(x)
+    r = _dw_add((x - k * 1.5707963267341256, zero), _dw_neg(_dw_two_prod(k, np.full_like(x, 6.077100506506192e-11))))
+    r = _dw_add(r, (-k * 3.5215598651832e-27, zero))
+    z = _dw_mul(r, r)
+    sr = _dw_mul(r, _dw_series(_DW_SIN, z))
+    cr = _dw_series(_DW_COS, z)
+    q = k - 4.0 * np.floor(0.25 * k)
+    odd = (q == 1.0) | (q == 3.0)
+    s_sign = np.where(q >= 2.0, -1.0, 1.0)
+    c_sign = np.where((q == 1.0) | (q == 2.0), -1.0, 1.0)
+    big = ~(np.abs(x) <= 1647097.0)
+    parts = ((np.sin(x), np.cos(x), cr[0], sr[0]), (zero, zero, cr[1], sr[1]))  # hi, lo
+    sin_x = tuple(np.where(big, libm_s, s_sign * np.where(odd, cv, sv)) for libm_s, _, cv, sv in parts)
+    cos_x = tuple(np.where(big, libm_c, c_sign * np.where(odd, sv, cv)) for _, libm_c, cv, sv in parts)
+    return sin_x, cos_x
+
+
+def _dw_rotate(c, s, a, b):
+    """(c a + s b, c b - s a)"""
+    return _dw_add(_dw_mul(c, a), _dw_mul(s, b)), _dw_add(_dw_mul(c, b), _dw_neg(_dw_mul(s, a)))
+
+
+def _dw_block(angles, p):
+    """p_b = J^T p (codegen/extended.py jt_p; p_b = p when ``angles`` is None) and nu = M^-1 p_b: the lists
+    (p_b rounded, nu rounded) of float64 arrays."""
+    pb = [(np.asarray(q, dtype=np.float64), np.zeros_like(q, dtype=np.float64)) for q in p]
+    if angles is not None:
+        phi, theta, psi = (np.asarray(a, dtype=np.float64) for a in angles)
+        s, c = _dw_sincos(psi)
+        pb[0], pb[1] = _dw_rotate(c, s, pb[0], pb[1])
+        s, c = _dw_sincos(theta)
+        pb[0], pb[2] = _dw_rotate(c, _dw_neg(s), pb[0], pb[2])
+        w = _dw_div(_dw_add(_dw_mul(s, pb[3]), pb[5]), c)
+        s, c = _dw_sincos(phi)
+        pb[1], pb[2] = _dw_rotate(c, s, pb[1], pb[2])
+        pb[5], pb[4] = _dw_rotate(c, _dw_neg(s), w, pb[4])
+    nu = []
+    for row in _DW_MINV:
+        acc = (np.zeros_like(pb[0][0]), np.zeros_like(pb[0][0]))
+        for m, q in zip(row, pb):  # a zero entry adds an exact zero
+            acc = _dw_add(acc, _dw_mul(_dw_const(m, q[0]), q))
+        nu.append(acc[0] + acc[1])
+    return [h for h, _ in pb], nu
+
+
+def _dw_block_point(angles, p):
+    """:func:`_dw_block` on one point of floats: the same values as floats."""
+    pb, nu = _dw_block(None if angles is None else [np.array([a]) for a in angles], [np.array([q]) for q in p])
+    return [float(v[0]) for v in pb], [float(v[0]) for v in nu]
+
+
 def J(eta):
     """kinematic transformation J(eta), eta_dot = J nu.
 
@@ -2456,7 +2614,7 @@ def L(eta, p):
     Returns:
         array of shape (6, 6) (batch axis first for a batch); {n} coordinates eta.
 
-    Cost after CSE: 131 add/sub, 221 mul, 1 div, 11 calls.
+    Cost after CSE: 3114 add/sub, 1204 mul, 3 div, 20 calls.
     """
     point = _point(
         [(eta, 6), (p, 6)],
@@ -2467,148 +2625,142 @@ def L(eta, p):
             (_, _, _, phi, theta, psi, p_n1, p_n2, p_n3, p_n4, p_n5, p_n6,) = point
             cth = math.cos(theta)
             _check_pitch_point("L", cth)
-            t0 = math.sin(theta)
-            t1 = math.cos(psi)
-            t2 = cth*t1
-            t3 = math.sin(psi)
-            t4 = cth*t3
-            t5 = p_n1*t2 + p_n2*t4 - p_n3*t0
-            t6 = math.sin(phi)
-            t7 = cth*p_n3
-            t8 = math.cos(phi)
-            t9 = t1*t8
-            t10 = t3*t6
-            t11 = t9 + t0*t10
-            t12 = t3*t8
-            t13 = t1*t6
-            t14 = -t12 + t0*t13
-            t15 = p_n1*t14 + p_n2*t11 + t6*t7
-            t16 = t10 + t0*t9
-            t17 = t13 - t0*t3*t8
-            t18 = -t17
-            t19 = p_n1*t16 + p_n2*t18 + t7*t8
-            t20 = 1.0/cth
-            t21 = p_n6*t20
-            t22 = t20*t6
-            t23 = p_n5*t8 + t21*t6 + p_n4*t0*t22
-            t24 = t0*t8
-            t25 = t21*t8 - p_n5*t6 + p_n4*t20*t24
-            u = -0.002491772053764271*t23 + 0.03057001063210009*t5
-            v = 0.016741181407049766*t15 + 0.06458003878966445*p_n4
-            w = 0.016078695567585993*t19
-            p_ = 0.06458003878966445*t15 + 6.295351782085344*p_n4
-            q = -0.002491772053764271*t5 + 0.1279602611223428*t23
-            r = 0.12796576659811967*t25
-            t26 = cth*t6
-            t27 = cth*t8
-            t28 = r*t8
-            t29 = r*t6
-            t30 = 6.22676*abs(u) + 1.63819
-            t31 = cth*cth
-            t32 = t30*t31
-            t33 = 130.851*abs(w) + 3.10971
-            t34 = 130.851*abs(v) + 3.10971
-            t35 = t16*t33
-            t36 = t14*t34
-            t37 = t11*t36 + t18*t35 + t1*t3*t32
-            t38 = t0*t30
-            t39 = t26*t36 + t27*t35 - t2*t38
-            t40 = 62.1941*w
-            t41 = t14*t40
-            t42 = -62.1941*v + 0.63801*p_
-            t43 = -t42
-            t44 = t41 - t16*t43
-            t45 = t15*t16 - t14*t19
-            t46 = 0.63801*q + 32.763802*u
-            t47 = t14*t46 + t2*t42
-            t48 = -t46
-            t49 = t16*t48 + t2*t40
-            t50 = t0*t5
-            t51 = cth*t19
-            t52 = cth*t15
-            t53 = t13*t52 + t51*t9 - t1*t50
-            t54 = cth*t5
-            t55 = t3*t54
-            t56 = t17*t19
-            t57 = -t11
-            t58 = t15*t57
-            t59 = -t38*t4 + t11*t26*t34 + t18*t27*t33
-            t60 = t11*t40
-            t61 = t60 - t18*t43
-            t62 = t15*t18 + t19*t57
-            t63 = t11*t46 + t4*t42
-            t64 = t18*t48 + t4*t40
-            t65 = t10*t52 + t12*t51 - t3*t50
-            t66 = t1*t54 + t14*t15 + t16*t19
-            t67 = t6*t6
-            t68 = t8*t8
-            t69 = t26*t40
-            t70 = t69 - cth*t43*t8
-            t71 = t15*t27 - t19*t26
-            t72 = t27*t48 - t0*t40
-            t73 = t26*t46 - t0*t42
-            t74 = t54 + t19*t24 + t0*t15*t6
-            t75 = -t70
-            t76 = t26*t72 + t27*t73 - t0*t75
-            t77 = 7.81459*t28
-            t78 = 0.63801*u + 7.8273502*q
-            t79 = -t78
-            t80 = t23*t6
-            t81 = t25*t8
-            t82 = 7.81459*cth*t29
-            t83 = 0.610826*t0
-            t84 = t23*t27 - t25*t26
-            t85 = -t40*t8 - t43*t6
-            t86 = t46*t8
-            t87 = t48*t6
-            t88 = t77 + t6*t78
-            t89 = -0.63801*v + 0.1653923*p_
-            t90 = -t89
-            t91 = 19.3012*abs(q) + 11.2056
-            t92 = t8*t91 - t6*t90
-            t93 = 19.3012*abs(r) + 7.81459
-            t94 = t8*t89 - t6*t93
-            t95 = cth*p_n4 + t0*t80 + t0*t81
-            t96 = t82 + t83 - cth*t78*t8
-            t97 = t26*t91 + t27*t90 - 7.81459*r*t0
-            t98 = t26*t89 + t27*t93 - t0*t79
+            (_, _, _, _, _, _,), (u, v, w, p_, q, r,) = _dw_block_point([phi, theta, psi], [p_n1, p_n2, p_n3, p_n4, p_n5, p_n6])
+            t0 = math.cos(psi)
+            t1 = math.sin(phi)
+            t2 = math.sin(psi)
+            t3 = t1*t2
+            t4 = math.sin(theta)
+            t5 = math.cos(phi)
+            t6 = t0*t5
+            t7 = t3 + t4*t6
+            t8 = t2*t5
+            t9 = t0*t1
+            t10 = -t8 + t4*t9
+            t11 = t6 + t3*t4
+            t12 = t9 - t2*t4*t5
+            t13 = -t12
+            t14 = cth*t1
+            t15 = cth*t5
+            t16 = 1.0/cth
+            t17 = t1*t16
+            t18 = t16*t5
+            t19 = r*t1
+            t20 = 6.22676*abs(u) + 1.63819
+            t21 = cth*cth
+            t22 = t20*t21
+            t23 = 130.851*abs(w) + 3.10971
+            t24 = 130.851*abs(v) + 3.10971
+            t25 = t23*t7
+            t26 = t10*t24
+            t27 = t11*t26 + t13*t25 + t0*t2*t22
+            t28 = cth*t0
+            t29 = t20*t4
+            t30 = t14*t26 + t15*t25 - t28*t29
+            t31 = 62.1941*w
+            t32 = t10*t31
+            t33 = -62.1941*v + 0.63801*p_
+            t34 = -t33
+            t35 = t32 - t34*t7
+            t36 = p_n1*t7 + p_n2*t13 + p_n3*t15
+            t37 = p_n1*t10 + p_n2*t11 + p_n3*t14
+            t38 = t37*t7 - t10*t36
+            t39 = 0.63801*q + 32.763802*u
+            t40 = t10*t39 + t28*t33
+            t41 = -t39
+            t42 = t28*t31 + t41*t7
+            t43 = cth*t2
+            t44 = p_n1*t28 + p_n2*t43 - p_n3*t4
+            t45 = t4*t44
+            t46 = cth*t36
+            t47 = cth*t37
+            t48 = t46*t6 + t47*t9 - t0*t45
+            t49 = cth*t44
+            t50 = t2*t49
+            t51 = t12*t36
+            t52 = -t11
+            t53 = t37*t52
+            t54 = -t29*t43 + t11*t14*t24 + t13*t15*t23
+            t55 = t11*t31
+            t56 = t55 - t13*t34
+            t57 = t13*t37 + t36*t52
+            t58 = t11*t39 + t33*t43
+            t59 = t13*t41 + t31*t43
+            t60 = t3*t47 + t46*t8 - t2*t45
+            t61 = t0*t49 + t10*t37 + t36*t7
+            t62 = t1*t1
+            t63 = t5*t5
+            t64 = t14*t31
+            t65 = t64 - cth*t34*t5
+            t66 = t15*t37 - t14*t36
+            t67 = t15*t41 - t31*t4
+            t68 = t14*t39 - t33*t4
+            t69 = t49 + t1*t37*t4 + t36*t4*t5
+            t70 = -t65
+            t71 = t14*t67 + t15*t68 - t4*t70
+            t72 = 7.81459*r
+            t73 = t5*t72
+            t74 = 0.63801*u + 7.8273502*q
+            t75 = -t74
+            t76 = p_n4*t4
+            t77 = p_n5*t5 + p_n6*t17 + t17*t76
+            t78 = t1*t77
+            t79 = p_n6*t18 + t18*t76 - p_n5*t1
+            t80 = t5*t79
+            t81 = 7.81459*cth*t19
+            t82 = 0.610826*t4
+            t83 = t15*t77 - t14*t79
+            t84 = -t1*t34 - t31*t5
+            t85 = t39*t5
+            t86 = t1*t41
+            t87 = t73 + t1*t74
+            t88 = -0.63801*v + 0.1653923*p_
+            t89 = -t88
+            t90 = 19.3012*abs(q) + 11.2056
+            t91 = t5*t90 - t1*t89
+            t92 = 19.3012*abs(r) + 7.81459
+            t93 = t5*t88 - t1*t92
+            t94 = cth*p_n4 + t4*t78 + t4*t80
+            t95 = t81 + t82 - cth*t5*t74
+            t96 = t14*t90 + t15*t89 - t4*t72
+            t97 = t14*t88 + t15*t92 - t4*t75
             values = [
-                t32*t1*t1 + t33*t16*t16 + t34*t14*t14,
-                t37,
-                t39,
-                -t44 - t45,
-                -t53 + t49*t8 - t47*t6,
-                t55 - t56 - t58 + t0*t44 + t26*t49 + t27*t47,
-                t37,
-                t32*t3*t3 + t33*t18*t18 + t34*t11*t11,
-                t59,
-                -t61 - t62,
-                -t65 + t64*t8 - t6*t63,
-                -t66 + t0*t61 + cth*t6*t64 + cth*t63*t8,
-                t39,
-                t59,
-                t30*t0*t0 + t31*t33*t68 + t31*t34*t67,
-                -t70 - t71,
-                t74 + t72*t8 - t6*t73,
-                t76,
-                t41 + t45 + t16*t42,
-                t60 + t62 + t18*t42,
-                t69 + t71 + t27*t42,
+                t22*t0*t0 + t23*t7*t7 + t24*t10*t10,
+                t27,
+                t30,
+                -t35 - t38,
+                -t48 + t42*t5 - t1*t40,
+                t50 - t51 - t53 + t14*t42 + t15*t40 + t35*t4,
+                t27,
+                t22*t2*t2 + t23*t13*t13 + t24*t11*t11,
+                t54,
+                -t56 - t57,
+                -t60 + t5*t59 - t1*t58,
+                -t61 + t4*t56 + cth*t1*t59 + cth*t5*t58,
+                t30,
+                t54,
+                t20*t4*t4 + t21*t23*t63 + t21*t24*t62,
+                -t65 - t66,
+                t69 + t5*t67 - t1*t68,
+                t71,
+                t32 + t38 + t33*t7,
+                t55 + t57 + t13*t33,
+                t64 + t66 + t15*t33,
                 0.610826,
-                t77 - t80 - t81 - t6*t79,
-                t82 + t84 - t83 + t27*t79,
-                t53 + t16*t86 + t2*t85 - t14*t87,
-                t65 + t18*t86 + t4*t85 - t11*t87,
-                -t74 - t0*t85 + cth*t46*t68 - cth*t48*t67,
-                t80 + t81 - t88,
-                t8*t92 - t6*t94,
-                -t95 + t0*t88 + cth*t6*t92 + cth*t8*t94,
-                t56 + t58 - t55 + t14*t72 + t16*t73 + t2*t75,
-                t66 + t11*t72 + t18*t73 + t4*t75,
-                t76,
-                -t84 - t96,
-                t95 + t8*t97 - t6*t98,
-                t0*t96 + t26*t97 + t27*t98,
+                t73 - t78 - t80 - t1*t75,
+                t81 + t83 - t82 + t15*t75,
+                t48 + t28*t84 + t7*t85 - t10*t86,
+                t60 + t13*t85 + t43*t84 - t11*t86,
+                -t69 - t4*t84 + cth*t39*t63 - cth*t41*t62,
+                t78 + t80 - t87,
+                t5*t91 - t1*t93,
+                -t94 + t4*t87 + cth*t1*t91 + cth*t5*t93,
+                t51 + t53 - t50 + t10*t67 + t28*t70 + t68*t7,
+                t61 + t11*t67 + t13*t68 + t43*t70,
+                t71,
+                -t83 - t95,
+                t94 + t5*t96 - t1*t97,
+                t14*t96 + t15*t97 + t4*t95,
             ]
         except (ArithmeticError, ValueError):
             pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
@@ -2632,148 +2784,142 @@ def L(eta, p):
     p_n6 = p[:, 5]
     cth = np.cos(theta)
     _check_pitch("L", cth)
-    t0 = np.sin(theta)
-    t1 = np.cos(psi)
-    t2 = cth*t1
-    t3 = np.sin(psi)
-    t4 = cth*t3
-    t5 = p_n1*t2 + p_n2*t4 - p_n3*t0
-    t6 = np.sin(phi)
-    t7 = cth*p_n3
-    t8 = np.cos(phi)
-    t9 = t1*t8
-    t10 = t3*t6
-    t11 = t9 + t0*t10
-    t12 = t3*t8
-    t13 = t1*t6
-    t14 = -t12 + t0*t13
-    t15 = p_n1*t14 + p_n2*t11 + t6*t7
-    t16 = t10 + t0*t9
-    t17 = t13 - t0*t3*t8
-    t18 = -t17
-    t19 = p_n1*t16 + p_n2*t18 + t7*t8
-    t20 = 1.0/cth
-    t21 = p_n6*t20
-    t22 = t20*t6
-    t23 = p_n5*t8 + t21*t6 + p_n4*t0*t22
-    t24 = t0*t8
-    t25 = t21*t8 - p_n5*t6 + p_n4*t20*t24
-    u = -0.002491772053764271*t23 + 0.03057001063210009*t5
-    v = 0.016741181407049766*t15 + 0.06458003878966445*p_n4
-    w = 0.016078695567585993*t19
-    p_ = 0.06458003878966445*t15 + 6.295351782085344*p_n4
-    q = -0.002491772053764271*t5 + 0.1279602611223428*t23
-    r = 0.12796576659811967*t25
-    t26 = cth*t6
-    t27 = cth*t8
-    t28 = r*t8
-    t29 = r*t6
-    t30 = 6.22676*np.abs(u) + 1.63819
-    t31 = cth*cth
-    t32 = t30*t31
-    t33 = 130.851*np.abs(w) + 3.10971
-    t34 = 130.851*np.abs(v) + 3.10971
-    t35 = t16*t33
-    t36 = t14*t34
-    t37 = t11*t36 + t18*t35 + t1*t3*t32
-    t38 = t0*t30
-    t39 = t26*t36 + t27*t35 - t2*t38
-    t40 = 62.1941*w
-    t41 = t14*t40
-    t42 = -62.1941*v + 0.63801*p_
-    t43 = -t42
-    t44 = t41 - t16*t43
-    t45 = t15*t16 - t14*t19
-    t46 = 0.63801*q + 32.763802*u
-    t47 = t14*t46 + t2*t42
-    t48 = -t46
-    t49 = t16*t48 + t2*t40
-    t50 = t0*t5
-    t51 = cth*t19
-    t52 = cth*t15
-    t53 = t13*t52 + t51*t9 - t1*t50
-    t54 = cth*t5
-    t55 = t3*t54
-    t56 = t17*t19
-    t57 = -t11
-    t58 = t15*t57
-    t59 = -t38*t4 + t11*t26*t34 + t18*t27*t33
-    t60 = t11*t40
-    t61 = t60 - t18*t43
-    t62 = t15*t18 + t19*t57
-    t63 = t11*t46 + t4*t42
-    t64 = t18*t48 + t4*t40
-    t65 = t10*t52 + t12*t51 - t3*t50
-    t66 = t1*t54 + t14*t15 + t16*t19
-    t67 = t6*t6
-    t68 = t8*t8
-    t69 = t26*t40
-    t70 = t69 - cth*t43*t8
-    t71 = t15*t27 - t19*t26
-    t72 = t27*t48 - t0*t40
-    t73 = t26*t46 - t0*t42
-    t74 = t54 + t19*t24 + t0*t15*t6
-    t75 = -t70
-    t76 = t26*t72 + t27*t73 - t0*t75
-    t77 = 7.81459*t28
-    t78 = 0.63801*u + 7.8273502*q
-    t79 = -t78
-    t80 = t23*t6
-    t81 = t25*t8
-    t82 = 7.81459*cth*t29
-    t83 = 0.610826*t0
-    t84 = t23*t27 - t25*t26
-    t85 = -t40*t8 - t43*t6
-    t86 = t46*t8
-    t87 = t48*t6
-    t88 = t77 + t6*t78
-    t89 = -0.63801*v + 0.1653923*p_
-    t90 = -t89
-    t91 = 19.3012*np.abs(q) + 11.2056
-    t92 = t8*t91 - t6*t90
-    t93 = 19.3012*np.abs(r) + 7.81459
-    t94 = t8*t89 - t6*t93
-    t95 = cth*p_n4 + t0*t80 + t0*t81
-    t96 = t82 + t83 - cth*t78*t8
-    t97 = t26*t91 + t27*t90 - 7.81459*r*t0
-    t98 = t26*t89 + t27*t93 - t0*t79
+    (_, _, _, _, _, _,), (u, v, w, p_, q, r,) = _dw_block([phi, theta, psi], [p_n1, p_n2, p_n3, p_n4, p_n5, p_n6])
+    t0 = np.cos(psi)
+    t1 = np.sin(phi)
+    t2 = np.sin(psi)
+    t3 = t1*t2
+    t4 = np.sin(theta)
+    t5 = np.cos(phi)
+    t6 = t0*t5
+    t7 = t3 + t4*t6
+    t8 = t2*t5
+    t9 = t0*t1
+    t10 = -t8 + t4*t9
+    t11 = t6 + t3*t4
+    t12 = t9 - t2*t4*t5
+    t13 = -t12
+    t14 = cth*t1
+    t15 = cth*t5
+    t16 = 1.0/cth
+    t17 = t1*t16
+    t18 = t16*t5
+    t19 = r*t1
+    t20 = 6.22676*np.abs(u) + 1.63819
+    t21 = cth*cth
+    t22 = t20*t21
+    t23 = 130.851*np.abs(w) + 3.10971
+    t24 = 130.851*np.abs(v) + 3.10971
+    t25 = t23*t7
+    t26 = t10*t24
+    t27 = t11*t26 + t13*t25 + t0*t2*t22
+    t28 = cth*t0
+    t29 = t20*t4
+    t30 = t14*t26 + t15*t25 - t28*t29
+    t31 = 62.1941*w
+    t32 = t10*t31
+    t33 = -62.1941*v + 0.63801*p_
+    t34 = -t33
+    t35 = t32 - t34*t7
+    t36 = p_n1*t7 + p_n2*t13 + p_n3*t15
+    t37 = p_n1*t10 + p_n2*t11 + p_n3*t14
+    t38 = t37*t7 - t10*t36
+    t39 = 0.63801*q + 32.763802*u
+    t40 = t10*t39 + t28*t33
+    t41 = -t39
+    t42 = t28*t31 + t41*t7
+    t43 = cth*t2
+    t44 = p_n1*t28 + p_n2*t43 - p_n3*t4
+    t45 = t4*t44
+    t46 = cth*t36
+    t47 = cth*t37
+    t48 = t46*t6 + t47*t9 - t0*t45
+    t49 = cth*t44
+    t50 = t2*t49
+    t51 = t12*t36
+    t52 = -t11
+    t53 = t37*t52
+    t54 = -t29*t43 + t11*t14*t24 + t13*t15*t23
+    t55 = t11*t31
+    t56 = t55 - t13*t34
+    t57 = t13*t37 + t36*t52
+    t58 = t11*t39 + t33*t43
+    t59 = t13*t41 + t31*t43
+    t60 = t3*t47 + t46*t8 - t2*t45
+    t61 = t0*t49 + t10*t37 + t36*t7
+    t62 = t1*t1
+    t63 = t5*t5
+    t64 = t14*t31
+    t65 = t64 - cth*t34*t5
+    t66 = t15*t37 - t14*t36
+    t67 = t15*t41 - t31*t4
+    t68 = t14*t39 - t33*t4
+    t69 = t49 + t1*t37*t4 + t36*t4*t5
+    t70 = -t65
+    t71 = t14*t67 + t15*t68 - t4*t70
+    t72 = 7.81459*r
+    t73 = t5*t72
+    t74 = 0.63801*u + 7.8273502*q
+    t75 = -t74
+    t76 = p_n4*t4
+    t77 = p_n5*t5 + p_n6*t17 + t17*t76
+    t78 = t1*t77
+    t79 = p_n6*t18 + t18*t76 - p_n5*t1
+    t80 = t5*t79
+    t81 = 7.81459*cth*t19
+    t82 = 0.610826*t4
+    t83 = t15*t77 - t14*t79
+    t84 = -t1*t34 - t31*t5
+    t85 = t39*t5
+    t86 = t1*t41
+    t87 = t73 + t1*t74
+    t88 = -0.63801*v + 0.1653923*p_
+    t89 = -t88
+    t90 = 19.3012*np.abs(q) + 11.2056
+    t91 = t5*t90 - t1*t89
+    t92 = 19.3012*np.abs(r) + 7.81459
+    t93 = t5*t88 - t1*t92
+    t94 = cth*p_n4 + t4*t78 + t4*t80
+    t95 = t81 + t82 - cth*t5*t74
+    t96 = t14*t90 + t15*t89 - t4*t72
+    t97 = t14*t88 + t15*t92 - t4*t75
     out = np.zeros((n, 6, 6))
-    out[:, 0, 0] = t32*t1*t1 + t33*t16*t16 + t34*t14*t14
-    out[:, 0, 1] = t37
-    out[:, 0, 2] = t39
-    out[:, 0, 3] = -t44 - t45
-    out[:, 0, 4] = -t53 + t49*t8 - t47*t6
-    out[:, 0, 5] = t55 - t56 - t58 + t0*t44 + t26*t49 + t27*t47
-    out[:, 1, 0] = t37
-    out[:, 1, 1] = t32*t3*t3 + t33*t18*t18 + t34*t11*t11
-    out[:, 1, 2] = t59
-    out[:, 1, 3] = -t61 - t62
-    out[:, 1, 4] = -t65 + t64*t8 - t6*t63
-    out[:, 1, 5] = -t66 + t0*t61 + cth*t6*t64 + cth*t63*t8
-    out[:, 2, 0] = t39
-    out[:, 2, 1] = t59
-    out[:, 2, 2] = t30*t0*t0 + t31*t33*t68 + t31*t34*t67
-    out[:, 2, 3] = -t70 - t71
-    out[:, 2, 4] = t74 + t72*t8 - t6*t73
-    out[:, 2, 5] = t76
-    out[:, 3, 0] = t41 + t45 + t16*t42
-    out[:, 3, 1] = t60 + t62 + t18*t42
-    out[:, 3, 2] = t69 + t71 + t27*t42
+    out[:, 0, 0] = t22*t0*t0 + t23*t7*t7 + t24*t10*t10
+    out[:, 0, 1] = t27
+    out[:, 0, 2] = t30
+    out[:, 0, 3] = -t35 - t38
+    out[:, 0, 4] = -t48 + t42*t5 - t1*t40
+    out[:, 0, 5] = t50 - t51 - t53 + t14*t42 + t15*t40 + t35*t4
+    out[:, 1, 0] = t27
+    out[:, 1, 1] = t22*t2*t2 + t23*t13*t13 + t24*t11*t11
+    out[:, 1, 2] = t54
+    out[:, 1, 3] = -t56 - t57
+    out[:, 1, 4] = -t60 + t5*t59 - t1*t58
+    out[:, 1, 5] = -t61 + t4*t56 + cth*t1*t59 + cth*t5*t58
+    out[:, 2, 0] = t30
+    out[:, 2, 1] = t54
+    out[:, 2, 2] = t20*t4*t4 + t21*t23*t63 + t21*t24*t62
+    out[:, 2, 3] = -t65 - t66
+    out[:, 2, 4] = t69 + t5*t67 - t1*t68
+    out[:, 2, 5] = t71
+    out[:, 3, 0] = t32 + t38 + t33*t7
+    out[:, 3, 1] = t55 + t57 + t13*t33
+    out[:, 3, 2] = t64 + t66 + t15*t33
     out[:, 3, 3] = 0.610826
-    out[:, 3, 4] = t77 - t80 - t81 - t6*t79
-    out[:, 3, 5] = t82 + t84 - t83 + t27*t79
-    out[:, 4, 0] = t53 + t16*t86 + t2*t85 - t14*t87
-    out[:, 4, 1] = t65 + t18*t86 + t4*t85 - t11*t87
-    out[:, 4, 2] = -t74 - t0*t85 + cth*t46*t68 - cth*t48*t67
-    out[:, 4, 3] = t80 + t81 - t88
-    out[:, 4, 4] = t8*t92 - t6*t94
-    out[:, 4, 5] = -t95 + t0*t88 + cth*t6*t92 + cth*t8*t94
-    out[:, 5, 0] = t56 + t58 - t55 + t14*t72 + t16*t73 + t2*t75
-    out[:, 5, 1] = t66 + t11*t72 + t18*t73 + t4*t75
-    out[:, 5, 2] = t76
-    out[:, 5, 3] = -t84 - t96
-    out[:, 5, 4] = t95 + t8*t97 - t6*t98
-    out[:, 5, 5] = t0*t96 + t26*t97 + t27*t98
+    out[:, 3, 4] = t73 - t78 - t80 - t1*t75
+    out[:, 3, 5] = t81 + t83 - t82 + t15*t75
+    out[:, 4, 0] = t48 + t28*t84 + t7*t85 - t10*t86
+    out[:, 4, 1] = t60 + t13*t85 + t43*t84 - t11*t86
+    out[:, 4, 2] = -t69 - t4*t84 + cth*t39*t63 - cth*t41*t62
+    out[:, 4, 3] = t78 + t80 - t87
+    out[:, 4, 4] = t5*t91 - t1*t93
+    out[:, 4, 5] = -t94 + t4*t87 + cth*t1*t91 + cth*t5*t93
+    out[:, 5, 0] = t51 + t53 - t50 + t10*t67 + t28*t70 + t68*t7
+    out[:, 5, 1] = t61 + t11*t67 + t13*t68 + t43*t70
+    out[:, 5, 2] = t71
+    out[:, 5, 3] = -t83 - t95
+    out[:, 5, 4] = t94 + t5*t96 - t1*t97
+    out[:, 5, 5] = t14*t96 + t15*t97 + t4*t95
     _check_result("L", out)
     return out if batched else out[0]
 
@@ -2790,7 +2936,7 @@ def E(eta, p):
     Returns:
         array of shape (6, 6) (batch axis first for a batch); {n} coordinates eta.
 
-    Cost after CSE: 131 add/sub, 268 mul, 1 div, 6 calls.
+    Cost after CSE: 3106 add/sub, 1242 mul, 3 div, 15 calls.
     """
     point = _point(
         [(eta, 6), (p, 6)],
@@ -2801,146 +2947,136 @@ def E(eta, p):
             (_, _, _, phi, theta, psi, p_n1, p_n2, p_n3, p_n4, p_n5, p_n6,) = point
             cth = math.cos(theta)
             _check_pitch_point("E", cth)
-            t0 = math.sin(theta)
-            t1 = math.cos(psi)
-            t2 = cth*t1
-            t3 = math.sin(psi)
-            t4 = cth*t3
-            p_b1 = p_n1*t2 + p_n2*t4 - p_n3*t0
-            t5 = math.sin(phi)
-            t6 = cth*p_n3
-            t7 = math.cos(phi)
-            t8 = t1*t7
-            t9 = t3*t5
-            t10 = t8 + t0*t9
-            t11 = t1*t5
-            t12 = t0*t11 - t3*t7
-            p_b2 = p_n1*t12 + p_n2*t10 + t5*t6
-            t13 = t9 + t0*t8
-            t14 = -t11 + t0*t3*t7
-            p_b3 = p_n1*t13 + p_n2*t14 + t6*t7
-            t15 = 1.0/cth
-            t16 = p_n6*t15
-            t17 = t15*t5
-            t18 = p_n4*t0
-            p_b5 = p_n5*t7 + t16*t5 + t17*t18
-            t19 = t15*t7
-            p_b6 = t16*t7 + t18*t19 - p_n5*t5
-            p_ = 0.06458003878966445*p_b2 + 6.295351782085344*p_n4
-            q = -0.002491772053764271*p_b1 + 0.1279602611223428*p_b5
-            r = 0.12796576659811967*p_b6
-            t20 = cth*t5
-            t21 = cth*t7
-            t22 = q*t17
-            t23 = t0*t22
-            t24 = r*t19
-            t25 = t0*t24
-            t26 = q*t7
-            t27 = r*t5
-            t28 = 62.1941*t2
-            t29 = -q*t28 + 62.1941*p_*t12
-            t30 = 62.1941*p_
-            t31 = r*t28 - t13*t30
-            t32 = 32.763802*q
-            t33 = r*t12
-            t34 = -32.763802*t33 + t13*t32
-            t35 = 0.63801*r
-            t36 = p_b3*t12
-            t37 = 0.63801*p_
-            t38 = p_b2 + t37
-            t39 = -t36 + t13*t38 - t2*t35
-            t40 = p_b1*t12 - p_b2*t2
-            t41 = -p_b1 + 0.63801*q
-            t42 = -0.63801*t33 + p_b3*t2 + t13*t41
-            t43 = 62.1941*t4
-            t44 = -q*t43 + 62.1941*p_*t10
-            t45 = r*t10
-            t46 = -32.763802*t45 + t14*t32
-            t47 = r*t43 - t14*t30
-            t48 = p_b3*t10
-            t49 = -t48 + t14*t38 - t35*t4
-            t50 = p_b1*t10 - p_b2*t4
-            t51 = -0.63801*t45 + p_b3*t4 + t14*t41
-            t52 = 32.763802*cth
-            t53 = t26*t52 - t27*t52
-            t54 = 62.1941*t0
-            t55 = q*t54 + t20*t30
-            t56 = -r*t54 - t21*t30
-            t57 = t0*t35
-            t58 = -p_b3*t20
-            t59 = t57 + t58 + t21*t38
-            t60 = p_b1*t20 + p_b2*t0
-            t61 = p_b3*t0
-            t62 = -t61 - 0.63801*cth*t27 + cth*t41*t7
-            t63 = t21*t60
-            t64 = p_b1*t7
-            t65 = t5*t5
-            t66 = -0.63801*t26*t5 + 0.63801*r*t65
-            t67 = t7*t7
-            t68 = 0.63801*q
-            t69 = -p_b1 - t67*t68 + 0.63801*r*t5*t7
-            t70 = t66*t7 - t5*t69
-            t71 = t15*t5*t5*t5
-            t72 = -p_b3 - t57*t71 + 0.63801*q*t0*t15*t65*t7
-            t73 = 0.63801*t25
-            t74 = p_b2 - t37 - t73 - t65*t73 - t0*t17*t68 + 0.63801*q*t0*t15*t5*t67
-            t75 = t7*t72 - t5*t74
-            t76 = p_b5 - 0.1653923*t27*t7 + 0.1653923*q*t67
-            t77 = -p_b6 - 0.1653923*r*t65 + 0.1653923*q*t5*t7
-            t78 = t7*t77 - t5*t76
-            t79 = 7.81459*t0*t15
-            t80 = q*t79*t7*t7*t7 - t27*t67*t79
-            t81 = 7.81459*t23
-            t82 = 7.81459*t25
-            t83 = p_n4 + t81 + t82 + 7.81459*p_ + t67*t81 - t65*t82
-            t84 = t7*t83 - t5*t80
-            t85 = 7.8273502*t0
-            t86 = -r*t71*t85 + t15*t26*t65*t85
-            t87 = 7.8273502*t25
-            t88 = -p_n4 - t87 - 7.8273502*p_ - 7.8273502*t23 - t65*t87 + 7.8273502*q*t0*t15*t5*t67
-            t89 = t7*t86 - t5*t88
-            t90 = -t61 + t20*t66 + t21*t69
-            t91 = t20*t72 + t21*t74
-            t92 = t20*t77 + t21*t76
-            t93 = p_b5*t0 + t20*t83 + t21*t80
-            t94 = t20*t86 + t21*t88 - p_b6*t0
+            (p_b1, p_b2, p_b3, p_b4, p_b5, p_b6,), (_, _, _, p_, q, r,) = _dw_block_point([phi, theta, psi], [p_n1, p_n2, p_n3, p_n4, p_n5, p_n6])
+            t0 = math.cos(psi)
+            t1 = math.sin(phi)
+            t2 = math.sin(psi)
+            t3 = t1*t2
+            t4 = math.sin(theta)
+            t5 = math.cos(phi)
+            t6 = t0*t5
+            t7 = t3 + t4*t6
+            t8 = t0*t1
+            t9 = t4*t8 - t2*t5
+            t10 = t6 + t3*t4
+            t11 = -t8 + t2*t4*t5
+            t12 = cth*t1
+            t13 = cth*t5
+            t14 = 1.0/cth
+            t15 = t1*t14
+            t16 = q*t15
+            t17 = t16*t4
+            t18 = r*t14
+            t19 = t18*t5
+            t20 = t19*t4
+            t21 = q*t5
+            t22 = r*t1
+            t23 = cth*t0
+            t24 = 62.1941*t23
+            t25 = -q*t24 + 62.1941*p_*t9
+            t26 = 62.1941*p_
+            t27 = r*t24 - t26*t7
+            t28 = 32.763802*q
+            t29 = r*t9
+            t30 = -32.763802*t29 + t28*t7
+            t31 = cth*t30
+            t32 = 0.63801*r
+            t33 = p_b3*t9
+            t34 = 0.63801*p_
+            t35 = p_b2 + t34
+            t36 = -t33 + t35*t7 - t23*t32
+            t37 = p_b1*t9 - p_b2*t23
+            t38 = -p_b1 + 0.63801*q
+            t39 = -0.63801*t29 + p_b3*t23 + t38*t7
+            t40 = cth*t2
+            t41 = 62.1941*t40
+            t42 = -q*t41 + 62.1941*p_*t10
+            t43 = r*t10
+            t44 = -32.763802*t43 + t11*t28
+            t45 = r*t41 - t11*t26
+            t46 = p_b3*t10
+            t47 = -t46 + t11*t35 - t32*t40
+            t48 = p_b1*t10 - p_b2*t40
+            t49 = -0.63801*t43 + p_b3*t40 + t11*t38
+            t50 = 32.763802*cth
+            t51 = t21*t50 - t22*t50
+            t52 = 62.1941*t4
+            t53 = q*t52 + t12*t26
+            t54 = -r*t52 - t13*t26
+            t55 = -p_b3*t12
+            t56 = t55 + t13*t35 + t32*t4
+            t57 = p_b1*t12 + p_b2*t4
+            t58 = p_b3*t4
+            t59 = -t58 - 0.63801*cth*t22 + cth*t38*t5
+            t60 = t13*t57
+            t61 = p_b1*t5
+            t62 = t1*t1
+            t63 = -0.63801*t1*t21 + 0.63801*r*t62
+            t64 = t5*t5
+            t65 = 0.63801*q
+            t66 = -p_b1 - t64*t65 + 0.63801*r*t1*t5
+            t67 = t5*t63 - t1*t66
+            t68 = t18*t1*t1*t1
+            t69 = -p_b3 - 0.63801*t4*t68 + 0.63801*q*t14*t4*t5*t62
+            t70 = 0.63801*t20
+            t71 = p_b2 - t34 - t70 - t62*t70 - t15*t4*t65 + 0.63801*q*t1*t14*t4*t64
+            t72 = t5*t69 - t1*t71
+            t73 = p_b5 - 0.1653923*t22*t5 + 0.1653923*q*t64
+            t74 = -p_b6 - 0.1653923*r*t62 + 0.1653923*q*t1*t5
+            t75 = t5*t74 - t1*t73
+            t76 = 7.81459*t14*t4
+            t77 = q*t76*t5*t5*t5 - t22*t64*t76
+            t78 = 7.81459*t17
+            t79 = 7.81459*t20
+            t80 = p_b4 + t78 + t79 + 7.81459*p_ + t64*t78 - t62*t79
+            t81 = t5*t80 - t1*t77
+            t82 = 7.8273502*t4
+            t83 = -t68*t82 + t14*t21*t62*t82
+            t84 = 7.8273502*t20
+            t85 = -p_b4 - t84 - 7.8273502*p_ - 7.8273502*t17 - t62*t84 + 7.8273502*q*t1*t14*t4*t64
+            t86 = t5*t83 - t1*t85
+            t87 = -t58 + t12*t63 + t13*t66
+            t88 = t12*t69 + t13*t71
+            t89 = t12*t74 + t13*t73
+            t90 = p_b5*t4 + t12*t80 + t13*t77
+            t91 = t12*t83 + t13*t85 - p_b6*t4
             values = [
-                t12*t31 + t13*t29 + t2*t34,
-                t10*t31 + t14*t29 + t34*t4,
-                t20*t31 + t21*t29 - t0*t34,
-                t39,
-                t42*t7 - t40*t5,
-                t20*t42 + t21*t40 - t0*t39,
-                t12*t47 + t13*t44 + t2*t46,
-                t10*t47 + t14*t44 + t4*t46,
-                t20*t47 + t21*t44 - t0*t46,
-                t49,
-                t51*t7 - t5*t50,
-                t20*t51 + t21*t50 - t0*t49,
-                t12*t56 + t13*t55 + t2*t53,
-                t10*t56 + t14*t55 + t4*t53,
-                t20*t56 + t21*t55 - t0*t53,
-                t59,
-                t62*t7 - t5*t60,
-                t63 + t20*t62 - t0*t59,
-                t36 - p_b2*t13,
-                t48 - p_b2*t14,
-                -t58 - p_b2*t21,
+                t0*t31 + t25*t7 + t27*t9,
+                t10*t27 + t11*t25 + t2*t31,
+                t12*t27 + t13*t25 - t30*t4,
+                t36,
+                t39*t5 - t1*t37,
+                t12*t39 + t13*t37 - t36*t4,
+                t23*t44 + t42*t7 + t45*t9,
+                t10*t45 + t11*t42 + t40*t44,
+                t12*t45 + t13*t42 - t4*t44,
+                t47,
+                t49*t5 - t1*t48,
+                t12*t49 + t13*t48 - t4*t47,
+                t23*t51 + t53*t7 + t54*t9,
+                t10*t54 + t11*t53 + t40*t51,
+                t12*t54 + t13*t53 - t4*t51,
+                t56,
+                t5*t59 - t1*t57,
+                t60 + t12*t59 - t4*t56,
+                t33 - p_b2*t7,
+                t46 - p_b2*t11,
+                -t55 - p_b2*t13,
                 0.0,
-                p_b5*t5 + p_b6*t7,
-                -p_b5*t21 + cth*p_b6*t5,
-                t12*t70 + t13*t64 + t2*t75,
-                t10*t70 + t14*t64 + t4*t75,
-                t20*t70 - t0*t75 + cth*p_b1*t67,
-                t78,
-                t7*t89 - t5*t84,
-                t20*t89 + t21*t84 - t0*t78,
-                t12*t90 + t13*t60 + t2*t91,
-                t10*t90 + t14*t60 + t4*t91,
-                t63 + t20*t90 - t0*t91,
-                t92,
-                t7*t94 - t5*t93,
-                t20*t94 + t21*t93 - t0*t92,
+                p_b5*t1 + p_b6*t5,
+                -p_b5*t13 + cth*p_b6*t1,
+                t23*t72 + t61*t7 + t67*t9,
+                t10*t67 + t11*t61 + t40*t72,
+                t12*t67 - t4*t72 + cth*p_b1*t64,
+                t75,
+                t5*t86 - t1*t81,
+                t12*t86 + t13*t81 - t4*t75,
+                t23*t88 + t57*t7 + t87*t9,
+                t10*t87 + t11*t57 + t40*t88,
+                t60 + t12*t87 - t4*t88,
+                t89,
+                t5*t91 - t1*t90,
+                t12*t91 + t13*t90 - t4*t89,
             ]
         except (ArithmeticError, ValueError):
             pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
@@ -2964,145 +3100,135 @@ def E(eta, p):
     p_n6 = p[:, 5]
     cth = np.cos(theta)
     _check_pitch("E", cth)
-    t0 = np.sin(theta)
-    t1 = np.cos(psi)
-    t2 = cth*t1
-    t3 = np.sin(psi)
-    t4 = cth*t3
-    p_b1 = p_n1*t2 + p_n2*t4 - p_n3*t0
-    t5 = np.sin(phi)
-    t6 = cth*p_n3
-    t7 = np.cos(phi)
-    t8 = t1*t7
-    t9 = t3*t5
-    t10 = t8 + t0*t9
-    t11 = t1*t5
-    t12 = t0*t11 - t3*t7
-    p_b2 = p_n1*t12 + p_n2*t10 + t5*t6
-    t13 = t9 + t0*t8
-    t14 = -t11 + t0*t3*t7
-    p_b3 = p_n1*t13 + p_n2*t14 + t6*t7
-    t15 = 1.0/cth
-    t16 = p_n6*t15
-    t17 = t15*t5
-    t18 = p_n4*t0
-    p_b5 = p_n5*t7 + t16*t5 + t17*t18
-    t19 = t15*t7
-    p_b6 = t16*t7 + t18*t19 - p_n5*t5
-    p_ = 0.06458003878966445*p_b2 + 6.295351782085344*p_n4
-    q = -0.002491772053764271*p_b1 + 0.1279602611223428*p_b5
-    r = 0.12796576659811967*p_b6
-    t20 = cth*t5
-    t21 = cth*t7
-    t22 = q*t17
-    t23 = t0*t22
-    t24 = r*t19
-    t25 = t0*t24
-    t26 = q*t7
-    t27 = r*t5
-    t28 = 62.1941*t2
-    t29 = -q*t28 + 62.1941*p_*t12
-    t30 = 62.1941*p_
-    t31 = r*t28 - t13*t30
-    t32 = 32.763802*q
-    t33 = r*t12
-    t34 = -32.763802*t33 + t13*t32
-    t35 = 0.63801*r
-    t36 = p_b3*t12
-    t37 = 0.63801*p_
-    t38 = p_b2 + t37
-    t39 = -t36 + t13*t38 - t2*t35
-    t40 = p_b1*t12 - p_b2*t2
-    t41 = -p_b1 + 0.63801*q
-    t42 = -0.63801*t33 + p_b3*t2 + t13*t41
-    t43 = 62.1941*t4
-    t44 = -q*t43 + 62.1941*p_*t10
-    t45 = r*t10
-    t46 = -32.763802*t45 + t14*t32
-    t47 = r*t43 - t14*t30
-    t48 = p_b3*t10
-    t49 = -t48 + t14*t38 - t35*t4
-    t50 = p_b1*t10 - p_b2*t4
-    t51 = -0.63801*t45 + p_b3*t4 + t14*t41
-    t52 = 32.763802*cth
-    t53 = t26*t52 - t27*t52
-    t54 = 62.1941*t0
-    t55 = q*t54 + t20*t30
-    t56 = -r*t54 - t21*t30
-    t57 = t0*t35
-    t58 = -p_b3*t20
-    t59 = t57 + t58 + t21*t38
-    t60 = p_b1*t20 + p_b2*t0
-    t61 = p_b3*t0
-    t62 = -t61 - 0.63801*cth*t27 + cth*t41*t7
-    t63 = t21*t60
-    t64 = p_b1*t7
-    t65 = t5*t5
-    t66 = -0.63801*t26*t5 + 0.63801*r*t65
-    t67 = t7*t7
-    t68 = 0.63801*q
-    t69 = -p_b1 - t67*t68 + 0.63801*r*t5*t7
-    t70 = t66*t7 - t5*t69
-    t71 = t15*t5*t5*t5
-    t72 = -p_b3 - t57*t71 + 0.63801*q*t0*t15*t65*t7
-    t73 = 0.63801*t25
-    t74 = p_b2 - t37 - t73 - t65*t73 - t0*t17*t68 + 0.63801*q*t0*t15*t5*t67
-    t75 = t7*t72 - t5*t74
-    t76 = p_b5 - 0.1653923*t27*t7 + 0.1653923*q*t67
-    t77 = -p_b6 - 0.1653923*r*t65 + 0.1653923*q*t5*t7
-    t78 = t7*t77 - t5*t76
-    t79 = 7.81459*t0*t15
-    t80 = q*t79*t7*t7*t7 - t27*t67*t79
-    t81 = 7.81459*t23
-    t82 = 7.81459*t25
-    t83 = p_n4 + t81 + t82 + 7.81459*p_ + t67*t81 - t65*t82
-    t84 = t7*t83 - t5*t80
-    t85 = 7.8273502*t0
-    t86 = -r*t71*t85 + t15*t26*t65*t85
-    t87 = 7.8273502*t25
-    t88 = -p_n4 - t87 - 7.8273502*p_ - 7.8273502*t23 - t65*t87 + 7.8273502*q*t0*t15*t5*t67
-    t89 = t7*t86 - t5*t88
-    t90 = -t61 + t20*t66 + t21*t69
-    t91 = t20*t72 + t21*t74
-    t92 = t20*t77 + t21*t76
-    t93 = p_b5*t0 + t20*t83 + t21*t80
-    t94 = t20*t86 + t21*t88 - p_b6*t0
+    (p_b1, p_b2, p_b3, p_b4, p_b5, p_b6,), (_, _, _, p_, q, r,) = _dw_block([phi, theta, psi], [p_n1, p_n2, p_n3, p_n4, p_n5, p_n6])
+    t0 = np.cos(psi)
+    t1 = np.sin(phi)
+    t2 = np.sin(psi)
+    t3 = t1*t2
+    t4 = np.sin(theta)
+    t5 = np.cos(phi)
+    t6 = t0*t5
+    t7 = t3 + t4*t6
+    t8 = t0*t1
+    t9 = t4*t8 - t2*t5
+    t10 = t6 + t3*t4
+    t11 = -t8 + t2*t4*t5
+    t12 = cth*t1
+    t13 = cth*t5
+    t14 = 1.0/cth
+    t15 = t1*t14
+    t16 = q*t15
+    t17 = t16*t4
+    t18 = r*t14
+    t19 = t18*t5
+    t20 = t19*t4
+    t21 = q*t5
+    t22 = r*t1
+    t23 = cth*t0
+    t24 = 62.1941*t23
+    t25 = -q*t24 + 62.1941*p_*t9
+    t26 = 62.1941*p_
+    t27 = r*t24 - t26*t7
+    t28 = 32.763802*q
+    t29 = r*t9
+    t30 = -32.763802*t29 + t28*t7
+    t31 = cth*t30
+    t32 = 0.63801*r
+    t33 = p_b3*t9
+    t34 = 0.63801*p_
+    t35 = p_b2 + t34
+    t36 = -t33 + t35*t7 - t23*t32
+    t37 = p_b1*t9 - p_b2*t23
+    t38 = -p_b1 + 0.63801*q
+    t39 = -0.63801*t29 + p_b3*t23 + t38*t7
+    t40 = cth*t2
+    t41 = 62.1941*t40
+    t42 = -q*t41 + 62.1941*p_*t10
+    t43 = r*t10
+    t44 = -32.763802*t43 + t11*t28
+    t45 = r*t41 - t11*t26
+    t46 = p_b3*t10
+    t47 = -t46 + t11*t35 - t32*t40
+    t48 = p_b1*t10 - p_b2*t40
+    t49 = -0.63801*t43 + p_b3*t40 + t11*t38
+    t50 = 32.763802*cth
+    t51 = t21*t50 - t22*t50
+    t52 = 62.1941*t4
+    t53 = q*t52 + t12*t26
+    t54 = -r*t52 - t13*t26
+    t55 = -p_b3*t12
+    t56 = t55 + t13*t35 + t32*t4
+    t57 = p_b1*t12 + p_b2*t4
+    t58 = p_b3*t4
+    t59 = -t58 - 0.63801*cth*t22 + cth*t38*t5
+    t60 = t13*t57
+    t61 = p_b1*t5
+    t62 = t1*t1
+    t63 = -0.63801*t1*t21 + 0.63801*r*t62
+    t64 = t5*t5
+    t65 = 0.63801*q
+    t66 = -p_b1 - t64*t65 + 0.63801*r*t1*t5
+    t67 = t5*t63 - t1*t66
+    t68 = t18*t1*t1*t1
+    t69 = -p_b3 - 0.63801*t4*t68 + 0.63801*q*t14*t4*t5*t62
+    t70 = 0.63801*t20
+    t71 = p_b2 - t34 - t70 - t62*t70 - t15*t4*t65 + 0.63801*q*t1*t14*t4*t64
+    t72 = t5*t69 - t1*t71
+    t73 = p_b5 - 0.1653923*t22*t5 + 0.1653923*q*t64
+    t74 = -p_b6 - 0.1653923*r*t62 + 0.1653923*q*t1*t5
+    t75 = t5*t74 - t1*t73
+    t76 = 7.81459*t14*t4
+    t77 = q*t76*t5*t5*t5 - t22*t64*t76
+    t78 = 7.81459*t17
+    t79 = 7.81459*t20
+    t80 = p_b4 + t78 + t79 + 7.81459*p_ + t64*t78 - t62*t79
+    t81 = t5*t80 - t1*t77
+    t82 = 7.8273502*t4
+    t83 = -t68*t82 + t14*t21*t62*t82
+    t84 = 7.8273502*t20
+    t85 = -p_b4 - t84 - 7.8273502*p_ - 7.8273502*t17 - t62*t84 + 7.8273502*q*t1*t14*t4*t64
+    t86 = t5*t83 - t1*t85
+    t87 = -t58 + t12*t63 + t13*t66
+    t88 = t12*t69 + t13*t71
+    t89 = t12*t74 + t13*t73
+    t90 = p_b5*t4 + t12*t80 + t13*t77
+    t91 = t12*t83 + t13*t85 - p_b6*t4
     out = np.zeros((n, 6, 6))
-    out[:, 0, 0] = t12*t31 + t13*t29 + t2*t34
-    out[:, 0, 1] = t10*t31 + t14*t29 + t34*t4
-    out[:, 0, 2] = t20*t31 + t21*t29 - t0*t34
-    out[:, 0, 3] = t39
-    out[:, 0, 4] = t42*t7 - t40*t5
-    out[:, 0, 5] = t20*t42 + t21*t40 - t0*t39
-    out[:, 1, 0] = t12*t47 + t13*t44 + t2*t46
-    out[:, 1, 1] = t10*t47 + t14*t44 + t4*t46
-    out[:, 1, 2] = t20*t47 + t21*t44 - t0*t46
-    out[:, 1, 3] = t49
-    out[:, 1, 4] = t51*t7 - t5*t50
-    out[:, 1, 5] = t20*t51 + t21*t50 - t0*t49
-    out[:, 2, 0] = t12*t56 + t13*t55 + t2*t53
-    out[:, 2, 1] = t10*t56 + t14*t55 + t4*t53
-    out[:, 2, 2] = t20*t56 + t21*t55 - t0*t53
-    out[:, 2, 3] = t59
-    out[:, 2, 4] = t62*t7 - t5*t60
-    out[:, 2, 5] = t63 + t20*t62 - t0*t59
-    out[:, 3, 0] = t36 - p_b2*t13
-    out[:, 3, 1] = t48 - p_b2*t14
-    out[:, 3, 2] = -t58 - p_b2*t21
-    out[:, 3, 4] = p_b5*t5 + p_b6*t7
-    out[:, 3, 5] = -p_b5*t21 + cth*p_b6*t5
-    out[:, 4, 0] = t12*t70 + t13*t64 + t2*t75
-    out[:, 4, 1] = t10*t70 + t14*t64 + t4*t75
-    out[:, 4, 2] = t20*t70 - t0*t75 + cth*p_b1*t67
-    out[:, 4, 3] = t78
-    out[:, 4, 4] = t7*t89 - t5*t84
-    out[:, 4, 5] = t20*t89 + t21*t84 - t0*t78
-    out[:, 5, 0] = t12*t90 + t13*t60 + t2*t91
-    out[:, 5, 1] = t10*t90 + t14*t60 + t4*t91
-    out[:, 5, 2] = t63 + t20*t90 - t0*t91
-    out[:, 5, 3] = t92
-    out[:, 5, 4] = t7*t94 - t5*t93
-    out[:, 5, 5] = t20*t94 + t21*t93 - t0*t92
+    out[:, 0, 0] = t0*t31 + t25*t7 + t27*t9
+    out[:, 0, 1] = t10*t27 + t11*t25 + t2*t31
+    out[:, 0, 2] = t12*t27 + t13*t25 - t30*t4
+    out[:, 0, 3] = t36
+    out[:, 0, 4] = t39*t5 - t1*t37
+    out[:, 0, 5] = t12*t39 + t13*t37 - t36*t4
+    out[:, 1, 0] = t23*t44 + t42*t7 + t45*t9
+    out[:, 1, 1] = t10*t45 + t11*t42 + t40*t44
+    out[:, 1, 2] = t12*t45 + t13*t42 - t4*t44
+    out[:, 1, 3] = t47
+    out[:, 1, 4] = t49*t5 - t1*t48
+    out[:, 1, 5] = t12*t49 + t13*t48 - t4*t47
+    out[:, 2, 0] = t23*t51 + t53*t7 + t54*t9
+    out[:, 2, 1] = t10*t54 + t11*t53 + t40*t51
+    out[:, 2, 2] = t12*t54 + t13*t53 - t4*t51
+    out[:, 2, 3] = t56
+    out[:, 2, 4] = t5*t59 - t1*t57
+    out[:, 2, 5] = t60 + t12*t59 - t4*t56
+    out[:, 3, 0] = t33 - p_b2*t7
+    out[:, 3, 1] = t46 - p_b2*t11
+    out[:, 3, 2] = -t55 - p_b2*t13
+    out[:, 3, 4] = p_b5*t1 + p_b6*t5
+    out[:, 3, 5] = -p_b5*t13 + cth*p_b6*t1
+    out[:, 4, 0] = t23*t72 + t61*t7 + t67*t9
+    out[:, 4, 1] = t10*t67 + t11*t61 + t40*t72
+    out[:, 4, 2] = t12*t67 - t4*t72 + cth*p_b1*t64
+    out[:, 4, 3] = t75
+    out[:, 4, 4] = t5*t86 - t1*t81
+    out[:, 4, 5] = t12*t86 + t13*t81 - t4*t75
+    out[:, 5, 0] = t23*t88 + t57*t7 + t87*t9
+    out[:, 5, 1] = t10*t87 + t11*t57 + t40*t88
+    out[:, 5, 2] = t60 + t12*t87 - t4*t88
+    out[:, 5, 3] = t89
+    out[:, 5, 4] = t5*t91 - t1*t90
+    out[:, 5, 5] = t12*t91 + t13*t90 - t4*t89
     _check_result("E", out)
     return out if batched else out[0]
 
@@ -3119,7 +3245,7 @@ def S_H(eta, p):
     Returns:
         array of shape (6, 6) (batch axis first for a batch); {n} coordinates eta.
 
-    Cost after CSE: 124 add/sub, 236 mul, 1 div, 6 calls.
+    Cost after CSE: 3099 add/sub, 1210 mul, 3 div, 15 calls.
     """
     point = _point(
         [(eta, 6), (p, 6)],
@@ -3130,143 +3256,134 @@ def S_H(eta, p):
             (_, _, _, phi, theta, psi, p_n1, p_n2, p_n3, p_n4, p_n5, p_n6,) = point
             cth = math.cos(theta)
             _check_pitch_point("S_H", cth)
-            t0 = math.sin(theta)
-            t1 = math.cos(psi)
-            t2 = cth*t1
-            t3 = math.sin(psi)
-            t4 = cth*t3
-            p_b1 = p_n1*t2 + p_n2*t4 - p_n3*t0
-            t5 = math.sin(phi)
-            t6 = cth*p_n3
-            t7 = math.cos(phi)
-            t8 = t1*t7
-            t9 = t3*t5
-            t10 = t8 + t0*t9
-            t11 = t1*t5
-            t12 = t0*t11 - t3*t7
-            p_b2 = p_n1*t12 + p_n2*t10 + t5*t6
-            t13 = t9 + t0*t8
-            t14 = -t11 + t0*t3*t7
-            p_b3 = p_n1*t13 + p_n2*t14 + t6*t7
-            t15 = 1.0/cth
-            t16 = p_n6*t15
-            t17 = t15*t5
-            t18 = p_n4*t0
-            p_b5 = p_n5*t7 + t16*t5 + t17*t18
-            t19 = t15*t7
-            p_b6 = t16*t7 + t18*t19 - p_n5*t5
-            p_ = 0.06458003878966445*p_b2 + 6.295351782085344*p_n4
-            q = -0.002491772053764271*p_b1 + 0.1279602611223428*p_b5
-            r = 0.12796576659811967*p_b6
-            t20 = cth*t5
-            t21 = cth*t7
-            t22 = q*t17
-            t23 = t0*t22
-            t24 = r*t19
-            t25 = t0*t24
-            t26 = q*t7
-            t27 = r*t5
-            t28 = 47.478951*q
-            t29 = -t2*t28 + 62.1941*p_*t12
-            t30 = 47.478951*r
-            t31 = 62.1941*p_
-            t32 = t2*t30 - t13*t31
-            t33 = t13*t28 - t12*t30
-            t34 = 0.319005*p_
-            t35 = p_b2 + t34
-            t36 = 0.319005*r
-            t37 = p_b3*t12 + t2*t36
-            t38 = -t37 + t13*t35
-            t39 = p_b1 - 0.319005*q
-            t40 = -t39
-            t41 = t0*t36
-            t42 = t5*t5
-            t43 = p_b3 + t15*t41*t5*t5*t5 - 0.319005*t0*t15*t26*t42
-            t44 = t36*t42
-            t45 = t36 + t44 - 0.319005*q*t5*t7
-            t46 = -t45
-            t47 = t12*t46 + t13*t40 + t2*t43
-            t48 = t7*t7
-            t49 = 0.319005*q
-            t50 = t48*t49
-            t51 = p_b1 + t50 - 0.319005*t27*t7
-            t52 = t0*t17
-            t53 = t34 - p_b2 + t19*t41 + t49*t52 - t50*t52 + t0*t19*t44
-            t54 = t12*t51 + t2*t53
-            t55 = -t28*t4 + 62.1941*p_*t10
-            t56 = t14*t28 - t10*t30
-            t57 = t30*t4 - t14*t31
-            t58 = p_b3*t10 + t36*t4
-            t59 = -t58 + t14*t35
-            t60 = t10*t46 + t14*t40 + t4*t43
-            t61 = t10*t51 + t4*t53
-            t62 = 47.478951*cth
-            t63 = t26*t62 - t27*t62
-            t64 = t0*t28 + t20*t31
-            t65 = -t0*t30 - t21*t31
-            t66 = p_b3*t20
-            t67 = t41 - t66 + t21*t35
-            t68 = t20*t46 + t21*t40 - t0*t43
-            t69 = t20*t51 - t0*t53
-            t70 = -t35
-            t71 = -t41
-            t72 = p_b6 - 0.08269615*t26*t5 + 0.08269615*r*t42
-            t73 = p_b5 + 0.08269615*q*t48 - 0.08269615*r*t5*t7
-            t74 = -t73
-            t75 = t39*t7
-            t76 = -t51
-            t77 = t45*t7 - t5*t76
-            t78 = -t43
-            t79 = -t53
-            t80 = t7*t78 - t5*t79
-            t81 = -t72
-            t82 = t7*t81 - t5*t73
-            t83 = p_n4 + 7.8209701*p_ + 7.8209701*t23 + 7.8209701*t25 - 0.0063801*t23*t48 + 0.0063801*t25*t42
-            t84 = t5*t7
-            t85 = -t83
-            t86 = t20*t39 - t0*t70
-            t87 = t20*t45 + t21*t76 - p_b3*t0
-            t88 = t71 + t20*t78 + t21*t79
-            t89 = t20*t81 + t21*t73
-            t90 = t21*t85 - t0*t72
-            t91 = t20*t83 - t0*t74
+            (p_b1, p_b2, p_b3, p_b4, p_b5, p_b6,), (_, _, _, p_, q, r,) = _dw_block_point([phi, theta, psi], [p_n1, p_n2, p_n3, p_n4, p_n5, p_n6])
+            t0 = math.cos(psi)
+            t1 = math.sin(phi)
+            t2 = math.sin(psi)
+            t3 = t1*t2
+            t4 = math.sin(theta)
+            t5 = math.cos(phi)
+            t6 = t0*t5
+            t7 = t3 + t4*t6
+            t8 = t0*t1
+            t9 = t4*t8 - t2*t5
+            t10 = t6 + t3*t4
+            t11 = -t8 + t2*t4*t5
+            t12 = cth*t1
+            t13 = cth*t5
+            t14 = 1.0/cth
+            t15 = t1*t14
+            t16 = q*t15
+            t17 = t16*t4
+            t18 = t14*t5
+            t19 = r*t18
+            t20 = t19*t4
+            t21 = q*t5
+            t22 = r*t1
+            t23 = 47.478951*q
+            t24 = cth*t0
+            t25 = -t23*t24 + 62.1941*p_*t9
+            t26 = 47.478951*r
+            t27 = 62.1941*p_
+            t28 = t24*t26 - t27*t7
+            t29 = t23*t7 - t26*t9
+            t30 = cth*t29
+            t31 = 0.319005*p_
+            t32 = p_b2 + t31
+            t33 = 0.319005*r
+            t34 = p_b3*t9 + t24*t33
+            t35 = -t34 + t32*t7
+            t36 = p_b1 - 0.319005*q
+            t37 = -t36
+            t38 = t33*t4
+            t39 = t1*t1
+            t40 = p_b3 + t14*t38*t1*t1*t1 - 0.319005*t14*t21*t39*t4
+            t41 = t33*t39
+            t42 = t33 + t41 - 0.319005*q*t1*t5
+            t43 = -t42
+            t44 = t24*t40 + t37*t7 + t43*t9
+            t45 = t5*t5
+            t46 = 0.319005*q
+            t47 = t45*t46
+            t48 = p_b1 + t47 - 0.319005*t22*t5
+            t49 = t15*t4
+            t50 = t31 - p_b2 + t18*t38 + t46*t49 - t47*t49 + t18*t4*t41
+            t51 = t24*t50 + t48*t9
+            t52 = cth*t2
+            t53 = -t23*t52 + 62.1941*p_*t10
+            t54 = t11*t23 - t10*t26
+            t55 = t26*t52 - t11*t27
+            t56 = p_b3*t10 + t33*t52
+            t57 = -t56 + t11*t32
+            t58 = t10*t43 + t11*t37 + t40*t52
+            t59 = t10*t48 + t50*t52
+            t60 = 47.478951*cth
+            t61 = t21*t60 - t22*t60
+            t62 = t12*t27 + t23*t4
+            t63 = -t13*t27 - t26*t4
+            t64 = p_b3*t12
+            t65 = t38 - t64 + t13*t32
+            t66 = t12*t43 + t13*t37 - t4*t40
+            t67 = t12*t48 - t4*t50
+            t68 = -t32
+            t69 = -t38
+            t70 = p_b6 - 0.08269615*t1*t21 + 0.08269615*r*t39
+            t71 = p_b5 + 0.08269615*q*t45 - 0.08269615*r*t1*t5
+            t72 = -t71
+            t73 = t36*t5
+            t74 = -t48
+            t75 = t42*t5 - t1*t74
+            t76 = -t40
+            t77 = -t50
+            t78 = t5*t76 - t1*t77
+            t79 = -t70
+            t80 = t5*t79 - t1*t71
+            t81 = p_b4 + 7.8209701*p_ + 7.8209701*t17 + 7.8209701*t20 - 0.0063801*t17*t45 + 0.0063801*t20*t39
+            t82 = t1*t5
+            t83 = -t81
+            t84 = t12*t36 - t4*t68
+            t85 = t12*t42 + t13*t74 - p_b3*t4
+            t86 = t69 + t12*t76 + t13*t77
+            t87 = t12*t79 + t13*t71
+            t88 = t13*t83 - t4*t70
+            t89 = t12*t81 - t4*t72
             values = [
-                t12*t32 + t13*t29 + t2*t33,
-                t10*t32 + t14*t29 + t33*t4,
-                t20*t32 + t21*t29 - t0*t33,
-                t38,
-                t47*t7 - t5*t54,
-                t20*t47 + t21*t54 - t0*t38,
-                t12*t57 + t13*t55 + t2*t56,
-                t10*t57 + t14*t55 + t4*t56,
-                t20*t57 + t21*t55 - t0*t56,
-                t59,
-                t60*t7 - t5*t61,
-                t20*t60 + t21*t61 - t0*t59,
-                t12*t65 + t13*t64 + t2*t63,
-                t10*t65 + t14*t64 + t4*t63,
-                t20*t65 + t21*t64 - t0*t63,
-                t67,
-                t68*t7 - t5*t69,
-                t20*t68 + t21*t69 - t0*t67,
-                t37 + t13*t70,
-                t58 + t14*t70,
-                t66 + t71 + t21*t70,
+                t0*t30 + t25*t7 + t28*t9,
+                t10*t28 + t11*t25 + t2*t30,
+                t12*t28 + t13*t25 - t29*t4,
+                t35,
+                t44*t5 - t1*t51,
+                t12*t44 + t13*t51 - t35*t4,
+                t24*t54 + t53*t7 + t55*t9,
+                t10*t55 + t11*t53 + t52*t54,
+                t12*t55 + t13*t53 - t4*t54,
+                t57,
+                t5*t58 - t1*t59,
+                t12*t58 + t13*t59 - t4*t57,
+                t24*t61 + t62*t7 + t63*t9,
+                t10*t63 + t11*t62 + t52*t61,
+                t12*t63 + t13*t62 - t4*t61,
+                t65,
+                t5*t66 - t1*t67,
+                t12*t66 + t13*t67 - t4*t65,
+                t34 + t68*t7,
+                t56 + t11*t68,
+                t64 + t69 + t13*t68,
                 0.0,
-                t7*t72 - t5*t74,
-                t20*t72 + t21*t74,
-                t12*t77 + t13*t75 + t2*t80,
-                t10*t77 + t14*t75 + t4*t80,
-                t20*t77 - t0*t80 + cth*t39*t48,
-                t82,
-                -t83*t84 - t84*t85,
-                -t0*t82 + cth*t48*t83 - cth*t42*t85,
-                t12*t87 + t13*t86 + t2*t88,
-                t10*t87 + t14*t86 + t4*t88,
-                t20*t87 + t21*t86 - t0*t88,
-                t89,
-                t7*t90 - t5*t91,
-                t20*t90 + t21*t91 - t0*t89,
+                t5*t70 - t1*t72,
+                t12*t70 + t13*t72,
+                t24*t78 + t7*t73 + t75*t9,
+                t10*t75 + t11*t73 + t52*t78,
+                t12*t75 - t4*t78 + cth*t36*t45,
+                t80,
+                -t81*t82 - t82*t83,
+                -t4*t80 + cth*t45*t81 - cth*t39*t83,
+                t24*t86 + t7*t84 + t85*t9,
+                t10*t85 + t11*t84 + t52*t86,
+                t12*t85 + t13*t84 - t4*t86,
+                t87,
+                t5*t88 - t1*t89,
+                t12*t88 + t13*t89 - t4*t87,
             ]
         except (ArithmeticError, ValueError):
             pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
@@ -3290,142 +3407,133 @@ def S_H(eta, p):
     p_n6 = p[:, 5]
     cth = np.cos(theta)
     _check_pitch("S_H", cth)
-    t0 = np.sin(theta)
-    t1 = np.cos(psi)
-    t2 = cth*t1
-    t3 = np.sin(psi)
-    t4 = cth*t3
-    p_b1 = p_n1*t2 + p_n2*t4 - p_n3*t0
-    t5 = np.sin(phi)
-    t6 = cth*p_n3
-    t7 = np.cos(phi)
-    t8 = t1*t7
-    t9 = t3*t5
-    t10 = t8 + t0*t9
-    t11 = t1*t5
-    t12 = t0*t11 - t3*t7
-    p_b2 = p_n1*t12 + p_n2*t10 + t5*t6
-    t13 = t9 + t0*t8
-    t14 = -t11 + t0*t3*t7
-    p_b3 = p_n1*t13 + p_n2*t14 + t6*t7
-    t15 = 1.0/cth
-    t16 = p_n6*t15
-    t17 = t15*t5
-    t18 = p_n4*t0
-    p_b5 = p_n5*t7 + t16*t5 + t17*t18
-    t19 = t15*t7
-    p_b6 = t16*t7 + t18*t19 - p_n5*t5
-    p_ = 0.06458003878966445*p_b2 + 6.295351782085344*p_n4
-    q = -0.002491772053764271*p_b1 + 0.1279602611223428*p_b5
-    r = 0.12796576659811967*p_b6
-    t20 = cth*t5
-    t21 = cth*t7
-    t22 = q*t17
-    t23 = t0*t22
-    t24 = r*t19
-    t25 = t0*t24
-    t26 = q*t7
-    t27 = r*t5
-    t28 = 47.478951*q
-    t29 = -t2*t28 + 62.1941*p_*t12
-    t30 = 47.478951*r
-    t31 = 62.1941*p_
-    t32 = t2*t30 - t13*t31
-    t33 = t13*t28 - t12*t30
-    t34 = 0.319005*p_
-    t35 = p_b2 + t34
-    t36 = 0.319005*r
-    t37 = p_b3*t12 + t2*t36
-    t38 = -t37 + t13*t35
-    t39 = p_b1 - 0.319005*q
-    t40 = -t39
-    t41 = t0*t36
-    t42 = t5*t5
-    t43 = p_b3 + t15*t41*t5*t5*t5 - 0.319005*t0*t15*t26*t42
-    t44 = t36*t42
-    t45 = t36 + t44 - 0.319005*q*t5*t7
-    t46 = -t45
-    t47 = t12*t46 + t13*t40 + t2*t43
-    t48 = t7*t7
-    t49 = 0.319005*q
-    t50 = t48*t49
-    t51 = p_b1 + t50 - 0.319005*t27*t7
-    t52 = t0*t17
-    t53 = t34 - p_b2 + t19*t41 + t49*t52 - t50*t52 + t0*t19*t44
-    t54 = t12*t51 + t2*t53
-    t55 = -t28*t4 + 62.1941*p_*t10
-    t56 = t14*t28 - t10*t30
-    t57 = t30*t4 - t14*t31
-    t58 = p_b3*t10 + t36*t4
-    t59 = -t58 + t14*t35
-    t60 = t10*t46 + t14*t40 + t4*t43
-    t61 = t10*t51 + t4*t53
-    t62 = 47.478951*cth
-    t63 = t26*t62 - t27*t62
-    t64 = t0*t28 + t20*t31
-    t65 = -t0*t30 - t21*t31
-    t66 = p_b3*t20
-    t67 = t41 - t66 + t21*t35
-    t68 = t20*t46 + t21*t40 - t0*t43
-    t69 = t20*t51 - t0*t53
-    t70 = -t35
-    t71 = -t41
-    t72 = p_b6 - 0.08269615*t26*t5 + 0.08269615*r*t42
-    t73 = p_b5 + 0.08269615*q*t48 - 0.08269615*r*t5*t7
-    t74 = -t73
-    t75 = t39*t7
-    t76 = -t51
-    t77 = t45*t7 - t5*t76
-    t78 = -t43
-    t79 = -t53
-    t80 = t7*t78 - t5*t79
-    t81 = -t72
-    t82 = t7*t81 - t5*t73
-    t83 = p_n4 + 7.8209701*p_ + 7.8209701*t23 + 7.8209701*t25 - 0.0063801*t23*t48 + 0.0063801*t25*t42
-    t84 = t5*t7
-    t85 = -t83
-    t86 = t20*t39 - t0*t70
-    t87 = t20*t45 + t21*t76 - p_b3*t0
-    t88 = t71 + t20*t78 + t21*t79
-    t89 = t20*t81 + t21*t73
-    t90 = t21*t85 - t0*t72
-    t91 = t20*t83 - t0*t74
+    (p_b1, p_b2, p_b3, p_b4, p_b5, p_b6,), (_, _, _, p_, q, r,) = _dw_block([phi, theta, psi], [p_n1, p_n2, p_n3, p_n4, p_n5, p_n6])
+    t0 = np.cos(psi)
+    t1 = np.sin(phi)
+    t2 = np.sin(psi)
+    t3 = t1*t2
+    t4 = np.sin(theta)
+    t5 = np.cos(phi)
+    t6 = t0*t5
+    t7 = t3 + t4*t6
+    t8 = t0*t1
+    t9 = t4*t8 - t2*t5
+    t10 = t6 + t3*t4
+    t11 = -t8 + t2*t4*t5
+    t12 = cth*t1
+    t13 = cth*t5
+    t14 = 1.0/cth
+    t15 = t1*t14
+    t16 = q*t15
+    t17 = t16*t4
+    t18 = t14*t5
+    t19 = r*t18
+    t20 = t19*t4
+    t21 = q*t5
+    t22 = r*t1
+    t23 = 47.478951*q
+    t24 = cth*t0
+    t25 = -t23*t24 + 62.1941*p_*t9
+    t26 = 47.478951*r
+    t27 = 62.1941*p_
+    t28 = t24*t26 - t27*t7
+    t29 = t23*t7 - t26*t9
+    t30 = cth*t29
+    t31 = 0.319005*p_
+    t32 = p_b2 + t31
+    t33 = 0.319005*r
+    t34 = p_b3*t9 + t24*t33
+    t35 = -t34 + t32*t7
+    t36 = p_b1 - 0.319005*q
+    t37 = -t36
+    t38 = t33*t4
+    t39 = t1*t1
+    t40 = p_b3 + t14*t38*t1*t1*t1 - 0.319005*t14*t21*t39*t4
+    t41 = t33*t39
+    t42 = t33 + t41 - 0.319005*q*t1*t5
+    t43 = -t42
+    t44 = t24*t40 + t37*t7 + t43*t9
+    t45 = t5*t5
+    t46 = 0.319005*q
+    t47 = t45*t46
+    t48 = p_b1 + t47 - 0.319005*t22*t5
+    t49 = t15*t4
+    t50 = t31 - p_b2 + t18*t38 + t46*t49 - t47*t49 + t18*t4*t41
+    t51 = t24*t50 + t48*t9
+    t52 = cth*t2
+    t53 = -t23*t52 + 62.1941*p_*t10
+    t54 = t11*t23 - t10*t26
+    t55 = t26*t52 - t11*t27
+    t56 = p_b3*t10 + t33*t52
+    t57 = -t56 + t11*t32
+    t58 = t10*t43 + t11*t37 + t40*t52
+    t59 = t10*t48 + t50*t52
+    t60 = 47.478951*cth
+    t61 = t21*t60 - t22*t60
+    t62 = t12*t27 + t23*t4
+    t63 = -t13*t27 - t26*t4
+    t64 = p_b3*t12
+    t65 = t38 - t64 + t13*t32
+    t66 = t12*t43 + t13*t37 - t4*t40
+    t67 = t12*t48 - t4*t50
+    t68 = -t32
+    t69 = -t38
+    t70 = p_b6 - 0.08269615*t1*t21 + 0.08269615*r*t39
+    t71 = p_b5 + 0.08269615*q*t45 - 0.08269615*r*t1*t5
+    t72 = -t71
+    t73 = t36*t5
+    t74 = -t48
+    t75 = t42*t5 - t1*t74
+    t76 = -t40
+    t77 = -t50
+    t78 = t5*t76 - t1*t77
+    t79 = -t70
+    t80 = t5*t79 - t1*t71
+    t81 = p_b4 + 7.8209701*p_ + 7.8209701*t17 + 7.8209701*t20 - 0.0063801*t17*t45 + 0.0063801*t20*t39
+    t82 = t1*t5
+    t83 = -t81
+    t84 = t12*t36 - t4*t68
+    t85 = t12*t42 + t13*t74 - p_b3*t4
+    t86 = t69 + t12*t76 + t13*t77
+    t87 = t12*t79 + t13*t71
+    t88 = t13*t83 - t4*t70
+    t89 = t12*t81 - t4*t72
     out = np.zeros((n, 6, 6))
-    out[:, 0, 0] = t12*t32 + t13*t29 + t2*t33
-    out[:, 0, 1] = t10*t32 + t14*t29 + t33*t4
-    out[:, 0, 2] = t20*t32 + t21*t29 - t0*t33
-    out[:, 0, 3] = t38
-    out[:, 0, 4] = t47*t7 - t5*t54
-    out[:, 0, 5] = t20*t47 + t21*t54 - t0*t38
-    out[:, 1, 0] = t12*t57 + t13*t55 + t2*t56
-    out[:, 1, 1] = t10*t57 + t14*t55 + t4*t56
-    out[:, 1, 2] = t20*t57 + t21*t55 - t0*t56
-    out[:, 1, 3] = t59
-    out[:, 1, 4] = t60*t7 - t5*t61
-    out[:, 1, 5] = t20*t60 + t21*t61 - t0*t59
-    out[:, 2, 0] = t12*t65 + t13*t64 + t2*t63
-    out[:, 2, 1] = t10*t65 + t14*t64 + t4*t63
-    out[:, 2, 2] = t20*t65 + t21*t64 - t0*t63
-    out[:, 2, 3] = t67
-    out[:, 2, 4] = t68*t7 - t5*t69
-    out[:, 2, 5] = t20*t68 + t21*t69 - t0*t67
-    out[:, 3, 0] = t37 + t13*t70
-    out[:, 3, 1] = t58 + t14*t70
-    out[:, 3, 2] = t66 + t71 + t21*t70
-    out[:, 3, 4] = t7*t72 - t5*t74
-    out[:, 3, 5] = t20*t72 + t21*t74
-    out[:, 4, 0] = t12*t77 + t13*t75 + t2*t80
-    out[:, 4, 1] = t10*t77 + t14*t75 + t4*t80
-    out[:, 4, 2] = t20*t77 - t0*t80 + cth*t39*t48
-    out[:, 4, 3] = t82
-    out[:, 4, 4] = -t83*t84 - t84*t85
-    out[:, 4, 5] = -t0*t82 + cth*t48*t83 - cth*t42*t85
-    out[:, 5, 0] = t12*t87 + t13*t86 + t2*t88
-    out[:, 5, 1] = t10*t87 + t14*t86 + t4*t88
-    out[:, 5, 2] = t20*t87 + t21*t86 - t0*t88
-    out[:, 5, 3] = t89
-    out[:, 5, 4] = t7*t90 - t5*t91
-    out[:, 5, 5] = t20*t90 + t21*t91 - t0*t89
+    out[:, 0, 0] = t0*t30 + t25*t7 + t28*t9
+    out[:, 0, 1] = t10*t28 + t11*t25 + t2*t30
+    out[:, 0, 2] = t12*t28 + t13*t25 - t29*t4
+    out[:, 0, 3] = t35
+    out[:, 0, 4] = t44*t5 - t1*t51
+    out[:, 0, 5] = t12*t44 + t13*t51 - t35*t4
+    out[:, 1, 0] = t24*t54 + t53*t7 + t55*t9
+    out[:, 1, 1] = t10*t55 + t11*t53 + t52*t54
+    out[:, 1, 2] = t12*t55 + t13*t53 - t4*t54
+    out[:, 1, 3] = t57
+    out[:, 1, 4] = t5*t58 - t1*t59
+    out[:, 1, 5] = t12*t58 + t13*t59 - t4*t57
+    out[:, 2, 0] = t24*t61 + t62*t7 + t63*t9
+    out[:, 2, 1] = t10*t63 + t11*t62 + t52*t61
+    out[:, 2, 2] = t12*t63 + t13*t62 - t4*t61
+    out[:, 2, 3] = t65
+    out[:, 2, 4] = t5*t66 - t1*t67
+    out[:, 2, 5] = t12*t66 + t13*t67 - t4*t65
+    out[:, 3, 0] = t34 + t68*t7
+    out[:, 3, 1] = t56 + t11*t68
+    out[:, 3, 2] = t64 + t69 + t13*t68
+    out[:, 3, 4] = t5*t70 - t1*t72
+    out[:, 3, 5] = t12*t70 + t13*t72
+    out[:, 4, 0] = t24*t78 + t7*t73 + t75*t9
+    out[:, 4, 1] = t10*t75 + t11*t73 + t52*t78
+    out[:, 4, 2] = t12*t75 - t4*t78 + cth*t36*t45
+    out[:, 4, 3] = t80
+    out[:, 4, 4] = -t81*t82 - t82*t83
+    out[:, 4, 5] = -t4*t80 + cth*t45*t81 - cth*t39*t83
+    out[:, 5, 0] = t24*t86 + t7*t84 + t85*t9
+    out[:, 5, 1] = t10*t85 + t11*t84 + t52*t86
+    out[:, 5, 2] = t12*t85 + t13*t84 - t4*t86
+    out[:, 5, 3] = t87
+    out[:, 5, 4] = t5*t88 - t1*t89
+    out[:, 5, 5] = t12*t88 + t13*t89 - t4*t87
     _check_result("S_H", out)
     return out if batched else out[0]
 
@@ -3442,7 +3550,7 @@ def D_H(eta, p):
     Returns:
         array of shape (6, 6) (batch axis first for a batch); {n} coordinates eta.
 
-    Cost after CSE: 38 add/sub, 92 mul, 1 div, 11 calls.
+    Cost after CSE: 3012 add/sub, 1059 mul, 2 div, 20 calls.
     """
     point = _point(
         [(eta, 6), (p, 6)],
@@ -3453,75 +3561,58 @@ def D_H(eta, p):
             (_, _, _, phi, theta, psi, p_n1, p_n2, p_n3, p_n4, p_n5, p_n6,) = point
             cth = math.cos(theta)
             _check_pitch_point("D_H", cth)
-            t0 = math.sin(theta)
-            t1 = math.cos(psi)
-            t2 = cth*t1
-            t3 = math.sin(psi)
-            t4 = cth*t3
-            p_b1 = p_n1*t2 + p_n2*t4 - p_n3*t0
-            t5 = math.sin(phi)
-            t6 = cth*p_n3
-            t7 = math.cos(phi)
-            t8 = t1*t7
-            t9 = t3*t5
-            t10 = t8 + t0*t9
-            t11 = t1*t5
-            t12 = t0*t11 - t3*t7
-            p_b2 = p_n1*t12 + p_n2*t10 + t5*t6
-            t13 = t9 + t0*t8
-            t14 = -t11 + t0*t3*t7
-            p_b3 = p_n1*t13 + p_n2*t14 + t6*t7
-            t15 = 1.0/cth
-            t16 = p_n6*t15
-            t17 = t15*t5
-            t18 = p_n4*t0
-            p_b5 = p_n5*t7 + t16*t5 + t17*t18
-            t19 = t15*t7
-            p_b6 = t16*t7 + t18*t19 - p_n5*t5
-            u = -0.002491772053764271*p_b5 + 0.03057001063210009*p_b1
-            v = 0.016741181407049766*p_b2 + 0.06458003878966445*p_n4
-            w = 0.016078695567585993*p_b3
-            q = -0.002491772053764271*p_b1 + 0.1279602611223428*p_b5
-            r = 0.12796576659811967*p_b6
-            t20 = cth*t5
-            t21 = cth*t7
-            t22 = 6.22676*abs(u) + 1.63819
-            t23 = cth*cth
-            t24 = t22*t23
-            t25 = 130.851*abs(w) + 3.10971
-            t26 = 130.851*abs(v) + 3.10971
-            t27 = t13*t25
-            t28 = t12*t26
-            t29 = t10*t28 + t14*t27 + t1*t24*t3
-            t30 = t0*t22
-            t31 = t20*t28 + t21*t27 - t2*t30
-            t32 = -t30*t4 + t10*t20*t26 + t14*t21*t25
-            t33 = t0*t0
-            t34 = t5*t5
-            t35 = t23*t34
-            t36 = t7*t7
-            t37 = t23*t36
-            t38 = -0.610826*t0
-            t39 = 19.3012*abs(q) + 11.2056
-            t40 = 19.3012*abs(r) + 7.81459
-            t41 = t20*t7
-            t42 = t39*t41 - t40*t41
+            (_, _, _, _, _, _,), (u, v, w, _, q, r,) = _dw_block_point([phi, theta, psi], [p_n1, p_n2, p_n3, p_n4, p_n5, p_n6])
+            t0 = math.cos(psi)
+            t1 = math.sin(phi)
+            t2 = math.sin(psi)
+            t3 = t1*t2
+            t4 = math.sin(theta)
+            t5 = math.cos(phi)
+            t6 = t0*t5
+            t7 = t3 + t4*t6
+            t8 = t0*t1
+            t9 = t4*t8 - t2*t5
+            t10 = t6 + t3*t4
+            t11 = -t8 + t2*t4*t5
+            t12 = cth*t1
+            t13 = cth*t5
+            t14 = 6.22676*abs(u) + 1.63819
+            t15 = cth*cth
+            t16 = t14*t15
+            t17 = 130.851*abs(w) + 3.10971
+            t18 = 130.851*abs(v) + 3.10971
+            t19 = t17*t7
+            t20 = t18*t9
+            t21 = t10*t20 + t11*t19 + t0*t16*t2
+            t22 = cth*t14*t4
+            t23 = t12*t20 + t13*t19 - t0*t22
+            t24 = -t2*t22 + t10*t12*t18 + t11*t13*t17
+            t25 = t4*t4
+            t26 = t1*t1
+            t27 = t15*t26
+            t28 = t5*t5
+            t29 = t15*t28
+            t30 = -0.610826*t4
+            t31 = 19.3012*abs(q) + 11.2056
+            t32 = 19.3012*abs(r) + 7.81459
+            t33 = t12*t5
+            t34 = t31*t33 - t32*t33
             values = [
-                t24*t1*t1 + t25*t13*t13 + t26*t12*t12,
-                t29,
-                t31,
+                t16*t0*t0 + t17*t7*t7 + t18*t9*t9,
+                t21,
+                t23,
                 0.0,
                 0.0,
                 0.0,
-                t29,
-                t24*t3*t3 + t25*t14*t14 + t26*t10*t10,
-                t32,
+                t21,
+                t16*t2*t2 + t17*t11*t11 + t18*t10*t10,
+                t24,
                 0.0,
                 0.0,
                 0.0,
-                t31,
-                t32,
-                t22*t33 + t25*t37 + t26*t35,
+                t23,
+                t24,
+                t14*t25 + t17*t29 + t18*t27,
                 0.0,
                 0.0,
                 0.0,
@@ -3530,19 +3621,19 @@ def D_H(eta, p):
                 0.0,
                 0.610826,
                 0.0,
-                t38,
+                t30,
                 0.0,
                 0.0,
                 0.0,
                 0.0,
-                t34*t40 + t36*t39,
-                t42,
+                t26*t32 + t28*t31,
+                t34,
                 0.0,
                 0.0,
                 0.0,
-                t38,
-                t42,
-                0.610826*t33 + t35*t39 + t37*t40,
+                t30,
+                t34,
+                0.610826*t25 + t27*t31 + t29*t32,
             ]
         except (ArithmeticError, ValueError):
             pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
@@ -3566,76 +3657,59 @@ def D_H(eta, p):
     p_n6 = p[:, 5]
     cth = np.cos(theta)
     _check_pitch("D_H", cth)
-    t0 = np.sin(theta)
-    t1 = np.cos(psi)
-    t2 = cth*t1
-    t3 = np.sin(psi)
-    t4 = cth*t3
-    p_b1 = p_n1*t2 + p_n2*t4 - p_n3*t0
-    t5 = np.sin(phi)
-    t6 = cth*p_n3
-    t7 = np.cos(phi)
-    t8 = t1*t7
-    t9 = t3*t5
-    t10 = t8 + t0*t9
-    t11 = t1*t5
-    t12 = t0*t11 - t3*t7
-    p_b2 = p_n1*t12 + p_n2*t10 + t5*t6
-    t13 = t9 + t0*t8
-    t14 = -t11 + t0*t3*t7
-    p_b3 = p_n1*t13 + p_n2*t14 + t6*t7
-    t15 = 1.0/cth
-    t16 = p_n6*t15
-    t17 = t15*t5
-    t18 = p_n4*t0
-    p_b5 = p_n5*t7 + t16*t5 + t17*t18
-    t19 = t15*t7
-    p_b6 = t16*t7 + t18*t19 - p_n5*t5
-    u = -0.002491772053764271*p_b5 + 0.03057001063210009*p_b1
-    v = 0.016741181407049766*p_b2 + 0.06458003878966445*p_n4
-    w = 0.016078695567585993*p_b3
-    q = -0.002491772053764271*p_b1 + 0.1279602611223428*p_b5
-    r = 0.12796576659811967*p_b6
-    t20 = cth*t5
-    t21 = cth*t7
-    t22 = 6.22676*np.abs(u) + 1.63819
-    t23 = cth*cth
-    t24 = t22*t23
-    t25 = 130.851*np.abs(w) + 3.10971
-    t26 = 130.851*np.abs(v) + 3.10971
-    t27 = t13*t25
-    t28 = t12*t26
-    t29 = t10*t28 + t14*t27 + t1*t24*t3
-    t30 = t0*t22
-    t31 = t20*t28 + t21*t27 - t2*t30
-    t32 = -t30*t4 + t10*t20*t26 + t14*t21*t25
-    t33 = t0*t0
-    t34 = t5*t5
-    t35 = t23*t34
-    t36 = t7*t7
-    t37 = t23*t36
-    t38 = -0.610826*t0
-    t39 = 19.3012*np.abs(q) + 11.2056
-    t40 = 19.3012*np.abs(r) + 7.81459
-    t41 = t20*t7
-    t42 = t39*t41 - t40*t41
+    (_, _, _, _, _, _,), (u, v, w, _, q, r,) = _dw_block([phi, theta, psi], [p_n1, p_n2, p_n3, p_n4, p_n5, p_n6])
+    t0 = np.cos(psi)
+    t1 = np.sin(phi)
+    t2 = np.sin(psi)
+    t3 = t1*t2
+    t4 = np.sin(theta)
+    t5 = np.cos(phi)
+    t6 = t0*t5
+    t7 = t3 + t4*t6
+    t8 = t0*t1
+    t9 = t4*t8 - t2*t5
+    t10 = t6 + t3*t4
+    t11 = -t8 + t2*t4*t5
+    t12 = cth*t1
+    t13 = cth*t5
+    t14 = 6.22676*np.abs(u) + 1.63819
+    t15 = cth*cth
+    t16 = t14*t15
+    t17 = 130.851*np.abs(w) + 3.10971
+    t18 = 130.851*np.abs(v) + 3.10971
+    t19 = t17*t7
+    t20 = t18*t9
+    t21 = t10*t20 + t11*t19 + t0*t16*t2
+    t22 = cth*t14*t4
+    t23 = t12*t20 + t13*t19 - t0*t22
+    t24 = -t2*t22 + t10*t12*t18 + t11*t13*t17
+    t25 = t4*t4
+    t26 = t1*t1
+    t27 = t15*t26
+    t28 = t5*t5
+    t29 = t15*t28
+    t30 = -0.610826*t4
+    t31 = 19.3012*np.abs(q) + 11.2056
+    t32 = 19.3012*np.abs(r) + 7.81459
+    t33 = t12*t5
+    t34 = t31*t33 - t32*t33
     out = np.zeros((n, 6, 6))
-    out[:, 0, 0] = t24*t1*t1 + t25*t13*t13 + t26*t12*t12
-    out[:, 0, 1] = t29
-    out[:, 0, 2] = t31
-    out[:, 1, 0] = t29
-    out[:, 1, 1] = t24*t3*t3 + t25*t14*t14 + t26*t10*t10
-    out[:, 1, 2] = t32
-    out[:, 2, 0] = t31
-    out[:, 2, 1] = t32
-    out[:, 2, 2] = t22*t33 + t25*t37 + t26*t35
+    out[:, 0, 0] = t16*t0*t0 + t17*t7*t7 + t18*t9*t9
+    out[:, 0, 1] = t21
+    out[:, 0, 2] = t23
+    out[:, 1, 0] = t21
+    out[:, 1, 1] = t16*t2*t2 + t17*t11*t11 + t18*t10*t10
+    out[:, 1, 2] = t24
+    out[:, 2, 0] = t23
+    out[:, 2, 1] = t24
+    out[:, 2, 2] = t14*t25 + t17*t29 + t18*t27
     out[:, 3, 3] = 0.610826
-    out[:, 3, 5] = t38
-    out[:, 4, 4] = t34*t40 + t36*t39
-    out[:, 4, 5] = t42
-    out[:, 5, 3] = t38
-    out[:, 5, 4] = t42
-    out[:, 5, 5] = 0.610826*t33 + t35*t39 + t37*t40
+    out[:, 3, 5] = t30
+    out[:, 4, 4] = t26*t32 + t28*t31
+    out[:, 4, 5] = t34
+    out[:, 5, 3] = t30
+    out[:, 5, 4] = t34
+    out[:, 5, 5] = 0.610826*t25 + t27*t31 + t29*t32
     _check_result("D_H", out)
     return out if batched else out[0]
 
@@ -3652,7 +3726,7 @@ def H_body(eta, p_b):
     Returns:
         float (batch axis first for a batch); J (joule).
 
-    Cost after CSE: 10 add/sub, 22 mul, 0 div, 2 calls.
+    Cost after CSE: 804 add/sub, 266 mul, 0 div, 2 calls.
     """
     point = _point(
         [(eta, 6), (p_b, 6)],
@@ -3661,8 +3735,9 @@ def H_body(eta, p_b):
     if point is not None:
         try:
             (_, _, _, phi, theta, _, p_b1, p_b2, p_b3, p_b4, p_b5, p_b6,) = point
+            (_, _, _, _, _, _,), (u, v, w, p, q, r,) = _dw_block_point(None, [p_b1, p_b2, p_b3, p_b4, p_b5, p_b6])
             values = [
-                0.008039347783792996*p_b3*p_b3 + 0.06398288329905984*p_b6*p_b6 + 0.5*p_b1*(-0.002491772053764271*p_b5 + 0.03057001063210009*p_b1) + 0.5*p_b2*(0.016741181407049766*p_b2 + 0.06458003878966445*p_b4) + 0.5*p_b4*(0.06458003878966445*p_b2 + 6.295351782085344*p_b4) + 0.5*p_b5*(-0.002491772053764271*p_b1 + 0.1279602611223428*p_b5) - 6.2664*math.cos(phi)*math.cos(theta),
+                0.5*p*p_b4 + 0.5*p_b1*u + 0.5*p_b2*v + 0.5*p_b3*w + 0.5*p_b5*q + 0.5*p_b6*r - 6.2664*math.cos(phi)*math.cos(theta),
             ]
         except (ArithmeticError, ValueError):
             pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
@@ -3683,8 +3758,9 @@ def H_body(eta, p_b):
     p_b4 = p_b[:, 3]
     p_b5 = p_b[:, 4]
     p_b6 = p_b[:, 5]
+    (_, _, _, _, _, _,), (u, v, w, p, q, r,) = _dw_block(None, [p_b1, p_b2, p_b3, p_b4, p_b5, p_b6])
     out = np.zeros((n))
-    out[:] = 0.008039347783792996*p_b3*p_b3 + 0.06398288329905984*p_b6*p_b6 + 0.5*p_b1*(-0.002491772053764271*p_b5 + 0.03057001063210009*p_b1) + 0.5*p_b2*(0.016741181407049766*p_b2 + 0.06458003878966445*p_b4) + 0.5*p_b4*(0.06458003878966445*p_b2 + 6.295351782085344*p_b4) + 0.5*p_b5*(-0.002491772053764271*p_b1 + 0.1279602611223428*p_b5) - 6.2664*np.cos(phi)*np.cos(theta)
+    out[:] = 0.5*p*p_b4 + 0.5*p_b1*u + 0.5*p_b2*v + 0.5*p_b3*w + 0.5*p_b5*q + 0.5*p_b6*r - 6.2664*np.cos(phi)*np.cos(theta)
     _check_result("H_body", out)
     return out if batched else out[0]
 
@@ -3701,7 +3777,7 @@ def H_inertial(eta, p):
     Returns:
         float (batch axis first for a batch); J (joule).
 
-    Cost after CSE: 24 add/sub, 52 mul, 1 div, 6 calls.
+    Cost after CSE: 2993 add/sub, 1010 mul, 2 div, 11 calls.
     """
     point = _point(
         [(eta, 6), (p, 6)],
@@ -3712,25 +3788,9 @@ def H_inertial(eta, p):
             (_, _, _, phi, theta, psi, p_n1, p_n2, p_n3, p_n4, p_n5, p_n6,) = point
             cth = math.cos(theta)
             _check_pitch_point("H_inertial", cth)
-            t0 = math.sin(theta)
-            t1 = math.cos(psi)
-            t2 = math.sin(psi)
-            p_b1 = -p_n3*t0 + cth*p_n1*t1 + cth*p_n2*t2
-            t3 = math.sin(phi)
-            t4 = cth*p_n3
-            t5 = math.cos(phi)
-            t6 = t1*t5
-            t7 = t2*t3
-            t8 = t1*t3
-            p_b2 = p_n1*(t0*t8 - t2*t5) + p_n2*(t6 + t0*t7) + t3*t4
-            p_b3 = p_n1*(t7 + t0*t6) + p_n2*(-t8 + t0*t2*t5) + t4*t5
-            t9 = 1.0/cth
-            t10 = p_n6*t9
-            t11 = p_n4*t0*t9
-            p_b5 = p_n5*t5 + t10*t3 + t11*t3
-            p_b6 = t10*t5 + t11*t5 - p_n5*t3
+            (p_b1, p_b2, p_b3, p_b4, p_b5, p_b6,), (u, v, w, p_, q, r,) = _dw_block_point([phi, theta, psi], [p_n1, p_n2, p_n3, p_n4, p_n5, p_n6])
             values = [
-                0.008039347783792996*p_b3*p_b3 + 0.06398288329905984*p_b6*p_b6 + 0.5*p_b1*(-0.002491772053764271*p_b5 + 0.03057001063210009*p_b1) + 0.5*p_b2*(0.016741181407049766*p_b2 + 0.06458003878966445*p_n4) + 0.5*p_b5*(-0.002491772053764271*p_b1 + 0.1279602611223428*p_b5) + 0.5*p_n4*(0.06458003878966445*p_b2 + 6.295351782085344*p_n4) - 6.2664*cth*t5,
+                0.5*p_*p_b4 + 0.5*p_b1*u + 0.5*p_b2*v + 0.5*p_b3*w + 0.5*p_b5*q + 0.5*p_b6*r - 6.2664*cth*math.cos(phi),
             ]
         except (ArithmeticError, ValueError):
             pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
@@ -3754,25 +3814,9 @@ def H_inertial(eta, p):
     p_n6 = p[:, 5]
     cth = np.cos(theta)
     _check_pitch("H_inertial", cth)
-    t0 = np.sin(theta)
-    t1 = np.cos(psi)
-    t2 = np.sin(psi)
-    p_b1 = -p_n3*t0 + cth*p_n1*t1 + cth*p_n2*t2
-    t3 = np.sin(phi)
-    t4 = cth*p_n3
-    t5 = np.cos(phi)
-    t6 = t1*t5
-    t7 = t2*t3
-    t8 = t1*t3
-    p_b2 = p_n1*(t0*t8 - t2*t5) + p_n2*(t6 + t0*t7) + t3*t4
-    p_b3 = p_n1*(t7 + t0*t6) + p_n2*(-t8 + t0*t2*t5) + t4*t5
-    t9 = 1.0/cth
-    t10 = p_n6*t9
-    t11 = p_n4*t0*t9
-    p_b5 = p_n5*t5 + t10*t3 + t11*t3
-    p_b6 = t10*t5 + t11*t5 - p_n5*t3
+    (p_b1, p_b2, p_b3, p_b4, p_b5, p_b6,), (u, v, w, p_, q, r,) = _dw_block([phi, theta, psi], [p_n1, p_n2, p_n3, p_n4, p_n5, p_n6])
     out = np.zeros((n))
-    out[:] = 0.008039347783792996*p_b3*p_b3 + 0.06398288329905984*p_b6*p_b6 + 0.5*p_b1*(-0.002491772053764271*p_b5 + 0.03057001063210009*p_b1) + 0.5*p_b2*(0.016741181407049766*p_b2 + 0.06458003878966445*p_n4) + 0.5*p_b5*(-0.002491772053764271*p_b1 + 0.1279602611223428*p_b5) + 0.5*p_n4*(0.06458003878966445*p_b2 + 6.295351782085344*p_n4) - 6.2664*cth*t5
+    out[:] = 0.5*p_*p_b4 + 0.5*p_b1*u + 0.5*p_b2*v + 0.5*p_b3*w + 0.5*p_b5*q + 0.5*p_b6*r - 6.2664*cth*np.cos(phi)
     _check_result("H_inertial", out)
     return out if batched else out[0]
 
@@ -3790,7 +3834,7 @@ def f_body(eta, p_b, tau):
     Returns:
         array of shape (12,) (batch axis first for a batch); eta_dot in {n} (m/s, rad/s), p_b_dot in {b} (N, N m).
 
-    Cost after CSE: 51 add/sub, 77 mul, 1 div, 11 calls.
+    Cost after CSE: 844 add/sub, 316 mul, 1 div, 11 calls.
     """
     point = _point(
         [(eta, 6), (p_b, 6), (tau, 6)],
@@ -3801,39 +3845,34 @@ def f_body(eta, p_b, tau):
             (_, _, _, phi, theta, psi, p_b1, p_b2, p_b3, p_b4, p_b5, p_b6, tau1, tau2, tau3, tau4, tau5, tau6,) = point
             cth = math.cos(theta)
             _check_pitch_point("f_body", cth)
-            t0 = -0.002491772053764271*p_b5 + 0.03057001063210009*p_b1
-            t1 = 0.016741181407049766*p_b2 + 0.06458003878966445*p_b4
-            t2 = 0.016078695567585993*p_b3
-            t3 = 0.06458003878966445*p_b2 + 6.295351782085344*p_b4
-            t4 = -0.002491772053764271*p_b1 + 0.1279602611223428*p_b5
-            t5 = 0.12796576659811967*p_b6
-            t6 = math.cos(psi)
-            t7 = cth*t0
-            t8 = math.sin(phi)
-            t9 = math.sin(psi)
-            t10 = t8*t9
-            t11 = math.sin(theta)
-            t12 = math.cos(phi)
-            t13 = t12*t6
-            t14 = t6*t8
-            t15 = cth*t8
-            t16 = 1.0/cth
-            t17 = t16*t4*t8
-            t18 = t12*t16*t5
-            t19 = 6.2664*t11
+            (_, _, _, _, _, _,), (u, v, w, p, q, r,) = _dw_block_point(None, [p_b1, p_b2, p_b3, p_b4, p_b5, p_b6])
+            t0 = math.cos(psi)
+            t1 = cth*u
+            t2 = math.sin(phi)
+            t3 = math.sin(psi)
+            t4 = t2*t3
+            t5 = math.sin(theta)
+            t6 = math.cos(phi)
+            t7 = t0*t6
+            t8 = t0*t2
+            t9 = cth*t2
+            t10 = 1.0/cth
+            t11 = q*t10*t2
+            t12 = r*t10*t6
+            t13 = 6.2664*t5
             values = [
-                t1*(t11*t14 - t12*t9) + t2*(t10 + t11*t13) + t6*t7,
-                t1*(t13 + t10*t11) + t2*(-t14 + t11*t12*t9) + t7*t9,
-                t1*t15 - t0*t11 + cth*t12*t2,
-                t3 + t11*t17 + t11*t18,
-                t12*t4 - t5*t8,
-                t17 + t18,
-                tau1 + p_b2*t5 - p_b3*t4 - t0*(6.22676*abs(t0) + 1.63819),
-                tau2 + p_b3*t3 - p_b1*t5 - t1*(130.851*abs(t1) + 3.10971),
-                tau3 + p_b1*t4 - p_b2*t3 - t2*(130.851*abs(t2) + 3.10971),
-                tau4 - 3.845364547644062*p_b4 - 0.03944716677373558*p_b2 - 6.2664*t15 - p_b3*t1 - p_b6*t4 + 0.016078695567585993*p_b2*p_b3 + 0.12796576659811967*p_b5*p_b6,
-                tau5 + p_b3*t0 + p_b6*t3 - p_b1*t2 - p_b4*t5 - t19*t12*t12 - t19*t8*t8 - t4*(19.3012*abs(t4) + 11.2056),
-                tau6 + p_b1*t1 + p_b4*t4 - p_b2*t0 - p_b5*t3 - t5*(19.3012*abs(t5) + 7.81459),
+                t0*t1 + v*(t5*t8 - t3*t6) + w*(t4 + t5*t7),
+                t1*t3 + v*(t7 + t4*t5) + w*(-t8 + t3*t5*t6),
+                t9*v - t5*u + cth*t6*w,
+                p + t11*t5 + t12*t5,
+                q*t6 - r*t2,
+                t11 + t12,
+                tau1 + p_b2*r - p_b3*q - u*(6.22676*abs(u) + 1.63819),
+                tau2 + p*p_b3 - p_b1*r - v*(130.851*abs(v) + 3.10971),
+                tau3 + p_b1*q - p*p_b2 - w*(130.851*abs(w) + 3.10971),
+                tau4 - 0.610826*p - 6.2664*t9 + p_b2*w + p_b5*r - p_b3*v - p_b6*q,
+                tau5 + p*p_b6 + p_b3*u - p_b1*w - p_b4*r - q*(19.3012*abs(q) + 11.2056) - t13*t2*t2 - t13*t6*t6,
+                tau6 + p_b1*v + p_b4*q - p*p_b5 - p_b2*u - r*(19.3012*abs(r) + 7.81459),
             ]
         except (ArithmeticError, ValueError):
             pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
@@ -3863,39 +3902,34 @@ def f_body(eta, p_b, tau):
     tau6 = tau[:, 5]
     cth = np.cos(theta)
     _check_pitch("f_body", cth)
-    t0 = -0.002491772053764271*p_b5 + 0.03057001063210009*p_b1
-    t1 = 0.016741181407049766*p_b2 + 0.06458003878966445*p_b4
-    t2 = 0.016078695567585993*p_b3
-    t3 = 0.06458003878966445*p_b2 + 6.295351782085344*p_b4
-    t4 = -0.002491772053764271*p_b1 + 0.1279602611223428*p_b5
-    t5 = 0.12796576659811967*p_b6
-    t6 = np.cos(psi)
-    t7 = cth*t0
-    t8 = np.sin(phi)
-    t9 = np.sin(psi)
-    t10 = t8*t9
-    t11 = np.sin(theta)
-    t12 = np.cos(phi)
-    t13 = t12*t6
-    t14 = t6*t8
-    t15 = cth*t8
-    t16 = 1.0/cth
-    t17 = t16*t4*t8
-    t18 = t12*t16*t5
-    t19 = 6.2664*t11
+    (_, _, _, _, _, _,), (u, v, w, p, q, r,) = _dw_block(None, [p_b1, p_b2, p_b3, p_b4, p_b5, p_b6])
+    t0 = np.cos(psi)
+    t1 = cth*u
+    t2 = np.sin(phi)
+    t3 = np.sin(psi)
+    t4 = t2*t3
+    t5 = np.sin(theta)
+    t6 = np.cos(phi)
+    t7 = t0*t6
+    t8 = t0*t2
+    t9 = cth*t2
+    t10 = 1.0/cth
+    t11 = q*t10*t2
+    t12 = r*t10*t6
+    t13 = 6.2664*t5
     out = np.zeros((n, 12))
-    out[:, 0] = t1*(t11*t14 - t12*t9) + t2*(t10 + t11*t13) + t6*t7
-    out[:, 1] = t1*(t13 + t10*t11) + t2*(-t14 + t11*t12*t9) + t7*t9
-    out[:, 2] = t1*t15 - t0*t11 + cth*t12*t2
-    out[:, 3] = t3 + t11*t17 + t11*t18
-    out[:, 4] = t12*t4 - t5*t8
-    out[:, 5] = t17 + t18
-    out[:, 6] = tau1 + p_b2*t5 - p_b3*t4 - t0*(6.22676*np.abs(t0) + 1.63819)
-    out[:, 7] = tau2 + p_b3*t3 - p_b1*t5 - t1*(130.851*np.abs(t1) + 3.10971)
-    out[:, 8] = tau3 + p_b1*t4 - p_b2*t3 - t2*(130.851*np.abs(t2) + 3.10971)
-    out[:, 9] = tau4 - 3.845364547644062*p_b4 - 0.03944716677373558*p_b2 - 6.2664*t15 - p_b3*t1 - p_b6*t4 + 0.016078695567585993*p_b2*p_b3 + 0.12796576659811967*p_b5*p_b6
-    out[:, 10] = tau5 + p_b3*t0 + p_b6*t3 - p_b1*t2 - p_b4*t5 - t19*t12*t12 - t19*t8*t8 - t4*(19.3012*np.abs(t4) + 11.2056)
-    out[:, 11] = tau6 + p_b1*t1 + p_b4*t4 - p_b2*t0 - p_b5*t3 - t5*(19.3012*np.abs(t5) + 7.81459)
+    out[:, 0] = t0*t1 + v*(t5*t8 - t3*t6) + w*(t4 + t5*t7)
+    out[:, 1] = t1*t3 + v*(t7 + t4*t5) + w*(-t8 + t3*t5*t6)
+    out[:, 2] = t9*v - t5*u + cth*t6*w
+    out[:, 3] = p + t11*t5 + t12*t5
+    out[:, 4] = q*t6 - r*t2
+    out[:, 5] = t11 + t12
+    out[:, 6] = tau1 + p_b2*r - p_b3*q - u*(6.22676*np.abs(u) + 1.63819)
+    out[:, 7] = tau2 + p*p_b3 - p_b1*r - v*(130.851*np.abs(v) + 3.10971)
+    out[:, 8] = tau3 + p_b1*q - p*p_b2 - w*(130.851*np.abs(w) + 3.10971)
+    out[:, 9] = tau4 - 0.610826*p - 6.2664*t9 + p_b2*w + p_b5*r - p_b3*v - p_b6*q
+    out[:, 10] = tau5 + p*p_b6 + p_b3*u - p_b1*w - p_b4*r - q*(19.3012*np.abs(q) + 11.2056) - t13*t2*t2 - t13*t6*t6
+    out[:, 11] = tau6 + p_b1*v + p_b4*q - p*p_b5 - p_b2*u - r*(19.3012*np.abs(r) + 7.81459)
     _check_result("f_body", out)
     return out if batched else out[0]
 
@@ -3913,7 +3947,7 @@ def f_inertial(eta, p, tau):
     Returns:
         array of shape (12,) (batch axis first for a batch); eta_dot and p_dot in {n} coordinates.
 
-    Cost after CSE: 214 add/sub, 333 mul, 2 div, 11 calls.
+    Cost after CSE: 3197 add/sub, 1318 mul, 4 div, 20 calls.
     """
     point = _point(
         [(eta, 6), (p, 6), (tau, 6)],
@@ -3924,129 +3958,126 @@ def f_inertial(eta, p, tau):
             (_, _, _, phi, theta, psi, p_n1, p_n2, p_n3, p_n4, p_n5, p_n6, tau1, tau2, tau3, tau4, tau5, tau6,) = point
             cth = math.cos(theta)
             _check_pitch_point("f_inertial", cth)
-            t0 = math.sin(theta)
-            t1 = p_n3*t0
-            t2 = math.cos(psi)
-            t3 = cth*t2
-            t4 = math.sin(psi)
-            t5 = cth*t4
-            t6 = -t1 + p_n1*t3 + p_n2*t5
-            t7 = math.sin(phi)
-            t8 = cth*p_n3
-            t9 = t7*t8
-            t10 = math.cos(phi)
-            t11 = t10*t2
-            t12 = t4*t7
-            t13 = t11 + t0*t12
-            t14 = t10*t4
-            t15 = t2*t7
-            t16 = -t14 + t0*t15
-            t17 = t9 + p_n1*t16 + p_n2*t13
-            t18 = t12 + t0*t11
-            t19 = t15 - t0*t10*t4
-            t20 = -t19
-            t21 = p_n1*t18 + p_n2*t20 + t10*t8
-            t22 = 1.0/cth
-            t23 = p_n6*t22
-            t24 = t22*t7
-            t25 = p_n5*t10 + t23*t7 + p_n4*t0*t24
-            t26 = t0*t10
-            t27 = t10*t23 - p_n5*t7 + p_n4*t22*t26
-            u = -0.002491772053764271*t25 + 0.03057001063210009*t6
-            v = 0.016741181407049766*t17 + 0.06458003878966445*p_n4
-            w = 0.016078695567585993*t21
-            p_ = 0.06458003878966445*t17 + 6.295351782085344*p_n4
-            q = -0.002491772053764271*t6 + 0.1279602611223428*t25
-            r = 0.12796576659811967*t27
-            x_dot = t16*v + t18*w + t3*u
-            y_dot = t13*v + t20*w + t5*u
-            t28 = cth*t7
-            t29 = cth*t10
-            z_dot = t28*v + t29*w - t0*u
-            t30 = q*t24
-            t31 = r*t10
-            t32 = t22*t31
-            phi_dot = p_ + t0*t30 + t0*t32
-            t33 = r*t7
-            theta_dot = -t33 + q*t10
-            psi_dot = t30 + t32
-            t34 = 6.22676*abs(u) + 1.63819
-            t35 = cth*cth
-            t36 = t34*t35
-            t37 = 130.851*abs(w) + 3.10971
-            t38 = 130.851*abs(v) + 3.10971
-            t39 = t0*t34
-            t40 = t18*t37
-            t41 = t16*t38
-            t42 = t28*t41 + t29*t40 - t3*t39
-            t43 = t13*t41 + t20*t40 + t2*t36*t4
-            t44 = 62.1941*w
-            t45 = t16*t44
-            t46 = -62.1941*v + 0.63801*p_
-            t47 = -t46
-            t48 = t45 - t18*t47
-            t49 = -t16
-            t50 = t17*t18 + t21*t49
-            t51 = 0.63801*q + 32.763802*u
-            t52 = t16*t51 + t3*t46
-            t53 = -t51
-            t54 = t18*t53 + t3*t44
-            t55 = t0*t6
-            t56 = cth*t21
-            t57 = cth*t17
-            t58 = t11*t56 + t15*t57 - t2*t55
-            t59 = cth*t6
-            t60 = t4*t59
-            t61 = t19*t21
-            t62 = -t13
-            t63 = t17*t62
-            t64 = -t39*t5 + t13*t28*t38 + t20*t29*t37
-            t65 = t13*t44
-            t66 = t65 - t20*t47
-            t67 = t17*t20 + t21*t62
-            t68 = t13*t51 + t46*t5
-            t69 = t20*t53 + t44*t5
-            t70 = t12*t57 + t14*t56 - t4*t55
-            t71 = t16*t17 + t18*t21 + t2*t59
-            t72 = t0*t0
-            t73 = t7*t7
-            t74 = t10*t10
-            t75 = t29*t53 - t0*t44
-            t76 = t28*t44
-            t77 = t76 - cth*t10*t47
-            t78 = -t77
-            t79 = t28*t51 - t0*t46
-            t80 = t28*t75 + t29*t79 - t0*t78
-            t81 = t17*t29 - t21*t28
-            t82 = t0*t7
-            t83 = t59 + t17*t82 + t21*t26
-            t84 = 7.81459*t31
-            t85 = 0.63801*u + 7.8273502*q
-            t86 = -t85
-            t87 = t25*t7
-            t88 = t10*t27
-            t89 = 7.81459*cth*t33
-            t90 = 0.610826*t0
-            t91 = t25*t29 - t27*t28
-            t92 = cth*p_n1
-            t93 = cth*p_n2
-            t94 = 1.0/t35
-            t95 = p_n6*t94
-            t96 = p_n4*(t72*t94 + 1.0)
-            t97 = -0.63801*v + 0.1653923*p_
-            t98 = -t97
-            t99 = 19.3012*abs(q) + 11.2056
-            t100 = t10*t99 - t7*t98
-            t101 = 19.3012*abs(r) + 7.81459
-            t102 = t10*t97 - t101*t7
-            t103 = t84 + t7*t85
-            t104 = cth*p_n4 + t0*t87 + t0*t88
-            t105 = -t10*t44 - t47*t7
-            t106 = t10*t51
-            t107 = t53*t7
-            t108 = t89 + t90 - cth*t10*t85
-            t109 = t28*t99 + t29*t98 - 7.81459*r*t0
-            t110 = t101*t29 + t28*t97 - t0*t86
+            (_, _, _, _, _, _,), (u, v, w, p_, q, r,) = _dw_block_point([phi, theta, psi], [p_n1, p_n2, p_n3, p_n4, p_n5, p_n6])
+            t0 = math.cos(psi)
+            t1 = cth*u
+            t2 = math.sin(phi)
+            t3 = math.sin(psi)
+            t4 = t2*t3
+            t5 = math.sin(theta)
+            t6 = math.cos(phi)
+            t7 = t0*t6
+            t8 = t4 + t5*t7
+            t9 = t3*t6
+            t10 = t0*t2
+            t11 = -t9 + t10*t5
+            x_dot = t0*t1 + t11*v + t8*w
+            t12 = t7 + t4*t5
+            t13 = t10 - t3*t5*t6
+            t14 = -t13
+            y_dot = t1*t3 + t12*v + t14*w
+            t15 = cth*t2
+            t16 = cth*t6
+            z_dot = t15*v + t16*w - t5*u
+            t17 = 1.0/cth
+            t18 = t17*t2
+            t19 = q*t18
+            t20 = t17*t6
+            t21 = r*t20
+            phi_dot = p_ + t19*t5 + t21*t5
+            t22 = r*t2
+            theta_dot = -t22 + q*t6
+            psi_dot = t19 + t21
+            t23 = 6.22676*abs(u) + 1.63819
+            t24 = cth*cth
+            t25 = t23*t24
+            t26 = 130.851*abs(w) + 3.10971
+            t27 = 130.851*abs(v) + 3.10971
+            t28 = cth*t0
+            t29 = t23*t5
+            t30 = t26*t8
+            t31 = t11*t27
+            t32 = t15*t31 + t16*t30 - t28*t29
+            t33 = t12*t31 + t14*t30 + t0*t25*t3
+            t34 = 62.1941*w
+            t35 = t11*t34
+            t36 = -62.1941*v + 0.63801*p_
+            t37 = -t36
+            t38 = t35 - t37*t8
+            t39 = -t11
+            t40 = cth*p_n3
+            t41 = p_n1*t8 + p_n2*t14 + t40*t6
+            t42 = t2*t40
+            t43 = t42 + p_n1*t11 + p_n2*t12
+            t44 = t39*t41 + t43*t8
+            t45 = 0.63801*q + 32.763802*u
+            t46 = t11*t45 + t28*t36
+            t47 = -t45
+            t48 = t28*t34 + t47*t8
+            t49 = p_n3*t5
+            t50 = cth*t3
+            t51 = -t49 + p_n1*t28 + p_n2*t50
+            t52 = t5*t51
+            t53 = cth*t41
+            t54 = cth*t43
+            t55 = t10*t54 + t53*t7 - t0*t52
+            t56 = cth*t51
+            t57 = t3*t56
+            t58 = t13*t41
+            t59 = -t12
+            t60 = t43*t59
+            t61 = -t29*t50 + t12*t15*t27 + t14*t16*t26
+            t62 = t12*t34
+            t63 = t62 - t14*t37
+            t64 = t14*t43 + t41*t59
+            t65 = t12*t45 + t36*t50
+            t66 = t14*t47 + t34*t50
+            t67 = t4*t54 + t53*t9 - t3*t52
+            t68 = t0*t56 + t11*t43 + t41*t8
+            t69 = t5*t5
+            t70 = t2*t2
+            t71 = t6*t6
+            t72 = t16*t47 - t34*t5
+            t73 = t15*t34
+            t74 = t73 - cth*t37*t6
+            t75 = -t74
+            t76 = t15*t45 - t36*t5
+            t77 = t15*t72 + t16*t76 - t5*t75
+            t78 = t16*t43 - t15*t41
+            t79 = t5*t6
+            t80 = t2*t5
+            t81 = t56 + t41*t79 + t43*t80
+            t82 = p_n4*t5
+            t83 = p_n6*t20 + t20*t82 - p_n5*t2
+            t84 = p_n5*t6 + p_n6*t18 + t18*t82
+            t85 = 7.81459*r
+            t86 = t6*t85
+            t87 = 0.63801*u + 7.8273502*q
+            t88 = -t87
+            t89 = t2*t84
+            t90 = t6*t83
+            t91 = 7.81459*cth*t22
+            t92 = 0.610826*t5
+            t93 = t16*t84 - t15*t83
+            t94 = cth*p_n1
+            t95 = cth*p_n2
+            t96 = 1.0/t24
+            t97 = p_n6*t96
+            t98 = p_n4*(t69*t96 + 1.0)
+            t99 = -0.63801*v + 0.1653923*p_
+            t100 = -t99
+            t101 = 19.3012*abs(q) + 11.2056
+            t102 = t101*t6 - t100*t2
+            t103 = 19.3012*abs(r) + 7.81459
+            t104 = t6*t99 - t103*t2
+            t105 = t86 + t2*t87
+            t106 = cth*p_n4 + t5*t89 + t5*t90
+            t107 = -t2*t37 - t34*t6
+            t108 = t45*t6
+            t109 = t2*t47
+            t110 = t91 + t92 - cth*t6*t87
+            t111 = t100*t16 + t101*t15 - t5*t85
+            t112 = t103*t16 + t15*t99 - t5*t88
             values = [
                 x_dot,
                 y_dot,
@@ -4054,12 +4085,12 @@ def f_inertial(eta, p, tau):
                 phi_dot,
                 theta_dot,
                 psi_dot,
-                t16*tau2 + t18*tau3 - phi_dot*(-t48 - t50) - psi_dot*(t60 - t61 - t63 + t0*t48 + t28*t54 + t29*t52) - t42*z_dot - t43*y_dot - theta_dot*(-t58 + t10*t54 - t52*t7) - x_dot*(t36*t2*t2 + t37*t18*t18 + t38*t16*t16) + cth*t2*tau1,
-                t13*tau2 + t20*tau3 - phi_dot*(-t66 - t67) - psi_dot*(-t71 + t0*t66 + cth*t10*t68 + cth*t69*t7) - t43*x_dot - t64*z_dot - theta_dot*(-t70 + t10*t69 - t68*t7) - y_dot*(t36*t4*t4 + t37*t20*t20 + t38*t13*t13) + cth*t4*tau1,
-                -phi_dot*(-t77 - t81) - psi_dot*t80 - t0*tau1 - t42*x_dot - t64*y_dot - theta_dot*(t83 + t10*t75 - t7*t79) - z_dot*(t34*t72 + t35*t37*t74 + t35*t38*t73) + cth*t10*tau3 + cth*t7*tau2,
-                tau4 - 0.610826*phi_dot - 6.2664*t28 + r*t25 - psi_dot*(t89 + t91 - t90 + t29*t86) - q*t27 - t21*v - theta_dot*(t84 - t87 - t88 - t7*t86) - w*(-t9 + p_n1*t49 + p_n2*t62) - x_dot*(t45 + t50 + t18*t46) - y_dot*(t65 + t67 + t20*t46) - z_dot*(t76 + t81 + t29*t46),
-                -6.2664*t26 + t10*tau5 - phi_dot*(t87 + t88 - t103) - psi_dot*(-t104 + t0*t103 + cth*t10*t102 + cth*t100*t7) - q*(t7*t96 + t82*t95) - r*(t10*t96 + t26*t95) - t7*tau6 - theta_dot*(t10*t100 - t102*t7) - u*(-t8 - p_n1*t0*t2 - p_n2*t0*t4) - v*(t12*t93 + t15*t92 - t1*t7) - w*(t11*t92 + t14*t93 - t1*t10) - x_dot*(t58 + t105*t3 + t106*t18 - t107*t16) - y_dot*(t70 + t105*t5 + t106*t20 - t107*t13) - z_dot*(-t83 - t0*t105 + cth*t51*t74 - cth*t53*t73),
-                -phi_dot*(-t108 - t91) - psi_dot*(t0*t108 + t109*t28 + t110*t29) - t0*tau4 - t80*z_dot - theta_dot*(t104 + t10*t109 - t110*t7) - u*(-p_n1*t5 + cth*p_n2*t2) - v*(p_n1*t62 + p_n2*t16) - w*(p_n1*t19 + p_n2*t18) - x_dot*(t61 + t63 - t60 + t16*t75 + t18*t79 + t3*t78) - y_dot*(t71 + t13*t75 + t20*t79 + t5*t78) + cth*t10*tau6 + cth*t7*tau5,
+                t11*tau2 + t8*tau3 - phi_dot*(-t38 - t44) - psi_dot*(t57 - t58 - t60 + t15*t48 + t16*t46 + t38*t5) - t32*z_dot - t33*y_dot - theta_dot*(-t55 + t48*t6 - t2*t46) - x_dot*(t25*t0*t0 + t26*t8*t8 + t27*t11*t11) + cth*t0*tau1,
+                t12*tau2 + t14*tau3 - phi_dot*(-t63 - t64) - psi_dot*(-t68 + t5*t63 + cth*t2*t66 + cth*t6*t65) - t33*x_dot - t61*z_dot - theta_dot*(-t67 + t6*t66 - t2*t65) - y_dot*(t25*t3*t3 + t26*t14*t14 + t27*t12*t12) + cth*t3*tau1,
+                -phi_dot*(-t74 - t78) - psi_dot*t77 - t32*x_dot - t5*tau1 - t61*y_dot - theta_dot*(t81 + t6*t72 - t2*t76) - z_dot*(t23*t69 + t24*t26*t71 + t24*t27*t70) + cth*t2*tau2 + cth*t6*tau3,
+                tau4 - 0.610826*phi_dot - 6.2664*t15 + r*t84 - psi_dot*(t91 + t93 - t92 + t16*t88) - q*t83 - t41*v - theta_dot*(t86 - t89 - t90 - t2*t88) - w*(-t42 + p_n1*t39 + p_n2*t59) - x_dot*(t35 + t44 + t36*t8) - y_dot*(t62 + t64 + t14*t36) - z_dot*(t73 + t78 + t16*t36),
+                -6.2664*t79 + t6*tau5 - phi_dot*(t89 + t90 - t105) - psi_dot*(-t106 + t105*t5 + cth*t102*t2 + cth*t104*t6) - q*(t2*t98 + t80*t97) - r*(t6*t98 + t79*t97) - t2*tau6 - theta_dot*(t102*t6 - t104*t2) - u*(-t40 - p_n1*t0*t5 - p_n2*t3*t5) - v*(t10*t94 + t4*t95 - t2*t49) - w*(t7*t94 + t9*t95 - t49*t6) - x_dot*(t55 + t107*t28 + t108*t8 - t109*t11) - y_dot*(t67 + t107*t50 + t108*t14 - t109*t12) - z_dot*(-t81 - t107*t5 + cth*t45*t71 - cth*t47*t70),
+                -phi_dot*(-t110 - t93) - psi_dot*(t110*t5 + t111*t15 + t112*t16) - t5*tau4 - t77*z_dot - theta_dot*(t106 + t111*t6 - t112*t2) - u*(-p_n1*t50 + cth*p_n2*t0) - v*(p_n1*t59 + p_n2*t11) - w*(p_n1*t13 + p_n2*t8) - x_dot*(t58 + t60 - t57 + t11*t72 + t28*t75 + t76*t8) - y_dot*(t68 + t12*t72 + t14*t76 + t50*t75) + cth*t2*tau5 + cth*t6*tau6,
             ]
         except (ArithmeticError, ValueError):
             pass  # math raises where NumPy gives inf or NaN, and so does the pitch check: the batch path decides
@@ -4089,129 +4120,126 @@ def f_inertial(eta, p, tau):
     tau6 = tau[:, 5]
     cth = np.cos(theta)
     _check_pitch("f_inertial", cth)
-    t0 = np.sin(theta)
-    t1 = p_n3*t0
-    t2 = np.cos(psi)
-    t3 = cth*t2
-    t4 = np.sin(psi)
-    t5 = cth*t4
-    t6 = -t1 + p_n1*t3 + p_n2*t5
-    t7 = np.sin(phi)
-    t8 = cth*p_n3
-    t9 = t7*t8
-    t10 = np.cos(phi)
-    t11 = t10*t2
-    t12 = t4*t7
-    t13 = t11 + t0*t12
-    t14 = t10*t4
-    t15 = t2*t7
-    t16 = -t14 + t0*t15
-    t17 = t9 + p_n1*t16 + p_n2*t13
-    t18 = t12 + t0*t11
-    t19 = t15 - t0*t10*t4
-    t20 = -t19
-    t21 = p_n1*t18 + p_n2*t20 + t10*t8
-    t22 = 1.0/cth
-    t23 = p_n6*t22
-    t24 = t22*t7
-    t25 = p_n5*t10 + t23*t7 + p_n4*t0*t24
-    t26 = t0*t10
-    t27 = t10*t23 - p_n5*t7 + p_n4*t22*t26
-    u = -0.002491772053764271*t25 + 0.03057001063210009*t6
-    v = 0.016741181407049766*t17 + 0.06458003878966445*p_n4
-    w = 0.016078695567585993*t21
-    p_ = 0.06458003878966445*t17 + 6.295351782085344*p_n4
-    q = -0.002491772053764271*t6 + 0.1279602611223428*t25
-    r = 0.12796576659811967*t27
-    x_dot = t16*v + t18*w + t3*u
-    y_dot = t13*v + t20*w + t5*u
-    t28 = cth*t7
-    t29 = cth*t10
-    z_dot = t28*v + t29*w - t0*u
-    t30 = q*t24
-    t31 = r*t10
-    t32 = t22*t31
-    phi_dot = p_ + t0*t30 + t0*t32
-    t33 = r*t7
-    theta_dot = -t33 + q*t10
-    psi_dot = t30 + t32
-    t34 = 6.22676*np.abs(u) + 1.63819
-    t35 = cth*cth
-    t36 = t34*t35
-    t37 = 130.851*np.abs(w) + 3.10971
-    t38 = 130.851*np.abs(v) + 3.10971
-    t39 = t0*t34
-    t40 = t18*t37
-    t41 = t16*t38
-    t42 = t28*t41 + t29*t40 - t3*t39
-    t43 = t13*t41 + t20*t40 + t2*t36*t4
-    t44 = 62.1941*w
-    t45 = t16*t44
-    t46 = -62.1941*v + 0.63801*p_
-    t47 = -t46
-    t48 = t45 - t18*t47
-    t49 = -t16
-    t50 = t17*t18 + t21*t49
-    t51 = 0.63801*q + 32.763802*u
-    t52 = t16*t51 + t3*t46
-    t53 = -t51
-    t54 = t18*t53 + t3*t44
-    t55 = t0*t6
-    t56 = cth*t21
-    t57 = cth*t17
-    t58 = t11*t56 + t15*t57 - t2*t55
-    t59 = cth*t6
-    t60 = t4*t59
-    t61 = t19*t21
-    t62 = -t13
-    t63 = t17*t62
-    t64 = -t39*t5 + t13*t28*t38 + t20*t29*t37
-    t65 = t13*t44
-    t66 = t65 - t20*t47
-    t67 = t17*t20 + t21*t62
-    t68 = t13*t51 + t46*t5
-    t69 = t20*t53 + t44*t5
-    t70 = t12*t57 + t14*t56 - t4*t55
-    t71 = t16*t17 + t18*t21 + t2*t59
-    t72 = t0*t0
-    t73 = t7*t7
-    t74 = t10*t10
-    t75 = t29*t53 - t0*t44
-    t76 = t28*t44
-    t77 = t76 - cth*t10*t47
-    t78 = -t77
-    t79 = t28*t51 - t0*t46
-    t80 = t28*t75 + t29*t79 - t0*t78
-    t81 = t17*t29 - t21*t28
-    t82 = t0*t7
-    t83 = t59 + t17*t82 + t21*t26
-    t84 = 7.81459*t31
-    t85 = 0.63801*u + 7.8273502*q
-    t86 = -t85
-    t87 = t25*t7
-    t88 = t10*t27
-    t89 = 7.81459*cth*t33
-    t90 = 0.610826*t0
-    t91 = t25*t29 - t27*t28
-    t92 = cth*p_n1
-    t93 = cth*p_n2
-    t94 = 1.0/t35
-    t95 = p_n6*t94
-    t96 = p_n4*(t72*t94 + 1.0)
-    t97 = -0.63801*v + 0.1653923*p_
-    t98 = -t97
-    t99 = 19.3012*np.abs(q) + 11.2056
-    t100 = t10*t99 - t7*t98
-    t101 = 19.3012*np.abs(r) + 7.81459
-    t102 = t10*t97 - t101*t7
-    t103 = t84 + t7*t85
-    t104 = cth*p_n4 + t0*t87 + t0*t88
-    t105 = -t10*t44 - t47*t7
-    t106 = t10*t51
-    t107 = t53*t7
-    t108 = t89 + t90 - cth*t10*t85
-    t109 = t28*t99 + t29*t98 - 7.81459*r*t0
-    t110 = t101*t29 + t28*t97 - t0*t86
+    (_, _, _, _, _, _,), (u, v, w, p_, q, r,) = _dw_block([phi, theta, psi], [p_n1, p_n2, p_n3, p_n4, p_n5, p_n6])
+    t0 = np.cos(psi)
+    t1 = cth*u
+    t2 = np.sin(phi)
+    t3 = np.sin(psi)
+    t4 = t2*t3
+    t5 = np.sin(theta)
+    t6 = np.cos(phi)
+    t7 = t0*t6
+    t8 = t4 + t5*t7
+    t9 = t3*t6
+    t10 = t0*t2
+    t11 = -t9 + t10*t5
+    x_dot = t0*t1 + t11*v + t8*w
+    t12 = t7 + t4*t5
+    t13 = t10 - t3*t5*t6
+    t14 = -t13
+    y_dot = t1*t3 + t12*v + t14*w
+    t15 = cth*t2
+    t16 = cth*t6
+    z_dot = t15*v + t16*w - t5*u
+    t17 = 1.0/cth
+    t18 = t17*t2
+    t19 = q*t18
+    t20 = t17*t6
+    t21 = r*t20
+    phi_dot = p_ + t19*t5 + t21*t5
+    t22 = r*t2
+    theta_dot = -t22 + q*t6
+    psi_dot = t19 + t21
+    t23 = 6.22676*np.abs(u) + 1.63819
+    t24 = cth*cth
+    t25 = t23*t24
+    t26 = 130.851*np.abs(w) + 3.10971
+    t27 = 130.851*np.abs(v) + 3.10971
+    t28 = cth*t0
+    t29 = t23*t5
+    t30 = t26*t8
+    t31 = t11*t27
+    t32 = t15*t31 + t16*t30 - t28*t29
+    t33 = t12*t31 + t14*t30 + t0*t25*t3
+    t34 = 62.1941*w
+    t35 = t11*t34
+    t36 = -62.1941*v + 0.63801*p_
+    t37 = -t36
+    t38 = t35 - t37*t8
+    t39 = -t11
+    t40 = cth*p_n3
+    t41 = p_n1*t8 + p_n2*t14 + t40*t6
+    t42 = t2*t40
+    t43 = t42 + p_n1*t11 + p_n2*t12
+    t44 = t39*t41 + t43*t8
+    t45 = 0.63801*q + 32.763802*u
+    t46 = t11*t45 + t28*t36
+    t47 = -t45
+    t48 = t28*t34 + t47*t8
+    t49 = p_n3*t5
+    t50 = cth*t3
+    t51 = -t49 + p_n1*t28 + p_n2*t50
+    t52 = t5*t51
+    t53 = cth*t41
+    t54 = cth*t43
+    t55 = t10*t54 + t53*t7 - t0*t52
+    t56 = cth*t51
+    t57 = t3*t56
+    t58 = t13*t41
+    t59 = -t12
+    t60 = t43*t59
+    t61 = -t29*t50 + t12*t15*t27 + t14*t16*t26
+    t62 = t12*t34
+    t63 = t62 - t14*t37
+    t64 = t14*t43 + t41*t59
+    t65 = t12*t45 + t36*t50
+    t66 = t14*t47 + t34*t50
+    t67 = t4*t54 + t53*t9 - t3*t52
+    t68 = t0*t56 + t11*t43 + t41*t8
+    t69 = t5*t5
+    t70 = t2*t2
+    t71 = t6*t6
+    t72 = t16*t47 - t34*t5
+    t73 = t15*t34
+    t74 = t73 - cth*t37*t6
+    t75 = -t74
+    t76 = t15*t45 - t36*t5
+    t77 = t15*t72 + t16*t76 - t5*t75
+    t78 = t16*t43 - t15*t41
+    t79 = t5*t6
+    t80 = t2*t5
+    t81 = t56 + t41*t79 + t43*t80
+    t82 = p_n4*t5
+    t83 = p_n6*t20 + t20*t82 - p_n5*t2
+    t84 = p_n5*t6 + p_n6*t18 + t18*t82
+    t85 = 7.81459*r
+    t86 = t6*t85
+    t87 = 0.63801*u + 7.8273502*q
+    t88 = -t87
+    t89 = t2*t84
+    t90 = t6*t83
+    t91 = 7.81459*cth*t22
+    t92 = 0.610826*t5
+    t93 = t16*t84 - t15*t83
+    t94 = cth*p_n1
+    t95 = cth*p_n2
+    t96 = 1.0/t24
+    t97 = p_n6*t96
+    t98 = p_n4*(t69*t96 + 1.0)
+    t99 = -0.63801*v + 0.1653923*p_
+    t100 = -t99
+    t101 = 19.3012*np.abs(q) + 11.2056
+    t102 = t101*t6 - t100*t2
+    t103 = 19.3012*np.abs(r) + 7.81459
+    t104 = t6*t99 - t103*t2
+    t105 = t86 + t2*t87
+    t106 = cth*p_n4 + t5*t89 + t5*t90
+    t107 = -t2*t37 - t34*t6
+    t108 = t45*t6
+    t109 = t2*t47
+    t110 = t91 + t92 - cth*t6*t87
+    t111 = t100*t16 + t101*t15 - t5*t85
+    t112 = t103*t16 + t15*t99 - t5*t88
     out = np.zeros((n, 12))
     out[:, 0] = x_dot
     out[:, 1] = y_dot
@@ -4219,12 +4247,12 @@ def f_inertial(eta, p, tau):
     out[:, 3] = phi_dot
     out[:, 4] = theta_dot
     out[:, 5] = psi_dot
-    out[:, 6] = t16*tau2 + t18*tau3 - phi_dot*(-t48 - t50) - psi_dot*(t60 - t61 - t63 + t0*t48 + t28*t54 + t29*t52) - t42*z_dot - t43*y_dot - theta_dot*(-t58 + t10*t54 - t52*t7) - x_dot*(t36*t2*t2 + t37*t18*t18 + t38*t16*t16) + cth*t2*tau1
-    out[:, 7] = t13*tau2 + t20*tau3 - phi_dot*(-t66 - t67) - psi_dot*(-t71 + t0*t66 + cth*t10*t68 + cth*t69*t7) - t43*x_dot - t64*z_dot - theta_dot*(-t70 + t10*t69 - t68*t7) - y_dot*(t36*t4*t4 + t37*t20*t20 + t38*t13*t13) + cth*t4*tau1
-    out[:, 8] = -phi_dot*(-t77 - t81) - psi_dot*t80 - t0*tau1 - t42*x_dot - t64*y_dot - theta_dot*(t83 + t10*t75 - t7*t79) - z_dot*(t34*t72 + t35*t37*t74 + t35*t38*t73) + cth*t10*tau3 + cth*t7*tau2
-    out[:, 9] = tau4 - 0.610826*phi_dot - 6.2664*t28 + r*t25 - psi_dot*(t89 + t91 - t90 + t29*t86) - q*t27 - t21*v - theta_dot*(t84 - t87 - t88 - t7*t86) - w*(-t9 + p_n1*t49 + p_n2*t62) - x_dot*(t45 + t50 + t18*t46) - y_dot*(t65 + t67 + t20*t46) - z_dot*(t76 + t81 + t29*t46)
-    out[:, 10] = -6.2664*t26 + t10*tau5 - phi_dot*(t87 + t88 - t103) - psi_dot*(-t104 + t0*t103 + cth*t10*t102 + cth*t100*t7) - q*(t7*t96 + t82*t95) - r*(t10*t96 + t26*t95) - t7*tau6 - theta_dot*(t10*t100 - t102*t7) - u*(-t8 - p_n1*t0*t2 - p_n2*t0*t4) - v*(t12*t93 + t15*t92 - t1*t7) - w*(t11*t92 + t14*t93 - t1*t10) - x_dot*(t58 + t105*t3 + t106*t18 - t107*t16) - y_dot*(t70 + t105*t5 + t106*t20 - t107*t13) - z_dot*(-t83 - t0*t105 + cth*t51*t74 - cth*t53*t73)
-    out[:, 11] = -phi_dot*(-t108 - t91) - psi_dot*(t0*t108 + t109*t28 + t110*t29) - t0*tau4 - t80*z_dot - theta_dot*(t104 + t10*t109 - t110*t7) - u*(-p_n1*t5 + cth*p_n2*t2) - v*(p_n1*t62 + p_n2*t16) - w*(p_n1*t19 + p_n2*t18) - x_dot*(t61 + t63 - t60 + t16*t75 + t18*t79 + t3*t78) - y_dot*(t71 + t13*t75 + t20*t79 + t5*t78) + cth*t10*tau6 + cth*t7*tau5
+    out[:, 6] = t11*tau2 + t8*tau3 - phi_dot*(-t38 - t44) - psi_dot*(t57 - t58 - t60 + t15*t48 + t16*t46 + t38*t5) - t32*z_dot - t33*y_dot - theta_dot*(-t55 + t48*t6 - t2*t46) - x_dot*(t25*t0*t0 + t26*t8*t8 + t27*t11*t11) + cth*t0*tau1
+    out[:, 7] = t12*tau2 + t14*tau3 - phi_dot*(-t63 - t64) - psi_dot*(-t68 + t5*t63 + cth*t2*t66 + cth*t6*t65) - t33*x_dot - t61*z_dot - theta_dot*(-t67 + t6*t66 - t2*t65) - y_dot*(t25*t3*t3 + t26*t14*t14 + t27*t12*t12) + cth*t3*tau1
+    out[:, 8] = -phi_dot*(-t74 - t78) - psi_dot*t77 - t32*x_dot - t5*tau1 - t61*y_dot - theta_dot*(t81 + t6*t72 - t2*t76) - z_dot*(t23*t69 + t24*t26*t71 + t24*t27*t70) + cth*t2*tau2 + cth*t6*tau3
+    out[:, 9] = tau4 - 0.610826*phi_dot - 6.2664*t15 + r*t84 - psi_dot*(t91 + t93 - t92 + t16*t88) - q*t83 - t41*v - theta_dot*(t86 - t89 - t90 - t2*t88) - w*(-t42 + p_n1*t39 + p_n2*t59) - x_dot*(t35 + t44 + t36*t8) - y_dot*(t62 + t64 + t14*t36) - z_dot*(t73 + t78 + t16*t36)
+    out[:, 10] = -6.2664*t79 + t6*tau5 - phi_dot*(t89 + t90 - t105) - psi_dot*(-t106 + t105*t5 + cth*t102*t2 + cth*t104*t6) - q*(t2*t98 + t80*t97) - r*(t6*t98 + t79*t97) - t2*tau6 - theta_dot*(t102*t6 - t104*t2) - u*(-t40 - p_n1*t0*t5 - p_n2*t3*t5) - v*(t10*t94 + t4*t95 - t2*t49) - w*(t7*t94 + t9*t95 - t49*t6) - x_dot*(t55 + t107*t28 + t108*t8 - t109*t11) - y_dot*(t67 + t107*t50 + t108*t14 - t109*t12) - z_dot*(-t81 - t107*t5 + cth*t45*t71 - cth*t47*t70)
+    out[:, 11] = -phi_dot*(-t110 - t93) - psi_dot*(t110*t5 + t111*t15 + t112*t16) - t5*tau4 - t77*z_dot - theta_dot*(t106 + t111*t6 - t112*t2) - u*(-p_n1*t50 + cth*p_n2*t0) - v*(p_n1*t59 + p_n2*t11) - w*(p_n1*t13 + p_n2*t8) - x_dot*(t58 + t60 - t57 + t11*t72 + t28*t75 + t76*t8) - y_dot*(t68 + t12*t72 + t14*t76 + t50*t75) + cth*t2*tau5 + cth*t6*tau6
     _check_result("f_inertial", out)
     return out if batched else out[0]
 

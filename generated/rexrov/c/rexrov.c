@@ -10,6 +10,8 @@
 
 #include <math.h>
 #include <stddef.h>
+#include <stdint.h>
+#include <string.h>
 
 static void rexrov_zero_(double *out, size_t n)
 {
@@ -36,6 +38,128 @@ static int rexrov_finite_(const double *x, size_t n)
         }
     }
     return 1;
+}
+/*
+ * Double-word arithmetic (docs/codegen.md, "Extended precision"): a value is the unevaluated sum hi + lo
+ * of two doubles, about twice the working precision. The functions of (eta, p) and (eta, p_b) evaluate
+ * p_b = J^T p and nu = M^-1 p_b with it and round both once; the rest of each function is plain double.
+ * Products are split by masking the low bits of the significand (no multiplication, so a fused
+ * multiply-add cannot change the split, and nothing overflows in it).
+ */
+typedef struct {
+    double hi;
+    double lo;
+} rexrov_dw_t;
+
+static rexrov_dw_t rexrov_dw_(const double hi, const double lo)
+{
+    rexrov_dw_t r;
+    r.hi = hi;
+    r.lo = lo;
+    return r;
+}
+
+/* a + b exactly, as s + e (Knuth's TwoSum) */
+static rexrov_dw_t rexrov_dw_two_sum_(const double a, const double b)
+{
+    const double s = a + b;
+    const double z = s - a;
+    return rexrov_dw_(s, (a - (s - z)) + (b - z));
+}
+
+/* a + b as s + e, for |a| >= |b| or a = 0 (Dekker's FastTwoSum): the renormalisation */
+static rexrov_dw_t rexrov_dw_fast_(const double a, const double b)
+{
+    const double s = a + b;
+    return rexrov_dw_(s, b - (s - a));
+}
+
+/* a with the low 27 bits of its significand cleared: at most 26 significant bits */
+static double rexrov_dw_high_(double a)
+{
+    uint64_t bits;
+    memcpy(&bits, &a, sizeof bits);
+    bits &= UINT64_C(0xFFFFFFFFF8000000);
+    memcpy(&a, &bits, sizeof bits);
+    return a;
+}
+
+/* a b as p + e, e within 2^-104 |a b| of the exact error (Dekker's TwoProduct) */
+static rexrov_dw_t rexrov_dw_two_prod_(const double a, const double b)
+{
+    const double a1 = rexrov_dw_high_(a);
+    const double a2 = a - a1;
+    const double b1 = rexrov_dw_high_(b);
+    const double b2 = b - b1;
+    const double p = a * b;
+    return rexrov_dw_(p, (((a1 * b1 - p) + a1 * b2) + a2 * b1) + a2 * b2);
+}
+
+static rexrov_dw_t rexrov_dw_add_(const rexrov_dw_t a, const rexrov_dw_t b)
+{
+    const rexrov_dw_t s = rexrov_dw_two_sum_(a.hi, b.hi);
+    return rexrov_dw_fast_(s.hi, s.lo + (a.lo + b.lo));
+}
+
+static rexrov_dw_t rexrov_dw_mul_(const rexrov_dw_t a, const rexrov_dw_t b)
+{
+    const rexrov_dw_t p = rexrov_dw_two_prod_(a.hi, b.hi);
+    return rexrov_dw_fast_(p.hi, p.lo + (a.hi * b.lo + a.lo * b.hi));
+}
+
+/* M^-1 as hi + lo, row-major */
+static const double rexrov_DW_MINV_[36][2] = {
+    { 0.0003813809407711281, -1.9192754976404798e-20 },
+    { 1.1109435435468927e-06, -2.6629330349204194e-23 },
+    { 9.984352921151252e-06, -2.4679122771309656e-22 },
+    { -3.0824171487332555e-06, 6.871946309300569e-23 },
+    { 4.0906066139014734e-05, 1.6071504918644934e-21 },
+    { 2.9489135361595253e-06, 4.5518694009396837e-23 },
+    { 1.1109435435468927e-06, -2.6629330349204194e-23 },
+    { 0.00034230946878809743, 3.945776876026825e-21 },
+    { -2.981637029445151e-06, 1.4750796612794228e-22 },
+    { -0.00013247493644276057, 1.620362671538022e-21 },
+    { -2.7360242589095586e-07, -1.9358151170060972e-23 },
+    { -2.520015294790868e-05, 4.38547392040446e-22 },
+    { 9.984352921151252e-06, -2.4679122771309656e-22 },
+    { -2.981637029445151e-06, 1.4750796612794228e-22 },
+    { 0.00018440242867186473, 8.635613127140757e-21 },
+    { 4.670063564861676e-07, 2.0009912106814995e-23 },
+    { 4.453591920465397e-05, 1.3164226209132941e-21 },
+    { -1.9465923471345707e-06, 2.0317648483325881e-22 },
+    { -3.0824171487332555e-06, 6.871946309300569e-23 },
+    { -0.00013247493644276057, 1.620362671538022e-21 },
+    { 4.670063564861676e-07, 2.0009912106814995e-23 },
+    { 0.0009946473964776313, -7.296300416032635e-20 },
+    { 6.2726392610508295e-06, -4.2585245960756294e-23 },
+    { 2.2495665583750435e-05, -2.293505904706246e-22 },
+    { 4.0906066139014734e-05, 1.6071504918644934e-21 },
+    { -2.7360242589095586e-07, -1.9358151170060972e-23 },
+    { 4.453591920465397e-05, 1.3164226209132941e-21 },
+    { 6.2726392610508295e-06, -4.2585245960756294e-23 },
+    { 0.0006256089897342003, 3.017099531643972e-20 },
+    { -1.085732418421124e-06, -1.0490099031219456e-22 },
+    { 2.9489135361595253e-06, 4.5518694009396837e-23 },
+    { -2.520015294790868e-05, 4.38547392040446e-22 },
+    { -1.9465923471345707e-06, 2.0317648483325881e-22 },
+    { 2.2495665583750435e-05, -2.293505904706246e-22 },
+    { -1.085732418421124e-06, -1.0490099031219456e-22 },
+    { 0.0010943204023942572, -5.2840792237858776e-20 }
+};
+
+/* nu = M^-1 p_b, rounded once (a zero entry adds an exact zero) */
+static void rexrov_dw_minv_(const rexrov_dw_t pb[6], double nu[6])
+{
+    int i;
+    int j;
+    for (i = 0; i < 6; ++i) {
+        rexrov_dw_t acc = rexrov_dw_(0.0, 0.0);
+        for (j = 0; j < 6; ++j) {
+            const int k = i * 6 + j;
+            acc = rexrov_dw_add_(acc, rexrov_dw_mul_(rexrov_dw_(rexrov_DW_MINV_[k][0], rexrov_DW_MINV_[k][1]), pb[j]));
+        }
+        nu[i] = acc.hi + acc.lo;
+    }
 }
 
 int rexrov_J(const double eta[6], double out[36])
@@ -359,54 +483,57 @@ int rexrov_f_body(const double eta[6], const double p_b[6], const double tau[6],
             rexrov_zero_(out, 12u);
             return rexrov_finite_(eta, 6u) && rexrov_finite_(p_b, 6u) && rexrov_finite_(tau, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
-        const double p_b1 = p_b[0];
+        const rexrov_dw_t pb_dw[6] = { { p_b[0], 0.0 }, { p_b[1], 0.0 }, { p_b[2], 0.0 }, { p_b[3], 0.0 }, { p_b[4], 0.0 }, { p_b[5], 0.0 } };
+        double nu_dw[6];
+        rexrov_dw_minv_(pb_dw, nu_dw);
+        const double u = nu_dw[0];
+        const double v = nu_dw[1];
+        const double w = nu_dw[2];
+        const double p = nu_dw[3];
+        const double q = nu_dw[4];
+        const double r = nu_dw[5];
+        const double psi = eta[5];
+        const double t0 = cos(psi);
+        const double t1 = cth*u;
+        const double phi = eta[3];
+        const double t2 = sin(phi);
+        const double t3 = sin(psi);
+        const double t4 = t2*t3;
+        const double t5 = sin(theta);
+        const double t6 = cos(phi);
+        const double t7 = t0*t6;
+        const double t8 = t0*t2;
+        const double t9 = cth*t2;
+        const double t10 = cth*t6;
+        const double t11 = 1.0/cth;
+        const double t12 = q*t11*t2;
+        const double t13 = r*t11*t6;
+        const double t14 = 5561.478*t5;
+        double res[12];
+        res[0] = t0*t1 + v*(t5*t8 - t3*t6) + w*(t4 + t5*t7);
+        res[1] = t1*t3 + v*(t7 + t4*t5) + w*(-t8 + t3*t5*t6);
+        res[2] = t10*w + t9*v - t5*u;
+        res[3] = p + t12*t5 + t13*t5;
+        res[4] = q*t6 - r*t2;
+        res[5] = t12 + t13;
         const double p_b2 = p_b[1];
         const double p_b3 = p_b[2];
-        const double p_b4 = p_b[3];
+        const double tau1 = tau[0];
+        res[6] = tau1 + 263.51*t5 + p_b2*r - p_b3*q - u*(748.22*fabs(u) + 74.82);
+        const double p_b1 = p_b[0];
+        const double tau2 = tau[1];
+        res[7] = tau2 - 263.51*t9 + p*p_b3 - p_b1*r - v*(992.53*fabs(v) + 69.48);
+        const double tau3 = tau[2];
+        res[8] = tau3 - 263.51*t10 + p_b1*q - p*p_b2 - w*(1821.01*fabs(w) + 728.4);
         const double p_b5 = p_b[4];
         const double p_b6 = p_b[5];
-        const double t0 = -3.0824171487332555e-06*p_b4 + 9.984352921151252e-06*p_b3 + 1.1109435435468927e-06*p_b2 + 2.9489135361595253e-06*p_b6 + 4.0906066139014734e-05*p_b5 + 0.0003813809407711281*p_b1;
-        const double t1 = -2.520015294790868e-05*p_b6 - 0.00013247493644276057*p_b4 - 2.981637029445151e-06*p_b3 - 2.7360242589095586e-07*p_b5 + 1.1109435435468927e-06*p_b1 + 0.00034230946878809743*p_b2;
-        const double t2 = -2.981637029445151e-06*p_b2 - 1.9465923471345707e-06*p_b6 + 4.670063564861676e-07*p_b4 + 9.984352921151252e-06*p_b1 + 4.453591920465397e-05*p_b5 + 0.00018440242867186473*p_b3;
-        const double t3 = -0.00013247493644276057*p_b2 - 3.0824171487332555e-06*p_b1 + 4.670063564861676e-07*p_b3 + 6.2726392610508295e-06*p_b5 + 2.2495665583750435e-05*p_b6 + 0.0009946473964776313*p_b4;
-        const double t4 = -1.085732418421124e-06*p_b6 - 2.7360242589095586e-07*p_b2 + 6.2726392610508295e-06*p_b4 + 4.453591920465397e-05*p_b3 + 4.0906066139014734e-05*p_b1 + 0.0006256089897342003*p_b5;
-        const double t5 = -2.520015294790868e-05*p_b2 - 1.085732418421124e-06*p_b5 - 1.9465923471345707e-06*p_b3 + 2.2495665583750435e-05*p_b4 + 2.9489135361595253e-06*p_b1 + 0.0010943204023942572*p_b6;
-        const double psi = eta[5];
-        const double t6 = cos(psi);
-        const double t7 = cth*t0;
-        const double phi = eta[3];
-        const double t8 = sin(phi);
-        const double t9 = sin(psi);
-        const double t10 = t8*t9;
-        const double t11 = sin(theta);
-        const double t12 = cos(phi);
-        const double t13 = t12*t6;
-        const double t14 = t6*t8;
-        const double t15 = cth*t8;
-        const double t16 = cth*t12;
-        const double t17 = 1.0/cth;
-        const double t18 = t12*t17*t5;
-        const double t19 = t17*t4*t8;
-        const double t20 = 5561.478*t11;
-        double res[12];
-        res[0] = t1*(t11*t14 - t12*t9) + t2*(t10 + t11*t13) + t6*t7;
-        res[1] = t1*(t13 + t10*t11) + t2*(-t14 + t11*t12*t9) + t7*t9;
-        res[2] = t1*t15 + t16*t2 - t0*t11;
-        res[3] = t3 + t11*t18 + t11*t19;
-        res[4] = t12*t4 - t5*t8;
-        res[5] = t18 + t19;
-        const double tau1 = tau[0];
-        res[6] = tau1 + 263.51*t11 + p_b2*t5 - p_b3*t4 - t0*(748.22*fabs(t0) + 74.82);
-        const double tau2 = tau[1];
-        res[7] = tau2 - 263.51*t15 + p_b3*t3 - p_b1*t5 - t1*(992.53*fabs(t1) + 69.48);
-        const double tau3 = tau[2];
-        res[8] = tau3 - 263.51*t16 + p_b1*t4 - p_b2*t3 - t2*(1821.01*fabs(t2) + 728.4);
         const double tau4 = tau[3];
-        res[9] = tau4 - 5561.478*t15 + p_b2*t2 + p_b5*t5 - p_b3*t1 - p_b6*t4 - t3*(672.0*fabs(t3) + 268.8);
+        res[9] = tau4 - 5561.478*t9 + p_b2*w + p_b5*r - p*(672.0*fabs(p) + 268.8) - p_b3*v - p_b6*q;
+        const double p_b4 = p_b[3];
         const double tau5 = tau[4];
-        res[10] = tau5 + p_b3*t0 + p_b6*t3 - p_b1*t2 - p_b4*t5 - t20*t12*t12 - t20*t8*t8 - t4*(774.44*fabs(t4) + 309.77);
+        res[10] = tau5 + p*p_b6 + p_b3*u - p_b1*w - p_b4*r - q*(774.44*fabs(q) + 309.77) - t14*t2*t2 - t14*t6*t6;
         const double tau6 = tau[5];
-        res[11] = tau6 + p_b1*t1 + p_b4*t4 - p_b2*t0 - p_b5*t3 - t5*(523.27*fabs(t5) + 105.0);
+        res[11] = tau6 + p_b1*v + p_b4*q - p*p_b5 - p_b2*u - r*(523.27*fabs(r) + 105.0);
         if (!rexrov_finite_(res, 12u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             rexrov_zero_(out, 12u);

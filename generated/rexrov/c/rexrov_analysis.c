@@ -10,6 +10,8 @@
 
 #include <math.h>
 #include <stddef.h>
+#include <stdint.h>
+#include <string.h>
 
 static void rexrov_analysis_zero_(double *out, size_t n)
 {
@@ -36,6 +38,263 @@ static int rexrov_analysis_finite_(const double *x, size_t n)
         }
     }
     return 1;
+}
+/*
+ * Double-word arithmetic (docs/codegen.md, "Extended precision"): a value is the unevaluated sum hi + lo
+ * of two doubles, about twice the working precision. The functions of (eta, p) and (eta, p_b) evaluate
+ * p_b = J^T p and nu = M^-1 p_b with it and round both once; the rest of each function is plain double.
+ * Products are split by masking the low bits of the significand (no multiplication, so a fused
+ * multiply-add cannot change the split, and nothing overflows in it).
+ */
+typedef struct {
+    double hi;
+    double lo;
+} rexrov_analysis_dw_t;
+
+static rexrov_analysis_dw_t rexrov_analysis_dw_(const double hi, const double lo)
+{
+    rexrov_analysis_dw_t r;
+    r.hi = hi;
+    r.lo = lo;
+    return r;
+}
+
+/* a + b exactly, as s + e (Knuth's TwoSum) */
+static rexrov_analysis_dw_t rexrov_analysis_dw_two_sum_(const double a, const double b)
+{
+    const double s = a + b;
+    const double z = s - a;
+    return rexrov_analysis_dw_(s, (a - (s - z)) + (b - z));
+}
+
+/* a + b as s + e, for |a| >= |b| or a = 0 (Dekker's FastTwoSum): the renormalisation */
+static rexrov_analysis_dw_t rexrov_analysis_dw_fast_(const double a, const double b)
+{
+    const double s = a + b;
+    return rexrov_analysis_dw_(s, b - (s - a));
+}
+
+/* a with the low 27 bits of its significand cleared: at most 26 significant bits */
+static double rexrov_analysis_dw_high_(double a)
+{
+    uint64_t bits;
+    memcpy(&bits, &a, sizeof bits);
+    bits &= UINT64_C(0xFFFFFFFFF8000000);
+    memcpy(&a, &bits, sizeof bits);
+    return a;
+}
+
+/* a b as p + e, e within 2^-104 |a b| of the exact error (Dekker's TwoProduct) */
+static rexrov_analysis_dw_t rexrov_analysis_dw_two_prod_(const double a, const double b)
+{
+    const double a1 = rexrov_analysis_dw_high_(a);
+    const double a2 = a - a1;
+    const double b1 = rexrov_analysis_dw_high_(b);
+    const double b2 = b - b1;
+    const double p = a * b;
+    return rexrov_analysis_dw_(p, (((a1 * b1 - p) + a1 * b2) + a2 * b1) + a2 * b2);
+}
+
+static rexrov_analysis_dw_t rexrov_analysis_dw_add_(const rexrov_analysis_dw_t a, const rexrov_analysis_dw_t b)
+{
+    const rexrov_analysis_dw_t s = rexrov_analysis_dw_two_sum_(a.hi, b.hi);
+    return rexrov_analysis_dw_fast_(s.hi, s.lo + (a.lo + b.lo));
+}
+
+static rexrov_analysis_dw_t rexrov_analysis_dw_mul_(const rexrov_analysis_dw_t a, const rexrov_analysis_dw_t b)
+{
+    const rexrov_analysis_dw_t p = rexrov_analysis_dw_two_prod_(a.hi, b.hi);
+    return rexrov_analysis_dw_fast_(p.hi, p.lo + (a.hi * b.lo + a.lo * b.hi));
+}
+
+static rexrov_analysis_dw_t rexrov_analysis_dw_neg_(const rexrov_analysis_dw_t a)
+{
+    return rexrov_analysis_dw_(-a.hi, -a.lo);
+}
+
+/* a / b, b != 0: the quotient of the high parts corrected once by the remainder */
+static rexrov_analysis_dw_t rexrov_analysis_dw_div_(const rexrov_analysis_dw_t a, const rexrov_analysis_dw_t b)
+{
+    const double q1 = a.hi / b.hi;
+    const rexrov_analysis_dw_t r = rexrov_analysis_dw_add_(a, rexrov_analysis_dw_neg_(rexrov_analysis_dw_mul_(rexrov_analysis_dw_(q1, 0.0), b)));
+    return rexrov_analysis_dw_fast_(q1, r.hi / b.hi);
+}
+
+static const double rexrov_analysis_DW_SIN_[14][2] = {
+    { 1.0, 0.0 },
+    { -0.16666666666666666, -9.25185853854297e-18 },
+    { 0.008333333333333333, 1.1564823173178714e-19 },
+    { -0.0001984126984126984, -1.7209558293420705e-22 },
+    { 2.7557319223985893e-06, -1.858393274046472e-22 },
+    { -2.505210838544172e-08, 1.448814070935912e-24 },
+    { 1.6059043836821613e-10, 1.2585294588752098e-26 },
+    { -7.647163731819816e-13, -7.03872877733453e-30 },
+    { 2.8114572543455206e-15, 1.6508842730861433e-31 },
+    { -8.22063524662433e-18, -2.2141894119604265e-34 },
+    { 1.9572941063391263e-20, -1.3643503830087908e-36 },
+    { -3.868170170630684e-23, 8.843177655482344e-40 },
+    { 6.446950284384474e-26, -1.9330404233703465e-42 },
+    { -9.183689863795546e-29, -1.4303150396787322e-45 }
+};
+
+static const double rexrov_analysis_DW_COS_[14][2] = {
+    { 1.0, 0.0 },
+    { -0.5, 0.0 },
+    { 0.041666666666666664, 2.3129646346357427e-18 },
+    { -0.001388888888888889, 5.300543954373577e-20 },
+    { 2.48015873015873e-05, 2.1511947866775882e-23 },
+    { -2.755731922398589e-07, -2.3767714622250297e-23 },
+    { 2.08767569878681e-09, -1.20734505911326e-25 },
+    { -1.1470745597729725e-11, -2.0655512752830745e-28 },
+    { 4.779477332387385e-14, 4.399205485834081e-31 },
+    { -1.5619206968586225e-16, -1.1910679660273754e-32 },
+    { 4.110317623312165e-19, 1.4412973378659527e-36 },
+    { -8.896791392450574e-22, 7.911402614872376e-38 },
+    { 1.6117375710961184e-24, -3.6846573564509766e-41 },
+    { -2.4795962632247976e-27, 1.2953730964765229e-43 }
+};
+
+/* z^k c_k summed by Horner's rule, k = 0 .. n-1 */
+static rexrov_analysis_dw_t rexrov_analysis_dw_series_(const double (*c)[2], const int n, const rexrov_analysis_dw_t z)
+{
+    rexrov_analysis_dw_t acc = rexrov_analysis_dw_(c[n - 1][0], c[n - 1][1]);
+    int k;
+    for (k = n - 2; k >= 0; --k) {
+        acc = rexrov_analysis_dw_add_(rexrov_analysis_dw_mul_(acc, z), rexrov_analysis_dw_(c[k][0], c[k][1]));
+    }
+    return acc;
+}
+
+/*
+ * sin x and cos x in double-word arithmetic, for |x| <= 1647097.0: x = k pi/2 + r with pi/2 in three
+ * pieces (k P1 exact for |k| < 2^20), the Taylor series of sin r / r and cos r in r^2 to the first
+ * term below 2^-106 at |r| = 0.8, and the quadrant of k. Above the bound: the libm values.
+ */
+static void rexrov_analysis_dw_sincos_(const double x, rexrov_analysis_dw_t *s, rexrov_analysis_dw_t *c)
+{
+    double k;
+    int q;
+    rexrov_analysis_dw_t r;
+    rexrov_analysis_dw_t z;
+    rexrov_analysis_dw_t sr;
+    rexrov_analysis_dw_t cr;
+    if (!(fabs(x) <= 1647097.0)) {
+        *s = rexrov_analysis_dw_(sin(x), 0.0);
+        *c = rexrov_analysis_dw_(cos(x), 0.0);
+        return;
+    }
+    k = floor(x * 0.6366197723675814 + 0.5);
+    r = rexrov_analysis_dw_add_(rexrov_analysis_dw_(x - k * 1.5707963267341256, 0.0), rexrov_analysis_dw_neg_(rexrov_analysis_dw_two_prod_(k, 6.077100506506192e-11)));
+    r = rexrov_analysis_dw_add_(r, rexrov_analysis_dw_(-k * 3.5215598651832e-27, 0.0));
+    z = rexrov_analysis_dw_mul_(r, r);
+    sr = rexrov_analysis_dw_mul_(r, rexrov_analysis_dw_series_(rexrov_analysis_DW_SIN_, 14, z));
+    cr = rexrov_analysis_dw_series_(rexrov_analysis_DW_COS_, 14, z);
+    q = (int)(k - 4.0 * floor(0.25 * k));
+    switch (q) {
+    case 1:
+        *s = cr;
+        *c = rexrov_analysis_dw_neg_(sr);
+        break;
+    case 2:
+        *s = rexrov_analysis_dw_neg_(sr);
+        *c = rexrov_analysis_dw_neg_(cr);
+        break;
+    case 3:
+        *s = rexrov_analysis_dw_neg_(cr);
+        *c = sr;
+        break;
+    default:
+        *s = sr;
+        *c = cr;
+        break;
+    }
+}
+
+/* (c a + s b, c b - s a): a plane rotation by -angle */
+static void rexrov_analysis_dw_rotate_(const rexrov_analysis_dw_t c, const rexrov_analysis_dw_t s, rexrov_analysis_dw_t *a, rexrov_analysis_dw_t *b)
+{
+    const rexrov_analysis_dw_t x = rexrov_analysis_dw_add_(rexrov_analysis_dw_mul_(c, *a), rexrov_analysis_dw_mul_(s, *b));
+    *b = rexrov_analysis_dw_add_(rexrov_analysis_dw_mul_(c, *b), rexrov_analysis_dw_neg_(rexrov_analysis_dw_mul_(s, *a)));
+    *a = x;
+}
+
+/* p_b = J(eta)^T p (codegen/extended.py jt_p): R^T = Rx(phi)^T Ry(theta)^T Rz(psi)^T, T^T p_2 through
+   w = (sin(theta) p4 + p6) / cos(theta); cos(theta) is away from 0 (the pitch check comes first) */
+static void rexrov_analysis_dw_jt_(const double eta[6], const double p[6], rexrov_analysis_dw_t pb[6])
+{
+    rexrov_analysis_dw_t s;
+    rexrov_analysis_dw_t c;
+    int i;
+    for (i = 0; i < 6; ++i) {
+        pb[i] = rexrov_analysis_dw_(p[i], 0.0);
+    }
+    {
+        rexrov_analysis_dw_t w;
+        rexrov_analysis_dw_sincos_(eta[5], &s, &c);
+        rexrov_analysis_dw_rotate_(c, s, &pb[0], &pb[1]);
+        rexrov_analysis_dw_sincos_(eta[4], &s, &c);
+        rexrov_analysis_dw_rotate_(c, rexrov_analysis_dw_neg_(s), &pb[0], &pb[2]);
+        w = rexrov_analysis_dw_div_(rexrov_analysis_dw_add_(rexrov_analysis_dw_mul_(s, pb[3]), pb[5]), c);
+        rexrov_analysis_dw_sincos_(eta[3], &s, &c);
+        rexrov_analysis_dw_rotate_(c, s, &pb[1], &pb[2]);
+        pb[5] = w;
+        rexrov_analysis_dw_rotate_(c, rexrov_analysis_dw_neg_(s), &pb[5], &pb[4]);
+    }
+}
+
+/* M^-1 as hi + lo, row-major */
+static const double rexrov_analysis_DW_MINV_[36][2] = {
+    { 0.0003813809407711281, -1.9192754976404798e-20 },
+    { 1.1109435435468927e-06, -2.6629330349204194e-23 },
+    { 9.984352921151252e-06, -2.4679122771309656e-22 },
+    { -3.0824171487332555e-06, 6.871946309300569e-23 },
+    { 4.0906066139014734e-05, 1.6071504918644934e-21 },
+    { 2.9489135361595253e-06, 4.5518694009396837e-23 },
+    { 1.1109435435468927e-06, -2.6629330349204194e-23 },
+    { 0.00034230946878809743, 3.945776876026825e-21 },
+    { -2.981637029445151e-06, 1.4750796612794228e-22 },
+    { -0.00013247493644276057, 1.620362671538022e-21 },
+    { -2.7360242589095586e-07, -1.9358151170060972e-23 },
+    { -2.520015294790868e-05, 4.38547392040446e-22 },
+    { 9.984352921151252e-06, -2.4679122771309656e-22 },
+    { -2.981637029445151e-06, 1.4750796612794228e-22 },
+    { 0.00018440242867186473, 8.635613127140757e-21 },
+    { 4.670063564861676e-07, 2.0009912106814995e-23 },
+    { 4.453591920465397e-05, 1.3164226209132941e-21 },
+    { -1.9465923471345707e-06, 2.0317648483325881e-22 },
+    { -3.0824171487332555e-06, 6.871946309300569e-23 },
+    { -0.00013247493644276057, 1.620362671538022e-21 },
+    { 4.670063564861676e-07, 2.0009912106814995e-23 },
+    { 0.0009946473964776313, -7.296300416032635e-20 },
+    { 6.2726392610508295e-06, -4.2585245960756294e-23 },
+    { 2.2495665583750435e-05, -2.293505904706246e-22 },
+    { 4.0906066139014734e-05, 1.6071504918644934e-21 },
+    { -2.7360242589095586e-07, -1.9358151170060972e-23 },
+    { 4.453591920465397e-05, 1.3164226209132941e-21 },
+    { 6.2726392610508295e-06, -4.2585245960756294e-23 },
+    { 0.0006256089897342003, 3.017099531643972e-20 },
+    { -1.085732418421124e-06, -1.0490099031219456e-22 },
+    { 2.9489135361595253e-06, 4.5518694009396837e-23 },
+    { -2.520015294790868e-05, 4.38547392040446e-22 },
+    { -1.9465923471345707e-06, 2.0317648483325881e-22 },
+    { 2.2495665583750435e-05, -2.293505904706246e-22 },
+    { -1.085732418421124e-06, -1.0490099031219456e-22 },
+    { 0.0010943204023942572, -5.2840792237858776e-20 }
+};
+
+/* nu = M^-1 p_b, rounded once (a zero entry adds an exact zero) */
+static void rexrov_analysis_dw_minv_(const rexrov_analysis_dw_t pb[6], double nu[6])
+{
+    int i;
+    int j;
+    for (i = 0; i < 6; ++i) {
+        rexrov_analysis_dw_t acc = rexrov_analysis_dw_(0.0, 0.0);
+        for (j = 0; j < 6; ++j) {
+            const int k = i * 6 + j;
+            acc = rexrov_analysis_dw_add_(acc, rexrov_analysis_dw_mul_(rexrov_analysis_dw_(rexrov_analysis_DW_MINV_[k][0], rexrov_analysis_DW_MINV_[k][1]), pb[j]));
+        }
+        nu[i] = acc.hi + acc.lo;
+    }
 }
 
 int rexrov_J_inv(const double eta[6], double out[36])
@@ -1390,154 +1649,156 @@ int rexrov_L(const double eta[6], const double p[6], double out[36])
             rexrov_analysis_zero_(out, 36u);
             return rexrov_analysis_finite_(eta, 6u) && rexrov_analysis_finite_(p, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
-        const double t0 = sin(theta);
+        rexrov_analysis_dw_t pb_dw[6];
+        double nu_dw[6];
+        rexrov_analysis_dw_jt_(eta, p, pb_dw);
+        rexrov_analysis_dw_minv_(pb_dw, nu_dw);
+        const double u = nu_dw[0];
+        const double v = nu_dw[1];
+        const double w = nu_dw[2];
+        const double p_ = nu_dw[3];
+        const double q = nu_dw[4];
+        const double r = nu_dw[5];
         const double psi = eta[5];
-        const double t1 = cos(psi);
-        const double t2 = cth*t1;
-        const double t3 = sin(psi);
-        const double t4 = cth*t3;
+        const double t0 = cos(psi);
+        const double phi = eta[3];
+        const double t1 = sin(phi);
+        const double t2 = sin(psi);
+        const double t3 = t1*t2;
+        const double t4 = sin(theta);
+        const double t5 = cos(phi);
+        const double t6 = t0*t5;
+        const double t7 = t3 + t4*t6;
+        const double t8 = t2*t5;
+        const double t9 = t0*t1;
+        const double t10 = -t8 + t4*t9;
+        const double t11 = t6 + t3*t4;
+        const double t12 = t9 - t2*t4*t5;
+        const double t13 = -t12;
+        const double t14 = cth*t1;
+        const double t15 = cth*t5;
+        const double t16 = 1.0/cth;
+        const double t17 = t1*t16;
+        const double t18 = t16*t5;
+        const double t19 = 748.22*fabs(u) + 74.82;
+        const double t20 = cth*cth;
+        const double t21 = t19*t20;
+        const double t22 = 1821.01*fabs(w) + 728.4;
+        const double t23 = 992.53*fabs(v) + 69.48;
+        const double t24 = t22*t7;
+        const double t25 = t10*t23;
+        const double t26 = t11*t25 + t13*t24 + t0*t2*t21;
+        const double t27 = cth*t0;
+        const double t28 = t19*t4;
+        const double t29 = t14*t25 + t15*t24 - t27*t28;
+        const double t30 = -6.8773*u - 5.8488*q + 51.29*w + 409.44*p_ + 62.726*r + 3084.87*v;
+        const double t31 = -386.42*q - 103.32*u + 51.29*v + 6.1112*p_ + 10.7745*r + 5522.77*w;
+        const double t32 = -t31;
         const double p_n1 = p[0];
         const double p_n2 = p[1];
         const double p_n3 = p[2];
-        const double t5 = p_n1*t2 + p_n2*t4 - p_n3*t0;
-        const double phi = eta[3];
-        const double t6 = sin(phi);
-        const double t7 = cth*p_n3;
-        const double t8 = cos(phi);
-        const double t9 = t1*t8;
-        const double t10 = t3*t6;
-        const double t11 = t9 + t0*t10;
-        const double t12 = t3*t8;
-        const double t13 = t1*t6;
-        const double t14 = -t12 + t0*t13;
-        const double t15 = p_n1*t14 + p_n2*t11 + t6*t7;
-        const double t16 = t10 + t0*t9;
-        const double t17 = t13 - t0*t3*t8;
-        const double t18 = -t17;
-        const double t19 = p_n1*t16 + p_n2*t18 + t7*t8;
-        const double t20 = 1.0/cth;
-        const double p_n6 = p[5];
-        const double t21 = p_n6*t20;
-        const double t22 = t20*t6;
+        const double t33 = p_n1*t7 + p_n2*t13 + p_n3*t15;
+        const double t34 = p_n1*t10 + p_n2*t11 + p_n3*t14;
+        const double t35 = t34*t7 - t10*t33;
+        const double t36 = -t30;
+        const double t37 = -2642.66*u - 8.5426*p_ + 103.32*w + 165.54*q + 6.8773*v + 7.8033*r;
+        const double t38 = -t37;
+        const double t39 = t10*t38 + t27*t36;
+        const double t40 = t27*t31 + t37*t7;
+        const double t41 = cth*t2;
+        const double t42 = p_n1*t27 + p_n2*t41 - p_n3*t4;
+        const double t43 = t4*t42;
+        const double t44 = cth*t33;
+        const double t45 = cth*t34;
+        const double t46 = t44*t6 + t45*t9 - t0*t43;
+        const double t47 = cth*t42;
+        const double t48 = t2*t47;
+        const double t49 = t12*t33;
+        const double t50 = -t11;
+        const double t51 = t34*t50;
+        const double t52 = -t28*t41 + t11*t14*t23 + t13*t15*t22;
+        const double t53 = t13*t34 + t33*t50;
+        const double t54 = t11*t38 + t36*t41;
+        const double t55 = t13*t37 + t31*t41;
+        const double t56 = t3*t45 + t44*t8 - t2*t43;
+        const double t57 = t0*t47 + t10*t34 + t33*t7;
+        const double t58 = t1*t1;
+        const double t59 = t5*t5;
+        const double t60 = t14*t33;
+        const double t61 = t15*t34;
+        const double t62 = t14*t32 + t15*t30;
+        const double t63 = t15*t37 - t31*t4;
+        const double t64 = t14*t38 - t36*t4;
+        const double t65 = t47 + t1*t34*t4 + t33*t4*t5;
+        const double t66 = t14*t63 + t15*t64 - t4*t62;
+        const double t67 = 672.0*fabs(p_) + 268.8;
+        const double t68 = -1636.89*q - 1.4838*r + 5.8488*v + 165.54*u + 11.467*p_ + 386.42*w;
+        const double t69 = -7.8033*u - 12.391*p_ + 1.4838*q + 915.55*r + 10.7745*w + 62.726*v;
         const double p_n4 = p[3];
-        const double t23 = p_n4*t0;
+        const double t70 = p_n4*t4;
         const double p_n5 = p[4];
-        const double t24 = p_n5*t8 + t21*t6 + t22*t23;
-        const double t25 = t20*t8;
-        const double t26 = t21*t8 + t23*t25 - p_n5*t6;
-        const double u = -3.0824171487332555e-06*p_n4 + 9.984352921151252e-06*t19 + 1.1109435435468927e-06*t15 + 2.9489135361595253e-06*t26 + 4.0906066139014734e-05*t24 + 0.0003813809407711281*t5;
-        const double v = -2.520015294790868e-05*t26 - 0.00013247493644276057*p_n4 - 2.981637029445151e-06*t19 - 2.7360242589095586e-07*t24 + 1.1109435435468927e-06*t5 + 0.00034230946878809743*t15;
-        const double w = -2.981637029445151e-06*t15 - 1.9465923471345707e-06*t26 + 4.670063564861676e-07*p_n4 + 9.984352921151252e-06*t5 + 4.453591920465397e-05*t24 + 0.00018440242867186473*t19;
-        const double p_ = -0.00013247493644276057*t15 - 3.0824171487332555e-06*t5 + 4.670063564861676e-07*t19 + 6.2726392610508295e-06*t24 + 2.2495665583750435e-05*t26 + 0.0009946473964776313*p_n4;
-        const double q = -1.085732418421124e-06*t26 - 2.7360242589095586e-07*t15 + 6.2726392610508295e-06*p_n4 + 4.453591920465397e-05*t19 + 4.0906066139014734e-05*t5 + 0.0006256089897342003*t24;
-        const double r = -2.520015294790868e-05*t15 - 1.085732418421124e-06*t24 - 1.9465923471345707e-06*t19 + 2.2495665583750435e-05*p_n4 + 2.9489135361595253e-06*t5 + 0.0010943204023942572*t26;
-        const double t27 = cth*t6;
-        const double t28 = cth*t8;
-        const double t29 = 748.22*fabs(u) + 74.82;
-        const double t30 = cth*cth;
-        const double t31 = t29*t30;
-        const double t32 = 1821.01*fabs(w) + 728.4;
-        const double t33 = 992.53*fabs(v) + 69.48;
-        const double t34 = t16*t32;
-        const double t35 = t14*t33;
-        const double t36 = t11*t35 + t18*t34 + t1*t3*t31;
-        const double t37 = t0*t29;
-        const double t38 = t27*t35 + t28*t34 - t2*t37;
-        const double t39 = -6.8773*u - 5.8488*q + 51.29*w + 409.44*p_ + 62.726*r + 3084.87*v;
-        const double t40 = -386.42*q - 103.32*u + 51.29*v + 6.1112*p_ + 10.7745*r + 5522.77*w;
-        const double t41 = -t40;
-        const double t42 = t15*t16 - t14*t19;
-        const double t43 = -t39;
-        const double t44 = -2642.66*u - 8.5426*p_ + 103.32*w + 165.54*q + 6.8773*v + 7.8033*r;
-        const double t45 = -t44;
-        const double t46 = t14*t45 + t2*t43;
-        const double t47 = t16*t44 + t2*t40;
-        const double t48 = t0*t5;
-        const double t49 = cth*t19;
-        const double t50 = cth*t15;
-        const double t51 = t13*t50 + t49*t9 - t1*t48;
-        const double t52 = cth*t5;
-        const double t53 = t3*t52;
-        const double t54 = t17*t19;
-        const double t55 = -t11;
-        const double t56 = t15*t55;
-        const double t57 = -t37*t4 + t11*t27*t33 + t18*t28*t32;
-        const double t58 = t15*t18 + t19*t55;
-        const double t59 = t11*t45 + t4*t43;
-        const double t60 = t18*t44 + t4*t40;
-        const double t61 = t10*t50 + t12*t49 - t3*t48;
-        const double t62 = t1*t52 + t14*t15 + t16*t19;
-        const double t63 = t6*t6;
-        const double t64 = t8*t8;
-        const double t65 = t19*t27;
-        const double t66 = t15*t28;
-        const double t67 = t27*t41 + t28*t39;
-        const double t68 = t28*t44 - t0*t40;
-        const double t69 = t27*t45 - t0*t43;
-        const double t70 = t52 + t0*t15*t6 + t0*t19*t8;
-        const double t71 = t27*t68 + t28*t69 - t0*t67;
-        const double t72 = 672.0*fabs(p_) + 268.8;
-        const double t73 = -1636.89*q - 1.4838*r + 5.8488*v + 165.54*u + 11.467*p_ + 386.42*w;
-        const double t74 = -7.8033*u - 12.391*p_ + 1.4838*q + 915.55*r + 10.7745*w + 62.726*v;
-        const double t75 = t24*t6;
-        const double t76 = t26*t8;
-        const double t77 = t75 + t76;
-        const double t78 = -t0*t72;
-        const double t79 = t24*t28;
-        const double t80 = t26*t27;
-        const double t81 = t41*t8 - t39*t6;
-        const double t82 = t45*t8;
-        const double t83 = t44*t6;
-        const double t84 = -t74;
-        const double t85 = -t73;
-        const double t86 = t6*t85;
-        const double t87 = 774.44*fabs(q) + 309.77;
-        const double t88 = -12.391*r - 11.467*q + 6.1112*w + 409.44*v + 8.5426*u + 1060.29*p_;
-        const double t89 = -t88;
-        const double t90 = t8*t87 - t6*t89;
-        const double t91 = 523.27*fabs(r) + 105.0;
-        const double t92 = t8*t88 - t6*t91;
-        const double t93 = cth*p_n4 + t0*t75 + t0*t76;
-        const double t94 = t78 + t27*t84 + t28*t85;
-        const double t95 = t27*t87 + t28*t89 - t0*t74;
-        const double t96 = t27*t88 + t28*t91 - t0*t73;
+        const double p_n6 = p[5];
+        const double t71 = p_n5*t5 + p_n6*t17 + t17*t70;
+        const double t72 = t1*t71;
+        const double t73 = p_n6*t18 + t18*t70 - p_n5*t1;
+        const double t74 = t5*t73;
+        const double t75 = t72 + t74;
+        const double t76 = -t4*t67;
+        const double t77 = t15*t71;
+        const double t78 = t14*t73;
+        const double t79 = t32*t5 - t1*t30;
+        const double t80 = t38*t5;
+        const double t81 = t1*t37;
+        const double t82 = -t69;
+        const double t83 = -t68;
+        const double t84 = t1*t83;
+        const double t85 = 774.44*fabs(q) + 309.77;
+        const double t86 = -12.391*r - 11.467*q + 6.1112*w + 409.44*v + 8.5426*u + 1060.29*p_;
+        const double t87 = -t86;
+        const double t88 = t5*t85 - t1*t87;
+        const double t89 = 523.27*fabs(r) + 105.0;
+        const double t90 = t5*t86 - t1*t89;
+        const double t91 = cth*p_n4 + t4*t72 + t4*t74;
+        const double t92 = t76 + t14*t82 + t15*t83;
+        const double t93 = t14*t85 + t15*t87 - t4*t69;
+        const double t94 = t14*t86 + t15*t89 - t4*t68;
         double res[36];
-        res[0] = t31*t1*t1 + t32*t16*t16 + t33*t14*t14;
-        res[1] = t36;
-        res[2] = t38;
-        res[3] = -t42 + t14*t41 + t16*t39;
-        res[4] = -t51 + t47*t8 - t46*t6;
-        res[5] = t53 - t54 - t56 + t27*t47 + t28*t46 - t0*(t14*t41 + t16*t39);
-        res[6] = t36;
-        res[7] = t31*t3*t3 + t32*t18*t18 + t33*t11*t11;
-        res[8] = t57;
-        res[9] = -t58 + t11*t41 + t18*t39;
-        res[10] = -t61 + t60*t8 - t59*t6;
-        res[11] = -t62 - t0*(t11*t41 + t18*t39) + cth*t59*t8 + cth*t6*t60;
-        res[12] = t38;
-        res[13] = t57;
-        res[14] = t29*t0*t0 + t30*t32*t64 + t30*t33*t63;
-        res[15] = t65 + t67 - t66;
-        res[16] = t70 + t68*t8 - t6*t69;
-        res[17] = t71;
-        res[18] = t42 + t14*t40 + t16*t43;
-        res[19] = t58 + t11*t40 + t18*t43;
-        res[20] = t66 - t65 + t27*t40 + t28*t43;
-        res[21] = t72;
-        res[22] = -t77 + t74*t8 - t6*t73;
-        res[23] = t78 + t79 - t80 + t27*t74 + t28*t73;
-        res[24] = t51 + t16*t82 + t2*t81 - t14*t83;
-        res[25] = t61 + t18*t82 + t4*t81 - t11*t83;
-        res[26] = -t70 - t0*t81 + cth*t45*t64 - cth*t44*t63;
-        res[27] = t77 - t86 + t8*t84;
-        res[28] = t8*t90 - t6*t92;
-        res[29] = -t93 - t0*(-t86 + t8*t84) + cth*t6*t90 + cth*t8*t92;
-        res[30] = t54 + t56 - t53 + t14*t68 + t16*t69 + t2*t67;
-        res[31] = t62 + t11*t68 + t18*t69 + t4*t67;
-        res[32] = t71;
-        res[33] = t80 + t94 - t79;
-        res[34] = t93 + t8*t95 - t6*t96;
-        res[35] = t27*t95 + t28*t96 - t0*t94;
+        res[0] = t21*t0*t0 + t22*t7*t7 + t23*t10*t10;
+        res[1] = t26;
+        res[2] = t29;
+        res[3] = -t35 + t10*t32 + t30*t7;
+        res[4] = -t46 + t40*t5 - t1*t39;
+        res[5] = t48 - t49 - t51 + t14*t40 + t15*t39 - t4*(t10*t32 + t30*t7);
+        res[6] = t26;
+        res[7] = t21*t2*t2 + t22*t13*t13 + t23*t11*t11;
+        res[8] = t52;
+        res[9] = -t53 + t11*t32 + t13*t30;
+        res[10] = -t56 + t5*t55 - t1*t54;
+        res[11] = -t57 - t4*(t11*t32 + t13*t30) + cth*t1*t55 + cth*t5*t54;
+        res[12] = t29;
+        res[13] = t52;
+        res[14] = t19*t4*t4 + t20*t22*t59 + t20*t23*t58;
+        res[15] = t60 + t62 - t61;
+        res[16] = t65 + t5*t63 - t1*t64;
+        res[17] = t66;
+        res[18] = t35 + t10*t31 + t36*t7;
+        res[19] = t53 + t11*t31 + t13*t36;
+        res[20] = t61 - t60 + t14*t31 + t15*t36;
+        res[21] = t67;
+        res[22] = -t75 + t5*t69 - t1*t68;
+        res[23] = t76 + t77 - t78 + t14*t69 + t15*t68;
+        res[24] = t46 + t27*t79 + t7*t80 - t10*t81;
+        res[25] = t56 + t13*t80 + t41*t79 - t11*t81;
+        res[26] = -t65 - t4*t79 + cth*t38*t59 - cth*t37*t58;
+        res[27] = t75 - t84 + t5*t82;
+        res[28] = t5*t88 - t1*t90;
+        res[29] = -t91 - t4*(-t84 + t5*t82) + cth*t1*t88 + cth*t5*t90;
+        res[30] = t49 + t51 - t48 + t10*t63 + t27*t62 + t64*t7;
+        res[31] = t57 + t11*t63 + t13*t64 + t41*t62;
+        res[32] = t66;
+        res[33] = t78 + t92 - t77;
+        res[34] = t91 + t5*t93 - t1*t94;
+        res[35] = t14*t93 + t15*t94 - t4*t92;
         if (!rexrov_analysis_finite_(res, 36u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             rexrov_analysis_zero_(out, 36u);
@@ -1569,201 +1830,199 @@ int rexrov_E(const double eta[6], const double p[6], double out[36])
             rexrov_analysis_zero_(out, 36u);
             return rexrov_analysis_finite_(eta, 6u) && rexrov_analysis_finite_(p, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
-        const double t0 = sin(theta);
+        rexrov_analysis_dw_t pb_dw[6];
+        double nu_dw[6];
+        rexrov_analysis_dw_jt_(eta, p, pb_dw);
+        rexrov_analysis_dw_minv_(pb_dw, nu_dw);
+        const double p_b1 = pb_dw[0].hi;
+        const double p_b2 = pb_dw[1].hi;
+        const double p_b3 = pb_dw[2].hi;
+        const double p_b4 = pb_dw[3].hi;
+        const double p_b5 = pb_dw[4].hi;
+        const double p_b6 = pb_dw[5].hi;
+        const double p_ = nu_dw[3];
+        const double q = nu_dw[4];
+        const double r = nu_dw[5];
         const double psi = eta[5];
-        const double t1 = cos(psi);
-        const double t2 = cth*t1;
-        const double t3 = sin(psi);
-        const double t4 = cth*t3;
-        const double p_n1 = p[0];
-        const double p_n2 = p[1];
-        const double p_n3 = p[2];
-        const double p_b1 = p_n1*t2 + p_n2*t4 - p_n3*t0;
+        const double t0 = cos(psi);
         const double phi = eta[3];
-        const double t5 = sin(phi);
-        const double t6 = cth*p_n3;
-        const double t7 = cos(phi);
-        const double t8 = t1*t7;
-        const double t9 = t3*t5;
-        const double t10 = t8 + t0*t9;
-        const double t11 = t1*t5;
-        const double t12 = t0*t11 - t3*t7;
-        const double p_b2 = p_n1*t12 + p_n2*t10 + t5*t6;
-        const double t13 = t9 + t0*t8;
-        const double t14 = -t11 + t0*t3*t7;
-        const double p_b3 = p_n1*t13 + p_n2*t14 + t6*t7;
-        const double t15 = 1.0/cth;
-        const double p_n6 = p[5];
-        const double t16 = p_n6*t15;
-        const double t17 = t15*t5;
-        const double p_n4 = p[3];
-        const double t18 = p_n4*t0;
-        const double p_n5 = p[4];
-        const double p_b5 = p_n5*t7 + t16*t5 + t17*t18;
-        const double t19 = t15*t7;
-        const double p_b6 = t16*t7 + t18*t19 - p_n5*t5;
-        const double p_ = -0.00013247493644276057*p_b2 - 3.0824171487332555e-06*p_b1 + 4.670063564861676e-07*p_b3 + 6.2726392610508295e-06*p_b5 + 2.2495665583750435e-05*p_b6 + 0.0009946473964776313*p_n4;
-        const double q = -1.085732418421124e-06*p_b6 - 2.7360242589095586e-07*p_b2 + 6.2726392610508295e-06*p_n4 + 4.453591920465397e-05*p_b3 + 4.0906066139014734e-05*p_b1 + 0.0006256089897342003*p_b5;
-        const double r = -2.520015294790868e-05*p_b2 - 1.085732418421124e-06*p_b5 - 1.9465923471345707e-06*p_b3 + 2.2495665583750435e-05*p_n4 + 2.9489135361595253e-06*p_b1 + 0.0010943204023942572*p_b6;
-        const double t20 = cth*t5;
-        const double t21 = cth*t7;
-        const double t22 = q*t17;
-        const double t23 = t0*t22;
-        const double t24 = r*t19;
-        const double t25 = t0*t24;
-        const double t26 = q*t7;
-        const double t27 = r*t5;
-        const double t28 = 103.32*q;
-        const double t29 = 6.8773*r;
-        const double t30 = t28 - t29;
-        const double t31 = 6.8773*p_ + 2642.66*q;
-        const double t32 = -2642.66*r - 103.32*p_;
-        const double t33 = t12*t32 + t13*t31 + t2*t30;
-        const double t34 = -5522.77*q + 51.29*r;
-        const double t35 = 51.29*p_;
-        const double t36 = -t28 - t35;
-        const double t37 = 103.32*r + 5522.77*p_;
-        const double t38 = t12*t37 + t13*t36 + t2*t34;
-        const double t39 = -51.29*q + 3084.87*r;
-        const double t40 = -3084.87*p_ - 6.8773*q;
-        const double t41 = t29 + t35;
-        const double t42 = t12*t41 + t13*t40 + t2*t39;
-        const double t43 = 6.1112*q;
-        const double t44 = -t43 + 409.44*r;
-        const double t45 = 8.5426*q;
-        const double t46 = p_b2 + t45 - 409.44*p_;
-        const double t47 = 8.5426*r;
-        const double t48 = -p_b3 - t47 + 6.1112*p_;
-        const double t49 = t12*t48 + t13*t46 + t2*t44;
-        const double t50 = 10.7745*q;
-        const double t51 = -p_b2 - t50 + 62.726*r;
-        const double t52 = 62.726*p_;
-        const double t53 = 7.8033*q;
-        const double t54 = -t52 - t53;
-        const double t55 = 7.8033*r;
-        const double t56 = p_b1 + 10.7745*p_;
-        const double t57 = t55 + t56;
-        const double t58 = t12*t57 + t13*t54 + t2*t51;
-        const double t59 = 386.42*q;
-        const double t60 = 5.8488*r;
-        const double t61 = p_b3 + t59 - t60;
-        const double t62 = 386.42*p_;
-        const double t63 = -t62 + 165.54*r;
-        const double t64 = 165.54*q;
-        const double t65 = -p_b1 - t64 + 5.8488*p_;
-        const double t66 = t12*t63 + t13*t65 + t2*t61;
-        const double t67 = t10*t32 + t14*t31 + t30*t4;
-        const double t68 = t10*t37 + t14*t36 + t34*t4;
-        const double t69 = t10*t41 + t14*t40 + t39*t4;
-        const double t70 = t10*t48 + t14*t46 + t4*t44;
-        const double t71 = t10*t57 + t14*t54 + t4*t51;
-        const double t72 = t10*t63 + t14*t65 + t4*t61;
-        const double t73 = t20*t32 + t21*t31 - t0*t30;
-        const double t74 = t20*t37 + t21*t36 - t0*t34;
-        const double t75 = t20*t41 + t21*t40 - t0*t39;
-        const double t76 = t20*t48 + t21*t46 - t0*t44;
-        const double t77 = t20*t63 + t21*t65 - t0*t61;
-        const double t78 = t20*t57 + t21*t54 - t0*t51;
-        const double t79 = t7*t7;
-        const double t80 = t27*t7;
-        const double t81 = t0*t17;
-        const double t82 = t64*t81;
-        const double t83 = t0*t19;
-        const double t84 = 165.54*r*t83;
-        const double t85 = t7*t7*t7;
-        const double t86 = t0*t15;
-        const double t87 = t85*t86;
-        const double t88 = t27*t79*t86;
-        const double t89 = t5*t5;
-        const double t90 = p_b2 + t82 + t84 - 8.5426*t80 + 165.54*p_ + 7.8033*t88 + t45*t79 + t84*t89 - t53*t87 - t79*t82;
-        const double t91 = t53*t81;
-        const double t92 = t5*t5*t5;
-        const double t93 = t26*t86*t89;
-        const double t94 = -p_b3 - t91 - 7.8033*p_ - 165.54*t93 - t47*t89 - t55*t83 - t79*t91 + 8.5426*q*t5*t7 + 165.54*r*t0*t15*t92 + 7.8033*r*t0*t15*t7*t89;
-        const double t95 = t7*t94 - t5*t90;
-        const double t96 = t59*t81;
-        const double t97 = 386.42*t25;
-        const double t98 = t62 + t96 + t97 - 10.7745*t88 - 6.1112*t80 + t43*t79 + t50*t87 + t89*t97 - t79*t96;
-        const double t99 = r*t89;
-        const double t100 = t26*t5;
-        const double t101 = t15*t92;
-        const double t102 = r*t0*t101;
-        const double t103 = t50*t81;
-        const double t104 = 10.7745*t25;
-        const double t105 = t103 + t104 + t56 - 386.42*t93 - 6.1112*t99 + 6.1112*t100 + 386.42*t102 + t103*t79 - t104*t89;
-        const double t106 = t105*t7 - t5*t98;
-        const double t107 = 62.726*t23;
-        const double t108 = 62.726*r*t83;
-        const double t109 = t0*t60;
-        const double t110 = t107 + t108 + t52 - 5.8488*t93 + 409.44*t100 + t101*t109 + t107*t79 - t108*t89 - 409.44*r*t89;
-        const double t111 = q*t79;
-        const double t112 = 5.8488*t23;
-        const double t113 = t109*t19;
-        const double t114 = q*t87;
-        const double t115 = t112 + t113 - p_b1 - 62.726*t88 - 409.44*t80 + 5.8488*p_ + 409.44*t111 + 62.726*t114 + t113*t89 - t112*t79;
-        const double t116 = t110*t7 - t115*t5;
-        const double t117 = 11.467*t23;
-        const double t118 = 11.467*t25;
-        const double t119 = p_b5 + t117 + t118 - 1060.29*t80 - 12.391*t114 + 11.467*p_ + 12.391*t88 + 1060.29*t111 + t118*t89 - t117*t79;
-        const double t120 = 12.391*t23;
-        const double t121 = -p_b6 - t120 - 1060.29*t99 - 12.391*p_ - 12.391*t25 - 11.467*t93 - t120*t79 + 1060.29*q*t5*t7 + 11.467*r*t0*t15*t92 + 12.391*r*t0*t15*t7*t89;
-        const double t122 = t121*t7 - t119*t5;
-        const double t123 = 1.4838*t25;
-        const double t124 = t123*t89;
-        const double t125 = 1.4838*t23;
-        const double t126 = t123 + t125 + 1.4838*p_;
-        const double t127 = -t124 - t126 - 915.55*t88 - 12.391*t111 + 12.391*r*t5*t7 + 915.55*q*t0*t15*t85 + 1.4838*q*t0*t15*t5*t79;
-        const double t128 = 915.55*t23;
-        const double t129 = 915.55*t25;
-        const double t130 = p_n4 + t128 + t129 - 12.391*t100 - 1.4838*t102 + 1.4838*t93 + 12.391*t99 + 915.55*p_ + t128*t79 - t129*t89;
-        const double t131 = t130*t7 - t127*t5;
-        const double t132 = t126 - t124 - 1636.89*t102 - 11.467*t100 + 11.467*t99 + 1636.89*t93 + t125*t79;
-        const double t133 = 1636.89*t25;
-        const double t134 = -p_n4 - t133 - 1636.89*p_ - 1636.89*t23 - 11.467*t111 - 1.4838*t88 - t133*t89 + 11.467*r*t5*t7 + 1.4838*q*t0*t15*t85 + 1636.89*q*t0*t15*t5*t79;
-        const double t135 = t132*t7 - t134*t5;
-        const double t136 = t20*t94 + t21*t90;
-        const double t137 = p_b2*t0 + t105*t20 + t21*t98;
-        const double t138 = t110*t20 + t115*t21 - p_b3*t0;
-        const double t139 = t119*t21 + t121*t20;
-        const double t140 = p_b5*t0 + t127*t21 + t130*t20;
-        const double t141 = t132*t20 + t134*t21 - p_b6*t0;
+        const double t1 = sin(phi);
+        const double t2 = sin(psi);
+        const double t3 = t1*t2;
+        const double t4 = sin(theta);
+        const double t5 = cos(phi);
+        const double t6 = t0*t5;
+        const double t7 = t3 + t4*t6;
+        const double t8 = t0*t1;
+        const double t9 = t4*t8 - t2*t5;
+        const double t10 = t6 + t3*t4;
+        const double t11 = -t8 + t2*t4*t5;
+        const double t12 = cth*t1;
+        const double t13 = cth*t5;
+        const double t14 = 1.0/cth;
+        const double t15 = q*t14;
+        const double t16 = t1*t15;
+        const double t17 = t16*t4;
+        const double t18 = t14*t5;
+        const double t19 = r*t18;
+        const double t20 = t19*t4;
+        const double t21 = q*t5;
+        const double t22 = r*t1;
+        const double t23 = 103.32*q;
+        const double t24 = 6.8773*r;
+        const double t25 = t23 - t24;
+        const double t26 = cth*t0;
+        const double t27 = 6.8773*p_ + 2642.66*q;
+        const double t28 = -2642.66*r - 103.32*p_;
+        const double t29 = t25*t26 + t27*t7 + t28*t9;
+        const double t30 = -5522.77*q + 51.29*r;
+        const double t31 = 51.29*p_;
+        const double t32 = -t23 - t31;
+        const double t33 = 103.32*r + 5522.77*p_;
+        const double t34 = t26*t30 + t32*t7 + t33*t9;
+        const double t35 = -51.29*q + 3084.87*r;
+        const double t36 = -3084.87*p_ - 6.8773*q;
+        const double t37 = t24 + t31;
+        const double t38 = t26*t35 + t36*t7 + t37*t9;
+        const double t39 = cth*t2;
+        const double t40 = 6.1112*q;
+        const double t41 = -t40 + 409.44*r;
+        const double t42 = 8.5426*q;
+        const double t43 = p_b2 + t42 - 409.44*p_;
+        const double t44 = 8.5426*r;
+        const double t45 = -p_b3 - t44 + 6.1112*p_;
+        const double t46 = t26*t41 + t43*t7 + t45*t9;
+        const double t47 = 10.7745*q;
+        const double t48 = -p_b2 - t47 + 62.726*r;
+        const double t49 = 62.726*p_;
+        const double t50 = 7.8033*q;
+        const double t51 = -t49 - t50;
+        const double t52 = 7.8033*r;
+        const double t53 = p_b1 + 10.7745*p_;
+        const double t54 = t52 + t53;
+        const double t55 = t26*t48 + t51*t7 + t54*t9;
+        const double t56 = 386.42*q;
+        const double t57 = 5.8488*r;
+        const double t58 = p_b3 + t56 - t57;
+        const double t59 = 386.42*p_;
+        const double t60 = -t59 + 165.54*r;
+        const double t61 = 165.54*q;
+        const double t62 = -p_b1 - t61 + 5.8488*p_;
+        const double t63 = t26*t58 + t60*t9 + t62*t7;
+        const double t64 = t10*t28 + t11*t27 + t25*t39;
+        const double t65 = t10*t33 + t11*t32 + t30*t39;
+        const double t66 = t10*t37 + t11*t36 + t35*t39;
+        const double t67 = t10*t45 + t11*t43 + t39*t41;
+        const double t68 = t10*t54 + t11*t51 + t39*t48;
+        const double t69 = t10*t60 + t11*t62 + t39*t58;
+        const double t70 = t12*t28 + t13*t27 - t25*t4;
+        const double t71 = t12*t33 + t13*t32 - t30*t4;
+        const double t72 = t12*t37 + t13*t36 - t35*t4;
+        const double t73 = t12*t45 + t13*t43 - t4*t41;
+        const double t74 = t12*t60 + t13*t62 - t4*t58;
+        const double t75 = t12*t54 + t13*t51 - t4*t48;
+        const double t76 = t5*t5;
+        const double t77 = t22*t5;
+        const double t78 = t1*t4;
+        const double t79 = t14*t78;
+        const double t80 = t61*t79;
+        const double t81 = t18*t4;
+        const double t82 = 165.54*r*t81;
+        const double t83 = t5*t5*t5;
+        const double t84 = t4*t83;
+        const double t85 = t14*t4;
+        const double t86 = t22*t76*t85;
+        const double t87 = t1*t1;
+        const double t88 = p_b2 + t80 + t82 - 8.5426*t77 + 165.54*p_ + 7.8033*t86 + t42*t76 + t82*t87 - t76*t80 - t14*t50*t84;
+        const double t89 = t50*t79;
+        const double t90 = t1*t1*t1;
+        const double t91 = t21*t85*t87;
+        const double t92 = -p_b3 - t89 - 7.8033*p_ - 165.54*t91 - t44*t87 - t52*t81 - t76*t89 + 8.5426*q*t1*t5 + 165.54*r*t14*t4*t90 + 7.8033*r*t14*t4*t5*t87;
+        const double t93 = t5*t92 - t1*t88;
+        const double t94 = t56*t79;
+        const double t95 = 386.42*t20;
+        const double t96 = t14*t47;
+        const double t97 = t59 + t94 + t95 - 10.7745*t86 - 6.1112*t77 + t40*t76 + t84*t96 + t87*t95 - t76*t94;
+        const double t98 = r*t87;
+        const double t99 = t1*t21;
+        const double t100 = t14*t90;
+        const double t101 = r*t100*t4;
+        const double t102 = t78*t96;
+        const double t103 = 10.7745*t20;
+        const double t104 = t102 + t103 + t53 - 386.42*t91 - 6.1112*t98 + 6.1112*t99 + 386.42*t101 + t102*t76 - t103*t87;
+        const double t105 = t104*t5 - t1*t97;
+        const double t106 = 62.726*t17;
+        const double t107 = 62.726*r*t81;
+        const double t108 = t4*t57;
+        const double t109 = t106 + t107 + t49 - 5.8488*t91 + 409.44*t99 + t100*t108 + t106*t76 - t107*t87 - 409.44*r*t87;
+        const double t110 = q*t76;
+        const double t111 = 5.8488*t17;
+        const double t112 = t108*t18;
+        const double t113 = t15*t84;
+        const double t114 = t111 + t112 - p_b1 - 62.726*t86 - 409.44*t77 + 5.8488*p_ + 409.44*t110 + 62.726*t113 + t112*t87 - t111*t76;
+        const double t115 = t109*t5 - t1*t114;
+        const double t116 = 11.467*t17;
+        const double t117 = 11.467*t20;
+        const double t118 = p_b5 + t116 + t117 - 1060.29*t77 - 12.391*t113 + 11.467*p_ + 12.391*t86 + 1060.29*t110 + t117*t87 - t116*t76;
+        const double t119 = 12.391*t17;
+        const double t120 = -p_b6 - t119 - 1060.29*t98 - 12.391*p_ - 12.391*t20 - 11.467*t91 - t119*t76 + 1060.29*q*t1*t5 + 11.467*r*t14*t4*t90 + 12.391*r*t14*t4*t5*t87;
+        const double t121 = t120*t5 - t1*t118;
+        const double t122 = 1.4838*t20;
+        const double t123 = t122*t87;
+        const double t124 = 1.4838*t17;
+        const double t125 = t122 + t124 + 1.4838*p_;
+        const double t126 = -t123 - t125 - 915.55*t86 - 12.391*t110 + 12.391*r*t1*t5 + 915.55*q*t14*t4*t83 + 1.4838*q*t1*t14*t4*t76;
+        const double t127 = 915.55*t17;
+        const double t128 = 915.55*t20;
+        const double t129 = p_b4 + t127 + t128 - 12.391*t99 - 1.4838*t101 + 1.4838*t91 + 12.391*t98 + 915.55*p_ + t127*t76 - t128*t87;
+        const double t130 = t129*t5 - t1*t126;
+        const double t131 = t125 - t123 - 1636.89*t101 - 11.467*t99 + 11.467*t98 + 1636.89*t91 + t124*t76;
+        const double t132 = 1636.89*t20;
+        const double t133 = -p_b4 - t132 - 1636.89*p_ - 1636.89*t17 - 11.467*t110 - 1.4838*t86 - t132*t87 + 11.467*r*t1*t5 + 1.4838*q*t14*t4*t83 + 1636.89*q*t1*t14*t4*t76;
+        const double t134 = t131*t5 - t1*t133;
+        const double t135 = t12*t92 + t13*t88;
+        const double t136 = p_b2*t4 + t104*t12 + t13*t97;
+        const double t137 = t109*t12 + t114*t13 - p_b3*t4;
+        const double t138 = t118*t13 + t12*t120;
+        const double t139 = p_b5*t4 + t12*t129 + t126*t13;
+        const double t140 = t12*t131 + t13*t133 - p_b6*t4;
         double res[36];
-        res[0] = t12*t42 + t13*t38 + t2*t33;
-        res[1] = t10*t42 + t14*t38 + t33*t4;
-        res[2] = t20*t42 + t21*t38 - t0*t33;
-        res[3] = t49;
-        res[4] = t66*t7 - t5*t58;
-        res[5] = t20*t66 + t21*t58 - t0*t49;
-        res[6] = t12*t69 + t13*t68 + t2*t67;
-        res[7] = t10*t69 + t14*t68 + t4*t67;
-        res[8] = t20*t69 + t21*t68 - t0*t67;
-        res[9] = t70;
-        res[10] = t7*t72 - t5*t71;
-        res[11] = t20*t72 + t21*t71 - t0*t70;
-        res[12] = t12*t75 + t13*t74 + t2*t73;
-        res[13] = t10*t75 + t14*t74 + t4*t73;
-        res[14] = t20*t75 + t21*t74 - t0*t73;
-        res[15] = t76;
-        res[16] = t7*t77 - t5*t78;
-        res[17] = t20*t77 + t21*t78 - t0*t76;
-        res[18] = p_b3*t12 - p_b2*t13;
-        res[19] = p_b3*t10 - p_b2*t14;
-        res[20] = -p_b2*t21 + cth*p_b3*t5;
+        res[0] = t26*t29 + t34*t7 + t38*t9;
+        res[1] = t10*t38 + t11*t34 + t29*t39;
+        res[2] = t12*t38 + t13*t34 - t29*t4;
+        res[3] = t46;
+        res[4] = t5*t63 - t1*t55;
+        res[5] = t12*t63 + t13*t55 - t4*t46;
+        res[6] = t26*t64 + t65*t7 + t66*t9;
+        res[7] = t10*t66 + t11*t65 + t39*t64;
+        res[8] = t12*t66 + t13*t65 - t4*t64;
+        res[9] = t67;
+        res[10] = t5*t69 - t1*t68;
+        res[11] = t12*t69 + t13*t68 - t4*t67;
+        res[12] = t26*t70 + t7*t71 + t72*t9;
+        res[13] = t10*t72 + t11*t71 + t39*t70;
+        res[14] = t12*t72 + t13*t71 - t4*t70;
+        res[15] = t73;
+        res[16] = t5*t74 - t1*t75;
+        res[17] = t12*t74 + t13*t75 - t4*t73;
+        res[18] = p_b3*t9 - p_b2*t7;
+        res[19] = p_b3*t10 - p_b2*t11;
+        res[20] = -p_b2*t13 + cth*p_b3*t1;
         res[21] = 0.0;
-        res[22] = p_b5*t5 + p_b6*t7;
-        res[23] = -p_b5*t21 + cth*p_b6*t5;
-        res[24] = t106*t13 + t116*t12 + t2*t95;
-        res[25] = t10*t116 + t106*t14 + t4*t95;
-        res[26] = t106*t21 + t116*t20 - t0*t95;
-        res[27] = t122;
-        res[28] = t135*t7 - t131*t5;
-        res[29] = t131*t21 + t135*t20 - t0*t122;
-        res[30] = t12*t138 + t13*t137 + t136*t2;
-        res[31] = t10*t138 + t136*t4 + t137*t14;
-        res[32] = t137*t21 + t138*t20 - t0*t136;
-        res[33] = t139;
-        res[34] = t141*t7 - t140*t5;
-        res[35] = t140*t21 + t141*t20 - t0*t139;
+        res[22] = p_b5*t1 + p_b6*t5;
+        res[23] = -p_b5*t13 + cth*p_b6*t1;
+        res[24] = t105*t7 + t115*t9 + t26*t93;
+        res[25] = t10*t115 + t105*t11 + t39*t93;
+        res[26] = t105*t13 + t115*t12 - t4*t93;
+        res[27] = t121;
+        res[28] = t134*t5 - t1*t130;
+        res[29] = t12*t134 + t13*t130 - t121*t4;
+        res[30] = t135*t26 + t136*t7 + t137*t9;
+        res[31] = t10*t137 + t11*t136 + t135*t39;
+        res[32] = t12*t137 + t13*t136 - t135*t4;
+        res[33] = t138;
+        res[34] = t140*t5 - t1*t139;
+        res[35] = t12*t140 + t13*t139 - t138*t4;
         if (!rexrov_analysis_finite_(res, 36u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             rexrov_analysis_zero_(out, 36u);
@@ -1795,186 +2054,183 @@ int rexrov_S_H(const double eta[6], const double p[6], double out[36])
             rexrov_analysis_zero_(out, 36u);
             return rexrov_analysis_finite_(eta, 6u) && rexrov_analysis_finite_(p, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
-        const double t0 = sin(theta);
+        rexrov_analysis_dw_t pb_dw[6];
+        double nu_dw[6];
+        rexrov_analysis_dw_jt_(eta, p, pb_dw);
+        rexrov_analysis_dw_minv_(pb_dw, nu_dw);
+        const double p_b1 = pb_dw[0].hi;
+        const double p_b2 = pb_dw[1].hi;
+        const double p_b3 = pb_dw[2].hi;
+        const double p_b4 = pb_dw[3].hi;
+        const double p_b5 = pb_dw[4].hi;
+        const double p_b6 = pb_dw[5].hi;
+        const double p_ = nu_dw[3];
+        const double q = nu_dw[4];
+        const double r = nu_dw[5];
         const double psi = eta[5];
-        const double t1 = cos(psi);
-        const double t2 = cth*t1;
-        const double t3 = sin(psi);
-        const double t4 = cth*t3;
-        const double p_n1 = p[0];
-        const double p_n2 = p[1];
-        const double p_n3 = p[2];
-        const double p_b1 = p_n1*t2 + p_n2*t4 - p_n3*t0;
+        const double t0 = cos(psi);
         const double phi = eta[3];
-        const double t5 = sin(phi);
-        const double t6 = cth*p_n3;
-        const double t7 = cos(phi);
-        const double t8 = t1*t7;
-        const double t9 = t3*t5;
-        const double t10 = t8 + t0*t9;
-        const double t11 = t1*t5;
-        const double t12 = t0*t11 - t3*t7;
-        const double p_b2 = p_n1*t12 + p_n2*t10 + t5*t6;
-        const double t13 = t9 + t0*t8;
-        const double t14 = -t11 + t0*t3*t7;
-        const double p_b3 = p_n1*t13 + p_n2*t14 + t6*t7;
-        const double t15 = 1.0/cth;
-        const double p_n6 = p[5];
-        const double t16 = p_n6*t15;
-        const double t17 = t15*t5;
-        const double p_n4 = p[3];
-        const double t18 = p_n4*t0;
-        const double p_n5 = p[4];
-        const double p_b5 = p_n5*t7 + t16*t5 + t17*t18;
-        const double t19 = t15*t7;
-        const double p_b6 = t16*t7 + t18*t19 - p_n5*t5;
-        const double p_ = -0.00013247493644276057*p_b2 - 3.0824171487332555e-06*p_b1 + 4.670063564861676e-07*p_b3 + 6.2726392610508295e-06*p_b5 + 2.2495665583750435e-05*p_b6 + 0.0009946473964776313*p_n4;
-        const double q = -1.085732418421124e-06*p_b6 - 2.7360242589095586e-07*p_b2 + 6.2726392610508295e-06*p_n4 + 4.453591920465397e-05*p_b3 + 4.0906066139014734e-05*p_b1 + 0.0006256089897342003*p_b5;
-        const double r = -2.520015294790868e-05*p_b2 - 1.085732418421124e-06*p_b5 - 1.9465923471345707e-06*p_b3 + 2.2495665583750435e-05*p_n4 + 2.9489135361595253e-06*p_b1 + 0.0010943204023942572*p_b6;
-        const double t20 = cth*t5;
-        const double t21 = cth*t7;
-        const double t22 = q*t17;
-        const double t23 = t0*t22;
-        const double t24 = r*t19;
-        const double t25 = t0*t24;
-        const double t26 = q*t7;
-        const double t27 = r*t5;
-        const double t28 = -25.645*r + 3.43865*p_ + 4082.715*q;
-        const double t29 = -t28;
-        const double t30 = 51.66*r + 3.43865*q + 4303.82*p_;
-        const double t31 = t12*t30 + t2*t29;
-        const double t32 = -25.645*q + 51.66*p_ + 2863.765*r;
-        const double t33 = -t30;
-        const double t34 = t13*t33 + t2*t32;
-        const double t35 = -t32;
-        const double t36 = t12*t35 + t13*t28;
-        const double t37 = 3.0556*q;
-        const double t38 = t37 - 204.72*r;
-        const double t39 = -t38;
-        const double t40 = 4.2713*q;
-        const double t41 = p_b2 + t40 - 204.72*p_;
-        const double t42 = 4.2713*r;
-        const double t43 = p_b3 + t42 - 3.0556*p_;
-        const double t44 = -t43;
-        const double t45 = t12*t44 + t13*t41 + t2*t39;
-        const double t46 = 5.38725*q;
-        const double t47 = t7*t7;
-        const double t48 = 82.77*q;
-        const double t49 = t0*t17;
-        const double t50 = 82.77*r;
-        const double t51 = t0*t19;
-        const double t52 = t50*t51;
-        const double t53 = t7*t7*t7;
-        const double t54 = t0*t15;
-        const double t55 = t27*t47*t54;
-        const double t56 = t5*t5;
-        const double t57 = p_b2 + t46 + t52 - 31.363*r + 82.77*p_ + 3.90165*t55 + t40*t47 + t48*t49 + t52*t56 - 4.2713*r*t5*t7 - 3.90165*q*t0*t15*t53 - 82.77*q*t0*t15*t47*t5;
-        const double t58 = -t57;
-        const double t59 = 224.573*p_;
-        const double t60 = 3.90165*q;
-        const double t61 = 193.21*q;
-        const double t62 = 193.21*t25;
-        const double t63 = t53*t54;
-        const double t64 = t59 + t60 + t62 + t37*t47 + t46*t63 + t49*t61 + t56*t62 - 3.0556*r*t5*t7 - 5.38725*r*t0*t15*t47*t5 - 193.21*q*t0*t15*t47*t5;
-        const double t65 = -t64;
-        const double t66 = 3.90165*r;
-        const double t67 = q*t47;
-        const double t68 = t27*t7;
-        const double t69 = q*t63;
-        const double t70 = 2.9244*t23;
-        const double t71 = 2.9244*r;
-        const double t72 = t51*t71;
-        const double t73 = p_b1 + 2.46285*p_;
-        const double t74 = t66 + t73 - t70 - t72 - 31.363*t69 - 204.72*t67 + 204.72*t68 + 31.363*t55 + t47*t70 - t56*t72;
-        const double t75 = t12*t74 + t13*t65 + t2*t58;
-        const double t76 = t26*t5;
-        const double t77 = t49*t60;
-        const double t78 = t51*t66;
-        const double t79 = t54*t5*t5*t5;
-        const double t80 = t26*t54*t56;
-        const double t81 = p_b3 + t61 + t77 + t78 - t71 - 4.2713*t76 + 82.77*t80 + 3.90165*p_ + t42*t56 + t47*t77 - t50*t79 - t56*t78;
-        const double t82 = 31.363*t23;
-        const double t83 = t59 + t82 - 82.77*r + 204.72*t76 + t47*t82 + t71*t79 - 204.72*r*t56 + 31.363*r*t51 - 31.363*r*t0*t15*t56*t7 - 2.9244*q*t0*t15*t56*t7;
-        const double t84 = -t83;
-        const double t85 = r*t79;
-        const double t86 = t46*t49;
-        const double t87 = t48 + t73 + t86 + 3.0556*t76 + 193.21*t85 + 5.38725*t25 + t47*t86 - 3.0556*r*t56 - 5.38725*r*t0*t15*t56*t7 - 193.21*q*t0*t15*t56*t7;
-        const double t88 = -t87;
-        const double t89 = t12*t84 + t13*t88 + t2*t81;
-        const double t90 = t10*t30 + t29*t4;
-        const double t91 = t10*t35 + t14*t28;
-        const double t92 = t14*t33 + t32*t4;
-        const double t93 = t10*t44 + t14*t41 + t39*t4;
-        const double t94 = t10*t74 + t14*t65 + t4*t58;
-        const double t95 = t10*t84 + t14*t88 + t4*t81;
-        const double t96 = t20*t35 + t21*t28;
-        const double t97 = t20*t30 - t0*t29;
-        const double t98 = t21*t33 - t0*t32;
-        const double t99 = t20*t44 + t21*t41 - t0*t39;
-        const double t100 = t20*t74 + t21*t65 - t0*t58;
-        const double t101 = t20*t84 + t21*t88 - t0*t81;
-        const double t102 = -t41;
-        const double t103 = -t0*t38;
-        const double t104 = r*t56;
-        const double t105 = 6.1955*t23;
-        const double t106 = 6.1955*t25;
-        const double t107 = p_b6 + t105 + t106 - 530.145*t76 - 5.7335*t85 + 5.7335*t80 + 6.1955*p_ + 530.145*t104 + t105*t47 - t106*t56;
-        const double t108 = 5.7335*t25;
-        const double t109 = p_b5 + t108 + 5.7335*p_ + 5.7335*t23 + 6.1955*t55 + 530.145*t67 + t108*t56 - 530.145*r*t5*t7 - 6.1955*q*t0*t15*t53 - 5.7335*q*t0*t15*t47*t5;
-        const double t110 = -t109;
-        const double t111 = -t81;
-        const double t112 = t111*t7 - t5*t57;
-        const double t113 = t7*t87 - t5*t64;
-        const double t114 = -t74;
-        const double t115 = t7*t83 - t114*t5;
-        const double t116 = -t107;
-        const double t117 = t116*t7 - t109*t5;
-        const double t118 = p_n4 - 6.1955*t76 - 5.7335*t68 - 0.7419*t69 - 0.7419*t85 + 0.7419*t55 + 0.7419*t80 + 5.7335*t67 + 6.1955*t104 + 1276.22*p_ + 1276.22*t23 + 1276.22*t25 - 360.67*t23*t47 + 360.67*t25*t56;
-        const double t119 = t5*t7;
-        const double t120 = -t118;
-        const double t121 = t103 + t111*t20 + t21*t57;
-        const double t122 = t20*t87 + t21*t64 - t0*t102;
-        const double t123 = t114*t21 + t20*t83 - t0*t43;
-        const double t124 = t109*t21 + t116*t20;
-        const double t125 = t120*t21 - t0*t107;
-        const double t126 = t118*t20 - t0*t110;
+        const double t1 = sin(phi);
+        const double t2 = sin(psi);
+        const double t3 = t1*t2;
+        const double t4 = sin(theta);
+        const double t5 = cos(phi);
+        const double t6 = t0*t5;
+        const double t7 = t3 + t4*t6;
+        const double t8 = t0*t1;
+        const double t9 = t4*t8 - t2*t5;
+        const double t10 = t6 + t3*t4;
+        const double t11 = -t8 + t2*t4*t5;
+        const double t12 = cth*t1;
+        const double t13 = cth*t5;
+        const double t14 = 1.0/cth;
+        const double t15 = t1*t14;
+        const double t16 = q*t15;
+        const double t17 = t16*t4;
+        const double t18 = r*t14;
+        const double t19 = t18*t5;
+        const double t20 = t19*t4;
+        const double t21 = q*t5;
+        const double t22 = r*t1;
+        const double t23 = -25.645*r + 3.43865*p_ + 4082.715*q;
+        const double t24 = -t23;
+        const double t25 = cth*t0;
+        const double t26 = 51.66*r + 3.43865*q + 4303.82*p_;
+        const double t27 = t24*t25 + t26*t9;
+        const double t28 = -25.645*q + 51.66*p_ + 2863.765*r;
+        const double t29 = -t26;
+        const double t30 = t25*t28 + t29*t7;
+        const double t31 = -t28;
+        const double t32 = t23*t7 + t31*t9;
+        const double t33 = cth*t2;
+        const double t34 = 3.0556*q;
+        const double t35 = t34 - 204.72*r;
+        const double t36 = -t35;
+        const double t37 = 4.2713*q;
+        const double t38 = p_b2 + t37 - 204.72*p_;
+        const double t39 = 4.2713*r;
+        const double t40 = p_b3 + t39 - 3.0556*p_;
+        const double t41 = -t40;
+        const double t42 = t25*t36 + t38*t7 + t41*t9;
+        const double t43 = 5.38725*q;
+        const double t44 = t5*t5;
+        const double t45 = 82.77*q;
+        const double t46 = t15*t4;
+        const double t47 = 82.77*r;
+        const double t48 = t14*t4;
+        const double t49 = t48*t5;
+        const double t50 = t47*t49;
+        const double t51 = t5*t5*t5;
+        const double t52 = t22*t44*t48;
+        const double t53 = t1*t1;
+        const double t54 = p_b2 + t43 + t50 - 31.363*r + 82.77*p_ + 3.90165*t52 + t37*t44 + t45*t46 + t50*t53 - 4.2713*r*t1*t5 - 3.90165*q*t14*t4*t51 - 82.77*q*t1*t14*t4*t44;
+        const double t55 = -t54;
+        const double t56 = 224.573*p_;
+        const double t57 = 3.90165*q;
+        const double t58 = 193.21*q;
+        const double t59 = 193.21*t20;
+        const double t60 = t48*t51;
+        const double t61 = t56 + t57 + t59 + t34*t44 + t43*t60 + t46*t58 + t53*t59 - 3.0556*r*t1*t5 - 5.38725*r*t1*t14*t4*t44 - 193.21*q*t1*t14*t4*t44;
+        const double t62 = -t61;
+        const double t63 = 3.90165*r;
+        const double t64 = q*t44;
+        const double t65 = t22*t5;
+        const double t66 = q*t60;
+        const double t67 = 2.9244*t17;
+        const double t68 = 2.9244*r;
+        const double t69 = t49*t68;
+        const double t70 = p_b1 + 2.46285*p_;
+        const double t71 = t63 + t70 - t67 - t69 - 31.363*t66 - 204.72*t64 + 204.72*t65 + 31.363*t52 + t44*t67 - t53*t69;
+        const double t72 = t25*t55 + t62*t7 + t71*t9;
+        const double t73 = t1*t21;
+        const double t74 = t46*t57;
+        const double t75 = t49*t63;
+        const double t76 = t4*t1*t1*t1;
+        const double t77 = t14*t76;
+        const double t78 = t21*t48*t53;
+        const double t79 = p_b3 + t58 + t74 + t75 - t68 - 4.2713*t73 + 82.77*t78 + 3.90165*p_ + t39*t53 + t44*t74 - t47*t77 - t53*t75;
+        const double t80 = 31.363*t17;
+        const double t81 = t56 + t80 - 82.77*r + 204.72*t73 + t44*t80 + t68*t77 - 204.72*r*t53 + 31.363*r*t49 - 31.363*r*t14*t4*t5*t53 - 2.9244*q*t14*t4*t5*t53;
+        const double t82 = -t81;
+        const double t83 = t18*t76;
+        const double t84 = t43*t46;
+        const double t85 = t45 + t70 + t84 + 3.0556*t73 + 193.21*t83 + 5.38725*t20 + t44*t84 - 3.0556*r*t53 - 5.38725*r*t14*t4*t5*t53 - 193.21*q*t14*t4*t5*t53;
+        const double t86 = -t85;
+        const double t87 = t25*t79 + t7*t86 + t82*t9;
+        const double t88 = t10*t26 + t24*t33;
+        const double t89 = t10*t31 + t11*t23;
+        const double t90 = t11*t29 + t28*t33;
+        const double t91 = t10*t41 + t11*t38 + t33*t36;
+        const double t92 = t10*t71 + t11*t62 + t33*t55;
+        const double t93 = t10*t82 + t11*t86 + t33*t79;
+        const double t94 = t12*t31 + t13*t23;
+        const double t95 = t12*t26 - t24*t4;
+        const double t96 = t13*t29 - t28*t4;
+        const double t97 = t12*t41 + t13*t38 - t36*t4;
+        const double t98 = t12*t71 + t13*t62 - t4*t55;
+        const double t99 = t12*t82 + t13*t86 - t4*t79;
+        const double t100 = -t38;
+        const double t101 = -t35*t4;
+        const double t102 = r*t53;
+        const double t103 = 6.1955*t17;
+        const double t104 = 6.1955*t20;
+        const double t105 = p_b6 + t103 + t104 - 530.145*t73 - 5.7335*t83 + 5.7335*t78 + 6.1955*p_ + 530.145*t102 + t103*t44 - t104*t53;
+        const double t106 = 5.7335*t20;
+        const double t107 = p_b5 + t106 + 5.7335*p_ + 5.7335*t17 + 6.1955*t52 + 530.145*t64 + t106*t53 - 530.145*r*t1*t5 - 6.1955*q*t14*t4*t51 - 5.7335*q*t1*t14*t4*t44;
+        const double t108 = -t107;
+        const double t109 = -t79;
+        const double t110 = t109*t5 - t1*t54;
+        const double t111 = t5*t85 - t1*t61;
+        const double t112 = -t71;
+        const double t113 = t5*t81 - t1*t112;
+        const double t114 = -t105;
+        const double t115 = t114*t5 - t1*t107;
+        const double t116 = p_b4 - 6.1955*t73 - 5.7335*t65 - 0.7419*t66 - 0.7419*t83 + 0.7419*t52 + 0.7419*t78 + 5.7335*t64 + 6.1955*t102 + 1276.22*p_ + 1276.22*t17 + 1276.22*t20 - 360.67*t17*t44 + 360.67*t20*t53;
+        const double t117 = t1*t5;
+        const double t118 = -t116;
+        const double t119 = t101 + t109*t12 + t13*t54;
+        const double t120 = t12*t85 + t13*t61 - t100*t4;
+        const double t121 = t112*t13 + t12*t81 - t4*t40;
+        const double t122 = t107*t13 + t114*t12;
+        const double t123 = t118*t13 - t105*t4;
+        const double t124 = t116*t12 - t108*t4;
         double res[36];
-        res[0] = t12*t34 + t13*t31 + t2*t36;
-        res[1] = t10*t34 + t14*t31 + t36*t4;
-        res[2] = t20*t34 + t21*t31 - t0*t36;
-        res[3] = t45;
-        res[4] = t7*t89 - t5*t75;
-        res[5] = t20*t89 + t21*t75 - t0*t45;
-        res[6] = t12*t92 + t13*t90 + t2*t91;
-        res[7] = t10*t92 + t14*t90 + t4*t91;
-        res[8] = t20*t92 + t21*t90 - t0*t91;
-        res[9] = t93;
-        res[10] = t7*t95 - t5*t94;
-        res[11] = t20*t95 + t21*t94 - t0*t93;
-        res[12] = t12*t98 + t13*t97 + t2*t96;
-        res[13] = t10*t98 + t14*t97 + t4*t96;
-        res[14] = t20*t98 + t21*t97 - t0*t96;
-        res[15] = t99;
-        res[16] = t101*t7 - t100*t5;
-        res[17] = t100*t21 + t101*t20 - t0*t99;
-        res[18] = t102*t13 + t12*t43 + t2*t38;
-        res[19] = t10*t43 + t102*t14 + t38*t4;
-        res[20] = t103 + t102*t21 + t20*t43;
+        res[0] = t25*t32 + t27*t7 + t30*t9;
+        res[1] = t10*t30 + t11*t27 + t32*t33;
+        res[2] = t12*t30 + t13*t27 - t32*t4;
+        res[3] = t42;
+        res[4] = t5*t87 - t1*t72;
+        res[5] = t12*t87 + t13*t72 - t4*t42;
+        res[6] = t25*t89 + t7*t88 + t9*t90;
+        res[7] = t10*t90 + t11*t88 + t33*t89;
+        res[8] = t12*t90 + t13*t88 - t4*t89;
+        res[9] = t91;
+        res[10] = t5*t93 - t1*t92;
+        res[11] = t12*t93 + t13*t92 - t4*t91;
+        res[12] = t25*t94 + t7*t95 + t9*t96;
+        res[13] = t10*t96 + t11*t95 + t33*t94;
+        res[14] = t12*t96 + t13*t95 - t4*t94;
+        res[15] = t97;
+        res[16] = t5*t99 - t1*t98;
+        res[17] = t12*t99 + t13*t98 - t4*t97;
+        res[18] = t100*t7 + t25*t35 + t40*t9;
+        res[19] = t10*t40 + t100*t11 + t33*t35;
+        res[20] = t101 + t100*t13 + t12*t40;
         res[21] = 0.0;
-        res[22] = t107*t7 - t110*t5;
-        res[23] = t107*t20 + t110*t21;
-        res[24] = t112*t2 + t113*t13 + t115*t12;
-        res[25] = t10*t115 + t112*t4 + t113*t14;
-        res[26] = t113*t21 + t115*t20 - t0*t112;
-        res[27] = t117;
-        res[28] = -t118*t119 - t119*t120;
-        res[29] = -t0*t117 + cth*t118*t47 - cth*t120*t56;
-        res[30] = t12*t123 + t121*t2 + t122*t13;
-        res[31] = t10*t123 + t121*t4 + t122*t14;
-        res[32] = t122*t21 + t123*t20 - t0*t121;
-        res[33] = t124;
-        res[34] = t125*t7 - t126*t5;
-        res[35] = t125*t20 + t126*t21 - t0*t124;
+        res[22] = t105*t5 - t1*t108;
+        res[23] = t105*t12 + t108*t13;
+        res[24] = t110*t25 + t111*t7 + t113*t9;
+        res[25] = t10*t113 + t11*t111 + t110*t33;
+        res[26] = t111*t13 + t113*t12 - t110*t4;
+        res[27] = t115;
+        res[28] = -t116*t117 - t117*t118;
+        res[29] = -t115*t4 + cth*t116*t44 - cth*t118*t53;
+        res[30] = t119*t25 + t120*t7 + t121*t9;
+        res[31] = t10*t121 + t11*t120 + t119*t33;
+        res[32] = t12*t121 + t120*t13 - t119*t4;
+        res[33] = t122;
+        res[34] = t123*t5 - t1*t124;
+        res[35] = t12*t123 + t124*t13 - t122*t4;
         if (!rexrov_analysis_finite_(res, 36u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             rexrov_analysis_zero_(out, 36u);
@@ -2006,106 +2262,91 @@ int rexrov_D_H(const double eta[6], const double p[6], double out[36])
             rexrov_analysis_zero_(out, 36u);
             return rexrov_analysis_finite_(eta, 6u) && rexrov_analysis_finite_(p, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
-        const double t0 = sin(theta);
+        rexrov_analysis_dw_t pb_dw[6];
+        double nu_dw[6];
+        rexrov_analysis_dw_jt_(eta, p, pb_dw);
+        rexrov_analysis_dw_minv_(pb_dw, nu_dw);
+        const double u = nu_dw[0];
+        const double v = nu_dw[1];
+        const double w = nu_dw[2];
+        const double p_ = nu_dw[3];
+        const double q = nu_dw[4];
+        const double r = nu_dw[5];
         const double psi = eta[5];
-        const double t1 = cos(psi);
-        const double t2 = cth*t1;
-        const double t3 = sin(psi);
-        const double t4 = cth*t3;
-        const double p_n1 = p[0];
-        const double p_n2 = p[1];
-        const double p_n3 = p[2];
-        const double p_b1 = p_n1*t2 + p_n2*t4 - p_n3*t0;
+        const double t0 = cos(psi);
         const double phi = eta[3];
-        const double t5 = sin(phi);
-        const double t6 = cth*p_n3;
-        const double t7 = cos(phi);
-        const double t8 = t1*t7;
-        const double t9 = t3*t5;
-        const double t10 = t8 + t0*t9;
-        const double t11 = t1*t5;
-        const double t12 = t0*t11 - t3*t7;
-        const double p_b2 = p_n1*t12 + p_n2*t10 + t5*t6;
-        const double t13 = t9 + t0*t8;
-        const double t14 = -t11 + t0*t3*t7;
-        const double p_b3 = p_n1*t13 + p_n2*t14 + t6*t7;
-        const double t15 = 1.0/cth;
-        const double p_n6 = p[5];
-        const double t16 = p_n6*t15;
-        const double t17 = t15*t5;
-        const double p_n4 = p[3];
-        const double t18 = p_n4*t0;
-        const double p_n5 = p[4];
-        const double p_b5 = p_n5*t7 + t16*t5 + t17*t18;
-        const double t19 = t15*t7;
-        const double p_b6 = t16*t7 + t18*t19 - p_n5*t5;
-        const double u = -3.0824171487332555e-06*p_n4 + 9.984352921151252e-06*p_b3 + 1.1109435435468927e-06*p_b2 + 2.9489135361595253e-06*p_b6 + 4.0906066139014734e-05*p_b5 + 0.0003813809407711281*p_b1;
-        const double v = -2.520015294790868e-05*p_b6 - 0.00013247493644276057*p_n4 - 2.981637029445151e-06*p_b3 - 2.7360242589095586e-07*p_b5 + 1.1109435435468927e-06*p_b1 + 0.00034230946878809743*p_b2;
-        const double w = -2.981637029445151e-06*p_b2 - 1.9465923471345707e-06*p_b6 + 4.670063564861676e-07*p_n4 + 9.984352921151252e-06*p_b1 + 4.453591920465397e-05*p_b5 + 0.00018440242867186473*p_b3;
-        const double p_ = -0.00013247493644276057*p_b2 - 3.0824171487332555e-06*p_b1 + 4.670063564861676e-07*p_b3 + 6.2726392610508295e-06*p_b5 + 2.2495665583750435e-05*p_b6 + 0.0009946473964776313*p_n4;
-        const double q = -1.085732418421124e-06*p_b6 - 2.7360242589095586e-07*p_b2 + 6.2726392610508295e-06*p_n4 + 4.453591920465397e-05*p_b3 + 4.0906066139014734e-05*p_b1 + 0.0006256089897342003*p_b5;
-        const double r = -2.520015294790868e-05*p_b2 - 1.085732418421124e-06*p_b5 - 1.9465923471345707e-06*p_b3 + 2.2495665583750435e-05*p_n4 + 2.9489135361595253e-06*p_b1 + 0.0010943204023942572*p_b6;
-        const double t20 = cth*t5;
-        const double t21 = cth*t7;
-        const double t22 = 748.22*fabs(u) + 74.82;
-        const double t23 = cth*cth;
-        const double t24 = t22*t23;
-        const double t25 = 1821.01*fabs(w) + 728.4;
-        const double t26 = 992.53*fabs(v) + 69.48;
-        const double t27 = t13*t25;
-        const double t28 = t12*t26;
-        const double t29 = t10*t28 + t14*t27 + t1*t24*t3;
-        const double t30 = t0*t22;
-        const double t31 = t20*t28 + t21*t27 - t2*t30;
-        const double t32 = -t30*t4 + t10*t20*t26 + t14*t21*t25;
-        const double t33 = t0*t0;
-        const double t34 = t5*t5;
-        const double t35 = t23*t34;
-        const double t36 = t7*t7;
-        const double t37 = t23*t36;
-        const double t38 = 672.0*fabs(p_) + 268.8;
-        const double t39 = -t0*t38;
-        const double t40 = 774.44*fabs(q) + 309.77;
-        const double t41 = 523.27*fabs(r) + 105.0;
-        const double t42 = t20*t7;
-        const double t43 = t40*t42 - t41*t42;
+        const double t1 = sin(phi);
+        const double t2 = sin(psi);
+        const double t3 = t1*t2;
+        const double t4 = sin(theta);
+        const double t5 = cos(phi);
+        const double t6 = t0*t5;
+        const double t7 = t3 + t4*t6;
+        const double t8 = t0*t1;
+        const double t9 = t4*t8 - t2*t5;
+        const double t10 = t6 + t3*t4;
+        const double t11 = -t8 + t2*t4*t5;
+        const double t12 = cth*t1;
+        const double t13 = cth*t5;
+        const double t14 = 748.22*fabs(u) + 74.82;
+        const double t15 = cth*cth;
+        const double t16 = t14*t15;
+        const double t17 = 1821.01*fabs(w) + 728.4;
+        const double t18 = 992.53*fabs(v) + 69.48;
+        const double t19 = t17*t7;
+        const double t20 = t18*t9;
+        const double t21 = t10*t20 + t11*t19 + t0*t16*t2;
+        const double t22 = cth*t14*t4;
+        const double t23 = t12*t20 + t13*t19 - t0*t22;
+        const double t24 = -t2*t22 + t10*t12*t18 + t11*t13*t17;
+        const double t25 = t4*t4;
+        const double t26 = t1*t1;
+        const double t27 = t15*t26;
+        const double t28 = t5*t5;
+        const double t29 = t15*t28;
+        const double t30 = 672.0*fabs(p_) + 268.8;
+        const double t31 = -t30*t4;
+        const double t32 = 774.44*fabs(q) + 309.77;
+        const double t33 = 523.27*fabs(r) + 105.0;
+        const double t34 = t12*t5;
+        const double t35 = t32*t34 - t33*t34;
         double res[36];
-        res[0] = t24*t1*t1 + t25*t13*t13 + t26*t12*t12;
-        res[1] = t29;
-        res[2] = t31;
+        res[0] = t16*t0*t0 + t17*t7*t7 + t18*t9*t9;
+        res[1] = t21;
+        res[2] = t23;
         res[3] = 0.0;
         res[4] = 0.0;
         res[5] = 0.0;
-        res[6] = t29;
-        res[7] = t24*t3*t3 + t25*t14*t14 + t26*t10*t10;
-        res[8] = t32;
+        res[6] = t21;
+        res[7] = t16*t2*t2 + t17*t11*t11 + t18*t10*t10;
+        res[8] = t24;
         res[9] = 0.0;
         res[10] = 0.0;
         res[11] = 0.0;
-        res[12] = t31;
-        res[13] = t32;
-        res[14] = t22*t33 + t25*t37 + t26*t35;
+        res[12] = t23;
+        res[13] = t24;
+        res[14] = t14*t25 + t17*t29 + t18*t27;
         res[15] = 0.0;
         res[16] = 0.0;
         res[17] = 0.0;
         res[18] = 0.0;
         res[19] = 0.0;
         res[20] = 0.0;
-        res[21] = t38;
+        res[21] = t30;
         res[22] = 0.0;
-        res[23] = t39;
+        res[23] = t31;
         res[24] = 0.0;
         res[25] = 0.0;
         res[26] = 0.0;
         res[27] = 0.0;
-        res[28] = t34*t41 + t36*t40;
-        res[29] = t43;
+        res[28] = t26*t33 + t28*t32;
+        res[29] = t35;
         res[30] = 0.0;
         res[31] = 0.0;
         res[32] = 0.0;
-        res[33] = t39;
-        res[34] = t43;
-        res[35] = t33*t38 + t35*t40 + t37*t41;
+        res[33] = t31;
+        res[34] = t35;
+        res[35] = t25*t30 + t27*t32 + t29*t33;
         if (!rexrov_analysis_finite_(res, 36u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             rexrov_analysis_zero_(out, 36u);
@@ -2131,6 +2372,15 @@ int rexrov_H_body(const double eta[6], const double p_b[6], double out[1])
         return REXROV_ERR_NONFINITE;
     }
     {
+        const rexrov_analysis_dw_t pb_dw[6] = { { p_b[0], 0.0 }, { p_b[1], 0.0 }, { p_b[2], 0.0 }, { p_b[3], 0.0 }, { p_b[4], 0.0 }, { p_b[5], 0.0 } };
+        double nu_dw[6];
+        rexrov_analysis_dw_minv_(pb_dw, nu_dw);
+        const double u = nu_dw[0];
+        const double v = nu_dw[1];
+        const double w = nu_dw[2];
+        const double p = nu_dw[3];
+        const double q = nu_dw[4];
+        const double r = nu_dw[5];
         double res[1];
         const double z = eta[2];
         const double phi = eta[3];
@@ -2141,7 +2391,7 @@ int rexrov_H_body(const double eta[6], const double p_b[6], double out[1])
         const double p_b4 = p_b[3];
         const double p_b5 = p_b[4];
         const double p_b6 = p_b[5];
-        res[0] = 263.51*z + 0.5*p_b1*(-3.0824171487332555e-06*p_b4 + 9.984352921151252e-06*p_b3 + 1.1109435435468927e-06*p_b2 + 2.9489135361595253e-06*p_b6 + 4.0906066139014734e-05*p_b5 + 0.0003813809407711281*p_b1) + 0.5*p_b2*(-2.520015294790868e-05*p_b6 - 0.00013247493644276057*p_b4 - 2.981637029445151e-06*p_b3 - 2.7360242589095586e-07*p_b5 + 1.1109435435468927e-06*p_b1 + 0.00034230946878809743*p_b2) + 0.5*p_b3*(-2.981637029445151e-06*p_b2 - 1.9465923471345707e-06*p_b6 + 4.670063564861676e-07*p_b4 + 9.984352921151252e-06*p_b1 + 4.453591920465397e-05*p_b5 + 0.00018440242867186473*p_b3) + 0.5*p_b4*(-0.00013247493644276057*p_b2 - 3.0824171487332555e-06*p_b1 + 4.670063564861676e-07*p_b3 + 6.2726392610508295e-06*p_b5 + 2.2495665583750435e-05*p_b6 + 0.0009946473964776313*p_b4) + 0.5*p_b5*(-1.085732418421124e-06*p_b6 - 2.7360242589095586e-07*p_b2 + 6.2726392610508295e-06*p_b4 + 4.453591920465397e-05*p_b3 + 4.0906066139014734e-05*p_b1 + 0.0006256089897342003*p_b5) + 0.5*p_b6*(-2.520015294790868e-05*p_b2 - 1.085732418421124e-06*p_b5 - 1.9465923471345707e-06*p_b3 + 2.2495665583750435e-05*p_b4 + 2.9489135361595253e-06*p_b1 + 0.0010943204023942572*p_b6) - 5561.478*cos(phi)*cos(theta);
+        res[0] = 263.51*z + 0.5*p*p_b4 + 0.5*p_b1*u + 0.5*p_b2*v + 0.5*p_b3*w + 0.5*p_b5*q + 0.5*p_b6*r - 5561.478*cos(phi)*cos(theta);
         if (!rexrov_analysis_finite_(res, 1u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             rexrov_analysis_zero_(out, 1u);
@@ -2173,34 +2423,26 @@ int rexrov_H_inertial(const double eta[6], const double p[6], double out[1])
             rexrov_analysis_zero_(out, 1u);
             return rexrov_analysis_finite_(eta, 6u) && rexrov_analysis_finite_(p, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
-        const double t0 = sin(theta);
-        const double psi = eta[5];
-        const double t1 = cos(psi);
-        const double t2 = sin(psi);
-        const double p_n1 = p[0];
-        const double p_n2 = p[1];
-        const double p_n3 = p[2];
-        const double p_b1 = -p_n3*t0 + cth*p_n1*t1 + cth*p_n2*t2;
-        const double phi = eta[3];
-        const double t3 = sin(phi);
-        const double t4 = cth*p_n3;
-        const double t5 = cos(phi);
-        const double t6 = t1*t5;
-        const double t7 = t2*t3;
-        const double t8 = t1*t3;
-        const double p_b2 = p_n1*(t0*t8 - t2*t5) + p_n2*(t6 + t0*t7) + t3*t4;
-        const double p_b3 = p_n1*(t7 + t0*t6) + p_n2*(-t8 + t0*t2*t5) + t4*t5;
-        const double t9 = 1.0/cth;
-        const double p_n6 = p[5];
-        const double t10 = p_n6*t9;
-        const double p_n4 = p[3];
-        const double t11 = p_n4*t0*t9;
-        const double p_n5 = p[4];
-        const double p_b5 = p_n5*t5 + t10*t3 + t11*t3;
-        const double p_b6 = t10*t5 + t11*t5 - p_n5*t3;
+        rexrov_analysis_dw_t pb_dw[6];
+        double nu_dw[6];
+        rexrov_analysis_dw_jt_(eta, p, pb_dw);
+        rexrov_analysis_dw_minv_(pb_dw, nu_dw);
+        const double p_b1 = pb_dw[0].hi;
+        const double p_b2 = pb_dw[1].hi;
+        const double p_b3 = pb_dw[2].hi;
+        const double p_b4 = pb_dw[3].hi;
+        const double p_b5 = pb_dw[4].hi;
+        const double p_b6 = pb_dw[5].hi;
+        const double u = nu_dw[0];
+        const double v = nu_dw[1];
+        const double w = nu_dw[2];
+        const double p_ = nu_dw[3];
+        const double q = nu_dw[4];
+        const double r = nu_dw[5];
         double res[1];
         const double z = eta[2];
-        res[0] = 263.51*z + 0.5*p_b1*(-3.0824171487332555e-06*p_n4 + 9.984352921151252e-06*p_b3 + 1.1109435435468927e-06*p_b2 + 2.9489135361595253e-06*p_b6 + 4.0906066139014734e-05*p_b5 + 0.0003813809407711281*p_b1) + 0.5*p_b2*(-2.520015294790868e-05*p_b6 - 0.00013247493644276057*p_n4 - 2.981637029445151e-06*p_b3 - 2.7360242589095586e-07*p_b5 + 1.1109435435468927e-06*p_b1 + 0.00034230946878809743*p_b2) + 0.5*p_b3*(-2.981637029445151e-06*p_b2 - 1.9465923471345707e-06*p_b6 + 4.670063564861676e-07*p_n4 + 9.984352921151252e-06*p_b1 + 4.453591920465397e-05*p_b5 + 0.00018440242867186473*p_b3) + 0.5*p_b5*(-1.085732418421124e-06*p_b6 - 2.7360242589095586e-07*p_b2 + 6.2726392610508295e-06*p_n4 + 4.453591920465397e-05*p_b3 + 4.0906066139014734e-05*p_b1 + 0.0006256089897342003*p_b5) + 0.5*p_b6*(-2.520015294790868e-05*p_b2 - 1.085732418421124e-06*p_b5 - 1.9465923471345707e-06*p_b3 + 2.2495665583750435e-05*p_n4 + 2.9489135361595253e-06*p_b1 + 0.0010943204023942572*p_b6) + 0.5*p_n4*(-0.00013247493644276057*p_b2 - 3.0824171487332555e-06*p_b1 + 4.670063564861676e-07*p_b3 + 6.2726392610508295e-06*p_b5 + 2.2495665583750435e-05*p_b6 + 0.0009946473964776313*p_n4) - 5561.478*cth*t5;
+        const double phi = eta[3];
+        res[0] = 263.51*z + 0.5*p_*p_b4 + 0.5*p_b1*u + 0.5*p_b2*v + 0.5*p_b3*w + 0.5*p_b5*q + 0.5*p_b6*r - 5561.478*cth*cos(phi);
         if (!rexrov_analysis_finite_(res, 1u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             rexrov_analysis_zero_(out, 1u);
@@ -2232,136 +2474,140 @@ int rexrov_f_inertial(const double eta[6], const double p[6], const double tau[6
             rexrov_analysis_zero_(out, 12u);
             return rexrov_analysis_finite_(eta, 6u) && rexrov_analysis_finite_(p, 6u) && rexrov_analysis_finite_(tau, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
-        const double t0 = sin(theta);
-        const double p_n3 = p[2];
-        const double t1 = p_n3*t0;
+        rexrov_analysis_dw_t pb_dw[6];
+        double nu_dw[6];
+        rexrov_analysis_dw_jt_(eta, p, pb_dw);
+        rexrov_analysis_dw_minv_(pb_dw, nu_dw);
+        const double u = nu_dw[0];
+        const double v = nu_dw[1];
+        const double w = nu_dw[2];
+        const double p_ = nu_dw[3];
+        const double q = nu_dw[4];
+        const double r = nu_dw[5];
         const double psi = eta[5];
-        const double t2 = cos(psi);
-        const double t3 = cth*t2;
-        const double t4 = sin(psi);
-        const double t5 = cth*t4;
+        const double t0 = cos(psi);
+        const double t1 = cth*u;
+        const double phi = eta[3];
+        const double t2 = sin(phi);
+        const double t3 = sin(psi);
+        const double t4 = t2*t3;
+        const double t5 = sin(theta);
+        const double t6 = cos(phi);
+        const double t7 = t0*t6;
+        const double t8 = t4 + t5*t7;
+        const double t9 = t3*t6;
+        const double t10 = t0*t2;
+        const double t11 = -t9 + t10*t5;
+        const double x_dot = t0*t1 + t11*v + t8*w;
+        const double t12 = t7 + t4*t5;
+        const double t13 = t10 - t3*t5*t6;
+        const double t14 = -t13;
+        const double y_dot = t1*t3 + t12*v + t14*w;
+        const double t15 = cth*t2;
+        const double t16 = cth*t6;
+        const double z_dot = t15*v + t16*w - t5*u;
+        const double t17 = 1.0/cth;
+        const double t18 = t17*t2;
+        const double t19 = q*t18;
+        const double t20 = t17*t6;
+        const double t21 = r*t20;
+        const double phi_dot = p_ + t19*t5 + t21*t5;
+        const double theta_dot = q*t6 - r*t2;
+        const double psi_dot = t19 + t21;
+        const double t22 = 748.22*fabs(u) + 74.82;
+        const double t23 = cth*cth;
+        const double t24 = t22*t23;
+        const double t25 = 1821.01*fabs(w) + 728.4;
+        const double t26 = 992.53*fabs(v) + 69.48;
+        const double t27 = cth*t0;
+        const double t28 = t22*t5;
+        const double t29 = t25*t8;
+        const double t30 = t11*t26;
+        const double t31 = t15*t30 + t16*t29 - t27*t28;
+        const double t32 = t12*t30 + t14*t29 + t0*t24*t3;
+        const double t33 = -6.8773*u - 5.8488*q + 51.29*w + 409.44*p_ + 62.726*r + 3084.87*v;
+        const double t34 = -386.42*q - 103.32*u + 51.29*v + 6.1112*p_ + 10.7745*r + 5522.77*w;
+        const double t35 = -t34;
+        const double t36 = -t11;
+        const double p_n3 = p[2];
+        const double t37 = cth*p_n3;
         const double p_n1 = p[0];
         const double p_n2 = p[1];
-        const double t6 = -t1 + p_n1*t3 + p_n2*t5;
-        const double phi = eta[3];
-        const double t7 = sin(phi);
-        const double t8 = cth*p_n3;
-        const double t9 = t7*t8;
-        const double t10 = cos(phi);
-        const double t11 = t10*t2;
-        const double t12 = t4*t7;
-        const double t13 = t11 + t0*t12;
-        const double t14 = t10*t4;
-        const double t15 = t2*t7;
-        const double t16 = -t14 + t0*t15;
-        const double t17 = t9 + p_n1*t16 + p_n2*t13;
-        const double t18 = t12 + t0*t11;
-        const double t19 = t15 - t0*t10*t4;
-        const double t20 = -t19;
-        const double t21 = p_n1*t18 + p_n2*t20 + t10*t8;
-        const double t22 = 1.0/cth;
-        const double p_n6 = p[5];
-        const double t23 = p_n6*t22;
-        const double t24 = t22*t7;
+        const double t38 = p_n1*t8 + p_n2*t14 + t37*t6;
+        const double t39 = t2*t37;
+        const double t40 = t39 + p_n1*t11 + p_n2*t12;
+        const double t41 = t36*t38 + t40*t8;
+        const double t42 = -t33;
+        const double t43 = -2642.66*u - 8.5426*p_ + 103.32*w + 165.54*q + 6.8773*v + 7.8033*r;
+        const double t44 = -t43;
+        const double t45 = t11*t44 + t27*t42;
+        const double t46 = t27*t34 + t43*t8;
+        const double t47 = p_n3*t5;
+        const double t48 = cth*t3;
+        const double t49 = -t47 + p_n1*t27 + p_n2*t48;
+        const double t50 = t49*t5;
+        const double t51 = cth*t38;
+        const double t52 = cth*t40;
+        const double t53 = t10*t52 + t51*t7 - t0*t50;
+        const double t54 = cth*t49;
+        const double t55 = t3*t54;
+        const double t56 = t13*t38;
+        const double t57 = -t12;
+        const double t58 = t40*t57;
+        const double t59 = -t28*t48 + t12*t15*t26 + t14*t16*t25;
+        const double t60 = t14*t40 + t38*t57;
+        const double t61 = t12*t44 + t42*t48;
+        const double t62 = t14*t43 + t34*t48;
+        const double t63 = t4*t52 + t51*t9 - t3*t50;
+        const double t64 = t0*t54 + t11*t40 + t38*t8;
+        const double t65 = t5*t5;
+        const double t66 = t2*t2;
+        const double t67 = t6*t6;
+        const double t68 = t15*t38;
+        const double t69 = t16*t40;
+        const double t70 = t15*t35 + t16*t33;
+        const double t71 = t16*t43 - t34*t5;
+        const double t72 = t15*t44 - t42*t5;
+        const double t73 = t15*t71 + t16*t72 - t5*t70;
+        const double t74 = t5*t6;
+        const double t75 = t2*t5;
+        const double t76 = t54 + t38*t74 + t40*t75;
+        const double t77 = 672.0*fabs(p_) + 268.8;
         const double p_n4 = p[3];
-        const double t25 = p_n4*t0;
+        const double t78 = p_n4*t5;
         const double p_n5 = p[4];
-        const double t26 = p_n5*t10 + t23*t7 + t24*t25;
-        const double t27 = t10*t22;
-        const double t28 = t10*t23 + t25*t27 - p_n5*t7;
-        const double u = -3.0824171487332555e-06*p_n4 + 9.984352921151252e-06*t21 + 1.1109435435468927e-06*t17 + 2.9489135361595253e-06*t28 + 4.0906066139014734e-05*t26 + 0.0003813809407711281*t6;
-        const double v = -2.520015294790868e-05*t28 - 0.00013247493644276057*p_n4 - 2.981637029445151e-06*t21 - 2.7360242589095586e-07*t26 + 1.1109435435468927e-06*t6 + 0.00034230946878809743*t17;
-        const double w = -2.981637029445151e-06*t17 - 1.9465923471345707e-06*t28 + 4.670063564861676e-07*p_n4 + 9.984352921151252e-06*t6 + 4.453591920465397e-05*t26 + 0.00018440242867186473*t21;
-        const double p_ = -0.00013247493644276057*t17 - 3.0824171487332555e-06*t6 + 4.670063564861676e-07*t21 + 6.2726392610508295e-06*t26 + 2.2495665583750435e-05*t28 + 0.0009946473964776313*p_n4;
-        const double q = -1.085732418421124e-06*t28 - 2.7360242589095586e-07*t17 + 6.2726392610508295e-06*p_n4 + 4.453591920465397e-05*t21 + 4.0906066139014734e-05*t6 + 0.0006256089897342003*t26;
-        const double r = -2.520015294790868e-05*t17 - 1.085732418421124e-06*t26 - 1.9465923471345707e-06*t21 + 2.2495665583750435e-05*p_n4 + 2.9489135361595253e-06*t6 + 0.0010943204023942572*t28;
-        const double x_dot = t16*v + t18*w + t3*u;
-        const double y_dot = t13*v + t20*w + t5*u;
-        const double t29 = cth*t7;
-        const double t30 = cth*t10;
-        const double z_dot = t29*v + t30*w - t0*u;
-        const double t31 = q*t24;
-        const double t32 = r*t27;
-        const double phi_dot = p_ + t0*t31 + t0*t32;
-        const double theta_dot = q*t10 - r*t7;
-        const double psi_dot = t31 + t32;
-        const double t33 = 748.22*fabs(u) + 74.82;
-        const double t34 = cth*cth;
-        const double t35 = t33*t34;
-        const double t36 = 1821.01*fabs(w) + 728.4;
-        const double t37 = 992.53*fabs(v) + 69.48;
-        const double t38 = t0*t33;
-        const double t39 = t18*t36;
-        const double t40 = t16*t37;
-        const double t41 = t29*t40 + t30*t39 - t3*t38;
-        const double t42 = t13*t40 + t20*t39 + t2*t35*t4;
-        const double t43 = -6.8773*u - 5.8488*q + 51.29*w + 409.44*p_ + 62.726*r + 3084.87*v;
-        const double t44 = -386.42*q - 103.32*u + 51.29*v + 6.1112*p_ + 10.7745*r + 5522.77*w;
-        const double t45 = -t44;
-        const double t46 = -t16;
-        const double t47 = t17*t18 + t21*t46;
-        const double t48 = -t43;
-        const double t49 = -2642.66*u - 8.5426*p_ + 103.32*w + 165.54*q + 6.8773*v + 7.8033*r;
-        const double t50 = -t49;
-        const double t51 = t16*t50 + t3*t48;
-        const double t52 = t18*t49 + t3*t44;
-        const double t53 = t0*t6;
-        const double t54 = cth*t21;
-        const double t55 = cth*t17;
-        const double t56 = t11*t54 + t15*t55 - t2*t53;
-        const double t57 = cth*t6;
-        const double t58 = t4*t57;
-        const double t59 = t19*t21;
-        const double t60 = -t13;
-        const double t61 = t17*t60;
-        const double t62 = -t38*t5 + t13*t29*t37 + t20*t30*t36;
-        const double t63 = t17*t20 + t21*t60;
-        const double t64 = t13*t50 + t48*t5;
-        const double t65 = t20*t49 + t44*t5;
-        const double t66 = t12*t55 + t14*t54 - t4*t53;
-        const double t67 = t16*t17 + t18*t21 + t2*t57;
-        const double t68 = t0*t0;
-        const double t69 = t7*t7;
-        const double t70 = t10*t10;
-        const double t71 = t21*t29;
-        const double t72 = t17*t30;
-        const double t73 = t29*t45 + t30*t43;
-        const double t74 = t30*t49 - t0*t44;
-        const double t75 = t29*t50 - t0*t48;
-        const double t76 = t29*t74 + t30*t75 - t0*t73;
-        const double t77 = t0*t10;
-        const double t78 = t0*t7;
-        const double t79 = t57 + t17*t78 + t21*t77;
-        const double t80 = 672.0*fabs(p_) + 268.8;
+        const double p_n6 = p[5];
+        const double t79 = p_n6*t20 + t20*t78 - p_n5*t2;
+        const double t80 = p_n5*t6 + p_n6*t18 + t18*t78;
         const double t81 = -1636.89*q - 1.4838*r + 5.8488*v + 165.54*u + 11.467*p_ + 386.42*w;
         const double t82 = -7.8033*u - 12.391*p_ + 1.4838*q + 915.55*r + 10.7745*w + 62.726*v;
-        const double t83 = t26*t7;
-        const double t84 = t10*t28;
+        const double t83 = t2*t80;
+        const double t84 = t6*t79;
         const double t85 = t83 + t84;
-        const double t86 = -t0*t80;
-        const double t87 = t26*t30;
-        const double t88 = t28*t29;
+        const double t86 = -t5*t77;
+        const double t87 = t16*t80;
+        const double t88 = t15*t79;
         const double t89 = cth*p_n1;
         const double t90 = cth*p_n2;
-        const double t91 = 1.0/t34;
+        const double t91 = 1.0/t23;
         const double t92 = p_n6*t91;
-        const double t93 = p_n4*(t68*t91 + 1.0);
+        const double t93 = p_n4*(t65*t91 + 1.0);
         const double t94 = 774.44*fabs(q) + 309.77;
         const double t95 = -12.391*r - 11.467*q + 6.1112*w + 409.44*v + 8.5426*u + 1060.29*p_;
         const double t96 = -t95;
-        const double t97 = t10*t94 - t7*t96;
+        const double t97 = t6*t94 - t2*t96;
         const double t98 = 523.27*fabs(r) + 105.0;
-        const double t99 = t10*t95 - t7*t98;
+        const double t99 = t6*t95 - t2*t98;
         const double t100 = -t82;
         const double t101 = -t81;
-        const double t102 = t101*t7;
-        const double t103 = cth*p_n4 + t0*t83 + t0*t84;
-        const double t104 = t10*t45 - t43*t7;
-        const double t105 = t10*t50;
-        const double t106 = t49*t7;
-        const double t107 = t86 + t100*t29 + t101*t30;
-        const double t108 = t29*t94 + t30*t96 - t0*t82;
-        const double t109 = t29*t95 + t30*t98 - t0*t81;
+        const double t102 = t101*t2;
+        const double t103 = cth*p_n4 + t5*t83 + t5*t84;
+        const double t104 = t35*t6 - t2*t33;
+        const double t105 = t44*t6;
+        const double t106 = t2*t43;
+        const double t107 = t86 + t100*t15 + t101*t16;
+        const double t108 = t15*t94 + t16*t96 - t5*t82;
+        const double t109 = t15*t95 + t16*t98 - t5*t81;
         double res[12];
         res[0] = x_dot;
         res[1] = y_dot;
@@ -2372,15 +2618,15 @@ int rexrov_f_inertial(const double eta[6], const double p[6], const double tau[6
         const double tau1 = tau[0];
         const double tau2 = tau[1];
         const double tau3 = tau[2];
-        res[6] = t16*tau2 + t18*tau3 - phi_dot*(-t47 + t16*t45 + t18*t43) - psi_dot*(t58 - t59 - t61 + t29*t52 + t30*t51 - t0*(t16*t45 + t18*t43)) - t41*z_dot - t42*y_dot - theta_dot*(-t56 + t10*t52 - t51*t7) - x_dot*(t35*t2*t2 + t36*t18*t18 + t37*t16*t16) + cth*t2*tau1;
-        res[7] = t13*tau2 + t20*tau3 - phi_dot*(-t63 + t13*t45 + t20*t43) - psi_dot*(-t67 - t0*(t13*t45 + t20*t43) + cth*t10*t64 + cth*t65*t7) - t42*x_dot - t62*z_dot - theta_dot*(-t66 + t10*t65 - t64*t7) - y_dot*(t35*t4*t4 + t36*t20*t20 + t37*t13*t13) + cth*t4*tau1;
-        res[8] = -phi_dot*(t71 + t73 - t72) - psi_dot*t76 - t0*tau1 - t41*x_dot - t62*y_dot - theta_dot*(t79 + t10*t74 - t7*t75) - z_dot*(t33*t68 + t34*t36*t70 + t34*t37*t69) + cth*t10*tau3 + cth*t7*tau2 - 263.51;
+        res[6] = t11*tau2 + t8*tau3 - phi_dot*(-t41 + t11*t35 + t33*t8) - psi_dot*(t55 - t56 - t58 + t15*t46 + t16*t45 - t5*(t11*t35 + t33*t8)) - t31*z_dot - t32*y_dot - theta_dot*(-t53 + t46*t6 - t2*t45) - x_dot*(t24*t0*t0 + t25*t8*t8 + t26*t11*t11) + cth*t0*tau1;
+        res[7] = t12*tau2 + t14*tau3 - phi_dot*(-t60 + t12*t35 + t14*t33) - psi_dot*(-t64 - t5*(t12*t35 + t14*t33) + cth*t2*t62 + cth*t6*t61) - t32*x_dot - t59*z_dot - theta_dot*(-t63 + t6*t62 - t2*t61) - y_dot*(t24*t3*t3 + t25*t14*t14 + t26*t12*t12) + cth*t3*tau1;
+        res[8] = -phi_dot*(t68 + t70 - t69) - psi_dot*t73 - t31*x_dot - t5*tau1 - t59*y_dot - theta_dot*(t76 + t6*t71 - t2*t72) - z_dot*(t22*t65 + t23*t25*t67 + t23*t26*t66) + cth*t2*tau2 + cth*t6*tau3 - 263.51;
         const double tau4 = tau[3];
-        res[9] = tau4 - 5561.478*t29 + r*t26 - phi_dot*t80 - psi_dot*(t86 + t87 - t88 + t29*t82 + t30*t81) - q*t28 - t21*v - theta_dot*(-t85 + t10*t82 - t7*t81) - w*(-t9 + p_n1*t46 + p_n2*t60) - x_dot*(t47 + t16*t44 + t18*t48) - y_dot*(t63 + t13*t44 + t20*t48) - z_dot*(t72 - t71 + t29*t44 + t30*t48);
+        res[9] = tau4 - 5561.478*t15 + r*t80 - phi_dot*t77 - psi_dot*(t86 + t87 - t88 + t15*t82 + t16*t81) - q*t79 - t38*v - theta_dot*(-t85 + t6*t82 - t2*t81) - w*(-t39 + p_n1*t36 + p_n2*t57) - x_dot*(t41 + t11*t34 + t42*t8) - y_dot*(t60 + t12*t34 + t14*t42) - z_dot*(t69 - t68 + t15*t34 + t16*t42);
         const double tau5 = tau[4];
         const double tau6 = tau[5];
-        res[10] = -5561.478*t77 + t10*tau5 - phi_dot*(t85 - t102 + t10*t100) - psi_dot*(-t103 - t0*(-t102 + t10*t100) + cth*t10*t99 + cth*t7*t97) - q*(t7*t93 + t78*t92) - r*(t10*t93 + t77*t92) - t7*tau6 - theta_dot*(t10*t97 - t7*t99) - u*(-t8 - p_n1*t0*t2 - p_n2*t0*t4) - v*(t12*t90 + t15*t89 - t1*t7) - w*(t11*t89 + t14*t90 - t1*t10) - x_dot*(t56 + t104*t3 + t105*t18 - t106*t16) - y_dot*(t66 + t104*t5 + t105*t20 - t106*t13) - z_dot*(-t79 - t0*t104 + cth*t50*t70 - cth*t49*t69);
-        res[11] = -phi_dot*(t107 + t88 - t87) - psi_dot*(t108*t29 + t109*t30 - t0*t107) - t0*tau4 - t76*z_dot - theta_dot*(t103 + t10*t108 - t109*t7) - u*(-p_n1*t5 + cth*p_n2*t2) - v*(p_n1*t60 + p_n2*t16) - w*(p_n1*t19 + p_n2*t18) - x_dot*(t59 + t61 - t58 + t16*t74 + t18*t75 + t3*t73) - y_dot*(t67 + t13*t74 + t20*t75 + t5*t73) + cth*t10*tau6 + cth*t7*tau5;
+        res[10] = -5561.478*t74 + t6*tau5 - phi_dot*(t85 - t102 + t100*t6) - psi_dot*(-t103 - t5*(-t102 + t100*t6) + cth*t2*t97 + cth*t6*t99) - q*(t2*t93 + t75*t92) - r*(t6*t93 + t74*t92) - t2*tau6 - theta_dot*(t6*t97 - t2*t99) - u*(-t37 - p_n1*t0*t5 - p_n2*t3*t5) - v*(t10*t89 + t4*t90 - t2*t47) - w*(t7*t89 + t9*t90 - t47*t6) - x_dot*(t53 + t104*t27 + t105*t8 - t106*t11) - y_dot*(t63 + t104*t48 + t105*t14 - t106*t12) - z_dot*(-t76 - t104*t5 + cth*t44*t67 - cth*t43*t66);
+        res[11] = -phi_dot*(t107 + t88 - t87) - psi_dot*(t108*t15 + t109*t16 - t107*t5) - t5*tau4 - t73*z_dot - theta_dot*(t103 + t108*t6 - t109*t2) - u*(-p_n1*t48 + cth*p_n2*t0) - v*(p_n1*t57 + p_n2*t11) - w*(p_n1*t13 + p_n2*t8) - x_dot*(t56 + t58 - t55 + t11*t71 + t27*t70 + t72*t8) - y_dot*(t64 + t12*t71 + t14*t72 + t48*t70) + cth*t2*tau5 + cth*t6*tau6;
         if (!rexrov_analysis_finite_(res, 12u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             rexrov_analysis_zero_(out, 12u);

@@ -10,6 +10,8 @@
 
 #include <math.h>
 #include <stddef.h>
+#include <stdint.h>
+#include <string.h>
 
 static void rexrov_analysis_f32_zero_(float *out, size_t n)
 {
@@ -36,6 +38,251 @@ static int rexrov_analysis_f32_finite_(const float *x, size_t n)
         }
     }
     return 1;
+}
+/*
+ * Double-word arithmetic (docs/codegen.md, "Extended precision"): a value is the unevaluated sum hi + lo
+ * of two floats, about twice the working precision. The functions of (eta, p) and (eta, p_b) evaluate
+ * p_b = J^T p and nu = M^-1 p_b with it and round both once; the rest of each function is plain float.
+ * Products are split by masking the low bits of the significand (no multiplication, so a fused
+ * multiply-add cannot change the split, and nothing overflows in it).
+ */
+typedef struct {
+    float hi;
+    float lo;
+} rexrov_analysis_f32_dw_t;
+
+static rexrov_analysis_f32_dw_t rexrov_analysis_f32_dw_(const float hi, const float lo)
+{
+    rexrov_analysis_f32_dw_t r;
+    r.hi = hi;
+    r.lo = lo;
+    return r;
+}
+
+/* a + b exactly, as s + e (Knuth's TwoSum) */
+static rexrov_analysis_f32_dw_t rexrov_analysis_f32_dw_two_sum_(const float a, const float b)
+{
+    const float s = a + b;
+    const float z = s - a;
+    return rexrov_analysis_f32_dw_(s, (a - (s - z)) + (b - z));
+}
+
+/* a + b as s + e, for |a| >= |b| or a = 0 (Dekker's FastTwoSum): the renormalisation */
+static rexrov_analysis_f32_dw_t rexrov_analysis_f32_dw_fast_(const float a, const float b)
+{
+    const float s = a + b;
+    return rexrov_analysis_f32_dw_(s, b - (s - a));
+}
+
+/* a with the low 12 bits of its significand cleared: at most 12 significant bits */
+static float rexrov_analysis_f32_dw_high_(float a)
+{
+    uint32_t bits;
+    memcpy(&bits, &a, sizeof bits);
+    bits &= UINT32_C(0xFFFFF000);
+    memcpy(&a, &bits, sizeof bits);
+    return a;
+}
+
+/* a b as p + e, e within 2^-46 |a b| of the exact error (Dekker's TwoProduct) */
+static rexrov_analysis_f32_dw_t rexrov_analysis_f32_dw_two_prod_(const float a, const float b)
+{
+    const float a1 = rexrov_analysis_f32_dw_high_(a);
+    const float a2 = a - a1;
+    const float b1 = rexrov_analysis_f32_dw_high_(b);
+    const float b2 = b - b1;
+    const float p = a * b;
+    return rexrov_analysis_f32_dw_(p, (((a1 * b1 - p) + a1 * b2) + a2 * b1) + a2 * b2);
+}
+
+static rexrov_analysis_f32_dw_t rexrov_analysis_f32_dw_add_(const rexrov_analysis_f32_dw_t a, const rexrov_analysis_f32_dw_t b)
+{
+    const rexrov_analysis_f32_dw_t s = rexrov_analysis_f32_dw_two_sum_(a.hi, b.hi);
+    return rexrov_analysis_f32_dw_fast_(s.hi, s.lo + (a.lo + b.lo));
+}
+
+static rexrov_analysis_f32_dw_t rexrov_analysis_f32_dw_mul_(const rexrov_analysis_f32_dw_t a, const rexrov_analysis_f32_dw_t b)
+{
+    const rexrov_analysis_f32_dw_t p = rexrov_analysis_f32_dw_two_prod_(a.hi, b.hi);
+    return rexrov_analysis_f32_dw_fast_(p.hi, p.lo + (a.hi * b.lo + a.lo * b.hi));
+}
+
+static rexrov_analysis_f32_dw_t rexrov_analysis_f32_dw_neg_(const rexrov_analysis_f32_dw_t a)
+{
+    return rexrov_analysis_f32_dw_(-a.hi, -a.lo);
+}
+
+/* a / b, b != 0: the quotient of the high parts corrected once by the remainder */
+static rexrov_analysis_f32_dw_t rexrov_analysis_f32_dw_div_(const rexrov_analysis_f32_dw_t a, const rexrov_analysis_f32_dw_t b)
+{
+    const float q1 = a.hi / b.hi;
+    const rexrov_analysis_f32_dw_t r = rexrov_analysis_f32_dw_add_(a, rexrov_analysis_f32_dw_neg_(rexrov_analysis_f32_dw_mul_(rexrov_analysis_f32_dw_(q1, 0.0f), b)));
+    return rexrov_analysis_f32_dw_fast_(q1, r.hi / b.hi);
+}
+
+static const float rexrov_analysis_f32_DW_SIN_[8][2] = {
+    { 1.0f, 0.0f },
+    { -0.16666667f, 4.967054e-09f },
+    { 0.008333334f, -4.346172e-10f },
+    { -0.0001984127f, 2.7255969e-12f },
+    { 2.7557319e-06f, 3.7935712e-14f },
+    { -2.5052108e-08f, -4.417623e-16f },
+    { 1.6059044e-10f, -5.3525265e-18f },
+    { -7.6471636e-13f, -1.22007105e-20f }
+};
+
+static const float rexrov_analysis_f32_DW_COS_[8][2] = {
+    { 1.0f, 0.0f },
+    { -0.5f, 0.0f },
+    { 0.041666668f, -1.2417635e-09f },
+    { -0.0013888889f, 3.3631094e-11f },
+    { 2.4801588e-05f, -3.406996e-13f },
+    { -2.755732e-07f, 7.575112e-15f },
+    { 2.0876756e-09f, 1.1082839e-16f },
+    { -1.1470745e-11f, -2.3722077e-19f }
+};
+
+/* z^k c_k summed by Horner's rule, k = 0 .. n-1 */
+static rexrov_analysis_f32_dw_t rexrov_analysis_f32_dw_series_(const float (*c)[2], const int n, const rexrov_analysis_f32_dw_t z)
+{
+    rexrov_analysis_f32_dw_t acc = rexrov_analysis_f32_dw_(c[n - 1][0], c[n - 1][1]);
+    int k;
+    for (k = n - 2; k >= 0; --k) {
+        acc = rexrov_analysis_f32_dw_add_(rexrov_analysis_f32_dw_mul_(acc, z), rexrov_analysis_f32_dw_(c[k][0], c[k][1]));
+    }
+    return acc;
+}
+
+/*
+ * sin x and cos x in double-word arithmetic, for |x| <= 6432.0f: x = k pi/2 + r with pi/2 in three
+ * pieces (k P1 exact for |k| < 2^12), the Taylor series of sin r / r and cos r in r^2 to the first
+ * term below 2^-48 at |r| = 0.8, and the quadrant of k. Above the bound: the libm values.
+ */
+static void rexrov_analysis_f32_dw_sincos_(const float x, rexrov_analysis_f32_dw_t *s, rexrov_analysis_f32_dw_t *c)
+{
+    float k;
+    int q;
+    rexrov_analysis_f32_dw_t r;
+    rexrov_analysis_f32_dw_t z;
+    rexrov_analysis_f32_dw_t sr;
+    rexrov_analysis_f32_dw_t cr;
+    if (!(fabsf(x) <= 6432.0f)) {
+        *s = rexrov_analysis_f32_dw_(sinf(x), 0.0f);
+        *c = rexrov_analysis_f32_dw_(cosf(x), 0.0f);
+        return;
+    }
+    k = floorf(x * 0.63661975f + 0.5f);
+    r = rexrov_analysis_f32_dw_add_(rexrov_analysis_f32_dw_(x - k * 1.5708008f, 0.0f), rexrov_analysis_f32_dw_neg_(rexrov_analysis_f32_dw_two_prod_(k, -4.454455e-06f)));
+    r = rexrov_analysis_f32_dw_add_(r, rexrov_analysis_f32_dw_(-k * -1.6513996e-13f, 0.0f));
+    z = rexrov_analysis_f32_dw_mul_(r, r);
+    sr = rexrov_analysis_f32_dw_mul_(r, rexrov_analysis_f32_dw_series_(rexrov_analysis_f32_DW_SIN_, 8, z));
+    cr = rexrov_analysis_f32_dw_series_(rexrov_analysis_f32_DW_COS_, 8, z);
+    q = (int)(k - 4.0f * floorf(0.25f * k));
+    switch (q) {
+    case 1:
+        *s = cr;
+        *c = rexrov_analysis_f32_dw_neg_(sr);
+        break;
+    case 2:
+        *s = rexrov_analysis_f32_dw_neg_(sr);
+        *c = rexrov_analysis_f32_dw_neg_(cr);
+        break;
+    case 3:
+        *s = rexrov_analysis_f32_dw_neg_(cr);
+        *c = sr;
+        break;
+    default:
+        *s = sr;
+        *c = cr;
+        break;
+    }
+}
+
+/* (c a + s b, c b - s a): a plane rotation by -angle */
+static void rexrov_analysis_f32_dw_rotate_(const rexrov_analysis_f32_dw_t c, const rexrov_analysis_f32_dw_t s, rexrov_analysis_f32_dw_t *a, rexrov_analysis_f32_dw_t *b)
+{
+    const rexrov_analysis_f32_dw_t x = rexrov_analysis_f32_dw_add_(rexrov_analysis_f32_dw_mul_(c, *a), rexrov_analysis_f32_dw_mul_(s, *b));
+    *b = rexrov_analysis_f32_dw_add_(rexrov_analysis_f32_dw_mul_(c, *b), rexrov_analysis_f32_dw_neg_(rexrov_analysis_f32_dw_mul_(s, *a)));
+    *a = x;
+}
+
+/* p_b = J(eta)^T p (codegen/extended.py jt_p): R^T = Rx(phi)^T Ry(theta)^T Rz(psi)^T, T^T p_2 through
+   w = (sin(theta) p4 + p6) / cos(theta); cos(theta) is away from 0 (the pitch check comes first) */
+static void rexrov_analysis_f32_dw_jt_(const float eta[6], const float p[6], rexrov_analysis_f32_dw_t pb[6])
+{
+    rexrov_analysis_f32_dw_t s;
+    rexrov_analysis_f32_dw_t c;
+    int i;
+    for (i = 0; i < 6; ++i) {
+        pb[i] = rexrov_analysis_f32_dw_(p[i], 0.0f);
+    }
+    {
+        rexrov_analysis_f32_dw_t w;
+        rexrov_analysis_f32_dw_sincos_(eta[5], &s, &c);
+        rexrov_analysis_f32_dw_rotate_(c, s, &pb[0], &pb[1]);
+        rexrov_analysis_f32_dw_sincos_(eta[4], &s, &c);
+        rexrov_analysis_f32_dw_rotate_(c, rexrov_analysis_f32_dw_neg_(s), &pb[0], &pb[2]);
+        w = rexrov_analysis_f32_dw_div_(rexrov_analysis_f32_dw_add_(rexrov_analysis_f32_dw_mul_(s, pb[3]), pb[5]), c);
+        rexrov_analysis_f32_dw_sincos_(eta[3], &s, &c);
+        rexrov_analysis_f32_dw_rotate_(c, s, &pb[1], &pb[2]);
+        pb[5] = w;
+        rexrov_analysis_f32_dw_rotate_(c, rexrov_analysis_f32_dw_neg_(s), &pb[5], &pb[4]);
+    }
+}
+
+/* M^-1 as hi + lo, row-major */
+static const float rexrov_analysis_f32_DW_MINV_[36][2] = {
+    { 0.00038138093f, 9.995352e-12f },
+    { 1.1109436e-06f, -2.8255743e-14f },
+    { 9.984353e-06f, 1.206218e-13f },
+    { -3.0824172e-06f, 3.0119204e-15f },
+    { 4.0906067e-05f, -5.762369e-13f },
+    { 2.9489136e-06f, -2.518078e-14f },
+    { 1.1109436e-06f, -2.8255743e-14f },
+    { 0.00034230947f, -6.1569708e-12f },
+    { -2.981637e-06f, -7.610873e-14f },
+    { -0.00013247493f, -4.5544783e-12f },
+    { -2.7360244e-07f, 1.2592111e-14f },
+    { -2.5200154e-05f, 7.3854676e-13f },
+    { 9.984353e-06f, 1.206218e-13f },
+    { -2.981637e-06f, -7.610873e-14f },
+    { 0.00018440242f, 5.9252213e-12f },
+    { 4.6700634e-07f, 1.1779635e-14f },
+    { 4.453592e-05f, 9.269656e-13f },
+    { -1.9465924e-06f, 7.256473e-14f },
+    { -3.0824172e-06f, 3.0119204e-15f },
+    { -0.00013247493f, -4.5544783e-12f },
+    { 4.6700634e-07f, 1.1779635e-14f },
+    { 0.0009946474f, 9.062461e-12f },
+    { 6.2726394e-06f, -1.7792477e-13f },
+    { 2.2495666e-05f, -1.0559781e-13f },
+    { 4.0906067e-05f, -5.762369e-13f },
+    { -2.7360244e-07f, 1.2592111e-14f },
+    { 4.453592e-05f, 9.269656e-13f },
+    { 6.2726394e-06f, -1.7792477e-13f },
+    { 0.000625609f, -2.3052098e-11f },
+    { -1.0857324e-06f, -3.9751632e-14f },
+    { 2.9489136e-06f, -2.518078e-14f },
+    { -2.5200154e-05f, 7.3854676e-13f },
+    { -1.9465924e-06f, 7.256473e-14f },
+    { 2.2495666e-05f, -1.0559781e-13f },
+    { -1.0857324e-06f, -3.9751632e-14f },
+    { 0.0010943204f, -3.733931e-11f }
+};
+
+/* nu = M^-1 p_b, rounded once (a zero entry adds an exact zero) */
+static void rexrov_analysis_f32_dw_minv_(const rexrov_analysis_f32_dw_t pb[6], float nu[6])
+{
+    int i;
+    int j;
+    for (i = 0; i < 6; ++i) {
+        rexrov_analysis_f32_dw_t acc = rexrov_analysis_f32_dw_(0.0f, 0.0f);
+        for (j = 0; j < 6; ++j) {
+            const int k = i * 6 + j;
+            acc = rexrov_analysis_f32_dw_add_(acc, rexrov_analysis_f32_dw_mul_(rexrov_analysis_f32_dw_(rexrov_analysis_f32_DW_MINV_[k][0], rexrov_analysis_f32_DW_MINV_[k][1]), pb[j]));
+        }
+        nu[i] = acc.hi + acc.lo;
+    }
 }
 
 int rexrov_f32_J_inv(const float eta[6], float out[36])
@@ -1390,154 +1637,156 @@ int rexrov_f32_L(const float eta[6], const float p[6], float out[36])
             rexrov_analysis_f32_zero_(out, 36u);
             return rexrov_analysis_f32_finite_(eta, 6u) && rexrov_analysis_f32_finite_(p, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
-        const float t0 = sinf(theta);
+        rexrov_analysis_f32_dw_t pb_dw[6];
+        float nu_dw[6];
+        rexrov_analysis_f32_dw_jt_(eta, p, pb_dw);
+        rexrov_analysis_f32_dw_minv_(pb_dw, nu_dw);
+        const float u = nu_dw[0];
+        const float v = nu_dw[1];
+        const float w = nu_dw[2];
+        const float p_ = nu_dw[3];
+        const float q = nu_dw[4];
+        const float r = nu_dw[5];
         const float psi = eta[5];
-        const float t1 = cosf(psi);
-        const float t2 = cth*t1;
-        const float t3 = sinf(psi);
-        const float t4 = cth*t3;
+        const float t0 = cosf(psi);
+        const float phi = eta[3];
+        const float t1 = sinf(phi);
+        const float t2 = sinf(psi);
+        const float t3 = t1*t2;
+        const float t4 = sinf(theta);
+        const float t5 = cosf(phi);
+        const float t6 = t0*t5;
+        const float t7 = t3 + t4*t6;
+        const float t8 = t2*t5;
+        const float t9 = t0*t1;
+        const float t10 = -t8 + t4*t9;
+        const float t11 = t6 + t3*t4;
+        const float t12 = t9 - t2*t4*t5;
+        const float t13 = -t12;
+        const float t14 = cth*t1;
+        const float t15 = cth*t5;
+        const float t16 = 1.0f/cth;
+        const float t17 = t1*t16;
+        const float t18 = t16*t5;
+        const float t19 = 748.22f*fabsf(u) + 74.82f;
+        const float t20 = cth*cth;
+        const float t21 = t19*t20;
+        const float t22 = 1821.01f*fabsf(w) + 728.4f;
+        const float t23 = 992.53f*fabsf(v) + 69.48f;
+        const float t24 = t22*t7;
+        const float t25 = t10*t23;
+        const float t26 = t11*t25 + t13*t24 + t0*t2*t21;
+        const float t27 = cth*t0;
+        const float t28 = t19*t4;
+        const float t29 = t14*t25 + t15*t24 - t27*t28;
+        const float t30 = -6.8773f*u - 5.8488f*q + 51.29f*w + 409.44f*p_ + 62.726f*r + 3084.87f*v;
+        const float t31 = -386.42f*q - 103.32f*u + 51.29f*v + 6.1112f*p_ + 10.7745f*r + 5522.77f*w;
+        const float t32 = -t31;
         const float p_n1 = p[0];
         const float p_n2 = p[1];
         const float p_n3 = p[2];
-        const float t5 = p_n1*t2 + p_n2*t4 - p_n3*t0;
-        const float phi = eta[3];
-        const float t6 = sinf(phi);
-        const float t7 = cth*p_n3;
-        const float t8 = cosf(phi);
-        const float t9 = t1*t8;
-        const float t10 = t3*t6;
-        const float t11 = t9 + t0*t10;
-        const float t12 = t3*t8;
-        const float t13 = t1*t6;
-        const float t14 = -t12 + t0*t13;
-        const float t15 = p_n1*t14 + p_n2*t11 + t6*t7;
-        const float t16 = t10 + t0*t9;
-        const float t17 = t13 - t0*t3*t8;
-        const float t18 = -t17;
-        const float t19 = p_n1*t16 + p_n2*t18 + t7*t8;
-        const float t20 = 1.0f/cth;
-        const float p_n6 = p[5];
-        const float t21 = p_n6*t20;
-        const float t22 = t20*t6;
+        const float t33 = p_n1*t7 + p_n2*t13 + p_n3*t15;
+        const float t34 = p_n1*t10 + p_n2*t11 + p_n3*t14;
+        const float t35 = t34*t7 - t10*t33;
+        const float t36 = -t30;
+        const float t37 = -2642.66f*u - 8.5426f*p_ + 103.32f*w + 165.54f*q + 6.8773f*v + 7.8033f*r;
+        const float t38 = -t37;
+        const float t39 = t10*t38 + t27*t36;
+        const float t40 = t27*t31 + t37*t7;
+        const float t41 = cth*t2;
+        const float t42 = p_n1*t27 + p_n2*t41 - p_n3*t4;
+        const float t43 = t4*t42;
+        const float t44 = cth*t33;
+        const float t45 = cth*t34;
+        const float t46 = t44*t6 + t45*t9 - t0*t43;
+        const float t47 = cth*t42;
+        const float t48 = t2*t47;
+        const float t49 = t12*t33;
+        const float t50 = -t11;
+        const float t51 = t34*t50;
+        const float t52 = -t28*t41 + t11*t14*t23 + t13*t15*t22;
+        const float t53 = t13*t34 + t33*t50;
+        const float t54 = t11*t38 + t36*t41;
+        const float t55 = t13*t37 + t31*t41;
+        const float t56 = t3*t45 + t44*t8 - t2*t43;
+        const float t57 = t0*t47 + t10*t34 + t33*t7;
+        const float t58 = t1*t1;
+        const float t59 = t5*t5;
+        const float t60 = t14*t33;
+        const float t61 = t15*t34;
+        const float t62 = t14*t32 + t15*t30;
+        const float t63 = t15*t37 - t31*t4;
+        const float t64 = t14*t38 - t36*t4;
+        const float t65 = t47 + t1*t34*t4 + t33*t4*t5;
+        const float t66 = t14*t63 + t15*t64 - t4*t62;
+        const float t67 = 672.0f*fabsf(p_) + 268.8f;
+        const float t68 = -1636.89f*q - 1.4838f*r + 5.8488f*v + 165.54f*u + 11.467f*p_ + 386.42f*w;
+        const float t69 = -7.8033f*u - 12.391f*p_ + 1.4838f*q + 915.55f*r + 10.7745f*w + 62.726f*v;
         const float p_n4 = p[3];
-        const float t23 = p_n4*t0;
+        const float t70 = p_n4*t4;
         const float p_n5 = p[4];
-        const float t24 = p_n5*t8 + t21*t6 + t22*t23;
-        const float t25 = t20*t8;
-        const float t26 = t21*t8 + t23*t25 - p_n5*t6;
-        const float u = -3.0824172e-06f*p_n4 + 9.984353e-06f*t19 + 1.1109436e-06f*t15 + 2.9489136e-06f*t26 + 4.0906067e-05f*t24 + 0.00038138093f*t5;
-        const float v = -2.5200154e-05f*t26 - 0.00013247493f*p_n4 - 2.981637e-06f*t19 - 2.7360244e-07f*t24 + 1.1109436e-06f*t5 + 0.00034230947f*t15;
-        const float w = -2.981637e-06f*t15 - 1.9465924e-06f*t26 + 4.6700634e-07f*p_n4 + 9.984353e-06f*t5 + 4.453592e-05f*t24 + 0.00018440242f*t19;
-        const float p_ = -0.00013247493f*t15 - 3.0824172e-06f*t5 + 4.6700634e-07f*t19 + 6.2726394e-06f*t24 + 2.2495666e-05f*t26 + 0.0009946474f*p_n4;
-        const float q = -1.0857324e-06f*t26 - 2.7360244e-07f*t15 + 6.2726394e-06f*p_n4 + 4.453592e-05f*t19 + 4.0906067e-05f*t5 + 0.000625609f*t24;
-        const float r = -2.5200154e-05f*t15 - 1.0857324e-06f*t24 - 1.9465924e-06f*t19 + 2.2495666e-05f*p_n4 + 2.9489136e-06f*t5 + 0.0010943204f*t26;
-        const float t27 = cth*t6;
-        const float t28 = cth*t8;
-        const float t29 = 748.22f*fabsf(u) + 74.82f;
-        const float t30 = cth*cth;
-        const float t31 = t29*t30;
-        const float t32 = 1821.01f*fabsf(w) + 728.4f;
-        const float t33 = 992.53f*fabsf(v) + 69.48f;
-        const float t34 = t16*t32;
-        const float t35 = t14*t33;
-        const float t36 = t11*t35 + t18*t34 + t1*t3*t31;
-        const float t37 = t0*t29;
-        const float t38 = t27*t35 + t28*t34 - t2*t37;
-        const float t39 = -6.8773f*u - 5.8488f*q + 51.29f*w + 409.44f*p_ + 62.726f*r + 3084.87f*v;
-        const float t40 = -386.42f*q - 103.32f*u + 51.29f*v + 6.1112f*p_ + 10.7745f*r + 5522.77f*w;
-        const float t41 = -t40;
-        const float t42 = t15*t16 - t14*t19;
-        const float t43 = -t39;
-        const float t44 = -2642.66f*u - 8.5426f*p_ + 103.32f*w + 165.54f*q + 6.8773f*v + 7.8033f*r;
-        const float t45 = -t44;
-        const float t46 = t14*t45 + t2*t43;
-        const float t47 = t16*t44 + t2*t40;
-        const float t48 = t0*t5;
-        const float t49 = cth*t19;
-        const float t50 = cth*t15;
-        const float t51 = t13*t50 + t49*t9 - t1*t48;
-        const float t52 = cth*t5;
-        const float t53 = t3*t52;
-        const float t54 = t17*t19;
-        const float t55 = -t11;
-        const float t56 = t15*t55;
-        const float t57 = -t37*t4 + t11*t27*t33 + t18*t28*t32;
-        const float t58 = t15*t18 + t19*t55;
-        const float t59 = t11*t45 + t4*t43;
-        const float t60 = t18*t44 + t4*t40;
-        const float t61 = t10*t50 + t12*t49 - t3*t48;
-        const float t62 = t1*t52 + t14*t15 + t16*t19;
-        const float t63 = t6*t6;
-        const float t64 = t8*t8;
-        const float t65 = t19*t27;
-        const float t66 = t15*t28;
-        const float t67 = t27*t41 + t28*t39;
-        const float t68 = t28*t44 - t0*t40;
-        const float t69 = t27*t45 - t0*t43;
-        const float t70 = t52 + t0*t15*t6 + t0*t19*t8;
-        const float t71 = t27*t68 + t28*t69 - t0*t67;
-        const float t72 = 672.0f*fabsf(p_) + 268.8f;
-        const float t73 = -1636.89f*q - 1.4838f*r + 5.8488f*v + 165.54f*u + 11.467f*p_ + 386.42f*w;
-        const float t74 = -7.8033f*u - 12.391f*p_ + 1.4838f*q + 915.55f*r + 10.7745f*w + 62.726f*v;
-        const float t75 = t24*t6;
-        const float t76 = t26*t8;
-        const float t77 = t75 + t76;
-        const float t78 = -t0*t72;
-        const float t79 = t24*t28;
-        const float t80 = t26*t27;
-        const float t81 = t41*t8 - t39*t6;
-        const float t82 = t45*t8;
-        const float t83 = t44*t6;
-        const float t84 = -t74;
-        const float t85 = -t73;
-        const float t86 = t6*t85;
-        const float t87 = 774.44f*fabsf(q) + 309.77f;
-        const float t88 = -12.391f*r - 11.467f*q + 6.1112f*w + 409.44f*v + 8.5426f*u + 1060.29f*p_;
-        const float t89 = -t88;
-        const float t90 = t8*t87 - t6*t89;
-        const float t91 = 523.27f*fabsf(r) + 105.0f;
-        const float t92 = t8*t88 - t6*t91;
-        const float t93 = cth*p_n4 + t0*t75 + t0*t76;
-        const float t94 = t78 + t27*t84 + t28*t85;
-        const float t95 = t27*t87 + t28*t89 - t0*t74;
-        const float t96 = t27*t88 + t28*t91 - t0*t73;
+        const float p_n6 = p[5];
+        const float t71 = p_n5*t5 + p_n6*t17 + t17*t70;
+        const float t72 = t1*t71;
+        const float t73 = p_n6*t18 + t18*t70 - p_n5*t1;
+        const float t74 = t5*t73;
+        const float t75 = t72 + t74;
+        const float t76 = -t4*t67;
+        const float t77 = t15*t71;
+        const float t78 = t14*t73;
+        const float t79 = t32*t5 - t1*t30;
+        const float t80 = t38*t5;
+        const float t81 = t1*t37;
+        const float t82 = -t69;
+        const float t83 = -t68;
+        const float t84 = t1*t83;
+        const float t85 = 774.44f*fabsf(q) + 309.77f;
+        const float t86 = -12.391f*r - 11.467f*q + 6.1112f*w + 409.44f*v + 8.5426f*u + 1060.29f*p_;
+        const float t87 = -t86;
+        const float t88 = t5*t85 - t1*t87;
+        const float t89 = 523.27f*fabsf(r) + 105.0f;
+        const float t90 = t5*t86 - t1*t89;
+        const float t91 = cth*p_n4 + t4*t72 + t4*t74;
+        const float t92 = t76 + t14*t82 + t15*t83;
+        const float t93 = t14*t85 + t15*t87 - t4*t69;
+        const float t94 = t14*t86 + t15*t89 - t4*t68;
         float res[36];
-        res[0] = t31*t1*t1 + t32*t16*t16 + t33*t14*t14;
-        res[1] = t36;
-        res[2] = t38;
-        res[3] = -t42 + t14*t41 + t16*t39;
-        res[4] = -t51 + t47*t8 - t46*t6;
-        res[5] = t53 - t54 - t56 + t27*t47 + t28*t46 - t0*(t14*t41 + t16*t39);
-        res[6] = t36;
-        res[7] = t31*t3*t3 + t32*t18*t18 + t33*t11*t11;
-        res[8] = t57;
-        res[9] = -t58 + t11*t41 + t18*t39;
-        res[10] = -t61 + t60*t8 - t59*t6;
-        res[11] = -t62 - t0*(t11*t41 + t18*t39) + cth*t59*t8 + cth*t6*t60;
-        res[12] = t38;
-        res[13] = t57;
-        res[14] = t29*t0*t0 + t30*t32*t64 + t30*t33*t63;
-        res[15] = t65 + t67 - t66;
-        res[16] = t70 + t68*t8 - t6*t69;
-        res[17] = t71;
-        res[18] = t42 + t14*t40 + t16*t43;
-        res[19] = t58 + t11*t40 + t18*t43;
-        res[20] = t66 - t65 + t27*t40 + t28*t43;
-        res[21] = t72;
-        res[22] = -t77 + t74*t8 - t6*t73;
-        res[23] = t78 + t79 - t80 + t27*t74 + t28*t73;
-        res[24] = t51 + t16*t82 + t2*t81 - t14*t83;
-        res[25] = t61 + t18*t82 + t4*t81 - t11*t83;
-        res[26] = -t70 - t0*t81 + cth*t45*t64 - cth*t44*t63;
-        res[27] = t77 - t86 + t8*t84;
-        res[28] = t8*t90 - t6*t92;
-        res[29] = -t93 - t0*(-t86 + t8*t84) + cth*t6*t90 + cth*t8*t92;
-        res[30] = t54 + t56 - t53 + t14*t68 + t16*t69 + t2*t67;
-        res[31] = t62 + t11*t68 + t18*t69 + t4*t67;
-        res[32] = t71;
-        res[33] = t80 + t94 - t79;
-        res[34] = t93 + t8*t95 - t6*t96;
-        res[35] = t27*t95 + t28*t96 - t0*t94;
+        res[0] = t21*t0*t0 + t22*t7*t7 + t23*t10*t10;
+        res[1] = t26;
+        res[2] = t29;
+        res[3] = -t35 + t10*t32 + t30*t7;
+        res[4] = -t46 + t40*t5 - t1*t39;
+        res[5] = t48 - t49 - t51 + t14*t40 + t15*t39 - t4*(t10*t32 + t30*t7);
+        res[6] = t26;
+        res[7] = t21*t2*t2 + t22*t13*t13 + t23*t11*t11;
+        res[8] = t52;
+        res[9] = -t53 + t11*t32 + t13*t30;
+        res[10] = -t56 + t5*t55 - t1*t54;
+        res[11] = -t57 - t4*(t11*t32 + t13*t30) + cth*t1*t55 + cth*t5*t54;
+        res[12] = t29;
+        res[13] = t52;
+        res[14] = t19*t4*t4 + t20*t22*t59 + t20*t23*t58;
+        res[15] = t60 + t62 - t61;
+        res[16] = t65 + t5*t63 - t1*t64;
+        res[17] = t66;
+        res[18] = t35 + t10*t31 + t36*t7;
+        res[19] = t53 + t11*t31 + t13*t36;
+        res[20] = t61 - t60 + t14*t31 + t15*t36;
+        res[21] = t67;
+        res[22] = -t75 + t5*t69 - t1*t68;
+        res[23] = t76 + t77 - t78 + t14*t69 + t15*t68;
+        res[24] = t46 + t27*t79 + t7*t80 - t10*t81;
+        res[25] = t56 + t13*t80 + t41*t79 - t11*t81;
+        res[26] = -t65 - t4*t79 + cth*t38*t59 - cth*t37*t58;
+        res[27] = t75 - t84 + t5*t82;
+        res[28] = t5*t88 - t1*t90;
+        res[29] = -t91 - t4*(-t84 + t5*t82) + cth*t1*t88 + cth*t5*t90;
+        res[30] = t49 + t51 - t48 + t10*t63 + t27*t62 + t64*t7;
+        res[31] = t57 + t11*t63 + t13*t64 + t41*t62;
+        res[32] = t66;
+        res[33] = t78 + t92 - t77;
+        res[34] = t91 + t5*t93 - t1*t94;
+        res[35] = t14*t93 + t15*t94 - t4*t92;
         if (!rexrov_analysis_f32_finite_(res, 36u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             rexrov_analysis_f32_zero_(out, 36u);
@@ -1569,201 +1818,199 @@ int rexrov_f32_E(const float eta[6], const float p[6], float out[36])
             rexrov_analysis_f32_zero_(out, 36u);
             return rexrov_analysis_f32_finite_(eta, 6u) && rexrov_analysis_f32_finite_(p, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
-        const float t0 = sinf(theta);
+        rexrov_analysis_f32_dw_t pb_dw[6];
+        float nu_dw[6];
+        rexrov_analysis_f32_dw_jt_(eta, p, pb_dw);
+        rexrov_analysis_f32_dw_minv_(pb_dw, nu_dw);
+        const float p_b1 = pb_dw[0].hi;
+        const float p_b2 = pb_dw[1].hi;
+        const float p_b3 = pb_dw[2].hi;
+        const float p_b4 = pb_dw[3].hi;
+        const float p_b5 = pb_dw[4].hi;
+        const float p_b6 = pb_dw[5].hi;
+        const float p_ = nu_dw[3];
+        const float q = nu_dw[4];
+        const float r = nu_dw[5];
         const float psi = eta[5];
-        const float t1 = cosf(psi);
-        const float t2 = cth*t1;
-        const float t3 = sinf(psi);
-        const float t4 = cth*t3;
-        const float p_n1 = p[0];
-        const float p_n2 = p[1];
-        const float p_n3 = p[2];
-        const float p_b1 = p_n1*t2 + p_n2*t4 - p_n3*t0;
+        const float t0 = cosf(psi);
         const float phi = eta[3];
-        const float t5 = sinf(phi);
-        const float t6 = cth*p_n3;
-        const float t7 = cosf(phi);
-        const float t8 = t1*t7;
-        const float t9 = t3*t5;
-        const float t10 = t8 + t0*t9;
-        const float t11 = t1*t5;
-        const float t12 = t0*t11 - t3*t7;
-        const float p_b2 = p_n1*t12 + p_n2*t10 + t5*t6;
-        const float t13 = t9 + t0*t8;
-        const float t14 = -t11 + t0*t3*t7;
-        const float p_b3 = p_n1*t13 + p_n2*t14 + t6*t7;
-        const float t15 = 1.0f/cth;
-        const float p_n6 = p[5];
-        const float t16 = p_n6*t15;
-        const float t17 = t15*t5;
-        const float p_n4 = p[3];
-        const float t18 = p_n4*t0;
-        const float p_n5 = p[4];
-        const float p_b5 = p_n5*t7 + t16*t5 + t17*t18;
-        const float t19 = t15*t7;
-        const float p_b6 = t16*t7 + t18*t19 - p_n5*t5;
-        const float p_ = -0.00013247493f*p_b2 - 3.0824172e-06f*p_b1 + 4.6700634e-07f*p_b3 + 6.2726394e-06f*p_b5 + 2.2495666e-05f*p_b6 + 0.0009946474f*p_n4;
-        const float q = -1.0857324e-06f*p_b6 - 2.7360244e-07f*p_b2 + 6.2726394e-06f*p_n4 + 4.453592e-05f*p_b3 + 4.0906067e-05f*p_b1 + 0.000625609f*p_b5;
-        const float r = -2.5200154e-05f*p_b2 - 1.0857324e-06f*p_b5 - 1.9465924e-06f*p_b3 + 2.2495666e-05f*p_n4 + 2.9489136e-06f*p_b1 + 0.0010943204f*p_b6;
-        const float t20 = cth*t5;
-        const float t21 = cth*t7;
-        const float t22 = q*t17;
-        const float t23 = t0*t22;
-        const float t24 = r*t19;
-        const float t25 = t0*t24;
-        const float t26 = q*t7;
-        const float t27 = r*t5;
-        const float t28 = 103.32f*q;
-        const float t29 = 6.8773f*r;
-        const float t30 = t28 - t29;
-        const float t31 = 6.8773f*p_ + 2642.66f*q;
-        const float t32 = -2642.66f*r - 103.32f*p_;
-        const float t33 = t12*t32 + t13*t31 + t2*t30;
-        const float t34 = -5522.77f*q + 51.29f*r;
-        const float t35 = 51.29f*p_;
-        const float t36 = -t28 - t35;
-        const float t37 = 103.32f*r + 5522.77f*p_;
-        const float t38 = t12*t37 + t13*t36 + t2*t34;
-        const float t39 = -51.29f*q + 3084.87f*r;
-        const float t40 = -3084.87f*p_ - 6.8773f*q;
-        const float t41 = t29 + t35;
-        const float t42 = t12*t41 + t13*t40 + t2*t39;
-        const float t43 = 6.1112f*q;
-        const float t44 = -t43 + 409.44f*r;
-        const float t45 = 8.5426f*q;
-        const float t46 = p_b2 + t45 - 409.44f*p_;
-        const float t47 = 8.5426f*r;
-        const float t48 = -p_b3 - t47 + 6.1112f*p_;
-        const float t49 = t12*t48 + t13*t46 + t2*t44;
-        const float t50 = 10.7745f*q;
-        const float t51 = -p_b2 - t50 + 62.726f*r;
-        const float t52 = 62.726f*p_;
-        const float t53 = 7.8033f*q;
-        const float t54 = -t52 - t53;
-        const float t55 = 7.8033f*r;
-        const float t56 = p_b1 + 10.7745f*p_;
-        const float t57 = t55 + t56;
-        const float t58 = t12*t57 + t13*t54 + t2*t51;
-        const float t59 = 386.42f*q;
-        const float t60 = 5.8488f*r;
-        const float t61 = p_b3 + t59 - t60;
-        const float t62 = 386.42f*p_;
-        const float t63 = -t62 + 165.54f*r;
-        const float t64 = 165.54f*q;
-        const float t65 = -p_b1 - t64 + 5.8488f*p_;
-        const float t66 = t12*t63 + t13*t65 + t2*t61;
-        const float t67 = t10*t32 + t14*t31 + t30*t4;
-        const float t68 = t10*t37 + t14*t36 + t34*t4;
-        const float t69 = t10*t41 + t14*t40 + t39*t4;
-        const float t70 = t10*t48 + t14*t46 + t4*t44;
-        const float t71 = t10*t57 + t14*t54 + t4*t51;
-        const float t72 = t10*t63 + t14*t65 + t4*t61;
-        const float t73 = t20*t32 + t21*t31 - t0*t30;
-        const float t74 = t20*t37 + t21*t36 - t0*t34;
-        const float t75 = t20*t41 + t21*t40 - t0*t39;
-        const float t76 = t20*t48 + t21*t46 - t0*t44;
-        const float t77 = t20*t63 + t21*t65 - t0*t61;
-        const float t78 = t20*t57 + t21*t54 - t0*t51;
-        const float t79 = t7*t7;
-        const float t80 = t27*t7;
-        const float t81 = t0*t17;
-        const float t82 = t64*t81;
-        const float t83 = t0*t19;
-        const float t84 = 165.54f*r*t83;
-        const float t85 = t7*t7*t7;
-        const float t86 = t0*t15;
-        const float t87 = t85*t86;
-        const float t88 = t27*t79*t86;
-        const float t89 = t5*t5;
-        const float t90 = p_b2 + t82 + t84 - 8.5426f*t80 + 165.54f*p_ + 7.8033f*t88 + t45*t79 + t84*t89 - t53*t87 - t79*t82;
-        const float t91 = t53*t81;
-        const float t92 = t5*t5*t5;
-        const float t93 = t26*t86*t89;
-        const float t94 = -p_b3 - t91 - 7.8033f*p_ - 165.54f*t93 - t47*t89 - t55*t83 - t79*t91 + 8.5426f*q*t5*t7 + 165.54f*r*t0*t15*t92 + 7.8033f*r*t0*t15*t7*t89;
-        const float t95 = t7*t94 - t5*t90;
-        const float t96 = t59*t81;
-        const float t97 = 386.42f*t25;
-        const float t98 = t62 + t96 + t97 - 10.7745f*t88 - 6.1112f*t80 + t43*t79 + t50*t87 + t89*t97 - t79*t96;
-        const float t99 = r*t89;
-        const float t100 = t26*t5;
-        const float t101 = t15*t92;
-        const float t102 = r*t0*t101;
-        const float t103 = t50*t81;
-        const float t104 = 10.7745f*t25;
-        const float t105 = t103 + t104 + t56 - 386.42f*t93 - 6.1112f*t99 + 6.1112f*t100 + 386.42f*t102 + t103*t79 - t104*t89;
-        const float t106 = t105*t7 - t5*t98;
-        const float t107 = 62.726f*t23;
-        const float t108 = 62.726f*r*t83;
-        const float t109 = t0*t60;
-        const float t110 = t107 + t108 + t52 - 5.8488f*t93 + 409.44f*t100 + t101*t109 + t107*t79 - t108*t89 - 409.44f*r*t89;
-        const float t111 = q*t79;
-        const float t112 = 5.8488f*t23;
-        const float t113 = t109*t19;
-        const float t114 = q*t87;
-        const float t115 = t112 + t113 - p_b1 - 62.726f*t88 - 409.44f*t80 + 5.8488f*p_ + 409.44f*t111 + 62.726f*t114 + t113*t89 - t112*t79;
-        const float t116 = t110*t7 - t115*t5;
-        const float t117 = 11.467f*t23;
-        const float t118 = 11.467f*t25;
-        const float t119 = p_b5 + t117 + t118 - 1060.29f*t80 - 12.391f*t114 + 11.467f*p_ + 12.391f*t88 + 1060.29f*t111 + t118*t89 - t117*t79;
-        const float t120 = 12.391f*t23;
-        const float t121 = -p_b6 - t120 - 1060.29f*t99 - 12.391f*p_ - 12.391f*t25 - 11.467f*t93 - t120*t79 + 1060.29f*q*t5*t7 + 11.467f*r*t0*t15*t92 + 12.391f*r*t0*t15*t7*t89;
-        const float t122 = t121*t7 - t119*t5;
-        const float t123 = 1.4838f*t25;
-        const float t124 = t123*t89;
-        const float t125 = 1.4838f*t23;
-        const float t126 = t123 + t125 + 1.4838f*p_;
-        const float t127 = -t124 - t126 - 915.55f*t88 - 12.391f*t111 + 12.391f*r*t5*t7 + 915.55f*q*t0*t15*t85 + 1.4838f*q*t0*t15*t5*t79;
-        const float t128 = 915.55f*t23;
-        const float t129 = 915.55f*t25;
-        const float t130 = p_n4 + t128 + t129 - 12.391f*t100 - 1.4838f*t102 + 1.4838f*t93 + 12.391f*t99 + 915.55f*p_ + t128*t79 - t129*t89;
-        const float t131 = t130*t7 - t127*t5;
-        const float t132 = t126 - t124 - 1636.89f*t102 - 11.467f*t100 + 11.467f*t99 + 1636.89f*t93 + t125*t79;
-        const float t133 = 1636.89f*t25;
-        const float t134 = -p_n4 - t133 - 1636.89f*p_ - 1636.89f*t23 - 11.467f*t111 - 1.4838f*t88 - t133*t89 + 11.467f*r*t5*t7 + 1.4838f*q*t0*t15*t85 + 1636.89f*q*t0*t15*t5*t79;
-        const float t135 = t132*t7 - t134*t5;
-        const float t136 = t20*t94 + t21*t90;
-        const float t137 = p_b2*t0 + t105*t20 + t21*t98;
-        const float t138 = t110*t20 + t115*t21 - p_b3*t0;
-        const float t139 = t119*t21 + t121*t20;
-        const float t140 = p_b5*t0 + t127*t21 + t130*t20;
-        const float t141 = t132*t20 + t134*t21 - p_b6*t0;
+        const float t1 = sinf(phi);
+        const float t2 = sinf(psi);
+        const float t3 = t1*t2;
+        const float t4 = sinf(theta);
+        const float t5 = cosf(phi);
+        const float t6 = t0*t5;
+        const float t7 = t3 + t4*t6;
+        const float t8 = t0*t1;
+        const float t9 = t4*t8 - t2*t5;
+        const float t10 = t6 + t3*t4;
+        const float t11 = -t8 + t2*t4*t5;
+        const float t12 = cth*t1;
+        const float t13 = cth*t5;
+        const float t14 = 1.0f/cth;
+        const float t15 = q*t14;
+        const float t16 = t1*t15;
+        const float t17 = t16*t4;
+        const float t18 = t14*t5;
+        const float t19 = r*t18;
+        const float t20 = t19*t4;
+        const float t21 = q*t5;
+        const float t22 = r*t1;
+        const float t23 = 103.32f*q;
+        const float t24 = 6.8773f*r;
+        const float t25 = t23 - t24;
+        const float t26 = cth*t0;
+        const float t27 = 6.8773f*p_ + 2642.66f*q;
+        const float t28 = -2642.66f*r - 103.32f*p_;
+        const float t29 = t25*t26 + t27*t7 + t28*t9;
+        const float t30 = -5522.77f*q + 51.29f*r;
+        const float t31 = 51.29f*p_;
+        const float t32 = -t23 - t31;
+        const float t33 = 103.32f*r + 5522.77f*p_;
+        const float t34 = t26*t30 + t32*t7 + t33*t9;
+        const float t35 = -51.29f*q + 3084.87f*r;
+        const float t36 = -3084.87f*p_ - 6.8773f*q;
+        const float t37 = t24 + t31;
+        const float t38 = t26*t35 + t36*t7 + t37*t9;
+        const float t39 = cth*t2;
+        const float t40 = 6.1112f*q;
+        const float t41 = -t40 + 409.44f*r;
+        const float t42 = 8.5426f*q;
+        const float t43 = p_b2 + t42 - 409.44f*p_;
+        const float t44 = 8.5426f*r;
+        const float t45 = -p_b3 - t44 + 6.1112f*p_;
+        const float t46 = t26*t41 + t43*t7 + t45*t9;
+        const float t47 = 10.7745f*q;
+        const float t48 = -p_b2 - t47 + 62.726f*r;
+        const float t49 = 62.726f*p_;
+        const float t50 = 7.8033f*q;
+        const float t51 = -t49 - t50;
+        const float t52 = 7.8033f*r;
+        const float t53 = p_b1 + 10.7745f*p_;
+        const float t54 = t52 + t53;
+        const float t55 = t26*t48 + t51*t7 + t54*t9;
+        const float t56 = 386.42f*q;
+        const float t57 = 5.8488f*r;
+        const float t58 = p_b3 + t56 - t57;
+        const float t59 = 386.42f*p_;
+        const float t60 = -t59 + 165.54f*r;
+        const float t61 = 165.54f*q;
+        const float t62 = -p_b1 - t61 + 5.8488f*p_;
+        const float t63 = t26*t58 + t60*t9 + t62*t7;
+        const float t64 = t10*t28 + t11*t27 + t25*t39;
+        const float t65 = t10*t33 + t11*t32 + t30*t39;
+        const float t66 = t10*t37 + t11*t36 + t35*t39;
+        const float t67 = t10*t45 + t11*t43 + t39*t41;
+        const float t68 = t10*t54 + t11*t51 + t39*t48;
+        const float t69 = t10*t60 + t11*t62 + t39*t58;
+        const float t70 = t12*t28 + t13*t27 - t25*t4;
+        const float t71 = t12*t33 + t13*t32 - t30*t4;
+        const float t72 = t12*t37 + t13*t36 - t35*t4;
+        const float t73 = t12*t45 + t13*t43 - t4*t41;
+        const float t74 = t12*t60 + t13*t62 - t4*t58;
+        const float t75 = t12*t54 + t13*t51 - t4*t48;
+        const float t76 = t5*t5;
+        const float t77 = t22*t5;
+        const float t78 = t1*t4;
+        const float t79 = t14*t78;
+        const float t80 = t61*t79;
+        const float t81 = t18*t4;
+        const float t82 = 165.54f*r*t81;
+        const float t83 = t5*t5*t5;
+        const float t84 = t4*t83;
+        const float t85 = t14*t4;
+        const float t86 = t22*t76*t85;
+        const float t87 = t1*t1;
+        const float t88 = p_b2 + t80 + t82 - 8.5426f*t77 + 165.54f*p_ + 7.8033f*t86 + t42*t76 + t82*t87 - t76*t80 - t14*t50*t84;
+        const float t89 = t50*t79;
+        const float t90 = t1*t1*t1;
+        const float t91 = t21*t85*t87;
+        const float t92 = -p_b3 - t89 - 7.8033f*p_ - 165.54f*t91 - t44*t87 - t52*t81 - t76*t89 + 8.5426f*q*t1*t5 + 165.54f*r*t14*t4*t90 + 7.8033f*r*t14*t4*t5*t87;
+        const float t93 = t5*t92 - t1*t88;
+        const float t94 = t56*t79;
+        const float t95 = 386.42f*t20;
+        const float t96 = t14*t47;
+        const float t97 = t59 + t94 + t95 - 10.7745f*t86 - 6.1112f*t77 + t40*t76 + t84*t96 + t87*t95 - t76*t94;
+        const float t98 = r*t87;
+        const float t99 = t1*t21;
+        const float t100 = t14*t90;
+        const float t101 = r*t100*t4;
+        const float t102 = t78*t96;
+        const float t103 = 10.7745f*t20;
+        const float t104 = t102 + t103 + t53 - 386.42f*t91 - 6.1112f*t98 + 6.1112f*t99 + 386.42f*t101 + t102*t76 - t103*t87;
+        const float t105 = t104*t5 - t1*t97;
+        const float t106 = 62.726f*t17;
+        const float t107 = 62.726f*r*t81;
+        const float t108 = t4*t57;
+        const float t109 = t106 + t107 + t49 - 5.8488f*t91 + 409.44f*t99 + t100*t108 + t106*t76 - t107*t87 - 409.44f*r*t87;
+        const float t110 = q*t76;
+        const float t111 = 5.8488f*t17;
+        const float t112 = t108*t18;
+        const float t113 = t15*t84;
+        const float t114 = t111 + t112 - p_b1 - 62.726f*t86 - 409.44f*t77 + 5.8488f*p_ + 409.44f*t110 + 62.726f*t113 + t112*t87 - t111*t76;
+        const float t115 = t109*t5 - t1*t114;
+        const float t116 = 11.467f*t17;
+        const float t117 = 11.467f*t20;
+        const float t118 = p_b5 + t116 + t117 - 1060.29f*t77 - 12.391f*t113 + 11.467f*p_ + 12.391f*t86 + 1060.29f*t110 + t117*t87 - t116*t76;
+        const float t119 = 12.391f*t17;
+        const float t120 = -p_b6 - t119 - 1060.29f*t98 - 12.391f*p_ - 12.391f*t20 - 11.467f*t91 - t119*t76 + 1060.29f*q*t1*t5 + 11.467f*r*t14*t4*t90 + 12.391f*r*t14*t4*t5*t87;
+        const float t121 = t120*t5 - t1*t118;
+        const float t122 = 1.4838f*t20;
+        const float t123 = t122*t87;
+        const float t124 = 1.4838f*t17;
+        const float t125 = t122 + t124 + 1.4838f*p_;
+        const float t126 = -t123 - t125 - 915.55f*t86 - 12.391f*t110 + 12.391f*r*t1*t5 + 915.55f*q*t14*t4*t83 + 1.4838f*q*t1*t14*t4*t76;
+        const float t127 = 915.55f*t17;
+        const float t128 = 915.55f*t20;
+        const float t129 = p_b4 + t127 + t128 - 12.391f*t99 - 1.4838f*t101 + 1.4838f*t91 + 12.391f*t98 + 915.55f*p_ + t127*t76 - t128*t87;
+        const float t130 = t129*t5 - t1*t126;
+        const float t131 = t125 - t123 - 1636.89f*t101 - 11.467f*t99 + 11.467f*t98 + 1636.89f*t91 + t124*t76;
+        const float t132 = 1636.89f*t20;
+        const float t133 = -p_b4 - t132 - 1636.89f*p_ - 1636.89f*t17 - 11.467f*t110 - 1.4838f*t86 - t132*t87 + 11.467f*r*t1*t5 + 1.4838f*q*t14*t4*t83 + 1636.89f*q*t1*t14*t4*t76;
+        const float t134 = t131*t5 - t1*t133;
+        const float t135 = t12*t92 + t13*t88;
+        const float t136 = p_b2*t4 + t104*t12 + t13*t97;
+        const float t137 = t109*t12 + t114*t13 - p_b3*t4;
+        const float t138 = t118*t13 + t12*t120;
+        const float t139 = p_b5*t4 + t12*t129 + t126*t13;
+        const float t140 = t12*t131 + t13*t133 - p_b6*t4;
         float res[36];
-        res[0] = t12*t42 + t13*t38 + t2*t33;
-        res[1] = t10*t42 + t14*t38 + t33*t4;
-        res[2] = t20*t42 + t21*t38 - t0*t33;
-        res[3] = t49;
-        res[4] = t66*t7 - t5*t58;
-        res[5] = t20*t66 + t21*t58 - t0*t49;
-        res[6] = t12*t69 + t13*t68 + t2*t67;
-        res[7] = t10*t69 + t14*t68 + t4*t67;
-        res[8] = t20*t69 + t21*t68 - t0*t67;
-        res[9] = t70;
-        res[10] = t7*t72 - t5*t71;
-        res[11] = t20*t72 + t21*t71 - t0*t70;
-        res[12] = t12*t75 + t13*t74 + t2*t73;
-        res[13] = t10*t75 + t14*t74 + t4*t73;
-        res[14] = t20*t75 + t21*t74 - t0*t73;
-        res[15] = t76;
-        res[16] = t7*t77 - t5*t78;
-        res[17] = t20*t77 + t21*t78 - t0*t76;
-        res[18] = p_b3*t12 - p_b2*t13;
-        res[19] = p_b3*t10 - p_b2*t14;
-        res[20] = -p_b2*t21 + cth*p_b3*t5;
+        res[0] = t26*t29 + t34*t7 + t38*t9;
+        res[1] = t10*t38 + t11*t34 + t29*t39;
+        res[2] = t12*t38 + t13*t34 - t29*t4;
+        res[3] = t46;
+        res[4] = t5*t63 - t1*t55;
+        res[5] = t12*t63 + t13*t55 - t4*t46;
+        res[6] = t26*t64 + t65*t7 + t66*t9;
+        res[7] = t10*t66 + t11*t65 + t39*t64;
+        res[8] = t12*t66 + t13*t65 - t4*t64;
+        res[9] = t67;
+        res[10] = t5*t69 - t1*t68;
+        res[11] = t12*t69 + t13*t68 - t4*t67;
+        res[12] = t26*t70 + t7*t71 + t72*t9;
+        res[13] = t10*t72 + t11*t71 + t39*t70;
+        res[14] = t12*t72 + t13*t71 - t4*t70;
+        res[15] = t73;
+        res[16] = t5*t74 - t1*t75;
+        res[17] = t12*t74 + t13*t75 - t4*t73;
+        res[18] = p_b3*t9 - p_b2*t7;
+        res[19] = p_b3*t10 - p_b2*t11;
+        res[20] = -p_b2*t13 + cth*p_b3*t1;
         res[21] = 0.0f;
-        res[22] = p_b5*t5 + p_b6*t7;
-        res[23] = -p_b5*t21 + cth*p_b6*t5;
-        res[24] = t106*t13 + t116*t12 + t2*t95;
-        res[25] = t10*t116 + t106*t14 + t4*t95;
-        res[26] = t106*t21 + t116*t20 - t0*t95;
-        res[27] = t122;
-        res[28] = t135*t7 - t131*t5;
-        res[29] = t131*t21 + t135*t20 - t0*t122;
-        res[30] = t12*t138 + t13*t137 + t136*t2;
-        res[31] = t10*t138 + t136*t4 + t137*t14;
-        res[32] = t137*t21 + t138*t20 - t0*t136;
-        res[33] = t139;
-        res[34] = t141*t7 - t140*t5;
-        res[35] = t140*t21 + t141*t20 - t0*t139;
+        res[22] = p_b5*t1 + p_b6*t5;
+        res[23] = -p_b5*t13 + cth*p_b6*t1;
+        res[24] = t105*t7 + t115*t9 + t26*t93;
+        res[25] = t10*t115 + t105*t11 + t39*t93;
+        res[26] = t105*t13 + t115*t12 - t4*t93;
+        res[27] = t121;
+        res[28] = t134*t5 - t1*t130;
+        res[29] = t12*t134 + t13*t130 - t121*t4;
+        res[30] = t135*t26 + t136*t7 + t137*t9;
+        res[31] = t10*t137 + t11*t136 + t135*t39;
+        res[32] = t12*t137 + t13*t136 - t135*t4;
+        res[33] = t138;
+        res[34] = t140*t5 - t1*t139;
+        res[35] = t12*t140 + t13*t139 - t138*t4;
         if (!rexrov_analysis_f32_finite_(res, 36u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             rexrov_analysis_f32_zero_(out, 36u);
@@ -1795,186 +2042,183 @@ int rexrov_f32_S_H(const float eta[6], const float p[6], float out[36])
             rexrov_analysis_f32_zero_(out, 36u);
             return rexrov_analysis_f32_finite_(eta, 6u) && rexrov_analysis_f32_finite_(p, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
-        const float t0 = sinf(theta);
+        rexrov_analysis_f32_dw_t pb_dw[6];
+        float nu_dw[6];
+        rexrov_analysis_f32_dw_jt_(eta, p, pb_dw);
+        rexrov_analysis_f32_dw_minv_(pb_dw, nu_dw);
+        const float p_b1 = pb_dw[0].hi;
+        const float p_b2 = pb_dw[1].hi;
+        const float p_b3 = pb_dw[2].hi;
+        const float p_b4 = pb_dw[3].hi;
+        const float p_b5 = pb_dw[4].hi;
+        const float p_b6 = pb_dw[5].hi;
+        const float p_ = nu_dw[3];
+        const float q = nu_dw[4];
+        const float r = nu_dw[5];
         const float psi = eta[5];
-        const float t1 = cosf(psi);
-        const float t2 = cth*t1;
-        const float t3 = sinf(psi);
-        const float t4 = cth*t3;
-        const float p_n1 = p[0];
-        const float p_n2 = p[1];
-        const float p_n3 = p[2];
-        const float p_b1 = p_n1*t2 + p_n2*t4 - p_n3*t0;
+        const float t0 = cosf(psi);
         const float phi = eta[3];
-        const float t5 = sinf(phi);
-        const float t6 = cth*p_n3;
-        const float t7 = cosf(phi);
-        const float t8 = t1*t7;
-        const float t9 = t3*t5;
-        const float t10 = t8 + t0*t9;
-        const float t11 = t1*t5;
-        const float t12 = t0*t11 - t3*t7;
-        const float p_b2 = p_n1*t12 + p_n2*t10 + t5*t6;
-        const float t13 = t9 + t0*t8;
-        const float t14 = -t11 + t0*t3*t7;
-        const float p_b3 = p_n1*t13 + p_n2*t14 + t6*t7;
-        const float t15 = 1.0f/cth;
-        const float p_n6 = p[5];
-        const float t16 = p_n6*t15;
-        const float t17 = t15*t5;
-        const float p_n4 = p[3];
-        const float t18 = p_n4*t0;
-        const float p_n5 = p[4];
-        const float p_b5 = p_n5*t7 + t16*t5 + t17*t18;
-        const float t19 = t15*t7;
-        const float p_b6 = t16*t7 + t18*t19 - p_n5*t5;
-        const float p_ = -0.00013247493f*p_b2 - 3.0824172e-06f*p_b1 + 4.6700634e-07f*p_b3 + 6.2726394e-06f*p_b5 + 2.2495666e-05f*p_b6 + 0.0009946474f*p_n4;
-        const float q = -1.0857324e-06f*p_b6 - 2.7360244e-07f*p_b2 + 6.2726394e-06f*p_n4 + 4.453592e-05f*p_b3 + 4.0906067e-05f*p_b1 + 0.000625609f*p_b5;
-        const float r = -2.5200154e-05f*p_b2 - 1.0857324e-06f*p_b5 - 1.9465924e-06f*p_b3 + 2.2495666e-05f*p_n4 + 2.9489136e-06f*p_b1 + 0.0010943204f*p_b6;
-        const float t20 = cth*t5;
-        const float t21 = cth*t7;
-        const float t22 = q*t17;
-        const float t23 = t0*t22;
-        const float t24 = r*t19;
-        const float t25 = t0*t24;
-        const float t26 = q*t7;
-        const float t27 = r*t5;
-        const float t28 = -25.645f*r + 3.43865f*p_ + 4082.715f*q;
-        const float t29 = -t28;
-        const float t30 = 51.66f*r + 3.43865f*q + 4303.82f*p_;
-        const float t31 = t12*t30 + t2*t29;
-        const float t32 = -25.645f*q + 51.66f*p_ + 2863.765f*r;
-        const float t33 = -t30;
-        const float t34 = t13*t33 + t2*t32;
-        const float t35 = -t32;
-        const float t36 = t12*t35 + t13*t28;
-        const float t37 = 3.0556f*q;
-        const float t38 = t37 - 204.72f*r;
-        const float t39 = -t38;
-        const float t40 = 4.2713f*q;
-        const float t41 = p_b2 + t40 - 204.72f*p_;
-        const float t42 = 4.2713f*r;
-        const float t43 = p_b3 + t42 - 3.0556f*p_;
-        const float t44 = -t43;
-        const float t45 = t12*t44 + t13*t41 + t2*t39;
-        const float t46 = 5.38725f*q;
-        const float t47 = t7*t7;
-        const float t48 = 82.77f*q;
-        const float t49 = t0*t17;
-        const float t50 = 82.77f*r;
-        const float t51 = t0*t19;
-        const float t52 = t50*t51;
-        const float t53 = t7*t7*t7;
-        const float t54 = t0*t15;
-        const float t55 = t27*t47*t54;
-        const float t56 = t5*t5;
-        const float t57 = p_b2 + t46 + t52 - 31.363f*r + 82.77f*p_ + 3.90165f*t55 + t40*t47 + t48*t49 + t52*t56 - 4.2713f*r*t5*t7 - 3.90165f*q*t0*t15*t53 - 82.77f*q*t0*t15*t47*t5;
-        const float t58 = -t57;
-        const float t59 = 224.573f*p_;
-        const float t60 = 3.90165f*q;
-        const float t61 = 193.21f*q;
-        const float t62 = 193.21f*t25;
-        const float t63 = t53*t54;
-        const float t64 = t59 + t60 + t62 + t37*t47 + t46*t63 + t49*t61 + t56*t62 - 3.0556f*r*t5*t7 - 5.38725f*r*t0*t15*t47*t5 - 193.21f*q*t0*t15*t47*t5;
-        const float t65 = -t64;
-        const float t66 = 3.90165f*r;
-        const float t67 = q*t47;
-        const float t68 = t27*t7;
-        const float t69 = q*t63;
-        const float t70 = 2.9244f*t23;
-        const float t71 = 2.9244f*r;
-        const float t72 = t51*t71;
-        const float t73 = p_b1 + 2.46285f*p_;
-        const float t74 = t66 + t73 - t70 - t72 - 31.363f*t69 - 204.72f*t67 + 204.72f*t68 + 31.363f*t55 + t47*t70 - t56*t72;
-        const float t75 = t12*t74 + t13*t65 + t2*t58;
-        const float t76 = t26*t5;
-        const float t77 = t49*t60;
-        const float t78 = t51*t66;
-        const float t79 = t54*t5*t5*t5;
-        const float t80 = t26*t54*t56;
-        const float t81 = p_b3 + t61 + t77 + t78 - t71 - 4.2713f*t76 + 82.77f*t80 + 3.90165f*p_ + t42*t56 + t47*t77 - t50*t79 - t56*t78;
-        const float t82 = 31.363f*t23;
-        const float t83 = t59 + t82 - 82.77f*r + 204.72f*t76 + t47*t82 + t71*t79 - 204.72f*r*t56 + 31.363f*r*t51 - 31.363f*r*t0*t15*t56*t7 - 2.9244f*q*t0*t15*t56*t7;
-        const float t84 = -t83;
-        const float t85 = r*t79;
-        const float t86 = t46*t49;
-        const float t87 = t48 + t73 + t86 + 3.0556f*t76 + 193.21f*t85 + 5.38725f*t25 + t47*t86 - 3.0556f*r*t56 - 5.38725f*r*t0*t15*t56*t7 - 193.21f*q*t0*t15*t56*t7;
-        const float t88 = -t87;
-        const float t89 = t12*t84 + t13*t88 + t2*t81;
-        const float t90 = t10*t30 + t29*t4;
-        const float t91 = t10*t35 + t14*t28;
-        const float t92 = t14*t33 + t32*t4;
-        const float t93 = t10*t44 + t14*t41 + t39*t4;
-        const float t94 = t10*t74 + t14*t65 + t4*t58;
-        const float t95 = t10*t84 + t14*t88 + t4*t81;
-        const float t96 = t20*t35 + t21*t28;
-        const float t97 = t20*t30 - t0*t29;
-        const float t98 = t21*t33 - t0*t32;
-        const float t99 = t20*t44 + t21*t41 - t0*t39;
-        const float t100 = t20*t74 + t21*t65 - t0*t58;
-        const float t101 = t20*t84 + t21*t88 - t0*t81;
-        const float t102 = -t41;
-        const float t103 = -t0*t38;
-        const float t104 = r*t56;
-        const float t105 = 6.1955f*t23;
-        const float t106 = 6.1955f*t25;
-        const float t107 = p_b6 + t105 + t106 - 530.145f*t76 - 5.7335f*t85 + 5.7335f*t80 + 6.1955f*p_ + 530.145f*t104 + t105*t47 - t106*t56;
-        const float t108 = 5.7335f*t25;
-        const float t109 = p_b5 + t108 + 5.7335f*p_ + 5.7335f*t23 + 6.1955f*t55 + 530.145f*t67 + t108*t56 - 530.145f*r*t5*t7 - 6.1955f*q*t0*t15*t53 - 5.7335f*q*t0*t15*t47*t5;
-        const float t110 = -t109;
-        const float t111 = -t81;
-        const float t112 = t111*t7 - t5*t57;
-        const float t113 = t7*t87 - t5*t64;
-        const float t114 = -t74;
-        const float t115 = t7*t83 - t114*t5;
-        const float t116 = -t107;
-        const float t117 = t116*t7 - t109*t5;
-        const float t118 = p_n4 - 6.1955f*t76 - 5.7335f*t68 - 0.7419f*t69 - 0.7419f*t85 + 0.7419f*t55 + 0.7419f*t80 + 5.7335f*t67 + 6.1955f*t104 + 1276.22f*p_ + 1276.22f*t23 + 1276.22f*t25 - 360.67f*t23*t47 + 360.67f*t25*t56;
-        const float t119 = t5*t7;
-        const float t120 = -t118;
-        const float t121 = t103 + t111*t20 + t21*t57;
-        const float t122 = t20*t87 + t21*t64 - t0*t102;
-        const float t123 = t114*t21 + t20*t83 - t0*t43;
-        const float t124 = t109*t21 + t116*t20;
-        const float t125 = t120*t21 - t0*t107;
-        const float t126 = t118*t20 - t0*t110;
+        const float t1 = sinf(phi);
+        const float t2 = sinf(psi);
+        const float t3 = t1*t2;
+        const float t4 = sinf(theta);
+        const float t5 = cosf(phi);
+        const float t6 = t0*t5;
+        const float t7 = t3 + t4*t6;
+        const float t8 = t0*t1;
+        const float t9 = t4*t8 - t2*t5;
+        const float t10 = t6 + t3*t4;
+        const float t11 = -t8 + t2*t4*t5;
+        const float t12 = cth*t1;
+        const float t13 = cth*t5;
+        const float t14 = 1.0f/cth;
+        const float t15 = t1*t14;
+        const float t16 = q*t15;
+        const float t17 = t16*t4;
+        const float t18 = r*t14;
+        const float t19 = t18*t5;
+        const float t20 = t19*t4;
+        const float t21 = q*t5;
+        const float t22 = r*t1;
+        const float t23 = -25.645f*r + 3.43865f*p_ + 4082.715f*q;
+        const float t24 = -t23;
+        const float t25 = cth*t0;
+        const float t26 = 51.66f*r + 3.43865f*q + 4303.82f*p_;
+        const float t27 = t24*t25 + t26*t9;
+        const float t28 = -25.645f*q + 51.66f*p_ + 2863.765f*r;
+        const float t29 = -t26;
+        const float t30 = t25*t28 + t29*t7;
+        const float t31 = -t28;
+        const float t32 = t23*t7 + t31*t9;
+        const float t33 = cth*t2;
+        const float t34 = 3.0556f*q;
+        const float t35 = t34 - 204.72f*r;
+        const float t36 = -t35;
+        const float t37 = 4.2713f*q;
+        const float t38 = p_b2 + t37 - 204.72f*p_;
+        const float t39 = 4.2713f*r;
+        const float t40 = p_b3 + t39 - 3.0556f*p_;
+        const float t41 = -t40;
+        const float t42 = t25*t36 + t38*t7 + t41*t9;
+        const float t43 = 5.38725f*q;
+        const float t44 = t5*t5;
+        const float t45 = 82.77f*q;
+        const float t46 = t15*t4;
+        const float t47 = 82.77f*r;
+        const float t48 = t14*t4;
+        const float t49 = t48*t5;
+        const float t50 = t47*t49;
+        const float t51 = t5*t5*t5;
+        const float t52 = t22*t44*t48;
+        const float t53 = t1*t1;
+        const float t54 = p_b2 + t43 + t50 - 31.363f*r + 82.77f*p_ + 3.90165f*t52 + t37*t44 + t45*t46 + t50*t53 - 4.2713f*r*t1*t5 - 3.90165f*q*t14*t4*t51 - 82.77f*q*t1*t14*t4*t44;
+        const float t55 = -t54;
+        const float t56 = 224.573f*p_;
+        const float t57 = 3.90165f*q;
+        const float t58 = 193.21f*q;
+        const float t59 = 193.21f*t20;
+        const float t60 = t48*t51;
+        const float t61 = t56 + t57 + t59 + t34*t44 + t43*t60 + t46*t58 + t53*t59 - 3.0556f*r*t1*t5 - 5.38725f*r*t1*t14*t4*t44 - 193.21f*q*t1*t14*t4*t44;
+        const float t62 = -t61;
+        const float t63 = 3.90165f*r;
+        const float t64 = q*t44;
+        const float t65 = t22*t5;
+        const float t66 = q*t60;
+        const float t67 = 2.9244f*t17;
+        const float t68 = 2.9244f*r;
+        const float t69 = t49*t68;
+        const float t70 = p_b1 + 2.46285f*p_;
+        const float t71 = t63 + t70 - t67 - t69 - 31.363f*t66 - 204.72f*t64 + 204.72f*t65 + 31.363f*t52 + t44*t67 - t53*t69;
+        const float t72 = t25*t55 + t62*t7 + t71*t9;
+        const float t73 = t1*t21;
+        const float t74 = t46*t57;
+        const float t75 = t49*t63;
+        const float t76 = t4*t1*t1*t1;
+        const float t77 = t14*t76;
+        const float t78 = t21*t48*t53;
+        const float t79 = p_b3 + t58 + t74 + t75 - t68 - 4.2713f*t73 + 82.77f*t78 + 3.90165f*p_ + t39*t53 + t44*t74 - t47*t77 - t53*t75;
+        const float t80 = 31.363f*t17;
+        const float t81 = t56 + t80 - 82.77f*r + 204.72f*t73 + t44*t80 + t68*t77 - 204.72f*r*t53 + 31.363f*r*t49 - 31.363f*r*t14*t4*t5*t53 - 2.9244f*q*t14*t4*t5*t53;
+        const float t82 = -t81;
+        const float t83 = t18*t76;
+        const float t84 = t43*t46;
+        const float t85 = t45 + t70 + t84 + 3.0556f*t73 + 193.21f*t83 + 5.38725f*t20 + t44*t84 - 3.0556f*r*t53 - 5.38725f*r*t14*t4*t5*t53 - 193.21f*q*t14*t4*t5*t53;
+        const float t86 = -t85;
+        const float t87 = t25*t79 + t7*t86 + t82*t9;
+        const float t88 = t10*t26 + t24*t33;
+        const float t89 = t10*t31 + t11*t23;
+        const float t90 = t11*t29 + t28*t33;
+        const float t91 = t10*t41 + t11*t38 + t33*t36;
+        const float t92 = t10*t71 + t11*t62 + t33*t55;
+        const float t93 = t10*t82 + t11*t86 + t33*t79;
+        const float t94 = t12*t31 + t13*t23;
+        const float t95 = t12*t26 - t24*t4;
+        const float t96 = t13*t29 - t28*t4;
+        const float t97 = t12*t41 + t13*t38 - t36*t4;
+        const float t98 = t12*t71 + t13*t62 - t4*t55;
+        const float t99 = t12*t82 + t13*t86 - t4*t79;
+        const float t100 = -t38;
+        const float t101 = -t35*t4;
+        const float t102 = r*t53;
+        const float t103 = 6.1955f*t17;
+        const float t104 = 6.1955f*t20;
+        const float t105 = p_b6 + t103 + t104 - 530.145f*t73 - 5.7335f*t83 + 5.7335f*t78 + 6.1955f*p_ + 530.145f*t102 + t103*t44 - t104*t53;
+        const float t106 = 5.7335f*t20;
+        const float t107 = p_b5 + t106 + 5.7335f*p_ + 5.7335f*t17 + 6.1955f*t52 + 530.145f*t64 + t106*t53 - 530.145f*r*t1*t5 - 6.1955f*q*t14*t4*t51 - 5.7335f*q*t1*t14*t4*t44;
+        const float t108 = -t107;
+        const float t109 = -t79;
+        const float t110 = t109*t5 - t1*t54;
+        const float t111 = t5*t85 - t1*t61;
+        const float t112 = -t71;
+        const float t113 = t5*t81 - t1*t112;
+        const float t114 = -t105;
+        const float t115 = t114*t5 - t1*t107;
+        const float t116 = p_b4 - 6.1955f*t73 - 5.7335f*t65 - 0.7419f*t66 - 0.7419f*t83 + 0.7419f*t52 + 0.7419f*t78 + 5.7335f*t64 + 6.1955f*t102 + 1276.22f*p_ + 1276.22f*t17 + 1276.22f*t20 - 360.67f*t17*t44 + 360.67f*t20*t53;
+        const float t117 = t1*t5;
+        const float t118 = -t116;
+        const float t119 = t101 + t109*t12 + t13*t54;
+        const float t120 = t12*t85 + t13*t61 - t100*t4;
+        const float t121 = t112*t13 + t12*t81 - t4*t40;
+        const float t122 = t107*t13 + t114*t12;
+        const float t123 = t118*t13 - t105*t4;
+        const float t124 = t116*t12 - t108*t4;
         float res[36];
-        res[0] = t12*t34 + t13*t31 + t2*t36;
-        res[1] = t10*t34 + t14*t31 + t36*t4;
-        res[2] = t20*t34 + t21*t31 - t0*t36;
-        res[3] = t45;
-        res[4] = t7*t89 - t5*t75;
-        res[5] = t20*t89 + t21*t75 - t0*t45;
-        res[6] = t12*t92 + t13*t90 + t2*t91;
-        res[7] = t10*t92 + t14*t90 + t4*t91;
-        res[8] = t20*t92 + t21*t90 - t0*t91;
-        res[9] = t93;
-        res[10] = t7*t95 - t5*t94;
-        res[11] = t20*t95 + t21*t94 - t0*t93;
-        res[12] = t12*t98 + t13*t97 + t2*t96;
-        res[13] = t10*t98 + t14*t97 + t4*t96;
-        res[14] = t20*t98 + t21*t97 - t0*t96;
-        res[15] = t99;
-        res[16] = t101*t7 - t100*t5;
-        res[17] = t100*t21 + t101*t20 - t0*t99;
-        res[18] = t102*t13 + t12*t43 + t2*t38;
-        res[19] = t10*t43 + t102*t14 + t38*t4;
-        res[20] = t103 + t102*t21 + t20*t43;
+        res[0] = t25*t32 + t27*t7 + t30*t9;
+        res[1] = t10*t30 + t11*t27 + t32*t33;
+        res[2] = t12*t30 + t13*t27 - t32*t4;
+        res[3] = t42;
+        res[4] = t5*t87 - t1*t72;
+        res[5] = t12*t87 + t13*t72 - t4*t42;
+        res[6] = t25*t89 + t7*t88 + t9*t90;
+        res[7] = t10*t90 + t11*t88 + t33*t89;
+        res[8] = t12*t90 + t13*t88 - t4*t89;
+        res[9] = t91;
+        res[10] = t5*t93 - t1*t92;
+        res[11] = t12*t93 + t13*t92 - t4*t91;
+        res[12] = t25*t94 + t7*t95 + t9*t96;
+        res[13] = t10*t96 + t11*t95 + t33*t94;
+        res[14] = t12*t96 + t13*t95 - t4*t94;
+        res[15] = t97;
+        res[16] = t5*t99 - t1*t98;
+        res[17] = t12*t99 + t13*t98 - t4*t97;
+        res[18] = t100*t7 + t25*t35 + t40*t9;
+        res[19] = t10*t40 + t100*t11 + t33*t35;
+        res[20] = t101 + t100*t13 + t12*t40;
         res[21] = 0.0f;
-        res[22] = t107*t7 - t110*t5;
-        res[23] = t107*t20 + t110*t21;
-        res[24] = t112*t2 + t113*t13 + t115*t12;
-        res[25] = t10*t115 + t112*t4 + t113*t14;
-        res[26] = t113*t21 + t115*t20 - t0*t112;
-        res[27] = t117;
-        res[28] = -t118*t119 - t119*t120;
-        res[29] = -t0*t117 + cth*t118*t47 - cth*t120*t56;
-        res[30] = t12*t123 + t121*t2 + t122*t13;
-        res[31] = t10*t123 + t121*t4 + t122*t14;
-        res[32] = t122*t21 + t123*t20 - t0*t121;
-        res[33] = t124;
-        res[34] = t125*t7 - t126*t5;
-        res[35] = t125*t20 + t126*t21 - t0*t124;
+        res[22] = t105*t5 - t1*t108;
+        res[23] = t105*t12 + t108*t13;
+        res[24] = t110*t25 + t111*t7 + t113*t9;
+        res[25] = t10*t113 + t11*t111 + t110*t33;
+        res[26] = t111*t13 + t113*t12 - t110*t4;
+        res[27] = t115;
+        res[28] = -t116*t117 - t117*t118;
+        res[29] = -t115*t4 + cth*t116*t44 - cth*t118*t53;
+        res[30] = t119*t25 + t120*t7 + t121*t9;
+        res[31] = t10*t121 + t11*t120 + t119*t33;
+        res[32] = t12*t121 + t120*t13 - t119*t4;
+        res[33] = t122;
+        res[34] = t123*t5 - t1*t124;
+        res[35] = t12*t123 + t124*t13 - t122*t4;
         if (!rexrov_analysis_f32_finite_(res, 36u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             rexrov_analysis_f32_zero_(out, 36u);
@@ -2006,106 +2250,91 @@ int rexrov_f32_D_H(const float eta[6], const float p[6], float out[36])
             rexrov_analysis_f32_zero_(out, 36u);
             return rexrov_analysis_f32_finite_(eta, 6u) && rexrov_analysis_f32_finite_(p, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
-        const float t0 = sinf(theta);
+        rexrov_analysis_f32_dw_t pb_dw[6];
+        float nu_dw[6];
+        rexrov_analysis_f32_dw_jt_(eta, p, pb_dw);
+        rexrov_analysis_f32_dw_minv_(pb_dw, nu_dw);
+        const float u = nu_dw[0];
+        const float v = nu_dw[1];
+        const float w = nu_dw[2];
+        const float p_ = nu_dw[3];
+        const float q = nu_dw[4];
+        const float r = nu_dw[5];
         const float psi = eta[5];
-        const float t1 = cosf(psi);
-        const float t2 = cth*t1;
-        const float t3 = sinf(psi);
-        const float t4 = cth*t3;
-        const float p_n1 = p[0];
-        const float p_n2 = p[1];
-        const float p_n3 = p[2];
-        const float p_b1 = p_n1*t2 + p_n2*t4 - p_n3*t0;
+        const float t0 = cosf(psi);
         const float phi = eta[3];
-        const float t5 = sinf(phi);
-        const float t6 = cth*p_n3;
-        const float t7 = cosf(phi);
-        const float t8 = t1*t7;
-        const float t9 = t3*t5;
-        const float t10 = t8 + t0*t9;
-        const float t11 = t1*t5;
-        const float t12 = t0*t11 - t3*t7;
-        const float p_b2 = p_n1*t12 + p_n2*t10 + t5*t6;
-        const float t13 = t9 + t0*t8;
-        const float t14 = -t11 + t0*t3*t7;
-        const float p_b3 = p_n1*t13 + p_n2*t14 + t6*t7;
-        const float t15 = 1.0f/cth;
-        const float p_n6 = p[5];
-        const float t16 = p_n6*t15;
-        const float t17 = t15*t5;
-        const float p_n4 = p[3];
-        const float t18 = p_n4*t0;
-        const float p_n5 = p[4];
-        const float p_b5 = p_n5*t7 + t16*t5 + t17*t18;
-        const float t19 = t15*t7;
-        const float p_b6 = t16*t7 + t18*t19 - p_n5*t5;
-        const float u = -3.0824172e-06f*p_n4 + 9.984353e-06f*p_b3 + 1.1109436e-06f*p_b2 + 2.9489136e-06f*p_b6 + 4.0906067e-05f*p_b5 + 0.00038138093f*p_b1;
-        const float v = -2.5200154e-05f*p_b6 - 0.00013247493f*p_n4 - 2.981637e-06f*p_b3 - 2.7360244e-07f*p_b5 + 1.1109436e-06f*p_b1 + 0.00034230947f*p_b2;
-        const float w = -2.981637e-06f*p_b2 - 1.9465924e-06f*p_b6 + 4.6700634e-07f*p_n4 + 9.984353e-06f*p_b1 + 4.453592e-05f*p_b5 + 0.00018440242f*p_b3;
-        const float p_ = -0.00013247493f*p_b2 - 3.0824172e-06f*p_b1 + 4.6700634e-07f*p_b3 + 6.2726394e-06f*p_b5 + 2.2495666e-05f*p_b6 + 0.0009946474f*p_n4;
-        const float q = -1.0857324e-06f*p_b6 - 2.7360244e-07f*p_b2 + 6.2726394e-06f*p_n4 + 4.453592e-05f*p_b3 + 4.0906067e-05f*p_b1 + 0.000625609f*p_b5;
-        const float r = -2.5200154e-05f*p_b2 - 1.0857324e-06f*p_b5 - 1.9465924e-06f*p_b3 + 2.2495666e-05f*p_n4 + 2.9489136e-06f*p_b1 + 0.0010943204f*p_b6;
-        const float t20 = cth*t5;
-        const float t21 = cth*t7;
-        const float t22 = 748.22f*fabsf(u) + 74.82f;
-        const float t23 = cth*cth;
-        const float t24 = t22*t23;
-        const float t25 = 1821.01f*fabsf(w) + 728.4f;
-        const float t26 = 992.53f*fabsf(v) + 69.48f;
-        const float t27 = t13*t25;
-        const float t28 = t12*t26;
-        const float t29 = t10*t28 + t14*t27 + t1*t24*t3;
-        const float t30 = t0*t22;
-        const float t31 = t20*t28 + t21*t27 - t2*t30;
-        const float t32 = -t30*t4 + t10*t20*t26 + t14*t21*t25;
-        const float t33 = t0*t0;
-        const float t34 = t5*t5;
-        const float t35 = t23*t34;
-        const float t36 = t7*t7;
-        const float t37 = t23*t36;
-        const float t38 = 672.0f*fabsf(p_) + 268.8f;
-        const float t39 = -t0*t38;
-        const float t40 = 774.44f*fabsf(q) + 309.77f;
-        const float t41 = 523.27f*fabsf(r) + 105.0f;
-        const float t42 = t20*t7;
-        const float t43 = t40*t42 - t41*t42;
+        const float t1 = sinf(phi);
+        const float t2 = sinf(psi);
+        const float t3 = t1*t2;
+        const float t4 = sinf(theta);
+        const float t5 = cosf(phi);
+        const float t6 = t0*t5;
+        const float t7 = t3 + t4*t6;
+        const float t8 = t0*t1;
+        const float t9 = t4*t8 - t2*t5;
+        const float t10 = t6 + t3*t4;
+        const float t11 = -t8 + t2*t4*t5;
+        const float t12 = cth*t1;
+        const float t13 = cth*t5;
+        const float t14 = 748.22f*fabsf(u) + 74.82f;
+        const float t15 = cth*cth;
+        const float t16 = t14*t15;
+        const float t17 = 1821.01f*fabsf(w) + 728.4f;
+        const float t18 = 992.53f*fabsf(v) + 69.48f;
+        const float t19 = t17*t7;
+        const float t20 = t18*t9;
+        const float t21 = t10*t20 + t11*t19 + t0*t16*t2;
+        const float t22 = cth*t14*t4;
+        const float t23 = t12*t20 + t13*t19 - t0*t22;
+        const float t24 = -t2*t22 + t10*t12*t18 + t11*t13*t17;
+        const float t25 = t4*t4;
+        const float t26 = t1*t1;
+        const float t27 = t15*t26;
+        const float t28 = t5*t5;
+        const float t29 = t15*t28;
+        const float t30 = 672.0f*fabsf(p_) + 268.8f;
+        const float t31 = -t30*t4;
+        const float t32 = 774.44f*fabsf(q) + 309.77f;
+        const float t33 = 523.27f*fabsf(r) + 105.0f;
+        const float t34 = t12*t5;
+        const float t35 = t32*t34 - t33*t34;
         float res[36];
-        res[0] = t24*t1*t1 + t25*t13*t13 + t26*t12*t12;
-        res[1] = t29;
-        res[2] = t31;
+        res[0] = t16*t0*t0 + t17*t7*t7 + t18*t9*t9;
+        res[1] = t21;
+        res[2] = t23;
         res[3] = 0.0f;
         res[4] = 0.0f;
         res[5] = 0.0f;
-        res[6] = t29;
-        res[7] = t24*t3*t3 + t25*t14*t14 + t26*t10*t10;
-        res[8] = t32;
+        res[6] = t21;
+        res[7] = t16*t2*t2 + t17*t11*t11 + t18*t10*t10;
+        res[8] = t24;
         res[9] = 0.0f;
         res[10] = 0.0f;
         res[11] = 0.0f;
-        res[12] = t31;
-        res[13] = t32;
-        res[14] = t22*t33 + t25*t37 + t26*t35;
+        res[12] = t23;
+        res[13] = t24;
+        res[14] = t14*t25 + t17*t29 + t18*t27;
         res[15] = 0.0f;
         res[16] = 0.0f;
         res[17] = 0.0f;
         res[18] = 0.0f;
         res[19] = 0.0f;
         res[20] = 0.0f;
-        res[21] = t38;
+        res[21] = t30;
         res[22] = 0.0f;
-        res[23] = t39;
+        res[23] = t31;
         res[24] = 0.0f;
         res[25] = 0.0f;
         res[26] = 0.0f;
         res[27] = 0.0f;
-        res[28] = t34*t41 + t36*t40;
-        res[29] = t43;
+        res[28] = t26*t33 + t28*t32;
+        res[29] = t35;
         res[30] = 0.0f;
         res[31] = 0.0f;
         res[32] = 0.0f;
-        res[33] = t39;
-        res[34] = t43;
-        res[35] = t33*t38 + t35*t40 + t37*t41;
+        res[33] = t31;
+        res[34] = t35;
+        res[35] = t25*t30 + t27*t32 + t29*t33;
         if (!rexrov_analysis_f32_finite_(res, 36u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             rexrov_analysis_f32_zero_(out, 36u);
@@ -2131,6 +2360,15 @@ int rexrov_f32_H_body(const float eta[6], const float p_b[6], float out[1])
         return REXROV_ERR_NONFINITE;
     }
     {
+        const rexrov_analysis_f32_dw_t pb_dw[6] = { { p_b[0], 0.0f }, { p_b[1], 0.0f }, { p_b[2], 0.0f }, { p_b[3], 0.0f }, { p_b[4], 0.0f }, { p_b[5], 0.0f } };
+        float nu_dw[6];
+        rexrov_analysis_f32_dw_minv_(pb_dw, nu_dw);
+        const float u = nu_dw[0];
+        const float v = nu_dw[1];
+        const float w = nu_dw[2];
+        const float p = nu_dw[3];
+        const float q = nu_dw[4];
+        const float r = nu_dw[5];
         float res[1];
         const float z = eta[2];
         const float phi = eta[3];
@@ -2141,7 +2379,7 @@ int rexrov_f32_H_body(const float eta[6], const float p_b[6], float out[1])
         const float p_b4 = p_b[3];
         const float p_b5 = p_b[4];
         const float p_b6 = p_b[5];
-        res[0] = 263.51f*z + 0.5f*p_b1*(-3.0824172e-06f*p_b4 + 9.984353e-06f*p_b3 + 1.1109436e-06f*p_b2 + 2.9489136e-06f*p_b6 + 4.0906067e-05f*p_b5 + 0.00038138093f*p_b1) + 0.5f*p_b2*(-2.5200154e-05f*p_b6 - 0.00013247493f*p_b4 - 2.981637e-06f*p_b3 - 2.7360244e-07f*p_b5 + 1.1109436e-06f*p_b1 + 0.00034230947f*p_b2) + 0.5f*p_b3*(-2.981637e-06f*p_b2 - 1.9465924e-06f*p_b6 + 4.6700634e-07f*p_b4 + 9.984353e-06f*p_b1 + 4.453592e-05f*p_b5 + 0.00018440242f*p_b3) + 0.5f*p_b4*(-0.00013247493f*p_b2 - 3.0824172e-06f*p_b1 + 4.6700634e-07f*p_b3 + 6.2726394e-06f*p_b5 + 2.2495666e-05f*p_b6 + 0.0009946474f*p_b4) + 0.5f*p_b5*(-1.0857324e-06f*p_b6 - 2.7360244e-07f*p_b2 + 6.2726394e-06f*p_b4 + 4.453592e-05f*p_b3 + 4.0906067e-05f*p_b1 + 0.000625609f*p_b5) + 0.5f*p_b6*(-2.5200154e-05f*p_b2 - 1.0857324e-06f*p_b5 - 1.9465924e-06f*p_b3 + 2.2495666e-05f*p_b4 + 2.9489136e-06f*p_b1 + 0.0010943204f*p_b6) - 5561.478f*cosf(phi)*cosf(theta);
+        res[0] = 263.51f*z + 0.5f*p*p_b4 + 0.5f*p_b1*u + 0.5f*p_b2*v + 0.5f*p_b3*w + 0.5f*p_b5*q + 0.5f*p_b6*r - 5561.478f*cosf(phi)*cosf(theta);
         if (!rexrov_analysis_f32_finite_(res, 1u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             rexrov_analysis_f32_zero_(out, 1u);
@@ -2173,34 +2411,26 @@ int rexrov_f32_H_inertial(const float eta[6], const float p[6], float out[1])
             rexrov_analysis_f32_zero_(out, 1u);
             return rexrov_analysis_f32_finite_(eta, 6u) && rexrov_analysis_f32_finite_(p, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
-        const float t0 = sinf(theta);
-        const float psi = eta[5];
-        const float t1 = cosf(psi);
-        const float t2 = sinf(psi);
-        const float p_n1 = p[0];
-        const float p_n2 = p[1];
-        const float p_n3 = p[2];
-        const float p_b1 = -p_n3*t0 + cth*p_n1*t1 + cth*p_n2*t2;
-        const float phi = eta[3];
-        const float t3 = sinf(phi);
-        const float t4 = cth*p_n3;
-        const float t5 = cosf(phi);
-        const float t6 = t1*t5;
-        const float t7 = t2*t3;
-        const float t8 = t1*t3;
-        const float p_b2 = p_n1*(t0*t8 - t2*t5) + p_n2*(t6 + t0*t7) + t3*t4;
-        const float p_b3 = p_n1*(t7 + t0*t6) + p_n2*(-t8 + t0*t2*t5) + t4*t5;
-        const float t9 = 1.0f/cth;
-        const float p_n6 = p[5];
-        const float t10 = p_n6*t9;
-        const float p_n4 = p[3];
-        const float t11 = p_n4*t0*t9;
-        const float p_n5 = p[4];
-        const float p_b5 = p_n5*t5 + t10*t3 + t11*t3;
-        const float p_b6 = t10*t5 + t11*t5 - p_n5*t3;
+        rexrov_analysis_f32_dw_t pb_dw[6];
+        float nu_dw[6];
+        rexrov_analysis_f32_dw_jt_(eta, p, pb_dw);
+        rexrov_analysis_f32_dw_minv_(pb_dw, nu_dw);
+        const float p_b1 = pb_dw[0].hi;
+        const float p_b2 = pb_dw[1].hi;
+        const float p_b3 = pb_dw[2].hi;
+        const float p_b4 = pb_dw[3].hi;
+        const float p_b5 = pb_dw[4].hi;
+        const float p_b6 = pb_dw[5].hi;
+        const float u = nu_dw[0];
+        const float v = nu_dw[1];
+        const float w = nu_dw[2];
+        const float p_ = nu_dw[3];
+        const float q = nu_dw[4];
+        const float r = nu_dw[5];
         float res[1];
         const float z = eta[2];
-        res[0] = 263.51f*z + 0.5f*p_b1*(-3.0824172e-06f*p_n4 + 9.984353e-06f*p_b3 + 1.1109436e-06f*p_b2 + 2.9489136e-06f*p_b6 + 4.0906067e-05f*p_b5 + 0.00038138093f*p_b1) + 0.5f*p_b2*(-2.5200154e-05f*p_b6 - 0.00013247493f*p_n4 - 2.981637e-06f*p_b3 - 2.7360244e-07f*p_b5 + 1.1109436e-06f*p_b1 + 0.00034230947f*p_b2) + 0.5f*p_b3*(-2.981637e-06f*p_b2 - 1.9465924e-06f*p_b6 + 4.6700634e-07f*p_n4 + 9.984353e-06f*p_b1 + 4.453592e-05f*p_b5 + 0.00018440242f*p_b3) + 0.5f*p_b5*(-1.0857324e-06f*p_b6 - 2.7360244e-07f*p_b2 + 6.2726394e-06f*p_n4 + 4.453592e-05f*p_b3 + 4.0906067e-05f*p_b1 + 0.000625609f*p_b5) + 0.5f*p_b6*(-2.5200154e-05f*p_b2 - 1.0857324e-06f*p_b5 - 1.9465924e-06f*p_b3 + 2.2495666e-05f*p_n4 + 2.9489136e-06f*p_b1 + 0.0010943204f*p_b6) + 0.5f*p_n4*(-0.00013247493f*p_b2 - 3.0824172e-06f*p_b1 + 4.6700634e-07f*p_b3 + 6.2726394e-06f*p_b5 + 2.2495666e-05f*p_b6 + 0.0009946474f*p_n4) - 5561.478f*cth*t5;
+        const float phi = eta[3];
+        res[0] = 263.51f*z + 0.5f*p_*p_b4 + 0.5f*p_b1*u + 0.5f*p_b2*v + 0.5f*p_b3*w + 0.5f*p_b5*q + 0.5f*p_b6*r - 5561.478f*cth*cosf(phi);
         if (!rexrov_analysis_f32_finite_(res, 1u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             rexrov_analysis_f32_zero_(out, 1u);
@@ -2232,136 +2462,140 @@ int rexrov_f32_f_inertial(const float eta[6], const float p[6], const float tau[
             rexrov_analysis_f32_zero_(out, 12u);
             return rexrov_analysis_f32_finite_(eta, 6u) && rexrov_analysis_f32_finite_(p, 6u) && rexrov_analysis_f32_finite_(tau, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
-        const float t0 = sinf(theta);
-        const float p_n3 = p[2];
-        const float t1 = p_n3*t0;
+        rexrov_analysis_f32_dw_t pb_dw[6];
+        float nu_dw[6];
+        rexrov_analysis_f32_dw_jt_(eta, p, pb_dw);
+        rexrov_analysis_f32_dw_minv_(pb_dw, nu_dw);
+        const float u = nu_dw[0];
+        const float v = nu_dw[1];
+        const float w = nu_dw[2];
+        const float p_ = nu_dw[3];
+        const float q = nu_dw[4];
+        const float r = nu_dw[5];
         const float psi = eta[5];
-        const float t2 = cosf(psi);
-        const float t3 = cth*t2;
-        const float t4 = sinf(psi);
-        const float t5 = cth*t4;
+        const float t0 = cosf(psi);
+        const float t1 = cth*u;
+        const float phi = eta[3];
+        const float t2 = sinf(phi);
+        const float t3 = sinf(psi);
+        const float t4 = t2*t3;
+        const float t5 = sinf(theta);
+        const float t6 = cosf(phi);
+        const float t7 = t0*t6;
+        const float t8 = t4 + t5*t7;
+        const float t9 = t3*t6;
+        const float t10 = t0*t2;
+        const float t11 = -t9 + t10*t5;
+        const float x_dot = t0*t1 + t11*v + t8*w;
+        const float t12 = t7 + t4*t5;
+        const float t13 = t10 - t3*t5*t6;
+        const float t14 = -t13;
+        const float y_dot = t1*t3 + t12*v + t14*w;
+        const float t15 = cth*t2;
+        const float t16 = cth*t6;
+        const float z_dot = t15*v + t16*w - t5*u;
+        const float t17 = 1.0f/cth;
+        const float t18 = t17*t2;
+        const float t19 = q*t18;
+        const float t20 = t17*t6;
+        const float t21 = r*t20;
+        const float phi_dot = p_ + t19*t5 + t21*t5;
+        const float theta_dot = q*t6 - r*t2;
+        const float psi_dot = t19 + t21;
+        const float t22 = 748.22f*fabsf(u) + 74.82f;
+        const float t23 = cth*cth;
+        const float t24 = t22*t23;
+        const float t25 = 1821.01f*fabsf(w) + 728.4f;
+        const float t26 = 992.53f*fabsf(v) + 69.48f;
+        const float t27 = cth*t0;
+        const float t28 = t22*t5;
+        const float t29 = t25*t8;
+        const float t30 = t11*t26;
+        const float t31 = t15*t30 + t16*t29 - t27*t28;
+        const float t32 = t12*t30 + t14*t29 + t0*t24*t3;
+        const float t33 = -6.8773f*u - 5.8488f*q + 51.29f*w + 409.44f*p_ + 62.726f*r + 3084.87f*v;
+        const float t34 = -386.42f*q - 103.32f*u + 51.29f*v + 6.1112f*p_ + 10.7745f*r + 5522.77f*w;
+        const float t35 = -t34;
+        const float t36 = -t11;
+        const float p_n3 = p[2];
+        const float t37 = cth*p_n3;
         const float p_n1 = p[0];
         const float p_n2 = p[1];
-        const float t6 = -t1 + p_n1*t3 + p_n2*t5;
-        const float phi = eta[3];
-        const float t7 = sinf(phi);
-        const float t8 = cth*p_n3;
-        const float t9 = t7*t8;
-        const float t10 = cosf(phi);
-        const float t11 = t10*t2;
-        const float t12 = t4*t7;
-        const float t13 = t11 + t0*t12;
-        const float t14 = t10*t4;
-        const float t15 = t2*t7;
-        const float t16 = -t14 + t0*t15;
-        const float t17 = t9 + p_n1*t16 + p_n2*t13;
-        const float t18 = t12 + t0*t11;
-        const float t19 = t15 - t0*t10*t4;
-        const float t20 = -t19;
-        const float t21 = p_n1*t18 + p_n2*t20 + t10*t8;
-        const float t22 = 1.0f/cth;
-        const float p_n6 = p[5];
-        const float t23 = p_n6*t22;
-        const float t24 = t22*t7;
+        const float t38 = p_n1*t8 + p_n2*t14 + t37*t6;
+        const float t39 = t2*t37;
+        const float t40 = t39 + p_n1*t11 + p_n2*t12;
+        const float t41 = t36*t38 + t40*t8;
+        const float t42 = -t33;
+        const float t43 = -2642.66f*u - 8.5426f*p_ + 103.32f*w + 165.54f*q + 6.8773f*v + 7.8033f*r;
+        const float t44 = -t43;
+        const float t45 = t11*t44 + t27*t42;
+        const float t46 = t27*t34 + t43*t8;
+        const float t47 = p_n3*t5;
+        const float t48 = cth*t3;
+        const float t49 = -t47 + p_n1*t27 + p_n2*t48;
+        const float t50 = t49*t5;
+        const float t51 = cth*t38;
+        const float t52 = cth*t40;
+        const float t53 = t10*t52 + t51*t7 - t0*t50;
+        const float t54 = cth*t49;
+        const float t55 = t3*t54;
+        const float t56 = t13*t38;
+        const float t57 = -t12;
+        const float t58 = t40*t57;
+        const float t59 = -t28*t48 + t12*t15*t26 + t14*t16*t25;
+        const float t60 = t14*t40 + t38*t57;
+        const float t61 = t12*t44 + t42*t48;
+        const float t62 = t14*t43 + t34*t48;
+        const float t63 = t4*t52 + t51*t9 - t3*t50;
+        const float t64 = t0*t54 + t11*t40 + t38*t8;
+        const float t65 = t5*t5;
+        const float t66 = t2*t2;
+        const float t67 = t6*t6;
+        const float t68 = t15*t38;
+        const float t69 = t16*t40;
+        const float t70 = t15*t35 + t16*t33;
+        const float t71 = t16*t43 - t34*t5;
+        const float t72 = t15*t44 - t42*t5;
+        const float t73 = t15*t71 + t16*t72 - t5*t70;
+        const float t74 = t5*t6;
+        const float t75 = t2*t5;
+        const float t76 = t54 + t38*t74 + t40*t75;
+        const float t77 = 672.0f*fabsf(p_) + 268.8f;
         const float p_n4 = p[3];
-        const float t25 = p_n4*t0;
+        const float t78 = p_n4*t5;
         const float p_n5 = p[4];
-        const float t26 = p_n5*t10 + t23*t7 + t24*t25;
-        const float t27 = t10*t22;
-        const float t28 = t10*t23 + t25*t27 - p_n5*t7;
-        const float u = -3.0824172e-06f*p_n4 + 9.984353e-06f*t21 + 1.1109436e-06f*t17 + 2.9489136e-06f*t28 + 4.0906067e-05f*t26 + 0.00038138093f*t6;
-        const float v = -2.5200154e-05f*t28 - 0.00013247493f*p_n4 - 2.981637e-06f*t21 - 2.7360244e-07f*t26 + 1.1109436e-06f*t6 + 0.00034230947f*t17;
-        const float w = -2.981637e-06f*t17 - 1.9465924e-06f*t28 + 4.6700634e-07f*p_n4 + 9.984353e-06f*t6 + 4.453592e-05f*t26 + 0.00018440242f*t21;
-        const float p_ = -0.00013247493f*t17 - 3.0824172e-06f*t6 + 4.6700634e-07f*t21 + 6.2726394e-06f*t26 + 2.2495666e-05f*t28 + 0.0009946474f*p_n4;
-        const float q = -1.0857324e-06f*t28 - 2.7360244e-07f*t17 + 6.2726394e-06f*p_n4 + 4.453592e-05f*t21 + 4.0906067e-05f*t6 + 0.000625609f*t26;
-        const float r = -2.5200154e-05f*t17 - 1.0857324e-06f*t26 - 1.9465924e-06f*t21 + 2.2495666e-05f*p_n4 + 2.9489136e-06f*t6 + 0.0010943204f*t28;
-        const float x_dot = t16*v + t18*w + t3*u;
-        const float y_dot = t13*v + t20*w + t5*u;
-        const float t29 = cth*t7;
-        const float t30 = cth*t10;
-        const float z_dot = t29*v + t30*w - t0*u;
-        const float t31 = q*t24;
-        const float t32 = r*t27;
-        const float phi_dot = p_ + t0*t31 + t0*t32;
-        const float theta_dot = q*t10 - r*t7;
-        const float psi_dot = t31 + t32;
-        const float t33 = 748.22f*fabsf(u) + 74.82f;
-        const float t34 = cth*cth;
-        const float t35 = t33*t34;
-        const float t36 = 1821.01f*fabsf(w) + 728.4f;
-        const float t37 = 992.53f*fabsf(v) + 69.48f;
-        const float t38 = t0*t33;
-        const float t39 = t18*t36;
-        const float t40 = t16*t37;
-        const float t41 = t29*t40 + t30*t39 - t3*t38;
-        const float t42 = t13*t40 + t20*t39 + t2*t35*t4;
-        const float t43 = -6.8773f*u - 5.8488f*q + 51.29f*w + 409.44f*p_ + 62.726f*r + 3084.87f*v;
-        const float t44 = -386.42f*q - 103.32f*u + 51.29f*v + 6.1112f*p_ + 10.7745f*r + 5522.77f*w;
-        const float t45 = -t44;
-        const float t46 = -t16;
-        const float t47 = t17*t18 + t21*t46;
-        const float t48 = -t43;
-        const float t49 = -2642.66f*u - 8.5426f*p_ + 103.32f*w + 165.54f*q + 6.8773f*v + 7.8033f*r;
-        const float t50 = -t49;
-        const float t51 = t16*t50 + t3*t48;
-        const float t52 = t18*t49 + t3*t44;
-        const float t53 = t0*t6;
-        const float t54 = cth*t21;
-        const float t55 = cth*t17;
-        const float t56 = t11*t54 + t15*t55 - t2*t53;
-        const float t57 = cth*t6;
-        const float t58 = t4*t57;
-        const float t59 = t19*t21;
-        const float t60 = -t13;
-        const float t61 = t17*t60;
-        const float t62 = -t38*t5 + t13*t29*t37 + t20*t30*t36;
-        const float t63 = t17*t20 + t21*t60;
-        const float t64 = t13*t50 + t48*t5;
-        const float t65 = t20*t49 + t44*t5;
-        const float t66 = t12*t55 + t14*t54 - t4*t53;
-        const float t67 = t16*t17 + t18*t21 + t2*t57;
-        const float t68 = t0*t0;
-        const float t69 = t7*t7;
-        const float t70 = t10*t10;
-        const float t71 = t21*t29;
-        const float t72 = t17*t30;
-        const float t73 = t29*t45 + t30*t43;
-        const float t74 = t30*t49 - t0*t44;
-        const float t75 = t29*t50 - t0*t48;
-        const float t76 = t29*t74 + t30*t75 - t0*t73;
-        const float t77 = t0*t10;
-        const float t78 = t0*t7;
-        const float t79 = t57 + t17*t78 + t21*t77;
-        const float t80 = 672.0f*fabsf(p_) + 268.8f;
+        const float p_n6 = p[5];
+        const float t79 = p_n6*t20 + t20*t78 - p_n5*t2;
+        const float t80 = p_n5*t6 + p_n6*t18 + t18*t78;
         const float t81 = -1636.89f*q - 1.4838f*r + 5.8488f*v + 165.54f*u + 11.467f*p_ + 386.42f*w;
         const float t82 = -7.8033f*u - 12.391f*p_ + 1.4838f*q + 915.55f*r + 10.7745f*w + 62.726f*v;
-        const float t83 = t26*t7;
-        const float t84 = t10*t28;
+        const float t83 = t2*t80;
+        const float t84 = t6*t79;
         const float t85 = t83 + t84;
-        const float t86 = -t0*t80;
-        const float t87 = t26*t30;
-        const float t88 = t28*t29;
+        const float t86 = -t5*t77;
+        const float t87 = t16*t80;
+        const float t88 = t15*t79;
         const float t89 = cth*p_n1;
         const float t90 = cth*p_n2;
-        const float t91 = 1.0f/t34;
+        const float t91 = 1.0f/t23;
         const float t92 = p_n6*t91;
-        const float t93 = p_n4*(t68*t91 + 1.0f);
+        const float t93 = p_n4*(t65*t91 + 1.0f);
         const float t94 = 774.44f*fabsf(q) + 309.77f;
         const float t95 = -12.391f*r - 11.467f*q + 6.1112f*w + 409.44f*v + 8.5426f*u + 1060.29f*p_;
         const float t96 = -t95;
-        const float t97 = t10*t94 - t7*t96;
+        const float t97 = t6*t94 - t2*t96;
         const float t98 = 523.27f*fabsf(r) + 105.0f;
-        const float t99 = t10*t95 - t7*t98;
+        const float t99 = t6*t95 - t2*t98;
         const float t100 = -t82;
         const float t101 = -t81;
-        const float t102 = t101*t7;
-        const float t103 = cth*p_n4 + t0*t83 + t0*t84;
-        const float t104 = t10*t45 - t43*t7;
-        const float t105 = t10*t50;
-        const float t106 = t49*t7;
-        const float t107 = t86 + t100*t29 + t101*t30;
-        const float t108 = t29*t94 + t30*t96 - t0*t82;
-        const float t109 = t29*t95 + t30*t98 - t0*t81;
+        const float t102 = t101*t2;
+        const float t103 = cth*p_n4 + t5*t83 + t5*t84;
+        const float t104 = t35*t6 - t2*t33;
+        const float t105 = t44*t6;
+        const float t106 = t2*t43;
+        const float t107 = t86 + t100*t15 + t101*t16;
+        const float t108 = t15*t94 + t16*t96 - t5*t82;
+        const float t109 = t15*t95 + t16*t98 - t5*t81;
         float res[12];
         res[0] = x_dot;
         res[1] = y_dot;
@@ -2372,15 +2606,15 @@ int rexrov_f32_f_inertial(const float eta[6], const float p[6], const float tau[
         const float tau1 = tau[0];
         const float tau2 = tau[1];
         const float tau3 = tau[2];
-        res[6] = t16*tau2 + t18*tau3 - phi_dot*(-t47 + t16*t45 + t18*t43) - psi_dot*(t58 - t59 - t61 + t29*t52 + t30*t51 - t0*(t16*t45 + t18*t43)) - t41*z_dot - t42*y_dot - theta_dot*(-t56 + t10*t52 - t51*t7) - x_dot*(t35*t2*t2 + t36*t18*t18 + t37*t16*t16) + cth*t2*tau1;
-        res[7] = t13*tau2 + t20*tau3 - phi_dot*(-t63 + t13*t45 + t20*t43) - psi_dot*(-t67 - t0*(t13*t45 + t20*t43) + cth*t10*t64 + cth*t65*t7) - t42*x_dot - t62*z_dot - theta_dot*(-t66 + t10*t65 - t64*t7) - y_dot*(t35*t4*t4 + t36*t20*t20 + t37*t13*t13) + cth*t4*tau1;
-        res[8] = -phi_dot*(t71 + t73 - t72) - psi_dot*t76 - t0*tau1 - t41*x_dot - t62*y_dot - theta_dot*(t79 + t10*t74 - t7*t75) - z_dot*(t33*t68 + t34*t36*t70 + t34*t37*t69) + cth*t10*tau3 + cth*t7*tau2 - 263.51f;
+        res[6] = t11*tau2 + t8*tau3 - phi_dot*(-t41 + t11*t35 + t33*t8) - psi_dot*(t55 - t56 - t58 + t15*t46 + t16*t45 - t5*(t11*t35 + t33*t8)) - t31*z_dot - t32*y_dot - theta_dot*(-t53 + t46*t6 - t2*t45) - x_dot*(t24*t0*t0 + t25*t8*t8 + t26*t11*t11) + cth*t0*tau1;
+        res[7] = t12*tau2 + t14*tau3 - phi_dot*(-t60 + t12*t35 + t14*t33) - psi_dot*(-t64 - t5*(t12*t35 + t14*t33) + cth*t2*t62 + cth*t6*t61) - t32*x_dot - t59*z_dot - theta_dot*(-t63 + t6*t62 - t2*t61) - y_dot*(t24*t3*t3 + t25*t14*t14 + t26*t12*t12) + cth*t3*tau1;
+        res[8] = -phi_dot*(t68 + t70 - t69) - psi_dot*t73 - t31*x_dot - t5*tau1 - t59*y_dot - theta_dot*(t76 + t6*t71 - t2*t72) - z_dot*(t22*t65 + t23*t25*t67 + t23*t26*t66) + cth*t2*tau2 + cth*t6*tau3 - 263.51f;
         const float tau4 = tau[3];
-        res[9] = tau4 - 5561.478f*t29 + r*t26 - phi_dot*t80 - psi_dot*(t86 + t87 - t88 + t29*t82 + t30*t81) - q*t28 - t21*v - theta_dot*(-t85 + t10*t82 - t7*t81) - w*(-t9 + p_n1*t46 + p_n2*t60) - x_dot*(t47 + t16*t44 + t18*t48) - y_dot*(t63 + t13*t44 + t20*t48) - z_dot*(t72 - t71 + t29*t44 + t30*t48);
+        res[9] = tau4 - 5561.478f*t15 + r*t80 - phi_dot*t77 - psi_dot*(t86 + t87 - t88 + t15*t82 + t16*t81) - q*t79 - t38*v - theta_dot*(-t85 + t6*t82 - t2*t81) - w*(-t39 + p_n1*t36 + p_n2*t57) - x_dot*(t41 + t11*t34 + t42*t8) - y_dot*(t60 + t12*t34 + t14*t42) - z_dot*(t69 - t68 + t15*t34 + t16*t42);
         const float tau5 = tau[4];
         const float tau6 = tau[5];
-        res[10] = -5561.478f*t77 + t10*tau5 - phi_dot*(t85 - t102 + t10*t100) - psi_dot*(-t103 - t0*(-t102 + t10*t100) + cth*t10*t99 + cth*t7*t97) - q*(t7*t93 + t78*t92) - r*(t10*t93 + t77*t92) - t7*tau6 - theta_dot*(t10*t97 - t7*t99) - u*(-t8 - p_n1*t0*t2 - p_n2*t0*t4) - v*(t12*t90 + t15*t89 - t1*t7) - w*(t11*t89 + t14*t90 - t1*t10) - x_dot*(t56 + t104*t3 + t105*t18 - t106*t16) - y_dot*(t66 + t104*t5 + t105*t20 - t106*t13) - z_dot*(-t79 - t0*t104 + cth*t50*t70 - cth*t49*t69);
-        res[11] = -phi_dot*(t107 + t88 - t87) - psi_dot*(t108*t29 + t109*t30 - t0*t107) - t0*tau4 - t76*z_dot - theta_dot*(t103 + t10*t108 - t109*t7) - u*(-p_n1*t5 + cth*p_n2*t2) - v*(p_n1*t60 + p_n2*t16) - w*(p_n1*t19 + p_n2*t18) - x_dot*(t59 + t61 - t58 + t16*t74 + t18*t75 + t3*t73) - y_dot*(t67 + t13*t74 + t20*t75 + t5*t73) + cth*t10*tau6 + cth*t7*tau5;
+        res[10] = -5561.478f*t74 + t6*tau5 - phi_dot*(t85 - t102 + t100*t6) - psi_dot*(-t103 - t5*(-t102 + t100*t6) + cth*t2*t97 + cth*t6*t99) - q*(t2*t93 + t75*t92) - r*(t6*t93 + t74*t92) - t2*tau6 - theta_dot*(t6*t97 - t2*t99) - u*(-t37 - p_n1*t0*t5 - p_n2*t3*t5) - v*(t10*t89 + t4*t90 - t2*t47) - w*(t7*t89 + t9*t90 - t47*t6) - x_dot*(t53 + t104*t27 + t105*t8 - t106*t11) - y_dot*(t63 + t104*t48 + t105*t14 - t106*t12) - z_dot*(-t76 - t104*t5 + cth*t44*t67 - cth*t43*t66);
+        res[11] = -phi_dot*(t107 + t88 - t87) - psi_dot*(t108*t15 + t109*t16 - t107*t5) - t5*tau4 - t73*z_dot - theta_dot*(t103 + t108*t6 - t109*t2) - u*(-p_n1*t48 + cth*p_n2*t0) - v*(p_n1*t57 + p_n2*t11) - w*(p_n1*t13 + p_n2*t8) - x_dot*(t56 + t58 - t55 + t11*t71 + t27*t70 + t72*t8) - y_dot*(t64 + t12*t71 + t14*t72 + t48*t70) + cth*t2*tau5 + cth*t6*tau6;
         if (!rexrov_analysis_f32_finite_(res, 12u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             rexrov_analysis_f32_zero_(out, 12u);

@@ -10,6 +10,8 @@
 
 #include <math.h>
 #include <stddef.h>
+#include <stdint.h>
+#include <string.h>
 
 static void rexrov_f32_zero_(float *out, size_t n)
 {
@@ -36,6 +38,128 @@ static int rexrov_f32_finite_(const float *x, size_t n)
         }
     }
     return 1;
+}
+/*
+ * Double-word arithmetic (docs/codegen.md, "Extended precision"): a value is the unevaluated sum hi + lo
+ * of two floats, about twice the working precision. The functions of (eta, p) and (eta, p_b) evaluate
+ * p_b = J^T p and nu = M^-1 p_b with it and round both once; the rest of each function is plain float.
+ * Products are split by masking the low bits of the significand (no multiplication, so a fused
+ * multiply-add cannot change the split, and nothing overflows in it).
+ */
+typedef struct {
+    float hi;
+    float lo;
+} rexrov_f32_dw_t;
+
+static rexrov_f32_dw_t rexrov_f32_dw_(const float hi, const float lo)
+{
+    rexrov_f32_dw_t r;
+    r.hi = hi;
+    r.lo = lo;
+    return r;
+}
+
+/* a + b exactly, as s + e (Knuth's TwoSum) */
+static rexrov_f32_dw_t rexrov_f32_dw_two_sum_(const float a, const float b)
+{
+    const float s = a + b;
+    const float z = s - a;
+    return rexrov_f32_dw_(s, (a - (s - z)) + (b - z));
+}
+
+/* a + b as s + e, for |a| >= |b| or a = 0 (Dekker's FastTwoSum): the renormalisation */
+static rexrov_f32_dw_t rexrov_f32_dw_fast_(const float a, const float b)
+{
+    const float s = a + b;
+    return rexrov_f32_dw_(s, b - (s - a));
+}
+
+/* a with the low 12 bits of its significand cleared: at most 12 significant bits */
+static float rexrov_f32_dw_high_(float a)
+{
+    uint32_t bits;
+    memcpy(&bits, &a, sizeof bits);
+    bits &= UINT32_C(0xFFFFF000);
+    memcpy(&a, &bits, sizeof bits);
+    return a;
+}
+
+/* a b as p + e, e within 2^-46 |a b| of the exact error (Dekker's TwoProduct) */
+static rexrov_f32_dw_t rexrov_f32_dw_two_prod_(const float a, const float b)
+{
+    const float a1 = rexrov_f32_dw_high_(a);
+    const float a2 = a - a1;
+    const float b1 = rexrov_f32_dw_high_(b);
+    const float b2 = b - b1;
+    const float p = a * b;
+    return rexrov_f32_dw_(p, (((a1 * b1 - p) + a1 * b2) + a2 * b1) + a2 * b2);
+}
+
+static rexrov_f32_dw_t rexrov_f32_dw_add_(const rexrov_f32_dw_t a, const rexrov_f32_dw_t b)
+{
+    const rexrov_f32_dw_t s = rexrov_f32_dw_two_sum_(a.hi, b.hi);
+    return rexrov_f32_dw_fast_(s.hi, s.lo + (a.lo + b.lo));
+}
+
+static rexrov_f32_dw_t rexrov_f32_dw_mul_(const rexrov_f32_dw_t a, const rexrov_f32_dw_t b)
+{
+    const rexrov_f32_dw_t p = rexrov_f32_dw_two_prod_(a.hi, b.hi);
+    return rexrov_f32_dw_fast_(p.hi, p.lo + (a.hi * b.lo + a.lo * b.hi));
+}
+
+/* M^-1 as hi + lo, row-major */
+static const float rexrov_f32_DW_MINV_[36][2] = {
+    { 0.00038138093f, 9.995352e-12f },
+    { 1.1109436e-06f, -2.8255743e-14f },
+    { 9.984353e-06f, 1.206218e-13f },
+    { -3.0824172e-06f, 3.0119204e-15f },
+    { 4.0906067e-05f, -5.762369e-13f },
+    { 2.9489136e-06f, -2.518078e-14f },
+    { 1.1109436e-06f, -2.8255743e-14f },
+    { 0.00034230947f, -6.1569708e-12f },
+    { -2.981637e-06f, -7.610873e-14f },
+    { -0.00013247493f, -4.5544783e-12f },
+    { -2.7360244e-07f, 1.2592111e-14f },
+    { -2.5200154e-05f, 7.3854676e-13f },
+    { 9.984353e-06f, 1.206218e-13f },
+    { -2.981637e-06f, -7.610873e-14f },
+    { 0.00018440242f, 5.9252213e-12f },
+    { 4.6700634e-07f, 1.1779635e-14f },
+    { 4.453592e-05f, 9.269656e-13f },
+    { -1.9465924e-06f, 7.256473e-14f },
+    { -3.0824172e-06f, 3.0119204e-15f },
+    { -0.00013247493f, -4.5544783e-12f },
+    { 4.6700634e-07f, 1.1779635e-14f },
+    { 0.0009946474f, 9.062461e-12f },
+    { 6.2726394e-06f, -1.7792477e-13f },
+    { 2.2495666e-05f, -1.0559781e-13f },
+    { 4.0906067e-05f, -5.762369e-13f },
+    { -2.7360244e-07f, 1.2592111e-14f },
+    { 4.453592e-05f, 9.269656e-13f },
+    { 6.2726394e-06f, -1.7792477e-13f },
+    { 0.000625609f, -2.3052098e-11f },
+    { -1.0857324e-06f, -3.9751632e-14f },
+    { 2.9489136e-06f, -2.518078e-14f },
+    { -2.5200154e-05f, 7.3854676e-13f },
+    { -1.9465924e-06f, 7.256473e-14f },
+    { 2.2495666e-05f, -1.0559781e-13f },
+    { -1.0857324e-06f, -3.9751632e-14f },
+    { 0.0010943204f, -3.733931e-11f }
+};
+
+/* nu = M^-1 p_b, rounded once (a zero entry adds an exact zero) */
+static void rexrov_f32_dw_minv_(const rexrov_f32_dw_t pb[6], float nu[6])
+{
+    int i;
+    int j;
+    for (i = 0; i < 6; ++i) {
+        rexrov_f32_dw_t acc = rexrov_f32_dw_(0.0f, 0.0f);
+        for (j = 0; j < 6; ++j) {
+            const int k = i * 6 + j;
+            acc = rexrov_f32_dw_add_(acc, rexrov_f32_dw_mul_(rexrov_f32_dw_(rexrov_f32_DW_MINV_[k][0], rexrov_f32_DW_MINV_[k][1]), pb[j]));
+        }
+        nu[i] = acc.hi + acc.lo;
+    }
 }
 
 int rexrov_f32_J(const float eta[6], float out[36])
@@ -359,54 +483,57 @@ int rexrov_f32_f_body(const float eta[6], const float p_b[6], const float tau[6]
             rexrov_f32_zero_(out, 12u);
             return rexrov_f32_finite_(eta, 6u) && rexrov_f32_finite_(p_b, 6u) && rexrov_f32_finite_(tau, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
-        const float p_b1 = p_b[0];
+        const rexrov_f32_dw_t pb_dw[6] = { { p_b[0], 0.0f }, { p_b[1], 0.0f }, { p_b[2], 0.0f }, { p_b[3], 0.0f }, { p_b[4], 0.0f }, { p_b[5], 0.0f } };
+        float nu_dw[6];
+        rexrov_f32_dw_minv_(pb_dw, nu_dw);
+        const float u = nu_dw[0];
+        const float v = nu_dw[1];
+        const float w = nu_dw[2];
+        const float p = nu_dw[3];
+        const float q = nu_dw[4];
+        const float r = nu_dw[5];
+        const float psi = eta[5];
+        const float t0 = cosf(psi);
+        const float t1 = cth*u;
+        const float phi = eta[3];
+        const float t2 = sinf(phi);
+        const float t3 = sinf(psi);
+        const float t4 = t2*t3;
+        const float t5 = sinf(theta);
+        const float t6 = cosf(phi);
+        const float t7 = t0*t6;
+        const float t8 = t0*t2;
+        const float t9 = cth*t2;
+        const float t10 = cth*t6;
+        const float t11 = 1.0f/cth;
+        const float t12 = q*t11*t2;
+        const float t13 = r*t11*t6;
+        const float t14 = 5561.478f*t5;
+        float res[12];
+        res[0] = t0*t1 + v*(t5*t8 - t3*t6) + w*(t4 + t5*t7);
+        res[1] = t1*t3 + v*(t7 + t4*t5) + w*(-t8 + t3*t5*t6);
+        res[2] = t10*w + t9*v - t5*u;
+        res[3] = p + t12*t5 + t13*t5;
+        res[4] = q*t6 - r*t2;
+        res[5] = t12 + t13;
         const float p_b2 = p_b[1];
         const float p_b3 = p_b[2];
-        const float p_b4 = p_b[3];
+        const float tau1 = tau[0];
+        res[6] = tau1 + 263.51f*t5 + p_b2*r - p_b3*q - u*(748.22f*fabsf(u) + 74.82f);
+        const float p_b1 = p_b[0];
+        const float tau2 = tau[1];
+        res[7] = tau2 - 263.51f*t9 + p*p_b3 - p_b1*r - v*(992.53f*fabsf(v) + 69.48f);
+        const float tau3 = tau[2];
+        res[8] = tau3 - 263.51f*t10 + p_b1*q - p*p_b2 - w*(1821.01f*fabsf(w) + 728.4f);
         const float p_b5 = p_b[4];
         const float p_b6 = p_b[5];
-        const float t0 = -3.0824172e-06f*p_b4 + 9.984353e-06f*p_b3 + 1.1109436e-06f*p_b2 + 2.9489136e-06f*p_b6 + 4.0906067e-05f*p_b5 + 0.00038138093f*p_b1;
-        const float t1 = -2.5200154e-05f*p_b6 - 0.00013247493f*p_b4 - 2.981637e-06f*p_b3 - 2.7360244e-07f*p_b5 + 1.1109436e-06f*p_b1 + 0.00034230947f*p_b2;
-        const float t2 = -2.981637e-06f*p_b2 - 1.9465924e-06f*p_b6 + 4.6700634e-07f*p_b4 + 9.984353e-06f*p_b1 + 4.453592e-05f*p_b5 + 0.00018440242f*p_b3;
-        const float t3 = -0.00013247493f*p_b2 - 3.0824172e-06f*p_b1 + 4.6700634e-07f*p_b3 + 6.2726394e-06f*p_b5 + 2.2495666e-05f*p_b6 + 0.0009946474f*p_b4;
-        const float t4 = -1.0857324e-06f*p_b6 - 2.7360244e-07f*p_b2 + 6.2726394e-06f*p_b4 + 4.453592e-05f*p_b3 + 4.0906067e-05f*p_b1 + 0.000625609f*p_b5;
-        const float t5 = -2.5200154e-05f*p_b2 - 1.0857324e-06f*p_b5 - 1.9465924e-06f*p_b3 + 2.2495666e-05f*p_b4 + 2.9489136e-06f*p_b1 + 0.0010943204f*p_b6;
-        const float psi = eta[5];
-        const float t6 = cosf(psi);
-        const float t7 = cth*t0;
-        const float phi = eta[3];
-        const float t8 = sinf(phi);
-        const float t9 = sinf(psi);
-        const float t10 = t8*t9;
-        const float t11 = sinf(theta);
-        const float t12 = cosf(phi);
-        const float t13 = t12*t6;
-        const float t14 = t6*t8;
-        const float t15 = cth*t8;
-        const float t16 = cth*t12;
-        const float t17 = 1.0f/cth;
-        const float t18 = t12*t17*t5;
-        const float t19 = t17*t4*t8;
-        const float t20 = 5561.478f*t11;
-        float res[12];
-        res[0] = t1*(t11*t14 - t12*t9) + t2*(t10 + t11*t13) + t6*t7;
-        res[1] = t1*(t13 + t10*t11) + t2*(-t14 + t11*t12*t9) + t7*t9;
-        res[2] = t1*t15 + t16*t2 - t0*t11;
-        res[3] = t3 + t11*t18 + t11*t19;
-        res[4] = t12*t4 - t5*t8;
-        res[5] = t18 + t19;
-        const float tau1 = tau[0];
-        res[6] = tau1 + 263.51f*t11 + p_b2*t5 - p_b3*t4 - t0*(748.22f*fabsf(t0) + 74.82f);
-        const float tau2 = tau[1];
-        res[7] = tau2 - 263.51f*t15 + p_b3*t3 - p_b1*t5 - t1*(992.53f*fabsf(t1) + 69.48f);
-        const float tau3 = tau[2];
-        res[8] = tau3 - 263.51f*t16 + p_b1*t4 - p_b2*t3 - t2*(1821.01f*fabsf(t2) + 728.4f);
         const float tau4 = tau[3];
-        res[9] = tau4 - 5561.478f*t15 + p_b2*t2 + p_b5*t5 - p_b3*t1 - p_b6*t4 - t3*(672.0f*fabsf(t3) + 268.8f);
+        res[9] = tau4 - 5561.478f*t9 + p_b2*w + p_b5*r - p*(672.0f*fabsf(p) + 268.8f) - p_b3*v - p_b6*q;
+        const float p_b4 = p_b[3];
         const float tau5 = tau[4];
-        res[10] = tau5 + p_b3*t0 + p_b6*t3 - p_b1*t2 - p_b4*t5 - t20*t12*t12 - t20*t8*t8 - t4*(774.44f*fabsf(t4) + 309.77f);
+        res[10] = tau5 + p*p_b6 + p_b3*u - p_b1*w - p_b4*r - q*(774.44f*fabsf(q) + 309.77f) - t14*t2*t2 - t14*t6*t6;
         const float tau6 = tau[5];
-        res[11] = tau6 + p_b1*t1 + p_b4*t4 - p_b2*t0 - p_b5*t3 - t5*(523.27f*fabsf(t5) + 105.0f);
+        res[11] = tau6 + p_b1*v + p_b4*q - p*p_b5 - p_b2*u - r*(523.27f*fabsf(r) + 105.0f);
         if (!rexrov_f32_finite_(res, 12u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             rexrov_f32_zero_(out, 12u);

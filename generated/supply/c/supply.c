@@ -10,6 +10,8 @@
 
 #include <math.h>
 #include <stddef.h>
+#include <stdint.h>
+#include <string.h>
 
 static void supply_zero_(double *out, size_t n)
 {
@@ -36,6 +38,101 @@ static int supply_finite_(const double *x, size_t n)
         }
     }
     return 1;
+}
+/*
+ * Double-word arithmetic (docs/codegen.md, "Extended precision"): a value is the unevaluated sum hi + lo
+ * of two doubles, about twice the working precision. The functions of (eta, p) and (eta, p_b) evaluate
+ * p_b = J^T p and nu = M^-1 p_b with it and round both once; the rest of each function is plain double.
+ * Products are split by masking the low bits of the significand (no multiplication, so a fused
+ * multiply-add cannot change the split, and nothing overflows in it).
+ */
+typedef struct {
+    double hi;
+    double lo;
+} supply_dw_t;
+
+static supply_dw_t supply_dw_(const double hi, const double lo)
+{
+    supply_dw_t r;
+    r.hi = hi;
+    r.lo = lo;
+    return r;
+}
+
+/* a + b exactly, as s + e (Knuth's TwoSum) */
+static supply_dw_t supply_dw_two_sum_(const double a, const double b)
+{
+    const double s = a + b;
+    const double z = s - a;
+    return supply_dw_(s, (a - (s - z)) + (b - z));
+}
+
+/* a + b as s + e, for |a| >= |b| or a = 0 (Dekker's FastTwoSum): the renormalisation */
+static supply_dw_t supply_dw_fast_(const double a, const double b)
+{
+    const double s = a + b;
+    return supply_dw_(s, b - (s - a));
+}
+
+/* a with the low 27 bits of its significand cleared: at most 26 significant bits */
+static double supply_dw_high_(double a)
+{
+    uint64_t bits;
+    memcpy(&bits, &a, sizeof bits);
+    bits &= UINT64_C(0xFFFFFFFFF8000000);
+    memcpy(&a, &bits, sizeof bits);
+    return a;
+}
+
+/* a b as p + e, e within 2^-104 |a b| of the exact error (Dekker's TwoProduct) */
+static supply_dw_t supply_dw_two_prod_(const double a, const double b)
+{
+    const double a1 = supply_dw_high_(a);
+    const double a2 = a - a1;
+    const double b1 = supply_dw_high_(b);
+    const double b2 = b - b1;
+    const double p = a * b;
+    return supply_dw_(p, (((a1 * b1 - p) + a1 * b2) + a2 * b1) + a2 * b2);
+}
+
+static supply_dw_t supply_dw_add_(const supply_dw_t a, const supply_dw_t b)
+{
+    const supply_dw_t s = supply_dw_two_sum_(a.hi, b.hi);
+    return supply_dw_fast_(s.hi, s.lo + (a.lo + b.lo));
+}
+
+static supply_dw_t supply_dw_mul_(const supply_dw_t a, const supply_dw_t b)
+{
+    const supply_dw_t p = supply_dw_two_prod_(a.hi, b.hi);
+    return supply_dw_fast_(p.hi, p.lo + (a.hi * b.lo + a.lo * b.hi));
+}
+
+/* M^-1 as hi + lo, row-major */
+static const double supply_DW_MINV_[9][2] = {
+    { 1.4783277156880138e-07, -6.830834117685136e-24 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 9.024192461875964e-08, 6.708947640938147e-25 },
+    { 6.894383850705578e-10, 5.117305051597645e-26 },
+    { 0.0, 0.0 },
+    { 6.894383850705578e-10, 5.117305051597645e-26 },
+    { 2.2986630320964362e-10, 7.9316276240300315e-28 }
+};
+
+/* nu = M^-1 p_b, rounded once (a zero entry adds an exact zero) */
+static void supply_dw_minv_(const supply_dw_t pb[3], double nu[3])
+{
+    int i;
+    int j;
+    for (i = 0; i < 3; ++i) {
+        supply_dw_t acc = supply_dw_(0.0, 0.0);
+        for (j = 0; j < 3; ++j) {
+            const int k = i * 3 + j;
+            acc = supply_dw_add_(acc, supply_dw_mul_(supply_dw_(supply_DW_MINV_[k][0], supply_DW_MINV_[k][1]), pb[j]));
+        }
+        nu[i] = acc.hi + acc.lo;
+    }
 }
 
 int supply_J(const double eta[3], double out[9])
@@ -209,25 +306,27 @@ int supply_f_body(const double eta[3], const double p_b[3], const double tau[3],
         return SUPPLY_ERR_NONFINITE;
     }
     {
-        const double p_b1 = p_b[0];
-        const double t0 = 1.4783277156880138e-07*p_b1;
-        const double p_b2 = p_b[1];
-        const double p_b3 = p_b[2];
-        const double t1 = 6.894383850705578e-10*p_b3 + 9.024192461875964e-08*p_b2;
-        const double t2 = 6.894383850705578e-10*p_b2 + 2.2986630320964362e-10*p_b3;
+        const supply_dw_t pb_dw[3] = { { p_b[0], 0.0 }, { p_b[1], 0.0 }, { p_b[2], 0.0 } };
+        double nu_dw[3];
+        supply_dw_minv_(pb_dw, nu_dw);
+        const double u = nu_dw[0];
+        const double v = nu_dw[1];
+        const double r = nu_dw[2];
         const double psi = eta[2];
-        const double t3 = cos(psi);
-        const double t4 = sin(psi);
+        const double t0 = cos(psi);
+        const double t1 = sin(psi);
         double res[6];
-        res[0] = t0*t3 - t1*t4;
-        res[1] = t0*t4 + t1*t3;
-        res[2] = t2;
+        res[0] = t0*u - t1*v;
+        res[1] = t0*v + t1*u;
+        res[2] = r;
+        const double p_b2 = p_b[1];
         const double tau1 = tau[0];
-        res[3] = tau1 - 0.011393626929217669*p_b1 + p_b2*t2;
+        res[3] = tau1 - 77071.05*u + p_b2*r;
+        const double p_b1 = p_b[0];
         const double tau2 = tau[1];
-        res[4] = tau2 - 0.022982716803046362*p_b2 - 0.00017558543021069765*p_b3 - t2*(p_b1 - 2034159.13);
+        res[4] = tau2 - 254678.93*v - r*(p_b1 - 2034159.13);
         const double tau3 = tau[2];
-        res[5] = tau3 - 0.08850019731665533*p_b3 - 0.26543878882836086*p_b2 - p_b2*t0 - t1*(-p_b1 - 672584.87);
+        res[5] = tau3 - 385007267.62*r - p_b2*u - v*(-p_b1 - 672584.87);
         if (!supply_finite_(res, 6u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             supply_zero_(out, 6u);

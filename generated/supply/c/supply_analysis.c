@@ -10,6 +10,8 @@
 
 #include <math.h>
 #include <stddef.h>
+#include <stdint.h>
+#include <string.h>
 
 static void supply_analysis_zero_(double *out, size_t n)
 {
@@ -36,6 +38,217 @@ static int supply_analysis_finite_(const double *x, size_t n)
         }
     }
     return 1;
+}
+/*
+ * Double-word arithmetic (docs/codegen.md, "Extended precision"): a value is the unevaluated sum hi + lo
+ * of two doubles, about twice the working precision. The functions of (eta, p) and (eta, p_b) evaluate
+ * p_b = J^T p and nu = M^-1 p_b with it and round both once; the rest of each function is plain double.
+ * Products are split by masking the low bits of the significand (no multiplication, so a fused
+ * multiply-add cannot change the split, and nothing overflows in it).
+ */
+typedef struct {
+    double hi;
+    double lo;
+} supply_analysis_dw_t;
+
+static supply_analysis_dw_t supply_analysis_dw_(const double hi, const double lo)
+{
+    supply_analysis_dw_t r;
+    r.hi = hi;
+    r.lo = lo;
+    return r;
+}
+
+/* a + b exactly, as s + e (Knuth's TwoSum) */
+static supply_analysis_dw_t supply_analysis_dw_two_sum_(const double a, const double b)
+{
+    const double s = a + b;
+    const double z = s - a;
+    return supply_analysis_dw_(s, (a - (s - z)) + (b - z));
+}
+
+/* a + b as s + e, for |a| >= |b| or a = 0 (Dekker's FastTwoSum): the renormalisation */
+static supply_analysis_dw_t supply_analysis_dw_fast_(const double a, const double b)
+{
+    const double s = a + b;
+    return supply_analysis_dw_(s, b - (s - a));
+}
+
+/* a with the low 27 bits of its significand cleared: at most 26 significant bits */
+static double supply_analysis_dw_high_(double a)
+{
+    uint64_t bits;
+    memcpy(&bits, &a, sizeof bits);
+    bits &= UINT64_C(0xFFFFFFFFF8000000);
+    memcpy(&a, &bits, sizeof bits);
+    return a;
+}
+
+/* a b as p + e, e within 2^-104 |a b| of the exact error (Dekker's TwoProduct) */
+static supply_analysis_dw_t supply_analysis_dw_two_prod_(const double a, const double b)
+{
+    const double a1 = supply_analysis_dw_high_(a);
+    const double a2 = a - a1;
+    const double b1 = supply_analysis_dw_high_(b);
+    const double b2 = b - b1;
+    const double p = a * b;
+    return supply_analysis_dw_(p, (((a1 * b1 - p) + a1 * b2) + a2 * b1) + a2 * b2);
+}
+
+static supply_analysis_dw_t supply_analysis_dw_add_(const supply_analysis_dw_t a, const supply_analysis_dw_t b)
+{
+    const supply_analysis_dw_t s = supply_analysis_dw_two_sum_(a.hi, b.hi);
+    return supply_analysis_dw_fast_(s.hi, s.lo + (a.lo + b.lo));
+}
+
+static supply_analysis_dw_t supply_analysis_dw_mul_(const supply_analysis_dw_t a, const supply_analysis_dw_t b)
+{
+    const supply_analysis_dw_t p = supply_analysis_dw_two_prod_(a.hi, b.hi);
+    return supply_analysis_dw_fast_(p.hi, p.lo + (a.hi * b.lo + a.lo * b.hi));
+}
+
+static supply_analysis_dw_t supply_analysis_dw_neg_(const supply_analysis_dw_t a)
+{
+    return supply_analysis_dw_(-a.hi, -a.lo);
+}
+
+static const double supply_analysis_DW_SIN_[14][2] = {
+    { 1.0, 0.0 },
+    { -0.16666666666666666, -9.25185853854297e-18 },
+    { 0.008333333333333333, 1.1564823173178714e-19 },
+    { -0.0001984126984126984, -1.7209558293420705e-22 },
+    { 2.7557319223985893e-06, -1.858393274046472e-22 },
+    { -2.505210838544172e-08, 1.448814070935912e-24 },
+    { 1.6059043836821613e-10, 1.2585294588752098e-26 },
+    { -7.647163731819816e-13, -7.03872877733453e-30 },
+    { 2.8114572543455206e-15, 1.6508842730861433e-31 },
+    { -8.22063524662433e-18, -2.2141894119604265e-34 },
+    { 1.9572941063391263e-20, -1.3643503830087908e-36 },
+    { -3.868170170630684e-23, 8.843177655482344e-40 },
+    { 6.446950284384474e-26, -1.9330404233703465e-42 },
+    { -9.183689863795546e-29, -1.4303150396787322e-45 }
+};
+
+static const double supply_analysis_DW_COS_[14][2] = {
+    { 1.0, 0.0 },
+    { -0.5, 0.0 },
+    { 0.041666666666666664, 2.3129646346357427e-18 },
+    { -0.001388888888888889, 5.300543954373577e-20 },
+    { 2.48015873015873e-05, 2.1511947866775882e-23 },
+    { -2.755731922398589e-07, -2.3767714622250297e-23 },
+    { 2.08767569878681e-09, -1.20734505911326e-25 },
+    { -1.1470745597729725e-11, -2.0655512752830745e-28 },
+    { 4.779477332387385e-14, 4.399205485834081e-31 },
+    { -1.5619206968586225e-16, -1.1910679660273754e-32 },
+    { 4.110317623312165e-19, 1.4412973378659527e-36 },
+    { -8.896791392450574e-22, 7.911402614872376e-38 },
+    { 1.6117375710961184e-24, -3.6846573564509766e-41 },
+    { -2.4795962632247976e-27, 1.2953730964765229e-43 }
+};
+
+/* z^k c_k summed by Horner's rule, k = 0 .. n-1 */
+static supply_analysis_dw_t supply_analysis_dw_series_(const double (*c)[2], const int n, const supply_analysis_dw_t z)
+{
+    supply_analysis_dw_t acc = supply_analysis_dw_(c[n - 1][0], c[n - 1][1]);
+    int k;
+    for (k = n - 2; k >= 0; --k) {
+        acc = supply_analysis_dw_add_(supply_analysis_dw_mul_(acc, z), supply_analysis_dw_(c[k][0], c[k][1]));
+    }
+    return acc;
+}
+
+/*
+ * sin x and cos x in double-word arithmetic, for |x| <= 1647097.0: x = k pi/2 + r with pi/2 in three
+ * pieces (k P1 exact for |k| < 2^20), the Taylor series of sin r / r and cos r in r^2 to the first
+ * term below 2^-106 at |r| = 0.8, and the quadrant of k. Above the bound: the libm values.
+ */
+static void supply_analysis_dw_sincos_(const double x, supply_analysis_dw_t *s, supply_analysis_dw_t *c)
+{
+    double k;
+    int q;
+    supply_analysis_dw_t r;
+    supply_analysis_dw_t z;
+    supply_analysis_dw_t sr;
+    supply_analysis_dw_t cr;
+    if (!(fabs(x) <= 1647097.0)) {
+        *s = supply_analysis_dw_(sin(x), 0.0);
+        *c = supply_analysis_dw_(cos(x), 0.0);
+        return;
+    }
+    k = floor(x * 0.6366197723675814 + 0.5);
+    r = supply_analysis_dw_add_(supply_analysis_dw_(x - k * 1.5707963267341256, 0.0), supply_analysis_dw_neg_(supply_analysis_dw_two_prod_(k, 6.077100506506192e-11)));
+    r = supply_analysis_dw_add_(r, supply_analysis_dw_(-k * 3.5215598651832e-27, 0.0));
+    z = supply_analysis_dw_mul_(r, r);
+    sr = supply_analysis_dw_mul_(r, supply_analysis_dw_series_(supply_analysis_DW_SIN_, 14, z));
+    cr = supply_analysis_dw_series_(supply_analysis_DW_COS_, 14, z);
+    q = (int)(k - 4.0 * floor(0.25 * k));
+    switch (q) {
+    case 1:
+        *s = cr;
+        *c = supply_analysis_dw_neg_(sr);
+        break;
+    case 2:
+        *s = supply_analysis_dw_neg_(sr);
+        *c = supply_analysis_dw_neg_(cr);
+        break;
+    case 3:
+        *s = supply_analysis_dw_neg_(cr);
+        *c = sr;
+        break;
+    default:
+        *s = sr;
+        *c = cr;
+        break;
+    }
+}
+
+/* (c a + s b, c b - s a): a plane rotation by -angle */
+static void supply_analysis_dw_rotate_(const supply_analysis_dw_t c, const supply_analysis_dw_t s, supply_analysis_dw_t *a, supply_analysis_dw_t *b)
+{
+    const supply_analysis_dw_t x = supply_analysis_dw_add_(supply_analysis_dw_mul_(c, *a), supply_analysis_dw_mul_(s, *b));
+    *b = supply_analysis_dw_add_(supply_analysis_dw_mul_(c, *b), supply_analysis_dw_neg_(supply_analysis_dw_mul_(s, *a)));
+    *a = x;
+}
+
+/* p_b = J(eta)^T p (codegen/extended.py jt_p) */
+static void supply_analysis_dw_jt_(const double eta[3], const double p[3], supply_analysis_dw_t pb[3])
+{
+    supply_analysis_dw_t s;
+    supply_analysis_dw_t c;
+    int i;
+    for (i = 0; i < 3; ++i) {
+        pb[i] = supply_analysis_dw_(p[i], 0.0);
+    }
+    supply_analysis_dw_sincos_(eta[2], &s, &c);
+    supply_analysis_dw_rotate_(c, s, &pb[0], &pb[1]);
+}
+
+/* M^-1 as hi + lo, row-major */
+static const double supply_analysis_DW_MINV_[9][2] = {
+    { 1.4783277156880138e-07, -6.830834117685136e-24 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 0.0, 0.0 },
+    { 9.024192461875964e-08, 6.708947640938147e-25 },
+    { 6.894383850705578e-10, 5.117305051597645e-26 },
+    { 0.0, 0.0 },
+    { 6.894383850705578e-10, 5.117305051597645e-26 },
+    { 2.2986630320964362e-10, 7.9316276240300315e-28 }
+};
+
+/* nu = M^-1 p_b, rounded once (a zero entry adds an exact zero) */
+static void supply_analysis_dw_minv_(const supply_analysis_dw_t pb[3], double nu[3])
+{
+    int i;
+    int j;
+    for (i = 0; i < 3; ++i) {
+        supply_analysis_dw_t acc = supply_analysis_dw_(0.0, 0.0);
+        for (j = 0; j < 3; ++j) {
+            const int k = i * 3 + j;
+            acc = supply_analysis_dw_add_(acc, supply_analysis_dw_mul_(supply_analysis_dw_(supply_analysis_DW_MINV_[k][0], supply_analysis_DW_MINV_[k][1]), pb[j]));
+        }
+        nu[i] = acc.hi + acc.lo;
+    }
 }
 
 int supply_J_inv(const double eta[3], double out[9])
@@ -426,35 +639,38 @@ int supply_L(const double eta[3], const double p[3], double out[9])
         return SUPPLY_ERR_NONFINITE;
     }
     {
+        supply_analysis_dw_t pb_dw[3];
+        double nu_dw[3];
+        supply_analysis_dw_jt_(eta, p, pb_dw);
+        supply_analysis_dw_minv_(pb_dw, nu_dw);
+        const double u = nu_dw[0];
+        const double v = nu_dw[1];
+        const double r = nu_dw[2];
         const double psi = eta[2];
         const double t0 = cos(psi);
         const double t1 = sin(psi);
+        const double t2 = t1*t1;
+        const double t3 = t0*t0;
+        const double t4 = -177607.88*t0*t1;
+        const double t5 = -11341200.0*v + 34015680.0*r;
+        const double t6 = 6764400.0*u;
+        const double t7 = t6 - 2034159.13;
         const double p_n1 = p[0];
         const double p_n2 = p[1];
-        const double t2 = p_n1*t0 + p_n2*t1;
-        const double t3 = p_n2*t0 - p_n1*t1;
-        const double u = 1.4783277156880138e-07*t2;
-        const double p_n3 = p[2];
-        const double v = 6.894383850705578e-10*p_n3 + 9.024192461875964e-08*t3;
-        const double r = 6.894383850705578e-10*t3 + 2.2986630320964362e-10*p_n3;
-        const double t4 = t1*t1;
-        const double t5 = t0*t0;
-        const double t6 = -177607.88*t0*t1;
-        const double t7 = -11341200.0*v + 34015680.0*r;
-        const double t8 = 6764400.0*u;
-        const double t9 = t8 - 2034159.13;
-        const double t10 = t0*t3 + t1*t2;
-        const double t11 = t1*t3;
-        const double t12 = t0*t2;
-        const double t13 = -t8 - 672584.87;
-        const double t14 = -t7;
+        const double t8 = p_n1*t0 + p_n2*t1;
+        const double t9 = p_n2*t0 - p_n1*t1;
+        const double t10 = t0*t9 + t1*t8;
+        const double t11 = t1*t9;
+        const double t12 = t0*t8;
+        const double t13 = -t6 - 672584.87;
+        const double t14 = -t5;
         double res[9];
-        res[0] = 77071.05*t5 + 254678.93*t4;
-        res[1] = t6;
-        res[2] = t10 + t0*t7 - t1*t9;
-        res[3] = t6;
-        res[4] = 77071.05*t4 + 254678.93*t5;
-        res[5] = t11 - t12 + t0*t9 + t1*t7;
+        res[0] = 77071.05*t3 + 254678.93*t2;
+        res[1] = t4;
+        res[2] = t10 + t0*t5 - t1*t7;
+        res[3] = t4;
+        res[4] = 77071.05*t2 + 254678.93*t3;
+        res[5] = t11 - t12 + t0*t7 + t1*t5;
         res[6] = -t10 + t0*t14 - t1*t13;
         res[7] = t12 - t11 + t0*t13 + t1*t14;
         res[8] = 385007267.62;
@@ -483,15 +699,16 @@ int supply_E(const double eta[3], const double p[3], double out[9])
         return SUPPLY_ERR_NONFINITE;
     }
     {
+        supply_analysis_dw_t pb_dw[3];
+        double nu_dw[3];
+        supply_analysis_dw_jt_(eta, p, pb_dw);
+        supply_analysis_dw_minv_(pb_dw, nu_dw);
+        const double p_b1 = pb_dw[0].hi;
+        const double p_b2 = pb_dw[1].hi;
+        const double r = nu_dw[2];
         const double psi = eta[2];
         const double t0 = cos(psi);
         const double t1 = sin(psi);
-        const double p_n1 = p[0];
-        const double p_n2 = p[1];
-        const double p_b1 = p_n1*t0 + p_n2*t1;
-        const double p_b2 = p_n2*t0 - p_n1*t1;
-        const double p_n3 = p[2];
-        const double r = 6.894383850705578e-10*p_b2 + 2.2986630320964362e-10*p_n3;
         const double t2 = 4576800.0*r*t0*t1;
         const double t3 = r*t1*t1;
         const double t4 = r*t0*t0;
@@ -533,15 +750,16 @@ int supply_S_H(const double eta[3], const double p[3], double out[9])
         return SUPPLY_ERR_NONFINITE;
     }
     {
+        supply_analysis_dw_t pb_dw[3];
+        double nu_dw[3];
+        supply_analysis_dw_jt_(eta, p, pb_dw);
+        supply_analysis_dw_minv_(pb_dw, nu_dw);
+        const double p_b1 = pb_dw[0].hi;
+        const double p_b2 = pb_dw[1].hi;
+        const double r = nu_dw[2];
         const double psi = eta[2];
         const double t0 = cos(psi);
         const double t1 = sin(psi);
-        const double p_n1 = p[0];
-        const double p_n2 = p[1];
-        const double p_b1 = p_n1*t0 + p_n2*t1;
-        const double p_b2 = p_n2*t0 - p_n1*t1;
-        const double p_n3 = p[2];
-        const double r = 6.894383850705578e-10*p_b2 + 2.2986630320964362e-10*p_n3;
         const double t2 = 9052800.0*r;
         const double t3 = t2*t0*t0 + t2*t1*t1;
         const double t4 = p_b1*t1;
@@ -624,11 +842,17 @@ int supply_H_body(const double eta[3], const double p_b[3], double out[1])
         return SUPPLY_ERR_NONFINITE;
     }
     {
+        const supply_analysis_dw_t pb_dw[3] = { { p_b[0], 0.0 }, { p_b[1], 0.0 }, { p_b[2], 0.0 } };
+        double nu_dw[3];
+        supply_analysis_dw_minv_(pb_dw, nu_dw);
+        const double u = nu_dw[0];
+        const double v = nu_dw[1];
+        const double r = nu_dw[2];
         double res[1];
         const double p_b1 = p_b[0];
         const double p_b2 = p_b[1];
         const double p_b3 = p_b[2];
-        res[0] = 7.391638578440069e-08*p_b1*p_b1 + 0.5*p_b2*(6.894383850705578e-10*p_b3 + 9.024192461875964e-08*p_b2) + 0.5*p_b3*(6.894383850705578e-10*p_b2 + 2.2986630320964362e-10*p_b3);
+        res[0] = 0.5*p_b1*u + 0.5*p_b2*v + 0.5*p_b3*r;
         if (!supply_analysis_finite_(res, 1u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             supply_analysis_zero_(out, 1u);
@@ -654,16 +878,18 @@ int supply_H_inertial(const double eta[3], const double p[3], double out[1])
         return SUPPLY_ERR_NONFINITE;
     }
     {
-        const double psi = eta[2];
-        const double t0 = cos(psi);
-        const double t1 = sin(psi);
-        const double p_n1 = p[0];
-        const double p_n2 = p[1];
-        const double p_b1 = p_n1*t0 + p_n2*t1;
-        const double p_b2 = p_n2*t0 - p_n1*t1;
+        supply_analysis_dw_t pb_dw[3];
+        double nu_dw[3];
+        supply_analysis_dw_jt_(eta, p, pb_dw);
+        supply_analysis_dw_minv_(pb_dw, nu_dw);
+        const double p_b1 = pb_dw[0].hi;
+        const double p_b2 = pb_dw[1].hi;
+        const double p_b3 = pb_dw[2].hi;
+        const double u = nu_dw[0];
+        const double v = nu_dw[1];
+        const double r = nu_dw[2];
         double res[1];
-        const double p_n3 = p[2];
-        res[0] = 7.391638578440069e-08*p_b1*p_b1 + 0.5*p_b2*(6.894383850705578e-10*p_n3 + 9.024192461875964e-08*p_b2) + 0.5*p_n3*(6.894383850705578e-10*p_b2 + 2.2986630320964362e-10*p_n3);
+        res[0] = 0.5*p_b1*u + 0.5*p_b2*v + 0.5*p_b3*r;
         if (!supply_analysis_finite_(res, 1u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             supply_analysis_zero_(out, 1u);
@@ -689,39 +915,42 @@ int supply_f_inertial(const double eta[3], const double p[3], const double tau[3
         return SUPPLY_ERR_NONFINITE;
     }
     {
+        supply_analysis_dw_t pb_dw[3];
+        double nu_dw[3];
+        supply_analysis_dw_jt_(eta, p, pb_dw);
+        supply_analysis_dw_minv_(pb_dw, nu_dw);
+        const double u = nu_dw[0];
+        const double v = nu_dw[1];
+        const double r = nu_dw[2];
         const double psi = eta[2];
         const double t0 = cos(psi);
         const double t1 = sin(psi);
-        const double p_n1 = p[0];
-        const double p_n2 = p[1];
-        const double t2 = p_n1*t0 + p_n2*t1;
-        const double t3 = p_n2*t0 - p_n1*t1;
-        const double u = 1.4783277156880138e-07*t2;
-        const double p_n3 = p[2];
-        const double v = 6.894383850705578e-10*p_n3 + 9.024192461875964e-08*t3;
-        const double r = 6.894383850705578e-10*t3 + 2.2986630320964362e-10*p_n3;
         const double x_dot = t0*u - t1*v;
         const double y_dot = t0*v + t1*u;
-        const double t4 = t1*t1;
-        const double t5 = t0*t0;
-        const double t6 = -11341200.0*v + 34015680.0*r;
-        const double t7 = 6764400.0*u;
-        const double t8 = t7 - 2034159.13;
-        const double t9 = t0*t3 + t1*t2;
-        const double t10 = t1*t3;
-        const double t11 = t0*t2;
-        const double t12 = -t7 - 672584.87;
-        const double t13 = -t6;
+        const double t2 = t1*t1;
+        const double t3 = t0*t0;
+        const double t4 = -11341200.0*v + 34015680.0*r;
+        const double t5 = 6764400.0*u;
+        const double t6 = t5 - 2034159.13;
+        const double p_n1 = p[0];
+        const double p_n2 = p[1];
+        const double t7 = p_n1*t0 + p_n2*t1;
+        const double t8 = p_n2*t0 - p_n1*t1;
+        const double t9 = t0*t8 + t1*t7;
+        const double t10 = t1*t8;
+        const double t11 = t0*t7;
+        const double t12 = -t5 - 672584.87;
+        const double t13 = -t4;
         double res[6];
         res[0] = x_dot;
         res[1] = y_dot;
         res[2] = r;
         const double tau1 = tau[0];
         const double tau2 = tau[1];
-        res[3] = t0*tau1 - r*(t9 + t0*t6 - t1*t8) - t1*tau2 - x_dot*(77071.05*t5 + 254678.93*t4) + 177607.88*t0*t1*y_dot;
-        res[4] = t0*tau2 + t1*tau1 - r*(t10 - t11 + t0*t8 + t1*t6) - y_dot*(77071.05*t4 + 254678.93*t5) + 177607.88*t0*t1*x_dot;
+        res[3] = t0*tau1 - r*(t9 + t0*t4 - t1*t6) - t1*tau2 - x_dot*(77071.05*t3 + 254678.93*t2) + 177607.88*t0*t1*y_dot;
+        res[4] = t0*tau2 + t1*tau1 - r*(t10 - t11 + t0*t6 + t1*t4) - y_dot*(77071.05*t2 + 254678.93*t3) + 177607.88*t0*t1*x_dot;
         const double tau3 = tau[2];
-        res[5] = tau3 - 385007267.62*r + t2*v - t3*u - x_dot*(-t9 + t0*t13 - t1*t12) - y_dot*(t11 - t10 + t0*t12 + t1*t13);
+        res[5] = tau3 - 385007267.62*r + t7*v - t8*u - x_dot*(-t9 + t0*t13 - t1*t12) - y_dot*(t11 - t10 + t0*t12 + t1*t13);
         if (!supply_analysis_finite_(res, 6u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             supply_analysis_zero_(out, 6u);

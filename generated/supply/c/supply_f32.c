@@ -10,6 +10,8 @@
 
 #include <math.h>
 #include <stddef.h>
+#include <stdint.h>
+#include <string.h>
 
 static void supply_f32_zero_(float *out, size_t n)
 {
@@ -36,6 +38,101 @@ static int supply_f32_finite_(const float *x, size_t n)
         }
     }
     return 1;
+}
+/*
+ * Double-word arithmetic (docs/codegen.md, "Extended precision"): a value is the unevaluated sum hi + lo
+ * of two floats, about twice the working precision. The functions of (eta, p) and (eta, p_b) evaluate
+ * p_b = J^T p and nu = M^-1 p_b with it and round both once; the rest of each function is plain float.
+ * Products are split by masking the low bits of the significand (no multiplication, so a fused
+ * multiply-add cannot change the split, and nothing overflows in it).
+ */
+typedef struct {
+    float hi;
+    float lo;
+} supply_f32_dw_t;
+
+static supply_f32_dw_t supply_f32_dw_(const float hi, const float lo)
+{
+    supply_f32_dw_t r;
+    r.hi = hi;
+    r.lo = lo;
+    return r;
+}
+
+/* a + b exactly, as s + e (Knuth's TwoSum) */
+static supply_f32_dw_t supply_f32_dw_two_sum_(const float a, const float b)
+{
+    const float s = a + b;
+    const float z = s - a;
+    return supply_f32_dw_(s, (a - (s - z)) + (b - z));
+}
+
+/* a + b as s + e, for |a| >= |b| or a = 0 (Dekker's FastTwoSum): the renormalisation */
+static supply_f32_dw_t supply_f32_dw_fast_(const float a, const float b)
+{
+    const float s = a + b;
+    return supply_f32_dw_(s, b - (s - a));
+}
+
+/* a with the low 12 bits of its significand cleared: at most 12 significant bits */
+static float supply_f32_dw_high_(float a)
+{
+    uint32_t bits;
+    memcpy(&bits, &a, sizeof bits);
+    bits &= UINT32_C(0xFFFFF000);
+    memcpy(&a, &bits, sizeof bits);
+    return a;
+}
+
+/* a b as p + e, e within 2^-46 |a b| of the exact error (Dekker's TwoProduct) */
+static supply_f32_dw_t supply_f32_dw_two_prod_(const float a, const float b)
+{
+    const float a1 = supply_f32_dw_high_(a);
+    const float a2 = a - a1;
+    const float b1 = supply_f32_dw_high_(b);
+    const float b2 = b - b1;
+    const float p = a * b;
+    return supply_f32_dw_(p, (((a1 * b1 - p) + a1 * b2) + a2 * b1) + a2 * b2);
+}
+
+static supply_f32_dw_t supply_f32_dw_add_(const supply_f32_dw_t a, const supply_f32_dw_t b)
+{
+    const supply_f32_dw_t s = supply_f32_dw_two_sum_(a.hi, b.hi);
+    return supply_f32_dw_fast_(s.hi, s.lo + (a.lo + b.lo));
+}
+
+static supply_f32_dw_t supply_f32_dw_mul_(const supply_f32_dw_t a, const supply_f32_dw_t b)
+{
+    const supply_f32_dw_t p = supply_f32_dw_two_prod_(a.hi, b.hi);
+    return supply_f32_dw_fast_(p.hi, p.lo + (a.hi * b.lo + a.lo * b.hi));
+}
+
+/* M^-1 as hi + lo, row-major */
+static const float supply_f32_DW_MINV_[9][2] = {
+    { 1.4783276e-07f, 6.8723696e-15f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 0.0f, 0.0f },
+    { 9.0241926e-08f, -1.313118e-15f },
+    { 6.894384e-10f, -1.0192141e-17f },
+    { 0.0f, 0.0f },
+    { 6.894384e-10f, -1.0192141e-17f },
+    { 2.298663e-10f, -3.3351134e-18f }
+};
+
+/* nu = M^-1 p_b, rounded once (a zero entry adds an exact zero) */
+static void supply_f32_dw_minv_(const supply_f32_dw_t pb[3], float nu[3])
+{
+    int i;
+    int j;
+    for (i = 0; i < 3; ++i) {
+        supply_f32_dw_t acc = supply_f32_dw_(0.0f, 0.0f);
+        for (j = 0; j < 3; ++j) {
+            const int k = i * 3 + j;
+            acc = supply_f32_dw_add_(acc, supply_f32_dw_mul_(supply_f32_dw_(supply_f32_DW_MINV_[k][0], supply_f32_DW_MINV_[k][1]), pb[j]));
+        }
+        nu[i] = acc.hi + acc.lo;
+    }
 }
 
 int supply_f32_J(const float eta[3], float out[9])
@@ -209,25 +306,27 @@ int supply_f32_f_body(const float eta[3], const float p_b[3], const float tau[3]
         return SUPPLY_ERR_NONFINITE;
     }
     {
-        const float p_b1 = p_b[0];
-        const float t0 = 1.4783276e-07f*p_b1;
-        const float p_b2 = p_b[1];
-        const float p_b3 = p_b[2];
-        const float t1 = 6.894384e-10f*p_b3 + 9.0241926e-08f*p_b2;
-        const float t2 = 6.894384e-10f*p_b2 + 2.298663e-10f*p_b3;
+        const supply_f32_dw_t pb_dw[3] = { { p_b[0], 0.0f }, { p_b[1], 0.0f }, { p_b[2], 0.0f } };
+        float nu_dw[3];
+        supply_f32_dw_minv_(pb_dw, nu_dw);
+        const float u = nu_dw[0];
+        const float v = nu_dw[1];
+        const float r = nu_dw[2];
         const float psi = eta[2];
-        const float t3 = cosf(psi);
-        const float t4 = sinf(psi);
+        const float t0 = cosf(psi);
+        const float t1 = sinf(psi);
         float res[6];
-        res[0] = t0*t3 - t1*t4;
-        res[1] = t0*t4 + t1*t3;
-        res[2] = t2;
+        res[0] = t0*u - t1*v;
+        res[1] = t0*v + t1*u;
+        res[2] = r;
+        const float p_b2 = p_b[1];
         const float tau1 = tau[0];
-        res[3] = tau1 - 0.011393627f*p_b1 + p_b2*t2;
+        res[3] = tau1 - 77071.05f*u + p_b2*r;
+        const float p_b1 = p_b[0];
         const float tau2 = tau[1];
-        res[4] = tau2 - 0.022982717f*p_b2 - 0.00017558543f*p_b3 - t2*(p_b1 - 2.0341591e+06f);
+        res[4] = tau2 - 254678.94f*v - r*(p_b1 - 2.0341591e+06f);
         const float tau3 = tau[2];
-        res[5] = tau3 - 0.088500194f*p_b3 - 0.2654388f*p_b2 - p_b2*t0 - t1*(-p_b1 - 672584.9f);
+        res[5] = tau3 - 3.8500726e+08f*r - p_b2*u - v*(-p_b1 - 672584.9f);
         if (!supply_f32_finite_(res, 6u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             supply_f32_zero_(out, 6u);
