@@ -20,6 +20,7 @@ from dataclasses import dataclass
 
 import mpmath
 import sympy as sp
+from mpmath import libmp
 
 from .printing import Extended, exact_value, round_to_bits
 from .spec import FunctionSpec
@@ -187,6 +188,23 @@ def split_pairs(values: sp.Matrix, bits: int) -> list[tuple[float, float]]:
     return out
 
 
+def mask_bits(bits: int) -> int:
+    """The low significand bits the routines clear to split a factor (27 double, 12 float): the high part keeps
+    26 (12) bits, the rest at most 27 (12), so that the partial products of TwoProduct are exact (the last one in
+    double to within 2^-104 of the product)."""
+    return 27 if bits == 53 else 12
+
+
+def halves(value: float, bits: int) -> tuple[float, float]:
+    """``value`` = m1 + m2 exactly, m1 its significand truncated to bits - mask_bits(bits) bits (the masking of the
+    routines, done at generation time for the constants)."""
+    v = mpmath.mpf(value)
+    if v == 0:
+        return 0.0, 0.0
+    m1 = libmp.to_float(libmp.mpf_pos(v._mpf_, bits - mask_bits(bits), libmp.round_down))
+    return m1, float(v - mpmath.mpf(m1))
+
+
 # ---------------------------------------------------------------- operation counts of the routines
 
 
@@ -213,7 +231,8 @@ _DIV = _sum(_MUL, _ADD, _FAST, _ops(div=2))
 def block_ops(b: Block, bits: int) -> dict[str, int]:
     """Arithmetic of the double-word routines for ``b`` (add, mul, div, call as in codegen.printing.count_ops;
     the masking of the significand and the quadrant selection are not arithmetic)."""
-    ops = _sum(_sum(_MUL, _ADD, times=b.dof**2), _ops(add=b.dof))  # the product with M^-1, dense
+    ops = _sum(_ops(add=14, mul=7), times=b.dof**2)  # the product with M^-1 (Dot2, dense)
+    ops = _sum(ops, _ops(add=2 * b.dof))  # the splits of p_b and the roundings of nu
     if not b.rotation:
         return ops
     sin_c, cos_c = taylor_terms(bits)

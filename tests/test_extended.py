@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import dataclasses
 import importlib.util
+import math
 import re
 import subprocess
 from pathlib import Path
@@ -216,18 +217,24 @@ def _python_module(vessel: str):
 
 
 def test_numpy_double_word_sincos_and_block_agree_with_c(tmp_path: Path) -> None:
-    """The NumPy routines: the same accuracy bound, and p_b, nu equal to the C double ones bit for bit (the same
-    operations in the same order)."""
+    """The NumPy routines (Veltkamp's split instead of the masking): the same accuracy bound on a batch and on one
+    point, and p_b, nu within one unit in the last place of the C double ones."""
     py = _python_module("rexrov")
     x = np.array([*ANGLES, 99.0])
-    (sh, sl), (ch, cl) = py._dw_sincos(x)
+    (sh, sl), (ch, cl) = py._dw_sincos(x, np)
     rows = [list(r) for r in zip(sh, sl, ch, cl)]
     inside, above = _sincos_errors(rows, "double")
     assert inside <= SINCOS_BOUND["double"] and above <= 4e-16, (inside, above)
+    point = [[v for pair in py._dw_sincos(float(a), math) for v in pair] for a in x]
+    assert _sincos_errors(point, "double")[0] <= SINCOS_BOUND["double"]
     c_rows = _driver(tmp_path, "rexrov", "double")
-    assert np.array_equal(np.array(rows), np.array(c_rows[: len(x)]))
     eta = [np.array([0.7 * i - 1.3]) for i in range(6)]
     p = [np.array([100.0 * (i + 1) * (-1 if i % 2 else 1)]) for i in range(6)]
+    c_pb = np.array([r[0] for r in c_rows[len(x) :]])
+    c_nu = np.array([r[2] for r in c_rows[len(x) :]])
     pb, nu = py._dw_block(eta[3:], p)
-    assert np.array_equal(np.array([v[0] for v in nu]), np.array([r[2] for r in c_rows[len(x) :]]))
-    assert np.array_equal(np.array([v[0] for v in pb]), np.array([r[0] for r in c_rows[len(x) :]]))
+    pb1, nu1 = py._dw_block_point([float(e[0]) for e in eta[3:]], [float(q[0]) for q in p])
+    for got in (np.array([v[0] for v in pb]), np.array(pb1)):
+        assert np.all(np.abs(got - c_pb) <= 2.3e-16 * np.abs(c_pb)), (got, c_pb)
+    for got in (np.array([v[0] for v in nu]), np.array(nu1)):
+        assert np.all(np.abs(got - c_nu) <= 2.3e-16 * np.abs(c_nu)), (got, c_nu)

@@ -12,7 +12,7 @@ from marine_ph.derivations.reference_model import ANGLE_MASK
 
 from ...allocation import AllocationConstants, constants
 from ...context import REFERENCE_FIELDS, Context
-from ...extended import Block, half_pi_pieces, reduction_bits, reduction_bound, split_pairs, taylor_terms
+from ...extended import Block, half_pi_pieces, halves, mask_bits, reduction_bits, reduction_bound, split_pairs, taylor_terms
 from ...printing import Extended, round_to_bits
 from ...program import Program
 from ...propagation import carried_inputs
@@ -244,14 +244,14 @@ def _double_word_literals(ctx: Context, cfg: CConfig, part: list[CFunction]) -> 
     p1, p2, p3 = half_pi_pieces(bits)
     with mpmath.workdps(40):
         two_over_pi = round_to_bits(2 / mpmath.pi, bits)
-    mask_bits = 27 if bits == 53 else 12
+    masked = mask_bits(bits)
     width = 64 if bits == 53 else 32
     return {
         "rotation": any(b.rotation for b in blocks),
         "uint": f"uint{width}_t",
-        "mask": f"UINT{width}_C(0x{(2**width - 1) ^ (2**mask_bits - 1):0{width // 4}X})",
-        "mask_bits": mask_bits,
-        "high_bits": bits - mask_bits,
+        "mask": f"UINT{width}_C(0x{(2**width - 1) ^ (2**masked - 1):0{width // 4}X})",
+        "mask_bits": masked,
+        "high_bits": bits - masked,
         "k_bits": reduction_bits(bits),
         "bound": lit(reduction_bound(bits)),
         "two_over_pi": lit(two_over_pi),
@@ -260,7 +260,7 @@ def _double_word_literals(ctx: Context, cfg: CConfig, part: list[CFunction]) -> 
         "p3": lit(p3),
         "sin": [(lit(h), lit(lo)) for h, lo in sin_c],
         "cos": [(lit(h), lit(lo)) for h, lo in cos_c],
-        "minv": [(lit(h), lit(lo)) for h, lo in split_pairs(blocks[0].M_inv, bits)],
+        "minv": [tuple(lit(x) for x in (h, lo, *halves(h, bits))) for h, lo in split_pairs(blocks[0].M_inv, bits)],
     }
 
 

@@ -9,7 +9,7 @@ from marine_ph.derivations.reference_model import ANGLE_MASK
 
 from ...allocation import constants
 from ...context import GENERATOR_VERSION, REFERENCE_FIELDS, Context
-from ...extended import half_pi_pieces, reduction_bound, split_pairs, taylor_terms
+from ...extended import half_pi_pieces, halves, reduction_bound, split_pairs, taylor_terms
 from ...printing import Extended, exact_value, round_to_bits
 from ...program import Program
 from ...spec import ETA_DOC, SINGULAR_COS_THRESHOLD
@@ -119,7 +119,7 @@ def _double_word_literals(ctx: Context) -> dict[str, object] | None:
     p1, p2, p3 = half_pi_pieces(bits)
     with mpmath.workdps(40):
         two_over_pi = round_to_bits(2 / mpmath.pi, bits)
-    pairs = [(py_literal(h), py_literal(lo)) for h, lo in split_pairs(blocks[0].M_inv, bits)]
+    pairs = [tuple(py_literal(x) for x in (h, lo, *halves(h, bits))) for h, lo in split_pairs(blocks[0].M_inv, bits)]
     n = ctx.dof
     return {
         "bound": py_literal(reduction_bound(bits)),

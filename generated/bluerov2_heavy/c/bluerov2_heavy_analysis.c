@@ -67,13 +67,6 @@ static bluerov2_heavy_analysis_dw_t bluerov2_heavy_analysis_dw_two_sum_(const do
     return bluerov2_heavy_analysis_dw_(s, (a - (s - z)) + (b - z));
 }
 
-/* a + b as s + e, for |a| >= |b| or a = 0 (Dekker's FastTwoSum): the renormalisation */
-static bluerov2_heavy_analysis_dw_t bluerov2_heavy_analysis_dw_fast_(const double a, const double b)
-{
-    const double s = a + b;
-    return bluerov2_heavy_analysis_dw_(s, b - (s - a));
-}
-
 /* a with the low 27 bits of its significand cleared: at most 26 significant bits */
 static double bluerov2_heavy_analysis_dw_high_(double a)
 {
@@ -82,6 +75,14 @@ static double bluerov2_heavy_analysis_dw_high_(double a)
     bits &= UINT64_C(0xFFFFFFFFF8000000);
     memcpy(&a, &bits, sizeof bits);
     return a;
+}
+
+
+/* a + b as s + e, for |a| >= |b| or a = 0 (Dekker's FastTwoSum): the renormalisation */
+static bluerov2_heavy_analysis_dw_t bluerov2_heavy_analysis_dw_fast_(const double a, const double b)
+{
+    const double s = a + b;
+    return bluerov2_heavy_analysis_dw_(s, b - (s - a));
 }
 
 /* a b as p + e, e within 2^-104 |a b| of the exact error (Dekker's TwoProduct) */
@@ -242,58 +243,69 @@ static void bluerov2_heavy_analysis_dw_jt_(const double eta[6], const double p[6
     }
 }
 
-/* M^-1 as hi + lo, row-major */
-static const double bluerov2_heavy_analysis_DW_MINV_[36][2] = {
-    { 0.050352467270896276, -1.6910496724527182e-18 },
-    { 0.0, 0.0 },
-    { 0.0, 0.0 },
-    { 0.0, 0.0 },
-    { 0.0, 0.0 },
-    { 0.0, 0.0 },
-    { 0.0, 0.0 },
-    { 0.04849660523763336, 3.1026480016500798e-18 },
-    { 0.0, 0.0 },
-    { 0.0, 0.0 },
-    { 0.0, 0.0 },
-    { 0.0, 0.0 },
-    { 0.0, 0.0 },
-    { 0.0, 0.0 },
-    { 0.031075201988812928, -2.9972226620357513e-19 },
-    { 0.0, 0.0 },
-    { 0.0, 0.0 },
-    { 0.0, 0.0 },
-    { 0.0, 0.0 },
-    { 0.0, 0.0 },
-    { 0.0, 0.0 },
-    { 2.2271714922048997, 3.8573450298780493e-17 },
-    { 0.0, 0.0 },
-    { 0.0, 0.0 },
-    { 0.0, 0.0 },
-    { 0.0, 0.0 },
-    { 0.0, 0.0 },
-    { 0.0, 0.0 },
-    { 2.73972602739726, 1.5208534583906253e-16 },
-    { 0.0, 0.0 },
-    { 0.0, 0.0 },
-    { 0.0, 0.0 },
-    { 0.0, 0.0 },
-    { 0.0, 0.0 },
-    { 0.0, 0.0 },
-    { 1.6891891891891893, -6.601326092365796e-17 }
+/* M^-1 row-major: hi, lo, and hi split into halves m1 + m2 of at most 26 and 27 bits */
+static const double bluerov2_heavy_analysis_DW_MINV_[36][4] = {
+    { 0.050352467270896276, -1.6910496724527182e-18, 0.050352467224001884, 4.689439114802241e-11 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 0.04849660523763336, 3.1026480016500798e-18, 0.04849660489708185, 3.40551510602527e-10 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 0.031075201988812928, -2.9972226620357513e-19, 0.03107520192861557, 6.019735751539024e-11 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 2.2271714922048997, 3.8573450298780493e-17, 2.22717148065567, 1.1549229572693775e-08 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 2.73972602739726, 1.5208534583906253e-16, 2.7397260069847107, 2.0412549428527882e-08 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 1.6891891891891893, -6.601326092365796e-17, 1.6891891658306122, 2.3358577072585263e-08 }
 };
 
-/* nu = M^-1 p_b, rounded once (a zero entry adds an exact zero) */
+/* nu = M^-1 p_b, rounded once: Ogita, Rump and Oishi's Dot2 (the products split, each column once, the
+   entries at generation time; the sums by TwoSum, their errors added in the working precision) */
 static void bluerov2_heavy_analysis_dw_minv_(const bluerov2_heavy_analysis_dw_t pb[6], double nu[6])
 {
+    double x1[6];
+    double x2[6];
     int i;
     int j;
+    for (j = 0; j < 6; ++j) {
+        x1[j] = bluerov2_heavy_analysis_dw_high_(pb[j].hi);
+        x2[j] = pb[j].hi - x1[j];
+    }
     for (i = 0; i < 6; ++i) {
-        bluerov2_heavy_analysis_dw_t acc = bluerov2_heavy_analysis_dw_(0.0, 0.0);
+        double s = 0.0;
+        double e = 0.0;
         for (j = 0; j < 6; ++j) {
-            const int k = i * 6 + j;
-            acc = bluerov2_heavy_analysis_dw_add_(acc, bluerov2_heavy_analysis_dw_mul_(bluerov2_heavy_analysis_dw_(bluerov2_heavy_analysis_DW_MINV_[k][0], bluerov2_heavy_analysis_DW_MINV_[k][1]), pb[j]));
+            const double *m = bluerov2_heavy_analysis_DW_MINV_[i * 6 + j];
+            const double p = m[0] * pb[j].hi;
+            const bluerov2_heavy_analysis_dw_t t = bluerov2_heavy_analysis_dw_two_sum_(s, p);
+            s = t.hi;
+            e += t.lo + (((((m[2] * x1[j] - p) + m[2] * x2[j]) + m[3] * x1[j]) + m[3] * x2[j]) + (m[1] * pb[j].hi + m[0] * pb[j].lo));
         }
-        nu[i] = acc.hi + acc.lo;
+        nu[i] = s + e;
     }
 }
 

@@ -67,13 +67,6 @@ static bluerov2_heavy_f32_dw_t bluerov2_heavy_f32_dw_two_sum_(const float a, con
     return bluerov2_heavy_f32_dw_(s, (a - (s - z)) + (b - z));
 }
 
-/* a + b as s + e, for |a| >= |b| or a = 0 (Dekker's FastTwoSum): the renormalisation */
-static bluerov2_heavy_f32_dw_t bluerov2_heavy_f32_dw_fast_(const float a, const float b)
-{
-    const float s = a + b;
-    return bluerov2_heavy_f32_dw_(s, b - (s - a));
-}
-
 /* a with the low 12 bits of its significand cleared: at most 12 significant bits */
 static float bluerov2_heavy_f32_dw_high_(float a)
 {
@@ -84,81 +77,70 @@ static float bluerov2_heavy_f32_dw_high_(float a)
     return a;
 }
 
-/* a b as p + e, e within 2^-46 |a b| of the exact error (Dekker's TwoProduct) */
-static bluerov2_heavy_f32_dw_t bluerov2_heavy_f32_dw_two_prod_(const float a, const float b)
-{
-    const float a1 = bluerov2_heavy_f32_dw_high_(a);
-    const float a2 = a - a1;
-    const float b1 = bluerov2_heavy_f32_dw_high_(b);
-    const float b2 = b - b1;
-    const float p = a * b;
-    return bluerov2_heavy_f32_dw_(p, (((a1 * b1 - p) + a1 * b2) + a2 * b1) + a2 * b2);
-}
 
-static bluerov2_heavy_f32_dw_t bluerov2_heavy_f32_dw_add_(const bluerov2_heavy_f32_dw_t a, const bluerov2_heavy_f32_dw_t b)
-{
-    const bluerov2_heavy_f32_dw_t s = bluerov2_heavy_f32_dw_two_sum_(a.hi, b.hi);
-    return bluerov2_heavy_f32_dw_fast_(s.hi, s.lo + (a.lo + b.lo));
-}
-
-static bluerov2_heavy_f32_dw_t bluerov2_heavy_f32_dw_mul_(const bluerov2_heavy_f32_dw_t a, const bluerov2_heavy_f32_dw_t b)
-{
-    const bluerov2_heavy_f32_dw_t p = bluerov2_heavy_f32_dw_two_prod_(a.hi, b.hi);
-    return bluerov2_heavy_f32_dw_fast_(p.hi, p.lo + (a.hi * b.lo + a.lo * b.hi));
-}
-
-/* M^-1 as hi + lo, row-major */
-static const float bluerov2_heavy_f32_DW_MINV_[36][2] = {
-    { 0.05035247f, -1.8157508e-09f },
-    { 0.0f, 0.0f },
-    { 0.0f, 0.0f },
-    { 0.0f, 0.0f },
-    { 0.0f, 0.0f },
-    { 0.0f, 0.0f },
-    { 0.0f, 0.0f },
-    { 0.048496604f, 1.271874e-09f },
-    { 0.0f, 0.0f },
-    { 0.0f, 0.0f },
-    { 0.0f, 0.0f },
-    { 0.0f, 0.0f },
-    { 0.0f, 0.0f },
-    { 0.0f, 0.0f },
-    { 0.031075202f, 6.0197354e-11f },
-    { 0.0f, 0.0f },
-    { 0.0f, 0.0f },
-    { 0.0f, 0.0f },
-    { 0.0f, 0.0f },
-    { 0.0f, 0.0f },
-    { 0.0f, 0.0f },
-    { 2.2271714f, 7.115388e-08f },
-    { 0.0f, 0.0f },
-    { 0.0f, 0.0f },
-    { 0.0f, 0.0f },
-    { 0.0f, 0.0f },
-    { 0.0f, 0.0f },
-    { 0.0f, 0.0f },
-    { 2.739726f, -3.9192095e-08f },
-    { 0.0f, 0.0f },
-    { 0.0f, 0.0f },
-    { 0.0f, 0.0f },
-    { 0.0f, 0.0f },
-    { 0.0f, 0.0f },
-    { 0.0f, 0.0f },
-    { 1.6891892f, -6.4437455e-09f }
+/* M^-1 row-major: hi, lo, and hi split into halves m1 + m2 of at most 12 and 12 bits */
+static const float bluerov2_heavy_f32_DW_MINV_[36][4] = {
+    { 0.05035247f, -1.8157508e-09f, 0.050338745f, 1.37239695e-05f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { 0.048496604f, 1.271874e-09f, 0.04849243f, 4.172325e-06f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { 0.031075202f, 6.0197354e-11f, 0.031074524f, 6.7800283e-07f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { 2.2271714f, 7.115388e-08f, 2.2265625f, 0.00060892105f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { 2.739726f, -3.9192095e-08f, 2.7392578f, 0.0004682541f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { 1.6891892f, -6.4437455e-09f, 1.6889648f, 0.00022435188f }
 };
 
-/* nu = M^-1 p_b, rounded once (a zero entry adds an exact zero) */
+/* nu = M^-1 p_b, rounded once: Ogita, Rump and Oishi's Dot2 (the products split, each column once, the
+   entries at generation time; the sums by TwoSum, their errors added in the working precision) */
 static void bluerov2_heavy_f32_dw_minv_(const bluerov2_heavy_f32_dw_t pb[6], float nu[6])
 {
+    float x1[6];
+    float x2[6];
     int i;
     int j;
+    for (j = 0; j < 6; ++j) {
+        x1[j] = bluerov2_heavy_f32_dw_high_(pb[j].hi);
+        x2[j] = pb[j].hi - x1[j];
+    }
     for (i = 0; i < 6; ++i) {
-        bluerov2_heavy_f32_dw_t acc = bluerov2_heavy_f32_dw_(0.0f, 0.0f);
+        float s = 0.0f;
+        float e = 0.0f;
         for (j = 0; j < 6; ++j) {
-            const int k = i * 6 + j;
-            acc = bluerov2_heavy_f32_dw_add_(acc, bluerov2_heavy_f32_dw_mul_(bluerov2_heavy_f32_dw_(bluerov2_heavy_f32_DW_MINV_[k][0], bluerov2_heavy_f32_DW_MINV_[k][1]), pb[j]));
+            const float *m = bluerov2_heavy_f32_DW_MINV_[i * 6 + j];
+            const float p = m[0] * pb[j].hi;
+            const bluerov2_heavy_f32_dw_t t = bluerov2_heavy_f32_dw_two_sum_(s, p);
+            s = t.hi;
+            e += t.lo + (((((m[2] * x1[j] - p) + m[2] * x2[j]) + m[3] * x1[j]) + m[3] * x2[j]) + (m[1] * pb[j].hi + m[0] * pb[j].lo));
         }
-        nu[i] = acc.hi + acc.lo;
+        nu[i] = s + e;
     }
 }
 

@@ -67,13 +67,6 @@ static cybership2_dw_t cybership2_dw_two_sum_(const double a, const double b)
     return cybership2_dw_(s, (a - (s - z)) + (b - z));
 }
 
-/* a + b as s + e, for |a| >= |b| or a = 0 (Dekker's FastTwoSum): the renormalisation */
-static cybership2_dw_t cybership2_dw_fast_(const double a, const double b)
-{
-    const double s = a + b;
-    return cybership2_dw_(s, b - (s - a));
-}
-
 /* a with the low 27 bits of its significand cleared: at most 26 significant bits */
 static double cybership2_dw_high_(double a)
 {
@@ -84,54 +77,43 @@ static double cybership2_dw_high_(double a)
     return a;
 }
 
-/* a b as p + e, e within 2^-104 |a b| of the exact error (Dekker's TwoProduct) */
-static cybership2_dw_t cybership2_dw_two_prod_(const double a, const double b)
-{
-    const double a1 = cybership2_dw_high_(a);
-    const double a2 = a - a1;
-    const double b1 = cybership2_dw_high_(b);
-    const double b2 = b - b1;
-    const double p = a * b;
-    return cybership2_dw_(p, (((a1 * b1 - p) + a1 * b2) + a2 * b1) + a2 * b2);
-}
 
-static cybership2_dw_t cybership2_dw_add_(const cybership2_dw_t a, const cybership2_dw_t b)
-{
-    const cybership2_dw_t s = cybership2_dw_two_sum_(a.hi, b.hi);
-    return cybership2_dw_fast_(s.hi, s.lo + (a.lo + b.lo));
-}
-
-static cybership2_dw_t cybership2_dw_mul_(const cybership2_dw_t a, const cybership2_dw_t b)
-{
-    const cybership2_dw_t p = cybership2_dw_two_prod_(a.hi, b.hi);
-    return cybership2_dw_fast_(p.hi, p.lo + (a.hi * b.lo + a.lo * b.hi));
-}
-
-/* M^-1 as hi + lo, row-major */
-static const double cybership2_DW_MINV_[9][2] = {
-    { 0.03875968992248062, 5.378987522408704e-19 },
-    { 0.0, 0.0 },
-    { 0.0, 0.0 },
-    { 0.0, 0.0 },
-    { 0.029970871937276104, -2.56902784163238e-19 },
-    { -0.011888446729934502, 7.478733595442009e-19 },
-    { 0.0, 0.0 },
-    { -0.011888446729934502, 7.478733595442009e-19 },
-    { 0.3670346177126289, 1.7824103375875e-17 }
+/* M^-1 row-major: hi, lo, and hi split into halves m1 + m2 of at most 26 and 27 bits */
+static const double cybership2_DW_MINV_[9][4] = {
+    { 0.03875968992248062, 5.378987522408704e-19, 0.03875968977808952, 1.4439109630171032e-10 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 0.029970871937276104, -2.56902784163238e-19, 0.02997087175026536, 1.870107436963142e-10 },
+    { -0.011888446729934502, 7.478733595442009e-19, -0.01188844651915133, -2.1078317216649545e-10 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { -0.011888446729934502, 7.478733595442009e-19, -0.01188844651915133, -2.1078317216649545e-10 },
+    { 0.3670346177126289, 1.7824103375875e-17, 0.3670346140861511, 3.626477784735016e-09 }
 };
 
-/* nu = M^-1 p_b, rounded once (a zero entry adds an exact zero) */
+/* nu = M^-1 p_b, rounded once: Ogita, Rump and Oishi's Dot2 (the products split, each column once, the
+   entries at generation time; the sums by TwoSum, their errors added in the working precision) */
 static void cybership2_dw_minv_(const cybership2_dw_t pb[3], double nu[3])
 {
+    double x1[3];
+    double x2[3];
     int i;
     int j;
+    for (j = 0; j < 3; ++j) {
+        x1[j] = cybership2_dw_high_(pb[j].hi);
+        x2[j] = pb[j].hi - x1[j];
+    }
     for (i = 0; i < 3; ++i) {
-        cybership2_dw_t acc = cybership2_dw_(0.0, 0.0);
+        double s = 0.0;
+        double e = 0.0;
         for (j = 0; j < 3; ++j) {
-            const int k = i * 3 + j;
-            acc = cybership2_dw_add_(acc, cybership2_dw_mul_(cybership2_dw_(cybership2_DW_MINV_[k][0], cybership2_DW_MINV_[k][1]), pb[j]));
+            const double *m = cybership2_DW_MINV_[i * 3 + j];
+            const double p = m[0] * pb[j].hi;
+            const cybership2_dw_t t = cybership2_dw_two_sum_(s, p);
+            s = t.hi;
+            e += t.lo + (((((m[2] * x1[j] - p) + m[2] * x2[j]) + m[3] * x1[j]) + m[3] * x2[j]) + (m[1] * pb[j].hi + m[0] * pb[j].lo));
         }
-        nu[i] = acc.hi + acc.lo;
+        nu[i] = s + e;
     }
 }
 

@@ -67,13 +67,6 @@ static cybership2_analysis_dw_t cybership2_analysis_dw_two_sum_(const double a, 
     return cybership2_analysis_dw_(s, (a - (s - z)) + (b - z));
 }
 
-/* a + b as s + e, for |a| >= |b| or a = 0 (Dekker's FastTwoSum): the renormalisation */
-static cybership2_analysis_dw_t cybership2_analysis_dw_fast_(const double a, const double b)
-{
-    const double s = a + b;
-    return cybership2_analysis_dw_(s, b - (s - a));
-}
-
 /* a with the low 27 bits of its significand cleared: at most 26 significant bits */
 static double cybership2_analysis_dw_high_(double a)
 {
@@ -82,6 +75,14 @@ static double cybership2_analysis_dw_high_(double a)
     bits &= UINT64_C(0xFFFFFFFFF8000000);
     memcpy(&a, &bits, sizeof bits);
     return a;
+}
+
+
+/* a + b as s + e, for |a| >= |b| or a = 0 (Dekker's FastTwoSum): the renormalisation */
+static cybership2_analysis_dw_t cybership2_analysis_dw_fast_(const double a, const double b)
+{
+    const double s = a + b;
+    return cybership2_analysis_dw_(s, b - (s - a));
 }
 
 /* a b as p + e, e within 2^-104 |a b| of the exact error (Dekker's TwoProduct) */
@@ -223,31 +224,42 @@ static void cybership2_analysis_dw_jt_(const double eta[3], const double p[3], c
     cybership2_analysis_dw_rotate_(c, s, &pb[0], &pb[1]);
 }
 
-/* M^-1 as hi + lo, row-major */
-static const double cybership2_analysis_DW_MINV_[9][2] = {
-    { 0.03875968992248062, 5.378987522408704e-19 },
-    { 0.0, 0.0 },
-    { 0.0, 0.0 },
-    { 0.0, 0.0 },
-    { 0.029970871937276104, -2.56902784163238e-19 },
-    { -0.011888446729934502, 7.478733595442009e-19 },
-    { 0.0, 0.0 },
-    { -0.011888446729934502, 7.478733595442009e-19 },
-    { 0.3670346177126289, 1.7824103375875e-17 }
+/* M^-1 row-major: hi, lo, and hi split into halves m1 + m2 of at most 26 and 27 bits */
+static const double cybership2_analysis_DW_MINV_[9][4] = {
+    { 0.03875968992248062, 5.378987522408704e-19, 0.03875968977808952, 1.4439109630171032e-10 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 0.029970871937276104, -2.56902784163238e-19, 0.02997087175026536, 1.870107436963142e-10 },
+    { -0.011888446729934502, 7.478733595442009e-19, -0.01188844651915133, -2.1078317216649545e-10 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { -0.011888446729934502, 7.478733595442009e-19, -0.01188844651915133, -2.1078317216649545e-10 },
+    { 0.3670346177126289, 1.7824103375875e-17, 0.3670346140861511, 3.626477784735016e-09 }
 };
 
-/* nu = M^-1 p_b, rounded once (a zero entry adds an exact zero) */
+/* nu = M^-1 p_b, rounded once: Ogita, Rump and Oishi's Dot2 (the products split, each column once, the
+   entries at generation time; the sums by TwoSum, their errors added in the working precision) */
 static void cybership2_analysis_dw_minv_(const cybership2_analysis_dw_t pb[3], double nu[3])
 {
+    double x1[3];
+    double x2[3];
     int i;
     int j;
+    for (j = 0; j < 3; ++j) {
+        x1[j] = cybership2_analysis_dw_high_(pb[j].hi);
+        x2[j] = pb[j].hi - x1[j];
+    }
     for (i = 0; i < 3; ++i) {
-        cybership2_analysis_dw_t acc = cybership2_analysis_dw_(0.0, 0.0);
+        double s = 0.0;
+        double e = 0.0;
         for (j = 0; j < 3; ++j) {
-            const int k = i * 3 + j;
-            acc = cybership2_analysis_dw_add_(acc, cybership2_analysis_dw_mul_(cybership2_analysis_dw_(cybership2_analysis_DW_MINV_[k][0], cybership2_analysis_DW_MINV_[k][1]), pb[j]));
+            const double *m = cybership2_analysis_DW_MINV_[i * 3 + j];
+            const double p = m[0] * pb[j].hi;
+            const cybership2_analysis_dw_t t = cybership2_analysis_dw_two_sum_(s, p);
+            s = t.hi;
+            e += t.lo + (((((m[2] * x1[j] - p) + m[2] * x2[j]) + m[3] * x1[j]) + m[3] * x2[j]) + (m[1] * pb[j].hi + m[0] * pb[j].lo));
         }
-        nu[i] = acc.hi + acc.lo;
+        nu[i] = s + e;
     }
 }
 

@@ -67,13 +67,6 @@ static cybership2_analysis_f32_dw_t cybership2_analysis_f32_dw_two_sum_(const fl
     return cybership2_analysis_f32_dw_(s, (a - (s - z)) + (b - z));
 }
 
-/* a + b as s + e, for |a| >= |b| or a = 0 (Dekker's FastTwoSum): the renormalisation */
-static cybership2_analysis_f32_dw_t cybership2_analysis_f32_dw_fast_(const float a, const float b)
-{
-    const float s = a + b;
-    return cybership2_analysis_f32_dw_(s, b - (s - a));
-}
-
 /* a with the low 12 bits of its significand cleared: at most 12 significant bits */
 static float cybership2_analysis_f32_dw_high_(float a)
 {
@@ -82,6 +75,14 @@ static float cybership2_analysis_f32_dw_high_(float a)
     bits &= UINT32_C(0xFFFFF000);
     memcpy(&a, &bits, sizeof bits);
     return a;
+}
+
+
+/* a + b as s + e, for |a| >= |b| or a = 0 (Dekker's FastTwoSum): the renormalisation */
+static cybership2_analysis_f32_dw_t cybership2_analysis_f32_dw_fast_(const float a, const float b)
+{
+    const float s = a + b;
+    return cybership2_analysis_f32_dw_(s, b - (s - a));
 }
 
 /* a b as p + e, e within 2^-46 |a b| of the exact error (Dekker's TwoProduct) */
@@ -211,31 +212,42 @@ static void cybership2_analysis_f32_dw_jt_(const float eta[3], const float p[3],
     cybership2_analysis_f32_dw_rotate_(c, s, &pb[0], &pb[1]);
 }
 
-/* M^-1 as hi + lo, row-major */
-static const float cybership2_analysis_f32_DW_MINV_[9][2] = {
-    { 0.03875969f, 1.443911e-10f },
-    { 0.0f, 0.0f },
-    { 0.0f, 0.0f },
-    { 0.0f, 0.0f },
-    { 0.029970871f, 6.52672e-10f },
-    { -0.011888446f, -4.436138e-10f },
-    { 0.0f, 0.0f },
-    { -0.011888446f, -4.436138e-10f },
-    { 0.3670346f, 3.6264778e-09f }
+/* M^-1 row-major: hi, lo, and hi split into halves m1 + m2 of at most 12 and 12 bits */
+static const float cybership2_analysis_f32_DW_MINV_[9][4] = {
+    { 0.03875969f, 1.443911e-10f, 0.038757324f, 2.3655593e-06f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { 0.029970871f, 6.52672e-10f, 0.029968262f, 2.6095659e-06f },
+    { -0.011888446f, -4.436138e-10f, -0.011886597f, -1.8496066e-06f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { -0.011888446f, -4.436138e-10f, -0.011886597f, -1.8496066e-06f },
+    { 0.3670346f, 3.6264778e-09f, 0.36694336f, 9.125471e-05f }
 };
 
-/* nu = M^-1 p_b, rounded once (a zero entry adds an exact zero) */
+/* nu = M^-1 p_b, rounded once: Ogita, Rump and Oishi's Dot2 (the products split, each column once, the
+   entries at generation time; the sums by TwoSum, their errors added in the working precision) */
 static void cybership2_analysis_f32_dw_minv_(const cybership2_analysis_f32_dw_t pb[3], float nu[3])
 {
+    float x1[3];
+    float x2[3];
     int i;
     int j;
+    for (j = 0; j < 3; ++j) {
+        x1[j] = cybership2_analysis_f32_dw_high_(pb[j].hi);
+        x2[j] = pb[j].hi - x1[j];
+    }
     for (i = 0; i < 3; ++i) {
-        cybership2_analysis_f32_dw_t acc = cybership2_analysis_f32_dw_(0.0f, 0.0f);
+        float s = 0.0f;
+        float e = 0.0f;
         for (j = 0; j < 3; ++j) {
-            const int k = i * 3 + j;
-            acc = cybership2_analysis_f32_dw_add_(acc, cybership2_analysis_f32_dw_mul_(cybership2_analysis_f32_dw_(cybership2_analysis_f32_DW_MINV_[k][0], cybership2_analysis_f32_DW_MINV_[k][1]), pb[j]));
+            const float *m = cybership2_analysis_f32_DW_MINV_[i * 3 + j];
+            const float p = m[0] * pb[j].hi;
+            const cybership2_analysis_f32_dw_t t = cybership2_analysis_f32_dw_two_sum_(s, p);
+            s = t.hi;
+            e += t.lo + (((((m[2] * x1[j] - p) + m[2] * x2[j]) + m[3] * x1[j]) + m[3] * x2[j]) + (m[1] * pb[j].hi + m[0] * pb[j].lo));
         }
-        nu[i] = acc.hi + acc.lo;
+        nu[i] = s + e;
     }
 }
 

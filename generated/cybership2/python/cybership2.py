@@ -164,10 +164,10 @@ def _check_result(fn, out):
 
 # ------------------------------------------------------------------ double-word arithmetic
 # docs/codegen.md, "Extended precision": the functions of (eta, p) and (eta, p_b) evaluate p_b = J^T p and
-# nu = M^-1 p_b on pairs (hi, lo) of float64 arrays, about twice the precision, and round both once. Products
-# are split by masking the low 27 bits of the significand (Dekker's TwoProduct); sums by Knuth's TwoSum.
+# nu = M^-1 p_b on pairs (hi, lo) of floats, about twice the precision, and round both once. Sums by Knuth's
+# TwoSum, products by Dekker's TwoProduct with Veltkamp's split (Python and NumPy never fuse a multiply-add).
+# The same code runs on floats (one point, ``lib`` = math) and on float64 arrays (a batch, ``lib`` = np).
 
-_DW_MASK = np.uint64(0xFFFFFFFFF8000000)
 _DW_SIN = (
     (1.0, 0.0),
     (-0.16666666666666666, -9.25185853854297e-18),
@@ -200,15 +200,31 @@ _DW_COS = (
     (1.6117375710961184e-24, -3.6846573564509766e-41),
     (-2.4795962632247976e-27, 1.2953730964765229e-43),
 )
+#: M^-1 row-major: hi, lo, and hi split into halves m1 + m2 (at generation time)
 _DW_MINV = (
-    ((0.03875968992248062, 5.378987522408704e-19), (0.0, 0.0), (0.0, 0.0)),
-    ((0.0, 0.0), (0.029970871937276104, -2.56902784163238e-19), (-0.011888446729934502, 7.478733595442009e-19)),
-    ((0.0, 0.0), (-0.011888446729934502, 7.478733595442009e-19), (0.3670346177126289, 1.7824103375875e-17)),
+    (
+        (0.03875968992248062, 5.378987522408704e-19, 0.03875968977808952, 1.4439109630171032e-10),
+        (0.0, 0.0, 0.0, 0.0),
+        (0.0, 0.0, 0.0, 0.0),
+    ),
+    (
+        (0.0, 0.0, 0.0, 0.0),
+        (0.029970871937276104, -2.56902784163238e-19, 0.02997087175026536, 1.870107436963142e-10),
+        (-0.011888446729934502, 7.478733595442009e-19, -0.01188844651915133, -2.1078317216649545e-10),
+    ),
+    (
+        (0.0, 0.0, 0.0, 0.0),
+        (-0.011888446729934502, 7.478733595442009e-19, -0.01188844651915133, -2.1078317216649545e-10),
+        (0.3670346177126289, 1.7824103375875e-17, 0.3670346140861511, 3.626477784735016e-09),
+    ),
 )
+_DW_MINV_ARRAYS = tuple(np.array([[m[k] for m in row] for row in _DW_MINV]) for k in range(4))  # hi, lo, m1, m2
 
 
-def _dw_high(a):
-    return (np.ascontiguousarray(a, dtype=np.float64).view(np.uint64) & _DW_MASK).view(np.float64)
+def _dw_split(a):
+    t = 134217729.0 * a
+    h = t - (t - a)
+    return h, a - h
 
 
 def _dw_two_sum(a, b):
@@ -223,10 +239,8 @@ def _dw_fast(a, b):
 
 
 def _dw_two_prod(a, b):
-    a1 = _dw_high(a)
-    b1 = _dw_high(b)
-    a2 = a - a1
-    b2 = b - b1
+    a1, a2 = _dw_split(a)
+    b1, b2 = _dw_split(b)
     p = a * b
     return p, (((a1 * b1 - p) + a1 * b2) + a2 * b1) + a2 * b2
 
@@ -247,40 +261,37 @@ def _dw_neg(a):
 
 def _dw_div(a, b):
     q1 = a[0] / b[0]
-    r = _dw_add(a, _dw_neg(_dw_mul((q1, np.zeros_like(q1)), b)))
+    r = _dw_add(a, _dw_neg(_dw_mul((q1, 0.0 * q1), b)))
     return _dw_fast(q1, r[0] / b[0])
 
 
-def _dw_const(c, like):
-    return np.full_like(like, c[0]), np.full_like(like, c[1])
-
-
 def _dw_series(c, z):
-    acc = _dw_const(c[-1], z[0])
+    acc = c[-1]
     for k in range(len(c) - 2, -1, -1):
-        acc = _dw_add(_dw_mul(acc, z), _dw_const(c[k], z[0]))
+        acc = _dw_add(_dw_mul(acc, z), c[k])
     return acc
 
 
-def _dw_sincos(x):
-    """sin x and cos x as pairs (templates/c/double_word.c.j2 does the same): x = k pi/2 + r, the Taylor
-    series of sin r / r and cos r in r^2, the quadrant of k; above |x| = 1647097.0 the float64 values."""
-    k = np.floor(x * 0.6366197723675814 + 0.5)
-    zero = np.zeros_like(x)
-    r = _dw_add((x - k * 1.5707963267341256, zero), _dw_neg(_dw_two_prod(k, np.full_like(x, 6.077100506506192e-11))))
-    r = _dw_add(r, (-k * 3.5215598651832e-27, zero))
+def _dw_sincos(x, lib):
+    """sin x and cos x as pairs (hi, lo), as templates/c/double_word.c.j2: x = k pi/2 + r, the Taylor series of
+    sin r / r and cos r in r^2, the quadrant of k; above |x| = 1647097.0 the float64 values. The quadrant and
+    the fallback are selected by products with exact 0 and 1, so that floats and arrays take the same path."""
+    big = 1.0 * (abs(x) > 1647097.0)
+    xr = x * (1.0 - big)
+    k = 1.0 * lib.floor(xr * 0.6366197723675814 + 0.5)
+    r = _dw_add((xr - k * 1.5707963267341256, 0.0 * xr), _dw_neg(_dw_two_prod(k, 6.077100506506192e-11)))
+    r = _dw_add(r, (-k * 3.5215598651832e-27, 0.0 * xr))
     z = _dw_mul(r, r)
     sr = _dw_mul(r, _dw_series(_DW_SIN, z))
     cr = _dw_series(_DW_COS, z)
-    q = k - 4.0 * np.floor(0.25 * k)
-    odd = (q == 1.0) | (q == 3.0)
-    s_sign = np.where(q >= 2.0, -1.0, 1.0)
-    c_sign = np.where((q == 1.0) | (q == 2.0), -1.0, 1.0)
-    big = ~(np.abs(x) <= 1647097.0)
-    parts = ((np.sin(x), np.cos(x), cr[0], sr[0]), (zero, zero, cr[1], sr[1]))  # hi, lo
-    sin_x = tuple(np.where(big, libm_s, s_sign * np.where(odd, cv, sv)) for libm_s, _, cv, sv in parts)
-    cos_x = tuple(np.where(big, libm_c, c_sign * np.where(odd, sv, cv)) for _, libm_c, cv, sv in parts)
-    return sin_x, cos_x
+    q = k - 4.0 * lib.floor(0.25 * k)
+    b = 1.0 * lib.floor(0.5 * q)  # q is 2 or 3
+    a = q - 2.0 * b  # q is odd
+    s_sign = (1.0 - 2.0 * b) * (1.0 - big)
+    c_sign = (1.0 - 2.0 * (a + b - 2.0 * a * b)) * (1.0 - big)  # q is 1 or 2
+    s = tuple(s_sign * ((1.0 - a) * sv + a * cv) for sv, cv in zip(sr, cr))
+    c = tuple(c_sign * ((1.0 - a) * cv + a * sv) for sv, cv in zip(sr, cr))
+    return (s[0] + big * lib.sin(x), s[1]), (c[0] + big * lib.cos(x), c[1])
 
 
 def _dw_rotate(c, s, a, b):
@@ -288,26 +299,59 @@ def _dw_rotate(c, s, a, b):
     return _dw_add(_dw_mul(c, a), _dw_mul(s, b)), _dw_add(_dw_mul(c, b), _dw_neg(_dw_mul(s, a)))
 
 
-def _dw_block(angles, p):
-    """p_b = J^T p (codegen/extended.py jt_p; p_b = p when ``angles`` is None) and nu = M^-1 p_b: the lists
-    (p_b rounded, nu rounded) of float64 arrays."""
-    pb = [(np.asarray(q, dtype=np.float64), np.zeros_like(q, dtype=np.float64)) for q in p]
-    if angles is not None:
-        s, c = _dw_sincos(np.asarray(angles[0], dtype=np.float64))
-        pb[0], pb[1] = _dw_rotate(c, s, pb[0], pb[1])
-    nu = []
-    for row in _DW_MINV:
-        acc = (np.zeros_like(pb[0][0]), np.zeros_like(pb[0][0]))
-        for m, q in zip(row, pb):  # a zero entry adds an exact zero
-            acc = _dw_add(acc, _dw_mul(_dw_const(m, q[0]), q))
-        nu.append(acc[0] + acc[1])
-    return [h for h, _ in pb], nu
+def _dw_jt(angles, pb, lib):
+    """p_b = J^T p in place on the pairs ``pb`` (codegen/extended.py jt_p)."""
+    s, c = _dw_sincos(angles[0], lib)
+    pb[0], pb[1] = _dw_rotate(c, s, pb[0], pb[1])
 
 
 def _dw_block_point(angles, p):
-    """:func:`_dw_block` on one point of floats: the same values as floats."""
-    pb, nu = _dw_block(None if angles is None else [np.array([a]) for a in angles], [np.array([q]) for q in p])
-    return [float(v[0]) for v in pb], [float(v[0]) for v in nu]
+    """p_b = J^T p (p_b = p when ``angles`` is None) and nu = M^-1 p_b at one point: (p_b, nu) rounded, lists of
+    floats. The product with M^-1 is Ogita, Rump and Oishi's Dot2 (its entries split at generation time)."""
+    pb = [(q, 0.0) for q in p]
+    if angles is not None:
+        _dw_jt(angles, pb, math)
+    xs = [_dw_split(h) for h, _ in pb]
+    nu = []
+    for row in _DW_MINV:
+        s = e = 0.0
+        for (hi, lo, m1, m2), (x, xl), (x1, x2) in zip(row, pb, xs):
+            p_ = hi * x
+            s, t = _dw_two_sum(s, p_)
+            e += t + (((((m1 * x1 - p_) + m1 * x2) + m2 * x1) + m2 * x2) + (lo * x + hi * xl))
+        nu.append(s + e)
+    return [h for h, _ in pb], nu
+
+
+#: rows of a batch per pass of :func:`_dw_block`: its temporaries stay in the cache
+_DW_CHUNK = 8192
+#: the columns of _DW_MINV as (hi, lo, m1, m2) column vectors, for the batch
+_DW_COLUMNS = tuple(tuple(a[:, j : j + 1] for a in _DW_MINV_ARRAYS) for j in range(DOF))
+
+
+def _dw_block(angles, p):
+    """:func:`_dw_block_point` on a batch: ``angles`` and ``p`` lists of float64 arrays (N,); the same operations
+    on arrays (DOF, rows), a chunk of rows at a time."""
+    rows = len(p[0])
+    pb_out = np.empty((DOF, rows))
+    nu_out = np.empty((DOF, rows))
+    for start in range(0, rows, _DW_CHUNK):
+        part = slice(start, start + _DW_CHUNK)
+        pb = [(q[part], 0.0 * q[part]) for q in p]
+        if angles is not None:
+            _dw_jt([a[part] for a in angles], pb, np)
+        X = np.stack([h for h, _ in pb])
+        XL = np.stack([lo for _, lo in pb])
+        X1, X2 = _dw_split(X)
+        s = e = 0.0 * X
+        for j, (hi, lo, m1, m2) in enumerate(_DW_COLUMNS):
+            x, xl, x1, x2 = X[j], XL[j], X1[j], X2[j]
+            p_ = hi * x
+            s, t = _dw_two_sum(s, p_)
+            e = e + (t + (((((m1 * x1 - p_) + m1 * x2) + m2 * x1) + m2 * x2) + (lo * x + hi * xl)))
+        pb_out[:, part] = X
+        nu_out[:, part] = s + e
+    return list(pb_out), list(nu_out)
 
 
 def J(eta):
@@ -1161,7 +1205,7 @@ def L(eta, p):
     Returns:
         array of shape (3, 3) (batch axis first for a batch); {n} coordinates eta.
 
-    Cost after CSE: 922 add/sub, 336 mul, 0 div, 8 calls.
+    Cost after CSE: 853 add/sub, 336 mul, 0 div, 8 calls.
     """
     point = _point(
         [(eta, 3), (p, 3)],
@@ -1264,7 +1308,7 @@ def E(eta, p):
     Returns:
         array of shape (3, 3) (batch axis first for a batch); {n} coordinates eta.
 
-    Cost after CSE: 900 add/sub, 315 mul, 0 div, 5 calls.
+    Cost after CSE: 831 add/sub, 315 mul, 0 div, 5 calls.
     """
     point = _point(
         [(eta, 3), (p, 3)],
@@ -1342,7 +1386,7 @@ def S_H(eta, p):
     Returns:
         array of shape (3, 3) (batch axis first for a batch); {n} coordinates eta.
 
-    Cost after CSE: 899 add/sub, 309 mul, 0 div, 5 calls.
+    Cost after CSE: 830 add/sub, 309 mul, 0 div, 5 calls.
     """
     point = _point(
         [(eta, 3), (p, 3)],
@@ -1418,7 +1462,7 @@ def D_H(eta, p):
     Returns:
         array of shape (3, 3) (batch axis first for a batch); {n} coordinates eta.
 
-    Cost after CSE: 906 add/sub, 321 mul, 0 div, 8 calls.
+    Cost after CSE: 837 add/sub, 321 mul, 0 div, 8 calls.
     """
     point = _point(
         [(eta, 3), (p, 3)],
@@ -1505,7 +1549,7 @@ def H_body(eta, p_b):
     Returns:
         float (batch axis first for a batch); J (joule).
 
-    Cost after CSE: 203 add/sub, 69 mul, 0 div, 0 calls.
+    Cost after CSE: 134 add/sub, 69 mul, 0 div, 0 calls.
     """
     point = _point(
         [(eta, 3), (p_b, 3)],
@@ -1551,7 +1595,7 @@ def H_inertial(eta, p):
     Returns:
         float (batch axis first for a batch); J (joule).
 
-    Cost after CSE: 895 add/sub, 303 mul, 0 div, 3 calls.
+    Cost after CSE: 826 add/sub, 303 mul, 0 div, 3 calls.
     """
     point = _point(
         [(eta, 3), (p, 3)],
@@ -1599,7 +1643,7 @@ def f_body(eta, p_b, tau):
     Returns:
         array of shape (6,) (batch axis first for a batch); eta_dot in {n} (m/s, rad/s), p_b_dot in {b} (N, N m).
 
-    Cost after CSE: 222 add/sub, 85 mul, 0 div, 5 calls.
+    Cost after CSE: 153 add/sub, 85 mul, 0 div, 5 calls.
     """
     point = _point(
         [(eta, 3), (p_b, 3), (tau, 3)],
@@ -1668,7 +1712,7 @@ def f_inertial(eta, p, tau):
     Returns:
         array of shape (6,) (batch axis first for a batch); eta_dot and p_dot in {n} coordinates.
 
-    Cost after CSE: 937 add/sub, 355 mul, 0 div, 8 calls.
+    Cost after CSE: 868 add/sub, 355 mul, 0 div, 8 calls.
     """
     point = _point(
         [(eta, 3), (p, 3), (tau, 3)],

@@ -67,13 +67,6 @@ static open_frame_uuv_dw_t open_frame_uuv_dw_two_sum_(const double a, const doub
     return open_frame_uuv_dw_(s, (a - (s - z)) + (b - z));
 }
 
-/* a + b as s + e, for |a| >= |b| or a = 0 (Dekker's FastTwoSum): the renormalisation */
-static open_frame_uuv_dw_t open_frame_uuv_dw_fast_(const double a, const double b)
-{
-    const double s = a + b;
-    return open_frame_uuv_dw_(s, b - (s - a));
-}
-
 /* a with the low 27 bits of its significand cleared: at most 26 significant bits */
 static double open_frame_uuv_dw_high_(double a)
 {
@@ -84,54 +77,43 @@ static double open_frame_uuv_dw_high_(double a)
     return a;
 }
 
-/* a b as p + e, e within 2^-104 |a b| of the exact error (Dekker's TwoProduct) */
-static open_frame_uuv_dw_t open_frame_uuv_dw_two_prod_(const double a, const double b)
-{
-    const double a1 = open_frame_uuv_dw_high_(a);
-    const double a2 = a - a1;
-    const double b1 = open_frame_uuv_dw_high_(b);
-    const double b2 = b - b1;
-    const double p = a * b;
-    return open_frame_uuv_dw_(p, (((a1 * b1 - p) + a1 * b2) + a2 * b1) + a2 * b2);
-}
 
-static open_frame_uuv_dw_t open_frame_uuv_dw_add_(const open_frame_uuv_dw_t a, const open_frame_uuv_dw_t b)
-{
-    const open_frame_uuv_dw_t s = open_frame_uuv_dw_two_sum_(a.hi, b.hi);
-    return open_frame_uuv_dw_fast_(s.hi, s.lo + (a.lo + b.lo));
-}
-
-static open_frame_uuv_dw_t open_frame_uuv_dw_mul_(const open_frame_uuv_dw_t a, const open_frame_uuv_dw_t b)
-{
-    const open_frame_uuv_dw_t p = open_frame_uuv_dw_two_prod_(a.hi, b.hi);
-    return open_frame_uuv_dw_fast_(p.hi, p.lo + (a.hi * b.lo + a.lo * b.hi));
-}
-
-/* M^-1 as hi + lo, row-major */
-static const double open_frame_uuv_DW_MINV_[9][2] = {
-    { 0.0034482758620689655, 4.7854440716601574e-20 },
-    { 0.0, 0.0 },
-    { 0.0, 0.0 },
-    { 0.0, 0.0 },
-    { 0.002596993782954277, 1.0583492364452819e-19 },
-    { -0.0009837097662705595, -1.380529719903633e-20 },
-    { 0.0, 0.0 },
-    { -0.0009837097662705595, -1.380529719903633e-20 },
-    { 0.00794837491146612, 3.3706085324519846e-19 }
+/* M^-1 row-major: hi, lo, and hi split into halves m1 + m2 of at most 26 and 27 bits */
+static const double open_frame_uuv_DW_MINV_[9][4] = {
+    { 0.0034482758620689655, 4.7854440716601574e-20, 0.003448275849223137, 1.284582856753147e-11 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 0.002596993782954277, 1.0583492364452819e-19, 0.0025969937560148537, 2.6939423348332214e-11 },
+    { -0.0009837097662705595, -1.380529719903633e-20, -0.0009837097604759037, -5.794655770843815e-12 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { -0.0009837097662705595, -1.380529719903633e-20, -0.0009837097604759037, -5.794655770843815e-12 },
+    { 0.00794837491146612, 3.3706085324519846e-19, 0.007948374841362238, 7.010388276829094e-11 }
 };
 
-/* nu = M^-1 p_b, rounded once (a zero entry adds an exact zero) */
+/* nu = M^-1 p_b, rounded once: Ogita, Rump and Oishi's Dot2 (the products split, each column once, the
+   entries at generation time; the sums by TwoSum, their errors added in the working precision) */
 static void open_frame_uuv_dw_minv_(const open_frame_uuv_dw_t pb[3], double nu[3])
 {
+    double x1[3];
+    double x2[3];
     int i;
     int j;
+    for (j = 0; j < 3; ++j) {
+        x1[j] = open_frame_uuv_dw_high_(pb[j].hi);
+        x2[j] = pb[j].hi - x1[j];
+    }
     for (i = 0; i < 3; ++i) {
-        open_frame_uuv_dw_t acc = open_frame_uuv_dw_(0.0, 0.0);
+        double s = 0.0;
+        double e = 0.0;
         for (j = 0; j < 3; ++j) {
-            const int k = i * 3 + j;
-            acc = open_frame_uuv_dw_add_(acc, open_frame_uuv_dw_mul_(open_frame_uuv_dw_(open_frame_uuv_DW_MINV_[k][0], open_frame_uuv_DW_MINV_[k][1]), pb[j]));
+            const double *m = open_frame_uuv_DW_MINV_[i * 3 + j];
+            const double p = m[0] * pb[j].hi;
+            const open_frame_uuv_dw_t t = open_frame_uuv_dw_two_sum_(s, p);
+            s = t.hi;
+            e += t.lo + (((((m[2] * x1[j] - p) + m[2] * x2[j]) + m[3] * x1[j]) + m[3] * x2[j]) + (m[1] * pb[j].hi + m[0] * pb[j].lo));
         }
-        nu[i] = acc.hi + acc.lo;
+        nu[i] = s + e;
     }
 }
 

@@ -67,13 +67,6 @@ static open_frame_uuv_f32_dw_t open_frame_uuv_f32_dw_two_sum_(const float a, con
     return open_frame_uuv_f32_dw_(s, (a - (s - z)) + (b - z));
 }
 
-/* a + b as s + e, for |a| >= |b| or a = 0 (Dekker's FastTwoSum): the renormalisation */
-static open_frame_uuv_f32_dw_t open_frame_uuv_f32_dw_fast_(const float a, const float b)
-{
-    const float s = a + b;
-    return open_frame_uuv_f32_dw_(s, b - (s - a));
-}
-
 /* a with the low 12 bits of its significand cleared: at most 12 significant bits */
 static float open_frame_uuv_f32_dw_high_(float a)
 {
@@ -84,54 +77,43 @@ static float open_frame_uuv_f32_dw_high_(float a)
     return a;
 }
 
-/* a b as p + e, e within 2^-46 |a b| of the exact error (Dekker's TwoProduct) */
-static open_frame_uuv_f32_dw_t open_frame_uuv_f32_dw_two_prod_(const float a, const float b)
-{
-    const float a1 = open_frame_uuv_f32_dw_high_(a);
-    const float a2 = a - a1;
-    const float b1 = open_frame_uuv_f32_dw_high_(b);
-    const float b2 = b - b1;
-    const float p = a * b;
-    return open_frame_uuv_f32_dw_(p, (((a1 * b1 - p) + a1 * b2) + a2 * b1) + a2 * b2);
-}
 
-static open_frame_uuv_f32_dw_t open_frame_uuv_f32_dw_add_(const open_frame_uuv_f32_dw_t a, const open_frame_uuv_f32_dw_t b)
-{
-    const open_frame_uuv_f32_dw_t s = open_frame_uuv_f32_dw_two_sum_(a.hi, b.hi);
-    return open_frame_uuv_f32_dw_fast_(s.hi, s.lo + (a.lo + b.lo));
-}
-
-static open_frame_uuv_f32_dw_t open_frame_uuv_f32_dw_mul_(const open_frame_uuv_f32_dw_t a, const open_frame_uuv_f32_dw_t b)
-{
-    const open_frame_uuv_f32_dw_t p = open_frame_uuv_f32_dw_two_prod_(a.hi, b.hi);
-    return open_frame_uuv_f32_dw_fast_(p.hi, p.lo + (a.hi * b.lo + a.lo * b.hi));
-}
-
-/* M^-1 as hi + lo, row-major */
-static const float open_frame_uuv_f32_DW_MINV_[9][2] = {
-    { 0.0034482758f, 1.2845829e-11f },
-    { 0.0f, 0.0f },
-    { 0.0f, 0.0f },
-    { 0.0f, 0.0f },
-    { 0.0025969937f, 8.5147084e-11f },
-    { -0.0009837098f, 5.2413004e-11f },
-    { 0.0f, 0.0f },
-    { -0.0009837098f, 5.2413004e-11f },
-    { 0.007948375f, -3.955574e-10f }
+/* M^-1 row-major: hi, lo, and hi split into halves m1 + m2 of at most 12 and 12 bits */
+static const float open_frame_uuv_f32_DW_MINV_[9][4] = {
+    { 0.0034482758f, 1.2845829e-11f, 0.0034475327f, 7.431954e-07f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { 0.0025969937f, 8.5147084e-11f, 0.0025968552f, 1.3853423e-07f },
+    { -0.0009837098f, 5.2413004e-11f, -0.0009832382f, -4.7159847e-07f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { -0.0009837098f, 5.2413004e-11f, -0.0009832382f, -4.7159847e-07f },
+    { 0.007948375f, -3.955574e-10f, 0.007946014f, 2.3609027e-06f }
 };
 
-/* nu = M^-1 p_b, rounded once (a zero entry adds an exact zero) */
+/* nu = M^-1 p_b, rounded once: Ogita, Rump and Oishi's Dot2 (the products split, each column once, the
+   entries at generation time; the sums by TwoSum, their errors added in the working precision) */
 static void open_frame_uuv_f32_dw_minv_(const open_frame_uuv_f32_dw_t pb[3], float nu[3])
 {
+    float x1[3];
+    float x2[3];
     int i;
     int j;
+    for (j = 0; j < 3; ++j) {
+        x1[j] = open_frame_uuv_f32_dw_high_(pb[j].hi);
+        x2[j] = pb[j].hi - x1[j];
+    }
     for (i = 0; i < 3; ++i) {
-        open_frame_uuv_f32_dw_t acc = open_frame_uuv_f32_dw_(0.0f, 0.0f);
+        float s = 0.0f;
+        float e = 0.0f;
         for (j = 0; j < 3; ++j) {
-            const int k = i * 3 + j;
-            acc = open_frame_uuv_f32_dw_add_(acc, open_frame_uuv_f32_dw_mul_(open_frame_uuv_f32_dw_(open_frame_uuv_f32_DW_MINV_[k][0], open_frame_uuv_f32_DW_MINV_[k][1]), pb[j]));
+            const float *m = open_frame_uuv_f32_DW_MINV_[i * 3 + j];
+            const float p = m[0] * pb[j].hi;
+            const open_frame_uuv_f32_dw_t t = open_frame_uuv_f32_dw_two_sum_(s, p);
+            s = t.hi;
+            e += t.lo + (((((m[2] * x1[j] - p) + m[2] * x2[j]) + m[3] * x1[j]) + m[3] * x2[j]) + (m[1] * pb[j].hi + m[0] * pb[j].lo));
         }
-        nu[i] = acc.hi + acc.lo;
+        nu[i] = s + e;
     }
 }
 

@@ -67,13 +67,6 @@ static remus100_dw_t remus100_dw_two_sum_(const double a, const double b)
     return remus100_dw_(s, (a - (s - z)) + (b - z));
 }
 
-/* a + b as s + e, for |a| >= |b| or a = 0 (Dekker's FastTwoSum): the renormalisation */
-static remus100_dw_t remus100_dw_fast_(const double a, const double b)
-{
-    const double s = a + b;
-    return remus100_dw_(s, b - (s - a));
-}
-
 /* a with the low 27 bits of its significand cleared: at most 26 significant bits */
 static double remus100_dw_high_(double a)
 {
@@ -84,81 +77,70 @@ static double remus100_dw_high_(double a)
     return a;
 }
 
-/* a b as p + e, e within 2^-104 |a b| of the exact error (Dekker's TwoProduct) */
-static remus100_dw_t remus100_dw_two_prod_(const double a, const double b)
-{
-    const double a1 = remus100_dw_high_(a);
-    const double a2 = a - a1;
-    const double b1 = remus100_dw_high_(b);
-    const double b2 = b - b1;
-    const double p = a * b;
-    return remus100_dw_(p, (((a1 * b1 - p) + a1 * b2) + a2 * b1) + a2 * b2);
-}
 
-static remus100_dw_t remus100_dw_add_(const remus100_dw_t a, const remus100_dw_t b)
-{
-    const remus100_dw_t s = remus100_dw_two_sum_(a.hi, b.hi);
-    return remus100_dw_fast_(s.hi, s.lo + (a.lo + b.lo));
-}
-
-static remus100_dw_t remus100_dw_mul_(const remus100_dw_t a, const remus100_dw_t b)
-{
-    const remus100_dw_t p = remus100_dw_two_prod_(a.hi, b.hi);
-    return remus100_dw_fast_(p.hi, p.lo + (a.hi * b.lo + a.lo * b.hi));
-}
-
-/* M^-1 as hi + lo, row-major */
-static const double remus100_DW_MINV_[36][2] = {
-    { 0.03057001063210009, -7.143968278295271e-19 },
-    { 0.0, 0.0 },
-    { 0.0, 0.0 },
-    { 0.0, 0.0 },
-    { -0.002491772053764271, -2.560114479883333e-20 },
-    { 0.0, 0.0 },
-    { 0.0, 0.0 },
-    { 0.016741181407049766, -7.303624872847946e-19 },
-    { 0.0, 0.0 },
-    { 0.06458003878966445, 6.4920868146989335e-18 },
-    { 0.0, 0.0 },
-    { 0.0, 0.0 },
-    { 0.0, 0.0 },
-    { 0.0, 0.0 },
-    { 0.016078695567585993, 3.017310583869194e-19 },
-    { 0.0, 0.0 },
-    { 0.0, 0.0 },
-    { 0.0, 0.0 },
-    { 0.0, 0.0 },
-    { 0.06458003878966445, 6.4920868146989335e-18 },
-    { 0.0, 0.0 },
-    { 6.295351782085344, -3.029656641824528e-16 },
-    { 0.0, 0.0 },
-    { 0.0, 0.0 },
-    { -0.002491772053764271, -2.560114479883333e-20 },
-    { 0.0, 0.0 },
-    { 0.0, 0.0 },
-    { 0.0, 0.0 },
-    { 0.1279602611223428, 5.948204227545046e-18 },
-    { 0.0, 0.0 },
-    { 0.0, 0.0 },
-    { 0.0, 0.0 },
-    { 0.0, 0.0 },
-    { 0.0, 0.0 },
-    { 0.0, 0.0 },
-    { 0.12796576659811967, -2.4438619190316813e-18 }
+/* M^-1 row-major: hi, lo, and hi split into halves m1 + m2 of at most 26 and 27 bits */
+static const double remus100_DW_MINV_[36][4] = {
+    { 0.03057001063210009, -7.143968278295271e-19, 0.03057001018896699, 4.4313309965904324e-10 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { -0.002491772053764271, -2.560114479883333e-20, -0.0024917720002122223, -5.355204864623819e-11 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 0.016741181407049766, -7.303624872847946e-19, 0.016741181258112192, 1.4893757407929975e-10 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 0.06458003878966445, 6.4920868146989335e-18, 0.064580038189888, 5.997764507270631e-10 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 0.016078695567585993, 3.017310583869194e-19, 0.016078695189207792, 3.783782002997338e-10 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 0.06458003878966445, 6.4920868146989335e-18, 0.064580038189888, 5.997764507270631e-10 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 6.295351782085344, -3.029656641824528e-16, 6.29535174369812, 3.83872240661276e-08 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { -0.002491772053764271, -2.560114479883333e-20, -0.0024917720002122223, -5.355204864623819e-11 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 0.1279602611223428, 5.948204227545046e-18, 0.12796026095747948, 1.6486331744225424e-10 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 0.12796576659811967, -2.4438619190316813e-18, 0.1279657632112503, 3.386869368293688e-09 }
 };
 
-/* nu = M^-1 p_b, rounded once (a zero entry adds an exact zero) */
+/* nu = M^-1 p_b, rounded once: Ogita, Rump and Oishi's Dot2 (the products split, each column once, the
+   entries at generation time; the sums by TwoSum, their errors added in the working precision) */
 static void remus100_dw_minv_(const remus100_dw_t pb[6], double nu[6])
 {
+    double x1[6];
+    double x2[6];
     int i;
     int j;
+    for (j = 0; j < 6; ++j) {
+        x1[j] = remus100_dw_high_(pb[j].hi);
+        x2[j] = pb[j].hi - x1[j];
+    }
     for (i = 0; i < 6; ++i) {
-        remus100_dw_t acc = remus100_dw_(0.0, 0.0);
+        double s = 0.0;
+        double e = 0.0;
         for (j = 0; j < 6; ++j) {
-            const int k = i * 6 + j;
-            acc = remus100_dw_add_(acc, remus100_dw_mul_(remus100_dw_(remus100_DW_MINV_[k][0], remus100_DW_MINV_[k][1]), pb[j]));
+            const double *m = remus100_DW_MINV_[i * 6 + j];
+            const double p = m[0] * pb[j].hi;
+            const remus100_dw_t t = remus100_dw_two_sum_(s, p);
+            s = t.hi;
+            e += t.lo + (((((m[2] * x1[j] - p) + m[2] * x2[j]) + m[3] * x1[j]) + m[3] * x2[j]) + (m[1] * pb[j].hi + m[0] * pb[j].lo));
         }
-        nu[i] = acc.hi + acc.lo;
+        nu[i] = s + e;
     }
 }
 

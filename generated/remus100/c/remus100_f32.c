@@ -67,13 +67,6 @@ static remus100_f32_dw_t remus100_f32_dw_two_sum_(const float a, const float b)
     return remus100_f32_dw_(s, (a - (s - z)) + (b - z));
 }
 
-/* a + b as s + e, for |a| >= |b| or a = 0 (Dekker's FastTwoSum): the renormalisation */
-static remus100_f32_dw_t remus100_f32_dw_fast_(const float a, const float b)
-{
-    const float s = a + b;
-    return remus100_f32_dw_(s, b - (s - a));
-}
-
 /* a with the low 12 bits of its significand cleared: at most 12 significant bits */
 static float remus100_f32_dw_high_(float a)
 {
@@ -84,81 +77,70 @@ static float remus100_f32_dw_high_(float a)
     return a;
 }
 
-/* a b as p + e, e within 2^-46 |a b| of the exact error (Dekker's TwoProduct) */
-static remus100_f32_dw_t remus100_f32_dw_two_prod_(const float a, const float b)
-{
-    const float a1 = remus100_f32_dw_high_(a);
-    const float a2 = a - a1;
-    const float b1 = remus100_f32_dw_high_(b);
-    const float b2 = b - b1;
-    const float p = a * b;
-    return remus100_f32_dw_(p, (((a1 * b1 - p) + a1 * b2) + a2 * b1) + a2 * b2);
-}
 
-static remus100_f32_dw_t remus100_f32_dw_add_(const remus100_f32_dw_t a, const remus100_f32_dw_t b)
-{
-    const remus100_f32_dw_t s = remus100_f32_dw_two_sum_(a.hi, b.hi);
-    return remus100_f32_dw_fast_(s.hi, s.lo + (a.lo + b.lo));
-}
-
-static remus100_f32_dw_t remus100_f32_dw_mul_(const remus100_f32_dw_t a, const remus100_f32_dw_t b)
-{
-    const remus100_f32_dw_t p = remus100_f32_dw_two_prod_(a.hi, b.hi);
-    return remus100_f32_dw_fast_(p.hi, p.lo + (a.hi * b.lo + a.lo * b.hi));
-}
-
-/* M^-1 as hi + lo, row-major */
-static const float remus100_f32_DW_MINV_[36][2] = {
-    { 0.03057001f, 9.087944e-10f },
-    { 0.0f, 0.0f },
-    { 0.0f, 0.0f },
-    { 0.0f, 0.0f },
-    { -0.002491772f, -1.1175971e-10f },
-    { 0.0f, 0.0f },
-    { 0.0f, 0.0f },
-    { 0.01674118f, 6.1459887e-10f },
-    { 0.0f, 0.0f },
-    { 0.06458004f, 5.9977645e-10f },
-    { 0.0f, 0.0f },
-    { 0.0f, 0.0f },
-    { 0.0f, 0.0f },
-    { 0.0f, 0.0f },
-    { 0.016078696f, -8.7283084e-11f },
-    { 0.0f, 0.0f },
-    { 0.0f, 0.0f },
-    { 0.0f, 0.0f },
-    { 0.0f, 0.0f },
-    { 0.06458004f, 5.9977645e-10f },
-    { 0.0f, 0.0f },
-    { 6.295352f, -2.0003135e-07f },
-    { 0.0f, 0.0f },
-    { 0.0f, 0.0f },
-    { -0.002491772f, -1.1175971e-10f },
-    { 0.0f, 0.0f },
-    { 0.0f, 0.0f },
-    { 0.0f, 0.0f },
-    { 0.12796026f, -3.560427e-09f },
-    { 0.0f, 0.0f },
-    { 0.0f, 0.0f },
-    { 0.0f, 0.0f },
-    { 0.0f, 0.0f },
-    { 0.0f, 0.0f },
-    { 0.0f, 0.0f },
-    { 0.12796576f, 3.3868695e-09f }
+/* M^-1 row-major: hi, lo, and hi split into halves m1 + m2 of at most 12 and 12 bits */
+static const float remus100_f32_DW_MINV_[36][4] = {
+    { 0.03057001f, 9.087944e-10f, 0.030563354f, 6.655231e-06f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { -0.002491772f, -1.1175971e-10f, -0.0024909973f, -7.7462755e-07f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { 0.01674118f, 6.1459887e-10f, 0.016738892f, 2.289191e-06f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { 0.06458004f, 5.9977645e-10f, 0.064575195f, 4.8428774e-06f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { 0.016078696f, -8.7283084e-11f, 0.016075134f, 3.5613775e-06f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { 0.06458004f, 5.9977645e-10f, 0.064575195f, 4.8428774e-06f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { 6.295352f, -2.0003135e-07f, 6.294922f, 0.00043010712f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { -0.002491772f, -1.1175971e-10f, -0.0024909973f, -7.7462755e-07f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { 0.12796026f, -3.560427e-09f, 0.12792969f, 3.0577183e-05f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { 0.12796576f, 3.3868695e-09f, 0.12792969f, 3.607571e-05f }
 };
 
-/* nu = M^-1 p_b, rounded once (a zero entry adds an exact zero) */
+/* nu = M^-1 p_b, rounded once: Ogita, Rump and Oishi's Dot2 (the products split, each column once, the
+   entries at generation time; the sums by TwoSum, their errors added in the working precision) */
 static void remus100_f32_dw_minv_(const remus100_f32_dw_t pb[6], float nu[6])
 {
+    float x1[6];
+    float x2[6];
     int i;
     int j;
+    for (j = 0; j < 6; ++j) {
+        x1[j] = remus100_f32_dw_high_(pb[j].hi);
+        x2[j] = pb[j].hi - x1[j];
+    }
     for (i = 0; i < 6; ++i) {
-        remus100_f32_dw_t acc = remus100_f32_dw_(0.0f, 0.0f);
+        float s = 0.0f;
+        float e = 0.0f;
         for (j = 0; j < 6; ++j) {
-            const int k = i * 6 + j;
-            acc = remus100_f32_dw_add_(acc, remus100_f32_dw_mul_(remus100_f32_dw_(remus100_f32_DW_MINV_[k][0], remus100_f32_DW_MINV_[k][1]), pb[j]));
+            const float *m = remus100_f32_DW_MINV_[i * 6 + j];
+            const float p = m[0] * pb[j].hi;
+            const remus100_f32_dw_t t = remus100_f32_dw_two_sum_(s, p);
+            s = t.hi;
+            e += t.lo + (((((m[2] * x1[j] - p) + m[2] * x2[j]) + m[3] * x1[j]) + m[3] * x2[j]) + (m[1] * pb[j].hi + m[0] * pb[j].lo));
         }
-        nu[i] = acc.hi + acc.lo;
+        nu[i] = s + e;
     }
 }
 

@@ -168,10 +168,10 @@ def _check_result(fn, out):
 
 # ------------------------------------------------------------------ double-word arithmetic
 # docs/codegen.md, "Extended precision": the functions of (eta, p) and (eta, p_b) evaluate p_b = J^T p and
-# nu = M^-1 p_b on pairs (hi, lo) of float64 arrays, about twice the precision, and round both once. Products
-# are split by masking the low 27 bits of the significand (Dekker's TwoProduct); sums by Knuth's TwoSum.
+# nu = M^-1 p_b on pairs (hi, lo) of floats, about twice the precision, and round both once. Sums by Knuth's
+# TwoSum, products by Dekker's TwoProduct with Veltkamp's split (Python and NumPy never fuse a multiply-add).
+# The same code runs on floats (one point, ``lib`` = math) and on float64 arrays (a batch, ``lib`` = np).
 
-_DW_MASK = np.uint64(0xFFFFFFFFF8000000)
 _DW_SIN = (
     (1.0, 0.0),
     (-0.16666666666666666, -9.25185853854297e-18),
@@ -204,18 +204,64 @@ _DW_COS = (
     (1.6117375710961184e-24, -3.6846573564509766e-41),
     (-2.4795962632247976e-27, 1.2953730964765229e-43),
 )
+#: M^-1 row-major: hi, lo, and hi split into halves m1 + m2 (at generation time)
 _DW_MINV = (
-    ((0.03057001063210009, -7.143968278295271e-19), (0.0, 0.0), (0.0, 0.0), (0.0, 0.0), (-0.002491772053764271, -2.560114479883333e-20), (0.0, 0.0)),
-    ((0.0, 0.0), (0.016741181407049766, -7.303624872847946e-19), (0.0, 0.0), (0.06458003878966445, 6.4920868146989335e-18), (0.0, 0.0), (0.0, 0.0)),
-    ((0.0, 0.0), (0.0, 0.0), (0.016078695567585993, 3.017310583869194e-19), (0.0, 0.0), (0.0, 0.0), (0.0, 0.0)),
-    ((0.0, 0.0), (0.06458003878966445, 6.4920868146989335e-18), (0.0, 0.0), (6.295351782085344, -3.029656641824528e-16), (0.0, 0.0), (0.0, 0.0)),
-    ((-0.002491772053764271, -2.560114479883333e-20), (0.0, 0.0), (0.0, 0.0), (0.0, 0.0), (0.1279602611223428, 5.948204227545046e-18), (0.0, 0.0)),
-    ((0.0, 0.0), (0.0, 0.0), (0.0, 0.0), (0.0, 0.0), (0.0, 0.0), (0.12796576659811967, -2.4438619190316813e-18)),
+    (
+        (0.03057001063210009, -7.143968278295271e-19, 0.03057001018896699, 4.4313309965904324e-10),
+        (0.0, 0.0, 0.0, 0.0),
+        (0.0, 0.0, 0.0, 0.0),
+        (0.0, 0.0, 0.0, 0.0),
+        (-0.002491772053764271, -2.560114479883333e-20, -0.0024917720002122223, -5.355204864623819e-11),
+        (0.0, 0.0, 0.0, 0.0),
+    ),
+    (
+        (0.0, 0.0, 0.0, 0.0),
+        (0.016741181407049766, -7.303624872847946e-19, 0.016741181258112192, 1.4893757407929975e-10),
+        (0.0, 0.0, 0.0, 0.0),
+        (0.06458003878966445, 6.4920868146989335e-18, 0.064580038189888, 5.997764507270631e-10),
+        (0.0, 0.0, 0.0, 0.0),
+        (0.0, 0.0, 0.0, 0.0),
+    ),
+    (
+        (0.0, 0.0, 0.0, 0.0),
+        (0.0, 0.0, 0.0, 0.0),
+        (0.016078695567585993, 3.017310583869194e-19, 0.016078695189207792, 3.783782002997338e-10),
+        (0.0, 0.0, 0.0, 0.0),
+        (0.0, 0.0, 0.0, 0.0),
+        (0.0, 0.0, 0.0, 0.0),
+    ),
+    (
+        (0.0, 0.0, 0.0, 0.0),
+        (0.06458003878966445, 6.4920868146989335e-18, 0.064580038189888, 5.997764507270631e-10),
+        (0.0, 0.0, 0.0, 0.0),
+        (6.295351782085344, -3.029656641824528e-16, 6.29535174369812, 3.83872240661276e-08),
+        (0.0, 0.0, 0.0, 0.0),
+        (0.0, 0.0, 0.0, 0.0),
+    ),
+    (
+        (-0.002491772053764271, -2.560114479883333e-20, -0.0024917720002122223, -5.355204864623819e-11),
+        (0.0, 0.0, 0.0, 0.0),
+        (0.0, 0.0, 0.0, 0.0),
+        (0.0, 0.0, 0.0, 0.0),
+        (0.1279602611223428, 5.948204227545046e-18, 0.12796026095747948, 1.6486331744225424e-10),
+        (0.0, 0.0, 0.0, 0.0),
+    ),
+    (
+        (0.0, 0.0, 0.0, 0.0),
+        (0.0, 0.0, 0.0, 0.0),
+        (0.0, 0.0, 0.0, 0.0),
+        (0.0, 0.0, 0.0, 0.0),
+        (0.0, 0.0, 0.0, 0.0),
+        (0.12796576659811967, -2.4438619190316813e-18, 0.1279657632112503, 3.386869368293688e-09),
+    ),
 )
+_DW_MINV_ARRAYS = tuple(np.array([[m[k] for m in row] for row in _DW_MINV]) for k in range(4))  # hi, lo, m1, m2
 
 
-def _dw_high(a):
-    return (np.ascontiguousarray(a, dtype=np.float64).view(np.uint64) & _DW_MASK).view(np.float64)
+def _dw_split(a):
+    t = 134217729.0 * a
+    h = t - (t - a)
+    return h, a - h
 
 
 def _dw_two_sum(a, b):
@@ -230,10 +276,8 @@ def _dw_fast(a, b):
 
 
 def _dw_two_prod(a, b):
-    a1 = _dw_high(a)
-    b1 = _dw_high(b)
-    a2 = a - a1
-    b2 = b - b1
+    a1, a2 = _dw_split(a)
+    b1, b2 = _dw_split(b)
     p = a * b
     return p, (((a1 * b1 - p) + a1 * b2) + a2 * b1) + a2 * b2
 
@@ -254,40 +298,37 @@ def _dw_neg(a):
 
 def _dw_div(a, b):
     q1 = a[0] / b[0]
-    r = _dw_add(a, _dw_neg(_dw_mul((q1, np.zeros_like(q1)), b)))
+    r = _dw_add(a, _dw_neg(_dw_mul((q1, 0.0 * q1), b)))
     return _dw_fast(q1, r[0] / b[0])
 
 
-def _dw_const(c, like):
-    return np.full_like(like, c[0]), np.full_like(like, c[1])
-
-
 def _dw_series(c, z):
-    acc = _dw_const(c[-1], z[0])
+    acc = c[-1]
     for k in range(len(c) - 2, -1, -1):
-        acc = _dw_add(_dw_mul(acc, z), _dw_const(c[k], z[0]))
+        acc = _dw_add(_dw_mul(acc, z), c[k])
     return acc
 
 
-def _dw_sincos(x):
-    """sin x and cos x as pairs (templates/c/double_word.c.j2 does the same): x = k pi/2 + r, the Taylor
-    series of sin r / r and cos r in r^2, the quadrant of k; above |x| = 1647097.0 the float64 values."""
-    k = np.floor(x * 0.6366197723675814 + 0.5)
-    zero = np.zeros_like(x)
-    r = _dw_add((x - k * 1.5707963267341256, zero), _dw_neg(_dw_two_prod(k, np.full_like(x, 6.077100506506192e-11))))
-    r = _dw_add(r, (-k * 3.5215598651832e-27, zero))
+def _dw_sincos(x, lib):
+    """sin x and cos x as pairs (hi, lo), as templates/c/double_word.c.j2: x = k pi/2 + r, the Taylor series of
+    sin r / r and cos r in r^2, the quadrant of k; above |x| = 1647097.0 the float64 values. The quadrant and
+    the fallback are selected by products with exact 0 and 1, so that floats and arrays take the same path."""
+    big = 1.0 * (abs(x) > 1647097.0)
+    xr = x * (1.0 - big)
+    k = 1.0 * lib.floor(xr * 0.6366197723675814 + 0.5)
+    r = _dw_add((xr - k * 1.5707963267341256, 0.0 * xr), _dw_neg(_dw_two_prod(k, 6.077100506506192e-11)))
+    r = _dw_add(r, (-k * 3.5215598651832e-27, 0.0 * xr))
     z = _dw_mul(r, r)
     sr = _dw_mul(r, _dw_series(_DW_SIN, z))
     cr = _dw_series(_DW_COS, z)
-    q = k - 4.0 * np.floor(0.25 * k)
-    odd = (q == 1.0) | (q == 3.0)
-    s_sign = np.where(q >= 2.0, -1.0, 1.0)
-    c_sign = np.where((q == 1.0) | (q == 2.0), -1.0, 1.0)
-    big = ~(np.abs(x) <= 1647097.0)
-    parts = ((np.sin(x), np.cos(x), cr[0], sr[0]), (zero, zero, cr[1], sr[1]))  # hi, lo
-    sin_x = tuple(np.where(big, libm_s, s_sign * np.where(odd, cv, sv)) for libm_s, _, cv, sv in parts)
-    cos_x = tuple(np.where(big, libm_c, c_sign * np.where(odd, sv, cv)) for _, libm_c, cv, sv in parts)
-    return sin_x, cos_x
+    q = k - 4.0 * lib.floor(0.25 * k)
+    b = 1.0 * lib.floor(0.5 * q)  # q is 2 or 3
+    a = q - 2.0 * b  # q is odd
+    s_sign = (1.0 - 2.0 * b) * (1.0 - big)
+    c_sign = (1.0 - 2.0 * (a + b - 2.0 * a * b)) * (1.0 - big)  # q is 1 or 2
+    s = tuple(s_sign * ((1.0 - a) * sv + a * cv) for sv, cv in zip(sr, cr))
+    c = tuple(c_sign * ((1.0 - a) * cv + a * sv) for sv, cv in zip(sr, cr))
+    return (s[0] + big * lib.sin(x), s[1]), (c[0] + big * lib.cos(x), c[1])
 
 
 def _dw_rotate(c, s, a, b):
@@ -295,33 +336,66 @@ def _dw_rotate(c, s, a, b):
     return _dw_add(_dw_mul(c, a), _dw_mul(s, b)), _dw_add(_dw_mul(c, b), _dw_neg(_dw_mul(s, a)))
 
 
-def _dw_block(angles, p):
-    """p_b = J^T p (codegen/extended.py jt_p; p_b = p when ``angles`` is None) and nu = M^-1 p_b: the lists
-    (p_b rounded, nu rounded) of float64 arrays."""
-    pb = [(np.asarray(q, dtype=np.float64), np.zeros_like(q, dtype=np.float64)) for q in p]
-    if angles is not None:
-        phi, theta, psi = (np.asarray(a, dtype=np.float64) for a in angles)
-        s, c = _dw_sincos(psi)
-        pb[0], pb[1] = _dw_rotate(c, s, pb[0], pb[1])
-        s, c = _dw_sincos(theta)
-        pb[0], pb[2] = _dw_rotate(c, _dw_neg(s), pb[0], pb[2])
-        w = _dw_div(_dw_add(_dw_mul(s, pb[3]), pb[5]), c)
-        s, c = _dw_sincos(phi)
-        pb[1], pb[2] = _dw_rotate(c, s, pb[1], pb[2])
-        pb[5], pb[4] = _dw_rotate(c, _dw_neg(s), w, pb[4])
-    nu = []
-    for row in _DW_MINV:
-        acc = (np.zeros_like(pb[0][0]), np.zeros_like(pb[0][0]))
-        for m, q in zip(row, pb):  # a zero entry adds an exact zero
-            acc = _dw_add(acc, _dw_mul(_dw_const(m, q[0]), q))
-        nu.append(acc[0] + acc[1])
-    return [h for h, _ in pb], nu
+def _dw_jt(angles, pb, lib):
+    """p_b = J^T p in place on the pairs ``pb`` (codegen/extended.py jt_p)."""
+    phi, theta, psi = angles
+    s, c = _dw_sincos(psi, lib)
+    pb[0], pb[1] = _dw_rotate(c, s, pb[0], pb[1])
+    s, c = _dw_sincos(theta, lib)
+    pb[0], pb[2] = _dw_rotate(c, _dw_neg(s), pb[0], pb[2])
+    w = _dw_div(_dw_add(_dw_mul(s, pb[3]), pb[5]), c)
+    s, c = _dw_sincos(phi, lib)
+    pb[1], pb[2] = _dw_rotate(c, s, pb[1], pb[2])
+    pb[5], pb[4] = _dw_rotate(c, _dw_neg(s), w, pb[4])
 
 
 def _dw_block_point(angles, p):
-    """:func:`_dw_block` on one point of floats: the same values as floats."""
-    pb, nu = _dw_block(None if angles is None else [np.array([a]) for a in angles], [np.array([q]) for q in p])
-    return [float(v[0]) for v in pb], [float(v[0]) for v in nu]
+    """p_b = J^T p (p_b = p when ``angles`` is None) and nu = M^-1 p_b at one point: (p_b, nu) rounded, lists of
+    floats. The product with M^-1 is Ogita, Rump and Oishi's Dot2 (its entries split at generation time)."""
+    pb = [(q, 0.0) for q in p]
+    if angles is not None:
+        _dw_jt(angles, pb, math)
+    xs = [_dw_split(h) for h, _ in pb]
+    nu = []
+    for row in _DW_MINV:
+        s = e = 0.0
+        for (hi, lo, m1, m2), (x, xl), (x1, x2) in zip(row, pb, xs):
+            p_ = hi * x
+            s, t = _dw_two_sum(s, p_)
+            e += t + (((((m1 * x1 - p_) + m1 * x2) + m2 * x1) + m2 * x2) + (lo * x + hi * xl))
+        nu.append(s + e)
+    return [h for h, _ in pb], nu
+
+
+#: rows of a batch per pass of :func:`_dw_block`: its temporaries stay in the cache
+_DW_CHUNK = 8192
+#: the columns of _DW_MINV as (hi, lo, m1, m2) column vectors, for the batch
+_DW_COLUMNS = tuple(tuple(a[:, j : j + 1] for a in _DW_MINV_ARRAYS) for j in range(DOF))
+
+
+def _dw_block(angles, p):
+    """:func:`_dw_block_point` on a batch: ``angles`` and ``p`` lists of float64 arrays (N,); the same operations
+    on arrays (DOF, rows), a chunk of rows at a time."""
+    rows = len(p[0])
+    pb_out = np.empty((DOF, rows))
+    nu_out = np.empty((DOF, rows))
+    for start in range(0, rows, _DW_CHUNK):
+        part = slice(start, start + _DW_CHUNK)
+        pb = [(q[part], 0.0 * q[part]) for q in p]
+        if angles is not None:
+            _dw_jt([a[part] for a in angles], pb, np)
+        X = np.stack([h for h, _ in pb])
+        XL = np.stack([lo for _, lo in pb])
+        X1, X2 = _dw_split(X)
+        s = e = 0.0 * X
+        for j, (hi, lo, m1, m2) in enumerate(_DW_COLUMNS):
+            x, xl, x1, x2 = X[j], XL[j], X1[j], X2[j]
+            p_ = hi * x
+            s, t = _dw_two_sum(s, p_)
+            e = e + (t + (((((m1 * x1 - p_) + m1 * x2) + m2 * x1) + m2 * x2) + (lo * x + hi * xl)))
+        pb_out[:, part] = X
+        nu_out[:, part] = s + e
+    return list(pb_out), list(nu_out)
 
 
 def J(eta):
@@ -2614,7 +2688,7 @@ def L(eta, p):
     Returns:
         array of shape (6, 6) (batch axis first for a batch); {n} coordinates eta.
 
-    Cost after CSE: 3114 add/sub, 1204 mul, 3 div, 20 calls.
+    Cost after CSE: 2832 add/sub, 1204 mul, 3 div, 20 calls.
     """
     point = _point(
         [(eta, 6), (p, 6)],
@@ -2936,7 +3010,7 @@ def E(eta, p):
     Returns:
         array of shape (6, 6) (batch axis first for a batch); {n} coordinates eta.
 
-    Cost after CSE: 3106 add/sub, 1242 mul, 3 div, 15 calls.
+    Cost after CSE: 2824 add/sub, 1242 mul, 3 div, 15 calls.
     """
     point = _point(
         [(eta, 6), (p, 6)],
@@ -3245,7 +3319,7 @@ def S_H(eta, p):
     Returns:
         array of shape (6, 6) (batch axis first for a batch); {n} coordinates eta.
 
-    Cost after CSE: 3099 add/sub, 1210 mul, 3 div, 15 calls.
+    Cost after CSE: 2817 add/sub, 1210 mul, 3 div, 15 calls.
     """
     point = _point(
         [(eta, 6), (p, 6)],
@@ -3550,7 +3624,7 @@ def D_H(eta, p):
     Returns:
         array of shape (6, 6) (batch axis first for a batch); {n} coordinates eta.
 
-    Cost after CSE: 3012 add/sub, 1059 mul, 2 div, 20 calls.
+    Cost after CSE: 2730 add/sub, 1059 mul, 2 div, 20 calls.
     """
     point = _point(
         [(eta, 6), (p, 6)],
@@ -3726,7 +3800,7 @@ def H_body(eta, p_b):
     Returns:
         float (batch axis first for a batch); J (joule).
 
-    Cost after CSE: 804 add/sub, 266 mul, 0 div, 2 calls.
+    Cost after CSE: 522 add/sub, 266 mul, 0 div, 2 calls.
     """
     point = _point(
         [(eta, 6), (p_b, 6)],
@@ -3777,7 +3851,7 @@ def H_inertial(eta, p):
     Returns:
         float (batch axis first for a batch); J (joule).
 
-    Cost after CSE: 2993 add/sub, 1010 mul, 2 div, 11 calls.
+    Cost after CSE: 2711 add/sub, 1010 mul, 2 div, 11 calls.
     """
     point = _point(
         [(eta, 6), (p, 6)],
@@ -3834,7 +3908,7 @@ def f_body(eta, p_b, tau):
     Returns:
         array of shape (12,) (batch axis first for a batch); eta_dot in {n} (m/s, rad/s), p_b_dot in {b} (N, N m).
 
-    Cost after CSE: 844 add/sub, 316 mul, 1 div, 11 calls.
+    Cost after CSE: 562 add/sub, 316 mul, 1 div, 11 calls.
     """
     point = _point(
         [(eta, 6), (p_b, 6), (tau, 6)],
@@ -3947,7 +4021,7 @@ def f_inertial(eta, p, tau):
     Returns:
         array of shape (12,) (batch axis first for a batch); eta_dot and p_dot in {n} coordinates.
 
-    Cost after CSE: 3197 add/sub, 1318 mul, 4 div, 20 calls.
+    Cost after CSE: 2915 add/sub, 1318 mul, 4 div, 20 calls.
     """
     point = _point(
         [(eta, 6), (p, 6), (tau, 6)],

@@ -67,13 +67,6 @@ static rexrov_f32_dw_t rexrov_f32_dw_two_sum_(const float a, const float b)
     return rexrov_f32_dw_(s, (a - (s - z)) + (b - z));
 }
 
-/* a + b as s + e, for |a| >= |b| or a = 0 (Dekker's FastTwoSum): the renormalisation */
-static rexrov_f32_dw_t rexrov_f32_dw_fast_(const float a, const float b)
-{
-    const float s = a + b;
-    return rexrov_f32_dw_(s, b - (s - a));
-}
-
 /* a with the low 12 bits of its significand cleared: at most 12 significant bits */
 static float rexrov_f32_dw_high_(float a)
 {
@@ -84,81 +77,70 @@ static float rexrov_f32_dw_high_(float a)
     return a;
 }
 
-/* a b as p + e, e within 2^-46 |a b| of the exact error (Dekker's TwoProduct) */
-static rexrov_f32_dw_t rexrov_f32_dw_two_prod_(const float a, const float b)
-{
-    const float a1 = rexrov_f32_dw_high_(a);
-    const float a2 = a - a1;
-    const float b1 = rexrov_f32_dw_high_(b);
-    const float b2 = b - b1;
-    const float p = a * b;
-    return rexrov_f32_dw_(p, (((a1 * b1 - p) + a1 * b2) + a2 * b1) + a2 * b2);
-}
 
-static rexrov_f32_dw_t rexrov_f32_dw_add_(const rexrov_f32_dw_t a, const rexrov_f32_dw_t b)
-{
-    const rexrov_f32_dw_t s = rexrov_f32_dw_two_sum_(a.hi, b.hi);
-    return rexrov_f32_dw_fast_(s.hi, s.lo + (a.lo + b.lo));
-}
-
-static rexrov_f32_dw_t rexrov_f32_dw_mul_(const rexrov_f32_dw_t a, const rexrov_f32_dw_t b)
-{
-    const rexrov_f32_dw_t p = rexrov_f32_dw_two_prod_(a.hi, b.hi);
-    return rexrov_f32_dw_fast_(p.hi, p.lo + (a.hi * b.lo + a.lo * b.hi));
-}
-
-/* M^-1 as hi + lo, row-major */
-static const float rexrov_f32_DW_MINV_[36][2] = {
-    { 0.00038138093f, 9.995352e-12f },
-    { 1.1109436e-06f, -2.8255743e-14f },
-    { 9.984353e-06f, 1.206218e-13f },
-    { -3.0824172e-06f, 3.0119204e-15f },
-    { 4.0906067e-05f, -5.762369e-13f },
-    { 2.9489136e-06f, -2.518078e-14f },
-    { 1.1109436e-06f, -2.8255743e-14f },
-    { 0.00034230947f, -6.1569708e-12f },
-    { -2.981637e-06f, -7.610873e-14f },
-    { -0.00013247493f, -4.5544783e-12f },
-    { -2.7360244e-07f, 1.2592111e-14f },
-    { -2.5200154e-05f, 7.3854676e-13f },
-    { 9.984353e-06f, 1.206218e-13f },
-    { -2.981637e-06f, -7.610873e-14f },
-    { 0.00018440242f, 5.9252213e-12f },
-    { 4.6700634e-07f, 1.1779635e-14f },
-    { 4.453592e-05f, 9.269656e-13f },
-    { -1.9465924e-06f, 7.256473e-14f },
-    { -3.0824172e-06f, 3.0119204e-15f },
-    { -0.00013247493f, -4.5544783e-12f },
-    { 4.6700634e-07f, 1.1779635e-14f },
-    { 0.0009946474f, 9.062461e-12f },
-    { 6.2726394e-06f, -1.7792477e-13f },
-    { 2.2495666e-05f, -1.0559781e-13f },
-    { 4.0906067e-05f, -5.762369e-13f },
-    { -2.7360244e-07f, 1.2592111e-14f },
-    { 4.453592e-05f, 9.269656e-13f },
-    { 6.2726394e-06f, -1.7792477e-13f },
-    { 0.000625609f, -2.3052098e-11f },
-    { -1.0857324e-06f, -3.9751632e-14f },
-    { 2.9489136e-06f, -2.518078e-14f },
-    { -2.5200154e-05f, 7.3854676e-13f },
-    { -1.9465924e-06f, 7.256473e-14f },
-    { 2.2495666e-05f, -1.0559781e-13f },
-    { -1.0857324e-06f, -3.9751632e-14f },
-    { 0.0010943204f, -3.733931e-11f }
+/* M^-1 row-major: hi, lo, and hi split into halves m1 + m2 of at most 12 and 12 bits */
+static const float rexrov_f32_DW_MINV_[36][4] = {
+    { 0.00038138093f, 9.995352e-12f, 0.00038135052f, 3.0413503e-08f },
+    { 1.1109436e-06f, -2.8255743e-14f, 1.1106022e-06f, 3.4140157e-10f },
+    { 9.984353e-06f, 1.206218e-13f, 9.983778e-06f, 5.7480065e-10f },
+    { -3.0824172e-06f, 3.0119204e-15f, -3.0817464e-06f, -6.7075234e-10f },
+    { 4.0906067e-05f, -5.762369e-13f, 4.0903687e-05f, 2.3792381e-09f },
+    { 2.9489136e-06f, -2.518078e-14f, 2.9485673e-06f, 3.462901e-10f },
+    { 1.1109436e-06f, -2.8255743e-14f, 1.1106022e-06f, 3.4140157e-10f },
+    { 0.00034230947f, -6.1569708e-12f, 0.00034224987f, 5.9604645e-08f },
+    { -2.981637e-06f, -7.610873e-14f, -2.9811636e-06f, -4.73392e-10f },
+    { -0.00013247493f, -4.5544783e-12f, -0.00013244152f, -3.3411197e-08f },
+    { -2.7360244e-07f, 1.2592111e-14f, -2.73576e-07f, -2.643219e-11f },
+    { -2.5200154e-05f, 7.3854676e-13f, -2.5197864e-05f, -2.2901077e-09f },
+    { 9.984353e-06f, 1.206218e-13f, 9.983778e-06f, 5.7480065e-10f },
+    { -2.981637e-06f, -7.610873e-14f, -2.9811636e-06f, -4.73392e-10f },
+    { 0.00018440242f, 5.9252213e-12f, 0.00018435717f, 4.5256456e-08f },
+    { 4.6700634e-07f, 1.1779635e-14f, 4.6694186e-07f, 6.448886e-11f },
+    { 4.453592e-05f, 9.269656e-13f, 4.452467e-05f, 1.12486305e-08f },
+    { -1.9465924e-06f, 7.256473e-14f, -1.9464642e-06f, -1.2823875e-10f },
+    { -3.0824172e-06f, 3.0119204e-15f, -3.0817464e-06f, -6.7075234e-10f },
+    { -0.00013247493f, -4.5544783e-12f, -0.00013244152f, -3.3411197e-08f },
+    { 4.6700634e-07f, 1.1779635e-14f, 4.6694186e-07f, 6.448886e-11f },
+    { 0.0009946474f, 9.062461e-12f, 0.0009942055f, 4.4191256e-07f },
+    { 6.2726394e-06f, -1.7792477e-13f, 6.271526e-06f, 1.1132215e-09f },
+    { 2.2495666e-05f, -1.0559781e-13f, 2.2493303e-05f, 2.3628672e-09f },
+    { 4.0906067e-05f, -5.762369e-13f, 4.0903687e-05f, 2.3792381e-09f },
+    { -2.7360244e-07f, 1.2592111e-14f, -2.73576e-07f, -2.643219e-11f },
+    { 4.453592e-05f, 9.269656e-13f, 4.452467e-05f, 1.12486305e-08f },
+    { 6.2726394e-06f, -1.7792477e-13f, 6.271526e-06f, 1.1132215e-09f },
+    { 0.000625609f, -2.3052098e-11f, 0.00062537193f, 2.370798e-07f },
+    { -1.0857324e-06f, -3.9751632e-14f, -1.0854565e-06f, -2.7591796e-10f },
+    { 2.9489136e-06f, -2.518078e-14f, 2.9485673e-06f, 3.462901e-10f },
+    { -2.5200154e-05f, 7.3854676e-13f, -2.5197864e-05f, -2.2901077e-09f },
+    { -1.9465924e-06f, 7.256473e-14f, -1.9464642e-06f, -1.2823875e-10f },
+    { 2.2495666e-05f, -1.0559781e-13f, 2.2493303e-05f, 2.3628672e-09f },
+    { -1.0857324e-06f, -3.9751632e-14f, -1.0854565e-06f, -2.7591796e-10f },
+    { 0.0010943204f, -3.733931e-11f, 0.0010938644f, 4.5599882e-07f }
 };
 
-/* nu = M^-1 p_b, rounded once (a zero entry adds an exact zero) */
+/* nu = M^-1 p_b, rounded once: Ogita, Rump and Oishi's Dot2 (the products split, each column once, the
+   entries at generation time; the sums by TwoSum, their errors added in the working precision) */
 static void rexrov_f32_dw_minv_(const rexrov_f32_dw_t pb[6], float nu[6])
 {
+    float x1[6];
+    float x2[6];
     int i;
     int j;
+    for (j = 0; j < 6; ++j) {
+        x1[j] = rexrov_f32_dw_high_(pb[j].hi);
+        x2[j] = pb[j].hi - x1[j];
+    }
     for (i = 0; i < 6; ++i) {
-        rexrov_f32_dw_t acc = rexrov_f32_dw_(0.0f, 0.0f);
+        float s = 0.0f;
+        float e = 0.0f;
         for (j = 0; j < 6; ++j) {
-            const int k = i * 6 + j;
-            acc = rexrov_f32_dw_add_(acc, rexrov_f32_dw_mul_(rexrov_f32_dw_(rexrov_f32_DW_MINV_[k][0], rexrov_f32_DW_MINV_[k][1]), pb[j]));
+            const float *m = rexrov_f32_DW_MINV_[i * 6 + j];
+            const float p = m[0] * pb[j].hi;
+            const rexrov_f32_dw_t t = rexrov_f32_dw_two_sum_(s, p);
+            s = t.hi;
+            e += t.lo + (((((m[2] * x1[j] - p) + m[2] * x2[j]) + m[3] * x1[j]) + m[3] * x2[j]) + (m[1] * pb[j].hi + m[0] * pb[j].lo));
         }
-        nu[i] = acc.hi + acc.lo;
+        nu[i] = s + e;
     }
 }
 

@@ -181,7 +181,7 @@ int rexrov_f32_restoring(const float eta[6], float out[6]);
  *   out[12] (output): vector of 12; eta_dot in {n} (m/s, rad/s), p_b_dot in {b} (N, N m)
  *
  * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_F32_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
- * Cost after CSE: 848 add/sub, 320 mul, 1 div, 12 libm calls.
+ * Cost after CSE: 566 add/sub, 320 mul, 1 div, 12 libm calls.
  */
 int rexrov_f32_f_body(const float eta[6], const float p_b[6], const float tau[6], float out[12]);
 

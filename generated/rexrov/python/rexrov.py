@@ -167,10 +167,10 @@ def _check_result(fn, out):
 
 # ------------------------------------------------------------------ double-word arithmetic
 # docs/codegen.md, "Extended precision": the functions of (eta, p) and (eta, p_b) evaluate p_b = J^T p and
-# nu = M^-1 p_b on pairs (hi, lo) of float64 arrays, about twice the precision, and round both once. Products
-# are split by masking the low 27 bits of the significand (Dekker's TwoProduct); sums by Knuth's TwoSum.
+# nu = M^-1 p_b on pairs (hi, lo) of floats, about twice the precision, and round both once. Sums by Knuth's
+# TwoSum, products by Dekker's TwoProduct with Veltkamp's split (Python and NumPy never fuse a multiply-add).
+# The same code runs on floats (one point, ``lib`` = math) and on float64 arrays (a batch, ``lib`` = np).
 
-_DW_MASK = np.uint64(0xFFFFFFFFF8000000)
 _DW_SIN = (
     (1.0, 0.0),
     (-0.16666666666666666, -9.25185853854297e-18),
@@ -203,18 +203,64 @@ _DW_COS = (
     (1.6117375710961184e-24, -3.6846573564509766e-41),
     (-2.4795962632247976e-27, 1.2953730964765229e-43),
 )
+#: M^-1 row-major: hi, lo, and hi split into halves m1 + m2 (at generation time)
 _DW_MINV = (
-    ((0.0003813809407711281, -1.9192754976404798e-20), (1.1109435435468927e-06, -2.6629330349204194e-23), (9.984352921151252e-06, -2.4679122771309656e-22), (-3.0824171487332555e-06, 6.871946309300569e-23), (4.0906066139014734e-05, 1.6071504918644934e-21), (2.9489135361595253e-06, 4.5518694009396837e-23)),
-    ((1.1109435435468927e-06, -2.6629330349204194e-23), (0.00034230946878809743, 3.945776876026825e-21), (-2.981637029445151e-06, 1.4750796612794228e-22), (-0.00013247493644276057, 1.620362671538022e-21), (-2.7360242589095586e-07, -1.9358151170060972e-23), (-2.520015294790868e-05, 4.38547392040446e-22)),
-    ((9.984352921151252e-06, -2.4679122771309656e-22), (-2.981637029445151e-06, 1.4750796612794228e-22), (0.00018440242867186473, 8.635613127140757e-21), (4.670063564861676e-07, 2.0009912106814995e-23), (4.453591920465397e-05, 1.3164226209132941e-21), (-1.9465923471345707e-06, 2.0317648483325881e-22)),
-    ((-3.0824171487332555e-06, 6.871946309300569e-23), (-0.00013247493644276057, 1.620362671538022e-21), (4.670063564861676e-07, 2.0009912106814995e-23), (0.0009946473964776313, -7.296300416032635e-20), (6.2726392610508295e-06, -4.2585245960756294e-23), (2.2495665583750435e-05, -2.293505904706246e-22)),
-    ((4.0906066139014734e-05, 1.6071504918644934e-21), (-2.7360242589095586e-07, -1.9358151170060972e-23), (4.453591920465397e-05, 1.3164226209132941e-21), (6.2726392610508295e-06, -4.2585245960756294e-23), (0.0006256089897342003, 3.017099531643972e-20), (-1.085732418421124e-06, -1.0490099031219456e-22)),
-    ((2.9489135361595253e-06, 4.5518694009396837e-23), (-2.520015294790868e-05, 4.38547392040446e-22), (-1.9465923471345707e-06, 2.0317648483325881e-22), (2.2495665583750435e-05, -2.293505904706246e-22), (-1.085732418421124e-06, -1.0490099031219456e-22), (0.0010943204023942572, -5.2840792237858776e-20)),
+    (
+        (0.0003813809407711281, -1.9192754976404798e-20, 0.0003813809380517341, 2.7193939916743404e-12),
+        (1.1109435435468927e-06, -2.6629330349204194e-23, 1.1109435433809267e-06, 1.659659416191131e-16),
+        (9.984352921151252e-06, -2.4679122771309656e-22, 9.98435280052945e-06, 1.20621801392648e-13),
+        (-3.0824171487332555e-06, 6.871946309300569e-23, -3.082417094901757e-06, -5.3831498449379706e-14),
+        (4.0906066139014734e-05, 1.6071504918644934e-21, 4.090606580575695e-05, 3.3325778118001304e-13),
+        (2.9489135361595253e-06, 4.5518694009396837e-23, 2.948913504496886e-06, 3.1662639175166147e-14),
+    ),
+    (
+        (1.1109435435468927e-06, -2.6629330349204194e-23, 1.1109435433809267e-06, 1.659659416191131e-16),
+        (0.00034230946878809743, 3.945776876026825e-21, 0.00034230946766911075, 1.1189866849954655e-12),
+        (-2.981637029445151e-06, 1.4750796612794228e-22, -2.9816370101798384e-06, -1.92653124932217e-14),
+        (-0.00013247493644276057, 1.620362671538022e-21, -0.0001324749355262611, -9.16499460958814e-13),
+        (-2.7360242589095586e-07, -1.9358151170060972e-23, -2.736024242722124e-07, -1.618743489674012e-15),
+        (-2.520015294790868e-05, 4.38547392040446e-22, -2.520015277696075e-05, -1.7094793191684693e-13),
+    ),
+    (
+        (9.984352921151252e-06, -2.4679122771309656e-22, 9.98435280052945e-06, 1.20621801392648e-13),
+        (-2.981637029445151e-06, 1.4750796612794228e-22, -2.9816370101798384e-06, -1.92653124932217e-14),
+        (0.00018440242867186473, 8.635613127140757e-21, 0.00018440242638462223, 2.2872424982646467e-12),
+        (4.670063564861676e-07, 2.0009912106814995e-23, 4.670063518119605e-07, 4.674207112063586e-15),
+        (4.453591920465397e-05, 1.3164226209132941e-21, 4.4535919187183026e-05, 1.7470942227648667e-14),
+        (-1.9465923471345707e-06, 2.0317648483325881e-22, -1.9465923060124624e-06, -4.1122108312524304e-14),
+    ),
+    (
+        (-3.0824171487332555e-06, 6.871946309300569e-23, -3.082417094901757e-06, -5.3831498449379706e-14),
+        (-0.00013247493644276057, 1.620362671538022e-21, -0.0001324749355262611, -9.16499460958814e-13),
+        (4.670063564861676e-07, 2.0009912106814995e-23, 4.670063518119605e-07, 4.674207112063586e-15),
+        (0.0009946473964776313, -7.296300416032635e-20, 0.0009946473874151707, 9.06246063435423e-12),
+        (6.2726392610508295e-06, -4.2585245960756294e-23, 6.272639211601927e-06, 4.944890254644091e-14),
+        (2.2495665583750435e-05, -2.293505904706246e-22, 2.2495665234600892e-05, 3.491495422858551e-13),
+    ),
+    (
+        (4.0906066139014734e-05, 1.6071504918644934e-21, 4.090606580575695e-05, 3.3325778118001304e-13),
+        (-2.7360242589095586e-07, -1.9358151170060972e-23, -2.736024242722124e-07, -1.618743489674012e-15),
+        (4.453591920465397e-05, 1.3164226209132941e-21, 4.4535919187183026e-05, 1.7470942227648667e-14),
+        (6.2726392610508295e-06, -4.2585245960756294e-23, 6.272639211601927e-06, 4.944890254644091e-14),
+        (0.0006256089897342003, 3.017099531643972e-20, 0.0006256089836824685, 6.051731815323591e-12),
+        (-1.085732418421124e-06, -1.0490099031219456e-22, -1.0857324070912e-06, -1.1329923925660072e-14),
+    ),
+    (
+        (2.9489135361595253e-06, 4.5518694009396837e-23, 2.948913504496886e-06, 3.1662639175166147e-14),
+        (-2.520015294790868e-05, 4.38547392040446e-22, -2.520015277696075e-05, -1.7094793191684693e-13),
+        (-1.9465923471345707e-06, 2.0317648483325881e-22, -1.9465923060124624e-06, -4.1122108312524304e-14),
+        (2.2495665583750435e-05, -2.293505904706246e-22, 2.2495665234600892e-05, 3.491495422858551e-13),
+        (-1.085732418421124e-06, -1.0490099031219456e-22, -1.0857324070912e-06, -1.1329923925660072e-14),
+        (0.0010943204023942572, -5.2840792237858776e-20, 0.001094320381525904, 2.0868353269379303e-11),
+    ),
 )
+_DW_MINV_ARRAYS = tuple(np.array([[m[k] for m in row] for row in _DW_MINV]) for k in range(4))  # hi, lo, m1, m2
 
 
-def _dw_high(a):
-    return (np.ascontiguousarray(a, dtype=np.float64).view(np.uint64) & _DW_MASK).view(np.float64)
+def _dw_split(a):
+    t = 134217729.0 * a
+    h = t - (t - a)
+    return h, a - h
 
 
 def _dw_two_sum(a, b):
@@ -229,10 +275,8 @@ def _dw_fast(a, b):
 
 
 def _dw_two_prod(a, b):
-    a1 = _dw_high(a)
-    b1 = _dw_high(b)
-    a2 = a - a1
-    b2 = b - b1
+    a1, a2 = _dw_split(a)
+    b1, b2 = _dw_split(b)
     p = a * b
     return p, (((a1 * b1 - p) + a1 * b2) + a2 * b1) + a2 * b2
 
@@ -253,40 +297,37 @@ def _dw_neg(a):
 
 def _dw_div(a, b):
     q1 = a[0] / b[0]
-    r = _dw_add(a, _dw_neg(_dw_mul((q1, np.zeros_like(q1)), b)))
+    r = _dw_add(a, _dw_neg(_dw_mul((q1, 0.0 * q1), b)))
     return _dw_fast(q1, r[0] / b[0])
 
 
-def _dw_const(c, like):
-    return np.full_like(like, c[0]), np.full_like(like, c[1])
-
-
 def _dw_series(c, z):
-    acc = _dw_const(c[-1], z[0])
+    acc = c[-1]
     for k in range(len(c) - 2, -1, -1):
-        acc = _dw_add(_dw_mul(acc, z), _dw_const(c[k], z[0]))
+        acc = _dw_add(_dw_mul(acc, z), c[k])
     return acc
 
 
-def _dw_sincos(x):
-    """sin x and cos x as pairs (templates/c/double_word.c.j2 does the same): x = k pi/2 + r, the Taylor
-    series of sin r / r and cos r in r^2, the quadrant of k; above |x| = 1647097.0 the float64 values."""
-    k = np.floor(x * 0.6366197723675814 + 0.5)
-    zero = np.zeros_like(x)
-    r = _dw_add((x - k * 1.5707963267341256, zero), _dw_neg(_dw_two_prod(k, np.full_like(x, 6.077100506506192e-11))))
-    r = _dw_add(r, (-k * 3.5215598651832e-27, zero))
+def _dw_sincos(x, lib):
+    """sin x and cos x as pairs (hi, lo), as templates/c/double_word.c.j2: x = k pi/2 + r, the Taylor series of
+    sin r / r and cos r in r^2, the quadrant of k; above |x| = 1647097.0 the float64 values. The quadrant and
+    the fallback are selected by products with exact 0 and 1, so that floats and arrays take the same path."""
+    big = 1.0 * (abs(x) > 1647097.0)
+    xr = x * (1.0 - big)
+    k = 1.0 * lib.floor(xr * 0.6366197723675814 + 0.5)
+    r = _dw_add((xr - k * 1.5707963267341256, 0.0 * xr), _dw_neg(_dw_two_prod(k, 6.077100506506192e-11)))
+    r = _dw_add(r, (-k * 3.5215598651832e-27, 0.0 * xr))
     z = _dw_mul(r, r)
     sr = _dw_mul(r, _dw_series(_DW_SIN, z))
     cr = _dw_series(_DW_COS, z)
-    q = k - 4.0 * np.floor(0.25 * k)
-    odd = (q == 1.0) | (q == 3.0)
-    s_sign = np.where(q >= 2.0, -1.0, 1.0)
-    c_sign = np.where((q == 1.0) | (q == 2.0), -1.0, 1.0)
-    big = ~(np.abs(x) <= 1647097.0)
-    parts = ((np.sin(x), np.cos(x), cr[0], sr[0]), (zero, zero, cr[1], sr[1]))  # hi, lo
-    sin_x = tuple(np.where(big, libm_s, s_sign * np.where(odd, cv, sv)) for libm_s, _, cv, sv in parts)
-    cos_x = tuple(np.where(big, libm_c, c_sign * np.where(odd, sv, cv)) for _, libm_c, cv, sv in parts)
-    return sin_x, cos_x
+    q = k - 4.0 * lib.floor(0.25 * k)
+    b = 1.0 * lib.floor(0.5 * q)  # q is 2 or 3
+    a = q - 2.0 * b  # q is odd
+    s_sign = (1.0 - 2.0 * b) * (1.0 - big)
+    c_sign = (1.0 - 2.0 * (a + b - 2.0 * a * b)) * (1.0 - big)  # q is 1 or 2
+    s = tuple(s_sign * ((1.0 - a) * sv + a * cv) for sv, cv in zip(sr, cr))
+    c = tuple(c_sign * ((1.0 - a) * cv + a * sv) for sv, cv in zip(sr, cr))
+    return (s[0] + big * lib.sin(x), s[1]), (c[0] + big * lib.cos(x), c[1])
 
 
 def _dw_rotate(c, s, a, b):
@@ -294,33 +335,66 @@ def _dw_rotate(c, s, a, b):
     return _dw_add(_dw_mul(c, a), _dw_mul(s, b)), _dw_add(_dw_mul(c, b), _dw_neg(_dw_mul(s, a)))
 
 
-def _dw_block(angles, p):
-    """p_b = J^T p (codegen/extended.py jt_p; p_b = p when ``angles`` is None) and nu = M^-1 p_b: the lists
-    (p_b rounded, nu rounded) of float64 arrays."""
-    pb = [(np.asarray(q, dtype=np.float64), np.zeros_like(q, dtype=np.float64)) for q in p]
-    if angles is not None:
-        phi, theta, psi = (np.asarray(a, dtype=np.float64) for a in angles)
-        s, c = _dw_sincos(psi)
-        pb[0], pb[1] = _dw_rotate(c, s, pb[0], pb[1])
-        s, c = _dw_sincos(theta)
-        pb[0], pb[2] = _dw_rotate(c, _dw_neg(s), pb[0], pb[2])
-        w = _dw_div(_dw_add(_dw_mul(s, pb[3]), pb[5]), c)
-        s, c = _dw_sincos(phi)
-        pb[1], pb[2] = _dw_rotate(c, s, pb[1], pb[2])
-        pb[5], pb[4] = _dw_rotate(c, _dw_neg(s), w, pb[4])
-    nu = []
-    for row in _DW_MINV:
-        acc = (np.zeros_like(pb[0][0]), np.zeros_like(pb[0][0]))
-        for m, q in zip(row, pb):  # a zero entry adds an exact zero
-            acc = _dw_add(acc, _dw_mul(_dw_const(m, q[0]), q))
-        nu.append(acc[0] + acc[1])
-    return [h for h, _ in pb], nu
+def _dw_jt(angles, pb, lib):
+    """p_b = J^T p in place on the pairs ``pb`` (codegen/extended.py jt_p)."""
+    phi, theta, psi = angles
+    s, c = _dw_sincos(psi, lib)
+    pb[0], pb[1] = _dw_rotate(c, s, pb[0], pb[1])
+    s, c = _dw_sincos(theta, lib)
+    pb[0], pb[2] = _dw_rotate(c, _dw_neg(s), pb[0], pb[2])
+    w = _dw_div(_dw_add(_dw_mul(s, pb[3]), pb[5]), c)
+    s, c = _dw_sincos(phi, lib)
+    pb[1], pb[2] = _dw_rotate(c, s, pb[1], pb[2])
+    pb[5], pb[4] = _dw_rotate(c, _dw_neg(s), w, pb[4])
 
 
 def _dw_block_point(angles, p):
-    """:func:`_dw_block` on one point of floats: the same values as floats."""
-    pb, nu = _dw_block(None if angles is None else [np.array([a]) for a in angles], [np.array([q]) for q in p])
-    return [float(v[0]) for v in pb], [float(v[0]) for v in nu]
+    """p_b = J^T p (p_b = p when ``angles`` is None) and nu = M^-1 p_b at one point: (p_b, nu) rounded, lists of
+    floats. The product with M^-1 is Ogita, Rump and Oishi's Dot2 (its entries split at generation time)."""
+    pb = [(q, 0.0) for q in p]
+    if angles is not None:
+        _dw_jt(angles, pb, math)
+    xs = [_dw_split(h) for h, _ in pb]
+    nu = []
+    for row in _DW_MINV:
+        s = e = 0.0
+        for (hi, lo, m1, m2), (x, xl), (x1, x2) in zip(row, pb, xs):
+            p_ = hi * x
+            s, t = _dw_two_sum(s, p_)
+            e += t + (((((m1 * x1 - p_) + m1 * x2) + m2 * x1) + m2 * x2) + (lo * x + hi * xl))
+        nu.append(s + e)
+    return [h for h, _ in pb], nu
+
+
+#: rows of a batch per pass of :func:`_dw_block`: its temporaries stay in the cache
+_DW_CHUNK = 8192
+#: the columns of _DW_MINV as (hi, lo, m1, m2) column vectors, for the batch
+_DW_COLUMNS = tuple(tuple(a[:, j : j + 1] for a in _DW_MINV_ARRAYS) for j in range(DOF))
+
+
+def _dw_block(angles, p):
+    """:func:`_dw_block_point` on a batch: ``angles`` and ``p`` lists of float64 arrays (N,); the same operations
+    on arrays (DOF, rows), a chunk of rows at a time."""
+    rows = len(p[0])
+    pb_out = np.empty((DOF, rows))
+    nu_out = np.empty((DOF, rows))
+    for start in range(0, rows, _DW_CHUNK):
+        part = slice(start, start + _DW_CHUNK)
+        pb = [(q[part], 0.0 * q[part]) for q in p]
+        if angles is not None:
+            _dw_jt([a[part] for a in angles], pb, np)
+        X = np.stack([h for h, _ in pb])
+        XL = np.stack([lo for _, lo in pb])
+        X1, X2 = _dw_split(X)
+        s = e = 0.0 * X
+        for j, (hi, lo, m1, m2) in enumerate(_DW_COLUMNS):
+            x, xl, x1, x2 = X[j], XL[j], X1[j], X2[j]
+            p_ = hi * x
+            s, t = _dw_two_sum(s, p_)
+            e = e + (t + (((((m1 * x1 - p_) + m1 * x2) + m2 * x1) + m2 * x2) + (lo * x + hi * xl)))
+        pb_out[:, part] = X
+        nu_out[:, part] = s + e
+    return list(pb_out), list(nu_out)
 
 
 def J(eta):
@@ -3107,7 +3181,7 @@ def L(eta, p):
     Returns:
         array of shape (6, 6) (batch axis first for a batch); {n} coordinates eta.
 
-    Cost after CSE: 3145 add/sub, 1237 mul, 3 div, 21 calls.
+    Cost after CSE: 2863 add/sub, 1237 mul, 3 div, 21 calls.
     """
     point = _point(
         [(eta, 6), (p, 6)],
@@ -3423,7 +3497,7 @@ def E(eta, p):
     Returns:
         array of shape (6, 6) (batch axis first for a batch); {n} coordinates eta.
 
-    Cost after CSE: 3218 add/sub, 1380 mul, 3 div, 15 calls.
+    Cost after CSE: 2936 add/sub, 1380 mul, 3 div, 15 calls.
     """
     point = _point(
         [(eta, 6), (p, 6)],
@@ -3830,7 +3904,7 @@ def S_H(eta, p):
     Returns:
         array of shape (6, 6) (batch axis first for a batch); {n} coordinates eta.
 
-    Cost after CSE: 3185 add/sub, 1348 mul, 3 div, 15 calls.
+    Cost after CSE: 2903 add/sub, 1348 mul, 3 div, 15 calls.
     """
     point = _point(
         [(eta, 6), (p, 6)],
@@ -4205,7 +4279,7 @@ def D_H(eta, p):
     Returns:
         array of shape (6, 6) (batch axis first for a batch); {n} coordinates eta.
 
-    Cost after CSE: 3013 add/sub, 1060 mul, 2 div, 21 calls.
+    Cost after CSE: 2731 add/sub, 1060 mul, 2 div, 21 calls.
     """
     point = _point(
         [(eta, 6), (p, 6)],
@@ -4383,7 +4457,7 @@ def H_body(eta, p_b):
     Returns:
         float (batch axis first for a batch); J (joule).
 
-    Cost after CSE: 805 add/sub, 267 mul, 0 div, 2 calls.
+    Cost after CSE: 523 add/sub, 267 mul, 0 div, 2 calls.
     """
     point = _point(
         [(eta, 6), (p_b, 6)],
@@ -4435,7 +4509,7 @@ def H_inertial(eta, p):
     Returns:
         float (batch axis first for a batch); J (joule).
 
-    Cost after CSE: 2994 add/sub, 1011 mul, 2 div, 11 calls.
+    Cost after CSE: 2712 add/sub, 1011 mul, 2 div, 11 calls.
     """
     point = _point(
         [(eta, 6), (p, 6)],
@@ -4493,7 +4567,7 @@ def f_body(eta, p_b, tau):
     Returns:
         array of shape (12,) (batch axis first for a batch); eta_dot in {n} (m/s, rad/s), p_b_dot in {b} (N, N m).
 
-    Cost after CSE: 848 add/sub, 320 mul, 1 div, 12 calls.
+    Cost after CSE: 566 add/sub, 320 mul, 1 div, 12 calls.
     """
     point = _point(
         [(eta, 6), (p_b, 6), (tau, 6)],
@@ -4608,7 +4682,7 @@ def f_inertial(eta, p, tau):
     Returns:
         array of shape (12,) (batch axis first for a batch); eta_dot and p_dot in {n} coordinates.
 
-    Cost after CSE: 3229 add/sub, 1352 mul, 4 div, 21 calls.
+    Cost after CSE: 2947 add/sub, 1352 mul, 4 div, 21 calls.
     """
     point = _point(
         [(eta, 6), (p, 6), (tau, 6)],

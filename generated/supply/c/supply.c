@@ -67,13 +67,6 @@ static supply_dw_t supply_dw_two_sum_(const double a, const double b)
     return supply_dw_(s, (a - (s - z)) + (b - z));
 }
 
-/* a + b as s + e, for |a| >= |b| or a = 0 (Dekker's FastTwoSum): the renormalisation */
-static supply_dw_t supply_dw_fast_(const double a, const double b)
-{
-    const double s = a + b;
-    return supply_dw_(s, b - (s - a));
-}
-
 /* a with the low 27 bits of its significand cleared: at most 26 significant bits */
 static double supply_dw_high_(double a)
 {
@@ -84,54 +77,43 @@ static double supply_dw_high_(double a)
     return a;
 }
 
-/* a b as p + e, e within 2^-104 |a b| of the exact error (Dekker's TwoProduct) */
-static supply_dw_t supply_dw_two_prod_(const double a, const double b)
-{
-    const double a1 = supply_dw_high_(a);
-    const double a2 = a - a1;
-    const double b1 = supply_dw_high_(b);
-    const double b2 = b - b1;
-    const double p = a * b;
-    return supply_dw_(p, (((a1 * b1 - p) + a1 * b2) + a2 * b1) + a2 * b2);
-}
 
-static supply_dw_t supply_dw_add_(const supply_dw_t a, const supply_dw_t b)
-{
-    const supply_dw_t s = supply_dw_two_sum_(a.hi, b.hi);
-    return supply_dw_fast_(s.hi, s.lo + (a.lo + b.lo));
-}
-
-static supply_dw_t supply_dw_mul_(const supply_dw_t a, const supply_dw_t b)
-{
-    const supply_dw_t p = supply_dw_two_prod_(a.hi, b.hi);
-    return supply_dw_fast_(p.hi, p.lo + (a.hi * b.lo + a.lo * b.hi));
-}
-
-/* M^-1 as hi + lo, row-major */
-static const double supply_DW_MINV_[9][2] = {
-    { 1.4783277156880138e-07, -6.830834117685136e-24 },
-    { 0.0, 0.0 },
-    { 0.0, 0.0 },
-    { 0.0, 0.0 },
-    { 9.024192461875964e-08, 6.708947640938147e-25 },
-    { 6.894383850705578e-10, 5.117305051597645e-26 },
-    { 0.0, 0.0 },
-    { 6.894383850705578e-10, 5.117305051597645e-26 },
-    { 2.2986630320964362e-10, 7.9316276240300315e-28 }
+/* M^-1 row-major: hi, lo, and hi split into halves m1 + m2 of at most 26 and 27 bits */
+static const double supply_DW_MINV_[9][4] = {
+    { 1.4783277156880138e-07, -6.830834117685136e-24, 1.4783276824914537e-07, 3.3196560044348284e-15 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 9.024192461875964e-08, 6.708947640938147e-25, 9.024192415552079e-08, 4.63238851312249e-16 },
+    { 6.894383850705578e-10, 5.117305051597645e-26, 6.894383813849103e-10, 3.685647458849329e-18 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 6.894383850705578e-10, 5.117305051597645e-26, 6.894383813849103e-10, 3.685647458849329e-18 },
+    { 2.2986630320964362e-10, 7.9316276240300315e-28, 2.2986630307531009e-10, 1.3433353694254642e-19 }
 };
 
-/* nu = M^-1 p_b, rounded once (a zero entry adds an exact zero) */
+/* nu = M^-1 p_b, rounded once: Ogita, Rump and Oishi's Dot2 (the products split, each column once, the
+   entries at generation time; the sums by TwoSum, their errors added in the working precision) */
 static void supply_dw_minv_(const supply_dw_t pb[3], double nu[3])
 {
+    double x1[3];
+    double x2[3];
     int i;
     int j;
+    for (j = 0; j < 3; ++j) {
+        x1[j] = supply_dw_high_(pb[j].hi);
+        x2[j] = pb[j].hi - x1[j];
+    }
     for (i = 0; i < 3; ++i) {
-        supply_dw_t acc = supply_dw_(0.0, 0.0);
+        double s = 0.0;
+        double e = 0.0;
         for (j = 0; j < 3; ++j) {
-            const int k = i * 3 + j;
-            acc = supply_dw_add_(acc, supply_dw_mul_(supply_dw_(supply_DW_MINV_[k][0], supply_DW_MINV_[k][1]), pb[j]));
+            const double *m = supply_DW_MINV_[i * 3 + j];
+            const double p = m[0] * pb[j].hi;
+            const supply_dw_t t = supply_dw_two_sum_(s, p);
+            s = t.hi;
+            e += t.lo + (((((m[2] * x1[j] - p) + m[2] * x2[j]) + m[3] * x1[j]) + m[3] * x2[j]) + (m[1] * pb[j].hi + m[0] * pb[j].lo));
         }
-        nu[i] = acc.hi + acc.lo;
+        nu[i] = s + e;
     }
 }
 

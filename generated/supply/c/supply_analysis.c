@@ -67,13 +67,6 @@ static supply_analysis_dw_t supply_analysis_dw_two_sum_(const double a, const do
     return supply_analysis_dw_(s, (a - (s - z)) + (b - z));
 }
 
-/* a + b as s + e, for |a| >= |b| or a = 0 (Dekker's FastTwoSum): the renormalisation */
-static supply_analysis_dw_t supply_analysis_dw_fast_(const double a, const double b)
-{
-    const double s = a + b;
-    return supply_analysis_dw_(s, b - (s - a));
-}
-
 /* a with the low 27 bits of its significand cleared: at most 26 significant bits */
 static double supply_analysis_dw_high_(double a)
 {
@@ -82,6 +75,14 @@ static double supply_analysis_dw_high_(double a)
     bits &= UINT64_C(0xFFFFFFFFF8000000);
     memcpy(&a, &bits, sizeof bits);
     return a;
+}
+
+
+/* a + b as s + e, for |a| >= |b| or a = 0 (Dekker's FastTwoSum): the renormalisation */
+static supply_analysis_dw_t supply_analysis_dw_fast_(const double a, const double b)
+{
+    const double s = a + b;
+    return supply_analysis_dw_(s, b - (s - a));
 }
 
 /* a b as p + e, e within 2^-104 |a b| of the exact error (Dekker's TwoProduct) */
@@ -223,31 +224,42 @@ static void supply_analysis_dw_jt_(const double eta[3], const double p[3], suppl
     supply_analysis_dw_rotate_(c, s, &pb[0], &pb[1]);
 }
 
-/* M^-1 as hi + lo, row-major */
-static const double supply_analysis_DW_MINV_[9][2] = {
-    { 1.4783277156880138e-07, -6.830834117685136e-24 },
-    { 0.0, 0.0 },
-    { 0.0, 0.0 },
-    { 0.0, 0.0 },
-    { 9.024192461875964e-08, 6.708947640938147e-25 },
-    { 6.894383850705578e-10, 5.117305051597645e-26 },
-    { 0.0, 0.0 },
-    { 6.894383850705578e-10, 5.117305051597645e-26 },
-    { 2.2986630320964362e-10, 7.9316276240300315e-28 }
+/* M^-1 row-major: hi, lo, and hi split into halves m1 + m2 of at most 26 and 27 bits */
+static const double supply_analysis_DW_MINV_[9][4] = {
+    { 1.4783277156880138e-07, -6.830834117685136e-24, 1.4783276824914537e-07, 3.3196560044348284e-15 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 9.024192461875964e-08, 6.708947640938147e-25, 9.024192415552079e-08, 4.63238851312249e-16 },
+    { 6.894383850705578e-10, 5.117305051597645e-26, 6.894383813849103e-10, 3.685647458849329e-18 },
+    { 0.0, 0.0, 0.0, 0.0 },
+    { 6.894383850705578e-10, 5.117305051597645e-26, 6.894383813849103e-10, 3.685647458849329e-18 },
+    { 2.2986630320964362e-10, 7.9316276240300315e-28, 2.2986630307531009e-10, 1.3433353694254642e-19 }
 };
 
-/* nu = M^-1 p_b, rounded once (a zero entry adds an exact zero) */
+/* nu = M^-1 p_b, rounded once: Ogita, Rump and Oishi's Dot2 (the products split, each column once, the
+   entries at generation time; the sums by TwoSum, their errors added in the working precision) */
 static void supply_analysis_dw_minv_(const supply_analysis_dw_t pb[3], double nu[3])
 {
+    double x1[3];
+    double x2[3];
     int i;
     int j;
+    for (j = 0; j < 3; ++j) {
+        x1[j] = supply_analysis_dw_high_(pb[j].hi);
+        x2[j] = pb[j].hi - x1[j];
+    }
     for (i = 0; i < 3; ++i) {
-        supply_analysis_dw_t acc = supply_analysis_dw_(0.0, 0.0);
+        double s = 0.0;
+        double e = 0.0;
         for (j = 0; j < 3; ++j) {
-            const int k = i * 3 + j;
-            acc = supply_analysis_dw_add_(acc, supply_analysis_dw_mul_(supply_analysis_dw_(supply_analysis_DW_MINV_[k][0], supply_analysis_DW_MINV_[k][1]), pb[j]));
+            const double *m = supply_analysis_DW_MINV_[i * 3 + j];
+            const double p = m[0] * pb[j].hi;
+            const supply_analysis_dw_t t = supply_analysis_dw_two_sum_(s, p);
+            s = t.hi;
+            e += t.lo + (((((m[2] * x1[j] - p) + m[2] * x2[j]) + m[3] * x1[j]) + m[3] * x2[j]) + (m[1] * pb[j].hi + m[0] * pb[j].lo));
         }
-        nu[i] = acc.hi + acc.lo;
+        nu[i] = s + e;
     }
 }
 

@@ -67,13 +67,6 @@ static supply_analysis_f32_dw_t supply_analysis_f32_dw_two_sum_(const float a, c
     return supply_analysis_f32_dw_(s, (a - (s - z)) + (b - z));
 }
 
-/* a + b as s + e, for |a| >= |b| or a = 0 (Dekker's FastTwoSum): the renormalisation */
-static supply_analysis_f32_dw_t supply_analysis_f32_dw_fast_(const float a, const float b)
-{
-    const float s = a + b;
-    return supply_analysis_f32_dw_(s, b - (s - a));
-}
-
 /* a with the low 12 bits of its significand cleared: at most 12 significant bits */
 static float supply_analysis_f32_dw_high_(float a)
 {
@@ -82,6 +75,14 @@ static float supply_analysis_f32_dw_high_(float a)
     bits &= UINT32_C(0xFFFFF000);
     memcpy(&a, &bits, sizeof bits);
     return a;
+}
+
+
+/* a + b as s + e, for |a| >= |b| or a = 0 (Dekker's FastTwoSum): the renormalisation */
+static supply_analysis_f32_dw_t supply_analysis_f32_dw_fast_(const float a, const float b)
+{
+    const float s = a + b;
+    return supply_analysis_f32_dw_(s, b - (s - a));
 }
 
 /* a b as p + e, e within 2^-46 |a b| of the exact error (Dekker's TwoProduct) */
@@ -211,31 +212,42 @@ static void supply_analysis_f32_dw_jt_(const float eta[3], const float p[3], sup
     supply_analysis_f32_dw_rotate_(c, s, &pb[0], &pb[1]);
 }
 
-/* M^-1 as hi + lo, row-major */
-static const float supply_analysis_f32_DW_MINV_[9][2] = {
-    { 1.4783276e-07f, 6.8723696e-15f },
-    { 0.0f, 0.0f },
-    { 0.0f, 0.0f },
-    { 0.0f, 0.0f },
-    { 9.0241926e-08f, -1.313118e-15f },
-    { 6.894384e-10f, -1.0192141e-17f },
-    { 0.0f, 0.0f },
-    { 6.894384e-10f, -1.0192141e-17f },
-    { 2.298663e-10f, -3.3351134e-18f }
+/* M^-1 row-major: hi, lo, and hi split into halves m1 + m2 of at most 12 and 12 bits */
+static const float supply_analysis_f32_DW_MINV_[9][4] = {
+    { 1.4783276e-07f, 6.8723696e-15f, 1.4778925e-07f, 4.3513637e-11f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { 9.0241926e-08f, -1.313118e-15f, 9.0221874e-08f, 2.0051516e-11f },
+    { 6.894384e-10f, -1.0192141e-17f, 6.89397e-10f, 4.141132e-14f },
+    { 0.0f, 0.0f, 0.0f, 0.0f },
+    { 6.894384e-10f, -1.0192141e-17f, 6.89397e-10f, 4.141132e-14f },
+    { 2.298663e-10f, -3.3351134e-18f, 2.2981794e-10f, 4.836409e-14f }
 };
 
-/* nu = M^-1 p_b, rounded once (a zero entry adds an exact zero) */
+/* nu = M^-1 p_b, rounded once: Ogita, Rump and Oishi's Dot2 (the products split, each column once, the
+   entries at generation time; the sums by TwoSum, their errors added in the working precision) */
 static void supply_analysis_f32_dw_minv_(const supply_analysis_f32_dw_t pb[3], float nu[3])
 {
+    float x1[3];
+    float x2[3];
     int i;
     int j;
+    for (j = 0; j < 3; ++j) {
+        x1[j] = supply_analysis_f32_dw_high_(pb[j].hi);
+        x2[j] = pb[j].hi - x1[j];
+    }
     for (i = 0; i < 3; ++i) {
-        supply_analysis_f32_dw_t acc = supply_analysis_f32_dw_(0.0f, 0.0f);
+        float s = 0.0f;
+        float e = 0.0f;
         for (j = 0; j < 3; ++j) {
-            const int k = i * 3 + j;
-            acc = supply_analysis_f32_dw_add_(acc, supply_analysis_f32_dw_mul_(supply_analysis_f32_dw_(supply_analysis_f32_DW_MINV_[k][0], supply_analysis_f32_DW_MINV_[k][1]), pb[j]));
+            const float *m = supply_analysis_f32_DW_MINV_[i * 3 + j];
+            const float p = m[0] * pb[j].hi;
+            const supply_analysis_f32_dw_t t = supply_analysis_f32_dw_two_sum_(s, p);
+            s = t.hi;
+            e += t.lo + (((((m[2] * x1[j] - p) + m[2] * x2[j]) + m[3] * x1[j]) + m[3] * x2[j]) + (m[1] * pb[j].hi + m[0] * pb[j].lo));
         }
-        nu[i] = acc.hi + acc.lo;
+        nu[i] = s + e;
     }
 }
 
