@@ -220,32 +220,29 @@ def _sum(*parts: dict[str, int], times: int = 1) -> dict[str, int]:
     return out
 
 
-_TWO_SUM = _ops(add=6)
-_FAST = _ops(add=3)
-_TWO_PROD = _ops(add=6, mul=5)
-_ADD = _sum(_TWO_SUM, _ops(add=2), _FAST)
-_MUL = _sum(_TWO_PROD, _ops(add=2, mul=2), _FAST)
-_DIV = _sum(_MUL, _ADD, _FAST, _ops(div=2))
+_ADD = _ops(add=11)  # TwoSum, the low parts, FastTwoSum
+_MUL = _ops(add=11, mul=7)  # the splits, TwoProduct, the cross terms, FastTwoSum
+_DIV = _sum(_MUL, _ADD, _ops(add=3, div=2))
 
 
 def block_ops(b: Block, bits: int) -> dict[str, int]:
     """Arithmetic of the double-word routines for ``b`` (add, mul, div, call as in codegen.printing.count_ops;
-    the masking of the significand and the quadrant selection are not arithmetic)."""
-    ops = _sum(_ops(add=14, mul=7), times=b.dof**2)  # the product with M^-1 (Dot2, dense)
+    the masking of the significand is not arithmetic)."""
+    nnz = sum(1 for v in b.M_inv if v != 0)
+    ops = _sum(_ops(add=14, mul=7), times=nnz)  # the product with M^-1 (Dot2, its nonzero entries)
     ops = _sum(ops, _ops(add=2 * b.dof))  # the splits of p_b and the roundings of nu
     if not b.rotation:
         return ops
     sin_c, cos_c = taylor_terms(bits)
     sincos = _sum(
-        _ops(add=4, mul=5, call=3),  # |x|, k, x - k P1, -k P3, the quadrant
-        _TWO_PROD,
-        _ADD,
+        _ops(add=22, mul=27, call=6),  # the reduction's k and r, the selections by 0 and 1, the libm fallback
+        _MUL,  # k (P2 + P3)
         _ADD,
         _MUL,  # z = r^2
         _MUL,  # r (sin r / r)
         _sum(_MUL, _ADD, times=len(sin_c) - 1 + len(cos_c) - 1),
     )
-    rotate = _sum(_sum(_MUL, times=4), _sum(_ADD, times=2))
+    rotate = _sum(_sum(_MUL, times=4), _sum(_ADD, times=2), _ops(mul=4))
     if b.dof == 3:
         return _sum(ops, sincos, rotate)
     return _sum(ops, _sum(sincos, times=3), _sum(rotate, times=4), _MUL, _ADD, _DIV)

@@ -306,7 +306,7 @@ def test_c_sources_include_only_the_allowed_headers_and_no_forbidden_constructs(
         for precision in PRECISIONS:
             lean = _stem(vessel, precision)
             for stem in stems(vessel, precision):
-                _check_file_pair(GENERATED / vessel / "c", stem, {"math.h", "stddef.h", "stdint.h", "string.h", f"{stem}.h", f"{lean}.h"}, precision)
+                _check_file_pair(GENERATED / vessel / "c", stem, {"math.h", "stddef.h", "stdint.h", f"{stem}.h", f"{lean}.h"}, precision)
 
 
 def _check_file_pair(d: Path, stem: str, allowed_includes: set[str], precision: str) -> None:

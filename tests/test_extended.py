@@ -100,17 +100,17 @@ DRIVER = r"""
 #include "{src}"
 int main(void)
 {{
-    {T} x;
     {T} eta[6];
     {T} p[6];
-    {H}_dw_t pb[6];
+    {T} pb[6];
     {T} nu[6];
     int i;
+    double xin;
     while (scanf("%lf", &xin) == 1) {{
-        {H}_dw_t s, c;
-        x = ({T})xin;
-        {H}_dw_sincos_(x, &s, &c);
-        printf("%.17g %.17g %.17g %.17g\n", (double)s.hi, (double)s.lo, (double)c.hi, (double)c.lo);
+        {T} s[2];
+        {T} c[2];
+        {H}_dw_sincos_(({T})xin, s, c);
+        printf("%.17g %.17g %.17g %.17g\n", (double)s[0], (double)s[1], (double)c[0], (double)c[1]);
         if (xin == 99.0) {{
             break;
         }}
@@ -119,10 +119,9 @@ int main(void)
         eta[i] = ({T})(0.7 * i - 1.3);
         p[i] = ({T})(100.0 * (i + 1) * (i % 2 ? -1 : 1));
     }}
-    {H}_dw_jt_(eta, p, pb);
-    {H}_dw_minv_(pb, nu);
+    {H}_dw_jt_minv_(eta, p, pb, nu);
     for (i = 0; i < 6; ++i) {{
-        printf("%.17g %.17g %.17g\n", (double)pb[i].hi, (double)pb[i].lo, (double)nu[i]);
+        printf("%.17g 0 %.17g\n", (double)pb[i], (double)nu[i]);
     }}
     return 0;
 }}
@@ -140,7 +139,7 @@ def _driver(tmp: Path, vessel: str, precision: str, edit=None) -> list[list[floa
         (tmp / path.name).write_text(path.read_text())
     (tmp / f"{stem}.c").write_text(src)
     T = "double" if precision == "double" else "float"
-    text = DRIVER.format(src=f"{stem}.c", T=T, H=stem).replace("int i;", "int i;\n    double xin;", 1)
+    text = DRIVER.format(src=f"{stem}.c", T=T, H=stem)
     (tmp / "driver.c").write_text(text)
     flags = [f for f in C_FLAGS if f not in ("-Wconversion", "-Wdouble-promotion", "-Werror")]
     subprocess.run([gcc, *flags, "-O2", "-o", str(tmp / "driver"), str(tmp / "driver.c"), "-lm"], check=True, capture_output=True, text=True)
@@ -184,11 +183,11 @@ def test_c_double_word_sincos_and_rotation(precision: str, tmp_path: Path) -> No
         exact_pb = sp.lambdify([*m.kin.eta, *m.p], list(m.kin.J.T * sp.Matrix(m.p)), modules="mpmath")(*eta, *p)
         Minv = [[mpmath.mpf(sp.Rational(v).p) / sp.Rational(v).q for v in row] for row in m.M.inv().tolist()]
         exact_nu = [mpmath.fsum(Minv[i][j] * exact_pb[j] for j in range(6)) for i in range(6)]
-        scale = max(abs(v) for v in p)
-        pb_err = max(abs(mpmath.mpf(hi) + mpmath.mpf(lo) - e) for (hi, lo, _), e in zip(rows[n_angles:], exact_pb)) / scale
+        pb_err = max(abs(mpmath.mpf(r[0]) - e) / abs(e) for r, e in zip(rows[n_angles:], exact_pb))
         nu_err = max(abs(mpmath.mpf(r[2]) - e) / abs(e) for r, e in zip(rows[n_angles:], exact_nu))
-    assert float(pb_err) <= SINCOS_BOUND[precision] * 8, float(pb_err)
-    assert float(nu_err) <= (1.2e-16 if precision == "double" else 6.5e-8), float(nu_err)  # rounded once
+    rounded_once = 1.2e-16 if precision == "double" else 6.5e-8  # just above half a unit in the last place
+    assert float(pb_err) <= rounded_once, float(pb_err)
+    assert float(nu_err) <= rounded_once, float(nu_err)
 
 
 @pytest.mark.parametrize("precision", ["double", "float"])

@@ -102,9 +102,10 @@ def test_firmware_float_elf_has_no_soft_double_helper(results, vessel, tmp_path)
 
 @pytest.mark.parametrize("vessel", VESSELS)
 def test_firmware_library_objects_hold_code_only(results, vessel):
-    """No .data or .bss in any library, and no .rodata except the control allocator's constant tables (facets, B, the
-    stage-1 factor, the limits) in the lean libraries of a craft with thrusters: the per-function .text of
-    docs/firmware.md is the whole footprint, with those tables beside it (docs/firmware.md, "The control allocator")."""
+    """No .data or .bss in any library, and no .rodata except the series coefficients of the double-word sine and
+    cosine in the analysis libraries (docs/codegen.md, "Extended precision") and the control allocator's constant
+    tables (facets, B, the stage-1 factor, the limits) in the lean libraries of a craft with thrusters: the
+    per-function .text of docs/firmware.md is the whole footprint, with those tables beside it."""
     objdir = results[vessel].elf.parent
     allocator = m4f.has_allocator(vessel, GENERATED)
     lean = {vessel, f"{vessel}_f32"}
@@ -114,11 +115,12 @@ def test_firmware_library_objects_hold_code_only(results, vessel):
         writable = [line for line in out.splitlines() if re.match(r"^\.(data|bss)\S*\s+[1-9]", line)]
         rodata = [line for line in out.splitlines() if re.match(r"^\.rodata\S*\s+[1-9]", line)]
         assert not writable, writable
-        assert bool(rodata) == (allocator and stem in lean), (stem, rodata)
-        if rodata:
-            syms = run(["arm-none-eabi-nm", "--size-sort", str(obj)]).stdout.split("\n")
-            tables = [line for line in syms if re.search(r" [rR] ", line)]
-            assert tables and all("_alloc_" in line for line in tables), tables
+        assert bool(rodata) == ((allocator and stem in lean) or stem not in lean), (stem, rodata)
+        syms = run(["arm-none-eabi-nm", "--size-sort", str(obj)]).stdout.split("\n")
+        tables = [line for line in syms if re.search(r" [rR] ", line)]
+        assert all("_alloc_" in line or "_DW_SIN_" in line or "_DW_COS_" in line for line in tables), tables
+        assert any("_alloc_" in line for line in tables) == (allocator and stem in lean), (stem, tables)
+        assert any("_DW_SIN_" in line for line in tables) == (stem not in lean), (stem, tables)
         assert sum(sizes.section_sizes(obj).values()) > 1000
 
 

@@ -20,6 +20,7 @@ from ...spec import ETA_DOC, FunctionSpec, OutputSpec
 from ...templating import render
 from ...vectors import reference_run
 from .config import DOUBLE, FLOAT, CConfig, stems
+from .double_word import block_function, sincos_function
 from .printer import C99Printer, c_literal
 
 C_KEYWORDS = frozenset(
@@ -169,17 +170,15 @@ def c_function(ctx: Context, prog: Program, cfg: CConfig) -> CFunction:
                 block_started = True
                 n = ext.dof
                 if ext.rotation:
-                    body.append(f"{helper}_dw_t {pb_dw}[{n}];")
+                    body.append(f"{cfg.scalar} {pb_dw}[{n}];")
                     body.append(f"{cfg.scalar} {nu_dw}[{n}];")
-                    body.append(f"{helper}_dw_jt_(eta, p, {pb_dw});")
+                    body.append(f"{helper}_dw_jt_minv_(eta, p, {pb_dw}, {nu_dw});")
                 else:
-                    init = ", ".join(f"{{ p_b[{k}], 0.0{cfg.suffix} }}" for k in range(n))
-                    body.append(f"const {helper}_dw_t {pb_dw}[{n}] = {{ {init} }};")
                     body.append(f"{cfg.scalar} {nu_dw}[{n}];")
-                body.append(f"{helper}_dw_minv_({pb_dw}, {nu_dw});")
+                    body.append(f"{helper}_dw_minv_(p_b, {nu_dw});")
             dw_lines.append(
                 f"const {cfg.scalar} {names[sym]} = "
-                + (f"{pb_dw}[{ext.p_b.index(sym)}].hi;" if sym in ext.p_b and ext.rotation else f"{nu_dw}[{ext.nu.index(sym)}];")
+                + (f"{pb_dw}[{ext.p_b.index(sym)}];" if sym in ext.p_b and ext.rotation else f"{nu_dw}[{ext.nu.index(sym)}];")
             )
             continue
         body.extend(dw_lines)
@@ -230,7 +229,7 @@ def c_function(ctx: Context, prog: Program, cfg: CConfig) -> CFunction:
     )
 
 
-def _double_word_literals(ctx: Context, cfg: CConfig, part: list[CFunction]) -> dict[str, object] | None:
+def _double_word_literals(ctx: Context, cfg: CConfig, part: list[CFunction], helper: str) -> dict[str, object] | None:
     """The constants of templates/c/double_word.c.j2 for the functions ``part`` of one file (None: no block)."""
     blocks = [f.extended for f in part if f.extended is not None]
     if not blocks:
@@ -246,7 +245,7 @@ def _double_word_literals(ctx: Context, cfg: CConfig, part: list[CFunction]) -> 
         two_over_pi = round_to_bits(2 / mpmath.pi, bits)
     masked = mask_bits(bits)
     width = 64 if bits == 53 else 32
-    return {
+    out: dict[str, object] = {
         "rotation": any(b.rotation for b in blocks),
         "uint": f"uint{width}_t",
         "mask": f"UINT{width}_C(0x{(2**width - 1) ^ (2**masked - 1):0{width // 4}X})",
@@ -261,7 +260,22 @@ def _double_word_literals(ctx: Context, cfg: CConfig, part: list[CFunction]) -> 
         "sin": [(lit(h), lit(lo)) for h, lo in sin_c],
         "cos": [(lit(h), lit(lo)) for h, lo in cos_c],
         "minv": [tuple(lit(x) for x in (h, lo, *halves(h, bits))) for h, lo in split_pairs(blocks[0].M_inv, bits)],
+        "fabs": cfg.fabs,
+        "floor": cfg.functions["floor"],
+        "sin_fn": cfg.functions["sin"],
+        "cos_fn": cfg.functions["cos"],
+        "sin_table": f"{helper}_DW_SIN_",
+        "cos_table": f"{helper}_DW_COS_",
+        "minv_table": f"{helper}_DW_MINV_",
     }
+    out["bits"] = bits
+    out["routines"] = [sincos_function(helper, cfg.scalar, cfg.suffix, out)] if out["rotation"] and ctx.dof == 6 else []
+    out["routines"] += [
+        block_function(helper, cfg.scalar, cfg.suffix, out, ctx.dof, rotation)
+        for rotation in (False, True)
+        if any(b.rotation == rotation for b in blocks)
+    ]
+    return out
 
 
 def analysis_stem(name: str, cfg: CConfig) -> str:
@@ -349,10 +363,10 @@ def files(ctx: Context) -> dict[str, str]:
         lean = [f for f in fns if f.spec.lean]
         analysis = [f for f in fns if not f.spec.lean]
         out[f"c/{stem}.h"] = render("c", "header.h.j2", lean=lean, analysis=analysis, astem=astem, **common)
-        out[f"c/{stem}.c"] = render("c", "source.c.j2", stem=stem, helper=stem, part=lean, reference=True, dw=_double_word_literals(ctx, cfg, lean), **common)
+        out[f"c/{stem}.c"] = render("c", "source.c.j2", stem=stem, helper=stem, part=lean, reference=True, dw=_double_word_literals(ctx, cfg, lean, stem), **common)
         out[f"c/{astem}.h"] = render("c", "analysis.h.j2", stem=stem, astem=astem, analysis=analysis, **common)
         out[f"c/{astem}.c"] = render(
-            "c", "source.c.j2", stem=astem, helper=astem, part=analysis, reference=False, dw=_double_word_literals(ctx, cfg, analysis), **common
+            "c", "source.c.j2", stem=astem, helper=astem, part=analysis, reference=False, dw=_double_word_literals(ctx, cfg, analysis, astem), **common
         )
     out["c/CMakeLists.txt"] = render("c", "CMakeLists.txt.j2", ctx=ctx, upper=ctx.c_upper)
     cases = []

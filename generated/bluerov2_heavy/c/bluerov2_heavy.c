@@ -11,7 +11,6 @@
 #include <math.h>
 #include <stddef.h>
 #include <stdint.h>
-#include <string.h>
 
 static void bluerov2_heavy_zero_(double *out, size_t n)
 {
@@ -43,104 +42,136 @@ static int bluerov2_heavy_finite_(const double *x, size_t n)
  * Double-word arithmetic (docs/codegen.md, "Extended precision"): a value is the unevaluated sum hi + lo
  * of two doubles, about twice the working precision. The functions of (eta, p) and (eta, p_b) evaluate
  * p_b = J^T p and nu = M^-1 p_b with it and round both once; the rest of each function is plain double.
- * Products are split by masking the low bits of the significand (no multiplication, so a fused
- * multiply-add cannot change the split, and nothing overflows in it).
+ * Sums by Knuth's TwoSum and Dekker's FastTwoSum; products by Dekker's TwoProduct, each factor split by
+ * masking the low 27 bits of its significand (no multiplication, so a fused multiply-add cannot change
+ * the split, and nothing overflows in it; the union reinterprets the bits, C99 6.5.2.3). Each operation is
+ * printed in place: the routines call nothing but libm.
  */
-typedef struct {
-    double hi;
-    double lo;
-} bluerov2_heavy_dw_t;
 
-static bluerov2_heavy_dw_t bluerov2_heavy_dw_(const double hi, const double lo)
+
+/* nu = M^-1 p_b, rounded once */
+static void bluerov2_heavy_dw_minv_(const double p[6], double nu[6])
 {
-    bluerov2_heavy_dw_t r;
-    r.hi = hi;
-    r.lo = lo;
-    return r;
-}
-
-/* a + b exactly, as s + e (Knuth's TwoSum) */
-static bluerov2_heavy_dw_t bluerov2_heavy_dw_two_sum_(const double a, const double b)
-{
-    const double s = a + b;
-    const double z = s - a;
-    return bluerov2_heavy_dw_(s, (a - (s - z)) + (b - z));
-}
-
-/* a with the low 27 bits of its significand cleared: at most 26 significant bits */
-static double bluerov2_heavy_dw_high_(double a)
-{
-    uint64_t bits;
-    memcpy(&bits, &a, sizeof bits);
-    bits &= UINT64_C(0xFFFFFFFFF8000000);
-    memcpy(&a, &bits, sizeof bits);
-    return a;
-}
-
-
-/* M^-1 row-major: hi, lo, and hi split into halves m1 + m2 of at most 26 and 27 bits */
-static const double bluerov2_heavy_DW_MINV_[36][4] = {
-    { 0.050352467270896276, -1.6910496724527182e-18, 0.050352467224001884, 4.689439114802241e-11 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.04849660523763336, 3.1026480016500798e-18, 0.04849660489708185, 3.40551510602527e-10 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.031075201988812928, -2.9972226620357513e-19, 0.03107520192861557, 6.019735751539024e-11 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 2.2271714922048997, 3.8573450298780493e-17, 2.22717148065567, 1.1549229572693775e-08 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 2.73972602739726, 1.5208534583906253e-16, 2.7397260069847107, 2.0412549428527882e-08 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 1.6891891891891893, -6.601326092365796e-17, 1.6891891658306122, 2.3358577072585263e-08 }
-};
-
-/* nu = M^-1 p_b, rounded once: Ogita, Rump and Oishi's Dot2 (the products split, each column once, the
-   entries at generation time; the sums by TwoSum, their errors added in the working precision) */
-static void bluerov2_heavy_dw_minv_(const bluerov2_heavy_dw_t pb[6], double nu[6])
-{
-    double x1[6];
-    double x2[6];
+    double h[6];
+    double l[6];
     int i;
-    int j;
-    for (j = 0; j < 6; ++j) {
-        x1[j] = bluerov2_heavy_dw_high_(pb[j].hi);
-        x2[j] = pb[j].hi - x1[j];
-    }
     for (i = 0; i < 6; ++i) {
+        h[i] = p[i];
+        l[i] = 0.0;
+    }
+    union { double v; uint64_t u; } w1_m;
+    w1_m.v = h[0];
+    w1_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+    const double w1_1 = w1_m.v;
+    const double w1_2 = h[0] - w1_1;
+    const double x1_0 = w1_1;
+    const double x2_0 = w1_2;
+    union { double v; uint64_t u; } w2_m;
+    w2_m.v = h[1];
+    w2_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+    const double w2_1 = w2_m.v;
+    const double w2_2 = h[1] - w2_1;
+    const double x1_1 = w2_1;
+    const double x2_1 = w2_2;
+    union { double v; uint64_t u; } w3_m;
+    w3_m.v = h[2];
+    w3_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+    const double w3_1 = w3_m.v;
+    const double w3_2 = h[2] - w3_1;
+    const double x1_2 = w3_1;
+    const double x2_2 = w3_2;
+    union { double v; uint64_t u; } w4_m;
+    w4_m.v = h[3];
+    w4_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+    const double w4_1 = w4_m.v;
+    const double w4_2 = h[3] - w4_1;
+    const double x1_3 = w4_1;
+    const double x2_3 = w4_2;
+    union { double v; uint64_t u; } w5_m;
+    w5_m.v = h[4];
+    w5_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+    const double w5_1 = w5_m.v;
+    const double w5_2 = h[4] - w5_1;
+    const double x1_4 = w5_1;
+    const double x2_4 = w5_2;
+    union { double v; uint64_t u; } w6_m;
+    w6_m.v = h[5];
+    w6_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+    const double w6_1 = w6_m.v;
+    const double w6_2 = h[5] - w6_1;
+    const double x1_5 = w6_1;
+    const double x2_5 = w6_2;
+    {
         double s = 0.0;
-        double e = 0.0;
-        for (j = 0; j < 6; ++j) {
-            const double *m = bluerov2_heavy_DW_MINV_[i * 6 + j];
-            const double p = m[0] * pb[j].hi;
-            const bluerov2_heavy_dw_t t = bluerov2_heavy_dw_two_sum_(s, p);
-            s = t.hi;
-            e += t.lo + (((((m[2] * x1[j] - p) + m[2] * x2[j]) + m[3] * x1[j]) + m[3] * x2[j]) + (m[1] * pb[j].hi + m[0] * pb[j].lo));
+        double err = 0.0;
+        {
+            const double pr = 0.050352467270896276 * h[0];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.050352467224001884) * x1_0 - pr) + (0.050352467224001884) * x2_0) + (4.689439114802241e-11) * x1_0) + (4.689439114802241e-11) * x2_0) + ((-1.6910496724527182e-18) * h[0] + (0.050352467270896276) * l[0]));
+            s = t;
         }
-        nu[i] = s + e;
+        nu[0] = s + err;
+    }
+    {
+        double s = 0.0;
+        double err = 0.0;
+        {
+            const double pr = 0.04849660523763336 * h[1];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.04849660489708185) * x1_1 - pr) + (0.04849660489708185) * x2_1) + (3.40551510602527e-10) * x1_1) + (3.40551510602527e-10) * x2_1) + ((3.1026480016500798e-18) * h[1] + (0.04849660523763336) * l[1]));
+            s = t;
+        }
+        nu[1] = s + err;
+    }
+    {
+        double s = 0.0;
+        double err = 0.0;
+        {
+            const double pr = 0.031075201988812928 * h[2];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.03107520192861557) * x1_2 - pr) + (0.03107520192861557) * x2_2) + (6.019735751539024e-11) * x1_2) + (6.019735751539024e-11) * x2_2) + ((-2.9972226620357513e-19) * h[2] + (0.031075201988812928) * l[2]));
+            s = t;
+        }
+        nu[2] = s + err;
+    }
+    {
+        double s = 0.0;
+        double err = 0.0;
+        {
+            const double pr = 2.2271714922048997 * h[3];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((2.22717148065567) * x1_3 - pr) + (2.22717148065567) * x2_3) + (1.1549229572693775e-08) * x1_3) + (1.1549229572693775e-08) * x2_3) + ((3.8573450298780493e-17) * h[3] + (2.2271714922048997) * l[3]));
+            s = t;
+        }
+        nu[3] = s + err;
+    }
+    {
+        double s = 0.0;
+        double err = 0.0;
+        {
+            const double pr = 2.73972602739726 * h[4];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((2.7397260069847107) * x1_4 - pr) + (2.7397260069847107) * x2_4) + (2.0412549428527882e-08) * x1_4) + (2.0412549428527882e-08) * x2_4) + ((1.5208534583906253e-16) * h[4] + (2.73972602739726) * l[4]));
+            s = t;
+        }
+        nu[4] = s + err;
+    }
+    {
+        double s = 0.0;
+        double err = 0.0;
+        {
+            const double pr = 1.6891891891891893 * h[5];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((1.6891891658306122) * x1_5 - pr) + (1.6891891658306122) * x2_5) + (2.3358577072585263e-08) * x1_5) + (2.3358577072585263e-08) * x2_5) + ((-6.601326092365796e-17) * h[5] + (1.6891891891891893) * l[5]));
+            s = t;
+        }
+        nu[5] = s + err;
     }
 }
 
@@ -465,9 +496,8 @@ int bluerov2_heavy_f_body(const double eta[6], const double p_b[6], const double
             bluerov2_heavy_zero_(out, 12u);
             return bluerov2_heavy_finite_(eta, 6u) && bluerov2_heavy_finite_(p_b, 6u) && bluerov2_heavy_finite_(tau, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
-        const bluerov2_heavy_dw_t pb_dw[6] = { { p_b[0], 0.0 }, { p_b[1], 0.0 }, { p_b[2], 0.0 }, { p_b[3], 0.0 }, { p_b[4], 0.0 }, { p_b[5], 0.0 } };
         double nu_dw[6];
-        bluerov2_heavy_dw_minv_(pb_dw, nu_dw);
+        bluerov2_heavy_dw_minv_(p_b, nu_dw);
         const double u = nu_dw[0];
         const double v = nu_dw[1];
         const double w = nu_dw[2];

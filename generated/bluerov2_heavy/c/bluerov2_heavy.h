@@ -180,7 +180,7 @@ int bluerov2_heavy_restoring(const double eta[6], double out[6]);
  *   out[12] (output): vector of 12; eta_dot in {n} (m/s, rad/s), p_b_dot in {b} (N, N m)
  *
  * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
- * Cost after CSE: 563 add/sub, 320 mul, 1 div, 12 libm calls.
+ * Cost after CSE: 143 add/sub, 110 mul, 1 div, 12 libm calls.
  */
 int bluerov2_heavy_f_body(const double eta[6], const double p_b[6], const double tau[6], double out[12]);
 

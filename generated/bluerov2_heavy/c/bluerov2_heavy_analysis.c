@@ -11,7 +11,6 @@
 #include <math.h>
 #include <stddef.h>
 #include <stdint.h>
-#include <string.h>
 
 static void bluerov2_heavy_analysis_zero_(double *out, size_t n)
 {
@@ -43,84 +42,11 @@ static int bluerov2_heavy_analysis_finite_(const double *x, size_t n)
  * Double-word arithmetic (docs/codegen.md, "Extended precision"): a value is the unevaluated sum hi + lo
  * of two doubles, about twice the working precision. The functions of (eta, p) and (eta, p_b) evaluate
  * p_b = J^T p and nu = M^-1 p_b with it and round both once; the rest of each function is plain double.
- * Products are split by masking the low bits of the significand (no multiplication, so a fused
- * multiply-add cannot change the split, and nothing overflows in it).
+ * Sums by Knuth's TwoSum and Dekker's FastTwoSum; products by Dekker's TwoProduct, each factor split by
+ * masking the low 27 bits of its significand (no multiplication, so a fused multiply-add cannot change
+ * the split, and nothing overflows in it; the union reinterprets the bits, C99 6.5.2.3). Each operation is
+ * printed in place: the routines call nothing but libm.
  */
-typedef struct {
-    double hi;
-    double lo;
-} bluerov2_heavy_analysis_dw_t;
-
-static bluerov2_heavy_analysis_dw_t bluerov2_heavy_analysis_dw_(const double hi, const double lo)
-{
-    bluerov2_heavy_analysis_dw_t r;
-    r.hi = hi;
-    r.lo = lo;
-    return r;
-}
-
-/* a + b exactly, as s + e (Knuth's TwoSum) */
-static bluerov2_heavy_analysis_dw_t bluerov2_heavy_analysis_dw_two_sum_(const double a, const double b)
-{
-    const double s = a + b;
-    const double z = s - a;
-    return bluerov2_heavy_analysis_dw_(s, (a - (s - z)) + (b - z));
-}
-
-/* a with the low 27 bits of its significand cleared: at most 26 significant bits */
-static double bluerov2_heavy_analysis_dw_high_(double a)
-{
-    uint64_t bits;
-    memcpy(&bits, &a, sizeof bits);
-    bits &= UINT64_C(0xFFFFFFFFF8000000);
-    memcpy(&a, &bits, sizeof bits);
-    return a;
-}
-
-
-/* a + b as s + e, for |a| >= |b| or a = 0 (Dekker's FastTwoSum): the renormalisation */
-static bluerov2_heavy_analysis_dw_t bluerov2_heavy_analysis_dw_fast_(const double a, const double b)
-{
-    const double s = a + b;
-    return bluerov2_heavy_analysis_dw_(s, b - (s - a));
-}
-
-/* a b as p + e, e within 2^-104 |a b| of the exact error (Dekker's TwoProduct) */
-static bluerov2_heavy_analysis_dw_t bluerov2_heavy_analysis_dw_two_prod_(const double a, const double b)
-{
-    const double a1 = bluerov2_heavy_analysis_dw_high_(a);
-    const double a2 = a - a1;
-    const double b1 = bluerov2_heavy_analysis_dw_high_(b);
-    const double b2 = b - b1;
-    const double p = a * b;
-    return bluerov2_heavy_analysis_dw_(p, (((a1 * b1 - p) + a1 * b2) + a2 * b1) + a2 * b2);
-}
-
-static bluerov2_heavy_analysis_dw_t bluerov2_heavy_analysis_dw_add_(const bluerov2_heavy_analysis_dw_t a, const bluerov2_heavy_analysis_dw_t b)
-{
-    const bluerov2_heavy_analysis_dw_t s = bluerov2_heavy_analysis_dw_two_sum_(a.hi, b.hi);
-    return bluerov2_heavy_analysis_dw_fast_(s.hi, s.lo + (a.lo + b.lo));
-}
-
-static bluerov2_heavy_analysis_dw_t bluerov2_heavy_analysis_dw_mul_(const bluerov2_heavy_analysis_dw_t a, const bluerov2_heavy_analysis_dw_t b)
-{
-    const bluerov2_heavy_analysis_dw_t p = bluerov2_heavy_analysis_dw_two_prod_(a.hi, b.hi);
-    return bluerov2_heavy_analysis_dw_fast_(p.hi, p.lo + (a.hi * b.lo + a.lo * b.hi));
-}
-
-static bluerov2_heavy_analysis_dw_t bluerov2_heavy_analysis_dw_neg_(const bluerov2_heavy_analysis_dw_t a)
-{
-    return bluerov2_heavy_analysis_dw_(-a.hi, -a.lo);
-}
-
-/* a / b, b != 0: the quotient of the high parts corrected once by the remainder */
-static bluerov2_heavy_analysis_dw_t bluerov2_heavy_analysis_dw_div_(const bluerov2_heavy_analysis_dw_t a, const bluerov2_heavy_analysis_dw_t b)
-{
-    const double q1 = a.hi / b.hi;
-    const bluerov2_heavy_analysis_dw_t r = bluerov2_heavy_analysis_dw_add_(a, bluerov2_heavy_analysis_dw_neg_(bluerov2_heavy_analysis_dw_mul_(bluerov2_heavy_analysis_dw_(q1, 0.0), b)));
-    return bluerov2_heavy_analysis_dw_fast_(q1, r.hi / b.hi);
-}
-
 static const double bluerov2_heavy_analysis_DW_SIN_[14][2] = {
     { 1.0, 0.0 },
     { -0.16666666666666666, -9.25185853854297e-18 },
@@ -155,157 +81,830 @@ static const double bluerov2_heavy_analysis_DW_COS_[14][2] = {
     { -2.4795962632247976e-27, 1.2953730964765229e-43 }
 };
 
-/* z^k c_k summed by Horner's rule, k = 0 .. n-1 */
-static bluerov2_heavy_analysis_dw_t bluerov2_heavy_analysis_dw_series_(const double (*c)[2], const int n, const bluerov2_heavy_analysis_dw_t z)
+
+/* sin x and cos x as hi + lo, for |x| <= 1647097.0: x = k pi/2 + r, pi/2 in three pieces (k P1 exact for
+   |k| < 2^20), the Taylor series of sin r / r and cos r in r^2 to the first term below 2^-106 at
+   |r| = 0.8, the quadrant of k selected by products with exact 0 and 1; above the bound the libm values */
+static void bluerov2_heavy_analysis_dw_sincos_(const double x, double s[2], double c[2])
 {
-    bluerov2_heavy_analysis_dw_t acc = bluerov2_heavy_analysis_dw_(c[n - 1][0], c[n - 1][1]);
-    int k;
-    for (k = n - 2; k >= 0; --k) {
-        acc = bluerov2_heavy_analysis_dw_add_(bluerov2_heavy_analysis_dw_mul_(acc, z), bluerov2_heavy_analysis_dw_(c[k][0], c[k][1]));
+    int j;
+    {
+        const double big = (double)(fabs(x) > 1647097.0);
+        const double xr = x * (1.0 - big);
+        const double k = floor(xr * 0.6366197723675814 + 0.5);
+        const double q = k - 4.0 * floor(0.25 * k);
+        const double b = floor(0.5 * q); /* q is 2 or 3 */
+        const double a = q - 2.0 * b; /* q is odd */
+        const double s_sign = (1.0 - 2.0 * b) * (1.0 - big);
+        const double c_sign = (1.0 - 2.0 * (a + b - 2.0 * a * b)) * (1.0 - big); /* q is 1 or 2 */
+        const double nk = -k;
+        double r_h;
+        double r_l;
+        double z_h;
+        double z_l;
+        double sr_h;
+        double sr_l;
+        double cr_h;
+        double cr_l;
+        double acc_h;
+        double acc_l;
+        r_h = xr - k * 1.5707963267341256;
+        r_l = 0.0;
+        {
+            union { double v; uint64_t u; } w1_m;
+            w1_m.v = nk;
+            w1_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+            const double w1_1 = w1_m.v;
+            const double w1_2 = nk - w1_1;
+            union { double v; uint64_t u; } w2_m;
+            w2_m.v = 6.077100506506192e-11;
+            w2_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+            const double w2_1 = w2_m.v;
+            const double w2_2 = 6.077100506506192e-11 - w2_1;
+            const double p_ = nk * 6.077100506506192e-11;
+            const double e_ = ((((w1_1 * w2_1 - p_) + w1_1 * w2_2) + w1_2 * w2_1) + w1_2 * w2_2) + (nk * 3.5215598651832e-27 + 0.0 * 6.077100506506192e-11);
+            z_h = p_ + e_;
+            z_l = e_ - (z_h - p_);
+        }
+        {
+            const double s_ = r_h + z_h;
+            const double z_ = s_ - r_h;
+            const double e_ = ((r_h - (s_ - z_)) + (z_h - z_)) + (r_l + z_l);
+            r_h = s_ + e_;
+            r_l = e_ - (r_h - s_);
+        }
+        {
+            union { double v; uint64_t u; } w3_m;
+            w3_m.v = r_h;
+            w3_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+            const double w3_1 = w3_m.v;
+            const double w3_2 = r_h - w3_1;
+            union { double v; uint64_t u; } w4_m;
+            w4_m.v = r_h;
+            w4_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+            const double w4_1 = w4_m.v;
+            const double w4_2 = r_h - w4_1;
+            const double p_ = r_h * r_h;
+            const double e_ = ((((w3_1 * w4_1 - p_) + w3_1 * w4_2) + w3_2 * w4_1) + w3_2 * w4_2) + (r_h * r_l + r_l * r_h);
+            z_h = p_ + e_;
+            z_l = e_ - (z_h - p_);
+        }
+        acc_h = bluerov2_heavy_analysis_DW_SIN_[13][0];
+        acc_l = bluerov2_heavy_analysis_DW_SIN_[13][1];
+        for (j = 12; j >= 0; --j) {
+            {
+                union { double v; uint64_t u; } w5_m;
+                w5_m.v = acc_h;
+                w5_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+                const double w5_1 = w5_m.v;
+                const double w5_2 = acc_h - w5_1;
+                union { double v; uint64_t u; } w6_m;
+                w6_m.v = z_h;
+                w6_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+                const double w6_1 = w6_m.v;
+                const double w6_2 = z_h - w6_1;
+                const double p_ = acc_h * z_h;
+                const double e_ = ((((w5_1 * w6_1 - p_) + w5_1 * w6_2) + w5_2 * w6_1) + w5_2 * w6_2) + (acc_h * z_l + acc_l * z_h);
+                acc_h = p_ + e_;
+                acc_l = e_ - (acc_h - p_);
+            }
+            {
+                const double s_ = acc_h + bluerov2_heavy_analysis_DW_SIN_[j][0];
+                const double z_ = s_ - acc_h;
+                const double e_ = ((acc_h - (s_ - z_)) + (bluerov2_heavy_analysis_DW_SIN_[j][0] - z_)) + (acc_l + bluerov2_heavy_analysis_DW_SIN_[j][1]);
+                acc_h = s_ + e_;
+                acc_l = e_ - (acc_h - s_);
+            }
+        }
+        {
+            union { double v; uint64_t u; } w7_m;
+            w7_m.v = r_h;
+            w7_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+            const double w7_1 = w7_m.v;
+            const double w7_2 = r_h - w7_1;
+            union { double v; uint64_t u; } w8_m;
+            w8_m.v = acc_h;
+            w8_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+            const double w8_1 = w8_m.v;
+            const double w8_2 = acc_h - w8_1;
+            const double p_ = r_h * acc_h;
+            const double e_ = ((((w7_1 * w8_1 - p_) + w7_1 * w8_2) + w7_2 * w8_1) + w7_2 * w8_2) + (r_h * acc_l + r_l * acc_h);
+            sr_h = p_ + e_;
+            sr_l = e_ - (sr_h - p_);
+        }
+        acc_h = bluerov2_heavy_analysis_DW_COS_[13][0];
+        acc_l = bluerov2_heavy_analysis_DW_COS_[13][1];
+        for (j = 12; j >= 0; --j) {
+            {
+                union { double v; uint64_t u; } w9_m;
+                w9_m.v = acc_h;
+                w9_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+                const double w9_1 = w9_m.v;
+                const double w9_2 = acc_h - w9_1;
+                union { double v; uint64_t u; } w10_m;
+                w10_m.v = z_h;
+                w10_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+                const double w10_1 = w10_m.v;
+                const double w10_2 = z_h - w10_1;
+                const double p_ = acc_h * z_h;
+                const double e_ = ((((w9_1 * w10_1 - p_) + w9_1 * w10_2) + w9_2 * w10_1) + w9_2 * w10_2) + (acc_h * z_l + acc_l * z_h);
+                acc_h = p_ + e_;
+                acc_l = e_ - (acc_h - p_);
+            }
+            {
+                const double s_ = acc_h + bluerov2_heavy_analysis_DW_COS_[j][0];
+                const double z_ = s_ - acc_h;
+                const double e_ = ((acc_h - (s_ - z_)) + (bluerov2_heavy_analysis_DW_COS_[j][0] - z_)) + (acc_l + bluerov2_heavy_analysis_DW_COS_[j][1]);
+                acc_h = s_ + e_;
+                acc_l = e_ - (acc_h - s_);
+            }
+        }
+        cr_h = acc_h;
+        cr_l = acc_l;
+        s[0] = s_sign * ((1.0 - a) * sr_h + a * cr_h) + big * sin(x);
+        s[1] = s_sign * ((1.0 - a) * sr_l + a * cr_l);
+        c[0] = c_sign * ((1.0 - a) * cr_h + a * sr_h) + big * cos(x);
+        c[1] = c_sign * ((1.0 - a) * cr_l + a * sr_l);
     }
-    return acc;
 }
 
-/*
- * sin x and cos x in double-word arithmetic, for |x| <= 1647097.0: x = k pi/2 + r with pi/2 in three
- * pieces (k P1 exact for |k| < 2^20), the Taylor series of sin r / r and cos r in r^2 to the first
- * term below 2^-106 at |r| = 0.8, and the quadrant of k. Above the bound: the libm values.
- */
-static void bluerov2_heavy_analysis_dw_sincos_(const double x, bluerov2_heavy_analysis_dw_t *s, bluerov2_heavy_analysis_dw_t *c)
+/* nu = M^-1 p_b, rounded once */
+static void bluerov2_heavy_analysis_dw_minv_(const double p[6], double nu[6])
 {
-    double k;
-    int q;
-    bluerov2_heavy_analysis_dw_t r;
-    bluerov2_heavy_analysis_dw_t z;
-    bluerov2_heavy_analysis_dw_t sr;
-    bluerov2_heavy_analysis_dw_t cr;
-    if (!(fabs(x) <= 1647097.0)) {
-        *s = bluerov2_heavy_analysis_dw_(sin(x), 0.0);
-        *c = bluerov2_heavy_analysis_dw_(cos(x), 0.0);
-        return;
-    }
-    k = floor(x * 0.6366197723675814 + 0.5);
-    r = bluerov2_heavy_analysis_dw_add_(bluerov2_heavy_analysis_dw_(x - k * 1.5707963267341256, 0.0), bluerov2_heavy_analysis_dw_neg_(bluerov2_heavy_analysis_dw_two_prod_(k, 6.077100506506192e-11)));
-    r = bluerov2_heavy_analysis_dw_add_(r, bluerov2_heavy_analysis_dw_(-k * 3.5215598651832e-27, 0.0));
-    z = bluerov2_heavy_analysis_dw_mul_(r, r);
-    sr = bluerov2_heavy_analysis_dw_mul_(r, bluerov2_heavy_analysis_dw_series_(bluerov2_heavy_analysis_DW_SIN_, 14, z));
-    cr = bluerov2_heavy_analysis_dw_series_(bluerov2_heavy_analysis_DW_COS_, 14, z);
-    q = (int)(k - 4.0 * floor(0.25 * k));
-    switch (q) {
-    case 1:
-        *s = cr;
-        *c = bluerov2_heavy_analysis_dw_neg_(sr);
-        break;
-    case 2:
-        *s = bluerov2_heavy_analysis_dw_neg_(sr);
-        *c = bluerov2_heavy_analysis_dw_neg_(cr);
-        break;
-    case 3:
-        *s = bluerov2_heavy_analysis_dw_neg_(cr);
-        *c = sr;
-        break;
-    default:
-        *s = sr;
-        *c = cr;
-        break;
-    }
-}
-
-/* (c a + s b, c b - s a): a plane rotation by -angle */
-static void bluerov2_heavy_analysis_dw_rotate_(const bluerov2_heavy_analysis_dw_t c, const bluerov2_heavy_analysis_dw_t s, bluerov2_heavy_analysis_dw_t *a, bluerov2_heavy_analysis_dw_t *b)
-{
-    const bluerov2_heavy_analysis_dw_t x = bluerov2_heavy_analysis_dw_add_(bluerov2_heavy_analysis_dw_mul_(c, *a), bluerov2_heavy_analysis_dw_mul_(s, *b));
-    *b = bluerov2_heavy_analysis_dw_add_(bluerov2_heavy_analysis_dw_mul_(c, *b), bluerov2_heavy_analysis_dw_neg_(bluerov2_heavy_analysis_dw_mul_(s, *a)));
-    *a = x;
-}
-
-/* p_b = J(eta)^T p (codegen/extended.py jt_p): R^T = Rx(phi)^T Ry(theta)^T Rz(psi)^T, T^T p_2 through
-   w = (sin(theta) p4 + p6) / cos(theta); cos(theta) is away from 0 (the pitch check comes first) */
-static void bluerov2_heavy_analysis_dw_jt_(const double eta[6], const double p[6], bluerov2_heavy_analysis_dw_t pb[6])
-{
-    bluerov2_heavy_analysis_dw_t s;
-    bluerov2_heavy_analysis_dw_t c;
+    double h[6];
+    double l[6];
     int i;
     for (i = 0; i < 6; ++i) {
-        pb[i] = bluerov2_heavy_analysis_dw_(p[i], 0.0);
+        h[i] = p[i];
+        l[i] = 0.0;
+    }
+    union { double v; uint64_t u; } w1_m;
+    w1_m.v = h[0];
+    w1_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+    const double w1_1 = w1_m.v;
+    const double w1_2 = h[0] - w1_1;
+    const double x1_0 = w1_1;
+    const double x2_0 = w1_2;
+    union { double v; uint64_t u; } w2_m;
+    w2_m.v = h[1];
+    w2_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+    const double w2_1 = w2_m.v;
+    const double w2_2 = h[1] - w2_1;
+    const double x1_1 = w2_1;
+    const double x2_1 = w2_2;
+    union { double v; uint64_t u; } w3_m;
+    w3_m.v = h[2];
+    w3_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+    const double w3_1 = w3_m.v;
+    const double w3_2 = h[2] - w3_1;
+    const double x1_2 = w3_1;
+    const double x2_2 = w3_2;
+    union { double v; uint64_t u; } w4_m;
+    w4_m.v = h[3];
+    w4_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+    const double w4_1 = w4_m.v;
+    const double w4_2 = h[3] - w4_1;
+    const double x1_3 = w4_1;
+    const double x2_3 = w4_2;
+    union { double v; uint64_t u; } w5_m;
+    w5_m.v = h[4];
+    w5_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+    const double w5_1 = w5_m.v;
+    const double w5_2 = h[4] - w5_1;
+    const double x1_4 = w5_1;
+    const double x2_4 = w5_2;
+    union { double v; uint64_t u; } w6_m;
+    w6_m.v = h[5];
+    w6_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+    const double w6_1 = w6_m.v;
+    const double w6_2 = h[5] - w6_1;
+    const double x1_5 = w6_1;
+    const double x2_5 = w6_2;
+    {
+        double s = 0.0;
+        double err = 0.0;
+        {
+            const double pr = 0.050352467270896276 * h[0];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.050352467224001884) * x1_0 - pr) + (0.050352467224001884) * x2_0) + (4.689439114802241e-11) * x1_0) + (4.689439114802241e-11) * x2_0) + ((-1.6910496724527182e-18) * h[0] + (0.050352467270896276) * l[0]));
+            s = t;
+        }
+        nu[0] = s + err;
     }
     {
-        bluerov2_heavy_analysis_dw_t w;
-        bluerov2_heavy_analysis_dw_sincos_(eta[5], &s, &c);
-        bluerov2_heavy_analysis_dw_rotate_(c, s, &pb[0], &pb[1]);
-        bluerov2_heavy_analysis_dw_sincos_(eta[4], &s, &c);
-        bluerov2_heavy_analysis_dw_rotate_(c, bluerov2_heavy_analysis_dw_neg_(s), &pb[0], &pb[2]);
-        w = bluerov2_heavy_analysis_dw_div_(bluerov2_heavy_analysis_dw_add_(bluerov2_heavy_analysis_dw_mul_(s, pb[3]), pb[5]), c);
-        bluerov2_heavy_analysis_dw_sincos_(eta[3], &s, &c);
-        bluerov2_heavy_analysis_dw_rotate_(c, s, &pb[1], &pb[2]);
-        pb[5] = w;
-        bluerov2_heavy_analysis_dw_rotate_(c, bluerov2_heavy_analysis_dw_neg_(s), &pb[5], &pb[4]);
+        double s = 0.0;
+        double err = 0.0;
+        {
+            const double pr = 0.04849660523763336 * h[1];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.04849660489708185) * x1_1 - pr) + (0.04849660489708185) * x2_1) + (3.40551510602527e-10) * x1_1) + (3.40551510602527e-10) * x2_1) + ((3.1026480016500798e-18) * h[1] + (0.04849660523763336) * l[1]));
+            s = t;
+        }
+        nu[1] = s + err;
+    }
+    {
+        double s = 0.0;
+        double err = 0.0;
+        {
+            const double pr = 0.031075201988812928 * h[2];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.03107520192861557) * x1_2 - pr) + (0.03107520192861557) * x2_2) + (6.019735751539024e-11) * x1_2) + (6.019735751539024e-11) * x2_2) + ((-2.9972226620357513e-19) * h[2] + (0.031075201988812928) * l[2]));
+            s = t;
+        }
+        nu[2] = s + err;
+    }
+    {
+        double s = 0.0;
+        double err = 0.0;
+        {
+            const double pr = 2.2271714922048997 * h[3];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((2.22717148065567) * x1_3 - pr) + (2.22717148065567) * x2_3) + (1.1549229572693775e-08) * x1_3) + (1.1549229572693775e-08) * x2_3) + ((3.8573450298780493e-17) * h[3] + (2.2271714922048997) * l[3]));
+            s = t;
+        }
+        nu[3] = s + err;
+    }
+    {
+        double s = 0.0;
+        double err = 0.0;
+        {
+            const double pr = 2.73972602739726 * h[4];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((2.7397260069847107) * x1_4 - pr) + (2.7397260069847107) * x2_4) + (2.0412549428527882e-08) * x1_4) + (2.0412549428527882e-08) * x2_4) + ((1.5208534583906253e-16) * h[4] + (2.73972602739726) * l[4]));
+            s = t;
+        }
+        nu[4] = s + err;
+    }
+    {
+        double s = 0.0;
+        double err = 0.0;
+        {
+            const double pr = 1.6891891891891893 * h[5];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((1.6891891658306122) * x1_5 - pr) + (1.6891891658306122) * x2_5) + (2.3358577072585263e-08) * x1_5) + (2.3358577072585263e-08) * x2_5) + ((-6.601326092365796e-17) * h[5] + (1.6891891891891893) * l[5]));
+            s = t;
+        }
+        nu[5] = s + err;
     }
 }
 
-/* M^-1 row-major: hi, lo, and hi split into halves m1 + m2 of at most 26 and 27 bits */
-static const double bluerov2_heavy_analysis_DW_MINV_[36][4] = {
-    { 0.050352467270896276, -1.6910496724527182e-18, 0.050352467224001884, 4.689439114802241e-11 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.04849660523763336, 3.1026480016500798e-18, 0.04849660489708185, 3.40551510602527e-10 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.031075201988812928, -2.9972226620357513e-19, 0.03107520192861557, 6.019735751539024e-11 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 2.2271714922048997, 3.8573450298780493e-17, 2.22717148065567, 1.1549229572693775e-08 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 2.73972602739726, 1.5208534583906253e-16, 2.7397260069847107, 2.0412549428527882e-08 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 1.6891891891891893, -6.601326092365796e-17, 1.6891891658306122, 2.3358577072585263e-08 }
-};
-
-/* nu = M^-1 p_b, rounded once: Ogita, Rump and Oishi's Dot2 (the products split, each column once, the
-   entries at generation time; the sums by TwoSum, their errors added in the working precision) */
-static void bluerov2_heavy_analysis_dw_minv_(const bluerov2_heavy_analysis_dw_t pb[6], double nu[6])
+/* p_b = J(eta)^T p (codegen/extended.py jt_p: R^T = Rx(phi)^T Ry(theta)^T Rz(psi)^T, then T^T p_2 through w = (sin(theta) p4 + p6) / cos(theta)) and nu = M^-1 p_b, each rounded once; the pitch check comes first */
+static void bluerov2_heavy_analysis_dw_jt_minv_(const double eta[6], const double p[6], double pb[6], double nu[6])
 {
-    double x1[6];
-    double x2[6];
+    double h[6];
+    double l[6];
     int i;
-    int j;
-    for (j = 0; j < 6; ++j) {
-        x1[j] = bluerov2_heavy_analysis_dw_high_(pb[j].hi);
-        x2[j] = pb[j].hi - x1[j];
+    double s_h[3];
+    double s_l[3];
+    double c_h[3];
+    double c_l[3];
+    for (i = 0; i < 6; ++i) {
+        h[i] = p[i];
+        l[i] = 0.0;
+    }
+    for (i = 0; i < 3; ++i) {
+        double sv[2];
+        double cv[2];
+        bluerov2_heavy_analysis_dw_sincos_(eta[3 + i], sv, cv);
+        s_h[i] = sv[0];
+        s_l[i] = sv[1];
+        c_h[i] = cv[0];
+        c_l[i] = cv[1];
+    }
+    {
+        double sa_h;
+        double sa_l;
+        double sb_h;
+        double sb_l;
+        double ca_h;
+        double ca_l;
+        double cb_h;
+        double cb_l;
+        {
+            union { double v; uint64_t u; } w1_m;
+            w1_m.v = s_h[2];
+            w1_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+            const double w1_1 = w1_m.v;
+            const double w1_2 = s_h[2] - w1_1;
+            union { double v; uint64_t u; } w2_m;
+            w2_m.v = h[0];
+            w2_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+            const double w2_1 = w2_m.v;
+            const double w2_2 = h[0] - w2_1;
+            const double p_ = s_h[2] * h[0];
+            const double e_ = ((((w1_1 * w2_1 - p_) + w1_1 * w2_2) + w1_2 * w2_1) + w1_2 * w2_2) + (s_h[2] * l[0] + s_l[2] * h[0]);
+            sa_h = p_ + e_;
+            sa_l = e_ - (sa_h - p_);
+        }
+        {
+            union { double v; uint64_t u; } w3_m;
+            w3_m.v = s_h[2];
+            w3_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+            const double w3_1 = w3_m.v;
+            const double w3_2 = s_h[2] - w3_1;
+            union { double v; uint64_t u; } w4_m;
+            w4_m.v = h[1];
+            w4_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+            const double w4_1 = w4_m.v;
+            const double w4_2 = h[1] - w4_1;
+            const double p_ = s_h[2] * h[1];
+            const double e_ = ((((w3_1 * w4_1 - p_) + w3_1 * w4_2) + w3_2 * w4_1) + w3_2 * w4_2) + (s_h[2] * l[1] + s_l[2] * h[1]);
+            sb_h = p_ + e_;
+            sb_l = e_ - (sb_h - p_);
+        }
+        {
+            union { double v; uint64_t u; } w5_m;
+            w5_m.v = c_h[2];
+            w5_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+            const double w5_1 = w5_m.v;
+            const double w5_2 = c_h[2] - w5_1;
+            union { double v; uint64_t u; } w6_m;
+            w6_m.v = h[0];
+            w6_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+            const double w6_1 = w6_m.v;
+            const double w6_2 = h[0] - w6_1;
+            const double p_ = c_h[2] * h[0];
+            const double e_ = ((((w5_1 * w6_1 - p_) + w5_1 * w6_2) + w5_2 * w6_1) + w5_2 * w6_2) + (c_h[2] * l[0] + c_l[2] * h[0]);
+            ca_h = p_ + e_;
+            ca_l = e_ - (ca_h - p_);
+        }
+        {
+            union { double v; uint64_t u; } w7_m;
+            w7_m.v = c_h[2];
+            w7_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+            const double w7_1 = w7_m.v;
+            const double w7_2 = c_h[2] - w7_1;
+            union { double v; uint64_t u; } w8_m;
+            w8_m.v = h[1];
+            w8_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+            const double w8_1 = w8_m.v;
+            const double w8_2 = h[1] - w8_1;
+            const double p_ = c_h[2] * h[1];
+            const double e_ = ((((w7_1 * w8_1 - p_) + w7_1 * w8_2) + w7_2 * w8_1) + w7_2 * w8_2) + (c_h[2] * l[1] + c_l[2] * h[1]);
+            cb_h = p_ + e_;
+            cb_l = e_ - (cb_h - p_);
+        }
+        {
+            const double s_ = ca_h + sb_h;
+            const double z_ = s_ - ca_h;
+            const double e_ = ((ca_h - (s_ - z_)) + (sb_h - z_)) + (ca_l + sb_l);
+            h[0] = s_ + e_;
+            l[0] = e_ - (h[0] - s_);
+        }
+        {
+            const double s_ = cb_h + -sa_h;
+            const double z_ = s_ - cb_h;
+            const double e_ = ((cb_h - (s_ - z_)) + (-sa_h - z_)) + (cb_l + -sa_l);
+            h[1] = s_ + e_;
+            l[1] = e_ - (h[1] - s_);
+        }
+    }
+    {
+        double sa_h;
+        double sa_l;
+        double sb_h;
+        double sb_l;
+        double ca_h;
+        double ca_l;
+        double cb_h;
+        double cb_l;
+        {
+            union { double v; uint64_t u; } w9_m;
+            w9_m.v = s_h[1];
+            w9_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+            const double w9_1 = w9_m.v;
+            const double w9_2 = s_h[1] - w9_1;
+            union { double v; uint64_t u; } w10_m;
+            w10_m.v = h[0];
+            w10_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+            const double w10_1 = w10_m.v;
+            const double w10_2 = h[0] - w10_1;
+            const double p_ = s_h[1] * h[0];
+            const double e_ = ((((w9_1 * w10_1 - p_) + w9_1 * w10_2) + w9_2 * w10_1) + w9_2 * w10_2) + (s_h[1] * l[0] + s_l[1] * h[0]);
+            sa_h = p_ + e_;
+            sa_l = e_ - (sa_h - p_);
+        }
+        {
+            union { double v; uint64_t u; } w11_m;
+            w11_m.v = s_h[1];
+            w11_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+            const double w11_1 = w11_m.v;
+            const double w11_2 = s_h[1] - w11_1;
+            union { double v; uint64_t u; } w12_m;
+            w12_m.v = h[2];
+            w12_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+            const double w12_1 = w12_m.v;
+            const double w12_2 = h[2] - w12_1;
+            const double p_ = s_h[1] * h[2];
+            const double e_ = ((((w11_1 * w12_1 - p_) + w11_1 * w12_2) + w11_2 * w12_1) + w11_2 * w12_2) + (s_h[1] * l[2] + s_l[1] * h[2]);
+            sb_h = p_ + e_;
+            sb_l = e_ - (sb_h - p_);
+        }
+        {
+            union { double v; uint64_t u; } w13_m;
+            w13_m.v = c_h[1];
+            w13_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+            const double w13_1 = w13_m.v;
+            const double w13_2 = c_h[1] - w13_1;
+            union { double v; uint64_t u; } w14_m;
+            w14_m.v = h[0];
+            w14_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+            const double w14_1 = w14_m.v;
+            const double w14_2 = h[0] - w14_1;
+            const double p_ = c_h[1] * h[0];
+            const double e_ = ((((w13_1 * w14_1 - p_) + w13_1 * w14_2) + w13_2 * w14_1) + w13_2 * w14_2) + (c_h[1] * l[0] + c_l[1] * h[0]);
+            ca_h = p_ + e_;
+            ca_l = e_ - (ca_h - p_);
+        }
+        {
+            union { double v; uint64_t u; } w15_m;
+            w15_m.v = c_h[1];
+            w15_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+            const double w15_1 = w15_m.v;
+            const double w15_2 = c_h[1] - w15_1;
+            union { double v; uint64_t u; } w16_m;
+            w16_m.v = h[2];
+            w16_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+            const double w16_1 = w16_m.v;
+            const double w16_2 = h[2] - w16_1;
+            const double p_ = c_h[1] * h[2];
+            const double e_ = ((((w15_1 * w16_1 - p_) + w15_1 * w16_2) + w15_2 * w16_1) + w15_2 * w16_2) + (c_h[1] * l[2] + c_l[1] * h[2]);
+            cb_h = p_ + e_;
+            cb_l = e_ - (cb_h - p_);
+        }
+        {
+            const double s_ = ca_h + -sb_h;
+            const double z_ = s_ - ca_h;
+            const double e_ = ((ca_h - (s_ - z_)) + (-sb_h - z_)) + (ca_l + -sb_l);
+            h[0] = s_ + e_;
+            l[0] = e_ - (h[0] - s_);
+        }
+        {
+            const double s_ = cb_h + sa_h;
+            const double z_ = s_ - cb_h;
+            const double e_ = ((cb_h - (s_ - z_)) + (sa_h - z_)) + (cb_l + sa_l);
+            h[2] = s_ + e_;
+            l[2] = e_ - (h[2] - s_);
+        }
+    }
+    {
+        double t_h;
+        double t_l;
+        {
+            union { double v; uint64_t u; } w17_m;
+            w17_m.v = s_h[1];
+            w17_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+            const double w17_1 = w17_m.v;
+            const double w17_2 = s_h[1] - w17_1;
+            union { double v; uint64_t u; } w18_m;
+            w18_m.v = h[3];
+            w18_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+            const double w18_1 = w18_m.v;
+            const double w18_2 = h[3] - w18_1;
+            const double p_ = s_h[1] * h[3];
+            const double e_ = ((((w17_1 * w18_1 - p_) + w17_1 * w18_2) + w17_2 * w18_1) + w17_2 * w18_2) + (s_h[1] * l[3] + s_l[1] * h[3]);
+            t_h = p_ + e_;
+            t_l = e_ - (t_h - p_);
+        }
+        {
+            const double s_ = t_h + h[5];
+            const double z_ = s_ - t_h;
+            const double e_ = ((t_h - (s_ - z_)) + (h[5] - z_)) + (t_l + l[5]);
+            t_h = s_ + e_;
+            t_l = e_ - (t_h - s_);
+        }
+        {
+            const double q = t_h / c_h[1];
+            double m_h;
+            double m_l;
+            double d_h;
+            double d_l;
+            {
+                union { double v; uint64_t u; } w19_m;
+                w19_m.v = q;
+                w19_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+                const double w19_1 = w19_m.v;
+                const double w19_2 = q - w19_1;
+                union { double v; uint64_t u; } w20_m;
+                w20_m.v = c_h[1];
+                w20_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+                const double w20_1 = w20_m.v;
+                const double w20_2 = c_h[1] - w20_1;
+                const double p_ = q * c_h[1];
+                const double e_ = ((((w19_1 * w20_1 - p_) + w19_1 * w20_2) + w19_2 * w20_1) + w19_2 * w20_2) + (q * c_l[1] + 0.0 * c_h[1]);
+                m_h = p_ + e_;
+                m_l = e_ - (m_h - p_);
+            }
+            {
+                const double s_ = t_h + -m_h;
+                const double z_ = s_ - t_h;
+                const double e_ = ((t_h - (s_ - z_)) + (-m_h - z_)) + (t_l + -m_l);
+                d_h = s_ + e_;
+                d_l = e_ - (d_h - s_);
+            }
+            d_l = d_h / c_h[1];
+            h[5] = q + d_l;
+            l[5] = d_l - (h[5] - q);
+        }
+    }
+    {
+        double sa_h;
+        double sa_l;
+        double sb_h;
+        double sb_l;
+        double ca_h;
+        double ca_l;
+        double cb_h;
+        double cb_l;
+        {
+            union { double v; uint64_t u; } w21_m;
+            w21_m.v = s_h[0];
+            w21_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+            const double w21_1 = w21_m.v;
+            const double w21_2 = s_h[0] - w21_1;
+            union { double v; uint64_t u; } w22_m;
+            w22_m.v = h[1];
+            w22_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+            const double w22_1 = w22_m.v;
+            const double w22_2 = h[1] - w22_1;
+            const double p_ = s_h[0] * h[1];
+            const double e_ = ((((w21_1 * w22_1 - p_) + w21_1 * w22_2) + w21_2 * w22_1) + w21_2 * w22_2) + (s_h[0] * l[1] + s_l[0] * h[1]);
+            sa_h = p_ + e_;
+            sa_l = e_ - (sa_h - p_);
+        }
+        {
+            union { double v; uint64_t u; } w23_m;
+            w23_m.v = s_h[0];
+            w23_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+            const double w23_1 = w23_m.v;
+            const double w23_2 = s_h[0] - w23_1;
+            union { double v; uint64_t u; } w24_m;
+            w24_m.v = h[2];
+            w24_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+            const double w24_1 = w24_m.v;
+            const double w24_2 = h[2] - w24_1;
+            const double p_ = s_h[0] * h[2];
+            const double e_ = ((((w23_1 * w24_1 - p_) + w23_1 * w24_2) + w23_2 * w24_1) + w23_2 * w24_2) + (s_h[0] * l[2] + s_l[0] * h[2]);
+            sb_h = p_ + e_;
+            sb_l = e_ - (sb_h - p_);
+        }
+        {
+            union { double v; uint64_t u; } w25_m;
+            w25_m.v = c_h[0];
+            w25_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+            const double w25_1 = w25_m.v;
+            const double w25_2 = c_h[0] - w25_1;
+            union { double v; uint64_t u; } w26_m;
+            w26_m.v = h[1];
+            w26_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+            const double w26_1 = w26_m.v;
+            const double w26_2 = h[1] - w26_1;
+            const double p_ = c_h[0] * h[1];
+            const double e_ = ((((w25_1 * w26_1 - p_) + w25_1 * w26_2) + w25_2 * w26_1) + w25_2 * w26_2) + (c_h[0] * l[1] + c_l[0] * h[1]);
+            ca_h = p_ + e_;
+            ca_l = e_ - (ca_h - p_);
+        }
+        {
+            union { double v; uint64_t u; } w27_m;
+            w27_m.v = c_h[0];
+            w27_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+            const double w27_1 = w27_m.v;
+            const double w27_2 = c_h[0] - w27_1;
+            union { double v; uint64_t u; } w28_m;
+            w28_m.v = h[2];
+            w28_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+            const double w28_1 = w28_m.v;
+            const double w28_2 = h[2] - w28_1;
+            const double p_ = c_h[0] * h[2];
+            const double e_ = ((((w27_1 * w28_1 - p_) + w27_1 * w28_2) + w27_2 * w28_1) + w27_2 * w28_2) + (c_h[0] * l[2] + c_l[0] * h[2]);
+            cb_h = p_ + e_;
+            cb_l = e_ - (cb_h - p_);
+        }
+        {
+            const double s_ = ca_h + sb_h;
+            const double z_ = s_ - ca_h;
+            const double e_ = ((ca_h - (s_ - z_)) + (sb_h - z_)) + (ca_l + sb_l);
+            h[1] = s_ + e_;
+            l[1] = e_ - (h[1] - s_);
+        }
+        {
+            const double s_ = cb_h + -sa_h;
+            const double z_ = s_ - cb_h;
+            const double e_ = ((cb_h - (s_ - z_)) + (-sa_h - z_)) + (cb_l + -sa_l);
+            h[2] = s_ + e_;
+            l[2] = e_ - (h[2] - s_);
+        }
+    }
+    {
+        double sa_h;
+        double sa_l;
+        double sb_h;
+        double sb_l;
+        double ca_h;
+        double ca_l;
+        double cb_h;
+        double cb_l;
+        {
+            union { double v; uint64_t u; } w29_m;
+            w29_m.v = s_h[0];
+            w29_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+            const double w29_1 = w29_m.v;
+            const double w29_2 = s_h[0] - w29_1;
+            union { double v; uint64_t u; } w30_m;
+            w30_m.v = h[5];
+            w30_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+            const double w30_1 = w30_m.v;
+            const double w30_2 = h[5] - w30_1;
+            const double p_ = s_h[0] * h[5];
+            const double e_ = ((((w29_1 * w30_1 - p_) + w29_1 * w30_2) + w29_2 * w30_1) + w29_2 * w30_2) + (s_h[0] * l[5] + s_l[0] * h[5]);
+            sa_h = p_ + e_;
+            sa_l = e_ - (sa_h - p_);
+        }
+        {
+            union { double v; uint64_t u; } w31_m;
+            w31_m.v = s_h[0];
+            w31_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+            const double w31_1 = w31_m.v;
+            const double w31_2 = s_h[0] - w31_1;
+            union { double v; uint64_t u; } w32_m;
+            w32_m.v = h[4];
+            w32_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+            const double w32_1 = w32_m.v;
+            const double w32_2 = h[4] - w32_1;
+            const double p_ = s_h[0] * h[4];
+            const double e_ = ((((w31_1 * w32_1 - p_) + w31_1 * w32_2) + w31_2 * w32_1) + w31_2 * w32_2) + (s_h[0] * l[4] + s_l[0] * h[4]);
+            sb_h = p_ + e_;
+            sb_l = e_ - (sb_h - p_);
+        }
+        {
+            union { double v; uint64_t u; } w33_m;
+            w33_m.v = c_h[0];
+            w33_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+            const double w33_1 = w33_m.v;
+            const double w33_2 = c_h[0] - w33_1;
+            union { double v; uint64_t u; } w34_m;
+            w34_m.v = h[5];
+            w34_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+            const double w34_1 = w34_m.v;
+            const double w34_2 = h[5] - w34_1;
+            const double p_ = c_h[0] * h[5];
+            const double e_ = ((((w33_1 * w34_1 - p_) + w33_1 * w34_2) + w33_2 * w34_1) + w33_2 * w34_2) + (c_h[0] * l[5] + c_l[0] * h[5]);
+            ca_h = p_ + e_;
+            ca_l = e_ - (ca_h - p_);
+        }
+        {
+            union { double v; uint64_t u; } w35_m;
+            w35_m.v = c_h[0];
+            w35_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+            const double w35_1 = w35_m.v;
+            const double w35_2 = c_h[0] - w35_1;
+            union { double v; uint64_t u; } w36_m;
+            w36_m.v = h[4];
+            w36_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+            const double w36_1 = w36_m.v;
+            const double w36_2 = h[4] - w36_1;
+            const double p_ = c_h[0] * h[4];
+            const double e_ = ((((w35_1 * w36_1 - p_) + w35_1 * w36_2) + w35_2 * w36_1) + w35_2 * w36_2) + (c_h[0] * l[4] + c_l[0] * h[4]);
+            cb_h = p_ + e_;
+            cb_l = e_ - (cb_h - p_);
+        }
+        {
+            const double s_ = ca_h + -sb_h;
+            const double z_ = s_ - ca_h;
+            const double e_ = ((ca_h - (s_ - z_)) + (-sb_h - z_)) + (ca_l + -sb_l);
+            h[5] = s_ + e_;
+            l[5] = e_ - (h[5] - s_);
+        }
+        {
+            const double s_ = cb_h + sa_h;
+            const double z_ = s_ - cb_h;
+            const double e_ = ((cb_h - (s_ - z_)) + (sa_h - z_)) + (cb_l + sa_l);
+            h[4] = s_ + e_;
+            l[4] = e_ - (h[4] - s_);
+        }
     }
     for (i = 0; i < 6; ++i) {
+        pb[i] = h[i];
+    }
+    union { double v; uint64_t u; } w37_m;
+    w37_m.v = h[0];
+    w37_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+    const double w37_1 = w37_m.v;
+    const double w37_2 = h[0] - w37_1;
+    const double x1_0 = w37_1;
+    const double x2_0 = w37_2;
+    union { double v; uint64_t u; } w38_m;
+    w38_m.v = h[1];
+    w38_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+    const double w38_1 = w38_m.v;
+    const double w38_2 = h[1] - w38_1;
+    const double x1_1 = w38_1;
+    const double x2_1 = w38_2;
+    union { double v; uint64_t u; } w39_m;
+    w39_m.v = h[2];
+    w39_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+    const double w39_1 = w39_m.v;
+    const double w39_2 = h[2] - w39_1;
+    const double x1_2 = w39_1;
+    const double x2_2 = w39_2;
+    union { double v; uint64_t u; } w40_m;
+    w40_m.v = h[3];
+    w40_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+    const double w40_1 = w40_m.v;
+    const double w40_2 = h[3] - w40_1;
+    const double x1_3 = w40_1;
+    const double x2_3 = w40_2;
+    union { double v; uint64_t u; } w41_m;
+    w41_m.v = h[4];
+    w41_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+    const double w41_1 = w41_m.v;
+    const double w41_2 = h[4] - w41_1;
+    const double x1_4 = w41_1;
+    const double x2_4 = w41_2;
+    union { double v; uint64_t u; } w42_m;
+    w42_m.v = h[5];
+    w42_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+    const double w42_1 = w42_m.v;
+    const double w42_2 = h[5] - w42_1;
+    const double x1_5 = w42_1;
+    const double x2_5 = w42_2;
+    {
         double s = 0.0;
-        double e = 0.0;
-        for (j = 0; j < 6; ++j) {
-            const double *m = bluerov2_heavy_analysis_DW_MINV_[i * 6 + j];
-            const double p = m[0] * pb[j].hi;
-            const bluerov2_heavy_analysis_dw_t t = bluerov2_heavy_analysis_dw_two_sum_(s, p);
-            s = t.hi;
-            e += t.lo + (((((m[2] * x1[j] - p) + m[2] * x2[j]) + m[3] * x1[j]) + m[3] * x2[j]) + (m[1] * pb[j].hi + m[0] * pb[j].lo));
+        double err = 0.0;
+        {
+            const double pr = 0.050352467270896276 * h[0];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.050352467224001884) * x1_0 - pr) + (0.050352467224001884) * x2_0) + (4.689439114802241e-11) * x1_0) + (4.689439114802241e-11) * x2_0) + ((-1.6910496724527182e-18) * h[0] + (0.050352467270896276) * l[0]));
+            s = t;
         }
-        nu[i] = s + e;
+        nu[0] = s + err;
+    }
+    {
+        double s = 0.0;
+        double err = 0.0;
+        {
+            const double pr = 0.04849660523763336 * h[1];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.04849660489708185) * x1_1 - pr) + (0.04849660489708185) * x2_1) + (3.40551510602527e-10) * x1_1) + (3.40551510602527e-10) * x2_1) + ((3.1026480016500798e-18) * h[1] + (0.04849660523763336) * l[1]));
+            s = t;
+        }
+        nu[1] = s + err;
+    }
+    {
+        double s = 0.0;
+        double err = 0.0;
+        {
+            const double pr = 0.031075201988812928 * h[2];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.03107520192861557) * x1_2 - pr) + (0.03107520192861557) * x2_2) + (6.019735751539024e-11) * x1_2) + (6.019735751539024e-11) * x2_2) + ((-2.9972226620357513e-19) * h[2] + (0.031075201988812928) * l[2]));
+            s = t;
+        }
+        nu[2] = s + err;
+    }
+    {
+        double s = 0.0;
+        double err = 0.0;
+        {
+            const double pr = 2.2271714922048997 * h[3];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((2.22717148065567) * x1_3 - pr) + (2.22717148065567) * x2_3) + (1.1549229572693775e-08) * x1_3) + (1.1549229572693775e-08) * x2_3) + ((3.8573450298780493e-17) * h[3] + (2.2271714922048997) * l[3]));
+            s = t;
+        }
+        nu[3] = s + err;
+    }
+    {
+        double s = 0.0;
+        double err = 0.0;
+        {
+            const double pr = 2.73972602739726 * h[4];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((2.7397260069847107) * x1_4 - pr) + (2.7397260069847107) * x2_4) + (2.0412549428527882e-08) * x1_4) + (2.0412549428527882e-08) * x2_4) + ((1.5208534583906253e-16) * h[4] + (2.73972602739726) * l[4]));
+            s = t;
+        }
+        nu[4] = s + err;
+    }
+    {
+        double s = 0.0;
+        double err = 0.0;
+        {
+            const double pr = 1.6891891891891893 * h[5];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((1.6891891658306122) * x1_5 - pr) + (1.6891891658306122) * x2_5) + (2.3358577072585263e-08) * x1_5) + (2.3358577072585263e-08) * x2_5) + ((-6.601326092365796e-17) * h[5] + (1.6891891891891893) * l[5]));
+            s = t;
+        }
+        nu[5] = s + err;
     }
 }
 
@@ -1322,10 +1921,9 @@ int bluerov2_heavy_L(const double eta[6], const double p[6], double out[36])
             bluerov2_heavy_analysis_zero_(out, 36u);
             return bluerov2_heavy_analysis_finite_(eta, 6u) && bluerov2_heavy_analysis_finite_(p, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
-        bluerov2_heavy_analysis_dw_t pb_dw[6];
+        double pb_dw[6];
         double nu_dw[6];
-        bluerov2_heavy_analysis_dw_jt_(eta, p, pb_dw);
-        bluerov2_heavy_analysis_dw_minv_(pb_dw, nu_dw);
+        bluerov2_heavy_analysis_dw_jt_minv_(eta, p, pb_dw, nu_dw);
         const double u = nu_dw[0];
         const double v = nu_dw[1];
         const double w = nu_dw[2];
@@ -1504,16 +2102,15 @@ int bluerov2_heavy_E(const double eta[6], const double p[6], double out[36])
             bluerov2_heavy_analysis_zero_(out, 36u);
             return bluerov2_heavy_analysis_finite_(eta, 6u) && bluerov2_heavy_analysis_finite_(p, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
-        bluerov2_heavy_analysis_dw_t pb_dw[6];
+        double pb_dw[6];
         double nu_dw[6];
-        bluerov2_heavy_analysis_dw_jt_(eta, p, pb_dw);
-        bluerov2_heavy_analysis_dw_minv_(pb_dw, nu_dw);
-        const double p_b1 = pb_dw[0].hi;
-        const double p_b2 = pb_dw[1].hi;
-        const double p_b3 = pb_dw[2].hi;
-        const double p_b4 = pb_dw[3].hi;
-        const double p_b5 = pb_dw[4].hi;
-        const double p_b6 = pb_dw[5].hi;
+        bluerov2_heavy_analysis_dw_jt_minv_(eta, p, pb_dw, nu_dw);
+        const double p_b1 = pb_dw[0];
+        const double p_b2 = pb_dw[1];
+        const double p_b3 = pb_dw[2];
+        const double p_b4 = pb_dw[3];
+        const double p_b5 = pb_dw[4];
+        const double p_b6 = pb_dw[5];
         const double p_ = nu_dw[3];
         const double q = nu_dw[4];
         const double r = nu_dw[5];
@@ -1661,16 +2258,15 @@ int bluerov2_heavy_S_H(const double eta[6], const double p[6], double out[36])
             bluerov2_heavy_analysis_zero_(out, 36u);
             return bluerov2_heavy_analysis_finite_(eta, 6u) && bluerov2_heavy_analysis_finite_(p, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
-        bluerov2_heavy_analysis_dw_t pb_dw[6];
+        double pb_dw[6];
         double nu_dw[6];
-        bluerov2_heavy_analysis_dw_jt_(eta, p, pb_dw);
-        bluerov2_heavy_analysis_dw_minv_(pb_dw, nu_dw);
-        const double p_b1 = pb_dw[0].hi;
-        const double p_b2 = pb_dw[1].hi;
-        const double p_b3 = pb_dw[2].hi;
-        const double p_b4 = pb_dw[3].hi;
-        const double p_b5 = pb_dw[4].hi;
-        const double p_b6 = pb_dw[5].hi;
+        bluerov2_heavy_analysis_dw_jt_minv_(eta, p, pb_dw, nu_dw);
+        const double p_b1 = pb_dw[0];
+        const double p_b2 = pb_dw[1];
+        const double p_b3 = pb_dw[2];
+        const double p_b4 = pb_dw[3];
+        const double p_b5 = pb_dw[4];
+        const double p_b6 = pb_dw[5];
         const double p_ = nu_dw[3];
         const double q = nu_dw[4];
         const double r = nu_dw[5];
@@ -1807,10 +2403,9 @@ int bluerov2_heavy_D_H(const double eta[6], const double p[6], double out[36])
             bluerov2_heavy_analysis_zero_(out, 36u);
             return bluerov2_heavy_analysis_finite_(eta, 6u) && bluerov2_heavy_analysis_finite_(p, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
-        bluerov2_heavy_analysis_dw_t pb_dw[6];
+        double pb_dw[6];
         double nu_dw[6];
-        bluerov2_heavy_analysis_dw_jt_(eta, p, pb_dw);
-        bluerov2_heavy_analysis_dw_minv_(pb_dw, nu_dw);
+        bluerov2_heavy_analysis_dw_jt_minv_(eta, p, pb_dw, nu_dw);
         const double u = nu_dw[0];
         const double v = nu_dw[1];
         const double w = nu_dw[2];
@@ -1917,9 +2512,8 @@ int bluerov2_heavy_H_body(const double eta[6], const double p_b[6], double out[1
         return BLUEROV2_HEAVY_ERR_NONFINITE;
     }
     {
-        const bluerov2_heavy_analysis_dw_t pb_dw[6] = { { p_b[0], 0.0 }, { p_b[1], 0.0 }, { p_b[2], 0.0 }, { p_b[3], 0.0 }, { p_b[4], 0.0 }, { p_b[5], 0.0 } };
         double nu_dw[6];
-        bluerov2_heavy_analysis_dw_minv_(pb_dw, nu_dw);
+        bluerov2_heavy_analysis_dw_minv_(p_b, nu_dw);
         const double u = nu_dw[0];
         const double v = nu_dw[1];
         const double w = nu_dw[2];
@@ -1968,16 +2562,15 @@ int bluerov2_heavy_H_inertial(const double eta[6], const double p[6], double out
             bluerov2_heavy_analysis_zero_(out, 1u);
             return bluerov2_heavy_analysis_finite_(eta, 6u) && bluerov2_heavy_analysis_finite_(p, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
-        bluerov2_heavy_analysis_dw_t pb_dw[6];
+        double pb_dw[6];
         double nu_dw[6];
-        bluerov2_heavy_analysis_dw_jt_(eta, p, pb_dw);
-        bluerov2_heavy_analysis_dw_minv_(pb_dw, nu_dw);
-        const double p_b1 = pb_dw[0].hi;
-        const double p_b2 = pb_dw[1].hi;
-        const double p_b3 = pb_dw[2].hi;
-        const double p_b4 = pb_dw[3].hi;
-        const double p_b5 = pb_dw[4].hi;
-        const double p_b6 = pb_dw[5].hi;
+        bluerov2_heavy_analysis_dw_jt_minv_(eta, p, pb_dw, nu_dw);
+        const double p_b1 = pb_dw[0];
+        const double p_b2 = pb_dw[1];
+        const double p_b3 = pb_dw[2];
+        const double p_b4 = pb_dw[3];
+        const double p_b5 = pb_dw[4];
+        const double p_b6 = pb_dw[5];
         const double u = nu_dw[0];
         const double v = nu_dw[1];
         const double w = nu_dw[2];
@@ -2019,10 +2612,9 @@ int bluerov2_heavy_f_inertial(const double eta[6], const double p[6], const doub
             bluerov2_heavy_analysis_zero_(out, 12u);
             return bluerov2_heavy_analysis_finite_(eta, 6u) && bluerov2_heavy_analysis_finite_(p, 6u) && bluerov2_heavy_analysis_finite_(tau, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
-        bluerov2_heavy_analysis_dw_t pb_dw[6];
+        double pb_dw[6];
         double nu_dw[6];
-        bluerov2_heavy_analysis_dw_jt_(eta, p, pb_dw);
-        bluerov2_heavy_analysis_dw_minv_(pb_dw, nu_dw);
+        bluerov2_heavy_analysis_dw_jt_minv_(eta, p, pb_dw, nu_dw);
         const double u = nu_dw[0];
         const double v = nu_dw[1];
         const double w = nu_dw[2];

@@ -150,7 +150,7 @@ int bluerov2_heavy_f32_S_L_alt(const float eta[6], const float eta_dot[6], float
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
  * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_F32_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
- * Cost after CSE: 2820 add/sub, 1207 mul, 3 div, 21 libm calls.
+ * Cost after CSE: 2436 add/sub, 1085 mul, 3 div, 30 libm calls.
  */
 int bluerov2_heavy_f32_L(const float eta[6], const float p[6], float out[36]);
 
@@ -163,7 +163,7 @@ int bluerov2_heavy_f32_L(const float eta[6], const float p[6], float out[36]);
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
  * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_F32_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
- * Cost after CSE: 2797 add/sub, 1195 mul, 3 div, 15 libm calls.
+ * Cost after CSE: 2413 add/sub, 1073 mul, 3 div, 24 libm calls.
  */
 int bluerov2_heavy_f32_E(const float eta[6], const float p[6], float out[36]);
 
@@ -176,7 +176,7 @@ int bluerov2_heavy_f32_E(const float eta[6], const float p[6], float out[36]);
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
  * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_F32_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
- * Cost after CSE: 2786 add/sub, 1166 mul, 3 div, 15 libm calls.
+ * Cost after CSE: 2402 add/sub, 1044 mul, 3 div, 24 libm calls.
  */
 int bluerov2_heavy_f32_S_H(const float eta[6], const float p[6], float out[36]);
 
@@ -189,7 +189,7 @@ int bluerov2_heavy_f32_S_H(const float eta[6], const float p[6], float out[36]);
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
  * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_F32_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
- * Cost after CSE: 2728 add/sub, 1060 mul, 2 div, 21 libm calls.
+ * Cost after CSE: 2344 add/sub, 938 mul, 2 div, 30 libm calls.
  */
 int bluerov2_heavy_f32_D_H(const float eta[6], const float p[6], float out[36]);
 
@@ -202,7 +202,7 @@ int bluerov2_heavy_f32_D_H(const float eta[6], const float p[6], float out[36]);
  *   out[1] (output): scalar; J (joule)
  *
  * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_RANGE.
- * Cost after CSE: 523 add/sub, 267 mul, 0 div, 2 libm calls.
+ * Cost after CSE: 103 add/sub, 57 mul, 0 div, 2 libm calls.
  */
 int bluerov2_heavy_f32_H_body(const float eta[6], const float p_b[6], float out[1]);
 
@@ -215,7 +215,7 @@ int bluerov2_heavy_f32_H_body(const float eta[6], const float p_b[6], float out[
  *   out[1] (output): scalar; J (joule)
  *
  * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_F32_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
- * Cost after CSE: 2712 add/sub, 1011 mul, 2 div, 11 libm calls.
+ * Cost after CSE: 2328 add/sub, 889 mul, 2 div, 20 libm calls.
  */
 int bluerov2_heavy_f32_H_inertial(const float eta[6], const float p[6], float out[1]);
 
@@ -229,7 +229,7 @@ int bluerov2_heavy_f32_H_inertial(const float eta[6], const float p[6], float ou
  *   out[12] (output): vector of 12; eta_dot and p_dot in {n} coordinates
  *
  * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_F32_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
- * Cost after CSE: 2904 add/sub, 1319 mul, 4 div, 21 libm calls.
+ * Cost after CSE: 2520 add/sub, 1197 mul, 4 div, 30 libm calls.
  */
 int bluerov2_heavy_f32_f_inertial(const float eta[6], const float p[6], const float tau[6], float out[12]);
 

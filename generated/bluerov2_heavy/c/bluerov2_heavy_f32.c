@@ -11,7 +11,6 @@
 #include <math.h>
 #include <stddef.h>
 #include <stdint.h>
-#include <string.h>
 
 static void bluerov2_heavy_f32_zero_(float *out, size_t n)
 {
@@ -43,104 +42,136 @@ static int bluerov2_heavy_f32_finite_(const float *x, size_t n)
  * Double-word arithmetic (docs/codegen.md, "Extended precision"): a value is the unevaluated sum hi + lo
  * of two floats, about twice the working precision. The functions of (eta, p) and (eta, p_b) evaluate
  * p_b = J^T p and nu = M^-1 p_b with it and round both once; the rest of each function is plain float.
- * Products are split by masking the low bits of the significand (no multiplication, so a fused
- * multiply-add cannot change the split, and nothing overflows in it).
+ * Sums by Knuth's TwoSum and Dekker's FastTwoSum; products by Dekker's TwoProduct, each factor split by
+ * masking the low 12 bits of its significand (no multiplication, so a fused multiply-add cannot change
+ * the split, and nothing overflows in it; the union reinterprets the bits, C99 6.5.2.3). Each operation is
+ * printed in place: the routines call nothing but libm.
  */
-typedef struct {
-    float hi;
-    float lo;
-} bluerov2_heavy_f32_dw_t;
 
-static bluerov2_heavy_f32_dw_t bluerov2_heavy_f32_dw_(const float hi, const float lo)
+
+/* nu = M^-1 p_b, rounded once */
+static void bluerov2_heavy_f32_dw_minv_(const float p[6], float nu[6])
 {
-    bluerov2_heavy_f32_dw_t r;
-    r.hi = hi;
-    r.lo = lo;
-    return r;
-}
-
-/* a + b exactly, as s + e (Knuth's TwoSum) */
-static bluerov2_heavy_f32_dw_t bluerov2_heavy_f32_dw_two_sum_(const float a, const float b)
-{
-    const float s = a + b;
-    const float z = s - a;
-    return bluerov2_heavy_f32_dw_(s, (a - (s - z)) + (b - z));
-}
-
-/* a with the low 12 bits of its significand cleared: at most 12 significant bits */
-static float bluerov2_heavy_f32_dw_high_(float a)
-{
-    uint32_t bits;
-    memcpy(&bits, &a, sizeof bits);
-    bits &= UINT32_C(0xFFFFF000);
-    memcpy(&a, &bits, sizeof bits);
-    return a;
-}
-
-
-/* M^-1 row-major: hi, lo, and hi split into halves m1 + m2 of at most 12 and 12 bits */
-static const float bluerov2_heavy_f32_DW_MINV_[36][4] = {
-    { 0.05035247f, -1.8157508e-09f, 0.050338745f, 1.37239695e-05f },
-    { 0.0f, 0.0f, 0.0f, 0.0f },
-    { 0.0f, 0.0f, 0.0f, 0.0f },
-    { 0.0f, 0.0f, 0.0f, 0.0f },
-    { 0.0f, 0.0f, 0.0f, 0.0f },
-    { 0.0f, 0.0f, 0.0f, 0.0f },
-    { 0.0f, 0.0f, 0.0f, 0.0f },
-    { 0.048496604f, 1.271874e-09f, 0.04849243f, 4.172325e-06f },
-    { 0.0f, 0.0f, 0.0f, 0.0f },
-    { 0.0f, 0.0f, 0.0f, 0.0f },
-    { 0.0f, 0.0f, 0.0f, 0.0f },
-    { 0.0f, 0.0f, 0.0f, 0.0f },
-    { 0.0f, 0.0f, 0.0f, 0.0f },
-    { 0.0f, 0.0f, 0.0f, 0.0f },
-    { 0.031075202f, 6.0197354e-11f, 0.031074524f, 6.7800283e-07f },
-    { 0.0f, 0.0f, 0.0f, 0.0f },
-    { 0.0f, 0.0f, 0.0f, 0.0f },
-    { 0.0f, 0.0f, 0.0f, 0.0f },
-    { 0.0f, 0.0f, 0.0f, 0.0f },
-    { 0.0f, 0.0f, 0.0f, 0.0f },
-    { 0.0f, 0.0f, 0.0f, 0.0f },
-    { 2.2271714f, 7.115388e-08f, 2.2265625f, 0.00060892105f },
-    { 0.0f, 0.0f, 0.0f, 0.0f },
-    { 0.0f, 0.0f, 0.0f, 0.0f },
-    { 0.0f, 0.0f, 0.0f, 0.0f },
-    { 0.0f, 0.0f, 0.0f, 0.0f },
-    { 0.0f, 0.0f, 0.0f, 0.0f },
-    { 0.0f, 0.0f, 0.0f, 0.0f },
-    { 2.739726f, -3.9192095e-08f, 2.7392578f, 0.0004682541f },
-    { 0.0f, 0.0f, 0.0f, 0.0f },
-    { 0.0f, 0.0f, 0.0f, 0.0f },
-    { 0.0f, 0.0f, 0.0f, 0.0f },
-    { 0.0f, 0.0f, 0.0f, 0.0f },
-    { 0.0f, 0.0f, 0.0f, 0.0f },
-    { 0.0f, 0.0f, 0.0f, 0.0f },
-    { 1.6891892f, -6.4437455e-09f, 1.6889648f, 0.00022435188f }
-};
-
-/* nu = M^-1 p_b, rounded once: Ogita, Rump and Oishi's Dot2 (the products split, each column once, the
-   entries at generation time; the sums by TwoSum, their errors added in the working precision) */
-static void bluerov2_heavy_f32_dw_minv_(const bluerov2_heavy_f32_dw_t pb[6], float nu[6])
-{
-    float x1[6];
-    float x2[6];
+    float h[6];
+    float l[6];
     int i;
-    int j;
-    for (j = 0; j < 6; ++j) {
-        x1[j] = bluerov2_heavy_f32_dw_high_(pb[j].hi);
-        x2[j] = pb[j].hi - x1[j];
-    }
     for (i = 0; i < 6; ++i) {
+        h[i] = p[i];
+        l[i] = 0.0f;
+    }
+    union { float v; uint32_t u; } w1_m;
+    w1_m.v = h[0];
+    w1_m.u &= UINT32_C(0xFFFFF000);
+    const float w1_1 = w1_m.v;
+    const float w1_2 = h[0] - w1_1;
+    const float x1_0 = w1_1;
+    const float x2_0 = w1_2;
+    union { float v; uint32_t u; } w2_m;
+    w2_m.v = h[1];
+    w2_m.u &= UINT32_C(0xFFFFF000);
+    const float w2_1 = w2_m.v;
+    const float w2_2 = h[1] - w2_1;
+    const float x1_1 = w2_1;
+    const float x2_1 = w2_2;
+    union { float v; uint32_t u; } w3_m;
+    w3_m.v = h[2];
+    w3_m.u &= UINT32_C(0xFFFFF000);
+    const float w3_1 = w3_m.v;
+    const float w3_2 = h[2] - w3_1;
+    const float x1_2 = w3_1;
+    const float x2_2 = w3_2;
+    union { float v; uint32_t u; } w4_m;
+    w4_m.v = h[3];
+    w4_m.u &= UINT32_C(0xFFFFF000);
+    const float w4_1 = w4_m.v;
+    const float w4_2 = h[3] - w4_1;
+    const float x1_3 = w4_1;
+    const float x2_3 = w4_2;
+    union { float v; uint32_t u; } w5_m;
+    w5_m.v = h[4];
+    w5_m.u &= UINT32_C(0xFFFFF000);
+    const float w5_1 = w5_m.v;
+    const float w5_2 = h[4] - w5_1;
+    const float x1_4 = w5_1;
+    const float x2_4 = w5_2;
+    union { float v; uint32_t u; } w6_m;
+    w6_m.v = h[5];
+    w6_m.u &= UINT32_C(0xFFFFF000);
+    const float w6_1 = w6_m.v;
+    const float w6_2 = h[5] - w6_1;
+    const float x1_5 = w6_1;
+    const float x2_5 = w6_2;
+    {
         float s = 0.0f;
-        float e = 0.0f;
-        for (j = 0; j < 6; ++j) {
-            const float *m = bluerov2_heavy_f32_DW_MINV_[i * 6 + j];
-            const float p = m[0] * pb[j].hi;
-            const bluerov2_heavy_f32_dw_t t = bluerov2_heavy_f32_dw_two_sum_(s, p);
-            s = t.hi;
-            e += t.lo + (((((m[2] * x1[j] - p) + m[2] * x2[j]) + m[3] * x1[j]) + m[3] * x2[j]) + (m[1] * pb[j].hi + m[0] * pb[j].lo));
+        float err = 0.0f;
+        {
+            const float pr = 0.05035247f * h[0];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.050338745f) * x1_0 - pr) + (0.050338745f) * x2_0) + (1.37239695e-05f) * x1_0) + (1.37239695e-05f) * x2_0) + ((-1.8157508e-09f) * h[0] + (0.05035247f) * l[0]));
+            s = t;
         }
-        nu[i] = s + e;
+        nu[0] = s + err;
+    }
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = 0.048496604f * h[1];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.04849243f) * x1_1 - pr) + (0.04849243f) * x2_1) + (4.172325e-06f) * x1_1) + (4.172325e-06f) * x2_1) + ((1.271874e-09f) * h[1] + (0.048496604f) * l[1]));
+            s = t;
+        }
+        nu[1] = s + err;
+    }
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = 0.031075202f * h[2];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.031074524f) * x1_2 - pr) + (0.031074524f) * x2_2) + (6.7800283e-07f) * x1_2) + (6.7800283e-07f) * x2_2) + ((6.0197354e-11f) * h[2] + (0.031075202f) * l[2]));
+            s = t;
+        }
+        nu[2] = s + err;
+    }
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = 2.2271714f * h[3];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((2.2265625f) * x1_3 - pr) + (2.2265625f) * x2_3) + (0.00060892105f) * x1_3) + (0.00060892105f) * x2_3) + ((7.115388e-08f) * h[3] + (2.2271714f) * l[3]));
+            s = t;
+        }
+        nu[3] = s + err;
+    }
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = 2.739726f * h[4];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((2.7392578f) * x1_4 - pr) + (2.7392578f) * x2_4) + (0.0004682541f) * x1_4) + (0.0004682541f) * x2_4) + ((-3.9192095e-08f) * h[4] + (2.739726f) * l[4]));
+            s = t;
+        }
+        nu[4] = s + err;
+    }
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = 1.6891892f * h[5];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((1.6889648f) * x1_5 - pr) + (1.6889648f) * x2_5) + (0.00022435188f) * x1_5) + (0.00022435188f) * x2_5) + ((-6.4437455e-09f) * h[5] + (1.6891892f) * l[5]));
+            s = t;
+        }
+        nu[5] = s + err;
     }
 }
 
@@ -465,9 +496,8 @@ int bluerov2_heavy_f32_f_body(const float eta[6], const float p_b[6], const floa
             bluerov2_heavy_f32_zero_(out, 12u);
             return bluerov2_heavy_f32_finite_(eta, 6u) && bluerov2_heavy_f32_finite_(p_b, 6u) && bluerov2_heavy_f32_finite_(tau, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
-        const bluerov2_heavy_f32_dw_t pb_dw[6] = { { p_b[0], 0.0f }, { p_b[1], 0.0f }, { p_b[2], 0.0f }, { p_b[3], 0.0f }, { p_b[4], 0.0f }, { p_b[5], 0.0f } };
         float nu_dw[6];
-        bluerov2_heavy_f32_dw_minv_(pb_dw, nu_dw);
+        bluerov2_heavy_f32_dw_minv_(p_b, nu_dw);
         const float u = nu_dw[0];
         const float v = nu_dw[1];
         const float w = nu_dw[2];

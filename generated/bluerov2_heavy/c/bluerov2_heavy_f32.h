@@ -181,7 +181,7 @@ int bluerov2_heavy_f32_restoring(const float eta[6], float out[6]);
  *   out[12] (output): vector of 12; eta_dot in {n} (m/s, rad/s), p_b_dot in {b} (N, N m)
  *
  * Returns BLUEROV2_HEAVY_OK, BLUEROV2_HEAVY_ERR_NULL, BLUEROV2_HEAVY_ERR_NONFINITE, BLUEROV2_HEAVY_ERR_SINGULAR (|cos theta| < BLUEROV2_HEAVY_F32_SINGULAR_COS_THRESHOLD), BLUEROV2_HEAVY_ERR_RANGE.
- * Cost after CSE: 563 add/sub, 320 mul, 1 div, 12 libm calls.
+ * Cost after CSE: 143 add/sub, 110 mul, 1 div, 12 libm calls.
  */
 int bluerov2_heavy_f32_f_body(const float eta[6], const float p_b[6], const float tau[6], float out[12]);
 

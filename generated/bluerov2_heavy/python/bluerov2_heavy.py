@@ -316,8 +316,7 @@ def _dw_sincos(x, lib):
     big = 1.0 * (abs(x) > 1647097.0)
     xr = x * (1.0 - big)
     k = 1.0 * lib.floor(xr * 0.6366197723675814 + 0.5)
-    r = _dw_add((xr - k * 1.5707963267341256, 0.0 * xr), _dw_neg(_dw_two_prod(k, 6.077100506506192e-11)))
-    r = _dw_add(r, (-k * 3.5215598651832e-27, 0.0 * xr))
+    r = _dw_add((xr - k * 1.5707963267341256, 0.0 * xr), _dw_mul((-k, 0.0 * xr), (6.077100506506192e-11, 3.5215598651832e-27)))
     z = _dw_mul(r, r)
     sr = _dw_mul(r, _dw_series(_DW_SIN, z))
     cr = _dw_series(_DW_COS, z)
@@ -331,22 +330,26 @@ def _dw_sincos(x, lib):
     return (s[0] + big * lib.sin(x), s[1]), (c[0] + big * lib.cos(x), c[1])
 
 
-def _dw_rotate(c, s, a, b):
-    """(c a + s b, c b - s a)"""
-    return _dw_add(_dw_mul(c, a), _dw_mul(s, b)), _dw_add(_dw_mul(c, b), _dw_neg(_dw_mul(s, a)))
+def _dw_rotate(c, s, sign, a, b):
+    """(c a + sign s b, c b - sign s a)"""
+    sa = _dw_mul(s, a)
+    sb = _dw_mul(s, b)
+    sa = (-sign * sa[0], -sign * sa[1])
+    sb = (sign * sb[0], sign * sb[1])
+    return _dw_add(_dw_mul(c, a), sb), _dw_add(_dw_mul(c, b), sa)
 
 
 def _dw_jt(angles, pb, lib):
     """p_b = J^T p in place on the pairs ``pb`` (codegen/extended.py jt_p)."""
     phi, theta, psi = angles
     s, c = _dw_sincos(psi, lib)
-    pb[0], pb[1] = _dw_rotate(c, s, pb[0], pb[1])
+    pb[0], pb[1] = _dw_rotate(c, s, 1.0, pb[0], pb[1])
     s, c = _dw_sincos(theta, lib)
-    pb[0], pb[2] = _dw_rotate(c, _dw_neg(s), pb[0], pb[2])
-    w = _dw_div(_dw_add(_dw_mul(s, pb[3]), pb[5]), c)
+    pb[0], pb[2] = _dw_rotate(c, s, -1.0, pb[0], pb[2])
+    pb[5] = _dw_div(_dw_add(_dw_mul(s, pb[3]), pb[5]), c)
     s, c = _dw_sincos(phi, lib)
-    pb[1], pb[2] = _dw_rotate(c, s, pb[1], pb[2])
-    pb[5], pb[4] = _dw_rotate(c, _dw_neg(s), w, pb[4])
+    pb[1], pb[2] = _dw_rotate(c, s, 1.0, pb[1], pb[2])
+    pb[5], pb[4] = _dw_rotate(c, s, -1.0, pb[5], pb[4])
 
 
 def _dw_block_point(angles, p):
@@ -2465,7 +2468,7 @@ def L(eta, p):
     Returns:
         array of shape (6, 6) (batch axis first for a batch); {n} coordinates eta.
 
-    Cost after CSE: 2820 add/sub, 1207 mul, 3 div, 21 calls.
+    Cost after CSE: 2436 add/sub, 1085 mul, 3 div, 30 calls.
     """
     point = _point(
         [(eta, 6), (p, 6)],
@@ -2783,7 +2786,7 @@ def E(eta, p):
     Returns:
         array of shape (6, 6) (batch axis first for a batch); {n} coordinates eta.
 
-    Cost after CSE: 2797 add/sub, 1195 mul, 3 div, 15 calls.
+    Cost after CSE: 2413 add/sub, 1073 mul, 3 div, 24 calls.
     """
     point = _point(
         [(eta, 6), (p, 6)],
@@ -3056,7 +3059,7 @@ def S_H(eta, p):
     Returns:
         array of shape (6, 6) (batch axis first for a batch); {n} coordinates eta.
 
-    Cost after CSE: 2786 add/sub, 1166 mul, 3 div, 15 calls.
+    Cost after CSE: 2402 add/sub, 1044 mul, 3 div, 24 calls.
     """
     point = _point(
         [(eta, 6), (p, 6)],
@@ -3307,7 +3310,7 @@ def D_H(eta, p):
     Returns:
         array of shape (6, 6) (batch axis first for a batch); {n} coordinates eta.
 
-    Cost after CSE: 2728 add/sub, 1060 mul, 2 div, 21 calls.
+    Cost after CSE: 2344 add/sub, 938 mul, 2 div, 30 calls.
     """
     point = _point(
         [(eta, 6), (p, 6)],
@@ -3485,7 +3488,7 @@ def H_body(eta, p_b):
     Returns:
         float (batch axis first for a batch); J (joule).
 
-    Cost after CSE: 523 add/sub, 267 mul, 0 div, 2 calls.
+    Cost after CSE: 103 add/sub, 57 mul, 0 div, 2 calls.
     """
     point = _point(
         [(eta, 6), (p_b, 6)],
@@ -3537,7 +3540,7 @@ def H_inertial(eta, p):
     Returns:
         float (batch axis first for a batch); J (joule).
 
-    Cost after CSE: 2712 add/sub, 1011 mul, 2 div, 11 calls.
+    Cost after CSE: 2328 add/sub, 889 mul, 2 div, 20 calls.
     """
     point = _point(
         [(eta, 6), (p, 6)],
@@ -3595,7 +3598,7 @@ def f_body(eta, p_b, tau):
     Returns:
         array of shape (12,) (batch axis first for a batch); eta_dot in {n} (m/s, rad/s), p_b_dot in {b} (N, N m).
 
-    Cost after CSE: 563 add/sub, 320 mul, 1 div, 12 calls.
+    Cost after CSE: 143 add/sub, 110 mul, 1 div, 12 calls.
     """
     point = _point(
         [(eta, 6), (p_b, 6), (tau, 6)],
@@ -3710,7 +3713,7 @@ def f_inertial(eta, p, tau):
     Returns:
         array of shape (12,) (batch axis first for a batch); eta_dot and p_dot in {n} coordinates.
 
-    Cost after CSE: 2904 add/sub, 1319 mul, 4 div, 21 calls.
+    Cost after CSE: 2520 add/sub, 1197 mul, 4 div, 30 calls.
     """
     point = _point(
         [(eta, 6), (p, 6), (tau, 6)],

@@ -177,7 +177,7 @@ int cybership2_restoring(const double eta[3], double out[3]);
  *   out[6] (output): vector of 6; eta_dot in {n} (m/s, rad/s), p_b_dot in {b} (N, N m)
  *
  * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
- * Cost after CSE: 153 add/sub, 85 mul, 0 div, 5 libm calls.
+ * Cost after CSE: 97 add/sub, 57 mul, 0 div, 5 libm calls.
  */
 int cybership2_f_body(const double eta[3], const double p_b[3], const double tau[3], double out[6]);
 

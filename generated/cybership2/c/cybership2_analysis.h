@@ -150,7 +150,7 @@ int cybership2_S_L_alt(const double eta[3], const double eta_dot[3], double out[
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
  * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
- * Cost after CSE: 853 add/sub, 336 mul, 0 div, 8 libm calls.
+ * Cost after CSE: 809 add/sub, 336 mul, 0 div, 11 libm calls.
  */
 int cybership2_L(const double eta[3], const double p[3], double out[9]);
 
@@ -163,7 +163,7 @@ int cybership2_L(const double eta[3], const double p[3], double out[9]);
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
  * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
- * Cost after CSE: 831 add/sub, 315 mul, 0 div, 5 libm calls.
+ * Cost after CSE: 787 add/sub, 315 mul, 0 div, 8 libm calls.
  */
 int cybership2_E(const double eta[3], const double p[3], double out[9]);
 
@@ -176,7 +176,7 @@ int cybership2_E(const double eta[3], const double p[3], double out[9]);
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
  * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
- * Cost after CSE: 830 add/sub, 309 mul, 0 div, 5 libm calls.
+ * Cost after CSE: 786 add/sub, 309 mul, 0 div, 8 libm calls.
  */
 int cybership2_S_H(const double eta[3], const double p[3], double out[9]);
 
@@ -189,7 +189,7 @@ int cybership2_S_H(const double eta[3], const double p[3], double out[9]);
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
  * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
- * Cost after CSE: 837 add/sub, 321 mul, 0 div, 8 libm calls.
+ * Cost after CSE: 793 add/sub, 321 mul, 0 div, 11 libm calls.
  */
 int cybership2_D_H(const double eta[3], const double p[3], double out[9]);
 
@@ -202,7 +202,7 @@ int cybership2_D_H(const double eta[3], const double p[3], double out[9]);
  *   out[1] (output): scalar; J (joule)
  *
  * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
- * Cost after CSE: 134 add/sub, 69 mul, 0 div, 0 libm calls.
+ * Cost after CSE: 78 add/sub, 41 mul, 0 div, 0 libm calls.
  */
 int cybership2_H_body(const double eta[3], const double p_b[3], double out[1]);
 
@@ -215,7 +215,7 @@ int cybership2_H_body(const double eta[3], const double p_b[3], double out[1]);
  *   out[1] (output): scalar; J (joule)
  *
  * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
- * Cost after CSE: 826 add/sub, 303 mul, 0 div, 3 libm calls.
+ * Cost after CSE: 782 add/sub, 303 mul, 0 div, 6 libm calls.
  */
 int cybership2_H_inertial(const double eta[3], const double p[3], double out[1]);
 
@@ -229,7 +229,7 @@ int cybership2_H_inertial(const double eta[3], const double p[3], double out[1])
  *   out[6] (output): vector of 6; eta_dot and p_dot in {n} coordinates
  *
  * Returns CYBERSHIP2_OK, CYBERSHIP2_ERR_NULL, CYBERSHIP2_ERR_NONFINITE, CYBERSHIP2_ERR_RANGE.
- * Cost after CSE: 868 add/sub, 355 mul, 0 div, 8 libm calls.
+ * Cost after CSE: 824 add/sub, 355 mul, 0 div, 11 libm calls.
  */
 int cybership2_f_inertial(const double eta[3], const double p[3], const double tau[3], double out[6]);
 

@@ -11,7 +11,6 @@
 #include <math.h>
 #include <stddef.h>
 #include <stdint.h>
-#include <string.h>
 
 static void open_frame_uuv_zero_(double *out, size_t n)
 {
@@ -43,77 +42,93 @@ static int open_frame_uuv_finite_(const double *x, size_t n)
  * Double-word arithmetic (docs/codegen.md, "Extended precision"): a value is the unevaluated sum hi + lo
  * of two doubles, about twice the working precision. The functions of (eta, p) and (eta, p_b) evaluate
  * p_b = J^T p and nu = M^-1 p_b with it and round both once; the rest of each function is plain double.
- * Products are split by masking the low bits of the significand (no multiplication, so a fused
- * multiply-add cannot change the split, and nothing overflows in it).
+ * Sums by Knuth's TwoSum and Dekker's FastTwoSum; products by Dekker's TwoProduct, each factor split by
+ * masking the low 27 bits of its significand (no multiplication, so a fused multiply-add cannot change
+ * the split, and nothing overflows in it; the union reinterprets the bits, C99 6.5.2.3). Each operation is
+ * printed in place: the routines call nothing but libm.
  */
-typedef struct {
-    double hi;
-    double lo;
-} open_frame_uuv_dw_t;
 
-static open_frame_uuv_dw_t open_frame_uuv_dw_(const double hi, const double lo)
+
+/* nu = M^-1 p_b, rounded once */
+static void open_frame_uuv_dw_minv_(const double p[3], double nu[3])
 {
-    open_frame_uuv_dw_t r;
-    r.hi = hi;
-    r.lo = lo;
-    return r;
-}
-
-/* a + b exactly, as s + e (Knuth's TwoSum) */
-static open_frame_uuv_dw_t open_frame_uuv_dw_two_sum_(const double a, const double b)
-{
-    const double s = a + b;
-    const double z = s - a;
-    return open_frame_uuv_dw_(s, (a - (s - z)) + (b - z));
-}
-
-/* a with the low 27 bits of its significand cleared: at most 26 significant bits */
-static double open_frame_uuv_dw_high_(double a)
-{
-    uint64_t bits;
-    memcpy(&bits, &a, sizeof bits);
-    bits &= UINT64_C(0xFFFFFFFFF8000000);
-    memcpy(&a, &bits, sizeof bits);
-    return a;
-}
-
-
-/* M^-1 row-major: hi, lo, and hi split into halves m1 + m2 of at most 26 and 27 bits */
-static const double open_frame_uuv_DW_MINV_[9][4] = {
-    { 0.0034482758620689655, 4.7854440716601574e-20, 0.003448275849223137, 1.284582856753147e-11 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.002596993782954277, 1.0583492364452819e-19, 0.0025969937560148537, 2.6939423348332214e-11 },
-    { -0.0009837097662705595, -1.380529719903633e-20, -0.0009837097604759037, -5.794655770843815e-12 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { -0.0009837097662705595, -1.380529719903633e-20, -0.0009837097604759037, -5.794655770843815e-12 },
-    { 0.00794837491146612, 3.3706085324519846e-19, 0.007948374841362238, 7.010388276829094e-11 }
-};
-
-/* nu = M^-1 p_b, rounded once: Ogita, Rump and Oishi's Dot2 (the products split, each column once, the
-   entries at generation time; the sums by TwoSum, their errors added in the working precision) */
-static void open_frame_uuv_dw_minv_(const open_frame_uuv_dw_t pb[3], double nu[3])
-{
-    double x1[3];
-    double x2[3];
+    double h[3];
+    double l[3];
     int i;
-    int j;
-    for (j = 0; j < 3; ++j) {
-        x1[j] = open_frame_uuv_dw_high_(pb[j].hi);
-        x2[j] = pb[j].hi - x1[j];
-    }
     for (i = 0; i < 3; ++i) {
+        h[i] = p[i];
+        l[i] = 0.0;
+    }
+    union { double v; uint64_t u; } w1_m;
+    w1_m.v = h[0];
+    w1_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+    const double w1_1 = w1_m.v;
+    const double w1_2 = h[0] - w1_1;
+    const double x1_0 = w1_1;
+    const double x2_0 = w1_2;
+    union { double v; uint64_t u; } w2_m;
+    w2_m.v = h[1];
+    w2_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+    const double w2_1 = w2_m.v;
+    const double w2_2 = h[1] - w2_1;
+    const double x1_1 = w2_1;
+    const double x2_1 = w2_2;
+    union { double v; uint64_t u; } w3_m;
+    w3_m.v = h[2];
+    w3_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+    const double w3_1 = w3_m.v;
+    const double w3_2 = h[2] - w3_1;
+    const double x1_2 = w3_1;
+    const double x2_2 = w3_2;
+    {
         double s = 0.0;
-        double e = 0.0;
-        for (j = 0; j < 3; ++j) {
-            const double *m = open_frame_uuv_DW_MINV_[i * 3 + j];
-            const double p = m[0] * pb[j].hi;
-            const open_frame_uuv_dw_t t = open_frame_uuv_dw_two_sum_(s, p);
-            s = t.hi;
-            e += t.lo + (((((m[2] * x1[j] - p) + m[2] * x2[j]) + m[3] * x1[j]) + m[3] * x2[j]) + (m[1] * pb[j].hi + m[0] * pb[j].lo));
+        double err = 0.0;
+        {
+            const double pr = 0.0034482758620689655 * h[0];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.003448275849223137) * x1_0 - pr) + (0.003448275849223137) * x2_0) + (1.284582856753147e-11) * x1_0) + (1.284582856753147e-11) * x2_0) + ((4.7854440716601574e-20) * h[0] + (0.0034482758620689655) * l[0]));
+            s = t;
         }
-        nu[i] = s + e;
+        nu[0] = s + err;
+    }
+    {
+        double s = 0.0;
+        double err = 0.0;
+        {
+            const double pr = 0.002596993782954277 * h[1];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.0025969937560148537) * x1_1 - pr) + (0.0025969937560148537) * x2_1) + (2.6939423348332214e-11) * x1_1) + (2.6939423348332214e-11) * x2_1) + ((1.0583492364452819e-19) * h[1] + (0.002596993782954277) * l[1]));
+            s = t;
+        }
+        {
+            const double pr = -0.0009837097662705595 * h[2];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-0.0009837097604759037) * x1_2 - pr) + (-0.0009837097604759037) * x2_2) + (-5.794655770843815e-12) * x1_2) + (-5.794655770843815e-12) * x2_2) + ((-1.380529719903633e-20) * h[2] + (-0.0009837097662705595) * l[2]));
+            s = t;
+        }
+        nu[1] = s + err;
+    }
+    {
+        double s = 0.0;
+        double err = 0.0;
+        {
+            const double pr = -0.0009837097662705595 * h[1];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-0.0009837097604759037) * x1_1 - pr) + (-0.0009837097604759037) * x2_1) + (-5.794655770843815e-12) * x1_1) + (-5.794655770843815e-12) * x2_1) + ((-1.380529719903633e-20) * h[1] + (-0.0009837097662705595) * l[1]));
+            s = t;
+        }
+        {
+            const double pr = 0.00794837491146612 * h[2];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.007948374841362238) * x1_2 - pr) + (0.007948374841362238) * x2_2) + (7.010388276829094e-11) * x1_2) + (7.010388276829094e-11) * x2_2) + ((3.3706085324519846e-19) * h[2] + (0.00794837491146612) * l[2]));
+            s = t;
+        }
+        nu[2] = s + err;
     }
 }
 
@@ -290,9 +305,8 @@ int open_frame_uuv_f_body(const double eta[3], const double p_b[3], const double
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
     {
-        const open_frame_uuv_dw_t pb_dw[3] = { { p_b[0], 0.0 }, { p_b[1], 0.0 }, { p_b[2], 0.0 } };
         double nu_dw[3];
-        open_frame_uuv_dw_minv_(pb_dw, nu_dw);
+        open_frame_uuv_dw_minv_(p_b, nu_dw);
         const double u = nu_dw[0];
         const double v = nu_dw[1];
         const double r = nu_dw[2];

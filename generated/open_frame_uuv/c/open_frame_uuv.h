@@ -177,7 +177,7 @@ int open_frame_uuv_restoring(const double eta[3], double out[3]);
  *   out[6] (output): vector of 6; eta_dot in {n} (m/s, rad/s), p_b_dot in {b} (N, N m)
  *
  * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
- * Cost after CSE: 143 add/sub, 76 mul, 0 div, 4 libm calls.
+ * Cost after CSE: 87 add/sub, 48 mul, 0 div, 4 libm calls.
  */
 int open_frame_uuv_f_body(const double eta[3], const double p_b[3], const double tau[3], double out[6]);
 

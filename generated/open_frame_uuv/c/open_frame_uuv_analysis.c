@@ -11,7 +11,6 @@
 #include <math.h>
 #include <stddef.h>
 #include <stdint.h>
-#include <string.h>
 
 static void open_frame_uuv_analysis_zero_(double *out, size_t n)
 {
@@ -43,76 +42,11 @@ static int open_frame_uuv_analysis_finite_(const double *x, size_t n)
  * Double-word arithmetic (docs/codegen.md, "Extended precision"): a value is the unevaluated sum hi + lo
  * of two doubles, about twice the working precision. The functions of (eta, p) and (eta, p_b) evaluate
  * p_b = J^T p and nu = M^-1 p_b with it and round both once; the rest of each function is plain double.
- * Products are split by masking the low bits of the significand (no multiplication, so a fused
- * multiply-add cannot change the split, and nothing overflows in it).
+ * Sums by Knuth's TwoSum and Dekker's FastTwoSum; products by Dekker's TwoProduct, each factor split by
+ * masking the low 27 bits of its significand (no multiplication, so a fused multiply-add cannot change
+ * the split, and nothing overflows in it; the union reinterprets the bits, C99 6.5.2.3). Each operation is
+ * printed in place: the routines call nothing but libm.
  */
-typedef struct {
-    double hi;
-    double lo;
-} open_frame_uuv_analysis_dw_t;
-
-static open_frame_uuv_analysis_dw_t open_frame_uuv_analysis_dw_(const double hi, const double lo)
-{
-    open_frame_uuv_analysis_dw_t r;
-    r.hi = hi;
-    r.lo = lo;
-    return r;
-}
-
-/* a + b exactly, as s + e (Knuth's TwoSum) */
-static open_frame_uuv_analysis_dw_t open_frame_uuv_analysis_dw_two_sum_(const double a, const double b)
-{
-    const double s = a + b;
-    const double z = s - a;
-    return open_frame_uuv_analysis_dw_(s, (a - (s - z)) + (b - z));
-}
-
-/* a with the low 27 bits of its significand cleared: at most 26 significant bits */
-static double open_frame_uuv_analysis_dw_high_(double a)
-{
-    uint64_t bits;
-    memcpy(&bits, &a, sizeof bits);
-    bits &= UINT64_C(0xFFFFFFFFF8000000);
-    memcpy(&a, &bits, sizeof bits);
-    return a;
-}
-
-
-/* a + b as s + e, for |a| >= |b| or a = 0 (Dekker's FastTwoSum): the renormalisation */
-static open_frame_uuv_analysis_dw_t open_frame_uuv_analysis_dw_fast_(const double a, const double b)
-{
-    const double s = a + b;
-    return open_frame_uuv_analysis_dw_(s, b - (s - a));
-}
-
-/* a b as p + e, e within 2^-104 |a b| of the exact error (Dekker's TwoProduct) */
-static open_frame_uuv_analysis_dw_t open_frame_uuv_analysis_dw_two_prod_(const double a, const double b)
-{
-    const double a1 = open_frame_uuv_analysis_dw_high_(a);
-    const double a2 = a - a1;
-    const double b1 = open_frame_uuv_analysis_dw_high_(b);
-    const double b2 = b - b1;
-    const double p = a * b;
-    return open_frame_uuv_analysis_dw_(p, (((a1 * b1 - p) + a1 * b2) + a2 * b1) + a2 * b2);
-}
-
-static open_frame_uuv_analysis_dw_t open_frame_uuv_analysis_dw_add_(const open_frame_uuv_analysis_dw_t a, const open_frame_uuv_analysis_dw_t b)
-{
-    const open_frame_uuv_analysis_dw_t s = open_frame_uuv_analysis_dw_two_sum_(a.hi, b.hi);
-    return open_frame_uuv_analysis_dw_fast_(s.hi, s.lo + (a.lo + b.lo));
-}
-
-static open_frame_uuv_analysis_dw_t open_frame_uuv_analysis_dw_mul_(const open_frame_uuv_analysis_dw_t a, const open_frame_uuv_analysis_dw_t b)
-{
-    const open_frame_uuv_analysis_dw_t p = open_frame_uuv_analysis_dw_two_prod_(a.hi, b.hi);
-    return open_frame_uuv_analysis_dw_fast_(p.hi, p.lo + (a.hi * b.lo + a.lo * b.hi));
-}
-
-static open_frame_uuv_analysis_dw_t open_frame_uuv_analysis_dw_neg_(const open_frame_uuv_analysis_dw_t a)
-{
-    return open_frame_uuv_analysis_dw_(-a.hi, -a.lo);
-}
-
 static const double open_frame_uuv_analysis_DW_SIN_[14][2] = {
     { 1.0, 0.0 },
     { -0.16666666666666666, -9.25185853854297e-18 },
@@ -147,119 +81,407 @@ static const double open_frame_uuv_analysis_DW_COS_[14][2] = {
     { -2.4795962632247976e-27, 1.2953730964765229e-43 }
 };
 
-/* z^k c_k summed by Horner's rule, k = 0 .. n-1 */
-static open_frame_uuv_analysis_dw_t open_frame_uuv_analysis_dw_series_(const double (*c)[2], const int n, const open_frame_uuv_analysis_dw_t z)
-{
-    open_frame_uuv_analysis_dw_t acc = open_frame_uuv_analysis_dw_(c[n - 1][0], c[n - 1][1]);
-    int k;
-    for (k = n - 2; k >= 0; --k) {
-        acc = open_frame_uuv_analysis_dw_add_(open_frame_uuv_analysis_dw_mul_(acc, z), open_frame_uuv_analysis_dw_(c[k][0], c[k][1]));
-    }
-    return acc;
-}
 
-/*
- * sin x and cos x in double-word arithmetic, for |x| <= 1647097.0: x = k pi/2 + r with pi/2 in three
- * pieces (k P1 exact for |k| < 2^20), the Taylor series of sin r / r and cos r in r^2 to the first
- * term below 2^-106 at |r| = 0.8, and the quadrant of k. Above the bound: the libm values.
- */
-static void open_frame_uuv_analysis_dw_sincos_(const double x, open_frame_uuv_analysis_dw_t *s, open_frame_uuv_analysis_dw_t *c)
+/* nu = M^-1 p_b, rounded once */
+static void open_frame_uuv_analysis_dw_minv_(const double p[3], double nu[3])
 {
-    double k;
-    int q;
-    open_frame_uuv_analysis_dw_t r;
-    open_frame_uuv_analysis_dw_t z;
-    open_frame_uuv_analysis_dw_t sr;
-    open_frame_uuv_analysis_dw_t cr;
-    if (!(fabs(x) <= 1647097.0)) {
-        *s = open_frame_uuv_analysis_dw_(sin(x), 0.0);
-        *c = open_frame_uuv_analysis_dw_(cos(x), 0.0);
-        return;
-    }
-    k = floor(x * 0.6366197723675814 + 0.5);
-    r = open_frame_uuv_analysis_dw_add_(open_frame_uuv_analysis_dw_(x - k * 1.5707963267341256, 0.0), open_frame_uuv_analysis_dw_neg_(open_frame_uuv_analysis_dw_two_prod_(k, 6.077100506506192e-11)));
-    r = open_frame_uuv_analysis_dw_add_(r, open_frame_uuv_analysis_dw_(-k * 3.5215598651832e-27, 0.0));
-    z = open_frame_uuv_analysis_dw_mul_(r, r);
-    sr = open_frame_uuv_analysis_dw_mul_(r, open_frame_uuv_analysis_dw_series_(open_frame_uuv_analysis_DW_SIN_, 14, z));
-    cr = open_frame_uuv_analysis_dw_series_(open_frame_uuv_analysis_DW_COS_, 14, z);
-    q = (int)(k - 4.0 * floor(0.25 * k));
-    switch (q) {
-    case 1:
-        *s = cr;
-        *c = open_frame_uuv_analysis_dw_neg_(sr);
-        break;
-    case 2:
-        *s = open_frame_uuv_analysis_dw_neg_(sr);
-        *c = open_frame_uuv_analysis_dw_neg_(cr);
-        break;
-    case 3:
-        *s = open_frame_uuv_analysis_dw_neg_(cr);
-        *c = sr;
-        break;
-    default:
-        *s = sr;
-        *c = cr;
-        break;
-    }
-}
-
-/* (c a + s b, c b - s a): a plane rotation by -angle */
-static void open_frame_uuv_analysis_dw_rotate_(const open_frame_uuv_analysis_dw_t c, const open_frame_uuv_analysis_dw_t s, open_frame_uuv_analysis_dw_t *a, open_frame_uuv_analysis_dw_t *b)
-{
-    const open_frame_uuv_analysis_dw_t x = open_frame_uuv_analysis_dw_add_(open_frame_uuv_analysis_dw_mul_(c, *a), open_frame_uuv_analysis_dw_mul_(s, *b));
-    *b = open_frame_uuv_analysis_dw_add_(open_frame_uuv_analysis_dw_mul_(c, *b), open_frame_uuv_analysis_dw_neg_(open_frame_uuv_analysis_dw_mul_(s, *a)));
-    *a = x;
-}
-
-/* p_b = J(eta)^T p (codegen/extended.py jt_p) */
-static void open_frame_uuv_analysis_dw_jt_(const double eta[3], const double p[3], open_frame_uuv_analysis_dw_t pb[3])
-{
-    open_frame_uuv_analysis_dw_t s;
-    open_frame_uuv_analysis_dw_t c;
+    double h[3];
+    double l[3];
     int i;
     for (i = 0; i < 3; ++i) {
-        pb[i] = open_frame_uuv_analysis_dw_(p[i], 0.0);
+        h[i] = p[i];
+        l[i] = 0.0;
     }
-    open_frame_uuv_analysis_dw_sincos_(eta[2], &s, &c);
-    open_frame_uuv_analysis_dw_rotate_(c, s, &pb[0], &pb[1]);
-}
-
-/* M^-1 row-major: hi, lo, and hi split into halves m1 + m2 of at most 26 and 27 bits */
-static const double open_frame_uuv_analysis_DW_MINV_[9][4] = {
-    { 0.0034482758620689655, 4.7854440716601574e-20, 0.003448275849223137, 1.284582856753147e-11 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.002596993782954277, 1.0583492364452819e-19, 0.0025969937560148537, 2.6939423348332214e-11 },
-    { -0.0009837097662705595, -1.380529719903633e-20, -0.0009837097604759037, -5.794655770843815e-12 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { -0.0009837097662705595, -1.380529719903633e-20, -0.0009837097604759037, -5.794655770843815e-12 },
-    { 0.00794837491146612, 3.3706085324519846e-19, 0.007948374841362238, 7.010388276829094e-11 }
-};
-
-/* nu = M^-1 p_b, rounded once: Ogita, Rump and Oishi's Dot2 (the products split, each column once, the
-   entries at generation time; the sums by TwoSum, their errors added in the working precision) */
-static void open_frame_uuv_analysis_dw_minv_(const open_frame_uuv_analysis_dw_t pb[3], double nu[3])
-{
-    double x1[3];
-    double x2[3];
-    int i;
-    int j;
-    for (j = 0; j < 3; ++j) {
-        x1[j] = open_frame_uuv_analysis_dw_high_(pb[j].hi);
-        x2[j] = pb[j].hi - x1[j];
-    }
-    for (i = 0; i < 3; ++i) {
+    union { double v; uint64_t u; } w1_m;
+    w1_m.v = h[0];
+    w1_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+    const double w1_1 = w1_m.v;
+    const double w1_2 = h[0] - w1_1;
+    const double x1_0 = w1_1;
+    const double x2_0 = w1_2;
+    union { double v; uint64_t u; } w2_m;
+    w2_m.v = h[1];
+    w2_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+    const double w2_1 = w2_m.v;
+    const double w2_2 = h[1] - w2_1;
+    const double x1_1 = w2_1;
+    const double x2_1 = w2_2;
+    union { double v; uint64_t u; } w3_m;
+    w3_m.v = h[2];
+    w3_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+    const double w3_1 = w3_m.v;
+    const double w3_2 = h[2] - w3_1;
+    const double x1_2 = w3_1;
+    const double x2_2 = w3_2;
+    {
         double s = 0.0;
-        double e = 0.0;
-        for (j = 0; j < 3; ++j) {
-            const double *m = open_frame_uuv_analysis_DW_MINV_[i * 3 + j];
-            const double p = m[0] * pb[j].hi;
-            const open_frame_uuv_analysis_dw_t t = open_frame_uuv_analysis_dw_two_sum_(s, p);
-            s = t.hi;
-            e += t.lo + (((((m[2] * x1[j] - p) + m[2] * x2[j]) + m[3] * x1[j]) + m[3] * x2[j]) + (m[1] * pb[j].hi + m[0] * pb[j].lo));
+        double err = 0.0;
+        {
+            const double pr = 0.0034482758620689655 * h[0];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.003448275849223137) * x1_0 - pr) + (0.003448275849223137) * x2_0) + (1.284582856753147e-11) * x1_0) + (1.284582856753147e-11) * x2_0) + ((4.7854440716601574e-20) * h[0] + (0.0034482758620689655) * l[0]));
+            s = t;
         }
-        nu[i] = s + e;
+        nu[0] = s + err;
+    }
+    {
+        double s = 0.0;
+        double err = 0.0;
+        {
+            const double pr = 0.002596993782954277 * h[1];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.0025969937560148537) * x1_1 - pr) + (0.0025969937560148537) * x2_1) + (2.6939423348332214e-11) * x1_1) + (2.6939423348332214e-11) * x2_1) + ((1.0583492364452819e-19) * h[1] + (0.002596993782954277) * l[1]));
+            s = t;
+        }
+        {
+            const double pr = -0.0009837097662705595 * h[2];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-0.0009837097604759037) * x1_2 - pr) + (-0.0009837097604759037) * x2_2) + (-5.794655770843815e-12) * x1_2) + (-5.794655770843815e-12) * x2_2) + ((-1.380529719903633e-20) * h[2] + (-0.0009837097662705595) * l[2]));
+            s = t;
+        }
+        nu[1] = s + err;
+    }
+    {
+        double s = 0.0;
+        double err = 0.0;
+        {
+            const double pr = -0.0009837097662705595 * h[1];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-0.0009837097604759037) * x1_1 - pr) + (-0.0009837097604759037) * x2_1) + (-5.794655770843815e-12) * x1_1) + (-5.794655770843815e-12) * x2_1) + ((-1.380529719903633e-20) * h[1] + (-0.0009837097662705595) * l[1]));
+            s = t;
+        }
+        {
+            const double pr = 0.00794837491146612 * h[2];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.007948374841362238) * x1_2 - pr) + (0.007948374841362238) * x2_2) + (7.010388276829094e-11) * x1_2) + (7.010388276829094e-11) * x2_2) + ((3.3706085324519846e-19) * h[2] + (0.00794837491146612) * l[2]));
+            s = t;
+        }
+        nu[2] = s + err;
+    }
+}
+
+/* sin x and cos x as hi + lo, for |x| <= 1647097.0: x = k pi/2 + r, pi/2 in three pieces (k P1 exact for
+   |k| < 2^20), the Taylor series of sin r / r and cos r in r^2 to the first term below 2^-106 at
+   |r| = 0.8, the quadrant of k selected by products with exact 0 and 1; above the bound the libm values */
+/* p_b = J(eta)^T p (codegen/extended.py jt_p) and nu = M^-1 p_b, each rounded once; the pitch check comes first */
+static void open_frame_uuv_analysis_dw_jt_minv_(const double eta[3], const double p[3], double pb[3], double nu[3])
+{
+    double h[3];
+    double l[3];
+    int i;
+    double s_h[1];
+    double s_l[1];
+    double c_h[1];
+    double c_l[1];
+    for (i = 0; i < 3; ++i) {
+        h[i] = p[i];
+        l[i] = 0.0;
+    }
+    int j;
+    {
+        const double big = (double)(fabs(eta[2]) > 1647097.0);
+        const double xr = eta[2] * (1.0 - big);
+        const double k = floor(xr * 0.6366197723675814 + 0.5);
+        const double q = k - 4.0 * floor(0.25 * k);
+        const double b = floor(0.5 * q); /* q is 2 or 3 */
+        const double a = q - 2.0 * b; /* q is odd */
+        const double s_sign = (1.0 - 2.0 * b) * (1.0 - big);
+        const double c_sign = (1.0 - 2.0 * (a + b - 2.0 * a * b)) * (1.0 - big); /* q is 1 or 2 */
+        const double nk = -k;
+        double r_h;
+        double r_l;
+        double z_h;
+        double z_l;
+        double sr_h;
+        double sr_l;
+        double cr_h;
+        double cr_l;
+        double acc_h;
+        double acc_l;
+        r_h = xr - k * 1.5707963267341256;
+        r_l = 0.0;
+        {
+            union { double v; uint64_t u; } w1_m;
+            w1_m.v = nk;
+            w1_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+            const double w1_1 = w1_m.v;
+            const double w1_2 = nk - w1_1;
+            union { double v; uint64_t u; } w2_m;
+            w2_m.v = 6.077100506506192e-11;
+            w2_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+            const double w2_1 = w2_m.v;
+            const double w2_2 = 6.077100506506192e-11 - w2_1;
+            const double p_ = nk * 6.077100506506192e-11;
+            const double e_ = ((((w1_1 * w2_1 - p_) + w1_1 * w2_2) + w1_2 * w2_1) + w1_2 * w2_2) + (nk * 3.5215598651832e-27 + 0.0 * 6.077100506506192e-11);
+            z_h = p_ + e_;
+            z_l = e_ - (z_h - p_);
+        }
+        {
+            const double s_ = r_h + z_h;
+            const double z_ = s_ - r_h;
+            const double e_ = ((r_h - (s_ - z_)) + (z_h - z_)) + (r_l + z_l);
+            r_h = s_ + e_;
+            r_l = e_ - (r_h - s_);
+        }
+        {
+            union { double v; uint64_t u; } w3_m;
+            w3_m.v = r_h;
+            w3_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+            const double w3_1 = w3_m.v;
+            const double w3_2 = r_h - w3_1;
+            union { double v; uint64_t u; } w4_m;
+            w4_m.v = r_h;
+            w4_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+            const double w4_1 = w4_m.v;
+            const double w4_2 = r_h - w4_1;
+            const double p_ = r_h * r_h;
+            const double e_ = ((((w3_1 * w4_1 - p_) + w3_1 * w4_2) + w3_2 * w4_1) + w3_2 * w4_2) + (r_h * r_l + r_l * r_h);
+            z_h = p_ + e_;
+            z_l = e_ - (z_h - p_);
+        }
+        acc_h = open_frame_uuv_analysis_DW_SIN_[13][0];
+        acc_l = open_frame_uuv_analysis_DW_SIN_[13][1];
+        for (j = 12; j >= 0; --j) {
+            {
+                union { double v; uint64_t u; } w5_m;
+                w5_m.v = acc_h;
+                w5_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+                const double w5_1 = w5_m.v;
+                const double w5_2 = acc_h - w5_1;
+                union { double v; uint64_t u; } w6_m;
+                w6_m.v = z_h;
+                w6_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+                const double w6_1 = w6_m.v;
+                const double w6_2 = z_h - w6_1;
+                const double p_ = acc_h * z_h;
+                const double e_ = ((((w5_1 * w6_1 - p_) + w5_1 * w6_2) + w5_2 * w6_1) + w5_2 * w6_2) + (acc_h * z_l + acc_l * z_h);
+                acc_h = p_ + e_;
+                acc_l = e_ - (acc_h - p_);
+            }
+            {
+                const double s_ = acc_h + open_frame_uuv_analysis_DW_SIN_[j][0];
+                const double z_ = s_ - acc_h;
+                const double e_ = ((acc_h - (s_ - z_)) + (open_frame_uuv_analysis_DW_SIN_[j][0] - z_)) + (acc_l + open_frame_uuv_analysis_DW_SIN_[j][1]);
+                acc_h = s_ + e_;
+                acc_l = e_ - (acc_h - s_);
+            }
+        }
+        {
+            union { double v; uint64_t u; } w7_m;
+            w7_m.v = r_h;
+            w7_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+            const double w7_1 = w7_m.v;
+            const double w7_2 = r_h - w7_1;
+            union { double v; uint64_t u; } w8_m;
+            w8_m.v = acc_h;
+            w8_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+            const double w8_1 = w8_m.v;
+            const double w8_2 = acc_h - w8_1;
+            const double p_ = r_h * acc_h;
+            const double e_ = ((((w7_1 * w8_1 - p_) + w7_1 * w8_2) + w7_2 * w8_1) + w7_2 * w8_2) + (r_h * acc_l + r_l * acc_h);
+            sr_h = p_ + e_;
+            sr_l = e_ - (sr_h - p_);
+        }
+        acc_h = open_frame_uuv_analysis_DW_COS_[13][0];
+        acc_l = open_frame_uuv_analysis_DW_COS_[13][1];
+        for (j = 12; j >= 0; --j) {
+            {
+                union { double v; uint64_t u; } w9_m;
+                w9_m.v = acc_h;
+                w9_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+                const double w9_1 = w9_m.v;
+                const double w9_2 = acc_h - w9_1;
+                union { double v; uint64_t u; } w10_m;
+                w10_m.v = z_h;
+                w10_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+                const double w10_1 = w10_m.v;
+                const double w10_2 = z_h - w10_1;
+                const double p_ = acc_h * z_h;
+                const double e_ = ((((w9_1 * w10_1 - p_) + w9_1 * w10_2) + w9_2 * w10_1) + w9_2 * w10_2) + (acc_h * z_l + acc_l * z_h);
+                acc_h = p_ + e_;
+                acc_l = e_ - (acc_h - p_);
+            }
+            {
+                const double s_ = acc_h + open_frame_uuv_analysis_DW_COS_[j][0];
+                const double z_ = s_ - acc_h;
+                const double e_ = ((acc_h - (s_ - z_)) + (open_frame_uuv_analysis_DW_COS_[j][0] - z_)) + (acc_l + open_frame_uuv_analysis_DW_COS_[j][1]);
+                acc_h = s_ + e_;
+                acc_l = e_ - (acc_h - s_);
+            }
+        }
+        cr_h = acc_h;
+        cr_l = acc_l;
+        s_h[0] = s_sign * ((1.0 - a) * sr_h + a * cr_h) + big * sin(eta[2]);
+        s_l[0] = s_sign * ((1.0 - a) * sr_l + a * cr_l);
+        c_h[0] = c_sign * ((1.0 - a) * cr_h + a * sr_h) + big * cos(eta[2]);
+        c_l[0] = c_sign * ((1.0 - a) * cr_l + a * sr_l);
+    }
+    {
+        double sa_h;
+        double sa_l;
+        double sb_h;
+        double sb_l;
+        double ca_h;
+        double ca_l;
+        double cb_h;
+        double cb_l;
+        {
+            union { double v; uint64_t u; } w11_m;
+            w11_m.v = s_h[0];
+            w11_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+            const double w11_1 = w11_m.v;
+            const double w11_2 = s_h[0] - w11_1;
+            union { double v; uint64_t u; } w12_m;
+            w12_m.v = h[0];
+            w12_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+            const double w12_1 = w12_m.v;
+            const double w12_2 = h[0] - w12_1;
+            const double p_ = s_h[0] * h[0];
+            const double e_ = ((((w11_1 * w12_1 - p_) + w11_1 * w12_2) + w11_2 * w12_1) + w11_2 * w12_2) + (s_h[0] * l[0] + s_l[0] * h[0]);
+            sa_h = p_ + e_;
+            sa_l = e_ - (sa_h - p_);
+        }
+        {
+            union { double v; uint64_t u; } w13_m;
+            w13_m.v = s_h[0];
+            w13_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+            const double w13_1 = w13_m.v;
+            const double w13_2 = s_h[0] - w13_1;
+            union { double v; uint64_t u; } w14_m;
+            w14_m.v = h[1];
+            w14_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+            const double w14_1 = w14_m.v;
+            const double w14_2 = h[1] - w14_1;
+            const double p_ = s_h[0] * h[1];
+            const double e_ = ((((w13_1 * w14_1 - p_) + w13_1 * w14_2) + w13_2 * w14_1) + w13_2 * w14_2) + (s_h[0] * l[1] + s_l[0] * h[1]);
+            sb_h = p_ + e_;
+            sb_l = e_ - (sb_h - p_);
+        }
+        {
+            union { double v; uint64_t u; } w15_m;
+            w15_m.v = c_h[0];
+            w15_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+            const double w15_1 = w15_m.v;
+            const double w15_2 = c_h[0] - w15_1;
+            union { double v; uint64_t u; } w16_m;
+            w16_m.v = h[0];
+            w16_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+            const double w16_1 = w16_m.v;
+            const double w16_2 = h[0] - w16_1;
+            const double p_ = c_h[0] * h[0];
+            const double e_ = ((((w15_1 * w16_1 - p_) + w15_1 * w16_2) + w15_2 * w16_1) + w15_2 * w16_2) + (c_h[0] * l[0] + c_l[0] * h[0]);
+            ca_h = p_ + e_;
+            ca_l = e_ - (ca_h - p_);
+        }
+        {
+            union { double v; uint64_t u; } w17_m;
+            w17_m.v = c_h[0];
+            w17_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+            const double w17_1 = w17_m.v;
+            const double w17_2 = c_h[0] - w17_1;
+            union { double v; uint64_t u; } w18_m;
+            w18_m.v = h[1];
+            w18_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+            const double w18_1 = w18_m.v;
+            const double w18_2 = h[1] - w18_1;
+            const double p_ = c_h[0] * h[1];
+            const double e_ = ((((w17_1 * w18_1 - p_) + w17_1 * w18_2) + w17_2 * w18_1) + w17_2 * w18_2) + (c_h[0] * l[1] + c_l[0] * h[1]);
+            cb_h = p_ + e_;
+            cb_l = e_ - (cb_h - p_);
+        }
+        {
+            const double s_ = ca_h + sb_h;
+            const double z_ = s_ - ca_h;
+            const double e_ = ((ca_h - (s_ - z_)) + (sb_h - z_)) + (ca_l + sb_l);
+            h[0] = s_ + e_;
+            l[0] = e_ - (h[0] - s_);
+        }
+        {
+            const double s_ = cb_h + -sa_h;
+            const double z_ = s_ - cb_h;
+            const double e_ = ((cb_h - (s_ - z_)) + (-sa_h - z_)) + (cb_l + -sa_l);
+            h[1] = s_ + e_;
+            l[1] = e_ - (h[1] - s_);
+        }
+    }
+    for (i = 0; i < 3; ++i) {
+        pb[i] = h[i];
+    }
+    union { double v; uint64_t u; } w19_m;
+    w19_m.v = h[0];
+    w19_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+    const double w19_1 = w19_m.v;
+    const double w19_2 = h[0] - w19_1;
+    const double x1_0 = w19_1;
+    const double x2_0 = w19_2;
+    union { double v; uint64_t u; } w20_m;
+    w20_m.v = h[1];
+    w20_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+    const double w20_1 = w20_m.v;
+    const double w20_2 = h[1] - w20_1;
+    const double x1_1 = w20_1;
+    const double x2_1 = w20_2;
+    union { double v; uint64_t u; } w21_m;
+    w21_m.v = h[2];
+    w21_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+    const double w21_1 = w21_m.v;
+    const double w21_2 = h[2] - w21_1;
+    const double x1_2 = w21_1;
+    const double x2_2 = w21_2;
+    {
+        double s = 0.0;
+        double err = 0.0;
+        {
+            const double pr = 0.0034482758620689655 * h[0];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.003448275849223137) * x1_0 - pr) + (0.003448275849223137) * x2_0) + (1.284582856753147e-11) * x1_0) + (1.284582856753147e-11) * x2_0) + ((4.7854440716601574e-20) * h[0] + (0.0034482758620689655) * l[0]));
+            s = t;
+        }
+        nu[0] = s + err;
+    }
+    {
+        double s = 0.0;
+        double err = 0.0;
+        {
+            const double pr = 0.002596993782954277 * h[1];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.0025969937560148537) * x1_1 - pr) + (0.0025969937560148537) * x2_1) + (2.6939423348332214e-11) * x1_1) + (2.6939423348332214e-11) * x2_1) + ((1.0583492364452819e-19) * h[1] + (0.002596993782954277) * l[1]));
+            s = t;
+        }
+        {
+            const double pr = -0.0009837097662705595 * h[2];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-0.0009837097604759037) * x1_2 - pr) + (-0.0009837097604759037) * x2_2) + (-5.794655770843815e-12) * x1_2) + (-5.794655770843815e-12) * x2_2) + ((-1.380529719903633e-20) * h[2] + (-0.0009837097662705595) * l[2]));
+            s = t;
+        }
+        nu[1] = s + err;
+    }
+    {
+        double s = 0.0;
+        double err = 0.0;
+        {
+            const double pr = -0.0009837097662705595 * h[1];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-0.0009837097604759037) * x1_1 - pr) + (-0.0009837097604759037) * x2_1) + (-5.794655770843815e-12) * x1_1) + (-5.794655770843815e-12) * x2_1) + ((-1.380529719903633e-20) * h[1] + (-0.0009837097662705595) * l[1]));
+            s = t;
+        }
+        {
+            const double pr = 0.00794837491146612 * h[2];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.007948374841362238) * x1_2 - pr) + (0.007948374841362238) * x2_2) + (7.010388276829094e-11) * x1_2) + (7.010388276829094e-11) * x2_2) + ((3.3706085324519846e-19) * h[2] + (0.00794837491146612) * l[2]));
+            s = t;
+        }
+        nu[2] = s + err;
     }
 }
 
@@ -657,10 +879,9 @@ int open_frame_uuv_L(const double eta[3], const double p[3], double out[9])
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
     {
-        open_frame_uuv_analysis_dw_t pb_dw[3];
+        double pb_dw[3];
         double nu_dw[3];
-        open_frame_uuv_analysis_dw_jt_(eta, p, pb_dw);
-        open_frame_uuv_analysis_dw_minv_(pb_dw, nu_dw);
+        open_frame_uuv_analysis_dw_jt_minv_(eta, p, pb_dw, nu_dw);
         const double u = nu_dw[0];
         const double v = nu_dw[1];
         const double r = nu_dw[2];
@@ -719,12 +940,11 @@ int open_frame_uuv_E(const double eta[3], const double p[3], double out[9])
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
     {
-        open_frame_uuv_analysis_dw_t pb_dw[3];
+        double pb_dw[3];
         double nu_dw[3];
-        open_frame_uuv_analysis_dw_jt_(eta, p, pb_dw);
-        open_frame_uuv_analysis_dw_minv_(pb_dw, nu_dw);
-        const double p_b1 = pb_dw[0].hi;
-        const double p_b2 = pb_dw[1].hi;
+        open_frame_uuv_analysis_dw_jt_minv_(eta, p, pb_dw, nu_dw);
+        const double p_b1 = pb_dw[0];
+        const double p_b2 = pb_dw[1];
         const double r = nu_dw[2];
         const double psi = eta[2];
         const double t0 = cos(psi);
@@ -770,12 +990,11 @@ int open_frame_uuv_S_H(const double eta[3], const double p[3], double out[9])
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
     {
-        open_frame_uuv_analysis_dw_t pb_dw[3];
+        double pb_dw[3];
         double nu_dw[3];
-        open_frame_uuv_analysis_dw_jt_(eta, p, pb_dw);
-        open_frame_uuv_analysis_dw_minv_(pb_dw, nu_dw);
-        const double p_b1 = pb_dw[0].hi;
-        const double p_b2 = pb_dw[1].hi;
+        open_frame_uuv_analysis_dw_jt_minv_(eta, p, pb_dw, nu_dw);
+        const double p_b1 = pb_dw[0];
+        const double p_b2 = pb_dw[1];
         const double r = nu_dw[2];
         const double psi = eta[2];
         const double t0 = cos(psi);
@@ -821,10 +1040,9 @@ int open_frame_uuv_D_H(const double eta[3], const double p[3], double out[9])
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
     {
-        open_frame_uuv_analysis_dw_t pb_dw[3];
+        double pb_dw[3];
         double nu_dw[3];
-        open_frame_uuv_analysis_dw_jt_(eta, p, pb_dw);
-        open_frame_uuv_analysis_dw_minv_(pb_dw, nu_dw);
+        open_frame_uuv_analysis_dw_jt_minv_(eta, p, pb_dw, nu_dw);
         const double u = nu_dw[0];
         const double v = nu_dw[1];
         const double psi = eta[2];
@@ -870,9 +1088,8 @@ int open_frame_uuv_H_body(const double eta[3], const double p_b[3], double out[1
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
     {
-        const open_frame_uuv_analysis_dw_t pb_dw[3] = { { p_b[0], 0.0 }, { p_b[1], 0.0 }, { p_b[2], 0.0 } };
         double nu_dw[3];
-        open_frame_uuv_analysis_dw_minv_(pb_dw, nu_dw);
+        open_frame_uuv_analysis_dw_minv_(p_b, nu_dw);
         const double u = nu_dw[0];
         const double v = nu_dw[1];
         const double r = nu_dw[2];
@@ -906,13 +1123,12 @@ int open_frame_uuv_H_inertial(const double eta[3], const double p[3], double out
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
     {
-        open_frame_uuv_analysis_dw_t pb_dw[3];
+        double pb_dw[3];
         double nu_dw[3];
-        open_frame_uuv_analysis_dw_jt_(eta, p, pb_dw);
-        open_frame_uuv_analysis_dw_minv_(pb_dw, nu_dw);
-        const double p_b1 = pb_dw[0].hi;
-        const double p_b2 = pb_dw[1].hi;
-        const double p_b3 = pb_dw[2].hi;
+        open_frame_uuv_analysis_dw_jt_minv_(eta, p, pb_dw, nu_dw);
+        const double p_b1 = pb_dw[0];
+        const double p_b2 = pb_dw[1];
+        const double p_b3 = pb_dw[2];
         const double u = nu_dw[0];
         const double v = nu_dw[1];
         const double r = nu_dw[2];
@@ -943,10 +1159,9 @@ int open_frame_uuv_f_inertial(const double eta[3], const double p[3], const doub
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
     {
-        open_frame_uuv_analysis_dw_t pb_dw[3];
+        double pb_dw[3];
         double nu_dw[3];
-        open_frame_uuv_analysis_dw_jt_(eta, p, pb_dw);
-        open_frame_uuv_analysis_dw_minv_(pb_dw, nu_dw);
+        open_frame_uuv_analysis_dw_jt_minv_(eta, p, pb_dw, nu_dw);
         const double u = nu_dw[0];
         const double v = nu_dw[1];
         const double r = nu_dw[2];

@@ -150,7 +150,7 @@ int open_frame_uuv_S_L_alt(const double eta[3], const double eta_dot[3], double 
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
  * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
- * Cost after CSE: 842 add/sub, 327 mul, 0 div, 7 libm calls.
+ * Cost after CSE: 798 add/sub, 327 mul, 0 div, 10 libm calls.
  */
 int open_frame_uuv_L(const double eta[3], const double p[3], double out[9]);
 
@@ -163,7 +163,7 @@ int open_frame_uuv_L(const double eta[3], const double p[3], double out[9]);
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
  * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
- * Cost after CSE: 831 add/sub, 315 mul, 0 div, 5 libm calls.
+ * Cost after CSE: 787 add/sub, 315 mul, 0 div, 8 libm calls.
  */
 int open_frame_uuv_E(const double eta[3], const double p[3], double out[9]);
 
@@ -176,7 +176,7 @@ int open_frame_uuv_E(const double eta[3], const double p[3], double out[9]);
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
  * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
- * Cost after CSE: 830 add/sub, 309 mul, 0 div, 5 libm calls.
+ * Cost after CSE: 786 add/sub, 309 mul, 0 div, 8 libm calls.
  */
 int open_frame_uuv_S_H(const double eta[3], const double p[3], double out[9]);
 
@@ -189,7 +189,7 @@ int open_frame_uuv_S_H(const double eta[3], const double p[3], double out[9]);
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
  * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
- * Cost after CSE: 829 add/sub, 309 mul, 0 div, 7 libm calls.
+ * Cost after CSE: 785 add/sub, 309 mul, 0 div, 10 libm calls.
  */
 int open_frame_uuv_D_H(const double eta[3], const double p[3], double out[9]);
 
@@ -202,7 +202,7 @@ int open_frame_uuv_D_H(const double eta[3], const double p[3], double out[9]);
  *   out[1] (output): scalar; J (joule)
  *
  * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
- * Cost after CSE: 134 add/sub, 69 mul, 0 div, 0 libm calls.
+ * Cost after CSE: 78 add/sub, 41 mul, 0 div, 0 libm calls.
  */
 int open_frame_uuv_H_body(const double eta[3], const double p_b[3], double out[1]);
 
@@ -215,7 +215,7 @@ int open_frame_uuv_H_body(const double eta[3], const double p_b[3], double out[1
  *   out[1] (output): scalar; J (joule)
  *
  * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
- * Cost after CSE: 826 add/sub, 303 mul, 0 div, 3 libm calls.
+ * Cost after CSE: 782 add/sub, 303 mul, 0 div, 6 libm calls.
  */
 int open_frame_uuv_H_inertial(const double eta[3], const double p[3], double out[1]);
 
@@ -229,7 +229,7 @@ int open_frame_uuv_H_inertial(const double eta[3], const double p[3], double out
  *   out[6] (output): vector of 6; eta_dot and p_dot in {n} coordinates
  *
  * Returns OPEN_FRAME_UUV_OK, OPEN_FRAME_UUV_ERR_NULL, OPEN_FRAME_UUV_ERR_NONFINITE, OPEN_FRAME_UUV_ERR_RANGE.
- * Cost after CSE: 857 add/sub, 344 mul, 0 div, 7 libm calls.
+ * Cost after CSE: 813 add/sub, 344 mul, 0 div, 10 libm calls.
  */
 int open_frame_uuv_f_inertial(const double eta[3], const double p[3], const double tau[3], double out[6]);
 

@@ -11,7 +11,6 @@
 #include <math.h>
 #include <stddef.h>
 #include <stdint.h>
-#include <string.h>
 
 static void open_frame_uuv_analysis_f32_zero_(float *out, size_t n)
 {
@@ -43,76 +42,11 @@ static int open_frame_uuv_analysis_f32_finite_(const float *x, size_t n)
  * Double-word arithmetic (docs/codegen.md, "Extended precision"): a value is the unevaluated sum hi + lo
  * of two floats, about twice the working precision. The functions of (eta, p) and (eta, p_b) evaluate
  * p_b = J^T p and nu = M^-1 p_b with it and round both once; the rest of each function is plain float.
- * Products are split by masking the low bits of the significand (no multiplication, so a fused
- * multiply-add cannot change the split, and nothing overflows in it).
+ * Sums by Knuth's TwoSum and Dekker's FastTwoSum; products by Dekker's TwoProduct, each factor split by
+ * masking the low 12 bits of its significand (no multiplication, so a fused multiply-add cannot change
+ * the split, and nothing overflows in it; the union reinterprets the bits, C99 6.5.2.3). Each operation is
+ * printed in place: the routines call nothing but libm.
  */
-typedef struct {
-    float hi;
-    float lo;
-} open_frame_uuv_analysis_f32_dw_t;
-
-static open_frame_uuv_analysis_f32_dw_t open_frame_uuv_analysis_f32_dw_(const float hi, const float lo)
-{
-    open_frame_uuv_analysis_f32_dw_t r;
-    r.hi = hi;
-    r.lo = lo;
-    return r;
-}
-
-/* a + b exactly, as s + e (Knuth's TwoSum) */
-static open_frame_uuv_analysis_f32_dw_t open_frame_uuv_analysis_f32_dw_two_sum_(const float a, const float b)
-{
-    const float s = a + b;
-    const float z = s - a;
-    return open_frame_uuv_analysis_f32_dw_(s, (a - (s - z)) + (b - z));
-}
-
-/* a with the low 12 bits of its significand cleared: at most 12 significant bits */
-static float open_frame_uuv_analysis_f32_dw_high_(float a)
-{
-    uint32_t bits;
-    memcpy(&bits, &a, sizeof bits);
-    bits &= UINT32_C(0xFFFFF000);
-    memcpy(&a, &bits, sizeof bits);
-    return a;
-}
-
-
-/* a + b as s + e, for |a| >= |b| or a = 0 (Dekker's FastTwoSum): the renormalisation */
-static open_frame_uuv_analysis_f32_dw_t open_frame_uuv_analysis_f32_dw_fast_(const float a, const float b)
-{
-    const float s = a + b;
-    return open_frame_uuv_analysis_f32_dw_(s, b - (s - a));
-}
-
-/* a b as p + e, e within 2^-46 |a b| of the exact error (Dekker's TwoProduct) */
-static open_frame_uuv_analysis_f32_dw_t open_frame_uuv_analysis_f32_dw_two_prod_(const float a, const float b)
-{
-    const float a1 = open_frame_uuv_analysis_f32_dw_high_(a);
-    const float a2 = a - a1;
-    const float b1 = open_frame_uuv_analysis_f32_dw_high_(b);
-    const float b2 = b - b1;
-    const float p = a * b;
-    return open_frame_uuv_analysis_f32_dw_(p, (((a1 * b1 - p) + a1 * b2) + a2 * b1) + a2 * b2);
-}
-
-static open_frame_uuv_analysis_f32_dw_t open_frame_uuv_analysis_f32_dw_add_(const open_frame_uuv_analysis_f32_dw_t a, const open_frame_uuv_analysis_f32_dw_t b)
-{
-    const open_frame_uuv_analysis_f32_dw_t s = open_frame_uuv_analysis_f32_dw_two_sum_(a.hi, b.hi);
-    return open_frame_uuv_analysis_f32_dw_fast_(s.hi, s.lo + (a.lo + b.lo));
-}
-
-static open_frame_uuv_analysis_f32_dw_t open_frame_uuv_analysis_f32_dw_mul_(const open_frame_uuv_analysis_f32_dw_t a, const open_frame_uuv_analysis_f32_dw_t b)
-{
-    const open_frame_uuv_analysis_f32_dw_t p = open_frame_uuv_analysis_f32_dw_two_prod_(a.hi, b.hi);
-    return open_frame_uuv_analysis_f32_dw_fast_(p.hi, p.lo + (a.hi * b.lo + a.lo * b.hi));
-}
-
-static open_frame_uuv_analysis_f32_dw_t open_frame_uuv_analysis_f32_dw_neg_(const open_frame_uuv_analysis_f32_dw_t a)
-{
-    return open_frame_uuv_analysis_f32_dw_(-a.hi, -a.lo);
-}
-
 static const float open_frame_uuv_analysis_f32_DW_SIN_[8][2] = {
     { 1.0f, 0.0f },
     { -0.16666667f, 4.967054e-09f },
@@ -135,119 +69,407 @@ static const float open_frame_uuv_analysis_f32_DW_COS_[8][2] = {
     { -1.1470745e-11f, -2.3722077e-19f }
 };
 
-/* z^k c_k summed by Horner's rule, k = 0 .. n-1 */
-static open_frame_uuv_analysis_f32_dw_t open_frame_uuv_analysis_f32_dw_series_(const float (*c)[2], const int n, const open_frame_uuv_analysis_f32_dw_t z)
-{
-    open_frame_uuv_analysis_f32_dw_t acc = open_frame_uuv_analysis_f32_dw_(c[n - 1][0], c[n - 1][1]);
-    int k;
-    for (k = n - 2; k >= 0; --k) {
-        acc = open_frame_uuv_analysis_f32_dw_add_(open_frame_uuv_analysis_f32_dw_mul_(acc, z), open_frame_uuv_analysis_f32_dw_(c[k][0], c[k][1]));
-    }
-    return acc;
-}
 
-/*
- * sin x and cos x in double-word arithmetic, for |x| <= 6432.0f: x = k pi/2 + r with pi/2 in three
- * pieces (k P1 exact for |k| < 2^12), the Taylor series of sin r / r and cos r in r^2 to the first
- * term below 2^-48 at |r| = 0.8, and the quadrant of k. Above the bound: the libm values.
- */
-static void open_frame_uuv_analysis_f32_dw_sincos_(const float x, open_frame_uuv_analysis_f32_dw_t *s, open_frame_uuv_analysis_f32_dw_t *c)
+/* nu = M^-1 p_b, rounded once */
+static void open_frame_uuv_analysis_f32_dw_minv_(const float p[3], float nu[3])
 {
-    float k;
-    int q;
-    open_frame_uuv_analysis_f32_dw_t r;
-    open_frame_uuv_analysis_f32_dw_t z;
-    open_frame_uuv_analysis_f32_dw_t sr;
-    open_frame_uuv_analysis_f32_dw_t cr;
-    if (!(fabsf(x) <= 6432.0f)) {
-        *s = open_frame_uuv_analysis_f32_dw_(sinf(x), 0.0f);
-        *c = open_frame_uuv_analysis_f32_dw_(cosf(x), 0.0f);
-        return;
-    }
-    k = floorf(x * 0.63661975f + 0.5f);
-    r = open_frame_uuv_analysis_f32_dw_add_(open_frame_uuv_analysis_f32_dw_(x - k * 1.5708008f, 0.0f), open_frame_uuv_analysis_f32_dw_neg_(open_frame_uuv_analysis_f32_dw_two_prod_(k, -4.454455e-06f)));
-    r = open_frame_uuv_analysis_f32_dw_add_(r, open_frame_uuv_analysis_f32_dw_(-k * -1.6513996e-13f, 0.0f));
-    z = open_frame_uuv_analysis_f32_dw_mul_(r, r);
-    sr = open_frame_uuv_analysis_f32_dw_mul_(r, open_frame_uuv_analysis_f32_dw_series_(open_frame_uuv_analysis_f32_DW_SIN_, 8, z));
-    cr = open_frame_uuv_analysis_f32_dw_series_(open_frame_uuv_analysis_f32_DW_COS_, 8, z);
-    q = (int)(k - 4.0f * floorf(0.25f * k));
-    switch (q) {
-    case 1:
-        *s = cr;
-        *c = open_frame_uuv_analysis_f32_dw_neg_(sr);
-        break;
-    case 2:
-        *s = open_frame_uuv_analysis_f32_dw_neg_(sr);
-        *c = open_frame_uuv_analysis_f32_dw_neg_(cr);
-        break;
-    case 3:
-        *s = open_frame_uuv_analysis_f32_dw_neg_(cr);
-        *c = sr;
-        break;
-    default:
-        *s = sr;
-        *c = cr;
-        break;
-    }
-}
-
-/* (c a + s b, c b - s a): a plane rotation by -angle */
-static void open_frame_uuv_analysis_f32_dw_rotate_(const open_frame_uuv_analysis_f32_dw_t c, const open_frame_uuv_analysis_f32_dw_t s, open_frame_uuv_analysis_f32_dw_t *a, open_frame_uuv_analysis_f32_dw_t *b)
-{
-    const open_frame_uuv_analysis_f32_dw_t x = open_frame_uuv_analysis_f32_dw_add_(open_frame_uuv_analysis_f32_dw_mul_(c, *a), open_frame_uuv_analysis_f32_dw_mul_(s, *b));
-    *b = open_frame_uuv_analysis_f32_dw_add_(open_frame_uuv_analysis_f32_dw_mul_(c, *b), open_frame_uuv_analysis_f32_dw_neg_(open_frame_uuv_analysis_f32_dw_mul_(s, *a)));
-    *a = x;
-}
-
-/* p_b = J(eta)^T p (codegen/extended.py jt_p) */
-static void open_frame_uuv_analysis_f32_dw_jt_(const float eta[3], const float p[3], open_frame_uuv_analysis_f32_dw_t pb[3])
-{
-    open_frame_uuv_analysis_f32_dw_t s;
-    open_frame_uuv_analysis_f32_dw_t c;
+    float h[3];
+    float l[3];
     int i;
     for (i = 0; i < 3; ++i) {
-        pb[i] = open_frame_uuv_analysis_f32_dw_(p[i], 0.0f);
+        h[i] = p[i];
+        l[i] = 0.0f;
     }
-    open_frame_uuv_analysis_f32_dw_sincos_(eta[2], &s, &c);
-    open_frame_uuv_analysis_f32_dw_rotate_(c, s, &pb[0], &pb[1]);
-}
-
-/* M^-1 row-major: hi, lo, and hi split into halves m1 + m2 of at most 12 and 12 bits */
-static const float open_frame_uuv_analysis_f32_DW_MINV_[9][4] = {
-    { 0.0034482758f, 1.2845829e-11f, 0.0034475327f, 7.431954e-07f },
-    { 0.0f, 0.0f, 0.0f, 0.0f },
-    { 0.0f, 0.0f, 0.0f, 0.0f },
-    { 0.0f, 0.0f, 0.0f, 0.0f },
-    { 0.0025969937f, 8.5147084e-11f, 0.0025968552f, 1.3853423e-07f },
-    { -0.0009837098f, 5.2413004e-11f, -0.0009832382f, -4.7159847e-07f },
-    { 0.0f, 0.0f, 0.0f, 0.0f },
-    { -0.0009837098f, 5.2413004e-11f, -0.0009832382f, -4.7159847e-07f },
-    { 0.007948375f, -3.955574e-10f, 0.007946014f, 2.3609027e-06f }
-};
-
-/* nu = M^-1 p_b, rounded once: Ogita, Rump and Oishi's Dot2 (the products split, each column once, the
-   entries at generation time; the sums by TwoSum, their errors added in the working precision) */
-static void open_frame_uuv_analysis_f32_dw_minv_(const open_frame_uuv_analysis_f32_dw_t pb[3], float nu[3])
-{
-    float x1[3];
-    float x2[3];
-    int i;
-    int j;
-    for (j = 0; j < 3; ++j) {
-        x1[j] = open_frame_uuv_analysis_f32_dw_high_(pb[j].hi);
-        x2[j] = pb[j].hi - x1[j];
-    }
-    for (i = 0; i < 3; ++i) {
+    union { float v; uint32_t u; } w1_m;
+    w1_m.v = h[0];
+    w1_m.u &= UINT32_C(0xFFFFF000);
+    const float w1_1 = w1_m.v;
+    const float w1_2 = h[0] - w1_1;
+    const float x1_0 = w1_1;
+    const float x2_0 = w1_2;
+    union { float v; uint32_t u; } w2_m;
+    w2_m.v = h[1];
+    w2_m.u &= UINT32_C(0xFFFFF000);
+    const float w2_1 = w2_m.v;
+    const float w2_2 = h[1] - w2_1;
+    const float x1_1 = w2_1;
+    const float x2_1 = w2_2;
+    union { float v; uint32_t u; } w3_m;
+    w3_m.v = h[2];
+    w3_m.u &= UINT32_C(0xFFFFF000);
+    const float w3_1 = w3_m.v;
+    const float w3_2 = h[2] - w3_1;
+    const float x1_2 = w3_1;
+    const float x2_2 = w3_2;
+    {
         float s = 0.0f;
-        float e = 0.0f;
-        for (j = 0; j < 3; ++j) {
-            const float *m = open_frame_uuv_analysis_f32_DW_MINV_[i * 3 + j];
-            const float p = m[0] * pb[j].hi;
-            const open_frame_uuv_analysis_f32_dw_t t = open_frame_uuv_analysis_f32_dw_two_sum_(s, p);
-            s = t.hi;
-            e += t.lo + (((((m[2] * x1[j] - p) + m[2] * x2[j]) + m[3] * x1[j]) + m[3] * x2[j]) + (m[1] * pb[j].hi + m[0] * pb[j].lo));
+        float err = 0.0f;
+        {
+            const float pr = 0.0034482758f * h[0];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.0034475327f) * x1_0 - pr) + (0.0034475327f) * x2_0) + (7.431954e-07f) * x1_0) + (7.431954e-07f) * x2_0) + ((1.2845829e-11f) * h[0] + (0.0034482758f) * l[0]));
+            s = t;
         }
-        nu[i] = s + e;
+        nu[0] = s + err;
+    }
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = 0.0025969937f * h[1];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.0025968552f) * x1_1 - pr) + (0.0025968552f) * x2_1) + (1.3853423e-07f) * x1_1) + (1.3853423e-07f) * x2_1) + ((8.5147084e-11f) * h[1] + (0.0025969937f) * l[1]));
+            s = t;
+        }
+        {
+            const float pr = -0.0009837098f * h[2];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-0.0009832382f) * x1_2 - pr) + (-0.0009832382f) * x2_2) + (-4.7159847e-07f) * x1_2) + (-4.7159847e-07f) * x2_2) + ((5.2413004e-11f) * h[2] + (-0.0009837098f) * l[2]));
+            s = t;
+        }
+        nu[1] = s + err;
+    }
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = -0.0009837098f * h[1];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-0.0009832382f) * x1_1 - pr) + (-0.0009832382f) * x2_1) + (-4.7159847e-07f) * x1_1) + (-4.7159847e-07f) * x2_1) + ((5.2413004e-11f) * h[1] + (-0.0009837098f) * l[1]));
+            s = t;
+        }
+        {
+            const float pr = 0.007948375f * h[2];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.007946014f) * x1_2 - pr) + (0.007946014f) * x2_2) + (2.3609027e-06f) * x1_2) + (2.3609027e-06f) * x2_2) + ((-3.955574e-10f) * h[2] + (0.007948375f) * l[2]));
+            s = t;
+        }
+        nu[2] = s + err;
+    }
+}
+
+/* sin x and cos x as hi + lo, for |x| <= 6432.0f: x = k pi/2 + r, pi/2 in three pieces (k P1 exact for
+   |k| < 2^12), the Taylor series of sin r / r and cos r in r^2 to the first term below 2^-48 at
+   |r| = 0.8, the quadrant of k selected by products with exact 0 and 1; above the bound the libm values */
+/* p_b = J(eta)^T p (codegen/extended.py jt_p) and nu = M^-1 p_b, each rounded once; the pitch check comes first */
+static void open_frame_uuv_analysis_f32_dw_jt_minv_(const float eta[3], const float p[3], float pb[3], float nu[3])
+{
+    float h[3];
+    float l[3];
+    int i;
+    float s_h[1];
+    float s_l[1];
+    float c_h[1];
+    float c_l[1];
+    for (i = 0; i < 3; ++i) {
+        h[i] = p[i];
+        l[i] = 0.0f;
+    }
+    int j;
+    {
+        const float big = (float)(fabsf(eta[2]) > 6432.0f);
+        const float xr = eta[2] * (1.0f - big);
+        const float k = floorf(xr * 0.63661975f + 0.5f);
+        const float q = k - 4.0f * floorf(0.25f * k);
+        const float b = floorf(0.5f * q); /* q is 2 or 3 */
+        const float a = q - 2.0f * b; /* q is odd */
+        const float s_sign = (1.0f - 2.0f * b) * (1.0f - big);
+        const float c_sign = (1.0f - 2.0f * (a + b - 2.0f * a * b)) * (1.0f - big); /* q is 1 or 2 */
+        const float nk = -k;
+        float r_h;
+        float r_l;
+        float z_h;
+        float z_l;
+        float sr_h;
+        float sr_l;
+        float cr_h;
+        float cr_l;
+        float acc_h;
+        float acc_l;
+        r_h = xr - k * 1.5708008f;
+        r_l = 0.0f;
+        {
+            union { float v; uint32_t u; } w1_m;
+            w1_m.v = nk;
+            w1_m.u &= UINT32_C(0xFFFFF000);
+            const float w1_1 = w1_m.v;
+            const float w1_2 = nk - w1_1;
+            union { float v; uint32_t u; } w2_m;
+            w2_m.v = -4.454455e-06f;
+            w2_m.u &= UINT32_C(0xFFFFF000);
+            const float w2_1 = w2_m.v;
+            const float w2_2 = -4.454455e-06f - w2_1;
+            const float p_ = nk * -4.454455e-06f;
+            const float e_ = ((((w1_1 * w2_1 - p_) + w1_1 * w2_2) + w1_2 * w2_1) + w1_2 * w2_2) + (nk * -1.6513996e-13f + 0.0f * -4.454455e-06f);
+            z_h = p_ + e_;
+            z_l = e_ - (z_h - p_);
+        }
+        {
+            const float s_ = r_h + z_h;
+            const float z_ = s_ - r_h;
+            const float e_ = ((r_h - (s_ - z_)) + (z_h - z_)) + (r_l + z_l);
+            r_h = s_ + e_;
+            r_l = e_ - (r_h - s_);
+        }
+        {
+            union { float v; uint32_t u; } w3_m;
+            w3_m.v = r_h;
+            w3_m.u &= UINT32_C(0xFFFFF000);
+            const float w3_1 = w3_m.v;
+            const float w3_2 = r_h - w3_1;
+            union { float v; uint32_t u; } w4_m;
+            w4_m.v = r_h;
+            w4_m.u &= UINT32_C(0xFFFFF000);
+            const float w4_1 = w4_m.v;
+            const float w4_2 = r_h - w4_1;
+            const float p_ = r_h * r_h;
+            const float e_ = ((((w3_1 * w4_1 - p_) + w3_1 * w4_2) + w3_2 * w4_1) + w3_2 * w4_2) + (r_h * r_l + r_l * r_h);
+            z_h = p_ + e_;
+            z_l = e_ - (z_h - p_);
+        }
+        acc_h = open_frame_uuv_analysis_f32_DW_SIN_[7][0];
+        acc_l = open_frame_uuv_analysis_f32_DW_SIN_[7][1];
+        for (j = 6; j >= 0; --j) {
+            {
+                union { float v; uint32_t u; } w5_m;
+                w5_m.v = acc_h;
+                w5_m.u &= UINT32_C(0xFFFFF000);
+                const float w5_1 = w5_m.v;
+                const float w5_2 = acc_h - w5_1;
+                union { float v; uint32_t u; } w6_m;
+                w6_m.v = z_h;
+                w6_m.u &= UINT32_C(0xFFFFF000);
+                const float w6_1 = w6_m.v;
+                const float w6_2 = z_h - w6_1;
+                const float p_ = acc_h * z_h;
+                const float e_ = ((((w5_1 * w6_1 - p_) + w5_1 * w6_2) + w5_2 * w6_1) + w5_2 * w6_2) + (acc_h * z_l + acc_l * z_h);
+                acc_h = p_ + e_;
+                acc_l = e_ - (acc_h - p_);
+            }
+            {
+                const float s_ = acc_h + open_frame_uuv_analysis_f32_DW_SIN_[j][0];
+                const float z_ = s_ - acc_h;
+                const float e_ = ((acc_h - (s_ - z_)) + (open_frame_uuv_analysis_f32_DW_SIN_[j][0] - z_)) + (acc_l + open_frame_uuv_analysis_f32_DW_SIN_[j][1]);
+                acc_h = s_ + e_;
+                acc_l = e_ - (acc_h - s_);
+            }
+        }
+        {
+            union { float v; uint32_t u; } w7_m;
+            w7_m.v = r_h;
+            w7_m.u &= UINT32_C(0xFFFFF000);
+            const float w7_1 = w7_m.v;
+            const float w7_2 = r_h - w7_1;
+            union { float v; uint32_t u; } w8_m;
+            w8_m.v = acc_h;
+            w8_m.u &= UINT32_C(0xFFFFF000);
+            const float w8_1 = w8_m.v;
+            const float w8_2 = acc_h - w8_1;
+            const float p_ = r_h * acc_h;
+            const float e_ = ((((w7_1 * w8_1 - p_) + w7_1 * w8_2) + w7_2 * w8_1) + w7_2 * w8_2) + (r_h * acc_l + r_l * acc_h);
+            sr_h = p_ + e_;
+            sr_l = e_ - (sr_h - p_);
+        }
+        acc_h = open_frame_uuv_analysis_f32_DW_COS_[7][0];
+        acc_l = open_frame_uuv_analysis_f32_DW_COS_[7][1];
+        for (j = 6; j >= 0; --j) {
+            {
+                union { float v; uint32_t u; } w9_m;
+                w9_m.v = acc_h;
+                w9_m.u &= UINT32_C(0xFFFFF000);
+                const float w9_1 = w9_m.v;
+                const float w9_2 = acc_h - w9_1;
+                union { float v; uint32_t u; } w10_m;
+                w10_m.v = z_h;
+                w10_m.u &= UINT32_C(0xFFFFF000);
+                const float w10_1 = w10_m.v;
+                const float w10_2 = z_h - w10_1;
+                const float p_ = acc_h * z_h;
+                const float e_ = ((((w9_1 * w10_1 - p_) + w9_1 * w10_2) + w9_2 * w10_1) + w9_2 * w10_2) + (acc_h * z_l + acc_l * z_h);
+                acc_h = p_ + e_;
+                acc_l = e_ - (acc_h - p_);
+            }
+            {
+                const float s_ = acc_h + open_frame_uuv_analysis_f32_DW_COS_[j][0];
+                const float z_ = s_ - acc_h;
+                const float e_ = ((acc_h - (s_ - z_)) + (open_frame_uuv_analysis_f32_DW_COS_[j][0] - z_)) + (acc_l + open_frame_uuv_analysis_f32_DW_COS_[j][1]);
+                acc_h = s_ + e_;
+                acc_l = e_ - (acc_h - s_);
+            }
+        }
+        cr_h = acc_h;
+        cr_l = acc_l;
+        s_h[0] = s_sign * ((1.0f - a) * sr_h + a * cr_h) + big * sinf(eta[2]);
+        s_l[0] = s_sign * ((1.0f - a) * sr_l + a * cr_l);
+        c_h[0] = c_sign * ((1.0f - a) * cr_h + a * sr_h) + big * cosf(eta[2]);
+        c_l[0] = c_sign * ((1.0f - a) * cr_l + a * sr_l);
+    }
+    {
+        float sa_h;
+        float sa_l;
+        float sb_h;
+        float sb_l;
+        float ca_h;
+        float ca_l;
+        float cb_h;
+        float cb_l;
+        {
+            union { float v; uint32_t u; } w11_m;
+            w11_m.v = s_h[0];
+            w11_m.u &= UINT32_C(0xFFFFF000);
+            const float w11_1 = w11_m.v;
+            const float w11_2 = s_h[0] - w11_1;
+            union { float v; uint32_t u; } w12_m;
+            w12_m.v = h[0];
+            w12_m.u &= UINT32_C(0xFFFFF000);
+            const float w12_1 = w12_m.v;
+            const float w12_2 = h[0] - w12_1;
+            const float p_ = s_h[0] * h[0];
+            const float e_ = ((((w11_1 * w12_1 - p_) + w11_1 * w12_2) + w11_2 * w12_1) + w11_2 * w12_2) + (s_h[0] * l[0] + s_l[0] * h[0]);
+            sa_h = p_ + e_;
+            sa_l = e_ - (sa_h - p_);
+        }
+        {
+            union { float v; uint32_t u; } w13_m;
+            w13_m.v = s_h[0];
+            w13_m.u &= UINT32_C(0xFFFFF000);
+            const float w13_1 = w13_m.v;
+            const float w13_2 = s_h[0] - w13_1;
+            union { float v; uint32_t u; } w14_m;
+            w14_m.v = h[1];
+            w14_m.u &= UINT32_C(0xFFFFF000);
+            const float w14_1 = w14_m.v;
+            const float w14_2 = h[1] - w14_1;
+            const float p_ = s_h[0] * h[1];
+            const float e_ = ((((w13_1 * w14_1 - p_) + w13_1 * w14_2) + w13_2 * w14_1) + w13_2 * w14_2) + (s_h[0] * l[1] + s_l[0] * h[1]);
+            sb_h = p_ + e_;
+            sb_l = e_ - (sb_h - p_);
+        }
+        {
+            union { float v; uint32_t u; } w15_m;
+            w15_m.v = c_h[0];
+            w15_m.u &= UINT32_C(0xFFFFF000);
+            const float w15_1 = w15_m.v;
+            const float w15_2 = c_h[0] - w15_1;
+            union { float v; uint32_t u; } w16_m;
+            w16_m.v = h[0];
+            w16_m.u &= UINT32_C(0xFFFFF000);
+            const float w16_1 = w16_m.v;
+            const float w16_2 = h[0] - w16_1;
+            const float p_ = c_h[0] * h[0];
+            const float e_ = ((((w15_1 * w16_1 - p_) + w15_1 * w16_2) + w15_2 * w16_1) + w15_2 * w16_2) + (c_h[0] * l[0] + c_l[0] * h[0]);
+            ca_h = p_ + e_;
+            ca_l = e_ - (ca_h - p_);
+        }
+        {
+            union { float v; uint32_t u; } w17_m;
+            w17_m.v = c_h[0];
+            w17_m.u &= UINT32_C(0xFFFFF000);
+            const float w17_1 = w17_m.v;
+            const float w17_2 = c_h[0] - w17_1;
+            union { float v; uint32_t u; } w18_m;
+            w18_m.v = h[1];
+            w18_m.u &= UINT32_C(0xFFFFF000);
+            const float w18_1 = w18_m.v;
+            const float w18_2 = h[1] - w18_1;
+            const float p_ = c_h[0] * h[1];
+            const float e_ = ((((w17_1 * w18_1 - p_) + w17_1 * w18_2) + w17_2 * w18_1) + w17_2 * w18_2) + (c_h[0] * l[1] + c_l[0] * h[1]);
+            cb_h = p_ + e_;
+            cb_l = e_ - (cb_h - p_);
+        }
+        {
+            const float s_ = ca_h + sb_h;
+            const float z_ = s_ - ca_h;
+            const float e_ = ((ca_h - (s_ - z_)) + (sb_h - z_)) + (ca_l + sb_l);
+            h[0] = s_ + e_;
+            l[0] = e_ - (h[0] - s_);
+        }
+        {
+            const float s_ = cb_h + -sa_h;
+            const float z_ = s_ - cb_h;
+            const float e_ = ((cb_h - (s_ - z_)) + (-sa_h - z_)) + (cb_l + -sa_l);
+            h[1] = s_ + e_;
+            l[1] = e_ - (h[1] - s_);
+        }
+    }
+    for (i = 0; i < 3; ++i) {
+        pb[i] = h[i];
+    }
+    union { float v; uint32_t u; } w19_m;
+    w19_m.v = h[0];
+    w19_m.u &= UINT32_C(0xFFFFF000);
+    const float w19_1 = w19_m.v;
+    const float w19_2 = h[0] - w19_1;
+    const float x1_0 = w19_1;
+    const float x2_0 = w19_2;
+    union { float v; uint32_t u; } w20_m;
+    w20_m.v = h[1];
+    w20_m.u &= UINT32_C(0xFFFFF000);
+    const float w20_1 = w20_m.v;
+    const float w20_2 = h[1] - w20_1;
+    const float x1_1 = w20_1;
+    const float x2_1 = w20_2;
+    union { float v; uint32_t u; } w21_m;
+    w21_m.v = h[2];
+    w21_m.u &= UINT32_C(0xFFFFF000);
+    const float w21_1 = w21_m.v;
+    const float w21_2 = h[2] - w21_1;
+    const float x1_2 = w21_1;
+    const float x2_2 = w21_2;
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = 0.0034482758f * h[0];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.0034475327f) * x1_0 - pr) + (0.0034475327f) * x2_0) + (7.431954e-07f) * x1_0) + (7.431954e-07f) * x2_0) + ((1.2845829e-11f) * h[0] + (0.0034482758f) * l[0]));
+            s = t;
+        }
+        nu[0] = s + err;
+    }
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = 0.0025969937f * h[1];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.0025968552f) * x1_1 - pr) + (0.0025968552f) * x2_1) + (1.3853423e-07f) * x1_1) + (1.3853423e-07f) * x2_1) + ((8.5147084e-11f) * h[1] + (0.0025969937f) * l[1]));
+            s = t;
+        }
+        {
+            const float pr = -0.0009837098f * h[2];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-0.0009832382f) * x1_2 - pr) + (-0.0009832382f) * x2_2) + (-4.7159847e-07f) * x1_2) + (-4.7159847e-07f) * x2_2) + ((5.2413004e-11f) * h[2] + (-0.0009837098f) * l[2]));
+            s = t;
+        }
+        nu[1] = s + err;
+    }
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = -0.0009837098f * h[1];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-0.0009832382f) * x1_1 - pr) + (-0.0009832382f) * x2_1) + (-4.7159847e-07f) * x1_1) + (-4.7159847e-07f) * x2_1) + ((5.2413004e-11f) * h[1] + (-0.0009837098f) * l[1]));
+            s = t;
+        }
+        {
+            const float pr = 0.007948375f * h[2];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.007946014f) * x1_2 - pr) + (0.007946014f) * x2_2) + (2.3609027e-06f) * x1_2) + (2.3609027e-06f) * x2_2) + ((-3.955574e-10f) * h[2] + (0.007948375f) * l[2]));
+            s = t;
+        }
+        nu[2] = s + err;
     }
 }
 
@@ -645,10 +867,9 @@ int open_frame_uuv_f32_L(const float eta[3], const float p[3], float out[9])
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
     {
-        open_frame_uuv_analysis_f32_dw_t pb_dw[3];
+        float pb_dw[3];
         float nu_dw[3];
-        open_frame_uuv_analysis_f32_dw_jt_(eta, p, pb_dw);
-        open_frame_uuv_analysis_f32_dw_minv_(pb_dw, nu_dw);
+        open_frame_uuv_analysis_f32_dw_jt_minv_(eta, p, pb_dw, nu_dw);
         const float u = nu_dw[0];
         const float v = nu_dw[1];
         const float r = nu_dw[2];
@@ -707,12 +928,11 @@ int open_frame_uuv_f32_E(const float eta[3], const float p[3], float out[9])
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
     {
-        open_frame_uuv_analysis_f32_dw_t pb_dw[3];
+        float pb_dw[3];
         float nu_dw[3];
-        open_frame_uuv_analysis_f32_dw_jt_(eta, p, pb_dw);
-        open_frame_uuv_analysis_f32_dw_minv_(pb_dw, nu_dw);
-        const float p_b1 = pb_dw[0].hi;
-        const float p_b2 = pb_dw[1].hi;
+        open_frame_uuv_analysis_f32_dw_jt_minv_(eta, p, pb_dw, nu_dw);
+        const float p_b1 = pb_dw[0];
+        const float p_b2 = pb_dw[1];
         const float r = nu_dw[2];
         const float psi = eta[2];
         const float t0 = cosf(psi);
@@ -758,12 +978,11 @@ int open_frame_uuv_f32_S_H(const float eta[3], const float p[3], float out[9])
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
     {
-        open_frame_uuv_analysis_f32_dw_t pb_dw[3];
+        float pb_dw[3];
         float nu_dw[3];
-        open_frame_uuv_analysis_f32_dw_jt_(eta, p, pb_dw);
-        open_frame_uuv_analysis_f32_dw_minv_(pb_dw, nu_dw);
-        const float p_b1 = pb_dw[0].hi;
-        const float p_b2 = pb_dw[1].hi;
+        open_frame_uuv_analysis_f32_dw_jt_minv_(eta, p, pb_dw, nu_dw);
+        const float p_b1 = pb_dw[0];
+        const float p_b2 = pb_dw[1];
         const float r = nu_dw[2];
         const float psi = eta[2];
         const float t0 = cosf(psi);
@@ -809,10 +1028,9 @@ int open_frame_uuv_f32_D_H(const float eta[3], const float p[3], float out[9])
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
     {
-        open_frame_uuv_analysis_f32_dw_t pb_dw[3];
+        float pb_dw[3];
         float nu_dw[3];
-        open_frame_uuv_analysis_f32_dw_jt_(eta, p, pb_dw);
-        open_frame_uuv_analysis_f32_dw_minv_(pb_dw, nu_dw);
+        open_frame_uuv_analysis_f32_dw_jt_minv_(eta, p, pb_dw, nu_dw);
         const float u = nu_dw[0];
         const float v = nu_dw[1];
         const float psi = eta[2];
@@ -858,9 +1076,8 @@ int open_frame_uuv_f32_H_body(const float eta[3], const float p_b[3], float out[
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
     {
-        const open_frame_uuv_analysis_f32_dw_t pb_dw[3] = { { p_b[0], 0.0f }, { p_b[1], 0.0f }, { p_b[2], 0.0f } };
         float nu_dw[3];
-        open_frame_uuv_analysis_f32_dw_minv_(pb_dw, nu_dw);
+        open_frame_uuv_analysis_f32_dw_minv_(p_b, nu_dw);
         const float u = nu_dw[0];
         const float v = nu_dw[1];
         const float r = nu_dw[2];
@@ -894,13 +1111,12 @@ int open_frame_uuv_f32_H_inertial(const float eta[3], const float p[3], float ou
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
     {
-        open_frame_uuv_analysis_f32_dw_t pb_dw[3];
+        float pb_dw[3];
         float nu_dw[3];
-        open_frame_uuv_analysis_f32_dw_jt_(eta, p, pb_dw);
-        open_frame_uuv_analysis_f32_dw_minv_(pb_dw, nu_dw);
-        const float p_b1 = pb_dw[0].hi;
-        const float p_b2 = pb_dw[1].hi;
-        const float p_b3 = pb_dw[2].hi;
+        open_frame_uuv_analysis_f32_dw_jt_minv_(eta, p, pb_dw, nu_dw);
+        const float p_b1 = pb_dw[0];
+        const float p_b2 = pb_dw[1];
+        const float p_b3 = pb_dw[2];
         const float u = nu_dw[0];
         const float v = nu_dw[1];
         const float r = nu_dw[2];
@@ -931,10 +1147,9 @@ int open_frame_uuv_f32_f_inertial(const float eta[3], const float p[3], const fl
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
     {
-        open_frame_uuv_analysis_f32_dw_t pb_dw[3];
+        float pb_dw[3];
         float nu_dw[3];
-        open_frame_uuv_analysis_f32_dw_jt_(eta, p, pb_dw);
-        open_frame_uuv_analysis_f32_dw_minv_(pb_dw, nu_dw);
+        open_frame_uuv_analysis_f32_dw_jt_minv_(eta, p, pb_dw, nu_dw);
         const float u = nu_dw[0];
         const float v = nu_dw[1];
         const float r = nu_dw[2];

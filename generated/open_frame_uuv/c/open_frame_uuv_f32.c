@@ -11,7 +11,6 @@
 #include <math.h>
 #include <stddef.h>
 #include <stdint.h>
-#include <string.h>
 
 static void open_frame_uuv_f32_zero_(float *out, size_t n)
 {
@@ -43,77 +42,93 @@ static int open_frame_uuv_f32_finite_(const float *x, size_t n)
  * Double-word arithmetic (docs/codegen.md, "Extended precision"): a value is the unevaluated sum hi + lo
  * of two floats, about twice the working precision. The functions of (eta, p) and (eta, p_b) evaluate
  * p_b = J^T p and nu = M^-1 p_b with it and round both once; the rest of each function is plain float.
- * Products are split by masking the low bits of the significand (no multiplication, so a fused
- * multiply-add cannot change the split, and nothing overflows in it).
+ * Sums by Knuth's TwoSum and Dekker's FastTwoSum; products by Dekker's TwoProduct, each factor split by
+ * masking the low 12 bits of its significand (no multiplication, so a fused multiply-add cannot change
+ * the split, and nothing overflows in it; the union reinterprets the bits, C99 6.5.2.3). Each operation is
+ * printed in place: the routines call nothing but libm.
  */
-typedef struct {
-    float hi;
-    float lo;
-} open_frame_uuv_f32_dw_t;
 
-static open_frame_uuv_f32_dw_t open_frame_uuv_f32_dw_(const float hi, const float lo)
+
+/* nu = M^-1 p_b, rounded once */
+static void open_frame_uuv_f32_dw_minv_(const float p[3], float nu[3])
 {
-    open_frame_uuv_f32_dw_t r;
-    r.hi = hi;
-    r.lo = lo;
-    return r;
-}
-
-/* a + b exactly, as s + e (Knuth's TwoSum) */
-static open_frame_uuv_f32_dw_t open_frame_uuv_f32_dw_two_sum_(const float a, const float b)
-{
-    const float s = a + b;
-    const float z = s - a;
-    return open_frame_uuv_f32_dw_(s, (a - (s - z)) + (b - z));
-}
-
-/* a with the low 12 bits of its significand cleared: at most 12 significant bits */
-static float open_frame_uuv_f32_dw_high_(float a)
-{
-    uint32_t bits;
-    memcpy(&bits, &a, sizeof bits);
-    bits &= UINT32_C(0xFFFFF000);
-    memcpy(&a, &bits, sizeof bits);
-    return a;
-}
-
-
-/* M^-1 row-major: hi, lo, and hi split into halves m1 + m2 of at most 12 and 12 bits */
-static const float open_frame_uuv_f32_DW_MINV_[9][4] = {
-    { 0.0034482758f, 1.2845829e-11f, 0.0034475327f, 7.431954e-07f },
-    { 0.0f, 0.0f, 0.0f, 0.0f },
-    { 0.0f, 0.0f, 0.0f, 0.0f },
-    { 0.0f, 0.0f, 0.0f, 0.0f },
-    { 0.0025969937f, 8.5147084e-11f, 0.0025968552f, 1.3853423e-07f },
-    { -0.0009837098f, 5.2413004e-11f, -0.0009832382f, -4.7159847e-07f },
-    { 0.0f, 0.0f, 0.0f, 0.0f },
-    { -0.0009837098f, 5.2413004e-11f, -0.0009832382f, -4.7159847e-07f },
-    { 0.007948375f, -3.955574e-10f, 0.007946014f, 2.3609027e-06f }
-};
-
-/* nu = M^-1 p_b, rounded once: Ogita, Rump and Oishi's Dot2 (the products split, each column once, the
-   entries at generation time; the sums by TwoSum, their errors added in the working precision) */
-static void open_frame_uuv_f32_dw_minv_(const open_frame_uuv_f32_dw_t pb[3], float nu[3])
-{
-    float x1[3];
-    float x2[3];
+    float h[3];
+    float l[3];
     int i;
-    int j;
-    for (j = 0; j < 3; ++j) {
-        x1[j] = open_frame_uuv_f32_dw_high_(pb[j].hi);
-        x2[j] = pb[j].hi - x1[j];
-    }
     for (i = 0; i < 3; ++i) {
+        h[i] = p[i];
+        l[i] = 0.0f;
+    }
+    union { float v; uint32_t u; } w1_m;
+    w1_m.v = h[0];
+    w1_m.u &= UINT32_C(0xFFFFF000);
+    const float w1_1 = w1_m.v;
+    const float w1_2 = h[0] - w1_1;
+    const float x1_0 = w1_1;
+    const float x2_0 = w1_2;
+    union { float v; uint32_t u; } w2_m;
+    w2_m.v = h[1];
+    w2_m.u &= UINT32_C(0xFFFFF000);
+    const float w2_1 = w2_m.v;
+    const float w2_2 = h[1] - w2_1;
+    const float x1_1 = w2_1;
+    const float x2_1 = w2_2;
+    union { float v; uint32_t u; } w3_m;
+    w3_m.v = h[2];
+    w3_m.u &= UINT32_C(0xFFFFF000);
+    const float w3_1 = w3_m.v;
+    const float w3_2 = h[2] - w3_1;
+    const float x1_2 = w3_1;
+    const float x2_2 = w3_2;
+    {
         float s = 0.0f;
-        float e = 0.0f;
-        for (j = 0; j < 3; ++j) {
-            const float *m = open_frame_uuv_f32_DW_MINV_[i * 3 + j];
-            const float p = m[0] * pb[j].hi;
-            const open_frame_uuv_f32_dw_t t = open_frame_uuv_f32_dw_two_sum_(s, p);
-            s = t.hi;
-            e += t.lo + (((((m[2] * x1[j] - p) + m[2] * x2[j]) + m[3] * x1[j]) + m[3] * x2[j]) + (m[1] * pb[j].hi + m[0] * pb[j].lo));
+        float err = 0.0f;
+        {
+            const float pr = 0.0034482758f * h[0];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.0034475327f) * x1_0 - pr) + (0.0034475327f) * x2_0) + (7.431954e-07f) * x1_0) + (7.431954e-07f) * x2_0) + ((1.2845829e-11f) * h[0] + (0.0034482758f) * l[0]));
+            s = t;
         }
-        nu[i] = s + e;
+        nu[0] = s + err;
+    }
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = 0.0025969937f * h[1];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.0025968552f) * x1_1 - pr) + (0.0025968552f) * x2_1) + (1.3853423e-07f) * x1_1) + (1.3853423e-07f) * x2_1) + ((8.5147084e-11f) * h[1] + (0.0025969937f) * l[1]));
+            s = t;
+        }
+        {
+            const float pr = -0.0009837098f * h[2];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-0.0009832382f) * x1_2 - pr) + (-0.0009832382f) * x2_2) + (-4.7159847e-07f) * x1_2) + (-4.7159847e-07f) * x2_2) + ((5.2413004e-11f) * h[2] + (-0.0009837098f) * l[2]));
+            s = t;
+        }
+        nu[1] = s + err;
+    }
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = -0.0009837098f * h[1];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-0.0009832382f) * x1_1 - pr) + (-0.0009832382f) * x2_1) + (-4.7159847e-07f) * x1_1) + (-4.7159847e-07f) * x2_1) + ((5.2413004e-11f) * h[1] + (-0.0009837098f) * l[1]));
+            s = t;
+        }
+        {
+            const float pr = 0.007948375f * h[2];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.007946014f) * x1_2 - pr) + (0.007946014f) * x2_2) + (2.3609027e-06f) * x1_2) + (2.3609027e-06f) * x2_2) + ((-3.955574e-10f) * h[2] + (0.007948375f) * l[2]));
+            s = t;
+        }
+        nu[2] = s + err;
     }
 }
 
@@ -290,9 +305,8 @@ int open_frame_uuv_f32_f_body(const float eta[3], const float p_b[3], const floa
         return OPEN_FRAME_UUV_ERR_NONFINITE;
     }
     {
-        const open_frame_uuv_f32_dw_t pb_dw[3] = { { p_b[0], 0.0f }, { p_b[1], 0.0f }, { p_b[2], 0.0f } };
         float nu_dw[3];
-        open_frame_uuv_f32_dw_minv_(pb_dw, nu_dw);
+        open_frame_uuv_f32_dw_minv_(p_b, nu_dw);
         const float u = nu_dw[0];
         const float v = nu_dw[1];
         const float r = nu_dw[2];

@@ -11,7 +11,6 @@
 #include <math.h>
 #include <stddef.h>
 #include <stdint.h>
-#include <string.h>
 
 static void remus100_zero_(double *out, size_t n)
 {
@@ -43,104 +42,164 @@ static int remus100_finite_(const double *x, size_t n)
  * Double-word arithmetic (docs/codegen.md, "Extended precision"): a value is the unevaluated sum hi + lo
  * of two doubles, about twice the working precision. The functions of (eta, p) and (eta, p_b) evaluate
  * p_b = J^T p and nu = M^-1 p_b with it and round both once; the rest of each function is plain double.
- * Products are split by masking the low bits of the significand (no multiplication, so a fused
- * multiply-add cannot change the split, and nothing overflows in it).
+ * Sums by Knuth's TwoSum and Dekker's FastTwoSum; products by Dekker's TwoProduct, each factor split by
+ * masking the low 27 bits of its significand (no multiplication, so a fused multiply-add cannot change
+ * the split, and nothing overflows in it; the union reinterprets the bits, C99 6.5.2.3). Each operation is
+ * printed in place: the routines call nothing but libm.
  */
-typedef struct {
-    double hi;
-    double lo;
-} remus100_dw_t;
 
-static remus100_dw_t remus100_dw_(const double hi, const double lo)
+
+/* nu = M^-1 p_b, rounded once */
+static void remus100_dw_minv_(const double p[6], double nu[6])
 {
-    remus100_dw_t r;
-    r.hi = hi;
-    r.lo = lo;
-    return r;
-}
-
-/* a + b exactly, as s + e (Knuth's TwoSum) */
-static remus100_dw_t remus100_dw_two_sum_(const double a, const double b)
-{
-    const double s = a + b;
-    const double z = s - a;
-    return remus100_dw_(s, (a - (s - z)) + (b - z));
-}
-
-/* a with the low 27 bits of its significand cleared: at most 26 significant bits */
-static double remus100_dw_high_(double a)
-{
-    uint64_t bits;
-    memcpy(&bits, &a, sizeof bits);
-    bits &= UINT64_C(0xFFFFFFFFF8000000);
-    memcpy(&a, &bits, sizeof bits);
-    return a;
-}
-
-
-/* M^-1 row-major: hi, lo, and hi split into halves m1 + m2 of at most 26 and 27 bits */
-static const double remus100_DW_MINV_[36][4] = {
-    { 0.03057001063210009, -7.143968278295271e-19, 0.03057001018896699, 4.4313309965904324e-10 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { -0.002491772053764271, -2.560114479883333e-20, -0.0024917720002122223, -5.355204864623819e-11 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.016741181407049766, -7.303624872847946e-19, 0.016741181258112192, 1.4893757407929975e-10 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.06458003878966445, 6.4920868146989335e-18, 0.064580038189888, 5.997764507270631e-10 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.016078695567585993, 3.017310583869194e-19, 0.016078695189207792, 3.783782002997338e-10 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.06458003878966445, 6.4920868146989335e-18, 0.064580038189888, 5.997764507270631e-10 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 6.295351782085344, -3.029656641824528e-16, 6.29535174369812, 3.83872240661276e-08 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { -0.002491772053764271, -2.560114479883333e-20, -0.0024917720002122223, -5.355204864623819e-11 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.1279602611223428, 5.948204227545046e-18, 0.12796026095747948, 1.6486331744225424e-10 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.12796576659811967, -2.4438619190316813e-18, 0.1279657632112503, 3.386869368293688e-09 }
-};
-
-/* nu = M^-1 p_b, rounded once: Ogita, Rump and Oishi's Dot2 (the products split, each column once, the
-   entries at generation time; the sums by TwoSum, their errors added in the working precision) */
-static void remus100_dw_minv_(const remus100_dw_t pb[6], double nu[6])
-{
-    double x1[6];
-    double x2[6];
+    double h[6];
+    double l[6];
     int i;
-    int j;
-    for (j = 0; j < 6; ++j) {
-        x1[j] = remus100_dw_high_(pb[j].hi);
-        x2[j] = pb[j].hi - x1[j];
-    }
     for (i = 0; i < 6; ++i) {
+        h[i] = p[i];
+        l[i] = 0.0;
+    }
+    union { double v; uint64_t u; } w1_m;
+    w1_m.v = h[0];
+    w1_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+    const double w1_1 = w1_m.v;
+    const double w1_2 = h[0] - w1_1;
+    const double x1_0 = w1_1;
+    const double x2_0 = w1_2;
+    union { double v; uint64_t u; } w2_m;
+    w2_m.v = h[1];
+    w2_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+    const double w2_1 = w2_m.v;
+    const double w2_2 = h[1] - w2_1;
+    const double x1_1 = w2_1;
+    const double x2_1 = w2_2;
+    union { double v; uint64_t u; } w3_m;
+    w3_m.v = h[2];
+    w3_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+    const double w3_1 = w3_m.v;
+    const double w3_2 = h[2] - w3_1;
+    const double x1_2 = w3_1;
+    const double x2_2 = w3_2;
+    union { double v; uint64_t u; } w4_m;
+    w4_m.v = h[3];
+    w4_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+    const double w4_1 = w4_m.v;
+    const double w4_2 = h[3] - w4_1;
+    const double x1_3 = w4_1;
+    const double x2_3 = w4_2;
+    union { double v; uint64_t u; } w5_m;
+    w5_m.v = h[4];
+    w5_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+    const double w5_1 = w5_m.v;
+    const double w5_2 = h[4] - w5_1;
+    const double x1_4 = w5_1;
+    const double x2_4 = w5_2;
+    union { double v; uint64_t u; } w6_m;
+    w6_m.v = h[5];
+    w6_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+    const double w6_1 = w6_m.v;
+    const double w6_2 = h[5] - w6_1;
+    const double x1_5 = w6_1;
+    const double x2_5 = w6_2;
+    {
         double s = 0.0;
-        double e = 0.0;
-        for (j = 0; j < 6; ++j) {
-            const double *m = remus100_DW_MINV_[i * 6 + j];
-            const double p = m[0] * pb[j].hi;
-            const remus100_dw_t t = remus100_dw_two_sum_(s, p);
-            s = t.hi;
-            e += t.lo + (((((m[2] * x1[j] - p) + m[2] * x2[j]) + m[3] * x1[j]) + m[3] * x2[j]) + (m[1] * pb[j].hi + m[0] * pb[j].lo));
+        double err = 0.0;
+        {
+            const double pr = 0.03057001063210009 * h[0];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.03057001018896699) * x1_0 - pr) + (0.03057001018896699) * x2_0) + (4.4313309965904324e-10) * x1_0) + (4.4313309965904324e-10) * x2_0) + ((-7.143968278295271e-19) * h[0] + (0.03057001063210009) * l[0]));
+            s = t;
         }
-        nu[i] = s + e;
+        {
+            const double pr = -0.002491772053764271 * h[4];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-0.0024917720002122223) * x1_4 - pr) + (-0.0024917720002122223) * x2_4) + (-5.355204864623819e-11) * x1_4) + (-5.355204864623819e-11) * x2_4) + ((-2.560114479883333e-20) * h[4] + (-0.002491772053764271) * l[4]));
+            s = t;
+        }
+        nu[0] = s + err;
+    }
+    {
+        double s = 0.0;
+        double err = 0.0;
+        {
+            const double pr = 0.016741181407049766 * h[1];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.016741181258112192) * x1_1 - pr) + (0.016741181258112192) * x2_1) + (1.4893757407929975e-10) * x1_1) + (1.4893757407929975e-10) * x2_1) + ((-7.303624872847946e-19) * h[1] + (0.016741181407049766) * l[1]));
+            s = t;
+        }
+        {
+            const double pr = 0.06458003878966445 * h[3];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.064580038189888) * x1_3 - pr) + (0.064580038189888) * x2_3) + (5.997764507270631e-10) * x1_3) + (5.997764507270631e-10) * x2_3) + ((6.4920868146989335e-18) * h[3] + (0.06458003878966445) * l[3]));
+            s = t;
+        }
+        nu[1] = s + err;
+    }
+    {
+        double s = 0.0;
+        double err = 0.0;
+        {
+            const double pr = 0.016078695567585993 * h[2];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.016078695189207792) * x1_2 - pr) + (0.016078695189207792) * x2_2) + (3.783782002997338e-10) * x1_2) + (3.783782002997338e-10) * x2_2) + ((3.017310583869194e-19) * h[2] + (0.016078695567585993) * l[2]));
+            s = t;
+        }
+        nu[2] = s + err;
+    }
+    {
+        double s = 0.0;
+        double err = 0.0;
+        {
+            const double pr = 0.06458003878966445 * h[1];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.064580038189888) * x1_1 - pr) + (0.064580038189888) * x2_1) + (5.997764507270631e-10) * x1_1) + (5.997764507270631e-10) * x2_1) + ((6.4920868146989335e-18) * h[1] + (0.06458003878966445) * l[1]));
+            s = t;
+        }
+        {
+            const double pr = 6.295351782085344 * h[3];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((6.29535174369812) * x1_3 - pr) + (6.29535174369812) * x2_3) + (3.83872240661276e-08) * x1_3) + (3.83872240661276e-08) * x2_3) + ((-3.029656641824528e-16) * h[3] + (6.295351782085344) * l[3]));
+            s = t;
+        }
+        nu[3] = s + err;
+    }
+    {
+        double s = 0.0;
+        double err = 0.0;
+        {
+            const double pr = -0.002491772053764271 * h[0];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-0.0024917720002122223) * x1_0 - pr) + (-0.0024917720002122223) * x2_0) + (-5.355204864623819e-11) * x1_0) + (-5.355204864623819e-11) * x2_0) + ((-2.560114479883333e-20) * h[0] + (-0.002491772053764271) * l[0]));
+            s = t;
+        }
+        {
+            const double pr = 0.1279602611223428 * h[4];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.12796026095747948) * x1_4 - pr) + (0.12796026095747948) * x2_4) + (1.6486331744225424e-10) * x1_4) + (1.6486331744225424e-10) * x2_4) + ((5.948204227545046e-18) * h[4] + (0.1279602611223428) * l[4]));
+            s = t;
+        }
+        nu[4] = s + err;
+    }
+    {
+        double s = 0.0;
+        double err = 0.0;
+        {
+            const double pr = 0.12796576659811967 * h[5];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.1279657632112503) * x1_5 - pr) + (0.1279657632112503) * x2_5) + (3.386869368293688e-09) * x1_5) + (3.386869368293688e-09) * x2_5) + ((-2.4438619190316813e-18) * h[5] + (0.12796576659811967) * l[5]));
+            s = t;
+        }
+        nu[5] = s + err;
     }
 }
 
@@ -465,9 +524,8 @@ int remus100_f_body(const double eta[6], const double p_b[6], const double tau[6
             remus100_zero_(out, 12u);
             return remus100_finite_(eta, 6u) && remus100_finite_(p_b, 6u) && remus100_finite_(tau, 6u) ? REMUS100_ERR_SINGULAR : REMUS100_ERR_NONFINITE;
         }
-        const remus100_dw_t pb_dw[6] = { { p_b[0], 0.0 }, { p_b[1], 0.0 }, { p_b[2], 0.0 }, { p_b[3], 0.0 }, { p_b[4], 0.0 }, { p_b[5], 0.0 } };
         double nu_dw[6];
-        remus100_dw_minv_(pb_dw, nu_dw);
+        remus100_dw_minv_(p_b, nu_dw);
         const double u = nu_dw[0];
         const double v = nu_dw[1];
         const double w = nu_dw[2];

@@ -180,7 +180,7 @@ int remus100_restoring(const double eta[6], double out[6]);
  *   out[12] (output): vector of 12; eta_dot in {n} (m/s, rad/s), p_b_dot in {b} (N, N m)
  *
  * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE, REMUS100_ERR_SINGULAR (|cos theta| < REMUS100_SINGULAR_COS_THRESHOLD), REMUS100_ERR_RANGE.
- * Cost after CSE: 562 add/sub, 316 mul, 1 div, 11 libm calls.
+ * Cost after CSE: 198 add/sub, 134 mul, 1 div, 11 libm calls.
  */
 int remus100_f_body(const double eta[6], const double p_b[6], const double tau[6], double out[12]);
 

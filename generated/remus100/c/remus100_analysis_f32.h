@@ -150,7 +150,7 @@ int remus100_f32_S_L_alt(const float eta[6], const float eta_dot[6], float out[3
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
  * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE, REMUS100_ERR_SINGULAR (|cos theta| < REMUS100_F32_SINGULAR_COS_THRESHOLD), REMUS100_ERR_RANGE.
- * Cost after CSE: 2832 add/sub, 1204 mul, 3 div, 20 libm calls.
+ * Cost after CSE: 2504 add/sub, 1110 mul, 3 div, 29 libm calls.
  */
 int remus100_f32_L(const float eta[6], const float p[6], float out[36]);
 
@@ -163,7 +163,7 @@ int remus100_f32_L(const float eta[6], const float p[6], float out[36]);
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
  * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE, REMUS100_ERR_SINGULAR (|cos theta| < REMUS100_F32_SINGULAR_COS_THRESHOLD), REMUS100_ERR_RANGE.
- * Cost after CSE: 2824 add/sub, 1242 mul, 3 div, 15 libm calls.
+ * Cost after CSE: 2496 add/sub, 1148 mul, 3 div, 24 libm calls.
  */
 int remus100_f32_E(const float eta[6], const float p[6], float out[36]);
 
@@ -176,7 +176,7 @@ int remus100_f32_E(const float eta[6], const float p[6], float out[36]);
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
  * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE, REMUS100_ERR_SINGULAR (|cos theta| < REMUS100_F32_SINGULAR_COS_THRESHOLD), REMUS100_ERR_RANGE.
- * Cost after CSE: 2817 add/sub, 1210 mul, 3 div, 15 libm calls.
+ * Cost after CSE: 2489 add/sub, 1116 mul, 3 div, 24 libm calls.
  */
 int remus100_f32_S_H(const float eta[6], const float p[6], float out[36]);
 
@@ -189,7 +189,7 @@ int remus100_f32_S_H(const float eta[6], const float p[6], float out[36]);
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
  * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE, REMUS100_ERR_SINGULAR (|cos theta| < REMUS100_F32_SINGULAR_COS_THRESHOLD), REMUS100_ERR_RANGE.
- * Cost after CSE: 2730 add/sub, 1059 mul, 2 div, 20 libm calls.
+ * Cost after CSE: 2402 add/sub, 965 mul, 2 div, 29 libm calls.
  */
 int remus100_f32_D_H(const float eta[6], const float p[6], float out[36]);
 
@@ -202,7 +202,7 @@ int remus100_f32_D_H(const float eta[6], const float p[6], float out[36]);
  *   out[1] (output): scalar; J (joule)
  *
  * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE, REMUS100_ERR_RANGE.
- * Cost after CSE: 522 add/sub, 266 mul, 0 div, 2 libm calls.
+ * Cost after CSE: 158 add/sub, 84 mul, 0 div, 2 libm calls.
  */
 int remus100_f32_H_body(const float eta[6], const float p_b[6], float out[1]);
 
@@ -215,7 +215,7 @@ int remus100_f32_H_body(const float eta[6], const float p_b[6], float out[1]);
  *   out[1] (output): scalar; J (joule)
  *
  * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE, REMUS100_ERR_SINGULAR (|cos theta| < REMUS100_F32_SINGULAR_COS_THRESHOLD), REMUS100_ERR_RANGE.
- * Cost after CSE: 2711 add/sub, 1010 mul, 2 div, 11 libm calls.
+ * Cost after CSE: 2383 add/sub, 916 mul, 2 div, 20 libm calls.
  */
 int remus100_f32_H_inertial(const float eta[6], const float p[6], float out[1]);
 
@@ -229,7 +229,7 @@ int remus100_f32_H_inertial(const float eta[6], const float p[6], float out[1]);
  *   out[12] (output): vector of 12; eta_dot and p_dot in {n} coordinates
  *
  * Returns REMUS100_OK, REMUS100_ERR_NULL, REMUS100_ERR_NONFINITE, REMUS100_ERR_SINGULAR (|cos theta| < REMUS100_F32_SINGULAR_COS_THRESHOLD), REMUS100_ERR_RANGE.
- * Cost after CSE: 2915 add/sub, 1318 mul, 4 div, 20 libm calls.
+ * Cost after CSE: 2587 add/sub, 1224 mul, 4 div, 29 libm calls.
  */
 int remus100_f32_f_inertial(const float eta[6], const float p[6], const float tau[6], float out[12]);
 

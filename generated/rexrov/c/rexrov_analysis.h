@@ -150,7 +150,7 @@ int rexrov_S_L_alt(const double eta[6], const double eta_dot[6], double out[36])
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
  * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
- * Cost after CSE: 2863 add/sub, 1237 mul, 3 div, 21 libm calls.
+ * Cost after CSE: 2899 add/sub, 1325 mul, 3 div, 30 libm calls.
  */
 int rexrov_L(const double eta[6], const double p[6], double out[36]);
 
@@ -163,7 +163,7 @@ int rexrov_L(const double eta[6], const double p[6], double out[36]);
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
  * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
- * Cost after CSE: 2936 add/sub, 1380 mul, 3 div, 15 libm calls.
+ * Cost after CSE: 2972 add/sub, 1468 mul, 3 div, 24 libm calls.
  */
 int rexrov_E(const double eta[6], const double p[6], double out[36]);
 
@@ -176,7 +176,7 @@ int rexrov_E(const double eta[6], const double p[6], double out[36]);
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
  * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
- * Cost after CSE: 2903 add/sub, 1348 mul, 3 div, 15 libm calls.
+ * Cost after CSE: 2939 add/sub, 1436 mul, 3 div, 24 libm calls.
  */
 int rexrov_S_H(const double eta[6], const double p[6], double out[36]);
 
@@ -189,7 +189,7 @@ int rexrov_S_H(const double eta[6], const double p[6], double out[36]);
  *   out[36] (output): 6x6 matrix, row-major; {n} coordinates eta
  *
  * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
- * Cost after CSE: 2731 add/sub, 1060 mul, 2 div, 21 libm calls.
+ * Cost after CSE: 2767 add/sub, 1148 mul, 2 div, 30 libm calls.
  */
 int rexrov_D_H(const double eta[6], const double p[6], double out[36]);
 
@@ -215,7 +215,7 @@ int rexrov_H_body(const double eta[6], const double p_b[6], double out[1]);
  *   out[1] (output): scalar; J (joule)
  *
  * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
- * Cost after CSE: 2712 add/sub, 1011 mul, 2 div, 11 libm calls.
+ * Cost after CSE: 2748 add/sub, 1099 mul, 2 div, 20 libm calls.
  */
 int rexrov_H_inertial(const double eta[6], const double p[6], double out[1]);
 
@@ -229,7 +229,7 @@ int rexrov_H_inertial(const double eta[6], const double p[6], double out[1]);
  *   out[12] (output): vector of 12; eta_dot and p_dot in {n} coordinates
  *
  * Returns REXROV_OK, REXROV_ERR_NULL, REXROV_ERR_NONFINITE, REXROV_ERR_SINGULAR (|cos theta| < REXROV_SINGULAR_COS_THRESHOLD), REXROV_ERR_RANGE.
- * Cost after CSE: 2947 add/sub, 1352 mul, 4 div, 21 libm calls.
+ * Cost after CSE: 2983 add/sub, 1440 mul, 4 div, 30 libm calls.
  */
 int rexrov_f_inertial(const double eta[6], const double p[6], const double tau[6], double out[12]);
 

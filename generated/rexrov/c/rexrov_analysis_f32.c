@@ -11,7 +11,6 @@
 #include <math.h>
 #include <stddef.h>
 #include <stdint.h>
-#include <string.h>
 
 static void rexrov_analysis_f32_zero_(float *out, size_t n)
 {
@@ -43,84 +42,11 @@ static int rexrov_analysis_f32_finite_(const float *x, size_t n)
  * Double-word arithmetic (docs/codegen.md, "Extended precision"): a value is the unevaluated sum hi + lo
  * of two floats, about twice the working precision. The functions of (eta, p) and (eta, p_b) evaluate
  * p_b = J^T p and nu = M^-1 p_b with it and round both once; the rest of each function is plain float.
- * Products are split by masking the low bits of the significand (no multiplication, so a fused
- * multiply-add cannot change the split, and nothing overflows in it).
+ * Sums by Knuth's TwoSum and Dekker's FastTwoSum; products by Dekker's TwoProduct, each factor split by
+ * masking the low 12 bits of its significand (no multiplication, so a fused multiply-add cannot change
+ * the split, and nothing overflows in it; the union reinterprets the bits, C99 6.5.2.3). Each operation is
+ * printed in place: the routines call nothing but libm.
  */
-typedef struct {
-    float hi;
-    float lo;
-} rexrov_analysis_f32_dw_t;
-
-static rexrov_analysis_f32_dw_t rexrov_analysis_f32_dw_(const float hi, const float lo)
-{
-    rexrov_analysis_f32_dw_t r;
-    r.hi = hi;
-    r.lo = lo;
-    return r;
-}
-
-/* a + b exactly, as s + e (Knuth's TwoSum) */
-static rexrov_analysis_f32_dw_t rexrov_analysis_f32_dw_two_sum_(const float a, const float b)
-{
-    const float s = a + b;
-    const float z = s - a;
-    return rexrov_analysis_f32_dw_(s, (a - (s - z)) + (b - z));
-}
-
-/* a with the low 12 bits of its significand cleared: at most 12 significant bits */
-static float rexrov_analysis_f32_dw_high_(float a)
-{
-    uint32_t bits;
-    memcpy(&bits, &a, sizeof bits);
-    bits &= UINT32_C(0xFFFFF000);
-    memcpy(&a, &bits, sizeof bits);
-    return a;
-}
-
-
-/* a + b as s + e, for |a| >= |b| or a = 0 (Dekker's FastTwoSum): the renormalisation */
-static rexrov_analysis_f32_dw_t rexrov_analysis_f32_dw_fast_(const float a, const float b)
-{
-    const float s = a + b;
-    return rexrov_analysis_f32_dw_(s, b - (s - a));
-}
-
-/* a b as p + e, e within 2^-46 |a b| of the exact error (Dekker's TwoProduct) */
-static rexrov_analysis_f32_dw_t rexrov_analysis_f32_dw_two_prod_(const float a, const float b)
-{
-    const float a1 = rexrov_analysis_f32_dw_high_(a);
-    const float a2 = a - a1;
-    const float b1 = rexrov_analysis_f32_dw_high_(b);
-    const float b2 = b - b1;
-    const float p = a * b;
-    return rexrov_analysis_f32_dw_(p, (((a1 * b1 - p) + a1 * b2) + a2 * b1) + a2 * b2);
-}
-
-static rexrov_analysis_f32_dw_t rexrov_analysis_f32_dw_add_(const rexrov_analysis_f32_dw_t a, const rexrov_analysis_f32_dw_t b)
-{
-    const rexrov_analysis_f32_dw_t s = rexrov_analysis_f32_dw_two_sum_(a.hi, b.hi);
-    return rexrov_analysis_f32_dw_fast_(s.hi, s.lo + (a.lo + b.lo));
-}
-
-static rexrov_analysis_f32_dw_t rexrov_analysis_f32_dw_mul_(const rexrov_analysis_f32_dw_t a, const rexrov_analysis_f32_dw_t b)
-{
-    const rexrov_analysis_f32_dw_t p = rexrov_analysis_f32_dw_two_prod_(a.hi, b.hi);
-    return rexrov_analysis_f32_dw_fast_(p.hi, p.lo + (a.hi * b.lo + a.lo * b.hi));
-}
-
-static rexrov_analysis_f32_dw_t rexrov_analysis_f32_dw_neg_(const rexrov_analysis_f32_dw_t a)
-{
-    return rexrov_analysis_f32_dw_(-a.hi, -a.lo);
-}
-
-/* a / b, b != 0: the quotient of the high parts corrected once by the remainder */
-static rexrov_analysis_f32_dw_t rexrov_analysis_f32_dw_div_(const rexrov_analysis_f32_dw_t a, const rexrov_analysis_f32_dw_t b)
-{
-    const float q1 = a.hi / b.hi;
-    const rexrov_analysis_f32_dw_t r = rexrov_analysis_f32_dw_add_(a, rexrov_analysis_f32_dw_neg_(rexrov_analysis_f32_dw_mul_(rexrov_analysis_f32_dw_(q1, 0.0f), b)));
-    return rexrov_analysis_f32_dw_fast_(q1, r.hi / b.hi);
-}
-
 static const float rexrov_analysis_f32_DW_SIN_[8][2] = {
     { 1.0f, 0.0f },
     { -0.16666667f, 4.967054e-09f },
@@ -143,157 +69,1250 @@ static const float rexrov_analysis_f32_DW_COS_[8][2] = {
     { -1.1470745e-11f, -2.3722077e-19f }
 };
 
-/* z^k c_k summed by Horner's rule, k = 0 .. n-1 */
-static rexrov_analysis_f32_dw_t rexrov_analysis_f32_dw_series_(const float (*c)[2], const int n, const rexrov_analysis_f32_dw_t z)
+
+/* sin x and cos x as hi + lo, for |x| <= 6432.0f: x = k pi/2 + r, pi/2 in three pieces (k P1 exact for
+   |k| < 2^12), the Taylor series of sin r / r and cos r in r^2 to the first term below 2^-48 at
+   |r| = 0.8, the quadrant of k selected by products with exact 0 and 1; above the bound the libm values */
+static void rexrov_analysis_f32_dw_sincos_(const float x, float s[2], float c[2])
 {
-    rexrov_analysis_f32_dw_t acc = rexrov_analysis_f32_dw_(c[n - 1][0], c[n - 1][1]);
-    int k;
-    for (k = n - 2; k >= 0; --k) {
-        acc = rexrov_analysis_f32_dw_add_(rexrov_analysis_f32_dw_mul_(acc, z), rexrov_analysis_f32_dw_(c[k][0], c[k][1]));
+    int j;
+    {
+        const float big = (float)(fabsf(x) > 6432.0f);
+        const float xr = x * (1.0f - big);
+        const float k = floorf(xr * 0.63661975f + 0.5f);
+        const float q = k - 4.0f * floorf(0.25f * k);
+        const float b = floorf(0.5f * q); /* q is 2 or 3 */
+        const float a = q - 2.0f * b; /* q is odd */
+        const float s_sign = (1.0f - 2.0f * b) * (1.0f - big);
+        const float c_sign = (1.0f - 2.0f * (a + b - 2.0f * a * b)) * (1.0f - big); /* q is 1 or 2 */
+        const float nk = -k;
+        float r_h;
+        float r_l;
+        float z_h;
+        float z_l;
+        float sr_h;
+        float sr_l;
+        float cr_h;
+        float cr_l;
+        float acc_h;
+        float acc_l;
+        r_h = xr - k * 1.5708008f;
+        r_l = 0.0f;
+        {
+            union { float v; uint32_t u; } w1_m;
+            w1_m.v = nk;
+            w1_m.u &= UINT32_C(0xFFFFF000);
+            const float w1_1 = w1_m.v;
+            const float w1_2 = nk - w1_1;
+            union { float v; uint32_t u; } w2_m;
+            w2_m.v = -4.454455e-06f;
+            w2_m.u &= UINT32_C(0xFFFFF000);
+            const float w2_1 = w2_m.v;
+            const float w2_2 = -4.454455e-06f - w2_1;
+            const float p_ = nk * -4.454455e-06f;
+            const float e_ = ((((w1_1 * w2_1 - p_) + w1_1 * w2_2) + w1_2 * w2_1) + w1_2 * w2_2) + (nk * -1.6513996e-13f + 0.0f * -4.454455e-06f);
+            z_h = p_ + e_;
+            z_l = e_ - (z_h - p_);
+        }
+        {
+            const float s_ = r_h + z_h;
+            const float z_ = s_ - r_h;
+            const float e_ = ((r_h - (s_ - z_)) + (z_h - z_)) + (r_l + z_l);
+            r_h = s_ + e_;
+            r_l = e_ - (r_h - s_);
+        }
+        {
+            union { float v; uint32_t u; } w3_m;
+            w3_m.v = r_h;
+            w3_m.u &= UINT32_C(0xFFFFF000);
+            const float w3_1 = w3_m.v;
+            const float w3_2 = r_h - w3_1;
+            union { float v; uint32_t u; } w4_m;
+            w4_m.v = r_h;
+            w4_m.u &= UINT32_C(0xFFFFF000);
+            const float w4_1 = w4_m.v;
+            const float w4_2 = r_h - w4_1;
+            const float p_ = r_h * r_h;
+            const float e_ = ((((w3_1 * w4_1 - p_) + w3_1 * w4_2) + w3_2 * w4_1) + w3_2 * w4_2) + (r_h * r_l + r_l * r_h);
+            z_h = p_ + e_;
+            z_l = e_ - (z_h - p_);
+        }
+        acc_h = rexrov_analysis_f32_DW_SIN_[7][0];
+        acc_l = rexrov_analysis_f32_DW_SIN_[7][1];
+        for (j = 6; j >= 0; --j) {
+            {
+                union { float v; uint32_t u; } w5_m;
+                w5_m.v = acc_h;
+                w5_m.u &= UINT32_C(0xFFFFF000);
+                const float w5_1 = w5_m.v;
+                const float w5_2 = acc_h - w5_1;
+                union { float v; uint32_t u; } w6_m;
+                w6_m.v = z_h;
+                w6_m.u &= UINT32_C(0xFFFFF000);
+                const float w6_1 = w6_m.v;
+                const float w6_2 = z_h - w6_1;
+                const float p_ = acc_h * z_h;
+                const float e_ = ((((w5_1 * w6_1 - p_) + w5_1 * w6_2) + w5_2 * w6_1) + w5_2 * w6_2) + (acc_h * z_l + acc_l * z_h);
+                acc_h = p_ + e_;
+                acc_l = e_ - (acc_h - p_);
+            }
+            {
+                const float s_ = acc_h + rexrov_analysis_f32_DW_SIN_[j][0];
+                const float z_ = s_ - acc_h;
+                const float e_ = ((acc_h - (s_ - z_)) + (rexrov_analysis_f32_DW_SIN_[j][0] - z_)) + (acc_l + rexrov_analysis_f32_DW_SIN_[j][1]);
+                acc_h = s_ + e_;
+                acc_l = e_ - (acc_h - s_);
+            }
+        }
+        {
+            union { float v; uint32_t u; } w7_m;
+            w7_m.v = r_h;
+            w7_m.u &= UINT32_C(0xFFFFF000);
+            const float w7_1 = w7_m.v;
+            const float w7_2 = r_h - w7_1;
+            union { float v; uint32_t u; } w8_m;
+            w8_m.v = acc_h;
+            w8_m.u &= UINT32_C(0xFFFFF000);
+            const float w8_1 = w8_m.v;
+            const float w8_2 = acc_h - w8_1;
+            const float p_ = r_h * acc_h;
+            const float e_ = ((((w7_1 * w8_1 - p_) + w7_1 * w8_2) + w7_2 * w8_1) + w7_2 * w8_2) + (r_h * acc_l + r_l * acc_h);
+            sr_h = p_ + e_;
+            sr_l = e_ - (sr_h - p_);
+        }
+        acc_h = rexrov_analysis_f32_DW_COS_[7][0];
+        acc_l = rexrov_analysis_f32_DW_COS_[7][1];
+        for (j = 6; j >= 0; --j) {
+            {
+                union { float v; uint32_t u; } w9_m;
+                w9_m.v = acc_h;
+                w9_m.u &= UINT32_C(0xFFFFF000);
+                const float w9_1 = w9_m.v;
+                const float w9_2 = acc_h - w9_1;
+                union { float v; uint32_t u; } w10_m;
+                w10_m.v = z_h;
+                w10_m.u &= UINT32_C(0xFFFFF000);
+                const float w10_1 = w10_m.v;
+                const float w10_2 = z_h - w10_1;
+                const float p_ = acc_h * z_h;
+                const float e_ = ((((w9_1 * w10_1 - p_) + w9_1 * w10_2) + w9_2 * w10_1) + w9_2 * w10_2) + (acc_h * z_l + acc_l * z_h);
+                acc_h = p_ + e_;
+                acc_l = e_ - (acc_h - p_);
+            }
+            {
+                const float s_ = acc_h + rexrov_analysis_f32_DW_COS_[j][0];
+                const float z_ = s_ - acc_h;
+                const float e_ = ((acc_h - (s_ - z_)) + (rexrov_analysis_f32_DW_COS_[j][0] - z_)) + (acc_l + rexrov_analysis_f32_DW_COS_[j][1]);
+                acc_h = s_ + e_;
+                acc_l = e_ - (acc_h - s_);
+            }
+        }
+        cr_h = acc_h;
+        cr_l = acc_l;
+        s[0] = s_sign * ((1.0f - a) * sr_h + a * cr_h) + big * sinf(x);
+        s[1] = s_sign * ((1.0f - a) * sr_l + a * cr_l);
+        c[0] = c_sign * ((1.0f - a) * cr_h + a * sr_h) + big * cosf(x);
+        c[1] = c_sign * ((1.0f - a) * cr_l + a * sr_l);
     }
-    return acc;
 }
 
-/*
- * sin x and cos x in double-word arithmetic, for |x| <= 6432.0f: x = k pi/2 + r with pi/2 in three
- * pieces (k P1 exact for |k| < 2^12), the Taylor series of sin r / r and cos r in r^2 to the first
- * term below 2^-48 at |r| = 0.8, and the quadrant of k. Above the bound: the libm values.
- */
-static void rexrov_analysis_f32_dw_sincos_(const float x, rexrov_analysis_f32_dw_t *s, rexrov_analysis_f32_dw_t *c)
+/* nu = M^-1 p_b, rounded once */
+static void rexrov_analysis_f32_dw_minv_(const float p[6], float nu[6])
 {
-    float k;
-    int q;
-    rexrov_analysis_f32_dw_t r;
-    rexrov_analysis_f32_dw_t z;
-    rexrov_analysis_f32_dw_t sr;
-    rexrov_analysis_f32_dw_t cr;
-    if (!(fabsf(x) <= 6432.0f)) {
-        *s = rexrov_analysis_f32_dw_(sinf(x), 0.0f);
-        *c = rexrov_analysis_f32_dw_(cosf(x), 0.0f);
-        return;
-    }
-    k = floorf(x * 0.63661975f + 0.5f);
-    r = rexrov_analysis_f32_dw_add_(rexrov_analysis_f32_dw_(x - k * 1.5708008f, 0.0f), rexrov_analysis_f32_dw_neg_(rexrov_analysis_f32_dw_two_prod_(k, -4.454455e-06f)));
-    r = rexrov_analysis_f32_dw_add_(r, rexrov_analysis_f32_dw_(-k * -1.6513996e-13f, 0.0f));
-    z = rexrov_analysis_f32_dw_mul_(r, r);
-    sr = rexrov_analysis_f32_dw_mul_(r, rexrov_analysis_f32_dw_series_(rexrov_analysis_f32_DW_SIN_, 8, z));
-    cr = rexrov_analysis_f32_dw_series_(rexrov_analysis_f32_DW_COS_, 8, z);
-    q = (int)(k - 4.0f * floorf(0.25f * k));
-    switch (q) {
-    case 1:
-        *s = cr;
-        *c = rexrov_analysis_f32_dw_neg_(sr);
-        break;
-    case 2:
-        *s = rexrov_analysis_f32_dw_neg_(sr);
-        *c = rexrov_analysis_f32_dw_neg_(cr);
-        break;
-    case 3:
-        *s = rexrov_analysis_f32_dw_neg_(cr);
-        *c = sr;
-        break;
-    default:
-        *s = sr;
-        *c = cr;
-        break;
-    }
-}
-
-/* (c a + s b, c b - s a): a plane rotation by -angle */
-static void rexrov_analysis_f32_dw_rotate_(const rexrov_analysis_f32_dw_t c, const rexrov_analysis_f32_dw_t s, rexrov_analysis_f32_dw_t *a, rexrov_analysis_f32_dw_t *b)
-{
-    const rexrov_analysis_f32_dw_t x = rexrov_analysis_f32_dw_add_(rexrov_analysis_f32_dw_mul_(c, *a), rexrov_analysis_f32_dw_mul_(s, *b));
-    *b = rexrov_analysis_f32_dw_add_(rexrov_analysis_f32_dw_mul_(c, *b), rexrov_analysis_f32_dw_neg_(rexrov_analysis_f32_dw_mul_(s, *a)));
-    *a = x;
-}
-
-/* p_b = J(eta)^T p (codegen/extended.py jt_p): R^T = Rx(phi)^T Ry(theta)^T Rz(psi)^T, T^T p_2 through
-   w = (sin(theta) p4 + p6) / cos(theta); cos(theta) is away from 0 (the pitch check comes first) */
-static void rexrov_analysis_f32_dw_jt_(const float eta[6], const float p[6], rexrov_analysis_f32_dw_t pb[6])
-{
-    rexrov_analysis_f32_dw_t s;
-    rexrov_analysis_f32_dw_t c;
+    float h[6];
+    float l[6];
     int i;
     for (i = 0; i < 6; ++i) {
-        pb[i] = rexrov_analysis_f32_dw_(p[i], 0.0f);
+        h[i] = p[i];
+        l[i] = 0.0f;
+    }
+    union { float v; uint32_t u; } w1_m;
+    w1_m.v = h[0];
+    w1_m.u &= UINT32_C(0xFFFFF000);
+    const float w1_1 = w1_m.v;
+    const float w1_2 = h[0] - w1_1;
+    const float x1_0 = w1_1;
+    const float x2_0 = w1_2;
+    union { float v; uint32_t u; } w2_m;
+    w2_m.v = h[1];
+    w2_m.u &= UINT32_C(0xFFFFF000);
+    const float w2_1 = w2_m.v;
+    const float w2_2 = h[1] - w2_1;
+    const float x1_1 = w2_1;
+    const float x2_1 = w2_2;
+    union { float v; uint32_t u; } w3_m;
+    w3_m.v = h[2];
+    w3_m.u &= UINT32_C(0xFFFFF000);
+    const float w3_1 = w3_m.v;
+    const float w3_2 = h[2] - w3_1;
+    const float x1_2 = w3_1;
+    const float x2_2 = w3_2;
+    union { float v; uint32_t u; } w4_m;
+    w4_m.v = h[3];
+    w4_m.u &= UINT32_C(0xFFFFF000);
+    const float w4_1 = w4_m.v;
+    const float w4_2 = h[3] - w4_1;
+    const float x1_3 = w4_1;
+    const float x2_3 = w4_2;
+    union { float v; uint32_t u; } w5_m;
+    w5_m.v = h[4];
+    w5_m.u &= UINT32_C(0xFFFFF000);
+    const float w5_1 = w5_m.v;
+    const float w5_2 = h[4] - w5_1;
+    const float x1_4 = w5_1;
+    const float x2_4 = w5_2;
+    union { float v; uint32_t u; } w6_m;
+    w6_m.v = h[5];
+    w6_m.u &= UINT32_C(0xFFFFF000);
+    const float w6_1 = w6_m.v;
+    const float w6_2 = h[5] - w6_1;
+    const float x1_5 = w6_1;
+    const float x2_5 = w6_2;
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = 0.00038138093f * h[0];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.00038135052f) * x1_0 - pr) + (0.00038135052f) * x2_0) + (3.0413503e-08f) * x1_0) + (3.0413503e-08f) * x2_0) + ((9.995352e-12f) * h[0] + (0.00038138093f) * l[0]));
+            s = t;
+        }
+        {
+            const float pr = 1.1109436e-06f * h[1];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((1.1106022e-06f) * x1_1 - pr) + (1.1106022e-06f) * x2_1) + (3.4140157e-10f) * x1_1) + (3.4140157e-10f) * x2_1) + ((-2.8255743e-14f) * h[1] + (1.1109436e-06f) * l[1]));
+            s = t;
+        }
+        {
+            const float pr = 9.984353e-06f * h[2];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((9.983778e-06f) * x1_2 - pr) + (9.983778e-06f) * x2_2) + (5.7480065e-10f) * x1_2) + (5.7480065e-10f) * x2_2) + ((1.206218e-13f) * h[2] + (9.984353e-06f) * l[2]));
+            s = t;
+        }
+        {
+            const float pr = -3.0824172e-06f * h[3];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-3.0817464e-06f) * x1_3 - pr) + (-3.0817464e-06f) * x2_3) + (-6.7075234e-10f) * x1_3) + (-6.7075234e-10f) * x2_3) + ((3.0119204e-15f) * h[3] + (-3.0824172e-06f) * l[3]));
+            s = t;
+        }
+        {
+            const float pr = 4.0906067e-05f * h[4];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((4.0903687e-05f) * x1_4 - pr) + (4.0903687e-05f) * x2_4) + (2.3792381e-09f) * x1_4) + (2.3792381e-09f) * x2_4) + ((-5.762369e-13f) * h[4] + (4.0906067e-05f) * l[4]));
+            s = t;
+        }
+        {
+            const float pr = 2.9489136e-06f * h[5];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((2.9485673e-06f) * x1_5 - pr) + (2.9485673e-06f) * x2_5) + (3.462901e-10f) * x1_5) + (3.462901e-10f) * x2_5) + ((-2.518078e-14f) * h[5] + (2.9489136e-06f) * l[5]));
+            s = t;
+        }
+        nu[0] = s + err;
     }
     {
-        rexrov_analysis_f32_dw_t w;
-        rexrov_analysis_f32_dw_sincos_(eta[5], &s, &c);
-        rexrov_analysis_f32_dw_rotate_(c, s, &pb[0], &pb[1]);
-        rexrov_analysis_f32_dw_sincos_(eta[4], &s, &c);
-        rexrov_analysis_f32_dw_rotate_(c, rexrov_analysis_f32_dw_neg_(s), &pb[0], &pb[2]);
-        w = rexrov_analysis_f32_dw_div_(rexrov_analysis_f32_dw_add_(rexrov_analysis_f32_dw_mul_(s, pb[3]), pb[5]), c);
-        rexrov_analysis_f32_dw_sincos_(eta[3], &s, &c);
-        rexrov_analysis_f32_dw_rotate_(c, s, &pb[1], &pb[2]);
-        pb[5] = w;
-        rexrov_analysis_f32_dw_rotate_(c, rexrov_analysis_f32_dw_neg_(s), &pb[5], &pb[4]);
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = 1.1109436e-06f * h[0];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((1.1106022e-06f) * x1_0 - pr) + (1.1106022e-06f) * x2_0) + (3.4140157e-10f) * x1_0) + (3.4140157e-10f) * x2_0) + ((-2.8255743e-14f) * h[0] + (1.1109436e-06f) * l[0]));
+            s = t;
+        }
+        {
+            const float pr = 0.00034230947f * h[1];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.00034224987f) * x1_1 - pr) + (0.00034224987f) * x2_1) + (5.9604645e-08f) * x1_1) + (5.9604645e-08f) * x2_1) + ((-6.1569708e-12f) * h[1] + (0.00034230947f) * l[1]));
+            s = t;
+        }
+        {
+            const float pr = -2.981637e-06f * h[2];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-2.9811636e-06f) * x1_2 - pr) + (-2.9811636e-06f) * x2_2) + (-4.73392e-10f) * x1_2) + (-4.73392e-10f) * x2_2) + ((-7.610873e-14f) * h[2] + (-2.981637e-06f) * l[2]));
+            s = t;
+        }
+        {
+            const float pr = -0.00013247493f * h[3];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-0.00013244152f) * x1_3 - pr) + (-0.00013244152f) * x2_3) + (-3.3411197e-08f) * x1_3) + (-3.3411197e-08f) * x2_3) + ((-4.5544783e-12f) * h[3] + (-0.00013247493f) * l[3]));
+            s = t;
+        }
+        {
+            const float pr = -2.7360244e-07f * h[4];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-2.73576e-07f) * x1_4 - pr) + (-2.73576e-07f) * x2_4) + (-2.643219e-11f) * x1_4) + (-2.643219e-11f) * x2_4) + ((1.2592111e-14f) * h[4] + (-2.7360244e-07f) * l[4]));
+            s = t;
+        }
+        {
+            const float pr = -2.5200154e-05f * h[5];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-2.5197864e-05f) * x1_5 - pr) + (-2.5197864e-05f) * x2_5) + (-2.2901077e-09f) * x1_5) + (-2.2901077e-09f) * x2_5) + ((7.3854676e-13f) * h[5] + (-2.5200154e-05f) * l[5]));
+            s = t;
+        }
+        nu[1] = s + err;
+    }
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = 9.984353e-06f * h[0];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((9.983778e-06f) * x1_0 - pr) + (9.983778e-06f) * x2_0) + (5.7480065e-10f) * x1_0) + (5.7480065e-10f) * x2_0) + ((1.206218e-13f) * h[0] + (9.984353e-06f) * l[0]));
+            s = t;
+        }
+        {
+            const float pr = -2.981637e-06f * h[1];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-2.9811636e-06f) * x1_1 - pr) + (-2.9811636e-06f) * x2_1) + (-4.73392e-10f) * x1_1) + (-4.73392e-10f) * x2_1) + ((-7.610873e-14f) * h[1] + (-2.981637e-06f) * l[1]));
+            s = t;
+        }
+        {
+            const float pr = 0.00018440242f * h[2];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.00018435717f) * x1_2 - pr) + (0.00018435717f) * x2_2) + (4.5256456e-08f) * x1_2) + (4.5256456e-08f) * x2_2) + ((5.9252213e-12f) * h[2] + (0.00018440242f) * l[2]));
+            s = t;
+        }
+        {
+            const float pr = 4.6700634e-07f * h[3];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((4.6694186e-07f) * x1_3 - pr) + (4.6694186e-07f) * x2_3) + (6.448886e-11f) * x1_3) + (6.448886e-11f) * x2_3) + ((1.1779635e-14f) * h[3] + (4.6700634e-07f) * l[3]));
+            s = t;
+        }
+        {
+            const float pr = 4.453592e-05f * h[4];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((4.452467e-05f) * x1_4 - pr) + (4.452467e-05f) * x2_4) + (1.12486305e-08f) * x1_4) + (1.12486305e-08f) * x2_4) + ((9.269656e-13f) * h[4] + (4.453592e-05f) * l[4]));
+            s = t;
+        }
+        {
+            const float pr = -1.9465924e-06f * h[5];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-1.9464642e-06f) * x1_5 - pr) + (-1.9464642e-06f) * x2_5) + (-1.2823875e-10f) * x1_5) + (-1.2823875e-10f) * x2_5) + ((7.256473e-14f) * h[5] + (-1.9465924e-06f) * l[5]));
+            s = t;
+        }
+        nu[2] = s + err;
+    }
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = -3.0824172e-06f * h[0];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-3.0817464e-06f) * x1_0 - pr) + (-3.0817464e-06f) * x2_0) + (-6.7075234e-10f) * x1_0) + (-6.7075234e-10f) * x2_0) + ((3.0119204e-15f) * h[0] + (-3.0824172e-06f) * l[0]));
+            s = t;
+        }
+        {
+            const float pr = -0.00013247493f * h[1];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-0.00013244152f) * x1_1 - pr) + (-0.00013244152f) * x2_1) + (-3.3411197e-08f) * x1_1) + (-3.3411197e-08f) * x2_1) + ((-4.5544783e-12f) * h[1] + (-0.00013247493f) * l[1]));
+            s = t;
+        }
+        {
+            const float pr = 4.6700634e-07f * h[2];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((4.6694186e-07f) * x1_2 - pr) + (4.6694186e-07f) * x2_2) + (6.448886e-11f) * x1_2) + (6.448886e-11f) * x2_2) + ((1.1779635e-14f) * h[2] + (4.6700634e-07f) * l[2]));
+            s = t;
+        }
+        {
+            const float pr = 0.0009946474f * h[3];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.0009942055f) * x1_3 - pr) + (0.0009942055f) * x2_3) + (4.4191256e-07f) * x1_3) + (4.4191256e-07f) * x2_3) + ((9.062461e-12f) * h[3] + (0.0009946474f) * l[3]));
+            s = t;
+        }
+        {
+            const float pr = 6.2726394e-06f * h[4];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((6.271526e-06f) * x1_4 - pr) + (6.271526e-06f) * x2_4) + (1.1132215e-09f) * x1_4) + (1.1132215e-09f) * x2_4) + ((-1.7792477e-13f) * h[4] + (6.2726394e-06f) * l[4]));
+            s = t;
+        }
+        {
+            const float pr = 2.2495666e-05f * h[5];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((2.2493303e-05f) * x1_5 - pr) + (2.2493303e-05f) * x2_5) + (2.3628672e-09f) * x1_5) + (2.3628672e-09f) * x2_5) + ((-1.0559781e-13f) * h[5] + (2.2495666e-05f) * l[5]));
+            s = t;
+        }
+        nu[3] = s + err;
+    }
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = 4.0906067e-05f * h[0];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((4.0903687e-05f) * x1_0 - pr) + (4.0903687e-05f) * x2_0) + (2.3792381e-09f) * x1_0) + (2.3792381e-09f) * x2_0) + ((-5.762369e-13f) * h[0] + (4.0906067e-05f) * l[0]));
+            s = t;
+        }
+        {
+            const float pr = -2.7360244e-07f * h[1];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-2.73576e-07f) * x1_1 - pr) + (-2.73576e-07f) * x2_1) + (-2.643219e-11f) * x1_1) + (-2.643219e-11f) * x2_1) + ((1.2592111e-14f) * h[1] + (-2.7360244e-07f) * l[1]));
+            s = t;
+        }
+        {
+            const float pr = 4.453592e-05f * h[2];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((4.452467e-05f) * x1_2 - pr) + (4.452467e-05f) * x2_2) + (1.12486305e-08f) * x1_2) + (1.12486305e-08f) * x2_2) + ((9.269656e-13f) * h[2] + (4.453592e-05f) * l[2]));
+            s = t;
+        }
+        {
+            const float pr = 6.2726394e-06f * h[3];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((6.271526e-06f) * x1_3 - pr) + (6.271526e-06f) * x2_3) + (1.1132215e-09f) * x1_3) + (1.1132215e-09f) * x2_3) + ((-1.7792477e-13f) * h[3] + (6.2726394e-06f) * l[3]));
+            s = t;
+        }
+        {
+            const float pr = 0.000625609f * h[4];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.00062537193f) * x1_4 - pr) + (0.00062537193f) * x2_4) + (2.370798e-07f) * x1_4) + (2.370798e-07f) * x2_4) + ((-2.3052098e-11f) * h[4] + (0.000625609f) * l[4]));
+            s = t;
+        }
+        {
+            const float pr = -1.0857324e-06f * h[5];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-1.0854565e-06f) * x1_5 - pr) + (-1.0854565e-06f) * x2_5) + (-2.7591796e-10f) * x1_5) + (-2.7591796e-10f) * x2_5) + ((-3.9751632e-14f) * h[5] + (-1.0857324e-06f) * l[5]));
+            s = t;
+        }
+        nu[4] = s + err;
+    }
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = 2.9489136e-06f * h[0];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((2.9485673e-06f) * x1_0 - pr) + (2.9485673e-06f) * x2_0) + (3.462901e-10f) * x1_0) + (3.462901e-10f) * x2_0) + ((-2.518078e-14f) * h[0] + (2.9489136e-06f) * l[0]));
+            s = t;
+        }
+        {
+            const float pr = -2.5200154e-05f * h[1];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-2.5197864e-05f) * x1_1 - pr) + (-2.5197864e-05f) * x2_1) + (-2.2901077e-09f) * x1_1) + (-2.2901077e-09f) * x2_1) + ((7.3854676e-13f) * h[1] + (-2.5200154e-05f) * l[1]));
+            s = t;
+        }
+        {
+            const float pr = -1.9465924e-06f * h[2];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-1.9464642e-06f) * x1_2 - pr) + (-1.9464642e-06f) * x2_2) + (-1.2823875e-10f) * x1_2) + (-1.2823875e-10f) * x2_2) + ((7.256473e-14f) * h[2] + (-1.9465924e-06f) * l[2]));
+            s = t;
+        }
+        {
+            const float pr = 2.2495666e-05f * h[3];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((2.2493303e-05f) * x1_3 - pr) + (2.2493303e-05f) * x2_3) + (2.3628672e-09f) * x1_3) + (2.3628672e-09f) * x2_3) + ((-1.0559781e-13f) * h[3] + (2.2495666e-05f) * l[3]));
+            s = t;
+        }
+        {
+            const float pr = -1.0857324e-06f * h[4];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-1.0854565e-06f) * x1_4 - pr) + (-1.0854565e-06f) * x2_4) + (-2.7591796e-10f) * x1_4) + (-2.7591796e-10f) * x2_4) + ((-3.9751632e-14f) * h[4] + (-1.0857324e-06f) * l[4]));
+            s = t;
+        }
+        {
+            const float pr = 0.0010943204f * h[5];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.0010938644f) * x1_5 - pr) + (0.0010938644f) * x2_5) + (4.5599882e-07f) * x1_5) + (4.5599882e-07f) * x2_5) + ((-3.733931e-11f) * h[5] + (0.0010943204f) * l[5]));
+            s = t;
+        }
+        nu[5] = s + err;
     }
 }
 
-/* M^-1 row-major: hi, lo, and hi split into halves m1 + m2 of at most 12 and 12 bits */
-static const float rexrov_analysis_f32_DW_MINV_[36][4] = {
-    { 0.00038138093f, 9.995352e-12f, 0.00038135052f, 3.0413503e-08f },
-    { 1.1109436e-06f, -2.8255743e-14f, 1.1106022e-06f, 3.4140157e-10f },
-    { 9.984353e-06f, 1.206218e-13f, 9.983778e-06f, 5.7480065e-10f },
-    { -3.0824172e-06f, 3.0119204e-15f, -3.0817464e-06f, -6.7075234e-10f },
-    { 4.0906067e-05f, -5.762369e-13f, 4.0903687e-05f, 2.3792381e-09f },
-    { 2.9489136e-06f, -2.518078e-14f, 2.9485673e-06f, 3.462901e-10f },
-    { 1.1109436e-06f, -2.8255743e-14f, 1.1106022e-06f, 3.4140157e-10f },
-    { 0.00034230947f, -6.1569708e-12f, 0.00034224987f, 5.9604645e-08f },
-    { -2.981637e-06f, -7.610873e-14f, -2.9811636e-06f, -4.73392e-10f },
-    { -0.00013247493f, -4.5544783e-12f, -0.00013244152f, -3.3411197e-08f },
-    { -2.7360244e-07f, 1.2592111e-14f, -2.73576e-07f, -2.643219e-11f },
-    { -2.5200154e-05f, 7.3854676e-13f, -2.5197864e-05f, -2.2901077e-09f },
-    { 9.984353e-06f, 1.206218e-13f, 9.983778e-06f, 5.7480065e-10f },
-    { -2.981637e-06f, -7.610873e-14f, -2.9811636e-06f, -4.73392e-10f },
-    { 0.00018440242f, 5.9252213e-12f, 0.00018435717f, 4.5256456e-08f },
-    { 4.6700634e-07f, 1.1779635e-14f, 4.6694186e-07f, 6.448886e-11f },
-    { 4.453592e-05f, 9.269656e-13f, 4.452467e-05f, 1.12486305e-08f },
-    { -1.9465924e-06f, 7.256473e-14f, -1.9464642e-06f, -1.2823875e-10f },
-    { -3.0824172e-06f, 3.0119204e-15f, -3.0817464e-06f, -6.7075234e-10f },
-    { -0.00013247493f, -4.5544783e-12f, -0.00013244152f, -3.3411197e-08f },
-    { 4.6700634e-07f, 1.1779635e-14f, 4.6694186e-07f, 6.448886e-11f },
-    { 0.0009946474f, 9.062461e-12f, 0.0009942055f, 4.4191256e-07f },
-    { 6.2726394e-06f, -1.7792477e-13f, 6.271526e-06f, 1.1132215e-09f },
-    { 2.2495666e-05f, -1.0559781e-13f, 2.2493303e-05f, 2.3628672e-09f },
-    { 4.0906067e-05f, -5.762369e-13f, 4.0903687e-05f, 2.3792381e-09f },
-    { -2.7360244e-07f, 1.2592111e-14f, -2.73576e-07f, -2.643219e-11f },
-    { 4.453592e-05f, 9.269656e-13f, 4.452467e-05f, 1.12486305e-08f },
-    { 6.2726394e-06f, -1.7792477e-13f, 6.271526e-06f, 1.1132215e-09f },
-    { 0.000625609f, -2.3052098e-11f, 0.00062537193f, 2.370798e-07f },
-    { -1.0857324e-06f, -3.9751632e-14f, -1.0854565e-06f, -2.7591796e-10f },
-    { 2.9489136e-06f, -2.518078e-14f, 2.9485673e-06f, 3.462901e-10f },
-    { -2.5200154e-05f, 7.3854676e-13f, -2.5197864e-05f, -2.2901077e-09f },
-    { -1.9465924e-06f, 7.256473e-14f, -1.9464642e-06f, -1.2823875e-10f },
-    { 2.2495666e-05f, -1.0559781e-13f, 2.2493303e-05f, 2.3628672e-09f },
-    { -1.0857324e-06f, -3.9751632e-14f, -1.0854565e-06f, -2.7591796e-10f },
-    { 0.0010943204f, -3.733931e-11f, 0.0010938644f, 4.5599882e-07f }
-};
-
-/* nu = M^-1 p_b, rounded once: Ogita, Rump and Oishi's Dot2 (the products split, each column once, the
-   entries at generation time; the sums by TwoSum, their errors added in the working precision) */
-static void rexrov_analysis_f32_dw_minv_(const rexrov_analysis_f32_dw_t pb[6], float nu[6])
+/* p_b = J(eta)^T p (codegen/extended.py jt_p: R^T = Rx(phi)^T Ry(theta)^T Rz(psi)^T, then T^T p_2 through w = (sin(theta) p4 + p6) / cos(theta)) and nu = M^-1 p_b, each rounded once; the pitch check comes first */
+static void rexrov_analysis_f32_dw_jt_minv_(const float eta[6], const float p[6], float pb[6], float nu[6])
 {
-    float x1[6];
-    float x2[6];
+    float h[6];
+    float l[6];
     int i;
-    int j;
-    for (j = 0; j < 6; ++j) {
-        x1[j] = rexrov_analysis_f32_dw_high_(pb[j].hi);
-        x2[j] = pb[j].hi - x1[j];
+    float s_h[3];
+    float s_l[3];
+    float c_h[3];
+    float c_l[3];
+    for (i = 0; i < 6; ++i) {
+        h[i] = p[i];
+        l[i] = 0.0f;
+    }
+    for (i = 0; i < 3; ++i) {
+        float sv[2];
+        float cv[2];
+        rexrov_analysis_f32_dw_sincos_(eta[3 + i], sv, cv);
+        s_h[i] = sv[0];
+        s_l[i] = sv[1];
+        c_h[i] = cv[0];
+        c_l[i] = cv[1];
+    }
+    {
+        float sa_h;
+        float sa_l;
+        float sb_h;
+        float sb_l;
+        float ca_h;
+        float ca_l;
+        float cb_h;
+        float cb_l;
+        {
+            union { float v; uint32_t u; } w1_m;
+            w1_m.v = s_h[2];
+            w1_m.u &= UINT32_C(0xFFFFF000);
+            const float w1_1 = w1_m.v;
+            const float w1_2 = s_h[2] - w1_1;
+            union { float v; uint32_t u; } w2_m;
+            w2_m.v = h[0];
+            w2_m.u &= UINT32_C(0xFFFFF000);
+            const float w2_1 = w2_m.v;
+            const float w2_2 = h[0] - w2_1;
+            const float p_ = s_h[2] * h[0];
+            const float e_ = ((((w1_1 * w2_1 - p_) + w1_1 * w2_2) + w1_2 * w2_1) + w1_2 * w2_2) + (s_h[2] * l[0] + s_l[2] * h[0]);
+            sa_h = p_ + e_;
+            sa_l = e_ - (sa_h - p_);
+        }
+        {
+            union { float v; uint32_t u; } w3_m;
+            w3_m.v = s_h[2];
+            w3_m.u &= UINT32_C(0xFFFFF000);
+            const float w3_1 = w3_m.v;
+            const float w3_2 = s_h[2] - w3_1;
+            union { float v; uint32_t u; } w4_m;
+            w4_m.v = h[1];
+            w4_m.u &= UINT32_C(0xFFFFF000);
+            const float w4_1 = w4_m.v;
+            const float w4_2 = h[1] - w4_1;
+            const float p_ = s_h[2] * h[1];
+            const float e_ = ((((w3_1 * w4_1 - p_) + w3_1 * w4_2) + w3_2 * w4_1) + w3_2 * w4_2) + (s_h[2] * l[1] + s_l[2] * h[1]);
+            sb_h = p_ + e_;
+            sb_l = e_ - (sb_h - p_);
+        }
+        {
+            union { float v; uint32_t u; } w5_m;
+            w5_m.v = c_h[2];
+            w5_m.u &= UINT32_C(0xFFFFF000);
+            const float w5_1 = w5_m.v;
+            const float w5_2 = c_h[2] - w5_1;
+            union { float v; uint32_t u; } w6_m;
+            w6_m.v = h[0];
+            w6_m.u &= UINT32_C(0xFFFFF000);
+            const float w6_1 = w6_m.v;
+            const float w6_2 = h[0] - w6_1;
+            const float p_ = c_h[2] * h[0];
+            const float e_ = ((((w5_1 * w6_1 - p_) + w5_1 * w6_2) + w5_2 * w6_1) + w5_2 * w6_2) + (c_h[2] * l[0] + c_l[2] * h[0]);
+            ca_h = p_ + e_;
+            ca_l = e_ - (ca_h - p_);
+        }
+        {
+            union { float v; uint32_t u; } w7_m;
+            w7_m.v = c_h[2];
+            w7_m.u &= UINT32_C(0xFFFFF000);
+            const float w7_1 = w7_m.v;
+            const float w7_2 = c_h[2] - w7_1;
+            union { float v; uint32_t u; } w8_m;
+            w8_m.v = h[1];
+            w8_m.u &= UINT32_C(0xFFFFF000);
+            const float w8_1 = w8_m.v;
+            const float w8_2 = h[1] - w8_1;
+            const float p_ = c_h[2] * h[1];
+            const float e_ = ((((w7_1 * w8_1 - p_) + w7_1 * w8_2) + w7_2 * w8_1) + w7_2 * w8_2) + (c_h[2] * l[1] + c_l[2] * h[1]);
+            cb_h = p_ + e_;
+            cb_l = e_ - (cb_h - p_);
+        }
+        {
+            const float s_ = ca_h + sb_h;
+            const float z_ = s_ - ca_h;
+            const float e_ = ((ca_h - (s_ - z_)) + (sb_h - z_)) + (ca_l + sb_l);
+            h[0] = s_ + e_;
+            l[0] = e_ - (h[0] - s_);
+        }
+        {
+            const float s_ = cb_h + -sa_h;
+            const float z_ = s_ - cb_h;
+            const float e_ = ((cb_h - (s_ - z_)) + (-sa_h - z_)) + (cb_l + -sa_l);
+            h[1] = s_ + e_;
+            l[1] = e_ - (h[1] - s_);
+        }
+    }
+    {
+        float sa_h;
+        float sa_l;
+        float sb_h;
+        float sb_l;
+        float ca_h;
+        float ca_l;
+        float cb_h;
+        float cb_l;
+        {
+            union { float v; uint32_t u; } w9_m;
+            w9_m.v = s_h[1];
+            w9_m.u &= UINT32_C(0xFFFFF000);
+            const float w9_1 = w9_m.v;
+            const float w9_2 = s_h[1] - w9_1;
+            union { float v; uint32_t u; } w10_m;
+            w10_m.v = h[0];
+            w10_m.u &= UINT32_C(0xFFFFF000);
+            const float w10_1 = w10_m.v;
+            const float w10_2 = h[0] - w10_1;
+            const float p_ = s_h[1] * h[0];
+            const float e_ = ((((w9_1 * w10_1 - p_) + w9_1 * w10_2) + w9_2 * w10_1) + w9_2 * w10_2) + (s_h[1] * l[0] + s_l[1] * h[0]);
+            sa_h = p_ + e_;
+            sa_l = e_ - (sa_h - p_);
+        }
+        {
+            union { float v; uint32_t u; } w11_m;
+            w11_m.v = s_h[1];
+            w11_m.u &= UINT32_C(0xFFFFF000);
+            const float w11_1 = w11_m.v;
+            const float w11_2 = s_h[1] - w11_1;
+            union { float v; uint32_t u; } w12_m;
+            w12_m.v = h[2];
+            w12_m.u &= UINT32_C(0xFFFFF000);
+            const float w12_1 = w12_m.v;
+            const float w12_2 = h[2] - w12_1;
+            const float p_ = s_h[1] * h[2];
+            const float e_ = ((((w11_1 * w12_1 - p_) + w11_1 * w12_2) + w11_2 * w12_1) + w11_2 * w12_2) + (s_h[1] * l[2] + s_l[1] * h[2]);
+            sb_h = p_ + e_;
+            sb_l = e_ - (sb_h - p_);
+        }
+        {
+            union { float v; uint32_t u; } w13_m;
+            w13_m.v = c_h[1];
+            w13_m.u &= UINT32_C(0xFFFFF000);
+            const float w13_1 = w13_m.v;
+            const float w13_2 = c_h[1] - w13_1;
+            union { float v; uint32_t u; } w14_m;
+            w14_m.v = h[0];
+            w14_m.u &= UINT32_C(0xFFFFF000);
+            const float w14_1 = w14_m.v;
+            const float w14_2 = h[0] - w14_1;
+            const float p_ = c_h[1] * h[0];
+            const float e_ = ((((w13_1 * w14_1 - p_) + w13_1 * w14_2) + w13_2 * w14_1) + w13_2 * w14_2) + (c_h[1] * l[0] + c_l[1] * h[0]);
+            ca_h = p_ + e_;
+            ca_l = e_ - (ca_h - p_);
+        }
+        {
+            union { float v; uint32_t u; } w15_m;
+            w15_m.v = c_h[1];
+            w15_m.u &= UINT32_C(0xFFFFF000);
+            const float w15_1 = w15_m.v;
+            const float w15_2 = c_h[1] - w15_1;
+            union { float v; uint32_t u; } w16_m;
+            w16_m.v = h[2];
+            w16_m.u &= UINT32_C(0xFFFFF000);
+            const float w16_1 = w16_m.v;
+            const float w16_2 = h[2] - w16_1;
+            const float p_ = c_h[1] * h[2];
+            const float e_ = ((((w15_1 * w16_1 - p_) + w15_1 * w16_2) + w15_2 * w16_1) + w15_2 * w16_2) + (c_h[1] * l[2] + c_l[1] * h[2]);
+            cb_h = p_ + e_;
+            cb_l = e_ - (cb_h - p_);
+        }
+        {
+            const float s_ = ca_h + -sb_h;
+            const float z_ = s_ - ca_h;
+            const float e_ = ((ca_h - (s_ - z_)) + (-sb_h - z_)) + (ca_l + -sb_l);
+            h[0] = s_ + e_;
+            l[0] = e_ - (h[0] - s_);
+        }
+        {
+            const float s_ = cb_h + sa_h;
+            const float z_ = s_ - cb_h;
+            const float e_ = ((cb_h - (s_ - z_)) + (sa_h - z_)) + (cb_l + sa_l);
+            h[2] = s_ + e_;
+            l[2] = e_ - (h[2] - s_);
+        }
+    }
+    {
+        float t_h;
+        float t_l;
+        {
+            union { float v; uint32_t u; } w17_m;
+            w17_m.v = s_h[1];
+            w17_m.u &= UINT32_C(0xFFFFF000);
+            const float w17_1 = w17_m.v;
+            const float w17_2 = s_h[1] - w17_1;
+            union { float v; uint32_t u; } w18_m;
+            w18_m.v = h[3];
+            w18_m.u &= UINT32_C(0xFFFFF000);
+            const float w18_1 = w18_m.v;
+            const float w18_2 = h[3] - w18_1;
+            const float p_ = s_h[1] * h[3];
+            const float e_ = ((((w17_1 * w18_1 - p_) + w17_1 * w18_2) + w17_2 * w18_1) + w17_2 * w18_2) + (s_h[1] * l[3] + s_l[1] * h[3]);
+            t_h = p_ + e_;
+            t_l = e_ - (t_h - p_);
+        }
+        {
+            const float s_ = t_h + h[5];
+            const float z_ = s_ - t_h;
+            const float e_ = ((t_h - (s_ - z_)) + (h[5] - z_)) + (t_l + l[5]);
+            t_h = s_ + e_;
+            t_l = e_ - (t_h - s_);
+        }
+        {
+            const float q = t_h / c_h[1];
+            float m_h;
+            float m_l;
+            float d_h;
+            float d_l;
+            {
+                union { float v; uint32_t u; } w19_m;
+                w19_m.v = q;
+                w19_m.u &= UINT32_C(0xFFFFF000);
+                const float w19_1 = w19_m.v;
+                const float w19_2 = q - w19_1;
+                union { float v; uint32_t u; } w20_m;
+                w20_m.v = c_h[1];
+                w20_m.u &= UINT32_C(0xFFFFF000);
+                const float w20_1 = w20_m.v;
+                const float w20_2 = c_h[1] - w20_1;
+                const float p_ = q * c_h[1];
+                const float e_ = ((((w19_1 * w20_1 - p_) + w19_1 * w20_2) + w19_2 * w20_1) + w19_2 * w20_2) + (q * c_l[1] + 0.0f * c_h[1]);
+                m_h = p_ + e_;
+                m_l = e_ - (m_h - p_);
+            }
+            {
+                const float s_ = t_h + -m_h;
+                const float z_ = s_ - t_h;
+                const float e_ = ((t_h - (s_ - z_)) + (-m_h - z_)) + (t_l + -m_l);
+                d_h = s_ + e_;
+                d_l = e_ - (d_h - s_);
+            }
+            d_l = d_h / c_h[1];
+            h[5] = q + d_l;
+            l[5] = d_l - (h[5] - q);
+        }
+    }
+    {
+        float sa_h;
+        float sa_l;
+        float sb_h;
+        float sb_l;
+        float ca_h;
+        float ca_l;
+        float cb_h;
+        float cb_l;
+        {
+            union { float v; uint32_t u; } w21_m;
+            w21_m.v = s_h[0];
+            w21_m.u &= UINT32_C(0xFFFFF000);
+            const float w21_1 = w21_m.v;
+            const float w21_2 = s_h[0] - w21_1;
+            union { float v; uint32_t u; } w22_m;
+            w22_m.v = h[1];
+            w22_m.u &= UINT32_C(0xFFFFF000);
+            const float w22_1 = w22_m.v;
+            const float w22_2 = h[1] - w22_1;
+            const float p_ = s_h[0] * h[1];
+            const float e_ = ((((w21_1 * w22_1 - p_) + w21_1 * w22_2) + w21_2 * w22_1) + w21_2 * w22_2) + (s_h[0] * l[1] + s_l[0] * h[1]);
+            sa_h = p_ + e_;
+            sa_l = e_ - (sa_h - p_);
+        }
+        {
+            union { float v; uint32_t u; } w23_m;
+            w23_m.v = s_h[0];
+            w23_m.u &= UINT32_C(0xFFFFF000);
+            const float w23_1 = w23_m.v;
+            const float w23_2 = s_h[0] - w23_1;
+            union { float v; uint32_t u; } w24_m;
+            w24_m.v = h[2];
+            w24_m.u &= UINT32_C(0xFFFFF000);
+            const float w24_1 = w24_m.v;
+            const float w24_2 = h[2] - w24_1;
+            const float p_ = s_h[0] * h[2];
+            const float e_ = ((((w23_1 * w24_1 - p_) + w23_1 * w24_2) + w23_2 * w24_1) + w23_2 * w24_2) + (s_h[0] * l[2] + s_l[0] * h[2]);
+            sb_h = p_ + e_;
+            sb_l = e_ - (sb_h - p_);
+        }
+        {
+            union { float v; uint32_t u; } w25_m;
+            w25_m.v = c_h[0];
+            w25_m.u &= UINT32_C(0xFFFFF000);
+            const float w25_1 = w25_m.v;
+            const float w25_2 = c_h[0] - w25_1;
+            union { float v; uint32_t u; } w26_m;
+            w26_m.v = h[1];
+            w26_m.u &= UINT32_C(0xFFFFF000);
+            const float w26_1 = w26_m.v;
+            const float w26_2 = h[1] - w26_1;
+            const float p_ = c_h[0] * h[1];
+            const float e_ = ((((w25_1 * w26_1 - p_) + w25_1 * w26_2) + w25_2 * w26_1) + w25_2 * w26_2) + (c_h[0] * l[1] + c_l[0] * h[1]);
+            ca_h = p_ + e_;
+            ca_l = e_ - (ca_h - p_);
+        }
+        {
+            union { float v; uint32_t u; } w27_m;
+            w27_m.v = c_h[0];
+            w27_m.u &= UINT32_C(0xFFFFF000);
+            const float w27_1 = w27_m.v;
+            const float w27_2 = c_h[0] - w27_1;
+            union { float v; uint32_t u; } w28_m;
+            w28_m.v = h[2];
+            w28_m.u &= UINT32_C(0xFFFFF000);
+            const float w28_1 = w28_m.v;
+            const float w28_2 = h[2] - w28_1;
+            const float p_ = c_h[0] * h[2];
+            const float e_ = ((((w27_1 * w28_1 - p_) + w27_1 * w28_2) + w27_2 * w28_1) + w27_2 * w28_2) + (c_h[0] * l[2] + c_l[0] * h[2]);
+            cb_h = p_ + e_;
+            cb_l = e_ - (cb_h - p_);
+        }
+        {
+            const float s_ = ca_h + sb_h;
+            const float z_ = s_ - ca_h;
+            const float e_ = ((ca_h - (s_ - z_)) + (sb_h - z_)) + (ca_l + sb_l);
+            h[1] = s_ + e_;
+            l[1] = e_ - (h[1] - s_);
+        }
+        {
+            const float s_ = cb_h + -sa_h;
+            const float z_ = s_ - cb_h;
+            const float e_ = ((cb_h - (s_ - z_)) + (-sa_h - z_)) + (cb_l + -sa_l);
+            h[2] = s_ + e_;
+            l[2] = e_ - (h[2] - s_);
+        }
+    }
+    {
+        float sa_h;
+        float sa_l;
+        float sb_h;
+        float sb_l;
+        float ca_h;
+        float ca_l;
+        float cb_h;
+        float cb_l;
+        {
+            union { float v; uint32_t u; } w29_m;
+            w29_m.v = s_h[0];
+            w29_m.u &= UINT32_C(0xFFFFF000);
+            const float w29_1 = w29_m.v;
+            const float w29_2 = s_h[0] - w29_1;
+            union { float v; uint32_t u; } w30_m;
+            w30_m.v = h[5];
+            w30_m.u &= UINT32_C(0xFFFFF000);
+            const float w30_1 = w30_m.v;
+            const float w30_2 = h[5] - w30_1;
+            const float p_ = s_h[0] * h[5];
+            const float e_ = ((((w29_1 * w30_1 - p_) + w29_1 * w30_2) + w29_2 * w30_1) + w29_2 * w30_2) + (s_h[0] * l[5] + s_l[0] * h[5]);
+            sa_h = p_ + e_;
+            sa_l = e_ - (sa_h - p_);
+        }
+        {
+            union { float v; uint32_t u; } w31_m;
+            w31_m.v = s_h[0];
+            w31_m.u &= UINT32_C(0xFFFFF000);
+            const float w31_1 = w31_m.v;
+            const float w31_2 = s_h[0] - w31_1;
+            union { float v; uint32_t u; } w32_m;
+            w32_m.v = h[4];
+            w32_m.u &= UINT32_C(0xFFFFF000);
+            const float w32_1 = w32_m.v;
+            const float w32_2 = h[4] - w32_1;
+            const float p_ = s_h[0] * h[4];
+            const float e_ = ((((w31_1 * w32_1 - p_) + w31_1 * w32_2) + w31_2 * w32_1) + w31_2 * w32_2) + (s_h[0] * l[4] + s_l[0] * h[4]);
+            sb_h = p_ + e_;
+            sb_l = e_ - (sb_h - p_);
+        }
+        {
+            union { float v; uint32_t u; } w33_m;
+            w33_m.v = c_h[0];
+            w33_m.u &= UINT32_C(0xFFFFF000);
+            const float w33_1 = w33_m.v;
+            const float w33_2 = c_h[0] - w33_1;
+            union { float v; uint32_t u; } w34_m;
+            w34_m.v = h[5];
+            w34_m.u &= UINT32_C(0xFFFFF000);
+            const float w34_1 = w34_m.v;
+            const float w34_2 = h[5] - w34_1;
+            const float p_ = c_h[0] * h[5];
+            const float e_ = ((((w33_1 * w34_1 - p_) + w33_1 * w34_2) + w33_2 * w34_1) + w33_2 * w34_2) + (c_h[0] * l[5] + c_l[0] * h[5]);
+            ca_h = p_ + e_;
+            ca_l = e_ - (ca_h - p_);
+        }
+        {
+            union { float v; uint32_t u; } w35_m;
+            w35_m.v = c_h[0];
+            w35_m.u &= UINT32_C(0xFFFFF000);
+            const float w35_1 = w35_m.v;
+            const float w35_2 = c_h[0] - w35_1;
+            union { float v; uint32_t u; } w36_m;
+            w36_m.v = h[4];
+            w36_m.u &= UINT32_C(0xFFFFF000);
+            const float w36_1 = w36_m.v;
+            const float w36_2 = h[4] - w36_1;
+            const float p_ = c_h[0] * h[4];
+            const float e_ = ((((w35_1 * w36_1 - p_) + w35_1 * w36_2) + w35_2 * w36_1) + w35_2 * w36_2) + (c_h[0] * l[4] + c_l[0] * h[4]);
+            cb_h = p_ + e_;
+            cb_l = e_ - (cb_h - p_);
+        }
+        {
+            const float s_ = ca_h + -sb_h;
+            const float z_ = s_ - ca_h;
+            const float e_ = ((ca_h - (s_ - z_)) + (-sb_h - z_)) + (ca_l + -sb_l);
+            h[5] = s_ + e_;
+            l[5] = e_ - (h[5] - s_);
+        }
+        {
+            const float s_ = cb_h + sa_h;
+            const float z_ = s_ - cb_h;
+            const float e_ = ((cb_h - (s_ - z_)) + (sa_h - z_)) + (cb_l + sa_l);
+            h[4] = s_ + e_;
+            l[4] = e_ - (h[4] - s_);
+        }
     }
     for (i = 0; i < 6; ++i) {
+        pb[i] = h[i];
+    }
+    union { float v; uint32_t u; } w37_m;
+    w37_m.v = h[0];
+    w37_m.u &= UINT32_C(0xFFFFF000);
+    const float w37_1 = w37_m.v;
+    const float w37_2 = h[0] - w37_1;
+    const float x1_0 = w37_1;
+    const float x2_0 = w37_2;
+    union { float v; uint32_t u; } w38_m;
+    w38_m.v = h[1];
+    w38_m.u &= UINT32_C(0xFFFFF000);
+    const float w38_1 = w38_m.v;
+    const float w38_2 = h[1] - w38_1;
+    const float x1_1 = w38_1;
+    const float x2_1 = w38_2;
+    union { float v; uint32_t u; } w39_m;
+    w39_m.v = h[2];
+    w39_m.u &= UINT32_C(0xFFFFF000);
+    const float w39_1 = w39_m.v;
+    const float w39_2 = h[2] - w39_1;
+    const float x1_2 = w39_1;
+    const float x2_2 = w39_2;
+    union { float v; uint32_t u; } w40_m;
+    w40_m.v = h[3];
+    w40_m.u &= UINT32_C(0xFFFFF000);
+    const float w40_1 = w40_m.v;
+    const float w40_2 = h[3] - w40_1;
+    const float x1_3 = w40_1;
+    const float x2_3 = w40_2;
+    union { float v; uint32_t u; } w41_m;
+    w41_m.v = h[4];
+    w41_m.u &= UINT32_C(0xFFFFF000);
+    const float w41_1 = w41_m.v;
+    const float w41_2 = h[4] - w41_1;
+    const float x1_4 = w41_1;
+    const float x2_4 = w41_2;
+    union { float v; uint32_t u; } w42_m;
+    w42_m.v = h[5];
+    w42_m.u &= UINT32_C(0xFFFFF000);
+    const float w42_1 = w42_m.v;
+    const float w42_2 = h[5] - w42_1;
+    const float x1_5 = w42_1;
+    const float x2_5 = w42_2;
+    {
         float s = 0.0f;
-        float e = 0.0f;
-        for (j = 0; j < 6; ++j) {
-            const float *m = rexrov_analysis_f32_DW_MINV_[i * 6 + j];
-            const float p = m[0] * pb[j].hi;
-            const rexrov_analysis_f32_dw_t t = rexrov_analysis_f32_dw_two_sum_(s, p);
-            s = t.hi;
-            e += t.lo + (((((m[2] * x1[j] - p) + m[2] * x2[j]) + m[3] * x1[j]) + m[3] * x2[j]) + (m[1] * pb[j].hi + m[0] * pb[j].lo));
+        float err = 0.0f;
+        {
+            const float pr = 0.00038138093f * h[0];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.00038135052f) * x1_0 - pr) + (0.00038135052f) * x2_0) + (3.0413503e-08f) * x1_0) + (3.0413503e-08f) * x2_0) + ((9.995352e-12f) * h[0] + (0.00038138093f) * l[0]));
+            s = t;
         }
-        nu[i] = s + e;
+        {
+            const float pr = 1.1109436e-06f * h[1];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((1.1106022e-06f) * x1_1 - pr) + (1.1106022e-06f) * x2_1) + (3.4140157e-10f) * x1_1) + (3.4140157e-10f) * x2_1) + ((-2.8255743e-14f) * h[1] + (1.1109436e-06f) * l[1]));
+            s = t;
+        }
+        {
+            const float pr = 9.984353e-06f * h[2];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((9.983778e-06f) * x1_2 - pr) + (9.983778e-06f) * x2_2) + (5.7480065e-10f) * x1_2) + (5.7480065e-10f) * x2_2) + ((1.206218e-13f) * h[2] + (9.984353e-06f) * l[2]));
+            s = t;
+        }
+        {
+            const float pr = -3.0824172e-06f * h[3];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-3.0817464e-06f) * x1_3 - pr) + (-3.0817464e-06f) * x2_3) + (-6.7075234e-10f) * x1_3) + (-6.7075234e-10f) * x2_3) + ((3.0119204e-15f) * h[3] + (-3.0824172e-06f) * l[3]));
+            s = t;
+        }
+        {
+            const float pr = 4.0906067e-05f * h[4];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((4.0903687e-05f) * x1_4 - pr) + (4.0903687e-05f) * x2_4) + (2.3792381e-09f) * x1_4) + (2.3792381e-09f) * x2_4) + ((-5.762369e-13f) * h[4] + (4.0906067e-05f) * l[4]));
+            s = t;
+        }
+        {
+            const float pr = 2.9489136e-06f * h[5];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((2.9485673e-06f) * x1_5 - pr) + (2.9485673e-06f) * x2_5) + (3.462901e-10f) * x1_5) + (3.462901e-10f) * x2_5) + ((-2.518078e-14f) * h[5] + (2.9489136e-06f) * l[5]));
+            s = t;
+        }
+        nu[0] = s + err;
+    }
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = 1.1109436e-06f * h[0];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((1.1106022e-06f) * x1_0 - pr) + (1.1106022e-06f) * x2_0) + (3.4140157e-10f) * x1_0) + (3.4140157e-10f) * x2_0) + ((-2.8255743e-14f) * h[0] + (1.1109436e-06f) * l[0]));
+            s = t;
+        }
+        {
+            const float pr = 0.00034230947f * h[1];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.00034224987f) * x1_1 - pr) + (0.00034224987f) * x2_1) + (5.9604645e-08f) * x1_1) + (5.9604645e-08f) * x2_1) + ((-6.1569708e-12f) * h[1] + (0.00034230947f) * l[1]));
+            s = t;
+        }
+        {
+            const float pr = -2.981637e-06f * h[2];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-2.9811636e-06f) * x1_2 - pr) + (-2.9811636e-06f) * x2_2) + (-4.73392e-10f) * x1_2) + (-4.73392e-10f) * x2_2) + ((-7.610873e-14f) * h[2] + (-2.981637e-06f) * l[2]));
+            s = t;
+        }
+        {
+            const float pr = -0.00013247493f * h[3];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-0.00013244152f) * x1_3 - pr) + (-0.00013244152f) * x2_3) + (-3.3411197e-08f) * x1_3) + (-3.3411197e-08f) * x2_3) + ((-4.5544783e-12f) * h[3] + (-0.00013247493f) * l[3]));
+            s = t;
+        }
+        {
+            const float pr = -2.7360244e-07f * h[4];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-2.73576e-07f) * x1_4 - pr) + (-2.73576e-07f) * x2_4) + (-2.643219e-11f) * x1_4) + (-2.643219e-11f) * x2_4) + ((1.2592111e-14f) * h[4] + (-2.7360244e-07f) * l[4]));
+            s = t;
+        }
+        {
+            const float pr = -2.5200154e-05f * h[5];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-2.5197864e-05f) * x1_5 - pr) + (-2.5197864e-05f) * x2_5) + (-2.2901077e-09f) * x1_5) + (-2.2901077e-09f) * x2_5) + ((7.3854676e-13f) * h[5] + (-2.5200154e-05f) * l[5]));
+            s = t;
+        }
+        nu[1] = s + err;
+    }
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = 9.984353e-06f * h[0];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((9.983778e-06f) * x1_0 - pr) + (9.983778e-06f) * x2_0) + (5.7480065e-10f) * x1_0) + (5.7480065e-10f) * x2_0) + ((1.206218e-13f) * h[0] + (9.984353e-06f) * l[0]));
+            s = t;
+        }
+        {
+            const float pr = -2.981637e-06f * h[1];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-2.9811636e-06f) * x1_1 - pr) + (-2.9811636e-06f) * x2_1) + (-4.73392e-10f) * x1_1) + (-4.73392e-10f) * x2_1) + ((-7.610873e-14f) * h[1] + (-2.981637e-06f) * l[1]));
+            s = t;
+        }
+        {
+            const float pr = 0.00018440242f * h[2];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.00018435717f) * x1_2 - pr) + (0.00018435717f) * x2_2) + (4.5256456e-08f) * x1_2) + (4.5256456e-08f) * x2_2) + ((5.9252213e-12f) * h[2] + (0.00018440242f) * l[2]));
+            s = t;
+        }
+        {
+            const float pr = 4.6700634e-07f * h[3];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((4.6694186e-07f) * x1_3 - pr) + (4.6694186e-07f) * x2_3) + (6.448886e-11f) * x1_3) + (6.448886e-11f) * x2_3) + ((1.1779635e-14f) * h[3] + (4.6700634e-07f) * l[3]));
+            s = t;
+        }
+        {
+            const float pr = 4.453592e-05f * h[4];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((4.452467e-05f) * x1_4 - pr) + (4.452467e-05f) * x2_4) + (1.12486305e-08f) * x1_4) + (1.12486305e-08f) * x2_4) + ((9.269656e-13f) * h[4] + (4.453592e-05f) * l[4]));
+            s = t;
+        }
+        {
+            const float pr = -1.9465924e-06f * h[5];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-1.9464642e-06f) * x1_5 - pr) + (-1.9464642e-06f) * x2_5) + (-1.2823875e-10f) * x1_5) + (-1.2823875e-10f) * x2_5) + ((7.256473e-14f) * h[5] + (-1.9465924e-06f) * l[5]));
+            s = t;
+        }
+        nu[2] = s + err;
+    }
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = -3.0824172e-06f * h[0];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-3.0817464e-06f) * x1_0 - pr) + (-3.0817464e-06f) * x2_0) + (-6.7075234e-10f) * x1_0) + (-6.7075234e-10f) * x2_0) + ((3.0119204e-15f) * h[0] + (-3.0824172e-06f) * l[0]));
+            s = t;
+        }
+        {
+            const float pr = -0.00013247493f * h[1];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-0.00013244152f) * x1_1 - pr) + (-0.00013244152f) * x2_1) + (-3.3411197e-08f) * x1_1) + (-3.3411197e-08f) * x2_1) + ((-4.5544783e-12f) * h[1] + (-0.00013247493f) * l[1]));
+            s = t;
+        }
+        {
+            const float pr = 4.6700634e-07f * h[2];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((4.6694186e-07f) * x1_2 - pr) + (4.6694186e-07f) * x2_2) + (6.448886e-11f) * x1_2) + (6.448886e-11f) * x2_2) + ((1.1779635e-14f) * h[2] + (4.6700634e-07f) * l[2]));
+            s = t;
+        }
+        {
+            const float pr = 0.0009946474f * h[3];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.0009942055f) * x1_3 - pr) + (0.0009942055f) * x2_3) + (4.4191256e-07f) * x1_3) + (4.4191256e-07f) * x2_3) + ((9.062461e-12f) * h[3] + (0.0009946474f) * l[3]));
+            s = t;
+        }
+        {
+            const float pr = 6.2726394e-06f * h[4];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((6.271526e-06f) * x1_4 - pr) + (6.271526e-06f) * x2_4) + (1.1132215e-09f) * x1_4) + (1.1132215e-09f) * x2_4) + ((-1.7792477e-13f) * h[4] + (6.2726394e-06f) * l[4]));
+            s = t;
+        }
+        {
+            const float pr = 2.2495666e-05f * h[5];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((2.2493303e-05f) * x1_5 - pr) + (2.2493303e-05f) * x2_5) + (2.3628672e-09f) * x1_5) + (2.3628672e-09f) * x2_5) + ((-1.0559781e-13f) * h[5] + (2.2495666e-05f) * l[5]));
+            s = t;
+        }
+        nu[3] = s + err;
+    }
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = 4.0906067e-05f * h[0];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((4.0903687e-05f) * x1_0 - pr) + (4.0903687e-05f) * x2_0) + (2.3792381e-09f) * x1_0) + (2.3792381e-09f) * x2_0) + ((-5.762369e-13f) * h[0] + (4.0906067e-05f) * l[0]));
+            s = t;
+        }
+        {
+            const float pr = -2.7360244e-07f * h[1];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-2.73576e-07f) * x1_1 - pr) + (-2.73576e-07f) * x2_1) + (-2.643219e-11f) * x1_1) + (-2.643219e-11f) * x2_1) + ((1.2592111e-14f) * h[1] + (-2.7360244e-07f) * l[1]));
+            s = t;
+        }
+        {
+            const float pr = 4.453592e-05f * h[2];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((4.452467e-05f) * x1_2 - pr) + (4.452467e-05f) * x2_2) + (1.12486305e-08f) * x1_2) + (1.12486305e-08f) * x2_2) + ((9.269656e-13f) * h[2] + (4.453592e-05f) * l[2]));
+            s = t;
+        }
+        {
+            const float pr = 6.2726394e-06f * h[3];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((6.271526e-06f) * x1_3 - pr) + (6.271526e-06f) * x2_3) + (1.1132215e-09f) * x1_3) + (1.1132215e-09f) * x2_3) + ((-1.7792477e-13f) * h[3] + (6.2726394e-06f) * l[3]));
+            s = t;
+        }
+        {
+            const float pr = 0.000625609f * h[4];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.00062537193f) * x1_4 - pr) + (0.00062537193f) * x2_4) + (2.370798e-07f) * x1_4) + (2.370798e-07f) * x2_4) + ((-2.3052098e-11f) * h[4] + (0.000625609f) * l[4]));
+            s = t;
+        }
+        {
+            const float pr = -1.0857324e-06f * h[5];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-1.0854565e-06f) * x1_5 - pr) + (-1.0854565e-06f) * x2_5) + (-2.7591796e-10f) * x1_5) + (-2.7591796e-10f) * x2_5) + ((-3.9751632e-14f) * h[5] + (-1.0857324e-06f) * l[5]));
+            s = t;
+        }
+        nu[4] = s + err;
+    }
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = 2.9489136e-06f * h[0];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((2.9485673e-06f) * x1_0 - pr) + (2.9485673e-06f) * x2_0) + (3.462901e-10f) * x1_0) + (3.462901e-10f) * x2_0) + ((-2.518078e-14f) * h[0] + (2.9489136e-06f) * l[0]));
+            s = t;
+        }
+        {
+            const float pr = -2.5200154e-05f * h[1];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-2.5197864e-05f) * x1_1 - pr) + (-2.5197864e-05f) * x2_1) + (-2.2901077e-09f) * x1_1) + (-2.2901077e-09f) * x2_1) + ((7.3854676e-13f) * h[1] + (-2.5200154e-05f) * l[1]));
+            s = t;
+        }
+        {
+            const float pr = -1.9465924e-06f * h[2];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-1.9464642e-06f) * x1_2 - pr) + (-1.9464642e-06f) * x2_2) + (-1.2823875e-10f) * x1_2) + (-1.2823875e-10f) * x2_2) + ((7.256473e-14f) * h[2] + (-1.9465924e-06f) * l[2]));
+            s = t;
+        }
+        {
+            const float pr = 2.2495666e-05f * h[3];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((2.2493303e-05f) * x1_3 - pr) + (2.2493303e-05f) * x2_3) + (2.3628672e-09f) * x1_3) + (2.3628672e-09f) * x2_3) + ((-1.0559781e-13f) * h[3] + (2.2495666e-05f) * l[3]));
+            s = t;
+        }
+        {
+            const float pr = -1.0857324e-06f * h[4];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-1.0854565e-06f) * x1_4 - pr) + (-1.0854565e-06f) * x2_4) + (-2.7591796e-10f) * x1_4) + (-2.7591796e-10f) * x2_4) + ((-3.9751632e-14f) * h[4] + (-1.0857324e-06f) * l[4]));
+            s = t;
+        }
+        {
+            const float pr = 0.0010943204f * h[5];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.0010938644f) * x1_5 - pr) + (0.0010938644f) * x2_5) + (4.5599882e-07f) * x1_5) + (4.5599882e-07f) * x2_5) + ((-3.733931e-11f) * h[5] + (0.0010943204f) * l[5]));
+            s = t;
+        }
+        nu[5] = s + err;
     }
 }
 
@@ -1649,10 +2668,9 @@ int rexrov_f32_L(const float eta[6], const float p[6], float out[36])
             rexrov_analysis_f32_zero_(out, 36u);
             return rexrov_analysis_f32_finite_(eta, 6u) && rexrov_analysis_f32_finite_(p, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
-        rexrov_analysis_f32_dw_t pb_dw[6];
+        float pb_dw[6];
         float nu_dw[6];
-        rexrov_analysis_f32_dw_jt_(eta, p, pb_dw);
-        rexrov_analysis_f32_dw_minv_(pb_dw, nu_dw);
+        rexrov_analysis_f32_dw_jt_minv_(eta, p, pb_dw, nu_dw);
         const float u = nu_dw[0];
         const float v = nu_dw[1];
         const float w = nu_dw[2];
@@ -1830,16 +2848,15 @@ int rexrov_f32_E(const float eta[6], const float p[6], float out[36])
             rexrov_analysis_f32_zero_(out, 36u);
             return rexrov_analysis_f32_finite_(eta, 6u) && rexrov_analysis_f32_finite_(p, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
-        rexrov_analysis_f32_dw_t pb_dw[6];
+        float pb_dw[6];
         float nu_dw[6];
-        rexrov_analysis_f32_dw_jt_(eta, p, pb_dw);
-        rexrov_analysis_f32_dw_minv_(pb_dw, nu_dw);
-        const float p_b1 = pb_dw[0].hi;
-        const float p_b2 = pb_dw[1].hi;
-        const float p_b3 = pb_dw[2].hi;
-        const float p_b4 = pb_dw[3].hi;
-        const float p_b5 = pb_dw[4].hi;
-        const float p_b6 = pb_dw[5].hi;
+        rexrov_analysis_f32_dw_jt_minv_(eta, p, pb_dw, nu_dw);
+        const float p_b1 = pb_dw[0];
+        const float p_b2 = pb_dw[1];
+        const float p_b3 = pb_dw[2];
+        const float p_b4 = pb_dw[3];
+        const float p_b5 = pb_dw[4];
+        const float p_b6 = pb_dw[5];
         const float p_ = nu_dw[3];
         const float q = nu_dw[4];
         const float r = nu_dw[5];
@@ -2054,16 +3071,15 @@ int rexrov_f32_S_H(const float eta[6], const float p[6], float out[36])
             rexrov_analysis_f32_zero_(out, 36u);
             return rexrov_analysis_f32_finite_(eta, 6u) && rexrov_analysis_f32_finite_(p, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
-        rexrov_analysis_f32_dw_t pb_dw[6];
+        float pb_dw[6];
         float nu_dw[6];
-        rexrov_analysis_f32_dw_jt_(eta, p, pb_dw);
-        rexrov_analysis_f32_dw_minv_(pb_dw, nu_dw);
-        const float p_b1 = pb_dw[0].hi;
-        const float p_b2 = pb_dw[1].hi;
-        const float p_b3 = pb_dw[2].hi;
-        const float p_b4 = pb_dw[3].hi;
-        const float p_b5 = pb_dw[4].hi;
-        const float p_b6 = pb_dw[5].hi;
+        rexrov_analysis_f32_dw_jt_minv_(eta, p, pb_dw, nu_dw);
+        const float p_b1 = pb_dw[0];
+        const float p_b2 = pb_dw[1];
+        const float p_b3 = pb_dw[2];
+        const float p_b4 = pb_dw[3];
+        const float p_b5 = pb_dw[4];
+        const float p_b6 = pb_dw[5];
         const float p_ = nu_dw[3];
         const float q = nu_dw[4];
         const float r = nu_dw[5];
@@ -2262,10 +3278,9 @@ int rexrov_f32_D_H(const float eta[6], const float p[6], float out[36])
             rexrov_analysis_f32_zero_(out, 36u);
             return rexrov_analysis_f32_finite_(eta, 6u) && rexrov_analysis_f32_finite_(p, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
-        rexrov_analysis_f32_dw_t pb_dw[6];
+        float pb_dw[6];
         float nu_dw[6];
-        rexrov_analysis_f32_dw_jt_(eta, p, pb_dw);
-        rexrov_analysis_f32_dw_minv_(pb_dw, nu_dw);
+        rexrov_analysis_f32_dw_jt_minv_(eta, p, pb_dw, nu_dw);
         const float u = nu_dw[0];
         const float v = nu_dw[1];
         const float w = nu_dw[2];
@@ -2372,9 +3387,8 @@ int rexrov_f32_H_body(const float eta[6], const float p_b[6], float out[1])
         return REXROV_ERR_NONFINITE;
     }
     {
-        const rexrov_analysis_f32_dw_t pb_dw[6] = { { p_b[0], 0.0f }, { p_b[1], 0.0f }, { p_b[2], 0.0f }, { p_b[3], 0.0f }, { p_b[4], 0.0f }, { p_b[5], 0.0f } };
         float nu_dw[6];
-        rexrov_analysis_f32_dw_minv_(pb_dw, nu_dw);
+        rexrov_analysis_f32_dw_minv_(p_b, nu_dw);
         const float u = nu_dw[0];
         const float v = nu_dw[1];
         const float w = nu_dw[2];
@@ -2423,16 +3437,15 @@ int rexrov_f32_H_inertial(const float eta[6], const float p[6], float out[1])
             rexrov_analysis_f32_zero_(out, 1u);
             return rexrov_analysis_f32_finite_(eta, 6u) && rexrov_analysis_f32_finite_(p, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
-        rexrov_analysis_f32_dw_t pb_dw[6];
+        float pb_dw[6];
         float nu_dw[6];
-        rexrov_analysis_f32_dw_jt_(eta, p, pb_dw);
-        rexrov_analysis_f32_dw_minv_(pb_dw, nu_dw);
-        const float p_b1 = pb_dw[0].hi;
-        const float p_b2 = pb_dw[1].hi;
-        const float p_b3 = pb_dw[2].hi;
-        const float p_b4 = pb_dw[3].hi;
-        const float p_b5 = pb_dw[4].hi;
-        const float p_b6 = pb_dw[5].hi;
+        rexrov_analysis_f32_dw_jt_minv_(eta, p, pb_dw, nu_dw);
+        const float p_b1 = pb_dw[0];
+        const float p_b2 = pb_dw[1];
+        const float p_b3 = pb_dw[2];
+        const float p_b4 = pb_dw[3];
+        const float p_b5 = pb_dw[4];
+        const float p_b6 = pb_dw[5];
         const float u = nu_dw[0];
         const float v = nu_dw[1];
         const float w = nu_dw[2];
@@ -2474,10 +3487,9 @@ int rexrov_f32_f_inertial(const float eta[6], const float p[6], const float tau[
             rexrov_analysis_f32_zero_(out, 12u);
             return rexrov_analysis_f32_finite_(eta, 6u) && rexrov_analysis_f32_finite_(p, 6u) && rexrov_analysis_f32_finite_(tau, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
-        rexrov_analysis_f32_dw_t pb_dw[6];
+        float pb_dw[6];
         float nu_dw[6];
-        rexrov_analysis_f32_dw_jt_(eta, p, pb_dw);
-        rexrov_analysis_f32_dw_minv_(pb_dw, nu_dw);
+        rexrov_analysis_f32_dw_jt_minv_(eta, p, pb_dw, nu_dw);
         const float u = nu_dw[0];
         const float v = nu_dw[1];
         const float w = nu_dw[2];

@@ -11,7 +11,6 @@
 #include <math.h>
 #include <stddef.h>
 #include <stdint.h>
-#include <string.h>
 
 static void rexrov_f32_zero_(float *out, size_t n)
 {
@@ -43,104 +42,346 @@ static int rexrov_f32_finite_(const float *x, size_t n)
  * Double-word arithmetic (docs/codegen.md, "Extended precision"): a value is the unevaluated sum hi + lo
  * of two floats, about twice the working precision. The functions of (eta, p) and (eta, p_b) evaluate
  * p_b = J^T p and nu = M^-1 p_b with it and round both once; the rest of each function is plain float.
- * Products are split by masking the low bits of the significand (no multiplication, so a fused
- * multiply-add cannot change the split, and nothing overflows in it).
+ * Sums by Knuth's TwoSum and Dekker's FastTwoSum; products by Dekker's TwoProduct, each factor split by
+ * masking the low 12 bits of its significand (no multiplication, so a fused multiply-add cannot change
+ * the split, and nothing overflows in it; the union reinterprets the bits, C99 6.5.2.3). Each operation is
+ * printed in place: the routines call nothing but libm.
  */
-typedef struct {
-    float hi;
-    float lo;
-} rexrov_f32_dw_t;
 
-static rexrov_f32_dw_t rexrov_f32_dw_(const float hi, const float lo)
+
+/* nu = M^-1 p_b, rounded once */
+static void rexrov_f32_dw_minv_(const float p[6], float nu[6])
 {
-    rexrov_f32_dw_t r;
-    r.hi = hi;
-    r.lo = lo;
-    return r;
-}
-
-/* a + b exactly, as s + e (Knuth's TwoSum) */
-static rexrov_f32_dw_t rexrov_f32_dw_two_sum_(const float a, const float b)
-{
-    const float s = a + b;
-    const float z = s - a;
-    return rexrov_f32_dw_(s, (a - (s - z)) + (b - z));
-}
-
-/* a with the low 12 bits of its significand cleared: at most 12 significant bits */
-static float rexrov_f32_dw_high_(float a)
-{
-    uint32_t bits;
-    memcpy(&bits, &a, sizeof bits);
-    bits &= UINT32_C(0xFFFFF000);
-    memcpy(&a, &bits, sizeof bits);
-    return a;
-}
-
-
-/* M^-1 row-major: hi, lo, and hi split into halves m1 + m2 of at most 12 and 12 bits */
-static const float rexrov_f32_DW_MINV_[36][4] = {
-    { 0.00038138093f, 9.995352e-12f, 0.00038135052f, 3.0413503e-08f },
-    { 1.1109436e-06f, -2.8255743e-14f, 1.1106022e-06f, 3.4140157e-10f },
-    { 9.984353e-06f, 1.206218e-13f, 9.983778e-06f, 5.7480065e-10f },
-    { -3.0824172e-06f, 3.0119204e-15f, -3.0817464e-06f, -6.7075234e-10f },
-    { 4.0906067e-05f, -5.762369e-13f, 4.0903687e-05f, 2.3792381e-09f },
-    { 2.9489136e-06f, -2.518078e-14f, 2.9485673e-06f, 3.462901e-10f },
-    { 1.1109436e-06f, -2.8255743e-14f, 1.1106022e-06f, 3.4140157e-10f },
-    { 0.00034230947f, -6.1569708e-12f, 0.00034224987f, 5.9604645e-08f },
-    { -2.981637e-06f, -7.610873e-14f, -2.9811636e-06f, -4.73392e-10f },
-    { -0.00013247493f, -4.5544783e-12f, -0.00013244152f, -3.3411197e-08f },
-    { -2.7360244e-07f, 1.2592111e-14f, -2.73576e-07f, -2.643219e-11f },
-    { -2.5200154e-05f, 7.3854676e-13f, -2.5197864e-05f, -2.2901077e-09f },
-    { 9.984353e-06f, 1.206218e-13f, 9.983778e-06f, 5.7480065e-10f },
-    { -2.981637e-06f, -7.610873e-14f, -2.9811636e-06f, -4.73392e-10f },
-    { 0.00018440242f, 5.9252213e-12f, 0.00018435717f, 4.5256456e-08f },
-    { 4.6700634e-07f, 1.1779635e-14f, 4.6694186e-07f, 6.448886e-11f },
-    { 4.453592e-05f, 9.269656e-13f, 4.452467e-05f, 1.12486305e-08f },
-    { -1.9465924e-06f, 7.256473e-14f, -1.9464642e-06f, -1.2823875e-10f },
-    { -3.0824172e-06f, 3.0119204e-15f, -3.0817464e-06f, -6.7075234e-10f },
-    { -0.00013247493f, -4.5544783e-12f, -0.00013244152f, -3.3411197e-08f },
-    { 4.6700634e-07f, 1.1779635e-14f, 4.6694186e-07f, 6.448886e-11f },
-    { 0.0009946474f, 9.062461e-12f, 0.0009942055f, 4.4191256e-07f },
-    { 6.2726394e-06f, -1.7792477e-13f, 6.271526e-06f, 1.1132215e-09f },
-    { 2.2495666e-05f, -1.0559781e-13f, 2.2493303e-05f, 2.3628672e-09f },
-    { 4.0906067e-05f, -5.762369e-13f, 4.0903687e-05f, 2.3792381e-09f },
-    { -2.7360244e-07f, 1.2592111e-14f, -2.73576e-07f, -2.643219e-11f },
-    { 4.453592e-05f, 9.269656e-13f, 4.452467e-05f, 1.12486305e-08f },
-    { 6.2726394e-06f, -1.7792477e-13f, 6.271526e-06f, 1.1132215e-09f },
-    { 0.000625609f, -2.3052098e-11f, 0.00062537193f, 2.370798e-07f },
-    { -1.0857324e-06f, -3.9751632e-14f, -1.0854565e-06f, -2.7591796e-10f },
-    { 2.9489136e-06f, -2.518078e-14f, 2.9485673e-06f, 3.462901e-10f },
-    { -2.5200154e-05f, 7.3854676e-13f, -2.5197864e-05f, -2.2901077e-09f },
-    { -1.9465924e-06f, 7.256473e-14f, -1.9464642e-06f, -1.2823875e-10f },
-    { 2.2495666e-05f, -1.0559781e-13f, 2.2493303e-05f, 2.3628672e-09f },
-    { -1.0857324e-06f, -3.9751632e-14f, -1.0854565e-06f, -2.7591796e-10f },
-    { 0.0010943204f, -3.733931e-11f, 0.0010938644f, 4.5599882e-07f }
-};
-
-/* nu = M^-1 p_b, rounded once: Ogita, Rump and Oishi's Dot2 (the products split, each column once, the
-   entries at generation time; the sums by TwoSum, their errors added in the working precision) */
-static void rexrov_f32_dw_minv_(const rexrov_f32_dw_t pb[6], float nu[6])
-{
-    float x1[6];
-    float x2[6];
+    float h[6];
+    float l[6];
     int i;
-    int j;
-    for (j = 0; j < 6; ++j) {
-        x1[j] = rexrov_f32_dw_high_(pb[j].hi);
-        x2[j] = pb[j].hi - x1[j];
-    }
     for (i = 0; i < 6; ++i) {
+        h[i] = p[i];
+        l[i] = 0.0f;
+    }
+    union { float v; uint32_t u; } w1_m;
+    w1_m.v = h[0];
+    w1_m.u &= UINT32_C(0xFFFFF000);
+    const float w1_1 = w1_m.v;
+    const float w1_2 = h[0] - w1_1;
+    const float x1_0 = w1_1;
+    const float x2_0 = w1_2;
+    union { float v; uint32_t u; } w2_m;
+    w2_m.v = h[1];
+    w2_m.u &= UINT32_C(0xFFFFF000);
+    const float w2_1 = w2_m.v;
+    const float w2_2 = h[1] - w2_1;
+    const float x1_1 = w2_1;
+    const float x2_1 = w2_2;
+    union { float v; uint32_t u; } w3_m;
+    w3_m.v = h[2];
+    w3_m.u &= UINT32_C(0xFFFFF000);
+    const float w3_1 = w3_m.v;
+    const float w3_2 = h[2] - w3_1;
+    const float x1_2 = w3_1;
+    const float x2_2 = w3_2;
+    union { float v; uint32_t u; } w4_m;
+    w4_m.v = h[3];
+    w4_m.u &= UINT32_C(0xFFFFF000);
+    const float w4_1 = w4_m.v;
+    const float w4_2 = h[3] - w4_1;
+    const float x1_3 = w4_1;
+    const float x2_3 = w4_2;
+    union { float v; uint32_t u; } w5_m;
+    w5_m.v = h[4];
+    w5_m.u &= UINT32_C(0xFFFFF000);
+    const float w5_1 = w5_m.v;
+    const float w5_2 = h[4] - w5_1;
+    const float x1_4 = w5_1;
+    const float x2_4 = w5_2;
+    union { float v; uint32_t u; } w6_m;
+    w6_m.v = h[5];
+    w6_m.u &= UINT32_C(0xFFFFF000);
+    const float w6_1 = w6_m.v;
+    const float w6_2 = h[5] - w6_1;
+    const float x1_5 = w6_1;
+    const float x2_5 = w6_2;
+    {
         float s = 0.0f;
-        float e = 0.0f;
-        for (j = 0; j < 6; ++j) {
-            const float *m = rexrov_f32_DW_MINV_[i * 6 + j];
-            const float p = m[0] * pb[j].hi;
-            const rexrov_f32_dw_t t = rexrov_f32_dw_two_sum_(s, p);
-            s = t.hi;
-            e += t.lo + (((((m[2] * x1[j] - p) + m[2] * x2[j]) + m[3] * x1[j]) + m[3] * x2[j]) + (m[1] * pb[j].hi + m[0] * pb[j].lo));
+        float err = 0.0f;
+        {
+            const float pr = 0.00038138093f * h[0];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.00038135052f) * x1_0 - pr) + (0.00038135052f) * x2_0) + (3.0413503e-08f) * x1_0) + (3.0413503e-08f) * x2_0) + ((9.995352e-12f) * h[0] + (0.00038138093f) * l[0]));
+            s = t;
         }
-        nu[i] = s + e;
+        {
+            const float pr = 1.1109436e-06f * h[1];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((1.1106022e-06f) * x1_1 - pr) + (1.1106022e-06f) * x2_1) + (3.4140157e-10f) * x1_1) + (3.4140157e-10f) * x2_1) + ((-2.8255743e-14f) * h[1] + (1.1109436e-06f) * l[1]));
+            s = t;
+        }
+        {
+            const float pr = 9.984353e-06f * h[2];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((9.983778e-06f) * x1_2 - pr) + (9.983778e-06f) * x2_2) + (5.7480065e-10f) * x1_2) + (5.7480065e-10f) * x2_2) + ((1.206218e-13f) * h[2] + (9.984353e-06f) * l[2]));
+            s = t;
+        }
+        {
+            const float pr = -3.0824172e-06f * h[3];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-3.0817464e-06f) * x1_3 - pr) + (-3.0817464e-06f) * x2_3) + (-6.7075234e-10f) * x1_3) + (-6.7075234e-10f) * x2_3) + ((3.0119204e-15f) * h[3] + (-3.0824172e-06f) * l[3]));
+            s = t;
+        }
+        {
+            const float pr = 4.0906067e-05f * h[4];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((4.0903687e-05f) * x1_4 - pr) + (4.0903687e-05f) * x2_4) + (2.3792381e-09f) * x1_4) + (2.3792381e-09f) * x2_4) + ((-5.762369e-13f) * h[4] + (4.0906067e-05f) * l[4]));
+            s = t;
+        }
+        {
+            const float pr = 2.9489136e-06f * h[5];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((2.9485673e-06f) * x1_5 - pr) + (2.9485673e-06f) * x2_5) + (3.462901e-10f) * x1_5) + (3.462901e-10f) * x2_5) + ((-2.518078e-14f) * h[5] + (2.9489136e-06f) * l[5]));
+            s = t;
+        }
+        nu[0] = s + err;
+    }
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = 1.1109436e-06f * h[0];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((1.1106022e-06f) * x1_0 - pr) + (1.1106022e-06f) * x2_0) + (3.4140157e-10f) * x1_0) + (3.4140157e-10f) * x2_0) + ((-2.8255743e-14f) * h[0] + (1.1109436e-06f) * l[0]));
+            s = t;
+        }
+        {
+            const float pr = 0.00034230947f * h[1];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.00034224987f) * x1_1 - pr) + (0.00034224987f) * x2_1) + (5.9604645e-08f) * x1_1) + (5.9604645e-08f) * x2_1) + ((-6.1569708e-12f) * h[1] + (0.00034230947f) * l[1]));
+            s = t;
+        }
+        {
+            const float pr = -2.981637e-06f * h[2];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-2.9811636e-06f) * x1_2 - pr) + (-2.9811636e-06f) * x2_2) + (-4.73392e-10f) * x1_2) + (-4.73392e-10f) * x2_2) + ((-7.610873e-14f) * h[2] + (-2.981637e-06f) * l[2]));
+            s = t;
+        }
+        {
+            const float pr = -0.00013247493f * h[3];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-0.00013244152f) * x1_3 - pr) + (-0.00013244152f) * x2_3) + (-3.3411197e-08f) * x1_3) + (-3.3411197e-08f) * x2_3) + ((-4.5544783e-12f) * h[3] + (-0.00013247493f) * l[3]));
+            s = t;
+        }
+        {
+            const float pr = -2.7360244e-07f * h[4];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-2.73576e-07f) * x1_4 - pr) + (-2.73576e-07f) * x2_4) + (-2.643219e-11f) * x1_4) + (-2.643219e-11f) * x2_4) + ((1.2592111e-14f) * h[4] + (-2.7360244e-07f) * l[4]));
+            s = t;
+        }
+        {
+            const float pr = -2.5200154e-05f * h[5];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-2.5197864e-05f) * x1_5 - pr) + (-2.5197864e-05f) * x2_5) + (-2.2901077e-09f) * x1_5) + (-2.2901077e-09f) * x2_5) + ((7.3854676e-13f) * h[5] + (-2.5200154e-05f) * l[5]));
+            s = t;
+        }
+        nu[1] = s + err;
+    }
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = 9.984353e-06f * h[0];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((9.983778e-06f) * x1_0 - pr) + (9.983778e-06f) * x2_0) + (5.7480065e-10f) * x1_0) + (5.7480065e-10f) * x2_0) + ((1.206218e-13f) * h[0] + (9.984353e-06f) * l[0]));
+            s = t;
+        }
+        {
+            const float pr = -2.981637e-06f * h[1];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-2.9811636e-06f) * x1_1 - pr) + (-2.9811636e-06f) * x2_1) + (-4.73392e-10f) * x1_1) + (-4.73392e-10f) * x2_1) + ((-7.610873e-14f) * h[1] + (-2.981637e-06f) * l[1]));
+            s = t;
+        }
+        {
+            const float pr = 0.00018440242f * h[2];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.00018435717f) * x1_2 - pr) + (0.00018435717f) * x2_2) + (4.5256456e-08f) * x1_2) + (4.5256456e-08f) * x2_2) + ((5.9252213e-12f) * h[2] + (0.00018440242f) * l[2]));
+            s = t;
+        }
+        {
+            const float pr = 4.6700634e-07f * h[3];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((4.6694186e-07f) * x1_3 - pr) + (4.6694186e-07f) * x2_3) + (6.448886e-11f) * x1_3) + (6.448886e-11f) * x2_3) + ((1.1779635e-14f) * h[3] + (4.6700634e-07f) * l[3]));
+            s = t;
+        }
+        {
+            const float pr = 4.453592e-05f * h[4];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((4.452467e-05f) * x1_4 - pr) + (4.452467e-05f) * x2_4) + (1.12486305e-08f) * x1_4) + (1.12486305e-08f) * x2_4) + ((9.269656e-13f) * h[4] + (4.453592e-05f) * l[4]));
+            s = t;
+        }
+        {
+            const float pr = -1.9465924e-06f * h[5];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-1.9464642e-06f) * x1_5 - pr) + (-1.9464642e-06f) * x2_5) + (-1.2823875e-10f) * x1_5) + (-1.2823875e-10f) * x2_5) + ((7.256473e-14f) * h[5] + (-1.9465924e-06f) * l[5]));
+            s = t;
+        }
+        nu[2] = s + err;
+    }
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = -3.0824172e-06f * h[0];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-3.0817464e-06f) * x1_0 - pr) + (-3.0817464e-06f) * x2_0) + (-6.7075234e-10f) * x1_0) + (-6.7075234e-10f) * x2_0) + ((3.0119204e-15f) * h[0] + (-3.0824172e-06f) * l[0]));
+            s = t;
+        }
+        {
+            const float pr = -0.00013247493f * h[1];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-0.00013244152f) * x1_1 - pr) + (-0.00013244152f) * x2_1) + (-3.3411197e-08f) * x1_1) + (-3.3411197e-08f) * x2_1) + ((-4.5544783e-12f) * h[1] + (-0.00013247493f) * l[1]));
+            s = t;
+        }
+        {
+            const float pr = 4.6700634e-07f * h[2];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((4.6694186e-07f) * x1_2 - pr) + (4.6694186e-07f) * x2_2) + (6.448886e-11f) * x1_2) + (6.448886e-11f) * x2_2) + ((1.1779635e-14f) * h[2] + (4.6700634e-07f) * l[2]));
+            s = t;
+        }
+        {
+            const float pr = 0.0009946474f * h[3];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.0009942055f) * x1_3 - pr) + (0.0009942055f) * x2_3) + (4.4191256e-07f) * x1_3) + (4.4191256e-07f) * x2_3) + ((9.062461e-12f) * h[3] + (0.0009946474f) * l[3]));
+            s = t;
+        }
+        {
+            const float pr = 6.2726394e-06f * h[4];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((6.271526e-06f) * x1_4 - pr) + (6.271526e-06f) * x2_4) + (1.1132215e-09f) * x1_4) + (1.1132215e-09f) * x2_4) + ((-1.7792477e-13f) * h[4] + (6.2726394e-06f) * l[4]));
+            s = t;
+        }
+        {
+            const float pr = 2.2495666e-05f * h[5];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((2.2493303e-05f) * x1_5 - pr) + (2.2493303e-05f) * x2_5) + (2.3628672e-09f) * x1_5) + (2.3628672e-09f) * x2_5) + ((-1.0559781e-13f) * h[5] + (2.2495666e-05f) * l[5]));
+            s = t;
+        }
+        nu[3] = s + err;
+    }
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = 4.0906067e-05f * h[0];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((4.0903687e-05f) * x1_0 - pr) + (4.0903687e-05f) * x2_0) + (2.3792381e-09f) * x1_0) + (2.3792381e-09f) * x2_0) + ((-5.762369e-13f) * h[0] + (4.0906067e-05f) * l[0]));
+            s = t;
+        }
+        {
+            const float pr = -2.7360244e-07f * h[1];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-2.73576e-07f) * x1_1 - pr) + (-2.73576e-07f) * x2_1) + (-2.643219e-11f) * x1_1) + (-2.643219e-11f) * x2_1) + ((1.2592111e-14f) * h[1] + (-2.7360244e-07f) * l[1]));
+            s = t;
+        }
+        {
+            const float pr = 4.453592e-05f * h[2];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((4.452467e-05f) * x1_2 - pr) + (4.452467e-05f) * x2_2) + (1.12486305e-08f) * x1_2) + (1.12486305e-08f) * x2_2) + ((9.269656e-13f) * h[2] + (4.453592e-05f) * l[2]));
+            s = t;
+        }
+        {
+            const float pr = 6.2726394e-06f * h[3];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((6.271526e-06f) * x1_3 - pr) + (6.271526e-06f) * x2_3) + (1.1132215e-09f) * x1_3) + (1.1132215e-09f) * x2_3) + ((-1.7792477e-13f) * h[3] + (6.2726394e-06f) * l[3]));
+            s = t;
+        }
+        {
+            const float pr = 0.000625609f * h[4];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.00062537193f) * x1_4 - pr) + (0.00062537193f) * x2_4) + (2.370798e-07f) * x1_4) + (2.370798e-07f) * x2_4) + ((-2.3052098e-11f) * h[4] + (0.000625609f) * l[4]));
+            s = t;
+        }
+        {
+            const float pr = -1.0857324e-06f * h[5];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-1.0854565e-06f) * x1_5 - pr) + (-1.0854565e-06f) * x2_5) + (-2.7591796e-10f) * x1_5) + (-2.7591796e-10f) * x2_5) + ((-3.9751632e-14f) * h[5] + (-1.0857324e-06f) * l[5]));
+            s = t;
+        }
+        nu[4] = s + err;
+    }
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = 2.9489136e-06f * h[0];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((2.9485673e-06f) * x1_0 - pr) + (2.9485673e-06f) * x2_0) + (3.462901e-10f) * x1_0) + (3.462901e-10f) * x2_0) + ((-2.518078e-14f) * h[0] + (2.9489136e-06f) * l[0]));
+            s = t;
+        }
+        {
+            const float pr = -2.5200154e-05f * h[1];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-2.5197864e-05f) * x1_1 - pr) + (-2.5197864e-05f) * x2_1) + (-2.2901077e-09f) * x1_1) + (-2.2901077e-09f) * x2_1) + ((7.3854676e-13f) * h[1] + (-2.5200154e-05f) * l[1]));
+            s = t;
+        }
+        {
+            const float pr = -1.9465924e-06f * h[2];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-1.9464642e-06f) * x1_2 - pr) + (-1.9464642e-06f) * x2_2) + (-1.2823875e-10f) * x1_2) + (-1.2823875e-10f) * x2_2) + ((7.256473e-14f) * h[2] + (-1.9465924e-06f) * l[2]));
+            s = t;
+        }
+        {
+            const float pr = 2.2495666e-05f * h[3];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((2.2493303e-05f) * x1_3 - pr) + (2.2493303e-05f) * x2_3) + (2.3628672e-09f) * x1_3) + (2.3628672e-09f) * x2_3) + ((-1.0559781e-13f) * h[3] + (2.2495666e-05f) * l[3]));
+            s = t;
+        }
+        {
+            const float pr = -1.0857324e-06f * h[4];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-1.0854565e-06f) * x1_4 - pr) + (-1.0854565e-06f) * x2_4) + (-2.7591796e-10f) * x1_4) + (-2.7591796e-10f) * x2_4) + ((-3.9751632e-14f) * h[4] + (-1.0857324e-06f) * l[4]));
+            s = t;
+        }
+        {
+            const float pr = 0.0010943204f * h[5];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.0010938644f) * x1_5 - pr) + (0.0010938644f) * x2_5) + (4.5599882e-07f) * x1_5) + (4.5599882e-07f) * x2_5) + ((-3.733931e-11f) * h[5] + (0.0010943204f) * l[5]));
+            s = t;
+        }
+        nu[5] = s + err;
     }
 }
 
@@ -465,9 +706,8 @@ int rexrov_f32_f_body(const float eta[6], const float p_b[6], const float tau[6]
             rexrov_f32_zero_(out, 12u);
             return rexrov_f32_finite_(eta, 6u) && rexrov_f32_finite_(p_b, 6u) && rexrov_f32_finite_(tau, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
-        const rexrov_f32_dw_t pb_dw[6] = { { p_b[0], 0.0f }, { p_b[1], 0.0f }, { p_b[2], 0.0f }, { p_b[3], 0.0f }, { p_b[4], 0.0f }, { p_b[5], 0.0f } };
         float nu_dw[6];
-        rexrov_f32_dw_minv_(pb_dw, nu_dw);
+        rexrov_f32_dw_minv_(p_b, nu_dw);
         const float u = nu_dw[0];
         const float v = nu_dw[1];
         const float w = nu_dw[2];

@@ -315,8 +315,7 @@ def _dw_sincos(x, lib):
     big = 1.0 * (abs(x) > 1647097.0)
     xr = x * (1.0 - big)
     k = 1.0 * lib.floor(xr * 0.6366197723675814 + 0.5)
-    r = _dw_add((xr - k * 1.5707963267341256, 0.0 * xr), _dw_neg(_dw_two_prod(k, 6.077100506506192e-11)))
-    r = _dw_add(r, (-k * 3.5215598651832e-27, 0.0 * xr))
+    r = _dw_add((xr - k * 1.5707963267341256, 0.0 * xr), _dw_mul((-k, 0.0 * xr), (6.077100506506192e-11, 3.5215598651832e-27)))
     z = _dw_mul(r, r)
     sr = _dw_mul(r, _dw_series(_DW_SIN, z))
     cr = _dw_series(_DW_COS, z)
@@ -330,22 +329,26 @@ def _dw_sincos(x, lib):
     return (s[0] + big * lib.sin(x), s[1]), (c[0] + big * lib.cos(x), c[1])
 
 
-def _dw_rotate(c, s, a, b):
-    """(c a + s b, c b - s a)"""
-    return _dw_add(_dw_mul(c, a), _dw_mul(s, b)), _dw_add(_dw_mul(c, b), _dw_neg(_dw_mul(s, a)))
+def _dw_rotate(c, s, sign, a, b):
+    """(c a + sign s b, c b - sign s a)"""
+    sa = _dw_mul(s, a)
+    sb = _dw_mul(s, b)
+    sa = (-sign * sa[0], -sign * sa[1])
+    sb = (sign * sb[0], sign * sb[1])
+    return _dw_add(_dw_mul(c, a), sb), _dw_add(_dw_mul(c, b), sa)
 
 
 def _dw_jt(angles, pb, lib):
     """p_b = J^T p in place on the pairs ``pb`` (codegen/extended.py jt_p)."""
     phi, theta, psi = angles
     s, c = _dw_sincos(psi, lib)
-    pb[0], pb[1] = _dw_rotate(c, s, pb[0], pb[1])
+    pb[0], pb[1] = _dw_rotate(c, s, 1.0, pb[0], pb[1])
     s, c = _dw_sincos(theta, lib)
-    pb[0], pb[2] = _dw_rotate(c, _dw_neg(s), pb[0], pb[2])
-    w = _dw_div(_dw_add(_dw_mul(s, pb[3]), pb[5]), c)
+    pb[0], pb[2] = _dw_rotate(c, s, -1.0, pb[0], pb[2])
+    pb[5] = _dw_div(_dw_add(_dw_mul(s, pb[3]), pb[5]), c)
     s, c = _dw_sincos(phi, lib)
-    pb[1], pb[2] = _dw_rotate(c, s, pb[1], pb[2])
-    pb[5], pb[4] = _dw_rotate(c, _dw_neg(s), w, pb[4])
+    pb[1], pb[2] = _dw_rotate(c, s, 1.0, pb[1], pb[2])
+    pb[5], pb[4] = _dw_rotate(c, s, -1.0, pb[5], pb[4])
 
 
 def _dw_block_point(angles, p):
@@ -3181,7 +3184,7 @@ def L(eta, p):
     Returns:
         array of shape (6, 6) (batch axis first for a batch); {n} coordinates eta.
 
-    Cost after CSE: 2863 add/sub, 1237 mul, 3 div, 21 calls.
+    Cost after CSE: 2899 add/sub, 1325 mul, 3 div, 30 calls.
     """
     point = _point(
         [(eta, 6), (p, 6)],
@@ -3497,7 +3500,7 @@ def E(eta, p):
     Returns:
         array of shape (6, 6) (batch axis first for a batch); {n} coordinates eta.
 
-    Cost after CSE: 2936 add/sub, 1380 mul, 3 div, 15 calls.
+    Cost after CSE: 2972 add/sub, 1468 mul, 3 div, 24 calls.
     """
     point = _point(
         [(eta, 6), (p, 6)],
@@ -3904,7 +3907,7 @@ def S_H(eta, p):
     Returns:
         array of shape (6, 6) (batch axis first for a batch); {n} coordinates eta.
 
-    Cost after CSE: 2903 add/sub, 1348 mul, 3 div, 15 calls.
+    Cost after CSE: 2939 add/sub, 1436 mul, 3 div, 24 calls.
     """
     point = _point(
         [(eta, 6), (p, 6)],
@@ -4279,7 +4282,7 @@ def D_H(eta, p):
     Returns:
         array of shape (6, 6) (batch axis first for a batch); {n} coordinates eta.
 
-    Cost after CSE: 2731 add/sub, 1060 mul, 2 div, 21 calls.
+    Cost after CSE: 2767 add/sub, 1148 mul, 2 div, 30 calls.
     """
     point = _point(
         [(eta, 6), (p, 6)],
@@ -4509,7 +4512,7 @@ def H_inertial(eta, p):
     Returns:
         float (batch axis first for a batch); J (joule).
 
-    Cost after CSE: 2712 add/sub, 1011 mul, 2 div, 11 calls.
+    Cost after CSE: 2748 add/sub, 1099 mul, 2 div, 20 calls.
     """
     point = _point(
         [(eta, 6), (p, 6)],
@@ -4682,7 +4685,7 @@ def f_inertial(eta, p, tau):
     Returns:
         array of shape (12,) (batch axis first for a batch); eta_dot and p_dot in {n} coordinates.
 
-    Cost after CSE: 2947 add/sub, 1352 mul, 4 div, 21 calls.
+    Cost after CSE: 2983 add/sub, 1440 mul, 4 div, 30 calls.
     """
     point = _point(
         [(eta, 6), (p, 6), (tau, 6)],

@@ -11,7 +11,6 @@
 #include <math.h>
 #include <stddef.h>
 #include <stdint.h>
-#include <string.h>
 
 static void supply_zero_(double *out, size_t n)
 {
@@ -43,77 +42,93 @@ static int supply_finite_(const double *x, size_t n)
  * Double-word arithmetic (docs/codegen.md, "Extended precision"): a value is the unevaluated sum hi + lo
  * of two doubles, about twice the working precision. The functions of (eta, p) and (eta, p_b) evaluate
  * p_b = J^T p and nu = M^-1 p_b with it and round both once; the rest of each function is plain double.
- * Products are split by masking the low bits of the significand (no multiplication, so a fused
- * multiply-add cannot change the split, and nothing overflows in it).
+ * Sums by Knuth's TwoSum and Dekker's FastTwoSum; products by Dekker's TwoProduct, each factor split by
+ * masking the low 27 bits of its significand (no multiplication, so a fused multiply-add cannot change
+ * the split, and nothing overflows in it; the union reinterprets the bits, C99 6.5.2.3). Each operation is
+ * printed in place: the routines call nothing but libm.
  */
-typedef struct {
-    double hi;
-    double lo;
-} supply_dw_t;
 
-static supply_dw_t supply_dw_(const double hi, const double lo)
+
+/* nu = M^-1 p_b, rounded once */
+static void supply_dw_minv_(const double p[3], double nu[3])
 {
-    supply_dw_t r;
-    r.hi = hi;
-    r.lo = lo;
-    return r;
-}
-
-/* a + b exactly, as s + e (Knuth's TwoSum) */
-static supply_dw_t supply_dw_two_sum_(const double a, const double b)
-{
-    const double s = a + b;
-    const double z = s - a;
-    return supply_dw_(s, (a - (s - z)) + (b - z));
-}
-
-/* a with the low 27 bits of its significand cleared: at most 26 significant bits */
-static double supply_dw_high_(double a)
-{
-    uint64_t bits;
-    memcpy(&bits, &a, sizeof bits);
-    bits &= UINT64_C(0xFFFFFFFFF8000000);
-    memcpy(&a, &bits, sizeof bits);
-    return a;
-}
-
-
-/* M^-1 row-major: hi, lo, and hi split into halves m1 + m2 of at most 26 and 27 bits */
-static const double supply_DW_MINV_[9][4] = {
-    { 1.4783277156880138e-07, -6.830834117685136e-24, 1.4783276824914537e-07, 3.3196560044348284e-15 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 9.024192461875964e-08, 6.708947640938147e-25, 9.024192415552079e-08, 4.63238851312249e-16 },
-    { 6.894383850705578e-10, 5.117305051597645e-26, 6.894383813849103e-10, 3.685647458849329e-18 },
-    { 0.0, 0.0, 0.0, 0.0 },
-    { 6.894383850705578e-10, 5.117305051597645e-26, 6.894383813849103e-10, 3.685647458849329e-18 },
-    { 2.2986630320964362e-10, 7.9316276240300315e-28, 2.2986630307531009e-10, 1.3433353694254642e-19 }
-};
-
-/* nu = M^-1 p_b, rounded once: Ogita, Rump and Oishi's Dot2 (the products split, each column once, the
-   entries at generation time; the sums by TwoSum, their errors added in the working precision) */
-static void supply_dw_minv_(const supply_dw_t pb[3], double nu[3])
-{
-    double x1[3];
-    double x2[3];
+    double h[3];
+    double l[3];
     int i;
-    int j;
-    for (j = 0; j < 3; ++j) {
-        x1[j] = supply_dw_high_(pb[j].hi);
-        x2[j] = pb[j].hi - x1[j];
-    }
     for (i = 0; i < 3; ++i) {
+        h[i] = p[i];
+        l[i] = 0.0;
+    }
+    union { double v; uint64_t u; } w1_m;
+    w1_m.v = h[0];
+    w1_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+    const double w1_1 = w1_m.v;
+    const double w1_2 = h[0] - w1_1;
+    const double x1_0 = w1_1;
+    const double x2_0 = w1_2;
+    union { double v; uint64_t u; } w2_m;
+    w2_m.v = h[1];
+    w2_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+    const double w2_1 = w2_m.v;
+    const double w2_2 = h[1] - w2_1;
+    const double x1_1 = w2_1;
+    const double x2_1 = w2_2;
+    union { double v; uint64_t u; } w3_m;
+    w3_m.v = h[2];
+    w3_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+    const double w3_1 = w3_m.v;
+    const double w3_2 = h[2] - w3_1;
+    const double x1_2 = w3_1;
+    const double x2_2 = w3_2;
+    {
         double s = 0.0;
-        double e = 0.0;
-        for (j = 0; j < 3; ++j) {
-            const double *m = supply_DW_MINV_[i * 3 + j];
-            const double p = m[0] * pb[j].hi;
-            const supply_dw_t t = supply_dw_two_sum_(s, p);
-            s = t.hi;
-            e += t.lo + (((((m[2] * x1[j] - p) + m[2] * x2[j]) + m[3] * x1[j]) + m[3] * x2[j]) + (m[1] * pb[j].hi + m[0] * pb[j].lo));
+        double err = 0.0;
+        {
+            const double pr = 1.4783277156880138e-07 * h[0];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((1.4783276824914537e-07) * x1_0 - pr) + (1.4783276824914537e-07) * x2_0) + (3.3196560044348284e-15) * x1_0) + (3.3196560044348284e-15) * x2_0) + ((-6.830834117685136e-24) * h[0] + (1.4783277156880138e-07) * l[0]));
+            s = t;
         }
-        nu[i] = s + e;
+        nu[0] = s + err;
+    }
+    {
+        double s = 0.0;
+        double err = 0.0;
+        {
+            const double pr = 9.024192461875964e-08 * h[1];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((9.024192415552079e-08) * x1_1 - pr) + (9.024192415552079e-08) * x2_1) + (4.63238851312249e-16) * x1_1) + (4.63238851312249e-16) * x2_1) + ((6.708947640938147e-25) * h[1] + (9.024192461875964e-08) * l[1]));
+            s = t;
+        }
+        {
+            const double pr = 6.894383850705578e-10 * h[2];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((6.894383813849103e-10) * x1_2 - pr) + (6.894383813849103e-10) * x2_2) + (3.685647458849329e-18) * x1_2) + (3.685647458849329e-18) * x2_2) + ((5.117305051597645e-26) * h[2] + (6.894383850705578e-10) * l[2]));
+            s = t;
+        }
+        nu[1] = s + err;
+    }
+    {
+        double s = 0.0;
+        double err = 0.0;
+        {
+            const double pr = 6.894383850705578e-10 * h[1];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((6.894383813849103e-10) * x1_1 - pr) + (6.894383813849103e-10) * x2_1) + (3.685647458849329e-18) * x1_1) + (3.685647458849329e-18) * x2_1) + ((5.117305051597645e-26) * h[1] + (6.894383850705578e-10) * l[1]));
+            s = t;
+        }
+        {
+            const double pr = 2.2986630320964362e-10 * h[2];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((2.2986630307531009e-10) * x1_2 - pr) + (2.2986630307531009e-10) * x2_2) + (1.3433353694254642e-19) * x1_2) + (1.3433353694254642e-19) * x2_2) + ((7.9316276240300315e-28) * h[2] + (2.2986630320964362e-10) * l[2]));
+            s = t;
+        }
+        nu[2] = s + err;
     }
 }
 
@@ -288,9 +303,8 @@ int supply_f_body(const double eta[3], const double p_b[3], const double tau[3],
         return SUPPLY_ERR_NONFINITE;
     }
     {
-        const supply_dw_t pb_dw[3] = { { p_b[0], 0.0 }, { p_b[1], 0.0 }, { p_b[2], 0.0 } };
         double nu_dw[3];
-        supply_dw_minv_(pb_dw, nu_dw);
+        supply_dw_minv_(p_b, nu_dw);
         const double u = nu_dw[0];
         const double v = nu_dw[1];
         const double r = nu_dw[2];

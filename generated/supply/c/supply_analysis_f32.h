@@ -149,7 +149,7 @@ int supply_f32_S_L_alt(const float eta[3], const float eta_dot[3], float out[9])
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
  * Returns SUPPLY_OK, SUPPLY_ERR_NULL, SUPPLY_ERR_NONFINITE, SUPPLY_ERR_RANGE.
- * Cost after CSE: 842 add/sub, 324 mul, 0 div, 5 libm calls.
+ * Cost after CSE: 798 add/sub, 324 mul, 0 div, 8 libm calls.
  */
 int supply_f32_L(const float eta[3], const float p[3], float out[9]);
 
@@ -162,7 +162,7 @@ int supply_f32_L(const float eta[3], const float p[3], float out[9]);
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
  * Returns SUPPLY_OK, SUPPLY_ERR_NULL, SUPPLY_ERR_NONFINITE, SUPPLY_ERR_RANGE.
- * Cost after CSE: 831 add/sub, 315 mul, 0 div, 5 libm calls.
+ * Cost after CSE: 787 add/sub, 315 mul, 0 div, 8 libm calls.
  */
 int supply_f32_E(const float eta[3], const float p[3], float out[9]);
 
@@ -175,7 +175,7 @@ int supply_f32_E(const float eta[3], const float p[3], float out[9]);
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
  * Returns SUPPLY_OK, SUPPLY_ERR_NULL, SUPPLY_ERR_NONFINITE, SUPPLY_ERR_RANGE.
- * Cost after CSE: 830 add/sub, 309 mul, 0 div, 5 libm calls.
+ * Cost after CSE: 786 add/sub, 309 mul, 0 div, 8 libm calls.
  */
 int supply_f32_S_H(const float eta[3], const float p[3], float out[9]);
 
@@ -188,7 +188,7 @@ int supply_f32_S_H(const float eta[3], const float p[3], float out[9]);
  *   out[9] (output): 3x3 matrix, row-major; {n} coordinates eta
  *
  * Returns SUPPLY_OK, SUPPLY_ERR_NULL, SUPPLY_ERR_NONFINITE, SUPPLY_ERR_RANGE.
- * Cost after CSE: 826 add/sub, 309 mul, 0 div, 5 libm calls.
+ * Cost after CSE: 782 add/sub, 309 mul, 0 div, 8 libm calls.
  */
 int supply_f32_D_H(const float eta[3], const float p[3], float out[9]);
 
@@ -201,7 +201,7 @@ int supply_f32_D_H(const float eta[3], const float p[3], float out[9]);
  *   out[1] (output): scalar; J (joule)
  *
  * Returns SUPPLY_OK, SUPPLY_ERR_NULL, SUPPLY_ERR_NONFINITE, SUPPLY_ERR_RANGE.
- * Cost after CSE: 134 add/sub, 69 mul, 0 div, 0 libm calls.
+ * Cost after CSE: 78 add/sub, 41 mul, 0 div, 0 libm calls.
  */
 int supply_f32_H_body(const float eta[3], const float p_b[3], float out[1]);
 
@@ -214,7 +214,7 @@ int supply_f32_H_body(const float eta[3], const float p_b[3], float out[1]);
  *   out[1] (output): scalar; J (joule)
  *
  * Returns SUPPLY_OK, SUPPLY_ERR_NULL, SUPPLY_ERR_NONFINITE, SUPPLY_ERR_RANGE.
- * Cost after CSE: 826 add/sub, 303 mul, 0 div, 3 libm calls.
+ * Cost after CSE: 782 add/sub, 303 mul, 0 div, 6 libm calls.
  */
 int supply_f32_H_inertial(const float eta[3], const float p[3], float out[1]);
 
@@ -228,7 +228,7 @@ int supply_f32_H_inertial(const float eta[3], const float p[3], float out[1]);
  *   out[6] (output): vector of 6; eta_dot and p_dot in {n} coordinates
  *
  * Returns SUPPLY_OK, SUPPLY_ERR_NULL, SUPPLY_ERR_NONFINITE, SUPPLY_ERR_RANGE.
- * Cost after CSE: 857 add/sub, 345 mul, 0 div, 5 libm calls.
+ * Cost after CSE: 813 add/sub, 345 mul, 0 div, 8 libm calls.
  */
 int supply_f32_f_inertial(const float eta[3], const float p[3], const float tau[3], float out[6]);
 

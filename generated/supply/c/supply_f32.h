@@ -180,7 +180,7 @@ int supply_f32_restoring(const float eta[3], float out[3]);
  *   out[6] (output): vector of 6; eta_dot in {n} (m/s, rad/s), p_b_dot in {b} (N, N m)
  *
  * Returns SUPPLY_OK, SUPPLY_ERR_NULL, SUPPLY_ERR_NONFINITE, SUPPLY_ERR_RANGE.
- * Cost after CSE: 143 add/sub, 74 mul, 0 div, 2 libm calls.
+ * Cost after CSE: 87 add/sub, 46 mul, 0 div, 2 libm calls.
  */
 int supply_f32_f_body(const float eta[3], const float p_b[3], const float tau[3], float out[6]);
 

@@ -282,8 +282,7 @@ def _dw_sincos(x, lib):
     big = 1.0 * (abs(x) > 1647097.0)
     xr = x * (1.0 - big)
     k = 1.0 * lib.floor(xr * 0.6366197723675814 + 0.5)
-    r = _dw_add((xr - k * 1.5707963267341256, 0.0 * xr), _dw_neg(_dw_two_prod(k, 6.077100506506192e-11)))
-    r = _dw_add(r, (-k * 3.5215598651832e-27, 0.0 * xr))
+    r = _dw_add((xr - k * 1.5707963267341256, 0.0 * xr), _dw_mul((-k, 0.0 * xr), (6.077100506506192e-11, 3.5215598651832e-27)))
     z = _dw_mul(r, r)
     sr = _dw_mul(r, _dw_series(_DW_SIN, z))
     cr = _dw_series(_DW_COS, z)
@@ -297,15 +296,19 @@ def _dw_sincos(x, lib):
     return (s[0] + big * lib.sin(x), s[1]), (c[0] + big * lib.cos(x), c[1])
 
 
-def _dw_rotate(c, s, a, b):
-    """(c a + s b, c b - s a)"""
-    return _dw_add(_dw_mul(c, a), _dw_mul(s, b)), _dw_add(_dw_mul(c, b), _dw_neg(_dw_mul(s, a)))
+def _dw_rotate(c, s, sign, a, b):
+    """(c a + sign s b, c b - sign s a)"""
+    sa = _dw_mul(s, a)
+    sb = _dw_mul(s, b)
+    sa = (-sign * sa[0], -sign * sa[1])
+    sb = (sign * sb[0], sign * sb[1])
+    return _dw_add(_dw_mul(c, a), sb), _dw_add(_dw_mul(c, b), sa)
 
 
 def _dw_jt(angles, pb, lib):
     """p_b = J^T p in place on the pairs ``pb`` (codegen/extended.py jt_p)."""
     s, c = _dw_sincos(angles[0], lib)
-    pb[0], pb[1] = _dw_rotate(c, s, pb[0], pb[1])
+    pb[0], pb[1] = _dw_rotate(c, s, 1.0, pb[0], pb[1])
 
 
 def _dw_block_point(angles, p):
@@ -1180,7 +1183,7 @@ def L(eta, p):
     Returns:
         array of shape (3, 3) (batch axis first for a batch); {n} coordinates eta.
 
-    Cost after CSE: 842 add/sub, 324 mul, 0 div, 5 calls.
+    Cost after CSE: 798 add/sub, 324 mul, 0 div, 8 calls.
     """
     point = _point(
         [(eta, 3), (p, 3)],
@@ -1273,7 +1276,7 @@ def E(eta, p):
     Returns:
         array of shape (3, 3) (batch axis first for a batch); {n} coordinates eta.
 
-    Cost after CSE: 831 add/sub, 315 mul, 0 div, 5 calls.
+    Cost after CSE: 787 add/sub, 315 mul, 0 div, 8 calls.
     """
     point = _point(
         [(eta, 3), (p, 3)],
@@ -1351,7 +1354,7 @@ def S_H(eta, p):
     Returns:
         array of shape (3, 3) (batch axis first for a batch); {n} coordinates eta.
 
-    Cost after CSE: 830 add/sub, 309 mul, 0 div, 5 calls.
+    Cost after CSE: 786 add/sub, 309 mul, 0 div, 8 calls.
     """
     point = _point(
         [(eta, 3), (p, 3)],
@@ -1427,7 +1430,7 @@ def D_H(eta, p):
     Returns:
         array of shape (3, 3) (batch axis first for a batch); {n} coordinates eta.
 
-    Cost after CSE: 826 add/sub, 309 mul, 0 div, 5 calls.
+    Cost after CSE: 782 add/sub, 309 mul, 0 div, 8 calls.
     """
     point = _point(
         [(eta, 3), (p, 3)],
@@ -1495,7 +1498,7 @@ def H_body(eta, p_b):
     Returns:
         float (batch axis first for a batch); J (joule).
 
-    Cost after CSE: 134 add/sub, 69 mul, 0 div, 0 calls.
+    Cost after CSE: 78 add/sub, 41 mul, 0 div, 0 calls.
     """
     point = _point(
         [(eta, 3), (p_b, 3)],
@@ -1541,7 +1544,7 @@ def H_inertial(eta, p):
     Returns:
         float (batch axis first for a batch); J (joule).
 
-    Cost after CSE: 826 add/sub, 303 mul, 0 div, 3 calls.
+    Cost after CSE: 782 add/sub, 303 mul, 0 div, 6 calls.
     """
     point = _point(
         [(eta, 3), (p, 3)],
@@ -1589,7 +1592,7 @@ def f_body(eta, p_b, tau):
     Returns:
         array of shape (6,) (batch axis first for a batch); eta_dot in {n} (m/s, rad/s), p_b_dot in {b} (N, N m).
 
-    Cost after CSE: 143 add/sub, 74 mul, 0 div, 2 calls.
+    Cost after CSE: 87 add/sub, 46 mul, 0 div, 2 calls.
     """
     point = _point(
         [(eta, 3), (p_b, 3), (tau, 3)],
@@ -1654,7 +1657,7 @@ def f_inertial(eta, p, tau):
     Returns:
         array of shape (6,) (batch axis first for a batch); eta_dot and p_dot in {n} coordinates.
 
-    Cost after CSE: 857 add/sub, 345 mul, 0 div, 5 calls.
+    Cost after CSE: 813 add/sub, 345 mul, 0 div, 8 calls.
     """
     point = _point(
         [(eta, 3), (p, 3), (tau, 3)],
