@@ -254,7 +254,8 @@ def _minv(e: Emitter, dw: dict, n: int) -> None:
             e.emit(f"const {T} pr = {hi} * h[{j}];")
             e.emit(f"const {T} t = s + pr;")
             e.emit(f"const {T} z = t - s;")
-            e.emit(f"err += ((s - (t - z)) + (pr - z)) + (((((({m1}) * x1_{j} - pr) + ({m1}) * x2_{j}) + ({m2}) * x1_{j}) + ({m2}) * x2_{j}) + (({lo}) * h[{j}] + ({hi}) * l[{j}]));")
+            product_error = f"(((({m1}) * x1_{j} - pr) + ({m1}) * x2_{j}) + ({m2}) * x1_{j}) + ({m2}) * x2_{j}"
+            e.emit(f"err += ((s - (t - z)) + (pr - z)) + (({product_error}) + (({lo}) * h[{j}] + ({hi}) * l[{j}]));")
             e.emit("s = t;")
             e.close()
         e.emit(f"nu[{i}] = s + err;")

@@ -363,7 +363,9 @@ def files(ctx: Context) -> dict[str, str]:
         lean = [f for f in fns if f.spec.lean]
         analysis = [f for f in fns if not f.spec.lean]
         out[f"c/{stem}.h"] = render("c", "header.h.j2", lean=lean, analysis=analysis, astem=astem, **common)
-        out[f"c/{stem}.c"] = render("c", "source.c.j2", stem=stem, helper=stem, part=lean, reference=True, dw=_double_word_literals(ctx, cfg, lean, stem), **common)
+        out[f"c/{stem}.c"] = render(
+            "c", "source.c.j2", stem=stem, helper=stem, part=lean, reference=True, dw=_double_word_literals(ctx, cfg, lean, stem), **common
+        )
         out[f"c/{astem}.h"] = render("c", "analysis.h.j2", stem=stem, astem=astem, analysis=analysis, **common)
         out[f"c/{astem}.c"] = render(
             "c", "source.c.j2", stem=astem, helper=astem, part=analysis, reference=False, dw=_double_word_literals(ctx, cfg, analysis, astem), **common
