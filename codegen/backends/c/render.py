@@ -12,7 +12,8 @@ from marine_ph.derivations.reference_model import ANGLE_MASK
 
 from ...allocation import AllocationConstants, constants
 from ...context import REFERENCE_FIELDS, Context
-from ...printing import round_to_bits
+from ...extended import Block, half_pi_pieces, halves, mask_bits, reduction_bits, reduction_bound, split_pairs, taylor_terms
+from ...printing import Extended, round_to_bits
 from ...program import Program
 from ...propagation import carried_inputs
 from ...sincos import constants as sincos_constants
@@ -20,6 +21,7 @@ from ...spec import ETA_DOC, FunctionSpec, OutputSpec
 from ...templating import render
 from ...vectors import reference_run
 from .config import DOUBLE, FLOAT, CConfig, stems
+from .double_word import block_function, sincos_function
 from .printer import C99Printer, c_literal
 
 C_KEYWORDS = frozenset(
@@ -60,6 +62,7 @@ class CFunction:
     helper: str  # prefix of the static helpers (zero_, finite_) of the file that defines the function
     gains_type: str  # the gain struct's C type, "" without gains
     sincos: bool  # calls the file's static sine-cosine helper (templates/c/sincos.c.j2)
+    extended: Block | None = None  # the double-word block (codegen.extended)
 
     @property
     def signature(self) -> str:
@@ -148,6 +151,8 @@ def c_function(ctx: Context, prog: Program, cfg: CConfig) -> CFunction:
                 load_of[sym] = f"const {cfg.scalar} {names[sym]} = {src}[{k}];"
     order = {sym: k for k, sym in enumerate(load_of)}
     body: list[str] = []
+    dw_lines: list[str] = []
+    block_started = False
     scan = " && ".join(f"{helper}_finite_({a}, {n}u)" for a, n in checked)
 
     def load(expr: sp.Expr) -> None:
@@ -162,7 +167,12 @@ def c_function(ctx: Context, prog: Program, cfg: CConfig) -> CFunction:
         if isinstance(expr, (sp.sin, sp.cos)) and expr.args[0].is_Symbol and expr not in trig:
             trig[expr] = sym
     angles = sorted(
-        {f.args[0] for e in (*(e for _, e in prog.body), *prog.outputs) for f in e.atoms(sp.sin, sp.cos) if f.args[0].is_Symbol},
+        {
+            f.args[0]
+            for e in (*(e for _, e in prog.body if not isinstance(e, Extended)), *prog.outputs)  # the double-word block has its own
+            for f in e.atoms(sp.sin, sp.cos)
+            if f.args[0].is_Symbol
+        },
         key=lambda a: a.name,
     )
     for a in angles:
@@ -184,7 +194,32 @@ def c_function(ctx: Context, prog: Program, cfg: CConfig) -> CFunction:
         """``expr`` with every sin(a) and cos(a) of an angle replaced by the helper's result."""
         return expr.xreplace(trig) if trig else expr
 
+    ext = prog.extended
+    if ext is not None:
+        pb_dw, nu_dw = _identifier("pb_dw", reserved | seen), _identifier("nu_dw", reserved | seen)
+        seen |= {pb_dw, nu_dw}
     for sym, expr in prog.body:
+        if isinstance(expr, Extended):
+            # the double-word block (docs/codegen.md, "Extended precision"): it reads the input arrays
+            if ext is None:
+                raise ValueError(f"{spec.name}: a double-word assignment without its block")
+            if not block_started:
+                block_started = True
+                n = ext.dof
+                if ext.rotation:
+                    body.append(f"{cfg.scalar} {pb_dw}[{n}];")
+                    body.append(f"{cfg.scalar} {nu_dw}[{n}];")
+                    body.append(f"{helper}_dw_jt_minv_(eta, p, {pb_dw}, {nu_dw});")
+                else:
+                    body.append(f"{cfg.scalar} {nu_dw}[{n}];")
+                    body.append(f"{helper}_dw_minv_(p_b, {nu_dw});")
+            dw_lines.append(
+                f"const {cfg.scalar} {names[sym]} = "
+                + (f"{pb_dw}[{ext.p_b.index(sym)}];" if sym in ext.p_b and ext.rotation else f"{nu_dw}[{ext.nu.index(sym)}];")
+            )
+            continue
+        body.extend(dw_lines)
+        dw_lines.clear()
         load(expr)
         expr = sincos(expr)
         if sym not in defined:
@@ -194,6 +229,7 @@ def c_function(ctx: Context, prog: Program, cfg: CConfig) -> CFunction:
             body.extend(f"    {helper}_zero_({o}, {size}u);" for o, size in outputs)
             body.append(f"    return {scan} ? {ctx.c_upper}_ERR_SINGULAR : {ctx.c_upper}_ERR_NONFINITE;")
             body.append("}")
+    body.extend(dw_lines)
     # The outputs go to a local array first: it is tested for finiteness before the caller's outputs are
     # written, so that the slow path still reads the caller's inputs when an output aliases one.
     res = _identifier("res", reserved | seen) if spec.inputs else ""
@@ -232,6 +268,7 @@ def c_function(ctx: Context, prog: Program, cfg: CConfig) -> CFunction:
         helper=helper,
         gains_type=gains_type,
         sincos=bool(angles),
+        extended=ext,
     )
 
 
@@ -262,6 +299,55 @@ def sincos_literals(cfg: CConfig) -> dict[str, object]:
         "sin": cfg.functions["sin"],
         "cos": cfg.functions["cos"],
     }
+
+
+def _double_word_literals(ctx: Context, cfg: CConfig, part: list[CFunction], helper: str) -> dict[str, object] | None:
+    """The constants of templates/c/double_word.c.j2 for the functions ``part`` of one file (None: no block)."""
+    blocks = [f.extended for f in part if f.extended is not None]
+    if not blocks:
+        return None
+    bits = cfg.mantissa_bits
+
+    def lit(v: float) -> str:
+        return c_literal(v, cfg)
+
+    sin_c, cos_c = taylor_terms(bits)
+    p1, p2, p3 = half_pi_pieces(bits)
+    with mpmath.workdps(40):
+        two_over_pi = round_to_bits(2 / mpmath.pi, bits)
+    masked = mask_bits(bits)
+    width = 64 if bits == 53 else 32
+    out: dict[str, object] = {
+        "rotation": any(b.rotation for b in blocks),
+        "uint": f"uint{width}_t",
+        "mask": f"UINT{width}_C(0x{(2**width - 1) ^ (2**masked - 1):0{width // 4}X})",
+        "mask_bits": masked,
+        "high_bits": bits - masked,
+        "k_bits": reduction_bits(bits),
+        "bound": lit(reduction_bound(bits)),
+        "two_over_pi": lit(two_over_pi),
+        "p1": lit(p1),
+        "p2": lit(p2),
+        "p3": lit(p3),
+        "sin": [(lit(h), lit(lo)) for h, lo in sin_c],
+        "cos": [(lit(h), lit(lo)) for h, lo in cos_c],
+        "minv": [tuple(lit(x) for x in (h, lo, *halves(h, bits))) for h, lo in split_pairs(blocks[0].M_inv, bits)],
+        "fabs": cfg.fabs,
+        "floor": cfg.functions["floor"],
+        "sin_fn": cfg.functions["sin"],
+        "cos_fn": cfg.functions["cos"],
+        "sin_table": f"{helper}_DW_SIN_",
+        "cos_table": f"{helper}_DW_COS_",
+        "minv_table": f"{helper}_DW_MINV_",
+    }
+    out["bits"] = bits
+    out["routines"] = [sincos_function(helper, cfg.scalar, cfg.suffix, out)] if out["rotation"] and ctx.dof == 6 else []
+    out["routines"] += [
+        block_function(helper, cfg.scalar, cfg.suffix, out, ctx.dof, rotation)
+        for rotation in (False, True)
+        if any(b.rotation == rotation for b in blocks)
+    ]
+    return out
 
 
 def analysis_stem(name: str, cfg: CConfig) -> str:
@@ -350,9 +436,13 @@ def files(ctx: Context) -> dict[str, str]:
         lean = [f for f in fns if f.spec.lean]
         analysis = [f for f in fns if not f.spec.lean]
         out[f"c/{stem}.h"] = render("c", "header.h.j2", lean=lean, analysis=analysis, astem=astem, **common)
-        out[f"c/{stem}.c"] = render("c", "source.c.j2", stem=stem, helper=stem, part=lean, reference=True, **common)
+        out[f"c/{stem}.c"] = render(
+            "c", "source.c.j2", stem=stem, helper=stem, part=lean, reference=True, dw=_double_word_literals(ctx, cfg, lean, stem), **common
+        )
         out[f"c/{astem}.h"] = render("c", "analysis.h.j2", stem=stem, astem=astem, analysis=analysis, **common)
-        out[f"c/{astem}.c"] = render("c", "source.c.j2", stem=astem, helper=astem, part=analysis, reference=False, **common)
+        out[f"c/{astem}.c"] = render(
+            "c", "source.c.j2", stem=astem, helper=astem, part=analysis, reference=False, dw=_double_word_literals(ctx, cfg, analysis, astem), **common
+        )
     out["c/CMakeLists.txt"] = render("c", "CMakeLists.txt.j2", ctx=ctx, upper=ctx.c_upper)
     cases = []
     for k, prog in enumerate(ctx.programs):

@@ -10,6 +10,7 @@
 
 #include <math.h>
 #include <stddef.h>
+#include <stdint.h>
 
 static void bluerov2_heavy_zero_(double *out, size_t n)
 {
@@ -127,6 +128,142 @@ static inline void bluerov2_heavy_sincos_(double x, double *s, double *c)
         const double *t = bluerov2_heavy_sincos_table_[(unsigned int)k & 63u];
         *s = t[0] + (t[0]*cm + t[1]*sr);
         *c = t[1] + (t[1]*cm - t[0]*sr);
+    }
+}
+/*
+ * Double-word arithmetic (docs/codegen.md, "Extended precision"): a value is the unevaluated sum hi + lo
+ * of two doubles, about twice the working precision. The functions of (eta, p) and (eta, p_b) evaluate
+ * p_b = J^T p and nu = M^-1 p_b with it and round both once; the rest of each function is plain double.
+ * Sums by Knuth's TwoSum and Dekker's FastTwoSum; products by Dekker's TwoProduct, each factor split by
+ * masking the low 27 bits of its significand (no multiplication, so a fused multiply-add cannot change
+ * the split, and nothing overflows in it; the union reinterprets the bits, C99 6.5.2.3). Each operation is
+ * printed in place: the routines call nothing but libm.
+ */
+
+
+/* nu = M^-1 p_b, rounded once */
+static void bluerov2_heavy_dw_minv_(const double p[6], double nu[6])
+{
+    double h[6];
+    double l[6];
+    int i;
+    for (i = 0; i < 6; ++i) {
+        h[i] = p[i];
+        l[i] = 0.0;
+    }
+    union { double v; uint64_t u; } w1_m;
+    w1_m.v = h[0];
+    w1_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+    const double w1_1 = w1_m.v;
+    const double w1_2 = h[0] - w1_1;
+    const double x1_0 = w1_1;
+    const double x2_0 = w1_2;
+    union { double v; uint64_t u; } w2_m;
+    w2_m.v = h[1];
+    w2_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+    const double w2_1 = w2_m.v;
+    const double w2_2 = h[1] - w2_1;
+    const double x1_1 = w2_1;
+    const double x2_1 = w2_2;
+    union { double v; uint64_t u; } w3_m;
+    w3_m.v = h[2];
+    w3_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+    const double w3_1 = w3_m.v;
+    const double w3_2 = h[2] - w3_1;
+    const double x1_2 = w3_1;
+    const double x2_2 = w3_2;
+    union { double v; uint64_t u; } w4_m;
+    w4_m.v = h[3];
+    w4_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+    const double w4_1 = w4_m.v;
+    const double w4_2 = h[3] - w4_1;
+    const double x1_3 = w4_1;
+    const double x2_3 = w4_2;
+    union { double v; uint64_t u; } w5_m;
+    w5_m.v = h[4];
+    w5_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+    const double w5_1 = w5_m.v;
+    const double w5_2 = h[4] - w5_1;
+    const double x1_4 = w5_1;
+    const double x2_4 = w5_2;
+    union { double v; uint64_t u; } w6_m;
+    w6_m.v = h[5];
+    w6_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+    const double w6_1 = w6_m.v;
+    const double w6_2 = h[5] - w6_1;
+    const double x1_5 = w6_1;
+    const double x2_5 = w6_2;
+    {
+        double s = 0.0;
+        double err = 0.0;
+        {
+            const double pr = 0.050352467270896276 * h[0];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.050352467224001884) * x1_0 - pr) + (0.050352467224001884) * x2_0) + (4.689439114802241e-11) * x1_0) + (4.689439114802241e-11) * x2_0) + ((-1.6910496724527182e-18) * h[0] + (0.050352467270896276) * l[0]));
+            s = t;
+        }
+        nu[0] = s + err;
+    }
+    {
+        double s = 0.0;
+        double err = 0.0;
+        {
+            const double pr = 0.04849660523763336 * h[1];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.04849660489708185) * x1_1 - pr) + (0.04849660489708185) * x2_1) + (3.40551510602527e-10) * x1_1) + (3.40551510602527e-10) * x2_1) + ((3.1026480016500798e-18) * h[1] + (0.04849660523763336) * l[1]));
+            s = t;
+        }
+        nu[1] = s + err;
+    }
+    {
+        double s = 0.0;
+        double err = 0.0;
+        {
+            const double pr = 0.031075201988812928 * h[2];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.03107520192861557) * x1_2 - pr) + (0.03107520192861557) * x2_2) + (6.019735751539024e-11) * x1_2) + (6.019735751539024e-11) * x2_2) + ((-2.9972226620357513e-19) * h[2] + (0.031075201988812928) * l[2]));
+            s = t;
+        }
+        nu[2] = s + err;
+    }
+    {
+        double s = 0.0;
+        double err = 0.0;
+        {
+            const double pr = 2.2271714922048997 * h[3];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((2.22717148065567) * x1_3 - pr) + (2.22717148065567) * x2_3) + (1.1549229572693775e-08) * x1_3) + (1.1549229572693775e-08) * x2_3) + ((3.8573450298780493e-17) * h[3] + (2.2271714922048997) * l[3]));
+            s = t;
+        }
+        nu[3] = s + err;
+    }
+    {
+        double s = 0.0;
+        double err = 0.0;
+        {
+            const double pr = 2.73972602739726 * h[4];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((2.7397260069847107) * x1_4 - pr) + (2.7397260069847107) * x2_4) + (2.0412549428527882e-08) * x1_4) + (2.0412549428527882e-08) * x2_4) + ((1.5208534583906253e-16) * h[4] + (2.73972602739726) * l[4]));
+            s = t;
+        }
+        nu[4] = s + err;
+    }
+    {
+        double s = 0.0;
+        double err = 0.0;
+        {
+            const double pr = 1.6891891891891893 * h[5];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((1.6891891658306122) * x1_5 - pr) + (1.6891891658306122) * x2_5) + (2.3358577072585263e-08) * x1_5) + (2.3358577072585263e-08) * x2_5) + ((-6.601326092365796e-17) * h[5] + (1.6891891891891893) * l[5]));
+            s = t;
+        }
+        nu[5] = s + err;
     }
 }
 
@@ -452,62 +589,64 @@ int bluerov2_heavy_f_body(const double eta[6], const double p_b[6], const double
     }
     {
         const double phi = eta[3];
-        double t8;
-        double t12;
-        bluerov2_heavy_sincos_(phi, &t8, &t12);
-        const double psi = eta[5];
-        double t9;
+        double t2;
         double t6;
-        bluerov2_heavy_sincos_(psi, &t9, &t6);
+        bluerov2_heavy_sincos_(phi, &t2, &t6);
+        const double psi = eta[5];
+        double t3;
+        double t0;
+        bluerov2_heavy_sincos_(psi, &t3, &t0);
         const double theta = eta[4];
-        double t11;
+        double t5;
         double cth;
-        bluerov2_heavy_sincos_(theta, &t11, &cth);
+        bluerov2_heavy_sincos_(theta, &t5, &cth);
         if (!(fabs(cth) >= BLUEROV2_HEAVY_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_zero_(out, 12u);
             return bluerov2_heavy_finite_(eta, 6u) && bluerov2_heavy_finite_(p_b, 6u) && bluerov2_heavy_finite_(tau, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
-        const double p_b1 = p_b[0];
-        const double t0 = 0.050352467270896276*p_b1;
-        const double p_b2 = p_b[1];
-        const double t1 = 0.04849660523763336*p_b2;
-        const double p_b3 = p_b[2];
-        const double t2 = 0.031075201988812928*p_b3;
-        const double p_b4 = p_b[3];
-        const double t3 = 2.2271714922048997*p_b4;
-        const double p_b5 = p_b[4];
-        const double t4 = 2.73972602739726*p_b5;
-        const double p_b6 = p_b[5];
-        const double t5 = 1.6891891891891893*p_b6;
-        const double t7 = cth*t0;
-        const double t10 = t8*t9;
-        const double t13 = t12*t6;
-        const double t14 = t6*t8;
-        const double t15 = cth*t8;
-        const double t16 = 1.0/cth;
-        const double t17 = t16*t4*t8;
-        const double t18 = t12*t16*t5;
-        const double t19 = 0.982*cth;
-        const double t20 = 1.31588*t11;
+        double nu_dw[6];
+        bluerov2_heavy_dw_minv_(p_b, nu_dw);
+        const double u = nu_dw[0];
+        const double v = nu_dw[1];
+        const double w = nu_dw[2];
+        const double p = nu_dw[3];
+        const double q = nu_dw[4];
+        const double r = nu_dw[5];
+        const double t1 = cth*u;
+        const double t4 = t2*t3;
+        const double t7 = t0*t6;
+        const double t8 = t0*t2;
+        const double t9 = cth*t2;
+        const double t10 = cth*t6;
+        const double t11 = 1.0/cth;
+        const double t12 = q*t11*t2;
+        const double t13 = r*t11*t6;
+        const double t14 = 1.31588*t5;
         double res[12];
-        res[0] = t1*(t11*t14 - t12*t9) + t2*(t10 + t11*t13) + t6*t7;
-        res[1] = t1*(t13 + t10*t11) + t2*(-t14 + t11*t12*t9) + t7*t9;
-        res[2] = t1*t15 - t0*t11 + cth*t12*t2;
-        res[3] = t3 + t11*t17 + t11*t18;
-        res[4] = t12*t4 - t5*t8;
-        res[5] = t17 + t18;
+        res[0] = t0*t1 + v*(t5*t8 - t3*t6) + w*(t4 + t5*t7);
+        res[1] = t1*t3 + v*(t7 + t4*t5) + w*(-t8 + t3*t5*t6);
+        res[2] = t10*w + t9*v - t5*u;
+        res[3] = p + t12*t5 + t13*t5;
+        res[4] = q*t6 - r*t2;
+        res[5] = t12 + t13;
+        const double p_b2 = p_b[1];
+        const double p_b3 = p_b[2];
         const double tau1 = tau[0];
-        res[6] = tau1 - 0.982*t11 - p_b3*t4 - t0*(141.0*fabs(t0) + 13.7) + 1.6891891891891893*p_b2*p_b6;
+        res[6] = tau1 - 0.982*t5 + p_b2*r - p_b3*q - u*(141.0*fabs(u) + 13.7);
+        const double p_b1 = p_b[0];
         const double tau2 = tau[1];
-        res[7] = tau2 + p_b3*t3 + t19*t8 - p_b1*t5 - 10.523763336566441*p_b2*fabs(t1);
+        res[7] = tau2 + 0.982*t9 + p*p_b3 - p_b1*r - 217.0*v*fabs(v);
         const double tau3 = tau[2];
-        res[8] = tau3 + p_b1*t4 + t12*t19 - p_b2*t3 - t2*(190.0*fabs(t2) + 33.0);
+        res[8] = tau3 + 0.982*t10 + p_b1*q - p*p_b2 - w*(190.0*fabs(w) + 33.0);
+        const double p_b5 = p_b[4];
+        const double p_b6 = p_b[5];
         const double tau4 = tau[3];
-        res[9] = tau4 - 1.31588*t15 - 0.01742140324882044*p_b2*p_b3 - 1.050536838208071*p_b5*p_b6 - 2.6503340757238307*p_b4*fabs(t3);
+        res[9] = tau4 - 1.31588*t9 + p_b2*w + p_b5*r - p_b3*v - p_b6*q - 1.19*p*fabs(p);
+        const double p_b4 = p_b[3];
         const double tau5 = tau[4];
-        res[10] = tau5 - t20*t12*t12 - t20*t8*t8 - t4*(0.47*fabs(t4) + 0.8) + 0.5379823030157106*p_b4*p_b6 + 0.019277265282083348*p_b1*p_b3;
+        res[10] = tau5 + p*p_b6 + p_b3*u - p_b1*w - p_b4*r - q*(0.47*fabs(q) + 0.8) - t14*t2*t2 - t14*t6*t6;
         const double tau6 = tau[5];
-        res[11] = tau6 - 0.0018558620332629083*p_b1*p_b2 - 2.5337837837837838*p_b6*fabs(t5) + 0.5125545351923605*p_b4*p_b5;
+        res[11] = tau6 + p_b1*v + p_b4*q - p*p_b5 - p_b2*u - 1.5*r*fabs(r);
         if (!bluerov2_heavy_finite_(res, 12u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             bluerov2_heavy_zero_(out, 12u);

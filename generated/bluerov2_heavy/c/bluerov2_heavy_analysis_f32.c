@@ -10,6 +10,7 @@
 
 #include <math.h>
 #include <stddef.h>
+#include <stdint.h>
 
 static void bluerov2_heavy_analysis_f32_zero_(float *out, size_t n)
 {
@@ -127,6 +128,863 @@ static inline void bluerov2_heavy_analysis_f32_sincos_(float x, float *s, float 
         const float *t = bluerov2_heavy_analysis_f32_sincos_table_[(unsigned int)k & 63u];
         *s = t[0] + (t[0]*cm + t[1]*sr);
         *c = t[1] + (t[1]*cm - t[0]*sr);
+    }
+}
+/*
+ * Double-word arithmetic (docs/codegen.md, "Extended precision"): a value is the unevaluated sum hi + lo
+ * of two floats, about twice the working precision. The functions of (eta, p) and (eta, p_b) evaluate
+ * p_b = J^T p and nu = M^-1 p_b with it and round both once; the rest of each function is plain float.
+ * Sums by Knuth's TwoSum and Dekker's FastTwoSum; products by Dekker's TwoProduct, each factor split by
+ * masking the low 12 bits of its significand (no multiplication, so a fused multiply-add cannot change
+ * the split, and nothing overflows in it; the union reinterprets the bits, C99 6.5.2.3). Each operation is
+ * printed in place: the routines call nothing but libm.
+ */
+static const float bluerov2_heavy_analysis_f32_DW_SIN_[8][2] = {
+    { 1.0f, 0.0f },
+    { -0.16666667f, 4.967054e-09f },
+    { 0.008333334f, -4.346172e-10f },
+    { -0.0001984127f, 2.7255969e-12f },
+    { 2.7557319e-06f, 3.7935712e-14f },
+    { -2.5052108e-08f, -4.417623e-16f },
+    { 1.6059044e-10f, -5.3525265e-18f },
+    { -7.6471636e-13f, -1.22007105e-20f }
+};
+
+static const float bluerov2_heavy_analysis_f32_DW_COS_[8][2] = {
+    { 1.0f, 0.0f },
+    { -0.5f, 0.0f },
+    { 0.041666668f, -1.2417635e-09f },
+    { -0.0013888889f, 3.3631094e-11f },
+    { 2.4801588e-05f, -3.406996e-13f },
+    { -2.755732e-07f, 7.575112e-15f },
+    { 2.0876756e-09f, 1.1082839e-16f },
+    { -1.1470745e-11f, -2.3722077e-19f }
+};
+
+
+/* sin x and cos x as hi + lo, for |x| <= 6432.0f: x = k pi/2 + r, pi/2 in three pieces (k P1 exact for
+   |k| < 2^12), the Taylor series of sin r / r and cos r in r^2 to the first term below 2^-48 at
+   |r| = 0.8, the quadrant of k selected by products with exact 0 and 1; above the bound the libm values */
+static void bluerov2_heavy_analysis_f32_dw_sincos_(const float x, float s[2], float c[2])
+{
+    int j;
+    {
+        const float big = (float)(fabsf(x) > 6432.0f);
+        const float xr = x * (1.0f - big);
+        const float k = floorf(xr * 0.63661975f + 0.5f);
+        const float q = k - 4.0f * floorf(0.25f * k);
+        const float b = floorf(0.5f * q); /* q is 2 or 3 */
+        const float a = q - 2.0f * b; /* q is odd */
+        const float s_sign = (1.0f - 2.0f * b) * (1.0f - big);
+        const float c_sign = (1.0f - 2.0f * (a + b - 2.0f * a * b)) * (1.0f - big); /* q is 1 or 2 */
+        const float nk = -k;
+        float r_h;
+        float r_l;
+        float z_h;
+        float z_l;
+        float sr_h;
+        float sr_l;
+        float cr_h;
+        float cr_l;
+        float acc_h;
+        float acc_l;
+        r_h = xr - k * 1.5708008f;
+        r_l = 0.0f;
+        {
+            union { float v; uint32_t u; } w1_m;
+            w1_m.v = nk;
+            w1_m.u &= UINT32_C(0xFFFFF000);
+            const float w1_1 = w1_m.v;
+            const float w1_2 = nk - w1_1;
+            union { float v; uint32_t u; } w2_m;
+            w2_m.v = -4.454455e-06f;
+            w2_m.u &= UINT32_C(0xFFFFF000);
+            const float w2_1 = w2_m.v;
+            const float w2_2 = -4.454455e-06f - w2_1;
+            const float p_ = nk * -4.454455e-06f;
+            const float e_ = ((((w1_1 * w2_1 - p_) + w1_1 * w2_2) + w1_2 * w2_1) + w1_2 * w2_2) + (nk * -1.6513996e-13f + 0.0f * -4.454455e-06f);
+            z_h = p_ + e_;
+            z_l = e_ - (z_h - p_);
+        }
+        {
+            const float s_ = r_h + z_h;
+            const float z_ = s_ - r_h;
+            const float e_ = ((r_h - (s_ - z_)) + (z_h - z_)) + (r_l + z_l);
+            r_h = s_ + e_;
+            r_l = e_ - (r_h - s_);
+        }
+        {
+            union { float v; uint32_t u; } w3_m;
+            w3_m.v = r_h;
+            w3_m.u &= UINT32_C(0xFFFFF000);
+            const float w3_1 = w3_m.v;
+            const float w3_2 = r_h - w3_1;
+            union { float v; uint32_t u; } w4_m;
+            w4_m.v = r_h;
+            w4_m.u &= UINT32_C(0xFFFFF000);
+            const float w4_1 = w4_m.v;
+            const float w4_2 = r_h - w4_1;
+            const float p_ = r_h * r_h;
+            const float e_ = ((((w3_1 * w4_1 - p_) + w3_1 * w4_2) + w3_2 * w4_1) + w3_2 * w4_2) + (r_h * r_l + r_l * r_h);
+            z_h = p_ + e_;
+            z_l = e_ - (z_h - p_);
+        }
+        acc_h = bluerov2_heavy_analysis_f32_DW_SIN_[7][0];
+        acc_l = bluerov2_heavy_analysis_f32_DW_SIN_[7][1];
+        for (j = 6; j >= 0; --j) {
+            {
+                union { float v; uint32_t u; } w5_m;
+                w5_m.v = acc_h;
+                w5_m.u &= UINT32_C(0xFFFFF000);
+                const float w5_1 = w5_m.v;
+                const float w5_2 = acc_h - w5_1;
+                union { float v; uint32_t u; } w6_m;
+                w6_m.v = z_h;
+                w6_m.u &= UINT32_C(0xFFFFF000);
+                const float w6_1 = w6_m.v;
+                const float w6_2 = z_h - w6_1;
+                const float p_ = acc_h * z_h;
+                const float e_ = ((((w5_1 * w6_1 - p_) + w5_1 * w6_2) + w5_2 * w6_1) + w5_2 * w6_2) + (acc_h * z_l + acc_l * z_h);
+                acc_h = p_ + e_;
+                acc_l = e_ - (acc_h - p_);
+            }
+            {
+                const float s_ = acc_h + bluerov2_heavy_analysis_f32_DW_SIN_[j][0];
+                const float z_ = s_ - acc_h;
+                const float e_ = ((acc_h - (s_ - z_)) + (bluerov2_heavy_analysis_f32_DW_SIN_[j][0] - z_)) + (acc_l + bluerov2_heavy_analysis_f32_DW_SIN_[j][1]);
+                acc_h = s_ + e_;
+                acc_l = e_ - (acc_h - s_);
+            }
+        }
+        {
+            union { float v; uint32_t u; } w7_m;
+            w7_m.v = r_h;
+            w7_m.u &= UINT32_C(0xFFFFF000);
+            const float w7_1 = w7_m.v;
+            const float w7_2 = r_h - w7_1;
+            union { float v; uint32_t u; } w8_m;
+            w8_m.v = acc_h;
+            w8_m.u &= UINT32_C(0xFFFFF000);
+            const float w8_1 = w8_m.v;
+            const float w8_2 = acc_h - w8_1;
+            const float p_ = r_h * acc_h;
+            const float e_ = ((((w7_1 * w8_1 - p_) + w7_1 * w8_2) + w7_2 * w8_1) + w7_2 * w8_2) + (r_h * acc_l + r_l * acc_h);
+            sr_h = p_ + e_;
+            sr_l = e_ - (sr_h - p_);
+        }
+        acc_h = bluerov2_heavy_analysis_f32_DW_COS_[7][0];
+        acc_l = bluerov2_heavy_analysis_f32_DW_COS_[7][1];
+        for (j = 6; j >= 0; --j) {
+            {
+                union { float v; uint32_t u; } w9_m;
+                w9_m.v = acc_h;
+                w9_m.u &= UINT32_C(0xFFFFF000);
+                const float w9_1 = w9_m.v;
+                const float w9_2 = acc_h - w9_1;
+                union { float v; uint32_t u; } w10_m;
+                w10_m.v = z_h;
+                w10_m.u &= UINT32_C(0xFFFFF000);
+                const float w10_1 = w10_m.v;
+                const float w10_2 = z_h - w10_1;
+                const float p_ = acc_h * z_h;
+                const float e_ = ((((w9_1 * w10_1 - p_) + w9_1 * w10_2) + w9_2 * w10_1) + w9_2 * w10_2) + (acc_h * z_l + acc_l * z_h);
+                acc_h = p_ + e_;
+                acc_l = e_ - (acc_h - p_);
+            }
+            {
+                const float s_ = acc_h + bluerov2_heavy_analysis_f32_DW_COS_[j][0];
+                const float z_ = s_ - acc_h;
+                const float e_ = ((acc_h - (s_ - z_)) + (bluerov2_heavy_analysis_f32_DW_COS_[j][0] - z_)) + (acc_l + bluerov2_heavy_analysis_f32_DW_COS_[j][1]);
+                acc_h = s_ + e_;
+                acc_l = e_ - (acc_h - s_);
+            }
+        }
+        cr_h = acc_h;
+        cr_l = acc_l;
+        s[0] = s_sign * ((1.0f - a) * sr_h + a * cr_h) + big * sinf(x);
+        s[1] = s_sign * ((1.0f - a) * sr_l + a * cr_l);
+        c[0] = c_sign * ((1.0f - a) * cr_h + a * sr_h) + big * cosf(x);
+        c[1] = c_sign * ((1.0f - a) * cr_l + a * sr_l);
+    }
+}
+
+/* nu = M^-1 p_b, rounded once */
+static void bluerov2_heavy_analysis_f32_dw_minv_(const float p[6], float nu[6])
+{
+    float h[6];
+    float l[6];
+    int i;
+    for (i = 0; i < 6; ++i) {
+        h[i] = p[i];
+        l[i] = 0.0f;
+    }
+    union { float v; uint32_t u; } w1_m;
+    w1_m.v = h[0];
+    w1_m.u &= UINT32_C(0xFFFFF000);
+    const float w1_1 = w1_m.v;
+    const float w1_2 = h[0] - w1_1;
+    const float x1_0 = w1_1;
+    const float x2_0 = w1_2;
+    union { float v; uint32_t u; } w2_m;
+    w2_m.v = h[1];
+    w2_m.u &= UINT32_C(0xFFFFF000);
+    const float w2_1 = w2_m.v;
+    const float w2_2 = h[1] - w2_1;
+    const float x1_1 = w2_1;
+    const float x2_1 = w2_2;
+    union { float v; uint32_t u; } w3_m;
+    w3_m.v = h[2];
+    w3_m.u &= UINT32_C(0xFFFFF000);
+    const float w3_1 = w3_m.v;
+    const float w3_2 = h[2] - w3_1;
+    const float x1_2 = w3_1;
+    const float x2_2 = w3_2;
+    union { float v; uint32_t u; } w4_m;
+    w4_m.v = h[3];
+    w4_m.u &= UINT32_C(0xFFFFF000);
+    const float w4_1 = w4_m.v;
+    const float w4_2 = h[3] - w4_1;
+    const float x1_3 = w4_1;
+    const float x2_3 = w4_2;
+    union { float v; uint32_t u; } w5_m;
+    w5_m.v = h[4];
+    w5_m.u &= UINT32_C(0xFFFFF000);
+    const float w5_1 = w5_m.v;
+    const float w5_2 = h[4] - w5_1;
+    const float x1_4 = w5_1;
+    const float x2_4 = w5_2;
+    union { float v; uint32_t u; } w6_m;
+    w6_m.v = h[5];
+    w6_m.u &= UINT32_C(0xFFFFF000);
+    const float w6_1 = w6_m.v;
+    const float w6_2 = h[5] - w6_1;
+    const float x1_5 = w6_1;
+    const float x2_5 = w6_2;
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = 0.05035247f * h[0];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.050338745f) * x1_0 - pr) + (0.050338745f) * x2_0) + (1.37239695e-05f) * x1_0) + (1.37239695e-05f) * x2_0) + ((-1.8157508e-09f) * h[0] + (0.05035247f) * l[0]));
+            s = t;
+        }
+        nu[0] = s + err;
+    }
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = 0.048496604f * h[1];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.04849243f) * x1_1 - pr) + (0.04849243f) * x2_1) + (4.172325e-06f) * x1_1) + (4.172325e-06f) * x2_1) + ((1.271874e-09f) * h[1] + (0.048496604f) * l[1]));
+            s = t;
+        }
+        nu[1] = s + err;
+    }
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = 0.031075202f * h[2];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.031074524f) * x1_2 - pr) + (0.031074524f) * x2_2) + (6.7800283e-07f) * x1_2) + (6.7800283e-07f) * x2_2) + ((6.0197354e-11f) * h[2] + (0.031075202f) * l[2]));
+            s = t;
+        }
+        nu[2] = s + err;
+    }
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = 2.2271714f * h[3];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((2.2265625f) * x1_3 - pr) + (2.2265625f) * x2_3) + (0.00060892105f) * x1_3) + (0.00060892105f) * x2_3) + ((7.115388e-08f) * h[3] + (2.2271714f) * l[3]));
+            s = t;
+        }
+        nu[3] = s + err;
+    }
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = 2.739726f * h[4];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((2.7392578f) * x1_4 - pr) + (2.7392578f) * x2_4) + (0.0004682541f) * x1_4) + (0.0004682541f) * x2_4) + ((-3.9192095e-08f) * h[4] + (2.739726f) * l[4]));
+            s = t;
+        }
+        nu[4] = s + err;
+    }
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = 1.6891892f * h[5];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((1.6889648f) * x1_5 - pr) + (1.6889648f) * x2_5) + (0.00022435188f) * x1_5) + (0.00022435188f) * x2_5) + ((-6.4437455e-09f) * h[5] + (1.6891892f) * l[5]));
+            s = t;
+        }
+        nu[5] = s + err;
+    }
+}
+
+/* p_b = J(eta)^T p (codegen/extended.py jt_p: R^T = Rx(phi)^T Ry(theta)^T Rz(psi)^T, then T^T p_2 through w = (sin(theta) p4 + p6) / cos(theta)) and nu = M^-1 p_b, each rounded once; the pitch check comes first */
+static void bluerov2_heavy_analysis_f32_dw_jt_minv_(const float eta[6], const float p[6], float pb[6], float nu[6])
+{
+    float h[6];
+    float l[6];
+    int i;
+    float s_h[3];
+    float s_l[3];
+    float c_h[3];
+    float c_l[3];
+    for (i = 0; i < 6; ++i) {
+        h[i] = p[i];
+        l[i] = 0.0f;
+    }
+    for (i = 0; i < 3; ++i) {
+        float sv[2];
+        float cv[2];
+        bluerov2_heavy_analysis_f32_dw_sincos_(eta[3 + i], sv, cv);
+        s_h[i] = sv[0];
+        s_l[i] = sv[1];
+        c_h[i] = cv[0];
+        c_l[i] = cv[1];
+    }
+    {
+        float sa_h;
+        float sa_l;
+        float sb_h;
+        float sb_l;
+        float ca_h;
+        float ca_l;
+        float cb_h;
+        float cb_l;
+        {
+            union { float v; uint32_t u; } w1_m;
+            w1_m.v = s_h[2];
+            w1_m.u &= UINT32_C(0xFFFFF000);
+            const float w1_1 = w1_m.v;
+            const float w1_2 = s_h[2] - w1_1;
+            union { float v; uint32_t u; } w2_m;
+            w2_m.v = h[0];
+            w2_m.u &= UINT32_C(0xFFFFF000);
+            const float w2_1 = w2_m.v;
+            const float w2_2 = h[0] - w2_1;
+            const float p_ = s_h[2] * h[0];
+            const float e_ = ((((w1_1 * w2_1 - p_) + w1_1 * w2_2) + w1_2 * w2_1) + w1_2 * w2_2) + (s_h[2] * l[0] + s_l[2] * h[0]);
+            sa_h = p_ + e_;
+            sa_l = e_ - (sa_h - p_);
+        }
+        {
+            union { float v; uint32_t u; } w3_m;
+            w3_m.v = s_h[2];
+            w3_m.u &= UINT32_C(0xFFFFF000);
+            const float w3_1 = w3_m.v;
+            const float w3_2 = s_h[2] - w3_1;
+            union { float v; uint32_t u; } w4_m;
+            w4_m.v = h[1];
+            w4_m.u &= UINT32_C(0xFFFFF000);
+            const float w4_1 = w4_m.v;
+            const float w4_2 = h[1] - w4_1;
+            const float p_ = s_h[2] * h[1];
+            const float e_ = ((((w3_1 * w4_1 - p_) + w3_1 * w4_2) + w3_2 * w4_1) + w3_2 * w4_2) + (s_h[2] * l[1] + s_l[2] * h[1]);
+            sb_h = p_ + e_;
+            sb_l = e_ - (sb_h - p_);
+        }
+        {
+            union { float v; uint32_t u; } w5_m;
+            w5_m.v = c_h[2];
+            w5_m.u &= UINT32_C(0xFFFFF000);
+            const float w5_1 = w5_m.v;
+            const float w5_2 = c_h[2] - w5_1;
+            union { float v; uint32_t u; } w6_m;
+            w6_m.v = h[0];
+            w6_m.u &= UINT32_C(0xFFFFF000);
+            const float w6_1 = w6_m.v;
+            const float w6_2 = h[0] - w6_1;
+            const float p_ = c_h[2] * h[0];
+            const float e_ = ((((w5_1 * w6_1 - p_) + w5_1 * w6_2) + w5_2 * w6_1) + w5_2 * w6_2) + (c_h[2] * l[0] + c_l[2] * h[0]);
+            ca_h = p_ + e_;
+            ca_l = e_ - (ca_h - p_);
+        }
+        {
+            union { float v; uint32_t u; } w7_m;
+            w7_m.v = c_h[2];
+            w7_m.u &= UINT32_C(0xFFFFF000);
+            const float w7_1 = w7_m.v;
+            const float w7_2 = c_h[2] - w7_1;
+            union { float v; uint32_t u; } w8_m;
+            w8_m.v = h[1];
+            w8_m.u &= UINT32_C(0xFFFFF000);
+            const float w8_1 = w8_m.v;
+            const float w8_2 = h[1] - w8_1;
+            const float p_ = c_h[2] * h[1];
+            const float e_ = ((((w7_1 * w8_1 - p_) + w7_1 * w8_2) + w7_2 * w8_1) + w7_2 * w8_2) + (c_h[2] * l[1] + c_l[2] * h[1]);
+            cb_h = p_ + e_;
+            cb_l = e_ - (cb_h - p_);
+        }
+        {
+            const float s_ = ca_h + sb_h;
+            const float z_ = s_ - ca_h;
+            const float e_ = ((ca_h - (s_ - z_)) + (sb_h - z_)) + (ca_l + sb_l);
+            h[0] = s_ + e_;
+            l[0] = e_ - (h[0] - s_);
+        }
+        {
+            const float s_ = cb_h + -sa_h;
+            const float z_ = s_ - cb_h;
+            const float e_ = ((cb_h - (s_ - z_)) + (-sa_h - z_)) + (cb_l + -sa_l);
+            h[1] = s_ + e_;
+            l[1] = e_ - (h[1] - s_);
+        }
+    }
+    {
+        float sa_h;
+        float sa_l;
+        float sb_h;
+        float sb_l;
+        float ca_h;
+        float ca_l;
+        float cb_h;
+        float cb_l;
+        {
+            union { float v; uint32_t u; } w9_m;
+            w9_m.v = s_h[1];
+            w9_m.u &= UINT32_C(0xFFFFF000);
+            const float w9_1 = w9_m.v;
+            const float w9_2 = s_h[1] - w9_1;
+            union { float v; uint32_t u; } w10_m;
+            w10_m.v = h[0];
+            w10_m.u &= UINT32_C(0xFFFFF000);
+            const float w10_1 = w10_m.v;
+            const float w10_2 = h[0] - w10_1;
+            const float p_ = s_h[1] * h[0];
+            const float e_ = ((((w9_1 * w10_1 - p_) + w9_1 * w10_2) + w9_2 * w10_1) + w9_2 * w10_2) + (s_h[1] * l[0] + s_l[1] * h[0]);
+            sa_h = p_ + e_;
+            sa_l = e_ - (sa_h - p_);
+        }
+        {
+            union { float v; uint32_t u; } w11_m;
+            w11_m.v = s_h[1];
+            w11_m.u &= UINT32_C(0xFFFFF000);
+            const float w11_1 = w11_m.v;
+            const float w11_2 = s_h[1] - w11_1;
+            union { float v; uint32_t u; } w12_m;
+            w12_m.v = h[2];
+            w12_m.u &= UINT32_C(0xFFFFF000);
+            const float w12_1 = w12_m.v;
+            const float w12_2 = h[2] - w12_1;
+            const float p_ = s_h[1] * h[2];
+            const float e_ = ((((w11_1 * w12_1 - p_) + w11_1 * w12_2) + w11_2 * w12_1) + w11_2 * w12_2) + (s_h[1] * l[2] + s_l[1] * h[2]);
+            sb_h = p_ + e_;
+            sb_l = e_ - (sb_h - p_);
+        }
+        {
+            union { float v; uint32_t u; } w13_m;
+            w13_m.v = c_h[1];
+            w13_m.u &= UINT32_C(0xFFFFF000);
+            const float w13_1 = w13_m.v;
+            const float w13_2 = c_h[1] - w13_1;
+            union { float v; uint32_t u; } w14_m;
+            w14_m.v = h[0];
+            w14_m.u &= UINT32_C(0xFFFFF000);
+            const float w14_1 = w14_m.v;
+            const float w14_2 = h[0] - w14_1;
+            const float p_ = c_h[1] * h[0];
+            const float e_ = ((((w13_1 * w14_1 - p_) + w13_1 * w14_2) + w13_2 * w14_1) + w13_2 * w14_2) + (c_h[1] * l[0] + c_l[1] * h[0]);
+            ca_h = p_ + e_;
+            ca_l = e_ - (ca_h - p_);
+        }
+        {
+            union { float v; uint32_t u; } w15_m;
+            w15_m.v = c_h[1];
+            w15_m.u &= UINT32_C(0xFFFFF000);
+            const float w15_1 = w15_m.v;
+            const float w15_2 = c_h[1] - w15_1;
+            union { float v; uint32_t u; } w16_m;
+            w16_m.v = h[2];
+            w16_m.u &= UINT32_C(0xFFFFF000);
+            const float w16_1 = w16_m.v;
+            const float w16_2 = h[2] - w16_1;
+            const float p_ = c_h[1] * h[2];
+            const float e_ = ((((w15_1 * w16_1 - p_) + w15_1 * w16_2) + w15_2 * w16_1) + w15_2 * w16_2) + (c_h[1] * l[2] + c_l[1] * h[2]);
+            cb_h = p_ + e_;
+            cb_l = e_ - (cb_h - p_);
+        }
+        {
+            const float s_ = ca_h + -sb_h;
+            const float z_ = s_ - ca_h;
+            const float e_ = ((ca_h - (s_ - z_)) + (-sb_h - z_)) + (ca_l + -sb_l);
+            h[0] = s_ + e_;
+            l[0] = e_ - (h[0] - s_);
+        }
+        {
+            const float s_ = cb_h + sa_h;
+            const float z_ = s_ - cb_h;
+            const float e_ = ((cb_h - (s_ - z_)) + (sa_h - z_)) + (cb_l + sa_l);
+            h[2] = s_ + e_;
+            l[2] = e_ - (h[2] - s_);
+        }
+    }
+    {
+        float t_h;
+        float t_l;
+        {
+            union { float v; uint32_t u; } w17_m;
+            w17_m.v = s_h[1];
+            w17_m.u &= UINT32_C(0xFFFFF000);
+            const float w17_1 = w17_m.v;
+            const float w17_2 = s_h[1] - w17_1;
+            union { float v; uint32_t u; } w18_m;
+            w18_m.v = h[3];
+            w18_m.u &= UINT32_C(0xFFFFF000);
+            const float w18_1 = w18_m.v;
+            const float w18_2 = h[3] - w18_1;
+            const float p_ = s_h[1] * h[3];
+            const float e_ = ((((w17_1 * w18_1 - p_) + w17_1 * w18_2) + w17_2 * w18_1) + w17_2 * w18_2) + (s_h[1] * l[3] + s_l[1] * h[3]);
+            t_h = p_ + e_;
+            t_l = e_ - (t_h - p_);
+        }
+        {
+            const float s_ = t_h + h[5];
+            const float z_ = s_ - t_h;
+            const float e_ = ((t_h - (s_ - z_)) + (h[5] - z_)) + (t_l + l[5]);
+            t_h = s_ + e_;
+            t_l = e_ - (t_h - s_);
+        }
+        {
+            const float q = t_h / c_h[1];
+            float m_h;
+            float m_l;
+            float d_h;
+            float d_l;
+            {
+                union { float v; uint32_t u; } w19_m;
+                w19_m.v = q;
+                w19_m.u &= UINT32_C(0xFFFFF000);
+                const float w19_1 = w19_m.v;
+                const float w19_2 = q - w19_1;
+                union { float v; uint32_t u; } w20_m;
+                w20_m.v = c_h[1];
+                w20_m.u &= UINT32_C(0xFFFFF000);
+                const float w20_1 = w20_m.v;
+                const float w20_2 = c_h[1] - w20_1;
+                const float p_ = q * c_h[1];
+                const float e_ = ((((w19_1 * w20_1 - p_) + w19_1 * w20_2) + w19_2 * w20_1) + w19_2 * w20_2) + (q * c_l[1] + 0.0f * c_h[1]);
+                m_h = p_ + e_;
+                m_l = e_ - (m_h - p_);
+            }
+            {
+                const float s_ = t_h + -m_h;
+                const float z_ = s_ - t_h;
+                const float e_ = ((t_h - (s_ - z_)) + (-m_h - z_)) + (t_l + -m_l);
+                d_h = s_ + e_;
+                d_l = e_ - (d_h - s_);
+            }
+            d_l = d_h / c_h[1];
+            h[5] = q + d_l;
+            l[5] = d_l - (h[5] - q);
+        }
+    }
+    {
+        float sa_h;
+        float sa_l;
+        float sb_h;
+        float sb_l;
+        float ca_h;
+        float ca_l;
+        float cb_h;
+        float cb_l;
+        {
+            union { float v; uint32_t u; } w21_m;
+            w21_m.v = s_h[0];
+            w21_m.u &= UINT32_C(0xFFFFF000);
+            const float w21_1 = w21_m.v;
+            const float w21_2 = s_h[0] - w21_1;
+            union { float v; uint32_t u; } w22_m;
+            w22_m.v = h[1];
+            w22_m.u &= UINT32_C(0xFFFFF000);
+            const float w22_1 = w22_m.v;
+            const float w22_2 = h[1] - w22_1;
+            const float p_ = s_h[0] * h[1];
+            const float e_ = ((((w21_1 * w22_1 - p_) + w21_1 * w22_2) + w21_2 * w22_1) + w21_2 * w22_2) + (s_h[0] * l[1] + s_l[0] * h[1]);
+            sa_h = p_ + e_;
+            sa_l = e_ - (sa_h - p_);
+        }
+        {
+            union { float v; uint32_t u; } w23_m;
+            w23_m.v = s_h[0];
+            w23_m.u &= UINT32_C(0xFFFFF000);
+            const float w23_1 = w23_m.v;
+            const float w23_2 = s_h[0] - w23_1;
+            union { float v; uint32_t u; } w24_m;
+            w24_m.v = h[2];
+            w24_m.u &= UINT32_C(0xFFFFF000);
+            const float w24_1 = w24_m.v;
+            const float w24_2 = h[2] - w24_1;
+            const float p_ = s_h[0] * h[2];
+            const float e_ = ((((w23_1 * w24_1 - p_) + w23_1 * w24_2) + w23_2 * w24_1) + w23_2 * w24_2) + (s_h[0] * l[2] + s_l[0] * h[2]);
+            sb_h = p_ + e_;
+            sb_l = e_ - (sb_h - p_);
+        }
+        {
+            union { float v; uint32_t u; } w25_m;
+            w25_m.v = c_h[0];
+            w25_m.u &= UINT32_C(0xFFFFF000);
+            const float w25_1 = w25_m.v;
+            const float w25_2 = c_h[0] - w25_1;
+            union { float v; uint32_t u; } w26_m;
+            w26_m.v = h[1];
+            w26_m.u &= UINT32_C(0xFFFFF000);
+            const float w26_1 = w26_m.v;
+            const float w26_2 = h[1] - w26_1;
+            const float p_ = c_h[0] * h[1];
+            const float e_ = ((((w25_1 * w26_1 - p_) + w25_1 * w26_2) + w25_2 * w26_1) + w25_2 * w26_2) + (c_h[0] * l[1] + c_l[0] * h[1]);
+            ca_h = p_ + e_;
+            ca_l = e_ - (ca_h - p_);
+        }
+        {
+            union { float v; uint32_t u; } w27_m;
+            w27_m.v = c_h[0];
+            w27_m.u &= UINT32_C(0xFFFFF000);
+            const float w27_1 = w27_m.v;
+            const float w27_2 = c_h[0] - w27_1;
+            union { float v; uint32_t u; } w28_m;
+            w28_m.v = h[2];
+            w28_m.u &= UINT32_C(0xFFFFF000);
+            const float w28_1 = w28_m.v;
+            const float w28_2 = h[2] - w28_1;
+            const float p_ = c_h[0] * h[2];
+            const float e_ = ((((w27_1 * w28_1 - p_) + w27_1 * w28_2) + w27_2 * w28_1) + w27_2 * w28_2) + (c_h[0] * l[2] + c_l[0] * h[2]);
+            cb_h = p_ + e_;
+            cb_l = e_ - (cb_h - p_);
+        }
+        {
+            const float s_ = ca_h + sb_h;
+            const float z_ = s_ - ca_h;
+            const float e_ = ((ca_h - (s_ - z_)) + (sb_h - z_)) + (ca_l + sb_l);
+            h[1] = s_ + e_;
+            l[1] = e_ - (h[1] - s_);
+        }
+        {
+            const float s_ = cb_h + -sa_h;
+            const float z_ = s_ - cb_h;
+            const float e_ = ((cb_h - (s_ - z_)) + (-sa_h - z_)) + (cb_l + -sa_l);
+            h[2] = s_ + e_;
+            l[2] = e_ - (h[2] - s_);
+        }
+    }
+    {
+        float sa_h;
+        float sa_l;
+        float sb_h;
+        float sb_l;
+        float ca_h;
+        float ca_l;
+        float cb_h;
+        float cb_l;
+        {
+            union { float v; uint32_t u; } w29_m;
+            w29_m.v = s_h[0];
+            w29_m.u &= UINT32_C(0xFFFFF000);
+            const float w29_1 = w29_m.v;
+            const float w29_2 = s_h[0] - w29_1;
+            union { float v; uint32_t u; } w30_m;
+            w30_m.v = h[5];
+            w30_m.u &= UINT32_C(0xFFFFF000);
+            const float w30_1 = w30_m.v;
+            const float w30_2 = h[5] - w30_1;
+            const float p_ = s_h[0] * h[5];
+            const float e_ = ((((w29_1 * w30_1 - p_) + w29_1 * w30_2) + w29_2 * w30_1) + w29_2 * w30_2) + (s_h[0] * l[5] + s_l[0] * h[5]);
+            sa_h = p_ + e_;
+            sa_l = e_ - (sa_h - p_);
+        }
+        {
+            union { float v; uint32_t u; } w31_m;
+            w31_m.v = s_h[0];
+            w31_m.u &= UINT32_C(0xFFFFF000);
+            const float w31_1 = w31_m.v;
+            const float w31_2 = s_h[0] - w31_1;
+            union { float v; uint32_t u; } w32_m;
+            w32_m.v = h[4];
+            w32_m.u &= UINT32_C(0xFFFFF000);
+            const float w32_1 = w32_m.v;
+            const float w32_2 = h[4] - w32_1;
+            const float p_ = s_h[0] * h[4];
+            const float e_ = ((((w31_1 * w32_1 - p_) + w31_1 * w32_2) + w31_2 * w32_1) + w31_2 * w32_2) + (s_h[0] * l[4] + s_l[0] * h[4]);
+            sb_h = p_ + e_;
+            sb_l = e_ - (sb_h - p_);
+        }
+        {
+            union { float v; uint32_t u; } w33_m;
+            w33_m.v = c_h[0];
+            w33_m.u &= UINT32_C(0xFFFFF000);
+            const float w33_1 = w33_m.v;
+            const float w33_2 = c_h[0] - w33_1;
+            union { float v; uint32_t u; } w34_m;
+            w34_m.v = h[5];
+            w34_m.u &= UINT32_C(0xFFFFF000);
+            const float w34_1 = w34_m.v;
+            const float w34_2 = h[5] - w34_1;
+            const float p_ = c_h[0] * h[5];
+            const float e_ = ((((w33_1 * w34_1 - p_) + w33_1 * w34_2) + w33_2 * w34_1) + w33_2 * w34_2) + (c_h[0] * l[5] + c_l[0] * h[5]);
+            ca_h = p_ + e_;
+            ca_l = e_ - (ca_h - p_);
+        }
+        {
+            union { float v; uint32_t u; } w35_m;
+            w35_m.v = c_h[0];
+            w35_m.u &= UINT32_C(0xFFFFF000);
+            const float w35_1 = w35_m.v;
+            const float w35_2 = c_h[0] - w35_1;
+            union { float v; uint32_t u; } w36_m;
+            w36_m.v = h[4];
+            w36_m.u &= UINT32_C(0xFFFFF000);
+            const float w36_1 = w36_m.v;
+            const float w36_2 = h[4] - w36_1;
+            const float p_ = c_h[0] * h[4];
+            const float e_ = ((((w35_1 * w36_1 - p_) + w35_1 * w36_2) + w35_2 * w36_1) + w35_2 * w36_2) + (c_h[0] * l[4] + c_l[0] * h[4]);
+            cb_h = p_ + e_;
+            cb_l = e_ - (cb_h - p_);
+        }
+        {
+            const float s_ = ca_h + -sb_h;
+            const float z_ = s_ - ca_h;
+            const float e_ = ((ca_h - (s_ - z_)) + (-sb_h - z_)) + (ca_l + -sb_l);
+            h[5] = s_ + e_;
+            l[5] = e_ - (h[5] - s_);
+        }
+        {
+            const float s_ = cb_h + sa_h;
+            const float z_ = s_ - cb_h;
+            const float e_ = ((cb_h - (s_ - z_)) + (sa_h - z_)) + (cb_l + sa_l);
+            h[4] = s_ + e_;
+            l[4] = e_ - (h[4] - s_);
+        }
+    }
+    for (i = 0; i < 6; ++i) {
+        pb[i] = h[i];
+    }
+    union { float v; uint32_t u; } w37_m;
+    w37_m.v = h[0];
+    w37_m.u &= UINT32_C(0xFFFFF000);
+    const float w37_1 = w37_m.v;
+    const float w37_2 = h[0] - w37_1;
+    const float x1_0 = w37_1;
+    const float x2_0 = w37_2;
+    union { float v; uint32_t u; } w38_m;
+    w38_m.v = h[1];
+    w38_m.u &= UINT32_C(0xFFFFF000);
+    const float w38_1 = w38_m.v;
+    const float w38_2 = h[1] - w38_1;
+    const float x1_1 = w38_1;
+    const float x2_1 = w38_2;
+    union { float v; uint32_t u; } w39_m;
+    w39_m.v = h[2];
+    w39_m.u &= UINT32_C(0xFFFFF000);
+    const float w39_1 = w39_m.v;
+    const float w39_2 = h[2] - w39_1;
+    const float x1_2 = w39_1;
+    const float x2_2 = w39_2;
+    union { float v; uint32_t u; } w40_m;
+    w40_m.v = h[3];
+    w40_m.u &= UINT32_C(0xFFFFF000);
+    const float w40_1 = w40_m.v;
+    const float w40_2 = h[3] - w40_1;
+    const float x1_3 = w40_1;
+    const float x2_3 = w40_2;
+    union { float v; uint32_t u; } w41_m;
+    w41_m.v = h[4];
+    w41_m.u &= UINT32_C(0xFFFFF000);
+    const float w41_1 = w41_m.v;
+    const float w41_2 = h[4] - w41_1;
+    const float x1_4 = w41_1;
+    const float x2_4 = w41_2;
+    union { float v; uint32_t u; } w42_m;
+    w42_m.v = h[5];
+    w42_m.u &= UINT32_C(0xFFFFF000);
+    const float w42_1 = w42_m.v;
+    const float w42_2 = h[5] - w42_1;
+    const float x1_5 = w42_1;
+    const float x2_5 = w42_2;
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = 0.05035247f * h[0];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.050338745f) * x1_0 - pr) + (0.050338745f) * x2_0) + (1.37239695e-05f) * x1_0) + (1.37239695e-05f) * x2_0) + ((-1.8157508e-09f) * h[0] + (0.05035247f) * l[0]));
+            s = t;
+        }
+        nu[0] = s + err;
+    }
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = 0.048496604f * h[1];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.04849243f) * x1_1 - pr) + (0.04849243f) * x2_1) + (4.172325e-06f) * x1_1) + (4.172325e-06f) * x2_1) + ((1.271874e-09f) * h[1] + (0.048496604f) * l[1]));
+            s = t;
+        }
+        nu[1] = s + err;
+    }
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = 0.031075202f * h[2];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.031074524f) * x1_2 - pr) + (0.031074524f) * x2_2) + (6.7800283e-07f) * x1_2) + (6.7800283e-07f) * x2_2) + ((6.0197354e-11f) * h[2] + (0.031075202f) * l[2]));
+            s = t;
+        }
+        nu[2] = s + err;
+    }
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = 2.2271714f * h[3];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((2.2265625f) * x1_3 - pr) + (2.2265625f) * x2_3) + (0.00060892105f) * x1_3) + (0.00060892105f) * x2_3) + ((7.115388e-08f) * h[3] + (2.2271714f) * l[3]));
+            s = t;
+        }
+        nu[3] = s + err;
+    }
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = 2.739726f * h[4];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((2.7392578f) * x1_4 - pr) + (2.7392578f) * x2_4) + (0.0004682541f) * x1_4) + (0.0004682541f) * x2_4) + ((-3.9192095e-08f) * h[4] + (2.739726f) * l[4]));
+            s = t;
+        }
+        nu[4] = s + err;
+    }
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = 1.6891892f * h[5];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((1.6889648f) * x1_5 - pr) + (1.6889648f) * x2_5) + (0.00022435188f) * x1_5) + (0.00022435188f) * x2_5) + ((-6.4437455e-09f) * h[5] + (1.6891892f) * l[5]));
+            s = t;
+        }
+        nu[5] = s + err;
     }
 }
 
@@ -1168,161 +2026,164 @@ int bluerov2_heavy_f32_L(const float eta[6], const float p[6], float out[36])
     }
     {
         const float phi = eta[3];
+        float t2;
         float t6;
-        float t8;
-        bluerov2_heavy_analysis_f32_sincos_(phi, &t6, &t8);
+        bluerov2_heavy_analysis_f32_sincos_(phi, &t2, &t6);
         const float psi = eta[5];
         float t3;
-        float t1;
-        bluerov2_heavy_analysis_f32_sincos_(psi, &t3, &t1);
-        const float theta = eta[4];
         float t0;
+        bluerov2_heavy_analysis_f32_sincos_(psi, &t3, &t0);
+        const float theta = eta[4];
+        float t5;
         float cth;
-        bluerov2_heavy_analysis_f32_sincos_(theta, &t0, &cth);
+        bluerov2_heavy_analysis_f32_sincos_(theta, &t5, &cth);
         if (!(fabsf(cth) >= BLUEROV2_HEAVY_F32_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_analysis_f32_zero_(out, 36u);
             return bluerov2_heavy_analysis_f32_finite_(eta, 6u) && bluerov2_heavy_analysis_f32_finite_(p, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
-        const float t2 = cth*t1;
-        const float t4 = cth*t3;
+        float pb_dw[6];
+        float nu_dw[6];
+        bluerov2_heavy_analysis_f32_dw_jt_minv_(eta, p, pb_dw, nu_dw);
+        const float u = nu_dw[0];
+        const float v = nu_dw[1];
+        const float w = nu_dw[2];
+        const float p_ = nu_dw[3];
+        const float q = nu_dw[4];
+        const float r = nu_dw[5];
+        const float t1 = cth*u;
+        const float t4 = t2*t3;
+        const float t7 = t0*t6;
+        const float t8 = t4 + t5*t7;
+        const float t9 = t3*t6;
+        const float t10 = t0*t2;
+        const float t11 = -t9 + t10*t5;
+        const float t12 = t7 + t4*t5;
+        const float t13 = t10 - t3*t5*t6;
+        const float t14 = -t13;
+        const float t15 = cth*t2;
+        const float t16 = cth*t6;
+        const float t17 = 1.0f/cth;
+        const float t18 = t17*t2;
+        const float t19 = t17*t6;
+        const float t20 = q*t6;
+        const float t21 = r*t2;
+        const float t22 = 141.0f*fabsf(u) + 13.7f;
+        const float t23 = cth*cth;
+        const float t24 = t22*t23;
+        const float t25 = 217.0f*fabsf(v);
+        const float t26 = 190.0f*fabsf(w) + 33.0f;
+        const float t27 = t11*t25;
+        const float t28 = t26*t8;
+        const float t29 = t12*t27 + t14*t28 + t0*t24*t3;
+        const float t30 = cth*t0;
+        const float t31 = t22*t5;
+        const float t32 = t15*t27 + t16*t28 - t30*t31;
+        const float t33 = 32.18f*w;
+        const float t34 = t11*t33;
         const float p_n1 = p[0];
         const float p_n2 = p[1];
         const float p_n3 = p[2];
-        const float t5 = p_n1*t2 + p_n2*t4 - p_n3*t0;
-        const float t7 = cth*p_n3;
-        const float t9 = t1*t8;
-        const float t10 = t3*t6;
-        const float t11 = t9 + t0*t10;
-        const float t12 = t3*t8;
-        const float t13 = t1*t6;
-        const float t14 = -t12 + t0*t13;
-        const float t15 = p_n1*t14 + p_n2*t11 + t6*t7;
-        const float t16 = t10 + t0*t9;
-        const float t17 = t13 - t0*t3*t8;
-        const float t18 = -t17;
-        const float t19 = p_n1*t16 + p_n2*t18 + t7*t8;
-        const float t20 = 1.0f/cth;
-        const float p_n6 = p[5];
-        const float t21 = p_n6*t20;
-        const float t22 = t0*t6;
+        const float t35 = p_n1*t11 + p_n2*t12 + p_n3*t15;
+        const float t36 = p_n1*t8 + p_n2*t14 + p_n3*t16;
+        const float t37 = t34 + t35*t8 - t11*t36 - 20.62f*t8*v;
+        const float t38 = 20.62f*v;
+        const float t39 = -t30*t38 + 19.86f*t11*u;
+        const float t40 = 19.86f*u;
+        const float t41 = t40*t8;
+        const float t42 = -t41 + t30*t33;
+        const float t43 = cth*t3;
+        const float t44 = p_n1*t30 + p_n2*t43 - p_n3*t5;
+        const float t45 = t44*t5;
+        const float t46 = cth*t36;
+        const float t47 = cth*t35;
+        const float t48 = t10*t47 + t46*t7 - t0*t45;
+        const float t49 = cth*t44;
+        const float t50 = t3*t49;
+        const float t51 = t13*t36;
+        const float t52 = -t12;
+        const float t53 = t35*t52;
+        const float t54 = -t31*t43 + t12*t15*t25 + t14*t16*t26;
+        const float t55 = t12*t33;
+        const float t56 = t55 + t14*t35 + t36*t52 - 20.62f*t14*v;
+        const float t57 = -t38*t43 + 19.86f*t12*u;
+        const float t58 = t14*t40;
+        const float t59 = -t58 + t33*t43;
+        const float t60 = t4*t47 + t46*t9 - t3*t45;
+        const float t61 = t0*t49 + t11*t35 + t36*t8;
+        const float t62 = t2*t2;
+        const float t63 = t6*t6;
+        const float t64 = t16*t38 - t15*t33;
+        const float t65 = t64 + t15*t36 - t16*t35;
+        const float t66 = 19.86f*t1;
+        const float t67 = -t33*t5 - t6*t66;
+        const float t68 = t2*t66 + t38*t5;
+        const float t69 = t49 + t2*t35*t5 + t36*t5*t6;
+        const float t70 = t15*t67 + t16*t68 - t5*t64;
+        const float t71 = 1.19f*fabsf(p_);
         const float p_n4 = p[3];
-        const float t23 = p_n4*t20;
+        const float t72 = p_n4*t5;
         const float p_n5 = p[4];
-        const float t24 = p_n5*t8 + t21*t6 + t22*t23;
-        const float t25 = t0*t8;
-        const float t26 = t21*t8 + t23*t25 - p_n5*t6;
-        const float u = 0.05035247f*t5;
-        const float v = 0.048496604f*t15;
-        const float w = 0.031075202f*t19;
-        const float p_ = 2.2271714f*p_n4;
-        const float q = 2.739726f*t24;
-        const float r = 1.6891892f*t26;
-        const float t27 = cth*t6;
-        const float t28 = cth*t8;
-        const float t29 = q*t6;
-        const float t30 = r*t8;
-        const float t31 = q*t8;
-        const float t32 = r*t6;
-        const float t33 = 141.0f*fabsf(u) + 13.7f;
-        const float t34 = cth*cth;
-        const float t35 = t33*t34;
-        const float t36 = 217.0f*fabsf(v);
-        const float t37 = 190.0f*fabsf(w) + 33.0f;
-        const float t38 = t14*t36;
-        const float t39 = t16*t37;
-        const float t40 = t11*t38 + t18*t39 + t1*t3*t35;
-        const float t41 = t0*t33;
-        const float t42 = t27*t38 + t28*t39 - t2*t41;
-        const float t43 = 32.18f*w;
-        const float t44 = t14*t43;
-        const float t45 = t44 + t15*t16 - t14*t19 - 20.62f*t16*v;
-        const float t46 = 20.62f*v;
-        const float t47 = -t2*t46 + 19.86f*t14*u;
-        const float t48 = 19.86f*u;
-        const float t49 = t16*t48;
-        const float t50 = -t49 + t2*t43;
-        const float t51 = t0*t5;
-        const float t52 = cth*t19;
-        const float t53 = cth*t15;
-        const float t54 = t13*t53 + t52*t9 - t1*t51;
-        const float t55 = cth*t5;
-        const float t56 = t3*t55;
-        const float t57 = t17*t19;
-        const float t58 = -t11;
-        const float t59 = t15*t58;
-        const float t60 = -t4*t41 + t11*t27*t36 + t18*t28*t37;
-        const float t61 = t11*t43;
-        const float t62 = t61 + t15*t18 + t19*t58 - 20.62f*t18*v;
-        const float t63 = -t4*t46 + 19.86f*t11*u;
-        const float t64 = t18*t48;
-        const float t65 = -t64 + t4*t43;
-        const float t66 = t10*t53 + t12*t52 - t3*t51;
-        const float t67 = t1*t55 + t14*t15 + t16*t19;
-        const float t68 = t6*t6;
-        const float t69 = t8*t8;
-        const float t70 = t28*t46 - t27*t43;
-        const float t71 = t70 + t19*t27 - t15*t28;
-        const float t72 = -t0*t43 - t28*t48;
-        const float t73 = t0*t46 + t27*t48;
-        const float t74 = t55 + t15*t22 + t19*t25;
-        const float t75 = t27*t72 + t28*t73 - t0*t70;
-        const float t76 = 1.19f*fabsf(p_);
-        const float t77 = t24*t6;
-        const float t78 = t26*t8;
-        const float t79 = 0.365f*t29 + 0.592f*t30;
-        const float t80 = t79 - t77 - t78;
-        const float t81 = t0*t76;
-        const float t82 = 0.365f*cth*t31;
-        const float t83 = 0.592f*cth*t32;
-        const float t84 = t26*t27;
-        const float t85 = t24*t28;
-        const float t86 = -t43*t8 - t46*t6;
+        const float p_n6 = p[5];
+        const float t73 = p_n5*t6 + p_n6*t18 + t18*t72;
+        const float t74 = t2*t73;
+        const float t75 = p_n6*t19 + t19*t72 - p_n5*t2;
+        const float t76 = t6*t75;
+        const float t77 = 0.365f*q;
+        const float t78 = 0.592f*r;
+        const float t79 = t2*t77 + t6*t78;
+        const float t80 = t79 - t74 - t76;
+        const float t81 = t5*t71;
+        const float t82 = 0.365f*cth*t20;
+        const float t83 = 0.592f*cth*t21;
+        const float t84 = t15*t75;
+        const float t85 = t16*t73;
+        const float t86 = -t2*t38 - t33*t6;
         const float t87 = 0.449f*p_;
         const float t88 = 1.5f*fabsf(r);
-        const float t89 = t8*t87 - t6*t88;
+        const float t89 = t6*t87 - t2*t88;
         const float t90 = 0.47f*fabsf(q) + 0.8f;
-        const float t91 = t6*t87 + t8*t90;
-        const float t92 = cth*p_n4 + t0*t77 + t0*t78;
+        const float t91 = t2*t87 + t6*t90;
+        const float t92 = cth*p_n4 + t5*t74 + t5*t76;
         const float t93 = t81 + t83 - t82;
-        const float t94 = -t28*t87 - 0.592f*r*t0 + cth*t6*t90;
-        const float t95 = t27*t87 + t28*t88 + 0.365f*q*t0;
+        const float t94 = -t16*t87 - t5*t78 + cth*t2*t90;
+        const float t95 = t15*t87 + t16*t88 + t5*t77;
         float res[36];
-        res[0] = t35*t1*t1 + t36*t14*t14 + t37*t16*t16;
-        res[1] = t40;
-        res[2] = t42;
-        res[3] = -t45;
-        res[4] = -t54 + t50*t8 - t47*t6;
-        res[5] = t56 - t57 - t59 + t27*t50 + t28*t47 - t0*(-t44 + t16*t46);
-        res[6] = t40;
-        res[7] = t35*t3*t3 + t36*t11*t11 + t37*t18*t18;
-        res[8] = t60;
-        res[9] = -t62;
-        res[10] = -t66 + t65*t8 - t6*t63;
-        res[11] = -t67 - t0*(-t61 + t18*t46) + cth*t6*t65 + cth*t63*t8;
-        res[12] = t42;
-        res[13] = t60;
-        res[14] = t33*t0*t0 + t34*t36*t68 + t34*t37*t69;
-        res[15] = t71;
-        res[16] = t74 + t72*t8 - t6*t73;
-        res[17] = t75;
-        res[18] = t45;
-        res[19] = t62;
-        res[20] = -t71;
-        res[21] = t76;
+        res[0] = t24*t0*t0 + t25*t11*t11 + t26*t8*t8;
+        res[1] = t29;
+        res[2] = t32;
+        res[3] = -t37;
+        res[4] = -t48 + t42*t6 - t2*t39;
+        res[5] = t50 - t51 - t53 + t15*t42 + t16*t39 - t5*(-t34 + t38*t8);
+        res[6] = t29;
+        res[7] = t24*t3*t3 + t25*t12*t12 + t26*t14*t14;
+        res[8] = t54;
+        res[9] = -t56;
+        res[10] = -t60 + t59*t6 - t2*t57;
+        res[11] = -t61 - t5*(-t55 + t14*t38) + cth*t2*t59 + cth*t57*t6;
+        res[12] = t32;
+        res[13] = t54;
+        res[14] = t22*t5*t5 + t23*t25*t62 + t23*t26*t63;
+        res[15] = t65;
+        res[16] = t69 + t6*t67 - t2*t68;
+        res[17] = t70;
+        res[18] = t37;
+        res[19] = t56;
+        res[20] = -t65;
+        res[21] = t71;
         res[22] = t80;
         res[23] = t83 + t85 - t81 - t82 - t84;
-        res[24] = t54 + t2*t86 + t49*t8 + t14*t48*t6;
-        res[25] = t66 + t4*t86 + t64*t8 + t11*t48*t6;
-        res[26] = -t74 - t0*t86 + 19.86f*cth*t68*u + 19.86f*cth*t69*u;
+        res[24] = t48 + t30*t86 + t41*t6 + t11*t2*t40;
+        res[25] = t60 + t43*t86 + t58*t6 + t12*t2*t40;
+        res[26] = -t69 - t5*t86 + 19.86f*cth*t62*u + 19.86f*cth*t63*u;
         res[27] = -t80;
-        res[28] = t8*t91 - t6*t89;
-        res[29] = -t92 + t0*t79 + cth*t6*t91 + cth*t8*t89;
-        res[30] = t57 + t59 - t56 + t14*t72 + t16*t73 + t2*t70;
-        res[31] = t67 + t11*t72 + t18*t73 + t4*t70;
-        res[32] = t75;
+        res[28] = t6*t91 - t2*t89;
+        res[29] = -t92 + t5*t79 + cth*t2*t91 + cth*t6*t89;
+        res[30] = t51 + t53 - t50 + t11*t67 + t30*t64 + t68*t8;
+        res[31] = t61 + t12*t67 + t14*t68 + t43*t64;
+        res[32] = t70;
         res[33] = t84 - t85 - t93;
-        res[34] = t92 + t8*t94 - t6*t95;
-        res[35] = t0*t93 + t27*t94 + t28*t95;
+        res[34] = t92 + t6*t94 - t2*t95;
+        res[35] = t15*t94 + t16*t95 + t5*t93;
         if (!bluerov2_heavy_analysis_f32_finite_(res, 36u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             bluerov2_heavy_analysis_f32_zero_(out, 36u);
@@ -1349,144 +2210,139 @@ int bluerov2_heavy_f32_E(const float eta[6], const float p[6], float out[36])
     }
     {
         const float phi = eta[3];
-        float t5;
-        float t7;
-        bluerov2_heavy_analysis_f32_sincos_(phi, &t5, &t7);
-        const float psi = eta[5];
-        float t3;
         float t1;
-        bluerov2_heavy_analysis_f32_sincos_(psi, &t3, &t1);
-        const float theta = eta[4];
+        float t5;
+        bluerov2_heavy_analysis_f32_sincos_(phi, &t1, &t5);
+        const float psi = eta[5];
+        float t2;
         float t0;
+        bluerov2_heavy_analysis_f32_sincos_(psi, &t2, &t0);
+        const float theta = eta[4];
+        float t4;
         float cth;
-        bluerov2_heavy_analysis_f32_sincos_(theta, &t0, &cth);
+        bluerov2_heavy_analysis_f32_sincos_(theta, &t4, &cth);
         if (!(fabsf(cth) >= BLUEROV2_HEAVY_F32_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_analysis_f32_zero_(out, 36u);
             return bluerov2_heavy_analysis_f32_finite_(eta, 6u) && bluerov2_heavy_analysis_f32_finite_(p, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
-        const float t2 = cth*t1;
-        const float t4 = cth*t3;
-        const float p_n1 = p[0];
-        const float p_n2 = p[1];
-        const float p_n3 = p[2];
-        const float p_b1 = p_n1*t2 + p_n2*t4 - p_n3*t0;
-        const float t6 = cth*p_n3;
-        const float t8 = t1*t7;
-        const float t9 = t3*t5;
-        const float t10 = t8 + t0*t9;
-        const float t11 = t1*t5;
-        const float t12 = t0*t11 - t3*t7;
-        const float p_b2 = p_n1*t12 + p_n2*t10 + t5*t6;
-        const float t13 = t9 + t0*t8;
-        const float t14 = -t11 + t0*t3*t7;
-        const float p_b3 = p_n1*t13 + p_n2*t14 + t6*t7;
-        const float t15 = 1.0f/cth;
-        const float p_n6 = p[5];
-        const float t16 = p_n6*t15;
-        const float t17 = t15*t5;
-        const float p_n4 = p[3];
-        const float t18 = p_n4*t0;
-        const float p_n5 = p[4];
-        const float p_b5 = p_n5*t7 + t16*t5 + t17*t18;
-        const float t19 = t15*t7;
-        const float p_b6 = t16*t7 + t18*t19 - p_n5*t5;
-        const float p_ = 2.2271714f*p_n4;
-        const float q = 2.739726f*p_b5;
-        const float r = 1.6891892f*p_b6;
-        const float t20 = cth*t5;
-        const float t21 = cth*t7;
-        const float t22 = q*t17;
-        const float t23 = t0*t22;
-        const float t24 = r*t19;
-        const float t25 = t0*t24;
-        const float t26 = q*t7;
-        const float t27 = r*t5;
-        const float t28 = 32.18f*q;
-        const float t29 = -t2*t28 + 32.18f*p_*t12;
-        const float t30 = 20.62f*r;
-        const float t31 = 20.62f*p_;
-        const float t32 = t2*t30 - t13*t31;
-        const float t33 = 19.86f*q;
-        const float t34 = 19.86f*r;
-        const float t35 = t13*t33 - t12*t34;
-        const float t36 = p_b2*t13 - p_b3*t12;
-        const float t37 = p_b1*t12 - p_b2*t2;
-        const float t38 = p_b1*t13;
-        const float t39 = -t38 + p_b3*t2;
-        const float t40 = -t28*t4 + 32.18f*p_*t10;
-        const float t41 = t14*t33 - t10*t34;
-        const float t42 = t30*t4 - t14*t31;
-        const float t43 = p_b2*t14 - p_b3*t10;
-        const float t44 = p_b1*t10 - p_b2*t4;
-        const float t45 = p_b1*t14;
-        const float t46 = -t45 + p_b3*t4;
-        const float t47 = 19.86f*cth;
-        const float t48 = t26*t47 - t27*t47;
-        const float t49 = t0*t28 + 32.18f*p_*t20;
-        const float t50 = -t0*t30 - t21*t31;
-        const float t51 = p_b2*t21 - p_b3*t20;
-        const float t52 = p_b1*t20 + p_b2*t0;
-        const float t53 = -p_b1*t21 - p_b3*t0;
-        const float t54 = t20*t53 + t21*t52 - t0*t51;
-        const float t55 = -p_b2*t5 - p_b3*t7;
+        float pb_dw[6];
+        float nu_dw[6];
+        bluerov2_heavy_analysis_f32_dw_jt_minv_(eta, p, pb_dw, nu_dw);
+        const float p_b1 = pb_dw[0];
+        const float p_b2 = pb_dw[1];
+        const float p_b3 = pb_dw[2];
+        const float p_b4 = pb_dw[3];
+        const float p_b5 = pb_dw[4];
+        const float p_b6 = pb_dw[5];
+        const float p_ = nu_dw[3];
+        const float q = nu_dw[4];
+        const float r = nu_dw[5];
+        const float t3 = t1*t2;
+        const float t6 = t0*t5;
+        const float t7 = t3 + t4*t6;
+        const float t8 = t0*t1;
+        const float t9 = t4*t8 - t2*t5;
+        const float t10 = t6 + t3*t4;
+        const float t11 = -t8 + t2*t4*t5;
+        const float t12 = cth*t1;
+        const float t13 = cth*t5;
+        const float t14 = 1.0f/cth;
+        const float t15 = q*t14;
+        const float t16 = t1*t15;
+        const float t17 = t16*t4;
+        const float t18 = r*t14;
+        const float t19 = t18*t5;
+        const float t20 = t19*t4;
+        const float t21 = q*t5;
+        const float t22 = r*t1;
+        const float t23 = cth*t0;
+        const float t24 = 32.18f*q;
+        const float t25 = -t23*t24 + 32.18f*p_*t9;
+        const float t26 = 20.62f*r;
+        const float t27 = 20.62f*p_;
+        const float t28 = t23*t26 - t27*t7;
+        const float t29 = 19.86f*q;
+        const float t30 = 19.86f*r;
+        const float t31 = t29*t7 - t30*t9;
+        const float t32 = cth*t31;
+        const float t33 = p_b2*t7 - p_b3*t9;
+        const float t34 = p_b1*t9 - p_b2*t23;
+        const float t35 = p_b1*t7;
+        const float t36 = -t35 + p_b3*t23;
+        const float t37 = cth*t2;
+        const float t38 = -t24*t37 + 32.18f*p_*t10;
+        const float t39 = t11*t29 - t10*t30;
+        const float t40 = t26*t37 - t11*t27;
+        const float t41 = p_b2*t11 - p_b3*t10;
+        const float t42 = p_b1*t10 - p_b2*t37;
+        const float t43 = p_b1*t11;
+        const float t44 = -t43 + p_b3*t37;
+        const float t45 = 19.86f*cth;
+        const float t46 = t21*t45 - t22*t45;
+        const float t47 = t24*t4 + 32.18f*p_*t12;
+        const float t48 = -t13*t27 - t26*t4;
+        const float t49 = p_b2*t13 - p_b3*t12;
+        const float t50 = p_b1*t12 + p_b2*t4;
+        const float t51 = -p_b1*t13 - p_b3*t4;
+        const float t52 = t12*t51 + t13*t50 - t4*t49;
+        const float t53 = -p_b2*t1 - p_b3*t5;
+        const float t54 = t1*t1;
+        const float t55 = cth*p_b1;
         const float t56 = t5*t5;
-        const float t57 = cth*p_b1;
-        const float t58 = t7*t7;
-        const float t59 = p_b5 - 0.449f*t27*t7 + 0.449f*q*t58;
-        const float t60 = -p_b6 - 0.449f*r*t56 + 0.449f*q*t5*t7;
-        const float t61 = t60*t7 - t5*t59;
-        const float t62 = t0*t15;
-        const float t63 = 0.592f*t62;
-        const float t64 = q*t63*t7*t7*t7 - t27*t58*t63;
-        const float t65 = 0.592f*t23;
-        const float t66 = 0.592f*t25;
-        const float t67 = p_n4 + t65 + t66 + 0.592f*p_ + t58*t65 - t56*t66;
-        const float t68 = t67*t7 - t5*t64;
-        const float t69 = 0.365f*t62;
-        const float t70 = t26*t56*t69 - r*t69*t5*t5*t5;
-        const float t71 = 0.365f*t25;
-        const float t72 = -p_n4 - t71 - 0.365f*p_ - 0.365f*t23 - t56*t71 + 0.365f*q*t0*t15*t5*t58;
-        const float t73 = t7*t70 - t5*t72;
-        const float t74 = t20*t60 + t21*t59;
-        const float t75 = p_b5*t0 + t20*t67 + t21*t64;
-        const float t76 = t20*t70 + t21*t72 - p_b6*t0;
+        const float t57 = p_b5 - 0.449f*t22*t5 + 0.449f*q*t56;
+        const float t58 = -p_b6 - 0.449f*r*t54 + 0.449f*q*t1*t5;
+        const float t59 = t5*t58 - t1*t57;
+        const float t60 = 0.592f*t4;
+        const float t61 = t15*t60*t5*t5*t5 - t14*t22*t56*t60;
+        const float t62 = 0.592f*t17;
+        const float t63 = 0.592f*t20;
+        const float t64 = p_b4 + t62 + t63 + 0.592f*p_ + t56*t62 - t54*t63;
+        const float t65 = t5*t64 - t1*t61;
+        const float t66 = 0.365f*t4;
+        const float t67 = -t18*t66*t1*t1*t1 + t14*t21*t54*t66;
+        const float t68 = 0.365f*t20;
+        const float t69 = -p_b4 - t68 - 0.365f*p_ - 0.365f*t17 - t54*t68 + 0.365f*q*t1*t14*t4*t56;
+        const float t70 = t5*t67 - t1*t69;
+        const float t71 = t12*t58 + t13*t57;
+        const float t72 = p_b5*t4 + t12*t64 + t13*t61;
+        const float t73 = t12*t67 + t13*t69 - p_b6*t4;
         float res[36];
-        res[0] = t12*t32 + t13*t29 + t2*t35;
-        res[1] = t10*t32 + t14*t29 + t35*t4;
-        res[2] = t20*t32 + t21*t29 - t0*t35;
-        res[3] = t36;
-        res[4] = t39*t7 - t37*t5;
-        res[5] = t20*t39 + t21*t37 - t0*t36;
-        res[6] = t12*t42 + t13*t40 + t2*t41;
-        res[7] = t10*t42 + t14*t40 + t4*t41;
-        res[8] = t20*t42 + t21*t40 - t0*t41;
-        res[9] = t43;
-        res[10] = t46*t7 - t44*t5;
-        res[11] = t20*t46 + t21*t44 - t0*t43;
-        res[12] = t12*t50 + t13*t49 + t2*t48;
-        res[13] = t10*t50 + t14*t49 + t4*t48;
-        res[14] = t20*t50 + t21*t49 - t0*t48;
-        res[15] = t51;
-        res[16] = t53*t7 - t5*t52;
-        res[17] = t54;
-        res[18] = -t36;
-        res[19] = -t43;
-        res[20] = -t51;
+        res[0] = t0*t32 + t25*t7 + t28*t9;
+        res[1] = t10*t28 + t11*t25 + t2*t32;
+        res[2] = t12*t28 + t13*t25 - t31*t4;
+        res[3] = t33;
+        res[4] = t36*t5 - t1*t34;
+        res[5] = t12*t36 + t13*t34 - t33*t4;
+        res[6] = t23*t39 + t38*t7 + t40*t9;
+        res[7] = t10*t40 + t11*t38 + t37*t39;
+        res[8] = t12*t40 + t13*t38 - t39*t4;
+        res[9] = t41;
+        res[10] = t44*t5 - t1*t42;
+        res[11] = t12*t44 + t13*t42 - t4*t41;
+        res[12] = t23*t46 + t47*t7 + t48*t9;
+        res[13] = t10*t48 + t11*t47 + t37*t46;
+        res[14] = t12*t48 + t13*t47 - t4*t46;
+        res[15] = t49;
+        res[16] = t5*t51 - t1*t50;
+        res[17] = t52;
+        res[18] = -t33;
+        res[19] = -t41;
+        res[20] = -t49;
         res[21] = 0.0f;
-        res[22] = p_b5*t5 + p_b6*t7;
-        res[23] = -p_b5*t21 + cth*p_b6*t5;
-        res[24] = t2*t55 + t38*t7 + p_b1*t12*t5;
-        res[25] = t4*t55 + t45*t7 + p_b1*t10*t5;
-        res[26] = t56*t57 + t57*t58 - t0*t55;
-        res[27] = t61;
-        res[28] = t7*t73 - t5*t68;
-        res[29] = t20*t73 + t21*t68 - t0*t61;
-        res[30] = t12*t53 + t13*t52 + t2*t51;
-        res[31] = t10*t53 + t14*t52 + t4*t51;
-        res[32] = t54;
-        res[33] = t74;
-        res[34] = t7*t76 - t5*t75;
-        res[35] = t20*t76 + t21*t75 - t0*t74;
+        res[22] = p_b5*t1 + p_b6*t5;
+        res[23] = -p_b5*t13 + cth*p_b6*t1;
+        res[24] = t23*t53 + t35*t5 + p_b1*t1*t9;
+        res[25] = t37*t53 + t43*t5 + p_b1*t1*t10;
+        res[26] = t54*t55 + t55*t56 - t4*t53;
+        res[27] = t59;
+        res[28] = t5*t70 - t1*t65;
+        res[29] = t12*t70 + t13*t65 - t4*t59;
+        res[30] = t23*t49 + t50*t7 + t51*t9;
+        res[31] = t10*t51 + t11*t50 + t37*t49;
+        res[32] = t52;
+        res[33] = t71;
+        res[34] = t5*t73 - t1*t72;
+        res[35] = t12*t73 + t13*t72 - t4*t71;
         if (!bluerov2_heavy_analysis_f32_finite_(res, 36u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             bluerov2_heavy_analysis_f32_zero_(out, 36u);
@@ -1513,134 +2369,128 @@ int bluerov2_heavy_f32_S_H(const float eta[6], const float p[6], float out[36])
     }
     {
         const float phi = eta[3];
-        float t5;
-        float t7;
-        bluerov2_heavy_analysis_f32_sincos_(phi, &t5, &t7);
-        const float psi = eta[5];
-        float t3;
         float t1;
-        bluerov2_heavy_analysis_f32_sincos_(psi, &t3, &t1);
-        const float theta = eta[4];
+        float t5;
+        bluerov2_heavy_analysis_f32_sincos_(phi, &t1, &t5);
+        const float psi = eta[5];
+        float t2;
         float t0;
+        bluerov2_heavy_analysis_f32_sincos_(psi, &t2, &t0);
+        const float theta = eta[4];
+        float t4;
         float cth;
-        bluerov2_heavy_analysis_f32_sincos_(theta, &t0, &cth);
+        bluerov2_heavy_analysis_f32_sincos_(theta, &t4, &cth);
         if (!(fabsf(cth) >= BLUEROV2_HEAVY_F32_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_analysis_f32_zero_(out, 36u);
             return bluerov2_heavy_analysis_f32_finite_(eta, 6u) && bluerov2_heavy_analysis_f32_finite_(p, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
-        const float t2 = cth*t1;
-        const float t4 = cth*t3;
-        const float p_n1 = p[0];
-        const float p_n2 = p[1];
-        const float p_n3 = p[2];
-        const float p_b1 = p_n1*t2 + p_n2*t4 - p_n3*t0;
-        const float t6 = cth*p_n3;
-        const float t8 = t1*t7;
-        const float t9 = t3*t5;
-        const float t10 = t8 + t0*t9;
-        const float t11 = t1*t5;
-        const float t12 = t0*t11 - t3*t7;
-        const float p_b2 = p_n1*t12 + p_n2*t10 + t5*t6;
-        const float t13 = t9 + t0*t8;
-        const float t14 = -t11 + t0*t3*t7;
-        const float p_b3 = p_n1*t13 + p_n2*t14 + t6*t7;
-        const float t15 = 1.0f/cth;
-        const float p_n6 = p[5];
-        const float t16 = p_n6*t15;
-        const float t17 = t15*t5;
-        const float p_n4 = p[3];
-        const float t18 = p_n4*t0;
-        const float p_n5 = p[4];
-        const float p_b5 = p_n5*t7 + t16*t5 + t17*t18;
-        const float t19 = t15*t7;
-        const float p_b6 = t16*t7 + t18*t19 - p_n5*t5;
-        const float p_ = 2.2271714f*p_n4;
-        const float q = 2.739726f*p_b5;
-        const float r = 1.6891892f*p_b6;
-        const float t20 = cth*t5;
-        const float t21 = cth*t7;
-        const float t22 = q*t17;
-        const float t23 = t0*t22;
-        const float t24 = r*t19;
-        const float t25 = t0*t24;
-        const float t26 = q*t7;
-        const float t27 = r*t5;
-        const float t28 = 26.02f*q;
-        const float t29 = -t2*t28 + 26.4f*p_*t12;
-        const float t30 = 20.24f*r;
-        const float t31 = 26.4f*p_;
-        const float t32 = t2*t30 - t13*t31;
-        const float t33 = t13*t28 - t12*t30;
-        const float t34 = p_b2*t13 - p_b3*t12;
-        const float t35 = p_b1*t12 - p_b2*t2;
-        const float t36 = p_b1*t13;
-        const float t37 = -t36 + p_b3*t2;
-        const float t38 = -t28*t4 + 26.4f*p_*t10;
-        const float t39 = t14*t28 - t10*t30;
-        const float t40 = t30*t4 - t14*t31;
-        const float t41 = p_b2*t14 - p_b3*t10;
-        const float t42 = p_b1*t10 - p_b2*t4;
-        const float t43 = p_b1*t14;
-        const float t44 = -t43 + p_b3*t4;
-        const float t45 = -20.24f*cth*t27 + 26.02f*cth*t26;
-        const float t46 = t0*t28 + t20*t31;
-        const float t47 = -t0*t30 - t21*t31;
-        const float t48 = p_b2*t21 - p_b3*t20;
-        const float t49 = p_b1*t20 + p_b2*t0;
-        const float t50 = -p_b1*t21 - p_b3*t0;
-        const float t51 = t20*t50 + t21*t49 - t0*t48;
-        const float t52 = t5*t5;
-        const float t53 = p_b6 - 0.2245f*t26*t5 + 0.2245f*r*t52;
-        const float t54 = t7*t7;
-        const float t55 = p_b5 + 0.2245f*q*t54 - 0.2245f*r*t5*t7;
-        const float t56 = -t55;
-        const float t57 = -p_b2*t5 - p_b3*t7;
-        const float t58 = cth*p_b1;
-        const float t59 = -t53;
-        const float t60 = t59*t7 - t5*t55;
-        const float t61 = p_n4 + 0.4785f*p_ + 0.4785f*t23 + 0.4785f*t25 - 0.1135f*t25*t52 + 0.1135f*t23*t54;
-        const float t62 = t5*t7;
-        const float t63 = -t61;
-        const float t64 = t20*t59 + t21*t55;
-        const float t65 = t21*t63 - t0*t53;
-        const float t66 = t20*t61 - t0*t56;
+        float pb_dw[6];
+        float nu_dw[6];
+        bluerov2_heavy_analysis_f32_dw_jt_minv_(eta, p, pb_dw, nu_dw);
+        const float p_b1 = pb_dw[0];
+        const float p_b2 = pb_dw[1];
+        const float p_b3 = pb_dw[2];
+        const float p_b4 = pb_dw[3];
+        const float p_b5 = pb_dw[4];
+        const float p_b6 = pb_dw[5];
+        const float p_ = nu_dw[3];
+        const float q = nu_dw[4];
+        const float r = nu_dw[5];
+        const float t3 = t1*t2;
+        const float t6 = t0*t5;
+        const float t7 = t3 + t4*t6;
+        const float t8 = t0*t1;
+        const float t9 = t4*t8 - t2*t5;
+        const float t10 = t6 + t3*t4;
+        const float t11 = -t8 + t2*t4*t5;
+        const float t12 = cth*t1;
+        const float t13 = cth*t5;
+        const float t14 = 1.0f/cth;
+        const float t15 = q*t1*t14;
+        const float t16 = t15*t4;
+        const float t17 = r*t14*t5;
+        const float t18 = t17*t4;
+        const float t19 = q*t5;
+        const float t20 = r*t1;
+        const float t21 = 26.02f*q;
+        const float t22 = cth*t0;
+        const float t23 = -t21*t22 + 26.4f*p_*t9;
+        const float t24 = 20.24f*r;
+        const float t25 = 26.4f*p_;
+        const float t26 = t22*t24 - t25*t7;
+        const float t27 = t21*t7 - t24*t9;
+        const float t28 = cth*t27;
+        const float t29 = p_b2*t7 - p_b3*t9;
+        const float t30 = p_b1*t9 - p_b2*t22;
+        const float t31 = p_b1*t7;
+        const float t32 = -t31 + p_b3*t22;
+        const float t33 = cth*t2;
+        const float t34 = -t21*t33 + 26.4f*p_*t10;
+        const float t35 = t11*t21 - t10*t24;
+        const float t36 = t24*t33 - t11*t25;
+        const float t37 = p_b2*t11 - p_b3*t10;
+        const float t38 = p_b1*t10 - p_b2*t33;
+        const float t39 = p_b1*t11;
+        const float t40 = -t39 + p_b3*t33;
+        const float t41 = -20.24f*cth*t20 + 26.02f*cth*t19;
+        const float t42 = t12*t25 + t21*t4;
+        const float t43 = -t13*t25 - t24*t4;
+        const float t44 = p_b2*t13 - p_b3*t12;
+        const float t45 = p_b1*t12 + p_b2*t4;
+        const float t46 = -p_b1*t13 - p_b3*t4;
+        const float t47 = t12*t46 + t13*t45 - t4*t44;
+        const float t48 = t1*t1;
+        const float t49 = p_b6 - 0.2245f*t1*t19 + 0.2245f*r*t48;
+        const float t50 = t5*t5;
+        const float t51 = p_b5 + 0.2245f*q*t50 - 0.2245f*r*t1*t5;
+        const float t52 = -t51;
+        const float t53 = -p_b2*t1 - p_b3*t5;
+        const float t54 = cth*p_b1;
+        const float t55 = -t49;
+        const float t56 = t5*t55 - t1*t51;
+        const float t57 = p_b4 + 0.4785f*p_ + 0.4785f*t16 + 0.4785f*t18 - 0.1135f*t18*t48 + 0.1135f*t16*t50;
+        const float t58 = t1*t5;
+        const float t59 = -t57;
+        const float t60 = t12*t55 + t13*t51;
+        const float t61 = t13*t59 - t4*t49;
+        const float t62 = t12*t57 - t4*t52;
         float res[36];
-        res[0] = t12*t32 + t13*t29 + t2*t33;
-        res[1] = t10*t32 + t14*t29 + t33*t4;
-        res[2] = t20*t32 + t21*t29 - t0*t33;
-        res[3] = t34;
-        res[4] = t37*t7 - t35*t5;
-        res[5] = t20*t37 + t21*t35 - t0*t34;
-        res[6] = t12*t40 + t13*t38 + t2*t39;
-        res[7] = t10*t40 + t14*t38 + t39*t4;
-        res[8] = t20*t40 + t21*t38 - t0*t39;
-        res[9] = t41;
-        res[10] = t44*t7 - t42*t5;
-        res[11] = t20*t44 + t21*t42 - t0*t41;
-        res[12] = t12*t47 + t13*t46 + t2*t45;
-        res[13] = t10*t47 + t14*t46 + t4*t45;
-        res[14] = t20*t47 + t21*t46 - t0*t45;
-        res[15] = t48;
-        res[16] = t50*t7 - t49*t5;
-        res[17] = t51;
-        res[18] = -t34;
-        res[19] = -t41;
-        res[20] = -t48;
+        res[0] = t0*t28 + t23*t7 + t26*t9;
+        res[1] = t10*t26 + t11*t23 + t2*t28;
+        res[2] = t12*t26 + t13*t23 - t27*t4;
+        res[3] = t29;
+        res[4] = t32*t5 - t1*t30;
+        res[5] = t12*t32 + t13*t30 - t29*t4;
+        res[6] = t22*t35 + t34*t7 + t36*t9;
+        res[7] = t10*t36 + t11*t34 + t33*t35;
+        res[8] = t12*t36 + t13*t34 - t35*t4;
+        res[9] = t37;
+        res[10] = t40*t5 - t1*t38;
+        res[11] = t12*t40 + t13*t38 - t37*t4;
+        res[12] = t22*t41 + t42*t7 + t43*t9;
+        res[13] = t10*t43 + t11*t42 + t33*t41;
+        res[14] = t12*t43 + t13*t42 - t4*t41;
+        res[15] = t44;
+        res[16] = t46*t5 - t1*t45;
+        res[17] = t47;
+        res[18] = -t29;
+        res[19] = -t37;
+        res[20] = -t44;
         res[21] = 0.0f;
-        res[22] = t53*t7 - t5*t56;
-        res[23] = t20*t53 + t21*t56;
-        res[24] = t2*t57 + t36*t7 + p_b1*t12*t5;
-        res[25] = t4*t57 + t43*t7 + p_b1*t10*t5;
-        res[26] = t52*t58 + t54*t58 - t0*t57;
-        res[27] = t60;
-        res[28] = -t61*t62 - t62*t63;
-        res[29] = -t0*t60 + cth*t54*t61 - cth*t52*t63;
-        res[30] = t12*t50 + t13*t49 + t2*t48;
-        res[31] = t10*t50 + t14*t49 + t4*t48;
-        res[32] = t51;
-        res[33] = t64;
-        res[34] = t65*t7 - t5*t66;
-        res[35] = t20*t65 + t21*t66 - t0*t64;
+        res[22] = t49*t5 - t1*t52;
+        res[23] = t12*t49 + t13*t52;
+        res[24] = t22*t53 + t31*t5 + p_b1*t1*t9;
+        res[25] = t33*t53 + t39*t5 + p_b1*t1*t10;
+        res[26] = t48*t54 + t50*t54 - t4*t53;
+        res[27] = t56;
+        res[28] = -t57*t58 - t58*t59;
+        res[29] = -t4*t56 + cth*t50*t57 - cth*t48*t59;
+        res[30] = t22*t44 + t45*t7 + t46*t9;
+        res[31] = t10*t46 + t11*t45 + t33*t44;
+        res[32] = t47;
+        res[33] = t60;
+        res[34] = t5*t61 - t1*t62;
+        res[35] = t12*t61 + t13*t62 - t4*t60;
         if (!bluerov2_heavy_analysis_f32_finite_(res, 36u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             bluerov2_heavy_analysis_f32_zero_(out, 36u);
@@ -1667,114 +2517,98 @@ int bluerov2_heavy_f32_D_H(const float eta[6], const float p[6], float out[36])
     }
     {
         const float phi = eta[3];
-        float t5;
-        float t7;
-        bluerov2_heavy_analysis_f32_sincos_(phi, &t5, &t7);
-        const float psi = eta[5];
-        float t3;
         float t1;
-        bluerov2_heavy_analysis_f32_sincos_(psi, &t3, &t1);
-        const float theta = eta[4];
+        float t5;
+        bluerov2_heavy_analysis_f32_sincos_(phi, &t1, &t5);
+        const float psi = eta[5];
+        float t2;
         float t0;
+        bluerov2_heavy_analysis_f32_sincos_(psi, &t2, &t0);
+        const float theta = eta[4];
+        float t4;
         float cth;
-        bluerov2_heavy_analysis_f32_sincos_(theta, &t0, &cth);
+        bluerov2_heavy_analysis_f32_sincos_(theta, &t4, &cth);
         if (!(fabsf(cth) >= BLUEROV2_HEAVY_F32_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_analysis_f32_zero_(out, 36u);
             return bluerov2_heavy_analysis_f32_finite_(eta, 6u) && bluerov2_heavy_analysis_f32_finite_(p, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
-        const float t2 = cth*t1;
-        const float t4 = cth*t3;
-        const float p_n1 = p[0];
-        const float p_n2 = p[1];
-        const float p_n3 = p[2];
-        const float p_b1 = p_n1*t2 + p_n2*t4 - p_n3*t0;
-        const float t6 = cth*p_n3;
-        const float t8 = t1*t7;
-        const float t9 = t3*t5;
-        const float t10 = t8 + t0*t9;
-        const float t11 = t1*t5;
-        const float t12 = t0*t11 - t3*t7;
-        const float p_b2 = p_n1*t12 + p_n2*t10 + t5*t6;
-        const float t13 = t9 + t0*t8;
-        const float t14 = -t11 + t0*t3*t7;
-        const float p_b3 = p_n1*t13 + p_n2*t14 + t6*t7;
-        const float t15 = 1.0f/cth;
-        const float p_n6 = p[5];
-        const float t16 = p_n6*t15;
-        const float t17 = t15*t5;
-        const float p_n4 = p[3];
-        const float t18 = p_n4*t0;
-        const float p_n5 = p[4];
-        const float p_b5 = p_n5*t7 + t16*t5 + t17*t18;
-        const float t19 = t15*t7;
-        const float p_b6 = t16*t7 + t18*t19 - p_n5*t5;
-        const float u = 0.05035247f*p_b1;
-        const float v = 0.048496604f*p_b2;
-        const float w = 0.031075202f*p_b3;
-        const float p_ = 2.2271714f*p_n4;
-        const float q = 2.739726f*p_b5;
-        const float r = 1.6891892f*p_b6;
-        const float t20 = cth*t5;
-        const float t21 = cth*t7;
-        const float t22 = 141.0f*fabsf(u) + 13.7f;
-        const float t23 = cth*cth;
-        const float t24 = t22*t23;
-        const float t25 = 217.0f*fabsf(v);
-        const float t26 = 190.0f*fabsf(w) + 33.0f;
-        const float t27 = t12*t25;
-        const float t28 = t13*t26;
-        const float t29 = t10*t27 + t14*t28 + t1*t24*t3;
-        const float t30 = t0*t22;
-        const float t31 = t20*t27 + t21*t28 - t2*t30;
-        const float t32 = -t30*t4 + t10*t20*t25 + t14*t21*t26;
-        const float t33 = t0*t0;
-        const float t34 = t5*t5;
-        const float t35 = t23*t34;
-        const float t36 = t7*t7;
-        const float t37 = t23*t36;
-        const float t38 = 1.19f*fabsf(p_);
-        const float t39 = -t0*t38;
-        const float t40 = 1.5f*fabsf(r);
-        const float t41 = 0.47f*fabsf(q) + 0.8f;
-        const float t42 = t20*t7;
-        const float t43 = t41*t42 - t40*t42;
+        float pb_dw[6];
+        float nu_dw[6];
+        bluerov2_heavy_analysis_f32_dw_jt_minv_(eta, p, pb_dw, nu_dw);
+        const float u = nu_dw[0];
+        const float v = nu_dw[1];
+        const float w = nu_dw[2];
+        const float p_ = nu_dw[3];
+        const float q = nu_dw[4];
+        const float r = nu_dw[5];
+        const float t3 = t1*t2;
+        const float t6 = t0*t5;
+        const float t7 = t3 + t4*t6;
+        const float t8 = t0*t1;
+        const float t9 = t4*t8 - t2*t5;
+        const float t10 = t6 + t3*t4;
+        const float t11 = -t8 + t2*t4*t5;
+        const float t12 = cth*t1;
+        const float t13 = cth*t5;
+        const float t14 = 141.0f*fabsf(u) + 13.7f;
+        const float t15 = cth*cth;
+        const float t16 = t14*t15;
+        const float t17 = 217.0f*fabsf(v);
+        const float t18 = 190.0f*fabsf(w) + 33.0f;
+        const float t19 = t17*t9;
+        const float t20 = t18*t7;
+        const float t21 = t10*t19 + t11*t20 + t0*t16*t2;
+        const float t22 = cth*t14*t4;
+        const float t23 = t12*t19 + t13*t20 - t0*t22;
+        const float t24 = -t2*t22 + t10*t12*t17 + t11*t13*t18;
+        const float t25 = t4*t4;
+        const float t26 = t1*t1;
+        const float t27 = t15*t26;
+        const float t28 = t5*t5;
+        const float t29 = t15*t28;
+        const float t30 = 1.19f*fabsf(p_);
+        const float t31 = -t30*t4;
+        const float t32 = 1.5f*fabsf(r);
+        const float t33 = 0.47f*fabsf(q) + 0.8f;
+        const float t34 = t12*t5;
+        const float t35 = t33*t34 - t32*t34;
         float res[36];
-        res[0] = t24*t1*t1 + t25*t12*t12 + t26*t13*t13;
-        res[1] = t29;
-        res[2] = t31;
+        res[0] = t16*t0*t0 + t17*t9*t9 + t18*t7*t7;
+        res[1] = t21;
+        res[2] = t23;
         res[3] = 0.0f;
         res[4] = 0.0f;
         res[5] = 0.0f;
-        res[6] = t29;
-        res[7] = t24*t3*t3 + t25*t10*t10 + t26*t14*t14;
-        res[8] = t32;
+        res[6] = t21;
+        res[7] = t16*t2*t2 + t17*t10*t10 + t18*t11*t11;
+        res[8] = t24;
         res[9] = 0.0f;
         res[10] = 0.0f;
         res[11] = 0.0f;
-        res[12] = t31;
-        res[13] = t32;
-        res[14] = t22*t33 + t25*t35 + t26*t37;
+        res[12] = t23;
+        res[13] = t24;
+        res[14] = t14*t25 + t17*t27 + t18*t29;
         res[15] = 0.0f;
         res[16] = 0.0f;
         res[17] = 0.0f;
         res[18] = 0.0f;
         res[19] = 0.0f;
         res[20] = 0.0f;
-        res[21] = t38;
+        res[21] = t30;
         res[22] = 0.0f;
-        res[23] = t39;
+        res[23] = t31;
         res[24] = 0.0f;
         res[25] = 0.0f;
         res[26] = 0.0f;
         res[27] = 0.0f;
-        res[28] = t34*t40 + t36*t41;
-        res[29] = t43;
+        res[28] = t26*t32 + t28*t33;
+        res[29] = t35;
         res[30] = 0.0f;
         res[31] = 0.0f;
         res[32] = 0.0f;
-        res[33] = t39;
-        res[34] = t43;
-        res[35] = t33*t38 + t35*t41 + t37*t40;
+        res[33] = t31;
+        res[34] = t35;
+        res[35] = t25*t30 + t27*t33 + t29*t32;
         if (!bluerov2_heavy_analysis_f32_finite_(res, 36u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             bluerov2_heavy_analysis_f32_zero_(out, 36u);
@@ -1808,6 +2642,14 @@ int bluerov2_heavy_f32_H_body(const float eta[6], const float p_b[6], float out[
         float sin_theta;
         float cos_theta;
         bluerov2_heavy_analysis_f32_sincos_(theta, &sin_theta, &cos_theta);
+        float nu_dw[6];
+        bluerov2_heavy_analysis_f32_dw_minv_(p_b, nu_dw);
+        const float u = nu_dw[0];
+        const float v = nu_dw[1];
+        const float w = nu_dw[2];
+        const float p = nu_dw[3];
+        const float q = nu_dw[4];
+        const float r = nu_dw[5];
         float res[1];
         const float z = eta[2];
         const float p_b1 = p_b[0];
@@ -1816,7 +2658,7 @@ int bluerov2_heavy_f32_H_body(const float eta[6], const float p_b[6], float out[
         const float p_b4 = p_b[3];
         const float p_b5 = p_b[4];
         const float p_b6 = p_b[5];
-        res[0] = -0.982f*z + 0.025176235f*p_b1*p_b1 + 0.024248302f*p_b2*p_b2 + 0.015537601f*p_b3*p_b3 + 1.369863f*p_b5*p_b5 + 0.8445946f*p_b6*p_b6 + 1.1135857f*p_b4*p_b4 - 1.31588f*cos_phi*cos_theta;
+        res[0] = -0.982f*z + 0.5f*p*p_b4 + 0.5f*p_b1*u + 0.5f*p_b2*v + 0.5f*p_b3*w + 0.5f*p_b5*q + 0.5f*p_b6*r - 1.31588f*cos_phi*cos_theta;
         if (!bluerov2_heavy_analysis_f32_finite_(res, 1u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             bluerov2_heavy_analysis_f32_zero_(out, 1u);
@@ -1843,42 +2685,35 @@ int bluerov2_heavy_f32_H_inertial(const float eta[6], const float p[6], float ou
     }
     {
         const float phi = eta[3];
-        float t3;
-        float t5;
-        bluerov2_heavy_analysis_f32_sincos_(phi, &t3, &t5);
-        const float psi = eta[5];
-        float t2;
-        float t1;
-        bluerov2_heavy_analysis_f32_sincos_(psi, &t2, &t1);
+        float sin_phi;
+        float cos_phi;
+        bluerov2_heavy_analysis_f32_sincos_(phi, &sin_phi, &cos_phi);
         const float theta = eta[4];
-        float t0;
+        float sin_theta;
         float cth;
-        bluerov2_heavy_analysis_f32_sincos_(theta, &t0, &cth);
+        bluerov2_heavy_analysis_f32_sincos_(theta, &sin_theta, &cth);
         if (!(fabsf(cth) >= BLUEROV2_HEAVY_F32_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_analysis_f32_zero_(out, 1u);
             return bluerov2_heavy_analysis_f32_finite_(eta, 6u) && bluerov2_heavy_analysis_f32_finite_(p, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
-        const float p_n1 = p[0];
-        const float p_n2 = p[1];
-        const float p_n3 = p[2];
-        const float p_b1 = -p_n3*t0 + cth*p_n1*t1 + cth*p_n2*t2;
-        const float t4 = cth*p_n3;
-        const float t6 = t1*t5;
-        const float t7 = t2*t3;
-        const float t8 = t1*t3;
-        const float p_b2 = p_n1*(t0*t8 - t2*t5) + p_n2*(t6 + t0*t7) + t3*t4;
-        const float p_b3 = p_n1*(t7 + t0*t6) + p_n2*(-t8 + t0*t2*t5) + t4*t5;
-        const float t9 = 1.0f/cth;
-        const float p_n6 = p[5];
-        const float t10 = p_n6*t9;
-        const float p_n4 = p[3];
-        const float t11 = p_n4*t0*t9;
-        const float p_n5 = p[4];
-        const float p_b5 = p_n5*t5 + t10*t3 + t11*t3;
-        const float p_b6 = t10*t5 + t11*t5 - p_n5*t3;
+        float pb_dw[6];
+        float nu_dw[6];
+        bluerov2_heavy_analysis_f32_dw_jt_minv_(eta, p, pb_dw, nu_dw);
+        const float p_b1 = pb_dw[0];
+        const float p_b2 = pb_dw[1];
+        const float p_b3 = pb_dw[2];
+        const float p_b4 = pb_dw[3];
+        const float p_b5 = pb_dw[4];
+        const float p_b6 = pb_dw[5];
+        const float u = nu_dw[0];
+        const float v = nu_dw[1];
+        const float w = nu_dw[2];
+        const float p_ = nu_dw[3];
+        const float q = nu_dw[4];
+        const float r = nu_dw[5];
         float res[1];
         const float z = eta[2];
-        res[0] = -0.982f*z + 0.025176235f*p_b1*p_b1 + 0.024248302f*p_b2*p_b2 + 0.015537601f*p_b3*p_b3 + 1.369863f*p_b5*p_b5 + 0.8445946f*p_b6*p_b6 + 1.1135857f*p_n4*p_n4 - 1.31588f*cth*t5;
+        res[0] = -0.982f*z + 0.5f*p_*p_b4 + 0.5f*p_b1*u + 0.5f*p_b2*v + 0.5f*p_b3*w + 0.5f*p_b5*q + 0.5f*p_b6*r - 1.31588f*cos_phi*cth;
         if (!bluerov2_heavy_analysis_f32_finite_(res, 1u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             bluerov2_heavy_analysis_f32_zero_(out, 1u);
@@ -1905,141 +2740,147 @@ int bluerov2_heavy_f32_f_inertial(const float eta[6], const float p[6], const fl
     }
     {
         const float phi = eta[3];
-        float t7;
-        float t10;
-        bluerov2_heavy_analysis_f32_sincos_(phi, &t7, &t10);
-        const float psi = eta[5];
-        float t4;
         float t2;
-        bluerov2_heavy_analysis_f32_sincos_(psi, &t4, &t2);
-        const float theta = eta[4];
+        float t6;
+        bluerov2_heavy_analysis_f32_sincos_(phi, &t2, &t6);
+        const float psi = eta[5];
+        float t3;
         float t0;
+        bluerov2_heavy_analysis_f32_sincos_(psi, &t3, &t0);
+        const float theta = eta[4];
+        float t5;
         float cth;
-        bluerov2_heavy_analysis_f32_sincos_(theta, &t0, &cth);
+        bluerov2_heavy_analysis_f32_sincos_(theta, &t5, &cth);
         if (!(fabsf(cth) >= BLUEROV2_HEAVY_F32_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_analysis_f32_zero_(out, 12u);
             return bluerov2_heavy_analysis_f32_finite_(eta, 6u) && bluerov2_heavy_analysis_f32_finite_(p, 6u) && bluerov2_heavy_analysis_f32_finite_(tau, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
+        float pb_dw[6];
+        float nu_dw[6];
+        bluerov2_heavy_analysis_f32_dw_jt_minv_(eta, p, pb_dw, nu_dw);
+        const float u = nu_dw[0];
+        const float v = nu_dw[1];
+        const float w = nu_dw[2];
+        const float p_ = nu_dw[3];
+        const float q = nu_dw[4];
+        const float r = nu_dw[5];
+        const float t1 = cth*u;
+        const float t4 = t2*t3;
+        const float t7 = t0*t6;
+        const float t8 = t4 + t5*t7;
+        const float t9 = t3*t6;
+        const float t10 = t0*t2;
+        const float t11 = -t9 + t10*t5;
+        const float x_dot = t0*t1 + t11*v + t8*w;
+        const float t12 = t7 + t4*t5;
+        const float t13 = t10 - t3*t5*t6;
+        const float t14 = -t13;
+        const float y_dot = t1*t3 + t12*v + t14*w;
+        const float t15 = cth*t2;
+        const float t16 = cth*t6;
+        const float z_dot = t15*v + t16*w - t5*u;
+        const float t17 = 1.0f/cth;
+        const float t18 = t17*t2;
+        const float t19 = q*t18;
+        const float t20 = t17*t6;
+        const float t21 = r*t20;
+        const float phi_dot = p_ + t19*t5 + t21*t5;
+        const float t22 = q*t6;
+        const float t23 = r*t2;
+        const float theta_dot = t22 - t23;
+        const float psi_dot = t19 + t21;
+        const float t24 = 141.0f*fabsf(u) + 13.7f;
+        const float t25 = cth*cth;
+        const float t26 = t24*t25;
+        const float t27 = 217.0f*fabsf(v);
+        const float t28 = 190.0f*fabsf(w) + 33.0f;
+        const float t29 = cth*t0;
+        const float t30 = t24*t5;
+        const float t31 = t11*t27;
+        const float t32 = t28*t8;
+        const float t33 = t15*t31 + t16*t32 - t29*t30;
+        const float t34 = t12*t31 + t14*t32 + t0*t26*t3;
+        const float t35 = 32.18f*w;
+        const float t36 = t11*t35;
         const float p_n3 = p[2];
-        const float t1 = p_n3*t0;
-        const float t3 = cth*t2;
-        const float t5 = cth*t4;
+        const float t37 = cth*p_n3;
+        const float t38 = t2*t37;
         const float p_n1 = p[0];
         const float p_n2 = p[1];
-        const float t6 = -t1 + p_n1*t3 + p_n2*t5;
-        const float t8 = cth*p_n3;
-        const float t9 = t7*t8;
-        const float t11 = t10*t2;
-        const float t12 = t4*t7;
-        const float t13 = t11 + t0*t12;
-        const float t14 = t10*t4;
-        const float t15 = t2*t7;
-        const float t16 = -t14 + t0*t15;
-        const float t17 = t9 + p_n1*t16 + p_n2*t13;
-        const float t18 = t12 + t0*t11;
-        const float t19 = t15 - t0*t10*t4;
-        const float t20 = -t19;
-        const float t21 = p_n1*t18 + p_n2*t20 + t10*t8;
-        const float t22 = 1.0f/cth;
-        const float p_n6 = p[5];
-        const float t23 = p_n6*t22;
-        const float t24 = t0*t7;
+        const float t39 = t38 + p_n1*t11 + p_n2*t12;
+        const float t40 = -t11;
+        const float t41 = p_n1*t8 + p_n2*t14 + t37*t6;
+        const float t42 = t36 + t39*t8 + t40*t41 - 20.62f*t8*v;
+        const float t43 = 20.62f*v;
+        const float t44 = -t29*t43 + 19.86f*t11*u;
+        const float t45 = 19.86f*u;
+        const float t46 = t45*t8;
+        const float t47 = -t46 + t29*t35;
+        const float t48 = p_n3*t5;
+        const float t49 = cth*t3;
+        const float t50 = -t48 + p_n1*t29 + p_n2*t49;
+        const float t51 = t5*t50;
+        const float t52 = cth*t41;
+        const float t53 = cth*t39;
+        const float t54 = t10*t53 + t52*t7 - t0*t51;
+        const float t55 = cth*t50;
+        const float t56 = t3*t55;
+        const float t57 = t13*t41;
+        const float t58 = -t12;
+        const float t59 = t39*t58;
+        const float t60 = -t30*t49 + t12*t15*t27 + t14*t16*t28;
+        const float t61 = t12*t35;
+        const float t62 = t61 + t14*t39 + t41*t58 - 20.62f*t14*v;
+        const float t63 = -t43*t49 + 19.86f*t12*u;
+        const float t64 = t14*t45;
+        const float t65 = -t64 + t35*t49;
+        const float t66 = t4*t53 + t52*t9 - t3*t51;
+        const float t67 = t0*t55 + t11*t39 + t41*t8;
+        const float t68 = t5*t5;
+        const float t69 = t2*t2;
+        const float t70 = t6*t6;
+        const float t71 = 19.86f*t1;
+        const float t72 = t2*t71 + t43*t5;
+        const float t73 = -t35*t5 - t6*t71;
+        const float t74 = t16*t43 - t15*t35;
+        const float t75 = t15*t73 + t16*t72 - t5*t74;
+        const float t76 = t74 + t15*t41 - t16*t39;
+        const float t77 = t5*t6;
+        const float t78 = t2*t5;
+        const float t79 = t55 + t39*t78 + t41*t77;
+        const float t80 = 1.19f*fabsf(p_);
         const float p_n4 = p[3];
-        const float t25 = p_n4*t22;
+        const float t81 = p_n4*t5;
         const float p_n5 = p[4];
-        const float t26 = p_n5*t10 + t23*t7 + t24*t25;
-        const float t27 = t0*t10;
-        const float t28 = t10*t23 + t25*t27 - p_n5*t7;
-        const float u = 0.05035247f*t6;
-        const float v = 0.048496604f*t17;
-        const float w = 0.031075202f*t21;
-        const float p_ = 2.2271714f*p_n4;
-        const float q = 2.739726f*t26;
-        const float r = 1.6891892f*t28;
-        const float x_dot = t16*v + t18*w + t3*u;
-        const float y_dot = t13*v + t20*w + t5*u;
-        const float t29 = cth*t7;
-        const float t30 = cth*t10;
-        const float z_dot = t29*v + t30*w - t0*u;
-        const float t31 = q*t7;
-        const float t32 = t22*t31;
-        const float t33 = r*t10;
-        const float t34 = t22*t33;
-        const float phi_dot = p_ + t0*t32 + t0*t34;
-        const float t35 = q*t10;
-        const float t36 = r*t7;
-        const float theta_dot = t35 - t36;
-        const float psi_dot = t32 + t34;
-        const float t37 = 141.0f*fabsf(u) + 13.7f;
-        const float t38 = cth*cth;
-        const float t39 = t37*t38;
-        const float t40 = 217.0f*fabsf(v);
-        const float t41 = 190.0f*fabsf(w) + 33.0f;
-        const float t42 = t0*t37;
-        const float t43 = t16*t40;
-        const float t44 = t18*t41;
-        const float t45 = t29*t43 + t30*t44 - t3*t42;
-        const float t46 = t13*t43 + t20*t44 + t2*t39*t4;
-        const float t47 = 32.18f*w;
-        const float t48 = t16*t47;
-        const float t49 = -t16;
-        const float t50 = t48 + t17*t18 + t21*t49 - 20.62f*t18*v;
-        const float t51 = 20.62f*v;
-        const float t52 = -t3*t51 + 19.86f*t16*u;
-        const float t53 = 19.86f*u;
-        const float t54 = t18*t53;
-        const float t55 = -t54 + t3*t47;
-        const float t56 = t0*t6;
-        const float t57 = cth*t21;
-        const float t58 = cth*t17;
-        const float t59 = t11*t57 + t15*t58 - t2*t56;
-        const float t60 = cth*t6;
-        const float t61 = t4*t60;
-        const float t62 = t19*t21;
-        const float t63 = -t13;
-        const float t64 = t17*t63;
-        const float t65 = -t42*t5 + t13*t29*t40 + t20*t30*t41;
-        const float t66 = t13*t47;
-        const float t67 = t66 + t17*t20 + t21*t63 - 20.62f*t20*v;
-        const float t68 = -t5*t51 + 19.86f*t13*u;
-        const float t69 = t20*t53;
-        const float t70 = -t69 + t47*t5;
-        const float t71 = t12*t58 + t14*t57 - t4*t56;
-        const float t72 = t16*t17 + t18*t21 + t2*t60;
-        const float t73 = t0*t0;
-        const float t74 = t7*t7;
-        const float t75 = t10*t10;
-        const float t76 = t0*t51 + t29*t53;
-        const float t77 = -t0*t47 - t30*t53;
-        const float t78 = t30*t51 - t29*t47;
-        const float t79 = t29*t77 + t30*t76 - t0*t78;
-        const float t80 = t78 + t21*t29 - t17*t30;
-        const float t81 = t60 + t17*t24 + t21*t27;
-        const float t82 = 1.19f*fabsf(p_);
-        const float t83 = t26*t7;
-        const float t84 = t10*t28;
-        const float t85 = 0.365f*t31 + 0.592f*t33;
-        const float t86 = t85 - t83 - t84;
-        const float t87 = t0*t82;
-        const float t88 = 0.365f*cth*t35;
-        const float t89 = 0.592f*cth*t36;
-        const float t90 = t28*t29;
-        const float t91 = t26*t30;
-        const float t92 = cth*p_n1;
-        const float t93 = cth*p_n2;
-        const float t94 = 1.0f/t38;
-        const float t95 = p_n6*t94;
-        const float t96 = p_n4*(t73*t94 + 1.0f);
-        const float t97 = 0.449f*p_;
-        const float t98 = 1.5f*fabsf(r);
-        const float t99 = t10*t97 - t7*t98;
-        const float t100 = 0.47f*fabsf(q) + 0.8f;
-        const float t101 = t10*t100 + t7*t97;
-        const float t102 = cth*p_n4 + t0*t83 + t0*t84;
-        const float t103 = -t10*t47 - t51*t7;
-        const float t104 = t87 + t89 - t88;
-        const float t105 = t29*t97 + t30*t98 + 0.365f*q*t0;
-        const float t106 = -t30*t97 - 0.592f*r*t0 + cth*t100*t7;
+        const float p_n6 = p[5];
+        const float t82 = p_n6*t20 + t20*t81 - p_n5*t2;
+        const float t83 = p_n5*t6 + p_n6*t18 + t18*t81;
+        const float t84 = t2*t83;
+        const float t85 = t6*t82;
+        const float t86 = 0.365f*q;
+        const float t87 = 0.592f*r;
+        const float t88 = t2*t86 + t6*t87;
+        const float t89 = t88 - t84 - t85;
+        const float t90 = t5*t80;
+        const float t91 = 0.365f*cth*t22;
+        const float t92 = 0.592f*cth*t23;
+        const float t93 = t15*t82;
+        const float t94 = t16*t83;
+        const float t95 = cth*p_n1;
+        const float t96 = cth*p_n2;
+        const float t97 = 1.0f/t25;
+        const float t98 = p_n6*t97;
+        const float t99 = p_n4*(t68*t97 + 1.0f);
+        const float t100 = 0.449f*p_;
+        const float t101 = 1.5f*fabsf(r);
+        const float t102 = t100*t6 - t101*t2;
+        const float t103 = 0.47f*fabsf(q) + 0.8f;
+        const float t104 = t100*t2 + t103*t6;
+        const float t105 = cth*p_n4 + t5*t84 + t5*t85;
+        const float t106 = -t2*t43 - t35*t6;
+        const float t107 = t90 + t92 - t91;
+        const float t108 = t100*t15 + t101*t16 + t5*t86;
+        const float t109 = -t100*t16 - t5*t87 + cth*t103*t2;
         float res[12];
         res[0] = x_dot;
         res[1] = y_dot;
@@ -2050,15 +2891,15 @@ int bluerov2_heavy_f32_f_inertial(const float eta[6], const float p[6], const fl
         const float tau1 = tau[0];
         const float tau2 = tau[1];
         const float tau3 = tau[2];
-        res[6] = phi_dot*t50 + t16*tau2 + t18*tau3 - psi_dot*(t61 - t62 - t64 + t29*t55 + t30*t52 - t0*(-t48 + t18*t51)) - t45*z_dot - t46*y_dot - theta_dot*(-t59 + t10*t55 - t52*t7) - x_dot*(t39*t2*t2 + t40*t16*t16 + t41*t18*t18) + cth*t2*tau1;
-        res[7] = phi_dot*t67 + t13*tau2 + t20*tau3 - psi_dot*(-t72 - t0*(-t66 + t20*t51) + cth*t10*t68 + cth*t7*t70) - t46*x_dot - t65*z_dot - theta_dot*(-t71 + t10*t70 - t68*t7) - y_dot*(t39*t4*t4 + t40*t13*t13 + t41*t20*t20) + cth*t4*tau1;
-        res[8] = -phi_dot*t80 - psi_dot*t79 - t0*tau1 - t45*x_dot - t65*y_dot - theta_dot*(t81 + t10*t77 - t7*t76) - z_dot*(t37*t73 + t38*t40*t74 + t38*t41*t75) + cth*t10*tau3 + cth*t7*tau2 + 0.982f;
+        res[6] = phi_dot*t42 + t11*tau2 + t8*tau3 - psi_dot*(t56 - t57 - t59 + t15*t47 + t16*t44 - t5*(-t36 + t43*t8)) - t33*z_dot - t34*y_dot - theta_dot*(-t54 + t47*t6 - t2*t44) - x_dot*(t26*t0*t0 + t27*t11*t11 + t28*t8*t8) + cth*t0*tau1;
+        res[7] = phi_dot*t62 + t12*tau2 + t14*tau3 - psi_dot*(-t67 - t5*(-t61 + t14*t43) + cth*t2*t65 + cth*t6*t63) - t34*x_dot - t60*z_dot - theta_dot*(-t66 + t6*t65 - t2*t63) - y_dot*(t26*t3*t3 + t27*t12*t12 + t28*t14*t14) + cth*t3*tau1;
+        res[8] = -phi_dot*t76 - psi_dot*t75 - t33*x_dot - t5*tau1 - t60*y_dot - theta_dot*(t79 + t6*t73 - t2*t72) - z_dot*(t24*t68 + t25*t27*t69 + t25*t28*t70) + cth*t2*tau2 + cth*t6*tau3 + 0.982f;
         const float tau4 = tau[3];
-        res[9] = tau4 - 1.31588f*t29 + r*t26 + t80*z_dot - phi_dot*t82 - psi_dot*(t89 + t91 - t87 - t88 - t90) - q*t28 - t21*v - t50*x_dot - t67*y_dot - t86*theta_dot - w*(-t9 + p_n1*t49 + p_n2*t63);
+        res[9] = tau4 - 1.31588f*t15 + r*t83 + t76*z_dot - phi_dot*t80 - psi_dot*(t92 + t94 - t90 - t91 - t93) - q*t82 - t41*v - t42*x_dot - t62*y_dot - t89*theta_dot - w*(-t38 + p_n1*t40 + p_n2*t58);
         const float tau5 = tau[4];
         const float tau6 = tau[5];
-        res[10] = -1.31588f*t27 + phi_dot*t86 + t10*tau5 - psi_dot*(-t102 + t0*t85 + cth*t10*t99 + cth*t101*t7) - q*(t24*t95 + t7*t96) - r*(t10*t96 + t27*t95) - t7*tau6 - theta_dot*(t10*t101 - t7*t99) - u*(-t8 - p_n1*t0*t2 - p_n2*t0*t4) - v*(t12*t93 + t15*t92 - t1*t7) - w*(t11*t92 + t14*t93 - t1*t10) - x_dot*(t59 + t10*t54 + t103*t3 + t16*t53*t7) - y_dot*(t71 + t10*t69 + t103*t5 + t13*t53*t7) - z_dot*(-t81 - t0*t103 + 19.86f*cth*t74*u + 19.86f*cth*t75*u);
-        res[11] = -phi_dot*(t90 - t104 - t91) - psi_dot*(t0*t104 + t105*t30 + t106*t29) - t0*tau4 - t79*z_dot - theta_dot*(t102 + t10*t106 - t105*t7) - u*(-p_n1*t5 + cth*p_n2*t2) - v*(p_n1*t63 + p_n2*t16) - w*(p_n1*t19 + p_n2*t18) - x_dot*(t62 + t64 - t61 + t16*t77 + t18*t76 + t3*t78) - y_dot*(t72 + t13*t77 + t20*t76 + t5*t78) + cth*t10*tau6 + cth*t7*tau5;
+        res[10] = -1.31588f*t77 + phi_dot*t89 + t6*tau5 - psi_dot*(-t105 + t5*t88 + cth*t102*t6 + cth*t104*t2) - q*(t2*t99 + t78*t98) - r*(t6*t99 + t77*t98) - t2*tau6 - theta_dot*(t104*t6 - t102*t2) - u*(-t37 - p_n1*t0*t5 - p_n2*t3*t5) - v*(t10*t95 + t4*t96 - t2*t48) - w*(t7*t95 + t9*t96 - t48*t6) - x_dot*(t54 + t106*t29 + t46*t6 + t11*t2*t45) - y_dot*(t66 + t106*t49 + t6*t64 + t12*t2*t45) - z_dot*(-t79 - t106*t5 + 19.86f*cth*t69*u + 19.86f*cth*t70*u);
+        res[11] = -phi_dot*(t93 - t107 - t94) - psi_dot*(t107*t5 + t108*t16 + t109*t15) - t5*tau4 - t75*z_dot - theta_dot*(t105 + t109*t6 - t108*t2) - u*(-p_n1*t49 + cth*p_n2*t0) - v*(p_n1*t58 + p_n2*t11) - w*(p_n1*t13 + p_n2*t8) - x_dot*(t57 + t59 - t56 + t11*t73 + t29*t74 + t72*t8) - y_dot*(t67 + t12*t73 + t14*t72 + t49*t74) + cth*t2*tau5 + cth*t6*tau6;
         if (!bluerov2_heavy_analysis_f32_finite_(res, 12u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             bluerov2_heavy_analysis_f32_zero_(out, 12u);

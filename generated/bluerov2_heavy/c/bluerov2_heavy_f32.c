@@ -10,6 +10,7 @@
 
 #include <math.h>
 #include <stddef.h>
+#include <stdint.h>
 
 static void bluerov2_heavy_f32_zero_(float *out, size_t n)
 {
@@ -127,6 +128,142 @@ static inline void bluerov2_heavy_f32_sincos_(float x, float *s, float *c)
         const float *t = bluerov2_heavy_f32_sincos_table_[(unsigned int)k & 63u];
         *s = t[0] + (t[0]*cm + t[1]*sr);
         *c = t[1] + (t[1]*cm - t[0]*sr);
+    }
+}
+/*
+ * Double-word arithmetic (docs/codegen.md, "Extended precision"): a value is the unevaluated sum hi + lo
+ * of two floats, about twice the working precision. The functions of (eta, p) and (eta, p_b) evaluate
+ * p_b = J^T p and nu = M^-1 p_b with it and round both once; the rest of each function is plain float.
+ * Sums by Knuth's TwoSum and Dekker's FastTwoSum; products by Dekker's TwoProduct, each factor split by
+ * masking the low 12 bits of its significand (no multiplication, so a fused multiply-add cannot change
+ * the split, and nothing overflows in it; the union reinterprets the bits, C99 6.5.2.3). Each operation is
+ * printed in place: the routines call nothing but libm.
+ */
+
+
+/* nu = M^-1 p_b, rounded once */
+static void bluerov2_heavy_f32_dw_minv_(const float p[6], float nu[6])
+{
+    float h[6];
+    float l[6];
+    int i;
+    for (i = 0; i < 6; ++i) {
+        h[i] = p[i];
+        l[i] = 0.0f;
+    }
+    union { float v; uint32_t u; } w1_m;
+    w1_m.v = h[0];
+    w1_m.u &= UINT32_C(0xFFFFF000);
+    const float w1_1 = w1_m.v;
+    const float w1_2 = h[0] - w1_1;
+    const float x1_0 = w1_1;
+    const float x2_0 = w1_2;
+    union { float v; uint32_t u; } w2_m;
+    w2_m.v = h[1];
+    w2_m.u &= UINT32_C(0xFFFFF000);
+    const float w2_1 = w2_m.v;
+    const float w2_2 = h[1] - w2_1;
+    const float x1_1 = w2_1;
+    const float x2_1 = w2_2;
+    union { float v; uint32_t u; } w3_m;
+    w3_m.v = h[2];
+    w3_m.u &= UINT32_C(0xFFFFF000);
+    const float w3_1 = w3_m.v;
+    const float w3_2 = h[2] - w3_1;
+    const float x1_2 = w3_1;
+    const float x2_2 = w3_2;
+    union { float v; uint32_t u; } w4_m;
+    w4_m.v = h[3];
+    w4_m.u &= UINT32_C(0xFFFFF000);
+    const float w4_1 = w4_m.v;
+    const float w4_2 = h[3] - w4_1;
+    const float x1_3 = w4_1;
+    const float x2_3 = w4_2;
+    union { float v; uint32_t u; } w5_m;
+    w5_m.v = h[4];
+    w5_m.u &= UINT32_C(0xFFFFF000);
+    const float w5_1 = w5_m.v;
+    const float w5_2 = h[4] - w5_1;
+    const float x1_4 = w5_1;
+    const float x2_4 = w5_2;
+    union { float v; uint32_t u; } w6_m;
+    w6_m.v = h[5];
+    w6_m.u &= UINT32_C(0xFFFFF000);
+    const float w6_1 = w6_m.v;
+    const float w6_2 = h[5] - w6_1;
+    const float x1_5 = w6_1;
+    const float x2_5 = w6_2;
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = 0.05035247f * h[0];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.050338745f) * x1_0 - pr) + (0.050338745f) * x2_0) + (1.37239695e-05f) * x1_0) + (1.37239695e-05f) * x2_0) + ((-1.8157508e-09f) * h[0] + (0.05035247f) * l[0]));
+            s = t;
+        }
+        nu[0] = s + err;
+    }
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = 0.048496604f * h[1];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.04849243f) * x1_1 - pr) + (0.04849243f) * x2_1) + (4.172325e-06f) * x1_1) + (4.172325e-06f) * x2_1) + ((1.271874e-09f) * h[1] + (0.048496604f) * l[1]));
+            s = t;
+        }
+        nu[1] = s + err;
+    }
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = 0.031075202f * h[2];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.031074524f) * x1_2 - pr) + (0.031074524f) * x2_2) + (6.7800283e-07f) * x1_2) + (6.7800283e-07f) * x2_2) + ((6.0197354e-11f) * h[2] + (0.031075202f) * l[2]));
+            s = t;
+        }
+        nu[2] = s + err;
+    }
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = 2.2271714f * h[3];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((2.2265625f) * x1_3 - pr) + (2.2265625f) * x2_3) + (0.00060892105f) * x1_3) + (0.00060892105f) * x2_3) + ((7.115388e-08f) * h[3] + (2.2271714f) * l[3]));
+            s = t;
+        }
+        nu[3] = s + err;
+    }
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = 2.739726f * h[4];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((2.7392578f) * x1_4 - pr) + (2.7392578f) * x2_4) + (0.0004682541f) * x1_4) + (0.0004682541f) * x2_4) + ((-3.9192095e-08f) * h[4] + (2.739726f) * l[4]));
+            s = t;
+        }
+        nu[4] = s + err;
+    }
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = 1.6891892f * h[5];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((1.6889648f) * x1_5 - pr) + (1.6889648f) * x2_5) + (0.00022435188f) * x1_5) + (0.00022435188f) * x2_5) + ((-6.4437455e-09f) * h[5] + (1.6891892f) * l[5]));
+            s = t;
+        }
+        nu[5] = s + err;
     }
 }
 
@@ -452,62 +589,64 @@ int bluerov2_heavy_f32_f_body(const float eta[6], const float p_b[6], const floa
     }
     {
         const float phi = eta[3];
-        float t8;
-        float t12;
-        bluerov2_heavy_f32_sincos_(phi, &t8, &t12);
-        const float psi = eta[5];
-        float t9;
+        float t2;
         float t6;
-        bluerov2_heavy_f32_sincos_(psi, &t9, &t6);
+        bluerov2_heavy_f32_sincos_(phi, &t2, &t6);
+        const float psi = eta[5];
+        float t3;
+        float t0;
+        bluerov2_heavy_f32_sincos_(psi, &t3, &t0);
         const float theta = eta[4];
-        float t11;
+        float t5;
         float cth;
-        bluerov2_heavy_f32_sincos_(theta, &t11, &cth);
+        bluerov2_heavy_f32_sincos_(theta, &t5, &cth);
         if (!(fabsf(cth) >= BLUEROV2_HEAVY_F32_SINGULAR_COS_THRESHOLD)) {
             bluerov2_heavy_f32_zero_(out, 12u);
             return bluerov2_heavy_f32_finite_(eta, 6u) && bluerov2_heavy_f32_finite_(p_b, 6u) && bluerov2_heavy_f32_finite_(tau, 6u) ? BLUEROV2_HEAVY_ERR_SINGULAR : BLUEROV2_HEAVY_ERR_NONFINITE;
         }
-        const float p_b1 = p_b[0];
-        const float t0 = 0.05035247f*p_b1;
-        const float p_b2 = p_b[1];
-        const float t1 = 0.048496604f*p_b2;
-        const float p_b3 = p_b[2];
-        const float t2 = 0.031075202f*p_b3;
-        const float p_b4 = p_b[3];
-        const float t3 = 2.2271714f*p_b4;
-        const float p_b5 = p_b[4];
-        const float t4 = 2.739726f*p_b5;
-        const float p_b6 = p_b[5];
-        const float t5 = 1.6891892f*p_b6;
-        const float t7 = cth*t0;
-        const float t10 = t8*t9;
-        const float t13 = t12*t6;
-        const float t14 = t6*t8;
-        const float t15 = cth*t8;
-        const float t16 = 1.0f/cth;
-        const float t17 = t16*t4*t8;
-        const float t18 = t12*t16*t5;
-        const float t19 = 0.982f*cth;
-        const float t20 = 1.31588f*t11;
+        float nu_dw[6];
+        bluerov2_heavy_f32_dw_minv_(p_b, nu_dw);
+        const float u = nu_dw[0];
+        const float v = nu_dw[1];
+        const float w = nu_dw[2];
+        const float p = nu_dw[3];
+        const float q = nu_dw[4];
+        const float r = nu_dw[5];
+        const float t1 = cth*u;
+        const float t4 = t2*t3;
+        const float t7 = t0*t6;
+        const float t8 = t0*t2;
+        const float t9 = cth*t2;
+        const float t10 = cth*t6;
+        const float t11 = 1.0f/cth;
+        const float t12 = q*t11*t2;
+        const float t13 = r*t11*t6;
+        const float t14 = 1.31588f*t5;
         float res[12];
-        res[0] = t1*(t11*t14 - t12*t9) + t2*(t10 + t11*t13) + t6*t7;
-        res[1] = t1*(t13 + t10*t11) + t2*(-t14 + t11*t12*t9) + t7*t9;
-        res[2] = t1*t15 - t0*t11 + cth*t12*t2;
-        res[3] = t3 + t11*t17 + t11*t18;
-        res[4] = t12*t4 - t5*t8;
-        res[5] = t17 + t18;
+        res[0] = t0*t1 + v*(t5*t8 - t3*t6) + w*(t4 + t5*t7);
+        res[1] = t1*t3 + v*(t7 + t4*t5) + w*(-t8 + t3*t5*t6);
+        res[2] = t10*w + t9*v - t5*u;
+        res[3] = p + t12*t5 + t13*t5;
+        res[4] = q*t6 - r*t2;
+        res[5] = t12 + t13;
+        const float p_b2 = p_b[1];
+        const float p_b3 = p_b[2];
         const float tau1 = tau[0];
-        res[6] = tau1 - 0.982f*t11 - p_b3*t4 - t0*(141.0f*fabsf(t0) + 13.7f) + 1.6891892f*p_b2*p_b6;
+        res[6] = tau1 - 0.982f*t5 + p_b2*r - p_b3*q - u*(141.0f*fabsf(u) + 13.7f);
+        const float p_b1 = p_b[0];
         const float tau2 = tau[1];
-        res[7] = tau2 + p_b3*t3 + t19*t8 - p_b1*t5 - 10.523764f*p_b2*fabsf(t1);
+        res[7] = tau2 + 0.982f*t9 + p*p_b3 - p_b1*r - 217.0f*v*fabsf(v);
         const float tau3 = tau[2];
-        res[8] = tau3 + p_b1*t4 + t12*t19 - p_b2*t3 - t2*(190.0f*fabsf(t2) + 33.0f);
+        res[8] = tau3 + 0.982f*t10 + p_b1*q - p*p_b2 - w*(190.0f*fabsf(w) + 33.0f);
+        const float p_b5 = p_b[4];
+        const float p_b6 = p_b[5];
         const float tau4 = tau[3];
-        res[9] = tau4 - 1.31588f*t15 - 0.017421404f*p_b2*p_b3 - 1.0505369f*p_b5*p_b6 - 2.6503341f*p_b4*fabsf(t3);
+        res[9] = tau4 - 1.31588f*t9 + p_b2*w + p_b5*r - p_b3*v - p_b6*q - 1.19f*p*fabsf(p);
+        const float p_b4 = p_b[3];
         const float tau5 = tau[4];
-        res[10] = tau5 - t20*t12*t12 - t20*t8*t8 - t4*(0.47f*fabsf(t4) + 0.8f) + 0.5379823f*p_b4*p_b6 + 0.019277265f*p_b1*p_b3;
+        res[10] = tau5 + p*p_b6 + p_b3*u - p_b1*w - p_b4*r - q*(0.47f*fabsf(q) + 0.8f) - t14*t2*t2 - t14*t6*t6;
         const float tau6 = tau[5];
-        res[11] = tau6 - 0.001855862f*p_b1*p_b2 - 2.5337837f*p_b6*fabsf(t5) + 0.5125545f*p_b4*p_b5;
+        res[11] = tau6 + p_b1*v + p_b4*q - p*p_b5 - p_b2*u - 1.5f*r*fabsf(r);
         if (!bluerov2_heavy_f32_finite_(res, 12u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             bluerov2_heavy_f32_zero_(out, 12u);

@@ -10,6 +10,7 @@
 
 #include <math.h>
 #include <stddef.h>
+#include <stdint.h>
 
 static void cybership2_zero_(double *out, size_t n)
 {
@@ -127,6 +128,99 @@ static inline void cybership2_sincos_(double x, double *s, double *c)
         const double *t = cybership2_sincos_table_[(unsigned int)k & 63u];
         *s = t[0] + (t[0]*cm + t[1]*sr);
         *c = t[1] + (t[1]*cm - t[0]*sr);
+    }
+}
+/*
+ * Double-word arithmetic (docs/codegen.md, "Extended precision"): a value is the unevaluated sum hi + lo
+ * of two doubles, about twice the working precision. The functions of (eta, p) and (eta, p_b) evaluate
+ * p_b = J^T p and nu = M^-1 p_b with it and round both once; the rest of each function is plain double.
+ * Sums by Knuth's TwoSum and Dekker's FastTwoSum; products by Dekker's TwoProduct, each factor split by
+ * masking the low 27 bits of its significand (no multiplication, so a fused multiply-add cannot change
+ * the split, and nothing overflows in it; the union reinterprets the bits, C99 6.5.2.3). Each operation is
+ * printed in place: the routines call nothing but libm.
+ */
+
+
+/* nu = M^-1 p_b, rounded once */
+static void cybership2_dw_minv_(const double p[3], double nu[3])
+{
+    double h[3];
+    double l[3];
+    int i;
+    for (i = 0; i < 3; ++i) {
+        h[i] = p[i];
+        l[i] = 0.0;
+    }
+    union { double v; uint64_t u; } w1_m;
+    w1_m.v = h[0];
+    w1_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+    const double w1_1 = w1_m.v;
+    const double w1_2 = h[0] - w1_1;
+    const double x1_0 = w1_1;
+    const double x2_0 = w1_2;
+    union { double v; uint64_t u; } w2_m;
+    w2_m.v = h[1];
+    w2_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+    const double w2_1 = w2_m.v;
+    const double w2_2 = h[1] - w2_1;
+    const double x1_1 = w2_1;
+    const double x2_1 = w2_2;
+    union { double v; uint64_t u; } w3_m;
+    w3_m.v = h[2];
+    w3_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+    const double w3_1 = w3_m.v;
+    const double w3_2 = h[2] - w3_1;
+    const double x1_2 = w3_1;
+    const double x2_2 = w3_2;
+    {
+        double s = 0.0;
+        double err = 0.0;
+        {
+            const double pr = 0.03875968992248062 * h[0];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.03875968977808952) * x1_0 - pr) + (0.03875968977808952) * x2_0) + (1.4439109630171032e-10) * x1_0) + (1.4439109630171032e-10) * x2_0) + ((5.378987522408704e-19) * h[0] + (0.03875968992248062) * l[0]));
+            s = t;
+        }
+        nu[0] = s + err;
+    }
+    {
+        double s = 0.0;
+        double err = 0.0;
+        {
+            const double pr = 0.029970871937276104 * h[1];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.02997087175026536) * x1_1 - pr) + (0.02997087175026536) * x2_1) + (1.870107436963142e-10) * x1_1) + (1.870107436963142e-10) * x2_1) + ((-2.56902784163238e-19) * h[1] + (0.029970871937276104) * l[1]));
+            s = t;
+        }
+        {
+            const double pr = -0.011888446729934502 * h[2];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-0.01188844651915133) * x1_2 - pr) + (-0.01188844651915133) * x2_2) + (-2.1078317216649545e-10) * x1_2) + (-2.1078317216649545e-10) * x2_2) + ((7.478733595442009e-19) * h[2] + (-0.011888446729934502) * l[2]));
+            s = t;
+        }
+        nu[1] = s + err;
+    }
+    {
+        double s = 0.0;
+        double err = 0.0;
+        {
+            const double pr = -0.011888446729934502 * h[1];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-0.01188844651915133) * x1_1 - pr) + (-0.01188844651915133) * x2_1) + (-2.1078317216649545e-10) * x1_1) + (-2.1078317216649545e-10) * x2_1) + ((7.478733595442009e-19) * h[1] + (-0.011888446729934502) * l[1]));
+            s = t;
+        }
+        {
+            const double pr = 0.3670346177126289 * h[2];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.3670346140861511) * x1_2 - pr) + (0.3670346140861511) * x2_2) + (3.626477784735016e-09) * x1_2) + (3.626477784735016e-09) * x2_2) + ((1.7824103375875e-17) * h[2] + (0.3670346177126289) * l[2]));
+            s = t;
+        }
+        nu[2] = s + err;
     }
 }
 
@@ -303,27 +397,28 @@ int cybership2_f_body(const double eta[3], const double p_b[3], const double tau
     }
     {
         const double psi = eta[2];
-        double t4;
-        double t3;
-        cybership2_sincos_(psi, &t4, &t3);
-        const double p_b1 = p_b[0];
-        const double t0 = 0.03875968992248062*p_b1;
-        const double p_b2 = p_b[1];
-        const double p_b3 = p_b[2];
-        const double t1 = -0.011888446729934502*p_b3 + 0.029970871937276104*p_b2;
-        const double t2 = -0.011888446729934502*p_b2 + 0.3670346177126289*p_b3;
-        const double t5 = fabs(t2);
-        const double t6 = fabs(t1);
+        double t1;
+        double t0;
+        cybership2_sincos_(psi, &t1, &t0);
+        double nu_dw[3];
+        cybership2_dw_minv_(p_b, nu_dw);
+        const double u = nu_dw[0];
+        const double v = nu_dw[1];
+        const double r = nu_dw[2];
+        const double t2 = fabs(r);
+        const double t3 = fabs(v);
         double res[6];
-        res[0] = t0*t3 - t1*t4;
-        res[1] = t0*t4 + t1*t3;
-        res[2] = t2;
+        res[0] = t0*u - t1*v;
+        res[1] = t0*v + t1*u;
+        res[2] = r;
+        const double p_b2 = p_b[1];
         const double tau1 = tau[0];
-        res[3] = tau1 + p_b2*t2 - t0*(1.32742*fabs(t0) + 5.86643*t0*t0 + 0.72253);
+        res[3] = tau1 + p_b2*r - u*(1.32742*fabs(u) + 5.86643*u*u + 0.72253);
+        const double p_b1 = p_b[0];
         const double tau2 = tau[1];
-        res[4] = tau2 - t1*(0.805*t5 + 36.47287*t6 + 0.88965) - t2*(p_b1 + 3.45*t5 + 0.845*t6 + 7.25);
+        res[4] = tau2 - r*(p_b1 + 3.45*t2 + 0.845*t3 + 7.25) - v*(0.805*t2 + 36.47287*t3 + 0.88965);
         const double tau3 = tau[2];
-        res[5] = tau3 - p_b2*t0 - t1*(-p_b1 - 3.95645*t6 - 0.13*t5 - 0.0313) - t2*(0.08*t6 + 0.75*t5 + 1.9);
+        res[5] = tau3 - p_b2*u - r*(0.08*t3 + 0.75*t2 + 1.9) - v*(-p_b1 - 3.95645*t3 - 0.13*t2 - 0.0313);
         if (!cybership2_finite_(res, 6u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             cybership2_zero_(out, 6u);

@@ -10,6 +10,7 @@
 
 #include <math.h>
 #include <stddef.h>
+#include <stdint.h>
 
 static void cybership2_f32_zero_(float *out, size_t n)
 {
@@ -127,6 +128,99 @@ static inline void cybership2_f32_sincos_(float x, float *s, float *c)
         const float *t = cybership2_f32_sincos_table_[(unsigned int)k & 63u];
         *s = t[0] + (t[0]*cm + t[1]*sr);
         *c = t[1] + (t[1]*cm - t[0]*sr);
+    }
+}
+/*
+ * Double-word arithmetic (docs/codegen.md, "Extended precision"): a value is the unevaluated sum hi + lo
+ * of two floats, about twice the working precision. The functions of (eta, p) and (eta, p_b) evaluate
+ * p_b = J^T p and nu = M^-1 p_b with it and round both once; the rest of each function is plain float.
+ * Sums by Knuth's TwoSum and Dekker's FastTwoSum; products by Dekker's TwoProduct, each factor split by
+ * masking the low 12 bits of its significand (no multiplication, so a fused multiply-add cannot change
+ * the split, and nothing overflows in it; the union reinterprets the bits, C99 6.5.2.3). Each operation is
+ * printed in place: the routines call nothing but libm.
+ */
+
+
+/* nu = M^-1 p_b, rounded once */
+static void cybership2_f32_dw_minv_(const float p[3], float nu[3])
+{
+    float h[3];
+    float l[3];
+    int i;
+    for (i = 0; i < 3; ++i) {
+        h[i] = p[i];
+        l[i] = 0.0f;
+    }
+    union { float v; uint32_t u; } w1_m;
+    w1_m.v = h[0];
+    w1_m.u &= UINT32_C(0xFFFFF000);
+    const float w1_1 = w1_m.v;
+    const float w1_2 = h[0] - w1_1;
+    const float x1_0 = w1_1;
+    const float x2_0 = w1_2;
+    union { float v; uint32_t u; } w2_m;
+    w2_m.v = h[1];
+    w2_m.u &= UINT32_C(0xFFFFF000);
+    const float w2_1 = w2_m.v;
+    const float w2_2 = h[1] - w2_1;
+    const float x1_1 = w2_1;
+    const float x2_1 = w2_2;
+    union { float v; uint32_t u; } w3_m;
+    w3_m.v = h[2];
+    w3_m.u &= UINT32_C(0xFFFFF000);
+    const float w3_1 = w3_m.v;
+    const float w3_2 = h[2] - w3_1;
+    const float x1_2 = w3_1;
+    const float x2_2 = w3_2;
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = 0.03875969f * h[0];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.038757324f) * x1_0 - pr) + (0.038757324f) * x2_0) + (2.3655593e-06f) * x1_0) + (2.3655593e-06f) * x2_0) + ((1.443911e-10f) * h[0] + (0.03875969f) * l[0]));
+            s = t;
+        }
+        nu[0] = s + err;
+    }
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = 0.029970871f * h[1];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.029968262f) * x1_1 - pr) + (0.029968262f) * x2_1) + (2.6095659e-06f) * x1_1) + (2.6095659e-06f) * x2_1) + ((6.52672e-10f) * h[1] + (0.029970871f) * l[1]));
+            s = t;
+        }
+        {
+            const float pr = -0.011888446f * h[2];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-0.011886597f) * x1_2 - pr) + (-0.011886597f) * x2_2) + (-1.8496066e-06f) * x1_2) + (-1.8496066e-06f) * x2_2) + ((-4.436138e-10f) * h[2] + (-0.011888446f) * l[2]));
+            s = t;
+        }
+        nu[1] = s + err;
+    }
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = -0.011888446f * h[1];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-0.011886597f) * x1_1 - pr) + (-0.011886597f) * x2_1) + (-1.8496066e-06f) * x1_1) + (-1.8496066e-06f) * x2_1) + ((-4.436138e-10f) * h[1] + (-0.011888446f) * l[1]));
+            s = t;
+        }
+        {
+            const float pr = 0.3670346f * h[2];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.36694336f) * x1_2 - pr) + (0.36694336f) * x2_2) + (9.125471e-05f) * x1_2) + (9.125471e-05f) * x2_2) + ((3.6264778e-09f) * h[2] + (0.3670346f) * l[2]));
+            s = t;
+        }
+        nu[2] = s + err;
     }
 }
 
@@ -303,27 +397,28 @@ int cybership2_f32_f_body(const float eta[3], const float p_b[3], const float ta
     }
     {
         const float psi = eta[2];
-        float t4;
-        float t3;
-        cybership2_f32_sincos_(psi, &t4, &t3);
-        const float p_b1 = p_b[0];
-        const float t0 = 0.03875969f*p_b1;
-        const float p_b2 = p_b[1];
-        const float p_b3 = p_b[2];
-        const float t1 = -0.011888446f*p_b3 + 0.029970871f*p_b2;
-        const float t2 = -0.011888446f*p_b2 + 0.3670346f*p_b3;
-        const float t5 = fabsf(t2);
-        const float t6 = fabsf(t1);
+        float t1;
+        float t0;
+        cybership2_f32_sincos_(psi, &t1, &t0);
+        float nu_dw[3];
+        cybership2_f32_dw_minv_(p_b, nu_dw);
+        const float u = nu_dw[0];
+        const float v = nu_dw[1];
+        const float r = nu_dw[2];
+        const float t2 = fabsf(r);
+        const float t3 = fabsf(v);
         float res[6];
-        res[0] = t0*t3 - t1*t4;
-        res[1] = t0*t4 + t1*t3;
-        res[2] = t2;
+        res[0] = t0*u - t1*v;
+        res[1] = t0*v + t1*u;
+        res[2] = r;
+        const float p_b2 = p_b[1];
         const float tau1 = tau[0];
-        res[3] = tau1 + p_b2*t2 - t0*(1.32742f*fabsf(t0) + 5.86643f*t0*t0 + 0.72253f);
+        res[3] = tau1 + p_b2*r - u*(1.32742f*fabsf(u) + 5.86643f*u*u + 0.72253f);
+        const float p_b1 = p_b[0];
         const float tau2 = tau[1];
-        res[4] = tau2 - t1*(0.805f*t5 + 36.47287f*t6 + 0.88965f) - t2*(p_b1 + 3.45f*t5 + 0.845f*t6 + 7.25f);
+        res[4] = tau2 - r*(p_b1 + 3.45f*t2 + 0.845f*t3 + 7.25f) - v*(0.805f*t2 + 36.47287f*t3 + 0.88965f);
         const float tau3 = tau[2];
-        res[5] = tau3 - p_b2*t0 - t1*(-p_b1 - 3.95645f*t6 - 0.13f*t5 - 0.0313f) - t2*(0.08f*t6 + 0.75f*t5 + 1.9f);
+        res[5] = tau3 - p_b2*u - r*(0.08f*t3 + 0.75f*t2 + 1.9f) - v*(-p_b1 - 3.95645f*t3 - 0.13f*t2 - 0.0313f);
         if (!cybership2_f32_finite_(res, 6u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             cybership2_f32_zero_(out, 6u);

@@ -10,6 +10,7 @@
 
 #include <math.h>
 #include <stddef.h>
+#include <stdint.h>
 
 static void open_frame_uuv_zero_(double *out, size_t n)
 {
@@ -127,6 +128,99 @@ static inline void open_frame_uuv_sincos_(double x, double *s, double *c)
         const double *t = open_frame_uuv_sincos_table_[(unsigned int)k & 63u];
         *s = t[0] + (t[0]*cm + t[1]*sr);
         *c = t[1] + (t[1]*cm - t[0]*sr);
+    }
+}
+/*
+ * Double-word arithmetic (docs/codegen.md, "Extended precision"): a value is the unevaluated sum hi + lo
+ * of two doubles, about twice the working precision. The functions of (eta, p) and (eta, p_b) evaluate
+ * p_b = J^T p and nu = M^-1 p_b with it and round both once; the rest of each function is plain double.
+ * Sums by Knuth's TwoSum and Dekker's FastTwoSum; products by Dekker's TwoProduct, each factor split by
+ * masking the low 27 bits of its significand (no multiplication, so a fused multiply-add cannot change
+ * the split, and nothing overflows in it; the union reinterprets the bits, C99 6.5.2.3). Each operation is
+ * printed in place: the routines call nothing but libm.
+ */
+
+
+/* nu = M^-1 p_b, rounded once */
+static void open_frame_uuv_dw_minv_(const double p[3], double nu[3])
+{
+    double h[3];
+    double l[3];
+    int i;
+    for (i = 0; i < 3; ++i) {
+        h[i] = p[i];
+        l[i] = 0.0;
+    }
+    union { double v; uint64_t u; } w1_m;
+    w1_m.v = h[0];
+    w1_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+    const double w1_1 = w1_m.v;
+    const double w1_2 = h[0] - w1_1;
+    const double x1_0 = w1_1;
+    const double x2_0 = w1_2;
+    union { double v; uint64_t u; } w2_m;
+    w2_m.v = h[1];
+    w2_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+    const double w2_1 = w2_m.v;
+    const double w2_2 = h[1] - w2_1;
+    const double x1_1 = w2_1;
+    const double x2_1 = w2_2;
+    union { double v; uint64_t u; } w3_m;
+    w3_m.v = h[2];
+    w3_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+    const double w3_1 = w3_m.v;
+    const double w3_2 = h[2] - w3_1;
+    const double x1_2 = w3_1;
+    const double x2_2 = w3_2;
+    {
+        double s = 0.0;
+        double err = 0.0;
+        {
+            const double pr = 0.0034482758620689655 * h[0];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.003448275849223137) * x1_0 - pr) + (0.003448275849223137) * x2_0) + (1.284582856753147e-11) * x1_0) + (1.284582856753147e-11) * x2_0) + ((4.7854440716601574e-20) * h[0] + (0.0034482758620689655) * l[0]));
+            s = t;
+        }
+        nu[0] = s + err;
+    }
+    {
+        double s = 0.0;
+        double err = 0.0;
+        {
+            const double pr = 0.002596993782954277 * h[1];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.0025969937560148537) * x1_1 - pr) + (0.0025969937560148537) * x2_1) + (2.6939423348332214e-11) * x1_1) + (2.6939423348332214e-11) * x2_1) + ((1.0583492364452819e-19) * h[1] + (0.002596993782954277) * l[1]));
+            s = t;
+        }
+        {
+            const double pr = -0.0009837097662705595 * h[2];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-0.0009837097604759037) * x1_2 - pr) + (-0.0009837097604759037) * x2_2) + (-5.794655770843815e-12) * x1_2) + (-5.794655770843815e-12) * x2_2) + ((-1.380529719903633e-20) * h[2] + (-0.0009837097662705595) * l[2]));
+            s = t;
+        }
+        nu[1] = s + err;
+    }
+    {
+        double s = 0.0;
+        double err = 0.0;
+        {
+            const double pr = -0.0009837097662705595 * h[1];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-0.0009837097604759037) * x1_1 - pr) + (-0.0009837097604759037) * x2_1) + (-5.794655770843815e-12) * x1_1) + (-5.794655770843815e-12) * x2_1) + ((-1.380529719903633e-20) * h[1] + (-0.0009837097662705595) * l[1]));
+            s = t;
+        }
+        {
+            const double pr = 0.00794837491146612 * h[2];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.007948374841362238) * x1_2 - pr) + (0.007948374841362238) * x2_2) + (7.010388276829094e-11) * x1_2) + (7.010388276829094e-11) * x2_2) + ((3.3706085324519846e-19) * h[2] + (0.00794837491146612) * l[2]));
+            s = t;
+        }
+        nu[2] = s + err;
     }
 }
 
@@ -305,25 +399,26 @@ int open_frame_uuv_f_body(const double eta[3], const double p_b[3], const double
     }
     {
         const double psi = eta[2];
-        double t4;
-        double t3;
-        open_frame_uuv_sincos_(psi, &t4, &t3);
-        const double p_b1 = p_b[0];
-        const double t0 = 0.0034482758620689655*p_b1;
-        const double p_b2 = p_b[1];
-        const double p_b3 = p_b[2];
-        const double t1 = -0.0009837097662705595*p_b3 + 0.002596993782954277*p_b2;
-        const double t2 = -0.0009837097662705595*p_b2 + 0.00794837491146612*p_b3;
+        double t1;
+        double t0;
+        open_frame_uuv_sincos_(psi, &t1, &t0);
+        double nu_dw[3];
+        open_frame_uuv_dw_minv_(p_b, nu_dw);
+        const double u = nu_dw[0];
+        const double v = nu_dw[1];
+        const double r = nu_dw[2];
         double res[6];
-        res[0] = t0*t3 - t1*t4;
-        res[1] = t0*t4 + t1*t3;
-        res[2] = t2;
+        res[0] = t0*u - t1*v;
+        res[1] = t0*v + t1*u;
+        res[2] = r;
+        const double p_b2 = p_b[1];
         const double tau1 = tau[0];
-        res[3] = tau1 + p_b2*t2 - t0*(268.0*fabs(t1) + 95.0);
+        res[3] = tau1 + p_b2*r - u*(268.0*fabs(v) + 95.0);
+        const double p_b1 = p_b[0];
         const double tau2 = tau[1];
-        res[4] = tau2 - p_b1*t2 - t1*(164.0*fabs(t0) + 613.0);
+        res[4] = tau2 - p_b1*r - v*(164.0*fabs(u) + 613.0);
         const double tau3 = tau[2];
-        res[5] = tau3 - 0.8345793657039428*p_b3 + 0.10328952545840875*p_b2 + p_b1*t1 - p_b2*t0;
+        res[5] = tau3 - 105.0*r + p_b1*v - p_b2*u;
         if (!open_frame_uuv_finite_(res, 6u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             open_frame_uuv_zero_(out, 6u);

@@ -10,6 +10,7 @@
 
 #include <math.h>
 #include <stddef.h>
+#include <stdint.h>
 
 static void open_frame_uuv_f32_zero_(float *out, size_t n)
 {
@@ -127,6 +128,99 @@ static inline void open_frame_uuv_f32_sincos_(float x, float *s, float *c)
         const float *t = open_frame_uuv_f32_sincos_table_[(unsigned int)k & 63u];
         *s = t[0] + (t[0]*cm + t[1]*sr);
         *c = t[1] + (t[1]*cm - t[0]*sr);
+    }
+}
+/*
+ * Double-word arithmetic (docs/codegen.md, "Extended precision"): a value is the unevaluated sum hi + lo
+ * of two floats, about twice the working precision. The functions of (eta, p) and (eta, p_b) evaluate
+ * p_b = J^T p and nu = M^-1 p_b with it and round both once; the rest of each function is plain float.
+ * Sums by Knuth's TwoSum and Dekker's FastTwoSum; products by Dekker's TwoProduct, each factor split by
+ * masking the low 12 bits of its significand (no multiplication, so a fused multiply-add cannot change
+ * the split, and nothing overflows in it; the union reinterprets the bits, C99 6.5.2.3). Each operation is
+ * printed in place: the routines call nothing but libm.
+ */
+
+
+/* nu = M^-1 p_b, rounded once */
+static void open_frame_uuv_f32_dw_minv_(const float p[3], float nu[3])
+{
+    float h[3];
+    float l[3];
+    int i;
+    for (i = 0; i < 3; ++i) {
+        h[i] = p[i];
+        l[i] = 0.0f;
+    }
+    union { float v; uint32_t u; } w1_m;
+    w1_m.v = h[0];
+    w1_m.u &= UINT32_C(0xFFFFF000);
+    const float w1_1 = w1_m.v;
+    const float w1_2 = h[0] - w1_1;
+    const float x1_0 = w1_1;
+    const float x2_0 = w1_2;
+    union { float v; uint32_t u; } w2_m;
+    w2_m.v = h[1];
+    w2_m.u &= UINT32_C(0xFFFFF000);
+    const float w2_1 = w2_m.v;
+    const float w2_2 = h[1] - w2_1;
+    const float x1_1 = w2_1;
+    const float x2_1 = w2_2;
+    union { float v; uint32_t u; } w3_m;
+    w3_m.v = h[2];
+    w3_m.u &= UINT32_C(0xFFFFF000);
+    const float w3_1 = w3_m.v;
+    const float w3_2 = h[2] - w3_1;
+    const float x1_2 = w3_1;
+    const float x2_2 = w3_2;
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = 0.0034482758f * h[0];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.0034475327f) * x1_0 - pr) + (0.0034475327f) * x2_0) + (7.431954e-07f) * x1_0) + (7.431954e-07f) * x2_0) + ((1.2845829e-11f) * h[0] + (0.0034482758f) * l[0]));
+            s = t;
+        }
+        nu[0] = s + err;
+    }
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = 0.0025969937f * h[1];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.0025968552f) * x1_1 - pr) + (0.0025968552f) * x2_1) + (1.3853423e-07f) * x1_1) + (1.3853423e-07f) * x2_1) + ((8.5147084e-11f) * h[1] + (0.0025969937f) * l[1]));
+            s = t;
+        }
+        {
+            const float pr = -0.0009837098f * h[2];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-0.0009832382f) * x1_2 - pr) + (-0.0009832382f) * x2_2) + (-4.7159847e-07f) * x1_2) + (-4.7159847e-07f) * x2_2) + ((5.2413004e-11f) * h[2] + (-0.0009837098f) * l[2]));
+            s = t;
+        }
+        nu[1] = s + err;
+    }
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = -0.0009837098f * h[1];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-0.0009832382f) * x1_1 - pr) + (-0.0009832382f) * x2_1) + (-4.7159847e-07f) * x1_1) + (-4.7159847e-07f) * x2_1) + ((5.2413004e-11f) * h[1] + (-0.0009837098f) * l[1]));
+            s = t;
+        }
+        {
+            const float pr = 0.007948375f * h[2];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.007946014f) * x1_2 - pr) + (0.007946014f) * x2_2) + (2.3609027e-06f) * x1_2) + (2.3609027e-06f) * x2_2) + ((-3.955574e-10f) * h[2] + (0.007948375f) * l[2]));
+            s = t;
+        }
+        nu[2] = s + err;
     }
 }
 
@@ -305,25 +399,26 @@ int open_frame_uuv_f32_f_body(const float eta[3], const float p_b[3], const floa
     }
     {
         const float psi = eta[2];
-        float t4;
-        float t3;
-        open_frame_uuv_f32_sincos_(psi, &t4, &t3);
-        const float p_b1 = p_b[0];
-        const float t0 = 0.0034482758f*p_b1;
-        const float p_b2 = p_b[1];
-        const float p_b3 = p_b[2];
-        const float t1 = -0.0009837098f*p_b3 + 0.0025969937f*p_b2;
-        const float t2 = -0.0009837098f*p_b2 + 0.007948375f*p_b3;
+        float t1;
+        float t0;
+        open_frame_uuv_f32_sincos_(psi, &t1, &t0);
+        float nu_dw[3];
+        open_frame_uuv_f32_dw_minv_(p_b, nu_dw);
+        const float u = nu_dw[0];
+        const float v = nu_dw[1];
+        const float r = nu_dw[2];
         float res[6];
-        res[0] = t0*t3 - t1*t4;
-        res[1] = t0*t4 + t1*t3;
-        res[2] = t2;
+        res[0] = t0*u - t1*v;
+        res[1] = t0*v + t1*u;
+        res[2] = r;
+        const float p_b2 = p_b[1];
         const float tau1 = tau[0];
-        res[3] = tau1 + p_b2*t2 - t0*(268.0f*fabsf(t1) + 95.0f);
+        res[3] = tau1 + p_b2*r - u*(268.0f*fabsf(v) + 95.0f);
+        const float p_b1 = p_b[0];
         const float tau2 = tau[1];
-        res[4] = tau2 - p_b1*t2 - t1*(164.0f*fabsf(t0) + 613.0f);
+        res[4] = tau2 - p_b1*r - v*(164.0f*fabsf(u) + 613.0f);
         const float tau3 = tau[2];
-        res[5] = tau3 - 0.83457935f*p_b3 + 0.10328952f*p_b2 + p_b1*t1 - p_b2*t0;
+        res[5] = tau3 - 105.0f*r + p_b1*v - p_b2*u;
         if (!open_frame_uuv_f32_finite_(res, 6u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             open_frame_uuv_f32_zero_(out, 6u);

@@ -10,6 +10,7 @@
 
 #include <math.h>
 #include <stddef.h>
+#include <stdint.h>
 
 static void remus100_zero_(double *out, size_t n)
 {
@@ -127,6 +128,170 @@ static inline void remus100_sincos_(double x, double *s, double *c)
         const double *t = remus100_sincos_table_[(unsigned int)k & 63u];
         *s = t[0] + (t[0]*cm + t[1]*sr);
         *c = t[1] + (t[1]*cm - t[0]*sr);
+    }
+}
+/*
+ * Double-word arithmetic (docs/codegen.md, "Extended precision"): a value is the unevaluated sum hi + lo
+ * of two doubles, about twice the working precision. The functions of (eta, p) and (eta, p_b) evaluate
+ * p_b = J^T p and nu = M^-1 p_b with it and round both once; the rest of each function is plain double.
+ * Sums by Knuth's TwoSum and Dekker's FastTwoSum; products by Dekker's TwoProduct, each factor split by
+ * masking the low 27 bits of its significand (no multiplication, so a fused multiply-add cannot change
+ * the split, and nothing overflows in it; the union reinterprets the bits, C99 6.5.2.3). Each operation is
+ * printed in place: the routines call nothing but libm.
+ */
+
+
+/* nu = M^-1 p_b, rounded once */
+static void remus100_dw_minv_(const double p[6], double nu[6])
+{
+    double h[6];
+    double l[6];
+    int i;
+    for (i = 0; i < 6; ++i) {
+        h[i] = p[i];
+        l[i] = 0.0;
+    }
+    union { double v; uint64_t u; } w1_m;
+    w1_m.v = h[0];
+    w1_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+    const double w1_1 = w1_m.v;
+    const double w1_2 = h[0] - w1_1;
+    const double x1_0 = w1_1;
+    const double x2_0 = w1_2;
+    union { double v; uint64_t u; } w2_m;
+    w2_m.v = h[1];
+    w2_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+    const double w2_1 = w2_m.v;
+    const double w2_2 = h[1] - w2_1;
+    const double x1_1 = w2_1;
+    const double x2_1 = w2_2;
+    union { double v; uint64_t u; } w3_m;
+    w3_m.v = h[2];
+    w3_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+    const double w3_1 = w3_m.v;
+    const double w3_2 = h[2] - w3_1;
+    const double x1_2 = w3_1;
+    const double x2_2 = w3_2;
+    union { double v; uint64_t u; } w4_m;
+    w4_m.v = h[3];
+    w4_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+    const double w4_1 = w4_m.v;
+    const double w4_2 = h[3] - w4_1;
+    const double x1_3 = w4_1;
+    const double x2_3 = w4_2;
+    union { double v; uint64_t u; } w5_m;
+    w5_m.v = h[4];
+    w5_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+    const double w5_1 = w5_m.v;
+    const double w5_2 = h[4] - w5_1;
+    const double x1_4 = w5_1;
+    const double x2_4 = w5_2;
+    union { double v; uint64_t u; } w6_m;
+    w6_m.v = h[5];
+    w6_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+    const double w6_1 = w6_m.v;
+    const double w6_2 = h[5] - w6_1;
+    const double x1_5 = w6_1;
+    const double x2_5 = w6_2;
+    {
+        double s = 0.0;
+        double err = 0.0;
+        {
+            const double pr = 0.03057001063210009 * h[0];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.03057001018896699) * x1_0 - pr) + (0.03057001018896699) * x2_0) + (4.4313309965904324e-10) * x1_0) + (4.4313309965904324e-10) * x2_0) + ((-7.143968278295271e-19) * h[0] + (0.03057001063210009) * l[0]));
+            s = t;
+        }
+        {
+            const double pr = -0.002491772053764271 * h[4];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-0.0024917720002122223) * x1_4 - pr) + (-0.0024917720002122223) * x2_4) + (-5.355204864623819e-11) * x1_4) + (-5.355204864623819e-11) * x2_4) + ((-2.560114479883333e-20) * h[4] + (-0.002491772053764271) * l[4]));
+            s = t;
+        }
+        nu[0] = s + err;
+    }
+    {
+        double s = 0.0;
+        double err = 0.0;
+        {
+            const double pr = 0.016741181407049766 * h[1];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.016741181258112192) * x1_1 - pr) + (0.016741181258112192) * x2_1) + (1.4893757407929975e-10) * x1_1) + (1.4893757407929975e-10) * x2_1) + ((-7.303624872847946e-19) * h[1] + (0.016741181407049766) * l[1]));
+            s = t;
+        }
+        {
+            const double pr = 0.06458003878966445 * h[3];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.064580038189888) * x1_3 - pr) + (0.064580038189888) * x2_3) + (5.997764507270631e-10) * x1_3) + (5.997764507270631e-10) * x2_3) + ((6.4920868146989335e-18) * h[3] + (0.06458003878966445) * l[3]));
+            s = t;
+        }
+        nu[1] = s + err;
+    }
+    {
+        double s = 0.0;
+        double err = 0.0;
+        {
+            const double pr = 0.016078695567585993 * h[2];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.016078695189207792) * x1_2 - pr) + (0.016078695189207792) * x2_2) + (3.783782002997338e-10) * x1_2) + (3.783782002997338e-10) * x2_2) + ((3.017310583869194e-19) * h[2] + (0.016078695567585993) * l[2]));
+            s = t;
+        }
+        nu[2] = s + err;
+    }
+    {
+        double s = 0.0;
+        double err = 0.0;
+        {
+            const double pr = 0.06458003878966445 * h[1];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.064580038189888) * x1_1 - pr) + (0.064580038189888) * x2_1) + (5.997764507270631e-10) * x1_1) + (5.997764507270631e-10) * x2_1) + ((6.4920868146989335e-18) * h[1] + (0.06458003878966445) * l[1]));
+            s = t;
+        }
+        {
+            const double pr = 6.295351782085344 * h[3];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((6.29535174369812) * x1_3 - pr) + (6.29535174369812) * x2_3) + (3.83872240661276e-08) * x1_3) + (3.83872240661276e-08) * x2_3) + ((-3.029656641824528e-16) * h[3] + (6.295351782085344) * l[3]));
+            s = t;
+        }
+        nu[3] = s + err;
+    }
+    {
+        double s = 0.0;
+        double err = 0.0;
+        {
+            const double pr = -0.002491772053764271 * h[0];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-0.0024917720002122223) * x1_0 - pr) + (-0.0024917720002122223) * x2_0) + (-5.355204864623819e-11) * x1_0) + (-5.355204864623819e-11) * x2_0) + ((-2.560114479883333e-20) * h[0] + (-0.002491772053764271) * l[0]));
+            s = t;
+        }
+        {
+            const double pr = 0.1279602611223428 * h[4];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.12796026095747948) * x1_4 - pr) + (0.12796026095747948) * x2_4) + (1.6486331744225424e-10) * x1_4) + (1.6486331744225424e-10) * x2_4) + ((5.948204227545046e-18) * h[4] + (0.1279602611223428) * l[4]));
+            s = t;
+        }
+        nu[4] = s + err;
+    }
+    {
+        double s = 0.0;
+        double err = 0.0;
+        {
+            const double pr = 0.12796576659811967 * h[5];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.1279657632112503) * x1_5 - pr) + (0.1279657632112503) * x2_5) + (3.386869368293688e-09) * x1_5) + (3.386869368293688e-09) * x2_5) + ((-2.4438619190316813e-18) * h[5] + (0.12796576659811967) * l[5]));
+            s = t;
+        }
+        nu[5] = s + err;
     }
 }
 
@@ -455,61 +620,63 @@ int remus100_f_body(const double eta[6], const double p_b[6], const double tau[6
     }
     {
         const double phi = eta[3];
-        double t8;
-        double t12;
-        remus100_sincos_(phi, &t8, &t12);
-        const double psi = eta[5];
-        double t9;
+        double t2;
         double t6;
-        remus100_sincos_(psi, &t9, &t6);
+        remus100_sincos_(phi, &t2, &t6);
+        const double psi = eta[5];
+        double t3;
+        double t0;
+        remus100_sincos_(psi, &t3, &t0);
         const double theta = eta[4];
-        double t11;
+        double t5;
         double cth;
-        remus100_sincos_(theta, &t11, &cth);
+        remus100_sincos_(theta, &t5, &cth);
         if (!(fabs(cth) >= REMUS100_SINGULAR_COS_THRESHOLD)) {
             remus100_zero_(out, 12u);
             return remus100_finite_(eta, 6u) && remus100_finite_(p_b, 6u) && remus100_finite_(tau, 6u) ? REMUS100_ERR_SINGULAR : REMUS100_ERR_NONFINITE;
         }
-        const double p_b1 = p_b[0];
-        const double p_b5 = p_b[4];
-        const double t0 = -0.002491772053764271*p_b5 + 0.03057001063210009*p_b1;
-        const double p_b2 = p_b[1];
-        const double p_b4 = p_b[3];
-        const double t1 = 0.016741181407049766*p_b2 + 0.06458003878966445*p_b4;
-        const double p_b3 = p_b[2];
-        const double t2 = 0.016078695567585993*p_b3;
-        const double t3 = 0.06458003878966445*p_b2 + 6.295351782085344*p_b4;
-        const double t4 = -0.002491772053764271*p_b1 + 0.1279602611223428*p_b5;
-        const double p_b6 = p_b[5];
-        const double t5 = 0.12796576659811967*p_b6;
-        const double t7 = cth*t0;
-        const double t10 = t8*t9;
-        const double t13 = t12*t6;
-        const double t14 = t6*t8;
-        const double t15 = cth*t8;
-        const double t16 = 1.0/cth;
-        const double t17 = t16*t4*t8;
-        const double t18 = t12*t16*t5;
-        const double t19 = 6.2664*t11;
+        double nu_dw[6];
+        remus100_dw_minv_(p_b, nu_dw);
+        const double u = nu_dw[0];
+        const double v = nu_dw[1];
+        const double w = nu_dw[2];
+        const double p = nu_dw[3];
+        const double q = nu_dw[4];
+        const double r = nu_dw[5];
+        const double t1 = cth*u;
+        const double t4 = t2*t3;
+        const double t7 = t0*t6;
+        const double t8 = t0*t2;
+        const double t9 = cth*t2;
+        const double t10 = 1.0/cth;
+        const double t11 = q*t10*t2;
+        const double t12 = r*t10*t6;
+        const double t13 = 6.2664*t5;
         double res[12];
-        res[0] = t1*(t11*t14 - t12*t9) + t2*(t10 + t11*t13) + t6*t7;
-        res[1] = t1*(t13 + t10*t11) + t2*(-t14 + t11*t12*t9) + t7*t9;
-        res[2] = t1*t15 - t0*t11 + cth*t12*t2;
-        res[3] = t3 + t11*t17 + t11*t18;
-        res[4] = t12*t4 - t5*t8;
-        res[5] = t17 + t18;
+        res[0] = t0*t1 + v*(t5*t8 - t3*t6) + w*(t4 + t5*t7);
+        res[1] = t1*t3 + v*(t7 + t4*t5) + w*(-t8 + t3*t5*t6);
+        res[2] = t9*v - t5*u + cth*t6*w;
+        res[3] = p + t11*t5 + t12*t5;
+        res[4] = q*t6 - r*t2;
+        res[5] = t11 + t12;
+        const double p_b2 = p_b[1];
+        const double p_b3 = p_b[2];
         const double tau1 = tau[0];
-        res[6] = tau1 + p_b2*t5 - p_b3*t4 - t0*(6.22676*fabs(t0) + 1.63819);
+        res[6] = tau1 + p_b2*r - p_b3*q - u*(6.22676*fabs(u) + 1.63819);
+        const double p_b1 = p_b[0];
         const double tau2 = tau[1];
-        res[7] = tau2 + p_b3*t3 - p_b1*t5 - t1*(130.851*fabs(t1) + 3.10971);
+        res[7] = tau2 + p*p_b3 - p_b1*r - v*(130.851*fabs(v) + 3.10971);
         const double tau3 = tau[2];
-        res[8] = tau3 + p_b1*t4 - p_b2*t3 - t2*(130.851*fabs(t2) + 3.10971);
+        res[8] = tau3 + p_b1*q - p*p_b2 - w*(130.851*fabs(w) + 3.10971);
+        const double p_b5 = p_b[4];
+        const double p_b6 = p_b[5];
         const double tau4 = tau[3];
-        res[9] = tau4 - 3.845364547644062*p_b4 - 0.03944716677373558*p_b2 - 6.2664*t15 - p_b3*t1 - p_b6*t4 + 0.016078695567585993*p_b2*p_b3 + 0.12796576659811967*p_b5*p_b6;
+        res[9] = tau4 - 0.610826*p - 6.2664*t9 + p_b2*w + p_b5*r - p_b3*v - p_b6*q;
+        const double p_b4 = p_b[3];
         const double tau5 = tau[4];
-        res[10] = tau5 + p_b3*t0 + p_b6*t3 - p_b1*t2 - p_b4*t5 - t19*t12*t12 - t19*t8*t8 - t4*(19.3012*fabs(t4) + 11.2056);
+        res[10] = tau5 + p*p_b6 + p_b3*u - p_b1*w - p_b4*r - q*(19.3012*fabs(q) + 11.2056) - t13*t2*t2 - t13*t6*t6;
         const double tau6 = tau[5];
-        res[11] = tau6 + p_b1*t1 + p_b4*t4 - p_b2*t0 - p_b5*t3 - t5*(19.3012*fabs(t5) + 7.81459);
+        res[11] = tau6 + p_b1*v + p_b4*q - p*p_b5 - p_b2*u - r*(19.3012*fabs(r) + 7.81459);
         if (!remus100_finite_(res, 12u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             remus100_zero_(out, 12u);

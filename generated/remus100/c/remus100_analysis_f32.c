@@ -10,6 +10,7 @@
 
 #include <math.h>
 #include <stddef.h>
+#include <stdint.h>
 
 static void remus100_analysis_f32_zero_(float *out, size_t n)
 {
@@ -127,6 +128,919 @@ static inline void remus100_analysis_f32_sincos_(float x, float *s, float *c)
         const float *t = remus100_analysis_f32_sincos_table_[(unsigned int)k & 63u];
         *s = t[0] + (t[0]*cm + t[1]*sr);
         *c = t[1] + (t[1]*cm - t[0]*sr);
+    }
+}
+/*
+ * Double-word arithmetic (docs/codegen.md, "Extended precision"): a value is the unevaluated sum hi + lo
+ * of two floats, about twice the working precision. The functions of (eta, p) and (eta, p_b) evaluate
+ * p_b = J^T p and nu = M^-1 p_b with it and round both once; the rest of each function is plain float.
+ * Sums by Knuth's TwoSum and Dekker's FastTwoSum; products by Dekker's TwoProduct, each factor split by
+ * masking the low 12 bits of its significand (no multiplication, so a fused multiply-add cannot change
+ * the split, and nothing overflows in it; the union reinterprets the bits, C99 6.5.2.3). Each operation is
+ * printed in place: the routines call nothing but libm.
+ */
+static const float remus100_analysis_f32_DW_SIN_[8][2] = {
+    { 1.0f, 0.0f },
+    { -0.16666667f, 4.967054e-09f },
+    { 0.008333334f, -4.346172e-10f },
+    { -0.0001984127f, 2.7255969e-12f },
+    { 2.7557319e-06f, 3.7935712e-14f },
+    { -2.5052108e-08f, -4.417623e-16f },
+    { 1.6059044e-10f, -5.3525265e-18f },
+    { -7.6471636e-13f, -1.22007105e-20f }
+};
+
+static const float remus100_analysis_f32_DW_COS_[8][2] = {
+    { 1.0f, 0.0f },
+    { -0.5f, 0.0f },
+    { 0.041666668f, -1.2417635e-09f },
+    { -0.0013888889f, 3.3631094e-11f },
+    { 2.4801588e-05f, -3.406996e-13f },
+    { -2.755732e-07f, 7.575112e-15f },
+    { 2.0876756e-09f, 1.1082839e-16f },
+    { -1.1470745e-11f, -2.3722077e-19f }
+};
+
+
+/* sin x and cos x as hi + lo, for |x| <= 6432.0f: x = k pi/2 + r, pi/2 in three pieces (k P1 exact for
+   |k| < 2^12), the Taylor series of sin r / r and cos r in r^2 to the first term below 2^-48 at
+   |r| = 0.8, the quadrant of k selected by products with exact 0 and 1; above the bound the libm values */
+static void remus100_analysis_f32_dw_sincos_(const float x, float s[2], float c[2])
+{
+    int j;
+    {
+        const float big = (float)(fabsf(x) > 6432.0f);
+        const float xr = x * (1.0f - big);
+        const float k = floorf(xr * 0.63661975f + 0.5f);
+        const float q = k - 4.0f * floorf(0.25f * k);
+        const float b = floorf(0.5f * q); /* q is 2 or 3 */
+        const float a = q - 2.0f * b; /* q is odd */
+        const float s_sign = (1.0f - 2.0f * b) * (1.0f - big);
+        const float c_sign = (1.0f - 2.0f * (a + b - 2.0f * a * b)) * (1.0f - big); /* q is 1 or 2 */
+        const float nk = -k;
+        float r_h;
+        float r_l;
+        float z_h;
+        float z_l;
+        float sr_h;
+        float sr_l;
+        float cr_h;
+        float cr_l;
+        float acc_h;
+        float acc_l;
+        r_h = xr - k * 1.5708008f;
+        r_l = 0.0f;
+        {
+            union { float v; uint32_t u; } w1_m;
+            w1_m.v = nk;
+            w1_m.u &= UINT32_C(0xFFFFF000);
+            const float w1_1 = w1_m.v;
+            const float w1_2 = nk - w1_1;
+            union { float v; uint32_t u; } w2_m;
+            w2_m.v = -4.454455e-06f;
+            w2_m.u &= UINT32_C(0xFFFFF000);
+            const float w2_1 = w2_m.v;
+            const float w2_2 = -4.454455e-06f - w2_1;
+            const float p_ = nk * -4.454455e-06f;
+            const float e_ = ((((w1_1 * w2_1 - p_) + w1_1 * w2_2) + w1_2 * w2_1) + w1_2 * w2_2) + (nk * -1.6513996e-13f + 0.0f * -4.454455e-06f);
+            z_h = p_ + e_;
+            z_l = e_ - (z_h - p_);
+        }
+        {
+            const float s_ = r_h + z_h;
+            const float z_ = s_ - r_h;
+            const float e_ = ((r_h - (s_ - z_)) + (z_h - z_)) + (r_l + z_l);
+            r_h = s_ + e_;
+            r_l = e_ - (r_h - s_);
+        }
+        {
+            union { float v; uint32_t u; } w3_m;
+            w3_m.v = r_h;
+            w3_m.u &= UINT32_C(0xFFFFF000);
+            const float w3_1 = w3_m.v;
+            const float w3_2 = r_h - w3_1;
+            union { float v; uint32_t u; } w4_m;
+            w4_m.v = r_h;
+            w4_m.u &= UINT32_C(0xFFFFF000);
+            const float w4_1 = w4_m.v;
+            const float w4_2 = r_h - w4_1;
+            const float p_ = r_h * r_h;
+            const float e_ = ((((w3_1 * w4_1 - p_) + w3_1 * w4_2) + w3_2 * w4_1) + w3_2 * w4_2) + (r_h * r_l + r_l * r_h);
+            z_h = p_ + e_;
+            z_l = e_ - (z_h - p_);
+        }
+        acc_h = remus100_analysis_f32_DW_SIN_[7][0];
+        acc_l = remus100_analysis_f32_DW_SIN_[7][1];
+        for (j = 6; j >= 0; --j) {
+            {
+                union { float v; uint32_t u; } w5_m;
+                w5_m.v = acc_h;
+                w5_m.u &= UINT32_C(0xFFFFF000);
+                const float w5_1 = w5_m.v;
+                const float w5_2 = acc_h - w5_1;
+                union { float v; uint32_t u; } w6_m;
+                w6_m.v = z_h;
+                w6_m.u &= UINT32_C(0xFFFFF000);
+                const float w6_1 = w6_m.v;
+                const float w6_2 = z_h - w6_1;
+                const float p_ = acc_h * z_h;
+                const float e_ = ((((w5_1 * w6_1 - p_) + w5_1 * w6_2) + w5_2 * w6_1) + w5_2 * w6_2) + (acc_h * z_l + acc_l * z_h);
+                acc_h = p_ + e_;
+                acc_l = e_ - (acc_h - p_);
+            }
+            {
+                const float s_ = acc_h + remus100_analysis_f32_DW_SIN_[j][0];
+                const float z_ = s_ - acc_h;
+                const float e_ = ((acc_h - (s_ - z_)) + (remus100_analysis_f32_DW_SIN_[j][0] - z_)) + (acc_l + remus100_analysis_f32_DW_SIN_[j][1]);
+                acc_h = s_ + e_;
+                acc_l = e_ - (acc_h - s_);
+            }
+        }
+        {
+            union { float v; uint32_t u; } w7_m;
+            w7_m.v = r_h;
+            w7_m.u &= UINT32_C(0xFFFFF000);
+            const float w7_1 = w7_m.v;
+            const float w7_2 = r_h - w7_1;
+            union { float v; uint32_t u; } w8_m;
+            w8_m.v = acc_h;
+            w8_m.u &= UINT32_C(0xFFFFF000);
+            const float w8_1 = w8_m.v;
+            const float w8_2 = acc_h - w8_1;
+            const float p_ = r_h * acc_h;
+            const float e_ = ((((w7_1 * w8_1 - p_) + w7_1 * w8_2) + w7_2 * w8_1) + w7_2 * w8_2) + (r_h * acc_l + r_l * acc_h);
+            sr_h = p_ + e_;
+            sr_l = e_ - (sr_h - p_);
+        }
+        acc_h = remus100_analysis_f32_DW_COS_[7][0];
+        acc_l = remus100_analysis_f32_DW_COS_[7][1];
+        for (j = 6; j >= 0; --j) {
+            {
+                union { float v; uint32_t u; } w9_m;
+                w9_m.v = acc_h;
+                w9_m.u &= UINT32_C(0xFFFFF000);
+                const float w9_1 = w9_m.v;
+                const float w9_2 = acc_h - w9_1;
+                union { float v; uint32_t u; } w10_m;
+                w10_m.v = z_h;
+                w10_m.u &= UINT32_C(0xFFFFF000);
+                const float w10_1 = w10_m.v;
+                const float w10_2 = z_h - w10_1;
+                const float p_ = acc_h * z_h;
+                const float e_ = ((((w9_1 * w10_1 - p_) + w9_1 * w10_2) + w9_2 * w10_1) + w9_2 * w10_2) + (acc_h * z_l + acc_l * z_h);
+                acc_h = p_ + e_;
+                acc_l = e_ - (acc_h - p_);
+            }
+            {
+                const float s_ = acc_h + remus100_analysis_f32_DW_COS_[j][0];
+                const float z_ = s_ - acc_h;
+                const float e_ = ((acc_h - (s_ - z_)) + (remus100_analysis_f32_DW_COS_[j][0] - z_)) + (acc_l + remus100_analysis_f32_DW_COS_[j][1]);
+                acc_h = s_ + e_;
+                acc_l = e_ - (acc_h - s_);
+            }
+        }
+        cr_h = acc_h;
+        cr_l = acc_l;
+        s[0] = s_sign * ((1.0f - a) * sr_h + a * cr_h) + big * sinf(x);
+        s[1] = s_sign * ((1.0f - a) * sr_l + a * cr_l);
+        c[0] = c_sign * ((1.0f - a) * cr_h + a * sr_h) + big * cosf(x);
+        c[1] = c_sign * ((1.0f - a) * cr_l + a * sr_l);
+    }
+}
+
+/* nu = M^-1 p_b, rounded once */
+static void remus100_analysis_f32_dw_minv_(const float p[6], float nu[6])
+{
+    float h[6];
+    float l[6];
+    int i;
+    for (i = 0; i < 6; ++i) {
+        h[i] = p[i];
+        l[i] = 0.0f;
+    }
+    union { float v; uint32_t u; } w1_m;
+    w1_m.v = h[0];
+    w1_m.u &= UINT32_C(0xFFFFF000);
+    const float w1_1 = w1_m.v;
+    const float w1_2 = h[0] - w1_1;
+    const float x1_0 = w1_1;
+    const float x2_0 = w1_2;
+    union { float v; uint32_t u; } w2_m;
+    w2_m.v = h[1];
+    w2_m.u &= UINT32_C(0xFFFFF000);
+    const float w2_1 = w2_m.v;
+    const float w2_2 = h[1] - w2_1;
+    const float x1_1 = w2_1;
+    const float x2_1 = w2_2;
+    union { float v; uint32_t u; } w3_m;
+    w3_m.v = h[2];
+    w3_m.u &= UINT32_C(0xFFFFF000);
+    const float w3_1 = w3_m.v;
+    const float w3_2 = h[2] - w3_1;
+    const float x1_2 = w3_1;
+    const float x2_2 = w3_2;
+    union { float v; uint32_t u; } w4_m;
+    w4_m.v = h[3];
+    w4_m.u &= UINT32_C(0xFFFFF000);
+    const float w4_1 = w4_m.v;
+    const float w4_2 = h[3] - w4_1;
+    const float x1_3 = w4_1;
+    const float x2_3 = w4_2;
+    union { float v; uint32_t u; } w5_m;
+    w5_m.v = h[4];
+    w5_m.u &= UINT32_C(0xFFFFF000);
+    const float w5_1 = w5_m.v;
+    const float w5_2 = h[4] - w5_1;
+    const float x1_4 = w5_1;
+    const float x2_4 = w5_2;
+    union { float v; uint32_t u; } w6_m;
+    w6_m.v = h[5];
+    w6_m.u &= UINT32_C(0xFFFFF000);
+    const float w6_1 = w6_m.v;
+    const float w6_2 = h[5] - w6_1;
+    const float x1_5 = w6_1;
+    const float x2_5 = w6_2;
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = 0.03057001f * h[0];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.030563354f) * x1_0 - pr) + (0.030563354f) * x2_0) + (6.655231e-06f) * x1_0) + (6.655231e-06f) * x2_0) + ((9.087944e-10f) * h[0] + (0.03057001f) * l[0]));
+            s = t;
+        }
+        {
+            const float pr = -0.002491772f * h[4];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-0.0024909973f) * x1_4 - pr) + (-0.0024909973f) * x2_4) + (-7.7462755e-07f) * x1_4) + (-7.7462755e-07f) * x2_4) + ((-1.1175971e-10f) * h[4] + (-0.002491772f) * l[4]));
+            s = t;
+        }
+        nu[0] = s + err;
+    }
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = 0.01674118f * h[1];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.016738892f) * x1_1 - pr) + (0.016738892f) * x2_1) + (2.289191e-06f) * x1_1) + (2.289191e-06f) * x2_1) + ((6.1459887e-10f) * h[1] + (0.01674118f) * l[1]));
+            s = t;
+        }
+        {
+            const float pr = 0.06458004f * h[3];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.064575195f) * x1_3 - pr) + (0.064575195f) * x2_3) + (4.8428774e-06f) * x1_3) + (4.8428774e-06f) * x2_3) + ((5.9977645e-10f) * h[3] + (0.06458004f) * l[3]));
+            s = t;
+        }
+        nu[1] = s + err;
+    }
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = 0.016078696f * h[2];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.016075134f) * x1_2 - pr) + (0.016075134f) * x2_2) + (3.5613775e-06f) * x1_2) + (3.5613775e-06f) * x2_2) + ((-8.7283084e-11f) * h[2] + (0.016078696f) * l[2]));
+            s = t;
+        }
+        nu[2] = s + err;
+    }
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = 0.06458004f * h[1];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.064575195f) * x1_1 - pr) + (0.064575195f) * x2_1) + (4.8428774e-06f) * x1_1) + (4.8428774e-06f) * x2_1) + ((5.9977645e-10f) * h[1] + (0.06458004f) * l[1]));
+            s = t;
+        }
+        {
+            const float pr = 6.295352f * h[3];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((6.294922f) * x1_3 - pr) + (6.294922f) * x2_3) + (0.00043010712f) * x1_3) + (0.00043010712f) * x2_3) + ((-2.0003135e-07f) * h[3] + (6.295352f) * l[3]));
+            s = t;
+        }
+        nu[3] = s + err;
+    }
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = -0.002491772f * h[0];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-0.0024909973f) * x1_0 - pr) + (-0.0024909973f) * x2_0) + (-7.7462755e-07f) * x1_0) + (-7.7462755e-07f) * x2_0) + ((-1.1175971e-10f) * h[0] + (-0.002491772f) * l[0]));
+            s = t;
+        }
+        {
+            const float pr = 0.12796026f * h[4];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.12792969f) * x1_4 - pr) + (0.12792969f) * x2_4) + (3.0577183e-05f) * x1_4) + (3.0577183e-05f) * x2_4) + ((-3.560427e-09f) * h[4] + (0.12796026f) * l[4]));
+            s = t;
+        }
+        nu[4] = s + err;
+    }
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = 0.12796576f * h[5];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.12792969f) * x1_5 - pr) + (0.12792969f) * x2_5) + (3.607571e-05f) * x1_5) + (3.607571e-05f) * x2_5) + ((3.3868695e-09f) * h[5] + (0.12796576f) * l[5]));
+            s = t;
+        }
+        nu[5] = s + err;
+    }
+}
+
+/* p_b = J(eta)^T p (codegen/extended.py jt_p: R^T = Rx(phi)^T Ry(theta)^T Rz(psi)^T, then T^T p_2 through w = (sin(theta) p4 + p6) / cos(theta)) and nu = M^-1 p_b, each rounded once; the pitch check comes first */
+static void remus100_analysis_f32_dw_jt_minv_(const float eta[6], const float p[6], float pb[6], float nu[6])
+{
+    float h[6];
+    float l[6];
+    int i;
+    float s_h[3];
+    float s_l[3];
+    float c_h[3];
+    float c_l[3];
+    for (i = 0; i < 6; ++i) {
+        h[i] = p[i];
+        l[i] = 0.0f;
+    }
+    for (i = 0; i < 3; ++i) {
+        float sv[2];
+        float cv[2];
+        remus100_analysis_f32_dw_sincos_(eta[3 + i], sv, cv);
+        s_h[i] = sv[0];
+        s_l[i] = sv[1];
+        c_h[i] = cv[0];
+        c_l[i] = cv[1];
+    }
+    {
+        float sa_h;
+        float sa_l;
+        float sb_h;
+        float sb_l;
+        float ca_h;
+        float ca_l;
+        float cb_h;
+        float cb_l;
+        {
+            union { float v; uint32_t u; } w1_m;
+            w1_m.v = s_h[2];
+            w1_m.u &= UINT32_C(0xFFFFF000);
+            const float w1_1 = w1_m.v;
+            const float w1_2 = s_h[2] - w1_1;
+            union { float v; uint32_t u; } w2_m;
+            w2_m.v = h[0];
+            w2_m.u &= UINT32_C(0xFFFFF000);
+            const float w2_1 = w2_m.v;
+            const float w2_2 = h[0] - w2_1;
+            const float p_ = s_h[2] * h[0];
+            const float e_ = ((((w1_1 * w2_1 - p_) + w1_1 * w2_2) + w1_2 * w2_1) + w1_2 * w2_2) + (s_h[2] * l[0] + s_l[2] * h[0]);
+            sa_h = p_ + e_;
+            sa_l = e_ - (sa_h - p_);
+        }
+        {
+            union { float v; uint32_t u; } w3_m;
+            w3_m.v = s_h[2];
+            w3_m.u &= UINT32_C(0xFFFFF000);
+            const float w3_1 = w3_m.v;
+            const float w3_2 = s_h[2] - w3_1;
+            union { float v; uint32_t u; } w4_m;
+            w4_m.v = h[1];
+            w4_m.u &= UINT32_C(0xFFFFF000);
+            const float w4_1 = w4_m.v;
+            const float w4_2 = h[1] - w4_1;
+            const float p_ = s_h[2] * h[1];
+            const float e_ = ((((w3_1 * w4_1 - p_) + w3_1 * w4_2) + w3_2 * w4_1) + w3_2 * w4_2) + (s_h[2] * l[1] + s_l[2] * h[1]);
+            sb_h = p_ + e_;
+            sb_l = e_ - (sb_h - p_);
+        }
+        {
+            union { float v; uint32_t u; } w5_m;
+            w5_m.v = c_h[2];
+            w5_m.u &= UINT32_C(0xFFFFF000);
+            const float w5_1 = w5_m.v;
+            const float w5_2 = c_h[2] - w5_1;
+            union { float v; uint32_t u; } w6_m;
+            w6_m.v = h[0];
+            w6_m.u &= UINT32_C(0xFFFFF000);
+            const float w6_1 = w6_m.v;
+            const float w6_2 = h[0] - w6_1;
+            const float p_ = c_h[2] * h[0];
+            const float e_ = ((((w5_1 * w6_1 - p_) + w5_1 * w6_2) + w5_2 * w6_1) + w5_2 * w6_2) + (c_h[2] * l[0] + c_l[2] * h[0]);
+            ca_h = p_ + e_;
+            ca_l = e_ - (ca_h - p_);
+        }
+        {
+            union { float v; uint32_t u; } w7_m;
+            w7_m.v = c_h[2];
+            w7_m.u &= UINT32_C(0xFFFFF000);
+            const float w7_1 = w7_m.v;
+            const float w7_2 = c_h[2] - w7_1;
+            union { float v; uint32_t u; } w8_m;
+            w8_m.v = h[1];
+            w8_m.u &= UINT32_C(0xFFFFF000);
+            const float w8_1 = w8_m.v;
+            const float w8_2 = h[1] - w8_1;
+            const float p_ = c_h[2] * h[1];
+            const float e_ = ((((w7_1 * w8_1 - p_) + w7_1 * w8_2) + w7_2 * w8_1) + w7_2 * w8_2) + (c_h[2] * l[1] + c_l[2] * h[1]);
+            cb_h = p_ + e_;
+            cb_l = e_ - (cb_h - p_);
+        }
+        {
+            const float s_ = ca_h + sb_h;
+            const float z_ = s_ - ca_h;
+            const float e_ = ((ca_h - (s_ - z_)) + (sb_h - z_)) + (ca_l + sb_l);
+            h[0] = s_ + e_;
+            l[0] = e_ - (h[0] - s_);
+        }
+        {
+            const float s_ = cb_h + -sa_h;
+            const float z_ = s_ - cb_h;
+            const float e_ = ((cb_h - (s_ - z_)) + (-sa_h - z_)) + (cb_l + -sa_l);
+            h[1] = s_ + e_;
+            l[1] = e_ - (h[1] - s_);
+        }
+    }
+    {
+        float sa_h;
+        float sa_l;
+        float sb_h;
+        float sb_l;
+        float ca_h;
+        float ca_l;
+        float cb_h;
+        float cb_l;
+        {
+            union { float v; uint32_t u; } w9_m;
+            w9_m.v = s_h[1];
+            w9_m.u &= UINT32_C(0xFFFFF000);
+            const float w9_1 = w9_m.v;
+            const float w9_2 = s_h[1] - w9_1;
+            union { float v; uint32_t u; } w10_m;
+            w10_m.v = h[0];
+            w10_m.u &= UINT32_C(0xFFFFF000);
+            const float w10_1 = w10_m.v;
+            const float w10_2 = h[0] - w10_1;
+            const float p_ = s_h[1] * h[0];
+            const float e_ = ((((w9_1 * w10_1 - p_) + w9_1 * w10_2) + w9_2 * w10_1) + w9_2 * w10_2) + (s_h[1] * l[0] + s_l[1] * h[0]);
+            sa_h = p_ + e_;
+            sa_l = e_ - (sa_h - p_);
+        }
+        {
+            union { float v; uint32_t u; } w11_m;
+            w11_m.v = s_h[1];
+            w11_m.u &= UINT32_C(0xFFFFF000);
+            const float w11_1 = w11_m.v;
+            const float w11_2 = s_h[1] - w11_1;
+            union { float v; uint32_t u; } w12_m;
+            w12_m.v = h[2];
+            w12_m.u &= UINT32_C(0xFFFFF000);
+            const float w12_1 = w12_m.v;
+            const float w12_2 = h[2] - w12_1;
+            const float p_ = s_h[1] * h[2];
+            const float e_ = ((((w11_1 * w12_1 - p_) + w11_1 * w12_2) + w11_2 * w12_1) + w11_2 * w12_2) + (s_h[1] * l[2] + s_l[1] * h[2]);
+            sb_h = p_ + e_;
+            sb_l = e_ - (sb_h - p_);
+        }
+        {
+            union { float v; uint32_t u; } w13_m;
+            w13_m.v = c_h[1];
+            w13_m.u &= UINT32_C(0xFFFFF000);
+            const float w13_1 = w13_m.v;
+            const float w13_2 = c_h[1] - w13_1;
+            union { float v; uint32_t u; } w14_m;
+            w14_m.v = h[0];
+            w14_m.u &= UINT32_C(0xFFFFF000);
+            const float w14_1 = w14_m.v;
+            const float w14_2 = h[0] - w14_1;
+            const float p_ = c_h[1] * h[0];
+            const float e_ = ((((w13_1 * w14_1 - p_) + w13_1 * w14_2) + w13_2 * w14_1) + w13_2 * w14_2) + (c_h[1] * l[0] + c_l[1] * h[0]);
+            ca_h = p_ + e_;
+            ca_l = e_ - (ca_h - p_);
+        }
+        {
+            union { float v; uint32_t u; } w15_m;
+            w15_m.v = c_h[1];
+            w15_m.u &= UINT32_C(0xFFFFF000);
+            const float w15_1 = w15_m.v;
+            const float w15_2 = c_h[1] - w15_1;
+            union { float v; uint32_t u; } w16_m;
+            w16_m.v = h[2];
+            w16_m.u &= UINT32_C(0xFFFFF000);
+            const float w16_1 = w16_m.v;
+            const float w16_2 = h[2] - w16_1;
+            const float p_ = c_h[1] * h[2];
+            const float e_ = ((((w15_1 * w16_1 - p_) + w15_1 * w16_2) + w15_2 * w16_1) + w15_2 * w16_2) + (c_h[1] * l[2] + c_l[1] * h[2]);
+            cb_h = p_ + e_;
+            cb_l = e_ - (cb_h - p_);
+        }
+        {
+            const float s_ = ca_h + -sb_h;
+            const float z_ = s_ - ca_h;
+            const float e_ = ((ca_h - (s_ - z_)) + (-sb_h - z_)) + (ca_l + -sb_l);
+            h[0] = s_ + e_;
+            l[0] = e_ - (h[0] - s_);
+        }
+        {
+            const float s_ = cb_h + sa_h;
+            const float z_ = s_ - cb_h;
+            const float e_ = ((cb_h - (s_ - z_)) + (sa_h - z_)) + (cb_l + sa_l);
+            h[2] = s_ + e_;
+            l[2] = e_ - (h[2] - s_);
+        }
+    }
+    {
+        float t_h;
+        float t_l;
+        {
+            union { float v; uint32_t u; } w17_m;
+            w17_m.v = s_h[1];
+            w17_m.u &= UINT32_C(0xFFFFF000);
+            const float w17_1 = w17_m.v;
+            const float w17_2 = s_h[1] - w17_1;
+            union { float v; uint32_t u; } w18_m;
+            w18_m.v = h[3];
+            w18_m.u &= UINT32_C(0xFFFFF000);
+            const float w18_1 = w18_m.v;
+            const float w18_2 = h[3] - w18_1;
+            const float p_ = s_h[1] * h[3];
+            const float e_ = ((((w17_1 * w18_1 - p_) + w17_1 * w18_2) + w17_2 * w18_1) + w17_2 * w18_2) + (s_h[1] * l[3] + s_l[1] * h[3]);
+            t_h = p_ + e_;
+            t_l = e_ - (t_h - p_);
+        }
+        {
+            const float s_ = t_h + h[5];
+            const float z_ = s_ - t_h;
+            const float e_ = ((t_h - (s_ - z_)) + (h[5] - z_)) + (t_l + l[5]);
+            t_h = s_ + e_;
+            t_l = e_ - (t_h - s_);
+        }
+        {
+            const float q = t_h / c_h[1];
+            float m_h;
+            float m_l;
+            float d_h;
+            float d_l;
+            {
+                union { float v; uint32_t u; } w19_m;
+                w19_m.v = q;
+                w19_m.u &= UINT32_C(0xFFFFF000);
+                const float w19_1 = w19_m.v;
+                const float w19_2 = q - w19_1;
+                union { float v; uint32_t u; } w20_m;
+                w20_m.v = c_h[1];
+                w20_m.u &= UINT32_C(0xFFFFF000);
+                const float w20_1 = w20_m.v;
+                const float w20_2 = c_h[1] - w20_1;
+                const float p_ = q * c_h[1];
+                const float e_ = ((((w19_1 * w20_1 - p_) + w19_1 * w20_2) + w19_2 * w20_1) + w19_2 * w20_2) + (q * c_l[1] + 0.0f * c_h[1]);
+                m_h = p_ + e_;
+                m_l = e_ - (m_h - p_);
+            }
+            {
+                const float s_ = t_h + -m_h;
+                const float z_ = s_ - t_h;
+                const float e_ = ((t_h - (s_ - z_)) + (-m_h - z_)) + (t_l + -m_l);
+                d_h = s_ + e_;
+                d_l = e_ - (d_h - s_);
+            }
+            d_l = d_h / c_h[1];
+            h[5] = q + d_l;
+            l[5] = d_l - (h[5] - q);
+        }
+    }
+    {
+        float sa_h;
+        float sa_l;
+        float sb_h;
+        float sb_l;
+        float ca_h;
+        float ca_l;
+        float cb_h;
+        float cb_l;
+        {
+            union { float v; uint32_t u; } w21_m;
+            w21_m.v = s_h[0];
+            w21_m.u &= UINT32_C(0xFFFFF000);
+            const float w21_1 = w21_m.v;
+            const float w21_2 = s_h[0] - w21_1;
+            union { float v; uint32_t u; } w22_m;
+            w22_m.v = h[1];
+            w22_m.u &= UINT32_C(0xFFFFF000);
+            const float w22_1 = w22_m.v;
+            const float w22_2 = h[1] - w22_1;
+            const float p_ = s_h[0] * h[1];
+            const float e_ = ((((w21_1 * w22_1 - p_) + w21_1 * w22_2) + w21_2 * w22_1) + w21_2 * w22_2) + (s_h[0] * l[1] + s_l[0] * h[1]);
+            sa_h = p_ + e_;
+            sa_l = e_ - (sa_h - p_);
+        }
+        {
+            union { float v; uint32_t u; } w23_m;
+            w23_m.v = s_h[0];
+            w23_m.u &= UINT32_C(0xFFFFF000);
+            const float w23_1 = w23_m.v;
+            const float w23_2 = s_h[0] - w23_1;
+            union { float v; uint32_t u; } w24_m;
+            w24_m.v = h[2];
+            w24_m.u &= UINT32_C(0xFFFFF000);
+            const float w24_1 = w24_m.v;
+            const float w24_2 = h[2] - w24_1;
+            const float p_ = s_h[0] * h[2];
+            const float e_ = ((((w23_1 * w24_1 - p_) + w23_1 * w24_2) + w23_2 * w24_1) + w23_2 * w24_2) + (s_h[0] * l[2] + s_l[0] * h[2]);
+            sb_h = p_ + e_;
+            sb_l = e_ - (sb_h - p_);
+        }
+        {
+            union { float v; uint32_t u; } w25_m;
+            w25_m.v = c_h[0];
+            w25_m.u &= UINT32_C(0xFFFFF000);
+            const float w25_1 = w25_m.v;
+            const float w25_2 = c_h[0] - w25_1;
+            union { float v; uint32_t u; } w26_m;
+            w26_m.v = h[1];
+            w26_m.u &= UINT32_C(0xFFFFF000);
+            const float w26_1 = w26_m.v;
+            const float w26_2 = h[1] - w26_1;
+            const float p_ = c_h[0] * h[1];
+            const float e_ = ((((w25_1 * w26_1 - p_) + w25_1 * w26_2) + w25_2 * w26_1) + w25_2 * w26_2) + (c_h[0] * l[1] + c_l[0] * h[1]);
+            ca_h = p_ + e_;
+            ca_l = e_ - (ca_h - p_);
+        }
+        {
+            union { float v; uint32_t u; } w27_m;
+            w27_m.v = c_h[0];
+            w27_m.u &= UINT32_C(0xFFFFF000);
+            const float w27_1 = w27_m.v;
+            const float w27_2 = c_h[0] - w27_1;
+            union { float v; uint32_t u; } w28_m;
+            w28_m.v = h[2];
+            w28_m.u &= UINT32_C(0xFFFFF000);
+            const float w28_1 = w28_m.v;
+            const float w28_2 = h[2] - w28_1;
+            const float p_ = c_h[0] * h[2];
+            const float e_ = ((((w27_1 * w28_1 - p_) + w27_1 * w28_2) + w27_2 * w28_1) + w27_2 * w28_2) + (c_h[0] * l[2] + c_l[0] * h[2]);
+            cb_h = p_ + e_;
+            cb_l = e_ - (cb_h - p_);
+        }
+        {
+            const float s_ = ca_h + sb_h;
+            const float z_ = s_ - ca_h;
+            const float e_ = ((ca_h - (s_ - z_)) + (sb_h - z_)) + (ca_l + sb_l);
+            h[1] = s_ + e_;
+            l[1] = e_ - (h[1] - s_);
+        }
+        {
+            const float s_ = cb_h + -sa_h;
+            const float z_ = s_ - cb_h;
+            const float e_ = ((cb_h - (s_ - z_)) + (-sa_h - z_)) + (cb_l + -sa_l);
+            h[2] = s_ + e_;
+            l[2] = e_ - (h[2] - s_);
+        }
+    }
+    {
+        float sa_h;
+        float sa_l;
+        float sb_h;
+        float sb_l;
+        float ca_h;
+        float ca_l;
+        float cb_h;
+        float cb_l;
+        {
+            union { float v; uint32_t u; } w29_m;
+            w29_m.v = s_h[0];
+            w29_m.u &= UINT32_C(0xFFFFF000);
+            const float w29_1 = w29_m.v;
+            const float w29_2 = s_h[0] - w29_1;
+            union { float v; uint32_t u; } w30_m;
+            w30_m.v = h[5];
+            w30_m.u &= UINT32_C(0xFFFFF000);
+            const float w30_1 = w30_m.v;
+            const float w30_2 = h[5] - w30_1;
+            const float p_ = s_h[0] * h[5];
+            const float e_ = ((((w29_1 * w30_1 - p_) + w29_1 * w30_2) + w29_2 * w30_1) + w29_2 * w30_2) + (s_h[0] * l[5] + s_l[0] * h[5]);
+            sa_h = p_ + e_;
+            sa_l = e_ - (sa_h - p_);
+        }
+        {
+            union { float v; uint32_t u; } w31_m;
+            w31_m.v = s_h[0];
+            w31_m.u &= UINT32_C(0xFFFFF000);
+            const float w31_1 = w31_m.v;
+            const float w31_2 = s_h[0] - w31_1;
+            union { float v; uint32_t u; } w32_m;
+            w32_m.v = h[4];
+            w32_m.u &= UINT32_C(0xFFFFF000);
+            const float w32_1 = w32_m.v;
+            const float w32_2 = h[4] - w32_1;
+            const float p_ = s_h[0] * h[4];
+            const float e_ = ((((w31_1 * w32_1 - p_) + w31_1 * w32_2) + w31_2 * w32_1) + w31_2 * w32_2) + (s_h[0] * l[4] + s_l[0] * h[4]);
+            sb_h = p_ + e_;
+            sb_l = e_ - (sb_h - p_);
+        }
+        {
+            union { float v; uint32_t u; } w33_m;
+            w33_m.v = c_h[0];
+            w33_m.u &= UINT32_C(0xFFFFF000);
+            const float w33_1 = w33_m.v;
+            const float w33_2 = c_h[0] - w33_1;
+            union { float v; uint32_t u; } w34_m;
+            w34_m.v = h[5];
+            w34_m.u &= UINT32_C(0xFFFFF000);
+            const float w34_1 = w34_m.v;
+            const float w34_2 = h[5] - w34_1;
+            const float p_ = c_h[0] * h[5];
+            const float e_ = ((((w33_1 * w34_1 - p_) + w33_1 * w34_2) + w33_2 * w34_1) + w33_2 * w34_2) + (c_h[0] * l[5] + c_l[0] * h[5]);
+            ca_h = p_ + e_;
+            ca_l = e_ - (ca_h - p_);
+        }
+        {
+            union { float v; uint32_t u; } w35_m;
+            w35_m.v = c_h[0];
+            w35_m.u &= UINT32_C(0xFFFFF000);
+            const float w35_1 = w35_m.v;
+            const float w35_2 = c_h[0] - w35_1;
+            union { float v; uint32_t u; } w36_m;
+            w36_m.v = h[4];
+            w36_m.u &= UINT32_C(0xFFFFF000);
+            const float w36_1 = w36_m.v;
+            const float w36_2 = h[4] - w36_1;
+            const float p_ = c_h[0] * h[4];
+            const float e_ = ((((w35_1 * w36_1 - p_) + w35_1 * w36_2) + w35_2 * w36_1) + w35_2 * w36_2) + (c_h[0] * l[4] + c_l[0] * h[4]);
+            cb_h = p_ + e_;
+            cb_l = e_ - (cb_h - p_);
+        }
+        {
+            const float s_ = ca_h + -sb_h;
+            const float z_ = s_ - ca_h;
+            const float e_ = ((ca_h - (s_ - z_)) + (-sb_h - z_)) + (ca_l + -sb_l);
+            h[5] = s_ + e_;
+            l[5] = e_ - (h[5] - s_);
+        }
+        {
+            const float s_ = cb_h + sa_h;
+            const float z_ = s_ - cb_h;
+            const float e_ = ((cb_h - (s_ - z_)) + (sa_h - z_)) + (cb_l + sa_l);
+            h[4] = s_ + e_;
+            l[4] = e_ - (h[4] - s_);
+        }
+    }
+    for (i = 0; i < 6; ++i) {
+        pb[i] = h[i];
+    }
+    union { float v; uint32_t u; } w37_m;
+    w37_m.v = h[0];
+    w37_m.u &= UINT32_C(0xFFFFF000);
+    const float w37_1 = w37_m.v;
+    const float w37_2 = h[0] - w37_1;
+    const float x1_0 = w37_1;
+    const float x2_0 = w37_2;
+    union { float v; uint32_t u; } w38_m;
+    w38_m.v = h[1];
+    w38_m.u &= UINT32_C(0xFFFFF000);
+    const float w38_1 = w38_m.v;
+    const float w38_2 = h[1] - w38_1;
+    const float x1_1 = w38_1;
+    const float x2_1 = w38_2;
+    union { float v; uint32_t u; } w39_m;
+    w39_m.v = h[2];
+    w39_m.u &= UINT32_C(0xFFFFF000);
+    const float w39_1 = w39_m.v;
+    const float w39_2 = h[2] - w39_1;
+    const float x1_2 = w39_1;
+    const float x2_2 = w39_2;
+    union { float v; uint32_t u; } w40_m;
+    w40_m.v = h[3];
+    w40_m.u &= UINT32_C(0xFFFFF000);
+    const float w40_1 = w40_m.v;
+    const float w40_2 = h[3] - w40_1;
+    const float x1_3 = w40_1;
+    const float x2_3 = w40_2;
+    union { float v; uint32_t u; } w41_m;
+    w41_m.v = h[4];
+    w41_m.u &= UINT32_C(0xFFFFF000);
+    const float w41_1 = w41_m.v;
+    const float w41_2 = h[4] - w41_1;
+    const float x1_4 = w41_1;
+    const float x2_4 = w41_2;
+    union { float v; uint32_t u; } w42_m;
+    w42_m.v = h[5];
+    w42_m.u &= UINT32_C(0xFFFFF000);
+    const float w42_1 = w42_m.v;
+    const float w42_2 = h[5] - w42_1;
+    const float x1_5 = w42_1;
+    const float x2_5 = w42_2;
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = 0.03057001f * h[0];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.030563354f) * x1_0 - pr) + (0.030563354f) * x2_0) + (6.655231e-06f) * x1_0) + (6.655231e-06f) * x2_0) + ((9.087944e-10f) * h[0] + (0.03057001f) * l[0]));
+            s = t;
+        }
+        {
+            const float pr = -0.002491772f * h[4];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-0.0024909973f) * x1_4 - pr) + (-0.0024909973f) * x2_4) + (-7.7462755e-07f) * x1_4) + (-7.7462755e-07f) * x2_4) + ((-1.1175971e-10f) * h[4] + (-0.002491772f) * l[4]));
+            s = t;
+        }
+        nu[0] = s + err;
+    }
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = 0.01674118f * h[1];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.016738892f) * x1_1 - pr) + (0.016738892f) * x2_1) + (2.289191e-06f) * x1_1) + (2.289191e-06f) * x2_1) + ((6.1459887e-10f) * h[1] + (0.01674118f) * l[1]));
+            s = t;
+        }
+        {
+            const float pr = 0.06458004f * h[3];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.064575195f) * x1_3 - pr) + (0.064575195f) * x2_3) + (4.8428774e-06f) * x1_3) + (4.8428774e-06f) * x2_3) + ((5.9977645e-10f) * h[3] + (0.06458004f) * l[3]));
+            s = t;
+        }
+        nu[1] = s + err;
+    }
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = 0.016078696f * h[2];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.016075134f) * x1_2 - pr) + (0.016075134f) * x2_2) + (3.5613775e-06f) * x1_2) + (3.5613775e-06f) * x2_2) + ((-8.7283084e-11f) * h[2] + (0.016078696f) * l[2]));
+            s = t;
+        }
+        nu[2] = s + err;
+    }
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = 0.06458004f * h[1];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.064575195f) * x1_1 - pr) + (0.064575195f) * x2_1) + (4.8428774e-06f) * x1_1) + (4.8428774e-06f) * x2_1) + ((5.9977645e-10f) * h[1] + (0.06458004f) * l[1]));
+            s = t;
+        }
+        {
+            const float pr = 6.295352f * h[3];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((6.294922f) * x1_3 - pr) + (6.294922f) * x2_3) + (0.00043010712f) * x1_3) + (0.00043010712f) * x2_3) + ((-2.0003135e-07f) * h[3] + (6.295352f) * l[3]));
+            s = t;
+        }
+        nu[3] = s + err;
+    }
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = -0.002491772f * h[0];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-0.0024909973f) * x1_0 - pr) + (-0.0024909973f) * x2_0) + (-7.7462755e-07f) * x1_0) + (-7.7462755e-07f) * x2_0) + ((-1.1175971e-10f) * h[0] + (-0.002491772f) * l[0]));
+            s = t;
+        }
+        {
+            const float pr = 0.12796026f * h[4];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.12792969f) * x1_4 - pr) + (0.12792969f) * x2_4) + (3.0577183e-05f) * x1_4) + (3.0577183e-05f) * x2_4) + ((-3.560427e-09f) * h[4] + (0.12796026f) * l[4]));
+            s = t;
+        }
+        nu[4] = s + err;
+    }
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = 0.12796576f * h[5];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.12792969f) * x1_5 - pr) + (0.12792969f) * x2_5) + (3.607571e-05f) * x1_5) + (3.607571e-05f) * x2_5) + ((3.3868695e-09f) * h[5] + (0.12796576f) * l[5]));
+            s = t;
+        }
+        nu[5] = s + err;
     }
 }
 
@@ -1270,164 +2184,166 @@ int remus100_f32_L(const float eta[6], const float p[6], float out[36])
     }
     {
         const float phi = eta[3];
-        float t6;
-        float t8;
-        remus100_analysis_f32_sincos_(phi, &t6, &t8);
-        const float psi = eta[5];
-        float t3;
         float t1;
-        remus100_analysis_f32_sincos_(psi, &t3, &t1);
-        const float theta = eta[4];
+        float t5;
+        remus100_analysis_f32_sincos_(phi, &t1, &t5);
+        const float psi = eta[5];
+        float t2;
         float t0;
+        remus100_analysis_f32_sincos_(psi, &t2, &t0);
+        const float theta = eta[4];
+        float t4;
         float cth;
-        remus100_analysis_f32_sincos_(theta, &t0, &cth);
+        remus100_analysis_f32_sincos_(theta, &t4, &cth);
         if (!(fabsf(cth) >= REMUS100_F32_SINGULAR_COS_THRESHOLD)) {
             remus100_analysis_f32_zero_(out, 36u);
             return remus100_analysis_f32_finite_(eta, 6u) && remus100_analysis_f32_finite_(p, 6u) ? REMUS100_ERR_SINGULAR : REMUS100_ERR_NONFINITE;
         }
-        const float t2 = cth*t1;
-        const float t4 = cth*t3;
+        float pb_dw[6];
+        float nu_dw[6];
+        remus100_analysis_f32_dw_jt_minv_(eta, p, pb_dw, nu_dw);
+        const float u = nu_dw[0];
+        const float v = nu_dw[1];
+        const float w = nu_dw[2];
+        const float p_ = nu_dw[3];
+        const float q = nu_dw[4];
+        const float r = nu_dw[5];
+        const float t3 = t1*t2;
+        const float t6 = t0*t5;
+        const float t7 = t3 + t4*t6;
+        const float t8 = t2*t5;
+        const float t9 = t0*t1;
+        const float t10 = -t8 + t4*t9;
+        const float t11 = t6 + t3*t4;
+        const float t12 = t9 - t2*t4*t5;
+        const float t13 = -t12;
+        const float t14 = cth*t1;
+        const float t15 = cth*t5;
+        const float t16 = 1.0f/cth;
+        const float t17 = t1*t16;
+        const float t18 = t16*t5;
+        const float t19 = r*t1;
+        const float t20 = 6.22676f*fabsf(u) + 1.63819f;
+        const float t21 = cth*cth;
+        const float t22 = t20*t21;
+        const float t23 = 130.851f*fabsf(w) + 3.10971f;
+        const float t24 = 130.851f*fabsf(v) + 3.10971f;
+        const float t25 = t23*t7;
+        const float t26 = t10*t24;
+        const float t27 = t11*t26 + t13*t25 + t0*t2*t22;
+        const float t28 = cth*t0;
+        const float t29 = t20*t4;
+        const float t30 = t14*t26 + t15*t25 - t28*t29;
+        const float t31 = 62.1941f*w;
+        const float t32 = t10*t31;
+        const float t33 = -62.1941f*v + 0.63801f*p_;
+        const float t34 = -t33;
+        const float t35 = t32 - t34*t7;
         const float p_n1 = p[0];
         const float p_n2 = p[1];
         const float p_n3 = p[2];
-        const float t5 = p_n1*t2 + p_n2*t4 - p_n3*t0;
-        const float t7 = cth*p_n3;
-        const float t9 = t1*t8;
-        const float t10 = t3*t6;
-        const float t11 = t9 + t0*t10;
-        const float t12 = t3*t8;
-        const float t13 = t1*t6;
-        const float t14 = -t12 + t0*t13;
-        const float t15 = p_n1*t14 + p_n2*t11 + t6*t7;
-        const float t16 = t10 + t0*t9;
-        const float t17 = t13 - t0*t3*t8;
-        const float t18 = -t17;
-        const float t19 = p_n1*t16 + p_n2*t18 + t7*t8;
-        const float t20 = 1.0f/cth;
-        const float p_n6 = p[5];
-        const float t21 = p_n6*t20;
-        const float t22 = t20*t6;
+        const float t36 = p_n1*t7 + p_n2*t13 + p_n3*t15;
+        const float t37 = p_n1*t10 + p_n2*t11 + p_n3*t14;
+        const float t38 = t37*t7 - t10*t36;
+        const float t39 = 0.63801f*q + 32.7638f*u;
+        const float t40 = t10*t39 + t28*t33;
+        const float t41 = -t39;
+        const float t42 = t28*t31 + t41*t7;
+        const float t43 = cth*t2;
+        const float t44 = p_n1*t28 + p_n2*t43 - p_n3*t4;
+        const float t45 = t4*t44;
+        const float t46 = cth*t36;
+        const float t47 = cth*t37;
+        const float t48 = t46*t6 + t47*t9 - t0*t45;
+        const float t49 = cth*t44;
+        const float t50 = t2*t49;
+        const float t51 = t12*t36;
+        const float t52 = -t11;
+        const float t53 = t37*t52;
+        const float t54 = -t29*t43 + t11*t14*t24 + t13*t15*t23;
+        const float t55 = t11*t31;
+        const float t56 = t55 - t13*t34;
+        const float t57 = t13*t37 + t36*t52;
+        const float t58 = t11*t39 + t33*t43;
+        const float t59 = t13*t41 + t31*t43;
+        const float t60 = t3*t47 + t46*t8 - t2*t45;
+        const float t61 = t0*t49 + t10*t37 + t36*t7;
+        const float t62 = t1*t1;
+        const float t63 = t5*t5;
+        const float t64 = t14*t31;
+        const float t65 = t64 - cth*t34*t5;
+        const float t66 = t15*t37 - t14*t36;
+        const float t67 = t15*t41 - t31*t4;
+        const float t68 = t14*t39 - t33*t4;
+        const float t69 = t49 + t1*t37*t4 + t36*t4*t5;
+        const float t70 = -t65;
+        const float t71 = t14*t67 + t15*t68 - t4*t70;
+        const float t72 = 7.81459f*r;
+        const float t73 = t5*t72;
+        const float t74 = 0.63801f*u + 7.82735f*q;
+        const float t75 = -t74;
         const float p_n4 = p[3];
+        const float t76 = p_n4*t4;
         const float p_n5 = p[4];
-        const float t23 = p_n5*t8 + t21*t6 + p_n4*t0*t22;
-        const float t24 = t0*t8;
-        const float t25 = t21*t8 - p_n5*t6 + p_n4*t20*t24;
-        const float u = -0.002491772f*t23 + 0.03057001f*t5;
-        const float v = 0.01674118f*t15 + 0.06458004f*p_n4;
-        const float w = 0.016078696f*t19;
-        const float p_ = 0.06458004f*t15 + 6.295352f*p_n4;
-        const float q = -0.002491772f*t5 + 0.12796026f*t23;
-        const float r = 0.12796576f*t25;
-        const float t26 = cth*t6;
-        const float t27 = cth*t8;
-        const float t28 = r*t8;
-        const float t29 = r*t6;
-        const float t30 = 6.22676f*fabsf(u) + 1.63819f;
-        const float t31 = cth*cth;
-        const float t32 = t30*t31;
-        const float t33 = 130.851f*fabsf(w) + 3.10971f;
-        const float t34 = 130.851f*fabsf(v) + 3.10971f;
-        const float t35 = t16*t33;
-        const float t36 = t14*t34;
-        const float t37 = t11*t36 + t18*t35 + t1*t3*t32;
-        const float t38 = t0*t30;
-        const float t39 = t26*t36 + t27*t35 - t2*t38;
-        const float t40 = 62.1941f*w;
-        const float t41 = t14*t40;
-        const float t42 = -62.1941f*v + 0.63801f*p_;
-        const float t43 = -t42;
-        const float t44 = t41 - t16*t43;
-        const float t45 = t15*t16 - t14*t19;
-        const float t46 = 0.63801f*q + 32.7638f*u;
-        const float t47 = t14*t46 + t2*t42;
-        const float t48 = -t46;
-        const float t49 = t16*t48 + t2*t40;
-        const float t50 = t0*t5;
-        const float t51 = cth*t19;
-        const float t52 = cth*t15;
-        const float t53 = t13*t52 + t51*t9 - t1*t50;
-        const float t54 = cth*t5;
-        const float t55 = t3*t54;
-        const float t56 = t17*t19;
-        const float t57 = -t11;
-        const float t58 = t15*t57;
-        const float t59 = -t38*t4 + t11*t26*t34 + t18*t27*t33;
-        const float t60 = t11*t40;
-        const float t61 = t60 - t18*t43;
-        const float t62 = t15*t18 + t19*t57;
-        const float t63 = t11*t46 + t4*t42;
-        const float t64 = t18*t48 + t4*t40;
-        const float t65 = t10*t52 + t12*t51 - t3*t50;
-        const float t66 = t1*t54 + t14*t15 + t16*t19;
-        const float t67 = t6*t6;
-        const float t68 = t8*t8;
-        const float t69 = t26*t40;
-        const float t70 = t69 - cth*t43*t8;
-        const float t71 = t15*t27 - t19*t26;
-        const float t72 = t27*t48 - t0*t40;
-        const float t73 = t26*t46 - t0*t42;
-        const float t74 = t54 + t19*t24 + t0*t15*t6;
-        const float t75 = -t70;
-        const float t76 = t26*t72 + t27*t73 - t0*t75;
-        const float t77 = 7.81459f*t28;
-        const float t78 = 0.63801f*u + 7.82735f*q;
-        const float t79 = -t78;
-        const float t80 = t23*t6;
-        const float t81 = t25*t8;
-        const float t82 = 7.81459f*cth*t29;
-        const float t83 = 0.610826f*t0;
-        const float t84 = t23*t27 - t25*t26;
-        const float t85 = -t40*t8 - t43*t6;
-        const float t86 = t46*t8;
-        const float t87 = t48*t6;
-        const float t88 = t77 + t6*t78;
-        const float t89 = -0.63801f*v + 0.1653923f*p_;
-        const float t90 = -t89;
-        const float t91 = 19.3012f*fabsf(q) + 11.2056f;
-        const float t92 = t8*t91 - t6*t90;
-        const float t93 = 19.3012f*fabsf(r) + 7.81459f;
-        const float t94 = t8*t89 - t6*t93;
-        const float t95 = cth*p_n4 + t0*t80 + t0*t81;
-        const float t96 = t82 + t83 - cth*t78*t8;
-        const float t97 = t26*t91 + t27*t90 - 7.81459f*r*t0;
-        const float t98 = t26*t89 + t27*t93 - t0*t79;
+        const float p_n6 = p[5];
+        const float t77 = p_n5*t5 + p_n6*t17 + t17*t76;
+        const float t78 = t1*t77;
+        const float t79 = p_n6*t18 + t18*t76 - p_n5*t1;
+        const float t80 = t5*t79;
+        const float t81 = 7.81459f*cth*t19;
+        const float t82 = 0.610826f*t4;
+        const float t83 = t15*t77 - t14*t79;
+        const float t84 = -t1*t34 - t31*t5;
+        const float t85 = t39*t5;
+        const float t86 = t1*t41;
+        const float t87 = t73 + t1*t74;
+        const float t88 = -0.63801f*v + 0.1653923f*p_;
+        const float t89 = -t88;
+        const float t90 = 19.3012f*fabsf(q) + 11.2056f;
+        const float t91 = t5*t90 - t1*t89;
+        const float t92 = 19.3012f*fabsf(r) + 7.81459f;
+        const float t93 = t5*t88 - t1*t92;
+        const float t94 = cth*p_n4 + t4*t78 + t4*t80;
+        const float t95 = t81 + t82 - cth*t5*t74;
+        const float t96 = t14*t90 + t15*t89 - t4*t72;
+        const float t97 = t14*t88 + t15*t92 - t4*t75;
         float res[36];
-        res[0] = t32*t1*t1 + t33*t16*t16 + t34*t14*t14;
-        res[1] = t37;
-        res[2] = t39;
-        res[3] = -t44 - t45;
-        res[4] = -t53 + t49*t8 - t47*t6;
-        res[5] = t55 - t56 - t58 + t0*t44 + t26*t49 + t27*t47;
-        res[6] = t37;
-        res[7] = t32*t3*t3 + t33*t18*t18 + t34*t11*t11;
-        res[8] = t59;
-        res[9] = -t61 - t62;
-        res[10] = -t65 + t64*t8 - t6*t63;
-        res[11] = -t66 + t0*t61 + cth*t6*t64 + cth*t63*t8;
-        res[12] = t39;
-        res[13] = t59;
-        res[14] = t30*t0*t0 + t31*t33*t68 + t31*t34*t67;
-        res[15] = -t70 - t71;
-        res[16] = t74 + t72*t8 - t6*t73;
-        res[17] = t76;
-        res[18] = t41 + t45 + t16*t42;
-        res[19] = t60 + t62 + t18*t42;
-        res[20] = t69 + t71 + t27*t42;
+        res[0] = t22*t0*t0 + t23*t7*t7 + t24*t10*t10;
+        res[1] = t27;
+        res[2] = t30;
+        res[3] = -t35 - t38;
+        res[4] = -t48 + t42*t5 - t1*t40;
+        res[5] = t50 - t51 - t53 + t14*t42 + t15*t40 + t35*t4;
+        res[6] = t27;
+        res[7] = t22*t2*t2 + t23*t13*t13 + t24*t11*t11;
+        res[8] = t54;
+        res[9] = -t56 - t57;
+        res[10] = -t60 + t5*t59 - t1*t58;
+        res[11] = -t61 + t4*t56 + cth*t1*t59 + cth*t5*t58;
+        res[12] = t30;
+        res[13] = t54;
+        res[14] = t20*t4*t4 + t21*t23*t63 + t21*t24*t62;
+        res[15] = -t65 - t66;
+        res[16] = t69 + t5*t67 - t1*t68;
+        res[17] = t71;
+        res[18] = t32 + t38 + t33*t7;
+        res[19] = t55 + t57 + t13*t33;
+        res[20] = t64 + t66 + t15*t33;
         res[21] = 0.610826f;
-        res[22] = t77 - t80 - t81 - t6*t79;
-        res[23] = t82 + t84 - t83 + t27*t79;
-        res[24] = t53 + t16*t86 + t2*t85 - t14*t87;
-        res[25] = t65 + t18*t86 + t4*t85 - t11*t87;
-        res[26] = -t74 - t0*t85 + cth*t46*t68 - cth*t48*t67;
-        res[27] = t80 + t81 - t88;
-        res[28] = t8*t92 - t6*t94;
-        res[29] = -t95 + t0*t88 + cth*t6*t92 + cth*t8*t94;
-        res[30] = t56 + t58 - t55 + t14*t72 + t16*t73 + t2*t75;
-        res[31] = t66 + t11*t72 + t18*t73 + t4*t75;
-        res[32] = t76;
-        res[33] = -t84 - t96;
-        res[34] = t95 + t8*t97 - t6*t98;
-        res[35] = t0*t96 + t26*t97 + t27*t98;
+        res[22] = t73 - t78 - t80 - t1*t75;
+        res[23] = t81 + t83 - t82 + t15*t75;
+        res[24] = t48 + t28*t84 + t7*t85 - t10*t86;
+        res[25] = t60 + t13*t85 + t43*t84 - t11*t86;
+        res[26] = -t69 - t4*t84 + cth*t39*t63 - cth*t41*t62;
+        res[27] = t78 + t80 - t87;
+        res[28] = t5*t91 - t1*t93;
+        res[29] = -t94 + t4*t87 + cth*t1*t91 + cth*t5*t93;
+        res[30] = t51 + t53 - t50 + t10*t67 + t28*t70 + t68*t7;
+        res[31] = t61 + t11*t67 + t13*t68 + t43*t70;
+        res[32] = t71;
+        res[33] = -t83 - t95;
+        res[34] = t94 + t5*t96 - t1*t97;
+        res[35] = t14*t96 + t15*t97 + t4*t95;
         if (!remus100_analysis_f32_finite_(res, 36u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             remus100_analysis_f32_zero_(out, 36u);
@@ -1454,162 +2370,157 @@ int remus100_f32_E(const float eta[6], const float p[6], float out[36])
     }
     {
         const float phi = eta[3];
-        float t5;
-        float t7;
-        remus100_analysis_f32_sincos_(phi, &t5, &t7);
-        const float psi = eta[5];
-        float t3;
         float t1;
-        remus100_analysis_f32_sincos_(psi, &t3, &t1);
-        const float theta = eta[4];
+        float t5;
+        remus100_analysis_f32_sincos_(phi, &t1, &t5);
+        const float psi = eta[5];
+        float t2;
         float t0;
+        remus100_analysis_f32_sincos_(psi, &t2, &t0);
+        const float theta = eta[4];
+        float t4;
         float cth;
-        remus100_analysis_f32_sincos_(theta, &t0, &cth);
+        remus100_analysis_f32_sincos_(theta, &t4, &cth);
         if (!(fabsf(cth) >= REMUS100_F32_SINGULAR_COS_THRESHOLD)) {
             remus100_analysis_f32_zero_(out, 36u);
             return remus100_analysis_f32_finite_(eta, 6u) && remus100_analysis_f32_finite_(p, 6u) ? REMUS100_ERR_SINGULAR : REMUS100_ERR_NONFINITE;
         }
-        const float t2 = cth*t1;
-        const float t4 = cth*t3;
-        const float p_n1 = p[0];
-        const float p_n2 = p[1];
-        const float p_n3 = p[2];
-        const float p_b1 = p_n1*t2 + p_n2*t4 - p_n3*t0;
-        const float t6 = cth*p_n3;
-        const float t8 = t1*t7;
-        const float t9 = t3*t5;
-        const float t10 = t8 + t0*t9;
-        const float t11 = t1*t5;
-        const float t12 = t0*t11 - t3*t7;
-        const float p_b2 = p_n1*t12 + p_n2*t10 + t5*t6;
-        const float t13 = t9 + t0*t8;
-        const float t14 = -t11 + t0*t3*t7;
-        const float p_b3 = p_n1*t13 + p_n2*t14 + t6*t7;
-        const float t15 = 1.0f/cth;
-        const float p_n6 = p[5];
-        const float t16 = p_n6*t15;
-        const float t17 = t15*t5;
-        const float p_n4 = p[3];
-        const float t18 = p_n4*t0;
-        const float p_n5 = p[4];
-        const float p_b5 = p_n5*t7 + t16*t5 + t17*t18;
-        const float t19 = t15*t7;
-        const float p_b6 = t16*t7 + t18*t19 - p_n5*t5;
-        const float p_ = 0.06458004f*p_b2 + 6.295352f*p_n4;
-        const float q = -0.002491772f*p_b1 + 0.12796026f*p_b5;
-        const float r = 0.12796576f*p_b6;
-        const float t20 = cth*t5;
-        const float t21 = cth*t7;
-        const float t22 = q*t17;
-        const float t23 = t0*t22;
-        const float t24 = r*t19;
-        const float t25 = t0*t24;
-        const float t26 = q*t7;
-        const float t27 = r*t5;
-        const float t28 = 62.1941f*t2;
-        const float t29 = -q*t28 + 62.1941f*p_*t12;
-        const float t30 = 62.1941f*p_;
-        const float t31 = r*t28 - t13*t30;
-        const float t32 = 32.7638f*q;
-        const float t33 = r*t12;
-        const float t34 = -32.7638f*t33 + t13*t32;
-        const float t35 = 0.63801f*r;
-        const float t36 = p_b3*t12;
-        const float t37 = 0.63801f*p_;
-        const float t38 = p_b2 + t37;
-        const float t39 = -t36 + t13*t38 - t2*t35;
-        const float t40 = p_b1*t12 - p_b2*t2;
-        const float t41 = -p_b1 + 0.63801f*q;
-        const float t42 = -0.63801f*t33 + p_b3*t2 + t13*t41;
-        const float t43 = 62.1941f*t4;
-        const float t44 = -q*t43 + 62.1941f*p_*t10;
-        const float t45 = r*t10;
-        const float t46 = -32.7638f*t45 + t14*t32;
-        const float t47 = r*t43 - t14*t30;
-        const float t48 = p_b3*t10;
-        const float t49 = -t48 + t14*t38 - t35*t4;
-        const float t50 = p_b1*t10 - p_b2*t4;
-        const float t51 = -0.63801f*t45 + p_b3*t4 + t14*t41;
-        const float t52 = 32.7638f*cth;
-        const float t53 = t26*t52 - t27*t52;
-        const float t54 = 62.1941f*t0;
-        const float t55 = q*t54 + t20*t30;
-        const float t56 = -r*t54 - t21*t30;
-        const float t57 = t0*t35;
-        const float t58 = -p_b3*t20;
-        const float t59 = t57 + t58 + t21*t38;
-        const float t60 = p_b1*t20 + p_b2*t0;
-        const float t61 = p_b3*t0;
-        const float t62 = -t61 - 0.63801f*cth*t27 + cth*t41*t7;
-        const float t63 = t21*t60;
-        const float t64 = p_b1*t7;
-        const float t65 = t5*t5;
-        const float t66 = -0.63801f*t26*t5 + 0.63801f*r*t65;
-        const float t67 = t7*t7;
-        const float t68 = 0.63801f*q;
-        const float t69 = -p_b1 - t67*t68 + 0.63801f*r*t5*t7;
-        const float t70 = t66*t7 - t5*t69;
-        const float t71 = t15*t5*t5*t5;
-        const float t72 = -p_b3 - t57*t71 + 0.63801f*q*t0*t15*t65*t7;
-        const float t73 = 0.63801f*t25;
-        const float t74 = p_b2 - t37 - t73 - t65*t73 - t0*t17*t68 + 0.63801f*q*t0*t15*t5*t67;
-        const float t75 = t7*t72 - t5*t74;
-        const float t76 = p_b5 - 0.1653923f*t27*t7 + 0.1653923f*q*t67;
-        const float t77 = -p_b6 - 0.1653923f*r*t65 + 0.1653923f*q*t5*t7;
-        const float t78 = t7*t77 - t5*t76;
-        const float t79 = 7.81459f*t0*t15;
-        const float t80 = q*t79*t7*t7*t7 - t27*t67*t79;
-        const float t81 = 7.81459f*t23;
-        const float t82 = 7.81459f*t25;
-        const float t83 = p_n4 + t81 + t82 + 7.81459f*p_ + t67*t81 - t65*t82;
-        const float t84 = t7*t83 - t5*t80;
-        const float t85 = 7.82735f*t0;
-        const float t86 = -r*t71*t85 + t15*t26*t65*t85;
-        const float t87 = 7.82735f*t25;
-        const float t88 = -p_n4 - t87 - 7.82735f*p_ - 7.82735f*t23 - t65*t87 + 7.82735f*q*t0*t15*t5*t67;
-        const float t89 = t7*t86 - t5*t88;
-        const float t90 = -t61 + t20*t66 + t21*t69;
-        const float t91 = t20*t72 + t21*t74;
-        const float t92 = t20*t77 + t21*t76;
-        const float t93 = p_b5*t0 + t20*t83 + t21*t80;
-        const float t94 = t20*t86 + t21*t88 - p_b6*t0;
+        float pb_dw[6];
+        float nu_dw[6];
+        remus100_analysis_f32_dw_jt_minv_(eta, p, pb_dw, nu_dw);
+        const float p_b1 = pb_dw[0];
+        const float p_b2 = pb_dw[1];
+        const float p_b3 = pb_dw[2];
+        const float p_b4 = pb_dw[3];
+        const float p_b5 = pb_dw[4];
+        const float p_b6 = pb_dw[5];
+        const float p_ = nu_dw[3];
+        const float q = nu_dw[4];
+        const float r = nu_dw[5];
+        const float t3 = t1*t2;
+        const float t6 = t0*t5;
+        const float t7 = t3 + t4*t6;
+        const float t8 = t0*t1;
+        const float t9 = t4*t8 - t2*t5;
+        const float t10 = t6 + t3*t4;
+        const float t11 = -t8 + t2*t4*t5;
+        const float t12 = cth*t1;
+        const float t13 = cth*t5;
+        const float t14 = 1.0f/cth;
+        const float t15 = t1*t14;
+        const float t16 = q*t15;
+        const float t17 = t16*t4;
+        const float t18 = r*t14;
+        const float t19 = t18*t5;
+        const float t20 = t19*t4;
+        const float t21 = q*t5;
+        const float t22 = r*t1;
+        const float t23 = cth*t0;
+        const float t24 = 62.1941f*t23;
+        const float t25 = -q*t24 + 62.1941f*p_*t9;
+        const float t26 = 62.1941f*p_;
+        const float t27 = r*t24 - t26*t7;
+        const float t28 = 32.7638f*q;
+        const float t29 = r*t9;
+        const float t30 = -32.7638f*t29 + t28*t7;
+        const float t31 = cth*t30;
+        const float t32 = 0.63801f*r;
+        const float t33 = p_b3*t9;
+        const float t34 = 0.63801f*p_;
+        const float t35 = p_b2 + t34;
+        const float t36 = -t33 + t35*t7 - t23*t32;
+        const float t37 = p_b1*t9 - p_b2*t23;
+        const float t38 = -p_b1 + 0.63801f*q;
+        const float t39 = -0.63801f*t29 + p_b3*t23 + t38*t7;
+        const float t40 = cth*t2;
+        const float t41 = 62.1941f*t40;
+        const float t42 = -q*t41 + 62.1941f*p_*t10;
+        const float t43 = r*t10;
+        const float t44 = -32.7638f*t43 + t11*t28;
+        const float t45 = r*t41 - t11*t26;
+        const float t46 = p_b3*t10;
+        const float t47 = -t46 + t11*t35 - t32*t40;
+        const float t48 = p_b1*t10 - p_b2*t40;
+        const float t49 = -0.63801f*t43 + p_b3*t40 + t11*t38;
+        const float t50 = 32.7638f*cth;
+        const float t51 = t21*t50 - t22*t50;
+        const float t52 = 62.1941f*t4;
+        const float t53 = q*t52 + t12*t26;
+        const float t54 = -r*t52 - t13*t26;
+        const float t55 = -p_b3*t12;
+        const float t56 = t55 + t13*t35 + t32*t4;
+        const float t57 = p_b1*t12 + p_b2*t4;
+        const float t58 = p_b3*t4;
+        const float t59 = -t58 - 0.63801f*cth*t22 + cth*t38*t5;
+        const float t60 = t13*t57;
+        const float t61 = p_b1*t5;
+        const float t62 = t1*t1;
+        const float t63 = -0.63801f*t1*t21 + 0.63801f*r*t62;
+        const float t64 = t5*t5;
+        const float t65 = 0.63801f*q;
+        const float t66 = -p_b1 - t64*t65 + 0.63801f*r*t1*t5;
+        const float t67 = t5*t63 - t1*t66;
+        const float t68 = t18*t1*t1*t1;
+        const float t69 = -p_b3 - 0.63801f*t4*t68 + 0.63801f*q*t14*t4*t5*t62;
+        const float t70 = 0.63801f*t20;
+        const float t71 = p_b2 - t34 - t70 - t62*t70 - t15*t4*t65 + 0.63801f*q*t1*t14*t4*t64;
+        const float t72 = t5*t69 - t1*t71;
+        const float t73 = p_b5 - 0.1653923f*t22*t5 + 0.1653923f*q*t64;
+        const float t74 = -p_b6 - 0.1653923f*r*t62 + 0.1653923f*q*t1*t5;
+        const float t75 = t5*t74 - t1*t73;
+        const float t76 = 7.81459f*t14*t4;
+        const float t77 = q*t76*t5*t5*t5 - t22*t64*t76;
+        const float t78 = 7.81459f*t17;
+        const float t79 = 7.81459f*t20;
+        const float t80 = p_b4 + t78 + t79 + 7.81459f*p_ + t64*t78 - t62*t79;
+        const float t81 = t5*t80 - t1*t77;
+        const float t82 = 7.82735f*t4;
+        const float t83 = -t68*t82 + t14*t21*t62*t82;
+        const float t84 = 7.82735f*t20;
+        const float t85 = -p_b4 - t84 - 7.82735f*p_ - 7.82735f*t17 - t62*t84 + 7.82735f*q*t1*t14*t4*t64;
+        const float t86 = t5*t83 - t1*t85;
+        const float t87 = -t58 + t12*t63 + t13*t66;
+        const float t88 = t12*t69 + t13*t71;
+        const float t89 = t12*t74 + t13*t73;
+        const float t90 = p_b5*t4 + t12*t80 + t13*t77;
+        const float t91 = t12*t83 + t13*t85 - p_b6*t4;
         float res[36];
-        res[0] = t12*t31 + t13*t29 + t2*t34;
-        res[1] = t10*t31 + t14*t29 + t34*t4;
-        res[2] = t20*t31 + t21*t29 - t0*t34;
-        res[3] = t39;
-        res[4] = t42*t7 - t40*t5;
-        res[5] = t20*t42 + t21*t40 - t0*t39;
-        res[6] = t12*t47 + t13*t44 + t2*t46;
-        res[7] = t10*t47 + t14*t44 + t4*t46;
-        res[8] = t20*t47 + t21*t44 - t0*t46;
-        res[9] = t49;
-        res[10] = t51*t7 - t5*t50;
-        res[11] = t20*t51 + t21*t50 - t0*t49;
-        res[12] = t12*t56 + t13*t55 + t2*t53;
-        res[13] = t10*t56 + t14*t55 + t4*t53;
-        res[14] = t20*t56 + t21*t55 - t0*t53;
-        res[15] = t59;
-        res[16] = t62*t7 - t5*t60;
-        res[17] = t63 + t20*t62 - t0*t59;
-        res[18] = t36 - p_b2*t13;
-        res[19] = t48 - p_b2*t14;
-        res[20] = -t58 - p_b2*t21;
+        res[0] = t0*t31 + t25*t7 + t27*t9;
+        res[1] = t10*t27 + t11*t25 + t2*t31;
+        res[2] = t12*t27 + t13*t25 - t30*t4;
+        res[3] = t36;
+        res[4] = t39*t5 - t1*t37;
+        res[5] = t12*t39 + t13*t37 - t36*t4;
+        res[6] = t23*t44 + t42*t7 + t45*t9;
+        res[7] = t10*t45 + t11*t42 + t40*t44;
+        res[8] = t12*t45 + t13*t42 - t4*t44;
+        res[9] = t47;
+        res[10] = t49*t5 - t1*t48;
+        res[11] = t12*t49 + t13*t48 - t4*t47;
+        res[12] = t23*t51 + t53*t7 + t54*t9;
+        res[13] = t10*t54 + t11*t53 + t40*t51;
+        res[14] = t12*t54 + t13*t53 - t4*t51;
+        res[15] = t56;
+        res[16] = t5*t59 - t1*t57;
+        res[17] = t60 + t12*t59 - t4*t56;
+        res[18] = t33 - p_b2*t7;
+        res[19] = t46 - p_b2*t11;
+        res[20] = -t55 - p_b2*t13;
         res[21] = 0.0f;
-        res[22] = p_b5*t5 + p_b6*t7;
-        res[23] = -p_b5*t21 + cth*p_b6*t5;
-        res[24] = t12*t70 + t13*t64 + t2*t75;
-        res[25] = t10*t70 + t14*t64 + t4*t75;
-        res[26] = t20*t70 - t0*t75 + cth*p_b1*t67;
-        res[27] = t78;
-        res[28] = t7*t89 - t5*t84;
-        res[29] = t20*t89 + t21*t84 - t0*t78;
-        res[30] = t12*t90 + t13*t60 + t2*t91;
-        res[31] = t10*t90 + t14*t60 + t4*t91;
-        res[32] = t63 + t20*t90 - t0*t91;
-        res[33] = t92;
-        res[34] = t7*t94 - t5*t93;
-        res[35] = t20*t94 + t21*t93 - t0*t92;
+        res[22] = p_b5*t1 + p_b6*t5;
+        res[23] = -p_b5*t13 + cth*p_b6*t1;
+        res[24] = t23*t72 + t61*t7 + t67*t9;
+        res[25] = t10*t67 + t11*t61 + t40*t72;
+        res[26] = t12*t67 - t4*t72 + cth*p_b1*t64;
+        res[27] = t75;
+        res[28] = t5*t86 - t1*t81;
+        res[29] = t12*t86 + t13*t81 - t4*t75;
+        res[30] = t23*t88 + t57*t7 + t87*t9;
+        res[31] = t10*t87 + t11*t57 + t40*t88;
+        res[32] = t60 + t12*t87 - t4*t88;
+        res[33] = t89;
+        res[34] = t5*t91 - t1*t90;
+        res[35] = t12*t91 + t13*t90 - t4*t89;
         if (!remus100_analysis_f32_finite_(res, 36u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             remus100_analysis_f32_zero_(out, 36u);
@@ -1636,159 +2547,155 @@ int remus100_f32_S_H(const float eta[6], const float p[6], float out[36])
     }
     {
         const float phi = eta[3];
-        float t5;
-        float t7;
-        remus100_analysis_f32_sincos_(phi, &t5, &t7);
-        const float psi = eta[5];
-        float t3;
         float t1;
-        remus100_analysis_f32_sincos_(psi, &t3, &t1);
-        const float theta = eta[4];
+        float t5;
+        remus100_analysis_f32_sincos_(phi, &t1, &t5);
+        const float psi = eta[5];
+        float t2;
         float t0;
+        remus100_analysis_f32_sincos_(psi, &t2, &t0);
+        const float theta = eta[4];
+        float t4;
         float cth;
-        remus100_analysis_f32_sincos_(theta, &t0, &cth);
+        remus100_analysis_f32_sincos_(theta, &t4, &cth);
         if (!(fabsf(cth) >= REMUS100_F32_SINGULAR_COS_THRESHOLD)) {
             remus100_analysis_f32_zero_(out, 36u);
             return remus100_analysis_f32_finite_(eta, 6u) && remus100_analysis_f32_finite_(p, 6u) ? REMUS100_ERR_SINGULAR : REMUS100_ERR_NONFINITE;
         }
-        const float t2 = cth*t1;
-        const float t4 = cth*t3;
-        const float p_n1 = p[0];
-        const float p_n2 = p[1];
-        const float p_n3 = p[2];
-        const float p_b1 = p_n1*t2 + p_n2*t4 - p_n3*t0;
-        const float t6 = cth*p_n3;
-        const float t8 = t1*t7;
-        const float t9 = t3*t5;
-        const float t10 = t8 + t0*t9;
-        const float t11 = t1*t5;
-        const float t12 = t0*t11 - t3*t7;
-        const float p_b2 = p_n1*t12 + p_n2*t10 + t5*t6;
-        const float t13 = t9 + t0*t8;
-        const float t14 = -t11 + t0*t3*t7;
-        const float p_b3 = p_n1*t13 + p_n2*t14 + t6*t7;
-        const float t15 = 1.0f/cth;
-        const float p_n6 = p[5];
-        const float t16 = p_n6*t15;
-        const float t17 = t15*t5;
-        const float p_n4 = p[3];
-        const float t18 = p_n4*t0;
-        const float p_n5 = p[4];
-        const float p_b5 = p_n5*t7 + t16*t5 + t17*t18;
-        const float t19 = t15*t7;
-        const float p_b6 = t16*t7 + t18*t19 - p_n5*t5;
-        const float p_ = 0.06458004f*p_b2 + 6.295352f*p_n4;
-        const float q = -0.002491772f*p_b1 + 0.12796026f*p_b5;
-        const float r = 0.12796576f*p_b6;
-        const float t20 = cth*t5;
-        const float t21 = cth*t7;
-        const float t22 = q*t17;
-        const float t23 = t0*t22;
-        const float t24 = r*t19;
-        const float t25 = t0*t24;
-        const float t26 = q*t7;
-        const float t27 = r*t5;
-        const float t28 = 47.47895f*q;
-        const float t29 = -t2*t28 + 62.1941f*p_*t12;
-        const float t30 = 47.47895f*r;
-        const float t31 = 62.1941f*p_;
-        const float t32 = t2*t30 - t13*t31;
-        const float t33 = t13*t28 - t12*t30;
-        const float t34 = 0.319005f*p_;
-        const float t35 = p_b2 + t34;
-        const float t36 = 0.319005f*r;
-        const float t37 = p_b3*t12 + t2*t36;
-        const float t38 = -t37 + t13*t35;
-        const float t39 = p_b1 - 0.319005f*q;
-        const float t40 = -t39;
-        const float t41 = t0*t36;
-        const float t42 = t5*t5;
-        const float t43 = p_b3 + t15*t41*t5*t5*t5 - 0.319005f*t0*t15*t26*t42;
-        const float t44 = t36*t42;
-        const float t45 = t36 + t44 - 0.319005f*q*t5*t7;
-        const float t46 = -t45;
-        const float t47 = t12*t46 + t13*t40 + t2*t43;
-        const float t48 = t7*t7;
-        const float t49 = 0.319005f*q;
-        const float t50 = t48*t49;
-        const float t51 = p_b1 + t50 - 0.319005f*t27*t7;
-        const float t52 = t0*t17;
-        const float t53 = t34 - p_b2 + t19*t41 + t49*t52 - t50*t52 + t0*t19*t44;
-        const float t54 = t12*t51 + t2*t53;
-        const float t55 = -t28*t4 + 62.1941f*p_*t10;
-        const float t56 = t14*t28 - t10*t30;
-        const float t57 = t30*t4 - t14*t31;
-        const float t58 = p_b3*t10 + t36*t4;
-        const float t59 = -t58 + t14*t35;
-        const float t60 = t10*t46 + t14*t40 + t4*t43;
-        const float t61 = t10*t51 + t4*t53;
-        const float t62 = 47.47895f*cth;
-        const float t63 = t26*t62 - t27*t62;
-        const float t64 = t0*t28 + t20*t31;
-        const float t65 = -t0*t30 - t21*t31;
-        const float t66 = p_b3*t20;
-        const float t67 = t41 - t66 + t21*t35;
-        const float t68 = t20*t46 + t21*t40 - t0*t43;
-        const float t69 = t20*t51 - t0*t53;
-        const float t70 = -t35;
-        const float t71 = -t41;
-        const float t72 = p_b6 - 0.08269615f*t26*t5 + 0.08269615f*r*t42;
-        const float t73 = p_b5 + 0.08269615f*q*t48 - 0.08269615f*r*t5*t7;
-        const float t74 = -t73;
-        const float t75 = t39*t7;
-        const float t76 = -t51;
-        const float t77 = t45*t7 - t5*t76;
-        const float t78 = -t43;
-        const float t79 = -t53;
-        const float t80 = t7*t78 - t5*t79;
-        const float t81 = -t72;
-        const float t82 = t7*t81 - t5*t73;
-        const float t83 = p_n4 + 7.82097f*p_ + 7.82097f*t23 + 7.82097f*t25 - 0.0063801f*t23*t48 + 0.0063801f*t25*t42;
-        const float t84 = t5*t7;
-        const float t85 = -t83;
-        const float t86 = t20*t39 - t0*t70;
-        const float t87 = t20*t45 + t21*t76 - p_b3*t0;
-        const float t88 = t71 + t20*t78 + t21*t79;
-        const float t89 = t20*t81 + t21*t73;
-        const float t90 = t21*t85 - t0*t72;
-        const float t91 = t20*t83 - t0*t74;
+        float pb_dw[6];
+        float nu_dw[6];
+        remus100_analysis_f32_dw_jt_minv_(eta, p, pb_dw, nu_dw);
+        const float p_b1 = pb_dw[0];
+        const float p_b2 = pb_dw[1];
+        const float p_b3 = pb_dw[2];
+        const float p_b4 = pb_dw[3];
+        const float p_b5 = pb_dw[4];
+        const float p_b6 = pb_dw[5];
+        const float p_ = nu_dw[3];
+        const float q = nu_dw[4];
+        const float r = nu_dw[5];
+        const float t3 = t1*t2;
+        const float t6 = t0*t5;
+        const float t7 = t3 + t4*t6;
+        const float t8 = t0*t1;
+        const float t9 = t4*t8 - t2*t5;
+        const float t10 = t6 + t3*t4;
+        const float t11 = -t8 + t2*t4*t5;
+        const float t12 = cth*t1;
+        const float t13 = cth*t5;
+        const float t14 = 1.0f/cth;
+        const float t15 = t1*t14;
+        const float t16 = q*t15;
+        const float t17 = t16*t4;
+        const float t18 = t14*t5;
+        const float t19 = r*t18;
+        const float t20 = t19*t4;
+        const float t21 = q*t5;
+        const float t22 = r*t1;
+        const float t23 = 47.47895f*q;
+        const float t24 = cth*t0;
+        const float t25 = -t23*t24 + 62.1941f*p_*t9;
+        const float t26 = 47.47895f*r;
+        const float t27 = 62.1941f*p_;
+        const float t28 = t24*t26 - t27*t7;
+        const float t29 = t23*t7 - t26*t9;
+        const float t30 = cth*t29;
+        const float t31 = 0.319005f*p_;
+        const float t32 = p_b2 + t31;
+        const float t33 = 0.319005f*r;
+        const float t34 = p_b3*t9 + t24*t33;
+        const float t35 = -t34 + t32*t7;
+        const float t36 = p_b1 - 0.319005f*q;
+        const float t37 = -t36;
+        const float t38 = t33*t4;
+        const float t39 = t1*t1;
+        const float t40 = p_b3 + t14*t38*t1*t1*t1 - 0.319005f*t14*t21*t39*t4;
+        const float t41 = t33*t39;
+        const float t42 = t33 + t41 - 0.319005f*q*t1*t5;
+        const float t43 = -t42;
+        const float t44 = t24*t40 + t37*t7 + t43*t9;
+        const float t45 = t5*t5;
+        const float t46 = 0.319005f*q;
+        const float t47 = t45*t46;
+        const float t48 = p_b1 + t47 - 0.319005f*t22*t5;
+        const float t49 = t15*t4;
+        const float t50 = t31 - p_b2 + t18*t38 + t46*t49 - t47*t49 + t18*t4*t41;
+        const float t51 = t24*t50 + t48*t9;
+        const float t52 = cth*t2;
+        const float t53 = -t23*t52 + 62.1941f*p_*t10;
+        const float t54 = t11*t23 - t10*t26;
+        const float t55 = t26*t52 - t11*t27;
+        const float t56 = p_b3*t10 + t33*t52;
+        const float t57 = -t56 + t11*t32;
+        const float t58 = t10*t43 + t11*t37 + t40*t52;
+        const float t59 = t10*t48 + t50*t52;
+        const float t60 = 47.47895f*cth;
+        const float t61 = t21*t60 - t22*t60;
+        const float t62 = t12*t27 + t23*t4;
+        const float t63 = -t13*t27 - t26*t4;
+        const float t64 = p_b3*t12;
+        const float t65 = t38 - t64 + t13*t32;
+        const float t66 = t12*t43 + t13*t37 - t4*t40;
+        const float t67 = t12*t48 - t4*t50;
+        const float t68 = -t32;
+        const float t69 = -t38;
+        const float t70 = p_b6 - 0.08269615f*t1*t21 + 0.08269615f*r*t39;
+        const float t71 = p_b5 + 0.08269615f*q*t45 - 0.08269615f*r*t1*t5;
+        const float t72 = -t71;
+        const float t73 = t36*t5;
+        const float t74 = -t48;
+        const float t75 = t42*t5 - t1*t74;
+        const float t76 = -t40;
+        const float t77 = -t50;
+        const float t78 = t5*t76 - t1*t77;
+        const float t79 = -t70;
+        const float t80 = t5*t79 - t1*t71;
+        const float t81 = p_b4 + 7.82097f*p_ + 7.82097f*t17 + 7.82097f*t20 - 0.0063801f*t17*t45 + 0.0063801f*t20*t39;
+        const float t82 = t1*t5;
+        const float t83 = -t81;
+        const float t84 = t12*t36 - t4*t68;
+        const float t85 = t12*t42 + t13*t74 - p_b3*t4;
+        const float t86 = t69 + t12*t76 + t13*t77;
+        const float t87 = t12*t79 + t13*t71;
+        const float t88 = t13*t83 - t4*t70;
+        const float t89 = t12*t81 - t4*t72;
         float res[36];
-        res[0] = t12*t32 + t13*t29 + t2*t33;
-        res[1] = t10*t32 + t14*t29 + t33*t4;
-        res[2] = t20*t32 + t21*t29 - t0*t33;
-        res[3] = t38;
-        res[4] = t47*t7 - t5*t54;
-        res[5] = t20*t47 + t21*t54 - t0*t38;
-        res[6] = t12*t57 + t13*t55 + t2*t56;
-        res[7] = t10*t57 + t14*t55 + t4*t56;
-        res[8] = t20*t57 + t21*t55 - t0*t56;
-        res[9] = t59;
-        res[10] = t60*t7 - t5*t61;
-        res[11] = t20*t60 + t21*t61 - t0*t59;
-        res[12] = t12*t65 + t13*t64 + t2*t63;
-        res[13] = t10*t65 + t14*t64 + t4*t63;
-        res[14] = t20*t65 + t21*t64 - t0*t63;
-        res[15] = t67;
-        res[16] = t68*t7 - t5*t69;
-        res[17] = t20*t68 + t21*t69 - t0*t67;
-        res[18] = t37 + t13*t70;
-        res[19] = t58 + t14*t70;
-        res[20] = t66 + t71 + t21*t70;
+        res[0] = t0*t30 + t25*t7 + t28*t9;
+        res[1] = t10*t28 + t11*t25 + t2*t30;
+        res[2] = t12*t28 + t13*t25 - t29*t4;
+        res[3] = t35;
+        res[4] = t44*t5 - t1*t51;
+        res[5] = t12*t44 + t13*t51 - t35*t4;
+        res[6] = t24*t54 + t53*t7 + t55*t9;
+        res[7] = t10*t55 + t11*t53 + t52*t54;
+        res[8] = t12*t55 + t13*t53 - t4*t54;
+        res[9] = t57;
+        res[10] = t5*t58 - t1*t59;
+        res[11] = t12*t58 + t13*t59 - t4*t57;
+        res[12] = t24*t61 + t62*t7 + t63*t9;
+        res[13] = t10*t63 + t11*t62 + t52*t61;
+        res[14] = t12*t63 + t13*t62 - t4*t61;
+        res[15] = t65;
+        res[16] = t5*t66 - t1*t67;
+        res[17] = t12*t66 + t13*t67 - t4*t65;
+        res[18] = t34 + t68*t7;
+        res[19] = t56 + t11*t68;
+        res[20] = t64 + t69 + t13*t68;
         res[21] = 0.0f;
-        res[22] = t7*t72 - t5*t74;
-        res[23] = t20*t72 + t21*t74;
-        res[24] = t12*t77 + t13*t75 + t2*t80;
-        res[25] = t10*t77 + t14*t75 + t4*t80;
-        res[26] = t20*t77 - t0*t80 + cth*t39*t48;
-        res[27] = t82;
-        res[28] = -t83*t84 - t84*t85;
-        res[29] = -t0*t82 + cth*t48*t83 - cth*t42*t85;
-        res[30] = t12*t87 + t13*t86 + t2*t88;
-        res[31] = t10*t87 + t14*t86 + t4*t88;
-        res[32] = t20*t87 + t21*t86 - t0*t88;
-        res[33] = t89;
-        res[34] = t7*t90 - t5*t91;
-        res[35] = t20*t90 + t21*t91 - t0*t89;
+        res[22] = t5*t70 - t1*t72;
+        res[23] = t12*t70 + t13*t72;
+        res[24] = t24*t78 + t7*t73 + t75*t9;
+        res[25] = t10*t75 + t11*t73 + t52*t78;
+        res[26] = t12*t75 - t4*t78 + cth*t36*t45;
+        res[27] = t80;
+        res[28] = -t81*t82 - t82*t83;
+        res[29] = -t4*t80 + cth*t45*t81 - cth*t39*t83;
+        res[30] = t24*t86 + t7*t84 + t85*t9;
+        res[31] = t10*t85 + t11*t84 + t52*t86;
+        res[32] = t12*t85 + t13*t84 - t4*t86;
+        res[33] = t87;
+        res[34] = t5*t88 - t1*t89;
+        res[35] = t12*t88 + t13*t89 - t4*t87;
         if (!remus100_analysis_f32_finite_(res, 36u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             remus100_analysis_f32_zero_(out, 36u);
@@ -1815,91 +2722,75 @@ int remus100_f32_D_H(const float eta[6], const float p[6], float out[36])
     }
     {
         const float phi = eta[3];
-        float t5;
-        float t7;
-        remus100_analysis_f32_sincos_(phi, &t5, &t7);
-        const float psi = eta[5];
-        float t3;
         float t1;
-        remus100_analysis_f32_sincos_(psi, &t3, &t1);
-        const float theta = eta[4];
+        float t5;
+        remus100_analysis_f32_sincos_(phi, &t1, &t5);
+        const float psi = eta[5];
+        float t2;
         float t0;
+        remus100_analysis_f32_sincos_(psi, &t2, &t0);
+        const float theta = eta[4];
+        float t4;
         float cth;
-        remus100_analysis_f32_sincos_(theta, &t0, &cth);
+        remus100_analysis_f32_sincos_(theta, &t4, &cth);
         if (!(fabsf(cth) >= REMUS100_F32_SINGULAR_COS_THRESHOLD)) {
             remus100_analysis_f32_zero_(out, 36u);
             return remus100_analysis_f32_finite_(eta, 6u) && remus100_analysis_f32_finite_(p, 6u) ? REMUS100_ERR_SINGULAR : REMUS100_ERR_NONFINITE;
         }
-        const float t2 = cth*t1;
-        const float t4 = cth*t3;
-        const float p_n1 = p[0];
-        const float p_n2 = p[1];
-        const float p_n3 = p[2];
-        const float p_b1 = p_n1*t2 + p_n2*t4 - p_n3*t0;
-        const float t6 = cth*p_n3;
-        const float t8 = t1*t7;
-        const float t9 = t3*t5;
-        const float t10 = t8 + t0*t9;
-        const float t11 = t1*t5;
-        const float t12 = t0*t11 - t3*t7;
-        const float p_b2 = p_n1*t12 + p_n2*t10 + t5*t6;
-        const float t13 = t9 + t0*t8;
-        const float t14 = -t11 + t0*t3*t7;
-        const float p_b3 = p_n1*t13 + p_n2*t14 + t6*t7;
-        const float t15 = 1.0f/cth;
-        const float p_n6 = p[5];
-        const float t16 = p_n6*t15;
-        const float t17 = t15*t5;
-        const float p_n4 = p[3];
-        const float t18 = p_n4*t0;
-        const float p_n5 = p[4];
-        const float p_b5 = p_n5*t7 + t16*t5 + t17*t18;
-        const float t19 = t15*t7;
-        const float p_b6 = t16*t7 + t18*t19 - p_n5*t5;
-        const float u = -0.002491772f*p_b5 + 0.03057001f*p_b1;
-        const float v = 0.01674118f*p_b2 + 0.06458004f*p_n4;
-        const float w = 0.016078696f*p_b3;
-        const float q = -0.002491772f*p_b1 + 0.12796026f*p_b5;
-        const float r = 0.12796576f*p_b6;
-        const float t20 = cth*t5;
-        const float t21 = cth*t7;
-        const float t22 = 6.22676f*fabsf(u) + 1.63819f;
-        const float t23 = cth*cth;
-        const float t24 = t22*t23;
-        const float t25 = 130.851f*fabsf(w) + 3.10971f;
-        const float t26 = 130.851f*fabsf(v) + 3.10971f;
-        const float t27 = t13*t25;
-        const float t28 = t12*t26;
-        const float t29 = t10*t28 + t14*t27 + t1*t24*t3;
-        const float t30 = t0*t22;
-        const float t31 = t20*t28 + t21*t27 - t2*t30;
-        const float t32 = -t30*t4 + t10*t20*t26 + t14*t21*t25;
-        const float t33 = t0*t0;
-        const float t34 = t5*t5;
-        const float t35 = t23*t34;
-        const float t36 = t7*t7;
-        const float t37 = t23*t36;
-        const float t38 = -0.610826f*t0;
-        const float t39 = 19.3012f*fabsf(q) + 11.2056f;
-        const float t40 = 19.3012f*fabsf(r) + 7.81459f;
-        const float t41 = t20*t7;
-        const float t42 = t39*t41 - t40*t41;
+        float pb_dw[6];
+        float nu_dw[6];
+        remus100_analysis_f32_dw_jt_minv_(eta, p, pb_dw, nu_dw);
+        const float u = nu_dw[0];
+        const float v = nu_dw[1];
+        const float w = nu_dw[2];
+        const float q = nu_dw[4];
+        const float r = nu_dw[5];
+        const float t3 = t1*t2;
+        const float t6 = t0*t5;
+        const float t7 = t3 + t4*t6;
+        const float t8 = t0*t1;
+        const float t9 = t4*t8 - t2*t5;
+        const float t10 = t6 + t3*t4;
+        const float t11 = -t8 + t2*t4*t5;
+        const float t12 = cth*t1;
+        const float t13 = cth*t5;
+        const float t14 = 6.22676f*fabsf(u) + 1.63819f;
+        const float t15 = cth*cth;
+        const float t16 = t14*t15;
+        const float t17 = 130.851f*fabsf(w) + 3.10971f;
+        const float t18 = 130.851f*fabsf(v) + 3.10971f;
+        const float t19 = t17*t7;
+        const float t20 = t18*t9;
+        const float t21 = t10*t20 + t11*t19 + t0*t16*t2;
+        const float t22 = cth*t14*t4;
+        const float t23 = t12*t20 + t13*t19 - t0*t22;
+        const float t24 = -t2*t22 + t10*t12*t18 + t11*t13*t17;
+        const float t25 = t4*t4;
+        const float t26 = t1*t1;
+        const float t27 = t15*t26;
+        const float t28 = t5*t5;
+        const float t29 = t15*t28;
+        const float t30 = -0.610826f*t4;
+        const float t31 = 19.3012f*fabsf(q) + 11.2056f;
+        const float t32 = 19.3012f*fabsf(r) + 7.81459f;
+        const float t33 = t12*t5;
+        const float t34 = t31*t33 - t32*t33;
         float res[36];
-        res[0] = t24*t1*t1 + t25*t13*t13 + t26*t12*t12;
-        res[1] = t29;
-        res[2] = t31;
+        res[0] = t16*t0*t0 + t17*t7*t7 + t18*t9*t9;
+        res[1] = t21;
+        res[2] = t23;
         res[3] = 0.0f;
         res[4] = 0.0f;
         res[5] = 0.0f;
-        res[6] = t29;
-        res[7] = t24*t3*t3 + t25*t14*t14 + t26*t10*t10;
-        res[8] = t32;
+        res[6] = t21;
+        res[7] = t16*t2*t2 + t17*t11*t11 + t18*t10*t10;
+        res[8] = t24;
         res[9] = 0.0f;
         res[10] = 0.0f;
         res[11] = 0.0f;
-        res[12] = t31;
-        res[13] = t32;
-        res[14] = t22*t33 + t25*t37 + t26*t35;
+        res[12] = t23;
+        res[13] = t24;
+        res[14] = t14*t25 + t17*t29 + t18*t27;
         res[15] = 0.0f;
         res[16] = 0.0f;
         res[17] = 0.0f;
@@ -1908,19 +2799,19 @@ int remus100_f32_D_H(const float eta[6], const float p[6], float out[36])
         res[20] = 0.0f;
         res[21] = 0.610826f;
         res[22] = 0.0f;
-        res[23] = t38;
+        res[23] = t30;
         res[24] = 0.0f;
         res[25] = 0.0f;
         res[26] = 0.0f;
         res[27] = 0.0f;
-        res[28] = t34*t40 + t36*t39;
-        res[29] = t42;
+        res[28] = t26*t32 + t28*t31;
+        res[29] = t34;
         res[30] = 0.0f;
         res[31] = 0.0f;
         res[32] = 0.0f;
-        res[33] = t38;
-        res[34] = t42;
-        res[35] = 0.610826f*t33 + t35*t39 + t37*t40;
+        res[33] = t30;
+        res[34] = t34;
+        res[35] = 0.610826f*t25 + t27*t31 + t29*t32;
         if (!remus100_analysis_f32_finite_(res, 36u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             remus100_analysis_f32_zero_(out, 36u);
@@ -1954,6 +2845,14 @@ int remus100_f32_H_body(const float eta[6], const float p_b[6], float out[1])
         float sin_theta;
         float cos_theta;
         remus100_analysis_f32_sincos_(theta, &sin_theta, &cos_theta);
+        float nu_dw[6];
+        remus100_analysis_f32_dw_minv_(p_b, nu_dw);
+        const float u = nu_dw[0];
+        const float v = nu_dw[1];
+        const float w = nu_dw[2];
+        const float p = nu_dw[3];
+        const float q = nu_dw[4];
+        const float r = nu_dw[5];
         float res[1];
         const float p_b1 = p_b[0];
         const float p_b2 = p_b[1];
@@ -1961,7 +2860,7 @@ int remus100_f32_H_body(const float eta[6], const float p_b[6], float out[1])
         const float p_b4 = p_b[3];
         const float p_b5 = p_b[4];
         const float p_b6 = p_b[5];
-        res[0] = 0.008039348f*p_b3*p_b3 + 0.06398288f*p_b6*p_b6 + 0.5f*p_b1*(-0.002491772f*p_b5 + 0.03057001f*p_b1) + 0.5f*p_b2*(0.01674118f*p_b2 + 0.06458004f*p_b4) + 0.5f*p_b4*(0.06458004f*p_b2 + 6.295352f*p_b4) + 0.5f*p_b5*(-0.002491772f*p_b1 + 0.12796026f*p_b5) - 6.2664f*cos_phi*cos_theta;
+        res[0] = 0.5f*p*p_b4 + 0.5f*p_b1*u + 0.5f*p_b2*v + 0.5f*p_b3*w + 0.5f*p_b5*q + 0.5f*p_b6*r - 6.2664f*cos_phi*cos_theta;
         if (!remus100_analysis_f32_finite_(res, 1u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             remus100_analysis_f32_zero_(out, 1u);
@@ -1988,41 +2887,34 @@ int remus100_f32_H_inertial(const float eta[6], const float p[6], float out[1])
     }
     {
         const float phi = eta[3];
-        float t3;
-        float t5;
-        remus100_analysis_f32_sincos_(phi, &t3, &t5);
-        const float psi = eta[5];
-        float t2;
-        float t1;
-        remus100_analysis_f32_sincos_(psi, &t2, &t1);
+        float sin_phi;
+        float cos_phi;
+        remus100_analysis_f32_sincos_(phi, &sin_phi, &cos_phi);
         const float theta = eta[4];
-        float t0;
+        float sin_theta;
         float cth;
-        remus100_analysis_f32_sincos_(theta, &t0, &cth);
+        remus100_analysis_f32_sincos_(theta, &sin_theta, &cth);
         if (!(fabsf(cth) >= REMUS100_F32_SINGULAR_COS_THRESHOLD)) {
             remus100_analysis_f32_zero_(out, 1u);
             return remus100_analysis_f32_finite_(eta, 6u) && remus100_analysis_f32_finite_(p, 6u) ? REMUS100_ERR_SINGULAR : REMUS100_ERR_NONFINITE;
         }
-        const float p_n1 = p[0];
-        const float p_n2 = p[1];
-        const float p_n3 = p[2];
-        const float p_b1 = -p_n3*t0 + cth*p_n1*t1 + cth*p_n2*t2;
-        const float t4 = cth*p_n3;
-        const float t6 = t1*t5;
-        const float t7 = t2*t3;
-        const float t8 = t1*t3;
-        const float p_b2 = p_n1*(t0*t8 - t2*t5) + p_n2*(t6 + t0*t7) + t3*t4;
-        const float p_b3 = p_n1*(t7 + t0*t6) + p_n2*(-t8 + t0*t2*t5) + t4*t5;
-        const float t9 = 1.0f/cth;
-        const float p_n6 = p[5];
-        const float t10 = p_n6*t9;
-        const float p_n4 = p[3];
-        const float t11 = p_n4*t0*t9;
-        const float p_n5 = p[4];
-        const float p_b5 = p_n5*t5 + t10*t3 + t11*t3;
-        const float p_b6 = t10*t5 + t11*t5 - p_n5*t3;
+        float pb_dw[6];
+        float nu_dw[6];
+        remus100_analysis_f32_dw_jt_minv_(eta, p, pb_dw, nu_dw);
+        const float p_b1 = pb_dw[0];
+        const float p_b2 = pb_dw[1];
+        const float p_b3 = pb_dw[2];
+        const float p_b4 = pb_dw[3];
+        const float p_b5 = pb_dw[4];
+        const float p_b6 = pb_dw[5];
+        const float u = nu_dw[0];
+        const float v = nu_dw[1];
+        const float w = nu_dw[2];
+        const float p_ = nu_dw[3];
+        const float q = nu_dw[4];
+        const float r = nu_dw[5];
         float res[1];
-        res[0] = 0.008039348f*p_b3*p_b3 + 0.06398288f*p_b6*p_b6 + 0.5f*p_b1*(-0.002491772f*p_b5 + 0.03057001f*p_b1) + 0.5f*p_b2*(0.01674118f*p_b2 + 0.06458004f*p_n4) + 0.5f*p_b5*(-0.002491772f*p_b1 + 0.12796026f*p_b5) + 0.5f*p_n4*(0.06458004f*p_b2 + 6.295352f*p_n4) - 6.2664f*cth*t5;
+        res[0] = 0.5f*p_*p_b4 + 0.5f*p_b1*u + 0.5f*p_b2*v + 0.5f*p_b3*w + 0.5f*p_b5*q + 0.5f*p_b6*r - 6.2664f*cos_phi*cth;
         if (!remus100_analysis_f32_finite_(res, 1u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             remus100_analysis_f32_zero_(out, 1u);
@@ -2049,145 +2941,150 @@ int remus100_f32_f_inertial(const float eta[6], const float p[6], const float ta
     }
     {
         const float phi = eta[3];
-        float t7;
-        float t10;
-        remus100_analysis_f32_sincos_(phi, &t7, &t10);
-        const float psi = eta[5];
-        float t4;
         float t2;
-        remus100_analysis_f32_sincos_(psi, &t4, &t2);
-        const float theta = eta[4];
+        float t6;
+        remus100_analysis_f32_sincos_(phi, &t2, &t6);
+        const float psi = eta[5];
+        float t3;
         float t0;
+        remus100_analysis_f32_sincos_(psi, &t3, &t0);
+        const float theta = eta[4];
+        float t5;
         float cth;
-        remus100_analysis_f32_sincos_(theta, &t0, &cth);
+        remus100_analysis_f32_sincos_(theta, &t5, &cth);
         if (!(fabsf(cth) >= REMUS100_F32_SINGULAR_COS_THRESHOLD)) {
             remus100_analysis_f32_zero_(out, 12u);
             return remus100_analysis_f32_finite_(eta, 6u) && remus100_analysis_f32_finite_(p, 6u) && remus100_analysis_f32_finite_(tau, 6u) ? REMUS100_ERR_SINGULAR : REMUS100_ERR_NONFINITE;
         }
+        float pb_dw[6];
+        float nu_dw[6];
+        remus100_analysis_f32_dw_jt_minv_(eta, p, pb_dw, nu_dw);
+        const float u = nu_dw[0];
+        const float v = nu_dw[1];
+        const float w = nu_dw[2];
+        const float p_ = nu_dw[3];
+        const float q = nu_dw[4];
+        const float r = nu_dw[5];
+        const float t1 = cth*u;
+        const float t4 = t2*t3;
+        const float t7 = t0*t6;
+        const float t8 = t4 + t5*t7;
+        const float t9 = t3*t6;
+        const float t10 = t0*t2;
+        const float t11 = -t9 + t10*t5;
+        const float x_dot = t0*t1 + t11*v + t8*w;
+        const float t12 = t7 + t4*t5;
+        const float t13 = t10 - t3*t5*t6;
+        const float t14 = -t13;
+        const float y_dot = t1*t3 + t12*v + t14*w;
+        const float t15 = cth*t2;
+        const float t16 = cth*t6;
+        const float z_dot = t15*v + t16*w - t5*u;
+        const float t17 = 1.0f/cth;
+        const float t18 = t17*t2;
+        const float t19 = q*t18;
+        const float t20 = t17*t6;
+        const float t21 = r*t20;
+        const float phi_dot = p_ + t19*t5 + t21*t5;
+        const float t22 = r*t2;
+        const float theta_dot = -t22 + q*t6;
+        const float psi_dot = t19 + t21;
+        const float t23 = 6.22676f*fabsf(u) + 1.63819f;
+        const float t24 = cth*cth;
+        const float t25 = t23*t24;
+        const float t26 = 130.851f*fabsf(w) + 3.10971f;
+        const float t27 = 130.851f*fabsf(v) + 3.10971f;
+        const float t28 = cth*t0;
+        const float t29 = t23*t5;
+        const float t30 = t26*t8;
+        const float t31 = t11*t27;
+        const float t32 = t15*t31 + t16*t30 - t28*t29;
+        const float t33 = t12*t31 + t14*t30 + t0*t25*t3;
+        const float t34 = 62.1941f*w;
+        const float t35 = t11*t34;
+        const float t36 = -62.1941f*v + 0.63801f*p_;
+        const float t37 = -t36;
+        const float t38 = t35 - t37*t8;
+        const float t39 = -t11;
         const float p_n3 = p[2];
-        const float t1 = p_n3*t0;
-        const float t3 = cth*t2;
-        const float t5 = cth*t4;
+        const float t40 = cth*p_n3;
         const float p_n1 = p[0];
         const float p_n2 = p[1];
-        const float t6 = -t1 + p_n1*t3 + p_n2*t5;
-        const float t8 = cth*p_n3;
-        const float t9 = t7*t8;
-        const float t11 = t10*t2;
-        const float t12 = t4*t7;
-        const float t13 = t11 + t0*t12;
-        const float t14 = t10*t4;
-        const float t15 = t2*t7;
-        const float t16 = -t14 + t0*t15;
-        const float t17 = t9 + p_n1*t16 + p_n2*t13;
-        const float t18 = t12 + t0*t11;
-        const float t19 = t15 - t0*t10*t4;
-        const float t20 = -t19;
-        const float t21 = p_n1*t18 + p_n2*t20 + t10*t8;
-        const float t22 = 1.0f/cth;
-        const float p_n6 = p[5];
-        const float t23 = p_n6*t22;
-        const float t24 = t22*t7;
+        const float t41 = p_n1*t8 + p_n2*t14 + t40*t6;
+        const float t42 = t2*t40;
+        const float t43 = t42 + p_n1*t11 + p_n2*t12;
+        const float t44 = t39*t41 + t43*t8;
+        const float t45 = 0.63801f*q + 32.7638f*u;
+        const float t46 = t11*t45 + t28*t36;
+        const float t47 = -t45;
+        const float t48 = t28*t34 + t47*t8;
+        const float t49 = p_n3*t5;
+        const float t50 = cth*t3;
+        const float t51 = -t49 + p_n1*t28 + p_n2*t50;
+        const float t52 = t5*t51;
+        const float t53 = cth*t41;
+        const float t54 = cth*t43;
+        const float t55 = t10*t54 + t53*t7 - t0*t52;
+        const float t56 = cth*t51;
+        const float t57 = t3*t56;
+        const float t58 = t13*t41;
+        const float t59 = -t12;
+        const float t60 = t43*t59;
+        const float t61 = -t29*t50 + t12*t15*t27 + t14*t16*t26;
+        const float t62 = t12*t34;
+        const float t63 = t62 - t14*t37;
+        const float t64 = t14*t43 + t41*t59;
+        const float t65 = t12*t45 + t36*t50;
+        const float t66 = t14*t47 + t34*t50;
+        const float t67 = t4*t54 + t53*t9 - t3*t52;
+        const float t68 = t0*t56 + t11*t43 + t41*t8;
+        const float t69 = t5*t5;
+        const float t70 = t2*t2;
+        const float t71 = t6*t6;
+        const float t72 = t16*t47 - t34*t5;
+        const float t73 = t15*t34;
+        const float t74 = t73 - cth*t37*t6;
+        const float t75 = -t74;
+        const float t76 = t15*t45 - t36*t5;
+        const float t77 = t15*t72 + t16*t76 - t5*t75;
+        const float t78 = t16*t43 - t15*t41;
+        const float t79 = t5*t6;
+        const float t80 = t2*t5;
+        const float t81 = t56 + t41*t79 + t43*t80;
         const float p_n4 = p[3];
+        const float t82 = p_n4*t5;
         const float p_n5 = p[4];
-        const float t25 = p_n5*t10 + t23*t7 + p_n4*t0*t24;
-        const float t26 = t0*t10;
-        const float t27 = t10*t23 - p_n5*t7 + p_n4*t22*t26;
-        const float u = -0.002491772f*t25 + 0.03057001f*t6;
-        const float v = 0.01674118f*t17 + 0.06458004f*p_n4;
-        const float w = 0.016078696f*t21;
-        const float p_ = 0.06458004f*t17 + 6.295352f*p_n4;
-        const float q = -0.002491772f*t6 + 0.12796026f*t25;
-        const float r = 0.12796576f*t27;
-        const float x_dot = t16*v + t18*w + t3*u;
-        const float y_dot = t13*v + t20*w + t5*u;
-        const float t28 = cth*t7;
-        const float t29 = cth*t10;
-        const float z_dot = t28*v + t29*w - t0*u;
-        const float t30 = q*t24;
-        const float t31 = r*t10;
-        const float t32 = t22*t31;
-        const float phi_dot = p_ + t0*t30 + t0*t32;
-        const float t33 = r*t7;
-        const float theta_dot = -t33 + q*t10;
-        const float psi_dot = t30 + t32;
-        const float t34 = 6.22676f*fabsf(u) + 1.63819f;
-        const float t35 = cth*cth;
-        const float t36 = t34*t35;
-        const float t37 = 130.851f*fabsf(w) + 3.10971f;
-        const float t38 = 130.851f*fabsf(v) + 3.10971f;
-        const float t39 = t0*t34;
-        const float t40 = t18*t37;
-        const float t41 = t16*t38;
-        const float t42 = t28*t41 + t29*t40 - t3*t39;
-        const float t43 = t13*t41 + t20*t40 + t2*t36*t4;
-        const float t44 = 62.1941f*w;
-        const float t45 = t16*t44;
-        const float t46 = -62.1941f*v + 0.63801f*p_;
-        const float t47 = -t46;
-        const float t48 = t45 - t18*t47;
-        const float t49 = -t16;
-        const float t50 = t17*t18 + t21*t49;
-        const float t51 = 0.63801f*q + 32.7638f*u;
-        const float t52 = t16*t51 + t3*t46;
-        const float t53 = -t51;
-        const float t54 = t18*t53 + t3*t44;
-        const float t55 = t0*t6;
-        const float t56 = cth*t21;
-        const float t57 = cth*t17;
-        const float t58 = t11*t56 + t15*t57 - t2*t55;
-        const float t59 = cth*t6;
-        const float t60 = t4*t59;
-        const float t61 = t19*t21;
-        const float t62 = -t13;
-        const float t63 = t17*t62;
-        const float t64 = -t39*t5 + t13*t28*t38 + t20*t29*t37;
-        const float t65 = t13*t44;
-        const float t66 = t65 - t20*t47;
-        const float t67 = t17*t20 + t21*t62;
-        const float t68 = t13*t51 + t46*t5;
-        const float t69 = t20*t53 + t44*t5;
-        const float t70 = t12*t57 + t14*t56 - t4*t55;
-        const float t71 = t16*t17 + t18*t21 + t2*t59;
-        const float t72 = t0*t0;
-        const float t73 = t7*t7;
-        const float t74 = t10*t10;
-        const float t75 = t29*t53 - t0*t44;
-        const float t76 = t28*t44;
-        const float t77 = t76 - cth*t10*t47;
-        const float t78 = -t77;
-        const float t79 = t28*t51 - t0*t46;
-        const float t80 = t28*t75 + t29*t79 - t0*t78;
-        const float t81 = t17*t29 - t21*t28;
-        const float t82 = t0*t7;
-        const float t83 = t59 + t17*t82 + t21*t26;
-        const float t84 = 7.81459f*t31;
-        const float t85 = 0.63801f*u + 7.82735f*q;
-        const float t86 = -t85;
-        const float t87 = t25*t7;
-        const float t88 = t10*t27;
-        const float t89 = 7.81459f*cth*t33;
-        const float t90 = 0.610826f*t0;
-        const float t91 = t25*t29 - t27*t28;
-        const float t92 = cth*p_n1;
-        const float t93 = cth*p_n2;
-        const float t94 = 1.0f/t35;
-        const float t95 = p_n6*t94;
-        const float t96 = p_n4*(t72*t94 + 1.0f);
-        const float t97 = -0.63801f*v + 0.1653923f*p_;
-        const float t98 = -t97;
-        const float t99 = 19.3012f*fabsf(q) + 11.2056f;
-        const float t100 = t10*t99 - t7*t98;
-        const float t101 = 19.3012f*fabsf(r) + 7.81459f;
-        const float t102 = t10*t97 - t101*t7;
-        const float t103 = t84 + t7*t85;
-        const float t104 = cth*p_n4 + t0*t87 + t0*t88;
-        const float t105 = -t10*t44 - t47*t7;
-        const float t106 = t10*t51;
-        const float t107 = t53*t7;
-        const float t108 = t89 + t90 - cth*t10*t85;
-        const float t109 = t28*t99 + t29*t98 - 7.81459f*r*t0;
-        const float t110 = t101*t29 + t28*t97 - t0*t86;
+        const float p_n6 = p[5];
+        const float t83 = p_n6*t20 + t20*t82 - p_n5*t2;
+        const float t84 = p_n5*t6 + p_n6*t18 + t18*t82;
+        const float t85 = 7.81459f*r;
+        const float t86 = t6*t85;
+        const float t87 = 0.63801f*u + 7.82735f*q;
+        const float t88 = -t87;
+        const float t89 = t2*t84;
+        const float t90 = t6*t83;
+        const float t91 = 7.81459f*cth*t22;
+        const float t92 = 0.610826f*t5;
+        const float t93 = t16*t84 - t15*t83;
+        const float t94 = cth*p_n1;
+        const float t95 = cth*p_n2;
+        const float t96 = 1.0f/t24;
+        const float t97 = p_n6*t96;
+        const float t98 = p_n4*(t69*t96 + 1.0f);
+        const float t99 = -0.63801f*v + 0.1653923f*p_;
+        const float t100 = -t99;
+        const float t101 = 19.3012f*fabsf(q) + 11.2056f;
+        const float t102 = t101*t6 - t100*t2;
+        const float t103 = 19.3012f*fabsf(r) + 7.81459f;
+        const float t104 = t6*t99 - t103*t2;
+        const float t105 = t86 + t2*t87;
+        const float t106 = cth*p_n4 + t5*t89 + t5*t90;
+        const float t107 = -t2*t37 - t34*t6;
+        const float t108 = t45*t6;
+        const float t109 = t2*t47;
+        const float t110 = t91 + t92 - cth*t6*t87;
+        const float t111 = t100*t16 + t101*t15 - t5*t85;
+        const float t112 = t103*t16 + t15*t99 - t5*t88;
         float res[12];
         res[0] = x_dot;
         res[1] = y_dot;
@@ -2198,15 +3095,15 @@ int remus100_f32_f_inertial(const float eta[6], const float p[6], const float ta
         const float tau1 = tau[0];
         const float tau2 = tau[1];
         const float tau3 = tau[2];
-        res[6] = t16*tau2 + t18*tau3 - phi_dot*(-t48 - t50) - psi_dot*(t60 - t61 - t63 + t0*t48 + t28*t54 + t29*t52) - t42*z_dot - t43*y_dot - theta_dot*(-t58 + t10*t54 - t52*t7) - x_dot*(t36*t2*t2 + t37*t18*t18 + t38*t16*t16) + cth*t2*tau1;
-        res[7] = t13*tau2 + t20*tau3 - phi_dot*(-t66 - t67) - psi_dot*(-t71 + t0*t66 + cth*t10*t68 + cth*t69*t7) - t43*x_dot - t64*z_dot - theta_dot*(-t70 + t10*t69 - t68*t7) - y_dot*(t36*t4*t4 + t37*t20*t20 + t38*t13*t13) + cth*t4*tau1;
-        res[8] = -phi_dot*(-t77 - t81) - psi_dot*t80 - t0*tau1 - t42*x_dot - t64*y_dot - theta_dot*(t83 + t10*t75 - t7*t79) - z_dot*(t34*t72 + t35*t37*t74 + t35*t38*t73) + cth*t10*tau3 + cth*t7*tau2;
+        res[6] = t11*tau2 + t8*tau3 - phi_dot*(-t38 - t44) - psi_dot*(t57 - t58 - t60 + t15*t48 + t16*t46 + t38*t5) - t32*z_dot - t33*y_dot - theta_dot*(-t55 + t48*t6 - t2*t46) - x_dot*(t25*t0*t0 + t26*t8*t8 + t27*t11*t11) + cth*t0*tau1;
+        res[7] = t12*tau2 + t14*tau3 - phi_dot*(-t63 - t64) - psi_dot*(-t68 + t5*t63 + cth*t2*t66 + cth*t6*t65) - t33*x_dot - t61*z_dot - theta_dot*(-t67 + t6*t66 - t2*t65) - y_dot*(t25*t3*t3 + t26*t14*t14 + t27*t12*t12) + cth*t3*tau1;
+        res[8] = -phi_dot*(-t74 - t78) - psi_dot*t77 - t32*x_dot - t5*tau1 - t61*y_dot - theta_dot*(t81 + t6*t72 - t2*t76) - z_dot*(t23*t69 + t24*t26*t71 + t24*t27*t70) + cth*t2*tau2 + cth*t6*tau3;
         const float tau4 = tau[3];
-        res[9] = tau4 - 0.610826f*phi_dot - 6.2664f*t28 + r*t25 - psi_dot*(t89 + t91 - t90 + t29*t86) - q*t27 - t21*v - theta_dot*(t84 - t87 - t88 - t7*t86) - w*(-t9 + p_n1*t49 + p_n2*t62) - x_dot*(t45 + t50 + t18*t46) - y_dot*(t65 + t67 + t20*t46) - z_dot*(t76 + t81 + t29*t46);
+        res[9] = tau4 - 0.610826f*phi_dot - 6.2664f*t15 + r*t84 - psi_dot*(t91 + t93 - t92 + t16*t88) - q*t83 - t41*v - theta_dot*(t86 - t89 - t90 - t2*t88) - w*(-t42 + p_n1*t39 + p_n2*t59) - x_dot*(t35 + t44 + t36*t8) - y_dot*(t62 + t64 + t14*t36) - z_dot*(t73 + t78 + t16*t36);
         const float tau5 = tau[4];
         const float tau6 = tau[5];
-        res[10] = -6.2664f*t26 + t10*tau5 - phi_dot*(t87 + t88 - t103) - psi_dot*(-t104 + t0*t103 + cth*t10*t102 + cth*t100*t7) - q*(t7*t96 + t82*t95) - r*(t10*t96 + t26*t95) - t7*tau6 - theta_dot*(t10*t100 - t102*t7) - u*(-t8 - p_n1*t0*t2 - p_n2*t0*t4) - v*(t12*t93 + t15*t92 - t1*t7) - w*(t11*t92 + t14*t93 - t1*t10) - x_dot*(t58 + t105*t3 + t106*t18 - t107*t16) - y_dot*(t70 + t105*t5 + t106*t20 - t107*t13) - z_dot*(-t83 - t0*t105 + cth*t51*t74 - cth*t53*t73);
-        res[11] = -phi_dot*(-t108 - t91) - psi_dot*(t0*t108 + t109*t28 + t110*t29) - t0*tau4 - t80*z_dot - theta_dot*(t104 + t10*t109 - t110*t7) - u*(-p_n1*t5 + cth*p_n2*t2) - v*(p_n1*t62 + p_n2*t16) - w*(p_n1*t19 + p_n2*t18) - x_dot*(t61 + t63 - t60 + t16*t75 + t18*t79 + t3*t78) - y_dot*(t71 + t13*t75 + t20*t79 + t5*t78) + cth*t10*tau6 + cth*t7*tau5;
+        res[10] = -6.2664f*t79 + t6*tau5 - phi_dot*(t89 + t90 - t105) - psi_dot*(-t106 + t105*t5 + cth*t102*t2 + cth*t104*t6) - q*(t2*t98 + t80*t97) - r*(t6*t98 + t79*t97) - t2*tau6 - theta_dot*(t102*t6 - t104*t2) - u*(-t40 - p_n1*t0*t5 - p_n2*t3*t5) - v*(t10*t94 + t4*t95 - t2*t49) - w*(t7*t94 + t9*t95 - t49*t6) - x_dot*(t55 + t107*t28 + t108*t8 - t109*t11) - y_dot*(t67 + t107*t50 + t108*t14 - t109*t12) - z_dot*(-t81 - t107*t5 + cth*t45*t71 - cth*t47*t70);
+        res[11] = -phi_dot*(-t110 - t93) - psi_dot*(t110*t5 + t111*t15 + t112*t16) - t5*tau4 - t77*z_dot - theta_dot*(t106 + t111*t6 - t112*t2) - u*(-p_n1*t50 + cth*p_n2*t0) - v*(p_n1*t59 + p_n2*t11) - w*(p_n1*t13 + p_n2*t8) - x_dot*(t58 + t60 - t57 + t11*t72 + t28*t75 + t76*t8) - y_dot*(t68 + t12*t72 + t14*t76 + t50*t75) + cth*t2*tau5 + cth*t6*tau6;
         if (!remus100_analysis_f32_finite_(res, 12u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             remus100_analysis_f32_zero_(out, 12u);

@@ -10,6 +10,7 @@
 
 #include <math.h>
 #include <stddef.h>
+#include <stdint.h>
 
 static void rexrov_zero_(double *out, size_t n)
 {
@@ -127,6 +128,352 @@ static inline void rexrov_sincos_(double x, double *s, double *c)
         const double *t = rexrov_sincos_table_[(unsigned int)k & 63u];
         *s = t[0] + (t[0]*cm + t[1]*sr);
         *c = t[1] + (t[1]*cm - t[0]*sr);
+    }
+}
+/*
+ * Double-word arithmetic (docs/codegen.md, "Extended precision"): a value is the unevaluated sum hi + lo
+ * of two doubles, about twice the working precision. The functions of (eta, p) and (eta, p_b) evaluate
+ * p_b = J^T p and nu = M^-1 p_b with it and round both once; the rest of each function is plain double.
+ * Sums by Knuth's TwoSum and Dekker's FastTwoSum; products by Dekker's TwoProduct, each factor split by
+ * masking the low 27 bits of its significand (no multiplication, so a fused multiply-add cannot change
+ * the split, and nothing overflows in it; the union reinterprets the bits, C99 6.5.2.3). Each operation is
+ * printed in place: the routines call nothing but libm.
+ */
+
+
+/* nu = M^-1 p_b, rounded once */
+static void rexrov_dw_minv_(const double p[6], double nu[6])
+{
+    double h[6];
+    double l[6];
+    int i;
+    for (i = 0; i < 6; ++i) {
+        h[i] = p[i];
+        l[i] = 0.0;
+    }
+    union { double v; uint64_t u; } w1_m;
+    w1_m.v = h[0];
+    w1_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+    const double w1_1 = w1_m.v;
+    const double w1_2 = h[0] - w1_1;
+    const double x1_0 = w1_1;
+    const double x2_0 = w1_2;
+    union { double v; uint64_t u; } w2_m;
+    w2_m.v = h[1];
+    w2_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+    const double w2_1 = w2_m.v;
+    const double w2_2 = h[1] - w2_1;
+    const double x1_1 = w2_1;
+    const double x2_1 = w2_2;
+    union { double v; uint64_t u; } w3_m;
+    w3_m.v = h[2];
+    w3_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+    const double w3_1 = w3_m.v;
+    const double w3_2 = h[2] - w3_1;
+    const double x1_2 = w3_1;
+    const double x2_2 = w3_2;
+    union { double v; uint64_t u; } w4_m;
+    w4_m.v = h[3];
+    w4_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+    const double w4_1 = w4_m.v;
+    const double w4_2 = h[3] - w4_1;
+    const double x1_3 = w4_1;
+    const double x2_3 = w4_2;
+    union { double v; uint64_t u; } w5_m;
+    w5_m.v = h[4];
+    w5_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+    const double w5_1 = w5_m.v;
+    const double w5_2 = h[4] - w5_1;
+    const double x1_4 = w5_1;
+    const double x2_4 = w5_2;
+    union { double v; uint64_t u; } w6_m;
+    w6_m.v = h[5];
+    w6_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+    const double w6_1 = w6_m.v;
+    const double w6_2 = h[5] - w6_1;
+    const double x1_5 = w6_1;
+    const double x2_5 = w6_2;
+    {
+        double s = 0.0;
+        double err = 0.0;
+        {
+            const double pr = 0.0003813809407711281 * h[0];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.0003813809380517341) * x1_0 - pr) + (0.0003813809380517341) * x2_0) + (2.7193939916743404e-12) * x1_0) + (2.7193939916743404e-12) * x2_0) + ((-1.9192754976404798e-20) * h[0] + (0.0003813809407711281) * l[0]));
+            s = t;
+        }
+        {
+            const double pr = 1.1109435435468927e-06 * h[1];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((1.1109435433809267e-06) * x1_1 - pr) + (1.1109435433809267e-06) * x2_1) + (1.659659416191131e-16) * x1_1) + (1.659659416191131e-16) * x2_1) + ((-2.6629330349204194e-23) * h[1] + (1.1109435435468927e-06) * l[1]));
+            s = t;
+        }
+        {
+            const double pr = 9.984352921151252e-06 * h[2];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((9.98435280052945e-06) * x1_2 - pr) + (9.98435280052945e-06) * x2_2) + (1.20621801392648e-13) * x1_2) + (1.20621801392648e-13) * x2_2) + ((-2.4679122771309656e-22) * h[2] + (9.984352921151252e-06) * l[2]));
+            s = t;
+        }
+        {
+            const double pr = -3.0824171487332555e-06 * h[3];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-3.082417094901757e-06) * x1_3 - pr) + (-3.082417094901757e-06) * x2_3) + (-5.3831498449379706e-14) * x1_3) + (-5.3831498449379706e-14) * x2_3) + ((6.871946309300569e-23) * h[3] + (-3.0824171487332555e-06) * l[3]));
+            s = t;
+        }
+        {
+            const double pr = 4.0906066139014734e-05 * h[4];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((4.090606580575695e-05) * x1_4 - pr) + (4.090606580575695e-05) * x2_4) + (3.3325778118001304e-13) * x1_4) + (3.3325778118001304e-13) * x2_4) + ((1.6071504918644934e-21) * h[4] + (4.0906066139014734e-05) * l[4]));
+            s = t;
+        }
+        {
+            const double pr = 2.9489135361595253e-06 * h[5];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((2.948913504496886e-06) * x1_5 - pr) + (2.948913504496886e-06) * x2_5) + (3.1662639175166147e-14) * x1_5) + (3.1662639175166147e-14) * x2_5) + ((4.5518694009396837e-23) * h[5] + (2.9489135361595253e-06) * l[5]));
+            s = t;
+        }
+        nu[0] = s + err;
+    }
+    {
+        double s = 0.0;
+        double err = 0.0;
+        {
+            const double pr = 1.1109435435468927e-06 * h[0];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((1.1109435433809267e-06) * x1_0 - pr) + (1.1109435433809267e-06) * x2_0) + (1.659659416191131e-16) * x1_0) + (1.659659416191131e-16) * x2_0) + ((-2.6629330349204194e-23) * h[0] + (1.1109435435468927e-06) * l[0]));
+            s = t;
+        }
+        {
+            const double pr = 0.00034230946878809743 * h[1];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.00034230946766911075) * x1_1 - pr) + (0.00034230946766911075) * x2_1) + (1.1189866849954655e-12) * x1_1) + (1.1189866849954655e-12) * x2_1) + ((3.945776876026825e-21) * h[1] + (0.00034230946878809743) * l[1]));
+            s = t;
+        }
+        {
+            const double pr = -2.981637029445151e-06 * h[2];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-2.9816370101798384e-06) * x1_2 - pr) + (-2.9816370101798384e-06) * x2_2) + (-1.92653124932217e-14) * x1_2) + (-1.92653124932217e-14) * x2_2) + ((1.4750796612794228e-22) * h[2] + (-2.981637029445151e-06) * l[2]));
+            s = t;
+        }
+        {
+            const double pr = -0.00013247493644276057 * h[3];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-0.0001324749355262611) * x1_3 - pr) + (-0.0001324749355262611) * x2_3) + (-9.16499460958814e-13) * x1_3) + (-9.16499460958814e-13) * x2_3) + ((1.620362671538022e-21) * h[3] + (-0.00013247493644276057) * l[3]));
+            s = t;
+        }
+        {
+            const double pr = -2.7360242589095586e-07 * h[4];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-2.736024242722124e-07) * x1_4 - pr) + (-2.736024242722124e-07) * x2_4) + (-1.618743489674012e-15) * x1_4) + (-1.618743489674012e-15) * x2_4) + ((-1.9358151170060972e-23) * h[4] + (-2.7360242589095586e-07) * l[4]));
+            s = t;
+        }
+        {
+            const double pr = -2.520015294790868e-05 * h[5];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-2.520015277696075e-05) * x1_5 - pr) + (-2.520015277696075e-05) * x2_5) + (-1.7094793191684693e-13) * x1_5) + (-1.7094793191684693e-13) * x2_5) + ((4.38547392040446e-22) * h[5] + (-2.520015294790868e-05) * l[5]));
+            s = t;
+        }
+        nu[1] = s + err;
+    }
+    {
+        double s = 0.0;
+        double err = 0.0;
+        {
+            const double pr = 9.984352921151252e-06 * h[0];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((9.98435280052945e-06) * x1_0 - pr) + (9.98435280052945e-06) * x2_0) + (1.20621801392648e-13) * x1_0) + (1.20621801392648e-13) * x2_0) + ((-2.4679122771309656e-22) * h[0] + (9.984352921151252e-06) * l[0]));
+            s = t;
+        }
+        {
+            const double pr = -2.981637029445151e-06 * h[1];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-2.9816370101798384e-06) * x1_1 - pr) + (-2.9816370101798384e-06) * x2_1) + (-1.92653124932217e-14) * x1_1) + (-1.92653124932217e-14) * x2_1) + ((1.4750796612794228e-22) * h[1] + (-2.981637029445151e-06) * l[1]));
+            s = t;
+        }
+        {
+            const double pr = 0.00018440242867186473 * h[2];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.00018440242638462223) * x1_2 - pr) + (0.00018440242638462223) * x2_2) + (2.2872424982646467e-12) * x1_2) + (2.2872424982646467e-12) * x2_2) + ((8.635613127140757e-21) * h[2] + (0.00018440242867186473) * l[2]));
+            s = t;
+        }
+        {
+            const double pr = 4.670063564861676e-07 * h[3];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((4.670063518119605e-07) * x1_3 - pr) + (4.670063518119605e-07) * x2_3) + (4.674207112063586e-15) * x1_3) + (4.674207112063586e-15) * x2_3) + ((2.0009912106814995e-23) * h[3] + (4.670063564861676e-07) * l[3]));
+            s = t;
+        }
+        {
+            const double pr = 4.453591920465397e-05 * h[4];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((4.4535919187183026e-05) * x1_4 - pr) + (4.4535919187183026e-05) * x2_4) + (1.7470942227648667e-14) * x1_4) + (1.7470942227648667e-14) * x2_4) + ((1.3164226209132941e-21) * h[4] + (4.453591920465397e-05) * l[4]));
+            s = t;
+        }
+        {
+            const double pr = -1.9465923471345707e-06 * h[5];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-1.9465923060124624e-06) * x1_5 - pr) + (-1.9465923060124624e-06) * x2_5) + (-4.1122108312524304e-14) * x1_5) + (-4.1122108312524304e-14) * x2_5) + ((2.0317648483325881e-22) * h[5] + (-1.9465923471345707e-06) * l[5]));
+            s = t;
+        }
+        nu[2] = s + err;
+    }
+    {
+        double s = 0.0;
+        double err = 0.0;
+        {
+            const double pr = -3.0824171487332555e-06 * h[0];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-3.082417094901757e-06) * x1_0 - pr) + (-3.082417094901757e-06) * x2_0) + (-5.3831498449379706e-14) * x1_0) + (-5.3831498449379706e-14) * x2_0) + ((6.871946309300569e-23) * h[0] + (-3.0824171487332555e-06) * l[0]));
+            s = t;
+        }
+        {
+            const double pr = -0.00013247493644276057 * h[1];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-0.0001324749355262611) * x1_1 - pr) + (-0.0001324749355262611) * x2_1) + (-9.16499460958814e-13) * x1_1) + (-9.16499460958814e-13) * x2_1) + ((1.620362671538022e-21) * h[1] + (-0.00013247493644276057) * l[1]));
+            s = t;
+        }
+        {
+            const double pr = 4.670063564861676e-07 * h[2];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((4.670063518119605e-07) * x1_2 - pr) + (4.670063518119605e-07) * x2_2) + (4.674207112063586e-15) * x1_2) + (4.674207112063586e-15) * x2_2) + ((2.0009912106814995e-23) * h[2] + (4.670063564861676e-07) * l[2]));
+            s = t;
+        }
+        {
+            const double pr = 0.0009946473964776313 * h[3];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.0009946473874151707) * x1_3 - pr) + (0.0009946473874151707) * x2_3) + (9.06246063435423e-12) * x1_3) + (9.06246063435423e-12) * x2_3) + ((-7.296300416032635e-20) * h[3] + (0.0009946473964776313) * l[3]));
+            s = t;
+        }
+        {
+            const double pr = 6.2726392610508295e-06 * h[4];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((6.272639211601927e-06) * x1_4 - pr) + (6.272639211601927e-06) * x2_4) + (4.944890254644091e-14) * x1_4) + (4.944890254644091e-14) * x2_4) + ((-4.2585245960756294e-23) * h[4] + (6.2726392610508295e-06) * l[4]));
+            s = t;
+        }
+        {
+            const double pr = 2.2495665583750435e-05 * h[5];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((2.2495665234600892e-05) * x1_5 - pr) + (2.2495665234600892e-05) * x2_5) + (3.491495422858551e-13) * x1_5) + (3.491495422858551e-13) * x2_5) + ((-2.293505904706246e-22) * h[5] + (2.2495665583750435e-05) * l[5]));
+            s = t;
+        }
+        nu[3] = s + err;
+    }
+    {
+        double s = 0.0;
+        double err = 0.0;
+        {
+            const double pr = 4.0906066139014734e-05 * h[0];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((4.090606580575695e-05) * x1_0 - pr) + (4.090606580575695e-05) * x2_0) + (3.3325778118001304e-13) * x1_0) + (3.3325778118001304e-13) * x2_0) + ((1.6071504918644934e-21) * h[0] + (4.0906066139014734e-05) * l[0]));
+            s = t;
+        }
+        {
+            const double pr = -2.7360242589095586e-07 * h[1];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-2.736024242722124e-07) * x1_1 - pr) + (-2.736024242722124e-07) * x2_1) + (-1.618743489674012e-15) * x1_1) + (-1.618743489674012e-15) * x2_1) + ((-1.9358151170060972e-23) * h[1] + (-2.7360242589095586e-07) * l[1]));
+            s = t;
+        }
+        {
+            const double pr = 4.453591920465397e-05 * h[2];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((4.4535919187183026e-05) * x1_2 - pr) + (4.4535919187183026e-05) * x2_2) + (1.7470942227648667e-14) * x1_2) + (1.7470942227648667e-14) * x2_2) + ((1.3164226209132941e-21) * h[2] + (4.453591920465397e-05) * l[2]));
+            s = t;
+        }
+        {
+            const double pr = 6.2726392610508295e-06 * h[3];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((6.272639211601927e-06) * x1_3 - pr) + (6.272639211601927e-06) * x2_3) + (4.944890254644091e-14) * x1_3) + (4.944890254644091e-14) * x2_3) + ((-4.2585245960756294e-23) * h[3] + (6.2726392610508295e-06) * l[3]));
+            s = t;
+        }
+        {
+            const double pr = 0.0006256089897342003 * h[4];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.0006256089836824685) * x1_4 - pr) + (0.0006256089836824685) * x2_4) + (6.051731815323591e-12) * x1_4) + (6.051731815323591e-12) * x2_4) + ((3.017099531643972e-20) * h[4] + (0.0006256089897342003) * l[4]));
+            s = t;
+        }
+        {
+            const double pr = -1.085732418421124e-06 * h[5];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-1.0857324070912e-06) * x1_5 - pr) + (-1.0857324070912e-06) * x2_5) + (-1.1329923925660072e-14) * x1_5) + (-1.1329923925660072e-14) * x2_5) + ((-1.0490099031219456e-22) * h[5] + (-1.085732418421124e-06) * l[5]));
+            s = t;
+        }
+        nu[4] = s + err;
+    }
+    {
+        double s = 0.0;
+        double err = 0.0;
+        {
+            const double pr = 2.9489135361595253e-06 * h[0];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((2.948913504496886e-06) * x1_0 - pr) + (2.948913504496886e-06) * x2_0) + (3.1662639175166147e-14) * x1_0) + (3.1662639175166147e-14) * x2_0) + ((4.5518694009396837e-23) * h[0] + (2.9489135361595253e-06) * l[0]));
+            s = t;
+        }
+        {
+            const double pr = -2.520015294790868e-05 * h[1];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-2.520015277696075e-05) * x1_1 - pr) + (-2.520015277696075e-05) * x2_1) + (-1.7094793191684693e-13) * x1_1) + (-1.7094793191684693e-13) * x2_1) + ((4.38547392040446e-22) * h[1] + (-2.520015294790868e-05) * l[1]));
+            s = t;
+        }
+        {
+            const double pr = -1.9465923471345707e-06 * h[2];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-1.9465923060124624e-06) * x1_2 - pr) + (-1.9465923060124624e-06) * x2_2) + (-4.1122108312524304e-14) * x1_2) + (-4.1122108312524304e-14) * x2_2) + ((2.0317648483325881e-22) * h[2] + (-1.9465923471345707e-06) * l[2]));
+            s = t;
+        }
+        {
+            const double pr = 2.2495665583750435e-05 * h[3];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((2.2495665234600892e-05) * x1_3 - pr) + (2.2495665234600892e-05) * x2_3) + (3.491495422858551e-13) * x1_3) + (3.491495422858551e-13) * x2_3) + ((-2.293505904706246e-22) * h[3] + (2.2495665583750435e-05) * l[3]));
+            s = t;
+        }
+        {
+            const double pr = -1.085732418421124e-06 * h[4];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-1.0857324070912e-06) * x1_4 - pr) + (-1.0857324070912e-06) * x2_4) + (-1.1329923925660072e-14) * x1_4) + (-1.1329923925660072e-14) * x2_4) + ((-1.0490099031219456e-22) * h[4] + (-1.085732418421124e-06) * l[4]));
+            s = t;
+        }
+        {
+            const double pr = 0.0010943204023942572 * h[5];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.001094320381525904) * x1_5 - pr) + (0.001094320381525904) * x2_5) + (2.0868353269379303e-11) * x1_5) + (2.0868353269379303e-11) * x2_5) + ((-5.2840792237858776e-20) * h[5] + (0.0010943204023942572) * l[5]));
+            s = t;
+        }
+        nu[5] = s + err;
     }
 }
 
@@ -452,62 +799,64 @@ int rexrov_f_body(const double eta[6], const double p_b[6], const double tau[6],
     }
     {
         const double phi = eta[3];
-        double t8;
-        double t12;
-        rexrov_sincos_(phi, &t8, &t12);
-        const double psi = eta[5];
-        double t9;
+        double t2;
         double t6;
-        rexrov_sincos_(psi, &t9, &t6);
+        rexrov_sincos_(phi, &t2, &t6);
+        const double psi = eta[5];
+        double t3;
+        double t0;
+        rexrov_sincos_(psi, &t3, &t0);
         const double theta = eta[4];
-        double t11;
+        double t5;
         double cth;
-        rexrov_sincos_(theta, &t11, &cth);
+        rexrov_sincos_(theta, &t5, &cth);
         if (!(fabs(cth) >= REXROV_SINGULAR_COS_THRESHOLD)) {
             rexrov_zero_(out, 12u);
             return rexrov_finite_(eta, 6u) && rexrov_finite_(p_b, 6u) && rexrov_finite_(tau, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
-        const double p_b1 = p_b[0];
+        double nu_dw[6];
+        rexrov_dw_minv_(p_b, nu_dw);
+        const double u = nu_dw[0];
+        const double v = nu_dw[1];
+        const double w = nu_dw[2];
+        const double p = nu_dw[3];
+        const double q = nu_dw[4];
+        const double r = nu_dw[5];
+        const double t1 = cth*u;
+        const double t4 = t2*t3;
+        const double t7 = t0*t6;
+        const double t8 = t0*t2;
+        const double t9 = cth*t2;
+        const double t10 = cth*t6;
+        const double t11 = 1.0/cth;
+        const double t12 = q*t11*t2;
+        const double t13 = r*t11*t6;
+        const double t14 = 5561.478*t5;
+        double res[12];
+        res[0] = t0*t1 + v*(t5*t8 - t3*t6) + w*(t4 + t5*t7);
+        res[1] = t1*t3 + v*(t7 + t4*t5) + w*(-t8 + t3*t5*t6);
+        res[2] = t10*w + t9*v - t5*u;
+        res[3] = p + t12*t5 + t13*t5;
+        res[4] = q*t6 - r*t2;
+        res[5] = t12 + t13;
         const double p_b2 = p_b[1];
         const double p_b3 = p_b[2];
-        const double p_b4 = p_b[3];
+        const double tau1 = tau[0];
+        res[6] = tau1 + 263.51*t5 + p_b2*r - p_b3*q - u*(748.22*fabs(u) + 74.82);
+        const double p_b1 = p_b[0];
+        const double tau2 = tau[1];
+        res[7] = tau2 - 263.51*t9 + p*p_b3 - p_b1*r - v*(992.53*fabs(v) + 69.48);
+        const double tau3 = tau[2];
+        res[8] = tau3 - 263.51*t10 + p_b1*q - p*p_b2 - w*(1821.01*fabs(w) + 728.4);
         const double p_b5 = p_b[4];
         const double p_b6 = p_b[5];
-        const double t0 = -3.0824171487332555e-06*p_b4 + 9.984352921151252e-06*p_b3 + 1.1109435435468927e-06*p_b2 + 2.9489135361595253e-06*p_b6 + 4.0906066139014734e-05*p_b5 + 0.0003813809407711281*p_b1;
-        const double t1 = -2.520015294790868e-05*p_b6 - 0.00013247493644276057*p_b4 - 2.981637029445151e-06*p_b3 - 2.7360242589095586e-07*p_b5 + 1.1109435435468927e-06*p_b1 + 0.00034230946878809743*p_b2;
-        const double t2 = -2.981637029445151e-06*p_b2 - 1.9465923471345707e-06*p_b6 + 4.670063564861676e-07*p_b4 + 9.984352921151252e-06*p_b1 + 4.453591920465397e-05*p_b5 + 0.00018440242867186473*p_b3;
-        const double t3 = -0.00013247493644276057*p_b2 - 3.0824171487332555e-06*p_b1 + 4.670063564861676e-07*p_b3 + 6.2726392610508295e-06*p_b5 + 2.2495665583750435e-05*p_b6 + 0.0009946473964776313*p_b4;
-        const double t4 = -1.085732418421124e-06*p_b6 - 2.7360242589095586e-07*p_b2 + 6.2726392610508295e-06*p_b4 + 4.453591920465397e-05*p_b3 + 4.0906066139014734e-05*p_b1 + 0.0006256089897342003*p_b5;
-        const double t5 = -2.520015294790868e-05*p_b2 - 1.085732418421124e-06*p_b5 - 1.9465923471345707e-06*p_b3 + 2.2495665583750435e-05*p_b4 + 2.9489135361595253e-06*p_b1 + 0.0010943204023942572*p_b6;
-        const double t7 = cth*t0;
-        const double t10 = t8*t9;
-        const double t13 = t12*t6;
-        const double t14 = t6*t8;
-        const double t15 = cth*t8;
-        const double t16 = cth*t12;
-        const double t17 = 1.0/cth;
-        const double t18 = t12*t17*t5;
-        const double t19 = t17*t4*t8;
-        const double t20 = 5561.478*t11;
-        double res[12];
-        res[0] = t1*(t11*t14 - t12*t9) + t2*(t10 + t11*t13) + t6*t7;
-        res[1] = t1*(t13 + t10*t11) + t2*(-t14 + t11*t12*t9) + t7*t9;
-        res[2] = t1*t15 + t16*t2 - t0*t11;
-        res[3] = t3 + t11*t18 + t11*t19;
-        res[4] = t12*t4 - t5*t8;
-        res[5] = t18 + t19;
-        const double tau1 = tau[0];
-        res[6] = tau1 + 263.51*t11 + p_b2*t5 - p_b3*t4 - t0*(748.22*fabs(t0) + 74.82);
-        const double tau2 = tau[1];
-        res[7] = tau2 - 263.51*t15 + p_b3*t3 - p_b1*t5 - t1*(992.53*fabs(t1) + 69.48);
-        const double tau3 = tau[2];
-        res[8] = tau3 - 263.51*t16 + p_b1*t4 - p_b2*t3 - t2*(1821.01*fabs(t2) + 728.4);
         const double tau4 = tau[3];
-        res[9] = tau4 - 5561.478*t15 + p_b2*t2 + p_b5*t5 - p_b3*t1 - p_b6*t4 - t3*(672.0*fabs(t3) + 268.8);
+        res[9] = tau4 - 5561.478*t9 + p_b2*w + p_b5*r - p*(672.0*fabs(p) + 268.8) - p_b3*v - p_b6*q;
+        const double p_b4 = p_b[3];
         const double tau5 = tau[4];
-        res[10] = tau5 + p_b3*t0 + p_b6*t3 - p_b1*t2 - p_b4*t5 - t20*t12*t12 - t20*t8*t8 - t4*(774.44*fabs(t4) + 309.77);
+        res[10] = tau5 + p*p_b6 + p_b3*u - p_b1*w - p_b4*r - q*(774.44*fabs(q) + 309.77) - t14*t2*t2 - t14*t6*t6;
         const double tau6 = tau[5];
-        res[11] = tau6 + p_b1*t1 + p_b4*t4 - p_b2*t0 - p_b5*t3 - t5*(523.27*fabs(t5) + 105.0);
+        res[11] = tau6 + p_b1*v + p_b4*q - p*p_b5 - p_b2*u - r*(523.27*fabs(r) + 105.0);
         if (!rexrov_finite_(res, 12u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             rexrov_zero_(out, 12u);

@@ -10,6 +10,7 @@
 
 #include <math.h>
 #include <stddef.h>
+#include <stdint.h>
 
 static void rexrov_f32_zero_(float *out, size_t n)
 {
@@ -127,6 +128,352 @@ static inline void rexrov_f32_sincos_(float x, float *s, float *c)
         const float *t = rexrov_f32_sincos_table_[(unsigned int)k & 63u];
         *s = t[0] + (t[0]*cm + t[1]*sr);
         *c = t[1] + (t[1]*cm - t[0]*sr);
+    }
+}
+/*
+ * Double-word arithmetic (docs/codegen.md, "Extended precision"): a value is the unevaluated sum hi + lo
+ * of two floats, about twice the working precision. The functions of (eta, p) and (eta, p_b) evaluate
+ * p_b = J^T p and nu = M^-1 p_b with it and round both once; the rest of each function is plain float.
+ * Sums by Knuth's TwoSum and Dekker's FastTwoSum; products by Dekker's TwoProduct, each factor split by
+ * masking the low 12 bits of its significand (no multiplication, so a fused multiply-add cannot change
+ * the split, and nothing overflows in it; the union reinterprets the bits, C99 6.5.2.3). Each operation is
+ * printed in place: the routines call nothing but libm.
+ */
+
+
+/* nu = M^-1 p_b, rounded once */
+static void rexrov_f32_dw_minv_(const float p[6], float nu[6])
+{
+    float h[6];
+    float l[6];
+    int i;
+    for (i = 0; i < 6; ++i) {
+        h[i] = p[i];
+        l[i] = 0.0f;
+    }
+    union { float v; uint32_t u; } w1_m;
+    w1_m.v = h[0];
+    w1_m.u &= UINT32_C(0xFFFFF000);
+    const float w1_1 = w1_m.v;
+    const float w1_2 = h[0] - w1_1;
+    const float x1_0 = w1_1;
+    const float x2_0 = w1_2;
+    union { float v; uint32_t u; } w2_m;
+    w2_m.v = h[1];
+    w2_m.u &= UINT32_C(0xFFFFF000);
+    const float w2_1 = w2_m.v;
+    const float w2_2 = h[1] - w2_1;
+    const float x1_1 = w2_1;
+    const float x2_1 = w2_2;
+    union { float v; uint32_t u; } w3_m;
+    w3_m.v = h[2];
+    w3_m.u &= UINT32_C(0xFFFFF000);
+    const float w3_1 = w3_m.v;
+    const float w3_2 = h[2] - w3_1;
+    const float x1_2 = w3_1;
+    const float x2_2 = w3_2;
+    union { float v; uint32_t u; } w4_m;
+    w4_m.v = h[3];
+    w4_m.u &= UINT32_C(0xFFFFF000);
+    const float w4_1 = w4_m.v;
+    const float w4_2 = h[3] - w4_1;
+    const float x1_3 = w4_1;
+    const float x2_3 = w4_2;
+    union { float v; uint32_t u; } w5_m;
+    w5_m.v = h[4];
+    w5_m.u &= UINT32_C(0xFFFFF000);
+    const float w5_1 = w5_m.v;
+    const float w5_2 = h[4] - w5_1;
+    const float x1_4 = w5_1;
+    const float x2_4 = w5_2;
+    union { float v; uint32_t u; } w6_m;
+    w6_m.v = h[5];
+    w6_m.u &= UINT32_C(0xFFFFF000);
+    const float w6_1 = w6_m.v;
+    const float w6_2 = h[5] - w6_1;
+    const float x1_5 = w6_1;
+    const float x2_5 = w6_2;
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = 0.00038138093f * h[0];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.00038135052f) * x1_0 - pr) + (0.00038135052f) * x2_0) + (3.0413503e-08f) * x1_0) + (3.0413503e-08f) * x2_0) + ((9.995352e-12f) * h[0] + (0.00038138093f) * l[0]));
+            s = t;
+        }
+        {
+            const float pr = 1.1109436e-06f * h[1];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((1.1106022e-06f) * x1_1 - pr) + (1.1106022e-06f) * x2_1) + (3.4140157e-10f) * x1_1) + (3.4140157e-10f) * x2_1) + ((-2.8255743e-14f) * h[1] + (1.1109436e-06f) * l[1]));
+            s = t;
+        }
+        {
+            const float pr = 9.984353e-06f * h[2];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((9.983778e-06f) * x1_2 - pr) + (9.983778e-06f) * x2_2) + (5.7480065e-10f) * x1_2) + (5.7480065e-10f) * x2_2) + ((1.206218e-13f) * h[2] + (9.984353e-06f) * l[2]));
+            s = t;
+        }
+        {
+            const float pr = -3.0824172e-06f * h[3];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-3.0817464e-06f) * x1_3 - pr) + (-3.0817464e-06f) * x2_3) + (-6.7075234e-10f) * x1_3) + (-6.7075234e-10f) * x2_3) + ((3.0119204e-15f) * h[3] + (-3.0824172e-06f) * l[3]));
+            s = t;
+        }
+        {
+            const float pr = 4.0906067e-05f * h[4];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((4.0903687e-05f) * x1_4 - pr) + (4.0903687e-05f) * x2_4) + (2.3792381e-09f) * x1_4) + (2.3792381e-09f) * x2_4) + ((-5.762369e-13f) * h[4] + (4.0906067e-05f) * l[4]));
+            s = t;
+        }
+        {
+            const float pr = 2.9489136e-06f * h[5];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((2.9485673e-06f) * x1_5 - pr) + (2.9485673e-06f) * x2_5) + (3.462901e-10f) * x1_5) + (3.462901e-10f) * x2_5) + ((-2.518078e-14f) * h[5] + (2.9489136e-06f) * l[5]));
+            s = t;
+        }
+        nu[0] = s + err;
+    }
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = 1.1109436e-06f * h[0];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((1.1106022e-06f) * x1_0 - pr) + (1.1106022e-06f) * x2_0) + (3.4140157e-10f) * x1_0) + (3.4140157e-10f) * x2_0) + ((-2.8255743e-14f) * h[0] + (1.1109436e-06f) * l[0]));
+            s = t;
+        }
+        {
+            const float pr = 0.00034230947f * h[1];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.00034224987f) * x1_1 - pr) + (0.00034224987f) * x2_1) + (5.9604645e-08f) * x1_1) + (5.9604645e-08f) * x2_1) + ((-6.1569708e-12f) * h[1] + (0.00034230947f) * l[1]));
+            s = t;
+        }
+        {
+            const float pr = -2.981637e-06f * h[2];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-2.9811636e-06f) * x1_2 - pr) + (-2.9811636e-06f) * x2_2) + (-4.73392e-10f) * x1_2) + (-4.73392e-10f) * x2_2) + ((-7.610873e-14f) * h[2] + (-2.981637e-06f) * l[2]));
+            s = t;
+        }
+        {
+            const float pr = -0.00013247493f * h[3];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-0.00013244152f) * x1_3 - pr) + (-0.00013244152f) * x2_3) + (-3.3411197e-08f) * x1_3) + (-3.3411197e-08f) * x2_3) + ((-4.5544783e-12f) * h[3] + (-0.00013247493f) * l[3]));
+            s = t;
+        }
+        {
+            const float pr = -2.7360244e-07f * h[4];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-2.73576e-07f) * x1_4 - pr) + (-2.73576e-07f) * x2_4) + (-2.643219e-11f) * x1_4) + (-2.643219e-11f) * x2_4) + ((1.2592111e-14f) * h[4] + (-2.7360244e-07f) * l[4]));
+            s = t;
+        }
+        {
+            const float pr = -2.5200154e-05f * h[5];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-2.5197864e-05f) * x1_5 - pr) + (-2.5197864e-05f) * x2_5) + (-2.2901077e-09f) * x1_5) + (-2.2901077e-09f) * x2_5) + ((7.3854676e-13f) * h[5] + (-2.5200154e-05f) * l[5]));
+            s = t;
+        }
+        nu[1] = s + err;
+    }
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = 9.984353e-06f * h[0];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((9.983778e-06f) * x1_0 - pr) + (9.983778e-06f) * x2_0) + (5.7480065e-10f) * x1_0) + (5.7480065e-10f) * x2_0) + ((1.206218e-13f) * h[0] + (9.984353e-06f) * l[0]));
+            s = t;
+        }
+        {
+            const float pr = -2.981637e-06f * h[1];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-2.9811636e-06f) * x1_1 - pr) + (-2.9811636e-06f) * x2_1) + (-4.73392e-10f) * x1_1) + (-4.73392e-10f) * x2_1) + ((-7.610873e-14f) * h[1] + (-2.981637e-06f) * l[1]));
+            s = t;
+        }
+        {
+            const float pr = 0.00018440242f * h[2];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.00018435717f) * x1_2 - pr) + (0.00018435717f) * x2_2) + (4.5256456e-08f) * x1_2) + (4.5256456e-08f) * x2_2) + ((5.9252213e-12f) * h[2] + (0.00018440242f) * l[2]));
+            s = t;
+        }
+        {
+            const float pr = 4.6700634e-07f * h[3];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((4.6694186e-07f) * x1_3 - pr) + (4.6694186e-07f) * x2_3) + (6.448886e-11f) * x1_3) + (6.448886e-11f) * x2_3) + ((1.1779635e-14f) * h[3] + (4.6700634e-07f) * l[3]));
+            s = t;
+        }
+        {
+            const float pr = 4.453592e-05f * h[4];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((4.452467e-05f) * x1_4 - pr) + (4.452467e-05f) * x2_4) + (1.12486305e-08f) * x1_4) + (1.12486305e-08f) * x2_4) + ((9.269656e-13f) * h[4] + (4.453592e-05f) * l[4]));
+            s = t;
+        }
+        {
+            const float pr = -1.9465924e-06f * h[5];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-1.9464642e-06f) * x1_5 - pr) + (-1.9464642e-06f) * x2_5) + (-1.2823875e-10f) * x1_5) + (-1.2823875e-10f) * x2_5) + ((7.256473e-14f) * h[5] + (-1.9465924e-06f) * l[5]));
+            s = t;
+        }
+        nu[2] = s + err;
+    }
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = -3.0824172e-06f * h[0];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-3.0817464e-06f) * x1_0 - pr) + (-3.0817464e-06f) * x2_0) + (-6.7075234e-10f) * x1_0) + (-6.7075234e-10f) * x2_0) + ((3.0119204e-15f) * h[0] + (-3.0824172e-06f) * l[0]));
+            s = t;
+        }
+        {
+            const float pr = -0.00013247493f * h[1];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-0.00013244152f) * x1_1 - pr) + (-0.00013244152f) * x2_1) + (-3.3411197e-08f) * x1_1) + (-3.3411197e-08f) * x2_1) + ((-4.5544783e-12f) * h[1] + (-0.00013247493f) * l[1]));
+            s = t;
+        }
+        {
+            const float pr = 4.6700634e-07f * h[2];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((4.6694186e-07f) * x1_2 - pr) + (4.6694186e-07f) * x2_2) + (6.448886e-11f) * x1_2) + (6.448886e-11f) * x2_2) + ((1.1779635e-14f) * h[2] + (4.6700634e-07f) * l[2]));
+            s = t;
+        }
+        {
+            const float pr = 0.0009946474f * h[3];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.0009942055f) * x1_3 - pr) + (0.0009942055f) * x2_3) + (4.4191256e-07f) * x1_3) + (4.4191256e-07f) * x2_3) + ((9.062461e-12f) * h[3] + (0.0009946474f) * l[3]));
+            s = t;
+        }
+        {
+            const float pr = 6.2726394e-06f * h[4];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((6.271526e-06f) * x1_4 - pr) + (6.271526e-06f) * x2_4) + (1.1132215e-09f) * x1_4) + (1.1132215e-09f) * x2_4) + ((-1.7792477e-13f) * h[4] + (6.2726394e-06f) * l[4]));
+            s = t;
+        }
+        {
+            const float pr = 2.2495666e-05f * h[5];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((2.2493303e-05f) * x1_5 - pr) + (2.2493303e-05f) * x2_5) + (2.3628672e-09f) * x1_5) + (2.3628672e-09f) * x2_5) + ((-1.0559781e-13f) * h[5] + (2.2495666e-05f) * l[5]));
+            s = t;
+        }
+        nu[3] = s + err;
+    }
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = 4.0906067e-05f * h[0];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((4.0903687e-05f) * x1_0 - pr) + (4.0903687e-05f) * x2_0) + (2.3792381e-09f) * x1_0) + (2.3792381e-09f) * x2_0) + ((-5.762369e-13f) * h[0] + (4.0906067e-05f) * l[0]));
+            s = t;
+        }
+        {
+            const float pr = -2.7360244e-07f * h[1];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-2.73576e-07f) * x1_1 - pr) + (-2.73576e-07f) * x2_1) + (-2.643219e-11f) * x1_1) + (-2.643219e-11f) * x2_1) + ((1.2592111e-14f) * h[1] + (-2.7360244e-07f) * l[1]));
+            s = t;
+        }
+        {
+            const float pr = 4.453592e-05f * h[2];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((4.452467e-05f) * x1_2 - pr) + (4.452467e-05f) * x2_2) + (1.12486305e-08f) * x1_2) + (1.12486305e-08f) * x2_2) + ((9.269656e-13f) * h[2] + (4.453592e-05f) * l[2]));
+            s = t;
+        }
+        {
+            const float pr = 6.2726394e-06f * h[3];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((6.271526e-06f) * x1_3 - pr) + (6.271526e-06f) * x2_3) + (1.1132215e-09f) * x1_3) + (1.1132215e-09f) * x2_3) + ((-1.7792477e-13f) * h[3] + (6.2726394e-06f) * l[3]));
+            s = t;
+        }
+        {
+            const float pr = 0.000625609f * h[4];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.00062537193f) * x1_4 - pr) + (0.00062537193f) * x2_4) + (2.370798e-07f) * x1_4) + (2.370798e-07f) * x2_4) + ((-2.3052098e-11f) * h[4] + (0.000625609f) * l[4]));
+            s = t;
+        }
+        {
+            const float pr = -1.0857324e-06f * h[5];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-1.0854565e-06f) * x1_5 - pr) + (-1.0854565e-06f) * x2_5) + (-2.7591796e-10f) * x1_5) + (-2.7591796e-10f) * x2_5) + ((-3.9751632e-14f) * h[5] + (-1.0857324e-06f) * l[5]));
+            s = t;
+        }
+        nu[4] = s + err;
+    }
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = 2.9489136e-06f * h[0];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((2.9485673e-06f) * x1_0 - pr) + (2.9485673e-06f) * x2_0) + (3.462901e-10f) * x1_0) + (3.462901e-10f) * x2_0) + ((-2.518078e-14f) * h[0] + (2.9489136e-06f) * l[0]));
+            s = t;
+        }
+        {
+            const float pr = -2.5200154e-05f * h[1];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-2.5197864e-05f) * x1_1 - pr) + (-2.5197864e-05f) * x2_1) + (-2.2901077e-09f) * x1_1) + (-2.2901077e-09f) * x2_1) + ((7.3854676e-13f) * h[1] + (-2.5200154e-05f) * l[1]));
+            s = t;
+        }
+        {
+            const float pr = -1.9465924e-06f * h[2];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-1.9464642e-06f) * x1_2 - pr) + (-1.9464642e-06f) * x2_2) + (-1.2823875e-10f) * x1_2) + (-1.2823875e-10f) * x2_2) + ((7.256473e-14f) * h[2] + (-1.9465924e-06f) * l[2]));
+            s = t;
+        }
+        {
+            const float pr = 2.2495666e-05f * h[3];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((2.2493303e-05f) * x1_3 - pr) + (2.2493303e-05f) * x2_3) + (2.3628672e-09f) * x1_3) + (2.3628672e-09f) * x2_3) + ((-1.0559781e-13f) * h[3] + (2.2495666e-05f) * l[3]));
+            s = t;
+        }
+        {
+            const float pr = -1.0857324e-06f * h[4];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((-1.0854565e-06f) * x1_4 - pr) + (-1.0854565e-06f) * x2_4) + (-2.7591796e-10f) * x1_4) + (-2.7591796e-10f) * x2_4) + ((-3.9751632e-14f) * h[4] + (-1.0857324e-06f) * l[4]));
+            s = t;
+        }
+        {
+            const float pr = 0.0010943204f * h[5];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((0.0010938644f) * x1_5 - pr) + (0.0010938644f) * x2_5) + (4.5599882e-07f) * x1_5) + (4.5599882e-07f) * x2_5) + ((-3.733931e-11f) * h[5] + (0.0010943204f) * l[5]));
+            s = t;
+        }
+        nu[5] = s + err;
     }
 }
 
@@ -452,62 +799,64 @@ int rexrov_f32_f_body(const float eta[6], const float p_b[6], const float tau[6]
     }
     {
         const float phi = eta[3];
-        float t8;
-        float t12;
-        rexrov_f32_sincos_(phi, &t8, &t12);
-        const float psi = eta[5];
-        float t9;
+        float t2;
         float t6;
-        rexrov_f32_sincos_(psi, &t9, &t6);
+        rexrov_f32_sincos_(phi, &t2, &t6);
+        const float psi = eta[5];
+        float t3;
+        float t0;
+        rexrov_f32_sincos_(psi, &t3, &t0);
         const float theta = eta[4];
-        float t11;
+        float t5;
         float cth;
-        rexrov_f32_sincos_(theta, &t11, &cth);
+        rexrov_f32_sincos_(theta, &t5, &cth);
         if (!(fabsf(cth) >= REXROV_F32_SINGULAR_COS_THRESHOLD)) {
             rexrov_f32_zero_(out, 12u);
             return rexrov_f32_finite_(eta, 6u) && rexrov_f32_finite_(p_b, 6u) && rexrov_f32_finite_(tau, 6u) ? REXROV_ERR_SINGULAR : REXROV_ERR_NONFINITE;
         }
-        const float p_b1 = p_b[0];
+        float nu_dw[6];
+        rexrov_f32_dw_minv_(p_b, nu_dw);
+        const float u = nu_dw[0];
+        const float v = nu_dw[1];
+        const float w = nu_dw[2];
+        const float p = nu_dw[3];
+        const float q = nu_dw[4];
+        const float r = nu_dw[5];
+        const float t1 = cth*u;
+        const float t4 = t2*t3;
+        const float t7 = t0*t6;
+        const float t8 = t0*t2;
+        const float t9 = cth*t2;
+        const float t10 = cth*t6;
+        const float t11 = 1.0f/cth;
+        const float t12 = q*t11*t2;
+        const float t13 = r*t11*t6;
+        const float t14 = 5561.478f*t5;
+        float res[12];
+        res[0] = t0*t1 + v*(t5*t8 - t3*t6) + w*(t4 + t5*t7);
+        res[1] = t1*t3 + v*(t7 + t4*t5) + w*(-t8 + t3*t5*t6);
+        res[2] = t10*w + t9*v - t5*u;
+        res[3] = p + t12*t5 + t13*t5;
+        res[4] = q*t6 - r*t2;
+        res[5] = t12 + t13;
         const float p_b2 = p_b[1];
         const float p_b3 = p_b[2];
-        const float p_b4 = p_b[3];
+        const float tau1 = tau[0];
+        res[6] = tau1 + 263.51f*t5 + p_b2*r - p_b3*q - u*(748.22f*fabsf(u) + 74.82f);
+        const float p_b1 = p_b[0];
+        const float tau2 = tau[1];
+        res[7] = tau2 - 263.51f*t9 + p*p_b3 - p_b1*r - v*(992.53f*fabsf(v) + 69.48f);
+        const float tau3 = tau[2];
+        res[8] = tau3 - 263.51f*t10 + p_b1*q - p*p_b2 - w*(1821.01f*fabsf(w) + 728.4f);
         const float p_b5 = p_b[4];
         const float p_b6 = p_b[5];
-        const float t0 = -3.0824172e-06f*p_b4 + 9.984353e-06f*p_b3 + 1.1109436e-06f*p_b2 + 2.9489136e-06f*p_b6 + 4.0906067e-05f*p_b5 + 0.00038138093f*p_b1;
-        const float t1 = -2.5200154e-05f*p_b6 - 0.00013247493f*p_b4 - 2.981637e-06f*p_b3 - 2.7360244e-07f*p_b5 + 1.1109436e-06f*p_b1 + 0.00034230947f*p_b2;
-        const float t2 = -2.981637e-06f*p_b2 - 1.9465924e-06f*p_b6 + 4.6700634e-07f*p_b4 + 9.984353e-06f*p_b1 + 4.453592e-05f*p_b5 + 0.00018440242f*p_b3;
-        const float t3 = -0.00013247493f*p_b2 - 3.0824172e-06f*p_b1 + 4.6700634e-07f*p_b3 + 6.2726394e-06f*p_b5 + 2.2495666e-05f*p_b6 + 0.0009946474f*p_b4;
-        const float t4 = -1.0857324e-06f*p_b6 - 2.7360244e-07f*p_b2 + 6.2726394e-06f*p_b4 + 4.453592e-05f*p_b3 + 4.0906067e-05f*p_b1 + 0.000625609f*p_b5;
-        const float t5 = -2.5200154e-05f*p_b2 - 1.0857324e-06f*p_b5 - 1.9465924e-06f*p_b3 + 2.2495666e-05f*p_b4 + 2.9489136e-06f*p_b1 + 0.0010943204f*p_b6;
-        const float t7 = cth*t0;
-        const float t10 = t8*t9;
-        const float t13 = t12*t6;
-        const float t14 = t6*t8;
-        const float t15 = cth*t8;
-        const float t16 = cth*t12;
-        const float t17 = 1.0f/cth;
-        const float t18 = t12*t17*t5;
-        const float t19 = t17*t4*t8;
-        const float t20 = 5561.478f*t11;
-        float res[12];
-        res[0] = t1*(t11*t14 - t12*t9) + t2*(t10 + t11*t13) + t6*t7;
-        res[1] = t1*(t13 + t10*t11) + t2*(-t14 + t11*t12*t9) + t7*t9;
-        res[2] = t1*t15 + t16*t2 - t0*t11;
-        res[3] = t3 + t11*t18 + t11*t19;
-        res[4] = t12*t4 - t5*t8;
-        res[5] = t18 + t19;
-        const float tau1 = tau[0];
-        res[6] = tau1 + 263.51f*t11 + p_b2*t5 - p_b3*t4 - t0*(748.22f*fabsf(t0) + 74.82f);
-        const float tau2 = tau[1];
-        res[7] = tau2 - 263.51f*t15 + p_b3*t3 - p_b1*t5 - t1*(992.53f*fabsf(t1) + 69.48f);
-        const float tau3 = tau[2];
-        res[8] = tau3 - 263.51f*t16 + p_b1*t4 - p_b2*t3 - t2*(1821.01f*fabsf(t2) + 728.4f);
         const float tau4 = tau[3];
-        res[9] = tau4 - 5561.478f*t15 + p_b2*t2 + p_b5*t5 - p_b3*t1 - p_b6*t4 - t3*(672.0f*fabsf(t3) + 268.8f);
+        res[9] = tau4 - 5561.478f*t9 + p_b2*w + p_b5*r - p*(672.0f*fabsf(p) + 268.8f) - p_b3*v - p_b6*q;
+        const float p_b4 = p_b[3];
         const float tau5 = tau[4];
-        res[10] = tau5 + p_b3*t0 + p_b6*t3 - p_b1*t2 - p_b4*t5 - t20*t12*t12 - t20*t8*t8 - t4*(774.44f*fabsf(t4) + 309.77f);
+        res[10] = tau5 + p*p_b6 + p_b3*u - p_b1*w - p_b4*r - q*(774.44f*fabsf(q) + 309.77f) - t14*t2*t2 - t14*t6*t6;
         const float tau6 = tau[5];
-        res[11] = tau6 + p_b1*t1 + p_b4*t4 - p_b2*t0 - p_b5*t3 - t5*(523.27f*fabsf(t5) + 105.0f);
+        res[11] = tau6 + p_b1*v + p_b4*q - p*p_b5 - p_b2*u - r*(523.27f*fabsf(r) + 105.0f);
         if (!rexrov_f32_finite_(res, 12u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             rexrov_f32_zero_(out, 12u);

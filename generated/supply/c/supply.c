@@ -10,6 +10,7 @@
 
 #include <math.h>
 #include <stddef.h>
+#include <stdint.h>
 
 static void supply_zero_(double *out, size_t n)
 {
@@ -127,6 +128,99 @@ static inline void supply_sincos_(double x, double *s, double *c)
         const double *t = supply_sincos_table_[(unsigned int)k & 63u];
         *s = t[0] + (t[0]*cm + t[1]*sr);
         *c = t[1] + (t[1]*cm - t[0]*sr);
+    }
+}
+/*
+ * Double-word arithmetic (docs/codegen.md, "Extended precision"): a value is the unevaluated sum hi + lo
+ * of two doubles, about twice the working precision. The functions of (eta, p) and (eta, p_b) evaluate
+ * p_b = J^T p and nu = M^-1 p_b with it and round both once; the rest of each function is plain double.
+ * Sums by Knuth's TwoSum and Dekker's FastTwoSum; products by Dekker's TwoProduct, each factor split by
+ * masking the low 27 bits of its significand (no multiplication, so a fused multiply-add cannot change
+ * the split, and nothing overflows in it; the union reinterprets the bits, C99 6.5.2.3). Each operation is
+ * printed in place: the routines call nothing but libm.
+ */
+
+
+/* nu = M^-1 p_b, rounded once */
+static void supply_dw_minv_(const double p[3], double nu[3])
+{
+    double h[3];
+    double l[3];
+    int i;
+    for (i = 0; i < 3; ++i) {
+        h[i] = p[i];
+        l[i] = 0.0;
+    }
+    union { double v; uint64_t u; } w1_m;
+    w1_m.v = h[0];
+    w1_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+    const double w1_1 = w1_m.v;
+    const double w1_2 = h[0] - w1_1;
+    const double x1_0 = w1_1;
+    const double x2_0 = w1_2;
+    union { double v; uint64_t u; } w2_m;
+    w2_m.v = h[1];
+    w2_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+    const double w2_1 = w2_m.v;
+    const double w2_2 = h[1] - w2_1;
+    const double x1_1 = w2_1;
+    const double x2_1 = w2_2;
+    union { double v; uint64_t u; } w3_m;
+    w3_m.v = h[2];
+    w3_m.u &= UINT64_C(0xFFFFFFFFF8000000);
+    const double w3_1 = w3_m.v;
+    const double w3_2 = h[2] - w3_1;
+    const double x1_2 = w3_1;
+    const double x2_2 = w3_2;
+    {
+        double s = 0.0;
+        double err = 0.0;
+        {
+            const double pr = 1.4783277156880138e-07 * h[0];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((1.4783276824914537e-07) * x1_0 - pr) + (1.4783276824914537e-07) * x2_0) + (3.3196560044348284e-15) * x1_0) + (3.3196560044348284e-15) * x2_0) + ((-6.830834117685136e-24) * h[0] + (1.4783277156880138e-07) * l[0]));
+            s = t;
+        }
+        nu[0] = s + err;
+    }
+    {
+        double s = 0.0;
+        double err = 0.0;
+        {
+            const double pr = 9.024192461875964e-08 * h[1];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((9.024192415552079e-08) * x1_1 - pr) + (9.024192415552079e-08) * x2_1) + (4.63238851312249e-16) * x1_1) + (4.63238851312249e-16) * x2_1) + ((6.708947640938147e-25) * h[1] + (9.024192461875964e-08) * l[1]));
+            s = t;
+        }
+        {
+            const double pr = 6.894383850705578e-10 * h[2];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((6.894383813849103e-10) * x1_2 - pr) + (6.894383813849103e-10) * x2_2) + (3.685647458849329e-18) * x1_2) + (3.685647458849329e-18) * x2_2) + ((5.117305051597645e-26) * h[2] + (6.894383850705578e-10) * l[2]));
+            s = t;
+        }
+        nu[1] = s + err;
+    }
+    {
+        double s = 0.0;
+        double err = 0.0;
+        {
+            const double pr = 6.894383850705578e-10 * h[1];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((6.894383813849103e-10) * x1_1 - pr) + (6.894383813849103e-10) * x2_1) + (3.685647458849329e-18) * x1_1) + (3.685647458849329e-18) * x2_1) + ((5.117305051597645e-26) * h[1] + (6.894383850705578e-10) * l[1]));
+            s = t;
+        }
+        {
+            const double pr = 2.2986630320964362e-10 * h[2];
+            const double t = s + pr;
+            const double z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((2.2986630307531009e-10) * x1_2 - pr) + (2.2986630307531009e-10) * x2_2) + (1.3433353694254642e-19) * x1_2) + (1.3433353694254642e-19) * x2_2) + ((7.9316276240300315e-28) * h[2] + (2.2986630320964362e-10) * l[2]));
+            s = t;
+        }
+        nu[2] = s + err;
     }
 }
 
@@ -303,25 +397,26 @@ int supply_f_body(const double eta[3], const double p_b[3], const double tau[3],
     }
     {
         const double psi = eta[2];
-        double t4;
-        double t3;
-        supply_sincos_(psi, &t4, &t3);
-        const double p_b1 = p_b[0];
-        const double t0 = 1.4783277156880138e-07*p_b1;
-        const double p_b2 = p_b[1];
-        const double p_b3 = p_b[2];
-        const double t1 = 6.894383850705578e-10*p_b3 + 9.024192461875964e-08*p_b2;
-        const double t2 = 6.894383850705578e-10*p_b2 + 2.2986630320964362e-10*p_b3;
+        double t1;
+        double t0;
+        supply_sincos_(psi, &t1, &t0);
+        double nu_dw[3];
+        supply_dw_minv_(p_b, nu_dw);
+        const double u = nu_dw[0];
+        const double v = nu_dw[1];
+        const double r = nu_dw[2];
         double res[6];
-        res[0] = t0*t3 - t1*t4;
-        res[1] = t0*t4 + t1*t3;
-        res[2] = t2;
+        res[0] = t0*u - t1*v;
+        res[1] = t0*v + t1*u;
+        res[2] = r;
+        const double p_b2 = p_b[1];
         const double tau1 = tau[0];
-        res[3] = tau1 - 0.011393626929217669*p_b1 + p_b2*t2;
+        res[3] = tau1 - 77071.05*u + p_b2*r;
+        const double p_b1 = p_b[0];
         const double tau2 = tau[1];
-        res[4] = tau2 - 0.022982716803046362*p_b2 - 0.00017558543021069765*p_b3 - t2*(p_b1 - 2034159.13);
+        res[4] = tau2 - 254678.93*v - r*(p_b1 - 2034159.13);
         const double tau3 = tau[2];
-        res[5] = tau3 - 0.08850019731665533*p_b3 - 0.26543878882836086*p_b2 - p_b2*t0 - t1*(-p_b1 - 672584.87);
+        res[5] = tau3 - 385007267.62*r - p_b2*u - v*(-p_b1 - 672584.87);
         if (!supply_finite_(res, 6u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             supply_zero_(out, 6u);

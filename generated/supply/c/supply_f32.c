@@ -10,6 +10,7 @@
 
 #include <math.h>
 #include <stddef.h>
+#include <stdint.h>
 
 static void supply_f32_zero_(float *out, size_t n)
 {
@@ -127,6 +128,99 @@ static inline void supply_f32_sincos_(float x, float *s, float *c)
         const float *t = supply_f32_sincos_table_[(unsigned int)k & 63u];
         *s = t[0] + (t[0]*cm + t[1]*sr);
         *c = t[1] + (t[1]*cm - t[0]*sr);
+    }
+}
+/*
+ * Double-word arithmetic (docs/codegen.md, "Extended precision"): a value is the unevaluated sum hi + lo
+ * of two floats, about twice the working precision. The functions of (eta, p) and (eta, p_b) evaluate
+ * p_b = J^T p and nu = M^-1 p_b with it and round both once; the rest of each function is plain float.
+ * Sums by Knuth's TwoSum and Dekker's FastTwoSum; products by Dekker's TwoProduct, each factor split by
+ * masking the low 12 bits of its significand (no multiplication, so a fused multiply-add cannot change
+ * the split, and nothing overflows in it; the union reinterprets the bits, C99 6.5.2.3). Each operation is
+ * printed in place: the routines call nothing but libm.
+ */
+
+
+/* nu = M^-1 p_b, rounded once */
+static void supply_f32_dw_minv_(const float p[3], float nu[3])
+{
+    float h[3];
+    float l[3];
+    int i;
+    for (i = 0; i < 3; ++i) {
+        h[i] = p[i];
+        l[i] = 0.0f;
+    }
+    union { float v; uint32_t u; } w1_m;
+    w1_m.v = h[0];
+    w1_m.u &= UINT32_C(0xFFFFF000);
+    const float w1_1 = w1_m.v;
+    const float w1_2 = h[0] - w1_1;
+    const float x1_0 = w1_1;
+    const float x2_0 = w1_2;
+    union { float v; uint32_t u; } w2_m;
+    w2_m.v = h[1];
+    w2_m.u &= UINT32_C(0xFFFFF000);
+    const float w2_1 = w2_m.v;
+    const float w2_2 = h[1] - w2_1;
+    const float x1_1 = w2_1;
+    const float x2_1 = w2_2;
+    union { float v; uint32_t u; } w3_m;
+    w3_m.v = h[2];
+    w3_m.u &= UINT32_C(0xFFFFF000);
+    const float w3_1 = w3_m.v;
+    const float w3_2 = h[2] - w3_1;
+    const float x1_2 = w3_1;
+    const float x2_2 = w3_2;
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = 1.4783276e-07f * h[0];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((1.4778925e-07f) * x1_0 - pr) + (1.4778925e-07f) * x2_0) + (4.3513637e-11f) * x1_0) + (4.3513637e-11f) * x2_0) + ((6.8723696e-15f) * h[0] + (1.4783276e-07f) * l[0]));
+            s = t;
+        }
+        nu[0] = s + err;
+    }
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = 9.0241926e-08f * h[1];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((9.0221874e-08f) * x1_1 - pr) + (9.0221874e-08f) * x2_1) + (2.0051516e-11f) * x1_1) + (2.0051516e-11f) * x2_1) + ((-1.313118e-15f) * h[1] + (9.0241926e-08f) * l[1]));
+            s = t;
+        }
+        {
+            const float pr = 6.894384e-10f * h[2];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((6.89397e-10f) * x1_2 - pr) + (6.89397e-10f) * x2_2) + (4.141132e-14f) * x1_2) + (4.141132e-14f) * x2_2) + ((-1.0192141e-17f) * h[2] + (6.894384e-10f) * l[2]));
+            s = t;
+        }
+        nu[1] = s + err;
+    }
+    {
+        float s = 0.0f;
+        float err = 0.0f;
+        {
+            const float pr = 6.894384e-10f * h[1];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((6.89397e-10f) * x1_1 - pr) + (6.89397e-10f) * x2_1) + (4.141132e-14f) * x1_1) + (4.141132e-14f) * x2_1) + ((-1.0192141e-17f) * h[1] + (6.894384e-10f) * l[1]));
+            s = t;
+        }
+        {
+            const float pr = 2.298663e-10f * h[2];
+            const float t = s + pr;
+            const float z = t - s;
+            err += ((s - (t - z)) + (pr - z)) + ((((((2.2981794e-10f) * x1_2 - pr) + (2.2981794e-10f) * x2_2) + (4.836409e-14f) * x1_2) + (4.836409e-14f) * x2_2) + ((-3.3351134e-18f) * h[2] + (2.298663e-10f) * l[2]));
+            s = t;
+        }
+        nu[2] = s + err;
     }
 }
 
@@ -303,25 +397,26 @@ int supply_f32_f_body(const float eta[3], const float p_b[3], const float tau[3]
     }
     {
         const float psi = eta[2];
-        float t4;
-        float t3;
-        supply_f32_sincos_(psi, &t4, &t3);
-        const float p_b1 = p_b[0];
-        const float t0 = 1.4783276e-07f*p_b1;
-        const float p_b2 = p_b[1];
-        const float p_b3 = p_b[2];
-        const float t1 = 6.894384e-10f*p_b3 + 9.0241926e-08f*p_b2;
-        const float t2 = 6.894384e-10f*p_b2 + 2.298663e-10f*p_b3;
+        float t1;
+        float t0;
+        supply_f32_sincos_(psi, &t1, &t0);
+        float nu_dw[3];
+        supply_f32_dw_minv_(p_b, nu_dw);
+        const float u = nu_dw[0];
+        const float v = nu_dw[1];
+        const float r = nu_dw[2];
         float res[6];
-        res[0] = t0*t3 - t1*t4;
-        res[1] = t0*t4 + t1*t3;
-        res[2] = t2;
+        res[0] = t0*u - t1*v;
+        res[1] = t0*v + t1*u;
+        res[2] = r;
+        const float p_b2 = p_b[1];
         const float tau1 = tau[0];
-        res[3] = tau1 - 0.011393627f*p_b1 + p_b2*t2;
+        res[3] = tau1 - 77071.05f*u + p_b2*r;
+        const float p_b1 = p_b[0];
         const float tau2 = tau[1];
-        res[4] = tau2 - 0.022982717f*p_b2 - 0.00017558543f*p_b3 - t2*(p_b1 - 2.0341591e+06f);
+        res[4] = tau2 - 254678.94f*v - r*(p_b1 - 2.0341591e+06f);
         const float tau3 = tau[2];
-        res[5] = tau3 - 0.088500194f*p_b3 - 0.2654388f*p_b2 - p_b2*t0 - t1*(-p_b1 - 672584.9f);
+        res[5] = tau3 - 3.8500726e+08f*r - p_b2*u - v*(-p_b1 - 672584.9f);
         if (!supply_f32_finite_(res, 6u)) {
             /* a NaN or infinite input, or an overflow: the slow path tells them apart */
             supply_f32_zero_(out, 6u);
