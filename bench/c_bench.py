@@ -219,9 +219,10 @@ def unchecked_source(sources: dict[str, str], stem: str, functions: tuple[str, .
     ``sources`` maps a file name to its text (the lean and the analysis library of one precision). Each
     function keeps its loads, its arithmetic and its stores in the generated order; what goes is every
     if-block that returns an error (the NULL tests, the tests before the arithmetic, the pitch test, the
-    test of the outputs with its slow path); the file's sine-cosine helper and its table are copied with them. Raises if a check
+    test of the outputs with its slow path); the file's sine-cosine helper and its table, and its double-word routines,
+    are copied with them. Raises if a check
     is left or a function is missing."""
-    out = [f'#include "{stem}.h"', "#include <math.h>", "#include <stddef.h>"]
+    out = [f'#include "{stem}.h"', "#include <math.h>", "#include <stddef.h>", "#include <stdint.h>"]
     helper_done: set[str] = set()
     for fn in functions:
         found = [(name, text) for name, text in sources.items() if f"\nint {stem}_{fn}(" in text]
@@ -237,6 +238,9 @@ def unchecked_source(sources: dict[str, str], stem: str, functions: tuple[str, .
             out.append(m.group(0))
             m = re.search(rf"static const \w+ {helper}_sincos_table_.*?\nstatic inline void {helper}_sincos_\(.*?\n\}}\n", text, flags=re.S)
             if m:  # the sine and cosine helper and its table are part of the arithmetic
+                out.append(m.group(0))
+            m = re.search(r"\n/\*\n \* Double-word arithmetic.*?(?=\nint )", text, flags=re.S)
+            if m:  # and so are the double-word routines (docs/codegen.md, "Extended precision")
                 out.append(m.group(0))
             helper_done.add(helper)
         body = text[start + 1 : text.index("\n}\n", start) + 3]

@@ -16,6 +16,7 @@ coefficients of sin and cos, and M^-1 as pairs hi + lo.
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import mpmath
@@ -86,8 +87,10 @@ def _linear(exprs: sp.Matrix, pool: tuple[sp.Symbol, ...]) -> sp.Matrix | None:
     return A
 
 
-def _same(a: list[sp.Expr], b: list[sp.Expr], syms: list[sp.Symbol]) -> bool:
-    """a == b at three seeded points, to 30 digits (a check of the recognised rotation, not a proof)."""
+@functools.lru_cache(maxsize=64)
+def _same(a: tuple[sp.Expr, ...], b: tuple[sp.Expr, ...], syms: tuple[sp.Symbol, ...]) -> bool:
+    """a == b at three fixed points, to 30 digits (a check of the recognised rotation, not a proof); memoised: the
+    functions of one craft share the step."""
     with mpmath.workdps(40):
         vals = [[mpmath.mpf(k + 1) / 7 + mpmath.mpf(j) / 3 - 1 for j, _ in enumerate(syms)] for k in range(3)]
         fa = sp.lambdify(syms, a, modules="mpmath")
@@ -114,7 +117,7 @@ def block(spec: FunctionSpec) -> Block | None:
         p, p_b = tuple(inputs["p"]), tuple(pb_syms)
         if not all(s.name.startswith("p_b") for s in p_b):
             return None
-        if not _same(list(pb_exprs), jt_p(dof, eta, p), [*eta, *p]):
+        if not _same(tuple(pb_exprs), tuple(jt_p(dof, eta, p)), (*eta, *p)):
             raise ValueError(f"{spec.name}: the step p_b = J^T p is not the rotation of codegen.extended.jt_p")
         rotation = True
     elif "p_b" in inputs:

@@ -242,7 +242,8 @@ def printed_inertial_controller(m: Model, s: ControllerSymbols) -> Function:
     p_r_dot = m.M * (s.eta_d_ddot - s.Lambda * e_dot)
     p = kin.J_inv.T * m.M * kin.nu
     E = m.C_eta - m.M_eta_dot
-    tau_eta = p_r_dot + gradient(m.P, kin.eta) + (E + m.D_eta) * m.M_eta_inv * p_r - s.Pi * e - s.Kd * m.M_eta_inv * (p - p_r)
+    # matrix times vector first: the same law, without forming the 6 x 6 products of trigonometric entries
+    tau_eta = p_r_dot + gradient(m.P, kin.eta) + (E + m.D_eta) * (m.M_eta_inv * p_r) - s.Pi * e - s.Kd * (m.M_eta_inv * (p - p_r))
     return function(
         "tau_inertial_printed", _inputs(m, s), kin.J.T * tau_eta, "eq:controlaw1-inertial", "Proposition 4 as printed (wrong, errata E3).", steps
     )

@@ -246,20 +246,21 @@ def test_c_test_program_passes(built, vessel):
 
 @pytest.mark.parametrize("vessel", VESSELS)
 def test_c_test_program_catches_a_wrong_constant(built, vessel, tmp_path):
-    """Change one literal (from M_eta on, else of M^-1 in the double-word table) of the double analysis library by
-    3e-11, relatively: the test program must fail."""
+    """Change one literal (from M_eta on, else the high half of an entry of M^-1 in the double-word block) of the
+    double analysis library by 3e-11, relatively: the test program must fail. (The entry itself is no target: the
+    error term of Dot2, computed from the halves, puts a changed product back.)"""
     target = f"{_analysis(vessel, 'double')}.c"
     src = (built[vessel] / target).read_text()
     long_literal = re.compile(r"(\d+\.\d{6,})")
     m = long_literal.search(src, src.index(f"int {vessel}_M_eta("))
     if m:
         fn = re.findall(rf"^int {vessel}_(\w+)\(", src[: m.start()], flags=re.M)[-1]
-    else:  # M^-1 is printed once, as pairs hi + lo, for the double-word block (docs/codegen.md, "Extended precision")
-        m = long_literal.search(src, src.index(f"{_analysis(vessel, 'double')}_DW_MINV_["))
+    else:  # M^-1 is printed once, as pairs hi + lo, in the double-word block (docs/codegen.md, "Extended precision")
+        m = re.compile(r"\(\(\(\(\((-?\d+\.\d+(?:e-?\d+)?)\) \* x1_").search(src, src.index(f"{_analysis(vessel, 'double')}_dw_jt_minv_(const"))
         fn = "L"
     assert m, "no long literal"
     value = float(m.group(1))
-    wrong = src[: m.start()] + repr(value * (1 + 3e-11)) + src[m.end() :]
+    wrong = src[: m.start(1)] + repr(value * (1 + 3e-11)) + src[m.end(1) :]
     for path in built[vessel].iterdir():
         if path.suffix in (".c", ".h"):
             shutil.copy(path, tmp_path / path.name)

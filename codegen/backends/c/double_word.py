@@ -86,9 +86,9 @@ class Emitter:
         self.emit(f"{T} d_l;")
         self.mul(("m_h", "m_l"), ("q", self.lit("0.0")), b)
         self.add(("d_h", "d_l"), a, ("-m_h", "-m_l"))
-        self.emit(f"d_l = d_h / {b[0]};")
-        self.emit(f"{r[0]} = q + d_l;")
-        self.emit(f"{r[1]} = d_l - ({r[0]} - q);")
+        self.emit(f"const {T} q2 = (d_h + d_l) / {b[0]};")
+        self.emit(f"{r[0]} = q + q2;")
+        self.emit(f"{r[1]} = q2 - ({r[0]} - q);")
         self.close()
 
     def rotate(self, c: tuple[str, str], s: tuple[str, str], sign: int, a: tuple[str, str], b: tuple[str, str]) -> None:
@@ -137,7 +137,6 @@ def block_function(helper: str, scalar: str, suffix: str, dw: dict, dof: int, ro
     e.close()
     if rotation and dof == 3:  # one angle: the sine and cosine in place (a call costs the analyzer more here)
         lines[0:0] = _sincos_comment(dw)
-        e.emit("int j;")
         _sincos(e, dw, "eta[2]", ("s_h[0]", "s_l[0]"), ("c_h[0]", "c_l[0]"))
     elif rotation:
         e.open(f"for (i = 0; i < {angles}; ++i)")
@@ -177,7 +176,6 @@ def block_function(helper: str, scalar: str, suffix: str, dw: dict, dof: int, ro
 def sincos_function(helper: str, scalar: str, suffix: str, dw: dict) -> list[str]:
     """The lines of ``static void <helper>_dw_sincos_(x, s[2], c[2])`` (6 DOF: called for each angle)."""
     e = Emitter(scalar, suffix, dw["uint"], dw["mask"])
-    e.emit("int j;")
     _sincos(e, dw, "x", ("s[0]", "s[1]"), ("c[0]", "c[1]"))
     return [*_sincos_comment(dw), f"static void {helper}_dw_sincos_(const {scalar} x, {scalar} s[2], {scalar} c[2])", "{", *e.lines, "}"]
 
@@ -191,11 +189,12 @@ def _sincos_comment(dw: dict) -> list[str]:
 
 
 def _sincos(e: Emitter, dw: dict, x: str, s: tuple[str, str], c: tuple[str, str]) -> None:
-    """Statements assigning s, c = sin x, cos x as hi + lo (see :func:`_sincos_comment`); ``j`` is a free int."""
+    """Statements assigning s, c = sin x, cos x as hi + lo (see :func:`_sincos_comment`), in a block of their own."""
     T, lit = e.scalar, e.lit
     one, two = lit("1.0"), lit("2.0")
     fabs, floor, sin, cos = dw["fabs"], dw["floor"], dw["sin_fn"], dw["cos_fn"]
     e.open()
+    e.emit("int j;")
     e.emit(f"const {T} big = ({T})({fabs}({x}) > {dw['bound']});")
     e.emit(f"const {T} xr = {x} * ({one} - big);")
     e.emit(f"const {T} k = {floor}(xr * {dw['two_over_pi']} + {lit('0.5')});")

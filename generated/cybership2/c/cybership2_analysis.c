@@ -274,8 +274,8 @@ static void cybership2_analysis_dw_jt_minv_(const double eta[3], const double p[
         h[i] = p[i];
         l[i] = 0.0;
     }
-    int j;
     {
+        int j;
         const double big = (double)(fabs(eta[2]) > 1647097.0);
         const double xr = eta[2] * (1.0 - big);
         const double k = floor(xr * 0.6366197723675814 + 0.5);

@@ -262,8 +262,8 @@ static void cybership2_analysis_f32_dw_jt_minv_(const float eta[3], const float 
         h[i] = p[i];
         l[i] = 0.0f;
     }
-    int j;
     {
+        int j;
         const float big = (float)(fabsf(eta[2]) > 6432.0f);
         const float xr = eta[2] * (1.0f - big);
         const float k = floorf(xr * 0.63661975f + 0.5f);

@@ -179,8 +179,8 @@ static const double rexrov_analysis_DW_COS_[14][2] = {
    |r| = 0.8, the quadrant of k selected by products with exact 0 and 1; above the bound the libm values */
 static void rexrov_analysis_dw_sincos_(const double x, double s[2], double c[2])
 {
-    int j;
     {
+        int j;
         const double big = (double)(fabs(x) > 1647097.0);
         const double xr = x * (1.0 - big);
         const double k = floor(xr * 0.6366197723675814 + 0.5);
@@ -910,9 +910,9 @@ static void rexrov_analysis_dw_jt_minv_(const double eta[6], const double p[6], 
                 d_h = s_ + e_;
                 d_l = e_ - (d_h - s_);
             }
-            d_l = d_h / c_h[1];
-            h[5] = q + d_l;
-            l[5] = d_l - (h[5] - q);
+            const double q2 = (d_h + d_l) / c_h[1];
+            h[5] = q + q2;
+            l[5] = q2 - (h[5] - q);
         }
     }
     {

@@ -167,8 +167,8 @@ static const float rexrov_analysis_f32_DW_COS_[8][2] = {
    |r| = 0.8, the quadrant of k selected by products with exact 0 and 1; above the bound the libm values */
 static void rexrov_analysis_f32_dw_sincos_(const float x, float s[2], float c[2])
 {
-    int j;
     {
+        int j;
         const float big = (float)(fabsf(x) > 6432.0f);
         const float xr = x * (1.0f - big);
         const float k = floorf(xr * 0.63661975f + 0.5f);
@@ -898,9 +898,9 @@ static void rexrov_analysis_f32_dw_jt_minv_(const float eta[6], const float p[6]
                 d_h = s_ + e_;
                 d_l = e_ - (d_h - s_);
             }
-            d_l = d_h / c_h[1];
-            h[5] = q + d_l;
-            l[5] = d_l - (h[5] - q);
+            const float q2 = (d_h + d_l) / c_h[1];
+            h[5] = q + q2;
+            l[5] = q2 - (h[5] - q);
         }
     }
     {
