@@ -29,7 +29,7 @@
  *   - all inputs are read before the first output element is written, so an output may alias an input;
  *   - reentrant and thread-safe: no global or static mutable state, no allocation, no recursion,
  *     fixed stack use (every frame static; sizes in docs/benchmarks.md);
- *   - C99; includes only <math.h> and <stddef.h>; float arithmetic only (fabsf, floorf; sinf and cosf only beyond the range of the inline sine and cosine): no double
+ *   - C99; includes only <math.h>, <stddef.h> and <stdint.h>; float arithmetic only (fabsf, floorf; sinf and cosf only beyond the range of the inline sine and cosine): no double
  *     is used anywhere, for single-precision FPUs (Cortex-M4F and the like).
  *   - not to be compiled with -ffast-math (refused below): it lets the compiler assume every value is
  *     finite and so delete the checks behind SUPPLY_ERR_NONFINITE and SUPPLY_ERR_RANGE.
