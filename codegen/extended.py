@@ -11,7 +11,8 @@ once to the working precision and evaluate the rest of the function as before (d
 
 This module recognises the block in a function's steps and computes, at 40 digits, every constant the
 backends' double-word routines print: pi/2 in three pieces for the argument reduction, the Taylor
-coefficients of sin and cos, and M^-1 as pairs hi + lo.
+coefficients of sin and cos, and M^-1 as pairs hi + lo with hi split into halves; and the operation counts
+of the routines.
 """
 
 from __future__ import annotations
@@ -42,10 +43,6 @@ class Block:
     p_b: tuple[sp.Symbol, ...]
     nu: tuple[sp.Symbol, ...]
     M_inv: sp.Matrix
-
-    @property
-    def symbols(self) -> frozenset[sp.Symbol]:
-        return frozenset(self.nu) | (frozenset(self.p_b) if self.rotation else frozenset())
 
     def assignments(self) -> list[tuple[sp.Symbol, sp.Expr]]:
         """The block as body assignments (p_b first, then nu), each marked :class:`Extended`."""
