@@ -76,11 +76,11 @@ class Context:
         return {k: [round_to_bits(mpmath.mpf(v), bits) for v in vals] for k, vals in self.gains.items()}
 
 
-def program_ops(prog: Program, bits: int = 53) -> dict[str, int]:
-    """Arithmetic after CSE; the double-word block (codegen.extended) as its routines' operations."""
+def program_ops(prog: Program) -> dict[str, int]:
+    """Arithmetic after CSE; the double-word block (codegen.extended) as its routines' operations in double."""
     ops = {"add": 0, "mul": 0, "div": 0, "call": 0}
     if prog.extended is not None:
-        ops = block_ops(prog.extended, bits)
+        ops = block_ops(prog.extended, 53)
     for _, e in prog.body:
         if isinstance(e, Extended):
             continue

@@ -205,6 +205,27 @@ def halves(value: float, bits: int) -> tuple[float, float]:
     return m1, float(v - mpmath.mpf(m1))
 
 
+@dataclass(frozen=True)
+class Constants:
+    """Every constant the double-word routines of one precision print, as numbers of that precision."""
+
+    two_over_pi: float
+    pieces: tuple[float, float, float]  # pi/2 = P1 + P2 + P3
+    bound: float  # the reduction's bound on |x|
+    sin: list[tuple[float, float]]  # the series of sin(r)/r in r^2, hi + lo
+    cos: list[tuple[float, float]]  # the series of cos(r) in r^2, hi + lo
+    minv: list[tuple[float, float, float, float]]  # M^-1 row-major: hi, lo and the halves of hi
+
+
+def routine_constants(M_inv: sp.Matrix, bits: int) -> Constants:
+    """The :class:`Constants` of M^-1 in a ``bits``-bit precision."""
+    with mpmath.workdps(40):
+        two_over_pi = round_to_bits(2 / mpmath.pi, bits)
+    sin_c, cos_c = taylor_terms(bits)
+    minv = [(hi, lo, *halves(hi, bits)) for hi, lo in split_pairs(M_inv, bits)]
+    return Constants(two_over_pi, half_pi_pieces(bits), reduction_bound(bits), sin_c, cos_c, minv)
+
+
 # ---------------------------------------------------------------- operation counts of the routines
 
 

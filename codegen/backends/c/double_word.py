@@ -113,16 +113,13 @@ def block_function(helper: str, scalar: str, suffix: str, dw: dict, dof: int, ro
     e = Emitter(scalar, suffix, dw["uint"], dw["mask"])
     T, n, lit = scalar, dof, e.lit
     if rotation:
-        head = f"static void {helper}_dw_jt_minv_(const {T} eta[{n}], const {T} p[{n}], {T} pb[{n}], {T} nu[{n}])"
-    else:
-        head = f"static void {helper}_dw_minv_(const {T} p[{n}], {T} nu[{n}])"
-    if rotation:
         what = "p_b = J(eta)^T p (codegen/extended.py jt_p"
         what += "" if dof == 3 else ": R^T = Rx(phi)^T Ry(theta)^T Rz(psi)^T, then T^T p_2 through w = (sin(theta) p4 + p6) / cos(theta)"
         lines = [f"/* {what}) and nu = M^-1 p_b, each rounded once; the pitch check comes first */"]
+        lines.append(f"static void {helper}_dw_jt_minv_(const {T} eta[{n}], const {T} p[{n}], {T} pb[{n}], {T} nu[{n}])")
     else:
-        lines = ["/* nu = M^-1 p_b, rounded once */"]
-    lines += [head, "{"]
+        lines = ["/* nu = M^-1 p_b, rounded once */", f"static void {helper}_dw_minv_(const {T} p[{n}], {T} nu[{n}])"]
+    lines.append("{")
     e.emit(f"{T} h[{n}];")
     e.emit(f"{T} l[{n}];")
     e.emit("int i;")

@@ -12,7 +12,7 @@ from marine_ph.derivations.reference_model import ANGLE_MASK
 
 from ...allocation import AllocationConstants, constants
 from ...context import REFERENCE_FIELDS, Context
-from ...extended import Block, half_pi_pieces, halves, mask_bits, reduction_bits, reduction_bound, split_pairs, taylor_terms
+from ...extended import Block, mask_bits, reduction_bits, routine_constants
 from ...printing import Extended, round_to_bits
 from ...program import Program
 from ...propagation import carried_inputs
@@ -151,7 +151,6 @@ def c_function(ctx: Context, prog: Program, cfg: CConfig) -> CFunction:
                 load_of[sym] = f"const {cfg.scalar} {names[sym]} = {src}[{k}];"
     order = {sym: k for k, sym in enumerate(load_of)}
     body: list[str] = []
-    dw_lines: list[str] = []
     block_started = False
     scan = " && ".join(f"{helper}_finite_({a}, {n}u)" for a, n in checked)
 
@@ -213,13 +212,11 @@ def c_function(ctx: Context, prog: Program, cfg: CConfig) -> CFunction:
                 else:
                     body.append(f"{cfg.scalar} {nu_dw}[{n}];")
                     body.append(f"{helper}_dw_minv_(p_b, {nu_dw});")
-            dw_lines.append(
+            body.append(
                 f"const {cfg.scalar} {names[sym]} = "
                 + (f"{pb_dw}[{ext.p_b.index(sym)}];" if sym in ext.p_b and ext.rotation else f"{nu_dw}[{ext.nu.index(sym)}];")
             )
             continue
-        body.extend(dw_lines)
-        dw_lines.clear()
         load(expr)
         expr = sincos(expr)
         if sym not in defined:
@@ -229,7 +226,6 @@ def c_function(ctx: Context, prog: Program, cfg: CConfig) -> CFunction:
             body.extend(f"    {helper}_zero_({o}, {size}u);" for o, size in outputs)
             body.append(f"    return {scan} ? {ctx.c_upper}_ERR_SINGULAR : {ctx.c_upper}_ERR_NONFINITE;")
             body.append("}")
-    body.extend(dw_lines)
     # The outputs go to a local array first: it is tested for finiteness before the caller's outputs are
     # written, so that the slow path still reads the caller's inputs when an output aliases one.
     res = _identifier("res", reserved | seen) if spec.inputs else ""
@@ -311,36 +307,31 @@ def _double_word_literals(ctx: Context, cfg: CConfig, part: list[CFunction], hel
     def lit(v: float) -> str:
         return c_literal(v, cfg)
 
-    sin_c, cos_c = taylor_terms(bits)
-    p1, p2, p3 = half_pi_pieces(bits)
-    with mpmath.workdps(40):
-        two_over_pi = round_to_bits(2 / mpmath.pi, bits)
+    k = routine_constants(blocks[0].M_inv, bits)
     masked = mask_bits(bits)
     width = 64 if bits == 53 else 32
     out: dict[str, object] = {
         "rotation": any(b.rotation for b in blocks),
+        "bits": bits,
         "uint": f"uint{width}_t",
         "mask": f"UINT{width}_C(0x{(2**width - 1) ^ (2**masked - 1):0{width // 4}X})",
         "mask_bits": masked,
-        "high_bits": bits - masked,
         "k_bits": reduction_bits(bits),
-        "bound": lit(reduction_bound(bits)),
-        "two_over_pi": lit(two_over_pi),
-        "p1": lit(p1),
-        "p2": lit(p2),
-        "p3": lit(p3),
-        "sin": [(lit(h), lit(lo)) for h, lo in sin_c],
-        "cos": [(lit(h), lit(lo)) for h, lo in cos_c],
-        "minv": [tuple(lit(x) for x in (h, lo, *halves(h, bits))) for h, lo in split_pairs(blocks[0].M_inv, bits)],
+        "bound": lit(k.bound),
+        "two_over_pi": lit(k.two_over_pi),
+        "p1": lit(k.pieces[0]),
+        "p2": lit(k.pieces[1]),
+        "p3": lit(k.pieces[2]),
+        "sin": [(lit(h), lit(lo)) for h, lo in k.sin],
+        "cos": [(lit(h), lit(lo)) for h, lo in k.cos],
+        "minv": [tuple(lit(x) for x in row) for row in k.minv],
         "fabs": cfg.fabs,
         "floor": cfg.functions["floor"],
         "sin_fn": cfg.functions["sin"],
         "cos_fn": cfg.functions["cos"],
         "sin_table": f"{helper}_DW_SIN_",
         "cos_table": f"{helper}_DW_COS_",
-        "minv_table": f"{helper}_DW_MINV_",
     }
-    out["bits"] = bits
     out["routines"] = [sincos_function(helper, cfg.scalar, cfg.suffix, out)] if out["rotation"] and ctx.dof == 6 else []
     out["routines"] += [
         block_function(helper, cfg.scalar, cfg.suffix, out, ctx.dof, rotation)

@@ -9,7 +9,7 @@ from marine_ph.derivations.reference_model import ANGLE_MASK
 
 from ...allocation import constants
 from ...context import GENERATOR_VERSION, REFERENCE_FIELDS, Context
-from ...extended import half_pi_pieces, halves, reduction_bound, split_pairs, taylor_terms
+from ...extended import routine_constants
 from ...printing import Extended, exact_value, round_to_bits
 from ...program import Program
 from ...spec import ETA_DOC, SINGULAR_COS_THRESHOLD
@@ -114,22 +114,18 @@ def _double_word_literals(ctx: Context) -> dict[str, object] | None:
     blocks = [p.extended for p in ctx.programs if p.extended is not None]
     if not blocks:
         return None
-    bits = config.MANTISSA_BITS
-    sin_c, cos_c = taylor_terms(bits)
-    p1, p2, p3 = half_pi_pieces(bits)
-    with mpmath.workdps(40):
-        two_over_pi = round_to_bits(2 / mpmath.pi, bits)
-    pairs = [tuple(py_literal(x) for x in (h, lo, *halves(h, bits))) for h, lo in split_pairs(blocks[0].M_inv, bits)]
+    k = routine_constants(blocks[0].M_inv, config.MANTISSA_BITS)
+    rows = [tuple(py_literal(x) for x in row) for row in k.minv]
     n = ctx.dof
     return {
-        "bound": py_literal(reduction_bound(bits)),
-        "two_over_pi": py_literal(two_over_pi),
-        "p1": py_literal(p1),
-        "p2": py_literal(p2),
-        "p3": py_literal(p3),
-        "sin": [(py_literal(h), py_literal(lo)) for h, lo in sin_c],
-        "cos": [(py_literal(h), py_literal(lo)) for h, lo in cos_c],
-        "minv_rows": [pairs[i * n : (i + 1) * n] for i in range(n)],
+        "bound": py_literal(k.bound),
+        "two_over_pi": py_literal(k.two_over_pi),
+        "p1": py_literal(k.pieces[0]),
+        "p2": py_literal(k.pieces[1]),
+        "p3": py_literal(k.pieces[2]),
+        "sin": [(py_literal(h), py_literal(lo)) for h, lo in k.sin],
+        "cos": [(py_literal(h), py_literal(lo)) for h, lo in k.cos],
+        "minv_rows": [rows[i * n : (i + 1) * n] for i in range(n)],
     }
 
 

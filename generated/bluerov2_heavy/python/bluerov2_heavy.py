@@ -352,6 +352,15 @@ def _dw_jt(angles, pb, lib):
     pb[5], pb[4] = _dw_rotate(c, s, -1.0, pb[5], pb[4])
 
 
+def _dw_dot2_step(s, e, m, x, xl, x1, x2):
+    """One term of Dot2 for nu = M^-1 p_b: the sum s + e plus the entry m = (hi, lo, m1, m2) times p_b = x + xl,
+    x split into x1 + x2 (floats, or arrays that broadcast)."""
+    hi, lo, m1, m2 = m
+    p_ = hi * x
+    s, t = _dw_two_sum(s, p_)
+    return s, e + (t + (((((m1 * x1 - p_) + m1 * x2) + m2 * x1) + m2 * x2) + (lo * x + hi * xl)))
+
+
 def _dw_block_point(angles, p):
     """p_b = J^T p (p_b = p when ``angles`` is None) and nu = M^-1 p_b at one point: (p_b, nu) rounded, lists of
     floats. The product with M^-1 is Ogita, Rump and Oishi's Dot2 (its entries split at generation time)."""
@@ -362,10 +371,8 @@ def _dw_block_point(angles, p):
     nu = []
     for row in _DW_MINV:
         s = e = 0.0
-        for (hi, lo, m1, m2), (x, xl), (x1, x2) in zip(row, pb, xs):
-            p_ = hi * x
-            s, t = _dw_two_sum(s, p_)
-            e += t + (((((m1 * x1 - p_) + m1 * x2) + m2 * x1) + m2 * x2) + (lo * x + hi * xl))
+        for m, (x, xl), (x1, x2) in zip(row, pb, xs):
+            s, e = _dw_dot2_step(s, e, m, x, xl, x1, x2)
         nu.append(s + e)
     return [h for h, _ in pb], nu
 
@@ -391,11 +398,8 @@ def _dw_block(angles, p):
         XL = np.stack([lo for _, lo in pb])
         X1, X2 = _dw_split(X)
         s = e = 0.0 * X
-        for j, (hi, lo, m1, m2) in enumerate(_DW_COLUMNS):
-            x, xl, x1, x2 = X[j], XL[j], X1[j], X2[j]
-            p_ = hi * x
-            s, t = _dw_two_sum(s, p_)
-            e = e + (t + (((((m1 * x1 - p_) + m1 * x2) + m2 * x1) + m2 * x2) + (lo * x + hi * xl)))
+        for j, m in enumerate(_DW_COLUMNS):
+            s, e = _dw_dot2_step(s, e, m, X[j], XL[j], X1[j], X2[j])
         pb_out[:, part] = X
         nu_out[:, part] = s + e
     return list(pb_out), list(nu_out)
