@@ -297,15 +297,17 @@ def kd_attitude_floor(Kd: np.ndarray, theta_max: float) -> np.ndarray:
     vectors with T^-T T^-1 = [[1, 0, -s], [0, 1, 0], [-s, 0, 1]] (s = sin theta), so
     T^T K22 T >= lambda_min(K22) / (1 + |sin theta|) I. When Kd couples the two blocks,
     J^T Kd J >= lambda_min(Kd) sigma_min(J)^2 I with sigma_min(J)^2 = 1 / (1 + sin theta_max).
-    Every value is rounded down, so that B is a lower bound of the exact one.
+    Each lambda_min is the rigorous lower bound of :func:`constant_psd_margin` (which stays a bound for an
+    ill-conditioned Kd, where the floating-point eigenvalue's error exceeds any relative rounding allowance), and
+    the product with the shrink factor is rounded down, so that B is a lower bound of the exact one.
     """
     Ks = (Kd + Kd.T) / 2
     shrink = 1 / (1 + np.sin(theta_max))
     down = 1 - 1e-12
     if np.any(Ks[:3, 3:] != 0):
-        return np.eye(6) * np.linalg.eigvalsh(Ks)[0] * shrink * down
-    k1 = np.linalg.eigvalsh(Ks[:3, :3])[0] * down
-    k2 = np.linalg.eigvalsh(Ks[3:, 3:])[0] * shrink * down
+        return np.eye(6) * constant_psd_margin(exact_matrix(Ks)) * shrink * down
+    k1 = constant_psd_margin(exact_matrix(Ks[:3, :3])) * down
+    k2 = constant_psd_margin(exact_matrix(Ks[3:, 3:])) * shrink * down
     return np.diag([k1] * 3 + [k2] * 3)
 
 

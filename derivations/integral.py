@@ -442,6 +442,13 @@ def _compute(m: Model, frame: str) -> IntegralRate:
         if p3.proved:
             c3sq *= factor
             break
+    if not p3.proved and k_J > 0:
+        # An ill-conditioned Ki (lambda_min / lambda_max down to 1e-7) leaves the tight bound's margin below the
+        # interval enclosure of c3^2 J^T Ki J over a heading box; the attitude-free bound holds for any Ki:
+        # M <= lambda_max(M) I <= lambda_max(M) / k_J J^T Ki J, with k_J <= lambda_min(J^T Ki J) over the box.
+        m_max, p_m = _prove_constant_upper(M, np.eye(n), "constant matrices")
+        c3sq = m_max / k_J * (1 + GROW)
+        p3 = Proof(p_m.proved, "rigorous eigenvalue bound", "M <= lambda_max(M) I <= lambda_max(M) / lambda_min(J^T Ki J) J^T Ki J", 1)
     proofs.append(p3)
     # cQ^2: Ki^-1/2 sym(Q) Ki^-1/2 <= cQ^2
     Ds = (m.D + m.D.T) / 2

@@ -281,3 +281,59 @@ def test_the_plain_law_is_the_integral_law_with_Ki_zero() -> None:
         plain = m.functions[f"tau_{frame}"].numeric()(eta, nu, *ref, *G)[:, :, 0]
         np.testing.assert_allclose(out, plain, rtol=1e-12, atol=1e-9)
     assert sp.Symbol("Ki_11", real=True) in integral_controllers(m)["body"].output.free_symbols
+
+
+# ------------------------------------------------------------------ an ill-conditioned integral gain
+
+
+def _ill_conditioned_Kd(name: str, ratio: float, folder: Path) -> Path:
+    """``name``'s file with Kd = diag(Kd)^1/2 Q diag(2, ..., 1, ratio) Q^T diag(Kd)^1/2 (Q a fixed random rotation:
+    every DOF couples) and no controller.Ki, so the default Ki = beta_eta Kd has lambda_min / lambda_max ~ ratio / 2."""
+    text = re.sub(r"  # integral gain[^\n]*\n  Ki: [^\n]*\n", "", (ROOT / "vessels" / f"{name}.yaml").read_text())
+    found = re.search(r"^  Kd: \[([^\]]*)\]", text, re.M)
+    assert found, "no diagonal controller.Kd"
+    kd = np.array([float(x) for x in found.group(1).split(",")])
+    n = len(kd)
+    Q = np.linalg.qr(np.random.default_rng(1).normal(size=(n, n)))[0]
+    ev = np.linspace(2.0, 1.0, n)
+    ev[-1] = ratio
+    s = np.sqrt(kd)
+    Kd = s[:, None] * (Q @ np.diag(ev) @ Q.T) * s[None, :]
+    Kd = (Kd + Kd.T) / 2
+    rows = ", ".join("[" + ", ".join(repr(float(x)) for x in row) + "]" for row in Kd)
+    path = folder / f"{name}.yaml"
+    path.write_text(text[: found.start()] + f"  Kd: [{rows}]" + text[found.end() :])
+    return path
+
+
+@pytest.mark.parametrize("frame", ["body", "inertial"])
+def test_an_ill_conditioned_Ki_keeps_the_rate_proved(frame: str, tmp_path: Path) -> None:
+    """Ki with lambda_min / lambda_max ~ 5e-7 (the default beta_eta Kd of a nearly singular Kd, as random craft draw):
+    the heading branch and bound of c3 cannot resolve its margin, and the attitude-free bound
+    c3^2 = lambda_max(M) / lambda_min(Ki) proves it; beta_I stays proved. The bound holds at sampled headings,
+    where a c3 taken with lambda_max(Ki) in place of lambda_min(Ki) fails (the check has teeth)."""
+    from marine_ph.derivations import derive
+
+    m = derive(load_vessel(_ill_conditioned_Kd("supply", 1e-6, tmp_path)))
+    Ki = integral_gain(m.vessel.gains)
+    k = np.linalg.eigvalsh(Ki)
+    assert k[0] / k[-1] < 1e-6
+    cert = integral_rate(m, frame)
+    assert cert.proved and cert.beta_I > 0 and cert.eps * cert.c3 < 1
+    assert any(p.method == "rigorous eigenvalue bound" and "lambda_max(M) I" in p.domain for p in cert.proofs)
+    # c3 = sup ||Ki^-1/2 M_eta^1/2|| over the headings: lambda_max(L M_eta L^T) <= c3^2 with L L^T = Ki^-1
+    eta = np.zeros((720, 3))
+    eta[:, 2] = np.linspace(-np.pi, np.pi, 720)
+    L = np.linalg.inv(np.linalg.cholesky(Ki))
+    sup = float(np.linalg.eigvalsh(L @ m.functions["M_eta"].numeric()(eta) @ L.T)[:, -1].max())
+    assert sup <= cert.c3**2
+    M = np.array(m.M.tolist(), dtype=float)
+    assert sup > np.linalg.eigvalsh(M)[-1] / k[-1] * (1 + 1e-6)
+
+
+def test_a_well_conditioned_Ki_keeps_the_heading_proof() -> None:
+    """The shipped craft's c3 is the tight bound of the heading branch and bound, not the attitude-free one."""
+    for frame in ("body", "inertial"):
+        cert = integral_rate(model("open_frame_uuv"), frame)
+        assert cert.proved
+        assert not any("lambda_max(M) I" in p.domain for p in cert.proofs)
