@@ -1,8 +1,8 @@
 """Property-based tests (hypothesis): the identities and the certificates hold for craft nobody wrote down.
 
 A strategy draws a random but physically valid craft (3 or 6 DOF): a symmetric positive definite M with
-off-diagonal terms (a total mass matrix, or a rigid body with a centre of gravity off the origin plus an
-added-mass matrix), linear damping with off-diagonal terms (symmetric part positive definite, plus a
+off-diagonal terms (a total mass matrix, half of them badly conditioned with cond(M) drawn in [1e3, 1e4], or
+a rigid body with a centre of gravity off the origin plus an added-mass matrix), linear damping with off-diagonal terms (symmetric part positive definite, plus a
 skew part), quadratic, cubic and expression terms, sometimes a DOF without linear damping
 (``semidefinite_at_rest``), for 6 DOF weight, buoyancy and centres with the centre of buoyancy above
 the centre of gravity (metacentrically stable), gains Lambda, Pi, Kd (Pi, Kd symmetric positive
@@ -161,6 +161,17 @@ def _skew(draw: st.DrawFn, diag: np.ndarray, size: float) -> np.ndarray:
     return K
 
 
+def _with_condition(M: np.ndarray, kappa: float) -> np.ndarray:
+    """``M`` with its smallest eigenvalue lowered to lambda_max / kappa along its eigenvector, so cond(M) = kappa
+    (``M`` itself when its condition number is kappa or more already)."""
+    lam, V = np.linalg.eigh(M)
+    low = lam[-1] / kappa
+    if lam[0] <= low:
+        return M
+    out = M + (low - lam[0]) * np.outer(V[:, 0], V[:, 0])
+    return (out + out.T) / 2
+
+
 def _angular(n: int) -> np.ndarray:
     return np.array(ANGLE_MASK[n])
 
@@ -259,9 +270,13 @@ def crafts(draw: st.DrawFn, dof: int) -> Craft:
         ratio = np.zeros(n)
         ratio[~ang] = _linear_ratios(draw, n, 1.0, 3.0)
         ratio[ang] = [_between(draw, 0.6, 0.05) for _ in range(int(ang.sum()))]  # of mass length^2
-        M = _rounded_symmetric(_spd(draw, ratio * scale))
-        inertia = {"mass_matrix": M}
+        M = _spd(draw, ratio * scale)
         notes.append("total mass matrix")
+        if draw(st.booleans()):  # badly conditioned, as a large ship in SI units: cond(M) drawn up to the accuracy domain's edge
+            M = _with_condition(M, _between(draw, 1e3, 0.98 * ACCURACY_MAX_CONDITION, log=True))
+            notes.append("badly conditioned M (cond 1e3 to 1e4)")
+        M = _rounded_symmetric(M)
+        inertia = {"mass_matrix": M}
     Md = np.diag(M)
 
     # damping: D(nu) = D_L + diag(quadratic) |nu| + diag(cubic) nu^2 + expressions (diagonal, |nu_j| of another DOF)
@@ -695,8 +710,11 @@ def exercise(craft: Craft, folder: Path) -> None:
     points, refs = fresh_references(model, specs, craft.seed)
     py = import_module(out / "python" / f"{NAME}.py")
     inside = accuracy_domain(model)
-    if translational_anisotropy(np.array(model.M.tolist(), dtype=float)) < 0.01:
+    M = np.array(model.M.tolist(), dtype=float)
+    if translational_anisotropy(M) < 0.01:
         event("nearly isotropic translational inertia (anisotropy < 0.01)")
+    if 1e3 <= np.linalg.cond(M) <= ACCURACY_MAX_CONDITION:
+        event("cond(M) in [1e3, 1e4]")
     event("inside the accuracy domain" if inside else "outside the accuracy domain: no comparison with the reference")
     if inside:
         check_python_reference(py, specs, out, points, refs)
