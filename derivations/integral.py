@@ -248,8 +248,8 @@ class IntegralRate:
     frame). Proved upper bounds over the domain: ``c1`` = ||Ki^-1/2 Pi^1/2||, ``c3`` = sup ||Ki^-1/2 M_eta^1/2||,
     ``cQ`` = sup ||Ki^-1/2 sym(Q)^1/2||, ``cE`` = sup ||Ki^-1/2 (E + skew Q) M_eta^-1/2||. ``eps`` is the metric's
     cross-term weight, ``theta`` the share of the dissipation used for the Q coupling; ``margin`` a rigorous lower
-    bound of lambda_min of the 4 x 4 comparison matrix (>= 0 proves the rate); ``gamma`` the ISS gain of
-    V_dot <= -beta_I V + gamma |w_dot|; ``proofs`` the proofs of the bounds.
+    bound of lambda_min of the 4 x 4 comparison matrix scaled by :func:`comparison_scale` (>= 0 proves the
+    rate); ``gamma`` the ISS gain of V_dot <= -beta_I V + gamma |w_dot|; ``proofs`` the proofs of the bounds.
     """
 
     frame: str
@@ -292,27 +292,53 @@ def comparison_matrix(beta_I: float, eps: float, theta: float, beta_eta: float, 
     )
 
 
+def comparison_scale(eps: float) -> np.ndarray:
+    """D = diag(1, 1, 2^k, 1) with 2^k the power of two nearest eps^-1/2: the congruence D S D balances the comparison
+    matrix S, whose |z~|_Ki row is of order eps, and preserves its inertia; a power of two keeps D S D exact."""
+    k = round(-0.5 * np.log2(eps)) if eps > 0 else 0
+    return np.diag([1.0, 1.0, 2.0**k, 1.0])
+
+
+def scaled_comparison_matrix(beta_I: float, eps: float, theta: float, beta_eta: float, beta_p: float, c1: float, c3: float, cQ: float, cE: float) -> np.ndarray:
+    """D S D of :func:`comparison_scale` and :func:`comparison_matrix`: positive semi-definite exactly when S is."""
+    D = comparison_scale(eps)
+    return D @ comparison_matrix(beta_I, eps, theta, beta_eta, beta_p, c1, c3, cQ, cE) @ D
+
+
+#: The grid of eps / beta_p: 241 points from 1e-12 to 1, then, when none of them gives a positive rate, 360 more
+#: down to 1e-30 (an ill-conditioned Ki or a large Coriolis bound cE shrinks the admissible eps like 1 / cE^2).
+EPS_GRID = np.geomspace(1e-12, 1.0, 241)
+EPS_GRID_LOW = np.geomspace(1e-30, 1e-12, 361)[::-1][1:]
+
+
 def _best(beta_eta: float, beta_p: float, c1: float, c3: float, cQ: float, cE: float) -> tuple[float, float, float]:
     """(beta_I, eps, theta) maximising beta_I over a grid of eps and theta, by bisection on beta_I."""
+
+    def psd(beta_I: float, eps: float, theta: float) -> bool:
+        return bool(np.linalg.eigvalsh(scaled_comparison_matrix(beta_I, eps, theta, beta_eta, beta_p, c1, c3, cQ, cE))[0] >= 0)
+
     best = (0.0, 0.0, 0.0)
-    for theta in (0.05, 0.1, 0.25, 0.5, 0.75):
-        for eps in np.geomspace(1e-12, 1.0, 241) * beta_p:
-            if eps * c3 >= 0.5:
-                break
-            lo, hi = 0.0, min(beta_eta, eps, (1 - theta) * beta_p - eps)
-            if hi <= best[0]:
-                continue
-            if np.linalg.eigvalsh(comparison_matrix(best[0], eps, theta, beta_eta, beta_p, c1, c3, cQ, cE))[0] < 0:
-                continue
-            lo = best[0]
-            for _ in range(40):
-                mid = (lo + hi) / 2
-                if np.linalg.eigvalsh(comparison_matrix(mid, eps, theta, beta_eta, beta_p, c1, c3, cQ, cE))[0] >= 0:
-                    lo = mid
-                else:
-                    hi = mid
-            if lo > best[0]:
-                best = (lo, float(eps), theta)
+    for grid in (EPS_GRID, EPS_GRID_LOW):
+        for theta in (0.05, 0.1, 0.25, 0.5, 0.75):
+            for eps in grid * beta_p:
+                if eps * c3 >= 0.5:
+                    break
+                lo, hi = 0.0, min(beta_eta, eps, (1 - theta) * beta_p - eps)
+                if hi <= best[0]:
+                    continue
+                if not psd(best[0], eps, theta):
+                    continue
+                lo = best[0]
+                for _ in range(40):
+                    mid = (lo + hi) / 2
+                    if psd(mid, eps, theta):
+                        lo = mid
+                    else:
+                        hi = mid
+                if lo > best[0]:
+                    best = (lo, float(eps), theta)
+        if best[0] > 0:
+            break
     return best
 
 
@@ -471,7 +497,7 @@ def _compute(m: Model, frame: str) -> IntegralRate:
     margin, best = -1.0, beta_I
     for factor in (1 - 1e-6, 1 - 1e-3, 0.99, 0.9, 0.5):
         beta_I = best * factor
-        margin = constant_psd_margin(exact_matrix(comparison_matrix(beta_I, eps, theta, beta_eta, beta_p, c1, c3, cQ, cE))) if beta_I > 0 else -1.0
+        margin = constant_psd_margin(exact_matrix(scaled_comparison_matrix(beta_I, eps, theta, beta_eta, beta_p, c1, c3, cQ, cE))) if beta_I > 0 else -1.0
         if margin >= 0:
             break
     gamma = np.sqrt(1 + (eps * c3) ** 2) / (np.sqrt(max(k_min, 1e-300)) * np.sqrt(max(1 - eps * c3, 1e-300)))
@@ -484,8 +510,9 @@ def integral_rate(m: Model, frame: str) -> IntegralRate:
 
 
 def verify_rate(c: IntegralRate) -> float:
-    """A rigorous lower bound of lambda_min of the comparison matrix at the claimed numbers (>= 0: the rate holds)."""
-    S = comparison_matrix(c.beta_I, c.eps, c.theta, c.beta_eta, c.beta_p, c.c1, c.c3, c.cQ, c.cE)
+    """A rigorous lower bound of lambda_min of the scaled comparison matrix D S D at the claimed numbers (>= 0: S is
+    positive semi-definite, the rate holds)."""
+    S = scaled_comparison_matrix(c.beta_I, c.eps, c.theta, c.beta_eta, c.beta_p, c.c1, c.c3, c.cQ, c.cE)
     return constant_psd_margin(exact_matrix(S))
 
 

@@ -337,3 +337,20 @@ def test_a_well_conditioned_Ki_keeps_the_heading_proof() -> None:
         cert = integral_rate(model("open_frame_uuv"), frame)
         assert cert.proved
         assert not any("lambda_max(M) I" in p.domain for p in cert.proofs)
+
+
+def test_the_rate_search_reaches_a_tiny_eps_and_proves_it_scaled() -> None:
+    """Lemma 2's constants of a random 6-DOF craft with a nearly singular Kd (lambda_min(Ki) 5e-6, cE 2.2e6): the
+    admissible eps is about 1 / cE^2, below the grid's first decade, so the low grid finds the rate; at that eps the
+    unscaled comparison matrix spans 13 decades and its rigorous eigenvalue bound cannot show it positive
+    semi-definite, the scaled one D S D can. At twice the rate D S D is indefinite (the check has teeth)."""
+    from marine_ph.derivations.bounds import constant_psd_margin, exact_matrix
+    from marine_ph.derivations.integral import EPS_GRID, _best, comparison_matrix, scaled_comparison_matrix
+
+    k = {"beta_eta": 0.006911, "beta_p": 0.3417, "c1": 193.0, "c3": 4.01e3, "cQ": 6.76e3, "cE": 2.21e6}
+    beta_I, eps, theta = _best(**k)
+    assert 0 < beta_I <= eps < EPS_GRID[0] * k["beta_p"]
+    at = (eps, theta, *k.values())
+    assert constant_psd_margin(exact_matrix(scaled_comparison_matrix(beta_I * (1 - 1e-6), *at))) >= 0
+    assert constant_psd_margin(exact_matrix(comparison_matrix(beta_I * (1 - 1e-6), *at))) < 0
+    assert np.linalg.eigvalsh(scaled_comparison_matrix(2 * beta_I, *at))[0] < 0
