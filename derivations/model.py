@@ -17,14 +17,14 @@ C(nu) is written over p_b wherever p_b is what the function is given (f_body, E,
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Mapping
 from dataclasses import dataclass, field
-from types import MappingProxyType
 
 import sympy as sp
 
 from . import body, inertial
-from .function import Function, function
+from .function import Deferred, Function, FunctionTable, function
 from .kinematics import Kinematics, kinematics
 from .kinetics import gradient, gvect, m2c, potential
 from .vessel_types import Vessel
@@ -42,8 +42,10 @@ class Model:
     quasi-momentum, eq. momentum-body-frame), ``p`` (inertial momentum, eq.
     Diffeo-body-inertial), ``tau`` (body-frame force and moment).
 
-    ``functions`` is read-only: the model is built with its complete mapping, and
-    assigning to it raises ``TypeError``.
+    ``functions`` is read-only (a :class:`~derivations.function.FunctionTable`): the model is built
+    with its complete mapping, and assigning to it raises ``TypeError``. The paper's printed, wrong
+    forms in it (``S_H_printed``, ``f_alternative_printed``, ``tau_body_printed``,
+    ``tau_inertial_printed``), which only the errata rows and tests read, are derived on first read.
     """
 
     vessel: Vessel
@@ -69,8 +71,8 @@ class Model:
     functions: Mapping[str, Function] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
-        # a read-only view of a private copy: neither the caller's dict nor the view can change the model
-        object.__setattr__(self, "functions", MappingProxyType(dict(self.functions)))
+        # a read-only table of a private copy: neither the caller's mapping nor the table can change the model
+        object.__setattr__(self, "functions", FunctionTable(self.functions))
 
     @property
     def dof(self) -> int:
@@ -120,15 +122,21 @@ def derive_model(vessel: Vessel) -> Model:
     E = inertial.skew_E_structured(kin, M, C_pb)  # the same at p_b = J^T p
     S_H = inertial.skew_SH_structured(kin, M, C_pb)
     f_alt = inertial.vector_field_alternative(kin, dP, eta_dot, E, D_eta, tau)
-    Q = inertial.momentum_jacobian(kin, p)
-    S_H_printed = J_inv.T * C * J_inv + (Q.T - Q) / 2
-    f_alt_printed = inertial.vector_field_alternative(kin, dP, eta_dot, S_H_printed - M_eta_dot / 2, D_eta, tau)
 
     i_eta, i_nu, i_eta_dot = ("eta", eta), ("nu", nu), ("eta_dot", eta_dot)
     i_p, i_pb, i_tau = ("p", p), ("p_b", p_b), ("tau", tau)
     from_eta_dot = ((nu, J_inv * eta_dot),)
     from_p = ((p_b, J.T * p), (nu, M_inv * p_b), (eta_dot, J * nu))
     from_pb = ((nu, M_inv * p_b),)
+
+    @functools.cache
+    def S_H_printed() -> sp.Matrix:
+        Q = inertial.momentum_jacobian(kin, p)
+        return J_inv.T * C * J_inv + (Q.T - Q) / 2
+
+    def f_alt_printed() -> sp.Matrix:
+        return inertial.vector_field_alternative(kin, dP, eta_dot, S_H_printed() - M_eta_dot / 2, D_eta, tau)
+
     fns = [
         function("J", [i_eta], J, "eq:FossenmodelLagrange", "Kinematic transformation, eta_dot = J(eta) nu."),
         function("J_inv", [i_eta], J_inv, "eq:FossenmodelLagrange", "Closed-form inverse of J(eta)."),
@@ -161,14 +169,22 @@ def derive_model(vessel: Vessel) -> Model:
         function("f_body", [i_eta, i_pb, i_tau], f_body, "eq:pH-body", "[eta_dot; p_b_dot] of the body pH model.", from_pb),
         function("f_inertial", [i_eta, i_p, i_tau], f_in, "eq:pH-inertial", "[eta_dot; p_dot] of the inertial pH model.", from_p),
         function("f_alternative", [i_eta, i_p, i_tau], f_alt, "eq:pH-inertial-alternative", "[eta_dot; p_dot] of Proposition 2, corrected E.", from_p),
-        function("S_H_printed", [i_eta, i_p], S_H_printed, "eq:pH-inertial-alternative", "S^H as printed in Proposition 2 (wrong, errata E1).", from_p),
-        function(
+        Deferred(
+            "S_H_printed",
+            lambda: function(
+                "S_H_printed", [i_eta, i_p], S_H_printed(), "eq:pH-inertial-alternative", "S^H as printed in Proposition 2 (wrong, errata E1).", from_p
+            )
+        ),
+        Deferred(
             "f_alternative_printed",
-            [i_eta, i_p, i_tau],
-            f_alt_printed,
-            "eq:pH-inertial-alternative",
-            "Proposition 2 with the printed S^H (wrong, errata E1).",
-            from_p,
+            lambda: function(
+                "f_alternative_printed",
+                [i_eta, i_p, i_tau],
+                f_alt_printed(),
+                "eq:pH-inertial-alternative",
+                "Proposition 2 with the printed S^H (wrong, errata E1).",
+                from_p,
+            )
         ),
     ]
     return Model(

@@ -10,7 +10,8 @@ from __future__ import annotations
 
 import dataclasses
 
-from .controllers import derive_controllers
+from .controllers import body_controller, controller_symbols, inertial_controller, printed_body_controller, printed_inertial_controller
+from .function import Deferred
 from .integral import derive_integral_controllers
 from .model import Model, derive_model
 from .vessel_types import Vessel
@@ -19,8 +20,16 @@ from .vessel_types import Vessel
 def derive(vessel: Vessel) -> Model:
     """Derive the body (eq. pH-body) and inertial (eq. pH-inertial, eq. pH-inertial-alternative) models,
     and both tracking controllers (eq. controlaw1, eq. controlaw1-inertial) built on them, plain and with integral
-    action (derivations.integral)."""
+    action (derivations.integral).
+
+    The laws as the paper prints them (errata E2, E3; those of :func:`derivations.controllers.derive_controllers`
+    after the corrected two) are derived when first read from ``functions``: only tests read them."""
     model = derive_model(vessel)
-    laws = [*derive_controllers(model), *derive_integral_controllers(model)]
-    functions = {**model.functions, **{f.name: f for f in laws}}
+    s = controller_symbols(model.dof)
+    laws = [body_controller(model, s), inertial_controller(model, s)]
+    printed = [
+        Deferred("tau_body_printed", lambda: printed_body_controller(model, s)),
+        Deferred("tau_inertial_printed", lambda: printed_inertial_controller(model, s)),
+    ]
+    functions = {**model.functions.entries(), **{f.name: f for f in [*laws, *printed, *derive_integral_controllers(model)]}}
     return dataclasses.replace(model, functions=functions)

@@ -159,6 +159,43 @@ def test_model_keeps_its_own_copy_of_the_mapping() -> None:
     assert "J" in copy.functions and list(copy.functions) == list(m.functions)
 
 
+PRINTED_FORMS = ("S_H_printed", "f_alternative_printed", "tau_body_printed", "tau_inertial_printed")
+
+
+def test_printed_forms_are_derived_when_first_read() -> None:
+    from marine_ph.derivations import derive, load_vessel
+    from marine_ph.derivations.controllers import derive_controllers
+    from marine_ph.derivations.function import Deferred, FunctionTable
+
+    m = derive(load_vessel(ROOT / "vessels" / "open_frame_uuv.yaml"))
+    assert isinstance(m.functions, FunctionTable)
+    entries = m.functions.entries()
+    assert {name for name, f in entries.items() if isinstance(f, Deferred)} == set(PRINTED_FORMS)
+    copy = dataclasses.replace(m, functions=m.functions)  # another model over the same table: still deferred
+    assert isinstance(copy.functions.entries()["tau_inertial_printed"], Deferred)
+    # read, each is the function an eager derivation gives, built once
+    eager = {f.name: f for f in derive_controllers(m)}
+    for name in ("tau_body_printed", "tau_inertial_printed"):
+        got = m.functions[name]
+        assert got == eager[name] and m.functions[name] is got
+    from marine_ph.derivations import inertial
+
+    Q = inertial.momentum_jacobian(m.kin, m.p)
+    assert m.functions["S_H_printed"].output == m.kin.J_inv.T * m.C * m.kin.J_inv + (Q.T - Q) / 2
+    assert m.functions["f_alternative_printed"].output.shape == m.functions["f_alternative"].output.shape
+    assert isinstance(copy.functions.entries()["tau_inertial_printed"], Deferred)  # the copy's entry is its own
+
+
+def test_a_deferred_entry_that_builds_another_function_fails() -> None:
+    from marine_ph.derivations.function import Deferred, FunctionTable
+
+    J = model("cybership2").functions["J"]
+    table = FunctionTable({"J": J, "J_inv": Deferred("J_inv", lambda: J)})
+    assert table["J"] is J and list(table) == ["J", "J_inv"] and len(table) == 2
+    with pytest.raises(TypeError, match="J_inv"):
+        table["J_inv"]
+
+
 def test_model_carries_both_sections() -> None:
     names = list(model("cybership2").functions)
     assert names[-6:] == ["tau_body", "tau_inertial", "tau_body_printed", "tau_inertial_printed", "tau_body_integral", "tau_inertial_integral"]
