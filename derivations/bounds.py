@@ -104,30 +104,43 @@ def _trig(a: Interval, phase: float) -> Interval:
     return np.maximum(lo_w, -1.0), np.minimum(hi_w, 1.0)
 
 
-def interval_eval(expr: sp.Expr, box: dict[sp.Symbol, Interval], n: int) -> Interval:
-    """An enclosure of ``expr`` over each of ``n`` boxes (Add, Mul, integer Pow, Abs, sin, cos, tan, numbers)."""
+def interval_eval(expr: sp.Expr, box: dict[sp.Symbol, Interval], n: int, memo: dict[sp.Expr, Interval] | None = None) -> Interval:
+    """An enclosure of ``expr`` over each of ``n`` boxes (Add, Mul, integer Pow, Abs, sin, cos, tan, numbers).
+
+    ``memo`` (optional) keeps the enclosure of each subexpression over this ``box``, for the entries of one matrix
+    over the same boxes: a subexpression met again (sin(phi) in many terms) is not enclosed again, and its
+    enclosure is the one computed the first time, so the result is the same with or without it."""
+    if memo is None:
+        memo = {}
+    hit = memo.get(expr)
+    if hit is None:
+        hit = memo[expr] = _interval_eval(expr, box, n, memo)
+    return hit
+
+
+def _interval_eval(expr: sp.Expr, box: dict[sp.Symbol, Interval], n: int, memo: dict[sp.Expr, Interval]) -> Interval:
     if expr.is_Number:
         return _const(expr, n)
     if expr.is_Symbol:
         return box[expr]
     if expr.is_Add:
-        terms = [interval_eval(t, box, n) for t in expr.args]
+        terms = [interval_eval(t, box, n, memo) for t in expr.args]
         return _widen(np.sum([t[0] for t in terms], axis=0), np.sum([t[1] for t in terms], axis=0))
     if expr.is_Mul:
-        acc = interval_eval(expr.args[0], box, n)
+        acc = interval_eval(expr.args[0], box, n, memo)
         for t in expr.args[1:]:
-            acc = _mul(acc, interval_eval(t, box, n))
+            acc = _mul(acc, interval_eval(t, box, n, memo))
         return acc
     if expr.is_Pow and expr.exp.is_Integer:
-        return _ipow(interval_eval(expr.base, box, n), int(expr.exp))
+        return _ipow(interval_eval(expr.base, box, n, memo), int(expr.exp))
     if isinstance(expr, sp.Abs):
-        return _abs(interval_eval(expr.args[0], box, n))
+        return _abs(interval_eval(expr.args[0], box, n, memo))
     if isinstance(expr, sp.sin):
-        return _trig(interval_eval(expr.args[0], box, n), 0.0)
+        return _trig(interval_eval(expr.args[0], box, n, memo), 0.0)
     if isinstance(expr, sp.cos):
-        return _trig(interval_eval(expr.args[0], box, n), np.pi / 2)
+        return _trig(interval_eval(expr.args[0], box, n, memo), np.pi / 2)
     if isinstance(expr, sp.tan):
-        return interval_eval(sp.sin(expr.args[0]) * sp.cos(expr.args[0]) ** -1, box, n)
+        return interval_eval(sp.sin(expr.args[0]) * sp.cos(expr.args[0]) ** -1, box, n, memo)
     raise ValueError(f"no interval enclosure for {type(expr).__name__}: {expr}")
 
 
@@ -186,8 +199,9 @@ def prove_psd(
         box = {v: (lo[:, k], hi[:, k]) for k, v in enumerate(variables)}
         M_lo = np.zeros((len(lo), n, n))
         M_hi = np.zeros((len(lo), n, n))
+        memo: dict[sp.Expr, Interval] = {}  # the entries' common subexpressions, over these boxes
         for i, j, e in entries:
-            e_lo, e_hi = interval_eval(e, box, len(lo))
+            e_lo, e_hi = interval_eval(e, box, len(lo), memo)
             M_lo[:, i, j] = M_lo[:, j, i] = e_lo
             M_hi[:, i, j] = M_hi[:, j, i] = e_hi
         bound = _lambda_min_lower(M_lo, M_hi)

@@ -47,6 +47,7 @@ import numpy as np
 import sympy as sp
 
 from .bounds import (
+    Interval,
     Proof,
     constant_psd_margin,
     exact_matrix,
@@ -353,9 +354,10 @@ def _enclose(A: sp.Matrix, variables: list[sp.Symbol], lower: list[float], upper
     r, c = A.shape
     lo = np.zeros((count, r, c))
     hi = np.zeros((count, r, c))
+    memo: dict[sp.Expr, Interval] = {}  # the entries' common subexpressions, over these boxes
     for i in range(r):
         for j in range(c):
-            e_lo, e_hi = interval_eval(sp.expand(A[i, j]), box, count)
+            e_lo, e_hi = interval_eval(sp.expand(A[i, j]), box, count, memo)
             lo[:, i, j], hi[:, i, j] = e_lo, e_hi
     return lo, hi
 
@@ -390,6 +392,18 @@ def rotation_rate_matrix(m: Model) -> sp.Matrix:
     ang = sp.Matrix([phi, theta])
     T_dot = time_derivative(T, ang, (T * sp.Matrix(nu[3:]))[:2, :])
     return sp.diag(Smtrx(sp.Matrix(nu[3:])), Tzyx_inv(phi, theta) * T_dot)
+
+
+def _coupling_bound(m: Model) -> float:
+    """The bound ||F_b||_F over the domain (:func:`_domain`), F_b = C + skew D + (J^-1 J_dot)^T M: the same matrix and
+    domain for either frame, so enclosed once per model."""
+
+    def bound() -> float:
+        variables, lower, upper, _ = _domain(m)
+        F_b = m.C + (m.D - m.D.T) / 2 + rotation_rate_matrix(m).T * m.M
+        return _frobenius_upper(F_b, variables, lower, upper)
+
+    return _per_model("coupling_bound", m, "", bound)
 
 
 def _domain(m: Model) -> tuple[list[sp.Symbol], list[float], list[float], str]:
@@ -455,8 +469,7 @@ def _compute(m: Model, frame: str) -> IntegralRate:
         cQsq = max(up, 0.0) / k_J + cKd
     cQsq *= 1 + GROW
     # cE: ||Ki^-1/2 J^-T F_b M^-1/2|| <= ||F_b||_F / sqrt(k_J m_min), F_b = C + skew D + (J^-1 J_dot)^T M
-    F_b = m.C + (m.D - m.D.T) / 2 + rotation_rate_matrix(m).T * m.M
-    fro = _frobenius_upper(F_b, variables, lower, upper)
+    fro = _coupling_bound(m)
     cE = fro / np.sqrt(k_J * m_min) * (1 + GROW)
     c1, c3, cQ = np.sqrt(c1sq) * (1 + GROW), np.sqrt(c3sq) * (1 + GROW), np.sqrt(cQsq) * (1 + GROW)
     ok_inputs = k_J > 0 and k_min > 0 and m_min > 0 and pi_min > 0 and beta_p > 0 and beta_eta > 0

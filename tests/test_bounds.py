@@ -38,6 +38,30 @@ def test_interval_enclosure_contains_every_sampled_value(expr: sp.Expr) -> None:
             assert np.all(vals >= e_lo) and np.all(vals <= e_hi)
 
 
+def test_enclosures_from_the_memo_are_the_fresh_ones() -> None:
+    # one memo over the entries of a matrix: each enclosure bit for bit what a fresh evaluation gives
+    rng = np.random.default_rng(5)
+    lo = rng.uniform(-2, 1, size=(50, 3))
+    lo[:, 2] = rng.uniform(-1, 0.5, 50)  # cos(z) away from 0 for the reciprocal
+    box = {s: (lo[:, k], lo[:, k] + 0.5) for k, s in enumerate((x, y, z))}
+    memo: dict = {}
+    for expr in EXPRESSIONS + [e * sp.sin(x) for e in EXPRESSIONS]:
+        fresh = bounds.interval_eval(expr, box, 50)
+        kept = bounds.interval_eval(expr, box, 50, memo)
+        assert np.array_equal(fresh[0], kept[0]) and np.array_equal(fresh[1], kept[1])
+    assert sp.sin(x) in memo and len(memo) > len(EXPRESSIONS)
+
+
+def test_the_coupling_bound_is_enclosed_once_for_both_frames() -> None:
+    from marine_ph.derivations import integral
+
+    m = model("rexrov")
+    variables, lower, upper, _ = integral._domain(m)
+    F_b = m.C + (m.D - m.D.T) / 2 + integral.rotation_rate_matrix(m).T * m.M
+    assert integral._coupling_bound(m) == integral._frobenius_upper(F_b, variables, lower, upper)
+    assert integral.integral_rate(m, "body").cE == integral.integral_rate(m, "inertial").cE
+
+
 def test_trig_enclosure_reaches_the_extrema_inside_the_box() -> None:
     lo, hi = bounds.interval_eval(sp.sin(x), {x: (np.array([1.0]), np.array([2.0]))}, 1)
     assert hi[0] == 1.0 and lo[0] <= np.sin(1.0)
