@@ -21,7 +21,7 @@ import sympy as sp
 from marine_ph.derivations import Model
 from marine_ph.derivations.function import Function
 from marine_ph.derivations.integral import integral_gain
-from marine_ph.derivations.numeric import cse, lambdify_printer
+from marine_ph.derivations.numeric import _Memo, lambdified
 
 #: Working precision of the reference, in decimal digits.
 DPS = 40
@@ -29,11 +29,14 @@ DPS = 40
 MAX_PITCH_DEG = 80.0
 
 _cache: dict[int, tuple[Function, Callable[..., list[mpmath.mpf]]]] = {}
+#: The mpmath function of each expression list over its arguments: the steps that many functions share
+#: (p_b = J^T p, nu = M^-1 p_b, ...) are compiled once.
+_compiled = _Memo()
 
 
 def _mp_lambdify(args: list[sp.Symbol], exprs: list[sp.Expr]) -> Callable[..., list]:
-    """The mpmath function of ``exprs``: lambdify's code with its CSE (memoised); no implemented functions, no docstring."""
-    return sp.lambdify(args, exprs, modules="mpmath", printer=lambdify_printer("mpmath"), cse=cse, use_imps=False, docstring_limit=0)
+    """The mpmath function of ``exprs``: lambdify's code with its CSE (both memoised; derivations.numeric.lambdified)."""
+    return _compiled.get_or((tuple(args), tuple(exprs)), lambda: lambdified(args, exprs, "mpmath"))
 
 
 def mp_evaluator(fn: Function) -> Callable[[Mapping[str, Sequence[float]]], list[mpmath.mpf]]:

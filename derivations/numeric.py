@@ -10,15 +10,21 @@ the same expressions (the NumPy evaluation here and the mpmath reference of
 the code generator), and :func:`vectorize` keeps the compiled function of an
 expression over argument symbols. The printer (:func:`lambdify_printer`) keeps
 the order of each sum's terms, which SymPy's printers sort on every call, for the
-sums that many lists share. A memoised result is the one a fresh call returns,
-so the evaluation, and every number computed from it, is unchanged.
+sums that many lists share. :func:`lambdified` puts lambdify's function together
+from that printer's text without lambdify's checks for what these lists never hold
+(arguments to rename, unevaluated substitutions). A memoised result is the one a
+fresh call returns, and the code is lambdify's, so the evaluation, and every number
+computed from it, is unchanged.
 """
 
 from __future__ import annotations
 
+import keyword
+import linecache
+import weakref
 from collections import OrderedDict
 from collections.abc import Callable, Hashable, Sequence
-from typing import TypeVar
+from typing import Any, TypeVar
 
 import numpy as np
 import sympy as sp
@@ -97,13 +103,56 @@ def cse(exprs: Sequence[sp.Expr]) -> tuple[list[tuple[sp.Symbol, sp.Expr]], list
     return list(replacements), list(reduced)
 
 
+#: lambdify's namespace of each module ("numpy", "mpmath"), as it builds it for a function of no expression.
+_NAMESPACES: dict[str, dict[str, Any]] = {}
+#: Functions put together by :func:`lambdified` (their source is kept for tracebacks and ``inspect``, as lambdify does).
+_count = 0
+
+
+def _plain_name(arg: object) -> bool:
+    """A symbol that lambdify passes as it is: not a Dummy, with a name that is a Python identifier."""
+    return isinstance(arg, sp.Symbol) and not isinstance(arg, sp.Dummy) and arg.name.isidentifier() and not keyword.iskeyword(arg.name)
+
+
+def lambdified(args: Sequence[sp.Symbol], exprs: Sequence[sp.Expr], modules: str) -> Callable[..., list]:
+    """``sympy.lambdify(args, exprs, modules=modules, printer=lambdify_printer(modules), cse=cse, use_imps=False,
+    docstring_limit=0)`` for a list of expressions over plain symbols: the same code, character for character
+    (tests/test_numeric.py), in the same namespace, put together here from the printer's text of each common
+    subexpression and output. It skips the parts of lambdify that find nothing in such lists, which cost more than
+    the printing for small lists: sorting the arguments to look for names to replace, and the search for
+    unevaluated substitutions (``Subs``). Anything else (a Dummy or a name that is not an identifier among the
+    arguments, a ``Subs`` among the outputs) goes to lambdify itself."""
+    global _count
+    exprs = list(exprs)
+    replacements, reduced = cse(exprs)
+    if not all(_plain_name(a) for a in args) or any(isinstance(e, sp.Basic) and e.has(sp.Subs) for e in reduced):
+        return sp.lambdify(list(args), exprs, modules=modules, printer=lambdify_printer(modules), cse=cse, use_imps=False, docstring_limit=0)
+    printer = lambdify_printer(modules)
+    lines = [f"def _lambdifygenerated({', '.join(a.name for a in args)}):"]
+    lines += [f"    {printer.doprint(sym)} = {printer.doprint(e)}" for sym, e in replacements]
+    out = "[" + ", ".join(printer.doprint(e) for e in reduced) + "]"
+    lines.append(f"    return {f'({out})' if chr(10) in out else out}")
+    source = "\n".join(lines) + "\n"
+    if modules not in _NAMESPACES:
+        _NAMESPACES[modules] = dict(sp.lambdify([], [], modules=modules, use_imps=False, docstring_limit=0).__globals__)
+    namespace = dict(_NAMESPACES[modules])
+    for module, names in (printer.module_imports or {}).items():
+        for name in names:
+            if name not in namespace:
+                exec(f"from {module} import {name}", {}, namespace)  # noqa: S102 - what lambdify runs for the printer's imports
+    filename = f"<marine-ph lambdified {_count}>"
+    _count += 1
+    local: dict[str, Any] = {}
+    exec(compile(source, filename, "exec"), namespace, local)  # noqa: S102 - code printed from the derivations' own expressions
+    fn = local["_lambdifygenerated"]
+    linecache.cache[filename] = (len(source), None, source.splitlines(True), filename)
+    weakref.finalize(fn, linecache.cache.pop, filename, None)
+    return fn
+
+
 def _compile(mat: sp.Matrix, flat_args: list[sp.Symbol]) -> Callable[..., list]:
     key = (mat.shape, tuple(mat), tuple(flat_args))
-    # no implemented functions to look up; no docstring (it would print every small expression once more)
-    return _COMPILED.get_or(
-        key,
-        lambda: sp.lambdify(flat_args, list(mat), modules="numpy", printer=lambdify_printer("numpy"), cse=cse, use_imps=False, docstring_limit=0),
-    )
+    return _COMPILED.get_or(key, lambda: lambdified(flat_args, list(mat), "numpy"))
 
 
 def vectorize(expr: sp.Matrix | sp.Expr, args: Sequence[sp.Matrix]) -> Callable[..., np.ndarray]:
