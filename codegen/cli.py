@@ -34,11 +34,12 @@ import sys
 import tempfile
 import time
 import traceback
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Collection, Iterator
 from pathlib import Path
 
 import numpy as np
 from marine_ph.derivations import Model, Vessel, VesselError, derive, identity_rows_integral, load_vessel
+from marine_ph.derivations.actuation import derive_actuation
 from marine_ph.derivations.identities import CATALOG, Identity, Result, Samples, run_catalog, run_errata
 from marine_ph.derivations.identity_samples import control_samples
 from marine_ph.derivations.vessel import NAME_PATTERN
@@ -152,27 +153,36 @@ class _CodeNotWantedError(Exception):
     """The parent sent no test vectors: its rows of the catalog failed, so the code is not wanted."""
 
 
-def _received(conn: multiprocessing.connection.Connection) -> Callable[[], dict]:
-    """The test vectors as the parent process sends them through ``conn`` (codegen.generate's ``vectors``)."""
+def _received(conn: multiprocessing.connection.Connection, model: Model) -> Callable[[], dict]:
+    """The test vectors (codegen.generate's ``vectors``) in the second process: those of :data:`SECOND_LANE_VECTORS`
+    computed here, the others as the parent process sends them through ``conn``, in the order of the specs."""
 
     def receive() -> dict:
+        own = _test_vectors(model, SECOND_LANE_VECTORS)
         try:
             vectors = conn.recv()
         finally:
             conn.close()
         if vectors is None:
             raise _CodeNotWantedError
-        return vectors
+        vectors = {**vectors, **own}
+        return {spec.name: vectors[spec.name] for spec in _specs(model)}
 
     return receive
 
 
-def _test_vectors(model: Model) -> dict:
-    """The test vectors of ``model``'s generated functions, as the code generation computes them."""
+def _specs(model: Model) -> list:
     from .spec import function_specs
+
+    return function_specs(model)
+
+
+def _test_vectors(model: Model, names: Collection[str] | None = None, skip: Collection[str] = ()) -> dict:
+    """The test vectors of ``model``'s generated functions (those named in ``names``, if given, but for those in
+    ``skip``), as the code generation computes them."""
     from .vectors import compute_vectors
 
-    return compute_vectors(model, function_specs(model))
+    return compute_vectors(model, [s for s in _specs(model) if (names is None or s.name in names) and s.name not in skip])
 
 
 #: The rows of the catalog that the second process of one craft runs beside the code generation (with
@@ -181,6 +191,9 @@ def _test_vectors(model: Model) -> dict:
 #: about the same time (for a 6-DOF craft, these rows and the code generation but for its test vectors,
 #: against the rest of the catalog, the errata and the test vectors).
 SECOND_LANE_ROWS = [*identity_rows_integral.ROWS, *(r for r in CATALOG if r.id == "eq:controlaw1-inertial/structured")]
+#: The generated functions whose test vectors the second process computes (the others come from the parent, whose
+#: rows have reduced their expression lists): the laws with integral action, whose rows run in the second process.
+SECOND_LANE_VECTORS = ("tau_body_integral", "tau_inertial_integral")
 
 
 def _second_lane(
@@ -203,8 +216,9 @@ def _second_lane(
 def _run_vessel(v: Vessel, docs: Path, print_tables: bool, generated: Path | None, log: _Log, lanes: bool) -> _Outcome:
     """Derive, check and, with ``generated``, generate one craft; with ``lanes``, a forked child runs
     :data:`SECOND_LANE_ROWS` and the code generation while this process runs the other rows and the errata,
-    then computes the test vectors (sharing the reduced expressions of the model functions with the catalog)
-    and sends them to the child, which needs them last."""
+    then computes the test vectors but those of :data:`SECOND_LANE_VECTORS` (sharing the reduced expressions
+    of the model functions with the catalog) and sends them to the child, which needs them last, from a thread,
+    while it puts the report's actuation section together."""
     t0 = time.perf_counter()
     model = derive(v)
     log.progress(v.name, "derive", f"{v.dof} DOF, {len(model.functions)} functions ({time.perf_counter() - t0:.1f} s)")
@@ -222,26 +236,31 @@ def _run_vessel(v: Vessel, docs: Path, print_tables: bool, generated: Path | Non
         def lane() -> tuple[list[Result], tuple | None, str | None]:
             if sender is not None:
                 sender.close()  # the parent's end
-            return _second_lane(model, samples, theirs, with_code, _received(receiver) if receiver is not None else None)
+            return _second_lane(model, samples, theirs, with_code, _received(receiver, model) if receiver is not None else None)
 
         second = workers.start(lane, f"{v.name}: identities and code generation")
         if receiver is not None:
             receiver.close()  # the child's end
+        sending = None
         try:
             mine_results = run_catalog(model, samples, mine)
             errata = run_errata(model, samples)
             if sender is not None:
                 # the code is skipped when a row fails; these rows are known to fail already
-                vectors = _test_vectors(model) if all(r.passed for r in mine_results) else None
-                workers.send(sender, vectors)
+                vectors = _test_vectors(model, skip=SECOND_LANE_VECTORS) if all(r.passed for r in mine_results) else None
+                sending, sender = workers.send_in_background(sender, vectors), None  # the thread closes it
+            # the report's actuation section, while the child finishes (it depends on no result)
+            actuation = report.actuation_section(model, derive_actuation(v))
+            other, code, code_error = second.result()
         except BaseException:
             second.stop()
             raise
         finally:
             if sender is not None:
                 sender.close()
+            if sending is not None:
+                sending.join()  # done: the child has ended
         own = iter(mine_results)
-        other, code, code_error = second.result()
         other_iter = iter(other)
         results = [next(other_iter) if id(r) in second_ids else next(own) for r in catalog]
         t_catalog = time.perf_counter() - t1
@@ -249,9 +268,9 @@ def _run_vessel(v: Vessel, docs: Path, print_tables: bool, generated: Path | Non
         results = run_catalog(model, samples)
         errata = run_errata(model, samples)
         t_catalog = time.perf_counter() - t1
-        code, code_error = None, None
+        code, code_error, actuation = None, None, None
     target = docs / "identities" / f"{v.name}.md"
-    report_text = report.markdown(model, results, errata)
+    report_text = report.markdown(model, results, errata, actuation)
     passed = sum(r.passed for r in results)
     confirmed = sum(r.error > r.tolerance for r in errata)
     log.progress(

@@ -27,7 +27,9 @@ def evidence(method: str) -> str:
     return "checked (constant matrices, floating point)"
 
 
-def markdown(model: Model, results: list[Result], errata: list[Result]) -> str:
+def markdown(model: Model, results: list[Result], errata: list[Result], actuation: list[str] | None = None) -> str:
+    """The report; ``actuation``: the lines of :func:`actuation_section` for the craft, when already computed
+    (they depend on neither the results nor the errata)."""
     v = model.vessel
     passed = sum(r.passed for r in results)
     lines = [
@@ -62,7 +64,7 @@ def markdown(model: Model, results: list[Result], errata: list[Result]) -> str:
     ]
     for r in errata:
         lines.append(f"| {r.id} | {r.statement} | {_fmt(r.error)} | {r.tolerance:.0e} | {'yes' if r.error > r.tolerance else '**no**'} |")
-    lines += actuation_section(model, derive_actuation(v))
+    lines += actuation if actuation is not None else actuation_section(model, derive_actuation(v))
     return "\n".join(lines) + "\n"
 
 

@@ -19,6 +19,7 @@ from __future__ import annotations
 import multiprocessing
 import multiprocessing.connection
 import os
+import threading
 import traceback
 from collections.abc import Callable, Iterator, Sequence
 from typing import Any
@@ -135,6 +136,22 @@ def send(conn: multiprocessing.connection.Connection, value: Any) -> None:
         conn.send(value)
     except (BrokenPipeError, ConnectionResetError):
         pass
+
+
+def send_in_background(conn: multiprocessing.connection.Connection, value: Any) -> threading.Thread:
+    """:func:`send` ``value`` through ``conn`` from a thread, then close ``conn``, and return the thread at once: a value
+    larger than the pipe's buffer is written as the child reads it, and the caller works on meanwhile. ``join`` the
+    thread once the child has ended (its write has then completed, or failed because the child ended first)."""
+
+    def run() -> None:
+        try:
+            send(conn, value)
+        finally:
+            conn.close()
+
+    thread = threading.Thread(target=run, name="marine-ph send", daemon=True)
+    thread.start()
+    return thread
 
 
 def start(fn: Callable[[], Any], label: str) -> Worker:
