@@ -226,6 +226,7 @@ def _run_vessel(v: Vessel, docs: Path, print_tables: bool, generated: Path | Non
     samples = Samples(model)
     if lanes:
         control_samples(samples)  # drawn and evaluated once, for both processes
+        derive_actuation(v)  # once, for the report here and the allocator's code in the child
         catalog = list(CATALOG)
         second_ids = {id(r) for r in SECOND_LANE_ROWS}
         mine = [r for r in catalog if id(r) not in second_ids]

@@ -212,9 +212,25 @@ def _facets(gens: list[list[mpmath.mpf]], lo: list[mpmath.mpf], hi: list[mpmath.
     return [f[0] for f in found], [f[1] for f in found]
 
 
+#: The actuation of each vessel object derived so far (a Vessel holds SymPy matrices, so it is not hashable).
+_DERIVED: dict[int, tuple[Vessel, Actuation | None]] = {}
+
+
 def derive_actuation(vessel: Vessel) -> Actuation | None:
     """B (Fossen 2021, ch. 11, tau = B u), its rank, singular values and range, and the facets of the attainable set
-    of the vessel's thrusters; None for a vessel without an actuators section."""
+    of the vessel's thrusters; None for a vessel without an actuators section.
+
+    Derived once per vessel object (the identity report, the allocator's code and the figures read the same one;
+    the facets in 40-digit arithmetic take about 0.2 s for eight thrusters): the result is the same every time."""
+    hit = _DERIVED.get(id(vessel))
+    if hit is None or hit[0] is not vessel:
+        if len(_DERIVED) >= 16:
+            _DERIVED.clear()
+        hit = _DERIVED[id(vessel)] = (vessel, _derive_actuation(vessel))
+    return hit[1]
+
+
+def _derive_actuation(vessel: Vessel) -> Actuation | None:
     act = vessel.actuators
     if act is None:
         return None
