@@ -71,6 +71,12 @@ def _sympy_workload() -> Iterator[None]:
     try:
         yield
     finally:
+        # No collection ran, so everything allocated meanwhile is still in the youngest generation: with the
+        # thresholds restored, the next allocation would traverse all of it (about 0.2 s for a 6-DOF craft, after
+        # the outputs are written and before the process ends). Freezing and unfreezing moves it to the oldest
+        # generation without a traversal; the collector's usual full collections find it there.
+        gc.freeze()
+        gc.unfreeze()
         gc.set_threshold(*before)
 
 
