@@ -105,6 +105,23 @@ after the other on one core.
 - Not significant: drawing the samples (200 points), evaluating the 40-digit reference at the test points, the numerical
   checks themselves and the proofs of the rates.
 
+Profile of the two processes of rexrov before the last list of changes below (commit 5d0fd2d; medians of 3 runs from 9.3
+s to 10.6 s wall and 15.2 s to 16.9 s of CPU in three sessions on the quiet machine): before the fork 2.45 s of CPU
+(start-up and loading 0.65 s, derivation 1.4 s, of which 0.36 s for the paper's printed inertial law, which only tests
+read, and the control samples 0.4 s); after it the parent 5.9 s (its rows 4.9 s, the errata 0.2 s, the test vectors 0.8
+s, then blocked in sending them until the child read them) and the child 6.5 s (its rows 3.9 s, the code generation 2.6
+s); after the child had ended, about 0.35 s more in the parent, in the wall time: the report's actuation section (the
+actuation derived again, about 0.2 s: the child had derived it for the allocator's code), and one collection of the
+whole heap when the collector's thresholds were restored (about 0.2 s).
+
+- **lambdify** spent about 40 % of its time after the CSE outside the printing of the expressions, most of it sorting the
+  arguments to look for names to replace and searching the outputs for unevaluated substitutions (`Subs`); the catalog's
+  and the reference's lists have neither. The reference compiled a step that several functions share (p_b = J^T p, nu = M^-1 p_b) once per function.
+- **The integral rates** (child) enclosed the same matrix F_b over the same domain once per frame (about 0.45 s each), and sin and
+  cos of roll and pitch again in every term of every entry.
+- Of the test vectors, those of the two laws with integral action cost the parent the CSE of their outputs, which the
+  child's rows had reduced already.
+
 ### What changed
 
 The outputs are unchanged byte for byte (`make generate` leaves generated/ and docs/identities/ as they were, with
@@ -151,16 +168,45 @@ take about 0.6 s more alone than after the catalog, which has already reduced mo
 - The command line turns automatic garbage collection off while it works (the collections still cost about 0.4 s at the
   raised thresholds and freed little: rexrov's process peaks at about 235 MB instead of 200 MB).
 
+Then (these figures: medians of 6 runs per craft, in two sessions, each craft's runs interleaved with runs of the
+toolchain before these changes, commit 5d0fd2d, load average 0 to 1.6: rexrov 10.5 s to 8.9 s wall and 16.8 s to 15.0 s of
+CPU, bluerov2_heavy 5.8 s to 5.2 s and 9.4 s to 8.2 s, remus100 6.9 s to 6.1 s and 11.2 s to 10.0 s):
+
+- `Model.functions` derives the paper's printed forms (`S_H_printed`, `f_alternative_printed`, `tau_body_printed`,
+  `tau_inertial_printed`, errata E1 to E3) when first read (derivations/function.py `FunctionTable`): `generate` reads only
+  `f_alternative_printed`, in the parent's errata, after the fork. A form built late is the one an eager derivation gives
+  (tests/test_structure.py).
+- derivations/numeric.py `lambdified` puts lambdify's function together from the memoised printer's text, without the
+  argument sort and the `Subs` search (anything these would act on goes to lambdify itself): the same source character for
+  character, the same namespace and the same values bit for bit (tests/test_numeric.py). The reference compiles each step
+  list once.
+- Interval enclosures keep each subexpression's enclosure over the boxes of one matrix, and the integral rate encloses
+  ||F_b||_F once per model: the two integral rates from about 1.2 s to 0.5 s (every enclosure bit for bit the fresh one,
+  tests/test_bounds.py).
+- The parent sends the test vectors from a thread and puts the report's actuation section together meanwhile; the child
+  computes the vectors of the two laws with integral action itself. The actuation is derived once per vessel object,
+  before the fork.
+- The command line moves what it allocated to the collector's oldest generation (`gc.freeze`, `gc.unfreeze`: no
+  traversal) before it restores the thresholds, so no collection of the whole heap follows the run.
+
 Tried and not kept: skipping the check for infinite entries in SymPy's matrix products halved the derivation (1.7 s to 0.9 s)
 but the same assumption queries then ran later, in both processes, for more CPU time in all; keeping the printed text of
 every sum, product and power saved about 1 % of the function calls; SymPy and mpmath on gmpy2 showed no clear gain.
+Drawing the control samples in the parent after the fork and sending them to the child, which built its programs first:
+0.4 s less before the fork, but the programs then took about 0.2 s more (before the rows they no longer find the rows'
+products in SymPy's cache) and the wall time did not change. Asking SymPy's assumptions in a fixed order instead of its
+shuffled one: about a sixth more CPU time.
 
 What remains is SymPy's `cse` (about a third of the CPU time) and printing of the catalog's expression lists and of the 26
 programs of the code generators, the symbolic products of the structured and chain-rule forms, and the symbolic derivation
-with the control samples (about 2.5 s with the start-up of about 0.8 s, before the fork, so in the wall time of both
-processes). The common subexpressions and the printed order of the operations fix the floating-point evaluation, and with it
-the reported errors (two significant digits of rounding error), so they are kept as they are; rexrov, with a full
-added-mass matrix and quadratic damping, has the largest expressions.
+with the control samples (about 2 s of CPU with the start-up, before the fork, so in the wall time of both processes; most
+of the derivation is SymPy's assumption queries of the products). The two processes of rexrov take about the same CPU time
+after the fork (6 to 6.5 s each); which one ends last changes from run to run by a few tenths of a second. Both compile the
+numerical forms of f_body, f_inertial, tau_body and tau_inertial, which rows of both evaluate (about 0.25 s of CPU in each);
+compiled before the fork, they would lengthen the part that both wait for. The common
+subexpressions and the printed order of the operations fix the floating-point evaluation, and with it the reported errors
+(two significant digits of rounding error), so they are kept as they are; rexrov, with a full added-mass matrix and
+quadratic damping, has the largest expressions.
 """
 
 
