@@ -321,9 +321,9 @@ def _best(beta_eta: float, beta_p: float, c1: float, c3: float, cQ: float, cE: f
     best = (0.0, 0.0, 0.0)
     for grid in (EPS_GRID, EPS_GRID_LOW):
         for theta in (0.05, 0.1, 0.25, 0.5, 0.75):
-            for eps in grid * beta_p:
+            for eps in grid * beta_p:  # EPS_GRID ascending, EPS_GRID_LOW descending: skip, not stop, where eps c3 >= 1/2
                 if eps * c3 >= 0.5:
-                    break
+                    continue
                 lo, hi = 0.0, min(beta_eta, eps, (1 - theta) * beta_p - eps)
                 if hi <= best[0]:
                     continue

@@ -354,3 +354,6 @@ def test_the_rate_search_reaches_a_tiny_eps_and_proves_it_scaled() -> None:
     assert constant_psd_margin(exact_matrix(scaled_comparison_matrix(beta_I * (1 - 1e-6), *at))) >= 0
     assert constant_psd_margin(exact_matrix(comparison_matrix(beta_I * (1 - 1e-6), *at))) < 0
     assert np.linalg.eigvalsh(scaled_comparison_matrix(2 * beta_I, *at))[0] < 0
+    # a c3 so large that eps c3 >= 1/2 at the low grid's first points: the search goes on below them
+    beta_I, eps, _ = _best(**{**k, "c3": 1e13})
+    assert beta_I > 0 and eps * 1e13 < 0.5
