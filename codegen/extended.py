@@ -18,6 +18,7 @@ of the routines.
 from __future__ import annotations
 
 import functools
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import mpmath
@@ -215,6 +216,19 @@ class Constants:
     sin: list[tuple[float, float]]  # the series of sin(r)/r in r^2, hi + lo
     cos: list[tuple[float, float]]  # the series of cos(r) in r^2, hi + lo
     minv: list[tuple[float, float, float, float]]  # M^-1 row-major: hi, lo and the halves of hi
+
+    def literals(self, lit: Callable[[float], str]) -> dict[str, object]:
+        """The constants as a backend prints them (``lit``: its literal of a number), under the templates' keys."""
+        return {
+            "bound": lit(self.bound),
+            "two_over_pi": lit(self.two_over_pi),
+            "p1": lit(self.pieces[0]),
+            "p2": lit(self.pieces[1]),
+            "p3": lit(self.pieces[2]),
+            "sin": [(lit(h), lit(lo)) for h, lo in self.sin],
+            "cos": [(lit(h), lit(lo)) for h, lo in self.cos],
+            "minv": [tuple(lit(x) for x in row) for row in self.minv],
+        }
 
 
 def routine_constants(M_inv: sp.Matrix, bits: int) -> Constants:

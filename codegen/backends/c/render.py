@@ -303,10 +303,6 @@ def _double_word_literals(ctx: Context, cfg: CConfig, part: list[CFunction], hel
     if not blocks:
         return None
     bits = cfg.mantissa_bits
-
-    def lit(v: float) -> str:
-        return c_literal(v, cfg)
-
     k = routine_constants(blocks[0].M_inv, bits)
     masked = mask_bits(bits)
     width = 64 if bits == 53 else 32
@@ -317,14 +313,7 @@ def _double_word_literals(ctx: Context, cfg: CConfig, part: list[CFunction], hel
         "mask": f"UINT{width}_C(0x{(2**width - 1) ^ (2**masked - 1):0{width // 4}X})",
         "mask_bits": masked,
         "k_bits": reduction_bits(bits),
-        "bound": lit(k.bound),
-        "two_over_pi": lit(k.two_over_pi),
-        "p1": lit(k.pieces[0]),
-        "p2": lit(k.pieces[1]),
-        "p3": lit(k.pieces[2]),
-        "sin": [(lit(h), lit(lo)) for h, lo in k.sin],
-        "cos": [(lit(h), lit(lo)) for h, lo in k.cos],
-        "minv": [tuple(lit(x) for x in row) for row in k.minv],
+        **k.literals(lambda v: c_literal(v, cfg)),
         "fabs": cfg.fabs,
         "floor": cfg.functions["floor"],
         "sin_fn": cfg.functions["sin"],

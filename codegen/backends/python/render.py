@@ -114,19 +114,9 @@ def _double_word_literals(ctx: Context) -> dict[str, object] | None:
     blocks = [p.extended for p in ctx.programs if p.extended is not None]
     if not blocks:
         return None
-    k = routine_constants(blocks[0].M_inv, config.MANTISSA_BITS)
-    rows = [tuple(py_literal(x) for x in row) for row in k.minv]
-    n = ctx.dof
-    return {
-        "bound": py_literal(k.bound),
-        "two_over_pi": py_literal(k.two_over_pi),
-        "p1": py_literal(k.pieces[0]),
-        "p2": py_literal(k.pieces[1]),
-        "p3": py_literal(k.pieces[2]),
-        "sin": [(py_literal(h), py_literal(lo)) for h, lo in k.sin],
-        "cos": [(py_literal(h), py_literal(lo)) for h, lo in k.cos],
-        "minv_rows": [rows[i * n : (i + 1) * n] for i in range(n)],
-    }
+    out = routine_constants(blocks[0].M_inv, config.MANTISSA_BITS).literals(py_literal)
+    rows, n = out.pop("minv"), ctx.dof
+    return {**out, "minv_rows": [rows[i * n : (i + 1) * n] for i in range(n)]}
 
 
 def files(ctx: Context) -> dict[str, str]:
