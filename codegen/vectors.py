@@ -14,9 +14,10 @@ from dataclasses import dataclass
 
 import mpmath
 from marine_ph.derivations import Model
-from marine_ph.derivations.reference_model import ANGLE_MASK, dt_max, reference_init, reference_step
+from marine_ph.derivations.reference_model import ANGLE_MASK, dt_max, reference_init, reference_step, velocity_bounds
 from marine_ph.derivations.vessel_types import ReferenceParams
 
+from .printing import round_to_bits
 from .reference import DPS, MAX_PITCH_DEG, reference, sample_points, seed_for
 from .spec import FunctionSpec
 
@@ -100,6 +101,25 @@ def reference_dt(params: ReferenceParams) -> float:
     return REFERENCE_DT if REFERENCE_DT <= limit else 2.0 ** math.floor(math.log2(limit / 2))
 
 
+#: Significand bits of the two precisions the test programs run (double, float).
+PRECISION_BITS = (53, 24)
+
+
+@dataclass(frozen=True)
+class ReferenceCall:
+    """One call of the step, checked on its own against the accuracy criterion.
+
+    ``state[bits]`` is the 40-digit state after step ``step - 1`` rounded to ``bits`` significand bits (printed
+    exactly), and ``result[bits]`` the 40-digit step from that rounded state, with the setpoint, dt, pi and the
+    filter parameters rounded to the same precision: the exact value of the function the library of that
+    precision computes, at the arguments it is given.
+    """
+
+    step: int
+    state: dict[int, list[str]]
+    result: dict[int, list[str]]
+
+
 @dataclass(frozen=True)
 class ReferenceRun:
     """One run of the reference filter from rest at ``eta0`` towards ``setpoint``, evaluated in mpmath (40 digits).
@@ -107,6 +127,8 @@ class ReferenceRun:
     ``checkpoints`` are the states (eta_d, eta_d_dot, eta_d_ddot concatenated) after every REFERENCE_EVERY steps,
     printed with :data:`DIGITS` digits. The translations step by 10 v_max/omega (rounded to an integer number of
     metres, so the velocity limit binds), the angles by 0.5 rad, and the heading by 350 deg (the short way: -10 deg).
+    ``calls`` (:class:`ReferenceCall`) are single steps at every checkpoint and at the first step on which each
+    DOF's velocity limit binds, where eta_d_ddot depends on the previous eta_d_dot with the gain 1/dt.
     """
 
     eta0: list[str]
@@ -115,6 +137,25 @@ class ReferenceRun:
     steps: int
     every: int
     checkpoints: list[list[str]]
+    calls: list[ReferenceCall]
+
+
+def _rounded(params: ReferenceParams, bits: int) -> ReferenceParams:
+    """The filter parameters as the library of ``bits`` significand bits holds them (its literals), as mpf."""
+
+    def r(values: Sequence[float]) -> tuple[mpmath.mpf, ...]:
+        return tuple(mpmath.mpf(round_to_bits(mpmath.mpf(x), bits)) for x in values)
+
+    return ReferenceParams(r(params.omega), r(params.zeta), r(params.velocity_limit), r(params.acceleration_limit))
+
+
+def _velocity_bound_binds(params: ReferenceParams, before: tuple, after: tuple, dt: mpmath.mpf) -> list[bool]:
+    """Per DOF: whether the step from ``before`` to ``after`` ended on a velocity limit's end of the interval."""
+    out = []
+    for vmax, amax, v, a, a_new in zip(params.velocity_limit, params.acceleration_limit, before[1], before[2], after[2], strict=True):
+        lo_v, hi_v = velocity_bounds(vmax, v, a, dt)
+        out.append(bool((a_new == hi_v and hi_v < amax) or (a_new == lo_v and lo_v > -amax)))
+    return out
 
 
 def reference_run(dof: int, params: ReferenceParams) -> ReferenceRun:
@@ -130,16 +171,41 @@ def reference_run(dof: int, params: ReferenceParams) -> ReferenceRun:
             setpoint.append(eta0[i] + 0.5)
         else:
             setpoint.append(eta0[i] + float(round(10 * params.velocity_limit[i] / params.omega[i])))
+    step = reference_dt(params)
     with mpmath.workdps(DPS):
+        exact = _rounded(params, 53)
         state = reference_init([mpmath.mpf(x) for x in eta0])
         r = [mpmath.mpf(x) for x in setpoint]
-        step = reference_dt(params)
         dt = mpmath.mpf(step)
-        checkpoints = []
+        states = [state]
+        for _ in range(REFERENCE_STEPS):
+            state = reference_step(exact, state, r, dt, floor=mpmath.floor, pi=mpmath.pi)
+            states.append(state)
+        checkpoints = [[number_text(x) for part in states[k] for x in part] for k in range(REFERENCE_EVERY, REFERENCE_STEPS + 1, REFERENCE_EVERY)]
+        steps = set(range(REFERENCE_EVERY, REFERENCE_STEPS + 1, REFERENCE_EVERY))
+        first: set[int] = set()
         for k in range(1, REFERENCE_STEPS + 1):
-            state = reference_step(params, state, r, dt, floor=mpmath.floor, pi=mpmath.pi)
-            if k % REFERENCE_EVERY == 0:
-                checkpoints.append([number_text(x) for part in state for x in part])
+            for i, binds in enumerate(_velocity_bound_binds(exact, states[k - 1], states[k], dt)):
+                if binds and i not in first:
+                    first.add(i)
+                    steps.add(k)
+        calls = []
+        for k in sorted(steps):
+            state_in: dict[int, list[str]] = {}
+            result: dict[int, list[str]] = {}
+            for bits in PRECISION_BITS:
+                rounded = tuple([mpmath.mpf(round_to_bits(x, bits)) for x in part] for part in states[k - 1])
+                out = reference_step(
+                    _rounded(params, bits),
+                    rounded,
+                    [mpmath.mpf(round_to_bits(x, bits)) for x in r],
+                    mpmath.mpf(round_to_bits(dt, bits)),
+                    floor=mpmath.floor,
+                    pi=mpmath.mpf(round_to_bits(+mpmath.pi, bits)),
+                )
+                state_in[bits] = [repr(float(x)) for part in rounded for x in part]
+                result[bits] = [number_text(x) for part in out for x in part]
+            calls.append(ReferenceCall(step=k, state=state_in, result=result))
     return ReferenceRun(
         eta0=[repr(x) for x in eta0],
         setpoint=[repr(x) for x in setpoint],
@@ -147,4 +213,5 @@ def reference_run(dof: int, params: ReferenceParams) -> ReferenceRun:
         steps=REFERENCE_STEPS,
         every=REFERENCE_EVERY,
         checkpoints=checkpoints,
+        calls=calls,
     )

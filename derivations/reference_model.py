@@ -58,7 +58,7 @@ import sympy as sp
 
 from .vessel_types import ReferenceParams
 
-__all__ = ["ANGLE_MASK", "ReferenceParams", "characteristic_polynomial", "dt_max", "reference_init", "reference_step", "ssa"]
+__all__ = ["ANGLE_MASK", "ReferenceParams", "characteristic_polynomial", "dt_max", "reference_init", "reference_step", "ssa", "velocity_bounds"]
 
 #: Angular DOFs per number of DOF (the same mask as the controllers' eta~).
 ANGLE_MASK: dict[int, tuple[bool, ...]] = {3: (False, False, True), 6: (False, False, False, True, True, True)}
@@ -81,6 +81,12 @@ def reference_init(eta: Sequence[Any]) -> tuple[list[Any], list[Any], list[Any]]
     """The state (eta_d, eta_d_dot, eta_d_ddot) of a craft at rest at eta."""
     zero = eta[0] * 0
     return list(eta), [zero for _ in eta], [zero for _ in eta]
+
+
+def velocity_bounds(vmax: Any, v: Any, a: Any, dt: Any) -> tuple[Any, Any]:
+    """The velocity limit's ends of the acceleration interval of :func:`reference_step`: a+ within
+    [-(v_max + v) / dt - a / 2, (v_max - v) / dt - a / 2], from a+ <= 2 (v_max - v+) / dt (module docstring)."""
+    return -(vmax + v) / dt - a / 2, (vmax - v) / dt - a / 2
 
 
 def reference_step(
@@ -119,8 +125,9 @@ def reference_step(
                 lo = max(-amax, -2 * (vmax + v[i]) / dt - a[i])
                 hi = min(amax, 2 * (vmax - v[i]) / dt - a[i])
             else:
-                lo = max(-amax, -(vmax + v[i]) / dt - a[i] / 2)
-                hi = min(amax, (vmax - v[i]) / dt - a[i] / 2)
+                lo_v, hi_v = velocity_bounds(vmax, v[i], a[i], dt)
+                lo = max(-amax, lo_v)
+                hi = min(amax, hi_v)
             a_new = min(max(a_new, lo), hi)
             j = (a_new - a[i]) / dt
         x_new = x[i] + (v[i] + (a[i] / 2 + j * dt / 6) * dt) * dt

@@ -6,7 +6,8 @@ run: the outputs are one piecewise-cubic trajectory (finite differences of eta_d
 exact averages of their derivatives, to rounding), the limits hold at every sample, the filter settles on the
 setpoint, and a heading setpoint 350 deg away goes the short way (-10 deg). The backends agree (C double and
 CasADi with the NumPy module to 1e-12 relative, C float to ten times the float RTOL of the pose scale). Planted defects: clipping
-after the update, a missing ssa and a C filter without the upper clamp each fail these checks.
+after the update, a missing ssa and a C filter without the upper clamp each fail these checks, and a velocity
+bound with a/1.9 for a/2 fails the generated test program's single call at the first step on the limit.
 """
 
 from __future__ import annotations
@@ -17,10 +18,12 @@ from functools import cache
 from pathlib import Path
 
 import casadi
+import mpmath
 import numpy as np
 import pytest
 import sympy as sp
-from marine_ph.codegen.verify import RTOL, compile_shared
+from marine_ph.codegen.vectors import reference_run
+from marine_ph.codegen.verify import FLOOR, RTOL, compile_shared
 from marine_ph.derivations import reference_model as rm
 from marine_ph.derivations.vessel import load_vessel
 
@@ -408,7 +411,9 @@ def test_c_test_program_catches_an_unclamped_filter(tmp_path):
     clamp = "    if (a1 > hi) {\n        a1 = hi;\n    }\n"
     assert clamp in src
     (tmp_path / "remus100_bad.c").write_text(src.replace(clamp, ""))
-    sources = [str(c / "test_remus100.c"), str(tmp_path / "remus100_bad.c")] + [str(c / f"{s}.c") for s in ("remus100_f32", "remus100_analysis", "remus100_analysis_f32")]
+    sources = [str(c / "test_remus100.c"), str(tmp_path / "remus100_bad.c")] + [
+        str(c / f"{s}.c") for s in ("remus100_f32", "remus100_analysis", "remus100_analysis_f32")
+    ]
     exe = tmp_path / "test_prog"
     subprocess.run(["gcc", "-O2", f"-I{c}", "-o", str(exe), *sources, "-lm"], check=True, capture_output=True, timeout=300)
     proc = subprocess.run([str(exe)], capture_output=True, text=True, timeout=300)
@@ -425,7 +430,7 @@ def test_default_omega_of_a_coupled_lambda_with_a_non_positive_diagonal(tmp_path
     Lam = np.array([[0.5, 0.0, 0.0], [0.0, 6.263158, 2.368421], [0.0, -4.736842, -1.631579]])  # Pi^-1 S, S > 0
     assert np.linalg.eigvalsh(Pi @ Lam + Lam.T @ Pi)[0] > 0 and Lam[2, 2] < 0
     text = (
-        "dof: 3\nsource: \"a test craft\"\ninertia:\n  mass_matrix: [290, 290, 30]\ndamping:\n  linear: [95, 95, 10]\n"
+        'dof: 3\nsource: "a test craft"\ninertia:\n  mass_matrix: [290, 290, 30]\ndamping:\n  linear: [95, 95, 10]\n'
         f"controller:\n  Lambda: {Lam.tolist()}\n  Pi: {Pi.tolist()}\n  Kd: [290, 290, 30]\n"
     )
     f = tmp_path / "coupled.yaml"
@@ -435,3 +440,82 @@ def test_default_omega_of_a_coupled_lambda_with_a_non_positive_diagonal(tmp_path
     assert beta > 0
     assert v.reference.omega[:2] == (0.25, 6.263158 / 2)
     assert v.reference.omega[2] == pytest.approx(beta / 2, rel=1e-12)
+
+
+#: The surge DOF of a 3-DOF craft drawn by the property tests (docs/codegen.md, "Reference filter"): 274 steps at
+#: a_max before the velocity limit binds.
+DRAWN = rm.ReferenceParams(
+    omega=(0.0384201, 0.02569815, 0.0321629),
+    zeta=(1.0, 1.0, 1.0),
+    velocity_limit=(5.0, 5.0, 2.0),
+    acceleration_limit=(0.1921005, 0.12849075, 0.0643258),
+)
+
+
+def _drawn(kind) -> rm.ReferenceParams:
+    """DRAWN with every parameter in the number type ``kind``."""
+    return rm.ReferenceParams(*(tuple(kind(x) for x in f) for f in (DRAWN.omega, DRAWN.zeta, DRAWN.velocity_limit, DRAWN.acceleration_limit)))
+
+
+def _surge_run(kind, steps: int) -> list[tuple]:
+    """The surge state (x, v, a) after each step of the derivation's filter in the number type ``kind``."""
+    p = _drawn(kind)
+    floor, pi = (mpmath.floor, mpmath.pi) if kind is mpmath.mpf else (np.floor, kind(math.pi))
+    state = rm.reference_init([kind(1.5), kind(-2.0), kind(0.25)])
+    setpoint, dt = [kind(1302.5), kind(1944.0), kind(0.25 + math.radians(350))], kind(0.1)
+    out = []
+    for _ in range(steps):
+        state = rm.reference_step(p, state, setpoint, dt, floor=floor, pi=pi)
+        out.append((state[0][0], state[1][0], state[2][0]))
+    return out
+
+
+def test_on_the_velocity_limit_the_acceleration_carries_the_velocity_error_over_dt():
+    """The error analysis behind the test program's per-call check of eta_d_ddot (docs/codegen.md): along a run the
+    acceleration of the first step on the velocity limit has the error -delta_v / dt of the velocity before it, which
+    exceeds 10 RTOL of a_max in float; from the rounded exact state the same step meets the accuracy criterion."""
+    with mpmath.workdps(40):
+        exact = _surge_run(mpmath.mpf, 300)
+    amax = DRAWN.acceleration_limit[0]
+    k = next(i for i, (_, v, _) in enumerate(exact) if v > 4.99)  # the first step on the limit (index k: step k + 1)
+    assert k + 1 == 275 and amax > exact[k][2] > 0.1 * amax and exact[k - 1][2] == amax
+    for kind, bound in ((np.float32, 10 * RTOL["float"]), (np.float64, RTOL["double"])):
+        run = _surge_run(kind, k + 1)
+        dv = float(run[k - 1][1] - exact[k - 1][1])
+        da = float(run[k][2] - exact[k][2])
+        assert abs(da + dv / 0.1) <= 0.02 * abs(da)  # the velocity error over dt, to 2 %
+        assert abs(da) > (1.0 if kind is np.float32 else 0.5) * bound * amax
+    calls = {c.step: c for c in reference_run(3, DRAWN).calls}
+    call = calls[k + 1]
+    for bits, kind, rtol, floor in ((24, np.float32, RTOL["float"], FLOOR["float"]), (53, np.float64, RTOL["double"], FLOOR["double"])):
+        state = [[kind(float(t)) for t in call.state[bits][3 * j : 3 * j + 3]] for j in range(3)]
+        p = _drawn(kind)
+        setpoint = [kind(1302.5), kind(1944.0), kind(0.25 + math.radians(350))]
+        got = rm.reference_step(p, state, setpoint, kind(0.1), floor=np.floor, pi=kind(math.pi))
+        ref = [float(t) for t in call.result[bits]]
+        a_ref = ref[6]
+        assert abs(float(got[2][0]) - a_ref) <= rtol * max(abs(a_ref), floor * amax)
+
+
+@pytest.mark.parametrize("precision, old, new", [("double", "a0 / 2.0;", "a0 / 1.9;"), ("float", "a0 / 2.0f;", "a0 / 1.9f;")])
+def test_c_test_program_catches_a_wrong_velocity_bound(precision, old, new, tmp_path):
+    """A velocity bound with a/1.9 for a/2 fails the single call at remus100's first step on the limit (step 42, not a
+    checkpoint); in float no check along the run sees it."""
+    import subprocess
+
+    require_tool("gcc")
+    c = GENERATED / "remus100" / "c"
+    stem = "remus100" if precision == "double" else "remus100_f32"
+    src = (c / f"{stem}.c").read_text()
+    line = f"    bound = (vmax - v0) / dt - {old}\n"
+    assert src.count(line) == 1
+    (tmp_path / f"{stem}_bad.c").write_text(src.replace(line, f"    bound = (vmax - v0) / dt - {new}\n"))
+    others = [s for s in ("remus100", "remus100_f32", "remus100_analysis", "remus100_analysis_f32") if s != stem]
+    sources = [str(c / "test_remus100.c"), str(tmp_path / f"{stem}_bad.c")] + [str(c / f"{s}.c") for s in others]
+    exe = tmp_path / "test_prog"
+    subprocess.run(["gcc", "-O2", f"-I{c}", "-o", str(exe), *sources, "-lm"], check=True, capture_output=True, timeout=300)
+    proc = subprocess.run([str(exe)], capture_output=True, text=True, timeout=300)
+    assert proc.returncode != 0
+    assert f"FAIL reference filter: {precision} step from a 40-digit state against its 40-digit step (step 42)" in proc.stdout
+    if precision == "float":
+        assert all("float step from a 40-digit state" in ln for ln in proc.stdout.splitlines() if ln.startswith("FAIL")), proc.stdout
