@@ -58,7 +58,17 @@ import sympy as sp
 
 from .vessel_types import ReferenceParams
 
-__all__ = ["ANGLE_MASK", "ReferenceParams", "characteristic_polynomial", "dt_max", "reference_init", "reference_step", "ssa", "velocity_bounds"]
+__all__ = [
+    "ANGLE_MASK",
+    "ReferenceParams",
+    "characteristic_polynomial",
+    "dt_max",
+    "reference_init",
+    "reference_step",
+    "ssa",
+    "ssa_difference",
+    "velocity_bounds",
+]
 
 #: Angular DOFs per number of DOF (the same mask as the controllers' eta~).
 ANGLE_MASK: dict[int, tuple[bool, ...]] = {3: (False, False, True), 6: (False, False, False, True, True, True)}
@@ -75,6 +85,16 @@ def characteristic_polynomial(s: sp.Symbol, omega: sp.Symbol, zeta: sp.Symbol) -
 def ssa(x: Any, floor: Callable[[Any], Any] = math.floor, pi: Any = math.pi) -> Any:
     """Smallest signed angle, x wrapped to [-pi, pi) (Fossen 2021, ch. 12; MSS ssa)."""
     return x - 2 * pi * floor((x + pi) * (1 / (2 * pi)))
+
+
+def ssa_difference(r: Any, x: Any, floor: Callable[[Any], Any] = math.floor, pi: Any = math.pi) -> Any:
+    """ssa(r - x), evaluated as (r - 2 pi k) - x with k = floor((r - x + pi) / (2 pi)).
+
+    Equal to :func:`ssa` of r - x; in floating point the whole turns come off r before x does, so a setpoint
+    whole turns from x (r - x near 2 pi k) gives the small difference exactly when r - 2 pi k and x are within a
+    factor of two (Sterbenz), where r - x first would carry its own rounding, half an ulp of 2 pi k.
+    """
+    return (r - 2 * pi * floor((r - x + pi) * (1 / (2 * pi)))) - x
 
 
 def reference_init(eta: Sequence[Any]) -> tuple[list[Any], list[Any], list[Any]]:
@@ -115,9 +135,7 @@ def reference_step(
         k = 2 * params.zeta[i] + 1
         vmax = params.velocity_limit[i]
         amax = params.acceleration_limit[i]
-        e = setpoint[i] - x[i]
-        if mask[i]:
-            e = ssa(e, floor, pi)
+        e = ssa_difference(setpoint[i], x[i], floor, pi) if mask[i] else setpoint[i] - x[i]
         j = w * w * w * e - k * w * w * v[i] - k * w * a[i]
         a_new = a[i] + j * dt
         if not clip_after:

@@ -262,7 +262,7 @@ def test_clamping_only_the_end_velocity_chatters_on_the_limit(vessel):
 
 
 def test_missing_ssa_goes_the_long_way(monkeypatch):
-    monkeypatch.setattr(rm, "ssa", lambda x, floor=None, pi=None: x)
+    monkeypatch.setattr(rm, "ssa_difference", lambda r, x, floor=None, pi=None: r - x)
     setpoint = [0.0, 0.0, math.radians(350.0)]
     traj = run_backend("derivation", "cybership2", [0.0, 0.0, 0.0], setpoint, 0.1, 2000)
     assert traj[-1, 0, 2] > math.radians(300.0)
@@ -519,3 +519,44 @@ def test_c_test_program_catches_a_wrong_velocity_bound(precision, old, new, tmp_
     assert f"FAIL reference filter: {precision} step from a 40-digit state against its 40-digit step (step 42)" in proc.stdout
     if precision == "float":
         assert all("float step from a 40-digit state" in ln for ln in proc.stdout.splitlines() if ln.startswith("FAIL")), proc.stdout
+
+
+def test_a_heading_setpoint_whole_turns_away_keeps_its_small_difference(clibs):
+    """ssa(r - x) is evaluated as (r - 2 pi k) - x (derivations.reference_model.ssa_difference): with r one turn and
+    1.5e-8 rad from eta_d, the float filter's heading acceleration matches the 40-digit step at its own inputs to
+    RTOL_FLOAT relative; r - x first (the ssa of the difference) rounds the difference to the ulp of 2 pi, 4.8e-7 rad,
+    here to 0."""
+    f32 = np.float32
+    vessel, n = "cybership2", 3
+    x = f32(0.0755)
+    r = f32(x + f32(2 * math.pi))  # one turn from x, off by the rounding of the sum: 1.5e-8 rad
+    dt = f32(0.1)
+    scalar, arr, State = _c_types(n, "float")
+    st = State(arr(0.0, 0.0, x), arr(), arr())
+    outs = [arr(), arr(), arr()]
+    assert clibs[(vessel, "float")].cybership2_f32_reference_step(ct.byref(st), arr(0.0, 0.0, r), scalar(dt), *outs) == 0
+    p = params(vessel)
+    with mpmath.workdps(40):
+        p32 = rm.ReferenceParams(*(tuple(mpmath.mpf(float(f32(t))) for t in f) for f in (p.omega, p.zeta, p.velocity_limit, p.acceleration_limit)))
+        zero = [mpmath.mpf(0)] * n
+        exact = rm.reference_step(
+            p32,
+            ([mpmath.mpf(0), mpmath.mpf(0), mpmath.mpf(float(x))], zero, zero),
+            [mpmath.mpf(0), mpmath.mpf(0), mpmath.mpf(float(r))],
+            mpmath.mpf(float(dt)),
+            floor=mpmath.floor,
+            pi=mpmath.mpf(float(f32(math.pi))),
+        )
+    a_ref = float(exact[2][2])
+    assert a_ref != 0.0 and abs(outs[2][2] - a_ref) <= RTOL["float"] * abs(a_ref)
+    state32 = ([f32(0), f32(0), x], [f32(0)] * n, [f32(0)] * n)
+    p_f = rm.ReferenceParams(*(tuple(f32(t) for t in f) for f in (p.omega, p.zeta, p.velocity_limit, p.acceleration_limit)))
+    new = rm.reference_step(p_f, state32, [f32(0), f32(0), r], dt, floor=np.floor, pi=f32(math.pi))
+    assert float(new[2][2]) == outs[2][2]  # the derivation in float is the C's arithmetic
+    rm_old = rm.ssa_difference
+    try:
+        rm.ssa_difference = lambda r_, x_, floor=math.floor, pi=math.pi: rm.ssa(r_ - x_, floor, pi)
+        old = rm.reference_step(p_f, state32, [f32(0), f32(0), r], dt, floor=np.floor, pi=f32(math.pi))
+    finally:
+        rm.ssa_difference = rm_old
+    assert abs(float(old[2][2]) - a_ref) > 0.5 * abs(a_ref)

@@ -945,8 +945,9 @@ static void cybership2_reference_dof_(double x0, double v0, double a0, double r,
     double hi = amax;
     double bound;
     if (angular) {
-        /* ssa(e): e wrapped to [-pi, pi) */
-        e = e - 6.283185307179586 * floor((e + 3.141592653589793) * 0.15915494309189535);
+        /* ssa(r - x0) = (r - 2 pi k) - x0, k = floor((r - x0 + pi) / (2 pi)): the turns come off r before x0 does, so
+         * a setpoint whole turns from x0 gives the small difference without the rounding of r - x0 (docs/codegen.md) */
+        e = (r - 6.283185307179586 * floor((e + 3.141592653589793) * 0.15915494309189535)) - x0;
     }
     jerk = w * w * w * e - k * w * w * v0 - k * w * a0;
     a1 = a0 + jerk * dt;

@@ -968,7 +968,7 @@ def reference_step():
         k = 2.0 * zeta[i] + 1.0
         e = r[i] - x[i]
         if angular[i]:
-            e = e - 6.283185307179586 * ca.floor((e + 3.141592653589793) * 0.15915494309189535)
+            e = (r[i] - 6.283185307179586 * ca.floor((e + 3.141592653589793) * 0.15915494309189535)) - x[i]
         jerk = w * w * w * e - k * w * w * v[i] - k * w * a[i]
         lo = ca.fmax(-amax[i], -(vmax[i] + v[i]) / dt - a[i] / 2.0)
         hi = ca.fmin(amax[i], (vmax[i] - v[i]) / dt - a[i] / 2.0)

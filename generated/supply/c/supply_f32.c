@@ -935,8 +935,9 @@ static void supply_f32_reference_dof_(float x0, float v0, float a0, float r, flo
     float hi = amax;
     float bound;
     if (angular) {
-        /* ssa(e): e wrapped to [-pi, pi) */
-        e = e - 6.2831855f * floorf((e + 3.1415927f) * 0.15915494f);
+        /* ssa(r - x0) = (r - 2 pi k) - x0, k = floor((r - x0 + pi) / (2 pi)): the turns come off r before x0 does, so
+         * a setpoint whole turns from x0 gives the small difference without the rounding of r - x0 (docs/codegen.md) */
+        e = (r - 6.2831855f * floorf((e + 3.1415927f) * 0.15915494f)) - x0;
     }
     jerk = w * w * w * e - k * w * w * v0 - k * w * a0;
     a1 = a0 + jerk * dt;

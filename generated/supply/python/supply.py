@@ -2510,7 +2510,7 @@ def reference_step(state, setpoint, dt):
             amax = REFERENCE_ACCELERATION_LIMIT[i]
             e = r[i] - x[i]
             if _REFERENCE_ANGULAR[i]:
-                e = e - 6.283185307179586 * _floor((e + 3.141592653589793) * 0.15915494309189535)
+                e = (r[i] - 6.283185307179586 * _floor((e + 3.141592653589793) * 0.15915494309189535)) - x[i]
             jerk = w * w * w * e - k * w * w * v[i] - k * w * a[i]
             a1 = a[i] + jerk * dt
             lo = max(-amax, -(vmax + v[i]) / dt - a[i] / 2.0)
