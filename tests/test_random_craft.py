@@ -2,7 +2,8 @@
 
 A strategy draws a random but physically valid craft (3 or 6 DOF): a symmetric positive definite M with
 off-diagonal terms (a total mass matrix, half of them badly conditioned with cond(M) drawn in [1e3, 1e4], or
-a rigid body with a centre of gravity off the origin plus an added-mass matrix), linear damping with off-diagonal terms (symmetric part positive definite, plus a
+a rigid body with a centre of gravity off the origin plus an added-mass matrix; about a quarter nearly
+isotropic, the translational block diagonal with entries within 0.2 % of each other), linear damping with off-diagonal terms (symmetric part positive definite, plus a
 skew part), quadratic, cubic and expression terms, sometimes a DOF without linear damping
 (``semidefinite_at_rest``), for 6 DOF weight, buoyancy and centres with the centre of buoyancy above
 the centre of gravity (metacentrically stable), gains Lambda, Pi, Kd (Pi, Kd symmetric positive
@@ -176,8 +177,9 @@ def _angular(n: int) -> np.ndarray:
     return np.array(ANGLE_MASK[n])
 
 
-def _linear_ratios(draw: st.DrawFn, n: int, lo: float, hi: float) -> list[float]:
-    """Surge, sway (and heave) factors: surge in [lo, hi], each further DOF larger by a factor 1 + a.
+def _linear_ratios(draw: st.DrawFn, n: int, lo: float, hi: float) -> tuple[list[float], bool]:
+    """Surge, sway (and heave) factors: surge in [lo, hi], each further DOF larger by a factor 1 + a; and whether
+    they are nearly isotropic.
 
     Either a in [0, 1.5] (shrinking towards 1.5: the simplest example is anisotropic, as ships and most ROVs
     are), or nearly isotropic, a in [0, 1e-3] (down to a = 0: surge, sway and heave mass equal, where the
@@ -187,6 +189,22 @@ def _linear_ratios(draw: st.DrawFn, n: int, lo: float, hi: float) -> list[float]
     near = draw(st.booleans()) and draw(st.booleans())
     for _ in range(n // 2 - 1 if n == 6 else 1):
         out.append(out[-1] * (1 + (_between(draw, 1e-3, 0.0) if near else _between(draw, 1.5, 0.0))))
+    return out, near
+
+
+def _isotropic_translation(M: np.ndarray, ratios: list[float]) -> np.ndarray:
+    """``M`` with its translational block made diagonal, lambda_max(block) times ``ratios`` / ratios[0].
+
+    A nearly isotropic craft has nearly equal translational eigenvalues, not only equal diagonal entries (with
+    off-diagonal couplings R M_t R^T still turns with the heading). Adding the positive semi-definite
+    diag(lambda_max ratios / ratios[0]) - M_t to the block keeps M positive definite and its translational-rotational
+    coupling as drawn.
+    """
+    k = len(ratios)
+    block = M[:k, :k]
+    target = np.linalg.eigvalsh(block)[-1] * np.asarray(ratios) / ratios[0]
+    out = M.copy()
+    out[:k, :k] = np.diag(target)
     return out
 
 
@@ -259,18 +277,23 @@ def crafts(draw: st.DrawFn, dof: int) -> Craft:
         I_g = _rounded_symmetric(_spd(draw, mass * length**2 * np.array([_between(draw, 0.5, 0.05) for _ in range(3)])))
         r_g = _rounded(length * np.array([_between(draw, -0.05, 0.05), _between(draw, -0.05, 0.05), _between(draw, -0.02, 0.15)]))
         ratio = np.zeros(n)
-        ratio[~ang] = _linear_ratios(draw, n, 0.05, 1.0)
+        linear, near = _linear_ratios(draw, n, 0.05, 1.0)
+        ratio[~ang] = linear
         ratio[ang] = [_between(draw, 1.0, 0.05) for _ in range(int(ang.sum()))]
-        M_A = _rounded_symmetric(_spd(draw, ratio * scale))
+        M_A = _spd(draw, ratio * scale)
+        M_A = _rounded_symmetric(_isotropic_translation(M_A, linear) if near else M_A)
         m_r = _round(mass)
         inertia = {"rigid_body": {"mass": m_r, "inertia": I_g, "r_g": r_g}, "added_mass": M_A}
         M = _rigid_body_M(m_r, I_g, r_g, n) + M_A
         notes.append("rigid body + added mass")
     else:
         ratio = np.zeros(n)
-        ratio[~ang] = _linear_ratios(draw, n, 1.0, 3.0)
+        linear, near = _linear_ratios(draw, n, 1.0, 3.0)
+        ratio[~ang] = linear
         ratio[ang] = [_between(draw, 0.6, 0.05) for _ in range(int(ang.sum()))]  # of mass length^2
         M = _spd(draw, ratio * scale)
+        if near:
+            M = _isotropic_translation(M, linear)
         notes.append("total mass matrix")
         if draw(st.booleans()):  # badly conditioned, as a large ship in SI units: cond(M) drawn up to the accuracy domain's edge
             M = _with_condition(M, _between(draw, 1e3, 0.98 * ACCURACY_MAX_CONDITION, log=True))
