@@ -90,9 +90,10 @@ def ssa(x: Any, floor: Callable[[Any], Any] = math.floor, pi: Any = math.pi) -> 
 def ssa_difference(r: Any, x: Any, floor: Callable[[Any], Any] = math.floor, pi: Any = math.pi) -> Any:
     """ssa(r - x), evaluated as (r - 2 pi k) - x with k = floor((r - x + pi) / (2 pi)).
 
-    Equal to :func:`ssa` of r - x; in floating point the whole turns come off r before x does, so a setpoint
-    whole turns from x (r - x near 2 pi k) gives the small difference exactly when r - 2 pi k and x are within a
-    factor of two (Sterbenz), where r - x first would carry its own rounding, half an ulp of 2 pi k.
+    Equal to :func:`ssa` of r - x. In floating point the whole turns come off r before x does: for a setpoint one
+    turn from x (k = +-1, r within a factor of two of 2 pi k, and x of r - 2 pi k) both subtractions are exact
+    (Sterbenz), so e is the exact difference of the operands and of the rounded pi, where r - x first rounds the
+    small difference to the ulp of 2 pi.
     """
     return (r - 2 * pi * floor((r - x + pi) * (1 / (2 * pi)))) - x
 
