@@ -2,7 +2,7 @@
 
 A strategy draws a random but physically valid craft (3 or 6 DOF): a symmetric positive definite M with
 off-diagonal terms (a total mass matrix, half of them badly conditioned with cond(M) drawn in [1e3, 1e4], or
-a rigid body with a centre of gravity off the origin plus an added-mass matrix; about a quarter nearly
+a rigid body with a centre of gravity off the origin plus an added-mass matrix; a quarter or more nearly
 isotropic, the translational block diagonal with entries within 0.2 % of each other), linear damping with off-diagonal terms (symmetric part positive definite, plus a
 skew part), quadratic, cubic and expression terms, sometimes a DOF without linear damping
 (``semidefinite_at_rest``), for 6 DOF weight, buoyancy and centres with the centre of buoyancy above
@@ -196,7 +196,7 @@ def _isotropic_translation(M: np.ndarray, ratios: list[float]) -> np.ndarray:
     """``M`` with its translational block made diagonal, lambda_max(block) times ``ratios`` / ratios[0].
 
     A nearly isotropic craft has nearly equal translational eigenvalues, not only equal diagonal entries (with
-    off-diagonal couplings R M_t R^T still turns with the heading). Adding the positive semi-definite
+    off-diagonal couplings, R M_t R^T still turns with the heading). Adding the positive semi-definite
     diag(lambda_max ratios / ratios[0]) - M_t to the block keeps M positive definite and its translational-rotational
     coupling as drawn.
     """
