@@ -140,11 +140,16 @@ class ReferenceRun:
     calls: list[ReferenceCall]
 
 
+def _to_bits(x: float | mpmath.mpf, bits: int) -> mpmath.mpf:
+    """``x`` rounded to nearest with ``bits`` significand bits, as an (exact) mpf."""
+    return mpmath.mpf(round_to_bits(mpmath.mpf(x), bits))
+
+
 def _rounded(params: ReferenceParams, bits: int) -> ReferenceParams:
     """The filter parameters as the library of ``bits`` significand bits holds them (its literals), as mpf."""
 
     def r(values: Sequence[float]) -> tuple[mpmath.mpf, ...]:
-        return tuple(mpmath.mpf(round_to_bits(mpmath.mpf(x), bits)) for x in values)
+        return tuple(_to_bits(x, bits) for x in values)
 
     return ReferenceParams(r(params.omega), r(params.zeta), r(params.velocity_limit), r(params.acceleration_limit))
 
@@ -181,28 +186,24 @@ def reference_run(dof: int, params: ReferenceParams) -> ReferenceRun:
         for _ in range(REFERENCE_STEPS):
             state = reference_step(exact, state, r, dt, floor=mpmath.floor, pi=mpmath.pi)
             states.append(state)
-        checkpoints = [[number_text(x) for part in states[k] for x in part] for k in range(REFERENCE_EVERY, REFERENCE_STEPS + 1, REFERENCE_EVERY)]
-        steps = set(range(REFERENCE_EVERY, REFERENCE_STEPS + 1, REFERENCE_EVERY))
+        every = range(REFERENCE_EVERY, REFERENCE_STEPS + 1, REFERENCE_EVERY)
+        checkpoints = [[number_text(x) for part in states[k] for x in part] for k in every]
+        steps = set(every)
         first: set[int] = set()
         for k in range(1, REFERENCE_STEPS + 1):
             for i, binds in enumerate(_velocity_bound_binds(exact, states[k - 1], states[k], dt)):
                 if binds and i not in first:
                     first.add(i)
                     steps.add(k)
+        # per precision: the parameters, setpoint, dt and pi as that library holds them
+        held = {bits: (_rounded(params, bits), [_to_bits(x, bits) for x in r], _to_bits(dt, bits), _to_bits(+mpmath.pi, bits)) for bits in PRECISION_BITS}
         calls = []
         for k in sorted(steps):
             state_in: dict[int, list[str]] = {}
             result: dict[int, list[str]] = {}
-            for bits in PRECISION_BITS:
-                rounded = tuple([mpmath.mpf(round_to_bits(x, bits)) for x in part] for part in states[k - 1])
-                out = reference_step(
-                    _rounded(params, bits),
-                    rounded,
-                    [mpmath.mpf(round_to_bits(x, bits)) for x in r],
-                    mpmath.mpf(round_to_bits(dt, bits)),
-                    floor=mpmath.floor,
-                    pi=mpmath.mpf(round_to_bits(+mpmath.pi, bits)),
-                )
+            for bits, (p_b, r_b, dt_b, pi_b) in held.items():
+                rounded = tuple([_to_bits(x, bits) for x in part] for part in states[k - 1])
+                out = reference_step(p_b, rounded, r_b, dt_b, floor=mpmath.floor, pi=pi_b)
                 state_in[bits] = [repr(float(x)) for part in rounded for x in part]
                 result[bits] = [number_text(x) for part in out for x in part]
             calls.append(ReferenceCall(step=k, state=state_in, result=result))

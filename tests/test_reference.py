@@ -452,14 +452,14 @@ DRAWN = rm.ReferenceParams(
 )
 
 
-def _drawn(kind) -> rm.ReferenceParams:
-    """DRAWN with every parameter in the number type ``kind``."""
-    return rm.ReferenceParams(*(tuple(kind(x) for x in f) for f in (DRAWN.omega, DRAWN.zeta, DRAWN.velocity_limit, DRAWN.acceleration_limit)))
+def _params_as(p: rm.ReferenceParams, kind) -> rm.ReferenceParams:
+    """``p`` with every parameter converted by ``kind`` (a number type)."""
+    return rm.ReferenceParams(*(tuple(kind(x) for x in f) for f in (p.omega, p.zeta, p.velocity_limit, p.acceleration_limit)))
 
 
 def _surge_run(kind, steps: int) -> list[tuple]:
     """The surge state (x, v, a) after each step of the derivation's filter in the number type ``kind``."""
-    p = _drawn(kind)
+    p = _params_as(DRAWN, kind)
     floor, pi = (mpmath.floor, mpmath.pi) if kind is mpmath.mpf else (np.floor, kind(math.pi))
     state = rm.reference_init([kind(1.5), kind(-2.0), kind(0.25)])
     setpoint, dt = [kind(1302.5), kind(1944.0), kind(0.25 + math.radians(350))], kind(0.1)
@@ -489,7 +489,7 @@ def test_on_the_velocity_limit_the_acceleration_carries_the_velocity_error_over_
     call = calls[k + 1]
     for bits, kind, rtol, floor in ((24, np.float32, RTOL["float"], FLOOR["float"]), (53, np.float64, RTOL["double"], FLOOR["double"])):
         state = [[kind(float(t)) for t in call.state[bits][3 * j : 3 * j + 3]] for j in range(3)]
-        p = _drawn(kind)
+        p = _params_as(DRAWN, kind)
         setpoint = [kind(1302.5), kind(1944.0), kind(0.25 + math.radians(350))]
         got = rm.reference_step(p, state, setpoint, kind(0.1), floor=np.floor, pi=kind(math.pi))
         ref = [float(t) for t in call.result[bits]]
@@ -521,7 +521,7 @@ def test_c_test_program_catches_a_wrong_velocity_bound(precision, old, new, tmp_
         assert all("float step from a 40-digit state" in ln for ln in proc.stdout.splitlines() if ln.startswith("FAIL")), proc.stdout
 
 
-def test_a_heading_setpoint_whole_turns_away_keeps_its_small_difference(clibs):
+def test_a_heading_setpoint_whole_turns_away_keeps_its_small_difference(clibs, monkeypatch):
     """ssa(r - x) is evaluated as (r - 2 pi k) - x (derivations.reference_model.ssa_difference): with r one turn and
     1.5e-8 rad from eta_d, the float filter's heading acceleration matches the 40-digit step at its own inputs to
     RTOL_FLOAT relative; r - x first (the ssa of the difference) rounds the difference to the ulp of 2 pi, 4.8e-7 rad,
@@ -537,7 +537,7 @@ def test_a_heading_setpoint_whole_turns_away_keeps_its_small_difference(clibs):
     assert clibs[(vessel, "float")].cybership2_f32_reference_step(ct.byref(st), arr(0.0, 0.0, r), scalar(dt), *outs) == 0
     p = params(vessel)
     with mpmath.workdps(40):
-        p32 = rm.ReferenceParams(*(tuple(mpmath.mpf(float(f32(t))) for t in f) for f in (p.omega, p.zeta, p.velocity_limit, p.acceleration_limit)))
+        p32 = _params_as(p, lambda t: mpmath.mpf(float(f32(t))))
         zero = [mpmath.mpf(0)] * n
         exact = rm.reference_step(
             p32,
@@ -550,13 +550,9 @@ def test_a_heading_setpoint_whole_turns_away_keeps_its_small_difference(clibs):
     a_ref = float(exact[2][2])
     assert a_ref != 0.0 and abs(outs[2][2] - a_ref) <= RTOL["float"] * abs(a_ref)
     state32 = ([f32(0), f32(0), x], [f32(0)] * n, [f32(0)] * n)
-    p_f = rm.ReferenceParams(*(tuple(f32(t) for t in f) for f in (p.omega, p.zeta, p.velocity_limit, p.acceleration_limit)))
+    p_f = _params_as(p, f32)
     new = rm.reference_step(p_f, state32, [f32(0), f32(0), r], dt, floor=np.floor, pi=f32(math.pi))
     assert float(new[2][2]) == outs[2][2]  # the derivation in float is the C's arithmetic
-    rm_old = rm.ssa_difference
-    try:
-        rm.ssa_difference = lambda r_, x_, floor=math.floor, pi=math.pi: rm.ssa(r_ - x_, floor, pi)
-        old = rm.reference_step(p_f, state32, [f32(0), f32(0), r], dt, floor=np.floor, pi=f32(math.pi))
-    finally:
-        rm.ssa_difference = rm_old
+    monkeypatch.setattr(rm, "ssa_difference", lambda r_, x_, floor=math.floor, pi=math.pi: rm.ssa(r_ - x_, floor, pi))
+    old = rm.reference_step(p_f, state32, [f32(0), f32(0), r], dt, floor=np.floor, pi=f32(math.pi))
     assert abs(float(old[2][2]) - a_ref) > 0.5 * abs(a_ref)

@@ -782,6 +782,17 @@ static const double ref_call_result[2][13][9] = {
     },
 };
 
+/* scale[part] widened to the largest |row[part n + i]|: the output scale of eta_d, eta_d_dot, eta_d_ddot */
+static void ref_widen(double scale[3], const double *row)
+{
+    size_t i;
+    for (i = 0; i < 9u; ++i) {
+        if (fabs(row[i]) > scale[i / 3u]) {
+            scale[i / 3u] = fabs(row[i]);
+        }
+    }
+}
+
 static void ref_fail(const char *what, int k)
 {
     ++failures;
@@ -803,18 +814,11 @@ static void run_reference(void)
     size_t i, c;
     int k;
     for (c = 0; c < 12u; ++c) {
-        for (i = 0; i < 9u; ++i) {
-            if (fabs(ref_checkpoints[c][i]) > scale[i / 3u]) {
-                scale[i / 3u] = fabs(ref_checkpoints[c][i]);
-            }
-        }
+        ref_widen(scale, ref_checkpoints[c]);
     }
-    for (c = 0; c < 2u * REF_CALLS; ++c) {
-        for (i = 0; i < 9u; ++i) {
-            if (fabs(ref_call_result[c / REF_CALLS][c % REF_CALLS][i]) > scale[i / 3u]) {
-                scale[i / 3u] = fabs(ref_call_result[c / REF_CALLS][c % REF_CALLS][i]);
-            }
-        }
+    for (c = 0; c < REF_CALLS; ++c) {
+        ref_widen(scale, ref_call_result[0][c]);
+        ref_widen(scale, ref_call_result[1][c]);
     }
     for (i = 0; i < 3u; ++i) {
         rf[i] = (float)ref_setpoint[i];
