@@ -13,6 +13,7 @@ from dataclasses import dataclass
 
 import mpmath
 import numpy as np
+from marine_ph.derivations import reproducible as rp
 from marine_ph.derivations.actuation import Actuation
 from marine_ph.derivations.allocation import allocate, allocation_data, iteration_bound
 
@@ -159,9 +160,9 @@ def allocation_cases(act: Actuation, name: str) -> list[AllocationCase]:
     for j, g in enumerate(GAUGES):
         direction = rng.normal(size=act.dof)
         if act.rank < act.dof and j % 2 == 0:
-            direction = P @ (P.T @ direction)
-        direction /= np.linalg.norm(direction)
-        along = float(act.gauge(direction)) if np.isfinite(act.gauge(direction)) else float(act.gauge(P @ (P.T @ direction)))
+            direction = rp.matmul(P, rp.matmul(P.T, direction))
+        direction /= rp.norm(direction)
+        along = float(act.gauge(direction)) if np.isfinite(act.gauge(direction)) else float(act.gauge(rp.matmul(P, rp.matmul(P.T, direction))))
         tau = [float(x) for x in direction * (g / along if along > 0 else g)]
         u, ta, sat = {}, {}, {}
         for bits in PRECISIONS:

@@ -39,6 +39,7 @@ from pathlib import Path
 
 import numpy as np
 from marine_ph.derivations import Model, Vessel, VesselError, derive, identity_rows_integral, load_vessel
+from marine_ph.derivations import reproducible as rp
 from marine_ph.derivations.actuation import derive_actuation
 from marine_ph.derivations.identities import CATALOG, Identity, Result, Samples, run_catalog, run_errata
 from marine_ph.derivations.identity_samples import control_samples
@@ -391,7 +392,7 @@ def _check(vessel: Vessel) -> int:
     D0 = np.array(vessel.D.xreplace(zero).tolist(), dtype=float)
     print(f"D(0) =\n{D0}")
     if not vessel.dissipative:
-        low = float(np.linalg.eigvalsh((D0 + D0.T) / 2)[0])
+        low = float(rp.eigvalsh((D0 + D0.T) / 2)[0])
         print(
             f"damping: NOT dissipative, as the file states (smallest eigenvalue of sym D(0) = {low:.4g}); "
             "the certificates rely on sym(D(nu)) + Kd > 0 over the operating envelope"

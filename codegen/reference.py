@@ -19,6 +19,7 @@ import mpmath
 import numpy as np
 import sympy as sp
 from marine_ph.derivations import Model
+from marine_ph.derivations import reproducible as rp
 from marine_ph.derivations.function import Function
 from marine_ph.derivations.integral import integral_gain
 from marine_ph.derivations.numeric import _Memo, lambdified
@@ -95,9 +96,9 @@ def sample_points(model: Model, count: int, seed: int) -> list[dict[str, list[fl
         nu = rng.uniform(-1.0, 1.0, n) * vel_scale
         eta_dot = rng.uniform(-1.0, 1.0, n) * vel_scale
         nu_p = rng.uniform(-1.0, 1.0, n) * vel_scale
-        p_b = M @ nu_p
-        p = J_inv(eta[None, :])[0].T @ (M @ nu_p)
-        tau = M @ rng.uniform(-0.5, 0.5, n)
+        p_b = rp.matmul(M, nu_p)
+        p = rp.matmul(J_inv(eta[None, :])[0].T, p_b)
+        tau = rp.matmul(M, rng.uniform(-0.5, 0.5, n))
         eta_d = eta + rng.uniform(-3.0, 3.0, n)
         for i in angle:
             eta_d[i] = eta[i] + rng.uniform(-4.0, 4.0)

@@ -24,6 +24,7 @@ import mpmath
 import numpy as np
 import sympy as sp
 
+from . import reproducible as rp
 from .model import Model
 from .simulation import scenario
 from .vessel_types import Thruster, Vessel
@@ -132,13 +133,13 @@ class Actuation:
         has a component outside range(B), beyond 1e-9 of |tau|). tau is (..., dof)."""
         a = self.numeric()
         tau = np.asarray(tau, dtype=float)
-        beta = tau @ a["P"]
-        resid = np.linalg.norm(tau - beta @ a["P"].T, axis=-1)
+        beta = rp.matmul(tau, a["P"])
+        resid = rp.norm(tau - rp.matmul(beta, a["P"].T), axis=-1)
         with np.errstate(divide="ignore", invalid="ignore"):
-            ratios = (beta @ a["N"].T) / a["h"]
-            ratios = np.where(a["h"] > 0, ratios, np.where(beta @ a["N"].T > 1e-12 * (1 + np.abs(beta).max()), np.inf, 0.0))
+            ratios = rp.matmul(beta, a["N"].T) / a["h"]
+            ratios = np.where(a["h"] > 0, ratios, np.where(rp.matmul(beta, a["N"].T) > 1e-12 * (1 + np.abs(beta).max()), np.inf, 0.0))
         s = np.maximum(ratios.max(axis=-1), 0.0)
-        return np.where(resid > 1e-9 * (1.0 + np.linalg.norm(tau, axis=-1)), np.inf, s)
+        return np.where(resid > 1e-9 * (1.0 + rp.norm(tau, axis=-1)), np.inf, s)
 
 
 def _range_basis(B: mpmath.matrix, rank: int, U: mpmath.matrix) -> list[list[mpmath.mpf]]:
@@ -285,7 +286,7 @@ def reference_demand(model: Model) -> dict[str, np.ndarray]:
     t = np.arange(DEMAND_SAMPLES) * (spec.period / DEMAND_SAMPLES)
     eta_d, eta_d_dot, eta_d_ddot = scenario(spec, n).evaluator()(t)
     J = model.functions["J"].numeric()(eta_d)
-    nu = np.linalg.solve(J, eta_d_dot[:, :, None])[:, :, 0]
+    nu = rp.solve(J, eta_d_dot)
     g = model.vessel.gains
     gains = [np.broadcast_to(getattr(g, k).reshape(1, -1), (len(t), n * n)) for k in ("Lambda", "Pi", "Kd")]
     out = {"t": t}

@@ -36,6 +36,8 @@ from dataclasses import dataclass
 import numpy as np
 import sympy as sp
 
+from .numeric import reproducible_lambdify
+
 EPS = np.finfo(float).eps
 #: Outward widening of every interval operation, in units of the result's magnitude.
 WIDEN = 4 * EPS
@@ -186,7 +188,7 @@ def prove_psd(
     A = (A + A.T) / 2
     n = A.shape[0]
     entries = [(i, j, sp.expand(A[i, j])) for i in range(n) for j in range(i, n)]
-    point = sp.lambdify(list(variables), A, "numpy")
+    point = reproducible_lambdify(list(variables), A)
     lo = np.array([lower], dtype=float)
     hi = np.array([upper], dtype=float)
     scale = np.maximum(hi[0] - lo[0], 1e-300)

@@ -27,6 +27,7 @@ from typing import TypeVar
 import numpy as np
 import sympy as sp
 
+from . import reproducible as rp
 from .bounds import Proof, constant_psd_margin, exact_matrix, inertial_rate_candidate, largest_proved, prove_damping_bound, prove_inertial_rate
 from .controllers import ControllerSymbols, controller_symbols
 from .differentiation import jacobian
@@ -311,7 +312,7 @@ def structure_blocks(frame: str, Lambda: np.ndarray, Pi: np.ndarray, Kd: np.ndar
     ``args`` holds the batched matrices: body: J, C, D, M_inv; inertial: S_H, D_H, M_eta_dot, M_eta_inv.
     """
     n = Lambda.shape[0]
-    X = Lambda @ np.linalg.inv(Pi)
+    X = rp.matmul(Lambda, rp.inv(Pi))
     N = next(iter(args.values())).shape[0]
     Xi = np.zeros((N, 2 * n, 2 * n))
     Ups = np.zeros((N, 2 * n, 2 * n))
@@ -345,7 +346,7 @@ def printed_structure_blocks(
     Pm = np.zeros((N, 2 * n, 2 * n))
     Xi[:, :n, n:] = np.eye(n)
     Xi[:, n:, :n] = -np.eye(n)
-    Ups[:, :n, :n] = Lambda @ np.linalg.inv(Pi)
+    Ups[:, :n, :n] = rp.matmul(Lambda, rp.inv(Pi))
     Pm[:, :n, :n] = Pi
     if frame == "body":
         Xi[:, n:, n:] = -args["C"]
@@ -365,7 +366,7 @@ def parameter_values(m: Model, frame: str, eta: np.ndarray, nu: np.ndarray) -> d
     """The model's matrices along the actual state (eta, nu), for the opaque parameters of :class:`VirtualLoop`."""
     f = m.functions
     J = f["J"].numeric()(eta)
-    eta_dot = np.einsum("nij,nj->ni", J, nu)
+    eta_dot = rp.einsum("nij,nj->ni", J, nu)
     if frame == "body":
         from .numeric import vectorize
 

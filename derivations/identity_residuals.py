@@ -5,6 +5,8 @@ from __future__ import annotations
 import numpy as np
 import sympy as sp
 
+from . import reproducible as rp
+
 
 def rel(lhs: np.ndarray, rhs: np.ndarray, scale: np.ndarray | None = None) -> float:
     """max over points of |lhs - rhs|_inf / scale, scale = max(|lhs|, |rhs|) per point by default."""
@@ -17,11 +19,11 @@ def rel(lhs: np.ndarray, rhs: np.ndarray, scale: np.ndarray | None = None) -> fl
 
 
 def matvec(A: np.ndarray, x: np.ndarray) -> np.ndarray:
-    return np.einsum("nij,nj->ni", A, x)
+    return rp.einsum("nij,nj->ni", A, x)
 
 
 def quad(x: np.ndarray, A: np.ndarray, y: np.ndarray) -> np.ndarray:
-    return np.einsum("ni,nij,nj->n", x, A, y)
+    return rp.einsum("ni,nij,nj->n", x, A, y)
 
 
 def norm(x: np.ndarray) -> np.ndarray:

@@ -11,6 +11,7 @@ from collections.abc import Callable
 
 import numpy as np
 
+from . import reproducible as rp
 from .certificates import (
     loop_numeric,
     metric_rate,
@@ -73,7 +74,7 @@ def blocks(m: Model, s: Samples, frame: str, printed: bool = False) -> tuple[np.
     g = m.vessel.gains
     par = c.params[frame]
     if frame == "body":
-        args = {"J": par["J"], "C": par["C"], "D": par["D"], "M_inv": np.broadcast_to(np.linalg.inv(s.M), par["J"].shape)}
+        args = {"J": par["J"], "C": par["C"], "D": par["D"], "M_inv": np.broadcast_to(rp.inv(s.M), par["J"].shape)}
     else:
         args = {
             "S_H": par["C_eta"] - par["M_eta_dot"] / 2,
@@ -89,11 +90,11 @@ def blocks(m: Model, s: Samples, frame: str, printed: bool = False) -> tuple[np.
 def _structure(frame: str) -> Check:
     def check(m: Model, s: Samples) -> tuple[float, str]:
         A, Xi, Ups, Pm = blocks(m, s, frame)
-        err = rel(A, (Xi - Ups) @ Pm)
+        err = rel(A, rp.matmul(Xi - Ups, Pm))
         err = max(err, rel(Xi, -np.swapaxes(Xi, 1, 2)), rel(Ups, np.swapaxes(Ups, 1, 2)))
         n = m.dof
-        lam = np.linalg.eigvalsh(Ups)[:, 0].min()
-        lam22 = np.linalg.eigvalsh(Ups[:, n:, n:])[:, 0].min()
+        lam = rp.eigvalsh(Ups)[:, 0].min()
+        lam22 = rp.eigvalsh(Ups[:, n:, n:])[:, 0].min()
         if frame == "body":
             if lam < -TOL * np.abs(Ups).max():
                 return float("inf"), f"Upsilon not positive semi-definite: min eigenvalue {lam:.3g}"
@@ -109,7 +110,7 @@ def _metric_dot(m: Model, s: Samples, frame: str) -> np.ndarray:
     out = np.zeros((len(s.eta), 2 * n, 2 * n))
     if frame == "inertial":
         par = control_samples(s).params["inertial"]
-        out[:, n:, n:] = -par["M_eta_inv"] @ par["M_eta_dot"] @ par["M_eta_inv"]
+        out[:, n:, n:] = -rp.matmul(rp.matmul(par["M_eta_inv"], par["M_eta_dot"]), par["M_eta_inv"])
     return out
 
 
@@ -125,9 +126,9 @@ def _dpbc(frame: str) -> Check:
     def check(m: Model, s: Samples) -> tuple[float, str]:
         _, _, Ups, Pm = blocks(m, s, frame)
         beta = _frame_rate(m, frame)
-        Q = _metric_dot(m, s, frame) - 2 * Pm @ Ups @ Pm + 2 * beta * Pm
-        worst = np.linalg.eigvalsh(sym(Q))[:, -1]
-        scale = np.abs(Pm @ Ups @ Pm).reshape(len(Q), -1).max(axis=1)
+        Q = _metric_dot(m, s, frame) - 2 * rp.matmul(rp.matmul(Pm, Ups), Pm) + 2 * beta * Pm
+        worst = rp.eigvalsh(sym(Q))[:, -1]
+        scale = np.abs(rp.matmul(rp.matmul(Pm, Ups), Pm)).reshape(len(Q), -1).max(axis=1)
         lemma = float(max(0.0, np.max(worst / scale)))
         passivity = _passivity(frame)(m, s)
         return max(lemma, passivity), (
@@ -149,11 +150,11 @@ def _passivity(frame: str) -> Callable[[Model, Samples], float]:
         dx, dw = c.dx, c.dw
         Psi = np.vstack([np.zeros((n, n)), np.eye(n)])
         W = 0.5 * quad(dx, Pm, dx)
-        dW = quad(dx, Pm @ A, dx) + np.einsum("ni,nij,jk,nk->n", dx, Pm, Psi, dw) + 0.5 * quad(dx, _metric_dot(m, s, frame), dx)
-        dy = np.einsum("ij,njk,nk->ni", Psi.T, Pm, dx)
+        dW = quad(dx, rp.matmul(Pm, A), dx) + rp.einsum("ni,nij,jk,nk->n", dx, Pm, Psi, dw) + 0.5 * quad(dx, _metric_dot(m, s, frame), dx)
+        dy = rp.einsum("ij,njk,nk->ni", Psi.T, Pm, dx)
         supply = np.sum(dy * dw, axis=1)
         excess = dW - supply + 2 * beta * W
-        scale = np.abs(quad(dx, Pm @ A, dx)) + np.abs(supply) + 2 * beta * W
+        scale = np.abs(quad(dx, rp.matmul(Pm, A), dx)) + np.abs(supply) + 2 * beta * W
         return float(max(0.0, np.max(excess / scale)))
 
     return check
@@ -197,9 +198,9 @@ identity(
 def _metric_inequality(m: Model, s: Samples) -> tuple[float, str]:
     g = m.vessel.gains
     b = metric_rate(g.Lambda, g.Pi)
-    slack = np.linalg.eigvalsh(sym(g.Pi @ g.Lambda + g.Lambda.T @ g.Pi - 2 * b * g.Pi))[0]
-    beyond = np.linalg.eigvalsh(sym(g.Pi @ g.Lambda + g.Lambda.T @ g.Pi - 2 * b * (1 + 1e-6) * g.Pi))[0]
-    scale = np.abs(g.Pi @ g.Lambda).max()
+    slack = rp.eigvalsh(sym(rp.matmul(g.Pi, g.Lambda) + rp.matmul(g.Lambda.T, g.Pi) - 2 * b * g.Pi))[0]
+    beyond = rp.eigvalsh(sym(rp.matmul(g.Pi, g.Lambda) + rp.matmul(g.Lambda.T, g.Pi) - 2 * b * (1 + 1e-6) * g.Pi))[0]
+    scale = np.abs(rp.matmul(g.Pi, g.Lambda)).max()
     ok = b > 0 and slack >= -TOL * scale and beyond < 0
     return (abs(slack) / scale if ok else float("inf")), f"beta_eta = {b:.6g} 1/s"
 

@@ -6,8 +6,7 @@ far it misses; an erratum stands when the error exceeds ``ERRATA_MIN_ERROR``.
 
 from __future__ import annotations
 
-import numpy as np
-
+from . import reproducible as rp
 from .identity_registry import Erratum
 from .identity_residuals import matvec, rel
 from .identity_rows_control import blocks
@@ -53,18 +52,18 @@ def _printed_reference_error(m: Model, s: Samples, frame: str) -> tuple[float, s
     c = control_samples(s)
     Lam = m.vessel.gains.Lambda
     e = c.eta_v - c.eta_d  # any virtual configuration; here with the actual velocity
-    v_ref = c.eta_d_dot - e @ Lam.T
+    v_ref = c.eta_d_dot - rp.matmul(e, Lam.T)
     eta_dot = s.eta_dot
     e_dot = eta_dot - c.eta_d_dot
-    sigma = (s.p_b if frame == "body" else s.p) - v_ref @ s.M.T
+    sigma = (s.p_b if frame == "body" else s.p) - rp.matmul(v_ref, s.M.T)
     if frame == "body":
-        claimed = -e @ Lam.T + matvec(s.J, np.linalg.solve(s.M, sigma.T).T)
+        claimed = -rp.matmul(e, Lam.T) + matvec(s.J, rp.solve(s.M, sigma[..., None])[..., 0])
     else:
-        claimed = -e @ Lam.T + matvec(c.params["inertial"]["M_eta_inv"], sigma)
+        claimed = -rp.matmul(e, Lam.T) + matvec(c.params["inertial"]["M_eta_inv"], sigma)
     return rel(e_dot, claimed), ""
 
 
 def _printed_structure_error(m: Model, s: Samples, frame: str) -> tuple[float, str]:
     A, _, _, _ = blocks(m, s, frame)
     _, Xi, Ups, Pm = blocks(m, s, frame, printed=True)
-    return rel(A, (Xi - Ups) @ Pm), ""
+    return rel(A, rp.matmul(Xi - Ups, Pm)), ""

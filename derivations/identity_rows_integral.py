@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from . import reproducible as rp
 from .certificates import sym
 from .identity_registry import TOL, Check, Identity, registrar
 from .identity_residuals import rel
@@ -64,7 +65,7 @@ def _blocks(m: Model, s: Samples, frame: str) -> tuple[np.ndarray, np.ndarray, n
         c.jacobians[key] = _numeric(loop, loop.jacobian)(c.ref, c.eta_v, c.p_v, z, c.e_v, c.s_v, c.params[frame])
     par = c.params[frame]
     if frame == "body":
-        args = {"J": par["J"], "C": par["C"], "D": par["D"], "M_inv": np.broadcast_to(np.linalg.inv(s.M), par["J"].shape)}
+        args = {"J": par["J"], "C": par["C"], "D": par["D"], "M_inv": np.broadcast_to(rp.inv(s.M), par["J"].shape)}
     else:
         args = {"S_H": par["C_eta"] - par["M_eta_dot"] / 2, "D_H": par["D_eta"], "M_eta_dot": par["M_eta_dot"], "M_eta_inv": par["M_eta_inv"]}
     Xi, Ups, Pm = integral_structure_blocks(frame, m.vessel.gains, integral_gain(m.vessel.gains), args)
@@ -75,7 +76,7 @@ def _structure(frame: str) -> Check:
     def check(m: Model, s: Samples) -> tuple[float, str]:
         A, Xi, Ups, Pm = _blocks(m, s, frame)
         n = m.dof
-        err = max(rel(A, (Xi - Ups) @ Pm), rel(Xi, -np.swapaxes(Xi, 1, 2)), rel(Ups, np.swapaxes(Ups, 1, 2)))
+        err = max(rel(A, rp.matmul(Xi - Ups, Pm)), rel(Xi, -np.swapaxes(Xi, 1, 2)), rel(Ups, np.swapaxes(Ups, 1, 2)))
         lossless = float(np.abs(Ups[:, 2 * n :, :]).max())
         return max(err, lossless), "Xi skew with Xi_23 = -Xi_32^T (J in the body frame, I in the inertial), Upsilon symmetric, Upsilon_33 = 0"
 
@@ -85,7 +86,7 @@ def _structure(frame: str) -> Check:
 def _metric_args(m: Model, s: Samples, frame: str) -> dict[str, np.ndarray]:
     par = control_samples(s).params[frame]
     if frame == "body":
-        return {"J_inv": par["J_inv"], "J_inv_dot": np.swapaxes(par["J_inv_dot"], 1, 2), "M_inv": np.broadcast_to(np.linalg.inv(s.M), par["J"].shape)}
+        return {"J_inv": par["J_inv"], "J_inv_dot": np.swapaxes(par["J_inv_dot"], 1, 2), "M_inv": np.broadcast_to(rp.inv(s.M), par["J"].shape)}
     return {"M_eta_inv": par["M_eta_inv"], "M_eta_dot": par["M_eta_dot"]}
 
 
@@ -94,11 +95,11 @@ def _dissipation(frame: str) -> Check:
         A, _, _, _ = _blocks(m, s, frame)
         cert = integral_rate(m, frame)
         P, Pd = metric(frame, m.vessel.gains, integral_gain(m.vessel.gains), cert.eps, _metric_args(m, s, frame))
-        Q = sym(Pd + np.swapaxes(A, 1, 2) @ P + P @ A) + 2 * cert.beta_I * P
-        worst = np.linalg.eigvalsh(Q)[:, -1]
-        scale = np.abs(np.swapaxes(A, 1, 2) @ P).reshape(len(Q), -1).max(axis=1)
-        d = 1 / np.sqrt(np.einsum("nii->ni", P))
-        lam_P = float(np.linalg.eigvalsh(sym(P) * d[:, :, None] * d[:, None, :])[:, 0].min())  # diagonally scaled: P spans many decades
+        Q = sym(Pd + rp.matmul(np.swapaxes(A, 1, 2), P) + rp.matmul(P, A)) + 2 * cert.beta_I * P
+        worst = rp.eigvalsh(Q)[:, -1]
+        scale = np.abs(rp.matmul(np.swapaxes(A, 1, 2), P)).reshape(len(Q), -1).max(axis=1)
+        d = 1 / np.sqrt(rp.einsum("nii->ni", P))
+        lam_P = float(rp.eigvalsh(sym(P) * d[:, :, None] * d[:, None, :])[:, 0].min())  # diagonally scaled: P spans many decades
         err = float(max(0.0, np.max(worst / scale)))
         if lam_P <= 0:
             return float("inf"), f"metric not positive definite (min eigenvalue {lam_P:.3g})"

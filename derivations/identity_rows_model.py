@@ -12,6 +12,7 @@ from collections.abc import Callable
 import numpy as np
 import sympy as sp
 
+from . import reproducible as rp
 from .identity_registry import Identity, registrar
 from .identity_residuals import matvec, norm, quad, rel, symbolic_zero
 from .identity_samples import SAMPLES, Samples
@@ -30,14 +31,14 @@ identity = registrar(ROWS)
 @identity("eq:FossenmodelLagrange/M", "M = M^T > 0", "exact symmetry, eigenvalues")
 def _m_spd(m: Model, s: Samples) -> tuple[float, str]:
     asym = float(np.max(np.abs(s.M - s.M.T))) / float(np.max(np.abs(s.M)))
-    eig = np.linalg.eigvalsh(s.M)
+    eig = rp.eigvalsh(s.M)
     return (asym if eig[0] > 0 else float("inf")), f"lambda_min(M) = {eig[0]:.6g}"
 
 
 @identity("eq:FossenmodelLagrange/J-inv", "J(eta) J^-1(eta) = I (closed-form J^-1)")
 def _j_inv(m: Model, s: Samples) -> tuple[float, str]:
     eye = np.broadcast_to(np.eye(m.dof), s.J.shape)
-    return rel(np.einsum("nij,njk->nik", s.J, s.J_inv), eye, np.ones(len(s.J))), ""
+    return rel(rp.einsum("nij,njk->nik", s.J, s.J_inv), eye, np.ones(len(s.J))), ""
 
 
 @identity("eq:Coriolis-centripetal-Body/skew", "C(nu) = -C(nu)^T", "symbolic")
@@ -71,10 +72,10 @@ def _c_workless(m: Model, s: Samples) -> tuple[float, str]:
 def _d_pd(m: Model, s: Samples) -> tuple[float, str]:
     nus = np.vstack([np.zeros((1, m.dof)), s.nu])
     D = s.eval("damping", nus)
-    eig = np.linalg.eigvalsh((D + np.transpose(D, (0, 2, 1))) / 2)[:, 0]
+    eig = rp.eigvalsh((D + np.transpose(D, (0, 2, 1))) / 2)[:, 0]
     if not m.vessel.dissipative:  # the file states that sym D is indefinite somewhere: Kd must dominate it
         Kd = m.vessel.gains.Kd
-        eig_kd = np.linalg.eigvalsh((D + np.transpose(D, (0, 2, 1))) / 2 + (Kd + Kd.T) / 2)[:, 0]
+        eig_kd = rp.eigvalsh((D + np.transpose(D, (0, 2, 1))) / 2 + (Kd + Kd.T) / 2)[:, 0]
         ok = eig_kd.min() > 0  # that sym D is indefinite somewhere is the validator's check (at its own samples)
         return (0.0 if ok else float("inf")), (
             f"not dissipative, as stated: min lambda_min(sym D) = {eig.min():.4g}; min lambda_min(sym D + Kd) = {eig_kd.min():.6g}"
@@ -89,7 +90,7 @@ def _d_pd(m: Model, s: Samples) -> tuple[float, str]:
 def _assumption1(m: Model, s: Samples) -> tuple[float, str]:
     dP = s.raw(gradient(m.P, m.kin.eta), [m.kin.eta], s.eta)[:, :, 0]
     g = s.eval("restoring", s.eta)[:, :, 0]
-    lhs = np.einsum("nji,nj->ni", s.J, dP)
+    lhs = rp.einsum("nji,nj->ni", s.J, dP)
     if not np.any(g) and not np.any(lhs):
         return 0.0, "g = 0, P = 0"
     return rel(lhs, g), ""
@@ -129,7 +130,7 @@ def _diffeo(m: Model, s: Samples) -> tuple[float, str]:
 
 @identity("eq:pH-inertial-Hamiltonian/inverse", "M_eta(eta) (J M^-1 J^T) = I (closed-form M_eta^-1)")
 def _meta_inv(m: Model, s: Samples) -> tuple[float, str]:
-    prod = np.einsum("nij,njk->nik", s.eval("M_eta", s.eta), s.eval("M_eta_inv", s.eta))
+    prod = rp.einsum("nij,njk->nik", s.eval("M_eta", s.eta), s.eval("M_eta_inv", s.eta))
     return rel(prod, np.broadcast_to(np.eye(m.dof), prod.shape), np.ones(len(prod))), ""
 
 
@@ -139,12 +140,12 @@ def _frames(m: Model, s: Samples) -> tuple[float, str]:
     C_eta = s.eval("C_eta", s.eta, s.eta_dot)
     D_eta = s.eval("D_eta", s.eta, s.eta_dot)
     g_eta = s.eval("g_eta", s.eta)[:, :, 0]
-    tau_eta = np.einsum("nji,nj->ni", s.J_inv, s.tau)
+    tau_eta = rp.einsum("nji,nj->ni", s.J_inv, s.tau)
     eta_ddot_n = matvec(M_eta_inv, tau_eta - matvec(C_eta + D_eta, s.eta_dot) - g_eta)
     C = s.eval("coriolis", s.nu)
     D = s.eval("damping", s.nu)
     g = s.eval("restoring", s.eta)[:, :, 0]
-    nu_dot = np.linalg.solve(s.M, (s.tau - matvec(C + D, s.nu) - g).T).T
+    nu_dot = rp.solve(s.M, (s.tau - matvec(C + D, s.nu) - g)[..., None])[..., 0]
     J_dot = s.raw(m.kin.J_dot, [m.kin.eta, m.kin.eta_dot], s.eta, s.eta_dot)
     eta_ddot_b = matvec(J_dot, s.nu) + matvec(s.J, nu_dot)
     return rel(eta_ddot_n, eta_ddot_b), ""
@@ -234,7 +235,7 @@ def _body_field_in_inertial(m: Model, s: Samples) -> np.ndarray:
     fb = s.eval("f_body", s.eta, s.p_b, s.tau)[:, :, 0]
     n = m.dof
     J_inv_dot = s.raw(m.kin.J_inv_dot, [m.kin.eta, m.kin.eta_dot], s.eta, s.eta_dot)
-    p_dot = np.einsum("nji,nj->ni", J_inv_dot, s.p_b) + np.einsum("nji,nj->ni", s.J_inv, fb[:, n:])
+    p_dot = rp.einsum("nji,nj->ni", J_inv_dot, s.p_b) + rp.einsum("nji,nj->ni", s.J_inv, fb[:, n:])
     return np.hstack([fb[:, :n], p_dot])
 
 

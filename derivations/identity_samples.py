@@ -13,6 +13,7 @@ from collections.abc import Callable
 import numpy as np
 import sympy as sp
 
+from . import reproducible as rp
 from .certificates import parameter_values
 from .kinematics import ANGLE_MASK
 from .model import Model
@@ -48,9 +49,9 @@ class Samples:
         J = self.eval("J", self.eta)
         J_inv = self.eval("J_inv", self.eta)
         self.J, self.J_inv = J, J_inv
-        self.eta_dot = np.einsum("nij,nj->ni", J, self.nu)
-        self.p_b = self.nu @ M.T
-        self.p = np.einsum("nji,nj->ni", J_inv, self.p_b)  # J^-T p_b
+        self.eta_dot = rp.einsum("nij,nj->ni", J, self.nu)
+        self.p_b = rp.matmul(self.nu, M.T)
+        self.p = rp.einsum("nji,nj->ni", J_inv, self.p_b)  # J^-T p_b
 
     def eval(self, name: str, *args: np.ndarray) -> np.ndarray:
         """Evaluate the model function ``name`` at the given batch of arguments (cached compile)."""

@@ -31,6 +31,8 @@ import sympy as sp
 from sympy.printing.numpy import NumPyPrinter
 from sympy.printing.pycode import MpmathPrinter
 
+from . import reproducible
+
 V = TypeVar("V")
 
 #: Entries kept by each memo (least recently used dropped first): far above one craft's needs.
@@ -78,7 +80,22 @@ class _OrderedTerms:
 
 
 class _NumPyPrinter(_OrderedTerms, NumPyPrinter):
-    pass
+    """NumPy's printer, with integer powers as :func:`derivations.reproducible.ipow` (products in a fixed order)
+    and other non-half powers as :func:`derivations.reproducible.power`: NumPy's ``**`` goes to a ``pow`` whose last
+    bits follow the CPU's vector units."""
+
+    def _print_Pow(self, expr: sp.Pow, rational: bool = False) -> str:
+        base, exp = expr.base, expr.exp
+        if exp.is_Integer or (exp.is_Float and float(exp).is_integer()):
+            k = int(exp)
+            if k == 1:
+                return self._print(base)
+            return f"ipow({self._print(base)}, {k})"
+        if exp.is_Rational and exp.q == 2:
+            return f"ipow(sqrt({self._print(base)}), {int(exp.p)})"
+        if exp.is_number:
+            return f"rpower({self._print(base)}, {self._print(sp.Float(exp, 30))})"
+        return super()._print_Pow(expr, rational=rational)
 
 
 class _MpmathPrinter(_OrderedTerms, MpmathPrinter):
@@ -103,8 +120,18 @@ def cse(exprs: Sequence[sp.Expr]) -> tuple[list[tuple[sp.Symbol, sp.Expr]], list
     return list(replacements), list(reduced)
 
 
-#: lambdify's namespace of each module ("numpy", "mpmath"), as it builds it for a function of no expression.
+#: lambdify's namespace of each module ("numpy", "mpmath"), as it builds it for a function of no expression, with
+#: NumPy's elementary functions replaced by those of :mod:`derivations.reproducible` (the same bits on every machine).
 _NAMESPACES: dict[str, dict[str, Any]] = {}
+#: The names the NumPy printer's code calls that :mod:`derivations.reproducible` provides.
+REPRODUCIBLE_NUMPY: dict[str, Any] = {
+    "sin": reproducible.sin,
+    "cos": reproducible.cos,
+    "tan": reproducible.tan,
+    "exp": reproducible.exp,
+    "ipow": reproducible.ipow,
+    "rpower": reproducible.power,
+}
 #: Functions put together by :func:`lambdified` (their source is kept for tracebacks and ``inspect``, as lambdify does).
 _count = 0
 
@@ -126,7 +153,8 @@ def lambdified(args: Sequence[sp.Symbol], exprs: Sequence[sp.Expr], modules: str
     exprs = list(exprs)
     replacements, reduced = cse(exprs)
     if not all(_plain_name(a) for a in args) or any(isinstance(e, sp.Basic) and e.has(sp.Subs) for e in reduced):
-        return sp.lambdify(list(args), exprs, modules=modules, printer=lambdify_printer(modules), cse=cse, use_imps=False, docstring_limit=0)
+        mods = [REPRODUCIBLE_NUMPY, modules] if modules == "numpy" else modules
+        return sp.lambdify(list(args), exprs, modules=mods, printer=lambdify_printer(modules), cse=cse, use_imps=False, docstring_limit=0)
     printer = lambdify_printer(modules)
     lines = [f"def _lambdifygenerated({', '.join(a.name for a in args)}):"]
     lines += [f"    {printer.doprint(sym)} = {printer.doprint(e)}" for sym, e in replacements]
@@ -135,6 +163,8 @@ def lambdified(args: Sequence[sp.Symbol], exprs: Sequence[sp.Expr], modules: str
     source = "\n".join(lines) + "\n"
     if modules not in _NAMESPACES:
         _NAMESPACES[modules] = dict(sp.lambdify([], [], modules=modules, use_imps=False, docstring_limit=0).__globals__)
+        if modules == "numpy":
+            _NAMESPACES[modules].update(REPRODUCIBLE_NUMPY)
     namespace = dict(_NAMESPACES[modules])
     for module, names in (printer.module_imports or {}).items():
         for name in names:
@@ -148,6 +178,12 @@ def lambdified(args: Sequence[sp.Symbol], exprs: Sequence[sp.Expr], modules: str
     linecache.cache[filename] = (len(source), None, source.splitlines(True), filename)
     weakref.finalize(fn, linecache.cache.pop, filename, None)
     return fn
+
+
+def reproducible_lambdify(args: Any, exprs: Any) -> Callable[..., Any]:
+    """``sympy.lambdify(args, exprs, modules="numpy")`` with this module's printer and namespace: integer powers and
+    elementary functions from :mod:`derivations.reproducible`, so its values have the same bits on every machine."""
+    return sp.lambdify(args, exprs, modules=[REPRODUCIBLE_NUMPY, "numpy"], printer=lambdify_printer("numpy"))
 
 
 def _compile(mat: sp.Matrix, flat_args: list[sp.Symbol]) -> Callable[..., list]:

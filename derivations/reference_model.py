@@ -51,6 +51,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Sequence
+from fractions import Fraction
 from typing import Any
 
 import numpy as np
@@ -169,11 +170,36 @@ def step_matrix(omega: float, zeta: float, dt: float) -> np.ndarray:
     return chain + np.outer(gain, jrow)
 
 
+def schur_stable(omega: float, zeta: float, dt: float) -> bool:
+    """Whether :func:`step_matrix` has spectral radius below 1, decided exactly: its characteristic polynomial
+    z^3 + a2 z^2 + a1 z + a0, computed in rational arithmetic from the floats given, against Jury's criterion for a
+    cubic (P(1) > 0, -P(-1) > 0, |a0| < 1, |a0^2 - 1| > |a0 a2 - a1|). No eigensolver, so the answer is the same on
+    every machine."""
+    w, z, h = Fraction(omega), Fraction(zeta), Fraction(dt)
+    k = 2 * z + 1
+    jrow = (-(w**3), -k * w**2, -k * w)
+    chain = ((1, h, h * h / 2), (0, 1, h), (0, 0, 1))
+    gain = (h**3 / 6, h * h / 2, h)
+    phi = [[chain[i][j] + gain[i] * jrow[j] for j in range(3)] for i in range(3)]
+    trace = phi[0][0] + phi[1][1] + phi[2][2]
+    minors = sum(phi[i][i] * phi[j][j] - phi[i][j] * phi[j][i] for i, j in ((0, 1), (0, 2), (1, 2)))
+    det = (
+        phi[0][0] * (phi[1][1] * phi[2][2] - phi[1][2] * phi[2][1])
+        - phi[0][1] * (phi[1][0] * phi[2][2] - phi[1][2] * phi[2][0])
+        + phi[0][2] * (phi[1][0] * phi[2][1] - phi[1][1] * phi[2][0])
+    )
+    a2, a1, a0 = -trace, minors, -det
+    p_one = 1 + a2 + a1 + a0
+    p_minus = -1 + a2 - a1 + a0
+    return p_one > 0 and -p_minus > 0 and abs(a0) < 1 and abs(a0 * a0 - 1) > abs(a0 * a2 - a1)
+
+
 def stability_limit(zeta: float) -> float:
-    """The largest omega dt for which :func:`step_matrix` has spectral radius below 1 (bisection)."""
+    """The largest omega dt for which :func:`step_matrix` has spectral radius below 1 (bisection on
+    :func:`schur_stable`; every midpoint is an IEEE sum and halving, so the limit has the same bits everywhere)."""
 
     def stable(h: float) -> bool:
-        return bool(max(abs(np.linalg.eigvals(step_matrix(1.0, zeta, h)))) < 1.0)
+        return schur_stable(1.0, zeta, h)
 
     lo, hi = 1e-6, 1.0
     while stable(hi):

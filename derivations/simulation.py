@@ -20,6 +20,7 @@ import sympy as sp
 from .function import Function
 from .kinematics import ANGLE_MASK
 from .model import Model
+from .numeric import reproducible_lambdify
 from .vessel_types import Gains, SimulationSpec
 
 t_sym = sp.Symbol("t", real=True)
@@ -36,7 +37,7 @@ class Trajectory:
     def evaluator(self) -> Callable[[np.ndarray], tuple[np.ndarray, np.ndarray, np.ndarray]]:
         d1 = self.eta_d.diff(t_sym)
         d2 = d1.diff(t_sym)
-        fns = [sp.lambdify(t_sym, list(e), modules="numpy") for e in (self.eta_d, d1, d2)]
+        fns = [reproducible_lambdify(t_sym, list(e)) for e in (self.eta_d, d1, d2)]
 
         def evaluate(t: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
             t = np.atleast_1d(np.asarray(t, dtype=float))

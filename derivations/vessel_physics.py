@@ -13,6 +13,7 @@ from collections.abc import Iterator
 import numpy as np
 import sympy as sp
 
+from .numeric import reproducible_lambdify
 from .vessel_schema import Checker
 
 #: Velocity ranges (m/s, rad/s) over which sym(D(nu)) is required to be positive definite.
@@ -105,7 +106,7 @@ def damping_samples(
     chk: Checker, D: sp.Matrix, nu: sp.Matrix, envelope: tuple[float, float], grid: bool = False
 ) -> Iterator[tuple[str, np.ndarray]]:
     """(where, D(nu)) at nu = 0 and the seeded envelope samples (and the envelope grid); fails on a non-finite D."""
-    f = sp.lambdify([list(nu)], D, modules="numpy")
+    f = reproducible_lambdify([list(nu)], D)
     points = velocity_samples(len(nu), DAMPING_SAMPLES, envelope)
     if grid:
         points = np.vstack([points, envelope_grid(len(nu), envelope)])
