@@ -288,7 +288,7 @@ int cybership2_tau_inertial_integral(const double eta[3], const double nu[3], co
 /* acceleration limit on |eta_d_ddot| [m/s^2, rad/s^2] */
 #define CYBERSHIP2_REFERENCE_ACCELERATION_LIMIT { 0.25, 0.25, 0.25 }
 /* Largest accepted step dt [s]: half the stability limit of the discrete model for the smallest omega/zeta pair. */
-#define CYBERSHIP2_REFERENCE_DT_MAX 1.3504358238633507
+#define CYBERSHIP2_REFERENCE_DT_MAX 1.350435823863351
 
 /* State of the reference filter; every field in {n}, in the order of eta. */
 typedef struct {

@@ -288,7 +288,7 @@ int open_frame_uuv_tau_inertial_integral(const double eta[3], const double nu[3]
 /* acceleration limit on |eta_d_ddot| [m/s^2, rad/s^2] */
 #define OPEN_FRAME_UUV_REFERENCE_ACCELERATION_LIMIT { 1.5, 2.0, 0.2 }
 /* Largest accepted step dt [s]: half the stability limit of the discrete model for the smallest omega/zeta pair. */
-#define OPEN_FRAME_UUV_REFERENCE_DT_MAX 0.8440223899145941
+#define OPEN_FRAME_UUV_REFERENCE_DT_MAX 0.8440223899145943
 
 /* State of the reference filter; every field in {n}, in the order of eta. */
 typedef struct {

@@ -908,7 +908,7 @@ def reference_step():
     """One step of the reference filter (Fossen 2021, ch. 12; MSS refModel; docs/codegen.md, "Reference filter").
 
     Inputs eta_d, eta_d_dot, eta_d_ddot (the state, (3, 1) each, {n}: m, rad and their rates), setpoint
-    (3, 1) and dt (s, 0 < dt <= 0.8440223899145941); outputs the new eta_d, eta_d_dot, eta_d_ddot. Same
+    (3, 1) and dt (s, 0 < dt <= 0.8440223899145943); outputs the new eta_d, eta_d_dot, eta_d_ddot. Same
     arithmetic as ../c/open_frame_uuv.h open_frame_uuv_reference_step; the checks of dt are not part of the graph.
     """
     x = ca.SX.sym("eta_d", 3)

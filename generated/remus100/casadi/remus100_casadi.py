@@ -2899,7 +2899,7 @@ def reference_step():
     """One step of the reference filter (Fossen 2021, ch. 12; MSS refModel; docs/codegen.md, "Reference filter").
 
     Inputs eta_d, eta_d_dot, eta_d_ddot (the state, (6, 1) each, {n}: m, rad and their rates), setpoint
-    (6, 1) and dt (s, 0 < dt <= 1.3504358238633507); outputs the new eta_d, eta_d_dot, eta_d_ddot. Same
+    (6, 1) and dt (s, 0 < dt <= 1.350435823863351); outputs the new eta_d, eta_d_dot, eta_d_ddot. Same
     arithmetic as ../c/remus100.h remus100_reference_step; the checks of dt are not part of the graph.
     """
     x = ca.SX.sym("eta_d", 6)

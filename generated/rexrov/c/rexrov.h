@@ -291,7 +291,7 @@ int rexrov_tau_inertial_integral(const double eta[6], const double nu[6], const 
 /* acceleration limit on |eta_d_ddot| [m/s^2, rad/s^2] */
 #define REXROV_REFERENCE_ACCELERATION_LIMIT { 1.25, 1.25, 1.25, 0.5, 0.5, 0.5 }
 /* Largest accepted step dt [s]: half the stability limit of the discrete model for the smallest omega/zeta pair. */
-#define REXROV_REFERENCE_DT_MAX 1.3504358238633507
+#define REXROV_REFERENCE_DT_MAX 1.350435823863351
 
 /* State of the reference filter; every field in {n}, in the order of eta. */
 typedef struct {

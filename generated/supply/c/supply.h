@@ -290,7 +290,7 @@ int supply_tau_inertial_integral(const double eta[3], const double nu[3], const 
 /* acceleration limit on |eta_d_ddot| [m/s^2, rad/s^2] */
 #define SUPPLY_REFERENCE_ACCELERATION_LIMIT { 0.125, 0.125, 0.05 }
 /* Largest accepted step dt [s]: half the stability limit of the discrete model for the smallest omega/zeta pair. */
-#define SUPPLY_REFERENCE_DT_MAX 13.504358238633506
+#define SUPPLY_REFERENCE_DT_MAX 13.50435823863351
 
 /* State of the reference filter; every field in {n}, in the order of eta. */
 typedef struct {

@@ -898,7 +898,7 @@ def reference_step():
     """One step of the reference filter (Fossen 2021, ch. 12; MSS refModel; docs/codegen.md, "Reference filter").
 
     Inputs eta_d, eta_d_dot, eta_d_ddot (the state, (3, 1) each, {n}: m, rad and their rates), setpoint
-    (3, 1) and dt (s, 0 < dt <= 13.504358238633506); outputs the new eta_d, eta_d_dot, eta_d_ddot. Same
+    (3, 1) and dt (s, 0 < dt <= 13.50435823863351); outputs the new eta_d, eta_d_dot, eta_d_ddot. Same
     arithmetic as ../c/supply.h supply_reference_step; the checks of dt are not part of the graph.
     """
     x = ca.SX.sym("eta_d", 3)
