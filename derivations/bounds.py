@@ -36,6 +36,7 @@ from dataclasses import dataclass
 import numpy as np
 import sympy as sp
 
+from . import reproducible as rp
 from .numeric import reproducible_lambdify
 
 EPS = np.finfo(float).eps
@@ -351,10 +352,7 @@ def prove_inertial_rate(
 def inertial_rate_candidate(M: np.ndarray, D_lb: np.ndarray, Kd: np.ndarray, theta_max: float) -> float:
     """The largest beta with D_lb + floor >= beta M (6 DOF): the smallest generalised eigenvalue, slightly reduced for the proof."""
     A = (D_lb + D_lb.T) / 2 + kd_attitude_floor(Kd, theta_max)
-    L = np.linalg.cholesky(M)
-    Li = np.linalg.inv(L)
-    G = Li @ A @ Li.T
-    return float(np.linalg.eigvalsh((G + G.T) / 2)[0]) * (1 - 1e-9)
+    return float(rp.gen_eigvalsh(A, M)[0]) * (1 - 1e-9)
 
 
 def largest_proved(prove: Callable[[float], Proof], target: float, floor: float = 0.0) -> tuple[float, Proof]:

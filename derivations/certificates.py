@@ -170,9 +170,7 @@ def metric_rate(Lambda: np.ndarray, Pi: np.ndarray) -> float:
 
 def _gen_min(A: np.ndarray, B: np.ndarray) -> np.ndarray:
     """Smallest generalised eigenvalue of (sym A, B), B > 0, batched."""
-    L = np.linalg.cholesky(B)
-    Li = np.linalg.inv(L)
-    return np.linalg.eigvalsh(sym(Li @ sym(A) @ np.swapaxes(Li, -1, -2)))[..., 0]
+    return rp.gen_eigvalsh(A, B)[..., 0]
 
 
 #: Relative reduction of a computed rate before it is proved: the proof needs a strict margin.
@@ -234,7 +232,7 @@ def _damping_lower_bound(m: Model, D: np.ndarray) -> tuple[np.ndarray, str, Proo
     n = m.dof
     v = m.vessel
     D0 = sym(D[0])
-    excess = np.linalg.eigvalsh(sym(D[1:]) - D0)[:, 0]
+    excess = rp.eigvalsh(sym(D[1:]) - D0)[:, 0]
     floor = -1e-9 * np.abs(D0).max()
     if np.all(excess >= floor):
         candidates = [(D0, "D(0)")]
@@ -242,7 +240,7 @@ def _damping_lower_bound(m: Model, D: np.ndarray) -> tuple[np.ndarray, str, Proo
         candidates = [(np.zeros((n, n)), "0")]
     else:
         grid = envelope_grid(n, v.envelope)
-        worst = min(float(excess.min()), float(np.linalg.eigvalsh(sym(m.functions["damping"].numeric()(grid)) - D0)[:, 0].min()))
+        worst = min(float(excess.min()), float(rp.eigvalsh(sym(m.functions["damping"].numeric()(grid)) - D0)[:, 0].min()))
         c = -worst * DAMPING_MARGIN
         candidates = [(D0 - c * np.eye(n), f"sym D(0) - {c:.4g} I (not dissipative)")]
     scale = float(np.abs(D0).max()) or 1.0
@@ -275,7 +273,7 @@ def _compute_rates(m: Model) -> Rates:
         eta[:, 4] = np.concatenate([rng.uniform(-RATE_THETA_MAX, RATE_THETA_MAX, count - 2), [RATE_THETA_MAX, -RATE_THETA_MAX]])
     J_inv = m.functions["J_inv"].numeric()(eta)
     M_eta = m.functions["M_eta"].numeric()(eta)
-    D_eta = np.swapaxes(J_inv, 1, 2) @ D_lb @ J_inv
+    D_eta = rp.matmul(rp.matmul(np.swapaxes(J_inv, 1, 2), D_lb), J_inv)
     sampled_p_inertial = float(np.min(_gen_min(D_eta + g.Kd, M_eta)))
     angles = [m.kin.eta[i] for i in range(n) if ANGLE_MASK[n][i]]
     if n == 6:
@@ -287,10 +285,10 @@ def _compute_rates(m: Model) -> Rates:
     beta_p_inertial, inertial_proof = largest_proved(lambda b: prove_inertial_rate(m.kin.J, angles, M, D_lb, g.Kd, b, RATE_THETA_MAX), target)
     if not damping_proof.proved:
         beta_p_inertial = 0.0
-    lam_min_M_inv = 1 / np.linalg.eigvalsh(M)[-1]
-    printed_body = min(beta_eta, float(np.linalg.eigvalsh(sym(D_lb + g.Kd))[0]) * lam_min_M_inv)
-    M_eta_inv_min = 1 / np.linalg.eigvalsh(M_eta)[:, -1]
-    printed_inertial = min(beta_eta, float(np.min(np.linalg.eigvalsh(sym(D_eta + g.Kd))[:, 0] * M_eta_inv_min)))
+    lam_min_M_inv = 1 / rp.eigvalsh(M)[-1]
+    printed_body = min(beta_eta, float(rp.eigvalsh(sym(D_lb + g.Kd))[0]) * lam_min_M_inv)
+    M_eta_inv_min = 1 / rp.eigvalsh(M_eta)[:, -1]
+    printed_inertial = min(beta_eta, float(np.min(rp.eigvalsh(sym(D_eta + g.Kd))[:, 0] * M_eta_inv_min)))
     return Rates(beta_eta, beta_p_body, beta_p_inertial, printed_body, printed_inertial, how, sampled_p_inertial, damping_proof, inertial_proof)
 
 

@@ -46,6 +46,7 @@ from dataclasses import dataclass
 import numpy as np
 import sympy as sp
 
+from . import reproducible as rp
 from .bounds import (
     Interval,
     Proof,
@@ -308,15 +309,15 @@ def scaled_comparison_matrix(beta_I: float, eps: float, theta: float, beta_eta: 
 
 #: The grid of eps / beta_p: 241 points from 1e-12 to 1, then, when none of them gives a positive rate, 360 more
 #: down to 1e-30 (an ill-conditioned Ki or a large Coriolis bound cE shrinks the admissible eps like 1 / cE^2).
-EPS_GRID = np.geomspace(1e-12, 1.0, 241)
-EPS_GRID_LOW = np.geomspace(1e-30, 1e-12, 361)[::-1][1:]
+EPS_GRID = rp.decades(-12, 0, 20)
+EPS_GRID_LOW = rp.decades(-30, -12, 20)[::-1][1:]
 
 
 def _best(beta_eta: float, beta_p: float, c1: float, c3: float, cQ: float, cE: float) -> tuple[float, float, float]:
     """(beta_I, eps, theta) maximising beta_I over a grid of eps and theta, by bisection on beta_I."""
 
     def psd(beta_I: float, eps: float, theta: float) -> bool:
-        return bool(np.linalg.eigvalsh(scaled_comparison_matrix(beta_I, eps, theta, beta_eta, beta_p, c1, c3, cQ, cE))[0] >= 0)
+        return bool(rp.eigvalsh(scaled_comparison_matrix(beta_I, eps, theta, beta_eta, beta_p, c1, c3, cQ, cE))[0] >= 0)
 
     best = (0.0, 0.0, 0.0)
     for grid in (EPS_GRID, EPS_GRID_LOW):
@@ -344,10 +345,7 @@ def _best(beta_eta: float, beta_p: float, c1: float, c3: float, cQ: float, cE: f
 
 
 def _gen_max(A: np.ndarray, B: np.ndarray) -> float:
-    L = np.linalg.cholesky((B + B.T) / 2)
-    Li = np.linalg.inv(L)
-    G = Li @ ((A + A.T) / 2) @ Li.T
-    return float(np.linalg.eigvalsh((G + G.T) / 2)[-1])
+    return float(rp.gen_eigvalsh(A, B)[-1])
 
 
 def _prove_constant_upper(A: np.ndarray, B: np.ndarray, what: str) -> tuple[float, Proof]:
@@ -474,8 +472,7 @@ def _compute(m: Model, frame: str) -> IntegralRate:
         eta = np.zeros((2000, n))
         eta[:, 2] = rng.uniform(-np.pi, np.pi, 2000)
         M_eta = m.functions["M_eta"].numeric()(eta)
-        L = np.linalg.inv(np.linalg.cholesky(Ki))
-        c3sq = float(np.linalg.eigvalsh(L @ M_eta @ L.T)[:, -1].max()) * 1.01
+        c3sq = float(rp.gen_eigvalsh(M_eta, np.broadcast_to(Ki, M_eta.shape))[:, -1].max()) * 1.01
     p3 = Proof(False, "none", "")
     for factor in (1.0, 1.05, 1.25, 1.5, 2.0):
         p3 = prove_inertial_rate(kin.J, angles, M, np.zeros((n, n)), c3sq * factor * Ki, 1.0, RATE_THETA_MAX)

@@ -17,7 +17,8 @@ return NumPy arrays, batched over leading axes, like their NumPy namesakes.
 - :func:`matmul`, :func:`einsum`: sums of products accumulated in index order.
 - :func:`solve`, :func:`inv`: Gaussian elimination with partial pivoting.
 - :func:`eigvalsh`: cyclic Jacobi rotations (Golub and Van Loan, Matrix Computations,
-  4th ed., sec. 8.5), eigenvalues in ascending order.
+  4th ed., sec. 8.5), eigenvalues in ascending order; :func:`gen_eigvalsh` for a pencil
+  (sym A, B) through :func:`cholesky`.
 - :func:`norm`: the Euclidean norm, squares summed in index order.
 """
 
@@ -329,6 +330,46 @@ def eigvalsh(a: np.ndarray) -> np.ndarray:
     return np.sort(np.diagonal(a, axis1=-2, axis2=-1), axis=-1)
 
 
+def cholesky(a: np.ndarray) -> np.ndarray:
+    """The lower-triangular L with L L^T = a of a positive definite (..., n, n) stack (the lower triangle is read);
+    the column-by-column algorithm, sums in index order. A non-positive pivot raises ValueError."""
+    a = np.asarray(a, dtype=float)
+    n = a.shape[-1]
+    L = np.zeros_like(a)
+    for j in range(n):
+        d = a[..., j, j]
+        for k in range(j):
+            d = d - L[..., j, k] * L[..., j, k]
+        if not np.all(d > 0):
+            raise ValueError("cholesky: the matrix is not positive definite")
+        L[..., j, j] = np.sqrt(d)
+        for i in range(j + 1, n):
+            t = a[..., i, j]
+            for k in range(j):
+                t = t - L[..., i, k] * L[..., j, k]
+            L[..., i, j] = t / L[..., j, j]
+    return L
+
+
+def gen_eigvalsh(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """The generalised eigenvalues of (sym a, sym b), b positive definite, ascending: those of L^-1 sym(a) L^-T
+    with L L^T = sym b (:func:`cholesky`, :func:`solve`, :func:`eigvalsh`); batched over leading axes."""
+    a = np.asarray(a, dtype=float)
+    b = np.asarray(b, dtype=float)
+    sa = (a + np.swapaxes(a, -1, -2)) / 2
+    L = cholesky((b + np.swapaxes(b, -1, -2)) / 2)
+    Li = inv(L)
+    G = matmul(matmul(Li, sa), np.swapaxes(Li, -1, -2))
+    return eigvalsh((G + np.swapaxes(G, -1, -2)) / 2)
+
+
+def decades(low: int, high: int, per_decade: int) -> np.ndarray:
+    """10^(low + k / per_decade) for k = 0 .. (high - low) per_decade, each the double nearest the exact power
+    (np.geomspace's, through NumPy's pow, follow the CPU in their last bits)."""
+    with mpmath.workprec(PREC):
+        return np.array([float(mpmath.power(10, mpmath.mpf(low) + mpmath.mpf(k) / per_decade)) for k in range((high - low) * per_decade + 1)])
+
+
 def norm(x: np.ndarray, axis: int = -1) -> np.ndarray:
     """Euclidean norm along ``axis``, the squares summed in index order."""
     x = np.moveaxis(np.asarray(x, dtype=float), axis, -1)
@@ -338,4 +379,4 @@ def norm(x: np.ndarray, axis: int = -1) -> np.ndarray:
     return np.sqrt(acc)
 
 
-__all__ = ["PREC", "cos", "eigvalsh", "einsum", "exp", "inv", "ipow", "matmul", "norm", "power", "sin", "solve", "tan"]
+__all__ = ["PREC", "cholesky", "cos", "decades", "eigvalsh", "einsum", "exp", "gen_eigvalsh", "inv", "ipow", "matmul", "norm", "power", "sin", "solve", "tan"]

@@ -13,6 +13,7 @@ from collections.abc import Iterator
 import numpy as np
 import sympy as sp
 
+from . import reproducible as rp
 from .numeric import reproducible_lambdify
 from .vessel_schema import Checker
 
@@ -183,10 +184,7 @@ REFERENCE_ZETA_DEFAULT = 1.0
 def metric_rate_of(Lambda: np.ndarray, Pi: np.ndarray) -> float:
     """The smallest generalised eigenvalue of (sym(Pi Lambda), Pi): the rate of eq. controllaw-positionmetricinquality,
     positive for gains that pass validation (Pi > 0, Pi Lambda + Lambda^T Pi > 0)."""
-    L = np.linalg.cholesky((Pi + Pi.T) / 2)
-    Li = np.linalg.inv(L)
-    A = Li @ ((Pi @ Lambda + Lambda.T @ Pi) / 2) @ Li.T
-    return float(np.linalg.eigvalsh((A + A.T) / 2)[0])
+    return float(rp.gen_eigvalsh((rp.matmul(Pi, Lambda) + rp.matmul(Lambda.T, Pi)) / 2, Pi)[0])
 
 
 def default_reference(lambda_diag: list[float], envelope: tuple[float, float], dof: int, metric_rate: float) -> dict[str, tuple[float, ...]]:
