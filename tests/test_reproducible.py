@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 import sympy as sp
 from marine_ph.derivations import reproducible as rp
-from marine_ph.derivations.numeric import lambdify_printer, lambdified, reproducible_lambdify
+from marine_ph.derivations.numeric import lambdified, lambdify_printer, reproducible_lambdify
 from marine_ph.derivations.reference_model import schur_stable, stability_limit, step_matrix
 
 RNG = np.random.default_rng(20261224)
