@@ -25,7 +25,22 @@ A matrix inequality A(x) >= 0 over a box is proved in one of two ways.
   lambda_min(A_c) - ||R||_inf - 8 n eps ||A_c||_F (Weyl's inequality, with a bound on the error
   of the symmetric eigensolver). A sub-box whose bound is negative is halved along its widest
   side, until every sub-box is proved, a point is found where the inequality fails, or a budget
-  of sub-boxes is spent.
+  of sub-boxes is spent. A point fails where the enclosure shows it for the whole sub-box
+  (lambda_min(A_c) + ||R||_inf + 8 n eps ||A_c||_F < 0, the same bound from above; the point is the
+  sub-box centre) or where the evaluation at a sub-box centre is negative.
+
+The same branch and bound also searches for a failing point (``confirm`` given to :func:`prove_psd`):
+the damping of a vessel file must have sym D(nu) >= 0 over the whole envelope, and a negative patch
+between the sampled velocities is found this way (derivations/vessel_physics.py). The search uses
+that A >= 0 holds if and only if S A S >= 0 for a positive diagonal S: each sub-box's enclosure is
+scaled by S = diag(1 / sqrt(A_c,ii)), so that a DOF with large damping does not hide a small one,
+and its bound is the larger of Weyl's and Gershgorin's (min_i a_ii - sum_{j != i} |a_ij|, which
+keeps a decoupled DOF from hiding a coupled one). A sub-box is halved along the variable whose
+interval, replaced by its centre, raises the bound most; the centre of every undecided sub-box is
+evaluated; a sub-box 2^-40 of the box wide along that variable is not halved further (it stays
+undecided). A failing point counts only when ``confirm`` (an exact check in rational arithmetic:
+:func:`exact_at` and :func:`negative_direction`) accepts it; one it rejects leaves its sub-box to
+be halved further. Without ``confirm`` the proof is as described above.
 """
 
 from __future__ import annotations
@@ -153,8 +168,11 @@ class Proof:
 
     ``proved``: True when every point of the box satisfies it. ``method``: "symbolic" or
     "interval branch and bound". ``boxes``: sub-boxes evaluated. ``margin``: the smallest
-    proved lower bound of lambda_min over the final sub-boxes (interval method).
-    ``counterexample``: a point where lambda_min(A) < 0, if one was met.
+    proved lower bound of lambda_min over the final sub-boxes (interval method; in a search,
+    of the diagonally scaled matrices). ``counterexample``: a point where lambda_min(A) < 0, if
+    one was met, with ``failure`` saying how: "enclosure" (the enclosure of a sub-box shows
+    lambda_min < 0 over all of it; the point is the sub-box centre) or "point" (the evaluation at
+    the sub-box centre is negative). ``confirmed``: the ``confirm`` check of the search accepted it.
     """
 
     proved: bool
@@ -163,6 +181,8 @@ class Proof:
     boxes: int = 0
     margin: float = float("nan")
     counterexample: tuple[float, ...] | None = None
+    failure: str = ""
+    confirmed: bool = False
 
 
 def _lambda_min_lower(lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
@@ -177,6 +197,47 @@ def _lambda_min_lower(lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
     return lam - radius.sum(axis=-1).max(axis=-1) * (1 + WIDEN) - 8 * n * EPS * frob
 
 
+def _lambda_min_upper(lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+    """Rigorous upper bound of lambda_min over the symmetric interval matrices [lo, hi] (batched): below 0, every
+    matrix of the enclosure fails (Weyl's inequality from above, with the allowance of :func:`_lambda_min_lower`)."""
+    n = lo.shape[-1]
+    center = (lo + hi) / 2
+    center = (center + np.swapaxes(center, -1, -2)) / 2
+    radius = np.maximum(hi - center, center - lo)
+    radius = np.maximum(radius, np.swapaxes(radius, -1, -2)) * (1 + WIDEN)
+    lam = np.linalg.eigvalsh(center)[..., 0]
+    frob = np.sqrt(np.sum(center**2, axis=(-1, -2)))
+    return lam + radius.sum(axis=-1).max(axis=-1) * (1 + WIDEN) + 8 * n * EPS * frob
+
+
+def _gershgorin_lower(lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+    """Rigorous lower bound of lambda_min over the symmetric interval matrices [lo, hi] (batched) by Gershgorin's
+    theorem: min_i (a_ii - sum_{j != i} |a_ij|). The row sum of the n magnitudes is within (n - 1) eps/2 of its value
+    times that sum, the subtraction of the diagonal one within eps/2 of the result; each is added, doubled."""
+    n = lo.shape[-1]
+    mag = np.maximum(np.abs(lo), np.abs(hi))
+    mag = np.maximum(mag, np.swapaxes(mag, -1, -2))
+    diag = np.diagonal(lo, axis1=-2, axis2=-1)
+    total = mag.sum(axis=-1)
+    off = total - np.diagonal(mag, axis1=-2, axis2=-1)
+    off = off * (1 + 2 * EPS) + total * (n * EPS)
+    g = diag - off
+    return (g - np.abs(g) * EPS - np.finfo(float).tiny).min(axis=-1)
+
+
+def _enclose(entries: list[tuple[int, int, sp.Expr]], variables: Sequence[sp.Symbol], lo: np.ndarray, hi: np.ndarray, n: int) -> Interval:
+    """Enclosures [M_lo, M_hi] (batched) of the symmetric matrix with upper-triangle ``entries`` over the boxes [lo, hi]."""
+    box = {v: (lo[:, k], hi[:, k]) for k, v in enumerate(variables)}
+    M_lo = np.zeros((len(lo), n, n))
+    M_hi = np.zeros((len(lo), n, n))
+    memo: dict[sp.Expr, Interval] = {}  # the entries' common subexpressions, over these boxes
+    for i, j, e in entries:
+        e_lo, e_hi = interval_eval(e, box, len(lo), memo)
+        M_lo[:, i, j] = M_lo[:, j, i] = e_lo
+        M_hi[:, i, j] = M_hi[:, j, i] = e_hi
+    return M_lo, M_hi
+
+
 def prove_psd(
     A: sp.Matrix,
     variables: Sequence[sp.Symbol],
@@ -184,11 +245,17 @@ def prove_psd(
     upper: Sequence[float],
     domain: str,
     budget: int = BOX_BUDGET,
+    confirm: Callable[[tuple[float, ...]], bool] | None = None,
 ) -> Proof:
-    """Prove that the symmetric part of ``A`` (entries in ``variables``) is positive semidefinite over the box."""
+    """Prove that the symmetric part of ``A`` (entries in ``variables``) is positive semidefinite over the box.
+
+    With ``confirm``, search for a failing point instead (see the module's docstring): a point counts as a
+    counterexample only when ``confirm(point)`` is True, and the proof then carries ``confirmed``."""
     A = (A + A.T) / 2
     n = A.shape[0]
     entries = [(i, j, sp.expand(A[i, j])) for i in range(n) for j in range(i, n)]
+    if confirm is not None:
+        return _search(entries, variables, lower, upper, domain, budget, confirm, n)
     point = reproducible_lambdify(list(variables), A)
     lo = np.array([lower], dtype=float)
     hi = np.array([upper], dtype=float)
@@ -199,14 +266,7 @@ def prove_psd(
         count += len(lo)
         if count > budget:
             return Proof(False, "interval branch and bound", domain, count, margin)
-        box = {v: (lo[:, k], hi[:, k]) for k, v in enumerate(variables)}
-        M_lo = np.zeros((len(lo), n, n))
-        M_hi = np.zeros((len(lo), n, n))
-        memo: dict[sp.Expr, Interval] = {}  # the entries' common subexpressions, over these boxes
-        for i, j, e in entries:
-            e_lo, e_hi = interval_eval(e, box, len(lo), memo)
-            M_lo[:, i, j] = M_lo[:, j, i] = e_lo
-            M_hi[:, i, j] = M_hi[:, j, i] = e_hi
+        M_lo, M_hi = _enclose(entries, variables, lo, hi, n)
         bound = _lambda_min_lower(M_lo, M_hi)
         done = bound >= 0
         if np.any(done):
@@ -215,18 +275,114 @@ def prove_psd(
         if not len(lo):
             break
         mid = (lo + hi) / 2
+        failing = _lambda_min_upper(M_lo[~done], M_hi[~done]) < 0
+        if np.any(failing):
+            k = int(np.argmax(failing))
+            return Proof(False, "interval branch and bound", domain, count, margin, tuple(float(x) for x in mid[k]), "enclosure")
         at_mid = np.array([np.linalg.eigvalsh(np.array(point(*c), dtype=float))[0] for c in mid[:64]])
         if np.any(at_mid < 0):
             k = int(np.argmax(at_mid < 0))
-            return Proof(False, "interval branch and bound", domain, count, margin, tuple(float(x) for x in mid[k]))
+            return Proof(False, "interval branch and bound", domain, count, margin, tuple(float(x) for x in mid[k]), "point")
         axis = np.argmax((hi - lo) / scale, axis=1)
-        rows = np.arange(len(lo))
-        left_hi = hi.copy()
-        left_hi[rows, axis] = mid[rows, axis]
-        right_lo = lo.copy()
-        right_lo[rows, axis] = mid[rows, axis]
-        lo, hi = np.concatenate([lo, right_lo]), np.concatenate([left_hi, hi])
+        lo, hi = _halve(lo, hi, mid, axis)
     return Proof(True, "interval branch and bound", domain, count, margin)
+
+
+def _halve(lo: np.ndarray, hi: np.ndarray, mid: np.ndarray, axis: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Each box [lo, hi] halved at ``mid`` along its ``axis``: the left halves, then the right halves."""
+    rows = np.arange(len(lo))
+    left_hi = hi.copy()
+    left_hi[rows, axis] = mid[rows, axis]
+    right_lo = lo.copy()
+    right_lo[rows, axis] = mid[rows, axis]
+    return np.concatenate([lo, right_lo]), np.concatenate([left_hi, hi])
+
+
+#: Smallest centre diagonal entry, relative to the largest, that :func:`_scaling` scales by its own size.
+SCALING_FLOOR = 1e-12
+
+
+def _scaling(M_lo: np.ndarray, M_hi: np.ndarray) -> np.ndarray:
+    """The factors s_i s_j of S = diag(s), s_i = 1 / sqrt(centre_ii); a centre diagonal entry at or below
+    SCALING_FLOOR times the largest one (zero, negative) is scaled as the largest (1 when none is positive)."""
+    diag = (np.diagonal(M_lo, axis1=1, axis2=2) + np.diagonal(M_hi, axis1=1, axis2=2)) / 2
+    top = diag.max(axis=1, keepdims=True)
+    top = np.where(top > 0, top, 1.0)
+    s = 1 / np.sqrt(np.where(diag > SCALING_FLOOR * top, diag, top))
+    return s[:, :, None] * s[:, None, :]
+
+
+def _scaled(M_lo: np.ndarray, M_hi: np.ndarray, f: np.ndarray) -> Interval:
+    """An enclosure of S M S for S = diag(s) (positive, ``f`` = s_i s_j): two roundings per entry, widened outward."""
+    return _widen(M_lo * f, M_hi * f)
+
+
+#: Failing points that the search checks with ``confirm`` per round of halving, the most negative first.
+CONFIRM_PER_ROUND = 4
+#: Width, relative to the box, below which the search halves a sub-box no further (it stays undecided): where
+#: lambda_min(A) touches 0 without going below it, no sub-box around the point is ever proved.
+SEARCH_RESOLUTION = 2.0**-40
+
+
+def _search(
+    entries: list[tuple[int, int, sp.Expr]],
+    variables: Sequence[sp.Symbol],
+    lower: Sequence[float],
+    upper: Sequence[float],
+    domain: str,
+    budget: int,
+    confirm: Callable[[tuple[float, ...]], bool],
+    n: int,
+) -> Proof:
+    """The branch and bound of :func:`prove_psd` as a search for a failing point that ``confirm`` accepts."""
+    lo = np.array([lower], dtype=float)
+    hi = np.array([upper], dtype=float)
+    scale = np.maximum(hi[0] - lo[0], 1e-300)
+    count = 0
+    undecided = 0
+    margin = np.inf
+    method = "interval branch and bound"
+    while len(lo):
+        count += len(lo)
+        if count > budget:
+            return Proof(False, method, domain, count, margin)
+        M_lo, M_hi = _enclose(entries, variables, lo, hi, n)
+        f = _scaling(M_lo, M_hi)
+        S_lo, S_hi = _scaled(M_lo, M_hi, f)
+        bound = np.maximum(_lambda_min_lower(S_lo, S_hi), _gershgorin_lower(S_lo, S_hi))
+        done = bound >= 0
+        if np.any(done):
+            margin = min(margin, float(bound[done].min()))
+        keep = ~done
+        lo, hi, f = lo[keep], hi[keep], f[keep]
+        if not len(lo):
+            break
+        S_lo, S_hi = S_lo[keep], S_hi[keep]
+        mid = (lo + hi) / 2
+        P_lo, P_hi = _scaled(*_enclose(entries, variables, mid, mid, n), f)
+        at_mid = _lambda_min_upper(P_lo, P_hi)
+        for k in [int(k) for k in np.argsort(at_mid, kind="stable")[:CONFIRM_PER_ROUND] if at_mid[k] < 0]:
+            c = tuple(float(x) for x in mid[k])
+            if confirm(c):
+                whole = _lambda_min_upper(S_lo[k : k + 1], S_hi[k : k + 1])[0] < 0
+                return Proof(False, method, domain, count, margin, c, "enclosure" if whole else "point", True)
+        # the variable whose interval, replaced by its centre, raises the bound most (a choice, not a proof:
+        # the products with s_i s_j are not widened here)
+        raised = np.zeros(lo.shape)
+        for k in range(len(variables)):
+            lo_k, hi_k = lo.copy(), hi.copy()
+            lo_k[:, k] = hi_k[:, k] = mid[:, k]
+            R_lo, R_hi = _enclose(entries, variables, lo_k, hi_k, n)
+            R_lo, R_hi = R_lo * f, R_hi * f
+            raised[:, k] = np.maximum(_lambda_min_lower(R_lo, R_hi), _gershgorin_lower(R_lo, R_hi))
+        raised -= raised.min(axis=1, keepdims=True)
+        widest = np.argmax((hi - lo) / scale, axis=1)
+        axis = np.where(raised.max(axis=1) > 0, np.argmax(raised, axis=1), widest)
+        # a sub-box already SEARCH_RESOLUTION of the box wide along its axis is left undecided
+        fine = (hi - lo)[np.arange(len(lo)), axis] < SEARCH_RESOLUTION * scale[axis]
+        undecided += int(fine.sum())
+        lo, hi = _halve(lo[~fine], hi[~fine], mid[~fine], axis[~fine])
+    return Proof(undecided == 0, method, domain, count, margin)
 
 
 def _nonnegative_even(term: sp.Expr, variables: Sequence[sp.Symbol]) -> bool:
@@ -305,6 +461,52 @@ def constant_psd_margin(A: sp.Matrix) -> float:
 def exact_matrix(A: np.ndarray) -> sp.Matrix:
     """The exact rational value of each double of ``A``."""
     return sp.Matrix(A.shape[0], A.shape[1], lambda i, j: sp.Rational(float(A[i, j])))
+
+
+def exact_at(A: sp.Matrix, variables: Sequence[sp.Symbol], point: Sequence[float]) -> sp.Matrix | None:
+    """``A`` at ``point`` in exact rational arithmetic: each coordinate is the exact rational of its double, and so is
+    each floating-point number of ``A``. None when an entry is not a rational number there (a non-integer power)."""
+    exact = {f: sp.Rational(f) for f in A.atoms(sp.Float)}
+    B = (A.xreplace(exact) if exact else A).xreplace({v: sp.Rational(float(x)) for v, x in zip(variables, point)})
+    return B if all(e.is_Rational for e in B) else None
+
+
+def negative_direction(A: sp.Matrix) -> sp.Matrix | None:
+    """An exact vector x with x^T A x < 0 for a symmetric matrix of rational numbers, or None when A is positive
+    semidefinite: symmetric elimination in rational arithmetic, which decides it exactly.
+
+    A negative diagonal entry a_ii gives x = e_i. A zero diagonal entry a_ii with a_ij != 0 gives
+    x = e_j - (a_jj + 1) / (2 a_ij) e_i, with x^T A x = -1. Otherwise the largest diagonal entry a_kk > 0 is the
+    pivot: A is positive semidefinite if and only if the Schur complement S = A_rr - a_rk a_kr / a_kk is, and a
+    vector y with y^T S y < 0 extends to x = (y, -a_kr y / a_kk) with x^T A x = y^T S y.
+    """
+    n = A.rows
+    x = sp.zeros(n, 1)
+    for i in range(n):
+        if A[i, i] < 0:
+            x[i] = 1
+            return x
+    for i in range(n):
+        if A[i, i] == 0:
+            for j in range(n):
+                if j != i and A[i, j] != 0:
+                    x[j] = 1
+                    x[i] = -(A[j, j] + 1) / (2 * A[i, j])
+                    return x
+    if n == 0 or max(A[i, i] for i in range(n)) == 0:
+        return None  # every row is zero
+    k = max(range(n), key=lambda i: A[i, i])
+    rest = [i for i in range(n) if i != k]
+    if not rest:
+        return None
+    a = A.extract(rest, [k])
+    y = negative_direction(A.extract(rest, rest) - a * a.T / A[k, k])
+    if y is None:
+        return None
+    for r, i in enumerate(rest):
+        x[i] = y[r]
+    x[k] = -(a.T * y)[0] / A[k, k]
+    return x
 
 
 def kd_attitude_floor(Kd: np.ndarray, theta_max: float) -> np.ndarray:

@@ -176,3 +176,48 @@ def test_readme_rate_column_shows_the_proved_rates() -> None:
         r = certificates.rates(model(name))
         row = next(line for line in text.splitlines() if f"(vessels/{name}.yaml)" in line)
         assert f"| {r.body:.2g} / {r.inertial:.2g} 1/s |" in row, (name, row, r.body, r.inertial)
+
+
+def test_a_failure_says_whether_the_enclosure_or_a_centre_shows_it() -> None:
+    """[[-1 - x^2]] fails over every sub-box (the enclosure shows it at once); [[x]] over [-1, 1] only at some points
+    (its enclosures straddle 0, a centre shows it)."""
+    whole = bounds.prove_psd(sp.Matrix([[-1 - x**2]]), [x], [-1.0], [1.0], "|x| <= 1")
+    assert not whole.proved and whole.failure == "enclosure" and whole.counterexample == (0.0,)
+    part = bounds.prove_psd(sp.Matrix([[x]]), [x], [-1.0], [1.0], "|x| <= 1")
+    assert not part.proved and part.failure == "point" and part.counterexample[0] < 0 and not part.confirmed
+
+
+def test_the_search_bounds_enclose_the_sampled_eigenvalues() -> None:
+    """Gershgorin's bound from below, Weyl's from above: every member of a random interval matrix lies between them,
+    scaled or not (the search's scaling S M S by a positive diagonal)."""
+    rng = np.random.default_rng(9)
+    n, count = 4, 300
+    A = rng.normal(size=(count, n, n))
+    A = A + np.swapaxes(A, 1, 2) + 3 * np.eye(n)
+    R = np.abs(rng.normal(size=(count, n, n))) * 0.3
+    R = R + np.swapaxes(R, 1, 2)
+    lo, hi = A - R, A + R
+    f = bounds._scaling(lo, hi)
+    S_lo, S_hi = bounds._scaled(lo, hi, f)
+    for a_lo, a_hi in ((lo, hi), (S_lo, S_hi)):
+        below = np.maximum(bounds._gershgorin_lower(a_lo, a_hi), bounds._lambda_min_lower(a_lo, a_hi))
+        above = bounds._lambda_min_upper(a_lo, a_hi)
+        for t in rng.uniform(0, 1, size=(20, 1, n, n)):
+            t = (t + np.swapaxes(t, -1, -2)) / 2
+            lam = np.linalg.eigvalsh(a_lo + (a_hi - a_lo) * t)[:, 0]
+            assert np.all(below <= lam) and np.all(lam <= above)
+    # the planted defect: without the off-diagonal magnitudes, Gershgorin's "bound" is above some members
+    wrong = np.diagonal(lo, axis1=1, axis2=2).min(axis=1)
+    assert np.any(wrong > np.linalg.eigvalsh(A)[:, 0])
+
+
+def test_a_search_counts_only_confirmed_points() -> None:
+    """[[x, 1/2], [1/2, 1]] over [-1, 1] fails for x < 1/4: a confirm that rejects every point leaves no counterexample
+    (the search ends undecided, not proved); one that accepts gives a confirmed counterexample where it fails."""
+    A = sp.Matrix([[x, sp.Rational(1, 2)], [sp.Rational(1, 2), 1]])
+    rejected = bounds.prove_psd(A, [x], [-1.0], [1.0], "|x| <= 1", 10_000, confirm=lambda p: False)
+    assert not rejected.proved and rejected.counterexample is None
+    exact = bounds.prove_psd(A, [x], [-1.0], [1.0], "|x| <= 1", 10_000, confirm=lambda p: bounds.negative_direction(bounds.exact_at(A, [x], p)) is not None)
+    assert exact.confirmed and exact.counterexample[0] < 0.25
+    ok = bounds.prove_psd(A + 2 * sp.eye(2), [x], [-1.0], [1.0], "|x| <= 1", 10_000, confirm=lambda p: True)
+    assert ok.proved and ok.counterexample is None
