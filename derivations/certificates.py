@@ -227,7 +227,8 @@ def _damping_lower_bound(m: Model, D: np.ndarray) -> tuple[np.ndarray, str, Proo
     The candidate comes from the validation samples (sym D(0) when no sample lies below it, else
     0; for a craft with ``dissipative: false`` sym D(0) - c I with c = DAMPING_MARGIN times the worst
     deficit over the samples and the envelope grid). When the proof of the candidate fails,
-    sym D(0) - c I is tried with growing c.
+    sym D(0) - c I is tried with growing c. When none is proved (the budget of sub-boxes spent, or a
+    counterexample to each candidate), the description says so and the rates that rest on it are 0.
     """
     n = m.dof
     v = m.vessel
@@ -250,7 +251,11 @@ def _damping_lower_bound(m: Model, D: np.ndarray) -> tuple[np.ndarray, str, Proo
         proof = prove_damping_bound(v.D, list(v.nu), D_lb, v.envelope)
         if proof.proved:
             return D_lb, how, proof
-    return candidates[0][0], candidates[0][1], proof
+    if proof.counterexample is not None:
+        why = f"the last candidate has a counterexample at nu = [{', '.join(f'{x:.6g}' for x in proof.counterexample)}]"
+    else:
+        why = f"{proof.boxes} sub-boxes evaluated for the last candidate without a proof"
+    return candidates[0][0], f"{candidates[0][1]}, NOT proved over the envelope ({why}): the certified rates are 0", proof
 
 
 def _compute_rates(m: Model) -> Rates:
