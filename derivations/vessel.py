@@ -29,6 +29,7 @@ from .vessel_physics import (
     LINEAR_SPEED_RANGE,
     REFERENCE_VALUE_MAX,
     check_damping,
+    check_damping_envelope,
     check_damping_injection,
     check_gains,
     check_non_dissipative,
@@ -135,7 +136,7 @@ def _load_damping(chk: Checker, data: Any, dof: int, nu: sp.Matrix, envelope: tu
     if not damping:
         raise chk.fail("damping", "give at least one of linear, quadratic, cubic, expressions")
     names = {str(s): s for s in nu}
-    D = sp.zeros(dof, dof)
+    parts: dict[str, sp.Matrix] = {}  # the terms of D by key, for naming the one at fault
     for key in ("linear", "quadratic", "cubic"):
         if key not in damping:
             continue
@@ -148,11 +149,13 @@ def _load_damping(chk: Checker, data: Any, dof: int, nu: sp.Matrix, envelope: tu
                     "diagonal makes the craft anti-damped (sign of the hydrodynamic derivative flipped?)",
                 )
         power = {"linear": None, "quadratic": 1, "cubic": 2}[key]
+        part = sp.zeros(dof, dof)
         for j in range(dof):
             factor = 1 if power is None else (sp.Abs(nu[j]) if power == 1 else nu[j] ** 2)
             for i in range(dof):
                 if mat[i, j] != 0:
-                    D[i, j] += mat[i, j] * factor
+                    part[i, j] = mat[i, j] * factor
+        parts[f"damping.{key}"] = part
     if "expressions" in damping:
 
         def entry(value: Any, key: str) -> sp.Expr:
@@ -163,7 +166,10 @@ def _load_damping(chk: Checker, data: Any, dof: int, nu: sp.Matrix, envelope: tu
                     raise chk.fail(key, f"cannot parse {value[:40]!r}: {err}") from None
             return chk.number(value, key)
 
-        D += chk.matrix(damping["expressions"], "damping.expressions", dof, entry)
+        parts["damping.expressions"] = chk.matrix(damping["expressions"], "damping.expressions", dof, entry)
+    D = sp.zeros(dof, dof)
+    for part in parts.values():
+        D += part
     flags = {}
     for key in ("semidefinite_at_rest", "dissipative"):
         flags[key] = damping.get(key, key == "dissipative")
@@ -173,6 +179,7 @@ def _load_damping(chk: Checker, data: Any, dof: int, nu: sp.Matrix, envelope: tu
         raise chk.fail("damping.semidefinite_at_rest", "cannot be combined with dissipative: false, which already covers it")
     if flags["dissipative"]:
         check_damping(chk, D, nu, envelope, flags["semidefinite_at_rest"])
+        check_damping_envelope(chk, parts, nu, envelope)
     else:
         check_non_dissipative(chk, D, nu, envelope)
     return D

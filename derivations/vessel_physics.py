@@ -3,17 +3,24 @@
 The checks raise :class:`~derivations.vessel_schema.VesselError` through the file's
 :class:`~derivations.vessel_schema.Checker`, naming the key at fault. sym(D(nu)) is
 checked at nu = 0 and at seeded velocities within the operating envelope (and, for a
-file with ``dissipative: false``, on a grid over it as well).
+file with ``dissipative: false``, on a grid over it as well). Between the samples, the
+interval branch and bound of :mod:`derivations.bounds` searches the envelope box for a
+point where sym(D(nu)) is not positive semi-definite; a point it finds is checked in exact
+rational arithmetic before the file is refused (:func:`check_damping_envelope`).
 """
 
 from __future__ import annotations
 
+import itertools
 from collections.abc import Iterator
+from dataclasses import dataclass
 
 import numpy as np
 import sympy as sp
 
 from . import reproducible as rp
+from .bounds import diagonal_nonnegative, envelope_box, exact_at, negative_direction, prove_psd
+from .kinematics import NU_NAMES
 from .numeric import reproducible_lambdify
 from .vessel_schema import Checker
 
@@ -124,8 +131,9 @@ def check_non_dissipative(chk: Checker, D: sp.Matrix, nu: sp.Matrix, envelope: t
     """``dissipative: false``: a fitted model whose sym(D(nu)) is indefinite somewhere in the envelope.
 
     The diagonal of D(nu) must still be positive (a flipped sign is an error, not a model), and the flag must
-    be needed: if sym(D(nu)) is positive definite at every sample, the file is asked to drop it. That Kd
-    dominates the indefinite part is checked with the gains (:func:`check_damping_injection`).
+    be needed: if sym(D(nu)) is positive definite at every sample and the search of :func:`find_negative_damping`
+    finds no point where it is not positive semi-definite, the file is asked to drop it. That Kd dominates the
+    indefinite part is checked with the gains (:func:`check_damping_injection`).
     """
     indefinite = False
     for where, Dn in damping_samples(chk, D, nu, envelope):
@@ -138,8 +146,12 @@ def check_non_dissipative(chk: Checker, D: sp.Matrix, nu: sp.Matrix, envelope: t
                 "dissipative: false (sign of the hydrodynamic derivative flipped?)",
             )
         indefinite = indefinite or np.linalg.eigvalsh((Dn + Dn.T) / 2)[0] <= 0
-    if not indefinite:
-        raise chk.fail("damping.dissipative", "is false, but sym(D(nu)) is positive definite at every sample: remove the key")
+    if not indefinite and find_negative_damping(D, nu, envelope) is None:
+        raise chk.fail(
+            "damping.dissipative",
+            "is false, but sym(D(nu)) is positive definite at every sample and the branch and bound over the "
+            "operating envelope finds no point where it is not: remove the key",
+        )
 
 
 def check_damping_injection(chk: Checker, D: sp.Matrix, nu: sp.Matrix, envelope: tuple[float, float], Kd: np.ndarray) -> None:
@@ -152,6 +164,119 @@ def check_damping_injection(chk: Checker, D: sp.Matrix, nu: sp.Matrix, envelope:
                 f"sym(D(nu)) + Kd is not positive definite at {where} (smallest eigenvalue {eig[0]:.6g}); "
                 "with damping.dissipative: false, Kd must outweigh the non-dissipative part of D",
             )
+
+
+#: Sub-boxes of the operating envelope that the search for a point of negative damping evaluates at most.
+SEARCH_BUDGET = 100_000
+
+
+@dataclass(frozen=True)
+class DampingWitness:
+    """A velocity of the operating envelope where sym(D(nu)) is not positive semi-definite, checked exactly.
+
+    ``point``: nu (doubles; the check uses their exact rational values). ``matrix``: sym(D(nu)) there, in
+    rational arithmetic. ``rows``: the smallest principal submatrix that is already indefinite, and
+    ``direction`` an exact vector, zero outside ``rows``, with direction^T matrix direction < 0.
+    """
+
+    point: tuple[float, ...]
+    matrix: sp.Matrix
+    rows: tuple[int, ...]
+    direction: sp.Matrix
+
+    @property
+    def value(self) -> sp.Rational:
+        """direction^T sym(D(nu)) direction, exact and negative."""
+        return (self.direction.T * self.matrix * self.direction)[0]
+
+
+def witness_at(D: sp.Matrix, nu: sp.Matrix, point: tuple[float, ...]) -> DampingWitness | None:
+    """The exact check of a candidate point: a :class:`DampingWitness` if sym(D(point)) is not positive
+    semi-definite in rational arithmetic (bounds.negative_direction), else None."""
+    A = exact_at((D + D.T) / 2, list(nu), point)
+    if A is None or negative_direction(A) is None:
+        return None
+    n = A.rows
+    for size in range(1, n + 1):
+        for rows in itertools.combinations(range(n), size):
+            y = negative_direction(A.extract(list(rows), list(rows)))
+            if y is not None:
+                x = sp.zeros(n, 1)
+                for r, i in enumerate(rows):
+                    x[i] = y[r]
+                return DampingWitness(tuple(point), A, rows, x)
+    raise AssertionError("an indefinite matrix has an indefinite principal submatrix: itself")
+
+
+def find_negative_damping(D: sp.Matrix, nu: sp.Matrix, envelope: tuple[float, float], budget: int = SEARCH_BUDGET) -> DampingWitness | None:
+    """A point of the operating-envelope box where sym(D(nu)) is not positive semi-definite, or None when none is found.
+
+    None without a search when sym(D(0)) is positive semi-definite in rational arithmetic and sym(D(nu)) - sym(D(0))
+    is diagonal with non-negative even terms (bounds.diagonal_nonnegative: then there is no such point at all).
+    Otherwise the interval branch and bound of bounds.prove_psd searches the box, each failing point it meets checked
+    exactly (:func:`witness_at`); the point it returns is checked again here. A search that spends ``budget``, or
+    damping without an interval enclosure (a non-integer power), gives None: nothing is found, nothing is refused.
+    """
+    S = (D + D.T) / 2
+    variables = list(nu)
+    S0 = exact_at(S, variables, [0.0] * len(variables))
+    if S0 is not None and negative_direction(S0) is None and diagonal_nonnegative(S - S.xreplace({s: 0 for s in variables}), variables):
+        return None
+    lower, upper = envelope_box(len(variables), envelope)
+    try:
+        proof = prove_psd(S, variables, lower, upper, "the operating envelope", budget, confirm=lambda p: witness_at(D, nu, p) is not None)
+    except (ValueError, ZeroDivisionError):
+        return None
+    return None if proof.counterexample is None else witness_at(D, nu, proof.counterexample)
+
+
+def describe_velocity(point: tuple[float, ...]) -> str:
+    """nu as a message shows it: each component by name, with its unit (m/s or rad/s)."""
+    dof = len(point)
+    half = 2 if dof == 3 else 3
+    return ", ".join(f"{name} = {x!r} {'m/s' if k < half else 'rad/s'}" for k, (name, x) in enumerate(zip(NU_NAMES[dof], point)))
+
+
+def check_damping_envelope(chk: Checker, parts: dict[str, sp.Matrix], nu: sp.Matrix, envelope: tuple[float, float]) -> None:
+    """sym(D(nu)) >= 0 at every nu of the envelope box, as far as the search of :func:`find_negative_damping` finds.
+
+    ``parts``: the damping terms by vessel-file key ("damping.linear", ...), D their sum. A witness is refused
+    naming the entry whose term contributes most negatively to x^T sym(D) x at the witness (x the exact vector of
+    :class:`DampingWitness`): for a negative diagonal entry, the term of that entry that is negative; for a
+    negative 2x2 minor, the coupling term that outweighs the diagonal.
+    """
+    n = len(nu)
+    D = sp.zeros(n, n)
+    for part in parts.values():
+        D += part
+    w = find_negative_damping(D, nu, envelope)
+    if w is None:
+        return
+    x = w.direction
+    worst: tuple[sp.Rational, str] | None = None
+    for key, part in parts.items():
+        P = exact_at(part, list(nu), w.point)
+        for i in range(n):
+            for j in range(n):
+                c = x[i] * P[i, j] * x[j]
+                if c < 0 and (worst is None or c < worst[0]):
+                    worst = (c, f"{key}[{i}][{j}]")
+    A = w.matrix
+    if len(w.rows) == 1:
+        i = w.rows[0]
+        what = f"sym D(nu)[{i}][{i}] = {float(A[i, i]):.6g} < 0"
+    elif len(w.rows) == 2:
+        i, j = w.rows
+        what = f"the 2x2 minor of sym D(nu) in rows {i}, {j} is {float(A[i, i] * A[j, j] - A[i, j] ** 2):.6g} < 0"
+    else:
+        what = f"x^T sym D(nu) x = {float(w.value):.6g} < 0 for x = [{', '.join(f'{float(e):.4g}' for e in x)}]"
+    raise chk.fail(
+        worst[1] if worst is not None else "damping",
+        f"symmetric part of D(nu) is not positive semi-definite at nu = ({describe_velocity(w.point)}): {what}, "
+        "in exact rational arithmetic (a point between the sampled velocities, found by interval branch and bound over "
+        "the operating envelope); if the published model really is not dissipative there, set damping.dissipative: false "
+        "(Kd must then outweigh it)",
+    )
 
 
 def check_gains(chk: Checker, Lambda: np.ndarray, Pi: np.ndarray, Kd: np.ndarray) -> None:
