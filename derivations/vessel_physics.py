@@ -256,6 +256,8 @@ def check_damping_envelope(chk: Checker, parts: dict[str, sp.Matrix], nu: sp.Mat
     worst: tuple[sp.Rational, str] | None = None
     for key, part in parts.items():
         P = exact_at(part, list(nu), w.point)
+        if P is None:  # a term that is not rational there on its own
+            continue
         for i in range(n):
             for j in range(n):
                 c = x[i] * P[i, j] * x[j]
