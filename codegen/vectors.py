@@ -126,7 +126,9 @@ class ReferenceRun:
 
     ``checkpoints`` are the states (eta_d, eta_d_dot, eta_d_ddot concatenated) after every REFERENCE_EVERY steps,
     printed with :data:`DIGITS` digits. The translations step by 10 v_max/omega (rounded to an integer number of
-    metres, so the velocity limit binds), the angles by 0.5 rad, and the heading by 350 deg (the short way: -10 deg).
+    metres, so the velocity limit binds), the angles by 0.5 rad, and the heading by 350 deg (the short way: -10 deg)
+    from -3.140625 rad, 9.7e-4 rad above -pi, so that on every craft it crosses -pi within the run and the filter
+    wraps it to near +pi (its state keeps its angles wrapped).
     ``calls`` (:class:`ReferenceCall`) are single steps at every checkpoint and at the first step on which each
     DOF's velocity limit binds, where eta_d_ddot depends on the previous eta_d_dot with the gain 1/dt.
     """
@@ -167,7 +169,7 @@ def reference_run(dof: int, params: ReferenceParams) -> ReferenceRun:
     """The run of :class:`ReferenceRun` for a craft of ``dof`` DOF with the filter ``params``."""
 
     mask = ANGLE_MASK[dof]
-    eta0 = [1.5, -2.0, 0.5, 0.125, -0.0625, 0.25][:dof] if dof == 6 else [1.5, -2.0, 0.25]
+    eta0 = [1.5, -2.0, 0.5, 0.125, -0.0625, -3.140625][:dof] if dof == 6 else [1.5, -2.0, -3.140625]
     setpoint = []
     for i in range(dof):
         if i == dof - 1:
@@ -179,7 +181,7 @@ def reference_run(dof: int, params: ReferenceParams) -> ReferenceRun:
     step = reference_dt(params)
     with mpmath.workdps(DPS):
         exact = _rounded(params, 53)
-        state = reference_init([mpmath.mpf(x) for x in eta0])
+        state = reference_init([mpmath.mpf(x) for x in eta0], floor=mpmath.floor, pi=mpmath.pi)
         r = [mpmath.mpf(x) for x in setpoint]
         dt = mpmath.mpf(step)
         states = [state]

@@ -43,8 +43,27 @@ for omega dt below a limit that depends on zeta; :func:`stability_limit` compute
 functions refuse a dt above :func:`dt_max`.
 
 Angles: the error of an angular DOF (3 DOF: psi; 6 DOF: phi, theta, psi) is wrapped with ssa (Fossen's
-smallest signed angle), so a heading setpoint takes the short way round. eta_d itself is left unwrapped: it is
-continuous, so its finite differences are its derivatives, and the controllers wrap eta - eta_d themselves.
+smallest signed angle), so a heading setpoint takes the short way round. eta_d keeps its angles wrapped too:
+after the update above, x+ = ssa(x + v dt + a dt^2 / 2 + j dt^3 / 6) on an angle, and :func:`reference_init`
+stores ssa(eta). An unwrapped heading grows without bound while the craft turns one way, and its rounding with
+it (at 2e4 rad, hours of turning, the float ulp is 2e-3 rad: (x+ - x) / dt no longer matches v); the laws take
+eta - eta_d modulo 2 pi, so the wrap changes nothing they compute. The finite differences of the wrapped eta_d
+are its derivatives modulo 2 pi: ssa(x+ - x) / dt satisfies the identity above.
+
+The wrap is ssa of the updated angle y = x + dx (rounded once, as any update): y - 2 pi k with
+k = floor((y + pi) / (2 pi)), pi and 2 pi rounded to the precision. The product 2 pi k is exact for |k| <= 2
+in float and |k| <= 10 in double (the rounded 2 pi has 24 and 50 significant bits), and then so is the
+subtraction: for k != 0 both operands are multiples of the ulp of pi and their difference is below 4 in
+magnitude (Sterbenz's argument). So from a wrapped state and a step of less than a turn (|k| <= 1) the wrap
+adds no rounding: x+ is the rounded x + dx moved by whole turns of the rounded 2 pi. Three consequences. The
+stored angle drifts from the exact one by 2 pi - fl(2 pi) per turn (1.7e-7 rad in float, 2.4e-16 rad in
+double), the turn the laws' ssa takes as well. k comes from a rounded quotient, which can round up to the next
+integer just below an odd multiple of pi: while 2 pi k is exact the result lies in [-pi - u, pi), u the ulp of
+y; for |y| < 4 (a wrapped state and |dx| < 0.85 rad) it lies in [-pi, pi) in float and in [-pi - ulp(pi), pi)
+in double. From an angle of many turns (a state set at 2e4 rad, 3183 turns) 2 pi k rounds to half an ulp of
+that angle, so the first step leaves the angle within two of its ulps of the range (4e-3 rad in float), and
+the next step brings it inside. The wrap is finite for every finite angle (2 pi k is monotone in the angle and
+finite at the largest one).
 """
 
 from __future__ import annotations
@@ -98,10 +117,12 @@ def ssa_difference(r: Any, x: Any, floor: Callable[[Any], Any] = math.floor, pi:
     return (r - 2 * pi * floor((r - x + pi) * (1 / (2 * pi)))) - x
 
 
-def reference_init(eta: Sequence[Any]) -> tuple[list[Any], list[Any], list[Any]]:
-    """The state (eta_d, eta_d_dot, eta_d_ddot) of a craft at rest at eta."""
+def reference_init(eta: Sequence[Any], floor: Callable[[Any], Any] = math.floor, pi: Any = math.pi) -> tuple[list[Any], list[Any], list[Any]]:
+    """The state (eta_d, eta_d_dot, eta_d_ddot) of a craft at rest at eta: eta_d = eta with its angles wrapped by
+    :func:`ssa` (a heading of 7 rad is stored as ssa(7) = 7 - 2 pi), eta_d_dot = eta_d_ddot = 0."""
     zero = eta[0] * 0
-    return list(eta), [zero for _ in eta], [zero for _ in eta]
+    mask = ANGLE_MASK[len(eta)]
+    return [ssa(x, floor, pi) if m else x for x, m in zip(eta, mask, strict=True)], [zero for _ in eta], [zero for _ in eta]
 
 
 def velocity_bounds(vmax: Any, v: Any, a: Any, dt: Any) -> tuple[Any, Any]:
@@ -122,7 +143,8 @@ def reference_step(
 ) -> tuple[list[Any], list[Any], list[Any]]:
     """One step of the limited third-order reference model; works on float, mpmath.mpf and NumPy float32.
 
-    ``state`` is (eta_d, eta_d_dot, eta_d_ddot); returns the new state (which is also the output). The rule is
+    ``state`` is (eta_d, eta_d_dot, eta_d_ddot), its angles in any turn; returns the new state (which is also the
+    output), its angles wrapped by :func:`ssa`. The rule is
     that of the module docstring (Fossen 2021, ch. 12; MSS refModel with the limits moved inside the jerk).
     ``clip_after`` (the MSS-style saturation after the update) and ``endpoint_clamp`` (the clamp of |v+| alone,
     which chatters on the velocity limit) are the rejected rules, kept only as planted defects of the tests.
@@ -150,6 +172,8 @@ def reference_step(
             a_new = min(max(a_new, lo), hi)
             j = (a_new - a[i]) / dt
         x_new = x[i] + (v[i] + (a[i] / 2 + j * dt / 6) * dt) * dt
+        if mask[i]:
+            x_new = ssa(x_new, floor, pi)  # the new angle wrapped (module docstring: exact from a wrapped state)
         v_new = v[i] + (a[i] + j * dt / 2) * dt
         if clip_after:
             v_new = min(max(v_new, -vmax), vmax)

@@ -62,14 +62,18 @@ def all_cases(name: str, fn: str) -> list[tuple[str, list[dict[str, list[float]]
     return [("vectors", *vector_cases(name, fn)), ("fresh", *fresh_cases(name, fn))]
 
 
-@cache
-def python_module(name: str) -> ModuleType:
-    path = GENERATED / name / "python" / f"{name}.py"
-    spec = importlib.util.spec_from_file_location(f"generated_{name}", path)
+def load_module(path: Path, label: str) -> ModuleType:
+    """The Python module at ``path`` (a generated module or an edited copy of one), imported as ``label``."""
+    spec = importlib.util.spec_from_file_location(label, path)
     assert spec is not None and spec.loader is not None
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     return module
+
+
+@cache
+def python_module(name: str) -> ModuleType:
+    return load_module(GENERATED / name / "python" / f"{name}.py", f"generated_{name}")
 
 
 def args_for(spec: FunctionSpec, point: dict[str, list[float]]) -> list[np.ndarray]:

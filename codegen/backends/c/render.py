@@ -451,6 +451,7 @@ def files(ctx: Context) -> dict[str, str]:
         upper=ctx.c_upper,
         tol=ctx.tolerances,
         rr=reference_run(ctx.dof, ctx.reference),
+        angular=", ".join("1" if m else "0" for m in ANGLE_MASK[ctx.dof]),
         alloc=constants(ctx.actuation, DOUBLE.mantissa_bits) if ctx.actuation is not None else None,
         acases=ctx.allocation_cases,
     )
