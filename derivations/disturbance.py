@@ -41,7 +41,7 @@ Field = Callable[..., tuple[np.ndarray, np.ndarray]]
 
 def _plant(model: Model) -> tuple[Callable[..., np.ndarray], Callable[..., np.ndarray], np.ndarray]:
     f = model.functions
-    return f["J"].numeric(), f["f_body"].numeric(), np.array(model.M.tolist(), dtype=float)
+    return f["J"].numeric("numpy"), f["f_body"].numeric("numpy"), np.array(model.M.tolist(), dtype=float)
 
 
 def inertial_force(model: Model, w: Callable[[float], np.ndarray] | np.ndarray) -> Field:
@@ -84,7 +84,7 @@ def current_model(model: Model, V_c: np.ndarray, added_mass: np.ndarray | None =
     tau = model.tau
     rhs = tau - m2c(M_RB, nu) * nu - m2c(M_A, nu_r) * nu_r - D_r * nu_r - model.g + M_A * nu_c_dot
     nu_dot = M.inv() * rhs
-    fn = vectorize(sp.Matrix.vstack(kin.J * nu, nu_dot), [kin.eta, nu, tau, vc_sym])
+    fn = vectorize(sp.Matrix.vstack(kin.J * nu, nu_dot), [kin.eta, nu, tau, vc_sym], "numpy")
     vc = np.asarray(V_c, dtype=float).ravel()[:lin]
 
     def field(t: float, eta: np.ndarray, nu_: np.ndarray, tau_: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -100,5 +100,5 @@ def current_velocity(model: Model, eta: np.ndarray, V_c: np.ndarray) -> np.ndarr
     lin = 2 if n == 3 else 3
     cur = np.zeros((len(eta), n))
     cur[:, :lin] = np.asarray(V_c, dtype=float).ravel()[:lin]
-    J_inv = model.functions["J_inv"].numeric()(eta)
+    J_inv = model.functions["J_inv"].numeric("numpy")(eta)
     return np.einsum("nij,nj->ni", J_inv, cur)

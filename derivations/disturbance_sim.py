@@ -65,7 +65,7 @@ class Law:
     def __init__(self, fn: Function):
         self.name = fn.name
         self.names = tuple(name for name, _ in fn.inputs)
-        self._fn = fn.numeric()
+        self._fn = fn.numeric("numpy")
 
     def __call__(self, **values: np.ndarray) -> np.ndarray:
         missing = [k for k in self.names if k not in values]
@@ -122,10 +122,10 @@ def reference_force(m: Model, trajectory: Trajectory, period: float, share: floa
     tests/test_integral.py; the force's norm is the same in {b} and {n}). Roll and pitch moments are zero."""
     n, g = m.dof, m.vessel.gains
     law = Law(integral_controllers(m)["body"])
-    ref_at = trajectory.evaluator()
+    ref_at = trajectory.evaluator("numpy")
     t = np.linspace(0, period, 120)
     ed, edd, eddd = ref_at(t)
-    J_fn = m.functions["J"].numeric()
+    J_fn = m.functions["J"].numeric("numpy")
     J = J_fn(ed)
     nu_d = np.linalg.solve(J, edd[:, :, None])[:, :, 0]
     N = len(t)
@@ -199,7 +199,7 @@ def _rk4(rhs: Callable[[float, np.ndarray], np.ndarray], x: np.ndarray, t_end: f
 def _start(m: Model, trajectory: Trajectory, count: int) -> np.ndarray:
     """The initial state (eta, nu, z) of ``count`` runs: the reference's start plus the file's initial error, at rest, z = 0."""
     n = m.dof
-    eta0 = trajectory.evaluator()(np.array([0.0]))[0][0] + np.array(m.vessel.simulation.initial_error)
+    eta0 = trajectory.evaluator("numpy")(np.array([0.0]))[0][0] + np.array(m.vessel.simulation.initial_error)
     x = np.zeros((count, 3 * n))
     x[:, :n] = eta0
     return x
@@ -212,11 +212,11 @@ def certified_norm(m: Model, frame: str, t: np.ndarray, eta: np.ndarray, nu: np.
     g = m.vessel.gains
     Ki = integral_gain(g)
     cert = integral_rate(m, frame)
-    eta_d, eta_d_dot, _ = trajectory.evaluator()(t)
+    eta_d, eta_d_dot, _ = trajectory.evaluator("numpy")(t)
     e = _wrap(m.dof, eta - eta_d)
-    J = m.functions["J"].numeric()(eta)
+    J = m.functions["J"].numeric("numpy")(eta)
     y = np.einsum("nij,nj->ni", J, nu) - (eta_d_dot - e @ g.Lambda.T)
-    sigma = np.einsum("nij,nj->ni", m.functions["M_eta"].numeric()(eta), y)
+    sigma = np.einsum("nij,nj->ni", m.functions["M_eta"].numeric("numpy")(eta), y)
     zt = z - np.linalg.solve(Ki, w)
     W = 0.5 * (np.einsum("ni,ij,nj->n", e, g.Pi, e) + np.einsum("ni,ni->n", sigma, y) + np.einsum("ni,ij,nj->n", zt, Ki, zt))
     W = W + cert.eps * np.einsum("ni,ni->n", zt, sigma)
@@ -233,7 +233,7 @@ def run_disturbance(m: Model, frame: str, kind: str, t_end: float | None = None,
     t_end = duration(m) if t_end is None else t_end
     dt = step_size(m) if dt is None else dt
     window = reference_window(m, t_end)
-    ref_at = traj.evaluator()
+    ref_at = traj.evaluator("numpy")
     w = reference_force(m, traj, float(m.vessel.simulation.period))
     if kind == "force":
         plant, disturbance = inertial_force(m, w), w
@@ -359,11 +359,11 @@ def run_anti_windup(
     traj = scenario(m.vessel.simulation, n)
     t_end = duration(m) if t_end is None else t_end
     dt = step_size(m) if dt is None else dt
-    ref_at = traj.evaluator()
+    ref_at = traj.evaluator("numpy")
     w = reference_force(m, traj, float(m.vessel.simulation.period), force_share)
     plant = inertial_force(m, w)
     law = Law(integral_controllers(m)[frame])
-    J_fn = m.functions["J"].numeric()
+    J_fn = m.functions["J"].numeric("numpy")
     Ki = integral_gain(g)
     gains = {k: np.broadcast_to(np.asarray(v).reshape(1, -1), (2, n * n)) for k, v in (("Lambda", g.Lambda), ("Pi", g.Pi), ("Kd", g.Kd), ("Ki", Ki))}
     B = actuation.numeric()["B"]

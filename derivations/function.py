@@ -41,14 +41,15 @@ class Function:
             out = out.xreplace(dict(zip(syms, exprs)))
         return out
 
-    def numeric(self) -> Callable[..., np.ndarray]:
-        """Vectorised NumPy evaluation: f(*arrays (N, len(input))) -> (N, rows, cols)."""
+    def numeric(self, flavour: str = "reproducible") -> Callable[..., np.ndarray]:
+        """Vectorised NumPy evaluation: f(*arrays (N, len(input))) -> (N, rows, cols); ``flavour`` as for
+        :func:`derivations.numeric.vectorize` ("reproducible", the default, or "numpy" for simulations)."""
         groups = [syms for _, syms in self.inputs]
         step_fns = []
         for syms, exprs in self.steps:
-            step_fns.append(vectorize(exprs, groups))
+            step_fns.append(vectorize(exprs, groups, flavour))
             groups = groups + [syms]
-        out_fn = vectorize(self.output, groups)
+        out_fn = vectorize(self.output, groups, flavour)
 
         def evaluate(*arrays: np.ndarray) -> np.ndarray:
             values = list(arrays)

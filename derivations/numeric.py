@@ -80,6 +80,10 @@ class _OrderedTerms:
 
 
 class _NumPyPrinter(_OrderedTerms, NumPyPrinter):
+    pass
+
+
+class _ReproduciblePrinter(_NumPyPrinter):
     """NumPy's printer, with integer powers as :func:`derivations.reproducible.ipow` (products in a fixed order)
     and other non-half powers as :func:`derivations.reproducible.power`: NumPy's ``**`` goes to a ``pow`` whose last
     bits follow the CPU's vector units."""
@@ -102,10 +106,16 @@ class _MpmathPrinter(_OrderedTerms, MpmathPrinter):
     pass
 
 
+#: The flavours of evaluation: "reproducible" (NumPy arrays, the arithmetic of :mod:`derivations.reproducible`, for
+#: every number that is printed), "numpy" (NumPy's own functions: faster, for simulations) and "mpmath".
+FLAVOURS = ("reproducible", "numpy", "mpmath")
+
+
 def lambdify_printer(modules: str) -> NumPyPrinter | MpmathPrinter:
     """The printer ``sympy.lambdify(..., modules=modules)`` makes for "numpy" or "mpmath" (the same class
-    and settings, so the same code), with the order of each sum's terms memoised across calls."""
-    kind = {"numpy": _NumPyPrinter, "mpmath": _MpmathPrinter}[modules]
+    and settings, so the same code), with the order of each sum's terms memoised across calls; for
+    "reproducible", NumPy's with the powers of :class:`_ReproduciblePrinter`."""
+    kind = {"reproducible": _ReproduciblePrinter, "numpy": _NumPyPrinter, "mpmath": _MpmathPrinter}[modules]
     return kind({"fully_qualified_modules": False, "inline": True, "allow_unknown_functions": True, "user_functions": {}})
 
 
@@ -120,8 +130,8 @@ def cse(exprs: Sequence[sp.Expr]) -> tuple[list[tuple[sp.Symbol, sp.Expr]], list
     return list(replacements), list(reduced)
 
 
-#: lambdify's namespace of each module ("numpy", "mpmath"), as it builds it for a function of no expression, with
-#: NumPy's elementary functions replaced by those of :mod:`derivations.reproducible` (the same bits on every machine).
+#: lambdify's namespace of each flavour ("numpy", "mpmath"), as it builds it for a function of no expression; for
+#: "reproducible", NumPy's with the elementary functions of :mod:`derivations.reproducible` (the same bits everywhere).
 _NAMESPACES: dict[str, dict[str, Any]] = {}
 #: The names the NumPy printer's code calls that :mod:`derivations.reproducible` provides.
 REPRODUCIBLE_NUMPY: dict[str, Any] = {
@@ -153,7 +163,7 @@ def lambdified(args: Sequence[sp.Symbol], exprs: Sequence[sp.Expr], modules: str
     exprs = list(exprs)
     replacements, reduced = cse(exprs)
     if not all(_plain_name(a) for a in args) or any(isinstance(e, sp.Basic) and e.has(sp.Subs) for e in reduced):
-        mods = [REPRODUCIBLE_NUMPY, modules] if modules == "numpy" else modules
+        mods = [REPRODUCIBLE_NUMPY, "numpy"] if modules == "reproducible" else modules
         return sp.lambdify(list(args), exprs, modules=mods, printer=lambdify_printer(modules), cse=cse, use_imps=False, docstring_limit=0)
     printer = lambdify_printer(modules)
     lines = [f"def _lambdifygenerated({', '.join(a.name for a in args)}):"]
@@ -162,8 +172,9 @@ def lambdified(args: Sequence[sp.Symbol], exprs: Sequence[sp.Expr], modules: str
     lines.append(f"    return {f'({out})' if chr(10) in out else out}")
     source = "\n".join(lines) + "\n"
     if modules not in _NAMESPACES:
-        _NAMESPACES[modules] = dict(sp.lambdify([], [], modules=modules, use_imps=False, docstring_limit=0).__globals__)
-        if modules == "numpy":
+        base = "numpy" if modules == "reproducible" else modules
+        _NAMESPACES[modules] = dict(sp.lambdify([], [], modules=base, use_imps=False, docstring_limit=0).__globals__)
+        if modules == "reproducible":
             _NAMESPACES[modules].update(REPRODUCIBLE_NUMPY)
     namespace = dict(_NAMESPACES[modules])
     for module, names in (printer.module_imports or {}).items():
@@ -183,24 +194,27 @@ def lambdified(args: Sequence[sp.Symbol], exprs: Sequence[sp.Expr], modules: str
 def reproducible_lambdify(args: Any, exprs: Any) -> Callable[..., Any]:
     """``sympy.lambdify(args, exprs, modules="numpy")`` with this module's printer and namespace: integer powers and
     elementary functions from :mod:`derivations.reproducible`, so its values have the same bits on every machine."""
-    return sp.lambdify(args, exprs, modules=[REPRODUCIBLE_NUMPY, "numpy"], printer=lambdify_printer("numpy"))
+    return sp.lambdify(args, exprs, modules=[REPRODUCIBLE_NUMPY, "numpy"], printer=lambdify_printer("reproducible"))
 
 
-def _compile(mat: sp.Matrix, flat_args: list[sp.Symbol]) -> Callable[..., list]:
-    key = (mat.shape, tuple(mat), tuple(flat_args))
-    return _COMPILED.get_or(key, lambda: lambdified(flat_args, list(mat), "numpy"))
+def _compile(mat: sp.Matrix, flat_args: list[sp.Symbol], flavour: str) -> Callable[..., list]:
+    key = (mat.shape, tuple(mat), tuple(flat_args), flavour)
+    return _COMPILED.get_or(key, lambda: lambdified(flat_args, list(mat), flavour))
 
 
-def vectorize(expr: sp.Matrix | sp.Expr, args: Sequence[sp.Matrix]) -> Callable[..., np.ndarray]:
+def vectorize(expr: sp.Matrix | sp.Expr, args: Sequence[sp.Matrix], flavour: str = "reproducible") -> Callable[..., np.ndarray]:
     """Return f(*arrays) -> (N, rows, cols) for ``expr`` over argument groups.
 
     Each argument group is a column of symbols; the caller passes one array of
-    shape (N, len(group)) per group. Scalars give shape (N, 1, 1).
+    shape (N, len(group)) per group. Scalars give shape (N, 1, 1). ``flavour``: "reproducible" (the default: the
+    same bits on every machine, for anything printed) or "numpy" (NumPy's own functions, for simulations).
     """
+    if flavour not in ("reproducible", "numpy"):
+        raise ValueError(f"vectorize: flavour {flavour!r} is not 'reproducible' or 'numpy'")
     mat = sp.Matrix([[expr]]) if not isinstance(expr, sp.MatrixBase) else sp.Matrix(expr)
     rows, cols = mat.shape
     flat_args = [s for group in args for s in group]
-    fn = _compile(mat, flat_args)
+    fn = _compile(mat, flat_args, flavour)
 
     def evaluate(*arrays: np.ndarray) -> np.ndarray:
         columns = [a[:, i] for a in arrays for i in range(a.shape[1])]

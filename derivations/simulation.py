@@ -34,10 +34,15 @@ class Trajectory:
     title: str
     eta_d: sp.Matrix
 
-    def evaluator(self) -> Callable[[np.ndarray], tuple[np.ndarray, np.ndarray, np.ndarray]]:
+    def evaluator(self, flavour: str = "reproducible") -> Callable[[np.ndarray], tuple[np.ndarray, np.ndarray, np.ndarray]]:
+        """(eta_d, eta_d_dot, eta_d_ddot) at an array of times; ``flavour`` "reproducible" (the default: the same
+        bits on every machine) or "numpy" (NumPy's sine and cosine, for simulations)."""
         d1 = self.eta_d.diff(t_sym)
         d2 = d1.diff(t_sym)
-        fns = [reproducible_lambdify(t_sym, list(e)) for e in (self.eta_d, d1, d2)]
+        if flavour == "numpy":
+            fns = [sp.lambdify(t_sym, list(e), modules="numpy") for e in (self.eta_d, d1, d2)]
+        else:
+            fns = [reproducible_lambdify(t_sym, list(e)) for e in (self.eta_d, d1, d2)]
 
         def evaluate(t: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
             t = np.atleast_1d(np.asarray(t, dtype=float))
@@ -119,10 +124,10 @@ class ClosedLoop:
         self.n = model.dof
         self.M = np.array(model.M.tolist(), dtype=float)
         self.M_inv = np.linalg.inv(self.M)
-        self.f_body = model.functions["f_body"].numeric()
-        self.J = model.functions["J"].numeric()
-        self.M_eta = model.functions["M_eta"].numeric()
-        self.tau_fn = controller.numeric()
+        self.f_body = model.functions["f_body"].numeric("numpy")
+        self.J = model.functions["J"].numeric("numpy")
+        self.M_eta = model.functions["M_eta"].numeric("numpy")
+        self.tau_fn = controller.numeric("numpy")
         self.frame = frame
         self.gains = gains
         self.angles = np.array(ANGLE_MASK[self.n])
@@ -178,7 +183,7 @@ def simulate(
 
     ``method`` is "rk4" (fixed step dt) or "dop853" (adaptive, rtol 1e-10, output every dt*every).
     """
-    ref_at = trajectory.evaluator()
+    ref_at = trajectory.evaluator("numpy")
     count, n = eta0.shape
     gains = gains_batch(loop.gains, count)
     x = np.hstack([eta0, nu0 @ loop.M.T])

@@ -115,7 +115,7 @@ def simulate_thrusters(
     lagged thrusters are states, the others follow the command. The law and the allocator are evaluated at every stage.
     """
     loop = tloop.loop
-    ref_at = trajectory.evaluator()
+    ref_at = trajectory.evaluator("numpy")
     count, n = eta0.shape
     gains = gains_batch(loop.gains, count)
     u_start = np.zeros((count, tloop.r)) if u0 is None else np.broadcast_to(np.asarray(u0, dtype=float), (count, tloop.r))
@@ -225,7 +225,7 @@ def saturating_initial_error(
     position[:2] = True  # x and y: the horizontal thrusters, whose clipping turns the wrench in the horizontal plane
     scales = np.array(SATURATION_SCALES)
     errors = np.where(position[None], scales[:, None] * initial_error[None], initial_error[None])
-    eta_d0 = trajectory.evaluator()(np.array([0.0]))[0]
+    eta_d0 = trajectory.evaluator("numpy")(np.array([0.0]))[0]
     every = max(1, int(round(0.1 / dt)))
     with np.errstate(all="ignore"):  # a large scale may leave the integrator's stability region: it then counts as saturating
         run = simulate(loop, trajectory, eta_d0 + errors, np.zeros_like(errors), t_end=horizon, dt=dt, every=every)

@@ -111,12 +111,12 @@ def test_solve_inverse_cholesky_and_eigenvalues() -> None:
 
 def test_the_numpy_printer_sends_powers_to_the_reproducible_functions() -> None:
     x, y = sp.symbols("x y")
-    printer = lambdify_printer("numpy")
+    printer = lambdify_printer("reproducible")
     assert printer.doprint(x**3) == "ipow(x, 3)"
     assert printer.doprint(1 / x**2) == "ipow(x, -2)"
     assert printer.doprint(x ** sp.Rational(3, 2)) == "ipow(sqrt(x), 3)"
     assert printer.doprint(x**2.5) == "rpower(x, 2.5)"
-    fn = lambdified([x, y], [sp.sin(x) * y**3 + sp.cos(y) ** -2], "numpy")
+    fn = lambdified([x, y], [sp.sin(x) * y**3 + sp.cos(y) ** -2], "reproducible")
     xs, ys = RNG.uniform(-3, 3, 50), RNG.uniform(-3, 3, 50)
     expected = rp.sin(xs) * rp.ipow(ys, 3) + rp.ipow(rp.cos(ys), -2)
     assert np.array_equal(fn(xs, ys)[0], expected)
