@@ -22,20 +22,24 @@ Files, for vessel <name>:
     casadi/<name>_casadi.py               builds the CasADi Functions
     casadi/<fn>.casadi                    each saved with casadi.Function.save
     test_vectors.json                     inputs and 40-digit reference outputs
-    README.md
+    API.md                                the API reference for the folder's users (no link leaves the folder)
+    README.md                             what made the folder, and its files
 """
 
 from __future__ import annotations
 
+import casadi
 from marine_ph.derivations import Model
 
 from .backends.c import render as c_backend
 from .backends.casadi import render as casadi_backend
 from .backends.python import render as python_backend
+from .backends.python.render import distribution_name
 from .context import GENERATOR_VERSION, Context, VectorSource, build_context
-from .spec import API
+from .spec import API, SINGULAR_COS_THRESHOLD
 from .templating import render
 from .vectors import to_json
+from .verify import FLOOR, RTOL
 
 __all__ = ["API", "GENERATOR_VERSION", "generate_files", "summary"]
 
@@ -67,8 +71,31 @@ def generate_files(model: Model, vectors: VectorSource | None = None) -> dict[st
     files.update(casadi_backend.files(ctx))
     files.update(c_backend.files(ctx))  # the last backend: it reads the test vectors
     files["test_vectors.json"] = to_json(ctx.name, ctx.dof, ctx.generator, [p.spec for p in ctx.programs], ctx.vectors)
+    files["API.md"] = api_reference(ctx)
     files["README.md"] = render("common", "README.md.j2", ctx=ctx, files=sorted(files))
     return dict(sorted(files.items()))
+
+
+def _short(x: float) -> str:
+    """1e-06 as 1e-6, 0.001 as 1e-3: the thresholds as the documentation writes them."""
+    mantissa, exponent = f"{x:.0e}".split("e")
+    return f"{mantissa}e{int(exponent)}"
+
+
+def api_reference(ctx: Context) -> str:
+    """API.md of the craft's folder: the reference its users need (templates/common/API.md.j2), with the craft's own
+    names, no link out of the folder."""
+    return render(
+        "common",
+        "API.md.j2",
+        ctx=ctx,
+        specs=[p.spec for p in ctx.programs],
+        thresholds={k: _short(v) for k, v in SINGULAR_COS_THRESHOLD.items()},
+        tolerances={"rtol": {k: _short(v) for k, v in RTOL.items()}, "floor": {k: f"{v:g}" for k, v in FLOOR.items()}},
+        dt_max=f"{ctx.reference_dt_max:.6g}",
+        distribution=distribution_name(ctx.name),
+        casadi_version=casadi.__version__,
+    )
 
 
 def summary(model: Model) -> dict[str, dict[str, int]]:

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import contextlib
+import io
 import os
 import shutil
 from functools import cache
@@ -26,6 +28,28 @@ def model(name: str) -> Model:
 @cache
 def samples(name: str) -> Samples:
     return Samples(model(name))
+
+
+#: The craft that tests generate into a temporary folder: the fastest to generate (docs/benchmarks.md).
+ELSEWHERE_CRAFT = "open_frame_uuv"
+
+
+@pytest.fixture(scope="session")
+def generated_elsewhere(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, str]:
+    """``marine-ph generate`` of ELSEWHERE_CRAFT from a copy of its vessel file in another folder, into an empty
+    folder (run once per session): (the output folder OUT, holding OUT/<craft>/; what the command printed)."""
+    from marine_ph.codegen.cli import main
+
+    tmp = tmp_path_factory.mktemp("generated_elsewhere")
+    elsewhere = tmp / "some" / "other" / "place"
+    elsewhere.mkdir(parents=True)
+    vessel = elsewhere / f"{ELSEWHERE_CRAFT}.yaml"
+    shutil.copy(ROOT / "vessels" / vessel.name, vessel)
+    printed = io.StringIO()
+    with contextlib.redirect_stdout(printed):
+        status = main(["generate", str(vessel), "--docs", str(tmp / "docs"), "--out", str(tmp / "gen")])
+    assert status == 0, printed.getvalue()
+    return tmp / "gen", printed.getvalue()
 
 
 def require_installed(what: str, present: bool) -> None:

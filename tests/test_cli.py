@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import shutil
 from pathlib import Path
 
 import pytest
@@ -43,23 +42,18 @@ def test_a_failing_identity_fails_the_run_and_generates_no_code(tmp_path: Path, 
     assert "**FAIL**" in report
 
 
-def test_generate_writes_code_when_everything_passes(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+def test_generate_writes_code_when_everything_passes(generated_elsewhere: tuple[Path, str]) -> None:
     """From a copy of the vessel file in another folder: the same bytes as the committed generated/, every file."""
-    elsewhere = tmp_path / "some" / "other" / "place"
-    elsewhere.mkdir(parents=True)
-    vessel = elsewhere / Path(VESSEL).name
-    shutil.copy(VESSEL, vessel)
-    assert main(["generate", str(vessel), "--docs", str(tmp_path / "docs"), "--out", str(tmp_path / "gen")]) == 0
-    out = capsys.readouterr().out
-    assert "operations after CSE" in out and "43 generated files written" in out
+    out_dir, out = generated_elsewhere
+    assert "operations after CSE" in out and "44 generated files written" in out
     committed = ROOT / "generated" / "open_frame_uuv"
-    fresh = tmp_path / "gen" / "open_frame_uuv"
+    fresh = out_dir / "open_frame_uuv"
     files = sorted(p.relative_to(committed).as_posix() for p in committed.rglob("*") if p.is_file())
     assert files == sorted(p.relative_to(fresh).as_posix() for p in fresh.rglob("*") if p.is_file())
     for f in files:
         assert (fresh / f).read_bytes() == (committed / f).read_bytes(), f
         if not f.endswith(".casadi"):
-            assert str(tmp_path) not in (fresh / f).read_text(), f
+            assert str(out_dir.parent) not in (fresh / f).read_text(), f
 
 
 def test_an_erratum_that_does_not_show_is_a_note_not_a_refusal(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:

@@ -81,6 +81,7 @@ def test_generate_files_layout_and_summary():
             f"c/test_{vessel}_vectors.h",
             f"casadi/{vessel}_casadi.py",
             "test_vectors.json",
+            "API.md",
             "README.md",
         } | {f"casadi/{name}.casadi" for name in (*API, "reference_step")}
         assert set(files) == expected

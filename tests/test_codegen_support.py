@@ -96,3 +96,47 @@ def pass_line(vessel: str) -> re.Pattern[str]:
     and allocate for a craft with thrusters."""
     count = 28 + has_allocator(vessel, GENERATED)
     return re.compile(rf"{count} functions, \d+ cases, double and float: 0 failure\(s\)")
+
+
+#: A markdown link or image, [text](target) or ![alt](target "title"): the target.
+MARKDOWN_LINK = re.compile(r"!?\[[^\]\n]*\]\(\s*<?([^)\s>]+)>?(?:\s+\"[^\"\n]*\")?\s*\)")
+#: A reference definition of markdown, [label]: target.
+MARKDOWN_DEFINITION = re.compile(r"^ {0,3}\[[^\]\n]+\]:\s*<?([^\s>]+)>?", re.M)
+#: An HTML link or image source.
+HTML_LINK = re.compile(r"""\b(?:href|src)\s*=\s*["']([^"']+)["']""")
+#: A URL (a scheme before a colon: https:, mailto:), which leaves no folder.
+URL = re.compile(r"^[A-Za-z][A-Za-z0-9+.-]*:")
+
+
+def relative_links(folder: Path) -> list[tuple[str, str, Path | None]]:
+    """Every relative link of the text files under ``folder``: (file relative to folder, target as written, the file or
+    folder it names, or None when that is outside ``folder`` or does not exist). Markdown links and images in every text
+    file, reference definitions in markdown, HTML href and src; URLs and in-page anchors (#...) are not relative links."""
+    from urllib.parse import unquote
+
+    root = folder.resolve()
+    out: list[tuple[str, str, Path | None]] = []
+    for path in sorted(p for p in root.rglob("*") if p.is_file()):
+        data = path.read_bytes()
+        if b"\0" in data:
+            continue  # binary
+        try:
+            text = data.decode("utf-8")
+        except UnicodeDecodeError:
+            continue
+        targets = MARKDOWN_LINK.findall(text) + HTML_LINK.findall(text)
+        if path.suffix == ".md":
+            targets += MARKDOWN_DEFINITION.findall(text)
+        for target in targets:
+            local = unquote(target.split("#", 1)[0].split("?", 1)[0])
+            if URL.match(target) or not local:
+                continue
+            resolved = (path.parent / local).resolve()
+            inside = not local.startswith("/") and resolved.is_relative_to(root) and resolved.exists()
+            out.append((path.relative_to(root).as_posix(), target, resolved if inside else None))
+    return out
+
+
+def links_leaving(folder: Path) -> list[str]:
+    """The relative links under ``folder`` that do not name a file or folder inside it, as "file: target"."""
+    return [f"{where}: {target}" for where, target, resolved in relative_links(folder) if resolved is None]
