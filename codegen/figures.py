@@ -10,7 +10,9 @@ For vessel <name> it writes docs/figures/<name>/:
 
 For a vessel with an ``actuators`` section, the same scenario is also flown through the generated thrust allocator
 and first-order thrusters (derivations.thruster_sim), and a saturating scenario (the initial position error scaled up
-until the request exceeds what the thrusters can give) with the allocator and with the naive clipped pseudo-inverse:
+until the request exceeds what the thrusters can give) with the allocator and with the naive clipped pseudo-inverse.
+At scale 1 the saturating scenario is the vessel scenario itself: its body-frame run is not flown again, and the
+figures that show both draw it once and say so. Legends below the panels take as many columns as fit the canvas.
 - thrusters.png: thrust per thruster against its limits, both controllers;
 - tau_allocated.png: requested, allocated and applied force per DOF in the saturating scenario;
 - error_norm_thrusters.png: V(t)/V(0) with thrusters against the certified envelope, saturation shaded;
@@ -47,6 +49,7 @@ from marine_ph.derivations.kinematics import ANGLE_MASK, ETA_NAMES, NU_NAMES  # 
 from marine_ph.derivations.model import Model  # noqa: E402
 from marine_ph.derivations.simulation import ClosedLoop, Run, duration_for, scenario, simulate  # noqa: E402
 from marine_ph.derivations.thruster_sim import (  # noqa: E402
+    SATURATION_GAUGE,
     Allocator,
     ThrusterLoop,
     ThrusterRun,
@@ -55,6 +58,7 @@ from marine_ph.derivations.thruster_sim import (  # noqa: E402
     saturating_initial_error,
     simulate_thrusters,
 )
+from matplotlib.legend import Legend  # noqa: E402
 
 from .output import replace_tree  # noqa: E402
 
@@ -246,10 +250,42 @@ def _saturated_text(run: ThrusterRun) -> str:
     return "never saturated" if share == 0 else f"saturated {100 * share:.0f} % of the time"
 
 
-def thrust_figure(m: Model, act: Actuation, runs: dict[str, ThrusterRun], saturating: ThrusterRun, subtitle: str, saturating_label: str) -> bytes:
+#: Least distance from a legend below the panels to the left and right edges of the canvas [px at the figure's dpi].
+LEGEND_MARGIN = 6.0
+
+
+def _legend_below(fig: plt.Figure, handles: list, labels: list[str], top: float = 1.0, max_columns: int = 3, fontsize: float = 8) -> Legend:
+    """A legend centred at the bottom of the canvas in the most columns (at most ``max_columns``) whose width fits the
+    canvas, and the panels laid out above it (tight_layout up to ``top``). A single column wider than the canvas widens
+    the figure to it. The legend's extent is measured, so it fits whatever the number and length of the labels."""
+    renderer = fig.canvas.get_renderer()
+    room = fig.bbox.width - 2 * LEGEND_MARGIN
+    legend = None
+    for ncol in range(min(max_columns, len(labels)), 0, -1):
+        if legend is not None:
+            legend.remove()
+        legend = fig.legend(handles, labels, loc="lower center", bbox_to_anchor=(0.5, 0.0), ncol=ncol, fontsize=fontsize, frameon=False)
+        width = legend.get_window_extent(renderer).width
+        if width <= room:
+            break
+    assert legend is not None
+    if width > room:
+        fig.set_figwidth((width + 2 * LEGEND_MARGIN) / fig.dpi)
+    height = legend.get_window_extent(renderer).y1 / fig.bbox.height
+    fig.tight_layout(rect=(0, min(0.5, height + 0.01), 1, top))
+    return legend
+
+
+def thrust_figure(
+    m: Model, act: Actuation, runs: dict[str, ThrusterRun], saturating: ThrusterRun | None, subtitle: str, saturating_label: str
+) -> bytes:
+    """Thrust per thruster against its limits: the vessel scenario (both laws) and the saturating scenario (body frame,
+    described by ``saturating_label``). ``saturating`` None: the saturating scenario is the vessel scenario itself (scale
+    1), whose body-frame run is drawn once; the title says so, with ``saturating_label``."""
     r = act.r
     cols = 1 if r <= 4 else 2
     rows = -(-r // cols)
+    shaded = saturating if saturating is not None else runs["body"]
     fig, grid = plt.subplots(rows, cols, figsize=(8 if cols == 1 else 11, 1.9 + 1.6 * rows), sharex=True, squeeze=False)
     for c in range(cols):
         grid[-1, c].set_xlabel("time [s]")
@@ -258,10 +294,14 @@ def thrust_figure(m: Model, act: Actuation, runs: dict[str, ThrusterRun], satura
         if k >= r:
             ax.set_visible(False)
             continue
-        _shade(ax, saturating, SATURATING_COLOR)
-        ax.plot(saturating.t, saturating.u[0, :, k], color=SATURATING_COLOR, lw=1.0, label=f"saturating scenario, body frame ({saturating_label})")
+        _shade(ax, shaded, SATURATING_COLOR)
+        if saturating is not None:
+            ax.plot(saturating.t, saturating.u[0, :, k], color=SATURATING_COLOR, lw=1.0, label=f"saturating scenario, body frame ({saturating_label})")
         for frame, run in runs.items():
-            ax.plot(run.t, run.u[0, :, k], color=COLORS[frame], lw=2.4 if frame == "body" else 1.2, label=f"vessel scenario, {frame}-frame controller")
+            label = f"vessel scenario, {frame}-frame controller"
+            if saturating is None and frame == "body":
+                label += " (also the saturating scenario)"
+            ax.plot(run.t, run.u[0, :, k], color=COLORS[frame], lw=2.4 if frame == "body" else 1.2, label=label)
         ax.axhline(act.u_min[k], color="k", ls="--", lw=1.0, label=r"limits $u_{min}$, $u_{max}$")
         ax.axhline(act.u_max[k], color="k", ls="--", lw=1.0)
         tc = act.time_constants[k]
@@ -272,11 +312,13 @@ def thrust_figure(m: Model, act: Actuation, runs: dict[str, ThrusterRun], satura
         ax.grid(alpha=0.3)
     handles, labels = grid[0, 0].get_legend_handles_labels()
     handles.append(plt.Rectangle((0, 0), 1, 1, color=SATURATING_COLOR, alpha=0.4, lw=0))
-    labels.append("saturating scenario: allocator saturated")
-    fig.legend(handles, labels, loc="lower center", ncol=3, fontsize=8, frameon=False)
+    labels.append("saturating scenario: allocator saturated" if saturating is not None else "body frame: allocator saturated")
     parts = ", ".join(f"{frame}: {_saturated_text(run)}" for frame, run in runs.items())
-    fig.suptitle(f"{m.vessel.name}: thrust per thruster against its limits (dashed)\nvessel scenario: {subtitle}\n({parts})", fontsize=10)
-    fig.tight_layout(rect=(0, 0.06, 1, 1))
+    title = f"{m.vessel.name}: thrust per thruster against its limits (dashed)\nvessel scenario: {subtitle}\n({parts})"
+    if saturating is None:
+        title += f"\nsaturating scenario = vessel scenario ({saturating_label})"
+    fig.suptitle(title, fontsize=10)
+    _legend_below(fig, handles, labels)
     return _png(fig)
 
 
@@ -299,21 +341,29 @@ def allocated_tau_figure(m: Model, run: ThrusterRun, subtitle: str) -> bytes:
     return _png(fig)
 
 
-def thruster_error_figure(m: Model, runs: dict[str, ThrusterRun], saturating: ThrusterRun, betas: dict[str, float], saturating_label: str) -> bytes:
+def thruster_error_figure(
+    m: Model, runs: dict[str, ThrusterRun], saturating: ThrusterRun | None, betas: dict[str, float], saturating_label: str
+) -> bytes:
+    """V(t)/V(0) with thrusters (both laws, and the saturating scenario described by ``saturating_label``) against the
+    certified envelopes. ``saturating`` None: the saturating scenario is the vessel scenario itself, drawn once, its
+    body-frame curve labelled so."""
     fig, ax = plt.subplots(figsize=(8, 6.5))
     for frame, run in runs.items():
         _shade(ax, run, COLORS[frame])
         label = f"{FRAME_TITLE[frame]}, with thrusters ({_saturated_text(run)})"
+        if saturating is None and frame == "body":
+            label += f"\nalso the saturating scenario ({saturating_label})"
         ax.semilogy(run.t, run.V[0] / run.V[0, 0], color=COLORS[frame], lw=2.6 if frame == "body" else 1.3, label=label)
         envelope = rf"certified envelope, {frame}, $\beta$ = {betas[frame]:.3g} 1/s"
         ax.semilogy(run.t, np.exp(-betas[frame] * run.t), color=COLORS[frame], ls=":", lw=1.4, label=envelope)
-    _shade(ax, saturating, SATURATING_COLOR)
-    label = f"saturating scenario, body frame ({saturating_label})"
-    ax.semilogy(saturating.t, saturating.V[0] / saturating.V[0, 0], color=SATURATING_COLOR, lw=1.6, label=label)
+    if saturating is not None:
+        _shade(ax, saturating, SATURATING_COLOR)
+        label = f"saturating scenario, body frame ({saturating_label})"
+        ax.semilogy(saturating.t, saturating.V[0] / saturating.V[0, 0], color=SATURATING_COLOR, lw=1.6, label=label)
     ax.plot([], [], color="0.5", alpha=0.4, lw=6, label="shaded: allocator saturated (colour of the run)")
     ax.set_xlabel("time [s]")
     ax.set_ylabel(r"$V(t)/V(0)$")
-    peak = max(float(np.max(r.V[0] / r.V[0, 0])) for r in (*runs.values(), saturating))
+    peak = max(float(np.max(r.V[0] / r.V[0, 0])) for r in (*runs.values(), *([saturating] if saturating is not None else [])))
     ax.set_ylim(1e-10, max(5.0, 3.0 * peak))
     ax.grid(alpha=0.3, which="both")
     ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.1), fontsize=8, ncol=1)
@@ -378,6 +428,20 @@ def saturation_figure(m: Model, act: Actuation, runs: dict[str, ThrusterRun], be
     return _png(fig)
 
 
+def _same_scenario(scale: float) -> str:
+    """Why the saturating scenario is the vessel scenario itself (``scale`` 1)."""
+    return f"x{scale:g}: its request reaches {SATURATION_GAUGE:g} times the attainable force"
+
+
+def saturating_subtitle(title: str, error: np.ndarray, scale: float, same: bool) -> str:
+    """The second and third title lines of the figures of the saturating scenario: the trajectory ``title``, the scale
+    and the initial ``error``; ``same``: the saturating scenario is the vessel scenario itself."""
+    errors = [round(float(e), 6) for e in error]
+    if same:
+        return f"{title}; initial error {errors} (m, rad), starting at rest\nthe vessel scenario ({_same_scenario(scale)})"
+    return f"{title}; horizontal position error x{scale:g}\ninitial error {errors} (m, rad), starting at rest"
+
+
 def _thruster_runs(
     m: Model,
     act: Actuation,
@@ -406,8 +470,14 @@ def _thruster_runs(
     eta_d0 = traj.evaluator()(np.array([0.0]))[0]
     error, scale = saturating_initial_error(body, act, traj, np.array(v.simulation.initial_error), horizon=min(t_end, 4.0 / betas_body), dt=dt)
     start = eta_d0 + error[None]
+    if np.array_equal(start, eta0):
+        # scale 1: the vessel scenario already asks for that much; its body-frame run is the saturating run
+        progress(f"saturating scenario (x{scale:g}) = the vessel scenario: its body-frame run with thrusters, not run again")
+        allocated = nominal["body"]
+    else:
+        allocated = run("body", start, allocate, f"saturating scenario (x{scale:g}), allocator")
     saturating = {
-        "allocator": run("body", start, allocate, f"saturating scenario (x{scale:g}), allocator"),
+        "allocator": allocated,
         "clipped": run("body", start, clipped_pseudo_inverse(act), f"saturating scenario (x{scale:g}), clipped pseudo-inverse"),
     }
     return nominal, saturating, error, scale
@@ -584,11 +654,17 @@ def simulate_vessel(m: Model, docs: Path, progress: Callable[[str], None], alloc
     if act is not None:
         assert allocate is not None
         nominal, saturating, error, scale = _thruster_runs(m, act, allocate, traj, eta0, t_end, dt, every, progress)
-        sat_subtitle = f"{traj.title}; horizontal position error x{scale:g}: {[round(float(e), 6) for e in error]} (m, rad), starting at rest"
-        files["thrusters.png"] = thrust_figure(m, act, nominal, saturating["allocator"], subtitle, f"horizontal position error x{scale:g}")
+        # drawn beside the vessel scenario only when it is another run (a scale above 1)
+        separate = saturating["allocator"] if saturating["allocator"] is not nominal["body"] else None
+        sat_subtitle = saturating_subtitle(traj.title, error, scale, separate is None)
+        if separate is None:
+            thrust_label = error_label = _same_scenario(scale)
+        else:
+            thrust_label = f"horizontal position error x{scale:g}"
+            error_label = f"horizontal position error x{scale:g}, {_saturated_text(separate)}"
+        files["thrusters.png"] = thrust_figure(m, act, nominal, separate, subtitle, thrust_label)
         files["tau_allocated.png"] = allocated_tau_figure(m, saturating["allocator"], sat_subtitle)
-        label = f"horizontal position error x{scale:g}, {_saturated_text(saturating['allocator'])}"
-        files["error_norm_thrusters.png"] = thruster_error_figure(m, nominal, saturating["allocator"], betas, label)
+        files["error_norm_thrusters.png"] = thruster_error_figure(m, nominal, separate, betas, error_label)
         files["saturation.png"] = saturation_figure(m, act, saturating, betas["body"], sat_subtitle)
     files.update(_integral_runs(m, act, allocate, progress))
     replace_tree(docs / "figures" / v.name, files)
