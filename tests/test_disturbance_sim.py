@@ -43,7 +43,7 @@ def test_the_law_is_called_by_input_name() -> None:
     values = {name: RNG.uniform(-1, 1, (4, len(syms))) for name, syms in fn.inputs}
     for k in ("Pi", "Kd", "Ki"):
         values[k] = np.broadcast_to(np.eye(n).ravel() * (1 + RNG.uniform(0, 1)), (4, n * n))
-    direct = fn.numeric()(*(values[name] for name, _ in fn.inputs))[:, :, 0]
+    direct = fn.numeric("numpy")(*(values[name] for name, _ in fn.inputs))[:, :, 0]
     np.testing.assert_array_equal(Law(fn)(**values), direct)
     # the inputs in another order (z after the reference, say): the adapter gives the same numbers
     inputs = list(fn.inputs)
