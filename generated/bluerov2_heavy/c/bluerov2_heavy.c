@@ -1856,6 +1856,13 @@ int bluerov2_heavy_tau_inertial_integral(const double eta[6], const double nu[6]
     return BLUEROV2_HEAVY_OK;
 }
 
+/* ssa(x) = x - 2 pi k, k = floor((x + pi) / (2 pi)): the angle wrapped to [-pi, pi); from a wrapped state and a
+ * step of less than a turn exact, the rounded x moved by whole turns of the rounded 2 pi (docs/codegen.md) */
+static double bluerov2_heavy_wrap_(double x)
+{
+    return x - 6.283185307179586 * floor((x + 3.141592653589793) * 0.15915494309189535);
+}
+
 int bluerov2_heavy_reference_init(bluerov2_heavy_reference_t *state, const double eta[6])
 {
     size_t i;
@@ -1873,6 +1880,9 @@ int bluerov2_heavy_reference_init(bluerov2_heavy_reference_t *state, const doubl
         state->eta_d_dot[i] = 0.0;
         state->eta_d_ddot[i] = 0.0;
     }
+    state->eta_d[3] = bluerov2_heavy_wrap_(state->eta_d[3]);
+    state->eta_d[4] = bluerov2_heavy_wrap_(state->eta_d[4]);
+    state->eta_d[5] = bluerov2_heavy_wrap_(state->eta_d[5]);
     return BLUEROV2_HEAVY_OK;
 }
 
@@ -1897,6 +1907,7 @@ static void bluerov2_heavy_reference_dof_(double x0, double v0, double a0, doubl
     double e = r - x0;
     double jerk;
     double a1;
+    double x1;
     double lo = -amax;
     double hi = amax;
     double bound;
@@ -1924,7 +1935,11 @@ static void bluerov2_heavy_reference_dof_(double x0, double v0, double a0, doubl
         a1 = hi;
     }
     jerk = (a1 - a0) / dt;
-    *x = x0 + (v0 + (a0 / 2.0 + jerk * dt / 6.0) * dt) * dt;
+    x1 = x0 + (v0 + (a0 / 2.0 + jerk * dt / 6.0) * dt) * dt;
+    if (angular) {
+        x1 = bluerov2_heavy_wrap_(x1); /* the new angle wrapped: the state keeps its angles in [-pi, pi) */
+    }
+    *x = x1;
     *v = v0 + (a0 + jerk * dt / 2.0) * dt;
     *a = a1;
 }

@@ -279,7 +279,9 @@ int bluerov2_heavy_f32_tau_inertial_integral(const float eta[6], const float nu[
  * chattering). The outputs are therefore one C^1 piecewise-cubic trajectory whose derivatives are eta_d_dot and
  * eta_d_ddot exactly, limits active or not (docs/codegen.md, "Reference filter"). The error of an angle
  * (r - eta_d on phi, theta, psi) is wrapped with Fossen's ssa, so a heading setpoint takes the short way round;
- * eta_d itself is not wrapped (continuous; the tracking laws wrap eta - eta_d).
+ * the stored angles of eta_d are wrapped too, to [-pi, pi) by ssa after every step and at init (the rounded
+ * angle moved by whole turns; the tracking laws take eta - eta_d modulo 2 pi), so a craft turning one way for
+ * hours keeps the resolution of its heading (docs/codegen.md, "Reference filter").
  *
  * Parameters from vessels/bluerov2_heavy.yaml (section reference, or its defaults), per DOF in the order of eta:
  */
@@ -296,13 +298,14 @@ int bluerov2_heavy_f32_tau_inertial_integral(const float eta[6], const float nu[
 
 /* State of the reference filter; every field in {n}, in the order of eta. */
 typedef struct {
-    float eta_d[6];      /* desired pose [m, rad]; angles continuous (not wrapped) */
+    float eta_d[6];      /* desired pose [m, rad]; angles wrapped to [-pi, pi) */
     float eta_d_dot[6];  /* d eta_d/dt [m/s, rad/s] */
     float eta_d_ddot[6]; /* d^2 eta_d/dt^2 [m/s^2, rad/s^2] */
 } bluerov2_heavy_f32_reference_t;
 
 /*
- * bluerov2_heavy_f32_reference_init: the state of a craft at rest at eta (eta_d = eta, eta_d_dot = eta_d_ddot = 0).
+ * bluerov2_heavy_f32_reference_init: the state of a craft at rest at eta (eta_d = eta with its angles wrapped to [-pi, pi),
+ * eta_d_dot = eta_d_ddot = 0).
  *
  *   eta[6]: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg)
  *   state (output): the filter state
@@ -315,7 +318,8 @@ int bluerov2_heavy_f32_reference_init(bluerov2_heavy_f32_reference_t *state, con
  * bluerov2_heavy_f32_reference_step: advance the filter by dt towards setpoint; write the new eta_d, eta_d_dot and
  * eta_d_ddot (the new state) to the outputs, ready for bluerov2_heavy_f32_tau_body / bluerov2_heavy_f32_tau_inertial.
  *
- *   state (input and output): the filter state, from bluerov2_heavy_f32_reference_init or the previous step
+ *   state (input and output): the filter state, from bluerov2_heavy_f32_reference_init or the previous step (angles
+ *   in any turn; the step stores them wrapped)
  *   setpoint[6]: the commanded pose r in {n} [m, rad] (an angle in any turn: the filter takes the short way)
  *   dt: the step [s], 0 < dt <= BLUEROV2_HEAVY_F32_REFERENCE_DT_MAX
  *   eta_d[6], eta_d_dot[6], eta_d_ddot[6] (outputs): the new state [m, rad], [m/s, rad/s], [m/s^2, rad/s^2]

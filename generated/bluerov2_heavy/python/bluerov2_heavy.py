@@ -5702,7 +5702,7 @@ def tau_inertial_integral(eta, nu, eta_d, eta_d_dot, eta_d_ddot, z, Lambda=None,
 class ReferenceState(NamedTuple):
     """State of the reference filter: three arrays of shape (6,) in {n}, in the order of eta.
 
-    eta_d: desired pose [m, rad], angles continuous (not wrapped); eta_d_dot: d eta_d/dt [m/s, rad/s];
+    eta_d: desired pose [m, rad], angles wrapped to [-pi, pi); eta_d_dot: d eta_d/dt [m/s, rad/s];
     eta_d_ddot: d^2 eta_d/dt^2 [m/s^2, rad/s^2].
     """
 
@@ -5720,8 +5720,14 @@ def _reference_vector(fn, name, value):
     return a.tolist()
 
 
+def _wrap(x):
+    """ssa(x) = x - 2 pi k, k = floor((x + pi) / (2 pi)): the angle x wrapped to [-pi, pi) (docs/codegen.md)."""
+    return x - 6.283185307179586 * _floor((x + 3.141592653589793) * 0.15915494309189535)
+
+
 def reference_init(eta):
-    """The reference filter state of a craft at rest at eta (eta_d = eta, eta_d_dot = eta_d_ddot = 0).
+    """The reference filter state of a craft at rest at eta (eta_d = eta with its angles wrapped to [-pi, pi),
+    eta_d_dot = eta_d_ddot = 0).
 
     Args:
         eta: pose in {n}: x, y, z [m] (North-East-Down), phi, theta, psi [rad] (zyx Euler angles, |theta| < 90 deg); shape (6,).
@@ -5730,6 +5736,7 @@ def reference_init(eta):
         ReferenceState. Raises ValueError for a wrong shape or a NaN or infinite element.
     """
     x = _reference_vector("reference_init", "eta", eta)
+    x = [_wrap(t) if angular else t for t, angular in zip(x, _REFERENCE_ANGULAR)]
     return ReferenceState(np.array(x), np.zeros(6), np.zeros(6))
 
 
@@ -5740,11 +5747,12 @@ def reference_step(state, setpoint, dt):
     refModel): per DOF d^3 eta_d/dt^3 + (2 zeta + 1) omega d^2 eta_d/dt^2 + (2 zeta + 1) omega^2 d eta_d/dt
     + omega^3 eta_d = omega^3 r, the jerk held over the step and clamped so that the acceleration and
     velocity limits hold at its end, the chain integrated exactly for that jerk (docs/codegen.md,
-    "Reference filter"). The error of an angle is wrapped with ssa (the short way round); eta_d is not
-    wrapped. Same arithmetic, in the same order, as the C function bluerov2_heavy_reference_step.
+    "Reference filter"). The error of an angle is wrapped with ssa (the short way round), and so is the new
+    angle of eta_d (the state keeps its angles in [-pi, pi)). Same arithmetic, in the same order, as the C
+    function bluerov2_heavy_reference_step.
 
     Args:
-        state: ReferenceState (from reference_init or the previous step); not modified.
+        state: ReferenceState (from reference_init or the previous step; angles in any turn); not modified.
         setpoint: commanded pose r in {n} [m, rad]; shape (6,).
         dt: step [s], 0 < dt <= REFERENCE_DT_MAX.
 
@@ -5781,7 +5789,8 @@ def reference_step(state, setpoint, dt):
             hi = min(amax, (vmax - v[i]) / dt - a[i] / 2.0)
             a1 = min(max(a1, lo), hi)
             jerk = (a1 - a[i]) / dt
-            xs.append(x[i] + (v[i] + (a[i] / 2.0 + jerk * dt / 6.0) * dt) * dt)
+            x1 = x[i] + (v[i] + (a[i] / 2.0 + jerk * dt / 6.0) * dt) * dt
+            xs.append(_wrap(x1) if _REFERENCE_ANGULAR[i] else x1)
             vs.append(v[i] + (a[i] + jerk * dt / 2.0) * dt)
             as_.append(a1)
     except (ArithmeticError, ValueError):

@@ -275,7 +275,9 @@ int open_frame_uuv_tau_inertial_integral(const double eta[3], const double nu[3]
  * chattering). The outputs are therefore one C^1 piecewise-cubic trajectory whose derivatives are eta_d_dot and
  * eta_d_ddot exactly, limits active or not (docs/codegen.md, "Reference filter"). The error of an angle
  * (r - eta_d on psi) is wrapped with Fossen's ssa, so a heading setpoint takes the short way round;
- * eta_d itself is not wrapped (continuous; the tracking laws wrap eta - eta_d).
+ * the stored angles of eta_d are wrapped too, to [-pi, pi) by ssa after every step and at init (the rounded
+ * angle moved by whole turns; the tracking laws take eta - eta_d modulo 2 pi), so a craft turning one way for
+ * hours keeps the resolution of its heading (docs/codegen.md, "Reference filter").
  *
  * Parameters from vessels/open_frame_uuv.yaml (section reference, or its defaults), per DOF in the order of eta:
  */
@@ -292,13 +294,14 @@ int open_frame_uuv_tau_inertial_integral(const double eta[3], const double nu[3]
 
 /* State of the reference filter; every field in {n}, in the order of eta. */
 typedef struct {
-    double eta_d[3];      /* desired pose [m, rad]; angles continuous (not wrapped) */
+    double eta_d[3];      /* desired pose [m, rad]; angles wrapped to [-pi, pi) */
     double eta_d_dot[3];  /* d eta_d/dt [m/s, rad/s] */
     double eta_d_ddot[3]; /* d^2 eta_d/dt^2 [m/s^2, rad/s^2] */
 } open_frame_uuv_reference_t;
 
 /*
- * open_frame_uuv_reference_init: the state of a craft at rest at eta (eta_d = eta, eta_d_dot = eta_d_ddot = 0).
+ * open_frame_uuv_reference_init: the state of a craft at rest at eta (eta_d = eta with its angles wrapped to [-pi, pi),
+ * eta_d_dot = eta_d_ddot = 0).
  *
  *   eta[3]: pose in {n}: x, y [m] (North, East), psi [rad] (heading)
  *   state (output): the filter state
@@ -311,7 +314,8 @@ int open_frame_uuv_reference_init(open_frame_uuv_reference_t *state, const doubl
  * open_frame_uuv_reference_step: advance the filter by dt towards setpoint; write the new eta_d, eta_d_dot and
  * eta_d_ddot (the new state) to the outputs, ready for open_frame_uuv_tau_body / open_frame_uuv_tau_inertial.
  *
- *   state (input and output): the filter state, from open_frame_uuv_reference_init or the previous step
+ *   state (input and output): the filter state, from open_frame_uuv_reference_init or the previous step (angles
+ *   in any turn; the step stores them wrapped)
  *   setpoint[3]: the commanded pose r in {n} [m, rad] (an angle in any turn: the filter takes the short way)
  *   dt: the step [s], 0 < dt <= OPEN_FRAME_UUV_REFERENCE_DT_MAX
  *   eta_d[3], eta_d_dot[3], eta_d_ddot[3] (outputs): the new state [m, rad], [m/s, rad/s], [m/s^2, rad/s^2]

@@ -1890,6 +1890,13 @@ int remus100_tau_inertial_integral(const double eta[6], const double nu[6], cons
     return REMUS100_OK;
 }
 
+/* ssa(x) = x - 2 pi k, k = floor((x + pi) / (2 pi)): the angle wrapped to [-pi, pi); from a wrapped state and a
+ * step of less than a turn exact, the rounded x moved by whole turns of the rounded 2 pi (docs/codegen.md) */
+static double remus100_wrap_(double x)
+{
+    return x - 6.283185307179586 * floor((x + 3.141592653589793) * 0.15915494309189535);
+}
+
 int remus100_reference_init(remus100_reference_t *state, const double eta[6])
 {
     size_t i;
@@ -1907,6 +1914,9 @@ int remus100_reference_init(remus100_reference_t *state, const double eta[6])
         state->eta_d_dot[i] = 0.0;
         state->eta_d_ddot[i] = 0.0;
     }
+    state->eta_d[3] = remus100_wrap_(state->eta_d[3]);
+    state->eta_d[4] = remus100_wrap_(state->eta_d[4]);
+    state->eta_d[5] = remus100_wrap_(state->eta_d[5]);
     return REMUS100_OK;
 }
 
@@ -1931,6 +1941,7 @@ static void remus100_reference_dof_(double x0, double v0, double a0, double r, d
     double e = r - x0;
     double jerk;
     double a1;
+    double x1;
     double lo = -amax;
     double hi = amax;
     double bound;
@@ -1958,7 +1969,11 @@ static void remus100_reference_dof_(double x0, double v0, double a0, double r, d
         a1 = hi;
     }
     jerk = (a1 - a0) / dt;
-    *x = x0 + (v0 + (a0 / 2.0 + jerk * dt / 6.0) * dt) * dt;
+    x1 = x0 + (v0 + (a0 / 2.0 + jerk * dt / 6.0) * dt) * dt;
+    if (angular) {
+        x1 = remus100_wrap_(x1); /* the new angle wrapped: the state keeps its angles in [-pi, pi) */
+    }
+    *x = x1;
     *v = v0 + (a0 + jerk * dt / 2.0) * dt;
     *a = a1;
 }

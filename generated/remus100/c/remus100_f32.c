@@ -1890,6 +1890,13 @@ int remus100_f32_tau_inertial_integral(const float eta[6], const float nu[6], co
     return REMUS100_OK;
 }
 
+/* ssa(x) = x - 2 pi k, k = floor((x + pi) / (2 pi)): the angle wrapped to [-pi, pi); from a wrapped state and a
+ * step of less than a turn exact, the rounded x moved by whole turns of the rounded 2 pi (docs/codegen.md) */
+static float remus100_f32_wrap_(float x)
+{
+    return x - 6.2831855f * floorf((x + 3.1415927f) * 0.15915494f);
+}
+
 int remus100_f32_reference_init(remus100_f32_reference_t *state, const float eta[6])
 {
     size_t i;
@@ -1907,6 +1914,9 @@ int remus100_f32_reference_init(remus100_f32_reference_t *state, const float eta
         state->eta_d_dot[i] = 0.0f;
         state->eta_d_ddot[i] = 0.0f;
     }
+    state->eta_d[3] = remus100_f32_wrap_(state->eta_d[3]);
+    state->eta_d[4] = remus100_f32_wrap_(state->eta_d[4]);
+    state->eta_d[5] = remus100_f32_wrap_(state->eta_d[5]);
     return REMUS100_OK;
 }
 
@@ -1931,6 +1941,7 @@ static void remus100_f32_reference_dof_(float x0, float v0, float a0, float r, f
     float e = r - x0;
     float jerk;
     float a1;
+    float x1;
     float lo = -amax;
     float hi = amax;
     float bound;
@@ -1958,7 +1969,11 @@ static void remus100_f32_reference_dof_(float x0, float v0, float a0, float r, f
         a1 = hi;
     }
     jerk = (a1 - a0) / dt;
-    *x = x0 + (v0 + (a0 / 2.0f + jerk * dt / 6.0f) * dt) * dt;
+    x1 = x0 + (v0 + (a0 / 2.0f + jerk * dt / 6.0f) * dt) * dt;
+    if (angular) {
+        x1 = remus100_f32_wrap_(x1); /* the new angle wrapped: the state keeps its angles in [-pi, pi) */
+    }
+    *x = x1;
     *v = v0 + (a0 + jerk * dt / 2.0f) * dt;
     *a = a1;
 }

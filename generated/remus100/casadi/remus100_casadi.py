@@ -2899,8 +2899,9 @@ def reference_step():
     """One step of the reference filter (Fossen 2021, ch. 12; MSS refModel; docs/codegen.md, "Reference filter").
 
     Inputs eta_d, eta_d_dot, eta_d_ddot (the state, (6, 1) each, {n}: m, rad and their rates), setpoint
-    (6, 1) and dt (s, 0 < dt <= 1.350435823863351); outputs the new eta_d, eta_d_dot, eta_d_ddot. Same
-    arithmetic as ../c/remus100.h remus100_reference_step; the checks of dt are not part of the graph.
+    (6, 1) and dt (s, 0 < dt <= 1.350435823863351); outputs the new eta_d (its angles wrapped to [-pi, pi)),
+    eta_d_dot, eta_d_ddot. Same arithmetic as ../c/remus100.h remus100_reference_step; the checks of dt are
+    not part of the graph.
     """
     x = ca.SX.sym("eta_d", 6)
     v = ca.SX.sym("eta_d_dot", 6)
@@ -2924,7 +2925,10 @@ def reference_step():
         hi = ca.fmin(amax[i], (vmax[i] - v[i]) / dt - a[i] / 2.0)
         a1 = ca.fmin(ca.fmax(a[i] + jerk * dt, lo), hi)
         jerk = (a1 - a[i]) / dt
-        xs.append(x[i] + (v[i] + (a[i] / 2.0 + jerk * dt / 6.0) * dt) * dt)
+        x1 = x[i] + (v[i] + (a[i] / 2.0 + jerk * dt / 6.0) * dt) * dt
+        if angular[i]:
+            x1 = x1 - 6.283185307179586 * ca.floor((x1 + 3.141592653589793) * 0.15915494309189535)  # wrapped to [-pi, pi)
+        xs.append(x1)
         vs.append(v[i] + (a[i] + jerk * dt / 2.0) * dt)
         as_.append(a1)
     return ca.Function(

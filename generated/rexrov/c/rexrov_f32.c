@@ -2074,6 +2074,13 @@ int rexrov_f32_tau_inertial_integral(const float eta[6], const float nu[6], cons
     return REXROV_OK;
 }
 
+/* ssa(x) = x - 2 pi k, k = floor((x + pi) / (2 pi)): the angle wrapped to [-pi, pi); from a wrapped state and a
+ * step of less than a turn exact, the rounded x moved by whole turns of the rounded 2 pi (docs/codegen.md) */
+static float rexrov_f32_wrap_(float x)
+{
+    return x - 6.2831855f * floorf((x + 3.1415927f) * 0.15915494f);
+}
+
 int rexrov_f32_reference_init(rexrov_f32_reference_t *state, const float eta[6])
 {
     size_t i;
@@ -2091,6 +2098,9 @@ int rexrov_f32_reference_init(rexrov_f32_reference_t *state, const float eta[6])
         state->eta_d_dot[i] = 0.0f;
         state->eta_d_ddot[i] = 0.0f;
     }
+    state->eta_d[3] = rexrov_f32_wrap_(state->eta_d[3]);
+    state->eta_d[4] = rexrov_f32_wrap_(state->eta_d[4]);
+    state->eta_d[5] = rexrov_f32_wrap_(state->eta_d[5]);
     return REXROV_OK;
 }
 
@@ -2115,6 +2125,7 @@ static void rexrov_f32_reference_dof_(float x0, float v0, float a0, float r, flo
     float e = r - x0;
     float jerk;
     float a1;
+    float x1;
     float lo = -amax;
     float hi = amax;
     float bound;
@@ -2142,7 +2153,11 @@ static void rexrov_f32_reference_dof_(float x0, float v0, float a0, float r, flo
         a1 = hi;
     }
     jerk = (a1 - a0) / dt;
-    *x = x0 + (v0 + (a0 / 2.0f + jerk * dt / 6.0f) * dt) * dt;
+    x1 = x0 + (v0 + (a0 / 2.0f + jerk * dt / 6.0f) * dt) * dt;
+    if (angular) {
+        x1 = rexrov_f32_wrap_(x1); /* the new angle wrapped: the state keeps its angles in [-pi, pi) */
+    }
+    *x = x1;
     *v = v0 + (a0 + jerk * dt / 2.0f) * dt;
     *a = a1;
 }

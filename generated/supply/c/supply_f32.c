@@ -890,6 +890,13 @@ int supply_f32_tau_inertial_integral(const float eta[3], const float nu[3], cons
     return SUPPLY_OK;
 }
 
+/* ssa(x) = x - 2 pi k, k = floor((x + pi) / (2 pi)): the angle wrapped to [-pi, pi); from a wrapped state and a
+ * step of less than a turn exact, the rounded x moved by whole turns of the rounded 2 pi (docs/codegen.md) */
+static float supply_f32_wrap_(float x)
+{
+    return x - 6.2831855f * floorf((x + 3.1415927f) * 0.15915494f);
+}
+
 int supply_f32_reference_init(supply_f32_reference_t *state, const float eta[3])
 {
     size_t i;
@@ -907,6 +914,7 @@ int supply_f32_reference_init(supply_f32_reference_t *state, const float eta[3])
         state->eta_d_dot[i] = 0.0f;
         state->eta_d_ddot[i] = 0.0f;
     }
+    state->eta_d[2] = supply_f32_wrap_(state->eta_d[2]);
     return SUPPLY_OK;
 }
 
@@ -931,6 +939,7 @@ static void supply_f32_reference_dof_(float x0, float v0, float a0, float r, flo
     float e = r - x0;
     float jerk;
     float a1;
+    float x1;
     float lo = -amax;
     float hi = amax;
     float bound;
@@ -958,7 +967,11 @@ static void supply_f32_reference_dof_(float x0, float v0, float a0, float r, flo
         a1 = hi;
     }
     jerk = (a1 - a0) / dt;
-    *x = x0 + (v0 + (a0 / 2.0f + jerk * dt / 6.0f) * dt) * dt;
+    x1 = x0 + (v0 + (a0 / 2.0f + jerk * dt / 6.0f) * dt) * dt;
+    if (angular) {
+        x1 = supply_f32_wrap_(x1); /* the new angle wrapped: the state keeps its angles in [-pi, pi) */
+    }
+    *x = x1;
     *v = v0 + (a0 + jerk * dt / 2.0f) * dt;
     *a = a1;
 }
