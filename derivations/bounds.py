@@ -185,8 +185,10 @@ class Proof:
     confirmed: bool = False
 
 
-def _lambda_min_lower(lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
-    """Rigorous lower bound of lambda_min over the symmetric interval matrices [lo, hi] (batched)."""
+def _weyl(lo: np.ndarray, hi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """lambda_min of the centre of the symmetric interval matrices [lo, hi] (batched) and the allowance around it
+    that holds every matrix of the enclosure: the radius's largest row sum (Weyl's inequality) and a bound on the
+    error of the symmetric eigensolver."""
     n = lo.shape[-1]
     center = (lo + hi) / 2
     center = (center + np.swapaxes(center, -1, -2)) / 2
@@ -194,20 +196,20 @@ def _lambda_min_lower(lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
     radius = np.maximum(radius, np.swapaxes(radius, -1, -2)) * (1 + WIDEN)
     lam = np.linalg.eigvalsh(center)[..., 0]
     frob = np.sqrt(np.sum(center**2, axis=(-1, -2)))
-    return lam - radius.sum(axis=-1).max(axis=-1) * (1 + WIDEN) - 8 * n * EPS * frob
+    return lam, radius.sum(axis=-1).max(axis=-1) * (1 + WIDEN) + 8 * n * EPS * frob
+
+
+def _lambda_min_lower(lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+    """Rigorous lower bound of lambda_min over the symmetric interval matrices [lo, hi] (batched)."""
+    lam, allowance = _weyl(lo, hi)
+    return lam - allowance
 
 
 def _lambda_min_upper(lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
     """Rigorous upper bound of lambda_min over the symmetric interval matrices [lo, hi] (batched): below 0, every
     matrix of the enclosure fails (Weyl's inequality from above, with the allowance of :func:`_lambda_min_lower`)."""
-    n = lo.shape[-1]
-    center = (lo + hi) / 2
-    center = (center + np.swapaxes(center, -1, -2)) / 2
-    radius = np.maximum(hi - center, center - lo)
-    radius = np.maximum(radius, np.swapaxes(radius, -1, -2)) * (1 + WIDEN)
-    lam = np.linalg.eigvalsh(center)[..., 0]
-    frob = np.sqrt(np.sum(center**2, axis=(-1, -2)))
-    return lam + radius.sum(axis=-1).max(axis=-1) * (1 + WIDEN) + 8 * n * EPS * frob
+    lam, allowance = _weyl(lo, hi)
+    return lam + allowance
 
 
 def _gershgorin_lower(lo: np.ndarray, hi: np.ndarray) -> np.ndarray:

@@ -61,8 +61,9 @@ def test_no_symbolic_inverse_in_derivations() -> None:
     from pathlib import Path
 
     src = "".join(p.read_text() for p in (Path(__file__).parent.parent / "derivations").glob("*.py"))
-    # numeric (NumPy) inverses are allowed: the clipped pseudo-inverse baseline of derivations.thruster_sim is one
-    symbolic = src.replace("M.inv()", "").replace("np.linalg.inv(", "").replace("np.linalg.pinv(", "")
+    # numeric inverses are allowed: the clipped pseudo-inverse baseline of derivations.thruster_sim is one, and
+    # derivations.reproducible's (rp.inv) of the catalog's matrices
+    symbolic = src.replace("M.inv()", "").replace("np.linalg.inv(", "").replace("np.linalg.pinv(", "").replace("rp.inv(", "")
     assert ".inv(" not in symbolic and "inv_quick" not in symbolic, "only the numeric M may be inverted symbolically-exactly"
     # SymPy's Matrix.inverse_ADJ / inverse_LU / inverse_GE / inverse_CH ... (not names such as inverse_rate_times)
     assert re.search(r"\.inverse_[A-Z]", symbolic) is None and ".pinv(" not in symbolic

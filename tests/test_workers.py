@@ -71,7 +71,7 @@ def test_two_processes_write_the_bytes_of_one(tmp_path: Path, capsys: pytest.Cap
     assert logs["1"] == logs["2"]
     files = sorted(p.relative_to(tmp_path / "1").as_posix() for p in (tmp_path / "1").rglob("*") if p.is_file())
     assert files == sorted(p.relative_to(tmp_path / "2").as_posix() for p in (tmp_path / "2").rglob("*") if p.is_file())
-    assert len(files) == 44  # 43 generated files of a craft without thrusters and its identity report
+    assert len(files) == 45  # 44 generated files of a craft without thrusters (API.md among them) and its identity report
     for f in files:
         assert (tmp_path / "1" / f).read_bytes() == (tmp_path / "2" / f).read_bytes(), f
 
