@@ -30,8 +30,10 @@ check: $(VENV)/.installed
 lint: $(VENV)/.installed
 	$(PY) -m ruff check derivations codegen tests bench firmware fuzz
 
+# Two pytest workers (pytest-xdist), one test file at a time on each: the machine's two cores.
+PYTEST_WORKERS ?= 2
 test: $(VENV)/.installed lint
-	$(PY) -m pytest -m "not deep"
+	$(PY) -m pytest -m "not deep" -n $(PYTEST_WORKERS) --dist loadfile
 
 # The property-based tests of tests/test_random_craft.py (random craft, derived, checked, code-generated) with the
 # hypothesis profile "deep": many random examples instead of make test's few derandomized ones (~15-20 min);
