@@ -2385,14 +2385,19 @@ static void rexrov_alloc_rotate_(size_t nv, double J[8][8], size_t c, double cc,
 }
 
 /* Add the constraint with d = J^T a as active position iq: Givens rotations zero d[iq+1..nv) (updating J),
- * and d[0..iq] becomes column iq of R. */
+ * and d[0..iq] becomes column iq of R. Here and in rexrov_alloc_drop_ the loops over positions run over the workspace
+ * (bounds fixed at compile time) and skip the positions outside the range they work on, so that no index can pass
+ * the arrays on any path, r = 1 included (one position: nothing to rotate or shift). */
 static void rexrov_alloc_add_(size_t nv, size_t iq, double J[8][8], double R[8][8], double d[8])
 {
     size_t i, j;
-    for (j = nv - 1u; j > iq; --j) {
-        const double x = d[j - 1u];
-        const double y = d[j];
-        double hyp;
+    for (j = 7u; j > iq; --j) { /* j = nv - 1, ..., iq + 1 */
+        double x, y, hyp;
+        if (j >= nv) {
+            continue;
+        }
+        x = d[j - 1u];
+        y = d[j];
         if (!(fabs(y) > 0.0)) {
             continue;
         }
@@ -2413,7 +2418,10 @@ static void rexrov_alloc_drop_(const size_t dims[3], double J[8][8], double R[8]
 {
     const size_t nv = dims[0], iq = dims[1], pos = dims[2];
     size_t i, j, c;
-    for (i = pos; i + 1u < iq; ++i) {
+    for (i = 0u; i + 1u < 8u; ++i) { /* i = pos, ..., iq - 2 */
+        if (i < pos || i + 1u >= iq) {
+            continue;
+        }
         active[i] = active[i + 1u];
         u[i] = u[i + 1u];
         for (j = 0u; j < nv; ++j) {
@@ -2424,10 +2432,13 @@ static void rexrov_alloc_drop_(const size_t dims[3], double J[8][8], double R[8]
     for (j = 0u; j < nv; ++j) {
         R[j][iq - 1u] = 0.0;
     }
-    for (j = pos; j + 1u < iq; ++j) {
-        const double x = R[j][j];
-        const double y = R[j + 1u][j];
-        double hyp, cc, ss;
+    for (j = 0u; j + 1u < 8u; ++j) { /* j = pos, ..., iq - 2 */
+        double x, y, hyp, cc, ss;
+        if (j < pos || j + 1u >= iq) {
+            continue;
+        }
+        x = R[j][j];
+        y = R[j + 1u][j];
         if (!(fabs(y) > 0.0)) {
             continue;
         }
@@ -2520,7 +2531,7 @@ static int rexrov_alloc_qp_(const rexrov_alloc_stage_t *stg, double J[8][8], dou
         size_t p = nin;
         for (i = 0u; i < nin; ++i) {
             int is_active = 0;
-            for (j = neq; j < iq; ++j) {
+            for (j = neq; j < iq && j < 8u; ++j) {
                 if (active[j] == i) {
                     is_active = 1;
                 }
@@ -2558,7 +2569,7 @@ static int rexrov_alloc_qp_(const rexrov_alloc_stage_t *stg, double J[8][8], dou
             }
             zn = norms[0];
             dn = norms[1];
-            for (i = neq; i < iq; ++i) {
+            for (i = neq; i < iq && i < 8u; ++i) {
                 if (r[i] > 0.0) {
                     const double ratio = u[i] / r[i];
                     if (pos == iq || ratio < t1) {
@@ -2575,7 +2586,11 @@ static int rexrov_alloc_qp_(const rexrov_alloc_stage_t *stg, double J[8][8], dou
             if (full) {
                 t2 = -slack / zn;
             }
-            if (full && (pos == iq || t2 <= t1)) {
+            /* A full step adds p at active position iq, which needs iq < nv <= 8: zn > dep * dn implies it (zn
+             * sums d[iq..nv), 0 when iq = nv). The explicit test against the workspace size, a constant, puts that
+             * bound where the compiler sees it; with the loops over active positions stopping at 8 as well, no
+             * index into the workspace can pass it. */
+            if (full && iq < 8u && (pos == iq || t2 <= t1)) {
                 for (j = 0u; j < nv; ++j) {
                     x[j] += t2 * z[j];
                 }
