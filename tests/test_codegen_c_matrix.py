@@ -49,8 +49,8 @@ MATRIX: dict[str, tuple[str, ...]] = {
 }
 #: Target flags per compiler (the host compilers target the host).
 TARGET: dict[str, tuple[str, ...]] = {"arm-none-eabi-gcc": CPU_FLAGS}
-#: Compilations at a time.
-JOBS = min(2, os.cpu_count() or 1)
+#: Compilations at a time: one under a pytest-xdist worker (make test runs two workers on the two cores), else two.
+JOBS = 1 if os.environ.get("PYTEST_XDIST_WORKER") else min(2, os.cpu_count() or 1)
 
 
 @dataclass(frozen=True)
