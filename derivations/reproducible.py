@@ -40,17 +40,19 @@ MAX_SWEEPS = 60
 
 
 def _elementwise(fn: Callable[[mpmath.mpf], mpmath.mpf]) -> Callable[[np.ndarray], np.ndarray]:
+    """``fn`` applied to every element in mpmath at :data:`PREC` bits and rounded to double (NaN where mpmath has no
+    value), with a memo of the values already computed (0.0 and -0.0 share an entry)."""
     memo: OrderedDict[float, float] = OrderedDict()
 
     def one(x: float) -> float:
         if x in memo:
             memo.move_to_end(x)
             return memo[x]
-        if x != x or x in (float("inf"), float("-inf")):
-            value = float("nan")
-        else:
+        try:
             with mpmath.workprec(PREC):
                 value = float(fn(mpmath.mpf(x)))
+        except (ValueError, ZeroDivisionError, OverflowError):
+            value = float("nan")
         memo[x] = value
         if len(memo) > MEMO_SIZE:
             memo.popitem(last=False)
